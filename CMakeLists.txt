@@ -1,0 +1,30 @@
+cmake_minimum_required(VERSION 3.20)
+project(colony VERSION 0.1.0 LANGUAGES C)
+
+set(CMAKE_C_STANDARD 17)
+set(CMAKE_C_STANDARD_REQUIRED ON)
+set(CMAKE_C_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+add_compile_options(-Wall -Wextra)
+add_compile_definitions(_GNU_SOURCE)
+# -O3 with -march=native would make results machine-specific; plain -O2 keeps one binary's bits reproducible
+set(CMAKE_C_FLAGS_RELEASE "-O2")
+
+find_package(OpenMP REQUIRED COMPONENTS C)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(HDF5 REQUIRED IMPORTED_TARGET hdf5)
+pkg_check_modules(GSL REQUIRED IMPORTED_TARGET gsl)
+pkg_check_modules(INIH REQUIRED IMPORTED_TARGET inih)
+
+file(GLOB COLONY_SIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/sim/*.c)
+add_library(colony_sim STATIC ${COLONY_SIM_SOURCES})
+target_include_directories(colony_sim PUBLIC ${CMAKE_SOURCE_DIR}/include)
+target_link_libraries(colony_sim PUBLIC OpenMP::OpenMP_C PkgConfig::HDF5 PkgConfig::GSL PkgConfig::INIH m)
+
+add_executable(colony app/main.c)
+target_link_libraries(colony PRIVATE colony_sim)
+
+enable_testing()
+add_subdirectory(tests)

@@ -1,0 +1,256 @@
+/* colony: simulation core, public interface.
+ *
+ * Dimensionless units throughout: length a (division radius) = 1, growth speed nu = 1, time t* = a/nu = 1.
+ * The model is SPEC.md section 2, i.e. the paper's main-text Eqs. (1)-(2) in scaled form (Supplement S1):
+ *   dr_i/dt = -(Theta2 / (Theta1_i a_i)) sum_j d_ij H(d_ij) rhat_ij   (+ wall push)
+ *   da_i/dt = 1 - Theta2 d_i,   d_i = sum_j d_ij H(d_ij) (+ wall overlap)
+ * Every exported name carries the prefix col_.
+ */
+#ifndef COLONY_H
+#define COLONY_H
+
+#include <stddef.h>
+#include <stdint.h>
+#include <stdio.h>
+
+#define COL_VERSION "0.1.0"
+
+/* ---------- errors: a message that collects function:line up the call chain (CLASS style) ---------- */
+
+typedef struct col_err {
+    char msg[4096];
+} col_err;
+
+/* Set the message (replacing any earlier one), prefixed with "func:line: ". Returns -1. */
+int col_err_set(col_err *e, const char *func, int line, const char *fmt, ...)
+    __attribute__((format(printf, 4, 5)));
+/* Prepend the caller's "func:line" to the chain. Returns -1. */
+int col_err_push(col_err *e, const char *func, int line);
+
+#define COL_FAIL(e, ...) col_err_set((e), __func__, __LINE__, __VA_ARGS__)
+/* Call something that returns 0 on success and fills e on failure; propagate the failure. */
+#define COL_TRY(e, call)                                                                           \
+    do {                                                                                           \
+        if ((call) != 0) return col_err_push((e), __func__, __LINE__);                             \
+    } while (0)
+
+/* ---------- model ---------- */
+
+typedef enum { COL_GEOM_FREE = 0, COL_GEOM_CHANNEL = 1 } col_geometry;
+enum { COL_ACTIVE = 0, COL_PASSIVE = 1 };
+
+/* Per-cell fields that a run may store in its frames (bit flags). */
+enum { COL_FIELD_VELOCITY = 1, COL_FIELD_OVERLAP = 2, COL_FIELD_GENERATION = 4, COL_FIELD_GROWTH = 8 };
+/* Binned profiles that a run may store (bit flags). */
+enum {
+    COL_PROF_OVERLAP = 1,
+    COL_PROF_VELOCITY = 2,
+    COL_PROF_STRESS = 4, /* sigma_xx, sigma_xy, sigma_yy and pressure */
+    COL_PROF_RADIUS = 8
+};
+
+#define COL_A_DAUGHTER 0.70710678118654752440 /* 1/sqrt(2): daughter radius, area preserving */
+
+/* Cell-list neighbour grid (sim/neighbors.c). Particles are counting-sorted by grid cell; within a cell
+ * they keep increasing index order, so every traversal is in a fixed order whatever the thread count. */
+typedef struct col_grid {
+    double x0, y0;   /* lower-left corner of the grid */
+    double cs;       /* cell side in y, >= 2 * (largest radius): interacting pairs are in adjacent cells */
+    double csx;      /* cell side in x (channel: width / nx, >= cs) */
+    int nx, ny;      /* cells along x and y */
+    int periodic_x;  /* channel: columns wrap, distances by minimum image over width */
+    double width;    /* periodic width (channel) */
+    size_t ncell_cap, n_cap;
+    int *start;      /* nx*ny+1 offsets into order[] */
+    int *order;      /* particle indices sorted by cell */
+    int *cell;       /* cell index of each particle */
+    double *xs, *ys, *as; /* positions and radii gathered in sorted order (contiguous inner loops) */
+    int ncols;       /* distinct neighbour column offsets (3, or fewer when nx < 3) */
+    int cols[3];
+} col_grid;
+
+/* Stiffest-mode bookkeeping for dt = auto (sim/stability.c). */
+typedef struct col_dtctl {
+    int automatic;          /* 1: dt follows the current state's stability bound */
+    double safety;          /* dt = safety * bound */
+    double lambda;          /* latest estimate of the stiffest |eigenvalue| of the Jacobian */
+    int64_t last_step;      /* step of the latest estimate */
+    size_t last_n;          /* cell count at the latest estimate */
+} col_dtctl;
+
+/* One run's entire state: parameters, cells (structure of arrays), derived rates, bookkeeping. */
+typedef struct col_sim {
+    /* parameters */
+    double theta1;          /* Theta1 = mu a / gamma (active cells) */
+    double theta2;          /* Theta2 = K a / (gamma nu) */
+    double beta;            /* passive drag ratio mu_out / mu; passive Theta1_i = beta * Theta1 */
+    col_geometry geometry;  /* free plane or channel */
+    double width;           /* channel width w (periodic in x), 0 for free */
+    uint64_t seed;          /* keys every random draw */
+
+    /* cells */
+    size_t n, cap;          /* count and allocated capacity */
+    double *x, *y;          /* centre positions */
+    double *a;              /* radii */
+    uint8_t *type;          /* COL_ACTIVE or COL_PASSIVE */
+    int64_t *id;            /* unique id (never reused) */
+    int64_t *clone;         /* lineage label, inherited on division */
+    int64_t *parent;        /* id of the mother, -1 for initial cells */
+    int32_t *gen;           /* generation: mother's + 1 */
+    double *birth;          /* time of birth */
+
+    /* rates of the current state, filled by col_forces() */
+    double *vx, *vy;        /* dr_i/dt */
+    double *da;             /* da_i/dt (0 for passive) */
+    double *d;              /* total overlap d_i (pairs + wall) */
+
+    /* rattling detection: previous velocity and count of consecutive reversals */
+    double *pvx, *pvy;
+    uint16_t *flips;
+
+    double t;               /* time, in t* */
+    int64_t step;           /* steps taken */
+    int64_t next_id;        /* next unused id */
+    double dt;              /* current time step */
+    double dt_bound;        /* Euler stability bound used for the current dt */
+    col_dtctl dtctl;
+
+    col_grid grid;          /* neighbour grid of the latest col_forces() */
+    int grid_valid;         /* grid matches the current positions */
+
+    /* divisions since the last col_divlog_clear(): one row per daughter */
+    struct {
+        size_t n, cap;
+        double *time, *x, *y;
+        int64_t *id, *parent;
+        int32_t *gen;
+    } divlog;
+} col_sim;
+
+/* ---------- state (sim/state.c) ---------- */
+
+/* Allocate an empty simulation with the given parameters. beta is ignored unless passive cells exist. */
+int col_sim_init(col_sim *s, double theta1, double theta2, double beta, col_geometry geom, double width,
+                 uint64_t seed, col_err *e);
+void col_sim_free(col_sim *s);
+/* Append a cell; returns its index or -1 on allocation failure (e filled). */
+long col_sim_add(col_sim *s, double x, double y, double a, int type, int64_t clone, col_err *e);
+/* Make room for at least cap cells. */
+int col_sim_reserve(col_sim *s, size_t cap, col_err *e);
+/* Wrap x into [0, width) in the channel. */
+void col_sim_wrap(col_sim *s);
+/* Euler stability bound estimated for a dense packing (no state needed), 2 / (COL_LAMBDA_DENSE Theta2/Theta1_min). */
+double col_dt_bound_nominal(const col_sim *s);
+
+/* ---------- random numbers (sim/rng.c) ---------- */
+
+/* Counter-based uniform deviate in [0,1): a pure function of (seed, key, stream); no shared state. */
+double col_rng_uniform(uint64_t seed, uint64_t key, uint64_t stream);
+
+/* ---------- neighbours (sim/neighbors.c) ---------- */
+
+/* Build the cell list for the current positions. */
+int col_grid_build(col_grid *g, const col_sim *s, col_err *e);
+void col_grid_free(col_grid *g);
+/* Call f(i, j, ctx) for every ordered pair i != j with centre distance < a_i + a_j (tests and diagnostics). */
+void col_grid_foreach_contact(const col_grid *g, const col_sim *s, void (*f)(size_t, size_t, void *), void *ctx);
+
+/* ---------- forces (sim/forces.c) ---------- */
+
+/* Overlaps, velocities and growth rates of the current state (builds the grid). Parallel over cells,
+ * bit-identical for any thread count. */
+int col_forces(col_sim *s, col_err *e);
+/* Minimum-image separation vector from i to j. */
+void col_separation(const col_sim *s, size_t i, size_t j, double *dx, double *dy);
+/* Jacobian of the rates (dx, dy, da per cell, 3n vector) applied to v, into out; needs a valid grid. */
+void col_jacobian_apply(const col_sim *s, const double *v, double *out);
+
+/* ---------- stability (sim/stability.c) ---------- */
+
+#define COL_LAMBDA_DENSE 7.3   /* measured stiffest |eigenvalue| of a dense colony, in Theta2/Theta1 */
+#define COL_DT_SAFETY 0.5      /* dt = auto takes this fraction of the stability bound */
+#define COL_RATTLE_STEPS 8     /* consecutive velocity reversals that count as rattling */
+
+/* Power-iteration estimate of the stiffest |eigenvalue| of the Jacobian at the current state. */
+int col_stiffness(col_sim *s, double *lambda, col_err *e);
+/* Check rates for non-finite values and rattling; on failure e names the step, the cell and the cause. */
+int col_check_health(col_sim *s, col_err *e);
+
+/* ---------- division (sim/division.c) ---------- */
+
+/* Replace every active cell with a > 1 by two touching daughters of radius 1/sqrt(2). Returns the
+ * number of divisions or -1. */
+long col_divide(col_sim *s, col_err *e);
+void col_divlog_clear(col_sim *s);
+
+/* ---------- integrators (sim/integrator_*.c) ---------- */
+
+typedef struct col_integrator {
+    const char *name;
+    /* Advance the state by one step of s->dt (divisions already done). */
+    int (*step)(col_sim *s, col_err *e);
+} col_integrator;
+
+extern const col_integrator col_integrator_euler;
+/* Look up an integrator by name, NULL if unknown. */
+const col_integrator *col_integrator_find(const char *name);
+
+/* One whole step: divisions, dt update (auto), integrator step, health check. */
+int col_step(col_sim *s, const col_integrator *in, col_err *e);
+
+/* ---------- geometry and initial conditions (sim/geometry.c) ---------- */
+
+/* One active cell of radius 1/sqrt(2) at the origin. */
+int col_init_single(col_sim *s, col_err *e);
+/* A row of touching active cells of radius 1/sqrt(2) on the wall across the width, each lifted by a
+ * random offset in [0, COL_ROW_JITTER) drawn from the seed (a perfectly regular row jams sideways). */
+#define COL_ROW_JITTER 0.05
+int col_init_row(col_sim *s, col_err *e);
+
+/* Passive medium (sim/medium.c): a relaxed dense bidisperse packing (radii 1 and 1/sqrt 2). */
+typedef struct col_medium_spec {
+    double inner;          /* free: inner radius of the annulus (a); channel: lower edge of the slab (a) */
+    double outer;          /* free: outer radius (a); channel: upper edge (a) */
+    double packing;        /* target area fraction before relaxation */
+    double frac_large;     /* fraction of particles of radius 1 */
+    double relax_tol;      /* relaxation stops when the largest overlap is below this (a) */
+    int relax_max_steps;   /* and gives up (with a warning) after this many steps */
+} col_medium_spec;
+/* Place and relax the medium; *steps_out and *max_overlap_out report the relaxation. */
+int col_medium_build(col_sim *s, const col_medium_spec *m, int *steps_out, double *max_overlap_out,
+                     col_err *e);
+
+/* ---------- observables (sim/observables.c) ---------- */
+
+/* R (free, Methods "Colony size"): (1/2)(max(1, Dx) + max(1, Dy))/2 over active centres. */
+double col_radius_R(const col_sim *s);
+/* L (channel): max(1, max y_i) over active cells. */
+double col_length_L(const col_sim *s);
+/* A = sum over active cells of pi a_i^2. */
+double col_area(const col_sim *s);
+size_t col_count_active(const col_sim *s);
+
+/* Binned profiles: annuli about the active centroid (free) or slabs in y (channel). */
+typedef struct col_profile {
+    size_t nbins, cap;
+    double width;          /* bin width (a) */
+    double cx, cy;         /* centre of the annuli (free) */
+    double *lo, *hi;       /* bin edges */
+    double *count;         /* cells whose centre lies in the bin */
+    double *overlap;       /* mean d_i */
+    double *velocity;      /* mean radial (free) or y (channel) velocity */
+    double *sxx, *sxy, *syy, *pressure; /* virial stress, p = -(sxx + syy)/2 */
+    double *radius;        /* mean a_i */
+} col_profile;
+/* Bin width of the Methods: 5 if Theta1 < 1e-2, else 1. */
+double col_profile_default_width(const col_sim *s);
+/* Compute profiles of active cells from the current rates (col_forces() must be current). */
+int col_profile_compute(const col_sim *s, double width, col_profile *p, col_err *e);
+void col_profile_free(col_profile *p);
+
+/* ---------- continuum constants (sim/theory.c) ---------- */
+
+double col_chi(double theta1);   /* chi = Theta1^(-1/2) / 2 */
+double col_u0(double theta1);    /* u0 = Theta1^(-1/2) */
+
+#endif

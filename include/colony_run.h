@@ -1,0 +1,97 @@
+/* colony: scenes, HDF5 output and the run driver (public interface).
+ * Data flows one way: scene -> simulation -> frames -> (renderer, in app/) -> files. */
+#ifndef COLONY_RUN_H
+#define COLONY_RUN_H
+
+#include "colony.h"
+
+/* ---------- scene (sim/scene.c); every key documented in scenes/README.md ---------- */
+
+enum { COL_INIT_DEFAULT = 0, COL_INIT_SINGLE = 1, COL_INIT_ROW = 2 };
+
+typedef struct col_scene {
+    char path[1024];        /* file it was read from */
+    char *text;             /* the file's full text followed by the --set overrides as comments (attribute) */
+
+    /* [model] */
+    double theta1, theta2;
+    /* [geometry] */
+    col_geometry geometry;
+    double width;           /* channel width (a) */
+    /* [medium] (optional) */
+    int has_medium;
+    double beta;            /* mu_out / mu */
+    double medium_thickness;/* channel: slab thickness in chi (the paper's Lambda) */
+    double medium_radius;   /* free: outer radius of the annulus in chi */
+    double medium_gap;      /* distance (a) between the initial colony and the medium's inner edge */
+    double medium_packing;  /* area fraction of the random placement */
+    double medium_frac_large;
+    /* [init] */
+    int init_cells;         /* COL_INIT_* */
+    /* [run] */
+    uint64_t seed;
+    int dt_auto;            /* dt = auto */
+    double dt;              /* explicit dt (when !dt_auto) */
+    int allow_unstable_dt;  /* accept an explicit dt above the stability bound (experiments) */
+    char integrator[32];
+    double t_end;           /* stop conditions; <= 0 means unused */
+    double stop_R_chi, stop_L_chi;
+    long max_cells;
+    double wall_time;       /* seconds */
+    /* [output] */
+    double frame_dt;        /* time between stored frames; 0: initial and final only */
+    double series_dt;       /* time between time-series samples; 0: every step */
+    unsigned fields;        /* COL_FIELD_* */
+    unsigned profiles;      /* COL_PROF_* */
+    double profile_width;   /* bin width (a); 0: the Methods' default */
+} col_scene;
+
+/* Read and validate a scene file, then apply "section.key=value" overrides. Errors name file:line and
+ * the key (or "--set" and the override). */
+int col_scene_load(col_scene *sc, const char *path, char *const *sets, int nsets, col_err *e);
+void col_scene_free(col_scene *sc);
+/* Build the initial state the scene describes (cells, medium) into an initialised-empty sim. */
+int col_scene_setup(const col_scene *sc, col_sim *s, col_err *e);
+
+/* ---------- HDF5 output (sim/h5out.c); schema in README.md ---------- */
+
+typedef struct col_h5 col_h5;
+
+/* Create OUT (truncating), write the root attributes and create every dataset the scene asks for. */
+int col_h5_create(col_h5 **h, const char *path, const col_scene *sc, const col_sim *s, col_err *e);
+/* Append a frame of the current state (rates must be current: call col_forces first), its profiles when
+ * asked, the pending division log, and flush to disk. */
+int col_h5_frame(col_h5 *h, col_sim *s, col_err *e);
+/* Append one time-series sample of the current state. */
+int col_h5_series(col_h5 *h, const col_sim *s, col_err *e);
+/* Overwrite the checkpoint group with the current state. */
+int col_h5_checkpoint(col_h5 *h, const col_sim *s, col_err *e);
+/* Record why the run ended ("t_end", "stop_R_chi", ..., or an error message) and close. */
+int col_h5_close(col_h5 *h, const char *status, col_err *e);
+/* Number of frames written so far. */
+size_t col_h5_nframes(const col_h5 *h);
+
+/* ---------- run driver (sim/run.c) ---------- */
+
+typedef struct col_run_opts {
+    const char *out_path;   /* HDF5 output, NULL for none */
+    int progress;           /* 1: progress line on stderr */
+    int quiet;              /* 1: no summary line */
+    /* called at every stored frame and at the initial and final states (e.g. in situ rendering) */
+    int (*on_frame)(const col_sim *s, void *ctx, col_err *e);
+    void *on_frame_ctx;
+} col_run_opts;
+
+typedef struct col_run_result {
+    char stop_reason[64];   /* which condition ended the run */
+    double t, wall_seconds;
+    int64_t steps;
+    size_t n;
+    double particle_steps;  /* sum over steps of the cell count */
+} col_run_result;
+
+/* Run the scene to its first stop condition. A failure (instability, I/O) still closes the output with
+ * what it had written, plus the final state as a frame. */
+int col_run(const col_scene *sc, const col_run_opts *o, col_run_result *r, col_err *e);
+
+#endif

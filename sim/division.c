@@ -1,0 +1,71 @@
+/* Division, step (i) of the Methods, at the start of every step: each active cell with a_i > 1 is
+ * replaced by two daughters of radius 1/sqrt(2) (area preserved), centred at r_i +/- (1/sqrt 2) e with e
+ * at an angle uniform in [0, 2 pi): they touch without overlapping. The angle is a counter-based draw keyed
+ * by (seed, mother id), so it does not depend on thread count or on the order of other divisions. */
+#include "colony.h"
+
+#include <math.h>
+#include <stdlib.h>
+
+void col_divlog_clear(col_sim *s) { s->divlog.n = 0; }
+
+static int divlog_push(col_sim *s, size_t i, col_err *e)
+{
+    if (s->divlog.n == s->divlog.cap) {
+        size_t c = s->divlog.cap ? 2 * s->divlog.cap : 256;
+#define G(f)                                                                                       \
+    {                                                                                              \
+        void *p = realloc(s->divlog.f, c * sizeof *s->divlog.f);                                   \
+        if (!p) return COL_FAIL(e, "out of memory for the division log");                          \
+        s->divlog.f = p;                                                                           \
+    }
+        G(time) G(x) G(y) G(id) G(parent) G(gen)
+#undef G
+        s->divlog.cap = c;
+    }
+    const size_t k = s->divlog.n++;
+    s->divlog.time[k] = s->t;
+    s->divlog.x[k] = s->x[i];
+    s->divlog.y[k] = s->y[i];
+    s->divlog.id[k] = s->id[i];
+    s->divlog.parent[k] = s->parent[i];
+    s->divlog.gen[k] = s->gen[i];
+    return 0;
+}
+
+long col_divide(col_sim *s, col_err *e)
+{
+    const size_t n0 = s->n;
+    long count = 0;
+    for (size_t i = 0; i < n0; i++) {
+        if (s->type[i] != COL_ACTIVE || !(s->a[i] > 1.0)) continue;
+        const double th = 2 * M_PI * col_rng_uniform(s->seed, (uint64_t)s->id[i], 1);
+        const double ex = COL_A_DAUGHTER * cos(th), ey = COL_A_DAUGHTER * sin(th);
+        const double x = s->x[i], y = s->y[i];
+        const int64_t mother = s->id[i], clone = s->clone[i];
+        const int32_t gen = s->gen[i] + 1;
+        long j = col_sim_add(s, x - ex, y - ey, COL_A_DAUGHTER, COL_ACTIVE, clone, e);
+        if (j < 0) return col_err_push(e, __func__, __LINE__);
+        /* the first daughter takes the mother's slot and a fresh id */
+        s->x[i] = x + ex;
+        s->y[i] = y + ey;
+        s->a[i] = COL_A_DAUGHTER;
+        s->id[i] = s->id[j];
+        s->id[j] = s->next_id++;
+        for (size_t k = 0; k < 2; k++) {
+            const size_t c = k ? (size_t)j : i;
+            s->parent[c] = mother;
+            s->gen[c] = gen;
+            s->birth[c] = s->t;
+            s->pvx[c] = s->pvy[c] = 0;
+            s->flips[c] = 0;
+            if (divlog_push(s, c, e)) return col_err_push(e, __func__, __LINE__);
+        }
+        count++;
+    }
+    if (count) {
+        col_sim_wrap(s);
+        s->grid_valid = 0;
+    }
+    return count;
+}

@@ -1,0 +1,143 @@
+/* Overlaps, velocities and growth rates: the hot loop of every step. No I/O here.
+ *
+ * Main text Eqs. (1)-(2), scaled as in Supplement Eqs. (S7)-(S8) (SPEC section 2):
+ *   dr_i/dt = -(Theta2 / (Theta1_i a_i)) sum_j d_ij H(d_ij) rhat_ij  + (Theta2 / (Theta1_i a_i)) d_iw yhat
+ *   da_i/dt = 1 - Theta2 d_i,   d_i = sum_j d_ij H(d_ij) + d_iw        (active cells only)
+ * with d_ij = a_i + a_j - |r_j - r_i| and d_iw = a_i - y_i (channel wall at y = 0) when positive.
+ * (The Methods section's min(0, ...) form has sign slips; overlap pushes apart and slows growth.)
+ *
+ * Each cell gathers over its neighbours in the grid's fixed order and writes only its own rates, so the
+ * OpenMP loop is race-free and bit-identical for any thread count (no Newton's-third-law scatter). */
+#include "colony.h"
+
+#include <math.h>
+
+void col_separation(const col_sim *s, size_t i, size_t j, double *dx, double *dy)
+{
+    double x = s->x[j] - s->x[i];
+    if (s->geometry == COL_GEOM_CHANNEL) x -= s->width * rint(x / s->width); /* minimum image */
+    *dx = x;
+    *dy = s->y[j] - s->y[i];
+}
+
+/* The neighbour cells of grid cell (cx, cy) are visited in this fixed order. */
+#define COL_FOR_NEIGHBOURS(g, cx, cy, ...)                                                         \
+    for (int ny_ = (cy) - 1; ny_ <= (cy) + 1; ny_++) {                                             \
+        if (ny_ < 0 || ny_ >= (g)->ny) continue;                                                   \
+        for (int q_ = 0; q_ < (g)->ncols; q_++) {                                                  \
+            int nx_ = (cx) + (g)->cols[q_];                                                        \
+            if ((g)->periodic_x) nx_ = nx_ < 0 ? nx_ + (g)->nx : (nx_ >= (g)->nx ? nx_ - (g)->nx : nx_); \
+            else if (nx_ < 0 || nx_ >= (g)->nx) continue;                                          \
+            const int cn_ = ny_ * (g)->nx + nx_;                                                   \
+            const int l0_ = (g)->start[cn_], l1_ = (g)->start[cn_ + 1];                            \
+            for (int l = l0_; l < l1_; l++) { __VA_ARGS__ }                                             \
+        }                                                                                          \
+    }
+
+int col_forces(col_sim *s, col_err *e)
+{
+    COL_TRY(e, col_grid_build(&s->grid, s, e));
+    s->grid_valid = 1;
+    const col_grid *g = &s->grid;
+    const int periodic = g->periodic_x, channel = s->geometry == COL_GEOM_CHANNEL;
+    const double w = g->width, hw = 0.5 * w;
+    const double th2 = s->theta2, th1 = s->theta1, th1p = s->beta * s->theta1;
+    const double *xs = g->xs, *ys = g->ys, *as = g->as;
+    const int ncell = g->nx * g->ny;
+
+#pragma omp parallel for schedule(static)
+    for (int c = 0; c < ncell; c++) {
+        const int cx = c % g->nx, cy = c / g->nx;
+        for (int k = g->start[c]; k < g->start[c + 1]; k++) {
+            const double xk = xs[k], yk = ys[k], ak = as[k];
+            double fx = 0, fy = 0, dsum = 0;
+            COL_FOR_NEIGHBOURS(g, cx, cy, {
+                double dx = xs[l] - xk;
+                const double dy = ys[l] - yk;
+                if (periodic) dx = dx > hw ? dx - w : (dx < -hw ? dx + w : dx);
+                const double sr = ak + as[l];
+                const double r2 = dx * dx + dy * dy;
+                if (r2 < sr * sr && l != k) {
+                    const double r = sqrt(r2);
+                    const double dij = sr - r;
+                    dsum += dij;
+                    if (r > 0) { /* coincident centres push nowhere: no direction exists */
+                        const double q = dij / r;
+                        fx += q * dx;
+                        fy += q * dy;
+                    }
+                }
+            })
+            const int i = g->order[k];
+            const int passive = s->type[i] == COL_PASSIVE;
+            const double mob = th2 / ((passive ? th1p : th1) * ak);
+            double vy = -mob * fy;
+            if (channel && yk < ak) { /* wall overlap pushes in +y and counts in d_i */
+                const double dw = ak - yk;
+                dsum += dw;
+                vy += mob * dw;
+            }
+            s->vx[i] = -mob * fx;
+            s->vy[i] = vy;
+            s->d[i] = dsum;
+            s->da[i] = passive ? 0.0 : 1.0 - th2 * dsum;
+        }
+    }
+    return 0;
+}
+
+void col_jacobian_apply(const col_sim *s, const double *v, double *out)
+{
+    const col_grid *g = &s->grid;
+    const int periodic = g->periodic_x, channel = s->geometry == COL_GEOM_CHANNEL;
+    const double w = g->width, hw = 0.5 * w;
+    const double th2 = s->theta2, th1 = s->theta1, th1p = s->beta * s->theta1;
+    const double *xs = g->xs, *ys = g->ys, *as = g->as;
+    const int ncell = g->nx * g->ny;
+
+#pragma omp parallel for schedule(static)
+    for (int c = 0; c < ncell; c++) {
+        const int cx = c % g->nx, cy = c / g->nx;
+        for (int k = g->start[c]; k < g->start[c + 1]; k++) {
+            const int i = g->order[k];
+            const int pi = s->type[i] == COL_PASSIVE;
+            const double xk = xs[k], yk = ys[k], ak = as[k];
+            const double dxi = v[3 * i], dyi = v[3 * i + 1], dai = pi ? 0 : v[3 * i + 2];
+            double fx = 0, fy = 0, gx = 0, gy = 0, gd = 0;
+            COL_FOR_NEIGHBOURS(g, cx, cy, {
+                double dx = xs[l] - xk;
+                const double dy = ys[l] - yk;
+                if (periodic) dx = dx > hw ? dx - w : (dx < -hw ? dx + w : dx);
+                const double sr = ak + as[l];
+                const double r2 = dx * dx + dy * dy;
+                if (r2 < sr * sr && l != k && r2 > 0) {
+                    const int j = g->order[l];
+                    const double r = sqrt(r2), dij = sr - r;
+                    const double nx = dx / r, ny = dy / r;
+                    const double ex = v[3 * j] - dxi, ey = v[3 * j + 1] - dyi;
+                    const double daj = s->type[j] == COL_PASSIVE ? 0 : v[3 * j + 2];
+                    const double en = nx * ex + ny * ey;
+                    const double dd = dai + daj - en;           /* delta d_ij */
+                    const double q = dij / r;                   /* d delta rhat = (d/r)(e - n (n.e)) */
+                    gx += dd * nx + q * (ex - nx * en);
+                    gy += dd * ny + q * (ey - ny * en);
+                    gd += dd;
+                    fx += dij * nx;
+                    fy += dij * ny;
+                }
+            })
+            const double mob = th2 / ((pi ? th1p : th1) * ak);
+            const double dmob = -mob * dai / ak;                /* delta of Theta2/(Theta1_i a_i) */
+            double oy = -mob * gy - dmob * fy;
+            if (channel && yk < ak) {
+                const double dw = ak - yk;
+                const double ddw = dai - dyi;
+                gd += ddw;
+                oy += mob * ddw + dmob * dw;
+            }
+            out[3 * i] = -mob * gx - dmob * fx;
+            out[3 * i + 1] = oy;
+            out[3 * i + 2] = pi ? 0 : -th2 * gd;
+        }
+    }
+}

@@ -1,0 +1,844 @@
+/* HDF5 output: one file per run, readable with h5py and h5dump, that stays readable if the run is killed.
+ *
+ * Layout (every dataset carries "units" and "description" attributes; the root carries the parameters,
+ * the scene text and the version):
+ *   /frames/{time,step,n}       one row per stored frame (T rows)
+ *   /frames/offset              T+1 rows: frame k is rows offset[k] .. offset[k+1]-1 of every /cells dataset
+ *   /cells/{position,radius,type,id,clone[,velocity,overlap,generation,growth]}   ragged per-cell rows
+ *   /profiles/{offset,lo,hi,count[,overlap,velocity,radius,sigma_*,pressure][,centre]}  ragged per-bin rows
+ *   /series/{time,step,N,n_total,R|L,area}                    time series
+ *   /divisions/{time,id,parent,position,generation}           one row per daughter
+ *   /checkpoint/{position,radius,type,id,clone,parent,generation,birth} + attributes t, step, next_id, dt
+ *   /run/status                 "running" until col_h5_close() records why the run ended
+ *
+ * Crash safety: the default (earliest) file format, no SWMR; every frame ends with H5Fflush, and within a
+ * frame /frames/offset is extended last, so a frame is complete exactly when its offset entry exists.
+ * Reproducibility: object modification times are switched off and nothing host- or time-dependent is
+ * stored, so the same scene and seed give identical files. */
+#include "colony_run.h"
+
+#include <hdf5.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define STATUS_LEN 256           /* bytes of the fixed-length /run/status string */
+#define SERIES_BUF 4096          /* series samples buffered in memory between writes */
+#define CHUNK_CELLS 65536        /* rows per chunk of the per-cell datasets */
+#define CHUNK_FRAMES 1024
+#define CHUNK_SERIES 4096
+#define CHUNK_BINS 4096
+#define CHUNK_DIV 4096
+#define DEFLATE_LEVEL 4
+
+/* ---------- the datasets ---------- */
+
+enum { K_F64, K_I64, K_I32, K_U8 };
+
+enum {
+    D_FR_TIME, D_FR_STEP, D_FR_N, D_FR_OFFSET,
+    D_C_POS, D_C_RAD, D_C_TYPE, D_C_ID, D_C_CLONE, D_C_VEL, D_C_OVL, D_C_GEN, D_C_GROWTH,
+    D_P_OFFSET, D_P_LO, D_P_HI, D_P_COUNT, D_P_OVL, D_P_VEL, D_P_RAD, D_P_SXX, D_P_SXY, D_P_SYY,
+    D_P_PRES, D_P_CENTRE,
+    D_S_TIME, D_S_STEP, D_S_N, D_S_NTOT, D_S_R, D_S_L, D_S_AREA,
+    D_V_TIME, D_V_ID, D_V_PARENT, D_V_POS, D_V_GEN,
+    D_K_POS, D_K_RAD, D_K_TYPE, D_K_ID, D_K_CLONE, D_K_PARENT, D_K_GEN, D_K_BIRTH,
+    D_COUNT
+};
+
+typedef struct dspec {
+    const char *path;
+    int kind, cols;
+    hsize_t chunk;
+    const char *units, *desc;
+} dspec;
+
+static const dspec SPECS[D_COUNT] = {
+    [D_FR_TIME] = {"/frames/time", K_F64, 1, CHUNK_FRAMES, "t* = a/nu", "time of frame k"},
+    [D_FR_STEP] = {"/frames/step", K_I64, 1, CHUNK_FRAMES, "1", "integration steps taken before frame k"},
+    [D_FR_N] = {"/frames/n", K_I64, 1, CHUNK_FRAMES, "cells",
+                "cells (active and passive) in frame k = offset[k+1] - offset[k]"},
+    [D_FR_OFFSET] = {"/frames/offset", K_I64, 1, CHUNK_FRAMES, "rows",
+                     "T+1 entries: frame k is rows offset[k] .. offset[k+1]-1 of every /cells dataset; "
+                     "offset[0] = 0; a frame is complete once offset[k+1] exists (written last)"},
+
+    [D_C_POS] = {"/cells/position", K_F64, 2, CHUNK_CELLS, "a",
+                 "cell centre (x, y), all frames concatenated (rows per /frames/offset); channel: x in "
+                 "[0, width) periodic, wall at y = 0"},
+    [D_C_RAD] = {"/cells/radius", K_F64, 1, CHUNK_CELLS, "a", "cell radius a_i"},
+    [D_C_TYPE] = {"/cells/type", K_U8, 1, CHUNK_CELLS, "1", "0 = active (grows, divides), 1 = passive (medium)"},
+    [D_C_ID] = {"/cells/id", K_I64, 1, CHUNK_CELLS, "1", "unique cell id, never reused"},
+    [D_C_CLONE] = {"/cells/clone", K_I64, 1, CHUNK_CELLS, "1",
+                   "lineage label, inherited on division (id of the founding cell)"},
+    [D_C_VEL] = {"/cells/velocity", K_F64, 2, CHUNK_CELLS, "a/t*",
+                 "velocity dr_i/dt (vx, vy) of the stored state; scale by u0 = 1/sqrt(theta1)"},
+    [D_C_OVL] = {"/cells/overlap", K_F64, 1, CHUNK_CELLS, "a",
+                 "total overlap d_i = sum_j d_ij H(d_ij) (+ wall overlap); scale by d_c = 1/theta2"},
+    [D_C_GEN] = {"/cells/generation", K_I32, 1, CHUNK_CELLS, "1", "generation: 0 for initial cells, mother's + 1"},
+    [D_C_GROWTH] = {"/cells/growth", K_F64, 1, CHUNK_CELLS, "a/t*",
+                    "growth rate da_i/dt = 1 - theta2 d_i (active cells; 0 for passive)"},
+
+    [D_P_OFFSET] = {"/profiles/offset", K_I64, 1, CHUNK_FRAMES, "rows",
+                    "T+1 entries: the bins of frame k are rows offset[k] .. offset[k+1]-1 of every per-bin "
+                    "/profiles dataset; offset[0] = 0"},
+    [D_P_LO] = {"/profiles/lo", K_F64, 1, CHUNK_BINS, "a",
+                "inner bin edge: distance from /profiles/centre (annuli, free) or y (slabs, channel)"},
+    [D_P_HI] = {"/profiles/hi", K_F64, 1, CHUNK_BINS, "a",
+                "outer bin edge: distance from /profiles/centre (annuli, free) or y (slabs, channel)"},
+    [D_P_COUNT] = {"/profiles/count", K_F64, 1, CHUNK_BINS, "cells", "active cells whose centre lies in the bin"},
+    [D_P_OVL] = {"/profiles/overlap", K_F64, 1, CHUNK_BINS, "a",
+                 "mean total overlap d_i of the bin's active cells; scale by d_c = 1/theta2"},
+    [D_P_VEL] = {"/profiles/velocity", K_F64, 1, CHUNK_BINS, "a/t*",
+                 "mean velocity of the bin's active cells: radial component (free) or y component (channel); "
+                 "scale by u0 = 1/sqrt(theta1)"},
+    [D_P_RAD] = {"/profiles/radius", K_F64, 1, CHUNK_BINS, "a", "mean radius a_i of the bin's active cells"},
+    [D_P_SXX] = {"/profiles/sigma_xx", K_F64, 1, CHUNK_BINS, "K (= 1)",
+                 "virial stress sigma^xx = -(K/(2 A_bin)) sum_{i in bin} sum_j (a_i + a_j - d_ij) d_ij "
+                 "rhat^x rhat^x H(d_ij)"},
+    [D_P_SXY] = {"/profiles/sigma_xy", K_F64, 1, CHUNK_BINS, "K (= 1)",
+                 "virial stress sigma^xy = -(K/(2 A_bin)) sum_{i in bin} sum_j (a_i + a_j - d_ij) d_ij "
+                 "rhat^x rhat^y H(d_ij)"},
+    [D_P_SYY] = {"/profiles/sigma_yy", K_F64, 1, CHUNK_BINS, "K (= 1)",
+                 "virial stress sigma^yy = -(K/(2 A_bin)) sum_{i in bin} sum_j (a_i + a_j - d_ij) d_ij "
+                 "rhat^y rhat^y H(d_ij)"},
+    [D_P_PRES] = {"/profiles/pressure", K_F64, 1, CHUNK_BINS, "K (= 1)", "pressure p = -(sigma^xx + sigma^yy)/2"},
+    [D_P_CENTRE] = {"/profiles/centre", K_F64, 2, CHUNK_FRAMES, "a",
+                    "centre (cx, cy) of the annuli of frame k: the centroid of the active cells"},
+
+    [D_S_TIME] = {"/series/time", K_F64, 1, CHUNK_SERIES, "t* = a/nu", "time of the sample"},
+    [D_S_STEP] = {"/series/step", K_I64, 1, CHUNK_SERIES, "1", "integration steps taken"},
+    [D_S_N] = {"/series/N", K_I64, 1, CHUNK_SERIES, "cells", "number of active cells"},
+    [D_S_NTOT] = {"/series/n_total", K_I64, 1, CHUNK_SERIES, "cells", "number of cells, active and passive"},
+    [D_S_R] = {"/series/R", K_F64, 1, CHUNK_SERIES, "a",
+               "colony size R = (max(1, max x - min x) + max(1, max y - min y))/4 over active centres; "
+               "scale by chi"},
+    [D_S_L] = {"/series/L", K_F64, 1, CHUNK_SERIES, "a",
+               "colony length L = max(1, max y_i) over active cells; scale by chi"},
+    [D_S_AREA] = {"/series/area", K_F64, 1, CHUNK_SERIES, "a^2", "A = sum over active cells of pi a_i^2"},
+
+    [D_V_TIME] = {"/divisions/time", K_F64, 1, CHUNK_DIV, "t* = a/nu",
+                  "time of the division; one row per daughter, two per division"},
+    [D_V_ID] = {"/divisions/id", K_I64, 1, CHUNK_DIV, "1", "the daughter's id"},
+    [D_V_PARENT] = {"/divisions/parent", K_I64, 1, CHUNK_DIV, "1", "the mother's id"},
+    [D_V_POS] = {"/divisions/position", K_F64, 2, CHUNK_DIV, "a", "the daughter's birth position (x, y)"},
+    [D_V_GEN] = {"/divisions/generation", K_I32, 1, CHUNK_DIV, "1", "the daughter's generation (mother's + 1)"},
+
+    [D_K_POS] = {"/checkpoint/position", K_F64, 2, CHUNK_CELLS, "a", "checkpoint: cell centre (x, y)"},
+    [D_K_RAD] = {"/checkpoint/radius", K_F64, 1, CHUNK_CELLS, "a", "checkpoint: cell radius"},
+    [D_K_TYPE] = {"/checkpoint/type", K_U8, 1, CHUNK_CELLS, "1", "checkpoint: 0 = active, 1 = passive"},
+    [D_K_ID] = {"/checkpoint/id", K_I64, 1, CHUNK_CELLS, "1", "checkpoint: unique cell id"},
+    [D_K_CLONE] = {"/checkpoint/clone", K_I64, 1, CHUNK_CELLS, "1", "checkpoint: lineage label"},
+    [D_K_PARENT] = {"/checkpoint/parent", K_I64, 1, CHUNK_CELLS, "1", "checkpoint: mother's id, -1 for initial cells"},
+    [D_K_GEN] = {"/checkpoint/generation", K_I32, 1, CHUNK_CELLS, "1", "checkpoint: generation"},
+    [D_K_BIRTH] = {"/checkpoint/birth", K_F64, 1, CHUNK_CELLS, "t* = a/nu", "checkpoint: time of birth"},
+};
+
+struct col_h5 {
+    hid_t file;
+    char path[1024];
+    int channel;
+    unsigned fields, profiles;
+    double prof_width;
+    hid_t ds[D_COUNT];      /* H5I_INVALID_HID for datasets the scene does not ask for */
+    hid_t ckpt;             /* /checkpoint group (its attributes are overwritten) */
+    hid_t status;           /* /run/status */
+
+    hsize_t nframes;        /* complete frames */
+    hsize_t ncellrows;      /* rows of /cells of the complete frames */
+    hsize_t nbinrows;       /* rows of the per-bin /profiles datasets */
+    hsize_t nseries;        /* rows written to /series */
+    hsize_t ndiv;           /* rows written to /divisions */
+
+    /* buffered series samples */
+    size_t sb_n, sb_cap;
+    double *sb_time, *sb_size, *sb_area;
+    int64_t *sb_step, *sb_N, *sb_ntot;
+
+    double *xy;             /* n x 2 gather buffer */
+    size_t xy_cap;
+    col_profile prof;
+
+    const col_sim *sim;     /* last state seen: close writes its division log and checkpoint */
+};
+
+/* ---------- errors ---------- */
+
+typedef struct walk_ctx {
+    char msg[1024];
+} walk_ctx;
+
+static herr_t walk_cb(unsigned n, const H5E_error2_t *err, void *ctx)
+{
+    walk_ctx *w = ctx;
+    if (n == 0) { /* innermost: where the library detected the problem */
+        char minor[256] = "";
+        if (H5Eget_msg(err->min_num, NULL, minor, sizeof minor) < 0) minor[0] = 0;
+        snprintf(w->msg, sizeof w->msg, "%s (%s: %s)", minor, err->func_name ? err->func_name : "?",
+                 err->desc ? err->desc : "");
+    }
+    return 0;
+}
+
+/* A failed HDF5 call on object obj: name the call, the object and the library's innermost reason. */
+static int h5fail(col_err *e, const char *func, int line, const char *call, const char *obj)
+{
+    walk_ctx w = {{0}};
+    hid_t st = H5Eget_current_stack();
+    if (st >= 0) {
+        H5Ewalk2(st, H5E_WALK_UPWARD, walk_cb, &w);
+        H5Eclose_stack(st);
+    }
+    H5Eclear2(H5E_DEFAULT);
+    return col_err_set(e, func, line, "HDF5: %s failed on %s%s%s", call, obj, w.msg[0] ? ": " : "", w.msg);
+}
+
+#define H5FAIL(call, obj) h5fail(e, __func__, __LINE__, (call), (obj))
+#define H5CHK(expr, call, obj)                                                                     \
+    do {                                                                                           \
+        if ((expr) < 0) return H5FAIL((call), (obj));                                              \
+    } while (0)
+
+/* ---------- small helpers ---------- */
+
+static hid_t ftype_of(int kind)
+{
+    switch (kind) {
+    case K_F64: return H5T_IEEE_F64LE;
+    case K_I64: return H5T_STD_I64LE;
+    case K_I32: return H5T_STD_I32LE;
+    default: return H5T_STD_U8LE;
+    }
+}
+
+static hid_t mtype_of(int kind)
+{
+    switch (kind) {
+    case K_F64: return H5T_NATIVE_DOUBLE;
+    case K_I64: return H5T_NATIVE_INT64;
+    case K_I32: return H5T_NATIVE_INT32;
+    default: return H5T_NATIVE_UINT8;
+    }
+}
+
+static void close_id(hid_t *id)
+{
+    if (*id >= 0) H5Oclose(*id);
+    *id = H5I_INVALID_HID;
+}
+
+/* Write (creating if needed) an attribute of type ftype from memory of type mtype; scalar when n == 0. */
+static int put_attr(hid_t loc, const char *obj, const char *name, hid_t ftype, hid_t mtype, hsize_t n,
+                    const void *buf, col_err *e)
+{
+    char what[512];
+    snprintf(what, sizeof what, "attribute %s of %s", name, obj);
+    htri_t ex = H5Aexists(loc, name);
+    H5CHK(ex, "H5Aexists", what);
+    hid_t a;
+    if (ex) {
+        a = H5Aopen(loc, name, H5P_DEFAULT);
+        H5CHK(a, "H5Aopen", what);
+    } else {
+        hid_t sp = n ? H5Screate_simple(1, &n, NULL) : H5Screate(H5S_SCALAR);
+        H5CHK(sp, "H5Screate", what);
+        a = H5Acreate2(loc, name, ftype, sp, H5P_DEFAULT, H5P_DEFAULT);
+        H5Sclose(sp);
+        H5CHK(a, "H5Acreate2", what);
+    }
+    herr_t rc = H5Awrite(a, mtype, buf);
+    if (rc < 0) {
+        H5Aclose(a);
+        return H5FAIL("H5Awrite", what);
+    }
+    H5CHK(H5Aclose(a), "H5Aclose", what);
+    return 0;
+}
+
+static int attr_f64(hid_t loc, const char *obj, const char *name, double v, col_err *e)
+{
+    return put_attr(loc, obj, name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, 0, &v, e);
+}
+
+static int attr_i64(hid_t loc, const char *obj, const char *name, int64_t v, col_err *e)
+{
+    return put_attr(loc, obj, name, H5T_STD_I64LE, H5T_NATIVE_INT64, 0, &v, e);
+}
+
+static int attr_u64(hid_t loc, const char *obj, const char *name, uint64_t v, col_err *e)
+{
+    return put_attr(loc, obj, name, H5T_STD_U64LE, H5T_NATIVE_UINT64, 0, &v, e);
+}
+
+/* Variable-length UTF-8 string attribute (h5py reads it as str). */
+static int attr_str(hid_t loc, const char *obj, const char *name, const char *v, col_err *e)
+{
+    char what[512];
+    snprintf(what, sizeof what, "attribute %s of %s", name, obj);
+    hid_t t = H5Tcopy(H5T_C_S1);
+    H5CHK(t, "H5Tcopy", what);
+    if (H5Tset_size(t, H5T_VARIABLE) < 0 || H5Tset_cset(t, H5T_CSET_UTF8) < 0) {
+        H5Tclose(t);
+        return H5FAIL("H5Tset_size/H5Tset_cset", what);
+    }
+    const char *p = v ? v : "";
+    int rc = put_attr(loc, obj, name, t, t, 0, &p, e);
+    H5Tclose(t);
+    return rc;
+}
+
+/* Growable scratch: make *buf hold at least n elements of size sz. */
+static int grow(void **buf, size_t *cap, size_t n, size_t sz, const char *what, col_err *e)
+{
+    if (n <= *cap) return 0;
+    size_t nc = *cap ? *cap : 1024;
+    while (nc < n) nc *= 2;
+    void *p = realloc(*buf, nc * sz);
+    if (!p) return COL_FAIL(e, "out of memory growing the %s buffer to %zu", what, nc);
+    *buf = p;
+    *cap = nc;
+    return 0;
+}
+
+/* Interleave x and y into the n x 2 gather buffer. */
+static int gather_xy(col_h5 *h, const double *x, const double *y, size_t n, col_err *e)
+{
+    COL_TRY(e, grow((void **)&h->xy, &h->xy_cap, 2 * n, sizeof(double), "position", e));
+    for (size_t i = 0; i < n; i++) {
+        h->xy[2 * i] = x[i];
+        h->xy[2 * i + 1] = y[i];
+    }
+    return 0;
+}
+
+/* ---------- dataset creation and appends ---------- */
+
+static int make_group(hid_t file, const char *path, hid_t gcpl, hid_t *out, col_err *e)
+{
+    hid_t g = H5Gcreate2(file, path, H5P_DEFAULT, gcpl, H5P_DEFAULT);
+    H5CHK(g, "H5Gcreate2", path);
+    if (out) *out = g;
+    else H5CHK(H5Gclose(g), "H5Gclose", path);
+    return 0;
+}
+
+/* Create the extendible, chunked, shuffled and deflated dataset k (0 rows) with its units/description. */
+static int make_ds(col_h5 *h, int k, const char *desc_override, col_err *e)
+{
+    const dspec *sp = &SPECS[k];
+    const int rank = sp->cols > 1 ? 2 : 1;
+    hsize_t dims[2] = {0, (hsize_t)sp->cols}, maxd[2] = {H5S_UNLIMITED, (hsize_t)sp->cols};
+    hsize_t chunk[2] = {sp->chunk, (hsize_t)sp->cols};
+    static const unsigned char zero[16] = {0};
+
+    hid_t space = H5Screate_simple(rank, dims, maxd);
+    H5CHK(space, "H5Screate_simple", sp->path);
+    hid_t dcpl = H5Pcreate(H5P_DATASET_CREATE);
+    if (dcpl < 0) {
+        H5Sclose(space);
+        return H5FAIL("H5Pcreate", sp->path);
+    }
+    herr_t rc = 0;
+    const char *call = "H5Pset_chunk";
+    if ((rc = H5Pset_chunk(dcpl, rank, chunk)) >= 0) {
+        call = "H5Pset_shuffle";
+        if ((rc = H5Pset_shuffle(dcpl)) >= 0) {
+            call = "H5Pset_deflate";
+            if ((rc = H5Pset_deflate(dcpl, DEFLATE_LEVEL)) >= 0) {
+                call = "H5Pset_fill_value"; /* explicit zero fill: partial chunks are deterministic */
+                if ((rc = H5Pset_fill_value(dcpl, mtype_of(sp->kind), zero)) >= 0) {
+                    call = "H5Pset_obj_track_times";
+                    rc = H5Pset_obj_track_times(dcpl, 0);
+                }
+            }
+        }
+    }
+    hid_t d = H5I_INVALID_HID;
+    if (rc >= 0) {
+        call = "H5Dcreate2";
+        d = H5Dcreate2(h->file, sp->path, ftype_of(sp->kind), space, H5P_DEFAULT, dcpl, H5P_DEFAULT);
+        rc = d < 0 ? -1 : 0;
+    }
+    H5Pclose(dcpl);
+    H5Sclose(space);
+    if (rc < 0) return H5FAIL(call, sp->path);
+    h->ds[k] = d;
+    COL_TRY(e, attr_str(d, sp->path, "units", sp->units, e));
+    COL_TRY(e, attr_str(d, sp->path, "description", desc_override ? desc_override : sp->desc, e));
+    return 0;
+}
+
+/* Set dataset k's extent to cur + n rows and write rows cur .. cur+n-1 from buf (one hyperslab write). */
+static int put_rows(col_h5 *h, int k, hsize_t cur, hsize_t n, const void *buf, col_err *e)
+{
+    const dspec *sp = &SPECS[k];
+    hid_t d = h->ds[k];
+    if (d < 0) return COL_FAIL(e, "dataset %s is not open", sp->path);
+    const int rank = sp->cols > 1 ? 2 : 1;
+    hsize_t dims[2] = {cur + n, (hsize_t)sp->cols};
+    H5CHK(H5Dset_extent(d, dims), "H5Dset_extent", sp->path);
+    if (n == 0) return 0;
+    hsize_t start[2] = {cur, 0}, count[2] = {n, (hsize_t)sp->cols};
+    hid_t fs = H5Dget_space(d);
+    H5CHK(fs, "H5Dget_space", sp->path);
+    if (H5Sselect_hyperslab(fs, H5S_SELECT_SET, start, NULL, count, NULL) < 0) {
+        H5Sclose(fs);
+        return H5FAIL("H5Sselect_hyperslab", sp->path);
+    }
+    hid_t ms = H5Screate_simple(rank, count, NULL);
+    if (ms < 0) {
+        H5Sclose(fs);
+        return H5FAIL("H5Screate_simple", sp->path);
+    }
+    herr_t rc = H5Dwrite(d, mtype_of(sp->kind), ms, fs, H5P_DEFAULT, buf);
+    H5Sclose(ms);
+    H5Sclose(fs);
+    H5CHK(rc, "H5Dwrite", sp->path);
+    return 0;
+}
+
+/* Comma-separated names of the set bits, "none" when empty. */
+static void flag_list(char *out, size_t sz, unsigned flags, const char *const *names, const unsigned *bits,
+                      int nb)
+{
+    out[0] = 0;
+    for (int i = 0; i < nb; i++) {
+        if (!(flags & bits[i])) continue;
+        size_t l = strlen(out);
+        snprintf(out + l, sz - l, "%s%s", l ? "," : "", names[i]);
+    }
+    if (!out[0]) snprintf(out, sz, "none");
+}
+
+/* Write the fixed-length status string, truncated to fit without splitting a UTF-8 sequence. */
+static int write_status(col_h5 *h, const char *status, col_err *e)
+{
+    char buf[STATUS_LEN];
+    memset(buf, 0, sizeof buf);
+    const char *st = status ? status : "";
+    size_t l = strlen(st);
+    if (l > STATUS_LEN - 1) {
+        l = STATUS_LEN - 1;
+        while (l > 0 && ((unsigned char)st[l] & 0xC0) == 0x80) l--; /* st[l] would start the cut-off part */
+    }
+    memcpy(buf, st, l);
+    hid_t t = H5Tcopy(H5T_C_S1);
+    H5CHK(t, "H5Tcopy", "/run/status");
+    if (H5Tset_size(t, STATUS_LEN) < 0 || H5Tset_strpad(t, H5T_STR_NULLTERM) < 0) {
+        H5Tclose(t);
+        return H5FAIL("H5Tset_size", "/run/status");
+    }
+    herr_t rc = H5Dwrite(h->status, t, H5S_ALL, H5S_ALL, H5P_DEFAULT, buf);
+    H5Tclose(t);
+    H5CHK(rc, "H5Dwrite", "/run/status");
+    return 0;
+}
+
+static int make_status(col_h5 *h, col_err *e)
+{
+    hid_t t = H5Tcopy(H5T_C_S1);
+    H5CHK(t, "H5Tcopy", "/run/status");
+    if (H5Tset_size(t, STATUS_LEN) < 0 || H5Tset_strpad(t, H5T_STR_NULLTERM) < 0) {
+        H5Tclose(t);
+        return H5FAIL("H5Tset_size", "/run/status");
+    }
+    hid_t sp = H5Screate(H5S_SCALAR);
+    hid_t dcpl = H5Pcreate(H5P_DATASET_CREATE);
+    herr_t rc = sp < 0 || dcpl < 0 ? -1 : 0;
+    if (rc >= 0) rc = H5Pset_alloc_time(dcpl, H5D_ALLOC_TIME_EARLY);
+    if (rc >= 0) rc = H5Pset_obj_track_times(dcpl, 0);
+    if (rc >= 0) {
+        h->status = H5Dcreate2(h->file, "/run/status", t, sp, H5P_DEFAULT, dcpl, H5P_DEFAULT);
+        rc = h->status < 0 ? -1 : 0;
+    }
+    if (dcpl >= 0) H5Pclose(dcpl);
+    if (sp >= 0) H5Sclose(sp);
+    H5Tclose(t);
+    H5CHK(rc, "H5Dcreate2", "/run/status");
+    COL_TRY(e, attr_str(h->status, "/run/status", "units", "text", e));
+    COL_TRY(e, attr_str(h->status, "/run/status", "description",
+                        "why the run ended: \"running\" while it runs (a killed run keeps it), then the stop "
+                        "condition (t_end, stop_R_chi, ...) or \"error: \" and the message",
+                        e));
+    COL_TRY(e, write_status(h, "running", e));
+    return 0;
+}
+
+/* ---------- writers ---------- */
+
+static int flush_series(col_h5 *h, col_err *e)
+{
+    if (h->sb_n == 0) return 0;
+    const hsize_t cur = h->nseries, n = h->sb_n;
+    COL_TRY(e, put_rows(h, D_S_TIME, cur, n, h->sb_time, e));
+    COL_TRY(e, put_rows(h, D_S_STEP, cur, n, h->sb_step, e));
+    COL_TRY(e, put_rows(h, D_S_N, cur, n, h->sb_N, e));
+    COL_TRY(e, put_rows(h, D_S_NTOT, cur, n, h->sb_ntot, e));
+    COL_TRY(e, put_rows(h, h->channel ? D_S_L : D_S_R, cur, n, h->sb_size, e));
+    COL_TRY(e, put_rows(h, D_S_AREA, cur, n, h->sb_area, e));
+    h->nseries += n;
+    h->sb_n = 0;
+    return 0;
+}
+
+/* Append the division log's rows (does not clear it). */
+static int write_divlog(col_h5 *h, const col_sim *s, col_err *e)
+{
+    const size_t n = s->divlog.n;
+    if (n == 0) return 0;
+    const hsize_t cur = h->ndiv;
+    COL_TRY(e, gather_xy(h, s->divlog.x, s->divlog.y, n, e));
+    COL_TRY(e, put_rows(h, D_V_TIME, cur, n, s->divlog.time, e));
+    COL_TRY(e, put_rows(h, D_V_ID, cur, n, s->divlog.id, e));
+    COL_TRY(e, put_rows(h, D_V_PARENT, cur, n, s->divlog.parent, e));
+    COL_TRY(e, put_rows(h, D_V_POS, cur, n, h->xy, e));
+    COL_TRY(e, put_rows(h, D_V_GEN, cur, n, s->divlog.gen, e));
+    h->ndiv += n;
+    return 0;
+}
+
+static int write_checkpoint(col_h5 *h, const col_sim *s, col_err *e)
+{
+    const size_t n = s->n;
+    COL_TRY(e, gather_xy(h, s->x, s->y, n, e));
+    COL_TRY(e, put_rows(h, D_K_POS, 0, n, h->xy, e));
+    COL_TRY(e, put_rows(h, D_K_RAD, 0, n, s->a, e));
+    COL_TRY(e, put_rows(h, D_K_TYPE, 0, n, s->type, e));
+    COL_TRY(e, put_rows(h, D_K_ID, 0, n, s->id, e));
+    COL_TRY(e, put_rows(h, D_K_CLONE, 0, n, s->clone, e));
+    COL_TRY(e, put_rows(h, D_K_PARENT, 0, n, s->parent, e));
+    COL_TRY(e, put_rows(h, D_K_GEN, 0, n, s->gen, e));
+    COL_TRY(e, put_rows(h, D_K_BIRTH, 0, n, s->birth, e));
+    const char *g = "/checkpoint";
+    COL_TRY(e, attr_f64(h->ckpt, g, "t", s->t, e));
+    COL_TRY(e, attr_i64(h->ckpt, g, "step", s->step, e));
+    COL_TRY(e, attr_i64(h->ckpt, g, "next_id", s->next_id, e));
+    COL_TRY(e, attr_f64(h->ckpt, g, "dt", s->dt, e));
+    COL_TRY(e, attr_f64(h->ckpt, g, "dt_bound", s->dt_bound, e));
+    COL_TRY(e, attr_f64(h->ckpt, g, "dt_lambda", s->dtctl.lambda, e));
+    COL_TRY(e, attr_i64(h->ckpt, g, "dt_last_step", s->dtctl.last_step, e));
+    COL_TRY(e, attr_i64(h->ckpt, g, "dt_last_n", (int64_t)s->dtctl.last_n, e));
+    COL_TRY(e, attr_i64(h->ckpt, g, "n", (int64_t)n, e));
+    return 0;
+}
+
+/* Close every handle and free everything, without writing. */
+static void destroy(col_h5 *h)
+{
+    for (int k = 0; k < D_COUNT; k++) close_id(&h->ds[k]);
+    close_id(&h->ckpt);
+    close_id(&h->status);
+    if (h->file >= 0) H5Fclose(h->file);
+    h->file = H5I_INVALID_HID;
+    free(h->sb_time);
+    free(h->sb_size);
+    free(h->sb_area);
+    free(h->sb_step);
+    free(h->sb_N);
+    free(h->sb_ntot);
+    free(h->xy);
+    col_profile_free(&h->prof);
+    free(h);
+}
+
+static int create_all(col_h5 *h, const char *path, const col_scene *sc, const col_sim *s, col_err *e)
+{
+    /* file: default (earliest) format bounds, no SWMR; no timestamps on the root group */
+    hid_t fcpl = H5Pcreate(H5P_FILE_CREATE), fapl = H5Pcreate(H5P_FILE_ACCESS);
+    herr_t rc = fcpl < 0 || fapl < 0 ? -1 : 0;
+    const char *call = "H5Pcreate";
+    if (rc >= 0) {
+        call = "H5Pset_obj_track_times";
+        rc = H5Pset_obj_track_times(fcpl, 0);
+    }
+    if (rc >= 0) { /* chunk cache of each dataset: holds the trailing partial chunk(s) between frames */
+        call = "H5Pset_cache";
+        rc = H5Pset_cache(fapl, 0, 1009, (size_t)4 << 20, 1.0);
+    }
+    if (rc >= 0) {
+        call = "H5Fcreate";
+        h->file = H5Fcreate(path, H5F_ACC_TRUNC, fcpl, fapl);
+        rc = h->file < 0 ? -1 : 0;
+    }
+    if (fcpl >= 0) H5Pclose(fcpl);
+    if (fapl >= 0) H5Pclose(fapl);
+    H5CHK(rc, call, path);
+
+    /* root attributes */
+    const hid_t r = h->file;
+    const char *R = "/";
+    COL_TRY(e, attr_f64(r, R, "theta1", sc->theta1, e));
+    COL_TRY(e, attr_f64(r, R, "theta2", sc->theta2, e));
+    if (sc->has_medium) COL_TRY(e, attr_f64(r, R, "beta", sc->beta, e));
+    COL_TRY(e, attr_f64(r, R, "chi", 0.5 / sqrt(sc->theta1), e));
+    COL_TRY(e, attr_f64(r, R, "u0", 1.0 / sqrt(sc->theta1), e));
+    COL_TRY(e, attr_f64(r, R, "d_c", 1.0 / sc->theta2, e));
+    COL_TRY(e, attr_str(r, R, "geometry", h->channel ? "channel" : "free", e));
+    if (h->channel) COL_TRY(e, attr_f64(r, R, "width", sc->width, e));
+    COL_TRY(e, attr_u64(r, R, "seed", sc->seed, e));
+    COL_TRY(e, attr_f64(r, R, "dt", sc->dt_auto ? NAN : sc->dt, e));
+    COL_TRY(e, attr_str(r, R, "dt_mode", sc->dt_auto ? "auto" : "fixed", e));
+    COL_TRY(e, attr_str(r, R, "integrator", sc->integrator, e));
+    COL_TRY(e, attr_str(r, R, "scene", sc->text, e));
+    COL_TRY(e, attr_str(r, R, "scene_path", sc->path, e));
+    COL_TRY(e, attr_str(r, R, "version", COL_VERSION, e));
+    char list[256];
+    static const char *const fnames[] = {"velocity", "overlap", "generation", "growth"};
+    static const unsigned fbits[] = {COL_FIELD_VELOCITY, COL_FIELD_OVERLAP, COL_FIELD_GENERATION,
+                                     COL_FIELD_GROWTH};
+    flag_list(list, sizeof list, sc->fields, fnames, fbits, 4);
+    COL_TRY(e, attr_str(r, R, "fields", list, e));
+    static const char *const pnames[] = {"overlap", "velocity", "stress", "radius"};
+    static const unsigned pbits[] = {COL_PROF_OVERLAP, COL_PROF_VELOCITY, COL_PROF_STRESS, COL_PROF_RADIUS};
+    flag_list(list, sizeof list, sc->profiles, pnames, pbits, 4);
+    COL_TRY(e, attr_str(r, R, "profiles", list, e));
+
+    /* groups */
+    hid_t gcpl = H5Pcreate(H5P_GROUP_CREATE);
+    H5CHK(gcpl, "H5Pcreate", "group creation properties");
+    if (H5Pset_obj_track_times(gcpl, 0) < 0) {
+        H5Pclose(gcpl);
+        return H5FAIL("H5Pset_obj_track_times", "group creation properties");
+    }
+    int grc = 0;
+    static const char *const groups[] = {"/frames", "/cells", "/series", "/divisions", "/run"};
+    for (size_t i = 0; i < sizeof groups / sizeof *groups && !grc; i++)
+        grc = make_group(r, groups[i], gcpl, NULL, e);
+    if (!grc && h->profiles) grc = make_group(r, "/profiles", gcpl, NULL, e);
+    if (!grc) grc = make_group(r, "/checkpoint", gcpl, &h->ckpt, e);
+    H5Pclose(gcpl);
+    if (grc) return col_err_push(e, __func__, __LINE__);
+
+    /* frames and cells */
+    for (int k = D_FR_TIME; k <= D_C_CLONE; k++) COL_TRY(e, make_ds(h, k, NULL, e));
+    if (h->fields & COL_FIELD_VELOCITY) COL_TRY(e, make_ds(h, D_C_VEL, NULL, e));
+    if (h->fields & COL_FIELD_OVERLAP) COL_TRY(e, make_ds(h, D_C_OVL, NULL, e));
+    if (h->fields & COL_FIELD_GENERATION) COL_TRY(e, make_ds(h, D_C_GEN, NULL, e));
+    if (h->fields & COL_FIELD_GROWTH) COL_TRY(e, make_ds(h, D_C_GROWTH, NULL, e));
+    const int64_t zero = 0;
+    COL_TRY(e, put_rows(h, D_FR_OFFSET, 0, 1, &zero, e));
+
+    /* profiles */
+    if (h->profiles) {
+        hid_t g = H5Gopen2(r, "/profiles", H5P_DEFAULT);
+        H5CHK(g, "H5Gopen2", "/profiles");
+        int arc = attr_f64(g, "/profiles", "bin_width", h->prof_width, e);
+        if (!arc)
+            arc = attr_str(g, "/profiles", "centre",
+                           h->channel ? "none: slabs in y measured from the wall at y = 0"
+                                      : "annuli about the centroid of the active cells; each frame's (cx, cy) "
+                                        "is in /profiles/centre (T x 2)",
+                           e);
+        if (!arc) arc = attr_str(g, "/profiles", "kind", h->channel ? "slabs" : "annuli", e);
+        if (!arc)
+            arc = attr_str(g, "/profiles", "description",
+                           "profiles of the active cells at every frame; ragged per-bin rows indexed by "
+                           "/profiles/offset (T+1 entries, aligned with /frames)",
+                           e);
+        H5Gclose(g);
+        if (arc) return col_err_push(e, __func__, __LINE__);
+        for (int k = D_P_OFFSET; k <= D_P_COUNT; k++) COL_TRY(e, make_ds(h, k, NULL, e));
+        if (h->profiles & COL_PROF_OVERLAP) COL_TRY(e, make_ds(h, D_P_OVL, NULL, e));
+        if (h->profiles & COL_PROF_VELOCITY) COL_TRY(e, make_ds(h, D_P_VEL, NULL, e));
+        if (h->profiles & COL_PROF_RADIUS) COL_TRY(e, make_ds(h, D_P_RAD, NULL, e));
+        if (h->profiles & COL_PROF_STRESS)
+            for (int k = D_P_SXX; k <= D_P_PRES; k++) COL_TRY(e, make_ds(h, k, NULL, e));
+        if (!h->channel) COL_TRY(e, make_ds(h, D_P_CENTRE, NULL, e));
+        COL_TRY(e, put_rows(h, D_P_OFFSET, 0, 1, &zero, e));
+    }
+
+    /* series, divisions, checkpoint, status */
+    COL_TRY(e, make_ds(h, D_S_TIME, NULL, e));
+    COL_TRY(e, make_ds(h, D_S_STEP, NULL, e));
+    COL_TRY(e, make_ds(h, D_S_N, NULL, e));
+    COL_TRY(e, make_ds(h, D_S_NTOT, NULL, e));
+    COL_TRY(e, make_ds(h, h->channel ? D_S_L : D_S_R, NULL, e));
+    COL_TRY(e, make_ds(h, D_S_AREA, NULL, e));
+    for (int k = D_V_TIME; k <= D_V_GEN; k++) COL_TRY(e, make_ds(h, k, NULL, e));
+    for (int k = D_K_POS; k <= D_K_BIRTH; k++) COL_TRY(e, make_ds(h, k, NULL, e));
+    COL_TRY(e, attr_str(h->ckpt, "/checkpoint", "description",
+                        "the latest checkpoint: the whole per-cell state (datasets) and the scalars t, step, "
+                        "next_id, dt, dt_bound, dt_lambda, dt_last_step, dt_last_n, n (attributes); "
+                        "parameters and seed are the root attributes",
+                        e));
+    COL_TRY(e, write_checkpoint(h, s, e));
+    COL_TRY(e, make_status(h, e));
+
+    H5CHK(H5Fflush(h->file, H5F_SCOPE_GLOBAL), "H5Fflush", path);
+    return 0;
+}
+
+/* ---------- public ---------- */
+
+int col_h5_create(col_h5 **hp, const char *path, const col_scene *sc, const col_sim *s, col_err *e)
+{
+    *hp = NULL;
+    H5Eset_auto2(H5E_DEFAULT, NULL, NULL); /* errors are reported through e */
+    col_h5 *h = calloc(1, sizeof *h);
+    if (!h) return COL_FAIL(e, "out of memory");
+    h->file = h->ckpt = h->status = H5I_INVALID_HID;
+    for (int k = 0; k < D_COUNT; k++) h->ds[k] = H5I_INVALID_HID;
+    snprintf(h->path, sizeof h->path, "%s", path);
+    h->channel = sc->geometry == COL_GEOM_CHANNEL;
+    h->fields = sc->fields;
+    h->profiles = sc->profiles;
+    h->prof_width = sc->profile_width > 0 ? sc->profile_width : col_profile_default_width(s);
+    h->sim = s;
+    if (create_all(h, path, sc, s, e)) {
+        destroy(h);
+        return col_err_push(e, __func__, __LINE__);
+    }
+    *hp = h;
+    return 0;
+}
+
+int col_h5_frame(col_h5 *h, col_sim *s, col_err *e)
+{
+    if (!h || h->file < 0) return COL_FAIL(e, "HDF5 output is not open");
+    h->sim = s;
+    COL_TRY(e, flush_series(h, e));
+
+    /* per-cell rows */
+    const size_t n = s->n;
+    const hsize_t cur = h->ncellrows;
+    COL_TRY(e, gather_xy(h, s->x, s->y, n, e));
+    COL_TRY(e, put_rows(h, D_C_POS, cur, n, h->xy, e));
+    COL_TRY(e, put_rows(h, D_C_RAD, cur, n, s->a, e));
+    COL_TRY(e, put_rows(h, D_C_TYPE, cur, n, s->type, e));
+    COL_TRY(e, put_rows(h, D_C_ID, cur, n, s->id, e));
+    COL_TRY(e, put_rows(h, D_C_CLONE, cur, n, s->clone, e));
+    if (h->fields & COL_FIELD_VELOCITY) {
+        COL_TRY(e, gather_xy(h, s->vx, s->vy, n, e));
+        COL_TRY(e, put_rows(h, D_C_VEL, cur, n, h->xy, e));
+    }
+    if (h->fields & COL_FIELD_OVERLAP) COL_TRY(e, put_rows(h, D_C_OVL, cur, n, s->d, e));
+    if (h->fields & COL_FIELD_GENERATION) COL_TRY(e, put_rows(h, D_C_GEN, cur, n, s->gen, e));
+    if (h->fields & COL_FIELD_GROWTH) COL_TRY(e, put_rows(h, D_C_GROWTH, cur, n, s->da, e));
+
+    /* profiles */
+    hsize_t nb = 0;
+    if (h->profiles) {
+        col_profile *p = &h->prof;
+        COL_TRY(e, col_profile_compute(s, h->prof_width, p, e));
+        nb = p->nbins;
+        const hsize_t bc = h->nbinrows;
+        COL_TRY(e, put_rows(h, D_P_LO, bc, nb, p->lo, e));
+        COL_TRY(e, put_rows(h, D_P_HI, bc, nb, p->hi, e));
+        COL_TRY(e, put_rows(h, D_P_COUNT, bc, nb, p->count, e));
+        if (h->profiles & COL_PROF_OVERLAP) COL_TRY(e, put_rows(h, D_P_OVL, bc, nb, p->overlap, e));
+        if (h->profiles & COL_PROF_VELOCITY) COL_TRY(e, put_rows(h, D_P_VEL, bc, nb, p->velocity, e));
+        if (h->profiles & COL_PROF_RADIUS) COL_TRY(e, put_rows(h, D_P_RAD, bc, nb, p->radius, e));
+        if (h->profiles & COL_PROF_STRESS) {
+            COL_TRY(e, put_rows(h, D_P_SXX, bc, nb, p->sxx, e));
+            COL_TRY(e, put_rows(h, D_P_SXY, bc, nb, p->sxy, e));
+            COL_TRY(e, put_rows(h, D_P_SYY, bc, nb, p->syy, e));
+            COL_TRY(e, put_rows(h, D_P_PRES, bc, nb, p->pressure, e));
+        }
+        if (!h->channel) {
+            const double c[2] = {p->cx, p->cy};
+            COL_TRY(e, put_rows(h, D_P_CENTRE, h->nframes, 1, c, e));
+        }
+        const int64_t off = (int64_t)(bc + nb);
+        COL_TRY(e, put_rows(h, D_P_OFFSET, h->nframes + 1, 1, &off, e));
+    }
+
+    /* divisions since the last frame */
+    COL_TRY(e, write_divlog(h, s, e));
+    col_divlog_clear(s);
+
+    /* the frame's index rows; the offset last: it marks the frame complete */
+    const hsize_t f = h->nframes;
+    const int64_t step = s->step, nn = (int64_t)n, off = (int64_t)(cur + n);
+    COL_TRY(e, put_rows(h, D_FR_TIME, f, 1, &s->t, e));
+    COL_TRY(e, put_rows(h, D_FR_STEP, f, 1, &step, e));
+    COL_TRY(e, put_rows(h, D_FR_N, f, 1, &nn, e));
+    COL_TRY(e, put_rows(h, D_FR_OFFSET, f + 1, 1, &off, e));
+    h->ncellrows = cur + n;
+    h->nbinrows += nb;
+    h->nframes = f + 1;
+
+    H5CHK(H5Fflush(h->file, H5F_SCOPE_GLOBAL), "H5Fflush", h->path);
+    return 0;
+}
+
+int col_h5_series(col_h5 *h, const col_sim *s, col_err *e)
+{
+    if (!h || h->file < 0) return COL_FAIL(e, "HDF5 output is not open");
+    h->sim = s;
+    if (h->sb_n == h->sb_cap) {
+        size_t nc = h->sb_cap ? h->sb_cap * 2 : 256;
+        if (nc > SERIES_BUF) nc = SERIES_BUF;
+        if (h->sb_n == nc) { /* full: write out */
+            COL_TRY(e, flush_series(h, e));
+        } else {
+#define SB_GROW(f)                                                                                 \
+    {                                                                                              \
+        void *p_ = realloc(h->f, nc * sizeof *h->f);                                               \
+        if (!p_) return COL_FAIL(e, "out of memory growing the series buffer");                    \
+        h->f = p_;                                                                                 \
+    }
+            SB_GROW(sb_time) SB_GROW(sb_size) SB_GROW(sb_area) SB_GROW(sb_step) SB_GROW(sb_N) SB_GROW(sb_ntot)
+#undef SB_GROW
+            h->sb_cap = nc;
+        }
+    }
+    const size_t i = h->sb_n++;
+    h->sb_time[i] = s->t;
+    h->sb_step[i] = s->step;
+    h->sb_N[i] = (int64_t)col_count_active(s);
+    h->sb_ntot[i] = (int64_t)s->n;
+    h->sb_size[i] = h->channel ? col_length_L(s) : col_radius_R(s);
+    h->sb_area[i] = col_area(s);
+    return 0;
+}
+
+int col_h5_checkpoint(col_h5 *h, const col_sim *s, col_err *e)
+{
+    if (!h || h->file < 0) return COL_FAIL(e, "HDF5 output is not open");
+    h->sim = s;
+    COL_TRY(e, flush_series(h, e));
+    COL_TRY(e, write_checkpoint(h, s, e));
+    H5CHK(H5Fflush(h->file, H5F_SCOPE_GLOBAL), "H5Fflush", h->path);
+    return 0;
+}
+
+int col_h5_close(col_h5 *h, const char *status, col_err *e)
+{
+    if (!h) return 0;
+    int rc = 0;
+    col_err tmp;
+    /* each step is tried whatever failed before; e keeps the first failure */
+#define CLOSE_STEP(call)                                                                           \
+    do {                                                                                           \
+        tmp.msg[0] = 0;                                                                            \
+        if ((call) != 0 && rc == 0) {                                                              \
+            rc = -1;                                                                               \
+            col_err_push(&tmp, __func__, __LINE__);                                                \
+            if (e) *e = tmp;                                                                       \
+        }                                                                                          \
+    } while (0)
+    if (h->file >= 0) {
+        CLOSE_STEP(flush_series(h, &tmp));
+        if (h->sim) {
+            CLOSE_STEP(write_divlog(h, h->sim, &tmp));
+            CLOSE_STEP(write_checkpoint(h, h->sim, &tmp));
+        }
+        if (h->status >= 0) CLOSE_STEP(write_status(h, status, &tmp));
+    }
+#undef CLOSE_STEP
+    for (int k = 0; k < D_COUNT; k++) close_id(&h->ds[k]);
+    close_id(&h->ckpt);
+    close_id(&h->status);
+    if (h->file >= 0 && H5Fclose(h->file) < 0 && rc == 0) {
+        rc = -1;
+        h5fail(e, __func__, __LINE__, "H5Fclose", h->path);
+    }
+    h->file = H5I_INVALID_HID;
+    destroy(h);
+    return rc;
+}
+
+size_t col_h5_nframes(const col_h5 *h)
+{
+    return h ? (size_t)h->nframes : 0;
+}

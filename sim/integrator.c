@@ -1,0 +1,53 @@
+/* The step driver shared by all integrators: divisions first (Methods step (i)), then rates, health,
+ * the automatic time step, and the integrator's own update. */
+#include "colony.h"
+
+#include <math.h>
+#include <string.h>
+
+static const col_integrator *const integrators[] = {&col_integrator_euler};
+
+const col_integrator *col_integrator_find(const char *name)
+{
+    for (size_t k = 0; k < sizeof integrators / sizeof *integrators; k++)
+        if (strcmp(integrators[k]->name, name) == 0) return integrators[k];
+    return NULL;
+}
+
+/* Re-estimate the stiffest mode this often (steps), or when the cell count changed by 5 % (+2). */
+#define COL_DT_REFRESH 1000
+/* dt never exceeds this (t*): radii grow at rate <= 1, so a division threshold is overshot by <= dt. */
+#define COL_DT_CAP 0.01
+
+static int update_dt(col_sim *s, col_err *e)
+{
+    col_dtctl *c = &s->dtctl;
+    const int due = c->last_step < 0 || s->step - c->last_step >= COL_DT_REFRESH ||
+                    (double)s->n > 1.05 * (double)c->last_n + 2 || (double)s->n < 0.95 * (double)c->last_n - 2;
+    if (!due) return 0;
+    double lam;
+    COL_TRY(e, col_stiffness(s, &lam, e));
+    c->lambda = lam;
+    c->last_step = s->step;
+    c->last_n = s->n;
+    const double nominal = col_dt_bound_nominal(s);
+    const double state = lam > 0 ? 2.0 / lam : INFINITY;
+    s->dt_bound = nominal < state ? nominal : state;
+    if (c->automatic) {
+        s->dt = c->safety * s->dt_bound;
+        if (s->dt > COL_DT_CAP) s->dt = COL_DT_CAP;
+    }
+    return 0;
+}
+
+int col_step(col_sim *s, const col_integrator *in, col_err *e)
+{
+    if (col_divide(s, e) < 0) return col_err_push(e, __func__, __LINE__);
+    COL_TRY(e, col_forces(s, e));
+    COL_TRY(e, col_check_health(s, e));
+    COL_TRY(e, update_dt(s, e));
+    COL_TRY(e, in->step(s, e));
+    s->t += s->dt;
+    s->step++;
+    return 0;
+}

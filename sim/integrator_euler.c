@@ -1,0 +1,21 @@
+/* Explicit Euler, the paper's reference integrator (Methods step (v)): r += dt dr/dt, a += dt da/dt.
+ * Rates are current on entry (col_step computed them). */
+#include "colony.h"
+
+static int euler_step(col_sim *s, col_err *e)
+{
+    (void)e;
+    const double dt = s->dt;
+    const size_t n = s->n;
+#pragma omp parallel for schedule(static)
+    for (size_t i = 0; i < n; i++) {
+        s->x[i] += dt * s->vx[i];
+        s->y[i] += dt * s->vy[i];
+        s->a[i] += dt * s->da[i];
+    }
+    col_sim_wrap(s);
+    s->grid_valid = 0;
+    return 0;
+}
+
+const col_integrator col_integrator_euler = {"euler", euler_step};

@@ -1,0 +1,178 @@
+/* The run driver: scene -> initial state -> steps until a stop condition, with frames, time series,
+ * progress and a file that stays readable whatever happens. */
+#include "colony_run.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+#include <time.h>
+
+static double now(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+
+/* Progress towards the first stop condition, in [0, 1], and which one it is. */
+static double progress_of(const col_scene *sc, const col_sim *s, double wall, size_t nact, const char **which)
+{
+    double f = 0;
+    const double chi = col_chi(s->theta1);
+    *which = "none";
+#define TRY(cond, val, name)                                                                       \
+    if (cond) {                                                                                    \
+        double v = (val);                                                                          \
+        if (v > f || !strcmp(*which, "none")) f = v, *which = name;                                \
+    }
+    TRY(sc->t_end > 0, s->t / sc->t_end, "t_end")
+    TRY(sc->stop_R_chi > 0, col_radius_R(s) / (sc->stop_R_chi * chi), "stop_R_chi")
+    TRY(sc->stop_L_chi > 0, col_length_L(s) / (sc->stop_L_chi * chi), "stop_L_chi")
+    TRY(sc->max_cells > 0, (double)nact / (double)sc->max_cells, "max_cells")
+    TRY(sc->wall_time > 0, wall / sc->wall_time, "wall_time")
+#undef TRY
+    return f;
+}
+
+static int write_frame(col_h5 *h, col_sim *s, const col_run_opts *o, col_err *e)
+{
+    COL_TRY(e, col_forces(s, e)); /* rates of this very state */
+    if (h) COL_TRY(e, col_h5_frame(h, s, e));
+    if (o->on_frame) COL_TRY(e, o->on_frame(s, o->on_frame_ctx, e));
+    return 0;
+}
+
+int col_run(const col_scene *sc, const col_run_opts *o, col_run_result *r, col_err *e)
+{
+    memset(r, 0, sizeof *r);
+    const col_integrator *in = col_integrator_find(sc->integrator);
+    if (!in) return COL_FAIL(e, "%s: [run] integrator: unknown '%s'", sc->path, sc->integrator);
+    col_sim s;
+    if (col_scene_setup(sc, &s, e)) return col_err_push(e, __func__, __LINE__);
+    int rc = 0;
+    col_h5 *h = NULL;
+    const double chi = col_chi(s.theta1);
+
+    /* the stability bound of the initial state decides whether an explicit dt is allowed */
+    double lam0 = 0;
+    if (col_forces(&s, e) || col_stiffness(&s, &lam0, e)) {
+        col_sim_free(&s);
+        return col_err_push(e, __func__, __LINE__);
+    }
+    const double nominal = col_dt_bound_nominal(&s);
+    s.dt_bound = lam0 > 0 && 2 / lam0 < nominal ? 2 / lam0 : nominal;
+    s.dtctl.automatic = sc->dt_auto;
+    if (!sc->dt_auto) {
+        if (sc->dt > s.dt_bound && !sc->allow_unstable_dt) {
+            COL_FAIL(e,
+                     "%s: [run] dt = %g exceeds the explicit Euler stability bound %.4g (2/|lambda_max| with "
+                     "|lambda_max| ~ %.1f Theta2/Theta1_min for a dense colony, or this state's own); use "
+                     "dt = auto (takes %.2f of the bound), a dt <= %.4g, or allow_unstable_dt = true for "
+                     "experiments",
+                     sc->path, sc->dt, s.dt_bound, COL_LAMBDA_DENSE, COL_DT_SAFETY, s.dt_bound);
+            col_sim_free(&s);
+            return -1;
+        }
+        s.dt = sc->dt;
+    }
+
+    if (o->out_path && col_h5_create(&h, o->out_path, sc, &s, e)) {
+        col_sim_free(&s);
+        return col_err_push(e, __func__, __LINE__);
+    }
+    const double t0 = now();
+    double last_report = t0, last_f = 0, last_wall = t0, eta = NAN;
+    double next_frame = sc->frame_dt > 0 ? sc->frame_dt : INFINITY;
+    double next_series = sc->series_dt;
+    int64_t last_frame_step = 0;
+    const char *reason = NULL;
+    const char *which = "";
+    if (write_frame(h, &s, o, e) || (h && col_h5_series(h, &s, e))) {
+        rc = col_err_push(e, __func__, __LINE__);
+        goto done;
+    }
+    for (;;) {
+        const double wall = now() - t0;
+        const size_t nact = col_count_active(&s);
+        const double f = progress_of(sc, &s, wall, nact, &which);
+        if (f >= 1) {
+            reason = which;
+            break;
+        }
+        if (col_step(&s, in, e)) {
+            rc = col_err_push(e, __func__, __LINE__);
+            break;
+        }
+        r->particle_steps += (double)s.n;
+        if (h && s.t >= next_series - 1e-12) {
+            if (col_h5_series(h, &s, e)) {
+                rc = col_err_push(e, __func__, __LINE__);
+                break;
+            }
+            next_series += sc->series_dt;
+            if (next_series <= s.t) next_series = s.t + sc->series_dt;
+        }
+        if (s.t >= next_frame - 1e-12) {
+            if (write_frame(h, &s, o, e)) {
+                rc = col_err_push(e, __func__, __LINE__);
+                break;
+            }
+            last_frame_step = s.step;
+            while (next_frame <= s.t + 1e-12) next_frame += sc->frame_dt;
+        }
+        const double tn = now();
+        if (o->progress && tn - last_report > 0.5) {
+            if (tn > last_wall && f > last_f) eta = (1 - f) * (tn - last_wall) / (f - last_f);
+            last_f = f, last_wall = tn;
+            const double sps = s.step / (tn - t0);
+            if (s.geometry == COL_GEOM_CHANNEL)
+                fprintf(stderr, "\r  t = %8.3f  N = %8zu  L/chi = %6.3f  %8.0f steps/s  ETA %6.0f s   ", s.t,
+                        nact, col_length_L(&s) / chi, sps, eta);
+            else
+                fprintf(stderr, "\r  t = %8.3f  N = %8zu  R/chi = %6.3f  %8.0f steps/s  ETA %6.0f s   ", s.t,
+                        nact, col_radius_R(&s) / chi, sps, eta);
+            fflush(stderr);
+            last_report = tn;
+        }
+    }
+    if (o->progress) fprintf(stderr, "\n");
+    if (rc == 0) {
+        if (h && s.t > 0 && col_h5_series(h, &s, e)) rc = col_err_push(e, __func__, __LINE__);
+        else if (s.step != last_frame_step && write_frame(h, &s, o, e)) rc = col_err_push(e, __func__, __LINE__);
+    } else {
+        /* keep what we have: the failing state as a last frame when its rates can be evaluated */
+        col_err ignored; /* the first error is the one to report */
+        if (h && s.step != last_frame_step) (void)write_frame(h, &s, o, &ignored);
+    }
+done:
+    r->t = s.t;
+    r->steps = s.step;
+    r->n = s.n;
+    r->wall_seconds = now() - t0;
+    snprintf(r->stop_reason, sizeof r->stop_reason, "%s", rc ? "error" : (reason ? reason : "?"));
+    if (h) {
+        col_err ce;
+        char status[512];
+        if (rc) {
+            size_t len = strnlen(e->msg, sizeof status - 8);
+            memcpy(status, "error: ", 7);
+            memcpy(status + 7, e->msg, len);
+            status[7 + len] = 0;
+        }
+        else snprintf(status, sizeof status, "%s", r->stop_reason);
+        if (col_h5_checkpoint(h, &s, &ce) != 0 && rc == 0) *e = ce, rc = -1;
+        if (col_h5_close(h, status, &ce) != 0 && rc == 0) *e = ce, rc = -1;
+    }
+    if (!o->quiet) {
+        const double R = s.geometry == COL_GEOM_CHANNEL ? col_length_L(&s) : col_radius_R(&s);
+        fprintf(stderr,
+                "colony: %s: t = %.4g, steps = %lld, N = %zu active (%zu total), %s/chi = %.3f, dt = %.3g, "
+                "wall %.2f s, %.3g particle-steps/s%s%s\n",
+                rc ? "stopped by an error" : r->stop_reason, s.t, (long long)s.step, col_count_active(&s), s.n,
+                s.geometry == COL_GEOM_CHANNEL ? "L" : "R", R / chi, s.dt, r->wall_seconds,
+                r->wall_seconds > 0 ? r->particle_steps / r->wall_seconds : 0.0, o->out_path ? " -> " : "",
+                o->out_path ? o->out_path : "");
+    }
+    col_sim_free(&s);
+    return rc;
+}

@@ -1,0 +1,84 @@
+/* Explicit-Euler stability: the stiffest mode of the current state, and the run-time health check.
+ *
+ * Euler is stable while dt |lambda_max| < 2 for the Jacobian's stiffest (real, negative) eigenvalue.
+ * Measured on dense colonies, |lambda_max| ~ 7.3 Theta2/Theta1, larger where compressed cells have shrunk
+ * (mobility 1/(Theta1 a_i)) or fast passive particles sit (Theta1 -> beta Theta1). Past the bound the run
+ * does not blow up: the stiffest mode saturates into a period-2 rattle whose velocity reverses every
+ * step, and overlaps are quietly wrong. col_check_health() catches that and non-finite values. */
+#include "colony.h"
+
+#include <math.h>
+#include <stdlib.h>
+
+/* Ordered sum over fixed blocks: the same bits for any thread count. */
+static double dot_fixed(const double *a, const double *b, size_t n)
+{
+    double total = 0;
+    for (size_t i0 = 0; i0 < n; i0 += 4096) {
+        const size_t i1 = i0 + 4096 < n ? i0 + 4096 : n;
+        double part = 0;
+        for (size_t i = i0; i < i1; i++) part += a[i] * b[i];
+        total += part;
+    }
+    return total;
+}
+
+#define COL_POWER_ITERS 60
+
+int col_stiffness(col_sim *s, double *lambda, col_err *e)
+{
+    const size_t m = 3 * s->n;
+    *lambda = 0;
+    if (s->n == 0) return 0;
+    if (!s->grid_valid) COL_TRY(e, col_forces(s, e));
+    double *v = malloc(m * sizeof *v), *w = malloc(m * sizeof *w);
+    if (!v || !w) {
+        free(v), free(w);
+        return COL_FAIL(e, "out of memory for the stiffness estimate (%zu cells)", s->n);
+    }
+    for (size_t k = 0; k < m; k++) v[k] = col_rng_uniform(s->seed, (uint64_t)k, 0x57AB1E) - 0.5;
+    double nv = sqrt(dot_fixed(v, v, m)), est = 0;
+    for (int it = 0; it < COL_POWER_ITERS && nv > 0; it++) {
+        for (size_t k = 0; k < m; k++) v[k] /= nv;
+        col_jacobian_apply(s, v, w);
+        const double nw = sqrt(dot_fixed(w, w, m));
+        est = nw; /* |J v| / |v| with |v| = 1: converges to |lambda_max| from below */
+        double *t = v;
+        v = w, w = t;
+        nv = nw;
+    }
+    free(v), free(w);
+    *lambda = est;
+    return 0;
+}
+
+int col_check_health(col_sim *s, col_err *e)
+{
+    const double vfloor = 1e-6 / sqrt(s->theta1); /* 1e-6 u0: below this a reversal is round-off */
+    for (size_t i = 0; i < s->n; i++) {
+        const double vx = s->vx[i], vy = s->vy[i];
+        if (!isfinite(vx) || !isfinite(vy) || !isfinite(s->da[i]) || !isfinite(s->d[i]))
+            return COL_FAIL(e,
+                            "step %lld (t = %.6g): cell id %lld has a non-finite rate (v = (%g, %g), "
+                            "da/dt = %g, overlap = %g): the run is unstable",
+                            (long long)s->step, s->t, (long long)s->id[i], vx, vy, s->da[i], s->d[i]);
+        if (!(s->a[i] > 0))
+            return COL_FAIL(e, "step %lld (t = %.6g): cell id %lld has radius %g <= 0 (over-compressed to nothing)",
+                            (long long)s->step, s->t, (long long)s->id[i], s->a[i]);
+        const double px = s->pvx[i], py = s->pvy[i];
+        const double v2 = vx * vx + vy * vy, p2 = px * px + py * py, dot = vx * px + vy * py;
+        /* a reversal that does not decay: the signature of a saturated unstable mode */
+        const int flip = v2 > vfloor * vfloor && dot < 0 && dot * dot > 0.25 * v2 * p2 && v2 > 0.25 * p2;
+        s->flips[i] = flip ? (uint16_t)(s->flips[i] + 1) : 0;
+        if (s->flips[i] >= COL_RATTLE_STEPS)
+            return COL_FAIL(e,
+                            "step %lld (t = %.6g): cell id %lld is rattling: its velocity reversed on %d "
+                            "consecutive steps without decaying (|v| = %.3g u0); dt = %.4g exceeds the "
+                            "explicit Euler stability bound of this state (about %.4g)",
+                            (long long)s->step, s->t, (long long)s->id[i], COL_RATTLE_STEPS,
+                            sqrt(v2) * sqrt(s->theta1), s->dt, s->dt_bound);
+        s->pvx[i] = vx;
+        s->pvy[i] = vy;
+    }
+    return 0;
+}

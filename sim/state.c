@@ -1,0 +1,105 @@
+/* The simulation state: allocation, growth of the arrays, adding cells. */
+#include "colony.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+int col_sim_init(col_sim *s, double theta1, double theta2, double beta, col_geometry geom, double width,
+                 uint64_t seed, col_err *e)
+{
+    memset(s, 0, sizeof *s);
+    if (!(theta1 > 0) || !(theta2 > 0) || !(beta > 0))
+        return COL_FAIL(e, "theta1, theta2 and beta must be > 0 (got %g, %g, %g)", theta1, theta2, beta);
+    if (geom == COL_GEOM_CHANNEL && !(width >= 5))
+        return COL_FAIL(e, "channel width must be >= 5 a (got %g)", width);
+    s->theta1 = theta1;
+    s->theta2 = theta2;
+    s->beta = beta;
+    s->geometry = geom;
+    s->width = geom == COL_GEOM_CHANNEL ? width : 0;
+    s->seed = seed;
+    s->dtctl.safety = COL_DT_SAFETY;
+    s->dtctl.last_step = -1;
+    COL_TRY(e, col_sim_reserve(s, 64, e));
+    return 0;
+}
+
+#define COL_FREE_ALL(X)                                                                            \
+    X(x) X(y) X(a) X(type) X(id) X(clone) X(parent) X(gen) X(birth) X(vx) X(vy) X(da) X(d) X(pvx) \
+    X(pvy) X(flips)
+
+void col_sim_free(col_sim *s)
+{
+#define FREE1(f) free(s->f);
+    COL_FREE_ALL(FREE1)
+#undef FREE1
+    free(s->divlog.time);
+    free(s->divlog.x);
+    free(s->divlog.y);
+    free(s->divlog.id);
+    free(s->divlog.parent);
+    free(s->divlog.gen);
+    col_grid_free(&s->grid);
+    memset(s, 0, sizeof *s);
+}
+
+int col_sim_reserve(col_sim *s, size_t cap, col_err *e)
+{
+    if (cap <= s->cap) return 0;
+    size_t nc = s->cap ? s->cap : 64;
+    while (nc < cap) nc *= 2;
+#define GROW1(f)                                                                                   \
+    {                                                                                              \
+        void *p = realloc(s->f, nc * sizeof *s->f);                                                \
+        if (!p) return COL_FAIL(e, "out of memory growing cell arrays to %zu", nc);                \
+        s->f = p;                                                                                  \
+    }
+    COL_FREE_ALL(GROW1)
+#undef GROW1
+    s->cap = nc;
+    return 0;
+}
+
+long col_sim_add(col_sim *s, double x, double y, double a, int type, int64_t clone, col_err *e)
+{
+    if (col_sim_reserve(s, s->n + 1, e)) return col_err_push(e, __func__, __LINE__);
+    size_t i = s->n++;
+    s->x[i] = x;
+    s->y[i] = y;
+    s->a[i] = a;
+    s->type[i] = (uint8_t)type;
+    s->id[i] = s->next_id++;
+    s->clone[i] = clone < 0 ? s->id[i] : clone;
+    s->parent[i] = -1;
+    s->gen[i] = 0;
+    s->birth[i] = s->t;
+    s->vx[i] = s->vy[i] = s->da[i] = s->d[i] = 0;
+    s->pvx[i] = s->pvy[i] = 0;
+    s->flips[i] = 0;
+    s->grid_valid = 0;
+    return (long)i;
+}
+
+void col_sim_wrap(col_sim *s)
+{
+    if (s->geometry != COL_GEOM_CHANNEL) return;
+    const double w = s->width;
+    for (size_t i = 0; i < s->n; i++) {
+        double x = s->x[i];
+        if (x < 0 || x >= w) {
+            x -= w * floor(x / w);
+            if (x >= w) x -= w; /* floor round-off for x just below 0 */
+            s->x[i] = x;
+        }
+    }
+}
+
+double col_dt_bound_nominal(const col_sim *s)
+{
+    int has_passive = 0;
+    for (size_t i = 0; i < s->n && !has_passive; i++) has_passive = s->type[i] == COL_PASSIVE;
+    double t1min = s->theta1;
+    if (has_passive && s->beta < 1) t1min *= s->beta;
+    return 2.0 / (COL_LAMBDA_DENSE * s->theta2 / t1min);
+}

@@ -1,0 +1,249 @@
+/* Unit tests of the model's pieces: pair overlap and force, wall, minimum image, neighbour search against
+ * brute force, division, lone-cell growth, reproducibility of the step across thread counts, and the
+ * instability rules (rattling and non-finite values stop the run with step, cell and cause). */
+#include "check.h"
+#include "colony.h"
+
+#include <math.h>
+#include <omp.h>
+#include <stdlib.h>
+#include <string.h>
+
+static col_err e;
+
+static void pair_tests(void)
+{
+    /* two active cells, overlap 0.1 along x */
+    col_sim s;
+    col_sim_init(&s, 0.01, 1.0, 1.0, COL_GEOM_FREE, 0, 1, &e);
+    col_sim_add(&s, 0, 0, 0.8, COL_ACTIVE, -1, &e);
+    col_sim_add(&s, 1.5, 0, 0.8, COL_ACTIVE, -1, &e);
+    col_forces(&s, &e);
+    const double d = 0.8 + 0.8 - 1.5;
+    CHECK(fabs(s.d[0] - d) < 1e-15 && fabs(s.d[1] - d) < 1e-15, "pair overlap d_ij = a_i + a_j - r = %.3g (got %.17g)", d, s.d[0]);
+    const double v = (1.0 / (0.01 * 0.8)) * d; /* Theta2/(Theta1 a_i) d_ij */
+    CHECK(fabs(s.vx[0] + v) < 1e-12 && fabs(s.vx[1] - v) < 1e-12, "overlap pushes apart at Theta2/(Theta1 a) d: %.6g, %.6g (expected -+%.6g)", s.vx[0], s.vx[1], v);
+    CHECK(s.vx[0] * 0.8 == -(s.vx[1] * 0.8) && s.vy[0] == 0 && s.vy[1] == 0, "pair force antisymmetric (mu a_i v_i = -mu a_j v_j)");
+    CHECK(fabs(s.da[0] - (1 - 1.0 * d)) < 1e-15, "growth slowed by overlap: da/dt = 1 - Theta2 d = %.6g", s.da[0]);
+    /* unequal radii, oblique: antisymmetry of the force mu a v */
+    s.a[1] = 0.71, s.x[1] = 0.9, s.y[1] = 0.7;
+    col_forces(&s, &e);
+    CHECK(fabs(0.8 * s.vx[0] + 0.71 * s.vx[1]) < 1e-12 && fabs(0.8 * s.vy[0] + 0.71 * s.vy[1]) < 1e-12,
+          "oblique unequal pair: forces equal and opposite");
+    /* no contact -> no force, free growth */
+    s.x[1] = 3;
+    col_forces(&s, &e);
+    CHECK(s.d[0] == 0 && s.vx[0] == 0 && s.da[0] == 1, "separated cells do not interact, grow at rate 1");
+    /* passive neighbour counts in d_i and moves with beta Theta1 */
+    s.x[1] = 1.5, s.y[1] = 0, s.a[1] = 0.8, s.type[1] = COL_PASSIVE;
+    s.beta = 0.1;
+    col_forces(&s, &e);
+    CHECK(fabs(s.da[0] - (1 - d)) < 1e-15 && s.da[1] == 0, "overlap with a passive particle slows growth; passive does not grow");
+    CHECK(fabs(s.vx[1] - 10 * v) < 1e-9, "passive particle moves with Theta1 -> beta Theta1 (v = %.6g, expected %.6g)", s.vx[1], 10 * v);
+    col_sim_free(&s);
+
+    /* wall at y = 0 in the channel */
+    col_sim_init(&s, 0.01, 2.0, 1.0, COL_GEOM_CHANNEL, 20, 1, &e);
+    col_sim_add(&s, 5, 0.6, 0.8, COL_ACTIVE, -1, &e);
+    col_forces(&s, &e);
+    CHECK(s.vy[0] > 0 && fabs(s.vy[0] - 2.0 / (0.01 * 0.8) * 0.2) < 1e-12 && s.vx[0] == 0, "wall pushes in +y at (Theta2/(Theta1 a)) d_iw (%.6g)", s.vy[0]);
+    CHECK(fabs(s.d[0] - 0.2) < 1e-15 && fabs(s.da[0] - (1 - 2 * 0.2)) < 1e-15, "wall overlap counts in d_i and slows growth");
+    /* minimum image across the seam */
+    col_sim_add(&s, 19.7, 0.6 + 1.0, 0.8, COL_ACTIVE, -1, &e); /* dx = 0.3 - ... across x = 0 */
+    s.x[0] = 0.2;
+    s.y[0] = 1.6;
+    s.y[1] = 1.6;
+    col_forces(&s, &e);
+    const double dm = 1.6 - 0.5; /* separation 0.5 across the seam */
+    CHECK(fabs(s.d[0] - dm) < 1e-12 && s.vx[0] > 0 && s.vx[1] < 0, "periodic minimum image across the seam: overlap %.6g, pushes apart through it", s.d[0]);
+    col_sim_wrap(&s);
+    s.x[1] = 20.0 + 1e-17; /* wraps to [0, w) */
+    col_sim_wrap(&s);
+    CHECK(s.x[1] >= 0 && s.x[1] < 20, "wrap keeps x in [0, w)");
+    col_sim_free(&s);
+}
+
+typedef struct {
+    size_t n;
+    char *seen;
+} pairs;
+
+static void mark(size_t i, size_t j, void *c)
+{
+    pairs *p = c;
+    p->seen[i * p->n + j]++;
+}
+
+static void neighbour_tests(int geom)
+{
+    col_sim s;
+    const double w = 37.3;
+    col_sim_init(&s, 0.01, 1.0, 1.0, geom, w, 5, &e);
+    const size_t n = 1500;
+    for (size_t k = 0; k < n; k++) {
+        /* polydisperse radii 0.3 .. 1.4 (larger than any cell, to test the cell size), dense enough to touch */
+        const double a = 0.3 + 1.1 * col_rng_uniform(9, k, 1);
+        col_sim_add(&s, w * col_rng_uniform(9, k, 2) - (geom ? 0 : w / 2), 60 * col_rng_uniform(9, k, 3) - 3, a, k % 7 == 0, -1, &e);
+    }
+    col_grid_build(&s.grid, &s, &e);
+    pairs p = {n, calloc(n * n, 1)};
+    col_grid_foreach_contact(&s.grid, &s, mark, &p);
+    size_t missing = 0, extra = 0, contacts = 0;
+    for (size_t i = 0; i < n; i++)
+        for (size_t j = 0; j < n; j++) {
+            if (i == j) continue;
+            double dx, dy;
+            col_separation(&s, i, j, &dx, &dy);
+            const int touch = dx * dx + dy * dy < (s.a[i] + s.a[j]) * (s.a[i] + s.a[j]);
+            contacts += touch;
+            if (touch && p.seen[i * n + j] != 1) missing++;
+            if (!touch && p.seen[i * n + j]) extra++;
+        }
+    CHECK(missing == 0 && extra == 0 && contacts > 1000, "%s: cell list equals brute force over %zu ordered contacts (missing %zu, extra %zu)",
+          geom ? "periodic" : "free", contacts, missing, extra);
+    /* forces from the grid equal a brute-force sum */
+    col_forces(&s, &e);
+    double worst = 0;
+    for (size_t i = 0; i < n; i++) {
+        double d = 0;
+        for (size_t j = 0; j < n; j++) {
+            if (i == j) continue;
+            double dx, dy;
+            col_separation(&s, i, j, &dx, &dy);
+            const double r = sqrt(dx * dx + dy * dy), dij = s.a[i] + s.a[j] - r;
+            if (dij > 0) d += dij;
+        }
+        if (geom && s.y[i] < s.a[i]) d += s.a[i] - s.y[i];
+        worst = fmax(worst, fabs(d - s.d[i]));
+    }
+    CHECK(worst < 1e-12, "%s: total overlaps equal brute force (max difference %.3g)", geom ? "periodic" : "free", worst);
+    free(p.seen);
+    col_sim_free(&s);
+}
+
+static void division_tests(void)
+{
+    col_sim s;
+    col_sim_init(&s, 0.01, 1.0, 1.0, COL_GEOM_FREE, 0, 3, &e);
+    col_init_single(&s, &e);
+    s.dt = 0.001;
+    /* lone cell: a(t) = a0 + t exactly until it passes 1 */
+    double worst = 0;
+    while (s.n == 1) {
+        const double expect = COL_A_DAUGHTER + s.t;
+        worst = fmax(worst, fabs(s.a[0] - expect));
+        if (col_step(&s, &col_integrator_euler, &e)) break;
+    }
+    /* division happens at the first step start with a > 1: t_div in (1 - 1/sqrt2, 1 - 1/sqrt2 + 2 dt] */
+    const double tdiv = s.divlog.time[0], t_expect = 1 - COL_A_DAUGHTER;
+    CHECK(worst < 1e-12, "lone cell grows as a = a0 + t (max deviation %.3g)", worst);
+    CHECK(tdiv > t_expect && tdiv <= t_expect + 2 * s.dt + 1e-12, "lone cell divides once a passes 1: t = %.6f (a0 + t = 1 at %.6f)", tdiv, t_expect);
+    col_sim_free(&s);
+
+    /* one division by hand */
+    col_sim_init(&s, 0.01, 1.0, 1.0, COL_GEOM_FREE, 0, 3, &e);
+    col_sim_add(&s, 1, 2, 1.0 + 1e-3, COL_ACTIVE, 42, &e);
+    col_sim_add(&s, 10, 2, 0.9, COL_ACTIVE, 43, &e);
+    col_sim_add(&s, 20, 2, 1.0, COL_PASSIVE, -1, &e);
+    s.gen[0] = 4;
+    const double area_before = M_PI * (1 + 1e-3) * (1 + 1e-3);
+    long nd = col_divide(&s, &e);
+    CHECK(nd == 1 && s.n == 4, "only the active cell with a > 1 divides (divisions %ld, cells %zu)", nd, s.n);
+    const double area_after = M_PI * (s.a[0] * s.a[0] + s.a[3] * s.a[3]);
+    CHECK(fabs(area_after - M_PI) < 1e-14, "daughters have radius 1/sqrt2: area pi a^2 of a = 1 preserved (%.15g); mother's excess %.3g above a = 1 is the overshoot",
+          area_after, area_before - M_PI);
+    double dx, dy;
+    col_separation(&s, 0, 3, &dx, &dy);
+    CHECK(fabs(hypot(dx, dy) - 2 * COL_A_DAUGHTER) < 1e-14, "daughters touch without overlap (distance %.15g = 2/sqrt2)", hypot(dx, dy));
+    CHECK(fabs(0.5 * (s.x[0] + s.x[3]) - 1) < 1e-14 && fabs(0.5 * (s.y[0] + s.y[3]) - 2) < 1e-14, "daughters centred on the mother");
+    CHECK(s.id[0] == 3 && s.id[3] == 4 && s.next_id == 5 && s.parent[0] == 0 && s.parent[3] == 0, "daughters get new ids (%lld, %lld), parent = mother id",
+          (long long)s.id[0], (long long)s.id[3]);
+    CHECK(s.clone[0] == 42 && s.clone[3] == 42 && s.gen[0] == 5 && s.gen[3] == 5, "daughters inherit the clone label, generation + 1");
+    CHECK(s.divlog.n == 2 && s.divlog.parent[0] == 0 && s.divlog.id[1] == 4, "division log: one row per daughter");
+    /* the angle is a function of (seed, mother id) only */
+    col_sim s2;
+    col_sim_init(&s2, 0.01, 1.0, 1.0, COL_GEOM_FREE, 0, 3, &e);
+    col_sim_add(&s2, 1, 2, 1.1, COL_ACTIVE, 42, &e);
+    col_divide(&s2, &e);
+    CHECK(s2.x[0] == s.x[0] && s2.y[1] == s.y[3], "division angle keyed by (seed, mother id), not by other cells");
+    col_sim_free(&s2);
+    col_sim_free(&s);
+}
+
+/* grow a colony a little, return a checksum of the state bits */
+static int grow(int threads, int geom, double t_end, col_sim *s)
+{
+    omp_set_num_threads(threads);
+    col_sim_init(s, 0.01, 1.0, 1.0, geom, 30, 11, &e);
+    if (geom) col_init_row(s, &e);
+    else col_init_single(s, &e);
+    s->dtctl.automatic = 1;
+    while (s->t < t_end)
+        if (col_step(s, &col_integrator_euler, &e)) return -1;
+    return 0;
+}
+
+static void repro_tests(void)
+{
+    for (int geom = 0; geom < 2; geom++) {
+        col_sim a, b;
+        int ra = grow(1, geom, 3.0, &a), rb = grow(2, geom, 3.0, &b);
+        int same = ra == 0 && rb == 0 && a.n == b.n && a.step == b.step;
+        for (size_t i = 0; same && i < a.n; i++)
+            same = a.x[i] == b.x[i] && a.y[i] == b.y[i] && a.a[i] == b.a[i] && a.id[i] == b.id[i];
+        CHECK(same && a.n > 50, "%s: 1 and 2 threads give bit-identical states (%zu cells, %lld steps)", geom ? "channel" : "free", a.n, (long long)a.step);
+        col_sim_free(&a);
+        col_sim_free(&b);
+    }
+}
+
+static void stability_tests(void)
+{
+    /* dt past the Euler bound: the run must stop, naming the step, the cell and the cause */
+    col_sim s;
+    col_sim_init(&s, 0.01, 1.0, 1.0, COL_GEOM_FREE, 0, 2, &e);
+    col_init_single(&s, &e);
+    s.dtctl.automatic = 1;
+    while (s.n < 300) col_step(&s, &col_integrator_euler, &e);
+    double lam;
+    col_stiffness(&s, &lam, &e);
+    CHECK(lam * s.theta1 / s.theta2 > 5 && lam * s.theta1 / s.theta2 < 1.2 * COL_LAMBDA_DENSE,
+          "stiffest |eigenvalue| of a dense colony %.3f Theta2/Theta1 (documented %.1f)", lam * s.theta1 / s.theta2, COL_LAMBDA_DENSE);
+    s.dtctl.automatic = 0;
+    s.dt = 1.3 * 2 / lam; /* 30 % past the bound of this state */
+    int rc = 0;
+    for (int k = 0; k < 2000 && rc == 0; k++) rc = col_step(&s, &col_integrator_euler, &e);
+    CHECK(rc != 0 && strstr(e.msg, "rattling") && strstr(e.msg, "step ") && strstr(e.msg, "cell id "), "dt = 1.3 x bound is caught: %s", e.msg);
+    int finite = 1;
+    for (size_t i = 0; i < s.n; i++) finite &= isfinite(s.x[i]) && isfinite(s.a[i]);
+    CHECK(finite, "it is caught as rattling before anything goes non-finite");
+    /* a non-finite value is caught with the cell named */
+    s.dt = 0.5 * 2 / lam;
+    for (size_t i = 0; i < s.n; i++) s.flips[i] = 0, s.pvx[i] = s.pvy[i] = 0;
+    s.a[7] = NAN;
+    rc = col_step(&s, &col_integrator_euler, &e);
+    char want[64];
+    snprintf(want, sizeof want, "cell id %lld", (long long)s.id[7]);
+    CHECK(rc != 0 && strstr(e.msg, "non-finite") && strstr(e.msg, want), "non-finite state stops the step: %s", e.msg);
+    col_sim_free(&s);
+
+    /* auto dt stays below the bound and never rattles on a compressed stiff case */
+    col_sim_init(&s, 1e-3, 10.0, 1.0, COL_GEOM_FREE, 0, 4, &e);
+    col_init_single(&s, &e);
+    s.dtctl.automatic = 1;
+    rc = 0;
+    while (rc == 0 && s.n < 400) rc = col_step(&s, &col_integrator_euler, &e);
+    CHECK(rc == 0 && s.dt <= COL_DT_SAFETY * s.dt_bound * (1 + 1e-12), "dt = auto: %.4g = %.2f of the bound %.4g, run healthy (%s)", s.dt, s.dt / s.dt_bound, s.dt_bound, rc ? e.msg : "ok");
+    col_sim_free(&s);
+}
+
+int main(void)
+{
+    pair_tests();
+    neighbour_tests(COL_GEOM_FREE);
+    neighbour_tests(COL_GEOM_CHANNEL);
+    division_tests();
+    repro_tests();
+    stability_tests();
+    return check_done();
+}
