@@ -115,6 +115,7 @@ typedef struct col_sim {
     double dt_bound;        /* Euler stability bound used for the current dt */
     col_dtctl dtctl;
 
+    size_t omp_min;         /* cell count from which loops go parallel (COL_OMP_MIN) */
     col_grid grid;          /* neighbour grid of the latest col_forces() */
     int grid_valid;         /* grid matches the current positions */
 
@@ -156,6 +157,11 @@ void col_grid_free(col_grid *g);
 void col_grid_foreach_contact(const col_grid *g, const col_sim *s, void (*f)(size_t, size_t, void *), void *ctx);
 
 /* ---------- forces (sim/forces.c) ---------- */
+
+/* Below this many cells (default of col_sim.omp_min) the loops run on one thread: a parallel region
+ * costs more than it saves. The result is the same either way. */
+#define COL_OMP_MIN 2000
+
 
 /* Overlaps, velocities and growth rates of the current state (builds the grid). Parallel over cells,
  * bit-identical for any thread count. */
@@ -213,7 +219,8 @@ typedef struct col_medium_spec {
     double outer;          /* free: outer radius (a); channel: upper edge (a) */
     double packing;        /* target area fraction before relaxation */
     double frac_large;     /* fraction of particles of radius 1 */
-    double relax_tol;      /* relaxation stops when the largest overlap is below this (a) */
+    double relax_tol;      /* relaxation stops when the largest overlap is below this (a), */
+    double relax_force;    /* or when the largest unbalanced force is below this (K a): jammed and at rest */
     int relax_max_steps;   /* and gives up (with a warning) after this many steps */
 } col_medium_spec;
 /* Place and relax the medium; *steps_out and *max_overlap_out report the relaxation. */

@@ -45,7 +45,7 @@ int col_forces(col_sim *s, col_err *e)
     const double *xs = g->xs, *ys = g->ys, *as = g->as;
     const int ncell = g->nx * g->ny;
 
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (s->n > s->omp_min)
     for (int c = 0; c < ncell; c++) {
         const int cx = c % g->nx, cy = c / g->nx;
         for (int k = g->start[c]; k < g->start[c + 1]; k++) {
@@ -95,7 +95,7 @@ void col_jacobian_apply(const col_sim *s, const double *v, double *out)
     const double *xs = g->xs, *ys = g->ys, *as = g->as;
     const int ncell = g->nx * g->ny;
 
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (s->n > s->omp_min)
     for (int c = 0; c < ncell; c++) {
         const int cx = c % g->nx, cy = c / g->nx;
         for (int k = g->start[c]; k < g->start[c + 1]; k++) {

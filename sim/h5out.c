@@ -160,6 +160,12 @@ struct col_h5 {
     col_profile prof;
 
     const col_sim *sim;     /* last state seen: close writes its division log and checkpoint */
+    struct {                /* the state the checkpoint holds (close skips an identical rewrite) */
+        const col_sim *sim;
+        double t;
+        int64_t step, next_id;
+        size_t n;
+    } ck;
 };
 
 /* ---------- errors ---------- */
@@ -180,8 +186,9 @@ static herr_t walk_cb(unsigned n, const H5E_error2_t *err, void *ctx)
     return 0;
 }
 
-/* A failed HDF5 call on object obj: name the call, the object and the library's innermost reason. */
-static int h5fail(col_err *e, const char *func, int line, const char *call, const char *obj)
+/* The library's innermost reason for the failure just reported (any later API call clears the stack, so
+ * this must run right after the failing call), then clear the stack. */
+static void h5why(char *buf, size_t n)
 {
     walk_ctx w = {{0}};
     hid_t st = H5Eget_current_stack();
@@ -190,14 +197,42 @@ static int h5fail(col_err *e, const char *func, int line, const char *call, cons
         H5Eclose_stack(st);
     }
     H5Eclear2(H5E_DEFAULT);
-    return col_err_set(e, func, line, "HDF5: %s failed on %s%s%s", call, obj, w.msg[0] ? ": " : "", w.msg);
+    snprintf(buf, n, "%s", w.msg);
 }
 
-#define H5FAIL(call, obj) h5fail(e, __func__, __LINE__, (call), (obj))
+/* A failed HDF5 call on object obj: name the call, the object and the reason. */
+static int h5report(col_err *e, const char *func, int line, const char *call, const char *obj, const char *why)
+{
+    return col_err_set(e, func, line, "HDF5: %s failed on %s%s%s", call, obj, why[0] ? ": " : "", why);
+}
+
+static int h5fail(col_err *e, const char *func, int line, const char *call, const char *obj)
+{
+    char why[1024];
+    h5why(why, sizeof why);
+    return h5report(e, func, line, call, obj, why);
+}
+
+/* Immediate check: report a failing call at once (nothing to clean up). */
 #define H5CHK(expr, call, obj)                                                                     \
     do {                                                                                           \
-        if ((expr) < 0) return H5FAIL((call), (obj));                                              \
+        if ((expr) < 0) return h5fail(e, __func__, __LINE__, (call), (obj));                       \
     } while (0)
+
+/* A chain of calls with cleanup: each RUN only runs while nothing has failed, and the first failure keeps
+ * its call name and reason for H5OP_FAIL after the cleanup. */
+typedef struct h5op {
+    const char *call;
+    char why[1024];
+} h5op;
+#define RUN(op, name, expr)                                                                        \
+    do {                                                                                           \
+        if (!(op)->call && (expr) < 0) {                                                           \
+            (op)->call = (name);                                                                   \
+            h5why((op)->why, sizeof (op)->why);                                                    \
+        }                                                                                          \
+    } while (0)
+#define H5OP_FAIL(op, obj) h5report(e, __func__, __LINE__, (op)->call, (obj), (op)->why)
 
 /* ---------- small helpers ---------- */
 
@@ -233,25 +268,20 @@ static int put_attr(hid_t loc, const char *obj, const char *name, hid_t ftype, h
 {
     char what[512];
     snprintf(what, sizeof what, "attribute %s of %s", name, obj);
-    htri_t ex = H5Aexists(loc, name);
-    H5CHK(ex, "H5Aexists", what);
-    hid_t a;
-    if (ex) {
-        a = H5Aopen(loc, name, H5P_DEFAULT);
-        H5CHK(a, "H5Aopen", what);
+    h5op op = {0};
+    htri_t ex = 0;
+    hid_t a = H5I_INVALID_HID, sp = H5I_INVALID_HID;
+    RUN(&op, "H5Aexists", ex = H5Aexists(loc, name));
+    if (ex > 0) {
+        RUN(&op, "H5Aopen", a = H5Aopen(loc, name, H5P_DEFAULT));
     } else {
-        hid_t sp = n ? H5Screate_simple(1, &n, NULL) : H5Screate(H5S_SCALAR);
-        H5CHK(sp, "H5Screate", what);
-        a = H5Acreate2(loc, name, ftype, sp, H5P_DEFAULT, H5P_DEFAULT);
-        H5Sclose(sp);
-        H5CHK(a, "H5Acreate2", what);
+        RUN(&op, "H5Screate", sp = n ? H5Screate_simple(1, &n, NULL) : H5Screate(H5S_SCALAR));
+        RUN(&op, "H5Acreate2", a = H5Acreate2(loc, name, ftype, sp, H5P_DEFAULT, H5P_DEFAULT));
     }
-    herr_t rc = H5Awrite(a, mtype, buf);
-    if (rc < 0) {
-        H5Aclose(a);
-        return H5FAIL("H5Awrite", what);
-    }
-    H5CHK(H5Aclose(a), "H5Aclose", what);
+    RUN(&op, "H5Awrite", H5Awrite(a, mtype, buf));
+    if (sp >= 0) H5Sclose(sp);
+    if (a >= 0) RUN(&op, "H5Aclose", H5Aclose(a));
+    if (op.call) return H5OP_FAIL(&op, what);
     return 0;
 }
 
@@ -275,11 +305,14 @@ static int attr_str(hid_t loc, const char *obj, const char *name, const char *v,
 {
     char what[512];
     snprintf(what, sizeof what, "attribute %s of %s", name, obj);
-    hid_t t = H5Tcopy(H5T_C_S1);
-    H5CHK(t, "H5Tcopy", what);
-    if (H5Tset_size(t, H5T_VARIABLE) < 0 || H5Tset_cset(t, H5T_CSET_UTF8) < 0) {
-        H5Tclose(t);
-        return H5FAIL("H5Tset_size/H5Tset_cset", what);
+    h5op op = {0};
+    hid_t t = H5I_INVALID_HID;
+    RUN(&op, "H5Tcopy", t = H5Tcopy(H5T_C_S1));
+    RUN(&op, "H5Tset_size", H5Tset_size(t, H5T_VARIABLE));
+    RUN(&op, "H5Tset_cset", H5Tset_cset(t, H5T_CSET_UTF8));
+    if (op.call) {
+        if (t >= 0) H5Tclose(t);
+        return H5OP_FAIL(&op, what);
     }
     const char *p = v ? v : "";
     int rc = put_attr(loc, obj, name, t, t, 0, &p, e);
@@ -331,37 +364,21 @@ static int make_ds(col_h5 *h, int k, const char *desc_override, col_err *e)
     hsize_t chunk[2] = {sp->chunk, (hsize_t)sp->cols};
     static const unsigned char zero[16] = {0};
 
-    hid_t space = H5Screate_simple(rank, dims, maxd);
-    H5CHK(space, "H5Screate_simple", sp->path);
-    hid_t dcpl = H5Pcreate(H5P_DATASET_CREATE);
-    if (dcpl < 0) {
-        H5Sclose(space);
-        return H5FAIL("H5Pcreate", sp->path);
-    }
-    herr_t rc = 0;
-    const char *call = "H5Pset_chunk";
-    if ((rc = H5Pset_chunk(dcpl, rank, chunk)) >= 0) {
-        call = "H5Pset_shuffle";
-        if ((rc = H5Pset_shuffle(dcpl)) >= 0) {
-            call = "H5Pset_deflate";
-            if ((rc = H5Pset_deflate(dcpl, DEFLATE_LEVEL)) >= 0) {
-                call = "H5Pset_fill_value"; /* explicit zero fill: partial chunks are deterministic */
-                if ((rc = H5Pset_fill_value(dcpl, mtype_of(sp->kind), zero)) >= 0) {
-                    call = "H5Pset_obj_track_times";
-                    rc = H5Pset_obj_track_times(dcpl, 0);
-                }
-            }
-        }
-    }
-    hid_t d = H5I_INVALID_HID;
-    if (rc >= 0) {
-        call = "H5Dcreate2";
-        d = H5Dcreate2(h->file, sp->path, ftype_of(sp->kind), space, H5P_DEFAULT, dcpl, H5P_DEFAULT);
-        rc = d < 0 ? -1 : 0;
-    }
-    H5Pclose(dcpl);
-    H5Sclose(space);
-    if (rc < 0) return H5FAIL(call, sp->path);
+    h5op op = {0};
+    hid_t space = H5I_INVALID_HID, dcpl = H5I_INVALID_HID, d = H5I_INVALID_HID;
+    RUN(&op, "H5Screate_simple", space = H5Screate_simple(rank, dims, maxd));
+    RUN(&op, "H5Pcreate", dcpl = H5Pcreate(H5P_DATASET_CREATE));
+    RUN(&op, "H5Pset_chunk", H5Pset_chunk(dcpl, rank, chunk));
+    RUN(&op, "H5Pset_shuffle", H5Pset_shuffle(dcpl));
+    RUN(&op, "H5Pset_deflate", H5Pset_deflate(dcpl, DEFLATE_LEVEL));
+    /* explicit zero fill: the unwritten part of a partial chunk is deterministic */
+    RUN(&op, "H5Pset_fill_value", H5Pset_fill_value(dcpl, mtype_of(sp->kind), zero));
+    RUN(&op, "H5Pset_obj_track_times", H5Pset_obj_track_times(dcpl, 0));
+    RUN(&op, "H5Dcreate2",
+        d = H5Dcreate2(h->file, sp->path, ftype_of(sp->kind), space, H5P_DEFAULT, dcpl, H5P_DEFAULT));
+    if (dcpl >= 0) H5Pclose(dcpl);
+    if (space >= 0) H5Sclose(space);
+    if (op.call) return H5OP_FAIL(&op, sp->path);
     h->ds[k] = d;
     COL_TRY(e, attr_str(d, sp->path, "units", sp->units, e));
     COL_TRY(e, attr_str(d, sp->path, "description", desc_override ? desc_override : sp->desc, e));
@@ -379,21 +396,15 @@ static int put_rows(col_h5 *h, int k, hsize_t cur, hsize_t n, const void *buf, c
     H5CHK(H5Dset_extent(d, dims), "H5Dset_extent", sp->path);
     if (n == 0) return 0;
     hsize_t start[2] = {cur, 0}, count[2] = {n, (hsize_t)sp->cols};
-    hid_t fs = H5Dget_space(d);
-    H5CHK(fs, "H5Dget_space", sp->path);
-    if (H5Sselect_hyperslab(fs, H5S_SELECT_SET, start, NULL, count, NULL) < 0) {
-        H5Sclose(fs);
-        return H5FAIL("H5Sselect_hyperslab", sp->path);
-    }
-    hid_t ms = H5Screate_simple(rank, count, NULL);
-    if (ms < 0) {
-        H5Sclose(fs);
-        return H5FAIL("H5Screate_simple", sp->path);
-    }
-    herr_t rc = H5Dwrite(d, mtype_of(sp->kind), ms, fs, H5P_DEFAULT, buf);
-    H5Sclose(ms);
-    H5Sclose(fs);
-    H5CHK(rc, "H5Dwrite", sp->path);
+    h5op op = {0};
+    hid_t fs = H5I_INVALID_HID, ms = H5I_INVALID_HID;
+    RUN(&op, "H5Dget_space", fs = H5Dget_space(d));
+    RUN(&op, "H5Sselect_hyperslab", H5Sselect_hyperslab(fs, H5S_SELECT_SET, start, NULL, count, NULL));
+    RUN(&op, "H5Screate_simple", ms = H5Screate_simple(rank, count, NULL));
+    RUN(&op, "H5Dwrite", H5Dwrite(d, mtype_of(sp->kind), ms, fs, H5P_DEFAULT, buf));
+    if (ms >= 0) H5Sclose(ms);
+    if (fs >= 0) H5Sclose(fs);
+    if (op.call) return H5OP_FAIL(&op, sp->path);
     return 0;
 }
 
@@ -422,39 +433,33 @@ static int write_status(col_h5 *h, const char *status, col_err *e)
         while (l > 0 && ((unsigned char)st[l] & 0xC0) == 0x80) l--; /* st[l] would start the cut-off part */
     }
     memcpy(buf, st, l);
-    hid_t t = H5Tcopy(H5T_C_S1);
-    H5CHK(t, "H5Tcopy", "/run/status");
-    if (H5Tset_size(t, STATUS_LEN) < 0 || H5Tset_strpad(t, H5T_STR_NULLTERM) < 0) {
-        H5Tclose(t);
-        return H5FAIL("H5Tset_size", "/run/status");
-    }
-    herr_t rc = H5Dwrite(h->status, t, H5S_ALL, H5S_ALL, H5P_DEFAULT, buf);
-    H5Tclose(t);
-    H5CHK(rc, "H5Dwrite", "/run/status");
+    h5op op = {0};
+    hid_t t = H5I_INVALID_HID;
+    RUN(&op, "H5Tcopy", t = H5Tcopy(H5T_C_S1));
+    RUN(&op, "H5Tset_size", H5Tset_size(t, STATUS_LEN));
+    RUN(&op, "H5Tset_strpad", H5Tset_strpad(t, H5T_STR_NULLTERM));
+    RUN(&op, "H5Dwrite", H5Dwrite(h->status, t, H5S_ALL, H5S_ALL, H5P_DEFAULT, buf));
+    if (t >= 0) H5Tclose(t);
+    if (op.call) return H5OP_FAIL(&op, "/run/status");
     return 0;
 }
 
 static int make_status(col_h5 *h, col_err *e)
 {
-    hid_t t = H5Tcopy(H5T_C_S1);
-    H5CHK(t, "H5Tcopy", "/run/status");
-    if (H5Tset_size(t, STATUS_LEN) < 0 || H5Tset_strpad(t, H5T_STR_NULLTERM) < 0) {
-        H5Tclose(t);
-        return H5FAIL("H5Tset_size", "/run/status");
-    }
-    hid_t sp = H5Screate(H5S_SCALAR);
-    hid_t dcpl = H5Pcreate(H5P_DATASET_CREATE);
-    herr_t rc = sp < 0 || dcpl < 0 ? -1 : 0;
-    if (rc >= 0) rc = H5Pset_alloc_time(dcpl, H5D_ALLOC_TIME_EARLY);
-    if (rc >= 0) rc = H5Pset_obj_track_times(dcpl, 0);
-    if (rc >= 0) {
-        h->status = H5Dcreate2(h->file, "/run/status", t, sp, H5P_DEFAULT, dcpl, H5P_DEFAULT);
-        rc = h->status < 0 ? -1 : 0;
-    }
+    h5op op = {0};
+    hid_t t = H5I_INVALID_HID, sp = H5I_INVALID_HID, dcpl = H5I_INVALID_HID;
+    RUN(&op, "H5Tcopy", t = H5Tcopy(H5T_C_S1));
+    RUN(&op, "H5Tset_size", H5Tset_size(t, STATUS_LEN));
+    RUN(&op, "H5Tset_strpad", H5Tset_strpad(t, H5T_STR_NULLTERM));
+    RUN(&op, "H5Screate", sp = H5Screate(H5S_SCALAR));
+    RUN(&op, "H5Pcreate", dcpl = H5Pcreate(H5P_DATASET_CREATE));
+    RUN(&op, "H5Pset_alloc_time", H5Pset_alloc_time(dcpl, H5D_ALLOC_TIME_EARLY));
+    RUN(&op, "H5Pset_obj_track_times", H5Pset_obj_track_times(dcpl, 0));
+    RUN(&op, "H5Dcreate2", h->status = H5Dcreate2(h->file, "/run/status", t, sp, H5P_DEFAULT, dcpl, H5P_DEFAULT));
     if (dcpl >= 0) H5Pclose(dcpl);
     if (sp >= 0) H5Sclose(sp);
-    H5Tclose(t);
-    H5CHK(rc, "H5Dcreate2", "/run/status");
+    if (t >= 0) H5Tclose(t);
+    if (op.call) return H5OP_FAIL(&op, "/run/status");
     COL_TRY(e, attr_str(h->status, "/run/status", "units", "text", e));
     COL_TRY(e, attr_str(h->status, "/run/status", "description",
                         "why the run ended: \"running\" while it runs (a killed run keeps it), then the stop "
@@ -519,7 +524,14 @@ static int write_checkpoint(col_h5 *h, const col_sim *s, col_err *e)
     COL_TRY(e, attr_i64(h->ckpt, g, "dt_last_step", s->dtctl.last_step, e));
     COL_TRY(e, attr_i64(h->ckpt, g, "dt_last_n", (int64_t)s->dtctl.last_n, e));
     COL_TRY(e, attr_i64(h->ckpt, g, "n", (int64_t)n, e));
+    h->ck.sim = s, h->ck.t = s->t, h->ck.step = s->step, h->ck.next_id = s->next_id, h->ck.n = n;
     return 0;
+}
+
+static int checkpoint_current(const col_h5 *h, const col_sim *s)
+{
+    return h->ck.sim == s && h->ck.t == s->t && h->ck.step == s->step && h->ck.next_id == s->next_id &&
+           h->ck.n == s->n;
 }
 
 /* Close every handle and free everything, without writing. */
@@ -544,25 +556,17 @@ static void destroy(col_h5 *h)
 static int create_all(col_h5 *h, const char *path, const col_scene *sc, const col_sim *s, col_err *e)
 {
     /* file: default (earliest) format bounds, no SWMR; no timestamps on the root group */
-    hid_t fcpl = H5Pcreate(H5P_FILE_CREATE), fapl = H5Pcreate(H5P_FILE_ACCESS);
-    herr_t rc = fcpl < 0 || fapl < 0 ? -1 : 0;
-    const char *call = "H5Pcreate";
-    if (rc >= 0) {
-        call = "H5Pset_obj_track_times";
-        rc = H5Pset_obj_track_times(fcpl, 0);
-    }
-    if (rc >= 0) { /* chunk cache of each dataset: holds the trailing partial chunk(s) between frames */
-        call = "H5Pset_cache";
-        rc = H5Pset_cache(fapl, 0, 1009, (size_t)4 << 20, 1.0);
-    }
-    if (rc >= 0) {
-        call = "H5Fcreate";
-        h->file = H5Fcreate(path, H5F_ACC_TRUNC, fcpl, fapl);
-        rc = h->file < 0 ? -1 : 0;
-    }
+    h5op op = {0};
+    hid_t fcpl = H5I_INVALID_HID, fapl = H5I_INVALID_HID;
+    RUN(&op, "H5Pcreate", fcpl = H5Pcreate(H5P_FILE_CREATE));
+    RUN(&op, "H5Pcreate", fapl = H5Pcreate(H5P_FILE_ACCESS));
+    RUN(&op, "H5Pset_obj_track_times", H5Pset_obj_track_times(fcpl, 0));
+    /* chunk cache of each dataset: holds the trailing partial chunk(s) between frames */
+    RUN(&op, "H5Pset_cache", H5Pset_cache(fapl, 0, 1009, (size_t)4 << 20, 1.0));
+    RUN(&op, "H5Fcreate", h->file = H5Fcreate(path, H5F_ACC_TRUNC, fcpl, fapl));
     if (fcpl >= 0) H5Pclose(fcpl);
     if (fapl >= 0) H5Pclose(fapl);
-    H5CHK(rc, call, path);
+    if (op.call) return H5OP_FAIL(&op, path);
 
     /* root attributes */
     const hid_t r = h->file;
@@ -594,11 +598,12 @@ static int create_all(col_h5 *h, const char *path, const col_scene *sc, const co
     COL_TRY(e, attr_str(r, R, "profiles", list, e));
 
     /* groups */
-    hid_t gcpl = H5Pcreate(H5P_GROUP_CREATE);
-    H5CHK(gcpl, "H5Pcreate", "group creation properties");
-    if (H5Pset_obj_track_times(gcpl, 0) < 0) {
-        H5Pclose(gcpl);
-        return H5FAIL("H5Pset_obj_track_times", "group creation properties");
+    hid_t gcpl = H5I_INVALID_HID;
+    RUN(&op, "H5Pcreate", gcpl = H5Pcreate(H5P_GROUP_CREATE));
+    RUN(&op, "H5Pset_obj_track_times", H5Pset_obj_track_times(gcpl, 0));
+    if (op.call) {
+        if (gcpl >= 0) H5Pclose(gcpl);
+        return H5OP_FAIL(&op, "group creation properties");
     }
     int grc = 0;
     static const char *const groups[] = {"/frames", "/cells", "/series", "/divisions", "/run"};
@@ -821,7 +826,7 @@ int col_h5_close(col_h5 *h, const char *status, col_err *e)
         CLOSE_STEP(flush_series(h, &tmp));
         if (h->sim) {
             CLOSE_STEP(write_divlog(h, h->sim, &tmp));
-            CLOSE_STEP(write_checkpoint(h, h->sim, &tmp));
+            if (!checkpoint_current(h, h->sim)) CLOSE_STEP(write_checkpoint(h, h->sim, &tmp));
         }
         if (h->status >= 0) CLOSE_STEP(write_status(h, status, &tmp));
     }

@@ -7,7 +7,7 @@ static int euler_step(col_sim *s, col_err *e)
     (void)e;
     const double dt = s->dt;
     const size_t n = s->n;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (s->n > s->omp_min)
     for (size_t i = 0; i < n; i++) {
         s->x[i] += dt * s->vx[i];
         s->y[i] += dt * s->vy[i];

@@ -1,7 +1,8 @@
 /* Passive medium (SPEC section 3): a disordered, dense, relaxed packing of non-growing particles of radii
  * 1 and 1/sqrt(2), filling an annulus (free) or a slab (channel). Random placement from GSL's MT19937
  * seeded by the scene seed, then overdamped relaxation (dr/dt = F/a, unit stiffness) between soft walls
- * at the region's edges until the largest total overlap is below the tolerance. The walls exist only
+ * at the region's edges until the largest total overlap is below the tolerance, or, for a packing
+ * above jamming whose overlaps cannot vanish, until every particle is in force balance. The walls exist only
  * during preparation: in the run the outer edge is free. */
 #include "colony.h"
 
@@ -57,13 +58,13 @@ int col_medium_build(col_sim *s, const col_medium_spec *m, int *steps_out, doubl
     }
     gsl_rng_free(r);
     int step = 0;
-    double maxd = 0;
+    double maxd = 0, maxf = 0;
     while (rc == 0) {
         if (col_forces(&tmp, e)) {
             rc = -1;
             break;
         }
-        maxd = 0;
+        maxd = 0, maxf = 0;
         for (size_t i = 0; i < tmp.n; i++) {
             const double a = tmp.a[i];
             double vx = tmp.vx[i], vy = tmp.vy[i], dsum = tmp.d[i];
@@ -78,8 +79,10 @@ int col_medium_build(col_sim *s, const col_medium_spec *m, int *steps_out, doubl
             }
             tmp.vx[i] = vx, tmp.vy[i] = vy;
             if (dsum > maxd) maxd = dsum;
+            const double f = a * hypot(vx, vy); /* unbalanced force: v = F / a */
+            if (f > maxf) maxf = f;
         }
-        if (maxd < m->relax_tol || step >= m->relax_max_steps) break;
+        if (maxd < m->relax_tol || maxf < m->relax_force || step >= m->relax_max_steps) break;
         for (size_t i = 0; i < tmp.n; i++) {
             tmp.x[i] += COL_RELAX_DT * tmp.vx[i];
             tmp.y[i] += COL_RELAX_DT * tmp.vy[i];

@@ -1,1 +1,15 @@
+# Every test prints one line per check and closes with "N passed, M failed".
+foreach(t test_core test_physics test_h5_roundtrip)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${t}.c)
+    add_executable(${t} ${t}.c)
+    target_link_libraries(${t} PRIVATE colony_sim)
+    add_test(NAME ${t} COMMAND ${t})
+  endif()
+endforeach()
+set_tests_properties(test_core PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=2")
 
+foreach(t test_scene_errors test_h5_kill test_run_cli)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${t}.sh)
+    add_test(NAME ${t} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${t}.sh $<TARGET_FILE:colony> ${CMAKE_CURRENT_BINARY_DIR}/${t}.tmp)
+  endif()
+endforeach()

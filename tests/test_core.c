@@ -175,6 +175,7 @@ static int grow(int threads, int geom, double t_end, col_sim *s)
 {
     omp_set_num_threads(threads);
     col_sim_init(s, 0.01, 1.0, 1.0, geom, 30, 11, &e);
+    s->omp_min = 0; /* parallel loops even for this small colony */
     if (geom) col_init_row(s, &e);
     else col_init_single(s, &e);
     s->dtctl.automatic = 1;

@@ -1,0 +1,43 @@
+#!/usr/bin/python3
+"""Exact comparison of two colony HDF5 files: every group, dataset (shape, dtype, values; NaN equal to
+NaN) and attribute. Exit 0 when identical, 1 at the first difference (printed). h5diff is not enough:
+it reports datasets of different shapes as 'not comparable' yet can exit 0."""
+import sys
+
+import h5py
+import numpy as np
+
+
+def same(a, b):
+    a, b = np.asarray(a), np.asarray(b)
+    if a.shape != b.shape or a.dtype != b.dtype:
+        return False
+    if a.dtype.kind == "f":
+        return bool(np.array_equal(a, b, equal_nan=True))
+    return bool(np.array_equal(a, b))
+
+
+def compare(fa, fb):
+    names_a, names_b = [], []
+    fa.visit(names_a.append)
+    fb.visit(names_b.append)
+    if sorted(names_a) != sorted(names_b):
+        return "object lists differ: %s" % sorted(set(names_a) ^ set(names_b))
+    for name in [""] + names_a:
+        oa, ob = (fa[name], fb[name]) if name else (fa, fb)
+        if sorted(oa.attrs) != sorted(ob.attrs):
+            return "/%s: attribute lists differ" % name
+        for k in oa.attrs:
+            if not same(oa.attrs[k], ob.attrs[k]):
+                return "/%s: attribute %s differs" % (name, k)
+        if isinstance(oa, h5py.Dataset) and not same(oa[()], ob[()]):
+            return "/%s: data differ (shapes %s, %s)" % (name, oa.shape, ob.shape)
+    return None
+
+
+if __name__ == "__main__":
+    with h5py.File(sys.argv[1], "r") as fa, h5py.File(sys.argv[2], "r") as fb:
+        diff = compare(fa, fb)
+    if diff:
+        print(diff)
+        sys.exit(1)

@@ -1,0 +1,79 @@
+#!/usr/bin/env bash
+# `colony run` end to end: reproducibility (same scene and seed -> identical datasets, 1 and 2 threads
+# identical), a different seed differs, the dt rules of the stability bound, --help.
+# usage: test_run_cli.sh COLONY TMPDIR
+set -u
+colony=$1
+cmp="/usr/bin/python3 $(dirname "$0")/h5compare.py"
+tmp=${2:-$(mktemp -d)}
+rm -rf "$tmp" && mkdir -p "$tmp"
+pass=0 fail=0
+ok() { echo "ok - $1"; pass=$((pass + 1)); }
+bad() { echo "not ok - $1"; fail=$((fail + 1)); }
+check() { if eval "$2"; then ok "$1"; else bad "$1"; fi; }
+
+cat > "$tmp/free.ini" <<'INI'
+[model]
+theta1 = 1e-2
+theta2 = 1
+[geometry]
+type = free
+[run]
+seed = 3
+t_end = 6.5   ; ends near 3000 cells: past COL_OMP_MIN, so 2 threads really run in parallel
+[output]
+frame_dt = 0.5
+series_dt = 0.05
+fields = velocity overlap generation
+profiles = all
+INI
+cat > "$tmp/channel.ini" <<'INI'
+[model]
+theta1 = 1e-2
+theta2 = 1
+[geometry]
+type = channel
+width = 20
+[medium]
+beta = 0.1
+thickness = 1
+[run]
+seed = 5
+t_end = 1.5
+[output]
+frame_dt = 0.5
+fields = velocity overlap
+profiles = all
+INI
+for sc in free channel; do
+  "$colony" run "$tmp/$sc.ini" -o "$tmp/${sc}_a.h5" --threads 1 -q 2> "$tmp/err1"
+  r1=$?
+  "$colony" run "$tmp/$sc.ini" -o "$tmp/${sc}_b.h5" --threads 2 -q 2> "$tmp/err2"
+  r2=$?
+  "$colony" run "$tmp/$sc.ini" -o "$tmp/${sc}_c.h5" --threads 2 -q 2> "$tmp/err3"
+  r3=$?
+  check "$sc: three runs succeed" "[ $r1 -eq 0 ] && [ $r2 -eq 0 ] && [ $r3 -eq 0 ]"
+  check "$sc: same scene and seed, 2 threads twice: files identical" "$cmp '$tmp/${sc}_b.h5' '$tmp/${sc}_c.h5'"
+  check "$sc: 1 thread and 2 threads: files identical" "$cmp '$tmp/${sc}_a.h5' '$tmp/${sc}_b.h5'"
+  "$colony" run "$tmp/$sc.ini" -o "$tmp/${sc}_d.h5" --set run.seed=99 -q 2>/dev/null
+  check "$sc: another seed gives another file" "! $cmp '$tmp/${sc}_a.h5' '$tmp/${sc}_d.h5' >/dev/null"
+done
+
+# explicit dt above the Euler bound (2/(7.3 Theta2/Theta1) = 2.74e-3 here) is refused, naming the bound
+"$colony" run "$tmp/free.ini" -o "$tmp/dt.h5" --set run.dt=0.004 -q 2> "$tmp/dt.err"
+r=$?
+check "dt = 0.004 above the bound is refused (exit $r)" "[ $r -ne 0 ] && grep -q 'exceeds the explicit Euler stability bound 0.00274' '$tmp/dt.err'"
+"$colony" run "$tmp/free.ini" -o "$tmp/dt2.h5" --set run.dt=0.002 -q 2>/dev/null
+check "dt = 0.002 below the bound runs" "[ $? -eq 0 ]"
+# allowed past the bound for experiments: the run must stop on rattling, name step and cell, keep its file
+"$colony" run "$tmp/free.ini" -o "$tmp/dt3.h5" --set run.dt=0.0036 --set run.allow_unstable_dt=true --set run.t_end=20 -q 2> "$tmp/dt3.err"
+r=$?
+check "dt = 1.3 x bound with allow_unstable_dt stops non-zero naming step, cell, rattling" \
+  "[ $r -ne 0 ] && grep -q 'rattling' '$tmp/dt3.err' && grep -q 'step [0-9]' '$tmp/dt3.err' && grep -q 'cell id [0-9]' '$tmp/dt3.err'"
+check "the stopped run's file is readable and says why" "h5dump -d /run/status '$tmp/dt3.h5' 2>/dev/null | grep -q 'rattling'"
+check "colony run --help exits 0 and documents --set" "'$colony' run --help | grep -q -- '--set'"
+check "colony --help lists run" "'$colony' --help | grep -q 'run SCENE'"
+"$colony" bogus >/dev/null 2>&1
+check "unknown command exits 2" "[ $? -eq 2 ]"
+echo "$pass passed, $fail failed"
+[ "$fail" -eq 0 ]
