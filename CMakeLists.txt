@@ -23,7 +23,8 @@ add_library(colony_sim STATIC ${COLONY_SIM_SOURCES})
 target_include_directories(colony_sim PUBLIC ${CMAKE_SOURCE_DIR}/include)
 target_link_libraries(colony_sim PUBLIC OpenMP::OpenMP_C PkgConfig::HDF5 PkgConfig::GSL PkgConfig::INIH m)
 
-add_executable(colony app/main.c)
+add_executable(colony app/main.c bench/throughput.c)
+target_include_directories(colony PRIVATE ${CMAKE_SOURCE_DIR}/bench)
 target_link_libraries(colony PRIVATE colony_sim)
 
 enable_testing()

@@ -1,5 +1,6 @@
 /* colony: command-line front. Subcommand dispatch only; the work lives in sim/ (and render/). */
 #include "colony_run.h"
+#include "bench.h"
 
 #include <errno.h>
 #include <omp.h>
@@ -17,6 +18,7 @@ static void usage_main(FILE *f)
             "\n"
             "commands:\n"
             "  run SCENE      simulate a scene, write an HDF5 file\n"
+            "  bench NAME     benchmarks: throughput (particle-steps per second)\n"
             "  version        print the version\n"
             "  help [CMD]     this text, or a command's help\n"
             "\n"
@@ -132,6 +134,11 @@ int main(int argc, char **argv)
     }
     const char *cmd = argv[1];
     if (!strcmp(cmd, "run")) return cmd_run(argc - 2, argv + 2);
+    if (!strcmp(cmd, "bench")) {
+        if (argc > 2 && !strcmp(argv[2], "throughput")) return col_bench_throughput(argc - 3, argv + 3);
+        fprintf(stderr, "usage: colony bench throughput [--help]\n");
+        return argc > 2 && (!strcmp(argv[2], "--help") || !strcmp(argv[2], "-h")) ? 0 : 2;
+    }
     if (!strcmp(cmd, "version") || !strcmp(cmd, "--version")) {
         printf("colony %s\n", COL_VERSION);
         return 0;

@@ -113,6 +113,7 @@ typedef struct col_sim {
     int64_t next_id;        /* next unused id */
     double dt;              /* current time step */
     double dt_bound;        /* Euler stability bound used for the current dt */
+    double t_stop;          /* no step goes past this time (the scene's t_end; INFINITY if none) */
     col_dtctl dtctl;
 
     size_t omp_min;         /* cell count from which loops go parallel (COL_OMP_MIN) */
@@ -210,7 +211,7 @@ int col_step(col_sim *s, const col_integrator *in, col_err *e);
 int col_init_single(col_sim *s, col_err *e);
 /* A row of touching active cells of radius 1/sqrt(2) on the wall across the width, each lifted by a
  * random offset in [0, COL_ROW_JITTER) drawn from the seed (a perfectly regular row jams sideways). */
-#define COL_ROW_JITTER 0.05
+#define COL_ROW_JITTER 0.35
 int col_init_row(col_sim *s, col_err *e);
 
 /* Passive medium (sim/medium.c): a relaxed dense bidisperse packing (radii 1 and 1/sqrt 2). */

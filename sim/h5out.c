@@ -11,8 +11,19 @@
  *   /checkpoint/{position,radius,type,id,clone,parent,generation,birth} + attributes t, step, next_id, dt
  *   /run/status                 "running" until col_h5_close() records why the run ended
  *
- * Crash safety: the default (earliest) file format, no SWMR; every frame ends with H5Fflush, and within a
- * frame /frames/offset is extended last, so a frame is complete exactly when its offset entry exists.
+ * Crash safety (a run killed with SIGKILL leaves a file h5py and h5dump read, with every complete frame):
+ * - the default library version bounds, no SWMR: a killed SWMR/latest-format writer leaves consistency
+ *   flags that make plain opens fail;
+ * - every frame ends with H5Fflush, and within a frame /frames/offset is extended last, so a frame is
+ *   complete exactly when its offset entry exists;
+ * - freed file space is never reused (file space strategy NONE, which moves the superblock to version 2,
+ *   readable by HDF5 >= 1.10). Each flush rewrites the last, partial chunk of every growing dataset;
+ *   compressed, it no longer fits its old place and moves. With the default strategy the old place, which
+ *   the flushed metadata on disk still points to, is handed to the next chunk written, so a kill before
+ *   the following flush left chunks that fail to inflate (seen in every killed run). HDF5 makes the same
+ *   choice for SWMR writers. The price is the abandoned old tails, kept small by small chunks (below);
+ * - after each flush the file end moves past a small gap (sync_file), so that HDF5 cannot reclaim the
+ *   last flushed block by shrinking the file either.
  * Reproducibility: object modification times are switched off and nothing host- or time-dependent is
  * stored, so the same scene and seed give identical files. */
 #include "colony_run.h"
@@ -25,11 +36,15 @@
 
 #define STATUS_LEN 256           /* bytes of the fixed-length /run/status string */
 #define SERIES_BUF 4096          /* series samples buffered in memory between writes */
-#define CHUNK_CELLS 65536        /* rows per chunk of the per-cell datasets */
-#define CHUNK_FRAMES 1024
-#define CHUNK_SERIES 4096
-#define CHUNK_BINS 4096
-#define CHUNK_DIV 4096
+/* Rows per chunk. Every frame rewrites the last, partial chunk of each dataset, and the space it had is not
+ * reused (see above), so chunks are kept small: 1024 rows cost +17% of file size on scenes/default.ini
+ * against +34% for 4096 and x4 for 65536. */
+#define CHUNK_CELLS 1024
+#define CHUNK_FRAMES 256
+#define CHUNK_SERIES 1024
+#define CHUNK_BINS 1024
+#define CHUNK_DIV 1024
+#define CHUNK_CKPT 4096
 #define DEFLATE_LEVEL 4
 
 /* ---------- the datasets ---------- */
@@ -124,14 +139,14 @@ static const dspec SPECS[D_COUNT] = {
     [D_V_POS] = {"/divisions/position", K_F64, 2, CHUNK_DIV, "a", "the daughter's birth position (x, y)"},
     [D_V_GEN] = {"/divisions/generation", K_I32, 1, CHUNK_DIV, "1", "the daughter's generation (mother's + 1)"},
 
-    [D_K_POS] = {"/checkpoint/position", K_F64, 2, CHUNK_CELLS, "a", "checkpoint: cell centre (x, y)"},
-    [D_K_RAD] = {"/checkpoint/radius", K_F64, 1, CHUNK_CELLS, "a", "checkpoint: cell radius"},
-    [D_K_TYPE] = {"/checkpoint/type", K_U8, 1, CHUNK_CELLS, "1", "checkpoint: 0 = active, 1 = passive"},
-    [D_K_ID] = {"/checkpoint/id", K_I64, 1, CHUNK_CELLS, "1", "checkpoint: unique cell id"},
-    [D_K_CLONE] = {"/checkpoint/clone", K_I64, 1, CHUNK_CELLS, "1", "checkpoint: lineage label"},
-    [D_K_PARENT] = {"/checkpoint/parent", K_I64, 1, CHUNK_CELLS, "1", "checkpoint: mother's id, -1 for initial cells"},
-    [D_K_GEN] = {"/checkpoint/generation", K_I32, 1, CHUNK_CELLS, "1", "checkpoint: generation"},
-    [D_K_BIRTH] = {"/checkpoint/birth", K_F64, 1, CHUNK_CELLS, "t* = a/nu", "checkpoint: time of birth"},
+    [D_K_POS] = {"/checkpoint/position", K_F64, 2, CHUNK_CKPT, "a", "checkpoint: cell centre (x, y)"},
+    [D_K_RAD] = {"/checkpoint/radius", K_F64, 1, CHUNK_CKPT, "a", "checkpoint: cell radius"},
+    [D_K_TYPE] = {"/checkpoint/type", K_U8, 1, CHUNK_CKPT, "1", "checkpoint: 0 = active, 1 = passive"},
+    [D_K_ID] = {"/checkpoint/id", K_I64, 1, CHUNK_CKPT, "1", "checkpoint: unique cell id"},
+    [D_K_CLONE] = {"/checkpoint/clone", K_I64, 1, CHUNK_CKPT, "1", "checkpoint: lineage label"},
+    [D_K_PARENT] = {"/checkpoint/parent", K_I64, 1, CHUNK_CKPT, "1", "checkpoint: mother's id, -1 for initial cells"},
+    [D_K_GEN] = {"/checkpoint/generation", K_I32, 1, CHUNK_CKPT, "1", "checkpoint: generation"},
+    [D_K_BIRTH] = {"/checkpoint/birth", K_F64, 1, CHUNK_CKPT, "t* = a/nu", "checkpoint: time of birth"},
 };
 
 struct col_h5 {
@@ -471,6 +486,16 @@ static int make_status(col_h5 *h, col_err *e)
 
 /* ---------- writers ---------- */
 
+/* Make everything written so far durable, then start the next allocations past a small gap: the block that
+ * ends the file now is referenced by the flushed metadata, and HDF5 would otherwise reclaim it by shrinking
+ * the file if it were freed (its chunk rewritten) before the next flush. */
+static int sync_file(col_h5 *h, col_err *e)
+{
+    H5CHK(H5Fflush(h->file, H5F_SCOPE_GLOBAL), "H5Fflush", h->path);
+    H5CHK(H5Fincrement_filesize(h->file, 8), "H5Fincrement_filesize", h->path);
+    return 0;
+}
+
 static int flush_series(col_h5 *h, col_err *e)
 {
     if (h->sb_n == 0) return 0;
@@ -561,8 +586,10 @@ static int create_all(col_h5 *h, const char *path, const col_scene *sc, const co
     RUN(&op, "H5Pcreate", fcpl = H5Pcreate(H5P_FILE_CREATE));
     RUN(&op, "H5Pcreate", fapl = H5Pcreate(H5P_FILE_ACCESS));
     RUN(&op, "H5Pset_obj_track_times", H5Pset_obj_track_times(fcpl, 0));
+    /* never reuse freed file space (see the top of this file) */
+    RUN(&op, "H5Pset_file_space_strategy", H5Pset_file_space_strategy(fcpl, H5F_FSPACE_STRATEGY_NONE, 0, 1));
     /* chunk cache of each dataset: holds the trailing partial chunk(s) between frames */
-    RUN(&op, "H5Pset_cache", H5Pset_cache(fapl, 0, 1009, (size_t)4 << 20, 1.0));
+    RUN(&op, "H5Pset_cache", H5Pset_cache(fapl, 0, 521, (size_t)1 << 20, 1.0));
     RUN(&op, "H5Fcreate", h->file = H5Fcreate(path, H5F_ACC_TRUNC, fcpl, fapl));
     if (fcpl >= 0) H5Pclose(fcpl);
     if (fapl >= 0) H5Pclose(fapl);
@@ -664,12 +691,18 @@ static int create_all(col_h5 *h, const char *path, const col_scene *sc, const co
     COL_TRY(e, attr_str(h->ckpt, "/checkpoint", "description",
                         "the latest checkpoint: the whole per-cell state (datasets) and the scalars t, step, "
                         "next_id, dt, dt_bound, dt_lambda, dt_last_step, dt_last_n, n (attributes); "
-                        "parameters and seed are the root attributes",
+                        "parameters and seed are the root attributes. step = -1 and n = 0: none written yet "
+                        "(a run killed before it ended; restart from the scene)",
                         e));
-    COL_TRY(e, write_checkpoint(h, s, e));
+    /* no checkpoint yet (the initial state is the scene's): step = -1 until col_h5_checkpoint or close */
+    COL_TRY(e, attr_f64(h->ckpt, "/checkpoint", "t", NAN, e));
+    COL_TRY(e, attr_i64(h->ckpt, "/checkpoint", "step", -1, e));
+    COL_TRY(e, attr_i64(h->ckpt, "/checkpoint", "next_id", s->next_id, e));
+    COL_TRY(e, attr_f64(h->ckpt, "/checkpoint", "dt", NAN, e));
+    COL_TRY(e, attr_i64(h->ckpt, "/checkpoint", "n", 0, e));
     COL_TRY(e, make_status(h, e));
 
-    H5CHK(H5Fflush(h->file, H5F_SCOPE_GLOBAL), "H5Fflush", path);
+    COL_TRY(e, sync_file(h, e));
     return 0;
 }
 
@@ -762,7 +795,7 @@ int col_h5_frame(col_h5 *h, col_sim *s, col_err *e)
     h->nbinrows += nb;
     h->nframes = f + 1;
 
-    H5CHK(H5Fflush(h->file, H5F_SCOPE_GLOBAL), "H5Fflush", h->path);
+    COL_TRY(e, sync_file(h, e));
     return 0;
 }
 
@@ -803,7 +836,7 @@ int col_h5_checkpoint(col_h5 *h, const col_sim *s, col_err *e)
     h->sim = s;
     COL_TRY(e, flush_series(h, e));
     COL_TRY(e, write_checkpoint(h, s, e));
-    H5CHK(H5Fflush(h->file, H5F_SCOPE_GLOBAL), "H5Fflush", h->path);
+    COL_TRY(e, sync_file(h, e));
     return 0;
 }
 

@@ -14,16 +14,18 @@ const col_integrator *col_integrator_find(const char *name)
     return NULL;
 }
 
-/* Re-estimate the stiffest mode this often (steps), or when the cell count changed by 5 % (+2). */
-#define COL_DT_REFRESH 1000
+/* Re-estimate the stiffest mode this often (steps), when the cell count doubled, or at every change of a
+ * small colony (< 64 cells, where one division changes the contact network). A power iteration costs
+ * COL_POWER_ITERS force evaluations: about 4 % of the steps between refreshes. */
+#define COL_DT_REFRESH 1500
 /* dt never exceeds this (t*): radii grow at rate <= 1, so a division threshold is overshot by <= dt. */
 #define COL_DT_CAP 0.01
 
 static int update_dt(col_sim *s, col_err *e)
 {
     col_dtctl *c = &s->dtctl;
-    const int due = c->last_step < 0 || s->step - c->last_step >= COL_DT_REFRESH ||
-                    (double)s->n > 1.05 * (double)c->last_n + 2 || (double)s->n < 0.95 * (double)c->last_n - 2;
+    const int due = c->last_step < 0 || s->step - c->last_step >= COL_DT_REFRESH || s->n >= 2 * c->last_n ||
+                    2 * s->n <= c->last_n || (s->n < 64 && s->n != c->last_n);
     if (!due) return 0;
     double lam;
     COL_TRY(e, col_stiffness(s, &lam, e));
@@ -46,8 +48,12 @@ int col_step(col_sim *s, const col_integrator *in, col_err *e)
     COL_TRY(e, col_forces(s, e));
     COL_TRY(e, col_check_health(s, e));
     COL_TRY(e, update_dt(s, e));
+    const double dt = s->dt;
+    const int last = s->t + dt > s->t_stop;
+    if (last) s->dt = s->t_stop - s->t; /* land on t_end exactly */
     COL_TRY(e, in->step(s, e));
-    s->t += s->dt;
+    s->t = last ? s->t_stop : s->t + s->dt;
+    s->dt = dt;
     s->step++;
     return 0;
 }

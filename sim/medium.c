@@ -11,7 +11,7 @@
 #include <math.h>
 #include <stdio.h>
 
-#define COL_RELAX_DT 0.05 /* stability bound of the relaxation is ~2/(7.3/0.707) ~ 0.19 */
+#define COL_RELAX_DT 0.1 /* stability bound of the relaxation: 2/|lambda| with |lambda| ~ 7.3/0.707 ~ 10, i.e. ~0.19 */
 
 static void wall(double gap, double nx, double ny, double *vx, double *vy, double a, double *dsum)
 {
@@ -70,12 +70,12 @@ int col_medium_build(col_sim *s, const col_medium_spec *m, int *steps_out, doubl
             double vx = tmp.vx[i], vy = tmp.vy[i], dsum = tmp.d[i];
             if (channel) {
                 wall(tmp.y[i] - a - m->inner, 0, 1, &vx, &vy, a, &dsum);
-                wall(m->outer - tmp.y[i] - a, 0, -1, &vx, &vy, a, &dsum);
+                /* the outer edge stays free, as in the run: no spring-back at t = 0 */
             } else {
                 const double rr = hypot(tmp.x[i], tmp.y[i]);
                 const double nx = rr > 0 ? tmp.x[i] / rr : 1, ny = rr > 0 ? tmp.y[i] / rr : 0;
                 wall(rr - a - m->inner, nx, ny, &vx, &vy, a, &dsum);
-                wall(m->outer - rr - a, -nx, -ny, &vx, &vy, a, &dsum);
+                /* outer edge free */
             }
             tmp.vx[i] = vx, tmp.vy[i] = vy;
             if (dsum > maxd) maxd = dsum;

@@ -62,6 +62,7 @@ int col_run(const col_scene *sc, const col_run_opts *o, col_run_result *r, col_e
     const double nominal = col_dt_bound_nominal(&s);
     s.dt_bound = lam0 > 0 && 2 / lam0 < nominal ? 2 / lam0 : nominal;
     s.dtctl.automatic = sc->dt_auto;
+    if (sc->t_end > 0) s.t_stop = sc->t_end;
     if (!sc->dt_auto) {
         if (sc->dt > s.dt_bound && !sc->allow_unstable_dt) {
             COL_FAIL(e,

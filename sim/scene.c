@@ -495,8 +495,8 @@ static int handler(void *user, const char *section, const char *name, const char
     if (s < 0) { /* the reader rejects unknown headers, so this is a key before the first header */
         char known[128];
         known_sections(known, sizeof known);
-        ctx_fail(c, c->lineno, "%s:%d: key '%s' is outside any section (put it under one of [%s])", path,
-                 c->lineno, name, known);
+        ctx_fail(c, c->lineno, "%s:%d: key '%s' is outside any section (put it under a header; sections: %s)",
+                 path, c->lineno, name, known);
         return 0;
     }
     if (k < 0) {
@@ -875,6 +875,7 @@ int col_scene_setup(const col_scene *sc, col_sim *s, col_err *e)
         .packing = sc->medium_packing,
         .frac_large = sc->medium_frac_large,
         .relax_tol = 0.02,
+        .relax_force = 1e-4,
         .relax_max_steps = 20000,
     };
     m.outer = channel ? m.inner + sc->medium_thickness * chi : sc->medium_radius * chi;

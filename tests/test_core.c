@@ -238,8 +238,58 @@ static void stability_tests(void)
     col_sim_free(&s);
 }
 
+static void init_tests(void)
+{
+    /* the lifted row: no sideways jam, the first division comes after free growth from 1/sqrt2 to 1 */
+    col_sim s;
+    col_sim_init(&s, 0.01, 1.0, 1.0, COL_GEOM_CHANNEL, 40, 1, &e);
+    col_init_row(&s, &e);
+    const size_t n0 = s.n;
+    int touching_wall = 1;
+    for (size_t i = 0; i < s.n; i++) touching_wall &= s.y[i] >= s.a[i] && s.y[i] < s.a[i] + COL_ROW_JITTER;
+    CHECK(n0 == 28 && touching_wall, "row: %zu cells across w = 40, lifted by < %.2f a off the wall", n0, COL_ROW_JITTER);
+    s.dtctl.automatic = 1;
+    /* free growth divides at t = 1 - 1/sqrt2 = 0.293; measured first-generation completion: 0.4 with this
+     * lift, 0.6 with a lift of 0.05 a, 1.4 for a perfectly flat row (round-off buckling) */
+    while (s.t < 0.45) col_step(&s, &col_integrator_euler, &e);
+    CHECK(s.n >= 2 * n0, "row divides without jamming: %zu cells at t = 0.45 (all %zu mothers divided)", s.n, n0);
+    col_sim_free(&s);
+
+    /* medium: reproducible from the seed, dense, relaxed, inside its region */
+    col_medium_spec m = {.inner = 3, .outer = 15, .packing = 0.85, .frac_large = 0.5, .relax_tol = 0.02, .relax_force = 1e-4, .relax_max_steps = 20000};
+    col_sim a, b;
+    int sa = 0, sb = 0;
+    double ma = 0, mb = 0;
+    col_sim_init(&a, 0.01, 1.0, 0.1, COL_GEOM_CHANNEL, 30, 8, &e);
+    col_sim_init(&b, 0.01, 1.0, 0.1, COL_GEOM_CHANNEL, 30, 8, &e);
+    int rc = col_medium_build(&a, &m, &sa, &ma, &e) | col_medium_build(&b, &m, &sb, &mb, &e);
+    int same = rc == 0 && a.n == b.n;
+    for (size_t i = 0; same && i < a.n; i++) same = a.x[i] == b.x[i] && a.y[i] == b.y[i] && a.a[i] == b.a[i];
+    CHECK(same && a.n > 100, "medium: same seed, same packing (%zu particles, relaxed in %d steps, largest total overlap %.3f)", a.n, sa, ma);
+    double area = 0, ymin = 1e9, ymax = -1e9;
+    size_t large = 0;
+    for (size_t i = 0; i < a.n; i++) {
+        area += M_PI * a.a[i] * a.a[i];
+        ymin = fmin(ymin, a.y[i] - a.a[i]), ymax = fmax(ymax, a.y[i] + a.a[i]);
+        large += a.a[i] == 1.0;
+    }
+    const double phi = area / (30 * 12);
+    CHECK(fabs(phi - 0.85) < 0.005 && labs(2 * (long)large - (long)a.n) <= 1, "medium: placed area fraction %.3f (target 0.85), equal numbers of radii 1 and 1/sqrt2 (%zu of %zu)", phi, large, a.n);
+    CHECK(ma <= m.relax_tol && sa < m.relax_max_steps && ymin > 3 - m.relax_tol,
+          "medium: relaxed below the tolerance (%.3f <= %.2f in %d steps), clear of the colony side y = 3 (%.3f)", ma, m.relax_tol, sa, ymin);
+    CHECK(ymax < 15 + 3, "medium: spreads at most a few a past its free edge y = 15 (outermost %.2f)", ymax);
+    col_sim b2;
+    col_sim_init(&b2, 0.01, 1.0, 0.1, COL_GEOM_CHANNEL, 30, 9, &e);
+    col_medium_build(&b2, &m, &sb, &mb, &e);
+    CHECK(b2.n == a.n && b2.x[0] != a.x[0], "medium: another seed, another packing");
+    col_sim_free(&a);
+    col_sim_free(&b);
+    col_sim_free(&b2);
+}
+
 int main(void)
 {
+    init_tests();
     pair_tests();
     neighbour_tests(COL_GEOM_FREE);
     neighbour_tests(COL_GEOM_CHANNEL);

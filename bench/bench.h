@@ -1,0 +1,7 @@
+/* Benchmarks reachable as `colony bench NAME`. */
+#ifndef COL_BENCH_H
+#define COL_BENCH_H
+#include "colony.h"
+/* colony bench throughput [--cells N]... [--steps S] [--threads T] */
+int col_bench_throughput(int argc, char **argv);
+#endif

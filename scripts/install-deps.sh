@@ -1,0 +1,22 @@
+#!/usr/bin/env bash
+# Install the Debian 12 packages colony needs to build, test and read its files.
+set -euo pipefail
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then SUDO=sudo; fi
+# compiler with OpenMP and build system; HDF5 and its tools; GSL; libinih (scenes);
+# h5py/numpy, with which the tests read the files as users do
+PKGS=(
+  build-essential cmake pkg-config
+  libhdf5-dev hdf5-tools
+  libgsl-dev
+  libinih-dev
+  python3-h5py python3-numpy
+)
+need=()
+for p in "${PKGS[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || need+=("$p")
+done
+if [ "${#need[@]}" -gt 0 ]; then
+  $SUDO apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${need[@]}"
+fi

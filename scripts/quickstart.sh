@@ -1,0 +1,10 @@
+#!/usr/bin/env bash
+# Install, build, and run the default scene: README's first command.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/install-deps.sh
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
+cmake --build build -j"$(nproc)"
+mkdir -p out
+./build/colony run scenes/default.ini -o out/default.h5
+echo "wrote out/default.h5 (schema: README.md; open it with h5py or h5dump)"

@@ -1,0 +1,249 @@
+#!/usr/bin/env bash
+# Malformed scenes must fail with a message that names FILE:LINE of the offending key (when there is
+# one) and the key; a valid scene must run. Usage: test_scene_errors.sh COLONY [TMPDIR]
+#
+# The line numbers are looked up in the scene text (grep -n of the offending line), never typed in, so
+# editing a case cannot leave a stale number behind.
+set -u
+
+BIN=${1:?usage: test_scene_errors.sh COLONY [TMPDIR]}
+DIR=${2:-}
+if [[ -z $DIR ]]; then
+    DIR=$(mktemp -d)
+    trap 'rm -rf "$DIR"' EXIT
+fi
+mkdir -p "$DIR" || exit 2
+
+pass=0
+fail=0
+
+# A valid tiny scene; cases edit a copy of it.
+base() {
+    cat <<'EOF'
+; a valid tiny scene
+[model]
+theta1 = 1e-2
+theta2 = 1
+
+[geometry]
+type = free
+
+[run]
+t_end = 0.05
+
+[output]
+frame_dt = 0
+EOF
+}
+
+base_channel() {
+    cat <<'EOF'
+[model]
+theta1 = 1e-2
+theta2 = 1
+[geometry]
+type = channel
+width = 20
+[run]
+t_end = 0.05
+EOF
+}
+
+# line FILE FIXED-STRING: number of the first line containing the string
+line() { grep -nF -- "$2" "$1" | head -n1 | cut -d: -f1; }
+
+report() {
+    if [[ $1 == ok ]]; then
+        pass=$((pass + 1))
+        echo "ok - $2"
+    else
+        fail=$((fail + 1))
+        echo "not ok - $2"
+        shift 2
+        for m in "$@"; do echo "#   $m"; done
+    fi
+}
+
+# expect_fail NAME SCENE "needle1" "needle2" ... [-- extra run args]
+# Passes if the run exits non-zero and stderr contains every needle.
+expect_fail() {
+    local name=$1 scene=$2
+    shift 2
+    local needles=()
+    while [[ $# -gt 0 && $1 != -- ]]; do
+        needles+=("$1")
+        shift
+    done
+    [[ $# -gt 0 ]] && shift
+    local err="$DIR/$name.err"
+    "$BIN" run "$scene" -o "$DIR/$name.h5" "$@" >"$DIR/$name.out" 2>"$err"
+    local rc=$?
+    local why=()
+    [[ $rc -ne 0 ]] || why+=("exit code 0, expected non-zero")
+    for n in "${needles[@]}"; do
+        grep -qF -- "$n" "$err" || why+=("stderr lacks '$n'")
+    done
+    if [[ ${#why[@]} -eq 0 ]]; then
+        report ok "$name"
+    else
+        report fail "$name" "${why[@]}" "stderr: $(head -c 400 "$err")"
+    fi
+}
+
+expect_ok() {
+    local name=$1 scene=$2
+    shift 2
+    local err="$DIR/$name.err"
+    "$BIN" run "$scene" -o "$DIR/$name.h5" "$@" >"$DIR/$name.out" 2>"$err"
+    local rc=$?
+    if [[ $rc -eq 0 && -s "$DIR/$name.h5" ]]; then
+        report ok "$name"
+    else
+        report fail "$name" "exit code $rc (output file: $([[ -s $DIR/$name.h5 ]] && echo present || echo missing))" \
+            "stderr: $(head -c 400 "$err")"
+    fi
+}
+
+# ---------- positive cases ----------
+
+f="$DIR/valid.ini"
+base >"$f"
+expect_ok valid_scene "$f"
+expect_ok valid_scene_with_set "$f" --set run.seed=7 --set output.fields=overlap
+# indentation, CRLF line ends, an inline ';' comment, spaces inside the header brackets: all accepted
+f="$DIR/valid_style.ini"
+printf '[ model ]\r\n    theta1 = 1e-2   ; chi = 5\r\n\ttheta2=1\r\n[geometry]\r\ntype = free\r\n[run]\r\nt_end = 0.05\r\n' >"$f"
+expect_ok valid_scene_style "$f"
+f="$DIR/valid_channel.ini"
+base_channel >"$f"
+expect_ok valid_channel "$f"
+
+# ---------- unknown section ----------
+f="$DIR/unknown_section.ini"
+{ base; printf '[foo]\nbar = 1\n'; } >"$f"
+expect_fail unknown_section "$f" "$f:$(line "$f" '[foo]'):" "[foo]" "known:"
+f="$DIR/unknown_empty_section.ini"
+{ base; printf '[outputs]\n'; } >"$f"
+expect_fail unknown_empty_section "$f" "$f:$(line "$f" '[outputs]'):" "[outputs]"
+
+# ---------- unknown key ----------
+f="$DIR/unknown_key.ini"
+base | sed 's/^theta1 = 1e-2/thetaa = 1e-2/' >"$f"
+expect_fail unknown_key "$f" "$f:$(line "$f" 'thetaa'):" "thetaa" "theta1, theta2"
+f="$DIR/key_outside_section.ini"
+{ printf 'seed = 3\n'; base; } >"$f"
+expect_fail key_outside_section "$f" "$f:1:" "seed"
+
+# ---------- bad numbers ----------
+f="$DIR/bad_number.ini"
+base | sed 's/^theta1 = 1e-2/theta1 = abc/' >"$f"
+expect_fail bad_number "$f" "$f:$(line "$f" 'theta1 = abc'):" "theta1" "'abc'"
+f="$DIR/bad_number_trailing.ini"
+base | sed 's/^theta2 = 1$/theta2 = 1.5x/' >"$f"
+expect_fail bad_number_trailing_junk "$f" "$f:$(line "$f" 'theta2 = 1.5x'):" "theta2" "'1.5x'"
+f="$DIR/bad_number_nan.ini"
+base | sed 's/^t_end = 0.05/t_end = nan/' >"$f"
+expect_fail bad_number_nan "$f" "$f:$(line "$f" 't_end = nan'):" "t_end"
+f="$DIR/bad_integer.ini"
+{ base; printf '[run]\nmax_cells = 2.5\n'; } >"$f"
+expect_fail bad_integer "$f" "$f:$(line "$f" 'max_cells'):" "max_cells"
+f="$DIR/bad_seed.ini"
+base | sed 's/^t_end = 0.05/t_end = 0.05\nseed = -1/' >"$f"
+expect_fail bad_seed_negative "$f" "$f:$(line "$f" 'seed = -1'):" "seed"
+
+# ---------- out of range ----------
+f="$DIR/out_of_range.ini"
+base | sed 's/^theta2 = 1$/theta2 = -1/' >"$f"
+expect_fail out_of_range_negative "$f" "$f:$(line "$f" 'theta2 = -1'):" "theta2" "> 0"
+f="$DIR/out_of_range_width.ini"
+base_channel | sed 's/^width = 20/width = 3/' >"$f"
+expect_fail out_of_range_width "$f" "$f:$(line "$f" 'width = 3'):" "width" ">= 5"
+f="$DIR/out_of_range_packing.ini"
+{ base_channel; printf '[medium]\nbeta = 0.1\nthickness = 2\npacking = 0.99\n'; } >"$f"
+expect_fail out_of_range_packing "$f" "$f:$(line "$f" 'packing'):" "packing" "(0.3, 0.95]"
+
+# ---------- bad enum / boolean / list ----------
+f="$DIR/bad_enum.ini"
+base | sed 's/^type = free/type = circle/' >"$f"
+expect_fail bad_enum "$f" "$f:$(line "$f" 'type = circle'):" "type" "'circle'"
+f="$DIR/bad_bool.ini"
+base | sed 's/^t_end = 0.05/t_end = 0.05\nallow_unstable_dt = maybe/' >"$f"
+expect_fail bad_bool "$f" "$f:$(line "$f" 'allow_unstable_dt'):" "allow_unstable_dt" "'maybe'"
+f="$DIR/bad_list.ini"
+{ base; printf 'fields = overlap, pressure\n'; } >"$f"
+expect_fail bad_field_list "$f" "$f:$(line "$f" 'fields'):" "fields" "pressure"
+f="$DIR/bad_integrator.ini"
+base | sed 's/^t_end = 0.05/t_end = 0.05\nintegrator = rk99/' >"$f"
+expect_fail bad_integrator "$f" "$f:$(line "$f" 'integrator'):" "integrator" "rk99"
+
+# ---------- missing required key ----------
+f="$DIR/missing_key.ini"
+base | sed '/^theta2/d' >"$f"
+expect_fail missing_required_key "$f" "$f: [model] theta2" "required"
+f="$DIR/missing_width.ini"
+base_channel | sed '/^width/d' >"$f"
+expect_fail missing_required_width "$f" "$f: [geometry] width" "required"
+f="$DIR/missing_medium_beta.ini"
+{ base; printf '[medium]\nradius = 8\n'; } >"$f"
+expect_fail missing_medium_beta "$f" "$f: [medium] beta" "required" "line $(line "$f" '[medium]')"
+
+# ---------- duplicate key ----------
+f="$DIR/duplicate.ini"
+base | sed 's/^theta2 = 1$/theta2 = 1\ntheta1 = 2e-2/' >"$f"
+expect_fail duplicate_key "$f" "$f:$(line "$f" 'theta1 = 2e-2'):" "theta1" "duplicate" \
+    "line $(line "$f" 'theta1 = 1e-2')"
+f="$DIR/duplicate_across.ini"
+{ base; printf '[model]\ntheta2 = 3\n'; } >"$f"
+expect_fail duplicate_key_repeated_section "$f" "$f:$(line "$f" 'theta2 = 3'):" "theta2" "duplicate"
+
+# ---------- geometry-inconsistent keys ----------
+f="$DIR/width_free.ini"
+base | sed 's/^type = free/type = free\nwidth = 50/' >"$f"
+expect_fail width_with_free "$f" "$f:$(line "$f" 'width = 50'):" "width" "channel"
+f="$DIR/stop_L_free.ini"
+base | sed 's/^t_end = 0.05/stop_L_chi = 3/' >"$f"
+expect_fail stop_L_chi_with_free "$f" "$f:$(line "$f" 'stop_L_chi'):" "stop_L_chi" "channel"
+f="$DIR/stop_R_channel.ini"
+{ base_channel; printf 'stop_R_chi = 3\n'; } >"$f"
+expect_fail stop_R_chi_with_channel "$f" "$f:$(line "$f" 'stop_R_chi'):" "stop_R_chi" "free"
+f="$DIR/radius_channel.ini"
+{ base_channel; printf '[medium]\nbeta = 0.1\nthickness = 2\nradius = 5\n'; } >"$f"
+expect_fail medium_radius_with_channel "$f" "$f:$(line "$f" 'radius = 5'):" "radius" "free"
+f="$DIR/thickness_free.ini"
+{ base; printf '[medium]\nbeta = 0.1\nradius = 8\nthickness = 2\n'; } >"$f"
+expect_fail medium_thickness_with_free "$f" "$f:$(line "$f" 'thickness = 2'):" "thickness" "channel"
+f="$DIR/row_free.ini"
+{ base; printf '[init]\ncells = row\n'; } >"$f"
+expect_fail init_row_with_free "$f" "$f:$(line "$f" 'cells = row'):" "cells"
+f="$DIR/thin_medium.ini"
+{ base; printf '[medium]\nbeta = 0.1\nradius = 0.3\n'; } >"$f"
+expect_fail medium_thinner_than_a_particle "$f" "$f:$(line "$f" 'radius = 0.3'):" "radius"
+
+# ---------- no stop condition ----------
+f="$DIR/no_stop.ini"
+base | sed 's/^t_end = 0.05/seed = 2/' >"$f"
+expect_fail no_stop_condition "$f" "$f:$(line "$f" '[run]'):" "stop condition" "t_end"
+
+# ---------- syntax errors ----------
+f="$DIR/syntax.ini"
+base | sed 's/^theta2 = 1$/theta2 1/' >"$f"
+expect_fail syntax_error_no_equals "$f" "$f:$(line "$f" 'theta2 1'):" "syntax error"
+f="$DIR/syntax_header.ini"
+base | sed 's/^\[geometry\]/[geometry/' >"$f"
+expect_fail syntax_error_header "$f" "$f:$(line "$f" '[geometry'):" "syntax error"
+
+# ---------- missing file ----------
+expect_fail missing_file "$DIR/does_not_exist.ini" "$DIR/does_not_exist.ini" "cannot open"
+
+# ---------- overrides ----------
+f="$DIR/valid.ini"
+expect_fail bad_set_value "$f" "--set model.theta1=abc" "theta1" "'abc'" -- --set model.theta1=abc
+expect_fail bad_set_unknown_key "$f" "--set model.thetaa=1" "thetaa" -- --set model.thetaa=1
+expect_fail bad_set_unknown_section "$f" "--set modle.theta1=1" "modle" -- --set modle.theta1=1
+expect_fail malformed_set_no_equals "$f" "--set model.theta1" "section.key=value" -- --set model.theta1
+expect_fail malformed_set_no_dot "$f" "--set theta1=1" "section.key=value" -- --set theta1=1
+expect_fail set_geometry_inconsistent "$f" "--set run.stop_L_chi=3" "stop_L_chi" -- --set run.stop_L_chi=3
+expect_fail set_enables_medium_missing_radius "$f" "$f: [medium] radius" "required" -- --set medium.beta=0.1
+
+echo "$pass passed, $fail failed"
+[[ $fail -eq 0 ]]
