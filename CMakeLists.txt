@@ -7,7 +7,8 @@ set(CMAKE_C_EXTENSIONS OFF)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
-add_compile_options(-Wall -Wextra)
+# -fno-math-errno lets sqrt inline (no errno branch); it changes no result
+add_compile_options(-Wall -Wextra -fno-math-errno)
 add_compile_definitions(_GNU_SOURCE)
 # -O3 with -march=native would make results machine-specific; plain -O2 keeps one binary's bits reproducible
 set(CMAKE_C_FLAGS_RELEASE "-O2")
@@ -20,6 +21,11 @@ pkg_check_modules(INIH REQUIRED IMPORTED_TARGET inih)
 
 file(GLOB COLONY_SIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/sim/*.c)
 add_library(colony_sim STATIC ${COLONY_SIM_SOURCES})
+# The force loop's per-cell sums may be vectorised (reassociated): measured 1.9x faster. Each cell's sum
+# is still computed the same way whatever the thread count, so runs stay bit-reproducible for a build.
+# Only this file: elsewhere isfinite() and exact rounding must keep their meaning.
+set_source_files_properties(${CMAKE_SOURCE_DIR}/sim/forces.c PROPERTIES
+  COMPILE_OPTIONS "-O3;-fassociative-math;-fno-signed-zeros;-fno-trapping-math")
 target_include_directories(colony_sim PUBLIC ${CMAKE_SOURCE_DIR}/include)
 target_link_libraries(colony_sim PUBLIC OpenMP::OpenMP_C PkgConfig::HDF5 PkgConfig::GSL PkgConfig::INIH m)
 

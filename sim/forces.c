@@ -34,13 +34,41 @@ void col_separation(const col_sim *s, size_t i, size_t j, double *dx, double *dy
         }                                                                                          \
     }
 
+/* The candidates of grid cell (cx, cy) in row ny: cells cx-1 .. cx+1 of a row are consecutive in the
+ * sorted order, so they form one range, or two where a periodic row wraps. Returns the range count. */
+static int row_ranges(const col_grid *g, int cx, int ny, int lo[2], int hi[2])
+{
+    const int base = ny * g->nx;
+    if (!g->periodic_x) {
+        const int c0 = cx > 0 ? cx - 1 : 0, c1 = cx + 1 < g->nx ? cx + 1 : g->nx - 1;
+        lo[0] = g->start[base + c0], hi[0] = g->start[base + c1 + 1];
+        return 1;
+    }
+    if (g->nx <= 3) { /* every column of the row is a neighbour column, each once */
+        lo[0] = g->start[base], hi[0] = g->start[base + g->nx];
+        return 1;
+    }
+    if (cx == 0) {
+        lo[0] = g->start[base + g->nx - 1], hi[0] = g->start[base + g->nx];
+        lo[1] = g->start[base], hi[1] = g->start[base + 2];
+        return 2;
+    }
+    if (cx == g->nx - 1) {
+        lo[0] = g->start[base + cx - 1], hi[0] = g->start[base + g->nx];
+        lo[1] = g->start[base], hi[1] = g->start[base + 1];
+        return 2;
+    }
+    lo[0] = g->start[base + cx - 1], hi[0] = g->start[base + cx + 2];
+    return 1;
+}
+
 int col_forces(col_sim *s, col_err *e)
 {
     COL_TRY(e, col_grid_build(&s->grid, s, e));
     s->grid_valid = 1;
     const col_grid *g = &s->grid;
     const int periodic = g->periodic_x, channel = s->geometry == COL_GEOM_CHANNEL;
-    const double w = g->width, hw = 0.5 * w;
+    const double w = periodic ? g->width : 0, hw = 0.5 * w;
     const double th2 = s->theta2, th1 = s->theta1, th1p = s->beta * s->theta1;
     const double *xs = g->xs, *ys = g->ys, *as = g->as;
     const int ncell = g->nx * g->ny;
@@ -48,26 +76,38 @@ int col_forces(col_sim *s, col_err *e)
 #pragma omp parallel for schedule(static) if (s->n > s->omp_min)
     for (int c = 0; c < ncell; c++) {
         const int cx = c % g->nx, cy = c / g->nx;
+        int lo[6], hi[6], nr = 0;
+        for (int ny = cy - 1; ny <= cy + 1; ny++)
+            if (ny >= 0 && ny < g->ny) nr += row_ranges(g, cx, ny, lo + nr, hi + nr);
         for (int k = g->start[c]; k < g->start[c + 1]; k++) {
             const double xk = xs[k], yk = ys[k], ak = as[k];
             double fx = 0, fy = 0, dsum = 0;
-            COL_FOR_NEIGHBOURS(g, cx, cy, {
-                double dx = xs[l] - xk;
-                const double dy = ys[l] - yk;
-                if (periodic) dx = dx > hw ? dx - w : (dx < -hw ? dx + w : dx);
-                const double sr = ak + as[l];
-                const double r2 = dx * dx + dy * dy;
-                if (r2 < sr * sr && l != k) {
-                    const double r = sqrt(r2);
-                    const double dij = sr - r;
-                    dsum += dij;
-                    if (r > 0) { /* coincident centres push nowhere: no direction exists */
-                        const double q = dij / r;
-                        fx += q * dx;
-                        fy += q * dy;
-                    }
+            /* the same ranges with the cell itself cut out of the one that holds it */
+            int lk[7], hk[7], nk = 0;
+            for (int q = 0; q < nr; q++) {
+                if (k >= lo[q] && k < hi[q]) {
+                    lk[nk] = lo[q], hk[nk++] = k;
+                    lk[nk] = k + 1, hk[nk++] = hi[q];
+                } else {
+                    lk[nk] = lo[q], hk[nk++] = hi[q];
                 }
-            })
+            }
+            for (int q = 0; q < nk; q++) {
+                /* branch-free: non-contacts contribute exact zeros */
+                for (int l = lk[q]; l < hk[q]; l++) {
+                    double dx = xs[l] - xk;
+                    const double dy = ys[l] - yk;
+                    if (periodic) dx = dx > hw ? dx - w : (dx < -hw ? dx + w : dx);
+                    const double r = sqrt(dx * dx + dy * dy);
+                    double dij = ak + as[l] - r;
+                    dij = dij > 0 ? dij : 0.0;
+                    /* coincident centres (r = 0) have dx = dy = 0: no direction, no push */
+                    const double qr = dij / (r > 0 ? r : 1.0);
+                    dsum += dij;
+                    fx += qr * dx;
+                    fy += qr * dy;
+                }
+            }
             const int i = g->order[k];
             const int passive = s->type[i] == COL_PASSIVE;
             const double mob = th2 / ((passive ? th1p : th1) * ak);

@@ -371,7 +371,7 @@ static int make_group(hid_t file, const char *path, hid_t gcpl, hid_t *out, col_
 }
 
 /* Create the extendible, chunked, shuffled and deflated dataset k (0 rows) with its units/description. */
-static int make_ds(col_h5 *h, int k, const char *desc_override, col_err *e)
+static int make_ds(col_h5 *h, int k, col_err *e)
 {
     const dspec *sp = &SPECS[k];
     const int rank = sp->cols > 1 ? 2 : 1;
@@ -396,7 +396,7 @@ static int make_ds(col_h5 *h, int k, const char *desc_override, col_err *e)
     if (op.call) return H5OP_FAIL(&op, sp->path);
     h->ds[k] = d;
     COL_TRY(e, attr_str(d, sp->path, "units", sp->units, e));
-    COL_TRY(e, attr_str(d, sp->path, "description", desc_override ? desc_override : sp->desc, e));
+    COL_TRY(e, attr_str(d, sp->path, "description", sp->desc, e));
     return 0;
 }
 
@@ -578,9 +578,10 @@ static void destroy(col_h5 *h)
     free(h);
 }
 
-static int create_all(col_h5 *h, const char *path, const col_scene *sc, const col_sim *s, col_err *e)
+static int create_all(col_h5 *h, const char *path, const col_scene *sc, col_err *e)
 {
-    /* file: default (earliest) format bounds, no SWMR; no timestamps on the root group */
+    /* file: default library version bounds, no SWMR (the NONE strategy alone moves the superblock to
+     * version 2); no timestamps on the root group */
     h5op op = {0};
     hid_t fcpl = H5I_INVALID_HID, fapl = H5I_INVALID_HID;
     RUN(&op, "H5Pcreate", fcpl = H5Pcreate(H5P_FILE_CREATE));
@@ -642,11 +643,11 @@ static int create_all(col_h5 *h, const char *path, const col_scene *sc, const co
     if (grc) return col_err_push(e, __func__, __LINE__);
 
     /* frames and cells */
-    for (int k = D_FR_TIME; k <= D_C_CLONE; k++) COL_TRY(e, make_ds(h, k, NULL, e));
-    if (h->fields & COL_FIELD_VELOCITY) COL_TRY(e, make_ds(h, D_C_VEL, NULL, e));
-    if (h->fields & COL_FIELD_OVERLAP) COL_TRY(e, make_ds(h, D_C_OVL, NULL, e));
-    if (h->fields & COL_FIELD_GENERATION) COL_TRY(e, make_ds(h, D_C_GEN, NULL, e));
-    if (h->fields & COL_FIELD_GROWTH) COL_TRY(e, make_ds(h, D_C_GROWTH, NULL, e));
+    for (int k = D_FR_TIME; k <= D_C_CLONE; k++) COL_TRY(e, make_ds(h, k, e));
+    if (h->fields & COL_FIELD_VELOCITY) COL_TRY(e, make_ds(h, D_C_VEL, e));
+    if (h->fields & COL_FIELD_OVERLAP) COL_TRY(e, make_ds(h, D_C_OVL, e));
+    if (h->fields & COL_FIELD_GENERATION) COL_TRY(e, make_ds(h, D_C_GEN, e));
+    if (h->fields & COL_FIELD_GROWTH) COL_TRY(e, make_ds(h, D_C_GROWTH, e));
     const int64_t zero = 0;
     COL_TRY(e, put_rows(h, D_FR_OFFSET, 0, 1, &zero, e));
 
@@ -669,25 +670,25 @@ static int create_all(col_h5 *h, const char *path, const col_scene *sc, const co
                            e);
         H5Gclose(g);
         if (arc) return col_err_push(e, __func__, __LINE__);
-        for (int k = D_P_OFFSET; k <= D_P_COUNT; k++) COL_TRY(e, make_ds(h, k, NULL, e));
-        if (h->profiles & COL_PROF_OVERLAP) COL_TRY(e, make_ds(h, D_P_OVL, NULL, e));
-        if (h->profiles & COL_PROF_VELOCITY) COL_TRY(e, make_ds(h, D_P_VEL, NULL, e));
-        if (h->profiles & COL_PROF_RADIUS) COL_TRY(e, make_ds(h, D_P_RAD, NULL, e));
+        for (int k = D_P_OFFSET; k <= D_P_COUNT; k++) COL_TRY(e, make_ds(h, k, e));
+        if (h->profiles & COL_PROF_OVERLAP) COL_TRY(e, make_ds(h, D_P_OVL, e));
+        if (h->profiles & COL_PROF_VELOCITY) COL_TRY(e, make_ds(h, D_P_VEL, e));
+        if (h->profiles & COL_PROF_RADIUS) COL_TRY(e, make_ds(h, D_P_RAD, e));
         if (h->profiles & COL_PROF_STRESS)
-            for (int k = D_P_SXX; k <= D_P_PRES; k++) COL_TRY(e, make_ds(h, k, NULL, e));
-        if (!h->channel) COL_TRY(e, make_ds(h, D_P_CENTRE, NULL, e));
+            for (int k = D_P_SXX; k <= D_P_PRES; k++) COL_TRY(e, make_ds(h, k, e));
+        if (!h->channel) COL_TRY(e, make_ds(h, D_P_CENTRE, e));
         COL_TRY(e, put_rows(h, D_P_OFFSET, 0, 1, &zero, e));
     }
 
     /* series, divisions, checkpoint, status */
-    COL_TRY(e, make_ds(h, D_S_TIME, NULL, e));
-    COL_TRY(e, make_ds(h, D_S_STEP, NULL, e));
-    COL_TRY(e, make_ds(h, D_S_N, NULL, e));
-    COL_TRY(e, make_ds(h, D_S_NTOT, NULL, e));
-    COL_TRY(e, make_ds(h, h->channel ? D_S_L : D_S_R, NULL, e));
-    COL_TRY(e, make_ds(h, D_S_AREA, NULL, e));
-    for (int k = D_V_TIME; k <= D_V_GEN; k++) COL_TRY(e, make_ds(h, k, NULL, e));
-    for (int k = D_K_POS; k <= D_K_BIRTH; k++) COL_TRY(e, make_ds(h, k, NULL, e));
+    COL_TRY(e, make_ds(h, D_S_TIME, e));
+    COL_TRY(e, make_ds(h, D_S_STEP, e));
+    COL_TRY(e, make_ds(h, D_S_N, e));
+    COL_TRY(e, make_ds(h, D_S_NTOT, e));
+    COL_TRY(e, make_ds(h, h->channel ? D_S_L : D_S_R, e));
+    COL_TRY(e, make_ds(h, D_S_AREA, e));
+    for (int k = D_V_TIME; k <= D_V_GEN; k++) COL_TRY(e, make_ds(h, k, e));
+    for (int k = D_K_POS; k <= D_K_BIRTH; k++) COL_TRY(e, make_ds(h, k, e));
     COL_TRY(e, attr_str(h->ckpt, "/checkpoint", "description",
                         "the latest checkpoint: the whole per-cell state (datasets) and the scalars t, step, "
                         "next_id, dt, dt_bound, dt_lambda, dt_last_step, dt_last_n, n (attributes); "
@@ -695,11 +696,16 @@ static int create_all(col_h5 *h, const char *path, const col_scene *sc, const co
                         "(a run killed before it ended; restart from the scene)",
                         e));
     /* no checkpoint yet (the initial state is the scene's): step = -1 until col_h5_checkpoint or close */
-    COL_TRY(e, attr_f64(h->ckpt, "/checkpoint", "t", NAN, e));
-    COL_TRY(e, attr_i64(h->ckpt, "/checkpoint", "step", -1, e));
-    COL_TRY(e, attr_i64(h->ckpt, "/checkpoint", "next_id", s->next_id, e));
-    COL_TRY(e, attr_f64(h->ckpt, "/checkpoint", "dt", NAN, e));
-    COL_TRY(e, attr_i64(h->ckpt, "/checkpoint", "n", 0, e));
+    const char *ck = "/checkpoint";
+    COL_TRY(e, attr_f64(h->ckpt, ck, "t", NAN, e));
+    COL_TRY(e, attr_i64(h->ckpt, ck, "step", -1, e));
+    COL_TRY(e, attr_i64(h->ckpt, ck, "next_id", -1, e));
+    COL_TRY(e, attr_f64(h->ckpt, ck, "dt", NAN, e));
+    COL_TRY(e, attr_f64(h->ckpt, ck, "dt_bound", NAN, e));
+    COL_TRY(e, attr_f64(h->ckpt, ck, "dt_lambda", NAN, e));
+    COL_TRY(e, attr_i64(h->ckpt, ck, "dt_last_step", -1, e));
+    COL_TRY(e, attr_i64(h->ckpt, ck, "dt_last_n", 0, e));
+    COL_TRY(e, attr_i64(h->ckpt, ck, "n", 0, e));
     COL_TRY(e, make_status(h, e));
 
     COL_TRY(e, sync_file(h, e));
@@ -722,7 +728,7 @@ int col_h5_create(col_h5 **hp, const char *path, const col_scene *sc, const col_
     h->profiles = sc->profiles;
     h->prof_width = sc->profile_width > 0 ? sc->profile_width : col_profile_default_width(s);
     h->sim = s;
-    if (create_all(h, path, sc, s, e)) {
+    if (create_all(h, path, sc, e)) {
         destroy(h);
         return col_err_push(e, __func__, __LINE__);
     }

@@ -15,6 +15,8 @@
 
 static int npass, nfail;
 
+#define STATUS_PROBE 512 /* more than the 256 bytes of /run/status */
+
 static int check(int ok, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
 static int check(int ok, const char *fmt, ...)
 {
@@ -248,15 +250,15 @@ static int eq_i64(const int64_t *a, const int64_t *b, size_t n)
 }
 
 /* Compare one per-row double field of all frames with the concatenated dataset column. */
-static void check_cells_f64(hid_t f, const char *path, const expect *X, size_t off_field, size_t col,
-                            size_t ncols, size_t M)
+static void check_cells_f64(const char *cn, hid_t f, const char *path, const expect *X, size_t off_field,
+                            size_t col, size_t ncols, size_t M)
 {
     size_t rows, cols;
     int rank = 0;
     double *buf = read_ds(f, path, H5T_NATIVE_DOUBLE, &rows, &cols, &rank);
-    if (!check(buf != NULL, "%s exists and reads", path)) return;
-    check(rows == M && cols == ncols && rank == (ncols > 1 ? 2 : 1), "%s shape (%zu x %zu), want (%zu x %zu)",
-          path, rows, cols, M, ncols);
+    if (!check(buf != NULL, "[%s] %s exists and reads", cn, path)) return;
+    check(rows == M && cols == ncols && rank == (ncols > 1 ? 2 : 1), "[%s] %s shape (%zu x %zu), want (%zu x %zu)",
+          cn, path, rows, cols, M, ncols);
     int ok = rows == M && cols == ncols;
     size_t r = 0;
     for (size_t k = 0; k < X->nfr && ok; k++) {
@@ -265,18 +267,19 @@ static void check_cells_f64(hid_t f, const char *path, const expect *X, size_t o
         ok = eq_f64(src, buf + r * ncols, fr->n, ncols, col);
         r += fr->n;
     }
-    check(ok, "%s%s values equal memory in every frame (bit-exact)", path,
+    check(ok, "[%s] %s%s values equal memory in every frame (bit-exact)", cn, path,
           ncols > 1 ? (col ? " column 1" : " column 0") : "");
     free(buf);
 }
 
-static void check_profile_f64(hid_t f, const char *path, const expect *X, size_t off_field, size_t B)
+static void check_profile_f64(const char *cn, hid_t f, const char *path, const expect *X, size_t off_field,
+                              size_t B)
 {
     size_t rows, cols;
     int rank = 0;
     double *buf = read_ds(f, path, H5T_NATIVE_DOUBLE, &rows, &cols, &rank);
-    if (!check(buf != NULL, "%s exists and reads", path)) return;
-    check(rows == B && cols == 1 && rank == 1, "%s shape (%zu), want (%zu)", path, rows, B);
+    if (!check(buf != NULL, "[%s] %s exists and reads", cn, path)) return;
+    check(rows == B && cols == 1 && rank == 1, "[%s] %s shape (%zu), want (%zu)", cn, path, rows, B);
     int ok = rows == B;
     size_t r = 0;
     for (size_t k = 0; k < X->nfr && ok; k++) {
@@ -285,7 +288,7 @@ static void check_profile_f64(hid_t f, const char *path, const expect *X, size_t
         ok = eq_f64(src, buf + r, fr->nb, 1, 0);
         r += fr->nb;
     }
-    check(ok, "%s values equal col_profile_compute in every frame", path);
+    check(ok, "[%s] %s values equal col_profile_compute in every frame (bit-exact)", cn, path);
     free(buf);
 }
 
@@ -500,13 +503,13 @@ static void check_case(const kase *k, const char *path, const col_scene *sc, con
 
     /* cells */
 #define OFF(fld) offsetof(frame_rec, fld)
-    check_cells_f64(f, "/cells/position", X, OFF(x), 0, 2, M);
-    check_cells_f64(f, "/cells/position", X, OFF(y), 1, 2, M);
-    check_cells_f64(f, "/cells/radius", X, OFF(a), 0, 1, M);
-    check_cells_f64(f, "/cells/velocity", X, OFF(vx), 0, 2, M);
-    check_cells_f64(f, "/cells/velocity", X, OFF(vy), 1, 2, M);
-    check_cells_f64(f, "/cells/overlap", X, OFF(d), 0, 1, M);
-    check_cells_f64(f, "/cells/growth", X, OFF(da), 0, 1, M);
+    check_cells_f64(k->name, f, "/cells/position", X, OFF(x), 0, 2, M);
+    check_cells_f64(k->name, f, "/cells/position", X, OFF(y), 1, 2, M);
+    check_cells_f64(k->name, f, "/cells/radius", X, OFF(a), 0, 1, M);
+    check_cells_f64(k->name, f, "/cells/velocity", X, OFF(vx), 0, 2, M);
+    check_cells_f64(k->name, f, "/cells/velocity", X, OFF(vy), 1, 2, M);
+    check_cells_f64(k->name, f, "/cells/overlap", X, OFF(d), 0, 1, M);
+    check_cells_f64(k->name, f, "/cells/growth", X, OFF(da), 0, 1, M);
     {
         uint8_t *ty = read_ds(f, "/cells/type", H5T_NATIVE_UINT8, &rows, &cols, &rank);
         int64_t *id = read_ds(f, "/cells/id", H5T_NATIVE_INT64, &rows, &cols, &rank);
@@ -539,16 +542,16 @@ static void check_case(const kase *k, const char *path, const col_scene *sc, con
     check(ok, "[%s] /profiles/offset: T+1 rows, bins per frame, last = %zu", k->name, B);
     free(po);
     check(B > 0, "[%s] profiles have bins (%zu)", k->name, B);
-    check_profile_f64(f, "/profiles/lo", X, OFF(lo), B);
-    check_profile_f64(f, "/profiles/hi", X, OFF(hi), B);
-    check_profile_f64(f, "/profiles/count", X, OFF(count), B);
-    check_profile_f64(f, "/profiles/overlap", X, OFF(ovl), B);
-    check_profile_f64(f, "/profiles/velocity", X, OFF(vel), B);
-    check_profile_f64(f, "/profiles/radius", X, OFF(rad), B);
-    check_profile_f64(f, "/profiles/sigma_xx", X, OFF(sxx), B);
-    check_profile_f64(f, "/profiles/sigma_xy", X, OFF(sxy), B);
-    check_profile_f64(f, "/profiles/sigma_yy", X, OFF(syy), B);
-    check_profile_f64(f, "/profiles/pressure", X, OFF(p), B);
+    check_profile_f64(k->name, f, "/profiles/lo", X, OFF(lo), B);
+    check_profile_f64(k->name, f, "/profiles/hi", X, OFF(hi), B);
+    check_profile_f64(k->name, f, "/profiles/count", X, OFF(count), B);
+    check_profile_f64(k->name, f, "/profiles/overlap", X, OFF(ovl), B);
+    check_profile_f64(k->name, f, "/profiles/velocity", X, OFF(vel), B);
+    check_profile_f64(k->name, f, "/profiles/radius", X, OFF(rad), B);
+    check_profile_f64(k->name, f, "/profiles/sigma_xx", X, OFF(sxx), B);
+    check_profile_f64(k->name, f, "/profiles/sigma_xy", X, OFF(sxy), B);
+    check_profile_f64(k->name, f, "/profiles/sigma_yy", X, OFF(syy), B);
+    check_profile_f64(k->name, f, "/profiles/pressure", X, OFF(p), B);
 #undef OFF
     double *pc = read_ds(f, "/profiles/centre", H5T_NATIVE_DOUBLE, &rows, &cols, &rank);
     if (k->channel) {
@@ -728,6 +731,74 @@ static void check_case(const kase *k, const char *path, const col_scene *sc, con
     H5Fclose(f);
 }
 
+/* A frame that fails half-way (profiles need current rates) leaves the file consistent: the next frame
+ * overwrites the partial rows, and close after a failure still records the status and a readable file. */
+static void test_failed_frame(const char *dir)
+{
+    char path[512];
+    snprintf(path, sizeof path, "%s/failed.h5", dir);
+    const kase k = {"failed", 0, "error: something broke"};
+    col_scene sc;
+    col_sim s;
+    col_err e = {{0}};
+    fill_scene(&sc, &k);
+    build_sim(&s, &sc, 0);
+    must(col_forces(&s, &e), "col_forces", &e);
+    col_h5 *h = NULL;
+    must(col_h5_create(&h, path, &sc, &s, &e), "col_h5_create", &e);
+    must(col_h5_frame(h, &s, &e), "col_h5_frame", &e);
+    s.a[0] = 1.05;
+    if (col_divide(&s, &e) != 1) DIE("col_divide: %s", e.msg);
+    /* rates not current: the frame writes its cells, then fails in the profiles */
+    int rc = col_h5_frame(h, &s, &e);
+    check(rc != 0 && strstr(e.msg, "col_forces") != NULL, "[failed] a frame without current rates fails: %s",
+          e.msg);
+    check(col_h5_nframes(h) == 1, "[failed] the failed frame is not counted (%zu frames)", col_h5_nframes(h));
+    const size_t n1 = s.n;
+    must(col_forces(&s, &e), "col_forces", &e);
+    must(col_h5_frame(h, &s, &e), "col_h5_frame after a failure", &e);
+    s.a[1] = 1.05;
+    if (col_divide(&s, &e) != 1) DIE("col_divide: %s", e.msg);
+    s.x[0] += 0.1;
+    move(&s, 0.01); /* invalidates the rates again */
+    rc = col_h5_frame(h, &s, &e);
+    check(rc != 0, "[failed] the second failing frame fails too");
+    const int crc = col_h5_close(h, k.status, &e);
+    check(crc == 0, "[failed] close after a failed frame succeeds%s%s", crc ? ": " : "", crc ? e.msg : "");
+
+    hid_t f = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT);
+    if (!check(f >= 0, "[failed] the file opens")) return;
+    size_t rows, cols, rows_r;
+    int rank;
+    int64_t *off = read_ds(f, "/frames/offset", H5T_NATIVE_INT64, &rows, &cols, &rank);
+    int64_t *fn = read_ds(f, "/frames/n", H5T_NATIVE_INT64, &rows_r, &cols, &rank);
+    check(off && fn && rows == 3 && rows_r == 2 && off[1] == fn[0] && off[2] - off[1] == fn[1] &&
+              fn[1] == (int64_t)n1,
+          "[failed] 2 complete frames, offsets consistent, frame 1 holds the %zu cells of the retried frame", n1);
+    double *rad = read_ds(f, "/cells/radius", H5T_NATIVE_DOUBLE, &rows_r, &cols, &rank);
+    check(rad && off && rows == 3 && (int64_t)rows_r >= off[2], "[failed] /cells/radius has >= offset[-1] rows (%zu)",
+          rows_r);
+    int64_t *vid = read_ds(f, "/divisions/id", H5T_NATIVE_INT64, &rows, &cols, &rank);
+    check(vid && rows == 4 && vid[0] != vid[2], "[failed] 2 divisions give 4 distinct daughter rows (%zu), none twice",
+          rows);
+    int64_t ckn = -1;
+    hid_t g = H5Gopen2(f, "/checkpoint", H5P_DEFAULT);
+    CHECK_ATTR(attr_int64(g, "n", &ckn), ckn == (int64_t)s.n, "[failed] close wrote the checkpoint (n = %lld)",
+               (long long)ckn);
+    H5Gclose(g);
+    char buf[STATUS_PROBE] = {0};
+    hid_t d = H5Dopen2(f, "/run/status", H5P_DEFAULT);
+    hid_t t = H5Dget_type(d);
+    H5Dread(d, t, H5S_ALL, H5S_ALL, H5P_DEFAULT, buf);
+    H5Tclose(t);
+    H5Dclose(d);
+    check(strcmp(buf, k.status) == 0, "[failed] /run/status = '%s'", buf);
+    free(off), free(fn), free(rad), free(vid);
+    H5Fclose(f);
+    col_sim_free(&s);
+    unlink(path);
+}
+
 static int same_bytes(const char *p, const char *q)
 {
     FILE *a = fopen(p, "rb"), *b = fopen(q, "rb");
@@ -774,6 +845,8 @@ int main(void)
         unlink(p1);
         unlink(p2);
     }
+
+    test_failed_frame(dir);
 
     /* failures: a path that cannot be created names the file; close(NULL) is harmless */
     {
