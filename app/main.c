@@ -4,6 +4,7 @@
 
 #include <errno.h>
 #include <omp.h>
+#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -29,19 +30,32 @@ static void usage_run(FILE *f)
 {
     fprintf(f,
             "usage: colony run SCENE [-o OUT.h5] [--set section.key=value]... [--threads N] [--quiet]\n"
+            "       colony run --restart RUN.h5 [-o OUT.h5] [--set section.key=value]...\n"
             "\n"
             "Simulate SCENE (an INI file, keys in scenes/README.md) until its first stop condition.\n"
+            "With --restart, continue RUN.h5 from its checkpoint with its own scene (overrides apply on top,\n"
+            "e.g. --set run.t_end=20): the result is the same, bit for bit, as one uninterrupted run.\n"
             "\n"
             "  -o, --output FILE     HDF5 output (default: the scene's name with .h5, in the current folder)\n"
             "  --set S.K=V           override a scene key, e.g. --set run.seed=7 (repeatable)\n"
             "  --threads N           OpenMP threads (default: OMP_NUM_THREADS or all cores); results do not\n"
             "                        depend on it\n"
+            "  --restart RUN.h5      continue a finished run (default output: RUN_restart.h5)\n"
             "  --no-output           run without writing a file\n"
             "  -q, --quiet           no progress line and no summary\n"
             "  -h, --help            this text\n"
             "\n"
             "Progress (t, N, R/chi or L/chi, steps/s, ETA) goes to stderr when it is a terminal; a summary line\n"
-            "ends every run. Exit status 0 on success, 1 on a failed run, 2 on bad usage or a bad scene.\n");
+            "ends every run. SIGINT or SIGTERM (Ctrl-C) stops the run cleanly: the last state is stored as a frame\n"
+            "and as the checkpoint, /run/status says \"interrupted\", and --restart continues it.\n"
+            "Exit status 0 on success, 1 on a failed run, 2 on bad usage or a bad scene, 130 if interrupted.\n");
+}
+
+static volatile int interrupted;
+static void on_signal(int sig)
+{
+    (void)sig;
+    interrupted = 1;
 }
 
 static int parse_int(const char *s, int *out)
@@ -56,7 +70,7 @@ static int parse_int(const char *s, int *out)
 
 static int cmd_run(int argc, char **argv)
 {
-    const char *scene = NULL, *out = NULL;
+    const char *scene = NULL, *out = NULL, *restart = NULL;
     char **sets = calloc((size_t)argc + 1, sizeof *sets);
     int nsets = 0, quiet = 0, no_output = 0, threads = 0;
     if (!sets) return 1;
@@ -78,6 +92,8 @@ static int cmd_run(int argc, char **argv)
                 free(sets);
                 return 2;
             }
+        } else if (!strcmp(a, "--restart") && k + 1 < argc) {
+            restart = argv[++k];
         } else if (!strcmp(a, "--no-output")) {
             no_output = 1;
         } else if (!strcmp(a, "-q") || !strcmp(a, "--quiet")) {
@@ -94,36 +110,61 @@ static int cmd_run(int argc, char **argv)
             return 2;
         }
     }
-    if (!scene) {
+    if (!scene && !restart) {
         usage_run(stderr);
+        free(sets);
+        return 2;
+    }
+    if (scene && restart) {
+        fprintf(stderr, "colony run: give a scene or --restart RUN.h5, not both (the run carries its scene)\n");
         free(sets);
         return 2;
     }
     if (threads > 0) omp_set_num_threads(threads);
     char defout[1100];
     if (!out && !no_output) {
-        const char *base = strrchr(scene, '/');
-        base = base ? base + 1 : scene;
+        const char *src = restart ? restart : scene;
+        const char *base = strrchr(src, '/');
+        base = base ? base + 1 : src;
         snprintf(defout, sizeof defout, "%s", base);
         char *dot = strrchr(defout, '.');
         if (dot) *dot = 0;
-        strncat(defout, ".h5", sizeof defout - strlen(defout) - 1);
+        strncat(defout, restart ? "_restart.h5" : ".h5", sizeof defout - strlen(defout) - 1);
         out = defout;
+    }
+    if (restart && out && !strcmp(out, restart)) {
+        fprintf(stderr, "colony run: the output must not be the run being restarted (%s)\n", out);
+        free(sets);
+        return 2;
     }
     col_scene sc;
     col_err e = {{0}};
-    if (col_scene_load(&sc, scene, sets, nsets, &e)) {
+    int lrc;
+    if (restart) {
+        char *text = NULL, name[1100];
+        snprintf(name, sizeof name, "%s[scene]", restart);
+        lrc = col_h5_read_scene(restart, &text, &e) || col_scene_load_text(&sc, name, text, sets, nsets, &e);
+        free(text);
+    } else {
+        lrc = col_scene_load(&sc, scene, sets, nsets, &e);
+    }
+    if (lrc) {
         fprintf(stderr, "colony: error: %s\n", e.msg);
         free(sets);
         return 2;
     }
-    col_run_opts o = {.out_path = no_output ? NULL : out, .progress = !quiet && isatty(2), .quiet = quiet};
+    struct sigaction sa = {0};
+    sa.sa_handler = on_signal;
+    sigaction(SIGINT, &sa, NULL);
+    sigaction(SIGTERM, &sa, NULL);
+    col_run_opts o = {.out_path = no_output ? NULL : out, .progress = !quiet && isatty(2), .quiet = quiet,
+                      .restart = restart, .interrupt = &interrupted};
     col_run_result r;
     int rc = col_run(&sc, &o, &r, &e);
     if (rc) fprintf(stderr, "colony: error: %s\n", e.msg);
     col_scene_free(&sc);
     free(sets);
-    return rc ? 1 : 0;
+    return rc ? 1 : (interrupted ? 130 : 0);
 }
 
 int main(int argc, char **argv)

@@ -113,7 +113,6 @@ typedef struct col_sim {
     int64_t next_id;        /* next unused id */
     double dt;              /* current time step */
     double dt_bound;        /* Euler stability bound used for the current dt */
-    double t_stop;          /* no step goes past this time (the scene's t_end; INFINITY if none) */
     col_dtctl dtctl;
 
     size_t omp_min;         /* cell count from which loops go parallel (COL_OMP_MIN) */

@@ -49,6 +49,10 @@ typedef struct col_scene {
 /* Read and validate a scene file, then apply "section.key=value" overrides. Errors name file:line and
  * the key (or "--set" and the override). */
 int col_scene_load(col_scene *sc, const char *path, char *const *sets, int nsets, col_err *e);
+/* The same from a scene's text (as stored in a run's "scene" attribute), named NAME in messages. Lines
+ * "; --set S.K=V" in the text are overrides of the earlier run: they are applied again, then sets. */
+int col_scene_load_text(col_scene *sc, const char *name, const char *text, char *const *sets, int nsets,
+                        col_err *e);
 void col_scene_free(col_scene *sc);
 /* Build the initial state the scene describes (cells, medium) into an initialised-empty sim. */
 int col_scene_setup(const col_scene *sc, col_sim *s, col_err *e);
@@ -71,6 +75,14 @@ int col_h5_close(col_h5 *h, const char *status, col_err *e);
 /* Number of frames written so far. */
 size_t col_h5_nframes(const col_h5 *h);
 
+/* ---------- reading runs back (sim/h5in.c) ---------- */
+
+/* The "scene" attribute (the scene's text with its overrides) of a run, malloc'ed. */
+int col_h5_read_scene(const char *path, char **text, col_err *e);
+/* Replace the cells, time, step and dt state of s (initialised from the same scene) by the run's
+ * checkpoint: continuing from it reproduces the uninterrupted run bit for bit. */
+int col_h5_read_checkpoint(const char *path, col_sim *s, col_err *e);
+
 /* ---------- run driver (sim/run.c) ---------- */
 
 typedef struct col_run_opts {
@@ -80,6 +92,8 @@ typedef struct col_run_opts {
     /* called at every stored frame and at the initial and final states (e.g. in situ rendering) */
     int (*on_frame)(const col_sim *s, void *ctx, col_err *e);
     void *on_frame_ctx;
+    const char *restart;    /* continue from this run's checkpoint instead of the scene's initial state */
+    const volatile int *interrupt; /* when it becomes non-zero the run stops cleanly (SIGINT, SIGTERM) */
 } col_run_opts;
 
 typedef struct col_run_result {

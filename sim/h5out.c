@@ -10,6 +10,7 @@
  *   /divisions/{time,id,parent,position,generation}           one row per daughter
  *   /checkpoint/{position,radius,type,id,clone,parent,generation,birth} + attributes t, step, next_id, dt
  *   /run/status                 "running" until col_h5_close() records why the run ended
+ *   /run/syncs                  one row per flush to disk (a write-ordering marker, see sync_file)
  *
  * Crash safety (a run killed with SIGKILL leaves a file h5py and h5dump read, with every complete frame):
  * - the default library version bounds, no SWMR: a killed SWMR/latest-format writer leaves consistency
@@ -22,8 +23,9 @@
  *   the flushed metadata on disk still points to, is handed to the next chunk written, so a kill before
  *   the following flush left chunks that fail to inflate (seen in every killed run). HDF5 makes the same
  *   choice for SWMR writers. The price is the abandoned old tails, kept small by small chunks (below);
- * - after each flush the file end moves past a small gap (sync_file), so that HDF5 cannot reclaim the
- *   last flushed block by shrinking the file either.
+ * - each flush ends with a reserve of file space for the next one and starts with a marker row, so that
+ *   the superblock on disk always covers what the flushed metadata points to, and HDF5 cannot reclaim
+ *   the last flushed block by shrinking the file (sync_file).
  * Reproducibility: object modification times are switched off and nothing host- or time-dependent is
  * stored, so the same scene and seed give identical files. */
 #include "colony_run.h"
@@ -59,6 +61,7 @@ enum {
     D_S_TIME, D_S_STEP, D_S_N, D_S_NTOT, D_S_R, D_S_L, D_S_AREA,
     D_V_TIME, D_V_ID, D_V_PARENT, D_V_POS, D_V_GEN,
     D_K_POS, D_K_RAD, D_K_TYPE, D_K_ID, D_K_CLONE, D_K_PARENT, D_K_GEN, D_K_BIRTH,
+    D_R_SYNC, /* created last: see sync_file() */
     D_COUNT
 };
 
@@ -147,6 +150,11 @@ static const dspec SPECS[D_COUNT] = {
     [D_K_PARENT] = {"/checkpoint/parent", K_I64, 1, CHUNK_CKPT, "1", "checkpoint: mother's id, -1 for initial cells"},
     [D_K_GEN] = {"/checkpoint/generation", K_I32, 1, CHUNK_CKPT, "1", "checkpoint: generation"},
     [D_K_BIRTH] = {"/checkpoint/birth", K_F64, 1, CHUNK_CKPT, "t* = a/nu", "checkpoint: time of birth"},
+
+    [D_R_SYNC] = {"/run/syncs", K_I64, 1, 1, "frames",
+                  "one row per flush of the file to disk: the number of complete frames at that flush. "
+                  "(Written last in every flush, in chunks of one row never rewritten, it keeps HDF5 from "
+                  "reusing file space that the flushed state still references.)"},
 };
 
 struct col_h5 {
@@ -164,6 +172,8 @@ struct col_h5 {
     hsize_t nbinrows;       /* rows of the per-bin /profiles datasets */
     hsize_t nseries;        /* rows written to /series */
     hsize_t ndiv;           /* rows written to /divisions */
+    hsize_t nsyncs;         /* rows written to /run/syncs */
+    haddr_t reserve_start;  /* end of allocated space when the current reserve was made (sync_file) */
 
     /* buffered series samples */
     size_t sb_n, sb_cap;
@@ -486,13 +496,56 @@ static int make_status(col_h5 *h, col_err *e)
 
 /* ---------- writers ---------- */
 
-/* Make everything written so far durable, then start the next allocations past a small gap: the block that
- * ends the file now is referenced by the flushed metadata, and HDF5 would otherwise reclaim it by shrinking
- * the file if it were freed (its chunk rewritten) before the next flush. */
+/* Make everything written so far durable, so that a run killed before the next sync leaves a readable file.
+ *
+ * H5Fflush writes raw data, then metadata, then the superblock, which holds the end of allocated space
+ * (EOA). A kill between the metadata and the superblock left metadata pointing past the stored EOA, and
+ * readers refuse such files ("addr overflow"). So each sync also reserves the space the next one is
+ * expected to need (twice what the last one used, at least 1 MiB): an anonymous dataset of that size is
+ * allocated at the end of the file, its last byte written (the file then physically covers it) and
+ * flushed, so the superblock on disk covers the reserve; closing it returns the space at once (it ends the
+ * file), and the allocations until the next sync land inside the reserve, below the EOA on disk.
+ *
+ * The first step, one new row of /run/syncs, is allocated last in the flush (datasets are flushed in the
+ * order they were opened, and it is the last): the block that ends the allocated space, where the next
+ * allocations start, is then one that is never freed. Were it the last, partial chunk of a growing
+ * dataset, rewriting that chunk would free it at the end of the file, HDF5 would shrink the file over it
+ * and hand the same place to the new data, overwriting a chunk the flushed state still points to. */
 static int sync_file(col_h5 *h, col_err *e)
 {
+    const int64_t mark = (int64_t)h->nframes;
+    COL_TRY(e, put_rows(h, D_R_SYNC, h->nsyncs, 1, &mark, e));
+    h->nsyncs++;
     H5CHK(H5Fflush(h->file, H5F_SCOPE_GLOBAL), "H5Fflush", h->path);
-    H5CHK(H5Fincrement_filesize(h->file, 8), "H5Fincrement_filesize", h->path);
+
+    haddr_t eoa = 0;
+    H5CHK(H5Fget_eoa(h->file, &eoa), "H5Fget_eoa", h->path);
+    const hsize_t used = eoa > h->reserve_start ? eoa - h->reserve_start : 0;
+    hsize_t size = 2 * used;
+    if (size < ((hsize_t)1 << 20)) size = (hsize_t)1 << 20;
+    const hsize_t last = size - 1, one = 1;
+    const unsigned char byte = 0;
+    h5op op = {0};
+    hid_t sp = H5I_INVALID_HID, dcpl = H5I_INVALID_HID, d = H5I_INVALID_HID, fs = H5I_INVALID_HID,
+          ms = H5I_INVALID_HID;
+    RUN(&op, "H5Screate_simple", sp = H5Screate_simple(1, &size, NULL));
+    RUN(&op, "H5Pcreate", dcpl = H5Pcreate(H5P_DATASET_CREATE));
+    RUN(&op, "H5Pset_alloc_time", H5Pset_alloc_time(dcpl, H5D_ALLOC_TIME_EARLY));
+    RUN(&op, "H5Pset_fill_time", H5Pset_fill_time(dcpl, H5D_FILL_TIME_NEVER));
+    RUN(&op, "H5Pset_obj_track_times", H5Pset_obj_track_times(dcpl, 0));
+    RUN(&op, "H5Dcreate_anon", d = H5Dcreate_anon(h->file, H5T_STD_U8LE, sp, dcpl, H5P_DEFAULT));
+    RUN(&op, "H5Dget_space", fs = H5Dget_space(d));
+    RUN(&op, "H5Sselect_hyperslab", H5Sselect_hyperslab(fs, H5S_SELECT_SET, &last, NULL, &one, NULL));
+    RUN(&op, "H5Screate_simple", ms = H5Screate_simple(1, &one, NULL));
+    RUN(&op, "H5Dwrite", H5Dwrite(d, H5T_NATIVE_UCHAR, ms, fs, H5P_DEFAULT, &byte));
+    RUN(&op, "H5Fflush", H5Fflush(h->file, H5F_SCOPE_GLOBAL));
+    if (ms >= 0) H5Sclose(ms);
+    if (fs >= 0) H5Sclose(fs);
+    if (d >= 0) RUN(&op, "H5Dclose", H5Dclose(d));
+    if (dcpl >= 0) H5Pclose(dcpl);
+    if (sp >= 0) H5Sclose(sp);
+    RUN(&op, "H5Fget_eoa", H5Fget_eoa(h->file, &h->reserve_start));
+    if (op.call) return H5OP_FAIL(&op, "the space reserve of the file");
     return 0;
 }
 
@@ -689,6 +742,7 @@ static int create_all(col_h5 *h, const char *path, const col_scene *sc, col_err 
     COL_TRY(e, make_ds(h, D_S_AREA, e));
     for (int k = D_V_TIME; k <= D_V_GEN; k++) COL_TRY(e, make_ds(h, k, e));
     for (int k = D_K_POS; k <= D_K_BIRTH; k++) COL_TRY(e, make_ds(h, k, e));
+    COL_TRY(e, make_ds(h, D_R_SYNC, e)); /* the last dataset opened: flushed last (sync_file) */
     COL_TRY(e, attr_str(h->ckpt, "/checkpoint", "description",
                         "the latest checkpoint: the whole per-cell state (datasets) and the scalars t, step, "
                         "next_id, dt, dt_bound, dt_lambda, dt_last_step, dt_last_n, n (attributes); "

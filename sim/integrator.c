@@ -48,12 +48,8 @@ int col_step(col_sim *s, const col_integrator *in, col_err *e)
     COL_TRY(e, col_forces(s, e));
     COL_TRY(e, col_check_health(s, e));
     COL_TRY(e, update_dt(s, e));
-    const double dt = s->dt;
-    const int last = s->t + dt > s->t_stop;
-    if (last) s->dt = s->t_stop - s->t; /* land on t_end exactly */
     COL_TRY(e, in->step(s, e));
-    s->t = last ? s->t_stop : s->t + s->dt;
-    s->dt = dt;
+    s->t += s->dt;
     s->step++;
     return 0;
 }

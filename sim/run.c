@@ -48,7 +48,17 @@ int col_run(const col_scene *sc, const col_run_opts *o, col_run_result *r, col_e
     const col_integrator *in = col_integrator_find(sc->integrator);
     if (!in) return COL_FAIL(e, "%s: [run] integrator: unknown '%s'", sc->path, sc->integrator);
     col_sim s;
-    if (col_scene_setup(sc, &s, e)) return col_err_push(e, __func__, __LINE__);
+    if (o->restart) {
+        if (col_sim_init(&s, sc->theta1, sc->theta2, sc->has_medium ? sc->beta : 1.0, sc->geometry, sc->width, sc->seed, e))
+            return col_err_push(e, __func__, __LINE__);
+        if (col_h5_read_checkpoint(o->restart, &s, e)) {
+            col_sim_free(&s);
+            return col_err_push(e, __func__, __LINE__);
+        }
+    } else if (col_scene_setup(sc, &s, e)) {
+        return col_err_push(e, __func__, __LINE__);
+    }
+    const int restarted = o->restart != NULL;
     int rc = 0;
     col_h5 *h = NULL;
     const double chi = col_chi(s.theta1);
@@ -60,17 +70,17 @@ int col_run(const col_scene *sc, const col_run_opts *o, col_run_result *r, col_e
         return col_err_push(e, __func__, __LINE__);
     }
     const double nominal = col_dt_bound_nominal(&s);
-    s.dt_bound = lam0 > 0 && 2 / lam0 < nominal ? 2 / lam0 : nominal;
+    const double bound0 = lam0 > 0 && 2 / lam0 < nominal ? 2 / lam0 : nominal;
+    if (!restarted) s.dt_bound = bound0; /* a restart keeps the checkpoint's dt state, to continue exactly */
     s.dtctl.automatic = sc->dt_auto;
-    if (sc->t_end > 0) s.t_stop = sc->t_end;
     if (!sc->dt_auto) {
-        if (sc->dt > s.dt_bound && !sc->allow_unstable_dt) {
+        if (sc->dt > bound0 && !sc->allow_unstable_dt) {
             COL_FAIL(e,
                      "%s: [run] dt = %g exceeds the explicit Euler stability bound %.4g (2/|lambda_max| with "
                      "|lambda_max| ~ %.1f Theta2/Theta1_min for a dense colony, or this state's own); use "
                      "dt = auto (takes %.2f of the bound), a dt <= %.4g, or allow_unstable_dt = true for "
                      "experiments",
-                     sc->path, sc->dt, s.dt_bound, COL_LAMBDA_DENSE, COL_DT_SAFETY, s.dt_bound);
+                     sc->path, sc->dt, bound0, COL_LAMBDA_DENSE, COL_DT_SAFETY, bound0);
             col_sim_free(&s);
             return -1;
         }
@@ -83,9 +93,9 @@ int col_run(const col_scene *sc, const col_run_opts *o, col_run_result *r, col_e
     }
     const double t0 = now();
     double last_report = t0, last_f = 0, last_wall = t0, eta = NAN;
-    double next_frame = sc->frame_dt > 0 ? sc->frame_dt : INFINITY;
-    double next_series = sc->series_dt;
-    int64_t last_frame_step = 0;
+    double next_frame = sc->frame_dt > 0 ? sc->frame_dt * (floor(s.t / sc->frame_dt + 1e-9) + 1) : INFINITY;
+    double next_series = sc->series_dt > 0 ? sc->series_dt * (floor(s.t / sc->series_dt + 1e-9) + 1) : 0;
+    int64_t last_frame_step = s.step;
     const char *reason = NULL;
     const char *which = "";
     if (write_frame(h, &s, o, e) || (h && col_h5_series(h, &s, e))) {
@@ -98,6 +108,10 @@ int col_run(const col_scene *sc, const col_run_opts *o, col_run_result *r, col_e
         const double f = progress_of(sc, &s, wall, nact, &which);
         if (f >= 1) {
             reason = which;
+            break;
+        }
+        if (o->interrupt && *o->interrupt) {
+            reason = "interrupted";
             break;
         }
         if (col_step(&s, in, e)) {

@@ -771,18 +771,8 @@ static void scene_defaults(col_scene *sc)
     sc->series_dt = 0.1;
 }
 
-int col_scene_load(col_scene *sc, const char *path, char *const *sets, int nsets, col_err *e)
+static int load_text(col_scene *sc, const char *path, char *text, size_t len, char *const *sets, int nsets, col_err *e)
 {
-    memset(sc, 0, sizeof *sc);
-    if (strlen(path) >= sizeof sc->path) return COL_FAIL(e, "%.200s...: cannot open: path too long", path);
-    snprintf(sc->path, sizeof sc->path, "%s", path);
-    scene_defaults(sc);
-
-    char why[1400];
-    char *text = NULL;
-    size_t len = 0;
-    if (read_file(path, &text, &len, why, sizeof why) != 0) return COL_FAIL(e, "%s", why);
-
     ctx *c = calloc(1, sizeof *c); /* a few kB: kept off the stack */
     if (!c) {
         free(text);
@@ -813,6 +803,57 @@ int col_scene_load(col_scene *sc, const char *path, char *const *sets, int nsets
     free(c);
     sc->text = text;
     return 0;
+}
+
+int col_scene_load(col_scene *sc, const char *path, char *const *sets, int nsets, col_err *e)
+{
+    memset(sc, 0, sizeof *sc);
+    if (strlen(path) >= sizeof sc->path) return COL_FAIL(e, "%.200s...: cannot open: path too long", path);
+    snprintf(sc->path, sizeof sc->path, "%s", path);
+    scene_defaults(sc);
+    char why[1400];
+    char *text = NULL;
+    size_t len = 0;
+    if (read_file(path, &text, &len, why, sizeof why) != 0) return COL_FAIL(e, "%s", why);
+    return load_text(sc, path, text, len, sets, nsets, e);
+}
+
+int col_scene_load_text(col_scene *sc, const char *name, const char *text_in, char *const *sets, int nsets, col_err *e)
+{
+    memset(sc, 0, sizeof *sc);
+    snprintf(sc->path, sizeof sc->path, "%s", name);
+    scene_defaults(sc);
+    /* overrides recorded as "; --set S.K=V" lines are applied again, before the new ones */
+    int nold = 0;
+    for (const char *p = text_in; (p = strstr(p, "; --set ")); p++) nold++;
+    char **all = calloc((size_t)(nold + nsets) + 1, sizeof *all);
+    char *text = strdup(text_in);
+    if (!all || !text) {
+        free(all), free(text);
+        return COL_FAIL(e, "out of memory");
+    }
+    int k = 0;
+    for (char *p = text; (p = strstr(p, "; --set ")); ) {
+        char *v = p + 8, *end = strchr(v, '\n');
+        size_t n = end ? (size_t)(end - v) : strlen(v);
+        all[k] = strndup(v, n);
+        if (!all[k]) break;
+        k++;
+        *p = 0; /* the text keeps only the scene; the overrides are appended again below */
+        p = end ? end + 1 : v + n;
+        if (!end) break;
+    }
+    for (int i = 0; i < nsets; i++) all[k + i] = sets[i];
+    int rc;
+    if (k == nold) {
+        rc = load_text(sc, name, text, strlen(text), all, k + nsets, e); /* takes text */
+    } else {
+        free(text);
+        rc = COL_FAIL(e, "out of memory");
+    }
+    for (int i = 0; i < k; i++) free(all[i]);
+    free(all);
+    return rc;
 }
 
 void col_scene_free(col_scene *sc)

@@ -71,6 +71,28 @@ r=$?
 check "dt = 1.3 x bound with allow_unstable_dt stops non-zero naming step, cell, rattling" \
   "[ $r -ne 0 ] && grep -q 'rattling' '$tmp/dt3.err' && grep -q 'step [0-9]' '$tmp/dt3.err' && grep -q 'cell id [0-9]' '$tmp/dt3.err'"
 check "the stopped run's file is readable and says why" "h5dump -d /run/status '$tmp/dt3.h5' 2>/dev/null | grep -q 'rattling'"
+# restart: a run continued from its checkpoint ends exactly where one uninterrupted run ends
+"$colony" run "$tmp/free.ini" -o "$tmp/r1.h5" --set run.t_end=2 -q 2>/dev/null
+"$colony" run --restart "$tmp/r1.h5" -o "$tmp/r2.h5" --set run.t_end=4 -q 2>/dev/null
+r=$?
+"$colony" run "$tmp/free.ini" -o "$tmp/r3.h5" --set run.t_end=4 -q 2>/dev/null
+check "restart from t = 2 to t = 4 succeeds" "[ $r -eq 0 ]"
+check "restarted run's final state is bit-identical to the uninterrupted run's" \
+  "/usr/bin/python3 -c \"import h5py,numpy as np,sys; a=h5py.File('$tmp/r2.h5')['checkpoint']; b=h5py.File('$tmp/r3.h5')['checkpoint']; sys.exit(0 if all(np.array_equal(a[k][:],b[k][:]) for k in b) and a.attrs['t']==b.attrs['t'] and len(b['radius'])>100 else 1)\""
+"$colony" run --restart "$tmp/r1.h5" -o "$tmp/r1.h5" -q 2>/dev/null
+check "restart refuses to overwrite its own input" "[ $? -eq 2 ] && h5dump -H '$tmp/r1.h5' >/dev/null 2>&1"
+# SIGINT stops cleanly: status, checkpoint, exit 130, and the run can be continued
+"$colony" run "$tmp/free.ini" -o "$tmp/int.h5" --set run.t_end=1000 -q 2>/dev/null &
+pid=$!
+sleep 2
+kill -INT $pid
+wait $pid
+r=$?
+check "SIGINT: exit 130" "[ $r -eq 130 ]"
+check "SIGINT: status interrupted, checkpoint written" \
+  "/usr/bin/python3 -c \"import h5py,sys; f=h5py.File('$tmp/int.h5'); sys.exit(0 if f['run/status'][()].startswith(b'interrupted') and f['checkpoint'].attrs['n']>0 else 1)\""
+"$colony" run --restart "$tmp/int.h5" -o "$tmp/int2.h5" --set run.t_end=0.1 -q 2>/dev/null
+check "an interrupted run restarts" "[ $? -eq 0 ]"
 check "colony run --help exits 0 and documents --set" "'$colony' run --help | grep -q -- '--set'"
 check "colony --help lists run" "'$colony' --help | grep -q 'run SCENE'"
 "$colony" bogus >/dev/null 2>&1

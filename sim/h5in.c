@@ -1,0 +1,137 @@
+/* Reading a run back: the scene text and the checkpoint, to restart from (colony run --restart). */
+#include "colony_run.h"
+
+#include <hdf5.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define H5TRY(e, expr, what)                                                                       \
+    do {                                                                                           \
+        if ((expr) < 0) {                                                                          \
+            COL_FAIL(e, "%s: cannot read %s", path, what);                                         \
+            goto fail;                                                                             \
+        }                                                                                          \
+    } while (0)
+
+/* Read a variable- or fixed-length string attribute of the root group into a malloc'ed string. */
+static char *read_str_attr(hid_t file, const char *name)
+{
+    char *out = NULL;
+    hid_t a = H5Aopen(file, name, H5P_DEFAULT);
+    if (a < 0) return NULL;
+    hid_t t = H5Aget_type(a);
+    if (t >= 0 && H5Tis_variable_str(t) > 0) {
+        hid_t mt = H5Tcopy(H5T_C_S1);
+        H5Tset_size(mt, H5T_VARIABLE);
+        H5Tset_cset(mt, H5Tget_cset(t)); /* no ASCII <-> UTF-8 conversion exists */
+        char *v = NULL;
+        if (H5Aread(a, mt, &v) >= 0 && v) {
+            out = strdup(v);
+            H5free_memory(v);
+        }
+        H5Tclose(mt);
+    } else if (t >= 0) {
+        size_t n = H5Tget_size(t);
+        out = calloc(n + 1, 1);
+        if (out && H5Aread(a, t, out) < 0) free(out), out = NULL;
+    }
+    if (t >= 0) H5Tclose(t);
+    H5Aclose(a);
+    return out;
+}
+
+static int read_attr(hid_t loc, const char *name, hid_t mtype, void *buf)
+{
+    hid_t a = H5Aopen(loc, name, H5P_DEFAULT);
+    if (a < 0) return -1;
+    herr_t r = H5Aread(a, mtype, buf);
+    H5Aclose(a);
+    return r < 0 ? -1 : 0;
+}
+
+/* Read the whole dataset NAME of n rows (of `width` values) into buf. */
+static int read_ds(hid_t g, const char *name, hid_t mtype, size_t n, size_t width, void *buf)
+{
+    hid_t d = H5Dopen2(g, name, H5P_DEFAULT);
+    if (d < 0) return -1;
+    hid_t sp = H5Dget_space(d);
+    hsize_t dims[2] = {0, 0};
+    int rank = sp >= 0 ? H5Sget_simple_extent_dims(sp, dims, NULL) : -1;
+    int ok = rank >= 1 && dims[0] == n && (rank == 1 ? width == 1 : dims[1] == width);
+    herr_t r = ok && n ? H5Dread(d, mtype, H5S_ALL, H5S_ALL, H5P_DEFAULT, buf) : 0;
+    if (sp >= 0) H5Sclose(sp);
+    H5Dclose(d);
+    return ok && r >= 0 ? 0 : -1;
+}
+
+int col_h5_read_scene(const char *path, char **text, col_err *e)
+{
+    H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
+    hid_t f = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT);
+    if (f < 0) return COL_FAIL(e, "%s: cannot open as an HDF5 file", path);
+    *text = read_str_attr(f, "scene");
+    H5Fclose(f);
+    if (!*text) return COL_FAIL(e, "%s: no 'scene' attribute: not a colony run", path);
+    return 0;
+}
+
+int col_h5_read_checkpoint(const char *path, col_sim *s, col_err *e)
+{
+    H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
+    hid_t f = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT), g = H5I_INVALID_HID;
+    double *pos = NULL;
+    if (f < 0) return COL_FAIL(e, "%s: cannot open as an HDF5 file", path);
+    g = H5Gopen2(f, "/checkpoint", H5P_DEFAULT);
+    if (g < 0) {
+        COL_FAIL(e, "%s: no /checkpoint group: not a colony run", path);
+        goto fail;
+    }
+    int64_t n = -1, step = 0, next_id = 0, last_step = -1, last_n = 0;
+    double t = 0, dt = 0, dt_bound = 0, lambda = 0;
+    H5TRY(e, read_attr(g, "n", H5T_NATIVE_INT64, &n), "/checkpoint attribute n");
+    if (n <= 0) {
+        COL_FAIL(e, "%s: the checkpoint is empty (the run was killed before it ended; restart needs a run that "
+                    "stopped on its own, by an error, or by SIGINT/SIGTERM)", path);
+        goto fail;
+    }
+    H5TRY(e, read_attr(g, "t", H5T_NATIVE_DOUBLE, &t), "/checkpoint attribute t");
+    H5TRY(e, read_attr(g, "step", H5T_NATIVE_INT64, &step), "/checkpoint attribute step");
+    H5TRY(e, read_attr(g, "next_id", H5T_NATIVE_INT64, &next_id), "/checkpoint attribute next_id");
+    H5TRY(e, read_attr(g, "dt", H5T_NATIVE_DOUBLE, &dt), "/checkpoint attribute dt");
+    H5TRY(e, read_attr(g, "dt_bound", H5T_NATIVE_DOUBLE, &dt_bound), "/checkpoint attribute dt_bound");
+    H5TRY(e, read_attr(g, "dt_lambda", H5T_NATIVE_DOUBLE, &lambda), "/checkpoint attribute dt_lambda");
+    H5TRY(e, read_attr(g, "dt_last_step", H5T_NATIVE_INT64, &last_step), "/checkpoint attribute dt_last_step");
+    H5TRY(e, read_attr(g, "dt_last_n", H5T_NATIVE_INT64, &last_n), "/checkpoint attribute dt_last_n");
+    if (col_sim_reserve(s, (size_t)n, e)) goto fail;
+    pos = malloc(2 * (size_t)n * sizeof *pos);
+    if (!pos) {
+        COL_FAIL(e, "out of memory reading %s", path);
+        goto fail;
+    }
+    H5TRY(e, read_ds(g, "position", H5T_NATIVE_DOUBLE, (size_t)n, 2, pos), "/checkpoint/position");
+    H5TRY(e, read_ds(g, "radius", H5T_NATIVE_DOUBLE, (size_t)n, 1, s->a), "/checkpoint/radius");
+    H5TRY(e, read_ds(g, "type", H5T_NATIVE_UINT8, (size_t)n, 1, s->type), "/checkpoint/type");
+    H5TRY(e, read_ds(g, "id", H5T_NATIVE_INT64, (size_t)n, 1, s->id), "/checkpoint/id");
+    H5TRY(e, read_ds(g, "clone", H5T_NATIVE_INT64, (size_t)n, 1, s->clone), "/checkpoint/clone");
+    H5TRY(e, read_ds(g, "parent", H5T_NATIVE_INT64, (size_t)n, 1, s->parent), "/checkpoint/parent");
+    H5TRY(e, read_ds(g, "generation", H5T_NATIVE_INT32, (size_t)n, 1, s->gen), "/checkpoint/generation");
+    H5TRY(e, read_ds(g, "birth", H5T_NATIVE_DOUBLE, (size_t)n, 1, s->birth), "/checkpoint/birth");
+    s->n = (size_t)n;
+    for (size_t i = 0; i < s->n; i++) {
+        s->x[i] = pos[2 * i], s->y[i] = pos[2 * i + 1];
+        s->vx[i] = s->vy[i] = s->da[i] = s->d[i] = s->pvx[i] = s->pvy[i] = 0;
+        s->flips[i] = 0;
+    }
+    s->t = t, s->step = step, s->next_id = next_id, s->dt = dt, s->dt_bound = dt_bound;
+    s->dtctl.lambda = lambda, s->dtctl.last_step = last_step, s->dtctl.last_n = (size_t)last_n;
+    s->grid_valid = 0;
+    free(pos);
+    H5Gclose(g);
+    H5Fclose(f);
+    return 0;
+fail:
+    free(pos);
+    if (g >= 0) H5Gclose(g);
+    H5Fclose(f);
+    return -1;
+}
