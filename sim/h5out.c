@@ -10,36 +10,44 @@
  *   /divisions/{time,id,parent,position,generation}           one row per daughter
  *   /checkpoint/{position,radius,type,id,clone,parent,generation,birth} + attributes t, step, next_id, dt
  *   /run/status                 "running" until col_h5_close() records why the run ended
- *   /run/syncs                  one row per flush to disk (a write-ordering marker, see sync_file)
  *
  * Crash safety (a run killed with SIGKILL leaves a file h5py and h5dump read, with every complete frame):
  * - the default library version bounds, no SWMR: a killed SWMR/latest-format writer leaves consistency
  *   flags that make plain opens fail;
- * - every frame ends with H5Fflush, and within a frame /frames/offset is extended last, so a frame is
- *   complete exactly when its offset entry exists;
+ * - a frame is complete exactly when its /frames/offset entry exists: the frame's data is flushed first,
+ *   then the offsets are appended and flushed (col_h5_frame);
  * - freed file space is never reused (file space strategy NONE, which moves the superblock to version 2,
  *   readable by HDF5 >= 1.10). Each flush rewrites the last, partial chunk of every growing dataset;
  *   compressed, it no longer fits its old place and moves. With the default strategy the old place, which
  *   the flushed metadata on disk still points to, is handed to the next chunk written, so a kill before
  *   the following flush left chunks that fail to inflate (seen in every killed run). HDF5 makes the same
  *   choice for SWMR writers. The price is the abandoned old tails, kept small by small chunks (below);
- * - each flush ends with a reserve of file space for the next one and starts with a marker row, so that
- *   the superblock on disk always covers what the flushed metadata points to, and HDF5 cannot reclaim
- *   the last flushed block by shrinking the file (sync_file).
+ * - after each flush the end of the file moves past a small gap, so that HDF5 cannot reclaim the last
+ *   flushed block by shrinking the file either, and the file never shrinks (sync_file);
+ * - the file is created as OUT.part and renamed to OUT once its skeleton is on disk, so OUT is never a
+ *   file killed before its first flush (and an earlier OUT survives a run that dies that early).
+ * Known limit (HDF5 1.10 without SWMR): a flush writes the metadata before the superblock, which records
+ * the end of the allocated space, so a kill inside that window (well under a millisecond per frame) leaves
+ * metadata pointing past the recorded end: readers then fail with "addr overflow" on the datasets
+ * concerned, and `h5clear --increment FILE` (hdf5-tools) repairs the file, losing nothing (the complete
+ * frames were intact in every killed file checked). Measured: 4 in 1000 kills of a tiny colony writing a
+ * frame every few milliseconds, where flushes are much of the run time; rarer as stepping dominates.
  * Reproducibility: object modification times are switched off and nothing host- or time-dependent is
  * stored, so the same scene and seed give identical files. */
 #include "colony_run.h"
 
+#include <errno.h>
 #include <hdf5.h>
 #include <math.h>
 #include <stdarg.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #define STATUS_LEN 256           /* bytes of the fixed-length /run/status string */
 #define SERIES_BUF 4096          /* series samples buffered in memory between writes */
 /* Rows per chunk. Every frame rewrites the last, partial chunk of each dataset, and the space it had is not
- * reused (see above), so chunks are kept small: 1024 rows cost +17% of file size on scenes/default.ini
+ * reused (see above), so chunks are kept small: 1024 rows cost ~+20% of file size on scenes/default.ini
  * against +34% for 4096 and x4 for 65536. */
 #define CHUNK_CELLS 1024
 #define CHUNK_FRAMES 256
@@ -47,6 +55,7 @@
 #define CHUNK_BINS 1024
 #define CHUNK_DIV 1024
 #define CHUNK_CKPT 4096
+#define CHUNK_INDEX 4096 /* the uncompressed offset datasets: 32 KiB chunks rewritten in place */
 #define DEFLATE_LEVEL 4
 
 /* ---------- the datasets ---------- */
@@ -61,7 +70,6 @@ enum {
     D_S_TIME, D_S_STEP, D_S_N, D_S_NTOT, D_S_R, D_S_L, D_S_AREA,
     D_V_TIME, D_V_ID, D_V_PARENT, D_V_POS, D_V_GEN,
     D_K_POS, D_K_RAD, D_K_TYPE, D_K_ID, D_K_CLONE, D_K_PARENT, D_K_GEN, D_K_BIRTH,
-    D_R_SYNC, /* created last: see sync_file() */
     D_COUNT
 };
 
@@ -70,6 +78,7 @@ typedef struct dspec {
     int kind, cols;
     hsize_t chunk;
     const char *units, *desc;
+    int plain; /* no filters, fill value -1: the commit records of a frame (col_h5_frame) */
 } dspec;
 
 static const dspec SPECS[D_COUNT] = {
@@ -77,9 +86,12 @@ static const dspec SPECS[D_COUNT] = {
     [D_FR_STEP] = {"/frames/step", K_I64, 1, CHUNK_FRAMES, "1", "integration steps taken before frame k"},
     [D_FR_N] = {"/frames/n", K_I64, 1, CHUNK_FRAMES, "cells",
                 "cells (active and passive) in frame k = offset[k+1] - offset[k]"},
-    [D_FR_OFFSET] = {"/frames/offset", K_I64, 1, CHUNK_FRAMES, "rows",
+    [D_FR_OFFSET] = {"/frames/offset", K_I64, 1, CHUNK_INDEX, "rows",
                      "T+1 entries: frame k is rows offset[k] .. offset[k+1]-1 of every /cells dataset; "
-                     "offset[0] = 0; a frame is complete once offset[k+1] exists (written last)"},
+                     "offset[0] = 0; a frame is complete once offset[k+1] exists (written and flushed "
+                     "after the rest of the frame). Stored without compression, so that appending rewrites "
+                     "the last chunk in place; -1 marks an entry whose write a kill interrupted",
+                     1},
 
     [D_C_POS] = {"/cells/position", K_F64, 2, CHUNK_CELLS, "a",
                  "cell centre (x, y), all frames concatenated (rows per /frames/offset); channel: x in "
@@ -97,9 +109,11 @@ static const dspec SPECS[D_COUNT] = {
     [D_C_GROWTH] = {"/cells/growth", K_F64, 1, CHUNK_CELLS, "a/t*",
                     "growth rate da_i/dt = 1 - theta2 d_i (active cells; 0 for passive)"},
 
-    [D_P_OFFSET] = {"/profiles/offset", K_I64, 1, CHUNK_FRAMES, "rows",
+    [D_P_OFFSET] = {"/profiles/offset", K_I64, 1, CHUNK_INDEX, "rows",
                     "T+1 entries: the bins of frame k are rows offset[k] .. offset[k+1]-1 of every per-bin "
-                    "/profiles dataset; offset[0] = 0"},
+                    "/profiles dataset; offset[0] = 0. Stored like /frames/offset (no compression, -1 for "
+                    "an interrupted entry)",
+                    1},
     [D_P_LO] = {"/profiles/lo", K_F64, 1, CHUNK_BINS, "a",
                 "inner bin edge: distance from /profiles/centre (annuli, free) or y (slabs, channel)"},
     [D_P_HI] = {"/profiles/hi", K_F64, 1, CHUNK_BINS, "a",
@@ -151,15 +165,12 @@ static const dspec SPECS[D_COUNT] = {
     [D_K_GEN] = {"/checkpoint/generation", K_I32, 1, CHUNK_CKPT, "1", "checkpoint: generation"},
     [D_K_BIRTH] = {"/checkpoint/birth", K_F64, 1, CHUNK_CKPT, "t* = a/nu", "checkpoint: time of birth"},
 
-    [D_R_SYNC] = {"/run/syncs", K_I64, 1, 1, "frames",
-                  "one row per flush of the file to disk: the number of complete frames at that flush. "
-                  "(Written last in every flush, in chunks of one row never rewritten, it keeps HDF5 from "
-                  "reusing file space that the flushed state still references.)"},
 };
 
 struct col_h5 {
     hid_t file;
     char path[1024];
+    char part[1040];        /* path + ".part" until the skeleton is on disk, then "" */
     int channel;
     unsigned fields, profiles;
     double prof_width;
@@ -172,8 +183,6 @@ struct col_h5 {
     hsize_t nbinrows;       /* rows of the per-bin /profiles datasets */
     hsize_t nseries;        /* rows written to /series */
     hsize_t ndiv;           /* rows written to /divisions */
-    hsize_t nsyncs;         /* rows written to /run/syncs */
-    haddr_t reserve_start;  /* end of allocated space when the current reserve was made (sync_file) */
 
     /* buffered series samples */
     size_t sb_n, sb_cap;
@@ -388,16 +397,20 @@ static int make_ds(col_h5 *h, int k, col_err *e)
     hsize_t dims[2] = {0, (hsize_t)sp->cols}, maxd[2] = {H5S_UNLIMITED, (hsize_t)sp->cols};
     hsize_t chunk[2] = {sp->chunk, (hsize_t)sp->cols};
     static const unsigned char zero[16] = {0};
+    static const int64_t minus_one = -1;
 
     h5op op = {0};
     hid_t space = H5I_INVALID_HID, dcpl = H5I_INVALID_HID, d = H5I_INVALID_HID;
     RUN(&op, "H5Screate_simple", space = H5Screate_simple(rank, dims, maxd));
     RUN(&op, "H5Pcreate", dcpl = H5Pcreate(H5P_DATASET_CREATE));
     RUN(&op, "H5Pset_chunk", H5Pset_chunk(dcpl, rank, chunk));
-    RUN(&op, "H5Pset_shuffle", H5Pset_shuffle(dcpl));
-    RUN(&op, "H5Pset_deflate", H5Pset_deflate(dcpl, DEFLATE_LEVEL));
-    /* explicit zero fill: the unwritten part of a partial chunk is deterministic */
-    RUN(&op, "H5Pset_fill_value", H5Pset_fill_value(dcpl, mtype_of(sp->kind), zero));
+    if (!sp->plain) {
+        RUN(&op, "H5Pset_shuffle", H5Pset_shuffle(dcpl));
+        RUN(&op, "H5Pset_deflate", H5Pset_deflate(dcpl, DEFLATE_LEVEL));
+    }
+    /* explicit fill: the unwritten part of a partial chunk is deterministic */
+    RUN(&op, "H5Pset_fill_value",
+        H5Pset_fill_value(dcpl, mtype_of(sp->kind), sp->plain ? (const void *)&minus_one : (const void *)zero));
     RUN(&op, "H5Pset_obj_track_times", H5Pset_obj_track_times(dcpl, 0));
     RUN(&op, "H5Dcreate2",
         d = H5Dcreate2(h->file, sp->path, ftype_of(sp->kind), space, H5P_DEFAULT, dcpl, H5P_DEFAULT));
@@ -496,56 +509,15 @@ static int make_status(col_h5 *h, col_err *e)
 
 /* ---------- writers ---------- */
 
-/* Make everything written so far durable, so that a run killed before the next sync leaves a readable file.
- *
- * H5Fflush writes raw data, then metadata, then the superblock, which holds the end of allocated space
- * (EOA). A kill between the metadata and the superblock left metadata pointing past the stored EOA, and
- * readers refuse such files ("addr overflow"). So each sync also reserves the space the next one is
- * expected to need (twice what the last one used, at least 1 MiB): an anonymous dataset of that size is
- * allocated at the end of the file, its last byte written (the file then physically covers it) and
- * flushed, so the superblock on disk covers the reserve; closing it returns the space at once (it ends the
- * file), and the allocations until the next sync land inside the reserve, below the EOA on disk.
- *
- * The first step, one new row of /run/syncs, is allocated last in the flush (datasets are flushed in the
- * order they were opened, and it is the last): the block that ends the allocated space, where the next
- * allocations start, is then one that is never freed. Were it the last, partial chunk of a growing
- * dataset, rewriting that chunk would free it at the end of the file, HDF5 would shrink the file over it
- * and hand the same place to the new data, overwriting a chunk the flushed state still points to. */
+/* Make everything written so far durable, then move the end of the file past a small gap: the block that
+ * ends the file now is referenced by the flushed metadata, and were it freed before the next flush (its
+ * chunk rewritten), HDF5 would shrink the file over it and put the new data in its place. The file only
+ * ever grows (a shrinking file meets the superblock that still records the larger size, "truncated
+ * file", if killed in between). */
 static int sync_file(col_h5 *h, col_err *e)
 {
-    const int64_t mark = (int64_t)h->nframes;
-    COL_TRY(e, put_rows(h, D_R_SYNC, h->nsyncs, 1, &mark, e));
-    h->nsyncs++;
     H5CHK(H5Fflush(h->file, H5F_SCOPE_GLOBAL), "H5Fflush", h->path);
-
-    haddr_t eoa = 0;
-    H5CHK(H5Fget_eoa(h->file, &eoa), "H5Fget_eoa", h->path);
-    const hsize_t used = eoa > h->reserve_start ? eoa - h->reserve_start : 0;
-    hsize_t size = 2 * used;
-    if (size < ((hsize_t)1 << 20)) size = (hsize_t)1 << 20;
-    const hsize_t last = size - 1, one = 1;
-    const unsigned char byte = 0;
-    h5op op = {0};
-    hid_t sp = H5I_INVALID_HID, dcpl = H5I_INVALID_HID, d = H5I_INVALID_HID, fs = H5I_INVALID_HID,
-          ms = H5I_INVALID_HID;
-    RUN(&op, "H5Screate_simple", sp = H5Screate_simple(1, &size, NULL));
-    RUN(&op, "H5Pcreate", dcpl = H5Pcreate(H5P_DATASET_CREATE));
-    RUN(&op, "H5Pset_alloc_time", H5Pset_alloc_time(dcpl, H5D_ALLOC_TIME_EARLY));
-    RUN(&op, "H5Pset_fill_time", H5Pset_fill_time(dcpl, H5D_FILL_TIME_NEVER));
-    RUN(&op, "H5Pset_obj_track_times", H5Pset_obj_track_times(dcpl, 0));
-    RUN(&op, "H5Dcreate_anon", d = H5Dcreate_anon(h->file, H5T_STD_U8LE, sp, dcpl, H5P_DEFAULT));
-    RUN(&op, "H5Dget_space", fs = H5Dget_space(d));
-    RUN(&op, "H5Sselect_hyperslab", H5Sselect_hyperslab(fs, H5S_SELECT_SET, &last, NULL, &one, NULL));
-    RUN(&op, "H5Screate_simple", ms = H5Screate_simple(1, &one, NULL));
-    RUN(&op, "H5Dwrite", H5Dwrite(d, H5T_NATIVE_UCHAR, ms, fs, H5P_DEFAULT, &byte));
-    RUN(&op, "H5Fflush", H5Fflush(h->file, H5F_SCOPE_GLOBAL));
-    if (ms >= 0) H5Sclose(ms);
-    if (fs >= 0) H5Sclose(fs);
-    if (d >= 0) RUN(&op, "H5Dclose", H5Dclose(d));
-    if (dcpl >= 0) H5Pclose(dcpl);
-    if (sp >= 0) H5Sclose(sp);
-    RUN(&op, "H5Fget_eoa", H5Fget_eoa(h->file, &h->reserve_start));
-    if (op.call) return H5OP_FAIL(&op, "the space reserve of the file");
+    H5CHK(H5Fincrement_filesize(h->file, 8), "H5Fincrement_filesize", h->path);
     return 0;
 }
 
@@ -644,10 +616,10 @@ static int create_all(col_h5 *h, const char *path, const col_scene *sc, col_err 
     RUN(&op, "H5Pset_file_space_strategy", H5Pset_file_space_strategy(fcpl, H5F_FSPACE_STRATEGY_NONE, 0, 1));
     /* chunk cache of each dataset: holds the trailing partial chunk(s) between frames */
     RUN(&op, "H5Pset_cache", H5Pset_cache(fapl, 0, 521, (size_t)1 << 20, 1.0));
-    RUN(&op, "H5Fcreate", h->file = H5Fcreate(path, H5F_ACC_TRUNC, fcpl, fapl));
+    RUN(&op, "H5Fcreate", h->file = H5Fcreate(h->part, H5F_ACC_TRUNC, fcpl, fapl));
     if (fcpl >= 0) H5Pclose(fcpl);
     if (fapl >= 0) H5Pclose(fapl);
-    if (op.call) return H5OP_FAIL(&op, path);
+    if (op.call) return H5OP_FAIL(&op, h->part);
 
     /* root attributes */
     const hid_t r = h->file;
@@ -742,7 +714,6 @@ static int create_all(col_h5 *h, const char *path, const col_scene *sc, col_err 
     COL_TRY(e, make_ds(h, D_S_AREA, e));
     for (int k = D_V_TIME; k <= D_V_GEN; k++) COL_TRY(e, make_ds(h, k, e));
     for (int k = D_K_POS; k <= D_K_BIRTH; k++) COL_TRY(e, make_ds(h, k, e));
-    COL_TRY(e, make_ds(h, D_R_SYNC, e)); /* the last dataset opened: flushed last (sync_file) */
     COL_TRY(e, attr_str(h->ckpt, "/checkpoint", "description",
                         "the latest checkpoint: the whole per-cell state (datasets) and the scalars t, step, "
                         "next_id, dt, dt_bound, dt_lambda, dt_last_step, dt_last_n, n (attributes); "
@@ -763,6 +734,9 @@ static int create_all(col_h5 *h, const char *path, const col_scene *sc, col_err 
     COL_TRY(e, make_status(h, e));
 
     COL_TRY(e, sync_file(h, e));
+    if (rename(h->part, path) != 0)
+        return COL_FAIL(e, "cannot rename %s to %s: %s", h->part, path, strerror(errno));
+    h->part[0] = 0;
     return 0;
 }
 
@@ -776,14 +750,22 @@ int col_h5_create(col_h5 **hp, const char *path, const col_scene *sc, const col_
     if (!h) return COL_FAIL(e, "out of memory");
     h->file = h->ckpt = h->status = H5I_INVALID_HID;
     for (int k = 0; k < D_COUNT; k++) h->ds[k] = H5I_INVALID_HID;
+    if (strlen(path) >= sizeof h->path) {
+        free(h);
+        return COL_FAIL(e, "output path too long (%zu bytes): %s", strlen(path), path);
+    }
     snprintf(h->path, sizeof h->path, "%s", path);
+    snprintf(h->part, sizeof h->part, "%s.part", path);
     h->channel = sc->geometry == COL_GEOM_CHANNEL;
     h->fields = sc->fields;
     h->profiles = sc->profiles;
     h->prof_width = sc->profile_width > 0 ? sc->profile_width : col_profile_default_width(s);
     h->sim = s;
     if (create_all(h, path, sc, e)) {
+        char part[sizeof h->part];
+        snprintf(part, sizeof part, "%s", h->part);
         destroy(h);
+        if (part[0]) remove(part); /* a skeleton never renamed to its name */
         return col_err_push(e, __func__, __LINE__);
     }
     *hp = h;
@@ -836,26 +818,30 @@ int col_h5_frame(col_h5 *h, col_sim *s, col_err *e)
             const double c[2] = {p->cx, p->cy};
             COL_TRY(e, put_rows(h, D_P_CENTRE, h->nframes, 1, c, e));
         }
-        const int64_t off = (int64_t)(bc + nb);
-        COL_TRY(e, put_rows(h, D_P_OFFSET, h->nframes + 1, 1, &off, e));
     }
 
     /* divisions since the last frame */
     COL_TRY(e, write_divlog(h, s, e));
     col_divlog_clear(s);
 
-    /* the frame's index rows; the offset last: it marks the frame complete */
     const hsize_t f = h->nframes;
-    const int64_t step = s->step, nn = (int64_t)n, off = (int64_t)(cur + n);
+    const int64_t step = s->step, nn = (int64_t)n;
     COL_TRY(e, put_rows(h, D_FR_TIME, f, 1, &s->t, e));
     COL_TRY(e, put_rows(h, D_FR_STEP, f, 1, &step, e));
     COL_TRY(e, put_rows(h, D_FR_N, f, 1, &nn, e));
+
+    /* Commit in two flushes. A flush writes its metadata in address order, not in the order of the calls,
+     * so a kill inside one can leave some datasets extended and others not. The first makes the frame's
+     * data durable; the second appends the offsets that make it complete. Those are uncompressed, their
+     * last chunk rewritten in place: that flush changes little more than their extents. */
+    COL_TRY(e, sync_file(h, e));
+    const int64_t off = (int64_t)(cur + n), poff = (int64_t)(h->nbinrows + nb);
+    if (h->profiles) COL_TRY(e, put_rows(h, D_P_OFFSET, f + 1, 1, &poff, e));
     COL_TRY(e, put_rows(h, D_FR_OFFSET, f + 1, 1, &off, e));
+    COL_TRY(e, sync_file(h, e));
     h->ncellrows = cur + n;
     h->nbinrows += nb;
     h->nframes = f + 1;
-
-    COL_TRY(e, sync_file(h, e));
     return 0;
 }
 

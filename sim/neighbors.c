@@ -110,6 +110,7 @@ int col_grid_build(col_grid *g, const col_sim *s, col_err *e)
     }
     for (size_t c = ncell; c > 0; c--) g->start[c] = g->start[c - 1];
     g->start[0] = 0;
+#pragma omp parallel for schedule(static) if (n > s->omp_min)
     for (size_t k = 0; k < n; k++) {
         const int i = g->order[k];
         g->xs[k] = s->x[i];

@@ -55,30 +55,39 @@ int col_stiffness(col_sim *s, double *lambda, col_err *e)
 int col_check_health(col_sim *s, col_err *e)
 {
     const double vfloor = 1e-6 / sqrt(s->theta1); /* 1e-6 u0: below this a reversal is round-off */
-    for (size_t i = 0; i < s->n; i++) {
+    const long n = (long)s->n;
+    long bad = n; /* the lowest failing index, so the report does not depend on the thread count */
+#pragma omp parallel for schedule(static) reduction(min : bad) if (s->n > s->omp_min)
+    for (long i = 0; i < n; i++) {
         const double vx = s->vx[i], vy = s->vy[i];
-        if (!isfinite(vx) || !isfinite(vy) || !isfinite(s->da[i]) || !isfinite(s->d[i]))
-            return COL_FAIL(e,
-                            "step %lld (t = %.6g): cell id %lld has a non-finite rate (v = (%g, %g), "
-                            "da/dt = %g, overlap = %g): the run is unstable",
-                            (long long)s->step, s->t, (long long)s->id[i], vx, vy, s->da[i], s->d[i]);
-        if (!(s->a[i] > 0))
-            return COL_FAIL(e, "step %lld (t = %.6g): cell id %lld has radius %g <= 0 (over-compressed to nothing)",
-                            (long long)s->step, s->t, (long long)s->id[i], s->a[i]);
+        if (!isfinite(vx) || !isfinite(vy) || !isfinite(s->da[i]) || !isfinite(s->d[i]) || !(s->a[i] > 0)) {
+            bad = i < bad ? i : bad;
+            continue;
+        }
         const double px = s->pvx[i], py = s->pvy[i];
         const double v2 = vx * vx + vy * vy, p2 = px * px + py * py, dot = vx * px + vy * py;
         /* a reversal that does not decay: the signature of a saturated unstable mode */
         const int flip = v2 > vfloor * vfloor && dot < 0 && dot * dot > 0.25 * v2 * p2 && v2 > 0.25 * p2;
         s->flips[i] = flip ? (uint16_t)(s->flips[i] + 1) : 0;
-        if (s->flips[i] >= COL_RATTLE_STEPS)
-            return COL_FAIL(e,
-                            "step %lld (t = %.6g): cell id %lld is rattling: its velocity reversed on %d "
-                            "consecutive steps without decaying (|v| = %.3g u0); dt = %.4g exceeds the "
-                            "explicit Euler stability bound of this state (about %.4g)",
-                            (long long)s->step, s->t, (long long)s->id[i], COL_RATTLE_STEPS,
-                            sqrt(v2) * sqrt(s->theta1), s->dt, s->dt_bound);
+        if (s->flips[i] >= COL_RATTLE_STEPS) bad = i < bad ? i : bad;
         s->pvx[i] = vx;
         s->pvy[i] = vy;
     }
-    return 0;
+    if (bad == n) return 0;
+    const size_t i = (size_t)bad;
+    const double vx = s->vx[i], vy = s->vy[i];
+    if (!isfinite(vx) || !isfinite(vy) || !isfinite(s->da[i]) || !isfinite(s->d[i]))
+        return COL_FAIL(e,
+                        "step %lld (t = %.6g): cell id %lld has a non-finite rate (v = (%g, %g), "
+                        "da/dt = %g, overlap = %g): the run is unstable",
+                        (long long)s->step, s->t, (long long)s->id[i], vx, vy, s->da[i], s->d[i]);
+    if (!(s->a[i] > 0))
+        return COL_FAIL(e, "step %lld (t = %.6g): cell id %lld has radius %g <= 0 (over-compressed to nothing)",
+                        (long long)s->step, s->t, (long long)s->id[i], s->a[i]);
+    return COL_FAIL(e,
+                    "step %lld (t = %.6g): cell id %lld is rattling: its velocity reversed on %d "
+                    "consecutive steps without decaying (|v| = %.3g u0); dt = %.4g exceeds the "
+                    "explicit Euler stability bound of this state (about %.4g)",
+                    (long long)s->step, s->t, (long long)s->id[i], COL_RATTLE_STEPS,
+                    sqrt(vx * vx + vy * vy) * sqrt(s->theta1), s->dt, s->dt_bound);
 }

@@ -6,10 +6,14 @@ foreach(t test_core test_physics test_h5_roundtrip)
     add_test(NAME ${t} COMMAND ${t})
   endif()
 endforeach()
-set_tests_properties(test_core PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=2")
 
 foreach(t test_scene_errors test_h5_kill test_run_cli)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${t}.sh)
     add_test(NAME ${t} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${t}.sh $<TARGET_FILE:colony> ${CMAKE_CURRENT_BINARY_DIR}/${t}.tmp)
   endif()
 endforeach()
+
+# Two threads, and idle threads that sleep instead of spinning: on a busy two-core machine spinning
+# threads steal the core the working one needs (measured: 30x slower runs while other jobs ran).
+get_property(all_tests DIRECTORY PROPERTY TESTS)
+set_tests_properties(${all_tests} PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=2;OMP_WAIT_POLICY=passive")

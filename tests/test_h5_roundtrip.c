@@ -317,8 +317,11 @@ static herr_t visit_cb(hid_t obj, const char *name, const H5O_info_t *info, void
         hid_t sp = H5Dget_space(d);
         hsize_t dims[2], maxd[2];
         H5Sget_simple_extent_dims(sp, dims, maxd);
-        int ok = H5Pget_layout(dcpl) == H5D_CHUNKED && H5Pget_nfilters(dcpl) == 2 && maxd[0] == H5S_UNLIMITED;
-        if (ok) {
+        /* the offsets are the frames' commit records: uncompressed, rewritten in place (sim/h5out.c) */
+        const int plain = strcmp(name, "frames/offset") == 0 || strcmp(name, "profiles/offset") == 0;
+        int ok = H5Pget_layout(dcpl) == H5D_CHUNKED && H5Pget_nfilters(dcpl) == (plain ? 0 : 2) &&
+                 maxd[0] == H5S_UNLIMITED;
+        if (ok && !plain) {
             unsigned flags, cd[8];
             size_t ncd = 8;
             H5Z_filter_t f0 = H5Pget_filter2(dcpl, 0, &flags, &ncd, cd, 0, NULL, NULL);
@@ -327,8 +330,9 @@ static herr_t visit_cb(hid_t obj, const char *name, const H5O_info_t *info, void
             ok = f0 == H5Z_FILTER_SHUFFLE && f1 == H5Z_FILTER_DEFLATE && ncd >= 1 && cd[0] == 4;
         }
         if (!ok) {
-            if (!c->not_chunked) snprintf(c->first_bad, sizeof c->first_bad, "/%s not chunked+shuffle+deflate 4 "
-                                          "extendible", name);
+            if (!c->not_chunked)
+                snprintf(c->first_bad, sizeof c->first_bad, "/%s not chunked, extendible, with shuffle + deflate 4 "
+                         "(offsets: without)", name);
             c->not_chunked++;
         }
         H5Sclose(sp);
@@ -725,7 +729,8 @@ static void check_case(const kase *k, const char *path, const col_scene *sc, con
               vc.missing_units ? ": " : "", vc.missing_units ? vc.first_bad : "");
         check(vc.timestamps == 0, "[%s] no object timestamps%s%s", k->name, vc.timestamps ? ": " : "",
               vc.timestamps ? vc.first_bad : "");
-        check(vc.not_chunked == 0, "[%s] every array dataset is chunked, shuffle + deflate 4, extendible%s%s",
+        check(vc.not_chunked == 0,
+          "[%s] every array dataset is chunked and extendible, shuffle + deflate 4 (offsets uncompressed)%s%s",
               k->name, vc.not_chunked ? ": " : "", vc.not_chunked ? vc.first_bad : "");
     }
     H5Fclose(f);
@@ -746,6 +751,12 @@ static void test_failed_frame(const char *dir)
     must(col_forces(&s, &e), "col_forces", &e);
     col_h5 *h = NULL;
     must(col_h5_create(&h, path, &sc, &s, &e), "col_h5_create", &e);
+    {
+        char part[600];
+        snprintf(part, sizeof part, "%s.part", path);
+        check(access(path, F_OK) == 0 && access(part, F_OK) != 0,
+              "[failed] the file is created under its name (the temporary .part is renamed)");
+    }
     must(col_h5_frame(h, &s, &e), "col_h5_frame", &e);
     s.a[0] = 1.05;
     if (col_divide(&s, &e) != 1) DIE("col_divide: %s", e.msg);
