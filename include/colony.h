@@ -116,6 +116,7 @@ typedef struct col_sim {
     col_dtctl dtctl;
 
     size_t omp_min;         /* cell count from which loops go parallel (COL_OMP_MIN) */
+    int64_t sort_step;      /* step at which the cells were last sorted into grid order */
     col_grid grid;          /* neighbour grid of the latest col_forces() */
     int grid_valid;         /* grid matches the current positions */
 
@@ -153,6 +154,10 @@ double col_rng_uniform(uint64_t seed, uint64_t key, uint64_t stream);
 /* Build the cell list for the current positions. */
 int col_grid_build(col_grid *g, const col_sim *s, col_err *e);
 void col_grid_free(col_grid *g);
+/* Permute all per-cell arrays into the order of the current grid (memory locality; see neighbors.c). */
+int col_sim_sort(col_sim *s, col_err *e);
+/* col_forces() sorts the cells first on steps that are multiples of this. */
+#define COL_SORT_EVERY 16
 /* Call f(i, j, ctx) for every ordered pair i != j with centre distance < a_i + a_j (tests and diagnostics). */
 void col_grid_foreach_contact(const col_grid *g, const col_sim *s, void (*f)(size_t, size_t, void *), void *ctx);
 

@@ -66,6 +66,10 @@ int col_forces(col_sim *s, col_err *e)
 {
     COL_TRY(e, col_grid_build(&s->grid, s, e));
     s->grid_valid = 1;
+    if (s->step % COL_SORT_EVERY == 0 && s->sort_step != s->step) {
+        COL_TRY(e, col_sim_sort(s, e));
+        s->sort_step = s->step;
+    }
     const col_grid *g = &s->grid;
     const int periodic = g->periodic_x, channel = s->geometry == COL_GEOM_CHANNEL;
     const double w = periodic ? g->width : 0, hw = 0.5 * w;

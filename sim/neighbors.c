@@ -150,3 +150,31 @@ void col_grid_foreach_contact(const col_grid *g, const col_sim *s, void (*f)(siz
         }
     (void)s;
 }
+
+/* Permute every per-cell array into the grid's order, so that neighbours are neighbours in memory and
+ * each thread's cells (a contiguous block of grid cells) are a contiguous block of the arrays: without it,
+ * threads write rates to interleaved cache lines and the force loop does not scale (measured 1.38x on 2
+ * cores). The order is a function of the state, so runs stay reproducible. */
+int col_sim_sort(col_sim *s, col_err *e)
+{
+    col_grid *g = &s->grid;
+    const size_t n = s->n;
+    if (!s->grid_valid) return COL_FAIL(e, "sorting needs a current grid");
+    unsigned char *tmp = malloc((n ? n : 1) * sizeof(double));
+    if (!tmp) return COL_FAIL(e, "out of memory sorting %zu cells", n);
+#define PERMUTE(f)                                                                                 \
+    {                                                                                              \
+        __typeof__(s->f[0]) *t = (void *)tmp;                                                      \
+        for (size_t k = 0; k < n; k++) t[k] = s->f[g->order[k]];                                   \
+        memcpy(s->f, t, n * sizeof *t);                                                            \
+    }
+    PERMUTE(x) PERMUTE(y) PERMUTE(a) PERMUTE(type) PERMUTE(id) PERMUTE(clone) PERMUTE(parent)
+    PERMUTE(gen) PERMUTE(birth) PERMUTE(vx) PERMUTE(vy) PERMUTE(da) PERMUTE(d) PERMUTE(pvx) PERMUTE(pvy)
+    PERMUTE(flips)
+#undef PERMUTE
+    free(tmp);
+    const int ncell = g->nx * g->ny;
+    for (int c = 0; c < ncell; c++)
+        for (int k = g->start[c]; k < g->start[c + 1]; k++) g->order[k] = k, g->cell[k] = c;
+    return 0;
+}

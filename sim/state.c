@@ -21,6 +21,7 @@ int col_sim_init(col_sim *s, double theta1, double theta2, double beta, col_geom
     s->seed = seed;
     s->dtctl.safety = COL_DT_SAFETY;
     s->omp_min = COL_OMP_MIN;
+    s->sort_step = -1;
     s->dtctl.last_step = -1;
     COL_TRY(e, col_sim_reserve(s, 64, e));
     return 0;

@@ -411,6 +411,15 @@ static void move(col_sim *s, double amount)
     s->grid_valid = 0;
 }
 
+/* Index of the k-th active cell (col_forces may sort the cells into grid order, so indices move). */
+static size_t nth_active(const col_sim *s, int k)
+{
+    for (size_t i = 0; i < s->n; i++)
+        if (s->type[i] == COL_ACTIVE && k-- == 0) return i;
+    DIE("fewer active cells than expected");
+    return 0;
+}
+
 /* Write the case's file; fills X with what was in memory. Returns the final state in *s. */
 static void write_case(const kase *k, const char *path, col_scene *sc, col_sim *s, expect *X)
 {
@@ -434,7 +443,7 @@ static void write_case(const kase *k, const char *path, col_scene *sc, col_sim *
     move(s, 0.05);
     s->t += 0.5;
     s->step += 500;
-    s->a[0] = 1.05;
+    s->a[nth_active(s, 0)] = 1.05;
     if (col_divide(s, &e) != 1) DIE("col_divide: expected 1 division: %s", e.msg);
     must(col_forces(s, &e), "col_forces", &e);
     rec_series(X, s);
@@ -451,8 +460,8 @@ static void write_case(const kase *k, const char *path, col_scene *sc, col_sim *
     move(s, -0.03);
     s->t += 0.5;
     s->step += 500;
-    s->a[1] = 1.01;
-    s->a[2] = 1.2;
+    s->a[nth_active(s, 1)] = 1.01;
+    s->a[nth_active(s, 2)] = 1.2;
     if (col_divide(s, &e) != 2) DIE("col_divide: expected 2 divisions: %s", e.msg);
     must(col_forces(s, &e), "col_forces", &e);
     rec_series(X, s);
@@ -465,7 +474,7 @@ static void write_case(const kase *k, const char *path, col_scene *sc, col_sim *
     /* after the last frame: one more division and a series sample; close must write both */
     s->t += 0.125;
     s->step += 125;
-    s->a[3] = 1.1;
+    s->a[nth_active(s, 3)] = 1.1;
     if (col_divide(s, &e) != 1) DIE("col_divide: expected 1 division: %s", e.msg);
     rec_divlog(X, s);
     rec_series(X, s);
@@ -758,7 +767,7 @@ static void test_failed_frame(const char *dir)
               "[failed] the file is created under its name (the temporary .part is renamed)");
     }
     must(col_h5_frame(h, &s, &e), "col_h5_frame", &e);
-    s.a[0] = 1.05;
+    s.a[nth_active(&s, 0)] = 1.05;
     if (col_divide(&s, &e) != 1) DIE("col_divide: %s", e.msg);
     /* rates not current: the frame writes its cells, then fails in the profiles */
     int rc = col_h5_frame(h, &s, &e);
@@ -768,7 +777,7 @@ static void test_failed_frame(const char *dir)
     const size_t n1 = s.n;
     must(col_forces(&s, &e), "col_forces", &e);
     must(col_h5_frame(h, &s, &e), "col_h5_frame after a failure", &e);
-    s.a[1] = 1.05;
+    s.a[nth_active(&s, 1)] = 1.05;
     if (col_divide(&s, &e) != 1) DIE("col_divide: %s", e.msg);
     s.x[0] += 0.1;
     move(&s, 0.01); /* invalidates the rates again */
