@@ -18,8 +18,15 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(HDF5 REQUIRED IMPORTED_TARGET hdf5)
 pkg_check_modules(GSL REQUIRED IMPORTED_TARGET gsl)
 pkg_check_modules(INIH REQUIRED IMPORTED_TARGET inih)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(PNG REQUIRED IMPORTED_TARGET libpng)
+
+# errors are shared by the simulation and the renderer
+add_library(colony_err STATIC ${CMAKE_SOURCE_DIR}/sim/error.c)
+target_include_directories(colony_err PUBLIC ${CMAKE_SOURCE_DIR}/include)
 
 file(GLOB COLONY_SIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/sim/*.c)
+list(REMOVE_ITEM COLONY_SIM_SOURCES ${CMAKE_SOURCE_DIR}/sim/error.c)
 add_library(colony_sim STATIC ${COLONY_SIM_SOURCES})
 # The force loop's per-cell sums may be vectorised (reassociated): measured 1.9x faster. Each cell's sum
 # is still computed the same way whatever the thread count, so runs stay bit-reproducible for a build.
@@ -27,11 +34,17 @@ add_library(colony_sim STATIC ${COLONY_SIM_SOURCES})
 set_source_files_properties(${CMAKE_SOURCE_DIR}/sim/forces.c PROPERTIES
   COMPILE_OPTIONS "-O3;-fassociative-math;-fno-signed-zeros;-fno-trapping-math")
 target_include_directories(colony_sim PUBLIC ${CMAKE_SOURCE_DIR}/include)
-target_link_libraries(colony_sim PUBLIC OpenMP::OpenMP_C PkgConfig::HDF5 PkgConfig::GSL PkgConfig::INIH m)
+target_link_libraries(colony_sim PUBLIC colony_err OpenMP::OpenMP_C PkgConfig::HDF5 PkgConfig::GSL PkgConfig::INIH m)
+
+# the renderer: discs, colour maps, images, files; it knows nothing of cells (no sim/ headers but errors)
+file(GLOB COLONY_RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/render/*.c)
+add_library(colony_render STATIC ${COLONY_RENDER_SOURCES})
+target_include_directories(colony_render PUBLIC ${CMAKE_SOURCE_DIR}/include)
+target_link_libraries(colony_render PUBLIC colony_err PkgConfig::OSMESA PkgConfig::PNG m)
 
 add_executable(colony app/main.c bench/throughput.c)
 target_include_directories(colony PRIVATE ${CMAKE_SOURCE_DIR}/bench)
-target_link_libraries(colony PRIVATE colony_sim)
+target_link_libraries(colony PRIVATE colony_sim colony_render)
 
 enable_testing()
 add_subdirectory(tests)

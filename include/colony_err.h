@@ -1,0 +1,26 @@
+/* colony: errors shared by the simulation core and the renderer. */
+#ifndef COLONY_ERR_H
+#define COLONY_ERR_H
+
+#include <stdio.h>
+
+/* ---------- errors: a message that collects function:line up the call chain (CLASS style) ---------- */
+
+typedef struct col_err {
+    char msg[4096];
+} col_err;
+
+/* Set the message (replacing any earlier one), prefixed with "func:line: ". Returns -1. */
+int col_err_set(col_err *e, const char *func, int line, const char *fmt, ...)
+    __attribute__((format(printf, 4, 5)));
+/* Prepend the caller's "func:line" to the chain. Returns -1. */
+int col_err_push(col_err *e, const char *func, int line);
+
+#define COL_FAIL(e, ...) col_err_set((e), __func__, __LINE__, __VA_ARGS__)
+/* Call something that returns 0 on success and fills e on failure; propagate the failure. */
+#define COL_TRY(e, call)                                                                           \
+    do {                                                                                           \
+        if ((call) != 0) return col_err_push((e), __func__, __LINE__);                             \
+    } while (0)
+
+#endif

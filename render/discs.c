@@ -1,0 +1,202 @@
+/* Discs at their true radius: instanced quads, each covering its disc plus one pixel, antialiased by
+ * coverage in the fragment shader (no MSAA: 2-3x slower on llvmpipe), optional outline, colour from a
+ * value through a 1D colour-map texture or given per disc. In a periodic view a disc crossing the seam
+ * is drawn on both sides. */
+#include "internal.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+static const char *vs_src =
+    "#version 330 core\n"
+    "layout(location = 0) in vec2 corner;\n"   /* quad corner in [-1, 1]^2 */
+    "layout(location = 1) in vec4 inst;\n"     /* x, y, r, value */
+    "layout(location = 2) in vec3 icol;\n"
+    "uniform vec2 offset, scale;\n"            /* ndc = (p - offset) * scale */
+    "uniform float ppw;\n"                     /* pixels per world unit */
+    "uniform vec2 vrange;\n"
+    "out vec2 local; out float rpx; out vec3 col; out float val;\n"
+    "void main() {\n"
+    "  rpx = inst.z * ppw;\n"
+    "  float ext = rpx + 1.0;\n"               /* one pixel of antialiasing band */
+    "  local = corner * ext;\n"
+    "  vec2 p = inst.xy + corner * (ext / ppw);\n"
+    "  gl_Position = vec4((p - offset) * scale, 0.0, 1.0);\n"
+    "  col = icol;\n"
+    "  val = (inst.w - vrange.x) / (vrange.y - vrange.x);\n"
+    "}\n";
+
+static const char *fs_src =
+    "#version 330 core\n"
+    "in vec2 local; in float rpx; in vec3 col; in float val;\n"
+    "uniform sampler1D cmap;\n"
+    "uniform int use_value;\n"
+    "uniform float outline_px;\n"
+    "uniform vec3 outline_col;\n"
+    "out vec4 frag;\n"
+    "void main() {\n"
+    "  float d = length(local);\n"
+    "  float cov = clamp(rpx - d + 0.5, 0.0, 1.0);\n" /* pixel coverage of the disc edge */
+    "  if (cov <= 0.0) discard;\n"
+    "  vec3 c = use_value == 1 ? texture(cmap, (clamp(val, 0.0, 1.0) * 255.0 + 0.5) / 256.0).rgb : col;\n"
+    "  if (outline_px > 0.0) c = mix(c, outline_col, clamp(d - (rpx - outline_px) + 0.5, 0.0, 1.0));\n"
+    "  frag = vec4(c, cov);\n"
+    "}\n";
+
+static int compile(GLenum type, const char *src, GLuint *out, col_err *e)
+{
+    GLuint s = glCreateShader(type);
+    glShaderSource(s, 1, &src, NULL);
+    glCompileShader(s);
+    GLint ok = 0;
+    glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
+    if (!ok) {
+        char log[1024] = "";
+        glGetShaderInfoLog(s, sizeof log, NULL, log);
+        glDeleteShader(s);
+        return COL_FAIL(e, "%s shader does not compile: %s", type == GL_VERTEX_SHADER ? "vertex" : "fragment", log);
+    }
+    *out = s;
+    return 0;
+}
+
+int colr_discs_init(colr_ctx *c, col_err *e)
+{
+    GLuint vs, fs;
+    COL_TRY(e, compile(GL_VERTEX_SHADER, vs_src, &vs, e));
+    if (compile(GL_FRAGMENT_SHADER, fs_src, &fs, e)) {
+        glDeleteShader(vs);
+        return col_err_push(e, __func__, __LINE__);
+    }
+    c->prog = glCreateProgram();
+    glAttachShader(c->prog, vs);
+    glAttachShader(c->prog, fs);
+    glLinkProgram(c->prog);
+    glDeleteShader(vs);
+    glDeleteShader(fs);
+    GLint ok = 0;
+    glGetProgramiv(c->prog, GL_LINK_STATUS, &ok);
+    if (!ok) return COL_FAIL(e, "disc program does not link");
+    static const float quad[] = {-1, -1, 1, -1, -1, 1, 1, 1};
+    glGenVertexArrays(1, &c->vao);
+    glBindVertexArray(c->vao);
+    glGenBuffers(1, &c->quad);
+    glBindBuffer(GL_ARRAY_BUFFER, c->quad);
+    glBufferData(GL_ARRAY_BUFFER, sizeof quad, quad, GL_STATIC_DRAW);
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 0, 0);
+    glGenBuffers(1, &c->inst);
+    glBindBuffer(GL_ARRAY_BUFFER, c->inst);
+    glEnableVertexAttribArray(1);
+    glVertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, 0, 0);
+    glVertexAttribDivisor(1, 1);
+    glGenBuffers(1, &c->icol);
+    glBindBuffer(GL_ARRAY_BUFFER, c->icol);
+    glEnableVertexAttribArray(2);
+    glVertexAttribPointer(2, 3, GL_UNSIGNED_BYTE, GL_TRUE, 0, 0);
+    glVertexAttribDivisor(2, 1);
+    glGenTextures(1, &c->cmap_tex);
+    glBindTexture(GL_TEXTURE_1D, c->cmap_tex);
+    glTexParameteri(GL_TEXTURE_1D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_1D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_1D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    if (glGetError() != GL_NO_ERROR) return COL_FAIL(e, "OpenGL error setting up the disc renderer");
+    return 0;
+}
+
+void colr_discs_free(colr_ctx *c)
+{
+    if (c->prog) glDeleteProgram(c->prog);
+    if (c->quad) glDeleteBuffers(1, &c->quad);
+    if (c->inst) glDeleteBuffers(1, &c->inst);
+    if (c->icol) glDeleteBuffers(1, &c->icol);
+    if (c->cmap_tex) glDeleteTextures(1, &c->cmap_tex);
+    if (c->vao) glDeleteVertexArrays(1, &c->vao);
+    free(c->inst_data);
+    free(c->col_data);
+}
+
+static int reserve(colr_ctx *c, size_t n, col_err *e)
+{
+    if (n <= c->inst_cap) return 0;
+    size_t cap = n + n / 4 + 1024;
+    float *f = realloc(c->inst_data, cap * 4 * sizeof *f);
+    if (f) c->inst_data = f;
+    unsigned char *b = f ? realloc(c->col_data, cap * 3) : NULL;
+    if (!f || !b) return COL_FAIL(e, "out of memory for %zu discs", n);
+    c->col_data = b;
+    c->inst_cap = cap;
+    return 0;
+}
+
+static void put(colr_ctx *c, size_t k, const colr_discs *d, size_t i, float dx)
+{
+    float *p = c->inst_data + 4 * k;
+    p[0] = d->x[i] + dx, p[1] = d->y[i], p[2] = d->r[i], p[3] = d->value ? d->value[i] : 0.0f;
+    if (d->rgb) memcpy(c->col_data + 3 * k, d->rgb + 3 * i, 3);
+    else memset(c->col_data + 3 * k, 0, 3);
+}
+
+int colr_draw_discs(colr_ctx *c, const colr_discs *d, const colr_view *v, const colr_style *s, colr_image *im,
+                    col_err *e)
+{
+    if (im->w > c->w || im->h > c->h)
+        return COL_FAIL(e, "image %dx%d larger than the context %dx%d", im->w, im->h, c->w, c->h);
+    if (!(v->x1 > v->x0) || !(v->y1 > v->y0)) return COL_FAIL(e, "empty view");
+    if (d->value && !s->cmap) return COL_FAIL(e, "a value per disc needs a colour map");
+    /* instances, with periodic copies of discs that cross the seam */
+    size_t m = 0;
+    COL_TRY(e, reserve(c, d->n + (v->period > 0 ? d->n / 4 + 16 : 0), e));
+    for (size_t i = 0; i < d->n; i++) {
+        if (m + 3 > c->inst_cap) COL_TRY(e, reserve(c, m + 3 + d->n / 8, e));
+        put(c, m++, d, i, 0);
+        if (v->period > 0) {
+            if (d->x[i] - d->r[i] < v->x0) put(c, m++, d, i, (float)v->period);
+            if (d->x[i] + d->r[i] > v->x1) put(c, m++, d, i, (float)-v->period);
+        }
+    }
+    const double ppw = im->w / (v->x1 - v->x0);
+    glViewport(0, 0, im->w, im->h);
+    glClearColor(s->bg[0] / 255.0f, s->bg[1] / 255.0f, s->bg[2] / 255.0f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    glUseProgram(c->prog);
+    glBindVertexArray(c->vao);
+    if (d->value && c->cmap_loaded != s->cmap) {
+        glBindTexture(GL_TEXTURE_1D, c->cmap_tex);
+        glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+        glTexImage1D(GL_TEXTURE_1D, 0, GL_RGB8, 256, 0, GL_RGB, GL_UNSIGNED_BYTE, s->cmap->rgb);
+        c->cmap_loaded = s->cmap;
+    }
+    glUniform2f(glGetUniformLocation(c->prog, "offset"), (float)(0.5 * (v->x0 + v->x1)), (float)(0.5 * (v->y0 + v->y1)));
+    glUniform2f(glGetUniformLocation(c->prog, "scale"), (float)(2 / (v->x1 - v->x0)), (float)(2 / (v->y1 - v->y0)));
+    glUniform1f(glGetUniformLocation(c->prog, "ppw"), (float)ppw);
+    glUniform2f(glGetUniformLocation(c->prog, "vrange"), (float)s->vmin, (float)(s->vmax > s->vmin ? s->vmax : s->vmin + 1));
+    glUniform1i(glGetUniformLocation(c->prog, "use_value"), d->value != NULL);
+    glUniform1i(glGetUniformLocation(c->prog, "cmap"), 0);
+    glUniform1f(glGetUniformLocation(c->prog, "outline_px"), s->outline_px);
+    glUniform3f(glGetUniformLocation(c->prog, "outline_col"), s->outline_rgb[0] / 255.0f, s->outline_rgb[1] / 255.0f,
+                s->outline_rgb[2] / 255.0f);
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_1D, c->cmap_tex);
+    glBindBuffer(GL_ARRAY_BUFFER, c->inst);
+    glBufferData(GL_ARRAY_BUFFER, (GLsizeiptr)(m * 4 * sizeof(float)), c->inst_data, GL_STREAM_DRAW);
+    glBindBuffer(GL_ARRAY_BUFFER, c->icol);
+    glBufferData(GL_ARRAY_BUFFER, (GLsizeiptr)(m * 3), c->col_data, GL_STREAM_DRAW);
+    if (m) glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, (GLsizei)m);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, im->w, im->h, GL_RGB, GL_UNSIGNED_BYTE, im->rgb);
+    if (glGetError() != GL_NO_ERROR) return COL_FAIL(e, "OpenGL error drawing %zu discs", m);
+    /* GL rows run bottom to top; images top to bottom */
+    const size_t row = (size_t)im->w * 3;
+    unsigned char *tmp = malloc(row);
+    if (!tmp) return COL_FAIL(e, "out of memory");
+    for (int y = 0; y < im->h / 2; y++) {
+        unsigned char *a = im->rgb + y * row, *b = im->rgb + (size_t)(im->h - 1 - y) * row;
+        memcpy(tmp, a, row), memcpy(a, b, row), memcpy(b, tmp, row);
+    }
+    free(tmp);
+    return 0;
+}
