@@ -42,7 +42,7 @@ add_library(colony_render STATIC ${COLONY_RENDER_SOURCES})
 target_include_directories(colony_render PUBLIC ${CMAKE_SOURCE_DIR}/include)
 target_link_libraries(colony_render PUBLIC colony_err PkgConfig::OSMESA PkgConfig::PNG m)
 
-add_executable(colony app/main.c bench/throughput.c)
+add_executable(colony app/main.c app/render_cmd.c bench/throughput.c)
 target_include_directories(colony PRIVATE ${CMAKE_SOURCE_DIR}/bench)
 target_link_libraries(colony PRIVATE colony_sim colony_render)
 

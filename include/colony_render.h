@@ -19,6 +19,7 @@ typedef struct colr_cmap {
 } colr_cmap;
 
 extern const colr_cmap colr_cmaps[]; /* viridis, magma, cividis, gray, diverging; ends with {0, 0} */
+extern const unsigned char colr_palette[10][3]; /* categorical colours (Matplotlib tab10) */
 /* Look a map up by name; NULL if unknown. */
 const colr_cmap *colr_cmap_find(const char *name);
 /* The colour at t in [0, 1] (clamped), linear between table entries. */

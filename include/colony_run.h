@@ -83,6 +83,29 @@ int col_h5_read_scene(const char *path, char **text, col_err *e);
  * checkpoint: continuing from it reproduces the uninterrupted run bit for bit. */
 int col_h5_read_checkpoint(const char *path, col_sim *s, col_err *e);
 
+/* One stored frame with the run's parameters (what renderers and analyses need). */
+typedef struct col_frame {
+    size_t index, nframes;  /* this frame, and how many complete frames the file has */
+    double t;
+    size_t n;
+    double *pos;            /* n x 2 */
+    double *radius;
+    uint8_t *type;
+    int64_t *id, *clone;    /* NULL if absent */
+    double *velocity;       /* n x 2, NULL unless the run stored it */
+    double *overlap;        /* NULL unless stored */
+    int32_t *generation;    /* NULL unless stored */
+    double theta1, theta2, width;
+    int channel;
+    char *scene;            /* the scene text */
+} col_frame;
+
+/* Frame k of a run (k < 0 counts from the end: -1 is the last). */
+int col_h5_read_frame(const char *path, long k, col_frame *fr, col_err *e);
+void col_frame_free(col_frame *fr);
+/* The times of all frames, malloc'ed. */
+int col_h5_frames(const char *path, double **times, size_t *n, col_err *e);
+
 /* ---------- run driver (sim/run.c) ---------- */
 
 typedef struct col_run_opts {

@@ -3,7 +3,7 @@
 
 Sources: viridis, magma and cividis are Matplotlib's listed 256-entry tables (van der Walt & Smith 2015;
 cividis: Nuñez, Anderton & Renslow 2018); 'diverging' is Moreland's cool-warm (2009) as Matplotlib
-defines it ('coolwarm'), sampled at 256 points; 'gray' is the linear ramp. Run once; the output is
+defines it ('coolwarm'), sampled at 256 points; 'gray' is the linear ramp; the clone palette is Matplotlib's tab10. Run once; the output is
 committed so builds need no Python:  /usr/bin/python3 scripts/gen_colormaps.py > render/colormap_tables.c
 """
 import matplotlib
@@ -22,6 +22,11 @@ for n in names:
     for k in range(0, 256, 8):
         print("    " + ", ".join(rows[k:k + 8]) + ",")
     print("};\n")
+# categorical palette for clones: Matplotlib's tab10 (Tableau 10)
+print("const unsigned char colr_palette[10][3] = {")
+for r, g, b, _ in matplotlib.colormaps["tab10"].colors if False else [(*c, 1) for c in matplotlib.colormaps["tab10"].colors]:
+    print("    {%d, %d, %d}," % tuple(int(round(255 * c)) for c in (r, g, b)))
+print("};\n")
 print("const colr_cmap colr_cmaps[] = {")
 for n in names:
     print('    {"%s", table_%s},' % (n, n))

@@ -135,3 +135,121 @@ fail:
     H5Fclose(f);
     return -1;
 }
+
+/* Read rows [o0, o0 + n) of a 1-D or n x w dataset, or leave buf NULL when the dataset does not exist. */
+static int read_rows(hid_t f, const char *name, hid_t mtype, size_t esize, hsize_t o0, hsize_t n, int w, void **buf)
+{
+    *buf = NULL;
+    if (H5Lexists(f, name, H5P_DEFAULT) <= 0) return 0;
+    hid_t d = H5Dopen2(f, name, H5P_DEFAULT);
+    if (d < 0) return -1;
+    hid_t fs = H5Dget_space(d);
+    hsize_t start[2] = {o0, 0}, count[2] = {n, (hsize_t)w};
+    int rank = H5Sget_simple_extent_ndims(fs);
+    hid_t ms = H5Screate_simple(rank, count, NULL);
+    void *b = malloc((n ? n : 1) * (size_t)w * esize);
+    int rc = b && H5Sselect_hyperslab(fs, H5S_SELECT_SET, start, NULL, count, NULL) >= 0 &&
+                     (n == 0 || H5Dread(d, mtype, ms, fs, H5P_DEFAULT, b) >= 0)
+                 ? 0
+                 : -1;
+    H5Sclose(ms), H5Sclose(fs), H5Dclose(d);
+    if (rc) free(b);
+    else *buf = b;
+    return rc;
+}
+
+static int read_vec(hid_t f, const char *name, hid_t mtype, size_t esize, size_t *n, void **buf)
+{
+    *buf = NULL, *n = 0;
+    hid_t d = H5Dopen2(f, name, H5P_DEFAULT);
+    if (d < 0) return -1;
+    hid_t fs = H5Dget_space(d);
+    hsize_t dims[2] = {0, 0};
+    H5Sget_simple_extent_dims(fs, dims, NULL);
+    H5Sclose(fs);
+    *buf = malloc((dims[0] ? dims[0] : 1) * esize);
+    int rc = *buf && (dims[0] == 0 || H5Dread(d, mtype, H5S_ALL, H5S_ALL, H5P_DEFAULT, *buf) >= 0) ? 0 : -1;
+    H5Dclose(d);
+    *n = dims[0];
+    return rc;
+}
+
+int col_h5_frames(const char *path, double **times, size_t *n, col_err *e)
+{
+    H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
+    hid_t f = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT);
+    if (f < 0) return COL_FAIL(e, "%s: cannot open as an HDF5 file", path);
+    int rc = read_vec(f, "/frames/time", H5T_NATIVE_DOUBLE, sizeof(double), n, (void **)times);
+    H5Fclose(f);
+    if (rc) return COL_FAIL(e, "%s: cannot read /frames/time: not a colony run", path);
+    return 0;
+}
+
+int col_h5_read_frame(const char *path, long k, col_frame *fr, col_err *e)
+{
+    memset(fr, 0, sizeof *fr);
+    H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
+    hid_t f = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT);
+    if (f < 0) return COL_FAIL(e, "%s: cannot open as an HDF5 file", path);
+    size_t nt = 0, no = 0;
+    double *times = NULL;
+    int64_t *off = NULL;
+    int rc = -1;
+    if (read_vec(f, "/frames/time", H5T_NATIVE_DOUBLE, sizeof(double), &nt, (void **)&times) ||
+        read_vec(f, "/frames/offset", H5T_NATIVE_INT64, sizeof(int64_t), &no, (void **)&off)) {
+        COL_FAIL(e, "%s: cannot read /frames: not a colony run", path);
+        goto done;
+    }
+    if (no < nt + 1) nt = no ? no - 1 : 0; /* a killed run: frames whose offsets were written */
+    if (nt == 0) {
+        COL_FAIL(e, "%s: no complete frame", path);
+        goto done;
+    }
+    const long kk = k < 0 ? (long)nt + k : k;
+    if (kk < 0 || kk >= (long)nt) {
+        COL_FAIL(e, "%s: frame %ld does not exist (the run has %zu frames: 0..%zu, or -1 for the last)", path, k, nt, nt - 1);
+        goto done;
+    }
+    fr->index = (size_t)kk;
+    fr->nframes = nt;
+    fr->t = times[kk];
+    const hsize_t o0 = (hsize_t)off[kk], n = (hsize_t)(off[kk + 1] - off[kk]);
+    fr->n = (size_t)n;
+    if (read_rows(f, "/cells/position", H5T_NATIVE_DOUBLE, sizeof(double), o0, n, 2, (void **)&fr->pos) || !fr->pos ||
+        read_rows(f, "/cells/radius", H5T_NATIVE_DOUBLE, sizeof(double), o0, n, 1, (void **)&fr->radius) || !fr->radius ||
+        read_rows(f, "/cells/type", H5T_NATIVE_UINT8, 1, o0, n, 1, (void **)&fr->type) || !fr->type ||
+        read_rows(f, "/cells/id", H5T_NATIVE_INT64, 8, o0, n, 1, (void **)&fr->id) ||
+        read_rows(f, "/cells/clone", H5T_NATIVE_INT64, 8, o0, n, 1, (void **)&fr->clone) ||
+        read_rows(f, "/cells/velocity", H5T_NATIVE_DOUBLE, sizeof(double), o0, n, 2, (void **)&fr->velocity) ||
+        read_rows(f, "/cells/overlap", H5T_NATIVE_DOUBLE, sizeof(double), o0, n, 1, (void **)&fr->overlap) ||
+        read_rows(f, "/cells/generation", H5T_NATIVE_INT32, 4, o0, n, 1, (void **)&fr->generation)) {
+        COL_FAIL(e, "%s: cannot read the cells of frame %ld", path, kk);
+        goto done;
+    }
+    read_attr(f, "theta1", H5T_NATIVE_DOUBLE, &fr->theta1);
+    read_attr(f, "theta2", H5T_NATIVE_DOUBLE, &fr->theta2);
+    fr->width = 0;
+    read_attr(f, "width", H5T_NATIVE_DOUBLE, &fr->width);
+    char *geom = read_str_attr(f, "geometry");
+    fr->channel = geom && !strcmp(geom, "channel");
+    free(geom);
+    fr->scene = read_str_attr(f, "scene");
+    if (!(fr->theta1 > 0) || !(fr->theta2 > 0)) {
+        COL_FAIL(e, "%s: missing theta1/theta2 attributes: not a colony run", path);
+        goto done;
+    }
+    rc = 0;
+done:
+    free(times);
+    free(off);
+    H5Fclose(f);
+    if (rc) col_frame_free(fr);
+    return rc;
+}
+
+void col_frame_free(col_frame *fr)
+{
+    free(fr->pos), free(fr->radius), free(fr->type), free(fr->id), free(fr->clone), free(fr->velocity);
+    free(fr->overlap), free(fr->generation), free(fr->scene);
+    memset(fr, 0, sizeof *fr);
+}

@@ -1,0 +1,15 @@
+/* Subcommands of the colony command (app/). */
+#ifndef COLONY_APP_H
+#define COLONY_APP_H
+#include "colony_render.h"
+#include "colony_run.h"
+
+/* colony render RUN.h5 ... */
+int colony_cmd_render(int argc, char **argv);
+/* Colour values of a frame's cells for FIELD (size, overlap, speed, vradial: value; type, clone: rgb).
+ * Returns 0 for values (with their default range and map), 1 for explicit colours, -1 on error. */
+int colony_field_values(const col_frame *fr, const char *field, float *value, unsigned char *rgb, double *lo,
+                        double *hi, const char **cmap, col_err *e);
+/* World rectangle showing the whole frame in a w x h image (channel: the full periodic width). */
+void colony_fit_view(const col_frame *fr, int w, int h, colr_view *v);
+#endif

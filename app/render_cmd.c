@@ -1,0 +1,241 @@
+/* colony render: one stored frame to a PNG. This is where cells become discs: the colour field of each
+ * cell is computed here, in the scaled units of the theory, and handed to the renderer as values. */
+#include "app.h"
+#include "colony_render.h"
+#include "colony_run.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+static void usage(FILE *f)
+{
+    fprintf(f,
+            "usage: colony render RUN.h5 [-o OUT.png] [--frame K|last] [--color FIELD] [--cmap MAP]\n"
+            "                     [--range LO:HI] [--size W[xH]] [--outline] [--background white|black]\n"
+            "\n"
+            "Render one frame of a run to an 8-bit RGB PNG (scene, time and field in its text chunks).\n"
+            "\n"
+            "  --frame K        frame index, negative from the end (default last)\n"
+            "  --color FIELD    size (a over [1/sqrt2, 1], default), overlap (d_i/d_c over [0, 1]),\n"
+            "                   speed (|v|/u0 over [0, 1]), vradial (radial, free, or y, channel, velocity /u0\n"
+            "                   over [-1, 1] on the diverging map), type (active/passive), clone (lineage)\n"
+            "  --cmap MAP       viridis (default), magma, cividis, gray, diverging\n"
+            "  --range LO:HI    value range of the map instead of the field's default\n"
+            "  --size W[xH]     image size in pixels (default 1024 wide, height from the colony's aspect)\n"
+            "  --outline        dark outline around each disc\n"
+            "  --background B   white (default) or black\n"
+            "  -o FILE          output (default: RUN_frameK.png)\n");
+}
+
+int colony_field_values(const col_frame *fr, const char *field, float *value, unsigned char *rgb, double *lo,
+                        double *hi, const char **cmap, col_err *e)
+{
+    const double u0 = 1 / sqrt(fr->theta1);
+    double cx = 0, cy = 0;
+    size_t na = 0;
+    for (size_t i = 0; i < fr->n; i++)
+        if (fr->type[i] == 0) cx += fr->pos[2 * i], cy += fr->pos[2 * i + 1], na++;
+    if (na) cx /= na, cy /= na;
+    *cmap = "viridis";
+    if (!strcmp(field, "size")) {
+        *lo = 1 / sqrt(2.0), *hi = 1;
+        for (size_t i = 0; i < fr->n; i++) value[i] = (float)fr->radius[i];
+    } else if (!strcmp(field, "overlap")) {
+        if (!fr->overlap) return COL_FAIL(e, "the run stored no overlap: run it with [output] fields = overlap");
+        *lo = 0, *hi = 1;
+        for (size_t i = 0; i < fr->n; i++) value[i] = (float)(fr->overlap[i] * fr->theta2);
+    } else if (!strcmp(field, "speed") || !strcmp(field, "vradial")) {
+        if (!fr->velocity) return COL_FAIL(e, "the run stored no velocity: run it with [output] fields = velocity");
+        const int radial = !strcmp(field, "vradial");
+        *lo = radial ? -1 : 0, *hi = 1;
+        if (radial) *cmap = "diverging";
+        for (size_t i = 0; i < fr->n; i++) {
+            const double vx = fr->velocity[2 * i], vy = fr->velocity[2 * i + 1];
+            double v = hypot(vx, vy);
+            if (radial) {
+                const double dx = fr->pos[2 * i] - cx, dy = fr->pos[2 * i + 1] - cy, r = hypot(dx, dy);
+                v = fr->channel ? vy : (r > 0 ? (vx * dx + vy * dy) / r : 0);
+            }
+            value[i] = (float)(v / u0);
+        }
+    } else if (!strcmp(field, "type")) {
+        for (size_t i = 0; i < fr->n; i++) {
+            static const unsigned char active[3] = {68, 140, 90}, passive[3] = {190, 190, 190};
+            memcpy(rgb + 3 * i, fr->type[i] ? passive : active, 3);
+        }
+        return 1;
+    } else if (!strcmp(field, "clone")) {
+        for (size_t i = 0; i < fr->n; i++) {
+            static const unsigned char passive[3] = {200, 200, 200};
+            if (fr->type[i] || !fr->clone) memcpy(rgb + 3 * i, passive, 3);
+            else memcpy(rgb + 3 * i, colr_palette[(uint64_t)fr->clone[i] * 2654435761u % 10], 3);
+        }
+        return 1;
+    } else {
+        return COL_FAIL(e, "unknown colour field '%s' (size, overlap, speed, vradial, type, clone)", field);
+    }
+    return 0;
+}
+
+void colony_fit_view(const col_frame *fr, int w, int h, colr_view *v)
+{
+    double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY;
+    for (size_t i = 0; i < fr->n; i++) {
+        const double x = fr->pos[2 * i], y = fr->pos[2 * i + 1], r = fr->radius[i];
+        x0 = fmin(x0, x - r), x1 = fmax(x1, x + r), y0 = fmin(y0, y - r), y1 = fmax(y1, y + r);
+    }
+    if (!(x1 > x0)) x0 = -1, x1 = 1, y0 = -1, y1 = 1;
+    v->period = 0;
+    if (fr->channel) {
+        x0 = 0, x1 = fr->width, y0 = fmin(y0, 0);
+    } else { /* a 4 % margin */
+        const double m = 0.04 * fmax(x1 - x0, y1 - y0);
+        x0 -= m, x1 += m, y0 -= m, y1 += m;
+    }
+    /* pad the short side to the image's aspect, about the centre */
+    const double want = (double)w / h, have = (x1 - x0) / (y1 - y0);
+    if (have < want) {
+        const double pad = 0.5 * ((y1 - y0) * want - (x1 - x0));
+        x0 -= pad, x1 += pad;
+    } else {
+        const double pad = 0.5 * ((x1 - x0) / want - (y1 - y0));
+        if (fr->channel) y1 += 2 * pad; /* keep the wall at the bottom */
+        else y0 -= pad, y1 += pad;
+    }
+    if (fr->channel && fabs((x1 - x0) - fr->width) < 1e-9 * fr->width) v->period = fr->width;
+    v->x0 = x0, v->x1 = x1, v->y0 = y0, v->y1 = y1;
+}
+
+int colony_cmd_render(int argc, char **argv)
+{
+    const char *run = NULL, *out = NULL, *field = "size", *cmap_name = NULL, *range = NULL, *size = NULL;
+    long frame = -1;
+    int outline = 0, black = 0;
+    for (int k = 0; k < argc; k++) {
+        const char *a = argv[k];
+        if (!strcmp(a, "-h") || !strcmp(a, "--help")) {
+            usage(stdout);
+            return 0;
+        } else if (!strcmp(a, "-o") && k + 1 < argc) out = argv[++k];
+        else if (!strcmp(a, "--frame") && k + 1 < argc) {
+            const char *f = argv[++k];
+            char *end;
+            frame = !strcmp(f, "last") ? -1 : strtol(f, &end, 10);
+            if (strcmp(f, "last") && (end == f || *end)) {
+                fprintf(stderr, "colony render: --frame: expected an integer or 'last', got '%s'\n", f);
+                return 2;
+            }
+        } else if (!strcmp(a, "--color") && k + 1 < argc) field = argv[++k];
+        else if (!strcmp(a, "--cmap") && k + 1 < argc) cmap_name = argv[++k];
+        else if (!strcmp(a, "--range") && k + 1 < argc) range = argv[++k];
+        else if (!strcmp(a, "--size") && k + 1 < argc) size = argv[++k];
+        else if (!strcmp(a, "--outline")) outline = 1;
+        else if (!strcmp(a, "--background") && k + 1 < argc) {
+            const char *b = argv[++k];
+            if (strcmp(b, "white") && strcmp(b, "black")) {
+                fprintf(stderr, "colony render: --background: expected white or black, got '%s'\n", b);
+                return 2;
+            }
+            black = !strcmp(b, "black");
+        } else if (a[0] == '-') {
+            fprintf(stderr, "colony render: unknown or incomplete option '%s' (see colony render --help)\n", a);
+            return 2;
+        } else if (!run) run = a;
+        else {
+            fprintf(stderr, "colony render: more than one run given\n");
+            return 2;
+        }
+    }
+    if (!run) {
+        usage(stderr);
+        return 2;
+    }
+    int w = 1024, h = 0;
+    if (size && (sscanf(size, "%dx%d", &w, &h) < 1 || w < 16 || w > 8192 || (h && (h < 16 || h > 8192)))) {
+        fprintf(stderr, "colony render: --size: expected W or WxH with 16..8192 pixels, got '%s'\n", size);
+        return 2;
+    }
+    col_err e = {{0}};
+    col_frame fr;
+    if (col_h5_read_frame(run, frame, &fr, &e)) {
+        fprintf(stderr, "colony: error: %s\n", e.msg);
+        return 1;
+    }
+    if (!h) { /* from the colony's aspect, even, at most 2 w */
+        colr_view v0;
+        colony_fit_view(&fr, w, w, &v0);
+        double xs = v0.x1 - v0.x0, ys = v0.y1 - v0.y0;
+        if (fr.channel) {
+            double y1 = 0;
+            for (size_t i = 0; i < fr.n; i++) y1 = fmax(y1, fr.pos[2 * i + 1] + fr.radius[i]);
+            xs = fr.width, ys = fmax(y1, 1) * 1.04;
+        }
+        h = (int)lround(w * fmin(2.0, fmax(0.25, ys / xs)));
+    }
+    w += w & 1, h += h & 1; /* even sizes: movies need them, images do not mind */
+    int rc = 1;
+    float *xyr = malloc(fr.n * 4 * sizeof *xyr + 1);
+    unsigned char *rgb = malloc(fr.n * 3 + 1);
+    colr_ctx *c = NULL;
+    colr_image im = {0};
+    if (!xyr || !rgb) {
+        fprintf(stderr, "colony: error: out of memory\n");
+        goto done;
+    }
+    float *x = xyr, *y = xyr + fr.n, *r = xyr + 2 * fr.n, *val = xyr + 3 * fr.n;
+    for (size_t i = 0; i < fr.n; i++) x[i] = (float)fr.pos[2 * i], y[i] = (float)fr.pos[2 * i + 1], r[i] = (float)fr.radius[i];
+    double lo, hi;
+    const char *defmap;
+    const int categorical = colony_field_values(&fr, field, val, rgb, &lo, &hi, &defmap, &e);
+    if (categorical < 0) {
+        fprintf(stderr, "colony: error: %s\n", e.msg);
+        goto done;
+    }
+    if (range && sscanf(range, "%lf:%lf", &lo, &hi) != 2) {
+        fprintf(stderr, "colony render: --range: expected LO:HI, got '%s'\n", range);
+        goto done;
+    }
+    const colr_cmap *cm = colr_cmap_find(cmap_name ? cmap_name : defmap);
+    if (!cm) {
+        fprintf(stderr, "colony render: --cmap: unknown map '%s' (viridis, magma, cividis, gray, diverging)\n", cmap_name);
+        goto done;
+    }
+    colr_discs d = {fr.n, x, y, r, categorical ? NULL : val, categorical ? rgb : NULL};
+    colr_view v;
+    colony_fit_view(&fr, w, h, &v);
+    colr_style st = {cm, lo, hi, {255, 255, 255}, {40, 40, 40}, outline ? 1.0f : 0.0f};
+    if (black) memset(st.bg, 0, 3), memset(st.outline_rgb, 0, 3);
+    if (colr_ctx_create(&c, w, h, &e) || colr_image_alloc(&im, w, h, &e) || colr_draw_discs(c, &d, &v, &st, &im, &e)) {
+        fprintf(stderr, "colony: error: %s\n", e.msg);
+        goto done;
+    }
+    char defout[1200], tbuf[64], fbuf[64];
+    if (!out) {
+        const char *base = strrchr(run, '/');
+        snprintf(defout, sizeof defout, "%s", base ? base + 1 : run);
+        char *dot = strrchr(defout, '.');
+        if (dot) *dot = 0;
+        snprintf(defout + strlen(defout), sizeof defout - strlen(defout), "_frame%zu.png", fr.index);
+        out = defout;
+    }
+    snprintf(tbuf, sizeof tbuf, "%.17g", fr.t);
+    snprintf(fbuf, sizeof fbuf, "%zu", fr.index);
+    const char *keys[] = {"Software", "colony:scene", "colony:time", "colony:frame", "colony:color", "colony:run"};
+    const char *vals[] = {"colony " COL_VERSION, fr.scene ? fr.scene : "", tbuf, fbuf, field, run};
+    if (colr_png_write(out, &im, keys, vals, 6, &e)) {
+        fprintf(stderr, "colony: error: %s\n", e.msg);
+        goto done;
+    }
+    fprintf(stderr, "colony: frame %zu of %zu (t = %.4g, %zu discs, %s) -> %s (%dx%d)\n", fr.index, fr.nframes, fr.t, fr.n,
+            field, out, w, h);
+    rc = 0;
+done:
+    colr_image_free(&im);
+    colr_ctx_free(c);
+    free(xyr);
+    free(rgb);
+    col_frame_free(&fr);
+    return rc;
+}
