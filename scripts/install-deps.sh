@@ -4,13 +4,14 @@ set -euo pipefail
 SUDO=""
 if [ "$(id -u)" -ne 0 ]; then SUDO=sudo; fi
 # compiler with OpenMP and build system; HDF5 and its tools; GSL; libinih (scenes);
-# h5py/numpy, with which the tests read the files as users do
+# h5py/numpy, with which the tests read the files as users do; OSMesa and libpng (renderer)
 PKGS=(
   build-essential cmake pkg-config
   libhdf5-dev hdf5-tools
   libgsl-dev
   libinih-dev
   python3-h5py python3-numpy
+  libosmesa6-dev libpng-dev
 )
 need=()
 for p in "${PKGS[@]}"; do

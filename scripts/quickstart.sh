@@ -7,4 +7,5 @@ cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build build -j"$(nproc)"
 mkdir -p out
 ./build/colony run scenes/default.ini -o out/default.h5
-echo "wrote out/default.h5 (schema: README.md; open it with h5py or h5dump)"
+./build/colony render out/default.h5 --color size -o out/default_size.png
+echo "wrote out/default.h5 (schema: README.md; open it with h5py or h5dump) and out/default_size.png"
