@@ -21,6 +21,7 @@ static void usage_main(FILE *f)
             "commands:\n"
             "  run SCENE      simulate a scene, write an HDF5 file\n"
             "  render RUN.h5  render a stored frame to PNG\n"
+            "  movie RUN.h5   encode all stored frames as an MP4 (H.264)\n"
             "  bench NAME     benchmarks: throughput (particle-steps per second)\n"
             "  version        print the version\n"
             "  help [CMD]     this text, or a command's help\n"
@@ -178,6 +179,7 @@ int main(int argc, char **argv)
     const char *cmd = argv[1];
     if (!strcmp(cmd, "run")) return cmd_run(argc - 2, argv + 2);
     if (!strcmp(cmd, "render")) return colony_cmd_render(argc - 2, argv + 2);
+    if (!strcmp(cmd, "movie")) return colony_cmd_movie(argc - 2, argv + 2);
     if (!strcmp(cmd, "bench")) {
         if (argc > 2 && !strcmp(argv[2], "throughput")) return col_bench_throughput(argc - 3, argv + 3);
         fprintf(stderr, "usage: colony bench throughput [--help]\n");

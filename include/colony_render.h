@@ -77,4 +77,14 @@ int colr_png_write(const char *path, const colr_image *im, const char *const *ke
 /* Read an 8-bit RGB or RGBA PNG (tests and analysis). */
 int colr_png_read(const char *path, colr_image *im, col_err *e);
 
+/* ---------- movies (render/mp4.c) ---------- */
+
+typedef struct colr_mp4 colr_mp4;
+/* An H.264 MP4 of w x h (even) at fps; crf (0..51, lower is better; 18-23 typical) and x264 preset. */
+int colr_mp4_open(colr_mp4 **m, const char *path, int w, int h, int fps, int crf, const char *preset, col_err *e);
+/* Append one frame (its size must be the movie's). */
+int colr_mp4_add(colr_mp4 *m, const colr_image *im, col_err *e);
+/* Drain the encoder, write the trailer (faststart moves the index to the front) and free. */
+int colr_mp4_close(colr_mp4 *m, col_err *e);
+
 #endif

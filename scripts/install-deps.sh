@@ -4,7 +4,8 @@ set -euo pipefail
 SUDO=""
 if [ "$(id -u)" -ne 0 ]; then SUDO=sudo; fi
 # compiler with OpenMP and build system; HDF5 and its tools; GSL; libinih (scenes);
-# h5py/numpy, with which the tests read the files as users do; OSMesa and libpng (renderer)
+# h5py/numpy, with which the tests read the files as users do; OSMesa, libpng and
+# FFmpeg's libraries (renderer, movies; ffmpeg/ffprobe decode them back in the tests)
 PKGS=(
   build-essential cmake pkg-config
   libhdf5-dev hdf5-tools
@@ -12,6 +13,7 @@ PKGS=(
   libinih-dev
   python3-h5py python3-numpy
   libosmesa6-dev libpng-dev
+  libavcodec-dev libavformat-dev libavutil-dev libswscale-dev ffmpeg
 )
 need=()
 for p in "${PKGS[@]}"; do

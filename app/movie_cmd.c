@@ -1,0 +1,172 @@
+/* colony movie: every stored frame of a run to an H.264 MP4, with one view and one colour range for all
+ * frames (the final extent, so growth is visible), unless told otherwise. */
+#include "app.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+static void usage(FILE *f)
+{
+    fprintf(f,
+            "usage: colony movie RUN.h5 [-o OUT.mp4] [--color FIELD] [--cmap MAP] [--range LO:HI]\n"
+            "                    [--size W[xH]] [--fps N] [--crf Q] [--preset P] [--follow] [--outline]\n"
+            "\n"
+            "Encode every frame of a run as an H.264 MP4 (yuv420p, BT.709, faststart).\n"
+            "\n"
+            "  --color FIELD   as in colony render: size (default), overlap, speed, vradial, type, clone\n"
+            "  --range LO:HI   colour range for all frames (default: the field's fixed range)\n"
+            "  --size W[xH]    frame size (default 1024 wide, height from the final frame's aspect; even)\n"
+            "  --fps N         frames per second (default 10)\n"
+            "  --crf Q         x264 quality, 0..51, lower is better (default 20)\n"
+            "  --preset P      x264 preset (default medium)\n"
+            "  --follow        refit the view to each frame instead of the final extent\n"
+            "  -o FILE         output (default: RUN.mp4)\n");
+}
+
+int colony_cmd_movie(int argc, char **argv)
+{
+    const char *run = NULL, *out = NULL, *field = "size", *cmap_name = NULL, *range = NULL, *size = NULL;
+    const char *preset = "medium";
+    int fps = 10, crf = 20, follow = 0, outline = 0;
+    for (int k = 0; k < argc; k++) {
+        const char *a = argv[k];
+        if (!strcmp(a, "-h") || !strcmp(a, "--help")) {
+            usage(stdout);
+            return 0;
+        } else if (!strcmp(a, "-o") && k + 1 < argc) out = argv[++k];
+        else if (!strcmp(a, "--color") && k + 1 < argc) field = argv[++k];
+        else if (!strcmp(a, "--cmap") && k + 1 < argc) cmap_name = argv[++k];
+        else if (!strcmp(a, "--range") && k + 1 < argc) range = argv[++k];
+        else if (!strcmp(a, "--size") && k + 1 < argc) size = argv[++k];
+        else if (!strcmp(a, "--fps") && k + 1 < argc) fps = atoi(argv[++k]);
+        else if (!strcmp(a, "--crf") && k + 1 < argc) crf = atoi(argv[++k]);
+        else if (!strcmp(a, "--preset") && k + 1 < argc) preset = argv[++k];
+        else if (!strcmp(a, "--follow")) follow = 1;
+        else if (!strcmp(a, "--outline")) outline = 1;
+        else if (a[0] == '-') {
+            fprintf(stderr, "colony movie: unknown or incomplete option '%s' (see colony movie --help)\n", a);
+            return 2;
+        } else if (!run) run = a;
+        else {
+            fprintf(stderr, "colony movie: more than one run given\n");
+            return 2;
+        }
+    }
+    if (!run) {
+        usage(stderr);
+        return 2;
+    }
+    if (fps < 1 || fps > 240 || crf < 0 || crf > 51) {
+        fprintf(stderr, "colony movie: --fps must be 1..240 and --crf 0..51\n");
+        return 2;
+    }
+    int w = 1024, h = 0;
+    if (size && (sscanf(size, "%dx%d", &w, &h) < 1 || w < 16 || w > 8192 || (h && (h < 16 || h > 8192)))) {
+        fprintf(stderr, "colony movie: --size: expected W or WxH with 16..8192 pixels, got '%s'\n", size);
+        return 2;
+    }
+    col_err e = {{0}};
+    col_frame last;
+    if (col_h5_read_frame(run, -1, &last, &e)) {
+        fprintf(stderr, "colony: error: %s\n", e.msg);
+        return 1;
+    }
+    const size_t nframes = last.nframes;
+    if (!h) {
+        colr_view v0;
+        colony_fit_view(&last, w, w, &v0);
+        double xs = v0.x1 - v0.x0, ys = v0.y1 - v0.y0;
+        if (last.channel) {
+            double y1 = 0;
+            for (size_t i = 0; i < last.n; i++) y1 = fmax(y1, last.pos[2 * i + 1] + last.radius[i]);
+            xs = last.width, ys = fmax(y1, 1) * 1.04;
+        }
+        h = (int)lround(w * fmin(2.0, fmax(0.25, ys / xs)));
+    }
+    w += w & 1, h += h & 1;
+    colr_view fixed;
+    colony_fit_view(&last, w, h, &fixed);
+    col_frame_free(&last);
+
+    char defout[1200];
+    if (!out) {
+        const char *base = strrchr(run, '/');
+        snprintf(defout, sizeof defout, "%s", base ? base + 1 : run);
+        char *dot = strrchr(defout, '.');
+        if (dot) *dot = 0;
+        strncat(defout, ".mp4", sizeof defout - strlen(defout) - 1);
+        out = defout;
+    }
+    int rc = 1;
+    colr_ctx *c = NULL;
+    colr_mp4 *m = NULL;
+    colr_image im = {0};
+    float *buf = NULL;
+    unsigned char *rgb = NULL;
+    if (colr_ctx_create(&c, w, h, &e) || colr_image_alloc(&im, w, h, &e) || colr_mp4_open(&m, out, w, h, fps, crf, preset, &e)) {
+        fprintf(stderr, "colony: error: %s\n", e.msg);
+        goto done;
+    }
+    for (size_t k = 0; k < nframes; k++) {
+        col_frame fr;
+        if (col_h5_read_frame(run, (long)k, &fr, &e)) {
+            fprintf(stderr, "colony: error: %s\n", e.msg);
+            goto done;
+        }
+        float *nb = realloc(buf, (fr.n * 4 + 1) * sizeof *buf);
+        unsigned char *nr = nb ? realloc(rgb, fr.n * 3 + 1) : NULL;
+        if (nb) buf = nb;
+        if (nr) rgb = nr;
+        if (!nb || !nr) {
+            col_frame_free(&fr);
+            fprintf(stderr, "colony: error: out of memory\n");
+            goto done;
+        }
+        float *x = buf, *y = buf + fr.n, *r = buf + 2 * fr.n, *val = buf + 3 * fr.n;
+        for (size_t i = 0; i < fr.n; i++) x[i] = (float)fr.pos[2 * i], y[i] = (float)fr.pos[2 * i + 1], r[i] = (float)fr.radius[i];
+        double lo, hi;
+        const char *defmap;
+        const int categorical = colony_field_values(&fr, field, val, rgb, &lo, &hi, &defmap, &e);
+        if (categorical < 0 || (range && sscanf(range, "%lf:%lf", &lo, &hi) != 2)) {
+            fprintf(stderr, "colony: error: %s\n", categorical < 0 ? e.msg : "--range: expected LO:HI");
+            col_frame_free(&fr);
+            goto done;
+        }
+        const colr_cmap *cm = colr_cmap_find(cmap_name ? cmap_name : defmap);
+        if (!cm) {
+            fprintf(stderr, "colony movie: --cmap: unknown map '%s'\n", cmap_name);
+            col_frame_free(&fr);
+            goto done;
+        }
+        colr_view v = fixed;
+        if (follow) colony_fit_view(&fr, w, h, &v);
+        colr_discs d = {fr.n, x, y, r, categorical ? NULL : val, categorical ? rgb : NULL};
+        colr_style st = {cm, lo, hi, {255, 255, 255}, {40, 40, 40}, outline ? 1.0f : 0.0f};
+        const int bad = colr_draw_discs(c, &d, &v, &st, &im, &e) || colr_mp4_add(m, &im, &e);
+        col_frame_free(&fr);
+        if (bad) {
+            fprintf(stderr, "colony: error: %s\n", e.msg);
+            goto done;
+        }
+        if (isatty(2)) fprintf(stderr, "\r  frame %zu / %zu", k + 1, nframes);
+    }
+    if (isatty(2)) fprintf(stderr, "\n");
+    colr_mp4 *mm = m;
+    m = NULL;
+    if (colr_mp4_close(mm, &e)) {
+        fprintf(stderr, "colony: error: %s\n", e.msg);
+        goto done;
+    }
+    fprintf(stderr, "colony: %zu frames at %d fps (%dx%d, %s) -> %s\n", nframes, fps, w, h, field, out);
+    rc = 0;
+done:
+    if (m) colr_mp4_close(m, &e);
+    colr_image_free(&im);
+    colr_ctx_free(c);
+    free(buf);
+    free(rgb);
+    return rc;
+}

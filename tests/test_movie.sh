@@ -1,0 +1,45 @@
+#!/usr/bin/env bash
+# colony render and colony movie end to end: the MP4 decodes as H.264 with the right frame count, size,
+# duration and colour tags, and a decoded frame's mean colour is close to the PNG of the same frame.
+# usage: test_movie.sh COLONY TMPDIR
+set -u
+colony=$1
+tmp=${2:-$(mktemp -d)}
+rm -rf "$tmp" && mkdir -p "$tmp"
+pass=0 fail=0
+check() { if eval "$2"; then echo "ok - $1"; pass=$((pass + 1)); else echo "not ok - $1"; fail=$((fail + 1)); fi; }
+here=$(cd "$(dirname "$0")/.." && pwd)
+"$colony" run "$here/scenes/ci_free.ini" -o "$tmp/run.h5" --set output.frame_dt=0.25 -q
+nf=$(/usr/bin/python3 -c "import h5py; print(len(h5py.File('$tmp/run.h5')['frames/time']))")
+"$colony" movie "$tmp/run.h5" -o "$tmp/run.mp4" --size 320x240 --fps 5 2>/dev/null
+check "colony movie exits 0" "[ $? -eq 0 ]"
+probe() { ffprobe -v error -select_streams v:0 -show_entries "stream=$1" -of default=nw=1:nk=1 "$tmp/run.mp4"; }
+check "codec h264" "[ '$(probe codec_name)' = h264 ]"
+check "yuv420p, 320x240" "[ '$(probe pix_fmt)' = yuv420p ] && [ '$(probe width)' = 320 ] && [ '$(probe height)' = 240 ]"
+check "BT.709 tags" "[ '$(probe color_space)' = bt709 ] && [ '$(probe color_primaries)' = bt709 ]"
+decoded=$(ffprobe -v error -count_frames -select_streams v:0 -show_entries stream=nb_read_frames -of default=nw=1:nk=1 "$tmp/run.mp4")
+check "every stored frame decodes ($decoded of $nf)" "[ '$decoded' = '$nf' ]"
+dur=$(probe duration)
+check "duration = frames / fps ($dur s for $nf frames at 5 fps)" "/usr/bin/python3 -c 'import sys; sys.exit(0 if abs($dur - $nf / 5) < 1e-6 else 1)'"
+check "faststart: the moov box comes before mdat" "/usr/bin/python3 -c \"d=open('$tmp/run.mp4','rb').read(); import sys; sys.exit(0 if 0 <= d.find(b'moov') < d.find(b'mdat') else 1)\""
+# the last frame, decoded, against the PNG of the same frame at the same size and view
+"$colony" render "$tmp/run.h5" --frame last --size 320x240 -o "$tmp/last.png" 2>/dev/null
+ffmpeg -v error -y -i "$tmp/run.mp4" -vf "select=eq(n\,$((nf - 1)))" -vsync 0 -frames:v 1 "$tmp/dec.png"
+check "decoded last frame's mean colour within 2/255 per channel of the PNG's (yuv420p, crf 20)" \
+  "/usr/bin/python3 -c \"
+import sys, zlib, struct
+import numpy as np
+def load(p):
+    import subprocess
+    raw = subprocess.run(['ffmpeg','-v','error','-i',p,'-f','rawvideo','-pix_fmt','rgb24','-'], capture_output=True).stdout
+    return np.frombuffer(raw, np.uint8).reshape(240, 320, 3).astype(float)
+a, b = load('$tmp/last.png'), load('$tmp/dec.png')
+d = np.abs(a.mean(axis=(0,1)) - b.mean(axis=(0,1)))
+print('# mean colour difference per channel', d)
+sys.exit(0 if d.max() < 2 else 1)
+\""
+check "PNG text chunks carry time and colour field" "grep -aq 'colony:time' '$tmp/last.png' && grep -aq 'colony:color' '$tmp/last.png'"
+"$colony" movie "$tmp/nope.h5" -o "$tmp/x.mp4" 2>/dev/null
+check "a missing run is an error" "[ $? -ne 0 ]"
+echo "$pass passed, $fail failed"
+[ "$fail" -eq 0 ]
