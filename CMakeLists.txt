@@ -21,6 +21,7 @@ pkg_check_modules(INIH REQUIRED IMPORTED_TARGET inih)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(PNG REQUIRED IMPORTED_TARGET libpng)
 pkg_check_modules(AV REQUIRED IMPORTED_TARGET libavcodec libavformat libavutil libswscale)
+pkg_check_modules(FT REQUIRED IMPORTED_TARGET freetype2)
 
 # errors are shared by the simulation and the renderer
 add_library(colony_err STATIC ${CMAKE_SOURCE_DIR}/sim/error.c)
@@ -41,9 +42,9 @@ target_link_libraries(colony_sim PUBLIC colony_err OpenMP::OpenMP_C PkgConfig::H
 file(GLOB COLONY_RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/render/*.c)
 add_library(colony_render STATIC ${COLONY_RENDER_SOURCES})
 target_include_directories(colony_render PUBLIC ${CMAKE_SOURCE_DIR}/include)
-target_link_libraries(colony_render PUBLIC colony_err PkgConfig::OSMESA PkgConfig::PNG PkgConfig::AV m)
+target_link_libraries(colony_render PUBLIC colony_err PkgConfig::OSMESA PkgConfig::PNG PkgConfig::AV PkgConfig::FT m)
 
-add_executable(colony app/main.c app/render_cmd.c app/movie_cmd.c bench/throughput.c)
+add_executable(colony app/main.c app/render_cmd.c app/movie_cmd.c app/decorate.c bench/throughput.c)
 target_include_directories(colony PRIVATE ${CMAKE_SOURCE_DIR}/bench)
 target_link_libraries(colony PRIVATE colony_sim colony_render)
 

@@ -14,4 +14,9 @@ int colony_field_values(const col_frame *fr, const char *field, float *value, un
                         double *hi, const char **cmap, col_err *e);
 /* World rectangle showing the whole frame in a w x h image (channel: the full periodic width). */
 void colony_fit_view(const col_frame *fr, int w, int h, colr_view *v);
+/* Time and R/chi (or L/chi), the field's legend and a scale bar in a and chi, drawn on im. */
+int colony_decorate(colr_image *im, const col_frame *fr, const char *field, const colr_cmap *cm, double lo, double hi,
+                    const colr_view *v, col_err *e);
+/* The scale bar's length in a for a view: 1, 2 or 5 x 10^k, at most a fifth of the width. */
+double colony_scalebar_length(const colr_view *v);
 #endif

@@ -6,6 +6,7 @@
 #include <errno.h>
 #include <omp.h>
 #include <signal.h>
+#include <sys/stat.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -135,24 +136,27 @@ static int cmd_run(int argc, char **argv)
         strncat(defout, restart ? "_restart.h5" : ".h5", sizeof defout - strlen(defout) - 1);
         out = defout;
     }
-    if (restart && out && !strcmp(out, restart)) {
+    struct stat st_in, st_out;
+    if (restart && out && stat(restart, &st_in) == 0 && stat(out, &st_out) == 0 && st_in.st_dev == st_out.st_dev &&
+        st_in.st_ino == st_out.st_ino) {
         fprintf(stderr, "colony run: the output must not be the run being restarted (%s)\n", out);
         free(sets);
         return 2;
     }
     col_scene sc;
-    col_err e = {{0}};
+    col_err e = {0};
     int lrc;
     if (restart) {
-        char *text = NULL, name[1100];
-        snprintf(name, sizeof name, "%s[scene]", restart);
-        lrc = col_h5_read_scene(restart, &text, &e) || col_scene_load_text(&sc, name, text, sets, nsets, &e);
+        char *text = NULL, *ov = NULL, name[1100];
+        snprintf(name, sizeof name, "%s[scene_source]", restart);
+        lrc = col_h5_read_scene(restart, &text, &ov, &e) || col_scene_load_text(&sc, name, text, ov, sets, nsets, &e);
         free(text);
+        free(ov);
     } else {
         lrc = col_scene_load(&sc, scene, sets, nsets, &e);
     }
     if (lrc) {
-        fprintf(stderr, "colony: error: %s\n", e.msg);
+        col_err_print(&e, "colony");
         free(sets);
         return 2;
     }
@@ -164,10 +168,10 @@ static int cmd_run(int argc, char **argv)
                       .restart = restart, .interrupt = &interrupted};
     col_run_result r;
     int rc = col_run(&sc, &o, &r, &e);
-    if (rc) fprintf(stderr, "colony: error: %s\n", e.msg);
+    if (rc) col_err_print(&e, "colony");
     col_scene_free(&sc);
     free(sets);
-    return rc ? 1 : (interrupted ? 130 : 0);
+    return rc ? (e.status ? e.status : 1) : (interrupted ? 130 : 0);
 }
 
 int main(int argc, char **argv)
@@ -182,16 +186,31 @@ int main(int argc, char **argv)
     if (!strcmp(cmd, "movie")) return colony_cmd_movie(argc - 2, argv + 2);
     if (!strcmp(cmd, "bench")) {
         if (argc > 2 && !strcmp(argv[2], "throughput")) return col_bench_throughput(argc - 3, argv + 3);
-        fprintf(stderr, "usage: colony bench throughput [--help]\n");
-        return argc > 2 && (!strcmp(argv[2], "--help") || !strcmp(argv[2], "-h")) ? 0 : 2;
+        const int help = argc > 2 && (!strcmp(argv[2], "--help") || !strcmp(argv[2], "-h"));
+        if (argc > 2 && !help) fprintf(stderr, "colony bench: unknown benchmark '%s'\n", argv[2]);
+        fprintf(help ? stdout : stderr, "usage: colony bench NAME [options]\n\nbenchmarks:\n"
+                "  throughput   particle-steps per second of whole growth steps, 1 and 2 threads\n\n"
+                "colony bench NAME --help describes each.\n");
+        return help ? 0 : 2;
     }
     if (!strcmp(cmd, "version") || !strcmp(cmd, "--version")) {
         printf("colony %s\n", COL_VERSION);
         return 0;
     }
     if (!strcmp(cmd, "help") || !strcmp(cmd, "-h") || !strcmp(cmd, "--help")) {
+        if (argc > 2 && strcmp(argv[2], "run") && strcmp(argv[2], "render") && strcmp(argv[2], "movie") &&
+            strcmp(argv[2], "bench")) {
+            fprintf(stderr, "colony help: unknown command '%s'\n", argv[2]);
+            usage_main(stderr);
+            return 2;
+        }
         if (argc > 2 && !strcmp(argv[2], "run")) usage_run(stdout);
-        else usage_main(stdout);
+        else if (argc > 2) {
+            char *h[] = {"--help"};
+            return !strcmp(argv[2], "render") ? colony_cmd_render(1, h)
+                   : !strcmp(argv[2], "movie") ? colony_cmd_movie(1, h)
+                                               : col_bench_throughput(1, h);
+        } else usage_main(stdout);
         return 0;
     }
     fprintf(stderr, "colony: unknown command '%s'\n\n", cmd);

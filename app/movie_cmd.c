@@ -23,6 +23,7 @@ static void usage(FILE *f)
             "  --crf Q         x264 quality, 0..51, lower is better (default 20)\n"
             "  --preset P      x264 preset (default medium)\n"
             "  --follow        refit the view to each frame instead of the final extent\n"
+            "  --bare          no legend, scale bar or text\n"
             "  -o FILE         output (default: RUN.mp4)\n");
 }
 
@@ -30,7 +31,7 @@ int colony_cmd_movie(int argc, char **argv)
 {
     const char *run = NULL, *out = NULL, *field = "size", *cmap_name = NULL, *range = NULL, *size = NULL;
     const char *preset = "medium";
-    int fps = 10, crf = 20, follow = 0, outline = 0;
+    int fps = 10, crf = 20, follow = 0, outline = 0, bare = 0;
     for (int k = 0; k < argc; k++) {
         const char *a = argv[k];
         if (!strcmp(a, "-h") || !strcmp(a, "--help")) {
@@ -46,6 +47,7 @@ int colony_cmd_movie(int argc, char **argv)
         else if (!strcmp(a, "--preset") && k + 1 < argc) preset = argv[++k];
         else if (!strcmp(a, "--follow")) follow = 1;
         else if (!strcmp(a, "--outline")) outline = 1;
+        else if (!strcmp(a, "--bare")) bare = 1;
         else if (a[0] == '-') {
             fprintf(stderr, "colony movie: unknown or incomplete option '%s' (see colony movie --help)\n", a);
             return 2;
@@ -68,10 +70,10 @@ int colony_cmd_movie(int argc, char **argv)
         fprintf(stderr, "colony movie: --size: expected W or WxH with 16..8192 pixels, got '%s'\n", size);
         return 2;
     }
-    col_err e = {{0}};
+    col_err e = {0};
     col_frame last;
     if (col_h5_read_frame(run, -1, &last, &e)) {
-        fprintf(stderr, "colony: error: %s\n", e.msg);
+        col_err_print(&e, "colony");
         return 1;
     }
     const size_t nframes = last.nframes;
@@ -107,13 +109,13 @@ int colony_cmd_movie(int argc, char **argv)
     float *buf = NULL;
     unsigned char *rgb = NULL;
     if (colr_ctx_create(&c, w, h, &e) || colr_image_alloc(&im, w, h, &e) || colr_mp4_open(&m, out, w, h, fps, crf, preset, &e)) {
-        fprintf(stderr, "colony: error: %s\n", e.msg);
+        col_err_print(&e, "colony");
         goto done;
     }
     for (size_t k = 0; k < nframes; k++) {
         col_frame fr;
         if (col_h5_read_frame(run, (long)k, &fr, &e)) {
-            fprintf(stderr, "colony: error: %s\n", e.msg);
+            col_err_print(&e, "colony");
             goto done;
         }
         float *nb = realloc(buf, (fr.n * 4 + 1) * sizeof *buf);
@@ -145,10 +147,11 @@ int colony_cmd_movie(int argc, char **argv)
         if (follow) colony_fit_view(&fr, w, h, &v);
         colr_discs d = {fr.n, x, y, r, categorical ? NULL : val, categorical ? rgb : NULL};
         colr_style st = {cm, lo, hi, {255, 255, 255}, {40, 40, 40}, outline ? 1.0f : 0.0f};
-        const int bad = colr_draw_discs(c, &d, &v, &st, &im, &e) || colr_mp4_add(m, &im, &e);
+        const int bad = colr_draw_discs(c, &d, &v, &st, &im, &e) || (!bare && colony_decorate(&im, &fr, field, cm, lo, hi, &v, &e)) ||
+                        colr_mp4_add(m, &im, &e);
         col_frame_free(&fr);
         if (bad) {
-            fprintf(stderr, "colony: error: %s\n", e.msg);
+            col_err_print(&e, "colony");
             goto done;
         }
         if (isatty(2)) fprintf(stderr, "\r  frame %zu / %zu", k + 1, nframes);
@@ -157,7 +160,7 @@ int colony_cmd_movie(int argc, char **argv)
     colr_mp4 *mm = m;
     m = NULL;
     if (colr_mp4_close(mm, &e)) {
-        fprintf(stderr, "colony: error: %s\n", e.msg);
+        col_err_print(&e, "colony");
         goto done;
     }
     fprintf(stderr, "colony: %zu frames at %d fps (%dx%d, %s) -> %s\n", nframes, fps, w, h, field, out);

@@ -26,6 +26,7 @@ static void usage(FILE *f)
             "  --size W[xH]     image size in pixels (default 1024 wide, height from the colony's aspect)\n"
             "  --outline        dark outline around each disc\n"
             "  --background B   white (default) or black\n"
+            "  --bare           no legend, scale bar or text (the discs alone)\n"
             "  -o FILE          output (default: RUN_frameK.png)\n");
 }
 
@@ -112,7 +113,7 @@ int colony_cmd_render(int argc, char **argv)
 {
     const char *run = NULL, *out = NULL, *field = "size", *cmap_name = NULL, *range = NULL, *size = NULL;
     long frame = -1;
-    int outline = 0, black = 0;
+    int outline = 0, black = 0, bare = 0;
     for (int k = 0; k < argc; k++) {
         const char *a = argv[k];
         if (!strcmp(a, "-h") || !strcmp(a, "--help")) {
@@ -132,6 +133,7 @@ int colony_cmd_render(int argc, char **argv)
         else if (!strcmp(a, "--range") && k + 1 < argc) range = argv[++k];
         else if (!strcmp(a, "--size") && k + 1 < argc) size = argv[++k];
         else if (!strcmp(a, "--outline")) outline = 1;
+        else if (!strcmp(a, "--bare")) bare = 1;
         else if (!strcmp(a, "--background") && k + 1 < argc) {
             const char *b = argv[++k];
             if (strcmp(b, "white") && strcmp(b, "black")) {
@@ -157,10 +159,10 @@ int colony_cmd_render(int argc, char **argv)
         fprintf(stderr, "colony render: --size: expected W or WxH with 16..8192 pixels, got '%s'\n", size);
         return 2;
     }
-    col_err e = {{0}};
+    col_err e = {0};
     col_frame fr;
     if (col_h5_read_frame(run, frame, &fr, &e)) {
-        fprintf(stderr, "colony: error: %s\n", e.msg);
+        col_err_print(&e, "colony");
         return 1;
     }
     if (!h) { /* from the colony's aspect, even, at most 2 w */
@@ -190,7 +192,7 @@ int colony_cmd_render(int argc, char **argv)
     const char *defmap;
     const int categorical = colony_field_values(&fr, field, val, rgb, &lo, &hi, &defmap, &e);
     if (categorical < 0) {
-        fprintf(stderr, "colony: error: %s\n", e.msg);
+        col_err_print(&e, "colony");
         goto done;
     }
     if (range && sscanf(range, "%lf:%lf", &lo, &hi) != 2) {
@@ -207,8 +209,9 @@ int colony_cmd_render(int argc, char **argv)
     colony_fit_view(&fr, w, h, &v);
     colr_style st = {cm, lo, hi, {255, 255, 255}, {40, 40, 40}, outline ? 1.0f : 0.0f};
     if (black) memset(st.bg, 0, 3), memset(st.outline_rgb, 0, 3);
-    if (colr_ctx_create(&c, w, h, &e) || colr_image_alloc(&im, w, h, &e) || colr_draw_discs(c, &d, &v, &st, &im, &e)) {
-        fprintf(stderr, "colony: error: %s\n", e.msg);
+    if (colr_ctx_create(&c, w, h, &e) || colr_image_alloc(&im, w, h, &e) || colr_draw_discs(c, &d, &v, &st, &im, &e) ||
+        (!bare && colony_decorate(&im, &fr, field, cm, lo, hi, &v, &e))) {
+        col_err_print(&e, "colony");
         goto done;
     }
     char defout[1200], tbuf[64], fbuf[64];
@@ -225,7 +228,7 @@ int colony_cmd_render(int argc, char **argv)
     const char *keys[] = {"Software", "colony:scene", "colony:time", "colony:frame", "colony:color", "colony:run"};
     const char *vals[] = {"colony " COL_VERSION, fr.scene ? fr.scene : "", tbuf, fbuf, field, run};
     if (colr_png_write(out, &im, keys, vals, 6, &e)) {
-        fprintf(stderr, "colony: error: %s\n", e.msg);
+        col_err_print(&e, "colony");
         goto done;
     }
     fprintf(stderr, "colony: frame %zu of %zu (t = %.4g, %zu discs, %s) -> %s (%dx%d)\n", fr.index, fr.nframes, fr.t, fr.n,

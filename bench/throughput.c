@@ -24,10 +24,19 @@ static int copy_sim(col_sim *dst, const col_sim *src, col_err *e)
     return 0;
 }
 
+/* a positive integer up to max (1e6 style accepted), or -1 */
+static long positive(const char *s, long max)
+{
+    char *end;
+    const double v = strtod(s, &end);
+    if (end == s || *end || !(v >= 1) || v > max || v != floor(v)) return -1;
+    return (long)v;
+}
+
 int col_bench_throughput(int argc, char **argv)
 {
     long sizes[8] = {10000, 100000};
-    int nsizes = 2, steps = 200, maxthreads = 2;
+    int nsizes = 2, steps = 200, maxthreads = 2, given_cells = 0;
     for (int k = 0; k < argc; k++) {
         if (!strcmp(argv[k], "--help") || !strcmp(argv[k], "-h")) {
             printf("usage: colony bench throughput [--cells N]... [--steps S] [--threads T]\n\n"
@@ -36,12 +45,24 @@ int col_bench_throughput(int argc, char **argv)
                    "One line per case, ending in particle_steps_per_s=VALUE.\n");
             return 0;
         } else if (!strcmp(argv[k], "--cells") && k + 1 < argc) {
-            if (nsizes == 2 && sizes[0] == 10000 && sizes[1] == 100000 && argv[k][0]) nsizes = 0;
-            if (nsizes < 8) sizes[nsizes++] = atol(argv[++k]);
+            if (!given_cells) nsizes = 0;
+            given_cells = 1;
+            const long v = positive(argv[++k], 100000000);
+            if (v < 2 || nsizes >= 8) {
+                fprintf(stderr, "colony bench throughput: --cells: expected 2..1e8 (at most 8 sizes), got '%s'\n", argv[k]);
+                return 2;
+            }
+            sizes[nsizes++] = v;
         } else if (!strcmp(argv[k], "--steps") && k + 1 < argc) {
-            steps = atoi(argv[++k]);
+            if ((steps = (int)positive(argv[++k], 1000000)) < 1) {
+                fprintf(stderr, "colony bench throughput: --steps: expected a positive integer, got '%s'\n", argv[k]);
+                return 2;
+            }
         } else if (!strcmp(argv[k], "--threads") && k + 1 < argc) {
-            maxthreads = atoi(argv[++k]);
+            if ((maxthreads = (int)positive(argv[++k], 1024)) < 1) {
+                fprintf(stderr, "colony bench throughput: --threads: expected a positive integer, got '%s'\n", argv[k]);
+                return 2;
+            }
         } else {
             fprintf(stderr, "colony bench throughput: unknown option '%s'\n", argv[k]);
             return 2;
@@ -79,6 +100,6 @@ int col_bench_throughput(int argc, char **argv)
     }
     return 0;
 fail:
-    fprintf(stderr, "colony bench: error: %s\n", e.msg);
+    col_err_print(&e, "colony bench");
     return 1;
 }

@@ -7,14 +7,18 @@
 /* ---------- errors: a message that collects function:line up the call chain (CLASS style) ---------- */
 
 typedef struct col_err {
-    char msg[4096];
+    char msg[4096];  /* what went wrong, for the user */
+    char where[1024]; /* the call chain, outermost first: "col_run:59 < col_scene_setup:934" */
+    int status;      /* exit status the command should use (0: the command's default for failures) */
 } col_err;
 
-/* Set the message (replacing any earlier one), prefixed with "func:line: ". Returns -1. */
+/* Set the message (replacing any earlier one) and start the chain at "func:line". Returns -1. */
 int col_err_set(col_err *e, const char *func, int line, const char *fmt, ...)
     __attribute__((format(printf, 4, 5)));
 /* Prepend the caller's "func:line" to the chain. Returns -1. */
 int col_err_push(col_err *e, const char *func, int line);
+/* Print "PREFIX: error: MESSAGE [CHAIN]" on stderr. */
+void col_err_print(const col_err *e, const char *prefix);
 
 #define COL_FAIL(e, ...) col_err_set((e), __func__, __LINE__, __VA_ARGS__)
 /* Call something that returns 0 on success and fills e on failure; propagate the failure. */

@@ -77,6 +77,23 @@ int colr_png_write(const char *path, const colr_image *im, const char *const *ke
 /* Read an 8-bit RGB or RGBA PNG (tests and analysis). */
 int colr_png_read(const char *path, colr_image *im, col_err *e);
 
+/* ---------- text and figure furniture (render/text.c, render/overlay.c) ---------- */
+
+typedef struct colr_font colr_font;
+/* DejaVu Sans at px pixels (COLONY_FONT overrides the file). */
+int colr_font_open(colr_font **f, int px, col_err *e);
+void colr_font_free(colr_font *f);
+int colr_text_width(colr_font *f, const char *utf8);
+int colr_text_height(const colr_font *f);
+/* Draw UTF-8 text with its baseline at y, starting at x. */
+void colr_text_draw(colr_image *im, colr_font *f, int x, int y, const char *utf8, const unsigned char rgb[3]);
+void colr_fill_rect(colr_image *im, int x0, int y0, int x1, int y1, const unsigned char rgb[3]);
+/* Horizontal colour legend, top-left corner (x, y), len x thick pixels, ticks at lo, mid, hi, title above. */
+void colr_legend(colr_image *im, colr_font *f, const colr_cmap *m, double lo, double hi, const char *title, int x,
+                 int y, int len, int thick);
+/* Scale bar of len_px pixels with its bottom-left corner at (x, y) and its label above. */
+void colr_scalebar(colr_image *im, colr_font *f, int x, int y, int len_px, int thick, const char *label);
+
 /* ---------- movies (render/mp4.c) ---------- */
 
 typedef struct colr_mp4 colr_mp4;

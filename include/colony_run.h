@@ -12,6 +12,8 @@ enum { COL_INIT_DEFAULT = 0, COL_INIT_SINGLE = 1, COL_INIT_ROW = 2 };
 typedef struct col_scene {
     char path[1024];        /* file it was read from */
     char *text;             /* the file's full text followed by the --set overrides as comments (attribute) */
+    char *source;           /* the file's text alone */
+    char *overrides;        /* the --set overrides applied, one "section.key=value" per line */
 
     /* [model] */
     double theta1, theta2;
@@ -44,15 +46,16 @@ typedef struct col_scene {
     unsigned fields;        /* COL_FIELD_* */
     unsigned profiles;      /* COL_PROF_* */
     double profile_width;   /* bin width (a); 0: the Methods' default */
+    double checkpoint_wall; /* seconds of wall time between checkpoints (0: only at the end) */
 } col_scene;
 
 /* Read and validate a scene file, then apply "section.key=value" overrides. Errors name file:line and
  * the key (or "--set" and the override). */
 int col_scene_load(col_scene *sc, const char *path, char *const *sets, int nsets, col_err *e);
-/* The same from a scene's text (as stored in a run's "scene" attribute), named NAME in messages. Lines
- * "; --set S.K=V" in the text are overrides of the earlier run: they are applied again, then sets. */
-int col_scene_load_text(col_scene *sc, const char *name, const char *text, char *const *sets, int nsets,
-                        col_err *e);
+/* The same from a scene's text (a run's "scene_source" attribute), named NAME in messages, with the
+ * overrides OVERRIDES (one "section.key=value" per line, or NULL) and then sets applied. */
+int col_scene_load_text(col_scene *sc, const char *name, const char *text, const char *overrides, char *const *sets,
+                        int nsets, col_err *e);
 void col_scene_free(col_scene *sc);
 /* Build the initial state the scene describes (cells, medium) into an initialised-empty sim. */
 int col_scene_setup(const col_scene *sc, col_sim *s, col_err *e);
@@ -77,8 +80,8 @@ size_t col_h5_nframes(const col_h5 *h);
 
 /* ---------- reading runs back (sim/h5in.c) ---------- */
 
-/* The "scene" attribute (the scene's text with its overrides) of a run, malloc'ed. */
-int col_h5_read_scene(const char *path, char **text, col_err *e);
+/* The "scene_source" and "scene_overrides" attributes of a run, malloc'ed. */
+int col_h5_read_scene(const char *path, char **source, char **overrides, col_err *e);
 /* Replace the cells, time, step and dt state of s (initialised from the same scene) by the run's
  * checkpoint: continuing from it reproduces the uninterrupted run bit for bit. */
 int col_h5_read_checkpoint(const char *path, col_sim *s, col_err *e);

@@ -5,7 +5,8 @@ SUDO=""
 if [ "$(id -u)" -ne 0 ]; then SUDO=sudo; fi
 # compiler with OpenMP and build system; HDF5 and its tools; GSL; libinih (scenes);
 # h5py/numpy, with which the tests read the files as users do; OSMesa, libpng and
-# FFmpeg's libraries (renderer, movies; ffmpeg/ffprobe decode them back in the tests)
+# FFmpeg's libraries (renderer, movies; ffmpeg/ffprobe decode them back in the tests);
+# FreeType and DejaVu Sans (text on figures)
 PKGS=(
   build-essential cmake pkg-config
   libhdf5-dev hdf5-tools
@@ -14,6 +15,7 @@ PKGS=(
   python3-h5py python3-numpy
   libosmesa6-dev libpng-dev
   libavcodec-dev libavformat-dev libavutil-dev libswscale-dev ffmpeg
+  libfreetype-dev fonts-dejavu-core
 )
 need=()
 for p in "${PKGS[@]}"; do

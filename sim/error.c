@@ -1,5 +1,6 @@
-/* Error messages that carry function:line up the call chain (the CLASS convention). */
-#include "colony.h"
+/* Error messages that carry function:line up the call chain (the CLASS convention): the message says
+ * what went wrong for the user, the chain says where for the developer. */
+#include "colony_err.h"
 
 #include <stdarg.h>
 #include <string.h>
@@ -7,22 +8,27 @@
 int col_err_set(col_err *e, const char *func, int line, const char *fmt, ...)
 {
     if (!e) return -1;
-    char body[sizeof e->msg - 128];
     va_list ap;
     va_start(ap, fmt);
-    vsnprintf(body, sizeof body, fmt, ap);
+    vsnprintf(e->msg, sizeof e->msg, fmt, ap);
     va_end(ap);
-    snprintf(e->msg, sizeof e->msg, "%s:%d: %s", func, line, body);
+    snprintf(e->where, sizeof e->where, "%s:%d", func, line);
+    e->status = 0;
     return -1;
 }
 
 int col_err_push(col_err *e, const char *func, int line)
 {
     if (!e) return -1;
-    char old[sizeof e->msg - 128];
-    size_t len = strnlen(e->msg, sizeof old - 1); /* keep the head of a long chain */
-    memcpy(old, e->msg, len);
+    char old[sizeof e->where - 128];
+    size_t len = strnlen(e->where, sizeof old - 1); /* keep the innermost part of a long chain */
+    memcpy(old, e->where, len);
     old[len] = 0;
-    snprintf(e->msg, sizeof e->msg, "%s:%d < %s", func, line, old);
+    snprintf(e->where, sizeof e->where, "%s:%d < %s", func, line, old);
     return -1;
+}
+
+void col_err_print(const col_err *e, const char *prefix)
+{
+    fprintf(stderr, "%s: error: %s [%s]\n", prefix, e->msg, e->where);
 }

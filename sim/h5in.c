@@ -64,14 +64,19 @@ static int read_ds(hid_t g, const char *name, hid_t mtype, size_t n, size_t widt
     return ok && r >= 0 ? 0 : -1;
 }
 
-int col_h5_read_scene(const char *path, char **text, col_err *e)
+int col_h5_read_scene(const char *path, char **source, char **overrides, col_err *e)
 {
     H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
     hid_t f = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT);
     if (f < 0) return COL_FAIL(e, "%s: cannot open as an HDF5 file", path);
-    *text = read_str_attr(f, "scene");
+    *source = read_str_attr(f, "scene_source");
+    *overrides = read_str_attr(f, "scene_overrides");
     H5Fclose(f);
-    if (!*text) return COL_FAIL(e, "%s: no 'scene' attribute: not a colony run", path);
+    if (!*source || !*overrides) {
+        free(*source), free(*overrides);
+        *source = *overrides = NULL;
+        return COL_FAIL(e, "%s: no 'scene_source'/'scene_overrides' attributes: not a colony run", path);
+    }
     return 0;
 }
 

@@ -44,7 +44,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#define STATUS_LEN 256           /* bytes of the fixed-length /run/status string */
+#define STATUS_LEN 4096          /* bytes of the fixed-length /run/status string: a whole error message */
 #define SERIES_BUF 4096          /* series samples buffered in memory between writes */
 /* Rows per chunk. Every frame rewrites the last, partial chunk of each dataset, and the space it had is not
  * reused (see above), so chunks are kept small: 1024 rows cost ~+20% of file size on scenes/default.ini
@@ -637,6 +637,8 @@ static int create_all(col_h5 *h, const char *path, const col_scene *sc, col_err 
     COL_TRY(e, attr_str(r, R, "dt_mode", sc->dt_auto ? "auto" : "fixed", e));
     COL_TRY(e, attr_str(r, R, "integrator", sc->integrator, e));
     COL_TRY(e, attr_str(r, R, "scene", sc->text, e));
+    COL_TRY(e, attr_str(r, R, "scene_source", sc->source ? sc->source : sc->text, e));
+    COL_TRY(e, attr_str(r, R, "scene_overrides", sc->overrides ? sc->overrides : "", e));
     COL_TRY(e, attr_str(r, R, "scene_path", sc->path, e));
     COL_TRY(e, attr_str(r, R, "version", COL_VERSION, e));
     char list[256];

@@ -25,7 +25,8 @@ static double progress_of(const col_scene *sc, const col_sim *s, double wall, si
         double v = (val);                                                                          \
         if (v > f || !strcmp(*which, "none")) f = v, *which = name;                                \
     }
-    TRY(sc->t_end > 0, s->t / sc->t_end, "t_end")
+    /* t is a sum of steps: count t_end as reached within a millionth of a step of it */
+    TRY(sc->t_end > 0, s->t + 1e-6 * s->dt >= sc->t_end ? 1.0 : s->t / sc->t_end, "t_end")
     TRY(sc->stop_R_chi > 0, col_radius_R(s) / (sc->stop_R_chi * chi), "stop_R_chi")
     TRY(sc->stop_L_chi > 0, col_length_L(s) / (sc->stop_L_chi * chi), "stop_L_chi")
     TRY(sc->max_cells > 0, (double)nact / (double)sc->max_cells, "max_cells")
@@ -56,6 +57,7 @@ int col_run(const col_scene *sc, const col_run_opts *o, col_run_result *r, col_e
             return col_err_push(e, __func__, __LINE__);
         }
     } else if (col_scene_setup(sc, &s, e)) {
+        e->status = 2; /* the scene describes no valid initial state */
         return col_err_push(e, __func__, __LINE__);
     }
     const int restarted = o->restart != NULL;
@@ -78,13 +80,18 @@ int col_run(const col_scene *sc, const col_run_opts *o, col_run_result *r, col_e
             COL_FAIL(e,
                      "%s: [run] dt = %g exceeds the explicit Euler stability bound %.4g (2/|lambda_max| with "
                      "|lambda_max| ~ %.1f Theta2/Theta1_min for a dense colony, or this state's own); use "
-                     "dt = auto (takes %.2f of the bound), a dt <= %.4g, or allow_unstable_dt = true for "
-                     "experiments",
+                     "dt = auto (%.2f of the bound, re-estimated as the colony changes), a dt well below %.4g "
+                     "(the bound of a growing colony moves by 10 %% and more: compressed cells shrink), or "
+                     "allow_unstable_dt = true for experiments",
                      sc->path, sc->dt, bound0, COL_LAMBDA_DENSE, COL_DT_SAFETY, bound0);
+            e->status = 2;
             col_sim_free(&s);
             return -1;
         }
         s.dt = sc->dt;
+        if (sc->dt > 0.8 * bound0 && sc->dt <= bound0 && !o->quiet)
+            fprintf(stderr, "colony: warning: dt = %g is within 20 %% of the stability bound %.4g; the bound drops as the "
+                            "colony compresses and the run may stop rattling (dt = auto adapts)\n", sc->dt, bound0);
     }
 
     if (o->out_path && col_h5_create(&h, o->out_path, sc, &s, e)) {
@@ -92,10 +99,10 @@ int col_run(const col_scene *sc, const col_run_opts *o, col_run_result *r, col_e
         return col_err_push(e, __func__, __LINE__);
     }
     const double t0 = now();
-    double last_report = t0, last_f = 0, last_wall = t0, eta = NAN;
+    double last_report = t0, last_f = 0, last_wall = t0, eta = NAN, last_checkpoint = t0;
     double next_frame = sc->frame_dt > 0 ? sc->frame_dt * (floor(s.t / sc->frame_dt + 1e-9) + 1) : INFINITY;
     double next_series = sc->series_dt > 0 ? sc->series_dt * (floor(s.t / sc->series_dt + 1e-9) + 1) : 0;
-    int64_t last_frame_step = s.step;
+    int64_t last_frame_step = s.step, last_series_step = s.step;
     const char *reason = NULL;
     const char *which = "";
     if (write_frame(h, &s, o, e) || (h && col_h5_series(h, &s, e))) {
@@ -124,6 +131,7 @@ int col_run(const col_scene *sc, const col_run_opts *o, col_run_result *r, col_e
                 rc = col_err_push(e, __func__, __LINE__);
                 break;
             }
+            last_series_step = s.step;
             next_series += sc->series_dt;
             if (next_series <= s.t) next_series = s.t + sc->series_dt;
         }
@@ -136,6 +144,13 @@ int col_run(const col_scene *sc, const col_run_opts *o, col_run_result *r, col_e
             while (next_frame <= s.t + 1e-12) next_frame += sc->frame_dt;
         }
         const double tn = now();
+        if (h && sc->checkpoint_wall > 0 && tn - last_checkpoint >= sc->checkpoint_wall) {
+            if (col_h5_checkpoint(h, &s, e)) {
+                rc = col_err_push(e, __func__, __LINE__);
+                break;
+            }
+            last_checkpoint = tn;
+        }
         if (o->progress && tn - last_report > 0.5) {
             if (tn > last_wall && f > last_f) eta = (1 - f) * (tn - last_wall) / (f - last_f);
             last_f = f, last_wall = tn;
@@ -152,7 +167,7 @@ int col_run(const col_scene *sc, const col_run_opts *o, col_run_result *r, col_e
     }
     if (o->progress) fprintf(stderr, "\n");
     if (rc == 0) {
-        if (h && s.t > 0 && col_h5_series(h, &s, e)) rc = col_err_push(e, __func__, __LINE__);
+        if (h && s.step != last_series_step && col_h5_series(h, &s, e)) rc = col_err_push(e, __func__, __LINE__);
         else if (s.step != last_frame_step && write_frame(h, &s, o, e)) rc = col_err_push(e, __func__, __LINE__);
     } else {
         /* keep what we have: the failing state as a last frame when its rates can be evaluated */

@@ -36,7 +36,7 @@ enum {
     K_CELLS,
     K_SEED, K_DT, K_ALLOW_UNSTABLE_DT, K_INTEGRATOR, K_T_END, K_STOP_R_CHI, K_STOP_L_CHI, K_MAX_CELLS,
     K_WALL_TIME,
-    K_FRAME_DT, K_SERIES_DT, K_FIELDS, K_PROFILES, K_PROFILE_WIDTH,
+    K_FRAME_DT, K_SERIES_DT, K_FIELDS, K_PROFILES, K_PROFILE_WIDTH, K_CHECKPOINT_WALL,
     K_COUNT
 };
 
@@ -78,6 +78,7 @@ static const struct keydef {
     [K_FIELDS] = {S_OUTPUT, "fields"},
     [K_PROFILES] = {S_OUTPUT, "profiles"},
     [K_PROFILE_WIDTH] = {S_OUTPUT, "profile_width"},
+    [K_CHECKPOINT_WALL] = {S_OUTPUT, "checkpoint_wall"},
 };
 
 static int find_section(const char *name)
@@ -391,6 +392,7 @@ static int set_value(col_scene *sc, int k, const char *v, char *why, size_t n)
     case K_FIELDS: return list_value(v, field_words, field_bits, 0, &sc->fields, why, n);
     case K_PROFILES: return list_value(v, profile_words, profile_bits, 1, &sc->profiles, why, n);
     case K_PROFILE_WIDTH: return num_value(v, &R_POS, &sc->profile_width, why, n);
+    case K_CHECKPOINT_WALL: return num_value(v, &R_NONNEG, &sc->checkpoint_wall, why, n);
     default: snprintf(why, n, "internal error: no parser for key %d", k); return -1;
     }
 }
@@ -769,6 +771,7 @@ static void scene_defaults(col_scene *sc)
     sc->dt_auto = 1;
     snprintf(sc->integrator, sizeof sc->integrator, "euler");
     sc->series_dt = 0.1;
+    sc->checkpoint_wall = 600;
 }
 
 static int load_text(col_scene *sc, const char *path, char *text, size_t len, char *const *sets, int nsets, col_err *e)
@@ -785,6 +788,13 @@ static int load_text(col_scene *sc, const char *path, char *text, size_t len, ch
     for (int i = 0; rc == 0 && i < nsets; i++) rc = apply_override(c, sets[i]);
     if (rc == 0) rc = cross_check(c);
 
+    sc->source = rc == 0 ? strdup(text) : NULL;
+    if (rc == 0 && !sc->source) rc = -2;
+    size_t olen = 0;
+    for (int i = 0; rc == 0 && i < nsets; i++) olen += strlen(sets[i]) + 1;
+    sc->overrides = rc == 0 ? calloc(olen + 1, 1) : NULL;
+    if (rc == 0 && !sc->overrides) rc = -2;
+    for (int i = 0; rc == 0 && i < nsets; i++) strcat(strcat(sc->overrides, sets[i]), "\n");
     /* the scene's text for the output file: the file as read, then the overrides as comments */
     if (rc == 0 && len && text[len - 1] != '\n' && text_append(&text, &len, "\n")) rc = -2;
     for (int i = 0; rc == 0 && i < nsets; i++)
@@ -797,6 +807,8 @@ static int load_text(col_scene *sc, const char *path, char *text, size_t len, ch
         COL_FAIL(e, "%s", c->msg);
         free(c);
         free(text);
+        free(sc->source);
+        free(sc->overrides);
         memset(sc, 0, sizeof *sc); /* nothing left to free; col_scene_free() stays safe */
         return -1;
     }
@@ -818,41 +830,27 @@ int col_scene_load(col_scene *sc, const char *path, char *const *sets, int nsets
     return load_text(sc, path, text, len, sets, nsets, e);
 }
 
-int col_scene_load_text(col_scene *sc, const char *name, const char *text_in, char *const *sets, int nsets, col_err *e)
+int col_scene_load_text(col_scene *sc, const char *name, const char *text_in, const char *overrides, char *const *sets,
+                        int nsets, col_err *e)
 {
     memset(sc, 0, sizeof *sc);
     snprintf(sc->path, sizeof sc->path, "%s", name);
     scene_defaults(sc);
-    /* overrides recorded as "; --set S.K=V" lines are applied again, before the new ones */
     int nold = 0;
-    for (const char *p = text_in; (p = strstr(p, "; --set ")); p++) nold++;
+    for (const char *p = overrides; p && *p; p++) nold += *p == '\n' || p[1] == 0;
     char **all = calloc((size_t)(nold + nsets) + 1, sizeof *all);
-    char *text = strdup(text_in);
-    if (!all || !text) {
-        free(all), free(text);
+    char *text = strdup(text_in), *ov = overrides ? strdup(overrides) : NULL;
+    if (!all || !text || (overrides && !ov)) {
+        free(all), free(text), free(ov);
         return COL_FAIL(e, "out of memory");
     }
     int k = 0;
-    for (char *p = text; (p = strstr(p, "; --set ")); ) {
-        char *v = p + 8, *end = strchr(v, '\n');
-        size_t n = end ? (size_t)(end - v) : strlen(v);
-        all[k] = strndup(v, n);
-        if (!all[k]) break;
-        k++;
-        *p = 0; /* the text keeps only the scene; the overrides are appended again below */
-        p = end ? end + 1 : v + n;
-        if (!end) break;
-    }
+    for (char *p = ov, *save = NULL, *tok; p && (tok = strtok_r(p, "\n", &save)); p = NULL)
+        if (*tok) all[k++] = tok;
     for (int i = 0; i < nsets; i++) all[k + i] = sets[i];
-    int rc;
-    if (k == nold) {
-        rc = load_text(sc, name, text, strlen(text), all, k + nsets, e); /* takes text */
-    } else {
-        free(text);
-        rc = COL_FAIL(e, "out of memory");
-    }
-    for (int i = 0; i < k; i++) free(all[i]);
+    const int rc = load_text(sc, name, text, strlen(text), all, k + nsets, e); /* takes text */
     free(all);
+    free(ov);
     return rc;
 }
 
@@ -860,7 +858,9 @@ void col_scene_free(col_scene *sc)
 {
     if (!sc) return;
     free(sc->text);
-    sc->text = NULL;
+    free(sc->source);
+    free(sc->overrides);
+    sc->text = sc->source = sc->overrides = NULL;
 }
 
 /* Where key k of a loaded scene was given ("--set ...", "FILE:LINE" or "FILE"), found by parsing the

@@ -23,7 +23,9 @@ static double dot_fixed(const double *a, const double *b, size_t n)
     return total;
 }
 
+#ifndef COL_POWER_ITERS
 #define COL_POWER_ITERS 60
+#endif
 
 int col_stiffness(col_sim *s, double *lambda, col_err *e)
 {

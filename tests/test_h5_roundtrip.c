@@ -15,7 +15,7 @@
 
 static int npass, nfail;
 
-#define STATUS_PROBE 512 /* more than the 256 bytes of /run/status */
+#define STATUS_PROBE 512 /* a long status (the field holds 4096 bytes) */
 
 static int check(int ok, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
 static int check(int ok, const char *fmt, ...)
@@ -718,13 +718,14 @@ static void check_case(const kase *k, const char *path, const col_scene *sc, con
         hid_t d = H5Dopen2(f, "/run/status", H5P_DEFAULT);
         hid_t t = H5Dget_type(d);
         size_t sz = H5Tget_size(t);
-        char buf[512] = {0};
-        int ok2 = d >= 0 && H5Tget_class(t) == H5T_STRING && H5Tis_variable_str(t) == 0 && sz == 256;
+        static char buf[8192];
+        memset(buf, 0, sizeof buf);
+        int ok2 = d >= 0 && H5Tget_class(t) == H5T_STRING && H5Tis_variable_str(t) == 0 && sz == 4096;
         if (ok2) ok2 = H5Dread(d, t, H5S_ALL, H5S_ALL, H5P_DEFAULT, buf) >= 0;
         H5Tclose(t);
         H5Dclose(d);
-        char want[256];
-        snprintf(want, sizeof want, "%s", k->status); /* truncated to 255 bytes */
+        char want[4096];
+        snprintf(want, sizeof want, "%s", k->status); /* truncated to 4095 bytes */
         check(ok2 && strcmp(buf, want) == 0, "[%s] /run/status = '%.40s%s' (%zu bytes, want %zu)", k->name, buf,
               strlen(buf) > 40 ? "..." : "", strlen(buf), strlen(want));
     }
@@ -754,7 +755,7 @@ static void test_failed_frame(const char *dir)
     const kase k = {"failed", 0, "error: something broke"};
     col_scene sc;
     col_sim s;
-    col_err e = {{0}};
+    col_err e = {0};
     fill_scene(&sc, &k);
     build_sim(&s, &sc, 0);
     must(col_forces(&s, &e), "col_forces", &e);
@@ -872,7 +873,7 @@ int main(void)
     {
         col_scene sc;
         col_sim s;
-        col_err e = {{0}};
+        col_err e = {0};
         fill_scene(&sc, &cases[0]);
         build_sim(&s, &sc, 1);
         col_h5 *h = (col_h5 *)&s; /* must be reset to NULL */

@@ -81,6 +81,15 @@ check "restarted run's final state is bit-identical to the uninterrupted run's" 
   "/usr/bin/python3 -c \"import h5py,numpy as np,sys; a=h5py.File('$tmp/r2.h5')['checkpoint']; b=h5py.File('$tmp/r3.h5')['checkpoint']; sys.exit(0 if all(np.array_equal(a[k][:],b[k][:]) for k in b) and a.attrs['t']==b.attrs['t'] and len(b['radius'])>100 else 1)\""
 "$colony" run --restart "$tmp/r1.h5" -o "$tmp/r1.h5" -q 2>/dev/null
 check "restart refuses to overwrite its own input" "[ $? -eq 2 ] && h5dump -H '$tmp/r1.h5' >/dev/null 2>&1"
+ln -sf "$tmp/r1.h5" "$tmp/link.h5"
+"$colony" run --restart "$tmp/r1.h5" -o "$tmp/link.h5" -q 2>/dev/null
+check "... also through another path to the same file (a symlink)" "[ $? -eq 2 ]"
+# a scene whose comments mention --set: comments stay comments on restart
+{ cat "$tmp/free.ini"; echo "; --set run.seed=7 would change the seed"; } > "$tmp/cm.ini"
+"$colony" run "$tmp/cm.ini" -o "$tmp/cm1.h5" --set run.t_end=2 -q 2>/dev/null
+"$colony" run --restart "$tmp/cm1.h5" -o "$tmp/cm2.h5" --set run.t_end=4 -q 2>/dev/null
+check "a restart ignores '; --set' in the scene's comments and keeps the run's overrides" \
+  "/usr/bin/python3 -c \"import h5py,numpy as np,sys; a=h5py.File('$tmp/cm2.h5'); b=h5py.File('$tmp/r3.h5'); sys.exit(0 if a.attrs['seed']==3 and np.array_equal(a['checkpoint/position'][:], b['checkpoint/position'][:]) and a.attrs['scene_overrides']=='run.t_end=2\\nrun.t_end=4\\n' else 1)\""
 # SIGINT stops cleanly: status, checkpoint, exit 130, and the run can be continued
 "$colony" run "$tmp/free.ini" -o "$tmp/int.h5" --set run.t_end=1000 -q 2>/dev/null &
 pid=$!

@@ -1,0 +1,90 @@
+/* Figure furniture for a rendered frame: time and colony size, a colour legend for the field, a scale bar
+ * in a and in chi. Shared by colony render and colony movie. */
+#include "app.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+static void veil(colr_image *im, int x0, int y0, int x1, int y1)
+{
+    /* a light box behind text so it reads over discs */
+    if (x0 < 0) x0 = 0;
+    if (y0 < 0) y0 = 0;
+    if (x1 > im->w) x1 = im->w;
+    if (y1 > im->h) y1 = im->h;
+    for (int y = y0; y < y1; y++)
+        for (int x = x0; x < x1; x++) {
+            unsigned char *p = im->rgb + 3 * ((size_t)y * im->w + x);
+            for (int k = 0; k < 3; k++) p[k] = (unsigned char)(255 - (255 - p[k]) / 5);
+        }
+}
+
+/* 1, 2 or 5 times a power of ten, at most x */
+static double nice_below(double x)
+{
+    const double p = pow(10, floor(log10(x)));
+    return x >= 5 * p ? 5 * p : x >= 2 * p ? 2 * p : p;
+}
+
+double colony_scalebar_length(const colr_view *v) { return nice_below(0.2 * (v->x1 - v->x0)); }
+
+static const char *field_title(const char *field)
+{
+    if (!strcmp(field, "size")) return "cell radius a_i / a";
+    if (!strcmp(field, "overlap")) return "overlap d_i / d_c";
+    if (!strcmp(field, "speed")) return "speed |v| / u0";
+    if (!strcmp(field, "vradial")) return "velocity v_r / u0";
+    return NULL;
+}
+
+int colony_decorate(colr_image *im, const col_frame *fr, const char *field, const colr_cmap *cm, double lo, double hi,
+                    const colr_view *v, col_err *e)
+{
+    const int px = im->h / 40 > 12 ? im->h / 40 : 12;
+    colr_font *f;
+    COL_TRY(e, colr_font_open(&f, px, e));
+    static const unsigned char ink[3] = {20, 20, 20};
+    const double chi = 0.5 / sqrt(fr->theta1);
+    /* colony size as in the Methods, over active centres */
+    double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY, L = 1;
+    for (size_t i = 0; i < fr->n; i++) {
+        if (fr->type[i]) continue;
+        const double x = fr->pos[2 * i], y = fr->pos[2 * i + 1];
+        x0 = fmin(x0, x), x1 = fmax(x1, x), y0 = fmin(y0, y), y1 = fmax(y1, y), L = fmax(L, y);
+    }
+    const double R = x1 >= x0 ? 0.5 * (fmax(1, x1 - x0) + fmax(1, y1 - y0)) / 2 : 0;
+    char line[160];
+    if (fr->channel) snprintf(line, sizeof line, "t = %.2f t*    L = %.2f \xcf\x87", fr->t, L / chi);
+    else snprintf(line, sizeof line, "t = %.2f t*    R = %.2f \xcf\x87", fr->t, R / chi);
+    const int m = px / 2;
+    veil(im, 0, 0, colr_text_width(f, line) + 2 * m, px + 2 * m);
+    colr_text_draw(im, f, m, m + px * 4 / 5, line, ink);
+    /* legend, bottom left */
+    const char *title = field_title(field);
+    const int len = im->w / 4, thick = px * 2 / 3;
+    if (title) {
+        const int ly = im->h - m - 2 * px - thick - px / 3;
+        veil(im, 0, ly - px - m / 2, len + 3 * m, im->h);
+        colr_legend(im, f, cm, lo, hi, title, m + px / 2, ly, len, thick);
+    } else if (!strcmp(field, "type")) {
+        static const unsigned char active[3] = {68, 140, 90}, passive[3] = {190, 190, 190};
+        const int ly = im->h - m - px;
+        veil(im, 0, ly - px - m, colr_text_width(f, "active   passive") + 4 * px, im->h);
+        colr_fill_rect(im, m, ly - px * 3 / 4, m + px * 3 / 4, ly, active);
+        colr_text_draw(im, f, m + px, ly, "active", ink);
+        const int x2 = m + px + colr_text_width(f, "active  ");
+        colr_fill_rect(im, x2, ly - px * 3 / 4, x2 + px * 3 / 4, ly, passive);
+        colr_text_draw(im, f, x2 + px, ly, "passive", ink);
+    }
+    /* scale bar, bottom right */
+    const double sw = colony_scalebar_length(v);
+    const int spx = (int)lround(sw * im->w / (v->x1 - v->x0));
+    snprintf(line, sizeof line, "%g a = %.3g \xcf\x87", sw, sw / chi);
+    const int tw = colr_text_width(f, line), bw = spx > tw ? spx : tw;
+    const int bx = im->w - m - bw, by = im->h - m;
+    veil(im, bx - m / 2, by - 2 * px - m, im->w, im->h);
+    colr_scalebar(im, f, bx, by, spx, px / 3 > 2 ? px / 3 : 2, line);
+    colr_font_free(f);
+    return 0;
+}
