@@ -23,7 +23,7 @@ static void usage_main(FILE *f)
             "  run SCENE      simulate a scene, write an HDF5 file\n"
             "  render RUN.h5  render a stored frame to PNG\n"
             "  movie RUN.h5   encode all stored frames as an MP4 (H.264)\n"
-            "  bench NAME     benchmarks: throughput (particle-steps per second)\n"
+            "  bench NAME     benchmarks: throughput (particle-steps/s), render (ms per frame)\n"
             "  version        print the version\n"
             "  help [CMD]     this text, or a command's help\n"
             "\n"
@@ -186,10 +186,12 @@ int main(int argc, char **argv)
     if (!strcmp(cmd, "movie")) return colony_cmd_movie(argc - 2, argv + 2);
     if (!strcmp(cmd, "bench")) {
         if (argc > 2 && !strcmp(argv[2], "throughput")) return col_bench_throughput(argc - 3, argv + 3);
+        if (argc > 2 && !strcmp(argv[2], "render")) return col_bench_render(argc - 3, argv + 3);
         const int help = argc > 2 && (!strcmp(argv[2], "--help") || !strcmp(argv[2], "-h"));
         if (argc > 2 && !help) fprintf(stderr, "colony bench: unknown benchmark '%s'\n", argv[2]);
         fprintf(help ? stdout : stderr, "usage: colony bench NAME [options]\n\nbenchmarks:\n"
-                "  throughput   particle-steps per second of whole growth steps, 1 and 2 threads\n\n"
+                "  throughput   particle-steps per second of whole growth steps, 1 and 2 threads\n"
+                "  render       milliseconds per frame to draw discs and to encode H.264\n\n"
                 "colony bench NAME --help describes each.\n");
         return help ? 0 : 2;
     }

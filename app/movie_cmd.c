@@ -21,7 +21,7 @@ static void usage(FILE *f)
             "  --size W[xH]    frame size (default 1024 wide, height from the final frame's aspect; even)\n"
             "  --fps N         frames per second (default 10)\n"
             "  --crf Q         x264 quality, 0..51, lower is better (default 20)\n"
-            "  --preset P      x264 preset (default medium)\n"
+            "  --preset P      x264 preset (default veryfast: encodes faster than llvmpipe renders)\n"
             "  --follow        refit the view to each frame instead of the final extent\n"
             "  --bare          no legend, scale bar or text\n"
             "  -o FILE         output (default: RUN.mp4)\n");
@@ -30,7 +30,7 @@ static void usage(FILE *f)
 int colony_cmd_movie(int argc, char **argv)
 {
     const char *run = NULL, *out = NULL, *field = "size", *cmap_name = NULL, *range = NULL, *size = NULL;
-    const char *preset = "medium";
+    const char *preset = "veryfast";
     int fps = 10, crf = 20, follow = 0, outline = 0, bare = 0;
     for (int k = 0; k < argc; k++) {
         const char *a = argv[k];

@@ -4,4 +4,6 @@
 #include "colony.h"
 /* colony bench throughput [--cells N]... [--steps S] [--threads T] */
 int col_bench_throughput(int argc, char **argv);
+/* colony bench render [--discs N]... [--size WxH] [--reps R] */
+int col_bench_render(int argc, char **argv);
 #endif
