@@ -19,4 +19,19 @@ int colony_decorate(colr_image *im, const col_frame *fr, const char *field, cons
                     const colr_view *v, col_err *e);
 /* The scale bar's length in a for a view: 1, 2 or 5 x 10^k, at most a fifth of the width. */
 double colony_scalebar_length(const colr_view *v);
+/* In-situ rendering state of colony run (app/insitu.c). */
+typedef struct colony_insitu {
+    colr_ctx *ctx;
+    colr_image im;
+    colr_mp4 *mp4;          /* NULL: no movie */
+    const char *frames_dir; /* NULL: no PNGs */
+    const char *field, *scene;
+    int w, h;
+    size_t count;
+} colony_insitu;
+int colony_insitu_open(colony_insitu *r, const char *movie, const char *frames_dir, const char *field, int w, int h,
+                       int fps, const char *scene_text, col_err *e);
+/* The col_run_opts.on_frame callback: render the state to the movie and/or a PNG. */
+int colony_insitu_frame(const col_sim *s, void *ctx, col_err *e);
+int colony_insitu_close(colony_insitu *r, col_err *e);
 #endif

@@ -65,8 +65,8 @@ int colony_decorate(colr_image *im, const col_frame *fr, const char *field, cons
     const int len = im->w / 4, thick = px * 2 / 3;
     if (title) {
         const int ly = im->h - m - 2 * px - thick - px / 3;
-        veil(im, 0, ly - px - m / 2, len + 3 * m, im->h);
-        colr_legend(im, f, cm, lo, hi, title, m + px / 2, ly, len, thick);
+        veil(im, 0, ly - px - m / 2, len + 4 * px + m, im->h);
+        colr_legend(im, f, cm, lo, hi, title, m + 2 * px, ly, len, thick); /* room for the first tick label */
     } else if (!strcmp(field, "type")) {
         static const unsigned char active[3] = {68, 140, 90}, passive[3] = {190, 190, 190};
         const int ly = im->h - m - px;

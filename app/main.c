@@ -46,6 +46,11 @@ static void usage_run(FILE *f)
             "                        depend on it\n"
             "  --restart RUN.h5      continue a finished run (default output: RUN_restart.h5)\n"
             "  --no-output           run without writing a file\n"
+            "  --movie FILE.mp4      render every stored frame into an MP4 while running\n"
+            "  --frames DIR          render every stored frame to DIR/frame_NNNNN.png while running\n"
+            "  --color FIELD         field of the in-situ renders (size, overlap, speed, vradial, type, clone)\n"
+            "  --size WxH            size of the in-situ renders (default 1024x1024)\n"
+            "  --fps N               frame rate of --movie (default 10)\n"
             "  -q, --quiet           no progress line and no summary\n"
             "  -h, --help            this text\n"
             "\n"
@@ -74,7 +79,8 @@ static int parse_int(const char *s, int *out)
 
 static int cmd_run(int argc, char **argv)
 {
-    const char *scene = NULL, *out = NULL, *restart = NULL;
+    const char *scene = NULL, *out = NULL, *restart = NULL, *movie = NULL, *frames = NULL, *field = "size";
+    int rw = 1024, rh = 1024, fps = 10;
     char **sets = calloc((size_t)argc + 1, sizeof *sets);
     int nsets = 0, quiet = 0, no_output = 0, threads = 0;
     if (!sets) return 1;
@@ -93,6 +99,24 @@ static int cmd_run(int argc, char **argv)
         } else if (!strcmp(a, "--threads") && k + 1 < argc) {
             if (parse_int(argv[++k], &threads)) {
                 fprintf(stderr, "colony run: --threads: expected a positive integer, got '%s'\n", argv[k]);
+                free(sets);
+                return 2;
+            }
+        } else if (!strcmp(a, "--movie") && k + 1 < argc) {
+            movie = argv[++k];
+        } else if (!strcmp(a, "--frames") && k + 1 < argc) {
+            frames = argv[++k];
+        } else if (!strcmp(a, "--color") && k + 1 < argc) {
+            field = argv[++k];
+        } else if (!strcmp(a, "--size") && k + 1 < argc) {
+            if (sscanf(argv[++k], "%dx%d", &rw, &rh) != 2 || rw < 16 || rh < 16 || rw > 8192 || rh > 8192) {
+                fprintf(stderr, "colony run: --size: expected WxH with 16..8192 pixels, got '%s'\n", argv[k]);
+                free(sets);
+                return 2;
+            }
+        } else if (!strcmp(a, "--fps") && k + 1 < argc) {
+            if (parse_int(argv[++k], &fps) || fps > 240) {
+                fprintf(stderr, "colony run: --fps: expected 1..240, got '%s'\n", argv[k]);
                 free(sets);
                 return 2;
             }
@@ -166,9 +190,33 @@ static int cmd_run(int argc, char **argv)
     sigaction(SIGTERM, &sa, NULL);
     col_run_opts o = {.out_path = no_output ? NULL : out, .progress = !quiet && isatty(2), .quiet = quiet,
                       .restart = restart, .interrupt = &interrupted};
+    colony_insitu ins;
+    int have_ins = 0;
+    if (movie || frames) {
+        if (colony_insitu_open(&ins, movie, frames, field, rw, rh, fps, sc.text, &e)) {
+            col_err_print(&e, "colony");
+            colony_insitu_close(&ins, &e);
+            col_scene_free(&sc);
+            free(sets);
+            return 1;
+        }
+        have_ins = 1;
+        o.on_frame = colony_insitu_frame;
+        o.on_frame_ctx = &ins;
+    }
     col_run_result r;
     int rc = col_run(&sc, &o, &r, &e);
     if (rc) col_err_print(&e, "colony");
+    if (have_ins) {
+        col_err e2 = {0};
+        if (colony_insitu_close(&ins, &e2)) {
+            col_err_print(&e2, "colony");
+            if (!rc) rc = -1;
+        } else if (!quiet) {
+            fprintf(stderr, "colony: rendered %zu frames%s%s%s%s\n", ins.count, movie ? " -> " : "", movie ? movie : "",
+                    frames ? " and PNGs in " : "", frames ? frames : "");
+        }
+    }
     col_scene_free(&sc);
     free(sets);
     return rc ? (e.status ? e.status : 1) : (interrupted ? 130 : 0);
