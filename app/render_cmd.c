@@ -225,9 +225,13 @@ int colony_cmd_render(int argc, char **argv)
     }
     snprintf(tbuf, sizeof tbuf, "%.17g", fr.t);
     snprintf(fbuf, sizeof fbuf, "%zu", fr.index);
-    const char *keys[] = {"Software", "colony:scene", "colony:time", "colony:frame", "colony:color", "colony:run"};
-    const char *vals[] = {"colony " COL_VERSION, fr.scene ? fr.scene : "", tbuf, fbuf, field, run};
-    if (colr_png_write(out, &im, keys, vals, 6, &e)) {
+    char vbuf[160], sbuf[64];
+    snprintf(vbuf, sizeof vbuf, "%.17g %.17g %.17g %.17g", v.x0, v.y0, v.x1, v.y1);
+    snprintf(sbuf, sizeof sbuf, "%g", bare ? 0.0 : colony_scalebar_length(&v));
+    const char *keys[] = {"Software", "colony:scene", "colony:time", "colony:frame", "colony:color", "colony:run",
+                          "colony:view", "colony:scalebar_a"};
+    const char *vals[] = {"colony " COL_VERSION, fr.scene ? fr.scene : "", tbuf, fbuf, field, run, vbuf, sbuf};
+    if (colr_png_write(out, &im, keys, vals, 8, &e)) {
         col_err_print(&e, "colony");
         goto done;
     }

@@ -99,6 +99,7 @@ typedef struct col_frame {
     double *overlap;        /* NULL unless stored */
     int32_t *generation;    /* NULL unless stored */
     double theta1, theta2, width;
+    double beta;            /* NaN without a medium */
     int channel;
     char *scene;            /* the scene text */
 } col_frame;

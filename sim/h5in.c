@@ -2,6 +2,7 @@
 #include "colony_run.h"
 
 #include <hdf5.h>
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -235,6 +236,8 @@ int col_h5_read_frame(const char *path, long k, col_frame *fr, col_err *e)
     read_attr(f, "theta2", H5T_NATIVE_DOUBLE, &fr->theta2);
     fr->width = 0;
     read_attr(f, "width", H5T_NATIVE_DOUBLE, &fr->width);
+    fr->beta = NAN;
+    read_attr(f, "beta", H5T_NATIVE_DOUBLE, &fr->beta);
     char *geom = read_str_attr(f, "geometry");
     fr->channel = geom && !strcmp(geom, "channel");
     free(geom);

@@ -39,6 +39,29 @@ print('# mean colour difference per channel', d)
 sys.exit(0 if d.max() < 2 else 1)
 \""
 check "PNG text chunks carry time and colour field" "grep -aq 'colony:time' '$tmp/last.png' && grep -aq 'colony:color' '$tmp/last.png'"
+# the scale bar: its length in pixels, converted with the view stored in the PNG, equals its label
+"$colony" render "$tmp/run.h5" --size 800x800 -o "$tmp/sb.png" 2>/dev/null
+check "scale bar length in pixels matches its label (within 1 px)" "/usr/bin/python3 -c \"
+import sys, subprocess, re
+import numpy as np
+d = open('$tmp/sb.png', 'rb').read()
+view = [float(x) for x in re.search(rb'colony:view\\x00([-0-9.e ]+)', d).group(1).split()]
+lab = float(re.search(rb'colony:scalebar_a\\x00([0-9.e+-]+)', d).group(1))
+raw = subprocess.run(['ffmpeg','-v','error','-i','$tmp/sb.png','-f','rawvideo','-pix_fmt','rgb24','-'], capture_output=True).stdout
+im = np.frombuffer(raw, np.uint8).reshape(800, 800, 3).astype(int)
+ink = (np.abs(im - 20).max(axis=2) <= 2)
+best = 0
+for y in range(700, 800):           # the bar sits in the bottom-right corner
+    row = ink[y, 400:]
+    run = n = 0
+    for v in row:
+        n = n + 1 if v else 0
+        run = max(run, n)
+    best = max(best, run)
+want = lab * 800 / (view[2] - view[0])
+print('# bar %d px, label %g a = %.2f px' % (best, lab, want))
+sys.exit(0 if abs(best - want) <= 1 else 1)
+\""
 "$colony" movie "$tmp/nope.h5" -o "$tmp/x.mp4" 2>/dev/null
 check "a missing run is an error" "[ $? -ne 0 ]"
 echo "$pass passed, $fail failed"
