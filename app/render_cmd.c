@@ -105,7 +105,7 @@ void colony_fit_view(const col_frame *fr, int w, int h, colr_view *v)
         if (fr->channel) y1 += 2 * pad; /* keep the wall at the bottom */
         else y0 -= pad, y1 += pad;
     }
-    if (fr->channel && fabs((x1 - x0) - fr->width) < 1e-9 * fr->width) v->period = fr->width;
+    if (fr->channel) v->period = fr->width; /* whole periodic width, seam-crossing discs on both sides */
     v->x0 = x0, v->x1 = x1, v->y0 = y0, v->y1 = y1;
 }
 

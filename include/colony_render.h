@@ -54,7 +54,8 @@ typedef struct colr_discs {
 
 typedef struct colr_view {
     double x0, y0, x1, y1;       /* world rectangle shown; its aspect must match the image's */
-    double period;               /* > 0: world is periodic in x with this period (discs drawn on both sides) */
+    double period;               /* > 0: the world is periodic in x over [0, period]: discs crossing x = 0 or
+                                  * x = period are drawn on both sides, and nothing outside [0, period] */
 } colr_view;
 
 typedef struct colr_style {

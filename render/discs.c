@@ -152,8 +152,8 @@ int colr_draw_discs(colr_ctx *c, const colr_discs *d, const colr_view *v, const 
         if (m + 3 > c->inst_cap) COL_TRY(e, reserve(c, m + 3 + d->n / 8, e));
         put(c, m++, d, i, 0);
         if (v->period > 0) {
-            if (d->x[i] - d->r[i] < v->x0) put(c, m++, d, i, (float)v->period);
-            if (d->x[i] + d->r[i] > v->x1) put(c, m++, d, i, (float)-v->period);
+            if (d->x[i] - d->r[i] < 0) put(c, m++, d, i, (float)v->period);
+            if (d->x[i] + d->r[i] > v->period) put(c, m++, d, i, (float)-v->period);
         }
     }
     const double ppw = im->w / (v->x1 - v->x0);
@@ -185,7 +185,14 @@ int colr_draw_discs(colr_ctx *c, const colr_discs *d, const colr_view *v, const 
     glBufferData(GL_ARRAY_BUFFER, (GLsizeiptr)(m * 4 * sizeof(float)), c->inst_data, GL_STREAM_DRAW);
     glBindBuffer(GL_ARRAY_BUFFER, c->icol);
     glBufferData(GL_ARRAY_BUFFER, (GLsizeiptr)(m * 3), c->col_data, GL_STREAM_DRAW);
+    if (v->period > 0) { /* the periodic cell only: copies must not spill into a padded margin */
+        const double sx0 = (0 - v->x0) * ppw, sx1 = (v->period - v->x0) * ppw;
+        const int p0 = (int)lround(sx0 > 0 ? sx0 : 0), p1 = (int)lround(sx1 < im->w ? sx1 : im->w);
+        glEnable(GL_SCISSOR_TEST);
+        glScissor(p0, 0, p1 > p0 ? p1 - p0 : 0, im->h);
+    }
     if (m) glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, (GLsizei)m);
+    glDisable(GL_SCISSOR_TEST);
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
     glReadPixels(0, 0, im->w, im->h, GL_RGB, GL_UNSIGNED_BYTE, im->rgb);
     if (glGetError() != GL_NO_ERROR) return COL_FAIL(e, "OpenGL error drawing %zu discs", m);

@@ -42,6 +42,6 @@ for beta in 0.02 0.1 0.75; do ch "fig4b_$beta" 60 "$beta"; done
   --title "Fig. 4b (CI size): channel w = 60 a into a passive slab, chi = 5 a, t = 6"
 ch fig4d_12 12 0.75
 "$C" panel "$out/runs/fig4d_12.h5" "$out/runs/fig4b_0.75.h5" --cols width --rows beta --color clone --tile 320 \
-  -o "$out/fig4d.png" --title "Fig. 4d (CI size): narrow (stable) and wide channels, beta = 0.75, t = 6"
+  -o "$out/fig4d.png" --title "Fig. 4d (CI size): w = 12 a (stable), 60 a; beta = 0.75"
 "$C" movie "$out/runs/fig4b_0.75.h5" --color type -o "$out/fig4b_beta0.75.mp4" --size 480
 ls -1 "$out"/*.png "$out"/*.mp4
