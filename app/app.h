@@ -8,6 +8,8 @@
 int colony_cmd_render(int argc, char **argv);
 /* colony movie RUN.h5 ... */
 int colony_cmd_movie(int argc, char **argv);
+/* colony theory WHAT [options] */
+int colony_cmd_theory(int argc, char **argv);
 /* colony panel RUN.h5... -o OUT.png */
 int colony_cmd_panel(int argc, char **argv);
 /* Colour values of a frame's cells for FIELD (size, overlap, speed, vradial: value; type, clone: rgb).

@@ -1,0 +1,171 @@
+/* colony theory: the continuum predictions as CSV (header line first), in units of chi, u0 and t*. */
+#include "app.h"
+#include "colony_theory.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+static void usage(FILE *f)
+{
+    fprintf(f,
+            "usage: colony theory WHAT [--scene FILE] [options]\n"
+            "\n"
+            "The continuum theory of SPEC section 5 as CSV on stdout (a header line names the columns).\n"
+            "Lengths in chi, velocities in u0, times in t*, rates in nu/a (u0/chi = 2/t*).\n"
+            "\n"
+            "WHAT:\n"
+            "  front          R(t) from dR/dt = u0 I1(R/chi)/I0(R/chi) (GSL rk8pd): t, R, dRdt\n"
+            "  channel        L(t) = chi asinh(exp(u0 t/chi) sinh(L0/chi)): t, L, dLdt\n"
+            "  profiles       p/p_c, u/u0 and d/d_c (= p/p_c) at size --R (free) or --L (--channel): r, p, u, d\n"
+            "  dispersion     sigma(lambda') of Eq. (12) over [lambda_min, lambda_max]: lambda, sigma; on stderr,\n"
+            "                 sigma_max over the band, its wavelength and the regime (Fig. 4a)\n"
+            "  dispersion-eta Eq. (15): lambda, sigma_eta0, sigma_eta1 for --kappa (eta = 0 uses 1/beta)\n"
+            "  growth         flat-front g(t) and the growth-enhancement rate 2 sigma_max: t, L, g_flat, enhancement\n"
+            "\n"
+            "options (defaults from --scene where it has them):\n"
+            "  --theta1 X     Theta1 (default 1e-2): sets chi for the defaults given in a\n"
+            "  --beta X       viscosity ratio mu_out/mu (default 0.75)\n"
+            "  --Lambda X     passive-medium width in chi (default 5)\n"
+            "  --kappa X      contrast for eta = 1 (default 1/beta)\n"
+            "  --R0 X, --L0 X initial size in chi (default 0.5 a and the row's 1/sqrt2 a, in chi)\n"
+            "  --R X, --L X   size for profiles, in chi (default 8)\n"
+            "  --channel      profiles in the channel geometry\n"
+            "  --t-end X      end time in t* (default 10)\n"
+            "  --lambda-min X, --lambda-max X   accessible band in chi (default a/chi and 250 a/chi; the\n"
+            "                 scene's width when given)\n"
+            "  --points N     output rows (default 200)\n");
+}
+
+static int num(const char *opt, const char *s, double *out)
+{
+    char *end;
+    *out = strtod(s, &end);
+    if (end == s || *end || !isfinite(*out)) {
+        fprintf(stderr, "colony theory: %s: expected a number, got '%s'\n", opt, s);
+        return -1;
+    }
+    return 0;
+}
+
+int colony_cmd_theory(int argc, char **argv)
+{
+    if (argc < 1 || !strcmp(argv[0], "--help") || !strcmp(argv[0], "-h")) {
+        usage(argc < 1 ? stderr : stdout);
+        return argc < 1 ? 2 : 0;
+    }
+    const char *what = argv[0];
+    double theta1 = 1e-2, beta = 0.75, Lambda = 5, kappa = NAN, R0 = NAN, L0 = NAN, Rs = 8, t_end = 10;
+    double lmin = NAN, lmax = NAN, width = 250, pts = 200;
+    int channel = 0;
+    col_err e = {0};
+    for (int k = 1; k < argc; k++) {
+        const char *a = argv[k];
+        if (!strcmp(a, "--help") || !strcmp(a, "-h")) {
+            usage(stdout);
+            return 0;
+        } else if (!strcmp(a, "--channel")) {
+            channel = 1;
+        } else if (!strcmp(a, "--scene") && k + 1 < argc) {
+            col_scene sc;
+            if (col_scene_load(&sc, argv[++k], NULL, 0, &e)) {
+                col_err_print(&e, "colony");
+                return 2;
+            }
+            theta1 = sc.theta1;
+            if (sc.has_medium) beta = sc.beta, Lambda = sc.medium_thickness > 0 ? sc.medium_thickness : Lambda;
+            if (sc.geometry == COL_GEOM_CHANNEL) width = sc.width, channel = 1;
+            if (sc.t_end > 0) t_end = sc.t_end;
+            col_scene_free(&sc);
+        } else if (k + 1 < argc) {
+            double *dst = !strcmp(a, "--theta1") ? &theta1 : !strcmp(a, "--beta") ? &beta : !strcmp(a, "--Lambda") ? &Lambda
+                        : !strcmp(a, "--kappa") ? &kappa : !strcmp(a, "--R0") ? &R0 : !strcmp(a, "--L0") ? &L0
+                        : !strcmp(a, "--R") || !strcmp(a, "--L") ? &Rs : !strcmp(a, "--t-end") ? &t_end
+                        : !strcmp(a, "--lambda-min") ? &lmin : !strcmp(a, "--lambda-max") ? &lmax
+                        : !strcmp(a, "--points") ? &pts : NULL;
+            if (!dst) {
+                fprintf(stderr, "colony theory: unknown option '%s' (see colony theory --help)\n", a);
+                return 2;
+            }
+            if (num(a, argv[++k], dst)) return 2;
+        } else {
+            fprintf(stderr, "colony theory: unknown or incomplete option '%s' (see colony theory --help)\n", a);
+            return 2;
+        }
+    }
+    const double chi = col_chi(theta1);
+    if (!(theta1 > 0) || !(beta > 0) || !(Lambda > 0) || !(t_end > 0) || pts < 2 || pts > 1e7 || !(Rs > 0)) {
+        fprintf(stderr, "colony theory: theta1, beta, Lambda, t-end, R/L must be > 0 and points in 2..1e7\n");
+        return 2;
+    }
+    const int n = (int)pts;
+    if (isnan(R0)) R0 = 0.5 / chi;               /* the single initial cell: R = (1/2)(1 + 1)/2 a (Methods) */
+    if (isnan(L0)) L0 = COL_A_DAUGHTER / chi;     /* the initial row's centres */
+    if (isnan(lmin)) lmin = 1 / chi;              /* lambda_min ~ a */
+    if (isnan(lmax)) lmax = width / chi;          /* lambda_max ~ w */
+    if (isnan(kappa)) kappa = 1 / beta;
+    /* stdout is pure CSV (header, rows); parameters and summaries go to stderr */
+    fprintf(stderr, "# colony theory %s: theta1 = %g (chi = %g a, u0 = %g a/t*), beta = %g, Lambda = %g\n", what, theta1, chi,
+            col_u0(theta1), beta, Lambda);
+    if (!strcmp(what, "front")) {
+        double *t = malloc(n * sizeof *t), *R = malloc(n * sizeof *R);
+        if (!t || !R) return 1;
+        for (int k = 0; k < n; k++) t[k] = t_end * k / (n - 1);
+        if (col_th_front(R0, t, (size_t)n, R, &e)) {
+            col_err_print(&e, "colony");
+            free(t), free(R);
+            return 1;
+        }
+        printf("t,R,dRdt\n");
+        for (int k = 0; k < n; k++) printf("%.10g,%.10g,%.10g\n", t[k], R[k], col_th_front_speed(R[k]));
+        free(t), free(R);
+    } else if (!strcmp(what, "channel")) {
+        printf("t,L,dLdt\n");
+        for (int k = 0; k < n; k++) {
+            const double t = t_end * k / (n - 1), L = col_th_channel_L(L0, t);
+            printf("%.10g,%.10g,%.10g\n", t, L, col_th_channel_speed(L));
+        }
+    } else if (!strcmp(what, "profiles")) {
+        printf("r,p,u,d\n");
+        for (int k = 0; k < n; k++) {
+            const double r = Rs * k / (n - 1);
+            double p, u;
+            if (channel) col_th_profile_channel(r, Rs, &p, &u);
+            else col_th_profile_free(r, Rs, &p, &u);
+            printf("%.10g,%.10g,%.10g,%.10g\n", r, p, u, p); /* linear closure: d/d_c = p/p_c (Eq. (7)) */
+        }
+    } else if (!strcmp(what, "dispersion") || !strcmp(what, "dispersion-eta")) {
+        const int eta = !strcmp(what, "dispersion-eta");
+        printf(eta ? "lambda,sigma_eta0,sigma_eta1\n" : "lambda,sigma\n");
+        for (int k = 0; k < n; k++) {
+            const double lam = lmin * pow(lmax / lmin, (double)k / (n - 1));
+            if (eta) printf("%.10g,%.10g,%.10g\n", lam, col_th_sigma_eta(lam, 1 / beta, Lambda, 0), col_th_sigma_eta(lam, kappa, Lambda, 1));
+            else printf("%.10g,%.10g\n", lam, col_th_sigma(lam, beta, Lambda));
+        }
+        col_th_band b;
+        if (col_th_band_max(beta, Lambda, lmin, lmax, &b, &e)) {
+            col_err_print(&e, "colony");
+            return 1;
+        }
+        fprintf(stderr, "# band lambda' in (%g, %g): sigma_max = %.6g nu/a at lambda' = %.6g (lambda = %.4g a): %s\n", b.lam_min,
+               b.lam_max, b.sigma_max, b.lam_star, b.lam_star * chi, col_th_regime_name(b.regime));
+    } else if (!strcmp(what, "growth")) {
+        col_th_band b;
+        if (col_th_band_max(beta, Lambda, lmin, lmax, &b, &e)) {
+            col_err_print(&e, "colony");
+            return 1;
+        }
+        printf("t,L,g_flat,enhancement\n");
+        for (int k = 0; k < n; k++) {
+            const double t = t_end * k / (n - 1), L = col_th_channel_L(L0, t);
+            printf("%.10g,%.10g,%.10g,%.10g\n", t, L, col_th_g_flat(L, beta, Lambda, 1),
+                   b.sigma_max > 0 ? exp(2 * b.sigma_max * t) : 0.0);
+        }
+        fprintf(stderr, "# Delta g ~ exp(2 sigma_max t) with 2 sigma_max = %.6g nu/a (%s)\n", 2 * b.sigma_max, col_th_regime_name(b.regime));
+    } else {
+        fprintf(stderr, "colony theory: unknown WHAT '%s' (front, channel, profiles, dispersion, dispersion-eta, growth)\n", what);
+        return 2;
+    }
+    return 0;
+}

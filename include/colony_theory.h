@@ -1,0 +1,43 @@
+/* colony: the continuum theory (SPEC section 5; main text Eqs. (8)-(15), Supplement S2.4-S4.2).
+ * Units: lengths in chi, velocities in u0, times in t* = a/nu, growth rates in nu/a; u0 / chi = 2 / t*.
+ * Pressures in p_c (q_c), overlaps in d_c (the linear closure d/d_c = p/p_c, Eq. (7)). */
+#ifndef COLONY_THEORY_H
+#define COLONY_THEORY_H
+
+#include <stddef.h>
+
+#include "colony_err.h"
+
+/* Free colony: dR/dt / u0 = I1(R/chi) / I0(R/chi) (Eq. (10)). */
+double col_th_front_speed(double R);
+/* Integrate Eq. (10) from R0 with GSL (rk8pd, relative tolerance 1e-12): R at the n times t[k]. */
+int col_th_front(double R0, const double *t, size_t n, double *R, col_err *e);
+/* Channel: L(t) = chi asinh(exp(u0 t / chi) sinh(L0 / chi)) (Eq. (11), Supplement S2.5), dL/dt / u0 = tanh(L/chi). */
+double col_th_channel_L(double L0, double t);
+double col_th_channel_speed(double L);
+/* Profiles at colony size R or L: p/p_c = 1 - I0(r)/I0(R), u/u0 = I1(r)/I0(R) (free, S2.4: I1 in u, SPEC);
+ * p/p_c = 1 - cosh(y)/cosh(L), u/u0 = sinh(y)/cosh(L) (channel). */
+void col_th_profile_free(double r, double R, double *p, double *u);
+void col_th_profile_channel(double y, double L, double *p, double *u);
+/* Dispersion relation, main text Eq. (12): sigma(lambda') for viscosity ratio beta and passive width Lambda. */
+double col_th_sigma(double lam, double beta, double Lambda);
+/* Unified dispersion, main text Eq. (15) with the fields of Supplement S4.2: eta = 0 mechanical (kappa = 1/beta),
+ * eta = 1 nutrient (kappa = D). */
+double col_th_sigma_eta(double lam, double kappa, double Lambda, int eta);
+
+enum { COL_TH_STABLE = 0, COL_TH_ONE_FINGER = 1, COL_TH_FINGERS = 2 };
+typedef struct col_th_band {
+    double lam_min, lam_max;   /* accessible band in chi: a/chi and w/chi */
+    double lam_star, sigma_max;/* most unstable accessible mode and its rate */
+    int regime;                /* COL_TH_* */
+} col_th_band;
+/* The maximum of sigma over the accessible band (grid scan, then Brent refinement with GSL), and the regime
+ * it implies (Fig. 4a): stable if sigma_max <= 0; one system-size finger if the maximum is at lam_max;
+ * fingers at the selected wavelength otherwise. eta/kappa select Eq. (15); eta < 0 means Eq. (12) with beta. */
+int col_th_band_max(double beta, double Lambda, double lam_min, double lam_max, col_th_band *b, col_err *e);
+const char *col_th_regime_name(int regime);
+/* Flat-front intensive growth rate g = (1/(w chi)) dA/dt in nu/a (Supplement "Growth rate acceleration"):
+ * without a medium 2 tanh(L/chi); with one (beta, Lambda) 2 (1 - q_I/q_c)(1 - exp(-L/chi)). */
+double col_th_g_flat(double L, double beta, double Lambda, int medium);
+
+#endif
