@@ -8,6 +8,8 @@
 int colony_cmd_render(int argc, char **argv);
 /* colony movie RUN.h5 ... */
 int colony_cmd_movie(int argc, char **argv);
+/* colony analyze RUN.h5 WHAT [options] */
+int colony_cmd_analyze(int argc, char **argv);
 /* colony theory WHAT [options] */
 int colony_cmd_theory(int argc, char **argv);
 /* colony panel RUN.h5... -o OUT.png */

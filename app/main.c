@@ -27,6 +27,7 @@ static void usage_main(FILE *f)
             "  movie RUN.h5   encode all stored frames as an MP4 (H.264)\n"
             "  panel RUN...   a grid of runs by two parameters, one colour scale, to PNG\n"
             "  theory WHAT    continuum predictions as CSV (front, channel, profiles, dispersion, ...)\n"
+            "  analyze RUN.h5 WHAT   measure front, growth, profiles against the theory (CSV or --json)\n"
             "  bench NAME     benchmarks: throughput (particle-steps/s), render (ms per frame)\n"
             "  version        print the version\n"
             "  help [CMD]     this text, or a command's help\n"
@@ -239,6 +240,7 @@ int main(int argc, char **argv)
     if (!strcmp(cmd, "movie")) return colony_cmd_movie(argc - 2, argv + 2);
     if (!strcmp(cmd, "panel")) return colony_cmd_panel(argc - 2, argv + 2);
     if (!strcmp(cmd, "theory")) return colony_cmd_theory(argc - 2, argv + 2);
+    if (!strcmp(cmd, "analyze")) return colony_cmd_analyze(argc - 2, argv + 2);
     if (!strcmp(cmd, "bench")) {
         if (argc > 2 && !strcmp(argv[2], "throughput")) return col_bench_throughput(argc - 3, argv + 3);
         if (argc > 2 && !strcmp(argv[2], "render")) return col_bench_render(argc - 3, argv + 3);
@@ -256,7 +258,7 @@ int main(int argc, char **argv)
     }
     if (!strcmp(cmd, "help") || !strcmp(cmd, "-h") || !strcmp(cmd, "--help")) {
         if (argc > 2 && strcmp(argv[2], "run") && strcmp(argv[2], "render") && strcmp(argv[2], "movie") &&
-            strcmp(argv[2], "panel") && strcmp(argv[2], "theory") && strcmp(argv[2], "bench")) {
+            strcmp(argv[2], "panel") && strcmp(argv[2], "theory") && strcmp(argv[2], "analyze") && strcmp(argv[2], "bench")) {
             fprintf(stderr, "colony help: unknown command '%s'\n", argv[2]);
             usage_main(stderr);
             return 2;
@@ -268,6 +270,7 @@ int main(int argc, char **argv)
                    : !strcmp(argv[2], "movie") ? colony_cmd_movie(1, h)
                    : !strcmp(argv[2], "panel") ? colony_cmd_panel(1, h)
                    : !strcmp(argv[2], "theory") ? colony_cmd_theory(1, h)
+                   : !strcmp(argv[2], "analyze") ? colony_cmd_analyze(1, h)
                                                : col_bench_throughput(1, h);
         } else usage_main(stdout);
         return 0;

@@ -107,6 +107,8 @@ typedef struct col_frame {
 /* Frame k of a run (k < 0 counts from the end: -1 is the last). */
 int col_h5_read_frame(const char *path, long k, col_frame *fr, col_err *e);
 void col_frame_free(col_frame *fr);
+/* A whole 1-D or 2-D dataset as doubles (n rows of width values), malloc'ed. */
+int col_h5_read_dataset(const char *path, const char *name, double **data, size_t *n, size_t *width, col_err *e);
 /* The times of all frames, malloc'ed. */
 int col_h5_frames(const char *path, double **times, size_t *n, col_err *e);
 

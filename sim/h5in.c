@@ -261,3 +261,35 @@ void col_frame_free(col_frame *fr)
     free(fr->overlap), free(fr->generation), free(fr->scene);
     memset(fr, 0, sizeof *fr);
 }
+
+int col_h5_read_dataset(const char *path, const char *name, double **data, size_t *n, size_t *width, col_err *e)
+{
+    *data = NULL, *n = 0, *width = 1;
+    H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
+    hid_t f = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT);
+    if (f < 0) return COL_FAIL(e, "%s: cannot open as an HDF5 file", path);
+    int rc = -1;
+    if (H5Lexists(f, name, H5P_DEFAULT) <= 0) {
+        COL_FAIL(e, "%s: no dataset %s (was it asked for in [output]?)", path, name);
+        H5Fclose(f);
+        return -1;
+    }
+    hid_t d = H5Dopen2(f, name, H5P_DEFAULT);
+    hid_t sp = d >= 0 ? H5Dget_space(d) : -1;
+    hsize_t dims[2] = {0, 1};
+    const int rank = sp >= 0 ? H5Sget_simple_extent_dims(sp, dims, NULL) : -1;
+    if (rank == 1 || rank == 2) {
+        *n = dims[0], *width = rank == 2 ? dims[1] : 1;
+        *data = malloc((*n * *width + 1) * sizeof **data); /* converted to double by HDF5 */
+        if (*data && (*n == 0 || H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, *data) >= 0)) rc = 0;
+    }
+    if (sp >= 0) H5Sclose(sp);
+    if (d >= 0) H5Dclose(d);
+    H5Fclose(f);
+    if (rc) {
+        free(*data);
+        *data = NULL;
+        return COL_FAIL(e, "%s: cannot read %s", path, name);
+    }
+    return 0;
+}

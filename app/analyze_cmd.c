@@ -1,0 +1,209 @@
+/* colony analyze: measure from a run what the theory predicts, in the theory's units (chi, u0, d_c, p_c),
+ * with the prediction beside each measurement; CSV on stdout, or the headline numbers as JSON. */
+#include "app.h"
+#include "colony_theory.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+static void usage(FILE *f)
+{
+    fprintf(f,
+            "usage: colony analyze RUN.h5 WHAT [--json] [--frame K | --at X] [--window T]\n"
+            "\n"
+            "WHAT:\n"
+            "  front     R(t)/chi (free) or L(t)/chi (channel) and its smoothed derivative / u0, with the theory's\n"
+            "            speed u0 I1/I0(R/chi) or u0 tanh(L/chi) at the same size: t, size, speed, speed_theory\n"
+            "  growth    A(t), dA/dt and g = dA/dt / (w chi) (channel; nu/a): t, A, dAdt, g, g_theory\n"
+            "  profiles  binned d/d_c, u/u0, p/p_c and sigma/p_c of one frame against the Bessel (free) or\n"
+            "            cosh (channel) solution at the frame's size: r, count, d, u, p, sxx, sxy, syy, d_theory,\n"
+            "            u_theory. Needs [output] profiles.\n"
+            "\n"
+            "  --json      print the headline numbers as one JSON object instead of the CSV\n"
+            "  --frame K   profiles: frame index (negative from the end; default last)\n"
+            "  --at X      profiles: the frame whose R/chi (L/chi) is closest to X\n"
+            "  --window T  front/growth: half-width in t* of the local linear fit for derivatives (default 0.2)\n");
+}
+
+/* slope of y(t) by least squares over |t - t_k| <= w */
+static double local_slope(const double *t, const double *y, size_t n, size_t k, double w)
+{
+    double s0 = 0, st = 0, sy = 0, stt = 0, sty = 0;
+    for (size_t j = 0; j < n; j++) {
+        if (fabs(t[j] - t[k]) > w) continue;
+        s0++, st += t[j], sy += y[j], stt += t[j] * t[j], sty += t[j] * y[j];
+    }
+    const double den = s0 * stt - st * st;
+    return s0 >= 3 && den > 0 ? (s0 * sty - st * sy) / den : NAN;
+}
+
+int colony_cmd_analyze(int argc, char **argv)
+{
+    if (argc < 2 || !strcmp(argv[0], "--help") || !strcmp(argv[0], "-h")) {
+        usage(argc >= 1 && argv[0][0] == '-' ? stdout : stderr);
+        return argc >= 1 && argv[0][0] == '-' ? 0 : 2;
+    }
+    const char *run = argv[0], *what = argv[1];
+    int json = 0;
+    long frame = -1;
+    double at = NAN, window = 0.2;
+    for (int k = 2; k < argc; k++) {
+        if (!strcmp(argv[k], "--json")) json = 1;
+        else if (!strcmp(argv[k], "--frame") && k + 1 < argc) frame = atol(argv[++k]);
+        else if (!strcmp(argv[k], "--at") && k + 1 < argc) at = atof(argv[++k]);
+        else if (!strcmp(argv[k], "--window") && k + 1 < argc) window = atof(argv[++k]);
+        else if (!strcmp(argv[k], "--help")) {
+            usage(stdout);
+            return 0;
+        } else {
+            fprintf(stderr, "colony analyze: unknown or incomplete option '%s'\n", argv[k]);
+            return 2;
+        }
+    }
+    if (!(window > 0)) {
+        fprintf(stderr, "colony analyze: --window must be > 0\n");
+        return 2;
+    }
+    col_err e = {0};
+    col_frame last;
+    if (col_h5_read_frame(run, -1, &last, &e)) {
+        col_err_print(&e, "colony");
+        return 1;
+    }
+    const double chi = col_chi(last.theta1), u0 = col_u0(last.theta1);
+    const int channel = last.channel;
+    const double width = last.width;
+    col_frame_free(&last);
+    int rc = 1;
+    double *t = NULL, *S = NULL, *A = NULL;
+    size_t n = 0, n2 = 0, wdt = 1;
+    if (!strcmp(what, "front") || !strcmp(what, "growth")) {
+        if (col_h5_read_dataset(run, "/series/time", &t, &n, &wdt, &e) ||
+            col_h5_read_dataset(run, channel ? "/series/L" : "/series/R", &S, &n2, &wdt, &e) ||
+            col_h5_read_dataset(run, "/series/area", &A, &n2, &wdt, &e)) {
+            col_err_print(&e, "colony");
+            goto done;
+        }
+        if (!strcmp(what, "front")) {
+            double smax = 0;
+            for (size_t k = 0; k < n; k++) smax = fmax(smax, S[k] / chi);
+            /* late speed: one fit over the last third of the size range, theory averaged over the same samples */
+            double s0 = 0, st = 0, sy = 0, stt = 0, sty = 0, th = 0;
+            if (!json) printf("t,size,speed,speed_theory\n");
+            for (size_t k = 0; k < n; k++) {
+                const double s = S[k] / chi, v = local_slope(t, S, n, k, window) / u0;
+                const double vt = channel ? col_th_channel_speed(s) : col_th_front_speed(s);
+                if (!json) printf("%.10g,%.10g,%.10g,%.10g\n", t[k], s, v, vt);
+                if (s >= 2 * smax / 3) s0++, st += t[k], sy += S[k], stt += t[k] * t[k], sty += t[k] * S[k], th += vt;
+            }
+            const double late = s0 >= 3 ? (s0 * sty - st * sy) / (s0 * stt - st * st) / u0 : NAN;
+            if (json)
+                printf("{\"what\": \"front\", \"geometry\": \"%s\", \"chi\": %.10g, \"u0\": %.10g, \"t_final\": %.10g, "
+                       "\"size_final\": %.10g, \"late_speed\": %.10g, \"late_speed_theory\": %.10g, \"late_from_size\": %.10g}\n",
+                       channel ? "channel" : "free", chi, u0, n ? t[n - 1] : 0.0, n ? S[n - 1] / chi : 0.0, late,
+                       s0 ? th / s0 : NAN, 2 * smax / 3);
+            else
+                fprintf(stderr, "# late speed (size >= %.3g chi): %.4f u0, theory %.4f u0\n", 2 * smax / 3, late, s0 ? th / s0 : NAN);
+        } else {
+            double gsum = 0, gth = 0;
+            size_t gn = 0;
+            if (!json) printf("t,A,dAdt,g,g_theory\n");
+            for (size_t k = 0; k < n; k++) {
+                const double dA = local_slope(t, A, n, k, window);
+                const double g = channel ? dA / (width * chi) : NAN, gt = channel ? col_th_g_flat(S[k] / chi, 0, 0, 0) : NAN;
+                if (!json) printf("%.10g,%.10g,%.10g,%.10g,%.10g\n", t[k], A[k], dA, g, gt);
+                if (channel && isfinite(g) && k >= 2 * n / 3) gsum += g, gth += gt, gn++;
+            }
+            if (json)
+                printf("{\"what\": \"growth\", \"geometry\": \"%s\", \"A_final\": %.10g, \"g_late\": %.10g, \"g_late_theory\": %.10g}\n",
+                       channel ? "channel" : "free", n ? A[n - 1] : 0.0, gn ? gsum / gn : NAN, gn ? gth / gn : NAN);
+        }
+        rc = 0;
+    } else if (!strcmp(what, "profiles")) {
+        double *po = NULL, *lo = NULL, *hi = NULL, *cnt = NULL, *ov = NULL, *ve = NULL, *sxx = NULL, *sxy = NULL, *syy = NULL, *pr = NULL,
+               *ft = NULL;
+        size_t np, nb, nf, w1;
+        int bad = col_h5_read_dataset(run, "/profiles/offset", &po, &np, &w1, &e) || col_h5_read_dataset(run, "/profiles/lo", &lo, &nb, &w1, &e) ||
+                  col_h5_read_dataset(run, "/profiles/hi", &hi, &nb, &w1, &e) || col_h5_read_dataset(run, "/profiles/count", &cnt, &nb, &w1, &e) ||
+                  col_h5_read_dataset(run, "/frames/time", &ft, &nf, &w1, &e);
+        if (!bad) {
+            /* optional fields: missing ones print as NaN */
+            col_err ig;
+            if (col_h5_read_dataset(run, "/profiles/overlap", &ov, &nb, &w1, &ig)) ov = NULL;
+            if (col_h5_read_dataset(run, "/profiles/velocity", &ve, &nb, &w1, &ig)) ve = NULL;
+            if (col_h5_read_dataset(run, "/profiles/sigma_xx", &sxx, &nb, &w1, &ig)) sxx = NULL;
+            if (col_h5_read_dataset(run, "/profiles/sigma_xy", &sxy, &nb, &w1, &ig)) sxy = NULL;
+            if (col_h5_read_dataset(run, "/profiles/sigma_yy", &syy, &nb, &w1, &ig)) syy = NULL;
+            if (col_h5_read_dataset(run, "/profiles/pressure", &pr, &nb, &w1, &ig)) pr = NULL;
+        }
+        long K = frame < 0 ? (long)np - 1 + frame : frame;
+        col_frame fr = {0};
+        if (bad) {
+            col_err_print(&e, "colony");
+        } else if (!isnan(at)) { /* the frame whose size is closest to at chi */
+            double best = INFINITY;
+            for (long k = 0; k + 1 < (long)np; k++) {
+                col_frame f2;
+                if (col_h5_read_frame(run, k, &f2, &e)) break;
+                double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY, L = 1;
+                for (size_t i = 0; i < f2.n; i++)
+                    if (!f2.type[i]) {
+                        const double x = f2.pos[2 * i], y = f2.pos[2 * i + 1];
+                        x0 = fmin(x0, x), x1 = fmax(x1, x), y0 = fmin(y0, y), y1 = fmax(y1, y), L = fmax(L, y);
+                    }
+                const double sz = (channel ? L : 0.5 * (fmax(1, x1 - x0) + fmax(1, y1 - y0)) / 2) / chi;
+                if (fabs(sz - at) < best) best = fabs(sz - at), K = k;
+                col_frame_free(&f2);
+            }
+        }
+        if (!bad && (K < 0 || K + 1 >= (long)np)) {
+            fprintf(stderr, "colony analyze: frame %ld has no profiles (%zu frames)\n", K, np ? np - 1 : 0);
+            bad = 1;
+        }
+        if (!bad && col_h5_read_frame(run, K, &fr, &e)) {
+            col_err_print(&e, "colony");
+            bad = 1;
+        }
+        if (!bad) {
+            double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY, L = 1;
+            for (size_t i = 0; i < fr.n; i++)
+                if (!fr.type[i]) {
+                    const double x = fr.pos[2 * i], y = fr.pos[2 * i + 1];
+                    x0 = fmin(x0, x), x1 = fmax(x1, x), y0 = fmin(y0, y), y1 = fmax(y1, y), L = fmax(L, y);
+                }
+            const double size = (channel ? L : 0.5 * (fmax(1, x1 - x0) + fmax(1, y1 - y0)) / 2) / chi;
+            const double pc = 1 / (2 * M_PI * fr.theta2); /* p_c = K rho d_c / (2 pi a rho0), Eq. (7), K = a = 1 */
+            double ed = 0, eu = 0;
+            int ne = 0;
+            if (!json) printf("r,count,d,u,p,sxx,sxy,syy,d_theory,u_theory\n");
+            for (size_t b = (size_t)po[K]; b < (size_t)po[K + 1]; b++) {
+                const double r = 0.5 * (lo[b] + hi[b]) / chi;
+                double pt, ut;
+                if (channel) col_th_profile_channel(r, size, &pt, &ut);
+                else col_th_profile_free(r, size, &pt, &ut);
+                const double d = ov ? ov[b] * fr.theta2 : NAN, u = ve ? ve[b] / u0 : NAN;
+                if (!json)
+                    printf("%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g\n", r, cnt[b], d, u, pr ? pr[b] / pc : NAN,
+                           sxx ? sxx[b] / pc : NAN, sxy ? sxy[b] / pc : NAN, syy ? syy[b] / pc : NAN, pt, ut);
+                if (cnt[b] >= 5 && r <= size) ed += (d - pt) * (d - pt), eu += (u - ut) * (u - ut), ne++;
+            }
+            if (json)
+                printf("{\"what\": \"profiles\", \"frame\": %ld, \"t\": %.10g, \"size\": %.10g, \"bins\": %d, \"rms_d\": %.10g, "
+                       "\"rms_u\": %.10g}\n", K, fr.t, size, ne, ne ? sqrt(ed / ne) : NAN, ne ? sqrt(eu / ne) : NAN);
+            else
+                fprintf(stderr, "# frame %ld, t = %.4g, size %.3f chi: rms(d/d_c - theory) = %.4f, rms(u/u0 - theory) = %.4f over %d bins\n", K,
+                        fr.t, size, ne ? sqrt(ed / ne) : NAN, ne ? sqrt(eu / ne) : NAN, ne);
+            rc = 0;
+        }
+        col_frame_free(&fr);
+        free(po), free(lo), free(hi), free(cnt), free(ov), free(ve), free(sxx), free(sxy), free(syy), free(pr), free(ft);
+    } else {
+        fprintf(stderr, "colony analyze: unknown WHAT '%s' (front, growth, profiles)\n", what);
+        rc = 2;
+    }
+done:
+    free(t), free(S), free(A);
+    return rc;
+}
