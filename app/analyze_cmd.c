@@ -20,6 +20,10 @@ static void usage(FILE *f)
             "  profiles  binned d/d_c, u/u0, p/p_c and sigma/p_c of one frame against the Bessel (free) or\n"
             "            cosh (channel) solution at the frame's size: r, count, d, u, p, sxx, sxy, syy, d_theory,\n"
             "            u_theory. Needs [output] profiles.\n"
+            "  rings     ring spacing of the radial cell-size modulation in the last frame (periodogram peak of\n"
+            "            the mean radius in 0.5 a annuli over 0.3 R .. R - 1 a) and the cycle time t_c of front\n"
+            "            cells from the division log (cells born within 1 a of the front): spacing, u0 t_c and\n"
+            "            both over chi (1 - 1/sqrt 2) (free colonies)\n"
             "\n"
             "  --json      print the headline numbers as one JSON object instead of the CSV\n"
             "  --frame K   profiles: frame index (negative from the end; default last)\n"
@@ -37,6 +41,109 @@ static double local_slope(const double *t, const double *y, size_t n, size_t k, 
     }
     const double den = s0 * stt - st * st;
     return s0 >= 3 && den > 0 ? (s0 * sty - st * sy) / den : NAN;
+}
+
+/* Periodogram peak wavelength of y (n samples spaced h), Hann window, over wavelengths [lmin, lmax]. */
+double colony_spectral_peak(const double *y, size_t n, double h, double lmin, double lmax)
+{
+    double mean = 0;
+    for (size_t i = 0; i < n; i++) mean += y[i];
+    mean /= n;
+    double best = -1, lbest = NAN;
+    const int nf = 4000;
+    for (int q = 0; q <= nf; q++) {
+        const double lam = lmin * pow(lmax / lmin, (double)q / nf), k = 2 * M_PI / lam;
+        double re = 0, im = 0;
+        for (size_t i = 0; i < n; i++) {
+            const double w = 0.5 - 0.5 * cos(2 * M_PI * (i + 0.5) / n), v = (y[i] - mean) * w;
+            re += v * cos(k * h * i), im += v * sin(k * h * i);
+        }
+        if (re * re + im * im > best) best = re * re + im * im, lbest = lam;
+    }
+    return lbest;
+}
+
+static int analyze_rings(const char *run, double chi, double u0, int json, col_err *e)
+{
+    col_frame fr;
+    if (col_h5_read_frame(run, -1, &fr, e)) {
+        col_err_print(e, "colony");
+        return 1;
+    }
+    if (fr.channel) {
+        fprintf(stderr, "colony analyze rings: free colonies only\n");
+        col_frame_free(&fr);
+        return 2;
+    }
+    double cx = 0, cy = 0, R = 0;
+    size_t na = 0;
+    for (size_t i = 0; i < fr.n; i++)
+        if (!fr.type[i]) cx += fr.pos[2 * i], cy += fr.pos[2 * i + 1], na++;
+    cx /= na, cy /= na;
+    for (size_t i = 0; i < fr.n; i++)
+        if (!fr.type[i]) R = fmax(R, hypot(fr.pos[2 * i] - cx, fr.pos[2 * i + 1] - cy));
+    const double h = 0.5, r0 = 0.3 * R, r1 = R - 1;
+    const size_t nb = r1 > r0 + 8 * h ? (size_t)((r1 - r0) / h) : 0;
+    double *sum = calloc(nb + 1, sizeof *sum), *cnt = calloc(nb + 1, sizeof *cnt);
+    int rc = 1;
+    if (!sum || !cnt || nb == 0) {
+        fprintf(stderr, "colony analyze rings: colony too small (R = %.3g a)\n", R);
+        goto out;
+    }
+    for (size_t i = 0; i < fr.n; i++) {
+        if (fr.type[i]) continue;
+        const double r = hypot(fr.pos[2 * i] - cx, fr.pos[2 * i + 1] - cy);
+        if (r < r0 || r >= r0 + nb * h) continue;
+        const size_t b = (size_t)((r - r0) / h);
+        sum[b] += fr.radius[i], cnt[b]++;
+    }
+    size_t m = 0;
+    for (size_t b = 0; b < nb; b++)
+        if (cnt[b] > 0) sum[m++] = sum[b] / cnt[b]; /* empty annuli are rare and only near r0 of tiny colonies */
+    const double spacing = colony_spectral_peak(sum, m, h, 2.0, 0.5 * (r1 - r0));
+    /* cycle times of front cells: a cell born within 1 a of the front, t_c = its daughters' birth - its birth */
+    double *dt = NULL, *did = NULL, *dpar = NULL, *dpos = NULL, *st = NULL, *sR = NULL;
+    size_t nd, ns, w;
+    if (col_h5_read_dataset(run, "/divisions/time", &dt, &nd, &w, e) || col_h5_read_dataset(run, "/divisions/id", &did, &nd, &w, e) ||
+        col_h5_read_dataset(run, "/divisions/parent", &dpar, &nd, &w, e) ||
+        col_h5_read_dataset(run, "/divisions/position", &dpos, &nd, &w, e) || col_h5_read_dataset(run, "/series/time", &st, &ns, &w, e) ||
+        col_h5_read_dataset(run, "/series/R", &sR, &ns, &w, e)) {
+        col_err_print(e, "colony");
+        goto out2;
+    }
+    /* ids are dense integers: index the birth rows by id */
+    double maxid = 0;
+    for (size_t k = 0; k < nd; k++) maxid = fmax(maxid, did[k]);
+    long *row = malloc(((size_t)maxid + 2) * sizeof *row);
+    if (!row) goto out2;
+    for (size_t k = 0; k <= (size_t)maxid + 1; k++) row[k] = -1;
+    for (size_t k = 0; k < nd; k++) row[(size_t)did[k]] = (long)k;
+    double tsum = 0;
+    size_t tn = 0, j = 0;
+    for (size_t k = 0; k < nd; k += 2) { /* two rows per division: the first daughter's */
+        const double p = dpar[k];
+        if (p < 0 || p > maxid || row[(size_t)p] < 0) continue;
+        const size_t b = (size_t)row[(size_t)p]; /* the mother's own birth row */
+        const double tb = dt[b], rb = hypot(dpos[2 * b] - cx, dpos[2 * b + 1] - cy);
+        while (j + 1 < ns && st[j + 1] <= tb) j++;
+        if (rb >= sR[j] - 1 && sR[j] > 2 * chi) tsum += dt[k] - tb, tn++; /* front cells, once R > 2 chi */
+    }
+    free(row);
+    const double tc = tn ? tsum / tn : NAN, ref = chi * (1 - COL_A_DAUGHTER);
+    if (json)
+        printf("{\"what\": \"rings\", \"R\": %.10g, \"chi\": %.10g, \"spacing\": %.10g, \"t_c\": %.10g, \"cycles\": %zu, "
+               "\"u0_tc\": %.10g, \"spacing_over_ref\": %.10g, \"u0_tc_over_ref\": %.10g, \"spacing_over_u0_tc\": %.10g}\n",
+               R, chi, spacing, tc, tn, u0 * tc, spacing / ref, u0 * tc / ref, spacing / (u0 * tc));
+    else
+        printf("R,chi,spacing,t_c,cycles,u0_tc,spacing_over_ref,u0_tc_over_ref\n%.10g,%.10g,%.10g,%.10g,%zu,%.10g,%.10g,%.10g\n", R, chi,
+               spacing, tc, tn, u0 * tc, spacing / ref, u0 * tc / ref);
+    rc = 0;
+out2:
+    free(dt), free(did), free(dpar), free(dpos), free(st), free(sR);
+out:
+    free(sum), free(cnt);
+    col_frame_free(&fr);
+    return rc;
 }
 
 int colony_cmd_analyze(int argc, char **argv)
@@ -199,8 +306,10 @@ int colony_cmd_analyze(int argc, char **argv)
         }
         col_frame_free(&fr);
         free(po), free(lo), free(hi), free(cnt), free(ov), free(ve), free(sxx), free(sxy), free(syy), free(pr), free(ft);
+    } else if (!strcmp(what, "rings")) {
+        rc = analyze_rings(run, chi, u0, json, &e);
     } else {
-        fprintf(stderr, "colony analyze: unknown WHAT '%s' (front, growth, profiles)\n", what);
+        fprintf(stderr, "colony analyze: unknown WHAT '%s' (front, growth, profiles, rings)\n", what);
         rc = 2;
     }
 done:

@@ -8,6 +8,8 @@
 int colony_cmd_render(int argc, char **argv);
 /* colony movie RUN.h5 ... */
 int colony_cmd_movie(int argc, char **argv);
+/* Wavelength of the periodogram peak of y (n samples spaced h, Hann window) within [lmin, lmax]. */
+double colony_spectral_peak(const double *y, size_t n, double h, double lmin, double lmax);
 /* colony analyze RUN.h5 WHAT [options] */
 int colony_cmd_analyze(int argc, char **argv);
 /* colony theory WHAT [options] */
