@@ -24,6 +24,9 @@ static void usage(FILE *f)
             "            the mean radius in 0.5 a annuli over 0.3 R .. R - 1 a) and the cycle time t_c of front\n"
             "            cells from the division log (cells born within 1 a of the front): spacing, u0 t_c and\n"
             "            both over chi (1 - 1/sqrt 2) (free colonies)\n"
+            "  fingers   front height along x (channel: highest active centre in 1 a columns) or front radius\n"
+            "            along the angle (free: 1 a arcs), its Fourier modes: mode, wavelength, amplitude; --json:\n"
+            "            the dominant mode (number of fingers), its wavelength in a and chi, amplitude, roughness\n"
             "\n"
             "  --json      print the headline numbers as one JSON object instead of the CSV\n"
             "  --frame K   profiles: frame index (negative from the end; default last)\n"
@@ -142,6 +145,70 @@ out2:
     free(dt), free(did), free(dpar), free(dpos), free(st), free(sR);
 out:
     free(sum), free(cnt);
+    col_frame_free(&fr);
+    return rc;
+}
+
+static int analyze_fingers(const char *run, long frame, double chi, int json, col_err *e)
+{
+    col_frame fr;
+    if (col_h5_read_frame(run, frame, &fr, e)) {
+        col_err_print(e, "colony");
+        return 1;
+    }
+    double cx = 0, cy = 0, R = 0;
+    size_t na = 0;
+    for (size_t i = 0; i < fr.n; i++)
+        if (!fr.type[i]) cx += fr.pos[2 * i], cy += fr.pos[2 * i + 1], na++;
+    if (na) cx /= na, cy /= na;
+    for (size_t i = 0; i < fr.n; i++)
+        if (!fr.type[i]) R = fmax(R, hypot(fr.pos[2 * i] - cx, fr.pos[2 * i + 1] - cy));
+    /* the front: per column (channel) or arc (free) of about 1 a, the outermost active centre */
+    const double span = fr.channel ? fr.width : 2 * M_PI * R;
+    const size_t nb = span >= 8 ? (size_t)span : 8;
+    double *h = malloc(nb * sizeof *h);
+    int rc = 1;
+    if (!h || na == 0) goto out;
+    for (size_t b = 0; b < nb; b++) h[b] = NAN;
+    for (size_t i = 0; i < fr.n; i++) {
+        if (fr.type[i]) continue;
+        const double x = fr.pos[2 * i], y = fr.pos[2 * i + 1];
+        double u, v;
+        if (fr.channel) u = x / fr.width, v = y;
+        else u = (atan2(y - cy, x - cx) + M_PI) / (2 * M_PI), v = hypot(x - cx, y - cy);
+        size_t b = (size_t)(u * nb);
+        if (b >= nb) b = nb - 1;
+        if (!(h[b] >= v)) h[b] = v;
+    }
+    /* empty columns (narrow gaps between fingers) take the lowest height seen: they are troughs */
+    double hmin = INFINITY, mean = 0;
+    for (size_t b = 0; b < nb; b++)
+        if (!isnan(h[b])) hmin = fmin(hmin, h[b]);
+    for (size_t b = 0; b < nb; b++) mean += (h[b] = isnan(h[b]) ? hmin : h[b]);
+    mean /= nb;
+    double rough = 0;
+    for (size_t b = 0; b < nb; b++) rough += (h[b] - mean) * (h[b] - mean);
+    rough = sqrt(rough / nb);
+    if (!json) printf("mode,wavelength,amplitude\n");
+    int best = 1;
+    double pbest = -1, abest = 0;
+    for (size_t m = 1; m <= nb / 2; m++) { /* periodic signal: exact Fourier modes */
+        double re = 0, im = 0;
+        for (size_t b = 0; b < nb; b++) re += (h[b] - mean) * cos(2 * M_PI * m * b / nb), im += (h[b] - mean) * sin(2 * M_PI * m * b / nb);
+        const double amp = 2 * hypot(re, im) / nb;
+        if (!json) printf("%zu,%.10g,%.10g\n", m, span / m, amp);
+        if (amp > pbest) pbest = amp, best = (int)m, abest = amp;
+    }
+    if (json)
+        printf("{\"what\": \"fingers\", \"geometry\": \"%s\", \"t\": %.10g, \"front_mean\": %.10g, \"roughness\": %.10g, "
+               "\"fingers\": %d, \"wavelength\": %.10g, \"wavelength_chi\": %.10g, \"amplitude\": %.10g}\n",
+               fr.channel ? "channel" : "free", fr.t, mean, rough, best, span / best, span / best / chi, abest);
+    else
+        fprintf(stderr, "# dominant mode %d: wavelength %.4g a = %.4g chi, amplitude %.4g a, roughness %.4g a\n", best, span / best,
+                span / best / chi, abest, rough);
+    rc = 0;
+out:
+    free(h);
     col_frame_free(&fr);
     return rc;
 }
@@ -308,8 +375,10 @@ int colony_cmd_analyze(int argc, char **argv)
         free(po), free(lo), free(hi), free(cnt), free(ov), free(ve), free(sxx), free(sxy), free(syy), free(pr), free(ft);
     } else if (!strcmp(what, "rings")) {
         rc = analyze_rings(run, chi, u0, json, &e);
+    } else if (!strcmp(what, "fingers")) {
+        rc = analyze_fingers(run, frame, chi, json, &e);
     } else {
-        fprintf(stderr, "colony analyze: unknown WHAT '%s' (front, growth, profiles, rings)\n", what);
+        fprintf(stderr, "colony analyze: unknown WHAT '%s' (front, growth, profiles, rings, fingers)\n", what);
         rc = 2;
     }
 done:

@@ -34,7 +34,7 @@ done; done
 echo "figures: Fig. 4b, 4d"
 ch() { # name, width, beta
   "$C" run scenes/ci_channel.ini -q --threads 2 -o "$out/runs/$1.h5" --set geometry.width=$2 --set model.theta1=0.01 \
-    --set model.theta2=1 --set medium.beta=$3 --set medium.thickness=5 --set run.t_end=6 --set output.frame_dt=1 \
+    --set model.theta2=1 --set medium.beta=$3 --set medium.thickness=5 --set run.t_end=6 --set run.stop_L_chi=1000 --set output.frame_dt=1 \
     --set output.profiles=none
 }
 for beta in 0.02 0.1 0.75; do ch "fig4b_$beta" 60 "$beta"; done
