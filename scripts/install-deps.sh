@@ -12,7 +12,7 @@ PKGS=(
   libhdf5-dev hdf5-tools
   libgsl-dev
   libinih-dev
-  python3-h5py python3-numpy
+  python3-h5py python3-numpy python3-matplotlib
   libosmesa6-dev libpng-dev
   libavcodec-dev libavformat-dev libavutil-dev libswscale-dev ffmpeg
   libfreetype-dev fonts-dejavu-core

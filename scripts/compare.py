@@ -1,0 +1,218 @@
+#!/usr/bin/python3
+"""The paper's comparisons of the discrete model with the continuum theory, one command per figure.
+
+    /usr/bin/python3 scripts/compare.py FIG [--out DIR]      FIG: fig1bc fig1g fig3b fig3c fig4ab fig4c all
+
+Each runs the scenes it needs (reduced sizes, listed below and in the plot titles), measures with
+`colony analyze`, computes the prediction with `colony theory` (no fitted parameter anywhere) and writes
+DIR/FIG.csv and DIR/FIG.png (default DIR out/compare). Needs build/colony and Debian's python3-matplotlib.
+
+Reductions from the paper: colonies grown to R (L) = 6 chi instead of 8 chi; Theta1 down to 3e-3 instead
+of 1e-4 (the hard cases await issue 5's integrator); Fig. 4 at chi = 5 a, w = 60 a, Theta2 = 1.
+"""
+import argparse
+import csv
+import io
+import json
+import math
+import os
+import subprocess
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+COLONY = os.path.join(ROOT, "build", "colony")
+
+
+def colony(*args, json_out=False):
+    r = subprocess.run([COLONY, *args], capture_output=True, text=True)
+    if r.returncode != 0:
+        sys.exit("colony %s failed: %s" % (" ".join(args), r.stderr.strip()))
+    if json_out:
+        return json.loads(r.stdout)
+    return list(csv.DictReader(io.StringIO(r.stdout)))
+
+
+def run(out, name, scene, *sets):
+    path = os.path.join(out, "runs", name + ".h5")
+    if not os.path.exists(path):
+        args = ["run", os.path.join(ROOT, "scenes", scene), "-q", "-o", path]
+        for s in sets:
+            args += ["--set", s]
+        colony(*args)
+    return path
+
+
+def col(rows, k):
+    return [float(r[k]) for r in rows]
+
+
+FREE_SETS = [(1e-1, 1), (1e-2, 1), (3e-3, 1), (1e-2, 0.1), (1e-2, 10)]
+
+
+def fig1bc(out):
+    fig, (a, b) = plt.subplots(1, 2, figsize=(11, 4.5))
+    rows = []
+    for t1, t2 in FREE_SETS:
+        h5 = run(out, "free_%g_%g" % (t1, t2), "ci_free.ini", "model.theta1=%g" % t1, "model.theta2=%g" % t2,
+                 "run.stop_R_chi=6", "output.series_dt=0.02", "output.frame_dt=0", "output.profiles=none")
+        m = colony("analyze", h5, "front")
+        t, R, v = col(m, "t"), col(m, "size"), col(m, "speed")
+        lab = "Θ1=%g, Θ2=%g" % (t1, t2)
+        a.plot(t, R, ".", ms=2, label=lab)
+        b.plot(t, v, ".", ms=2, label=lab)
+        th = colony("theory", "front", "--theta1", str(t1), "--R0", str(R[0]), "--t-end", str(max(t)), "--points", "300")
+        a.plot(col(th, "t"), col(th, "R"), "k-", lw=0.8)
+        b.plot(col(th, "t"), col(th, "dRdt"), "k-", lw=0.8)
+        rows += [dict(theta1=t1, theta2=t2, t=x, R=y, speed=z) for x, y, z in zip(t, R, v)]
+    a.set(xlabel="t / t*", ylabel="R / χ", yscale="log", title="Fig. 1b: R(t), theory (black) from the measured R(0)")
+    b.set(xlabel="t / t*", ylabel="(dR/dt) / u0", ylim=(0, 1.3), title="Fig. 1c: front speed")
+    b.axhline(1, ls="--", c="gray")
+    a.legend(fontsize=7)
+    return fig, rows
+
+
+def profiles(out, geometry):
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4.5))
+    rows = []
+    sets = [(1e-2, 1), (3e-3, 1), (1e-2, 10)]
+    for t1, t2 in sets:
+        if geometry == "free":
+            h5 = run(out, "prof_free_%g_%g" % (t1, t2), "ci_free.ini", "model.theta1=%g" % t1, "model.theta2=%g" % t2,
+                     "run.stop_R_chi=6", "output.frame_dt=0.05", "output.profiles=all", "output.series_dt=0.05")
+        else:
+            h5 = run(out, "prof_ch_%g_%g" % (t1, t2), "ci_channel.ini", "model.theta1=%g" % t1, "model.theta2=%g" % t2,
+                     "geometry.width=40", "run.stop_L_chi=6", "output.frame_dt=0.05", "output.profiles=all")
+        for size in (1, 6):
+            m = colony("analyze", h5, "profiles", "--at", str(size))
+            r, d, u = col(m, "r"), col(m, "d"), col(m, "u")
+            lab = "Θ1=%g, Θ2=%g, %s=%gχ" % (t1, t2, "R" if geometry == "free" else "L", size)
+            axes[0].plot(r, d, "o", ms=3, label=lab)
+            axes[1].plot(r, u, "o", ms=3, label=lab)
+            th = colony("theory", "profiles", "--R", str(size), "--points", "200", *(["--channel"] if geometry != "free" else []))
+            axes[0].plot(col(th, "r"), col(th, "d"), "k-", lw=0.8)
+            axes[1].plot(col(th, "r"), col(th, "u"), "k-", lw=0.8)
+            rows += [dict(theta1=t1, theta2=t2, size=size, r=x, d=y, u=z) for x, y, z in zip(r, d, u)]
+    x = "r / χ" if geometry == "free" else "y / χ"
+    name = "Fig. 1g" if geometry == "free" else "Fig. 3b"
+    axes[0].set(xlabel=x, ylabel="d / d_c", title="%s: overlap, theory in black" % name)
+    axes[1].set(xlabel=x, ylabel="u / u0", title="%s: velocity" % name)
+    axes[0].legend(fontsize=6)
+    return fig, rows
+
+
+def fig3c(out):
+    fig, (a, b) = plt.subplots(1, 2, figsize=(11, 4.5))
+    rows = []
+    for t1, t2 in [(1e-1, 1), (1e-2, 1), (3e-3, 1), (1e-2, 0.1), (1e-2, 10)]:
+        h5 = run(out, "ch_%g_%g" % (t1, t2), "ci_channel.ini", "model.theta1=%g" % t1, "model.theta2=%g" % t2,
+                 "geometry.width=40", "run.stop_L_chi=6", "output.series_dt=0.02", "output.frame_dt=0")
+        m = colony("analyze", h5, "front")
+        t, L, v = col(m, "t"), col(m, "size"), col(m, "speed")
+        # the closed form collapses onto asinh(exp(z)) with z = u0 t / chi + ln sinh(L0 / chi)
+        z = [2 * x + math.log(math.sinh(L[0])) for x in t]
+        lab = "Θ1=%g, Θ2=%g" % (t1, t2)
+        a.plot(z, L, ".", ms=2, label=lab)
+        b.plot(z, v, ".", ms=2, label=lab)
+        rows += [dict(theta1=t1, theta2=t2, t=x, z=zz, L=y, speed=s) for x, zz, y, s in zip(t, z, L, v)]
+    zz = [i * 0.05 - 6 for i in range(300)]
+    a.plot(zz, [math.asinh(math.exp(q)) for q in zz], "k-", lw=1)
+    b.plot(zz, [math.tanh(math.asinh(math.exp(q))) for q in zz], "k-", lw=1)
+    a.set(xlabel="u0 t / χ + ln sinh(L0 / χ)", ylabel="L / χ", title="Fig. 3c: channel L(t), closed form in black")
+    b.set(xlabel="u0 t / χ + ln sinh(L0 / χ)", ylabel="(dL/dt) / u0", ylim=(0, 1.3))
+    a.legend(fontsize=7)
+    return fig, rows
+
+
+def fig4ab(out):
+    fig, (a, b) = plt.subplots(1, 2, figsize=(11, 4.5))
+    rows = []
+    chi, w = 5.0, 60.0
+    for beta in (0.02, 0.1, 0.75):
+        th = colony("theory", "dispersion", "--theta1", str(1 / (4 * chi * chi)), "--beta", str(beta), "--Lambda", "5",
+                    "--lambda-min", "0.05", "--lambda-max", "50", "--points", "400")
+        a.plot(col(th, "lambda"), col(th, "sigma"), label="β = %g" % beta)
+        h5 = run(out, "fing_%g" % beta, "ci_channel.ini", "geometry.width=%g" % w, "model.theta1=%g" % (1 / (4 * chi * chi)),
+                 "model.theta2=1", "medium.beta=%g" % beta, "medium.thickness=5", "run.t_end=8", "run.stop_L_chi=1000",
+                 "output.frame_dt=1", "output.profiles=none")
+        j = colony("analyze", h5, "fingers", "--json", json_out=True)
+        m = colony("analyze", h5, "fingers")
+        b.plot(col(m, "wavelength"), col(m, "amplitude"), ".-", label="β = %g: dominant %.3g a" % (beta, j["wavelength"]))
+        rows.append(dict(beta=beta, dominant_wavelength=j["wavelength"], fingers=j["fingers"], roughness=j["roughness"]))
+    a.axvspan(1 / chi, w / chi, color="0.9", label="accessible band a..w")
+    a.axhline(0, c="gray", lw=0.5)
+    a.set(xscale="log", xlabel="λ / χ", ylabel="σ / (ν/a)", ylim=(-1, 0.3), title="Fig. 4a: Eq. (12), χ = 5 a, w = 60 a, Λ = 5")
+    b.set(xscale="log", xlabel="λ / a", ylabel="front mode amplitude / a", title="Fig. 4b: measured front modes at t = 8")
+    a.legend(fontsize=7)
+    b.legend(fontsize=7)
+    return fig, rows
+
+
+def fig4c(out):
+    """Delta g = g(wide) - g(narrow) against exp(2 sigma_max t), beta = 0.75, Lambda = 5, chi = 5 a."""
+    chi, beta = 5.0, 0.75
+    t1 = 1 / (4 * chi * chi)
+    g = {}
+    for w in (12, 60):
+        h5 = run(out, "growth_%d" % w, "ci_channel.ini", "geometry.width=%d" % w, "model.theta1=%g" % t1, "model.theta2=1",
+                 "medium.beta=%g" % beta, "medium.thickness=5", "run.t_end=8", "run.stop_L_chi=1000",
+                 "output.series_dt=0.02", "output.frame_dt=0", "output.profiles=none")
+        m = colony("analyze", h5, "growth", "--window", "0.3")
+        g[w] = (col(m, "t"), col(m, "g"))
+    th = subprocess.run([COLONY, "theory", "dispersion", "--theta1", str(t1), "--beta", str(beta), "--Lambda", "5",
+                         "--lambda-min", str(1 / chi), "--lambda-max", str(60 / chi), "--points", "2"],
+                        capture_output=True, text=True).stderr
+    smax = float(th.split("sigma_max = ")[1].split()[0])
+    tn, gn = g[12]
+    tw, gw = g[60]
+    rows, ts, dg = [], [], []
+    for t, x in zip(tw, gw):
+        # narrow channel's g at the same time (linear interpolation)
+        k = next((i for i in range(1, len(tn)) if tn[i] >= t), None)
+        if k is None or math.isnan(x):
+            continue
+        y = gn[k - 1] + (gn[k] - gn[k - 1]) * (t - tn[k - 1]) / (tn[k] - tn[k - 1])
+        rows.append(dict(t=t, g_wide=x, g_narrow=y, delta_g=x - y, predicted_rate=2 * smax))
+        ts.append(t), dg.append(x - y)
+    fig, (a, b) = plt.subplots(1, 2, figsize=(11, 4.5))
+    a.plot(tn, gn, label="w = 12 a (stable)")
+    a.plot(tw, gw, label="w = 60 a")
+    a.set(xlabel="t / t*", ylabel="g / (ν/a)", title="Fig. 4c: intensive growth rate, β = 0.75, χ = 5 a")
+    a.legend()
+    pos = [(t, d) for t, d in zip(ts, dg) if d > 0]
+    b.semilogy([p[0] for p in pos], [p[1] for p in pos], ".", ms=2, label="Δg measured")
+    if pos:
+        t0, d0 = pos[len(pos) // 2]
+        b.semilogy(ts, [d0 * math.exp(2 * smax * (t - t0)) for t in ts], "k--", label="∝ exp(2 σ_max t), 2σ_max = %.3f" % (2 * smax))
+    b.set(xlabel="t / t*", ylabel="Δg", title="Δg against the predicted growth (slope only)")
+    b.legend(fontsize=8)
+    return fig, rows
+
+
+FIGS = {"fig4c": fig4c, "fig1bc": fig1bc, "fig1g": lambda o: profiles(o, "free"), "fig3b": lambda o: profiles(o, "channel"),
+        "fig3c": fig3c, "fig4ab": fig4ab}
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("fig", choices=list(FIGS) + ["all"])
+    ap.add_argument("--out", default=os.path.join(ROOT, "out", "compare"))
+    a = ap.parse_args()
+    os.makedirs(os.path.join(a.out, "runs"), exist_ok=True)
+    for name in FIGS if a.fig == "all" else [a.fig]:
+        fig, rows = FIGS[name](a.out)
+        fig.tight_layout()
+        fig.savefig(os.path.join(a.out, name + ".png"), dpi=110)
+        with open(os.path.join(a.out, name + ".csv"), "w", newline="") as f:
+            wr = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
+            wr.writeheader()
+            wr.writerows(rows)
+        print("wrote", os.path.join(a.out, name + ".png"), "and .csv")
+
+
+if __name__ == "__main__":
+    main()
