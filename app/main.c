@@ -224,7 +224,7 @@ static int cmd_run(int argc, char **argv)
     }
     col_scene_free(&sc);
     free(sets);
-    return rc ? (e.status ? e.status : 1) : (interrupted ? 130 : 0);
+    return interrupted ? 130 : rc ? (e.status ? e.status : 1) : 0;
 }
 
 int main(int argc, char **argv)

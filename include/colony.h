@@ -210,6 +210,8 @@ typedef struct col_medium_spec {
     double relax_tol;      /* relaxation stops when the largest overlap is below this (a), */
     double relax_force;    /* or when the largest unbalanced force is below this (K a): jammed and at rest */
     int relax_max_steps;   /* and gives up (with a warning) after this many steps */
+    int progress;          /* 1: a progress line on stderr while relaxing */
+    const volatile int *interrupt; /* non-NULL and non-zero: stop relaxing with an error (Ctrl-C) */
 } col_medium_spec;
 /* Place and relax the medium; *steps_out and *max_overlap_out report the relaxation. */
 int col_medium_build(col_sim *s, const col_medium_spec *m, int *steps_out, double *max_overlap_out,

@@ -57,8 +57,10 @@ int col_scene_load(col_scene *sc, const char *path, char *const *sets, int nsets
 int col_scene_load_text(col_scene *sc, const char *name, const char *text, const char *overrides, char *const *sets,
                         int nsets, col_err *e);
 void col_scene_free(col_scene *sc);
-/* Build the initial state the scene describes (cells, medium) into an initialised-empty sim. */
-int col_scene_setup(const col_scene *sc, col_sim *s, col_err *e);
+/* Build the initial state the scene describes (cells, medium) into an initialised-empty sim. The medium's
+ * preparation reports progress on stderr when progress is set and stops early when *interrupt turns
+ * non-zero (interrupt may be NULL). */
+int col_scene_setup(const col_scene *sc, col_sim *s, int progress, const volatile int *interrupt, col_err *e);
 
 /* ---------- HDF5 output (sim/h5out.c); schema in README.md ---------- */
 

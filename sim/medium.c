@@ -83,6 +83,15 @@ int col_medium_build(col_sim *s, const col_medium_spec *m, int *steps_out, doubl
             if (f > maxf) maxf = f;
         }
         if (maxd < m->relax_tol || maxf < m->relax_force || step >= m->relax_max_steps) break;
+        if (step % 200 == 0) {
+            if (m->interrupt && *m->interrupt) {
+                rc = COL_FAIL(e, "interrupted while relaxing the passive medium (step %d of at most %d)", step, m->relax_max_steps);
+                break;
+            }
+            if (m->progress)
+                fprintf(stderr, "\r  preparing the medium: %zu particles, step %6d, largest overlap %.3g a (target %.3g)   ",
+                        tmp.n, step, maxd, m->relax_tol);
+        }
         for (size_t i = 0; i < tmp.n; i++) {
             tmp.x[i] += COL_RELAX_DT * tmp.vx[i];
             tmp.y[i] += COL_RELAX_DT * tmp.vy[i];
@@ -90,6 +99,7 @@ int col_medium_build(col_sim *s, const col_medium_spec *m, int *steps_out, doubl
         col_sim_wrap(&tmp);
         step++;
     }
+    if (m->progress) fprintf(stderr, "\n");
     for (size_t i = 0; i < tmp.n && rc == 0; i++) {
         long j = col_sim_add(s, tmp.x[i], tmp.y[i], tmp.a[i], COL_PASSIVE, -1, e);
         if (j < 0) rc = -1;

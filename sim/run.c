@@ -56,8 +56,8 @@ int col_run(const col_scene *sc, const col_run_opts *o, col_run_result *r, col_e
             col_sim_free(&s);
             return col_err_push(e, __func__, __LINE__);
         }
-    } else if (col_scene_setup(sc, &s, e)) {
-        e->status = 2; /* the scene describes no valid initial state */
+    } else if (col_scene_setup(sc, &s, o->progress, o->interrupt, e)) {
+        if (!(o->interrupt && *o->interrupt)) e->status = 2; /* the scene describes no valid initial state */
         return col_err_push(e, __func__, __LINE__);
     }
     const int restarted = o->restart != NULL;

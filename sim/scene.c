@@ -888,7 +888,7 @@ static void locate_key(const col_scene *sc, int k, char *buf, size_t n)
     free(c);
 }
 
-int col_scene_setup(const col_scene *sc, col_sim *s, col_err *e)
+int col_scene_setup(const col_scene *sc, col_sim *s, int progress, const volatile int *interrupt, col_err *e)
 {
     const double beta = sc->has_medium ? sc->beta : 1.0;
     if (col_sim_init(s, sc->theta1, sc->theta2, beta, sc->geometry, sc->width, sc->seed, e) != 0) {
@@ -939,6 +939,8 @@ int col_scene_setup(const col_scene *sc, col_sim *s, col_err *e)
     int steps = 0;
     double maxov = 0;
     const size_t n_active = s->n;
+    m.progress = progress;
+    m.interrupt = interrupt;
     if (col_medium_build(s, &m, &steps, &maxov, e) != 0) {
         col_sim_free(s);
         return col_err_push(e, __func__, __LINE__);
