@@ -321,13 +321,7 @@ int colony_cmd_analyze(int argc, char **argv)
             for (long k = 0; k + 1 < (long)np; k++) {
                 col_frame f2;
                 if (col_h5_read_frame(run, k, &f2, &e)) break;
-                double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY, L = 1;
-                for (size_t i = 0; i < f2.n; i++)
-                    if (!f2.type[i]) {
-                        const double x = f2.pos[2 * i], y = f2.pos[2 * i + 1];
-                        x0 = fmin(x0, x), x1 = fmax(x1, x), y0 = fmin(y0, y), y1 = fmax(y1, y), L = fmax(L, y);
-                    }
-                const double sz = (channel ? L : 0.5 * (fmax(1, x1 - x0) + fmax(1, y1 - y0)) / 2) / chi;
+                const double sz = colony_frame_size(&f2) / chi;
                 if (fabs(sz - at) < best) best = fabs(sz - at), K = k;
                 col_frame_free(&f2);
             }
@@ -341,13 +335,7 @@ int colony_cmd_analyze(int argc, char **argv)
             bad = 1;
         }
         if (!bad) {
-            double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY, L = 1;
-            for (size_t i = 0; i < fr.n; i++)
-                if (!fr.type[i]) {
-                    const double x = fr.pos[2 * i], y = fr.pos[2 * i + 1];
-                    x0 = fmin(x0, x), x1 = fmax(x1, x), y0 = fmin(y0, y), y1 = fmax(y1, y), L = fmax(L, y);
-                }
-            const double size = (channel ? L : 0.5 * (fmax(1, x1 - x0) + fmax(1, y1 - y0)) / 2) / chi;
+            const double size = colony_frame_size(&fr) / chi;
             const double pc = 1 / (2 * M_PI * fr.theta2); /* p_c = K rho d_c / (2 pi a rho0), Eq. (7), K = a = 1 */
             double ed = 0, eu = 0;
             int ne = 0;

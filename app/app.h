@@ -25,6 +25,10 @@ void colony_fit_view(const col_frame *fr, int w, int h, colr_view *v);
 /* Time and R/chi (or L/chi), the field's legend and a scale bar in a and chi, drawn on im. */
 int colony_decorate(colr_image *im, const col_frame *fr, const char *field, const colr_cmap *cm, double lo, double hi,
                     const colr_view *v, col_err *e);
+/* The Methods' colony size of a frame in a: R (free) or L (channel), over active centres. */
+double colony_frame_size(const col_frame *fr);
+/* Image height for width w from the frame's aspect (channel: the whole width), between w/4 and 2w. */
+int colony_default_height(const col_frame *fr, int w);
 /* The scale bar's length in a for a view: 1, 2 or 5 x 10^k, at most a fifth of the width. */
 double colony_scalebar_length(const colr_view *v);
 /* In-situ rendering state of colony run (app/insitu.c). */

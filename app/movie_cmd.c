@@ -77,17 +77,7 @@ int colony_cmd_movie(int argc, char **argv)
         return 1;
     }
     const size_t nframes = last.nframes;
-    if (!h) {
-        colr_view v0;
-        colony_fit_view(&last, w, w, &v0);
-        double xs = v0.x1 - v0.x0, ys = v0.y1 - v0.y0;
-        if (last.channel) {
-            double y1 = 0;
-            for (size_t i = 0; i < last.n; i++) y1 = fmax(y1, last.pos[2 * i + 1] + last.radius[i]);
-            xs = last.width, ys = fmax(y1, 1) * 1.04;
-        }
-        h = (int)lround(w * fmin(2.0, fmax(0.25, ys / xs)));
-    }
+    if (!h) h = colony_default_height(&last, w); /* from the colony's aspect */
     w += w & 1, h += h & 1;
     colr_view fixed;
     colony_fit_view(&last, w, h, &fixed);

@@ -165,17 +165,7 @@ int colony_cmd_render(int argc, char **argv)
         col_err_print(&e, "colony");
         return 1;
     }
-    if (!h) { /* from the colony's aspect, even, at most 2 w */
-        colr_view v0;
-        colony_fit_view(&fr, w, w, &v0);
-        double xs = v0.x1 - v0.x0, ys = v0.y1 - v0.y0;
-        if (fr.channel) {
-            double y1 = 0;
-            for (size_t i = 0; i < fr.n; i++) y1 = fmax(y1, fr.pos[2 * i + 1] + fr.radius[i]);
-            xs = fr.width, ys = fmax(y1, 1) * 1.04;
-        }
-        h = (int)lround(w * fmin(2.0, fmax(0.25, ys / xs)));
-    }
+    if (!h) h = colony_default_height(&fr, w); /* from the colony's aspect */
     w += w & 1, h += h & 1; /* even sizes: movies need them, images do not mind */
     int rc = 1;
     float *xyr = malloc(fr.n * 4 * sizeof *xyr + 1);
