@@ -4,6 +4,7 @@
 #include "colony_theory.h"
 
 #include <math.h>
+#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -26,12 +27,37 @@ static void usage(FILE *f)
             "            both over chi (1 - 1/sqrt 2) (free colonies)\n"
             "  fingers   front height along x (channel: highest active centre in 1 a columns) or front radius\n"
             "            along the angle (free: 1 a arcs), its Fourier modes: mode, wavelength, amplitude; --json:\n"
-            "            the dominant mode (number of fingers), its wavelength in a and chi, amplitude, roughness\n"
+            "            the selected mode (number of fingers; 0 when no mode of wavelength >= 4 a exceeds 3 x the\n"
+            "            median amplitude), its wavelength in a and chi, amplitude, roughness\n"
             "\n"
             "  --json      print the headline numbers as one JSON object instead of the CSV\n"
             "  --frame K   profiles: frame index (negative from the end; default last)\n"
             "  --at X      profiles: the frame whose R/chi (L/chi) is closest to X\n"
             "  --window T  front/growth: half-width in t* of the local linear fit for derivatives (default 0.2)\n");
+}
+
+/* Print one JSON object; values that are not finite become null (JSON has no NaN). */
+static void json_out(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
+static void json_out(const char *fmt, ...)
+{
+    char buf[4096], out[4096];
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(buf, sizeof buf, fmt, ap);
+    va_end(ap);
+    size_t o = 0;
+    for (const char *p = buf; *p && o + 8 < sizeof out;) {
+        const char *q = p[0] == ':' && p[1] == ' ' ? p + 2 : NULL;
+        if (q && *q == '-') q++;
+        if (q && (!strncmp(q, "nan", 3) || !strncmp(q, "inf", 3))) {
+            memcpy(out + o, ": null", 6), o += 6;
+            p = q + 3;
+            continue;
+        }
+        out[o++] = *p++;
+    }
+    out[o] = 0;
+    fputs(out, stdout);
 }
 
 /* slope of y(t) by least squares over |t - t_k| <= w */
@@ -134,7 +160,7 @@ static int analyze_rings(const char *run, double chi, double u0, int json, col_e
     free(row);
     const double tc = tn ? tsum / tn : NAN, ref = chi * (1 - COL_A_DAUGHTER);
     if (json)
-        printf("{\"what\": \"rings\", \"R\": %.10g, \"chi\": %.10g, \"spacing\": %.10g, \"t_c\": %.10g, \"cycles\": %zu, "
+        json_out("{\"what\": \"rings\", \"R\": %.10g, \"chi\": %.10g, \"spacing\": %.10g, \"t_c\": %.10g, \"cycles\": %zu, "
                "\"u0_tc\": %.10g, \"spacing_over_ref\": %.10g, \"u0_tc_over_ref\": %.10g, \"spacing_over_u0_tc\": %.10g}\n",
                R, chi, spacing, tc, tn, u0 * tc, spacing / ref, u0 * tc / ref, spacing / (u0 * tc));
     else
@@ -190,22 +216,45 @@ static int analyze_fingers(const char *run, long frame, double chi, int json, co
     for (size_t b = 0; b < nb; b++) rough += (h[b] - mean) * (h[b] - mean);
     rough = sqrt(rough / nb);
     if (!json) printf("mode,wavelength,amplitude\n");
-    int best = 1;
-    double pbest = -1, abest = 0;
-    for (size_t m = 1; m <= nb / 2; m++) { /* periodic signal: exact Fourier modes */
+    /* Fourier modes of the periodic front; a finger pattern is a mode with a wavelength of at least 4 a
+     * (shorter ones are the cells themselves) standing clear of the rest: above 3 times the median
+     * amplitude (for white noise the largest of N modes exceeds the median by about sqrt(ln N / ln 2),
+     * 2.4 for N = 100; 3 leaves a margin). Otherwise the front has no selected mode: fingers = 0. */
+    const size_t nm = nb / 2;
+    double *amps = malloc((nm + 1) * sizeof *amps), *sorted = malloc((nm + 1) * sizeof *sorted);
+    if (!amps || !sorted) {
+        free(amps), free(sorted);
+        goto out;
+    }
+    for (size_t m = 1; m <= nm; m++) {
         double re = 0, im = 0;
         for (size_t b = 0; b < nb; b++) re += (h[b] - mean) * cos(2 * M_PI * m * b / nb), im += (h[b] - mean) * sin(2 * M_PI * m * b / nb);
-        const double amp = 2 * hypot(re, im) / nb;
-        if (!json) printf("%zu,%.10g,%.10g\n", m, span / m, amp);
-        if (amp > pbest) pbest = amp, best = (int)m, abest = amp;
+        amps[m] = sorted[m - 1] = 2 * hypot(re, im) / nb;
+        if (!json) printf("%zu,%.10g,%.10g\n", m, span / m, amps[m]);
     }
+    for (size_t i = 1; i < nm; i++) /* insertion sort: nm is small */
+        for (size_t j = i; j > 0 && sorted[j - 1] > sorted[j]; j--) {
+            const double tmpv = sorted[j];
+            sorted[j] = sorted[j - 1], sorted[j - 1] = tmpv;
+        }
+    const double median = nm ? sorted[nm / 2] : 0;
+    int best = 0;
+    double abest = 0;
+    for (size_t m = 1; m <= nm; m++)
+        if (span / m >= 4 && amps[m] > abest) abest = amps[m], best = (int)m;
+    if (!(abest > 3 * median)) best = 0;
+    free(amps), free(sorted);
     if (json)
-        printf("{\"what\": \"fingers\", \"geometry\": \"%s\", \"t\": %.10g, \"front_mean\": %.10g, \"roughness\": %.10g, "
-               "\"fingers\": %d, \"wavelength\": %.10g, \"wavelength_chi\": %.10g, \"amplitude\": %.10g}\n",
-               fr.channel ? "channel" : "free", fr.t, mean, rough, best, span / best, span / best / chi, abest);
+        json_out("{\"what\": \"fingers\", \"geometry\": \"%s\", \"t\": %.10g, \"front_mean\": %.10g, \"roughness\": %.10g, "
+               "\"fingers\": %d, \"wavelength\": %.10g, \"wavelength_chi\": %.10g, \"amplitude\": %.10g, \"median_amplitude\": %.10g}\n",
+               fr.channel ? "channel" : "free", fr.t, mean, rough, best, best ? span / best : NAN, best ? span / best / chi : NAN,
+               best ? abest : NAN, median);
+    else if (best)
+        fprintf(stderr, "# selected mode %d: wavelength %.4g a = %.4g chi, amplitude %.4g a (median of all modes %.3g a), roughness %.4g a\n",
+                best, span / best, span / best / chi, abest, median, rough);
     else
-        fprintf(stderr, "# dominant mode %d: wavelength %.4g a = %.4g chi, amplitude %.4g a, roughness %.4g a\n", best, span / best,
-                span / best / chi, abest, rough);
+        fprintf(stderr, "# no selected mode: the largest mode of wavelength >= 4 a is within 3 x the median amplitude %.3g a "
+                        "(roughness %.4g a)\n", median, rough);
     rc = 0;
 out:
     free(h);
@@ -250,6 +299,20 @@ int colony_cmd_analyze(int argc, char **argv)
     const int channel = last.channel;
     const double width = last.width;
     col_frame_free(&last);
+    /* the medium's parameters come from the run's own scene */
+    int medium = 0;
+    double mbeta = 1, mLambda = 1;
+    {
+        char *src = NULL, *ov = NULL;
+        col_scene sc;
+        if (col_h5_read_scene(run, &src, &ov, &e) == 0 && col_scene_load_text(&sc, run, src, ov, NULL, 0, &e) == 0) {
+            medium = sc.has_medium, mbeta = sc.beta, mLambda = sc.medium_thickness;
+            col_scene_free(&sc);
+        }
+        free(src), free(ov);
+    }
+    if (medium && !channel)
+        fprintf(stderr, "# this free colony has a passive medium: the theory columns are left empty (no closed form here)\n");
     int rc = 1;
     double *t = NULL, *S = NULL, *A = NULL;
     size_t n = 0, n2 = 0, wdt = 1;
@@ -268,13 +331,14 @@ int colony_cmd_analyze(int argc, char **argv)
             if (!json) printf("t,size,speed,speed_theory\n");
             for (size_t k = 0; k < n; k++) {
                 const double s = S[k] / chi, v = local_slope(t, S, n, k, window) / u0;
-                const double vt = channel ? col_th_channel_speed(s) : col_th_front_speed(s);
+                const double vt = medium ? (channel ? col_th_channel_speed_medium(s, mbeta, mLambda) : NAN)
+                                         : channel ? col_th_channel_speed(s) : col_th_front_speed(s);
                 if (!json) printf("%.10g,%.10g,%.10g,%.10g\n", t[k], s, v, vt);
                 if (s >= 2 * smax / 3) s0++, st += t[k], sy += S[k], stt += t[k] * t[k], sty += t[k] * S[k], th += vt;
             }
             const double late = s0 >= 3 ? (s0 * sty - st * sy) / (s0 * stt - st * st) / u0 : NAN;
             if (json)
-                printf("{\"what\": \"front\", \"geometry\": \"%s\", \"chi\": %.10g, \"u0\": %.10g, \"t_final\": %.10g, "
+                json_out("{\"what\": \"front\", \"geometry\": \"%s\", \"chi\": %.10g, \"u0\": %.10g, \"t_final\": %.10g, "
                        "\"size_final\": %.10g, \"late_speed\": %.10g, \"late_speed_theory\": %.10g, \"late_from_size\": %.10g}\n",
                        channel ? "channel" : "free", chi, u0, n ? t[n - 1] : 0.0, n ? S[n - 1] / chi : 0.0, late,
                        s0 ? th / s0 : NAN, 2 * smax / 3);
@@ -286,12 +350,12 @@ int colony_cmd_analyze(int argc, char **argv)
             if (!json) printf("t,A,dAdt,g,g_theory\n");
             for (size_t k = 0; k < n; k++) {
                 const double dA = local_slope(t, A, n, k, window);
-                const double g = channel ? dA / (width * chi) : NAN, gt = channel ? col_th_g_flat(S[k] / chi, 0, 0, 0) : NAN;
+                const double g = channel ? dA / (width * chi) : NAN, gt = channel ? col_th_g_flat(S[k] / chi, mbeta, mLambda, medium) : NAN;
                 if (!json) printf("%.10g,%.10g,%.10g,%.10g,%.10g\n", t[k], A[k], dA, g, gt);
                 if (channel && isfinite(g) && k >= 2 * n / 3) gsum += g, gth += gt, gn++;
             }
             if (json)
-                printf("{\"what\": \"growth\", \"geometry\": \"%s\", \"A_final\": %.10g, \"g_late\": %.10g, \"g_late_theory\": %.10g}\n",
+                json_out("{\"what\": \"growth\", \"geometry\": \"%s\", \"A_final\": %.10g, \"g_late\": %.10g, \"g_late_theory\": %.10g}\n",
                        channel ? "channel" : "free", n ? A[n - 1] : 0.0, gn ? gsum / gn : NAN, gn ? gth / gn : NAN);
         }
         rc = 0;
@@ -352,7 +416,7 @@ int colony_cmd_analyze(int argc, char **argv)
                 if (cnt[b] >= 5 && r <= size) ed += (d - pt) * (d - pt), eu += (u - ut) * (u - ut), ne++;
             }
             if (json)
-                printf("{\"what\": \"profiles\", \"frame\": %ld, \"t\": %.10g, \"size\": %.10g, \"bins\": %d, \"rms_d\": %.10g, "
+                json_out("{\"what\": \"profiles\", \"frame\": %ld, \"t\": %.10g, \"size\": %.10g, \"bins\": %d, \"rms_d\": %.10g, "
                        "\"rms_u\": %.10g}\n", K, fr.t, size, ne, ne ? sqrt(ed / ne) : NAN, ne ? sqrt(eu / ne) : NAN);
             else
                 fprintf(stderr, "# frame %ld, t = %.4g, size %.3f chi: rms(d/d_c - theory) = %.4f, rms(u/u0 - theory) = %.4f over %d bins\n", K,

@@ -55,8 +55,9 @@ int colony_default_height(const col_frame *fr, int w)
     return (int)lround(w * fmin(2.0, fmax(0.25, ys / xs)));
 }
 
-static const char *field_title(const char *field)
+static const char *field_title(const char *field, int channel)
 {
+    if (!strcmp(field, "vradial") && channel) return "velocity v_y / u0";
     if (!strcmp(field, "size")) return "cell radius a_i / a";
     if (!strcmp(field, "overlap")) return "overlap d_i / d_c";
     if (!strcmp(field, "speed")) return "speed |v| / u0";
@@ -78,7 +79,7 @@ int colony_decorate(colr_image *im, const col_frame *fr, const char *field, cons
     veil(im, 0, 0, colr_text_width(f, line) + 2 * m, px + 2 * m);
     colr_text_draw(im, f, m, m + px * 4 / 5, line, ink);
     /* legend, bottom left */
-    const char *title = field_title(field);
+    const char *title = field_title(field, fr->channel);
     const int len = im->w / 4, thick = px * 2 / 3;
     if (title) {
         const int ly = im->h - m - 2 * px - thick - px / 3;

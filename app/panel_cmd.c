@@ -120,6 +120,18 @@ int colony_cmd_panel(int argc, char **argv)
             goto done;
         }
         cv[loaded] = param_of(&fr[loaded], cols), rv[loaded] = param_of(&fr[loaded], rows);
+        if (isnan(cv[loaded]) || isnan(rv[loaded])) {
+            fprintf(stderr, "colony panel: %s has no %s (beta needs a run with a medium; width a channel)\n", runs[loaded],
+                    isnan(cv[loaded]) ? cols : rows);
+            goto done;
+        }
+        for (int q = 0; q < loaded; q++)
+            if (fabs(cv[q] - cv[loaded]) <= 1e-9 * fabs(cv[q]) && fabs(rv[q] - rv[loaded]) <= 1e-9 * fabs(rv[q])) {
+                fprintf(stderr, "colony panel: %s and %s have the same %s and %s: they would share a tile (choose other "
+                                "--cols/--rows)\n", runs[q], runs[loaded], cols, rows);
+                loaded++;
+                goto done;
+            }
     }
     double *cd = malloc(nruns * sizeof *cd), *rd = malloc(nruns * sizeof *rd);
     if (!cd || !rd) {

@@ -77,6 +77,9 @@ int colony_field_values(const col_frame *fr, const char *field, float *value, un
     } else {
         return COL_FAIL(e, "unknown colour field '%s' (size, overlap, speed, vradial, type, clone)", field);
     }
+    /* the fields describe cells: passive particles are drawn in the renderer's neutral grey (NaN) */
+    for (size_t i = 0; i < fr->n; i++)
+        if (fr->type[i]) value[i] = NAN;
     return 0;
 }
 

@@ -17,12 +17,14 @@ static void usage(FILE *f)
             "\n"
             "WHAT:\n"
             "  front          R(t) from dR/dt = u0 I1(R/chi)/I0(R/chi) (GSL rk8pd): t, R, dRdt\n"
-            "  channel        L(t) = chi asinh(exp(u0 t/chi) sinh(L0/chi)): t, L, dLdt\n"
+            "  channel        L(t) = chi asinh(exp(u0 t/chi) sinh(L0/chi)): t, L, dLdt; with --medium, the front\n"
+            "                 pushing a passive slab: dL/dt = u0 (1 - q_I) tanh(L/chi), q_I = tanh/(tanh + 1/(beta Lambda))\n"
             "  profiles       p/p_c, u/u0 and d/d_c (= p/p_c) at size --R (free) or --L (--channel): r, p, u, d\n"
             "  dispersion     sigma(lambda') of Eq. (12) over [lambda_min, lambda_max]: lambda, sigma; on stderr,\n"
             "                 sigma_max over the band, its wavelength and the regime (Fig. 4a)\n"
             "  dispersion-eta Eq. (15): lambda, sigma_eta0, sigma_eta1 for --kappa (eta = 0 uses 1/beta)\n"
-            "  growth         flat-front g(t) and the growth-enhancement rate 2 sigma_max: t, L, g_flat, enhancement\n"
+            "  growth         flat-front g = 2 (1 - q_I) tanh(L/chi) along L(t) and exp(2 sigma_max t) (with --medium):\n"
+            "                 t, L, g_flat, enhancement\n"
             "\n"
             "options (defaults from --scene where it has them):\n"
             "  --theta1 X     Theta1 (default 1e-2): sets chi for the defaults given in a\n"
@@ -32,6 +34,7 @@ static void usage(FILE *f)
             "  --R0 X, --L0 X initial size in chi (default 0.5 a and the row's 1/sqrt2 a, in chi)\n"
             "  --R X, --L X   size for profiles, in chi (default 8)\n"
             "  --channel      profiles in the channel geometry\n"
+            "  --medium       channel/growth: with the passive slab (beta, Lambda); a scene with a medium sets it\n"
             "  --t-end X      end time in t* (default 10)\n"
             "  --lambda-min X, --lambda-max X   accessible band in chi (default a/chi and 250 a/chi; the\n"
             "                 scene's width when given)\n"
@@ -58,7 +61,7 @@ int colony_cmd_theory(int argc, char **argv)
     const char *what = argv[0];
     double theta1 = 1e-2, beta = 0.75, Lambda = 5, kappa = NAN, R0 = NAN, L0 = NAN, Rs = 8, t_end = 10;
     double lmin = NAN, lmax = NAN, width = 250, pts = 200;
-    int channel = 0;
+    int channel = 0, medium = 0;
     col_err e = {0};
     for (int k = 1; k < argc; k++) {
         const char *a = argv[k];
@@ -67,6 +70,8 @@ int colony_cmd_theory(int argc, char **argv)
             return 0;
         } else if (!strcmp(a, "--channel")) {
             channel = 1;
+        } else if (!strcmp(a, "--medium")) {
+            medium = 1;
         } else if (!strcmp(a, "--scene") && k + 1 < argc) {
             col_scene sc;
             if (col_scene_load(&sc, argv[++k], NULL, 0, &e)) {
@@ -74,7 +79,7 @@ int colony_cmd_theory(int argc, char **argv)
                 return 2;
             }
             theta1 = sc.theta1;
-            if (sc.has_medium) beta = sc.beta, Lambda = sc.medium_thickness > 0 ? sc.medium_thickness : Lambda;
+            if (sc.has_medium) medium = 1, beta = sc.beta, Lambda = sc.medium_thickness > 0 ? sc.medium_thickness : Lambda;
             if (sc.geometry == COL_GEOM_CHANNEL) width = sc.width, channel = 1;
             if (sc.t_end > 0) t_end = sc.t_end;
             col_scene_free(&sc);
@@ -120,12 +125,38 @@ int colony_cmd_theory(int argc, char **argv)
         printf("t,R,dRdt\n");
         for (int k = 0; k < n; k++) printf("%.10g,%.10g,%.10g\n", t[k], R[k], col_th_front_speed(R[k]));
         free(t), free(R);
-    } else if (!strcmp(what, "channel")) {
-        printf("t,L,dLdt\n");
-        for (int k = 0; k < n; k++) {
-            const double t = t_end * k / (n - 1), L = col_th_channel_L(L0, t);
-            printf("%.10g,%.10g,%.10g\n", t, L, col_th_channel_speed(L));
+    } else if (!strcmp(what, "channel") || !strcmp(what, "growth")) {
+        /* L(t): the closed form, or with a passive slab the ODE dL/dt = u0 (1 - q_I) tanh(L/chi) */
+        double *t = malloc(n * sizeof *t), *L = malloc(n * sizeof *L);
+        if (!t || !L) return 1;
+        for (int k = 0; k < n; k++) t[k] = t_end * k / (n - 1), L[k] = col_th_channel_L(L0, t[k]);
+        if (medium && col_th_channel_medium(L0, beta, Lambda, t, (size_t)n, L, &e)) {
+            col_err_print(&e, "colony");
+            free(t), free(L);
+            return 1;
         }
+        if (!strcmp(what, "channel")) {
+            printf("t,L,dLdt\n");
+            for (int k = 0; k < n; k++)
+                printf("%.10g,%.10g,%.10g\n", t[k], L[k], medium ? col_th_channel_speed_medium(L[k], beta, Lambda) : col_th_channel_speed(L[k]));
+        } else {
+            col_th_band b = {0};
+            if (medium && col_th_band_max(beta, Lambda, lmin, lmax, &b, &e)) {
+                col_err_print(&e, "colony");
+                free(t), free(L);
+                return 1;
+            }
+            printf("t,L,g_flat,enhancement\n");
+            for (int k = 0; k < n; k++)
+                printf("%.10g,%.10g,%.10g,%.10g\n", t[k], L[k], col_th_g_flat(L[k], beta, Lambda, medium),
+                       medium ? exp(2 * b.sigma_max * t[k]) : 1.0);
+            if (medium)
+                fprintf(stderr, "# Delta g ~ exp(2 sigma_max t) with 2 sigma_max = %.6g nu/a (%s)\n", 2 * b.sigma_max,
+                        col_th_regime_name(b.regime));
+            else
+                fprintf(stderr, "# no medium: a flat front has no unstable mode (enhancement 1); give --medium or a scene with one\n");
+        }
+        free(t), free(L);
     } else if (!strcmp(what, "profiles")) {
         printf("r,p,u,d\n");
         for (int k = 0; k < n; k++) {
@@ -150,19 +181,6 @@ int colony_cmd_theory(int argc, char **argv)
         }
         fprintf(stderr, "# band lambda' in (%g, %g): sigma_max = %.6g nu/a at lambda' = %.6g (lambda = %.4g a): %s\n", b.lam_min,
                b.lam_max, b.sigma_max, b.lam_star, b.lam_star * chi, col_th_regime_name(b.regime));
-    } else if (!strcmp(what, "growth")) {
-        col_th_band b;
-        if (col_th_band_max(beta, Lambda, lmin, lmax, &b, &e)) {
-            col_err_print(&e, "colony");
-            return 1;
-        }
-        printf("t,L,g_flat,enhancement\n");
-        for (int k = 0; k < n; k++) {
-            const double t = t_end * k / (n - 1), L = col_th_channel_L(L0, t);
-            printf("%.10g,%.10g,%.10g,%.10g\n", t, L, col_th_g_flat(L, beta, Lambda, 1),
-                   b.sigma_max > 0 ? exp(2 * b.sigma_max * t) : 0.0);
-        }
-        fprintf(stderr, "# Delta g ~ exp(2 sigma_max t) with 2 sigma_max = %.6g nu/a (%s)\n", 2 * b.sigma_max, col_th_regime_name(b.regime));
     } else {
         fprintf(stderr, "colony theory: unknown WHAT '%s' (front, channel, profiles, dispersion, dispersion-eta, growth)\n", what);
         return 2;

@@ -48,7 +48,7 @@ const char *colr_ctx_describe(const colr_ctx *c);
 typedef struct colr_discs {
     size_t n;
     const float *x, *y, *r;      /* centres and radii in world units */
-    const float *value;          /* colour value, mapped through the style's range and map (or NULL) */
+    const float *value;          /* colour value, mapped through the style's range and map (or NULL); NaN: grey */
     const unsigned char *rgb;    /* explicit colours, n*3 (categorical); used when value is NULL */
 } colr_discs;
 

@@ -15,6 +15,12 @@ int col_th_front(double R0, const double *t, size_t n, double *R, col_err *e);
 /* Channel: L(t) = chi asinh(exp(u0 t / chi) sinh(L0 / chi)) (Eq. (11), Supplement S2.5), dL/dt / u0 = tanh(L/chi). */
 double col_th_channel_L(double L0, double t);
 double col_th_channel_speed(double L);
+/* Channel pushing a passive slab (viscosity ratio beta, thickness Lambda chi) with the wall at y = 0: the
+ * pressure at the interface is q_I = tanh(L)/(tanh(L) + kappa/Lambda), kappa = 1/beta (flux continuity), and
+ * dL/dt / u0 = (1 - q_I) tanh(L/chi), tending to 1/(1 + beta Lambda). */
+double col_th_channel_speed_medium(double L, double beta, double Lambda);
+/* L at the n times t[k] for that law, from L0 (GSL rk8pd). */
+int col_th_channel_medium(double L0, double beta, double Lambda, const double *t, size_t n, double *L, col_err *e);
 /* Profiles at colony size R or L: p/p_c = 1 - I0(r)/I0(R), u/u0 = I1(r)/I0(R) (free, S2.4: I1 in u, SPEC);
  * p/p_c = 1 - cosh(y)/cosh(L), u/u0 = sinh(y)/cosh(L) (channel). */
 void col_th_profile_free(double r, double R, double *p, double *u);
@@ -36,8 +42,9 @@ typedef struct col_th_band {
  * fingers at the selected wavelength otherwise. eta/kappa select Eq. (15); eta < 0 means Eq. (12) with beta. */
 int col_th_band_max(double beta, double Lambda, double lam_min, double lam_max, col_th_band *b, col_err *e);
 const char *col_th_regime_name(int regime);
-/* Flat-front intensive growth rate g = (1/(w chi)) dA/dt in nu/a (Supplement "Growth rate acceleration"):
- * without a medium 2 tanh(L/chi); with one (beta, Lambda) 2 (1 - q_I/q_c)(1 - exp(-L/chi)). */
+/* Flat-front intensive growth rate g = (1/(w chi)) dA/dt in nu/a (Supplement "Growth rate acceleration")
+ * in the channel with its wall: 2 (1 - q_I) tanh(L/chi), q_I = 0 without a medium and as for
+ * col_th_channel_speed_medium with one. */
 double col_th_g_flat(double L, double beta, double Lambda, int medium);
 
 #endif

@@ -1,6 +1,6 @@
 /* Discs at their true radius: instanced quads, each covering its disc plus one pixel, antialiased by
  * coverage in the fragment shader (no MSAA: 2-3x slower on llvmpipe), optional outline, colour from a
- * value through a 1D colour-map texture or given per disc. In a periodic view a disc crossing the seam
+ * value through a 1D colour-map texture (a NaN value: neutral grey) or given per disc. In a periodic view a disc crossing the seam
  * is drawn on both sides. */
 #include "internal.h"
 
@@ -39,7 +39,7 @@ static const char *fs_src =
     "  float d = length(local);\n"
     "  float cov = clamp(rpx - d + 0.5, 0.0, 1.0);\n" /* pixel coverage of the disc edge */
     "  if (cov <= 0.0) discard;\n"
-    "  vec3 c = use_value == 1 ? texture(cmap, (clamp(val, 0.0, 1.0) * 255.0 + 0.5) / 256.0).rgb : col;\n"
+    "  vec3 c = use_value == 1 ? (isnan(val) ? vec3(0.75) : texture(cmap, (clamp(val, 0.0, 1.0) * 255.0 + 0.5) / 256.0).rgb) : col;\n"
     "  if (outline_px > 0.0) c = mix(c, outline_col, clamp(d - (rpx - outline_px) + 0.5, 0.0, 1.0));\n"
     "  frag = vec4(c, cov);\n"
     "}\n";

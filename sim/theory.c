@@ -145,9 +145,53 @@ int col_th_band_max(double beta, double Lambda, double lam_min, double lam_max, 
     return 0;
 }
 
+/* interface pressure with the wall: active side p = 1 + C cosh(y) (dp/dy = 0 at the wall), passive side
+ * linear to 0 over Lambda; continuity of p and of kappa dp/dy give q_I = tanh L / (tanh L + kappa/Lambda) */
+static double q_interface(double L, double beta, double Lambda)
+{
+    const double T = tanh(L);
+    return T / (T + 1 / (beta * Lambda));
+}
+
+double col_th_channel_speed_medium(double L, double beta, double Lambda)
+{
+    return (1 - q_interface(L, beta, Lambda)) * tanh(L);
+}
+
+typedef struct {
+    double beta, Lambda;
+} med_par;
+
+static int medium_rhs(double t, const double y[], double f[], void *p)
+{
+    (void)t;
+    const med_par *m = p;
+    f[0] = 2 * col_th_channel_speed_medium(y[0], m->beta, m->Lambda); /* u0 = 2 chi / t* */
+    return GSL_SUCCESS;
+}
+
+int col_th_channel_medium(double L0, double beta, double Lambda, const double *t, size_t n, double *L, col_err *e)
+{
+    if (!(L0 > 0) || !(beta > 0) || !(Lambda > 0)) return COL_FAIL(e, "channel with medium: need L0, beta, Lambda > 0");
+    med_par par = {beta, Lambda};
+    gsl_odeiv2_system sys = {medium_rhs, NULL, 1, &par};
+    gsl_odeiv2_driver *d = gsl_odeiv2_driver_alloc_y_new(&sys, gsl_odeiv2_step_rk8pd, 1e-6, 1e-12, 1e-12);
+    if (!d) return COL_FAIL(e, "gsl_odeiv2_driver_alloc failed");
+    double tt = 0, y[1] = {L0};
+    for (size_t k = 0; k < n; k++) {
+        const int s = t[k] > tt ? gsl_odeiv2_driver_apply(d, &tt, t[k], y) : GSL_SUCCESS;
+        if (s != GSL_SUCCESS) {
+            gsl_odeiv2_driver_free(d);
+            return COL_FAIL(e, "channel with medium: GSL ODE failed at t = %g: %s", tt, gsl_strerror(s));
+        }
+        L[k] = y[0];
+    }
+    gsl_odeiv2_driver_free(d);
+    return 0;
+}
+
 double col_th_g_flat(double L, double beta, double Lambda, int medium)
 {
-    if (!medium) return 2 * tanh(L);
-    const double qI = 1 / (1 + 1 / (beta * Lambda)); /* kappa = 1/beta */
-    return 2 * (1 - qI) * (1 - exp(-L));
+    /* g = (2/chi) int_0^L (1 - p/p_c) dy = 2 (1 - q_I) tanh(L) for p = 1 + (q_I - 1) cosh(y)/cosh(L) */
+    return 2 * (1 - (medium ? q_interface(L, beta, Lambda) : 0)) * tanh(L);
 }
