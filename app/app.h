@@ -22,6 +22,11 @@ int colony_field_values(const col_frame *fr, const char *field, float *value, un
                         double *hi, const char **cmap, col_err *e);
 /* World rectangle showing the whole frame in a w x h image (channel: the full periodic width). */
 void colony_fit_view(const col_frame *fr, int w, int h, colr_view *v);
+void colony_fit_view_inner(const col_frame *fr, int w, int h, colr_view *v);
+/* The same, keeping bands of top and bottom pixels free of discs (for the text, legend and scale bar). */
+void colony_fit_view_bands(const col_frame *fr, int w, int h, int top, int bottom, colr_view *v);
+/* Font size of the overlays for an image of height h; the bands are 2 (top) and 4 (bottom) of these. */
+int colony_band_px(int h);
 /* Time and R/chi (or L/chi), the field's legend and a scale bar in a and chi, drawn on im. */
 int colony_decorate(colr_image *im, const col_frame *fr, const char *field, const colr_cmap *cm, double lo, double hi,
                     const colr_view *v, col_err *e);

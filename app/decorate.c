@@ -68,7 +68,7 @@ static const char *field_title(const char *field, int channel)
 int colony_decorate(colr_image *im, const col_frame *fr, const char *field, const colr_cmap *cm, double lo, double hi,
                     const colr_view *v, col_err *e)
 {
-    const int px = im->h / 40 > 12 ? im->h / 40 : 12;
+    const int px = colony_band_px(im->h);
     colr_font *f;
     COL_TRY(e, colr_font_open(&f, px, e));
     static const unsigned char ink[3] = {20, 20, 20};

@@ -53,7 +53,8 @@ int colony_insitu_frame(const col_sim *s, void *ctx, col_err *e)
     if (cat < 0) goto done;
     const colr_cmap *cm = colr_cmap_find(mapname);
     colr_view v;
-    colony_fit_view(&fr, r->w, r->h, &v);
+    const int bp = colony_band_px(r->h);
+    colony_fit_view_bands(&fr, r->w, r->h, 2 * bp, 4 * bp, &v);
     colr_discs d = {n, buf, buf + n, buf + 2 * n, cat ? NULL : buf + 3 * n, cat ? rgb : NULL};
     colr_style st = {cm, lo, hi, {255, 255, 255}, {40, 40, 40}, 0};
     if (colr_draw_discs(r->ctx, &d, &v, &st, &r->im, e) || colony_decorate(&r->im, &fr, r->field, cm, lo, hi, &v, e))

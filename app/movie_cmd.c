@@ -80,7 +80,8 @@ int colony_cmd_movie(int argc, char **argv)
     if (!h) h = colony_default_height(&last, w); /* from the colony's aspect */
     w += w & 1, h += h & 1;
     colr_view fixed;
-    colony_fit_view(&last, w, h, &fixed);
+    const int bp = bare ? 0 : colony_band_px(h);
+    colony_fit_view_bands(&last, w, h, 2 * bp, 4 * bp, &fixed);
     col_frame_free(&last);
 
     char defout[1200];
@@ -134,7 +135,7 @@ int colony_cmd_movie(int argc, char **argv)
             goto done;
         }
         colr_view v = fixed;
-        if (follow) colony_fit_view(&fr, w, h, &v);
+        if (follow) colony_fit_view_bands(&fr, w, h, 2 * bp, 4 * bp, &v);
         colr_discs d = {fr.n, x, y, r, categorical ? NULL : val, categorical ? rgb : NULL};
         colr_style st = {cm, lo, hi, {255, 255, 255}, {40, 40, 40}, outline ? 1.0f : 0.0f};
         const int bad = colr_draw_discs(c, &d, &v, &st, &im, &e) || (!bare && colony_decorate(&im, &fr, field, cm, lo, hi, &v, &e)) ||

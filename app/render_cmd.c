@@ -83,7 +83,21 @@ int colony_field_values(const col_frame *fr, const char *field, float *value, un
     return 0;
 }
 
-void colony_fit_view(const col_frame *fr, int w, int h, colr_view *v)
+void colony_fit_view(const col_frame *fr, int w, int h, colr_view *v) { colony_fit_view_bands(fr, w, h, 0, 0, v); }
+
+int colony_band_px(int h) { return h / 40 > 12 ? h / 40 : 12; }
+
+void colony_fit_view_bands(const col_frame *fr, int w, int h, int top, int bottom, colr_view *v)
+{
+    /* fit into the image less a top and a bottom band, then widen the view over the bands */
+    const int hin = h - top - bottom > h / 4 ? h - top - bottom : h / 4;
+    colony_fit_view_inner(fr, w, hin, v);
+    const double ppw = hin / (v->y1 - v->y0);
+    v->y1 += (h - hin) * (double)top / (top + bottom > 0 ? top + bottom : 1) / ppw;
+    v->y0 -= (h - hin) * (double)bottom / (top + bottom > 0 ? top + bottom : 1) / ppw;
+}
+
+void colony_fit_view_inner(const col_frame *fr, int w, int h, colr_view *v)
 {
     double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY;
     for (size_t i = 0; i < fr->n; i++) {
@@ -199,7 +213,8 @@ int colony_cmd_render(int argc, char **argv)
     }
     colr_discs d = {fr.n, x, y, r, categorical ? NULL : val, categorical ? rgb : NULL};
     colr_view v;
-    colony_fit_view(&fr, w, h, &v);
+    const int bp = bare ? 0 : colony_band_px(h);
+    colony_fit_view_bands(&fr, w, h, 2 * bp, 4 * bp, &v);
     colr_style st = {cm, lo, hi, {255, 255, 255}, {40, 40, 40}, outline ? 1.0f : 0.0f};
     if (black) memset(st.bg, 0, 3), memset(st.outline_rgb, 0, 3);
     if (colr_ctx_create(&c, w, h, &e) || colr_image_alloc(&im, w, h, &e) || colr_draw_discs(c, &d, &v, &st, &im, &e) ||
