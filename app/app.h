@@ -45,9 +45,11 @@ typedef struct colony_insitu {
     const char *field, *scene;
     int w, h;
     size_t count;
+    double final_size;      /* > 0: the stop condition's R or L (a), for a view fixed over the whole movie */
 } colony_insitu;
+/* final_size > 0 fixes the view to a colony of that size (R free, L channel); 0 follows the colony. */
 int colony_insitu_open(colony_insitu *r, const char *movie, const char *frames_dir, const char *field, int w, int h,
-                       int fps, const char *scene_text, col_err *e);
+                       int fps, const char *scene_text, double final_size, col_err *e);
 /* The col_run_opts.on_frame callback: render the state to the movie and/or a PNG. */
 int colony_insitu_frame(const col_sim *s, void *ctx, col_err *e);
 int colony_insitu_close(colony_insitu *r, col_err *e);

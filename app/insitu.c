@@ -1,6 +1,7 @@
 /* In-situ rendering for colony run: each stored frame (and the initial and final states) is drawn while
  * the run goes, to an MP4 and/or numbered PNGs, without storing every frame in HDF5 (frames can be
- * rendered even with --no-output). The view follows the colony, since its final extent is not known yet. */
+ * rendered even with --no-output). The view is fixed to the extent the stop condition implies (stop_R_chi or
+ * stop_L_chi) when the scene has one, so the scale stays put; otherwise it follows the colony. */
 #include "app.h"
 
 #include <math.h>
@@ -11,9 +12,10 @@
 #include <sys/stat.h>
 
 int colony_insitu_open(colony_insitu *r, const char *movie, const char *frames_dir, const char *field, int w, int h,
-                       int fps, const char *scene_text, col_err *e)
+                       int fps, const char *scene_text, double final_size, col_err *e)
 {
     memset(r, 0, sizeof *r);
+    r->final_size = final_size;
     r->field = field;
     r->frames_dir = frames_dir;
     r->scene = scene_text;
@@ -54,7 +56,27 @@ int colony_insitu_frame(const col_sim *s, void *ctx, col_err *e)
     const colr_cmap *cm = colr_cmap_find(mapname);
     colr_view v;
     const int bp = colony_band_px(r->h);
-    colony_fit_view_bands(&fr, r->w, r->h, 2 * bp, 4 * bp, &v);
+    if (r->final_size > 0) {
+        /* fixed view: a stand-in frame with the final extent (a disc of radius R about the current centre, or
+         * the channel's width up to L) fitted like a real frame, so the scale stays put over the movie */
+        double cx = 0, cy = 0;
+        size_t na = 0;
+        for (size_t i = 0; i < n; i++)
+            if (!s->type[i]) cx += s->x[i], cy += s->y[i], na++;
+        if (na) cx /= na, cy /= na;
+        const double R = r->final_size + 1;
+        double box[8] = {cx - R, cy - R, cx + R, cy + R, 0, 0, s->width, R};
+        const double rad[4] = {1, 1, 1, 1};
+        const uint8_t typ[4] = {0, 0, 0, 0};
+        col_frame ext = fr;
+        ext.n = fr.channel ? 2 : 2;
+        ext.pos = fr.channel ? box + 4 : box;
+        ext.radius = (double *)rad;
+        ext.type = (uint8_t *)typ;
+        colony_fit_view_bands(&ext, r->w, r->h, 2 * bp, 4 * bp, &v);
+    } else {
+        colony_fit_view_bands(&fr, r->w, r->h, 2 * bp, 4 * bp, &v);
+    }
     colr_discs d = {n, buf, buf + n, buf + 2 * n, cat ? NULL : buf + 3 * n, cat ? rgb : NULL};
     colr_style st = {cm, lo, hi, {255, 255, 255}, {40, 40, 40}, 0};
     if (colr_draw_discs(r->ctx, &d, &v, &st, &r->im, e) || colony_decorate(&r->im, &fr, r->field, cm, lo, hi, &v, e))

@@ -54,7 +54,8 @@ static void usage_run(FILE *f)
             "  --movie FILE.mp4      render every stored frame into an MP4 while running\n"
             "  --frames DIR          render every stored frame to DIR/frame_NNNNN.png while running\n"
             "  --color FIELD         field of the in-situ renders (size, overlap, speed, vradial, type, clone)\n"
-            "  --size WxH            size of the in-situ renders (default 1024x1024)\n"
+            "  --size WxH            size of the in-situ renders (default 1024x1024); the view is fixed to the\n"
+            "                        extent of stop_R_chi / stop_L_chi when the scene has one, else it follows\n"
             "  --fps N               frame rate of --movie (default 10)\n"
             "  -q, --quiet           no progress line and no summary\n"
             "  -h, --help            this text\n"
@@ -198,7 +199,9 @@ static int cmd_run(int argc, char **argv)
     colony_insitu ins;
     int have_ins = 0;
     if (movie || frames) {
-        if (colony_insitu_open(&ins, movie, frames, field, rw, rh, fps, sc.text, &e)) {
+        const double chi_sc = col_chi(sc.theta1);
+        const double final_size = sc.geometry == COL_GEOM_CHANNEL ? sc.stop_L_chi * chi_sc : sc.stop_R_chi * chi_sc;
+        if (colony_insitu_open(&ins, movie, frames, field, rw, rh, fps, sc.text, final_size, &e)) {
             col_err_print(&e, "colony");
             colony_insitu_close(&ins, &e);
             col_scene_free(&sc);
