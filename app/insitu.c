@@ -78,7 +78,7 @@ int colony_insitu_frame(const col_sim *s, void *ctx, col_err *e)
         colony_fit_view_bands(&fr, r->w, r->h, 2 * bp, 4 * bp, &v);
     }
     colr_discs d = {n, buf, buf + n, buf + 2 * n, cat ? NULL : buf + 3 * n, cat ? rgb : NULL};
-    colr_style st = {cm, lo, hi, {255, 255, 255}, {40, 40, 40}, 0};
+    colr_style st = {cm, lo, hi, {255, 255, 255}, {40, 40, 40}, 0, 0};
     if (colr_draw_discs(r->ctx, &d, &v, &st, &r->im, e) || colony_decorate(&r->im, &fr, r->field, cm, lo, hi, &v, e))
         goto done;
     if (r->mp4 && colr_mp4_add(r->mp4, &r->im, e)) goto done;

@@ -137,7 +137,7 @@ int colony_cmd_movie(int argc, char **argv)
         colr_view v = fixed;
         if (follow) colony_fit_view_bands(&fr, w, h, 2 * bp, 4 * bp, &v);
         colr_discs d = {fr.n, x, y, r, categorical ? NULL : val, categorical ? rgb : NULL};
-        colr_style st = {cm, lo, hi, {255, 255, 255}, {40, 40, 40}, outline ? 1.0f : 0.0f};
+        colr_style st = {cm, lo, hi, {255, 255, 255}, {40, 40, 40}, outline ? 1.0f : 0.0f, 0};
         const int bad = colr_draw_discs(c, &d, &v, &st, &im, &e) || (!bare && colony_decorate(&im, &fr, field, cm, lo, hi, &v, &e)) ||
                         colr_mp4_add(m, &im, &e);
         col_frame_free(&fr);

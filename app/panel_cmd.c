@@ -190,7 +190,7 @@ int colony_cmd_panel(int argc, char **argv)
         colr_view v;
         colony_fit_view(&fr[q], tile, tile, &v);
         colr_discs d = {n, buf, buf + n, buf + 2 * n, categorical ? NULL : buf + 3 * n, categorical ? rgb : NULL};
-        colr_style st = {cm, lo, hi, {255, 255, 255}, {40, 40, 40}, 0};
+        colr_style st = {cm, lo, hi, {255, 255, 255}, {40, 40, 40}, 0, 0};
         const int bad = colr_draw_discs(c, &d, &v, &st, &im, &e);
         free(buf), free(rgb);
         if (bad) {

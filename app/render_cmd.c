@@ -215,7 +215,7 @@ int colony_cmd_render(int argc, char **argv)
     colr_view v;
     const int bp = bare ? 0 : colony_band_px(h);
     colony_fit_view_bands(&fr, w, h, 2 * bp, 4 * bp, &v);
-    colr_style st = {cm, lo, hi, {255, 255, 255}, {40, 40, 40}, outline ? 1.0f : 0.0f};
+    colr_style st = {cm, lo, hi, {255, 255, 255}, {40, 40, 40}, outline ? 1.0f : 0.0f, 0};
     if (black) memset(st.bg, 0, 3), memset(st.outline_rgb, 0, 3);
     if (colr_ctx_create(&c, w, h, &e) || colr_image_alloc(&im, w, h, &e) || colr_draw_discs(c, &d, &v, &st, &im, &e) ||
         (!bare && colony_decorate(&im, &fr, field, cm, lo, hi, &v, &e))) {

@@ -77,13 +77,19 @@ int col_bench_render(int argc, char **argv)
         }
         colr_discs d = {n, x, y, r, v, NULL};
         colr_view view = {0, 0, side_x, side_y, 0};
-        colr_style st = {colr_cmap_find("viridis"), 0.7, 1.0, {255, 255, 255}, {40, 40, 40}, 0};
-        if (colr_draw_discs(c, &d, &view, &st, &im, &e)) goto fail; /* warm-up */
-        const double t0 = omp_get_wtime();
-        for (int k = 0; k < reps; k++)
-            if (colr_draw_discs(c, &d, &view, &st, &im, &e)) goto fail;
-        const double ms = 1e3 * (omp_get_wtime() - t0) / reps;
-        printf("case=draw discs=%zu size=%dx%d px_per_a=%.2f ms_per_frame=%.1f\n", n, w, h, w / side_x, ms);
+        colr_style st = {colr_cmap_find("viridis"), 0.7, 1.0, {255, 255, 255}, {40, 40, 40}, 0, 0};
+        double ms[2];
+        for (int mode = 0; mode < 2; mode++) { /* 0: instanced quads only, 1: point sprites where they fit */
+            st.quads_only = mode == 0;
+            if (colr_draw_discs(c, &d, &view, &st, &im, &e)) goto fail; /* warm-up */
+            const double t0 = omp_get_wtime();
+            for (int k = 0; k < reps; k++)
+                if (colr_draw_discs(c, &d, &view, &st, &im, &e)) goto fail;
+            ms[mode] = 1e3 * (omp_get_wtime() - t0) / reps;
+        }
+        printf("case=draw_quads discs=%zu size=%dx%d px_per_a=%.2f ms_per_frame=%.1f\n", n, w, h, w / side_x, ms[0]);
+        printf("case=draw discs=%zu size=%dx%d px_per_a=%.2f speedup_over_quads=%.2f ms_per_frame=%.1f\n", n, w, h, w / side_x,
+               ms[0] / ms[1], ms[1]);
         fflush(stdout);
         free(buf);
     }

@@ -64,6 +64,7 @@ typedef struct colr_style {
     unsigned char bg[3];         /* background */
     unsigned char outline_rgb[3];
     float outline_px;            /* outline width in pixels, 0 for none */
+    int quads_only;              /* 1: no point sprites (for benchmarks: the two paths side by side) */
 } colr_style;
 
 /* Draw the discs into im (size <= the context's), replacing its content. */

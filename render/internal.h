@@ -14,7 +14,8 @@ struct colr_ctx {
     unsigned char *buf;       /* the backend's colour buffer */
     char desc[256];
     /* drawing state (discs.c) */
-    GLuint prog, vao, quad, inst, icol, cmap_tex;
+    GLuint prog, prog_pt, vao, quad, inst, icol, cmap_tex;
+    float max_point;          /* largest point sprite (pixels) */
     const colr_cmap *cmap_loaded;
     size_t inst_cap;
     float *inst_data;         /* x, y, r, value per instance (periodic copies included) */

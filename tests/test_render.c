@@ -24,23 +24,28 @@ int main(void)
     const unsigned char white[3] = {255, 255, 255};
     colr_discs d = {1, &x, &y, &r, NULL, white};
     colr_view v = {0, 0, 10, 10, 0};
-    colr_style st = {colr_cmap_find("viridis"), 0, 1, {0, 0, 0}, {0, 0, 0}, 0};
+    colr_style st = {colr_cmap_find("viridis"), 0, 1, {0, 0, 0}, {0, 0, 0}, 0, 0};
+    for (int quads = 0; quads < 2; quads++) { /* the point-sprite path, then instanced quads */
+        st.quads_only = quads;
+        const char *path = quads ? "quads" : "point sprite";
     int rc = colr_draw_discs(c, &d, &v, &st, &im, &e);
-    CHECK(rc == 0, "draw one disc %s", rc ? e.msg : "");
-    double area = 0, cx = 0, cy = 0;
-    for (int j = 0; j < im.h; j++)
-        for (int i = 0; i < im.w; i++) {
-            const double f = im.rgb[3 * (j * im.w + i)] / 255.0;
-            area += f, cx += f * (i + 0.5), cy += f * (j + 0.5);
-        }
-    cx /= area, cy /= area;
-    const double rpx = 80, exact = M_PI * rpx * rpx;
-    /* the antialiasing band is one pixel wide; coverage there is linear in distance, so the area error is
-     * a small fraction of the perimeter: allow 0.1 px of perimeter, plus 8-bit rounding of every pixel */
-    const double tol = 0.1 * 2 * M_PI * rpx + 0.5 / 255 * exact;
-    CHECK(fabs(area - exact) < tol, "disc area %.1f px^2, exact pi r^2 = %.1f (tolerance %.1f)", area, exact, tol);
-    CHECK(fabs(cx - 5.3 * 40) < 0.05 && fabs(cy - (400 - 4.6 * 40)) < 0.05, "disc centroid (%.3f, %.3f) px, expected (212, 216)", cx, cy);
+        CHECK(rc == 0, "%s: draw one disc %s", path, rc ? e.msg : "");
+        double area = 0, cx = 0, cy = 0;
+        for (int j = 0; j < im.h; j++)
+            for (int i = 0; i < im.w; i++) {
+                const double f = im.rgb[3 * (j * im.w + i)] / 255.0;
+                area += f, cx += f * (i + 0.5), cy += f * (j + 0.5);
+            }
+        cx /= area, cy /= area;
+        const double rpx = 80, exact = M_PI * rpx * rpx;
+        /* the antialiasing band is one pixel wide; coverage there is linear in distance, so the area error is
+         * a small fraction of the perimeter: allow 0.1 px of perimeter, plus 8-bit rounding of every pixel */
+        const double tol = 0.1 * 2 * M_PI * rpx + 0.5 / 255 * exact;
+        CHECK(fabs(area - exact) < tol, "%s: disc area %.1f px^2, exact pi r^2 = %.1f (tolerance %.1f)", path, area, exact, tol);
+        CHECK(fabs(cx - 5.3 * 40) < 0.05 && fabs(cy - (400 - 4.6 * 40)) < 0.05, "%s: disc centroid (%.3f, %.3f) px, expected (212, 216)", path, cx, cy);
 
+    }
+    st.quads_only = 0;
     /* colour through the map: the centre pixel is the map's colour of the value */
     const float val = 0.37f;
     d.value = &val;
@@ -69,7 +74,7 @@ int main(void)
 
     /* PNG with text chunks, read back */
     const char *keys[] = {"colony:time", "colony:field"}, *vals[] = {"1.25", "radius"};
-    rc = colr_png_write("test_render.png", &im, keys, vals, 2, &e);
+    int rc = colr_png_write("test_render.png", &im, keys, vals, 2, &e);
     colr_image back;
     int rr = rc == 0 ? colr_png_read("test_render.png", &back, &e) : -1;
     CHECK(rc == 0 && rr == 0 && back.w == 400 && !memcmp(back.rgb, im.rgb, (size_t)400 * 400 * 3), "PNG round trip is exact");
