@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """The paper's comparisons of the discrete model with the continuum theory, one command per figure.
 
-    /usr/bin/python3 scripts/compare.py FIG [--out DIR]      FIG: fig1bc fig1g fig3b fig3c fig4ab fig4c all
+    /usr/bin/python3 scripts/compare.py FIG [--out DIR]      FIG: fig1bc fig1g fig3b fig3c fig4ab fig4c fig4regimes all
 
 Each runs the scenes it needs (reduced sizes, listed below and in the plot titles), measures with
 `colony analyze`, computes the prediction with `colony theory` (no fitted parameter anywhere) and writes
@@ -193,7 +193,35 @@ def fig4c(out):
     return fig, rows
 
 
-FIGS = {"fig4c": fig4c, "fig1bc": fig1bc, "fig1g": lambda o: profiles(o, "free"), "fig3b": lambda o: profiles(o, "channel"),
+def fig4regimes(out):
+    """The three regimes of Fig. 4a/b in runs at the paper's chi = 10 a, w = 250 a, Lambda = 5 (Theta2 = 1, not 10):
+    the selected front mode over time for beta = 0.02, 0.1, 0.75. Long: beta = 0.02 needs dt ~ 7e-6 (about
+    30 min on two cores to t = 6); the others reach t = 15 in minutes."""
+    fig, a = plt.subplots(1, 1, figsize=(6, 4.5))
+    rows = []
+    for beta, tend in ((0.02, 6), (0.1, 15), (0.75, 15)):
+        h5 = run(out, "regime_%g" % beta, "fig4_channel_medium.ini", "model.theta2=1", "medium.beta=%g" % beta,
+                 "run.t_end=%g" % tend, "output.frame_dt=1", "output.profiles=none", "output.fields=none")
+        n = len(colony("analyze", h5, "front"))  # series rows: not needed, but checks the file
+        ts, amps = [], []
+        for k in range(1, 100):
+            try:
+                j = colony("analyze", h5, "fingers", "--frame", str(k), "--json", json_out=True)
+            except SystemExit:
+                break
+            rows.append(dict(beta=beta, t=j["t"], fingers=j["fingers"], wavelength=j["wavelength"], amplitude=j["amplitude"],
+                             roughness=j["roughness"]))
+            ts.append(j["t"]), amps.append(j["roughness"])
+        th = subprocess.run([COLONY, "theory", "dispersion", "--theta1", "0.0025", "--beta", str(beta), "--Lambda", "5",
+                             "--points", "2"], capture_output=True, text=True).stderr.strip().splitlines()[-1]
+        a.plot(ts, amps, "o-", label="β = %g (%s)" % (beta, th.split(": ")[-1]))
+        del n
+    a.set(xlabel="t / t*", ylabel="front roughness / a", title="Fig. 4a/b regimes: χ = 10 a, w = 250 a, Λ = 5, Θ2 = 1")
+    a.legend(fontsize=7)
+    return fig, rows
+
+
+FIGS = {"fig4regimes": fig4regimes, "fig4c": fig4c, "fig1bc": fig1bc, "fig1g": lambda o: profiles(o, "free"), "fig3b": lambda o: profiles(o, "channel"),
         "fig3c": fig3c, "fig4ab": fig4ab}
 
 
@@ -203,7 +231,7 @@ def main():
     ap.add_argument("--out", default=os.path.join(ROOT, "out", "compare"))
     a = ap.parse_args()
     os.makedirs(os.path.join(a.out, "runs"), exist_ok=True)
-    for name in FIGS if a.fig == "all" else [a.fig]:
+    for name in [f for f in FIGS if f != "fig4regimes"] if a.fig == "all" else [a.fig]:  # all: the quick ones
         fig, rows = FIGS[name](a.out)
         fig.tight_layout()
         fig.savefig(os.path.join(a.out, name + ".png"), dpi=110)
