@@ -153,22 +153,33 @@ def fig4ab(out):
 
 
 def fig4c(out):
-    """Delta g = g(wide) - g(narrow) against exp(2 sigma_max t), beta = 0.75, Lambda = 5, chi = 5 a."""
-    chi, beta = 5.0, 0.75
+    """Delta g = g(wide) - g(narrow) against exp(2 sigma_max t), beta = 0.75, Lambda = 5, chi = 10 a (as the paper's
+    smallest chi), w = 12 a and 150 a, Theta2 = 1 (paper 10)."""
+    chi, beta, wide = 10.0, 0.75, 150
     t1 = 1 / (4 * chi * chi)
     g = {}
-    for w in (12, 60):
-        h5 = run(out, "growth_%d" % w, "ci_channel.ini", "geometry.width=%d" % w, "model.theta1=%g" % t1, "model.theta2=1",
-                 "medium.beta=%g" % beta, "medium.thickness=5", "run.t_end=8", "run.stop_L_chi=1000",
-                 "output.series_dt=0.02", "output.frame_dt=0", "output.profiles=none")
-        m = colony("analyze", h5, "growth", "--window", "0.3")
-        g[w] = (col(m, "t"), col(m, "g"))
+    # the narrow channel holds a dozen cells across, whose divisions stay in step: its g oscillates with the
+    # cycle. Averaging it over 8 seeds dephases the cycles (the wide channel averages over its width itself).
+    seeds = {12: range(1, 9), wide: range(1, 2)}
+    for w in (12, wide):
+        acc = None
+        for seed in seeds[w]:
+            h5 = run(out, "growth_%g_%d_s%d" % (chi, w, seed), "ci_channel.ini", "geometry.width=%d" % w, "model.theta1=%g" % t1,
+                     "model.theta2=1", "medium.beta=%g" % beta, "medium.thickness=5", "run.t_end=15", "run.stop_L_chi=1000",
+                     "run.seed=%d" % seed, "output.series_dt=0.02", "output.frame_dt=0", "output.profiles=none")
+            m = colony("analyze", h5, "growth", "--window", "0.3")
+            tt, gg = col(m, "t"), col(m, "g")
+            if acc is None:
+                acc = (tt, [0.0] * len(gg), 0)
+            n = min(len(acc[0]), len(gg))
+            acc = (acc[0][:n], [acc[1][i] + gg[i] for i in range(n)], acc[2] + 1)
+        g[w] = (acc[0], [x / acc[2] for x in acc[1]])
     th = subprocess.run([COLONY, "theory", "dispersion", "--theta1", str(t1), "--beta", str(beta), "--Lambda", "5",
-                         "--lambda-min", str(1 / chi), "--lambda-max", str(60 / chi), "--points", "2"],
+                         "--lambda-min", str(1 / chi), "--lambda-max", str(wide / chi), "--points", "2"],
                         capture_output=True, text=True).stderr
     smax = float(th.split("sigma_max = ")[1].split()[0])
     tn, gn = g[12]
-    tw, gw = g[60]
+    tw, gw = g[wide]
     rows, ts, dg = [], [], []
     for t, x in zip(tw, gw):
         # narrow channel's g at the same time (linear interpolation)
@@ -179,9 +190,9 @@ def fig4c(out):
         rows.append(dict(t=t, g_wide=x, g_narrow=y, delta_g=x - y, predicted_rate=2 * smax))
         ts.append(t), dg.append(x - y)
     fig, (a, b) = plt.subplots(1, 2, figsize=(11, 4.5))
-    a.plot(tn, gn, label="w = 12 a (stable)")
-    a.plot(tw, gw, label="w = 60 a")
-    a.set(xlabel="t / t*", ylabel="g / (ν/a)", title="Fig. 4c: intensive growth rate, β = 0.75, χ = 5 a")
+    a.plot(tn, gn, label="w = 12 a (stable), 8 seeds")
+    a.plot(tw, gw, label="w = %d a" % wide)
+    a.set(xlabel="t / t*", ylabel="g / (ν/a)", title="Fig. 4c: intensive growth rate, β = 0.75, χ = %g a, Λ = 5" % chi)
     a.legend()
     pos = [(t, d) for t, d in zip(ts, dg) if d > 0]
     b.semilogy([p[0] for p in pos], [p[1] for p in pos], ".", ms=2, label="Δg measured")
