@@ -4,13 +4,7 @@
 # relative size a/chi = 0.2, so profile errors (rms over bins of d/d_c and u/u0) and speed errors (in u0)
 # may reach 0.2; a position error accumulates at most (a/chi) u0 dt = 0.2 * 2 chi per t*.
 # usage: test_analyze.sh COLONY TMPDIR
-set -u
-colony=$1
-tmp=${2:-$(mktemp -d)}
-rm -rf "$tmp" && mkdir -p "$tmp"
-pass=0 fail=0
-check() { if eval "$2"; then echo "ok - $1"; pass=$((pass + 1)); else echo "not ok - $1"; fail=$((fail + 1)); fi; }
-here=$(cd "$(dirname "$0")/.." && pwd)
+source "$(dirname "$0")/lib.sh"
 py=/usr/bin/python3
 common="--set output.profiles=all --set output.fields=overlap,velocity --set output.series_dt=0.02 -q"
 "$colony" run "$here/scenes/ci_free.ini" -o "$tmp/free.h5" --set run.stop_R_chi=6 --set output.frame_dt=0.5 $common
@@ -50,5 +44,4 @@ check "unknown analysis is an error" "[ \$? -eq 2 ]"
 "$colony" theory dispersion --theta1 0.0025 --beta 0.1 --Lambda 5 --points 3 2> "$tmp/th.err" > "$tmp/th.csv"
 check "colony theory dispersion: CSV header first, regime on stderr (beta = 0.1: one finger, Fig. 4a)" \
   "head -1 '$tmp/th.csv' | grep -qx 'lambda,sigma' && grep -q 'one system-size finger' '$tmp/th.err'"
-echo "$pass passed, $fail failed"
-[ "$fail" -eq 0 ]
+finish

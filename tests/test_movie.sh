@@ -2,13 +2,7 @@
 # colony render and colony movie end to end: the MP4 decodes as H.264 with the right frame count, size,
 # duration and colour tags, and a decoded frame's mean colour is close to the PNG of the same frame.
 # usage: test_movie.sh COLONY TMPDIR
-set -u
-colony=$1
-tmp=${2:-$(mktemp -d)}
-rm -rf "$tmp" && mkdir -p "$tmp"
-pass=0 fail=0
-check() { if eval "$2"; then echo "ok - $1"; pass=$((pass + 1)); else echo "not ok - $1"; fail=$((fail + 1)); fi; }
-here=$(cd "$(dirname "$0")/.." && pwd)
+source "$(dirname "$0")/lib.sh"
 "$colony" run "$here/scenes/ci_free.ini" -o "$tmp/run.h5" --set output.frame_dt=0.25 -q
 nf=$(/usr/bin/python3 -c "import h5py; print(len(h5py.File('$tmp/run.h5')['frames/time']))")
 "$colony" movie "$tmp/run.h5" -o "$tmp/run.mp4" --size 320x240 --fps 5 2>/dev/null
@@ -64,5 +58,4 @@ sys.exit(0 if abs(best - want) <= 1 else 1)
 \""
 "$colony" movie "$tmp/nope.h5" -o "$tmp/x.mp4" 2>/dev/null
 check "a missing run is an error" "[ $? -ne 0 ]"
-echo "$pass passed, $fail failed"
-[ "$fail" -eq 0 ]
+finish

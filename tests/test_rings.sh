@@ -8,13 +8,7 @@
 # here, about 7 ring spacings): 15 %. Image and cell-data spacings, and the prefactors of the two Theta1,
 # must agree within it; spacing / (u0 t_c) must be 1 within it.
 # usage: test_rings.sh COLONY TMPDIR
-set -u
-colony=$1
-tmp=${2:-$(mktemp -d)}
-rm -rf "$tmp" && mkdir -p "$tmp"
-pass=0 fail=0
-check() { if eval "$2"; then echo "ok - $1"; pass=$((pass + 1)); else echo "not ok - $1"; fail=$((fail + 1)); fi; }
-here=$(cd "$(dirname "$0")/.." && pwd)
+source "$(dirname "$0")/lib.sh"
 for t1 in 1e-3 3e-3; do
   "$colony" run "$here/scenes/default.ini" -o "$tmp/r_$t1.h5" --set model.theta1=$t1 --set output.frame_dt=0 \
     --set output.profiles=none --set output.fields=none -q

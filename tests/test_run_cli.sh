@@ -2,15 +2,8 @@
 # `colony run` end to end: reproducibility (same scene and seed -> identical datasets, 1 and 2 threads
 # identical), a different seed differs, the dt rules of the stability bound, --help.
 # usage: test_run_cli.sh COLONY TMPDIR
-set -u
-colony=$1
+source "$(dirname "$0")/lib.sh"
 cmp="/usr/bin/python3 $(dirname "$0")/h5compare.py"
-tmp=${2:-$(mktemp -d)}
-rm -rf "$tmp" && mkdir -p "$tmp"
-pass=0 fail=0
-ok() { echo "ok - $1"; pass=$((pass + 1)); }
-bad() { echo "not ok - $1"; fail=$((fail + 1)); }
-check() { if eval "$2"; then ok "$1"; else bad "$1"; fi; }
 
 cat > "$tmp/free.ini" <<'INI'
 [model]
@@ -106,5 +99,4 @@ check "colony run --help exits 0 and documents --set" "'$colony' run --help | gr
 check "colony --help lists run" "'$colony' --help | grep -q 'run SCENE'"
 "$colony" bogus >/dev/null 2>&1
 check "unknown command exits 2" "[ $? -eq 2 ]"
-echo "$pass passed, $fail failed"
-[ "$fail" -eq 0 ]
+finish
