@@ -20,6 +20,20 @@ int colony_cmd_panel(int argc, char **argv);
  * Returns 0 for values (with their default range and map), 1 for explicit colours, -1 on error. */
 int colony_field_values(const col_frame *fr, const char *field, float *value, unsigned char *rgb, double *lo,
                         double *hi, const char **cmap, col_err *e);
+/* A frame's cells as discs with their colours and style, buffers reused from frame to frame. */
+typedef struct colony_discset {
+    float *buf;             /* x, y, r, value: 4 n floats */
+    unsigned char *rgb;     /* 3 n */
+    size_t cap;
+    colr_discs d;
+    colr_style st;          /* map, range, white background, dark outline colour */
+    int categorical;        /* the field gives colours (type, clone), not values */
+} colony_discset;
+/* Fill ds for FIELD of fr: the field's range unless range ("LO:HI") is given, the map cmap_name or the field's
+ * default, an outline of outline_px pixels. -1 with e filled on a bad field, range or map. */
+int colony_discset_fill(colony_discset *ds, const col_frame *fr, const char *field, const char *cmap_name, const char *range,
+                        float outline_px, col_err *e);
+void colony_discset_free(colony_discset *ds);
 /* World rectangle showing the whole frame in a w x h image (channel: the full periodic width). */
 void colony_fit_view(const col_frame *fr, int w, int h, colr_view *v);
 void colony_fit_view_inner(const col_frame *fr, int w, int h, colr_view *v);
@@ -46,6 +60,7 @@ typedef struct colony_insitu {
     int w, h;
     size_t count;
     double final_size;      /* > 0: the stop condition's R or L (a), for a view fixed over the whole movie */
+    colony_discset ds;      /* reused from frame to frame */
 } colony_insitu;
 /* final_size > 0 fixes the view to a colony of that size (R free, L channel); 0 follows the colony. */
 int colony_insitu_open(colony_insitu *r, const char *movie, const char *frames_dir, const char *field, int w, int h,

@@ -37,23 +37,14 @@ int colony_insitu_frame(const col_sim *s, void *ctx, col_err *e)
     fr.theta1 = s->theta1, fr.theta2 = s->theta2, fr.width = s->width, fr.channel = s->geometry == COL_GEOM_CHANNEL;
     fr.type = s->type, fr.radius = s->a, fr.clone = s->clone, fr.overlap = s->d;
     double *pos = malloc((2 * n + 1) * sizeof *pos), *vel = malloc((2 * n + 1) * sizeof *vel);
-    float *buf = malloc((4 * n + 1) * sizeof *buf);
-    unsigned char *rgb = malloc(3 * n + 1);
     int rc = -1;
-    if (!pos || !vel || !buf || !rgb) {
+    if (!pos || !vel) {
         COL_FAIL(e, "out of memory rendering %zu cells", n);
         goto done;
     }
-    for (size_t i = 0; i < n; i++) {
-        pos[2 * i] = s->x[i], pos[2 * i + 1] = s->y[i], vel[2 * i] = s->vx[i], vel[2 * i + 1] = s->vy[i];
-        buf[i] = (float)s->x[i], buf[n + i] = (float)s->y[i], buf[2 * n + i] = (float)s->a[i];
-    }
+    for (size_t i = 0; i < n; i++) pos[2 * i] = s->x[i], pos[2 * i + 1] = s->y[i], vel[2 * i] = s->vx[i], vel[2 * i + 1] = s->vy[i];
     fr.pos = pos, fr.velocity = vel;
-    double lo, hi;
-    const char *mapname;
-    const int cat = colony_field_values(&fr, r->field, buf + 3 * n, rgb, &lo, &hi, &mapname, e);
-    if (cat < 0) goto done;
-    const colr_cmap *cm = colr_cmap_find(mapname);
+    if (colony_discset_fill(&r->ds, &fr, r->field, NULL, NULL, 0, e)) goto done;
     colr_view v;
     const int bp = colony_band_px(r->h);
     if (r->final_size > 0) {
@@ -77,9 +68,8 @@ int colony_insitu_frame(const col_sim *s, void *ctx, col_err *e)
     } else {
         colony_fit_view_bands(&fr, r->w, r->h, 2 * bp, 4 * bp, &v);
     }
-    colr_discs d = {n, buf, buf + n, buf + 2 * n, cat ? NULL : buf + 3 * n, cat ? rgb : NULL};
-    colr_style st = {cm, lo, hi, {255, 255, 255}, {40, 40, 40}, 0, 0};
-    if (colr_draw_discs(r->ctx, &d, &v, &st, &r->im, e) || colony_decorate(&r->im, &fr, r->field, cm, lo, hi, &v, e))
+    if (colr_draw_discs(r->ctx, &r->ds.d, &v, &r->ds.st, &r->im, e) ||
+        colony_decorate(&r->im, &fr, r->field, r->ds.st.cmap, r->ds.st.vmin, r->ds.st.vmax, &v, e))
         goto done;
     if (r->mp4 && colr_mp4_add(r->mp4, &r->im, e)) goto done;
     if (r->frames_dir) {
@@ -93,7 +83,7 @@ int colony_insitu_frame(const col_sim *s, void *ctx, col_err *e)
     r->count++;
     rc = 0;
 done:
-    free(pos), free(vel), free(buf), free(rgb);
+    free(pos), free(vel);
     return rc ? col_err_push(e, __func__, __LINE__) : 0;
 }
 
@@ -102,6 +92,7 @@ int colony_insitu_close(colony_insitu *r, col_err *e)
     int rc = r->mp4 ? colr_mp4_close(r->mp4, e) : 0;
     r->mp4 = NULL;
     colr_image_free(&r->im);
+    colony_discset_free(&r->ds);
     colr_ctx_free(r->ctx);
     r->ctx = NULL;
     return rc;

@@ -97,8 +97,7 @@ int colony_cmd_movie(int argc, char **argv)
     colr_ctx *c = NULL;
     colr_mp4 *m = NULL;
     colr_image im = {0};
-    float *buf = NULL;
-    unsigned char *rgb = NULL;
+    colony_discset ds = {0};
     if (colr_ctx_create(&c, w, h, &e) || colr_image_alloc(&im, w, h, &e) || colr_mp4_open(&m, out, w, h, fps, crf, preset, &e)) {
         col_err_print(&e, "colony");
         goto done;
@@ -109,36 +108,11 @@ int colony_cmd_movie(int argc, char **argv)
             col_err_print(&e, "colony");
             goto done;
         }
-        float *nb = realloc(buf, (fr.n * 4 + 1) * sizeof *buf);
-        unsigned char *nr = nb ? realloc(rgb, fr.n * 3 + 1) : NULL;
-        if (nb) buf = nb;
-        if (nr) rgb = nr;
-        if (!nb || !nr) {
-            col_frame_free(&fr);
-            fprintf(stderr, "colony: error: out of memory\n");
-            goto done;
-        }
-        float *x = buf, *y = buf + fr.n, *r = buf + 2 * fr.n, *val = buf + 3 * fr.n;
-        for (size_t i = 0; i < fr.n; i++) x[i] = (float)fr.pos[2 * i], y[i] = (float)fr.pos[2 * i + 1], r[i] = (float)fr.radius[i];
-        double lo, hi;
-        const char *defmap;
-        const int categorical = colony_field_values(&fr, field, val, rgb, &lo, &hi, &defmap, &e);
-        if (categorical < 0 || (range && sscanf(range, "%lf:%lf", &lo, &hi) != 2)) {
-            fprintf(stderr, "colony: error: %s\n", categorical < 0 ? e.msg : "--range: expected LO:HI");
-            col_frame_free(&fr);
-            goto done;
-        }
-        const colr_cmap *cm = colr_cmap_find(cmap_name ? cmap_name : defmap);
-        if (!cm) {
-            fprintf(stderr, "colony movie: --cmap: unknown map '%s'\n", cmap_name);
-            col_frame_free(&fr);
-            goto done;
-        }
         colr_view v = fixed;
         if (follow) colony_fit_view_bands(&fr, w, h, 2 * bp, 4 * bp, &v);
-        colr_discs d = {fr.n, x, y, r, categorical ? NULL : val, categorical ? rgb : NULL};
-        colr_style st = {cm, lo, hi, {255, 255, 255}, {40, 40, 40}, outline ? 1.0f : 0.0f, 0};
-        const int bad = colr_draw_discs(c, &d, &v, &st, &im, &e) || (!bare && colony_decorate(&im, &fr, field, cm, lo, hi, &v, &e)) ||
+        const int bad = colony_discset_fill(&ds, &fr, field, cmap_name, range, outline ? 1.0f : 0.0f, &e) ||
+                        colr_draw_discs(c, &ds.d, &v, &ds.st, &im, &e) ||
+                        (!bare && colony_decorate(&im, &fr, field, ds.st.cmap, ds.st.vmin, ds.st.vmax, &v, &e)) ||
                         colr_mp4_add(m, &im, &e);
         col_frame_free(&fr);
         if (bad) {
@@ -160,7 +134,6 @@ done:
     if (m) colr_mp4_close(m, &e);
     colr_image_free(&im);
     colr_ctx_free(c);
-    free(buf);
-    free(rgb);
+    colony_discset_free(&ds);
     return rc;
 }

@@ -112,6 +112,7 @@ int colony_cmd_panel(int argc, char **argv)
     colr_ctx *c = NULL;
     colr_image im = {0}, panel = {0};
     colr_font *font = NULL, *big = NULL;
+    colony_discset ds = {0};
     int nc = 0, nr = 0, loaded = 0;
     if (!fr || !cv || !rv) goto done;
     for (; loaded < nruns; loaded++) {
@@ -157,43 +158,15 @@ int colony_cmd_panel(int argc, char **argv)
     int categorical = 0;
     for (int q = 0; q < nruns; q++) {
         const int ci = index_of(cd, nc, cv[q]), ri = index_of(rd, nr, rv[q]);
-        float *buf = malloc((4 * fr[q].n + 1) * sizeof *buf);
-        unsigned char *rgb = malloc(3 * fr[q].n + 1);
-        if (!buf || !rgb) {
-            free(buf), free(rgb);
+        if (colony_discset_fill(&ds, &fr[q], field, cmap_name, range, 0, &e)) {
+            col_err_print(&e, "colony");
             free(cd), free(rd);
             goto done;
         }
-        const size_t n = fr[q].n;
-        for (size_t i = 0; i < n; i++)
-            buf[i] = (float)fr[q].pos[2 * i], buf[n + i] = (float)fr[q].pos[2 * i + 1], buf[2 * n + i] = (float)fr[q].radius[i];
-        const char *mapname;
-        double flo, fhi;
-        categorical = colony_field_values(&fr[q], field, buf + 3 * n, rgb, &flo, &fhi, &mapname, &e);
-        if (categorical < 0) {
-            col_err_print(&e, "colony");
-            free(buf), free(rgb), free(cd), free(rd);
-            goto done;
-        }
-        lo = flo, hi = fhi;
-        if (range && sscanf(range, "%lf:%lf", &lo, &hi) != 2) {
-            fprintf(stderr, "colony panel: --range: expected LO:HI, got '%s'\n", range);
-            free(buf), free(rgb), free(cd), free(rd);
-            goto done;
-        }
-        cm = colr_cmap_find(cmap_name ? cmap_name : mapname);
-        if (!cm) {
-            fprintf(stderr, "colony panel: --cmap: unknown map '%s'\n", cmap_name);
-            free(buf), free(rgb), free(cd), free(rd);
-            goto done;
-        }
+        categorical = ds.categorical, cm = ds.st.cmap, lo = ds.st.vmin, hi = ds.st.vmax;
         colr_view v;
         colony_fit_view(&fr[q], tile, tile, &v);
-        colr_discs d = {n, buf, buf + n, buf + 2 * n, categorical ? NULL : buf + 3 * n, categorical ? rgb : NULL};
-        colr_style st = {cm, lo, hi, {255, 255, 255}, {40, 40, 40}, 0, 0};
-        const int bad = colr_draw_discs(c, &d, &v, &st, &im, &e);
-        free(buf), free(rgb);
-        if (bad) {
+        if (colr_draw_discs(c, &ds.d, &v, &ds.st, &im, &e)) {
             col_err_print(&e, "colony");
             free(cd), free(rd);
             goto done;
@@ -242,6 +215,7 @@ done:
     for (int q = 0; q < loaded; q++) col_frame_free(&fr[q]);
     free(fr), free(cv), free(rv), free(runs);
     colr_font_free(font), colr_font_free(big);
+    colony_discset_free(&ds);
     colr_image_free(&im), colr_image_free(&panel);
     colr_ctx_free(c);
     return rc;

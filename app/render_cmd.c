@@ -83,6 +83,38 @@ int colony_field_values(const col_frame *fr, const char *field, float *value, un
     return 0;
 }
 
+int colony_discset_fill(colony_discset *ds, const col_frame *fr, const char *field, const char *cmap_name, const char *range,
+                        float outline_px, col_err *e)
+{
+    const size_t n = fr->n;
+    if (n + 1 > ds->cap) {
+        float *b = realloc(ds->buf, (4 * n + 4) * sizeof *b);
+        if (b) ds->buf = b;
+        unsigned char *c = b ? realloc(ds->rgb, 3 * n + 3) : NULL;
+        if (!b || !c) return COL_FAIL(e, "out of memory for %zu discs", n);
+        ds->rgb = c, ds->cap = n + 1;
+    }
+    float *x = ds->buf, *y = x + n, *r = y + n, *val = r + n;
+    for (size_t i = 0; i < n; i++) x[i] = (float)fr->pos[2 * i], y[i] = (float)fr->pos[2 * i + 1], r[i] = (float)fr->radius[i];
+    double lo, hi;
+    const char *defmap;
+    const int cat = colony_field_values(fr, field, val, ds->rgb, &lo, &hi, &defmap, e);
+    if (cat < 0) return col_err_push(e, __func__, __LINE__);
+    if (range && sscanf(range, "%lf:%lf", &lo, &hi) != 2) return COL_FAIL(e, "--range: expected LO:HI, got '%s'", range);
+    const colr_cmap *cm = colr_cmap_find(cmap_name ? cmap_name : defmap);
+    if (!cm) return COL_FAIL(e, "--cmap: unknown map '%s' (viridis, magma, cividis, gray, diverging)", cmap_name);
+    ds->categorical = cat;
+    ds->d = (colr_discs){n, x, y, r, cat ? NULL : val, cat ? ds->rgb : NULL};
+    ds->st = (colr_style){cm, lo, hi, {255, 255, 255}, {40, 40, 40}, outline_px, 0};
+    return 0;
+}
+
+void colony_discset_free(colony_discset *ds)
+{
+    free(ds->buf), free(ds->rgb);
+    memset(ds, 0, sizeof *ds);
+}
+
 void colony_fit_view(const col_frame *fr, int w, int h, colr_view *v) { colony_fit_view_bands(fr, w, h, 0, 0, v); }
 
 int colony_band_px(int h) { return h / 40 > 12 ? h / 40 : 12; }
@@ -185,40 +217,19 @@ int colony_cmd_render(int argc, char **argv)
     if (!h) h = colony_default_height(&fr, w); /* from the colony's aspect */
     w += w & 1, h += h & 1; /* even sizes: movies need them, images do not mind */
     int rc = 1;
-    float *xyr = malloc(fr.n * 4 * sizeof *xyr + 1);
-    unsigned char *rgb = malloc(fr.n * 3 + 1);
+    colony_discset ds = {0};
     colr_ctx *c = NULL;
     colr_image im = {0};
-    if (!xyr || !rgb) {
-        fprintf(stderr, "colony: error: out of memory\n");
-        goto done;
-    }
-    float *x = xyr, *y = xyr + fr.n, *r = xyr + 2 * fr.n, *val = xyr + 3 * fr.n;
-    for (size_t i = 0; i < fr.n; i++) x[i] = (float)fr.pos[2 * i], y[i] = (float)fr.pos[2 * i + 1], r[i] = (float)fr.radius[i];
-    double lo, hi;
-    const char *defmap;
-    const int categorical = colony_field_values(&fr, field, val, rgb, &lo, &hi, &defmap, &e);
-    if (categorical < 0) {
+    if (colony_discset_fill(&ds, &fr, field, cmap_name, range, outline ? 1.0f : 0.0f, &e)) {
         col_err_print(&e, "colony");
         goto done;
     }
-    if (range && sscanf(range, "%lf:%lf", &lo, &hi) != 2) {
-        fprintf(stderr, "colony render: --range: expected LO:HI, got '%s'\n", range);
-        goto done;
-    }
-    const colr_cmap *cm = colr_cmap_find(cmap_name ? cmap_name : defmap);
-    if (!cm) {
-        fprintf(stderr, "colony render: --cmap: unknown map '%s' (viridis, magma, cividis, gray, diverging)\n", cmap_name);
-        goto done;
-    }
-    colr_discs d = {fr.n, x, y, r, categorical ? NULL : val, categorical ? rgb : NULL};
     colr_view v;
     const int bp = bare ? 0 : colony_band_px(h);
     colony_fit_view_bands(&fr, w, h, 2 * bp, 4 * bp, &v);
-    colr_style st = {cm, lo, hi, {255, 255, 255}, {40, 40, 40}, outline ? 1.0f : 0.0f, 0};
-    if (black) memset(st.bg, 0, 3), memset(st.outline_rgb, 0, 3);
-    if (colr_ctx_create(&c, w, h, &e) || colr_image_alloc(&im, w, h, &e) || colr_draw_discs(c, &d, &v, &st, &im, &e) ||
-        (!bare && colony_decorate(&im, &fr, field, cm, lo, hi, &v, &e))) {
+    if (black) memset(ds.st.bg, 0, 3), memset(ds.st.outline_rgb, 0, 3);
+    if (colr_ctx_create(&c, w, h, &e) || colr_image_alloc(&im, w, h, &e) || colr_draw_discs(c, &ds.d, &v, &ds.st, &im, &e) ||
+        (!bare && colony_decorate(&im, &fr, field, ds.st.cmap, ds.st.vmin, ds.st.vmax, &v, &e))) {
         col_err_print(&e, "colony");
         goto done;
     }
@@ -249,8 +260,7 @@ int colony_cmd_render(int argc, char **argv)
 done:
     colr_image_free(&im);
     colr_ctx_free(c);
-    free(xyr);
-    free(rgb);
+    colony_discset_free(&ds);
     col_frame_free(&fr);
     return rc;
 }
