@@ -27,22 +27,26 @@ static const char *vs_src =
     "  val = (inst.w - vrange.x) / (vrange.y - vrange.x);\n"
     "}\n";
 
-static const char *fs_src =
-    "#version 330 core\n"
-    "in vec2 local; in float rpx; in vec3 col; in float val;\n"
-    "uniform sampler1D cmap;\n"
-    "uniform int use_value;\n"
-    "uniform float outline_px;\n"
-    "uniform vec3 outline_col;\n"
+/* The fragment stage of both paths: uniforms, then, once `local` (pixels from the disc's centre) is known,
+ * the coverage, the colour (map lookup, NaN grey, or the disc's own) and the outline. */
+#define COLR_FS_HEAD                                                                               \
+    "#version 330 core\n"                                                                          \
+    "uniform sampler1D cmap;\n"                                                                    \
+    "uniform int use_value;\n"                                                                     \
+    "uniform float outline_px;\n"                                                                  \
+    "uniform vec3 outline_col;\n"                                                                  \
     "out vec4 frag;\n"
-    "void main() {\n"
-    "  float d = length(local);\n"
-    "  float cov = clamp(rpx - d + 0.5, 0.0, 1.0);\n" /* pixel coverage of the disc edge */
-    "  if (cov <= 0.0) discard;\n"
-    "  vec3 c = use_value == 1 ? (isnan(val) ? vec3(0.75) : texture(cmap, (clamp(val, 0.0, 1.0) * 255.0 + 0.5) / 256.0).rgb) : col;\n"
-    "  if (outline_px > 0.0) c = mix(c, outline_col, clamp(d - (rpx - outline_px) + 0.5, 0.0, 1.0));\n"
+#define COLR_FS_SHADE                                                                              \
+    "  float d = length(local);\n"                                                                 \
+    "  float cov = clamp(rpx - d + 0.5, 0.0, 1.0);\n" /* pixel coverage of the disc edge */        \
+    "  if (cov <= 0.0) discard;\n"                                                                 \
+    "  vec3 c = use_value == 1 ? (isnan(val) ? vec3(0.75) : texture(cmap, (clamp(val, 0.0, 1.0) * 255.0 + 0.5) / 256.0).rgb) : col;\n" \
+    "  if (outline_px > 0.0) c = mix(c, outline_col, clamp(d - (rpx - outline_px) + 0.5, 0.0, 1.0));\n" \
     "  frag = vec4(c, cov);\n"
-    "}\n";
+
+static const char *fs_src = COLR_FS_HEAD
+    "in vec2 local; in float rpx; in vec3 col; in float val;\n"
+    "void main() {\n" COLR_FS_SHADE "}\n";
 
 /* Point sprites: one vertex per disc, for discs that lie wholly inside the frame and fit the largest point
  * size (llvmpipe: 255 px, and it culls points by their centre): fastest on llvmpipe. */
@@ -62,23 +66,10 @@ static const char *vs_pt_src =
     "  val = (inst.w - vrange.x) / (vrange.y - vrange.x);\n"
     "}\n";
 
-static const char *fs_pt_src =
-    "#version 330 core\n"
+static const char *fs_pt_src = COLR_FS_HEAD
     "in float rpx; in vec3 col; in float val;\n"
-    "uniform sampler1D cmap;\n"
-    "uniform int use_value;\n"
-    "uniform float outline_px;\n"
-    "uniform vec3 outline_col;\n"
-    "out vec4 frag;\n"
     "void main() {\n"
-    "  vec2 local = (gl_PointCoord - 0.5) * 2.0 * (rpx + 1.0);\n"
-    "  float d = length(local);\n"
-    "  float cov = clamp(rpx - d + 0.5, 0.0, 1.0);\n"
-    "  if (cov <= 0.0) discard;\n"
-    "  vec3 c = use_value == 1 ? (isnan(val) ? vec3(0.75) : texture(cmap, (clamp(val, 0.0, 1.0) * 255.0 + 0.5) / 256.0).rgb) : col;\n"
-    "  if (outline_px > 0.0) c = mix(c, outline_col, clamp(d - (rpx - outline_px) + 0.5, 0.0, 1.0));\n"
-    "  frag = vec4(c, cov);\n"
-    "}\n";
+    "  vec2 local = (gl_PointCoord - 0.5) * 2.0 * (rpx + 1.0);\n" COLR_FS_SHADE "}\n";
 
 static int compile(GLenum type, const char *src, GLuint *out, col_err *e)
 {
