@@ -48,6 +48,8 @@ int colony_decorate(colr_image *im, const col_frame *fr, const char *field, cons
 double colony_frame_size(const col_frame *fr);
 /* Image height for width w from the frame's aspect (channel: the whole width), between w/4 and 2w. */
 int colony_default_height(const col_frame *fr, int w);
+/* --size W[xH] of render and movie: w defaults to 1024, h to 0 (from the aspect); -1 after a message. */
+int colony_parse_size(const char *cmd, const char *size, int *w, int *h);
 /* The scale bar's length in a for a view: 1, 2 or 5 x 10^k, at most a fifth of the width. */
 double colony_scalebar_length(const colr_view *v);
 /* In-situ rendering state of colony run (app/insitu.c). */

@@ -65,11 +65,8 @@ int colony_cmd_movie(int argc, char **argv)
         fprintf(stderr, "colony movie: --fps must be 1..240 and --crf 0..51\n");
         return 2;
     }
-    int w = 1024, h = 0;
-    if (size && (sscanf(size, "%dx%d", &w, &h) < 1 || w < 16 || w > 8192 || (h && (h < 16 || h > 8192)))) {
-        fprintf(stderr, "colony movie: --size: expected W or WxH with 16..8192 pixels, got '%s'\n", size);
-        return 2;
-    }
+    int w, h;
+    if (colony_parse_size("movie", size, &w, &h)) return 2;
     col_err e = {0};
     col_frame last;
     if (col_h5_read_frame(run, -1, &last, &e)) {

@@ -203,11 +203,8 @@ int colony_cmd_render(int argc, char **argv)
         usage(stderr);
         return 2;
     }
-    int w = 1024, h = 0;
-    if (size && (sscanf(size, "%dx%d", &w, &h) < 1 || w < 16 || w > 8192 || (h && (h < 16 || h > 8192)))) {
-        fprintf(stderr, "colony render: --size: expected W or WxH with 16..8192 pixels, got '%s'\n", size);
-        return 2;
-    }
+    int w, h;
+    if (colony_parse_size("render", size, &w, &h)) return 2;
     col_err e = {0};
     col_frame fr;
     if (col_h5_read_frame(run, frame, &fr, &e)) {
