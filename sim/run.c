@@ -15,7 +15,7 @@ static double now(void)
 }
 
 /* Progress towards the first stop condition, in [0, 1], and which one it is. */
-static double progress_of(const col_scene *sc, const col_sim *s, double wall, size_t nact, const char **which)
+static double progress_of(const col_scene *sc, const col_sim *s, double wall, const char **which)
 {
     double f = 0;
     const double chi = col_chi(s->theta1);
@@ -29,7 +29,7 @@ static double progress_of(const col_scene *sc, const col_sim *s, double wall, si
     TRY(sc->t_end > 0, s->t + 1e-6 * s->dt >= sc->t_end ? 1.0 : s->t / sc->t_end, "t_end")
     TRY(sc->stop_R_chi > 0, col_radius_R(s) / (sc->stop_R_chi * chi), "stop_R_chi")
     TRY(sc->stop_L_chi > 0, col_length_L(s) / (sc->stop_L_chi * chi), "stop_L_chi")
-    TRY(sc->max_cells > 0, (double)nact / (double)sc->max_cells, "max_cells")
+    TRY(sc->max_cells > 0, (double)col_count_active(s) / (double)sc->max_cells, "max_cells")
     TRY(sc->wall_time > 0, wall / sc->wall_time, "wall_time")
 #undef TRY
     return f;
@@ -111,8 +111,7 @@ int col_run(const col_scene *sc, const col_run_opts *o, col_run_result *r, col_e
     }
     for (;;) {
         const double wall = now() - t0;
-        const size_t nact = col_count_active(&s);
-        const double f = progress_of(sc, &s, wall, nact, &which);
+        const double f = progress_of(sc, &s, wall, &which); /* O(N) only for the conditions the scene has */
         if (f >= 1) {
             reason = which;
             break;
@@ -157,10 +156,10 @@ int col_run(const col_scene *sc, const col_run_opts *o, col_run_result *r, col_e
             const double sps = s.step / (tn - t0);
             if (s.geometry == COL_GEOM_CHANNEL)
                 fprintf(stderr, "\r  t = %8.3f  N = %8zu  L/chi = %6.3f  %8.0f steps/s  ETA %6.0f s   ", s.t,
-                        nact, col_length_L(&s) / chi, sps, eta);
+                        col_count_active(&s), col_length_L(&s) / chi, sps, eta);
             else
                 fprintf(stderr, "\r  t = %8.3f  N = %8zu  R/chi = %6.3f  %8.0f steps/s  ETA %6.0f s   ", s.t,
-                        nact, col_radius_R(&s) / chi, sps, eta);
+                        col_count_active(&s), col_radius_R(&s) / chi, sps, eta);
             fflush(stderr);
             last_report = tn;
         }
