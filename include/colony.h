@@ -52,6 +52,26 @@ typedef struct col_grid {
     int cols[3];
 } col_grid;
 
+/* Verlet neighbour list (sim/neighbors.c): row i holds the cells that were within a_i + a_j + skin of
+ * cell i at the last build, as array indices in the grid's fixed traversal order. Every contact is in it
+ * while no cell has moved plus grown by more than skin/2 since the build and no cell was added, removed
+ * or reordered; col_nlist_update() checks that and rebuilds when it fails. */
+typedef struct col_nlist {
+    double skin;           /* list radius beyond contact (a); COL_SKIN unless set */
+    int stride;            /* slots per row (grows when a row overflows) */
+    size_t n, cap;         /* cells at the build, rows allocated */
+    int *cnt;              /* entries of row i */
+    int *nbr;              /* row i: nbr[i * stride + m], m < cnt[i] */
+    double *x0, *y0, *a0;  /* positions and radii at the build */
+    int valid;             /* 0: rebuild at the next update */
+    int since_sort;        /* builds since the cells were last sorted into grid order */
+    int64_t builds;        /* builds so far (statistics) */
+    int streak;            /* consecutive steps that began with divisions */
+    int grid_when_dividing;/* 1 (integrators with one force evaluation per step): while streak >= 2, take
+                            * rates straight from the grid instead of building a list that the next
+                            * step's divisions would void */
+} col_nlist;
+
 /* Stiffest-mode bookkeeping for dt = auto (sim/stability.c). */
 typedef struct col_dtctl {
     int automatic;          /* 1: dt follows the current state's stability bound */
@@ -99,9 +119,10 @@ typedef struct col_sim {
     col_dtctl dtctl;
 
     size_t omp_min;         /* cell count from which loops go parallel (COL_OMP_MIN) */
-    int64_t sort_step;      /* step at which the cells were last sorted into grid order */
-    col_grid grid;          /* neighbour grid of the latest col_forces() */
-    int grid_valid;         /* grid matches the current positions */
+    col_grid grid;          /* cell list of the latest neighbour-list build */
+    col_nlist nl;           /* Verlet neighbour list used by the force loops */
+    int rates_valid;        /* vx, vy, da, d are the rates of the current state */
+    int mechanics_only;     /* 1: radii fixed, no divisions (benchmarks of the mechanics alone) */
 
     /* divisions since the last col_divlog_clear(): one row per daughter */
     struct {
@@ -139,10 +160,20 @@ int col_grid_build(col_grid *g, const col_sim *s, col_err *e);
 void col_grid_free(col_grid *g);
 /* Permute all per-cell arrays into the order of the current grid (memory locality; see neighbors.c). */
 int col_sim_sort(col_sim *s, col_err *e);
-/* col_forces() sorts the cells first on steps that are multiples of this. */
+/* Every this many list builds the cells are first sorted into grid order. */
 #define COL_SORT_EVERY 16
-/* Call f(i, j, ctx) for every ordered pair i != j with centre distance < a_i + a_j (tests and diagnostics). */
-void col_grid_foreach_contact(const col_grid *g, const col_sim *s, void (*f)(size_t, size_t, void *), void *ctx);
+/* Default Verlet skin (a): measured fastest of 0.1-0.6 on growing colonies (bench throughput --skin). */
+#define COL_SKIN 0.3
+/* Make s->nl valid for the current state: rebuild (grid, maybe sort, list) only when needed.
+ * Returns 1 if it rebuilt, 0 if the list was still valid, -1 on error. */
+int col_nlist_update(col_sim *s, col_err *e);
+void col_nlist_free(col_nlist *l);
+/* Rebuild the list a checkpoint describes: built at positions xy0 (x, y interleaved) and radii a0, with
+ * its build counters; the cells are already in their checkpointed order. */
+int col_nlist_restore(col_sim *s, const double *xy0, const double *a0, int since_sort, int64_t builds, col_err *e);
+/* Call f(i, j, ctx) for every ordered pair i != j with centre distance < a_i + a_j; needs the rates of the
+ * current state (col_forces() leaves a valid list or a current grid). */
+void col_foreach_contact(const col_sim *s, void (*f)(size_t, size_t, void *), void *ctx);
 
 /* ---------- forces (sim/forces.c) ---------- */
 
@@ -151,12 +182,12 @@ void col_grid_foreach_contact(const col_grid *g, const col_sim *s, void (*f)(siz
 #define COL_OMP_MIN 2000
 
 
-/* Overlaps, velocities and growth rates of the current state (builds the grid). Parallel over cells,
- * bit-identical for any thread count. */
+/* Overlaps, velocities and growth rates of the current state (updates the neighbour list). Parallel over
+ * cells, bit-identical for any thread count. */
 int col_forces(col_sim *s, col_err *e);
 /* Minimum-image separation vector from i to j. */
 void col_separation(const col_sim *s, size_t i, size_t j, double *dx, double *dy);
-/* Jacobian of the rates (dx, dy, da per cell, 3n vector) applied to v, into out; needs a valid grid. */
+/* Jacobian of the rates (dx, dy, da per cell, 3n vector) applied to v, into out; needs a valid list. */
 void col_jacobian_apply(const col_sim *s, const double *v, double *out);
 
 /* ---------- stability (sim/stability.c) ---------- */
@@ -183,6 +214,7 @@ typedef struct col_integrator {
     const char *name;
     /* Advance the state by one step of s->dt (divisions already done). */
     int (*step)(col_sim *s, col_err *e);
+    int evals_per_step;    /* force evaluations per step (0: varies) */
 } col_integrator;
 
 extern const col_integrator col_integrator_euler;

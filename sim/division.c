@@ -65,7 +65,8 @@ long col_divide(col_sim *s, col_err *e)
     }
     if (count) {
         col_sim_wrap(s);
-        s->grid_valid = 0;
+        s->rates_valid = 0;
+        s->nl.valid = 0;
     }
     return count;
 }

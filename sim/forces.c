@@ -6,7 +6,7 @@
  * with d_ij = a_i + a_j - |r_j - r_i| and d_iw = a_i - y_i (channel wall at y = 0) when positive.
  * (The Methods section's min(0, ...) form has sign slips; overlap pushes apart and slows growth.)
  *
- * Each cell gathers over its neighbours in the grid's fixed order and writes only its own rates, so the
+ * Each cell gathers over its Verlet-list row (the grid's fixed order) and writes only its own rates, so the
  * OpenMP loop is race-free and bit-identical for any thread count (no Newton's-third-law scatter). */
 #include "colony.h"
 
@@ -19,20 +19,6 @@ void col_separation(const col_sim *s, size_t i, size_t j, double *dx, double *dy
     *dx = x;
     *dy = s->y[j] - s->y[i];
 }
-
-/* The neighbour cells of grid cell (cx, cy) are visited in this fixed order. */
-#define COL_FOR_NEIGHBOURS(g, cx, cy, ...)                                                         \
-    for (int ny_ = (cy) - 1; ny_ <= (cy) + 1; ny_++) {                                             \
-        if (ny_ < 0 || ny_ >= (g)->ny) continue;                                                   \
-        for (int q_ = 0; q_ < (g)->ncols; q_++) {                                                  \
-            int nx_ = (cx) + (g)->cols[q_];                                                        \
-            if ((g)->periodic_x) nx_ = nx_ < 0 ? nx_ + (g)->nx : (nx_ >= (g)->nx ? nx_ - (g)->nx : nx_); \
-            else if (nx_ < 0 || nx_ >= (g)->nx) continue;                                          \
-            const int cn_ = ny_ * (g)->nx + nx_;                                                   \
-            const int l0_ = (g)->start[cn_], l1_ = (g)->start[cn_ + 1];                            \
-            for (int l = l0_; l < l1_; l++) { __VA_ARGS__ }                                             \
-        }                                                                                          \
-    }
 
 /* The candidates of grid cell (cx, cy) in row ny: cells cx-1 .. cx+1 of a row are consecutive in the
  * sorted order, so they form one range, or two where a periodic row wraps. Returns the range count. */
@@ -62,14 +48,22 @@ static int row_ranges(const col_grid *g, int cx, int ny, int lo[2], int hi[2])
     return 1;
 }
 
-int col_forces(col_sim *s, col_err *e)
+/* Rates straight from a fresh grid, without storing a list: cheaper than a list that would be rebuilt at
+ * the next step anyway (Euler on a colony that divides at every step). Counts as a list build for the sort
+ * schedule, so the cell order follows the same rule on either path. */
+static int forces_grid(col_sim *s, col_err *e)
 {
+    col_nlist *l = &s->nl;
+    if (!(l->skin > 0)) l->skin = COL_SKIN;
     COL_TRY(e, col_grid_build(&s->grid, s, e));
-    s->grid_valid = 1;
-    if (s->step % COL_SORT_EVERY == 0 && s->sort_step != s->step) {
+    if (l->since_sort >= COL_SORT_EVERY || l->builds == 0) {
         COL_TRY(e, col_sim_sort(s, e));
-        s->sort_step = s->step;
+        l->since_sort = 0;
     }
+    l->valid = 0;
+    l->since_sort++;
+    l->builds++;
+    s->rates_valid = 1;
     const col_grid *g = &s->grid;
     const int periodic = g->periodic_x, channel = s->geometry == COL_GEOM_CHANNEL;
     const double w = periodic ? g->width : 0, hw = 0.5 * w;
@@ -124,64 +118,111 @@ int col_forces(col_sim *s, col_err *e)
             s->vx[i] = -mob * fx;
             s->vy[i] = vy;
             s->d[i] = dsum;
-            s->da[i] = passive ? 0.0 : 1.0 - th2 * dsum;
+            s->da[i] = passive || s->mechanics_only ? 0.0 : 1.0 - th2 * dsum;
         }
     }
     return 0;
 }
 
-void col_jacobian_apply(const col_sim *s, const double *v, double *out)
+int col_forces(col_sim *s, col_err *e)
 {
-    const col_grid *g = &s->grid;
-    const int periodic = g->periodic_x, channel = s->geometry == COL_GEOM_CHANNEL;
-    const double w = g->width, hw = 0.5 * w;
+    if (s->nl.grid_when_dividing && s->nl.streak >= 2) return forces_grid(s, e);
+    if (col_nlist_update(s, e) < 0) return col_err_push(e, __func__, __LINE__);
+    const col_nlist *l = &s->nl;
+    const int periodic = s->geometry == COL_GEOM_CHANNEL, stride = l->stride;
+    const double w = periodic ? s->width : 0, hw = 0.5 * w;
     const double th2 = s->theta2, th1 = s->theta1, th1p = s->beta * s->theta1;
-    const double *xs = g->xs, *ys = g->ys, *as = g->as;
-    const int ncell = g->nx * g->ny;
+    const double *restrict xs = s->x, *restrict ys = s->y, *restrict as = s->a;
+    double *restrict vxs = s->vx, *restrict vys = s->vy, *restrict ds = s->d, *restrict das = s->da;
+    const long n = (long)s->n;
 
 #pragma omp parallel for schedule(static) if (s->n > s->omp_min)
-    for (int c = 0; c < ncell; c++) {
-        const int cx = c % g->nx, cy = c / g->nx;
-        for (int k = g->start[c]; k < g->start[c + 1]; k++) {
-            const int i = g->order[k];
-            const int pi = s->type[i] == COL_PASSIVE;
-            const double xk = xs[k], yk = ys[k], ak = as[k];
-            const double dxi = v[3 * i], dyi = v[3 * i + 1], dai = pi ? 0 : v[3 * i + 2];
-            double fx = 0, fy = 0, gx = 0, gy = 0, gd = 0;
-            COL_FOR_NEIGHBOURS(g, cx, cy, {
-                double dx = xs[l] - xk;
-                const double dy = ys[l] - yk;
-                if (periodic) dx = dx > hw ? dx - w : (dx < -hw ? dx + w : dx);
-                const double sr = ak + as[l];
-                const double r2 = dx * dx + dy * dy;
-                if (r2 < sr * sr && l != k && r2 > 0) {
-                    const int j = g->order[l];
-                    const double r = sqrt(r2), dij = sr - r;
-                    const double nx = dx / r, ny = dy / r;
-                    const double ex = v[3 * j] - dxi, ey = v[3 * j + 1] - dyi;
-                    const double daj = s->type[j] == COL_PASSIVE ? 0 : v[3 * j + 2];
-                    const double en = nx * ex + ny * ey;
-                    const double dd = dai + daj - en;           /* delta d_ij */
-                    const double q = dij / r;                   /* d delta rhat = (d/r)(e - n (n.e)) */
-                    gx += dd * nx + q * (ex - nx * en);
-                    gy += dd * ny + q * (ey - ny * en);
-                    gd += dd;
-                    fx += dij * nx;
-                    fy += dij * ny;
-                }
-            })
-            const double mob = th2 / ((pi ? th1p : th1) * ak);
-            const double dmob = -mob * dai / ak;                /* delta of Theta2/(Theta1_i a_i) */
-            double oy = -mob * gy - dmob * fy;
-            if (channel && yk < ak) {
-                const double dw = ak - yk;
-                const double ddw = dai - dyi;
-                gd += ddw;
-                oy += mob * ddw + dmob * dw;
-            }
-            out[3 * i] = -mob * gx - dmob * fx;
-            out[3 * i + 1] = oy;
-            out[3 * i + 2] = pi ? 0 : -th2 * gd;
+    for (long i = 0; i < n; i++) {
+        const double xk = xs[i], yk = ys[i], ak = as[i];
+        const int *restrict row = l->nbr + (size_t)i * stride;
+        const int cnt = l->cnt[i];
+        double fx = 0, fy = 0, dsum = 0;
+        /* branch-free: list entries out of contact contribute exact zeros */
+        for (int m = 0; m < cnt; m++) {
+            const int j = row[m];
+            double dx = xs[j] - xk;
+            const double dy = ys[j] - yk;
+            if (periodic) dx = dx > hw ? dx - w : (dx < -hw ? dx + w : dx);
+            const double r = sqrt(dx * dx + dy * dy);
+            double dij = ak + as[j] - r;
+            dij = dij > 0 ? dij : 0.0;
+            /* coincident centres (r = 0) have dx = dy = 0: no direction, no push */
+            const double qr = dij / (r > 0 ? r : 1.0);
+            dsum += dij;
+            fx += qr * dx;
+            fy += qr * dy;
         }
+        const int passive = s->type[i] == COL_PASSIVE;
+        const double mob = th2 / ((passive ? th1p : th1) * ak);
+        double vy = -mob * fy;
+        if (periodic && yk < ak) { /* channel wall: overlap pushes in +y and counts in d_i */
+            const double dw = ak - yk;
+            dsum += dw;
+            vy += mob * dw;
+        }
+        vxs[i] = -mob * fx;
+        vys[i] = vy;
+        ds[i] = dsum;
+        das[i] = passive || s->mechanics_only ? 0.0 : 1.0 - th2 * dsum;
+    }
+    s->rates_valid = 1;
+    return 0;
+}
+
+void col_jacobian_apply(const col_sim *s, const double *v, double *out)
+{
+    const col_nlist *l = &s->nl;
+    const int periodic = s->geometry == COL_GEOM_CHANNEL, channel = periodic;
+    const double w = s->width, hw = 0.5 * w;
+    const double th2 = s->theta2, th1 = s->theta1, th1p = s->beta * s->theta1;
+    const double *xs = s->x, *ys = s->y, *as = s->a;
+    const long n = (long)s->n;
+    const int fixed_a = s->mechanics_only;
+
+#pragma omp parallel for schedule(static) if (s->n > s->omp_min)
+    for (long i = 0; i < n; i++) {
+        const int pi = s->type[i] == COL_PASSIVE || fixed_a;
+        const double xk = xs[i], yk = ys[i], ak = as[i];
+        const double dxi = v[3 * i], dyi = v[3 * i + 1], dai = pi ? 0 : v[3 * i + 2];
+        double fx = 0, fy = 0, gx = 0, gy = 0, gd = 0;
+        for (int m = 0; m < l->cnt[i]; m++) {
+            const int j = l->nbr[(size_t)i * l->stride + m];
+            double dx = xs[j] - xk;
+            const double dy = ys[j] - yk;
+            if (periodic) dx = dx > hw ? dx - w : (dx < -hw ? dx + w : dx);
+            const double sr = ak + as[j];
+            const double r2 = dx * dx + dy * dy;
+            if (r2 < sr * sr && r2 > 0) {
+                const double r = sqrt(r2), dij = sr - r;
+                const double nx = dx / r, ny = dy / r;
+                const double ex = v[3 * j] - dxi, ey = v[3 * j + 1] - dyi;
+                const double daj = s->type[j] == COL_PASSIVE || fixed_a ? 0 : v[3 * j + 2];
+                const double en = nx * ex + ny * ey;
+                const double dd = dai + daj - en;           /* delta d_ij */
+                const double q = dij / r;                   /* d delta rhat = (d/r)(e - n (n.e)) */
+                gx += dd * nx + q * (ex - nx * en);
+                gy += dd * ny + q * (ey - ny * en);
+                gd += dd;
+                fx += dij * nx;
+                fy += dij * ny;
+            }
+        }
+        const double mob = th2 / ((s->type[i] == COL_PASSIVE ? th1p : th1) * ak);
+        const double dmob = -mob * dai / ak;                /* delta of Theta2/(Theta1_i a_i) */
+        double oy = -mob * gy - dmob * fy;
+        if (channel && yk < ak) {
+            const double dw = ak - yk;
+            const double ddw = dai - dyi;
+            gd += ddw;
+            oy += mob * ddw + dmob * dw;
+        }
+        out[3 * i] = -mob * gx - dmob * fx;
+        out[3 * i + 1] = oy;
+        out[3 * i + 2] = pi ? 0 : -th2 * gd;
     }
 }

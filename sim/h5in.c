@@ -130,7 +130,37 @@ int col_h5_read_checkpoint(const char *path, col_sim *s, col_err *e)
     }
     s->t = t, s->step = step, s->next_id = next_id, s->dt = dt, s->dt_bound = dt_bound;
     s->dtctl.lambda = lambda, s->dtctl.last_step = last_step, s->dtctl.last_n = (size_t)last_n;
-    s->grid_valid = 0;
+    s->rates_valid = 0;
+    int64_t nl_valid = 0, nl_since = 0, nl_builds = 0, nl_streak = 0;
+    double nl_skin = COL_SKIN;
+    /* files from before the Verlet list have none of these: the restart then builds a fresh list */
+    if (H5Aexists(g, "nlist_valid") > 0) {
+        H5TRY(e, read_attr(g, "nlist_valid", H5T_NATIVE_INT64, &nl_valid), "/checkpoint attribute nlist_valid");
+        H5TRY(e, read_attr(g, "nlist_since_sort", H5T_NATIVE_INT64, &nl_since), "/checkpoint attribute nlist_since_sort");
+        H5TRY(e, read_attr(g, "nlist_builds", H5T_NATIVE_INT64, &nl_builds), "/checkpoint attribute nlist_builds");
+        H5TRY(e, read_attr(g, "nlist_skin", H5T_NATIVE_DOUBLE, &nl_skin), "/checkpoint attribute nlist_skin");
+        H5TRY(e, read_attr(g, "nlist_streak", H5T_NATIVE_INT64, &nl_streak), "/checkpoint attribute nlist_streak");
+    }
+    s->nl.skin = nl_skin;
+    s->nl.streak = (int)nl_streak;
+    if (nl_valid) {
+        double *ra = malloc((size_t)n * sizeof *ra);
+        if (!ra) {
+            COL_FAIL(e, "out of memory reading %s", path);
+            goto fail;
+        }
+        if (read_ds(g, "nlist_position", H5T_NATIVE_DOUBLE, (size_t)n, 2, pos) < 0 ||
+            read_ds(g, "nlist_radius", H5T_NATIVE_DOUBLE, (size_t)n, 1, ra) < 0) {
+            free(ra);
+            COL_FAIL(e, "%s: cannot read /checkpoint/nlist_position or nlist_radius", path);
+            goto fail;
+        }
+        const int rc = col_nlist_restore(s, pos, ra, (int)nl_since, nl_builds, e);
+        free(ra);
+        if (rc) goto fail;
+    } else {
+        s->nl.since_sort = (int)nl_since, s->nl.builds = nl_builds;
+    }
     free(pos);
     H5Gclose(g);
     H5Fclose(f);

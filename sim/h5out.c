@@ -69,7 +69,7 @@ enum {
     D_P_PRES, D_P_CENTRE,
     D_S_TIME, D_S_STEP, D_S_N, D_S_NTOT, D_S_R, D_S_L, D_S_AREA,
     D_V_TIME, D_V_ID, D_V_PARENT, D_V_POS, D_V_GEN,
-    D_K_POS, D_K_RAD, D_K_TYPE, D_K_ID, D_K_CLONE, D_K_PARENT, D_K_GEN, D_K_BIRTH,
+    D_K_POS, D_K_RAD, D_K_TYPE, D_K_ID, D_K_CLONE, D_K_PARENT, D_K_GEN, D_K_BIRTH, D_K_NLPOS, D_K_NLRAD,
     D_COUNT
 };
 
@@ -164,6 +164,10 @@ static const dspec SPECS[D_COUNT] = {
     [D_K_PARENT] = {"/checkpoint/parent", K_I64, 1, CHUNK_CKPT, "1", "checkpoint: mother's id, -1 for initial cells"},
     [D_K_GEN] = {"/checkpoint/generation", K_I32, 1, CHUNK_CKPT, "1", "checkpoint: generation"},
     [D_K_BIRTH] = {"/checkpoint/birth", K_F64, 1, CHUNK_CKPT, "t* = a/nu", "checkpoint: time of birth"},
+    [D_K_NLPOS] = {"/checkpoint/nlist_position", K_F64, 2, CHUNK_CKPT, "a",
+                   "checkpoint: cell centres at the last neighbour-list build (restart rebuilds the same list)"},
+    [D_K_NLRAD] = {"/checkpoint/nlist_radius", K_F64, 1, CHUNK_CKPT, "a",
+                   "checkpoint: cell radii at the last neighbour-list build"},
 
 };
 
@@ -564,7 +568,18 @@ static int write_checkpoint(col_h5 *h, const col_sim *s, col_err *e)
     COL_TRY(e, put_rows(h, D_K_PARENT, 0, n, s->parent, e));
     COL_TRY(e, put_rows(h, D_K_GEN, 0, n, s->gen, e));
     COL_TRY(e, put_rows(h, D_K_BIRTH, 0, n, s->birth, e));
+    /* the neighbour list's reference state: list builds (and so cell order and summation order) of a
+     * restarted run then happen exactly where the uninterrupted run's do */
+    const int nl_ok = s->nl.valid && s->nl.n == n;
+    COL_TRY(e, gather_xy(h, nl_ok ? s->nl.x0 : s->x, nl_ok ? s->nl.y0 : s->y, n, e));
+    COL_TRY(e, put_rows(h, D_K_NLPOS, 0, n, h->xy, e));
+    COL_TRY(e, put_rows(h, D_K_NLRAD, 0, n, nl_ok ? s->nl.a0 : s->a, e));
     const char *g = "/checkpoint";
+    COL_TRY(e, attr_i64(h->ckpt, g, "nlist_valid", nl_ok, e));
+    COL_TRY(e, attr_i64(h->ckpt, g, "nlist_since_sort", s->nl.since_sort, e));
+    COL_TRY(e, attr_i64(h->ckpt, g, "nlist_builds", s->nl.builds, e));
+    COL_TRY(e, attr_i64(h->ckpt, g, "nlist_streak", s->nl.streak, e));
+    COL_TRY(e, attr_f64(h->ckpt, g, "nlist_skin", s->nl.skin, e));
     COL_TRY(e, attr_f64(h->ckpt, g, "t", s->t, e));
     COL_TRY(e, attr_i64(h->ckpt, g, "step", s->step, e));
     COL_TRY(e, attr_i64(h->ckpt, g, "next_id", s->next_id, e));
@@ -715,7 +730,7 @@ static int create_all(col_h5 *h, const char *path, const col_scene *sc, col_err 
     COL_TRY(e, make_ds(h, h->channel ? D_S_L : D_S_R, e));
     COL_TRY(e, make_ds(h, D_S_AREA, e));
     for (int k = D_V_TIME; k <= D_V_GEN; k++) COL_TRY(e, make_ds(h, k, e));
-    for (int k = D_K_POS; k <= D_K_BIRTH; k++) COL_TRY(e, make_ds(h, k, e));
+    for (int k = D_K_POS; k <= D_K_NLRAD; k++) COL_TRY(e, make_ds(h, k, e));
     COL_TRY(e, attr_str(h->ckpt, "/checkpoint", "description",
                         "the latest checkpoint: the whole per-cell state (datasets) and the scalars t, step, "
                         "next_id, dt, dt_bound, dt_lambda, dt_last_step, dt_last_n, n (attributes); "

@@ -44,7 +44,10 @@ static int update_dt(col_sim *s, col_err *e)
 
 int col_step(col_sim *s, const col_integrator *in, col_err *e)
 {
-    if (col_divide(s, e) < 0) return col_err_push(e, __func__, __LINE__);
+    const long divided = s->mechanics_only ? 0 : col_divide(s, e);
+    if (divided < 0) return col_err_push(e, __func__, __LINE__);
+    s->nl.streak = divided ? s->nl.streak + 1 : 0;
+    s->nl.grid_when_dividing = in->evals_per_step == 1;
     COL_TRY(e, col_forces(s, e));
     COL_TRY(e, col_check_health(s, e));
     COL_TRY(e, update_dt(s, e));

@@ -14,8 +14,8 @@ static int euler_step(col_sim *s, col_err *e)
         s->a[i] += dt * s->da[i];
     }
     col_sim_wrap(s);
-    s->grid_valid = 0;
+    s->rates_valid = 0;
     return 0;
 }
 
-const col_integrator col_integrator_euler = {"euler", euler_step};
+const col_integrator col_integrator_euler = {"euler", euler_step, 1};

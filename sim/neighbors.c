@@ -43,7 +43,7 @@ int col_grid_build(col_grid *g, const col_sim *s, col_err *e)
         if (y > ymax) ymax = y;
     }
     if (n == 0) xmin = xmax = ymin = ymax = 0;
-    double cs = 2 * amax;
+    double cs = 2 * amax + s->nl.skin; /* list pairs reach a_i + a_j + skin */
     if (!(cs > 0)) cs = 1;
     g->periodic_x = s->geometry == COL_GEOM_CHANNEL;
     g->width = s->width;
@@ -120,7 +120,184 @@ int col_grid_build(col_grid *g, const col_sim *s, col_err *e)
     return 0;
 }
 
-void col_grid_foreach_contact(const col_grid *g, const col_sim *s, void (*f)(size_t, size_t, void *), void *ctx)
+/* Permute every per-cell array into the grid's order, so that neighbours are neighbours in memory and
+ * each thread's cells (a contiguous block of grid cells) are a contiguous block of the arrays: without it,
+ * threads write rates to interleaved cache lines and the force loop does not scale (measured 1.38x on 2
+ * cores). The order is a function of the state, so runs stay reproducible. */
+int col_sim_sort(col_sim *s, col_err *e)
+{
+    col_grid *g = &s->grid;
+    const size_t n = s->n;
+    unsigned char *tmp = malloc((n ? n : 1) * sizeof(double));
+    if (!tmp) return COL_FAIL(e, "out of memory sorting %zu cells", n);
+#define PERMUTE(f)                                                                                 \
+    {                                                                                              \
+        __typeof__(s->f[0]) *t = (void *)tmp;                                                      \
+        for (size_t k = 0; k < n; k++) t[k] = s->f[g->order[k]];                                   \
+        memcpy(s->f, t, n * sizeof *t);                                                            \
+    }
+    PERMUTE(x) PERMUTE(y) PERMUTE(a) PERMUTE(type) PERMUTE(id) PERMUTE(clone) PERMUTE(parent)
+    PERMUTE(gen) PERMUTE(birth) PERMUTE(vx) PERMUTE(vy) PERMUTE(da) PERMUTE(d) PERMUTE(pvx) PERMUTE(pvy)
+    PERMUTE(flips)
+#undef PERMUTE
+    free(tmp);
+    const int ncell = g->nx * g->ny;
+    for (int c = 0; c < ncell; c++)
+        for (int k = g->start[c]; k < g->start[c + 1]; k++) g->order[k] = k, g->cell[k] = c;
+    return 0;
+}
+
+void col_nlist_free(col_nlist *l)
+{
+    free(l->cnt);
+    free(l->nbr);
+    free(l->x0);
+    free(l->y0);
+    free(l->a0);
+    const double skin = l->skin;
+    memset(l, 0, sizeof *l);
+    l->skin = skin;
+}
+
+/* Largest displacement plus growth of any cell since the build (minimum image across a periodic seam).
+ * A max is exact in any order, so the rebuild decision does not depend on the thread count. */
+static double max_drift(const col_sim *s)
+{
+    const col_nlist *l = &s->nl;
+    const long n = (long)s->n;
+    const int periodic = s->geometry == COL_GEOM_CHANNEL;
+    const double w = s->width, hw = 0.5 * w;
+    double m = 0;
+#pragma omp parallel for schedule(static) reduction(max : m) if (s->n > s->omp_min)
+    for (long i = 0; i < n; i++) {
+        double dx = s->x[i] - l->x0[i];
+        const double dy = s->y[i] - l->y0[i], da = s->a[i] - l->a0[i];
+        if (periodic) dx = dx > hw ? dx - w : (dx < -hw ? dx + w : dx);
+        const double v = sqrt(dx * dx + dy * dy) + (da > 0 ? da : 0);
+        m = v > m ? v : m;
+    }
+    return m;
+}
+
+/* Fill the rows from the grid; returns the longest row (rows longer than the stride are cut: caller retries). */
+static int fill_rows(col_sim *s)
+{
+    const col_grid *g = &s->grid;
+    col_nlist *l = &s->nl;
+    const int periodic = g->periodic_x, stride = l->stride;
+    const double w = g->width, hw = 0.5 * w, skin = l->skin;
+    const int ncell = g->nx * g->ny;
+    int longest = 0;
+#pragma omp parallel for schedule(static) reduction(max : longest) if (s->n > s->omp_min)
+    for (int c = 0; c < ncell; c++) {
+        const int cx = c % g->nx, cy = c / g->nx;
+        for (int k = g->start[c]; k < g->start[c + 1]; k++) {
+            const int i = g->order[k];
+            const double xk = g->xs[k], yk = g->ys[k], reach = g->as[k] + skin;
+            int *row = l->nbr + (size_t)i * stride, m = 0;
+            for (int ny = cy - 1; ny <= cy + 1; ny++) {
+                if (ny < 0 || ny >= g->ny) continue;
+                for (int q = 0; q < g->ncols; q++) {
+                    int nx = cx + g->cols[q];
+                    if (periodic) nx = nx < 0 ? nx + g->nx : (nx >= g->nx ? nx - g->nx : nx);
+                    else if (nx < 0 || nx >= g->nx) continue;
+                    const int cn = ny * g->nx + nx;
+                    for (int q2 = g->start[cn]; q2 < g->start[cn + 1]; q2++) {
+                        double dx = g->xs[q2] - xk;
+                        const double dy = g->ys[q2] - yk, sr = reach + g->as[q2];
+                        if (periodic) dx = dx > hw ? dx - w : (dx < -hw ? dx + w : dx);
+                        if (q2 != k && dx * dx + dy * dy < sr * sr) {
+                            if (m < stride) row[m] = g->order[q2];
+                            m++;
+                        }
+                    }
+                }
+            }
+            l->cnt[i] = m < stride ? m : stride;
+            longest = m > longest ? m : longest;
+        }
+    }
+    return longest;
+}
+
+static int reserve_list(col_nlist *l, size_t n, col_err *e)
+{
+    if (!l->stride) l->stride = 16;
+    if (n <= l->cap) return 0;
+    const size_t c = n + n / 4 + 16;
+    int *cnt = realloc(l->cnt, c * sizeof *cnt);
+    if (cnt) l->cnt = cnt;
+    double *x0 = realloc(l->x0, c * sizeof *x0);
+    if (x0) l->x0 = x0;
+    double *y0 = realloc(l->y0, c * sizeof *y0);
+    if (y0) l->y0 = y0;
+    double *a0 = realloc(l->a0, c * sizeof *a0);
+    if (a0) l->a0 = a0;
+    int *nbr = realloc(l->nbr, c * (size_t)l->stride * sizeof *nbr);
+    if (nbr) l->nbr = nbr;
+    if (!cnt || !x0 || !y0 || !a0 || !nbr) return COL_FAIL(e, "out of memory for the neighbour list of %zu cells", n);
+    l->cap = c;
+    return 0;
+}
+
+/* Grid of the current positions, then the rows (widening them until the longest fits). */
+static int build_rows(col_sim *s, int allow_sort, col_err *e)
+{
+    col_nlist *l = &s->nl;
+    COL_TRY(e, col_grid_build(&s->grid, s, e));
+    if (allow_sort && (l->since_sort >= COL_SORT_EVERY || l->builds == 0)) {
+        COL_TRY(e, col_sim_sort(s, e));
+        l->since_sort = 0;
+    }
+    COL_TRY(e, reserve_list(l, s->n, e));
+    for (;;) {
+        const int longest = fill_rows(s);
+        if (longest <= l->stride) break;
+        const int stride = longest + longest / 2;
+        int *nbr = realloc(l->nbr, l->cap * (size_t)stride * sizeof *nbr);
+        if (!nbr) return COL_FAIL(e, "out of memory for a neighbour list of %d per cell", stride);
+        l->nbr = nbr, l->stride = stride;
+    }
+    l->n = s->n;
+    l->valid = 1;
+    l->since_sort++;
+    l->builds++;
+    return 0;
+}
+
+int col_nlist_update(col_sim *s, col_err *e)
+{
+    col_nlist *l = &s->nl;
+    if (l->valid && l->n == s->n && max_drift(s) <= 0.5 * l->skin) return 0;
+    if (!(l->skin > 0)) l->skin = COL_SKIN;
+    COL_TRY(e, build_rows(s, 1, e));
+    const size_t n = s->n;
+    memcpy(l->x0, s->x, n * sizeof *s->x);
+    memcpy(l->y0, s->y, n * sizeof *s->y);
+    memcpy(l->a0, s->a, n * sizeof *s->a);
+    return 1;
+}
+
+int col_nlist_restore(col_sim *s, const double *xy0, const double *a0, int since_sort, int64_t builds, col_err *e)
+{
+    col_nlist *l = &s->nl;
+    const size_t n = s->n;
+    if (!(l->skin > 0)) l->skin = COL_SKIN;
+    COL_TRY(e, reserve_list(l, n, e));
+    for (size_t i = 0; i < n; i++) l->x0[i] = xy0[2 * i], l->y0[i] = xy0[2 * i + 1], l->a0[i] = a0[i];
+    /* build from the reference state: swap it in as the positions, without sorting (the order is the
+     * checkpoint's), then swap back */
+    double *x = s->x, *y = s->y, *a = s->a;
+    s->x = l->x0, s->y = l->y0, s->a = l->a0;
+    const int rc = build_rows(s, 0, e);
+    s->x = x, s->y = y, s->a = a;
+    if (rc) return col_err_push(e, __func__, __LINE__);
+    l->since_sort = since_sort;
+    l->builds = builds;
+    return 0;
+}
+
+static void grid_foreach_contact(const col_grid *g, const col_sim *s, void (*f)(size_t, size_t, void *), void *ctx)
 {
     const double w = g->width, hw = 0.5 * g->width;
     for (int cy = 0; cy < g->ny; cy++)
@@ -151,30 +328,19 @@ void col_grid_foreach_contact(const col_grid *g, const col_sim *s, void (*f)(siz
     (void)s;
 }
 
-/* Permute every per-cell array into the grid's order, so that neighbours are neighbours in memory and
- * each thread's cells (a contiguous block of grid cells) are a contiguous block of the arrays: without it,
- * threads write rates to interleaved cache lines and the force loop does not scale (measured 1.38x on 2
- * cores). The order is a function of the state, so runs stay reproducible. */
-int col_sim_sort(col_sim *s, col_err *e)
+void col_foreach_contact(const col_sim *s, void (*f)(size_t, size_t, void *), void *ctx)
 {
-    col_grid *g = &s->grid;
-    const size_t n = s->n;
-    if (!s->grid_valid) return COL_FAIL(e, "sorting needs a current grid");
-    unsigned char *tmp = malloc((n ? n : 1) * sizeof(double));
-    if (!tmp) return COL_FAIL(e, "out of memory sorting %zu cells", n);
-#define PERMUTE(f)                                                                                 \
-    {                                                                                              \
-        __typeof__(s->f[0]) *t = (void *)tmp;                                                      \
-        for (size_t k = 0; k < n; k++) t[k] = s->f[g->order[k]];                                   \
-        memcpy(s->f, t, n * sizeof *t);                                                            \
+    const col_nlist *l = &s->nl;
+    if (!(l->valid && l->n == s->n)) { /* rates came straight from the grid (see forces.c) */
+        grid_foreach_contact(&s->grid, s, f, ctx);
+        return;
     }
-    PERMUTE(x) PERMUTE(y) PERMUTE(a) PERMUTE(type) PERMUTE(id) PERMUTE(clone) PERMUTE(parent)
-    PERMUTE(gen) PERMUTE(birth) PERMUTE(vx) PERMUTE(vy) PERMUTE(da) PERMUTE(d) PERMUTE(pvx) PERMUTE(pvy)
-    PERMUTE(flips)
-#undef PERMUTE
-    free(tmp);
-    const int ncell = g->nx * g->ny;
-    for (int c = 0; c < ncell; c++)
-        for (int k = g->start[c]; k < g->start[c + 1]; k++) g->order[k] = k, g->cell[k] = c;
-    return 0;
+    for (size_t i = 0; i < s->n; i++)
+        for (int m = 0; m < l->cnt[i]; m++) {
+            const size_t j = (size_t)l->nbr[i * (size_t)l->stride + m];
+            double dx, dy;
+            col_separation(s, i, j, &dx, &dy);
+            const double sr = s->a[i] + s->a[j];
+            if (dx * dx + dy * dy < sr * sr) f(i, j, ctx);
+        }
 }

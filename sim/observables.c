@@ -77,7 +77,7 @@ static void virial_pair(size_t i, size_t j, void *vc)
 int col_profile_compute(const col_sim *s, double width, col_profile *p, col_err *e)
 {
     if (!(width > 0)) return COL_FAIL(e, "profile bin width must be > 0 (got %g)", width);
-    if (!s->grid_valid) return COL_FAIL(e, "profiles need current rates: call col_forces first");
+    if (!s->rates_valid) return COL_FAIL(e, "profiles need current rates: call col_forces first");
     const int channel = s->geometry == COL_GEOM_CHANNEL;
     double cx = 0, cy = 0;
     size_t na = 0;
@@ -134,7 +134,7 @@ int col_profile_compute(const col_sim *s, double width, col_profile *p, col_err 
         }
     }
     virial_ctx vc = {s, p, bin};
-    col_grid_foreach_contact(&s->grid, s, virial_pair, &vc);
+    col_foreach_contact(s, virial_pair, &vc);
     for (size_t b = 0; b < nb; b++) {
         const double abin = channel ? s->width * width : M_PI * (p->hi[b] * p->hi[b] - p->lo[b] * p->lo[b]);
         const double c = p->count[b];

@@ -32,7 +32,8 @@ int col_stiffness(col_sim *s, double *lambda, col_err *e)
     const size_t m = 3 * s->n;
     *lambda = 0;
     if (s->n == 0) return 0;
-    if (!s->grid_valid) COL_TRY(e, col_forces(s, e));
+    if (!s->rates_valid) COL_TRY(e, col_forces(s, e));
+    if (col_nlist_update(s, e) < 0) return col_err_push(e, __func__, __LINE__); /* after the grid path */
     double *v = malloc(m * sizeof *v), *w = malloc(m * sizeof *w);
     if (!v || !w) {
         free(v), free(w);

@@ -21,7 +21,7 @@ int col_sim_init(col_sim *s, double theta1, double theta2, double beta, col_geom
     s->seed = seed;
     s->dtctl.safety = COL_DT_SAFETY;
     s->omp_min = COL_OMP_MIN;
-    s->sort_step = -1;
+    s->nl.skin = COL_SKIN;
     s->dtctl.last_step = -1;
     COL_TRY(e, col_sim_reserve(s, 64, e));
     return 0;
@@ -43,6 +43,7 @@ void col_sim_free(col_sim *s)
     free(s->divlog.parent);
     free(s->divlog.gen);
     col_grid_free(&s->grid);
+    col_nlist_free(&s->nl);
     memset(s, 0, sizeof *s);
 }
 
@@ -79,7 +80,7 @@ long col_sim_add(col_sim *s, double x, double y, double a, int type, int64_t clo
     s->vx[i] = s->vy[i] = s->da[i] = s->d[i] = 0;
     s->pvx[i] = s->pvy[i] = 0;
     s->flips[i] = 0;
-    s->grid_valid = 0;
+    s->rates_valid = 0;
     return (long)i;
 }
 

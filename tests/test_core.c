@@ -85,9 +85,9 @@ static void neighbour_tests(int geom)
         const double a = 0.3 + 1.1 * col_rng_uniform(9, k, 1);
         col_sim_add(&s, w * col_rng_uniform(9, k, 2) - (geom ? 0 : w / 2), 60 * col_rng_uniform(9, k, 3) - 3, a, k % 7 == 0, -1, &e);
     }
-    col_grid_build(&s.grid, &s, &e);
+    col_forces(&s, &e); /* builds the Verlet list (and sorts the cells into grid order) */
     pairs p = {n, calloc(n * n, 1)};
-    col_grid_foreach_contact(&s.grid, &s, mark, &p);
+    col_foreach_contact(&s, mark, &p);
     size_t missing = 0, extra = 0, contacts = 0;
     for (size_t i = 0; i < n; i++)
         for (size_t j = 0; j < n; j++) {
@@ -117,6 +117,35 @@ static void neighbour_tests(int geom)
         worst = fmax(worst, fabs(d - s.d[i]));
     }
     CHECK(worst < 1e-12, "%s: total overlaps equal brute force (max difference %.3g)", geom ? "periodic" : "free", worst);
+    /* The list is kept while every cell moved plus grew by at most skin/2, and still holds every contact;
+     * a larger move rebuilds it. Moves of 0.9 skin/2 (random direction) plus growth of 0.05 skin/2. */
+    for (int round = 0; round < 2; round++) {
+        const int64_t builds = s.nl.builds;
+        const double reach = (round == 0 ? 0.45 : 1.2) * s.nl.skin;
+        for (size_t i = 0; i < n; i++) {
+            const double th = 2 * M_PI * col_rng_uniform(11, i, (uint64_t)round);
+            s.x[i] += 0.95 * reach * cos(th), s.y[i] += 0.95 * reach * sin(th);
+            s.a[i] += 0.05 * reach;
+        }
+        col_sim_wrap(&s);
+        col_forces(&s, &e);
+        double worst2 = 0;
+        for (size_t i = 0; i < n; i++) {
+            double d = 0;
+            for (size_t j = 0; j < n; j++) {
+                if (i == j) continue;
+                double dx, dy;
+                col_separation(&s, i, j, &dx, &dy);
+                const double r = sqrt(dx * dx + dy * dy), dij = s.a[i] + s.a[j] - r;
+                if (dij > 0) d += dij;
+            }
+            if (geom && s.y[i] < s.a[i]) d += s.a[i] - s.y[i];
+            worst2 = fmax(worst2, fabs(d - s.d[i]));
+        }
+        CHECK(worst2 < 1e-12 && (s.nl.builds == builds) == (round == 0),
+              "%s: after moves of %.2f skin the list was %s and overlaps equal brute force (max difference %.3g)",
+              geom ? "periodic" : "free", reach / s.nl.skin, s.nl.builds == builds ? "kept" : "rebuilt", worst2);
+    }
     free(p.seen);
     col_sim_free(&s);
 }

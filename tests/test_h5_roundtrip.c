@@ -408,7 +408,7 @@ static void move(col_sim *s, double amount)
         s->y[i] += 0.5 * amount;
     }
     col_sim_wrap(s);
-    s->grid_valid = 0;
+    s->rates_valid = 0;
 }
 
 /* Index of the k-th active cell (col_forces may sort the cells into grid order, so indices move). */
