@@ -1,7 +1,7 @@
-/* colony bench throughput: particle-steps per second of the core step (divisions, neighbours, forces,
- * Euler) on grown colonies, at 1 and 2 threads side by side. A colony is grown once to each size (free,
- * Theta1 = 1e-2, Theta2 = 1, dt = auto) and then timed over a fixed number of steps from that same state
- * for each thread count, so the cases differ only in the threads. */
+/* colony bench throughput: particle-steps per second of the mechanics alone and of whole growth steps
+ * (divisions, neighbours, forces, Euler), at 1 and 2 threads side by side. Each size starts from the dense
+ * packing of ../shared/bench/lammps/in.disks and every case is timed over a fixed number of steps from that
+ * same state, so the cases differ only in what they time and the threads. */
 #include "bench.h"
 
 #include <math.h>
@@ -21,6 +21,34 @@ static int copy_sim(col_sim *dst, const col_sim *src, col_err *e)
     dst->t = src->t, dst->step = src->step, dst->next_id = src->next_id, dst->dt = src->dt;
     dst->dtctl = src->dtctl;
     dst->dt_bound = src->dt_bound;
+    dst->mechanics_only = src->mechanics_only;
+    return 0;
+}
+
+static void count_contact(size_t i, size_t j, void *z)
+{
+    (void)i, (void)j;
+    *(double *)z += 1;
+}
+
+/* The state of ../shared/bench/lammps/in.disks: n disks, radii uniform in [0.7, 1.0], uniform in a square
+ * at packing fraction 0.95 (side from <r^2> = 0.73, as there), K = mu = 1 (Theta1 = Theta2 = 1), then 100
+ * untimed Euler steps of dt = 0.02 with radii fixed. The square's edges are free (LAMMPS: periodic); at
+ * 1e4 disks about 4 % of them lie within two diameters of an edge. */
+static int packing(col_sim *g, long n, col_err *e)
+{
+    COL_TRY(e, col_sim_init(g, 1.0, 1.0, 1.0, COL_GEOM_FREE, 0, 1, e));
+    COL_TRY(e, col_sim_reserve(g, (size_t)n, e));
+    const double side = sqrt((double)n * M_PI * 0.73 / 0.95);
+    for (long k = 0; k < n; k++) {
+        const double a = 0.7 + 0.3 * col_rng_uniform(4928459, (uint64_t)k, 0);
+        const double x = side * col_rng_uniform(4928459, (uint64_t)k, 1), y = side * col_rng_uniform(4928459, (uint64_t)k, 2);
+        if (col_sim_add(g, x, y, a, COL_ACTIVE, -1, e) < 0) return col_err_push(e, __func__, __LINE__);
+    }
+    g->mechanics_only = 1;
+    g->dt = 0.02;
+    for (int k = 0; k < 100; k++) COL_TRY(e, col_step(g, &col_integrator_euler, e));
+    g->mechanics_only = 0;
     return 0;
 }
 
@@ -35,14 +63,21 @@ static long positive(const char *s, long max)
 
 int col_bench_throughput(int argc, char **argv)
 {
-    long sizes[8] = {10000, 100000};
-    int nsizes = 2, steps = 200, maxthreads = 2, given_cells = 0;
+    long sizes[8] = {10000, 100000, 1000000};
+    double skin = COL_SKIN;
+    int cases = 3, nsizes = 3, steps = 200, maxthreads = 2, given_cells = 0;
     for (int k = 0; k < argc; k++) {
         if (!strcmp(argv[k], "--help") || !strcmp(argv[k], "-h")) {
-            printf("usage: colony bench throughput [--cells N]... [--steps S] [--threads T]\n\n"
-                   "Grow a free colony (Theta1 = 1e-2, Theta2 = 1, dt = auto) to each N (default 1e4 and 1e5),\n"
-                   "then time S whole steps (default 200) from that state with 1..T threads (default 2).\n"
-                   "One line per case, ending in particle_steps_per_s=VALUE.\n");
+            printf("usage: colony bench throughput [--cells N]... [--steps S] [--threads T] [--case mechanics|growth_step] [--skin S]\n\n"
+                   "Pack N disks as ../shared/bench/lammps/in.disks does (radii uniform in [0.7, 1], packing fraction\n"
+                   "0.95, K = mu = 1, 100 untimed Euler steps of dt = 0.02; default N = 1e4, 1e5, 1e6), then time\n"
+                   "S steps (default 200) from that same state with 1..T threads (default 2), two cases:\n"
+                   "  mechanics    the mechanics alone, as in.disks: Euler at dt = 0.02, radii fixed, no divisions,\n"
+                   "               Verlet skin 0.3 checked every step (the LAMMPS comparison: bench/lammps.sh)\n"
+                   "  growth_step  whole steps of a run: the disks grow (Theta1 = 1e-2, Theta2 = 1) and divide;\n"
+                   "               divisions, rates, health check, dt = auto, Euler\n"
+                   "One line per case, ending in particle_steps_per_s=VALUE; ns_vs_first_size is the time per\n"
+                   "particle-step relative to the first size (flat: the cost grows as O(N)).\n");
             return 0;
         } else if (!strcmp(argv[k], "--cells") && k + 1 < argc) {
             if (!given_cells) nsizes = 0;
@@ -53,6 +88,21 @@ int col_bench_throughput(int argc, char **argv)
                 return 2;
             }
             sizes[nsizes++] = v;
+        } else if (!strcmp(argv[k], "--skin") && k + 1 < argc) {
+            char *end;
+            skin = strtod(argv[++k], &end);
+            if (end == argv[k] || *end || !(skin > 0 && skin <= 2)) {
+                fprintf(stderr, "colony bench throughput: --skin: expected a length in (0, 2], got '%s'\n", argv[k]);
+                return 2;
+            }
+        } else if (!strcmp(argv[k], "--case") && k + 1 < argc) {
+            k++;
+            if (!strcmp(argv[k], "mechanics")) cases = 2;
+            else if (!strcmp(argv[k], "growth_step")) cases = 1;
+            else {
+                fprintf(stderr, "colony bench throughput: --case: expected mechanics or growth_step, got '%s'\n", argv[k]);
+                return 2;
+            }
         } else if (!strcmp(argv[k], "--steps") && k + 1 < argc) {
             if ((steps = (int)positive(argv[++k], 1000000)) < 1) {
                 fprintf(stderr, "colony bench throughput: --steps: expected a positive integer, got '%s'\n", argv[k]);
@@ -69,32 +119,56 @@ int col_bench_throughput(int argc, char **argv)
         }
     }
     col_err e;
+    printf("# colony %s, %d steps a case; cells counted at the start of each case\n", COL_VERSION, steps);
+    double first_ns[2][3] = {{0}}; /* [mechanics][threads] at the first size */
     for (int q = 0; q < nsizes; q++) {
         col_sim g;
-        if (col_sim_init(&g, 1e-2, 1.0, 1.0, COL_GEOM_FREE, 0, 1, &e) || col_init_single(&g, &e)) goto fail;
-        g.dtctl.automatic = 1;
         omp_set_num_threads(maxthreads);
         const double tg = omp_get_wtime();
-        while ((long)g.n < sizes[q])
-            if (col_step(&g, &col_integrator_euler, &e)) goto fail;
-        fprintf(stderr, "grew %zu cells in %.1f s\n", g.n, omp_get_wtime() - tg);
-        double base = 0;
-        for (int th = 1; th <= maxthreads; th++) {
-            col_sim s;
-            if (copy_sim(&s, &g, &e)) goto fail;
-            omp_set_num_threads(th);
-            double ps = 0;
-            const double t0 = omp_get_wtime();
-            for (int k = 0; k < steps; k++) {
-                if (col_step(&s, &col_integrator_euler, &e)) goto fail;
-                ps += (double)s.n;
+        if (packing(&g, sizes[q], &e)) goto fail;
+        fprintf(stderr, "packed and relaxed %zu disks in %.1f s\n", g.n, omp_get_wtime() - tg);
+        for (int mech = 1; mech >= 0; mech--) {
+            if (!(cases & (mech ? 2 : 1))) continue;
+            double base = 0;
+            for (int th = 1; th <= maxthreads; th++) {
+                col_sim s;
+                if (copy_sim(&s, &g, &e)) goto fail;
+                if (mech) {
+                    s.mechanics_only = 1;
+                    s.dtctl.automatic = 0;
+                    s.dt = 0.02;
+                } else { /* cells that grow (Theta1 = 1e-2, Theta2 = 1) and divide, dt = auto */
+                    s.theta1 = 1e-2;
+                    s.dtctl.automatic = 1;
+                }
+                s.nl.skin = skin;
+                omp_set_num_threads(th);
+                if (col_step(&s, &col_integrator_euler, &e)) goto fail; /* first list build, untimed */
+                const int64_t b0 = s.nl.builds;
+                double ps = 0;
+                const double t0 = omp_get_wtime();
+                for (int k = 0; k < steps; k++) {
+                    ps += (double)s.n;
+                    if (col_step(&s, &col_integrator_euler, &e)) goto fail;
+                }
+                const double wall = omp_get_wtime() - t0, rate = ps / wall;
+                if (th == 1) base = rate;
+                /* mean contacts per cell, for comparison with LAMMPS' contact/atom */
+                double z = 0;
+                if (col_forces(&s, &e)) goto fail;
+                col_foreach_contact(&s, count_contact, &z);
+                if (q == 0 && th <= 2) first_ns[mech][th] = 1e9 / rate;
+                double rows = 0;
+                for (size_t i = 0; s.nl.valid && i < s.n; i++) rows += s.nl.off[i + 1] - s.nl.off[i];
+                printf("case=%s cells=%zu threads=%d steps=%d skin=%g contacts_per_cell=%.2f list_per_cell=%.2f list_builds=%lld "
+                       "ns_per_particle_step=%.2f ns_vs_first_size=%.2f speedup=%.2f particle_steps_per_s=%.4g\n",
+                       mech ? "mechanics" : "growth_step", s.n, th, steps, skin, s.n ? z / (double)s.n : 0,
+                       s.n ? rows / (double)s.n : 0,
+                       (long long)(s.nl.builds - b0), 1e9 / rate,
+                       th > 2 || !(first_ns[mech][th] > 0) ? 1.0 : 1e9 / rate / first_ns[mech][th], rate / base, rate);
+                fflush(stdout);
+                col_sim_free(&s);
             }
-            const double wall = omp_get_wtime() - t0, rate = ps / wall;
-            if (th == 1) base = rate;
-            printf("case=growth_step cells=%zu threads=%d steps=%d ns_per_particle_step=%.2f speedup=%.2f particle_steps_per_s=%.4g\n",
-                   s.n, th, steps, 1e9 / rate, rate / base, rate);
-            fflush(stdout);
-            col_sim_free(&s);
         }
         col_sim_free(&g);
     }

@@ -60,8 +60,11 @@ typedef struct col_nlist {
     double skin;           /* list radius beyond contact (a); COL_SKIN unless set */
     int stride;            /* slots per row (grows when a row overflows) */
     size_t n, cap;         /* cells at the build, rows allocated */
-    int *cnt;              /* entries of row i */
-    int *nbr;              /* row i: nbr[i * stride + m], m < cnt[i] */
+    int *cnt;              /* entries of row i (build scratch) */
+    int *nbr;              /* build scratch: row i at nbr[i * stride + m], m < cnt[i] */
+    int *off;              /* n + 1 offsets: row i is list[off[i] .. off[i+1]) */
+    int *list;             /* the rows, packed (what the force loops read) */
+    size_t list_cap;
     double *x0, *y0, *a0;  /* positions and radii at the build */
     int valid;             /* 0: rebuild at the next update */
     int since_sort;        /* builds since the cells were last sorted into grid order */
@@ -123,6 +126,10 @@ typedef struct col_sim {
     col_nlist nl;           /* Verlet neighbour list used by the force loops */
     int rates_valid;        /* vx, vy, da, d are the rates of the current state */
     int mechanics_only;     /* 1: radii fixed, no divisions (benchmarks of the mechanics alone) */
+    int health_pending;     /* 1: the next force evaluation also runs the health test (once per step) */
+    int health_ready;       /* 1: health_bad holds that test's result for the current rates */
+    long health_bad;        /* lowest unhealthy cell index, or n */
+    int integrator_needs_lambda; /* 1: the integrator reads dtctl.lambda (stabilised methods) */
 
     /* divisions since the last col_divlog_clear(): one row per daughter */
     struct {

@@ -10,6 +10,8 @@
  * OpenMP loop is race-free and bit-identical for any thread count (no Newton's-third-law scatter). */
 #include "colony.h"
 
+#include "health.h"
+
 #include <math.h>
 
 void col_separation(const col_sim *s, size_t i, size_t j, double *dx, double *dy)
@@ -70,8 +72,12 @@ static int forces_grid(col_sim *s, col_err *e)
     const double th2 = s->theta2, th1 = s->theta1, th1p = s->beta * s->theta1;
     const double *xs = g->xs, *ys = g->ys, *as = g->as;
     const int ncell = g->nx * g->ny;
+    const int check = s->health_pending;
+    const double vfloor = col_health_vfloor(s);
+    const col_health_arrays ha = col_health_of(s);
+    long bad = (long)s->n;
 
-#pragma omp parallel for schedule(static) if (s->n > s->omp_min)
+#pragma omp parallel for schedule(static) reduction(min : bad) if (s->n > s->omp_min)
     for (int c = 0; c < ncell; c++) {
         const int cx = c % g->nx, cy = c / g->nx;
         int lo[6], hi[6], nr = 0;
@@ -119,57 +125,93 @@ static int forces_grid(col_sim *s, col_err *e)
             s->vy[i] = vy;
             s->d[i] = dsum;
             s->da[i] = passive || s->mechanics_only ? 0.0 : 1.0 - th2 * dsum;
+            if (check && col_health_cell(ha, i, ak, s->vx[i], vy, dsum, vfloor)) bad = i < bad ? i : bad;
         }
     }
+    if (check) s->health_bad = bad, s->health_ready = 1;
     return 0;
+}
+
+/* The list kernel, compiled twice (x86-64 baseline and Haswell's AVX2 + FMA, chosen when the program
+ * loads): AVX2 gathers a row's neighbours four at a time. */
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+#define COL_KERNEL_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define COL_KERNEL_CLONES
+#endif
+COL_KERNEL_CLONES
+static void forces_list(col_sim *s)
+{
+    const col_nlist *l = &s->nl;
+    const int periodic = s->geometry == COL_GEOM_CHANNEL;
+    const double w = periodic ? s->width : 0, hw = 0.5 * w;
+    const double th2 = s->theta2, th1 = s->theta1, th1p = s->beta * s->theta1;
+    const double *restrict xs = s->x, *restrict ys = s->y, *restrict as = s->a;
+    double *restrict vxs = s->vx, *restrict vys = s->vy, *restrict ds = s->d, *restrict das = s->da;
+    const long n = (long)s->n;
+    const int check = s->health_pending;
+    const double vfloor = col_health_vfloor(s);
+    const col_health_arrays ha = col_health_of(s);
+    const uint8_t *restrict types = s->type;
+    const int fixed_a = s->mechanics_only;
+    long bad = n;
+
+    /* two passes over the same static blocks (no barrier needed): the pair sums, whose short rows then
+     * overlap in the pipeline, and the per-cell tail (mobility, wall, health), which would otherwise
+     * serialise each row's end */
+#pragma omp parallel if (s->n > s->omp_min)
+    {
+#pragma omp for schedule(static) nowait
+        for (long i = 0; i < n; i++) {
+            const double xk = xs[i], yk = ys[i], ak = as[i];
+            const int *restrict row = l->list + l->off[i];
+            const int cnt = l->off[i + 1] - l->off[i];
+            double fx = 0, fy = 0, dsum = 0;
+            /* branch-free: list entries out of contact contribute exact zeros */
+            for (int m = 0; m < cnt; m++) {
+                const int j = row[m];
+                double dx = xs[j] - xk;
+                const double dy = ys[j] - yk;
+                if (periodic) dx = dx > hw ? dx - w : (dx < -hw ? dx + w : dx);
+                const double r = sqrt(dx * dx + dy * dy);
+                double dij = ak + as[j] - r;
+                dij = dij > 0 ? dij : 0.0;
+                /* coincident centres (r = 0) have dx = dy = 0: no direction, no push */
+                const double qr = dij / (r > 0 ? r : 1.0);
+                dsum += dij;
+                fx += qr * dx;
+                fy += qr * dy;
+            }
+            vxs[i] = fx, vys[i] = fy, ds[i] = dsum;
+        }
+#pragma omp for schedule(static) reduction(min : bad)
+        for (long i = 0; i < n; i++) {
+            const double yk = ys[i], ak = as[i];
+            double dsum = ds[i];
+            const int passive = types[i] == COL_PASSIVE;
+            const double mob = th2 / ((passive ? th1p : th1) * ak);
+            const double vx = -mob * vxs[i];
+            double vy = -mob * vys[i];
+            if (periodic && yk < ak) { /* channel wall: overlap pushes in +y and counts in d_i */
+                const double dw = ak - yk;
+                dsum += dw;
+                vy += mob * dw;
+            }
+            vxs[i] = vx;
+            vys[i] = vy;
+            ds[i] = dsum;
+            das[i] = passive || fixed_a ? 0.0 : 1.0 - th2 * dsum;
+            if (check && col_health_cell(ha, i, ak, vx, vy, dsum, vfloor)) bad = i < bad ? i : bad;
+        }
+    }
+    if (check) s->health_bad = bad, s->health_ready = 1;
 }
 
 int col_forces(col_sim *s, col_err *e)
 {
     if (s->nl.grid_when_dividing && s->nl.streak >= 2) return forces_grid(s, e);
     if (col_nlist_update(s, e) < 0) return col_err_push(e, __func__, __LINE__);
-    const col_nlist *l = &s->nl;
-    const int periodic = s->geometry == COL_GEOM_CHANNEL, stride = l->stride;
-    const double w = periodic ? s->width : 0, hw = 0.5 * w;
-    const double th2 = s->theta2, th1 = s->theta1, th1p = s->beta * s->theta1;
-    const double *restrict xs = s->x, *restrict ys = s->y, *restrict as = s->a;
-    double *restrict vxs = s->vx, *restrict vys = s->vy, *restrict ds = s->d, *restrict das = s->da;
-    const long n = (long)s->n;
-
-#pragma omp parallel for schedule(static) if (s->n > s->omp_min)
-    for (long i = 0; i < n; i++) {
-        const double xk = xs[i], yk = ys[i], ak = as[i];
-        const int *restrict row = l->nbr + (size_t)i * stride;
-        const int cnt = l->cnt[i];
-        double fx = 0, fy = 0, dsum = 0;
-        /* branch-free: list entries out of contact contribute exact zeros */
-        for (int m = 0; m < cnt; m++) {
-            const int j = row[m];
-            double dx = xs[j] - xk;
-            const double dy = ys[j] - yk;
-            if (periodic) dx = dx > hw ? dx - w : (dx < -hw ? dx + w : dx);
-            const double r = sqrt(dx * dx + dy * dy);
-            double dij = ak + as[j] - r;
-            dij = dij > 0 ? dij : 0.0;
-            /* coincident centres (r = 0) have dx = dy = 0: no direction, no push */
-            const double qr = dij / (r > 0 ? r : 1.0);
-            dsum += dij;
-            fx += qr * dx;
-            fy += qr * dy;
-        }
-        const int passive = s->type[i] == COL_PASSIVE;
-        const double mob = th2 / ((passive ? th1p : th1) * ak);
-        double vy = -mob * fy;
-        if (periodic && yk < ak) { /* channel wall: overlap pushes in +y and counts in d_i */
-            const double dw = ak - yk;
-            dsum += dw;
-            vy += mob * dw;
-        }
-        vxs[i] = -mob * fx;
-        vys[i] = vy;
-        ds[i] = dsum;
-        das[i] = passive || s->mechanics_only ? 0.0 : 1.0 - th2 * dsum;
-    }
+    forces_list(s);
     s->rates_valid = 1;
     return 0;
 }
@@ -190,8 +232,8 @@ void col_jacobian_apply(const col_sim *s, const double *v, double *out)
         const double xk = xs[i], yk = ys[i], ak = as[i];
         const double dxi = v[3 * i], dyi = v[3 * i + 1], dai = pi ? 0 : v[3 * i + 2];
         double fx = 0, fy = 0, gx = 0, gy = 0, gd = 0;
-        for (int m = 0; m < l->cnt[i]; m++) {
-            const int j = l->nbr[(size_t)i * l->stride + m];
+        for (int m = l->off[i]; m < l->off[i + 1]; m++) {
+            const int j = l->list[m];
             double dx = xs[j] - xk;
             const double dy = ys[j] - yk;
             if (periodic) dx = dx > hw ? dx - w : (dx < -hw ? dx + w : dx);

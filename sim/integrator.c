@@ -26,7 +26,8 @@ static int update_dt(col_sim *s, col_err *e)
     col_dtctl *c = &s->dtctl;
     const int due = c->last_step < 0 || s->step - c->last_step >= COL_DT_REFRESH || s->n >= 2 * c->last_n ||
                     2 * s->n <= c->last_n || (s->n < 64 && s->n != c->last_n);
-    if (!due) return 0;
+    /* a fixed dt needs no refresh: the run checked it against the bound at its start */
+    if (!due || !(c->automatic || s->integrator_needs_lambda)) return 0;
     double lam;
     COL_TRY(e, col_stiffness(s, &lam, e));
     c->lambda = lam;
@@ -48,7 +49,9 @@ int col_step(col_sim *s, const col_integrator *in, col_err *e)
     if (divided < 0) return col_err_push(e, __func__, __LINE__);
     s->nl.streak = divided ? s->nl.streak + 1 : 0;
     s->nl.grid_when_dividing = in->evals_per_step == 1;
+    s->health_pending = 1; /* the force kernel tests the step's first rates on the fly */
     COL_TRY(e, col_forces(s, e));
+    s->health_pending = 0;
     COL_TRY(e, col_check_health(s, e));
     COL_TRY(e, update_dt(s, e));
     COL_TRY(e, in->step(s, e));

@@ -151,6 +151,8 @@ void col_nlist_free(col_nlist *l)
 {
     free(l->cnt);
     free(l->nbr);
+    free(l->off);
+    free(l->list);
     free(l->x0);
     free(l->y0);
     free(l->a0);
@@ -227,6 +229,8 @@ static int reserve_list(col_nlist *l, size_t n, col_err *e)
     const size_t c = n + n / 4 + 16;
     int *cnt = realloc(l->cnt, c * sizeof *cnt);
     if (cnt) l->cnt = cnt;
+    int *off = realloc(l->off, (c + 1) * sizeof *off);
+    if (off) l->off = off;
     double *x0 = realloc(l->x0, c * sizeof *x0);
     if (x0) l->x0 = x0;
     double *y0 = realloc(l->y0, c * sizeof *y0);
@@ -235,7 +239,7 @@ static int reserve_list(col_nlist *l, size_t n, col_err *e)
     if (a0) l->a0 = a0;
     int *nbr = realloc(l->nbr, c * (size_t)l->stride * sizeof *nbr);
     if (nbr) l->nbr = nbr;
-    if (!cnt || !x0 || !y0 || !a0 || !nbr) return COL_FAIL(e, "out of memory for the neighbour list of %zu cells", n);
+    if (!cnt || !off || !x0 || !y0 || !a0 || !nbr) return COL_FAIL(e, "out of memory for the neighbour list of %zu cells", n);
     l->cap = c;
     return 0;
 }
@@ -258,6 +262,21 @@ static int build_rows(col_sim *s, int allow_sort, col_err *e)
         if (!nbr) return COL_FAIL(e, "out of memory for a neighbour list of %d per cell", stride);
         l->nbr = nbr, l->stride = stride;
     }
+    /* pack the rows: the force loops then stream one short array instead of mostly empty slots */
+    const size_t n = s->n;
+    l->off[0] = 0;
+    for (size_t i = 0; i < n; i++) l->off[i + 1] = l->off[i] + l->cnt[i];
+    const size_t total = (size_t)l->off[n];
+    if (total > l->list_cap || !l->list) {
+        const size_t c = total + total / 4 + 16;
+        int *list = realloc(l->list, c * sizeof *list);
+        if (!list) return COL_FAIL(e, "out of memory for a neighbour list of %zu entries", total);
+        l->list = list, l->list_cap = c;
+    }
+    const long nl = (long)n;
+#pragma omp parallel for schedule(static) if (s->n > s->omp_min)
+    for (long i = 0; i < nl; i++)
+        memcpy(l->list + l->off[i], l->nbr + (size_t)i * l->stride, (size_t)l->cnt[i] * sizeof *l->list);
     l->n = s->n;
     l->valid = 1;
     l->since_sort++;
@@ -336,8 +355,8 @@ void col_foreach_contact(const col_sim *s, void (*f)(size_t, size_t, void *), vo
         return;
     }
     for (size_t i = 0; i < s->n; i++)
-        for (int m = 0; m < l->cnt[i]; m++) {
-            const size_t j = (size_t)l->nbr[i * (size_t)l->stride + m];
+        for (int m = l->off[i]; m < l->off[i + 1]; m++) {
+            const size_t j = (size_t)l->list[m];
             double dx, dy;
             col_separation(s, i, j, &dx, &dy);
             const double sr = s->a[i] + s->a[j];

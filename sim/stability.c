@@ -7,6 +7,8 @@
  * step, and overlaps are quietly wrong. col_check_health() catches that and non-finite values. */
 #include "colony.h"
 
+#include "health.h"
+
 #include <math.h>
 #include <stdlib.h>
 
@@ -57,26 +59,19 @@ int col_stiffness(col_sim *s, double *lambda, col_err *e)
 
 int col_check_health(col_sim *s, col_err *e)
 {
-    const double vfloor = 1e-6 / sqrt(s->theta1); /* 1e-6 u0: below this a reversal is round-off */
     const long n = (long)s->n;
     long bad = n; /* the lowest failing index, so the report does not depend on the thread count */
+    if (s->health_ready) { /* the force kernel tested these rates already */
+        bad = s->health_bad;
+        s->health_ready = 0;
+    } else {
+        const double vfloor = col_health_vfloor(s);
+        const col_health_arrays ha = col_health_of(s);
 #pragma omp parallel for schedule(static) reduction(min : bad) if (s->n > s->omp_min)
-    for (long i = 0; i < n; i++) {
-        const double vx = s->vx[i], vy = s->vy[i];
-        if (!isfinite(vx) || !isfinite(vy) || !isfinite(s->da[i]) || !isfinite(s->d[i]) || !(s->a[i] > 0)) {
-            bad = i < bad ? i : bad;
-            continue;
-        }
-        const double px = s->pvx[i], py = s->pvy[i];
-        const double v2 = vx * vx + vy * vy, p2 = px * px + py * py, dot = vx * px + vy * py;
-        /* a reversal that does not decay: the signature of a saturated unstable mode */
-        const int flip = v2 > vfloor * vfloor && dot < 0 && dot * dot > 0.25 * v2 * p2 && v2 > 0.25 * p2;
-        s->flips[i] = flip ? (uint16_t)(s->flips[i] + 1) : 0;
-        if (s->flips[i] >= COL_RATTLE_STEPS) bad = i < bad ? i : bad;
-        s->pvx[i] = vx;
-        s->pvy[i] = vy;
+        for (long i = 0; i < n; i++)
+            if (col_health_cell(ha, i, s->a[i], s->vx[i], s->vy[i], s->d[i], vfloor)) bad = i < bad ? i : bad;
     }
-    if (bad == n) return 0;
+    if (bad >= n) return 0;
     const size_t i = (size_t)bad;
     const double vx = s->vx[i], vy = s->vy[i];
     if (!isfinite(vx) || !isfinite(vy) || !isfinite(s->da[i]) || !isfinite(s->d[i]))
