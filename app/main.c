@@ -28,7 +28,7 @@ static void usage_main(FILE *f)
             "  panel RUN...   a grid of runs by two parameters, one colour scale, to PNG\n"
             "  theory WHAT    continuum predictions as CSV (front, channel, profiles, dispersion, ...)\n"
             "  analyze RUN.h5 WHAT   measure front, growth, profiles against the theory (CSV or --json)\n"
-            "  bench NAME     benchmarks: throughput (particle-steps/s), render (ms per frame)\n"
+            "  bench NAME     benchmarks: throughput (particle-steps/s), accuracy (time vs error), render (ms per frame)\n"
             "  version        print the version\n"
             "  help [CMD]     this text, or a command's help\n"
             "\n"
@@ -247,10 +247,12 @@ int main(int argc, char **argv)
     if (!strcmp(cmd, "bench")) {
         if (argc > 2 && !strcmp(argv[2], "throughput")) return col_bench_throughput(argc - 3, argv + 3);
         if (argc > 2 && !strcmp(argv[2], "render")) return col_bench_render(argc - 3, argv + 3);
+        if (argc > 2 && !strcmp(argv[2], "accuracy")) return col_bench_accuracy(argc - 3, argv + 3);
         const int help = argc > 2 && (!strcmp(argv[2], "--help") || !strcmp(argv[2], "-h"));
         if (argc > 2 && !help) fprintf(stderr, "colony bench: unknown benchmark '%s'\n", argv[2]);
         fprintf(help ? stdout : stderr, "usage: colony bench NAME [options]\n\nbenchmarks:\n"
-                "  throughput   particle-steps per second of whole growth steps, 1 and 2 threads\n"
+                "  throughput   particle-steps per second: the mechanics alone and whole growth steps, 1 and 2 threads\n"
+                "  accuracy     wall time against error for each integrator and step, stiff and mild colonies\n"
                 "  render       milliseconds per frame to draw discs and to encode H.264\n\n"
                 "colony bench NAME --help describes each.\n");
         return help ? 0 : 2;

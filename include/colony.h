@@ -70,6 +70,7 @@ typedef struct col_nlist {
     int since_sort;        /* builds since the cells were last sorted into grid order */
     int64_t builds;        /* builds so far (statistics) */
     int streak;            /* consecutive steps that began with divisions */
+    int hold_order;        /* 1: builds must not sort the cells (an integrator holds per-cell scratch) */
     int grid_when_dividing;/* 1 (integrators with one force evaluation per step): while streak >= 2, take
                             * rates straight from the grid instead of building a list that the next
                             * step's divisions would void */
@@ -130,6 +131,10 @@ typedef struct col_sim {
     int health_ready;       /* 1: health_bad holds that test's result for the current rates */
     long health_bad;        /* lowest unhealthy cell index, or n */
     int integrator_needs_lambda; /* 1: the integrator reads dtctl.lambda (stabilised methods) */
+    int rkc_stages;         /* stages of the latest RKC step */
+    int rkc_relax_steps;    /* Euler substeps after the divisions of the latest RKC step */
+    double *work;           /* integrator scratch (RKC: 9 n doubles) */
+    size_t work_cap;
 
     /* divisions since the last col_divlog_clear(): one row per daughter */
     struct {
@@ -222,9 +227,21 @@ typedef struct col_integrator {
     /* Advance the state by one step of s->dt (divisions already done). */
     int (*step)(col_sim *s, col_err *e);
     int evals_per_step;    /* force evaluations per step (0: varies) */
+    int needs_lambda;      /* 1: reads dtctl.lambda (stage count from the stiffest mode); dt by accuracy */
 } col_integrator;
 
 extern const col_integrator col_integrator_euler;
+/* Second-order Runge-Kutta-Chebyshev (sim/integrator_rkc.c): dt by accuracy, stages by stability. */
+extern const col_integrator col_integrator_rkc;
+#define COL_RKC_MAX_STAGES 1000
+#define COL_RKC_MARGIN 1.2     /* stages cover this multiple of the estimated |lambda_max| */
+#define COL_RKC_REFRESH 20     /* steps between estimates of |lambda_max| (also on N doubling) */
+#define COL_RKC_DT_AUTO 1e-3   /* dt = auto with rkc (t*): see README, "Choosing an integrator" */
+#define COL_RKC_RELAX 10       /* pair relaxation times resolved by Euler after divisions (integrator_rkc.c) */
+/* Real stability boundary beta(s) of an s-stage RKC2 step: stable for dt |lambda| <= beta(s) ~ 0.65 s^2. */
+double col_rkc_beta(int s);
+/* Fewest stages (>= 2) with beta(s) >= h_lambda, or -1 if more than COL_RKC_MAX_STAGES are needed. */
+int col_rkc_stages(double h_lambda);
 /* Look up an integrator by name, NULL if unknown. */
 const col_integrator *col_integrator_find(const char *name);
 

@@ -5,7 +5,7 @@
 #include <math.h>
 #include <string.h>
 
-static const col_integrator *const integrators[] = {&col_integrator_euler};
+static const col_integrator *const integrators[] = {&col_integrator_euler, &col_integrator_rkc};
 
 const col_integrator *col_integrator_find(const char *name)
 {
@@ -24,7 +24,8 @@ const col_integrator *col_integrator_find(const char *name)
 static int update_dt(col_sim *s, col_err *e)
 {
     col_dtctl *c = &s->dtctl;
-    const int due = c->last_step < 0 || s->step - c->last_step >= COL_DT_REFRESH || s->n >= 2 * c->last_n ||
+    const int64_t every = s->integrator_needs_lambda ? COL_RKC_REFRESH : COL_DT_REFRESH;
+    const int due = c->last_step < 0 || s->step - c->last_step >= every || s->n >= 2 * c->last_n ||
                     2 * s->n <= c->last_n || (s->n < 64 && s->n != c->last_n);
     /* a fixed dt needs no refresh: the run checked it against the bound at its start */
     if (!due || !(c->automatic || s->integrator_needs_lambda)) return 0;
@@ -36,7 +37,9 @@ static int update_dt(col_sim *s, col_err *e)
     const double nominal = col_dt_bound_nominal(s);
     const double state = lam > 0 ? 2.0 / lam : INFINITY;
     s->dt_bound = nominal < state ? nominal : state;
-    if (c->automatic) {
+    if (c->automatic && s->integrator_needs_lambda) {
+        s->dt = COL_RKC_DT_AUTO; /* dt by accuracy; the stages follow lambda */
+    } else if (c->automatic) {
         s->dt = c->safety * s->dt_bound;
         if (s->dt > COL_DT_CAP) s->dt = COL_DT_CAP;
     }
@@ -49,6 +52,7 @@ int col_step(col_sim *s, const col_integrator *in, col_err *e)
     if (divided < 0) return col_err_push(e, __func__, __LINE__);
     s->nl.streak = divided ? s->nl.streak + 1 : 0;
     s->nl.grid_when_dividing = in->evals_per_step == 1;
+    s->integrator_needs_lambda = in->needs_lambda;
     s->health_pending = 1; /* the force kernel tests the step's first rates on the fly */
     COL_TRY(e, col_forces(s, e));
     s->health_pending = 0;

@@ -249,7 +249,7 @@ static int build_rows(col_sim *s, int allow_sort, col_err *e)
 {
     col_nlist *l = &s->nl;
     COL_TRY(e, col_grid_build(&s->grid, s, e));
-    if (allow_sort && (l->since_sort >= COL_SORT_EVERY || l->builds == 0)) {
+    if (allow_sort && !l->hold_order && (l->since_sort >= COL_SORT_EVERY || l->builds == 0)) {
         COL_TRY(e, col_sim_sort(s, e));
         l->since_sort = 0;
     }

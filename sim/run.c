@@ -75,7 +75,9 @@ int col_run(const col_scene *sc, const col_run_opts *o, col_run_result *r, col_e
     const double bound0 = lam0 > 0 && 2 / lam0 < nominal ? 2 / lam0 : nominal;
     if (!restarted) s.dt_bound = bound0; /* a restart keeps the checkpoint's dt state, to continue exactly */
     s.dtctl.automatic = sc->dt_auto;
-    if (!sc->dt_auto) {
+    if (!sc->dt_auto && in->needs_lambda) {
+        s.dt = sc->dt; /* stabilised: any dt is stable (the stages follow the stiffness), accuracy is the user's */
+    } else if (!sc->dt_auto) {
         if (sc->dt > bound0 && !sc->allow_unstable_dt) {
             COL_FAIL(e,
                      "%s: [run] dt = %g exceeds the explicit Euler stability bound %.4g (2/|lambda_max| with "

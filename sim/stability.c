@@ -82,6 +82,13 @@ int col_check_health(col_sim *s, col_err *e)
     if (!(s->a[i] > 0))
         return COL_FAIL(e, "step %lld (t = %.6g): cell id %lld has radius %g <= 0 (over-compressed to nothing)",
                         (long long)s->step, s->t, (long long)s->id[i], s->a[i]);
+    if (s->integrator_needs_lambda)
+        return COL_FAIL(e,
+                        "step %lld (t = %.6g): cell id %lld is rattling: its velocity reversed on %d "
+                        "consecutive steps without decaying (|v| = %.3g u0); the %d RKC stages of dt = %.4g "
+                        "do not cover this state's stiffest mode (estimated |lambda_max| = %.4g)",
+                        (long long)s->step, s->t, (long long)s->id[i], COL_RATTLE_STEPS,
+                        sqrt(vx * vx + vy * vy) * sqrt(s->theta1), s->rkc_stages, s->dt, s->dtctl.lambda);
     return COL_FAIL(e,
                     "step %lld (t = %.6g): cell id %lld is rattling: its velocity reversed on %d "
                     "consecutive steps without decaying (|v| = %.3g u0); dt = %.4g exceeds the "

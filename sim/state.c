@@ -44,6 +44,7 @@ void col_sim_free(col_sim *s)
     free(s->divlog.gen);
     col_grid_free(&s->grid);
     col_nlist_free(&s->nl);
+    free(s->work);
     memset(s, 0, sizeof *s);
 }
 

@@ -1,0 +1,273 @@
+/* colony bench accuracy: wall time against error for each integrator and step, on a stiff and a mild free
+ * colony grown from one cell to R = 4 chi.
+ *
+ * Error is measured on what the paper plots, averaged over seeds (single trajectories are chaotic: a
+ * division a step earlier changes every later contact, so only seed averages converge):
+ *   front    rms over the sample times of (<R>(t) - <R>_ref(t)) / chi, for t from the reference's R = chi
+ *            to the earliest end of any run (R = 4 chi)
+ *   overlap  rms over radial bins (width chi/4, inside R - chi/2) of (<d>(r) - <d>_ref(r)) / d_c at the stop
+ * The reference is the finest RKC step of the case, over the same seeds. The noise floor is what two
+ * seed averages of the same integrator differ by from seed scatter alone: sqrt(2) x the standard error of
+ * the reference mean (the per-seed sd of the same quantities over sqrt(seeds)). An error below the floor
+ * is not resolved by this many seeds. */
+#include "bench.h"
+
+#include <math.h>
+#include <omp.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define ACC_SAMPLE_DT 0.02 /* t* between front samples */
+#define ACC_MAXS 1024      /* front samples kept per run (t <= 20 t*) */
+#define ACC_NBIN 16        /* overlap bins of chi/4 out to 4 chi */
+
+typedef struct {
+    double R[ACC_MAXS];    /* R/chi at t = k ACC_SAMPLE_DT */
+    int nsamp;
+    double prof[ACC_NBIN]; /* d/d_c in bins of chi/4 (NaN: empty) */
+    double wall, t_end, pss, stages, dt_mean;
+    size_t n_end;
+} acc_run;
+
+typedef struct {
+    const char *name;
+    double theta1, theta2;
+    const col_integrator *in;
+    double dt;       /* 0: auto */
+    double safety;   /* Euler auto: fraction of the bound */
+} acc_variant;
+
+static int run_one(const acc_variant *v, uint64_t seed, double stop_chi, acc_run *out, col_err *e)
+{
+    col_sim s;
+    memset(out, 0, sizeof *out);
+    COL_TRY(e, col_sim_init(&s, v->theta1, v->theta2, 1.0, COL_GEOM_FREE, 0, seed, e));
+    if (col_init_single(&s, e)) goto fail;
+    const double chi = col_chi(v->theta1);
+    if (v->dt > 0) s.dt = v->dt, s.dtctl.automatic = 0;
+    else s.dtctl.automatic = 1, s.dtctl.safety = v->safety;
+    s.dt_bound = col_dt_bound_nominal(&s);
+    double next = 0, stages = 0;
+    int64_t steps = 0;
+    const double t0 = omp_get_wtime();
+    for (;;) {
+        while (s.t >= next - 1e-12 && out->nsamp < ACC_MAXS) {
+            out->R[out->nsamp++] = col_radius_R(&s) / chi;
+            next += ACC_SAMPLE_DT;
+        }
+        if (col_radius_R(&s) >= stop_chi * chi) break;
+        if (col_step(&s, v->in, e)) goto fail;
+        out->pss += (double)s.n;
+        stages += v->in->needs_lambda ? s.rkc_stages : 1;
+        steps++;
+    }
+    out->wall = omp_get_wtime() - t0;
+    out->t_end = s.t;
+    out->n_end = s.n;
+    out->stages = steps ? stages / (double)steps : 0;
+    out->dt_mean = steps ? s.t / (double)steps : 0;
+    /* the overlap profile at the stop */
+    col_profile p = {0};
+    if (col_forces(&s, e) || col_profile_compute(&s, 0.25 * chi, &p, e)) {
+        col_profile_free(&p);
+        goto fail;
+    }
+    for (int b = 0; b < ACC_NBIN; b++)
+        out->prof[b] = (size_t)b < p.nbins && p.count[b] > 0 ? p.overlap[b] * v->theta2 : NAN;
+    col_profile_free(&p);
+    col_sim_free(&s);
+    return 0;
+fail:
+    col_sim_free(&s);
+    return col_err_push(e, __func__, __LINE__);
+}
+
+/* Seed means of the front samples (up to ns) and of the profile. */
+static void means(const acc_run *r, int nseeds, int ns, double *R, double *prof)
+{
+    for (int k = 0; k < ns; k++) {
+        R[k] = 0;
+        for (int q = 0; q < nseeds; q++) R[k] += r[q].R[k] / nseeds;
+    }
+    for (int b = 0; b < ACC_NBIN; b++) {
+        prof[b] = 0;
+        for (int q = 0; q < nseeds; q++) prof[b] += r[q].prof[b] / nseeds; /* NaN if any seed is empty */
+    }
+}
+
+static int parse_list(const char *s, double *v, int max)
+{
+    int n = 0;
+    char *end;
+    while (*s && n < max) {
+        v[n] = strtod(s, &end);
+        if (end == s || !(v[n] > 0)) return -1;
+        n++;
+        s = end;
+        if (*s == ',') s++;
+        else if (*s) return -1;
+    }
+    return n;
+}
+
+int col_bench_accuracy(int argc, char **argv)
+{
+    int seeds = 4, euler_seeds = 1, do_stiff = 1, do_mild = 1, threads = 2, with_euler = 1;
+    double stop_chi = 4;
+    double dts_stiff[16] = {3e-2, 1e-2, 3e-3, 1e-3, 3e-4}, dts_mild[16] = {3e-2, 1e-2, 3e-3, 1e-3, 3e-4};
+    int nst = 5, nmi = 5;
+    const char *csv = NULL;
+    for (int k = 0; k < argc; k++) {
+        const char *a = argv[k];
+        if (!strcmp(a, "--help") || !strcmp(a, "-h")) {
+            printf("usage: colony bench accuracy [--case stiff|mild|both] [--seeds N] [--euler-seeds N] [--no-euler]\n"
+                   "                             [--dt-stiff LIST] [--dt-mild LIST] [--stop-chi K] [--threads T] [--csv FILE]\n\n"
+                   "Grow free colonies from one cell to R = K chi (default 4): stiff (Theta1 = 1e-4, Theta2 = 10) and\n"
+                   "mild (Theta1 = 1e-2, Theta2 = 1), with RKC at each dt of the list (default 3e-2,1e-2,3e-3,1e-3,3e-4)\n"
+                   "and explicit Euler at dt = auto (0.5 of the stability bound) and 0.8 of the bound (its largest\n"
+                   "step that does not rattle), over N seeds (default 4; Euler on the stiff case: --euler-seeds,\n"
+                   "default 1, since it takes about 10^6 steps). For each: mean wall time per run, error of the\n"
+                   "seed-averaged front R(t) and overlap profile against the finest RKC step (the reference), and\n"
+                   "the noise floor of seed scatter. CSV on stdout (or --csv FILE); plot it with\n"
+                   "scripts/plot_accuracy.py FILE PNG.\n");
+            return 0;
+        } else if (!strcmp(a, "--case") && k + 1 < argc) {
+            const char *c = argv[++k];
+            do_stiff = !strcmp(c, "stiff") || !strcmp(c, "both");
+            do_mild = !strcmp(c, "mild") || !strcmp(c, "both");
+            if (!do_stiff && !do_mild) {
+                fprintf(stderr, "colony bench accuracy: --case: expected stiff, mild or both, got '%s'\n", c);
+                return 2;
+            }
+        } else if ((!strcmp(a, "--seeds") || !strcmp(a, "--euler-seeds") || !strcmp(a, "--threads")) && k + 1 < argc) {
+            char *end;
+            const long v = strtol(argv[++k], &end, 10);
+            if (*end || v < 1 || v > 256) {
+                fprintf(stderr, "colony bench accuracy: %s: expected an integer 1..256, got '%s'\n", a, argv[k]);
+                return 2;
+            }
+            if (!strcmp(a, "--seeds")) seeds = (int)v;
+            else if (!strcmp(a, "--threads")) threads = (int)v;
+            else euler_seeds = (int)v;
+        } else if (!strcmp(a, "--no-euler")) {
+            with_euler = 0;
+        } else if ((!strcmp(a, "--dt-stiff") || !strcmp(a, "--dt-mild")) && k + 1 < argc) {
+            double *v = !strcmp(a, "--dt-stiff") ? dts_stiff : dts_mild;
+            const int n = parse_list(argv[++k], v, 16);
+            if (n < 2) {
+                fprintf(stderr, "colony bench accuracy: %s: expected at least two positive steps, comma-separated, got '%s'\n", a, argv[k]);
+                return 2;
+            }
+            if (v == dts_stiff) nst = n;
+            else nmi = n;
+        } else if (!strcmp(a, "--stop-chi") && k + 1 < argc) {
+            char *end;
+            stop_chi = strtod(argv[++k], &end);
+            if (*end || !(stop_chi >= 1.5 && stop_chi <= 10)) {
+                fprintf(stderr, "colony bench accuracy: --stop-chi: expected a number in [1.5, 10], got '%s'\n", argv[k]);
+                return 2;
+            }
+        } else if (!strcmp(a, "--csv") && k + 1 < argc) {
+            csv = argv[++k];
+        } else {
+            fprintf(stderr, "colony bench accuracy: unknown option '%s' (see --help)\n", a);
+            return 2;
+        }
+    }
+    FILE *f = csv ? fopen(csv, "w") : stdout;
+    if (!f) {
+        fprintf(stderr, "colony bench accuracy: cannot write %s\n", csv);
+        return 1;
+    }
+    omp_set_num_threads(threads);
+    fprintf(f, "# colony %s bench accuracy, %d threads, free colony to R = %g chi; errors against the finest RKC step\n",
+            COL_VERSION, threads, stop_chi);
+    fprintf(f, "case,theta1,theta2,integrator,dt_mean,safety,seeds,stages_per_step,wall_s_per_run,particle_steps_per_run,"
+               "t_end,cells_end,err_front_chi,noise_front_chi,err_overlap_dc,noise_overlap_dc,is_reference\n");
+    fflush(f);
+    col_err e;
+    int rc = 0;
+    for (int c = 0; c < 2 && rc == 0; c++) {
+        if (c == 0 ? !do_stiff : !do_mild) continue;
+        const char *cname = c == 0 ? "stiff" : "mild";
+        const double th1 = c == 0 ? 1e-4 : 1e-2, th2 = c == 0 ? 10 : 1;
+        double *dts = c == 0 ? dts_stiff : dts_mild;
+        const int ndt = c == 0 ? nst : nmi;
+        /* variants: RKC finest first (the reference), then the others, then Euler */
+        acc_variant var[24];
+        int nv = 0, ref = 0;
+        for (int k = 1; k < ndt; k++) if (dts[k] < dts[ref]) ref = k;
+        var[nv++] = (acc_variant){cname, th1, th2, &col_integrator_rkc, dts[ref], 0};
+        for (int k = 0; k < ndt; k++)
+            if (k != ref) var[nv++] = (acc_variant){cname, th1, th2, &col_integrator_rkc, dts[k], 0};
+        if (with_euler) {
+            var[nv++] = (acc_variant){cname, th1, th2, &col_integrator_euler, 0, COL_DT_SAFETY};
+            var[nv++] = (acc_variant){cname, th1, th2, &col_integrator_euler, 0, 0.8};
+        }
+        acc_run *runs = calloc((size_t)nv * seeds, sizeof *runs);
+        if (!runs) {
+            fprintf(stderr, "colony bench accuracy: out of memory\n");
+            return 1;
+        }
+        double refR[ACC_MAXS], refP[ACC_NBIN], noiseF = 0, noiseP = 0;
+        int kstart = 0, kmax = ACC_MAXS;
+        for (int v = 0; v < nv && rc == 0; v++) {
+            const int ns = var[v].in == &col_integrator_euler && c == 0 ? (euler_seeds < seeds ? euler_seeds : seeds) : seeds;
+            acc_run *r = runs + (size_t)v * seeds;
+            for (int q = 0; q < ns; q++) {
+                if (run_one(&var[v], (uint64_t)(q + 1), stop_chi, &r[q], &e)) {
+                    col_err_print(&e, "colony bench accuracy");
+                    rc = 1;
+                    break;
+                }
+                fprintf(stderr, "  %s %s dt=%s%.3g seed %d: t_end = %.3f, N = %zu, %.1f stages/step, %.1f s\n", cname,
+                        var[v].in->name, var[v].dt > 0 ? "" : "auto x", var[v].dt > 0 ? var[v].dt : var[v].safety, q + 1,
+                        r[q].t_end, r[q].n_end, r[q].stages, r[q].wall);
+            }
+            if (rc) break;
+            if (v == 0) {
+                /* front window: from the reference's R = chi to the earliest end among the reference runs
+                 * (the others are cut to their own earliest end below) */
+                for (int q = 0; q < ns; q++) if (r[q].nsamp < kmax) kmax = r[q].nsamp;
+                means(r, ns, kmax, refR, refP);
+                while (kstart < kmax && refR[kstart] < 1) kstart++;
+                /* seed scatter of the reference: per-seed sd of the front and of the profile */
+                double vf = 0, vp = 0;
+                int cf = 0, cp = 0;
+                for (int q = 0; q < ns; q++) {
+                    for (int k = kstart; k < kmax; k++) vf += pow(r[q].R[k] - refR[k], 2), cf++;
+                    for (int b = 0; b < ACC_NBIN; b++)
+                        if (isfinite(refP[b]) && (b + 1) * 0.25 < stop_chi - 0.5) vp += pow(r[q].prof[b] - refP[b], 2), cp++;
+                }
+                const double sdf = cf && ns > 1 ? sqrt(vf / cf * ns / (ns - 1)) : NAN;
+                const double sdp = cp && ns > 1 ? sqrt(vp / cp * ns / (ns - 1)) : NAN;
+                noiseF = sqrt(2.0) * sdf / sqrt((double)ns);
+                noiseP = sqrt(2.0) * sdp / sqrt((double)ns);
+            }
+            int km = kmax;
+            for (int q = 0; q < ns; q++) if (r[q].nsamp < km) km = r[q].nsamp;
+            double mR[ACC_MAXS], mP[ACC_NBIN];
+            means(r, ns, km, mR, mP);
+            double ef = 0, ep = 0;
+            int cf = 0, cp = 0;
+            for (int k = kstart; k < km; k++) ef += pow(mR[k] - refR[k], 2), cf++;
+            for (int b = 0; b < ACC_NBIN; b++)
+                if (isfinite(refP[b]) && isfinite(mP[b]) && (b + 1) * 0.25 < stop_chi - 0.5) ep += pow(mP[b] - refP[b], 2), cp++;
+            double wall = 0, pss = 0, st = 0, te = 0, ne = 0, dtm = 0;
+            for (int q = 0; q < ns; q++)
+                wall += r[q].wall / ns, pss += r[q].pss / ns, st += r[q].stages / ns, te += r[q].t_end / ns,
+                    ne += (double)r[q].n_end / ns, dtm += r[q].dt_mean / ns;
+            /* the noise floor of a comparison with fewer seeds than the reference grows as 1/sqrt(seeds) */
+            const double scale = sqrt((1.0 / ns + 1.0 / seeds) / (2.0 / seeds));
+            fprintf(f, "%s,%g,%g,%s,%.4g,%g,%d,%.2f,%.4g,%.4g,%.4f,%.0f,%.4g,%.4g,%.4g,%.4g,%d\n", cname, th1, th2,
+                    var[v].in->name, dtm,
+                    var[v].dt > 0 ? 0 : var[v].safety, ns, st, wall, pss, te, ne, v == 0 ? 0 : (cf ? sqrt(ef / cf) : NAN), noiseF * scale,
+                    v == 0 ? 0 : (cp ? sqrt(ep / cp) : NAN), noiseP * scale, v == 0);
+            fflush(f);
+        }
+        free(runs);
+    }
+    if (csv) fclose(f);
+    return rc;
+}

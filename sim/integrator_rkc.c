@@ -1,0 +1,165 @@
+/* Second-order Runge-Kutta-Chebyshev (RKC; Sommeijer, Shampine & Verwer, J. Comput. Appl. Math. 88 (1997)
+ * 315, Eqs. 2.6-2.9), for the stiff mechanics.
+ *
+ * The rates (Eqs. 1-2) are a gradient flow: dr_i/dt = -(Theta2/(Theta1_i a_i)) dE/dr_i, da_i/dt = 1 -
+ * Theta2 dE/da_i with E = sum_pairs d_ij^2 / 2, so the Jacobian is similar to a symmetric matrix and its
+ * spectrum lies close to the negative real axis, out to -|lambda_max| ~ -8 Theta2/Theta1. An s-stage RKC
+ * step is stable for h |lambda| <= beta(s) ~ 0.65 s^2 (damping eps = 2/13): the stages grow as the square
+ * root of the stiffness, where explicit Euler's steps grow linearly. The step dt is then set by accuracy
+ * alone (scene key run.dt; dt = auto takes COL_RKC_DT_AUTO), and s by stability from the power-iteration
+ * estimate of |lambda_max| (refreshed every COL_RKC_REFRESH steps), with a margin COL_RKC_MARGIN.
+ *
+ * Divisions stay at step starts (col_step); the stages reuse one Verlet list. Positions are not wrapped
+ * across a channel's seam between stages (the stages are linear combinations of states); the force loop's
+ * minimum image does not need it. Every operation is per cell, so the step is bit-identical for any
+ * thread count. */
+#include "colony.h"
+
+#include <math.h>
+#include <stdlib.h>
+
+#define RKC_EPS (2.0 / 13.0)
+
+/* Chebyshev data of an s-stage RKC2 step (Eq. 2.8 of the paper above). */
+typedef struct {
+    int s;
+    double w0, w1;
+    double mu[COL_RKC_MAX_STAGES + 1], nu[COL_RKC_MAX_STAGES + 1];
+    double mut[COL_RKC_MAX_STAGES + 1], gt[COL_RKC_MAX_STAGES + 1];
+} rkc_coef;
+
+double col_rkc_beta(int s)
+{
+    if (s < 2) return 0;
+    const double w0 = 1 + RKC_EPS / ((double)s * s);
+    double t0 = 1, t1 = w0, d0 = 0, d1 = 1, q0 = 0, q1 = 0;
+    for (int j = 2; j <= s; j++) {
+        const double t2 = 2 * w0 * t1 - t0, d2 = 2 * t1 + 2 * w0 * d1 - d0, q2 = 4 * d1 + 2 * w0 * q1 - q0;
+        t0 = t1, t1 = t2, d0 = d1, d1 = d2, q0 = q1, q1 = q2;
+    }
+    const double w1 = d1 / q1; /* T_s'(w0) / T_s''(w0) */
+    return (1 + w0) / w1;      /* R(z) is stable for z in [-beta, 0]: w0 + w1 z >= -1 */
+}
+
+static void coefficients(int s, rkc_coef *c)
+{
+    double T[COL_RKC_MAX_STAGES + 1], D[COL_RKC_MAX_STAGES + 1], Q[COL_RKC_MAX_STAGES + 1];
+    const double w0 = 1 + RKC_EPS / ((double)s * s);
+    T[0] = 1, T[1] = w0, D[0] = 0, D[1] = 1, Q[0] = 0, Q[1] = 0;
+    for (int j = 2; j <= s; j++) {
+        T[j] = 2 * w0 * T[j - 1] - T[j - 2];
+        D[j] = 2 * T[j - 1] + 2 * w0 * D[j - 1] - D[j - 2];
+        Q[j] = 4 * D[j - 1] + 2 * w0 * Q[j - 1] - Q[j - 2];
+    }
+    const double w1 = D[s] / Q[s];
+    double b[COL_RKC_MAX_STAGES + 1];
+    for (int j = 2; j <= s; j++) b[j] = Q[j] / (D[j] * D[j]);
+    b[0] = b[1] = b[2];
+    c->s = s, c->w0 = w0, c->w1 = w1;
+    c->mut[1] = b[1] * w1;
+    for (int j = 2; j <= s; j++) {
+        const double a1 = 1 - b[j - 1] * T[j - 1];
+        c->mu[j] = 2 * w0 * b[j] / b[j - 1];
+        c->nu[j] = -b[j] / b[j - 2];
+        c->mut[j] = 2 * w1 * b[j] / b[j - 1];
+        c->gt[j] = -a1 * c->mut[j];
+    }
+}
+
+int col_rkc_stages(double h_lambda)
+{
+    int s = 2;
+    while (s < COL_RKC_MAX_STAGES && col_rkc_beta(s) < h_lambda) s++;
+    return col_rkc_beta(s) >= h_lambda ? s : -1;
+}
+
+/* After divisions: the daughters overlap their neighbours by up to ~0.4 a, and where centres nearly
+ * coincide the pair's tangential term (d_ij / r_ij)(I - n n) of the Jacobian is a large *positive*
+ * eigenvalue. Chebyshev polynomials grow like cosh(s sqrt(2 z / beta)) for z > 0, so one RKC step across that
+ * transient explodes. The transient is fast (pair relaxation time Theta1 a / (2 Theta2)): resolve it with
+ * explicit Euler at half its stability bound for COL_RKC_RELAX such times, then take RKC for the rest. */
+static int relax_after_division(col_sim *s, double *spent, col_err *e)
+{
+    const double tau = COL_RKC_RELAX * s->theta1 * (s->beta < 1 ? s->beta : 1) * COL_A_DAUGHTER / (2 * s->theta2);
+    const double dte = COL_DT_SAFETY * col_dt_bound_nominal(s);
+    const int k = (int)ceil(tau / dte);
+    const long nl = (long)s->n;
+    for (int q = 0; q < k; q++) {
+        if (q) COL_TRY(e, col_forces(s, e));
+        double *restrict x = s->x, *restrict y = s->y, *restrict a = s->a;
+        const double *restrict vx = s->vx, *restrict vy = s->vy, *restrict da = s->da;
+#pragma omp parallel for schedule(static) if (s->n > s->omp_min)
+        for (long i = 0; i < nl; i++) x[i] += dte * vx[i], y[i] += dte * vy[i], a[i] += dte * da[i];
+    }
+    COL_TRY(e, col_forces(s, e));
+    s->rkc_relax_steps = k;
+    *spent = k * dte;
+    return 0;
+}
+
+static int rkc_step(col_sim *s, col_err *e)
+{
+    const size_t n = s->n;
+    double h = s->dt, spent = 0;
+    s->rkc_relax_steps = 0;
+    if (s->nl.streak > 0) { /* this step began with divisions */
+        COL_TRY(e, relax_after_division(s, &spent, e));
+        if (spent >= h) return 0; /* the whole step went into the transient */
+        h -= spent;
+    }
+    /* the stiffest mode: this state's power-iteration estimate, or the dense-packing rule if larger */
+    const double lam_nominal = 2.0 / col_dt_bound_nominal(s);
+    const double lam = COL_RKC_MARGIN * (s->dtctl.lambda > lam_nominal ? s->dtctl.lambda : lam_nominal);
+    const int ns = col_rkc_stages(h * lam);
+    if (ns < 0)
+        return COL_FAIL(e,
+                        "step %lld: dt = %g needs more than %d RKC stages (h |lambda_max| = %.3g); use a smaller dt",
+                        (long long)s->step, h, COL_RKC_MAX_STAGES, h * lam);
+    s->rkc_stages = ns;
+    rkc_coef c;
+    coefficients(ns, &c);
+    if (s->work_cap < 9 * n) {
+        double *w = realloc(s->work, 9 * n * sizeof *w);
+        if (!w) return COL_FAIL(e, "out of memory for the RKC stages of %zu cells", n);
+        s->work = w, s->work_cap = 9 * n;
+    }
+    /* Y0 (state at the step start), F0 (its rates), Y_{j-2}; Y_{j-1} lives in the state itself */
+    double *restrict x0 = s->work, *restrict y0 = x0 + n, *restrict a0 = y0 + n;
+    double *restrict fx0 = a0 + n, *restrict fy0 = fx0 + n, *restrict fa0 = fy0 + n;
+    double *restrict x2 = fa0 + n, *restrict y2 = x2 + n, *restrict a2 = y2 + n;
+    double *restrict x = s->x, *restrict y = s->y, *restrict a = s->a;
+    const long nl = (long)n;
+    {
+        const double m1 = c.mut[1] * h;
+        const double *restrict vx = s->vx, *restrict vy = s->vy, *restrict da = s->da;
+#pragma omp parallel for schedule(static) if (s->n > s->omp_min)
+        for (long i = 0; i < nl; i++) {
+            x0[i] = x2[i] = x[i], y0[i] = y2[i] = y[i], a0[i] = a2[i] = a[i];
+            fx0[i] = vx[i], fy0[i] = vy[i], fa0[i] = da[i];
+            x[i] += m1 * vx[i], y[i] += m1 * vy[i], a[i] += m1 * da[i]; /* Y1 */
+        }
+    }
+    s->nl.hold_order = 1; /* the scratch above is indexed by cell: no re-sorting inside the step */
+    for (int j = 2; j <= ns; j++) {
+        if (col_forces(s, e)) { /* F(Y_{j-1}) */
+            s->nl.hold_order = 0;
+            return col_err_push(e, __func__, __LINE__);
+        }
+        const double mu = c.mu[j], nu = c.nu[j], k0 = 1 - mu - nu, mh = c.mut[j] * h, gh = c.gt[j] * h;
+        const double *restrict vx = s->vx, *restrict vy = s->vy, *restrict da = s->da;
+#pragma omp parallel for schedule(static) if (s->n > s->omp_min)
+        for (long i = 0; i < nl; i++) {
+            const double xn = k0 * x0[i] + mu * x[i] + nu * x2[i] + mh * vx[i] + gh * fx0[i];
+            const double yn = k0 * y0[i] + mu * y[i] + nu * y2[i] + mh * vy[i] + gh * fy0[i];
+            const double an = k0 * a0[i] + mu * a[i] + nu * a2[i] + mh * da[i] + gh * fa0[i];
+            x2[i] = x[i], y2[i] = y[i], a2[i] = a[i];
+            x[i] = xn, y[i] = yn, a[i] = an;
+        }
+    }
+    s->nl.hold_order = 0;
+    col_sim_wrap(s);
+    s->rates_valid = 0;
+    return 0;
+}
+
+const col_integrator col_integrator_rkc = {"rkc", rkc_step, 0, 1};
