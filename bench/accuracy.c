@@ -9,7 +9,8 @@
  * The reference is the finest RKC step of the case, over the same seeds. The noise floor is what two
  * seed averages of the same integrator differ by from seed scatter alone: sqrt(2) x the standard error of
  * the reference mean (the per-seed sd of the same quantities over sqrt(seeds)). An error below the floor
- * is not resolved by this many seeds. */
+ * is not resolved by this many seeds. A run that reaches R = 4 chi by flying apart (active area below half
+ * of pi R^2: an unstable step) is marked stable = 0 and has no error. */
 #include "bench.h"
 
 #include <math.h>
@@ -27,6 +28,7 @@ typedef struct {
     int nsamp;
     double prof[ACC_NBIN]; /* d/d_c in bins of chi/4 (NaN: empty) */
     double wall, t_end, pss, stages, dt_mean;
+    double fill;           /* active area / (pi R^2) at the stop: ~1 for a colony, << 1 if it flew apart */
     size_t n_end;
 } acc_run;
 
@@ -65,6 +67,10 @@ static int run_one(const acc_variant *v, uint64_t seed, double stop_chi, acc_run
     out->wall = omp_get_wtime() - t0;
     out->t_end = s.t;
     out->n_end = s.n;
+    {
+        const double R = col_radius_R(&s);
+        out->fill = col_area(&s) / (M_PI * R * R);
+    }
     out->stages = steps ? stages / (double)steps : 0;
     out->dt_mean = steps ? s.t / (double)steps : 0;
     /* the overlap profile at the stop */
@@ -116,17 +122,19 @@ int col_bench_accuracy(int argc, char **argv)
     int seeds = 4, euler_seeds = 1, do_stiff = 1, do_mild = 1, threads = 2, with_euler = 1;
     double stop_chi = 4;
     double dts_stiff[16] = {3e-2, 1e-2, 3e-3, 1e-3, 3e-4}, dts_mild[16] = {3e-2, 1e-2, 3e-3, 1e-3, 3e-4};
-    int nst = 5, nmi = 5;
+    int nst = 5, nmi = 5, neu = 2;
+    double eu_safety[4] = {COL_DT_SAFETY, 0.8};
     const char *csv = NULL;
     for (int k = 0; k < argc; k++) {
         const char *a = argv[k];
         if (!strcmp(a, "--help") || !strcmp(a, "-h")) {
             printf("usage: colony bench accuracy [--case stiff|mild|both] [--seeds N] [--euler-seeds N] [--no-euler]\n"
+                   "                             [--euler-safety LIST]\n"
                    "                             [--dt-stiff LIST] [--dt-mild LIST] [--stop-chi K] [--threads T] [--csv FILE]\n\n"
                    "Grow free colonies from one cell to R = K chi (default 4): stiff (Theta1 = 1e-4, Theta2 = 10) and\n"
                    "mild (Theta1 = 1e-2, Theta2 = 1), with RKC at each dt of the list (default 3e-2,1e-2,3e-3,1e-3,3e-4)\n"
-                   "and explicit Euler at dt = auto (0.5 of the stability bound) and 0.8 of the bound (its largest\n"
-                   "step that does not rattle), over N seeds (default 4; Euler on the stiff case: --euler-seeds,\n"
+                   "and explicit Euler at dt = auto with these fractions of its stability bound (default 0.5, what\n"
+                   "dt = auto takes, and 0.8, its largest step that does not rattle), over N seeds (default 4; Euler on the stiff case: --euler-seeds,\n"
                    "default 1, since it takes about 10^6 steps). For each: mean wall time per run, error of the\n"
                    "seed-averaged front R(t) and overlap profile against the finest RKC step (the reference), and\n"
                    "the noise floor of seed scatter. CSV on stdout (or --csv FILE); plot it with\n"
@@ -152,6 +160,12 @@ int col_bench_accuracy(int argc, char **argv)
             else euler_seeds = (int)v;
         } else if (!strcmp(a, "--no-euler")) {
             with_euler = 0;
+        } else if (!strcmp(a, "--euler-safety") && k + 1 < argc) {
+            neu = parse_list(argv[++k], eu_safety, 4);
+            if (neu < 1 || eu_safety[0] > 1) {
+                fprintf(stderr, "colony bench accuracy: --euler-safety: expected fractions of the bound in (0, 1], comma-separated, got '%s'\n", argv[k]);
+                return 2;
+            }
         } else if ((!strcmp(a, "--dt-stiff") || !strcmp(a, "--dt-mild")) && k + 1 < argc) {
             double *v = !strcmp(a, "--dt-stiff") ? dts_stiff : dts_mild;
             const int n = parse_list(argv[++k], v, 16);
@@ -184,7 +198,7 @@ int col_bench_accuracy(int argc, char **argv)
     fprintf(f, "# colony %s bench accuracy, %d threads, free colony to R = %g chi; errors against the finest RKC step\n",
             COL_VERSION, threads, stop_chi);
     fprintf(f, "case,theta1,theta2,integrator,dt_mean,safety,seeds,stages_per_step,wall_s_per_run,particle_steps_per_run,"
-               "t_end,cells_end,err_front_chi,noise_front_chi,err_overlap_dc,noise_overlap_dc,is_reference\n");
+               "t_end,cells_end,stable,err_front_chi,noise_front_chi,err_overlap_dc,noise_overlap_dc,is_reference\n");
     fflush(f);
     col_err e;
     int rc = 0;
@@ -201,10 +215,8 @@ int col_bench_accuracy(int argc, char **argv)
         var[nv++] = (acc_variant){cname, th1, th2, &col_integrator_rkc, dts[ref], 0};
         for (int k = 0; k < ndt; k++)
             if (k != ref) var[nv++] = (acc_variant){cname, th1, th2, &col_integrator_rkc, dts[k], 0};
-        if (with_euler) {
-            var[nv++] = (acc_variant){cname, th1, th2, &col_integrator_euler, 0, COL_DT_SAFETY};
-            var[nv++] = (acc_variant){cname, th1, th2, &col_integrator_euler, 0, 0.8};
-        }
+        for (int k = 0; with_euler && k < neu; k++)
+            var[nv++] = (acc_variant){cname, th1, th2, &col_integrator_euler, 0, eu_safety[k]};
         acc_run *runs = calloc((size_t)nv * seeds, sizeof *runs);
         if (!runs) {
             fprintf(stderr, "colony bench accuracy: out of memory\n");
@@ -254,15 +266,20 @@ int col_bench_accuracy(int argc, char **argv)
             for (int k = kstart; k < km; k++) ef += pow(mR[k] - refR[k], 2), cf++;
             for (int b = 0; b < ACC_NBIN; b++)
                 if (isfinite(refP[b]) && isfinite(mP[b]) && (b + 1) * 0.25 < stop_chi - 0.5) ep += pow(mP[b] - refP[b], 2), cp++;
+            /* a run that reached R by flying apart (cells scattered: the step was unstable) has no error */
+            int unstable = 0;
+            for (int q = 0; q < ns; q++) unstable |= !(r[q].fill > 0.5);
+            if (unstable) ef = ep = NAN, cf = cp = 1;
             double wall = 0, pss = 0, st = 0, te = 0, ne = 0, dtm = 0;
             for (int q = 0; q < ns; q++)
                 wall += r[q].wall / ns, pss += r[q].pss / ns, st += r[q].stages / ns, te += r[q].t_end / ns,
                     ne += (double)r[q].n_end / ns, dtm += r[q].dt_mean / ns;
             /* the noise floor of a comparison with fewer seeds than the reference grows as 1/sqrt(seeds) */
             const double scale = sqrt((1.0 / ns + 1.0 / seeds) / (2.0 / seeds));
-            fprintf(f, "%s,%g,%g,%s,%.4g,%g,%d,%.2f,%.4g,%.4g,%.4f,%.0f,%.4g,%.4g,%.4g,%.4g,%d\n", cname, th1, th2,
+            fprintf(f, "%s,%g,%g,%s,%.4g,%g,%d,%.2f,%.4g,%.4g,%.4f,%.0f,%d,%.4g,%.4g,%.4g,%.4g,%d\n", cname, th1, th2,
                     var[v].in->name, dtm,
-                    var[v].dt > 0 ? 0 : var[v].safety, ns, st, wall, pss, te, ne, v == 0 ? 0 : (cf ? sqrt(ef / cf) : NAN), noiseF * scale,
+                    var[v].dt > 0 ? 0 : var[v].safety, ns, st, wall, pss, te, ne, !unstable,
+                    v == 0 ? 0 : (cf ? sqrt(ef / cf) : NAN), noiseF * scale,
                     v == 0 ? 0 : (cp ? sqrt(ep / cp) : NAN), noiseP * scale, v == 0);
             fflush(f);
         }

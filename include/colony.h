@@ -133,6 +133,7 @@ typedef struct col_sim {
     int integrator_needs_lambda; /* 1: the integrator reads dtctl.lambda (stabilised methods) */
     int rkc_stages;         /* stages of the latest RKC step */
     int rkc_relax_steps;    /* Euler substeps after the divisions of the latest RKC step */
+    int64_t rkc_rejected;   /* RKC steps rejected so far (a cell moved too far: see integrator_rkc.c) */
     double *work;           /* integrator scratch (RKC: 9 n doubles) */
     size_t work_cap;
 
@@ -236,8 +237,10 @@ extern const col_integrator col_integrator_rkc;
 #define COL_RKC_MAX_STAGES 1000
 #define COL_RKC_MARGIN 1.2     /* stages cover this multiple of the estimated |lambda_max| */
 #define COL_RKC_REFRESH 20     /* steps between estimates of |lambda_max| (also on N doubling) */
-#define COL_RKC_DT_AUTO 1e-3   /* dt = auto with rkc (t*): see README, "Choosing an integrator" */
+#define COL_RKC_DT_AUTO 5e-4   /* dt = auto with rkc (t*): see README, "Choosing an integrator" */
 #define COL_RKC_RELAX 10       /* pair relaxation times resolved by Euler after divisions (integrator_rkc.c) */
+#define COL_RKC_VCALM 5        /* a step moving a cell further than this many u0 dt (+ 1/sqrt 2 a) is redone after
+                                * Euler relaxation until no cell moves faster than this many u0 */
 /* Real stability boundary beta(s) of an s-stage RKC2 step: stable for dt |lambda| <= beta(s) ~ 0.65 s^2. */
 double col_rkc_beta(int s);
 /* Fewest stages (>= 2) with beta(s) >= h_lambda, or -1 if more than COL_RKC_MAX_STAGES are needed. */

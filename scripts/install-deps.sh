@@ -17,6 +17,8 @@ PKGS=(
   libavcodec-dev libavformat-dev libavutil-dev libswscale-dev ffmpeg
   libfreetype-dev fonts-dejavu-core
 )
+# --bench: LAMMPS (with its MPI), for bench/lammps.sh's side-by-side comparison
+if [ "${1:-}" = "--bench" ]; then PKGS+=(lammps openmpi-bin); fi
 need=()
 for p in "${PKGS[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || need+=("$p")

@@ -6,6 +6,7 @@ point labelled with its step, the seed-scatter noise floor as a grey band.
     /usr/bin/python3 scripts/plot_accuracy.py accuracy.csv accuracy.png
 """
 import csv
+import math
 import sys
 
 import matplotlib
@@ -36,6 +37,12 @@ def main():
             ax.axvspan(1e-9, floor, color="0.88", zorder=0, label=f"seed-scatter floor ({floor:.2g})")
             for integ in ("rkc", "euler"):
                 pts = [r for r in rs if r["integrator"] == integ and r["is_reference"] != "1"]
+                bad = [r for r in pts if r.get("stable", "1") == "0" or not math.isfinite(float(r[key]))]
+                pts = [r for r in pts if r not in bad]
+                if bad:
+                    ax.text(0.02, 0.02 + 0.06 * (integ == "euler"), f"{integ} unstable at dt = " +
+                            ", ".join(f"{float(r['dt_mean']):.2g}" for r in bad), transform=ax.transAxes,
+                            fontsize=7, color=colors[integ])
                 if not pts:
                     continue
                 x = [max(float(r[key]), 1e-9) for r in pts]
@@ -51,7 +58,8 @@ def main():
                        label=f"reference: rkc dt={float(ref['dt_mean']):.2g}")
             ax.set_xscale("log")
             ax.set_yscale("log")
-            xs = [float(r[key]) for r in rs if r["is_reference"] != "1" and float(r[key]) > 0] + [floor]
+            xs = [float(r[key]) for r in rs if r["is_reference"] != "1" and float(r[key]) > 0
+                  and math.isfinite(float(r[key]))] + [floor]
             ax.set_xlim(min(xs) / 3, max(xs) * 3)
             ax.set_xlabel(label)
             ax.set_ylabel("wall time per run (s)")

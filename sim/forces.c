@@ -73,7 +73,7 @@ static int forces_grid(col_sim *s, col_err *e)
     const double *xs = g->xs, *ys = g->ys, *as = g->as;
     const int ncell = g->nx * g->ny;
     const int check = s->health_pending;
-    const double vfloor = col_health_vfloor(s);
+    const double vfloor = col_health_vfloor(s), keep = col_health_keep(s);
     const col_health_arrays ha = col_health_of(s);
     long bad = (long)s->n;
 
@@ -125,7 +125,7 @@ static int forces_grid(col_sim *s, col_err *e)
             s->vy[i] = vy;
             s->d[i] = dsum;
             s->da[i] = passive || s->mechanics_only ? 0.0 : 1.0 - th2 * dsum;
-            if (check && col_health_cell(ha, i, ak, s->vx[i], vy, dsum, vfloor)) bad = i < bad ? i : bad;
+            if (check && col_health_cell(ha, i, ak, s->vx[i], vy, dsum, vfloor, keep)) bad = i < bad ? i : bad;
         }
     }
     if (check) s->health_bad = bad, s->health_ready = 1;
@@ -150,7 +150,7 @@ static void forces_list(col_sim *s)
     double *restrict vxs = s->vx, *restrict vys = s->vy, *restrict ds = s->d, *restrict das = s->da;
     const long n = (long)s->n;
     const int check = s->health_pending;
-    const double vfloor = col_health_vfloor(s);
+    const double vfloor = col_health_vfloor(s), keep = col_health_keep(s);
     const col_health_arrays ha = col_health_of(s);
     const uint8_t *restrict types = s->type;
     const int fixed_a = s->mechanics_only;
@@ -201,7 +201,7 @@ static void forces_list(col_sim *s)
             vys[i] = vy;
             ds[i] = dsum;
             das[i] = passive || fixed_a ? 0.0 : 1.0 - th2 * dsum;
-            if (check && col_health_cell(ha, i, ak, vx, vy, dsum, vfloor)) bad = i < bad ? i : bad;
+            if (check && col_health_cell(ha, i, ak, vx, vy, dsum, vfloor, keep)) bad = i < bad ? i : bad;
         }
     }
     if (check) s->health_bad = bad, s->health_ready = 1;

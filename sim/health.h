@@ -20,17 +20,27 @@ static inline col_health_arrays col_health_of(col_sim *s)
     return (col_health_arrays){s->pvx, s->pvy, s->flips};
 }
 
-static inline int col_health_cell(col_health_arrays h, long i, double a, double vx, double vy, double d, double vfloor)
+static inline int col_health_cell(col_health_arrays h, long i, double a, double vx, double vy, double d, double vfloor,
+                                  double keep)
 {
     if (!isfinite(vx + vy + d) || !(a > 0)) return 1;
     const double px = h.pvx[i], py = h.pvy[i];
     const double v2 = vx * vx + vy * vy, p2 = px * px + py * py, dot = vx * px + vy * py;
-    const int flip = v2 > vfloor * vfloor && dot < 0 && dot * dot > 0.25 * v2 * p2 && v2 > 0.25 * p2;
+    const int flip = v2 > vfloor * vfloor && dot < 0 && dot * dot > 0.25 * v2 * p2 && v2 > keep * p2;
     const uint16_t f = flip ? (uint16_t)(h.flips[i] + 1) : 0;
     h.flips[i] = f;
     h.pvx[i] = vx;
     h.pvy[i] = vy;
     return f >= COL_RATTLE_STEPS;
+}
+
+/* A reversal counts when |v|^2 > keep |v_prev|^2. Euler: keep = 0.25, a saturated rattle (a stable mode
+ * of explicit Euler decays by |1 + z| < 1 and does not reverse at all unless z < -1). RKC: keep = 1, a
+ * growing one: its stable modes may reverse at every step while they decay (|R(z)| up to ~0.9 inside the
+ * stability interval). */
+static inline double col_health_keep(const col_sim *s)
+{
+    return s->integrator_needs_lambda ? 1.0 : 0.25;
 }
 
 /* 1e-6 u0: below this a reversal is round-off */

@@ -17,6 +17,7 @@
 
 #include <math.h>
 #include <stdlib.h>
+#include <string.h>
 
 #define RKC_EPS (2.0 / 13.0)
 
@@ -52,7 +53,7 @@ static void coefficients(int s, rkc_coef *c)
         Q[j] = 4 * D[j - 1] + 2 * w0 * Q[j - 1] - Q[j - 2];
     }
     const double w1 = D[s] / Q[s];
-    double b[COL_RKC_MAX_STAGES + 1];
+    double b[COL_RKC_MAX_STAGES + 1] = {0};
     for (int j = 2; j <= s; j++) b[j] = Q[j] / (D[j] * D[j]);
     b[0] = b[1] = b[2];
     c->s = s, c->w0 = w0, c->w1 = w1;
@@ -74,55 +75,51 @@ int col_rkc_stages(double h_lambda)
 }
 
 /* After divisions: the daughters overlap their neighbours by up to ~0.4 a, and where centres nearly
- * coincide the pair's tangential term (d_ij / r_ij)(I - n n) of the Jacobian is a large *positive*
- * eigenvalue. Chebyshev polynomials grow like cosh(s sqrt(2 z / beta)) for z > 0, so one RKC step across that
- * transient explodes. The transient is fast (pair relaxation time Theta1 a / (2 Theta2)): resolve it with
- * explicit Euler at half its stability bound for COL_RKC_RELAX such times, then take RKC for the rest. */
-static int relax_after_division(col_sim *s, double *spent, col_err *e)
+ * coincide (daughters of two mothers that divided in the same step) the pair's tangential term
+ * (d_ij / r_ij)(I - n n) of the Jacobian is a large *positive* eigenvalue lambda+. An RKC step amplifies it by
+ * about cosh(sqrt(3 dt lambda+)): one step across such a transient ejects cells (measured: a cell thrown
+ * 160 a in one step of 1e-3 after a burst of 32 divisions). The transient is fast: resolve it with explicit
+ * Euler at half its stability bound, for at least COL_RKC_RELAX pair relaxation times Theta1 a / (2 Theta2)
+ * and then until no cell moves faster than COL_RKC_VCALM u0 (the slow dynamics moves cells at <= u0), then
+ * take RKC for the rest of the step. */
+static int relax(col_sim *s, int until_calm, double budget, double *spent, col_err *e)
 {
     const double tau = COL_RKC_RELAX * s->theta1 * (s->beta < 1 ? s->beta : 1) * COL_A_DAUGHTER / (2 * s->theta2);
     const double dte = COL_DT_SAFETY * col_dt_bound_nominal(s);
-    const int k = (int)ceil(tau / dte);
+    const int kmin = until_calm ? 0 : (int)ceil(tau / dte), kmax = (int)floor(budget / dte);
+    const double vcalm = COL_RKC_VCALM / sqrt(s->theta1), v2calm = vcalm * vcalm;
     const long nl = (long)s->n;
-    for (int q = 0; q < k; q++) {
-        if (q) COL_TRY(e, col_forces(s, e));
+    int k = 0;
+    for (; k < kmax; k++) {
+        if (k) COL_TRY(e, col_forces(s, e));
+        if (k >= kmin && (until_calm || k > 0)) {
+            if (!until_calm) break;
+            double v2 = 0; /* a max: the same for any thread count */
+#pragma omp parallel for schedule(static) reduction(max : v2) if (s->n > s->omp_min)
+            for (long i = 0; i < nl; i++) {
+                const double w = s->vx[i] * s->vx[i] + s->vy[i] * s->vy[i];
+                v2 = w > v2 ? w : v2;
+            }
+            if (v2 <= v2calm) break;
+        }
         double *restrict x = s->x, *restrict y = s->y, *restrict a = s->a;
         const double *restrict vx = s->vx, *restrict vy = s->vy, *restrict da = s->da;
 #pragma omp parallel for schedule(static) if (s->n > s->omp_min)
         for (long i = 0; i < nl; i++) x[i] += dte * vx[i], y[i] += dte * vy[i], a[i] += dte * da[i];
     }
     COL_TRY(e, col_forces(s, e));
-    s->rkc_relax_steps = k;
-    *spent = k * dte;
+    s->rkc_relax_steps += k;
+    *spent += k * dte;
     return 0;
 }
 
-static int rkc_step(col_sim *s, col_err *e)
+/* The s stages of one RKC step of h from the current state and rates. Returns the largest displacement of
+ * any cell over the step, or -1 on error. */
+static double stages(col_sim *s, double h, int ns, col_err *e)
 {
     const size_t n = s->n;
-    double h = s->dt, spent = 0;
-    s->rkc_relax_steps = 0;
-    if (s->nl.streak > 0) { /* this step began with divisions */
-        COL_TRY(e, relax_after_division(s, &spent, e));
-        if (spent >= h) return 0; /* the whole step went into the transient */
-        h -= spent;
-    }
-    /* the stiffest mode: this state's power-iteration estimate, or the dense-packing rule if larger */
-    const double lam_nominal = 2.0 / col_dt_bound_nominal(s);
-    const double lam = COL_RKC_MARGIN * (s->dtctl.lambda > lam_nominal ? s->dtctl.lambda : lam_nominal);
-    const int ns = col_rkc_stages(h * lam);
-    if (ns < 0)
-        return COL_FAIL(e,
-                        "step %lld: dt = %g needs more than %d RKC stages (h |lambda_max| = %.3g); use a smaller dt",
-                        (long long)s->step, h, COL_RKC_MAX_STAGES, h * lam);
-    s->rkc_stages = ns;
     rkc_coef c;
     coefficients(ns, &c);
-    if (s->work_cap < 9 * n) {
-        double *w = realloc(s->work, 9 * n * sizeof *w);
-        if (!w) return COL_FAIL(e, "out of memory for the RKC stages of %zu cells", n);
-        s->work = w, s->work_cap = 9 * n;
-    }
     /* Y0 (state at the step start), F0 (its rates), Y_{j-2}; Y_{j-1} lives in the state itself */
     double *restrict x0 = s->work, *restrict y0 = x0 + n, *restrict a0 = y0 + n;
     double *restrict fx0 = a0 + n, *restrict fy0 = fx0 + n, *restrict fa0 = fy0 + n;
@@ -140,23 +137,78 @@ static int rkc_step(col_sim *s, col_err *e)
         }
     }
     s->nl.hold_order = 1; /* the scratch above is indexed by cell: no re-sorting inside the step */
+    double move2 = 0;
     for (int j = 2; j <= ns; j++) {
         if (col_forces(s, e)) { /* F(Y_{j-1}) */
             s->nl.hold_order = 0;
-            return col_err_push(e, __func__, __LINE__);
+            col_err_push(e, __func__, __LINE__);
+            return -1;
         }
         const double mu = c.mu[j], nu = c.nu[j], k0 = 1 - mu - nu, mh = c.mut[j] * h, gh = c.gt[j] * h;
         const double *restrict vx = s->vx, *restrict vy = s->vy, *restrict da = s->da;
-#pragma omp parallel for schedule(static) if (s->n > s->omp_min)
+        const int last = j == ns;
+#pragma omp parallel for schedule(static) reduction(max : move2) if (s->n > s->omp_min)
         for (long i = 0; i < nl; i++) {
             const double xn = k0 * x0[i] + mu * x[i] + nu * x2[i] + mh * vx[i] + gh * fx0[i];
             const double yn = k0 * y0[i] + mu * y[i] + nu * y2[i] + mh * vy[i] + gh * fy0[i];
             const double an = k0 * a0[i] + mu * a[i] + nu * a2[i] + mh * da[i] + gh * fa0[i];
             x2[i] = x[i], y2[i] = y[i], a2[i] = a[i];
             x[i] = xn, y[i] = yn, a[i] = an;
+            if (last) {
+                const double m = (xn - x0[i]) * (xn - x0[i]) + (yn - y0[i]) * (yn - y0[i]);
+                move2 = m > move2 ? m : move2;
+            }
         }
     }
     s->nl.hold_order = 0;
+    return sqrt(move2);
+}
+
+/* Put the state back to Y0 of the rejected step. */
+static void restore(col_sim *s)
+{
+    const size_t n = s->n;
+    memcpy(s->x, s->work, n * sizeof *s->x);
+    memcpy(s->y, s->work + n, n * sizeof *s->y);
+    memcpy(s->a, s->work + 2 * n, n * sizeof *s->a);
+    s->rates_valid = 0;
+}
+
+static int rkc_step(col_sim *s, col_err *e)
+{
+    const size_t n = s->n;
+    double spent = 0;
+    s->rkc_relax_steps = 0;
+    if (s->nl.streak > 0) /* this step began with divisions */
+        COL_TRY(e, relax(s, 0, s->dt, &spent, e));
+    if (s->work_cap < 9 * n) {
+        double *w = realloc(s->work, 9 * n * sizeof *w);
+        if (!w) return COL_FAIL(e, "out of memory for the RKC stages of %zu cells", n);
+        s->work = w, s->work_cap = 9 * n;
+    }
+    /* the stiffest mode: this state's power-iteration estimate, or the dense-packing rule if larger */
+    const double lam_nominal = 2.0 / col_dt_bound_nominal(s);
+    const double lam = COL_RKC_MARGIN * (s->dtctl.lambda > lam_nominal ? s->dtctl.lambda : lam_nominal);
+    const double u0 = 1 / sqrt(s->theta1);
+    for (;;) {
+        const double h = s->dt - spent;
+        if (h <= 1e-12 * s->dt) break; /* the whole step went into the transient */
+        const int ns = col_rkc_stages(h * lam);
+        if (ns < 0)
+            return COL_FAIL(e,
+                            "step %lld: dt = %g needs more than %d RKC stages (h |lambda_max| = %.3g); use a smaller dt",
+                            (long long)s->step, h, COL_RKC_MAX_STAGES, h * lam);
+        s->rkc_stages = ns;
+        const double moved = stages(s, h, ns, e);
+        if (moved < 0) return col_err_push(e, __func__, __LINE__);
+        /* accept unless a cell moved further than the slow dynamics (<= u0) plus a daughter's separation
+         * can take it: a transient the stages amplified (an unresolved positive mode) */
+        if (moved <= COL_RKC_VCALM * u0 * h + COL_A_DAUGHTER) break;
+        s->rkc_rejected++;
+        restore(s);
+        COL_TRY(e, col_forces(s, e));
+        COL_TRY(e, relax(s, 0, s->dt - spent, &spent, e)); /* another COL_RKC_RELAX pair times, then retry */
+    }
     col_sim_wrap(s);
     s->rates_valid = 0;
     return 0;

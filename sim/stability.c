@@ -65,11 +65,11 @@ int col_check_health(col_sim *s, col_err *e)
         bad = s->health_bad;
         s->health_ready = 0;
     } else {
-        const double vfloor = col_health_vfloor(s);
+        const double vfloor = col_health_vfloor(s), keep = col_health_keep(s);
         const col_health_arrays ha = col_health_of(s);
 #pragma omp parallel for schedule(static) reduction(min : bad) if (s->n > s->omp_min)
         for (long i = 0; i < n; i++)
-            if (col_health_cell(ha, i, s->a[i], s->vx[i], s->vy[i], s->d[i], vfloor)) bad = i < bad ? i : bad;
+            if (col_health_cell(ha, i, s->a[i], s->vx[i], s->vy[i], s->d[i], vfloor, keep)) bad = i < bad ? i : bad;
     }
     if (bad >= n) return 0;
     const size_t i = (size_t)bad;

@@ -1,0 +1,198 @@
+/* Numerical stability on the hard cases (issue 5, point 4): Theta2/Theta1 = 1e5 and 1e6, Theta2 = 0.1
+ * (large overlaps), beta = 0.02 passive media (fast outer particles), bursts of simultaneous divisions;
+ * with the stiff integrator (RKC) and, where it is affordable, explicit Euler. Each run must stay finite,
+ * never trip the health check (rattling: a velocity reversal that grows, or does not decay under Euler), and
+ * keep its relaxed cells' overlaps within the bound the model itself sets:
+ *
+ *   Theta2 d_i <= 2 for every cell older than COL_RKC_RELAX pair relaxation times plus one step. A cell
+ *   with Theta2 d_i > 1 already shrinks (da/dt = 1 - Theta2 d_i < 0); at Theta2 d_i = 2 it shrinks as fast
+ *   as a free cell grows. The continuum maximum is d_c (Theta2 d = 1) at the centre of an infinite colony,
+ *   so a relaxed state never holds 2 d_c; an integrator that fails to relax (an RKC step across a division
+ *   transient, Euler past its bound) leaves overlaps of order the daughters' 0.4 a, i.e. Theta2 d = 4 at
+ *   Theta2 = 10, or non-finite values.
+ *
+ * And explicit Euler past its bound on a stiff colony stops with the rattling message, as the core
+ * specifies. Small colonies (a few hundred cells) keep this under a minute. */
+#include "check.h"
+#include "colony.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+static col_err e;
+
+typedef struct {
+    int ok;            /* every step succeeded */
+    char why[512];     /* the error otherwise */
+    double max_td;     /* max Theta2 d_i over relaxed cells */
+    int finite;        /* all positions, radii and rates finite at the end */
+    double t;
+    size_t n;
+    double lambda_ratio; /* |lambda_max| estimate / (Theta2/Theta1) */
+    int stages;
+} outcome;
+
+/* Theta2 d_i of cells older than the relaxation window, after fresh rates */
+static void finish(col_sim *s, outcome *o)
+{
+    o->t = s->t, o->n = s->n;
+    o->lambda_ratio = s->dtctl.lambda / (s->theta2 / s->theta1);
+    o->stages = s->rkc_stages;
+    if (col_forces(s, &e)) {
+        o->ok = 0;
+        snprintf(o->why, sizeof o->why, "%.500s", e.msg);
+        return;
+    }
+    /* relaxed: older than COL_RKC_RELAX pair relaxation times plus two steps, at most 0.1 t* (a third of a
+     * free cycle; at Theta2 = 0.1 the pair time is 0.035 t* and no cell would count) */
+    const double window = fmin(COL_RKC_RELAX * s->theta1 / (2 * s->theta2) + 2 * s->dt, 0.1);
+    o->finite = 1;
+    o->max_td = 0;
+    for (size_t i = 0; i < s->n; i++) {
+        if (!isfinite(s->x[i]) || !isfinite(s->y[i]) || !isfinite(s->a[i]) || !isfinite(s->d[i]) || !isfinite(s->vx[i]))
+            o->finite = 0;
+        if (s->type[i] == COL_ACTIVE && s->t - s->birth[i] > window && s->theta2 * s->d[i] > o->max_td)
+            o->max_td = s->theta2 * s->d[i];
+    }
+}
+
+static void grow(col_sim *s, const col_integrator *in, size_t ncells, double tmax, outcome *o)
+{
+    memset(o, 0, sizeof *o);
+    o->ok = 1;
+    while (col_count_active(s) < ncells && s->t < tmax) {
+        if (col_step(s, in, &e)) {
+            o->ok = 0;
+            snprintf(o->why, sizeof o->why, "%.500s", e.msg);
+            break;
+        }
+    }
+    if (o->ok) finish(s, o);
+}
+
+static void stiff_free(double theta1, double theta2, size_t ncells)
+{
+    col_sim s;
+    col_sim_init(&s, theta1, theta2, 1.0, COL_GEOM_FREE, 0, 7, &e);
+    col_init_single(&s, &e);
+    s.dtctl.automatic = 1; /* rkc: dt = COL_RKC_DT_AUTO */
+    outcome o;
+    grow(&s, &col_integrator_rkc, ncells, 20, &o);
+    /* the last step's stages cover what its division relaxation left of dt */
+    const double h = s.dt - s.rkc_relax_steps * COL_DT_SAFETY * col_dt_bound_nominal(&s);
+    const int expect = col_rkc_stages(COL_RKC_MARGIN * fmax(s.dtctl.lambda, 2 / col_dt_bound_nominal(&s)) * h);
+    CHECK(o.ok && o.finite && o.n >= ncells,
+          "Theta2/Theta1 = %.0e, rkc dt = %g: grew to %zu cells (t = %.2f) finite, no rattling%s%s", theta2 / theta1,
+          s.dt, o.n, o.t, o.ok ? "" : ": ", o.why);
+    CHECK(o.ok && o.max_td <= 2, "Theta2/Theta1 = %.0e: relaxed overlaps max Theta2 d = %.3f <= 2", theta2 / theta1, o.max_td);
+    /* the stiffest mode of a dense colony is 7.3-8.3 Theta2/Theta1 (stability.c); a few hundred cells,
+     * many at the edge, sit a little below; the stage count follows it */
+    CHECK(o.ok && o.lambda_ratio > 4 && o.lambda_ratio < 10 && o.stages == expect,
+          "Theta2/Theta1 = %.0e: |lambda_max| = %.2f Theta2/Theta1, %d RKC stages (expected %d from beta(s) ~ 0.65 s^2)",
+          theta2 / theta1, o.lambda_ratio, o.stages, expect);
+    col_sim_free(&s);
+}
+
+/* Euler past its bound on a stiff colony: stopped with the rattling message (the core's rule). */
+static void euler_past_bound(void)
+{
+    col_sim s;
+    col_sim_init(&s, 1e-4, 10, 1.0, COL_GEOM_FREE, 0, 7, &e);
+    col_init_single(&s, &e);
+    s.dtctl.automatic = 1;
+    outcome o;
+    grow(&s, &col_integrator_rkc, 200, 20, &o); /* a dense colony, fast */
+    s.dtctl.automatic = 0;
+    s.dt = 1.3 * s.dt_bound;
+    int failed = 0;
+    for (int k = 0; k < 400 && !failed; k++) failed = col_step(&s, &col_integrator_euler, &e) != 0;
+    CHECK(failed && (strstr(e.msg, "rattling") || strstr(e.msg, "non-finite")),
+          "Theta2/Theta1 = 1e5: Euler at 1.3x its bound stops: %s", failed ? e.msg : "(it did not)");
+    col_sim_free(&s);
+}
+
+/* Theta2 = 0.1: overlaps of several a (d_c = 10). */
+static void large_overlaps(const col_integrator *in)
+{
+    col_sim s;
+    col_sim_init(&s, 1e-2, 0.1, 1.0, COL_GEOM_FREE, 0, 3, &e);
+    col_init_single(&s, &e);
+    s.dtctl.automatic = 1;
+    outcome o;
+    grow(&s, in, 400, 20, &o);
+    double amin = INFINITY;
+    for (size_t i = 0; i < s.n; i++) amin = fmin(amin, s.a[i]);
+    CHECK(o.ok && o.finite && o.max_td <= 2 && amin > 0,
+          "Theta2 = 0.1, %s: %zu cells, finite, relaxed max Theta2 d = %.3f <= 2, smallest radius %.3f > 0%s%s", in->name,
+          o.n, o.max_td, amin, o.ok ? "" : ": ", o.why);
+    col_sim_free(&s);
+}
+
+/* beta = 0.02: a channel pushing a passive slab whose particles are 50x more mobile. */
+static void fast_medium(const col_integrator *in)
+{
+    col_sim s;
+    col_sim_init(&s, 1e-2, 1.0, 0.02, COL_GEOM_CHANNEL, 20, 5, &e);
+    col_init_row(&s, &e);
+    col_medium_spec m = {.inner = 4, .outer = 14, .packing = 0.85, .frac_large = 0.5, .relax_tol = 0.02,
+                         .relax_force = 1e-4, .relax_max_steps = 20000};
+    int steps;
+    double maxov;
+    const int built = col_medium_build(&s, &m, &steps, &maxov, &e) == 0;
+    s.dtctl.automatic = 1;
+    outcome o;
+    grow(&s, in, 150, 1.5, &o);
+    double ymax_passive = 0;
+    for (size_t i = 0; i < s.n; i++)
+        if (s.type[i] == COL_PASSIVE) ymax_passive = fmax(ymax_passive, s.y[i]);
+    CHECK(built && o.ok && o.finite && o.max_td <= 2 && ymax_passive < 14 + 20,
+          "beta = 0.02 medium, %s: t = %.2f, %zu cells and particles, finite, relaxed max Theta2 d = %.3f, medium top at "
+          "y = %.1f (from 14)%s%s", in->name, o.t, o.n, o.max_td, ymax_passive, o.ok ? "" : ": ", o.why);
+    col_sim_free(&s);
+}
+
+/* A burst: a hexagonal patch of 217 touching cells all at a = 1 + 1e-9 divide in one step. */
+static void burst(const col_integrator *in, double theta1, double theta2)
+{
+    col_sim s;
+    col_sim_init(&s, theta1, theta2, 1.0, COL_GEOM_FREE, 0, 11, &e);
+    const int rings = 8;
+    for (int q = -rings; q <= rings; q++)
+        for (int r = -rings; r <= rings; r++) {
+            if (abs(q + r) > rings) continue;
+            const double x = 2.0 * (q + 0.5 * r), y = 2.0 * (r * sqrt(3) / 2);
+            col_sim_add(&s, x, y, 1.0 + 1e-9, COL_ACTIVE, -1, &e);
+        }
+    const size_t n0 = s.n;
+    const double R0 = col_radius_R(&s);
+    s.dtctl.automatic = 1;
+    outcome o;
+    memset(&o, 0, sizeof o);
+    o.ok = 1;
+    const double tend = 0.05;
+    while (s.t < tend && o.ok)
+        if (col_step(&s, in, &e)) o.ok = 0, snprintf(o.why, sizeof o.why, "%.500s", e.msg);
+    if (o.ok) finish(&s, &o);
+    /* the patch's area doubles: R grows by at most a factor sqrt(2) once relaxed, plus a cell */
+    const double R1 = col_radius_R(&s);
+    CHECK(o.ok && o.finite && s.n == 2 * n0 && o.max_td <= 2 && R1 < sqrt(2) * R0 + 2,
+          "burst of %zu divisions in one step, %s, Theta2/Theta1 = %.0e: finite, relaxed max Theta2 d = %.3f, R %.2f -> "
+          "%.2f (bound sqrt(2) R + 2 = %.2f)%s%s", n0, in->name, theta2 / theta1, o.max_td, R0, R1, sqrt(2) * R0 + 2,
+          o.ok ? "" : ": ", o.why);
+    col_sim_free(&s);
+}
+
+int main(void)
+{
+    stiff_free(1e-4, 10, 400);  /* Theta2/Theta1 = 1e5 */
+    stiff_free(1e-5, 10, 400);  /* 1e6 */
+    euler_past_bound();
+    large_overlaps(&col_integrator_euler);
+    large_overlaps(&col_integrator_rkc);
+    fast_medium(&col_integrator_euler);
+    fast_medium(&col_integrator_rkc);
+    burst(&col_integrator_euler, 1e-2, 1);
+    burst(&col_integrator_rkc, 1e-4, 10);
+    return check_done();
+}
