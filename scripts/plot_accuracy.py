@@ -64,7 +64,7 @@ def main():
             ax.set_xlabel(label)
             ax.set_ylabel("wall time per run (s)")
             ax.set_title(f"{case}: {th}, to R = 4 chi", fontsize=10)
-            ax.legend(fontsize=7, loc="upper right")
+            ax.legend(fontsize=7, loc="center right")
             ax.grid(True, which="both", alpha=0.3)
     fig.tight_layout()
     fig.savefig(sys.argv[2], dpi=110)
