@@ -239,8 +239,8 @@ extern const col_integrator col_integrator_rkc;
 #define COL_RKC_REFRESH 20     /* steps between estimates of |lambda_max| (also on N doubling) */
 #define COL_RKC_DT_AUTO 5e-4   /* dt = auto with rkc (t*): see README, "Choosing an integrator" */
 #define COL_RKC_RELAX 10       /* pair relaxation times resolved by Euler after divisions (integrator_rkc.c) */
-#define COL_RKC_VCALM 5        /* a step moving a cell further than this many u0 dt (+ 1/sqrt 2 a) is redone after
-                                * Euler relaxation until no cell moves faster than this many u0 */
+#define COL_RKC_VCALM 5        /* a step moving a cell further than this many u0 dt (+ 1/sqrt 2 a) is redone
+                                * after another COL_RKC_RELAX pair times of Euler relaxation */
 /* Real stability boundary beta(s) of an s-stage RKC2 step: stable for dt |lambda| <= beta(s) ~ 0.65 s^2. */
 double col_rkc_beta(int s);
 /* Fewest stages (>= 2) with beta(s) >= h_lambda, or -1 if more than COL_RKC_MAX_STAGES are needed. */

@@ -22,6 +22,54 @@ void col_separation(const col_sim *s, size_t i, size_t j, double *dx, double *dy
     *dy = s->y[j] - s->y[i];
 }
 
+/* One list or grid entry's share of a cell's sums (Eqs. 1-2): branch-free, so entries out of contact
+ * contribute exact zeros; coincident centres (r = 0) have dx = dy = 0: no direction, no push. */
+static inline void pair_add(double dx, double dy, double sr, int periodic, double w, double hw, double *fx, double *fy,
+                            double *dsum)
+{
+    if (periodic) dx = dx > hw ? dx - w : (dx < -hw ? dx + w : dx);
+    const double r = sqrt(dx * dx + dy * dy);
+    double dij = sr - r;
+    dij = dij > 0 ? dij : 0.0;
+    const double qr = dij / (r > 0 ? r : 1.0);
+    *dsum += dij;
+    *fx += qr * dx;
+    *fy += qr * dy;
+}
+
+/* What both kernels do with a cell's sums: mobility, wall push, growth rate, and the step's health test. */
+typedef struct {
+    double th1, th1p, th2, vfloor, keep;
+    int periodic, fixed_a, check;
+    col_health_arrays ha;
+} rates_ctx;
+
+static rates_ctx rates_ctx_of(col_sim *s)
+{
+    return (rates_ctx){s->theta1, s->beta * s->theta1, s->theta2, col_health_vfloor(s), col_health_keep(s),
+                       s->geometry == COL_GEOM_CHANNEL, s->mechanics_only, s->health_pending, col_health_of(s)};
+}
+
+/* Returns 1 if the health test ran and failed for cell i. */
+static inline int cell_rates(col_sim *s, const rates_ctx *c, long i, double fx, double fy, double dsum)
+{
+    const double yk = s->y[i], ak = s->a[i];
+    const int passive = s->type[i] == COL_PASSIVE;
+    const double mob = c->th2 / ((passive ? c->th1p : c->th1) * ak);
+    const double vx = -mob * fx;
+    double vy = -mob * fy;
+    if (c->periodic && yk < ak) { /* channel wall: overlap pushes in +y and counts in d_i */
+        const double dw = ak - yk;
+        dsum += dw;
+        vy += mob * dw;
+    }
+    s->vx[i] = vx;
+    s->vy[i] = vy;
+    s->d[i] = dsum;
+    s->da[i] = passive || c->fixed_a ? 0.0 : 1.0 - c->th2 * dsum;
+    return c->check && col_health_cell(c->ha, i, ak, vx, vy, dsum, c->vfloor, c->keep);
+}
+
 /* The candidates of grid cell (cx, cy) in row ny: cells cx-1 .. cx+1 of a row are consecutive in the
  * sorted order, so they form one range, or two where a periodic row wraps. Returns the range count. */
 static int row_ranges(const col_grid *g, int cx, int ny, int lo[2], int hi[2])
@@ -67,14 +115,12 @@ static int forces_grid(col_sim *s, col_err *e)
     l->builds++;
     s->rates_valid = 1;
     const col_grid *g = &s->grid;
-    const int periodic = g->periodic_x, channel = s->geometry == COL_GEOM_CHANNEL;
+    const int periodic = g->periodic_x;
     const double w = periodic ? g->width : 0, hw = 0.5 * w;
-    const double th2 = s->theta2, th1 = s->theta1, th1p = s->beta * s->theta1;
     const double *xs = g->xs, *ys = g->ys, *as = g->as;
     const int ncell = g->nx * g->ny;
     const int check = s->health_pending;
-    const double vfloor = col_health_vfloor(s), keep = col_health_keep(s);
-    const col_health_arrays ha = col_health_of(s);
+    const rates_ctx rc = rates_ctx_of(s);
     long bad = (long)s->n;
 
 #pragma omp parallel for schedule(static) reduction(min : bad) if (s->n > s->omp_min)
@@ -98,42 +144,18 @@ static int forces_grid(col_sim *s, col_err *e)
             }
             for (int q = 0; q < nk; q++) {
                 /* branch-free: non-contacts contribute exact zeros */
-                for (int l = lk[q]; l < hk[q]; l++) {
-                    double dx = xs[l] - xk;
-                    const double dy = ys[l] - yk;
-                    if (periodic) dx = dx > hw ? dx - w : (dx < -hw ? dx + w : dx);
-                    const double r = sqrt(dx * dx + dy * dy);
-                    double dij = ak + as[l] - r;
-                    dij = dij > 0 ? dij : 0.0;
-                    /* coincident centres (r = 0) have dx = dy = 0: no direction, no push */
-                    const double qr = dij / (r > 0 ? r : 1.0);
-                    dsum += dij;
-                    fx += qr * dx;
-                    fy += qr * dy;
-                }
+                for (int l = lk[q]; l < hk[q]; l++)
+                    pair_add(xs[l] - xk, ys[l] - yk, ak + as[l], periodic, w, hw, &fx, &fy, &dsum);
             }
             const int i = g->order[k];
-            const int passive = s->type[i] == COL_PASSIVE;
-            const double mob = th2 / ((passive ? th1p : th1) * ak);
-            double vy = -mob * fy;
-            if (channel && yk < ak) { /* wall overlap pushes in +y and counts in d_i */
-                const double dw = ak - yk;
-                dsum += dw;
-                vy += mob * dw;
-            }
-            s->vx[i] = -mob * fx;
-            s->vy[i] = vy;
-            s->d[i] = dsum;
-            s->da[i] = passive || s->mechanics_only ? 0.0 : 1.0 - th2 * dsum;
-            if (check && col_health_cell(ha, i, ak, s->vx[i], vy, dsum, vfloor, keep)) bad = i < bad ? i : bad;
+            if (cell_rates(s, &rc, i, fx, fy, dsum)) bad = i < bad ? i : bad;
         }
     }
     if (check) s->health_bad = bad, s->health_ready = 1;
     return 0;
 }
 
-/* The list kernel, compiled twice (x86-64 baseline and Haswell's AVX2 + FMA, chosen when the program
- * loads): AVX2 gathers a row's neighbours four at a time. */
+/* The list kernel, compiled twice (x86-64 baseline and AVX2, chosen when the program loads). */
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
 #define COL_KERNEL_CLONES __attribute__((target_clones("avx2", "default")))
 #else
@@ -145,15 +167,11 @@ static void forces_list(col_sim *s)
     const col_nlist *l = &s->nl;
     const int periodic = s->geometry == COL_GEOM_CHANNEL;
     const double w = periodic ? s->width : 0, hw = 0.5 * w;
-    const double th2 = s->theta2, th1 = s->theta1, th1p = s->beta * s->theta1;
     const double *restrict xs = s->x, *restrict ys = s->y, *restrict as = s->a;
-    double *restrict vxs = s->vx, *restrict vys = s->vy, *restrict ds = s->d, *restrict das = s->da;
+    double *restrict vxs = s->vx, *restrict vys = s->vy, *restrict ds = s->d;
     const long n = (long)s->n;
     const int check = s->health_pending;
-    const double vfloor = col_health_vfloor(s), keep = col_health_keep(s);
-    const col_health_arrays ha = col_health_of(s);
-    const uint8_t *restrict types = s->type;
-    const int fixed_a = s->mechanics_only;
+    const rates_ctx rc = rates_ctx_of(s);
     long bad = n;
 
     /* two passes over the same static blocks (no barrier needed): the pair sums, whose short rows then
@@ -170,39 +188,13 @@ static void forces_list(col_sim *s)
             /* branch-free: list entries out of contact contribute exact zeros */
             for (int m = 0; m < cnt; m++) {
                 const int j = row[m];
-                double dx = xs[j] - xk;
-                const double dy = ys[j] - yk;
-                if (periodic) dx = dx > hw ? dx - w : (dx < -hw ? dx + w : dx);
-                const double r = sqrt(dx * dx + dy * dy);
-                double dij = ak + as[j] - r;
-                dij = dij > 0 ? dij : 0.0;
-                /* coincident centres (r = 0) have dx = dy = 0: no direction, no push */
-                const double qr = dij / (r > 0 ? r : 1.0);
-                dsum += dij;
-                fx += qr * dx;
-                fy += qr * dy;
+                pair_add(xs[j] - xk, ys[j] - yk, ak + as[j], periodic, w, hw, &fx, &fy, &dsum);
             }
             vxs[i] = fx, vys[i] = fy, ds[i] = dsum;
         }
 #pragma omp for schedule(static) reduction(min : bad)
-        for (long i = 0; i < n; i++) {
-            const double yk = ys[i], ak = as[i];
-            double dsum = ds[i];
-            const int passive = types[i] == COL_PASSIVE;
-            const double mob = th2 / ((passive ? th1p : th1) * ak);
-            const double vx = -mob * vxs[i];
-            double vy = -mob * vys[i];
-            if (periodic && yk < ak) { /* channel wall: overlap pushes in +y and counts in d_i */
-                const double dw = ak - yk;
-                dsum += dw;
-                vy += mob * dw;
-            }
-            vxs[i] = vx;
-            vys[i] = vy;
-            ds[i] = dsum;
-            das[i] = passive || fixed_a ? 0.0 : 1.0 - th2 * dsum;
-            if (check && col_health_cell(ha, i, ak, vx, vy, dsum, vfloor, keep)) bad = i < bad ? i : bad;
-        }
+        for (long i = 0; i < n; i++)
+            if (cell_rates(s, &rc, i, vxs[i], vys[i], ds[i])) bad = i < bad ? i : bad;
     }
     if (check) s->health_bad = bad, s->health_ready = 1;
 }

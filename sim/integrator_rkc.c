@@ -79,29 +79,19 @@ int col_rkc_stages(double h_lambda)
  * (d_ij / r_ij)(I - n n) of the Jacobian is a large *positive* eigenvalue lambda+. An RKC step amplifies it by
  * about cosh(sqrt(3 dt lambda+)): one step across such a transient ejects cells (measured: a cell thrown
  * 160 a in one step of 1e-3 after a burst of 32 divisions). The transient is fast: resolve it with explicit
- * Euler at half its stability bound, for at least COL_RKC_RELAX pair relaxation times Theta1 a / (2 Theta2)
- * and then until no cell moves faster than COL_RKC_VCALM u0 (the slow dynamics moves cells at <= u0), then
- * take RKC for the rest of the step. */
-static int relax(col_sim *s, int until_calm, double budget, double *spent, col_err *e)
+ * Euler at half its stability bound for COL_RKC_RELAX pair relaxation times Theta1 a / (2 Theta2) (at most
+ * the budget), then take RKC for the rest of the step; rkc_step redoes a step that still moved a cell
+ * further than COL_RKC_VCALM u0 dt + a/sqrt 2 after another such relaxation. */
+static int relax(col_sim *s, double budget, double *spent, col_err *e)
 {
     const double tau = COL_RKC_RELAX * s->theta1 * (s->beta < 1 ? s->beta : 1) * COL_A_DAUGHTER / (2 * s->theta2);
     const double dte = COL_DT_SAFETY * col_dt_bound_nominal(s);
-    const int kmin = until_calm ? 0 : (int)ceil(tau / dte), kmax = (int)floor(budget / dte);
-    const double vcalm = COL_RKC_VCALM / sqrt(s->theta1), v2calm = vcalm * vcalm;
+    int k = (int)ceil(tau / dte);
+    const int kmax = (int)floor(budget / dte);
+    if (k > kmax) k = kmax;
     const long nl = (long)s->n;
-    int k = 0;
-    for (; k < kmax; k++) {
-        if (k) COL_TRY(e, col_forces(s, e));
-        if (k >= kmin && (until_calm || k > 0)) {
-            if (!until_calm) break;
-            double v2 = 0; /* a max: the same for any thread count */
-#pragma omp parallel for schedule(static) reduction(max : v2) if (s->n > s->omp_min)
-            for (long i = 0; i < nl; i++) {
-                const double w = s->vx[i] * s->vx[i] + s->vy[i] * s->vy[i];
-                v2 = w > v2 ? w : v2;
-            }
-            if (v2 <= v2calm) break;
-        }
+    for (int q = 0; q < k; q++) {
+        if (q) COL_TRY(e, col_forces(s, e));
         double *restrict x = s->x, *restrict y = s->y, *restrict a = s->a;
         const double *restrict vx = s->vx, *restrict vy = s->vy, *restrict da = s->da;
 #pragma omp parallel for schedule(static) if (s->n > s->omp_min)
@@ -180,7 +170,7 @@ static int rkc_step(col_sim *s, col_err *e)
     double spent = 0;
     s->rkc_relax_steps = 0;
     if (s->nl.streak > 0) /* this step began with divisions */
-        COL_TRY(e, relax(s, 0, s->dt, &spent, e));
+        COL_TRY(e, relax(s, s->dt, &spent, e));
     if (s->work_cap < 9 * n) {
         double *w = realloc(s->work, 9 * n * sizeof *w);
         if (!w) return COL_FAIL(e, "out of memory for the RKC stages of %zu cells", n);
@@ -207,7 +197,7 @@ static int rkc_step(col_sim *s, col_err *e)
         s->rkc_rejected++;
         restore(s);
         COL_TRY(e, col_forces(s, e));
-        COL_TRY(e, relax(s, 0, s->dt - spent, &spent, e)); /* another COL_RKC_RELAX pair times, then retry */
+        COL_TRY(e, relax(s, s->dt - spent, &spent, e)); /* another COL_RKC_RELAX pair times, then retry */
     }
     col_sim_wrap(s);
     s->rates_valid = 0;

@@ -74,6 +74,25 @@ static void mark(size_t i, size_t j, void *c)
     p->seen[i * p->n + j]++;
 }
 
+/* Largest difference between each cell's total overlap d_i from col_forces and a brute-force O(N^2) sum. */
+static double overlap_error(const col_sim *s)
+{
+    double worst = 0;
+    for (size_t i = 0; i < s->n; i++) {
+        double d = 0;
+        for (size_t j = 0; j < s->n; j++) {
+            if (i == j) continue;
+            double dx, dy;
+            col_separation(s, i, j, &dx, &dy);
+            const double r = sqrt(dx * dx + dy * dy), dij = s->a[i] + s->a[j] - r;
+            if (dij > 0) d += dij;
+        }
+        if (s->geometry == COL_GEOM_CHANNEL && s->y[i] < s->a[i]) d += s->a[i] - s->y[i];
+        worst = fmax(worst, fabs(d - s->d[i]));
+    }
+    return worst;
+}
+
 static void neighbour_tests(int geom)
 {
     col_sim s;
@@ -103,19 +122,7 @@ static void neighbour_tests(int geom)
           geom ? "periodic" : "free", contacts, missing, extra);
     /* forces from the grid equal a brute-force sum */
     col_forces(&s, &e);
-    double worst = 0;
-    for (size_t i = 0; i < n; i++) {
-        double d = 0;
-        for (size_t j = 0; j < n; j++) {
-            if (i == j) continue;
-            double dx, dy;
-            col_separation(&s, i, j, &dx, &dy);
-            const double r = sqrt(dx * dx + dy * dy), dij = s.a[i] + s.a[j] - r;
-            if (dij > 0) d += dij;
-        }
-        if (geom && s.y[i] < s.a[i]) d += s.a[i] - s.y[i];
-        worst = fmax(worst, fabs(d - s.d[i]));
-    }
+    const double worst = overlap_error(&s);
     CHECK(worst < 1e-12, "%s: total overlaps equal brute force (max difference %.3g)", geom ? "periodic" : "free", worst);
     /* The list is kept while every cell moved plus grew by at most skin/2, and still holds every contact;
      * a larger move rebuilds it. Moves of 0.9 skin/2 (random direction) plus growth of 0.05 skin/2. */
@@ -129,19 +136,7 @@ static void neighbour_tests(int geom)
         }
         col_sim_wrap(&s);
         col_forces(&s, &e);
-        double worst2 = 0;
-        for (size_t i = 0; i < n; i++) {
-            double d = 0;
-            for (size_t j = 0; j < n; j++) {
-                if (i == j) continue;
-                double dx, dy;
-                col_separation(&s, i, j, &dx, &dy);
-                const double r = sqrt(dx * dx + dy * dy), dij = s.a[i] + s.a[j] - r;
-                if (dij > 0) d += dij;
-            }
-            if (geom && s.y[i] < s.a[i]) d += s.a[i] - s.y[i];
-            worst2 = fmax(worst2, fabs(d - s.d[i]));
-        }
+        const double worst2 = overlap_error(&s);
         CHECK(worst2 < 1e-12 && (s.nl.builds == builds) == (round == 0),
               "%s: after moves of %.2f skin the list was %s and overlaps equal brute force (max difference %.3g)",
               geom ? "periodic" : "free", reach / s.nl.skin, s.nl.builds == builds ? "kept" : "rebuilt", worst2);
