@@ -46,6 +46,7 @@ static int run_one(const acc_variant *v, uint64_t seed, double stop_chi, acc_run
     memset(out, 0, sizeof *out);
     COL_TRY(e, col_sim_init(&s, v->theta1, v->theta2, 1.0, COL_GEOM_FREE, 0, seed, e));
     if (col_init_single(&s, e)) goto fail;
+    s.nl.skin = v->in->skin;
     const double chi = col_chi(v->theta1);
     if (v->dt > 0) s.dt = v->dt, s.dtctl.automatic = 0;
     else s.dtctl.automatic = 1, s.dtctl.safety = v->safety;
@@ -122,7 +123,8 @@ int col_bench_accuracy(int argc, char **argv)
     int seeds = 4, euler_seeds = 1, do_stiff = 1, do_mild = 1, threads = 2, with_euler = 1;
     double stop_chi = 4;
     double dts_stiff[16] = {3e-2, 1e-2, 3e-3, 1e-3, 3e-4}, dts_mild[16] = {3e-2, 1e-2, 3e-3, 1e-3, 3e-4};
-    int nst = 5, nmi = 5, neu = 2;
+    double r1_stiff[16] = {1e-3, 2e-3, 4e-3}, r1_mild[16] = {1e-2, 3e-3};
+    int nst = 5, nmi = 5, neu = 2, n1s = 3, n1m = 2;
     double eu_safety[4] = {COL_DT_SAFETY, 0.8};
     const char *csv = NULL;
     for (int k = 0; k < argc; k++) {
@@ -130,9 +132,12 @@ int col_bench_accuracy(int argc, char **argv)
         if (!strcmp(a, "--help") || !strcmp(a, "-h")) {
             printf("usage: colony bench accuracy [--case stiff|mild|both] [--seeds N] [--euler-seeds N] [--no-euler]\n"
                    "                             [--euler-safety LIST]\n"
-                   "                             [--dt-stiff LIST] [--dt-mild LIST] [--stop-chi K] [--threads T] [--csv FILE]\n\n"
+                   "                             [--dt-stiff LIST] [--dt-mild LIST] [--rkc1-stiff LIST] [--rkc1-mild LIST]\n"
+                   "                             [--stop-chi K] [--threads T] [--csv FILE]\n\n"
                    "Grow free colonies from one cell to R = K chi (default 4): stiff (Theta1 = 1e-4, Theta2 = 10) and\n"
-                   "mild (Theta1 = 1e-2, Theta2 = 1), with RKC at each dt of the list (default 3e-2,1e-2,3e-3,1e-3,3e-4)\n"
+                   "mild (Theta1 = 1e-2, Theta2 = 1), with RKC (order 2) at each dt of the list (default\n"
+                   "3e-2,1e-2,3e-3,1e-3,3e-4), first-order RKC (rkc1) at each dt of its list (default 1e-3,2e-3,4e-3\n"
+                   "stiff, 1e-2,3e-3 mild; 0 for none)\n"
                    "and explicit Euler at dt = auto with these fractions of its stability bound (default 0.5, what\n"
                    "dt = auto takes, and 0.8, its largest step that does not rattle), over N seeds (default 4; Euler on the stiff case: --euler-seeds,\n"
                    "default 1, since it takes about 10^6 steps). For each: mean wall time per run, error of the\n"
@@ -175,6 +180,16 @@ int col_bench_accuracy(int argc, char **argv)
             }
             if (v == dts_stiff) nst = n;
             else nmi = n;
+        } else if ((!strcmp(a, "--rkc1-stiff") || !strcmp(a, "--rkc1-mild")) && k + 1 < argc) {
+            const int stiff = !strcmp(a, "--rkc1-stiff");
+            double *v = stiff ? r1_stiff : r1_mild;
+            const int n = !strcmp(argv[k + 1], "0") ? (k++, 0) : parse_list(argv[++k], v, 16);
+            if (n < 0) {
+                fprintf(stderr, "colony bench accuracy: %s: expected positive steps, comma-separated, or 0, got '%s'\n", a, argv[k]);
+                return 2;
+            }
+            if (stiff) n1s = n;
+            else n1m = n;
         } else if (!strcmp(a, "--stop-chi") && k + 1 < argc) {
             char *end;
             stop_chi = strtod(argv[++k], &end);
@@ -209,12 +224,14 @@ int col_bench_accuracy(int argc, char **argv)
         double *dts = c == 0 ? dts_stiff : dts_mild;
         const int ndt = c == 0 ? nst : nmi;
         /* variants: RKC finest first (the reference), then the others, then Euler */
-        acc_variant var[24];
+        acc_variant var[40];
         int nv = 0, ref = 0;
         for (int k = 1; k < ndt; k++) if (dts[k] < dts[ref]) ref = k;
         var[nv++] = (acc_variant){cname, th1, th2, &col_integrator_rkc, dts[ref], 0};
         for (int k = 0; k < ndt; k++)
             if (k != ref) var[nv++] = (acc_variant){cname, th1, th2, &col_integrator_rkc, dts[k], 0};
+        for (int k = 0; k < (c == 0 ? n1s : n1m); k++)
+            var[nv++] = (acc_variant){cname, th1, th2, &col_integrator_rkc1, c == 0 ? r1_stiff[k] : r1_mild[k], 0};
         for (int k = 0; with_euler && k < neu; k++)
             var[nv++] = (acc_variant){cname, th1, th2, &col_integrator_euler, 0, eu_safety[k]};
         acc_run *runs = calloc((size_t)nv * seeds, sizeof *runs);

@@ -134,6 +134,8 @@ typedef struct col_sim {
     int rkc_stages;         /* stages of the latest RKC step */
     int rkc_relax_steps;    /* Euler substeps after the divisions of the latest RKC step */
     int64_t rkc_rejected;   /* RKC steps rejected so far (a cell moved too far: see integrator_rkc.c) */
+    int64_t force_evals;    /* force evaluations so far (all integrators; statistics for the run summary) */
+    int64_t rkc_relax_total;/* RKC division-relaxation substeps so far */
     double *work;           /* integrator scratch (RKC: 9 n doubles) */
     size_t work_cap;
 
@@ -229,22 +231,34 @@ typedef struct col_integrator {
     int (*step)(col_sim *s, col_err *e);
     int evals_per_step;    /* force evaluations per step (0: varies) */
     int needs_lambda;      /* 1: reads dtctl.lambda (stage count from the stiffest mode); dt by accuracy */
+    double skin;           /* Verlet skin a run starts with (a): the cells' travel per step sets the best one */
+    double dt_auto;        /* needs_lambda: the step dt = auto takes (t*), chosen by accuracy; 0 otherwise */
 } col_integrator;
 
 extern const col_integrator col_integrator_euler;
 /* Second-order Runge-Kutta-Chebyshev (sim/integrator_rkc.c): dt by accuracy, stages by stability. */
 extern const col_integrator col_integrator_rkc;
+/* First-order Runge-Kutta-Chebyshev (damped Chebyshev-Euler): about 3x the stable interval of RKC2 for
+ * the same stages, first order like the division splitting that every integrator shares. */
+extern const col_integrator col_integrator_rkc1;
 #define COL_RKC_MAX_STAGES 1000
+#define COL_RKC_SKIN 1.0       /* Verlet skin for rkc and rkc1: cells travel up to u0 dt ~ 0.2-0.4 a per step (at
+                                * Theta1 = 1e-4, dt = 2e-3 to 4e-3); measured fastest of 0.3, 0.6, 1.0, 1.5 */
 #define COL_RKC_MARGIN 1.2     /* stages cover this multiple of the estimated |lambda_max| */
 #define COL_RKC_REFRESH 20     /* steps between estimates of |lambda_max| (also on N doubling) */
 #define COL_RKC_DT_AUTO 5e-4   /* dt = auto with rkc (t*): see README, "Choosing an integrator" */
+#define COL_RKC1_DT_AUTO 2e-3  /* dt = auto with rkc1 (t*): the same */
 #define COL_RKC_RELAX 10       /* pair relaxation times resolved by Euler after divisions (integrator_rkc.c) */
 #define COL_RKC_VCALM 5        /* a step moving a cell further than this many u0 dt (+ 1/sqrt 2 a) is redone
                                 * after another COL_RKC_RELAX pair times of Euler relaxation */
-/* Real stability boundary beta(s) of an s-stage RKC2 step: stable for dt |lambda| <= beta(s) ~ 0.65 s^2. */
-double col_rkc_beta(int s);
+/* Real stability boundary beta(s) of an s-stage RKC step of the given order (1 or 2): stable for
+ * dt |lambda| <= beta(s), ~ 1.93 s^2 (order 1) or ~ 0.65 s^2 (order 2). */
+double col_rkc_beta(int order, int s);
+/* The stability function R(z) of an s-stage RKC step of the given order: one step of y' = lambda y from
+ * y = 1 with h lambda = z, through the same coefficients as the integrator (tests check it). */
+double col_rkc_stability(int order, int s, double z);
 /* Fewest stages (>= 2) with beta(s) >= h_lambda, or -1 if more than COL_RKC_MAX_STAGES are needed. */
-int col_rkc_stages(double h_lambda);
+int col_rkc_stages(int order, double h_lambda);
 /* Look up an integrator by name, NULL if unknown. */
 const col_integrator *col_integrator_find(const char *name);
 

@@ -1,6 +1,11 @@
 /* Division, step (i) of the Methods, at the start of every step: each active cell with a_i > 1 is
- * replaced by two daughters of radius 1/sqrt(2) (area preserved), centred at r_i +/- (1/sqrt 2) e with e
- * at an angle uniform in [0, 2 pi): they touch without overlapping. The angle is a counter-based draw keyed
+ * replaced by two daughters that preserve its area, of radius a_i/sqrt(2) (1/sqrt 2 for a mother at the
+ * threshold a = 1), centred at r_i +/- (a_i/sqrt 2) e with e at an angle uniform in [0, 2 pi): they touch
+ * without overlapping. A mother found at a step start has overshot the threshold by up to dt da/dt;
+ * daughters pinned at 1/sqrt 2 would delete that area, 2 pi dt per division on average, i.e. a
+ * proliferation deficit of about 2 dt per cell cycle (0.4 % at dt = 2e-3, measured as a lagging front in
+ * colony bench accuracy) that no integrator could remove. Preserving the area, as the paper's Methods and
+ * Supplement state, leaves only the division time late by < dt. The angle is a counter-based draw keyed
  * by (seed, mother id), so it does not depend on thread count or on the order of other divisions. */
 #include "colony.h"
 
@@ -40,16 +45,17 @@ long col_divide(col_sim *s, col_err *e)
     for (size_t i = 0; i < n0; i++) {
         if (s->type[i] != COL_ACTIVE || !(s->a[i] > 1.0)) continue;
         const double th = 2 * M_PI * col_rng_uniform(s->seed, (uint64_t)s->id[i], 1);
-        const double ex = COL_A_DAUGHTER * cos(th), ey = COL_A_DAUGHTER * sin(th);
+        const double ad = s->a[i] * M_SQRT1_2; /* = COL_A_DAUGHTER for a mother at a = 1 */
+        const double ex = ad * cos(th), ey = ad * sin(th);
         const double x = s->x[i], y = s->y[i];
         const int64_t mother = s->id[i], clone = s->clone[i];
         const int32_t gen = s->gen[i] + 1;
-        long j = col_sim_add(s, x - ex, y - ey, COL_A_DAUGHTER, COL_ACTIVE, clone, e);
+        long j = col_sim_add(s, x - ex, y - ey, ad, COL_ACTIVE, clone, e);
         if (j < 0) return col_err_push(e, __func__, __LINE__);
         /* the first daughter takes the mother's slot and a fresh id */
         s->x[i] = x + ex;
         s->y[i] = y + ey;
-        s->a[i] = COL_A_DAUGHTER;
+        s->a[i] = ad;
         s->id[i] = s->id[j];
         s->id[j] = s->next_id++;
         for (size_t k = 0; k < 2; k++) {

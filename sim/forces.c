@@ -201,6 +201,7 @@ static void forces_list(col_sim *s)
 
 int col_forces(col_sim *s, col_err *e)
 {
+    s->force_evals++;
     if (s->nl.grid_when_dividing && s->nl.streak >= 2) return forces_grid(s, e);
     if (col_nlist_update(s, e) < 0) return col_err_push(e, __func__, __LINE__);
     forces_list(s);

@@ -5,7 +5,8 @@
 #include <math.h>
 #include <string.h>
 
-static const col_integrator *const integrators[] = {&col_integrator_euler, &col_integrator_rkc};
+static const col_integrator *const integrators[] = {&col_integrator_euler, &col_integrator_rkc,
+                                                         &col_integrator_rkc1};
 
 const col_integrator *col_integrator_find(const char *name)
 {
@@ -21,7 +22,7 @@ const col_integrator *col_integrator_find(const char *name)
 /* dt never exceeds this (t*): radii grow at rate <= 1, so a division threshold is overshot by <= dt. */
 #define COL_DT_CAP 0.01
 
-static int update_dt(col_sim *s, col_err *e)
+static int update_dt(col_sim *s, const col_integrator *in, col_err *e)
 {
     col_dtctl *c = &s->dtctl;
     const int64_t every = s->integrator_needs_lambda ? COL_RKC_REFRESH : COL_DT_REFRESH;
@@ -38,7 +39,7 @@ static int update_dt(col_sim *s, col_err *e)
     const double state = lam > 0 ? 2.0 / lam : INFINITY;
     s->dt_bound = nominal < state ? nominal : state;
     if (c->automatic && s->integrator_needs_lambda) {
-        s->dt = COL_RKC_DT_AUTO; /* dt by accuracy; the stages follow lambda */
+        s->dt = in->dt_auto; /* dt by accuracy; the stages follow lambda */
     } else if (c->automatic) {
         s->dt = c->safety * s->dt_bound;
         if (s->dt > COL_DT_CAP) s->dt = COL_DT_CAP;
@@ -57,7 +58,7 @@ int col_step(col_sim *s, const col_integrator *in, col_err *e)
     COL_TRY(e, col_forces(s, e));
     s->health_pending = 0;
     COL_TRY(e, col_check_health(s, e));
-    COL_TRY(e, update_dt(s, e));
+    COL_TRY(e, update_dt(s, in, e));
     COL_TRY(e, in->step(s, e));
     s->t += s->dt;
     s->step++;

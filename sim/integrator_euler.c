@@ -18,4 +18,4 @@ static int euler_step(col_sim *s, col_err *e)
     return 0;
 }
 
-const col_integrator col_integrator_euler = {"euler", euler_step, 1, 0};
+const col_integrator col_integrator_euler = {"euler", euler_step, 1, 0, COL_SKIN, 0};

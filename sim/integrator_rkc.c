@@ -19,7 +19,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#define RKC_EPS (2.0 / 13.0)
+#define RKC_EPS (2.0 / 13.0)  /* order 2: Sommeijer et al. 1997 */
+#define RKC1_EPS 0.05         /* order 1: beta(s) ~ (2 - 4 eps / 3) s^2 */
 
 /* Chebyshev data of an s-stage RKC2 step (Eq. 2.8 of the paper above). */
 typedef struct {
@@ -29,34 +30,57 @@ typedef struct {
     double mut[COL_RKC_MAX_STAGES + 1], gt[COL_RKC_MAX_STAGES + 1];
 } rkc_coef;
 
-double col_rkc_beta(int s)
+/* Chebyshev polynomials T_j(w0) and their derivatives T_j', T_j'' for j = 0 .. s. */
+static void chebyshev(int s, double w0, double *T, double *D, double *Q)
 {
-    if (s < 2) return 0;
-    const double w0 = 1 + RKC_EPS / ((double)s * s);
-    double t0 = 1, t1 = w0, d0 = 0, d1 = 1, q0 = 0, q1 = 0;
-    for (int j = 2; j <= s; j++) {
-        const double t2 = 2 * w0 * t1 - t0, d2 = 2 * t1 + 2 * w0 * d1 - d0, q2 = 4 * d1 + 2 * w0 * q1 - q0;
-        t0 = t1, t1 = t2, d0 = d1, d1 = d2, q0 = q1, q1 = q2;
-    }
-    const double w1 = d1 / q1; /* T_s'(w0) / T_s''(w0) */
-    return (1 + w0) / w1;      /* R(z) is stable for z in [-beta, 0]: w0 + w1 z >= -1 */
-}
-
-static void coefficients(int s, rkc_coef *c)
-{
-    double T[COL_RKC_MAX_STAGES + 1], D[COL_RKC_MAX_STAGES + 1], Q[COL_RKC_MAX_STAGES + 1];
-    const double w0 = 1 + RKC_EPS / ((double)s * s);
     T[0] = 1, T[1] = w0, D[0] = 0, D[1] = 1, Q[0] = 0, Q[1] = 0;
     for (int j = 2; j <= s; j++) {
         T[j] = 2 * w0 * T[j - 1] - T[j - 2];
         D[j] = 2 * T[j - 1] + 2 * w0 * D[j - 1] - D[j - 2];
         Q[j] = 4 * D[j - 1] + 2 * w0 * Q[j - 1] - Q[j - 2];
     }
-    const double w1 = D[s] / Q[s];
+}
+
+static double eps_of(int order) { return order == 1 ? RKC1_EPS : RKC_EPS; }
+
+/* w1 makes R(z) = a + b T_s(w0 + w1 z) consistent: order 1 (R'(0) = 1): w1 = T_s / T_s'; order 2 (also
+ * R''(0) = 1, with the b_j of coefficients()): w1 = T_s' / T_s''. */
+static double w1_of(int order, int s, const double *T, const double *D, const double *Q)
+{
+    return order == 1 ? T[s] / D[s] : D[s] / Q[s];
+}
+
+double col_rkc_beta(int order, int s)
+{
+    if (s < 2 || s > COL_RKC_MAX_STAGES) return 0;
+    double T[COL_RKC_MAX_STAGES + 1], D[COL_RKC_MAX_STAGES + 1], Q[COL_RKC_MAX_STAGES + 1];
+    const double w0 = 1 + eps_of(order) / ((double)s * s);
+    chebyshev(s, w0, T, D, Q);
+    return (1 + w0) / w1_of(order, s, T, D, Q); /* R(z) is stable for z in [-beta, 0]: w0 + w1 z >= -1 */
+}
+
+static void coefficients(int order, int s, rkc_coef *c)
+{
+    double T[COL_RKC_MAX_STAGES + 1], D[COL_RKC_MAX_STAGES + 1], Q[COL_RKC_MAX_STAGES + 1];
+    const double w0 = 1 + eps_of(order) / ((double)s * s);
+    chebyshev(s, w0, T, D, Q);
+    const double w1 = w1_of(order, s, T, D, Q);
+    c->s = s, c->w0 = w0, c->w1 = w1;
+    if (order == 1) {
+        /* K_j = T_j(w0 + w1 z) / T_j(w0) by the three-term recurrence (Verwer, Hundsdorfer & Sommeijer,
+         * Numer. Math. 57 (1990) 157): mu_j + nu_j = 1 and no F(Y0) term */
+        c->mut[1] = w1 / w0;
+        for (int j = 2; j <= s; j++) {
+            c->mu[j] = 2 * w0 * T[j - 1] / T[j];
+            c->nu[j] = -T[j - 2] / T[j];
+            c->mut[j] = 2 * w1 * T[j - 1] / T[j];
+            c->gt[j] = 0;
+        }
+        return;
+    }
     double b[COL_RKC_MAX_STAGES + 1] = {0};
     for (int j = 2; j <= s; j++) b[j] = Q[j] / (D[j] * D[j]);
     b[0] = b[1] = b[2];
-    c->s = s, c->w0 = w0, c->w1 = w1;
     c->mut[1] = b[1] * w1;
     for (int j = 2; j <= s; j++) {
         const double a1 = 1 - b[j - 1] * T[j - 1];
@@ -67,11 +91,29 @@ static void coefficients(int s, rkc_coef *c)
     }
 }
 
-int col_rkc_stages(double h_lambda)
+double col_rkc_stability(int order, int s, double z)
 {
-    int s = 2;
-    while (s < COL_RKC_MAX_STAGES && col_rkc_beta(s) < h_lambda) s++;
-    return col_rkc_beta(s) >= h_lambda ? s : -1;
+    if (s < 2 || s > COL_RKC_MAX_STAGES) return NAN;
+    rkc_coef c;
+    coefficients(order, s, &c);
+    /* the stages of stages() on y' = lambda y, y(0) = 1, z = h lambda */
+    double y2 = 1, y1 = 1 + c.mut[1] * z;
+    for (int j = 2; j <= s; j++) {
+        const double yn = (1 - c.mu[j] - c.nu[j]) + c.mu[j] * y1 + c.nu[j] * y2 + c.mut[j] * z * y1 + c.gt[j] * z;
+        y2 = y1, y1 = yn;
+    }
+    return y1;
+}
+
+int col_rkc_stages(int order, double h_lambda)
+{
+    /* beta(s) grows monotonically, like 1.93 s^2 (order 1) or 0.65 s^2 (order 2): start near the answer */
+    int s = (int)floor(sqrt(h_lambda / (order == 1 ? 2.0 : 0.67)));
+    if (s < 2) s = 2;
+    if (s > COL_RKC_MAX_STAGES) s = COL_RKC_MAX_STAGES;
+    while (s > 2 && col_rkc_beta(order, s - 1) >= h_lambda) s--;
+    while (s < COL_RKC_MAX_STAGES && col_rkc_beta(order, s) < h_lambda) s++;
+    return col_rkc_beta(order, s) >= h_lambda ? s : -1;
 }
 
 /* After divisions: the daughters overlap their neighbours by up to ~0.4 a, and where centres nearly
@@ -99,17 +141,18 @@ static int relax(col_sim *s, double budget, double *spent, col_err *e)
     }
     COL_TRY(e, col_forces(s, e));
     s->rkc_relax_steps += k;
+    s->rkc_relax_total += k;
     *spent += k * dte;
     return 0;
 }
 
 /* The s stages of one RKC step of h from the current state and rates. Returns the largest displacement of
  * any cell over the step, or -1 on error. */
-static double stages(col_sim *s, double h, int ns, col_err *e)
+static double stages(col_sim *s, int order, double h, int ns, col_err *e)
 {
     const size_t n = s->n;
     rkc_coef c;
-    coefficients(ns, &c);
+    coefficients(order, ns, &c);
     /* Y0 (state at the step start), F0 (its rates), Y_{j-2}; Y_{j-1} lives in the state itself */
     double *restrict x0 = s->work, *restrict y0 = x0 + n, *restrict a0 = y0 + n;
     double *restrict fx0 = a0 + n, *restrict fy0 = fx0 + n, *restrict fa0 = fy0 + n;
@@ -164,7 +207,7 @@ static void restore(col_sim *s)
     s->rates_valid = 0;
 }
 
-static int rkc_step(col_sim *s, col_err *e)
+static int rkc_step(col_sim *s, int order, col_err *e)
 {
     const size_t n = s->n;
     double spent = 0;
@@ -183,13 +226,13 @@ static int rkc_step(col_sim *s, col_err *e)
     for (;;) {
         const double h = s->dt - spent;
         if (h <= 1e-12 * s->dt) break; /* the whole step went into the transient */
-        const int ns = col_rkc_stages(h * lam);
+        const int ns = col_rkc_stages(order, h * lam);
         if (ns < 0)
             return COL_FAIL(e,
                             "step %lld: dt = %g needs more than %d RKC stages (h |lambda_max| = %.3g); use a smaller dt",
                             (long long)s->step, h, COL_RKC_MAX_STAGES, h * lam);
         s->rkc_stages = ns;
-        const double moved = stages(s, h, ns, e);
+        const double moved = stages(s, order, h, ns, e);
         if (moved < 0) return col_err_push(e, __func__, __LINE__);
         /* accept unless a cell moved further than the slow dynamics (<= u0) plus a daughter's separation
          * can take it: a transient the stages amplified (an unresolved positive mode) */
@@ -204,4 +247,8 @@ static int rkc_step(col_sim *s, col_err *e)
     return 0;
 }
 
-const col_integrator col_integrator_rkc = {"rkc", rkc_step, 0, 1};
+static int rkc2_step(col_sim *s, col_err *e) { return rkc_step(s, 2, e); }
+static int rkc1_step(col_sim *s, col_err *e) { return rkc_step(s, 1, e); }
+
+const col_integrator col_integrator_rkc = {"rkc", rkc2_step, 0, 1, COL_RKC_SKIN, COL_RKC_DT_AUTO};
+const col_integrator col_integrator_rkc1 = {"rkc1", rkc1_step, 0, 1, COL_RKC_SKIN, COL_RKC1_DT_AUTO};

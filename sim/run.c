@@ -61,6 +61,7 @@ int col_run(const col_scene *sc, const col_run_opts *o, col_run_result *r, col_e
         return col_err_push(e, __func__, __LINE__);
     }
     const int restarted = o->restart != NULL;
+    if (!restarted) s.nl.skin = in->skin, s.nl.valid = 0; /* a restart keeps the checkpoint's list, to continue exactly */
     int rc = 0;
     col_h5 *h = NULL;
     const double chi = col_chi(s.theta1);
@@ -101,6 +102,7 @@ int col_run(const col_scene *sc, const col_run_opts *o, col_run_result *r, col_e
         return col_err_push(e, __func__, __LINE__);
     }
     const double t0 = now();
+    const int64_t step0 = s.step, builds0 = s.nl.builds, evals0 = s.force_evals;
     double last_report = t0, last_f = 0, last_wall = t0, eta = NAN, last_checkpoint = t0;
     double next_frame = sc->frame_dt > 0 ? sc->frame_dt * (floor(s.t / sc->frame_dt + 1e-9) + 1) : INFINITY;
     double next_series = sc->series_dt > 0 ? sc->series_dt * (floor(s.t / sc->series_dt + 1e-9) + 1) : 0;
@@ -203,6 +205,15 @@ done:
                 s.geometry == COL_GEOM_CHANNEL ? "L" : "R", R / chi, s.dt, r->wall_seconds,
                 r->wall_seconds > 0 ? r->particle_steps / r->wall_seconds : 0.0, o->out_path ? " -> " : "",
                 o->out_path ? o->out_path : "");
+        const int64_t steps = s.step - step0;
+        if (steps > 0)
+            fprintf(stderr,
+                    "colony: per step (this run's %lld): %.2f force evaluations, %.2f neighbour-list builds%s",
+                    (long long)steps, (double)(s.force_evals - evals0) / steps, (double)(s.nl.builds - builds0) / steps,
+                    in->needs_lambda ? "" : "\n");
+        if (steps > 0 && in->needs_lambda)
+            fprintf(stderr, ", %.2f of them division-relaxation substeps; %lld steps redone\n",
+                    (double)s.rkc_relax_total / steps, (long long)s.rkc_rejected);
     }
     col_sim_free(&s);
     return rc;

@@ -174,11 +174,12 @@ static void division_tests(void)
     long nd = col_divide(&s, &e);
     CHECK(nd == 1 && s.n == 4, "only the active cell with a > 1 divides (divisions %ld, cells %zu)", nd, s.n);
     const double area_after = M_PI * (s.a[0] * s.a[0] + s.a[3] * s.a[3]);
-    CHECK(fabs(area_after - M_PI) < 1e-14, "daughters have radius 1/sqrt2: area pi a^2 of a = 1 preserved (%.15g); mother's excess %.3g above a = 1 is the overshoot",
-          area_after, area_before - M_PI);
+    CHECK(fabs(area_after - area_before) < 1e-14 && s.a[0] == s.a[3] && fabs(s.a[0] - (1 + 1e-3) * M_SQRT1_2) < 1e-15,
+          "daughters preserve the mother's area, overshoot included (%.15g against %.15g): radius a/sqrt2 = %.15g",
+          area_after, area_before, s.a[0]);
     double dx, dy;
     col_separation(&s, 0, 3, &dx, &dy);
-    CHECK(fabs(hypot(dx, dy) - 2 * COL_A_DAUGHTER) < 1e-14, "daughters touch without overlap (distance %.15g = 2/sqrt2)", hypot(dx, dy));
+    CHECK(fabs(hypot(dx, dy) - 2 * s.a[0]) < 1e-14, "daughters touch without overlap (distance %.15g = 2 a/sqrt2)", hypot(dx, dy));
     CHECK(fabs(0.5 * (s.x[0] + s.x[3]) - 1) < 1e-14 && fabs(0.5 * (s.y[0] + s.y[3]) - 2) < 1e-14, "daughters centred on the mother");
     CHECK(s.id[0] == 3 && s.id[3] == 4 && s.next_id == 5 && s.parent[0] == 0 && s.parent[3] == 0, "daughters get new ids (%lld, %lld), parent = mother id",
           (long long)s.id[0], (long long)s.id[3]);
@@ -187,7 +188,7 @@ static void division_tests(void)
     /* the angle is a function of (seed, mother id) only */
     col_sim s2;
     col_sim_init(&s2, 0.01, 1.0, 1.0, COL_GEOM_FREE, 0, 3, &e);
-    col_sim_add(&s2, 1, 2, 1.1, COL_ACTIVE, 42, &e);
+    col_sim_add(&s2, 1, 2, 1.0 + 1e-3, COL_ACTIVE, 42, &e); /* same mother, no neighbours */
     col_divide(&s2, &e);
     CHECK(s2.x[0] == s.x[0] && s2.y[1] == s.y[3], "division angle keyed by (seed, mother id), not by other cells");
     col_sim_free(&s2);

@@ -33,8 +33,12 @@ static void fit_add(fit *f, double t, double y, double th)
 }
 static double fit_slope(const fit *f) { return (f->n * f->sty - f->st * f->sy) / (f->n * f->stt - f->st * f->st); }
 
-static void free_colony(double theta2, double R_end_chi, double fit_from_chi, uint64_t seed)
+/* Grow a free colony to R_end_chi; check the front speed when Theta2 = 1; return the bulk's mean
+ * d_i/d_c and the theory's mean over the same cells (NAN on failure). */
+static void free_colony(double theta2, double R_end_chi, double fit_from_chi, uint64_t seed, double *md_out, double *mt_out,
+                        int *nb_out)
 {
+    *md_out = *mt_out = NAN, *nb_out = 0;
     const double th1 = 1e-2, chi = col_chi(th1), u0 = col_u0(th1);
     col_sim s;
     col_sim_init(&s, th1, theta2, 1.0, COL_GEOM_FREE, 0, seed, &e);
@@ -68,9 +72,7 @@ static void free_colony(double theta2, double R_end_chi, double fit_from_chi, ui
         mt += 1 - gsl_sf_bessel_I0(r / chi) / I0R;
         nb++;
     }
-    md /= nb, mt /= nb;
-    CHECK(nb > 50 && fabs(md - mt) <= 0.05, "Theta2 = %g: bulk (r < R - 3 chi, %d cells) overlap / d_c = %.4f, theory %.4f, |diff| %.4f <= 0.05", theta2, nb, md, mt,
-          fabs(md - mt));
+    *md_out = md / nb, *mt_out = mt / nb, *nb_out = nb;
     col_sim_free(&s);
 }
 
@@ -100,8 +102,26 @@ static void channel(void)
 int main(void)
 {
     gsl_set_error_handler_off();
-    free_colony(1.0, 8, 6, 1);
-    free_colony(10.0, 5, 100, 2);
+    double md, mt;
+    int nb;
+    free_colony(1.0, 8, 6, 1, &md, &mt, &nb);
+    CHECK(nb > 50 && fabs(md - mt) <= 0.05, "Theta2 = 1: bulk (r < R - 3 chi, %d cells) overlap / d_c = %.4f, theory %.4f, |diff| %.4f <= 0.05",
+          nb, md, mt, fabs(md - mt));
+    /* Theta2 = 10 leaves ~135 bulk cells at R = 5 chi, and one seed's mean scatters by 0.049 (measured over
+     * 48 seeds: mean 0.918 against the theory's 0.942, the a/chi correction): the mean of 24 seeds has a
+     * standard error of 0.010, so the 0.05 tolerance is not a coin toss on seeds */
+    enum { NSEED = 24 };
+    double sm = 0, smm = 0, st = 0;
+    int nmin = 1 << 30;
+    for (int q = 0; q < NSEED; q++) {
+        free_colony(10.0, 5, 100, (uint64_t)(q + 1), &md, &mt, &nb);
+        sm += md / NSEED, smm += md * md / NSEED, st += mt / NSEED;
+        nmin = nb < nmin ? nb : nmin;
+    }
+    const double sd = sqrt(fmax(smm - sm * sm, 0) * NSEED / (NSEED - 1));
+    CHECK(nmin > 50 && fabs(sm - st) <= 0.05,
+          "Theta2 = 10: bulk (r < R - 3 chi, >= %d cells) overlap / d_c = %.4f (mean of %d seeds, sd %.3f), theory %.4f, |diff| %.4f <= 0.05",
+          nmin, sm, NSEED, sd, st, fabs(sm - st));
     channel();
     return check_done();
 }
