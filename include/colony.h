@@ -83,6 +83,9 @@ typedef struct col_dtctl {
     double lambda;          /* latest estimate of the stiffest |eigenvalue| of the Jacobian */
     int64_t last_step;      /* step of the latest estimate */
     size_t last_n;          /* cell count at the latest estimate */
+    double margin;          /* RKC: the stages cover margin x |lambda_max| (COL_RKC_MARGIN; raised by the health
+                             * check when a cell rattles, since the estimate missed a mode) */
+    int raises;             /* times the margin was raised */
 } col_dtctl;
 
 /* One run's entire state: parameters, cells (structure of arrays), derived rates, bookkeeping. */
@@ -245,6 +248,7 @@ extern const col_integrator col_integrator_rkc1;
 #define COL_RKC_SKIN 1.0       /* Verlet skin for rkc and rkc1: cells travel up to u0 dt ~ 0.2-0.4 a per step (at
                                 * Theta1 = 1e-4, dt = 2e-3 to 4e-3); measured fastest of 0.3, 0.6, 1.0, 1.5 */
 #define COL_RKC_MARGIN 1.2     /* stages cover this multiple of the estimated |lambda_max| */
+#define COL_RKC_MARGIN_MAX 8   /* a rattle raises the margin x 1.5 up to this; past it the run stops */
 #define COL_RKC_REFRESH 20     /* steps between estimates of |lambda_max| (also on N doubling) */
 #define COL_RKC_DT_AUTO 5e-4   /* dt = auto with rkc (t*): see README, "Choosing an integrator" */
 #define COL_RKC1_DT_AUTO 2e-3  /* dt = auto with rkc1 (t*): the same */

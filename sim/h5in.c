@@ -131,6 +131,12 @@ int col_h5_read_checkpoint(const char *path, col_sim *s, col_err *e)
     s->t = t, s->step = step, s->next_id = next_id, s->dt = dt, s->dt_bound = dt_bound;
     s->dtctl.lambda = lambda, s->dtctl.last_step = last_step, s->dtctl.last_n = (size_t)last_n;
     s->rates_valid = 0;
+    if (H5Aexists(g, "rkc_margin") > 0) { /* files from before the adaptive margin keep the default */
+        int64_t raises = 0;
+        H5TRY(e, read_attr(g, "rkc_margin", H5T_NATIVE_DOUBLE, &s->dtctl.margin), "/checkpoint attribute rkc_margin");
+        H5TRY(e, read_attr(g, "rkc_margin_raises", H5T_NATIVE_INT64, &raises), "/checkpoint attribute rkc_margin_raises");
+        s->dtctl.raises = (int)raises;
+    }
     int64_t nl_valid = 0, nl_since = 0, nl_builds = 0, nl_streak = 0;
     double nl_skin = COL_SKIN;
     /* files from before the Verlet list have none of these: the restart then builds a fresh list */

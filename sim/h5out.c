@@ -588,6 +588,8 @@ static int write_checkpoint(col_h5 *h, const col_sim *s, col_err *e)
     COL_TRY(e, attr_f64(h->ckpt, g, "dt_lambda", s->dtctl.lambda, e));
     COL_TRY(e, attr_i64(h->ckpt, g, "dt_last_step", s->dtctl.last_step, e));
     COL_TRY(e, attr_i64(h->ckpt, g, "dt_last_n", (int64_t)s->dtctl.last_n, e));
+    COL_TRY(e, attr_f64(h->ckpt, g, "rkc_margin", s->dtctl.margin, e));
+    COL_TRY(e, attr_i64(h->ckpt, g, "rkc_margin_raises", s->dtctl.raises, e));
     COL_TRY(e, attr_i64(h->ckpt, g, "n", (int64_t)n, e));
     h->ck.sim = s, h->ck.t = s->t, h->ck.step = s->step, h->ck.next_id = s->next_id, h->ck.n = n;
     return 0;

@@ -1,13 +1,16 @@
-/* Second-order Runge-Kutta-Chebyshev (RKC; Sommeijer, Shampine & Verwer, J. Comput. Appl. Math. 88 (1997)
- * 315, Eqs. 2.6-2.9), for the stiff mechanics.
+/* Runge-Kutta-Chebyshev methods for the stiff mechanics: second order (rkc; Sommeijer, Shampine & Verwer,
+ * J. Comput. Appl. Math. 88 (1997) 315, Eqs. 2.6-2.9) and first order (rkc1, the damped Chebyshev-Euler
+ * method; Verwer, Hundsdorfer & Sommeijer, Numer. Math. 57 (1990) 157).
  *
  * The rates (Eqs. 1-2) are a gradient flow: dr_i/dt = -(Theta2/(Theta1_i a_i)) dE/dr_i, da_i/dt = 1 -
  * Theta2 dE/da_i with E = sum_pairs d_ij^2 / 2, so the Jacobian is similar to a symmetric matrix and its
- * spectrum lies close to the negative real axis, out to -|lambda_max| ~ -8 Theta2/Theta1. An s-stage RKC
- * step is stable for h |lambda| <= beta(s) ~ 0.65 s^2 (damping eps = 2/13): the stages grow as the square
- * root of the stiffness, where explicit Euler's steps grow linearly. The step dt is then set by accuracy
- * alone (scene key run.dt; dt = auto takes COL_RKC_DT_AUTO), and s by stability from the power-iteration
- * estimate of |lambda_max| (refreshed every COL_RKC_REFRESH steps), with a margin COL_RKC_MARGIN.
+ * spectrum lies close to the negative real axis, out to -|lambda_max| ~ -8 Theta2/Theta1. An s-stage step
+ * is stable for h |lambda| <= beta(s), ~ 0.65 s^2 (order 2, damping eps = 2/13) or ~ 1.93 s^2 (order 1,
+ * eps = 0.05): the stages grow as the square root of the stiffness, where explicit Euler's steps grow
+ * linearly. First order loses nothing here, since divisions at step starts make every integrator first
+ * order in dt, and it needs sqrt(3) fewer stages. The step dt is set by accuracy alone (scene key run.dt;
+ * dt = auto takes the integrator's dt_auto), and s by stability from the power-iteration estimate of
+ * |lambda_max| (refreshed every COL_RKC_REFRESH steps), with a margin COL_RKC_MARGIN.
  *
  * Divisions stay at step starts (col_step); the stages reuse one Verlet list. Positions are not wrapped
  * across a channel's seam between stages (the stages are linear combinations of states); the force loop's
@@ -22,7 +25,7 @@
 #define RKC_EPS (2.0 / 13.0)  /* order 2: Sommeijer et al. 1997 */
 #define RKC1_EPS 0.05         /* order 1: beta(s) ~ (2 - 4 eps / 3) s^2 */
 
-/* Chebyshev data of an s-stage RKC2 step (Eq. 2.8 of the paper above). */
+/* Chebyshev data of an s-stage step (order 2: Eq. 2.8 of Sommeijer et al.; order 1: coefficients()). */
 typedef struct {
     int s;
     double w0, w1;
@@ -221,7 +224,7 @@ static int rkc_step(col_sim *s, int order, col_err *e)
     }
     /* the stiffest mode: this state's power-iteration estimate, or the dense-packing rule if larger */
     const double lam_nominal = 2.0 / col_dt_bound_nominal(s);
-    const double lam = COL_RKC_MARGIN * (s->dtctl.lambda > lam_nominal ? s->dtctl.lambda : lam_nominal);
+    const double lam = s->dtctl.margin * (s->dtctl.lambda > lam_nominal ? s->dtctl.lambda : lam_nominal);
     const double u0 = 1 / sqrt(s->theta1);
     for (;;) {
         const double h = s->dt - spent;

@@ -212,8 +212,9 @@ done:
                     (long long)steps, (double)(s.force_evals - evals0) / steps, (double)(s.nl.builds - builds0) / steps,
                     in->needs_lambda ? "" : "\n");
         if (steps > 0 && in->needs_lambda)
-            fprintf(stderr, ", %.2f of them division-relaxation substeps; %lld steps redone\n",
-                    (double)s.rkc_relax_total / steps, (long long)s.rkc_rejected);
+            fprintf(stderr, ", %.2f of them division-relaxation substeps; %lld steps redone; stage margin %.3g x "
+                            "|lambda_max| (raised %d times on rattling)\n",
+                    (double)s.rkc_relax_total / steps, (long long)s.rkc_rejected, s.dtctl.margin, s.dtctl.raises);
     }
     col_sim_free(&s);
     return rc;

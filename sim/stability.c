@@ -11,6 +11,7 @@
 
 #include <math.h>
 #include <stdlib.h>
+#include <string.h>
 
 /* Ordered sum over fixed blocks: the same bits for any thread count. */
 static double dot_fixed(const double *a, const double *b, size_t n)
@@ -82,13 +83,25 @@ int col_check_health(col_sim *s, col_err *e)
     if (!(s->a[i] > 0))
         return COL_FAIL(e, "step %lld (t = %.6g): cell id %lld has radius %g <= 0 (over-compressed to nothing)",
                         (long long)s->step, s->t, (long long)s->id[i], s->a[i]);
+    if (s->integrator_needs_lambda && s->dtctl.margin * 1.5 <= COL_RKC_MARGIN_MAX) {
+        /* a growing reversal under RKC is a mode beyond the stages' reach: the power iteration missed it (a
+         * few localised stiff modes, e.g. shrunken cells, converge slowly among many). Cover more and
+         * re-estimate now; the reversal counts restart, so a second episode raises again. */
+        s->dtctl.margin *= 1.5;
+        s->dtctl.raises++;
+        s->dtctl.last_step = -1;
+        memset(s->flips, 0, s->n * sizeof *s->flips);
+        return 0;
+    }
     if (s->integrator_needs_lambda)
         return COL_FAIL(e,
                         "step %lld (t = %.6g): cell id %lld is rattling: its velocity reversed on %d "
                         "consecutive steps without decaying (|v| = %.3g u0); the %d RKC stages of dt = %.4g "
-                        "do not cover this state's stiffest mode (estimated |lambda_max| = %.4g)",
+                        "do not cover this state's stiffest mode (estimated |lambda_max| = %.4g, covered %.3g x "
+                        "over after %d raises)",
                         (long long)s->step, s->t, (long long)s->id[i], COL_RATTLE_STEPS,
-                        sqrt(vx * vx + vy * vy) * sqrt(s->theta1), s->rkc_stages, s->dt, s->dtctl.lambda);
+                        sqrt(vx * vx + vy * vy) * sqrt(s->theta1), s->rkc_stages, s->dt, s->dtctl.lambda,
+                        s->dtctl.margin, s->dtctl.raises);
     return COL_FAIL(e,
                     "step %lld (t = %.6g): cell id %lld is rattling: its velocity reversed on %d "
                     "consecutive steps without decaying (|v| = %.3g u0); dt = %.4g exceeds the "

@@ -23,6 +23,7 @@ int col_sim_init(col_sim *s, double theta1, double theta2, double beta, col_geom
     s->omp_min = COL_OMP_MIN;
     s->nl.skin = COL_SKIN;
     s->dtctl.last_step = -1;
+    s->dtctl.margin = COL_RKC_MARGIN;
     COL_TRY(e, col_sim_reserve(s, 64, e));
     return 0;
 }

@@ -133,7 +133,7 @@ static void stiff_free(const col_integrator *in, int order, double theta1, doubl
     grow(&s, in, ncells, 20, &o);
     /* the last step's stages cover what its division relaxation left of dt */
     const double h = s.dt - s.rkc_relax_steps * COL_DT_SAFETY * col_dt_bound_nominal(&s);
-    const int expect = col_rkc_stages(order, COL_RKC_MARGIN * fmax(s.dtctl.lambda, 2 / col_dt_bound_nominal(&s)) * h);
+    const int expect = col_rkc_stages(order, s.dtctl.margin * fmax(s.dtctl.lambda, 2 / col_dt_bound_nominal(&s)) * h);
     CHECK(o.ok && o.finite && o.n >= ncells,
           "Theta2/Theta1 = %.0e, %s dt = %g: grew to %zu cells (t = %.2f) finite, no rattling%s%s", theta2 / theta1,
           in->name, s.dt, o.n, o.t, o.ok ? "" : ": ", o.why);
