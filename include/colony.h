@@ -32,7 +32,7 @@ enum {
     COL_PROF_RADIUS = 8
 };
 
-#define COL_A_DAUGHTER 0.70710678118654752440 /* 1/sqrt(2): daughter radius, area preserving */
+#define COL_A_DAUGHTER 0.70710678118654752440 /* 1/sqrt(2): daughter radius of a mother at a = 1 (and of initial cells) */
 
 /* Cell-list neighbour grid (sim/neighbors.c). Particles are counting-sorted by grid cell; within a cell
  * they keep increasing index order, so every traversal is in a fixed order whatever the thread count. */
@@ -221,8 +221,8 @@ int col_check_health(col_sim *s, col_err *e);
 
 /* ---------- division (sim/division.c) ---------- */
 
-/* Replace every active cell with a > 1 by two touching daughters of radius 1/sqrt(2). Returns the
- * number of divisions or -1. */
+/* Replace every active cell with a > 1 by two touching daughters of radius a/sqrt(2) (the mother's area).
+ * Returns the number of divisions or -1. */
 long col_divide(col_sim *s, col_err *e);
 void col_divlog_clear(col_sim *s);
 
@@ -247,8 +247,8 @@ extern const col_integrator col_integrator_rkc1;
 #define COL_RKC_MAX_STAGES 1000
 #define COL_RKC_SKIN 1.0       /* Verlet skin for rkc and rkc1: cells travel up to u0 dt ~ 0.2-0.4 a per step (at
                                 * Theta1 = 1e-4, dt = 2e-3 to 4e-3); measured fastest of 0.3, 0.6, 1.0, 1.5 */
-#define COL_RKC_MARGIN 1.2     /* stages cover this multiple of the estimated |lambda_max| */
-#define COL_RKC_MARGIN_MAX 8   /* a rattle raises the margin x 1.5 up to this; past it the run stops */
+#define COL_RKC_MARGIN 1.2     /* initial margin: stages cover this multiple of the estimated |lambda_max| */
+#define COL_RKC_MARGIN_MAX 8   /* a rattle raises the margin x 1.5, capped here; a rattle at the cap stops the run */
 #define COL_RKC_REFRESH 20     /* steps between estimates of |lambda_max| (also on N doubling) */
 #define COL_RKC_DT_AUTO 5e-4   /* dt = auto with rkc (t*): see README, "Choosing an integrator" */
 #define COL_RKC1_DT_AUTO 2e-3  /* dt = auto with rkc1 (t*): the same */

@@ -3,7 +3,9 @@
 columns for the front error and the overlap-profile error; wall time per run against error, log-log, each
 point labelled with its step, the seed-scatter noise floor as a grey band.
 
-    /usr/bin/python3 scripts/plot_accuracy.py accuracy.csv accuracy.png
+    /usr/bin/python3 scripts/plot_accuracy.py accuracy.csv [more.csv ...] accuracy.png
+
+Several CSVs (e.g. one per case) are read as one table.
 """
 import csv
 import math
@@ -16,17 +18,19 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 
 def main():
-    if len(sys.argv) != 3 or sys.argv[1] in ("-h", "--help"):
+    if len(sys.argv) < 3 or sys.argv[1] in ("-h", "--help"):
         print(__doc__.strip())
-        return 0 if len(sys.argv) == 2 else 2
-    with open(sys.argv[1]) as f:
-        rows = list(csv.DictReader(line for line in f if not line.startswith("#")))
+        return 0 if len(sys.argv) == 2 and sys.argv[1] in ("-h", "--help") else 2
+    rows = []
+    for path in sys.argv[1:-1]:
+        with open(path) as f:
+            rows += list(csv.DictReader(line for line in f if not line.startswith("#")))
     if not rows:
-        print(f"plot_accuracy.py: no rows in {sys.argv[1]}", file=sys.stderr)
+        print(f"plot_accuracy.py: no rows in {', '.join(sys.argv[1:-1])}", file=sys.stderr)
         return 1
     cases = [c for c in ("stiff", "mild") if any(r["case"] == c for r in rows)]
     fig, axes = plt.subplots(len(cases), 2, figsize=(11, 4.2 * len(cases)), squeeze=False)
-    colors = {"rkc": "tab:blue", "euler": "tab:red"}
+    colors = {"rkc": "tab:blue", "rkc1": "tab:green", "euler": "tab:red"}
     for ci, case in enumerate(cases):
         rs = [r for r in rows if r["case"] == case]
         th = f"Theta1 = {rs[0]['theta1']}, Theta2 = {rs[0]['theta2']}"
@@ -35,19 +39,19 @@ def main():
             ax = axes[ci][col]
             floor = max(float(r[noise]) for r in rs if r["is_reference"] == "1")
             ax.axvspan(1e-9, floor, color="0.88", zorder=0, label=f"seed-scatter floor ({floor:.2g})")
-            for integ in ("rkc", "euler"):
+            for integ in ("rkc", "rkc1", "euler"):
                 pts = [r for r in rs if r["integrator"] == integ and r["is_reference"] != "1"]
                 bad = [r for r in pts if r.get("stable", "1") == "0" or not math.isfinite(float(r[key]))]
                 pts = [r for r in pts if r not in bad]
                 if bad:
-                    ax.text(0.02, 0.02 + 0.06 * (integ == "euler"), f"{integ} unstable at dt = " +
+                    ax.text(0.02, 0.02 + 0.06 * ("rkc", "rkc1", "euler").index(integ), f"{integ} unstable at dt = " +
                             ", ".join(f"{float(r['dt_mean']):.2g}" for r in bad), transform=ax.transAxes,
                             fontsize=7, color=colors[integ])
                 if not pts:
                     continue
                 x = [max(float(r[key]), 1e-9) for r in pts]
                 y = [float(r["wall_s_per_run"]) for r in pts]
-                ax.plot(x, y, "o-" if integ == "rkc" else "s", color=colors[integ], label=integ)
+                ax.plot(x, y, "s" if integ == "euler" else "o-", color=colors[integ], label=integ)
                 for r, xi, yi in zip(pts, x, y):
                     tag = f"dt={float(r['dt_mean']):.2g}"
                     if integ == "euler":
@@ -67,8 +71,8 @@ def main():
             ax.legend(fontsize=7, loc="center right")
             ax.grid(True, which="both", alpha=0.3)
     fig.tight_layout()
-    fig.savefig(sys.argv[2], dpi=110)
-    print(f"wrote {sys.argv[2]}")
+    fig.savefig(sys.argv[-1], dpi=110)
+    print(f"wrote {sys.argv[-1]}")
     return 0
 
 

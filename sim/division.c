@@ -2,8 +2,8 @@
  * replaced by two daughters that preserve its area, of radius a_i/sqrt(2) (1/sqrt 2 for a mother at the
  * threshold a = 1), centred at r_i +/- (a_i/sqrt 2) e with e at an angle uniform in [0, 2 pi): they touch
  * without overlapping. A mother found at a step start has overshot the threshold by up to dt da/dt;
- * daughters pinned at 1/sqrt 2 would delete that area, 2 pi dt per division on average, i.e. a
- * proliferation deficit of about 2 dt per cell cycle (0.4 % at dt = 2e-3, measured as a lagging front in
+ * daughters pinned at 1/sqrt 2 would delete that area, pi dt per division on average (mean overshoot
+ * dt/2 at da/dt = 1) against the pi/2 a cell grows per cycle: a proliferation deficit of about 2 dt per cell cycle (0.4 % at dt = 2e-3, measured as a lagging front in
  * colony bench accuracy) that no integrator could remove. Preserving the area, as the paper's Methods and
  * Supplement state, leaves only the division time late by < dt. The angle is a counter-based draw keyed
  * by (seed, mother id), so it does not depend on thread count or on the order of other divisions. */

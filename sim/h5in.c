@@ -131,6 +131,11 @@ int col_h5_read_checkpoint(const char *path, col_sim *s, col_err *e)
     s->t = t, s->step = step, s->next_id = next_id, s->dt = dt, s->dt_bound = dt_bound;
     s->dtctl.lambda = lambda, s->dtctl.last_step = last_step, s->dtctl.last_n = (size_t)last_n;
     s->rates_valid = 0;
+    if (H5Lexists(g, "health_reversals", H5P_DEFAULT) > 0) { /* older files: the rattling test starts afresh */
+        H5TRY(e, read_ds(g, "health_reversals", H5T_NATIVE_UINT16, (size_t)n, 1, s->flips), "/checkpoint/health_reversals");
+        H5TRY(e, read_ds(g, "health_velocity", H5T_NATIVE_DOUBLE, (size_t)n, 2, pos), "/checkpoint/health_velocity");
+        for (size_t i = 0; i < s->n; i++) s->pvx[i] = pos[2 * i], s->pvy[i] = pos[2 * i + 1];
+    }
     if (H5Aexists(g, "rkc_margin") > 0) { /* files from before the adaptive margin keep the default */
         int64_t raises = 0;
         H5TRY(e, read_attr(g, "rkc_margin", H5T_NATIVE_DOUBLE, &s->dtctl.margin), "/checkpoint attribute rkc_margin");

@@ -60,7 +60,7 @@
 
 /* ---------- the datasets ---------- */
 
-enum { K_F64, K_I64, K_I32, K_U8 };
+enum { K_F64, K_I64, K_I32, K_U8, K_U16 };
 
 enum {
     D_FR_TIME, D_FR_STEP, D_FR_N, D_FR_OFFSET,
@@ -70,6 +70,7 @@ enum {
     D_S_TIME, D_S_STEP, D_S_N, D_S_NTOT, D_S_R, D_S_L, D_S_AREA,
     D_V_TIME, D_V_ID, D_V_PARENT, D_V_POS, D_V_GEN,
     D_K_POS, D_K_RAD, D_K_TYPE, D_K_ID, D_K_CLONE, D_K_PARENT, D_K_GEN, D_K_BIRTH, D_K_NLPOS, D_K_NLRAD,
+    D_K_PVEL, D_K_FLIPS,
     D_COUNT
 };
 
@@ -168,6 +169,11 @@ static const dspec SPECS[D_COUNT] = {
                    "checkpoint: cell centres at the last neighbour-list build (restart rebuilds the same list)"},
     [D_K_NLRAD] = {"/checkpoint/nlist_radius", K_F64, 1, CHUNK_CKPT, "a",
                    "checkpoint: cell radii at the last neighbour-list build"},
+    [D_K_PVEL] = {"/checkpoint/health_velocity", K_F64, 2, CHUNK_CKPT, "a/t*",
+                  "checkpoint: velocity at the previous step start (rattling test)"},
+    [D_K_FLIPS] = {"/checkpoint/health_reversals", K_U16, 1, CHUNK_CKPT, "1",
+                   "checkpoint: consecutive growing velocity reversals (rattling test; under rkc a rattle raises "
+                   "the stage margin, so an exact restart needs them)"},
 
 };
 
@@ -280,6 +286,7 @@ static hid_t ftype_of(int kind)
     case K_F64: return H5T_IEEE_F64LE;
     case K_I64: return H5T_STD_I64LE;
     case K_I32: return H5T_STD_I32LE;
+    case K_U16: return H5T_STD_U16LE;
     default: return H5T_STD_U8LE;
     }
 }
@@ -290,6 +297,7 @@ static hid_t mtype_of(int kind)
     case K_F64: return H5T_NATIVE_DOUBLE;
     case K_I64: return H5T_NATIVE_INT64;
     case K_I32: return H5T_NATIVE_INT32;
+    case K_U16: return H5T_NATIVE_UINT16;
     default: return H5T_NATIVE_UINT8;
     }
 }
@@ -574,6 +582,9 @@ static int write_checkpoint(col_h5 *h, const col_sim *s, col_err *e)
     COL_TRY(e, gather_xy(h, nl_ok ? s->nl.x0 : s->x, nl_ok ? s->nl.y0 : s->y, n, e));
     COL_TRY(e, put_rows(h, D_K_NLPOS, 0, n, h->xy, e));
     COL_TRY(e, put_rows(h, D_K_NLRAD, 0, n, nl_ok ? s->nl.a0 : s->a, e));
+    COL_TRY(e, gather_xy(h, s->pvx, s->pvy, n, e));
+    COL_TRY(e, put_rows(h, D_K_PVEL, 0, n, h->xy, e));
+    COL_TRY(e, put_rows(h, D_K_FLIPS, 0, n, s->flips, e));
     const char *g = "/checkpoint";
     COL_TRY(e, attr_i64(h->ckpt, g, "nlist_valid", nl_ok, e));
     COL_TRY(e, attr_i64(h->ckpt, g, "nlist_since_sort", s->nl.since_sort, e));
@@ -732,7 +743,7 @@ static int create_all(col_h5 *h, const char *path, const col_scene *sc, col_err 
     COL_TRY(e, make_ds(h, h->channel ? D_S_L : D_S_R, e));
     COL_TRY(e, make_ds(h, D_S_AREA, e));
     for (int k = D_V_TIME; k <= D_V_GEN; k++) COL_TRY(e, make_ds(h, k, e));
-    for (int k = D_K_POS; k <= D_K_NLRAD; k++) COL_TRY(e, make_ds(h, k, e));
+    for (int k = D_K_POS; k <= D_K_FLIPS; k++) COL_TRY(e, make_ds(h, k, e));
     COL_TRY(e, attr_str(h->ckpt, "/checkpoint", "description",
                         "the latest checkpoint: the whole per-cell state (datasets) and the scalars t, step, "
                         "next_id, dt, dt_bound, dt_lambda, dt_last_step, dt_last_n, n (attributes); "

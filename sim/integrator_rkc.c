@@ -10,7 +10,8 @@
  * linearly. First order loses nothing here, since divisions at step starts make every integrator first
  * order in dt, and it needs sqrt(3) fewer stages. The step dt is set by accuracy alone (scene key run.dt;
  * dt = auto takes the integrator's dt_auto), and s by stability from the power-iteration estimate of
- * |lambda_max| (refreshed every COL_RKC_REFRESH steps), with a margin COL_RKC_MARGIN.
+ * |lambda_max| (refreshed every COL_RKC_REFRESH steps), times a margin that starts at COL_RKC_MARGIN and that the
+ * health check raises when a cell rattles (sim/stability.c).
  *
  * Divisions stay at step starts (col_step); the stages reuse one Verlet list. Positions are not wrapped
  * across a channel's seam between stages (the stages are linear combinations of states); the force loop's
@@ -110,6 +111,7 @@ double col_rkc_stability(int order, int s, double z)
 
 int col_rkc_stages(int order, double h_lambda)
 {
+    if (!(h_lambda >= 0 && h_lambda < INFINITY)) return -1;
     /* beta(s) grows monotonically, like 1.93 s^2 (order 1) or 0.65 s^2 (order 2): start near the answer */
     int s = (int)floor(sqrt(h_lambda / (order == 1 ? 2.0 : 0.67)));
     if (s < 2) s = 2;
@@ -122,7 +124,7 @@ int col_rkc_stages(int order, double h_lambda)
 /* After divisions: the daughters overlap their neighbours by up to ~0.4 a, and where centres nearly
  * coincide (daughters of two mothers that divided in the same step) the pair's tangential term
  * (d_ij / r_ij)(I - n n) of the Jacobian is a large *positive* eigenvalue lambda+. An RKC step amplifies it by
- * about cosh(sqrt(3 dt lambda+)): one step across such a transient ejects cells (measured: a cell thrown
+ * about cosh(sqrt(6 dt lambda+)) (rkc; cosh(sqrt(2 dt lambda+)) for rkc1): one step across such a transient ejects cells (measured: a cell thrown
  * 160 a in one step of 1e-3 after a burst of 32 divisions). The transient is fast: resolve it with explicit
  * Euler at half its stability bound for COL_RKC_RELAX pair relaxation times Theta1 a / (2 Theta2) (at most
  * the budget), then take RKC for the rest of the step; rkc_step redoes a step that still moved a cell
@@ -232,8 +234,10 @@ static int rkc_step(col_sim *s, int order, col_err *e)
         const int ns = col_rkc_stages(order, h * lam);
         if (ns < 0)
             return COL_FAIL(e,
-                            "step %lld: dt = %g needs more than %d RKC stages (h |lambda_max| = %.3g); use a smaller dt",
-                            (long long)s->step, h, COL_RKC_MAX_STAGES, h * lam);
+                            "step %lld (t = %.6g): rkc%s dt = %g needs more than %d stages (h x %.3g x |lambda_max| = "
+                            "%.3g, margin raised %d times); use a smaller dt",
+                            (long long)s->step, s->t, order == 1 ? "1" : "", h, COL_RKC_MAX_STAGES, s->dtctl.margin,
+                            h * lam, s->dtctl.raises);
         s->rkc_stages = ns;
         const double moved = stages(s, order, h, ns, e);
         if (moved < 0) return col_err_push(e, __func__, __LINE__);

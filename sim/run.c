@@ -208,7 +208,8 @@ done:
         const int64_t steps = s.step - step0;
         if (steps > 0)
             fprintf(stderr,
-                    "colony: per step (this run's %lld): %.2f force evaluations, %.2f neighbour-list builds%s",
+                    "colony: per step (this run's %lld): %.2f force evaluations (frames' included, stiffness estimates' "
+                    "not), %.2f neighbour-list builds%s",
                     (long long)steps, (double)(s.force_evals - evals0) / steps, (double)(s.nl.builds - builds0) / steps,
                     in->needs_lambda ? "" : "\n");
         if (steps > 0 && in->needs_lambda)

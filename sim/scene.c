@@ -845,8 +845,9 @@ int col_scene_load_text(col_scene *sc, const char *name, const char *text_in, co
         return COL_FAIL(e, "out of memory");
     }
     int k = 0;
-    for (char *p = ov, *save = NULL, *tok; p && (tok = strtok_r(p, "\n", &save)); p = NULL)
-        if (*tok) all[k++] = tok;
+    char *save = NULL;
+    for (char *tok = ov ? strtok_r(ov, "\n", &save) : NULL; tok; tok = strtok_r(NULL, "\n", &save))
+        if (*tok) all[k++] = tok; /* every stored override, not only the first */
     for (int i = 0; i < nsets; i++) all[k + i] = sets[i];
     const int rc = load_text(sc, name, text, strlen(text), all, k + nsets, e); /* takes text */
     free(all);

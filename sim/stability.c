@@ -83,11 +83,11 @@ int col_check_health(col_sim *s, col_err *e)
     if (!(s->a[i] > 0))
         return COL_FAIL(e, "step %lld (t = %.6g): cell id %lld has radius %g <= 0 (over-compressed to nothing)",
                         (long long)s->step, s->t, (long long)s->id[i], s->a[i]);
-    if (s->integrator_needs_lambda && s->dtctl.margin * 1.5 <= COL_RKC_MARGIN_MAX) {
+    if (s->integrator_needs_lambda && s->dtctl.margin < COL_RKC_MARGIN_MAX) {
         /* a growing reversal under RKC is a mode beyond the stages' reach: the power iteration missed it (a
          * few localised stiff modes, e.g. shrunken cells, converge slowly among many). Cover more and
          * re-estimate now; the reversal counts restart, so a second episode raises again. */
-        s->dtctl.margin *= 1.5;
+        s->dtctl.margin = fmin(1.5 * s->dtctl.margin, COL_RKC_MARGIN_MAX);
         s->dtctl.raises++;
         s->dtctl.last_step = -1;
         memset(s->flips, 0, s->n * sizeof *s->flips);

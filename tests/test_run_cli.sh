@@ -72,6 +72,14 @@ r=$?
 check "restart from t = 2 to t = 4 succeeds" "[ $r -eq 0 ]"
 check "restarted run's final state is bit-identical to the uninterrupted run's" \
   "/usr/bin/python3 -c \"import h5py,numpy as np,sys; a=h5py.File('$tmp/r2.h5')['checkpoint']; b=h5py.File('$tmp/r3.h5')['checkpoint']; sys.exit(0 if all(np.array_equal(a[k][:],b[k][:]) for k in b) and a.attrs['t']==b.attrs['t'] and len(b['radius'])>100 else 1)\""
+# the same under rkc1 on a stiff colony (stage counts, margin, Verlet skin 1.0 and reversal counts restored)
+stiff="--set model.theta1=1e-4 --set model.theta2=10 --set run.integrator=rkc1"
+"$colony" run "$tmp/free.ini" -o "$tmp/k1.h5" $stiff --set run.t_end=1.6 -q 2>/dev/null
+"$colony" run --restart "$tmp/k1.h5" -o "$tmp/k2.h5" --set run.t_end=2.4 -q 2>/dev/null
+r=$?
+"$colony" run "$tmp/free.ini" -o "$tmp/k3.h5" $stiff --set run.t_end=2.4 -q 2>/dev/null
+check "rkc1 restart from t = 1.6 to 2.4 is bit-identical to the uninterrupted run" \
+  "[ $r -eq 0 ] && /usr/bin/python3 -c \"import h5py,numpy as np,sys; a=h5py.File('$tmp/k2.h5')['checkpoint']; b=h5py.File('$tmp/k3.h5')['checkpoint']; sys.exit(0 if all(np.array_equal(a[k][:],b[k][:]) for k in b) and a.attrs['t']==b.attrs['t'] and a.attrs['nlist_skin']==1.0 and len(b['radius'])>50 else 1)\""
 "$colony" run --restart "$tmp/r1.h5" -o "$tmp/r1.h5" -q 2>/dev/null
 check "restart refuses to overwrite its own input" "[ $? -eq 2 ] && h5dump -H '$tmp/r1.h5' >/dev/null 2>&1"
 ln -sf "$tmp/r1.h5" "$tmp/link.h5"

@@ -97,12 +97,12 @@ static void grow(col_sim *s, const col_integrator *in, size_t ncells, double tma
 
 /* The RKC stability functions, through the integrator's own coefficients: consistent to their order
  * (the next Taylor term bounds the error: R''/2 = 1/6 for order 1, |R'''/6| < 1 for order 2, so |z|^2 and
- * |z|^3 are safe bounds at z = -1e-3), |R| <= 1 on the whole real interval [-beta(s), 0] (2001 points), and
+ * |z|^3 are safe bounds at z = -1e-3), |R| <= 1 (+ round-off) on the whole real interval [-beta(s), 0] (2001 points), and
  * beta(s)/s^2 at the asymptotes 2 - 4 eps/3 = 1.933 (order 1, eps = 0.05) and 2 (1 - 2 eps/15)/3 = 0.653
  * (order 2, eps = 2/13) within 3 % for s >= 10. */
 static void stability_functions(void)
 {
-    const int ss[] = {2, 3, 5, 10, 30, 100, 300};
+    const int ss[] = {2, 3, 5, 10, 30, 100, 300, 1000};
     for (int order = 1; order <= 2; order++) {
         double worst_cons = 0, worst_abs = 0, worst_ratio = 0;
         const double asym = order == 1 ? 2 - 4 * 0.05 / 3 : 2 * (1 - 2 * (2.0 / 13) / 15) / 3;
@@ -117,7 +117,7 @@ static void stability_functions(void)
         }
         CHECK(worst_cons < 1, "RKC order %d: R(z) matches the Taylor series to order %d (error / |z|^%d = %.3g < 1 at z = -1e-3)",
               order, order, order + 1, worst_cons);
-        CHECK(worst_abs <= 1 + 1e-12, "RKC order %d: |R(z)| <= 1 on [-beta(s), 0] for s = 2 .. 300 (max %.15g)", order, worst_abs);
+        CHECK(worst_abs <= 1 + 1e-10, /* round-off of up to 1000 recurrence steps, ~ s^2 x 1e-16 */ "RKC order %d: |R(z)| <= 1 on [-beta(s), 0] for s in {2, 3, 5, 10, 30, 100, 300, 1000} (max %.15g)", order, worst_abs);
         CHECK(worst_ratio < 0.03, "RKC order %d: beta(s) / s^2 within %.2f %% of %.3f for s >= 10", order, 100 * worst_ratio, asym);
     }
 }
@@ -146,6 +146,40 @@ static void stiff_free(const col_integrator *in, int order, double theta1, doubl
     col_sim_free(&s);
 }
 
+/* The adaptive margin, by hand: a cell whose velocity reversed and grew on COL_RATTLE_STEPS consecutive
+ * step starts makes the health check raise the RKC stage margin x 1.5 (capped at COL_RKC_MARGIN_MAX), force a
+ * new stiffness estimate and restart the counts; at the cap the same rattle stops the run. (A margin far
+ * too low, 0.3, is not caught this way: the step rejection relaxes each step, no reversal streak forms,
+ * and overlaps grow to Theta2 d ~ 6 (measured); margins of 0.6 and 0.8 stay relaxed, below 0.2.) */
+static void margin_raise(void)
+{
+    col_sim s;
+    col_sim_init(&s, 1e-4, 10, 1.0, COL_GEOM_FREE, 0, 7, &e);
+    col_sim_add(&s, 0, 0, 0.9, COL_ACTIVE, -1, &e);
+    col_sim_add(&s, 5, 0, 0.9, COL_ACTIVE, -1, &e);
+    s.integrator_needs_lambda = 1;
+    s.dtctl.last_step = 10;
+    int raised = 1, stopped = 0;
+    double m_prev = s.dtctl.margin;
+    for (int round = 0; round < 12 && !stopped; round++) {
+        for (int k = 0; k <= COL_RATTLE_STEPS && !stopped; k++) {
+            const double v = 100.0 * pow(1.1, k) * (k % 2 ? -1 : 1); /* growing period-2 reversal of cell 0 */
+            s.vx[0] = v, s.vy[0] = 0, s.vx[1] = s.vy[1] = 0, s.d[0] = s.d[1] = 0, s.da[0] = s.da[1] = 1;
+            s.health_ready = 0;
+            stopped = col_check_health(&s, &e) != 0;
+        }
+        if (stopped) break;
+        const double want = fmin(1.5 * m_prev, COL_RKC_MARGIN_MAX);
+        raised &= fabs(s.dtctl.margin - want) < 1e-12 && s.dtctl.last_step == -1 && s.flips[0] == 0;
+        m_prev = s.dtctl.margin;
+        s.dtctl.last_step = 10;
+    }
+    CHECK(raised && stopped && s.dtctl.margin == COL_RKC_MARGIN_MAX && s.dtctl.raises == 5 && strstr(e.msg, "rattling"),
+          "a rattle under RKC raises the margin x 1.5 (1.2 -> %.3g in %d raises, re-estimate forced, counts reset), "
+          "and stops the run at the cap: %s", s.dtctl.margin, s.dtctl.raises, stopped ? e.msg : "(it did not stop)");
+    col_sim_free(&s);
+}
+
 /* Euler past its bound on a stiff colony: stopped with the rattling message (the core's rule). */
 static void euler_past_bound(void)
 {
@@ -171,6 +205,7 @@ static void large_overlaps(const col_integrator *in)
     col_sim_init(&s, 1e-2, 0.1, 1.0, COL_GEOM_FREE, 0, 3, &e);
     col_init_single(&s, &e);
     s.dtctl.automatic = 1;
+    s.nl.skin = in->skin;
     outcome o;
     grow(&s, in, 400, 20, &o);
     double amin = INFINITY;
@@ -193,6 +228,7 @@ static void fast_medium(const col_integrator *in)
     double maxov;
     const int built = col_medium_build(&s, &m, &steps, &maxov, &e) == 0;
     s.dtctl.automatic = 1;
+    s.nl.skin = in->skin, s.nl.valid = 0;
     outcome o;
     grow(&s, in, 150, 1.5, &o);
     double ymax_passive = 0;
@@ -219,6 +255,7 @@ static void burst(const col_integrator *in, double theta1, double theta2)
     const size_t n0 = s.n;
     const double R0 = col_radius_R(&s);
     s.dtctl.automatic = 1;
+    s.nl.skin = in->skin;
     outcome o;
     memset(&o, 0, sizeof o);
     o.ok = 1;
@@ -242,6 +279,7 @@ int main(void)
     stiff_free(&col_integrator_rkc, 2, 1e-5, 10, 400);  /* 1e6 */
     stiff_free(&col_integrator_rkc1, 1, 1e-4, 10, 400);
     stiff_free(&col_integrator_rkc1, 1, 1e-5, 10, 400);
+    margin_raise();
     euler_past_bound();
     large_overlaps(&col_integrator_euler);
     large_overlaps(&col_integrator_rkc);
