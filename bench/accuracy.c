@@ -46,7 +46,7 @@ static int run_one(const acc_variant *v, uint64_t seed, double stop_chi, acc_run
     memset(out, 0, sizeof *out);
     COL_TRY(e, col_sim_init(&s, v->theta1, v->theta2, 1.0, COL_GEOM_FREE, 0, seed, e));
     if (col_init_single(&s, e)) goto fail;
-    s.nl.skin = v->in->skin;
+    col_integrator_prepare(&s, v->in);
     const double chi = col_chi(v->theta1);
     if (v->dt > 0) s.dt = v->dt, s.dtctl.automatic = 0;
     else s.dtctl.automatic = 1, s.dtctl.safety = v->safety;

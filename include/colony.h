@@ -265,6 +265,10 @@ double col_rkc_stability(int order, int s, double z);
 int col_rkc_stages(int order, double h_lambda);
 /* Look up an integrator by name, NULL if unknown. */
 const col_integrator *col_integrator_find(const char *name);
+/* Set up a fresh state (not a restart, which keeps its checkpoint's) for integrator in: its Verlet skin. */
+void col_integrator_prepare(col_sim *s, const col_integrator *in);
+/* Explicit Euler's update r += dt dr/dt, a += dt da/dt from the current rates (no wrap, rates left stale). */
+void col_euler_advance(col_sim *s, double dt);
 
 /* One whole step: divisions, dt update (auto), integrator step, health check. */
 int col_step(col_sim *s, const col_integrator *in, col_err *e);

@@ -15,6 +15,12 @@ const col_integrator *col_integrator_find(const char *name)
     return NULL;
 }
 
+void col_integrator_prepare(col_sim *s, const col_integrator *in)
+{
+    s->nl.skin = in->skin;
+    s->nl.valid = 0;
+}
+
 /* Re-estimate the stiffest mode this often (steps), when the cell count doubled, or at every change of a
  * small colony (< 64 cells, where one division changes the contact network). A power iteration costs
  * COL_POWER_ITERS force evaluations: about 4 % of the steps between refreshes. */
@@ -25,11 +31,11 @@ const col_integrator *col_integrator_find(const char *name)
 static int update_dt(col_sim *s, const col_integrator *in, col_err *e)
 {
     col_dtctl *c = &s->dtctl;
-    const int64_t every = s->integrator_needs_lambda ? COL_RKC_REFRESH : COL_DT_REFRESH;
+    const int64_t every = in->needs_lambda ? COL_RKC_REFRESH : COL_DT_REFRESH;
     const int due = c->last_step < 0 || s->step - c->last_step >= every || s->n >= 2 * c->last_n ||
                     2 * s->n <= c->last_n || (s->n < 64 && s->n != c->last_n);
     /* a fixed dt needs no refresh: the run checked it against the bound at its start */
-    if (!due || !(c->automatic || s->integrator_needs_lambda)) return 0;
+    if (!due || !(c->automatic || in->needs_lambda)) return 0;
     double lam;
     COL_TRY(e, col_stiffness(s, &lam, e));
     c->lambda = lam;
@@ -38,7 +44,7 @@ static int update_dt(col_sim *s, const col_integrator *in, col_err *e)
     const double nominal = col_dt_bound_nominal(s);
     const double state = lam > 0 ? 2.0 / lam : INFINITY;
     s->dt_bound = nominal < state ? nominal : state;
-    if (c->automatic && s->integrator_needs_lambda) {
+    if (c->automatic && in->needs_lambda) {
         s->dt = in->dt_auto; /* dt by accuracy; the stages follow lambda */
     } else if (c->automatic) {
         s->dt = c->safety * s->dt_bound;

@@ -136,13 +136,9 @@ static int relax(col_sim *s, double budget, double *spent, col_err *e)
     int k = (int)ceil(tau / dte);
     const int kmax = (int)floor(budget / dte);
     if (k > kmax) k = kmax;
-    const long nl = (long)s->n;
     for (int q = 0; q < k; q++) {
         if (q) COL_TRY(e, col_forces(s, e));
-        double *restrict x = s->x, *restrict y = s->y, *restrict a = s->a;
-        const double *restrict vx = s->vx, *restrict vy = s->vy, *restrict da = s->da;
-#pragma omp parallel for schedule(static) if (s->n > s->omp_min)
-        for (long i = 0; i < nl; i++) x[i] += dte * vx[i], y[i] += dte * vy[i], a[i] += dte * da[i];
+        col_euler_advance(s, dte);
     }
     COL_TRY(e, col_forces(s, e));
     s->rkc_relax_steps += k;

@@ -61,7 +61,7 @@ int col_run(const col_scene *sc, const col_run_opts *o, col_run_result *r, col_e
         return col_err_push(e, __func__, __LINE__);
     }
     const int restarted = o->restart != NULL;
-    if (!restarted) s.nl.skin = in->skin, s.nl.valid = 0; /* a restart keeps the checkpoint's list, to continue exactly */
+    if (!restarted) col_integrator_prepare(&s, in); /* a restart keeps the checkpoint's list, to continue exactly */
     int rc = 0;
     col_h5 *h = NULL;
     const double chi = col_chi(s.theta1);

@@ -128,7 +128,7 @@ static void stiff_free(const col_integrator *in, int order, double theta1, doubl
     col_sim_init(&s, theta1, theta2, 1.0, COL_GEOM_FREE, 0, 7, &e);
     col_init_single(&s, &e);
     s.dtctl.automatic = 1; /* dt = the integrator's dt_auto */
-    s.nl.skin = in->skin;
+    col_integrator_prepare(&s, in);
     outcome o;
     grow(&s, in, ncells, 20, &o);
     /* the last step's stages cover what its division relaxation left of dt */
@@ -205,7 +205,7 @@ static void large_overlaps(const col_integrator *in)
     col_sim_init(&s, 1e-2, 0.1, 1.0, COL_GEOM_FREE, 0, 3, &e);
     col_init_single(&s, &e);
     s.dtctl.automatic = 1;
-    s.nl.skin = in->skin;
+    col_integrator_prepare(&s, in);
     outcome o;
     grow(&s, in, 400, 20, &o);
     double amin = INFINITY;
@@ -228,7 +228,7 @@ static void fast_medium(const col_integrator *in)
     double maxov;
     const int built = col_medium_build(&s, &m, &steps, &maxov, &e) == 0;
     s.dtctl.automatic = 1;
-    s.nl.skin = in->skin, s.nl.valid = 0;
+    col_integrator_prepare(&s, in);
     outcome o;
     grow(&s, in, 150, 1.5, &o);
     double ymax_passive = 0;
@@ -255,7 +255,7 @@ static void burst(const col_integrator *in, double theta1, double theta2)
     const size_t n0 = s.n;
     const double R0 = col_radius_R(&s);
     s.dtctl.automatic = 1;
-    s.nl.skin = in->skin;
+    col_integrator_prepare(&s, in);
     outcome o;
     memset(&o, 0, sizeof o);
     o.ok = 1;
