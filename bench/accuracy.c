@@ -46,10 +46,11 @@ static int run_one(const acc_variant *v, uint64_t seed, double stop_chi, acc_run
     memset(out, 0, sizeof *out);
     COL_TRY(e, col_sim_init(&s, v->theta1, v->theta2, 1.0, COL_GEOM_FREE, 0, seed, e));
     if (col_init_single(&s, e)) goto fail;
-    col_integrator_prepare(&s, v->in);
+    if (col_sim_set_integrator(&s, v->in, e)) goto fail;
+    col_integrator_prepare(&s);
     const double chi = col_chi(v->theta1);
-    if (v->dt > 0) s.dt = v->dt, s.dtctl.automatic = 0;
-    else s.dtctl.automatic = 1, s.dtctl.safety = v->safety;
+    if (v->dt > 0) col_sim_set_dt(&s, v->dt);
+    else col_sim_set_dt_auto(&s, v->safety);
     s.dt_bound = col_dt_bound_nominal(&s);
     double next = 0, stages = 0;
     int64_t steps = 0;
@@ -60,9 +61,10 @@ static int run_one(const acc_variant *v, uint64_t seed, double stop_chi, acc_run
             next += ACC_SAMPLE_DT;
         }
         if (col_radius_R(&s) >= stop_chi * chi) break;
-        if (col_step(&s, v->in, e)) goto fail;
+        if (col_step(&s, e)) goto fail;
         out->pss += (double)s.n;
-        stages += v->in->needs_lambda ? s.rkc_stages : 1;
+        const col_rkc_state *rkc = col_rkc_state_of(&s);
+        stages += rkc ? rkc->stages : 1;
         steps++;
     }
     out->wall = omp_get_wtime() - t0;

@@ -47,7 +47,7 @@ static int packing(col_sim *g, long n, col_err *e)
     }
     g->mechanics_only = 1;
     g->dt = 0.02;
-    for (int k = 0; k < 100; k++) COL_TRY(e, col_step(g, &col_integrator_euler, e));
+    for (int k = 0; k < 100; k++) COL_TRY(e, col_step(g, e));
     g->mechanics_only = 0;
     return 0;
 }
@@ -135,21 +135,20 @@ int col_bench_throughput(int argc, char **argv)
                 if (copy_sim(&s, &g, &e)) goto fail;
                 if (mech) {
                     s.mechanics_only = 1;
-                    s.dtctl.automatic = 0;
-                    s.dt = 0.02;
+                    col_sim_set_dt(&s, 0.02);
                 } else { /* cells that grow (Theta1 = 1e-2, Theta2 = 1) and divide, dt = auto */
                     s.theta1 = 1e-2;
-                    s.dtctl.automatic = 1;
+                    col_sim_set_dt_auto(&s, 0);
                 }
                 s.nl.skin = skin;
                 omp_set_num_threads(th);
-                if (col_step(&s, &col_integrator_euler, &e)) goto fail; /* first list build, untimed */
+                if (col_step(&s, &e)) goto fail; /* first list build, untimed */
                 const int64_t b0 = s.nl.builds;
                 double ps = 0;
                 const double t0 = omp_get_wtime();
                 for (int k = 0; k < steps; k++) {
                     ps += (double)s.n;
-                    if (col_step(&s, &col_integrator_euler, &e)) goto fail;
+                    if (col_step(&s, &e)) goto fail;
                 }
                 const double wall = omp_get_wtime() - t0, rate = ps / wall;
                 if (th == 1) base = rate;

@@ -70,10 +70,6 @@ typedef struct col_nlist {
     int since_sort;        /* builds since the cells were last sorted into grid order */
     int64_t builds;        /* builds so far (statistics) */
     int streak;            /* consecutive steps that began with divisions */
-    int hold_order;        /* 1: builds must not sort the cells (an integrator holds per-cell scratch) */
-    int grid_when_dividing;/* 1 (integrators with one force evaluation per step): while streak >= 2, take
-                            * rates straight from the grid instead of building a list that the next
-                            * step's divisions would void */
 } col_nlist;
 
 /* Stiffest-mode bookkeeping for dt = auto (sim/stability.c). */
@@ -83,10 +79,9 @@ typedef struct col_dtctl {
     double lambda;          /* latest estimate of the stiffest |eigenvalue| of the Jacobian */
     int64_t last_step;      /* step of the latest estimate */
     size_t last_n;          /* cell count at the latest estimate */
-    double margin;          /* RKC: the stages cover margin x |lambda_max| (COL_RKC_MARGIN; raised by the health
-                             * check when a cell rattles, since the estimate missed a mode) */
-    int raises;             /* times the margin was raised */
 } col_dtctl;
+
+struct col_integrator;
 
 /* One run's entire state: parameters, cells (structure of arrays), derived rates, bookkeeping. */
 typedef struct col_sim {
@@ -133,14 +128,14 @@ typedef struct col_sim {
     int health_pending;     /* 1: the next force evaluation also runs the health test (once per step) */
     int health_ready;       /* 1: health_bad holds that test's result for the current rates */
     long health_bad;        /* lowest unhealthy cell index, or n */
-    int integrator_needs_lambda; /* 1: the integrator reads dtctl.lambda (stabilised methods) */
-    int rkc_stages;         /* stages of the latest RKC step */
-    int rkc_relax_steps;    /* Euler substeps after the divisions of the latest RKC step */
-    int64_t rkc_rejected;   /* RKC steps rejected so far (a cell moved too far: see integrator_rkc.c) */
+    int grid_when_dividing; /* 1 (set by col_step from the integrator): while nl.streak >= 2, col_forces takes
+                             * rates straight from the grid instead of building a list that the next step's
+                             * divisions would void */
+    double health_keep;     /* the integrator's health_keep (set with it): see col_integrator */
     int64_t force_evals;    /* force evaluations so far (all integrators; statistics for the run summary) */
-    int64_t rkc_relax_total;/* RKC division-relaxation substeps so far */
-    double *work;           /* integrator scratch (RKC: 9 n doubles) */
-    size_t work_cap;
+
+    const struct col_integrator *integrator; /* the method col_step drives (col_sim_set_integrator); NULL: euler */
+    void *integrator_state; /* its own state (e.g. col_rkc_state), made by its create hook, NULL if it has none */
 
     /* divisions since the last col_divlog_clear(): one row per daughter */
     struct {
@@ -182,9 +177,14 @@ int col_sim_sort(col_sim *s, col_err *e);
 #define COL_SORT_EVERY 16
 /* Default Verlet skin (a): measured fastest of 0.1-0.6 on growing colonies (bench throughput --skin). */
 #define COL_SKIN 0.3
-/* Make s->nl valid for the current state: rebuild (grid, maybe sort, list) only when needed.
- * Returns 1 if it rebuilt, 0 if the list was still valid, -1 on error. */
-int col_nlist_update(col_sim *s, col_err *e);
+/* Make s->nl valid for the current state: rebuild (grid, the cells sorted into grid order when due and
+ * allow_sort is set, list) only when needed. allow_sort = 0 keeps the cells' order (an integrator that holds
+ * per-cell scratch within a step). Returns 1 if it rebuilt, 0 if the list was still valid, -1 on error. */
+int col_nlist_update(col_sim *s, int allow_sort, col_err *e);
+/* Build the grid of the current positions for rates taken straight from it, without a list: voids the list
+ * and counts as a list build for the sort schedule (sorting when due and allow_sort is set), so the cells'
+ * order follows the same rule on either path. */
+int col_grid_prepare(col_sim *s, int allow_sort, col_err *e);
 void col_nlist_free(col_nlist *l);
 /* Rebuild the list a checkpoint describes: built at positions xy0 (x, y interleaved) and radii a0, with
  * its build counters; the cells are already in their checkpointed order. */
@@ -203,8 +203,9 @@ void col_foreach_contact(const col_sim *s, void (*f)(size_t, size_t, void *), vo
 /* Overlaps, velocities and growth rates of the current state (updates the neighbour list). Parallel over
  * cells, bit-identical for any thread count. */
 int col_forces(col_sim *s, col_err *e);
-/* Minimum-image separation vector from i to j. */
-void col_separation(const col_sim *s, size_t i, size_t j, double *dx, double *dy);
+/* The same without re-sorting the cells, whatever the sort schedule says (stages of a step that keep
+ * per-cell scratch). */
+int col_forces_in_order(col_sim *s, col_err *e);
 /* Jacobian of the rates (dx, dy, da per cell, 3n vector) applied to v, into out; needs a valid list. */
 void col_jacobian_apply(const col_sim *s, const double *v, double *out);
 
@@ -216,8 +217,10 @@ void col_jacobian_apply(const col_sim *s, const double *v, double *out);
 
 /* Power-iteration estimate of the stiffest |eigenvalue| of the Jacobian at the current state. */
 int col_stiffness(col_sim *s, double *lambda, col_err *e);
-/* Check rates for non-finite values and rattling; on failure e names the step, the cell and the cause. */
-int col_check_health(col_sim *s, col_err *e);
+/* Check the current rates: returns 0 if healthy; -1 for a non-finite rate or a radius <= 0 (e names the
+ * step, the cell and the cause); 1 if cell *rattler rattles (COL_RATTLE_STEPS growing reversals), which
+ * the integrator's on_rattle hook answers (col_step). */
+int col_check_health(col_sim *s, long *rattler, col_err *e);
 
 /* ---------- division (sim/division.c) ---------- */
 
@@ -226,24 +229,67 @@ int col_check_health(col_sim *s, col_err *e);
 long col_divide(col_sim *s, col_err *e);
 void col_divlog_clear(col_sim *s);
 
-/* ---------- integrators (sim/integrator_*.c) ---------- */
+/* ---------- integrators (sim/integrator*.c) ---------- */
 
+/* A scalar that an integrator keeps in the checkpoint. Every checkpoint stores the scalars of every method
+ * (each shared table once), so its schema does not depend on the method and a restart may switch methods:
+ * a method that does not own a field stores its fallback. */
+enum { COL_STATE_F64 = 0, COL_STATE_I64 = 1 };
+typedef struct col_state_field {
+    const char *name;      /* attribute of /checkpoint */
+    int type;              /* COL_STATE_F64 (double) or COL_STATE_I64 (int64_t) */
+    size_t offset;         /* in the owning integrator's state */
+    double fallback;       /* stored by checkpoints of other methods; kept when a file lacks the field */
+    const char *doc;
+} col_state_field;
+
+/* An integrator: one file (sim/integrator_NAME.c) and one entry in integrator.c's table. The step driver
+ * (col_step) calls the hooks and never needs to know which method it is driving. */
 typedef struct col_integrator {
     const char *name;
-    /* Advance the state by one step of s->dt (divisions already done). */
+    /* Advance the state by one step of s->dt (divisions done and rates current on entry). */
     int (*step)(col_sim *s, col_err *e);
-    int evals_per_step;    /* force evaluations per step (0: varies) */
+    /* Make the method's own state in s->integrator_state (NULL: the method has none), and free it. */
+    int (*create)(col_sim *s, col_err *e);
+    void (*free)(void *state);
+    /* Cell i rattles (sim/stability.c): recover and return 0, or fail with a message naming the cause. */
+    int (*on_rattle)(col_sim *s, long i, col_err *e);
+    /* Append this method's part of the run summary (statistics over the run's last steps), or NULL. */
+    void (*summary)(const col_sim *s, int64_t steps, char *buf, size_t size);
+    const col_state_field *checkpoint; /* scalars of its state stored in the checkpoint (ncheckpoint of them) */
+    size_t ncheckpoint;
+    int grid_when_dividing; /* 1: one force evaluation per step, so a colony that divides at every step takes
+                             * its rates straight from the grid (col_sim.grid_when_dividing) */
     int needs_lambda;      /* 1: reads dtctl.lambda (stage count from the stiffest mode); dt by accuracy */
+    double health_keep;    /* a velocity reversal counts towards rattling when |v|^2 > keep |v_prev|^2 (health.h) */
     double skin;           /* Verlet skin a run starts with (a): the cells' travel per step sets the best one */
     double dt_auto;        /* needs_lambda: the step dt = auto takes (t*), chosen by accuracy; 0 otherwise */
 } col_integrator;
 
+/* Explicit Euler, the paper's reference integrator (sim/integrator_euler.c). */
 extern const col_integrator col_integrator_euler;
 /* Second-order Runge-Kutta-Chebyshev (sim/integrator_rkc.c): dt by accuracy, stages by stability. */
 extern const col_integrator col_integrator_rkc;
 /* First-order Runge-Kutta-Chebyshev (damped Chebyshev-Euler): about 3x the stable interval of RKC2 for
  * the same stages, first order like the division splitting that every integrator shares. */
 extern const col_integrator col_integrator_rkc1;
+
+/* The RKC methods' own state (s->integrator_state under rkc and rkc1). */
+typedef struct col_rkc_state {
+    int order;             /* 1 (rkc1) or 2 (rkc) */
+    int stages;            /* stages of the latest step */
+    int relax_steps;       /* Euler substeps after the divisions of the latest step */
+    int64_t rejected;      /* steps rejected so far (a cell moved too far: see integrator_rkc.c) */
+    int64_t relax_total;   /* division-relaxation substeps so far */
+    double margin;         /* the stages cover margin x |lambda_max| (COL_RKC_MARGIN; raised when a cell
+                            * rattles, since the estimate missed a mode); in the checkpoint */
+    int64_t raises;        /* times the margin was raised; in the checkpoint */
+    double *work;          /* stage scratch, 9 n doubles, indexed by cell */
+    size_t work_cap;
+} col_rkc_state;
+/* The RKC state of s, or NULL when s is not driven by rkc or rkc1. */
+col_rkc_state *col_rkc_state_of(const col_sim *s);
+
 #define COL_RKC_MAX_STAGES 1000
 #define COL_RKC_SKIN 1.0       /* Verlet skin for rkc and rkc1: cells travel up to u0 dt ~ 0.2-0.4 a per step (at
                                 * Theta1 = 1e-4, dt = 2e-3 to 4e-3); measured fastest of 0.3, 0.6, 1.0, 1.5 */
@@ -263,18 +309,39 @@ double col_rkc_beta(int order, int s);
 double col_rkc_stability(int order, int s, double z);
 /* Fewest stages (>= 2) with beta(s) >= h_lambda, or -1 if more than COL_RKC_MAX_STAGES are needed. */
 int col_rkc_stages(int order, double h_lambda);
+
 /* Look up an integrator by name, NULL if unknown. */
 const col_integrator *col_integrator_find(const char *name);
-/* Set up a fresh state (not a restart, which keeps its checkpoint's) for integrator in: its Verlet skin. */
-void col_integrator_prepare(col_sim *s, const col_integrator *in);
+/* Every integrator, in a fixed order (k = 0, 1, ...; NULL past the last). */
+const col_integrator *col_integrator_at(size_t k);
+/* Drive s with integrator in from now on: frees the previous method's state and makes in's. */
+int col_sim_set_integrator(col_sim *s, const col_integrator *in, col_err *e);
+/* Set up a fresh state (not a restart, which keeps its checkpoint's) for its integrator: the Verlet skin.
+ * With no integrator set, s is given explicit Euler. */
+void col_integrator_prepare(col_sim *s);
+/* The k-th checkpoint scalar of all integrators (k = 0, 1, ...; NULL past the last), each shared table
+ * once, with its value in s (value_f64 or value_i64 by type): the running method's, or the field's fallback. */
+const col_state_field *col_integrator_field(const col_sim *s, size_t k, double *value_f64, int64_t *value_i64);
+/* Where the running method keeps field f (a restart reads it there), NULL if f is not the running method's. */
+void *col_integrator_field_slot(col_sim *s, const col_state_field *f);
 /* Explicit Euler's update r += dt dr/dt, a += dt da/dt from the current rates (no wrap, rates left stale). */
 void col_euler_advance(col_sim *s, double dt);
 
-/* One whole step: divisions, dt update (auto), integrator step, health check. */
-int col_step(col_sim *s, const col_integrator *in, col_err *e);
+/* dt = auto: the step follows the state's stability bound (safety x the bound: explicit methods) or is the
+ * method's dt_auto (stabilised ones), re-estimated as the colony changes; safety <= 0 keeps the current
+ * one (COL_DT_SAFETY at init). */
+void col_sim_set_dt_auto(col_sim *s, double safety);
+/* A fixed step dt (col_run checks a scene's dt against the stability bound; this does not). */
+void col_sim_set_dt(col_sim *s, double dt);
+
+/* One whole step with s->integrator: divisions, dt update (auto), rates, health (and the method's answer
+ * to a rattle), the method's step. */
+int col_step(col_sim *s, col_err *e);
 
 /* ---------- geometry and initial conditions (sim/geometry.c) ---------- */
 
+/* Minimum-image separation vector from cell i to cell j (sim/geometry.h has the inline form sim/ uses). */
+void col_separation(const col_sim *s, size_t i, size_t j, double *dx, double *dy);
 /* One active cell of radius 1/sqrt(2) at the origin. */
 int col_init_single(col_sim *s, col_err *e);
 /* A row of touching active cells of radius 1/sqrt(2) on the wall across the width, each lifted by a

@@ -10,24 +10,17 @@
  * OpenMP loop is race-free and bit-identical for any thread count (no Newton's-third-law scatter). */
 #include "colony.h"
 
+#include "geometry.h"
 #include "health.h"
 
 #include <math.h>
-
-void col_separation(const col_sim *s, size_t i, size_t j, double *dx, double *dy)
-{
-    double x = s->x[j] - s->x[i];
-    if (s->geometry == COL_GEOM_CHANNEL) x -= s->width * rint(x / s->width); /* minimum image */
-    *dx = x;
-    *dy = s->y[j] - s->y[i];
-}
 
 /* One list or grid entry's share of a cell's sums (Eqs. 1-2): branch-free, so entries out of contact
  * contribute exact zeros; coincident centres (r = 0) have dx = dy = 0: no direction, no push. */
 static inline void pair_add(double dx, double dy, double sr, int periodic, double w, double hw, double *fx, double *fy,
                             double *dsum)
 {
-    if (periodic) dx = dx > hw ? dx - w : (dx < -hw ? dx + w : dx);
+    if (periodic) dx = col_min_image(dx, w, hw);
     const double r = sqrt(dx * dx + dy * dy);
     double dij = sr - r;
     dij = dij > 0 ? dij : 0.0;
@@ -98,22 +91,10 @@ static int row_ranges(const col_grid *g, int cx, int ny, int lo[2], int hi[2])
     return 1;
 }
 
-/* Rates straight from a fresh grid, without storing a list: cheaper than a list that would be rebuilt at
- * the next step anyway (Euler on a colony that divides at every step). Counts as a list build for the sort
- * schedule, so the cell order follows the same rule on either path. */
-static int forces_grid(col_sim *s, col_err *e)
+/* Rates straight from a fresh grid (col_grid_prepare), without storing a list: cheaper than a list that
+ * would be rebuilt at the next step anyway (Euler on a colony that divides at every step). */
+static void forces_grid(col_sim *s)
 {
-    col_nlist *l = &s->nl;
-    if (!(l->skin > 0)) l->skin = COL_SKIN;
-    COL_TRY(e, col_grid_build(&s->grid, s, e));
-    if (l->since_sort >= COL_SORT_EVERY || l->builds == 0) {
-        COL_TRY(e, col_sim_sort(s, e));
-        l->since_sort = 0;
-    }
-    l->valid = 0;
-    l->since_sort++;
-    l->builds++;
-    s->rates_valid = 1;
     const col_grid *g = &s->grid;
     const int periodic = g->periodic_x;
     const double w = periodic ? g->width : 0, hw = 0.5 * w;
@@ -152,7 +133,6 @@ static int forces_grid(col_sim *s, col_err *e)
         }
     }
     if (check) s->health_bad = bad, s->health_ready = 1;
-    return 0;
 }
 
 /* The list kernel, compiled twice (x86-64 baseline and AVX2, chosen when the program loads). */
@@ -199,15 +179,23 @@ static void forces_list(col_sim *s)
     if (check) s->health_bad = bad, s->health_ready = 1;
 }
 
-int col_forces(col_sim *s, col_err *e)
+static int forces(col_sim *s, int allow_sort, col_err *e)
 {
     s->force_evals++;
-    if (s->nl.grid_when_dividing && s->nl.streak >= 2) return forces_grid(s, e);
-    if (col_nlist_update(s, e) < 0) return col_err_push(e, __func__, __LINE__);
+    if (s->grid_when_dividing && s->nl.streak >= 2) {
+        COL_TRY(e, col_grid_prepare(s, allow_sort, e));
+        s->rates_valid = 1;
+        forces_grid(s);
+        return 0;
+    }
+    if (col_nlist_update(s, allow_sort, e) < 0) return col_err_push(e, __func__, __LINE__);
     forces_list(s);
     s->rates_valid = 1;
     return 0;
 }
+
+int col_forces(col_sim *s, col_err *e) { return forces(s, 1, e); }
+int col_forces_in_order(col_sim *s, col_err *e) { return forces(s, 0, e); }
 
 void col_jacobian_apply(const col_sim *s, const double *v, double *out)
 {
@@ -229,7 +217,7 @@ void col_jacobian_apply(const col_sim *s, const double *v, double *out)
             const int j = l->list[m];
             double dx = xs[j] - xk;
             const double dy = ys[j] - yk;
-            if (periodic) dx = dx > hw ? dx - w : (dx < -hw ? dx + w : dx);
+            if (periodic) dx = col_min_image(dx, w, hw);
             const double sr = ak + as[j];
             const double r2 = dx * dx + dy * dy;
             if (r2 < sr * sr && r2 > 0) {

@@ -1,6 +1,8 @@
 /* Initial conditions of SPEC section 3: a single cell (free) or a row on the wall (channel). */
 #include "colony.h"
 
+#include "geometry.h"
+
 #include <math.h>
 
 int col_init_single(col_sim *s, col_err *e)
@@ -24,3 +26,5 @@ int col_init_row(col_sim *s, col_err *e)
     }
     return 0;
 }
+
+void col_separation(const col_sim *s, size_t i, size_t j, double *dx, double *dy) { col_sep(s, i, j, dx, dy); }

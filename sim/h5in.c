@@ -136,11 +136,13 @@ int col_h5_read_checkpoint(const char *path, col_sim *s, col_err *e)
         H5TRY(e, read_ds(g, "health_velocity", H5T_NATIVE_DOUBLE, (size_t)n, 2, pos), "/checkpoint/health_velocity");
         for (size_t i = 0; i < s->n; i++) s->pvx[i] = pos[2 * i], s->pvy[i] = pos[2 * i + 1];
     }
-    if (H5Aexists(g, "rkc_margin") > 0) { /* files from before the adaptive margin keep the default */
-        int64_t raises = 0;
-        H5TRY(e, read_attr(g, "rkc_margin", H5T_NATIVE_DOUBLE, &s->dtctl.margin), "/checkpoint attribute rkc_margin");
-        H5TRY(e, read_attr(g, "rkc_margin_raises", H5T_NATIVE_INT64, &raises), "/checkpoint attribute rkc_margin_raises");
-        s->dtctl.raises = (int)raises;
+    /* the running integrator's own scalars; a file without one (older, or another method's) keeps the default */
+    for (size_t k = 0; k < (s->integrator ? s->integrator->ncheckpoint : 0); k++) {
+        const col_state_field *f = &s->integrator->checkpoint[k];
+        void *slot = col_integrator_field_slot(s, f);
+        if (slot && H5Aexists(g, f->name) > 0)
+            H5TRY(e, read_attr(g, f->name, f->type == COL_STATE_F64 ? H5T_NATIVE_DOUBLE : H5T_NATIVE_INT64, slot),
+                  f->name);
     }
     int64_t nl_valid = 0, nl_since = 0, nl_builds = 0, nl_streak = 0;
     double nl_skin = COL_SKIN;

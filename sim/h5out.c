@@ -586,6 +586,7 @@ static int write_checkpoint(col_h5 *h, const col_sim *s, col_err *e)
     COL_TRY(e, put_rows(h, D_K_PVEL, 0, n, h->xy, e));
     COL_TRY(e, put_rows(h, D_K_FLIPS, 0, n, s->flips, e));
     const char *g = "/checkpoint";
+    const col_state_field *f;
     COL_TRY(e, attr_i64(h->ckpt, g, "nlist_valid", nl_ok, e));
     COL_TRY(e, attr_i64(h->ckpt, g, "nlist_since_sort", s->nl.since_sort, e));
     COL_TRY(e, attr_i64(h->ckpt, g, "nlist_builds", s->nl.builds, e));
@@ -599,8 +600,10 @@ static int write_checkpoint(col_h5 *h, const col_sim *s, col_err *e)
     COL_TRY(e, attr_f64(h->ckpt, g, "dt_lambda", s->dtctl.lambda, e));
     COL_TRY(e, attr_i64(h->ckpt, g, "dt_last_step", s->dtctl.last_step, e));
     COL_TRY(e, attr_i64(h->ckpt, g, "dt_last_n", (int64_t)s->dtctl.last_n, e));
-    COL_TRY(e, attr_f64(h->ckpt, g, "rkc_margin", s->dtctl.margin, e));
-    COL_TRY(e, attr_i64(h->ckpt, g, "rkc_margin_raises", s->dtctl.raises, e));
+    double vf = 0;
+    int64_t vi = 0;
+    for (size_t k = 0; (f = col_integrator_field(s, k, &vf, &vi)); k++) /* the integrators' own scalars */
+        COL_TRY(e, f->type == COL_STATE_F64 ? attr_f64(h->ckpt, g, f->name, vf, e) : attr_i64(h->ckpt, g, f->name, vi, e));
     COL_TRY(e, attr_i64(h->ckpt, g, "n", (int64_t)n, e));
     h->ck.sim = s, h->ck.t = s->t, h->ck.step = s->step, h->ck.next_id = s->next_id, h->ck.n = n;
     return 0;

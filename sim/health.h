@@ -34,13 +34,11 @@ static inline int col_health_cell(col_health_arrays h, long i, double a, double 
     return f >= COL_RATTLE_STEPS;
 }
 
-/* A reversal counts when |v|^2 > keep |v_prev|^2. Euler: keep = 0.25, a saturated rattle (a stable mode
- * of explicit Euler decays by |1 + z| < 1 and does not reverse at all unless z < -1). RKC: keep = 1, a
- * growing one: its stable modes may reverse at every step while they decay (|R(z)| up to 1/T_s(w0), 0.85 (rkc) or 0.95 (rkc1), inside the
- * stability interval). */
+/* A reversal counts when |v|^2 > keep |v_prev|^2: the integrator's health_keep (see integrator_euler.c and
+ * integrator_rkc.c for why each value). */
 static inline double col_health_keep(const col_sim *s)
 {
-    return s->integrator_needs_lambda ? 1.0 : 0.25;
+    return s->health_keep;
 }
 
 /* 1e-6 u0: below this a reversal is round-off */

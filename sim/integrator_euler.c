@@ -2,6 +2,8 @@
  * Rates are current on entry (col_step computed them). */
 #include "colony.h"
 
+#include <math.h>
+
 void col_euler_advance(col_sim *s, double dt)
 {
     const size_t n = s->n;
@@ -20,4 +22,28 @@ static int euler_step(col_sim *s, col_err *e)
     return 0;
 }
 
-const col_integrator col_integrator_euler = {"euler", euler_step, 1, 0, COL_SKIN, 0};
+/* Past its stability bound explicit Euler does not blow up: the stiffest mode saturates into a period-2
+ * rattle. Nothing to adapt: dt is too large for this state. */
+static int euler_on_rattle(col_sim *s, long i, col_err *e)
+{
+    const double vx = s->vx[i], vy = s->vy[i];
+    return COL_FAIL(e,
+                    "step %lld (t = %.6g): cell id %lld is rattling: its velocity reversed on %d "
+                    "consecutive steps without decaying (|v| = %.3g u0); dt = %.4g exceeds the "
+                    "explicit Euler stability bound of this state (about %.4g)",
+                    (long long)s->step, s->t, (long long)s->id[i], COL_RATTLE_STEPS,
+                    sqrt(vx * vx + vy * vy) * sqrt(s->theta1), s->dt, s->dt_bound);
+}
+
+/* health_keep 0.25: a saturated rattle (a stable mode of explicit Euler decays by |1 + z| < 1 and does not
+ * reverse at all unless z < -1). */
+const col_integrator col_integrator_euler = {
+    .name = "euler",
+    .step = euler_step,
+    .on_rattle = euler_on_rattle,
+    .grid_when_dividing = 1,
+    .needs_lambda = 0,
+    .health_keep = 0.25,
+    .skin = COL_SKIN,
+    .dt_auto = 0,
+};

@@ -10,8 +10,9 @@
  * linearly. First order loses nothing here, since divisions at step starts make every integrator first
  * order in dt, and it needs sqrt(3) fewer stages. The step dt is set by accuracy alone (scene key run.dt;
  * dt = auto takes the integrator's dt_auto), and s by stability from the power-iteration estimate of
- * |lambda_max| (refreshed every COL_RKC_REFRESH steps), times a margin that starts at COL_RKC_MARGIN and that the
- * health check raises when a cell rattles (sim/stability.c).
+ * |lambda_max| (refreshed every COL_RKC_REFRESH steps), times a margin that starts at COL_RKC_MARGIN and that
+ * rkc_on_rattle raises when the health check finds a cell rattling (sim/stability.c). The method's state
+ * (stage count, margin, statistics, scratch) is its own col_rkc_state.
  *
  * Divisions stay at step starts (col_step); the stages reuse one Verlet list. Positions are not wrapped
  * across a channel's seam between stages (the stages are linear combinations of states); the force loop's
@@ -20,6 +21,7 @@
 #include "colony.h"
 
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -129,7 +131,7 @@ int col_rkc_stages(int order, double h_lambda)
  * Euler at half its stability bound for COL_RKC_RELAX pair relaxation times Theta1 a / (2 Theta2) (at most
  * the budget), then take RKC for the rest of the step; rkc_step redoes a step that still moved a cell
  * further than COL_RKC_VCALM u0 dt + a/sqrt 2 after another such relaxation. */
-static int relax(col_sim *s, double budget, double *spent, col_err *e)
+static int relax(col_sim *s, col_rkc_state *st, double budget, double *spent, col_err *e)
 {
     const double tau = COL_RKC_RELAX * s->theta1 * (s->beta < 1 ? s->beta : 1) * COL_A_DAUGHTER / (2 * s->theta2);
     const double dte = COL_DT_SAFETY * col_dt_bound_nominal(s);
@@ -141,21 +143,21 @@ static int relax(col_sim *s, double budget, double *spent, col_err *e)
         col_euler_advance(s, dte);
     }
     COL_TRY(e, col_forces(s, e));
-    s->rkc_relax_steps += k;
-    s->rkc_relax_total += k;
+    st->relax_steps += k;
+    st->relax_total += k;
     *spent += k * dte;
     return 0;
 }
 
 /* The s stages of one RKC step of h from the current state and rates. Returns the largest displacement of
  * any cell over the step, or -1 on error. */
-static double stages(col_sim *s, int order, double h, int ns, col_err *e)
+static double stages(col_sim *s, col_rkc_state *st, double h, int ns, col_err *e)
 {
     const size_t n = s->n;
     rkc_coef c;
-    coefficients(order, ns, &c);
+    coefficients(st->order, ns, &c);
     /* Y0 (state at the step start), F0 (its rates), Y_{j-2}; Y_{j-1} lives in the state itself */
-    double *restrict x0 = s->work, *restrict y0 = x0 + n, *restrict a0 = y0 + n;
+    double *restrict x0 = st->work, *restrict y0 = x0 + n, *restrict a0 = y0 + n;
     double *restrict fx0 = a0 + n, *restrict fy0 = fx0 + n, *restrict fa0 = fy0 + n;
     double *restrict x2 = fa0 + n, *restrict y2 = x2 + n, *restrict a2 = y2 + n;
     double *restrict x = s->x, *restrict y = s->y, *restrict a = s->a;
@@ -170,11 +172,10 @@ static double stages(col_sim *s, int order, double h, int ns, col_err *e)
             x[i] += m1 * vx[i], y[i] += m1 * vy[i], a[i] += m1 * da[i]; /* Y1 */
         }
     }
-    s->nl.hold_order = 1; /* the scratch above is indexed by cell: no re-sorting inside the step */
     double move2 = 0;
     for (int j = 2; j <= ns; j++) {
-        if (col_forces(s, e)) { /* F(Y_{j-1}) */
-            s->nl.hold_order = 0;
+        /* F(Y_{j-1}); the scratch above is indexed by cell: no re-sorting inside the step */
+        if (col_forces_in_order(s, e)) {
             col_err_push(e, __func__, __LINE__);
             return -1;
         }
@@ -194,35 +195,36 @@ static double stages(col_sim *s, int order, double h, int ns, col_err *e)
             }
         }
     }
-    s->nl.hold_order = 0;
     return sqrt(move2);
 }
 
 /* Put the state back to Y0 of the rejected step. */
-static void restore(col_sim *s)
+static void restore(col_sim *s, const col_rkc_state *st)
 {
     const size_t n = s->n;
-    memcpy(s->x, s->work, n * sizeof *s->x);
-    memcpy(s->y, s->work + n, n * sizeof *s->y);
-    memcpy(s->a, s->work + 2 * n, n * sizeof *s->a);
+    memcpy(s->x, st->work, n * sizeof *s->x);
+    memcpy(s->y, st->work + n, n * sizeof *s->y);
+    memcpy(s->a, st->work + 2 * n, n * sizeof *s->a);
     s->rates_valid = 0;
 }
 
-static int rkc_step(col_sim *s, int order, col_err *e)
+static int rkc_step(col_sim *s, col_err *e)
 {
+    col_rkc_state *st = s->integrator_state;
+    const int order = st->order;
     const size_t n = s->n;
     double spent = 0;
-    s->rkc_relax_steps = 0;
+    st->relax_steps = 0;
     if (s->nl.streak > 0) /* this step began with divisions */
-        COL_TRY(e, relax(s, s->dt, &spent, e));
-    if (s->work_cap < 9 * n) {
-        double *w = realloc(s->work, 9 * n * sizeof *w);
+        COL_TRY(e, relax(s, st, s->dt, &spent, e));
+    if (st->work_cap < 9 * n) {
+        double *w = realloc(st->work, 9 * n * sizeof *w);
         if (!w) return COL_FAIL(e, "out of memory for the RKC stages of %zu cells", n);
-        s->work = w, s->work_cap = 9 * n;
+        st->work = w, st->work_cap = 9 * n;
     }
     /* the stiffest mode: this state's power-iteration estimate, or the dense-packing rule if larger */
     const double lam_nominal = 2.0 / col_dt_bound_nominal(s);
-    const double lam = s->dtctl.margin * (s->dtctl.lambda > lam_nominal ? s->dtctl.lambda : lam_nominal);
+    const double lam = st->margin * (s->dtctl.lambda > lam_nominal ? s->dtctl.lambda : lam_nominal);
     const double u0 = 1 / sqrt(s->theta1);
     for (;;) {
         const double h = s->dt - spent;
@@ -231,27 +233,97 @@ static int rkc_step(col_sim *s, int order, col_err *e)
         if (ns < 0)
             return COL_FAIL(e,
                             "step %lld (t = %.6g): rkc%s dt = %g needs more than %d stages (h x %.3g x |lambda_max| = "
-                            "%.3g, margin raised %d times); use a smaller dt",
-                            (long long)s->step, s->t, order == 1 ? "1" : "", h, COL_RKC_MAX_STAGES, s->dtctl.margin,
-                            h * lam, s->dtctl.raises);
-        s->rkc_stages = ns;
-        const double moved = stages(s, order, h, ns, e);
+                            "%.3g, margin raised %lld times); use a smaller dt",
+                            (long long)s->step, s->t, order == 1 ? "1" : "", h, COL_RKC_MAX_STAGES, st->margin,
+                            h * lam, (long long)st->raises);
+        st->stages = ns;
+        const double moved = stages(s, st, h, ns, e);
         if (moved < 0) return col_err_push(e, __func__, __LINE__);
         /* accept unless a cell moved further than the slow dynamics (<= u0) plus a daughter's separation
          * can take it: a transient the stages amplified (an unresolved positive mode) */
         if (moved <= COL_RKC_VCALM * u0 * h + COL_A_DAUGHTER) break;
-        s->rkc_rejected++;
-        restore(s);
+        st->rejected++;
+        restore(s, st);
         COL_TRY(e, col_forces(s, e));
-        COL_TRY(e, relax(s, s->dt - spent, &spent, e)); /* another COL_RKC_RELAX pair times, then retry */
+        COL_TRY(e, relax(s, st, s->dt - spent, &spent, e)); /* another COL_RKC_RELAX pair times, then retry */
     }
     col_sim_wrap(s);
     s->rates_valid = 0;
     return 0;
 }
 
-static int rkc2_step(col_sim *s, col_err *e) { return rkc_step(s, 2, e); }
-static int rkc1_step(col_sim *s, col_err *e) { return rkc_step(s, 1, e); }
+col_rkc_state *col_rkc_state_of(const col_sim *s)
+{
+    return s->integrator == &col_integrator_rkc || s->integrator == &col_integrator_rkc1 ? s->integrator_state : NULL;
+}
 
-const col_integrator col_integrator_rkc = {"rkc", rkc2_step, 0, 1, COL_RKC_SKIN, COL_RKC_DT_AUTO};
-const col_integrator col_integrator_rkc1 = {"rkc1", rkc1_step, 0, 1, COL_RKC_SKIN, COL_RKC1_DT_AUTO};
+static int rkc_create(col_sim *s, int order, col_err *e)
+{
+    col_rkc_state *st = calloc(1, sizeof *st);
+    if (!st) return COL_FAIL(e, "out of memory for the RKC state");
+    st->order = order;
+    st->margin = COL_RKC_MARGIN;
+    s->integrator_state = st;
+    return 0;
+}
+static int rkc2_create(col_sim *s, col_err *e) { return rkc_create(s, 2, e); }
+static int rkc1_create(col_sim *s, col_err *e) { return rkc_create(s, 1, e); }
+
+static void rkc_free(void *state)
+{
+    col_rkc_state *st = state;
+    if (st) free(st->work);
+    free(st);
+}
+
+/* A growing reversal under RKC is a mode beyond the stages' reach: the power iteration missed it (a few
+ * localised stiff modes, e.g. shrunken cells, converge slowly among many). Cover more and re-estimate now;
+ * the reversal counts restart, so a second episode raises again. At the cap the run stops. */
+static int rkc_on_rattle(col_sim *s, long i, col_err *e)
+{
+    col_rkc_state *st = s->integrator_state;
+    if (st->margin < COL_RKC_MARGIN_MAX) {
+        st->margin = fmin(1.5 * st->margin, COL_RKC_MARGIN_MAX);
+        st->raises++;
+        s->dtctl.last_step = -1;
+        memset(s->flips, 0, s->n * sizeof *s->flips);
+        return 0;
+    }
+    const double vx = s->vx[i], vy = s->vy[i];
+    return COL_FAIL(e,
+                    "step %lld (t = %.6g): cell id %lld is rattling: its velocity reversed on %d "
+                    "consecutive steps without decaying (|v| = %.3g u0); the %d RKC stages of dt = %.4g "
+                    "do not cover this state's stiffest mode (estimated |lambda_max| = %.4g, covered %.3g x "
+                    "over after %lld raises)",
+                    (long long)s->step, s->t, (long long)s->id[i], COL_RATTLE_STEPS,
+                    sqrt(vx * vx + vy * vy) * sqrt(s->theta1), st->stages, s->dt, s->dtctl.lambda, st->margin,
+                    (long long)st->raises);
+}
+
+static void rkc_summary(const col_sim *s, int64_t steps, char *buf, size_t size)
+{
+    const col_rkc_state *st = s->integrator_state;
+    snprintf(buf, size,
+             ", %.2f of them division-relaxation substeps; %lld steps redone; stage margin %.3g x |lambda_max| (raised "
+             "%lld times on rattling)",
+             (double)st->relax_total / steps, (long long)st->rejected, st->margin, (long long)st->raises);
+}
+
+/* The margin and its raises decide the stage counts of later steps: an exact restart needs them. */
+static const col_state_field rkc_checkpoint[] = {
+    {"rkc_margin", COL_STATE_F64, offsetof(col_rkc_state, margin), COL_RKC_MARGIN,
+     "RKC: the stages cover this multiple of the estimated |lambda_max|"},
+    {"rkc_margin_raises", COL_STATE_I64, offsetof(col_rkc_state, raises), 0, "RKC: times a rattle raised the margin"},
+};
+
+/* health_keep 1: a reversal counts only when it grows. The stable modes of an RKC step may reverse at every
+ * step while they decay (|R(z)| up to 1/T_s(w0), 0.85 (rkc) or 0.95 (rkc1), inside the stability interval). */
+#define RKC_TABLE(NAME, CREATE, DT_AUTO)                                                                               \
+    {                                                                                                                  \
+        .name = NAME, .step = rkc_step, .create = CREATE, .free = rkc_free, .on_rattle = rkc_on_rattle,                \
+        .summary = rkc_summary, .checkpoint = rkc_checkpoint,                                                          \
+        .ncheckpoint = sizeof rkc_checkpoint / sizeof *rkc_checkpoint, .grid_when_dividing = 0, .needs_lambda = 1,     \
+        .health_keep = 1.0, .skin = COL_RKC_SKIN, .dt_auto = DT_AUTO,                                                  \
+    }
+const col_integrator col_integrator_rkc = RKC_TABLE("rkc", rkc2_create, COL_RKC_DT_AUTO);
+const col_integrator col_integrator_rkc1 = RKC_TABLE("rkc1", rkc1_create, COL_RKC1_DT_AUTO);

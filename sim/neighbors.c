@@ -4,6 +4,8 @@
  * contiguous arrays in that order for the force loops. */
 #include "colony.h"
 
+#include "geometry.h"
+
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -174,7 +176,7 @@ static double max_drift(const col_sim *s)
     for (long i = 0; i < n; i++) {
         double dx = s->x[i] - l->x0[i];
         const double dy = s->y[i] - l->y0[i], da = s->a[i] - l->a0[i];
-        if (periodic) dx = dx > hw ? dx - w : (dx < -hw ? dx + w : dx);
+        if (periodic) dx = col_min_image(dx, w, hw);
         const double v = sqrt(dx * dx + dy * dy) + (da > 0 ? da : 0);
         m = v > m ? v : m;
     }
@@ -207,7 +209,7 @@ static int fill_rows(col_sim *s)
                     for (int q2 = g->start[cn]; q2 < g->start[cn + 1]; q2++) {
                         double dx = g->xs[q2] - xk;
                         const double dy = g->ys[q2] - yk, sr = reach + g->as[q2];
-                        if (periodic) dx = dx > hw ? dx - w : (dx < -hw ? dx + w : dx);
+                        if (periodic) dx = col_min_image(dx, w, hw);
                         if (q2 != k && dx * dx + dy * dy < sr * sr) {
                             if (m < stride) row[m] = g->order[q2];
                             m++;
@@ -244,15 +246,35 @@ static int reserve_list(col_nlist *l, size_t n, col_err *e)
     return 0;
 }
 
+/* Grid of the current positions, with the cells sorted into grid order when the schedule says so: every
+ * COL_SORT_EVERY builds (list or grid path alike) and at the first. */
+static int grid_sorted(col_sim *s, int allow_sort, col_err *e)
+{
+    col_nlist *l = &s->nl;
+    COL_TRY(e, col_grid_build(&s->grid, s, e));
+    if (allow_sort && (l->since_sort >= COL_SORT_EVERY || l->builds == 0)) {
+        COL_TRY(e, col_sim_sort(s, e));
+        l->since_sort = 0;
+    }
+    return 0;
+}
+
+int col_grid_prepare(col_sim *s, int allow_sort, col_err *e)
+{
+    col_nlist *l = &s->nl;
+    if (!(l->skin > 0)) l->skin = COL_SKIN;
+    COL_TRY(e, grid_sorted(s, allow_sort, e));
+    l->valid = 0;
+    l->since_sort++;
+    l->builds++;
+    return 0;
+}
+
 /* Grid of the current positions, then the rows (widening them until the longest fits). */
 static int build_rows(col_sim *s, int allow_sort, col_err *e)
 {
     col_nlist *l = &s->nl;
-    COL_TRY(e, col_grid_build(&s->grid, s, e));
-    if (allow_sort && !l->hold_order && (l->since_sort >= COL_SORT_EVERY || l->builds == 0)) {
-        COL_TRY(e, col_sim_sort(s, e));
-        l->since_sort = 0;
-    }
+    COL_TRY(e, grid_sorted(s, allow_sort, e));
     COL_TRY(e, reserve_list(l, s->n, e));
     for (;;) {
         const int longest = fill_rows(s);
@@ -284,12 +306,12 @@ static int build_rows(col_sim *s, int allow_sort, col_err *e)
     return 0;
 }
 
-int col_nlist_update(col_sim *s, col_err *e)
+int col_nlist_update(col_sim *s, int allow_sort, col_err *e)
 {
     col_nlist *l = &s->nl;
     if (l->valid && l->n == s->n && max_drift(s) <= 0.5 * l->skin) return 0;
     if (!(l->skin > 0)) l->skin = COL_SKIN;
-    COL_TRY(e, build_rows(s, 1, e));
+    COL_TRY(e, build_rows(s, allow_sort, e));
     const size_t n = s->n;
     memcpy(l->x0, s->x, n * sizeof *s->x);
     memcpy(l->y0, s->y, n * sizeof *s->y);
@@ -332,11 +354,9 @@ static void grid_foreach_contact(const col_grid *g, const col_sim *s, void (*f)(
                         const int cn = ny * g->nx + nx;
                         for (int l = g->start[cn]; l < g->start[cn + 1]; l++) {
                             if (l == k) continue;
-                            double dx = g->xs[l] - g->xs[k], dy = g->ys[l] - g->ys[k];
-                            if (g->periodic_x) {
-                                if (dx > hw) dx -= w;
-                                else if (dx < -hw) dx += w;
-                            }
+                            double dx = g->xs[l] - g->xs[k];
+                            const double dy = g->ys[l] - g->ys[k];
+                            if (g->periodic_x) dx = col_min_image(dx, w, hw);
                             const double sr = g->as[k] + g->as[l];
                             if (dx * dx + dy * dy < sr * sr) f((size_t)g->order[k], (size_t)g->order[l], ctx);
                         }
@@ -358,7 +378,7 @@ void col_foreach_contact(const col_sim *s, void (*f)(size_t, size_t, void *), vo
         for (int m = l->off[i]; m < l->off[i + 1]; m++) {
             const size_t j = (size_t)l->list[m];
             double dx, dy;
-            col_separation(s, i, j, &dx, &dy);
+            col_sep(s, i, j, &dx, &dy);
             const double sr = s->a[i] + s->a[j];
             if (dx * dx + dy * dy < sr * sr) f(i, j, ctx);
         }

@@ -1,6 +1,8 @@
 /* Measured quantities of SPEC section 4 (the Methods from "Colony size" on). Computed only when asked. */
 #include "colony.h"
 
+#include "geometry.h"
+
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -64,7 +66,7 @@ static void virial_pair(size_t i, size_t j, void *vc)
     const int b = c->bin[i];
     if (b < 0) return;
     double dx, dy;
-    col_separation(c->s, i, j, &dx, &dy);
+    col_sep(c->s, i, j, &dx, &dy);
     const double r = sqrt(dx * dx + dy * dy);
     if (!(r > 0)) return;
     const double dij = c->s->a[i] + c->s->a[j] - r;

@@ -52,7 +52,8 @@ int col_run(const col_scene *sc, const col_run_opts *o, col_run_result *r, col_e
     if (o->restart) {
         if (col_sim_init(&s, sc->theta1, sc->theta2, sc->has_medium ? sc->beta : 1.0, sc->geometry, sc->width, sc->seed, e))
             return col_err_push(e, __func__, __LINE__);
-        if (col_h5_read_checkpoint(o->restart, &s, e)) {
+        /* the method first: the checkpoint holds its state too */
+        if (col_sim_set_integrator(&s, in, e) || col_h5_read_checkpoint(o->restart, &s, e)) {
             col_sim_free(&s);
             return col_err_push(e, __func__, __LINE__);
         }
@@ -61,7 +62,13 @@ int col_run(const col_scene *sc, const col_run_opts *o, col_run_result *r, col_e
         return col_err_push(e, __func__, __LINE__);
     }
     const int restarted = o->restart != NULL;
-    if (!restarted) col_integrator_prepare(&s, in); /* a restart keeps the checkpoint's list, to continue exactly */
+    if (!restarted) {
+        if (col_sim_set_integrator(&s, in, e)) {
+            col_sim_free(&s);
+            return col_err_push(e, __func__, __LINE__);
+        }
+        col_integrator_prepare(&s); /* a restart keeps the checkpoint's list, to continue exactly */
+    }
     int rc = 0;
     col_h5 *h = NULL;
     const double chi = col_chi(s.theta1);
@@ -75,9 +82,9 @@ int col_run(const col_scene *sc, const col_run_opts *o, col_run_result *r, col_e
     const double nominal = col_dt_bound_nominal(&s);
     const double bound0 = lam0 > 0 && 2 / lam0 < nominal ? 2 / lam0 : nominal;
     if (!restarted) s.dt_bound = bound0; /* a restart keeps the checkpoint's dt state, to continue exactly */
-    s.dtctl.automatic = sc->dt_auto;
+    if (sc->dt_auto) col_sim_set_dt_auto(&s, 0);
     if (!sc->dt_auto && in->needs_lambda) {
-        s.dt = sc->dt; /* stabilised: any dt is stable (the stages follow the stiffness), accuracy is the user's */
+        col_sim_set_dt(&s, sc->dt); /* stabilised: any dt is stable (the stages follow the stiffness), accuracy is the user's */
     } else if (!sc->dt_auto) {
         if (sc->dt > bound0 && !sc->allow_unstable_dt) {
             COL_FAIL(e,
@@ -91,7 +98,7 @@ int col_run(const col_scene *sc, const col_run_opts *o, col_run_result *r, col_e
             col_sim_free(&s);
             return -1;
         }
-        s.dt = sc->dt;
+        col_sim_set_dt(&s, sc->dt);
         if (sc->dt > 0.8 * bound0 && sc->dt <= bound0 && !o->quiet)
             fprintf(stderr, "colony: warning: dt = %g is within 20 %% of the stability bound %.4g; the bound drops as the "
                             "colony compresses and the run may stop rattling (dt = auto adapts)\n", sc->dt, bound0);
@@ -124,7 +131,7 @@ int col_run(const col_scene *sc, const col_run_opts *o, col_run_result *r, col_e
             reason = "interrupted";
             break;
         }
-        if (col_step(&s, in, e)) {
+        if (col_step(&s, e)) {
             rc = col_err_push(e, __func__, __LINE__);
             break;
         }
@@ -206,16 +213,14 @@ done:
                 r->wall_seconds > 0 ? r->particle_steps / r->wall_seconds : 0.0, o->out_path ? " -> " : "",
                 o->out_path ? o->out_path : "");
         const int64_t steps = s.step - step0;
+        char own[512] = "";
+        if (steps > 0 && in->summary) in->summary(&s, steps, own, sizeof own);
         if (steps > 0)
             fprintf(stderr,
                     "colony: per step (this run's %lld): %.2f force evaluations (frames' included, stiffness estimates' "
-                    "not), %.2f neighbour-list builds%s",
+                    "not), %.2f neighbour-list builds%s\n",
                     (long long)steps, (double)(s.force_evals - evals0) / steps, (double)(s.nl.builds - builds0) / steps,
-                    in->needs_lambda ? "" : "\n");
-        if (steps > 0 && in->needs_lambda)
-            fprintf(stderr, ", %.2f of them division-relaxation substeps; %lld steps redone; stage margin %.3g x "
-                            "|lambda_max| (raised %d times on rattling)\n",
-                    (double)s.rkc_relax_total / steps, (long long)s.rkc_rejected, s.dtctl.margin, s.dtctl.raises);
+                    own);
     }
     col_sim_free(&s);
     return rc;

@@ -4,14 +4,14 @@
  * Measured on dense colonies, |lambda_max| ~ 7.3 Theta2/Theta1, larger where compressed cells have shrunk
  * (mobility 1/(Theta1 a_i)) or fast passive particles sit (Theta1 -> beta Theta1). Past the bound the run
  * does not blow up: the stiffest mode saturates into a period-2 rattle whose velocity reverses every
- * step, and overlaps are quietly wrong. col_check_health() catches that and non-finite values. */
+ * step, and overlaps are quietly wrong. col_check_health() catches that and non-finite values; the
+ * integrator's on_rattle hook answers a rattle (col_step). */
 #include "colony.h"
 
 #include "health.h"
 
 #include <math.h>
 #include <stdlib.h>
-#include <string.h>
 
 /* Ordered sum over fixed blocks: the same bits for any thread count. */
 static double dot_fixed(const double *a, const double *b, size_t n)
@@ -36,7 +36,7 @@ int col_stiffness(col_sim *s, double *lambda, col_err *e)
     *lambda = 0;
     if (s->n == 0) return 0;
     if (!s->rates_valid) COL_TRY(e, col_forces(s, e));
-    if (col_nlist_update(s, e) < 0) return col_err_push(e, __func__, __LINE__); /* after the grid path */
+    if (col_nlist_update(s, 1, e) < 0) return col_err_push(e, __func__, __LINE__); /* after the grid path */
     double *v = malloc(m * sizeof *v), *w = malloc(m * sizeof *w);
     if (!v || !w) {
         free(v), free(w);
@@ -58,7 +58,7 @@ int col_stiffness(col_sim *s, double *lambda, col_err *e)
     return 0;
 }
 
-int col_check_health(col_sim *s, col_err *e)
+int col_check_health(col_sim *s, long *rattler, col_err *e)
 {
     const long n = (long)s->n;
     long bad = n; /* the lowest failing index, so the report does not depend on the thread count */
@@ -83,29 +83,6 @@ int col_check_health(col_sim *s, col_err *e)
     if (!(s->a[i] > 0))
         return COL_FAIL(e, "step %lld (t = %.6g): cell id %lld has radius %g <= 0 (over-compressed to nothing)",
                         (long long)s->step, s->t, (long long)s->id[i], s->a[i]);
-    if (s->integrator_needs_lambda && s->dtctl.margin < COL_RKC_MARGIN_MAX) {
-        /* a growing reversal under RKC is a mode beyond the stages' reach: the power iteration missed it (a
-         * few localised stiff modes, e.g. shrunken cells, converge slowly among many). Cover more and
-         * re-estimate now; the reversal counts restart, so a second episode raises again. */
-        s->dtctl.margin = fmin(1.5 * s->dtctl.margin, COL_RKC_MARGIN_MAX);
-        s->dtctl.raises++;
-        s->dtctl.last_step = -1;
-        memset(s->flips, 0, s->n * sizeof *s->flips);
-        return 0;
-    }
-    if (s->integrator_needs_lambda)
-        return COL_FAIL(e,
-                        "step %lld (t = %.6g): cell id %lld is rattling: its velocity reversed on %d "
-                        "consecutive steps without decaying (|v| = %.3g u0); the %d RKC stages of dt = %.4g "
-                        "do not cover this state's stiffest mode (estimated |lambda_max| = %.4g, covered %.3g x "
-                        "over after %d raises)",
-                        (long long)s->step, s->t, (long long)s->id[i], COL_RATTLE_STEPS,
-                        sqrt(vx * vx + vy * vy) * sqrt(s->theta1), s->rkc_stages, s->dt, s->dtctl.lambda,
-                        s->dtctl.margin, s->dtctl.raises);
-    return COL_FAIL(e,
-                    "step %lld (t = %.6g): cell id %lld is rattling: its velocity reversed on %d "
-                    "consecutive steps without decaying (|v| = %.3g u0); dt = %.4g exceeds the "
-                    "explicit Euler stability bound of this state (about %.4g)",
-                    (long long)s->step, s->t, (long long)s->id[i], COL_RATTLE_STEPS,
-                    sqrt(vx * vx + vy * vy) * sqrt(s->theta1), s->dt, s->dt_bound);
+    *rattler = bad;
+    return 1;
 }

@@ -23,7 +23,7 @@ int col_sim_init(col_sim *s, double theta1, double theta2, double beta, col_geom
     s->omp_min = COL_OMP_MIN;
     s->nl.skin = COL_SKIN;
     s->dtctl.last_step = -1;
-    s->dtctl.margin = COL_RKC_MARGIN;
+    s->health_keep = 0.25; /* explicit Euler's, the method col_step takes when none was set */
     COL_TRY(e, col_sim_reserve(s, 64, e));
     return 0;
 }
@@ -45,7 +45,7 @@ void col_sim_free(col_sim *s)
     free(s->divlog.gen);
     col_grid_free(&s->grid);
     col_nlist_free(&s->nl);
-    free(s->work);
+    if (s->integrator && s->integrator->free) s->integrator->free(s->integrator_state);
     memset(s, 0, sizeof *s);
 }
 

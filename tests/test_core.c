@@ -156,7 +156,7 @@ static void division_tests(void)
     while (s.n == 1) {
         const double expect = COL_A_DAUGHTER + s.t;
         worst = fmax(worst, fabs(s.a[0] - expect));
-        if (col_step(&s, &col_integrator_euler, &e)) break;
+        if (col_step(&s, &e)) break;
     }
     /* division happens at the first step start with a > 1: t_div in (1 - 1/sqrt2, 1 - 1/sqrt2 + 2 dt] */
     const double tdiv = s.divlog.time[0], t_expect = 1 - COL_A_DAUGHTER;
@@ -203,9 +203,9 @@ static int grow(int threads, int geom, double t_end, col_sim *s)
     s->omp_min = 0; /* parallel loops even for this small colony */
     if (geom) col_init_row(s, &e);
     else col_init_single(s, &e);
-    s->dtctl.automatic = 1;
+    col_sim_set_dt_auto(s, 0);
     while (s->t < t_end)
-        if (col_step(s, &col_integrator_euler, &e)) return -1;
+        if (col_step(s, &e)) return -1;
     return 0;
 }
 
@@ -229,16 +229,15 @@ static void stability_tests(void)
     col_sim s;
     col_sim_init(&s, 0.01, 1.0, 1.0, COL_GEOM_FREE, 0, 2, &e);
     col_init_single(&s, &e);
-    s.dtctl.automatic = 1;
-    while (s.n < 300) col_step(&s, &col_integrator_euler, &e);
+    col_sim_set_dt_auto(&s, 0);
+    while (s.n < 300) col_step(&s, &e);
     double lam;
     col_stiffness(&s, &lam, &e);
     CHECK(lam * s.theta1 / s.theta2 > 5 && lam * s.theta1 / s.theta2 < 1.2 * COL_LAMBDA_DENSE,
           "stiffest |eigenvalue| of a dense colony %.3f Theta2/Theta1 (documented %.1f)", lam * s.theta1 / s.theta2, COL_LAMBDA_DENSE);
-    s.dtctl.automatic = 0;
-    s.dt = 1.3 * 2 / lam; /* 30 % past the bound of this state */
+    col_sim_set_dt(&s, 1.3 * 2 / lam); /* 30 % past the bound of this state */
     int rc = 0;
-    for (int k = 0; k < 2000 && rc == 0; k++) rc = col_step(&s, &col_integrator_euler, &e);
+    for (int k = 0; k < 2000 && rc == 0; k++) rc = col_step(&s, &e);
     CHECK(rc != 0 && strstr(e.msg, "rattling") && strstr(e.msg, "step ") && strstr(e.msg, "cell id "), "dt = 1.3 x bound is caught: %s", e.msg);
     int finite = 1;
     for (size_t i = 0; i < s.n; i++) finite &= isfinite(s.x[i]) && isfinite(s.a[i]);
@@ -247,7 +246,7 @@ static void stability_tests(void)
     s.dt = 0.5 * 2 / lam;
     for (size_t i = 0; i < s.n; i++) s.flips[i] = 0, s.pvx[i] = s.pvy[i] = 0;
     s.a[7] = NAN;
-    rc = col_step(&s, &col_integrator_euler, &e);
+    rc = col_step(&s, &e);
     char want[64];
     snprintf(want, sizeof want, "cell id %lld", (long long)s.id[7]);
     CHECK(rc != 0 && strstr(e.msg, "non-finite") && strstr(e.msg, want), "non-finite state stops the step: %s", e.msg);
@@ -256,9 +255,9 @@ static void stability_tests(void)
     /* auto dt stays below the bound and never rattles on a compressed stiff case */
     col_sim_init(&s, 1e-3, 10.0, 1.0, COL_GEOM_FREE, 0, 4, &e);
     col_init_single(&s, &e);
-    s.dtctl.automatic = 1;
+    col_sim_set_dt_auto(&s, 0);
     rc = 0;
-    while (rc == 0 && s.n < 400) rc = col_step(&s, &col_integrator_euler, &e);
+    while (rc == 0 && s.n < 400) rc = col_step(&s, &e);
     CHECK(rc == 0 && s.dt <= COL_DT_SAFETY * s.dt_bound * (1 + 1e-12), "dt = auto: %.4g = %.2f of the bound %.4g, run healthy (%s)", s.dt, s.dt / s.dt_bound, s.dt_bound, rc ? e.msg : "ok");
     col_sim_free(&s);
 }
@@ -273,10 +272,10 @@ static void init_tests(void)
     int touching_wall = 1;
     for (size_t i = 0; i < s.n; i++) touching_wall &= s.y[i] >= s.a[i] && s.y[i] < s.a[i] + COL_ROW_JITTER;
     CHECK(n0 == 28 && touching_wall, "row: %zu cells across w = 40, lifted by < %.2f a off the wall", n0, COL_ROW_JITTER);
-    s.dtctl.automatic = 1;
+    col_sim_set_dt_auto(&s, 0);
     /* free growth divides at t = 1 - 1/sqrt2 = 0.293; measured first-generation completion: 0.4 with this
      * lift, 0.6 with a lift of 0.05 a, 1.4 for a perfectly flat row (round-off buckling) */
-    while (s.t < 0.45) col_step(&s, &col_integrator_euler, &e);
+    while (s.t < 0.45) col_step(&s, &e);
     CHECK(s.n >= 2 * n0, "row divides without jamming: %zu cells at t = 0.45 (all %zu mothers divided)", s.n, n0);
     col_sim_free(&s);
 

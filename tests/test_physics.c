@@ -43,14 +43,14 @@ static void free_colony(double theta2, double R_end_chi, double fit_from_chi, ui
     col_sim s;
     col_sim_init(&s, th1, theta2, 1.0, COL_GEOM_FREE, 0, seed, &e);
     col_init_single(&s, &e);
-    s.dtctl.automatic = 1;
+    col_sim_set_dt_auto(&s, 0);
     fit f = {0};
     int rc = 0;
     for (;;) {
         const double R = col_radius_R(&s);
         if (R >= R_end_chi * chi) break;
         if (R >= fit_from_chi * chi) fit_add(&f, s.t, R, bessel_ratio(R / chi));
-        if ((rc = col_step(&s, &col_integrator_euler, &e))) break;
+        if ((rc = col_step(&s, &e))) break;
     }
     CHECK(rc == 0, "free colony Theta2 = %g grown to R = %g chi (%zu cells, %lld steps) %s", theta2, R_end_chi, s.n, (long long)s.step, rc ? e.msg : "");
     if (rc) return;
@@ -82,14 +82,14 @@ static void channel(void)
     col_sim s;
     col_sim_init(&s, th1, 1.0, 1.0, COL_GEOM_CHANNEL, 40, 1, &e);
     col_init_row(&s, &e);
-    s.dtctl.automatic = 1;
+    col_sim_set_dt_auto(&s, 0);
     fit f = {0};
     int rc = 0;
     for (;;) {
         const double L = col_length_L(&s);
         if (L >= 8 * chi) break;
         if (L >= 5 * chi) fit_add(&f, s.t, L, tanh(L / chi));
-        if ((rc = col_step(&s, &col_integrator_euler, &e))) break;
+        if ((rc = col_step(&s, &e))) break;
     }
     CHECK(rc == 0, "channel w = 40 grown to L = 8 chi (%zu cells) %s", s.n, rc ? e.msg : "");
     if (rc) return;

@@ -52,7 +52,7 @@ static void finish(col_sim *s, outcome *o)
 {
     o->t = s->t, o->n = s->n;
     o->lambda_ratio = s->dtctl.lambda / (s->theta2 / s->theta1);
-    o->stages = s->rkc_stages;
+    o->stages = col_rkc_state_of(s) ? col_rkc_state_of(s)->stages : 1;
     if (col_forces(s, &e)) {
         o->ok = 0;
         snprintf(o->why, sizeof o->why, "%.500s", e.msg);
@@ -81,12 +81,19 @@ static void finish(col_sim *s, outcome *o)
     free(yc.young);
 }
 
-static void grow(col_sim *s, const col_integrator *in, size_t ncells, double tmax, outcome *o)
+/* Drive a fresh state with integrator in (its state, its Verlet skin). */
+static void use(col_sim *s, const col_integrator *in)
+{
+    col_sim_set_integrator(s, in, &e);
+    col_integrator_prepare(s);
+}
+
+static void grow(col_sim *s, size_t ncells, double tmax, outcome *o)
 {
     memset(o, 0, sizeof *o);
     o->ok = 1;
     while (col_count_active(s) < ncells && s->t < tmax) {
-        if (col_step(s, in, &e)) {
+        if (col_step(s, &e)) {
             o->ok = 0;
             snprintf(o->why, sizeof o->why, "%.500s", e.msg);
             break;
@@ -127,13 +134,14 @@ static void stiff_free(const col_integrator *in, int order, double theta1, doubl
     col_sim s;
     col_sim_init(&s, theta1, theta2, 1.0, COL_GEOM_FREE, 0, 7, &e);
     col_init_single(&s, &e);
-    s.dtctl.automatic = 1; /* dt = the integrator's dt_auto */
-    col_integrator_prepare(&s, in);
+    col_sim_set_dt_auto(&s, 0); /* dt = the integrator's dt_auto */
+    use(&s, in);
     outcome o;
-    grow(&s, in, ncells, 20, &o);
+    grow(&s, ncells, 20, &o);
     /* the last step's stages cover what its division relaxation left of dt */
-    const double h = s.dt - s.rkc_relax_steps * COL_DT_SAFETY * col_dt_bound_nominal(&s);
-    const int expect = col_rkc_stages(order, s.dtctl.margin * fmax(s.dtctl.lambda, 2 / col_dt_bound_nominal(&s)) * h);
+    const col_rkc_state *st = col_rkc_state_of(&s);
+    const double h = s.dt - st->relax_steps * COL_DT_SAFETY * col_dt_bound_nominal(&s);
+    const int expect = col_rkc_stages(order, st->margin * fmax(s.dtctl.lambda, 2 / col_dt_bound_nominal(&s)) * h);
     CHECK(o.ok && o.finite && o.n >= ncells,
           "Theta2/Theta1 = %.0e, %s dt = %g: grew to %zu cells (t = %.2f) finite, no rattling%s%s", theta2 / theta1,
           in->name, s.dt, o.n, o.t, o.ok ? "" : ": ", o.why);
@@ -157,26 +165,29 @@ static void margin_raise(void)
     col_sim_init(&s, 1e-4, 10, 1.0, COL_GEOM_FREE, 0, 7, &e);
     col_sim_add(&s, 0, 0, 0.9, COL_ACTIVE, -1, &e);
     col_sim_add(&s, 5, 0, 0.9, COL_ACTIVE, -1, &e);
-    s.integrator_needs_lambda = 1;
+    col_sim_set_integrator(&s, &col_integrator_rkc1, &e);
+    const col_rkc_state *st = col_rkc_state_of(&s);
     s.dtctl.last_step = 10;
     int raised = 1, stopped = 0;
-    double m_prev = s.dtctl.margin;
+    double m_prev = st->margin;
     for (int round = 0; round < 12 && !stopped; round++) {
         for (int k = 0; k <= COL_RATTLE_STEPS && !stopped; k++) {
             const double v = 100.0 * pow(1.1, k) * (k % 2 ? -1 : 1); /* growing period-2 reversal of cell 0 */
             s.vx[0] = v, s.vy[0] = 0, s.vx[1] = s.vy[1] = 0, s.d[0] = s.d[1] = 0, s.da[0] = s.da[1] = 1;
             s.health_ready = 0;
-            stopped = col_check_health(&s, &e) != 0;
+            long cell;
+            const int h = col_check_health(&s, &cell, &e); /* what col_step does with the result */
+            stopped = h < 0 || (h > 0 && s.integrator->on_rattle(&s, cell, &e) != 0);
         }
         if (stopped) break;
         const double want = fmin(1.5 * m_prev, COL_RKC_MARGIN_MAX);
-        raised &= fabs(s.dtctl.margin - want) < 1e-12 && s.dtctl.last_step == -1 && s.flips[0] == 0;
-        m_prev = s.dtctl.margin;
+        raised &= fabs(st->margin - want) < 1e-12 && s.dtctl.last_step == -1 && s.flips[0] == 0;
+        m_prev = st->margin;
         s.dtctl.last_step = 10;
     }
-    CHECK(raised && stopped && s.dtctl.margin == COL_RKC_MARGIN_MAX && s.dtctl.raises == 5 && strstr(e.msg, "rattling"),
-          "a rattle under RKC raises the margin x 1.5 (1.2 -> %.3g in %d raises, re-estimate forced, counts reset), "
-          "and stops the run at the cap: %s", s.dtctl.margin, s.dtctl.raises, stopped ? e.msg : "(it did not stop)");
+    CHECK(raised && stopped && st->margin == COL_RKC_MARGIN_MAX && st->raises == 5 && strstr(e.msg, "rattling"),
+          "a rattle under RKC raises the margin x 1.5 (1.2 -> %.3g in %lld raises, re-estimate forced, counts reset), "
+          "and stops the run at the cap: %s", st->margin, (long long)st->raises, stopped ? e.msg : "(it did not stop)");
     col_sim_free(&s);
 }
 
@@ -186,13 +197,14 @@ static void euler_past_bound(void)
     col_sim s;
     col_sim_init(&s, 1e-4, 10, 1.0, COL_GEOM_FREE, 0, 7, &e);
     col_init_single(&s, &e);
-    s.dtctl.automatic = 1;
+    col_sim_set_dt_auto(&s, 0);
     outcome o;
-    grow(&s, &col_integrator_rkc, 200, 20, &o); /* a dense colony, fast */
-    s.dtctl.automatic = 0;
-    s.dt = 1.3 * s.dt_bound;
+    col_sim_set_integrator(&s, &col_integrator_rkc, &e);
+    grow(&s, 200, 20, &o); /* a dense colony, fast */
+    col_sim_set_integrator(&s, &col_integrator_euler, &e);
+    col_sim_set_dt(&s, 1.3 * s.dt_bound);
     int failed = 0;
-    for (int k = 0; k < 400 && !failed; k++) failed = col_step(&s, &col_integrator_euler, &e) != 0;
+    for (int k = 0; k < 400 && !failed; k++) failed = col_step(&s, &e) != 0;
     CHECK(failed && (strstr(e.msg, "rattling") || strstr(e.msg, "non-finite")),
           "Theta2/Theta1 = 1e5: Euler at 1.3x its bound stops: %s", failed ? e.msg : "(it did not)");
     col_sim_free(&s);
@@ -204,10 +216,10 @@ static void large_overlaps(const col_integrator *in)
     col_sim s;
     col_sim_init(&s, 1e-2, 0.1, 1.0, COL_GEOM_FREE, 0, 3, &e);
     col_init_single(&s, &e);
-    s.dtctl.automatic = 1;
-    col_integrator_prepare(&s, in);
+    col_sim_set_dt_auto(&s, 0);
+    use(&s, in);
     outcome o;
-    grow(&s, in, 400, 20, &o);
+    grow(&s, 400, 20, &o);
     double amin = INFINITY;
     for (size_t i = 0; i < s.n; i++) amin = fmin(amin, s.a[i]);
     CHECK(o.ok && o.finite && o.max_td <= 2 && amin > 0,
@@ -227,10 +239,10 @@ static void fast_medium(const col_integrator *in)
     int steps;
     double maxov;
     const int built = col_medium_build(&s, &m, &steps, &maxov, &e) == 0;
-    s.dtctl.automatic = 1;
-    col_integrator_prepare(&s, in);
+    col_sim_set_dt_auto(&s, 0);
+    use(&s, in);
     outcome o;
-    grow(&s, in, 150, 1.5, &o);
+    grow(&s, 150, 1.5, &o);
     double ymax_passive = 0;
     for (size_t i = 0; i < s.n; i++)
         if (s.type[i] == COL_PASSIVE) ymax_passive = fmax(ymax_passive, s.y[i]);
@@ -254,14 +266,14 @@ static void burst(const col_integrator *in, double theta1, double theta2)
         }
     const size_t n0 = s.n;
     const double R0 = col_radius_R(&s);
-    s.dtctl.automatic = 1;
-    col_integrator_prepare(&s, in);
+    col_sim_set_dt_auto(&s, 0);
+    use(&s, in);
     outcome o;
     memset(&o, 0, sizeof o);
     o.ok = 1;
     const double tend = 0.05;
     while (s.t < tend && o.ok)
-        if (col_step(&s, in, &e)) o.ok = 0, snprintf(o.why, sizeof o.why, "%.500s", e.msg);
+        if (col_step(&s, &e)) o.ok = 0, snprintf(o.why, sizeof o.why, "%.500s", e.msg);
     if (o.ok) finish(&s, &o);
     /* the patch's area doubles: R grows by at most a factor sqrt(2) once relaxed, plus a cell */
     const double R1 = col_radius_R(&s);
