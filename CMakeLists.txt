@@ -25,7 +25,7 @@ pkg_check_modules(FT REQUIRED IMPORTED_TARGET freetype2)
 
 # errors are shared by the simulation and the renderer
 add_library(colony_err STATIC ${CMAKE_SOURCE_DIR}/sim/error.c)
-target_include_directories(colony_err PUBLIC ${CMAKE_SOURCE_DIR}/include)
+target_include_directories(colony_err PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include/colony>)
 
 file(GLOB COLONY_SIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/sim/*.c)
 list(REMOVE_ITEM COLONY_SIM_SOURCES ${CMAKE_SOURCE_DIR}/sim/error.c)
@@ -35,8 +35,10 @@ add_library(colony_sim STATIC ${COLONY_SIM_SOURCES})
 # Only this file: elsewhere isfinite() and exact rounding must keep their meaning.
 set_source_files_properties(${CMAKE_SOURCE_DIR}/sim/forces.c PROPERTIES
   COMPILE_OPTIONS "-O3;-fassociative-math;-fno-signed-zeros;-fno-trapping-math")
-target_include_directories(colony_sim PUBLIC ${CMAKE_SOURCE_DIR}/include)
+target_include_directories(colony_sim PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include/colony>)
 target_link_libraries(colony_sim PUBLIC colony_err OpenMP::OpenMP_C PkgConfig::HDF5 PkgConfig::GSL PkgConfig::INIH m)
+set_target_properties(colony_err PROPERTIES EXPORT_NAME err)
+set_target_properties(colony_sim PROPERTIES EXPORT_NAME sim)
 
 # the renderer: discs, colour maps, images, files; it knows nothing of cells (no sim/ headers but errors)
 file(GLOB COLONY_RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/render/*.c)
@@ -44,9 +46,26 @@ add_library(colony_render STATIC ${COLONY_RENDER_SOURCES})
 target_include_directories(colony_render PUBLIC ${CMAKE_SOURCE_DIR}/include)
 target_link_libraries(colony_render PUBLIC colony_err PkgConfig::OSMESA PkgConfig::PNG PkgConfig::AV PkgConfig::FT m)
 
-add_executable(colony app/main.c app/render_cmd.c app/movie_cmd.c app/decorate.c app/insitu.c app/panel_cmd.c app/theory_cmd.c app/analyze_cmd.c bench/throughput.c bench/accuracy.c bench/render.c)
+add_executable(colony app/main.c app/report.c app/render_cmd.c app/movie_cmd.c app/decorate.c app/insitu.c app/panel_cmd.c app/theory_cmd.c app/analyze_cmd.c bench/throughput.c bench/accuracy.c bench/render.c)
 target_include_directories(colony PRIVATE ${CMAKE_SOURCE_DIR}/bench)
 target_link_libraries(colony PRIVATE colony_sim colony_render)
+
+# The simulation library for programs that embed it: `cmake --install build --prefix P`, then in the
+# program's CMakeLists.txt `find_package(colony REQUIRED)` and `target_link_libraries(prog colony::sim)`
+# (examples/ is such a program; ctest builds it against an install).
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(TARGETS colony_sim colony_err EXPORT colonyTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS colony RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+file(GLOB COLONY_PUBLIC_HEADERS ${CMAKE_SOURCE_DIR}/include/*.h)
+list(REMOVE_ITEM COLONY_PUBLIC_HEADERS ${CMAKE_SOURCE_DIR}/include/colony_render.h) # the renderer is the app's
+install(FILES ${COLONY_PUBLIC_HEADERS} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/colony)
+install(EXPORT colonyTargets NAMESPACE colony:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/colony)
+configure_package_config_file(${CMAKE_SOURCE_DIR}/cmake/colonyConfig.cmake.in ${CMAKE_BINARY_DIR}/colonyConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/colony)
+write_basic_package_version_file(${CMAKE_BINARY_DIR}/colonyConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_BINARY_DIR}/colonyConfig.cmake ${CMAKE_BINARY_DIR}/colonyConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/colony)
 
 enable_testing()
 add_subdirectory(tests)

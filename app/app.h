@@ -4,6 +4,9 @@
 #include "colony_render.h"
 #include "colony_run.h"
 
+/* The reporter of the terminal: messages on stderr ("colony: ..."; with *quiet only set-up facts), a
+ * progress line when stderr is a terminal and not quiet. quiet must outlive the reporter. */
+col_reporter colony_terminal_reporter(const int *quiet);
 /* colony render RUN.h5 ... */
 int colony_cmd_render(int argc, char **argv);
 /* colony movie RUN.h5 ... */

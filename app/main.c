@@ -194,7 +194,7 @@ static int cmd_run(int argc, char **argv)
     sa.sa_handler = on_signal;
     sigaction(SIGINT, &sa, NULL);
     sigaction(SIGTERM, &sa, NULL);
-    col_run_opts o = {.out_path = no_output ? NULL : out, .progress = !quiet && isatty(2), .quiet = quiet,
+    col_run_opts o = {.out_path = no_output ? NULL : out, .report = colony_terminal_reporter(&quiet),
                       .restart = restart, .interrupt = &interrupted};
     colony_insitu ins;
     int have_ins = 0;
@@ -232,7 +232,7 @@ static int cmd_run(int argc, char **argv)
 
 int main(int argc, char **argv)
 {
-    gsl_set_error_handler_off(); /* every GSL status is checked where it is called */
+    col_init(); /* HDF5 and GSL report errors to us instead of printing or aborting */
     if (argc < 2) {
         usage_main(stderr);
         return 2;

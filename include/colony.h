@@ -17,6 +17,46 @@
 
 #include "colony_err.h"
 
+/* The process-wide settings of the libraries colony uses (sim/init.c): HDF5's automatic error printing off
+ * (failures are reported through col_err with HDF5's reason) and GSL's abort-on-error handler off (every
+ * status is checked). Call once before anything else; calling again does nothing. The library's own
+ * entry points that use HDF5 or GSL call it too. */
+void col_init(void);
+
+/* ---------- reporting (sim/report.c): the library prints nothing ---------- */
+
+/* What a message is: a warning, a fact about the set-up (e.g. the medium's relaxation), or the statistics
+ * that close a run. An application routes or drops each (colony run -q drops warnings and summaries). */
+typedef enum { COL_LOG_WARNING = 0, COL_LOG_INFO = 1, COL_LOG_SUMMARY = 2 } col_log_level;
+
+/* A progress report of a long task (every half second of wall time or so, then once with final = 1). */
+typedef struct col_progress {
+    const char *task;      /* "medium" (relaxing a passive medium) or "run" (stepping) */
+    int final;             /* 1: the task is over (a terminal printer ends its line) */
+    /* run */
+    double t;              /* time (t*) */
+    size_t active;         /* active cells */
+    int channel;           /* 1: size is L/chi (channel), else R/chi */
+    double size_chi;       /* colony size in chi */
+    double steps_per_s;    /* steps per wall second since the start */
+    double eta;            /* seconds to the first stop condition, NaN while unknown */
+    /* medium */
+    size_t particles;      /* passive particles being relaxed */
+    int step;              /* relaxation steps so far */
+    double overlap, target;/* largest overlap and the target (a) */
+} col_progress;
+
+typedef struct col_reporter {
+    void (*log)(col_log_level level, const char *msg, void *user); /* one message, no newline; NULL: silence */
+    void (*progress)(const col_progress *p, void *user);           /* NULL: no progress reports */
+    void *user;
+} col_reporter;
+
+/* Format a message and hand it to r->log (nothing if r or r->log is NULL). */
+void col_report(const col_reporter *r, col_log_level level, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
+/* Hand a progress report to r->progress (nothing if r or r->progress is NULL). */
+void col_report_progress(const col_reporter *r, const col_progress *p);
+
 /* ---------- model ---------- */
 
 typedef enum { COL_GEOM_FREE = 0, COL_GEOM_CHANNEL = 1 } col_geometry;
@@ -357,8 +397,8 @@ typedef struct col_medium_spec {
     double frac_large;     /* fraction of particles of radius 1 */
     double relax_tol;      /* relaxation stops when the largest overlap is below this (a), */
     double relax_force;    /* or when the largest unbalanced force is below this (K a): jammed and at rest */
-    int relax_max_steps;   /* and gives up (with a warning) after this many steps */
-    int progress;          /* 1: a progress line on stderr while relaxing */
+    int relax_max_steps;   /* and gives up after this many steps (the caller reports the overlap it reached) */
+    const col_reporter *report; /* progress while relaxing (NULL: none) */
     const volatile int *interrupt; /* non-NULL and non-zero: stop relaxing with an error (Ctrl-C) */
 } col_medium_spec;
 /* Place and relax the medium; *steps_out and *max_overlap_out report the relaxation. */

@@ -58,9 +58,10 @@ int col_scene_load_text(col_scene *sc, const char *name, const char *text, const
                         int nsets, col_err *e);
 void col_scene_free(col_scene *sc);
 /* Build the initial state the scene describes (cells, medium) into an initialised-empty sim. The medium's
- * preparation reports progress on stderr when progress is set and stops early when *interrupt turns
- * non-zero (interrupt may be NULL). */
-int col_scene_setup(const col_scene *sc, col_sim *s, int progress, const volatile int *interrupt, col_err *e);
+ * preparation reports its progress and outcome through report (NULL: silent) and stops early when *interrupt
+ * turns non-zero (interrupt may be NULL). */
+int col_scene_setup(const col_scene *sc, col_sim *s, const col_reporter *report, const volatile int *interrupt,
+                    col_err *e);
 
 /* ---------- HDF5 output (sim/h5out.c); schema in README.md ---------- */
 
@@ -118,8 +119,7 @@ int col_h5_frames(const char *path, double **times, size_t *n, col_err *e);
 
 typedef struct col_run_opts {
     const char *out_path;   /* HDF5 output, NULL for none */
-    int progress;           /* 1: progress line on stderr */
-    int quiet;              /* 1: no summary line */
+    col_reporter report;    /* warnings, set-up facts, progress and the closing statistics (zero: silence) */
     /* called at every stored frame and at the initial and final states (e.g. in situ rendering) */
     int (*on_frame)(const col_sim *s, void *ctx, col_err *e);
     void *on_frame_ctx;

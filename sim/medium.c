@@ -88,9 +88,8 @@ int col_medium_build(col_sim *s, const col_medium_spec *m, int *steps_out, doubl
                 rc = COL_FAIL(e, "interrupted while relaxing the passive medium (step %d of at most %d)", step, m->relax_max_steps);
                 break;
             }
-            if (m->progress)
-                fprintf(stderr, "\r  preparing the medium: %zu particles, step %6d, largest overlap %.3g a (target %.3g)   ",
-                        tmp.n, step, maxd, m->relax_tol);
+            col_report_progress(m->report, &(col_progress){.task = "medium", .particles = tmp.n, .step = step,
+                                                           .overlap = maxd, .target = m->relax_tol});
         }
         for (size_t i = 0; i < tmp.n; i++) {
             tmp.x[i] += COL_RELAX_DT * tmp.vx[i];
@@ -99,7 +98,8 @@ int col_medium_build(col_sim *s, const col_medium_spec *m, int *steps_out, doubl
         col_sim_wrap(&tmp);
         step++;
     }
-    if (m->progress) fprintf(stderr, "\n");
+    col_report_progress(m->report, &(col_progress){.task = "medium", .final = 1, .particles = tmp.n, .step = step,
+                                                   .overlap = maxd, .target = m->relax_tol});
     for (size_t i = 0; i < tmp.n && rc == 0; i++) {
         long j = col_sim_add(s, tmp.x[i], tmp.y[i], tmp.a[i], COL_PASSIVE, -1, e);
         if (j < 0) rc = -1;

@@ -35,6 +35,15 @@ static double progress_of(const col_scene *sc, const col_sim *s, double wall, co
     return f;
 }
 
+static void report_progress(const col_reporter *rep, const col_sim *s, int final, double sps, double eta)
+{
+    const int channel = s->geometry == COL_GEOM_CHANNEL;
+    col_report_progress(rep, &(col_progress){.task = "run", .final = final, .t = s->t, .active = col_count_active(s),
+                                             .channel = channel,
+                                             .size_chi = (channel ? col_length_L(s) : col_radius_R(s)) / col_chi(s->theta1),
+                                             .steps_per_s = sps, .eta = eta});
+}
+
 static int write_frame(col_h5 *h, col_sim *s, const col_run_opts *o, col_err *e)
 {
     COL_TRY(e, col_forces(s, e)); /* rates of this very state */
@@ -57,7 +66,7 @@ int col_run(const col_scene *sc, const col_run_opts *o, col_run_result *r, col_e
             col_sim_free(&s);
             return col_err_push(e, __func__, __LINE__);
         }
-    } else if (col_scene_setup(sc, &s, o->progress, o->interrupt, e)) {
+    } else if (col_scene_setup(sc, &s, &o->report, o->interrupt, e)) {
         if (!(o->interrupt && *o->interrupt)) e->status = 2; /* the scene describes no valid initial state */
         return col_err_push(e, __func__, __LINE__);
     }
@@ -99,8 +108,8 @@ int col_run(const col_scene *sc, const col_run_opts *o, col_run_result *r, col_e
             return -1;
         }
         col_sim_set_dt(&s, sc->dt);
-        if (sc->dt > 0.8 * bound0 && sc->dt <= bound0 && !o->quiet)
-            fprintf(stderr, "colony: warning: dt = %g is within 20 %% of the stability bound %.4g; the bound drops as the "
+        if (sc->dt > 0.8 * bound0 && sc->dt <= bound0)
+            col_report(&o->report, COL_LOG_WARNING, "dt = %g is within 20 %% of the stability bound %.4g; the bound drops as the "
                             "colony compresses and the run may stop rattling (dt = auto adapts)\n", sc->dt, bound0);
     }
 
@@ -161,21 +170,14 @@ int col_run(const col_scene *sc, const col_run_opts *o, col_run_result *r, col_e
             }
             last_checkpoint = tn;
         }
-        if (o->progress && tn - last_report > 0.5) {
+        if (o->report.progress && tn - last_report > 0.5) {
             if (tn > last_wall && f > last_f) eta = (1 - f) * (tn - last_wall) / (f - last_f);
             last_f = f, last_wall = tn;
-            const double sps = s.step / (tn - t0);
-            if (s.geometry == COL_GEOM_CHANNEL)
-                fprintf(stderr, "\r  t = %8.3f  N = %8zu  L/chi = %6.3f  %8.0f steps/s  ETA %6.0f s   ", s.t,
-                        col_count_active(&s), col_length_L(&s) / chi, sps, eta);
-            else
-                fprintf(stderr, "\r  t = %8.3f  N = %8zu  R/chi = %6.3f  %8.0f steps/s  ETA %6.0f s   ", s.t,
-                        col_count_active(&s), col_radius_R(&s) / chi, sps, eta);
-            fflush(stderr);
+            report_progress(&o->report, &s, 0, s.step / (tn - t0), eta);
             last_report = tn;
         }
     }
-    if (o->progress) fprintf(stderr, "\n");
+    if (o->report.progress) report_progress(&o->report, &s, 1, s.step / (now() - t0), 0);
     if (rc == 0) {
         if (h && s.step != last_series_step && col_h5_series(h, &s, e)) rc = col_err_push(e, __func__, __LINE__);
         else if (s.step != last_frame_step && write_frame(h, &s, o, e)) rc = col_err_push(e, __func__, __LINE__);
@@ -203,11 +205,11 @@ done:
         if (col_h5_checkpoint(h, &s, &ce) != 0 && rc == 0) *e = ce, rc = -1;
         if (col_h5_close(h, status, &ce) != 0 && rc == 0) *e = ce, rc = -1;
     }
-    if (!o->quiet) {
+    if (o->report.log) {
         const double R = s.geometry == COL_GEOM_CHANNEL ? col_length_L(&s) : col_radius_R(&s);
-        fprintf(stderr,
-                "colony: %s: t = %.4g, steps = %lld, N = %zu active (%zu total), %s/chi = %.3f, dt = %.3g, "
-                "wall %.2f s, %.3g particle-steps/s%s%s\n",
+        col_report(&o->report, COL_LOG_SUMMARY,
+                "%s: t = %.4g, steps = %lld, N = %zu active (%zu total), %s/chi = %.3f, dt = %.3g, "
+                "wall %.2f s, %.3g particle-steps/s%s%s",
                 rc ? "stopped by an error" : r->stop_reason, s.t, (long long)s.step, col_count_active(&s), s.n,
                 s.geometry == COL_GEOM_CHANNEL ? "L" : "R", R / chi, s.dt, r->wall_seconds,
                 r->wall_seconds > 0 ? r->particle_steps / r->wall_seconds : 0.0, o->out_path ? " -> " : "",
@@ -216,9 +218,9 @@ done:
         char own[512] = "";
         if (steps > 0 && in->summary) in->summary(&s, steps, own, sizeof own);
         if (steps > 0)
-            fprintf(stderr,
-                    "colony: per step (this run's %lld): %.2f force evaluations (frames' included, stiffness estimates' "
-                    "not), %.2f neighbour-list builds%s\n",
+            col_report(&o->report, COL_LOG_SUMMARY,
+                    "per step (this run's %lld): %.2f force evaluations (frames' included, stiffness estimates' "
+                    "not), %.2f neighbour-list builds%s",
                     (long long)steps, (double)(s.force_evals - evals0) / steps, (double)(s.nl.builds - builds0) / steps,
                     own);
     }

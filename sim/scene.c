@@ -889,7 +889,8 @@ static void locate_key(const col_scene *sc, int k, char *buf, size_t n)
     free(c);
 }
 
-int col_scene_setup(const col_scene *sc, col_sim *s, int progress, const volatile int *interrupt, col_err *e)
+int col_scene_setup(const col_scene *sc, col_sim *s, const col_reporter *report, const volatile int *interrupt,
+                    col_err *e)
 {
     const double beta = sc->has_medium ? sc->beta : 1.0;
     if (col_sim_init(s, sc->theta1, sc->theta2, beta, sc->geometry, sc->width, sc->seed, e) != 0) {
@@ -940,13 +941,13 @@ int col_scene_setup(const col_scene *sc, col_sim *s, int progress, const volatil
     int steps = 0;
     double maxov = 0;
     const size_t n_active = s->n;
-    m.progress = progress;
+    m.report = report;
     m.interrupt = interrupt;
     if (col_medium_build(s, &m, &steps, &maxov, e) != 0) {
         col_sim_free(s);
         return col_err_push(e, __func__, __LINE__);
     }
-    fprintf(stderr, "colony: medium: %zu passive particles in %s %.4g..%.4g a, relaxed in %d steps, largest overlap %.3g a\n",
+    col_report(report, COL_LOG_INFO, "medium: %zu passive particles in %s %.4g..%.4g a, relaxed in %d steps, largest overlap %.3g a",
             s->n - n_active, channel ? "y =" : "r =", m.inner, m.outer, steps, maxov);
     return 0;
 }

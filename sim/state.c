@@ -8,6 +8,7 @@
 int col_sim_init(col_sim *s, double theta1, double theta2, double beta, col_geometry geom, double width,
                  uint64_t seed, col_err *e)
 {
+    col_init();
     memset(s, 0, sizeof *s);
     if (!(theta1 > 0) || !(theta2 > 0) || !(beta > 0))
         return COL_FAIL(e, "theta1, theta2 and beta must be > 0 (got %g, %g, %g)", theta1, theta2, beta);

@@ -17,3 +17,8 @@ endforeach()
 # threads steal the core the working one needs (measured: 30x slower runs while other jobs ran).
 get_property(all_tests DIRECTORY PROPERTY TESTS)
 set_tests_properties(${all_tests} PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=2;OMP_WAIT_POLICY=passive")
+
+# examples/ built against an install of this build tree (find_package(colony)) and run
+add_test(NAME test_example COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_example.sh $<TARGET_FILE:colony>
+         ${CMAKE_CURRENT_BINARY_DIR}/test_example.tmp ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+set_tests_properties(test_example PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=2;OMP_WAIT_POLICY=passive")

@@ -101,7 +101,7 @@ static void channel(void)
 
 int main(void)
 {
-    gsl_set_error_handler_off();
+    col_init();
     double md, mt;
     int nb;
     free_colony(1.0, 8, 6, 1, &md, &mt, &nb);

@@ -1,0 +1,95 @@
+/* Embedding colony: run a scene from a C program with its own reporting, then read the run back and
+ * compare its front with the continuum theory. usage: embed SCENE.ini OUT.h5
+ *
+ * The library prints nothing: this program chooses what to show (here: warnings, the closing statistics
+ * and a progress line every half second, all on stdout). The output file is the same, bit for bit, as
+ * `colony run SCENE.ini -o OUT.h5` writes (ctest checks it: tests/test_example.sh). */
+#include <colony_run.h>
+#include <colony_theory.h>
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+
+/* R of the Methods over active centres: a quarter of the two extents, each at least one a */
+static double frame_R(const col_frame *fr)
+{
+    double xmin = INFINITY, xmax = -INFINITY, ymin = INFINITY, ymax = -INFINITY;
+    for (size_t i = 0; i < fr->n; i++) {
+        if (fr->type[i] != COL_ACTIVE) continue;
+        const double x = fr->pos[2 * i], y = fr->pos[2 * i + 1];
+        xmin = fmin(xmin, x), xmax = fmax(xmax, x), ymin = fmin(ymin, y), ymax = fmax(ymax, y);
+    }
+    return 0.25 * (fmax(1, xmax - xmin) + fmax(1, ymax - ymin));
+}
+
+static void on_log(col_log_level level, const char *msg, void *user)
+{
+    (void)user;
+    printf("[%s] %s\n", level == COL_LOG_WARNING ? "warning" : level == COL_LOG_INFO ? "info" : "summary", msg);
+}
+
+static void on_progress(const col_progress *p, void *user)
+{
+    (void)user;
+    if (!p->final && p->task[0] == 'r') printf("  t = %.3f, %zu cells, size %.3f chi\n", p->t, p->active, p->size_chi);
+}
+
+int main(int argc, char **argv)
+{
+    if (argc != 3) {
+        fprintf(stderr, "usage: embed SCENE.ini OUT.h5\n");
+        return 2;
+    }
+    col_init();
+    col_err e = {0};
+    col_scene sc;
+    if (col_scene_load(&sc, argv[1], NULL, 0, &e)) {
+        col_err_print(&e, "embed");
+        return 2;
+    }
+    const col_run_opts o = {.out_path = argv[2], .report = {.log = on_log, .progress = on_progress}};
+    col_run_result r;
+    const int rc = col_run(&sc, &o, &r, &e);
+    col_scene_free(&sc);
+    if (rc) {
+        col_err_print(&e, "embed");
+        return 1;
+    }
+    /* read the frames back and compare the colony's growth with the continuum front (Eq. 10), no fit: from
+     * the first frame with R >= chi to the last */
+    double *times = NULL;
+    size_t nf = 0;
+    if (col_h5_frames(argv[2], &times, &nf, &e)) {
+        col_err_print(&e, "embed");
+        return 1;
+    }
+    free(times);
+    double R0 = 0, t0 = 0, R1 = 0, t1 = 0, chi = 1;
+    int channel = 0;
+    for (size_t k = 0; k < nf; k++) {
+        col_frame fr;
+        if (col_h5_read_frame(argv[2], (long)k, &fr, &e)) {
+            col_err_print(&e, "embed");
+            return 1;
+        }
+        chi = col_chi(fr.theta1), channel = fr.channel;
+        const double R = frame_R(&fr) / chi;
+        if (R0 == 0 && R >= 1) R0 = R, t0 = fr.t;
+        R1 = R, t1 = fr.t;
+        col_frame_free(&fr);
+    }
+    printf("stopped by %s at t = %.4g after %lld steps: %zu cells, R = %.3f chi\n", r.stop_reason, r.t,
+           (long long)r.steps, r.n, R1);
+    if (!channel && R0 > 0 && t1 > t0) {
+        const double dt = t1 - t0;
+        double Rth;
+        if (col_th_front(R0, &dt, 1, &Rth, &e)) {
+            col_err_print(&e, "embed");
+            return 1;
+        }
+        printf("from R = %.3f chi at t = %.3f, the continuum front (Eq. 10) reaches %.3f chi at t = %.3f: measured %.3f "
+               "chi (%+.1f %%)\n", R0, t0, Rth, t1, R1, 100 * (R1 / Rth - 1));
+    }
+    return 0;
+}
