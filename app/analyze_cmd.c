@@ -1,7 +1,7 @@
 /* colony analyze: measure from a run what the theory predicts, in the theory's units (chi, u0, d_c, p_c),
  * with the prediction beside each measurement; CSV on stdout, or the headline numbers as JSON. */
 #include "app.h"
-#include "colony_theory.h"
+#include "colony_analysis.h"
 
 #include <math.h>
 #include <stdarg.h>
@@ -60,38 +60,6 @@ static void json_out(const char *fmt, ...)
     fputs(out, stdout);
 }
 
-/* slope of y(t) by least squares over |t - t_k| <= w */
-static double local_slope(const double *t, const double *y, size_t n, size_t k, double w)
-{
-    double s0 = 0, st = 0, sy = 0, stt = 0, sty = 0;
-    for (size_t j = 0; j < n; j++) {
-        if (fabs(t[j] - t[k]) > w) continue;
-        s0++, st += t[j], sy += y[j], stt += t[j] * t[j], sty += t[j] * y[j];
-    }
-    const double den = s0 * stt - st * st;
-    return s0 >= 3 && den > 0 ? (s0 * sty - st * sy) / den : NAN;
-}
-
-/* Periodogram peak wavelength of y (n samples spaced h), Hann window, over wavelengths [lmin, lmax]. */
-double colony_spectral_peak(const double *y, size_t n, double h, double lmin, double lmax)
-{
-    double mean = 0;
-    for (size_t i = 0; i < n; i++) mean += y[i];
-    mean /= n;
-    double best = -1, lbest = NAN;
-    const int nf = 4000;
-    for (int q = 0; q <= nf; q++) {
-        const double lam = lmin * pow(lmax / lmin, (double)q / nf), k = 2 * M_PI / lam;
-        double re = 0, im = 0;
-        for (size_t i = 0; i < n; i++) {
-            const double w = 0.5 - 0.5 * cos(2 * M_PI * (i + 0.5) / n), v = (y[i] - mean) * w;
-            re += v * cos(k * h * i), im += v * sin(k * h * i);
-        }
-        if (re * re + im * im > best) best = re * re + im * im, lbest = lam;
-    }
-    return lbest;
-}
-
 static int analyze_rings(const char *run, double chi, double u0, int json, col_err *e)
 {
     col_frame fr;
@@ -104,61 +72,26 @@ static int analyze_rings(const char *run, double chi, double u0, int json, col_e
         col_frame_free(&fr);
         return 2;
     }
-    double cx = 0, cy = 0, R = 0;
-    size_t na = 0;
-    for (size_t i = 0; i < fr.n; i++)
-        if (!fr.type[i]) cx += fr.pos[2 * i], cy += fr.pos[2 * i + 1], na++;
-    cx /= na, cy /= na;
-    for (size_t i = 0; i < fr.n; i++)
-        if (!fr.type[i]) R = fmax(R, hypot(fr.pos[2 * i] - cx, fr.pos[2 * i + 1] - cy));
-    const double h = 0.5, r0 = 0.3 * R, r1 = R - 1;
-    const size_t nb = r1 > r0 + 8 * h ? (size_t)((r1 - r0) / h) : 0;
-    double *sum = calloc(nb + 1, sizeof *sum), *cnt = calloc(nb + 1, sizeof *cnt);
+    const col_cells cells = col_cells_of_frame(&fr);
+    col_rings rg;
+    double *dt = NULL, *did = NULL, *dpar = NULL, *dpos = NULL, *st = NULL, *sR = NULL;
     int rc = 1;
-    if (!sum || !cnt || nb == 0) {
-        fprintf(stderr, "colony analyze rings: colony too small (R = %.3g a)\n", R);
+    if (col_rings_spacing(&cells, &rg, e)) {
+        fprintf(stderr, "colony analyze rings: %s\n", e->msg);
         goto out;
     }
-    for (size_t i = 0; i < fr.n; i++) {
-        if (fr.type[i]) continue;
-        const double r = hypot(fr.pos[2 * i] - cx, fr.pos[2 * i + 1] - cy);
-        if (r < r0 || r >= r0 + nb * h) continue;
-        const size_t b = (size_t)((r - r0) / h);
-        sum[b] += fr.radius[i], cnt[b]++;
-    }
-    size_t m = 0;
-    for (size_t b = 0; b < nb; b++)
-        if (cnt[b] > 0) sum[m++] = sum[b] / cnt[b]; /* empty annuli are rare and only near r0 of tiny colonies */
-    const double spacing = colony_spectral_peak(sum, m, h, 2.0, 0.5 * (r1 - r0));
     /* cycle times of front cells: a cell born within 1 a of the front, t_c = its daughters' birth - its birth */
-    double *dt = NULL, *did = NULL, *dpar = NULL, *dpos = NULL, *st = NULL, *sR = NULL;
     size_t nd, ns, w;
     if (col_h5_read_dataset(run, "/divisions/time", &dt, &nd, &w, e) || col_h5_read_dataset(run, "/divisions/id", &did, &nd, &w, e) ||
         col_h5_read_dataset(run, "/divisions/parent", &dpar, &nd, &w, e) ||
         col_h5_read_dataset(run, "/divisions/position", &dpos, &nd, &w, e) || col_h5_read_dataset(run, "/series/time", &st, &ns, &w, e) ||
-        col_h5_read_dataset(run, "/series/R", &sR, &ns, &w, e)) {
+        col_h5_read_dataset(run, "/series/R", &sR, &ns, &w, e) ||
+        col_rings_cycle_time(&(col_division_log){nd, dt, did, dpar, dpos}, st, sR, ns, chi, &rg, e)) {
         col_err_print(e, "colony");
-        goto out2;
+        goto out;
     }
-    /* ids are dense integers: index the birth rows by id */
-    double maxid = 0;
-    for (size_t k = 0; k < nd; k++) maxid = fmax(maxid, did[k]);
-    long *row = malloc(((size_t)maxid + 2) * sizeof *row);
-    if (!row) goto out2;
-    for (size_t k = 0; k <= (size_t)maxid + 1; k++) row[k] = -1;
-    for (size_t k = 0; k < nd; k++) row[(size_t)did[k]] = (long)k;
-    double tsum = 0;
-    size_t tn = 0, j = 0;
-    for (size_t k = 0; k < nd; k += 2) { /* two rows per division: the first daughter's */
-        const double p = dpar[k];
-        if (p < 0 || p > maxid || row[(size_t)p] < 0) continue;
-        const size_t b = (size_t)row[(size_t)p]; /* the mother's own birth row */
-        const double tb = dt[b], rb = hypot(dpos[2 * b] - cx, dpos[2 * b + 1] - cy);
-        while (j + 1 < ns && st[j + 1] <= tb) j++;
-        if (rb >= sR[j] - 1 && sR[j] > 2 * chi) tsum += dt[k] - tb, tn++; /* front cells, once R > 2 chi */
-    }
-    free(row);
-    const double tc = tn ? tsum / tn : NAN, ref = chi * (1 - COL_A_DAUGHTER);
+    const double R = rg.R, spacing = rg.spacing, tc = rg.t_c, ref = chi * (1 - COL_A_DAUGHTER);
+    const size_t tn = rg.cycles;
     if (json)
         json_out("{\"what\": \"rings\", \"R\": %.10g, \"chi\": %.10g, \"spacing\": %.10g, \"t_c\": %.10g, \"cycles\": %zu, "
                "\"u0_tc\": %.10g, \"spacing_over_ref\": %.10g, \"u0_tc_over_ref\": %.10g, \"spacing_over_u0_tc\": %.10g}\n",
@@ -167,10 +100,8 @@ static int analyze_rings(const char *run, double chi, double u0, int json, col_e
         printf("R,chi,spacing,t_c,cycles,u0_tc,spacing_over_ref,u0_tc_over_ref\n%.10g,%.10g,%.10g,%.10g,%zu,%.10g,%.10g,%.10g\n", R, chi,
                spacing, tc, tn, u0 * tc, spacing / ref, u0 * tc / ref);
     rc = 0;
-out2:
-    free(dt), free(did), free(dpar), free(dpos), free(st), free(sR);
 out:
-    free(sum), free(cnt);
+    free(dt), free(did), free(dpar), free(dpos), free(st), free(sR);
     col_frame_free(&fr);
     return rc;
 }
@@ -182,84 +113,32 @@ static int analyze_fingers(const char *run, long frame, double chi, int json, co
         col_err_print(e, "colony");
         return 1;
     }
-    double cx = 0, cy = 0, R = 0;
-    size_t na = 0;
-    for (size_t i = 0; i < fr.n; i++)
-        if (!fr.type[i]) cx += fr.pos[2 * i], cy += fr.pos[2 * i + 1], na++;
-    if (na) cx /= na, cy /= na;
-    for (size_t i = 0; i < fr.n; i++)
-        if (!fr.type[i]) R = fmax(R, hypot(fr.pos[2 * i] - cx, fr.pos[2 * i + 1] - cy));
-    /* the front: per column (channel) or arc (free) of about 1 a, the outermost active centre */
-    const double span = fr.channel ? fr.width : 2 * M_PI * R;
-    const size_t nb = span >= 8 ? (size_t)span : 8;
-    double *h = malloc(nb * sizeof *h);
-    int rc = 1;
-    if (!h || na == 0) goto out;
-    for (size_t b = 0; b < nb; b++) h[b] = NAN;
-    for (size_t i = 0; i < fr.n; i++) {
-        if (fr.type[i]) continue;
-        const double x = fr.pos[2 * i], y = fr.pos[2 * i + 1];
-        double u, v;
-        if (fr.channel) u = x / fr.width, v = y;
-        else u = (atan2(y - cy, x - cx) + M_PI) / (2 * M_PI), v = hypot(x - cx, y - cy);
-        size_t b = (size_t)(u * nb);
-        if (b >= nb) b = nb - 1;
-        if (!(h[b] >= v)) h[b] = v;
+    const col_cells cells = col_cells_of_frame(&fr);
+    col_fingers f;
+    if (col_fingers_analyze(&cells, &f, e)) {
+        col_err_print(e, "colony");
+        col_frame_free(&fr);
+        return 1;
     }
-    /* empty columns (narrow gaps between fingers) take the lowest height seen: they are troughs */
-    double hmin = INFINITY, mean = 0;
-    for (size_t b = 0; b < nb; b++)
-        if (!isnan(h[b])) hmin = fmin(hmin, h[b]);
-    for (size_t b = 0; b < nb; b++) mean += (h[b] = isnan(h[b]) ? hmin : h[b]);
-    mean /= nb;
-    double rough = 0;
-    for (size_t b = 0; b < nb; b++) rough += (h[b] - mean) * (h[b] - mean);
-    rough = sqrt(rough / nb);
-    if (!json) printf("mode,wavelength,amplitude\n");
-    /* Fourier modes of the periodic front; a finger pattern is a mode with a wavelength of at least 4 a
-     * (shorter ones are the cells themselves) standing clear of the rest: above 3 times the median
-     * amplitude (for white noise the largest of N modes exceeds the median by about sqrt(ln N / ln 2),
-     * 2.4 for N = 100; 3 leaves a margin). Otherwise the front has no selected mode: fingers = 0. */
-    const size_t nm = nb / 2;
-    double *amps = malloc((nm + 1) * sizeof *amps), *sorted = malloc((nm + 1) * sizeof *sorted);
-    if (!amps || !sorted) {
-        free(amps), free(sorted);
-        goto out;
+    if (!json) {
+        printf("mode,wavelength,amplitude\n");
+        for (size_t m = 1; m <= f.nmodes; m++) printf("%zu,%.10g,%.10g\n", m, f.wavelength[m - 1], f.amplitude[m - 1]);
     }
-    for (size_t m = 1; m <= nm; m++) {
-        double re = 0, im = 0;
-        for (size_t b = 0; b < nb; b++) re += (h[b] - mean) * cos(2 * M_PI * m * b / nb), im += (h[b] - mean) * sin(2 * M_PI * m * b / nb);
-        amps[m] = sorted[m - 1] = 2 * hypot(re, im) / nb;
-        if (!json) printf("%zu,%.10g,%.10g\n", m, span / m, amps[m]);
-    }
-    for (size_t i = 1; i < nm; i++) /* insertion sort: nm is small */
-        for (size_t j = i; j > 0 && sorted[j - 1] > sorted[j]; j--) {
-            const double tmpv = sorted[j];
-            sorted[j] = sorted[j - 1], sorted[j - 1] = tmpv;
-        }
-    const double median = nm ? sorted[nm / 2] : 0;
-    int best = 0;
-    double abest = 0;
-    for (size_t m = 1; m <= nm; m++)
-        if (span / m >= 4 && amps[m] > abest) abest = amps[m], best = (int)m;
-    if (!(abest > 3 * median)) best = 0;
-    free(amps), free(sorted);
+    const int best = f.mode;
     if (json)
         json_out("{\"what\": \"fingers\", \"geometry\": \"%s\", \"t\": %.10g, \"front_mean\": %.10g, \"roughness\": %.10g, "
                "\"fingers\": %d, \"wavelength\": %.10g, \"wavelength_chi\": %.10g, \"amplitude\": %.10g, \"median_amplitude\": %.10g}\n",
-               fr.channel ? "channel" : "free", fr.t, mean, rough, best, best ? span / best : NAN, best ? span / best / chi : NAN,
-               best ? abest : NAN, median);
+               fr.channel ? "channel" : "free", fr.t, f.mean, f.roughness, best, f.mode_wavelength, f.mode_wavelength / chi,
+               f.mode_amplitude, f.median);
     else if (best)
         fprintf(stderr, "# selected mode %d: wavelength %.4g a = %.4g chi, amplitude %.4g a (median of all modes %.3g a), roughness %.4g a\n",
-                best, span / best, span / best / chi, abest, median, rough);
+                best, f.mode_wavelength, f.mode_wavelength / chi, f.mode_amplitude, f.median, f.roughness);
     else
         fprintf(stderr, "# no selected mode: the largest mode of wavelength >= 4 a is within 3 x the median amplitude %.3g a "
-                        "(roughness %.4g a)\n", median, rough);
-    rc = 0;
-out:
-    free(h);
+                        "(roughness %.4g a)\n", f.median, f.roughness);
+    col_fingers_free(&f);
     col_frame_free(&fr);
-    return rc;
+    return 0;
 }
 
 int colony_cmd_analyze(int argc, char **argv)
@@ -297,21 +176,19 @@ int colony_cmd_analyze(int argc, char **argv)
     }
     const double chi = col_chi(last.theta1), u0 = col_u0(last.theta1);
     const int channel = last.channel;
-    const double width = last.width;
-    col_frame_free(&last);
     /* the medium's parameters come from the run's own scene */
-    int medium = 0;
-    double mbeta = 1, mLambda = 1;
+    col_run_model model = {.theta1 = last.theta1, .channel = channel, .width = last.width, .beta = 1, .Lambda = 1};
+    col_frame_free(&last);
     {
         char *src = NULL, *ov = NULL;
         col_scene sc;
         if (col_h5_read_scene(run, &src, &ov, &e) == 0 && col_scene_load_text(&sc, run, src, ov, NULL, 0, &e) == 0) {
-            medium = sc.has_medium, mbeta = sc.beta, mLambda = sc.medium_thickness;
+            model.medium = sc.has_medium, model.beta = sc.beta, model.Lambda = sc.medium_thickness;
             col_scene_free(&sc);
         }
         free(src), free(ov);
     }
-    if (medium && !channel)
+    if (model.medium && !channel)
         fprintf(stderr, "# this free colony has a passive medium: the theory columns are left empty (no closed form here)\n");
     int rc = 1;
     double *t = NULL, *S = NULL, *A = NULL;
@@ -324,39 +201,38 @@ int colony_cmd_analyze(int argc, char **argv)
             goto done;
         }
         if (!strcmp(what, "front")) {
-            double smax = 0;
-            for (size_t k = 0; k < n; k++) smax = fmax(smax, S[k] / chi);
-            /* late speed: one fit over the last third of the size range, theory averaged over the same samples */
-            double s0 = 0, st = 0, sy = 0, stt = 0, sty = 0, th = 0;
-            if (!json) printf("t,size,speed,speed_theory\n");
-            for (size_t k = 0; k < n; k++) {
-                const double s = S[k] / chi, v = local_slope(t, S, n, k, window) / u0;
-                const double vt = medium ? (channel ? col_th_channel_speed_medium(s, mbeta, mLambda) : NAN)
-                                         : channel ? col_th_channel_speed(s) : col_th_front_speed(s);
-                if (!json) printf("%.10g,%.10g,%.10g,%.10g\n", t[k], s, v, vt);
-                if (s >= 2 * smax / 3) s0++, st += t[k], sy += S[k], stt += t[k] * t[k], sty += t[k] * S[k], th += vt;
+            col_front f;
+            if (col_front_analyze(t, S, n, window, &model, &f, &e)) {
+                col_err_print(&e, "colony");
+                goto done;
             }
-            const double late = s0 >= 3 ? (s0 * sty - st * sy) / (s0 * stt - st * st) / u0 : NAN;
+            if (!json) {
+                printf("t,size,speed,speed_theory\n");
+                for (size_t k = 0; k < n; k++) printf("%.10g,%.10g,%.10g,%.10g\n", t[k], f.size[k], f.speed[k], f.speed_theory[k]);
+            }
             if (json)
                 json_out("{\"what\": \"front\", \"geometry\": \"%s\", \"chi\": %.10g, \"u0\": %.10g, \"t_final\": %.10g, "
                        "\"size_final\": %.10g, \"late_speed\": %.10g, \"late_speed_theory\": %.10g, \"late_from_size\": %.10g}\n",
-                       channel ? "channel" : "free", chi, u0, n ? t[n - 1] : 0.0, n ? S[n - 1] / chi : 0.0, late,
-                       s0 ? th / s0 : NAN, 2 * smax / 3);
+                       channel ? "channel" : "free", chi, u0, n ? t[n - 1] : 0.0, n ? f.size[n - 1] : 0.0, f.late_speed,
+                       f.late_speed_theory, f.late_from_size);
             else
-                fprintf(stderr, "# late speed (size >= %.3g chi): %.4f u0, theory %.4f u0\n", 2 * smax / 3, late, s0 ? th / s0 : NAN);
+                fprintf(stderr, "# late speed (size >= %.3g chi): %.4f u0, theory %.4f u0\n", f.late_from_size, f.late_speed,
+                        f.late_speed_theory);
+            col_front_free(&f);
         } else {
-            double gsum = 0, gth = 0;
-            size_t gn = 0;
-            if (!json) printf("t,A,dAdt,g,g_theory\n");
-            for (size_t k = 0; k < n; k++) {
-                const double dA = local_slope(t, A, n, k, window);
-                const double g = channel ? dA / (width * chi) : NAN, gt = channel ? col_th_g_flat(S[k] / chi, mbeta, mLambda, medium) : NAN;
-                if (!json) printf("%.10g,%.10g,%.10g,%.10g,%.10g\n", t[k], A[k], dA, g, gt);
-                if (channel && isfinite(g) && k >= 2 * n / 3) gsum += g, gth += gt, gn++;
+            col_growth g;
+            if (col_growth_analyze(t, A, S, n, window, &model, &g, &e)) {
+                col_err_print(&e, "colony");
+                goto done;
+            }
+            if (!json) {
+                printf("t,A,dAdt,g,g_theory\n");
+                for (size_t k = 0; k < n; k++) printf("%.10g,%.10g,%.10g,%.10g,%.10g\n", t[k], A[k], g.dAdt[k], g.g[k], g.g_theory[k]);
             }
             if (json)
                 json_out("{\"what\": \"growth\", \"geometry\": \"%s\", \"A_final\": %.10g, \"g_late\": %.10g, \"g_late_theory\": %.10g}\n",
-                       channel ? "channel" : "free", n ? A[n - 1] : 0.0, gn ? gsum / gn : NAN, gn ? gth / gn : NAN);
+                       channel ? "channel" : "free", n ? A[n - 1] : 0.0, g.g_late, g.g_late_theory);
+            col_growth_free(&g);
         }
         rc = 0;
     } else if (!strcmp(what, "profiles")) {
@@ -385,7 +261,8 @@ int colony_cmd_analyze(int argc, char **argv)
             for (long k = 0; k + 1 < (long)np; k++) {
                 col_frame f2;
                 if (col_h5_read_frame(run, k, &f2, &e)) break;
-                const double sz = colony_frame_size(&f2) / chi;
+                const col_cells c2 = col_cells_of_frame(&f2);
+                const double sz = col_cells_size(&c2) / chi;
                 if (fabs(sz - at) < best) best = fabs(sz - at), K = k;
                 col_frame_free(&f2);
             }
@@ -398,31 +275,36 @@ int colony_cmd_analyze(int argc, char **argv)
             col_err_print(&e, "colony");
             bad = 1;
         }
+        col_profiles p = {0};
         if (!bad) {
-            const double size = colony_frame_size(&fr) / chi;
-            const double pc = 1 / (2 * M_PI * fr.theta2); /* p_c = K rho d_c / (2 pi a rho0), Eq. (7), K = a = 1 */
-            double ed = 0, eu = 0;
-            int ne = 0;
-            if (!json) printf("r,count,d,u,p,sxx,sxy,syy,d_theory,u_theory\n");
-            for (size_t b = (size_t)po[K]; b < (size_t)po[K + 1]; b++) {
-                const double r = 0.5 * (lo[b] + hi[b]) / chi;
-                double pt, ut;
-                if (channel) col_th_profile_channel(r, size, &pt, &ut);
-                else col_th_profile_free(r, size, &pt, &ut);
-                const double d = ov ? ov[b] * fr.theta2 : NAN, u = ve ? ve[b] / u0 : NAN;
-                if (!json)
-                    printf("%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g\n", r, cnt[b], d, u, pr ? pr[b] / pc : NAN,
-                           sxx ? sxx[b] / pc : NAN, sxy ? sxy[b] / pc : NAN, syy ? syy[b] / pc : NAN, pt, ut);
-                if (cnt[b] >= 5 && r <= size) ed += (d - pt) * (d - pt), eu += (u - ut) * (u - ut), ne++;
+            const size_t b0 = (size_t)po[K];
+#define ROWS(q) ((q) ? (q) + b0 : NULL) /* this frame's bins of a field, NULL if not stored */
+            const col_profile_bins bins = {.n = (size_t)po[K + 1] - b0, .lo = lo + b0, .hi = hi + b0, .count = cnt + b0,
+                                           .overlap = ROWS(ov), .velocity = ROWS(ve), .sxx = ROWS(sxx), .sxy = ROWS(sxy),
+                                           .syy = ROWS(syy), .pressure = ROWS(pr)};
+#undef ROWS
+            const col_cells cells = col_cells_of_frame(&fr);
+            if (col_profiles_analyze(&cells, &bins, &p, &e)) {
+                col_err_print(&e, "colony");
+                bad = 1;
+            }
+        }
+        if (!bad) {
+            if (!json) {
+                printf("r,count,d,u,p,sxx,sxy,syy,d_theory,u_theory\n");
+                for (size_t k = 0; k < p.n; k++)
+                    printf("%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g\n", p.r[k], cnt[(size_t)po[K] + k], p.d[k], p.u[k],
+                           p.p[k], p.sxx[k], p.sxy[k], p.syy[k], p.d_theory[k], p.u_theory[k]);
             }
             if (json)
                 json_out("{\"what\": \"profiles\", \"frame\": %ld, \"t\": %.10g, \"size\": %.10g, \"bins\": %d, \"rms_d\": %.10g, "
-                       "\"rms_u\": %.10g}\n", K, fr.t, size, ne, ne ? sqrt(ed / ne) : NAN, ne ? sqrt(eu / ne) : NAN);
+                       "\"rms_u\": %.10g}\n", K, fr.t, p.size, p.bins, p.rms_d, p.rms_u);
             else
                 fprintf(stderr, "# frame %ld, t = %.4g, size %.3f chi: rms(d/d_c - theory) = %.4f, rms(u/u0 - theory) = %.4f over %d bins\n", K,
-                        fr.t, size, ne ? sqrt(ed / ne) : NAN, ne ? sqrt(eu / ne) : NAN, ne);
+                        fr.t, p.size, p.rms_d, p.rms_u, p.bins);
             rc = 0;
         }
+        col_profiles_free(&p);
         col_frame_free(&fr);
         free(po), free(lo), free(hi), free(cnt), free(ov), free(ve), free(sxx), free(sxy), free(syy), free(pr), free(ft);
     } else if (!strcmp(what, "rings")) {

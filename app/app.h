@@ -1,6 +1,7 @@
 /* Subcommands of the colony command (app/). */
 #ifndef COLONY_APP_H
 #define COLONY_APP_H
+#include "colony_analysis.h"
 #include "colony_render.h"
 #include "colony_run.h"
 
@@ -8,8 +9,6 @@
 int colony_cmd_render(int argc, char **argv);
 /* colony movie RUN.h5 ... */
 int colony_cmd_movie(int argc, char **argv);
-/* Wavelength of the periodogram peak of y (n samples spaced h, Hann window) within [lmin, lmax]. */
-double colony_spectral_peak(const double *y, size_t n, double h, double lmin, double lmax);
 /* colony analyze RUN.h5 WHAT [options] */
 int colony_cmd_analyze(int argc, char **argv);
 /* colony theory WHAT [options] */
@@ -44,8 +43,6 @@ int colony_band_px(int h);
 /* Time and R/chi (or L/chi), the field's legend and a scale bar in a and chi, drawn on im. */
 int colony_decorate(colr_image *im, const col_frame *fr, const char *field, const colr_cmap *cm, double lo, double hi,
                     const colr_view *v, col_err *e);
-/* The Methods' colony size of a frame in a: R (free) or L (channel), over active centres. */
-double colony_frame_size(const col_frame *fr);
 /* Image height for width w from the frame's aspect (channel: the whole width), between w/4 and 2w. */
 int colony_default_height(const col_frame *fr, int w);
 /* --size W[xH] of render and movie: w defaults to 1024, h to 0 (from the aspect); -1 after a message. */

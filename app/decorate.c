@@ -29,19 +29,6 @@ static double nice_below(double x)
 
 double colony_scalebar_length(const colr_view *v) { return nice_below(0.2 * (v->x1 - v->x0)); }
 
-double colony_frame_size(const col_frame *fr)
-{
-    /* the Methods' R = (1/2)(max(a, Dx) + max(a, Dy))/2 (free) or L = max(a, max y) (channel), active centres */
-    double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY, L = 1;
-    for (size_t i = 0; i < fr->n; i++) {
-        if (fr->type[i]) continue;
-        const double x = fr->pos[2 * i], y = fr->pos[2 * i + 1];
-        x0 = fmin(x0, x), x1 = fmax(x1, x), y0 = fmin(y0, y), y1 = fmax(y1, y), L = fmax(L, y);
-    }
-    if (fr->channel) return L;
-    return x1 >= x0 ? 0.5 * (fmax(1, x1 - x0) + fmax(1, y1 - y0)) / 2 : 0;
-}
-
 int colony_default_height(const col_frame *fr, int w)
 {
     colr_view v0;
@@ -73,8 +60,9 @@ int colony_decorate(colr_image *im, const col_frame *fr, const char *field, cons
     COL_TRY(e, colr_font_open(&f, px, e));
     static const unsigned char ink[3] = {20, 20, 20};
     const double chi = 0.5 / sqrt(fr->theta1);
+    const col_cells cells = col_cells_of_frame(fr);
     char line[160];
-    snprintf(line, sizeof line, "t = %.2f t*    %s = %.2f \xcf\x87", fr->t, fr->channel ? "L" : "R", colony_frame_size(fr) / chi);
+    snprintf(line, sizeof line, "t = %.2f t*    %s = %.2f \xcf\x87", fr->t, fr->channel ? "L" : "R", col_cells_size(&cells) / chi);
     const int m = px / 2;
     veil(im, 0, 0, colr_text_width(f, line) + 2 * m, px + 2 * m);
     colr_text_draw(im, f, m, m + px * 4 / 5, line, ink);

@@ -50,11 +50,9 @@ int colony_insitu_frame(const col_sim *s, void *ctx, col_err *e)
     if (r->final_size > 0) {
         /* fixed view: a stand-in frame with the final extent (a disc of radius R about the current centre, or
          * the channel's width up to L) fitted like a real frame, so the scale stays put over the movie */
-        double cx = 0, cy = 0;
-        size_t na = 0;
-        for (size_t i = 0; i < n; i++)
-            if (!s->type[i]) cx += s->x[i], cy += s->y[i], na++;
-        if (na) cx /= na, cy /= na;
+        double cx, cy;
+        const col_cells cells = col_cells_of_sim(s);
+        col_cells_centroid(&cells, &cx, &cy);
         const double R = r->final_size + 1;
         double box[8] = {cx - R, cy - R, cx + R, cy + R, 0, 0, s->width, R};
         const double rad[4] = {1, 1, 1, 1};

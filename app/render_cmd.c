@@ -34,11 +34,9 @@ int colony_field_values(const col_frame *fr, const char *field, float *value, un
                         double *hi, const char **cmap, col_err *e)
 {
     const double u0 = 1 / sqrt(fr->theta1);
-    double cx = 0, cy = 0;
-    size_t na = 0;
-    for (size_t i = 0; i < fr->n; i++)
-        if (fr->type[i] == 0) cx += fr->pos[2 * i], cy += fr->pos[2 * i + 1], na++;
-    if (na) cx /= na, cy /= na;
+    double cx, cy;
+    const col_cells cells = col_cells_of_frame(fr);
+    col_cells_centroid(&cells, &cx, &cy);
     *cmap = "viridis";
     if (!strcmp(field, "size")) {
         *lo = 1 / sqrt(2.0), *hi = 1;

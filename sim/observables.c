@@ -1,5 +1,5 @@
 /* Measured quantities of SPEC section 4 (the Methods from "Colony size" on). Computed only when asked. */
-#include "colony.h"
+#include "colony_analysis.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -14,23 +14,14 @@ size_t col_count_active(const col_sim *s)
 
 double col_radius_R(const col_sim *s)
 {
-    double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY;
-    for (size_t i = 0; i < s->n; i++) {
-        if (s->type[i] != COL_ACTIVE) continue;
-        x0 = fmin(x0, s->x[i]), x1 = fmax(x1, s->x[i]);
-        y0 = fmin(y0, s->y[i]), y1 = fmax(y1, s->y[i]);
-    }
-    if (x1 < x0) return 0;
-    /* Methods: R = (1/2) (max(a, |x_i - x_j|) + max(a, |y_i - y_j|)) / 2 over all pairs */
-    return 0.5 * (fmax(1.0, x1 - x0) + fmax(1.0, y1 - y0)) / 2;
+    const col_cells c = col_cells_of_sim(s);
+    return col_cells_R(&c);
 }
 
 double col_length_L(const col_sim *s)
 {
-    double L = 1.0; /* Methods: L = max(y_i, a) */
-    for (size_t i = 0; i < s->n; i++)
-        if (s->type[i] == COL_ACTIVE && s->y[i] > L) L = s->y[i];
-    return L;
+    const col_cells c = col_cells_of_sim(s);
+    return col_cells_L(&c);
 }
 
 double col_area(const col_sim *s)

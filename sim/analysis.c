@@ -1,0 +1,328 @@
+/* The measurements of `colony analyze` (SPEC sections 4-5): the front and its speed, growth, profiles against
+ * the continuum solution, rings, fingers. Everything in the theory's units (chi, u0, d_c, p_c) where the
+ * theory has one; no printing, no files. */
+#include "colony_analysis.h"
+#include "colony_theory.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* malloc'ed arrays of n doubles into every *p[k] (NULL-terminated list); all or none */
+static int alloc_columns(size_t n, double **p[], col_err *e)
+{
+    int bad = 0;
+    for (size_t k = 0; p[k]; k++) bad |= !(*p[k] = malloc((n ? n : 1) * sizeof **p[k]));
+    if (!bad) return 0;
+    for (size_t k = 0; p[k]; k++) free(*p[k]), *p[k] = NULL;
+    return COL_FAIL(e, "out of memory for %zu samples", n);
+}
+
+static void free_columns(double **p[])
+{
+    for (size_t k = 0; p[k]; k++) free(*p[k]), *p[k] = NULL;
+}
+
+double col_local_slope(const double *t, const double *y, size_t n, size_t k, double w)
+{
+    double s0 = 0, st = 0, sy = 0, stt = 0, sty = 0;
+    for (size_t j = 0; j < n; j++) {
+        if (fabs(t[j] - t[k]) > w) continue;
+        s0++, st += t[j], sy += y[j], stt += t[j] * t[j], sty += t[j] * y[j];
+    }
+    const double den = s0 * stt - st * st;
+    return s0 >= 3 && den > 0 ? (s0 * sty - st * sy) / den : NAN;
+}
+
+double col_spectral_peak(const double *y, size_t n, double h, double lmin, double lmax)
+{
+    double mean = 0;
+    for (size_t i = 0; i < n; i++) mean += y[i];
+    mean /= n;
+    double best = -1, lbest = NAN;
+    const int nf = 4000;
+    for (int q = 0; q <= nf; q++) {
+        const double lam = lmin * pow(lmax / lmin, (double)q / nf), k = 2 * M_PI / lam;
+        double re = 0, im = 0;
+        for (size_t i = 0; i < n; i++) {
+            const double w = 0.5 - 0.5 * cos(2 * M_PI * (i + 0.5) / n), v = (y[i] - mean) * w;
+            re += v * cos(k * h * i), im += v * sin(k * h * i);
+        }
+        if (re * re + im * im > best) best = re * re + im * im, lbest = lam;
+    }
+    return lbest;
+}
+
+/* ---------- front and growth ---------- */
+
+#define FRONT_COLUMNS(f) {&(f)->size, &(f)->speed, &(f)->speed_theory, NULL}
+
+int col_front_analyze(const double *t, const double *size, size_t n, double window, const col_run_model *m,
+                      col_front *f, col_err *e)
+{
+    memset(f, 0, sizeof *f);
+    double **cols[] = FRONT_COLUMNS(f);
+    COL_TRY(e, alloc_columns(n, cols, e));
+    f->n = n;
+    const double chi = col_chi(m->theta1), u0 = col_u0(m->theta1);
+    double smax = 0;
+    for (size_t k = 0; k < n; k++) smax = fmax(smax, size[k] / chi);
+    f->late_from_size = 2 * smax / 3;
+    /* late speed: one fit over the last third of the size range, theory averaged over the same samples */
+    double s0 = 0, st = 0, sy = 0, stt = 0, sty = 0, th = 0;
+    for (size_t k = 0; k < n; k++) {
+        const double s = size[k] / chi, v = col_local_slope(t, size, n, k, window) / u0;
+        const double vt = m->medium ? (m->channel ? col_th_channel_speed_medium(s, m->beta, m->Lambda) : NAN)
+                          : m->channel ? col_th_channel_speed(s) : col_th_front_speed(s);
+        f->size[k] = s, f->speed[k] = v, f->speed_theory[k] = vt;
+        if (s >= 2 * smax / 3) s0++, st += t[k], sy += size[k], stt += t[k] * t[k], sty += t[k] * size[k], th += vt;
+    }
+    f->late_speed = s0 >= 3 ? (s0 * sty - st * sy) / (s0 * stt - st * st) / u0 : NAN;
+    f->late_speed_theory = s0 ? th / s0 : NAN;
+    return 0;
+}
+
+void col_front_free(col_front *f)
+{
+    double **cols[] = FRONT_COLUMNS(f);
+    free_columns(cols);
+    f->n = 0;
+}
+
+#define GROWTH_COLUMNS(g) {&(g)->dAdt, &(g)->g, &(g)->g_theory, NULL}
+
+int col_growth_analyze(const double *t, const double *area, const double *size, size_t n, double window,
+                       const col_run_model *m, col_growth *g, col_err *e)
+{
+    memset(g, 0, sizeof *g);
+    double **cols[] = GROWTH_COLUMNS(g);
+    COL_TRY(e, alloc_columns(n, cols, e));
+    g->n = n;
+    const double chi = col_chi(m->theta1);
+    double gsum = 0, gth = 0;
+    size_t gn = 0;
+    for (size_t k = 0; k < n; k++) {
+        const double dA = col_local_slope(t, area, n, k, window);
+        const double gk = m->channel ? dA / (m->width * chi) : NAN;
+        const double gt = m->channel ? col_th_g_flat(size[k] / chi, m->beta, m->Lambda, m->medium) : NAN;
+        g->dAdt[k] = dA, g->g[k] = gk, g->g_theory[k] = gt;
+        if (m->channel && isfinite(gk) && k >= 2 * n / 3) gsum += gk, gth += gt, gn++;
+    }
+    g->g_late = gn ? gsum / gn : NAN;
+    g->g_late_theory = gn ? gth / gn : NAN;
+    return 0;
+}
+
+void col_growth_free(col_growth *g)
+{
+    double **cols[] = GROWTH_COLUMNS(g);
+    free_columns(cols);
+    g->n = 0;
+}
+
+/* ---------- profiles ---------- */
+
+#define PROFILE_COLUMNS(p) {&(p)->r, &(p)->d, &(p)->u, &(p)->p, &(p)->sxx, &(p)->sxy, &(p)->syy, &(p)->d_theory, &(p)->u_theory, NULL}
+
+int col_profiles_analyze(const col_cells *c, const col_profile_bins *b, col_profiles *p, col_err *e)
+{
+    memset(p, 0, sizeof *p);
+    double **cols[] = PROFILE_COLUMNS(p);
+    COL_TRY(e, alloc_columns(b->n, cols, e));
+    p->n = b->n;
+    const double chi = col_chi(c->theta1), u0 = col_u0(c->theta1);
+    const double size = p->size = col_cells_size(c) / chi;
+    const double pc = 1 / (2 * M_PI * c->theta2); /* p_c = K rho d_c / (2 pi a rho0), Eq. (7), K = a = 1 */
+    double ed = 0, eu = 0;
+    int ne = 0;
+    for (size_t k = 0; k < b->n; k++) {
+        const double r = 0.5 * (b->lo[k] + b->hi[k]) / chi;
+        double pt, ut;
+        if (c->channel) col_th_profile_channel(r, size, &pt, &ut);
+        else col_th_profile_free(r, size, &pt, &ut);
+        const double d = b->overlap ? b->overlap[k] * c->theta2 : NAN, u = b->velocity ? b->velocity[k] / u0 : NAN;
+        p->r[k] = r, p->d[k] = d, p->u[k] = u, p->d_theory[k] = pt, p->u_theory[k] = ut;
+        p->p[k] = b->pressure ? b->pressure[k] / pc : NAN;
+        p->sxx[k] = b->sxx ? b->sxx[k] / pc : NAN;
+        p->sxy[k] = b->sxy ? b->sxy[k] / pc : NAN;
+        p->syy[k] = b->syy ? b->syy[k] / pc : NAN;
+        if (b->count[k] >= 5 && r <= size) ed += (d - pt) * (d - pt), eu += (u - ut) * (u - ut), ne++;
+    }
+    p->bins = ne;
+    p->rms_d = ne ? sqrt(ed / ne) : NAN;
+    p->rms_u = ne ? sqrt(eu / ne) : NAN;
+    return 0;
+}
+
+void col_profiles_free(col_profiles *p)
+{
+    double **cols[] = PROFILE_COLUMNS(p);
+    free_columns(cols);
+    p->n = 0;
+}
+
+/* ---------- rings ---------- */
+
+/* largest distance of an active centre from (cx, cy) */
+static double active_extent(const col_cells *c, double cx, double cy)
+{
+    double R = 0;
+    for (size_t i = 0; i < c->n; i++)
+        if (c->type[i] == COL_ACTIVE) R = fmax(R, hypot(c->x[i * c->stride] - cx, c->y[i * c->stride] - cy));
+    return R;
+}
+
+int col_rings_spacing(const col_cells *c, col_rings *r, col_err *e)
+{
+    *r = (col_rings){.spacing = NAN, .t_c = NAN};
+    col_cells_centroid(c, &r->cx, &r->cy);
+    const double cx = r->cx, cy = r->cy, R = r->R = active_extent(c, cx, cy);
+    const double h = 0.5, r0 = 0.3 * R, r1 = R - 1;
+    const size_t nb = r1 > r0 + 8 * h ? (size_t)((r1 - r0) / h) : 0;
+    if (nb == 0) return COL_FAIL(e, "colony too small (R = %.3g a)", R);
+    double *sum = calloc(nb + 1, sizeof *sum), *cnt = calloc(nb + 1, sizeof *cnt);
+    if (!sum || !cnt) {
+        free(sum), free(cnt);
+        return COL_FAIL(e, "out of memory for %zu annuli", nb);
+    }
+    for (size_t i = 0; i < c->n; i++) {
+        if (c->type[i] != COL_ACTIVE) continue;
+        const double ri = hypot(c->x[i * c->stride] - cx, c->y[i * c->stride] - cy);
+        if (ri < r0 || ri >= r0 + nb * h) continue;
+        const size_t b = (size_t)((ri - r0) / h);
+        sum[b] += c->radius[i], cnt[b]++;
+    }
+    size_t m = 0;
+    for (size_t b = 0; b < nb; b++)
+        if (cnt[b] > 0) sum[m++] = sum[b] / cnt[b]; /* empty annuli are rare and only near r0 of tiny colonies */
+    r->spacing = col_spectral_peak(sum, m, h, 2.0, 0.5 * (r1 - r0));
+    free(sum), free(cnt);
+    return 0;
+}
+
+int col_rings_cycle_time(const col_division_log *d, const double *series_t, const double *series_R, size_t ns,
+                         double chi, col_rings *r, col_err *e)
+{
+    /* ids are dense integers: index the birth rows by id */
+    double maxid = 0;
+    for (size_t k = 0; k < d->n; k++) maxid = fmax(maxid, d->id[k]);
+    long *row = malloc(((size_t)maxid + 2) * sizeof *row);
+    if (!row) return COL_FAIL(e, "out of memory for %.0f cell ids", maxid);
+    for (size_t k = 0; k <= (size_t)maxid + 1; k++) row[k] = -1;
+    for (size_t k = 0; k < d->n; k++) row[(size_t)d->id[k]] = (long)k;
+    double tsum = 0;
+    size_t tn = 0, j = 0;
+    for (size_t k = 0; k < d->n; k += 2) { /* two rows per division: the first daughter's */
+        const double p = d->parent[k];
+        if (p < 0 || p > maxid || row[(size_t)p] < 0) continue;
+        const size_t b = (size_t)row[(size_t)p]; /* the mother's own birth row */
+        const double tb = d->time[b], rb = hypot(d->pos[2 * b] - r->cx, d->pos[2 * b + 1] - r->cy);
+        while (j + 1 < ns && series_t[j + 1] <= tb) j++;
+        if (rb >= series_R[j] - 1 && series_R[j] > 2 * chi) tsum += d->time[k] - tb, tn++; /* front cells, once R > 2 chi */
+    }
+    free(row);
+    r->t_c = tn ? tsum / tn : NAN;
+    r->cycles = tn;
+    return 0;
+}
+
+/* ---------- fingers ---------- */
+
+void col_fingers_free(col_fingers *f)
+{
+    free(f->height), free(f->wavelength), free(f->amplitude);
+    memset(f, 0, sizeof *f);
+}
+
+/* the modes of f->height (ncols, span set) */
+static int front_modes(col_fingers *f, col_err *e)
+{
+    const size_t nb = f->ncols;
+    double *h = f->height, mean = 0;
+    for (size_t b = 0; b < nb; b++) mean += h[b];
+    mean /= nb;
+    double rough = 0;
+    for (size_t b = 0; b < nb; b++) rough += (h[b] - mean) * (h[b] - mean);
+    f->mean = mean, f->roughness = sqrt(rough / nb);
+    /* Fourier modes of the periodic front; a finger pattern is a mode with a wavelength of at least 4 a
+     * (shorter ones are the cells themselves) standing clear of the rest: above 3 times the median
+     * amplitude (for white noise the largest of N modes exceeds the median by about sqrt(ln N / ln 2),
+     * 2.4 for N = 100; 3 leaves a margin). Otherwise the front has no selected mode: fingers = 0. */
+    const size_t nm = f->nmodes = nb / 2;
+    f->wavelength = malloc((nm + 1) * sizeof *f->wavelength), f->amplitude = malloc((nm + 1) * sizeof *f->amplitude);
+    double *sorted = malloc((nm + 1) * sizeof *sorted);
+    if (!f->wavelength || !f->amplitude || !sorted) {
+        free(sorted);
+        return COL_FAIL(e, "out of memory for %zu front modes", nm);
+    }
+    for (size_t m = 1; m <= nm; m++) {
+        double re = 0, im = 0;
+        for (size_t b = 0; b < nb; b++) re += (h[b] - mean) * cos(2 * M_PI * m * b / nb), im += (h[b] - mean) * sin(2 * M_PI * m * b / nb);
+        f->amplitude[m - 1] = sorted[m - 1] = 2 * hypot(re, im) / nb;
+        f->wavelength[m - 1] = f->span / m;
+    }
+    for (size_t i = 1; i < nm; i++) /* insertion sort: nm is small */
+        for (size_t j = i; j > 0 && sorted[j - 1] > sorted[j]; j--) {
+            const double tmpv = sorted[j];
+            sorted[j] = sorted[j - 1], sorted[j - 1] = tmpv;
+        }
+    f->median = nm ? sorted[nm / 2] : 0;
+    free(sorted);
+    int best = 0;
+    double abest = 0;
+    for (size_t m = 1; m <= nm; m++)
+        if (f->span / m >= 4 && f->amplitude[m - 1] > abest) abest = f->amplitude[m - 1], best = (int)m;
+    if (!(abest > 3 * f->median)) best = 0;
+    f->mode = best;
+    f->mode_wavelength = best ? f->span / best : NAN;
+    f->mode_amplitude = best ? abest : NAN;
+    return 0;
+}
+
+int col_fingers_modes(const double *height, size_t ncols, double span, col_fingers *f, col_err *e)
+{
+    memset(f, 0, sizeof *f);
+    if (ncols == 0) return COL_FAIL(e, "a front needs at least one column");
+    f->span = span, f->ncols = ncols;
+    if (!(f->height = malloc(ncols * sizeof *f->height))) return COL_FAIL(e, "out of memory for %zu front columns", ncols);
+    memcpy(f->height, height, ncols * sizeof *f->height);
+    if (front_modes(f, e)) {
+        col_fingers_free(f);
+        return col_err_push(e, __func__, __LINE__);
+    }
+    return 0;
+}
+
+int col_fingers_analyze(const col_cells *c, col_fingers *f, col_err *e)
+{
+    memset(f, 0, sizeof *f);
+    double cx, cy;
+    if (col_cells_centroid(c, &cx, &cy) == 0) return COL_FAIL(e, "no active cells: no front");
+    const double R = active_extent(c, cx, cy);
+    /* the front: per column (channel) or arc (free) of about 1 a, the outermost active centre */
+    const double span = f->span = c->channel ? c->width : 2 * M_PI * R;
+    const size_t nb = f->ncols = span >= 8 ? (size_t)span : 8;
+    double *h = f->height = malloc(nb * sizeof *h);
+    if (!h) return COL_FAIL(e, "out of memory for %zu front columns", nb);
+    for (size_t b = 0; b < nb; b++) h[b] = NAN;
+    for (size_t i = 0; i < c->n; i++) {
+        if (c->type[i] != COL_ACTIVE) continue;
+        const double x = c->x[i * c->stride], y = c->y[i * c->stride];
+        double u, v;
+        if (c->channel) u = x / c->width, v = y;
+        else u = (atan2(y - cy, x - cx) + M_PI) / (2 * M_PI), v = hypot(x - cx, y - cy);
+        size_t b = (size_t)(u * nb);
+        if (b >= nb) b = nb - 1;
+        if (!(h[b] >= v)) h[b] = v;
+    }
+    /* empty columns (narrow gaps between fingers) take the lowest height seen: they are troughs */
+    double hmin = INFINITY;
+    for (size_t b = 0; b < nb; b++)
+        if (!isnan(h[b])) hmin = fmin(hmin, h[b]);
+    for (size_t b = 0; b < nb; b++) h[b] = isnan(h[b]) ? hmin : h[b];
+    if (front_modes(f, e)) {
+        col_fingers_free(f);
+        return col_err_push(e, __func__, __LINE__);
+    }
+    return 0;
+}
