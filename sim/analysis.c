@@ -8,19 +8,15 @@
 #include <stdlib.h>
 #include <string.h>
 
-/* malloc'ed arrays of n doubles into every *p[k] (NULL-terminated list); all or none */
+/* Point every *p[k] (a NULL-terminated list) at its own n doubles of one malloc'ed block, which *p[0] owns. */
 static int alloc_columns(size_t n, double **p[], col_err *e)
 {
-    int bad = 0;
-    for (size_t k = 0; p[k]; k++) bad |= !(*p[k] = malloc((n ? n : 1) * sizeof **p[k]));
-    if (!bad) return 0;
-    for (size_t k = 0; p[k]; k++) free(*p[k]), *p[k] = NULL;
-    return COL_FAIL(e, "out of memory for %zu samples", n);
-}
-
-static void free_columns(double **p[])
-{
-    for (size_t k = 0; p[k]; k++) free(*p[k]), *p[k] = NULL;
+    size_t k = 0;
+    while (p[k]) k++;
+    double *q = malloc((k * n + 1) * sizeof *q);
+    if (!q) return COL_FAIL(e, "out of memory for %zu x %zu values", k, n);
+    for (size_t j = 0; j < k; j++) *p[j] = q + j * n;
+    return 0;
 }
 
 double col_local_slope(const double *t, const double *y, size_t n, size_t k, double w)
@@ -55,13 +51,11 @@ double col_spectral_peak(const double *y, size_t n, double h, double lmin, doubl
 
 /* ---------- front and growth ---------- */
 
-#define FRONT_COLUMNS(f) {&(f)->size, &(f)->speed, &(f)->speed_theory, NULL}
-
 int col_front_analyze(const double *t, const double *size, size_t n, double window, const col_run_model *m,
                       col_front *f, col_err *e)
 {
     memset(f, 0, sizeof *f);
-    double **cols[] = FRONT_COLUMNS(f);
+    double **cols[] = {&f->size, &f->speed, &f->speed_theory, NULL};
     COL_TRY(e, alloc_columns(n, cols, e));
     f->n = n;
     const double chi = col_chi(m->theta1), u0 = col_u0(m->theta1);
@@ -82,20 +76,13 @@ int col_front_analyze(const double *t, const double *size, size_t n, double wind
     return 0;
 }
 
-void col_front_free(col_front *f)
-{
-    double **cols[] = FRONT_COLUMNS(f);
-    free_columns(cols);
-    f->n = 0;
-}
-
-#define GROWTH_COLUMNS(g) {&(g)->dAdt, &(g)->g, &(g)->g_theory, NULL}
+void col_front_free(col_front *f) { free(f->size), memset(f, 0, sizeof *f); }
 
 int col_growth_analyze(const double *t, const double *area, const double *size, size_t n, double window,
                        const col_run_model *m, col_growth *g, col_err *e)
 {
     memset(g, 0, sizeof *g);
-    double **cols[] = GROWTH_COLUMNS(g);
+    double **cols[] = {&g->dAdt, &g->g, &g->g_theory, NULL};
     COL_TRY(e, alloc_columns(n, cols, e));
     g->n = n;
     const double chi = col_chi(m->theta1);
@@ -113,21 +100,14 @@ int col_growth_analyze(const double *t, const double *area, const double *size, 
     return 0;
 }
 
-void col_growth_free(col_growth *g)
-{
-    double **cols[] = GROWTH_COLUMNS(g);
-    free_columns(cols);
-    g->n = 0;
-}
+void col_growth_free(col_growth *g) { free(g->dAdt), memset(g, 0, sizeof *g); }
 
 /* ---------- profiles ---------- */
-
-#define PROFILE_COLUMNS(p) {&(p)->r, &(p)->d, &(p)->u, &(p)->p, &(p)->sxx, &(p)->sxy, &(p)->syy, &(p)->d_theory, &(p)->u_theory, NULL}
 
 int col_profiles_analyze(const col_cells *c, const col_profile_bins *b, col_profiles *p, col_err *e)
 {
     memset(p, 0, sizeof *p);
-    double **cols[] = PROFILE_COLUMNS(p);
+    double **cols[] = {&p->r, &p->d, &p->u, &p->p, &p->sxx, &p->sxy, &p->syy, &p->d_theory, &p->u_theory, NULL};
     COL_TRY(e, alloc_columns(b->n, cols, e));
     p->n = b->n;
     const double chi = col_chi(c->theta1), u0 = col_u0(c->theta1);
@@ -154,12 +134,7 @@ int col_profiles_analyze(const col_cells *c, const col_profile_bins *b, col_prof
     return 0;
 }
 
-void col_profiles_free(col_profiles *p)
-{
-    double **cols[] = PROFILE_COLUMNS(p);
-    free_columns(cols);
-    p->n = 0;
-}
+void col_profiles_free(col_profiles *p) { free(p->r), memset(p, 0, sizeof *p); }
 
 /* ---------- rings ---------- */
 
@@ -230,7 +205,7 @@ int col_rings_cycle_time(const col_division_log *d, const double *series_t, cons
 
 void col_fingers_free(col_fingers *f)
 {
-    free(f->height), free(f->wavelength), free(f->amplitude);
+    free(f->height), free(f->wavelength); /* wavelength's block holds amplitude */
     memset(f, 0, sizeof *f);
 }
 
@@ -249,12 +224,8 @@ static int front_modes(col_fingers *f, col_err *e)
      * amplitude (for white noise the largest of N modes exceeds the median by about sqrt(ln N / ln 2),
      * 2.4 for N = 100; 3 leaves a margin). Otherwise the front has no selected mode: fingers = 0. */
     const size_t nm = f->nmodes = nb / 2;
-    f->wavelength = malloc((nm + 1) * sizeof *f->wavelength), f->amplitude = malloc((nm + 1) * sizeof *f->amplitude);
-    double *sorted = malloc((nm + 1) * sizeof *sorted);
-    if (!f->wavelength || !f->amplitude || !sorted) {
-        free(sorted);
-        return COL_FAIL(e, "out of memory for %zu front modes", nm);
-    }
+    double *sorted, **cols[] = {&f->wavelength, &f->amplitude, &sorted, NULL}; /* sorted: scratch in the same block */
+    COL_TRY(e, alloc_columns(nm + 1, cols, e));
     for (size_t m = 1; m <= nm; m++) {
         double re = 0, im = 0;
         for (size_t b = 0; b < nb; b++) re += (h[b] - mean) * cos(2 * M_PI * m * b / nb), im += (h[b] - mean) * sin(2 * M_PI * m * b / nb);
@@ -267,7 +238,6 @@ static int front_modes(col_fingers *f, col_err *e)
             sorted[j] = sorted[j - 1], sorted[j - 1] = tmpv;
         }
     f->median = nm ? sorted[nm / 2] : 0;
-    free(sorted);
     int best = 0;
     double abest = 0;
     for (size_t m = 1; m <= nm; m++)
