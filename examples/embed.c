@@ -4,24 +4,13 @@
  * The library prints nothing: this program chooses what to show (here: warnings, the closing statistics
  * and a progress line every half second, all on stdout). The output file is the same, bit for bit, as
  * `colony run SCENE.ini -o OUT.h5` writes (ctest checks it: tests/test_example.sh). */
+#include <colony_analysis.h>
 #include <colony_run.h>
 #include <colony_theory.h>
 
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
-
-/* R of the Methods over active centres: a quarter of the two extents, each at least one a */
-static double frame_R(const col_frame *fr)
-{
-    double xmin = INFINITY, xmax = -INFINITY, ymin = INFINITY, ymax = -INFINITY;
-    for (size_t i = 0; i < fr->n; i++) {
-        if (fr->type[i] != COL_ACTIVE) continue;
-        const double x = fr->pos[2 * i], y = fr->pos[2 * i + 1];
-        xmin = fmin(xmin, x), xmax = fmax(xmax, x), ymin = fmin(ymin, y), ymax = fmax(ymax, y);
-    }
-    return 0.25 * (fmax(1, xmax - xmin) + fmax(1, ymax - ymin));
-}
 
 static void on_log(col_log_level level, const char *msg, void *user)
 {
@@ -74,7 +63,8 @@ int main(int argc, char **argv)
             return 1;
         }
         chi = col_chi(fr.theta1), channel = fr.channel;
-        const double R = frame_R(&fr) / chi;
+        const col_cells cells = col_cells_of_frame(&fr);
+        const double R = col_cells_size(&cells) / chi; /* the Methods' R (free) or L (channel) */
         if (R0 == 0 && R >= 1) R0 = R, t0 = fr.t;
         R1 = R, t1 = fr.t;
         col_frame_free(&fr);

@@ -66,7 +66,7 @@ static void test_sim_and_frame(const char *name, const char *text, const char *d
     char path[512];
     snprintf(path, sizeof path, "%s/%s.h5", dir, name);
     sizes z = {0};
-    col_run_opts o = {.out_path = path, .quiet = 1, .on_frame = record, .on_frame_ctx = &z};
+    col_run_opts o = {.out_path = path, .on_frame = record, .on_frame_ctx = &z}; /* no reporter: silent */
     col_run_result res;
     if (col_run(&sc, &o, &res, &e)) {
         CHECK(0, "%s: run: %s", name, e.msg);
