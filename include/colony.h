@@ -16,6 +16,7 @@
 #define COL_VERSION "0.1.0"
 
 #include "colony_err.h"
+#include "colony_fields.h"
 
 /* ---------- model ---------- */
 
@@ -98,25 +99,10 @@ typedef struct col_sim {
     double width;           /* channel width w (periodic in x), 0 for free */
     uint64_t seed;          /* keys every random draw */
 
-    /* cells */
+    /* cells: x, y, a, type, id, clone, parent, gen, birth, the rates vx, vy, da, d (col_forces) and the
+     * rattling test's pvx, pvy, flips; each described in COL_CELL_FIELDS (include/colony_fields.h) */
     size_t n, cap;          /* count and allocated capacity */
-    double *x, *y;          /* centre positions */
-    double *a;              /* radii */
-    uint8_t *type;          /* COL_ACTIVE or COL_PASSIVE */
-    int64_t *id;            /* unique id (never reused) */
-    int64_t *clone;         /* lineage label, inherited on division */
-    int64_t *parent;        /* id of the mother, -1 for initial cells */
-    int32_t *gen;           /* generation: mother's + 1 */
-    double *birth;          /* time of birth */
-
-    /* rates of the current state, filled by col_forces() */
-    double *vx, *vy;        /* dr_i/dt */
-    double *da;             /* da_i/dt (0 for passive) */
-    double *d;              /* total overlap d_i (pairs + wall) */
-
-    /* rattling detection: previous velocity and count of consecutive reversals */
-    double *pvx, *pvy;
-    uint16_t *flips;
+    COL_CELL_FIELDS(COL_CF_MEMBER_, COL_CF_MEMBER2_)
 
     double t;               /* time, in t* */
     int64_t step;           /* steps taken */

@@ -18,23 +18,22 @@ static int divlog_push(col_sim *s, size_t i, col_err *e)
 {
     if (s->divlog.n == s->divlog.cap) {
         size_t c = s->divlog.cap ? 2 * s->divlog.cap : 256;
-#define G(f)                                                                                       \
+#define COL_EACH(f)                                                                                \
     {                                                                                              \
         void *p = realloc(s->divlog.f, c * sizeof *s->divlog.f);                                   \
         if (!p) return COL_FAIL(e, "out of memory for the division log");                          \
         s->divlog.f = p;                                                                           \
     }
-        G(time) G(x) G(y) G(id) G(parent) G(gen)
-#undef G
+        COL_EACH(time)
+        COL_EACH_LOGGED /* the logged per-cell fields (include/colony_fields.h) */
+#undef COL_EACH
         s->divlog.cap = c;
     }
     const size_t k = s->divlog.n++;
     s->divlog.time[k] = s->t;
-    s->divlog.x[k] = s->x[i];
-    s->divlog.y[k] = s->y[i];
-    s->divlog.id[k] = s->id[i];
-    s->divlog.parent[k] = s->parent[i];
-    s->divlog.gen[k] = s->gen[i];
+#define COL_EACH(f) s->divlog.f[k] = s->f[i];
+    COL_EACH_LOGGED
+#undef COL_EACH
     return 0;
 }
 

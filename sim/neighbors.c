@@ -136,9 +136,9 @@ int col_sim_sort(col_sim *s, col_err *e)
         for (size_t k = 0; k < n; k++) t[k] = s->f[g->order[k]];                                   \
         memcpy(s->f, t, n * sizeof *t);                                                            \
     }
-    PERMUTE(x) PERMUTE(y) PERMUTE(a) PERMUTE(type) PERMUTE(id) PERMUTE(clone) PERMUTE(parent)
-    PERMUTE(gen) PERMUTE(birth) PERMUTE(vx) PERMUTE(vy) PERMUTE(da) PERMUTE(d) PERMUTE(pvx) PERMUTE(pvy)
-    PERMUTE(flips)
+#define COL_EACH PERMUTE
+    COL_EACH_SORTED /* the per-cell fields (include/colony_fields.h) */
+#undef COL_EACH
 #undef PERMUTE
     free(tmp);
     const int ncell = g->nx * g->ny;

@@ -28,21 +28,15 @@ int col_sim_init(col_sim *s, double theta1, double theta2, double beta, col_geom
     return 0;
 }
 
-#define COL_FREE_ALL(X)                                                                            \
-    X(x) X(y) X(a) X(type) X(id) X(clone) X(parent) X(gen) X(birth) X(vx) X(vy) X(da) X(d) X(pvx) \
-    X(pvy) X(flips)
-
 void col_sim_free(col_sim *s)
 {
-#define FREE1(f) free(s->f);
-    COL_FREE_ALL(FREE1)
-#undef FREE1
+#define COL_EACH(m) free(s->m);
+    COL_EACH_MEMBER
+#undef COL_EACH
     free(s->divlog.time);
-    free(s->divlog.x);
-    free(s->divlog.y);
-    free(s->divlog.id);
-    free(s->divlog.parent);
-    free(s->divlog.gen);
+#define COL_EACH(m) free(s->divlog.m);
+    COL_EACH_LOGGED
+#undef COL_EACH
     col_grid_free(&s->grid);
     col_nlist_free(&s->nl);
     free(s->work);
@@ -54,34 +48,42 @@ int col_sim_reserve(col_sim *s, size_t cap, col_err *e)
     if (cap <= s->cap) return 0;
     size_t nc = s->cap ? s->cap : 64;
     while (nc < cap) nc *= 2;
-#define GROW1(f)                                                                                   \
+#define COL_EACH(m)                                                                                   \
     {                                                                                              \
-        void *p = realloc(s->f, nc * sizeof *s->f);                                                \
+        void *p = realloc(s->m, nc * sizeof *s->m);                                                \
         if (!p) return COL_FAIL(e, "out of memory growing cell arrays to %zu", nc);                \
-        s->f = p;                                                                                  \
+        s->m = p;                                                                                  \
     }
-    COL_FREE_ALL(GROW1)
-#undef GROW1
+    COL_EACH_MEMBER
+#undef COL_EACH
     s->cap = nc;
     return 0;
+}
+
+void col_sim_init_cells(col_sim *s, int f, size_t i0, size_t i1)
+{
+#define INIT1(m, ctype, kind, units, comment, flags, divlog, frames, init, ...)                   \
+    if (f < 0 || f == COL_CF_##m)                                                                  \
+        for (size_t i = i0; i < i1; i++) s->m[i] = (ctype)(init);
+#define INIT2(m, m2, ctype, kind, units, comment, flags, divlog, frames, init, ...)               \
+    if (f < 0 || f == COL_CF_##m)                                                                  \
+        for (size_t i = i0; i < i1; i++) s->m[i] = s->m2[i] = (init);
+    COL_CELL_FIELDS(INIT1, INIT2)
+#undef INIT1
+#undef INIT2
 }
 
 long col_sim_add(col_sim *s, double x, double y, double a, int type, int64_t clone, col_err *e)
 {
     if (col_sim_reserve(s, s->n + 1, e)) return col_err_push(e, __func__, __LINE__);
     size_t i = s->n++;
+    col_sim_init_cells(s, -1, i, i + 1);
     s->x[i] = x;
     s->y[i] = y;
     s->a[i] = a;
     s->type[i] = (uint8_t)type;
     s->id[i] = s->next_id++;
     s->clone[i] = clone < 0 ? s->id[i] : clone;
-    s->parent[i] = -1;
-    s->gen[i] = 0;
-    s->birth[i] = s->t;
-    s->vx[i] = s->vy[i] = s->da[i] = s->d[i] = 0;
-    s->pvx[i] = s->pvy[i] = 0;
-    s->flips[i] = 0;
     s->rates_valid = 0;
     return (long)i;
 }
