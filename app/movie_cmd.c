@@ -68,9 +68,11 @@ int colony_cmd_movie(int argc, char **argv)
     int w, h;
     if (colony_parse_size("movie", size, &w, &h)) return 2;
     col_err e = {0};
+    col_h5_reader *rd = NULL; /* opened once for every frame */
     col_frame last;
-    if (col_h5_read_frame(run, -1, &last, &e)) {
+    if (col_h5_reader_open(&rd, run, &e) || col_h5_reader_frame(rd, -1, &last, &e)) {
         col_err_print(&e, "colony");
+        col_h5_reader_close(rd);
         return 1;
     }
     const size_t nframes = last.nframes;
@@ -101,7 +103,7 @@ int colony_cmd_movie(int argc, char **argv)
     }
     for (size_t k = 0; k < nframes; k++) {
         col_frame fr;
-        if (col_h5_read_frame(run, (long)k, &fr, &e)) {
+        if (col_h5_reader_frame(rd, (long)k, &fr, &e)) {
             col_err_print(&e, "colony");
             goto done;
         }
@@ -128,6 +130,7 @@ int colony_cmd_movie(int argc, char **argv)
     fprintf(stderr, "colony: %zu frames at %d fps (%dx%d, %s) -> %s\n", nframes, fps, w, h, field, out);
     rc = 0;
 done:
+    col_h5_reader_close(rd);
     if (m) colr_mp4_close(m, &e);
     colr_image_free(&im);
     colr_ctx_free(c);

@@ -62,7 +62,7 @@ void col_scene_free(col_scene *sc);
  * non-zero (interrupt may be NULL). */
 int col_scene_setup(const col_scene *sc, col_sim *s, int progress, const volatile int *interrupt, col_err *e);
 
-/* ---------- HDF5 output (sim/h5out.c); schema in README.md ---------- */
+/* ---------- HDF5 output (sim/h5_frames.c, sim/h5_checkpoint.c); schema in README.md ---------- */
 
 typedef struct col_h5 col_h5;
 
@@ -80,7 +80,7 @@ int col_h5_close(col_h5 *h, const char *status, col_err *e);
 /* Number of frames written so far. */
 size_t col_h5_nframes(const col_h5 *h);
 
-/* ---------- reading runs back (sim/h5in.c) ---------- */
+/* ---------- reading runs back (sim/h5in.c; the checkpoint: sim/h5_checkpoint.c) ---------- */
 
 /* The "scene_source" and "scene_overrides" attributes of a run, malloc'ed. */
 int col_h5_read_scene(const char *path, char **source, char **overrides, col_err *e);
@@ -106,9 +106,23 @@ typedef struct col_frame {
     char *scene;            /* the scene text */
 } col_frame;
 
-/* Frame k of a run (k < 0 counts from the end: -1 is the last). */
+/* Frame k of a run (k < 0 counts from the end: -1 is the last). Opens and closes the file: to read many
+ * frames, use a col_h5_reader. */
 int col_h5_read_frame(const char *path, long k, col_frame *fr, col_err *e);
 void col_frame_free(col_frame *fr);
+
+/* A run opened for reading frames: the file stays open, and its frame index (/frames/time, /frames/offset)
+ * and parameters are read once, at open. A run still being written (or killed) has the complete frames it
+ * had at open. */
+typedef struct col_h5_reader col_h5_reader;
+/* Open path; *r is NULL after a failure (a file that is not a colony run, or HDF5's reason). */
+int col_h5_reader_open(col_h5_reader **r, const char *path, col_err *e);
+/* Complete frames of the run (0 for r NULL). */
+size_t col_h5_reader_nframes(const col_h5_reader *r);
+/* Frame k (k < 0 counts from the end: -1 is the last) into fr, which the caller frees (col_frame_free). */
+int col_h5_reader_frame(col_h5_reader *r, long k, col_frame *fr, col_err *e);
+/* Close the file and free r (NULL is harmless). */
+void col_h5_reader_close(col_h5_reader *r);
 /* A whole 1-D or 2-D dataset as doubles (n rows of width values), malloc'ed. */
 int col_h5_read_dataset(const char *path, const char *name, double **data, size_t *n, size_t *width, col_err *e);
 /* The times of all frames, malloc'ed. */

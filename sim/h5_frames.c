@@ -1,0 +1,462 @@
+/* HDF5 output: one file per run, readable with h5py and h5dump, that stays readable if the run is killed.
+ * This file writes the file, its frames, series, divisions and status; the checkpoint is written and read
+ * in sim/h5_checkpoint.c, and the dataset specs and helpers are in sim/h5_schema.c.
+ *
+ * Layout (every dataset carries "units" and "description" attributes; the root carries the parameters,
+ * the scene text and the version):
+ *   /frames/{time,step,n}       one row per stored frame (T rows)
+ *   /frames/offset              T+1 rows: frame k is rows offset[k] .. offset[k+1]-1 of every /cells dataset
+ *   /cells/{position,radius,type,id,clone[,velocity,overlap,generation,growth]}   ragged per-cell rows
+ *                               (the cell fields of COL_CELL_FIELDS whose frames column asks for them)
+ *   /profiles/{offset,lo,hi,count[,overlap,velocity,radius,sigma_*,pressure][,centre]}  ragged per-bin rows
+ *   /series/{time,step,N,n_total,R|L,area}                    time series
+ *   /divisions/{time,id,parent,position,generation}           one row per daughter
+ *   /checkpoint/{position,radius,...}  the latest checkpoint (sim/h5_checkpoint.c)
+ *   /run/status                 "running" until col_h5_close() records why the run ended
+ *
+ * Crash safety (a run killed with SIGKILL leaves a file h5py and h5dump read, with every complete frame):
+ * - the default library version bounds, no SWMR: a killed SWMR/latest-format writer leaves consistency
+ *   flags that make plain opens fail;
+ * - a frame is complete exactly when its /frames/offset entry exists: the frame's data is flushed first,
+ *   then the offsets are appended and flushed (col_h5_frame);
+ * - freed file space is never reused (file space strategy NONE, which moves the superblock to version 2,
+ *   readable by HDF5 >= 1.10). Each flush rewrites the last, partial chunk of every growing dataset;
+ *   compressed, it no longer fits its old place and moves. With the default strategy the old place, which
+ *   the flushed metadata on disk still points to, is handed to the next chunk written, so a kill before
+ *   the following flush left chunks that fail to inflate (seen in every killed run). HDF5 makes the same
+ *   choice for SWMR writers. The price is the abandoned old tails, kept small by small chunks (CHUNK_* in sim/h5_internal.h);
+ * - after each flush the end of the file moves past a small gap, so that HDF5 cannot reclaim the last
+ *   flushed block by shrinking the file either, and the file never shrinks (col_h5i_sync);
+ * - the file is created as OUT.part and renamed to OUT once its skeleton is on disk, so OUT is never a
+ *   file killed before its first flush (and an earlier OUT survives a run that dies that early).
+ * Known limit (HDF5 1.10 without SWMR): a flush writes the metadata before the superblock, which records
+ * the end of the allocated space, so a kill inside that window (well under a millisecond per frame) leaves
+ * metadata pointing past the recorded end: readers then fail with "addr overflow" on the datasets
+ * concerned, and `h5clear --increment FILE` (hdf5-tools) repairs the file, losing nothing (the complete
+ * frames were intact in every killed file checked). Measured: 4 in 1000 kills of a tiny colony writing a
+ * frame every few milliseconds, where flushes are much of the run time; rarer as stepping dominates.
+ * Reproducibility: object modification times are switched off and nothing host- or time-dependent is
+ * stored, so the same scene and seed give identical files. */
+#include "h5_internal.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* Comma-separated names of the set bits, "none" when empty. */
+static void flag_list(char *out, size_t sz, unsigned flags, const char *const *names, const unsigned *bits,
+                      int nb)
+{
+    out[0] = 0;
+    for (int i = 0; i < nb; i++) {
+        if (!(flags & bits[i])) continue;
+        size_t l = strlen(out);
+        snprintf(out + l, sz - l, "%s%s", l ? "," : "", names[i]);
+    }
+    if (!out[0]) snprintf(out, sz, "none");
+}
+
+/* Write the fixed-length status string, truncated to fit without splitting a UTF-8 sequence. */
+static int write_status(col_h5 *h, const char *status, col_err *e)
+{
+    char buf[STATUS_LEN];
+    memset(buf, 0, sizeof buf);
+    const char *st = status ? status : "";
+    size_t l = strlen(st);
+    if (l > STATUS_LEN - 1) {
+        l = STATUS_LEN - 1;
+        while (l > 0 && ((unsigned char)st[l] & 0xC0) == 0x80) l--; /* st[l] would start the cut-off part */
+    }
+    memcpy(buf, st, l);
+    h5op op = {0};
+    hid_t t = H5I_INVALID_HID;
+    RUN(&op, "H5Tcopy", t = H5Tcopy(H5T_C_S1));
+    RUN(&op, "H5Tset_size", H5Tset_size(t, STATUS_LEN));
+    RUN(&op, "H5Tset_strpad", H5Tset_strpad(t, H5T_STR_NULLTERM));
+    RUN(&op, "H5Dwrite", H5Dwrite(h->status, t, H5S_ALL, H5S_ALL, H5P_DEFAULT, buf));
+    if (t >= 0) H5Tclose(t);
+    if (op.call) return H5OP_FAIL(&op, col_h5i_obj(h, h->status, "/run/status"), NULL);
+    return 0;
+}
+
+static int make_status(col_h5 *h, col_err *e)
+{
+    h5op op = {0};
+    hid_t t = H5I_INVALID_HID, sp = H5I_INVALID_HID, dcpl = H5I_INVALID_HID;
+    RUN(&op, "H5Tcopy", t = H5Tcopy(H5T_C_S1));
+    RUN(&op, "H5Tset_size", H5Tset_size(t, STATUS_LEN));
+    RUN(&op, "H5Tset_strpad", H5Tset_strpad(t, H5T_STR_NULLTERM));
+    RUN(&op, "H5Screate", sp = H5Screate(H5S_SCALAR));
+    RUN(&op, "H5Pcreate", dcpl = H5Pcreate(H5P_DATASET_CREATE));
+    RUN(&op, "H5Pset_alloc_time", H5Pset_alloc_time(dcpl, H5D_ALLOC_TIME_EARLY));
+    RUN(&op, "H5Pset_obj_track_times", H5Pset_obj_track_times(dcpl, 0));
+    RUN(&op, "H5Dcreate2", h->status = H5Dcreate2(h->file, "/run/status", t, sp, H5P_DEFAULT, dcpl, H5P_DEFAULT));
+    if (dcpl >= 0) H5Pclose(dcpl);
+    if (sp >= 0) H5Sclose(sp);
+    if (t >= 0) H5Tclose(t);
+    const h5obj o = col_h5i_obj(h, h->status, "/run/status");
+    if (op.call) return H5OP_FAIL(&op, o, NULL);
+    COL_TRY(e, col_h5i_attr_str(o, "units", "text", e));
+    COL_TRY(e, col_h5i_attr_str(o, "description",
+                                "why the run ended: \"running\" while it runs (a killed run keeps it), then the "
+                                "stop condition (t_end, stop_R_chi, ...) or \"error: \" and the message",
+                                e));
+    COL_TRY(e, write_status(h, "running", e));
+    return 0;
+}
+
+/* ---------- writers ---------- */
+
+/* Make everything written so far durable, then move the end of the file past a small gap: the block that
+ * ends the file now is referenced by the flushed metadata, and were it freed before the next flush (its
+ * chunk rewritten), HDF5 would shrink the file over it and put the new data in its place. The file only
+ * ever grows (a shrinking file meets the superblock that still records the larger size, "truncated
+ * file", if killed in between). */
+int col_h5i_sync(col_h5 *h, col_err *e)
+{
+    const h5obj f = col_h5i_obj(h, h->file, NULL);
+    H5CHK(H5Fflush(h->file, H5F_SCOPE_GLOBAL), "H5Fflush", f);
+    H5CHK(H5Fincrement_filesize(h->file, 8), "H5Fincrement_filesize", f);
+    return 0;
+}
+
+int col_h5i_flush_series(col_h5 *h, col_err *e)
+{
+    if (h->sb_n == 0) return 0;
+    const hsize_t cur = h->nseries, n = h->sb_n;
+    COL_TRY(e, col_h5i_put_rows(h, D_S_TIME, cur, n, h->sb_time, e));
+    COL_TRY(e, col_h5i_put_rows(h, D_S_STEP, cur, n, h->sb_step, e));
+    COL_TRY(e, col_h5i_put_rows(h, D_S_N, cur, n, h->sb_N, e));
+    COL_TRY(e, col_h5i_put_rows(h, D_S_NTOT, cur, n, h->sb_ntot, e));
+    COL_TRY(e, col_h5i_put_rows(h, h->channel ? D_S_L : D_S_R, cur, n, h->sb_size, e));
+    COL_TRY(e, col_h5i_put_rows(h, D_S_AREA, cur, n, h->sb_area, e));
+    h->nseries += n;
+    h->sb_n = 0;
+    return 0;
+}
+
+/* Append the division log's rows (does not clear it). */
+static int write_divlog(col_h5 *h, const col_sim *s, col_err *e)
+{
+    const size_t n = s->divlog.n;
+    if (n == 0) return 0;
+    const hsize_t cur = h->ndiv;
+    COL_TRY(e, col_h5i_gather_xy(h, s->divlog.x, s->divlog.y, n, e));
+    COL_TRY(e, col_h5i_put_rows(h, D_V_TIME, cur, n, s->divlog.time, e));
+    COL_TRY(e, col_h5i_put_rows(h, D_V_ID, cur, n, s->divlog.id, e));
+    COL_TRY(e, col_h5i_put_rows(h, D_V_PARENT, cur, n, s->divlog.parent, e));
+    COL_TRY(e, col_h5i_put_rows(h, D_V_POS, cur, n, h->xy, e));
+    COL_TRY(e, col_h5i_put_rows(h, D_V_GEN, cur, n, s->divlog.gen, e));
+    h->ndiv += n;
+    return 0;
+}
+
+/* Close every handle and free everything, without writing. */
+static void destroy(col_h5 *h)
+{
+    for (int k = 0; k < D_COUNT; k++) col_h5i_close_id(&h->ds[k]);
+    col_h5i_close_id(&h->ckpt);
+    col_h5i_close_id(&h->status);
+    if (h->file >= 0) H5Fclose(h->file);
+    h->file = H5I_INVALID_HID;
+    free(h->sb_time);
+    free(h->sb_size);
+    free(h->sb_area);
+    free(h->sb_step);
+    free(h->sb_N);
+    free(h->sb_ntot);
+    free(h->xy);
+    col_profile_free(&h->prof);
+    free(h);
+}
+
+static int create_all(col_h5 *h, const char *path, const col_scene *sc, col_err *e)
+{
+    /* file: default library version bounds, no SWMR (the NONE strategy alone moves the superblock to
+     * version 2); no timestamps on the root group */
+    h5op op = {0};
+    hid_t fcpl = H5I_INVALID_HID, fapl = H5I_INVALID_HID;
+    RUN(&op, "H5Pcreate", fcpl = H5Pcreate(H5P_FILE_CREATE));
+    RUN(&op, "H5Pcreate", fapl = H5Pcreate(H5P_FILE_ACCESS));
+    RUN(&op, "H5Pset_obj_track_times", H5Pset_obj_track_times(fcpl, 0));
+    /* never reuse freed file space (see the top of this file) */
+    RUN(&op, "H5Pset_file_space_strategy", H5Pset_file_space_strategy(fcpl, H5F_FSPACE_STRATEGY_NONE, 0, 1));
+    /* chunk cache of each dataset: holds the trailing partial chunk(s) between frames */
+    RUN(&op, "H5Pset_cache", H5Pset_cache(fapl, 0, 521, (size_t)1 << 20, 1.0));
+    RUN(&op, "H5Fcreate", h->file = H5Fcreate(h->part, H5F_ACC_TRUNC, fcpl, fapl));
+    if (fcpl >= 0) H5Pclose(fcpl);
+    if (fapl >= 0) H5Pclose(fapl);
+    if (op.call) return H5OP_FAIL(&op, col_h5i_obj(h, H5I_INVALID_HID, NULL), NULL);
+
+    /* root attributes */
+    const h5obj R = col_h5i_obj(h, h->file, "/");
+    COL_TRY(e, col_h5i_attr_f64(R, "theta1", sc->theta1, e));
+    COL_TRY(e, col_h5i_attr_f64(R, "theta2", sc->theta2, e));
+    if (sc->has_medium) COL_TRY(e, col_h5i_attr_f64(R, "beta", sc->beta, e));
+    COL_TRY(e, col_h5i_attr_f64(R, "chi", 0.5 / sqrt(sc->theta1), e));
+    COL_TRY(e, col_h5i_attr_f64(R, "u0", 1.0 / sqrt(sc->theta1), e));
+    COL_TRY(e, col_h5i_attr_f64(R, "d_c", 1.0 / sc->theta2, e));
+    COL_TRY(e, col_h5i_attr_str(R, "geometry", h->channel ? "channel" : "free", e));
+    if (h->channel) COL_TRY(e, col_h5i_attr_f64(R, "width", sc->width, e));
+    COL_TRY(e, col_h5i_attr_u64(R, "seed", sc->seed, e));
+    COL_TRY(e, col_h5i_attr_f64(R, "dt", sc->dt_auto ? NAN : sc->dt, e));
+    COL_TRY(e, col_h5i_attr_str(R, "dt_mode", sc->dt_auto ? "auto" : "fixed", e));
+    COL_TRY(e, col_h5i_attr_str(R, "integrator", sc->integrator, e));
+    COL_TRY(e, col_h5i_attr_str(R, "scene", sc->text, e));
+    COL_TRY(e, col_h5i_attr_str(R, "scene_source", sc->source ? sc->source : sc->text, e));
+    COL_TRY(e, col_h5i_attr_str(R, "scene_overrides", sc->overrides ? sc->overrides : "", e));
+    COL_TRY(e, col_h5i_attr_str(R, "scene_path", sc->path, e));
+    COL_TRY(e, col_h5i_attr_str(R, "version", COL_VERSION, e));
+    char list[256];
+    /* the cell fields that [output] fields can ask for (the others' bits are never set) */
+#define FNAME1(m, ctype, kind, units, comment, flags, divlog, frames, init, ds, ...) #ds,
+#define FNAME2(m, m2, ctype, kind, units, comment, flags, divlog, frames, init, ds, ...) #ds,
+#define FBIT1(m, ctype, kind, units, comment, flags, divlog, frames, ...) frames,
+#define FBIT2(m, m2, ctype, kind, units, comment, flags, divlog, frames, ...) frames,
+    static const char *const fnames[] = {COL_CELL_FIELDS(FNAME1, FNAME2)};
+    static const unsigned fbits[] = {COL_CELL_FIELDS(FBIT1, FBIT2)};
+    flag_list(list, sizeof list, sc->fields, fnames, fbits, COL_NCELLFIELDS);
+    COL_TRY(e, col_h5i_attr_str(R, "fields", list, e));
+    static const char *const pnames[] = {"overlap", "velocity", "stress", "radius"};
+    static const unsigned pbits[] = {COL_PROF_OVERLAP, COL_PROF_VELOCITY, COL_PROF_STRESS, COL_PROF_RADIUS};
+    flag_list(list, sizeof list, sc->profiles, pnames, pbits, 4);
+    COL_TRY(e, col_h5i_attr_str(R, "profiles", list, e));
+
+    /* groups */
+    hid_t gcpl = H5I_INVALID_HID;
+    RUN(&op, "H5Pcreate", gcpl = H5Pcreate(H5P_GROUP_CREATE));
+    RUN(&op, "H5Pset_obj_track_times", H5Pset_obj_track_times(gcpl, 0));
+    if (op.call) {
+        if (gcpl >= 0) H5Pclose(gcpl);
+        return H5OP_FAIL(&op, col_h5i_obj(h, H5I_INVALID_HID, "group creation properties"), NULL);
+    }
+    int grc = 0;
+    static const char *const groups[] = {"/frames", "/cells", "/series", "/divisions", "/run"};
+    for (size_t i = 0; i < sizeof groups / sizeof *groups && !grc; i++)
+        grc = col_h5i_make_group(h, groups[i], gcpl, NULL, e);
+    if (!grc && h->profiles) grc = col_h5i_make_group(h, "/profiles", gcpl, NULL, e);
+    if (!grc) grc = col_h5i_make_group(h, "/checkpoint", gcpl, &h->ckpt, e);
+    H5Pclose(gcpl);
+    if (grc) return col_err_push(e, __func__, __LINE__);
+
+    /* frames and cells */
+    for (int k = D_FR_TIME; k <= D_FR_OFFSET; k++) COL_TRY(e, col_h5i_make_ds(h, k, e));
+    for (int f = 0; f < COL_NCELLFIELDS; f++)
+        if (col_h5i_in_frames(f, h->fields)) COL_TRY(e, col_h5i_make_ds(h, D_CELL + f, e));
+    const int64_t zero = 0;
+    COL_TRY(e, col_h5i_put_rows(h, D_FR_OFFSET, 0, 1, &zero, e));
+
+    /* profiles */
+    if (h->profiles) {
+        const h5obj g = col_h5i_obj(h, H5Gopen2(h->file, "/profiles", H5P_DEFAULT), "/profiles");
+        H5CHK(g.id, "H5Gopen2", g);
+        int arc = col_h5i_attr_f64(g, "bin_width", h->prof_width, e);
+        if (!arc)
+            arc = col_h5i_attr_str(g, "centre",
+                                   h->channel ? "none: slabs in y measured from the wall at y = 0"
+                                              : "annuli about the centroid of the active cells; each frame's "
+                                                "(cx, cy) is in /profiles/centre (T x 2)",
+                                   e);
+        if (!arc) arc = col_h5i_attr_str(g, "kind", h->channel ? "slabs" : "annuli", e);
+        if (!arc)
+            arc = col_h5i_attr_str(g, "description",
+                                   "profiles of the active cells at every frame; ragged per-bin rows indexed by "
+                                   "/profiles/offset (T+1 entries, aligned with /frames)",
+                                   e);
+        H5Gclose(g.id);
+        if (arc) return col_err_push(e, __func__, __LINE__);
+        for (int k = D_P_OFFSET; k <= D_P_COUNT; k++) COL_TRY(e, col_h5i_make_ds(h, k, e));
+        if (h->profiles & COL_PROF_OVERLAP) COL_TRY(e, col_h5i_make_ds(h, D_P_OVL, e));
+        if (h->profiles & COL_PROF_VELOCITY) COL_TRY(e, col_h5i_make_ds(h, D_P_VEL, e));
+        if (h->profiles & COL_PROF_RADIUS) COL_TRY(e, col_h5i_make_ds(h, D_P_RAD, e));
+        if (h->profiles & COL_PROF_STRESS)
+            for (int k = D_P_SXX; k <= D_P_PRES; k++) COL_TRY(e, col_h5i_make_ds(h, k, e));
+        if (!h->channel) COL_TRY(e, col_h5i_make_ds(h, D_P_CENTRE, e));
+        COL_TRY(e, col_h5i_put_rows(h, D_P_OFFSET, 0, 1, &zero, e));
+    }
+
+    /* series, divisions, checkpoint, status */
+    COL_TRY(e, col_h5i_make_ds(h, D_S_TIME, e));
+    COL_TRY(e, col_h5i_make_ds(h, D_S_STEP, e));
+    COL_TRY(e, col_h5i_make_ds(h, D_S_N, e));
+    COL_TRY(e, col_h5i_make_ds(h, D_S_NTOT, e));
+    COL_TRY(e, col_h5i_make_ds(h, h->channel ? D_S_L : D_S_R, e));
+    COL_TRY(e, col_h5i_make_ds(h, D_S_AREA, e));
+    for (int k = D_V_TIME; k <= D_V_GEN; k++) COL_TRY(e, col_h5i_make_ds(h, k, e));
+    COL_TRY(e, col_h5i_checkpoint_create(h, e));
+    COL_TRY(e, make_status(h, e));
+
+    COL_TRY(e, col_h5i_sync(h, e));
+    if (rename(h->part, path) != 0)
+        return COL_FAIL(e, "cannot rename %s to %s: %s", h->part, path, strerror(errno));
+    h->part[0] = 0;
+    return 0;
+}
+
+/* ---------- public ---------- */
+
+int col_h5_create(col_h5 **hp, const char *path, const col_scene *sc, const col_sim *s, col_err *e)
+{
+    *hp = NULL;
+    H5Eset_auto2(H5E_DEFAULT, NULL, NULL); /* errors are reported through e */
+    col_h5 *h = calloc(1, sizeof *h);
+    if (!h) return COL_FAIL(e, "out of memory");
+    h->file = h->ckpt = h->status = H5I_INVALID_HID;
+    for (int k = 0; k < D_COUNT; k++) h->ds[k] = H5I_INVALID_HID;
+    if (strlen(path) >= sizeof h->path) {
+        free(h);
+        return COL_FAIL(e, "output path too long (%zu bytes): %s", strlen(path), path);
+    }
+    snprintf(h->path, sizeof h->path, "%s", path);
+    snprintf(h->part, sizeof h->part, "%s.part", path);
+    h->channel = sc->geometry == COL_GEOM_CHANNEL;
+    h->fields = sc->fields;
+    h->profiles = sc->profiles;
+    h->prof_width = sc->profile_width > 0 ? sc->profile_width : col_profile_default_width(s);
+    h->sim = s;
+    if (create_all(h, path, sc, e)) {
+        char part[sizeof h->part];
+        snprintf(part, sizeof part, "%s", h->part);
+        destroy(h);
+        if (part[0]) remove(part); /* a skeleton never renamed to its name */
+        return col_err_push(e, __func__, __LINE__);
+    }
+    *hp = h;
+    return 0;
+}
+
+int col_h5_frame(col_h5 *h, col_sim *s, col_err *e)
+{
+    if (!h || h->file < 0) return COL_FAIL(e, "HDF5 output is not open");
+    h->sim = s;
+    COL_TRY(e, col_h5i_flush_series(h, e));
+
+    /* per-cell rows */
+    const size_t n = s->n;
+    const hsize_t cur = h->ncellrows;
+    for (int f = 0; f < COL_NCELLFIELDS; f++)
+        if (col_h5i_in_frames(f, h->fields)) COL_TRY(e, col_h5i_put_field(h, D_CELL + f, s, f, cur, n, e));
+
+    /* profiles */
+    hsize_t nb = 0;
+    if (h->profiles) {
+        col_profile *p = &h->prof;
+        COL_TRY(e, col_profile_compute(s, h->prof_width, p, e));
+        nb = p->nbins;
+        const hsize_t bc = h->nbinrows;
+        COL_TRY(e, col_h5i_put_rows(h, D_P_LO, bc, nb, p->lo, e));
+        COL_TRY(e, col_h5i_put_rows(h, D_P_HI, bc, nb, p->hi, e));
+        COL_TRY(e, col_h5i_put_rows(h, D_P_COUNT, bc, nb, p->count, e));
+        if (h->profiles & COL_PROF_OVERLAP) COL_TRY(e, col_h5i_put_rows(h, D_P_OVL, bc, nb, p->overlap, e));
+        if (h->profiles & COL_PROF_VELOCITY) COL_TRY(e, col_h5i_put_rows(h, D_P_VEL, bc, nb, p->velocity, e));
+        if (h->profiles & COL_PROF_RADIUS) COL_TRY(e, col_h5i_put_rows(h, D_P_RAD, bc, nb, p->radius, e));
+        if (h->profiles & COL_PROF_STRESS) {
+            COL_TRY(e, col_h5i_put_rows(h, D_P_SXX, bc, nb, p->sxx, e));
+            COL_TRY(e, col_h5i_put_rows(h, D_P_SXY, bc, nb, p->sxy, e));
+            COL_TRY(e, col_h5i_put_rows(h, D_P_SYY, bc, nb, p->syy, e));
+            COL_TRY(e, col_h5i_put_rows(h, D_P_PRES, bc, nb, p->pressure, e));
+        }
+        if (!h->channel) {
+            const double c[2] = {p->cx, p->cy};
+            COL_TRY(e, col_h5i_put_rows(h, D_P_CENTRE, h->nframes, 1, c, e));
+        }
+    }
+
+    /* divisions since the last frame */
+    COL_TRY(e, write_divlog(h, s, e));
+    col_divlog_clear(s);
+
+    const hsize_t f = h->nframes;
+    const int64_t step = s->step, nn = (int64_t)n;
+    COL_TRY(e, col_h5i_put_rows(h, D_FR_TIME, f, 1, &s->t, e));
+    COL_TRY(e, col_h5i_put_rows(h, D_FR_STEP, f, 1, &step, e));
+    COL_TRY(e, col_h5i_put_rows(h, D_FR_N, f, 1, &nn, e));
+
+    /* Commit in two flushes. A flush writes its metadata in address order, not in the order of the calls,
+     * so a kill inside one can leave some datasets extended and others not. The first makes the frame's
+     * data durable; the second appends the offsets that make it complete. Those are uncompressed, their
+     * last chunk rewritten in place: that flush changes little more than their extents. */
+    COL_TRY(e, col_h5i_sync(h, e));
+    const int64_t off = (int64_t)(cur + n), poff = (int64_t)(h->nbinrows + nb);
+    if (h->profiles) COL_TRY(e, col_h5i_put_rows(h, D_P_OFFSET, f + 1, 1, &poff, e));
+    COL_TRY(e, col_h5i_put_rows(h, D_FR_OFFSET, f + 1, 1, &off, e));
+    COL_TRY(e, col_h5i_sync(h, e));
+    h->ncellrows = cur + n;
+    h->nbinrows += nb;
+    h->nframes = f + 1;
+    return 0;
+}
+
+int col_h5_series(col_h5 *h, const col_sim *s, col_err *e)
+{
+    if (!h || h->file < 0) return COL_FAIL(e, "HDF5 output is not open");
+    h->sim = s;
+    if (h->sb_n == h->sb_cap) {
+        size_t nc = h->sb_cap ? h->sb_cap * 2 : 256;
+        if (nc > SERIES_BUF) nc = SERIES_BUF;
+        if (h->sb_n == nc) { /* full: write out */
+            COL_TRY(e, col_h5i_flush_series(h, e));
+        } else {
+#define SB_GROW(f)                                                                                 \
+    {                                                                                              \
+        void *p_ = realloc(h->f, nc * sizeof *h->f);                                               \
+        if (!p_) return COL_FAIL(e, "out of memory growing the series buffer");                    \
+        h->f = p_;                                                                                 \
+    }
+            SB_GROW(sb_time) SB_GROW(sb_size) SB_GROW(sb_area) SB_GROW(sb_step) SB_GROW(sb_N) SB_GROW(sb_ntot)
+#undef SB_GROW
+            h->sb_cap = nc;
+        }
+    }
+    const size_t i = h->sb_n++;
+    h->sb_time[i] = s->t;
+    h->sb_step[i] = s->step;
+    h->sb_N[i] = (int64_t)col_count_active(s);
+    h->sb_ntot[i] = (int64_t)s->n;
+    h->sb_size[i] = h->channel ? col_length_L(s) : col_radius_R(s);
+    h->sb_area[i] = col_area(s);
+    return 0;
+}
+
+int col_h5_close(col_h5 *h, const char *status, col_err *e)
+{
+    if (!h) return 0;
+    int rc = 0;
+    col_err tmp;
+    /* each step is tried whatever failed before; e keeps the first failure */
+#define CLOSE_STEP(call)                                                                           \
+    do {                                                                                           \
+        tmp.msg[0] = 0;                                                                            \
+        if ((call) != 0 && rc == 0) {                                                              \
+            rc = -1;                                                                               \
+            col_err_push(&tmp, __func__, __LINE__);                                                \
+            if (e) *e = tmp;                                                                       \
+        }                                                                                          \
+    } while (0)
+    if (h->file >= 0) {
+        CLOSE_STEP(col_h5i_flush_series(h, &tmp));
+        if (h->sim) {
+            CLOSE_STEP(write_divlog(h, h->sim, &tmp));
+            if (!col_h5i_checkpoint_current(h, h->sim)) CLOSE_STEP(col_h5i_checkpoint_write(h, h->sim, &tmp));
+        }
+        if (h->status >= 0) CLOSE_STEP(write_status(h, status, &tmp));
+    }
+#undef CLOSE_STEP
+    for (int k = 0; k < D_COUNT; k++) col_h5i_close_id(&h->ds[k]);
+    col_h5i_close_id(&h->ckpt);
+    col_h5i_close_id(&h->status);
+    if (h->file >= 0 && H5Fclose(h->file) < 0 && rc == 0) {
+        rc = -1;
+        col_h5i_fail(e, __func__, __LINE__, "H5Fclose", col_h5i_obj(h, H5I_INVALID_HID, NULL), NULL);
+    }
+    h->file = H5I_INVALID_HID;
+    destroy(h);
+    return rc;
+}
+
+size_t col_h5_nframes(const col_h5 *h)
+{
+    return h ? (size_t)h->nframes : 0;
+}
