@@ -35,60 +35,60 @@
 #define COL_FRAMES_ALWAYS 0x80000000u /* frames column: in every frame, whatever [output] fields says */
 
 /* clang-format off */
-#define COL_CELL_FIELDS(X, X2)                                                                      \
-    X2(x, y, double, F64, "a", "centre positions",                                                  \
-      COL_F_SORT | COL_F_CKPT, COL_DIVLOG, COL_FRAMES_ALWAYS, 0, position,                          \
-      "cell centre (x, y), all frames concatenated (rows per /frames/offset); channel: x in "       \
-      "[0, width) periodic, wall at y = 0",                                                         \
-      "checkpoint: cell centre (x, y)")                                                             \
-    X(a, double, F64, "a", "radii",                                                                 \
-      COL_F_SORT | COL_F_CKPT, COL_NOLOG, COL_FRAMES_ALWAYS, 0, radius,                             \
-      "cell radius a_i",                                                                            \
-      "checkpoint: cell radius")                                                                    \
-    X(type, uint8_t, U8, "1", "COL_ACTIVE or COL_PASSIVE",                                          \
-      COL_F_SORT | COL_F_CKPT, COL_NOLOG, COL_FRAMES_ALWAYS, 0, type,                               \
-      "0 = active (grows, divides), 1 = passive (medium)",                                          \
-      "checkpoint: 0 = active, 1 = passive")                                                        \
-    X(id, int64_t, I64, "1", "unique id (never reused)",                                            \
-      COL_F_SORT | COL_F_CKPT, COL_DIVLOG, COL_FRAMES_ALWAYS, 0, id,                                \
-      "unique cell id, never reused",                                                               \
-      "checkpoint: unique cell id")                                                                 \
-    X(clone, int64_t, I64, "1", "lineage label, inherited on division",                             \
-      COL_F_SORT | COL_F_CKPT, COL_NOLOG, COL_FRAMES_ALWAYS, 0, clone,                              \
-      "lineage label, inherited on division (id of the founding cell)",                             \
-      "checkpoint: lineage label")                                                                  \
-    X2(vx, vy, double, F64, "a/t*", "dr_i/dt (a rate of the current state: col_forces)",            \
-      COL_F_SORT, COL_NOLOG, COL_FIELD_VELOCITY, 0, velocity,                                       \
-      "velocity dr_i/dt (vx, vy) of the stored state; scale by u0 = 1/sqrt(theta1)",                \
-      "")                                                                                           \
-    X(d, double, F64, "a", "total overlap d_i (pairs + wall; col_forces)",                          \
-      COL_F_SORT, COL_NOLOG, COL_FIELD_OVERLAP, 0, overlap,                                         \
-      "total overlap d_i = sum_j d_ij H(d_ij) (+ wall overlap); scale by d_c = 1/theta2",           \
-      "")                                                                                           \
-    X(parent, int64_t, I64, "1", "id of the mother, -1 for initial cells",                          \
-      COL_F_SORT | COL_F_CKPT, COL_DIVLOG, 0, -1, parent,                                           \
-      "",                                                                                           \
-      "checkpoint: mother's id, -1 for initial cells")                                              \
-    X(gen, int32_t, I32, "1", "generation: mother's + 1",                                           \
-      COL_F_SORT | COL_F_CKPT, COL_DIVLOG, COL_FIELD_GENERATION, 0, generation,                     \
-      "generation: 0 for initial cells, mother's + 1",                                              \
-      "checkpoint: generation")                                                                     \
-    X(da, double, F64, "a/t*", "da_i/dt (0 for passive; col_forces)",                               \
-      COL_F_SORT, COL_NOLOG, COL_FIELD_GROWTH, 0, growth,                                           \
-      "growth rate da_i/dt = 1 - theta2 d_i (active cells; 0 for passive)",                         \
-      "")                                                                                           \
-    X(birth, double, F64, "t* = a/nu", "time of birth",                                             \
-      COL_F_SORT | COL_F_CKPT, COL_NOLOG, 0, s->t, birth,                                           \
-      "",                                                                                           \
-      "checkpoint: time of birth")                                                                  \
-    X2(pvx, pvy, double, F64, "a/t*", "rattling detection: previous velocity",                      \
-      COL_F_SORT | COL_F_CKPT | COL_F_LATE, COL_NOLOG, 0, 0, health_velocity,                       \
-      "",                                                                                           \
-      "checkpoint: velocity at the previous step start (rattling test)")                            \
-    X(flips, uint16_t, U16, "1", "rattling detection: count of consecutive reversals",              \
-      COL_F_SORT | COL_F_CKPT | COL_F_LATE, COL_NOLOG, 0, 0, health_reversals,                      \
-      "",                                                                                           \
-      "checkpoint: consecutive growing velocity reversals (rattling test; under rkc a rattle "      \
+#define COL_CELL_FIELDS(X, X2)                                                                 \
+    X2(x, y, double, F64, "a", "centre positions",                                             \
+      COL_F_SORT | COL_F_CKPT, COL_DIVLOG, COL_FRAMES_ALWAYS, 0, position,                     \
+      "cell centre (x, y), all frames concatenated (rows per /frames/offset); channel: x in "  \
+      "[0, width) periodic, wall at y = 0",                                                    \
+      "checkpoint: cell centre (x, y)")                                                        \
+    X(a, double, F64, "a", "radii",                                                            \
+      COL_F_SORT | COL_F_CKPT, COL_NOLOG, COL_FRAMES_ALWAYS, 0, radius,                        \
+      "cell radius a_i",                                                                       \
+      "checkpoint: cell radius")                                                               \
+    X(type, uint8_t, U8, "1", "COL_ACTIVE or COL_PASSIVE",                                     \
+      COL_F_SORT | COL_F_CKPT, COL_NOLOG, COL_FRAMES_ALWAYS, 0, type,                          \
+      "0 = active (grows, divides), 1 = passive (medium)",                                     \
+      "checkpoint: 0 = active, 1 = passive")                                                   \
+    X(id, int64_t, I64, "1", "unique id (never reused)",                                       \
+      COL_F_SORT | COL_F_CKPT, COL_DIVLOG, COL_FRAMES_ALWAYS, 0, id,                           \
+      "unique cell id, never reused",                                                          \
+      "checkpoint: unique cell id")                                                            \
+    X(clone, int64_t, I64, "1", "lineage label, inherited on division (-1 for passive)",       \
+      COL_F_SORT | COL_F_CKPT, COL_NOLOG, COL_FRAMES_ALWAYS, 0, clone,                         \
+      "lineage label, inherited on division (id of the founding cell)",                        \
+      "checkpoint: lineage label")                                                             \
+    X2(vx, vy, double, F64, "a/t*", "dr_i/dt (a rate of the current state: col_forces)",       \
+      COL_F_SORT, COL_NOLOG, COL_FIELD_VELOCITY, 0, velocity,                                  \
+      "velocity dr_i/dt (vx, vy) of the stored state; scale by u0 = 1/sqrt(theta1)",           \
+      "")                                                                                      \
+    X(d, double, F64, "a", "total overlap d_i (pairs + wall; col_forces)",                     \
+      COL_F_SORT, COL_NOLOG, COL_FIELD_OVERLAP, 0, overlap,                                    \
+      "total overlap d_i = sum_j d_ij H(d_ij) (+ wall overlap); scale by d_c = 1/theta2",      \
+      "")                                                                                      \
+    X(parent, int64_t, I64, "1", "id of the mother, -1 for initial cells",                     \
+      COL_F_SORT | COL_F_CKPT, COL_DIVLOG, 0, -1, parent,                                      \
+      "",                                                                                      \
+      "checkpoint: mother's id, -1 for initial cells")                                         \
+    X(gen, int32_t, I32, "1", "generation: mother's + 1",                                      \
+      COL_F_SORT | COL_F_CKPT, COL_DIVLOG, COL_FIELD_GENERATION, 0, generation,                \
+      "generation: 0 for initial cells, mother's + 1",                                         \
+      "checkpoint: generation")                                                                \
+    X(da, double, F64, "a/t*", "da_i/dt (0 for passive; col_forces)",                          \
+      COL_F_SORT, COL_NOLOG, COL_FIELD_GROWTH, 0, growth,                                      \
+      "growth rate da_i/dt = 1 - theta2 d_i (active cells; 0 for passive)",                    \
+      "")                                                                                      \
+    X(birth, double, F64, "t* = a/nu", "time of birth",                                        \
+      COL_F_SORT | COL_F_CKPT, COL_NOLOG, 0, s->t, birth,                                      \
+      "",                                                                                      \
+      "checkpoint: time of birth")                                                             \
+    X2(pvx, pvy, double, F64, "a/t*", "rattling detection: previous velocity",                 \
+      COL_F_SORT | COL_F_CKPT | COL_F_LATE, COL_NOLOG, 0, 0, health_velocity,                  \
+      "",                                                                                      \
+      "checkpoint: velocity at the previous step start (rattling test)")                       \
+    X(flips, uint16_t, U16, "1", "rattling detection: count of consecutive reversals",         \
+      COL_F_SORT | COL_F_CKPT | COL_F_LATE, COL_NOLOG, 0, 0, health_reversals,                 \
+      "",                                                                                      \
+      "checkpoint: consecutive growing velocity reversals (rattling test; under rkc a rattle " \
       "raises the stage margin, so an exact restart needs them)")
 /* clang-format on */
 
@@ -110,8 +110,10 @@ enum { COL_CELL_FIELDS(COL_CF_ENUM_, COL_CF_ENUM2_) COL_NCELLFIELDS };
 #define COL_EACH1_(m, ...) COL_EACH(m)
 #define COL_EACH2_(m, m2, ...) COL_EACH(m) COL_EACH(m2)
 #define COL_EACH_SORTED COL_CELL_FIELDS(COL_SORTED1_, COL_SORTED2_)
-#define COL_SORTED1_(m, ctype, kind, units, comment, flags, ...) if ((flags) & COL_F_SORT) { COL_EACH(m) }
-#define COL_SORTED2_(m, m2, ctype, kind, units, comment, flags, ...) if ((flags) & COL_F_SORT) { COL_EACH(m) COL_EACH(m2) }
+#define COL_SORTED1_(m, ctype, kind, units, comment, flags, ...)                                  \
+    if ((flags) & COL_F_SORT) { COL_EACH(m) }
+#define COL_SORTED2_(m, m2, ctype, kind, units, comment, flags, ...)                              \
+    if ((flags) & COL_F_SORT) { COL_EACH(m) COL_EACH(m2) }
 #define COL_EACH_LOGGED COL_CELL_FIELDS(COL_LOGGED1_, COL_LOGGED2_)
 #define COL_LOGGED1_(m, ctype, kind, units, comment, flags, divlog, ...) divlog(COL_EACH(m))
 #define COL_LOGGED2_(m, m2, ctype, kind, units, comment, flags, divlog, ...) divlog(COL_EACH(m) COL_EACH(m2))

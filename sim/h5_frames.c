@@ -24,7 +24,8 @@
  *   compressed, it no longer fits its old place and moves. With the default strategy the old place, which
  *   the flushed metadata on disk still points to, is handed to the next chunk written, so a kill before
  *   the following flush left chunks that fail to inflate (seen in every killed run). HDF5 makes the same
- *   choice for SWMR writers. The price is the abandoned old tails, kept small by small chunks (CHUNK_* in sim/h5_internal.h);
+ *   choice for SWMR writers. The price is the abandoned old tails, kept small by small chunks (CHUNK_* in
+ *   sim/h5_internal.h);
  * - after each flush the end of the file moves past a small gap, so that HDF5 cannot reclaim the last
  *   flushed block by shrinking the file either, and the file never shrinks (col_h5i_sync);
  * - the file is created as OUT.part and renamed to OUT once its skeleton is on disk, so OUT is never a

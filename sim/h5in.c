@@ -9,7 +9,8 @@
 #include <string.h>
 
 /* The cell fields a col_frame carries, in the order of its members; the first NREQUIRED every run has. */
-static const int FRAME_FIELDS[] = {COL_CF_x, COL_CF_a, COL_CF_type, COL_CF_id, COL_CF_clone, COL_CF_vx, COL_CF_d, COL_CF_gen};
+static const int FRAME_FIELDS[] = {COL_CF_x,     COL_CF_a,  COL_CF_type, COL_CF_id,
+                                   COL_CF_clone, COL_CF_vx, COL_CF_d,    COL_CF_gen};
 enum { NFRAME = sizeof FRAME_FIELDS / sizeof *FRAME_FIELDS, NREQUIRED = 3 };
 
 struct col_h5_reader {
@@ -36,8 +37,10 @@ static int reader_load(col_h5_reader *r, col_err *e)
     if (!col_h5i_exists(fo, "/frames/time") || !col_h5i_exists(fo, "/frames/offset"))
         return COL_FAIL(e, "%s: no /frames/time or /frames/offset: not a colony run", r->path);
     size_t nt = 0, no = 0;
-    COL_TRY(e, col_h5i_read_all(fo, "/frames/time", H5T_NATIVE_DOUBLE, sizeof(double), &nt, NULL, (void **)&r->times, e));
-    COL_TRY(e, col_h5i_read_all(fo, "/frames/offset", H5T_NATIVE_INT64, sizeof(int64_t), &no, NULL, (void **)&r->off, e));
+    COL_TRY(e, col_h5i_read_all(fo, "/frames/time", H5T_NATIVE_DOUBLE, sizeof(double), &nt, NULL,
+                                (void **)&r->times, e));
+    COL_TRY(e, col_h5i_read_all(fo, "/frames/offset", H5T_NATIVE_INT64, sizeof(int64_t), &no, NULL,
+                                (void **)&r->off, e));
     if (no < nt + 1) nt = no ? no - 1 : 0; /* a killed run: frames whose offsets were written */
     r->nt = nt;
     for (int q = 0; q < NFRAME; q++) {
@@ -199,7 +202,8 @@ int col_h5_frames(const char *path, double **times, size_t *n, col_err *e)
     const h5obj fo = {f, path, "/"};
     const int rc = !col_h5i_exists(fo, "/frames/time")
                        ? COL_FAIL(e, "%s: no /frames/time: not a colony run", path)
-                       : col_h5i_read_all(fo, "/frames/time", H5T_NATIVE_DOUBLE, sizeof(double), n, NULL, (void **)times, e);
+                       : col_h5i_read_all(fo, "/frames/time", H5T_NATIVE_DOUBLE, sizeof(double), n, NULL,
+                                          (void **)times, e);
     H5Fclose(f);
     return rc ? col_err_push(e, __func__, __LINE__) : 0;
 }

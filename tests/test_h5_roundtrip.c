@@ -1,7 +1,9 @@
-/* Round trip of the HDF5 output (sim/h5out.c): build a small state by hand, write frames, series samples,
- * divisions and a checkpoint, close, reopen with the HDF5 API and compare every dataset with what was in
- * memory (float64 exactly), plus offsets, root attributes, /run/status, the division rows, units on every
- * dataset, no timestamps, and byte-identical files from identical runs.
+/* Round trip of the HDF5 output (sim/h5_frames.c, sim/h5_checkpoint.c): build a small state by hand, write
+ * frames, series samples, divisions and a checkpoint, close, reopen with the HDF5 API and compare every
+ * dataset with what was in memory (float64 exactly), plus offsets, root attributes, /run/status, the
+ * division rows, units on every dataset, no timestamps, and byte-identical files from identical runs; then
+ * read it back through the library (the frame reader, the checkpoint) and read damaged copies (HDF5's
+ * reason in the message).
  * Prints one line per check and "N passed, M failed" at the end; exit status is non-zero on failure. */
 #include "colony_run.h"
 
@@ -317,7 +319,7 @@ static herr_t visit_cb(hid_t obj, const char *name, const H5O_info_t *info, void
         hid_t sp = H5Dget_space(d);
         hsize_t dims[2], maxd[2];
         H5Sget_simple_extent_dims(sp, dims, maxd);
-        /* the offsets are the frames' commit records: uncompressed, rewritten in place (sim/h5out.c) */
+        /* the offsets are the frames' commit records: uncompressed, rewritten in place (sim/h5_frames.c) */
         const int plain = strcmp(name, "frames/offset") == 0 || strcmp(name, "profiles/offset") == 0;
         int ok = H5Pget_layout(dcpl) == H5D_CHUNKED && H5Pget_nfilters(dcpl) == (plain ? 0 : 2) &&
                  maxd[0] == H5S_UNLIMITED;
@@ -820,6 +822,107 @@ static void test_failed_frame(const char *dir)
     unlink(path);
 }
 
+/* Reading back through the library: the open-once reader against what was written and against
+ * col_h5_read_frame, the checkpoint into a fresh state against the final state (every field of
+ * COL_CELL_FIELDS it stores, the rest at their init values), and a damaged copy whose read fails with
+ * HDF5's own reason in the message. */
+static void test_readback(const kase *k, const char *path, const col_scene *sc, const col_sim *s, const expect *X)
+{
+    col_err e = {0};
+    col_h5_reader *r = NULL;
+    if (!check(col_h5_reader_open(&r, path, &e) == 0, "[%s] col_h5_reader_open%s%s", k->name, e.msg[0] ? ": " : "",
+               e.msg))
+        return;
+    check(col_h5_reader_nframes(r) == X->nfr, "[%s] reader: %zu frames, want %zu", k->name,
+          col_h5_reader_nframes(r), X->nfr);
+    int ok = 1, same = 1;
+    for (size_t q = 0; q < X->nfr && ok; q++) {
+        const frame_rec *w = &X->fr[q];
+        col_frame fr, fo;
+        ok = col_h5_reader_frame(r, (long)q, &fr, &e) == 0;
+        if (!ok) break;
+        ok = fr.index == q && fr.nframes == X->nfr && fr.t == w->t && fr.n == w->n && fr.theta1 == sc->theta1 &&
+             fr.channel == k->channel && eq_f64(w->x, fr.pos, w->n, 2, 0) && eq_f64(w->y, fr.pos, w->n, 2, 1) &&
+             eq_f64(w->a, fr.radius, w->n, 1, 0) && !memcmp(w->type, fr.type, w->n) && eq_i64(w->id, fr.id, w->n) &&
+             eq_i64(w->clone, fr.clone, w->n) && fr.velocity && eq_f64(w->vx, fr.velocity, w->n, 2, 0) &&
+             fr.overlap && eq_f64(w->d, fr.overlap, w->n, 1, 0) && fr.generation &&
+             !memcmp(w->gen, fr.generation, w->n * sizeof(int32_t)) && fr.scene && !strcmp(fr.scene, sc->text);
+        if (col_h5_read_frame(path, (long)q, &fo, &e) == 0) {
+            same = same && fo.n == fr.n && fo.t == fr.t && !memcmp(fo.pos, fr.pos, 2 * fr.n * sizeof(double)) &&
+                   !memcmp(fo.radius, fr.radius, fr.n * sizeof(double)) && !strcmp(fo.scene, fr.scene);
+            col_frame_free(&fo);
+        } else {
+            same = 0;
+        }
+        col_frame_free(&fr);
+    }
+    check(ok, "[%s] reader: every frame as written (cells, fields, parameters, scene)%s%s", k->name,
+          ok ? "" : ": ", ok ? "" : e.msg);
+    check(same, "[%s] col_h5_read_frame gives the reader's frames", k->name);
+    col_frame fr;
+    ok = col_h5_reader_frame(r, -1, &fr, &e) == 0 && fr.index == X->nfr - 1;
+    if (ok) col_frame_free(&fr);
+    check(ok, "[%s] reader: frame -1 is the last", k->name);
+    ok = col_h5_reader_frame(r, (long)X->nfr, &fr, &e) != 0 && strstr(e.msg, "does not exist");
+    check(ok, "[%s] reader: a frame past the end fails: %s", k->name, e.msg);
+    col_h5_reader_close(r);
+
+    /* the checkpoint: close wrote the final state */
+    col_sim c;
+    must(col_sim_init(&c, sc->theta1, sc->theta2, sc->beta, sc->geometry, sc->width, sc->seed, &e), "col_sim_init", &e);
+    ok = col_h5_read_checkpoint(path, &c, &e) == 0;
+    if (check(ok, "[%s] col_h5_read_checkpoint%s%s", k->name, ok ? "" : ": ", ok ? "" : e.msg)) {
+        const size_t n = s->n;
+        int cells = c.n == n;
+#define CMP1(m, ctype, kind, units, comment, flags, divlog, frames, init, ...)                       \
+    for (size_t i = 0; cells && i < n; i++)                                                        \
+        cells = ((flags) & COL_F_CKPT) ? !memcmp(&c.m[i], &s->m[i], sizeof *c.m) : c.m[i] == (ctype)(init);
+#define CMP2(m, m2, ...) CMP1(m, __VA_ARGS__) CMP1(m2, __VA_ARGS__)
+        COL_CELL_FIELDS(CMP1, CMP2)
+#undef CMP1
+#undef CMP2
+        check(cells, "[%s] checkpoint read back: every stored cell field bit for bit, the rates zero", k->name);
+        check(c.t == s->t && c.step == s->step && c.next_id == s->next_id && c.dt == s->dt &&
+                  c.dtctl.margin == s->dtctl.margin && c.nl.skin == s->nl.skin && c.nl.builds == s->nl.builds,
+              "[%s] checkpoint read back: t, step, next_id, dt, margin, list skin and builds", k->name);
+    }
+    col_sim_free(&c);
+
+    /* damage: a truncated copy, and a copy with a chunk of /cells/position overwritten */
+    char bad[600];
+    snprintf(bad, sizeof bad, "%s.bad.h5", path);
+    FILE *in = fopen(path, "rb"), *out = fopen(bad, "wb");
+    if (!in || !out) DIE("cannot copy %s", path);
+    for (int ch, i = 0; (ch = fgetc(in)) != EOF && i < 4000; i++) fputc(ch, out);
+    fclose(in), fclose(out);
+    ok = col_h5_read_frame(bad, 0, &fr, &e) != 0 && strstr(e.msg, "HDF5: H5Fopen failed on ") &&
+         strstr(e.msg, bad) && strstr(e.msg, "truncated");
+    check(ok, "[%s] a truncated file: the message names the call, the file and HDF5's reason: %s", k->name, e.msg);
+    ok = col_h5_read_checkpoint(bad, &c, &e) != 0 && strstr(e.msg, "truncated");
+    check(ok, "[%s] a truncated file: the checkpoint reader gives HDF5's reason: %s", k->name, e.msg);
+
+    hid_t f = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT), d = H5Dopen2(f, "/cells/position", H5P_DEFAULT);
+    haddr_t addr = 0;
+    hsize_t size = 0, off[2];
+    unsigned mask;
+    hid_t fs = H5Dget_space(d);
+    if (H5Dget_chunk_info(d, fs, 0, off, &mask, &addr, &size) < 0 || size < 32)
+        DIE("H5Dget_chunk_info: %llu bytes", (unsigned long long)size);
+    H5Sclose(fs), H5Dclose(d), H5Fclose(f);
+    in = fopen(path, "rb"), out = fopen(bad, "wb");
+    if (!in || !out) DIE("cannot copy %s", path);
+    for (int ch; (ch = fgetc(in)) != EOF;) fputc(ch, out);
+    fclose(in);
+    fseek(out, (long)addr + 4, SEEK_SET);
+    for (int i = 0; i < 24; i++) fputc(0xff, out);
+    fclose(out);
+    ok = col_h5_read_frame(bad, 0, &fr, &e) != 0 && strstr(e.msg, "HDF5: H5Dread failed on ") &&
+         strstr(e.msg, ":/cells/position") && strstr(e.msg, "inflate");
+    check(ok, "[%s] a damaged chunk: the message names the call, the dataset and HDF5's reason: %s", k->name,
+          e.msg);
+    unlink(bad);
+}
+
 static int same_bytes(const char *p, const char *q)
 {
     FILE *a = fopen(p, "rb"), *b = fopen(q, "rb");
@@ -855,6 +958,7 @@ int main(void)
         if (!X) DIE("out of memory");
         write_case(k, p1, &sc, &s, X);
         check_case(k, p1, &sc, &s, X);
+        test_readback(k, p1, &sc, &s, X);
         free_expect(X);
         col_sim_free(&s);
         /* the same run again: identical file, byte for byte */
