@@ -68,8 +68,10 @@ static inline int col_h5i_in_frames(int f, unsigned fields)
 /* Column c (0, or 1: the second member of a pair) of cell field f of s. */
 void *col_h5i_column(const col_sim *s, int f, int c);
 
-hid_t col_h5i_ftype(int kind); /* stored type */
-hid_t col_h5i_mtype(int kind); /* memory type */
+/* The HDF5 type of a kind: stored (little-endian) or in memory (native). */
+hid_t col_h5i_type(int kind, int stored);
+static inline hid_t col_h5i_ftype(int kind) { return col_h5i_type(kind, 1); }
+static inline hid_t col_h5i_mtype(int kind) { return col_h5i_type(kind, 0); }
 
 /* ---------- the writer's state ---------- */
 

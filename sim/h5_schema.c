@@ -103,25 +103,14 @@ void *col_h5i_column(const col_sim *s, int f, int c)
     return NULL;
 }
 
-hid_t col_h5i_ftype(int kind)
+hid_t col_h5i_type(int kind, int stored)
 {
     switch (kind) {
-    case K_F64: return H5T_IEEE_F64LE;
-    case K_I64: return H5T_STD_I64LE;
-    case K_I32: return H5T_STD_I32LE;
-    case K_U16: return H5T_STD_U16LE;
-    default: return H5T_STD_U8LE;
-    }
-}
-
-hid_t col_h5i_mtype(int kind)
-{
-    switch (kind) {
-    case K_F64: return H5T_NATIVE_DOUBLE;
-    case K_I64: return H5T_NATIVE_INT64;
-    case K_I32: return H5T_NATIVE_INT32;
-    case K_U16: return H5T_NATIVE_UINT16;
-    default: return H5T_NATIVE_UINT8;
+    case K_F64: return stored ? H5T_IEEE_F64LE : H5T_NATIVE_DOUBLE;
+    case K_I64: return stored ? H5T_STD_I64LE : H5T_NATIVE_INT64;
+    case K_I32: return stored ? H5T_STD_I32LE : H5T_NATIVE_INT32;
+    case K_U16: return stored ? H5T_STD_U16LE : H5T_NATIVE_UINT16;
+    default: return stored ? H5T_STD_U8LE : H5T_NATIVE_UINT8;
     }
 }
 

@@ -145,7 +145,7 @@ round() { # round TAG DELAY
     h5dump --enable-error-stack "$out" >/dev/null 2>"$dir/$tag.h5dump_all.err"
     local rc=$?
     if [ $rc -ne 0 ] && grep -q 'addr overflow' "$dir/$tag.h5dump_all.err"; then
-        # The one known way a kill can hurt (see sim/h5out.c): inside a flush, between the metadata and the
+        # The one known way a kill can hurt (see sim/h5_frames.c): inside a flush, between the metadata and the
         # superblock that records the end of the file. Reported, not counted; the repair must restore all.
         echo "XFAIL: [$tag] killed inside a flush (HDF5 1.10 writes the superblock last): $(grep -m1 'addr overflow' "$dir/$tag.h5dump_all.err" | sed 's/^ *//')"
         h5clear --increment=0 "$out" >/dev/null 2>&1

@@ -869,7 +869,8 @@ static void test_readback(const kase *k, const char *path, const col_scene *sc, 
 
     /* the checkpoint: close wrote the final state */
     col_sim c;
-    must(col_sim_init(&c, sc->theta1, sc->theta2, sc->beta, sc->geometry, sc->width, sc->seed, &e), "col_sim_init", &e);
+    must(col_sim_init(&c, sc->theta1, sc->theta2, sc->beta, sc->geometry, sc->width, sc->seed, &e), "col_sim_init",
+         &e);
     ok = col_h5_read_checkpoint(path, &c, &e) == 0;
     if (check(ok, "[%s] col_h5_read_checkpoint%s%s", k->name, ok ? "" : ": ", ok ? "" : e.msg)) {
         const size_t n = s->n;
