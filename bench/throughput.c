@@ -15,9 +15,9 @@ static int copy_sim(col_sim *dst, const col_sim *src, col_err *e)
     COL_TRY(e, col_sim_init(dst, src->theta1, src->theta2, src->beta, src->geometry, src->width, src->seed, e));
     COL_TRY(e, col_sim_reserve(dst, src->n, e));
     dst->n = src->n;
-#define CP(f) memcpy(dst->f, src->f, src->n * sizeof *src->f);
-    CP(x) CP(y) CP(a) CP(type) CP(id) CP(clone) CP(parent) CP(gen) CP(birth) CP(pvx) CP(pvy) CP(flips)
-#undef CP
+#define COL_EACH(f) memcpy(dst->f, src->f, src->n * sizeof *src->f);
+    COL_EACH_MEMBER /* every per-cell array (the rates too: the first step recomputes them) */
+#undef COL_EACH
     dst->t = src->t, dst->step = src->step, dst->next_id = src->next_id, dst->dt = src->dt;
     dst->dtctl = src->dtctl;
     dst->dt_bound = src->dt_bound;
