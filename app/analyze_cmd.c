@@ -258,14 +258,20 @@ int colony_cmd_analyze(int argc, char **argv)
             col_err_print(&e, "colony");
         } else if (!isnan(at)) { /* the frame whose size is closest to at chi */
             double best = INFINITY;
-            for (long k = 0; k + 1 < (long)np; k++) {
+            col_h5_reader *rd = NULL;
+            if (col_h5_reader_open(&rd, run, &e)) {
+                col_err_print(&e, "colony");
+                bad = 1;
+            }
+            for (long k = 0; rd && k + 1 < (long)np; k++) {
                 col_frame f2;
-                if (col_h5_read_frame(run, k, &f2, &e)) break;
+                if (col_h5_reader_frame(rd, k, &f2, &e)) break;
                 const col_cells c2 = col_cells_of_frame(&f2);
                 const double sz = col_cells_size(&c2) / chi;
                 if (fabs(sz - at) < best) best = fabs(sz - at), K = k;
                 col_frame_free(&f2);
             }
+            col_h5_reader_close(rd);
         }
         if (!bad && (K < 0 || K + 1 >= (long)np)) {
             fprintf(stderr, "colony analyze: frame %ld has no profiles (%zu frames)\n", K, np ? np - 1 : 0);
