@@ -264,31 +264,28 @@ out:
 
 int colony_cmd_analyze(int argc, char **argv)
 {
-    if (argc < 2 || !strcmp(argv[0], "--help") || !strcmp(argv[0], "-h")) {
-        usage(argc >= 1 && argv[0][0] == '-' ? stdout : stderr);
-        return argc >= 1 && argv[0][0] == '-' ? 0 : 2;
-    }
-    const char *run = argv[0], *what = argv[1];
+    const char *args[2] = {NULL, NULL}; /* RUN.h5 WHAT */
     int json = 0;
     long frame = -1;
     double at = NAN, window = 0.2;
-    for (int k = 2; k < argc; k++) {
-        if (!strcmp(argv[k], "--json")) json = 1;
-        else if (!strcmp(argv[k], "--frame") && k + 1 < argc) frame = atol(argv[++k]);
-        else if (!strcmp(argv[k], "--at") && k + 1 < argc) at = atof(argv[++k]);
-        else if (!strcmp(argv[k], "--window") && k + 1 < argc) window = atof(argv[++k]);
-        else if (!strcmp(argv[k], "--help")) {
+    colony_opts o;
+    colony_opts_init(&o, "colony analyze", argc, argv);
+    while (colony_opts_next(&o)) {
+        if (colony_opt(&o, "--help", "-h")) {
             usage(stdout);
             return 0;
-        } else {
-            fprintf(stderr, "colony analyze: unknown or incomplete option '%s'\n", argv[k]);
-            return 2;
-        }
+        } else if (colony_opt(&o, "--json", NULL)) json = 1;
+        else if (colony_opt(&o, "--frame", NULL)) colony_opt_frame(&o, &frame);
+        else if (colony_opt(&o, "--at", NULL)) colony_opt_num(&o, &at, COLONY_NONNEG);
+        else if (colony_opt(&o, "--window", NULL)) colony_opt_num(&o, &window, COLONY_POSITIVE);
+        else if (!colony_opt_operand(&o, args, 2, "RUN.h5 WHAT")) colony_opt_unknown(&o);
     }
-    if (!(window > 0)) {
-        fprintf(stderr, "colony analyze: --window must be > 0\n");
+    if (o.err) return 2;
+    if (!args[1]) {
+        usage(stderr);
         return 2;
     }
+    const char *run = args[0], *what = args[1];
     col_err e = {0};
     col_frame last;
     if (col_h5_read_frame(run, -1, &last, &e)) {

@@ -1,9 +1,73 @@
-/* Subcommands of the colony command (app/). */
+/* The colony command (app/): its subcommands, their option parser and what they share. */
 #ifndef COLONY_APP_H
 #define COLONY_APP_H
 #include "colony_render.h"
 #include "colony_run.h"
 
+#include <math.h>
+
+/* ---------- options (app/opts.c): one parser for every command ----------
+ *
+ *     colony_opts o;
+ *     colony_opts_init(&o, "colony movie", argc, argv);
+ *     while (colony_opts_next(&o)) {
+ *         if (colony_opt(&o, "--help", "-h")) return usage(stdout), 0;
+ *         else if (colony_opt(&o, "--fps", NULL)) colony_opt_int(&o, &fps, 1, 240);
+ *         else if (!colony_opt_operand(&o, &run, 1, "run")) colony_opt_unknown(&o);
+ *     }
+ *     if (o.err) return 2;
+ *
+ * A value is the next argument, or the text after '=' in --name=value. Every problem prints "CMD: ..." with
+ * the option, the value and what was expected, sets err and ends the loop; the command then exits with 2. */
+typedef struct colony_opts {
+    const char *cmd;          /* "colony movie": the prefix of messages */
+    int argc, k;              /* argv[k] is the current argument */
+    char **argv;
+    const char *arg;          /* the current argument */
+    const char *name;         /* the option it matched, NULL until one does */
+    const char *inline_value; /* the value of --name=value, else NULL */
+    int taken;                /* a value was read for it */
+    int err;                  /* a problem was reported */
+} colony_opts;
+
+void colony_opts_init(colony_opts *o, const char *cmd, int argc, char **argv);
+/* Step to the next argument: 1, or 0 at the end or after a problem. */
+int colony_opts_next(colony_opts *o);
+/* The current argument is option name ("--output", also as --output=V) or its alias ("-o", may be NULL). */
+int colony_opt(colony_opts *o, const char *name, const char *alias);
+/* The current argument is not an option ("-" alone is not one). */
+int colony_opt_is_operand(const colony_opts *o);
+/* If it is an operand, store it in the first empty one of n slots (too many: a problem naming what) and
+ * return 1; else 0. */
+int colony_opt_operand(colony_opts *o, const char **slots, int n, const char *what);
+/* Report the current argument as an unknown option. */
+void colony_opt_unknown(colony_opts *o);
+/* Report a problem: "CMD: " and the message. Returns -1. */
+int colony_opts_fail(colony_opts *o, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+/* The value readers: 0 (colony_opt_choice: the word's index; colony_opt_list: the count), or -1 after
+ * reporting the problem. */
+const char *colony_opt_str(colony_opts *o); /* any text; NULL after a problem */
+int colony_opt_int(colony_opts *o, int *v, int lo, int hi);
+int colony_opt_long(colony_opts *o, long *v, long lo, long hi);
+int colony_opt_num(colony_opts *o, double *v, col_range r);
+/* a frame: an index (negative from the end) or "last" (-1) */
+int colony_opt_frame(colony_opts *o, long *frame);
+int colony_opt_choice(colony_opts *o, const char *const *words); /* NULL-terminated */
+enum { COLONY_SIZE_W_ALONE = 1, COLONY_SIZE_EVEN = 2 };
+/* WxH, or W alone (h = 0) with COLONY_SIZE_W_ALONE; 16..8192 pixels each */
+int colony_opt_size(colony_opts *o, int *w, int *h, int flags);
+/* LO:HI, two numbers */
+int colony_opt_pair(colony_opts *o, double pair[2]);
+/* min..max comma-separated numbers within r (or "0" for none when zero_ok) into v */
+int colony_opt_list(colony_opts *o, double *v, int min, int max, col_range r, int zero_ok);
+#define COLONY_ANY ((col_range){-INFINITY, INFINITY, 1, 1})
+#define COLONY_POSITIVE ((col_range){0, INFINITY, 0, 0})
+#define COLONY_NONNEG ((col_range){0, INFINITY, 1, 0})
+
+/* ---------- commands ---------- */
+
+/* colony run SCENE ... (app/run_cmd.c) */
+int colony_cmd_run(int argc, char **argv);
 /* colony render RUN.h5 ... */
 int colony_cmd_render(int argc, char **argv);
 /* colony movie RUN.h5 ... */
@@ -29,10 +93,10 @@ typedef struct colony_discset {
     colr_style st;          /* map, range, white background, dark outline colour */
     int categorical;        /* the field gives colours (type, clone), not values */
 } colony_discset;
-/* Fill ds for FIELD of fr: the field's range unless range ("LO:HI") is given, the map cmap_name or the field's
- * default, an outline of outline_px pixels. -1 with e filled on a bad field, range or map. */
-int colony_discset_fill(colony_discset *ds, const col_frame *fr, const char *field, const char *cmap_name, const char *range,
-                        float outline_px, col_err *e);
+/* Fill ds for FIELD of fr: the field's range unless range (lo, hi) is given, the map cmap_name or the field's
+ * default, an outline of outline_px pixels. -1 with e filled on a bad field or map. */
+int colony_discset_fill(colony_discset *ds, const col_frame *fr, const char *field, const char *cmap_name,
+                        const double *range, float outline_px, col_err *e);
 void colony_discset_free(colony_discset *ds);
 /* World rectangle showing the whole frame in a w x h image (channel: the full periodic width). */
 void colony_fit_view(const col_frame *fr, int w, int h, colr_view *v);
@@ -48,8 +112,6 @@ int colony_decorate(colr_image *im, const col_frame *fr, const char *field, cons
 double colony_frame_size(const col_frame *fr);
 /* Image height for width w from the frame's aspect (channel: the whole width), between w/4 and 2w. */
 int colony_default_height(const col_frame *fr, int w);
-/* --size W[xH] of render and movie: w defaults to 1024, h to 0 (from the aspect); -1 after a message. */
-int colony_parse_size(const char *cmd, const char *size, int *w, int *h);
 /* The scale bar's length in a for a view: 1, 2 or 5 x 10^k, at most a fifth of the width. */
 double colony_scalebar_length(const colr_view *v);
 /* In-situ rendering state of colony run (app/insitu.c). */

@@ -106,13 +106,3 @@ int colony_decorate(colr_image *im, const col_frame *fr, const char *field, cons
     colr_font_free(f);
     return 0;
 }
-
-int colony_parse_size(const char *cmd, const char *size, int *w, int *h)
-{
-    *w = 1024, *h = 0;
-    if (size && (sscanf(size, "%dx%d", w, h) < 1 || *w < 16 || *w > 8192 || (*h && (*h < 16 || *h > 8192)))) {
-        fprintf(stderr, "colony %s: --size: expected W or WxH with 16..8192 pixels, got '%s'\n", cmd, size);
-        return -1;
-    }
-    return 0;
-}

@@ -29,44 +29,33 @@ static void usage(FILE *f)
 
 int colony_cmd_movie(int argc, char **argv)
 {
-    const char *run = NULL, *out = NULL, *field = "size", *cmap_name = NULL, *range = NULL, *size = NULL;
-    const char *preset = "veryfast";
-    int fps = 10, crf = 20, follow = 0, outline = 0, bare = 0;
-    for (int k = 0; k < argc; k++) {
-        const char *a = argv[k];
-        if (!strcmp(a, "-h") || !strcmp(a, "--help")) {
+    const char *run = NULL, *out = NULL, *field = "size", *cmap_name = NULL, *preset = "veryfast";
+    int fps = 10, crf = 20, follow = 0, outline = 0, bare = 0, w = 1024, h = 0;
+    double range[2], *rangep = NULL;
+    colony_opts o;
+    colony_opts_init(&o, "colony movie", argc, argv);
+    while (colony_opts_next(&o)) {
+        if (colony_opt(&o, "--help", "-h")) {
             usage(stdout);
             return 0;
-        } else if (!strcmp(a, "-o") && k + 1 < argc) out = argv[++k];
-        else if (!strcmp(a, "--color") && k + 1 < argc) field = argv[++k];
-        else if (!strcmp(a, "--cmap") && k + 1 < argc) cmap_name = argv[++k];
-        else if (!strcmp(a, "--range") && k + 1 < argc) range = argv[++k];
-        else if (!strcmp(a, "--size") && k + 1 < argc) size = argv[++k];
-        else if (!strcmp(a, "--fps") && k + 1 < argc) fps = atoi(argv[++k]);
-        else if (!strcmp(a, "--crf") && k + 1 < argc) crf = atoi(argv[++k]);
-        else if (!strcmp(a, "--preset") && k + 1 < argc) preset = argv[++k];
-        else if (!strcmp(a, "--follow")) follow = 1;
-        else if (!strcmp(a, "--outline")) outline = 1;
-        else if (!strcmp(a, "--bare")) bare = 1;
-        else if (a[0] == '-') {
-            fprintf(stderr, "colony movie: unknown or incomplete option '%s' (see colony movie --help)\n", a);
-            return 2;
-        } else if (!run) run = a;
-        else {
-            fprintf(stderr, "colony movie: more than one run given\n");
-            return 2;
-        }
+        } else if (colony_opt(&o, "--output", "-o")) out = colony_opt_str(&o);
+        else if (colony_opt(&o, "--color", NULL)) field = colony_opt_str(&o);
+        else if (colony_opt(&o, "--cmap", NULL)) cmap_name = colony_opt_str(&o);
+        else if (colony_opt(&o, "--range", NULL)) rangep = colony_opt_pair(&o, range) ? NULL : range;
+        else if (colony_opt(&o, "--size", NULL)) colony_opt_size(&o, &w, &h, COLONY_SIZE_W_ALONE);
+        else if (colony_opt(&o, "--fps", NULL)) colony_opt_int(&o, &fps, 1, 240);
+        else if (colony_opt(&o, "--crf", NULL)) colony_opt_int(&o, &crf, 0, 51);
+        else if (colony_opt(&o, "--preset", NULL)) preset = colony_opt_str(&o);
+        else if (colony_opt(&o, "--follow", NULL)) follow = 1;
+        else if (colony_opt(&o, "--outline", NULL)) outline = 1;
+        else if (colony_opt(&o, "--bare", NULL)) bare = 1;
+        else if (!colony_opt_operand(&o, &run, 1, "run")) colony_opt_unknown(&o);
     }
+    if (o.err) return 2;
     if (!run) {
         usage(stderr);
         return 2;
     }
-    if (fps < 1 || fps > 240 || crf < 0 || crf > 51) {
-        fprintf(stderr, "colony movie: --fps must be 1..240 and --crf 0..51\n");
-        return 2;
-    }
-    int w, h;
-    if (colony_parse_size("movie", size, &w, &h)) return 2;
     col_err e = {0};
     col_frame last;
     if (col_h5_read_frame(run, -1, &last, &e)) {
@@ -107,7 +96,7 @@ int colony_cmd_movie(int argc, char **argv)
         }
         colr_view v = fixed;
         if (follow) colony_fit_view_bands(&fr, w, h, 2 * bp, 4 * bp, &v);
-        const int bad = colony_discset_fill(&ds, &fr, field, cmap_name, range, outline ? 1.0f : 0.0f, &e) ||
+        const int bad = colony_discset_fill(&ds, &fr, field, cmap_name, rangep, outline ? 1.0f : 0.0f, &e) ||
                         colr_draw_discs(c, &ds.d, &v, &ds.st, &im, &e) ||
                         (!bare && colony_decorate(&im, &fr, field, ds.st.cmap, ds.st.vmin, ds.st.vmax, &v, &e)) ||
                         colr_mp4_add(m, &im, &e);

@@ -66,41 +66,37 @@ static int index_of(const double *v, int n, double x)
 
 int colony_cmd_panel(int argc, char **argv)
 {
-    const char *out = NULL, *field = "size", *cmap_name = NULL, *range = NULL, *cols = "theta1", *rows = "theta2";
+    static const char *const params[] = {"theta1", "theta2", "chi", "beta", "width", NULL};
+    const char *out = NULL, *field = "size", *cmap_name = NULL, *cols = "theta1", *rows = "theta2";
     const char *title = NULL;
     int tile = 360;
     long frame = -1;
+    double range[2], *rangep = NULL;
     const char **runs = calloc((size_t)argc + 1, sizeof *runs);
     int nruns = 0;
     if (!runs) return 1;
-    for (int k = 0; k < argc; k++) {
-        const char *a = argv[k];
-        if (!strcmp(a, "-h") || !strcmp(a, "--help")) {
+    colony_opts o;
+    colony_opts_init(&o, "colony panel", argc, argv);
+    while (colony_opts_next(&o)) {
+        int i;
+        if (colony_opt(&o, "--help", "-h")) {
             usage(stdout);
             free(runs);
             return 0;
-        } else if (!strcmp(a, "-o") && k + 1 < argc) out = argv[++k];
-        else if (!strcmp(a, "--cols") && k + 1 < argc) cols = argv[++k];
-        else if (!strcmp(a, "--rows") && k + 1 < argc) rows = argv[++k];
-        else if (!strcmp(a, "--color") && k + 1 < argc) field = argv[++k];
-        else if (!strcmp(a, "--cmap") && k + 1 < argc) cmap_name = argv[++k];
-        else if (!strcmp(a, "--range") && k + 1 < argc) range = argv[++k];
-        else if (!strcmp(a, "--title") && k + 1 < argc) title = argv[++k];
-        else if (!strcmp(a, "--tile") && k + 1 < argc) tile = atoi(argv[++k]);
-        else if (!strcmp(a, "--frame") && k + 1 < argc) frame = atol(argv[++k]);
-        else if (a[0] == '-') {
-            fprintf(stderr, "colony panel: unknown or incomplete option '%s' (see colony panel --help)\n", a);
-            free(runs);
-            return 2;
-        } else runs[nruns++] = a;
+        } else if (colony_opt(&o, "--output", "-o")) out = colony_opt_str(&o);
+        else if (colony_opt(&o, "--cols", NULL)) cols = (i = colony_opt_choice(&o, params)) >= 0 ? params[i] : cols;
+        else if (colony_opt(&o, "--rows", NULL)) rows = (i = colony_opt_choice(&o, params)) >= 0 ? params[i] : rows;
+        else if (colony_opt(&o, "--color", NULL)) field = colony_opt_str(&o);
+        else if (colony_opt(&o, "--cmap", NULL)) cmap_name = colony_opt_str(&o);
+        else if (colony_opt(&o, "--range", NULL)) rangep = colony_opt_pair(&o, range) ? NULL : range;
+        else if (colony_opt(&o, "--title", NULL)) title = colony_opt_str(&o);
+        else if (colony_opt(&o, "--tile", NULL)) colony_opt_int(&o, &tile, 64, 4096);
+        else if (colony_opt(&o, "--frame", NULL)) colony_opt_frame(&o, &frame);
+        else if (colony_opt_is_operand(&o)) runs[nruns++] = o.arg;
+        else colony_opt_unknown(&o);
     }
-    const char *params[] = {"theta1", "theta2", "chi", "beta", "width"};
-    int okc = 0, okr = 0;
-    for (int i = 0; i < 5; i++) okc |= !strcmp(cols, params[i]), okr |= !strcmp(rows, params[i]);
-    if (!nruns || !out || !okc || !okr || tile < 64 || tile > 4096) {
-        if (!okc || !okr) fprintf(stderr, "colony panel: --cols/--rows: expected theta1, theta2, chi, beta or width\n");
-        else if (tile < 64 || tile > 4096) fprintf(stderr, "colony panel: --tile: expected 64..4096 pixels\n");
-        else usage(stderr);
+    if (o.err || !nruns || !out) {
+        if (!o.err) usage(stderr);
         free(runs);
         return 2;
     }
@@ -158,7 +154,7 @@ int colony_cmd_panel(int argc, char **argv)
     int categorical = 0;
     for (int q = 0; q < nruns; q++) {
         const int ci = index_of(cd, nc, cv[q]), ri = index_of(rd, nr, rv[q]);
-        if (colony_discset_fill(&ds, &fr[q], field, cmap_name, range, 0, &e)) {
+        if (colony_discset_fill(&ds, &fr[q], field, cmap_name, rangep, 0, &e)) {
             col_err_print(&e, "colony");
             free(cd), free(rd);
             goto done;

@@ -83,8 +83,8 @@ int colony_field_values(const col_frame *fr, const char *field, float *value, un
     return 0;
 }
 
-int colony_discset_fill(colony_discset *ds, const col_frame *fr, const char *field, const char *cmap_name, const char *range,
-                        float outline_px, col_err *e)
+int colony_discset_fill(colony_discset *ds, const col_frame *fr, const char *field, const char *cmap_name,
+                        const double *range, float outline_px, col_err *e)
 {
     const size_t n = fr->n;
     if (n + 1 > ds->cap) {
@@ -100,7 +100,7 @@ int colony_discset_fill(colony_discset *ds, const col_frame *fr, const char *fie
     const char *defmap;
     const int cat = colony_field_values(fr, field, val, ds->rgb, &lo, &hi, &defmap, e);
     if (cat < 0) return col_err_push(e, __func__, __LINE__);
-    if (range && sscanf(range, "%lf:%lf", &lo, &hi) != 2) return COL_FAIL(e, "--range: expected LO:HI, got '%s'", range);
+    if (range) lo = range[0], hi = range[1];
     const colr_cmap *cm = colr_cmap_find(cmap_name ? cmap_name : defmap);
     if (!cm) return COL_FAIL(e, "--cmap: unknown map '%s' (viridis, magma, cividis, gray, diverging)", cmap_name);
     ds->categorical = cat;
@@ -160,51 +160,33 @@ void colony_fit_view_inner(const col_frame *fr, int w, int h, colr_view *v)
 
 int colony_cmd_render(int argc, char **argv)
 {
-    const char *run = NULL, *out = NULL, *field = "size", *cmap_name = NULL, *range = NULL, *size = NULL;
+    static const char *const backgrounds[] = {"white", "black", NULL};
+    const char *run = NULL, *out = NULL, *field = "size", *cmap_name = NULL;
     long frame = -1;
-    int outline = 0, black = 0, bare = 0;
-    for (int k = 0; k < argc; k++) {
-        const char *a = argv[k];
-        if (!strcmp(a, "-h") || !strcmp(a, "--help")) {
+    int outline = 0, black = 0, bare = 0, w = 1024, h = 0;
+    double range[2], *rangep = NULL;
+    colony_opts o;
+    colony_opts_init(&o, "colony render", argc, argv);
+    while (colony_opts_next(&o)) {
+        if (colony_opt(&o, "--help", "-h")) {
             usage(stdout);
             return 0;
-        } else if (!strcmp(a, "-o") && k + 1 < argc) out = argv[++k];
-        else if (!strcmp(a, "--frame") && k + 1 < argc) {
-            const char *f = argv[++k];
-            char *end;
-            frame = !strcmp(f, "last") ? -1 : strtol(f, &end, 10);
-            if (strcmp(f, "last") && (end == f || *end)) {
-                fprintf(stderr, "colony render: --frame: expected an integer or 'last', got '%s'\n", f);
-                return 2;
-            }
-        } else if (!strcmp(a, "--color") && k + 1 < argc) field = argv[++k];
-        else if (!strcmp(a, "--cmap") && k + 1 < argc) cmap_name = argv[++k];
-        else if (!strcmp(a, "--range") && k + 1 < argc) range = argv[++k];
-        else if (!strcmp(a, "--size") && k + 1 < argc) size = argv[++k];
-        else if (!strcmp(a, "--outline")) outline = 1;
-        else if (!strcmp(a, "--bare")) bare = 1;
-        else if (!strcmp(a, "--background") && k + 1 < argc) {
-            const char *b = argv[++k];
-            if (strcmp(b, "white") && strcmp(b, "black")) {
-                fprintf(stderr, "colony render: --background: expected white or black, got '%s'\n", b);
-                return 2;
-            }
-            black = !strcmp(b, "black");
-        } else if (a[0] == '-') {
-            fprintf(stderr, "colony render: unknown or incomplete option '%s' (see colony render --help)\n", a);
-            return 2;
-        } else if (!run) run = a;
-        else {
-            fprintf(stderr, "colony render: more than one run given\n");
-            return 2;
-        }
+        } else if (colony_opt(&o, "--output", "-o")) out = colony_opt_str(&o);
+        else if (colony_opt(&o, "--frame", NULL)) colony_opt_frame(&o, &frame);
+        else if (colony_opt(&o, "--color", NULL)) field = colony_opt_str(&o);
+        else if (colony_opt(&o, "--cmap", NULL)) cmap_name = colony_opt_str(&o);
+        else if (colony_opt(&o, "--range", NULL)) rangep = colony_opt_pair(&o, range) ? NULL : range;
+        else if (colony_opt(&o, "--size", NULL)) colony_opt_size(&o, &w, &h, COLONY_SIZE_W_ALONE);
+        else if (colony_opt(&o, "--outline", NULL)) outline = 1;
+        else if (colony_opt(&o, "--bare", NULL)) bare = 1;
+        else if (colony_opt(&o, "--background", NULL)) black = colony_opt_choice(&o, backgrounds) == 1;
+        else if (!colony_opt_operand(&o, &run, 1, "run")) colony_opt_unknown(&o);
     }
+    if (o.err) return 2;
     if (!run) {
         usage(stderr);
         return 2;
     }
-    int w, h;
-    if (colony_parse_size("render", size, &w, &h)) return 2;
     col_err e = {0};
     col_frame fr;
     if (col_h5_read_frame(run, frame, &fr, &e)) {
@@ -217,7 +199,7 @@ int colony_cmd_render(int argc, char **argv)
     colony_discset ds = {0};
     colr_ctx *c = NULL;
     colr_image im = {0};
-    if (colony_discset_fill(&ds, &fr, field, cmap_name, range, outline ? 1.0f : 0.0f, &e)) {
+    if (colony_discset_fill(&ds, &fr, field, cmap_name, rangep, outline ? 1.0f : 0.0f, &e)) {
         col_err_print(&e, "colony");
         goto done;
     }

@@ -41,40 +41,39 @@ static void usage(FILE *f)
             "  --points N     output rows (default 200)\n");
 }
 
-static int num(const char *opt, const char *s, double *out)
-{
-    char *end;
-    *out = strtod(s, &end);
-    if (end == s || *end || !isfinite(*out)) {
-        fprintf(stderr, "colony theory: %s: expected a number, got '%s'\n", opt, s);
-        return -1;
-    }
-    return 0;
-}
-
 int colony_cmd_theory(int argc, char **argv)
 {
-    if (argc < 1 || !strcmp(argv[0], "--help") || !strcmp(argv[0], "-h")) {
-        usage(argc < 1 ? stderr : stdout);
-        return argc < 1 ? 2 : 0;
-    }
-    const char *what = argv[0];
+    const char *what = NULL;
     double theta1 = 1e-2, beta = 0.75, Lambda = 5, kappa = NAN, R0 = NAN, L0 = NAN, Rs = 8, t_end = 10;
-    double lmin = NAN, lmax = NAN, width = 250, pts = 200;
-    int channel = 0, medium = 0;
+    double lmin = NAN, lmax = NAN, width = 250;
+    int channel = 0, medium = 0, n = 200;
     col_err e = {0};
-    for (int k = 1; k < argc; k++) {
-        const char *a = argv[k];
-        if (!strcmp(a, "--help") || !strcmp(a, "-h")) {
+    colony_opts o;
+    colony_opts_init(&o, "colony theory", argc, argv);
+    while (colony_opts_next(&o)) {
+        /* the numbers: all positive */
+        double *dst = colony_opt(&o, "--theta1", NULL) ? &theta1 : colony_opt(&o, "--beta", NULL) ? &beta
+                    : colony_opt(&o, "--Lambda", NULL) ? &Lambda : colony_opt(&o, "--kappa", NULL) ? &kappa
+                    : colony_opt(&o, "--R0", NULL) ? &R0 : colony_opt(&o, "--L0", NULL) ? &L0
+                    : colony_opt(&o, "--R", NULL) || colony_opt(&o, "--L", NULL) ? &Rs
+                    : colony_opt(&o, "--t-end", NULL) ? &t_end : colony_opt(&o, "--lambda-min", NULL) ? &lmin
+                    : colony_opt(&o, "--lambda-max", NULL) ? &lmax : NULL;
+        if (dst) {
+            colony_opt_num(&o, dst, COLONY_POSITIVE);
+        } else if (colony_opt(&o, "--help", "-h")) {
             usage(stdout);
             return 0;
-        } else if (!strcmp(a, "--channel")) {
+        } else if (colony_opt(&o, "--channel", NULL)) {
             channel = 1;
-        } else if (!strcmp(a, "--medium")) {
+        } else if (colony_opt(&o, "--medium", NULL)) {
             medium = 1;
-        } else if (!strcmp(a, "--scene") && k + 1 < argc) {
+        } else if (colony_opt(&o, "--points", NULL)) {
+            colony_opt_int(&o, &n, 2, 10000000);
+        } else if (colony_opt(&o, "--scene", NULL)) {
+            const char *path = colony_opt_str(&o);
             col_scene sc;
-            if (col_scene_load(&sc, argv[++k], NULL, 0, &e)) {
+            if (!path) break;
+            if (col_scene_load(&sc, path, NULL, 0, &e)) {
                 col_err_print(&e, "colony");
                 return 2;
             }
@@ -83,28 +82,16 @@ int colony_cmd_theory(int argc, char **argv)
             if (sc.geometry == COL_GEOM_CHANNEL) width = sc.width, channel = 1;
             if (sc.t_end > 0) t_end = sc.t_end;
             col_scene_free(&sc);
-        } else if (k + 1 < argc) {
-            double *dst = !strcmp(a, "--theta1") ? &theta1 : !strcmp(a, "--beta") ? &beta : !strcmp(a, "--Lambda") ? &Lambda
-                        : !strcmp(a, "--kappa") ? &kappa : !strcmp(a, "--R0") ? &R0 : !strcmp(a, "--L0") ? &L0
-                        : !strcmp(a, "--R") || !strcmp(a, "--L") ? &Rs : !strcmp(a, "--t-end") ? &t_end
-                        : !strcmp(a, "--lambda-min") ? &lmin : !strcmp(a, "--lambda-max") ? &lmax
-                        : !strcmp(a, "--points") ? &pts : NULL;
-            if (!dst) {
-                fprintf(stderr, "colony theory: unknown option '%s' (see colony theory --help)\n", a);
-                return 2;
-            }
-            if (num(a, argv[++k], dst)) return 2;
-        } else {
-            fprintf(stderr, "colony theory: unknown or incomplete option '%s' (see colony theory --help)\n", a);
-            return 2;
+        } else if (!colony_opt_operand(&o, &what, 1, "WHAT")) {
+            colony_opt_unknown(&o);
         }
     }
-    const double chi = col_chi(theta1);
-    if (!(theta1 > 0) || !(beta > 0) || !(Lambda > 0) || !(t_end > 0) || pts < 2 || pts > 1e7 || !(Rs > 0)) {
-        fprintf(stderr, "colony theory: theta1, beta, Lambda, t-end, R/L must be > 0 and points in 2..1e7\n");
+    if (o.err) return 2;
+    if (!what) {
+        usage(stderr);
         return 2;
     }
-    const int n = (int)pts;
+    const double chi = col_chi(theta1);
     if (isnan(R0)) R0 = 0.5 / chi;               /* the single initial cell: R = (1/2)(1 + 1)/2 a (Methods) */
     if (isnan(L0)) L0 = COL_A_DAUGHTER / chi;     /* the initial row's centres */
     if (isnan(lmin)) lmin = 1 / chi;              /* lambda_min ~ a */

@@ -103,23 +103,9 @@ static void means(const acc_run *r, int nseeds, int ns, double *R, double *prof)
     }
 }
 
-static int parse_list(const char *s, double *v, int max)
+int colony_bench_accuracy(int argc, char **argv)
 {
-    int n = 0;
-    char *end;
-    while (*s && n < max) {
-        v[n] = strtod(s, &end);
-        if (end == s || !(v[n] > 0)) return -1;
-        n++;
-        s = end;
-        if (*s == ',') s++;
-        else if (*s) return -1;
-    }
-    return n;
-}
-
-int col_bench_accuracy(int argc, char **argv)
-{
+    static const char *const case_names[] = {"stiff", "mild", "both", NULL};
     int seeds = 4, euler_seeds = 1, do_stiff = 1, do_mild = 1, threads = 2, with_euler = 1;
     double stop_chi = 4;
     double dts_stiff[16] = {3e-2, 1e-2, 3e-3, 1e-3, 3e-4}, dts_mild[16] = {3e-2, 1e-2, 3e-3, 1e-3, 3e-4};
@@ -127,9 +113,11 @@ int col_bench_accuracy(int argc, char **argv)
     int nst = 5, nmi = 5, neu = 2, n1s = 3, n1m = 2;
     double eu_safety[4] = {COL_DT_SAFETY, 0.8};
     const char *csv = NULL;
-    for (int k = 0; k < argc; k++) {
-        const char *a = argv[k];
-        if (!strcmp(a, "--help") || !strcmp(a, "-h")) {
+    colony_opts o;
+    colony_opts_init(&o, "colony bench accuracy", argc, argv);
+    while (colony_opts_next(&o)) {
+        int n;
+        if (colony_opt(&o, "--help", "-h")) {
             printf("usage: colony bench accuracy [--case stiff|mild|both] [--seeds N] [--euler-seeds N] [--no-euler]\n"
                    "                             [--euler-safety LIST]\n"
                    "                             [--dt-stiff LIST] [--dt-mild LIST] [--rkc1-stiff LIST] [--rkc1-mild LIST]\n"
@@ -145,65 +133,36 @@ int col_bench_accuracy(int argc, char **argv)
                    "the noise floor of seed scatter. CSV on stdout (or --csv FILE); plot it with\n"
                    "scripts/plot_accuracy.py FILE PNG.\n");
             return 0;
-        } else if (!strcmp(a, "--case") && k + 1 < argc) {
-            const char *c = argv[++k];
-            do_stiff = !strcmp(c, "stiff") || !strcmp(c, "both");
-            do_mild = !strcmp(c, "mild") || !strcmp(c, "both");
-            if (!do_stiff && !do_mild) {
-                fprintf(stderr, "colony bench accuracy: --case: expected stiff, mild or both, got '%s'\n", c);
-                return 2;
-            }
-        } else if ((!strcmp(a, "--seeds") || !strcmp(a, "--euler-seeds") || !strcmp(a, "--threads")) && k + 1 < argc) {
-            char *end;
-            const long v = strtol(argv[++k], &end, 10);
-            if (*end || v < 1 || v > 256) {
-                fprintf(stderr, "colony bench accuracy: %s: expected an integer 1..256, got '%s'\n", a, argv[k]);
-                return 2;
-            }
-            if (!strcmp(a, "--seeds")) seeds = (int)v;
-            else if (!strcmp(a, "--threads")) threads = (int)v;
-            else euler_seeds = (int)v;
-        } else if (!strcmp(a, "--no-euler")) {
+        } else if (colony_opt(&o, "--case", NULL)) {
+            const int c = colony_opt_choice(&o, case_names);
+            if (c >= 0) do_stiff = c != 1, do_mild = c != 0;
+        } else if (colony_opt(&o, "--seeds", NULL)) {
+            colony_opt_int(&o, &seeds, 1, 256);
+        } else if (colony_opt(&o, "--euler-seeds", NULL)) {
+            colony_opt_int(&o, &euler_seeds, 1, 256);
+        } else if (colony_opt(&o, "--threads", NULL)) {
+            colony_opt_int(&o, &threads, 1, 256);
+        } else if (colony_opt(&o, "--no-euler", NULL)) {
             with_euler = 0;
-        } else if (!strcmp(a, "--euler-safety") && k + 1 < argc) {
-            neu = parse_list(argv[++k], eu_safety, 4);
-            if (neu < 1 || eu_safety[0] > 1) {
-                fprintf(stderr, "colony bench accuracy: --euler-safety: expected fractions of the bound in (0, 1], comma-separated, got '%s'\n", argv[k]);
-                return 2;
-            }
-        } else if ((!strcmp(a, "--dt-stiff") || !strcmp(a, "--dt-mild")) && k + 1 < argc) {
-            double *v = !strcmp(a, "--dt-stiff") ? dts_stiff : dts_mild;
-            const int n = parse_list(argv[++k], v, 16);
-            if (n < 2) {
-                fprintf(stderr, "colony bench accuracy: %s: expected at least two positive steps, comma-separated, got '%s'\n", a, argv[k]);
-                return 2;
-            }
-            if (v == dts_stiff) nst = n;
-            else nmi = n;
-        } else if ((!strcmp(a, "--rkc1-stiff") || !strcmp(a, "--rkc1-mild")) && k + 1 < argc) {
-            const int stiff = !strcmp(a, "--rkc1-stiff");
-            double *v = stiff ? r1_stiff : r1_mild;
-            const int n = !strcmp(argv[k + 1], "0") ? (k++, 0) : parse_list(argv[++k], v, 16);
-            if (n < 0) {
-                fprintf(stderr, "colony bench accuracy: %s: expected positive steps, comma-separated, or 0, got '%s'\n", a, argv[k]);
-                return 2;
-            }
-            if (stiff) n1s = n;
-            else n1m = n;
-        } else if (!strcmp(a, "--stop-chi") && k + 1 < argc) {
-            char *end;
-            stop_chi = strtod(argv[++k], &end);
-            if (*end || !(stop_chi >= 1.5 && stop_chi <= 10)) {
-                fprintf(stderr, "colony bench accuracy: --stop-chi: expected a number in [1.5, 10], got '%s'\n", argv[k]);
-                return 2;
-            }
-        } else if (!strcmp(a, "--csv") && k + 1 < argc) {
-            csv = argv[++k];
+        } else if (colony_opt(&o, "--euler-safety", NULL)) {
+            if ((n = colony_opt_list(&o, eu_safety, 1, 4, (col_range){0, 1, 0, 1}, 0)) >= 0) neu = n;
+        } else if (colony_opt(&o, "--dt-stiff", NULL)) {
+            if ((n = colony_opt_list(&o, dts_stiff, 2, 16, COLONY_POSITIVE, 0)) >= 0) nst = n;
+        } else if (colony_opt(&o, "--dt-mild", NULL)) {
+            if ((n = colony_opt_list(&o, dts_mild, 2, 16, COLONY_POSITIVE, 0)) >= 0) nmi = n;
+        } else if (colony_opt(&o, "--rkc1-stiff", NULL)) {
+            if ((n = colony_opt_list(&o, r1_stiff, 1, 16, COLONY_POSITIVE, 1)) >= 0) n1s = n;
+        } else if (colony_opt(&o, "--rkc1-mild", NULL)) {
+            if ((n = colony_opt_list(&o, r1_mild, 1, 16, COLONY_POSITIVE, 1)) >= 0) n1m = n;
+        } else if (colony_opt(&o, "--stop-chi", NULL)) {
+            colony_opt_num(&o, &stop_chi, (col_range){1.5, 10, 1, 1});
+        } else if (colony_opt(&o, "--csv", NULL)) {
+            csv = colony_opt_str(&o);
         } else {
-            fprintf(stderr, "colony bench accuracy: unknown option '%s' (see --help)\n", a);
-            return 2;
+            colony_opt_unknown(&o);
         }
     }
+    if (o.err) return 2;
     FILE *f = csv ? fopen(csv, "w") : stdout;
     if (!f) {
         fprintf(stderr, "colony bench accuracy: cannot write %s\n", csv);

@@ -1,11 +1,11 @@
-/* Benchmarks reachable as `colony bench NAME`. */
-#ifndef COL_BENCH_H
-#define COL_BENCH_H
-#include "colony.h"
+/* Benchmarks reachable as `colony bench NAME` (part of the application: colony_ names, app/app.h's parser). */
+#ifndef COLONY_BENCH_H
+#define COLONY_BENCH_H
+#include "../app/app.h"
 /* colony bench throughput [--cells N]... [--steps S] [--threads T] */
-int col_bench_throughput(int argc, char **argv);
+int colony_bench_throughput(int argc, char **argv);
 /* colony bench accuracy [--case stiff|mild|both] [--seeds N] ... */
-int col_bench_accuracy(int argc, char **argv);
+int colony_bench_accuracy(int argc, char **argv);
 /* colony bench render [--discs N]... [--size WxH] [--reps R] */
-int col_bench_render(int argc, char **argv);
+int colony_bench_render(int argc, char **argv);
 #endif

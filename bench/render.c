@@ -10,52 +10,37 @@
 #include <stdlib.h>
 #include <string.h>
 
-static long posint(const char *s, long max)
-{
-    char *end;
-    const double v = strtod(s, &end);
-    return end == s || *end || !(v >= 1) || v > max || v != floor(v) ? -1 : (long)v;
-}
-
-int col_bench_render(int argc, char **argv)
+int colony_bench_render(int argc, char **argv)
 {
     long sizes[8] = {10000, 100000, 1000000};
     int nsizes = 3, given = 0, w = 1920, h = 1080, reps = 5;
     const char *preset = "veryfast";
-    for (int k = 0; k < argc; k++) {
-        if (!strcmp(argv[k], "--help") || !strcmp(argv[k], "-h")) {
+    colony_opts o;
+    colony_opts_init(&o, "colony bench render", argc, argv);
+    while (colony_opts_next(&o)) {
+        if (colony_opt(&o, "--help", "-h")) {
             printf("usage: colony bench render [--discs N]... [--size WxH] [--reps R] [--preset P]\n\n"
                    "Draw N discs (default 1e4, 1e5, 1e6) at WxH (default 1920x1080) R times (default 5) and\n"
                    "print the mean time per frame (draw + read back), then encode R frames to H.264 and\n"
                    "print that rate with x264 preset P (default veryfast, colony movie's default).\n"
                    "One line per case, ending in ms_per_frame=VALUE.\n");
             return 0;
-        } else if (!strcmp(argv[k], "--discs") && k + 1 < argc) {
+        } else if (colony_opt(&o, "--discs", NULL)) {
             if (!given) nsizes = 0;
             given = 1;
-            const long v = posint(argv[++k], 20000000);
-            if (v < 1 || nsizes >= 8) {
-                fprintf(stderr, "colony bench render: --discs: expected 1..2e7 (at most 8), got '%s'\n", argv[k]);
-                return 2;
-            }
-            sizes[nsizes++] = v;
-        } else if (!strcmp(argv[k], "--size") && k + 1 < argc) {
-            if (sscanf(argv[++k], "%dx%d", &w, &h) != 2 || w < 16 || h < 16 || w > 8192 || h > 8192 || (w & 1) || (h & 1)) {
-                fprintf(stderr, "colony bench render: --size: expected even WxH in 16..8192, got '%s'\n", argv[k]);
-                return 2;
-            }
-        } else if (!strcmp(argv[k], "--preset") && k + 1 < argc) {
-            preset = argv[++k];
-        } else if (!strcmp(argv[k], "--reps") && k + 1 < argc) {
-            if ((reps = (int)posint(argv[++k], 1000)) < 1) {
-                fprintf(stderr, "colony bench render: --reps: expected a positive integer, got '%s'\n", argv[k]);
-                return 2;
-            }
+            if (nsizes == 8) colony_opts_fail(&o, "--discs: at most 8 sizes");
+            else if (colony_opt_long(&o, &sizes[nsizes], 1, 20000000) == 0) nsizes++;
+        } else if (colony_opt(&o, "--size", NULL)) {
+            colony_opt_size(&o, &w, &h, COLONY_SIZE_EVEN);
+        } else if (colony_opt(&o, "--preset", NULL)) {
+            preset = colony_opt_str(&o);
+        } else if (colony_opt(&o, "--reps", NULL)) {
+            colony_opt_int(&o, &reps, 1, 1000);
         } else {
-            fprintf(stderr, "colony bench render: unknown option '%s'\n", argv[k]);
-            return 2;
+            colony_opt_unknown(&o);
         }
     }
+    if (o.err) return 2;
     col_err e;
     colr_ctx *c = NULL;
     colr_image im = {0};

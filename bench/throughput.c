@@ -52,22 +52,16 @@ static int packing(col_sim *g, long n, col_err *e)
     return 0;
 }
 
-/* a positive integer up to max (1e6 style accepted), or -1 */
-static long positive(const char *s, long max)
+int colony_bench_throughput(int argc, char **argv)
 {
-    char *end;
-    const double v = strtod(s, &end);
-    if (end == s || *end || !(v >= 1) || v > max || v != floor(v)) return -1;
-    return (long)v;
-}
-
-int col_bench_throughput(int argc, char **argv)
-{
+    static const char *const case_names[] = {"mechanics", "growth_step", NULL};
     long sizes[8] = {10000, 100000, 1000000};
     double skin = COL_SKIN;
     int cases = 3, nsizes = 3, steps = 200, maxthreads = 2, given_cells = 0;
-    for (int k = 0; k < argc; k++) {
-        if (!strcmp(argv[k], "--help") || !strcmp(argv[k], "-h")) {
+    colony_opts o;
+    colony_opts_init(&o, "colony bench throughput", argc, argv);
+    while (colony_opts_next(&o)) {
+        if (colony_opt(&o, "--help", "-h")) {
             printf("usage: colony bench throughput [--cells N]... [--steps S] [--threads T] [--case mechanics|growth_step] [--skin S]\n\n"
                    "Pack N disks as ../shared/bench/lammps/in.disks does (radii uniform in [0.7, 1], packing fraction\n"
                    "0.95, K = mu = 1, 100 untimed Euler steps of dt = 0.02; default N = 1e4, 1e5, 1e6), then time\n"
@@ -79,45 +73,25 @@ int col_bench_throughput(int argc, char **argv)
                    "One line per case, ending in particle_steps_per_s=VALUE; ns_vs_first_size is the time per\n"
                    "particle-step relative to the first size (flat: the cost grows as O(N)).\n");
             return 0;
-        } else if (!strcmp(argv[k], "--cells") && k + 1 < argc) {
+        } else if (colony_opt(&o, "--cells", NULL)) {
             if (!given_cells) nsizes = 0;
             given_cells = 1;
-            const long v = positive(argv[++k], 100000000);
-            if (v < 2 || nsizes >= 8) {
-                fprintf(stderr, "colony bench throughput: --cells: expected 2..1e8 (at most 8 sizes), got '%s'\n", argv[k]);
-                return 2;
-            }
-            sizes[nsizes++] = v;
-        } else if (!strcmp(argv[k], "--skin") && k + 1 < argc) {
-            char *end;
-            skin = strtod(argv[++k], &end);
-            if (end == argv[k] || *end || !(skin > 0 && skin <= 2)) {
-                fprintf(stderr, "colony bench throughput: --skin: expected a length in (0, 2], got '%s'\n", argv[k]);
-                return 2;
-            }
-        } else if (!strcmp(argv[k], "--case") && k + 1 < argc) {
-            k++;
-            if (!strcmp(argv[k], "mechanics")) cases = 2;
-            else if (!strcmp(argv[k], "growth_step")) cases = 1;
-            else {
-                fprintf(stderr, "colony bench throughput: --case: expected mechanics or growth_step, got '%s'\n", argv[k]);
-                return 2;
-            }
-        } else if (!strcmp(argv[k], "--steps") && k + 1 < argc) {
-            if ((steps = (int)positive(argv[++k], 1000000)) < 1) {
-                fprintf(stderr, "colony bench throughput: --steps: expected a positive integer, got '%s'\n", argv[k]);
-                return 2;
-            }
-        } else if (!strcmp(argv[k], "--threads") && k + 1 < argc) {
-            if ((maxthreads = (int)positive(argv[++k], 1024)) < 1) {
-                fprintf(stderr, "colony bench throughput: --threads: expected a positive integer, got '%s'\n", argv[k]);
-                return 2;
-            }
+            if (nsizes == 8) colony_opts_fail(&o, "--cells: at most 8 sizes");
+            else if (colony_opt_long(&o, &sizes[nsizes], 2, 100000000) == 0) nsizes++;
+        } else if (colony_opt(&o, "--skin", NULL)) {
+            colony_opt_num(&o, &skin, (col_range){0, 2, 0, 1});
+        } else if (colony_opt(&o, "--case", NULL)) {
+            const int c = colony_opt_choice(&o, case_names);
+            if (c >= 0) cases = c == 0 ? 2 : 1; /* bit 2: mechanics, bit 1: growth_step */
+        } else if (colony_opt(&o, "--steps", NULL)) {
+            colony_opt_int(&o, &steps, 1, 1000000);
+        } else if (colony_opt(&o, "--threads", NULL)) {
+            colony_opt_int(&o, &maxthreads, 1, 1024);
         } else {
-            fprintf(stderr, "colony bench throughput: unknown option '%s'\n", argv[k]);
-            return 2;
+            colony_opt_unknown(&o);
         }
     }
+    if (o.err) return 2;
     col_err e;
     printf("# colony %s, %d steps a case; cells counted at the start of each case\n", COL_VERSION, steps);
     double first_ns[2][3] = {{0}}; /* [mechanics][threads] at the first size */

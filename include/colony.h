@@ -4,7 +4,14 @@
  * The model is SPEC.md section 2, i.e. the paper's main-text Eqs. (1)-(2) in scaled form (Supplement S1):
  *   dr_i/dt = -(Theta2 / (Theta1_i a_i)) sum_j d_ij H(d_ij) rhat_ij   (+ wall push)
  *   da_i/dt = 1 - Theta2 d_i,   d_i = sum_j d_ij H(d_ij) (+ wall overlap)
- * Every exported name carries the prefix col_.
+ *
+ * Prefixes: every name visible outside its file carries the prefix of the part that owns it.
+ *   col_, COL_         the simulation library: sim/ and include/colony.h, colony_run.h, colony_theory.h
+ *                      (col_th_ for the continuum theory), and the errors it shares with the renderer
+ *                      (include/colony_err.h: col_err, COL_FAIL, COL_TRY)
+ *   colr_, COLR_       the renderer: render/ and include/colony_render.h
+ *   colony_, COLONY_   the colony program: its commands, option parser and benchmarks (app/, bench/)
+ * Header guards are the header's file name in capitals (COLONY_RUN_H); static names take no prefix.
  */
 #ifndef COLONY_H
 #define COLONY_H

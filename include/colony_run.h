@@ -5,7 +5,7 @@
 
 #include "colony.h"
 
-/* ---------- scene (sim/scene.c); every key documented in scenes/README.md ---------- */
+/* ---------- scene (sim/scene.c); every key documented in scenes/README.md, generated from its table ---------- */
 
 enum { COL_INIT_DEFAULT = 0, COL_INIT_SINGLE = 1, COL_INIT_ROW = 2 };
 
@@ -57,6 +57,20 @@ int col_scene_load(col_scene *sc, const char *path, char *const *sets, int nsets
 int col_scene_load_text(col_scene *sc, const char *name, const char *text, const char *overrides, char *const *sets,
                         int nsets, col_err *e);
 void col_scene_free(col_scene *sc);
+/* The documentation of every scene key, from the table that parses them: markdown (the key section of
+ * scenes/README.md, which tests/test_scene_doc.sh compares) or plain text for a terminal. malloc'ed; NULL
+ * when out of memory. */
+char *col_scene_doc(int markdown);
+
+/* The numbers a value may take: lo to hi, each end included or not; -INFINITY or INFINITY for no bound. */
+typedef struct col_range {
+    double lo, hi;
+    int lo_closed, hi_closed;
+} col_range;
+/* Read v as a number within r, the rule of scene values and of command-line options: the whole string is
+ * one finite number (strtod: no blanks around it, no trailing text, no inf or nan). 0, or -1 with why =
+ * "expected a number > 0, got 'abc'". */
+int col_parse_number(const char *v, const col_range *r, double *out, char *why, size_t n);
 /* Build the initial state the scene describes (cells, medium) into an initialised-empty sim. The medium's
  * preparation reports progress on stderr when progress is set and stops early when *interrupt turns
  * non-zero (interrupt may be NULL). */

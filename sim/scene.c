@@ -1,5 +1,11 @@
 /* Scenes (SPEC section 7): INI text parsed with libinih, validated key by key, then the --set overrides,
- * then the checks that involve several keys. Every key is documented in scenes/README.md.
+ * then the checks that involve several keys.
+ *
+ * One table, keys[] below, describes every key once: its section, name, type, where its value goes in
+ * col_scene, its range or words, its default, when it is required, which geometry it belongs to and its
+ * documentation. Parsing, validation, defaults, the "known:" lists of messages and the key section of
+ * scenes/README.md (col_scene_doc(), `colony help scene`; tests/test_scene_doc.sh checks they agree) all
+ * come from it.
  *
  * libinih (as Debian builds it) does not pass line numbers to the handler, so the file is read into
  * memory and fed to ini_parse_stream() by our own reader, which counts lines; the handler reads that
@@ -8,7 +14,7 @@
  *
  * Errors name where the offending value came from: "FILE:LINE" for a key in the file, "--set S.K=V" for an
  * override, or "FILE" alone for a key that is missing. */
-#define _POSIX_C_SOURCE 200809L /* strcasecmp, strdup */
+#define _POSIX_C_SOURCE 200809L /* strcasecmp, strdup, open_memstream */
 
 #include "colony_run.h"
 
@@ -17,6 +23,7 @@
 #include <ini.h>
 #include <math.h>
 #include <stdarg.h>
+#include <stddef.h>
 #include <stdlib.h>
 #include <string.h>
 #include <strings.h>
@@ -24,10 +31,37 @@
 /* A scene is a short hand-written file; anything much larger is a mistake (a wrong path). */
 #define SCENE_MAX_BYTES (1 << 20)
 
-/* ---------- the keys ---------- */
+/* ---------- the sections and the keys ---------- */
 
 enum { S_MODEL, S_GEOMETRY, S_MEDIUM, S_INIT, S_RUN, S_OUTPUT, S_COUNT };
-static const char *const section_names[S_COUNT] = {"model", "geometry", "medium", "init", "run", "output"};
+
+static const struct secdef {
+    const char *name;
+    const char *when;    /* when a scene needs the section (documentation) */
+    const char *enables; /* what the section's presence enables ("the medium"); only then are its keys required */
+    const char *intro, *outro; /* documentation before and after its keys */
+} sections[S_COUNT] = {
+    [S_MODEL] = {"model", "required", NULL, NULL,
+                 "The stable explicit step scales like Theta1/Theta2 (and like beta Theta1/Theta2 with a medium of "
+                 "beta < 1), so small Theta1 and large Theta2 are the slow, stiff cases."},
+    [S_GEOMETRY] = {"geometry", "required", NULL, NULL, NULL},
+    [S_MEDIUM] = {"medium", "optional", "the medium",
+                  "The section's presence (even with no keys, or any `--set medium.*` override) puts a passive medium "
+                  "around the colony: a disordered, dense packing of non-growing particles of radii 1 and 1/sqrt(2), "
+                  "placed at random and relaxed before the run starts (same seed, same packing). Passive particles move "
+                  "with Theta1_i = beta Theta1 and never grow or divide; overlap with them slows the cells' growth. The "
+                  "medium's outer edge is free. Without the section there is no medium (and beta = 1 is passed to the "
+                  "core, where it has no effect).",
+                  "The region must be wider than one large particle (outer > inner + 2 a); otherwise the run stops with "
+                  "an error citing `radius` or `thickness`. After preparation the run prints one line with the particle "
+                  "count, the relaxation steps and the largest remaining overlap."},
+    [S_INIT] = {"init", "optional", NULL, NULL, NULL},
+    [S_RUN] = {"run", "required: it must hold a stop condition", NULL, NULL,
+               "At least one of `t_end`, `stop_R_chi`, `stop_L_chi`, `max_cells`, `wall_time` is required; the run "
+               "ends at the first one met, and records which. Useful rule of thumb: R (or L) reaches k chi at about "
+               "t ~ k/2 + 2 t* whatever Theta1, since the front moves at u0 = 2 chi per t* once R > chi."},
+    [S_OUTPUT] = {"output", "optional", NULL, NULL, NULL},
+};
 
 enum {
     K_THETA1, K_THETA2,
@@ -40,51 +74,181 @@ enum {
     K_COUNT
 };
 
-/* Numeric range of a key: lo/hi with open or closed ends; hi = INFINITY for "no upper bound". */
-typedef struct {
-    double lo, hi;
-    int lo_closed, hi_closed;
-} range;
+typedef enum {
+    T_NUMBER,      /* double within .r */
+    T_NUMBER_AUTO, /* double within .r, or 'auto', which sets the int at .aux (a number clears it) */
+    T_COUNT,       /* long: an integral value >= 1 (1e6 is accepted), up to 1e15 so that it converts exactly */
+    T_SEED,        /* uint64_t: digits only (strtoull would silently wrap "-1" to 2^64-1) */
+    T_BOOL,        /* int */
+    T_WORD,        /* int: .values[i] for .words[i] */
+    T_FLAGS,       /* unsigned: the OR of .values[i] over a list of .words; 'none'; 'all' when .all */
+    T_INTEGRATOR,  /* char[]: the name of an integrator */
+} key_type;
 
-static const range R_POS = {0, INFINITY, 0, 0};
-static const range R_NONNEG = {0, INFINITY, 1, 0};
+/* Where a key (or a word of it) belongs. */
+enum { BOTH, FREE_ONLY, CHANNEL_ONLY };
 
 static const struct keydef {
     int sec;
     const char *name;
-} keys[K_COUNT] = {
-    [K_THETA1] = {S_MODEL, "theta1"},
-    [K_THETA2] = {S_MODEL, "theta2"},
-    [K_TYPE] = {S_GEOMETRY, "type"},
-    [K_WIDTH] = {S_GEOMETRY, "width"},
-    [K_BETA] = {S_MEDIUM, "beta"},
-    [K_THICKNESS] = {S_MEDIUM, "thickness"},
-    [K_RADIUS] = {S_MEDIUM, "radius"},
-    [K_GAP] = {S_MEDIUM, "gap"},
-    [K_PACKING] = {S_MEDIUM, "packing"},
-    [K_FRAC_LARGE] = {S_MEDIUM, "frac_large"},
-    [K_CELLS] = {S_INIT, "cells"},
-    [K_SEED] = {S_RUN, "seed"},
-    [K_DT] = {S_RUN, "dt"},
-    [K_ALLOW_UNSTABLE_DT] = {S_RUN, "allow_unstable_dt"},
-    [K_INTEGRATOR] = {S_RUN, "integrator"},
-    [K_T_END] = {S_RUN, "t_end"},
-    [K_STOP_R_CHI] = {S_RUN, "stop_R_chi"},
-    [K_STOP_L_CHI] = {S_RUN, "stop_L_chi"},
-    [K_MAX_CELLS] = {S_RUN, "max_cells"},
-    [K_WALL_TIME] = {S_RUN, "wall_time"},
-    [K_FRAME_DT] = {S_OUTPUT, "frame_dt"},
-    [K_SERIES_DT] = {S_OUTPUT, "series_dt"},
-    [K_FIELDS] = {S_OUTPUT, "fields"},
-    [K_PROFILES] = {S_OUTPUT, "profiles"},
-    [K_PROFILE_WIDTH] = {S_OUTPUT, "profile_width"},
-    [K_CHECKPOINT_WALL] = {S_OUTPUT, "checkpoint_wall"},
+    key_type type;
+    size_t off, aux;            /* the value in col_scene; T_NUMBER_AUTO: its 'auto' flag */
+    col_range r;                /* T_NUMBER, T_NUMBER_AUTO */
+    const char *const *words;   /* T_WORD, T_FLAGS: NULL-terminated, case-insensitive */
+    const unsigned *values;     /* the value (T_WORD) or bit (T_FLAGS) of each word */
+    const int *word_only;       /* T_WORD: where each word is valid (NULL: everywhere) */
+    int all;                    /* T_FLAGS: 'all' gives every bit */
+    const char *def;            /* default, parsed like a given value; NULL: zero, i.e. unset */
+    const char *def_doc;        /* the default as documented when it is a rule, not a value */
+    int need, need_in;          /* required (in that geometry; and when the section is present) */
+    const char *need_why;       /* said when it is missing */
+    int only;                   /* valid only in that geometry */
+    const char *only_why;       /* said when it is given elsewhere (also for word_only) */
+    const char *units;          /* NULL: dimensionless */
+    const char *doc;
+} keys[K_COUNT];
+
+/* offsetof(col_scene, f), and a compile error unless field f has type T */
+#define AT(f, T) (offsetof(col_scene, f) + 0 * sizeof(char[_Generic(((col_scene *)0)->f, T: 1, default: -1)]))
+#define NUMBER(f, lo, hi, lo_closed, hi_closed) .type = T_NUMBER, .off = AT(f, double), .r = {lo, hi, lo_closed, hi_closed}
+#define POSITIVE(f) NUMBER(f, 0, INFINITY, 0, 0)
+#define NONNEG(f) NUMBER(f, 0, INFINITY, 1, 0)
+#define WORDS(...) .words = (const char *const[]){__VA_ARGS__, NULL}
+#define VALUES(...) .values = (const unsigned[]){__VA_ARGS__}
+
+_Static_assert(sizeof(col_geometry) == sizeof(int), "[geometry] type is stored as an int");
+
+static const struct keydef keys[K_COUNT] = {
+    [K_THETA1] = {S_MODEL, "theta1", POSITIVE(theta1), .need = 1,
+                  .doc = "Theta1 = mu a / gamma, the ratio of friction to growth viscosity. Sets chi = Theta1^(-1/2)/2 a "
+                         "and u0 = Theta1^(-1/2) a/t*. Theta1 = 1/(4 chi^2) picks a chi."},
+    [K_THETA2] = {S_MODEL, "theta2", POSITIVE(theta2), .need = 1,
+                  .doc = "Theta2 = K a / (gamma nu), the stiffness: growth stops at total overlap d_c = 1/Theta2 a."},
+
+    [K_TYPE] = {S_GEOMETRY, "type", .type = T_WORD, .off = AT(geometry, col_geometry), WORDS("free", "channel"),
+                VALUES(COL_GEOM_FREE, COL_GEOM_CHANNEL), .need = 1,
+                .doc = "`free`: the unbounded plane. `channel`: periodic in x with width `width` (minimum image), a wall "
+                       "at y = 0, open towards +y."},
+    /* below ~5 a the row has a handful of cells and the periodic images interact across the width */
+    [K_WIDTH] = {S_GEOMETRY, "width", NUMBER(width, 5, INFINITY, 1, 0), .need = 1, .need_in = CHANNEL_ONLY,
+                 .need_why = "required for geometry type = channel", .only = CHANNEL_ONLY,
+                 .only_why = "a free colony has no width", .units = "a",
+                 .doc = "Channel width w. Need not be an integer; the initial row spreads its cells evenly across it."},
+
+    [K_BETA] = {S_MEDIUM, "beta", POSITIVE(beta), .need = 1,
+                .doc = "Drag ratio mu_out/mu. beta < 1: the paper's proliferation-driven instability; beta > 1: "
+                       "Saffman-Taylor-like fingering."},
+    [K_THICKNESS] = {S_MEDIUM, "thickness", POSITIVE(medium_thickness), .need = 1, .need_in = CHANNEL_ONLY,
+                     .need_why = "channel geometry: slab thickness in chi", .only = CHANNEL_ONLY,
+                     .only_why = "a free colony uses radius", .units = "chi",
+                     .doc = "Slab thickness, the paper's Lambda: the slab spans y from its inner edge to inner + "
+                            "thickness x chi."},
+    [K_RADIUS] = {S_MEDIUM, "radius", POSITIVE(medium_radius), .need = 1, .need_in = FREE_ONLY,
+                  .need_why = "free geometry: outer radius in chi", .only = FREE_ONLY,
+                  .only_why = "a channel uses thickness", .units = "chi",
+                  .doc = "Outer radius of the annulus, from the origin: outer = radius x chi (in a)."},
+    [K_GAP] = {S_MEDIUM, "gap", NONNEG(medium_gap), .def = "0.5", .units = "a",
+               .doc = "Distance between the initial colony and the medium's inner edge. The inner edge is at (largest "
+                      "|r_i| + a_i of the initial cells) + gap for free, (largest y_i + a_i) + gap for channel."},
+    /* below 0.3 the "relaxed" medium is a dilute gas with no contacts; above 0.95 random placement of
+     * bidisperse discs cannot relax to small overlaps */
+    [K_PACKING] = {S_MEDIUM, "packing", NUMBER(medium_packing, 0.3, 0.95, 0, 1), .def = "0.85",
+                   .doc = "Area fraction of the random placement (number of particles = packing x region area / mean "
+                          "particle area). Relaxation (overdamped, dt = 0.1) then runs until the largest total overlap "
+                          "of a particle is below 0.02 a, or every particle is in force balance (unbalanced force < "
+                          "1e-4 K a), or 20000 steps; the run prints which. A soft wall at the inner edge keeps the "
+                          "colony's space clear while preparing; the outer edge is free, as in the run, so a placement "
+                          "above jamming spreads a little outward (measured in a slab 30 a thick placed at 0.85: "
+                          "relaxed in 8200 steps, largest overlap 0.02 a, outermost particle 2.7 a past the edge)."},
+    [K_FRAC_LARGE] = {S_MEDIUM, "frac_large", NUMBER(medium_frac_large, 0, 1, 1, 1), .def = "0.5",
+                      .doc = "Fraction of particles of radius 1 (the rest have 1/sqrt(2)); 0.5 is the paper's equal "
+                             "numbers."},
+
+    /* unset (COL_INIT_DEFAULT) until cross_check() picks it from the geometry */
+    [K_CELLS] = {S_INIT, "cells", .type = T_WORD, .off = AT(init_cells, int), WORDS("single", "row"),
+                 VALUES(COL_INIT_SINGLE, COL_INIT_ROW), .word_only = (const int[]){BOTH, CHANNEL_ONLY},
+                 .only_why = "it spans the width", .def_doc = "`single` for free, `row` for channel",
+                 .doc = "`single`: one active cell of radius 1/sqrt(2) at the origin. `row`: touching cells of radius "
+                        "1/sqrt(2) on the wall across the width, each lifted off the wall by a random offset below "
+                        "0.35 a drawn from the seed (`COL_ROW_JITTER`): a perfectly regular row jams sideways, its "
+                        "cells stuck at a ~ 0.96 until round-off buckles it (measured: first generation complete at "
+                        "t = 1.4 for a flat row, 0.6 with lifts below 0.05 a, 0.4 with lifts below 0.35 a; free growth "
+                        "divides at 0.293). The lift also raises L0 and, in a channel with a medium, the medium's inner "
+                        "edge. In a channel, `single` puts the cell at the origin, centred on the wall, from which it "
+                        "is pushed off."},
+
+    [K_SEED] = {S_RUN, "seed", .type = T_SEED, .off = AT(seed, uint64_t), .def = "1",
+                .doc = "Keys every random draw (division angles, row lifts, the medium). Same scene and seed: the same "
+                       "run, whatever the thread count."},
+    [K_DT] = {S_RUN, "dt", .type = T_NUMBER_AUTO, .off = AT(dt, double), .aux = AT(dt_auto, int),
+              .r = {0, INFINITY, 0, 0}, .def = "auto", .units = "t*",
+              .doc = "Time step. With `euler`: `auto` follows the explicit Euler stability bound of the current state "
+                     "(0.5 of it, re-estimated as the colony grows, capped at 0.01); an explicit dt above the bound of "
+                     "the initial state is refused unless `allow_unstable_dt` is true. With `rkc` and `rkc1`: dt is set "
+                     "by accuracy alone (any dt is stable: the stage count follows the stiffness); `auto` takes 5e-4 "
+                     "(`rkc`) or 2e-3 (`rkc1`), the steps measured to stay at Euler's error on Theta2/Theta1 = 1e5 "
+                     "colonies, see \"Choosing an integrator\" in the README."},
+    [K_ALLOW_UNSTABLE_DT] = {S_RUN, "allow_unstable_dt", .type = T_BOOL, .off = AT(allow_unstable_dt, int),
+                             .def = "false",
+                             .doc = "Accept an explicit `dt` above the stability bound (for experiments on the "
+                                    "integrator). Such a run stops when a cell rattles (velocity reversed on 8 "
+                                    "consecutive steps without decaying) or a value turns non-finite; a step so large "
+                                    "that the state is wrong within fewer steps is not caught: you asked for it. An "
+                                    "explicit dt within 20 % below the bound gets a warning: the bound drops as the "
+                                    "colony compresses (by 10 % and more when compressed cells shrink)."},
+    [K_INTEGRATOR] = {S_RUN, "integrator", .type = T_INTEGRATOR, .off = AT(integrator, char *), .def = "euler",
+                      .doc = "Time integrator. `euler`: the paper's explicit Euler scheme, the reference; its step is "
+                             "bounded by 2/(7.3 Theta2/Theta1). `rkc1`: first-order Runge-Kutta-Chebyshev for stiff "
+                             "cases (Theta2/Theta1 >= 1e4), the fastest there: each step of dt takes s ~ sqrt(dt "
+                             "|lambda_max| / 1.93) force evaluations. `rkc`: the second-order variant, s ~ sqrt(dt "
+                             "|lambda_max| / 0.65). With both, the division transients at a step's start are resolved "
+                             "by Euler substeps first. See the README, \"Choosing an integrator\"."},
+    [K_T_END] = {S_RUN, "t_end", POSITIVE(t_end), .units = "t*",
+                 .doc = "Stop at the end of the first step with t >= t_end (whole steps only, so the overshoot is below "
+                        "dt and a restart continues the run exactly)."},
+    [K_STOP_R_CHI] = {S_RUN, "stop_R_chi", POSITIVE(stop_R_chi), .only = FREE_ONLY,
+                      .only_why = "use stop_L_chi in a channel", .units = "chi",
+                      .doc = "Stop when the colony radius R (Methods: mean half-extent of the active centres) reaches "
+                             "stop_R_chi x chi."},
+    [K_STOP_L_CHI] = {S_RUN, "stop_L_chi", POSITIVE(stop_L_chi), .only = CHANNEL_ONLY,
+                      .only_why = "use stop_R_chi for a free colony", .units = "chi",
+                      .doc = "Stop when the front L = max(1, max y_i) over active cells reaches stop_L_chi x chi."},
+    [K_MAX_CELLS] = {S_RUN, "max_cells", .type = T_COUNT, .off = AT(max_cells, long), .units = "cells",
+                     .doc = "Stop when the number of active cells reaches max_cells."},
+    [K_WALL_TIME] = {S_RUN, "wall_time", POSITIVE(wall_time), .units = "seconds",
+                     .doc = "Stop after this much wall-clock time (a budget; the end point then depends on the "
+                            "machine)."},
+
+    [K_FRAME_DT] = {S_OUTPUT, "frame_dt", NONNEG(frame_dt), .def = "0", .units = "t*",
+                    .doc = "Time between stored frames (cell positions, radii, types, ids, clones, plus `fields`). 0: "
+                           "the initial and final frames only."},
+    [K_SERIES_DT] = {S_OUTPUT, "series_dt", NONNEG(series_dt), .def = "0.1", .units = "t*",
+                     .doc = "Time between time-series samples (t, N, R or L, area A, ...). 0: every step."},
+    [K_FIELDS] = {S_OUTPUT, "fields", .type = T_FLAGS, .off = AT(fields, unsigned),
+                  WORDS("velocity", "overlap", "generation", "growth"),
+                  VALUES(COL_FIELD_VELOCITY, COL_FIELD_OVERLAP, COL_FIELD_GENERATION, COL_FIELD_GROWTH), .def = "none",
+                  .doc = "Extra per-cell datasets in every frame: velocity (dr/dt), total overlap d_i, generation, "
+                         "growth rate da/dt. Comma and/or blank separated."},
+    [K_PROFILES] = {S_OUTPUT, "profiles", .type = T_FLAGS, .off = AT(profiles, unsigned),
+                    WORDS("overlap", "velocity", "stress", "radius"),
+                    VALUES(COL_PROF_OVERLAP, COL_PROF_VELOCITY, COL_PROF_STRESS, COL_PROF_RADIUS), .all = 1,
+                    .def = "none",
+                    .doc = "Binned profiles stored with every frame: annuli about the centroid (free) or slabs in y "
+                           "(channel). `stress` is the virial sigma_xx, sigma_xy, sigma_yy and the pressure; `radius` "
+                           "the mean cell radius (the rings of Fig. 1d)."},
+    [K_PROFILE_WIDTH] = {S_OUTPUT, "profile_width", POSITIVE(profile_width), .def_doc = "the Methods' rule",
+                         .units = "a", .doc = "Bin width of the profiles; unset: 5 a if Theta1 < 1e-2, else 1 a."},
+    [K_CHECKPOINT_WALL] = {S_OUTPUT, "checkpoint_wall", NONNEG(checkpoint_wall), .def = "600",
+                           .units = "s (wall clock)",
+                           .doc = "Write the restart checkpoint this often while running, so that a killed run can be "
+                                  "continued with `colony run --restart` from its last checkpoint; 0: only when the run "
+                                  "ends."},
 };
 
 static int find_section(const char *name)
 {
     for (int s = 0; s < S_COUNT; s++)
-        if (strcmp(section_names[s], name) == 0) return s;
+        if (strcmp(sections[s].name, name) == 0) return s;
     return -1;
 }
 
@@ -95,28 +259,30 @@ static int find_key(int sec, const char *name)
     return -1;
 }
 
-/* "theta1, theta2": the keys of a section, for "unknown key" messages. */
-static void known_keys(int sec, char *buf, size_t n)
+/* "theta1, theta2": the keys of a section (or every section's name, sec < 0), for "unknown" messages. */
+static void known_names(int sec, char *buf, size_t n)
 {
     size_t len = 0;
     buf[0] = '\0';
-    for (int k = 0; k < K_COUNT; k++) {
-        if (keys[k].sec != sec) continue;
-        int w = snprintf(buf + len, n - len, "%s%s", len ? ", " : "", keys[k].name);
+    for (int k = 0; k < (sec < 0 ? S_COUNT : K_COUNT); k++) {
+        if (sec >= 0 && keys[k].sec != sec) continue;
+        int w = snprintf(buf + len, n - len, "%s%s", len ? ", " : "", sec < 0 ? sections[k].name : keys[k].name);
         if (w < 0 || (size_t)w >= n - len) return;
         len += (size_t)w;
     }
 }
 
-static void known_sections(char *buf, size_t n)
+/* The word of key k that stands for value v ("channel" for COL_GEOM_CHANNEL of [geometry] type). */
+static const char *word_of(int k, unsigned v)
 {
-    size_t len = 0;
-    buf[0] = '\0';
-    for (int s = 0; s < S_COUNT; s++) {
-        int w = snprintf(buf + len, n - len, "%s%s", len ? ", " : "", section_names[s]);
-        if (w < 0 || (size_t)w >= n - len) return;
-        len += (size_t)w;
-    }
+    for (int i = 0; keys[k].words[i]; i++)
+        if (keys[k].values[i] == v) return keys[k].words[i];
+    return "?";
+}
+
+static const char *geometry_name(int where)
+{
+    return word_of(K_TYPE, where == CHANNEL_ONLY ? COL_GEOM_CHANNEL : COL_GEOM_FREE);
 }
 
 /* ---------- parsing context (shared by the reader and the handler) ---------- */
@@ -173,7 +339,8 @@ static const char *shown(const char *v, char *buf, size_t n)
     return buf;
 }
 
-/* ---------- value parsers: 0 on success, else -1 with `why` = "expected ..., got '...'" ---------- */
+
+/* ---------- value parsers ---------- */
 
 static int parse_number(const char *v, double *out)
 {
@@ -187,44 +354,36 @@ static int parse_number(const char *v, double *out)
     return 0;
 }
 
-static void range_text(const range *r, char *buf, size_t n)
+/* "a number > 0", "a number in (0.3, 0.95]", "a number" */
+static void range_text(const col_range *r, char *buf, size_t n)
 {
-    if (isinf(r->hi))
+    if (!isinf(r->lo) && !isinf(r->hi))
+        snprintf(buf, n, "a number in %c%g, %g%c", r->lo_closed ? '[' : '(', r->lo, r->hi, r->hi_closed ? ']' : ')');
+    else if (!isinf(r->lo))
         snprintf(buf, n, "a number %s %g", r->lo_closed ? ">=" : ">", r->lo);
+    else if (!isinf(r->hi))
+        snprintf(buf, n, "a number %s %g", r->hi_closed ? "<=" : "<", r->hi);
     else
-        snprintf(buf, n, "a number in %c%g, %g%c", r->lo_closed ? '[' : '(', r->lo, r->hi,
-                 r->hi_closed ? ']' : ')');
+        snprintf(buf, n, "a number");
 }
 
-static int in_range(double x, const range *r)
+static int in_range(double x, const col_range *r)
 {
-    if (r->lo_closed ? !(x >= r->lo) : !(x > r->lo)) return 0;
+    if (!isinf(r->lo) && (r->lo_closed ? !(x >= r->lo) : !(x > r->lo))) return 0;
     if (!isinf(r->hi) && (r->hi_closed ? !(x <= r->hi) : !(x < r->hi))) return 0;
     return 1;
 }
 
-static int num_value(const char *v, const range *r, double *out, char *why, size_t n)
+int col_parse_number(const char *v, const col_range *r, double *out, char *why, size_t n)
 {
     double x;
+    if (parse_number(v, &x) == 0 && in_range(x, r)) {
+        *out = x;
+        return 0;
+    }
     char rt[96], vb[128];
-    if (parse_number(v, &x) != 0 || !in_range(x, r)) {
-        range_text(r, rt, sizeof rt);
-        snprintf(why, n, "expected %s, got '%s'", rt, shown(v, vb, sizeof vb));
-        return -1;
-    }
-    *out = x;
-    return 0;
-}
-
-static int bool_value(const char *v, int *out, char *why, size_t n)
-{
-    static const char *const yes[] = {"true", "yes", "1", "on"}, *const no[] = {"false", "no", "0", "off"};
-    for (size_t i = 0; i < sizeof yes / sizeof *yes; i++) {
-        if (strcasecmp(v, yes[i]) == 0) return *out = 1, 0;
-        if (strcasecmp(v, no[i]) == 0) return *out = 0, 0;
-    }
-    char vb[128];
-    snprintf(why, n, "expected true or false (or yes/no, 1/0), got '%s'", shown(v, vb, sizeof vb));
+    range_text(r, rt, sizeof rt);
+    snprintf(why, n, "expected %s, got '%s'", rt, shown(v, vb, sizeof vb));
     return -1;
 }
 
@@ -236,165 +395,164 @@ static int word_index(const char *v, const char *const *words)
     return -1;
 }
 
-/* A comma and/or blank separated list of words from `words` (bit i for words[i]); "none" alone gives 0
- * and, when all_ok, "all" alone gives every bit. */
-static int list_value(const char *v, const char *const *words, const unsigned *bits, int all_ok,
-                      unsigned *out, char *why, size_t n)
+/* "free or channel", "`velocity`, `overlap`, `growth`": the words, each in quote, the last one after last_sep. */
+static void word_list(const char *const *words, const char *quote, const char *last_sep, char *buf, size_t n)
 {
-    char allowed[256] = "", vb[128];
     size_t len = 0;
+    buf[0] = '\0';
     for (int i = 0; words[i]; i++) {
-        int w = snprintf(allowed + len, sizeof allowed - len, "%s%s", i ? ", " : "", words[i]);
-        if (w > 0 && (size_t)w < sizeof allowed - len) len += (size_t)w;
+        int w = snprintf(buf + len, n - len, "%s%s%s%s", i == 0 ? "" : words[i + 1] ? ", " : last_sep, quote, words[i],
+                         quote);
+        if (w < 0 || (size_t)w >= n - len) return;
+        len += (size_t)w;
     }
+}
+
+/* A comma and/or blank separated list of the words of kd; "none" alone gives 0 and, when kd->all, "all" alone
+ * gives every bit. 0, -1 with the reason in detail, or -2 when out of memory. */
+static int list_value(const char *v, const struct keydef *kd, unsigned *out, char *detail, size_t n)
+{
     char *copy = strdup(v);
-    if (!copy) {
-        snprintf(why, n, "out of memory");
-        return -1;
-    }
+    if (!copy) return -2;
     unsigned acc = 0, all = 0;
     int count = 0, special = 0, saw_all = 0, bad = 0;
     char badword[96] = "";
     char *save = NULL;
     for (char *tok = strtok_r(copy, ", \t", &save); tok; tok = strtok_r(NULL, ", \t", &save)) {
         count++;
-        if (strcasecmp(tok, "none") == 0 || (all_ok && strcasecmp(tok, "all") == 0)) {
+        if (strcasecmp(tok, "none") == 0 || (kd->all && strcasecmp(tok, "all") == 0)) {
             special++;
             saw_all = saw_all || strcasecmp(tok, "all") == 0;
             continue;
         }
-        int i = word_index(tok, words);
+        int i = word_index(tok, kd->words);
         if (i < 0) {
             if (!bad) snprintf(badword, sizeof badword, "%s", tok);
             bad = 1;
             continue;
         }
-        acc |= bits[i];
+        acc |= kd->values[i];
     }
-    for (int i = 0; words[i]; i++) all |= bits[i];
+    for (int i = 0; kd->words[i]; i++) all |= kd->values[i];
     free(copy);
     if (bad || count == 0 || (special && count > 1)) {
         const char *what = bad ? "unknown word" : count == 0 ? "empty list" : "'none'/'all' must stand alone";
-        snprintf(why, n, "expected a comma/space separated list of %s, or 'none'%s, got '%s' (%s%s%s%s)",
-                 allowed, all_ok ? " or 'all'" : "", shown(v, vb, sizeof vb), what, bad ? " '" : "",
-                 bad ? badword : "", bad ? "'" : "");
+        snprintf(detail, n, " (%s%s%s%s)", what, bad ? " '" : "", bad ? badword : "", bad ? "'" : "");
         return -1;
     }
     *out = saw_all ? all : acc;
     return 0;
 }
 
-static const char *const field_words[] = {"velocity", "overlap", "generation", "growth", NULL};
-static const unsigned field_bits[] = {COL_FIELD_VELOCITY, COL_FIELD_OVERLAP, COL_FIELD_GENERATION,
-                                      COL_FIELD_GROWTH};
-static const char *const profile_words[] = {"overlap", "velocity", "stress", "radius", NULL};
-static const unsigned profile_bits[] = {COL_PROF_OVERLAP, COL_PROF_VELOCITY, COL_PROF_STRESS, COL_PROF_RADIUS};
+/* How the fixed-form types are said in messages ("expected ...") and in the documentation. */
+static const struct {
+    const char *expect, *doc;
+} fixed_forms[] = {
+    [T_COUNT] = {"a positive integer", "positive integer"},
+    [T_SEED] = {"a non-negative integer below 2^64", "integer in [0, 2^64)"},
+    [T_BOOL] = {"true or false (or yes/no, 1/0)", "boolean"},
+    [T_INTEGRATOR] = {"the name of an integrator (e.g. euler)", "name"},
+};
 
-/* Parse value v of key k into the scene. */
+/* What a value of kd must be: for messages ("a number > 0 or 'auto'", "free or channel"), or for the
+ * documentation ("number > 0, or `auto`", "`free` or `channel`"). */
+static void value_form(const struct keydef *kd, int doc, char *buf, size_t n)
+{
+    char t[256];
+    switch (kd->type) {
+    case T_NUMBER:
+    case T_NUMBER_AUTO:
+        range_text(&kd->r, t, sizeof t);
+        snprintf(buf, n, "%s%s", doc ? t + 2 : t, kd->type == T_NUMBER ? "" : doc ? ", or `auto`" : " or 'auto'");
+        return;
+    case T_WORD:
+        word_list(kd->words, doc ? "`" : "", " or ", buf, n);
+        return;
+    case T_FLAGS:
+        word_list(kd->words, doc ? "`" : "", ", ", t, sizeof t);
+        if (doc)
+            snprintf(buf, n, "list from %s, %sor `none`", t, kd->all ? "or `all`, " : "");
+        else
+            snprintf(buf, n, "a comma/space separated list of %s, or 'none'%s", t, kd->all ? " or 'all'" : "");
+        return;
+    default:
+        snprintf(buf, n, "%s", doc ? fixed_forms[kd->type].doc : fixed_forms[kd->type].expect);
+    }
+}
+
+/* Parse value v of key k into the scene: 0, or -1 with why = "expected ..., got '...'". */
 static int set_value(col_scene *sc, int k, const char *v, char *why, size_t n)
 {
-    char vb[128];
+    const struct keydef *kd = &keys[k];
+    char *at = (char *)sc + kd->off;
+    char detail[160] = "";
     double x;
-    switch (k) {
-    case K_THETA1: return num_value(v, &R_POS, &sc->theta1, why, n);
-    case K_THETA2: return num_value(v, &R_POS, &sc->theta2, why, n);
-    case K_TYPE: {
-        static const char *const w[] = {"free", "channel", NULL};
-        int i = word_index(v, w);
-        if (i < 0) {
-            snprintf(why, n, "expected free or channel, got '%s'", shown(v, vb, sizeof vb));
-            return -1;
-        }
-        sc->geometry = i == 0 ? COL_GEOM_FREE : COL_GEOM_CHANNEL;
+    switch (kd->type) {
+    case T_NUMBER:
+        if (col_parse_number(v, &kd->r, &x, why, n) != 0) return -1;
+        memcpy(at, &x, sizeof x);
+        return 0;
+    case T_NUMBER_AUTO: {
+        const int is_auto = strcasecmp(v, "auto") == 0;
+        if (is_auto) x = 0;
+        else if (parse_number(v, &x) != 0 || !in_range(x, &kd->r)) break;
+        memcpy(at, &x, sizeof x);
+        memcpy((char *)sc + kd->aux, &is_auto, sizeof is_auto);
         return 0;
     }
-    case K_WIDTH: {
-        /* below ~5 a the row has a handful of cells and the periodic images interact across the width */
-        static const range r = {5, INFINITY, 1, 0};
-        return num_value(v, &r, &sc->width, why, n);
-    }
-    case K_BETA: return num_value(v, &R_POS, &sc->beta, why, n);
-    case K_THICKNESS: return num_value(v, &R_POS, &sc->medium_thickness, why, n);
-    case K_RADIUS: return num_value(v, &R_POS, &sc->medium_radius, why, n);
-    case K_GAP: return num_value(v, &R_NONNEG, &sc->medium_gap, why, n);
-    case K_PACKING: {
-        /* below 0.3 the "relaxed" medium is a dilute gas with no contacts; above 0.95 random placement
-         * of bidisperse discs cannot relax to small overlaps */
-        static const range r = {0.3, 0.95, 0, 1};
-        return num_value(v, &r, &sc->medium_packing, why, n);
-    }
-    case K_FRAC_LARGE: {
-        static const range r = {0, 1, 1, 1};
-        return num_value(v, &r, &sc->medium_frac_large, why, n);
-    }
-    case K_CELLS: {
-        static const char *const w[] = {"single", "row", NULL};
-        int i = word_index(v, w);
-        if (i < 0) {
-            snprintf(why, n, "expected single or row, got '%s'", shown(v, vb, sizeof vb));
-            return -1;
-        }
-        sc->init_cells = i == 0 ? COL_INIT_SINGLE : COL_INIT_ROW;
+    case T_COUNT: {
+        /* 1e15 keeps the conversion to long exact */
+        if (parse_number(v, &x) != 0 || !(x >= 1) || x != floor(x) || x > 1e15) break;
+        const long l = (long)x;
+        memcpy(at, &l, sizeof l);
         return 0;
     }
-    case K_SEED: {
-        /* digits only: strtoull would silently wrap "-1" to 2^64-1 */
+    case T_SEED: {
         int ok = *v != '\0';
         for (const char *p = v; *p; p++) ok = ok && isdigit((unsigned char)*p);
-        unsigned long long u = 0;
-        if (ok) {
-            errno = 0;
-            u = strtoull(v, NULL, 10);
-            ok = errno != ERANGE;
-        }
-        if (!ok) {
-            snprintf(why, n, "expected a non-negative integer below 2^64, got '%s'", shown(v, vb, sizeof vb));
-            return -1;
-        }
-        sc->seed = (uint64_t)u;
+        if (!ok) break;
+        errno = 0;
+        const uint64_t u = (uint64_t)strtoull(v, NULL, 10);
+        if (errno == ERANGE) break;
+        memcpy(at, &u, sizeof u);
         return 0;
     }
-    case K_DT:
-        if (strcasecmp(v, "auto") == 0) {
-            sc->dt_auto = 1;
-            sc->dt = 0;
-            return 0;
-        }
-        if (parse_number(v, &x) != 0 || !(x > 0)) {
-            snprintf(why, n, "expected a number > 0 or 'auto', got '%s'", shown(v, vb, sizeof vb));
-            return -1;
-        }
-        sc->dt_auto = 0;
-        sc->dt = x;
+    case T_BOOL: {
+        static const char *const yes[] = {"true", "yes", "1", "on", NULL}, *const no[] = {"false", "no", "0", "off", NULL};
+        const int b = word_index(v, yes) >= 0 ? 1 : word_index(v, no) >= 0 ? 0 : -1;
+        if (b < 0) break;
+        memcpy(at, &b, sizeof b);
         return 0;
-    case K_ALLOW_UNSTABLE_DT: return bool_value(v, &sc->allow_unstable_dt, why, n);
-    case K_INTEGRATOR:
-        if (strlen(v) >= sizeof sc->integrator || !col_integrator_find(v)) {
-            snprintf(why, n, "expected the name of an integrator (e.g. euler), got '%s'", shown(v, vb, sizeof vb));
-            return -1;
-        }
-        snprintf(sc->integrator, sizeof sc->integrator, "%s", v);
-        return 0;
-    case K_T_END: return num_value(v, &R_POS, &sc->t_end, why, n);
-    case K_STOP_R_CHI: return num_value(v, &R_POS, &sc->stop_R_chi, why, n);
-    case K_STOP_L_CHI: return num_value(v, &R_POS, &sc->stop_L_chi, why, n);
-    case K_MAX_CELLS:
-        /* integral values written as 1e6 are accepted; 1e15 keeps the conversion to long exact */
-        if (parse_number(v, &x) != 0 || !(x >= 1) || x != floor(x) || x > 1e15) {
-            snprintf(why, n, "expected a positive integer, got '%s'", shown(v, vb, sizeof vb));
-            return -1;
-        }
-        sc->max_cells = (long)x;
-        return 0;
-    case K_WALL_TIME: return num_value(v, &R_POS, &sc->wall_time, why, n);
-    case K_FRAME_DT: return num_value(v, &R_NONNEG, &sc->frame_dt, why, n);
-    case K_SERIES_DT: return num_value(v, &R_NONNEG, &sc->series_dt, why, n);
-    case K_FIELDS: return list_value(v, field_words, field_bits, 0, &sc->fields, why, n);
-    case K_PROFILES: return list_value(v, profile_words, profile_bits, 1, &sc->profiles, why, n);
-    case K_PROFILE_WIDTH: return num_value(v, &R_POS, &sc->profile_width, why, n);
-    case K_CHECKPOINT_WALL: return num_value(v, &R_NONNEG, &sc->checkpoint_wall, why, n);
-    default: snprintf(why, n, "internal error: no parser for key %d", k); return -1;
     }
+    case T_WORD: {
+        const int i = word_index(v, kd->words);
+        if (i < 0) break;
+        const int w = (int)kd->values[i];
+        memcpy(at, &w, sizeof w);
+        return 0;
+    }
+    case T_FLAGS: {
+        unsigned bits;
+        const int rc = list_value(v, kd, &bits, detail, sizeof detail);
+        if (rc == -2) {
+            snprintf(why, n, "out of memory");
+            return -1;
+        }
+        if (rc != 0) break;
+        memcpy(at, &bits, sizeof bits);
+        return 0;
+    }
+    case T_INTEGRATOR: {
+        const size_t cap = sizeof ((col_scene *)0)->integrator; /* the one key of this type */
+        if (strlen(v) >= cap || !col_integrator_find(v)) break;
+        snprintf(at, cap, "%s", v);
+        return 0;
+    }
+    }
+    char form[320], vb[128];
+    value_form(kd, 0, form, sizeof form);
+    snprintf(why, n, "expected %s, got '%s'%s", form, shown(v, vb, sizeof vb), detail);
+    return -1;
 }
 
 /* ---------- the reader and the handler ---------- */
@@ -422,7 +580,7 @@ static char *reader(char *str, int num, void *stream)
         if (n > tl && memcmp(p, tag, tl) == 0) {
             const struct keydef *kd = &keys[c->want];
             char want[128];
-            int w = snprintf(want, sizeof want, "%s.%s", section_names[kd->sec], kd->name);
+            int w = snprintf(want, sizeof want, "%s.%s", sections[kd->sec].name, kd->name);
             const char *q = p + tl, *eq = memchr(q, '=', n - tl);
             if (eq && w > 0) {
                 const char *a = q, *b = eq;
@@ -453,14 +611,14 @@ static char *reader(char *str, int num, void *stream)
             int s = find_section(name);
             if (s < 0 && !c->locate) {
                 char known[128];
-                known_sections(known, sizeof known);
+                known_names(-1, known, sizeof known);
                 ctx_fail(c, c->lineno, "%s:%d: unknown section [%.*s] (known: %s)", c->sc->path, c->lineno,
                          (int)(b - a), a, known);
                 return NULL;
             }
             if (s >= 0 && !c->sec_line[s]) c->sec_line[s] = c->lineno;
             /* hand inih the normalised header ("[ model ]" -> "[model]") so its section names are ours */
-            snprintf(str, (size_t)num, "[%s]\n", s >= 0 ? section_names[s] : "");
+            snprintf(str, (size_t)num, "[%s]\n", s >= 0 ? sections[s].name : "");
             return str;
         }
         /* no ']': passed on unchanged, inih reports it as a syntax error */
@@ -496,27 +654,27 @@ static int handler(void *user, const char *section, const char *name, const char
     const char *path = c->sc->path;
     if (s < 0) { /* the reader rejects unknown headers, so this is a key before the first header */
         char known[128];
-        known_sections(known, sizeof known);
+        known_names(-1, known, sizeof known);
         ctx_fail(c, c->lineno, "%s:%d: key '%s' is outside any section (put it under a header; sections: %s)",
                  path, c->lineno, name, known);
         return 0;
     }
     if (k < 0) {
         char known[256];
-        known_keys(s, known, sizeof known);
+        known_names(s, known, sizeof known);
         ctx_fail(c, c->lineno, "%s:%d: unknown key '%s' in [%s] (known: %s)", path, c->lineno, name,
-                 section_names[s], known);
+                 sections[s].name, known);
         return 0;
     }
     if (c->key_line[k]) {
         ctx_fail(c, c->lineno, "%s:%d: [%s] %s: duplicate key (first given at line %d)", path, c->lineno,
-                 section_names[s], name, c->key_line[k]);
+                 sections[s].name, name, c->key_line[k]);
         return 0;
     }
     c->key_line[k] = c->lineno;
     char why[512];
     if (set_value(c->sc, k, value, why, sizeof why) != 0) {
-        ctx_fail(c, c->lineno, "%s:%d: [%s] %s: %s", path, c->lineno, section_names[s], name, why);
+        ctx_fail(c, c->lineno, "%s:%d: [%s] %s: %s", path, c->lineno, sections[s].name, name, why);
         return 0;
     }
     return 1;
@@ -666,14 +824,14 @@ static int apply_override(ctx *c, const char *o)
     const int s = find_section(sec);
     if (s < 0) {
         char known[128];
-        known_sections(known, sizeof known);
+        known_names(-1, known, sizeof known);
         ctx_fail(c, 0, "--set %s: unknown section [%s] (known: %s)", o, sec, known);
         return -1;
     }
     const int k = find_key(s, key);
     if (k < 0) {
         char known[256];
-        known_keys(s, known, sizeof known);
+        known_names(s, known, sizeof known);
         ctx_fail(c, 0, "--set %s: unknown key '%s' in [%s] (known: %s)", o, key, sec, known);
         return -1;
     }
@@ -686,69 +844,85 @@ static int apply_override(ctx *c, const char *o)
     return 0;
 }
 
+
 static int given(const ctx *c, int k) { return c->key_line[k] || c->key_set[k]; }
+
+/* A section is present when its header appears in the file or any of its keys is given. */
+static int present(const ctx *c, int s)
+{
+    if (c->sec_line[s]) return 1;
+    for (int k = 0; k < K_COUNT; k++)
+        if (keys[k].sec == s && given(c, k)) return 1;
+    return 0;
+}
+
+static int fits(int where, int channel) { return where == BOTH || (where == CHANNEL_ONLY) == channel; }
 
 /* "where: [sec] key: what" for key k. */
 static void key_fail(ctx *c, int k, const char *what)
 {
     char where[1100];
     origin(c, k, where, sizeof where);
-    ctx_fail(c, c->key_line[k], "%s: [%s] %s: %s", where, section_names[keys[k].sec], keys[k].name, what);
+    ctx_fail(c, c->key_line[k], "%s: [%s] %s: %s", where, sections[keys[k].sec].name, keys[k].name, what);
 }
 
-/* The checks that involve several keys, once the file and every override are in. */
+/* Key k is required here and not given: report it. */
+static int missing(ctx *c, int k, int channel)
+{
+    const struct keydef *kd = &keys[k];
+    const struct secdef *sd = &sections[kd->sec];
+    if (given(c, k) || !kd->need || !fits(kd->need_in, channel) || (sd->enables && !present(c, kd->sec))) return 0;
+    char because[160] = "", why[512];
+    if (sd->enables && c->sec_line[kd->sec])
+        snprintf(because, sizeof because, "the [%s] section at line %d enables %s", sd->name, c->sec_line[kd->sec],
+                 sd->enables);
+    else if (sd->enables)
+        snprintf(because, sizeof because, "a --set %s.* override enables %s", sd->name, sd->enables);
+    const char *a = kd->need_why ? kd->need_why : "";
+    if (*a || *because)
+        snprintf(why, sizeof why, "required key missing (%s%s%s)", a, *a && *because ? "; " : "", because);
+    else
+        snprintf(why, sizeof why, "required key missing");
+    key_fail(c, k, why);
+    return 1;
+}
+
+/* Key k (or the word it was given) belongs to the other geometry: report it. */
+static int misplaced(ctx *c, int k, int channel)
+{
+    const struct keydef *kd = &keys[k];
+    if (!given(c, k)) return 0;
+    int where = kd->only, word = -1;
+    if (kd->word_only) {
+        int v;
+        memcpy(&v, (const char *)c->sc + kd->off, sizeof v);
+        for (int i = 0; kd->words[i]; i++)
+            if ((int)kd->values[i] == v) word = i, where = kd->word_only[i];
+    }
+    if (fits(where, channel)) return 0;
+    char why[512];
+    snprintf(why, sizeof why, "%s%sonly valid for geometry type = %s (%s)", word >= 0 ? kd->words[word] : "",
+             word >= 0 ? " is " : "", geometry_name(where), kd->only_why);
+    key_fail(c, k, why);
+    return 1;
+}
+
+/* The checks that involve several keys, once the file and every override are in: section by section, its
+ * required keys that are missing, then its keys (or words) given for the other geometry; then a stop
+ * condition. */
 static int cross_check(ctx *c)
 {
     col_scene *sc = c->sc;
     const int channel = sc->geometry == COL_GEOM_CHANNEL;
-    char why[512];
-
-    static const int required[] = {K_THETA1, K_THETA2, K_TYPE};
-    for (size_t i = 0; i < sizeof required / sizeof *required; i++)
-        if (!given(c, required[i])) return key_fail(c, required[i], "required key missing"), -1;
-
-    if (channel && !given(c, K_WIDTH))
-        return key_fail(c, K_WIDTH, "required key missing (required for geometry type = channel)"), -1;
-    if (!channel && given(c, K_WIDTH))
-        return key_fail(c, K_WIDTH, "only valid for geometry type = channel (a free colony has no width)"), -1;
-
-    /* the medium exists if its section appears in the file or any of its keys is set */
-    sc->has_medium = c->sec_line[S_MEDIUM] != 0;
-    for (int k = 0; k < K_COUNT; k++)
-        if (keys[k].sec == S_MEDIUM && given(c, k)) sc->has_medium = 1;
-    if (sc->has_medium) {
-        char because[128];
-        if (c->sec_line[S_MEDIUM])
-            snprintf(because, sizeof because, "the [medium] section at line %d enables the medium",
-                     c->sec_line[S_MEDIUM]);
-        else
-            snprintf(because, sizeof because, "a --set medium.* override enables the medium");
-        if (!given(c, K_BETA)) {
-            snprintf(why, sizeof why, "required key missing (%s)", because);
-            return key_fail(c, K_BETA, why), -1;
-        }
-        if (channel && !given(c, K_THICKNESS)) {
-            snprintf(why, sizeof why, "required key missing (channel geometry: slab thickness in chi; %s)", because);
-            return key_fail(c, K_THICKNESS, why), -1;
-        }
-        if (!channel && !given(c, K_RADIUS)) {
-            snprintf(why, sizeof why, "required key missing (free geometry: outer radius in chi; %s)", because);
-            return key_fail(c, K_RADIUS, why), -1;
-        }
-        if (channel && given(c, K_RADIUS))
-            return key_fail(c, K_RADIUS, "only valid for geometry type = free (a channel uses thickness)"), -1;
-        if (!channel && given(c, K_THICKNESS))
-            return key_fail(c, K_THICKNESS, "only valid for geometry type = channel (a free colony uses radius)"), -1;
+    sc->has_medium = present(c, S_MEDIUM);
+    for (int s = 0; s < S_COUNT; s++) {
+        for (int k = 0; k < K_COUNT; k++)
+            if (keys[k].sec == s && missing(c, k, channel)) return -1;
+        for (int k = 0; k < K_COUNT; k++)
+            if (keys[k].sec == s && misplaced(c, k, channel)) return -1;
     }
-
-    if (sc->init_cells == COL_INIT_ROW && !channel)
-        return key_fail(c, K_CELLS, "row is only valid for geometry type = channel (it spans the width)"), -1;
     if (sc->init_cells == COL_INIT_DEFAULT) sc->init_cells = channel ? COL_INIT_ROW : COL_INIT_SINGLE;
 
-    if (channel && given(c, K_STOP_R_CHI))
-        return key_fail(c, K_STOP_R_CHI, "only valid for geometry type = free (use stop_L_chi in a channel)"), -1;
-    if (!channel && given(c, K_STOP_L_CHI))
-        return key_fail(c, K_STOP_L_CHI, "only valid for geometry type = channel (use stop_R_chi for a free colony)"), -1;
     if (!(sc->t_end > 0 || sc->stop_R_chi > 0 || sc->stop_L_chi > 0 || sc->max_cells > 0 || sc->wall_time > 0)) {
         if (c->sec_line[S_RUN])
             ctx_fail(c, c->sec_line[S_RUN], "%s:%d: [run]: no stop condition (give at least one of t_end, %s, max_cells, wall_time)",
@@ -761,17 +935,14 @@ static int cross_check(ctx *c)
     return 0;
 }
 
-static void scene_defaults(col_scene *sc)
+/* Every key's default, parsed like a given value (a bad default in the table fails every load). */
+static int scene_defaults(col_scene *sc, col_err *e)
 {
-    sc->medium_gap = 0.5;
-    sc->medium_packing = 0.85;
-    sc->medium_frac_large = 0.5;
-    sc->init_cells = COL_INIT_DEFAULT;
-    sc->seed = 1;
-    sc->dt_auto = 1;
-    snprintf(sc->integrator, sizeof sc->integrator, "euler");
-    sc->series_dt = 0.1;
-    sc->checkpoint_wall = 600;
+    char why[512];
+    for (int k = 0; k < K_COUNT; k++)
+        if (keys[k].def && set_value(sc, k, keys[k].def, why, sizeof why) != 0)
+            return COL_FAIL(e, "internal error: the default of [%s] %s: %s", sections[keys[k].sec].name, keys[k].name, why);
+    return 0;
 }
 
 static int load_text(col_scene *sc, const char *path, char *text, size_t len, char *const *sets, int nsets, col_err *e)
@@ -822,7 +993,7 @@ int col_scene_load(col_scene *sc, const char *path, char *const *sets, int nsets
     memset(sc, 0, sizeof *sc);
     if (strlen(path) >= sizeof sc->path) return COL_FAIL(e, "%.200s...: cannot open: path too long", path);
     snprintf(sc->path, sizeof sc->path, "%s", path);
-    scene_defaults(sc);
+    if (scene_defaults(sc, e) != 0) return -1;
     char why[1400];
     char *text = NULL;
     size_t len = 0;
@@ -835,7 +1006,7 @@ int col_scene_load_text(col_scene *sc, const char *name, const char *text_in, co
 {
     memset(sc, 0, sizeof *sc);
     snprintf(sc->path, sizeof sc->path, "%s", name);
-    scene_defaults(sc);
+    if (scene_defaults(sc, e) != 0) return -1;
     int nold = 0;
     for (const char *p = overrides; p && *p; p++) nold += *p == '\n' || p[1] == 0;
     char **all = calloc((size_t)(nold + nsets) + 1, sizeof *all);
@@ -949,4 +1120,133 @@ int col_scene_setup(const col_scene *sc, col_sim *s, int progress, const volatil
     fprintf(stderr, "colony: medium: %zu passive particles in %s %.4g..%.4g a, relaxed in %d steps, largest overlap %.3g a\n",
             s->n - n_active, channel ? "y =" : "r =", m.inner, m.outer, steps, maxov);
     return 0;
+}
+
+/* ---------- documentation (the key section of scenes/README.md) ---------- */
+
+#define DOC_WIDTH 100
+
+/* The default column: a value (returns 1), or a rule, "required ..." or "—" (returns 0). */
+static int default_doc(const struct keydef *kd, char *buf, size_t n)
+{
+    const struct secdef *sd = &sections[kd->sec];
+    double x;
+    if (kd->def_doc) snprintf(buf, n, "%s", kd->def_doc);
+    else if (kd->need && kd->need_in != BOTH) snprintf(buf, n, "required for %s", geometry_name(kd->need_in));
+    else if (kd->need && sd->enables) snprintf(buf, n, "required if %s is present", sd->enables);
+    else if (kd->need) snprintf(buf, n, "required");
+    else if (!kd->def) snprintf(buf, n, "—");
+    else if (parse_number(kd->def, &x) == 0) return snprintf(buf, n, "%s", kd->def), 1;
+    else return snprintf(buf, n, "`%s`", kd->def), 1;
+    return 0;
+}
+
+/* The geometry column: "both", "channel only", "`row`: channel only"; NULL when the key fits both. */
+static const char *where_doc(const struct keydef *kd, char *buf, size_t n)
+{
+    if (kd->only) return snprintf(buf, n, "%s only", geometry_name(kd->only)), buf;
+    size_t len = 0;
+    buf[0] = '\0';
+    for (int i = 0; kd->word_only && kd->words[i]; i++)
+        if (kd->word_only[i] != BOTH && len < n)
+            len += (size_t)snprintf(buf + len, n - len, "%s`%s`: %s only", len ? "; " : "", kd->words[i],
+                                    geometry_name(kd->word_only[i]));
+    return len ? buf : NULL;
+}
+
+/* Does any key of section s belong to one geometry (the section's table then has a geometry column)? */
+static int has_where(int s)
+{
+    char buf[128];
+    for (int k = 0; k < K_COUNT; k++)
+        if (keys[k].sec == s && where_doc(&keys[k], buf, sizeof buf)) return 1;
+    return 0;
+}
+
+/* Text in lines of at most DOC_WIDTH columns, continued at column indent; col columns are used already. */
+static void wrap(FILE *f, const char *s, int indent, int col)
+{
+    int fresh = 1;
+    for (;;) {
+        while (*s == ' ') s++;
+        const int len = (int)strcspn(s, " ");
+        if (!len) break;
+        if (!fresh && col + 1 + len > DOC_WIDTH) fprintf(f, "\n%*s", indent, ""), col = indent, fresh = 1;
+        if (!fresh) fputc(' ', f), col++;
+        fwrite(s, 1, (size_t)len, f);
+        col += len, fresh = 0, s += len;
+    }
+    fputc('\n', f);
+}
+
+/* A table cell: '|' would end it. */
+static void cell(FILE *f, const char *s)
+{
+    fputs("| ", f);
+    for (; *s; s++) {
+        if (*s == '|') fputc('\\', f);
+        fputc(*s, f);
+    }
+    fputc(' ', f);
+}
+
+static void doc_markdown(FILE *f, int s)
+{
+    const struct secdef *sd = &sections[s];
+    const int geo = has_where(s);
+    fprintf(f, "### [%s] (%s)\n\n", sd->name, sd->when);
+    if (sd->intro) wrap(f, sd->intro, 0, 0), fputc('\n', f);
+    fprintf(f, "| key | type, range | default | units | meaning |%s\n", geo ? " geometry |" : "");
+    fprintf(f, "|---|---|---|---|---|%s\n", geo ? "---|" : "");
+    for (int k = 0; k < K_COUNT; k++) {
+        const struct keydef *kd = &keys[k];
+        if (kd->sec != s) continue;
+        char form[320], def[128], where[128], name[64];
+        value_form(kd, 1, form, sizeof form);
+        default_doc(kd, def, sizeof def);
+        snprintf(name, sizeof name, "`%s`", kd->name);
+        cell(f, name), cell(f, form), cell(f, def), cell(f, kd->units ? kd->units : "—"), cell(f, kd->doc);
+        if (geo) cell(f, where_doc(kd, where, sizeof where) ? where : "both");
+        fputs("|\n", f);
+    }
+    if (sd->outro) fputc('\n', f), wrap(f, sd->outro, 0, 0);
+}
+
+static void doc_text(FILE *f, int s)
+{
+    const struct secdef *sd = &sections[s];
+    fprintf(f, "[%s] (%s)\n", sd->name, sd->when);
+    if (sd->intro) fputs("\n  ", f), wrap(f, sd->intro, 2, 2);
+    for (int k = 0; k < K_COUNT; k++) {
+        const struct keydef *kd = &keys[k];
+        if (kd->sec != s) continue;
+        char form[320], def[128], where[128], line[1024];
+        value_form(kd, 1, form, sizeof form);
+        const int value = default_doc(kd, def, sizeof def);
+        int len = snprintf(line, sizeof line, "%s = %s (%s%s", kd->name, form, value ? "default " : "", def);
+        if (kd->units && len < (int)sizeof line) len += snprintf(line + len, sizeof line - len, "; in %s", kd->units);
+        if (where_doc(kd, where, sizeof where) && len < (int)sizeof line)
+            len += snprintf(line + len, sizeof line - len, "; %s", where);
+        if (len < (int)sizeof line) snprintf(line + len, sizeof line - len, ")");
+        fputs("\n  ", f), wrap(f, line, 4, 2);
+        fputs("      ", f), wrap(f, kd->doc, 6, 6);
+    }
+    if (sd->outro) fputs("\n  ", f), wrap(f, sd->outro, 2, 2);
+}
+
+char *col_scene_doc(int markdown)
+{
+    char *buf = NULL;
+    size_t len = 0;
+    FILE *f = open_memstream(&buf, &len);
+    if (!f) return NULL;
+    for (int s = 0; s < S_COUNT; s++) {
+        if (s) fputc('\n', f);
+        (markdown ? doc_markdown : doc_text)(f, s);
+    }
+    if (fclose(f) != 0) {
+        free(buf);
+        return NULL;
+    }
+    return buf;
 }

@@ -1,0 +1,219 @@
+/* One option parser for every command of colony (and colony bench): options are matched by name, and each
+ * value is read whole and checked against its range; a bad or missing value is reported with the command,
+ * the option, the value and what was expected, and the command exits with status 2. Numbers follow the
+ * rule of scene values (col_parse_number): "2.5x", " 5", "inf" and "nan" are not numbers, and an integer
+ * option takes an integral value only ("1e6" is one, "2.5" is not). */
+#include "app.h"
+
+#include <limits.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <string.h>
+
+void colony_opts_init(colony_opts *o, const char *cmd, int argc, char **argv)
+{
+    memset(o, 0, sizeof *o);
+    o->cmd = cmd;
+    o->argc = argc;
+    o->argv = argv;
+    o->k = -1;
+}
+
+int colony_opts_fail(colony_opts *o, const char *fmt, ...)
+{
+    if (o->err) return -1; /* the first problem only */
+    va_list ap;
+    va_start(ap, fmt);
+    fprintf(stderr, "%s: ", o->cmd);
+    vfprintf(stderr, fmt, ap);
+    fputc('\n', stderr);
+    va_end(ap);
+    o->err = 1;
+    return -1;
+}
+
+int colony_opts_next(colony_opts *o)
+{
+    if (!o->err && o->name && o->inline_value && !o->taken)
+        colony_opts_fail(o, "%s: takes no value, got '%s'", o->name, o->arg);
+    if (o->err || o->k + 1 >= o->argc) return 0;
+    o->arg = o->argv[++o->k];
+    o->name = NULL;
+    o->inline_value = NULL;
+    o->taken = 0;
+    return 1;
+}
+
+int colony_opt_is_operand(const colony_opts *o) { return !(o->arg[0] == '-' && o->arg[1]); }
+
+int colony_opt(colony_opts *o, const char *name, const char *alias)
+{
+    const size_t n = strlen(name);
+    if (alias && !strcmp(o->arg, alias)) {
+        o->name = alias;
+        return 1;
+    }
+    if (strncmp(o->arg, name, n) || (o->arg[n] && (o->arg[n] != '=' || strncmp(name, "--", 2)))) return 0;
+    o->name = name;
+    o->inline_value = o->arg[n] ? o->arg + n + 1 : NULL; /* --name=value */
+    return 1;
+}
+
+int colony_opt_operand(colony_opts *o, const char **slots, int n, const char *what)
+{
+    if (!colony_opt_is_operand(o)) return 0;
+    for (int i = 0; i < n; i++)
+        if (!slots[i]) return slots[i] = o->arg, 1;
+    if (n == 1) colony_opts_fail(o, "more than one %s given ('%s' and '%s')", what, slots[0], o->arg);
+    else colony_opts_fail(o, "unexpected argument '%s' (expected %s)", o->arg, what);
+    return 1;
+}
+
+void colony_opt_unknown(colony_opts *o)
+{
+    colony_opts_fail(o, "unknown option '%s' (see %s --help)", o->arg, o->cmd);
+}
+
+/* The current option's value, or NULL after "missing value (expected ...)". */
+static const char *value(colony_opts *o, const char *expected)
+{
+    o->taken = 1;
+    if (o->inline_value) return o->inline_value;
+    if (o->k + 1 < o->argc) return o->argv[++o->k];
+    colony_opts_fail(o, "%s: missing value (expected %s)", o->name, expected);
+    return NULL;
+}
+
+static int bad_value(colony_opts *o, const char *expected, const char *v)
+{
+    return colony_opts_fail(o, "%s: expected %s, got '%s'", o->name, expected, v);
+}
+
+const char *colony_opt_str(colony_opts *o) { return value(o, "a value"); }
+
+/* v as an integer in lo..hi: 0, or -1 */
+static int integer(const char *v, long lo, long hi, long *out)
+{
+    double x;
+    char why[256];
+    const col_range r = {(double)lo, (double)hi, 1, 1};
+    if (col_parse_number(v, &r, &x, why, sizeof why) != 0 || x != floor(x) || x < LONG_MIN || x >= -(double)LONG_MIN)
+        return -1;
+    if ((long)x < lo || (long)x > hi) return -1; /* the ends rounded to doubles */
+    *out = (long)x;
+    return 0;
+}
+
+static void integer_text(long lo, long hi, char *buf, size_t n)
+{
+    if (lo == LONG_MIN && hi == LONG_MAX) snprintf(buf, n, "an integer");
+    else if (hi == LONG_MAX) snprintf(buf, n, "an integer >= %ld", lo);
+    else snprintf(buf, n, "an integer in %ld..%ld", lo, hi);
+}
+
+int colony_opt_long(colony_opts *o, long *out, long lo, long hi)
+{
+    char ex[96];
+    integer_text(lo, hi, ex, sizeof ex);
+    const char *v = value(o, ex);
+    if (!v) return -1;
+    if (integer(v, lo, hi, out) != 0) return bad_value(o, ex, v);
+    return 0;
+}
+
+int colony_opt_int(colony_opts *o, int *out, int lo, int hi)
+{
+    long l;
+    if (colony_opt_long(o, &l, lo, hi) != 0) return -1;
+    *out = (int)l;
+    return 0;
+}
+
+int colony_opt_frame(colony_opts *o, long *frame)
+{
+    static const char ex[] = "an integer or 'last'";
+    const char *v = value(o, ex);
+    if (!v) return -1;
+    if (!strcmp(v, "last")) return *frame = -1, 0;
+    if (integer(v, LONG_MIN, LONG_MAX, frame) != 0) return bad_value(o, ex, v);
+    return 0;
+}
+
+int colony_opt_num(colony_opts *o, double *out, col_range r)
+{
+    const char *v = value(o, "a number");
+    char why[512];
+    if (!v) return -1;
+    if (col_parse_number(v, &r, out, why, sizeof why) != 0) return colony_opts_fail(o, "%s: %s", o->name, why);
+    return 0;
+}
+
+int colony_opt_choice(colony_opts *o, const char *const *words)
+{
+    char ex[256] = "";
+    size_t len = 0;
+    for (int i = 0; words[i] && len < sizeof ex; i++)
+        len += (size_t)snprintf(ex + len, sizeof ex - len, "%s%s", i == 0 ? "" : words[i + 1] ? ", " : " or ", words[i]);
+    const char *v = value(o, ex);
+    if (!v) return -1;
+    for (int i = 0; words[i]; i++)
+        if (!strcmp(v, words[i])) return i;
+    return bad_value(o, ex, v);
+}
+
+int colony_opt_size(colony_opts *o, int *w, int *h, int flags)
+{
+    char ex[96];
+    snprintf(ex, sizeof ex, "%s%sWxH with 16..8192 pixels", flags & COLONY_SIZE_EVEN ? "even " : "",
+             flags & COLONY_SIZE_W_ALONE ? "W or " : "");
+    const char *v = value(o, ex);
+    if (!v) return -1;
+    char part[32];
+    const char *x = strchr(v, 'x');
+    long lw, lh = 0;
+    snprintf(part, sizeof part, "%.*s", x ? (int)(x - v) : (int)strlen(v), v);
+    int bad = strlen(v) >= sizeof part || integer(part, 16, 8192, &lw) != 0 ||
+              (x ? integer(x + 1, 16, 8192, &lh) != 0 : !(flags & COLONY_SIZE_W_ALONE));
+    if (!bad && (flags & COLONY_SIZE_EVEN)) bad = (lw & 1) || (lh & 1);
+    if (bad) return bad_value(o, ex, v);
+    *w = (int)lw, *h = (int)lh;
+    return 0;
+}
+
+int colony_opt_pair(colony_opts *o, double pair[2])
+{
+    static const char ex[] = "LO:HI, two numbers";
+    static const col_range any = {-INFINITY, INFINITY, 1, 1};
+    const char *v = value(o, ex);
+    if (!v) return -1;
+    const char *colon = strchr(v, ':');
+    char lo[64], why[256];
+    if (!colon || (size_t)(colon - v) >= sizeof lo) return bad_value(o, ex, v);
+    snprintf(lo, sizeof lo, "%.*s", (int)(colon - v), v);
+    if (col_parse_number(lo, &any, &pair[0], why, sizeof why) || col_parse_number(colon + 1, &any, &pair[1], why, sizeof why))
+        return bad_value(o, ex, v);
+    return 0;
+}
+
+int colony_opt_list(colony_opts *o, double *out, int min, int max, col_range r, int zero_ok)
+{
+    char ex[96];
+    snprintf(ex, sizeof ex, "%d to %d comma-separated numbers%s", min, max, zero_ok ? ", or 0 for none" : "");
+    const char *v = value(o, ex);
+    if (!v) return -1;
+    if (zero_ok && !strcmp(v, "0")) return 0;
+    int n = 0;
+    for (const char *s = v;; n++) {
+        const size_t len = strcspn(s, ",");
+        char item[64], why[256];
+        if (n == max || len >= sizeof item) return bad_value(o, ex, v);
+        snprintf(item, sizeof item, "%.*s", (int)len, s);
+        if (col_parse_number(item, &r, &out[n], why, sizeof why) != 0)
+            return colony_opts_fail(o, "%s: '%s': %s", o->name, v, why);
+        if (!s[len]) break;
+        s += len + 1;
+    }
+    if (n + 1 < min) return bad_value(o, ex, v);
+    return n + 1;
+}

@@ -1,0 +1,169 @@
+/* colony run: simulate a scene (or continue a run from its checkpoint) into an HDF5 file, optionally
+ * rendering its frames while it runs. */
+#include "app.h"
+
+#include <omp.h>
+#include <signal.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+static void usage_run(FILE *f)
+{
+    fprintf(f,
+            "usage: colony run SCENE [-o OUT.h5] [--set section.key=value]... [--threads N] [--quiet]\n"
+            "       colony run --restart RUN.h5 [-o OUT.h5] [--set section.key=value]...\n"
+            "\n"
+            "Simulate SCENE (an INI file, keys in scenes/README.md) until its first stop condition.\n"
+            "With --restart, continue RUN.h5 from its checkpoint with its own scene (overrides apply on top,\n"
+            "e.g. --set run.t_end=20): the result is the same, bit for bit, as one uninterrupted run.\n"
+            "\n"
+            "  -o, --output FILE     HDF5 output (default: the scene's name with .h5, in the current folder)\n"
+            "  --set S.K=V           override a scene key, e.g. --set run.seed=7 (repeatable)\n"
+            "  --threads N           OpenMP threads (default: OMP_NUM_THREADS or all cores); results do not\n"
+            "                        depend on it\n"
+            "  --restart RUN.h5      continue a finished run (default output: RUN_restart.h5)\n"
+            "  --no-output           run without writing a file\n"
+            "  --movie FILE.mp4      render every stored frame into an MP4 while running\n"
+            "  --frames DIR          render every stored frame to DIR/frame_NNNNN.png while running\n"
+            "  --color FIELD         field of the in-situ renders (size, overlap, speed, vradial, type, clone)\n"
+            "  --size WxH            size of the in-situ renders (default 1024x1024); the view is fixed to the\n"
+            "                        extent of stop_R_chi / stop_L_chi when the scene has one, else it follows\n"
+            "  --fps N               frame rate of --movie (default 10)\n"
+            "  -q, --quiet           no progress line and no summary\n"
+            "  -h, --help            this text\n"
+            "\n"
+            "Progress (t, N, R/chi or L/chi, steps/s, ETA) goes to stderr when it is a terminal; a summary line\n"
+            "ends every run. SIGINT or SIGTERM (Ctrl-C) stops the run cleanly: the last state is stored as a frame\n"
+            "and as the checkpoint, /run/status says \"interrupted\", and --restart continues it.\n"
+            "Exit status 0 on success, 1 on a failed run, 2 on bad usage or a bad scene, 130 if interrupted.\n");
+}
+
+static volatile int interrupted;
+static void on_signal(int sig)
+{
+    (void)sig;
+    interrupted = 1;
+}
+
+int colony_cmd_run(int argc, char **argv)
+{
+    const char *scene = NULL, *out = NULL, *restart = NULL, *movie = NULL, *frames = NULL, *field = "size";
+    int rw = 1024, rh = 1024, fps = 10;
+    char **sets = calloc((size_t)argc + 1, sizeof *sets);
+    int nsets = 0, quiet = 0, no_output = 0, threads = 0;
+    if (!sets) return 1;
+    colony_opts a;
+    colony_opts_init(&a, "colony run", argc, argv);
+    while (colony_opts_next(&a)) {
+        if (colony_opt(&a, "--help", "-h")) {
+            usage_run(stdout);
+            free(sets);
+            return 0;
+        } else if (colony_opt(&a, "--output", "-o")) out = colony_opt_str(&a);
+        else if (colony_opt(&a, "--set", NULL)) {
+            const char *v = colony_opt_str(&a);
+            if (v) sets[nsets++] = (char *)v; /* an argument: writable */
+        }
+        else if (colony_opt(&a, "--threads", NULL)) colony_opt_int(&a, &threads, 1, 4096);
+        else if (colony_opt(&a, "--movie", NULL)) movie = colony_opt_str(&a);
+        else if (colony_opt(&a, "--frames", NULL)) frames = colony_opt_str(&a);
+        else if (colony_opt(&a, "--color", NULL)) field = colony_opt_str(&a);
+        else if (colony_opt(&a, "--size", NULL)) colony_opt_size(&a, &rw, &rh, 0);
+        else if (colony_opt(&a, "--fps", NULL)) colony_opt_int(&a, &fps, 1, 240);
+        else if (colony_opt(&a, "--restart", NULL)) restart = colony_opt_str(&a);
+        else if (colony_opt(&a, "--no-output", NULL)) no_output = 1;
+        else if (colony_opt(&a, "--quiet", "-q")) quiet = 1;
+        else if (!colony_opt_operand(&a, &scene, 1, "scene")) colony_opt_unknown(&a);
+    }
+    if (a.err) {
+        free(sets);
+        return 2;
+    }
+    if (!scene && !restart) {
+        usage_run(stderr);
+        free(sets);
+        return 2;
+    }
+    if (scene && restart) {
+        fprintf(stderr, "colony run: give a scene or --restart RUN.h5, not both (the run carries its scene)\n");
+        free(sets);
+        return 2;
+    }
+    if (threads > 0) omp_set_num_threads(threads);
+    char defout[1100];
+    if (!out && !no_output) {
+        const char *src = restart ? restart : scene;
+        const char *base = strrchr(src, '/');
+        base = base ? base + 1 : src;
+        snprintf(defout, sizeof defout, "%s", base);
+        char *dot = strrchr(defout, '.');
+        if (dot) *dot = 0;
+        strncat(defout, restart ? "_restart.h5" : ".h5", sizeof defout - strlen(defout) - 1);
+        out = defout;
+    }
+    struct stat st_in, st_out;
+    if (restart && out && stat(restart, &st_in) == 0 && stat(out, &st_out) == 0 && st_in.st_dev == st_out.st_dev &&
+        st_in.st_ino == st_out.st_ino) {
+        fprintf(stderr, "colony run: the output must not be the run being restarted (%s)\n", out);
+        free(sets);
+        return 2;
+    }
+    col_scene sc;
+    col_err e = {0};
+    int lrc;
+    if (restart) {
+        char *text = NULL, *ov = NULL, name[1100];
+        snprintf(name, sizeof name, "%s[scene_source]", restart);
+        lrc = col_h5_read_scene(restart, &text, &ov, &e) || col_scene_load_text(&sc, name, text, ov, sets, nsets, &e);
+        free(text);
+        free(ov);
+    } else {
+        lrc = col_scene_load(&sc, scene, sets, nsets, &e);
+    }
+    if (lrc) {
+        col_err_print(&e, "colony");
+        free(sets);
+        return 2;
+    }
+    struct sigaction sa = {0};
+    sa.sa_handler = on_signal;
+    sigaction(SIGINT, &sa, NULL);
+    sigaction(SIGTERM, &sa, NULL);
+    col_run_opts o = {.out_path = no_output ? NULL : out, .progress = !quiet && isatty(2), .quiet = quiet,
+                      .restart = restart, .interrupt = &interrupted};
+    colony_insitu ins;
+    int have_ins = 0;
+    if (movie || frames) {
+        const double chi_sc = col_chi(sc.theta1);
+        const double final_size = sc.geometry == COL_GEOM_CHANNEL ? sc.stop_L_chi * chi_sc : sc.stop_R_chi * chi_sc;
+        if (colony_insitu_open(&ins, movie, frames, field, rw, rh, fps, sc.text, final_size, &e)) {
+            col_err_print(&e, "colony");
+            colony_insitu_close(&ins, &e);
+            col_scene_free(&sc);
+            free(sets);
+            return 1;
+        }
+        have_ins = 1;
+        o.on_frame = colony_insitu_frame;
+        o.on_frame_ctx = &ins;
+    }
+    col_run_result r;
+    int rc = col_run(&sc, &o, &r, &e);
+    if (rc) col_err_print(&e, "colony");
+    if (have_ins) {
+        col_err e2 = {0};
+        if (colony_insitu_close(&ins, &e2)) {
+            col_err_print(&e2, "colony");
+            if (!rc) rc = -1;
+        } else if (!quiet) {
+            fprintf(stderr, "colony: rendered %zu frames%s%s%s%s\n", ins.count, movie ? " -> " : "", movie ? movie : "",
+                    frames ? " and PNGs in " : "", frames ? frames : "");
+        }
+    }
+    col_scene_free(&sc);
+    free(sets);
+    return interrupted ? 130 : rc ? (e.status ? e.status : 1) : 0;
+}
