@@ -38,7 +38,7 @@ int colony_cmd_movie(int argc, char **argv)
         if (colony_opt(&o, "--help", "-h")) {
             usage(stdout);
             return 0;
-        } else if (colony_opt(&o, "--output", "-o")) out = colony_opt_str(&o);
+        } else if (colony_opt(&o, "-o", NULL)) out = colony_opt_str(&o);
         else if (colony_opt(&o, "--color", NULL)) field = colony_opt_str(&o);
         else if (colony_opt(&o, "--cmap", NULL)) cmap_name = colony_opt_str(&o);
         else if (colony_opt(&o, "--range", NULL)) rangep = colony_opt_pair(&o, range) ? NULL : range;

@@ -83,10 +83,12 @@ int colony_cmd_panel(int argc, char **argv)
             usage(stdout);
             free(runs);
             return 0;
-        } else if (colony_opt(&o, "--output", "-o")) out = colony_opt_str(&o);
-        else if (colony_opt(&o, "--cols", NULL)) cols = (i = colony_opt_choice(&o, params)) >= 0 ? params[i] : cols;
-        else if (colony_opt(&o, "--rows", NULL)) rows = (i = colony_opt_choice(&o, params)) >= 0 ? params[i] : rows;
-        else if (colony_opt(&o, "--color", NULL)) field = colony_opt_str(&o);
+        } else if (colony_opt(&o, "-o", NULL)) out = colony_opt_str(&o);
+        else if (colony_opt(&o, "--cols", NULL)) {
+            if ((i = colony_opt_choice(&o, params)) >= 0) cols = params[i];
+        } else if (colony_opt(&o, "--rows", NULL)) {
+            if ((i = colony_opt_choice(&o, params)) >= 0) rows = params[i];
+        } else if (colony_opt(&o, "--color", NULL)) field = colony_opt_str(&o);
         else if (colony_opt(&o, "--cmap", NULL)) cmap_name = colony_opt_str(&o);
         else if (colony_opt(&o, "--range", NULL)) rangep = colony_opt_pair(&o, range) ? NULL : range;
         else if (colony_opt(&o, "--title", NULL)) title = colony_opt_str(&o);

@@ -55,30 +55,29 @@ int colony_cmd_run(int argc, char **argv)
     char **sets = calloc((size_t)argc + 1, sizeof *sets);
     int nsets = 0, quiet = 0, no_output = 0, threads = 0;
     if (!sets) return 1;
-    colony_opts a;
-    colony_opts_init(&a, "colony run", argc, argv);
-    while (colony_opts_next(&a)) {
-        if (colony_opt(&a, "--help", "-h")) {
+    colony_opts args;
+    colony_opts_init(&args, "colony run", argc, argv);
+    while (colony_opts_next(&args)) {
+        if (colony_opt(&args, "--help", "-h")) {
             usage_run(stdout);
             free(sets);
             return 0;
-        } else if (colony_opt(&a, "--output", "-o")) out = colony_opt_str(&a);
-        else if (colony_opt(&a, "--set", NULL)) {
-            const char *v = colony_opt_str(&a);
+        } else if (colony_opt(&args, "--output", "-o")) out = colony_opt_str(&args);
+        else if (colony_opt(&args, "--set", NULL)) {
+            const char *v = colony_opt_str(&args);
             if (v) sets[nsets++] = (char *)v; /* an argument: writable */
-        }
-        else if (colony_opt(&a, "--threads", NULL)) colony_opt_int(&a, &threads, 1, 4096);
-        else if (colony_opt(&a, "--movie", NULL)) movie = colony_opt_str(&a);
-        else if (colony_opt(&a, "--frames", NULL)) frames = colony_opt_str(&a);
-        else if (colony_opt(&a, "--color", NULL)) field = colony_opt_str(&a);
-        else if (colony_opt(&a, "--size", NULL)) colony_opt_size(&a, &rw, &rh, 0);
-        else if (colony_opt(&a, "--fps", NULL)) colony_opt_int(&a, &fps, 1, 240);
-        else if (colony_opt(&a, "--restart", NULL)) restart = colony_opt_str(&a);
-        else if (colony_opt(&a, "--no-output", NULL)) no_output = 1;
-        else if (colony_opt(&a, "--quiet", "-q")) quiet = 1;
-        else if (!colony_opt_operand(&a, &scene, 1, "scene")) colony_opt_unknown(&a);
+        } else if (colony_opt(&args, "--threads", NULL)) colony_opt_int(&args, &threads, 1, 4096);
+        else if (colony_opt(&args, "--movie", NULL)) movie = colony_opt_str(&args);
+        else if (colony_opt(&args, "--frames", NULL)) frames = colony_opt_str(&args);
+        else if (colony_opt(&args, "--color", NULL)) field = colony_opt_str(&args);
+        else if (colony_opt(&args, "--size", NULL)) colony_opt_size(&args, &rw, &rh, 0);
+        else if (colony_opt(&args, "--fps", NULL)) colony_opt_int(&args, &fps, 1, 240);
+        else if (colony_opt(&args, "--restart", NULL)) restart = colony_opt_str(&args);
+        else if (colony_opt(&args, "--no-output", NULL)) no_output = 1;
+        else if (colony_opt(&args, "--quiet", "-q")) quiet = 1;
+        else if (!colony_opt_operand(&args, &scene, 1, "scene")) colony_opt_unknown(&args);
     }
-    if (a.err) {
+    if (args.err) {
         free(sets);
         return 2;
     }

@@ -88,7 +88,7 @@ typedef enum {
 /* Where a key (or a word of it) belongs. */
 enum { BOTH, FREE_ONLY, CHANNEL_ONLY };
 
-static const struct keydef {
+struct keydef {
     int sec;
     const char *name;
     key_type type;
@@ -106,7 +106,7 @@ static const struct keydef {
     const char *only_why;       /* said when it is given elsewhere (also for word_only) */
     const char *units;          /* NULL: dimensionless */
     const char *doc;
-} keys[K_COUNT];
+};
 
 /* offsetof(col_scene, f), and a compile error unless field f has type T */
 #define AT(f, T) (offsetof(col_scene, f) + 0 * sizeof(char[_Generic(((col_scene *)0)->f, T: 1, default: -1)]))
@@ -1220,14 +1220,18 @@ static void doc_text(FILE *f, int s)
     for (int k = 0; k < K_COUNT; k++) {
         const struct keydef *kd = &keys[k];
         if (kd->sec != s) continue;
-        char form[320], def[128], where[128], line[1024];
+        /* "gap = number >= 0 (default 0.5; in a)" */
+        char form[320], def[136] = "default ", units[80], where[128], line[1024];
+        const char *notes[3];
+        int nn = 0;
         value_form(kd, 1, form, sizeof form);
-        const int value = default_doc(kd, def, sizeof def);
-        int len = snprintf(line, sizeof line, "%s = %s (%s%s", kd->name, form, value ? "default " : "", def);
-        if (kd->units && len < (int)sizeof line) len += snprintf(line + len, sizeof line - len, "; in %s", kd->units);
-        if (where_doc(kd, where, sizeof where) && len < (int)sizeof line)
-            len += snprintf(line + len, sizeof line - len, "; %s", where);
-        if (len < (int)sizeof line) snprintf(line + len, sizeof line - len, ")");
+        const int value = default_doc(kd, def + 8, sizeof def - 8);
+        if (strcmp(def + 8, "—")) notes[nn++] = value ? def : def + 8;
+        if (kd->units) snprintf(units, sizeof units, "in %s", kd->units), notes[nn++] = units;
+        if (where_doc(kd, where, sizeof where)) notes[nn++] = where;
+        int len = snprintf(line, sizeof line, "%s = %s", kd->name, form);
+        for (int i = 0; i < nn && len < (int)sizeof line; i++)
+            len += snprintf(line + len, sizeof line - len, "%s%s%s", i ? "; " : " (", notes[i], i + 1 == nn ? ")" : "");
         fputs("\n  ", f), wrap(f, line, 4, 2);
         fputs("      ", f), wrap(f, kd->doc, 6, 6);
     }

@@ -27,19 +27,10 @@ for f in "$here"/scenes/*.ini; do
   done < "$f"
 done
 check "every key of scenes/*.ini is documented in its section${missing:+ (missing:$missing)}" "[ -z '$missing' ]"
-# every documented key is a key of the parser (a bad value gets "expected ...", not "unknown key")
-cat > "$tmp/s.ini" <<'INI'
-[model]
-theta1 = 1e-2
-theta2 = 1
-[geometry]
-type = free
-[run]
-t_end = 0.01
-INI
+# every documented key is a key of the parser (a bad value gets "expected ...", not "unknown key"; no run starts)
 unknown=""
 for sk in $(awk '/^### \[/ { s = substr($2, 2, length($2) - 2) } /^\| `/ { k = $2; gsub("`", "", k); print s "." k }' "$tmp/md"); do
-  "$colony" run "$tmp/s.ini" --no-output -q --set "$sk=@" 2> "$tmp/err"
+  "$colony" run "$here/scenes/ci_free.ini" --no-output -q --set "$sk=@" 2> "$tmp/err"
   grep -q "unknown key\|unknown section" "$tmp/err" && unknown="$unknown $sk"
 done
 check "every documented key is a key the parser knows${unknown:+ (unknown:$unknown)}" "[ -z '$unknown' ]"
