@@ -63,6 +63,19 @@ enum { COLONY_SIZE_W_ALONE = 1, COLONY_SIZE_EVEN = 2 };
 int colony_opt_size(colony_opts *o, int *w, int *h, int flags);
 /* LO:HI, two numbers */
 int colony_opt_pair(colony_opts *o, double pair[2]);
+/* The picture options render and movie share: --color FIELD, --cmap MAP, --range LO:HI, --size W[xH],
+ * --outline, --bare. */
+typedef struct colony_picture_opts {
+    const char *field;      /* --color: the colour field ("size") */
+    const char *cmap;       /* --cmap: NULL for the field's default map */
+    double range[2];
+    const double *rangep;   /* --range: points at range, NULL for the field's default range */
+    int w, h;               /* --size: 1024, and 0 for the height from the colony's aspect */
+    int outline, bare;      /* --outline: disc outlines; --bare: no legend, scale bar or text */
+} colony_picture_opts;
+colony_picture_opts colony_picture_defaults(void);
+/* If the current argument is a picture option, read it into p and return 1; else 0. */
+int colony_opt_picture(colony_opts *o, colony_picture_opts *p);
 /* min..max comma-separated numbers within r (or "0" for none when zero_ok) into v */
 int colony_opt_list(colony_opts *o, double *v, int min, int max, col_range r, int zero_ok);
 #define COLONY_ANY ((col_range){-INFINITY, INFINITY, 1, 1})

@@ -29,9 +29,9 @@ static void usage(FILE *f)
 
 int colony_cmd_movie(int argc, char **argv)
 {
-    const char *run = NULL, *out = NULL, *field = "size", *cmap_name = NULL, *preset = "veryfast";
-    int fps = 10, crf = 20, follow = 0, outline = 0, bare = 0, w = 1024, h = 0;
-    double range[2], *rangep = NULL;
+    const char *run = NULL, *out = NULL, *preset = "veryfast";
+    int fps = 10, crf = 20, follow = 0;
+    colony_picture_opts pic = colony_picture_defaults();
     colony_opts o;
     colony_opts_init(&o, "colony movie", argc, argv);
     while (colony_opts_next(&o)) {
@@ -39,19 +39,18 @@ int colony_cmd_movie(int argc, char **argv)
             usage(stdout);
             return 0;
         } else if (colony_opt(&o, "-o", NULL)) out = colony_opt_str(&o);
-        else if (colony_opt(&o, "--color", NULL)) field = colony_opt_str(&o);
-        else if (colony_opt(&o, "--cmap", NULL)) cmap_name = colony_opt_str(&o);
-        else if (colony_opt(&o, "--range", NULL)) rangep = colony_opt_pair(&o, range) ? NULL : range;
-        else if (colony_opt(&o, "--size", NULL)) colony_opt_size(&o, &w, &h, COLONY_SIZE_W_ALONE);
+        else if (colony_opt_picture(&o, &pic)) continue;
         else if (colony_opt(&o, "--fps", NULL)) colony_opt_int(&o, &fps, 1, 240);
         else if (colony_opt(&o, "--crf", NULL)) colony_opt_int(&o, &crf, 0, 51);
         else if (colony_opt(&o, "--preset", NULL)) preset = colony_opt_str(&o);
         else if (colony_opt(&o, "--follow", NULL)) follow = 1;
-        else if (colony_opt(&o, "--outline", NULL)) outline = 1;
-        else if (colony_opt(&o, "--bare", NULL)) bare = 1;
         else if (!colony_opt_operand(&o, &run, 1, "run")) colony_opt_unknown(&o);
     }
     if (o.err) return 2;
+    const char *field = pic.field, *cmap_name = pic.cmap;
+    const double *rangep = pic.rangep;
+    int w = pic.w, h = pic.h;
+    const int outline = pic.outline, bare = pic.bare;
     if (!run) {
         usage(stderr);
         return 2;

@@ -217,3 +217,20 @@ int colony_opt_list(colony_opts *o, double *out, int min, int max, col_range r, 
     if (n + 1 < min) return bad_value(o, ex, v);
     return n + 1;
 }
+
+colony_picture_opts colony_picture_defaults(void)
+{
+    return (colony_picture_opts){.field = "size", .w = 1024};
+}
+
+int colony_opt_picture(colony_opts *o, colony_picture_opts *p)
+{
+    if (colony_opt(o, "--color", NULL)) p->field = colony_opt_str(o);
+    else if (colony_opt(o, "--cmap", NULL)) p->cmap = colony_opt_str(o);
+    else if (colony_opt(o, "--range", NULL)) p->rangep = colony_opt_pair(o, p->range) ? NULL : p->range;
+    else if (colony_opt(o, "--size", NULL)) colony_opt_size(o, &p->w, &p->h, COLONY_SIZE_W_ALONE);
+    else if (colony_opt(o, "--outline", NULL)) p->outline = 1;
+    else if (colony_opt(o, "--bare", NULL)) p->bare = 1;
+    else return 0;
+    return 1;
+}

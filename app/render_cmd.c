@@ -159,10 +159,10 @@ void colony_fit_view_inner(const col_frame *fr, int w, int h, colr_view *v)
 int colony_cmd_render(int argc, char **argv)
 {
     static const char *const backgrounds[] = {"white", "black", NULL};
-    const char *run = NULL, *out = NULL, *field = "size", *cmap_name = NULL;
+    const char *run = NULL, *out = NULL;
     long frame = -1;
-    int outline = 0, black = 0, bare = 0, w = 1024, h = 0;
-    double range[2], *rangep = NULL;
+    int black = 0;
+    colony_picture_opts pic = colony_picture_defaults();
     colony_opts o;
     colony_opts_init(&o, "colony render", argc, argv);
     while (colony_opts_next(&o)) {
@@ -171,16 +171,15 @@ int colony_cmd_render(int argc, char **argv)
             return 0;
         } else if (colony_opt(&o, "-o", NULL)) out = colony_opt_str(&o);
         else if (colony_opt(&o, "--frame", NULL)) colony_opt_frame(&o, &frame);
-        else if (colony_opt(&o, "--color", NULL)) field = colony_opt_str(&o);
-        else if (colony_opt(&o, "--cmap", NULL)) cmap_name = colony_opt_str(&o);
-        else if (colony_opt(&o, "--range", NULL)) rangep = colony_opt_pair(&o, range) ? NULL : range;
-        else if (colony_opt(&o, "--size", NULL)) colony_opt_size(&o, &w, &h, COLONY_SIZE_W_ALONE);
-        else if (colony_opt(&o, "--outline", NULL)) outline = 1;
-        else if (colony_opt(&o, "--bare", NULL)) bare = 1;
+        else if (colony_opt_picture(&o, &pic)) continue;
         else if (colony_opt(&o, "--background", NULL)) black = colony_opt_choice(&o, backgrounds) == 1;
         else if (!colony_opt_operand(&o, &run, 1, "run")) colony_opt_unknown(&o);
     }
     if (o.err) return 2;
+    const char *field = pic.field, *cmap_name = pic.cmap;
+    const double *rangep = pic.rangep;
+    int w = pic.w, h = pic.h;
+    const int outline = pic.outline, bare = pic.bare;
     if (!run) {
         usage(stderr);
         return 2;
