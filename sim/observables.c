@@ -73,11 +73,9 @@ int col_profile_compute(const col_sim *s, double width, col_profile *p, col_err 
     if (!s->rates_valid) return COL_FAIL(e, "profiles need current rates: call col_forces first");
     const int channel = s->geometry == COL_GEOM_CHANNEL;
     double cx = 0, cy = 0;
-    size_t na = 0;
-    for (size_t i = 0; i < s->n; i++)
-        if (s->type[i] == COL_ACTIVE) cx += s->x[i], cy += s->y[i], na++;
-    if (na) cx /= (double)na, cy /= (double)na;
-    if (channel) cx = cy = 0;
+    const col_cells cells = col_cells_of_sim(s);
+    const size_t na = col_cells_centroid(&cells, &cx, &cy); /* annuli about the active centroid */
+    if (channel) cx = cy = 0;                                 /* slabs in y */
     p->cx = cx, p->cy = cy, p->width = width;
     int *bin = malloc((s->n ? s->n : 1) * sizeof *bin);
     if (!bin) return COL_FAIL(e, "out of memory for profile bins");
