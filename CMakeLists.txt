@@ -15,9 +15,11 @@ set(CMAKE_C_FLAGS_RELEASE "-O2")
 
 find_package(OpenMP REQUIRED COMPONENTS C)
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(HDF5 REQUIRED IMPORTED_TARGET hdf5)
-pkg_check_modules(GSL REQUIRED IMPORTED_TARGET gsl)
-pkg_check_modules(INIH REQUIRED IMPORTED_TARGET inih)
+# colony_* prefixes: the installed package (cmake/colonyConfig.cmake.in) defines the same names in the
+# scope of a program that embeds the library, and must not overwrite its own HDF5_*, GSL_* or INIH_*
+pkg_check_modules(colony_HDF5 REQUIRED IMPORTED_TARGET hdf5)
+pkg_check_modules(colony_GSL REQUIRED IMPORTED_TARGET gsl)
+pkg_check_modules(colony_INIH REQUIRED IMPORTED_TARGET inih)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(PNG REQUIRED IMPORTED_TARGET libpng)
 pkg_check_modules(AV REQUIRED IMPORTED_TARGET libavcodec libavformat libavutil libswscale)
@@ -36,7 +38,7 @@ add_library(colony_sim STATIC ${COLONY_SIM_SOURCES})
 set_source_files_properties(${CMAKE_SOURCE_DIR}/sim/forces.c PROPERTIES
   COMPILE_OPTIONS "-O3;-fassociative-math;-fno-signed-zeros;-fno-trapping-math")
 target_include_directories(colony_sim PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include/colony>)
-target_link_libraries(colony_sim PUBLIC colony_err OpenMP::OpenMP_C PkgConfig::HDF5 PkgConfig::GSL PkgConfig::INIH m)
+target_link_libraries(colony_sim PUBLIC colony_err OpenMP::OpenMP_C PkgConfig::colony_HDF5 PkgConfig::colony_GSL PkgConfig::colony_INIH m)
 set_target_properties(colony_err PROPERTIES EXPORT_NAME err)
 set_target_properties(colony_sim PROPERTIES EXPORT_NAME sim)
 

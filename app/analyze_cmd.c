@@ -262,7 +262,11 @@ int colony_cmd_analyze(int argc, char **argv)
             }
             for (long k = 0; rd && k + 1 < (long)np; k++) {
                 col_frame f2;
-                if (col_h5_reader_frame(rd, k, &f2, &e)) break;
+                if (col_h5_reader_frame(rd, k, &f2, &e)) {
+                    col_err_print(&e, "colony");
+                    bad = 1;
+                    break;
+                }
                 const col_cells c2 = col_cells_of_frame(&f2);
                 const double sz = col_cells_size(&c2) / chi;
                 if (fabs(sz - at) < best) best = fabs(sz - at), K = k;

@@ -144,7 +144,11 @@ static int cmd_help(int argc, char **argv)
 
 int main(int argc, char **argv)
 {
-    col_init(); /* HDF5 and GSL report errors to us instead of printing or aborting */
+    col_err e = {0};
+    if (col_init(&e)) { /* HDF5 and GSL report errors to us instead of printing or aborting */
+        col_err_print(&e, "colony");
+        return 1;
+    }
     if (argc > 1 && !strcmp(argv[1], "--version")) return cmd_version(0, NULL);
     return dispatch(&colony, argc - 1, argv + 1);
 }

@@ -32,7 +32,7 @@ static void usage_run(FILE *f)
             "  --size WxH            size of the in-situ renders (default 1024x1024); the view is fixed to the\n"
             "                        extent of stop_R_chi / stop_L_chi when the scene has one, else it follows\n"
             "  --fps N               frame rate of --movie (default 10)\n"
-            "  -q, --quiet           no progress line and no summary\n"
+            "  -q, --quiet           no progress line, no warnings and no summary (set-up facts and errors stay)\n"
             "  -h, --help            this text\n"
             "\n"
             "Progress (t, N, R/chi or L/chi, steps/s, ETA) goes to stderr when it is a terminal; a summary line\n"

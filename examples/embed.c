@@ -30,8 +30,11 @@ int main(int argc, char **argv)
         fprintf(stderr, "usage: embed SCENE.ini OUT.h5\n");
         return 2;
     }
-    col_init();
     col_err e = {0};
+    if (col_init(&e)) {
+        col_err_print(&e, "embed");
+        return 1;
+    }
     col_scene sc;
     if (col_scene_load(&sc, argv[1], NULL, 0, &e)) {
         col_err_print(&e, "embed");

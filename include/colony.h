@@ -11,10 +11,17 @@
  *                      (include/colony_err.h: col_err, COL_FAIL, COL_TRY)
  *   colr_, COLR_       the renderer: render/ and include/colony_render.h
  *   colony_, COLONY_   the colony program: its commands, option parser and benchmarks (app/, bench/)
- * Header guards are the header's file name in capitals (COLONY_RUN_H); static names take no prefix.
+ * Static names take no prefix; nor do the types and macros of a module's internal header, shared only by that
+ * module's files (sim/h5_internal.h for sim/h5_*.c; its functions take col_h5i_). Header guards: a public
+ * header's file name in capitals (COLONY_RUN_H); an internal one's with its part's prefix (COL_HEALTH_H in sim/,
+ * COLONY_APP_H in app/).
  */
 #ifndef COLONY_H
 #define COLONY_H
+
+#ifdef __cplusplus
+extern "C" { /* C linkage for C++ programs that embed the library */
+#endif
 
 #include <stddef.h>
 #include <stdint.h>
@@ -27,9 +34,10 @@
 
 /* The process-wide settings of the libraries colony uses (sim/init.c): HDF5's automatic error printing off
  * (failures are reported through col_err with HDF5's reason) and GSL's abort-on-error handler off (every
- * status is checked). Call once before anything else; calling again does nothing. The library's own
- * entry points that use HDF5 or GSL call it too. */
-void col_init(void);
+ * status is checked). Call it before anything else; it does its work once, and later calls return the
+ * first one's result. The library's own entry points that use HDF5 or GSL call it too. 0, or -1 (e filled)
+ * when HDF5 cannot be initialised. */
+int col_init(col_err *e);
 
 /* ---------- reporting (sim/report.c): the library prints nothing ---------- */
 
@@ -37,7 +45,8 @@ void col_init(void);
  * that close a run. An application routes or drops each (colony run -q drops warnings and summaries). */
 typedef enum { COL_LOG_WARNING = 0, COL_LOG_INFO = 1, COL_LOG_SUMMARY = 2 } col_log_level;
 
-/* A progress report of a long task (every half second of wall time or so, then once with final = 1). */
+/* A progress report of a long task, now and then (a run: every half second of wall time; the medium: every 200
+ * relaxation steps), then once with final = 1. */
 typedef struct col_progress {
     const char *task;      /* "medium" (relaxing a passive medium) or "run" (stepping) */
     int final;             /* 1: the task is over (a terminal printer ends its line) */
@@ -161,21 +170,22 @@ typedef struct col_sim {
     int health_pending;     /* 1: the next force evaluation also runs the health test (once per step) */
     int health_ready;       /* 1: health_bad holds that test's result for the current rates */
     long health_bad;        /* lowest unhealthy cell index, or n */
-    int grid_when_dividing; /* 1 (set by col_step from the integrator): while nl.streak >= 2, col_forces takes
-                             * rates straight from the grid instead of building a list that the next step's
-                             * divisions would void */
-    double health_keep;     /* the integrator's health_keep (set with it): see col_integrator */
+    int grid_when_dividing; /* 1 while steps are taken by a method with grid_when_dividing (col_step sets it):
+                             * col_forces then takes rates straight from the grid while nl.streak >= 2 instead
+                             * of building a list that the next step's divisions would void. Set per step, not
+                             * read from the table, so that rates evaluated before the first step (a run's
+                             * start, a restart's) use the list that the checkpoint restored */
     int64_t force_evals;    /* force evaluations so far (all integrators; statistics for the run summary) */
 
     const struct col_integrator *integrator; /* the method col_step drives (col_sim_set_integrator); NULL: euler */
     void *integrator_state; /* its own state (e.g. col_rkc_state), made by its create hook, NULL if it has none */
 
-    /* divisions since the last col_divlog_clear(): one row per daughter */
+    /* divisions since the last col_divlog_clear(): one row per daughter, its time and the fields COL_CELL_FIELDS
+     * marks COL_DIVLOG (x, y, id, parent, gen) under their col_sim names */
     struct {
         size_t n, cap;
-        double *time, *x, *y;
-        int64_t *id, *parent;
-        int32_t *gen;
+        double *time;
+        COL_CELL_FIELDS(COL_CF_LOGGED_MEMBER_, COL_CF_LOGGED_MEMBER2_)
     } divlog;
 } col_sim;
 
@@ -277,7 +287,8 @@ typedef struct col_state_field {
 } col_state_field;
 
 /* An integrator: one file (sim/integrator_NAME.c) and one entry in integrator.c's table. The step driver
- * (col_step) calls the hooks and never needs to know which method it is driving. */
+ * (col_step) calls the hooks and never needs to know which method it is driving. .name, .step, .on_rattle,
+ * .stiffness_refresh, .health_keep and .skin are required; the other hooks may stay NULL. */
 typedef struct col_integrator {
     const char *name;
     /* Advance the state by one step of s->dt (divisions done and rates current on entry). */
@@ -294,6 +305,7 @@ typedef struct col_integrator {
     int grid_when_dividing; /* 1: one force evaluation per step, so a colony that divides at every step takes
                              * its rates straight from the grid (col_sim.grid_when_dividing) */
     int needs_lambda;      /* 1: reads dtctl.lambda (stage count from the stiffest mode); dt by accuracy */
+    int64_t stiffness_refresh; /* steps between estimates of the stiffest mode (also when N doubles or halves) */
     double health_keep;    /* a velocity reversal counts towards rattling when |v|^2 > keep |v_prev|^2 (health.h) */
     double skin;           /* Verlet skin a run starts with (a): the cells' travel per step sets the best one */
     double dt_auto;        /* needs_lambda: the step dt = auto takes (t*), chosen by accuracy; 0 otherwise */
@@ -329,6 +341,10 @@ col_rkc_state *col_rkc_state_of(const col_sim *s);
 #define COL_RKC_MARGIN 1.2     /* initial margin: stages cover this multiple of the estimated |lambda_max| */
 #define COL_RKC_MARGIN_MAX 8   /* a rattle raises the margin x 1.5, capped here; a rattle at the cap stops the run */
 #define COL_RKC_REFRESH 20     /* steps between estimates of |lambda_max| (also on N doubling) */
+/* Euler re-estimates the stiffest mode for dt = auto this often (steps), when the cell count doubled, or at every
+ * change of a small colony (< 64 cells, where one division changes the contact network). A power iteration
+ * costs COL_POWER_ITERS force evaluations: about 4 % of the steps between refreshes. */
+#define COL_DT_REFRESH 1500
 #define COL_RKC_DT_AUTO 5e-4   /* dt = auto with rkc (t*): see README, "Choosing an integrator" */
 #define COL_RKC1_DT_AUTO 2e-3  /* dt = auto with rkc1 (t*): the same */
 #define COL_RKC_RELAX 10       /* pair relaxation times resolved by Euler after divisions (integrator_rkc.c) */
@@ -430,5 +446,9 @@ void col_profile_free(col_profile *p);
 
 double col_chi(double theta1);   /* chi = Theta1^(-1/2) / 2 */
 double col_u0(double theta1);    /* u0 = Theta1^(-1/2) */
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

@@ -4,6 +4,10 @@
 #ifndef COLONY_ANALYSIS_H
 #define COLONY_ANALYSIS_H
 
+#ifdef __cplusplus
+extern "C" { /* C linkage for C++ programs that embed the library */
+#endif
+
 #include "colony.h"
 #include "colony_run.h"
 
@@ -145,5 +149,9 @@ int col_fingers_analyze(const col_cells *c, col_fingers *f, col_err *e);
 /* The modes of a given front of ncols heights spanning span (a), into f (which takes a copy of height). */
 int col_fingers_modes(const double *height, size_t ncols, double span, col_fingers *f, col_err *e);
 void col_fingers_free(col_fingers *f);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

@@ -2,6 +2,10 @@
 #ifndef COLONY_ERR_H
 #define COLONY_ERR_H
 
+#ifdef __cplusplus
+extern "C" { /* C linkage for C++ programs that embed the library */
+#endif
+
 #include <stdio.h>
 
 /* ---------- errors: a message that collects function:line up the call chain (CLASS style) ---------- */
@@ -26,5 +30,9 @@ void col_err_print(const col_err *e, const char *prefix);
     do {                                                                                           \
         if ((call) != 0) return col_err_push((e), __func__, __LINE__);                             \
     } while (0)
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

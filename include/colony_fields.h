@@ -23,6 +23,10 @@
 #ifndef COLONY_FIELDS_H
 #define COLONY_FIELDS_H
 
+#ifdef __cplusplus
+extern "C" { /* C linkage for C++ programs that embed the library */
+#endif
+
 #include <stddef.h>
 
 #define COL_F_SORT 1u   /* permuted into grid order by col_sim_sort */
@@ -102,6 +106,9 @@ enum { COL_CELL_FIELDS(COL_CF_ENUM_, COL_CF_ENUM2_) COL_NCELLFIELDS };
 /* The col_sim members, as X-macro helpers for the struct (include/colony.h). */
 #define COL_CF_MEMBER_(m, ctype, ...) ctype *m;
 #define COL_CF_MEMBER2_(m, m2, ctype, ...) ctype *m, *m2;
+/* ... and the division log's (the COL_DIVLOG ones) */
+#define COL_CF_LOGGED_MEMBER_(m, ctype, kind, units, comment, flags, divlog, ...) divlog(ctype *m;)
+#define COL_CF_LOGGED_MEMBER2_(m, m2, ctype, kind, units, comment, flags, divlog, ...) divlog(ctype *m, *m2;)
 
 /* COL_EACH_MEMBER expands the statement COL_EACH(m) for every member (both of a pair), COL_EACH_SORTED for
  * those col_sim_sort permutes, COL_EACH_LOGGED for those the division log copies: define COL_EACH before,
@@ -121,5 +128,9 @@ enum { COL_CELL_FIELDS(COL_CF_ENUM_, COL_CF_ENUM2_) COL_NCELLFIELDS };
 struct col_sim;
 /* Give cells [i0, i1) of field f (COL_CF_*, or -1 for every field) the value of the list's init column. */
 void col_sim_init_cells(struct col_sim *s, int f, size_t i0, size_t i1);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

@@ -6,6 +6,10 @@
 #ifndef COLONY_RENDER_H
 #define COLONY_RENDER_H
 
+#ifdef __cplusplus
+extern "C" { /* C linkage for C++ programs that embed the library */
+#endif
+
 #include <stddef.h>
 #include <stdint.h>
 
@@ -105,5 +109,9 @@ int colr_mp4_open(colr_mp4 **m, const char *path, int w, int h, int fps, int crf
 int colr_mp4_add(colr_mp4 *m, const colr_image *im, col_err *e);
 /* Drain the encoder, write the trailer (faststart moves the index to the front) and free. */
 int colr_mp4_close(colr_mp4 *m, col_err *e);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

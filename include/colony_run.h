@@ -3,6 +3,10 @@
 #ifndef COLONY_RUN_H
 #define COLONY_RUN_H
 
+#ifdef __cplusplus
+extern "C" { /* C linkage for C++ programs that embed the library */
+#endif
+
 #include "colony.h"
 
 /* ---------- scene (sim/scene.c); every key documented in scenes/README.md, generated from its table ---------- */
@@ -90,7 +94,9 @@ int col_h5_frame(col_h5 *h, col_sim *s, col_err *e);
 int col_h5_series(col_h5 *h, const col_sim *s, col_err *e);
 /* Overwrite the checkpoint group with the current state. */
 int col_h5_checkpoint(col_h5 *h, const col_sim *s, col_err *e);
-/* Record why the run ended ("t_end", "stop_R_chi", ..., or an error message) and close. */
+/* Record why the run ended ("t_end", "stop_R_chi", ..., or an error message) and close. Close writes the
+ * pending division log and, unless it is current, the checkpoint of the last col_sim given to col_h5_frame or
+ * col_h5_checkpoint: that col_sim must still be alive (col_run closes before it frees its state). */
 int col_h5_close(col_h5 *h, const char *status, col_err *e);
 /* Number of frames written so far. */
 size_t col_h5_nframes(const col_h5 *h);
@@ -100,7 +106,8 @@ size_t col_h5_nframes(const col_h5 *h);
 /* The "scene_source" and "scene_overrides" attributes of a run, malloc'ed. */
 int col_h5_read_scene(const char *path, char **source, char **overrides, col_err *e);
 /* Replace the cells, time, step and dt state of s (initialised from the same scene) by the run's
- * checkpoint: continuing from it reproduces the uninterrupted run bit for bit. */
+ * checkpoint: continuing from it reproduces the uninterrupted run bit for bit. Set s's integrator first
+ * (col_sim_set_integrator): the checkpoint's scalars of the running method are read into its state. */
 int col_h5_read_checkpoint(const char *path, col_sim *s, col_err *e);
 
 /* One stored frame with the run's parameters (what renderers and analyses need). */
@@ -166,5 +173,9 @@ typedef struct col_run_result {
 /* Run the scene to its first stop condition. A failure (instability, I/O) still closes the output with
  * what it had written, plus the final state as a frame. */
 int col_run(const col_scene *sc, const col_run_opts *o, col_run_result *r, col_err *e);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

@@ -4,6 +4,10 @@
 #ifndef COLONY_THEORY_H
 #define COLONY_THEORY_H
 
+#ifdef __cplusplus
+extern "C" { /* C linkage for C++ programs that embed the library */
+#endif
+
 #include <stddef.h>
 
 #include "colony_err.h"
@@ -46,5 +50,9 @@ const char *col_th_regime_name(int regime);
  * in the channel with its wall: 2 (1 - q_I) tanh(L/chi), q_I = 0 without a medium and as for
  * col_th_channel_speed_medium with one. */
 double col_th_g_flat(double L, double beta, double Lambda, int medium);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

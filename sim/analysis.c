@@ -178,6 +178,7 @@ int col_rings_spacing(const col_cells *c, col_rings *r, col_err *e)
 int col_rings_cycle_time(const col_division_log *d, const double *series_t, const double *series_R, size_t ns,
                          double chi, col_rings *r, col_err *e)
 {
+    if (ns == 0) return COL_FAIL(e, "rings: the run has no time series (/series) to place the front");
     /* ids are dense integers: index the birth rows by id */
     double maxid = 0;
     for (size_t k = 0; k < d->n; k++) maxid = fmax(maxid, d->id[k]);

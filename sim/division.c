@@ -51,19 +51,19 @@ long col_divide(col_sim *s, col_err *e)
         const int32_t gen = s->gen[i] + 1;
         long j = col_sim_add(s, x - ex, y - ey, ad, COL_ACTIVE, clone, e);
         if (j < 0) return col_err_push(e, __func__, __LINE__);
-        /* the first daughter takes the mother's slot and a fresh id */
+        /* the first daughter takes the mother's slot: a new cell like the second (every field of
+         * COL_CELL_FIELDS as col_sim_add made it: the list's init column, birth now), with the other centre
+         * and the first fresh id */
+#define COL_EACH(f) s->f[i] = s->f[j];
+        COL_EACH_MEMBER
+#undef COL_EACH
         s->x[i] = x + ex;
         s->y[i] = y + ey;
-        s->a[i] = ad;
-        s->id[i] = s->id[j];
         s->id[j] = s->next_id++;
         for (size_t k = 0; k < 2; k++) {
             const size_t c = k ? (size_t)j : i;
             s->parent[c] = mother;
             s->gen[c] = gen;
-            s->birth[c] = s->t;
-            s->pvx[c] = s->pvy[c] = 0;
-            s->flips[c] = 0;
             if (divlog_push(s, c, e)) return col_err_push(e, __func__, __LINE__);
         }
         count++;

@@ -133,7 +133,9 @@ static int read_state(h5obj fo, h5obj g, col_sim *s, col_err *e)
     ckpt_derived k = {0, -1};
     /* every scalar; a late one only where the file has it */
 #define GET(name, kind, value, unset, late, desc)                                                  \
-    if (!(late) || H5Aexists(g.id, #name) > 0) {                                                   \
+    int has_##name = !(late);                                                                      \
+    if (late) COL_TRY(e, col_h5i_attr_exists(g, #name, &has_##name, e));                           \
+    if (has_##name) {                                                                              \
         stored_##kind v_;                                                                          \
         COL_TRY(e, col_h5i_read_attr(g, #name, MTYPE_##kind, &v_, e));                             \
         value = (__typeof__(value))v_;                                                             \
@@ -146,7 +148,9 @@ static int read_state(h5obj fo, h5obj g, col_sim *s, col_err *e)
     for (size_t q = 0; q < (s->integrator ? s->integrator->ncheckpoint : 0); q++) {
         const col_state_field *f = &s->integrator->checkpoint[q];
         void *slot = col_integrator_field_slot(s, f);
-        if (slot && H5Aexists(g.id, f->name) > 0)
+        int has = 0;
+        if (slot) COL_TRY(e, col_h5i_attr_exists(g, f->name, &has, e));
+        if (has)
             COL_TRY(e, col_h5i_read_attr(g, f->name, f->type == COL_STATE_F64 ? MTYPE_F64 : MTYPE_I64, slot, e));
     }
     if (k.n <= 0)

@@ -301,7 +301,7 @@ static int create_all(col_h5 *h, const char *path, const col_scene *sc, col_err 
 int col_h5_create(col_h5 **hp, const char *path, const col_scene *sc, const col_sim *s, col_err *e)
 {
     *hp = NULL;
-    col_init(); /* HDF5 prints no error stack: errors are reported through e */
+    COL_TRY(e, col_init(e)); /* HDF5 prints no error stack: errors are reported through e */
     col_h5 *h = calloc(1, sizeof *h);
     if (!h) return COL_FAIL(e, "out of memory");
     h->file = h->ckpt = h->status = H5I_INVALID_HID;

@@ -4,8 +4,8 @@
  * sim/h5_frames.c   the file: create, frames, series, divisions, status, close
  * sim/h5_checkpoint.c  the checkpoint: write and read (restart)
  * sim/h5in.c        reading runs back: the open-once frame reader, scene, datasets */
-#ifndef COLONY_H5_INTERNAL_H
-#define COLONY_H5_INTERNAL_H
+#ifndef COL_H5_INTERNAL_H
+#define COL_H5_INTERNAL_H
 
 #include "colony_run.h"
 
@@ -218,6 +218,8 @@ int col_h5i_checkpoint_current(const col_h5 *h, const col_sim *s);
 int col_h5i_open_read(const char *path, hid_t *f, col_err *e);
 /* Does the link name (a path relative to o) exist? 0 also when a group on the way does not. */
 int col_h5i_exists(h5obj o, const char *name);
+/* Does o have the attribute name? A damaged file fails with HDF5's reason rather than reading as "absent". */
+int col_h5i_attr_exists(h5obj o, const char *name, int *exists, col_err *e);
 /* Read the scalar attribute name of o as mtype into buf. */
 int col_h5i_read_attr(h5obj o, const char *name, hid_t mtype, void *buf, col_err *e);
 /* Read a variable- or fixed-length string attribute of o into a malloc'ed string. */

@@ -327,9 +327,17 @@ int col_h5i_put_field(col_h5 *h, int k, const col_sim *s, int f, hsize_t cur, si
 
 int col_h5i_open_read(const char *path, hid_t *f, col_err *e)
 {
-    col_init(); /* HDF5 prints no error stack: errors are reported through e */
+    COL_TRY(e, col_init(e)); /* HDF5 prints no error stack: errors are reported through e */
     *f = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT);
     if (*f < 0) return col_h5i_fail(e, __func__, __LINE__, "H5Fopen", (h5obj){H5I_INVALID_HID, path, NULL}, NULL);
+    return 0;
+}
+
+int col_h5i_attr_exists(h5obj o, const char *name, int *exists, col_err *e)
+{
+    const htri_t r = H5Aexists(o.id, name);
+    if (r < 0) return col_h5i_fail(e, __func__, __LINE__, "H5Aexists", o, name);
+    *exists = r > 0;
     return 0;
 }
 

@@ -26,8 +26,10 @@ struct col_h5_reader {
 /* Read the optional scalar attribute name of the root into v (left as it is when absent). */
 static int root_attr(const col_h5_reader *r, const char *name, double *v, col_err *e)
 {
-    if (H5Aexists(r->file, name) <= 0) return 0;
-    return col_h5i_read_attr((h5obj){r->file, r->path, "/"}, name, H5T_NATIVE_DOUBLE, v, e);
+    const h5obj fo = {r->file, r->path, "/"};
+    int ex;
+    COL_TRY(e, col_h5i_attr_exists(fo, name, &ex, e));
+    return ex ? col_h5i_read_attr(fo, name, H5T_NATIVE_DOUBLE, v, e) : 0;
 }
 
 static int reader_load(col_h5_reader *r, col_err *e)
@@ -61,13 +63,16 @@ static int reader_load(col_h5_reader *r, col_err *e)
     COL_TRY(e, root_attr(r, "beta", &par->beta, e));
     if (!(par->theta1 > 0) || !(par->theta2 > 0))
         return COL_FAIL(e, "%s: missing theta1/theta2 attributes: not a colony run", r->path);
-    if (H5Aexists(r->file, "geometry") > 0) {
+    int ex;
+    COL_TRY(e, col_h5i_attr_exists(fo, "geometry", &ex, e));
+    if (ex) {
         char *geom = NULL;
         COL_TRY(e, col_h5i_read_str_attr(fo, "geometry", &geom, e));
         par->channel = !strcmp(geom, "channel");
         free(geom);
     }
-    if (H5Aexists(r->file, "scene") > 0) COL_TRY(e, col_h5i_read_str_attr(fo, "scene", &par->scene, e));
+    COL_TRY(e, col_h5i_attr_exists(fo, "scene", &ex, e));
+    if (ex) COL_TRY(e, col_h5i_read_str_attr(fo, "scene", &par->scene, e));
     return 0;
 }
 
@@ -179,8 +184,11 @@ int col_h5_read_scene(const char *path, char **source, char **overrides, col_err
     hid_t f;
     COL_TRY(e, col_h5i_open_read(path, &f, e));
     const h5obj fo = {f, path, "/"};
-    int rc;
-    if (H5Aexists(f, "scene_source") <= 0 || H5Aexists(f, "scene_overrides") <= 0)
+    int has_source = 0, has_overrides = 0;
+    int rc = col_h5i_attr_exists(fo, "scene_source", &has_source, e) ||
+             col_h5i_attr_exists(fo, "scene_overrides", &has_overrides, e);
+    if (rc) rc = -1;
+    else if (!has_source || !has_overrides)
         rc = COL_FAIL(e, "%s: no 'scene_source'/'scene_overrides' attributes: not a colony run", path);
     else
         rc = col_h5i_read_str_attr(fo, "scene_source", source, e) ||

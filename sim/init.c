@@ -8,12 +8,18 @@
 #include <pthread.h>
 
 static pthread_once_t once = PTHREAD_ONCE_INIT;
+static const char *failed; /* the call that failed, NULL when all went well */
 
 static void init_once(void)
 {
-    (void)H5open();
-    H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
-    gsl_set_error_handler_off();
+    gsl_set_error_handler_off(); /* returns the previous handler: nothing to check */
+    if (H5open() < 0) failed = "H5open";
+    else if (H5Eset_auto2(H5E_DEFAULT, NULL, NULL) < 0) failed = "H5Eset_auto2";
 }
 
-void col_init(void) { pthread_once(&once, init_once); }
+int col_init(col_err *e)
+{
+    pthread_once(&once, init_once);
+    if (failed) return COL_FAIL(e, "HDF5: %s failed: the HDF5 library cannot be initialised", failed);
+    return 0;
+}

@@ -24,7 +24,6 @@ int col_sim_set_integrator(col_sim *s, const col_integrator *in, col_err *e)
     if (s->integrator && s->integrator->free) s->integrator->free(s->integrator_state);
     s->integrator_state = NULL;
     s->integrator = in;
-    s->health_keep = in->health_keep;
     if (in->create) COL_TRY(e, in->create(s, e));
     return 0;
 }
@@ -32,7 +31,7 @@ int col_sim_set_integrator(col_sim *s, const col_integrator *in, col_err *e)
 /* The method driving s: explicit Euler (which has no state of its own) until another is set. */
 static const col_integrator *method(col_sim *s)
 {
-    if (!s->integrator) s->integrator = &col_integrator_euler, s->health_keep = col_integrator_euler.health_keep;
+    if (!s->integrator) s->integrator = &col_integrator_euler;
     return s->integrator;
 }
 
@@ -88,17 +87,13 @@ void col_sim_set_dt(col_sim *s, double dt)
     s->dt = dt;
 }
 
-/* Re-estimate the stiffest mode this often (steps), when the cell count doubled, or at every change of a
- * small colony (< 64 cells, where one division changes the contact network). A power iteration costs
- * COL_POWER_ITERS force evaluations: about 4 % of the steps between refreshes. */
-#define COL_DT_REFRESH 1500
 /* dt never exceeds this (t*): radii grow at rate <= 1, so a division threshold is overshot by <= dt. */
 #define COL_DT_CAP 0.01
 
 static int update_dt(col_sim *s, const col_integrator *in, col_err *e)
 {
     col_dtctl *c = &s->dtctl;
-    const int64_t every = in->needs_lambda ? COL_RKC_REFRESH : COL_DT_REFRESH;
+    const int64_t every = in->stiffness_refresh;
     const int due = c->last_step < 0 || s->step - c->last_step >= every || s->n >= 2 * c->last_n ||
                     2 * s->n <= c->last_n || (s->n < 64 && s->n != c->last_n);
     /* a fixed dt needs no refresh: the run checked it against the bound at its start */
@@ -127,14 +122,16 @@ int col_step(col_sim *s, col_err *e)
     if (divided < 0) return col_err_push(e, __func__, __LINE__);
     s->nl.streak = divided ? s->nl.streak + 1 : 0;
     s->grid_when_dividing = in->grid_when_dividing;
-    s->health_keep = in->health_keep;
     s->health_pending = 1; /* the force kernel tests the step's first rates on the fly */
     COL_TRY(e, col_forces(s, e));
     s->health_pending = 0;
     long rattler;
     const int health = col_check_health(s, &rattler, e);
     if (health < 0) return col_err_push(e, __func__, __LINE__);
-    if (health > 0) COL_TRY(e, in->on_rattle(s, rattler, e));
+    if (health > 0 && !in->on_rattle)
+        return COL_FAIL(e, "step %lld: cell id %lld is rattling and integrator %s has no on_rattle hook",
+                        (long long)s->step, (long long)s->id[rattler], in->name);
+    if (health > 0) COL_TRY(e, in->on_rattle(s, rattler, e)); /* recover, or stop with the method's reason */
     COL_TRY(e, update_dt(s, in, e));
     COL_TRY(e, in->step(s, e));
     s->t += s->dt;

@@ -43,6 +43,7 @@ const col_integrator col_integrator_euler = {
     .on_rattle = euler_on_rattle,
     .grid_when_dividing = 1,
     .needs_lambda = 0,
+    .stiffness_refresh = COL_DT_REFRESH,
     .health_keep = 0.25,
     .skin = COL_SKIN,
     .dt_auto = 0,

@@ -323,6 +323,7 @@ static const col_state_field rkc_checkpoint[] = {
         .name = NAME, .step = rkc_step, .create = CREATE, .free = rkc_free, .on_rattle = rkc_on_rattle,                \
         .summary = rkc_summary, .checkpoint = rkc_checkpoint,                                                          \
         .ncheckpoint = sizeof rkc_checkpoint / sizeof *rkc_checkpoint, .grid_when_dividing = 0, .needs_lambda = 1,     \
+        .stiffness_refresh = COL_RKC_REFRESH,                                                                         \
         .health_keep = 1.0, .skin = COL_RKC_SKIN, .dt_auto = DT_AUTO,                                                  \
     }
 const col_integrator col_integrator_rkc = RKC_TABLE("rkc", rkc2_create, COL_RKC_DT_AUTO);

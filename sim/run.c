@@ -110,7 +110,7 @@ int col_run(const col_scene *sc, const col_run_opts *o, col_run_result *r, col_e
         col_sim_set_dt(&s, sc->dt);
         if (sc->dt > 0.8 * bound0 && sc->dt <= bound0)
             col_report(&o->report, COL_LOG_WARNING, "dt = %g is within 20 %% of the stability bound %.4g; the bound drops as the "
-                            "colony compresses and the run may stop rattling (dt = auto adapts)\n", sc->dt, bound0);
+                            "colony compresses and the run may stop rattling (dt = auto adapts)", sc->dt, bound0);
     }
 
     if (o->out_path && col_h5_create(&h, o->out_path, sc, &s, e)) {

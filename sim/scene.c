@@ -345,6 +345,9 @@ static const char *shown(const char *v, char *buf, size_t n)
 static int parse_number(const char *v, double *out)
 {
     if (!*v || isspace((unsigned char)*v)) return -1;
+    /* decimal only: strtod would also read hexadecimal ("0x1p-7"), which no scene or option means */
+    for (const char *c = v; *c; c++)
+        if (*c == 'x' || *c == 'X') return -1;
     char *end;
     errno = 0;
     double x = strtod(v, &end);

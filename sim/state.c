@@ -8,8 +8,8 @@
 int col_sim_init(col_sim *s, double theta1, double theta2, double beta, col_geometry geom, double width,
                  uint64_t seed, col_err *e)
 {
-    col_init();
     memset(s, 0, sizeof *s);
+    COL_TRY(e, col_init(e));
     if (!(theta1 > 0) || !(theta2 > 0) || !(beta > 0))
         return COL_FAIL(e, "theta1, theta2 and beta must be > 0 (got %g, %g, %g)", theta1, theta2, beta);
     if (geom == COL_GEOM_CHANNEL && !(width >= 5))
@@ -24,7 +24,6 @@ int col_sim_init(col_sim *s, double theta1, double theta2, double beta, col_geom
     s->omp_min = COL_OMP_MIN;
     s->nl.skin = COL_SKIN;
     s->dtctl.last_step = -1;
-    s->health_keep = 0.25; /* explicit Euler's, the method col_step takes when none was set */
     COL_TRY(e, col_sim_reserve(s, 64, e));
     return 0;
 }

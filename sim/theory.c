@@ -26,7 +26,7 @@ static int front_rhs(double t, const double y[], double f[], void *p)
 
 int col_th_front(double R0, const double *t, size_t n, double *R, col_err *e)
 {
-    col_init(); /* GSL reports, not aborts */
+    COL_TRY(e, col_init(e)); /* GSL reports, not aborts */
     if (!(R0 > 0)) return COL_FAIL(e, "front: R0 must be > 0 (got %g)", R0);
     gsl_odeiv2_system sys = {front_rhs, NULL, 1, NULL};
     gsl_odeiv2_driver *d = gsl_odeiv2_driver_alloc_y_new(&sys, gsl_odeiv2_step_rk8pd, 1e-6, 1e-12, 1e-12);
@@ -112,7 +112,7 @@ const char *col_th_regime_name(int r)
 
 int col_th_band_max(double beta, double Lambda, double lam_min, double lam_max, col_th_band *b, col_err *e)
 {
-    col_init(); /* GSL reports, not aborts */
+    COL_TRY(e, col_init(e)); /* GSL reports, not aborts */
     if (!(lam_min > 0) || !(lam_max > lam_min)) return COL_FAIL(e, "band: need 0 < lambda_min < lambda_max (got %g, %g)", lam_min, lam_max);
     band_par par = {beta, Lambda};
     /* scan on a log grid, then refine an interior maximum with Brent */
@@ -174,7 +174,7 @@ static int medium_rhs(double t, const double y[], double f[], void *p)
 
 int col_th_channel_medium(double L0, double beta, double Lambda, const double *t, size_t n, double *L, col_err *e)
 {
-    col_init(); /* GSL reports, not aborts */
+    COL_TRY(e, col_init(e)); /* GSL reports, not aborts */
     if (!(L0 > 0) || !(beta > 0) || !(Lambda > 0)) return COL_FAIL(e, "channel with medium: need L0, beta, Lambda > 0");
     med_par par = {beta, Lambda};
     gsl_odeiv2_system sys = {medium_rhs, NULL, 1, &par};

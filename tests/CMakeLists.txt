@@ -29,3 +29,8 @@ set_tests_properties(${all_tests} PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=2;OMP_
 add_test(NAME test_example COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_example.sh $<TARGET_FILE:colony>
          ${CMAKE_CURRENT_BINARY_DIR}/test_example.tmp ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
 set_tests_properties(test_example PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=2;OMP_WAIT_POLICY=passive")
+
+# the architecture's rules on the built objects and the sources (sim/'s call graph has no cycle, no I/O)
+add_test(NAME test_layers COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_layers.sh $<TARGET_FILE:colony>
+         ${CMAKE_CURRENT_BINARY_DIR}/test_layers.tmp ${CMAKE_SOURCE_DIR} $<TARGET_OBJECTS:colony_sim>
+         COMMAND_EXPAND_LISTS)

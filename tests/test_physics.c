@@ -101,7 +101,7 @@ static void channel(void)
 
 int main(void)
 {
-    col_init();
+    if (col_init(&(col_err){0})) return 1;
     double md, mt;
     int nb;
     free_colony(1.0, 8, 6, 1, &md, &mt, &nb);

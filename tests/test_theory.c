@@ -18,7 +18,7 @@ static int tanh_rhs(double t, const double y[], double f[], void *p)
 
 int main(void)
 {
-    col_init();
+    if (col_init(&(col_err){0})) return 1;
     /* front, small R: I1/I0(x) = x/2 - x^3/16 + ..., so dR/dt = R/t* (1 - R^2/8 + ...) and R = R0 e^t to a
      * relative R^2/8 */
     const double tt[] = {0, 0.5, 1, 2};
