@@ -10,7 +10,6 @@
 
 #include <math.h>
 #include <stdio.h>
-#include <stdlib.h>
 
 static void on_log(col_log_level level, const char *msg, void *user)
 {
@@ -50,19 +49,18 @@ int main(int argc, char **argv)
     }
     /* read the frames back and compare the colony's growth with the continuum front (Eq. 10), no fit: from
      * the first frame with R >= chi to the last */
-    double *times = NULL;
-    size_t nf = 0;
-    if (col_h5_frames(argv[2], &times, &nf, &e)) {
+    col_h5_reader *rd; /* the file opened once for all its frames */
+    if (col_h5_reader_open(&rd, argv[2], &e)) {
         col_err_print(&e, "embed");
         return 1;
     }
-    free(times);
     double R0 = 0, t0 = 0, R1 = 0, t1 = 0, chi = 1;
     int channel = 0;
-    for (size_t k = 0; k < nf; k++) {
+    for (size_t k = 0; k < col_h5_reader_nframes(rd); k++) {
         col_frame fr;
-        if (col_h5_read_frame(argv[2], (long)k, &fr, &e)) {
+        if (col_h5_reader_frame(rd, (long)k, &fr, &e)) {
             col_err_print(&e, "embed");
+            col_h5_reader_close(rd);
             return 1;
         }
         chi = col_chi(fr.theta1), channel = fr.channel;
@@ -72,6 +70,7 @@ int main(int argc, char **argv)
         R1 = R, t1 = fr.t;
         col_frame_free(&fr);
     }
+    col_h5_reader_close(rd);
     printf("stopped by %s at t = %.4g after %lld steps: %zu cells, R = %.3f chi\n", r.stop_reason, r.t,
            (long long)r.steps, r.n, R1);
     if (!channel && R0 > 0 && t1 > t0) {

@@ -264,6 +264,9 @@ int col_stiffness(col_sim *s, double *lambda, col_err *e);
  * step, the cell and the cause); 1 if cell *rattler rattles (COL_RATTLE_STEPS growing reversals), which
  * the integrator's on_rattle hook answers (col_step). */
 int col_check_health(col_sim *s, long *rattler, col_err *e);
+/* An integrator's on_rattle giving up: "step S (t = T): cell id I is rattling: ... (|v| = V u0); " and then the
+ * method's reason, formatted from fmt. Returns -1. */
+int col_rattle_fail(const col_sim *s, long i, col_err *e, const char *fmt, ...) __attribute__((format(printf, 4, 5)));
 
 /* ---------- division (sim/division.c) ---------- */
 
@@ -311,7 +314,9 @@ typedef struct col_integrator {
     double dt_auto;        /* needs_lambda: the step dt = auto takes (t*), chosen by accuracy; 0 otherwise */
 } col_integrator;
 
-/* Explicit Euler, the paper's reference integrator (sim/integrator_euler.c). */
+/* Explicit Euler, the paper's reference integrator (sim/integrator_euler.c). Its health_keep: a reversal
+ * counts towards rattling at a quarter of the previous speed (see integrator_euler.c). */
+#define COL_EULER_HEALTH_KEEP 0.25
 extern const col_integrator col_integrator_euler;
 /* Second-order Runge-Kutta-Chebyshev (sim/integrator_rkc.c): dt by accuracy, stages by stability. */
 extern const col_integrator col_integrator_rkc;

@@ -101,7 +101,7 @@ int col_h5_close(col_h5 *h, const char *status, col_err *e);
 /* Number of frames written so far. */
 size_t col_h5_nframes(const col_h5 *h);
 
-/* ---------- reading runs back (sim/h5in.c; the checkpoint: sim/h5_checkpoint.c) ---------- */
+/* ---------- reading runs back (sim/h5_reader.c; the checkpoint: sim/h5_checkpoint.c) ---------- */
 
 /* The "scene_source" and "scene_overrides" attributes of a run, malloc'ed. */
 int col_h5_read_scene(const char *path, char **source, char **overrides, col_err *e);

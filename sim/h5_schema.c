@@ -2,7 +2,7 @@
  * per-cell ones generated from COL_CELL_FIELDS), the stored and memory types, one error idiom (a failing
  * HDF5 call is reported with the call, the file and object, and HDF5's own innermost reason), and the
  * attribute and dataset helpers for writing (sim/h5_frames.c, sim/h5_checkpoint.c) and reading
- * (sim/h5in.c, sim/h5_checkpoint.c). The layout is described in sim/h5_frames.c and README.md. */
+ * (sim/h5_reader.c, sim/h5_checkpoint.c). The layout is described in sim/h5_frames.c and README.md. */
 #include "h5_internal.h"
 
 #include <stdio.h>

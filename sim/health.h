@@ -38,7 +38,7 @@ static inline int col_health_cell(col_health_arrays h, long i, double a, double 
  * integrator_rkc.c for why each value). */
 static inline double col_health_keep(const col_sim *s)
 {
-    return (s->integrator ? s->integrator : &col_integrator_euler)->health_keep;
+    return s->integrator ? s->integrator->health_keep : COL_EULER_HEALTH_KEEP; /* none set: col_step's Euler */
 }
 
 /* 1e-6 u0: below this a reversal is round-off */

@@ -2,8 +2,6 @@
  * Rates are current on entry (col_step computed them). */
 #include "colony.h"
 
-#include <math.h>
-
 void col_euler_advance(col_sim *s, double dt)
 {
     const size_t n = s->n;
@@ -26,13 +24,8 @@ static int euler_step(col_sim *s, col_err *e)
  * rattle. Nothing to adapt: dt is too large for this state. */
 static int euler_on_rattle(col_sim *s, long i, col_err *e)
 {
-    const double vx = s->vx[i], vy = s->vy[i];
-    return COL_FAIL(e,
-                    "step %lld (t = %.6g): cell id %lld is rattling: its velocity reversed on %d "
-                    "consecutive steps without decaying (|v| = %.3g u0); dt = %.4g exceeds the "
-                    "explicit Euler stability bound of this state (about %.4g)",
-                    (long long)s->step, s->t, (long long)s->id[i], COL_RATTLE_STEPS,
-                    sqrt(vx * vx + vy * vy) * sqrt(s->theta1), s->dt, s->dt_bound);
+    return col_rattle_fail(s, i, e, "dt = %.4g exceeds the explicit Euler stability bound of this state (about %.4g)",
+                           s->dt, s->dt_bound);
 }
 
 /* health_keep 0.25: a saturated rattle (a stable mode of explicit Euler decays by |1 + z| < 1 and does not
@@ -44,7 +37,7 @@ const col_integrator col_integrator_euler = {
     .grid_when_dividing = 1,
     .needs_lambda = 0,
     .stiffness_refresh = COL_DT_REFRESH,
-    .health_keep = 0.25,
+    .health_keep = COL_EULER_HEALTH_KEEP,
     .skin = COL_SKIN,
     .dt_auto = 0,
 };

@@ -289,15 +289,10 @@ static int rkc_on_rattle(col_sim *s, long i, col_err *e)
         memset(s->flips, 0, s->n * sizeof *s->flips);
         return 0;
     }
-    const double vx = s->vx[i], vy = s->vy[i];
-    return COL_FAIL(e,
-                    "step %lld (t = %.6g): cell id %lld is rattling: its velocity reversed on %d "
-                    "consecutive steps without decaying (|v| = %.3g u0); the %d RKC stages of dt = %.4g "
-                    "do not cover this state's stiffest mode (estimated |lambda_max| = %.4g, covered %.3g x "
-                    "over after %lld raises)",
-                    (long long)s->step, s->t, (long long)s->id[i], COL_RATTLE_STEPS,
-                    sqrt(vx * vx + vy * vy) * sqrt(s->theta1), st->stages, s->dt, s->dtctl.lambda, st->margin,
-                    (long long)st->raises);
+    return col_rattle_fail(s, i, e,
+                           "the %d RKC stages of dt = %.4g do not cover this state's stiffest mode (estimated "
+                           "|lambda_max| = %.4g, covered %.3g x over after %lld raises)",
+                           st->stages, s->dt, s->dtctl.lambda, st->margin, (long long)st->raises);
 }
 
 static void rkc_summary(const col_sim *s, int64_t steps, char *buf, size_t size)

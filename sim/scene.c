@@ -454,7 +454,6 @@ static const struct {
     [T_COUNT] = {"a positive integer", "positive integer"},
     [T_SEED] = {"a non-negative integer below 2^64", "integer in [0, 2^64)"},
     [T_BOOL] = {"true or false (or yes/no, 1/0)", "boolean"},
-    [T_INTEGRATOR] = {"the name of an integrator (e.g. euler)", "name"},
 };
 
 /* What a value of kd must be: for messages ("a number > 0 or 'auto'", "free or channel"), or for the
@@ -478,6 +477,13 @@ static void value_form(const struct keydef *kd, int doc, char *buf, size_t n)
         else
             snprintf(buf, n, "a comma/space separated list of %s, or 'none'%s", t, kd->all ? " or 'all'" : "");
         return;
+    case T_INTEGRATOR: { /* the names of the integrators' table, so a new method appears here by itself */
+        const char *names[16] = {NULL};
+        for (size_t q = 0; q + 1 < sizeof names / sizeof *names && col_integrator_at(q); q++)
+            names[q] = col_integrator_at(q)->name;
+        word_list(names, doc ? "`" : "", " or ", buf, n);
+        return;
+    }
     default:
         snprintf(buf, n, "%s", doc ? fixed_forms[kd->type].doc : fixed_forms[kd->type].expect);
     }

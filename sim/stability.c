@@ -11,6 +11,7 @@
 #include "health.h"
 
 #include <math.h>
+#include <stdarg.h>
 #include <stdlib.h>
 
 /* Ordered sum over fixed blocks: the same bits for any thread count. */
@@ -85,4 +86,19 @@ int col_check_health(col_sim *s, long *rattler, col_err *e)
                         (long long)s->step, s->t, (long long)s->id[i], s->a[i]);
     *rattler = bad;
     return 1;
+}
+
+int col_rattle_fail(const col_sim *s, long i, col_err *e, const char *fmt, ...)
+{
+    char why[1024];
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(why, sizeof why, fmt, ap);
+    va_end(ap);
+    const double vx = s->vx[i], vy = s->vy[i];
+    return COL_FAIL(e,
+                    "step %lld (t = %.6g): cell id %lld is rattling: its velocity reversed on %d consecutive steps "
+                    "without decaying (|v| = %.3g u0); %s",
+                    (long long)s->step, s->t, (long long)s->id[i], COL_RATTLE_STEPS,
+                    sqrt(vx * vx + vy * vy) * sqrt(s->theta1), why);
 }
