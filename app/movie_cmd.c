@@ -47,10 +47,6 @@ int colony_cmd_movie(int argc, char **argv)
         else if (!colony_opt_operand(&o, &run, 1, "run")) colony_opt_unknown(&o);
     }
     if (o.err) return 2;
-    const char *field = pic.field, *cmap_name = pic.cmap;
-    const double *rangep = pic.rangep;
-    int w = pic.w, h = pic.h;
-    const int outline = pic.outline, bare = pic.bare;
     if (!run) {
         usage(stderr);
         return 2;
@@ -64,11 +60,11 @@ int colony_cmd_movie(int argc, char **argv)
         return 1;
     }
     const size_t nframes = last.nframes;
-    if (!h) h = colony_default_height(&last, w); /* from the colony's aspect */
-    w += w & 1, h += h & 1;
+    if (!pic.h) pic.h = colony_default_height(&last, pic.w); /* from the colony's aspect */
+    pic.w += pic.w & 1, pic.h += pic.h & 1;
     colr_view fixed;
-    const int bp = bare ? 0 : colony_band_px(h);
-    colony_fit_view_bands(&last, w, h, 2 * bp, 4 * bp, &fixed);
+    const int bp = pic.bare ? 0 : colony_band_px(pic.h);
+    colony_fit_view_bands(&last, pic.w, pic.h, 2 * bp, 4 * bp, &fixed);
     col_frame_free(&last);
 
     char defout[1200];
@@ -85,7 +81,7 @@ int colony_cmd_movie(int argc, char **argv)
     colr_mp4 *m = NULL;
     colr_image im = {0};
     colony_discset ds = {0};
-    if (colr_ctx_create(&c, w, h, &e) || colr_image_alloc(&im, w, h, &e) || colr_mp4_open(&m, out, w, h, fps, crf, preset, &e)) {
+    if (colr_ctx_create(&c, pic.w, pic.h, &e) || colr_image_alloc(&im, pic.w, pic.h, &e) || colr_mp4_open(&m, out, pic.w, pic.h, fps, crf, preset, &e)) {
         col_err_print(&e, "colony");
         goto done;
     }
@@ -96,10 +92,10 @@ int colony_cmd_movie(int argc, char **argv)
             goto done;
         }
         colr_view v = fixed;
-        if (follow) colony_fit_view_bands(&fr, w, h, 2 * bp, 4 * bp, &v);
-        const int bad = colony_discset_fill(&ds, &fr, field, cmap_name, rangep, outline ? 1.0f : 0.0f, &e) ||
+        if (follow) colony_fit_view_bands(&fr, pic.w, pic.h, 2 * bp, 4 * bp, &v);
+        const int bad = colony_discset_fill(&ds, &fr, pic.field, pic.cmap, pic.rangep, pic.outline ? 1.0f : 0.0f, &e) ||
                         colr_draw_discs(c, &ds.d, &v, &ds.st, &im, &e) ||
-                        (!bare && colony_decorate(&im, &fr, field, ds.st.cmap, ds.st.vmin, ds.st.vmax, &v, &e)) ||
+                        (!pic.bare && colony_decorate(&im, &fr, pic.field, ds.st.cmap, ds.st.vmin, ds.st.vmax, &v, &e)) ||
                         colr_mp4_add(m, &im, &e);
         col_frame_free(&fr);
         if (bad) {
@@ -115,7 +111,7 @@ int colony_cmd_movie(int argc, char **argv)
         col_err_print(&e, "colony");
         goto done;
     }
-    fprintf(stderr, "colony: %zu frames at %d fps (%dx%d, %s) -> %s\n", nframes, fps, w, h, field, out);
+    fprintf(stderr, "colony: %zu frames at %d fps (%dx%d, %s) -> %s\n", nframes, fps, pic.w, pic.h, pic.field, out);
     rc = 0;
 done:
     col_h5_reader_close(rd);

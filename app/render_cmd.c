@@ -176,10 +176,6 @@ int colony_cmd_render(int argc, char **argv)
         else if (!colony_opt_operand(&o, &run, 1, "run")) colony_opt_unknown(&o);
     }
     if (o.err) return 2;
-    const char *field = pic.field, *cmap_name = pic.cmap;
-    const double *rangep = pic.rangep;
-    int w = pic.w, h = pic.h;
-    const int outline = pic.outline, bare = pic.bare;
     if (!run) {
         usage(stderr);
         return 2;
@@ -190,22 +186,22 @@ int colony_cmd_render(int argc, char **argv)
         col_err_print(&e, "colony");
         return 1;
     }
-    if (!h) h = colony_default_height(&fr, w); /* from the colony's aspect */
-    w += w & 1, h += h & 1; /* even sizes: movies need them, images do not mind */
+    if (!pic.h) pic.h = colony_default_height(&fr, pic.w); /* from the colony's aspect */
+    pic.w += pic.w & 1, pic.h += pic.h & 1; /* even sizes: movies need them, images do not mind */
     int rc = 1;
     colony_discset ds = {0};
     colr_ctx *c = NULL;
     colr_image im = {0};
-    if (colony_discset_fill(&ds, &fr, field, cmap_name, rangep, outline ? 1.0f : 0.0f, &e)) {
+    if (colony_discset_fill(&ds, &fr, pic.field, pic.cmap, pic.rangep, pic.outline ? 1.0f : 0.0f, &e)) {
         col_err_print(&e, "colony");
         goto done;
     }
     colr_view v;
-    const int bp = bare ? 0 : colony_band_px(h);
-    colony_fit_view_bands(&fr, w, h, 2 * bp, 4 * bp, &v);
+    const int bp = pic.bare ? 0 : colony_band_px(pic.h);
+    colony_fit_view_bands(&fr, pic.w, pic.h, 2 * bp, 4 * bp, &v);
     if (black) memset(ds.st.bg, 0, 3), memset(ds.st.outline_rgb, 0, 3);
-    if (colr_ctx_create(&c, w, h, &e) || colr_image_alloc(&im, w, h, &e) || colr_draw_discs(c, &ds.d, &v, &ds.st, &im, &e) ||
-        (!bare && colony_decorate(&im, &fr, field, ds.st.cmap, ds.st.vmin, ds.st.vmax, &v, &e))) {
+    if (colr_ctx_create(&c, pic.w, pic.h, &e) || colr_image_alloc(&im, pic.w, pic.h, &e) || colr_draw_discs(c, &ds.d, &v, &ds.st, &im, &e) ||
+        (!pic.bare && colony_decorate(&im, &fr, pic.field, ds.st.cmap, ds.st.vmin, ds.st.vmax, &v, &e))) {
         col_err_print(&e, "colony");
         goto done;
     }
@@ -222,16 +218,16 @@ int colony_cmd_render(int argc, char **argv)
     snprintf(fbuf, sizeof fbuf, "%zu", fr.index);
     char vbuf[160], sbuf[64];
     snprintf(vbuf, sizeof vbuf, "%.17g %.17g %.17g %.17g", v.x0, v.y0, v.x1, v.y1);
-    snprintf(sbuf, sizeof sbuf, "%g", bare ? 0.0 : colony_scalebar_length(&v));
+    snprintf(sbuf, sizeof sbuf, "%g", pic.bare ? 0.0 : colony_scalebar_length(&v));
     const char *keys[] = {"Software", "colony:scene", "colony:time", "colony:frame", "colony:color", "colony:run",
                           "colony:view", "colony:scalebar_a"};
-    const char *vals[] = {"colony " COL_VERSION, fr.scene ? fr.scene : "", tbuf, fbuf, field, run, vbuf, sbuf};
+    const char *vals[] = {"colony " COL_VERSION, fr.scene ? fr.scene : "", tbuf, fbuf, pic.field, run, vbuf, sbuf};
     if (colr_png_write(out, &im, keys, vals, 8, &e)) {
         col_err_print(&e, "colony");
         goto done;
     }
     fprintf(stderr, "colony: frame %zu of %zu (t = %.4g, %zu discs, %s) -> %s (%dx%d)\n", fr.index, fr.nframes, fr.t, fr.n,
-            field, out, w, h);
+            pic.field, out, pic.w, pic.h);
     rc = 0;
 done:
     colr_image_free(&im);
