@@ -33,12 +33,42 @@ static void usage_run(FILE *f)
             "                        extent of stop_R_chi / stop_L_chi when the scene has one, else it follows\n"
             "  --fps N               frame rate of --movie (default 10)\n"
             "  -q, --quiet           no progress line, no warnings and no summary (set-up facts and errors stay)\n"
+            "  --check               check the scene and print what the run would do (scales, integrator and\n"
+            "                        why, time step, stop conditions), then exit without running\n"
             "  -h, --help            this text\n"
             "\n"
             "Progress (t, N, R/chi or L/chi, steps/s, ETA) goes to stderr when it is a terminal; a summary line\n"
             "ends every run. SIGINT or SIGTERM (Ctrl-C) stops the run cleanly: the last state is stored as a frame\n"
             "and as the checkpoint, /run/status says \"interrupted\", and --restart continues it.\n"
             "Exit status 0 on success, 1 on a failed run, 2 on bad usage or a bad scene, 130 if interrupted.\n");
+}
+
+/* colony run --check: what the scene asks for, as the run would take it. */
+static void print_check(const col_scene *sc)
+{
+    const double chi = col_chi(sc->theta1), beta_min = sc->has_medium && sc->beta < 1 ? sc->beta : 1.0;
+    const double bound = col_dt_bound_dense(sc->theta1, sc->theta2, beta_min);
+    char why[512];
+    const col_integrator *in = col_scene_integrator(sc, why, sizeof why);
+    printf("scene: %s: valid\n", sc->path);
+    printf("model: Theta1 = %g, Theta2 = %g: chi = %.4g a, u0 = %.4g a/t*, d_c = %.4g a\n", sc->theta1, sc->theta2, chi,
+           col_u0(sc->theta1), 1 / sc->theta2);
+    if (sc->geometry == COL_GEOM_CHANNEL) printf("geometry: channel of width %g a (%.4g chi)\n", sc->width, sc->width / chi);
+    else printf("geometry: free\n");
+    if (sc->has_medium)
+        printf("medium: beta = %g, %s %g chi\n", sc->beta, sc->geometry == COL_GEOM_CHANNEL ? "thickness" : "outer radius",
+               sc->geometry == COL_GEOM_CHANNEL ? sc->medium_thickness : sc->medium_radius);
+    printf("integrator: %s (requested %s; %s)\n", in ? in->name : "?", sc->integrator, why);
+    printf("dt: %s; explicit Euler's bound for a dense packing 2/(%.1f Theta2/(Theta1 beta_min)) = %.4g t*\n",
+           sc->dt_auto ? "auto" : "fixed", COL_LAMBDA_DENSE, bound);
+    if (!sc->dt_auto) printf("    fixed dt = %g t*\n", sc->dt);
+    printf("stops at the first of:");
+    if (sc->t_end > 0) printf(" t = %g t*;", sc->t_end);
+    if (sc->stop_R_chi > 0) printf(" R = %g chi;", sc->stop_R_chi);
+    if (sc->stop_L_chi > 0) printf(" L = %g chi;", sc->stop_L_chi);
+    if (sc->max_cells > 0) printf(" %ld active cells;", sc->max_cells);
+    if (sc->wall_time > 0) printf(" %g s of wall time;", sc->wall_time);
+    printf("\n");
 }
 
 static volatile int interrupted;
@@ -53,7 +83,7 @@ int colony_cmd_run(int argc, char **argv)
     const char *scene = NULL, *out = NULL, *restart = NULL, *movie = NULL, *frames = NULL, *field = "size";
     int rw = 1024, rh = 1024, fps = 10;
     char **sets = calloc((size_t)argc + 1, sizeof *sets);
-    int nsets = 0, quiet = 0, no_output = 0, threads = 0;
+    int nsets = 0, quiet = 0, no_output = 0, threads = 0, check = 0;
     if (!sets) return 1;
     colony_opts args;
     colony_opts_init(&args, "colony run", argc, argv);
@@ -75,6 +105,7 @@ int colony_cmd_run(int argc, char **argv)
         else if (colony_opt(&args, "--restart", NULL)) restart = colony_opt_str(&args);
         else if (colony_opt(&args, "--no-output", NULL)) no_output = 1;
         else if (colony_opt(&args, "--quiet", "-q")) quiet = 1;
+        else if (colony_opt(&args, "--check", NULL)) check = 1;
         else if (!colony_opt_operand(&args, &scene, 1, "scene")) colony_opt_unknown(&args);
     }
     if (args.err) {
@@ -126,6 +157,12 @@ int colony_cmd_run(int argc, char **argv)
         col_err_print(&e, "colony");
         free(sets);
         return 2;
+    }
+    if (check) {
+        print_check(&sc);
+        col_scene_free(&sc);
+        free(sets);
+        return 0;
     }
     struct sigaction sa = {0};
     sa.sa_handler = on_signal;

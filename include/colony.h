@@ -203,6 +203,9 @@ int col_sim_reserve(col_sim *s, size_t cap, col_err *e);
 void col_sim_wrap(col_sim *s);
 /* Euler stability bound estimated for a dense packing (no state needed), 2 / (COL_LAMBDA_DENSE Theta2/Theta1_min). */
 double col_dt_bound_nominal(const col_sim *s);
+/* The same from the parameters: beta_min is the smallest Theta1_i / Theta1 present (beta with a medium of
+ * beta < 1, else 1). */
+double col_dt_bound_dense(double theta1, double theta2, double beta_min);
 
 /* ---------- random numbers (sim/rng.c) ---------- */
 
@@ -289,6 +292,14 @@ typedef struct col_state_field {
     const char *doc;
 } col_state_field;
 
+/* What run.integrator = auto compares: the work per unit time (t*) each method would spend on a large dividing
+ * colony of these parameters (col_integrator.cost), in force evaluations through a Verlet list. */
+typedef struct col_cost_query {
+    double theta1, theta2;
+    double beta_min;       /* smallest Theta1_i / Theta1 present: beta with a medium of beta < 1, else 1 */
+    double dt;             /* the scene's fixed step, 0 for dt = auto */
+} col_cost_query;
+
 /* An integrator: one file (sim/integrator_NAME.c) and one entry in integrator.c's table. The step driver
  * (col_step) calls the hooks and never needs to know which method it is driving. .name, .step, .on_rattle,
  * .stiffness_refresh, .health_keep and .skin are required; the other hooks may stay NULL. */
@@ -301,6 +312,9 @@ typedef struct col_integrator {
     void (*free)(void *state);
     /* Cell i rattles (sim/stability.c): recover and return 0, or fail with a message naming the cause. */
     int (*on_rattle)(col_sim *s, long i, col_err *e);
+    /* Predicted work per t* for q in list force evaluations (INFINITY: it cannot run q), from its own step
+     * rules; NULL: never chosen by run.integrator = auto. */
+    double (*cost)(const col_cost_query *q);
     /* Append this method's part of the run summary (statistics over the run's last steps), or NULL. */
     void (*summary)(const col_sim *s, int64_t steps, char *buf, size_t size);
     const col_state_field *checkpoint; /* scalars of its state stored in the checkpoint (ncheckpoint of them) */
@@ -350,6 +364,16 @@ col_rkc_state *col_rkc_state_of(const col_sim *s);
  * change of a small colony (< 64 cells, where one division changes the contact network). A power iteration
  * costs COL_POWER_ITERS force evaluations: about 4 % of the steps between refreshes. */
 #define COL_DT_REFRESH 1500
+/* The cost model of run.integrator = auto, in force evaluations through a standing Verlet list of skin 1.0,
+ * fitted to the wall times of free colonies grown from one cell to 20000 cells with euler and rkc1 at
+ * Theta2/Theta1 = 1e2, 3e2, 1e3, 3e3 (2 threads; README, "Choosing an integrator"): an Euler step on a colony
+ * that divides at every step (rates straight from a fresh grid) costs COL_GRID_EVAL_COST; an RKC step costs
+ * COL_RKC_STEP_COST plus its force evaluations (a list rebuild after the step's divisions, the stiffness
+ * estimate every COL_RKC_REFRESH steps, the stage arithmetic). */
+#define COL_GRID_EVAL_COST 3.5
+#define COL_RKC_STEP_COST 18
+/* dt = auto never exceeds this (t*): radii grow at rate <= 1, so a division threshold is overshot by <= dt. */
+#define COL_DT_CAP 0.01
 #define COL_RKC_DT_AUTO 5e-4   /* dt = auto with rkc (t*): see README, "Choosing an integrator" */
 #define COL_RKC1_DT_AUTO 2e-3  /* dt = auto with rkc1 (t*): the same */
 #define COL_RKC_RELAX 10       /* pair relaxation times resolved by Euler after divisions (integrator_rkc.c) */
@@ -366,6 +390,9 @@ int col_rkc_stages(int order, double h_lambda);
 
 /* Look up an integrator by name, NULL if unknown. */
 const col_integrator *col_integrator_find(const char *name);
+/* run.integrator = auto: the integrator with the lowest predicted cost for q (ties: the earlier entry of the
+ * table, euler, rkc, rkc1: rkc's second order for the same work), and why (each method's prediction) in why. */
+const col_integrator *col_integrator_auto(const col_cost_query *q, char *why, size_t n);
 /* Every integrator, in a fixed order (k = 0, 1, ...; NULL past the last). */
 const col_integrator *col_integrator_at(size_t k);
 /* Drive s with integrator in from now on: frees the previous method's state and makes in's. */

@@ -61,6 +61,10 @@ int col_scene_load(col_scene *sc, const char *path, char *const *sets, int nsets
 int col_scene_load_text(col_scene *sc, const char *name, const char *text, const char *overrides, char *const *sets,
                         int nsets, col_err *e);
 void col_scene_free(col_scene *sc);
+/* The integrator the scene's run uses: [run] integrator, or for `auto` the one with the lowest predicted cost
+ * at the scene's Theta1, Theta2, beta (with a medium) and dt (col_integrator_auto), with why into why (the
+ * method was named, or each method's prediction). NULL for an unknown name. */
+const col_integrator *col_scene_integrator(const col_scene *sc, char *why, size_t n);
 /* The documentation of every scene key, from the table that parses them: markdown (the key section of
  * scenes/README.md, which tests/test_scene_doc.sh compares) or plain text for a terminal. malloc'ed; NULL
  * when out of memory. */

@@ -204,7 +204,11 @@ static int create_all(col_h5 *h, const char *path, const col_scene *sc, col_err 
     COL_TRY(e, col_h5i_attr_u64(R, "seed", sc->seed, e));
     COL_TRY(e, col_h5i_attr_f64(R, "dt", sc->dt_auto ? NAN : sc->dt, e));
     COL_TRY(e, col_h5i_attr_str(R, "dt_mode", sc->dt_auto ? "auto" : "fixed", e));
-    COL_TRY(e, col_h5i_attr_str(R, "integrator", sc->integrator, e));
+    char why[512];
+    const col_integrator *in = col_scene_integrator(sc, why, sizeof why);
+    COL_TRY(e, col_h5i_attr_str(R, "integrator", in ? in->name : sc->integrator, e)); /* the method used */
+    COL_TRY(e, col_h5i_attr_str(R, "integrator_requested", sc->integrator, e));   /* the scene's: a name or auto */
+    COL_TRY(e, col_h5i_attr_str(R, "integrator_reason", why, e));
     COL_TRY(e, col_h5i_attr_str(R, "scene", sc->text, e));
     COL_TRY(e, col_h5i_attr_str(R, "scene_source", sc->source ? sc->source : sc->text, e));
     COL_TRY(e, col_h5i_attr_str(R, "scene_overrides", sc->overrides ? sc->overrides : "", e));

@@ -19,6 +19,27 @@ const col_integrator *col_integrator_find(const char *name)
     return NULL;
 }
 
+const col_integrator *col_integrator_auto(const col_cost_query *q, char *why, size_t n)
+{
+    const col_integrator *best = NULL;
+    double best_cost = INFINITY;
+    char list[256] = "";
+    size_t len = 0;
+    for (size_t k = 0; k < NINTEGRATORS; k++) {
+        const col_integrator *in = integrators[k];
+        if (!in->cost) continue;
+        const double c = in->cost(q);
+        if (len < sizeof list)
+            len += (size_t)snprintf(list + len, sizeof list - len, "%s%s %.3g", len ? ", " : "", in->name, c);
+        if (c < best_cost || !best) best = in, best_cost = c; /* ties: the earlier entry (euler, rkc, rkc1) */
+    }
+    snprintf(why, n,
+             "auto chose %s: predicted work per t* of a large dividing colony at Theta2/(Theta1 beta_min) = %.3g, in "
+             "list force evaluations: %s",
+             best->name, q->theta2 / (q->theta1 * q->beta_min), list);
+    return best;
+}
+
 int col_sim_set_integrator(col_sim *s, const col_integrator *in, col_err *e)
 {
     if (s->integrator && s->integrator->free) s->integrator->free(s->integrator_state);
@@ -86,9 +107,6 @@ void col_sim_set_dt(col_sim *s, double dt)
     s->dtctl.automatic = 0;
     s->dt = dt;
 }
-
-/* dt never exceeds this (t*): radii grow at rate <= 1, so a division threshold is overshot by <= dt. */
-#define COL_DT_CAP 0.01
 
 static int update_dt(col_sim *s, const col_integrator *in, col_err *e)
 {

@@ -2,6 +2,8 @@
  * Rates are current on entry (col_step computed them). */
 #include "colony.h"
 
+#include <math.h>
+
 void col_euler_advance(col_sim *s, double dt)
 {
     const size_t n = s->n;
@@ -28,12 +30,22 @@ static int euler_on_rattle(col_sim *s, long i, col_err *e)
                            s->dt, s->dt_bound);
 }
 
+/* One force evaluation per step, at the step dt = auto takes (or the scene's, if it is stable), each from the
+ * grid: a large colony divides at every step. */
+static double euler_cost(const col_cost_query *q)
+{
+    const double bound = col_dt_bound_dense(q->theta1, q->theta2, q->beta_min);
+    if (q->dt > 0) return q->dt <= bound ? COL_GRID_EVAL_COST / q->dt : INFINITY;
+    return COL_GRID_EVAL_COST / fmin(COL_DT_SAFETY * bound, COL_DT_CAP);
+}
+
 /* health_keep 0.25: a saturated rattle (a stable mode of explicit Euler decays by |1 + z| < 1 and does not
  * reverse at all unless z < -1). */
 const col_integrator col_integrator_euler = {
     .name = "euler",
     .step = euler_step,
     .on_rattle = euler_on_rattle,
+    .cost = euler_cost,
     .grid_when_dividing = 1,
     .needs_lambda = 0,
     .stiffness_refresh = COL_DT_REFRESH,

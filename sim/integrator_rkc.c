@@ -131,13 +131,20 @@ int col_rkc_stages(int order, double h_lambda)
  * Euler at half its stability bound for COL_RKC_RELAX pair relaxation times Theta1 a / (2 Theta2) (at most
  * the budget), then take RKC for the rest of the step; rkc_step redoes a step that still moved a cell
  * further than COL_RKC_VCALM u0 dt + a/sqrt 2 after another such relaxation. */
+/* The relaxation's Euler substeps and their step *dte, within budget: COL_RKC_RELAX pair relaxation times of
+ * the most mobile particles (Theta1 beta_min), at half the dense packing's Euler bound. */
+static int relax_plan(double theta1, double theta2, double beta_min, double bound, double budget, double *dte)
+{
+    const double tau = COL_RKC_RELAX * theta1 * beta_min * COL_A_DAUGHTER / (2 * theta2);
+    *dte = COL_DT_SAFETY * bound;
+    const int k = (int)ceil(tau / *dte), kmax = (int)floor(budget / *dte);
+    return k > kmax ? kmax : k;
+}
+
 static int relax(col_sim *s, col_rkc_state *st, double budget, double *spent, col_err *e)
 {
-    const double tau = COL_RKC_RELAX * s->theta1 * (s->beta < 1 ? s->beta : 1) * COL_A_DAUGHTER / (2 * s->theta2);
-    const double dte = COL_DT_SAFETY * col_dt_bound_nominal(s);
-    int k = (int)ceil(tau / dte);
-    const int kmax = (int)floor(budget / dte);
-    if (k > kmax) k = kmax;
+    double dte;
+    const int k = relax_plan(s->theta1, s->theta2, s->beta < 1 ? s->beta : 1, col_dt_bound_nominal(s), budget, &dte);
     for (int q = 0; q < k; q++) {
         if (q) COL_TRY(e, col_forces(s, e));
         col_euler_advance(s, dte);
@@ -295,6 +302,22 @@ static int rkc_on_rattle(col_sim *s, long i, col_err *e)
                            st->stages, s->dt, s->dtctl.lambda, st->margin, (long long)st->raises);
 }
 
+/* A large colony divides at (almost) every step: each step costs COL_RKC_STEP_COST, its rates, the whole
+ * relaxation and the stages (ns - 1 evaluations: the first stage uses the step's rates), with |lambda_max| at
+ * the dense packing's COL_LAMBDA_DENSE Theta2/(Theta1 beta_min) and the initial margin. Step rejections (2-13 %
+ * measured) are left out. */
+static double rkc_cost(const col_cost_query *q, int order, double dt_auto)
+{
+    const double dt = q->dt > 0 ? q->dt : dt_auto;
+    const double bound = col_dt_bound_dense(q->theta1, q->theta2, q->beta_min);
+    double dte;
+    const int k = relax_plan(q->theta1, q->theta2, q->beta_min, bound, dt, &dte);
+    const int ns = col_rkc_stages(order, (dt - k * dte) * COL_RKC_MARGIN * 2 / bound);
+    return ns < 0 ? INFINITY : (COL_RKC_STEP_COST + 1 + k + ns - 1) / dt;
+}
+static double rkc2_cost(const col_cost_query *q) { return rkc_cost(q, 2, COL_RKC_DT_AUTO); }
+static double rkc1_cost(const col_cost_query *q) { return rkc_cost(q, 1, COL_RKC1_DT_AUTO); }
+
 static void rkc_summary(const col_sim *s, int64_t steps, char *buf, size_t size)
 {
     const col_rkc_state *st = s->integrator_state;
@@ -313,13 +336,13 @@ static const col_state_field rkc_checkpoint[] = {
 
 /* health_keep 1: a reversal counts only when it grows. The stable modes of an RKC step may reverse at every
  * step while they decay (|R(z)| up to 1/T_s(w0), 0.85 (rkc) or 0.95 (rkc1), inside the stability interval). */
-#define RKC_TABLE(NAME, CREATE, DT_AUTO)                                                                               \
+#define RKC_TABLE(NAME, CREATE, COST, DT_AUTO)                                                                               \
     {                                                                                                                  \
-        .name = NAME, .step = rkc_step, .create = CREATE, .free = rkc_free, .on_rattle = rkc_on_rattle,                \
+        .name = NAME, .step = rkc_step, .create = CREATE, .free = rkc_free, .on_rattle = rkc_on_rattle, .cost = COST,  \
         .summary = rkc_summary, .checkpoint = rkc_checkpoint,                                                          \
         .ncheckpoint = sizeof rkc_checkpoint / sizeof *rkc_checkpoint, .grid_when_dividing = 0, .needs_lambda = 1,     \
         .stiffness_refresh = COL_RKC_REFRESH,                                                                         \
         .health_keep = 1.0, .skin = COL_RKC_SKIN, .dt_auto = DT_AUTO,                                                  \
     }
-const col_integrator col_integrator_rkc = RKC_TABLE("rkc", rkc2_create, COL_RKC_DT_AUTO);
-const col_integrator col_integrator_rkc1 = RKC_TABLE("rkc1", rkc1_create, COL_RKC1_DT_AUTO);
+const col_integrator col_integrator_rkc = RKC_TABLE("rkc", rkc2_create, rkc2_cost, COL_RKC_DT_AUTO);
+const col_integrator col_integrator_rkc1 = RKC_TABLE("rkc1", rkc1_create, rkc1_cost, COL_RKC1_DT_AUTO);

@@ -55,7 +55,8 @@ static int write_frame(col_h5 *h, col_sim *s, const col_run_opts *o, col_err *e)
 int col_run(const col_scene *sc, const col_run_opts *o, col_run_result *r, col_err *e)
 {
     memset(r, 0, sizeof *r);
-    const col_integrator *in = col_integrator_find(sc->integrator);
+    char why[512];
+    const col_integrator *in = col_scene_integrator(sc, why, sizeof why);
     if (!in) return COL_FAIL(e, "%s: [run] integrator: unknown '%s'", sc->path, sc->integrator);
     col_sim s;
     if (o->restart) {
@@ -217,6 +218,7 @@ done:
         const int64_t steps = s.step - step0;
         char own[512] = "";
         if (steps > 0 && in->summary) in->summary(&s, steps, own, sizeof own);
+        col_report(&o->report, COL_LOG_SUMMARY, "integrator %s (%s)", in->name, why);
         if (steps > 0)
             col_report(&o->report, COL_LOG_SUMMARY,
                     "per step (this run's %lld): %.2f force evaluations (frames' included, stiffness estimates' "

@@ -196,10 +196,14 @@ static const struct keydef keys[K_COUNT] = {
                                     "that the state is wrong within fewer steps is not caught: you asked for it. An "
                                     "explicit dt within 20 % below the bound gets a warning: the bound drops as the "
                                     "colony compresses (by 10 % and more when compressed cells shrink)."},
-    [K_INTEGRATOR] = {S_RUN, "integrator", .type = T_INTEGRATOR, .off = AT(integrator, char *), .def = "euler",
-                      .doc = "Time integrator. `euler`: the paper's explicit Euler scheme, the reference; its step is "
+    [K_INTEGRATOR] = {S_RUN, "integrator", .type = T_INTEGRATOR, .off = AT(integrator, char *), .def = "auto",
+                      .doc = "Time integrator. `auto` (the default) takes the method with the least work per unit time "
+                             "that the methods predict for a large dividing colony of the scene's Theta1, Theta2, beta "
+                             "and dt, from a cost model fitted to measured wall times (euler up to Theta2/(Theta1 "
+                             "beta) ~ 5e2, rkc1 above; the run summary, `colony run --check` and the file's "
+                             "`integrator` and `integrator_reason` attributes say what it chose and why). `euler`: the paper's explicit Euler scheme, the reference; its step is "
                              "bounded by 2/(7.3 Theta2/Theta1). `rkc1`: first-order Runge-Kutta-Chebyshev for stiff "
-                             "cases (Theta2/Theta1 >= 1e4), the fastest there: each step of dt takes s ~ sqrt(dt "
+                             "cases (Theta2/(Theta1 beta) above ~5e2), the fastest there: each step of dt takes s ~ sqrt(dt "
                              "|lambda_max| / 1.93) force evaluations. `rkc`: the second-order variant, s ~ sqrt(dt "
                              "|lambda_max| / 0.65). With both, the division transients at a step's start are resolved "
                              "by Euler substeps first. See the README, \"Choosing an integrator\"."},
@@ -478,9 +482,9 @@ static void value_form(const struct keydef *kd, int doc, char *buf, size_t n)
             snprintf(buf, n, "a comma/space separated list of %s, or 'none'%s", t, kd->all ? " or 'all'" : "");
         return;
     case T_INTEGRATOR: { /* the names of the integrators' table, so a new method appears here by itself */
-        const char *names[16] = {NULL};
-        for (size_t q = 0; q + 1 < sizeof names / sizeof *names && col_integrator_at(q); q++)
-            names[q] = col_integrator_at(q)->name;
+        const char *names[16] = {"auto"};
+        for (size_t q = 0; q + 2 < sizeof names / sizeof *names && col_integrator_at(q); q++)
+            names[q + 1] = col_integrator_at(q)->name;
         word_list(names, doc ? "`" : "", " or ", buf, n);
         return;
     }
@@ -553,7 +557,7 @@ static int set_value(col_scene *sc, int k, const char *v, char *why, size_t n)
     }
     case T_INTEGRATOR: {
         const size_t cap = sizeof ((col_scene *)0)->integrator; /* the one key of this type */
-        if (strlen(v) >= cap || !col_integrator_find(v)) break;
+        if (strlen(v) >= cap || (!col_integrator_find(v) && strcmp(v, "auto") != 0)) break;
         snprintf(at, cap, "%s", v);
         return 0;
     }
@@ -1263,4 +1267,15 @@ char *col_scene_doc(int markdown)
         return NULL;
     }
     return buf;
+}
+
+const col_integrator *col_scene_integrator(const col_scene *sc, char *why, size_t n)
+{
+    if (strcmp(sc->integrator, "auto") != 0) {
+        snprintf(why, n, "named by the scene");
+        return col_integrator_find(sc->integrator);
+    }
+    const col_cost_query q = {sc->theta1, sc->theta2, sc->has_medium && sc->beta < 1 ? sc->beta : 1.0,
+                              sc->dt_auto ? 0 : sc->dt};
+    return col_integrator_auto(&q, why, n);
 }

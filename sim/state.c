@@ -106,7 +106,10 @@ double col_dt_bound_nominal(const col_sim *s)
 {
     int has_passive = 0;
     for (size_t i = 0; i < s->n && !has_passive; i++) has_passive = s->type[i] == COL_PASSIVE;
-    double t1min = s->theta1;
-    if (has_passive && s->beta < 1) t1min *= s->beta;
-    return 2.0 / (COL_LAMBDA_DENSE * s->theta2 / t1min);
+    return col_dt_bound_dense(s->theta1, s->theta2, has_passive && s->beta < 1 ? s->beta : 1.0);
+}
+
+double col_dt_bound_dense(double theta1, double theta2, double beta_min)
+{
+    return 2.0 / (COL_LAMBDA_DENSE * theta2 / (theta1 * beta_min));
 }

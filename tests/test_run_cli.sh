@@ -53,13 +53,13 @@ for sc in free channel; do
 done
 
 # explicit dt above the Euler bound (2/(7.3 Theta2/Theta1) = 2.74e-3 here) is refused, naming the bound
-"$colony" run "$tmp/free.ini" -o "$tmp/dt.h5" --set run.dt=0.004 -q 2> "$tmp/dt.err"
+"$colony" run "$tmp/free.ini" -o "$tmp/dt.h5" --set run.dt=0.004 --set run.integrator=euler -q 2> "$tmp/dt.err"
 r=$?
 check "dt = 0.004 above the bound is refused (exit $r)" "[ $r -ne 0 ] && grep -q 'exceeds the explicit Euler stability bound 0.00274' '$tmp/dt.err'"
-"$colony" run "$tmp/free.ini" -o "$tmp/dt2.h5" --set run.dt=0.002 -q 2>/dev/null
+"$colony" run "$tmp/free.ini" -o "$tmp/dt2.h5" --set run.dt=0.002 --set run.integrator=euler -q 2>/dev/null
 check "dt = 0.002 below the bound runs" "[ $? -eq 0 ]"
 # allowed past the bound for experiments: the run must stop on rattling, name step and cell, keep its file
-"$colony" run "$tmp/free.ini" -o "$tmp/dt3.h5" --set run.dt=0.0036 --set run.allow_unstable_dt=true --set run.t_end=20 -q 2> "$tmp/dt3.err"
+"$colony" run "$tmp/free.ini" -o "$tmp/dt3.h5" --set run.dt=0.0036 --set run.allow_unstable_dt=true --set run.integrator=euler --set run.t_end=20 -q 2> "$tmp/dt3.err"
 r=$?
 check "dt = 1.3 x bound with allow_unstable_dt stops non-zero naming step, cell, rattling" \
   "[ $r -ne 0 ] && grep -q 'rattling' '$tmp/dt3.err' && grep -q 'step [0-9]' '$tmp/dt3.err' && grep -q 'cell id [0-9]' '$tmp/dt3.err'"
