@@ -12,7 +12,7 @@
 static void usage(FILE *f)
 {
     fprintf(f,
-            "usage: colony analyze RUN.h5 WHAT [--json] [--frame K | --at X] [--window T]\n"
+            "usage: colony analyze RUN.h5 WHAT [--json] [--frame K | --at X] [--window T] [--spectrum]\n"
             "\n"
             "WHAT:\n"
             "  front     R(t)/chi (free) or L(t)/chi (channel) and its smoothed derivative / u0, with the theory's\n"
@@ -31,9 +31,11 @@ static void usage(FILE *f)
             "            median amplitude), its wavelength in a and chi, amplitude, roughness\n"
             "\n"
             "  --json      print the headline numbers as one JSON object instead of the CSV\n"
-            "  --frame K   profiles: frame index (negative from the end; default last)\n"
+            "  --frame K   profiles, fingers: frame index (negative from the end; default last)\n"
             "  --at X      profiles: the frame whose R/chi (L/chi) is closest to X\n"
-            "  --window T  front/growth: half-width in t* of the local linear fit for derivatives (default 0.2)\n");
+            "  --window T  front/growth: half-width in t* of the local linear fit for derivatives (default 0.2)\n"
+            "  --spectrum  fingers: the mode spectrum of every stored frame, for growth rates of the front's modes:\n"
+            "              frame, t, size (L or R over chi), mode, wavelength, wavelength_chi, amplitude (CSV)\n");
 }
 
 /* Print one JSON object; values that are not finite become null (JSON has no NaN). */
@@ -141,10 +143,44 @@ static int analyze_fingers(const char *run, long frame, double chi, int json, co
     return 0;
 }
 
+/* colony analyze RUN fingers --spectrum: the front's modes in every frame (one reader for all of them). */
+static int analyze_spectrum(const char *run, double chi, col_err *e)
+{
+    col_h5_reader *rd;
+    if (col_h5_reader_open(&rd, run, e)) {
+        col_err_print(e, "colony");
+        return 1;
+    }
+    printf("frame,t,size,mode,wavelength,wavelength_chi,amplitude\n");
+    int rc = 0;
+    for (size_t k = 0; k < col_h5_reader_nframes(rd) && !rc; k++) {
+        col_frame fr;
+        if (col_h5_reader_frame(rd, (long)k, &fr, e)) {
+            rc = 1;
+            break;
+        }
+        const col_cells cells = col_cells_of_frame(&fr);
+        col_fingers f;
+        if (col_fingers_analyze(&cells, &f, e)) {
+            rc = 1;
+        } else {
+            const double size = col_cells_size(&cells) / chi;
+            for (size_t m = 1; m <= f.nmodes; m++)
+                printf("%zu,%.10g,%.10g,%zu,%.10g,%.10g,%.10g\n", k, fr.t, size, m, f.wavelength[m - 1],
+                       f.wavelength[m - 1] / chi, f.amplitude[m - 1]);
+            col_fingers_free(&f);
+        }
+        col_frame_free(&fr);
+    }
+    if (rc) col_err_print(e, "colony");
+    col_h5_reader_close(rd);
+    return rc;
+}
+
 int colony_cmd_analyze(int argc, char **argv)
 {
     const char *args[2] = {NULL, NULL}; /* RUN.h5 WHAT */
-    int json = 0;
+    int json = 0, spectrum = 0;
     long frame = -1;
     double at = NAN, window = 0.2;
     colony_opts o;
@@ -154,6 +190,7 @@ int colony_cmd_analyze(int argc, char **argv)
             usage(stdout);
             return 0;
         } else if (colony_opt(&o, "--json", NULL)) json = 1;
+        else if (colony_opt(&o, "--spectrum", NULL)) spectrum = 1;
         else if (colony_opt(&o, "--frame", NULL)) colony_opt_frame(&o, &frame);
         else if (colony_opt(&o, "--at", NULL)) colony_opt_num(&o, &at, COLONY_NONNEG);
         else if (colony_opt(&o, "--window", NULL)) colony_opt_num(&o, &window, COLONY_POSITIVE);
@@ -317,7 +354,12 @@ int colony_cmd_analyze(int argc, char **argv)
     } else if (!strcmp(what, "rings")) {
         rc = analyze_rings(run, chi, u0, json, &e);
     } else if (!strcmp(what, "fingers")) {
-        rc = analyze_fingers(run, frame, chi, json, &e);
+        if (spectrum && json) {
+            fprintf(stderr, "colony analyze: --spectrum prints CSV (one row per frame and mode), not --json\n");
+            rc = 2;
+        } else {
+            rc = spectrum ? analyze_spectrum(run, chi, &e) : analyze_fingers(run, frame, chi, json, &e);
+        }
     } else {
         fprintf(stderr, "colony analyze: unknown WHAT '%s' (front, growth, profiles, rings, fingers)\n", what);
         rc = 2;

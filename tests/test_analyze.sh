@@ -39,6 +39,22 @@ for i in range(k, len(t)):
 print('# max deviation %.3f chi over %.2f t*' % (worst, t[-1] - t[k]))
 sys.exit(0 if ok else 1)
 PY"
+# the mode spectrum over time: one block of modes per stored frame, its last block the last frame's own analysis
+"$colony" analyze "$tmp/ch.h5" fingers --spectrum > "$tmp/spec.csv" 2>/dev/null
+"$colony" analyze "$tmp/ch.h5" fingers > "$tmp/last.csv" 2>/dev/null
+check "fingers --spectrum: every frame's modes (40 a wide: 20 each), the last frame's equal to fingers' own" "/usr/bin/python3 - <<PY
+import csv, sys, h5py
+rows = list(csv.DictReader(open('$tmp/spec.csv')))
+last = list(csv.DictReader(open('$tmp/last.csv')))
+nf = len(h5py.File('$tmp/ch.h5')['frames/time'])
+frames = sorted({int(r['frame']) for r in rows})
+ok = frames == list(range(nf)) and all(sum(1 for r in rows if int(r['frame']) == k) == 20 for k in frames)
+tail = [r for r in rows if int(r['frame']) == nf - 1]
+ok &= [(r['mode'], r['wavelength'], r['amplitude']) for r in tail] == [(r['mode'], r['wavelength'], r['amplitude']) for r in last]
+sys.exit(0 if ok else 1)
+PY"
+"$colony" analyze "$tmp/ch.h5" fingers --spectrum --json >/dev/null 2>&1
+check "fingers --spectrum --json is refused (exit 2)" "[ \$? -eq 2 ]"
 "$colony" analyze "$tmp/free.h5" bogus >/dev/null 2>&1
 check "unknown analysis is an error" "[ \$? -eq 2 ]"
 "$colony" theory dispersion --theta1 0.0025 --beta 0.1 --Lambda 5 --points 3 2> "$tmp/th.err" > "$tmp/th.csv"
