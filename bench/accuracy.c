@@ -1,5 +1,7 @@
 /* colony bench accuracy: wall time against error for each integrator and step, on a stiff and a mild free
- * colony grown from one cell to R = 4 chi.
+ * colony grown from one cell to R = 4 chi, and on a stiff channel pushing a passive slab (medium: Theta1 =
+ * 2.5e-3, chi = 10 a, Theta2 = 10, beta = 0.75, width 40 a, slab 2 chi, Theta2/(Theta1 beta) = 5.3e3) grown
+ * from a row to L = 4 chi. For the channel, R below reads L and the radial bins are slabs in y.
  *
  * Error is measured on what the paper plots, averaged over seeds (single trajectories are chaotic: a
  * division a step earlier changes every later contact, so only seed averages converge):
@@ -35,6 +37,7 @@ typedef struct {
 typedef struct {
     const char *name;
     double theta1, theta2;
+    int medium;      /* 1: the channel with a passive slab (a scene), 0: a free colony from one cell */
     const col_integrator *in;
     double dt;       /* 0: auto */
     double safety;   /* Euler auto: fraction of the bound */
@@ -44,8 +47,21 @@ static int run_one(const acc_variant *v, uint64_t seed, double stop_chi, acc_run
 {
     col_sim s;
     memset(out, 0, sizeof *out);
-    COL_TRY(e, col_sim_init(&s, v->theta1, v->theta2, 1.0, COL_GEOM_FREE, 0, seed, e));
-    if (col_init_single(&s, e)) goto fail;
+    if (v->medium) {
+        char text[512];
+        snprintf(text, sizeof text,
+                 "[model]\ntheta1 = %.17g\ntheta2 = %.17g\n[geometry]\ntype = channel\nwidth = 40\n[medium]\nbeta = 0.75\n"
+                 "thickness = 2\n[run]\nseed = %llu\nmax_cells = 1000000000\n", /* the bench stops the run itself */
+                 v->theta1, v->theta2, (unsigned long long)seed);
+        col_scene sc;
+        COL_TRY(e, col_scene_load_text(&sc, "bench accuracy medium", text, NULL, NULL, 0, e));
+        const int src = col_scene_setup(&sc, &s, NULL, NULL, e);
+        col_scene_free(&sc);
+        if (src) return col_err_push(e, __func__, __LINE__);
+    } else {
+        COL_TRY(e, col_sim_init(&s, v->theta1, v->theta2, 1.0, COL_GEOM_FREE, 0, seed, e));
+        if (col_init_single(&s, e)) goto fail;
+    }
     if (col_sim_set_integrator(&s, v->in, e)) goto fail;
     col_integrator_prepare(&s);
     const double chi = col_chi(v->theta1);
@@ -55,12 +71,13 @@ static int run_one(const acc_variant *v, uint64_t seed, double stop_chi, acc_run
     double next = 0, stages = 0;
     int64_t steps = 0;
     const double t0 = omp_get_wtime();
+    double (*size)(const col_sim *) = v->medium ? col_length_L : col_radius_R;
     for (;;) {
         while (s.t >= next - 1e-12 && out->nsamp < ACC_MAXS) {
-            out->R[out->nsamp++] = col_radius_R(&s) / chi;
+            out->R[out->nsamp++] = size(&s) / chi;
             next += ACC_SAMPLE_DT;
         }
-        if (col_radius_R(&s) >= stop_chi * chi) break;
+        if (size(&s) >= stop_chi * chi) break;
         if (col_step(&s, e)) goto fail;
         out->pss += (double)s.n;
         const col_rkc_state *rkc = col_rkc_state_of(&s);
@@ -71,8 +88,8 @@ static int run_one(const acc_variant *v, uint64_t seed, double stop_chi, acc_run
     out->t_end = s.t;
     out->n_end = s.n;
     {
-        const double R = col_radius_R(&s);
-        out->fill = col_area(&s) / (M_PI * R * R);
+        const double R = size(&s);
+        out->fill = col_area(&s) / (v->medium ? s.width * R : M_PI * R * R);
     }
     out->stages = steps ? stages / (double)steps : 0;
     out->dt_mean = steps ? s.t / (double)steps : 0;
@@ -107,12 +124,13 @@ static void means(const acc_run *r, int nseeds, int ns, double *R, double *prof)
 
 int colony_bench_accuracy(int argc, char **argv)
 {
-    static const char *const case_names[] = {"stiff", "mild", "both", NULL};
-    int seeds = 4, euler_seeds = 1, do_stiff = 1, do_mild = 1, threads = 2, with_euler = 1;
+    static const char *const case_names[] = {"stiff", "mild", "both", "medium", NULL};
+    int seeds = 4, euler_seeds = 1, do_stiff = 1, do_mild = 1, do_medium = 0, threads = 2, with_euler = 1;
     double stop_chi = 4;
     double dts_stiff[16] = {3e-2, 1e-2, 3e-3, 1e-3, 3e-4}, dts_mild[16] = {3e-2, 1e-2, 3e-3, 1e-3, 3e-4};
     double r1_stiff[16] = {1e-3, 2e-3, 4e-3}, r1_mild[16] = {1e-2, 3e-3};
-    int nst = 5, nmi = 5, neu = 2, n1s = 3, n1m = 2;
+    double dts_medium[16] = {2.5e-4, 5e-4}, r1_medium[16] = {1e-3, 2e-3, 4e-3};
+    int nst = 5, nmi = 5, neu = 2, n1s = 3, n1m = 2, nme = 2, n1e = 3;
     double eu_safety[4] = {COL_DT_SAFETY, 0.8};
     const char *csv = NULL;
     colony_opts o;
@@ -120,9 +138,10 @@ int colony_bench_accuracy(int argc, char **argv)
     while (colony_opts_next(&o)) {
         int n;
         if (colony_opt(&o, "--help", "-h")) {
-            printf("usage: colony bench accuracy [--case stiff|mild|both] [--seeds N] [--euler-seeds N] [--no-euler]\n"
+            printf("usage: colony bench accuracy [--case stiff|mild|both|medium] [--seeds N] [--euler-seeds N] [--no-euler]\n"
                    "                             [--euler-safety LIST]\n"
                    "                             [--dt-stiff LIST] [--dt-mild LIST] [--rkc1-stiff LIST] [--rkc1-mild LIST]\n"
+                   "                             [--dt-medium LIST] [--rkc1-medium LIST]\n"
                    "                             [--stop-chi K] [--threads T] [--csv FILE]\n\n"
                    "Grow free colonies from one cell to R = K chi (default 4): stiff (Theta1 = 1e-4, Theta2 = 10) and\n"
                    "mild (Theta1 = 1e-2, Theta2 = 1), with RKC (order 2) at each dt of the list (default\n"
@@ -133,11 +152,15 @@ int colony_bench_accuracy(int argc, char **argv)
                    "default 1, since it takes about 10^6 steps). For each: mean wall time per run, error of the\n"
                    "seed-averaged front R(t) and overlap profile against the finest RKC step (the reference), and\n"
                    "the noise floor of seed scatter. CSV on stdout (or --csv FILE); plot it with\n"
-                   "scripts/plot_accuracy.py FILE PNG.\n");
+                   "scripts/plot_accuracy.py FILE PNG.\n"
+                   "--case medium: a channel of width 40 a pushing a passive slab of 2 chi (Theta1 = 2.5e-3, chi = 10 a,\n"
+                   "Theta2 = 10, beta = 0.75: Theta2/(Theta1 beta) = 5.3e3) from a row to L = K chi, with rkc at each\n"
+                   "dt of --dt-medium (default 2.5e-4,5e-4), rkc1 at --rkc1-medium (default 1e-3,2e-3,4e-3) and\n"
+                   "Euler as above (all seeds); the front is L(t)/chi and the profile is in slabs of y.\n");
             return 0;
         } else if (colony_opt(&o, "--case", NULL)) {
             const int c = colony_opt_choice(&o, case_names);
-            if (c >= 0) do_stiff = c != 1, do_mild = c != 0;
+            if (c >= 0) do_stiff = c == 0 || c == 2, do_mild = c == 1 || c == 2, do_medium = c == 3;
         } else if (colony_opt(&o, "--seeds", NULL)) {
             colony_opt_int(&o, &seeds, 1, 256);
         } else if (colony_opt(&o, "--euler-seeds", NULL)) {
@@ -156,6 +179,10 @@ int colony_bench_accuracy(int argc, char **argv)
             if ((n = colony_opt_list(&o, r1_stiff, 1, 16, COLONY_POSITIVE, 1)) >= 0) n1s = n;
         } else if (colony_opt(&o, "--rkc1-mild", NULL)) {
             if ((n = colony_opt_list(&o, r1_mild, 1, 16, COLONY_POSITIVE, 1)) >= 0) n1m = n;
+        } else if (colony_opt(&o, "--dt-medium", NULL)) {
+            if ((n = colony_opt_list(&o, dts_medium, 2, 16, COLONY_POSITIVE, 0)) >= 0) nme = n;
+        } else if (colony_opt(&o, "--rkc1-medium", NULL)) {
+            if ((n = colony_opt_list(&o, r1_medium, 1, 16, COLONY_POSITIVE, 1)) >= 0) n1e = n;
         } else if (colony_opt(&o, "--stop-chi", NULL)) {
             colony_opt_num(&o, &stop_chi, (col_range){1.5, 10, 1, 1});
         } else if (colony_opt(&o, "--csv", NULL)) {
@@ -171,30 +198,32 @@ int colony_bench_accuracy(int argc, char **argv)
         return 1;
     }
     omp_set_num_threads(threads);
-    fprintf(f, "# colony %s bench accuracy, %d threads, free colony to R = %g chi; errors against the finest RKC step\n",
+    fprintf(f, "# colony %s bench accuracy, %d threads, to R (free) or L (medium) = %g chi; errors against the finest RKC step\n",
             COL_VERSION, threads, stop_chi);
     fprintf(f, "case,theta1,theta2,integrator,dt_mean,safety,seeds,stages_per_step,wall_s_per_run,particle_steps_per_run,"
                "t_end,cells_end,stable,err_front_chi,noise_front_chi,err_overlap_dc,noise_overlap_dc,is_reference\n");
     fflush(f);
     col_err e;
     int rc = 0;
-    for (int c = 0; c < 2 && rc == 0; c++) {
-        if (c == 0 ? !do_stiff : !do_mild) continue;
-        const char *cname = c == 0 ? "stiff" : "mild";
-        const double th1 = c == 0 ? 1e-4 : 1e-2, th2 = c == 0 ? 10 : 1;
-        double *dts = c == 0 ? dts_stiff : dts_mild;
-        const int ndt = c == 0 ? nst : nmi;
+    for (int c = 0; c < 3 && rc == 0; c++) {
+        if (c == 0 ? !do_stiff : c == 1 ? !do_mild : !do_medium) continue;
+        const char *cname = c == 0 ? "stiff" : c == 1 ? "mild" : "medium";
+        const double th1 = c == 0 ? 1e-4 : c == 1 ? 1e-2 : 2.5e-3, th2 = c == 1 ? 1 : 10;
+        const int med = c == 2;
+        double *dts = c == 0 ? dts_stiff : c == 1 ? dts_mild : dts_medium;
+        const int ndt = c == 0 ? nst : c == 1 ? nmi : nme;
+        double *r1 = c == 0 ? r1_stiff : c == 1 ? r1_mild : r1_medium;
+        const int n1 = c == 0 ? n1s : c == 1 ? n1m : n1e;
         /* variants: RKC finest first (the reference), then the others, then Euler */
         acc_variant var[40];
         int nv = 0, ref = 0;
         for (int k = 1; k < ndt; k++) if (dts[k] < dts[ref]) ref = k;
-        var[nv++] = (acc_variant){cname, th1, th2, &col_integrator_rkc, dts[ref], 0};
+        var[nv++] = (acc_variant){cname, th1, th2, med, &col_integrator_rkc, dts[ref], 0};
         for (int k = 0; k < ndt; k++)
-            if (k != ref) var[nv++] = (acc_variant){cname, th1, th2, &col_integrator_rkc, dts[k], 0};
-        for (int k = 0; k < (c == 0 ? n1s : n1m); k++)
-            var[nv++] = (acc_variant){cname, th1, th2, &col_integrator_rkc1, c == 0 ? r1_stiff[k] : r1_mild[k], 0};
+            if (k != ref) var[nv++] = (acc_variant){cname, th1, th2, med, &col_integrator_rkc, dts[k], 0};
+        for (int k = 0; k < n1; k++) var[nv++] = (acc_variant){cname, th1, th2, med, &col_integrator_rkc1, r1[k], 0};
         for (int k = 0; with_euler && k < neu; k++)
-            var[nv++] = (acc_variant){cname, th1, th2, &col_integrator_euler, 0, eu_safety[k]};
+            var[nv++] = (acc_variant){cname, th1, th2, med, &col_integrator_euler, 0, eu_safety[k]};
         acc_run *runs = calloc((size_t)nv * seeds, sizeof *runs);
         if (!runs) {
             fprintf(stderr, "colony bench accuracy: out of memory\n");
