@@ -30,6 +30,7 @@ typedef struct {
     int nsamp;
     double prof[ACC_NBIN]; /* d/d_c in bins of chi/4 (NaN: empty) */
     double wall, t_end, pss, stages, dt_mean;
+    double redone, relax_per_step; /* RKC: fraction of steps redone; division-relaxation substeps per step */
     double fill;           /* active area / (pi R^2) at the stop: ~1 for a colony, << 1 if it flew apart */
     size_t n_end;
 } acc_run;
@@ -41,7 +42,10 @@ typedef struct {
     const col_integrator *in;
     double dt;       /* 0: auto */
     double safety;   /* Euler auto: fraction of the bound */
+    int local;       /* RKC: local relaxation after divisions (col_rkc_state.local_relax) */
 } acc_variant;
+
+static const char *variant_name(const acc_variant *v) { return v->local ? (v->in == &col_integrator_rkc1 ? "rkc1+local" : "rkc+local") : v->in->name; }
 
 static int run_one(const acc_variant *v, uint64_t seed, double stop_chi, acc_run *out, col_err *e)
 {
@@ -63,6 +67,7 @@ static int run_one(const acc_variant *v, uint64_t seed, double stop_chi, acc_run
         if (col_init_single(&s, e)) goto fail;
     }
     if (col_sim_set_integrator(&s, v->in, e)) goto fail;
+    if (v->local && col_rkc_state_of(&s)) col_rkc_state_of(&s)->local_relax = 1;
     col_integrator_prepare(&s);
     const double chi = col_chi(v->theta1);
     if (v->dt > 0) col_sim_set_dt(&s, v->dt);
@@ -92,6 +97,9 @@ static int run_one(const acc_variant *v, uint64_t seed, double stop_chi, acc_run
         out->fill = col_area(&s) / (v->medium ? s.width * R : M_PI * R * R);
     }
     out->stages = steps ? stages / (double)steps : 0;
+    if (col_rkc_state_of(&s) && steps)
+        out->redone = (double)col_rkc_state_of(&s)->rejected / (double)steps,
+        out->relax_per_step = (double)col_rkc_state_of(&s)->relax_total / (double)steps;
     out->dt_mean = steps ? s.t / (double)steps : 0;
     /* the overlap profile at the stop */
     col_profile p = {0};
@@ -125,7 +133,7 @@ static void means(const acc_run *r, int nseeds, int ns, double *R, double *prof)
 int colony_bench_accuracy(int argc, char **argv)
 {
     static const char *const case_names[] = {"stiff", "mild", "both", "medium", NULL};
-    int seeds = 4, euler_seeds = 1, do_stiff = 1, do_mild = 1, do_medium = 0, threads = 2, with_euler = 1;
+    int seeds = 4, euler_seeds = 1, do_stiff = 1, do_mild = 1, do_medium = 0, threads = 2, with_euler = 1, local = 0;
     double stop_chi = 4;
     double dts_stiff[16] = {3e-2, 1e-2, 3e-3, 1e-3, 3e-4}, dts_mild[16] = {3e-2, 1e-2, 3e-3, 1e-3, 3e-4};
     double r1_stiff[16] = {1e-3, 2e-3, 4e-3}, r1_mild[16] = {1e-2, 3e-3};
@@ -141,7 +149,7 @@ int colony_bench_accuracy(int argc, char **argv)
             printf("usage: colony bench accuracy [--case stiff|mild|both|medium] [--seeds N] [--euler-seeds N] [--no-euler]\n"
                    "                             [--euler-safety LIST]\n"
                    "                             [--dt-stiff LIST] [--dt-mild LIST] [--rkc1-stiff LIST] [--rkc1-mild LIST]\n"
-                   "                             [--dt-medium LIST] [--rkc1-medium LIST]\n"
+                   "                             [--dt-medium LIST] [--rkc1-medium LIST] [--local-relax]\n"
                    "                             [--stop-chi K] [--threads T] [--csv FILE]\n\n"
                    "Grow free colonies from one cell to R = K chi (default 4): stiff (Theta1 = 1e-4, Theta2 = 10) and\n"
                    "mild (Theta1 = 1e-2, Theta2 = 1), with RKC (order 2) at each dt of the list (default\n"
@@ -156,7 +164,8 @@ int colony_bench_accuracy(int argc, char **argv)
                    "--case medium: a channel of width 40 a pushing a passive slab of 2 chi (Theta1 = 2.5e-3, chi = 10 a,\n"
                    "Theta2 = 10, beta = 0.75: Theta2/(Theta1 beta) = 5.3e3) from a row to L = K chi, with rkc at each\n"
                    "dt of --dt-medium (default 2.5e-4,5e-4), rkc1 at --rkc1-medium (default 1e-3,2e-3,4e-3) and\n"
-                   "Euler as above (all seeds); the front is L(t)/chi and the profile is in slabs of y.\n");
+                   "Euler as above (all seeds); the front is L(t)/chi and the profile is in slabs of y.\n"
+                   "--local-relax: each rkc1 step also as rkc1+local, relaxing only around the divisions (experimental).\n");
             return 0;
         } else if (colony_opt(&o, "--case", NULL)) {
             const int c = colony_opt_choice(&o, case_names);
@@ -167,6 +176,8 @@ int colony_bench_accuracy(int argc, char **argv)
             colony_opt_int(&o, &euler_seeds, 1, 256);
         } else if (colony_opt(&o, "--threads", NULL)) {
             colony_opt_int(&o, &threads, 1, 256);
+        } else if (colony_opt(&o, "--local-relax", NULL)) {
+            local = 1;
         } else if (colony_opt(&o, "--no-euler", NULL)) {
             with_euler = 0;
         } else if (colony_opt(&o, "--euler-safety", NULL)) {
@@ -218,12 +229,15 @@ int colony_bench_accuracy(int argc, char **argv)
         acc_variant var[40];
         int nv = 0, ref = 0;
         for (int k = 1; k < ndt; k++) if (dts[k] < dts[ref]) ref = k;
-        var[nv++] = (acc_variant){cname, th1, th2, med, &col_integrator_rkc, dts[ref], 0};
+        var[nv++] = (acc_variant){cname, th1, th2, med, &col_integrator_rkc, dts[ref], 0, 0};
         for (int k = 0; k < ndt; k++)
-            if (k != ref) var[nv++] = (acc_variant){cname, th1, th2, med, &col_integrator_rkc, dts[k], 0};
-        for (int k = 0; k < n1; k++) var[nv++] = (acc_variant){cname, th1, th2, med, &col_integrator_rkc1, r1[k], 0};
+            if (k != ref) var[nv++] = (acc_variant){cname, th1, th2, med, &col_integrator_rkc, dts[k], 0, 0};
+        for (int k = 0; k < n1; k++) {
+            var[nv++] = (acc_variant){cname, th1, th2, med, &col_integrator_rkc1, r1[k], 0, 0};
+            if (local) var[nv++] = (acc_variant){cname, th1, th2, med, &col_integrator_rkc1, r1[k], 0, 1};
+        }
         for (int k = 0; with_euler && k < neu; k++)
-            var[nv++] = (acc_variant){cname, th1, th2, med, &col_integrator_euler, 0, eu_safety[k]};
+            var[nv++] = (acc_variant){cname, th1, th2, med, &col_integrator_euler, 0, eu_safety[k], 0};
         acc_run *runs = calloc((size_t)nv * seeds, sizeof *runs);
         if (!runs) {
             fprintf(stderr, "colony bench accuracy: out of memory\n");
@@ -240,9 +254,10 @@ int colony_bench_accuracy(int argc, char **argv)
                     rc = 1;
                     break;
                 }
-                fprintf(stderr, "  %s %s dt=%s%.3g seed %d: t_end = %.3f, N = %zu, %.1f stages/step, %.1f s\n", cname,
-                        var[v].in->name, var[v].dt > 0 ? "" : "auto x", var[v].dt > 0 ? var[v].dt : var[v].safety, q + 1,
-                        r[q].t_end, r[q].n_end, r[q].stages, r[q].wall);
+                fprintf(stderr, "  %s %s dt=%s%.3g seed %d: t_end = %.3f, N = %zu, %.1f stages/step, %.1f s, %.1f %% "
+                                "redone, %.1f relaxation substeps/step\n", cname,
+                        variant_name(&var[v]), var[v].dt > 0 ? "" : "auto x", var[v].dt > 0 ? var[v].dt : var[v].safety, q + 1,
+                        r[q].t_end, r[q].n_end, r[q].stages, r[q].wall, 100 * r[q].redone, r[q].relax_per_step);
             }
             if (rc) break;
             if (v == 0) {
@@ -284,7 +299,7 @@ int colony_bench_accuracy(int argc, char **argv)
             /* the noise floor of a comparison with fewer seeds than the reference grows as 1/sqrt(seeds) */
             const double scale = sqrt((1.0 / ns + 1.0 / seeds) / (2.0 / seeds));
             fprintf(f, "%s,%g,%g,%s,%.4g,%g,%d,%.2f,%.4g,%.4g,%.4f,%.0f,%d,%.4g,%.4g,%.4g,%.4g,%d\n", cname, th1, th2,
-                    var[v].in->name, dtm,
+                    variant_name(&var[v]), dtm,
                     var[v].dt > 0 ? 0 : var[v].safety, ns, st, wall, pss, te, ne, !unstable,
                     v == 0 ? 0 : (cf ? sqrt(ef / cf) : NAN), noiseF * scale,
                     v == 0 ? 0 : (cp ? sqrt(ep / cp) : NAN), noiseP * scale, v == 0);

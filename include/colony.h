@@ -252,6 +252,9 @@ int col_forces(col_sim *s, col_err *e);
 /* The same without re-sorting the cells, whatever the sort schedule says (stages of a step that keep
  * per-cell scratch). */
 int col_forces_in_order(col_sim *s, col_err *e);
+/* Rates of the m cells idx[0..m) alone from the standing Verlet list (no list update, no health test): a
+ * relaxation that moves only these cells, a little. Their rows must still hold every contact. */
+void col_forces_subset(col_sim *s, const int *idx, size_t m);
 /* Jacobian of the rates (dx, dy, da per cell, 3n vector) applied to v, into out; needs a valid list. */
 void col_jacobian_apply(const col_sim *s, const double *v, double *out);
 
@@ -350,7 +353,15 @@ typedef struct col_rkc_state {
     int64_t raises;        /* times the margin was raised; in the checkpoint */
     double *work;          /* stage scratch, 9 n doubles, indexed by cell */
     size_t work_cap;
+    int local_relax;       /* 1 (experimental, bench accuracy --local-relax): after divisions relax only the
+                            * daughters and COL_RKC_SHELLS shells of their list neighbours, positions only, in
+                            * no time (the stages then take the whole dt); 0: every cell, over COL_RKC_RELAX pair
+                            * times of the step (the default) */
+    int64_t relax_cells;   /* cells moved by local relaxations so far (statistics) */
+    int *mark, *active;    /* local relaxation scratch, n each */
+    size_t mark_cap;
 } col_rkc_state;
+#define COL_RKC_SHELLS 3       /* local relaxation: shells of list neighbours around the daughters */
 /* The RKC state of s, or NULL when s is not driven by rkc or rkc1. */
 col_rkc_state *col_rkc_state_of(const col_sim *s);
 

@@ -179,6 +179,29 @@ static void forces_list(col_sim *s)
     if (check) s->health_bad = bad, s->health_ready = 1;
 }
 
+void col_forces_subset(col_sim *s, const int *idx, size_t m)
+{
+    const col_nlist *l = &s->nl;
+    const int periodic = s->geometry == COL_GEOM_CHANNEL;
+    const double w = periodic ? s->width : 0, hw = 0.5 * w;
+    const double *xs = s->x, *ys = s->y, *as = s->a;
+    rates_ctx rc = rates_ctx_of(s);
+    rc.check = 0;
+    const long nm = (long)m;
+    s->force_evals++;
+#pragma omp parallel for schedule(static) if (m > s->omp_min)
+    for (long q = 0; q < nm; q++) {
+        const int i = idx[q];
+        const double xk = xs[i], yk = ys[i], ak = as[i];
+        double fx = 0, fy = 0, dsum = 0;
+        for (int p = l->off[i]; p < l->off[i + 1]; p++) {
+            const int j = l->list[p];
+            pair_add(xs[j] - xk, ys[j] - yk, ak + as[j], periodic, w, hw, &fx, &fy, &dsum);
+        }
+        (void)cell_rates(s, &rc, i, fx, fy, dsum);
+    }
+}
+
 static int forces(col_sim *s, int allow_sort, col_err *e)
 {
     s->force_evals++;

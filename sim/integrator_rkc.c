@@ -156,6 +156,53 @@ static int relax(col_sim *s, col_rkc_state *st, double budget, double *spent, co
     return 0;
 }
 
+/* The same transient resolved where it is: the daughters of this step's divisions (born now) and
+ * COL_RKC_SHELLS shells of their list neighbours take the k Euler substeps of relax_plan, positions only, while
+ * every other cell stays; no time is spent, so the stages then take the whole dt for every cell. The
+ * relaxation lasts ~10 pair times (1e-5 t* on the stiff panel), during which the cells far from a division
+ * move by u0 x 1e-5 t*: freezing them costs nothing measurable, and the force evaluations cost |A|/N of a
+ * global one. */
+static int relax_local(col_sim *s, col_rkc_state *st, col_err *e)
+{
+    const size_t n = s->n;
+    if (st->mark_cap < n) {
+        int *mk = realloc(st->mark, n * sizeof *mk), *ac = mk ? realloc(st->active, n * sizeof *ac) : NULL;
+        if (mk) st->mark = mk;
+        if (!mk || !ac) return COL_FAIL(e, "out of memory for the local relaxation of %zu cells", n);
+        st->active = ac, st->mark_cap = n;
+    }
+    int *mark = st->mark, *active = st->active;
+    memset(mark, 0, n * sizeof *mark);
+    size_t m = 0;
+    for (size_t i = 0; i < n; i++)
+        if (s->birth[i] == s->t && s->parent[i] >= 0) mark[i] = 1, active[m++] = (int)i;
+    const col_nlist *l = &s->nl;
+    for (size_t sh = 0, lo = 0; sh < COL_RKC_SHELLS; sh++) { /* breadth first, serial: a fixed order */
+        const size_t hi = m;
+        for (size_t q = lo; q < hi; q++)
+            for (int p = l->off[active[q]]; p < l->off[active[q] + 1]; p++)
+                if (!mark[l->list[p]]) mark[l->list[p]] = 1, active[m++] = l->list[p];
+        lo = hi;
+    }
+    double dte;
+    const int k = relax_plan(s->theta1, s->theta2, s->beta < 1 ? s->beta : 1, col_dt_bound_nominal(s), s->dt, &dte);
+    const long nm = (long)m;
+    for (int q = 0; q < k; q++) {
+        if (q) col_forces_subset(s, active, m);
+#pragma omp parallel for schedule(static) if (m > s->omp_min)
+        for (long r = 0; r < nm; r++) {
+            const int i = active[r];
+            s->x[i] += dte * s->vx[i], s->y[i] += dte * s->vy[i];
+        }
+    }
+    st->relax_steps += k;
+    st->relax_total += k;
+    st->relax_cells += (int64_t)m;
+    s->rates_valid = 0;
+    COL_TRY(e, col_forces(s, e)); /* every cell's rates at the relaxed state (the list checked for drift) */
+    return 0;
+}
+
 /* The s stages of one RKC step of h from the current state and rates. Returns the largest displacement of
  * any cell over the step, or -1 on error. */
 static double stages(col_sim *s, col_rkc_state *st, double h, int ns, col_err *e)
@@ -222,7 +269,9 @@ static int rkc_step(col_sim *s, col_err *e)
     const size_t n = s->n;
     double spent = 0;
     st->relax_steps = 0;
-    if (s->nl.streak > 0) /* this step began with divisions */
+    if (s->nl.streak > 0 && st->local_relax) /* this step began with divisions */
+        COL_TRY(e, relax_local(s, st, e));
+    else if (s->nl.streak > 0)
         COL_TRY(e, relax(s, st, s->dt, &spent, e));
     if (st->work_cap < 9 * n) {
         double *w = realloc(st->work, 9 * n * sizeof *w);
@@ -279,7 +328,7 @@ static int rkc1_create(col_sim *s, col_err *e) { return rkc_create(s, 1, e); }
 static void rkc_free(void *state)
 {
     col_rkc_state *st = state;
-    if (st) free(st->work);
+    if (st) free(st->work), free(st->mark), free(st->active);
     free(st);
 }
 
