@@ -4,24 +4,10 @@
 # usage: test_auto.sh COLONY TMPDIR
 source "$(dirname "$0")/lib.sh"
 py=/usr/bin/python3
-# a channel pushing a passive slab whose particles are 10x more mobile: Theta2/(Theta1 beta) = 3e3
-cat > "$tmp/stiff.ini" <<'INI'
-[model]
-theta1 = 1e-2
-theta2 = 3
-[geometry]
-type = channel
-width = 20
-[medium]
-beta = 0.1
-thickness = 1
-[run]
-t_end = 2
-[output]
-frame_dt = 1
-series_dt = 0.05
-INI
-"$colony" run "$tmp/stiff.ini" --check > "$tmp/check.out"
+# ci_medium (a channel pushing a passive slab whose particles are 10x more mobile) at Theta2 = 3:
+# Theta2/(Theta1 beta) = 3e3, to t = 2
+stiff="$here/scenes/ci_medium.ini --set model.theta2=3 --set run.t_end=2 --set output.frame_dt=1 --set output.fields=none --set output.profiles=none"
+"$colony" run $stiff --check > "$tmp/check.out"
 check "--check: auto takes rkc1 for the stiff medium scene and says why" \
   "grep -q '^integrator: rkc1 (requested auto; auto chose rkc1: predicted' '$tmp/check.out'"
 "$colony" run "$here/scenes/ci_free.ini" --check > "$tmp/check2.out"
@@ -35,8 +21,8 @@ check "--check: a named integrator is kept" "grep -q '^integrator: rkc (requeste
 # the same scene, 5 seeds each, auto (rkc1) against euler; the mean front L/chi at t = 2 must agree within
 # 3 standard errors of the difference (both seed sets scatter; a 3-sigma bound fails by chance 0.3 % of the time)
 for s in 1 2 3 4 5; do
-  "$colony" run "$tmp/stiff.ini" -o "$tmp/auto_$s.h5" --set run.seed=$s -q 2>/dev/null
-  "$colony" run "$tmp/stiff.ini" -o "$tmp/euler_$s.h5" --set run.seed=$s --set run.integrator=euler -q 2>/dev/null
+  "$colony" run $stiff -o "$tmp/auto_$s.h5" --set run.seed=$s -q 2>/dev/null
+  "$colony" run $stiff -o "$tmp/euler_$s.h5" --set run.seed=$s --set run.integrator=euler -q 2>/dev/null
 done
 check "the files say integrator = rkc1, integrator_requested = auto (and euler when named)" \
   "$py -c \"import h5py,sys; a=h5py.File('$tmp/auto_1.h5'); b=h5py.File('$tmp/euler_1.h5'); sys.exit(0 if a.attrs['integrator']=='rkc1' and a.attrs['integrator_requested']=='auto' and 'auto chose rkc1' in a.attrs['integrator_reason'] and b.attrs['integrator']=='euler' and b.attrs['integrator_requested']=='euler' else 1)\""
