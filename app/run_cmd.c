@@ -46,7 +46,7 @@ static void usage_run(FILE *f)
 /* colony run --check: what the scene asks for, as the run would take it. */
 static void print_check(const col_scene *sc)
 {
-    const double chi = col_chi(sc->theta1), beta_min = sc->has_medium && sc->beta < 1 ? sc->beta : 1.0;
+    const double chi = col_chi(sc->theta1), beta_min = col_scene_beta_min(sc);
     const double bound = col_dt_bound_dense(sc->theta1, sc->theta2, beta_min);
     char why[512];
     const col_integrator *in = col_scene_integrator(sc, why, sizeof why);

@@ -206,6 +206,8 @@ double col_dt_bound_nominal(const col_sim *s);
 /* The same from the parameters: beta_min is the smallest Theta1_i / Theta1 present (beta with a medium of
  * beta < 1, else 1). */
 double col_dt_bound_dense(double theta1, double theta2, double beta_min);
+/* The step explicit Euler's dt = auto takes under a stability bound: safety x bound, at most COL_DT_CAP. */
+double col_dt_explicit_auto(double bound, double safety);
 
 /* ---------- random numbers (sim/rng.c) ---------- */
 

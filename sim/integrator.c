@@ -127,8 +127,7 @@ static int update_dt(col_sim *s, const col_integrator *in, col_err *e)
     if (c->automatic && in->needs_lambda) {
         s->dt = in->dt_auto; /* dt by accuracy; the stages follow lambda */
     } else if (c->automatic) {
-        s->dt = c->safety * s->dt_bound;
-        if (s->dt > COL_DT_CAP) s->dt = COL_DT_CAP;
+        s->dt = col_dt_explicit_auto(s->dt_bound, c->safety);
     }
     return 0;
 }

@@ -36,7 +36,7 @@ static double euler_cost(const col_cost_query *q)
 {
     const double bound = col_dt_bound_dense(q->theta1, q->theta2, q->beta_min);
     if (q->dt > 0) return q->dt <= bound ? COL_GRID_EVAL_COST / q->dt : INFINITY;
-    return COL_GRID_EVAL_COST / fmin(COL_DT_SAFETY * bound, COL_DT_CAP);
+    return COL_GRID_EVAL_COST / col_dt_explicit_auto(bound, COL_DT_SAFETY);
 }
 
 /* health_keep 0.25: a saturated rattle (a stable mode of explicit Euler decays by |1 + z| < 1 and does not

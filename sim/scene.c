@@ -1269,13 +1269,14 @@ char *col_scene_doc(int markdown)
     return buf;
 }
 
+double col_scene_beta_min(const col_scene *sc) { return sc->has_medium && sc->beta < 1 ? sc->beta : 1.0; }
+
 const col_integrator *col_scene_integrator(const col_scene *sc, char *why, size_t n)
 {
     if (strcmp(sc->integrator, "auto") != 0) {
         snprintf(why, n, "named by the scene");
         return col_integrator_find(sc->integrator);
     }
-    const col_cost_query q = {sc->theta1, sc->theta2, sc->has_medium && sc->beta < 1 ? sc->beta : 1.0,
-                              sc->dt_auto ? 0 : sc->dt};
+    const col_cost_query q = {sc->theta1, sc->theta2, col_scene_beta_min(sc), sc->dt_auto ? 0 : sc->dt};
     return col_integrator_auto(&q, why, n);
 }

@@ -109,6 +109,12 @@ double col_dt_bound_nominal(const col_sim *s)
     return col_dt_bound_dense(s->theta1, s->theta2, has_passive && s->beta < 1 ? s->beta : 1.0);
 }
 
+double col_dt_explicit_auto(double bound, double safety)
+{
+    const double dt = safety * bound;
+    return dt > COL_DT_CAP ? COL_DT_CAP : dt;
+}
+
 double col_dt_bound_dense(double theta1, double theta2, double beta_min)
 {
     return 2.0 / (COL_LAMBDA_DENSE * theta2 / (theta1 * beta_min));
