@@ -35,7 +35,9 @@ static void usage(FILE *f)
             "  --at X      profiles: the frame whose R/chi (L/chi) is closest to X\n"
             "  --window T  front/growth: half-width in t* of the local linear fit for derivatives (default 0.2)\n"
             "  --spectrum  fingers: the mode spectrum of every stored frame, for growth rates of the front's modes:\n"
-            "              frame, t, size (L or R over chi), mode, wavelength, wavelength_chi, amplitude (CSV)\n");
+            "              frame, t, size (L or R over chi), mode, wavelength, wavelength_chi, amplitude, phase\n"
+            "              (CSV; height ~ mean + sum amplitude cos(2 pi mode x / span - phase), x the columns'\n"
+            "              centres: a seeded cosine, [init] cells = block, starts at phase pi mode / ncols)\n");
 }
 
 /* Print one JSON object; values that are not finite become null (JSON has no NaN). */
@@ -151,7 +153,7 @@ static int analyze_spectrum(const char *run, double chi, col_err *e)
         col_err_print(e, "colony");
         return 1;
     }
-    printf("frame,t,size,mode,wavelength,wavelength_chi,amplitude\n");
+    printf("frame,t,size,mode,wavelength,wavelength_chi,amplitude,phase\n");
     int rc = 0;
     for (size_t k = 0; k < col_h5_reader_nframes(rd) && !rc; k++) {
         col_frame fr;
@@ -166,8 +168,8 @@ static int analyze_spectrum(const char *run, double chi, col_err *e)
         } else {
             const double size = col_cells_size(&cells) / chi;
             for (size_t m = 1; m <= f.nmodes; m++)
-                printf("%zu,%.10g,%.10g,%zu,%.10g,%.10g,%.10g\n", k, fr.t, size, m, f.wavelength[m - 1],
-                       f.wavelength[m - 1] / chi, f.amplitude[m - 1]);
+                printf("%zu,%.10g,%.10g,%zu,%.10g,%.10g,%.10g,%.10g\n", k, fr.t, size, m, f.wavelength[m - 1],
+                       f.wavelength[m - 1] / chi, f.amplitude[m - 1], f.phase[m - 1]);
             col_fingers_free(&f);
         }
         col_frame_free(&fr);

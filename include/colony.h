@@ -442,11 +442,19 @@ int col_init_single(col_sim *s, col_err *e);
  * random offset in [0, COL_ROW_JITTER) drawn from the seed (a perfectly regular row jams sideways). */
 #define COL_ROW_JITTER 0.35
 int col_init_row(col_sim *s, col_err *e);
+/* A block of active cells on the wall (channel): a triangular lattice of spacing 2 a (rows 1 a, 1 + sqrt 3 a, ...
+ * above the wall) holding every site whose centre lies at or below h(x) = depth + amplitude cos(2 pi mode x /
+ * width), radii drawn uniformly in [1/sqrt 2, 1) from the seed (cells at all phases of the cycle: no burst
+ * of synchronous divisions), so that no two cells overlap. The seeded front of the dispersion relation's
+ * measurement (main text Eq. 12). */
+int col_init_block(col_sim *s, double depth, double amplitude, long mode, col_err *e);
 
 /* Passive medium (sim/medium.c): a relaxed dense bidisperse packing (radii 1 and 1/sqrt 2). */
 typedef struct col_medium_spec {
     double inner;          /* free: inner radius of the annulus (a); channel: lower edge of the slab (a) */
     double outer;          /* free: outer radius (a); channel: upper edge (a) */
+    double amplitude;      /* channel: both edges move by amplitude cos(2 pi mode x / width) (a; 0: flat) */
+    long mode;             /* of that modulation (>= 1 when amplitude != 0) */
     double packing;        /* target area fraction before relaxation */
     double frac_large;     /* fraction of particles of radius 1 */
     double relax_tol;      /* relaxation stops when the largest overlap is below this (a), */

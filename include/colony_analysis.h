@@ -139,7 +139,9 @@ typedef struct col_fingers {
     double *height;               /* outermost active centre per column (empty ones: the lowest height seen) */
     double mean, roughness;       /* mean height and its rms deviation */
     size_t nmodes;                /* ncols / 2 */
-    double *wavelength, *amplitude; /* of mode m = 1 .. nmodes at [m - 1]: span / m and its amplitude */
+    double *wavelength, *amplitude; /* of mode m = 1 .. nmodes at [m - 1]: span / m and its amplitude A_m */
+    double *phase;                /* phi_m in (-pi, pi]: height ~ mean + sum_m A_m cos(2 pi m x / span - phi_m), x the
+                                   * columns' centres (channel: x in a; free: the arc from angle -pi) */
     double median;                /* median amplitude */
     int mode;                     /* selected mode: the largest of wavelength >= 4 a if above 3 x the median, else 0 */
     double mode_wavelength, mode_amplitude; /* NaN when mode = 0 */

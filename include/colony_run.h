@@ -11,7 +11,7 @@ extern "C" { /* C linkage for C++ programs that embed the library */
 
 /* ---------- scene (sim/scene.c); every key documented in scenes/README.md, generated from its table ---------- */
 
-enum { COL_INIT_DEFAULT = 0, COL_INIT_SINGLE = 1, COL_INIT_ROW = 2 };
+enum { COL_INIT_DEFAULT = 0, COL_INIT_SINGLE = 1, COL_INIT_ROW = 2, COL_INIT_BLOCK = 3 };
 
 typedef struct col_scene {
     char path[1024];        /* file it was read from */
@@ -34,6 +34,9 @@ typedef struct col_scene {
     double medium_frac_large;
     /* [init] */
     int init_cells;         /* COL_INIT_* */
+    double init_depth;      /* block: mean height of the front (chi) */
+    double init_amplitude;  /* block: amplitude of the seeded sinusoid (a) */
+    long init_mode;         /* block: its mode number (wavelength = width / mode) */
     /* [run] */
     uint64_t seed;
     int dt_auto;            /* dt = auto */

@@ -232,7 +232,152 @@ def fig4regimes(out):
     return fig, rows
 
 
-FIGS = {"fig4regimes": fig4regimes, "fig4c": fig4c, "fig1bc": fig1bc, "fig1g": lambda o: profiles(o, "free"), "fig3b": lambda o: profiles(o, "channel"),
+def runs_parallel(out, jobs, specs):
+    """Run the missing ones of specs [(name, scene, sets...)] jobs at a time, one thread each (the output does not
+    depend on the thread count); returns their paths in order."""
+    import concurrent.futures as cf
+    paths = [os.path.join(out, "runs", sp[0] + ".h5") for sp in specs]
+    todo = [sp for sp, p in zip(specs, paths) if not os.path.exists(p)]
+    def one(sp):
+        p = os.path.join(out, "runs", sp[0] + ".h5")
+        args = ["run", os.path.join(ROOT, "scenes", sp[1]), "-q", "--threads", "1", "-o", p + ".part"]
+        for x in sp[2:]:
+            args += ["--set", x]
+        colony(*args)
+        os.replace(p + ".part", p)  # only a finished run counts: an interrupted sweep resumes where it stopped
+        return sp[0]
+    def guarded(sp):
+        try:
+            return one(sp), None
+        except SystemExit as x:  # a run that fails is reported, and the sweep goes on without it
+            return sp[0], str(x)
+    with cf.ThreadPoolExecutor(max_workers=jobs) as ex:
+        for k, (name, err) in enumerate(ex.map(guarded, todo)):
+            print("  [%d/%d] %s%s" % (k + 1, len(todo), name, ": FAILED: " + err if err else ""), flush=True)
+    return [p if os.path.exists(p) else None for p in paths]
+
+
+def theory_sigma(t1, beta, lam):
+    """Eq. (12) at lambda' = lam, from `colony theory` (its first row is lambda_min itself)."""
+    th = colony("theory", "dispersion", "--theta1", repr(t1), "--beta", repr(beta), "--Lambda", "5", "--lambda-min", repr(lam),
+                "--lambda-max", repr(2 * lam), "--points", "2")
+    return float(th[0]["sigma"])
+
+
+def seeded_rate(h5, t_from, lam):
+    """sigma of the seeded mode 1 of one run: the least-squares slope of ln P(t), P the mode's amplitude projected
+    on its initial phase, over t >= t_from while P stays above 3 x the frame's median mode amplitude (the noise
+    of the front's cells) and k P < 0.5 (linear: the seeded k A0 is 0.3). Returns (sigma, t, P, window)."""
+    rows = colony("analyze", h5, "fingers", "--spectrum")
+    frames = {}
+    for r in rows:
+        frames.setdefault(int(r["frame"]), []).append(r)
+    k = 2 * math.pi / lam
+    ts, ps, ok = [], [], []
+    ph0 = None
+    for f in sorted(frames):
+        modes = frames[f]
+        m1 = modes[0]
+        A, ph = float(m1["amplitude"]), float(m1["phase"])
+        if ph0 is None:
+            ph0 = ph
+        amps = sorted(float(r["amplitude"]) for r in modes[1:])
+        noise = amps[len(amps) // 2] if amps else 0.0
+        P = A * math.cos(ph - ph0)
+        ts.append(float(m1["t"])), ps.append(P)
+        ok.append(P > 3 * noise and k * P < 0.5)
+    win = []
+    for t, P, good in zip(ts, ps, ok):
+        if t < t_from or (not good and not win):
+            continue  # before the window: the transient, or a seeded mode still beyond the linear regime
+        if not good:
+            break
+        win.append((t, math.log(P)))
+    if len(win) < 4:
+        return float("nan"), ts, ps, (t_from, t_from)
+    n = len(win)
+    mt = sum(w[0] for w in win) / n
+    my = sum(w[1] for w in win) / n
+    slope = sum((w[0] - mt) * (w[1] - my) for w in win) / sum((w[0] - mt) ** 2 for w in win)
+    return slope, ts, ps, (win[0][0], win[-1][0])
+
+
+# The seeded-front ensemble: (Theta2, beta, chi) -> wavelengths lambda/chi, seeds, t_end; Lambda = 5 throughout.
+DISPERSION = {
+    (1, 0.75, 10): ([1.5, 2.0, 3.0, 4.5, 6.4, 10.0, 16.0], 4, 15),
+    (1, 0.1, 10): ([4.0, 6.4, 10.0, 16.0, 25.0], 3, 12),
+    (10, 0.75, 10): ([1.5, 2.0, 3.0, 4.5, 6.4, 10.0, 16.0], 4, 20),
+    (10, 0.1, 10): ([4.0, 6.4, 10.0, 16.0, 25.0], 3, 15),
+    (1, 0.75, 15): ([6.4], 4, 15),
+    (1, 0.75, 20): ([6.4], 4, 15),
+}
+DISP_FROM = 2.0  # t*: the block's loose lattice (area fraction 0.66) fills and the slab starts to move
+
+
+def dispersion(out, jobs=2):
+    """Eq. (12) measured point by point: channels one wavelength wide (w = lambda) whose 3 chi deep block carries a
+    seeded cosine of amplitude 0.05 lambda (scenes/dispersion.ini), seeds for the error bars; beta = 0.75 and 0.1 at
+    chi = 10 a, and beta = 0.75, lambda = 6.4 chi at chi = 15 and 20 a (Eq. 12: sigma independent of chi at fixed
+    lambda/chi; the paper's Fig. 4c inset: chi sigma_max constant)."""
+    specs, keys = [], []
+    for (t2, beta, chi), (lams, nseed, tend) in DISPERSION.items():
+        t1 = 1 / (4 * chi * chi)
+        for lam in lams:
+            w = round(lam * chi, 6)
+            amp = max(1.0, 0.05 * w)
+            for seed in range(1, nseed + 1):
+                name = "disp_t%g_b%g_c%g_l%g_s%d" % (t2, beta, chi, lam, seed)
+                specs.append((name, "dispersion.ini", "model.theta1=%r" % t1, "model.theta2=%g" % t2, "geometry.width=%r" % w,
+                              "medium.beta=%g" % beta, "init.amplitude=%g" % amp, "run.t_end=%g" % tend, "run.seed=%d" % seed))
+                keys.append((t2, beta, chi, lam, seed, w))
+    paths = runs_parallel(out, jobs, specs)
+    meas = {}
+    traces = {}
+    for (t2, beta, chi, lam, seed, w), h5 in zip(keys, paths):
+        if h5 is None:
+            meas.setdefault((t2, beta, chi, lam), [])
+            continue
+        sig, ts, ps, win = seeded_rate(h5, DISP_FROM, w)
+        meas.setdefault((t2, beta, chi, lam), []).append(sig)
+        if seed == 1:
+            traces[(t2, beta, chi, lam)] = (ts, ps, win)
+    rows = []
+    for (t2, beta, chi, lam), sigs in meas.items():
+        good = [x for x in sigs if not math.isnan(x)]
+        n = len(good)
+        mean = sum(good) / n if n else float("nan")
+        err = math.sqrt(sum((x - mean) ** 2 for x in good) / (n - 1) / n) if n > 1 else float("nan")
+        th = theory_sigma(1 / (4 * chi * chi), beta, lam)
+        rows.append(dict(theta2=t2, beta=beta, chi=chi, lambda_chi=lam, wavelength=lam * chi, seeds=len(sigs), fitted=n,
+                         sigma_measured=mean, sigma_err=err, sigma_eq12=th, ratio=mean / th if th else float("nan")))
+    fig, axes = plt.subplots(1, 3, figsize=(16, 4.8))
+    for a, t2 in zip(axes[:2], (1, 10)):
+        for beta, c in ((0.75, "C0"), (0.1, "C1")):
+            th = colony("theory", "dispersion", "--theta1", "0.0025", "--beta", str(beta), "--Lambda", "5", "--lambda-min", "0.5",
+                        "--lambda-max", "30", "--points", "300")
+            a.plot(col(th, "lambda"), col(th, "sigma"), c=c, label="Eq. (12), β = %g" % beta)
+            for chi, mk in ((10, "o"), (15, "s"), (20, "^")):
+                rr = [r for r in rows if r["theta2"] == t2 and r["beta"] == beta and r["chi"] == chi]
+                if rr:
+                    a.errorbar([r["lambda_chi"] for r in rr], [r["sigma_measured"] for r in rr], [r["sigma_err"] for r in rr],
+                               fmt=mk, c=c, ms=4, capsize=2, label="measured, β = %g, χ = %g a" % (beta, chi))
+        a.axhline(0, c="gray", lw=0.5)
+        a.set(xscale="log", xlabel="λ / χ", ylabel="σ / (ν/a)", ylim=(-1.0, 0.3),
+              title="Eq. (12) measured, Θ2 = %g: seeded fronts, Λ = 5 (±1 s.e.)" % t2)
+        a.legend(fontsize=6)
+    b = axes[2]
+    for (t2, beta, chi, lam), (ts, ps, win) in sorted(traces.items()):
+        if chi != 10 or beta != 0.75:
+            continue
+        ln = b.semilogy(ts, [max(p, 1e-3) for p in ps], lw=0.8, ls="-" if t2 == 1 else "--", label="Θ2 = %g, λ = %g χ" % (t2, lam))
+        b.axvspan(win[0], win[1], color=ln[0].get_color(), alpha=0.04)
+    b.set(xlabel="t / t*", ylabel="seeded mode's amplitude P / a", ylim=(0.05, 30),
+          title="β = 0.75, seed 1: P(t), fitted windows shaded")
+    b.legend(fontsize=5, ncol=2)
+    return fig, rows
+
+
+FIGS = {"dispersion": dispersion, "fig4regimes": fig4regimes, "fig4c": fig4c, "fig1bc": fig1bc, "fig1g": lambda o: profiles(o, "free"), "fig3b": lambda o: profiles(o, "channel"),
         "fig3c": fig3c, "fig4ab": fig4ab}
 
 
@@ -240,10 +385,11 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("fig", choices=list(FIGS) + ["all"])
     ap.add_argument("--out", default=os.path.join(ROOT, "out", "compare"))
+    ap.add_argument("--jobs", type=int, default=2, help="dispersion: runs at a time, one thread each (default 2)")
     a = ap.parse_args()
     os.makedirs(os.path.join(a.out, "runs"), exist_ok=True)
-    for name in [f for f in FIGS if f != "fig4regimes"] if a.fig == "all" else [a.fig]:  # all: the quick ones
-        fig, rows = FIGS[name](a.out)
+    for name in [f for f in FIGS if f not in ("fig4regimes", "dispersion")] if a.fig == "all" else [a.fig]:  # all: the quick ones
+        fig, rows = FIGS[name](a.out, a.jobs) if name == "dispersion" else FIGS[name](a.out)
         fig.tight_layout()
         fig.savefig(os.path.join(a.out, name + ".png"), dpi=110)
         with open(os.path.join(a.out, name + ".csv"), "w", newline="") as f:

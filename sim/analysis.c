@@ -206,7 +206,7 @@ int col_rings_cycle_time(const col_division_log *d, const double *series_t, cons
 
 void col_fingers_free(col_fingers *f)
 {
-    free(f->height), free(f->wavelength); /* wavelength's block holds amplitude */
+    free(f->height), free(f->wavelength); /* wavelength's block holds amplitude and phase */
     memset(f, 0, sizeof *f);
 }
 
@@ -225,12 +225,14 @@ static int front_modes(col_fingers *f, col_err *e)
      * amplitude (for white noise the largest of N modes exceeds the median by about sqrt(ln N / ln 2),
      * 2.4 for N = 100; 3 leaves a margin). Otherwise the front has no selected mode: fingers = 0. */
     const size_t nm = f->nmodes = nb / 2;
-    double *sorted, **cols[] = {&f->wavelength, &f->amplitude, &sorted, NULL}; /* sorted: scratch in the same block */
+    double *sorted, **cols[] = {&f->wavelength, &f->amplitude, &f->phase, &sorted, NULL}; /* sorted: scratch in the same block */
     COL_TRY(e, alloc_columns(nm + 1, cols, e));
     for (size_t m = 1; m <= nm; m++) {
         double re = 0, im = 0;
         for (size_t b = 0; b < nb; b++) re += (h[b] - mean) * cos(2 * M_PI * m * b / nb), im += (h[b] - mean) * sin(2 * M_PI * m * b / nb);
         f->amplitude[m - 1] = sorted[m - 1] = 2 * hypot(re, im) / nb;
+        /* sums over the columns' left edges b: at their centres b + 1/2 the phase is pi m / nb later */
+        f->phase[m - 1] = remainder(atan2(im, re) + M_PI * (double)m / (double)nb, 2 * M_PI);
         f->wavelength[m - 1] = f->span / m;
     }
     for (size_t i = 1; i < nm; i++) /* insertion sort: nm is small */

@@ -23,6 +23,12 @@ static void wall(double gap, double nx, double ny, double *vx, double *vy, doubl
     }
 }
 
+/* channel: how far the slab's edges are moved up at x (a modulated slab over a seeded front) */
+static double edge_shift(const col_medium_spec *m, double width, double x)
+{
+    return m->amplitude != 0 ? m->amplitude * cos(2 * M_PI * (double)m->mode * x / width) : 0;
+}
+
 int col_medium_build(col_sim *s, const col_medium_spec *m, int *steps_out, double *max_overlap_out, col_err *e)
 {
     if (!(m->outer > m->inner) || !(m->inner >= 0))
@@ -48,7 +54,7 @@ int col_medium_build(col_sim *s, const col_medium_spec *m, int *steps_out, doubl
         double x, y;
         if (channel) {
             x = gsl_rng_uniform(r) * s->width;
-            y = m->inner + gsl_rng_uniform(r) * (m->outer - m->inner);
+            y = m->inner + gsl_rng_uniform(r) * (m->outer - m->inner) + edge_shift(m, s->width, x);
         } else {
             const double rr = sqrt(m->inner * m->inner + gsl_rng_uniform(r) * (m->outer * m->outer - m->inner * m->inner));
             const double th = 2 * M_PI * gsl_rng_uniform(r);
@@ -69,7 +75,8 @@ int col_medium_build(col_sim *s, const col_medium_spec *m, int *steps_out, doubl
             const double a = tmp.a[i];
             double vx = tmp.vx[i], vy = tmp.vy[i], dsum = tmp.d[i];
             if (channel) {
-                wall(tmp.y[i] - a - m->inner, 0, 1, &vx, &vy, a, &dsum);
+                /* a modulated edge pushes along +y, not its normal: the slope 2 pi mode amplitude / width is small */
+                wall(tmp.y[i] - a - m->inner - edge_shift(m, s->width, tmp.x[i]), 0, 1, &vx, &vy, a, &dsum);
                 /* the outer edge stays free, as in the run: no spring-back at t = 0 */
             } else {
                 const double rr = hypot(tmp.x[i], tmp.y[i]);

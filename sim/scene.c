@@ -67,7 +67,7 @@ enum {
     K_THETA1, K_THETA2,
     K_TYPE, K_WIDTH,
     K_BETA, K_THICKNESS, K_RADIUS, K_GAP, K_PACKING, K_FRAC_LARGE,
-    K_CELLS,
+    K_CELLS, K_DEPTH, K_AMPLITUDE, K_MODE,
     K_SEED, K_DT, K_ALLOW_UNSTABLE_DT, K_INTEGRATOR, K_T_END, K_STOP_R_CHI, K_STOP_L_CHI, K_MAX_CELLS,
     K_WALL_TIME,
     K_FRAME_DT, K_SERIES_DT, K_FIELDS, K_PROFILES, K_PROFILE_WIDTH, K_CHECKPOINT_WALL,
@@ -165,8 +165,8 @@ static const struct keydef keys[K_COUNT] = {
                              "numbers."},
 
     /* unset (COL_INIT_DEFAULT) until cross_check() picks it from the geometry */
-    [K_CELLS] = {S_INIT, "cells", .type = T_WORD, .off = AT(init_cells, int), WORDS("single", "row"),
-                 VALUES(COL_INIT_SINGLE, COL_INIT_ROW), .word_only = (const int[]){BOTH, CHANNEL_ONLY},
+    [K_CELLS] = {S_INIT, "cells", .type = T_WORD, .off = AT(init_cells, int), WORDS("single", "row", "block"),
+                 VALUES(COL_INIT_SINGLE, COL_INIT_ROW, COL_INIT_BLOCK), .word_only = (const int[]){BOTH, CHANNEL_ONLY, CHANNEL_ONLY},
                  .only_why = "it spans the width", .def_doc = "`single` for free, `row` for channel",
                  .doc = "`single`: one active cell of radius 1/sqrt(2) at the origin. `row`: touching cells of radius "
                         "1/sqrt(2) on the wall across the width, each lifted off the wall by a random offset below "
@@ -175,7 +175,20 @@ static const struct keydef keys[K_COUNT] = {
                         "t = 1.4 for a flat row, 0.6 with lifts below 0.05 a, 0.4 with lifts below 0.35 a; free growth "
                         "divides at 0.293). The lift also raises L0 and, in a channel with a medium, the medium's inner "
                         "edge. In a channel, `single` puts the cell at the origin, centred on the wall, from which it "
-                        "is pushed off."},
+                        "is pushed off. `block`: a colony already `depth` chi deep whose front carries a seeded sinusoid "
+                        "h(x) = depth + amplitude cos(2 pi mode x / width), for measuring the dispersion relation (main "
+                        "text Eq. 12): cells on a triangular lattice of spacing 2 a below h(x), radii drawn uniformly in "
+                        "[1/sqrt 2, 1) from the seed (every phase of the cycle, no burst of synchronous divisions), none "
+                        "overlapping; a medium's slab then starts `gap` above h(x) + 1 a, following the sinusoid."},
+    /* 3 chi: the flat front's speed u0 tanh(L/chi) is then within 0.5 % of u0, the theory's travelling front */
+    [K_DEPTH] = {S_INIT, "depth", POSITIVE(init_depth), .def = "3", .units = "chi",
+                 .doc = "`block` only: the mean height of the block's front above the wall."},
+    [K_AMPLITUDE] = {S_INIT, "amplitude", NONNEG(init_amplitude), .def = "0", .units = "a",
+                     .doc = "`block` only: amplitude of the seeded sinusoid of the front; below depth - 1 a, so that "
+                            "the block has a row everywhere. Linear theory needs amplitude << width / mode."},
+    [K_MODE] = {S_INIT, "mode", .type = T_COUNT, .off = AT(init_mode, long), .def = "1",
+                .doc = "`block` only: the seeded sinusoid's mode number m, wavelength width / m (at least 4 a: shorter "
+                       "is the size of the cells themselves)."},
 
     [K_SEED] = {S_RUN, "seed", .type = T_SEED, .off = AT(seed, uint64_t), .def = "1",
                 .doc = "Keys every random draw (division angles, row lifts, the medium). Same scene and seed: the same "
@@ -935,6 +948,28 @@ static int cross_check(ctx *c)
             if (keys[k].sec == s && misplaced(c, k, channel)) return -1;
     }
     if (sc->init_cells == COL_INIT_DEFAULT) sc->init_cells = channel ? COL_INIT_ROW : COL_INIT_SINGLE;
+    if (sc->init_cells != COL_INIT_BLOCK)
+        for (int k = K_DEPTH; k <= K_MODE; k++)
+            if (given(c, k)) {
+                key_fail(c, k, "only valid with [init] cells = block (the seeded front)");
+                return -1;
+            }
+    if (sc->init_cells == COL_INIT_BLOCK) {
+        char what[256];
+        const double depth = sc->init_depth * col_chi(sc->theta1);
+        if (!(sc->init_amplitude <= depth - 1)) {
+            snprintf(what, sizeof what, "%g a exceeds depth - 1 a = %g a (depth %g chi, chi = %g a): the block would have "
+                     "no row at the troughs", sc->init_amplitude, depth - 1, sc->init_depth, col_chi(sc->theta1));
+            key_fail(c, given(c, K_AMPLITUDE) ? K_AMPLITUDE : K_DEPTH, what);
+            return -1;
+        }
+        if (!(sc->width / (double)sc->init_mode >= 4)) {
+            snprintf(what, sizeof what, "wavelength width / mode = %g / %ld = %g a is below 4 a, the cells' own size",
+                     sc->width, sc->init_mode, sc->width / (double)sc->init_mode);
+            key_fail(c, K_MODE, what);
+            return -1;
+        }
+    }
 
     if (!(sc->t_end > 0 || sc->stop_R_chi > 0 || sc->stop_L_chi > 0 || sc->max_cells > 0 || sc->wall_time > 0)) {
         if (c->sec_line[S_RUN])
@@ -1083,14 +1118,18 @@ int col_scene_setup(const col_scene *sc, col_sim *s, const col_reporter *report,
     }
     int init = sc->init_cells;
     if (init == COL_INIT_DEFAULT) init = sc->geometry == COL_GEOM_CHANNEL ? COL_INIT_ROW : COL_INIT_SINGLE;
-    if ((init == COL_INIT_ROW ? col_init_row(s, e) : col_init_single(s, e)) != 0) {
+    const double chi = col_chi(sc->theta1);
+    const int rc = init == COL_INIT_ROW     ? col_init_row(s, e)
+                   : init == COL_INIT_BLOCK ? col_init_block(s, sc->init_depth * chi, sc->init_amplitude, sc->init_mode, e)
+                                            : col_init_single(s, e);
+    if (rc != 0) {
         col_sim_free(s);
         return col_err_push(e, __func__, __LINE__);
     }
     if (!sc->has_medium) return 0;
 
-    /* The medium starts `gap` beyond the outermost point of the initial colony. */
-    const double chi = col_chi(sc->theta1);
+    /* The medium starts `gap` beyond the outermost point of the initial colony; over a block, `gap` beyond
+     * the seeded front h(x) + 1 a (no block cell reaches higher), following it. */
     const int channel = sc->geometry == COL_GEOM_CHANNEL;
     double extent = 0;
     for (size_t i = 0; i < s->n; i++) {
@@ -1105,6 +1144,10 @@ int col_scene_setup(const col_scene *sc, col_sim *s, const col_reporter *report,
         .relax_force = 1e-4,
         .relax_max_steps = 20000,
     };
+    if (init == COL_INIT_BLOCK) {
+        m.inner = sc->init_depth * chi + 1 + sc->medium_gap;
+        m.amplitude = sc->init_amplitude, m.mode = sc->init_mode;
+    }
     m.outer = channel ? m.inner + sc->medium_thickness * chi : sc->medium_radius * chi;
     /* the largest particles have diameter 2: a thinner region cannot hold a single one */
     if (!(m.outer > m.inner + 2)) {

@@ -147,6 +147,13 @@ static void test_fingers_modes(void)
           "amplitudes of modes 4, 9, 20 = 2, 0.5, 3 within %.2g: off by %.2g, %.2g, %.2g", tol, fabs(f.amplitude[3] - A1),
           fabs(f.amplitude[8] - A2), fabs(f.amplitude[19] - A3));
     CHECK(worst_other <= tol, "every other mode is 0 within %.2g: largest %.2g", tol, worst_other);
+    /* phases at the columns' centres x = b + 1/2: A cos(2 pi m b / NB + p) = A cos(2 pi m x / NB - (pi m / NB - p)),
+     * sin = cos(. - pi/2). An error delta in re or im turns the phase by at most delta / |c|: tol / A. */
+    const double ph4 = -0.3 + M_PI * 4 / NB, ph9 = M_PI / 2 + M_PI * 9 / NB, ph20 = M_PI * 20 / NB;
+    CHECK(fabs(f.phase[3] - ph4) <= 2 * tol / A1 && fabs(f.phase[8] - ph9) <= 2 * tol / A2 &&
+              fabs(f.phase[19] - ph20) <= 2 * tol / A3,
+          "phases of modes 4, 9, 20 = %.6g, %.6g, %.6g: off by %.2g, %.2g, %.2g", ph4, ph9, ph20, fabs(f.phase[3] - ph4),
+          fabs(f.phase[8] - ph9), fabs(f.phase[19] - ph20));
     CHECK(fabs(f.mean - 10) <= NB * 20 * EPS, "mean height 10 within nb eps max|h|: off by %.2g", fabs(f.mean - 10));
     const double rough = sqrt((A1 * A1 + A2 * A2 + A3 * A3) / 2);
     CHECK(fabs(f.roughness - rough) <= tol, "roughness sqrt(sum A^2 / 2) = %.10g within %.2g: off by %.2g", rough, tol,

@@ -1,0 +1,61 @@
+#!/usr/bin/env bash
+# The seeded front (scenes/dispersion.ini, [init] cells = block) at CI size: a channel one wavelength wide,
+# lambda = 32 a = 6.4 chi (chi = 5 a), Theta2 = 1, Lambda = 5, its front seeded with a 2.4 a cosine
+# (k A = 0.47: as small as the noise of a 32 a front allows, see below). Main text Eq. (12) calls that mode
+# unstable at beta = 0.75 (sigma = +0.13 nu/a) and stable at beta = 0.02 (sigma = -0.60 nu/a): the seeded mode
+# must grow in the first and decay in the second, on average over seeds 1-3. (At beta = 0.1, sigma = -0.30,
+# it does not decay measurably at this size: the cells' own roughness holds mode 1 at 1-2 a, seed to seed.)
+# The sign expected is Eq. (12)'s own, from `colony theory`, not typed in.
+# Measured: P(t), the mode's amplitude projected on its initial phase (colony analyze fingers --spectrum),
+# from t = 2 (the block's loose lattice fills and the slab starts moving) to t = 10 (Eq. 12: x2.8 and x0.12).
+# "Grows" means the seeds' mean of P(10) - P(2) exceeds twice its noise, sqrt(sum over seeds of n2^2 + n10^2) / 3
+# with n the median mode amplitude of the frame (the cells' roughness puts about that much into every mode, at
+# random phase); "decays", the same with the opposite sign. A decay cannot take more than P(2) off: the seed must exceed 2 sqrt 2 x the noise
+# (measured ~0.6 a at t = 2..10), hence 2.4 a.
+# usage: test_dispersion.sh COLONY TMPDIR
+source "$(dirname "$0")/lib.sh"
+for b in 0.75 0.02; do
+  for seed in 1 2 3; do
+    "$colony" run "$here/scenes/dispersion.ini" -q --threads 2 -o "$tmp/b$b.$seed.h5" --set model.theta1=0.01 \
+      --set model.theta2=1 --set geometry.width=32 --set medium.beta=$b --set init.amplitude=2.4 \
+      --set run.t_end=10 --set output.frame_dt=0.5 --set run.seed=$seed 2>"$tmp/b$b.$seed.err"
+    check "seeded front, beta = $b, seed $seed: the run exits 0" "[ $? -eq 0 ]"
+    "$colony" analyze "$tmp/b$b.$seed.h5" fingers --spectrum > "$tmp/b$b.$seed.csv" 2>>"$tmp/b$b.$seed.err"
+  done
+  "$colony" theory dispersion --theta1 0.01 --beta $b --Lambda 5 --lambda-min 6.4 --lambda-max 12.8 --points 2 \
+    2>/dev/null | awk -F, 'NR == 2 {print $2}' > "$tmp/b$b.sigma"
+done
+/usr/bin/python3 - "$tmp" > "$tmp/verdict" <<'PY'
+import csv, math, sys
+tmp = sys.argv[1]
+def seeded(path):
+    """(P(2), P(10), noise of their difference) of one run's mode 1"""
+    frames = {}
+    for r in csv.DictReader(open(path)):
+        frames.setdefault(int(r["frame"]), []).append(r)
+    ph0 = float(frames[0][0]["phase"])
+    t, P, noise = [], [], []
+    for f in sorted(frames):
+        m = frames[f]
+        t.append(float(m[0]["t"]))
+        P.append(float(m[0]["amplitude"]) * math.cos(float(m[0]["phase"]) - ph0))
+        amps = sorted(float(r["amplitude"]) for r in m[1:])
+        noise.append(amps[len(amps) // 2])
+    i2 = min(range(len(t)), key=lambda i: abs(t[i] - 2))
+    i10 = min(range(len(t)), key=lambda i: abs(t[i] - 10))
+    return P[i2], P[i10], math.hypot(noise[i2], noise[i10])
+for b in ("0.75", "0.02"):
+    sigma = float(open("%s/b%s.sigma" % (tmp, b)).read())
+    runs = [seeded("%s/b%s.%d.csv" % (tmp, b, seed)) for seed in (1, 2, 3)]
+    p2 = sum(r[0] for r in runs) / 3
+    p10 = sum(r[1] for r in runs) / 3
+    nz = math.sqrt(sum(r[2] ** 2 for r in runs)) / 3
+    dP = p10 - p2
+    want = "grows" if sigma > 0 else "decays"
+    ok = dP > 2 * nz if sigma > 0 else -dP > 2 * nz
+    print("%s %s Eq. 12 sigma = %+.3f: the seeded mode %s: seeds' mean P(2) = %.3f a, P(10) = %.3f a, noise of the "
+          "change %.3f a" % ("ok" if ok else "FAIL", b, sigma, want, p2, p10, nz))
+PY
+check "the verdicts were computed" "[ \$? -eq 0 ] && [ \$(wc -l < '$tmp/verdict') -eq 2 ]"
+while read -r v rest; do check "beta = $rest" "[ '$v' = ok ]"; done < "$tmp/verdict"
+finish
