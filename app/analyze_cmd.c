@@ -28,7 +28,8 @@ static void usage(FILE *f)
             "  fingers   front height along x (channel: highest active centre in 1 a columns) or front radius\n"
             "            along the angle (free: 1 a arcs), its Fourier modes: mode, wavelength, amplitude; --json:\n"
             "            the selected mode (number of fingers; 0 when no mode of wavelength >= 4 a exceeds 3 x the\n"
-            "            median amplitude), its wavelength in a and chi, amplitude, roughness\n"
+            "            median amplitude), its wavelength in a and chi, amplitude, roughness; with a medium, the\n"
+            "            passive particles infiltrated: centre more than 1 a below the front of its column\n"
             "\n"
             "  --json      print the headline numbers as one JSON object instead of the CSV\n"
             "  --frame K   profiles, fingers: frame index (negative from the end; default last)\n"
@@ -131,15 +132,19 @@ static int analyze_fingers(const char *run, long frame, double chi, int json, co
     const int best = f.mode;
     if (json)
         json_out("{\"what\": \"fingers\", \"geometry\": \"%s\", \"t\": %.10g, \"front_mean\": %.10g, \"roughness\": %.10g, "
-               "\"fingers\": %d, \"wavelength\": %.10g, \"wavelength_chi\": %.10g, \"amplitude\": %.10g, \"median_amplitude\": %.10g}\n",
+               "\"fingers\": %d, \"wavelength\": %.10g, \"wavelength_chi\": %.10g, \"amplitude\": %.10g, \"median_amplitude\": %.10g, "
+               "\"passive\": %zu, \"infiltrated\": %zu, \"infiltrated_fraction\": %.10g}\n",
                fr.channel ? "channel" : "free", fr.t, f.mean, f.roughness, best, f.mode_wavelength, f.mode_wavelength / chi,
-               f.mode_amplitude, f.median);
+               f.mode_amplitude, f.median, f.passive, f.infiltrated, f.passive ? (double)f.infiltrated / f.passive : NAN);
     else if (best)
         fprintf(stderr, "# selected mode %d: wavelength %.4g a = %.4g chi, amplitude %.4g a (median of all modes %.3g a), roughness %.4g a\n",
                 best, f.mode_wavelength, f.mode_wavelength / chi, f.mode_amplitude, f.median, f.roughness);
     else
         fprintf(stderr, "# no selected mode: the largest mode of wavelength >= 4 a is within 3 x the median amplitude %.3g a "
                         "(roughness %.4g a)\n", f.median, f.roughness);
+    if (!json && f.passive)
+        fprintf(stderr, "# passive particles: %zu, %zu of them infiltrated (more than 1 a below the front): %.4g\n", f.passive,
+                f.infiltrated, (double)f.infiltrated / f.passive);
     col_fingers_free(&f);
     col_frame_free(&fr);
     return 0;

@@ -356,14 +356,13 @@ typedef struct col_rkc_state {
     double *work;          /* stage scratch, 9 n doubles, indexed by cell */
     size_t work_cap;
     int local_relax;       /* 1 (experimental, bench accuracy --local-relax): after divisions relax only the
-                            * daughters and COL_RKC_SHELLS shells of their list neighbours, positions only, in
-                            * no time (the stages then take the whole dt); 0: every cell, over COL_RKC_RELAX pair
-                            * times of the step (the default) */
+                            * daughters and the shells of their list neighbours the relaxation's k substeps
+                            * reach (k + 1), positions only, in no time (the stages then take the whole dt); 0:
+                            * every cell, over COL_RKC_RELAX pair times of the step (the default) */
     int64_t relax_cells;   /* cells moved by local relaxations so far (statistics) */
     int *mark, *active;    /* local relaxation scratch, n each */
     size_t mark_cap;
 } col_rkc_state;
-#define COL_RKC_SHELLS 3       /* local relaxation: shells of list neighbours around the daughters */
 /* The RKC state of s, or NULL when s is not driven by rkc or rkc1. */
 col_rkc_state *col_rkc_state_of(const col_sim *s);
 

@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """The paper's comparisons of the discrete model with the continuum theory, one command per figure.
 
-    /usr/bin/python3 scripts/compare.py FIG [--out DIR]      FIG: fig1bc fig1g fig3b fig3c fig4ab fig4c fig4regimes all
+    /usr/bin/python3 scripts/compare.py FIG [--out DIR] [--jobs J]
+        FIG: fig1bc fig1g fig3b fig3c fig4ab fig4c fig4regimes dispersion infiltration all (all: the quick ones)
 
 Each runs the scenes it needs (reduced sizes, listed below and in the plot titles), measures with
 `colony analyze`, computes the prediction with `colony theory` (no fitted parameter anywhere) and writes
@@ -377,7 +378,42 @@ def dispersion(out, jobs=2):
     return fig, rows
 
 
-FIGS = {"dispersion": dispersion, "fig4regimes": fig4regimes, "fig4c": fig4c, "fig1bc": fig1bc, "fig1g": lambda o: profiles(o, "free"), "fig3b": lambda o: profiles(o, "channel"),
+def infiltration(out, jobs=2):
+    """The paper's Theta2 remark (passive particles infiltrate the colony for Theta2 > 1, not for Theta2 < 1),
+    measured: a flat 3 chi deep block (scenes/dispersion.ini, amplitude 0) pushing the slab, chi = 10 a,
+    w = 128 a, beta = 0.75, Lambda = 5, to t = 20, at Theta2 = 0.1, 1, 10, three seeds each; the infiltrated
+    fraction (passive centres more than 1 a below the front of their column, `colony analyze RUN fingers`)
+    frame by frame."""
+    specs, keys = [], []
+    for t2 in (0.1, 1, 10):
+        for seed in (1, 2, 3):
+            specs.append(("infil_t%g_s%d" % (t2, seed), "dispersion.ini", "model.theta2=%g" % t2, "geometry.width=128",
+                          "init.amplitude=0", "run.t_end=20", "run.seed=%d" % seed, "output.frame_dt=1"))
+            keys.append((t2, seed))
+    paths = runs_parallel(out, jobs, specs)
+    series = {}
+    for (t2, seed), h5 in zip(keys, paths):
+        if h5 is None:
+            continue
+        for k in range(0, 21):
+            j = colony("analyze", h5, "fingers", "--frame", str(k), "--json", json_out=True)
+            series.setdefault(t2, {}).setdefault(j["t"], []).append(j["infiltrated_fraction"])
+    rows = []
+    fig, a = plt.subplots(1, 1, figsize=(6, 4.5))
+    for t2, byt in sorted(series.items()):
+        ts = sorted(byt)
+        m = [sum(byt[t]) / len(byt[t]) for t in ts]
+        se = [math.sqrt(sum((x - mu) ** 2 for x in byt[t]) / (len(byt[t]) - 1) / len(byt[t])) if len(byt[t]) > 1 else 0
+              for t, mu in zip(ts, m)]
+        a.errorbar(ts, m, se, fmt="o-", ms=3, capsize=2, label="Θ2 = %g (%d seeds)" % (t2, len(byt[ts[-1]])))
+        rows.append(dict(theta2=t2, t=ts[-1], seeds=len(byt[ts[-1]]), infiltrated_fraction=m[-1], err=se[-1]))
+    a.set(xlabel="t / t*", ylabel="passive particles infiltrated (fraction)",
+          title="Θ2 remark: χ = 10 a, w = 128 a, β = 0.75, Λ = 5 (±1 s.e.)")
+    a.legend()
+    return fig, rows
+
+
+FIGS = {"infiltration": infiltration, "dispersion": dispersion, "fig4regimes": fig4regimes, "fig4c": fig4c, "fig1bc": fig1bc, "fig1g": lambda o: profiles(o, "free"), "fig3b": lambda o: profiles(o, "channel"),
         "fig3c": fig3c, "fig4ab": fig4ab}
 
 
@@ -388,8 +424,9 @@ def main():
     ap.add_argument("--jobs", type=int, default=2, help="dispersion: runs at a time, one thread each (default 2)")
     a = ap.parse_args()
     os.makedirs(os.path.join(a.out, "runs"), exist_ok=True)
-    for name in [f for f in FIGS if f not in ("fig4regimes", "dispersion")] if a.fig == "all" else [a.fig]:  # all: the quick ones
-        fig, rows = FIGS[name](a.out, a.jobs) if name == "dispersion" else FIGS[name](a.out)
+    sweeps = ("dispersion", "infiltration")  # run several scenes at a time
+    for name in [f for f in FIGS if f not in ("fig4regimes",) + sweeps] if a.fig == "all" else [a.fig]:  # all: the quick ones
+        fig, rows = FIGS[name](a.out, a.jobs) if name in sweeps else FIGS[name](a.out)
         fig.tight_layout()
         fig.savefig(os.path.join(a.out, name + ".png"), dpi=110)
         with open(os.path.join(a.out, name + ".csv"), "w", newline="") as f:

@@ -293,6 +293,17 @@ int col_fingers_analyze(const col_cells *c, col_fingers *f, col_err *e)
     for (size_t b = 0; b < nb; b++)
         if (!isnan(h[b])) hmin = fmin(hmin, h[b]);
     for (size_t b = 0; b < nb; b++) h[b] = isnan(h[b]) ? hmin : h[b];
+    for (size_t i = 0; i < c->n; i++) {
+        if (c->type[i] != COL_PASSIVE) continue;
+        const double x = c->x[i * c->stride], y = c->y[i * c->stride];
+        double u, v;
+        if (c->channel) u = x / c->width, v = y;
+        else u = (atan2(y - cy, x - cx) + M_PI) / (2 * M_PI), v = hypot(x - cx, y - cy);
+        size_t b = (size_t)(u * nb);
+        if (b >= nb) b = nb - 1;
+        f->passive++;
+        if (v < h[b] - 1) f->infiltrated++;
+    }
     if (front_modes(f, e)) {
         col_fingers_free(f);
         return col_err_push(e, __func__, __LINE__);

@@ -156,12 +156,16 @@ static int relax(col_sim *s, col_rkc_state *st, double budget, double *spent, co
     return 0;
 }
 
-/* The same transient resolved where it is: the daughters of this step's divisions (born now) and
- * COL_RKC_SHELLS shells of their list neighbours take the k Euler substeps of relax_plan, positions only, while
- * every other cell stays; no time is spent, so the stages then take the whole dt for every cell. The
- * relaxation lasts ~10 pair times (1e-5 t* on the stiff panel), during which the cells far from a division
- * move by u0 x 1e-5 t*: freezing them costs nothing measurable, and the force evaluations cost |A|/N of a
- * global one. */
+/* The same transient resolved where it is: the daughters of this step's divisions (born now) and the
+ * shells of their list neighbours out to k + 1, k the Euler substeps of relax_plan, take those substeps,
+ * positions only, while every other cell stays; no time is spent, so the stages then take the whole dt for
+ * every cell. k substeps of a nearest-neighbour force carry a division's push k contacts out, no further:
+ * the k shells are the relaxation's whole domain of dependence, and the frozen shell k + 1 feels it only
+ * at the last substep (the global relaxation's result, up to the slow motion of the step, which the stages
+ * take instead). A list contact reaches up to a_i + a_j + skin, so the list's shells are a superset of the
+ * contacts' shells. The relaxation lasts ~10 pair times (1e-5 t* on the stiff panel), during which the
+ * cells far from a division move by u0 x 1e-5 t*: freezing them costs nothing measurable, and the force
+ * evaluations cost |A|/N of a global one. */
 static int relax_local(col_sim *s, col_rkc_state *st, col_err *e)
 {
     const size_t n = s->n;
@@ -171,21 +175,21 @@ static int relax_local(col_sim *s, col_rkc_state *st, col_err *e)
         if (!mk || !ac) return COL_FAIL(e, "out of memory for the local relaxation of %zu cells", n);
         st->active = ac, st->mark_cap = n;
     }
+    double dte;
+    const int k = relax_plan(s->theta1, s->theta2, s->beta < 1 ? s->beta : 1, col_dt_bound_nominal(s), s->dt, &dte);
     int *mark = st->mark, *active = st->active;
     memset(mark, 0, n * sizeof *mark);
     size_t m = 0;
     for (size_t i = 0; i < n; i++)
         if (s->birth[i] == s->t && s->parent[i] >= 0) mark[i] = 1, active[m++] = (int)i;
     const col_nlist *l = &s->nl;
-    for (size_t sh = 0, lo = 0; sh < COL_RKC_SHELLS; sh++) { /* breadth first, serial: a fixed order */
+    for (int sh = 0, lo = 0; sh < k + 1 && (size_t)lo < m; sh++) { /* breadth first, serial: a fixed order */
         const size_t hi = m;
-        for (size_t q = lo; q < hi; q++)
+        for (size_t q = (size_t)lo; q < hi; q++)
             for (int p = l->off[active[q]]; p < l->off[active[q] + 1]; p++)
                 if (!mark[l->list[p]]) mark[l->list[p]] = 1, active[m++] = l->list[p];
-        lo = hi;
+        lo = (int)hi;
     }
-    double dte;
-    const int k = relax_plan(s->theta1, s->theta2, s->beta < 1 ? s->beta : 1, col_dt_bound_nominal(s), s->dt, &dte);
     const long nm = (long)m;
     for (int q = 0; q < k; q++) {
         if (q) col_forces_subset(s, active, m);
@@ -193,6 +197,18 @@ static int relax_local(col_sim *s, col_rkc_state *st, col_err *e)
         for (long r = 0; r < nm; r++) {
             const int i = active[r];
             s->x[i] += dte * s->vx[i], s->y[i] += dte * s->vy[i];
+        }
+    }
+    /* The substeps moved the region by the transient plus k dte of its slow motion, which the stages take
+     * again over the whole dt: take the slow part back out, as the velocity once the transient has decayed
+     * (measured: without this the front of bench accuracy --case medium ran 6.5 % ahead, k dte / dt = 13 %). */
+    if (k > 0) {
+        col_forces_subset(s, active, m);
+        const double back = k * dte;
+#pragma omp parallel for schedule(static) if (m > s->omp_min)
+        for (long r = 0; r < nm; r++) {
+            const int i = active[r];
+            s->x[i] -= back * s->vx[i], s->y[i] -= back * s->vy[i];
         }
     }
     st->relax_steps += k;

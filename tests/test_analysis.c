@@ -179,7 +179,10 @@ static void test_fingers_cells(void)
     for (size_t b = 0; b < NB; b++) {
         const double x = b + 0.5;
         h[b] = 12 + 1.5 * cos(2 * M_PI * 8 * x / NB);
-        const double ys[PER] = {h[b], h[b] - 1, h[b] - 2.5, h[b] + 4};
+        /* the passive particle: above the front, or 1.5 a below it (infiltrated: b = 1 mod 4), or 0.5 a below
+         * (at the interface, not infiltrated: b = 3 mod 4) */
+        const double yp = b % 4 == 1 ? h[b] - 1.5 : b % 4 == 3 ? h[b] - 0.5 : h[b] + 4;
+        const double ys[PER] = {h[b], h[b] - 1, h[b] - 2.5, yp};
         for (size_t q = 0; q < PER; q++) {
             const size_t i = b * PER + q;
             xy[2 * i] = x, xy[2 * i + 1] = ys[q], rad[i] = 0.7, type[i] = q == PER - 1 ? COL_PASSIVE : COL_ACTIVE;
@@ -200,6 +203,8 @@ static void test_fingers_cells(void)
     CHECK(f.mode == 8 && f.mode_wavelength == 8 && fabs(f.mode_amplitude - 1.5) <= tol && f.mode_amplitude == g.amplitude[7],
           "channel: 8 fingers of wavelength 8 a, amplitude 1.5 within %.2g (got %d, %g, off by %.2g), = the modes of the heights", tol,
           f.mode, f.mode_wavelength, fabs(f.mode_amplitude - 1.5));
+    CHECK(f.passive == NB && f.infiltrated == NB / 4, "passive particles %zu (of %d), infiltrated %zu (of %d): more than 1 a below "
+          "the front of their column", f.passive, NB, f.infiltrated, NB / 4);
     col_fingers_free(&f), col_fingers_free(&g);
 
     /* a free colony: one cell per arc at radius r(theta) = 10.2 + 0.1 cos(5 theta), theta at the arc centres; the
