@@ -72,6 +72,7 @@ typedef struct colony_picture_opts {
     const double *rangep;   /* --range: points at range, NULL for the field's default range */
     int w, h;               /* --size: 1024, and 0 for the height from the colony's aspect */
     int outline, bare;      /* --outline: disc outlines; --bare: no legend, scale bar or text */
+    int sinusoid;           /* --sinusoid: the front's selected mode drawn over it */
 } colony_picture_opts;
 colony_picture_opts colony_picture_defaults(void);
 /* If the current argument is a picture option, read it into p and return 1; else 0. */
@@ -124,6 +125,10 @@ int colony_band_px(int h);
 /* Time and R/chi (or L/chi), the field's legend and a scale bar in a and chi, drawn on im. */
 int colony_decorate(colr_image *im, const col_frame *fr, const char *field, const colr_cmap *cm, double lo, double hi,
                     const colr_view *v, col_err *e);
+/* The front's selected Fourier mode (colony analyze fingers) drawn over it as a sinusoid (the paper's Fig. 4b):
+ * mean + A cos(2 pi m x / span - phi) over the width (channel) or about the centroid (free). Returns 1 when
+ * the front has no selected mode (nothing drawn), 0 when drawn, -1 on error. */
+int colony_draw_front_mode(colr_image *im, const col_frame *fr, const colr_view *v, col_err *e);
 /* Image height for width w from the frame's aspect (channel: the whole width), between w/4 and 2w. */
 int colony_default_height(const col_frame *fr, int w);
 /* The scale bar's length in a for a view: 1, 2 or 5 x 10^k, at most a fifth of the width. */

@@ -94,3 +94,29 @@ int colony_decorate(colr_image *im, const col_frame *fr, const char *field, cons
     colr_font_free(f);
     return 0;
 }
+
+int colony_draw_front_mode(colr_image *im, const col_frame *fr, const colr_view *v, col_err *e)
+{
+    const col_cells c = col_cells_of_frame(fr);
+    col_fingers f;
+    if (col_fingers_analyze(&c, &f, e)) return col_err_push(e, __func__, __LINE__);
+    double cx = 0, cy = 0;
+    (void)col_cells_centroid(&c, &cx, &cy); /* fingers found active cells, so there is a centroid */
+    enum { NP = 721 };
+    double x[NP], y[NP];
+    const int drawn = f.mode > 0;
+    for (int k = 0; drawn && k < NP; k++) {
+        const double u = (double)k / (NP - 1); /* along the front, 0..1 */
+        const double h = f.mean + f.mode_amplitude * cos(2 * M_PI * f.mode * u - f.phase[f.mode - 1]);
+        if (fr->channel) x[k] = u * fr->width, y[k] = h;
+        else x[k] = cx + h * cos(2 * M_PI * u - M_PI), y[k] = cy + h * sin(2 * M_PI * u - M_PI);
+    }
+    if (drawn) {
+        const double wpx = im->h / 250.0 > 2 ? im->h / 250.0 : 2;
+        static const unsigned char halo[3] = {255, 255, 255}, line[3] = {214, 39, 40}; /* tab10 red on white */
+        colr_polyline(im, v, x, y, NP, 2.2 * wpx, halo);
+        colr_polyline(im, v, x, y, NP, wpx, line);
+    }
+    col_fingers_free(&f);
+    return drawn ? 0 : 1;
+}

@@ -12,7 +12,7 @@ static void usage(FILE *f)
 {
     fprintf(f,
             "usage: colony movie RUN.h5 [-o OUT.mp4] [--color FIELD] [--cmap MAP] [--range LO:HI]\n"
-            "                    [--size W[xH]] [--fps N] [--crf Q] [--preset P] [--follow] [--outline]\n"
+            "                    [--size W[xH]] [--fps N] [--crf Q] [--preset P] [--follow] [--outline] [--sinusoid]\n"
             "\n"
             "Encode every frame of a run as an H.264 MP4 (yuv420p, BT.709, faststart).\n"
             "\n"
@@ -24,6 +24,7 @@ static void usage(FILE *f)
             "  --preset P      x264 preset (default veryfast: encodes faster than llvmpipe renders)\n"
             "  --follow        refit the view to each frame instead of the final extent\n"
             "  --bare          no legend, scale bar or text\n"
+            "  --sinusoid      each frame's selected front mode drawn over the front (frames without one: none)\n"
             "  -o FILE         output (default: RUN.mp4)\n");
 }
 
@@ -95,6 +96,7 @@ int colony_cmd_movie(int argc, char **argv)
         if (follow) colony_fit_view_bands(&fr, pic.w, pic.h, 2 * bp, 4 * bp, &v);
         const int bad = colony_discset_fill(&ds, &fr, pic.field, pic.cmap, pic.rangep, pic.outline ? 1.0f : 0.0f, &e) ||
                         colr_draw_discs(c, &ds.d, &v, &ds.st, &im, &e) ||
+                        (pic.sinusoid && colony_draw_front_mode(&im, &fr, &v, &e) < 0) ||
                         (!pic.bare && colony_decorate(&im, &fr, pic.field, ds.st.cmap, ds.st.vmin, ds.st.vmax, &v, &e)) ||
                         colr_mp4_add(m, &im, &e);
         col_frame_free(&fr);

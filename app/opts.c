@@ -231,6 +231,7 @@ int colony_opt_picture(colony_opts *o, colony_picture_opts *p)
     else if (colony_opt(o, "--size", NULL)) colony_opt_size(o, &p->w, &p->h, COLONY_SIZE_W_ALONE);
     else if (colony_opt(o, "--outline", NULL)) p->outline = 1;
     else if (colony_opt(o, "--bare", NULL)) p->bare = 1;
+    else if (colony_opt(o, "--sinusoid", NULL)) p->sinusoid = 1;
     else return 0;
     return 1;
 }

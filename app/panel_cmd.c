@@ -11,7 +11,7 @@ static void usage(FILE *f)
 {
     fprintf(f,
             "usage: colony panel RUN.h5... -o OUT.png [--cols PARAM] [--rows PARAM] [--color FIELD] [--cmap MAP]\n"
-            "                    [--range LO:HI] [--tile PX] [--frame K] [--title TEXT]\n"
+            "                    [--range LO:HI] [--tile PX] [--frame K] [--title TEXT] [--sinusoid]\n"
             "\n"
             "Lay out the given runs (one frame each, default the last) on a grid: columns by the values of\n"
             "--cols (default theta1), rows by --rows (default theta2). PARAM is theta1, theta2, chi, beta or\n"
@@ -19,7 +19,8 @@ static void usage(FILE *f)
             "runs; each tile has its own scale bar (the runs' sizes differ).\n"
             "\n"
             "  --tile PX       tile size in pixels (default 360)\n"
-            "  --color FIELD   size (default), overlap, speed, vradial, type, clone\n");
+            "  --color FIELD   size (default), overlap, speed, vradial, type, clone\n"
+            "  --sinusoid      each tile's selected front mode drawn over its front (Fig. 4b)\n");
 }
 
 static double param_of(const col_frame *fr, const char *p)
@@ -69,7 +70,7 @@ int colony_cmd_panel(int argc, char **argv)
     static const char *const params[] = {"theta1", "theta2", "chi", "beta", "width", NULL};
     const char *out = NULL, *field = "size", *cmap_name = NULL, *cols = "theta1", *rows = "theta2";
     const char *title = NULL;
-    int tile = 360;
+    int tile = 360, sinusoid = 0;
     long frame = -1;
     double range[2], *rangep = NULL;
     const char **runs = calloc((size_t)argc + 1, sizeof *runs);
@@ -93,6 +94,7 @@ int colony_cmd_panel(int argc, char **argv)
         else if (colony_opt(&o, "--range", NULL)) rangep = colony_opt_pair(&o, range) ? NULL : range;
         else if (colony_opt(&o, "--title", NULL)) title = colony_opt_str(&o);
         else if (colony_opt(&o, "--tile", NULL)) colony_opt_int(&o, &tile, 64, 4096);
+        else if (colony_opt(&o, "--sinusoid", NULL)) sinusoid = 1;
         else if (colony_opt(&o, "--frame", NULL)) colony_opt_frame(&o, &frame);
         else if (colony_opt_is_operand(&o)) runs[nruns++] = o.arg;
         else colony_opt_unknown(&o);
@@ -164,7 +166,7 @@ int colony_cmd_panel(int argc, char **argv)
         categorical = ds.categorical, cm = ds.st.cmap, lo = ds.st.vmin, hi = ds.st.vmax;
         colr_view v;
         colony_fit_view(&fr[q], tile, tile, &v);
-        if (colr_draw_discs(c, &ds.d, &v, &ds.st, &im, &e)) {
+        if (colr_draw_discs(c, &ds.d, &v, &ds.st, &im, &e) || (sinusoid && colony_draw_front_mode(&im, &fr[q], &v, &e) < 0)) {
             col_err_print(&e, "colony");
             free(cd), free(rd);
             goto done;

@@ -13,7 +13,7 @@ static void usage(FILE *f)
 {
     fprintf(f,
             "usage: colony render RUN.h5 [-o OUT.png] [--frame K|last] [--color FIELD] [--cmap MAP]\n"
-            "                     [--range LO:HI] [--size W[xH]] [--outline] [--background white|black]\n"
+            "                     [--range LO:HI] [--size W[xH]] [--outline] [--background white|black] [--sinusoid]\n"
             "\n"
             "Render one frame of a run to an 8-bit RGB PNG (scene, time and field in its text chunks).\n"
             "\n"
@@ -27,6 +27,8 @@ static void usage(FILE *f)
             "  --outline        dark outline around each disc\n"
             "  --background B   white (default) or black\n"
             "  --bare           no legend, scale bar or text (the discs alone)\n"
+            "  --sinusoid       the front's selected Fourier mode drawn over it (colony analyze RUN fingers),\n"
+            "                   as in the paper's Fig. 4b\n"
             "  -o FILE          output (default: RUN_frameK.png)\n");
 }
 
@@ -200,11 +202,15 @@ int colony_cmd_render(int argc, char **argv)
     const int bp = pic.bare ? 0 : colony_band_px(pic.h);
     colony_fit_view_bands(&fr, pic.w, pic.h, 2 * bp, 4 * bp, &v);
     if (black) memset(ds.st.bg, 0, 3), memset(ds.st.outline_rgb, 0, 3);
+    int sin_rc = 0;
     if (colr_ctx_create(&c, pic.w, pic.h, &e) || colr_image_alloc(&im, pic.w, pic.h, &e) || colr_draw_discs(c, &ds.d, &v, &ds.st, &im, &e) ||
+        (pic.sinusoid && (sin_rc = colony_draw_front_mode(&im, &fr, &v, &e)) < 0) ||
         (!pic.bare && colony_decorate(&im, &fr, pic.field, ds.st.cmap, ds.st.vmin, ds.st.vmax, &v, &e))) {
         col_err_print(&e, "colony");
         goto done;
     }
+    if (sin_rc == 1)
+        fprintf(stderr, "colony: --sinusoid: the front has no selected mode (colony analyze %s fingers): none drawn\n", run);
     char defout[1200], tbuf[64], fbuf[64];
     if (!out) {
         const char *base = strrchr(run, '/');

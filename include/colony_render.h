@@ -97,6 +97,9 @@ void colr_fill_rect(colr_image *im, int x0, int y0, int x1, int y1, const unsign
 /* Horizontal colour legend, top-left corner (x, y), len x thick pixels, ticks at lo, mid, hi, title above. */
 void colr_legend(colr_image *im, colr_font *f, const colr_cmap *m, double lo, double hi, const char *title, int x,
                  int y, int len, int thick);
+/* A polyline through n points given in world units of view v, width_px pixels wide (round joins). */
+void colr_polyline(colr_image *im, const colr_view *v, const double *x, const double *y, size_t n, double width_px,
+                   const unsigned char rgb[3]);
 /* Scale bar of len_px pixels with its bottom-left corner at (x, y) and its label above. */
 void colr_scalebar(colr_image *im, colr_font *f, int x, int y, int len_px, int thick, const char *label);
 

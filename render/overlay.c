@@ -36,3 +36,26 @@ void colr_scalebar(colr_image *im, colr_font *f, int x, int y, int len_px, int t
     colr_fill_rect(im, x, y - thick, x + len_px, y, INK);
     if (label) colr_text_draw(im, f, x, y - thick - colr_text_height(f) / 3, label, INK);
 }
+
+void colr_polyline(colr_image *im, const colr_view *v, const double *x, const double *y, size_t n, double width_px,
+                   const unsigned char rgb[3])
+{
+    /* world to pixel centres: x to the right, y up (rows run top to bottom) */
+    const double sx = im->w / (v->x1 - v->x0), sy = im->h / (v->y1 - v->y0), r = 0.5 * width_px;
+    for (size_t k = 0; k + 1 < n; k++) {
+        const double ax = (x[k] - v->x0) * sx, ay = (v->y1 - y[k]) * sy;
+        const double bx = (x[k + 1] - v->x0) * sx, by = (v->y1 - y[k + 1]) * sy;
+        const double dx = bx - ax, dy = by - ay, len2 = dx * dx + dy * dy;
+        const int i0 = (int)floor(fmin(ax, bx) - r), i1 = (int)ceil(fmax(ax, bx) + r);
+        const int j0 = (int)floor(fmin(ay, by) - r), j1 = (int)ceil(fmax(ay, by) + r);
+        for (int j = j0 < 0 ? 0 : j0; j <= j1 && j < im->h; j++)
+            for (int i = i0 < 0 ? 0 : i0; i <= i1 && i < im->w; i++) {
+                /* distance from the pixel's centre to the segment */
+                const double px = i + 0.5 - ax, py = j + 0.5 - ay;
+                double t = len2 > 0 ? (px * dx + py * dy) / len2 : 0;
+                t = t < 0 ? 0 : t > 1 ? 1 : t;
+                const double ex = px - t * dx, ey = py - t * dy;
+                if (ex * ex + ey * ey <= r * r) memcpy(im->rgb + 3 * ((size_t)j * im->w + i), rgb, 3);
+            }
+    }
+}

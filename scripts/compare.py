@@ -268,7 +268,7 @@ def theory_sigma(t1, beta, lam):
 def seeded_rate(h5, t_from, lam):
     """sigma of the seeded mode 1 of one run: the least-squares slope of ln P(t), P the mode's amplitude projected
     on its initial phase, over t >= t_from while P stays above 3 x the frame's median mode amplitude (the noise
-    of the front's cells) and k P < 0.5 (linear: the seeded k A0 is 0.3). Returns (sigma, t, P, window)."""
+    of the front's cells) and k P < 1 (linear: the seeded k A0 is 0.3). Returns (sigma, t, P, window)."""
     rows = colony("analyze", h5, "fingers", "--spectrum")
     frames = {}
     for r in rows:
@@ -286,7 +286,7 @@ def seeded_rate(h5, t_from, lam):
         noise = amps[len(amps) // 2] if amps else 0.0
         P = A * math.cos(ph - ph0)
         ts.append(float(m1["t"])), ps.append(P)
-        ok.append(P > 3 * noise and k * P < 0.5)
+        ok.append(P > 3 * noise and k * P < 1)
     win = []
     for t, P, good in zip(ts, ps, ok):
         if t < t_from or (not good and not win):
