@@ -56,6 +56,73 @@ for b in ("0.75", "0.02"):
     print("%s %s Eq. 12 sigma = %+.3f: the seeded mode %s: seeds' mean P(2) = %.3f a, P(10) = %.3f a, noise of the "
           "change %.3f a" % ("ok" if ok else "FAIL", b, sigma, want, p2, p10, nz))
 PY
-check "the verdicts were computed" "[ \$? -eq 0 ] && [ \$(wc -l < '$tmp/verdict') -eq 2 ]"
+vrc=$?
+# render --sinusoid draws the front's selected mode where the analysis puts it: every red pixel column over the
+# channel's width has its red pixels centred on mean + A cos(2 pi m x / w - phi) (fingers --json and --spectrum's
+# last frame) within one pixel (the line is drawn by distance to a polyline of 721 points, ~0.05 px off a curve
+# this gentle), and at least 95 % of the columns have one (the ends are drawn to x = 0 and w)
+"$colony" render "$tmp/b0.75.1.h5" --color type --bare --sinusoid --size 600x1200 -o "$tmp/sin.png" 2>"$tmp/sin.err"
+check "render --sinusoid exits 0" "[ \$? -eq 0 ]"
+"$colony" analyze "$tmp/b0.75.1.h5" fingers --json > "$tmp/sin.json" 2>/dev/null
+/usr/bin/python3 - "$tmp" > "$tmp/sin.verdict" <<'PY'
+import csv, json, math, struct, sys, zlib
+tmp = sys.argv[1]
+data = open(tmp + "/sin.png", "rb").read()
+pos, text, idat, W, H = 8, {}, b"", 0, 0
+while pos < len(data):
+    n, kind = struct.unpack(">I4s", data[pos:pos + 8])
+    body = data[pos + 8:pos + 8 + n]
+    if kind == b"IHDR":
+        W, H = struct.unpack(">II", body[:8])
+    elif kind == b"tEXt":
+        k, v = body.split(b"\0", 1)
+        text[k.decode()] = v.decode()
+    elif kind == b"IDAT":
+        idat += body
+    pos += 12 + n
+raw = zlib.decompress(idat)  # 8-bit RGB, filter byte per row; undo the PNG filters
+rows, prev, stride = [], bytearray(3 * W), 3 * W
+for j in range(H):
+    f, line = raw[j * (stride + 1)], bytearray(raw[j * (stride + 1) + 1:(j + 1) * (stride + 1)])
+    for i in range(stride):
+        a = line[i - 3] if i >= 3 else 0
+        b = prev[i]
+        c = prev[i - 3] if i >= 3 else 0
+        if f == 1: line[i] = (line[i] + a) & 255
+        elif f == 2: line[i] = (line[i] + b) & 255
+        elif f == 3: line[i] = (line[i] + (a + b) // 2) & 255
+        elif f == 4:
+            p = a + b - c
+            pa, pb, pc = abs(p - a), abs(p - b), abs(p - c)
+            line[i] = (line[i] + (a if pa <= pb and pa <= pc else b if pb <= pc else c)) & 255
+    rows.append(line)
+    prev = line
+x0, y0, x1, y1 = map(float, text["colony:view"].split())
+j = json.load(open(tmp + "/sin.json"))
+m, mean, A = j["fingers"], j["front_mean"], j["amplitude"]
+spec = list(csv.DictReader(open(tmp + "/b0.75.1.csv")))
+last = max(int(r["frame"]) for r in spec)
+phi = next(float(r["phase"]) for r in spec if int(r["frame"]) == last and int(r["mode"]) == m)
+w = 32.0
+px = (y1 - y0) / H
+worst, cols, hit = 0.0, 0, 0
+for i in range(W):
+    x = x0 + (i + 0.5) * (x1 - x0) / W
+    if not (0.5 * px < x < w - 0.5 * px):
+        continue
+    cols += 1
+    red = [jj for jj in range(H) if tuple(rows[jj][3 * i:3 * i + 3]) == (214, 39, 40)]
+    if not red:
+        continue
+    hit += 1
+    yc = y1 - (sum(red) / len(red) + 0.5) * px
+    worst = max(worst, abs(yc - (mean + A * math.cos(2 * math.pi * m * x / w - phi))) / px)
+ok = m >= 1 and hit >= 0.95 * cols and worst <= 1
+print("%s mode %d (A = %.3g a): red in %d of %d columns, centred within %.3g px of the curve" %
+      ("ok" if ok else "FAIL", m, A, hit, cols, worst))
+PY
+read -r v rest < "$tmp/sin.verdict"
+check "render --sinusoid: $rest" "[ '$v' = ok ]"
+check "the verdicts were computed" "[ $vrc -eq 0 ] && [ \$(wc -l < '$tmp/verdict') -eq 2 ]"
 while read -r v rest; do check "beta = $rest" "[ '$v' = ok ]"; done < "$tmp/verdict"
 finish
