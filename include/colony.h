@@ -353,6 +353,7 @@ typedef struct col_rkc_state {
     double margin;         /* the stages cover margin x |lambda_max| (COL_RKC_MARGIN; raised when a cell
                             * rattles, since the estimate missed a mode); in the checkpoint */
     int64_t raises;        /* times the margin was raised; in the checkpoint */
+    int64_t tolerated;     /* reversal episodes below COL_RKC_RATTLE_AMP d_c, let be; in the checkpoint */
     double *work;          /* stage scratch, 9 n doubles, indexed by cell */
     size_t work_cap;
     int local_relax;       /* 1 (experimental, bench accuracy --local-relax): after divisions relax only the
@@ -371,6 +372,7 @@ col_rkc_state *col_rkc_state_of(const col_sim *s);
                                 * Theta1 = 1e-4, dt = 2e-3 to 4e-3); measured fastest of 0.3, 0.6, 1.0, 1.5 */
 #define COL_RKC_MARGIN 1.2     /* initial margin: stages cover this multiple of the estimated |lambda_max| */
 #define COL_RKC_MARGIN_MAX 8   /* a rattle raises the margin x 1.5, capped here; a rattle at the cap stops the run */
+#define COL_RKC_RATTLE_AMP 0.1 /* a rattle whose step moves the cell by less than this x d_c is let be */
 #define COL_RKC_REFRESH 20     /* steps between estimates of |lambda_max| (also on N doubling) */
 /* Euler re-estimates the stiffest mode for dt = auto this often (steps), when the cell count doubled, or at every
  * change of a small colony (< 64 cells, where one division changes the contact network). A power iteration

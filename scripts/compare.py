@@ -2,7 +2,8 @@
 """The paper's comparisons of the discrete model with the continuum theory, one command per figure.
 
     /usr/bin/python3 scripts/compare.py FIG [--out DIR] [--jobs J]
-        FIG: fig1bc fig1g fig3b fig3c fig4ab fig4c fig4regimes dispersion infiltration all (all: the quick ones)
+        FIG: fig1bc fig1g fig3b fig3c fig4ab fig4c fig4regimes dispersion infiltration fig4c_full all
+        (all: the quick ones; the last four run many scenes, J at a time, and take from minutes to an hour)
 
 Each runs the scenes it needs (reduced sizes, listed below and in the plot titles), measures with
 `colony analyze`, computes the prediction with `colony theory` (no fitted parameter anywhere) and writes
@@ -413,7 +414,79 @@ def infiltration(out, jobs=2):
     return fig, rows
 
 
-FIGS = {"infiltration": infiltration, "dispersion": dispersion, "fig4regimes": fig4regimes, "fig4c": fig4c, "fig1bc": fig1bc, "fig1g": lambda o: profiles(o, "free"), "fig3b": lambda o: profiles(o, "channel"),
+def fig4c_full(out, jobs=2):
+    """Fig. 4c at the paper's parameters: g(t) = dA/dt / (w chi) of a narrow (w = 12 a, stable) and a wide
+    (w = 150 a) channel from a row, beta = 0.75, Lambda = 5, Theta2 = 10, at chi = 10, 15, 20 a
+    (scenes/fig4c_stable.ini), seeds averaged; Delta g = g_wide - g_narrow and its exponential growth rate,
+    fitted over the window where Delta g rises above the seeds' scatter and before it saturates (the
+    first e-fold up to its maximum), against 2 sigma_max (Eq. 12 over the band a..w) and, for the paper's
+    inset, chi sigma_max."""
+    seeds = {12: 6, 150: 3}
+    tend = 25
+    specs, keys = [], []
+    for chi in (10, 15, 20):
+        for w in (12, 150):
+            for seed in range(1, seeds[w] + 1):
+                specs.append(("g4c_c%g_w%d_s%d" % (chi, w, seed), "fig4c_stable.ini", "model.theta1=%r" % (1 / (4 * chi * chi)),
+                              "geometry.width=%d" % w, "run.t_end=%g" % tend, "run.seed=%d" % seed, "output.frame_dt=0",
+                              "output.fields=none", "output.profiles=none", "output.series_dt=0.05"))
+                keys.append((chi, w, seed))
+    paths = runs_parallel(out, jobs, specs)
+    g = {}
+    for (chi, w, seed), h5 in zip(keys, paths):
+        if h5 is None:
+            continue
+        m = colony("analyze", h5, "growth", "--window", "0.5")
+        g.setdefault((chi, w), []).append((col(m, "t"), col(m, "g")))
+    rows = []
+    fig, (a, b) = plt.subplots(1, 2, figsize=(12, 4.8))
+    for chi, c in ((10, "C0"), (15, "C1"), (20, "C2")):
+        if (chi, 12) not in g or (chi, 150) not in g:
+            continue
+        n = min(len(x[0]) for x in g[(chi, 12)] + g[(chi, 150)])
+        ts = g[(chi, 12)][0][0][:n]
+        mean = lambda runs: [sum(r[1][i] for r in runs) / len(runs) for i in range(n)]
+        gn, gw = mean(g[(chi, 12)]), mean(g[(chi, 150)])
+        # the scatter of the difference: the seeds' standard errors added in quadrature, per sample
+        def se(runs, mu):
+            k = len(runs)
+            return [math.sqrt(sum((r[1][i] - mu[i]) ** 2 for r in runs) / (k - 1) / k) if k > 1 else 0 for i in range(n)]
+        en, ew = se(g[(chi, 12)], gn), se(g[(chi, 150)], gw)
+        dg = [x - y for x, y in zip(gw, gn)]
+        edg = [math.hypot(x, y) for x, y in zip(en, ew)]
+        a.plot(ts, gn, c=c, lw=0.8, ls="--", label="χ = %g a, w = 12 a" % chi)
+        a.plot(ts, gw, c=c, lw=1, label="χ = %g a, w = 150 a" % chi)
+        # fit window: from the first time Delta g exceeds 2 x its error (after t = 1) to its maximum
+        i0 = next((i for i in range(n) if ts[i] > 1 and dg[i] > 2 * edg[i] and dg[i] > 0), None)
+        fit = float("nan"), float("nan")
+        if i0 is not None:
+            i1 = max(range(i0, n), key=lambda i: dg[i])
+            win = [(ts[i], math.log(dg[i]), edg[i] / dg[i]) for i in range(i0, i1 + 1) if dg[i] > 0]
+            if len(win) >= 5:
+                # weighted least squares of ln Delta g: weights 1/(relative error)^2
+                W = [1 / max(e, 1e-6) ** 2 for _, _, e in win]
+                sw = sum(W)
+                mt = sum(wi * t for wi, (t, _, _) in zip(W, win)) / sw
+                my = sum(wi * y for wi, (_, y, _) in zip(W, win)) / sw
+                stt = sum(wi * (t - mt) ** 2 for wi, (t, _, _) in zip(W, win))
+                slope = sum(wi * (t - mt) * (y - my) for wi, (t, y, _) in zip(W, win)) / stt
+                fit = slope, 1 / math.sqrt(stt)
+                b.semilogy([x[0] for x in win], [math.exp(x[1]) for x in win], ".", c=c, ms=2,
+                           label="χ = %g a: rate %.3f ± %.3f" % (chi, fit[0], fit[1]))
+        th = subprocess.run([COLONY, "theory", "dispersion", "--theta1", repr(1 / (4 * chi * chi)), "--beta", "0.75", "--Lambda",
+                             "5", "--lambda-min", repr(1 / chi), "--lambda-max", repr(150 / chi), "--points", "2"],
+                            capture_output=True, text=True).stderr
+        smax = float(th.split("sigma_max = ")[1].split()[0])
+        rows.append(dict(chi=chi, seeds_narrow=len(g[(chi, 12)]), seeds_wide=len(g[(chi, 150)]), fitted_rate=fit[0],
+                         fitted_err=fit[1], two_sigma_max_eq12=2 * smax, chi_sigma_fit=chi * fit[0] / 2, chi_sigma_max=chi * smax))
+    a.set(xlabel="t / t*", ylabel="g / (ν/a)", title="Fig. 4c: g(t), β = 0.75, Λ = 5, Θ2 = 10 (seed means)")
+    a.legend(fontsize=6)
+    b.set(xlabel="t / t*", ylabel="Δg (fitted window)", title="Δg ~ exp(rate t) against 2 σ_max of Eq. (12)")
+    b.legend(fontsize=7)
+    return fig, rows
+
+
+FIGS = {"fig4c_full": fig4c_full, "infiltration": infiltration, "dispersion": dispersion, "fig4regimes": fig4regimes, "fig4c": fig4c, "fig1bc": fig1bc, "fig1g": lambda o: profiles(o, "free"), "fig3b": lambda o: profiles(o, "channel"),
         "fig3c": fig3c, "fig4ab": fig4ab}
 
 
@@ -424,7 +497,7 @@ def main():
     ap.add_argument("--jobs", type=int, default=2, help="dispersion: runs at a time, one thread each (default 2)")
     a = ap.parse_args()
     os.makedirs(os.path.join(a.out, "runs"), exist_ok=True)
-    sweeps = ("dispersion", "infiltration")  # run several scenes at a time
+    sweeps = ("dispersion", "infiltration", "fig4c_full")  # run several scenes at a time
     for name in [f for f in FIGS if f not in ("fig4regimes",) + sweeps] if a.fig == "all" else [a.fig]:  # all: the quick ones
         fig, rows = FIGS[name](a.out, a.jobs) if name in sweeps else FIGS[name](a.out)
         fig.tight_layout()

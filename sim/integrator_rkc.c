@@ -200,15 +200,17 @@ static int relax_local(col_sim *s, col_rkc_state *st, col_err *e)
         }
     }
     /* The substeps moved the region by the transient plus k dte of its slow motion, which the stages take
-     * again over the whole dt: take the slow part back out, as the velocity once the transient has decayed
-     * (measured: without this the front of bench accuracy --case medium ran 6.5 % ahead, k dte / dt = 13 %). */
+     * again over the whole dt: take the slow part back out, as the velocity once the transient has decayed,
+     * where it has (|v| <= u0, the front's speed: faster is still the transient, as in a burst of divisions,
+     * and stays). Measured: without this the front of bench accuracy --case medium ran 6.5 % ahead
+     * (k dte / dt = 13 %); subtracting a transient's velocity too moved a burst's cells by 2.5 a. */
     if (k > 0) {
         col_forces_subset(s, active, m);
-        const double back = k * dte;
+        const double back = k * dte, u0sq = 1 / s->theta1;
 #pragma omp parallel for schedule(static) if (m > s->omp_min)
         for (long r = 0; r < nm; r++) {
             const int i = active[r];
-            s->x[i] -= back * s->vx[i], s->y[i] -= back * s->vy[i];
+            if (s->vx[i] * s->vx[i] + s->vy[i] * s->vy[i] <= u0sq) s->x[i] -= back * s->vx[i], s->y[i] -= back * s->vy[i];
         }
     }
     st->relax_steps += k;
@@ -354,6 +356,19 @@ static void rkc_free(void *state)
 static int rkc_on_rattle(col_sim *s, long i, col_err *e)
 {
     col_rkc_state *st = s->integrator_state;
+    /* A reversal too small to matter is not a mode out of reach: at Theta2 = 10 the jammed bulk, where every
+     * cell sits at the arrest overlap d_c, has isolated episodes of growing reversals of |v| dt ~ 0.025 d_c
+     * that end by themselves (measured: a w = 15 a seeded channel, 7 such episodes up to t = 20, the run
+     * unchanged in every other respect when they are let be; each used to raise the margin, 8 x after five,
+     * and then stop the run). Raising costs stages for the rest of the run: tolerate the episode while the
+     * cell's step moves it by less than COL_RKC_RATTLE_AMP d_c (its growth rate then changes by less than
+     * that fraction); a mode the stages truly miss grows past it and is answered as before. */
+    const double step = sqrt(s->vx[i] * s->vx[i] + s->vy[i] * s->vy[i]) * s->dt;
+    if (step < COL_RKC_RATTLE_AMP / s->theta2) {
+        st->tolerated++;
+        memset(s->flips, 0, s->n * sizeof *s->flips);
+        return 0;
+    }
     if (st->margin < COL_RKC_MARGIN_MAX) {
         st->margin = fmin(1.5 * st->margin, COL_RKC_MARGIN_MAX);
         st->raises++;
@@ -388,8 +403,9 @@ static void rkc_summary(const col_sim *s, int64_t steps, char *buf, size_t size)
     const col_rkc_state *st = s->integrator_state;
     snprintf(buf, size,
              ", %.2f of them division-relaxation substeps; %lld steps redone; stage margin %.3g x |lambda_max| (raised "
-             "%lld times on rattling)",
-             (double)st->relax_total / steps, (long long)st->rejected, st->margin, (long long)st->raises);
+             "%lld times on rattling; %lld reversal episodes below %g d_c let be)",
+             (double)st->relax_total / steps, (long long)st->rejected, st->margin, (long long)st->raises,
+             (long long)st->tolerated, COL_RKC_RATTLE_AMP);
 }
 
 /* The margin and its raises decide the stage counts of later steps: an exact restart needs them. */
@@ -397,6 +413,8 @@ static const col_state_field rkc_checkpoint[] = {
     {"rkc_margin", COL_STATE_F64, offsetof(col_rkc_state, margin), COL_RKC_MARGIN,
      "RKC: the stages cover this multiple of the estimated |lambda_max|"},
     {"rkc_margin_raises", COL_STATE_I64, offsetof(col_rkc_state, raises), 0, "RKC: times a rattle raised the margin"},
+    {"rkc_rattles_tolerated", COL_STATE_I64, offsetof(col_rkc_state, tolerated), 0,
+     "RKC: reversal episodes too small to raise the margin (COL_RKC_RATTLE_AMP)"},
 };
 
 /* health_keep 1: a reversal counts only when it grows. The stable modes of an RKC step may reverse at every

@@ -67,6 +67,7 @@ int col_run(const col_scene *sc, const col_run_opts *o, col_run_result *r, col_e
             col_sim_free(&s);
             return col_err_push(e, __func__, __LINE__);
         }
+        if (col_rkc_state_of(&s)) col_rkc_state_of(&s)->local_relax = sc->relax_local;
     } else if (col_scene_setup(sc, &s, &o->report, o->interrupt, e)) {
         if (!(o->interrupt && *o->interrupt)) e->status = 2; /* the scene describes no valid initial state */
         return col_err_push(e, __func__, __LINE__);
@@ -77,6 +78,7 @@ int col_run(const col_scene *sc, const col_run_opts *o, col_run_result *r, col_e
             col_sim_free(&s);
             return col_err_push(e, __func__, __LINE__);
         }
+        if (col_rkc_state_of(&s)) col_rkc_state_of(&s)->local_relax = sc->relax_local;
         col_integrator_prepare(&s); /* a restart keeps the checkpoint's list, to continue exactly */
     }
     int rc = 0;

@@ -68,7 +68,7 @@ enum {
     K_TYPE, K_WIDTH,
     K_BETA, K_THICKNESS, K_RADIUS, K_GAP, K_PACKING, K_FRAC_LARGE,
     K_CELLS, K_DEPTH, K_AMPLITUDE, K_MODE,
-    K_SEED, K_DT, K_ALLOW_UNSTABLE_DT, K_INTEGRATOR, K_T_END, K_STOP_R_CHI, K_STOP_L_CHI, K_MAX_CELLS,
+    K_SEED, K_DT, K_ALLOW_UNSTABLE_DT, K_INTEGRATOR, K_RELAX, K_T_END, K_STOP_R_CHI, K_STOP_L_CHI, K_MAX_CELLS,
     K_WALL_TIME,
     K_FRAME_DT, K_SERIES_DT, K_FIELDS, K_PROFILES, K_PROFILE_WIDTH, K_CHECKPOINT_WALL,
     K_COUNT
@@ -220,6 +220,14 @@ static const struct keydef keys[K_COUNT] = {
                              "|lambda_max| / 1.93) force evaluations. `rkc`: the second-order variant, s ~ sqrt(dt "
                              "|lambda_max| / 0.65). With both, the division transients at a step's start are resolved "
                              "by Euler substeps first. See the README, \"Choosing an integrator\"."},
+    [K_RELAX] = {S_RUN, "relax", .type = T_WORD, .off = AT(relax_local, int), WORDS("global", "local"), VALUES(0, 1),
+                 .def = "global",
+                 .doc = "How `rkc` and `rkc1` resolve the transient after divisions (Euler has none to resolve). "
+                        "`global`: Euler substeps on every particle, spending that time of the step. `local` "
+                        "(experimental): the same substeps on the daughters and the neighbours they reach in that many "
+                        "contacts only, in no time, then the slow motion of those substeps taken back out; cheaper where "
+                        "most of the colony is far from any division (a deep channel), measured against `global` in the "
+                        "README (\"Choosing an integrator\")."},
     [K_T_END] = {S_RUN, "t_end", POSITIVE(t_end), .units = "t*",
                  .doc = "Stop at the end of the first step with t >= t_end (whole steps only, so the overshoot is below "
                         "dt and a restart continues the run exactly)."},

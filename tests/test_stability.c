@@ -166,7 +166,22 @@ static void margin_raise(void)
     col_sim_add(&s, 0, 0, 0.9, COL_ACTIVE, -1, &e);
     col_sim_add(&s, 5, 0, 0.9, COL_ACTIVE, -1, &e);
     col_sim_set_integrator(&s, &col_integrator_rkc1, &e);
+    s.dt = COL_RKC1_DT_AUTO; /* by hand, as the rest: the step dt = auto takes */
     const col_rkc_state *st = col_rkc_state_of(&s);
+    /* first a small episode: |v| dt = 0.05 d_c at its largest, below COL_RKC_RATTLE_AMP d_c: let be */
+    const double vsmall = 0.05 / s.theta2 / s.dt / pow(1.1, COL_RATTLE_STEPS);
+    int small_ok = 1;
+    for (int k = 0; k <= COL_RATTLE_STEPS; k++) {
+        const double v = vsmall * pow(1.1, k) * (k % 2 ? -1 : 1);
+        s.vx[0] = v, s.vy[0] = 0, s.vx[1] = s.vy[1] = 0, s.d[0] = s.d[1] = 0, s.da[0] = s.da[1] = 1;
+        s.health_ready = 0;
+        long cell;
+        const int h = col_check_health(&s, &cell, &e);
+        if (h < 0 || (h > 0 && s.integrator->on_rattle(&s, cell, &e) != 0)) small_ok = 0;
+    }
+    CHECK(small_ok && st->margin == COL_RKC_MARGIN && st->raises == 0 && st->tolerated == 1 && s.flips[0] == 0,
+          "a growing reversal whose step moves the cell by 0.05 d_c (< %g d_c) is let be: margin %.3g, %lld raises, "
+          "%lld tolerated", COL_RKC_RATTLE_AMP, st->margin, (long long)st->raises, (long long)st->tolerated);
     s.dtctl.last_step = 10;
     int raised = 1, stopped = 0;
     double m_prev = st->margin;
@@ -284,6 +299,62 @@ static void burst(const col_integrator *in, double theta1, double theta2)
     col_sim_free(&s);
 }
 
+/* Local relaxation (col_rkc_state.local_relax) against the global one on the same burst: the first step from
+ * the same state, each relaxation then the stages. Both resolve the daughters' transient with the same Euler
+ * substeps (every cell of a burst is a daughter: the local set is all of them); they differ in where the k
+ * substeps' time goes: the global relaxation spends k dte of the step on them, the local one spends none and
+ * takes the slow motion of k dte back out. So the states after one step differ by about that slow motion:
+ * at most u0 k dte < u0 dt, the bound checked; then the local run must pass the burst's own checks. */
+static void burst_local(double theta1, double theta2)
+{
+    col_sim g, l;
+    col_sim *both[2] = {&g, &l};
+    for (int v = 0; v < 2; v++) {
+        col_sim *s = both[v];
+        col_sim_init(s, theta1, theta2, 1.0, COL_GEOM_FREE, 0, 11, &e);
+        const int rings = 8;
+        for (int q = -rings; q <= rings; q++)
+            for (int r = -rings; r <= rings; r++) {
+                if (abs(q + r) > rings) continue;
+                col_sim_add(s, 2.0 * (q + 0.5 * r), 2.0 * (r * sqrt(3) / 2), 1.0 + 1e-9, COL_ACTIVE, -1, &e);
+            }
+        col_sim_set_dt_auto(s, 0);
+        use(s, &col_integrator_rkc1);
+        if (v == 1) col_rkc_state_of(s)->local_relax = 1;
+    }
+    const size_t n0 = g.n;
+    const double R0 = col_radius_R(&g);
+    int ok = 1;
+    /* the step that divides, then the one that relaxes (the divisions of a step are relaxed at the next) */
+    for (int k = 0; k < 2 && ok; k++)
+        for (int v = 0; v < 2 && ok; v++)
+            if (col_step(both[v], &e)) ok = 0;
+    double dmax = 0; /* cell by cell, matched by id (the state may be kept in another order) */
+    int64_t *at = ok && g.n == l.n ? calloc(2 * g.n + 2, sizeof *at) : NULL;
+    for (size_t i = 0; at && i < l.n; i++)
+        if (l.id[i] >= 0 && (size_t)l.id[i] < 2 * g.n + 2) at[l.id[i]] = (int64_t)i + 1;
+    for (size_t i = 0; at && i < g.n; i++) {
+        const int64_t j = g.id[i] >= 0 && (size_t)g.id[i] < 2 * g.n + 2 ? at[g.id[i]] - 1 : -1;
+        dmax = j < 0 ? INFINITY : fmax(dmax, hypot(g.x[i] - l.x[j], g.y[i] - l.y[j]));
+    }
+    free(at);
+    const double bound = g.dt / sqrt(theta1);
+    CHECK(ok && g.n == 2 * n0 && l.n == g.n && dmax < bound,
+          "burst of %zu divisions, rkc1 with local relaxation against global: largest position difference after the "
+          "relaxing step %.3g a < u0 dt = %.3g a%s%s", n0, dmax, bound, ok ? "" : ": ", ok ? "" : e.msg);
+    outcome o;
+    memset(&o, 0, sizeof o);
+    o.ok = ok;
+    while (o.ok && l.t < 0.05)
+        if (col_step(&l, &e)) o.ok = 0, snprintf(o.why, sizeof o.why, "%.500s", e.msg);
+    if (o.ok) finish(&l, &o);
+    const double R1 = col_radius_R(&l);
+    CHECK(o.ok && o.finite && o.max_td <= 2 && R1 < sqrt(2) * R0 + 2,
+          "burst, rkc1 with local relaxation, Theta2/Theta1 = %.0e: finite, relaxed max Theta2 d = %.3f, R %.2f -> %.2f "
+          "(bound %.2f)%s%s", theta2 / theta1, o.max_td, R0, R1, sqrt(2) * R0 + 2, o.ok ? "" : ": ", o.why);
+    col_sim_free(&g), col_sim_free(&l);
+}
+
 int main(void)
 {
     stability_functions();
@@ -302,5 +373,6 @@ int main(void)
     burst(&col_integrator_euler, 1e-2, 1);
     burst(&col_integrator_rkc, 1e-4, 10);
     burst(&col_integrator_rkc1, 1e-4, 10);
+    burst_local(1e-4, 10);
     return check_done();
 }
