@@ -266,6 +266,18 @@ int col_fingers_modes(const double *height, size_t ncols, double span, col_finge
     return 0;
 }
 
+/* The front column (channel: of x; free: of the angle about (cx, cy)) of particle i among nb, and its height
+ * there (y, or the distance from (cx, cy)) into *v. */
+static size_t front_column(const col_cells *c, size_t i, double cx, double cy, size_t nb, double *v)
+{
+    const double x = c->x[i * c->stride], y = c->y[i * c->stride];
+    double u;
+    if (c->channel) u = x / c->width, *v = y;
+    else u = (atan2(y - cy, x - cx) + M_PI) / (2 * M_PI), *v = hypot(x - cx, y - cy);
+    const size_t b = (size_t)(u * nb);
+    return b >= nb ? nb - 1 : b;
+}
+
 int col_fingers_analyze(const col_cells *c, col_fingers *f, col_err *e)
 {
     memset(f, 0, sizeof *f);
@@ -280,12 +292,8 @@ int col_fingers_analyze(const col_cells *c, col_fingers *f, col_err *e)
     for (size_t b = 0; b < nb; b++) h[b] = NAN;
     for (size_t i = 0; i < c->n; i++) {
         if (c->type[i] != COL_ACTIVE) continue;
-        const double x = c->x[i * c->stride], y = c->y[i * c->stride];
-        double u, v;
-        if (c->channel) u = x / c->width, v = y;
-        else u = (atan2(y - cy, x - cx) + M_PI) / (2 * M_PI), v = hypot(x - cx, y - cy);
-        size_t b = (size_t)(u * nb);
-        if (b >= nb) b = nb - 1;
+        double v;
+        const size_t b = front_column(c, i, cx, cy, nb, &v);
         if (!(h[b] >= v)) h[b] = v;
     }
     /* empty columns (narrow gaps between fingers) take the lowest height seen: they are troughs */
@@ -295,12 +303,8 @@ int col_fingers_analyze(const col_cells *c, col_fingers *f, col_err *e)
     for (size_t b = 0; b < nb; b++) h[b] = isnan(h[b]) ? hmin : h[b];
     for (size_t i = 0; i < c->n; i++) {
         if (c->type[i] != COL_PASSIVE) continue;
-        const double x = c->x[i * c->stride], y = c->y[i * c->stride];
-        double u, v;
-        if (c->channel) u = x / c->width, v = y;
-        else u = (atan2(y - cy, x - cx) + M_PI) / (2 * M_PI), v = hypot(x - cx, y - cy);
-        size_t b = (size_t)(u * nb);
-        if (b >= nb) b = nb - 1;
+        double v;
+        const size_t b = front_column(c, i, cx, cy, nb, &v);
         f->passive++;
         if (v < h[b] - 1) f->infiltrated++;
     }
