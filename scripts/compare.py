@@ -396,18 +396,19 @@ def infiltration(out, jobs=2):
     for (t2, seed), h5 in zip(keys, paths):
         if h5 is None:
             continue
-        for k in range(0, 21):
+        for k in range(0, 21):  # by frame: Euler's dt = auto puts a frame at t = 20.001 rather than 20
             j = colony("analyze", h5, "fingers", "--frame", str(k), "--json", json_out=True)
-            series.setdefault(t2, {}).setdefault(j["t"], []).append(j["infiltrated_fraction"])
+            series.setdefault(t2, {}).setdefault(k, []).append((j["t"], j["infiltrated_fraction"]))
     rows = []
     fig, a = plt.subplots(1, 1, figsize=(6, 4.5))
-    for t2, byt in sorted(series.items()):
-        ts = sorted(byt)
-        m = [sum(byt[t]) / len(byt[t]) for t in ts]
-        se = [math.sqrt(sum((x - mu) ** 2 for x in byt[t]) / (len(byt[t]) - 1) / len(byt[t])) if len(byt[t]) > 1 else 0
-              for t, mu in zip(ts, m)]
-        a.errorbar(ts, m, se, fmt="o-", ms=3, capsize=2, label="Θ2 = %g (%d seeds)" % (t2, len(byt[ts[-1]])))
-        rows.append(dict(theta2=t2, t=ts[-1], seeds=len(byt[ts[-1]]), infiltrated_fraction=m[-1], err=se[-1]))
+    for t2, byk in sorted(series.items()):
+        ks = sorted(byk)
+        ts = [sum(x[0] for x in byk[k]) / len(byk[k]) for k in ks]
+        fr = [[x[1] for x in byk[k]] for k in ks]
+        m = [sum(v) / len(v) for v in fr]
+        se = [math.sqrt(sum((x - mu) ** 2 for x in v) / (len(v) - 1) / len(v)) if len(v) > 1 else 0 for v, mu in zip(fr, m)]
+        a.errorbar(ts, m, se, fmt="o-", ms=3, capsize=2, label="Θ2 = %g (%d seeds)" % (t2, len(fr[-1])))
+        rows.append(dict(theta2=t2, t=ts[-1], seeds=len(fr[-1]), infiltrated_fraction=m[-1], err=se[-1]))
     a.set(xlabel="t / t*", ylabel="passive particles infiltrated (fraction)",
           title="Θ2 remark: χ = 10 a, w = 128 a, β = 0.75, Λ = 5 (±1 s.e.)")
     a.legend()
