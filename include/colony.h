@@ -372,7 +372,8 @@ col_rkc_state *col_rkc_state_of(const col_sim *s);
                                 * Theta1 = 1e-4, dt = 2e-3 to 4e-3); measured fastest of 0.3, 0.6, 1.0, 1.5 */
 #define COL_RKC_MARGIN 1.2     /* initial margin: stages cover this multiple of the estimated |lambda_max| */
 #define COL_RKC_MARGIN_MAX 8   /* a rattle raises the margin x 1.5, capped here; a rattle at the cap stops the run */
-#define COL_RKC_RATTLE_AMP 0.1 /* a rattle whose step moves the cell by less than this x d_c is let be */
+#define COL_RKC_RATTLE_AMP 0.1 /* a rattle whose step moves the cell by less than this x d_c */
+#define COL_RKC_RATTLE_MAX 0.01 /* and less than this (a) is let be (integrator_rkc.c) */
 #define COL_RKC_REFRESH 20     /* steps between estimates of |lambda_max| (also on N doubling) */
 /* Euler re-estimates the stiffest mode for dt = auto this often (steps), when the cell count doubled, or at every
  * change of a small colony (< 64 cells, where one division changes the contact network). A power iteration

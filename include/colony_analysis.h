@@ -146,9 +146,10 @@ typedef struct col_fingers {
     int mode;                     /* selected mode: the largest of wavelength >= 4 a if above 3 x the median, else 0 */
     double mode_wavelength, mode_amplitude; /* NaN when mode = 0 */
     size_t passive;               /* passive particles in the frame */
-    size_t infiltrated;           /* of them, those whose centre lies more than 1 a below the front of its column
-                                   * (an active cell above it within half a column): inside the colony (main text,
-                                   * the Theta2 remark: they infiltrate for Theta2 > 1) */
+    size_t infiltrated;           /* of them, those whose centre lies more than 1 a below the front of its 1 a column
+                                   * (the outermost active centre there, or the lowest front height when the column
+                                   * has none): inside the colony (main text, the Theta2 remark). Particles against a
+                                   * steep finger flank count too */
 } col_fingers;
 /* From the active cells of c: heights over x (channel) or over the angle about the centroid (free). */
 int col_fingers_analyze(const col_cells *c, col_fingers *f, col_err *e);

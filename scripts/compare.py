@@ -3,7 +3,8 @@
 
     /usr/bin/python3 scripts/compare.py FIG [--out DIR] [--jobs J]
         FIG: fig1bc fig1g fig3b fig3c fig4ab fig4c fig4regimes dispersion infiltration fig4c_full all
-        (all: the quick ones; the last four run many scenes, J at a time, and take from minutes to an hour)
+        (all: the quick ones; dispersion, infiltration and fig4c_full run many scenes, J at a time, from minutes
+        to an hour and more; fig4regimes runs three large ones in turn)
 
 Each runs the scenes it needs (reduced sizes, listed below and in the plot titles), measures with
 `colony analyze`, computes the prediction with `colony theory` (no fitted parameter anywhere) and writes
@@ -495,7 +496,8 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("fig", choices=list(FIGS) + ["all"])
     ap.add_argument("--out", default=os.path.join(ROOT, "out", "compare"))
-    ap.add_argument("--jobs", type=int, default=2, help="dispersion: runs at a time, one thread each (default 2)")
+    ap.add_argument("--jobs", type=int, default=2,
+                    help="dispersion, infiltration, fig4c_full: runs at a time, one thread each (default 2)")
     a = ap.parse_args()
     os.makedirs(os.path.join(a.out, "runs"), exist_ok=True)
     sweeps = ("dispersion", "infiltration", "fig4c_full")  # run several scenes at a time

@@ -30,7 +30,7 @@ run() { # name scene overrides...: the run, its wall time recorded
   echo "paper: $name ($scene $*)"
   local t0 t1
   t0=$(date +%s.%N)
-  "$C" run "scenes/$scene" -q --threads "$threads" -o "$h5.part" "${sets[@]}" 2> "$out/runs/$name.log"
+  "$C" run "scenes/$scene" --threads "$threads" -o "$h5.part" "${sets[@]}" 2> "$out/runs/$name.log"
   t1=$(date +%s.%N)
   mv "$h5.part" "$h5"
   local wall

@@ -160,9 +160,8 @@ static int relax(col_sim *s, col_rkc_state *st, double budget, double *spent, co
  * shells of their list neighbours out to k + 1, k the Euler substeps of relax_plan, take those substeps,
  * positions only, while every other cell stays; no time is spent, so the stages then take the whole dt for
  * every cell. k substeps of a nearest-neighbour force carry a division's push k contacts out, no further:
- * the k shells are the relaxation's whole domain of dependence, and the frozen shell k + 1 feels it only
- * at the last substep (the global relaxation's result, up to the slow motion of the step, which the stages
- * take instead). A list contact reaches up to a_i + a_j + skin, so the list's shells are a superset of the
+ * shell k is the last one the push reaches (at the last substep), shell k + 1 a margin, and the cells beyond
+ * stay (the global relaxation's result, up to the slow motion of the step, which the stages take instead). A list contact reaches up to a_i + a_j + skin, so the list's shells are a superset of the
  * contacts' shells. The relaxation lasts ~10 pair times (1e-5 t* on the stiff panel), during which the
  * cells far from a division move by u0 x 1e-5 t*: freezing them costs nothing measurable, and the force
  * evaluations cost |A|/N of a global one. */
@@ -360,13 +359,14 @@ static int rkc_on_rattle(col_sim *s, long i, col_err *e)
      * cell sits at the arrest overlap d_c, has isolated episodes of growing reversals of |v| dt ~ 0.025 d_c
      * that end by themselves (measured: a w = 15 a seeded channel, 7 such episodes up to t = 20, the run
      * unchanged in every other respect when they are let be; each used to raise the margin, 8 x after five,
-     * and then stop the run). Raising costs stages for the rest of the run: tolerate the episode while the
-     * cell's step moves it by less than COL_RKC_RATTLE_AMP d_c (its growth rate then changes by less than
-     * that fraction); a mode the stages truly miss grows past it and is answered as before. */
+     * and then stop the run). Raising costs stages for the rest of the run: let this cell's episode be while
+     * its step moves it by less than COL_RKC_RATTLE_AMP d_c (its growth rate then changes by less than that
+     * fraction) and at most COL_RKC_RATTLE_MAX a; only its count restarts, so another cell rattling harder
+     * is answered at the next check, and a mode the stages truly miss grows past the bound. */
     const double step = sqrt(s->vx[i] * s->vx[i] + s->vy[i] * s->vy[i]) * s->dt;
-    if (step < COL_RKC_RATTLE_AMP / s->theta2) {
+    if (step < fmin(COL_RKC_RATTLE_AMP / s->theta2, COL_RKC_RATTLE_MAX)) {
         st->tolerated++;
-        memset(s->flips, 0, s->n * sizeof *s->flips);
+        s->flips[i] = 0;
         return 0;
     }
     if (st->margin < COL_RKC_MARGIN_MAX) {
@@ -403,9 +403,9 @@ static void rkc_summary(const col_sim *s, int64_t steps, char *buf, size_t size)
     const col_rkc_state *st = s->integrator_state;
     snprintf(buf, size,
              ", %.2f of them division-relaxation substeps; %lld steps redone; stage margin %.3g x |lambda_max| (raised "
-             "%lld times on rattling; %lld reversal episodes below %g d_c let be)",
+             "%lld times on rattling; %lld reversal episodes below %g d_c and %g a let be)",
              (double)st->relax_total / steps, (long long)st->rejected, st->margin, (long long)st->raises,
-             (long long)st->tolerated, COL_RKC_RATTLE_AMP);
+             (long long)st->tolerated, COL_RKC_RATTLE_AMP, COL_RKC_RATTLE_MAX);
 }
 
 /* The margin and its raises decide the stage counts of later steps: an exact restart needs them. */
@@ -414,7 +414,7 @@ static const col_state_field rkc_checkpoint[] = {
      "RKC: the stages cover this multiple of the estimated |lambda_max|"},
     {"rkc_margin_raises", COL_STATE_I64, offsetof(col_rkc_state, raises), 0, "RKC: times a rattle raised the margin"},
     {"rkc_rattles_tolerated", COL_STATE_I64, offsetof(col_rkc_state, tolerated), 0,
-     "RKC: reversal episodes too small to raise the margin (COL_RKC_RATTLE_AMP)"},
+     "RKC: reversal episodes too small to raise the margin (COL_RKC_RATTLE_AMP, COL_RKC_RATTLE_MAX)"},
 };
 
 /* health_keep 1: a reversal counts only when it grows. The stable modes of an RKC step may reverse at every

@@ -181,12 +181,17 @@ static const struct keydef keys[K_COUNT] = {
                         "[1/sqrt 2, 1) from the seed (every phase of the cycle, no burst of synchronous divisions), none "
                         "overlapping; a medium's slab then starts `gap` above h(x) + 1 a, following the sinusoid."},
     /* 3 chi: the flat front's speed u0 tanh(L/chi) is then within 0.5 % of u0, the theory's travelling front */
-    [K_DEPTH] = {S_INIT, "depth", POSITIVE(init_depth), .def = "3", .units = "chi",
+    [K_DEPTH] = {S_INIT, "depth", POSITIVE(init_depth), .def = "3", .units = "chi", .only = CHANNEL_ONLY,
+                 .only_why = "a block lies on the wall",
                  .doc = "`block` only: the mean height of the block's front above the wall."},
-    [K_AMPLITUDE] = {S_INIT, "amplitude", NONNEG(init_amplitude), .def = "0", .units = "a",
-                     .doc = "`block` only: amplitude of the seeded sinusoid of the front; below depth - 1 a, so that "
-                            "the block has a row everywhere. Linear theory needs amplitude << width / mode."},
-    [K_MODE] = {S_INIT, "mode", .type = T_COUNT, .off = AT(init_mode, long), .def = "1",
+    [K_AMPLITUDE] = {S_INIT, "amplitude", NONNEG(init_amplitude), .def = "0", .units = "a", .only = CHANNEL_ONLY,
+                     .only_why = "a block lies on the wall",
+                     .doc = "`block` only: amplitude of the seeded sinusoid of the front; at most depth - 1 a, so that "
+                            "the block has a row everywhere, and of slope 2 pi mode amplitude / width at most 1 (the "
+                            "slab above it is prepared against a wall that pushes along y only). Linear theory needs "
+                            "amplitude << width / (2 pi mode)."},
+    [K_MODE] = {S_INIT, "mode", .type = T_COUNT, .off = AT(init_mode, long), .def = "1", .only = CHANNEL_ONLY,
+                .only_why = "a block lies on the wall",
                 .doc = "`block` only: the seeded sinusoid's mode number m, wavelength width / m (at least 4 a: shorter "
                        "is the size of the cells themselves)."},
 
@@ -969,6 +974,13 @@ static int cross_check(ctx *c)
             snprintf(what, sizeof what, "%g a exceeds depth - 1 a = %g a (depth %g chi, chi = %g a): the block would have "
                      "no row at the troughs", sc->init_amplitude, depth - 1, sc->init_depth, col_chi(sc->theta1));
             key_fail(c, given(c, K_AMPLITUDE) ? K_AMPLITUDE : K_DEPTH, what);
+            return -1;
+        }
+        const double slope = 2 * M_PI * (double)sc->init_mode * sc->init_amplitude / sc->width;
+        if (!(slope <= 1)) {
+            snprintf(what, sizeof what, "the seeded cosine's slope 2 pi mode amplitude / width = %g exceeds 1 (the slab "
+                     "above it is prepared against a wall that pushes along y only)", slope);
+            key_fail(c, given(c, K_AMPLITUDE) ? K_AMPLITUDE : K_MODE, what);
             return -1;
         }
         if (!(sc->width / (double)sc->init_mode >= 4)) {

@@ -168,7 +168,8 @@ static void margin_raise(void)
     col_sim_set_integrator(&s, &col_integrator_rkc1, &e);
     s.dt = COL_RKC1_DT_AUTO; /* by hand, as the rest: the step dt = auto takes */
     const col_rkc_state *st = col_rkc_state_of(&s);
-    /* first a small episode: |v| dt = 0.05 d_c at its largest, below COL_RKC_RATTLE_AMP d_c: let be */
+    /* first a small episode: |v| dt = 0.05 d_c = 0.005 a at its largest, below COL_RKC_RATTLE_AMP d_c and
+     * COL_RKC_RATTLE_MAX: let be */
     const double vsmall = 0.05 / s.theta2 / s.dt / pow(1.1, COL_RATTLE_STEPS);
     int small_ok = 1;
     for (int k = 0; k <= COL_RATTLE_STEPS; k++) {
@@ -180,8 +181,8 @@ static void margin_raise(void)
         if (h < 0 || (h > 0 && s.integrator->on_rattle(&s, cell, &e) != 0)) small_ok = 0;
     }
     CHECK(small_ok && st->margin == COL_RKC_MARGIN && st->raises == 0 && st->tolerated == 1 && s.flips[0] == 0,
-          "a growing reversal whose step moves the cell by 0.05 d_c (< %g d_c) is let be: margin %.3g, %lld raises, "
-          "%lld tolerated", COL_RKC_RATTLE_AMP, st->margin, (long long)st->raises, (long long)st->tolerated);
+          "a growing reversal whose step moves the cell by 0.05 d_c (< %g d_c and %g a) is let be: margin %.3g, %lld "
+          "raises, %lld tolerated", COL_RKC_RATTLE_AMP, COL_RKC_RATTLE_MAX, st->margin, (long long)st->raises, (long long)st->tolerated);
     s.dtctl.last_step = 10;
     int raised = 1, stopped = 0;
     double m_prev = st->margin;
@@ -325,7 +326,7 @@ static void burst_local(double theta1, double theta2)
     const size_t n0 = g.n;
     const double R0 = col_radius_R(&g);
     int ok = 1;
-    /* the step that divides, then the one that relaxes (the divisions of a step are relaxed at the next) */
+    /* two steps: the burst divides in the first (col_step relaxes the divisions in the step that made them) */
     for (int k = 0; k < 2 && ok; k++)
         for (int v = 0; v < 2 && ok; v++)
             if (col_step(both[v], &e)) ok = 0;
