@@ -300,13 +300,18 @@ static void burst(const col_integrator *in, double theta1, double theta2)
     col_sim_free(&s);
 }
 
-/* Local relaxation (col_rkc_state.local_relax) against the global one on the same burst: the first step from
- * the same state, each relaxation then the stages. Both resolve the daughters' transient with the same Euler
- * substeps (every cell of a burst is a daughter: the local set is all of them); they differ in where the k
- * substeps' time goes: the global relaxation spends k dte of the step on them, the local one spends none and
- * takes the slow motion of k dte back out. So the states after one step differ by about that slow motion:
- * at most u0 k dte < u0 dt, the bound checked; then the local run must pass the burst's own checks. */
-static void burst_local(double theta1, double theta2)
+/* Local relaxation (col_rkc_state.local_relax) against the global one from the same state, each relaxation
+ * then the stages. Both resolve the daughters' transient with the same Euler substeps; they differ in where
+ * the k substeps' time goes: the global relaxation spends k dte of the step on them, the local one spends
+ * none and takes the slow motion of k dte back out where the transient has decayed. So the states differ by
+ * about that slow motion, at most u0 k dte < u0 dt, the bound checked (loose: k dte is a fraction of dt). Two
+ * cases: a burst (every cell a daughter: the local set is all of them; the local run must then pass the
+ * burst's own checks) and three divisions in a packing (the local set a few shells, the rest frozen). */
+/* sparse: only the cells at these lattice sites divide (the others sit at a = 0.95 in a packing of spacing
+ * 1.9, touching), so the local set is a few shells around them and most cells stay frozen */
+static int sparse_site(int q, int r) { return (q == 0 && r == 0) || (q == 5 && r == -2) || (q == -4 && r == 6); }
+
+static void burst_local(double theta1, double theta2, int sparse)
 {
     col_sim g, l;
     col_sim *both[2] = {&g, &l};
@@ -314,10 +319,12 @@ static void burst_local(double theta1, double theta2)
         col_sim *s = both[v];
         col_sim_init(s, theta1, theta2, 1.0, COL_GEOM_FREE, 0, 11, &e);
         const int rings = 8;
+        const double sp = sparse ? 1.9 : 2.0;
         for (int q = -rings; q <= rings; q++)
             for (int r = -rings; r <= rings; r++) {
                 if (abs(q + r) > rings) continue;
-                col_sim_add(s, 2.0 * (q + 0.5 * r), 2.0 * (r * sqrt(3) / 2), 1.0 + 1e-9, COL_ACTIVE, -1, &e);
+                const double a = !sparse || sparse_site(q, r) ? 1.0 + 1e-9 : 0.95;
+                col_sim_add(s, sp * (q + 0.5 * r), sp * (r * sqrt(3) / 2), a, COL_ACTIVE, -1, &e);
             }
         col_sim_set_dt_auto(s, 0);
         use(s, &col_integrator_rkc1);
@@ -340,9 +347,15 @@ static void burst_local(double theta1, double theta2)
     }
     free(at);
     const double bound = g.dt / sqrt(theta1);
-    CHECK(ok && g.n == 2 * n0 && l.n == g.n && dmax < bound,
-          "burst of %zu divisions, rkc1 with local relaxation against global: largest position difference after the "
-          "relaxing step %.3g a < u0 dt = %.3g a%s%s", n0, dmax, bound, ok ? "" : ": ", ok ? "" : e.msg);
+    const size_t want = sparse ? n0 + 3 : 2 * n0;
+    CHECK(ok && g.n == want && l.n == g.n && dmax < bound,
+          "%s, rkc1 with local relaxation against global: largest position difference after two steps %.3g a < u0 dt = "
+          "%.3g a%s%s", sparse ? "3 divisions in a packing of 217" : "burst of 217 divisions", dmax, bound,
+          ok ? "" : ": ", ok ? "" : e.msg);
+    if (sparse) { /* the burst's own checks below are for a burst */
+        col_sim_free(&g), col_sim_free(&l);
+        return;
+    }
     outcome o;
     memset(&o, 0, sizeof o);
     o.ok = ok;
@@ -374,6 +387,7 @@ int main(void)
     burst(&col_integrator_euler, 1e-2, 1);
     burst(&col_integrator_rkc, 1e-4, 10);
     burst(&col_integrator_rkc1, 1e-4, 10);
-    burst_local(1e-4, 10);
+    burst_local(1e-4, 10, 0);
+    burst_local(1e-4, 10, 1);
     return check_done();
 }
