@@ -306,9 +306,9 @@ static void burst(const col_integrator *in, double theta1, double theta2)
  * none and takes the slow motion of k dte back out where the transient has decayed. So the states differ by
  * about that slow motion, at most u0 k dte < u0 dt, the bound checked (loose: k dte is a fraction of dt). Two
  * cases: a burst (every cell a daughter: the local set is all of them; the local run must then pass the
- * burst's own checks) and three divisions in a packing (the local set a few shells, the rest frozen). */
+ * burst's own checks) and three divisions in a packing wider than the substeps reach (cells stay frozen). */
 /* sparse: only the cells at these lattice sites divide (the others sit at a = 0.95 in a packing of spacing
- * 1.9, touching), so the local set is a few shells around them and most cells stay frozen */
+ * 1.9, touching), so the local set is the shells the substeps reach around them, and the cells beyond stay */
 static int sparse_site(int q, int r) { return (q == 0 && r == 0) || (q == 5 && r == -2) || (q == -4 && r == 6); }
 
 static void burst_local(double theta1, double theta2, int sparse)
@@ -318,7 +318,7 @@ static void burst_local(double theta1, double theta2, int sparse)
     for (int v = 0; v < 2; v++) {
         col_sim *s = both[v];
         col_sim_init(s, theta1, theta2, 1.0, COL_GEOM_FREE, 0, 11, &e);
-        const int rings = 8;
+        const int rings = sparse ? 40 : 8; /* k ~ 26 substeps reach 27 shells: a patch of 40 rings has cells beyond */
         const double sp = sparse ? 1.9 : 2.0;
         for (int q = -rings; q <= rings; q++)
             for (int r = -rings; r <= rings; r++) {
@@ -333,8 +333,9 @@ static void burst_local(double theta1, double theta2, int sparse)
     const size_t n0 = g.n;
     const double R0 = col_radius_R(&g);
     int ok = 1;
-    /* two steps: the burst divides in the first (col_step relaxes the divisions in the step that made them) */
-    for (int k = 0; k < 2 && ok; k++)
+    /* the burst divides in the first step (col_step relaxes the divisions in the step that made them), then
+     * one more; the sparse case one step, so that the local set counted is that of one relaxation */
+    for (int k = 0; k < (sparse ? 1 : 2) && ok; k++)
         for (int v = 0; v < 2 && ok; v++)
             if (col_step(both[v], &e)) ok = 0;
     double dmax = 0; /* cell by cell, matched by id (the state may be kept in another order) */
@@ -348,10 +349,11 @@ static void burst_local(double theta1, double theta2, int sparse)
     free(at);
     const double bound = g.dt / sqrt(theta1);
     const size_t want = sparse ? n0 + 3 : 2 * n0;
-    CHECK(ok && g.n == want && l.n == g.n && dmax < bound,
-          "%s, rkc1 with local relaxation against global: largest position difference after two steps %.3g a < u0 dt = "
-          "%.3g a%s%s", sparse ? "3 divisions in a packing of 217" : "burst of 217 divisions", dmax, bound,
-          ok ? "" : ": ", ok ? "" : e.msg);
+    const long long moved = (long long)col_rkc_state_of(&l)->relax_cells;
+    CHECK(ok && g.n == want && l.n == g.n && dmax < bound && (!sparse || moved < (long long)l.n),
+          "%s of %zu cells, rkc1 with local relaxation against global: largest position difference after %s %.3g a < u0 "
+          "dt = %.3g a; %lld cells relaxed%s%s", sparse ? "3 divisions in a packing" : "a burst of divisions", n0,
+          sparse ? "the step" : "two steps", dmax, bound, moved, ok ? "" : ": ", ok ? "" : e.msg);
     if (sparse) { /* the burst's own checks below are for a burst */
         col_sim_free(&g), col_sim_free(&l);
         return;
