@@ -2,7 +2,8 @@
 # The paper's fingering figures at full size (not in CI): one command each, into out/paper/ (or OUTDIR).
 #   scripts/paper_fingers.sh fig4b [OUTDIR]  Fig. 4b: chi = 10 a, w = 250 a, Lambda = 5, Theta2 = 10, to t = 60,
 #                                            beta = 0.02, 0.1, 0.75 (scenes/fig4_channel_medium.ini), the
-#                                            dominant measured mode's sinusoid drawn over each front; a movie each
+#                                            dominant measured mode's sinusoid drawn over each front (the panel at
+#                                            t = 60, one image each at t = 40); a movie each
 #   scripts/paper_fingers.sh fig4d [OUTDIR]  Fig. 4d: chi = 15 a, beta = 0.75, w = 12 a (stable) and 150 a,
 #                                            to t = 40 (scenes/fig4c_stable.ini), the fronts at t = 10, 20, 30, 40 in
 #                                            clone colours; a movie of the wide one
@@ -45,6 +46,7 @@ fig4b() {
     -o "$out/fig4b.png" --title "Fig. 4b: chi = 10 a, w = 250 a, Lambda = 5, Theta2 = 10, t = 60; red: the dominant front mode"
   for b in 0.75 0.1 0.02; do
     "$C" movie "$out/runs/fig4b_beta$b.h5" --color type --sinusoid --size 720 -o "$out/fig4b_beta$b.mp4"
+    "$C" render "$out/runs/fig4b_beta$b.h5" --frame 40 --color type --sinusoid --size 1000 -o "$out/fig4b_beta${b}_t40.png"
   done
 }
 
