@@ -40,13 +40,18 @@ def colony(*args, json_out=False):
     return list(csv.DictReader(io.StringIO(r.stdout)))
 
 
+def run_args(path, scene, sets, *extra):
+    """colony run's arguments for scene (in scenes/) with the overrides sets, into path"""
+    args = ["run", os.path.join(ROOT, "scenes", scene), "-q", *extra, "-o", path]
+    for s in sets:
+        args += ["--set", s]
+    return args
+
+
 def run(out, name, scene, *sets):
     path = os.path.join(out, "runs", name + ".h5")
     if not os.path.exists(path):
-        args = ["run", os.path.join(ROOT, "scenes", scene), "-q", "-o", path]
-        for s in sets:
-            args += ["--set", s]
-        colony(*args)
+        colony(*run_args(path, scene, sets))
     return path
 
 
@@ -243,10 +248,7 @@ def runs_parallel(out, jobs, specs):
     todo = [sp for sp, p in zip(specs, paths) if not os.path.exists(p)]
     def one(sp):
         p = os.path.join(out, "runs", sp[0] + ".h5")
-        args = ["run", os.path.join(ROOT, "scenes", sp[1]), "-q", "--threads", "1", "-o", p + ".part"]
-        for x in sp[2:]:
-            args += ["--set", x]
-        colony(*args)
+        colony(*run_args(p + ".part", sp[1], sp[2:], "--threads", "1"))
         os.replace(p + ".part", p)  # only a finished run counts: an interrupted sweep resumes where it stopped
         return sp[0]
     def guarded(sp):

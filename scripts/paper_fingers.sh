@@ -16,7 +16,13 @@
 # OUTDIR/wall_times.csv. Needs build/colony (and Debian's python3-matplotlib for Fig. 4d's layout).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-what=${1:?usage: scripts/paper_fingers.sh fig2|fig4b|fig4d|all [OUTDIR]}
+usage() { echo "usage: scripts/paper_fingers.sh fig2|fig4b|fig4d|all [OUTDIR]   (default OUTDIR out/paper)"; }
+case ${1:-} in
+  -h|--help) usage; sed -n '2,16p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+  fig2|fig4b|fig4d|all) ;;
+  *) usage >&2; exit 2 ;;
+esac
+what=$1
 out=${2:-out/paper}
 C=./build/colony
 threads=${COLONY_THREADS:-2}
@@ -92,6 +98,5 @@ case $what in
   fig4b) fig4b ;;
   fig4d) fig4d ;;
   all) fig4b; fig4d; fig2 ;;
-  *) echo "usage: scripts/paper_fingers.sh fig2|fig4b|fig4d|all [OUTDIR]" >&2; exit 2 ;;
 esac
 ls -1 "$out"/*.png "$out"/*.mp4 2>/dev/null || true

@@ -65,39 +65,17 @@ vrc=$?
 check "render --sinusoid exits 0" "[ \$? -eq 0 ]"
 "$colony" analyze "$tmp/b0.75.1.h5" fingers --json > "$tmp/sin.json" 2>/dev/null
 /usr/bin/python3 - "$tmp" > "$tmp/sin.verdict" <<'PY'
-import csv, json, math, struct, sys, zlib
+import csv, json, math, re, subprocess, sys
+import numpy as np
 tmp = sys.argv[1]
-data = open(tmp + "/sin.png", "rb").read()
-pos, text, idat, W, H = 8, {}, b"", 0, 0
-while pos < len(data):
-    n, kind = struct.unpack(">I4s", data[pos:pos + 8])
-    body = data[pos + 8:pos + 8 + n]
-    if kind == b"IHDR":
-        W, H = struct.unpack(">II", body[:8])
-    elif kind == b"tEXt":
-        k, v = body.split(b"\0", 1)
-        text[k.decode()] = v.decode()
-    elif kind == b"IDAT":
-        idat += body
-    pos += 12 + n
-raw = zlib.decompress(idat)  # 8-bit RGB, filter byte per row; undo the PNG filters
-rows, prev, stride = [], bytearray(3 * W), 3 * W
-for j in range(H):
-    f, line = raw[j * (stride + 1)], bytearray(raw[j * (stride + 1) + 1:(j + 1) * (stride + 1)])
-    for i in range(stride):
-        a = line[i - 3] if i >= 3 else 0
-        b = prev[i]
-        c = prev[i - 3] if i >= 3 else 0
-        if f == 1: line[i] = (line[i] + a) & 255
-        elif f == 2: line[i] = (line[i] + b) & 255
-        elif f == 3: line[i] = (line[i] + (a + b) // 2) & 255
-        elif f == 4:
-            p = a + b - c
-            pa, pb, pc = abs(p - a), abs(p - b), abs(p - c)
-            line[i] = (line[i] + (a if pa <= pb and pa <= pc else b if pb <= pc else c)) & 255
-    rows.append(line)
-    prev = line
-x0, y0, x1, y1 = map(float, text["colony:view"].split())
+# decoded by ffmpeg and the view read from its text chunk, as test_movie and test_rings do
+png = tmp + "/sin.png"
+view = re.search(rb"colony:view\x00([-0-9.e ]+)", open(png, "rb").read()).group(1)
+raw = subprocess.run(["ffmpeg", "-v", "error", "-i", png, "-f", "rawvideo", "-pix_fmt", "rgb24", "-"],
+                     capture_output=True).stdout
+H, W = 1200, 600
+im = np.frombuffer(raw, np.uint8).reshape(H, W, 3)
+x0, y0, x1, y1 = map(float, view.split())
 j = json.load(open(tmp + "/sin.json"))
 m, mean, A = j["fingers"], j["front_mean"], j["amplitude"]
 spec = list(csv.DictReader(open(tmp + "/b0.75.1.csv")))
@@ -111,7 +89,7 @@ for i in range(W):
     if not (0.5 * px < x < w - 0.5 * px):
         continue
     cols += 1
-    red = [jj for jj in range(H) if tuple(rows[jj][3 * i:3 * i + 3]) == (214, 39, 40)]
+    red = np.nonzero((im[:, i] == (214, 39, 40)).all(axis=1))[0].tolist()
     if not red:
         continue
     hit += 1

@@ -268,18 +268,27 @@ static void fast_medium(const col_integrator *in)
     col_sim_free(&s);
 }
 
+/* A hexagonal patch of rings rings of active cells. Dense: touching cells at a = 1 + 1e-9, all about to divide
+ * (spacing 2). Sparse: only the cells at three sites divide, the others sit at a = 0.95, touching (spacing
+ * 1.9), so a local relaxation reaches the shells its substeps reach around them and the cells beyond stay. */
+static int sparse_site(int q, int r) { return (q == 0 && r == 0) || (q == 5 && r == -2) || (q == -4 && r == 6); }
+static void hex_patch(col_sim *s, int rings, int sparse)
+{
+    const double sp = sparse ? 1.9 : 2.0;
+    for (int q = -rings; q <= rings; q++)
+        for (int r = -rings; r <= rings; r++) {
+            if (abs(q + r) > rings) continue;
+            const double a = !sparse || sparse_site(q, r) ? 1.0 + 1e-9 : 0.95;
+            col_sim_add(s, sp * (q + 0.5 * r), sp * (r * sqrt(3) / 2), a, COL_ACTIVE, -1, &e);
+        }
+}
+
 /* A burst: a hexagonal patch of 217 touching cells all at a = 1 + 1e-9 divide in one step. */
 static void burst(const col_integrator *in, double theta1, double theta2)
 {
     col_sim s;
     col_sim_init(&s, theta1, theta2, 1.0, COL_GEOM_FREE, 0, 11, &e);
-    const int rings = 8;
-    for (int q = -rings; q <= rings; q++)
-        for (int r = -rings; r <= rings; r++) {
-            if (abs(q + r) > rings) continue;
-            const double x = 2.0 * (q + 0.5 * r), y = 2.0 * (r * sqrt(3) / 2);
-            col_sim_add(&s, x, y, 1.0 + 1e-9, COL_ACTIVE, -1, &e);
-        }
+    hex_patch(&s, 8, 0);
     const size_t n0 = s.n;
     const double R0 = col_radius_R(&s);
     col_sim_set_dt_auto(&s, 0);
@@ -307,9 +316,6 @@ static void burst(const col_integrator *in, double theta1, double theta2)
  * about that slow motion, at most u0 k dte < u0 dt, the bound checked (loose: k dte is a fraction of dt). Two
  * cases: a burst (every cell a daughter: the local set is all of them; the local run must then pass the
  * burst's own checks) and three divisions in a packing wider than the substeps reach (cells stay frozen). */
-/* sparse: only the cells at these lattice sites divide (the others sit at a = 0.95 in a packing of spacing
- * 1.9, touching), so the local set is the shells the substeps reach around them, and the cells beyond stay */
-static int sparse_site(int q, int r) { return (q == 0 && r == 0) || (q == 5 && r == -2) || (q == -4 && r == 6); }
 
 static void burst_local(double theta1, double theta2, int sparse)
 {
@@ -318,14 +324,7 @@ static void burst_local(double theta1, double theta2, int sparse)
     for (int v = 0; v < 2; v++) {
         col_sim *s = both[v];
         col_sim_init(s, theta1, theta2, 1.0, COL_GEOM_FREE, 0, 11, &e);
-        const int rings = sparse ? 40 : 8; /* k ~ 26 substeps reach 27 shells: a patch of 40 rings has cells beyond */
-        const double sp = sparse ? 1.9 : 2.0;
-        for (int q = -rings; q <= rings; q++)
-            for (int r = -rings; r <= rings; r++) {
-                if (abs(q + r) > rings) continue;
-                const double a = !sparse || sparse_site(q, r) ? 1.0 + 1e-9 : 0.95;
-                col_sim_add(s, sp * (q + 0.5 * r), sp * (r * sqrt(3) / 2), a, COL_ACTIVE, -1, &e);
-            }
+        hex_patch(s, sparse ? 40 : 8, sparse); /* k ~ 26 substeps reach 27 shells: 40 rings has cells beyond */
         col_sim_set_dt_auto(s, 0);
         use(s, &col_integrator_rkc1);
         if (v == 1) col_rkc_state_of(s)->local_relax = 1;
