@@ -374,7 +374,9 @@ col_rkc_state *col_rkc_state_of(const col_sim *s);
 #define COL_RKC_MARGIN_MAX 8   /* a rattle raises the margin x 1.5, capped here; a rattle at the cap stops the run */
 #define COL_RKC_RATTLE_AMP 0.1 /* a rattle whose step moves the cell by less than this x d_c */
 #define COL_RKC_RATTLE_MAX 0.01 /* and less than this (a) is let be (integrator_rkc.c) */
-#define COL_RKC_REFRESH 20     /* steps between estimates of |lambda_max| (also on N doubling) */
+#define COL_RKC_REFRESH 100    /* steps between estimates of |lambda_max| (also on N doubling); the estimate is
+                                * intensive and stays within a few % of COL_LAMBDA_DENSE over a run: at 20, its
+                                * 60 iterations were 14 % of a medium run's time (perf) */
 /* Euler re-estimates the stiffest mode for dt = auto this often (steps), when the cell count doubled, or at every
  * change of a small colony (< 64 cells, where one division changes the contact network). A power iteration
  * costs COL_POWER_ITERS force evaluations: about 4 % of the steps between refreshes. */
@@ -392,6 +394,10 @@ col_rkc_state *col_rkc_state_of(const col_sim *s);
 #define COL_RKC_DT_AUTO 5e-4   /* dt = auto with rkc (t*): see README, "Choosing an integrator" */
 #define COL_RKC1_DT_AUTO 2e-3  /* dt = auto with rkc1 (t*): the same */
 #define COL_RKC_RELAX 10       /* pair relaxation times resolved by Euler after divisions (integrator_rkc.c) */
+#define COL_RKC_RELAX_SAFETY 0.8 /* the relaxation's Euler substeps, as a fraction of Euler's bound: the pair modes
+                                  * it resolves are slower than the stiffest, which it damps (factor 1 - 2 x 0.8 per
+                                  * substep); 0.5 before: 13.5 against 8.6 substeps per step, bench accuracy --case
+                                  * medium: README "Choosing an integrator" */
 #define COL_RKC_VCALM 5        /* a step moving a cell further than this many u0 dt (+ 1/sqrt 2 a) is redone
                                 * after another COL_RKC_RELAX pair times of Euler relaxation */
 /* Real stability boundary beta(s) of an s-stage RKC step of the given order (1 or 2): stable for

@@ -128,23 +128,31 @@ int col_rkc_stages(int order, double h_lambda)
  * (d_ij / r_ij)(I - n n) of the Jacobian is a large *positive* eigenvalue lambda+. An RKC step amplifies it by
  * about cosh(sqrt(6 dt lambda+)) (rkc; cosh(sqrt(2 dt lambda+)) for rkc1): one step across such a transient ejects cells (measured: a cell thrown
  * 160 a in one step of 1e-3 after a burst of 32 divisions). The transient is fast: resolve it with explicit
- * Euler at half its stability bound for COL_RKC_RELAX pair relaxation times Theta1 a / (2 Theta2) (at most
+ * Euler at COL_RKC_RELAX_SAFETY of its stability bound for COL_RKC_RELAX pair relaxation times Theta1 a / (2 Theta2) (at most
  * the budget), then take RKC for the rest of the step; rkc_step redoes a step that still moved a cell
  * further than COL_RKC_VCALM u0 dt + a/sqrt 2 after another such relaxation. */
 /* The relaxation's Euler substeps and their step *dte, within budget: COL_RKC_RELAX pair relaxation times of
- * the most mobile particles (Theta1 beta_min), at half the dense packing's Euler bound. */
+ * the most mobile particles (Theta1 beta_min), at COL_RKC_RELAX_SAFETY of the Euler bound. */
 static int relax_plan(double theta1, double theta2, double beta_min, double bound, double budget, double *dte)
 {
     const double tau = COL_RKC_RELAX * theta1 * beta_min * COL_A_DAUGHTER / (2 * theta2);
-    *dte = COL_DT_SAFETY * bound;
+    *dte = COL_RKC_RELAX_SAFETY * bound;
     const int k = (int)ceil(tau / *dte), kmax = (int)floor(budget / *dte);
     return k > kmax ? kmax : k;
+}
+
+/* Euler's bound for the relaxation: the dense packing's, or the state's estimate where that is stiffer (at
+ * large N the estimate runs up to ~6 % above COL_LAMBDA_DENSE: fig1_free) */
+static double relax_bound(const col_sim *s)
+{
+    const double nominal = col_dt_bound_nominal(s), lam = s->dtctl.lambda;
+    return lam > 0 && 2 / lam < nominal ? 2 / lam : nominal;
 }
 
 static int relax(col_sim *s, col_rkc_state *st, double budget, double *spent, col_err *e)
 {
     double dte;
-    const int k = relax_plan(s->theta1, s->theta2, s->beta < 1 ? s->beta : 1, col_dt_bound_nominal(s), budget, &dte);
+    const int k = relax_plan(s->theta1, s->theta2, s->beta < 1 ? s->beta : 1, relax_bound(s), budget, &dte);
     for (int q = 0; q < k; q++) {
         if (q) COL_TRY(e, col_forces(s, e));
         col_euler_advance(s, dte);
@@ -175,7 +183,7 @@ static int relax_local(col_sim *s, col_rkc_state *st, col_err *e)
         st->active = ac, st->mark_cap = n;
     }
     double dte;
-    const int k = relax_plan(s->theta1, s->theta2, s->beta < 1 ? s->beta : 1, col_dt_bound_nominal(s), s->dt, &dte);
+    const int k = relax_plan(s->theta1, s->theta2, s->beta < 1 ? s->beta : 1, relax_bound(s), s->dt, &dte);
     int *mark = st->mark, *active = st->active;
     memset(mark, 0, n * sizeof *mark);
     size_t m = 0;

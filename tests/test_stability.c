@@ -140,7 +140,8 @@ static void stiff_free(const col_integrator *in, int order, double theta1, doubl
     grow(&s, ncells, 20, &o);
     /* the last step's stages cover what its division relaxation left of dt */
     const col_rkc_state *st = col_rkc_state_of(&s);
-    const double h = s.dt - st->relax_steps * COL_DT_SAFETY * col_dt_bound_nominal(&s);
+    const double nominal = col_dt_bound_nominal(&s), state = s.dtctl.lambda > 0 ? 2 / s.dtctl.lambda : nominal;
+    const double h = s.dt - st->relax_steps * COL_RKC_RELAX_SAFETY * fmin(nominal, state);
     const int expect = col_rkc_stages(order, st->margin * fmax(s.dtctl.lambda, 2 / col_dt_bound_nominal(&s)) * h);
     CHECK(o.ok && o.finite && o.n >= ncells,
           "Theta2/Theta1 = %.0e, %s dt = %g: grew to %zu cells (t = %.2f) finite, no rattling%s%s", theta2 / theta1,
