@@ -422,10 +422,10 @@ def fig4c_full(out, jobs=2):
     """Fig. 4c at the paper's parameters: g(t) = dA/dt / (w chi) of a narrow (w = 12 a, stable) and a wide
     (w = 150 a) channel from a row, beta = 0.75, Lambda = 5, Theta2 = 10, at chi = 10, 15, 20 a
     (scenes/fig4c_stable.ini), seeds averaged; Delta g = g_wide - g_narrow and its exponential growth rate,
-    fitted over the window where Delta g rises above the seeds' scatter and before it saturates (the
-    first e-fold up to its maximum), against 2 sigma_max (Eq. 12 over the band a..w) and, for the paper's
+    fitted over the window where Delta g rises above the seeds' scatter and before it saturates (up to half its
+    maximum), error by the delete-one jackknife over seeds, against 2 sigma_max (Eq. 12 over the band a..w) and, for the paper's
     inset, chi sigma_max."""
-    seeds = {12: 6, 150: 3}
+    seeds = {12: 6, 150: 4}
     tend = 25
     specs, keys = [], []
     for chi in (10, 15, 20):
@@ -460,22 +460,45 @@ def fig4c_full(out, jobs=2):
         edg = [math.hypot(x, y) for x, y in zip(en, ew)]
         a.plot(ts, gn, c=c, lw=0.8, ls="--", label="χ = %g a, w = 12 a" % chi)
         a.plot(ts, gw, c=c, lw=1, label="χ = %g a, w = 150 a" % chi)
-        # fit window: from the first time Delta g exceeds 2 x its error (after t = 1) to its maximum
+        # fit window: from the first time Delta g exceeds 2 x its error (after t = 1) ...
         i0 = next((i for i in range(n) if ts[i] > 1 and dg[i] > 2 * edg[i] and dg[i] > 0), None)
         fit = float("nan"), float("nan")
         if i0 is not None:
-            i1 = max(range(i0, n), key=lambda i: dg[i])
-            win = [(ts[i], math.log(dg[i]), edg[i] / dg[i]) for i in range(i0, i1 + 1) if dg[i] > 0]
-            if len(win) >= 5:
-                # weighted least squares of ln Delta g: weights 1/(relative error)^2
-                W = [1 / max(e, 1e-6) ** 2 for _, _, e in win]
-                sw = sum(W)
-                mt = sum(wi * t for wi, (t, _, _) in zip(W, win)) / sw
-                my = sum(wi * y for wi, (_, y, _) in zip(W, win)) / sw
-                stt = sum(wi * (t - mt) ** 2 for wi, (t, _, _) in zip(W, win))
-                slope = sum(wi * (t - mt) * (y - my) for wi, (t, y, _) in zip(W, win)) / stt
-                fit = slope, 1 / math.sqrt(stt)
-                b.semilogy([x[0] for x in win], [math.exp(x[1]) for x in win], ".", c=c, ms=2,
+            # ... to where it first reaches half its maximum: past that the fingers saturate and ln Delta g bends
+            # (a logistic's local rate is r (1 - Delta g / max): at half the maximum, r / 2)
+            top = max(dg[i0:])
+            i1 = next(i for i in range(i0, n) if dg[i] >= 0.5 * top)
+            idx = list(range(i0, i1 + 1))
+
+            def rate(narrow, wide):
+                """least-squares slope of ln Delta g over the window (the points where Delta g > 0)"""
+                mn, mw = mean(narrow), mean(wide)
+                pts = [(ts[i], math.log(mw[i] - mn[i])) for i in idx if mw[i] > mn[i]]
+                if len(pts) < 5:
+                    return float("nan")
+                mt = sum(t for t, _ in pts) / len(pts)
+                my = sum(y for _, y in pts) / len(pts)
+                return sum((t - mt) * (y - my) for t, y in pts) / sum((t - mt) ** 2 for t, _ in pts)
+
+            if len(idx) >= 5:
+                # Unweighted fit, error by the delete-one jackknife over seeds (each group in turn): the samples of
+                # one run are correlated in time (g is a running slope over 0.5 t*, sampled every 0.05 t*), so
+                # per-sample errors in a weighted fit would count each seed ~10 times and understate the error.
+                r0 = rate(g[(chi, 12)], g[(chi, 150)])
+                var = 0.0
+                for key in ((chi, 12), (chi, 150)):
+                    runs = g[key]
+                    k = len(runs)
+                    if k < 2:
+                        var = float("nan")
+                        continue
+                    other = g[(chi, 150) if key[1] == 12 else (chi, 12)]
+                    jk = [rate(runs[:q] + runs[q + 1:], other) if key[1] == 12 else rate(other, runs[:q] + runs[q + 1:])
+                          for q in range(k)]
+                    mj = sum(jk) / k
+                    var += (k - 1) / k * sum((x - mj) ** 2 for x in jk)
+                fit = r0, math.sqrt(var)
+                b.semilogy([ts[i] for i in idx if dg[i] > 0], [dg[i] for i in idx if dg[i] > 0], ".", c=c, ms=2,
                            label="χ = %g a: rate %.3f ± %.3f" % (chi, fit[0], fit[1]))
         th = subprocess.run([COLONY, "theory", "dispersion", "--theta1", repr(1 / (4 * chi * chi)), "--beta", "0.75", "--Lambda",
                              "5", "--lambda-min", repr(1 / chi), "--lambda-max", repr(150 / chi), "--points", "2"],
