@@ -118,7 +118,7 @@ typedef struct col_nlist {
     int stride;            /* slots per row (grows when a row overflows) */
     size_t n, cap;         /* cells at the build, rows allocated */
     int *cnt;              /* entries of row i (build scratch) */
-    int *nbr;              /* build scratch: row i at nbr[i * stride + m], m < cnt[i] */
+    int *nbr;              /* build scratch: row i at nbr[i * (stride + 1) + m], m < cnt[i] (+ a spare slot) */
     int *off;              /* n + 1 offsets: row i is list[off[i] .. off[i+1]) */
     int *list;             /* the rows, packed (what the force loops read) */
     size_t list_cap;
@@ -394,6 +394,8 @@ col_rkc_state *col_rkc_state_of(const col_sim *s);
 #define COL_RKC_DT_AUTO 5e-4   /* dt = auto with rkc (t*): see README, "Choosing an integrator" */
 #define COL_RKC1_DT_AUTO 2e-3  /* dt = auto with rkc1 (t*): the same */
 #define COL_RKC_RELAX 10       /* pair relaxation times resolved by Euler after divisions (integrator_rkc.c) */
+#define COL_RKC_RELAX_TANGENTIAL 4 /* the division relaxation stops early once h x the row sums of mob d_ij / r_ij
+                                    * around the daughters are below this (integrator_rkc.c, relax) */
 #define COL_RKC_RELAX_SAFETY 0.8 /* the relaxation's Euler substeps, as a fraction of Euler's bound: the pair modes
                                   * it resolves are slower than the stiffest, which it damps (factor 1 - 2 x 0.8 per
                                   * substep); 0.5 before: 13.5 against 8.6 substeps per step, bench accuracy --case

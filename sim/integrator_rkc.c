@@ -19,6 +19,7 @@
  * minimum image does not need it. Every operation is per cell, so the step is bit-identical for any
  * thread count. */
 #include "colony.h"
+#include "geometry.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -149,18 +150,60 @@ static double relax_bound(const col_sim *s)
     return lam > 0 && 2 / lam < nominal ? 2 / lam : nominal;
 }
 
-static int relax(col_sim *s, col_rkc_state *st, double budget, double *spent, col_err *e)
+/* A bound on the positive part of the Jacobian near this step's divisions: the largest row sum, over the
+ * daughters and their contacts, of the tangential terms mob_i d_ij / r_ij (see above: a pair's term grows as
+ * its centres approach, and Gershgorin bounds the eigenvalues it can make by the row sum). */
+static double daughters_tangential(const col_sim *s)
+{
+    const col_nlist *l = &s->nl;
+    const int periodic = s->geometry == COL_GEOM_CHANNEL;
+    const double w = s->width, hw = 0.5 * w;
+    double worst = 0;
+    for (size_t i = 0; i < s->n; i++) {
+        if (!(s->birth[i] == s->t && s->parent[i] >= 0)) continue;
+        for (int p = l->off[i] - 1; p < l->off[i + 1]; p++) {
+            const int c = p < l->off[i] ? (int)i : l->list[p]; /* the daughter, then each cell of its row */
+            const double mob = s->theta2 / ((s->type[c] == COL_PASSIVE ? s->beta * s->theta1 : s->theta1) * s->a[c]);
+            double sum = 0;
+            for (int q = l->off[c]; q < l->off[c + 1]; q++) {
+                const int m = l->list[q];
+                double dx = s->x[m] - s->x[c];
+                const double dy = s->y[m] - s->y[c], sr = s->a[c] + s->a[m];
+                if (periodic) dx = col_min_image(dx, w, hw);
+                const double r2 = dx * dx + dy * dy;
+                if (r2 < sr * sr) sum += r2 > 0 ? (sr - sqrt(r2)) / sqrt(r2) : INFINITY;
+            }
+            worst = mob * sum > worst ? mob * sum : worst;
+        }
+    }
+    return worst;
+}
+
+/* The division relaxation: Euler substeps over COL_RKC_RELAX pair times (within budget), or, when adaptive,
+ * until the stages can take what is left of the transient: h x daughters_tangential <= COL_RKC_RELAX_TANGENTIAL,
+ * h the rest of the step. The stages' polynomial on a positive mode z = h lambda+ grows as cosh(sqrt(2 z))
+ * (rkc1; cosh(sqrt(6 z)) for rkc, so its z is counted 3x), below the exact e^z: harmless while z is a few, and
+ * a cell ejected only where z is huge, which is
+ * where centres nearly coincide (d_ij / r_ij large). Measured on Fig. 4b's medium: 8.8 -> 1.1 substeps per
+ * step at 4; in a stiff free colony (Theta1 = 1e-4) h x the bound stays above 4 and the relaxation runs its
+ * whole length as before (README, "Choosing an integrator"). Checked at substeps 1-4 and every 4th after. */
+static int relax(col_sim *s, col_rkc_state *st, double budget, int adaptive, double *spent, col_err *e)
 {
     double dte;
     const int k = relax_plan(s->theta1, s->theta2, s->beta < 1 ? s->beta : 1, relax_bound(s), budget, &dte);
-    for (int q = 0; q < k; q++) {
-        if (q) COL_TRY(e, col_forces(s, e));
+    int q = 0;
+    if (k == 0) COL_TRY(e, col_forces(s, e));
+    while (q < k) { /* the first substep takes the step's rates */
         col_euler_advance(s, dte);
+        q++;
+        COL_TRY(e, col_forces(s, e));
+        if (adaptive && q < k && (q <= 4 || q % 4 == 0) &&
+            (st->order == 2 ? 3 : 1) * (s->dt - *spent - q * dte) * daughters_tangential(s) <= COL_RKC_RELAX_TANGENTIAL)
+            break;
     }
-    COL_TRY(e, col_forces(s, e));
-    st->relax_steps += k;
-    st->relax_total += k;
-    *spent += k * dte;
+    st->relax_steps += q;
+    st->relax_total += q;
+    *spent += q * dte;
     return 0;
 }
 
@@ -297,7 +340,7 @@ static int rkc_step(col_sim *s, col_err *e)
     if (s->nl.streak > 0 && st->local_relax) /* this step began with divisions */
         COL_TRY(e, relax_local(s, st, e));
     else if (s->nl.streak > 0)
-        COL_TRY(e, relax(s, st, s->dt, &spent, e));
+        COL_TRY(e, relax(s, st, s->dt, 1, &spent, e));
     if (st->work_cap < 9 * n) {
         double *w = realloc(st->work, 9 * n * sizeof *w);
         if (!w) return COL_FAIL(e, "out of memory for the RKC stages of %zu cells", n);
@@ -326,7 +369,7 @@ static int rkc_step(col_sim *s, col_err *e)
         st->rejected++;
         restore(s, st);
         COL_TRY(e, col_forces(s, e));
-        COL_TRY(e, relax(s, st, s->dt - spent, &spent, e)); /* another COL_RKC_RELAX pair times, then retry */
+        COL_TRY(e, relax(s, st, s->dt - spent, 0, &spent, e)); /* another COL_RKC_RELAX pair times, then retry */
     }
     col_sim_wrap(s);
     s->rates_valid = 0;

@@ -198,7 +198,7 @@ static int fill_rows(col_sim *s)
         for (int k = g->start[c]; k < g->start[c + 1]; k++) {
             const int i = g->order[k];
             const double xk = g->xs[k], yk = g->ys[k], reach = g->as[k] + skin;
-            int *row = l->nbr + (size_t)i * stride, m = 0;
+            int *row = l->nbr + (size_t)i * (stride + 1), m = 0; /* stride slots and a spare */
             for (int ny = cy - 1; ny <= cy + 1; ny++) {
                 if (ny < 0 || ny >= g->ny) continue;
                 for (int q = 0; q < g->ncols; q++) {
@@ -206,14 +206,15 @@ static int fill_rows(col_sim *s)
                     if (periodic) nx = nx < 0 ? nx + g->nx : (nx >= g->nx ? nx - g->nx : nx);
                     else if (nx < 0 || nx >= g->nx) continue;
                     const int cn = ny * g->nx + nx;
+                    /* branch-free append: about half the candidates are taken, so a branch mispredicts often
+                     * (measured: the build was ~7 force evaluations on Fig. 4b, 31 % of a late step) */
                     for (int q2 = g->start[cn]; q2 < g->start[cn + 1]; q2++) {
                         double dx = g->xs[q2] - xk;
                         const double dy = g->ys[q2] - yk, sr = reach + g->as[q2];
                         if (periodic) dx = col_min_image(dx, w, hw);
-                        if (q2 != k && dx * dx + dy * dy < sr * sr) {
-                            if (m < stride) row[m] = g->order[q2];
-                            m++;
-                        }
+                        const int take = (q2 != k) & (dx * dx + dy * dy < sr * sr);
+                        row[m < stride ? m : stride] = g->order[q2]; /* slot stride: the row's spare */
+                        m += take;
                     }
                 }
             }
@@ -239,7 +240,7 @@ static int reserve_list(col_nlist *l, size_t n, col_err *e)
     if (y0) l->y0 = y0;
     double *a0 = realloc(l->a0, c * sizeof *a0);
     if (a0) l->a0 = a0;
-    int *nbr = realloc(l->nbr, c * (size_t)l->stride * sizeof *nbr);
+    int *nbr = realloc(l->nbr, c * (size_t)(l->stride + 1) * sizeof *nbr);
     if (nbr) l->nbr = nbr;
     if (!cnt || !off || !x0 || !y0 || !a0 || !nbr) return COL_FAIL(e, "out of memory for the neighbour list of %zu cells", n);
     l->cap = c;
@@ -280,7 +281,7 @@ static int build_rows(col_sim *s, int allow_sort, col_err *e)
         const int longest = fill_rows(s);
         if (longest <= l->stride) break;
         const int stride = longest + longest / 2;
-        int *nbr = realloc(l->nbr, l->cap * (size_t)stride * sizeof *nbr);
+        int *nbr = realloc(l->nbr, l->cap * (size_t)(stride + 1) * sizeof *nbr);
         if (!nbr) return COL_FAIL(e, "out of memory for a neighbour list of %d per cell", stride);
         l->nbr = nbr, l->stride = stride;
     }
@@ -298,7 +299,7 @@ static int build_rows(col_sim *s, int allow_sort, col_err *e)
     const long nl = (long)n;
 #pragma omp parallel for schedule(static) if (s->n > s->omp_min)
     for (long i = 0; i < nl; i++)
-        memcpy(l->list + l->off[i], l->nbr + (size_t)i * l->stride, (size_t)l->cnt[i] * sizeof *l->list);
+        memcpy(l->list + l->off[i], l->nbr + (size_t)i * (l->stride + 1), (size_t)l->cnt[i] * sizeof *l->list);
     l->n = s->n;
     l->valid = 1;
     l->since_sort++;
