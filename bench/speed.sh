@@ -65,8 +65,8 @@ for c in "${cases[@]}"; do
     # X of them division-relaxation substeps; R steps redone"
     w=$(grep -m1 -o 'wall [0-9.]* s' "$log" | grep -o '[0-9.]*' || echo nan)
     steps=$(grep -m1 -o 'steps = [0-9]*' "$log" | grep -o '[0-9]*' || echo nan)
-    ev=$(grep -m1 -o '[0-9.]* force evaluations' "$log" | grep -o '^[0-9.]*' || echo nan)
-    rx=$(grep -m1 -o '[0-9.]* of them division-relaxation' "$log" | grep -o '^[0-9.]*' || echo nan)
+    ev=$(grep -m1 -o '[0-9][0-9.]* force evaluations' "$log" | grep -o '^[0-9.]*' || echo nan)
+    rx=$(grep -m1 -o '[0-9][0-9.]* of them division-relaxation' "$log" | grep -o '^[0-9.]*' || echo nan)
     rj=$(grep -m1 -o '[0-9]* steps redone' "$log" | grep -o '^[0-9]*' || echo nan)
     wall[$v]=$w
     ratio=""

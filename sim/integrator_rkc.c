@@ -159,7 +159,9 @@ static double daughters_tangential(const col_sim *s)
     const int periodic = s->geometry == COL_GEOM_CHANNEL;
     const double w = s->width, hw = 0.5 * w;
     double worst = 0;
-    for (size_t i = 0; i < s->n; i++) {
+    const long n = (long)s->n;
+#pragma omp parallel for schedule(static) reduction(max : worst) if (s->n > s->omp_min)
+    for (long i = 0; i < n; i++) {
         if (!(s->birth[i] == s->t && s->parent[i] >= 0)) continue;
         for (int p = l->off[i] - 1; p < l->off[i + 1]; p++) {
             const int c = p < l->off[i] ? (int)i : l->list[p]; /* the daughter, then each cell of its row */
