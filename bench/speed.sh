@@ -21,13 +21,18 @@ cases=()
 while [ $# -gt 0 ]; do
   case $1 in
     -h|--help) sed -n '2,17p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
-    --base) base=${2:?--base needs a commit}; shift 2 ;;
-    --threads) threads=${2:?--threads needs a number}; shift 2 ;;
+    --base|--threads)
+      [ $# -ge 2 ] || { echo "bench/speed.sh: $1 needs a value (see --help)" >&2; exit 2; }
+      if [ "$1" = --base ]; then base=$2; else threads=$2; fi
+      shift 2 ;;
     fig1_free|fig4b|fig1_free_R4|fig4b_t20) cases+=("$1"); shift ;;
     *) echo "bench/speed.sh: unknown argument '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
 [ ${#cases[@]} -gt 0 ] || cases=(fig1_free fig4b)
+[[ $threads =~ ^[1-9][0-9]*$ ]] || { echo "bench/speed.sh: --threads '$threads': expected a positive integer" >&2; exit 2; }
+git rev-parse --verify -q "$base^{commit}" >/dev/null || {
+  echo "bench/speed.sh: --base '$base': not a commit of this repository" >&2; exit 2; }
 
 cur=./build/colony
 [ -x "$cur" ] || { echo "bench/speed.sh: build colony first (README)" >&2; exit 1; }
