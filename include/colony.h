@@ -136,6 +136,7 @@ typedef struct col_dtctl {
     double lambda;          /* latest estimate of the stiffest |eigenvalue| of the Jacobian */
     int64_t last_step;      /* step of the latest estimate */
     size_t last_n;          /* cell count at the latest estimate */
+    int64_t cuts;           /* explicit Euler: times a rattle cut dt = auto to this state's bound (this run) */
 } col_dtctl;
 
 struct col_integrator;
@@ -336,6 +337,8 @@ typedef struct col_integrator {
 /* Explicit Euler, the paper's reference integrator (sim/integrator_euler.c). Its health_keep: a reversal
  * counts towards rattling at a quarter of the previous speed (see integrator_euler.c). */
 #define COL_EULER_HEALTH_KEEP 0.25
+#define COL_EULER_CUT 0.95 /* an Euler rattle under dt = auto: a re-estimate that cuts dt below this fraction continues the
+                           * run at the new dt (integrator_euler.c); less than that is no missed stiffness */
 extern const col_integrator col_integrator_euler;
 /* Second-order Runge-Kutta-Chebyshev (sim/integrator_rkc.c): dt by accuracy, stages by stability. */
 extern const col_integrator col_integrator_rkc;

@@ -24,7 +24,7 @@ case ${1:-} in
 esac
 what=$1
 out=${2:-out/paper}
-C=./build/colony
+C=${COLONY_BIN:-./build/colony}  # COLONY_BIN: another build
 threads=${COLONY_THREADS:-2}
 mkdir -p "$out/runs"
 [ -f "$out/wall_times.csv" ] || echo "run,scene,overrides,wall_s,summary" > "$out/wall_times.csv"

@@ -3,6 +3,8 @@
 #include "colony.h"
 
 #include <math.h>
+#include <stdio.h>
+#include <string.h>
 
 void col_euler_advance(col_sim *s, double dt)
 {
@@ -23,11 +25,45 @@ static int euler_step(col_sim *s, col_err *e)
 }
 
 /* Past its stability bound explicit Euler does not blow up: the stiffest mode saturates into a period-2
- * rattle. Nothing to adapt: dt is too large for this state. */
+ * rattle. With dt = auto the bound moved between estimates (every COL_DT_REFRESH steps or when N doubles):
+ * a colony that compresses stiffens, its cells shrink and gain contacts (measured: Fig. 2 at Theta2 = 0.1,
+ * chi = 10 a, beta = 2: |lambda_max| = 520 at t = 3.7 against the dense rule's 292, 12-13 contacts per cell,
+ * radii 0.72 a). Estimate this state now and take safety x its bound, if that is a real cut; else, and with
+ * a fixed dt, dt is too large for this state or the rattle is not a missed stiffness: stop. */
 static int euler_on_rattle(col_sim *s, long i, col_err *e)
 {
-    return col_rattle_fail(s, i, e, "dt = %.4g exceeds the explicit Euler stability bound of this state (about %.4g)",
-                           s->dt, s->dt_bound);
+    double lam;
+    COL_TRY(e, col_stiffness(s, &lam, e));
+    const double nominal = col_dt_bound_nominal(s), state = lam > 0 ? 2.0 / lam : INFINITY;
+    const double bound = nominal < state ? nominal : state;
+    if (s->dtctl.automatic) {
+        const double dt = col_dt_explicit_auto(bound, s->dtctl.safety);
+        if (dt < COL_EULER_CUT * s->dt) {
+            s->dtctl.lambda = lam;
+            s->dtctl.last_step = s->step;
+            s->dtctl.last_n = s->n;
+            s->dtctl.cuts++;
+            s->dt_bound = bound;
+            s->dt = dt;
+            memset(s->flips, 0, s->n * sizeof *s->flips);
+            return 0;
+        }
+        return col_rattle_fail(s, i, e,
+                               "dt = auto = %.4g is already %.2f of this state's explicit Euler bound %.4g "
+                               "(|lambda_max| = %.4g, estimated now): not a stiffness the estimate missed",
+                               s->dt, s->dt / bound, bound, lam);
+    }
+    return col_rattle_fail(s, i, e,
+                           "dt = %.4g against this state's explicit Euler stability bound %.4g (|lambda_max| = "
+                           "%.4g, estimated now; the run started with %.4g): use dt = auto, or a smaller dt",
+                           s->dt, bound, lam, s->dt_bound);
+}
+
+static void euler_summary(const col_sim *s, int64_t steps, char *buf, size_t size)
+{
+    (void)steps;
+    if (s->dtctl.cuts) snprintf(buf, size, "; dt = auto cut on rattling %lld time%s, to %.4g", (long long)s->dtctl.cuts, s->dtctl.cuts == 1 ? "" : "s", s->dt);
+    else if (size) buf[0] = 0;
 }
 
 /* One force evaluation per step, at the step dt = auto takes (or the scene's, if it is stable), each from the
@@ -45,6 +81,7 @@ const col_integrator col_integrator_euler = {
     .name = "euler",
     .step = euler_step,
     .on_rattle = euler_on_rattle,
+    .summary = euler_summary,
     .cost = euler_cost,
     .grid_when_dividing = 1,
     .needs_lambda = 0,

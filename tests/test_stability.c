@@ -222,8 +222,38 @@ static void euler_past_bound(void)
     col_sim_set_dt(&s, 1.3 * s.dt_bound);
     int failed = 0;
     for (int k = 0; k < 400 && !failed; k++) failed = col_step(&s, &e) != 0;
-    CHECK(failed && (strstr(e.msg, "rattling") || strstr(e.msg, "non-finite")),
-          "Theta2/Theta1 = 1e5: Euler at 1.3x its bound stops: %s", failed ? e.msg : "(it did not)");
+    CHECK(failed && ((strstr(e.msg, "rattling") && strstr(e.msg, "estimated now")) || strstr(e.msg, "non-finite")),
+          "Theta2/Theta1 = 1e5: Euler at 1.3x its bound (a fixed dt) stops: %s", failed ? e.msg : "(it did not)");
+    col_sim_free(&s);
+}
+
+/* Euler with dt = auto whose estimate went stale (the colony stiffened between refreshes, as Fig. 2 at
+ * Theta2 = 0.1 does): the rattle makes it estimate the state now and cut dt to COL_DT_SAFETY of that bound,
+ * and the run goes on. Stale by hand: dt 1.3 x the bound, the next refresh 1500 steps away. */
+static void euler_auto_cut(void)
+{
+    col_sim s;
+    col_sim_init(&s, 1e-4, 10, 1.0, COL_GEOM_FREE, 0, 7, &e);
+    col_init_single(&s, &e);
+    col_sim_set_dt_auto(&s, 0);
+    outcome o;
+    col_sim_set_integrator(&s, &col_integrator_rkc, &e);
+    grow(&s, 200, 20, &o);
+    col_sim_set_integrator(&s, &col_integrator_euler, &e);
+    col_sim_set_dt_auto(&s, 0);
+    double lam0;
+    col_stiffness(&s, &lam0, &e);
+    s.dt = 1.3 * 2 / lam0;
+    s.dtctl.last_step = s.step, s.dtctl.last_n = s.n;
+    int failed = 0;
+    for (int k = 0; k < 400 && !failed; k++) failed = col_step(&s, &e) != 0;
+    double lam;
+    col_stiffness(&s, &lam, &e);
+    const double want = COL_DT_SAFETY * fmin(2 / lam, col_dt_bound_nominal(&s));
+    CHECK(!failed && s.dtctl.cuts >= 1 && s.dt <= 1.05 * want && s.dt >= 0.5 * want,
+          "Euler, dt = auto, a stale estimate (dt = 1.3 x the bound): %lld cut(s) on rattling, dt = %.4g against "
+          "%.2f x this state's bound %.4g; 400 steps %s", (long long)s.dtctl.cuts, s.dt, COL_DT_SAFETY, want / COL_DT_SAFETY,
+          failed ? e.msg : "run");
     col_sim_free(&s);
 }
 
@@ -380,6 +410,7 @@ int main(void)
     stiff_free(&col_integrator_rkc1, 1, 1e-5, 10, 400);
     margin_raise();
     euler_past_bound();
+    euler_auto_cut();
     large_overlaps(&col_integrator_euler);
     large_overlaps(&col_integrator_rkc);
     large_overlaps(&col_integrator_rkc1);
