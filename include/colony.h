@@ -406,8 +406,10 @@ col_rkc_state *col_rkc_state_of(const col_sim *s);
 #define COL_RKC_VCALM 5        /* a step moving a cell further than this many u0 dt (+ 1/sqrt 2 a) is redone
                                 * after another COL_RKC_RELAX pair times of Euler relaxation */
 /* Real stability boundary beta(s) of an s-stage RKC step of the given order (1 or 2): stable for
- * dt |lambda| <= beta(s), ~ 1.93 s^2 (order 1) or ~ 0.65 s^2 (order 2). */
+ * dt |lambda| <= beta(s), ~ 1.68 s^2 (order 1, col_rkc_eps 0.3) or ~ 0.65 s^2 (order 2). */
 double col_rkc_beta(int order, int s);
+/* The damping eps of the RKC method of the given order (1 or 2): w0 = 1 + eps / s^2. */
+double col_rkc_eps(int order);
 /* The stability function R(z) of an s-stage RKC step of the given order: one step of y' = lambda y from
  * y = 1 with h lambda = z, through the same coefficients as the integrator (tests check it). */
 double col_rkc_stability(int order, int s, double z);

@@ -5,8 +5,8 @@
  * The rates (Eqs. 1-2) are a gradient flow: dr_i/dt = -(Theta2/(Theta1_i a_i)) dE/dr_i, da_i/dt = 1 -
  * Theta2 dE/da_i with E = sum_pairs d_ij^2 / 2, so the Jacobian is similar to a symmetric matrix and its
  * spectrum lies close to the negative real axis, out to -|lambda_max| ~ -8 Theta2/Theta1. An s-stage step
- * is stable for h |lambda| <= beta(s), ~ 0.65 s^2 (order 2, damping eps = 2/13) or ~ 1.93 s^2 (order 1,
- * eps = 0.05): the stages grow as the square root of the stiffness, where explicit Euler's steps grow
+ * is stable for h |lambda| <= beta(s), ~ 0.65 s^2 (order 2, damping eps = 2/13) or ~ 1.68 s^2 (order 1,
+ * eps = 0.3): the stages grow as the square root of the stiffness, where explicit Euler's steps grow
  * linearly. First order loses nothing here, since divisions at step starts make every integrator first
  * order in dt, and it needs sqrt(3) fewer stages. The step dt is set by accuracy alone (scene key run.dt;
  * dt = auto takes the integrator's dt_auto), and s by stability from the power-iteration estimate of
@@ -27,7 +27,14 @@
 #include <string.h>
 
 #define RKC_EPS (2.0 / 13.0)  /* order 2: Sommeijer et al. 1997 */
-#define RKC1_EPS 0.05         /* order 1: beta(s) ~ (2 - 4 eps / 3) s^2 */
+/* order 1: beta(s) = 1.68 s^2 at 0.3 (1.94 s^2 at the usual 0.05). Inside [-beta, 0] the modes shrink by
+ * |R| <= 1/T_s(w0) ~ 1/cosh(sqrt(2 eps)) per step: 0.76 here, 0.95 at 0.05, and a mode of a jammed bulk that
+ * crosses contacts in and out (the force is piecewise linear) was kicked faster than 0.95 decays: growing
+ * reversals that no stage margin helps (the polynomial already covered |lambda_max| 8 x). Measured at 0.05 ->
+ * 0.3: Fig. 4c's w = 150 a channel at chi = 10 a to t = 30, 5 margin raises and 73 small episodes, then a stop
+ * at t = 26.4 -> none, 14.0 -> 9.4 force evaluations per step (the margin stays 1.2); Fig. 4b at beta = 0.02,
+ * 5 raises and a stop at t = 3.7 -> none to t = 6. */
+#define RKC1_EPS 0.3
 
 /* Chebyshev data of an s-stage step (order 2: Eq. 2.8 of Sommeijer et al.; order 1: coefficients()). */
 typedef struct {
@@ -49,6 +56,7 @@ static void chebyshev(int s, double w0, double *T, double *D, double *Q)
 }
 
 static double eps_of(int order) { return order == 1 ? RKC1_EPS : RKC_EPS; }
+double col_rkc_eps(int order) { return eps_of(order); }
 
 /* w1 makes R(z) = a + b T_s(w0 + w1 z) consistent: order 1 (R'(0) = 1): w1 = T_s / T_s'; order 2 (also
  * R''(0) = 1, with the b_j of coefficients()): w1 = T_s' / T_s''. */
@@ -115,7 +123,7 @@ double col_rkc_stability(int order, int s, double z)
 int col_rkc_stages(int order, double h_lambda)
 {
     if (!(h_lambda >= 0 && h_lambda < INFINITY)) return -1;
-    /* beta(s) grows monotonically, like 1.93 s^2 (order 1) or 0.65 s^2 (order 2): start near the answer */
+    /* beta(s) grows monotonically, like 1.68 s^2 (order 1) or 0.65 s^2 (order 2): start near the answer */
     int s = (int)floor(sqrt(h_lambda / (order == 1 ? 2.0 : 0.67)));
     if (s < 2) s = 2;
     if (s > COL_RKC_MAX_STAGES) s = COL_RKC_MAX_STAGES;
@@ -471,7 +479,7 @@ static const col_state_field rkc_checkpoint[] = {
 };
 
 /* health_keep 1: a reversal counts only when it grows. The stable modes of an RKC step may reverse at every
- * step while they decay (|R(z)| up to 1/T_s(w0), 0.85 (rkc) or 0.95 (rkc1), inside the stability interval). */
+ * step while they decay (|R(z)| up to 1/T_s(w0), 0.86 (rkc) or 0.76 (rkc1), inside the stability interval). */
 #define RKC_TABLE(NAME, CREATE, COST, DT_AUTO)                                                                               \
     {                                                                                                                  \
         .name = NAME, .step = rkc_step, .create = CREATE, .free = rkc_free, .on_rattle = rkc_on_rattle, .cost = COST,  \

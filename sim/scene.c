@@ -222,7 +222,7 @@ static const struct keydef keys[K_COUNT] = {
                              "`integrator` and `integrator_reason` attributes say what it chose and why). `euler`: the paper's explicit Euler scheme, the reference; its step is "
                              "bounded by 2/(7.3 Theta2/Theta1). `rkc1`: first-order Runge-Kutta-Chebyshev for stiff "
                              "cases (Theta2/(Theta1 beta) above ~5e2), the fastest there: each step of dt takes s ~ sqrt(dt "
-                             "|lambda_max| / 1.93) force evaluations. `rkc`: the second-order variant, s ~ sqrt(dt "
+                             "|lambda_max| / 1.68) force evaluations. `rkc`: the second-order variant, s ~ sqrt(dt "
                              "|lambda_max| / 0.65). With both, the division transients at a step's start are resolved "
                              "by Euler substeps first. See the README, \"Choosing an integrator\"."},
     [K_RELAX] = {S_RUN, "relax", .type = T_WORD, .off = AT(relax_local, int), WORDS("global", "local"), VALUES(0, 1),

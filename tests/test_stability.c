@@ -105,14 +105,16 @@ static void grow(col_sim *s, size_t ncells, double tmax, outcome *o)
 /* The RKC stability functions, through the integrator's own coefficients: consistent to their order
  * (the next Taylor term bounds the error: R''/2 = 1/6 for order 1, |R'''/6| < 1 for order 2, so |z|^2 and
  * |z|^3 are safe bounds at z = -1e-3), |R| <= 1 (+ round-off) on the whole real interval [-beta(s), 0] (2001 points), and
- * beta(s)/s^2 at the asymptotes 2 - 4 eps/3 = 1.933 (order 1, eps = 0.05) and 2 (1 - 2 eps/15)/3 = 0.653
- * (order 2, eps = 2/13) within 3 % for s >= 10. */
+ * beta(s)/s^2 at the large-s limits within 3 % for s >= 10: order 1, 2 tanh(u)/u with u = sqrt(2 eps)
+ * (T_s(1 + eps/s^2) -> cosh u, T_s' -> s^2 sinh(u)/u; 1.678 at eps = 0.3), order 2, 2 (1 - 2 eps/15)/3 = 0.653
+ * (eps = 2/13, Sommeijer et al.). */
 static void stability_functions(void)
 {
     const int ss[] = {2, 3, 5, 10, 30, 100, 300, 1000};
     for (int order = 1; order <= 2; order++) {
         double worst_cons = 0, worst_abs = 0, worst_ratio = 0;
-        const double asym = order == 1 ? 2 - 4 * 0.05 / 3 : 2 * (1 - 2 * (2.0 / 13) / 15) / 3;
+        const double u = sqrt(2 * col_rkc_eps(1));
+        const double asym = order == 1 ? 2 * tanh(u) / u : 2 * (1 - 2 * col_rkc_eps(2) / 15) / 3;
         for (size_t k = 0; k < sizeof ss / sizeof *ss; k++) {
             const int s = ss[k];
             const double z = -1e-3, R = col_rkc_stability(order, s, z);
