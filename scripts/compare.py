@@ -262,29 +262,6 @@ def runs_parallel(out, jobs, specs):
     return [p if os.path.exists(p) else None for p in paths]
 
 
-def restarts_parallel(out, jobs, specs):
-    """Continue runs [(name, base.h5, sets...)] from their checkpoints (colony run --restart), the missing ones
-    jobs at a time, one thread each; returns the continuations' paths in order (None where one failed)."""
-    import concurrent.futures as cf
-    paths = [os.path.join(out, "runs", sp[0] + ".h5") for sp in specs]
-    todo = [sp for sp, p in zip(specs, paths) if not os.path.exists(p)]
-    def guarded(sp):
-        p = os.path.join(out, "runs", sp[0] + ".h5")
-        args = ["run", "--restart", sp[1], "-q", "--threads", "1", "-o", p + ".part"]
-        for x in sp[2:]:
-            args += ["--set", x]
-        try:
-            colony(*args)
-            os.replace(p + ".part", p)
-            return sp[0], None
-        except SystemExit as x:
-            return sp[0], str(x)
-    with cf.ThreadPoolExecutor(max_workers=jobs) as ex:
-        for k, (name, err) in enumerate(ex.map(guarded, todo)):
-            print("  [%d/%d] %s%s" % (k + 1, len(todo), name, ": FAILED: " + err if err else ""), flush=True)
-    return [p if os.path.exists(p) else None for p in paths]
-
-
 def theory_sigma(t1, beta, lam):
     """Eq. (12) at lambda' = lam, from `colony theory` (its first row is lambda_min itself)."""
     th = colony("theory", "dispersion", "--theta1", repr(t1), "--beta", repr(beta), "--Lambda", "5", "--lambda-min", repr(lam),
@@ -449,9 +426,8 @@ def fig4c_full(out, jobs=2):
     maximum), error by the delete-one jackknife over seeds, against 2 sigma_max (Eq. 12 over the band a..w) and, for the paper's
     inset, chi sigma_max."""
     seeds = {12: 6, 150: 4}
-    # to t = 25, then continued from that checkpoint to t = 50 (--restart: bit for bit one run): the first half
-    # showed no Delta g above the seeds' scatter, and the slab (Lambda = 5) breaks through at t ~ 45
-    tend, tend2 = 25, 50
+    # to t = 50: to t = 25 no Delta g rose above the seeds' scatter; the slab (Lambda = 5) breaks through at t ~ 45
+    tend = 50
     specs, keys = [], []
     for chi in (10, 15, 20):
         for w in (12, 150):
@@ -461,21 +437,12 @@ def fig4c_full(out, jobs=2):
                               "output.fields=none", "output.profiles=none", "output.series_dt=0.05"))
                 keys.append((chi, w, seed))
     paths = runs_parallel(out, jobs, specs)
-    conts = restarts_parallel(out, jobs, [(sp[0] + "_to%g" % tend2, p, "run.t_end=%g" % tend2)
-                                          for sp, p in zip(specs, paths) if p is not None])
-    conts = iter(conts)
     g = {}
     for (chi, w, seed), h5 in zip(keys, paths):
         if h5 is None:
             continue
-        cont = next(conts)
-        if cont is None:
-            continue
-        # the continuation's series starts at the checkpoint: g from each file, the first one's up to tend
-        m1, m2 = colony("analyze", h5, "growth", "--window", "0.5"), colony("analyze", cont, "growth", "--window", "0.5")
-        t = [x for x in col(m1, "t") if x < tend] + [x for x in col(m2, "t") if x >= tend]
-        gg = [y for x, y in zip(col(m1, "t"), col(m1, "g")) if x < tend] + [y for x, y in zip(col(m2, "t"), col(m2, "g")) if x >= tend]
-        g.setdefault((chi, w), []).append((t, gg))
+        m = colony("analyze", h5, "growth", "--window", "0.5")
+        g.setdefault((chi, w), []).append((col(m, "t"), col(m, "g")))
     rows = []
     fig, (a, b) = plt.subplots(1, 2, figsize=(12, 4.8))
     for chi, c in ((10, "C0"), (15, "C1"), (20, "C2")):
