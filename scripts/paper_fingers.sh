@@ -10,7 +10,7 @@
 #   scripts/paper_fingers.sh fig2 [OUTDIR]   Fig. 2: free colonies into a passive annulus (scenes/fig2_medium.ini),
 #                                            chi = 5, 10, 20 a x beta = 0.1, 0.75, 2, at Theta2 = 0.1 and 10, grown
 #                                            to R = 6 chi inside an annulus to 8 chi; one panel per Theta2, a movie each
-#                                            of the chi = 10 a, beta = 0.75 runs
+#                                            of the chi = 10 a, beta = 0.75 and 2 runs
 #   scripts/paper_fingers.sh all [OUTDIR]
 # A run already in OUTDIR/runs is not run again (delete it to redo); each run's wall time goes to
 # OUTDIR/wall_times.csv. Needs build/colony (and Debian's python3-matplotlib for Fig. 4d's layout).
@@ -89,7 +89,9 @@ fig2() {
   done; done
     "$C" panel "$out"/runs/fig2_t${t2}_chi*_beta*.h5 --cols chi --rows beta --color type --tile 400 \
       -o "$out/fig2_theta2_$t2.png" --title "Fig. 2: free colonies into a passive annulus, Theta2 = $t2, R = 6 chi"
-    "$C" movie "$out/runs/fig2_t${t2}_chi10_beta0.75.h5" --color type --size 720 -o "$out/fig2_theta2_${t2}_chi10_beta0.75.mp4"
+    for b in 0.75 2; do  # the fingering rows (beta >= 0.75), at chi = 10 a
+      "$C" movie "$out/runs/fig2_t${t2}_chi10_beta$b.h5" --color type --size 720 -o "$out/fig2_theta2_${t2}_chi10_beta$b.mp4"
+    done
   done
 }
 
