@@ -2,7 +2,7 @@
 """The paper's comparisons of the discrete model with the continuum theory, one command per figure.
 
     /usr/bin/python3 scripts/compare.py FIG [--out DIR] [--jobs J]
-        FIG: fig1bc fig1g fig3b fig3c fig4ab fig4c fig4regimes dispersion infiltration fig4c_full all
+        FIG: fig1bc fig1g fig3b fig3c fig4ab fig4c fig4regimes dispersion infiltration fig4c_full fig4c_modes all
         (all: the quick ones; dispersion, infiltration and fig4c_full run many scenes, J at a time, from minutes
         to an hour and more; fig4regimes runs three large ones in turn)
 
@@ -418,13 +418,8 @@ def infiltration(out, jobs=2):
     return fig, rows
 
 
-def fig4c_full(out, jobs=2):
-    """Fig. 4c at the paper's parameters: g(t) = dA/dt / (w chi) of a narrow (w = 12 a, stable) and a wide
-    (w = 150 a) channel from a row, beta = 0.75, Lambda = 5, Theta2 = 10, at chi = 10, 15, 20 a
-    (scenes/fig4c_stable.ini), seeds averaged; Delta g = g_wide - g_narrow and its exponential growth rate,
-    fitted over the window where Delta g rises above the seeds' scatter and before it saturates (up to half its
-    maximum), error by the delete-one jackknife over seeds, against 2 sigma_max (Eq. 12 over the band a..w) and, for the paper's
-    inset, chi sigma_max."""
+def fig4c_specs():
+    """The runs of fig4c_full (and fig4c_modes): [(name, scene, sets...)] and their (chi, w, seed)."""
     seeds = {12: 6, 150: 4}
     # to t = 50: to t = 25 no Delta g rose above the seeds' scatter; the slab (Lambda = 5) breaks through at t ~ 45
     tend = 50
@@ -433,9 +428,67 @@ def fig4c_full(out, jobs=2):
         for w in (12, 150):
             for seed in range(1, seeds[w] + 1):
                 specs.append(("g4c_c%g_w%d_s%d" % (chi, w, seed), "fig4c_stable.ini", "model.theta1=%r" % (1 / (4 * chi * chi)),
-                              "geometry.width=%d" % w, "run.t_end=%g" % tend, "run.seed=%d" % seed, "output.frame_dt=0",
+                              "geometry.width=%d" % w, "run.t_end=%g" % tend, "run.seed=%d" % seed,
+                              # the wide runs keep a frame per t*: their fronts' mode spectra (colony analyze fingers --spectrum)
+                              "output.frame_dt=%g" % (1 if w == 150 else 0),
                               "output.fields=none", "output.profiles=none", "output.series_dt=0.05"))
                 keys.append((chi, w, seed))
+    return specs, keys
+
+
+def fig4c_modes(out, jobs=2):
+    """The wide (w = 150 a) runs of fig4c_full, mode by mode: the growth rate of each Fourier mode of the front
+    (lambda = 150 a / m) from its unseeded noise, the least-squares slope of ln A(t) per seed over t = 10..35 (after
+    the row's start-up, before the slab breaks through at t ~ 45; frames where k A > 1 are left out as
+    non-linear), mean +- standard error over the seeds, against Eq. (12) at the same lambda/chi."""
+    specs, keys = fig4c_specs()
+    paths = runs_parallel(out, jobs, specs)
+    rows = []
+    fig, ax = plt.subplots(1, 3, figsize=(13, 4.2), sharey=True)
+    for a, chi in zip(ax, (10, 15, 20)):
+        per_mode = {}
+        for (c, w, seed), h5 in zip(keys, paths):
+            if c != chi or w != 150 or h5 is None:
+                continue
+            amp = {}
+            for r in colony("analyze", h5, "fingers", "--spectrum"):
+                amp.setdefault(int(r["mode"]), []).append((float(r["t"]), float(r["amplitude"])))
+            for m in range(1, 9):
+                k = 2 * math.pi * m / 150
+                pts = [(t, math.log(A)) for t, A in amp.get(m, []) if 10 <= t <= 35 + 1e-6 and A > 0 and k * A < 1]
+                if len(pts) < 8:
+                    continue
+                mt = sum(t for t, _ in pts) / len(pts)
+                my = sum(y for _, y in pts) / len(pts)
+                per_mode.setdefault(m, []).append(sum((t - mt) * (y - my) for t, y in pts) / sum((t - mt) ** 2 for t, _ in pts))
+        lam_chi, meas, err, theo = [], [], [], []
+        for m in sorted(per_mode):
+            r = per_mode[m]
+            mu = sum(r) / len(r)
+            se = math.sqrt(sum((x - mu) ** 2 for x in r) / (len(r) - 1) / len(r)) if len(r) > 1 else float("nan")
+            sig = theory_sigma(1 / (4 * chi * chi), 0.75, 150 / m / chi)
+            lam_chi.append(150 / m / chi), meas.append(mu), err.append(se), theo.append(sig)
+            rows.append(dict(chi=chi, mode=m, wavelength_a=150 / m, wavelength_chi=150 / m / chi, seeds=len(r),
+                             sigma_measured=mu, sigma_err=se, sigma_eq12=sig, ratio=mu / sig if sig else float("nan")))
+        th = colony("theory", "dispersion", "--theta1", repr(1 / (4 * chi * chi)), "--beta", "0.75", "--Lambda", "5",
+                    "--lambda-min", "1", "--lambda-max", "20", "--points", "200")
+        a.plot([float(x["lambda"]) for x in th], [float(x["sigma"]) for x in th], "k-", lw=1, label="Eq. (12)")
+        a.errorbar(lam_chi, meas, yerr=err, fmt="o", ms=4, capsize=2, label="front modes, w = 150 a (seeds)")
+        a.axhline(0, c="0.7", lw=0.5)
+        a.set(xscale="log", xlabel="λ / χ", title="χ = %g a: modes of the w = 150 a front, t = 10..35" % chi)
+        a.legend(fontsize=7)
+    ax[0].set(ylabel="σ (ν/a)")
+    return fig, rows
+
+
+def fig4c_full(out, jobs=2):
+    """Fig. 4c at the paper's parameters: g(t) = dA/dt / (w chi) of a narrow (w = 12 a, stable) and a wide
+    (w = 150 a) channel from a row, beta = 0.75, Lambda = 5, Theta2 = 10, at chi = 10, 15, 20 a
+    (scenes/fig4c_stable.ini), seeds averaged; Delta g = g_wide - g_narrow and its exponential growth rate,
+    fitted over the window where Delta g rises above the seeds' scatter and before it saturates (up to half its
+    maximum), error by the delete-one jackknife over seeds, against 2 sigma_max (Eq. 12 over the band a..w) and, for the paper's
+    inset, chi sigma_max."""
+    specs, keys = fig4c_specs()
     paths = runs_parallel(out, jobs, specs)
     g = {}
     for (chi, w, seed), h5 in zip(keys, paths):
@@ -514,7 +567,7 @@ def fig4c_full(out, jobs=2):
     return fig, rows
 
 
-FIGS = {"fig4c_full": fig4c_full, "infiltration": infiltration, "dispersion": dispersion, "fig4regimes": fig4regimes, "fig4c": fig4c, "fig1bc": fig1bc, "fig1g": lambda o: profiles(o, "free"), "fig3b": lambda o: profiles(o, "channel"),
+FIGS = {"fig4c_full": fig4c_full, "fig4c_modes": fig4c_modes, "infiltration": infiltration, "dispersion": dispersion, "fig4regimes": fig4regimes, "fig4c": fig4c, "fig1bc": fig1bc, "fig1g": lambda o: profiles(o, "free"), "fig3b": lambda o: profiles(o, "channel"),
         "fig3c": fig3c, "fig4ab": fig4ab}
 
 
@@ -523,10 +576,10 @@ def main():
     ap.add_argument("fig", choices=list(FIGS) + ["all"])
     ap.add_argument("--out", default=os.path.join(ROOT, "out", "compare"))
     ap.add_argument("--jobs", type=int, default=2,
-                    help="dispersion, infiltration, fig4c_full: runs at a time, one thread each (default 2)")
+                    help="dispersion, infiltration, fig4c_full, fig4c_modes: runs at a time, one thread each (default 2)")
     a = ap.parse_args()
     os.makedirs(os.path.join(a.out, "runs"), exist_ok=True)
-    sweeps = ("dispersion", "infiltration", "fig4c_full")  # run several scenes at a time
+    sweeps = ("dispersion", "infiltration", "fig4c_full", "fig4c_modes")  # run several scenes at a time
     for name in [f for f in FIGS if f not in ("fig4regimes",) + sweeps] if a.fig == "all" else [a.fig]:  # all: the quick ones
         fig, rows = FIGS[name](a.out, a.jobs) if name in sweeps else FIGS[name](a.out)
         fig.tight_layout()
