@@ -46,4 +46,15 @@ print("L/chi at t = 2: auto (rkc1) %.4f +- %.4f, euler %.4f +- %.4f, difference 
 print("ok" if se > 0 and abs(diff) <= 3 * se else "differ")
 PY
 check "$(head -1 "$tmp/front.out")" "[ \"\$(tail -1 '$tmp/front.out')\" = ok ]"
+
+# rkc1's damping (0.3): a jammed Theta2 = 10 colony pushing very mobile particles (beta = 0.02, 0.1) runs to t = 6
+# without one margin raise or let-be episode. At the usual damping 0.05 the same runs raised the margin 3-5 times and
+# seeds 1-3 at beta = 0.02 stopped rattling at t = 4.7-5.6 (measured): modes inside the stability interval then shrink by
+# only 0.95 per step, and the contacts switching on and off kick them faster than that.
+for s in 1 2 3; do for b in 0.02 0.1; do
+  "$colony" run "$here/scenes/ci_medium.ini" --no-output --set model.theta2=10 --set medium.beta=$b --set run.t_end=6 \
+    --set run.seed=$s > "$tmp/damp_${s}_$b.out" 2>&1
+  check "rkc1, Theta2 = 10, beta = $b, seed $s: t = 6 with no rattle raise ($(grep -o 'raised [0-9]* times[^)]*' "$tmp/damp_${s}_$b.out"))" \
+    "grep -q '^colony: t_end: t = 6' '$tmp/damp_${s}_$b.out' && grep -q 'raised 0 times on rattling; 0 reversal episodes' '$tmp/damp_${s}_$b.out'"
+done; done
 finish
