@@ -475,9 +475,11 @@ def fig4c_modes(out, jobs=2):
         a.plot([float(x["lambda"]) for x in th], [float(x["sigma"]) for x in th], "k-", lw=1, label="Eq. (12)")
         a.errorbar(lam_chi, meas, yerr=err, fmt="o", ms=4, capsize=2, label="front modes, w = 150 a (seeds)")
         a.axhline(0, c="0.7", lw=0.5)
-        a.set(xscale="log", xlabel="λ / χ", title="χ = %g a: modes of the w = 150 a front, t = 10..35" % chi)
+        a.set(xscale="log", xlabel="λ / χ", title="χ = %g a" % chi)
         a.legend(fontsize=7)
     ax[0].set(ylabel="σ (ν/a)")
+    fig.suptitle("Growth rates of the w = 150 a fronts' Fourier modes (t = 10..35, seeds' mean and standard error), "
+                 "β = 0.75, Λ = 5, Θ2 = 10, against Eq. (12)", fontsize=9)
     return fig, rows
 
 
