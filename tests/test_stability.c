@@ -210,17 +210,23 @@ static void margin_raise(void)
     col_sim_free(&s);
 }
 
+/* A dense stiff colony (Theta2/Theta1 = 1e5) of 200 cells, grown fast by rkc, handed to Euler. */
+static void stiff_colony_for_euler(col_sim *s)
+{
+    col_sim_init(s, 1e-4, 10, 1.0, COL_GEOM_FREE, 0, 7, &e);
+    col_init_single(s, &e);
+    col_sim_set_dt_auto(s, 0);
+    outcome o;
+    col_sim_set_integrator(s, &col_integrator_rkc, &e);
+    grow(s, 200, 20, &o);
+    col_sim_set_integrator(s, &col_integrator_euler, &e);
+}
+
 /* Euler past its bound on a stiff colony: stopped with the rattling message (the core's rule). */
 static void euler_past_bound(void)
 {
     col_sim s;
-    col_sim_init(&s, 1e-4, 10, 1.0, COL_GEOM_FREE, 0, 7, &e);
-    col_init_single(&s, &e);
-    col_sim_set_dt_auto(&s, 0);
-    outcome o;
-    col_sim_set_integrator(&s, &col_integrator_rkc, &e);
-    grow(&s, 200, 20, &o); /* a dense colony, fast */
-    col_sim_set_integrator(&s, &col_integrator_euler, &e);
+    stiff_colony_for_euler(&s);
     col_sim_set_dt(&s, 1.3 * s.dt_bound);
     int failed = 0;
     for (int k = 0; k < 400 && !failed; k++) failed = col_step(&s, &e) != 0;
@@ -235,14 +241,7 @@ static void euler_past_bound(void)
 static void euler_auto_cut(void)
 {
     col_sim s;
-    col_sim_init(&s, 1e-4, 10, 1.0, COL_GEOM_FREE, 0, 7, &e);
-    col_init_single(&s, &e);
-    col_sim_set_dt_auto(&s, 0);
-    outcome o;
-    col_sim_set_integrator(&s, &col_integrator_rkc, &e);
-    grow(&s, 200, 20, &o);
-    col_sim_set_integrator(&s, &col_integrator_euler, &e);
-    col_sim_set_dt_auto(&s, 0);
+    stiff_colony_for_euler(&s);
     double lam0;
     col_stiffness(&s, &lam0, &e);
     s.dt = 1.3 * 2 / lam0;
