@@ -487,8 +487,8 @@ def fig4c_full(out, jobs=2):
     """Fig. 4c at the paper's parameters: g(t) = dA/dt / (w chi) of a narrow (w = 12 a, stable) and a wide
     (w = 150 a) channel from a row, beta = 0.75, Lambda = 5, Theta2 = 10, at chi = 10, 15, 20 a
     (scenes/fig4c_stable.ini), seeds averaged; Delta g = g_wide - g_narrow and its exponential growth rate,
-    fitted over the window where Delta g rises above the seeds' scatter and before it saturates (up to half its
-    maximum), error by the delete-one jackknife over seeds, against 2 sigma_max (Eq. 12 over the band a..w) and, for the paper's
+    fitted seed by seed over its sustained rise out of the noise up to half its maximum, mean +- standard error over the
+    seeds that rose, against 2 sigma_max (Eq. 12 over the band a..w) and, for the paper's
     inset, chi sigma_max."""
     specs, keys = fig4c_specs()
     paths = runs_parallel(out, jobs, specs)
@@ -507,60 +507,47 @@ def fig4c_full(out, jobs=2):
         ts = g[(chi, 12)][0][0][:n]
         mean = lambda runs: [sum(r[1][i] for r in runs) / len(runs) for i in range(n)]
         gn, gw = mean(g[(chi, 12)]), mean(g[(chi, 150)])
-        # the scatter of the difference: the seeds' standard errors added in quadrature, per sample
-        def se(runs, mu):
-            k = len(runs)
-            return [math.sqrt(sum((r[1][i] - mu[i]) ** 2 for r in runs) / (k - 1) / k) if k > 1 else 0 for i in range(n)]
-        en, ew = se(g[(chi, 12)], gn), se(g[(chi, 150)], gw)
-        dg = [x - y for x, y in zip(gw, gn)]
-        edg = [math.hypot(x, y) for x, y in zip(en, ew)]
         a.plot(ts, gn, c=c, lw=0.8, ls="--", label="χ = %g a, w = 12 a" % chi)
         a.plot(ts, gw, c=c, lw=1, label="χ = %g a, w = 150 a" % chi)
-        # fit window: from the first time Delta g exceeds 2 x its error (after t = 1) ...
-        i0 = next((i for i in range(n) if ts[i] > 1 and dg[i] > 2 * edg[i] and dg[i] > 0), None)
-        fit = float("nan"), float("nan")
-        if i0 is not None:
-            # ... to where it first reaches half its maximum: past that the fingers saturate and ln Delta g bends
-            # (a logistic's local rate is r (1 - Delta g / max): at half the maximum, r / 2)
-            top = max(dg[i0:])
-            i1 = next(i for i in range(i0, n) if dg[i] >= 0.5 * top)
-            idx = list(range(i0, i1 + 1))
-
-            def rate(narrow, wide):
-                """least-squares slope of ln Delta g over the window (the points where Delta g > 0)"""
-                mn, mw = mean(narrow), mean(wide)
-                pts = [(ts[i], math.log(mw[i] - mn[i])) for i in idx if mw[i] > mn[i]]
-                if len(pts) < 5:
-                    return float("nan")
-                mt = sum(t for t, _ in pts) / len(pts)
-                my = sum(y for _, y in pts) / len(pts)
-                return sum((t - mt) * (y - my) for t, y in pts) / sum((t - mt) ** 2 for t, _ in pts)
-
-            if len(idx) >= 5:
-                # Unweighted fit, error by the delete-one jackknife over seeds (each group in turn): the samples of
-                # one run are correlated in time (g is a running slope over 0.5 t*, sampled every 0.05 t*), so
-                # per-sample errors in a weighted fit would count each seed ~10 times and understate the error.
-                r0 = rate(g[(chi, 12)], g[(chi, 150)])
-                var = 0.0
-                for key in ((chi, 12), (chi, 150)):
-                    runs = g[key]
-                    k = len(runs)
-                    if k < 2:
-                        var = float("nan")
-                        continue
-                    other = g[(chi, 150) if key[1] == 12 else (chi, 12)]
-                    jk = [rate(runs[:q] + runs[q + 1:], other) if key[1] == 12 else rate(other, runs[:q] + runs[q + 1:])
-                          for q in range(k)]
-                    mj = sum(jk) / k
-                    var += (k - 1) / k * sum((x - mj) ** 2 for x in jk)
-                fit = r0, math.sqrt(var)
-                b.semilogy([ts[i] for i in idx if dg[i] > 0], [dg[i] for i in idx if dg[i] > 0], ".", c=c, ms=2,
-                           label="χ = %g a: rate %.3f ± %.3f" % (chi, fit[0], fit[1]))
+        # Per wide seed: Delta g_s = g_s - (narrow mean). Measured: the seed-mean Delta g is one seed's event (at
+        # chi = 10 a one finger of four broke through the slab at t ~ 45, g 0.4 -> 2.2, while the other three rose by
+        # 0.02-0.15), so each seed is fitted on its own, and the rate is the mean +- standard error over the seeds
+        # that rose. A seed's window: its sustained rise up to where it first reaches half its maximum (past that
+        # the finger saturates and ln Delta g bends: a logistic's local rate is r (1 - Delta g / max), r / 2 at half
+        # the maximum), back to where it last was within 2 x the noise of one seed's difference (the narrow seeds'
+        # standard deviation x sqrt(1 + 1/k)), at least 1 t* long.
+        k_n = len(g[(chi, 12)])
+        sd_n = [math.sqrt(sum((r[1][i] - gn[i]) ** 2 for r in g[(chi, 12)]) / (k_n - 1)) if k_n > 1 else 0 for i in range(n)]
+        noise = [x * math.sqrt(1 + 1 / k_n) for x in sd_n]
+        rates, windows = [], []
+        for run in g[(chi, 150)]:
+            d = [run[1][i] - gn[i] for i in range(n)]
+            late = [i for i in range(n) if ts[i] > 1]
+            top = max(d[i] for i in late)
+            i1 = next(i for i in late if d[i] >= 0.5 * top)
+            if not (top > 0 and d[i1] > 2 * noise[i1]):
+                continue  # no rise out of the noise
+            i0 = i1
+            while i0 - 1 >= 0 and ts[i0 - 1] > 1 and d[i0 - 1] > 2 * noise[i0 - 1]:
+                i0 -= 1
+            if ts[i1] - ts[i0] < 1:
+                continue
+            pts = [(ts[i], math.log(d[i])) for i in range(i0, i1 + 1)]
+            mt = sum(t for t, _ in pts) / len(pts)
+            my = sum(y for _, y in pts) / len(pts)
+            rates.append(sum((t - mt) * (y - my) for t, y in pts) / sum((t - mt) ** 2 for t, _ in pts))
+            windows.append((ts[i0], ts[i1]))
+            b.semilogy([t for t, _ in pts], [math.exp(y) for _, y in pts], ".", c=c, ms=2,
+                       label="χ = %g a, a seed: %.3f over t = %.1f..%.1f" % (chi, rates[-1], ts[i0], ts[i1]))
+        mu = sum(rates) / len(rates) if rates else float("nan")
+        err = math.sqrt(sum((x - mu) ** 2 for x in rates) / (len(rates) - 1) / len(rates)) if len(rates) > 1 else float("nan")
+        fit = mu, err
         th = subprocess.run([COLONY, "theory", "dispersion", "--theta1", repr(1 / (4 * chi * chi)), "--beta", "0.75", "--Lambda",
                              "5", "--lambda-min", repr(1 / chi), "--lambda-max", repr(150 / chi), "--points", "2"],
                             capture_output=True, text=True).stderr
         smax = float(th.split("sigma_max = ")[1].split()[0])
-        rows.append(dict(chi=chi, seeds_narrow=len(g[(chi, 12)]), seeds_wide=len(g[(chi, 150)]), fitted_rate=fit[0],
+        rows.append(dict(chi=chi, seeds_narrow=len(g[(chi, 12)]), seeds_wide=len(g[(chi, 150)]), seeds_fitted=len(rates),
+                         windows=" ".join("%.1f-%.1f" % w_ for w_ in windows), fitted_rate=fit[0],
                          fitted_err=fit[1], two_sigma_max_eq12=2 * smax, chi_sigma_fit=chi * fit[0] / 2, chi_sigma_max=chi * smax))
     a.set(xlabel="t / t*", ylabel="g / (ν/a)", title="Fig. 4c: g(t), β = 0.75, Λ = 5, Θ2 = 10 (seed means)")
     a.legend(fontsize=6)
