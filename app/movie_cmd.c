@@ -11,10 +11,12 @@
 static void usage(FILE *f)
 {
     fprintf(f,
-            "usage: colony movie RUN.h5 [-o OUT.mp4] [--color FIELD] [--cmap MAP] [--range LO:HI]\n"
+            "usage: colony movie RUN.h5 [RESTART.h5]... [-o OUT.mp4] [--color FIELD] [--cmap MAP] [--range LO:HI]\n"
             "                    [--size W[xH]] [--fps N] [--crf Q] [--preset P] [--follow] [--outline] [--sinusoid]\n"
             "\n"
-            "Encode every frame of a run as an H.264 MP4 (yuv420p, BT.709, faststart).\n"
+            "Encode every frame of a run as an H.264 MP4 (yuv420p, BT.709, faststart). Several files are one run\n"
+            "continued (colony run --restart), given in order: their frames follow each other, a frame at or before\n"
+            "the previous file's last time is skipped, and the view is the last file's final extent.\n"
             "\n"
             "  --color FIELD   as in colony render: size (default), overlap, speed, vradial, type, clone\n"
             "  --range LO:HI   colour range for all frames (default: the field's fixed range)\n"
@@ -25,12 +27,14 @@ static void usage(FILE *f)
             "  --follow        refit the view to each frame instead of the final extent\n"
             "  --bare          no legend, scale bar or text\n"
             "  --sinusoid      each frame's selected front mode drawn over the front (frames without one: none)\n"
-            "  -o FILE         output (default: RUN.mp4)\n");
+            "  -o FILE         output (default: RUN.mp4, from the first file)\n");
 }
 
 int colony_cmd_movie(int argc, char **argv)
 {
-    const char *run = NULL, *out = NULL, *preset = "veryfast";
+    enum { MAX_RUNS = 64 };
+    const char *runs[MAX_RUNS] = {0}, *out = NULL, *preset = "veryfast";
+    int nruns = 0;
     int fps = 10, crf = 20, follow = 0;
     colony_picture_opts pic = colony_picture_defaults();
     colony_opts o;
@@ -45,22 +49,30 @@ int colony_cmd_movie(int argc, char **argv)
         else if (colony_opt(&o, "--crf", NULL)) colony_opt_int(&o, &crf, 0, 51);
         else if (colony_opt(&o, "--preset", NULL)) preset = colony_opt_str(&o);
         else if (colony_opt(&o, "--follow", NULL)) follow = 1;
-        else if (!colony_opt_operand(&o, &run, 1, "run")) colony_opt_unknown(&o);
+        else if (!colony_opt_operand(&o, runs, MAX_RUNS, "run")) colony_opt_unknown(&o);
     }
     if (o.err) return 2;
-    if (!run) {
+    while (nruns < MAX_RUNS && runs[nruns]) nruns++;
+    if (!nruns) {
         usage(stderr);
         return 2;
     }
+    const char *run = runs[0];
     col_err e = {0};
-    col_h5_reader *rd = NULL; /* opened once for every frame */
+    col_h5_reader *rd = NULL; /* the file being encoded, opened once for all its frames */
     col_frame last;
-    if (col_h5_reader_open(&rd, run, &e) || col_h5_reader_frame(rd, -1, &last, &e)) {
-        col_err_print(&e, "colony");
+    size_t nframes = 0; /* over all files, before skipping repeats */
+    for (int q = 0; q < nruns; q++) {
+        if (col_h5_reader_open(&rd, runs[q], &e) || col_h5_reader_frame(rd, -1, &last, &e)) {
+            col_err_print(&e, "colony");
+            col_h5_reader_close(rd);
+            return 1;
+        }
+        nframes += last.nframes;
+        if (q + 1 < nruns) col_frame_free(&last);
         col_h5_reader_close(rd);
-        return 1;
+        rd = NULL;
     }
-    const size_t nframes = last.nframes;
     if (!pic.h) pic.h = colony_default_height(&last, pic.w); /* from the colony's aspect */
     pic.w += pic.w & 1, pic.h += pic.h & 1;
     colr_view fixed;
@@ -86,12 +98,30 @@ int colony_cmd_movie(int argc, char **argv)
         col_err_print(&e, "colony");
         goto done;
     }
-    for (size_t k = 0; k < nframes; k++) {
+    size_t done_frames = 0, seen = 0;
+    double t_prev = -INFINITY;
+    for (int q = 0; q < nruns; q++) {
+      col_h5_reader_close(rd);
+      rd = NULL;
+      if (col_h5_reader_open(&rd, runs[q], &e)) {
+          col_err_print(&e, "colony");
+          goto done;
+      }
+      double t_file = t_prev;
+      for (size_t k = 0;; k++) {
         col_frame fr;
         if (col_h5_reader_frame(rd, (long)k, &fr, &e)) {
             col_err_print(&e, "colony");
             goto done;
         }
+        const size_t nk = fr.nframes;
+        seen++;
+        if (fr.t <= t_prev) { /* the restart's first frame repeats the checkpoint's state */
+            col_frame_free(&fr);
+            if (k + 1 >= nk) break;
+            continue;
+        }
+        t_file = fr.t;
         colr_view v = fixed;
         if (follow) colony_fit_view_bands(&fr, pic.w, pic.h, 2 * bp, 4 * bp, &v);
         const int bad = colony_discset_fill(&ds, &fr, pic.field, pic.cmap, pic.rangep, pic.outline ? 1.0f : 0.0f, &e) ||
@@ -104,7 +134,11 @@ int colony_cmd_movie(int argc, char **argv)
             col_err_print(&e, "colony");
             goto done;
         }
-        if (isatty(2)) fprintf(stderr, "\r  frame %zu / %zu", k + 1, nframes);
+        done_frames++;
+        if (isatty(2)) fprintf(stderr, "\r  frame %zu / %zu", seen, nframes);
+        if (k + 1 >= nk) break;
+      }
+      t_prev = t_file;
     }
     if (isatty(2)) fprintf(stderr, "\n");
     colr_mp4 *mm = m;
@@ -113,7 +147,8 @@ int colony_cmd_movie(int argc, char **argv)
         col_err_print(&e, "colony");
         goto done;
     }
-    fprintf(stderr, "colony: %zu frames at %d fps (%dx%d, %s) -> %s\n", nframes, fps, pic.w, pic.h, pic.field, out);
+    fprintf(stderr, "colony: %zu frames at %d fps (%dx%d, %s)%s -> %s\n", done_frames, fps, pic.w, pic.h, pic.field,
+            nruns > 1 ? " from a run and its restarts" : "", out);
     rc = 0;
 done:
     col_h5_reader_close(rd);

@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """The paper's comparisons of the discrete model with the continuum theory, one command per figure.
 
-    /usr/bin/python3 scripts/compare.py FIG [--out DIR] [--jobs J]
+    /usr/bin/python3 scripts/compare.py FIG [--out DIR] [--jobs J] [--no-run]
         FIG: fig1bc fig1g fig3b fig3c fig4ab fig4c fig4regimes dispersion infiltration fig4c_full fig4c_modes all
         (all: the quick ones; dispersion, infiltration and fig4c_full run many scenes, J at a time, from minutes
         to an hour and more; fig4regimes runs three large ones in turn)
@@ -240,12 +240,15 @@ def fig4regimes(out):
     return fig, rows
 
 
+NO_RUN = False  # --no-run: the sweeps use the runs already made and leave out the missing ones
+
+
 def runs_parallel(out, jobs, specs):
     """Run the missing ones of specs [(name, scene, sets...)] jobs at a time, one thread each (the output does not
     depend on the thread count); returns their paths in order."""
     import concurrent.futures as cf
     paths = [os.path.join(out, "runs", sp[0] + ".h5") for sp in specs]
-    todo = [sp for sp, p in zip(specs, paths) if not os.path.exists(p)]
+    todo = [] if NO_RUN else [sp for sp, p in zip(specs, paths) if not os.path.exists(p)]
     def one(sp):
         p = os.path.join(out, "runs", sp[0] + ".h5")
         colony(*run_args(p + ".part", sp[1], sp[2:], "--threads", "1"))
@@ -566,7 +569,12 @@ def main():
     ap.add_argument("--out", default=os.path.join(ROOT, "out", "compare"))
     ap.add_argument("--jobs", type=int, default=2,
                     help="dispersion, infiltration, fig4c_full, fig4c_modes: runs at a time, one thread each (default 2)")
+    ap.add_argument("--no-run", action="store_true",
+                    help="dispersion, infiltration, fig4c_full, fig4c_modes: start no run; analyse the ones already in "
+                         "DIR/runs and leave out the missing ones (the CSV says how many seeds each point has)")
     a = ap.parse_args()
+    global NO_RUN
+    NO_RUN = a.no_run
     os.makedirs(os.path.join(a.out, "runs"), exist_ok=True)
     sweeps = ("dispersion", "infiltration", "fig4c_full", "fig4c_modes")  # run several scenes at a time
     for name in [f for f in FIGS if f not in ("fig4regimes",) + sweeps] if a.fig == "all" else [a.fig]:  # all: the quick ones

@@ -58,4 +58,16 @@ sys.exit(0 if abs(best - want) <= 1 else 1)
 \""
 "$colony" movie "$tmp/nope.h5" -o "$tmp/x.mp4" 2>/dev/null
 check "a missing run is an error" "[ $? -ne 0 ]"
+
+# a run and its restart as one movie: the restart's first frame (the checkpoint's state, stored by both) once
+"$colony" run "$here/scenes/ci_free.ini" -q --set run.stop_R_chi=100 --set run.t_end=2 --set output.frame_dt=0.25 -o "$tmp/chainA.h5"
+"$colony" run --restart "$tmp/chainA.h5" -q --set run.t_end=3 -o "$tmp/chainB.h5"
+"$colony" run "$here/scenes/ci_free.ini" -q --set run.stop_R_chi=100 --set run.t_end=3 --set output.frame_dt=0.25 -o "$tmp/chainAB.h5"
+"$colony" movie "$tmp/chainA.h5" "$tmp/chainB.h5" --size 256 -o "$tmp/chain.mp4" 2>/dev/null
+"$colony" movie "$tmp/chainAB.h5" --size 256 -o "$tmp/whole.mp4" 2>/dev/null
+nchain=$(ffprobe -v error -count_frames -select_streams v:0 -show_entries stream=nb_read_frames -of csv=p=0 "$tmp/chain.mp4")
+nwhole=$(ffprobe -v error -count_frames -select_streams v:0 -show_entries stream=nb_read_frames -of csv=p=0 "$tmp/whole.mp4")
+nstored=$(/usr/bin/python3 -c "import h5py; print(len(h5py.File('$tmp/chainAB.h5')['frames/time']))")
+check "a run and its restart make one movie: $nchain frames, as the uninterrupted run's $nwhole (its file stores $nstored)" \
+  "[ '$nchain' = '$nwhole' ] && [ '$nwhole' = '$nstored' ]"
 finish
