@@ -49,7 +49,7 @@ run() { # name scene overrides...: the run, its wall time recorded
 fig4b() {
   for b in 0.75 0.1 0.02; do run "fig4b_beta$b" fig4_channel_medium.ini "medium.beta=$b"; done
   "$C" panel "$out"/runs/fig4b_beta{0.02,0.1,0.75}.h5 --cols beta --rows theta2 --color type --sinusoid --tile 600 \
-    -o "$out/fig4b.png" --title "Fig. 4b: chi = 10 a, w = 250 a, Lambda = 5, Theta2 = 10, t = 60; red: the dominant front mode"
+    -o "$out/fig4b.png" --title "Fig. 4b, t = 60: chi = 10 a, w = 250 a, Theta2 = 10; red: dominant mode"
   for b in 0.75 0.1 0.02; do
     "$C" movie "$out/runs/fig4b_beta$b.h5" --color type --sinusoid --size 720 -o "$out/fig4b_beta$b.mp4"
     "$C" render "$out/runs/fig4b_beta$b.h5" --frame 40 --color type --sinusoid --size 1000 -o "$out/fig4b_beta${b}_t40.png"
