@@ -61,13 +61,14 @@ int colony_cmd_movie(int argc, char **argv)
     col_err e = {0};
     col_h5_reader *rd = NULL; /* the file being encoded, opened once for all its frames */
     col_frame last;
-    size_t nframes = 0; /* over all files, before skipping repeats */
+    size_t nframes = 0, counts[MAX_RUNS]; /* frames of each file, and over all files before skipping repeats */
     for (int q = 0; q < nruns; q++) {
         if (col_h5_reader_open(&rd, runs[q], &e) || col_h5_reader_frame(rd, -1, &last, &e)) {
             col_err_print(&e, "colony");
             col_h5_reader_close(rd);
             return 1;
         }
+        counts[q] = last.nframes;
         nframes += last.nframes;
         if (q + 1 < nruns) col_frame_free(&last);
         col_h5_reader_close(rd);
@@ -101,44 +102,41 @@ int colony_cmd_movie(int argc, char **argv)
     size_t done_frames = 0, seen = 0;
     double t_prev = -INFINITY;
     for (int q = 0; q < nruns; q++) {
-      col_h5_reader_close(rd);
-      rd = NULL;
-      if (col_h5_reader_open(&rd, runs[q], &e)) {
-          col_err_print(&e, "colony");
-          goto done;
-      }
-      double t_file = t_prev;
-      for (size_t k = 0;; k++) {
-        col_frame fr;
-        if (col_h5_reader_frame(rd, (long)k, &fr, &e)) {
+        col_h5_reader_close(rd);
+        rd = NULL;
+        if (col_h5_reader_open(&rd, runs[q], &e)) {
             col_err_print(&e, "colony");
             goto done;
         }
-        const size_t nk = fr.nframes;
-        seen++;
-        if (fr.t <= t_prev) { /* the restart's first frame repeats the checkpoint's state */
+        double t_file = t_prev;
+        for (size_t k = 0; k < counts[q]; k++) {
+            col_frame fr;
+            if (col_h5_reader_frame(rd, (long)k, &fr, &e)) {
+                col_err_print(&e, "colony");
+                goto done;
+            }
+            seen++;
+            if (fr.t <= t_prev) { /* the restart's first frame repeats the checkpoint's state */
+                col_frame_free(&fr);
+                continue;
+            }
+            t_file = fr.t;
+            colr_view v = fixed;
+            if (follow) colony_fit_view_bands(&fr, pic.w, pic.h, 2 * bp, 4 * bp, &v);
+            const int bad = colony_discset_fill(&ds, &fr, pic.field, pic.cmap, pic.rangep, pic.outline ? 1.0f : 0.0f, &e) ||
+                            colr_draw_discs(c, &ds.d, &v, &ds.st, &im, &e) ||
+                            (pic.sinusoid && colony_draw_front_mode(&im, &fr, &v, &e) < 0) ||
+                            (!pic.bare && colony_decorate(&im, &fr, pic.field, ds.st.cmap, ds.st.vmin, ds.st.vmax, &v, &e)) ||
+                            colr_mp4_add(m, &im, &e);
             col_frame_free(&fr);
-            if (k + 1 >= nk) break;
-            continue;
+            if (bad) {
+                col_err_print(&e, "colony");
+                goto done;
+            }
+            done_frames++;
+            if (isatty(2)) fprintf(stderr, "\r  frame %zu / %zu", seen, nframes);
         }
-        t_file = fr.t;
-        colr_view v = fixed;
-        if (follow) colony_fit_view_bands(&fr, pic.w, pic.h, 2 * bp, 4 * bp, &v);
-        const int bad = colony_discset_fill(&ds, &fr, pic.field, pic.cmap, pic.rangep, pic.outline ? 1.0f : 0.0f, &e) ||
-                        colr_draw_discs(c, &ds.d, &v, &ds.st, &im, &e) ||
-                        (pic.sinusoid && colony_draw_front_mode(&im, &fr, &v, &e) < 0) ||
-                        (!pic.bare && colony_decorate(&im, &fr, pic.field, ds.st.cmap, ds.st.vmin, ds.st.vmax, &v, &e)) ||
-                        colr_mp4_add(m, &im, &e);
-        col_frame_free(&fr);
-        if (bad) {
-            col_err_print(&e, "colony");
-            goto done;
-        }
-        done_frames++;
-        if (isatty(2)) fprintf(stderr, "\r  frame %zu / %zu", seen, nframes);
-        if (k + 1 >= nk) break;
-      }
-      t_prev = t_file;
+        t_prev = t_file;
     }
     if (isatty(2)) fprintf(stderr, "\n");
     colr_mp4 *mm = m;
