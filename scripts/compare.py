@@ -10,8 +10,10 @@ Each runs the scenes it needs (reduced sizes, listed below and in the plot title
 `colony analyze`, computes the prediction with `colony theory` (no fitted parameter anywhere) and writes
 DIR/FIG.csv and DIR/FIG.png (default DIR out/compare). Needs build/colony and Debian's python3-matplotlib.
 
-Reductions from the paper: colonies grown to R (L) = 6 chi instead of 8 chi; Theta1 down to 3e-3 instead
-of 1e-4 (the hard cases await issue 5's integrator); Fig. 4 at chi = 5 a, w = 60 a, Theta2 = 1.
+Reductions from the paper, in the quick ones (fig1bc, fig1g, fig3b, fig3c, fig4ab, fig4c), to keep each to
+minutes: colonies grown to R (L) = 6 chi instead of 8 chi; Theta1 down to 3e-3 instead of 1e-4 (the hard
+panel itself is scenes/fig1_free.ini, ~6 min on two cores); Fig. 4 at chi = 5 a, w = 60 a, Theta2 = 1. The
+sweeps (dispersion, infiltration, fig4c_full, fig4c_modes) and fig4regimes run at the paper's chi = 10-20 a.
 """
 import argparse
 import csv
@@ -29,6 +31,22 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 COLONY = os.environ.get("COLONY_BIN", os.path.join(ROOT, "build", "colony"))  # COLONY_BIN: another build
+
+
+def slope(pts):
+    """The least-squares slope of y on t over pts, a list of (t, y)."""
+    mt = sum(t for t, _ in pts) / len(pts)
+    my = sum(y for _, y in pts) / len(pts)
+    return sum((t - mt) * (y - my) for t, y in pts) / sum((t - mt) ** 2 for t, _ in pts)
+
+
+def mean_se(xs, single=float("nan")):
+    """The mean of xs and its standard error (single where there is one value; nan, nan for none)."""
+    n = len(xs)
+    if not n:
+        return float("nan"), float("nan")
+    mu = sum(xs) / n
+    return mu, math.sqrt(sum((x - mu) ** 2 for x in xs) / (n - 1) / n) if n > 1 else single
 
 
 def colony(*args, json_out=False):
@@ -214,8 +232,8 @@ def fig4c(out):
 
 def fig4regimes(out):
     """The three regimes of Fig. 4a/b in runs at the paper's chi = 10 a, w = 250 a, Lambda = 5 (Theta2 = 1, not 10):
-    the selected front mode over time for beta = 0.02, 0.1, 0.75. Long: beta = 0.02 needs dt ~ 7e-6 (about
-    30 min on two cores to t = 6); the others reach t = 15 in minutes."""
+    the selected front mode over time for beta = 0.02, 0.1, 0.75. beta = 0.75 and 0.1 reach t = 15 in minutes;
+    beta = 0.02 to t = 6 takes longer (its particles' 50x mobility: ~6x the stages per step)."""
     fig, a = plt.subplots(1, 1, figsize=(6, 4.5))
     rows = []
     for beta, tend in ((0.02, 6), (0.1, 15), (0.75, 15)):
@@ -303,11 +321,7 @@ def seeded_rate(h5, t_from, lam):
         win.append((t, math.log(P)))
     if len(win) < 4:
         return float("nan"), ts, ps, (t_from, t_from)
-    n = len(win)
-    mt = sum(w[0] for w in win) / n
-    my = sum(w[1] for w in win) / n
-    slope = sum((w[0] - mt) * (w[1] - my) for w in win) / sum((w[0] - mt) ** 2 for w in win)
-    return slope, ts, ps, (win[0][0], win[-1][0])
+    return slope(win), ts, ps, (win[0][0], win[-1][0])
 
 
 # The seeded-front ensemble: (Theta2, beta, chi) -> wavelengths lambda/chi, seeds, t_end; Lambda = 5 throughout.
@@ -353,8 +367,7 @@ def dispersion(out, jobs=2):
     for (t2, beta, chi, lam), sigs in meas.items():
         good = [x for x in sigs if not math.isnan(x)]
         n = len(good)
-        mean = sum(good) / n if n else float("nan")
-        err = math.sqrt(sum((x - mean) ** 2 for x in good) / (n - 1) / n) if n > 1 else float("nan")
+        mean, err = mean_se(good)
         th = theory_sigma(1 / (4 * chi * chi), beta, lam)
         rows.append(dict(theta2=t2, beta=beta, chi=chi, lambda_chi=lam, wavelength=lam * chi, seeds=len(sigs), fitted=n,
                          sigma_measured=mean, sigma_err=err, sigma_eq12=th, ratio=mean / th if th else float("nan")))
@@ -411,8 +424,7 @@ def infiltration(out, jobs=2):
         ks = sorted(byk)
         ts = [sum(x[0] for x in byk[k]) / len(byk[k]) for k in ks]
         fr = [[x[1] for x in byk[k]] for k in ks]
-        m = [sum(v) / len(v) for v in fr]
-        se = [math.sqrt(sum((x - mu) ** 2 for x in v) / (len(v) - 1) / len(v)) if len(v) > 1 else 0 for v, mu in zip(fr, m)]
+        m, se = zip(*(mean_se(v, single=0) for v in fr))
         a.errorbar(ts, m, se, fmt="o-", ms=3, capsize=2, label="Θ2 = %g (%d seeds)" % (t2, len(fr[-1])))
         rows.append(dict(theta2=t2, t=ts[-1], seeds=len(fr[-1]), infiltrated_fraction=m[-1], err=se[-1]))
     a.set(xlabel="t / t*", ylabel="passive particles infiltrated (fraction)",
@@ -461,14 +473,11 @@ def fig4c_modes(out, jobs=2):
                 pts = [(t, math.log(A)) for t, A in amp.get(m, []) if 10 <= t <= 35 + 1e-6 and A > 0 and k * A < 1]
                 if len(pts) < 8:
                     continue
-                mt = sum(t for t, _ in pts) / len(pts)
-                my = sum(y for _, y in pts) / len(pts)
-                per_mode.setdefault(m, []).append(sum((t - mt) * (y - my) for t, y in pts) / sum((t - mt) ** 2 for t, _ in pts))
+                per_mode.setdefault(m, []).append(slope(pts))
         lam_chi, meas, err, theo = [], [], [], []
         for m in sorted(per_mode):
             r = per_mode[m]
-            mu = sum(r) / len(r)
-            se = math.sqrt(sum((x - mu) ** 2 for x in r) / (len(r) - 1) / len(r)) if len(r) > 1 else float("nan")
+            mu, se = mean_se(r)
             sig = theory_sigma(1 / (4 * chi * chi), 0.75, 150 / m / chi)
             lam_chi.append(150 / m / chi), meas.append(mu), err.append(se), theo.append(sig)
             rows.append(dict(chi=chi, mode=m, wavelength_a=150 / m, wavelength_chi=150 / m / chi, seeds=len(r),
@@ -536,15 +545,11 @@ def fig4c_full(out, jobs=2):
             if ts[i1] - ts[i0] < 1:
                 continue
             pts = [(ts[i], math.log(d[i])) for i in range(i0, i1 + 1)]
-            mt = sum(t for t, _ in pts) / len(pts)
-            my = sum(y for _, y in pts) / len(pts)
-            rates.append(sum((t - mt) * (y - my) for t, y in pts) / sum((t - mt) ** 2 for t, _ in pts))
+            rates.append(slope(pts))
             windows.append((ts[i0], ts[i1]))
             b.semilogy([t for t, _ in pts], [math.exp(y) for _, y in pts], ".", c=c, ms=2,
                        label="χ = %g a, a seed: %.3f over t = %.1f..%.1f" % (chi, rates[-1], ts[i0], ts[i1]))
-        mu = sum(rates) / len(rates) if rates else float("nan")
-        err = math.sqrt(sum((x - mu) ** 2 for x in rates) / (len(rates) - 1) / len(rates)) if len(rates) > 1 else float("nan")
-        fit = mu, err
+        fit = mean_se(rates)
         th = subprocess.run([COLONY, "theory", "dispersion", "--theta1", repr(1 / (4 * chi * chi)), "--beta", "0.75", "--Lambda",
                              "5", "--lambda-min", repr(1 / chi), "--lambda-max", repr(150 / chi), "--points", "2"],
                             capture_output=True, text=True).stderr
