@@ -204,6 +204,9 @@ int col_sim_reserve(col_sim *s, size_t cap, col_err *e);
 void col_sim_wrap(col_sim *s);
 /* Euler stability bound estimated for a dense packing (no state needed), 2 / (COL_LAMBDA_DENSE Theta2/Theta1_min). */
 double col_dt_bound_nominal(const col_sim *s);
+/* The Euler stability bound of s with its stiffest mode estimated at |lambda_max| = lambda: 2 / lambda, or the
+ * dense packing's where that is smaller (or lambda <= 0: no estimate). */
+double col_dt_bound(const col_sim *s, double lambda);
 /* The same from the parameters: beta_min is the smallest Theta1_i / Theta1 present (beta with a medium of
  * beta < 1, else 1). */
 double col_dt_bound_dense(double theta1, double theta2, double beta_min);

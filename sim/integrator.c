@@ -121,9 +121,7 @@ static int update_dt(col_sim *s, const col_integrator *in, col_err *e)
     c->lambda = lam;
     c->last_step = s->step;
     c->last_n = s->n;
-    const double nominal = col_dt_bound_nominal(s);
-    const double state = lam > 0 ? 2.0 / lam : INFINITY;
-    s->dt_bound = nominal < state ? nominal : state;
+    s->dt_bound = col_dt_bound(s, lam);
     if (c->automatic && in->needs_lambda) {
         s->dt = in->dt_auto; /* dt by accuracy; the stages follow lambda */
     } else if (c->automatic) {

@@ -34,8 +34,7 @@ static int euler_on_rattle(col_sim *s, long i, col_err *e)
 {
     double lam;
     COL_TRY(e, col_stiffness(s, &lam, e));
-    const double nominal = col_dt_bound_nominal(s), state = lam > 0 ? 2.0 / lam : INFINITY;
-    const double bound = nominal < state ? nominal : state;
+    const double bound = col_dt_bound(s, lam);
     if (s->dtctl.automatic) {
         const double dt = col_dt_explicit_auto(bound, s->dtctl.safety);
         if (dt < COL_EULER_CUT * s->dt) {

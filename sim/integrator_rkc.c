@@ -154,8 +154,7 @@ static int relax_plan(double theta1, double theta2, double beta_min, double boun
  * large N the estimate runs up to ~6 % above COL_LAMBDA_DENSE: fig1_free) */
 static double relax_bound(const col_sim *s)
 {
-    const double nominal = col_dt_bound_nominal(s), lam = s->dtctl.lambda;
-    return lam > 0 && 2 / lam < nominal ? 2 / lam : nominal;
+    return col_dt_bound(s, s->dtctl.lambda);
 }
 
 /* A bound on the positive part of the Jacobian near this step's divisions: the largest row sum, over the

@@ -91,8 +91,7 @@ int col_run(const col_scene *sc, const col_run_opts *o, col_run_result *r, col_e
         col_sim_free(&s);
         return col_err_push(e, __func__, __LINE__);
     }
-    const double nominal = col_dt_bound_nominal(&s);
-    const double bound0 = lam0 > 0 && 2 / lam0 < nominal ? 2 / lam0 : nominal;
+    const double bound0 = col_dt_bound(&s, lam0);
     if (!restarted) s.dt_bound = bound0; /* a restart keeps the checkpoint's dt state, to continue exactly */
     if (sc->dt_auto) col_sim_set_dt_auto(&s, 0);
     if (!sc->dt_auto && in->needs_lambda) {

@@ -109,6 +109,12 @@ double col_dt_bound_nominal(const col_sim *s)
     return col_dt_bound_dense(s->theta1, s->theta2, has_passive && s->beta < 1 ? s->beta : 1.0);
 }
 
+double col_dt_bound(const col_sim *s, double lambda)
+{
+    const double nominal = col_dt_bound_nominal(s);
+    return lambda > 0 && 2 / lambda < nominal ? 2 / lambda : nominal;
+}
+
 double col_dt_explicit_auto(double bound, double safety)
 {
     const double dt = safety * bound;
