@@ -11,6 +11,7 @@
 #   fig1_free_R4   the same colony to R = 4 chi (a quick look, ~1 min)
 #   fig4b_t20      Fig. 4b to t = 20 (a quick look)
 # --base REV: the baseline (default 76e1b89, main before issue 11's cheaper steps). --threads: default 2.
+# COLONY_BIN=PATH: the current build to time (default ./build/colony).
 # Output files go to a temporary folder and are deleted; the table goes to stdout, the runs' summaries
 # to out/bench/speed_<case>_<variant>.log.
 set -euo pipefail
@@ -20,7 +21,7 @@ threads=2
 cases=()
 while [ $# -gt 0 ]; do
   case $1 in
-    -h|--help) sed -n '2,17p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) awk 'NR > 1 && !/^#/ {exit} NR > 1 {sub(/^# ?/, ""); print}' "$0"; exit 0 ;;
     --base|--threads)
       [ $# -ge 2 ] || { echo "bench/speed.sh: $1 needs a value (see --help)" >&2; exit 2; }
       if [ "$1" = --base ]; then base=$2; else threads=$2; fi
@@ -34,8 +35,8 @@ done
 git rev-parse --verify -q "$base^{commit}" >/dev/null || {
   echo "bench/speed.sh: --base '$base': not a commit of this repository" >&2; exit 2; }
 
-cur=./build/colony
-[ -x "$cur" ] || { echo "bench/speed.sh: build colony first (README)" >&2; exit 1; }
+cur=${COLONY_BIN:-./build/colony}  # COLONY_BIN: another build as "current" (a copy, so that a rebuild cannot change it mid-run)
+[ -x "$cur" ] || { echo "bench/speed.sh: $cur: build colony first (README)" >&2; exit 1; }
 if [ ! -x build-base/build/colony ] || [ "$(git -C build-base rev-parse HEAD 2>/dev/null)" != "$(git rev-parse "$base^{commit}")" ]; then
   echo "speed: building the baseline $base in build-base/" >&2
   git worktree remove --force build-base 2>/dev/null || rm -rf build-base
