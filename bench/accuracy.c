@@ -157,7 +157,7 @@ int colony_bench_accuracy(int argc, char **argv)
                    "stiff, 1e-2,3e-3 mild; 0 for none)\n"
                    "and explicit Euler at dt = auto with these fractions of its stability bound (default 0.5, what\n"
                    "dt = auto takes, and 0.8, its largest step that does not rattle), over N seeds (default 4; Euler on the stiff case: --euler-seeds,\n"
-                   "default 1, since it takes about 10^6 steps). For each: mean wall time per run, error of the\n"
+                   "default 1, since it takes 2-4 x 10^6 steps). For each: mean wall time per run, error of the\n"
                    "seed-averaged front R(t) and overlap profile against the finest RKC step (the reference), and\n"
                    "the noise floor of seed scatter. CSV on stdout (or --csv FILE); plot it with\n"
                    "scripts/plot_accuracy.py FILE PNG.\n"

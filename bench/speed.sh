@@ -11,7 +11,8 @@
 #   fig1_free_R4   the same colony to R = 4 chi (a quick look, ~1 min)
 #   fig4b_t20      Fig. 4b to t = 20 (a quick look)
 # --base REV: the baseline (default 76e1b89, main before issue 11's cheaper steps). --threads: default 2.
-# COLONY_BIN=PATH: the current build to time (default ./build/colony).
+# COLONY_BIN=PATH: the current build to time (default ./build/colony; a relative PATH is from the repository root;
+# point it at a copy of the build so that a rebuild during the run cannot change it).
 # Output files go to a temporary folder and are deleted; the table goes to stdout, the runs' summaries
 # to out/bench/speed_<case>_<variant>.log.
 set -euo pipefail
@@ -35,7 +36,7 @@ done
 git rev-parse --verify -q "$base^{commit}" >/dev/null || {
   echo "bench/speed.sh: --base '$base': not a commit of this repository" >&2; exit 2; }
 
-cur=${COLONY_BIN:-./build/colony}  # COLONY_BIN: another build as "current" (a copy, so that a rebuild cannot change it mid-run)
+cur=${COLONY_BIN:-./build/colony}  # COLONY_BIN: another build as "current" (point it at a copy: a rebuild mid-run cannot change that)
 [ -x "$cur" ] || { echo "bench/speed.sh: $cur: build colony first (README)" >&2; exit 1; }
 if [ ! -x build-base/build/colony ] || [ "$(git -C build-base rev-parse HEAD 2>/dev/null)" != "$(git rev-parse "$base^{commit}")" ]; then
   echo "speed: building the baseline $base in build-base/" >&2

@@ -3,8 +3,8 @@
 
     /usr/bin/python3 scripts/compare.py FIG [--out DIR] [--jobs J] [--no-run]
         FIG: fig1bc fig1g fig3b fig3c fig4ab fig4c fig4regimes dispersion infiltration fig4c_full fig4c_modes all
-        (all: the quick ones; dispersion, infiltration and fig4c_full run many scenes, J at a time, from minutes
-        to an hour and more; fig4regimes runs three large ones in turn)
+        (all: the quick ones; dispersion, infiltration, fig4c_full and fig4c_modes run many scenes, J at a time,
+        from minutes to an hour and more; fig4regimes runs three large ones in turn)
 
 Each runs the scenes it needs (reduced sizes, listed below and in the plot titles), measures with
 `colony analyze`, computes the prediction with `colony theory` (no fitted parameter anywhere) and writes
@@ -12,7 +12,7 @@ DIR/FIG.csv and DIR/FIG.png (default DIR out/compare). Needs build/colony and De
 
 Reductions from the paper, in the quick ones (fig1bc, fig1g, fig3b, fig3c, fig4ab, fig4c), to keep each to
 minutes: colonies grown to R (L) = 6 chi instead of 8 chi; Theta1 down to 3e-3 instead of 1e-4 (the hard
-panel itself is scenes/fig1_free.ini, ~6 min on two cores); Fig. 4 at chi = 5 a, w = 60 a, Theta2 = 1. The
+panel itself is scenes/fig1_free.ini, ~5 min on two cores); Fig. 4 at chi = 5 a, w = 60 a, Theta2 = 1. The
 sweeps (dispersion, infiltration, fig4c_full, fig4c_modes) and fig4regimes run at the paper's chi = 10-20 a.
 """
 import argparse
@@ -46,7 +46,7 @@ def mean_se(xs, single=float("nan")):
     if not n:
         return float("nan"), float("nan")
     mu = sum(xs) / n
-    return mu, math.sqrt(sum((x - mu) ** 2 for x in xs) / (n - 1) / n) if n > 1 else single
+    return mu, (math.sqrt(sum((x - mu) ** 2 for x in xs) / (n - 1) / n) if n > 1 else single)
 
 
 def colony(*args, json_out=False):
