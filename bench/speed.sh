@@ -69,11 +69,12 @@ for c in "${cases[@]}"; do
     OMP_WAIT_POLICY=passive "$bin" run $(args_of "$c") --threads "$threads" -o "$tmp/$c.$v.h5" 2> "$log" || {
       echo "speed: $c ($v) failed, see $log" >&2; exit 1; }
     # the run's summary lines: "... steps = S, ..., wall W s, ..." and "per step (...): E force evaluations ...,
-    # X of them division-relaxation substeps; R steps redone"
+    # X of the force evaluations were division-relaxation substeps; R steps redone" (builds before 2026-12-17:
+    # "X of them division-relaxation")
     w=$(grep -m1 -o 'wall [0-9.]* s' "$log" | grep -o '[0-9.]*' || echo nan)
     steps=$(grep -m1 -o 'steps = [0-9]*' "$log" | grep -o '[0-9]*' || echo nan)
     ev=$(grep -m1 -o '[0-9][0-9.]* force evaluations' "$log" | grep -o '^[0-9.]*' || echo nan)
-    rx=$(grep -m1 -o '[0-9][0-9.]* of them division-relaxation' "$log" | grep -o '^[0-9.]*' || echo nan)
+    rx=$(grep -m1 -o '[0-9][0-9.]* of \(them\|the force evaluations were\) division-relaxation' "$log" | grep -o '^[0-9.]*' || echo nan)
     rj=$(grep -m1 -o '[0-9]* steps redone' "$log" | grep -o '^[0-9]*' || echo nan)
     wall[$v]=$w
     ratio=""

@@ -462,7 +462,7 @@ static void rkc_summary(const col_sim *s, int64_t steps, char *buf, size_t size)
 {
     const col_rkc_state *st = s->integrator_state;
     snprintf(buf, size,
-             ", %.2f of them division-relaxation substeps; %lld steps redone; stage margin %.3g x |lambda_max| (raised "
+             "; %.2f of the force evaluations were division-relaxation substeps; %lld steps redone; stage margin %.3g x |lambda_max| (raised "
              "%lld times on rattling; %lld reversal episodes below %g d_c and %g a let be)",
              (double)st->relax_total / steps, (long long)st->rejected, st->margin, (long long)st->raises,
              (long long)st->tolerated, COL_RKC_RATTLE_AMP, COL_RKC_RATTLE_MAX);
