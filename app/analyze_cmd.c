@@ -209,6 +209,15 @@ int colony_cmd_analyze(int argc, char **argv)
         return 2;
     }
     const char *run = args[0], *what = args[1];
+    /* an option that this WHAT does not read is a mistake, not something to ignore */
+    if (!isnan(at) && strcmp(what, "profiles")) {
+        fprintf(stderr, "colony analyze: --at applies to profiles only (%s: use --frame K)\n", what);
+        return 2;
+    }
+    if (spectrum && strcmp(what, "fingers")) {
+        fprintf(stderr, "colony analyze: --spectrum applies to fingers only, not %s\n", what);
+        return 2;
+    }
     col_err e = {0};
     col_frame last;
     if (col_h5_read_frame(run, -1, &last, &e)) {

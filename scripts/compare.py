@@ -568,11 +568,23 @@ FIGS = {"fig4c_full": fig4c_full, "fig4c_modes": fig4c_modes, "infiltration": in
         "fig3c": fig3c, "fig4ab": fig4ab}
 
 
+def positive_int(text):
+    """argparse type: an integer >= 1"""
+    try:
+        v = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError("expected a positive integer, got %r" % text)
+    if v < 1:
+        raise argparse.ArgumentTypeError("expected a positive integer, got %r" % text)
+    return v
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("fig", choices=list(FIGS) + ["all"])
-    ap.add_argument("--out", default=os.path.join(ROOT, "out", "compare"))
-    ap.add_argument("--jobs", type=int, default=2,
+    ap.add_argument("--out", default=os.path.join(ROOT, "out", "compare"),
+                    help="the folder for FIG.csv, FIG.png and runs/ (default out/compare)")
+    ap.add_argument("--jobs", type=positive_int, default=2,
                     help="dispersion, infiltration, fig4c_full, fig4c_modes: runs at a time, one thread each (default 2)")
     ap.add_argument("--no-run", action="store_true",
                     help="dispersion, infiltration, fig4c_full, fig4c_modes: start no run; analyse the ones already in "

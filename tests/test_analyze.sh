@@ -55,6 +55,10 @@ sys.exit(0 if ok else 1)
 PY"
 "$colony" analyze "$tmp/ch.h5" fingers --spectrum --json >/dev/null 2>&1
 check "fingers --spectrum --json is refused (exit 2)" "[ \$? -eq 2 ]"
+"$colony" analyze "$tmp/ch.h5" fingers --at 1 >/dev/null 2>&1
+check "fingers --at is refused (exit 2: --at picks a profiles frame only)" "[ \$? -eq 2 ]"
+"$colony" analyze "$tmp/ch.h5" front --spectrum >/dev/null 2>&1
+check "front --spectrum is refused (exit 2)" "[ \$? -eq 2 ]"
 "$colony" analyze "$tmp/free.h5" bogus >/dev/null 2>&1
 check "unknown analysis is an error" "[ \$? -eq 2 ]"
 "$colony" theory dispersion --theta1 0.0025 --beta 0.1 --Lambda 5 --points 3 2> "$tmp/th.err" > "$tmp/th.csv"
