@@ -95,7 +95,7 @@ int colony_cmd_movie(int argc, char **argv)
     colr_mp4 *m = NULL;
     colr_image im = {0};
     colony_discset ds = {0};
-    if (colr_ctx_create(&c, pic.w, pic.h, &e) || colr_image_alloc(&im, pic.w, pic.h, &e) || colr_mp4_open(&m, out, pic.w, pic.h, fps, crf, preset, &e)) {
+    if (colr_ctx_create(&c, pic.w, pic.h, &e) || colr_image_alloc(&im, pic.w, pic.h, &e)) {
         col_err_print(&e, "colony");
         goto done;
     }
@@ -127,6 +127,8 @@ int colony_cmd_movie(int argc, char **argv)
                             colr_draw_discs(c, &ds.d, &v, &ds.st, &im, &e) ||
                             (pic.sinusoid && colony_draw_front_mode(&im, &fr, &v, &e) < 0) ||
                             (!pic.bare && colony_decorate(&im, &fr, pic.field, ds.st.cmap, ds.st.vmin, ds.st.vmax, &v, &e)) ||
+                            /* the file is opened once the first frame drew: a bad --color leaves an old movie alone */
+                            (!m && colr_mp4_open(&m, out, pic.w, pic.h, fps, crf, preset, &e)) ||
                             colr_mp4_add(m, &im, &e);
             col_frame_free(&fr);
             if (bad) {

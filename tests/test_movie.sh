@@ -13,6 +13,10 @@ check "yuv420p, 320x240" "[ '$(probe pix_fmt)' = yuv420p ] && [ '$(probe width)'
 check "BT.709 tags" "[ '$(probe color_space)' = bt709 ] && [ '$(probe color_primaries)' = bt709 ]"
 decoded=$(ffprobe -v error -count_frames -select_streams v:0 -show_entries stream=nb_read_frames -of default=nw=1:nk=1 "$tmp/run.mp4")
 check "every stored frame decodes ($decoded of $nf)" "[ '$decoded' = '$nf' ]"
+cp "$tmp/run.mp4" "$tmp/keep.mp4"
+"$colony" movie "$tmp/run.h5" -o "$tmp/keep.mp4" --color nosuchfield 2>/dev/null
+rc=$?
+check "a bad --color fails (exit $rc) and leaves the existing movie as it was" "[ $rc -ne 0 ] && cmp -s '$tmp/run.mp4' '$tmp/keep.mp4'"
 dur=$(probe duration)
 check "duration = frames / fps ($dur s for $nf frames at 5 fps)" "/usr/bin/python3 -c 'import sys; sys.exit(0 if abs($dur - $nf / 5) < 1e-6 else 1)'"
 check "faststart: the moov box comes before mdat" "/usr/bin/python3 -c \"d=open('$tmp/run.mp4','rb').read(); import sys; sys.exit(0 if 0 <= d.find(b'moov') < d.find(b'mdat') else 1)\""
