@@ -63,14 +63,19 @@ int colony_cmd_movie(int argc, char **argv)
     col_frame last;
     size_t nframes = 0, counts[MAX_RUNS]; /* frames of each file, and over all files before skipping repeats */
     for (int q = 0; q < nruns; q++) {
-        if (col_h5_reader_open(&rd, runs[q], &e) || col_h5_reader_frame(rd, -1, &last, &e)) {
+        /* only the last file's last frame is read here (the view); the others need their frame count, and a file
+         * without frames fails on reading its last one, as before */
+        if (col_h5_reader_open(&rd, runs[q], &e)) {
+            col_err_print(&e, "colony");
+            return 1;
+        }
+        counts[q] = col_h5_reader_nframes(rd);
+        if ((q + 1 == nruns || counts[q] == 0) && col_h5_reader_frame(rd, -1, &last, &e)) {
             col_err_print(&e, "colony");
             col_h5_reader_close(rd);
             return 1;
         }
-        counts[q] = last.nframes;
-        nframes += last.nframes;
-        if (q + 1 < nruns) col_frame_free(&last);
+        nframes += counts[q];
         col_h5_reader_close(rd);
         rd = NULL;
     }

@@ -532,9 +532,9 @@ def fig4c_full(out, jobs=2):
         sd_n = [math.sqrt(sum((r[1][i] - gn[i]) ** 2 for r in g[(chi, 12)]) / (k_n - 1)) if k_n > 1 else 0 for i in range(n)]
         noise = [x * math.sqrt(1 + 1 / k_n) for x in sd_n]
         rates, windows = [], []
+        late = [i for i in range(n) if ts[i] > 1]
         for run in g[(chi, 150)]:
             d = [run[1][i] - gn[i] for i in range(n)]
-            late = [i for i in range(n) if ts[i] > 1]
             top = max(d[i] for i in late)
             i1 = next(i for i in late if d[i] >= 0.5 * top)
             if not (top > 0 and d[i1] > 2 * noise[i1]):
