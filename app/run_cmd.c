@@ -14,17 +14,21 @@ static void usage_run(FILE *f)
 {
     fprintf(f,
             "usage: colony run SCENE [-o OUT.h5] [--set section.key=value]... [--threads N] [--quiet]\n"
-            "       colony run --restart RUN.h5 [-o OUT.h5] [--set section.key=value]...\n"
+            "       colony run --restart RUN.h5 [--frame K] [-o OUT.h5] [--set section.key=value]...\n"
             "\n"
             "Simulate SCENE (an INI file, keys in scenes/README.md) until its first stop condition.\n"
-            "With --restart, continue RUN.h5 from its checkpoint with its own scene (overrides apply on top,\n"
-            "e.g. --set run.t_end=20): the result is the same, bit for bit, as one uninterrupted run.\n"
+            "With --restart, continue RUN.h5 with its own scene (overrides apply on top, e.g. --set\n"
+            "run.t_end=20) from its latest restart point: its checkpoint or its last complete frame, whichever is\n"
+            "later (every frame is one, so a run killed even by SIGKILL continues from its last frame). The\n"
+            "result is the same, bit for bit, as one uninterrupted run.\n"
             "\n"
             "  -o, --output FILE     HDF5 output (default: the scene's name with .h5, in the current folder)\n"
             "  --set S.K=V           override a scene key, e.g. --set run.seed=7 (repeatable)\n"
             "  --threads N           OpenMP threads (default: OMP_NUM_THREADS or all cores); results do not\n"
             "                        depend on it\n"
-            "  --restart RUN.h5      continue a finished run (default output: RUN_restart.h5)\n"
+            "  --restart RUN.h5      continue a run, finished, interrupted or killed (default output:\n"
+            "                        RUN_restart.h5)\n"
+            "  --frame K             with --restart: continue from frame K instead (-1 the last, -2 ...)\n"
             "  --no-output           run without writing a file\n"
             "  --movie FILE.mp4      render every stored frame into an MP4 while running\n"
             "  --frames DIR          render every stored frame to DIR/frame_NNNNN.png while running\n"
@@ -83,7 +87,8 @@ int colony_cmd_run(int argc, char **argv)
     const char *scene = NULL, *out = NULL, *restart = NULL, *movie = NULL, *frames = NULL, *field = "size";
     int rw = 1024, rh = 1024, fps = 10;
     char **sets = calloc((size_t)argc + 1, sizeof *sets);
-    int nsets = 0, quiet = 0, no_output = 0, threads = 0, check = 0;
+    int nsets = 0, quiet = 0, no_output = 0, threads = 0, check = 0, has_frame = 0;
+    long restart_frame = COL_RESTART_LATEST;
     if (!sets) return 1;
     colony_opts args;
     colony_opts_init(&args, "colony run", argc, argv);
@@ -103,6 +108,7 @@ int colony_cmd_run(int argc, char **argv)
         else if (colony_opt(&args, "--size", NULL)) colony_opt_size(&args, &rw, &rh, 0);
         else if (colony_opt(&args, "--fps", NULL)) colony_opt_int(&args, &fps, 1, 240);
         else if (colony_opt(&args, "--restart", NULL)) restart = colony_opt_str(&args);
+        else if (colony_opt(&args, "--frame", NULL)) has_frame = 1, colony_opt_frame(&args, &restart_frame);
         else if (colony_opt(&args, "--no-output", NULL)) no_output = 1;
         else if (colony_opt(&args, "--quiet", "-q")) quiet = 1;
         else if (colony_opt(&args, "--check", NULL)) check = 1;
@@ -119,6 +125,11 @@ int colony_cmd_run(int argc, char **argv)
     }
     if (scene && restart) {
         fprintf(stderr, "colony run: give a scene or --restart RUN.h5, not both (the run carries its scene)\n");
+        free(sets);
+        return 2;
+    }
+    if (has_frame && !restart) {
+        fprintf(stderr, "colony run: --frame K goes with --restart RUN.h5 (the frame to continue from)\n");
         free(sets);
         return 2;
     }
@@ -169,7 +180,7 @@ int colony_cmd_run(int argc, char **argv)
     sigaction(SIGINT, &sa, NULL);
     sigaction(SIGTERM, &sa, NULL);
     col_run_opts o = {.out_path = no_output ? NULL : out, .report = colony_terminal_reporter(&quiet),
-                      .restart = restart, .interrupt = &interrupted};
+                      .restart = restart, .restart_frame = restart_frame, .interrupt = &interrupted};
     colony_insitu ins;
     int have_ins = 0;
     if (movie || frames) {

@@ -258,6 +258,10 @@ int col_forces(col_sim *s, col_err *e);
 /* The same without re-sorting the cells, whatever the sort schedule says (stages of a step that keep
  * per-cell scratch). */
 int col_forces_in_order(col_sim *s, col_err *e);
+/* The rates of the current state from a fresh grid, leaving the neighbour list, its counters and the cell
+ * order as they are: a restart's restored state is evaluated (for its first frame) without changing what
+ * the uninterrupted run does next. The same pairs as col_forces, summed in grid order. */
+int col_forces_quiet(col_sim *s, col_err *e);
 /* Rates of the m cells idx[0..m) alone from the standing Verlet list (no list update, no health test): a
  * relaxation that moves only these cells, a little. Their rows must still hold every contact. */
 void col_forces_subset(col_sim *s, const int *idx, size_t m);

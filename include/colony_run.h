@@ -9,6 +9,8 @@ extern "C" { /* C linkage for C++ programs that embed the library */
 
 #include "colony.h"
 
+#include <limits.h>
+
 /* ---------- scene (sim/scene.c); every key documented in scenes/README.md, generated from its table ---------- */
 
 enum { COL_INIT_DEFAULT = 0, COL_INIT_SINGLE = 1, COL_INIT_ROW = 2, COL_INIT_BLOCK = 3 };
@@ -55,6 +57,7 @@ typedef struct col_scene {
     unsigned profiles;      /* COL_PROF_* */
     double profile_width;   /* bin width (a); 0: the Methods' default */
     double checkpoint_wall; /* seconds of wall time between checkpoints (0: only at the end) */
+    int restart_frames;     /* 1: every frame is a restart point (/restart); 0: only the checkpoint */
 } col_scene;
 
 /* Read and validate a scene file, then apply "section.key=value" overrides. Errors name file:line and
@@ -115,10 +118,19 @@ size_t col_h5_nframes(const col_h5 *h);
 
 /* The "scene_source" and "scene_overrides" attributes of a run, malloc'ed. */
 int col_h5_read_scene(const char *path, char **source, char **overrides, col_err *e);
-/* Replace the cells, time, step and dt state of s (initialised from the same scene) by the run's
- * checkpoint: continuing from it reproduces the uninterrupted run bit for bit. Set s's integrator first
- * (col_sim_set_integrator): the checkpoint's scalars of the running method are read into its state. */
-int col_h5_read_checkpoint(const char *path, col_sim *s, col_err *e);
+/* Where a restart continues from. */
+typedef struct col_restart_point {
+    long frame;             /* the frame, or -1: the checkpoint */
+    double t;
+    int64_t step;
+    size_t n;               /* cells */
+} col_restart_point;
+#define COL_RESTART_LATEST LONG_MIN /* the restart point furthest on: the checkpoint or the last frame */
+/* Replace the cells, time, step and dt state of s (initialised from the same scene) by a restart point of
+ * the run: frame k (k < 0 counts from the end) or COL_RESTART_LATEST. Continuing from it reproduces the
+ * uninterrupted run bit for bit. Set s's integrator first (col_sim_set_integrator): the scalars of the
+ * running method are read into its state. *at says which point it was. */
+int col_h5_read_restart(const char *path, long frame, col_sim *s, col_restart_point *at, col_err *e);
 
 /* One stored frame with the run's parameters (what renderers and analyses need). */
 typedef struct col_frame {
@@ -168,7 +180,8 @@ typedef struct col_run_opts {
     /* called at every stored frame and at the initial and final states (e.g. in situ rendering) */
     int (*on_frame)(const col_sim *s, void *ctx, col_err *e);
     void *on_frame_ctx;
-    const char *restart;    /* continue from this run's checkpoint instead of the scene's initial state */
+    const char *restart;    /* continue from this run's restart point instead of the scene's initial state */
+    long restart_frame;     /* which: a frame (< 0 from the end) or COL_RESTART_LATEST */
     const volatile int *interrupt; /* when it becomes non-zero the run stops cleanly (SIGINT, SIGTERM) */
 } col_run_opts;
 

@@ -218,6 +218,15 @@ static int forces(col_sim *s, int allow_sort, col_err *e)
 }
 
 int col_forces(col_sim *s, col_err *e) { return forces(s, 1, e); }
+
+int col_forces_quiet(col_sim *s, col_err *e)
+{
+    COL_TRY(e, col_grid_build(&s->grid, s, e)); /* the grid is rebuilt before every use: nothing relies on it */
+    s->force_evals++;
+    forces_grid(s);
+    s->rates_valid = 1;
+    return 0;
+}
 int col_forces_in_order(col_sim *s, col_err *e) { return forces(s, 0, e); }
 
 void col_jacobian_apply(const col_sim *s, const double *v, double *out)

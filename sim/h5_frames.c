@@ -11,6 +11,7 @@
  *   /profiles/{offset,lo,hi,count[,overlap,velocity,radius,sigma_*,pressure][,centre]}  ragged per-bin rows
  *   /series/{time,step,N,n_total,R|L,area}                    time series
  *   /divisions/{time,id,parent,position,generation}           one row per daughter
+ *   /restart/{parent,...,scalars}  every frame's restart point, rows as /cells (sim/h5_checkpoint.c)
  *   /checkpoint/{position,radius,...}  the latest checkpoint (sim/h5_checkpoint.c)
  *   /run/status                 "running" until col_h5_close() records why the run ended
  *
@@ -241,6 +242,7 @@ static int create_all(col_h5 *h, const char *path, const col_scene *sc, col_err 
     static const char *const groups[] = {"/frames", "/cells", "/series", "/divisions", "/run"};
     for (size_t i = 0; i < sizeof groups / sizeof *groups && !grc; i++)
         grc = col_h5i_make_group(h, groups[i], gcpl, NULL, e);
+    if (!grc && h->restart_frames) grc = col_h5i_make_group(h, "/restart", gcpl, NULL, e);
     if (!grc && h->profiles) grc = col_h5i_make_group(h, "/profiles", gcpl, NULL, e);
     if (!grc) grc = col_h5i_make_group(h, "/checkpoint", gcpl, &h->ckpt, e);
     H5Pclose(gcpl);
@@ -252,6 +254,7 @@ static int create_all(col_h5 *h, const char *path, const col_scene *sc, col_err 
         if (col_h5i_in_frames(f, h->fields)) COL_TRY(e, col_h5i_make_ds(h, D_CELL + f, e));
     const int64_t zero = 0;
     COL_TRY(e, col_h5i_put_rows(h, D_FR_OFFSET, 0, 1, &zero, e));
+    if (h->restart_frames) COL_TRY(e, col_h5i_restart_create(h, e));
 
     /* profiles */
     if (h->profiles) {
@@ -319,6 +322,7 @@ int col_h5_create(col_h5 **hp, const char *path, const col_scene *sc, const col_
     h->channel = sc->geometry == COL_GEOM_CHANNEL;
     h->fields = sc->fields;
     h->profiles = sc->profiles;
+    h->restart_frames = sc->restart_frames;
     h->prof_width = sc->profile_width > 0 ? sc->profile_width : col_profile_default_width(s);
     h->sim = s;
     if (create_all(h, path, sc, e)) {
@@ -343,6 +347,7 @@ int col_h5_frame(col_h5 *h, col_sim *s, col_err *e)
     const hsize_t cur = h->ncellrows;
     for (int f = 0; f < COL_NCELLFIELDS; f++)
         if (col_h5i_in_frames(f, h->fields)) COL_TRY(e, col_h5i_put_field(h, D_CELL + f, s, f, cur, n, e));
+    if (h->restart_frames) COL_TRY(e, col_h5i_restart_write(h, s, cur, h->nframes, e)); /* a restart point */
 
     /* profiles */
     hsize_t nb = 0;

@@ -30,8 +30,9 @@
 /* Stored element types (little-endian), named as in the kind column of COL_CELL_FIELDS. */
 enum { K_F64, K_I64, K_I32, K_U8, K_U16 };
 
-/* Every dataset of a run: the fixed ones, then /cells/<f> and /checkpoint/<f> for each cell field f of
- * COL_CELL_FIELDS (at D_CELL + f and D_CKPT + f; only those its frames and flags columns ask for exist). */
+/* Every dataset of a run: the fixed ones, then /cells/<f>, /checkpoint/<f> and /restart/<f> for each cell
+ * field f of COL_CELL_FIELDS (at D_CELL + f, D_CKPT + f and D_RST + f; only those its frames and flags
+ * columns ask for exist: col_h5i_in_frames, COL_F_CKPT, col_h5i_in_restart). */
 enum {
     D_FR_TIME, D_FR_STEP, D_FR_N, D_FR_OFFSET,
     D_P_OFFSET, D_P_LO, D_P_HI, D_P_COUNT, D_P_OVL, D_P_VEL, D_P_RAD, D_P_SXX, D_P_SXY, D_P_SYY,
@@ -39,14 +40,16 @@ enum {
     D_S_TIME, D_S_STEP, D_S_N, D_S_NTOT, D_S_R, D_S_L, D_S_AREA,
     D_V_TIME, D_V_ID, D_V_PARENT, D_V_POS, D_V_GEN,
     D_K_NLPOS, D_K_NLRAD,
+    D_R_SCALARS,
     D_CELL,
     D_CKPT = D_CELL + COL_NCELLFIELDS,
-    D_COUNT = D_CKPT + COL_NCELLFIELDS
+    D_RST = D_CKPT + COL_NCELLFIELDS,
+    D_COUNT = D_RST + COL_NCELLFIELDS
 };
 
 typedef struct dspec {
     const char *path;
-    int kind, cols;
+    int kind, cols; /* cols 0: set when the file is made (col_h5.rst_cols, /restart/scalars) */
     hsize_t chunk;
     const char *units, *desc;
     int plain; /* no filters, fill value -1: the commit records of a frame (col_h5_frame) */
@@ -64,6 +67,12 @@ extern const col_h5i_field col_h5i_fields[COL_NCELLFIELDS];
 static inline int col_h5i_in_frames(int f, unsigned fields)
 {
     return (col_h5i_fields[f].frames & (fields | COL_FRAMES_ALWAYS)) != 0;
+}
+/* Does every frame store what an exact restart needs of cell field f in /restart/<f> (D_RST + f)? The
+ * checkpoint's fields that are not in every frame's /cells anyway. */
+static inline int col_h5i_in_restart(int f)
+{
+    return (col_h5i_fields[f].flags & COL_F_CKPT) && !(col_h5i_fields[f].frames & COL_FRAMES_ALWAYS);
 }
 /* Column c (0, or 1: the second member of a pair) of cell field f of s. */
 void *col_h5i_column(const col_sim *s, int f, int c);
@@ -84,6 +93,8 @@ struct col_h5 {
     double prof_width;
     hid_t ds[D_COUNT];      /* H5I_INVALID_HID for datasets the scene does not ask for */
     hid_t ckpt;             /* /checkpoint group (its attributes are overwritten) */
+    int restart_frames;     /* every frame a restart point: /restart (sim/h5_checkpoint.c) */
+    int rst_cols;           /* columns of /restart/scalars: the checkpoint's scalars, one a column */
     hid_t status;           /* /run/status */
 
     hsize_t nframes;        /* complete frames */
@@ -172,7 +183,7 @@ int col_h5i_make_ds(col_h5 *h, int k, col_err *e);
 int col_h5i_put_rows(col_h5 *h, int k, hsize_t cur, hsize_t n, const void *buf, col_err *e);
 /* Interleave x and y into h's n x 2 gather buffer. */
 int col_h5i_gather_xy(col_h5 *h, const double *x, const double *y, size_t n, col_err *e);
-/* Rows cur .. cur+n-1 of dataset k (D_CELL + f or D_CKPT + f) from cell field f of s (pairs interleaved). */
+/* Rows cur .. cur+n-1 of dataset k (D_CELL + f, D_CKPT + f or D_RST + f) from cell field f of s (pairs interleaved). */
 int col_h5i_put_field(col_h5 *h, int k, const col_sim *s, int f, hsize_t cur, size_t n, col_err *e);
 /* Make everything written so far durable and move the end of the file past a small gap (sim/h5_frames.c). */
 int col_h5i_sync(col_h5 *h, col_err *e);
@@ -209,6 +220,12 @@ int col_h5i_flush_series(col_h5 *h, col_err *e);
 /* Create /checkpoint's datasets and attributes (no checkpoint yet: step = -1, n = 0). */
 int col_h5i_checkpoint_create(col_h5 *h, col_err *e);
 int col_h5i_checkpoint_write(col_h5 *h, const col_sim *s, col_err *e);
+/* Create /restart's datasets: every frame a restart point (col_h5i_restart_write). */
+int col_h5i_restart_create(col_h5 *h, col_err *e);
+/* Frame f's restart point: the cells' restart fields at rows cur .. cur + n - 1 (as its /cells rows) and
+ * row f of /restart/scalars. The list's reference state must be the frame's cells (col_run rebuilds the
+ * list for every frame): it is not stored again. */
+int col_h5i_restart_write(col_h5 *h, const col_sim *s, hsize_t cur, hsize_t f, col_err *e);
 /* Does the checkpoint hold s as it is now? */
 int col_h5i_checkpoint_current(const col_h5 *h, const col_sim *s);
 
@@ -226,6 +243,9 @@ int col_h5i_read_attr(h5obj o, const char *name, hid_t mtype, void *buf, col_err
 int col_h5i_read_str_attr(h5obj o, const char *name, char **out, col_err *e);
 /* Read the whole dataset name of o, which must have n rows of `width` values, into buf. */
 int col_h5i_read_ds(h5obj o, const char *name, hid_t mtype, size_t n, size_t width, void *buf, col_err *e);
+/* Read rows [o0, o0 + n) of the dataset name of o, which must have `width` values a row and that many rows. */
+int col_h5i_read_slice(h5obj o, const char *name, hid_t mtype, hsize_t o0, size_t n, size_t width, void *buf,
+                       col_err *e);
 /* Read a whole 1-D or 2-D dataset, *rows of *width values (width may be NULL), into a malloc'ed buffer
  * (values of esize bytes). */
 int col_h5i_read_all(h5obj o, const char *name, hid_t mtype, size_t esize, size_t *rows, size_t *width, void **buf,

@@ -11,10 +11,13 @@
 
 /* ---------- the datasets ---------- */
 
-/* /cells/<dataset> and /checkpoint/<dataset> of each cell field (only those its columns ask for exist) */
+/* /cells/<dataset>, /checkpoint/<dataset> and /restart/<dataset> of each cell field (only those its columns
+ * ask for exist); a /restart one is described by the checkpoint's words */
 #define CELL_SPECS_(m, cols, kind, units, ds, fdesc, cdesc)                                        \
     [D_CELL + COL_CF_##m] = {"/cells/" #ds, K_##kind, cols, CHUNK_CELLS, units, fdesc, 0},          \
-    [D_CKPT + COL_CF_##m] = {"/checkpoint/" #ds, K_##kind, cols, CHUNK_CKPT, units, cdesc, 0},
+    [D_CKPT + COL_CF_##m] = {"/checkpoint/" #ds, K_##kind, cols, CHUNK_CKPT, units, cdesc, 0},      \
+    [D_RST + COL_CF_##m] = {"/restart/" #ds, K_##kind, cols, CHUNK_CELLS, units,            \
+                            "every frame's restart point (rows per /frames/offset), as in the " cdesc, 0},
 #define CELL_SPECS1(m, ctype, kind, units, comment, flags, divlog, frames, init, ds, fdesc, cdesc)    \
     CELL_SPECS_(m, 1, kind, units, ds, fdesc, cdesc)
 #define CELL_SPECS2(m, m2, ctype, kind, units, comment, flags, divlog, frames, init, ds, fdesc, cdesc) \
@@ -83,6 +86,10 @@ const dspec col_h5i_specs[D_COUNT] = {
                    "checkpoint: cell centres at the last neighbour-list build (restart rebuilds the same list)"},
     [D_K_NLRAD] = {"/checkpoint/nlist_radius", K_F64, 1, CHUNK_CKPT, "a",
                    "checkpoint: cell radii at the last neighbour-list build"},
+
+    [D_R_SCALARS] = {"/restart/scalars", K_F64, 0, CHUNK_FRAMES, "see columns",
+                     "one row per frame: the checkpoint's scalars at that frame, named by the attribute "
+                     "columns (integer ones exact: all below 2^53)"},
 
     COL_CELL_FIELDS(CELL_SPECS1, CELL_SPECS2)
 };
@@ -256,12 +263,19 @@ int col_h5i_make_group(col_h5 *h, const char *path, hid_t gcpl, hid_t *out, col_
     return 0;
 }
 
+/* Values per row of dataset k (a spec's cols, or the file's own for /restart/scalars). */
+static hsize_t width(const col_h5 *h, int k)
+{
+    return col_h5i_specs[k].cols ? (hsize_t)col_h5i_specs[k].cols : (hsize_t)h->rst_cols;
+}
+
 int col_h5i_make_ds(col_h5 *h, int k, col_err *e)
 {
     const dspec *sp = &col_h5i_specs[k];
-    const int rank = sp->cols > 1 ? 2 : 1;
-    hsize_t dims[2] = {0, (hsize_t)sp->cols}, maxd[2] = {H5S_UNLIMITED, (hsize_t)sp->cols};
-    hsize_t chunk[2] = {sp->chunk, (hsize_t)sp->cols};
+    const hsize_t w = width(h, k);
+    const int rank = w > 1 ? 2 : 1;
+    hsize_t dims[2] = {0, w}, maxd[2] = {H5S_UNLIMITED, w};
+    hsize_t chunk[2] = {sp->chunk, w};
     static const unsigned char zero[16] = {0};
     static const int64_t minus_one = -1;
 
@@ -296,11 +310,12 @@ int col_h5i_put_rows(col_h5 *h, int k, hsize_t cur, hsize_t n, const void *buf, 
     hid_t d = h->ds[k];
     if (d < 0) return COL_FAIL(e, "dataset %s is not open", sp->path);
     const h5obj o = col_h5i_obj(h, d, sp->path);
-    const int rank = sp->cols > 1 ? 2 : 1;
-    hsize_t dims[2] = {cur + n, (hsize_t)sp->cols};
+    const hsize_t w = width(h, k);
+    const int rank = w > 1 ? 2 : 1;
+    hsize_t dims[2] = {cur + n, w};
     H5CHK(H5Dset_extent(d, dims), "H5Dset_extent", o);
     if (n == 0) return 0;
-    hsize_t start[2] = {cur, 0}, count[2] = {n, (hsize_t)sp->cols};
+    hsize_t start[2] = {cur, 0}, count[2] = {n, w};
     h5op op = {0};
     hid_t fs = H5I_INVALID_HID, ms = H5I_INVALID_HID;
     RUN(&op, "H5Dget_space", fs = H5Dget_space(d));
@@ -443,6 +458,24 @@ int col_h5i_read_ds(h5obj o, const char *name, hid_t mtype, size_t n, size_t wid
                       (unsigned long long)dims[0], (unsigned long long)dims[1], n, width);
     else if (n && H5Dread(d.id, mtype, H5S_ALL, H5S_ALL, H5P_DEFAULT, buf) < 0)
         rc = col_h5i_fail(e, __func__, __LINE__, "H5Dread", d, NULL);
+    H5Dclose(d.id);
+    return rc;
+}
+
+int col_h5i_read_slice(h5obj o, const char *name, hid_t mtype, hsize_t o0, size_t n, size_t width, void *buf,
+                       col_err *e)
+{
+    char pbuf[512];
+    h5obj d;
+    hsize_t dims[2];
+    COL_TRY(e, open_ds(o, name, pbuf, sizeof pbuf, &d, dims, e));
+    int rc = 0;
+    if (dims[1] != width || dims[0] < o0 || dims[0] - o0 < n)
+        rc = COL_FAIL(e, "%s:%s has %llu x %llu values, expected at least %llu x %zu (rows %llu .. %llu)", d.file,
+                      d.path, (unsigned long long)dims[0], (unsigned long long)dims[1],
+                      (unsigned long long)(o0 + n), width, (unsigned long long)o0, (unsigned long long)(o0 + n));
+    else
+        rc = col_h5i_read_rows(d, mtype, o0, n, width, buf, e);
     H5Dclose(d.id);
     return rc;
 }

@@ -44,9 +44,15 @@ static void report_progress(const col_reporter *rep, const col_sim *s, int final
                                              .steps_per_s = sps, .eta = eta});
 }
 
-static int write_frame(col_h5 *h, col_sim *s, const col_run_opts *o, col_err *e)
+/* A frame of the current state with its rates. The list is rebuilt for it, so that its reference state is
+ * the frame's own cells and the frame, as stored, is a restart point (sim/h5_checkpoint.c): the frames on
+ * the frame_dt schedule, which an uninterrupted run writes too. quiet: the others (a restart's restored
+ * state, the last state when the run stops), evaluated without touching the list's bookkeeping
+ * (col_forces_quiet), so that the run goes on, after a restart, as if they had not been written. */
+static int write_frame(col_h5 *h, col_sim *s, const col_run_opts *o, int quiet, col_err *e)
 {
-    COL_TRY(e, col_forces(s, e)); /* rates of this very state */
+    if (!quiet) s->nl.valid = 0;
+    COL_TRY(e, quiet ? col_forces_quiet(s, e) : col_forces(s, e)); /* rates of this very state */
     if (h) COL_TRY(e, col_h5_frame(h, s, e));
     if (o->on_frame) COL_TRY(e, o->on_frame(s, o->on_frame_ctx, e));
     return 0;
@@ -59,14 +65,21 @@ int col_run(const col_scene *sc, const col_run_opts *o, col_run_result *r, col_e
     const col_integrator *in = col_scene_integrator(sc, why, sizeof why);
     if (!in) return COL_FAIL(e, "%s: [run] integrator: unknown '%s'", sc->path, sc->integrator);
     col_sim s;
+    col_restart_point at = {0};
     if (o->restart) {
         if (col_sim_init(&s, sc->theta1, sc->theta2, sc->has_medium ? sc->beta : 1.0, sc->geometry, sc->width, sc->seed, e))
             return col_err_push(e, __func__, __LINE__);
         /* the method first: the checkpoint holds its state too */
-        if (col_sim_set_integrator(&s, in, e) || col_h5_read_checkpoint(o->restart, &s, e)) {
+        if (col_sim_set_integrator(&s, in, e) || col_h5_read_restart(o->restart, o->restart_frame, &s, &at, e)) {
             col_sim_free(&s);
             return col_err_push(e, __func__, __LINE__);
         }
+        if (at.frame >= 0)
+            col_report(&o->report, COL_LOG_INFO, "restart from frame %ld of %s: t = %.6g, step %lld, %zu cells",
+                       at.frame, o->restart, at.t, (long long)at.step, at.n);
+        else
+            col_report(&o->report, COL_LOG_INFO, "restart from the checkpoint of %s: t = %.6g, step %lld, %zu cells",
+                       o->restart, at.t, (long long)at.step, at.n);
         if (col_rkc_state_of(&s)) col_rkc_state_of(&s)->local_relax = sc->relax_local;
     } else if (col_scene_setup(sc, &s, &o->report, o->interrupt, e)) {
         if (!(o->interrupt && *o->interrupt)) e->status = 2; /* the scene describes no valid initial state */
@@ -85,14 +98,17 @@ int col_run(const col_scene *sc, const col_run_opts *o, col_run_result *r, col_e
     col_h5 *h = NULL;
     const double chi = col_chi(s.theta1);
 
-    /* the stability bound of the initial state decides whether an explicit dt is allowed */
-    double lam0 = 0;
-    if (col_forces(&s, e) || col_stiffness(&s, &lam0, e)) {
-        col_sim_free(&s);
-        return col_err_push(e, __func__, __LINE__);
+    /* the stability bound of the initial state decides whether an explicit dt is allowed; a restart keeps
+     * its restart point's, and evaluates nothing here: a list build or sort the uninterrupted run did not
+     * do would change its summation order from then on */
+    double lam0 = 0, bound0 = s.dt_bound;
+    if (!restarted) {
+        if (col_forces(&s, e) || col_stiffness(&s, &lam0, e)) {
+            col_sim_free(&s);
+            return col_err_push(e, __func__, __LINE__);
+        }
+        s.dt_bound = bound0 = col_dt_bound(&s, lam0);
     }
-    const double bound0 = col_dt_bound(&s, lam0);
-    if (!restarted) s.dt_bound = bound0; /* a restart keeps the checkpoint's dt state, to continue exactly */
     if (sc->dt_auto) col_sim_set_dt_auto(&s, 0);
     if (!sc->dt_auto && in->needs_lambda) {
         col_sim_set_dt(&s, sc->dt); /* stabilised: any dt is stable (the stages follow the stiffness), accuracy is the user's */
@@ -127,7 +143,7 @@ int col_run(const col_scene *sc, const col_run_opts *o, col_run_result *r, col_e
     int64_t last_frame_step = s.step, last_series_step = s.step;
     const char *reason = NULL;
     const char *which = "";
-    if (write_frame(h, &s, o, e) || (h && col_h5_series(h, &s, e))) {
+    if (write_frame(h, &s, o, restarted, e) || (h && col_h5_series(h, &s, e))) {
         rc = col_err_push(e, __func__, __LINE__);
         goto done;
     }
@@ -157,7 +173,7 @@ int col_run(const col_scene *sc, const col_run_opts *o, col_run_result *r, col_e
             if (next_series <= s.t) next_series = s.t + sc->series_dt;
         }
         if (s.t >= next_frame - 1e-12) {
-            if (write_frame(h, &s, o, e)) {
+            if (write_frame(h, &s, o, 0, e)) {
                 rc = col_err_push(e, __func__, __LINE__);
                 break;
             }
@@ -182,11 +198,11 @@ int col_run(const col_scene *sc, const col_run_opts *o, col_run_result *r, col_e
     if (o->report.progress) report_progress(&o->report, &s, 1, s.step / (now() - t0), 0);
     if (rc == 0) {
         if (h && s.step != last_series_step && col_h5_series(h, &s, e)) rc = col_err_push(e, __func__, __LINE__);
-        else if (s.step != last_frame_step && write_frame(h, &s, o, e)) rc = col_err_push(e, __func__, __LINE__);
+        else if (s.step != last_frame_step && write_frame(h, &s, o, 1, e)) rc = col_err_push(e, __func__, __LINE__);
     } else {
         /* keep what we have: the failing state as a last frame when its rates can be evaluated */
         col_err ignored; /* the first error is the one to report */
-        if (h && s.step != last_frame_step) (void)write_frame(h, &s, o, &ignored);
+        if (h && s.step != last_frame_step) (void)write_frame(h, &s, o, 1, &ignored);
     }
 done:
     r->t = s.t;

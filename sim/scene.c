@@ -70,7 +70,7 @@ enum {
     K_CELLS, K_DEPTH, K_AMPLITUDE, K_MODE,
     K_SEED, K_DT, K_ALLOW_UNSTABLE_DT, K_INTEGRATOR, K_RELAX, K_T_END, K_STOP_R_CHI, K_STOP_L_CHI, K_MAX_CELLS,
     K_WALL_TIME,
-    K_FRAME_DT, K_SERIES_DT, K_FIELDS, K_PROFILES, K_PROFILE_WIDTH, K_CHECKPOINT_WALL,
+    K_FRAME_DT, K_SERIES_DT, K_FIELDS, K_PROFILES, K_PROFILE_WIDTH, K_CHECKPOINT_WALL, K_RESTART_POINTS,
     K_COUNT
 };
 
@@ -272,7 +272,15 @@ static const struct keydef keys[K_COUNT] = {
                            .units = "s (wall clock)",
                            .doc = "Write the restart checkpoint this often while running, so that a killed run can be "
                                   "continued with `colony run --restart` from its last checkpoint; 0: only when the run "
-                                  "ends."},
+                                  "ends. With restart_points = frames every frame is a restart point too."},
+    [K_RESTART_POINTS] = {S_OUTPUT, "restart_points", .type = T_WORD, .off = AT(restart_frames, int),
+                          WORDS("frames", "checkpoint"), VALUES(1, 0), .def = "frames",
+                          .doc = "frames: every stored frame is an exact restart point (/restart: the state that "
+                                 "/cells lacks, +38 % of file size on scenes/default.ini), so a run killed even by "
+                                 "SIGKILL continues from its last complete frame, and `--restart RUN --frame K` from "
+                                 "any frame. checkpoint: only the checkpoint is (written at the end and every "
+                                 "checkpoint_wall seconds): smaller files, and a SIGKILL loses up to checkpoint_wall "
+                                 "of the run."},
 };
 
 static int find_section(const char *name)

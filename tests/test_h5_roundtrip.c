@@ -872,8 +872,10 @@ static void test_readback(const kase *k, const char *path, const col_scene *sc, 
     must(col_sim_init(&c, sc->theta1, sc->theta2, sc->beta, sc->geometry, sc->width, sc->seed, &e), "col_sim_init",
          &e);
     if (s->integrator) must(col_sim_set_integrator(&c, s->integrator, &e), "col_sim_set_integrator", &e);
-    ok = col_h5_read_checkpoint(path, &c, &e) == 0;
-    if (check(ok, "[%s] col_h5_read_checkpoint%s%s", k->name, ok ? "" : ": ", ok ? "" : e.msg)) {
+    col_restart_point at;
+    ok = col_h5_read_restart(path, COL_RESTART_LATEST, &c, &at, &e) == 0 && at.frame == -1;
+    if (check(ok, "[%s] col_h5_read_restart: the latest point is the checkpoint close wrote%s%s", k->name,
+              ok ? "" : ": ", ok ? "" : e.msg)) {
         const size_t n = s->n;
         int cells = c.n == n;
 #define CMP1(m, ctype, kind, units, comment, flags, divlog, frames, init, ...)                       \
@@ -900,7 +902,7 @@ static void test_readback(const kase *k, const char *path, const col_scene *sc, 
     ok = col_h5_read_frame(bad, 0, &fr, &e) != 0 && strstr(e.msg, "HDF5: H5Fopen failed on ") &&
          strstr(e.msg, bad) && strstr(e.msg, "truncated");
     check(ok, "[%s] a truncated file: the message names the call, the file and HDF5's reason: %s", k->name, e.msg);
-    ok = col_h5_read_checkpoint(bad, &c, &e) != 0 && strstr(e.msg, "truncated");
+    ok = col_h5_read_restart(bad, COL_RESTART_LATEST, &c, &at, &e) != 0 && strstr(e.msg, "truncated");
     check(ok, "[%s] a truncated file: the checkpoint reader gives HDF5's reason: %s", k->name, e.msg);
 
     hid_t f = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT), d = H5Dopen2(f, "/cells/position", H5P_DEFAULT);
