@@ -49,6 +49,9 @@ int colony_opt_operand(colony_opts *o, const char **slots, int n, const char *wh
 void colony_opt_unknown(colony_opts *o);
 /* Report a problem: "CMD: " and the message. Returns -1. */
 int colony_opts_fail(colony_opts *o, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+/* Is the output path the same file as one of the n inputs (the same path, a symlink or a hard link to it)?
+ * Then "CMD: the output must not be an input (PATH is INPUT)" is reported and 1 returned. */
+int colony_output_is_input(const char *cmd, const char *out, const char *const *inputs, int n);
 /* The value readers: 0 (colony_opt_choice: the word's index; colony_opt_list: the count), or -1 after
  * reporting the problem. */
 const char *colony_opt_str(colony_opts *o); /* any text; NULL after a problem */
@@ -87,6 +90,8 @@ int colony_opt_list(colony_opts *o, double *v, int min, int max, col_range r, in
 
 /* colony run SCENE ... (app/run_cmd.c) */
 int colony_cmd_run(int argc, char **argv);
+/* colony join: one file from a run and its continuations (app/join_cmd.c) */
+int colony_cmd_join(int argc, char **argv);
 /* colony render RUN.h5 ... */
 int colony_cmd_render(int argc, char **argv);
 /* colony movie RUN.h5 ... */

@@ -10,6 +10,7 @@
 #include <stdarg.h>
 #include <stdio.h>
 #include <string.h>
+#include <sys/stat.h>
 
 void colony_opts_init(colony_opts *o, const char *cmd, int argc, char **argv)
 {
@@ -31,6 +32,19 @@ int colony_opts_fail(colony_opts *o, const char *fmt, ...)
     va_end(ap);
     o->err = 1;
     return -1;
+}
+
+int colony_output_is_input(const char *cmd, const char *out, const char *const *inputs, int n)
+{
+    struct stat so, si;
+    if (!out || stat(out, &so) != 0) return 0; /* an output that does not exist yet is no input */
+    for (int i = 0; i < n; i++) {
+        if (inputs[i] && stat(inputs[i], &si) == 0 && si.st_dev == so.st_dev && si.st_ino == so.st_ino) {
+            fprintf(stderr, "%s: the output must not be an input (%s is %s)\n", cmd, out, inputs[i]);
+            return 1;
+        }
+    }
+    return 0;
 }
 
 int colony_opts_next(colony_opts *o)

@@ -145,10 +145,7 @@ int colony_cmd_run(int argc, char **argv)
         strncat(defout, restart ? "_restart.h5" : ".h5", sizeof defout - strlen(defout) - 1);
         out = defout;
     }
-    struct stat st_in, st_out;
-    if (restart && out && stat(restart, &st_in) == 0 && stat(out, &st_out) == 0 && st_in.st_dev == st_out.st_dev &&
-        st_in.st_ino == st_out.st_ino) {
-        fprintf(stderr, "colony run: the output must not be the run being restarted (%s)\n", out);
+    if (restart && !no_output && colony_output_is_input("colony run", out, &restart, 1)) {
         free(sets);
         return 2;
     }

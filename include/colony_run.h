@@ -132,6 +132,16 @@ typedef struct col_restart_point {
  * running method are read into its state. *at says which point it was. */
 int col_h5_read_restart(const char *path, long frame, col_sim *s, col_restart_point *at, col_err *e);
 
+/* What colony join made. */
+typedef struct col_h5_join_info {
+    size_t frames;          /* frames of the joined file */
+    double t_end;           /* the time of its last */
+} col_h5_join_info;
+/* One file OUT from a run and its continuations (colony run --restart), given in the order they ran: each
+ * part supersedes the one before from its restart point on (sim/h5_join.c). OUT is written as OUT.part and
+ * renamed when complete; a failure leaves an earlier OUT as it was. */
+int col_h5_join(const char *const *parts, int nparts, const char *out, col_h5_join_info *info, col_err *e);
+
 /* One stored frame with the run's parameters (what renderers and analyses need). */
 typedef struct col_frame {
     size_t index, nframes;  /* this frame, and how many complete frames the file has */

@@ -1,0 +1,61 @@
+/* colony join: one file from a run and its continuations, which colony run --restart writes each into a
+ * file of its own. The work is col_h5_join (sim/h5_join.c). */
+#include "app.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+
+static void usage_join(FILE *f)
+{
+    fprintf(f,
+            "usage: colony join RUN.h5 RESTART.h5... -o OUT.h5\n"
+            "\n"
+            "Make one file of a run and its continuations (colony run --restart), given in the order they ran.\n"
+            "Each part takes over from its restart point: the earlier part's frames, series and divisions up to\n"
+            "there, then the later part's; the checkpoint, status and scene are the last part's. A run killed\n"
+            "and continued from its last frame joins into the file the uninterrupted run would have written.\n"
+            "\n"
+            "  -o, --output FILE     the joined file (required; must not be one of the parts). It is written\n"
+            "                        as FILE.part and renamed when complete: a failure leaves FILE as it was\n"
+            "  -h, --help            this text\n"
+            "\n"
+            "Exit status 0 on success, 1 when the parts cannot be read or are not one chain, 2 on bad usage.\n");
+}
+
+int colony_cmd_join(int argc, char **argv)
+{
+    const char *out = NULL;
+    const char **parts = calloc((size_t)argc + 1, sizeof *parts);
+    if (!parts) return 1;
+    int np = 0;
+    colony_opts o;
+    colony_opts_init(&o, "colony join", argc, argv);
+    while (colony_opts_next(&o)) {
+        if (colony_opt(&o, "--help", "-h")) {
+            usage_join(stdout);
+            free(parts);
+            return 0;
+        } else if (colony_opt(&o, "--output", "-o")) out = colony_opt_str(&o);
+        else if (colony_opt_is_operand(&o)) parts[np++] = o.arg;
+        else colony_opt_unknown(&o);
+    }
+    int rc = 2;
+    if (o.err) {
+        /* reported */
+    } else if (np < 1 || !out) {
+        usage_join(stderr);
+    } else if (!colony_output_is_input("colony join", out, parts, np)) {
+        col_err e = {0};
+        col_h5_join_info info;
+        if (col_h5_join(parts, np, out, &info, &e)) {
+            col_err_print(&e, "colony");
+            rc = 1;
+        } else {
+            fprintf(stderr, "colony join: %d part%s -> %s: %zu frames, t = 0 .. %.6g\n", np, np == 1 ? "" : "s", out,
+                    info.frames, info.t_end);
+            rc = 0;
+        }
+    }
+    free(parts);
+    return rc;
+}

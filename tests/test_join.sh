@@ -1,0 +1,103 @@
+#!/usr/bin/env bash
+# colony join: a run killed with SIGKILL (twice), continued from its last frames and joined is, dataset for
+# dataset and bit for bit, the file of the uninterrupted run; so is a finished run joined with a branch
+# restarted from one of its frames. Parts that are not one chain, and -o naming a part, are refused with
+# the earlier output left as it was.
+#   usage: tests/test_join.sh path/to/colony [WORKDIR]
+source "$(dirname "$0")/lib.sh"
+py=/usr/bin/python3
+$py -c 'import h5py, numpy' 2>/dev/null || { check "python3 with h5py and numpy (python3-h5py)" false; finish; exit; }
+command -v h5dump >/dev/null || { check "h5dump found (install hdf5-tools)" false; finish; exit; }
+
+cat >"$tmp/run.ini" <<'EOF'
+; test_join.sh: a free colony dividing throughout, with profiles, series and the optional fields
+[model]
+theta1 = 1e-2
+theta2 = 1
+[geometry]
+type = free
+[run]
+seed = 3
+t_end = 8
+[output]
+frame_dt = 0.2
+series_dt = 0.05
+fields = overlap velocity generation
+profiles = all
+EOF
+# same A B: every dataset of B is in A with the same values, and A has no other
+cat >"$tmp/same.py" <<'EOF'
+import sys, h5py, numpy as np
+a, b = h5py.File(sys.argv[1], "r"), h5py.File(sys.argv[2], "r")
+bad, names = [], []
+def visit(n, o):
+    if isinstance(o, h5py.Dataset):
+        names.append(n)
+        if n not in a:
+            bad.append("missing " + n)
+        else:
+            x, y = a[n][()], o[()]
+            if not (np.array_equal(x, y) if isinstance(y, np.ndarray) else x == y):
+                bad.append(n)
+b.visititems(visit)
+a.visititems(lambda n, o: bad.append("extra " + n) if isinstance(o, h5py.Dataset) and n not in b else None)
+print(f"{len(names)} datasets, {len(a['frames/time'])} frames" + (f"; differ: {bad[:6]}" if bad else ""))
+sys.exit(1 if bad else 0)
+EOF
+rows() { HDF5_USE_FILE_LOCKING=FALSE h5dump -H -A 0 -d /frames/offset "$1" 2>/dev/null | grep -m1 DATASPACE | sed -n 's/.*SIMPLE { ( \([0-9]*\).*/\1/p'; }
+# killrun OUT FRAMES ARGS...: run ARGS into OUT, SIGKILL it once OUT has more than FRAMES frames
+killrun() {
+  local out=$1 want=$2 n=0
+  shift 2
+  "$colony" run "$@" -o "$out" -q 2>/dev/null &
+  local pid=$!
+  while kill -0 $pid 2>/dev/null; do
+    n=$(rows "$out"); n=${n:-0}
+    [ "$n" -gt "$want" ] && break
+    sleep 0.02
+  done
+  kill -9 $pid 2>/dev/null
+  wait $pid 2>/dev/null
+}
+
+"$colony" run "$tmp/run.ini" -o "$tmp/whole.h5" -q 2>/dev/null
+total=$(( $(rows "$tmp/whole.h5") - 1 ))
+check "the uninterrupted run: $total frames" "[ $total -gt 30 ]"
+
+killrun "$tmp/p1.h5" $((total / 3)) "$tmp/run.ini"
+killrun "$tmp/p2.h5" 6 --restart "$tmp/p1.h5"
+"$colony" run --restart "$tmp/p2.h5" -o "$tmp/p3.h5" -q 2>/dev/null
+check "killed twice (frames $(($(rows "$tmp/p1.h5") - 1)) and $(($(rows "$tmp/p2.h5") - 1)) of its parts), the run ends on the third part" \
+  "[ $? -eq 0 ] && [ \$(h5dump -d /run/status '$tmp/p3.h5' | grep -c t_end) -ge 1 ]"
+"$colony" join "$tmp/p1.h5" "$tmp/p2.h5" "$tmp/p3.h5" -o "$tmp/joined.h5" 2>"$tmp/join.err"
+check "colony join of the three parts succeeds ($(cat "$tmp/join.err"))" "[ $? -eq 0 ]"
+msg=$($py "$tmp/same.py" "$tmp/joined.h5" "$tmp/whole.h5")
+check "the joined file is the uninterrupted run's, every dataset bit for bit ($msg)" \
+  "$py '$tmp/same.py' '$tmp/joined.h5' '$tmp/whole.h5' >/dev/null"
+
+k=$((total / 2))
+"$colony" run --restart "$tmp/whole.h5" --frame $k -o "$tmp/branch.h5" -q 2>/dev/null
+"$colony" join "$tmp/whole.h5" "$tmp/branch.h5" -o "$tmp/joined2.h5" 2>/dev/null
+msg=$($py "$tmp/same.py" "$tmp/joined2.h5" "$tmp/whole.h5")
+check "a finished run joined with its restart from frame $k is the run again ($msg)" \
+  "$py '$tmp/same.py' '$tmp/joined2.h5' '$tmp/whole.h5' >/dev/null"
+
+"$colony" run "$tmp/run.ini" --set run.seed=4 --set run.t_end=1 -o "$tmp/other.h5" -q 2>/dev/null
+cp "$tmp/joined.h5" "$tmp/keep.h5"
+"$colony" join "$tmp/p1.h5" "$tmp/other.h5" -o "$tmp/joined.h5" 2>"$tmp/bad.err"
+st=$?
+check "parts of different runs: exit 1 naming why ($(head -c 160 "$tmp/bad.err"))" \
+  "[ $st -eq 1 ] && grep -q 'not a continuation' '$tmp/bad.err'"
+check "... and the earlier output is left as it was, no .part behind" \
+  "cmp -s '$tmp/joined.h5' '$tmp/keep.h5' && [ ! -e '$tmp/joined.h5.part' ]"
+"$colony" join "$tmp/p2.h5" "$tmp/p1.h5" -o "$tmp/rev.h5" 2>/dev/null
+check "parts out of order: exit 1, no output" "[ $? -eq 1 ] && [ ! -e '$tmp/rev.h5' ]"
+"$colony" join "$tmp/p1.h5" "$tmp/p2.h5" -o "$tmp/p2.h5" 2>/dev/null
+check "-o naming a part: exit 2, the part intact" "[ $? -eq 2 ] && h5dump -H '$tmp/p2.h5' >/dev/null 2>&1"
+ln -sf "$tmp/p1.h5" "$tmp/link.h5"
+"$colony" join "$tmp/p1.h5" "$tmp/p2.h5" -o "$tmp/link.h5" 2>/dev/null
+check "... also through a symlink to it" "[ $? -eq 2 ]"
+"$colony" join "$tmp/p1.h5" 2>/dev/null
+check "no -o: exit 2" "[ $? -eq 2 ]"
+check "colony join --help exits 0" "'$colony' join --help | grep -q 'RESTART.h5'"
+finish
