@@ -61,6 +61,10 @@ int colony_opt_num(colony_opts *o, double *v, col_range r);
 /* a frame: an index (negative from the end) or "last" (-1) */
 int colony_opt_frame(colony_opts *o, long *frame);
 int colony_opt_choice(colony_opts *o, const char *const *words); /* NULL-terminated */
+/* a colour field of the renders: size, overlap, speed, vradial, type or clone */
+int colony_opt_field(colony_opts *o, const char **field);
+/* a colour map: viridis, magma, cividis, gray or diverging */
+int colony_opt_cmap(colony_opts *o, const char **cmap);
 enum { COLONY_SIZE_W_ALONE = 1, COLONY_SIZE_EVEN = 2 };
 /* WxH, or W alone (h = 0) with COLONY_SIZE_W_ALONE; 16..8192 pixels each */
 int colony_opt_size(colony_opts *o, int *w, int *h, int flags);

@@ -57,6 +57,7 @@ int colony_cmd_movie(int argc, char **argv)
         usage(stderr);
         return 2;
     }
+    if (colony_output_is_input("colony movie", out, runs, nruns)) return 2;
     const char *run = runs[0];
     col_err e = {0};
     col_h5_reader *rd = NULL; /* the file being encoded, opened once for all its frames */
@@ -157,7 +158,7 @@ int colony_cmd_movie(int argc, char **argv)
     rc = 0;
 done:
     col_h5_reader_close(rd);
-    if (m) colr_mp4_close(m, &e);
+    colr_mp4_abort(m); /* a movie that failed half-way: an earlier one of that name stays */
     colr_image_free(&im);
     colr_ctx_free(c);
     colony_discset_free(&ds);

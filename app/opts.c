@@ -237,10 +237,28 @@ colony_picture_opts colony_picture_defaults(void)
     return (colony_picture_opts){.field = "size", .w = 1024};
 }
 
+int colony_opt_field(colony_opts *o, const char **field)
+{
+    static const char *const fields[] = {"size", "overlap", "speed", "vradial", "type", "clone", NULL};
+    const int k = colony_opt_choice(o, fields);
+    if (k < 0) return -1;
+    *field = fields[k];
+    return 0;
+}
+
+int colony_opt_cmap(colony_opts *o, const char **cmap)
+{
+    static const char *const maps[] = {"viridis", "magma", "cividis", "gray", "diverging", NULL};
+    const int k = colony_opt_choice(o, maps);
+    if (k < 0) return -1;
+    *cmap = maps[k];
+    return 0;
+}
+
 int colony_opt_picture(colony_opts *o, colony_picture_opts *p)
 {
-    if (colony_opt(o, "--color", NULL)) p->field = colony_opt_str(o);
-    else if (colony_opt(o, "--cmap", NULL)) p->cmap = colony_opt_str(o);
+    if (colony_opt(o, "--color", NULL)) colony_opt_field(o, &p->field);
+    else if (colony_opt(o, "--cmap", NULL)) colony_opt_cmap(o, &p->cmap);
     else if (colony_opt(o, "--range", NULL)) p->rangep = colony_opt_pair(o, p->range) ? NULL : p->range;
     else if (colony_opt(o, "--size", NULL)) colony_opt_size(o, &p->w, &p->h, COLONY_SIZE_W_ALONE);
     else if (colony_opt(o, "--outline", NULL)) p->outline = 1;

@@ -89,8 +89,8 @@ int colony_cmd_panel(int argc, char **argv)
             if ((i = colony_opt_choice(&o, params)) >= 0) cols = params[i];
         } else if (colony_opt(&o, "--rows", NULL)) {
             if ((i = colony_opt_choice(&o, params)) >= 0) rows = params[i];
-        } else if (colony_opt(&o, "--color", NULL)) field = colony_opt_str(&o);
-        else if (colony_opt(&o, "--cmap", NULL)) cmap_name = colony_opt_str(&o);
+        } else if (colony_opt(&o, "--color", NULL)) colony_opt_field(&o, &field);
+        else if (colony_opt(&o, "--cmap", NULL)) colony_opt_cmap(&o, &cmap_name);
         else if (colony_opt(&o, "--range", NULL)) rangep = colony_opt_pair(&o, range) ? NULL : range;
         else if (colony_opt(&o, "--title", NULL)) title = colony_opt_str(&o);
         else if (colony_opt(&o, "--tile", NULL)) colony_opt_int(&o, &tile, 64, 4096);
@@ -99,8 +99,8 @@ int colony_cmd_panel(int argc, char **argv)
         else if (colony_opt_is_operand(&o)) runs[nruns++] = o.arg;
         else colony_opt_unknown(&o);
     }
-    if (o.err || !nruns || !out) {
-        if (!o.err) usage(stderr);
+    if (o.err || !nruns || !out || colony_output_is_input("colony panel", out, runs, nruns)) {
+        if (!o.err && (!nruns || !out)) usage(stderr);
         free(runs);
         return 2;
     }

@@ -22,12 +22,15 @@ static void usage_run(FILE *f)
             "later (every frame is one, so a run killed even by SIGKILL continues from its last frame). The\n"
             "result is the same, bit for bit, as one uninterrupted run.\n"
             "\n"
-            "  -o, --output FILE     HDF5 output (default: the scene's name with .h5, in the current folder)\n"
+            "  -o, --output FILE     HDF5 output (default: the scene's name with .h5, in the current folder),\n"
+            "                        written as FILE.part and renamed when the run ends: an earlier FILE\n"
+            "                        stays until then, and a killed run leaves FILE.part, every complete\n"
+            "                        frame readable and a restart point\n"
             "  --set S.K=V           override a scene key, e.g. --set run.seed=7 (repeatable)\n"
             "  --threads N           OpenMP threads (default: OMP_NUM_THREADS or all cores); results do not\n"
             "                        depend on it\n"
-            "  --restart RUN.h5      continue a run, finished, interrupted or killed (default output:\n"
-            "                        RUN_restart.h5)\n"
+            "  --restart RUN.h5      continue a run, finished, interrupted or killed (a killed run is\n"
+            "                        RUN.h5.part; default output: RUN_restart.h5)\n"
             "  --frame K             with --restart: continue from frame K instead (-1 the last, -2 ...)\n"
             "  --no-output           run without writing a file\n"
             "  --movie FILE.mp4      render every stored frame into an MP4 while running\n"
@@ -104,7 +107,7 @@ int colony_cmd_run(int argc, char **argv)
         } else if (colony_opt(&args, "--threads", NULL)) colony_opt_int(&args, &threads, 1, 4096);
         else if (colony_opt(&args, "--movie", NULL)) movie = colony_opt_str(&args);
         else if (colony_opt(&args, "--frames", NULL)) frames = colony_opt_str(&args);
-        else if (colony_opt(&args, "--color", NULL)) field = colony_opt_str(&args);
+        else if (colony_opt(&args, "--color", NULL)) colony_opt_field(&args, &field);
         else if (colony_opt(&args, "--size", NULL)) colony_opt_size(&args, &rw, &rh, 0);
         else if (colony_opt(&args, "--fps", NULL)) colony_opt_int(&args, &fps, 1, 240);
         else if (colony_opt(&args, "--restart", NULL)) restart = colony_opt_str(&args);
@@ -140,12 +143,14 @@ int colony_cmd_run(int argc, char **argv)
         const char *base = strrchr(src, '/');
         base = base ? base + 1 : src;
         snprintf(defout, sizeof defout, "%s", base);
+        const size_t bl = strlen(defout);
+        if (restart && bl > 5 && !strcmp(defout + bl - 5, ".part")) defout[bl - 5] = 0; /* a killed run's RUN.h5.part */
         char *dot = strrchr(defout, '.');
         if (dot) *dot = 0;
         strncat(defout, restart ? "_restart.h5" : ".h5", sizeof defout - strlen(defout) - 1);
         out = defout;
     }
-    if (restart && !no_output && colony_output_is_input("colony run", out, &restart, 1)) {
+    if (!no_output && colony_output_is_input("colony run", out, restart ? &restart : &scene, 1)) {
         free(sets);
         return 2;
     }

@@ -110,8 +110,11 @@ typedef struct colr_mp4 colr_mp4;
 int colr_mp4_open(colr_mp4 **m, const char *path, int w, int h, int fps, int crf, const char *preset, col_err *e);
 /* Append one frame (its size must be the movie's). */
 int colr_mp4_add(colr_mp4 *m, const colr_image *im, col_err *e);
-/* Drain the encoder, write the trailer (faststart moves the index to the front) and free. */
+/* Drain the encoder, write the trailer (faststart moves the index to the front), rename the movie from
+ * PATH.part (where it is written) to PATH, and free. A failure leaves an earlier PATH as it was. */
 int colr_mp4_close(colr_mp4 *m, col_err *e);
+/* Free without finishing: PATH.part is removed and an earlier PATH stays (NULL is harmless). */
+void colr_mp4_abort(colr_mp4 *m);
 
 #ifdef __cplusplus
 }

@@ -9,11 +9,14 @@
 #include <libavutil/imgutils.h>
 #include <libavutil/opt.h>
 #include <libswscale/swscale.h>
+#include <errno.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 struct colr_mp4 {
     char path[1024];
+    char part[1040];  /* the file being written: path + ".part", renamed to path by colr_mp4_close */
     AVFormatContext *oc;
     AVStream *st;
     AVCodecContext *c;
@@ -46,7 +49,7 @@ static int encode(colr_mp4 *m, AVFrame *f, col_err *e)
         av_packet_rescale_ts(m->pkt, m->c->time_base, m->st->time_base);
         m->pkt->stream_index = m->st->index;
         rc = av_interleaved_write_frame(m->oc, m->pkt); /* takes the packet's reference */
-        if (rc < 0) return averr(e, m->path, "av_interleaved_write_frame", rc);
+        if (rc < 0) return averr(e, m->part, "av_interleaved_write_frame", rc);
     }
 }
 
@@ -61,6 +64,7 @@ static void mp4_free(colr_mp4 *m)
         if (!(m->oc->oformat->flags & AVFMT_NOFILE)) avio_closep(&m->oc->pb);
         avformat_free_context(m->oc);
     }
+    if (m->part[0]) remove(m->part); /* not completed: an earlier movie of that name stays */
     free(m);
 }
 
@@ -73,7 +77,10 @@ int colr_mp4_open(colr_mp4 **out, const char *path, int w, int h, int fps, int c
     if (!m) return COL_FAIL(e, "out of memory");
     snprintf(m->path, sizeof m->path, "%s", path);
     av_log_set_level(AV_LOG_ERROR);
-    int rc = avformat_alloc_output_context2(&m->oc, NULL, "mp4", path);
+    /* the muxer's own name is the .part too: +faststart reopens it to move the index to the front */
+    char part[sizeof m->part];
+    snprintf(part, sizeof part, "%s.part", path);
+    int rc = avformat_alloc_output_context2(&m->oc, NULL, "mp4", part);
     if (rc < 0 || !m->oc) {
         mp4_free(m);
         return averr(e, path, "avformat_alloc_output_context2", rc);
@@ -133,17 +140,18 @@ int colr_mp4_open(colr_mp4 **out, const char *path, int w, int h, int fps, int c
     /* RGB (full range) to BT.709 limited-range YUV, matching the stream's tags */
     sws_setColorspaceDetails(m->sws, sws_getCoefficients(SWS_CS_ITU709), 1, sws_getCoefficients(SWS_CS_ITU709), 0, 0,
                              1 << 16, 1 << 16);
-    if ((rc = avio_open(&m->oc->pb, path, AVIO_FLAG_WRITE)) < 0) {
+    if ((rc = avio_open(&m->oc->pb, part, AVIO_FLAG_WRITE)) < 0) {
         mp4_free(m);
-        return averr(e, path, "avio_open", rc);
+        return averr(e, part, "avio_open", rc);
     }
+    snprintf(m->part, sizeof m->part, "%s", part); /* from here on mp4_free removes it */
     AVDictionary *opts = NULL;
     av_dict_set(&opts, "movflags", "+faststart", 0);
     rc = avformat_write_header(m->oc, &opts);
     av_dict_free(&opts);
     if (rc < 0) {
         mp4_free(m);
-        return averr(e, path, "avformat_write_header", rc);
+        return averr(e, part, "avformat_write_header", rc);
     }
     m->header_written = 1;
     *out = m;
@@ -170,8 +178,18 @@ int colr_mp4_close(colr_mp4 *m, col_err *e)
     if (m->header_written) {
         rc = encode(m, NULL, e); /* drain the encoder */
         int r2 = av_write_trailer(m->oc);
-        if (rc == 0 && r2 < 0) rc = averr(e, m->path, "av_write_trailer", r2);
+        if (rc == 0 && r2 < 0) rc = averr(e, m->part, "av_write_trailer", r2);
+        r2 = avio_closep(&m->oc->pb); /* the last bytes reach the file here: a full disk shows now */
+        if (rc == 0 && r2 < 0) rc = averr(e, m->part, "writing (avio_closep)", r2);
+        if (rc == 0 && rename(m->part, m->path) != 0)
+            rc = COL_FAIL(e, "cannot rename %s to %s: %s", m->part, m->path, strerror(errno));
+        if (rc == 0) m->part[0] = 0;
     }
     mp4_free(m);
     return rc;
+}
+
+void colr_mp4_abort(colr_mp4 *m)
+{
+    mp4_free(m);
 }

@@ -5,27 +5,40 @@
 #include <png.h>
 #include <setjmp.h>
 #include <stdlib.h>
+#include <stdio.h>
 #include <string.h>
 
-int colr_png_write(const char *path, const colr_image *im, const char *const *keys, const char *const *values,
-                   int n, col_err *e)
+/* libpng's errors: kept for our message instead of printed (its default prints "libpng error: ..."). */
+static void png_fail(png_structp p, png_const_charp msg)
 {
-    FILE *f = fopen(path, "wb");
-    if (!f) return COL_FAIL(e, "%s: cannot create: %s", path, strerror(errno));
-    png_structp p = png_create_write_struct(PNG_LIBPNG_VER_STRING, NULL, NULL, NULL);
+    char *why = png_get_error_ptr(p);
+    if (why) snprintf(why, 256, "%s", msg);
+    png_longjmp(p, 1);
+}
+
+static void png_warn(png_structp p, png_const_charp msg)
+{
+    (void)p, (void)msg;
+}
+
+/* The PNG into the open file f (named path in messages). */
+static int write_png(FILE *f, const char *path, const colr_image *im, const char *const *keys,
+                     const char *const *values, int n, col_err *e)
+{
+    char why[256] = "";
+    png_structp p = png_create_write_struct(PNG_LIBPNG_VER_STRING, why, png_fail, png_warn);
     png_infop info = p ? png_create_info_struct(p) : NULL;
     png_textp text = calloc(n > 0 ? (size_t)n : 1, sizeof *text);
     if (!p || !info || !text) {
         png_destroy_write_struct(&p, &info);
         free(text);
-        fclose(f);
         return COL_FAIL(e, "%s: libpng could not start", path);
     }
     if (setjmp(png_jmpbuf(p))) {
         png_destroy_write_struct(&p, &info);
         free(text);
-        fclose(f);
-        return COL_FAIL(e, "%s: libpng failed while writing", path);
+        return COL_FAIL(e, "%s: libpng failed while writing: %s%s%s", path, why, errno ? ": " : "",
+                        errno ? strerror(errno) : "");
     }
     png_init_io(p, f);
     png_set_IHDR(p, info, (png_uint_32)im->w, (png_uint_32)im->h, 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
@@ -43,8 +56,24 @@ int colr_png_write(const char *path, const colr_image *im, const char *const *ke
     png_write_end(p, info);
     png_destroy_write_struct(&p, &info);
     free(text);
-    if (fclose(f) != 0) return COL_FAIL(e, "%s: write failed: %s", path, strerror(errno));
     return 0;
+}
+
+int colr_png_write(const char *path, const colr_image *im, const char *const *keys, const char *const *values,
+                   int n, col_err *e)
+{
+    /* written as PATH.part and renamed when complete: a failure (a full disk) leaves an earlier PATH whole */
+    char part[4096];
+    if (snprintf(part, sizeof part, "%s.part", path) >= (int)sizeof part) return COL_FAIL(e, "%s: path too long", path);
+    FILE *f = fopen(part, "wb");
+    if (!f) return COL_FAIL(e, "%s: cannot create: %s", part, strerror(errno));
+    errno = 0;
+    int rc = write_png(f, part, im, keys, values, n, e);
+    if (fflush(f) != 0 && !rc) rc = COL_FAIL(e, "%s: write failed: %s", part, strerror(errno));
+    if (fclose(f) != 0 && !rc) rc = COL_FAIL(e, "%s: write failed: %s", part, strerror(errno));
+    if (!rc && rename(part, path) != 0) rc = COL_FAIL(e, "cannot rename %s to %s: %s", part, path, strerror(errno));
+    if (rc) remove(part);
+    return rc;
 }
 
 int colr_png_read(const char *path, colr_image *im, col_err *e)

@@ -29,14 +29,12 @@
  *   sim/h5_internal.h);
  * - after each flush the end of the file moves past a small gap, so that HDF5 cannot reclaim the last
  *   flushed block by shrinking the file either, and the file never shrinks (col_h5i_sync);
- * - the file is created as OUT.part and renamed to OUT once its skeleton is on disk, so OUT is never a
- *   file killed before its first flush (and an earlier OUT survives a run that dies that early).
- * Known limit (HDF5 1.10 without SWMR): a flush writes the metadata before the superblock, which records
- * the end of the allocated space, so a kill inside that window (well under a millisecond per frame) leaves
- * metadata pointing past the recorded end: readers then fail with "addr overflow" on the datasets
- * concerned, and `h5clear --increment FILE` (hdf5-tools) repairs the file, losing nothing (the complete
- * frames were intact in every killed file checked). Measured: 4 in 1000 kills of a tiny colony writing a
- * frame every few milliseconds, where flushes are much of the run time; rarer as stepping dominates.
+ * - the file is written as OUT.part and renamed to OUT when the run ends (whatever ends it but a kill or
+ *   a failure to write): an earlier OUT stays as it was until then, and a killed run leaves OUT.part, a
+ *   readable file with every complete frame, from which colony run --restart continues;
+ * - each flush writes the superblock, which records the end of the allocated space, before the metadata
+ *   that points into that space (the file driver of sim/h5_vfd.c), so no kill leaves metadata pointing
+ *   past the recorded end;
  * Reproducibility: object modification times are switched off and nothing host- or time-dependent is
  * stored, so the same scene and seed give identical files. */
 #include "h5_internal.h"
@@ -46,6 +44,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 /* Comma-separated names of the set bits, "none" when empty. */
 static void flag_list(char *out, size_t sz, unsigned flags, const char *const *names, const unsigned *bits,
@@ -187,7 +186,21 @@ static int create_all(col_h5 *h, const char *path, const col_scene *sc, col_err 
     RUN(&op, "H5Pset_file_space_strategy", H5Pset_file_space_strategy(fcpl, H5F_FSPACE_STRATEGY_NONE, 0, 1));
     /* chunk cache of each dataset: holds the trailing partial chunk(s) between frames */
     RUN(&op, "H5Pset_cache", H5Pset_cache(fapl, 0, 521, (size_t)1 << 20, 1.0));
-    RUN(&op, "H5Fcreate", h->file = H5Fcreate(h->part, H5F_ACC_TRUNC, fcpl, fapl));
+    if (!op.call && col_h5i_use_ordered_driver(fapl, e)) { /* the superblock before the metadata it covers */
+        H5Pclose(fcpl), H5Pclose(fapl);
+        return col_err_push(e, __func__, __LINE__);
+    }
+    /* OUT.part is new (exclusive creation): another run writing it now, or the file a killed run left, which
+     * only it holds, is never overwritten */
+    if (!op.call && access(h->part, F_OK) == 0) {
+        H5Pclose(fcpl), H5Pclose(fapl);
+        COL_FAIL(e, "%s exists: the file of a run still writing %s, or of one that was killed (continue it with "
+                    "colony run --restart %s, or remove it to start afresh)", h->part, path, h->part);
+        e->status = 2; /* the user's to decide, as a bad option */
+        return -1;
+    }
+    RUN(&op, "H5Fcreate", h->file = H5Fcreate(h->part, H5F_ACC_EXCL, fcpl, fapl));
+    if (h->file >= 0) h->created = 1;
     if (fcpl >= 0) H5Pclose(fcpl);
     if (fapl >= 0) H5Pclose(fapl);
     if (op.call) return H5OP_FAIL(&op, col_h5i_obj(h, H5I_INVALID_HID, NULL), NULL);
@@ -296,10 +309,8 @@ static int create_all(col_h5 *h, const char *path, const col_scene *sc, col_err 
     COL_TRY(e, col_h5i_checkpoint_create(h, e));
     COL_TRY(e, make_status(h, e));
 
+    (void)path;
     COL_TRY(e, col_h5i_sync(h, e));
-    if (rename(h->part, path) != 0)
-        return COL_FAIL(e, "cannot rename %s to %s: %s", h->part, path, strerror(errno));
-    h->part[0] = 0;
     return 0;
 }
 
@@ -328,8 +339,9 @@ int col_h5_create(col_h5 **hp, const char *path, const col_scene *sc, const col_
     if (create_all(h, path, sc, e)) {
         char part[sizeof h->part];
         snprintf(part, sizeof part, "%s", h->part);
+        const int created = h->created;
         destroy(h);
-        if (part[0]) remove(part); /* a skeleton never renamed to its name */
+        if (created) remove(part); /* our skeleton without a frame: nothing to keep */
         return col_err_push(e, __func__, __LINE__);
     }
     *hp = h;
@@ -465,6 +477,11 @@ int col_h5_close(col_h5 *h, const char *status, col_err *e)
         if (h->status >= 0) CLOSE_STEP(write_status(h, status, &tmp));
     }
 #undef CLOSE_STEP
+    const int lost = h->file >= 0 && col_h5i_ordered_failed(h->file);
+    if (lost && rc == 0) {
+        rc = -1;
+        if (e) COL_FAIL(e, "%s: a write failed earlier (a full disk?): the file keeps its last complete flush", h->part);
+    }
     for (int k = 0; k < D_COUNT; k++) col_h5i_close_id(&h->ds[k]);
     col_h5i_close_id(&h->ckpt);
     col_h5i_close_id(&h->status);
@@ -473,6 +490,18 @@ int col_h5_close(col_h5 *h, const char *status, col_err *e)
         col_h5i_fail(e, __func__, __LINE__, "H5Fclose", col_h5i_obj(h, H5I_INVALID_HID, NULL), NULL);
     }
     h->file = H5I_INVALID_HID;
+    /* complete: into place (an earlier file of that name was left alone until now); else OUT.part keeps
+     * every complete frame */
+    if (rc == 0 && rename(h->part, h->path) != 0) {
+        rc = -1;
+        if (e) COL_FAIL(e, "cannot rename %s to %s: %s (the run is in %s)", h->part, h->path, strerror(errno), h->part);
+    } else if (rc != 0 && e) {
+        col_err_push(e, __func__, __LINE__);
+        const size_t l = strlen(e->msg);
+        if (l < sizeof e->msg)
+            snprintf(e->msg + l, sizeof e->msg - l, " (the run so far is in %.1040s; %.1024s was left as it was)", h->part,
+                     h->path);
+    }
     destroy(h);
     return rc;
 }

@@ -87,7 +87,8 @@ static inline hid_t col_h5i_mtype(int kind) { return col_h5i_type(kind, 0); }
 struct col_h5 {
     hid_t file;
     char path[1024];
-    char part[1040];        /* path + ".part" until the skeleton is on disk, then "" */
+    char part[1040];        /* path + ".part": the file while it is written, renamed to path by close */
+    int created;            /* part was created by this writer (a failed create removes only its own) */
     int channel;
     unsigned fields, profiles;
     double prof_width;
@@ -185,6 +186,11 @@ int col_h5i_put_rows(col_h5 *h, int k, hsize_t cur, hsize_t n, const void *buf, 
 int col_h5i_gather_xy(col_h5 *h, const double *x, const double *y, size_t n, col_err *e);
 /* Rows cur .. cur+n-1 of dataset k (D_CELL + f, D_CKPT + f or D_RST + f) from cell field f of s (pairs interleaved). */
 int col_h5i_put_field(col_h5 *h, int k, const col_sim *s, int f, hsize_t cur, size_t n, col_err *e);
+/* Make fapl use the run writer's file driver, which writes each flush's superblock before its other
+ * metadata (sim/h5_vfd.c). */
+int col_h5i_use_ordered_driver(hid_t fapl, col_err *e);
+/* Did a write of that driver to the open file fail (a full disk)? Its file is then left as it was. */
+int col_h5i_ordered_failed(hid_t file);
 /* Make everything written so far durable and move the end of the file past a small gap (sim/h5_frames.c). */
 int col_h5i_sync(col_h5 *h, col_err *e);
 /* Write out the buffered series samples (sim/h5_frames.c). */

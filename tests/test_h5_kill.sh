@@ -4,10 +4,10 @@
 #   usage: tests/test_h5_kill.sh path/to/colony [WORKDIR]
 # A kill can land anywhere (between frames, inside a frame's writes, inside a flush), so this is repeated
 # ROUNDS times (default 4), each killing at a different moment after the third frame.
-# Needs h5dump and h5clear (Debian hdf5-tools); also reads the file with h5py when a python3 with h5py is
-# found. A kill that lands inside a flush, between the metadata and the superblock (HDF5 1.10 without SWMR
-# cannot order them otherwise), leaves "addr overflow" on reads: that is printed as XFAIL, not counted,
-# and the file must then read whole after `h5clear --increment`.
+# Needs h5dump (Debian hdf5-tools); also reads the file with h5py when a python3 with h5py is found. The
+# run writes OUT.part and renames it when it ends, so the killed file is OUT.part. A kill inside a flush
+# used to leave "addr overflow" on reads (HDF5 1.10 writes the superblock last); the writer's file driver
+# now writes it first (sim/h5_vfd.c), so any unreadable dataset fails here (bench/kill_loop.sh: 1000 kills).
 # Prints one line per check and "N passed, M failed" at the end; exit status 1 on any failure.
 set -u
 
@@ -111,8 +111,8 @@ values() { # values FILE DATASET
 
 # One round: start the run, wait for >= 3 frames, wait DELAY seconds more, kill -9, check the file.
 round() { # round TAG DELAY
-    local tag=$1 delay=$2 out="$dir/$1.h5"
-    "$COLONY" run "$dir/kill.ini" -o "$out" --quiet >"$dir/$tag.stdout" 2>"$dir/$tag.stderr" &
+    local tag=$1 delay=$2 final="$dir/$1.h5" out="$dir/$1.h5.part" # a run writes OUT.part, renamed when it ends
+    "$COLONY" run "$dir/kill.ini" -o "$final" --quiet >"$dir/$tag.stdout" 2>"$dir/$tag.stderr" &
     pid=$!
 
     # Polling reads the file while the writer holds it: HDF5 locks the files it writes, so the reader
@@ -138,22 +138,14 @@ round() { # round TAG DELAY
     local status=$?
     pid=
     check "[$tag] the run died of SIGKILL (exit status $status = 128 + 9)" $([ "$status" -eq 137 ]; echo $?)
+    check "[$tag] the killed run left its file as OUT.part, and no OUT" $([ -f "$out" ] && [ ! -e "$final" ]; echo $?)
 
     # From here on the file is read as a user would, with the usual locking.
     h5dump -H "$out" >"$dir/$tag.header" 2>"$dir/$tag.h5dump_header.err"
     check "[$tag] h5dump -H reads the killed file" $?
     h5dump --enable-error-stack "$out" >/dev/null 2>"$dir/$tag.h5dump_all.err"
     local rc=$?
-    if [ $rc -ne 0 ] && grep -q 'addr overflow' "$dir/$tag.h5dump_all.err"; then
-        # The one known way a kill can hurt (see sim/h5_frames.c): inside a flush, between the metadata and the
-        # superblock that records the end of the file. Reported, not counted; the repair must restore all.
-        echo "XFAIL: [$tag] killed inside a flush (HDF5 1.10 writes the superblock last): $(grep -m1 'addr overflow' "$dir/$tag.h5dump_all.err" | sed 's/^ *//')"
-        h5clear --increment=0 "$out" >/dev/null 2>&1
-        h5dump "$out" >/dev/null 2>"$dir/$tag.h5dump_all.err"
-        check "[$tag] after h5clear --increment, h5dump reads every dataset" $?
-    else
-        check "[$tag] h5dump reads every dataset of the killed file$([ $rc -ne 0 ] && echo ": $(grep -m1 -i error "$dir/$tag.h5dump_all.err")")" $rc
-    fi
+    check "[$tag] h5dump reads every dataset of the killed file$([ $rc -ne 0 ] && echo ": $(grep -m1 -i -E 'error|overflow' "$dir/$tag.h5dump_all.err")")" $rc
 
     local T K M last
     T=$(rows "$out" /frames/time)

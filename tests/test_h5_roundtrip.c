@@ -766,8 +766,8 @@ static void test_failed_frame(const char *dir)
     {
         char part[600];
         snprintf(part, sizeof part, "%s.part", path);
-        check(access(path, F_OK) == 0 && access(part, F_OK) != 0,
-              "[failed] the file is created under its name (the temporary .part is renamed)");
+        check(access(path, F_OK) != 0 && access(part, F_OK) == 0,
+              "[failed] the file is written as OUT.part while open (renamed to OUT by col_h5_close)");
     }
     must(col_h5_frame(h, &s, &e), "col_h5_frame", &e);
     s.a[nth_active(&s, 0)] = 1.05;
@@ -788,6 +788,11 @@ static void test_failed_frame(const char *dir)
     check(rc != 0, "[failed] the second failing frame fails too");
     const int crc = col_h5_close(h, k.status, &e);
     check(crc == 0, "[failed] close after a failed frame succeeds%s%s", crc ? ": " : "", crc ? e.msg : "");
+    {
+        char part[600];
+        snprintf(part, sizeof part, "%s.part", path);
+        check(access(path, F_OK) == 0 && access(part, F_OK) != 0, "[failed] closed, the file is under its name");
+    }
 
     hid_t f = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT);
     if (!check(f >= 0, "[failed] the file opens")) return;

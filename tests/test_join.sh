@@ -45,19 +45,21 @@ print(f"{len(names)} datasets, {len(a['frames/time'])} frames" + (f"; differ: {b
 sys.exit(1 if bad else 0)
 EOF
 rows() { HDF5_USE_FILE_LOCKING=FALSE h5dump -H -A 0 -d /frames/offset "$1" 2>/dev/null | grep -m1 DATASPACE | sed -n 's/.*SIMPLE { ( \([0-9]*\).*/\1/p'; }
-# killrun OUT FRAMES ARGS...: run ARGS into OUT, SIGKILL it once OUT has more than FRAMES frames
+# killrun OUT FRAMES ARGS...: run ARGS into OUT, SIGKILL it once it has more than FRAMES frames; the run
+# writes OUT.part until it ends, which is moved to OUT here
 killrun() {
   local out=$1 want=$2 n=0
   shift 2
   "$colony" run "$@" -o "$out" -q 2>/dev/null &
   local pid=$!
   while kill -0 $pid 2>/dev/null; do
-    n=$(rows "$out"); n=${n:-0}
+    n=$(rows "$out.part"); n=${n:-0}
     [ "$n" -gt "$want" ] && break
     sleep 0.02
   done
   kill -9 $pid 2>/dev/null
   wait $pid 2>/dev/null
+  mv "$out.part" "$out"
 }
 
 "$colony" run "$tmp/run.ini" -o "$tmp/whole.h5" -q 2>/dev/null

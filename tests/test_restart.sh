@@ -3,6 +3,7 @@
 # complete frame (colony run --restart) and ends bit for bit where one uninterrupted run ends, under Euler
 # and under rkc1 on a stiff colony; a restart from any chosen frame (--frame K) does too.
 #   usage: tests/test_restart.sh path/to/colony [WORKDIR]
+# A run writes OUT.part and renames it to OUT when it ends: the killed file is OUT.part.
 # The kill moments are counted in stored frames (polled from the file while it is written), not seconds,
 # so they land mid-run on a slow or a fast machine alike. Needs h5dump and a python3 with h5py.
 source "$(dirname "$0")/lib.sh"
@@ -76,15 +77,16 @@ for m in euler rkc1; do
     pid=$!
     n=0
     while kill -0 $pid 2>/dev/null; do
-      n=$(rows "$tmp/$m.k$q.h5"); n=${n:-0}
+      n=$(rows "$tmp/$m.k$q.h5.part"); n=${n:-0} # OUT.part until the run ends
       [ "$n" -gt "$want" ] && break
       sleep 0.02
     done
     kill -9 $pid 2>/dev/null
     wait $pid 2>/dev/null
     st=$?
-    check "[$m] killed by SIGKILL after $((n - 1)) of $total frames (exit $st)" "[ $st -eq 137 ]"
-    msg=$("$colony" run --restart "$tmp/$m.k$q.h5" -o "$tmp/$m.r$q.h5" -q 2>&1)
+    check "[$m] killed by SIGKILL after $((n - 1)) of $total frames (exit $st), leaving OUT.part" \
+      "[ $st -eq 137 ] && [ -f '$tmp/$m.k$q.h5.part' ] && [ ! -e '$tmp/$m.k$q.h5' ]"
+    msg=$("$colony" run --restart "$tmp/$m.k$q.h5.part" -o "$tmp/$m.r$q.h5" -q 2>&1)
     st=$?
     at=$(echo "$msg" | sed -n 's/.*restart from frame \([0-9]*\).*/\1/p')
     check "[$m] the killed run restarts from its last complete frame ($msg)" "[ $st -eq 0 ] && [ -n '$at' ] && [ '$at' -ge $((n - 3)) ]"

@@ -1,0 +1,97 @@
+#!/usr/bin/env bash
+# Nothing lost: outputs are written as OUT.part and renamed only when complete, so a bad option, an output
+# that names an input, a second run writing the same file, and a full disk each leave an earlier file of
+# that name as it was, with one clear error and the right exit status (never a crash).
+#   usage: tests/test_nothing_lost.sh path/to/colony [WORKDIR]
+# The full-disk part mounts a 1 MiB tmpfs, which needs root: otherwise it is skipped with a message.
+source "$(dirname "$0")/lib.sh"
+cat >"$tmp/s.ini" <<'EOF'
+; test_nothing_lost.sh: a small free colony
+[model]
+theta1 = 1e-2
+theta2 = 1
+[geometry]
+type = free
+[run]
+seed = 3
+t_end = 2
+[output]
+frame_dt = 0.2
+EOF
+"$colony" run "$tmp/s.ini" -o "$tmp/run.h5" -q 2>/dev/null
+"$colony" render "$tmp/run.h5" -o "$tmp/old.png" 2>/dev/null
+"$colony" movie "$tmp/run.h5" -o "$tmp/old.mp4" --size 64x64 2>/dev/null
+cp "$tmp/run.h5" "$tmp/run.copy"
+cp "$tmp/s.ini" "$tmp/s.copy"
+cp "$tmp/old.png" "$tmp/png.copy"
+cp "$tmp/old.mp4" "$tmp/mp4.copy"
+check "the reference outputs exist" "[ -s '$tmp/run.h5' ] && [ -s '$tmp/old.png' ] && [ -s '$tmp/old.mp4' ]"
+intact() { cmp -s "$tmp/run.h5" "$tmp/run.copy" && cmp -s "$tmp/s.ini" "$tmp/s.copy" && cmp -s "$tmp/old.png" "$tmp/png.copy" &&
+  cmp -s "$tmp/old.mp4" "$tmp/mp4.copy" && [ -z "$(ls "$tmp" | grep '\.part$')" ]; }
+
+# -o naming an input (the same path, or a symlink to it)
+ln -sf "$tmp/run.h5" "$tmp/alias.h5"
+"$colony" run "$tmp/s.ini" -o "$tmp/s.ini" -q 2>"$tmp/e"; st=$?
+check "run -o SCENE: exit 2, '$(cat "$tmp/e")'" "[ $st -eq 2 ] && grep -q 'must not be an input' '$tmp/e' && intact"
+"$colony" render "$tmp/run.h5" -o "$tmp/alias.h5" 2>"$tmp/e"; st=$?
+check "render -o RUN (a symlink to it): exit 2, '$(cat "$tmp/e")'" "[ $st -eq 2 ] && intact"
+"$colony" movie "$tmp/run.h5" -o "$tmp/run.h5" 2>"$tmp/e"; st=$?
+check "movie -o RUN: exit 2" "[ $st -eq 2 ] && grep -q 'must not be an input' '$tmp/e' && intact"
+"$colony" panel "$tmp/run.h5" -o "$tmp/run.h5" 2>"$tmp/e"; st=$?
+check "panel -o RUN: exit 2" "[ $st -eq 2 ] && grep -q 'must not be an input' '$tmp/e' && intact"
+ln "$tmp/run.h5" "$tmp/hard.h5"
+"$colony" run --restart "$tmp/run.h5" -o "$tmp/hard.h5" -q 2>"$tmp/e"; st=$?
+rm -f "$tmp/hard.h5"
+check "run --restart RUN -o a hard link to RUN: exit 2" "[ $st -eq 2 ] && intact"
+
+# a bad option with an existing output, and numbers parsed whole
+"$colony" render "$tmp/run.h5" -o "$tmp/old.png" --color bogus 2>/dev/null; st=$?
+check "render --color bogus: exit 2, old PNG intact" "[ $st -eq 2 ] && intact"
+"$colony" movie "$tmp/run.h5" -o "$tmp/old.mp4" --fps 2.5 2>"$tmp/e"; st=$?
+check "movie --fps 2.5: exit 2 ('$(cat "$tmp/e")'), old MP4 intact" "[ $st -eq 2 ] && intact"
+"$colony" movie "$tmp/run.h5" -o "$tmp/old.mp4" --size 100xabc 2>/dev/null; st=$?
+check "movie --size 100xabc: exit 2, old MP4 intact" "[ $st -eq 2 ] && intact"
+"$colony" analyze "$tmp/run.h5" profiles --at abc >/dev/null 2>&1; st=$?
+check "analyze --at abc: exit 2" "[ $st -eq 2 ]"
+"$colony" run "$tmp/s.ini" -o "$tmp/run.h5" --set model.theta1=abc -q 2>/dev/null; st=$?
+check "run --set model.theta1=abc: exit 2, old run intact" "[ $st -eq 2 ] && intact"
+"$colony" panel "$tmp/run.h5" -o "$tmp/old.png" --cols bogus 2>/dev/null; st=$?
+check "panel --cols bogus: exit 2, old PNG intact" "[ $st -eq 2 ] && intact"
+
+# two runs writing the same output; the file a killed run left
+"$colony" run "$tmp/s.ini" --set run.t_end=1000 -o "$tmp/two.h5" -q 2>/dev/null &
+pid=$!
+for _ in $(seq 100); do [ -e "$tmp/two.h5.part" ] && break; sleep 0.05; done
+"$colony" run "$tmp/s.ini" -o "$tmp/two.h5" -q 2>"$tmp/e"; st=$?
+check "a second run writing the same output: exit 2 naming the first's file ($(head -c 120 "$tmp/e"))" \
+  "[ $st -eq 2 ] && grep -q 'two.h5.part exists' '$tmp/e' && kill -0 $pid"
+kill -9 $pid; wait $pid 2>/dev/null
+"$colony" run "$tmp/s.ini" -o "$tmp/two.h5" -q 2>"$tmp/e"; st=$?
+check "the file a killed run left is not overwritten: exit 2, the message says how to continue it" \
+  "[ $st -eq 2 ] && grep -q 'restart' '$tmp/e' && h5dump -H '$tmp/two.h5.part' >/dev/null 2>&1"
+rm -f "$tmp/two.h5.part"
+
+# a full disk
+if [ "$(id -u)" -ne 0 ] || ! mkdir -p "$tmp/full" || ! mount -t tmpfs -o size=1m tmpfs "$tmp/full" 2>/dev/null; then
+  echo "skip - a full disk: needs root to mount a small tmpfs"
+else
+  d=$tmp/full
+  cp "$tmp/run.h5" "$tmp/old.png" "$tmp/old.mp4" "$d/"
+  head -c 1048576 /dev/zero >"$d/filler" 2>/dev/null
+  rm -f "$d/filler" && head -c $(( $(df -k --output=avail "$d" | tail -1) * 1024 - 120000 )) /dev/zero >"$d/filler"
+  "$colony" run "$tmp/s.ini" --set run.t_end=6 -o "$d/run.h5" -q 2>"$tmp/e"; st=$?
+  check "run onto a full disk: exit 1 (not a crash: $st), one error naming the file ($(head -c 160 "$tmp/e"))" \
+    "[ $st -eq 1 ] && [ \$(grep -c 'error' '$tmp/e') -eq 1 ] && grep -q 'run.h5.part' '$tmp/e' && grep -q 'No space left' '$tmp/e'"
+  check "... the earlier run.h5 intact, and run.h5.part readable whole (its last complete flush)" \
+    "cmp -s '$d/run.h5' '$tmp/run.copy' && h5dump '$d/run.h5.part' >/dev/null 2>&1"
+  rm -f "$d/run.h5.part"
+  rm -f "$d/filler" && head -c $(( $(df -k --output=avail "$d" | tail -1) * 1024 - 20000 )) /dev/zero >"$d/filler"
+  "$colony" render "$tmp/run.h5" -o "$d/old.png" --size 2048x2048 2>"$tmp/e"; st=$?
+  check "render onto a full disk: exit 1 naming old.png.part, old PNG intact, no .part left" \
+    "[ $st -eq 1 ] && grep -q 'old.png.part' '$tmp/e' && cmp -s '$d/old.png' '$tmp/png.copy' && [ ! -e '$d/old.png.part' ]"
+  "$colony" movie "$tmp/run.h5" -o "$d/old.mp4" --size 512x512 2>"$tmp/e"; st=$?
+  check "movie onto a full disk: exit 1 naming old.mp4.part, old MP4 intact, no .part left" \
+    "[ $st -eq 1 ] && grep -q 'old.mp4.part' '$tmp/e' && cmp -s '$d/old.mp4' '$tmp/mp4.copy' && [ ! -e '$d/old.mp4.part' ]"
+  umount "$d"
+fi
+finish
