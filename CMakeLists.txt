@@ -10,6 +10,14 @@ endif()
 # -fno-math-errno lets sqrt inline (no errno branch); it changes no result
 add_compile_options(-Wall -Wextra -fno-math-errno)
 add_compile_definitions(_GNU_SOURCE)
+# The libFuzzer harnesses of tests/fuzz (scripts/fuzz.sh configures them: CC=clang, -DCOLONY_FUZZ=ON): then
+# everything is built with AddressSanitizer, UBSan and the coverage the fuzzer follows
+option(COLONY_FUZZ "build the libFuzzer harnesses of tests/fuzz (needs clang)" OFF)
+if(COLONY_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer -g -Wno-missing-field-initializers)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 # -O3 with -march=native would make results machine-specific; plain -O2 keeps one binary's bits reproducible
 set(CMAKE_C_FLAGS_RELEASE "-O2")
 
@@ -71,3 +79,11 @@ install(FILES ${CMAKE_BINARY_DIR}/colonyConfig.cmake ${CMAKE_BINARY_DIR}/colonyC
 
 enable_testing()
 add_subdirectory(tests)
+
+if(COLONY_FUZZ)
+  foreach(t fuzz_scene fuzz_h5)
+    add_executable(${t} tests/fuzz/${t}.c)
+    target_link_libraries(${t} PRIVATE colony_sim)
+    target_link_options(${t} PRIVATE -fsanitize=fuzzer)
+  endforeach()
+endif()

@@ -250,6 +250,11 @@ void col_foreach_contact(const col_sim *s, void (*f)(size_t, size_t, void *), vo
 /* Below this many cells (default of col_sim.omp_min) the loops run on one thread: a parallel region
  * costs more than it saves. The result is the same either way. */
 #define COL_OMP_MIN 2000
+/* Limits that keep sizes from wrapping: cells (the neighbour list indexes them with int), the memory a cell
+ * takes in all (state, lists, grid, an integrator's stages: an upper estimate), and profile bins a frame. */
+#define COL_MAX_PARTICLES ((size_t)1 << 30)
+#define COL_BYTES_PER_PARTICLE 512.0
+#define COL_PROFILE_MAX_BINS 10000000
 
 
 /* Overlaps, velocities and growth rates of the current state (updates the neighbour list). Parallel over

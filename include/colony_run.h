@@ -74,6 +74,8 @@ void col_scene_free(col_scene *sc);
 const col_integrator *col_scene_integrator(const col_scene *sc, char *why, size_t n);
 /* The smallest Theta1_i / Theta1 the scene's particles have: beta with a medium of beta < 1, else 1. */
 double col_scene_beta_min(const col_scene *sc);
+/* The particles (cells and medium) of the scene's initial state, estimated from its geometry. */
+double col_scene_initial_particles(const col_scene *sc);
 /* The documentation of every scene key, from the table that parses them: markdown (the key section of
  * scenes/README.md, which tests/test_scene_doc.sh compares) or plain text for a terminal. malloc'ed; NULL
  * when out of memory. */

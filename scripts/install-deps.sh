@@ -6,7 +6,8 @@ if [ "$(id -u)" -ne 0 ]; then SUDO=sudo; fi
 # compiler with OpenMP and build system; HDF5 and its tools; GSL; libinih (scenes);
 # h5py/numpy, with which the tests read the files as users do; OSMesa, libpng and
 # FFmpeg's libraries (renderer, movies; ffmpeg/ffprobe decode them back in the tests);
-# FreeType and DejaVu Sans (text on figures)
+# FreeType and DejaVu Sans (text on figures); clang with its libFuzzer and sanitizer runtimes and OpenMP
+# (scripts/fuzz.sh)
 PKGS=(
   build-essential cmake pkg-config
   libhdf5-dev hdf5-tools
@@ -16,6 +17,7 @@ PKGS=(
   libosmesa6-dev libpng-dev
   libavcodec-dev libavformat-dev libavutil-dev libswscale-dev ffmpeg
   libfreetype-dev fonts-dejavu-core
+  clang libclang-rt-14-dev libomp-dev
 )
 # --bench: LAMMPS (with its MPI), for bench/lammps.sh's side-by-side comparison
 if [ "${1:-}" = "--bench" ]; then PKGS+=(lammps openmpi-bin); fi

@@ -371,13 +371,42 @@ static h5obj below(h5obj o, hid_t id, const char *name, char *buf, size_t n)
     return (h5obj){id, o.file, buf};
 }
 
-int col_h5i_read_attr(h5obj o, const char *name, hid_t mtype, void *buf, col_err *e)
+/* Open attribute name of o after checking that it holds one value of the class wanted (a number, or a
+ * string): an array or another type read into one variable would overflow it. */
+static int open_scalar_attr(h5obj o, const char *name, int string, hid_t *a, col_err *e)
 {
     h5op op = {0};
+    hid_t sp = H5I_INVALID_HID, t = H5I_INVALID_HID;
+    hssize_t n = -1;
+    H5T_class_t cls = H5T_NO_CLASS;
+    RUN(&op, "H5Aopen", *a = H5Aopen(o.id, name, H5P_DEFAULT));
+    RUN(&op, "H5Aget_space", sp = H5Aget_space(*a));
+    RUN(&op, "H5Sget_simple_extent_npoints", n = H5Sget_simple_extent_npoints(sp));
+    RUN(&op, "H5Aget_type", t = H5Aget_type(*a));
+    RUN(&op, "H5Tget_class", cls = H5Tget_class(t));
+    if (sp >= 0) H5Sclose(sp);
+    if (t >= 0) H5Tclose(t);
+    const char *what = NULL;
+    if (op.call) H5OP_FAIL(&op, o, name);
+    else if (n != 1) what = "holds %lld values";
+    else if (string ? cls != H5T_STRING : cls != H5T_INTEGER && cls != H5T_FLOAT) what = "has another type";
+    if (what) {
+        char how[64];
+        snprintf(how, sizeof how, what, (long long)n);
+        COL_FAIL(e, "%s:%s: attribute %s %s, expected one %s", o.file, o.path ? o.path : "/", name, how,
+                 string ? "string" : "number");
+    }
+    if ((op.call || what) && *a >= 0) H5Aclose(*a), *a = H5I_INVALID_HID;
+    return op.call || what ? -1 : 0;
+}
+
+int col_h5i_read_attr(h5obj o, const char *name, hid_t mtype, void *buf, col_err *e)
+{
     hid_t a = H5I_INVALID_HID;
-    RUN(&op, "H5Aopen", a = H5Aopen(o.id, name, H5P_DEFAULT));
+    COL_TRY(e, open_scalar_attr(o, name, 0, &a, e));
+    h5op op = {0};
     RUN(&op, "H5Aread", H5Aread(a, mtype, buf));
-    if (a >= 0) H5Aclose(a);
+    H5Aclose(a);
     if (op.call) return H5OP_FAIL(&op, o, name);
     return 0;
 }
@@ -385,10 +414,10 @@ int col_h5i_read_attr(h5obj o, const char *name, hid_t mtype, void *buf, col_err
 int col_h5i_read_str_attr(h5obj o, const char *name, char **out, col_err *e)
 {
     *out = NULL;
-    h5op op = {0};
     hid_t a = H5I_INVALID_HID, t = H5I_INVALID_HID, mt = H5I_INVALID_HID;
+    COL_TRY(e, open_scalar_attr(o, name, 1, &a, e));
+    h5op op = {0};
     htri_t var = 0;
-    RUN(&op, "H5Aopen", a = H5Aopen(o.id, name, H5P_DEFAULT));
     RUN(&op, "H5Aget_type", t = H5Aget_type(a));
     RUN(&op, "H5Tis_variable_str", var = H5Tis_variable_str(t));
     if (!op.call && var > 0) {

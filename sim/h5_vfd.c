@@ -22,6 +22,7 @@
 #include <errno.h>
 #include <stddef.h>
 #include <fcntl.h>
+#include <signal.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/file.h>
@@ -43,6 +44,9 @@ typedef struct ordered_file {
     held *held;
     size_t nheld, capheld;
     int failed; /* a write failed (a full disk): the file stays as it was, and what follows is only held */
+    long supers;      /* superblock writes so far */
+    long fault_kill;  /* fault injection for tests: SIGKILL this process inside superblock write number N */
+    int fault_order;  /* ... and write the metadata before the superblock, as HDF5 does, to show its window */
 } ordered_file;
 
 #define FAIL_ERRNO(msg)                                                                            \
@@ -81,7 +85,7 @@ static herr_t release(ordered_file *f)
     }
     const int failed = i < f->nheld;
     const int err = errno;
-    memmove(f->held, f->held + i, (f->nheld - i) * sizeof *f->held);
+    if (i > 0 && i < f->nheld) memmove(f->held, f->held + i, (f->nheld - i) * sizeof *f->held);
     f->nheld -= i;
     errno = err;
     if (failed) {
@@ -115,6 +119,10 @@ static H5FD_t *ord_open(const char *name, unsigned flags, hid_t fapl, haddr_t ma
     }
     f->fd = fd;
     f->eof = (haddr_t)st.st_size;
+    /* COLONY_FAULT_KILL_FLUSH=N [COLONY_FAULT_HDF5_ORDER=1]: tests/test_h5_kill.sh kills inside a flush's window */
+    const char *fk = getenv("COLONY_FAULT_KILL_FLUSH"), *fo = getenv("COLONY_FAULT_HDF5_ORDER");
+    f->fault_kill = fk ? strtol(fk, NULL, 10) : 0;
+    f->fault_order = fo && !strcmp(fo, "1");
     f->dev = st.st_dev;
     f->ino = st.st_ino;
     return &f->pub;
@@ -232,10 +240,16 @@ static herr_t ord_write(H5FD_t *file, H5FD_mem_t type, hid_t dxpl, haddr_t addr,
             }
             f->eof = f->eoa;
         }
+        const int kill_here = ++f->supers == f->fault_kill;
+        if (f->fault_order && (release(f) < 0 || kill_here)) { /* HDF5's order: metadata, [kill], superblock */
+            if (kill_here) raise(SIGKILL);
+            return -1;
+        }
         if (put(f->fd, addr, size, buf) < 0) {
             f->failed = 1;
             FAIL_ERRNO("colony file driver: writing the superblock");
         }
+        if (kill_here) raise(SIGKILL); /* this driver's order: superblock, [kill], metadata */
         return release(f);
     }
     if (f->nheld == f->capheld) {

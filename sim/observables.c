@@ -81,13 +81,18 @@ int col_profile_compute(const col_sim *s, double width, col_profile *p, col_err 
     if (!bin) return COL_FAIL(e, "out of memory for profile bins");
     double rmax = 0;
     for (size_t i = 0; i < s->n; i++) {
-        if (s->type[i] != COL_ACTIVE) {
-            bin[i] = -1;
-            continue;
-        }
+        if (s->type[i] != COL_ACTIVE) continue;
         const double r = channel ? s->y[i] : hypot(s->x[i] - cx, s->y[i] - cy);
-        bin[i] = r < 0 ? 0 : (int)(r / width);
         if (r > rmax) rmax = r;
+    }
+    if (!(rmax / width < COL_PROFILE_MAX_BINS)) { /* also a NaN position */
+        free(bin);
+        return COL_FAIL(e, "profiles: bins of %g a over a colony %g a deep would be %.3g bins, more than %g: give a wider "
+                           "[output] profile_width", width, rmax, rmax / width, (double)COL_PROFILE_MAX_BINS);
+    }
+    for (size_t i = 0; i < s->n; i++) {
+        const double r = channel ? s->y[i] : hypot(s->x[i] - cx, s->y[i] - cy);
+        bin[i] = s->type[i] != COL_ACTIVE ? -1 : r < 0 ? 0 : (int)(r / width);
     }
     const size_t nb = na ? (size_t)(rmax / width) + 1 : 0;
     if (nb > p->cap) {

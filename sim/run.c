@@ -178,7 +178,14 @@ int col_run(const col_scene *sc, const col_run_opts *o, col_run_result *r, col_e
                 break;
             }
             last_frame_step = s.step;
-            while (next_frame <= s.t + 1e-12) next_frame += sc->frame_dt;
+            while (next_frame <= s.t + 1e-12) { /* a frame_dt below t's rounding: a frame every step */
+                const double nf = next_frame + sc->frame_dt;
+                if (!(nf > next_frame)) {
+                    next_frame = s.t;
+                    break;
+                }
+                next_frame = nf;
+            }
         }
         const double tn = now();
         if (h && sc->checkpoint_wall > 0 && tn - last_checkpoint >= sc->checkpoint_wall) {

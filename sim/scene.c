@@ -27,6 +27,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <strings.h>
+#include <unistd.h>
 
 /* A scene is a short hand-written file; anything much larger is a mistake (a wrong path). */
 #define SCENE_MAX_BYTES (1 << 20)
@@ -957,6 +958,57 @@ static int misplaced(ctx *c, int k, int channel)
 /* The checks that involve several keys, once the file and every override are in: section by section, its
  * required keys that are missing, then its keys (or words) given for the other geometry; then a stop
  * condition. */
+double col_scene_initial_particles(const col_scene *sc)
+{
+    const double chi = col_chi(sc->theta1), dense = 1 / (M_PI * 0.7 * 0.7); /* per a^2: no radius is below 0.7 a */
+    double n = 1;
+    if (sc->geometry == COL_GEOM_CHANNEL)
+        n = sc->init_cells == COL_INIT_BLOCK ? sc->width * sc->init_depth * chi * dense : sc->width;
+    if (sc->has_medium)
+        n += sc->geometry == COL_GEOM_CHANNEL ? sc->width * sc->medium_thickness * chi * sc->medium_packing * dense
+                                              : M_PI * pow(sc->medium_radius * chi, 2) * sc->medium_packing * dense;
+    return n;
+}
+
+/* Sizes that pass every key's range but would overflow or exhaust the machine once the run starts: the
+ * initial state's particles and memory, time intervals that cannot advance t, and profile bins. */
+static int size_check(ctx *c, int channel)
+{
+    col_scene *sc = c->sc;
+    char what[512];
+    const double n = col_scene_initial_particles(sc), bytes = n * COL_BYTES_PER_PARTICLE;
+    const double mem = (double)sysconf(_SC_PHYS_PAGES) * (double)sysconf(_SC_PAGESIZE);
+    if (!(n <= (double)COL_MAX_PARTICLES) || (mem > 0 && !(bytes <= mem))) {
+        const int k = sc->has_medium ? (channel ? K_THICKNESS : K_RADIUS) : K_WIDTH;
+        snprintf(what, sizeof what, "the initial state would hold ~%.3g particles, ~%.3g bytes (at most %.3g particles; "
+                 "this machine has %.3g bytes)", n, bytes, (double)COL_MAX_PARTICLES, mem);
+        key_fail(c, given(c, k) || k != K_WIDTH ? k : K_WIDTH, what);
+        return -1;
+    }
+    /* t advances by steps of at least 2^-50 of itself up to t_end (or 1 t* without one) */
+    const double tmax = sc->t_end > 0 ? (sc->t_end > 1 ? sc->t_end : 1) : 1, tiny = tmax * 0x1p-50;
+    static const int tk[] = {K_DT, K_FRAME_DT, K_SERIES_DT};
+    const double tv[] = {sc->dt_auto ? 0 : sc->dt, sc->frame_dt, sc->series_dt};
+    for (int q = 0; q < 3; q++)
+        if (tv[q] > 0 && tv[q] < tiny) {
+            snprintf(what, sizeof what, "%g t* cannot advance t past %g (below 2^-50 of it)", tv[q], tmax);
+            key_fail(c, tk[q], what);
+            return -1;
+        }
+    /* profile bins across the largest extent the scene states (the run checks each frame too) */
+    const double chi = col_chi(sc->theta1);
+    double extent = channel ? (sc->stop_L_chi > 0 ? sc->stop_L_chi * chi : 0) : (sc->stop_R_chi > 0 ? sc->stop_R_chi * chi : 0);
+    if (sc->has_medium)
+        extent = fmax(extent, channel ? (sc->init_depth + sc->medium_thickness) * chi : sc->medium_radius * chi);
+    if (sc->profiles && sc->profile_width > 0 && !(extent / sc->profile_width < COL_PROFILE_MAX_BINS)) {
+        snprintf(what, sizeof what, "%g a bins across %g a would be %.3g bins a frame, more than %g", sc->profile_width,
+                 extent, extent / sc->profile_width, (double)COL_PROFILE_MAX_BINS);
+        key_fail(c, K_PROFILE_WIDTH, what);
+        return -1;
+    }
+    return 0;
+}
+
 static int cross_check(ctx *c)
 {
     col_scene *sc = c->sc;
@@ -999,6 +1051,7 @@ static int cross_check(ctx *c)
         }
     }
 
+    if (size_check(c, channel)) return -1;
     if (!(sc->t_end > 0 || sc->stop_R_chi > 0 || sc->stop_L_chi > 0 || sc->max_cells > 0 || sc->wall_time > 0)) {
         if (c->sec_line[S_RUN])
             ctx_fail(c, c->sec_line[S_RUN], "%s:%d: [run]: no stop condition (give at least one of t_end, %s, max_cells, wall_time)",

@@ -46,6 +46,9 @@ void col_sim_free(col_sim *s)
 int col_sim_reserve(col_sim *s, size_t cap, col_err *e)
 {
     if (cap <= s->cap) return 0;
+    if (cap > COL_MAX_PARTICLES)
+        return COL_FAIL(e, "%zu cells: more than colony holds (%.3g; their arrays alone would take %.3g bytes)", cap,
+                        (double)COL_MAX_PARTICLES, (double)cap * COL_BYTES_PER_PARTICLE);
     size_t nc = s->cap ? s->cap : 64;
     while (nc < cap) nc *= 2;
 #define COL_EACH(m)                                                                                   \

@@ -195,4 +195,30 @@ round() { # round TAG DELAY
 for ((r = 0; r < ROUNDS; r++)); do
     round "kill$r" "$(awk -v r="$r" 'BEGIN { print r * 0.3 }')"
 done
+
+# Inside the window, deterministically: the file driver's fault injection (sim/h5_vfd.c) kills the run in
+# the middle of its Nth flush, between the superblock and the metadata it covers (this driver's order), or
+# between the metadata and the superblock (HDF5's own order, COLONY_FAULT_HDF5_ORDER=1). HDF5's order must
+# show the window (readers fail with "addr overflow": the test can see it), this driver's order must not.
+for N in 3 5 8 13 21 34; do
+    for order in 0 1; do
+        f="$dir/window$N.$order.h5"
+        (COLONY_FAULT_KILL_FLUSH=$N COLONY_FAULT_HDF5_ORDER=$order "$COLONY" run "$dir/kill.ini" -o "$f" --quiet) 2>/dev/null
+        st=$?
+        h5dump --enable-error-stack "$f.part" >/dev/null 2>"$dir/window.err"
+        rc=$?
+        over=$(grep -c 'addr overflow' "$dir/window.err")
+        if [ "$order" -eq 0 ]; then
+            check "[window] killed inside flush $N between the superblock and its metadata (exit $st): h5dump reads every dataset" \
+                $([ "$st" -eq 137 ] && [ "$rc" -eq 0 ]; echo $?)
+            [ "$N" -lt 8 ] && continue # the first flushes make the skeleton and frame 0: no restart point yet
+            "$COLONY" run --restart "$f.part" -o "$dir/window$N.restart.h5" --set run.t_end=0.5 --quiet 2>"$dir/window.rerr"
+            rs=$?
+            check "[window] ... and it restarts $(head -c 300 "$dir/window.rerr")" "$rs"
+        else
+            check "[window] killed inside flush $N in HDF5's order, metadata before the superblock: the window shows ($over addr overflows)" \
+                $([ "$st" -eq 137 ] && [ "$rc" -ne 0 ] && [ "$over" -gt 0 ]; echo $?)
+        fi
+    done
+done
 finish

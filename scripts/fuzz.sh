@@ -1,0 +1,50 @@
+#!/usr/bin/env bash
+# Fuzz one of colony's readers with libFuzzer (clang), AddressSanitizer and UBSan:
+#   scene   the scene parser (tests/fuzz/fuzz_scene.c), seeded with tests/fuzz/corpus/scene and scenes/*.ini
+#   h5      every reader of run files on mutated copies of a small valid run (tests/fuzz/fuzz_h5.c)
+# usage: scripts/fuzz.sh scene|h5 SECONDS [-- LIBFUZZER_OPTIONS...]
+# Builds build-fuzz/ (CC=clang, -DCOLONY_FUZZ=ON) when needed; the growing corpus is build-fuzz/corpus/TARGET
+# (the committed seeds are read, never written), a crash's input goes to build-fuzz/crashes/TARGET/. Prints
+# libFuzzer's final statistics and "fuzz TARGET: N executions in S s, C crashes"; exit status 1 on a crash.
+set -euo pipefail
+usage() { sed -n '2,9p' "$0" | sed 's/^# \{0,1\}//'; }
+[ "${1:-}" = -h ] || [ "${1:-}" = --help ] && { usage; exit 0; }
+target=${1:-}
+secs=${2:-}
+case $target in scene | h5) ;; *) usage >&2; exit 2 ;; esac
+case $secs in '' | *[!0-9]*) echo "scripts/fuzz.sh: SECONDS must be a positive integer, got '$secs'" >&2; exit 2 ;; esac
+shift 2
+[ "${1:-}" = -- ] && shift
+here=$(cd "$(dirname "$0")/.." && pwd)
+build=${COLONY_FUZZ_BUILD:-$here/build-fuzz}
+command -v clang >/dev/null || { echo "scripts/fuzz.sh: needs clang and libclang-rt-14-dev (bash scripts/install-deps.sh)" >&2; exit 2; }
+if [ ! -f "$build/CMakeCache.txt" ]; then
+  CC=clang cmake -S "$here" -B "$build" -DCOLONY_FUZZ=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
+fi
+cmake --build "$build" --target "fuzz_$target" -j2 >/dev/null
+corpus=$build/corpus/$target
+crashes=$build/crashes/$target
+mkdir -p "$corpus" "$crashes"
+seeds=("$here/tests/fuzz/corpus/$target")
+opts=(-max_total_time="$secs" -timeout=20 -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix="$crashes/")
+if [ "$target" = scene ]; then
+  seeds+=("$here/scenes")
+  opts+=(-dict="$here/tests/fuzz/scene.dict" -max_len=4096)
+else
+  opts+=(-max_len=256)
+fi
+before=$(ls "$crashes" | wc -l)
+log=$build/fuzz_$target.log
+set +e
+OMP_NUM_THREADS=1 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
+  "$build/fuzz_$target" "${opts[@]}" "$@" "$corpus" "${seeds[@]}" 2>"$log"
+rc=$?
+set -e
+grep '^stat::' "$log" || true
+execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
+found=$(( $(ls "$crashes" | wc -l) - before ))
+echo "fuzz $target: ${execs:-?} executions in $secs s, $found crashes (log $log${found:+, inputs in $crashes})"
+if [ "$rc" -ne 0 ] || [ "$found" -gt 0 ]; then
+  grep -m5 -E 'ERROR|SUMMARY|runtime error' "$log" >&2 || true
+  exit 1
+fi

@@ -1,0 +1,324 @@
+/* libFuzzer harness: every reader of run files on hostile but well-formed HDF5. At start it makes a small
+ * valid run (a free colony with every optional field, profiles, divisions, restart points). Each input is a
+ * list of mutations of a copy of it, applied with the HDF5 API, so that what is tested is colony's own
+ * validation (HDF5's parser of raw bytes is not ours to fuzz):
+ *   replace a dataset by one of another rank (1..3), shape, type (f64, i64, i32, u8, string) and content;
+ *   write hostile values (NaN, inf, -1, 0, huge, random bits) into rows of a dataset;
+ *   resize a dataset (shorter or longer); delete a dataset or group;
+ *   replace an attribute by one of another type or rank; delete an attribute.
+ * Then the frame reader (every frame), the restart reader (latest and frame 0), the scene, series and
+ * dataset readers, the analyses of a frame (profiles, rings, fingers) and colony join run on it. Errors are
+ * fine; a crash, a sanitizer report, a hang or a leak is a bug. Build and run: scripts/fuzz.sh h5. */
+#include "colony_analysis.h"
+#include "colony_run.h"
+
+#include <hdf5.h>
+#include <math.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+static char dir[256], tpl[300], work[300], joined[300];
+static unsigned char *tpl_bytes;
+static size_t tpl_size;
+
+/* Objects the mutations aim at. */
+static const char *const datasets[] = {
+    "/frames/time", "/frames/step", "/frames/n", "/frames/offset", "/cells/position", "/cells/radius",
+    "/cells/type", "/cells/id", "/cells/clone", "/cells/velocity", "/cells/overlap", "/cells/generation",
+    "/cells/growth", "/profiles/offset", "/profiles/lo", "/profiles/hi", "/profiles/count", "/profiles/overlap",
+    "/profiles/centre", "/series/time", "/series/step", "/series/N", "/series/R", "/series/area",
+    "/divisions/time", "/divisions/id", "/divisions/parent", "/divisions/position", "/restart/scalars",
+    "/restart/parent", "/restart/generation", "/restart/birth", "/restart/health_velocity",
+    "/restart/health_reversals", "/checkpoint/position", "/checkpoint/radius", "/checkpoint/id",
+    "/checkpoint/type", "/checkpoint/nlist_position", "/checkpoint/nlist_radius", "/checkpoint/birth",
+    "/run/status"};
+enum { NDS = sizeof datasets / sizeof *datasets };
+static const char *const objects[] = {"/", "/checkpoint", "/restart/scalars", "/profiles", "/frames/offset"};
+static const char *const attrs[] = {"theta1", "theta2", "beta", "width", "chi", "geometry", "scene", "scene_source",
+                                    "scene_overrides", "seed", "n", "t", "step", "next_id", "dt", "nlist_valid",
+                                    "nlist_skin", "columns", "bin_width", "units", "dt_last_n", "rkc_margin"};
+enum { NOBJ = sizeof objects / sizeof *objects, NATTR = sizeof attrs / sizeof *attrs };
+
+typedef struct input {
+    const unsigned char *p;
+    size_t n;
+} input;
+
+static unsigned byte(input *in)
+{
+    if (!in->n) return 0;
+    in->n--;
+    return *in->p++;
+}
+
+static double hostile(input *in)
+{
+    static const double v[] = {NAN, INFINITY, -INFINITY, -1, 0, 1, 0.5, 1e308, -1e308, 4.9e-324, 9.3e18, 2e9, 1e5, 3};
+    const unsigned b = byte(in);
+    if (b < 200) return v[b % (sizeof v / sizeof *v)];
+    uint64_t u = 0;
+    for (int k = 0; k < 8; k++) u = u << 8 | byte(in);
+    double d;
+    memcpy(&d, &u, sizeof d);
+    return d;
+}
+
+static hid_t type_of(unsigned k)
+{
+    switch (k % 5) {
+    case 0: return H5Tcopy(H5T_NATIVE_DOUBLE);
+    case 1: return H5Tcopy(H5T_NATIVE_INT64);
+    case 2: return H5Tcopy(H5T_NATIVE_INT32);
+    case 3: return H5Tcopy(H5T_NATIVE_UINT8);
+    default: {
+        hid_t t = H5Tcopy(H5T_C_S1);
+        H5Tset_size(t, 8);
+        return t;
+    }
+    }
+}
+
+/* Fill n elements of type t from the input: hostile doubles, converted. */
+static void *values(input *in, hid_t t, size_t n)
+{
+    const size_t sz = H5Tget_size(t);
+    unsigned char *b = calloc(n ? n : 1, sz > 8 ? sz : 8);
+    if (!b) return NULL;
+    for (size_t i = 0; i < n; i++) {
+        const double d = hostile(in);
+        if (H5Tget_class(t) == H5T_FLOAT) memcpy(b + i * sz, &d, 8);
+        else if (H5Tget_class(t) == H5T_STRING) memcpy(b + i * sz, "running\0", sz < 8 ? sz : 8);
+        else {
+            const int64_t v = isfinite(d) && fabs(d) < 9e18 ? (int64_t)d : -1;
+            memcpy(b + i * sz, &v, sz); /* little-endian: the low bytes */
+        }
+    }
+    return b;
+}
+
+static void replace_dataset(hid_t f, input *in)
+{
+    const char *name = datasets[byte(in) % NDS];
+    const int rank = 1 + (int)(byte(in) % 3);
+    hsize_t dims[3];
+    size_t n = 1;
+    for (int k = 0; k < rank; k++) {
+        const unsigned b = byte(in);
+        dims[k] = b < 250 ? b % 40 : (hsize_t)b * 16; /* mostly small; some a few thousand */
+        n *= dims[k];
+    }
+    if (n > 100000) return;
+    H5Ldelete(f, name, H5P_DEFAULT);
+    hid_t t = type_of(byte(in)), sp = H5Screate_simple(rank, dims, NULL);
+    hid_t d = H5Dcreate2(f, name, t, sp, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    void *buf = values(in, t, n);
+    if (d >= 0 && buf && n) H5Dwrite(d, t, H5S_ALL, H5S_ALL, H5P_DEFAULT, buf);
+    free(buf);
+    if (d >= 0) H5Dclose(d);
+    H5Sclose(sp), H5Tclose(t);
+}
+
+static void poke_values(hid_t f, input *in)
+{
+    hid_t d = H5Dopen2(f, datasets[byte(in) % NDS], H5P_DEFAULT);
+    if (d < 0) return;
+    hid_t sp = H5Dget_space(d), t = H5Dget_type(d);
+    hsize_t dims[3] = {0, 0, 0};
+    const int rank = H5Sget_simple_extent_dims(sp, dims, NULL);
+    if (rank >= 1 && rank <= 2 && dims[0] > 0 && H5Tget_class(t) != H5T_STRING) {
+        const hsize_t w = rank == 2 ? dims[1] : 1;
+        hsize_t start[2] = {byte(in) % dims[0], 0}, count[2] = {1 + byte(in) % 4, w};
+        if (start[0] + count[0] > dims[0]) count[0] = dims[0] - start[0];
+        const hid_t mt = H5Tget_class(t) == H5T_FLOAT ? H5T_NATIVE_DOUBLE : H5T_NATIVE_INT64;
+        void *buf = values(in, mt, (size_t)(count[0] * w));
+        hid_t ms = H5Screate_simple(rank, count, NULL);
+        H5Sselect_hyperslab(sp, H5S_SELECT_SET, start, NULL, count, NULL);
+        if (buf) H5Dwrite(d, mt, ms, sp, H5P_DEFAULT, buf);
+        free(buf);
+        H5Sclose(ms);
+    }
+    H5Tclose(t), H5Sclose(sp), H5Dclose(d);
+}
+
+static void resize(hid_t f, input *in)
+{
+    hid_t d = H5Dopen2(f, datasets[byte(in) % NDS], H5P_DEFAULT);
+    if (d < 0) return;
+    hid_t sp = H5Dget_space(d);
+    hsize_t dims[3] = {0, 0, 0};
+    const int rank = H5Sget_simple_extent_dims(sp, dims, NULL);
+    if (rank >= 1 && rank <= 3) {
+        const unsigned b = byte(in);
+        dims[0] = b < 128 ? dims[0] * b / 128 : dims[0] + (b - 127);
+        H5Dset_extent(d, dims); /* fails on contiguous datasets: fine */
+    }
+    H5Sclose(sp), H5Dclose(d);
+}
+
+static void replace_attr(hid_t f, input *in)
+{
+    const char *obj = objects[byte(in) % NOBJ], *name = attrs[byte(in) % NATTR];
+    hid_t o = H5Oopen(f, obj, H5P_DEFAULT);
+    if (o < 0) return;
+    if (H5Aexists(o, name) > 0) H5Adelete(o, name);
+    const unsigned kind = byte(in);
+    hid_t t, sp;
+    hsize_t dims[2] = {1 + byte(in) % 4, 1 + byte(in) % 3};
+    if (kind % 4 == 0) sp = H5Screate(H5S_SCALAR);
+    else if (kind % 4 == 1) sp = H5Screate_simple(1, dims, NULL);
+    else if (kind % 4 == 2) sp = H5Screate_simple(2, dims, NULL);
+    else sp = H5Screate(H5S_NULL);
+    const hssize_t n = H5Sget_simple_extent_npoints(sp);
+    if ((kind / 4) % 3 == 2) { /* a string: variable or fixed length, hostile text */
+        static const char *const texts[] = {"", "free", "channel", ",,,,", "nlist_valid", "t,step,n,t,t,t", "[run]\nt_end=1\n"};
+        t = H5Tcopy(H5T_C_S1);
+        const char *s = texts[byte(in) % (sizeof texts / sizeof *texts)];
+        if (byte(in) & 1) {
+            H5Tset_size(t, H5T_VARIABLE);
+            const char **v = calloc((size_t)(n > 0 ? n : 1), sizeof *v);
+            for (hssize_t i = 0; v && i < n; i++) v[i] = s;
+            hid_t a = H5Acreate2(o, name, t, sp, H5P_DEFAULT, H5P_DEFAULT);
+            if (a >= 0 && v && n > 0) H5Awrite(a, t, v);
+            if (a >= 0) H5Aclose(a);
+            free(v);
+        } else {
+            H5Tset_size(t, 1 + byte(in) % 16);
+            char *v = calloc((size_t)(n > 0 ? n : 1), 17);
+            for (hssize_t i = 0; v && i < n; i++) strncpy(v + i * H5Tget_size(t), s, H5Tget_size(t));
+            hid_t a = H5Acreate2(o, name, t, sp, H5P_DEFAULT, H5P_DEFAULT);
+            if (a >= 0 && v && n > 0) H5Awrite(a, t, v);
+            if (a >= 0) H5Aclose(a);
+            free(v);
+        }
+    } else {
+        t = H5Tcopy((kind / 4) % 3 == 0 ? H5T_NATIVE_DOUBLE : H5T_NATIVE_INT64);
+        void *v = values(in, t, (size_t)(n > 0 ? n : 1));
+        hid_t a = H5Acreate2(o, name, t, sp, H5P_DEFAULT, H5P_DEFAULT);
+        if (a >= 0 && v && n > 0) H5Awrite(a, t, v);
+        if (a >= 0) H5Aclose(a);
+        free(v);
+    }
+    H5Tclose(t), H5Sclose(sp), H5Oclose(o);
+}
+
+static void mutate(const char *path, input *in)
+{
+    hid_t f = H5Fopen(path, H5F_ACC_RDWR, H5P_DEFAULT);
+    if (f < 0) return;
+    for (int k = 0; k < 8 && in->n; k++) {
+        switch (byte(in) % 7) {
+        case 0: replace_dataset(f, in); break;
+        case 1: poke_values(f, in); break;
+        case 2: resize(f, in); break;
+        case 3: H5Ldelete(f, datasets[byte(in) % NDS], H5P_DEFAULT); break;
+        case 4: replace_attr(f, in); break;
+        case 5: {
+            hid_t o = H5Oopen(f, objects[byte(in) % NOBJ], H5P_DEFAULT);
+            if (o >= 0) H5Adelete(o, attrs[byte(in) % NATTR]), H5Oclose(o);
+            break;
+        }
+        default: { /* a whole group */
+            static const char *const groups[] = {"/frames", "/cells", "/restart", "/profiles", "/series", "/divisions",
+                                                 "/checkpoint", "/run"};
+            H5Ldelete(f, groups[byte(in) % 8], H5P_DEFAULT);
+        }
+        }
+    }
+    H5Fclose(f);
+}
+
+/* Every reader on the file. */
+static void read_all(const char *path)
+{
+    col_err e = {0};
+    col_h5_reader *r = NULL;
+    if (col_h5_reader_open(&r, path, &e) == 0) {
+        const size_t nt = col_h5_reader_nframes(r);
+        for (long k = 0; k < (long)nt && k < 6; k++) {
+            col_frame fr;
+            if (col_h5_reader_frame(r, k, &fr, &e) != 0) continue;
+            col_cells c = col_cells_of_frame(&fr);
+            (void)col_cells_size(&c);
+            col_fingers fi;
+            memset(&fi, 0, sizeof fi);
+            if (col_fingers_analyze(&c, &fi, &e) == 0) col_fingers_free(&fi);
+            col_rings rg;
+            (void)col_rings_spacing(&c, &rg, &e);
+            col_profiles p;
+            memset(&p, 0, sizeof p);
+            col_profile_bins b = {0};
+            if (col_profiles_analyze(&c, &b, &p, &e) == 0) col_profiles_free(&p);
+            col_frame_free(&fr);
+        }
+        col_h5_reader_close(r);
+    }
+    static const long which[] = {COL_RESTART_LATEST, 0, -1};
+    for (int q = 0; q < 3; q++) {
+        col_sim s;
+        if (col_sim_init(&s, 1e-2, 1, 1, COL_GEOM_FREE, 0, 3, &e) != 0) continue;
+        col_restart_point at;
+        if (col_sim_set_integrator(&s, &col_integrator_rkc1, &e) == 0) (void)col_h5_read_restart(path, which[q], &s, &at, &e);
+        col_sim_free(&s);
+    }
+    char *src = NULL, *ov = NULL;
+    if (col_h5_read_scene(path, &src, &ov, &e) == 0) {
+        col_scene sc;
+        if (col_scene_load_text(&sc, "fuzz[scene_source]", src, ov, NULL, 0, &e) == 0) col_scene_free(&sc);
+        free(src), free(ov);
+    }
+    double *t = NULL, *v = NULL;
+    size_t n = 0, w = 0;
+    if (col_h5_frames(path, &t, &n, &e) == 0) free(t);
+    if (col_h5_read_dataset(path, "/series/R", &v, &n, &w, &e) == 0) free(v);
+    const char *parts[1] = {path};
+    col_h5_join_info ji;
+    if (col_h5_join(parts, 1, joined, &ji, &e) == 0) remove(joined);
+}
+
+int LLVMFuzzerInitialize(int *argc, char ***argv)
+{
+    (void)argc, (void)argv;
+    snprintf(dir, sizeof dir, "%s/colony_fuzz_h5.%ld", getenv("TMPDIR") ? getenv("TMPDIR") : "/tmp", (long)getpid());
+    snprintf(tpl, sizeof tpl, "%s/template.h5", dir);
+    snprintf(work, sizeof work, "%s/work.h5", dir);
+    snprintf(joined, sizeof joined, "%s/joined.h5", dir);
+    char cmd[400];
+    snprintf(cmd, sizeof cmd, "mkdir -p '%s'", dir);
+    if (system(cmd) != 0) abort();
+    static const char scene[] = "[model]\ntheta1 = 1e-2\ntheta2 = 1\n[geometry]\ntype = free\n[run]\nseed = 3\n"
+                                "t_end = 2\n[output]\nframe_dt = 0.5\nseries_dt = 0.2\n"
+                                "fields = velocity overlap generation growth\nprofiles = all\n";
+    col_scene sc;
+    col_err e = {0};
+    col_run_result res;
+    col_run_opts o = {.out_path = tpl, .restart_frame = COL_RESTART_LATEST};
+    if (col_scene_load_text(&sc, "fuzz_template.ini", scene, NULL, NULL, 0, &e) || col_run(&sc, &o, &res, &e)) {
+        fprintf(stderr, "fuzz_h5: cannot make the template run: %s\n", e.msg);
+        abort();
+    }
+    col_scene_free(&sc);
+    FILE *f = fopen(tpl, "rb");
+    if (!f) abort();
+    fseek(f, 0, SEEK_END);
+    tpl_size = (size_t)ftell(f);
+    fseek(f, 0, SEEK_SET);
+    tpl_bytes = malloc(tpl_size);
+    if (!tpl_bytes || fread(tpl_bytes, 1, tpl_size, f) != tpl_size) abort();
+    fclose(f);
+    return 0;
+}
+
+int LLVMFuzzerTestOneInput(const unsigned char *data, size_t size)
+{
+    FILE *f = fopen(work, "wb");
+    if (!f) return 0;
+    fwrite(tpl_bytes, 1, tpl_size, f);
+    fclose(f);
+    input in = {data, size};
+    mutate(work, &in);
+    read_all(work);
+    return 0;
+}
