@@ -79,19 +79,19 @@ static int analyze_rings(const char *run, double chi, double u0, int json, col_e
     }
     const col_cells cells = col_cells_of_frame(&fr);
     col_rings rg;
-    double *dt = NULL, *did = NULL, *dpar = NULL, *dpos = NULL, *st = NULL, *sR = NULL;
+    double *dv[4] = {NULL}, *sv[2] = {NULL};
     int rc = 1;
     if (col_rings_spacing(&cells, &rg, e)) {
         fprintf(stderr, "colony analyze rings: %s\n", e->msg);
         goto out;
     }
     /* cycle times of front cells: a cell born within 1 a of the front, t_c = its daughters' birth - its birth */
-    size_t nd, ns, w;
-    if (col_h5_read_dataset(run, "/divisions/time", &dt, &nd, &w, e) || col_h5_read_dataset(run, "/divisions/id", &did, &nd, &w, e) ||
-        col_h5_read_dataset(run, "/divisions/parent", &dpar, &nd, &w, e) ||
-        col_h5_read_dataset(run, "/divisions/position", &dpos, &nd, &w, e) || col_h5_read_dataset(run, "/series/time", &st, &ns, &w, e) ||
-        col_h5_read_dataset(run, "/series/R", &sR, &ns, &w, e) ||
-        col_rings_cycle_time(&(col_division_log){nd, dt, did, dpar, dpos}, st, sR, ns, chi, &rg, e)) {
+    size_t nd, ns;
+    static const char *const dn[] = {"/divisions/time", "/divisions/id", "/divisions/parent", "/divisions/position"};
+    static const char *const sn[] = {"/series/time", "/series/R"};
+    static const size_t dw[] = {1, 1, 1, 2}, sw[] = {1, 1};
+    if (col_h5_read_table(run, dn, dw, 4, 0, dv, &nd, e) || col_h5_read_table(run, sn, sw, 2, 0, sv, &ns, e) ||
+        col_rings_cycle_time(&(col_division_log){nd, dv[0], dv[1], dv[2], dv[3]}, sv[0], sv[1], ns, chi, &rg, e)) {
         col_err_print(e, "colony");
         goto out;
     }
@@ -106,7 +106,8 @@ static int analyze_rings(const char *run, double chi, double u0, int json, col_e
                spacing, tc, tn, u0 * tc, spacing / ref, u0 * tc / ref);
     rc = 0;
 out:
-    free(dt), free(did), free(dpar), free(dpos), free(st), free(sR);
+    for (int q = 0; q < 4; q++) free(dv[q]);
+    free(sv[0]), free(sv[1]);
     col_frame_free(&fr);
     return rc;
 }
@@ -241,12 +242,14 @@ int colony_cmd_analyze(int argc, char **argv)
     if (model.medium && !channel)
         fprintf(stderr, "# this free colony has a passive medium: the theory columns are left empty (no closed form here)\n");
     int rc = 1;
-    double *t = NULL, *S = NULL, *A = NULL;
-    size_t n = 0, n2 = 0, wdt = 1;
+    double *tsa[3] = {NULL}, *t = NULL, *S = NULL, *A = NULL;
+    size_t n = 0;
     if (!strcmp(what, "front") || !strcmp(what, "growth")) {
-        if (col_h5_read_dataset(run, "/series/time", &t, &n, &wdt, &e) ||
-            col_h5_read_dataset(run, channel ? "/series/L" : "/series/R", &S, &n2, &wdt, &e) ||
-            col_h5_read_dataset(run, "/series/area", &A, &n2, &wdt, &e)) {
+        const char *const names[] = {"/series/time", channel ? "/series/L" : "/series/R", "/series/area"};
+        static const size_t widths[] = {1, 1, 1};
+        const int bad = col_h5_read_table(run, names, widths, 3, 0, tsa, &n, &e);
+        t = tsa[0], S = tsa[1], A = tsa[2];
+        if (bad) {
             col_err_print(&e, "colony");
             goto done;
         }
@@ -286,22 +289,21 @@ int colony_cmd_analyze(int argc, char **argv)
         }
         rc = 0;
     } else if (!strcmp(what, "profiles")) {
-        double *po = NULL, *lo = NULL, *hi = NULL, *cnt = NULL, *ov = NULL, *ve = NULL, *sxx = NULL, *sxy = NULL, *syy = NULL, *pr = NULL,
-               *ft = NULL;
-        size_t np, nb, nf, w1;
-        int bad = col_h5_read_dataset(run, "/profiles/offset", &po, &np, &w1, &e) || col_h5_read_dataset(run, "/profiles/lo", &lo, &nb, &w1, &e) ||
-                  col_h5_read_dataset(run, "/profiles/hi", &hi, &nb, &w1, &e) || col_h5_read_dataset(run, "/profiles/count", &cnt, &nb, &w1, &e) ||
-                  col_h5_read_dataset(run, "/frames/time", &ft, &nf, &w1, &e);
-        if (!bad) {
-            /* optional fields: missing ones print as NaN */
-            col_err ig;
-            if (col_h5_read_dataset(run, "/profiles/overlap", &ov, &nb, &w1, &ig)) ov = NULL;
-            if (col_h5_read_dataset(run, "/profiles/velocity", &ve, &nb, &w1, &ig)) ve = NULL;
-            if (col_h5_read_dataset(run, "/profiles/sigma_xx", &sxx, &nb, &w1, &ig)) sxx = NULL;
-            if (col_h5_read_dataset(run, "/profiles/sigma_xy", &sxy, &nb, &w1, &ig)) sxy = NULL;
-            if (col_h5_read_dataset(run, "/profiles/sigma_yy", &syy, &nb, &w1, &ig)) syy = NULL;
-            if (col_h5_read_dataset(run, "/profiles/pressure", &pr, &nb, &w1, &ig)) pr = NULL;
-        }
+        /* the per-bin datasets, checked against each other and against the offsets; missing optional fields
+         * print as NaN */
+        static const char *const bn[] = {"/profiles/lo", "/profiles/hi", "/profiles/count", "/profiles/overlap",
+                                         "/profiles/velocity", "/profiles/sigma_xx", "/profiles/sigma_xy",
+                                         "/profiles/sigma_yy", "/profiles/pressure"};
+        static const char *const on[] = {"/profiles/offset"};
+        static const size_t bw[] = {1, 1, 1, 1, 1, 1, 1, 1, 1}, ow[] = {1};
+        double *bv[9] = {NULL}, *po = NULL;
+        size_t np = 0, nb = 0;
+        char what_off[1100];
+        snprintf(what_off, sizeof what_off, "%s:/profiles/offset", run);
+        int bad = col_h5_read_table(run, bn, bw, 9, 0x1f8u, bv, &nb, &e) || col_h5_read_table(run, on, ow, 1, 0, &po, &np, &e) ||
+                  col_offsets_check(po, np, nb, what_off, &e);
+        double *lo = bv[0], *hi = bv[1], *cnt = bv[2], *ov = bv[3], *ve = bv[4], *sxx = bv[5], *sxy = bv[6], *syy = bv[7],
+               *pr = bv[8];
         long K = frame < 0 ? (long)np - 1 + frame : frame;
         col_frame fr = {0};
         if (bad) {
@@ -366,7 +368,8 @@ int colony_cmd_analyze(int argc, char **argv)
         }
         col_profiles_free(&p);
         col_frame_free(&fr);
-        free(po), free(lo), free(hi), free(cnt), free(ov), free(ve), free(sxx), free(sxy), free(syy), free(pr), free(ft);
+        free(po);
+        for (int q = 0; q < 9; q++) free(bv[q]);
     } else if (!strcmp(what, "rings")) {
         rc = analyze_rings(run, chi, u0, json, &e);
     } else if (!strcmp(what, "fingers")) {
@@ -381,6 +384,6 @@ int colony_cmd_analyze(int argc, char **argv)
         rc = 2;
     }
 done:
-    free(t), free(S), free(A);
+    free(tsa[0]), free(tsa[1]), free(tsa[2]);
     return rc;
 }

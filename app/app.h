@@ -52,6 +52,9 @@ int colony_opts_fail(colony_opts *o, const char *fmt, ...) __attribute__((format
 /* Is the output path the same file as one of the n inputs (the same path, a symlink or a hard link to it)?
  * Then "CMD: the output must not be an input (PATH is INPUT)" is reported and 1 returned. */
 int colony_output_is_input(const char *cmd, const char *out, const char *const *inputs, int n);
+/* SIGINT or SIGTERM from here on removes OUT.part, the output being written, and ends the process as the
+ * signal would (the commands that write one file: movie, render, panel, join). */
+void colony_remove_part_on_signal(const char *out);
 /* The value readers: 0 (colony_opt_choice: the word's index; colony_opt_list: the count), or -1 after
  * reporting the problem. */
 const char *colony_opt_str(colony_opts *o); /* any text; NULL after a problem */

@@ -96,6 +96,7 @@ int colony_cmd_movie(int argc, char **argv)
         strncat(defout, ".mp4", sizeof defout - strlen(defout) - 1);
         out = defout;
     }
+    colony_remove_part_on_signal(out);
     int rc = 1;
     colr_ctx *c = NULL;
     colr_mp4 *m = NULL;

@@ -10,7 +10,9 @@
 #include <stdarg.h>
 #include <stdio.h>
 #include <string.h>
+#include <signal.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 void colony_opts_init(colony_opts *o, const char *cmd, int argc, char **argv)
 {
@@ -45,6 +47,24 @@ int colony_output_is_input(const char *cmd, const char *out, const char *const *
         }
     }
     return 0;
+}
+
+static char part_to_remove[4200];
+static void remove_part_and_die(int sig)
+{
+    if (part_to_remove[0]) unlink(part_to_remove); /* async-signal-safe */
+    signal(sig, SIG_DFL);
+    raise(sig);
+}
+
+void colony_remove_part_on_signal(const char *out)
+{
+    snprintf(part_to_remove, sizeof part_to_remove, "%s.part", out);
+    struct sigaction sa;
+    memset(&sa, 0, sizeof sa);
+    sa.sa_handler = remove_part_and_die;
+    sigaction(SIGINT, &sa, NULL);
+    sigaction(SIGTERM, &sa, NULL);
 }
 
 int colony_opts_next(colony_opts *o)

@@ -205,6 +205,7 @@ int colony_cmd_panel(int argc, char **argv)
     free(cd), free(rd);
     const char *keys[] = {"Software", "colony:color", "colony:cols", "colony:rows"};
     const char *vals[] = {"colony " COL_VERSION, field, cols, rows};
+    colony_remove_part_on_signal(out);
     if (colr_png_write(out, &panel, keys, vals, 4, &e)) {
         col_err_print(&e, "colony");
         goto done;

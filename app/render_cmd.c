@@ -229,6 +229,7 @@ int colony_cmd_render(int argc, char **argv)
     const char *keys[] = {"Software", "colony:scene", "colony:time", "colony:frame", "colony:color", "colony:run",
                           "colony:view", "colony:scalebar_a"};
     const char *vals[] = {"colony " COL_VERSION, fr.scene ? fr.scene : "", tbuf, fbuf, pic.field, run, vbuf, sbuf};
+    colony_remove_part_on_signal(out);
     if (colr_png_write(out, &im, keys, vals, 8, &e)) {
         col_err_print(&e, "colony");
         goto done;

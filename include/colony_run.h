@@ -181,6 +181,14 @@ int col_h5_reader_frame(col_h5_reader *r, long k, col_frame *fr, col_err *e);
 void col_h5_reader_close(col_h5_reader *r);
 /* A whole 1-D or 2-D dataset as doubles (n rows of width values), malloc'ed. */
 int col_h5_read_dataset(const char *path, const char *name, double **data, size_t *n, size_t *width, col_err *e);
+/* The k datasets names of a run read whole as doubles into out[q] (malloc'ed), checked against each other
+ * (the same number of rows, *rows) and against widths[q] values a row; a dataset whose bit is set in optional
+ * may be absent (out[q] = NULL). The companions of one table: /series, /divisions, the per-bin /profiles. */
+int col_h5_read_table(const char *path, const char *const *names, const size_t *widths, int k, unsigned optional,
+                      double **out, size_t *rows, col_err *e);
+/* n offsets (as doubles) into a table of rows rows: integers from 0, never decreasing, at most rows;
+ * what names them in the message. */
+int col_offsets_check(const double *off, size_t n, size_t rows, const char *what, col_err *e);
 /* The times of all frames, malloc'ed. */
 int col_h5_frames(const char *path, double **times, size_t *n, col_err *e);
 

@@ -3,6 +3,7 @@
 #   scene   the scene parser (tests/fuzz/fuzz_scene.c), seeded with tests/fuzz/corpus/scene and scenes/*.ini
 #   h5      every reader of run files on mutated copies of a small valid run (tests/fuzz/fuzz_h5.c)
 # usage: scripts/fuzz.sh scene|h5 SECONDS [-- LIBFUZZER_OPTIONS...]
+# A campaign that should go on past a crash: scripts/fuzz.sh h5 1800 -- -fork=1 -ignore_crashes=1
 # Builds build-fuzz/ (CC=clang, -DCOLONY_FUZZ=ON) when needed; the growing corpus is build-fuzz/corpus/TARGET
 # (the committed seeds are read, never written), a crash's input goes to build-fuzz/crashes/TARGET/. Prints
 # libFuzzer's final statistics and "fuzz TARGET: N executions in S s, C crashes"; exit status 1 on a crash.
@@ -42,6 +43,8 @@ rc=$?
 set -e
 grep '^stat::' "$log" || true
 execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
+# -fork mode reports "#N: cov: ... crash: a/b/c ..." lines instead of the final statistics
+[ -n "$execs" ] || execs=$(sed -n 's/^#\([0-9]*\): cov:.*/\1/p' "$log" | tail -1)
 found=$(( $(ls "$crashes" | wc -l) - before ))
 echo "fuzz $target: ${execs:-?} executions in $secs s, $found crashes (log $log${found:+, inputs in $crashes})"
 if [ "$rc" -ne 0 ] || [ "$found" -gt 0 ]; then

@@ -231,6 +231,48 @@ static int read_rows(const source *src, int k, int f, hid_t mtype, size_t n, siz
     return col_h5i_read_slice(src->fo, col_h5i_specs[kk].path, mtype, src->o0, n, cols, buf, e);
 }
 
+static int cmp_i64(const void *a, const void *b)
+{
+    const int64_t x = *(const int64_t *)a, y = *(const int64_t *)b;
+    return (x > y) - (x < y);
+}
+
+/* What a continued run relies on: a time, a step and a dt that can go on, cells with finite positions and
+ * positive radii, unique ids below next_id, at least one active cell. */
+static int check_state(const source *src, const col_sim *s, col_err *e)
+{
+    char where[64];
+    if (src->frame >= 0) snprintf(where, sizeof where, "frame %ld's restart point", src->frame);
+    else snprintf(where, sizeof where, "the checkpoint");
+    if (!(isfinite(s->t) && s->t >= 0 && s->step >= 0 && isfinite(s->dt) && s->dt > 0 && s->next_id >= 0))
+        return COL_FAIL(e, "%s: %s has t = %g, step %lld, dt = %g, next_id %lld: expected t >= 0, step >= 0, dt > 0",
+                        src->fo.file, where, s->t, (long long)s->step, s->dt, (long long)s->next_id);
+    if (s->nl.valid && !(isfinite(s->nl.skin) && s->nl.skin > 0))
+        return COL_FAIL(e, "%s: %s has a neighbour list with skin %g", src->fo.file, where, s->nl.skin);
+    size_t active = 0;
+    int64_t *ids = malloc(s->n * sizeof *ids);
+    if (!ids) return COL_FAIL(e, "out of memory checking %s", src->fo.file);
+    for (size_t i = 0; i < s->n; i++) {
+        if (!(isfinite(s->x[i]) && isfinite(s->y[i]) && isfinite(s->a[i]) && s->a[i] > 0 && s->type[i] <= 1 &&
+              s->id[i] >= 0 && s->id[i] < s->next_id)) {
+            free(ids);
+            return COL_FAIL(e, "%s: %s, cell %zu: position (%g, %g), radius %g, type %u, id %lld: expected a finite position, "
+                               "a positive radius, type 0 or 1 and an id in 0 .. next_id - 1 = %lld", src->fo.file, where,
+                            i, s->x[i], s->y[i], s->a[i], s->type[i], (long long)s->id[i], (long long)s->next_id - 1);
+        }
+        active += s->type[i] == COL_ACTIVE;
+        ids[i] = s->id[i];
+    }
+    qsort(ids, s->n, sizeof *ids, cmp_i64);
+    size_t dup = 0;
+    while (dup + 1 < s->n && ids[dup] != ids[dup + 1]) dup++;
+    const int64_t d = dup + 1 < s->n ? ids[dup] : -1;
+    free(ids);
+    if (d >= 0) return COL_FAIL(e, "%s: %s has cell id %lld twice", src->fo.file, where, (long long)d);
+    if (!active) return COL_FAIL(e, "%s: %s has no active cell", src->fo.file, where);
+    return 0;
+}
+
 /* The source's n cells and, when it has it, the list's reference state into s (pos: 2n, ra: n scratch). */
 static int read_cells(const source *src, col_sim *s, size_t n, int64_t nlist_valid, double *pos, double *ra,
                       col_err *e)
@@ -253,12 +295,17 @@ static int read_cells(const source *src, col_sim *s, size_t n, int64_t nlist_val
     }
     s->n = n;
     s->rates_valid = 0;
+    COL_TRY(e, check_state(src, s, e)); /* before a list is built over the cells */
     if (!nlist_valid) return 0; /* the first step builds a fresh list (since_sort, builds as stored) */
     if (src->frame >= 0) { /* a frame's list was built at the frame's cells */
         for (size_t i = 0; i < n; i++) pos[2 * i] = s->x[i], pos[2 * i + 1] = s->y[i], ra[i] = s->a[i];
     } else {
         COL_TRY(e, read_rows(src, D_K_NLPOS, -1, H5T_NATIVE_DOUBLE, n, 2, pos, e));
         COL_TRY(e, read_rows(src, D_K_NLRAD, -1, H5T_NATIVE_DOUBLE, n, 1, ra, e));
+        for (size_t i = 0; i < n; i++)
+            if (!(isfinite(pos[2 * i]) && isfinite(pos[2 * i + 1]) && isfinite(ra[i]) && ra[i] > 0))
+                return COL_FAIL(e, "%s: /checkpoint/nlist_position or nlist_radius of cell %zu: (%g, %g), %g: expected "
+                                   "finite centres and positive radii", src->fo.file, i, pos[2 * i], pos[2 * i + 1], ra[i]);
     }
     COL_TRY(e, col_nlist_restore(s, pos, ra, s->nl.since_sort, s->nl.builds, e));
     return 0;
@@ -295,6 +342,7 @@ static int read_state(const source *src, col_sim *s, col_err *e)
                            "killed before its first frame, or written by colony before 0.9)", src->fo.file);
     }
     const size_t n = (size_t)k.n;
+    if (k.n > (int64_t)COL_MAX_PARTICLES) return COL_FAIL(e, "%s: n = %lld cells: more than colony holds", src->fo.file, (long long)k.n);
     COL_TRY(e, col_sim_reserve(s, n, e));
     double *pos = malloc(2 * n * sizeof *pos), *ra = malloc(n * sizeof *ra);
     const int rc = pos && ra ? read_cells(src, s, n, k.nlist_valid, pos, ra, e)

@@ -56,6 +56,10 @@ static int load_part(part *p, col_err *e)
         COL_TRY(e, read_i64(p, "/profiles/offset", &p->poff, &np, e));
         if (np < p->nt + 1) return COL_FAIL(e, "%s:/profiles/offset has %zu entries, expected %zu (one per frame and one)",
                                             p->path, np, p->nt + 1);
+        for (size_t q = 0; q < p->nt; q++)
+            if (p->poff[0] != 0 || p->poff[q + 1] < p->poff[q])
+                return COL_FAIL(e, "%s:/profiles/offset[%zu..%zu] = %lld, %lld: not the bins of a frame", p->path, q, q + 1,
+                                (long long)p->poff[q], (long long)p->poff[q + 1]);
     }
     if (p->nt == 0) return COL_FAIL(e, "%s: no complete frame", p->path);
     p->keep = p->nt;
@@ -268,6 +272,8 @@ static int join_dataset(hid_t out, const part *parts, int np, const char *group,
         if (d < 0) rc = col_h5i_fail(e, __func__, __LINE__, "H5Dcreate2", o, NULL);
         if (!rc) rc = copy_attrs(lo.id, d, o, e);
         const int kind = row_kind(group, name);
+        for (int q = 0; q < np && !rc && (kind == ROWS_BINS || kind == ROWS_BIN_OFFSET); q++)
+            if (!parts[q].poff) rc = COL_FAIL(e, "%s has /profiles datasets but no /profiles/offset", parts[q].path);
         if (!rc && (kind == ROWS_CELL_OFFSET || kind == ROWS_BIN_OFFSET)) {
             rc = write_offsets(d, parts, np, kind == ROWS_BIN_OFFSET, o, e);
         } else {
@@ -280,8 +286,17 @@ static int join_dataset(hid_t out, const part *parts, int np, const char *group,
                                      "changed between them?)", parts[q].path, path, last->path);
                     break;
                 }
-                hsize_t r0 = 0, r1 = 0;
-                rc = row_range(&parts[q], kind, &r0, &r1, e);
+                hsize_t r0 = 0, r1 = 0, sd[3] = {0, 1, 1};
+                const hid_t ss = H5Dget_space(so.id), st = H5Dget_type(so.id);
+                const int srank = ss >= 0 ? H5Sget_simple_extent_ndims(ss) : -1;
+                if (srank >= 1 && srank <= 2) H5Sget_simple_extent_dims(ss, sd, NULL);
+                if (srank != rank || (rank == 2 && sd[1] != w) || st < 0 || H5Tget_class(st) != H5Tget_class(type))
+                    rc = COL_FAIL(e, "%s:%s has rank %d, %llu values a row, or another type, where %s has rank %d and %llu",
+                                  parts[q].path, path, srank, (unsigned long long)(srank == 2 ? sd[1] : 1), last->path, rank,
+                                  (unsigned long long)w);
+                if (ss >= 0) H5Sclose(ss);
+                if (st >= 0) H5Tclose(st);
+                if (!rc) rc = row_range(&parts[q], kind, &r0, &r1, e);
                 if (!rc && r1 > r0) rc = append_rows(so.id, d, type, w, r0, r1, &at, so, e);
                 H5Dclose(so.id);
             }

@@ -20,6 +20,7 @@ struct col_h5_reader {
     double *times;          /* /frames/time */
     int64_t *off;           /* /frames/offset: nt + 1 entries used */
     hid_t cells[NFRAME];    /* the /cells datasets of FRAME_FIELDS, H5I_INVALID_HID where the run has none */
+    hsize_t rows;           /* the fewest rows of them: a frame's must lie below */
     col_frame par;          /* the run's parameters (theta1, theta2, width, beta, channel, scene) */
 };
 
@@ -53,6 +54,16 @@ static int reader_load(col_h5_reader *r, col_err *e)
         }
         r->cells[q] = H5Dopen2(r->file, p, H5P_DEFAULT);
         H5CHK(r->cells[q], "H5Dopen2", ((h5obj){r->file, r->path, p}));
+        const hid_t sp = H5Dget_space(r->cells[q]);
+        hsize_t dims[H5S_MAX_RANK] = {0};
+        const int rank = sp >= 0 ? H5Sget_simple_extent_ndims(sp) : -1;
+        if (rank >= 1 && rank <= H5S_MAX_RANK) H5Sget_simple_extent_dims(sp, dims, NULL);
+        if (sp >= 0) H5Sclose(sp);
+        const int cols = col_h5i_specs[D_CELL + FRAME_FIELDS[q]].cols;
+        if (rank != (cols > 1 ? 2 : 1) || (cols > 1 && dims[1] != (hsize_t)cols))
+            return COL_FAIL(e, "%s:%s has rank %d and %llu values a row, expected rank %d with %d", r->path, p, rank,
+                            (unsigned long long)(rank == 2 ? dims[1] : 1), cols > 1 ? 2 : 1, cols);
+        if (q == 0 || dims[0] < r->rows) r->rows = dims[0];
     }
     col_frame *par = &r->par;
     par->theta1 = par->theta2 = par->width = 0;
@@ -125,13 +136,23 @@ int col_h5_reader_frame(col_h5_reader *r, long k, col_frame *fr, col_err *e)
         return COL_FAIL(e, "%s: frame %ld does not exist (the run has %zu frames: 0..%zu, or -1 for the last)",
                         r->path, k, nt, nt - 1);
     const int64_t o0 = r->off[kk], o1 = r->off[kk + 1];
-    if (o0 < 0 || o1 < o0)
-        return COL_FAIL(e, "%s: /frames/offset[%ld..%ld] = %lld, %lld: not the rows of a frame", r->path, kk, kk + 1,
-                        (long long)o0, (long long)o1);
+    if (o0 < 0 || o1 < o0 || (hsize_t)o1 > r->rows)
+        return COL_FAIL(e, "%s: /frames/offset[%ld..%ld] = %lld, %lld: not the rows of a frame (the /cells datasets have "
+                           "%llu)", r->path, kk, kk + 1, (long long)o0, (long long)o1, (unsigned long long)r->rows);
     void *b[NFRAME] = {0};
     if (read_cells(r, (hsize_t)o0, (hsize_t)(o1 - o0), b, e)) {
         for (int q = 0; q < NFRAME; q++) free(b[q]);
         return col_err_push(e, __func__, __LINE__);
+    }
+    for (int64_t i = 0; i < o1 - o0; i++) { /* what every reader of a frame relies on */
+        const double *p = (const double *)b[0] + 2 * i, a = ((const double *)b[1])[i];
+        const unsigned ty = ((const uint8_t *)b[2])[i];
+        if (!(isfinite(p[0]) && isfinite(p[1]) && isfinite(a) && a > 0 && a < 1e6 && ty <= 1)) {
+            COL_FAIL(e, "%s: frame %ld, row %lld of /cells: position (%g, %g), radius %g, type %u: expected a finite "
+                        "position, a radius in (0, 1e6) a and type 0 or 1", r->path, kk, (long long)(o0 + i), p[0], p[1], a, ty);
+            for (int q = 0; q < NFRAME; q++) free(b[q]);
+            return -1;
+        }
     }
     *fr = r->par;
     fr->scene = NULL;
@@ -214,6 +235,50 @@ int col_h5_frames(const char *path, double **times, size_t *n, col_err *e)
                                           (void **)times, e);
     H5Fclose(f);
     return rc ? col_err_push(e, __func__, __LINE__) : 0;
+}
+
+int col_h5_read_table(const char *path, const char *const *names, const size_t *widths, int k, unsigned optional,
+                      double **out, size_t *rows, col_err *e)
+{
+    for (int q = 0; q < k; q++) out[q] = NULL;
+    *rows = 0;
+    hid_t f;
+    COL_TRY(e, col_h5i_open_read(path, &f, e));
+    const h5obj fo = {f, path, "/"};
+    int rc = 0, first = -1;
+    for (int q = 0; q < k && !rc; q++) {
+        if (!col_h5i_exists(fo, names[q])) {
+            if (!(optional >> q & 1)) rc = COL_FAIL(e, "%s: no dataset %s (was it asked for in [output]?)", path, names[q]);
+            continue;
+        }
+        size_t n = 0, w = 0;
+        rc = col_h5i_read_all(fo, names[q], H5T_NATIVE_DOUBLE, sizeof(double), &n, &w, (void **)&out[q], e);
+        if (!rc && w != widths[q])
+            rc = COL_FAIL(e, "%s:%s has %zu values a row, expected %zu", path, names[q], w, widths[q]);
+        else if (!rc && first >= 0 && n != *rows)
+            rc = COL_FAIL(e, "%s:%s has %zu rows, %s has %zu: companion datasets of one table must agree", path, names[q],
+                          n, names[first], *rows);
+        else if (!rc && first < 0)
+            first = q, *rows = n;
+    }
+    H5Fclose(f);
+    if (rc) {
+        for (int q = 0; q < k; q++) free(out[q]), out[q] = NULL;
+        *rows = 0;
+        return col_err_push(e, __func__, __LINE__);
+    }
+    return 0;
+}
+
+int col_offsets_check(const double *off, size_t n, size_t rows, const char *what, col_err *e)
+{
+    for (size_t k = 0; k < n; k++) {
+        const double prev = k ? off[k - 1] : 0;
+        if (!(off[k] == floor(off[k]) && off[k] >= prev && off[k] <= (double)rows && (k || off[0] == 0)))
+            return COL_FAIL(e, "%s[%zu] = %g: offsets must start at 0, not decrease, and stay within the %zu rows they index",
+                            what, k, off[k], rows);
+    }
+    return 0;
 }
 
 int col_h5_read_dataset(const char *path, const char *name, double **data, size_t *n, size_t *width, col_err *e)

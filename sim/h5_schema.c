@@ -537,12 +537,20 @@ int col_h5i_read_all(h5obj o, const char *name, hid_t mtype, size_t esize, size_
 int col_h5i_read_rows(h5obj d, hid_t mtype, hsize_t o0, hsize_t n, hsize_t w, void *buf, col_err *e)
 {
     if (n == 0) return 0;
-    hsize_t start[2] = {o0, 0}, count[2] = {n, w};
+    hsize_t start[2] = {o0, 0}, count[2] = {n, w}, dims[3] = {0, 1, 1};
     h5op op = {0};
     hid_t fs = H5I_INVALID_HID, ms = H5I_INVALID_HID;
     int rank = 0;
     RUN(&op, "H5Dget_space", fs = H5Dget_space(d.id));
     RUN(&op, "H5Sget_simple_extent_ndims", rank = H5Sget_simple_extent_ndims(fs));
+    if (!op.call && rank >= 1 && rank <= 2) H5Sget_simple_extent_dims(fs, dims, NULL);
+    /* the shape first: a selection of another rank than the arrays above would read past them */
+    if (!op.call && (rank < 1 || rank > 2 || (rank == 2 ? dims[1] : 1) != w || dims[0] < o0 || dims[0] - o0 < n)) {
+        H5Sclose(fs);
+        return COL_FAIL(e, "%s:%s has rank %d and %llu x %llu values, expected rows %llu .. %llu of %llu value%s", d.file,
+                        d.path ? d.path : "?", rank, (unsigned long long)dims[0], (unsigned long long)(rank == 2 ? dims[1] : 1),
+                        (unsigned long long)o0, (unsigned long long)(o0 + n), (unsigned long long)w, w == 1 ? "" : "s");
+    }
     RUN(&op, "H5Sselect_hyperslab", H5Sselect_hyperslab(fs, H5S_SELECT_SET, start, NULL, count, NULL));
     RUN(&op, "H5Screate_simple", ms = H5Screate_simple(rank, count, NULL));
     RUN(&op, "H5Dread", H5Dread(d.id, mtype, ms, fs, H5P_DEFAULT, buf));

@@ -21,6 +21,7 @@
 #include "colony.h"
 #include "geometry.h"
 
+#include <limits.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -124,9 +125,8 @@ int col_rkc_stages(int order, double h_lambda)
 {
     if (!(h_lambda >= 0 && h_lambda < INFINITY)) return -1;
     /* beta(s) grows monotonically, like 1.68 s^2 (order 1) or 0.65 s^2 (order 2): start near the answer */
-    int s = (int)floor(sqrt(h_lambda / (order == 1 ? 2.0 : 0.67)));
-    if (s < 2) s = 2;
-    if (s > COL_RKC_MAX_STAGES) s = COL_RKC_MAX_STAGES;
+    const double guess = floor(sqrt(h_lambda / (order == 1 ? 2.0 : 0.67)));
+    int s = guess > COL_RKC_MAX_STAGES ? COL_RKC_MAX_STAGES : guess < 2 ? 2 : (int)guess; /* clamped before the cast */
     while (s > 2 && col_rkc_beta(order, s - 1) >= h_lambda) s--;
     while (s < COL_RKC_MAX_STAGES && col_rkc_beta(order, s) < h_lambda) s++;
     return col_rkc_beta(order, s) >= h_lambda ? s : -1;
@@ -146,8 +146,9 @@ static int relax_plan(double theta1, double theta2, double beta_min, double boun
 {
     const double tau = COL_RKC_RELAX * theta1 * beta_min * COL_A_DAUGHTER / (2 * theta2);
     *dte = COL_RKC_RELAX_SAFETY * bound;
-    const int k = (int)ceil(tau / *dte), kmax = (int)floor(budget / *dte);
-    return k > kmax ? kmax : k;
+    /* as doubles first: extreme parameters (auto's cost model sees any scene) must not overflow an int */
+    const double k = ceil(tau / *dte), kmax = floor(budget / *dte), m = k > kmax ? kmax : k;
+    return m < 0 ? 0 : m > INT_MAX ? INT_MAX : !(m == m) ? 0 : (int)m;
 }
 
 /* Euler's bound for the relaxation: the dense packing's, or the state's estimate where that is stiffer (at

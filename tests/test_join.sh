@@ -9,22 +9,8 @@ py=/usr/bin/python3
 $py -c 'import h5py, numpy' 2>/dev/null || { check "python3 with h5py and numpy (python3-h5py)" false; finish; exit; }
 command -v h5dump >/dev/null || { check "h5dump found (install hdf5-tools)" false; finish; exit; }
 
-cat >"$tmp/run.ini" <<'EOF'
-; test_join.sh: a free colony dividing throughout, with profiles, series and the optional fields
-[model]
-theta1 = 1e-2
-theta2 = 1
-[geometry]
-type = free
-[run]
-seed = 3
-t_end = 8
-[output]
-frame_dt = 0.2
-series_dt = 0.05
-fields = overlap velocity generation
-profiles = all
-EOF
+small_colony "$tmp/run.ini" "t_end = 8" "[output]" "frame_dt = 0.2" "series_dt = 0.05" \
+  "fields = overlap velocity generation" "profiles = all"
 # same A B: every dataset of B is in A with the same values, and A has no other
 cat >"$tmp/same.py" <<'EOF'
 import sys, h5py, numpy as np
@@ -44,7 +30,6 @@ a.visititems(lambda n, o: bad.append("extra " + n) if isinstance(o, h5py.Dataset
 print(f"{len(names)} datasets, {len(a['frames/time'])} frames" + (f"; differ: {bad[:6]}" if bad else ""))
 sys.exit(1 if bad else 0)
 EOF
-rows() { HDF5_USE_FILE_LOCKING=FALSE h5dump -H -A 0 -d /frames/offset "$1" 2>/dev/null | grep -m1 DATASPACE | sed -n 's/.*SIMPLE { ( \([0-9]*\).*/\1/p'; }
 # killrun OUT FRAMES ARGS...: run ARGS into OUT, SIGKILL it once it has more than FRAMES frames; the run
 # writes OUT.part until it ends, which is moved to OUT here
 killrun() {
@@ -53,7 +38,7 @@ killrun() {
   "$colony" run "$@" -o "$out" -q 2>/dev/null &
   local pid=$!
   while kill -0 $pid 2>/dev/null; do
-    n=$(rows "$out.part"); n=${n:-0}
+    n=$(h5_frames "$out.part"); n=${n:-0}
     [ "$n" -gt "$want" ] && break
     sleep 0.02
   done
@@ -63,13 +48,13 @@ killrun() {
 }
 
 "$colony" run "$tmp/run.ini" -o "$tmp/whole.h5" -q 2>/dev/null
-total=$(( $(rows "$tmp/whole.h5") - 1 ))
+total=$(( $(h5_frames "$tmp/whole.h5") - 1 ))
 check "the uninterrupted run: $total frames" "[ $total -gt 30 ]"
 
 killrun "$tmp/p1.h5" $((total / 3)) "$tmp/run.ini"
 killrun "$tmp/p2.h5" 6 --restart "$tmp/p1.h5"
 "$colony" run --restart "$tmp/p2.h5" -o "$tmp/p3.h5" -q 2>/dev/null
-check "killed twice (frames $(($(rows "$tmp/p1.h5") - 1)) and $(($(rows "$tmp/p2.h5") - 1)) of its parts), the run ends on the third part" \
+check "killed twice (frames $(($(h5_frames "$tmp/p1.h5") - 1)) and $(($(h5_frames "$tmp/p2.h5") - 1)) of its parts), the run ends on the third part" \
   "[ $? -eq 0 ] && [ \$(h5dump -d /run/status '$tmp/p3.h5' | grep -c t_end) -ge 1 ]"
 "$colony" join "$tmp/p1.h5" "$tmp/p2.h5" "$tmp/p3.h5" -o "$tmp/joined.h5" 2>"$tmp/join.err"
 check "colony join of the three parts succeeds ($(cat "$tmp/join.err"))" "[ $? -eq 0 ]"

@@ -5,19 +5,7 @@
 #   usage: tests/test_nothing_lost.sh path/to/colony [WORKDIR]
 # The full-disk part mounts a 1 MiB tmpfs, which needs root: otherwise it is skipped with a message.
 source "$(dirname "$0")/lib.sh"
-cat >"$tmp/s.ini" <<'EOF'
-; test_nothing_lost.sh: a small free colony
-[model]
-theta1 = 1e-2
-theta2 = 1
-[geometry]
-type = free
-[run]
-seed = 3
-t_end = 2
-[output]
-frame_dt = 0.2
-EOF
+small_colony "$tmp/s.ini" "t_end = 2" "[output]" "frame_dt = 0.2"
 "$colony" run "$tmp/s.ini" -o "$tmp/run.h5" -q 2>/dev/null
 "$colony" render "$tmp/run.h5" -o "$tmp/old.png" 2>/dev/null
 "$colony" movie "$tmp/run.h5" -o "$tmp/old.mp4" --size 64x64 2>/dev/null
@@ -57,6 +45,16 @@ check "analyze --at abc: exit 2" "[ $st -eq 2 ]"
 check "run --set model.theta1=abc: exit 2, old run intact" "[ $st -eq 2 ] && intact"
 "$colony" panel "$tmp/run.h5" -o "$tmp/old.png" --cols bogus 2>/dev/null; st=$?
 check "panel --cols bogus: exit 2, old PNG intact" "[ $st -eq 2 ] && intact"
+
+# Ctrl-C in the middle of a movie: exit 130, the .part removed, the earlier movie intact
+"$colony" run "$tmp/s.ini" --set run.t_end=6 --set output.frame_dt=0.05 -o "$tmp/long.h5" -q 2>/dev/null
+"$colony" movie "$tmp/long.h5" -o "$tmp/old.mp4" --size 1024x1024 2>/dev/null &
+pid=$!
+for _ in $(seq 200); do [ -e "$tmp/old.mp4.part" ] && break; sleep 0.02; done
+kill -INT $pid
+wait $pid
+st=$?
+check "SIGINT during a movie: exit $st (130 expected), no .part left, the earlier movie intact" "[ $st -eq 130 ] && intact"
 
 # two runs writing the same output; the file a killed run left
 "$colony" run "$tmp/s.ini" --set run.t_end=1000 -o "$tmp/two.h5" -q 2>/dev/null &

@@ -11,19 +11,7 @@ py=/usr/bin/python3
 command -v h5dump >/dev/null || { check "h5dump found (install hdf5-tools)" false; finish; exit; }
 $py -c 'import h5py, numpy' 2>/dev/null || { check "python3 with h5py and numpy (python3-h5py)" false; finish; exit; }
 
-cat >"$tmp/euler.ini" <<'EOF'
-; test_restart.sh: a free colony under Euler, dividing throughout (every frame in a division burst)
-[model]
-theta1 = 1e-2
-theta2 = 1
-[geometry]
-type = free
-[run]
-seed = 3
-t_end = 9
-[output]
-frame_dt = 0.2
-EOF
+small_colony "$tmp/euler.ini" "t_end = 9" "[output]" "frame_dt = 0.2" # dividing throughout, Euler
 cat >"$tmp/rkc1.ini" <<'EOF'
 ; test_restart.sh: a stiff colony under rkc1 (stage counts, its margin and the Verlet skin 1.0 restored)
 [model]
@@ -63,13 +51,11 @@ print(f"{T} frames from frame {k}")
 sys.exit(0 if ok else 1)
 EOF
 
-# rows FILE: stored frames of a file being written (HDF5 locks what it writes: read without locking)
-rows() { HDF5_USE_FILE_LOCKING=FALSE h5dump -H -A 0 -d /frames/offset "$1" 2>/dev/null | grep -m1 DATASPACE | sed -n 's/.*SIMPLE { ( \([0-9]*\).*/\1/p'; }
 
 for m in euler rkc1; do
   "$colony" run "$tmp/$m.ini" -o "$tmp/$m.h5" -q 2>/dev/null
   check "[$m] the uninterrupted run ends" "[ $? -eq 0 ]"
-  total=$(( $(rows "$tmp/$m.h5") - 1 ))
+  total=$(( $(h5_frames "$tmp/$m.h5") - 1 ))
   # kill after a quarter, a half and 0.8 of its frames (the first while the colony is small)
   for q in 25 50 80; do
     want=$(( total * q / 100 ))
@@ -77,7 +63,7 @@ for m in euler rkc1; do
     pid=$!
     n=0
     while kill -0 $pid 2>/dev/null; do
-      n=$(rows "$tmp/$m.k$q.h5.part"); n=${n:-0} # OUT.part until the run ends
+      n=$(h5_frames "$tmp/$m.k$q.h5.part"); n=${n:-0} # OUT.part until the run ends
       [ "$n" -gt "$want" ] && break
       sleep 0.02
     done

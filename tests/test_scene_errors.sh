@@ -274,5 +274,16 @@ expect_fail malformed_set_no_dot "$f" "--set theta1=1" "section.key=value" -- --
 expect_fail set_geometry_inconsistent "$f" "--set run.stop_L_chi=3" "stop_L_chi" -- --set run.stop_L_chi=3
 expect_fail set_enables_medium_missing_radius "$f" "$f: [medium] radius" "required" -- --set medium.beta=0.1
 
+# ---------- sizes that pass each key's range but would not fit or not advance (refused up front) ----------
+f="$DIR/valid_channel.ini"
+expect_fail huge_channel "$f" "--set geometry.width=1e12" "width" "1e+12 particles" "bytes" -- --set geometry.width=1e12
+f="$DIR/valid.ini"
+expect_fail huge_medium "$f" "--set medium.radius=1e12" "radius" "particles" -- --set medium.beta=1 --set medium.radius=1e12
+expect_fail medium_1e300 "$f" "--set medium.radius=1e300" "radius" "particles" -- --set medium.beta=1 --set medium.radius=1e300
+expect_fail frame_dt_below_rounding "$f" "--set output.frame_dt=1e-300" "frame_dt" "cannot advance t" -- --set output.frame_dt=1e-300
+expect_fail dt_below_rounding "$f" "--set run.dt=1e-300" "[run] dt" "cannot advance t" -- --set run.dt=1e-300
+expect_fail series_dt_below_rounding "$f" "--set output.series_dt=1e-30" "series_dt" "cannot advance t" -- --set output.series_dt=1e-30
+expect_fail tiny_profile_bins "$f" "--set output.profile_width=1e-9" "profile_width" "bins a frame" -- --set output.profiles=all --set output.profile_width=1e-9 --set run.stop_R_chi=8
+
 echo "$pass passed, $fail failed"
 [[ $fail -eq 0 ]]

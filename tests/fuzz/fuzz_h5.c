@@ -247,16 +247,12 @@ static void read_all(const char *path)
             if (col_fingers_analyze(&c, &fi, &e) == 0) col_fingers_free(&fi);
             col_rings rg;
             (void)col_rings_spacing(&c, &rg, &e);
-            col_profiles p;
-            memset(&p, 0, sizeof p);
-            col_profile_bins b = {0};
-            if (col_profiles_analyze(&c, &b, &p, &e) == 0) col_profiles_free(&p);
             col_frame_free(&fr);
         }
         col_h5_reader_close(r);
     }
-    static const long which[] = {COL_RESTART_LATEST, 0, -1};
-    for (int q = 0; q < 3; q++) {
+    static const long which[] = {COL_RESTART_LATEST, 0};
+    for (int q = 0; q < 2; q++) {
         col_sim s;
         if (col_sim_init(&s, 1e-2, 1, 1, COL_GEOM_FREE, 0, 3, &e) != 0) continue;
         col_restart_point at;
@@ -273,6 +269,43 @@ static void read_all(const char *path)
     size_t n = 0, w = 0;
     if (col_h5_frames(path, &t, &n, &e) == 0) free(t);
     if (col_h5_read_dataset(path, "/series/R", &v, &n, &w, &e) == 0) free(v);
+    /* the tables colony analyze reads, and the ring and profile analyses on them */
+    static const char *const sn[] = {"/series/time", "/series/R", "/series/area"}, *const dn[] = {
+        "/divisions/time", "/divisions/id", "/divisions/parent", "/divisions/position"};
+    static const char *const bn[] = {"/profiles/lo", "/profiles/hi", "/profiles/count", "/profiles/overlap"},
+                             *const on[] = {"/profiles/offset"};
+    static const size_t w1[] = {1, 1, 1, 1}, dw[] = {1, 1, 1, 2};
+    double *sv[3], *dv[4], *bv[4], *po[1];
+    size_t ns = 0, nd = 0, nb = 0, np = 0;
+    const int sok = col_h5_read_table(path, sn, w1, 3, 0, sv, &ns, &e) == 0;
+    const int dok = col_h5_read_table(path, dn, dw, 4, 0, dv, &nd, &e) == 0;
+    if (sok && dok) {
+        col_rings rg = {0};
+        (void)col_rings_cycle_time(&(col_division_log){nd, dv[0], dv[1], dv[2], dv[3]}, sv[0], sv[1], ns, 5, &rg, &e);
+    }
+    if (col_h5_read_table(path, bn, w1, 4, 0x8u, bv, &nb, &e) == 0) {
+        if (col_h5_read_table(path, on, w1, 1, 0, po, &np, &e) == 0) {
+            if (col_offsets_check(po[0], np, nb, "/profiles/offset", &e) == 0 && np >= 2) {
+                col_frame fr;
+                if (col_h5_read_frame(path, 0, &fr, &e) == 0) {
+                    const size_t b0 = (size_t)po[0][0];
+                    const col_profile_bins b = {.n = (size_t)po[0][1] - b0, .lo = bv[0] + b0, .hi = bv[1] + b0,
+                                                .count = bv[2] + b0, .overlap = bv[3] ? bv[3] + b0 : NULL};
+                    col_cells c = col_cells_of_frame(&fr);
+                    col_profiles p;
+                    memset(&p, 0, sizeof p);
+                    if (col_profiles_analyze(&c, &b, &p, &e) == 0) col_profiles_free(&p);
+                    col_frame_free(&fr);
+                }
+            }
+            free(po[0]);
+        }
+        for (int q = 0; q < 4; q++) free(bv[q]);
+    }
+    if (sok)
+        for (int q = 0; q < 3; q++) free(sv[q]);
+    if (dok)
+        for (int q = 0; q < 4; q++) free(dv[q]);
     const char *parts[1] = {path};
     col_h5_join_info ji;
     if (col_h5_join(parts, 1, joined, &ji, &e) == 0) remove(joined);

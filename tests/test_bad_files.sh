@@ -1,0 +1,67 @@
+#!/usr/bin/env bash
+# Hostile run files, one of each class: every reader (render, movie, analyze, run --restart, join) refuses
+# them with exit 1 and a message naming the file, the dataset or attribute and what was expected; none
+# crashes (a crash exits with 128 + the signal). The files are a small valid run changed with h5py.
+#   usage: tests/test_bad_files.sh path/to/colony [WORKDIR]
+source "$(dirname "$0")/lib.sh"
+py=/usr/bin/python3
+$py -c 'import h5py, numpy' 2>/dev/null || { check "python3 with h5py and numpy (python3-h5py)" false; finish; exit; }
+small_colony "$tmp/s.ini" "t_end = 3" "[output]" "frame_dt = 0.5" "series_dt = 0.1" "fields = overlap velocity" \
+  "profiles = all"
+"$colony" run "$tmp/s.ini" -o "$tmp/good.h5" -q 2>/dev/null
+check "the reference run" "[ -s '$tmp/good.h5' ]"
+
+# bad NAME 'PYTHON (f is the open copy)'
+bad() {
+  cp "$tmp/good.h5" "$tmp/$1.h5"
+  $py - "$tmp/$1.h5" <<EOF
+import sys, h5py, numpy as np
+f = h5py.File(sys.argv[1], "r+")
+$2
+f.close()
+EOF
+}
+bad negative_radius 'r = f["cells/radius"]; v = r[:]; v[-1] = -1; r[...] = v'
+bad nan_position 'p = f["cells/position"]; v = p[:]; v[2, 0] = np.nan; p[...] = v'
+bad decreasing_offsets 'o = f["frames/offset"]; v = o[:]; v[2], v[3] = v[3], v[2]; o[...] = v'
+bad offsets_past_end 'o = f["frames/offset"]; v = o[:]; v[-1] = 10**12; o[...] = v'
+bad rank3_positions 'del f["cells/position"]; f["cells/position"] = np.zeros((4, 2, 2))'
+bad array_attribute 'del f["checkpoint"].attrs["n"]; f["checkpoint"].attrs["n"] = np.arange(5)'
+bad string_attribute 'del f.attrs["theta1"]; f.attrs["theta1"] = "0.01"'
+bad short_series 'R = f["series/R"]; R.resize((3,))'
+bad division_positions 'del f["divisions/position"]; f["divisions/position"] = np.zeros(len(f["divisions/time"]))'
+bad profile_offsets 'o = f["profiles/offset"]; v = o[:]; v[1] = v[-1] + 5; o[...] = v'
+bad duplicate_ids 'i = f["checkpoint/id"]; v = i[:]; v[1] = v[0]; i[...] = v'
+bad checkpoint_dt 'f["checkpoint"].attrs["dt"] = -1.0'
+bad no_active 't = f["checkpoint/type"]; t[...] = np.ones(len(t), dtype=np.uint8)'
+bad restart_columns 'f["restart/scalars"].attrs["columns"] = "t,step"'
+
+# expect NAME STATUS PATTERN COMMAND...: the command exits with STATUS and its stderr matches PATTERN
+expect() {
+  local name=$1 want=$2 pat=$3
+  shift 3
+  "$@" >/dev/null 2>"$tmp/err"
+  local st=$?
+  check "$name: exit $st, '$(head -c 240 "$tmp/err" | tr '\n' ' ')'" "[ $st -eq $want ] && grep -q -E '$pat' '$tmp/err'"
+}
+expect "negative radius, render" 1 'radius -1.*expected' "$colony" render "$tmp/negative_radius.h5" -o "$tmp/x.png"
+expect "NaN position, movie" 1 'position \(nan.*expected a finite' "$colony" movie "$tmp/nan_position.h5" -o "$tmp/x.mp4"
+expect "decreasing offsets, render" 1 'frames/offset.*not the rows of a frame' "$colony" render "$tmp/decreasing_offsets.h5" --frame 2 -o "$tmp/x.png"
+expect "offsets past the cells, render" 1 'not the rows of a frame.*have' "$colony" render "$tmp/offsets_past_end.h5" -o "$tmp/x.png"
+expect "positions of rank 3, render" 1 'cells/position has rank 3 .*expected rank 2' "$colony" render "$tmp/rank3_positions.h5" -o "$tmp/x.png"
+expect "an array where a number belongs, restart" 1 'attribute n holds 5 values, expected one number' "$colony" run --restart "$tmp/array_attribute.h5" --frame 0 -o "$tmp/x.h5" -q
+expect "a string where a number belongs, render" 1 'attribute theta1 has another type, expected one number' "$colony" render "$tmp/string_attribute.h5" -o "$tmp/x.png"
+expect "a short series, analyze front" 1 'series/R has 3 rows.*must agree' "$colony" analyze "$tmp/short_series.h5" front
+expect "division positions of one column, analyze rings" 1 'divisions/position has 1 values a row, expected 2' "$colony" analyze "$tmp/division_positions.h5" rings
+expect "profile offsets past the bins, analyze profiles" 1 'profiles/offset\[1\].*offsets must' "$colony" analyze "$tmp/profile_offsets.h5" profiles
+expect "duplicate ids, restart" 1 'cell id [0-9]+ twice' "$colony" run --restart "$tmp/duplicate_ids.h5" -o "$tmp/x.h5" -q
+expect "dt < 0, restart" 1 'dt = -1.*expected' "$colony" run --restart "$tmp/checkpoint_dt.h5" -o "$tmp/x.h5" -q
+expect "no active cell, restart" 1 'no active cell' "$colony" run --restart "$tmp/no_active.h5" -o "$tmp/x.h5" -q
+expect "restart columns that lack a scalar, restart --frame 0" 1 "restart/scalars.*(no column|values a row)" "$colony" run --restart "$tmp/restart_columns.h5" --frame 0 -o "$tmp/x.h5" -q
+"$colony" join "$tmp/good.h5" -o "$tmp/j.h5" 2>/dev/null
+check "a single good part joins" "[ -s '$tmp/j.h5' ]"
+rm -f "$tmp/j.h5"
+"$colony" run --restart "$tmp/good.h5" --frame 2 -o "$tmp/b.h5" -q 2>/dev/null
+expect "a part whose positions have rank 3, join" 1 'cells/position.*rank' "$colony" join "$tmp/rank3_positions.h5" "$tmp/b.h5" -o "$tmp/j.h5"
+check "no output was left by any of them" "[ ! -e '$tmp/x.png' ] && [ ! -e '$tmp/x.mp4' ] && [ ! -e '$tmp/x.h5' ] && [ ! -e '$tmp/j.h5' ] && [ -z \"\$(ls '$tmp' | grep part)\" ]"
+finish
