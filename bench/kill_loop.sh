@@ -30,13 +30,18 @@ theta2 = 1
 type = free
 [run]
 seed = 3
-t_end = 1000
+t_end = 30
 [output]
 frame_dt = 1e-9
 fields = overlap velocity
 profiles = all
 EOF
 whole=0 clear=0 broken=0 early=0
+pid=
+# a run left behind would go on writing a frame every step until the disk is full: never leave one
+stop_run() { [ -n "$pid" ] && kill -9 "$pid" 2>/dev/null; }
+trap stop_run EXIT
+trap 'stop_run; exit 130' INT TERM
 start=$SECONDS
 for ((k = 1; k <= kills; k++)); do
   rm -f "$dir/run.h5" "$dir/run.h5.part"

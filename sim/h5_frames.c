@@ -309,7 +309,6 @@ static int create_all(col_h5 *h, const char *path, const col_scene *sc, col_err 
     COL_TRY(e, col_h5i_checkpoint_create(h, e));
     COL_TRY(e, make_status(h, e));
 
-    (void)path;
     COL_TRY(e, col_h5i_sync(h, e));
     return 0;
 }

@@ -519,8 +519,11 @@ int col_h5i_read_all(h5obj o, const char *name, hid_t mtype, size_t esize, size_
     COL_TRY(e, open_ds(o, name, pbuf, sizeof pbuf, &d, dims, e));
     int rc = 0;
     const hsize_t count = dims[0] * dims[1];
-    *buf = malloc((count ? count : 1) * esize);
-    if (!*buf) rc = COL_FAIL(e, "out of memory reading %s:%s", d.file, d.path);
+    *buf = NULL;
+    if (dims[1] == 0 && dims[0] > 0) /* rows of nothing: a caller indexing its rows would read past the buffer */
+        rc = COL_FAIL(e, "%s:%s has %llu rows of 0 values", d.file, d.path, (unsigned long long)dims[0]);
+    else if (!(*buf = malloc((count ? count : 1) * esize)))
+        rc = COL_FAIL(e, "out of memory reading %s:%s", d.file, d.path);
     else if (count && H5Dread(d.id, mtype, H5S_ALL, H5S_ALL, H5P_DEFAULT, *buf) < 0)
         rc = col_h5i_fail(e, __func__, __LINE__, "H5Dread", d, NULL);
     H5Dclose(d.id);
