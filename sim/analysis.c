@@ -175,28 +175,55 @@ int col_rings_spacing(const col_cells *c, col_rings *r, col_err *e)
     return 0;
 }
 
+typedef struct id_row {
+    double id;
+    size_t row;
+} id_row;
+
+static int cmp_id_row(const void *a, const void *b)
+{
+    const id_row *x = a, *y = b;
+    return x->id != y->id ? (x->id > y->id) - (x->id < y->id) : (x->row > y->row) - (x->row < y->row);
+}
+
+/* The last birth row of the daughter with this id, or -1 (ix sorted by id, then row). */
+static long birth_row(const id_row *ix, size_t n, double id)
+{
+    size_t lo = 0, hi = n; /* the first entry past id */
+    while (lo < hi) {
+        const size_t mid = lo + (hi - lo) / 2;
+        if (ix[mid].id <= id) lo = mid + 1;
+        else hi = mid;
+    }
+    return lo > 0 && ix[lo - 1].id == id ? (long)ix[lo - 1].row : -1;
+}
+
 int col_rings_cycle_time(const col_division_log *d, const double *series_t, const double *series_R, size_t ns,
                          double chi, col_rings *r, col_err *e)
 {
     if (ns == 0) return COL_FAIL(e, "rings: the run has no time series (/series) to place the front");
-    /* ids are dense integers: index the birth rows by id */
-    double maxid = 0;
-    for (size_t k = 0; k < d->n; k++) maxid = fmax(maxid, d->id[k]);
-    long *row = malloc(((size_t)maxid + 2) * sizeof *row);
-    if (!row) return COL_FAIL(e, "out of memory for %.0f cell ids", maxid);
-    for (size_t k = 0; k <= (size_t)maxid + 1; k++) row[k] = -1;
-    for (size_t k = 0; k < d->n; k++) row[(size_t)d->id[k]] = (long)k;
+    /* the birth rows sorted by id (a stored file's ids need not be dense, nor sane) */
+    id_row *ix = malloc((d->n ? d->n : 1) * sizeof *ix);
+    if (!ix) return COL_FAIL(e, "out of memory for %zu division rows", d->n);
+    for (size_t k = 0; k < d->n; k++) {
+        if (!(d->id[k] >= 0 && d->id[k] == floor(d->id[k]) && d->id[k] < 9.007199254740992e15)) {
+            free(ix);
+            return COL_FAIL(e, "rings: /divisions/id[%zu] = %g: expected an integer id >= 0", k, d->id[k]);
+        }
+        ix[k] = (id_row){d->id[k], k};
+    }
+    qsort(ix, d->n, sizeof *ix, cmp_id_row);
     double tsum = 0;
     size_t tn = 0, j = 0;
     for (size_t k = 0; k < d->n; k += 2) { /* two rows per division: the first daughter's */
-        const double p = d->parent[k];
-        if (p < 0 || p > maxid || row[(size_t)p] < 0) continue;
-        const size_t b = (size_t)row[(size_t)p]; /* the mother's own birth row */
+        const long br = birth_row(ix, d->n, d->parent[k]);
+        if (br < 0) continue;
+        const size_t b = (size_t)br; /* the mother's own birth row */
         const double tb = d->time[b], rb = hypot(d->pos[2 * b] - r->cx, d->pos[2 * b + 1] - r->cy);
         while (j + 1 < ns && series_t[j + 1] <= tb) j++;
         if (rb >= series_R[j] - 1 && series_R[j] > 2 * chi) tsum += d->time[k] - tb, tn++; /* front cells, once R > 2 chi */
     }
-    free(row);
+    free(ix);
     r->t_c = tn ? tsum / tn : NAN;
     r->cycles = tn;
     return 0;
