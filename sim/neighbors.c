@@ -49,24 +49,26 @@ int col_grid_build(col_grid *g, const col_sim *s, col_err *e)
     if (!(cs > 0)) cs = 1;
     g->periodic_x = s->geometry == COL_GEOM_CHANNEL;
     g->width = s->width;
+    if (!isfinite(xmax - xmin) || !isfinite(ymax - ymin))
+        return COL_FAIL(e, "step %lld: the cells spread over x %g .. %g, y %g .. %g: beyond what a grid can span",
+                        (long long)s->step, xmin, xmax, ymin, ymax);
     for (;;) {
+        /* the counts as doubles first: a sparse spread (a few far-flung cells, or a restored state's huge
+         * positions) must neither cost more than O(N) memory nor overflow an int; coarser cells keep the
+         * search correct, only less selective */
+        const double fy = floor((ymax - ymin) / cs) + 1,
+                     fx = g->periodic_x ? fmax(1, floor(s->width / cs)) : floor((xmax - xmin) / cs) + 1;
+        if (fx * fy > 4.0 * n + 64) {
+            cs *= 1.5;
+            continue;
+        }
         g->cs = cs;
         g->y0 = ymin;
-        g->ny = (int)((ymax - ymin) / cs) + 1;
-        if (g->periodic_x) {
-            g->x0 = 0;
-            g->nx = (int)(s->width / cs);
-            if (g->nx < 1) g->nx = 1;
-            g->csx = s->width / g->nx;
-        } else {
-            g->x0 = xmin;
-            g->nx = (int)((xmax - xmin) / cs) + 1;
-            g->csx = cs;
-        }
-        /* A sparse spread (a few far-flung cells) must not cost more than O(N) memory: coarser cells
-         * keep the search correct, only less selective. */
-        if ((double)g->nx * g->ny <= 4.0 * n + 64) break;
-        cs *= 1.5;
+        g->ny = (int)fy;
+        g->nx = (int)fx;
+        g->x0 = g->periodic_x ? 0 : xmin;
+        g->csx = g->periodic_x ? s->width / g->nx : cs;
+        break;
     }
     if (g->periodic_x && g->nx >= 3) {
         g->ncols = 3, g->cols[0] = -1, g->cols[1] = 0, g->cols[2] = 1;
