@@ -475,38 +475,32 @@ static int open_ds(h5obj o, const char *name, char *pbuf, size_t pn, h5obj *d, h
     return 0;
 }
 
-int col_h5i_read_ds(h5obj o, const char *name, hid_t mtype, size_t n, size_t width, void *buf, col_err *e)
+/* Rows [o0, o0 + n) of dataset name of o; exact: it must have o0 + n rows, no more (the shape, the width and
+ * the range are checked by col_h5i_read_rows). */
+static int read_part(h5obj o, const char *name, hid_t mtype, hsize_t o0, size_t n, size_t width, int exact, void *buf,
+                     col_err *e)
 {
     char pbuf[512];
     h5obj d;
     hsize_t dims[2];
     COL_TRY(e, open_ds(o, name, pbuf, sizeof pbuf, &d, dims, e));
-    int rc = 0;
-    if (dims[0] != n || dims[1] != width)
-        rc = COL_FAIL(e, "%s:%s has %llu x %llu values, expected %zu x %zu", d.file, d.path,
-                      (unsigned long long)dims[0], (unsigned long long)dims[1], n, width);
-    else if (n && H5Dread(d.id, mtype, H5S_ALL, H5S_ALL, H5P_DEFAULT, buf) < 0)
-        rc = col_h5i_fail(e, __func__, __LINE__, "H5Dread", d, NULL);
+    const int rc = exact && dims[0] != o0 + n
+                       ? COL_FAIL(e, "%s:%s has %llu rows, expected %llu", d.file, d.path, (unsigned long long)dims[0],
+                                  (unsigned long long)(o0 + n))
+                       : col_h5i_read_rows(d, mtype, o0, n, width, buf, e);
     H5Dclose(d.id);
     return rc;
+}
+
+int col_h5i_read_ds(h5obj o, const char *name, hid_t mtype, size_t n, size_t width, void *buf, col_err *e)
+{
+    return read_part(o, name, mtype, 0, n, width, 1, buf, e);
 }
 
 int col_h5i_read_slice(h5obj o, const char *name, hid_t mtype, hsize_t o0, size_t n, size_t width, void *buf,
                        col_err *e)
 {
-    char pbuf[512];
-    h5obj d;
-    hsize_t dims[2];
-    COL_TRY(e, open_ds(o, name, pbuf, sizeof pbuf, &d, dims, e));
-    int rc = 0;
-    if (dims[1] != width || dims[0] < o0 || dims[0] - o0 < n)
-        rc = COL_FAIL(e, "%s:%s has %llu x %llu values, expected at least %llu x %zu (rows %llu .. %llu)", d.file,
-                      d.path, (unsigned long long)dims[0], (unsigned long long)dims[1],
-                      (unsigned long long)(o0 + n), width, (unsigned long long)o0, (unsigned long long)(o0 + n));
-    else
-        rc = col_h5i_read_rows(d, mtype, o0, n, width, buf, e);
-    H5Dclose(d.id);
-    return rc;
+    return read_part(o, name, mtype, o0, n, width, 0, buf, e);
 }
 
 int col_h5i_read_all(h5obj o, const char *name, hid_t mtype, size_t esize, size_t *rows, size_t *width, void **buf,
