@@ -210,6 +210,7 @@ int colony_cmd_analyze(int argc, char **argv)
         return 2;
     }
     const char *run = args[0], *what = args[1];
+    if (colony_check_io("colony analyze", NULL, &run, 1)) return 2;
     /* an option that this WHAT does not read is a mistake, not something to ignore */
     if (!isnan(at) && strcmp(what, "profiles")) {
         fprintf(stderr, "colony analyze: --at applies to profiles only (%s: use --frame K)\n", what);

@@ -49,9 +49,10 @@ int colony_opt_operand(colony_opts *o, const char **slots, int n, const char *wh
 void colony_opt_unknown(colony_opts *o);
 /* Report a problem: "CMD: " and the message. Returns -1. */
 int colony_opts_fail(colony_opts *o, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
-/* Is the output path the same file as one of the n inputs (the same path, a symlink or a hard link to it)?
- * Then "CMD: the output must not be an input (PATH is INPUT)" is reported and 1 returned. */
-int colony_output_is_input(const char *cmd, const char *out, const char *const *inputs, int n);
+/* Before a command writes: can each of the n inputs be read, and is the output (NULL: none) none of them (the
+ * same path, a symlink or a hard link)? If not, "CMD: cannot open INPUT: reason" or "CMD: the output must not
+ * be an input (PATH is INPUT)" is reported and 1 returned (the command exits with 2). */
+int colony_check_io(const char *cmd, const char *out, const char *const *inputs, int n);
 /* SIGINT or SIGTERM from here on removes OUT.part, the output being written, and ends the process as the
  * signal would (the commands that write one file: movie, render, panel, join). */
 void colony_remove_part_on_signal(const char *out);

@@ -44,7 +44,7 @@ int colony_cmd_join(int argc, char **argv)
         /* reported */
     } else if (np < 1 || !out) {
         usage_join(stderr);
-    } else if (!colony_output_is_input("colony join", out, parts, np)) {
+    } else if (!colony_check_io("colony join", out, parts, np)) {
         colony_remove_part_on_signal(out);
         col_err e = {0};
         col_h5_join_info info;

@@ -57,7 +57,7 @@ int colony_cmd_movie(int argc, char **argv)
         usage(stderr);
         return 2;
     }
-    if (colony_output_is_input("colony movie", out, runs, nruns)) return 2;
+    if (colony_check_io("colony movie", out, runs, nruns)) return 2;
     const char *run = runs[0];
     col_err e = {0};
     col_h5_reader *rd = NULL; /* the file being encoded, opened once for all its frames */

@@ -10,6 +10,7 @@
 #include <stdarg.h>
 #include <stdio.h>
 #include <string.h>
+#include <errno.h>
 #include <signal.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -36,9 +37,14 @@ int colony_opts_fail(colony_opts *o, const char *fmt, ...)
     return -1;
 }
 
-int colony_output_is_input(const char *cmd, const char *out, const char *const *inputs, int n)
+int colony_check_io(const char *cmd, const char *out, const char *const *inputs, int n)
 {
     struct stat so, si;
+    for (int i = 0; i < n; i++)
+        if (inputs[i] && access(inputs[i], R_OK) != 0) {
+            fprintf(stderr, "%s: cannot open %s: %s\n", cmd, inputs[i], strerror(errno));
+            return 1;
+        }
     if (!out || stat(out, &so) != 0) return 0; /* an output that does not exist yet is no input */
     for (int i = 0; i < n; i++) {
         if (inputs[i] && stat(inputs[i], &si) == 0 && si.st_dev == so.st_dev && si.st_ino == so.st_ino) {

@@ -99,7 +99,7 @@ int colony_cmd_panel(int argc, char **argv)
         else if (colony_opt_is_operand(&o)) runs[nruns++] = o.arg;
         else colony_opt_unknown(&o);
     }
-    if (o.err || !nruns || !out || colony_output_is_input("colony panel", out, runs, nruns)) {
+    if (o.err || !nruns || !out || colony_check_io("colony panel", out, runs, nruns)) {
         if (!o.err && (!nruns || !out)) usage(stderr);
         free(runs);
         return 2;

@@ -182,7 +182,7 @@ int colony_cmd_render(int argc, char **argv)
         usage(stderr);
         return 2;
     }
-    if (colony_output_is_input("colony render", out, &run, 1)) return 2;
+    if (colony_check_io("colony render", out, &run, 1)) return 2;
     col_err e = {0};
     col_frame fr;
     if (col_h5_read_frame(run, frame, &fr, &e)) {

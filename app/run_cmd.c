@@ -150,7 +150,7 @@ int colony_cmd_run(int argc, char **argv)
         strncat(defout, restart ? "_restart.h5" : ".h5", sizeof defout - strlen(defout) - 1);
         out = defout;
     }
-    if (!no_output && colony_output_is_input("colony run", out, restart ? &restart : &scene, 1)) {
+    if (!no_output && colony_check_io("colony run", out, restart ? &restart : &scene, 1)) {
         free(sets);
         return 2;
     }
