@@ -147,12 +147,23 @@ static double active_extent(const col_cells *c, double cx, double cy)
     return R;
 }
 
+/* Can n cells fill `count` bins of about a cell's size? A colony's front columns and annuli are fewer than its
+ * cells (a channel's row alone holds width cells); a stored frame that says otherwise (a hostile width, or
+ * far-flung positions) would ask for memory out of proportion to what it holds. NaN does not fit. */
+static int bins_fit(double count, size_t n)
+{
+    return count <= 4.0 * (double)n + 64;
+}
+
 int col_rings_spacing(const col_cells *c, col_rings *r, col_err *e)
 {
     *r = (col_rings){.spacing = NAN, .t_c = NAN};
     col_cells_centroid(c, &r->cx, &r->cy);
     const double cx = r->cx, cy = r->cy, R = r->R = active_extent(c, cx, cy);
     const double h = 0.5, r0 = 0.3 * R, r1 = R - 1;
+    if (!bins_fit((r1 - r0) / h, c->n))
+        return COL_FAIL(e, "rings: %.3g annuli for %zu cells (R = %g a): the frame's positions are not a colony's",
+                        (r1 - r0) / h, c->n, R);
     const size_t nb = r1 > r0 + 8 * h ? (size_t)((r1 - r0) / h) : 0;
     if (nb == 0) return COL_FAIL(e, "colony too small (R = %.3g a)", R);
     double *sum = calloc(nb + 1, sizeof *sum), *cnt = calloc(nb + 1, sizeof *cnt);
@@ -313,6 +324,9 @@ int col_fingers_analyze(const col_cells *c, col_fingers *f, col_err *e)
     const double R = active_extent(c, cx, cy);
     /* the front: per column (channel) or arc (free) of about 1 a, the outermost active centre */
     const double span = f->span = c->channel ? c->width : 2 * M_PI * R;
+    if (!bins_fit(span, c->n))
+        return COL_FAIL(e, "fingers: a front %g a long would take %.3g columns for %zu cells: the frame's width or "
+                           "positions are not a colony's", span, span, c->n);
     const size_t nb = f->ncols = span >= 8 ? (size_t)span : 8;
     double *h = f->height = malloc(nb * sizeof *h);
     if (!h) return COL_FAIL(e, "out of memory for %zu front columns", nb);
