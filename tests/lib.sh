@@ -3,6 +3,8 @@
 set -u
 colony=$1
 tmp=${2:-$(mktemp -d)}
+# a mount an earlier, killed run of a test left inside its folder (test_nothing_lost's tmpfs) would stop rm
+awk -v t="$tmp/" 'index($2, t) == 1 { print $2 }' /proc/mounts 2>/dev/null | while read -r m; do umount "$m"; done
 rm -rf "$tmp" && mkdir -p "$tmp"
 here=$(cd "$(dirname "$0")/.." && pwd)
 pass=0 fail=0

@@ -74,6 +74,8 @@ if [ "$(id -u)" -ne 0 ] || ! mkdir -p "$tmp/full" || ! mount -t tmpfs -o size=1m
   echo "skip - a full disk: needs root to mount a small tmpfs"
 else
   d=$tmp/full
+  # a test stopped half way must not leave the tmpfs mounted (the next run could not remove its folder)
+  trap 'umount "$d" 2>/dev/null' EXIT
   cp "$tmp/run.h5" "$tmp/old.png" "$tmp/old.mp4" "$d/"
   head -c 1048576 /dev/zero >"$d/filler" 2>/dev/null
   rm -f "$d/filler" && head -c $(( $(df -k --output=avail "$d" | tail -1) * 1024 - 120000 )) /dev/zero >"$d/filler"
@@ -90,6 +92,6 @@ else
   "$colony" movie "$tmp/run.h5" -o "$d/old.mp4" --size 512x512 2>"$tmp/e"; st=$?
   check "movie onto a full disk: exit 1 naming old.mp4.part, old MP4 intact, no .part left" \
     "[ $st -eq 1 ] && grep -q 'old.mp4.part' '$tmp/e' && cmp -s '$d/old.mp4' '$tmp/mp4.copy' && [ ! -e '$d/old.mp4.part' ]"
-  umount "$d"
+  umount "$d" && trap - EXIT
 fi
 finish
