@@ -5,9 +5,18 @@
 #include "colony_render.h"
 #include "colony_run.h"
 
-/* The reporter of the terminal: messages on stderr ("colony: ..."; with *quiet only set-up facts), a
- * progress line when stderr is a terminal and not quiet. quiet must outlive the reporter. */
-col_reporter colony_terminal_reporter(const int *quiet);
+/* What a command shows on stderr (app/report.c). */
+typedef struct colony_terminal {
+    int quiet;              /* only set-up facts and errors: no progress, warnings or summary */
+    double every;           /* stderr not a terminal: a plain progress line every this many seconds (0: none) */
+    double start, last;     /* the reporter's own clock (zero to start) */
+} colony_terminal;
+/* The reporter of the terminal: messages on stderr ("colony: ..."), and unless quiet a live progress line on a
+ * terminal or a plain one every t->every seconds in a log. t must outlive the reporter. */
+col_reporter colony_terminal_reporter(colony_terminal *t);
+/* The threads a command uses when --threads is not given: OMP_NUM_THREADS (OpenMP reads it), else
+ * SLURM_CPUS_PER_TASK (a Slurm job's allocation), else every core. Sets OpenMP's count; returns it. */
+int colony_default_threads(int threads);
 
 #include <math.h>
 
@@ -95,6 +104,15 @@ int colony_opt_list(colony_opts *o, double *v, int min, int max, col_range r, in
 #define COLONY_NONNEG ((col_range){0, INFINITY, 1, 0})
 
 /* ---------- commands ---------- */
+
+/* Exit statuses of colony run (and of a sweep's runs, recorded in its manifest); README, "Batch runs". */
+enum {
+    COLONY_EXIT_DONE = 0,       /* a stop condition of the scene */
+    COLONY_EXIT_FAILED = 1,     /* a runtime error: /run/status says which */
+    COLONY_EXIT_USAGE = 2,      /* bad usage, scene or input, or an existing output without --force */
+    COLONY_EXIT_WALL_TIME = 75, /* stopped by [run] wall_time (EX_TEMPFAIL): continue with --restart */
+    COLONY_EXIT_SIGNAL = 128,   /* + the signal: interrupted (SIGINT 130, SIGTERM 143) */
+};
 
 /* colony run SCENE ... (app/run_cmd.c) */
 int colony_cmd_run(int argc, char **argv);

@@ -7,6 +7,8 @@
 
 #include <limits.h>
 #include <math.h>
+#include <omp.h>
+#include <stdlib.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <string.h>
@@ -292,4 +294,16 @@ int colony_opt_picture(colony_opts *o, colony_picture_opts *p)
     else if (colony_opt(o, "--sinusoid", NULL)) p->sinusoid = 1;
     else return 0;
     return 1;
+}
+
+int colony_default_threads(int threads)
+{
+    if (threads <= 0 && !getenv("OMP_NUM_THREADS")) {
+        const char *slurm = getenv("SLURM_CPUS_PER_TASK");
+        char *end;
+        const long n = slurm ? strtol(slurm, &end, 10) : 0;
+        if (slurm && *end == 0 && n > 0 && n <= 4096) threads = (int)n;
+    }
+    if (threads > 0) omp_set_num_threads(threads);
+    return omp_get_max_threads();
 }

@@ -1,13 +1,23 @@
-/* The terminal's reporter: what colony's commands show on stderr of the library's messages and progress. */
+/* The terminal's reporter: what colony's commands show on stderr of the library's messages and progress:
+ * a live line (carriage returns) on a terminal; in a batch log (stderr a file or a pipe) a plain line every
+ * so many seconds, which a log keeps readable. */
 #include "app.h"
 
 #include <stdio.h>
+#include <time.h>
 #include <unistd.h>
+
+static double wall_now(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
 
 static void term_log(col_log_level level, const char *msg, void *user)
 {
-    const int quiet = *(const int *)user;
-    if (quiet && level != COL_LOG_INFO) return; /* -q: no warnings about dt, no closing statistics */
+    const colony_terminal *t = user;
+    if (t->quiet && level != COL_LOG_INFO) return; /* -q: no warnings about dt, no closing statistics */
     fprintf(stderr, "colony: %s%s\n", level == COL_LOG_WARNING ? "warning: " : "", msg);
 }
 
@@ -24,7 +34,26 @@ static void term_progress(const col_progress *p, void *user)
     fflush(stderr);
 }
 
-col_reporter colony_terminal_reporter(const int *quiet)
+/* a batch log: one plain line every t->every seconds (the first after that long), none for final reports */
+static void log_progress(const col_progress *p, void *user)
 {
-    return (col_reporter){.log = term_log, .progress = *quiet || !isatty(2) ? NULL : term_progress, .user = (void *)quiet};
+    colony_terminal *t = user;
+    const double now = wall_now();
+    if (t->start == 0) t->start = t->last = now;
+    if (p->final || now - t->last < t->every) return;
+    t->last = now;
+    if (p->task[0] == 'm')
+        fprintf(stderr, "colony: progress: %.0f s: preparing the medium: %zu particles, step %d, largest overlap %.3g a "
+                        "(target %.3g)\n", now - t->start, p->particles, p->step, p->overlap, p->target);
+    else
+        fprintf(stderr, "colony: progress: %.0f s: t = %.4g, N = %zu, %s/chi = %.4g, %.0f steps/s, ETA %.0f s\n",
+                now - t->start, p->t, p->active, p->channel ? "L" : "R", p->size_chi, p->steps_per_s, p->eta);
+    fflush(stderr);
+}
+
+col_reporter colony_terminal_reporter(colony_terminal *t)
+{
+    void (*progress)(const col_progress *, void *) = NULL;
+    if (!t->quiet) progress = isatty(2) ? term_progress : t->every > 0 ? log_progress : NULL;
+    return (col_reporter){.log = term_log, .progress = progress, .user = t};
 }

@@ -13,7 +13,7 @@
 static void usage_run(FILE *f)
 {
     fprintf(f,
-            "usage: colony run SCENE [-o OUT.h5] [--set section.key=value]... [--threads N] [--quiet]\n"
+            "usage: colony run SCENE [-o OUT.h5] [--force] [--set section.key=value]... [--threads N] [--quiet]\n"
             "       colony run --restart RUN.h5 [--frame K] [-o OUT.h5] [--set section.key=value]...\n"
             "\n"
             "Simulate SCENE (an INI file, keys in scenes/README.md) until its first stop condition.\n"
@@ -26,9 +26,10 @@ static void usage_run(FILE *f)
             "                        written as FILE.part and renamed when the run ends: an earlier FILE\n"
             "                        stays until then, and a killed run leaves FILE.part, every complete\n"
             "                        frame readable and a restart point\n"
+            "  --force               replace an existing OUT (without it, an existing OUT is refused: exit 2)\n"
             "  --set S.K=V           override a scene key, e.g. --set run.seed=7 (repeatable)\n"
-            "  --threads N           OpenMP threads (default: OMP_NUM_THREADS or all cores); results do not\n"
-            "                        depend on it\n"
+            "  --threads N           OpenMP threads (default: OMP_NUM_THREADS, else SLURM_CPUS_PER_TASK, else\n"
+            "                        all cores); results do not depend on it\n"
             "  --restart RUN.h5      continue a run, finished, interrupted or killed (a killed run is\n"
             "                        RUN.h5.part; default output: RUN_restart.h5)\n"
             "  --frame K             with --restart: continue from frame K instead (-1 the last, -2 ...)\n"
@@ -40,23 +41,43 @@ static void usage_run(FILE *f)
             "                        extent of stop_R_chi / stop_L_chi when the scene has one, else it follows\n"
             "  --fps N               frame rate of --movie (default 10)\n"
             "  -q, --quiet           no progress line, no warnings and no summary (set-up facts and errors stay)\n"
-            "  --check               check the scene and print what the run would do (scales, integrator and\n"
-            "                        why, time step, stop conditions), then exit without running\n"
+            "  --check               check the scene, build its initial state and print what the run would do\n"
+            "                        (scales, integrator and why, time step, stop conditions) and an estimate\n"
+            "                        of its cells, steps and wall time; writes nothing\n"
+            "  --progress-every S    stderr not a terminal (a batch log): a plain progress line every S\n"
+            "                        seconds (default 60; 0: none); on a terminal the live line\n"
             "  -h, --help            this text\n"
             "\n"
-            "Progress (t, N, R/chi or L/chi, steps/s, ETA) goes to stderr when it is a terminal; a summary line\n"
-            "ends every run. SIGINT or SIGTERM (Ctrl-C) stops the run cleanly: the last state is stored as a frame\n"
-            "and as the checkpoint, /run/status says \"interrupted\", and --restart continues it.\n"
-            "Exit status 0 on success, 1 on a failed run, 2 on bad usage or a bad scene, 130 if interrupted.\n");
+            "Progress (t, N, R/chi or L/chi, steps/s, ETA) goes to stderr; a summary line ends every run. SIGINT\n"
+            "or SIGTERM (Ctrl-C, a batch system's time limit) stops the run cleanly: the last state is stored as a\n"
+            "frame and as the checkpoint, /run/status says \"interrupted\", and --restart continues it.\n"
+            "\n"
+            "Exit status:\n"
+            "  0    done: a stop condition of the scene (t_end, stop_R_chi, stop_L_chi, max_cells)\n"
+            "  75   stopped by [run] wall_time (EX_TEMPFAIL): not done, continue it with --restart (resubmit)\n"
+            "  130  interrupted by SIGINT, 143 by SIGTERM (128 + the signal); continue it with --restart\n"
+            "  2    bad usage, a bad scene or input file, or an output that exists (without --force)\n"
+            "  1    the run failed (an instability, a full disk, ...): /run/status says why\n");
 }
 
-/* colony run --check: what the scene asks for, as the run would take it. */
-static void print_check(const col_scene *sc)
+/* colony run --check: what the scene asks for, as the run would take it, its initial state built, and an
+ * estimate of the run (sim/estimate.c) with the wall time from a measured force evaluation. */
+static int print_check(const col_scene *sc, const col_reporter *rep, col_err *e)
 {
     const double chi = col_chi(sc->theta1), beta_min = col_scene_beta_min(sc);
     const double bound = col_dt_bound_dense(sc->theta1, sc->theta2, beta_min);
     char why[512];
     const col_integrator *in = col_scene_integrator(sc, why, sizeof why);
+    col_sim s;
+    if (col_scene_setup(sc, &s, rep, NULL, e)) {
+        if (!e->status) e->status = 2;
+        return col_err_push(e, __func__, __LINE__);
+    }
+    const size_t n0 = s.n, active0 = col_count_active(&s);
+    col_sim_free(&s);
+    col_estimate est;
+    double sec = NAN;
+    if (col_scene_estimate(sc, &est, e) || col_measure_eval_seconds(&sec, e)) return col_err_push(e, __func__, __LINE__);
     printf("scene: %s: valid\n", sc->path);
     printf("model: Theta1 = %g, Theta2 = %g: chi = %.4g a, u0 = %.4g a/t*, d_c = %.4g a\n", sc->theta1, sc->theta2, chi,
            col_u0(sc->theta1), 1 / sc->theta2);
@@ -65,6 +86,7 @@ static void print_check(const col_scene *sc)
     if (sc->has_medium)
         printf("medium: beta = %g, %s %g chi\n", sc->beta, sc->geometry == COL_GEOM_CHANNEL ? "thickness" : "outer radius",
                sc->geometry == COL_GEOM_CHANNEL ? sc->medium_thickness : sc->medium_radius);
+    printf("initial state: %zu particles (%zu active cells)\n", n0, active0);
     printf("integrator: %s (requested %s; %s)\n", in ? in->name : "?", sc->integrator, why);
     printf("dt: %s; explicit Euler's bound for a dense packing 2/(%.1f Theta2/(Theta1 beta_min)) = %.4g t*\n",
            sc->dt_auto ? "auto" : "fixed", COL_LAMBDA_DENSE, bound);
@@ -76,21 +98,31 @@ static void print_check(const col_scene *sc)
     if (sc->max_cells > 0) printf(" %ld active cells;", sc->max_cells);
     if (sc->wall_time > 0) printf(" %g s of wall time;", sc->wall_time);
     printf("\n");
+    if (isinf(est.t)) {
+        printf("estimate: no stop condition but wall_time: the run goes on for %g s\n", sc->wall_time);
+        return 0;
+    }
+    const double wall = est.work * sec;
+    printf("estimate: %s at t = %.3g t*, %s/chi = %.3g, ~%.3g cells (%.3g particles), ~%.3g steps of %.3g t*\n",
+           est.stop, est.t, sc->geometry == COL_GEOM_CHANNEL ? "L" : "R", est.size_chi, est.cells, est.particles,
+           est.steps, est.dt);
+    printf("estimate: ~%.3g particle force evaluations x %.3g ns each (measured now, %d threads) = ~%.3g s of wall time\n",
+           est.work, 1e9 * sec, omp_get_max_threads(), wall);
+    if (sc->wall_time > 0 && wall > sc->wall_time)
+        printf("estimate: wall_time = %g s stops the run first\n", sc->wall_time);
+    return 0;
 }
 
-static volatile int interrupted;
-static void on_signal(int sig)
-{
-    (void)sig;
-    interrupted = 1;
-}
+static volatile int interrupted; /* the signal that stopped the run, 0 while none */
+static void on_signal(int sig) { interrupted = sig; }
 
 int colony_cmd_run(int argc, char **argv)
 {
     const char *scene = NULL, *out = NULL, *restart = NULL, *movie = NULL, *frames = NULL, *field = "size";
     int rw = 1024, rh = 1024, fps = 10;
     char **sets = calloc((size_t)argc + 1, sizeof *sets);
-    int nsets = 0, quiet = 0, no_output = 0, threads = 0, check = 0, has_frame = 0;
+    int nsets = 0, no_output = 0, threads = 0, check = 0, has_frame = 0, force = 0;
+    colony_terminal term = {.every = 60};
     long restart_frame = COL_RESTART_LATEST;
     if (!sets) return 1;
     colony_opts args;
@@ -113,8 +145,10 @@ int colony_cmd_run(int argc, char **argv)
         else if (colony_opt(&args, "--restart", NULL)) restart = colony_opt_str(&args);
         else if (colony_opt(&args, "--frame", NULL)) has_frame = 1, colony_opt_frame(&args, &restart_frame);
         else if (colony_opt(&args, "--no-output", NULL)) no_output = 1;
-        else if (colony_opt(&args, "--quiet", "-q")) quiet = 1;
+        else if (colony_opt(&args, "--quiet", "-q")) term.quiet = 1;
         else if (colony_opt(&args, "--check", NULL)) check = 1;
+        else if (colony_opt(&args, "--force", NULL)) force = 1;
+        else if (colony_opt(&args, "--progress-every", NULL)) colony_opt_num(&args, &term.every, COLONY_NONNEG);
         else if (!colony_opt_operand(&args, &scene, 1, "scene")) colony_opt_unknown(&args);
     }
     if (args.err) {
@@ -136,7 +170,7 @@ int colony_cmd_run(int argc, char **argv)
         free(sets);
         return 2;
     }
-    if (threads > 0) omp_set_num_threads(threads);
+    colony_default_threads(threads);
     char defout[1100];
     if (!out && !no_output) {
         const char *src = restart ? restart : scene;
@@ -150,7 +184,12 @@ int colony_cmd_run(int argc, char **argv)
         strncat(defout, restart ? "_restart.h5" : ".h5", sizeof defout - strlen(defout) - 1);
         out = defout;
     }
-    if (!no_output && colony_check_io("colony run", out, restart ? &restart : &scene, 1)) {
+    if (!no_output && !check && colony_check_io("colony run", out, restart ? &restart : &scene, 1)) {
+        free(sets);
+        return 2;
+    }
+    if (!no_output && !check && !force && access(out, F_OK) == 0) {
+        fprintf(stderr, "colony run: %s exists: give --force to replace it (when the run ends), or another -o\n", out);
         free(sets);
         return 2;
     }
@@ -172,16 +211,18 @@ int colony_cmd_run(int argc, char **argv)
         return 2;
     }
     if (check) {
-        print_check(&sc);
+        const col_reporter rep = colony_terminal_reporter(&term);
+        const int crc = print_check(&sc, &rep, &e);
+        if (crc) col_err_print(&e, "colony");
         col_scene_free(&sc);
         free(sets);
-        return 0;
+        return crc ? (e.status ? e.status : 1) : 0;
     }
     struct sigaction sa = {0};
     sa.sa_handler = on_signal;
     sigaction(SIGINT, &sa, NULL);
     sigaction(SIGTERM, &sa, NULL);
-    col_run_opts o = {.out_path = no_output ? NULL : out, .report = colony_terminal_reporter(&quiet),
+    col_run_opts o = {.out_path = no_output ? NULL : out, .report = colony_terminal_reporter(&term),
                       .restart = restart, .restart_frame = restart_frame, .interrupt = &interrupted};
     colony_insitu ins;
     int have_ins = 0;
@@ -207,12 +248,14 @@ int colony_cmd_run(int argc, char **argv)
         if (colony_insitu_close(&ins, &e2)) {
             col_err_print(&e2, "colony");
             if (!rc) rc = -1;
-        } else if (!quiet) {
+        } else if (!term.quiet) {
             fprintf(stderr, "colony: rendered %zu frames%s%s%s%s\n", ins.count, movie ? " -> " : "", movie ? movie : "",
                     frames ? " and PNGs in " : "", frames ? frames : "");
         }
     }
     col_scene_free(&sc);
     free(sets);
-    return interrupted ? 130 : rc ? (e.status ? e.status : 1) : 0;
+    if (interrupted) return 128 + interrupted;
+    if (rc) return e.status ? e.status : 1;
+    return !strcmp(r.stop_reason, "wall_time") ? COLONY_EXIT_WALL_TIME : 0;
 }

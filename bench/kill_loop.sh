@@ -45,7 +45,7 @@ trap 'stop_run; exit 130' INT TERM
 start=$SECONDS
 for ((k = 1; k <= kills; k++)); do
   rm -f "$dir/run.h5" "$dir/run.h5.part"
-  "$colony" run "$dir/tiny.ini" -o "$dir/run.h5" -q >/dev/null 2>&1 &
+  "$colony" run "$dir/tiny.ini" -o "$dir/run.h5" --force -q >/dev/null 2>&1 &
   pid=$!
   for ((w = 0; w < 500; w++)); do # the first frame is in the file (read without locking: it is being written)
     f="$dir/run.h5"

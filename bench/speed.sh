@@ -66,7 +66,7 @@ for c in "${cases[@]}"; do
     bin=$cur; [ $v = base ] && bin=$basebin
     log=out/bench/speed_${c}_$v.log
     # shellcheck disable=SC2046
-    OMP_WAIT_POLICY=passive "$bin" run $(args_of "$c") --threads "$threads" -o "$tmp/$c.$v.h5" 2> "$log" || {
+    OMP_WAIT_POLICY=passive "$bin" run $(args_of "$c") --threads "$threads" --force -o "$tmp/$c.$v.h5" 2> "$log" || {
       echo "speed: $c ($v) failed, see $log" >&2; exit 1; }
     # the run's summary lines: "... steps = S, ..., wall W s, ..." and "per step (...): E force evaluations ...,
     # X of the force evaluations were division-relaxation substeps; R steps redone" (builds before 2026-12-17:

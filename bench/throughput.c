@@ -31,27 +31,6 @@ static void count_contact(size_t i, size_t j, void *z)
     *(double *)z += 1;
 }
 
-/* The state of ../shared/bench/lammps/in.disks: n disks, radii uniform in [0.7, 1.0], uniform in a square
- * at packing fraction 0.95 (side from <r^2> = 0.73, as there), K = mu = 1 (Theta1 = Theta2 = 1), then 100
- * untimed Euler steps of dt = 0.02 with radii fixed. The square's edges are free (LAMMPS: periodic); at
- * 1e4 disks about 4 % of them lie within two diameters of an edge. */
-static int packing(col_sim *g, long n, col_err *e)
-{
-    COL_TRY(e, col_sim_init(g, 1.0, 1.0, 1.0, COL_GEOM_FREE, 0, 1, e));
-    COL_TRY(e, col_sim_reserve(g, (size_t)n, e));
-    const double side = sqrt((double)n * M_PI * 0.73 / 0.95);
-    for (long k = 0; k < n; k++) {
-        const double a = 0.7 + 0.3 * col_rng_uniform(4928459, (uint64_t)k, 0);
-        const double x = side * col_rng_uniform(4928459, (uint64_t)k, 1), y = side * col_rng_uniform(4928459, (uint64_t)k, 2);
-        if (col_sim_add(g, x, y, a, COL_ACTIVE, -1, e) < 0) return col_err_push(e, __func__, __LINE__);
-    }
-    g->mechanics_only = 1;
-    g->dt = 0.02;
-    for (int k = 0; k < 100; k++) COL_TRY(e, col_step(g, e));
-    g->mechanics_only = 0;
-    return 0;
-}
-
 int colony_bench_throughput(int argc, char **argv)
 {
     static const char *const case_names[] = {"mechanics", "growth_step", NULL};
@@ -99,7 +78,7 @@ int colony_bench_throughput(int argc, char **argv)
         col_sim g;
         omp_set_num_threads(maxthreads);
         const double tg = omp_get_wtime();
-        if (packing(&g, sizes[q], &e)) goto fail;
+        if (col_sim_pack_disks(&g, sizes[q], &e)) goto fail;
         fprintf(stderr, "packed and relaxed %zu disks in %.1f s\n", g.n, omp_get_wtime() - tg);
         for (int mech = 1; mech >= 0; mech--) {
             if (!(cases & (mech ? 2 : 1))) continue;

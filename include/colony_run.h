@@ -96,6 +96,35 @@ int col_parse_number(const char *v, const col_range *r, double *out, char *why, 
 int col_scene_setup(const col_scene *sc, col_sim *s, const col_reporter *report, const volatile int *interrupt,
                     col_err *e);
 
+/* ---------- what a run will cost (sim/estimate.c) ---------- */
+
+/* Active cells per a^2 of a grown colony, measured: N / (pi R^2) of free colonies at R = 4 chi and 8 chi
+ * (README, "Batch runs"); the channel uses it per w L. */
+#define COL_COLONY_DENSITY 0.40
+typedef struct col_estimate {
+    const char *integrator; /* the method the run takes (auto resolved) */
+    double dt;              /* its step (t*): the scene's, or dt = auto's for that method */
+    const char *stop;       /* the stop condition reached first: "t_end", "stop_R_chi", "stop_L_chi",
+                             * "max_cells", or "wall_time" when only the wall clock stops the run */
+    double t;               /* when (t*); INFINITY for "wall_time" (the rest then stays 0) */
+    double size_chi;        /* R/chi (free) or L/chi (channel) then, from the continuum front (Eqs. (10), (11)) */
+    double cells;           /* active cells then: COL_COLONY_DENSITY x the colony's area */
+    double particles;       /* with the passive medium */
+    double steps;           /* t / dt */
+    double work;            /* particle force evaluations: the integrator's cost per t* (col_integrator.cost)
+                             * x the time integral of the particle count; NaN for a method without a cost */
+} col_estimate;
+/* The estimate of sc's run, from the scene alone (no state is built). The front of a free colony ignores a
+ * passive annulus (the estimate is then short). */
+int col_scene_estimate(const col_scene *sc, col_estimate *est, col_err *e);
+/* Seconds per particle force evaluation through a Verlet list at OpenMP's current thread count, measured
+ * on a dense packing of 4000 disks (col_sim_pack_disks) over 40 evaluations (~0.1 s in all). */
+int col_measure_eval_seconds(double *seconds, col_err *e);
+/* The packing of ../shared/bench/lammps/in.disks: n disks, radii uniform in [0.7, 1.0], uniform in a square
+ * at packing fraction 0.95 (side from <r^2> = 0.73), Theta1 = Theta2 = 1, then 100 Euler steps of dt = 0.02
+ * with radii fixed. g is initialised here (free it also after a failure). */
+int col_sim_pack_disks(col_sim *g, long n, col_err *e);
+
 /* ---------- HDF5 output (sim/h5_frames.c, sim/h5_checkpoint.c); schema in README.md ---------- */
 
 typedef struct col_h5 col_h5;

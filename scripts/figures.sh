@@ -16,7 +16,7 @@ C=./build/colony
 mkdir -p "$out/runs"
 run() { # name, overrides...
   local name=$1; shift
-  "$C" run scenes/ci_free.ini -q --threads 2 -o "$out/runs/$name.h5" --set output.profiles=none "$@"
+  "$C" run scenes/ci_free.ini -q --force --threads 2 -o "$out/runs/$name.h5" --set output.profiles=none "$@"
 }
 echo "figures: Fig. 1a"
 for t1 in 3e-3 1e-2 1e-1; do for t2 in 0.1 1 10; do
@@ -33,7 +33,7 @@ done; done
   --title "Fig. 2 (CI size): into a passive annulus, Theta2 = 1"
 echo "figures: Fig. 4b, 4d"
 ch() { # name, width, beta
-  "$C" run scenes/ci_channel.ini -q --threads 2 -o "$out/runs/$1.h5" --set geometry.width=$2 --set model.theta1=0.01 \
+  "$C" run scenes/ci_channel.ini -q --force --threads 2 -o "$out/runs/$1.h5" --set geometry.width=$2 --set model.theta1=0.01 \
     --set model.theta2=1 --set medium.beta=$3 --set medium.thickness=5 --set run.t_end=6 --set run.stop_L_chi=1000 --set output.frame_dt=1 \
     --set output.profiles=none
 }

@@ -6,7 +6,7 @@ bash scripts/install-deps.sh
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build build -j"$(nproc)"
 mkdir -p out
-./build/colony run scenes/default.ini -o out/default.h5
+./build/colony run scenes/default.ini -o out/default.h5 --force
 ./build/colony render out/default.h5 --color size -o out/default_size.png
 ./build/colony movie out/default.h5 --color size -o out/default_size.mp4
 echo "wrote out/default.h5 (schema: README.md; h5py or h5dump), out/default_size.png and out/default_size.mp4"

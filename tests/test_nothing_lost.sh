@@ -79,7 +79,7 @@ else
   cp "$tmp/run.h5" "$tmp/old.png" "$tmp/old.mp4" "$d/"
   head -c 1048576 /dev/zero >"$d/filler" 2>/dev/null
   rm -f "$d/filler" && head -c $(( $(df -k --output=avail "$d" | tail -1) * 1024 - 120000 )) /dev/zero >"$d/filler"
-  "$colony" run "$tmp/s.ini" --set run.t_end=6 -o "$d/run.h5" -q 2>"$tmp/e"; st=$?
+  "$colony" run "$tmp/s.ini" --set run.t_end=6 -o "$d/run.h5" --force -q 2>"$tmp/e"; st=$?
   check "run onto a full disk: exit 1 (not a crash: $st), one error naming the file ($(head -c 160 "$tmp/e"))" \
     "[ $st -eq 1 ] && [ \$(grep -c 'error' '$tmp/e') -eq 1 ] && grep -q 'run.h5.part' '$tmp/e' && grep -q 'No space left' '$tmp/e'"
   check "... the earlier run.h5 intact, and run.h5.part readable whole (its last complete flush)" \

@@ -76,6 +76,7 @@ expect_fail() {
     done
     [[ $# -gt 0 ]] && shift
     local err="$DIR/$name.err"
+    rm -f "$DIR/$name.h5"
     "$BIN" run "$scene" -o "$DIR/$name.h5" "$@" >"$DIR/$name.out" 2>"$err"
     local rc=$?
     local why=()
@@ -94,6 +95,7 @@ expect_ok() {
     local name=$1 scene=$2
     shift 2
     local err="$DIR/$name.err"
+    rm -f "$DIR/$name.h5"
     "$BIN" run "$scene" -o "$DIR/$name.h5" "$@" >"$DIR/$name.out" 2>"$err"
     local rc=$?
     if [[ $rc -eq 0 && -s "$DIR/$name.h5" ]]; then

@@ -1,0 +1,124 @@
+/* What a run will cost before it runs: the stop condition it reaches first, when, at what size and cell
+ * count, in how many steps and how much work (colony run --check; colony sweep orders its runs by it and
+ * scales its ETA). The colony's size follows the continuum theory (Eqs. (10), (11); a channel into a passive
+ * slab: Supplement S4), its cell count a dense packing's density, and the work the integrators' own cost
+ * model (col_integrator.cost, force evaluations per t* through a Verlet list). */
+#include "colony_run.h"
+#include "colony_theory.h"
+
+#include <math.h>
+#include <omp.h>
+#include <string.h>
+
+/* dlambda/dt of the front, lambda = R/chi or L/chi in chi per t* (u0 / chi = 2 / t*) */
+static double front_rate(const col_scene *sc, double lam)
+{
+    if (sc->geometry == COL_GEOM_CHANNEL)
+        return 2 * (sc->has_medium ? col_th_channel_speed_medium(lam, sc->beta, sc->medium_thickness)
+                                   : col_th_channel_speed(lam));
+    return 2 * col_th_front_speed(lam); /* a passive annulus slows it: the estimate is then low */
+}
+
+/* active cells of a colony of size lam chi */
+static double cells_of(const col_scene *sc, double lam)
+{
+    const double chi = col_chi(sc->theta1);
+    if (sc->geometry == COL_GEOM_CHANNEL) return COL_COLONY_DENSITY * sc->width * lam * chi;
+    return fmax(1, COL_COLONY_DENSITY * M_PI * pow(lam * chi, 2));
+}
+
+static double scene_dt(const col_scene *sc, const col_integrator *in)
+{
+    if (!sc->dt_auto) return sc->dt;
+    if (!strcmp(in->name, "rkc")) return COL_RKC_DT_AUTO;
+    if (!strcmp(in->name, "rkc1")) return COL_RKC1_DT_AUTO;
+    const double bound = col_dt_bound_dense(sc->theta1, sc->theta2, col_scene_beta_min(sc));
+    return col_dt_explicit_auto(bound, COL_DT_SAFETY);
+}
+
+int col_scene_estimate(const col_scene *sc, col_estimate *est, col_err *e)
+{
+    memset(est, 0, sizeof *est);
+    char why[512];
+    const col_integrator *in = col_scene_integrator(sc, why, sizeof why);
+    if (!in) return COL_FAIL(e, "%s: [run] integrator: unknown '%s'", sc->path, sc->integrator);
+    const double chi = col_chi(sc->theta1);
+    const int channel = sc->geometry == COL_GEOM_CHANNEL;
+    const double medium = sc->has_medium ? col_scene_initial_particles(sc) - (channel ? sc->width : 1) : 0;
+    /* the initial colony's size: one cell (radius a), a row (height a) or a block */
+    double lam = channel && sc->init_cells == COL_INIT_BLOCK ? sc->init_depth : 1 / chi;
+    const double stop_lam = channel ? sc->stop_L_chi : sc->stop_R_chi;
+    const col_cost_query q = {sc->theta1, sc->theta2, col_scene_beta_min(sc), sc->dt_auto ? 0 : sc->dt};
+    const double evals_per_t = in->cost ? in->cost(&q) : NAN;
+    est->integrator = in->name;
+    est->dt = scene_dt(sc, in);
+    /* march in u = ln lambda (the early growth is exponential, the late one linear): dt/du = lambda / rate */
+    enum { NONE, T_END, SIZE, CELLS } which = NONE;
+    const double du = 1e-3;
+    double t = 0, cell_time = 0;
+    const int bounded = sc->t_end > 0 || stop_lam > 0 || sc->max_cells > 0;
+    for (long k = 0; bounded && which == NONE && k < 100000000; k++) {
+        const double n = cells_of(sc, lam);
+        if (sc->t_end > 0 && t >= sc->t_end) which = T_END;
+        else if (stop_lam > 0 && lam >= stop_lam) which = SIZE;
+        else if (sc->max_cells > 0 && n >= (double)sc->max_cells) which = CELLS;
+        if (which != NONE) break;
+        const double rate = front_rate(sc, lam);
+        if (!(rate > 0)) break; /* a slab that stops the front: nothing predictable */
+        double h = du * lam / rate, next = lam * exp(du);
+        if (sc->t_end > 0 && t + h > sc->t_end) { /* land on t_end */
+            h = sc->t_end - t;
+            next = lam + h * rate;
+        }
+        cell_time += h * 0.5 * (n + cells_of(sc, next));
+        t += h;
+        lam = next;
+    }
+    static const char *const names[] = {"wall_time", "t_end", "stop_R_chi", "max_cells"};
+    est->stop = which == SIZE && channel ? "stop_L_chi" : names[which];
+    if (which == NONE) {
+        est->t = INFINITY;
+        return 0;
+    }
+    est->t = t;
+    est->size_chi = lam;
+    est->cells = cells_of(sc, lam);
+    est->particles = est->cells + medium;
+    est->steps = ceil(t / est->dt);
+    est->work = evals_per_t * (cell_time + medium * t);
+    return 0;
+}
+
+int col_sim_pack_disks(col_sim *g, long n, col_err *e)
+{
+    COL_TRY(e, col_sim_init(g, 1.0, 1.0, 1.0, COL_GEOM_FREE, 0, 1, e));
+    COL_TRY(e, col_sim_reserve(g, (size_t)n, e));
+    const double side = sqrt((double)n * M_PI * 0.73 / 0.95);
+    for (long k = 0; k < n; k++) {
+        const double a = 0.7 + 0.3 * col_rng_uniform(4928459, (uint64_t)k, 0);
+        const double x = side * col_rng_uniform(4928459, (uint64_t)k, 1), y = side * col_rng_uniform(4928459, (uint64_t)k, 2);
+        if (col_sim_add(g, x, y, a, COL_ACTIVE, -1, e) < 0) return col_err_push(e, __func__, __LINE__);
+    }
+    g->mechanics_only = 1;
+    g->dt = 0.02;
+    for (int k = 0; k < 100; k++) COL_TRY(e, col_step(g, e));
+    g->mechanics_only = 0;
+    return 0;
+}
+
+int col_measure_eval_seconds(double *seconds, col_err *e)
+{
+    col_sim g;
+    const long n = 4000;
+    const int reps = 40;
+    if (col_sim_pack_disks(&g, n, e)) {
+        col_sim_free(&g);
+        return col_err_push(e, __func__, __LINE__);
+    }
+    int rc = col_forces(&g, e); /* the list is built: the timed evaluations run through it */
+    const double t0 = omp_get_wtime();
+    for (int k = 0; k < reps && !rc; k++) rc = col_forces(&g, e);
+    *seconds = (omp_get_wtime() - t0) / ((double)reps * (double)g.n);
+    col_sim_free(&g);
+    return rc ? col_err_push(e, __func__, __LINE__) : 0;
+}
