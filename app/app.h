@@ -116,6 +116,8 @@ enum {
 
 /* colony run SCENE ... (app/run_cmd.c) */
 int colony_cmd_run(int argc, char **argv);
+/* colony sweep FILE -o DIR: a grid of runs (app/sweep_cmd.c) */
+int colony_cmd_sweep(int argc, char **argv);
 /* colony join: one file from a run and its continuations (app/join_cmd.c) */
 int colony_cmd_join(int argc, char **argv);
 /* colony render RUN.h5 ... */

@@ -149,6 +149,9 @@ size_t col_h5_nframes(const col_h5 *h);
 
 /* The "scene_source" and "scene_overrides" attributes of a run, malloc'ed. */
 int col_h5_read_scene(const char *path, char **source, char **overrides, col_err *e);
+/* /run/status of a run into status (n bytes, cut to fit): "running" (being written, or killed), the stop
+ * condition ("t_end", "stop_R_chi", ..., "interrupted", "wall_time") or "error: " and the message. */
+int col_h5_read_status(const char *path, char *status, size_t n, col_err *e);
 /* Where a restart continues from. */
 typedef struct col_restart_point {
     long frame;             /* the frame, or -1: the checkpoint */

@@ -293,3 +293,37 @@ int col_h5_read_dataset(const char *path, const char *name, double **data, size_
     H5Fclose(f);
     return rc ? col_err_push(e, __func__, __LINE__) : 0;
 }
+
+int col_h5_read_status(const char *path, char *status, size_t n, col_err *e)
+{
+    if (n) *status = 0;
+    hid_t f;
+    COL_TRY(e, col_h5i_open_read(path, &f, e));
+    const h5obj fo = {f, path, "/run/status"};
+    char *buf = calloc(STATUS_LEN + 1, 1);
+    h5op op = {0};
+    hid_t d = H5I_INVALID_HID, ft = H5I_INVALID_HID, t = H5I_INVALID_HID;
+    if (!buf) {
+        H5Fclose(f);
+        return COL_FAIL(e, "%s: out of memory", __func__);
+    }
+    RUN(&op, "H5Dopen2", d = H5Dopen2(f, "/run/status", H5P_DEFAULT));
+    RUN(&op, "H5Dget_type", ft = H5Dget_type(d));
+    int ok = !op.call && H5Tget_class(ft) == H5T_STRING && !H5Tis_variable_str(ft) && H5Tget_size(ft) <= STATUS_LEN;
+    if (!op.call && ok) {
+        RUN(&op, "H5Tcopy", t = H5Tcopy(H5T_C_S1));
+        RUN(&op, "H5Tset_size", H5Tset_size(t, STATUS_LEN + 1));
+        RUN(&op, "H5Tset_strpad", H5Tset_strpad(t, H5T_STR_NULLTERM));
+        RUN(&op, "H5Dread", H5Dread(d, t, H5S_ALL, H5S_ALL, H5P_DEFAULT, buf));
+    }
+    if (t >= 0) H5Tclose(t);
+    if (ft >= 0) H5Tclose(ft);
+    if (d >= 0) H5Dclose(d);
+    H5Fclose(f);
+    int rc = 0;
+    if (op.call) rc = H5OP_FAIL(&op, fo, NULL);
+    else if (!ok) rc = COL_FAIL(e, "%s: /run/status is not a fixed-length string of at most %d bytes", path, STATUS_LEN);
+    else snprintf(status, n, "%s", buf);
+    free(buf);
+    return rc ? col_err_push(e, __func__, __LINE__) : 0;
+}

@@ -1,0 +1,752 @@
+/* colony sweep's model: the sweep file (INI, read by libinih like scenes), the grid's runs and their names,
+ * each run's state from its files, the execution of one run (fresh, continued or retried) and the manifest.
+ * The schedulers (app/sweep_cmd.c locally, app/sweep_mpi.c under MPI) only decide who runs what. */
+#include "sweep.h"
+
+#include <errno.h>
+#include <fcntl.h>
+#include <ini.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include <unistd.h>
+
+const char *colony_job_status_name(colony_job_status s)
+{
+    static const char *const names[] = {"pending", "running", "done", "failed", "interrupted"};
+    return names[s];
+}
+
+/* ---------- the sweep file ---------- */
+
+typedef struct parse_ctx {
+    colony_sweep *sw;
+    FILE *f;
+    int line;              /* the line the reader handed out last */
+    col_err *e;
+    int failed;
+    int scene_line, seeds_line;
+} parse_ctx;
+
+static char *reader(char *str, int num, void *stream)
+{
+    parse_ctx *c = stream;
+    char *r = fgets(str, num, c->f);
+    if (r) c->line++;
+    return r;
+}
+
+static int fail_at(parse_ctx *c, int line, const char *fmt, const char *a, const char *b)
+{
+    if (!c->failed) {
+        char m[1024];
+        snprintf(m, sizeof m, fmt, a, b);
+        COL_FAIL(c->e, "%s:%d: %s", c->sw->path, line, m);
+        c->e->status = 2;
+    }
+    c->failed = 1;
+    return 0;
+}
+
+static char *trim(char *s)
+{
+    while (*s == ' ' || *s == '\t') s++;
+    size_t l = strlen(s);
+    while (l > 0 && (s[l - 1] == ' ' || s[l - 1] == '\t' || s[l - 1] == '\r' || s[l - 1] == '\n')) s[--l] = 0;
+    return s;
+}
+
+/* "a, b, c" into malloc'ed values; 0, or -1 naming the problem */
+static int split_list(parse_ctx *c, const char *what, const char *value, char ***out, int *n)
+{
+    char *copy = strdup(value);
+    if (!copy) return fail_at(c, c->line, "%s%s: out of memory", what, ""), -1;
+    int cap = 1;
+    for (const char *p = value; *p; p++) cap += *p == ',';
+    char **v = calloc((size_t)cap, sizeof *v);
+    int k = 0, rc = 0;
+    char *save = NULL;
+    if (!v) rc = -1;
+    for (char *tok = copy; v && !rc; tok = NULL) {
+        char *part = strtok_r(tok, ",", &save);
+        if (!part) break;
+        part = trim(part);
+        if (!*part) {
+            fail_at(c, c->line, "%s: an empty value in the list '%s' (values are separated by commas)", what, value);
+            rc = -1;
+        }
+        for (int q = 0; q < k && !rc; q++)
+            if (!strcmp(v[q], part)) {
+                fail_at(c, c->line, "%s: the value '%s' is given twice", what, part);
+                rc = -1;
+            }
+        if (!rc && !(v[k++] = strdup(part))) rc = -1;
+    }
+    if (!rc && k == 0) fail_at(c, c->line, "%s: no value (expected a comma-separated list, e.g. '%s = 1e-3, 1e-2')", what, what), rc = -1;
+    free(copy);
+    if (rc) {
+        for (int q = 0; q < k; q++) free(v[q]);
+        free(v);
+        return -1;
+    }
+    *out = v, *n = k;
+    return 0;
+}
+
+static int add_key(parse_ctx *c, colony_sweep_key **list, int *n, const char *section, const char *name,
+                   const char *value)
+{
+    const char *dot = strchr(name, '.');
+    if (!dot || dot == name || !dot[1] || strchr(dot + 1, '.'))
+        return fail_at(c, c->line, "[%s] %s: expected a scene key as section.key (e.g. model.theta1)", section, name);
+    for (int q = 0; q < *n; q++)
+        if (!strcmp((*list)[q].key, name)) {
+            char first[32];
+            snprintf(first, sizeof first, "%d", (*list)[q].line);
+            return fail_at(c, c->line, "%s: given twice (first at line %s)", name, first);
+        }
+    colony_sweep_key *l = realloc(*list, (size_t)(*n + 1) * sizeof *l);
+    if (!l) return fail_at(c, c->line, "%s%s: out of memory", name, "");
+    *list = l;
+    colony_sweep_key *k = &l[*n];
+    memset(k, 0, sizeof *k);
+    k->line = c->line;
+    if (!(k->key = strdup(name))) return fail_at(c, c->line, "%s%s: out of memory", name, "");
+    (*n)++;
+    if (!strcmp(section, "set")) {
+        char *v = strdup(value);
+        k->values = malloc(sizeof *k->values);
+        if (!v || !k->values) return free(v), fail_at(c, c->line, "%s%s: out of memory", name, "");
+        k->values[0] = v, k->nvalues = 1;
+        return 1;
+    }
+    return split_list(c, name, value, &k->values, &k->nvalues) ? 0 : 1;
+}
+
+static int handler(void *user, const char *section, const char *name, const char *value)
+{
+    parse_ctx *c = user;
+    if (c->failed) return 0;
+    colony_sweep *sw = c->sw;
+    if (!strcmp(section, "sweep")) {
+        if (!strcmp(name, "scene")) {
+            if (c->scene_line) return fail_at(c, c->line, "[sweep] scene: given twice%s%s", "", "");
+            c->scene_line = c->line;
+            if (!*value) return fail_at(c, c->line, "[sweep] scene: expected a scene file%s%s", "", "");
+            if (value[0] == '/') snprintf(sw->scene, sizeof sw->scene, "%s", value);
+            else {
+                const char *slash = strrchr(sw->path, '/');
+                snprintf(sw->scene, sizeof sw->scene, "%.*s%s", slash ? (int)(slash - sw->path + 1) : 0, sw->path, value);
+            }
+            return 1;
+        }
+        if (!strcmp(name, "seeds")) {
+            if (c->seeds_line) return fail_at(c, c->line, "[sweep] seeds: given twice%s%s", "", "");
+            c->seeds_line = c->line;
+            if (split_list(c, "[sweep] seeds", value, &sw->seeds, &sw->nseeds)) return 0;
+            for (int q = 0; q < sw->nseeds; q++) {
+                char *end;
+                errno = 0;
+                const unsigned long long s = strtoull(sw->seeds[q], &end, 10);
+                (void)s;
+                if (*end || errno || sw->seeds[q][0] == '-')
+                    return fail_at(c, c->line, "[sweep] seeds: '%s' is not a non-negative integer%s", sw->seeds[q], "");
+            }
+            return 1;
+        }
+        return fail_at(c, c->line, "[sweep]: unknown key '%s' (known: scene, seeds)%s", name, "");
+    }
+    if (!strcmp(section, "grid")) return add_key(c, &sw->grid, &sw->ngrid, "grid", name, value);
+    if (!strcmp(section, "set")) return add_key(c, &sw->set, &sw->nset, "set", name, value);
+    if (!*section) return fail_at(c, c->line, "key '%s' is outside any section (sections: [sweep], [grid], [set])%s", name, "");
+    return fail_at(c, c->line, "unknown section [%s] (known: [sweep], [grid], [set])%s", section, "");
+}
+
+/* a file name's part from a value: letters, digits, '.', '+', '-'; anything else '_' */
+static void name_part(char *dst, size_t n, const char *v)
+{
+    size_t k = 0;
+    for (; *v && k + 1 < n; v++, k++) {
+        const char ch = *v;
+        dst[k] = (ch >= 'a' && ch <= 'z') || (ch >= 'A' && ch <= 'Z') || (ch >= '0' && ch <= '9') || ch == '.' ||
+                         ch == '+' || ch == '-' ? ch : '_';
+    }
+    dst[k] = 0;
+}
+
+/* the short name of grid key q in file names: the part after the '.', or the whole key when two share it */
+static void key_label(const colony_sweep *sw, int q, char *dst, size_t n)
+{
+    const char *shortname = strchr(sw->grid[q].key, '.') + 1;
+    int shared = 0;
+    for (int r = 0; r < sw->ngrid; r++)
+        if (r != q && !strcmp(strchr(sw->grid[r].key, '.') + 1, shortname)) shared = 1;
+    name_part(dst, n, shared ? sw->grid[q].key : shortname);
+}
+
+/* Which key of the run's overrides a scene error is about: the line that gave it. */
+static int line_of(const colony_sweep *sw, const char *msg, int fallback)
+{
+    for (int q = 0; q < sw->ngrid; q++)
+        if (strstr(msg, sw->grid[q].key)) return sw->grid[q].line;
+    for (int q = 0; q < sw->nset; q++)
+        if (strstr(msg, sw->set[q].key)) return sw->set[q].line;
+    return fallback;
+}
+
+static int make_jobs(colony_sweep *sw, parse_ctx *c, col_err *e)
+{
+    long total = sw->nseeds ? sw->nseeds : 1;
+    for (int q = 0; q < sw->ngrid; q++) {
+        total *= sw->grid[q].nvalues;
+        if (total > 100000) {
+            COL_FAIL(e, "%s:%d: the grid has more than 100000 runs", sw->path, sw->grid[q].line);
+            e->status = 2;
+            return -1;
+        }
+    }
+    sw->jobs = calloc((size_t)total, sizeof *sw->jobs);
+    if (!sw->jobs) return COL_FAIL(e, "%s: out of memory for %ld runs", sw->path, total);
+    sw->njobs = (int)total;
+    for (int j = 0; j < sw->njobs; j++) {
+        colony_sweep_job *job = &sw->jobs[j];
+        job->value = calloc((size_t)sw->ngrid + 1, sizeof *job->value);
+        job->sets = calloc((size_t)(sw->nset + sw->ngrid + 1), sizeof *job->sets);
+        if (!job->value || !job->sets) return COL_FAIL(e, "%s: out of memory", sw->path);
+        long rest = j;
+        const int seed_i = sw->nseeds ? (int)(rest % sw->nseeds) : 0;
+        if (sw->nseeds) rest /= sw->nseeds;
+        for (int q = sw->ngrid - 1; q >= 0; q--) { /* the first key varies slowest */
+            job->value[q] = (int)(rest % sw->grid[q].nvalues);
+            rest /= sw->grid[q].nvalues;
+        }
+        size_t len = 0;
+        for (int q = 0; q < sw->nset; q++) {
+            if (asprintf(&job->sets[job->nsets++], "%s=%s", sw->set[q].key, sw->set[q].values[0]) < 0)
+                return COL_FAIL(e, "out of memory");
+        }
+        for (int q = 0; q < sw->ngrid; q++) {
+            const char *v = sw->grid[q].values[job->value[q]];
+            if (asprintf(&job->sets[job->nsets++], "%s=%s", sw->grid[q].key, v) < 0) return COL_FAIL(e, "out of memory");
+            char lab[128], val[256];
+            key_label(sw, q, lab, sizeof lab);
+            name_part(val, sizeof val, v);
+            len += (size_t)snprintf(job->name + len, len < sizeof job->name ? sizeof job->name - len : 0, "%s%s=%s",
+                                    q ? "_" : "", lab, val);
+        }
+        if (sw->nseeds) {
+            snprintf(job->seed, sizeof job->seed, "%s", sw->seeds[seed_i]);
+            if (asprintf(&job->sets[job->nsets++], "run.seed=%s", job->seed) < 0) return COL_FAIL(e, "out of memory");
+            snprintf(job->name + len, len < sizeof job->name ? sizeof job->name - len : 0, "%sseed=%s",
+                     sw->ngrid ? "_" : "", job->seed);
+        } else if (!sw->ngrid) {
+            snprintf(job->name, sizeof job->name, "run");
+        }
+        if (strlen(job->name) > 200) {
+            COL_FAIL(e, "%s:%d: the run name '%.60s...' is longer than 200 characters (shorter values or keys)", sw->path,
+                     sw->ngrid ? sw->grid[0].line : c->scene_line, job->name);
+            e->status = 2;
+            return -1;
+        }
+        for (int k = 0; k < j; k++)
+            if (!strcmp(sw->jobs[k].name, job->name)) {
+                COL_FAIL(e, "%s:%d: two runs would share the file name %s.h5 (values that differ only in characters "
+                            "other than letters, digits, '.', '+' and '-')", sw->path, sw->grid[0].line, job->name);
+                e->status = 2;
+                return -1;
+            }
+    }
+    return 0;
+}
+
+int colony_sweep_load(colony_sweep *sw, const char *path, col_err *e)
+{
+    memset(sw, 0, sizeof *sw);
+    snprintf(sw->path, sizeof sw->path, "%s", path);
+    parse_ctx c = {.sw = sw, .e = e};
+    if (!(c.f = fopen(path, "r"))) {
+        COL_FAIL(e, "cannot open %s: %s", path, strerror(errno));
+        e->status = 2;
+        return -1;
+    }
+    const int rc = ini_parse_stream(reader, &c, handler, &c);
+    fclose(c.f);
+    if (c.failed) return -1;
+    if (rc) {
+        COL_FAIL(e, "%s:%d: syntax error (expected [section] or key = value)", path, rc > 0 ? rc : c.line);
+        e->status = 2;
+        return -1;
+    }
+    if (!c.scene_line) {
+        COL_FAIL(e, "%s: [sweep] scene: missing (the scene every run starts from, relative to the sweep file)", path);
+        e->status = 2;
+        return -1;
+    }
+    for (int q = 0; q < sw->ngrid; q++)
+        for (int r = 0; r < sw->nset; r++)
+            if (!strcmp(sw->grid[q].key, sw->set[r].key)) {
+                COL_FAIL(e, "%s:%d: [set] %s is also swept in [grid] (line %d)", path, sw->set[r].line, sw->set[r].key,
+                         sw->grid[q].line);
+                e->status = 2;
+                return -1;
+            }
+    if (sw->nseeds)
+        for (int q = 0; q < sw->ngrid + sw->nset; q++) {
+            const colony_sweep_key *k = q < sw->ngrid ? &sw->grid[q] : &sw->set[q - sw->ngrid];
+            if (!strcmp(k->key, "run.seed")) {
+                COL_FAIL(e, "%s:%d: run.seed: give the seeds with [sweep] seeds (line %d)", path, k->line, c.seeds_line);
+                e->status = 2;
+                return -1;
+            }
+        }
+    if (access(sw->scene, R_OK) != 0) {
+        COL_FAIL(e, "%s:%d: [sweep] scene: cannot open %s: %s", path, c.scene_line, sw->scene, strerror(errno));
+        e->status = 2;
+        return -1;
+    }
+    COL_TRY(e, make_jobs(sw, &c, e));
+    /* every run's scene is loaded and checked before any runs */
+    for (int j = 0; j < sw->njobs; j++) {
+        colony_sweep_job *job = &sw->jobs[j];
+        col_scene sc;
+        col_err se = {0};
+        if (col_scene_load(&sc, sw->scene, job->sets, job->nsets, &se)) {
+            COL_FAIL(e, "%s:%d: run %s: %s", path, line_of(sw, se.msg, c.scene_line), job->name, se.msg);
+            e->status = 2;
+            return -1;
+        }
+        if (!sw->nseeds) snprintf(job->seed, sizeof job->seed, "%llu", (unsigned long long)sc.seed);
+        col_estimate est;
+        if (col_scene_estimate(&sc, &est, &se)) {
+            col_scene_free(&sc);
+            COL_FAIL(e, "%s: run %s: %s", path, job->name, se.msg);
+            return -1;
+        }
+        job->work = isfinite(est.work) ? est.work : 0;
+        col_scene_free(&sc);
+        job->r.job = j;
+    }
+    return 0;
+}
+
+void colony_sweep_free(colony_sweep *sw)
+{
+    for (int q = 0; q < sw->ngrid + sw->nset; q++) {
+        colony_sweep_key *k = q < sw->ngrid ? &sw->grid[q] : &sw->set[q - sw->ngrid];
+        for (int v = 0; v < k->nvalues; v++) free(k->values[v]);
+        free(k->values), free(k->key);
+    }
+    for (int q = 0; q < sw->nseeds; q++) free(sw->seeds[q]);
+    for (int j = 0; j < sw->njobs; j++) {
+        for (int q = 0; q < sw->jobs[j].nsets; q++) free(sw->jobs[j].sets[q]);
+        free(sw->jobs[j].sets), free(sw->jobs[j].value);
+    }
+    free(sw->seeds), free(sw->grid), free(sw->set), free(sw->jobs);
+    memset(sw, 0, sizeof *sw);
+}
+
+/* ---------- a run's files ----------
+ *   DIR/runs/NAME.h5        the run: complete (done, failed or interrupted)
+ *   DIR/runs/NAME.h5.part   being written, or left by a kill
+ *   DIR/runs/NAME.prev.h5   a killed run's file while it is being continued
+ *   DIR/runs/NAME.cont.h5   the continuation, joined into NAME.h5 as soon as it ends */
+
+typedef struct job_paths {
+    char run[4096], part[4104], prev[4104], cont[4104], contpart[4112];
+} job_paths;
+
+static void paths_of(const colony_sweep *sw, int j, const char *dir, job_paths *p)
+{
+    const char *n = sw->jobs[j].name;
+    snprintf(p->run, sizeof p->run, "%.3000s/runs/%.512s.h5", dir, n);
+    snprintf(p->part, sizeof p->part, "%s.part", p->run);
+    snprintf(p->prev, sizeof p->prev, "%.3000s/runs/%.512s.prev.h5", dir, n);
+    snprintf(p->cont, sizeof p->cont, "%.3000s/runs/%.512s.cont.h5", dir, n);
+    snprintf(p->contpart, sizeof p->contpart, "%s.part", p->cont);
+}
+
+static int exists(const char *p) { return access(p, F_OK) == 0; }
+
+static int is_done(const char *status)
+{
+    return !strcmp(status, "t_end") || !strcmp(status, "stop_R_chi") || !strcmp(status, "stop_L_chi") ||
+           !strcmp(status, "max_cells");
+}
+
+/* t, active cells and size of a run's last frame into r */
+static void summary_of(const char *path, colony_job_result *r)
+{
+    col_frame fr;
+    col_err e = {0};
+    if (col_h5_read_frame(path, -1, &fr, &e)) return;
+    col_cells c = col_cells_of_frame(&fr);
+    size_t active = 0;
+    for (size_t i = 0; i < fr.n; i++) active += fr.type[i] == COL_ACTIVE;
+    r->t = fr.t, r->cells = (double)active, r->size_chi = col_cells_size(&c) / col_chi(fr.theta1);
+    col_frame_free(&fr);
+}
+
+/* the outcome a finished file records */
+static void outcome_of(const char *path, const char *status, colony_job_result *r)
+{
+    if (is_done(status)) r->status = COLONY_JOB_DONE, r->exit = COLONY_EXIT_DONE, r->message[0] = 0;
+    else if (!strcmp(status, "wall_time"))
+        r->status = COLONY_JOB_INTERRUPTED, r->exit = COLONY_EXIT_WALL_TIME, snprintf(r->message, sizeof r->message, "stopped by wall_time");
+    else if (!strcmp(status, "interrupted"))
+        r->status = COLONY_JOB_INTERRUPTED, r->exit = COLONY_EXIT_SIGNAL + 2, snprintf(r->message, sizeof r->message, "interrupted");
+    else r->status = COLONY_JOB_FAILED, r->exit = COLONY_EXIT_FAILED, snprintf(r->message, sizeof r->message, "%s", status);
+    summary_of(path, r);
+}
+
+void colony_sweep_probe(colony_sweep *sw, int j, const char *dir)
+{
+    job_paths p;
+    paths_of(sw, j, dir, &p);
+    colony_job_result *r = &sw->jobs[j].r;
+    const double wall = r->wall_s;
+    memset(r, 0, sizeof *r);
+    r->job = j, r->wall_s = wall;
+    char status[512];
+    col_err e = {0};
+    if (exists(p.cont) || exists(p.contpart) || exists(p.prev) || exists(p.part)) {
+        r->status = COLONY_JOB_INTERRUPTED, r->exit = -1;
+        snprintf(r->message, sizeof r->message, "killed: continued from its last frame by the next sweep");
+        if (exists(p.part)) summary_of(p.part, r);
+    } else if (exists(p.run)) {
+        if (col_h5_read_status(p.run, status, sizeof status, &e)) {
+            r->status = COLONY_JOB_FAILED, r->exit = COLONY_EXIT_FAILED;
+            snprintf(r->message, sizeof r->message, "unreadable: %.440s", e.msg);
+        } else {
+            outcome_of(p.run, status, r);
+        }
+    } else {
+        r->status = COLONY_JOB_PENDING;
+    }
+}
+
+/* join pieces into the run's file, then remove them; 0, or -1 with e */
+static int consolidate(const job_paths *p, const char *base, const char *cont, col_err *e)
+{
+    const char *parts[2] = {base, cont};
+    col_h5_join_info info;
+    COL_TRY(e, col_h5_join(parts, 2, p->run, &info, e));
+    remove(cont);
+    if (strcmp(base, p->run)) remove(base);
+    return 0;
+}
+
+static int run_one(const colony_sweep *sw, int j, const char *restart, const char *out, const volatile int *interrupt,
+                   col_run_result *res, col_err *e)
+{
+    col_scene sc;
+    if (restart) {
+        /* the run's own scene text and overrides, named as its first part named it (the sweep's scene): the
+         * joined file's attributes are then those of an uninterrupted run */
+        char *text = NULL, *ov = NULL;
+        const int rc = col_h5_read_scene(restart, &text, &ov, e) ||
+                       col_scene_load_text(&sc, sw->scene, text, ov, NULL, 0, e);
+        free(text), free(ov);
+        if (rc) return col_err_push(e, __func__, __LINE__);
+    } else {
+        COL_TRY(e, col_scene_load(&sc, sw->scene, sw->jobs[j].sets, sw->jobs[j].nsets, e));
+    }
+    col_run_opts o = {.out_path = out, .restart = restart, .restart_frame = COL_RESTART_LATEST, .interrupt = interrupt};
+    const int rc = col_run(&sc, &o, res, e);
+    col_scene_free(&sc);
+    return rc;
+}
+
+static double wall_now(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+
+void colony_sweep_execute(const colony_sweep *sw, int j, const char *dir, int retry, const volatile int *interrupt,
+                          colony_job_result *r)
+{
+    const double t0 = wall_now();
+    job_paths p;
+    paths_of(sw, j, dir, &p);
+    memset(r, 0, sizeof *r);
+    r->job = j;
+    col_err e = {0};
+    char status[512] = "";
+    /* 1. pieces a killed sweep left: a continuation goes into the run's file first */
+    const char *base = exists(p.run) ? p.run : exists(p.prev) ? p.prev : NULL;
+    const char *cont = exists(p.cont) ? p.cont : exists(p.contpart) ? p.contpart : NULL;
+    if (base && cont && consolidate(&p, base, cont, &e)) remove(cont); /* unreadable: continue from base */
+    if (!exists(p.run) && exists(p.prev)) rename(p.prev, p.run); /* never continued: it is the run */
+    remove(p.cont), remove(p.contpart);
+    /* 2. a killed run's file becomes the base of its continuation */
+    const char *restart = NULL;
+    if (exists(p.part)) {
+        if (exists(p.run)) remove(p.run); /* an earlier complete file a failed retry left: the part is newer */
+        if (rename(p.part, p.prev) == 0) restart = p.prev;
+    } else if (exists(p.run) && col_h5_read_status(p.run, status, sizeof status, &e) == 0) {
+        if (!strcmp(status, "interrupted") || !strcmp(status, "wall_time")) restart = p.run;
+        else if (is_done(status) || !retry) { /* nothing to do: its outcome as the file says */
+            outcome_of(p.run, status, r);
+            return;
+        }
+    }
+    col_run_result res;
+    int rc;
+    if (restart) {
+        rc = run_one(sw, j, restart, p.cont, interrupt, &res, &e);
+        if (rc && !exists(p.cont) && restart == p.prev && !exists(p.run)) {
+            /* a killed file with no restart point (killed as it was created): start afresh */
+            remove(p.prev);
+            memset(&e, 0, sizeof e);
+            restart = NULL;
+            rc = run_one(sw, j, NULL, p.run, interrupt, &res, &e);
+        } else if (exists(p.cont)) {
+            col_err je = {0};
+            if (consolidate(&p, restart, p.cont, &je) && !rc) e = je, rc = -1;
+        }
+    } else {
+        rc = run_one(sw, j, NULL, p.run, interrupt, &res, &e);
+    }
+    r->wall_s = wall_now() - t0;
+    if (rc) {
+        r->status = COLONY_JOB_FAILED;
+        r->exit = e.status ? e.status : COLONY_EXIT_FAILED;
+        snprintf(r->message, sizeof r->message, "%.470s", e.msg);
+        if (exists(p.run)) summary_of(p.run, r);
+        return;
+    }
+    const double wall = r->wall_s;
+    outcome_of(p.run, res.stop_reason, r);
+    r->wall_s = wall;
+    if (!strcmp(res.stop_reason, "interrupted") && interrupt && *interrupt) r->exit = COLONY_EXIT_SIGNAL + *interrupt;
+}
+
+/* ---------- the manifest ---------- */
+
+static void csv_field(FILE *f, const char *s)
+{
+    if (!strpbrk(s, ",\"\n\r")) {
+        fputs(s, f);
+        return;
+    }
+    fputc('"', f);
+    for (; *s; s++) {
+        if (*s == '"') fputc('"', f);
+        fputc(*s == '\n' || *s == '\r' ? ' ' : *s, f);
+    }
+    fputc('"', f);
+}
+
+int colony_sweep_write_manifest(const colony_sweep *sw, const char *dir, col_err *e)
+{
+    char path[4096], tmp[4200];
+    snprintf(path, sizeof path, "%s/manifest.csv", dir);
+    snprintf(tmp, sizeof tmp, "%s/.manifest.csv.tmp", dir);
+    FILE *f = fopen(tmp, "w");
+    if (!f) return COL_FAIL(e, "cannot write %s: %s", tmp, strerror(errno));
+    for (int q = 0; q < sw->ngrid; q++) fprintf(f, "%s,", sw->grid[q].key);
+    fprintf(f, "seed,file,status,exit,wall_s,t,cells,size_chi,message\n");
+    for (int j = 0; j < sw->njobs; j++) {
+        const colony_sweep_job *job = &sw->jobs[j];
+        const colony_job_result *r = &job->r;
+        for (int q = 0; q < sw->ngrid; q++) {
+            csv_field(f, sw->grid[q].values[job->value[q]]);
+            fputc(',', f);
+        }
+        fprintf(f, "%s,runs/%s.h5,%s,", job->seed, job->name, colony_job_status_name(r->status));
+        const int ended = r->status != COLONY_JOB_PENDING && r->status != COLONY_JOB_RUNNING;
+        if (ended && r->exit >= 0) fprintf(f, "%d", r->exit);
+        fputc(',', f);
+        if (r->wall_s > 0) fprintf(f, "%.3f", r->wall_s);
+        fputc(',', f);
+        if (r->t > 0 || r->cells > 0) fprintf(f, "%.6g,%.0f,%.6g,", r->t, r->cells, r->size_chi);
+        else fputs(",,,", f);
+        csv_field(f, r->message);
+        fputc('\n', f);
+    }
+    const int werr = ferror(f) | (fflush(f) != 0) | (fsync(fileno(f)) != 0);
+    if (fclose(f) != 0 || werr) {
+        remove(tmp);
+        return COL_FAIL(e, "cannot write %s: %s", tmp, strerror(errno));
+    }
+    if (rename(tmp, path) != 0) return COL_FAIL(e, "cannot rename %s to %s: %s", tmp, path, strerror(errno));
+    return 0;
+}
+
+/* ---------- order and progress ---------- */
+
+static const colony_sweep *order_of;
+static int by_work(const void *a, const void *b)
+{
+    const int i = *(const int *)a, k = *(const int *)b;
+    const double wi = order_of->jobs[i].work, wk = order_of->jobs[k].work;
+    if (wi != wk) return wi < wk ? 1 : -1;
+    return i - k; /* a stable order for equal predictions */
+}
+
+void colony_sweep_order(const colony_sweep *sw, int *idx)
+{
+    for (int j = 0; j < sw->njobs; j++) idx[j] = j;
+    order_of = sw;
+    qsort(idx, (size_t)sw->njobs, sizeof *idx, by_work);
+}
+
+void colony_sweep_progress(const colony_sweep *sw, double elapsed, int jobs_at_once, int final)
+{
+    int count[5] = {0};
+    double done_work = 0, done_wall = 0, left_work = 0;
+    for (int j = 0; j < sw->njobs; j++) {
+        const colony_sweep_job *job = &sw->jobs[j];
+        count[job->r.status]++;
+        if (job->r.status == COLONY_JOB_DONE && job->r.wall_s > 0) done_work += job->work, done_wall += job->r.wall_s;
+        else if (job->r.status == COLONY_JOB_PENDING || job->r.status == COLONY_JOB_RUNNING ||
+                 job->r.status == COLONY_JOB_INTERRUPTED)
+            left_work += job->work;
+    }
+    char eta[64] = "";
+    double per_work = 0; /* wall seconds per predicted evaluation: measured on the runs done so far */
+    if (done_work > 0) per_work = done_wall / done_work;
+    else {
+        double sum = 0, w = 0;
+        for (int j = 0; j < sw->njobs; j++)
+            if (sw->jobs[j].predicted_s > 0) sum += sw->jobs[j].predicted_s, w += sw->jobs[j].work;
+        if (w > 0) per_work = sum / w;
+    }
+    if (!final && per_work > 0 && left_work > 0)
+        snprintf(eta, sizeof eta, ", ETA ~%.0f s", left_work * per_work / (jobs_at_once > 0 ? jobs_at_once : 1));
+    fprintf(stderr, "colony sweep: %.0f s: %d of %d done, %d running, %d failed, %d interrupted, %d pending%s\n", elapsed,
+            count[COLONY_JOB_DONE], sw->njobs, count[COLONY_JOB_RUNNING], count[COLONY_JOB_FAILED],
+            count[COLONY_JOB_INTERRUPTED], count[COLONY_JOB_PENDING], eta);
+    fflush(stderr);
+}
+
+/* ---------- the manifest read back ---------- */
+
+/* one CSV record of line into fields (malloc'ed); quotes as written by csv_field */
+static int csv_split(const char *line, char ***out, int *n)
+{
+    int cap = 8, k = 0;
+    char **f = malloc((size_t)cap * sizeof *f);
+    size_t len = strlen(line);
+    char *buf = malloc(len + 1);
+    if (!f || !buf) return free(f), free(buf), -1;
+    const char *p = line;
+    for (;;) {
+        size_t b = 0;
+        if (*p == '"') {
+            for (p++; *p && !(*p == '"' && p[1] != '"'); p++) {
+                if (*p == '"') p++;
+                buf[b++] = *p;
+            }
+            if (*p == '"') p++;
+        } else {
+            while (*p && *p != ',' && *p != '\n' && *p != '\r') buf[b++] = *p++;
+        }
+        buf[b] = 0;
+        if (k == cap) {
+            char **g = realloc(f, (size_t)(cap *= 2) * sizeof *f);
+            if (!g) break;
+            f = g;
+        }
+        if (!(f[k++] = strdup(buf))) break;
+        if (*p != ',') break;
+        p++;
+    }
+    free(buf);
+    *out = f, *n = k;
+    return 0;
+}
+
+int colony_manifest_read(colony_manifest *m, const char *dir, col_err *e)
+{
+    memset(m, 0, sizeof *m);
+    char path[4096];
+    snprintf(path, sizeof path, "%s/manifest.csv", dir);
+    FILE *f = fopen(path, "r");
+    if (!f) return COL_FAIL(e, "cannot open %s: %s (is %s a sweep's -o folder?)", path, strerror(errno), dir);
+    char *line = NULL;
+    size_t cap = 0;
+    int lineno = 0, rc = 0;
+    while (getline(&line, &cap, f) > 0) {
+        lineno++;
+        char **fields;
+        int n;
+        if (csv_split(line, &fields, &n)) {
+            rc = COL_FAIL(e, "%s: out of memory", path);
+            break;
+        }
+        if (lineno == 1) {
+            m->head = fields, m->ncols = n;
+            continue;
+        }
+        if (n != m->ncols) {
+            for (int q = 0; q < n; q++) free(fields[q]);
+            free(fields);
+            rc = COL_FAIL(e, "%s:%d: %d fields, the header has %d", path, lineno, n, m->ncols);
+            break;
+        }
+        char ***rows = realloc(m->rows, (size_t)(m->nrows + 1) * sizeof *rows);
+        if (!rows) {
+            rc = COL_FAIL(e, "%s: out of memory", path);
+            break;
+        }
+        m->rows = rows;
+        m->rows[m->nrows++] = fields;
+    }
+    free(line);
+    fclose(f);
+    if (!rc && lineno == 0) rc = COL_FAIL(e, "%s: empty", path);
+    if (rc) colony_manifest_free(m);
+    return rc;
+}
+
+int colony_manifest_col(const colony_manifest *m, const char *name)
+{
+    for (int c = 0; c < m->ncols; c++)
+        if (!strcmp(m->head[c], name)) return c;
+    return -1;
+}
+
+void colony_manifest_free(colony_manifest *m)
+{
+    for (int r = 0; r < m->nrows; r++) {
+        for (int c = 0; c < m->ncols; c++) free(m->rows[r][c]);
+        free(m->rows[r]);
+    }
+    for (int c = 0; c < m->ncols; c++) free(m->head[c]);
+    free(m->rows), free(m->head);
+    memset(m, 0, sizeof *m);
+}
+
+void colony_sweep_take_walls(colony_sweep *sw, const char *dir)
+{
+    colony_manifest m;
+    col_err e = {0};
+    if (colony_manifest_read(&m, dir, &e)) return; /* a first sweep has none */
+    const int cf = colony_manifest_col(&m, "file"), cw = colony_manifest_col(&m, "wall_s");
+    for (int r = 0; cf >= 0 && cw >= 0 && r < m.nrows; r++)
+        for (int j = 0; j < sw->njobs; j++) {
+            char file[600];
+            snprintf(file, sizeof file, "runs/%s.h5", sw->jobs[j].name);
+            if (!strcmp(file, m.rows[r][cf])) sw->jobs[j].r.wall_s = atof(m.rows[r][cw]);
+        }
+    colony_manifest_free(&m);
+}
+
+void colony_sweep_start(colony_sweep *sw, int j)
+{
+    colony_job_result *r = &sw->jobs[j].r;
+    if (r->status != COLONY_JOB_INTERRUPTED) r->wall_s = 0; /* a new start: an earlier file's time is not its */
+    r->status = COLONY_JOB_RUNNING;
+}
+
+void colony_sweep_record(colony_sweep *sw, const colony_job_result *r)
+{
+    colony_job_result *old = &sw->jobs[r->job].r;
+    const double before = old->wall_s; /* the earlier parts of a continued run (0 for a new start) */
+    *old = *r;
+    old->wall_s = r->wall_s > 0 ? before + r->wall_s : before;
+}
