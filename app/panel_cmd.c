@@ -1,6 +1,8 @@
 /* colony panel: many runs in one figure, a grid ordered by two parameters (Theta1 x Theta2 as in Fig. 1a,
- * chi x beta as in Fig. 2), with row and column labels, one shared colour scale and a legend. */
-#include "app.h"
+ * chi x beta as in Fig. 2), with row and column labels, one shared colour scale and a legend: from run files
+ * (their parameters) or from a sweep's folder (any swept key, its manifest's values), as a PNG or, for a sweep,
+ * a movie of the whole panel at equal scaled size or equal time. */
+#include "sweep.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -10,17 +12,30 @@
 static void usage(FILE *f)
 {
     fprintf(f,
-            "usage: colony panel RUN.h5... -o OUT.png [--cols PARAM] [--rows PARAM] [--color FIELD] [--cmap MAP]\n"
-            "                    [--range LO:HI] [--tile PX] [--frame K] [--title TEXT] [--sinusoid]\n"
+            "usage: colony panel RUN.h5... -o OUT.png [--cols PARAM] [--rows PARAM] [options]\n"
+            "       colony panel --sweep DIR --cols KEY --rows KEY [--seed S] [--fix KEY=VALUE]... [-o OUT.png]\n"
+            "                    [--movie OUT.mp4 [--by size|time] [--movie-frames N] [--fps N]] [options]\n"
             "\n"
-            "Lay out the given runs (one frame each, default the last) on a grid: columns by the values of\n"
-            "--cols (default theta1), rows by --rows (default theta2). PARAM is theta1, theta2, chi, beta or\n"
-            "width. Every tile uses the same colour range (default: the field's), so colours compare across\n"
-            "runs; each tile has its own scale bar (the runs' sizes differ).\n"
+            "Lay out runs (one frame each, default the last) on a grid: columns by the values of --cols, rows by\n"
+            "--rows, increasing upward (as the paper's Fig. 1a). From run files PARAM is theta1 (default cols),\n"
+            "theta2 (default rows), chi, beta or width. From a sweep's folder (colony sweep -o DIR), KEY is any\n"
+            "swept key (model.theta1, or its short name theta1) and the labels are the sweep file's values; a\n"
+            "run missing, failed, pending or interrupted gets a labelled empty tile. Every tile uses the same\n"
+            "colour range (default: the field's), so colours compare across runs; each tile has its own scale bar\n"
+            "and its time and size.\n"
             "\n"
-            "  --tile PX       tile size in pixels (default 360)\n"
-            "  --color FIELD   size (default), overlap, speed, vradial, type, clone\n"
-            "  --sinusoid      each tile's selected front mode drawn over its front (Fig. 4b)\n");
+            "  --tile PX        tile size in pixels (default 360)\n"
+            "  --color FIELD    size (default), overlap, speed, vradial, type, clone\n"
+            "  --cmap MAP, --range LO:HI   the colour map and range\n"
+            "  --frame K        the frame of every run (default -1, the last)\n"
+            "  --title TEXT     a title line\n"
+            "  --sinusoid       each tile's selected front mode drawn over its front (Fig. 4b)\n"
+            "  --sweep DIR      the runs of a sweep (its manifest.csv)\n"
+            "  --seed S         with --sweep: the runs of seed S (default: the first seed of the manifest)\n"
+            "  --fix KEY=VALUE  with --sweep: a value for a swept key that is neither --cols nor --rows\n"
+            "  --movie OUT.mp4  with --sweep: the whole panel animated; every tile shows its run at the same R/chi\n"
+            "                   (or L/chi) as the others, --by size (default), or at the same time, --by time\n"
+            "  --movie-frames N frames of the movie (default 100), --fps N its rate (default 10)\n");
 }
 
 static double param_of(const col_frame *fr, const char *p)
@@ -33,13 +48,17 @@ static double param_of(const col_frame *fr, const char *p)
     return NAN;
 }
 
+/* the label of a parameter or of a scene key (model.theta1 is Theta_1 too) */
 static const char *param_label(const char *p)
 {
-    if (!strcmp(p, "theta1")) return "\xce\x98\xe2\x82\x81"; /* Theta_1 */
-    if (!strcmp(p, "theta2")) return "\xce\x98\xe2\x82\x82";
-    if (!strcmp(p, "chi")) return "\xcf\x87 / a";
-    if (!strcmp(p, "beta")) return "\xce\xb2";
-    return "w / a";
+    const char *dot = strchr(p, '.');
+    const char *k = dot ? dot + 1 : p;
+    if (!strcmp(k, "theta1")) return "\xce\x98\xe2\x82\x81"; /* Theta_1 */
+    if (!strcmp(k, "theta2")) return "\xce\x98\xe2\x82\x82";
+    if (!strcmp(k, "chi")) return "\xcf\x87 / a";
+    if (!strcmp(k, "beta")) return "\xce\xb2";
+    if (!strcmp(k, "width")) return "w / a";
+    return p;
 }
 
 static int cmp_double(const void *a, const void *b)
@@ -65,159 +84,505 @@ static int index_of(const double *v, int n, double x)
     return -1;
 }
 
+/* One tile: a run's frame, or a note in its place. */
+typedef struct tile {
+    int ci, ri;
+    char path[4200];       /* the run's file; "" for none */
+    char note[64];         /* drawn instead of the colony when it has no frame: "missing", "failed", ... */
+    col_frame fr;
+    int loaded;
+    /* the movie: the run's frames, their times and sizes (chi), and the one shown */
+    col_h5_reader *rd;
+    size_t nf;
+    double *ft, *fs;
+    long shown;
+} tile;
+
+typedef struct panel {
+    int nc, nr, tile, px, left, top, bottom;
+    char **clab, **rlab;   /* the values as labels */
+    const char *cols, *rows, *title;
+    const char *field, *cmap;
+    const double *range;
+    int sinusoid;
+    colr_ctx *c;
+    colr_image im, out;
+    colr_font *font, *big;
+    colony_discset ds;
+    const colr_cmap *cm;   /* the colour map, once a tile has been drawn */
+    double lo, hi;
+    int categorical;
+} panel;
+
+static int panel_open(panel *p, col_err *e)
+{
+    p->px = p->tile / 18 > 12 ? p->tile / 18 : 12;
+    p->left = 4 * p->px, p->top = 5 * p->px / 2 + (p->title ? 2 * p->px : 0), p->bottom = 4 * p->px;
+    const int W = p->left + p->nc * p->tile, H = p->top + p->nr * p->tile + p->bottom;
+    COL_TRY(e, colr_ctx_create(&p->c, p->tile, p->tile, e));
+    COL_TRY(e, colr_image_alloc(&p->im, p->tile, p->tile, e));
+    COL_TRY(e, colr_image_alloc(&p->out, W + (W & 1), H + (H & 1), e));
+    COL_TRY(e, colr_font_open(&p->font, p->px, e));
+    COL_TRY(e, colr_font_open(&p->big, p->px * 5 / 4, e));
+    memset(p->out.rgb, 255, (size_t)p->out.w * p->out.h * 3);
+    return 0;
+}
+
+static void panel_close(panel *p)
+{
+    colr_font_free(p->font), colr_font_free(p->big);
+    colony_discset_free(&p->ds);
+    colr_image_free(&p->im), colr_image_free(&p->out);
+    colr_ctx_free(p->c);
+}
+
+static const unsigned char ink[3] = {20, 20, 20};
+
+/* Draw tile t into the panel: its colony with scale bar and its time and size, or its note. */
+static int draw_tile(panel *p, tile *t, col_err *e)
+{
+    const int T = p->tile;
+    if (t->loaded) {
+        const col_frame *fr = &t->fr;
+        COL_TRY(e, colony_discset_fill(&p->ds, fr, p->field, p->cmap, p->range, 0, e));
+        p->categorical = p->ds.categorical, p->cm = p->ds.st.cmap, p->lo = p->ds.st.vmin, p->hi = p->ds.st.vmax;
+        colr_view v;
+        colony_fit_view(fr, T, T, &v);
+        COL_TRY(e, colr_draw_discs(p->c, &p->ds.d, &v, &p->ds.st, &p->im, e));
+        if (p->sinusoid && colony_draw_front_mode(&p->im, fr, &v, e) < 0) return col_err_push(e, __func__, __LINE__);
+        const double chi = 0.5 / sqrt(fr->theta1), sw = colony_scalebar_length(&v);
+        char lab[96];
+        snprintf(lab, sizeof lab, "%.3g \xcf\x87", sw / chi);
+        const int spx = (int)lround(sw * T / (v.x1 - v.x0)), tw = colr_text_width(p->font, lab);
+        colr_scalebar(&p->im, p->font, T - (spx > tw ? spx : tw) - p->px / 2, T - p->px / 2, spx, p->px / 4 > 2 ? p->px / 4 : 2,
+                      lab);
+        col_cells c = col_cells_of_frame(fr);
+        snprintf(lab, sizeof lab, "t = %.3g, %s = %.3g \xcf\x87", fr->t, fr->channel ? "L" : "R", col_cells_size(&c) / chi);
+        colr_text_draw(&p->im, p->font, p->px / 2, p->px * 4 / 3, lab, ink);
+    } else {
+        static const unsigned char grey[3] = {232, 232, 232};
+        colr_fill_rect(&p->im, 0, 0, T, T, grey);
+        colr_fill_rect(&p->im, 2, 2, T - 2, T - 2, (const unsigned char[3]){245, 245, 245});
+        colr_text_draw(&p->im, p->big, (T - colr_text_width(p->big, t->note)) / 2, T / 2 - p->px / 2, t->note, ink);
+    }
+    const int x0 = p->left + t->ci * T, y0 = p->top + (p->nr - 1 - t->ri) * T; /* rows increase upward */
+    for (int y = 0; y < T; y++)
+        memcpy(p->out.rgb + 3 * ((size_t)(y0 + y) * p->out.w + x0), p->im.rgb + 3 * (size_t)y * T, 3 * (size_t)T);
+    return 0;
+}
+
+/* the labels, the title (with a stamp for the movie) and the legend */
+static void draw_labels(panel *p, const char *stamp)
+{
+    char lab[256];
+    colr_fill_rect(&p->out, 0, 0, p->out.w, p->top, (const unsigned char[3]){255, 255, 255});
+    for (int i = 0; i < p->nc; i++) {
+        snprintf(lab, sizeof lab, "%s = %s", param_label(p->cols), p->clab[i]);
+        colr_text_draw(&p->out, p->big, p->left + i * p->tile + (p->tile - colr_text_width(p->big, lab)) / 2,
+                       p->top - p->px / 2, lab, ink);
+    }
+    for (int j = 0; j < p->nr; j++) {
+        const int y = p->top + (p->nr - 1 - j) * p->tile + p->tile / 2;
+        colr_text_draw(&p->out, p->font, p->px / 3, y - p->px / 2, param_label(p->rows), ink);
+        colr_text_draw(&p->out, p->font, p->px / 3, y + p->px, p->rlab[j], ink);
+    }
+    if (p->title || stamp) {
+        snprintf(lab, sizeof lab, "%s%s%s", p->title ? p->title : "", p->title && stamp ? "   " : "", stamp ? stamp : "");
+        colr_text_draw(&p->out, p->big, p->left, p->px * 3 / 2, lab, ink);
+    }
+    if (!p->categorical && p->cm) {
+        static const char *titles[][2] = {{"size", "cell radius a_i / a"}, {"overlap", "overlap d_i / d_c"},
+                                          {"speed", "speed |v| / u0"}, {"vradial", "velocity v_r / u0"}};
+        const char *t = p->field;
+        for (int i = 0; i < 4; i++)
+            if (!strcmp(p->field, titles[i][0])) t = titles[i][1];
+        colr_legend(&p->out, p->font, p->cm, p->lo, p->hi, t, p->left + 2 * p->px, p->top + p->nr * p->tile + 3 * p->px / 2,
+                    p->out.w / 3, p->px * 2 / 3);
+    }
+}
+
+static int write_png(panel *p, const char *out, col_err *e)
+{
+    const char *keys[] = {"Software", "colony:color", "colony:cols", "colony:rows"};
+    const char *vals[] = {"colony " COL_VERSION, p->field, p->cols, p->rows};
+    colony_remove_part_on_signal(out);
+    return colr_png_write(out, &p->out, keys, vals, 4, e);
+}
+
+/* ---------- from a sweep's folder ---------- */
+
+/* distinct values of manifest column c among rows (first appearance), sorted numerically when all are numbers */
+static int column_values(const colony_manifest *m, int c, const int *use, char ***vals)
+{
+    char **v = calloc((size_t)m->nrows + 1, sizeof *v);
+    int n = 0, numeric = 1;
+    if (!v) return -1;
+    for (int r = 0; r < m->nrows; r++) {
+        if (!use[r]) continue;
+        int seen = 0;
+        for (int q = 0; q < n; q++) seen |= !strcmp(v[q], m->rows[r][c]);
+        if (!seen) v[n++] = m->rows[r][c];
+    }
+    for (int q = 0; q < n; q++) {
+        char *end;
+        strtod(v[q], &end);
+        if (*end || !*v[q]) numeric = 0;
+    }
+    for (int a = 1; a < n; a++) /* insertion sort: a handful of values */
+        for (int b = a; b > 0; b--) {
+            const int swap = numeric ? strtod(v[b], NULL) < strtod(v[b - 1], NULL) : strcmp(v[b], v[b - 1]) < 0;
+            if (!swap) break;
+            char *t = v[b];
+            v[b] = v[b - 1], v[b - 1] = t;
+        }
+    *vals = v;
+    return n;
+}
+
+/* the manifest column of a key given as model.theta1 or as theta1 */
+static int key_column(const colony_manifest *m, const char *key, const char *what, const char *dir)
+{
+    int c = colony_manifest_col(m, key);
+    for (int q = 0; c < 0 && !strchr(key, '.') && q < m->ncols; q++) {
+        const char *dot = strchr(m->head[q], '.');
+        if (dot && !strcmp(dot + 1, key)) c = q;
+    }
+    if (c < 0 || !strchr(m->head[c], '.')) {
+        char known[1024] = "";
+        size_t l = 0;
+        for (int q = 0; q < m->ncols; q++)
+            if (strchr(m->head[q], '.')) l += (size_t)snprintf(known + l, l < sizeof known ? sizeof known - l : 0, "%s%s", l ? ", " : "", m->head[q]);
+        fprintf(stderr, "colony panel: %s %s: not a swept key of %s (swept: %s)\n", what, key, dir, known);
+        return -1;
+    }
+    return c;
+}
+
+/* frame times and sizes of a tile's run, for the movie */
+static int tile_index(tile *t, col_err *e)
+{
+    COL_TRY(e, col_h5_reader_open(&t->rd, t->path, e));
+    t->nf = col_h5_reader_nframes(t->rd);
+    t->ft = malloc((t->nf + 1) * sizeof *t->ft), t->fs = malloc((t->nf + 1) * sizeof *t->fs);
+    if (!t->ft || !t->fs) return COL_FAIL(e, "out of memory");
+    for (size_t k = 0; k < t->nf; k++) {
+        col_frame fr;
+        COL_TRY(e, col_h5_reader_frame(t->rd, (long)k, &fr, e));
+        col_cells c = col_cells_of_frame(&fr);
+        t->ft[k] = fr.t, t->fs[k] = col_cells_size(&c) / (0.5 / sqrt(fr.theta1));
+        col_frame_free(&fr);
+    }
+    t->shown = -1;
+    return 0;
+}
+
+static int sweep_movie(panel *p, tile *tiles, int nt, const char *out, int by_time, int nframes, int fps, col_err *e)
+{
+    double lo = INFINITY, hi = -INFINITY;
+    for (int q = 0; q < nt; q++) {
+        tile *t = &tiles[q];
+        if (!t->path[0]) continue;
+        if (tile_index(t, e)) return col_err_push(e, __func__, __LINE__);
+        if (t->nf == 0) continue;
+        const double *v = by_time ? t->ft : t->fs;
+        lo = fmin(lo, v[0]), hi = fmax(hi, v[t->nf - 1]);
+    }
+    if (!(hi >= lo)) return COL_FAIL(e, "no run of the panel has a frame: nothing to animate");
+    colr_mp4 *m = NULL;
+    COL_TRY(e, colr_mp4_open(&m, out, p->out.w, p->out.h, fps, 20, "veryfast", e));
+    for (int k = 0; k < nframes; k++) {
+        const double target = nframes > 1 ? lo + (hi - lo) * k / (nframes - 1) : hi;
+        for (int q = 0; q < nt; q++) {
+            tile *t = &tiles[q];
+            if (!t->rd || t->nf == 0) {
+                if (k == 0 && draw_tile(p, t, e)) goto fail;
+                continue;
+            }
+            const double *v = by_time ? t->ft : t->fs;
+            long f = 0; /* the last frame at or before the target (the first if none is) */
+            while ((size_t)f + 1 < t->nf && v[f + 1] <= target) f++;
+            if (f == t->shown) continue;
+            if (t->loaded) col_frame_free(&t->fr), t->loaded = 0;
+            if (col_h5_reader_frame(t->rd, f, &t->fr, e)) goto fail;
+            t->loaded = 1, t->shown = f;
+            if (draw_tile(p, t, e)) goto fail;
+        }
+        char stamp[64];
+        snprintf(stamp, sizeof stamp, by_time ? "t = %.3g" : "R = %.3g \xcf\x87", target);
+        draw_labels(p, stamp);
+        if (colr_mp4_add(m, &p->out, e)) goto fail;
+    }
+    colony_remove_part_on_signal(out);
+    return colr_mp4_close(m, e);
+fail:
+    colr_mp4_abort(m);
+    return col_err_push(e, __func__, __LINE__);
+}
+
+static int from_sweep(panel *p, const char *dir, const char *seed, char **fixes, int nfix, long frame, const char *out,
+                      const char *movie, int by_time, int nframes, int fps)
+{
+    colony_manifest m;
+    col_err e = {0};
+    if (colony_manifest_read(&m, dir, &e)) {
+        col_err_print(&e, "colony panel");
+        return 2;
+    }
+    int rc = 2, nt = 0;
+    int *use = calloc((size_t)m.nrows + 1, sizeof *use);
+    tile *tiles = calloc((size_t)m.nrows + 1, sizeof *tiles);
+    char **cv = NULL, **rv = NULL, **sv = NULL;
+    const int cc = key_column(&m, p->cols, "--cols", dir), rc_ = key_column(&m, p->rows, "--rows", dir);
+    const int cs = colony_manifest_col(&m, "seed"), cf = colony_manifest_col(&m, "file"), cst = colony_manifest_col(&m, "status");
+    if (!use || !tiles || cc < 0 || rc_ < 0) goto done;
+    if (cs < 0 || cf < 0 || cst < 0) {
+        fprintf(stderr, "colony panel: %s/manifest.csv lacks the seed, file or status column\n", dir);
+        goto done;
+    }
+    if (cc == rc_) {
+        fprintf(stderr, "colony panel: --cols and --rows are the same key (%s)\n", m.head[cc]);
+        goto done;
+    }
+    p->cols = m.head[cc], p->rows = m.head[rc_];
+    for (int r = 0; r < m.nrows; r++) use[r] = 1;
+    const int ns = column_values(&m, cs, use, &sv);
+    if (!seed) seed = ns > 0 ? sv[0] : "";
+    /* every swept key but the two: one value, from --fix or because the sweep has one */
+    for (int q = 0; q < m.ncols; q++) {
+        if (!strchr(m.head[q], '.') || q == cc || q == rc_) continue;
+        const char *fixed = NULL;
+        for (int k = 0; k < nfix; k++) {
+            const size_t l = strlen(m.head[q]);
+            const char *eq = strchr(fixes[k], '=');
+            const char *dot = strchr(m.head[q], '.');
+            if (eq && ((size_t)(eq - fixes[k]) == l && !strncmp(fixes[k], m.head[q], l))) fixed = eq + 1;
+            else if (eq && !strchr(fixes[k], '.') && (size_t)(eq - fixes[k]) == strlen(dot + 1) &&
+                     !strncmp(fixes[k], dot + 1, (size_t)(eq - fixes[k])))
+                fixed = eq + 1;
+        }
+        char **vals;
+        const int nv = column_values(&m, q, use, &vals);
+        if (!fixed && nv > 1) {
+            fprintf(stderr, "colony panel: the sweep also varies %s (%d values): choose one with --fix %s=VALUE\n",
+                    m.head[q], nv, m.head[q]);
+            free(vals);
+            goto done;
+        }
+        int found = 0;
+        for (int r = 0; r < m.nrows; r++)
+            if (fixed && strcmp(m.rows[r][q], fixed)) use[r] = 0;
+            else found = 1;
+        free(vals);
+        if (fixed && !found) {
+            fprintf(stderr, "colony panel: --fix %s=%s: no run of the sweep has that value\n", m.head[q], fixed);
+            goto done;
+        }
+    }
+    int any = 0;
+    for (int r = 0; r < m.nrows; r++)
+        if (use[r] && strcmp(m.rows[r][cs], seed)) use[r] = 0;
+        else any |= use[r];
+    if (!any) {
+        fprintf(stderr, "colony panel: no run of seed %s in %s\n", seed, dir);
+        goto done;
+    }
+    p->nc = column_values(&m, cc, use, &cv), p->nr = column_values(&m, rc_, use, &rv);
+    p->clab = cv, p->rlab = rv;
+    for (int r = 0; r < m.nrows; r++) {
+        if (!use[r]) continue;
+        tile *t = &tiles[nt++];
+        for (int i = 0; i < p->nc; i++)
+            if (!strcmp(cv[i], m.rows[r][cc])) t->ci = i;
+        for (int j = 0; j < p->nr; j++)
+            if (!strcmp(rv[j], m.rows[r][rc_])) t->ri = j;
+        const char *status = m.rows[r][cst];
+        snprintf(t->path, sizeof t->path, "%s/%s", dir, m.rows[r][cf]);
+        if (strcmp(status, "done")) {
+            snprintf(t->note, sizeof t->note, "%s", status);
+            t->path[0] = 0;
+        } else if (col_h5_read_frame(t->path, frame, &t->fr, &e)) {
+            snprintf(t->note, sizeof t->note, "missing");
+            t->path[0] = 0;
+        } else {
+            t->loaded = 1;
+        }
+    }
+    if (panel_open(p, &e)) goto fail;
+    for (int q = 0; q < nt; q++)
+        if (draw_tile(p, &tiles[q], &e)) goto fail;
+    draw_labels(p, NULL);
+    if (out) {
+        if (write_png(p, out, &e)) goto fail;
+        fprintf(stderr, "colony: panel of %d runs of %s (%d x %d, %s by %s, seed %s) -> %s (%dx%d)\n", nt, dir, p->nr,
+                p->nc, p->rows, p->cols, seed, out, p->out.w, p->out.h);
+    }
+    if (movie) {
+        for (int q = 0; q < nt; q++)
+            if (tiles[q].loaded) col_frame_free(&tiles[q].fr), tiles[q].loaded = 0;
+        if (sweep_movie(p, tiles, nt, movie, by_time, nframes, fps, &e)) goto fail;
+        fprintf(stderr, "colony: panel movie of %d runs, %d frames at equal %s -> %s\n", nt, nframes,
+                by_time ? "time" : "scaled size", movie);
+    }
+    rc = 0;
+    goto done;
+fail:
+    col_err_print(&e, "colony");
+    rc = 1;
+done:
+    for (int q = 0; q < nt; q++) {
+        if (tiles[q].loaded) col_frame_free(&tiles[q].fr);
+        col_h5_reader_close(tiles[q].rd);
+        free(tiles[q].ft), free(tiles[q].fs);
+    }
+    panel_close(p);
+    free(tiles), free(use), free(cv), free(rv), free(sv);
+    colony_manifest_free(&m);
+    return rc;
+}
+
+/* ---------- from run files ---------- */
+
+static int from_runs(panel *p, const char *const *runs, int nruns, long frame, const char *out)
+{
+    col_err e = {0};
+    int rc = 1, loaded = 0;
+    tile *tiles = calloc((size_t)nruns, sizeof *tiles);
+    double *cv = malloc(nruns * sizeof *cv), *rv = malloc(nruns * sizeof *rv);
+    double *cd = malloc(nruns * sizeof *cd), *rd = malloc(nruns * sizeof *rd);
+    char **labels = calloc(2 * (size_t)nruns, sizeof *labels);
+    if (!tiles || !cv || !rv || !cd || !rd || !labels) goto done;
+    for (; loaded < nruns; loaded++) {
+        col_frame *fr = &tiles[loaded].fr;
+        if (col_h5_read_frame(runs[loaded], frame, fr, &e)) {
+            col_err_print(&e, "colony");
+            goto done;
+        }
+        tiles[loaded].loaded = 1;
+        cv[loaded] = param_of(fr, p->cols), rv[loaded] = param_of(fr, p->rows);
+        if (isnan(cv[loaded]) || isnan(rv[loaded])) {
+            fprintf(stderr, "colony panel: %s has no %s (beta needs a run with a medium; width a channel)\n", runs[loaded],
+                    isnan(cv[loaded]) ? p->cols : p->rows);
+            loaded++;
+            goto done;
+        }
+        for (int q = 0; q < loaded; q++)
+            if (fabs(cv[q] - cv[loaded]) <= 1e-9 * fabs(cv[q]) && fabs(rv[q] - rv[loaded]) <= 1e-9 * fabs(rv[q])) {
+                fprintf(stderr, "colony panel: %s and %s have the same %s and %s: they would share a tile (choose other "
+                                "--cols/--rows)\n", runs[q], runs[loaded], p->cols, p->rows);
+                loaded++;
+                goto done;
+            }
+    }
+    memcpy(cd, cv, nruns * sizeof *cd), memcpy(rd, rv, nruns * sizeof *rd);
+    p->nc = distinct(cd, nruns), p->nr = distinct(rd, nruns);
+    for (int i = 0; i < p->nc + p->nr; i++)
+        if (asprintf(&labels[i], "%.3g", i < p->nc ? cd[i] : rd[i - p->nc]) < 0) goto done;
+    p->clab = labels, p->rlab = labels + p->nc;
+    for (int q = 0; q < nruns; q++) tiles[q].ci = index_of(cd, p->nc, cv[q]), tiles[q].ri = index_of(rd, p->nr, rv[q]);
+    if (panel_open(p, &e)) goto fail;
+    for (int q = 0; q < nruns; q++)
+        if (draw_tile(p, &tiles[q], &e)) goto fail;
+    draw_labels(p, NULL);
+    if (write_png(p, out, &e)) goto fail;
+    fprintf(stderr, "colony: panel of %d runs (%d x %d, %s by %s) -> %s (%dx%d)\n", nruns, p->nr, p->nc, p->rows, p->cols,
+            out, p->out.w, p->out.h);
+    rc = 0;
+    goto done;
+fail:
+    col_err_print(&e, "colony");
+done:
+    for (int q = 0; q < loaded; q++) col_frame_free(&tiles[q].fr);
+    for (int i = 0; labels && i < 2 * nruns; i++) free(labels[i]);
+    panel_close(p);
+    free(tiles), free(cv), free(rv), free(cd), free(rd), free(labels);
+    return rc;
+}
+
 int colony_cmd_panel(int argc, char **argv)
 {
     static const char *const params[] = {"theta1", "theta2", "chi", "beta", "width", NULL};
-    const char *out = NULL, *field = "size", *cmap_name = NULL, *cols = "theta1", *rows = "theta2";
-    const char *title = NULL;
-    int tile = 360, sinusoid = 0;
+    static const char *const bys[] = {"size", "time", NULL};
+    const char *out = NULL, *sweep = NULL, *seed = NULL, *movie = NULL;
+    int nframes = 100, fps = 10, by_time = 0;
     long frame = -1;
-    double range[2], *rangep = NULL;
+    double range[2];
+    panel p = {.tile = 360, .cols = NULL, .rows = NULL, .field = "size"};
     const char **runs = calloc((size_t)argc + 1, sizeof *runs);
-    int nruns = 0;
-    if (!runs) return 1;
+    char **fixes = calloc((size_t)argc + 1, sizeof *fixes);
+    int nruns = 0, nfix = 0;
+    if (!runs || !fixes) return free(runs), free(fixes), 1;
     colony_opts o;
     colony_opts_init(&o, "colony panel", argc, argv);
     while (colony_opts_next(&o)) {
         int i;
         if (colony_opt(&o, "--help", "-h")) {
             usage(stdout);
-            free(runs);
+            free(runs), free(fixes);
             return 0;
         } else if (colony_opt(&o, "-o", NULL)) out = colony_opt_str(&o);
-        else if (colony_opt(&o, "--cols", NULL)) {
-            if ((i = colony_opt_choice(&o, params)) >= 0) cols = params[i];
-        } else if (colony_opt(&o, "--rows", NULL)) {
-            if ((i = colony_opt_choice(&o, params)) >= 0) rows = params[i];
-        } else if (colony_opt(&o, "--color", NULL)) colony_opt_field(&o, &field);
-        else if (colony_opt(&o, "--cmap", NULL)) colony_opt_cmap(&o, &cmap_name);
-        else if (colony_opt(&o, "--range", NULL)) rangep = colony_opt_pair(&o, range) ? NULL : range;
-        else if (colony_opt(&o, "--title", NULL)) title = colony_opt_str(&o);
-        else if (colony_opt(&o, "--tile", NULL)) colony_opt_int(&o, &tile, 64, 4096);
-        else if (colony_opt(&o, "--sinusoid", NULL)) sinusoid = 1;
+        else if (colony_opt(&o, "--cols", NULL) || colony_opt(&o, "--rows", NULL)) {
+            const int is_cols = !strcmp(o.name, "--cols");
+            const char *v = colony_opt_str(&o);
+            if (v && strchr(v, '.')) *(is_cols ? &p.cols : &p.rows) = v; /* a scene key: --sweep's */
+            else if (v) {
+                for (i = 0; params[i] && strcmp(v, params[i]); i++) continue;
+                if (params[i]) *(is_cols ? &p.cols : &p.rows) = params[i];
+                else if (sweep || !strchr(v, '.')) *(is_cols ? &p.cols : &p.rows) = v; /* checked once the mode is known */
+            }
+        } else if (colony_opt(&o, "--color", NULL)) colony_opt_field(&o, &p.field);
+        else if (colony_opt(&o, "--cmap", NULL)) colony_opt_cmap(&o, &p.cmap);
+        else if (colony_opt(&o, "--range", NULL)) p.range = colony_opt_pair(&o, range) ? NULL : range;
+        else if (colony_opt(&o, "--title", NULL)) p.title = colony_opt_str(&o);
+        else if (colony_opt(&o, "--tile", NULL)) colony_opt_int(&o, &p.tile, 64, 4096);
+        else if (colony_opt(&o, "--sinusoid", NULL)) p.sinusoid = 1;
         else if (colony_opt(&o, "--frame", NULL)) colony_opt_frame(&o, &frame);
+        else if (colony_opt(&o, "--sweep", NULL)) sweep = colony_opt_str(&o);
+        else if (colony_opt(&o, "--seed", NULL)) seed = colony_opt_str(&o);
+        else if (colony_opt(&o, "--fix", NULL)) {
+            const char *v = colony_opt_str(&o);
+            if (v && !strchr(v, '=')) colony_opts_fail(&o, "--fix: expected KEY=VALUE, got '%s'", v);
+            else if (v) fixes[nfix++] = (char *)v;
+        } else if (colony_opt(&o, "--movie", NULL)) movie = colony_opt_str(&o);
+        else if (colony_opt(&o, "--by", NULL)) {
+            if ((i = colony_opt_choice(&o, bys)) >= 0) by_time = i == 1;
+        } else if (colony_opt(&o, "--movie-frames", NULL)) colony_opt_int(&o, &nframes, 1, 100000);
+        else if (colony_opt(&o, "--fps", NULL)) colony_opt_int(&o, &fps, 1, 240);
         else if (colony_opt_is_operand(&o)) runs[nruns++] = o.arg;
         else colony_opt_unknown(&o);
     }
-    if (o.err || !nruns || !out || colony_check_io("colony panel", out, runs, nruns)) {
-        if (!o.err && (!nruns || !out)) usage(stderr);
-        free(runs);
+    int bad = o.err;
+    if (!bad && sweep && nruns) bad = fprintf(stderr, "colony panel: give run files or --sweep DIR, not both\n");
+    if (!bad && !sweep && (seed || nfix || movie))
+        bad = fprintf(stderr, "colony panel: --seed, --fix and --movie go with --sweep DIR\n");
+    for (int q = 0; !bad && !sweep && q < 2; q++) { /* run files: one of their parameters */
+        const char *v = q ? p.rows : p.cols;
+        int i = 0;
+        while (v && params[i] && strcmp(v, params[i])) i++;
+        if (v && !params[i])
+            bad = fprintf(stderr, "colony panel: %s: expected theta1, theta2, chi, beta or width for run files (a scene key "
+                                  "such as model.theta1 goes with --sweep DIR), got '%s'\n", q ? "--rows" : "--cols", v);
+    }
+    if (!bad && sweep && (!p.cols || !p.rows))
+        bad = fprintf(stderr, "colony panel: --sweep needs --cols KEY and --rows KEY (swept keys)\n");
+    if (!bad && sweep && !out && !movie) bad = fprintf(stderr, "colony panel: give -o OUT.png, --movie OUT.mp4 or both\n");
+    if (!bad && !sweep && (!nruns || !out)) bad = (usage(stderr), 1);
+    const char *inputs[1] = {sweep};
+    if (!bad && !sweep && colony_check_io("colony panel", out, runs, nruns)) bad = 1;
+    if (!bad && sweep && ((out && colony_check_io("colony panel", out, inputs, 0)) ||
+                          (movie && colony_check_io("colony panel", movie, inputs, 0))))
+        bad = 1;
+    if (bad) {
+        free(runs), free(fixes);
         return 2;
     }
-    tile += tile & 1;
-    col_err e = {0};
-    int rc = 1;
-    col_frame *fr = calloc((size_t)nruns, sizeof *fr);
-    double *cv = malloc(nruns * sizeof *cv), *rv = malloc(nruns * sizeof *rv);
-    colr_ctx *c = NULL;
-    colr_image im = {0}, panel = {0};
-    colr_font *font = NULL, *big = NULL;
-    colony_discset ds = {0};
-    int nc = 0, nr = 0, loaded = 0;
-    if (!fr || !cv || !rv) goto done;
-    for (; loaded < nruns; loaded++) {
-        if (col_h5_read_frame(runs[loaded], frame, &fr[loaded], &e)) {
-            col_err_print(&e, "colony");
-            goto done;
-        }
-        cv[loaded] = param_of(&fr[loaded], cols), rv[loaded] = param_of(&fr[loaded], rows);
-        if (isnan(cv[loaded]) || isnan(rv[loaded])) {
-            fprintf(stderr, "colony panel: %s has no %s (beta needs a run with a medium; width a channel)\n", runs[loaded],
-                    isnan(cv[loaded]) ? cols : rows);
-            goto done;
-        }
-        for (int q = 0; q < loaded; q++)
-            if (fabs(cv[q] - cv[loaded]) <= 1e-9 * fabs(cv[q]) && fabs(rv[q] - rv[loaded]) <= 1e-9 * fabs(rv[q])) {
-                fprintf(stderr, "colony panel: %s and %s have the same %s and %s: they would share a tile (choose other "
-                                "--cols/--rows)\n", runs[q], runs[loaded], cols, rows);
-                loaded++;
-                goto done;
-            }
+    p.tile += p.tile & 1;
+    int rc;
+    if (sweep) rc = from_sweep(&p, sweep, seed, fixes, nfix, frame, out, movie, by_time, nframes, fps);
+    else {
+        if (!p.cols) p.cols = "theta1";
+        if (!p.rows) p.rows = "theta2";
+        rc = from_runs(&p, runs, nruns, frame, out);
     }
-    double *cd = malloc(nruns * sizeof *cd), *rd = malloc(nruns * sizeof *rd);
-    if (!cd || !rd) {
-        free(cd), free(rd);
-        goto done;
-    }
-    memcpy(cd, cv, nruns * sizeof *cd), memcpy(rd, rv, nruns * sizeof *rd);
-    nc = distinct(cd, nruns), nr = distinct(rd, nruns);
-    const int px = tile / 18 > 12 ? tile / 18 : 12;
-    const int left = 4 * px, top = 5 * px / 2 + (title ? 2 * px : 0), bottom = 4 * px;
-    const int W = left + nc * tile, H = top + nr * tile + bottom;
-    if (colr_ctx_create(&c, tile, tile, &e) || colr_image_alloc(&im, tile, tile, &e) ||
-        colr_image_alloc(&panel, W + (W & 1), H + (H & 1), &e) || colr_font_open(&font, px, &e) ||
-        colr_font_open(&big, px * 5 / 4, &e)) {
-        col_err_print(&e, "colony");
-        free(cd), free(rd);
-        goto done;
-    }
-    memset(panel.rgb, 255, (size_t)panel.w * panel.h * 3);
-    static const unsigned char ink[3] = {20, 20, 20};
-    const colr_cmap *cm = NULL;
-    double lo = 0, hi = 1;
-    int categorical = 0;
-    for (int q = 0; q < nruns; q++) {
-        const int ci = index_of(cd, nc, cv[q]), ri = index_of(rd, nr, rv[q]);
-        if (colony_discset_fill(&ds, &fr[q], field, cmap_name, rangep, 0, &e)) {
-            col_err_print(&e, "colony");
-            free(cd), free(rd);
-            goto done;
-        }
-        categorical = ds.categorical, cm = ds.st.cmap, lo = ds.st.vmin, hi = ds.st.vmax;
-        colr_view v;
-        colony_fit_view(&fr[q], tile, tile, &v);
-        if (colr_draw_discs(c, &ds.d, &v, &ds.st, &im, &e) || (sinusoid && colony_draw_front_mode(&im, &fr[q], &v, &e) < 0)) {
-            col_err_print(&e, "colony");
-            free(cd), free(rd);
-            goto done;
-        }
-        /* the tile's scale bar, in chi */
-        const double chi = 0.5 / sqrt(fr[q].theta1), sw = colony_scalebar_length(&v);
-        char lab[64];
-        snprintf(lab, sizeof lab, "%.3g \xcf\x87", sw / chi);
-        const int spx = (int)lround(sw * tile / (v.x1 - v.x0)), tw = colr_text_width(font, lab);
-        colr_scalebar(&im, font, tile - (spx > tw ? spx : tw) - px / 2, tile - px / 2, spx, px / 4 > 2 ? px / 4 : 2, lab);
-        const int x0 = left + ci * tile, y0 = top + ri * tile;
-        for (int y = 0; y < tile; y++)
-            memcpy(panel.rgb + 3 * ((size_t)(y0 + y) * panel.w + x0), im.rgb + 3 * (size_t)y * tile, 3 * (size_t)tile);
-    }
-    /* labels: columns on top, rows on the left (rotated text is not needed: short labels) */
-    char lab[96];
-    for (int i = 0; i < nc; i++) {
-        snprintf(lab, sizeof lab, "%s = %.3g", param_label(cols), cd[i]);
-        colr_text_draw(&panel, big, left + i * tile + (tile - colr_text_width(big, lab)) / 2, top - px / 2, lab, ink);
-    }
-    for (int j = 0; j < nr; j++) {
-        snprintf(lab, sizeof lab, "%s", param_label(rows));
-        colr_text_draw(&panel, font, px / 3, top + j * tile + tile / 2 - px / 2, lab, ink);
-        snprintf(lab, sizeof lab, "%.3g", rd[j]);
-        colr_text_draw(&panel, font, px / 3, top + j * tile + tile / 2 + px, lab, ink);
-    }
-    if (title) colr_text_draw(&panel, big, left, px * 3 / 2, title, ink);
-    if (!categorical && cm) {
-        static const char *titles[][2] = {{"size", "cell radius a_i / a"}, {"overlap", "overlap d_i / d_c"},
-                                          {"speed", "speed |v| / u0"}, {"vradial", "velocity v_r / u0"}};
-        const char *t = field;
-        for (int i = 0; i < 4; i++)
-            if (!strcmp(field, titles[i][0])) t = titles[i][1];
-        colr_legend(&panel, font, cm, lo, hi, t, left + 2 * px, top + nr * tile + 3 * px / 2, panel.w / 3, px * 2 / 3);
-    }
-    free(cd), free(rd);
-    const char *keys[] = {"Software", "colony:color", "colony:cols", "colony:rows"};
-    const char *vals[] = {"colony " COL_VERSION, field, cols, rows};
-    colony_remove_part_on_signal(out);
-    if (colr_png_write(out, &panel, keys, vals, 4, &e)) {
-        col_err_print(&e, "colony");
-        goto done;
-    }
-    fprintf(stderr, "colony: panel of %d runs (%d x %d, %s by %s) -> %s (%dx%d)\n", nruns, nr, nc, rows, cols, out, panel.w, panel.h);
-    rc = 0;
-done:
-    for (int q = 0; q < loaded; q++) col_frame_free(&fr[q]);
-    free(fr), free(cv), free(rv), free(runs);
-    colr_font_free(font), colr_font_free(big);
-    colony_discset_free(&ds);
-    colr_image_free(&im), colr_image_free(&panel);
-    colr_ctx_free(c);
+    free(runs), free(fixes);
     return rc;
 }

@@ -19,6 +19,13 @@ const char *colony_job_status_name(colony_job_status s)
     return names[s];
 }
 
+static double wall_now(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+
 /* ---------- the sweep file ---------- */
 
 typedef struct parse_ctx {
@@ -30,14 +37,6 @@ typedef struct parse_ctx {
     int scene_line, seeds_line;
 } parse_ctx;
 
-static char *reader(char *str, int num, void *stream)
-{
-    parse_ctx *c = stream;
-    char *r = fgets(str, num, c->f);
-    if (r) c->line++;
-    return r;
-}
-
 static int fail_at(parse_ctx *c, int line, const char *fmt, const char *a, const char *b)
 {
     if (!c->failed) {
@@ -48,6 +47,27 @@ static int fail_at(parse_ctx *c, int line, const char *fmt, const char *a, const
     }
     c->failed = 1;
     return 0;
+}
+
+static char *reader(char *str, int num, void *stream)
+{
+    parse_ctx *c = stream;
+    char *r = fgets(str, num, c->f);
+    if (!r) return r;
+    c->line++;
+    const char *p = str;
+    while (*p == ' ' || *p == '\t') p++;
+    if (*p == '[' && !c->failed) { /* a section is checked on its own line (inih reports it with its first key) */
+        const char *end = strchr(p, ']');
+        const size_t l = end ? (size_t)(end - p - 1) : 0;
+        if (end && !(l == 5 && !strncmp(p + 1, "sweep", 5)) && !(l == 4 && !strncmp(p + 1, "grid", 4)) &&
+            !(l == 3 && !strncmp(p + 1, "set", 3))) {
+            char name[64];
+            snprintf(name, sizeof name, "%.*s", (int)(l < 60 ? l : 60), p + 1);
+            fail_at(c, c->line, "unknown section [%s] (known: [sweep], [grid], [set])%s", name, "");
+        }
+    }
+    return r;
 }
 
 static char *trim(char *s)
@@ -437,8 +457,8 @@ static int consolidate(const job_paths *p, const char *base, const char *cont, c
     return 0;
 }
 
-static int run_one(const colony_sweep *sw, int j, const char *restart, const char *out, const volatile int *interrupt,
-                   col_run_result *res, col_err *e)
+static int run_one(const colony_sweep *sw, int j, const char *restart, long frame, const char *out,
+                   const volatile int *interrupt, col_run_result *res, col_err *e)
 {
     col_scene sc;
     if (restart) {
@@ -452,18 +472,12 @@ static int run_one(const colony_sweep *sw, int j, const char *restart, const cha
     } else {
         COL_TRY(e, col_scene_load(&sc, sw->scene, sw->jobs[j].sets, sw->jobs[j].nsets, e));
     }
-    col_run_opts o = {.out_path = out, .restart = restart, .restart_frame = COL_RESTART_LATEST, .interrupt = interrupt};
+    col_run_opts o = {.out_path = out, .restart = restart, .restart_frame = frame, .interrupt = interrupt};
     const int rc = col_run(&sc, &o, res, e);
     col_scene_free(&sc);
     return rc;
 }
 
-static double wall_now(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return ts.tv_sec + 1e-9 * ts.tv_nsec;
-}
 
 void colony_sweep_execute(const colony_sweep *sw, int j, const char *dir, int retry, const volatile int *interrupt,
                           colony_job_result *r)
@@ -482,12 +496,18 @@ void colony_sweep_execute(const colony_sweep *sw, int j, const char *dir, int re
     if (!exists(p.run) && exists(p.prev)) rename(p.prev, p.run); /* never continued: it is the run */
     remove(p.cont), remove(p.contpart);
     /* 2. a killed run's file becomes the base of its continuation */
+    /* Continued from a frame on the frame_dt schedule, whose neighbour list was built from the frame's own
+     * cells: the continuation is then the uninterrupted run, bit for bit. A killed run's last frame is one;
+     * an interrupted run's last frame is its final state, whose list (like a checkpoint's) the uninterrupted
+     * run did not rebuild there, and a method that sums through the list (rkc, rkc1) would go on differently:
+     * it continues from the frame before. */
     const char *restart = NULL;
+    long frame = -1;
     if (exists(p.part)) {
         if (exists(p.run)) remove(p.run); /* an earlier complete file a failed retry left: the part is newer */
         if (rename(p.part, p.prev) == 0) restart = p.prev;
     } else if (exists(p.run) && col_h5_read_status(p.run, status, sizeof status, &e) == 0) {
-        if (!strcmp(status, "interrupted") || !strcmp(status, "wall_time")) restart = p.run;
+        if (!strcmp(status, "interrupted") || !strcmp(status, "wall_time")) restart = p.run, frame = -2;
         else if (is_done(status) || !retry) { /* nothing to do: its outcome as the file says */
             outcome_of(p.run, status, r);
             return;
@@ -496,19 +516,20 @@ void colony_sweep_execute(const colony_sweep *sw, int j, const char *dir, int re
     col_run_result res;
     int rc;
     if (restart) {
-        rc = run_one(sw, j, restart, p.cont, interrupt, &res, &e);
-        if (rc && !exists(p.cont) && restart == p.prev && !exists(p.run)) {
-            /* a killed file with no restart point (killed as it was created): start afresh */
-            remove(p.prev);
+        rc = run_one(sw, j, restart, frame, p.cont, interrupt, &res, &e);
+        if (rc && !exists(p.cont) && !exists(p.contpart)) {
+            /* no restart point to continue from (killed as it was created, or interrupted before its first
+             * scheduled frame): start afresh */
+            if (restart == p.prev) remove(p.prev);
             memset(&e, 0, sizeof e);
             restart = NULL;
-            rc = run_one(sw, j, NULL, p.run, interrupt, &res, &e);
+            rc = run_one(sw, j, NULL, 0, p.run, interrupt, &res, &e);
         } else if (exists(p.cont)) {
             col_err je = {0};
             if (consolidate(&p, restart, p.cont, &je) && !rc) e = je, rc = -1;
         }
     } else {
-        rc = run_one(sw, j, NULL, p.run, interrupt, &res, &e);
+        rc = run_one(sw, j, NULL, 0, p.run, interrupt, &res, &e);
     }
     r->wall_s = wall_now() - t0;
     if (rc) {
@@ -597,17 +618,13 @@ void colony_sweep_order(const colony_sweep *sw, int *idx)
 void colony_sweep_progress(const colony_sweep *sw, double elapsed, int jobs_at_once, int final)
 {
     int count[5] = {0};
-    double done_work = 0, done_wall = 0, left_work = 0;
+    double done_work = 0, done_wall = 0;
     for (int j = 0; j < sw->njobs; j++) {
         const colony_sweep_job *job = &sw->jobs[j];
         count[job->r.status]++;
         if (job->r.status == COLONY_JOB_DONE && job->r.wall_s > 0) done_work += job->work, done_wall += job->r.wall_s;
-        else if (job->r.status == COLONY_JOB_PENDING || job->r.status == COLONY_JOB_RUNNING ||
-                 job->r.status == COLONY_JOB_INTERRUPTED)
-            left_work += job->work;
     }
-    char eta[64] = "";
-    double per_work = 0; /* wall seconds per predicted evaluation: measured on the runs done so far */
+    double per_work = 0; /* wall seconds per predicted evaluation: measured on the runs done so far, else predicted */
     if (done_work > 0) per_work = done_wall / done_work;
     else {
         double sum = 0, w = 0;
@@ -615,8 +632,18 @@ void colony_sweep_progress(const colony_sweep *sw, double elapsed, int jobs_at_o
             if (sw->jobs[j].predicted_s > 0) sum += sw->jobs[j].predicted_s, w += sw->jobs[j].work;
         if (w > 0) per_work = sum / w;
     }
-    if (!final && per_work > 0 && left_work > 0)
-        snprintf(eta, sizeof eta, ", ETA ~%.0f s", left_work * per_work / (jobs_at_once > 0 ? jobs_at_once : 1));
+    /* what is left: the pending and interrupted runs whole, the running ones less the time they have run */
+    double left = 0;
+    const double now = wall_now();
+    for (int j = 0; j < sw->njobs; j++) {
+        const colony_sweep_job *job = &sw->jobs[j];
+        const colony_job_status st = job->r.status;
+        if (st == COLONY_JOB_PENDING || st == COLONY_JOB_INTERRUPTED) left += job->work * per_work;
+        else if (st == COLONY_JOB_RUNNING) left += fmax(job->work * per_work - (now - job->started), 0);
+    }
+    char eta[64] = "";
+    if (!final && per_work > 0 && left > 0)
+        snprintf(eta, sizeof eta, ", ETA ~%.0f s", left / (jobs_at_once > 0 ? jobs_at_once : 1));
     fprintf(stderr, "colony sweep: %.0f s: %d of %d done, %d running, %d failed, %d interrupted, %d pending%s\n", elapsed,
             count[COLONY_JOB_DONE], sw->njobs, count[COLONY_JOB_RUNNING], count[COLONY_JOB_FAILED],
             count[COLONY_JOB_INTERRUPTED], count[COLONY_JOB_PENDING], eta);
@@ -721,17 +748,25 @@ void colony_manifest_free(colony_manifest *m)
     memset(m, 0, sizeof *m);
 }
 
-void colony_sweep_take_walls(colony_sweep *sw, const char *dir)
+void colony_sweep_take_manifest(colony_sweep *sw, const char *dir)
 {
     colony_manifest m;
     col_err e = {0};
     if (colony_manifest_read(&m, dir, &e)) return; /* a first sweep has none */
     const int cf = colony_manifest_col(&m, "file"), cw = colony_manifest_col(&m, "wall_s");
-    for (int r = 0; cf >= 0 && cw >= 0 && r < m.nrows; r++)
+    const int cs = colony_manifest_col(&m, "status"), cx = colony_manifest_col(&m, "exit"), cm = colony_manifest_col(&m, "message");
+    for (int r = 0; cf >= 0 && cw >= 0 && cs >= 0 && cx >= 0 && cm >= 0 && r < m.nrows; r++)
         for (int j = 0; j < sw->njobs; j++) {
             char file[600];
             snprintf(file, sizeof file, "runs/%s.h5", sw->jobs[j].name);
-            if (!strcmp(file, m.rows[r][cf])) sw->jobs[j].r.wall_s = atof(m.rows[r][cw]);
+            if (strcmp(file, m.rows[r][cf])) continue;
+            colony_job_result *res = &sw->jobs[j].r;
+            res->wall_s = atof(m.rows[r][cw]);
+            /* a run that failed before it wrote a file (a dt above the stability bound, say) stays failed */
+            if (res->status == COLONY_JOB_PENDING && !strcmp(m.rows[r][cs], "failed")) {
+                res->status = COLONY_JOB_FAILED, res->exit = atoi(m.rows[r][cx]);
+                snprintf(res->message, sizeof res->message, "%s", m.rows[r][cm]);
+            }
         }
     colony_manifest_free(&m);
 }
@@ -741,6 +776,7 @@ void colony_sweep_start(colony_sweep *sw, int j)
     colony_job_result *r = &sw->jobs[j].r;
     if (r->status != COLONY_JOB_INTERRUPTED) r->wall_s = 0; /* a new start: an earlier file's time is not its */
     r->status = COLONY_JOB_RUNNING;
+    sw->jobs[j].started = wall_now();
 }
 
 void colony_sweep_record(colony_sweep *sw, const colony_job_result *r)

@@ -41,6 +41,7 @@ typedef struct colony_sweep_job {
     int nsets;
     double work;           /* the predicted particle force evaluations (col_scene_estimate) */
     double predicted_s;    /* and wall seconds, from a measured evaluation */
+    double started;        /* when it started running (CLOCK_MONOTONIC seconds; the scheduler's process) */
     colony_job_result r;   /* what it is now */
 } colony_sweep_job;
 
@@ -93,8 +94,9 @@ int colony_manifest_read(colony_manifest *m, const char *dir, col_err *e);
 /* The column named name, or -1. */
 int colony_manifest_col(const colony_manifest *m, const char *name);
 void colony_manifest_free(colony_manifest *m);
-/* Carry the wall times of an earlier manifest in dir over to sw's jobs of the same file. */
-void colony_sweep_take_walls(colony_sweep *sw, const char *dir);
+/* Carry an earlier manifest in dir over to sw's jobs of the same file: their wall times, and the failure
+ * of a run that failed before it wrote its file (its file would say pending). */
+void colony_sweep_take_manifest(colony_sweep *sw, const char *dir);
 /* Job j starts running (a continued run keeps its earlier wall time). */
 void colony_sweep_start(colony_sweep *sw, int j);
 /* Record an execution's result: a continued run's wall time adds to its earlier one. */

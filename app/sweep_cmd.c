@@ -294,6 +294,7 @@ int colony_cmd_sweep(int argc, char **argv)
     colony_sweep_order(&sw, order);
     const int dir_exists = access(dir, F_OK) == 0;
     for (int j = 0; j < sw.njobs; j++) colony_sweep_probe(&sw, j, dir);
+    colony_sweep_take_manifest(&sw, dir);
     const double sec = measure_in_child(threads);
     for (int j = 0; j < sw.njobs; j++) sw.jobs[j].predicted_s = sw.jobs[j].work * sec;
     if (dry) {
@@ -326,7 +327,6 @@ int colony_cmd_sweep(int argc, char **argv)
         colony_sweep_free(&sw);
         return 2;
     }
-    colony_sweep_take_walls(&sw, dir);
     int todo = 0, done = 0;
     for (int j = 0; j < sw.njobs; j++) todo += needs_run(&sw, j, retry), done += sw.jobs[j].r.status == COLONY_JOB_DONE;
     fprintf(stderr, "colony sweep: %d runs of %s: %d done, %d to run, %d at once with %d thread%s each\n", sw.njobs, file,

@@ -66,7 +66,15 @@ static int coordinate(colony_sweep *sw, const char *dir, const int *order, int r
     while (active > 0) {
         colony_job_result r;
         MPI_Status st;
-        MPI_Recv(&r, (int)sizeof r, MPI_BYTE, MPI_ANY_SOURCE, TAG_ASK, MPI_COMM_WORLD, &st);
+        MPI_Request req;
+        int got = 0;
+        /* polled, not a blocking receive: MPI implementations spin in one, and rank 0 would take a core
+         * from the runs on its node */
+        MPI_Irecv(&r, (int)sizeof r, MPI_BYTE, MPI_ANY_SOURCE, TAG_ASK, MPI_COMM_WORLD, &req);
+        while (MPI_Test(&req, &got, &st), !got) {
+            struct timespec ts = {0, 20 * 1000 * 1000};
+            nanosleep(&ts, NULL);
+        }
         if (r.job >= 0) colony_sweep_record(sw, &r); /* a result (job -1: a first request) */
         int j = -1;
         while (!stop_signal && next < sw->njobs && j < 0) {
@@ -77,7 +85,7 @@ static int coordinate(colony_sweep *sw, const char *dir, const int *order, int r
         else active--;
         MPI_Send(&j, 1, MPI_INT, st.MPI_SOURCE, TAG_JOB, MPI_COMM_WORLD);
         if (colony_sweep_write_manifest(sw, dir, &e)) col_err_print(&e, "colony sweep"), rc = 1;
-        if (r.job >= 0 || j >= 0) colony_sweep_progress(sw, wall_now() - t0, size - 1, 0);
+        if (r.job >= 0 && active > 0) colony_sweep_progress(sw, wall_now() - t0, size - 1, 0);
     }
     colony_sweep_progress(sw, wall_now() - t0, size - 1, 1);
     return rc;
@@ -127,7 +135,7 @@ int colony_sweep_mpi(colony_sweep *sw, const char *dir, const int *order_in, int
             setup = 2;
         } else {
             for (int j = 0; j < sw->njobs; j++) colony_sweep_probe(sw, j, dir);
-            colony_sweep_take_walls(sw, dir);
+            colony_sweep_take_manifest(sw, dir);
             double sec = 0;
             col_err e = {0};
             if (col_measure_eval_seconds(&sec, &e)) sec = 0;

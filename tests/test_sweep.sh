@@ -1,0 +1,162 @@
+#!/usr/bin/env bash
+# colony sweep on one machine: a grid's runs, names and manifest; a bad sweep file stops before any run; a rerun
+# redoes nothing; new values add only their runs; a missing file is redone; a failed run waits for
+# --retry-failed; a sweep killed (SIGKILL of all its processes) or interrupted (SIGINT) is completed by the next
+# one into the same files an uninterrupted sweep makes (every dataset and attribute, tests/h5compare.py); one
+# sweep a folder at a time. And colony run in batch: exit codes, --force, progress lines in a log, --check.
+#   usage: tests/test_sweep.sh path/to/colony [WORKDIR]
+source "$(dirname "$0")/lib.sh"
+cd "$tmp"
+py=/usr/bin/python3
+small_colony s.ini "t_end = 3" "[output]" "frame_dt = 0.25"
+cat >g.sweep <<'EOF'
+[sweep]
+scene = s.ini
+seeds = 1, 2
+[grid]
+model.theta2 = 0.1, 1   ; two values
+model.theta1 = 1e-2, 4e-2
+[set]
+run.t_end = 2.5
+EOF
+col() { # manifest column of a file's row: col DIR FILE COLUMN
+  $py -c "import csv,sys; r=[x for x in csv.DictReader(open('$1/manifest.csv')) if x['file']=='$2']; print(r[0]['$3'] if r else 'none')"
+}
+
+# bad sweep files: file:line and the key, exit 2, nothing written
+bad() { # name, expected text, sweep lines...
+  local name=$1 want=$2
+  shift 2
+  printf '%s\n' "$@" >"$name.sweep"
+  "$colony" sweep "$name.sweep" -o "out_$name" 2>"$name.err"
+  local st=$?
+  check "bad sweep ($name): exit 2, '$(head -c 150 "$name.err")'" \
+    "[ $st -eq 2 ] && grep -q -- '$want' '$name.err' && [ ! -e out_$name ]"
+}
+bad section "section.sweep:3: unknown section \[grids\]" "[sweep]" "scene = s.ini" "[grids]" "model.theta1 = 1"
+bad key "key.sweep:2: \[sweep\]: unknown key .scenes." "[sweep]" "scenes = s.ini"
+bad empty "empty.sweep:4: model.theta1: an empty value" "[sweep]" "scene = s.ini" "[grid]" "model.theta1 = 1e-2, , 3e-2"
+bad twice "twice.sweep:4: model.theta1: the value .1e-2. is given twice" "[sweep]" "scene = s.ini" "[grid]" "model.theta1 = 1e-2, 1e-2"
+bad noscene "noscene.sweep: \[sweep\] scene: missing" "[grid]" "model.theta1 = 1e-2"
+bad nofile "nofile.sweep:2: \[sweep\] scene: cannot open" "[sweep]" "scene = nothere.ini"
+bad seeds "seeds.sweep:3: \[sweep\] seeds: .x. is not a non-negative integer" "[sweep]" "scene = s.ini" "seeds = 1, x"
+bad value "value.sweep:5: run theta2=1_theta1=-1: .*theta1: expected a number > 0" "[sweep]" "scene = s.ini" "[grid]" "model.theta2 = 1" "model.theta1 = 1e-2, -1"
+bad unknown "unknown.sweep:4: run" "[sweep]" "scene = s.ini" "[grid]" "model.bogus = 1, 2"
+check "... the scene's own message names the key (model.bogus)" "grep -q 'bogus' unknown.err"
+
+# the sweep
+"$colony" sweep g.sweep -o ref --jobs 1 2>ref.log; st=$?
+check "a sweep of 2 x 2 values x 2 seeds: exit 0, 8 files" "[ $st -eq 0 ] && [ \$(ls ref/runs/*.h5 | wc -l) -eq 8 ]"
+check "file names from the values: runs/theta2=0.1_theta1=4e-2_seed=2.h5" "[ -f 'ref/runs/theta2=0.1_theta1=4e-2_seed=2.h5' ]"
+check "manifest columns" "head -1 ref/manifest.csv | grep -qx 'model.theta2,model.theta1,seed,file,status,exit,wall_s,t,cells,size_chi,message'"
+check "every row done, exit 0" "[ \$(grep -c ',done,0,' ref/manifest.csv) -eq 8 ]"
+f='runs/theta2=1_theta1=1e-2_seed=1.h5'
+check "a row's t and cells are its file's last frame ($(col ref "$f" t), $(col ref "$f" cells) cells)" \
+  "$py -c \"import h5py,sys; h=h5py.File('ref/$f'); o=h['frames/offset'][:]; ty=h['cells/type'][o[-2]:o[-1]]; t=h['frames/time'][-1]; sys.exit(0 if abs(t-$(col ref "$f" t))<1e-5 and (ty==0).sum()==$(col ref "$f" cells) else 1)\""
+check "a run's seed is its row's (the file's seed attribute)" \
+  "$py -c \"import h5py,sys; sys.exit(0 if h5py.File('ref/runs/theta2=1_theta1=1e-2_seed=2.h5').attrs['seed']==2 else 1)\""
+check "whole-sweep progress on stderr" "grep -q 'of 8 done' ref.log"
+
+# a rerun redoes nothing
+md5sum ref/runs/*.h5 >sums
+"$colony" sweep g.sweep -o ref 2>rerun.log; st=$?
+check "a rerun: exit 0, nothing run, files untouched ($(head -1 rerun.log | cut -c1-80))" \
+  "[ $st -eq 0 ] && grep -q '8 done, 0 to run' rerun.log && md5sum -c --quiet sums"
+# --dry-run writes nothing
+"$colony" sweep g.sweep -o dry --dry-run >dry.out 2>&1
+check "--dry-run lists 8 runs, longest predicted first, and writes nothing" \
+  "[ \$(grep -c 'pending' dry.out) -eq 8 ] && [ ! -e dry ] && head -3 dry.out | tail -1 | grep -q 'theta1=1e-2'"
+
+# new values add only their runs; a missing file is redone
+sed 's/^model.theta2 = 0.1, 1 .*/model.theta2 = 0.1, 1, 3/' g.sweep >g3.sweep
+cp -r ref grow
+rm 'grow/runs/theta2=0.1_theta1=1e-2_seed=1.h5'
+md5sum grow/runs/*.h5 >sums3
+"$colony" sweep g3.sweep -o grow 2>grow.log; st=$?
+check "a new value: its 4 runs and the missing one run, nothing else ($(head -1 grow.log | cut -c1-90))" \
+  "[ $st -eq 0 ] && grep -q '12 runs of g3.sweep: 7 done, 5 to run' grow.log && md5sum -c --quiet sums3 && [ \$(ls grow/runs/*.h5 | wc -l) -eq 12 ]"
+check "... the redone run is the same as before" "$py $here/tests/h5compare.py 'ref/runs/theta2=0.1_theta1=1e-2_seed=1.h5' 'grow/runs/theta2=0.1_theta1=1e-2_seed=1.h5'"
+
+# a failed run: recorded; not rerun without --retry-failed
+cat >f.sweep <<'EOF'
+[sweep]
+scene = s.ini
+[grid]
+run.dt = 1e-3, 0.5   ; 0.5 exceeds explicit Euler's bound: that run fails
+[set]
+run.integrator = euler
+run.t_end = 0.5
+EOF
+"$colony" sweep f.sweep -o fail 2>fail.log; st=$?
+check "a failing run: sweep exit 1, row failed with colony run's exit 2 and the reason" \
+  "[ $st -eq 1 ] && [ '$(col fail runs/dt=0.5.h5 status)' = failed ] && [ '$(col fail runs/dt=0.5.h5 exit)' = 2 ] && grep -q 'stability bound' fail/manifest.csv && [ '$(col fail runs/dt=1e-3.h5 status)' = done ]"
+"$colony" sweep f.sweep -o fail 2>fail2.log
+check "... a rerun leaves it failed and runs nothing" "grep -q '1 done, 0 to run' fail2.log && [ '$(col fail runs/dt=0.5.h5 status)' = failed ]"
+"$colony" sweep f.sweep -o fail --retry-failed 2>fail3.log
+check "... --retry-failed runs it again" "grep -q '1 done, 1 to run' fail3.log"
+
+# killed: SIGKILL of the sweep and its runs (a lost node); the next sweep completes it
+slow() { sed 's/^run.t_end = 2.5/run.t_end = 8/' g.sweep >long.sweep; }
+slow
+"$colony" sweep long.sweep -o full --jobs 1 2>/dev/null
+setsid "$colony" sweep long.sweep -o kill --jobs 2 2>/dev/null &
+pid=$!
+for _ in $(seq 200); do [ "$(ls kill/runs 2>/dev/null | grep -c part)" -ge 2 ] && break; sleep 0.05; done
+sleep 0.5
+kill -9 -- -"$(ps -o pgid= $pid | tr -d ' ')"
+wait $pid 2>/dev/null
+parts=$(ls kill/runs | grep -c '\.part$')
+"$colony" sweep long.sweep -o kill 2>kill.log; st=$?
+same=0
+for f in full/runs/*.h5; do $py "$here/tests/h5compare.py" "$f" "kill/runs/$(basename "$f")" >/dev/null && same=$((same + 1)); done
+check "SIGKILL with $parts runs under way: the rerun exits 0 and its 8 files equal the uninterrupted sweep's ($same of 8)" \
+  "[ $parts -ge 1 ] && [ $st -eq 0 ] && [ $same -eq 8 ] && [ -z \"\$(ls kill/runs | grep -v '\\.h5\$')\" ]"
+
+# interrupted: SIGINT to the sweep alone; its runs stop cleanly, then the next sweep completes them
+"$colony" sweep long.sweep -o int --jobs 2 2>/dev/null &
+pid=$!
+for _ in $(seq 200); do n=$(grep -c running int/manifest.csv 2>/dev/null); [ "${n:-0}" -ge 2 ] && break; sleep 0.05; done
+sleep 0.5
+kill -INT $pid
+wait $pid; st=$?
+nint=$(grep -c ',interrupted,130,' int/manifest.csv)
+check "SIGINT: exit 130, $nint runs recorded interrupted with exit 130" "[ $st -eq 130 ] && [ $nint -ge 1 ]"
+"$colony" sweep long.sweep -o int 2>/dev/null; st=$?
+same=0
+for f in full/runs/*.h5; do $py "$here/tests/h5compare.py" "$f" "int/runs/$(basename "$f")" >/dev/null && same=$((same + 1)); done
+check "... the rerun completes them: exit 0, the files equal the uninterrupted sweep's ($same of 8)" "[ $st -eq 0 ] && [ $same -eq 8 ]"
+
+# one sweep a folder at a time
+rm -rf lock
+"$colony" sweep long.sweep -o lock --jobs 1 2>/dev/null &
+pid=$!
+for _ in $(seq 100); do [ -e lock/manifest.csv ] && break; sleep 0.05; done
+"$colony" sweep long.sweep -o lock 2>lock.err; st=$?
+kill -INT $pid; wait $pid 2>/dev/null
+check "a second sweep on a folder in use: exit 2, '$(cat lock.err)'" "[ $st -eq 2 ] && grep -q 'another colony sweep' lock.err"
+
+# colony run in batch
+"$colony" run s.ini -o r.h5 -q 2>/dev/null
+"$colony" run s.ini -o r.h5 -q 2>e.txt; st=$?
+check "run: an existing output is refused without --force (exit 2, '$(cat e.txt)')" "[ $st -eq 2 ] && grep -q -- '--force' e.txt"
+"$colony" run s.ini -o r.h5 -q --force; st=$?
+check "... and replaced with --force" "[ $st -eq 0 ]"
+"$colony" run s.ini -o w.h5 -q --set run.t_end=1000 --set run.wall_time=1 2>/dev/null; st=$?
+check "run: stopped by wall_time exits 75 (resubmit)" "[ $st -eq 75 ]"
+"$colony" run s.ini -o term.h5 -q --set run.t_end=1000 2>/dev/null &
+pid=$!
+for _ in $(seq 100); do [ -e term.h5.part ] && break; sleep 0.05; done
+sleep 0.3
+kill -TERM $pid; wait $pid; st=$?
+check "run: SIGTERM exits 143" "[ $st -eq 143 ]"
+# the run reports every 0.5 s, the log takes a report once a second has passed: 2 to 4 lines in 4 s
+"$colony" run s.ini -o log.h5 --set run.t_end=1000 --set run.wall_time=4 --progress-every 1 2>log.txt
+n=$(grep -c '^colony: progress: ' log.txt)
+check "run with stderr a file: a plain progress line a second ($n in 4 s), no carriage return" \
+  "[ $n -ge 2 ] && [ $n -le 4 ] && ! grep -q \$'\\r' log.txt"
+env -u OMP_NUM_THREADS SLURM_CPUS_PER_TASK=1 "$colony" run s.ini --check >check.txt 2>&1; st=$?
+check "run --check: exit 0, the initial state, an estimate with wall time, at SLURM_CPUS_PER_TASK's 1 thread; nothing written" \
+  "[ $st -eq 0 ] && grep -q '^initial state: 1 particles' check.txt && grep -q '^estimate: t_end at t = 3 ' check.txt && grep -q '1 threads) = ' check.txt && [ ! -e s.h5 ]"
+"$colony" run s.ini --check --set model.theta1=-1 >/dev/null 2>&1
+check "run --check of a bad scene: exit 2" "[ $? -eq 2 ]"
+finish
