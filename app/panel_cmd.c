@@ -158,6 +158,8 @@ static int draw_tile(panel *p, tile *t, col_err *e)
                       lab);
         col_cells c = col_cells_of_frame(fr);
         snprintf(lab, sizeof lab, "t = %.3g, %s = %.3g \xcf\x87", fr->t, fr->channel ? "L" : "R", col_cells_size(&c) / chi);
+        /* on a white box: the view fits the colony, whose edge the stamp would cross */
+        colr_fill_rect(&p->im, 0, 0, p->px + colr_text_width(p->font, lab), p->px * 7 / 4, (const unsigned char[3]){255, 255, 255});
         colr_text_draw(&p->im, p->font, p->px / 2, p->px * 4 / 3, lab, ink);
     } else {
         static const unsigned char grey[3] = {232, 232, 232};

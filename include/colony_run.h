@@ -98,9 +98,11 @@ int col_scene_setup(const col_scene *sc, col_sim *s, const col_reporter *report,
 
 /* ---------- what a run will cost (sim/estimate.c) ---------- */
 
-/* Active cells per a^2 of a grown colony, measured: N / (pi R^2) of free colonies at R = 4 chi and 8 chi
- * (README, "Batch runs"); the channel uses it per w L. */
-#define COL_COLONY_DENSITY 0.40
+/* Active cells per a^2 of a grown colony: soft cells (a large d_c = 1/Theta2) overlap more and pack more
+ * densely. 0.395 + 0.105 d_c fits N / (pi R^2) of the twelve free colonies of scenes/fig1a.sweep at
+ * R = 8 chi (Theta1 1e-1 to 1e-4, Theta2 0.1, 1, 10: 0.40, 0.45-0.51, 1.40-1.51) within 12 %: README,
+ * "Sweeps"; the channel uses it per w L. */
+double col_colony_density(double theta2);
 typedef struct col_estimate {
     const char *integrator; /* the method the run takes (auto resolved) */
     double dt;              /* its step (t*): the scene's, or dt = auto's for that method */
@@ -108,11 +110,12 @@ typedef struct col_estimate {
                              * "max_cells", or "wall_time" when only the wall clock stops the run */
     double t;               /* when (t*); INFINITY for "wall_time" (the rest then stays 0) */
     double size_chi;        /* R/chi (free) or L/chi (channel) then, from the continuum front (Eqs. (10), (11)) */
-    double cells;           /* active cells then: COL_COLONY_DENSITY x the colony's area */
+    double cells;           /* active cells then: col_colony_density x the colony's area */
     double particles;       /* with the passive medium */
     double steps;           /* t / dt */
     double work;            /* particle force evaluations: the integrator's cost per t* (col_integrator.cost)
-                             * x the time integral of the particle count; NaN for a method without a cost */
+                             * x the time integral of the particle count, the cells' weighted by their density
+                             * over the measured packing's (contacts per cell); NaN for a method without a cost */
 } col_estimate;
 /* The estimate of sc's run, from the scene alone (no state is built). The front of a free colony ignores a
  * passive annulus (the estimate is then short). */

@@ -4,6 +4,7 @@
 # narrow vs unstable wide channel). Reduced from the paper's sizes so that all of it runs in a few
 # minutes on two cores; the reductions are printed on each figure's title and listed here:
 #   Fig. 1a: Theta1 in {3e-3, 1e-2, 1e-1} (paper down to 1e-4), Theta2 in {0.1, 1, 10}, grown to R = 4 chi
+#            (scenes/ci_fig1a.sweep; the paper's whole grid is scenes/fig1a.sweep)
 #   Fig. 2:  chi in {2.5, 5} a (Theta1 = 0.04, 0.01; paper chi up to ~20), beta in {0.1, 0.75}, Theta2 = 1
 #            (paper 0.1 and 10), passive annulus to 6 chi, grown to R = 4 chi
 #   Fig. 4b: chi = 5 a (paper 10), w = 60 a (paper 250), Lambda = 5, Theta2 = 1 (paper 10), t = 6
@@ -19,10 +20,9 @@ run() { # name, overrides...
   "$C" run scenes/ci_free.ini -q --force --threads 2 -o "$out/runs/$name.h5" --set output.profiles=none "$@"
 }
 echo "figures: Fig. 1a"
-for t1 in 3e-3 1e-2 1e-1; do for t2 in 0.1 1 10; do
-  run "fig1a_${t1}_${t2}" --set model.theta1=$t1 --set model.theta2=$t2 --set run.stop_R_chi=4 --set output.frame_dt=0
-done; done
-"$C" panel "$out"/runs/fig1a_*.h5 --cols theta1 --rows theta2 --tile 320 -o "$out/fig1a.png" \
+# a sweep (a rerun redoes nothing done); its runs, manifest.csv and panel in $out/fig1a
+"$C" sweep scenes/ci_fig1a.sweep -o "$out/fig1a" --threads 1 --progress-every 0
+"$C" panel --sweep "$out/fig1a" --cols model.theta1 --rows model.theta2 --tile 320 -o "$out/fig1a.png" \
   --title "Fig. 1a (CI size): free colonies at R = 4 chi, colour = cell size"
 echo "figures: Fig. 2"
 for chi in 2.5 5; do t1=$(awk "BEGIN{print 1/(4*$chi*$chi)}"); for beta in 0.1 0.75; do

@@ -19,12 +19,14 @@ static double front_rate(const col_scene *sc, double lam)
     return 2 * col_th_front_speed(lam); /* a passive annulus slows it: the estimate is then low */
 }
 
+double col_colony_density(double theta2) { return 0.395 + 0.105 / theta2; }
+
 /* active cells of a colony of size lam chi */
 static double cells_of(const col_scene *sc, double lam)
 {
-    const double chi = col_chi(sc->theta1);
-    if (sc->geometry == COL_GEOM_CHANNEL) return COL_COLONY_DENSITY * sc->width * lam * chi;
-    return fmax(1, COL_COLONY_DENSITY * M_PI * pow(lam * chi, 2));
+    const double chi = col_chi(sc->theta1), rho = col_colony_density(sc->theta2);
+    if (sc->geometry == COL_GEOM_CHANNEL) return rho * sc->width * lam * chi;
+    return fmax(1, rho * M_PI * pow(lam * chi, 2));
 }
 
 static double scene_dt(const col_scene *sc, const col_integrator *in)
@@ -85,7 +87,10 @@ int col_scene_estimate(const col_scene *sc, col_estimate *est, col_err *e)
     est->cells = cells_of(sc, lam);
     est->particles = est->cells + medium;
     est->steps = ceil(t / est->dt);
-    est->work = evals_per_t * (cell_time + medium * t);
+    /* an evaluation costs per particle as many contacts as it has: the density over that of the packing the
+     * cost is measured on (col_measure_eval_seconds: 0.95 / (pi 0.73) per a^2) */
+    const double contacts = col_colony_density(sc->theta2) / (0.95 / (M_PI * 0.73));
+    est->work = evals_per_t * (cell_time * contacts + medium * t);
     return 0;
 }
 

@@ -6,7 +6,7 @@ source "$(dirname "$0")/lib.sh"
 
 "$colony" --help > "$tmp/help"
 check "colony --help exits 0" "[ $? -eq 0 ]"
-for c in run render movie panel theory analyze bench version help; do
+for c in run sweep join render movie panel theory analyze bench version help; do
   check "colony --help lists $c" "grep -q '^  $c ' '$tmp/help' || grep -q '^  $c\$' '$tmp/help'"
   "$colony" $c --help > "$tmp/$c.help" 2>&1
   r=$?
