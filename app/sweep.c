@@ -7,6 +7,7 @@
 #include <fcntl.h>
 #include <ini.h>
 #include <math.h>
+#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -19,11 +20,41 @@ const char *colony_job_status_name(colony_job_status s)
     return names[s];
 }
 
-static double wall_now(void)
+double colony_sweep_now(void)
 {
     struct timespec ts;
     clock_gettime(CLOCK_MONOTONIC, &ts);
     return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+
+int colony_sweep_needs_run(const colony_sweep *sw, int j, int retry)
+{
+    const colony_job_status s = sw->jobs[j].r.status;
+    return s == COLONY_JOB_PENDING || s == COLONY_JOB_INTERRUPTED || (s == COLONY_JOB_FAILED && retry);
+}
+
+volatile int colony_sweep_stop;
+static void on_signal(int sig)
+{
+    if (!colony_sweep_stop) colony_sweep_stop = sig;
+}
+
+void colony_sweep_catch_signals(void)
+{
+    struct sigaction sa = {0};
+    sa.sa_handler = on_signal;
+    sigaction(SIGINT, &sa, NULL), sigaction(SIGTERM, &sa, NULL);
+}
+
+int colony_sweep_exit_status(const colony_sweep *sw)
+{
+    if (colony_sweep_stop) return COLONY_EXIT_SIGNAL + colony_sweep_stop;
+    int failed = 0, open = 0;
+    for (int j = 0; j < sw->njobs; j++) {
+        failed += sw->jobs[j].r.status == COLONY_JOB_FAILED;
+        open += sw->jobs[j].r.status == COLONY_JOB_INTERRUPTED || sw->jobs[j].r.status == COLONY_JOB_PENDING;
+    }
+    return failed ? COLONY_EXIT_FAILED : open ? COLONY_EXIT_WALL_TIME : 0;
 }
 
 /* ---------- the sweep file ---------- */
@@ -482,7 +513,7 @@ static int run_one(const colony_sweep *sw, int j, const char *restart, long fram
 void colony_sweep_execute(const colony_sweep *sw, int j, const char *dir, int retry, const volatile int *interrupt,
                           colony_job_result *r)
 {
-    const double t0 = wall_now();
+    const double t0 = colony_sweep_now();
     job_paths p;
     paths_of(sw, j, dir, &p);
     memset(r, 0, sizeof *r);
@@ -531,7 +562,7 @@ void colony_sweep_execute(const colony_sweep *sw, int j, const char *dir, int re
     } else {
         rc = run_one(sw, j, NULL, 0, p.run, interrupt, &res, &e);
     }
-    r->wall_s = wall_now() - t0;
+    r->wall_s = colony_sweep_now() - t0;
     if (rc) {
         r->status = COLONY_JOB_FAILED;
         r->exit = e.status ? e.status : COLONY_EXIT_FAILED;
@@ -634,7 +665,7 @@ void colony_sweep_progress(const colony_sweep *sw, double elapsed, int jobs_at_o
     }
     /* what is left: the pending and interrupted runs whole, the running ones less the time they have run */
     double left = 0;
-    const double now = wall_now();
+    const double now = colony_sweep_now();
     for (int j = 0; j < sw->njobs; j++) {
         const colony_sweep_job *job = &sw->jobs[j];
         const colony_job_status st = job->r.status;
@@ -776,7 +807,7 @@ void colony_sweep_start(colony_sweep *sw, int j)
     colony_job_result *r = &sw->jobs[j].r;
     if (r->status != COLONY_JOB_INTERRUPTED) r->wall_s = 0; /* a new start: an earlier file's time is not its */
     r->status = COLONY_JOB_RUNNING;
-    sw->jobs[j].started = wall_now();
+    sw->jobs[j].started = colony_sweep_now();
 }
 
 void colony_sweep_record(colony_sweep *sw, const colony_job_result *r)

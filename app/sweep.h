@@ -74,6 +74,15 @@ void colony_sweep_order(const colony_sweep *sw, int *idx);
 /* One whole-sweep progress line on stderr: done / running / failed / interrupted / pending and the ETA. */
 void colony_sweep_progress(const colony_sweep *sw, double elapsed, int jobs_at_once, int final);
 
+/* What the schedulers share: a monotonic clock (seconds); whether job j has something to do (pending,
+ * interrupted, or failed and retry); the signal that stops the sweep (0 while none), set once SIGINT and
+ * SIGTERM are caught; the sweep's exit status from its runs' states (README, "Sweeps"). */
+double colony_sweep_now(void);
+int colony_sweep_needs_run(const colony_sweep *sw, int j, int retry);
+extern volatile int colony_sweep_stop;
+void colony_sweep_catch_signals(void);
+int colony_sweep_exit_status(const colony_sweep *sw);
+
 /* The MPI scheduler (app/sweep_mpi.c): 1 when this process was started by mpirun/srun (a launcher's
  * environment), and whether this build has MPI. */
 int colony_sweep_under_mpi(void);

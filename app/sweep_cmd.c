@@ -63,18 +63,6 @@ static void usage(FILE *f)
             "interrupted (stopped by wall_time, or killed: run the sweep again); 128 + the signal if stopped.\n");
 }
 
-static volatile int stop_signal;
-static void on_signal(int sig)
-{
-    if (!stop_signal) stop_signal = sig;
-}
-
-static double wall_now(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return ts.tv_sec + 1e-9 * ts.tv_nsec;
-}
 
 /* Seconds per particle force evaluation at t threads, measured in a child process: the sweep's own process
  * must not start OpenMP's threads before it forks its runs (libgomp's pool does not survive a fork). */
@@ -153,27 +141,20 @@ static void reap(colony_sweep *sw, child *c, int st)
     colony_sweep_record(sw, &r);
 }
 
-/* 1: job j has something to do */
-static int needs_run(const colony_sweep *sw, int j, int retry)
-{
-    const colony_job_status s = sw->jobs[j].r.status;
-    return s == COLONY_JOB_PENDING || s == COLONY_JOB_INTERRUPTED || (s == COLONY_JOB_FAILED && retry);
-}
-
 static int local_sweep(colony_sweep *sw, const char *dir, const int *order, int jobs, int threads, int retry,
                        double every)
 {
     child *kids = calloc((size_t)jobs, sizeof *kids);
     if (!kids) return 1;
     col_err e = {0};
-    const double t0 = wall_now();
+    const double t0 = colony_sweep_now();
     double last = t0;
     int next = 0, running = 0, forwarded = 0, rc = 0;
     for (;;) {
         int changed = 0;
-        while (!stop_signal && running < jobs && next < sw->njobs) {
+        while (!colony_sweep_stop && running < jobs && next < sw->njobs) {
             const int j = order[next++];
-            if (!needs_run(sw, j, retry)) continue;
+            if (!colony_sweep_needs_run(sw, j, retry)) continue;
             int slot = 0;
             while (kids[slot].pid) slot++;
             colony_sweep_start(sw, j);
@@ -185,9 +166,9 @@ static int local_sweep(colony_sweep *sw, const char *dir, const int *order, int 
             running++;
             if (colony_sweep_write_manifest(sw, dir, &e)) col_err_print(&e, "colony sweep"), rc = 1;
         }
-        if (stop_signal && !forwarded) { /* a kill -INT of this process alone: tell the runs */
+        if (colony_sweep_stop && !forwarded) { /* a kill -INT of this process alone: tell the runs */
             for (int s = 0; s < jobs; s++)
-                if (kids[s].pid) kill(kids[s].pid, stop_signal);
+                if (kids[s].pid) kill(kids[s].pid, colony_sweep_stop);
             forwarded = 1;
         }
         if (running == 0) break;
@@ -204,7 +185,7 @@ static int local_sweep(colony_sweep *sw, const char *dir, const int *order, int 
             struct timespec ts = {0, 50 * 1000 * 1000};
             nanosleep(&ts, NULL);
         }
-        const double now = wall_now();
+        const double now = colony_sweep_now();
         if (changed) {
             if (colony_sweep_write_manifest(sw, dir, &e)) col_err_print(&e, "colony sweep"), rc = 1;
         }
@@ -215,20 +196,8 @@ static int local_sweep(colony_sweep *sw, const char *dir, const int *order, int 
     }
     free(kids);
     if (colony_sweep_write_manifest(sw, dir, &e)) col_err_print(&e, "colony sweep"), rc = 1;
-    colony_sweep_progress(sw, wall_now() - t0, jobs, 1);
+    colony_sweep_progress(sw, colony_sweep_now() - t0, jobs, 1);
     return rc;
-}
-
-/* The exit status a finished sweep gives. */
-static int sweep_status(const colony_sweep *sw, int rc)
-{
-    if (stop_signal) return COLONY_EXIT_SIGNAL + stop_signal;
-    int failed = 0, open = 0;
-    for (int j = 0; j < sw->njobs; j++) {
-        failed += sw->jobs[j].r.status == COLONY_JOB_FAILED;
-        open += sw->jobs[j].r.status == COLONY_JOB_INTERRUPTED || sw->jobs[j].r.status == COLONY_JOB_PENDING;
-    }
-    return rc || failed ? COLONY_EXIT_FAILED : open ? COLONY_EXIT_WALL_TIME : 0;
 }
 
 int colony_cmd_sweep(int argc, char **argv)
@@ -328,14 +297,12 @@ int colony_cmd_sweep(int argc, char **argv)
         return 2;
     }
     int todo = 0, done = 0;
-    for (int j = 0; j < sw.njobs; j++) todo += needs_run(&sw, j, retry), done += sw.jobs[j].r.status == COLONY_JOB_DONE;
+    for (int j = 0; j < sw.njobs; j++) todo += colony_sweep_needs_run(&sw, j, retry), done += sw.jobs[j].r.status == COLONY_JOB_DONE;
     fprintf(stderr, "colony sweep: %d runs of %s: %d done, %d to run, %d at once with %d thread%s each\n", sw.njobs, file,
             done, todo, jobs, threads, threads > 1 ? "s" : "");
-    struct sigaction sa = {0};
-    sa.sa_handler = on_signal;
-    sigaction(SIGINT, &sa, NULL), sigaction(SIGTERM, &sa, NULL);
+    colony_sweep_catch_signals();
     int rc = local_sweep(&sw, dir, order, jobs, threads, retry, every);
-    rc = sweep_status(&sw, rc);
+    if (!rc) rc = colony_sweep_exit_status(&sw);
     close(lock);
     free(order);
     colony_sweep_free(&sw);

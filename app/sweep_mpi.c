@@ -38,30 +38,12 @@ int colony_sweep_has_mpi(void) { return 1; }
 
 enum { TAG_ASK = 1, TAG_JOB = 2 };
 
-static volatile int stop_signal;
-static void on_signal(int sig)
-{
-    if (!stop_signal) stop_signal = sig;
-}
-
-static double wall_now(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return ts.tv_sec + 1e-9 * ts.tv_nsec;
-}
-
-static int needs_run(const colony_sweep *sw, int j, int retry)
-{
-    const colony_job_status s = sw->jobs[j].r.status;
-    return s == COLONY_JOB_PENDING || s == COLONY_JOB_INTERRUPTED || (s == COLONY_JOB_FAILED && retry);
-}
 
 /* rank 0: the jobs to ranks 1..size-1 as they ask, results into the manifest */
 static int coordinate(colony_sweep *sw, const char *dir, const int *order, int retry, int size)
 {
     col_err e = {0};
-    const double t0 = wall_now();
+    const double t0 = colony_sweep_now();
     int next = 0, active = size - 1, rc = 0;
     while (active > 0) {
         colony_job_result r;
@@ -77,17 +59,17 @@ static int coordinate(colony_sweep *sw, const char *dir, const int *order, int r
         }
         if (r.job >= 0) colony_sweep_record(sw, &r); /* a result (job -1: a first request) */
         int j = -1;
-        while (!stop_signal && next < sw->njobs && j < 0) {
+        while (!colony_sweep_stop && next < sw->njobs && j < 0) {
             const int k = order[next++];
-            if (needs_run(sw, k, retry)) j = k;
+            if (colony_sweep_needs_run(sw, k, retry)) j = k;
         }
         if (j >= 0) colony_sweep_start(sw, j);
         else active--;
         MPI_Send(&j, 1, MPI_INT, st.MPI_SOURCE, TAG_JOB, MPI_COMM_WORLD);
         if (colony_sweep_write_manifest(sw, dir, &e)) col_err_print(&e, "colony sweep"), rc = 1;
-        if (r.job >= 0 && active > 0) colony_sweep_progress(sw, wall_now() - t0, size - 1, 0);
+        if (r.job >= 0 && active > 0) colony_sweep_progress(sw, colony_sweep_now() - t0, size - 1, 0);
     }
-    colony_sweep_progress(sw, wall_now() - t0, size - 1, 1);
+    colony_sweep_progress(sw, colony_sweep_now() - t0, size - 1, 1);
     return rc;
 }
 
@@ -100,7 +82,7 @@ static void work(colony_sweep *sw, const char *dir, int retry)
         MPI_Send(&r, (int)sizeof r, MPI_BYTE, 0, TAG_ASK, MPI_COMM_WORLD);
         MPI_Recv(&j, 1, MPI_INT, 0, TAG_JOB, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
         if (j < 0) break;
-        colony_sweep_execute(sw, j, dir, retry, &stop_signal, &r);
+        colony_sweep_execute(sw, j, dir, retry, &colony_sweep_stop, &r);
     }
 }
 
@@ -114,9 +96,7 @@ int colony_sweep_mpi(colony_sweep *sw, const char *dir, const int *order_in, int
     }
     MPI_Comm_rank(MPI_COMM_WORLD, &rank);
     MPI_Comm_size(MPI_COMM_WORLD, &size);
-    struct sigaction sa = {0};
-    sa.sa_handler = on_signal;
-    sigaction(SIGINT, &sa, NULL), sigaction(SIGTERM, &sa, NULL);
+    colony_sweep_catch_signals();
     omp_set_num_threads(threads);
     int *order = malloc((size_t)sw->njobs * sizeof *order);
     int rc = 0, setup = 0; /* rank 0's set-up: 0 fine, else the exit status every rank returns */
@@ -142,7 +122,7 @@ int colony_sweep_mpi(colony_sweep *sw, const char *dir, const int *order_in, int
             int todo = 0, done = 0;
             for (int j = 0; j < sw->njobs; j++) {
                 sw->jobs[j].predicted_s = sw->jobs[j].work * sec;
-                todo += needs_run(sw, j, retry), done += sw->jobs[j].r.status == COLONY_JOB_DONE;
+                todo += colony_sweep_needs_run(sw, j, retry), done += sw->jobs[j].r.status == COLONY_JOB_DONE;
             }
             fprintf(stderr, "colony sweep: %d runs of %s: %d done, %d to run on %d MPI rank%s (rank 0 hands them out) "
                             "with %d thread%s each\n", sw->njobs, sw->path, done, todo, size > 1 ? size - 1 : 1,
@@ -157,17 +137,17 @@ int colony_sweep_mpi(colony_sweep *sw, const char *dir, const int *order_in, int
     }
     if (size == 1) { /* no other rank: rank 0 runs them itself, in order */
         col_err e = {0};
-        const double t0 = wall_now();
-        for (int k = 0; k < sw->njobs && !stop_signal; k++) {
+        const double t0 = colony_sweep_now();
+        for (int k = 0; k < sw->njobs && !colony_sweep_stop; k++) {
             const int j = order[k];
-            if (!needs_run(sw, j, retry)) continue;
+            if (!colony_sweep_needs_run(sw, j, retry)) continue;
             colony_sweep_start(sw, j);
             if (colony_sweep_write_manifest(sw, dir, &e)) col_err_print(&e, "colony sweep"), rc = 1;
             colony_job_result r;
-            colony_sweep_execute(sw, j, dir, retry, &stop_signal, &r);
+            colony_sweep_execute(sw, j, dir, retry, &colony_sweep_stop, &r);
             colony_sweep_record(sw, &r);
             if (colony_sweep_write_manifest(sw, dir, &e)) col_err_print(&e, "colony sweep"), rc = 1;
-            colony_sweep_progress(sw, wall_now() - t0, 1, 0);
+            colony_sweep_progress(sw, colony_sweep_now() - t0, 1, 0);
         }
     } else if (rank == 0) {
         rc = coordinate(sw, dir, order, retry, size);
@@ -175,16 +155,9 @@ int colony_sweep_mpi(colony_sweep *sw, const char *dir, const int *order_in, int
         work(sw, dir, retry);
     }
     /* every rank's status: rank 0's view of the sweep, and a signal wherever it arrived */
-    int sig = stop_signal, any_sig = 0;
+    int sig = colony_sweep_stop, any_sig = 0;
     MPI_Allreduce(&sig, &any_sig, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
-    if (rank == 0 && !rc) {
-        int failed = 0, open = 0;
-        for (int j = 0; j < sw->njobs; j++) {
-            failed += sw->jobs[j].r.status == COLONY_JOB_FAILED;
-            open += sw->jobs[j].r.status == COLONY_JOB_INTERRUPTED || sw->jobs[j].r.status == COLONY_JOB_PENDING;
-        }
-        rc = failed ? COLONY_EXIT_FAILED : open ? COLONY_EXIT_WALL_TIME : 0;
-    }
+    if (rank == 0 && !rc) rc = colony_sweep_exit_status(sw);
     MPI_Bcast(&rc, 1, MPI_INT, 0, MPI_COMM_WORLD);
     if (any_sig) rc = COLONY_EXIT_SIGNAL + any_sig;
     if (lock >= 0) close(lock);
