@@ -120,6 +120,8 @@ int colony_cmd_run(int argc, char **argv);
 int colony_cmd_sweep(int argc, char **argv);
 /* colony join: one file from a run and its continuations (app/join_cmd.c) */
 int colony_cmd_join(int argc, char **argv);
+/* colony export RUN.h5 --format F -o OUT (app/export_cmd.c) */
+int colony_cmd_export(int argc, char **argv);
 /* colony render RUN.h5 ... */
 int colony_cmd_render(int argc, char **argv);
 /* colony movie RUN.h5 ... */

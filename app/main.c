@@ -31,6 +31,7 @@ static const colony_command commands[] = {
     {"run", colony_cmd_run, "SCENE", "simulate a scene, write an HDF5 file"},
     {"sweep", colony_cmd_sweep, "FILE -o DIR", "a grid of runs in parallel, resumable, locally or under MPI"},
     {"join", colony_cmd_join, "RUN.h5 RESTART.h5...", "one file from a run and its continuations (run --restart)"},
+    {"export", colony_cmd_export, "RUN.h5", "frames as extended XYZ (OVITO, ASE) or a LAMMPS dump"},
     {"render", colony_cmd_render, "RUN.h5", "render a stored frame to PNG"},
     {"movie", colony_cmd_movie, "RUN.h5", "encode all stored frames as an MP4 (H.264)"},
     {"panel", colony_cmd_panel, "RUN...", "a grid of runs by two parameters, one colour scale, to PNG"},

@@ -7,7 +7,8 @@ if [ "$(id -u)" -ne 0 ]; then SUDO=sudo; fi
 # h5py/numpy, with which the tests read the files as users do; OSMesa, libpng and
 # FFmpeg's libraries (renderer, movies; ffmpeg/ffprobe decode them back in the tests);
 # FreeType and DejaVu Sans (text on figures); clang with its libFuzzer and sanitizer runtimes and OpenMP
-# (scripts/fuzz.sh); OpenMPI (colony sweep under mpirun; optional at build time, the tests use it)
+# (scripts/fuzz.sh); OpenMPI (colony sweep under mpirun; optional at build time, the tests use it); ASE and
+# LAMMPS, which read colony export's files back in the tests (LAMMPS also for bench/lammps.sh)
 PKGS=(
   build-essential cmake pkg-config
   libhdf5-dev hdf5-tools
@@ -19,9 +20,8 @@ PKGS=(
   libfreetype-dev fonts-dejavu-core
   clang libclang-rt-14-dev libomp-dev
   libopenmpi-dev openmpi-bin
+  python3-ase lammps
 )
-# --bench: LAMMPS (with its MPI), for bench/lammps.sh's side-by-side comparison
-if [ "${1:-}" = "--bench" ]; then PKGS+=(lammps); fi
 need=()
 for p in "${PKGS[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || need+=("$p")

@@ -1,0 +1,196 @@
+/* colony export: a run's frames in the text formats particle viewers and codes read: extended XYZ (OVITO,
+ * ASE, VMD) and LAMMPS text dumps (LAMMPS read_dump and rerun, OVITO). Lengths in a, times in t*, the plane
+ * z = 0. */
+#include "app.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+static void usage(FILE *f)
+{
+    fprintf(f,
+            "usage: colony export RUN.h5 --format extxyz|lammps-dump [--frames LIST] -o OUT\n"
+            "\n"
+            "Write a run's stored frames as text for particle tools, one block a frame, every number exact\n"
+            "(%%.17g): positions and radii in a (the plane z = 0), times in t*.\n"
+            "  extxyz       extended XYZ (OVITO, ASE, VMD): a Properties= header naming every column (species X,\n"
+            "               pos, radius, type 0 active / 1 passive, id, clone, and the run's stored fields:\n"
+            "               velocity, overlap, generation, growth), Time=, and for a channel Lattice= with\n"
+            "               pbc=\"T F F\" (periodic in x)\n"
+            "  lammps-dump  a LAMMPS text dump: ITEM: TIMESTEP (the run's step), NUMBER OF ATOMS, BOX BOUNDS\n"
+            "               (a channel pp ff pp, else ff ff pp), ATOMS id type x y z radius ... with LAMMPS'\n"
+            "               conventions: id = the cell's id + 1, type = 1 active, 2 passive\n"
+            "\n"
+            "  --frames LIST  frames to write: all (default), or indices and ranges, e.g. 0,10:20,-1 (negative\n"
+            "                 from the end, ranges inclusive)\n"
+            "  -o OUT         the output file (written as OUT.part, renamed when complete)\n");
+}
+
+/* "all" or "0,10:20,-1" into a mask of nf frames; 0, or -1 naming the problem */
+static int parse_frames(const char *spec, size_t nf, unsigned char *mask, char *why, size_t n)
+{
+    if (!strcmp(spec, "all")) {
+        memset(mask, 1, nf);
+        return 0;
+    }
+    memset(mask, 0, nf);
+    char *copy = strdup(spec), *save = NULL;
+    if (!copy) return snprintf(why, n, "out of memory"), -1;
+    int rc = 0;
+    for (char *tok = strtok_r(copy, ",", &save); tok && !rc; tok = strtok_r(NULL, ",", &save)) {
+        char *end;
+        long a = strtol(tok, &end, 10), b = a;
+        if (end == tok) rc = -1;
+        else if (*end == ':') {
+            char *e2;
+            b = strtol(end + 1, &e2, 10);
+            if (e2 == end + 1 || *e2) rc = -1;
+        } else if (*end) rc = -1;
+        if (rc) {
+            snprintf(why, n, "'%s' is not a frame index or range (e.g. 0,10:20,-1)", tok);
+            break;
+        }
+        if (a < 0) a += (long)nf;
+        if (b < 0) b += (long)nf;
+        if (a < 0 || b < 0 || a >= (long)nf || b >= (long)nf || b < a) {
+            snprintf(why, n, "'%s' is outside the run's frames 0..%zu (or a range that ends before it starts)", tok,
+                     nf ? nf - 1 : 0);
+            rc = -1;
+            break;
+        }
+        for (long k = a; k <= b; k++) mask[k] = 1;
+    }
+    free(copy);
+    return rc;
+}
+
+static void extxyz_frame(FILE *f, const col_frame *fr)
+{
+    fprintf(f, "%zu\n", fr->n);
+    if (fr->channel) {
+        double ymax = 1;
+        for (size_t i = 0; i < fr->n; i++) ymax = fmax(ymax, fr->pos[2 * i + 1] + fr->radius[i]);
+        fprintf(f, "Lattice=\"%.17g 0 0 0 %.17g 0 0 0 1\" pbc=\"T F F\" ", fr->width, ymax);
+    } else {
+        fprintf(f, "pbc=\"F F F\" ");
+    }
+    fprintf(f, "Properties=species:S:1:pos:R:3:radius:R:1:type:I:1:id:I:1:clone:I:1");
+    if (fr->velocity) fprintf(f, ":velocity:R:3");
+    if (fr->overlap) fprintf(f, ":overlap:R:1");
+    if (fr->generation) fprintf(f, ":generation:I:1");
+    fprintf(f, " Time=%.17g frame=%zu theta1=%.17g theta2=%.17g units=\"length a, time t*\"\n", fr->t, fr->index,
+            fr->theta1, fr->theta2);
+    for (size_t i = 0; i < fr->n; i++) {
+        fprintf(f, "X %.17g %.17g 0 %.17g %d %lld %lld", fr->pos[2 * i], fr->pos[2 * i + 1], fr->radius[i], fr->type[i],
+                (long long)(fr->id ? fr->id[i] : (int64_t)i), (long long)(fr->clone ? fr->clone[i] : -1));
+        if (fr->velocity) fprintf(f, " %.17g %.17g 0", fr->velocity[2 * i], fr->velocity[2 * i + 1]);
+        if (fr->overlap) fprintf(f, " %.17g", fr->overlap[i]);
+        if (fr->generation) fprintf(f, " %d", fr->generation[i]);
+        fputc('\n', f);
+    }
+}
+
+static void dump_frame(FILE *f, const col_frame *fr, long long step)
+{
+    double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY;
+    for (size_t i = 0; i < fr->n; i++) {
+        const double r = fr->radius[i];
+        x0 = fmin(x0, fr->pos[2 * i] - r), x1 = fmax(x1, fr->pos[2 * i] + r);
+        y0 = fmin(y0, fr->pos[2 * i + 1] - r), y1 = fmax(y1, fr->pos[2 * i + 1] + r);
+    }
+    if (fr->n == 0) x0 = y0 = -1, x1 = y1 = 1;
+    if (fr->channel) x0 = 0, x1 = fr->width, y0 = fmin(y0, 0);
+    fprintf(f, "ITEM: TIMESTEP\n%lld\nITEM: NUMBER OF ATOMS\n%zu\n", step, fr->n);
+    fprintf(f, "ITEM: BOX BOUNDS %s\n%.17g %.17g\n%.17g %.17g\n-0.5 0.5\n", fr->channel ? "pp ff pp" : "ff ff pp", x0, x1,
+            y0, y1);
+    fprintf(f, "ITEM: ATOMS id type x y z radius clone");
+    if (fr->velocity) fprintf(f, " vx vy vz");
+    if (fr->overlap) fprintf(f, " overlap");
+    if (fr->generation) fprintf(f, " generation");
+    fputc('\n', f);
+    for (size_t i = 0; i < fr->n; i++) {
+        fprintf(f, "%lld %d %.17g %.17g 0 %.17g %lld", (long long)(fr->id ? fr->id[i] : (int64_t)i) + 1, fr->type[i] + 1,
+                fr->pos[2 * i], fr->pos[2 * i + 1], fr->radius[i], (long long)(fr->clone ? fr->clone[i] : -1));
+        if (fr->velocity) fprintf(f, " %.17g %.17g 0", fr->velocity[2 * i], fr->velocity[2 * i + 1]);
+        if (fr->overlap) fprintf(f, " %.17g", fr->overlap[i]);
+        if (fr->generation) fprintf(f, " %d", fr->generation[i]);
+        fputc('\n', f);
+    }
+}
+
+int colony_cmd_export(int argc, char **argv)
+{
+    static const char *const formats[] = {"extxyz", "lammps-dump", NULL};
+    const char *run = NULL, *out = NULL, *frames = "all";
+    int format = -1;
+    colony_opts o;
+    colony_opts_init(&o, "colony export", argc, argv);
+    while (colony_opts_next(&o)) {
+        if (colony_opt(&o, "--help", "-h")) {
+            usage(stdout);
+            return 0;
+        } else if (colony_opt(&o, "--output", "-o")) out = colony_opt_str(&o);
+        else if (colony_opt(&o, "--format", NULL)) format = colony_opt_choice(&o, formats);
+        else if (colony_opt(&o, "--frames", NULL)) frames = colony_opt_str(&o);
+        else if (!colony_opt_operand(&o, &run, 1, "run")) colony_opt_unknown(&o);
+    }
+    if (o.err) return 2;
+    if (!run || !out || format < 0) {
+        fprintf(stderr, "colony export: %s\n", !run ? "no run file" : !out ? "-o OUT is required" : "--format is required");
+        fprintf(stderr, "usage: colony export RUN.h5 --format extxyz|lammps-dump [--frames LIST] -o OUT\n");
+        return 2;
+    }
+    if (colony_check_io("colony export", out, &run, 1)) return 2;
+    col_err e = {0};
+    col_h5_reader *rd = NULL;
+    double *steps = NULL;
+    size_t nsteps = 0, width = 0;
+    if (col_h5_reader_open(&rd, run, &e) || col_h5_read_dataset(run, "/frames/step", &steps, &nsteps, &width, &e)) {
+        col_err_print(&e, "colony export");
+        col_h5_reader_close(rd);
+        return 2;
+    }
+    const size_t nf = col_h5_reader_nframes(rd);
+    unsigned char *mask = calloc(nf + 1, 1);
+    char why[256];
+    if (!mask || parse_frames(frames, nf, mask, why, sizeof why)) {
+        fprintf(stderr, "colony export: --frames %s: %s\n", frames, mask ? why : "out of memory");
+        free(mask), free(steps);
+        col_h5_reader_close(rd);
+        return 2;
+    }
+    char part[4200];
+    snprintf(part, sizeof part, "%s.part", out);
+    colony_remove_part_on_signal(out);
+    FILE *f = fopen(part, "w");
+    int rc = 0;
+    size_t written = 0;
+    if (!f) rc = COL_FAIL(&e, "cannot write %s", part);
+    for (size_t k = 0; !rc && k < nf; k++) {
+        if (!mask[k]) continue;
+        col_frame fr;
+        if (col_h5_reader_frame(rd, (long)k, &fr, &e)) {
+            rc = -1;
+            break;
+        }
+        if (format == 0) extxyz_frame(f, &fr);
+        else dump_frame(f, &fr, k < nsteps ? (long long)steps[k] : (long long)k);
+        col_frame_free(&fr);
+        written++;
+        if (ferror(f)) rc = COL_FAIL(&e, "cannot write %s", part);
+    }
+    if (f && (fclose(f) != 0) && !rc) rc = COL_FAIL(&e, "cannot write %s", part);
+    if (!rc && rename(part, out) != 0) rc = COL_FAIL(&e, "cannot rename %s to %s", part, out);
+    if (rc) {
+        remove(part);
+        col_err_print(&e, "colony export");
+    } else {
+        fprintf(stderr, "colony: %zu frame%s of %s as %s -> %s\n", written, written == 1 ? "" : "s", run, formats[format],
+                out);
+    }
+    free(mask), free(steps);
+    col_h5_reader_close(rd);
+    return rc ? 1 : 0;
+}
