@@ -17,7 +17,7 @@ static void usage(FILE *f)
             "(%%.17g): positions and radii in a (the plane z = 0), times in t*.\n"
             "  extxyz       extended XYZ (OVITO, ASE, VMD): a Properties= header naming every column (species X,\n"
             "               pos, radius, type 0 active / 1 passive, id, clone, and the run's stored fields:\n"
-            "               velocity, overlap, generation, growth), Time=, and for a channel Lattice= with\n"
+            "               velocity, overlap, generation), Time=, and for a channel Lattice= with\n"
             "               pbc=\"T F F\" (periodic in x)\n"
             "  lammps-dump  a LAMMPS text dump: ITEM: TIMESTEP (the run's step), NUMBER OF ATOMS, BOX BOUNDS\n"
             "               (a channel pp ff pp, else ff ff pp), ATOMS id type x y z radius ... with LAMMPS'\n"
@@ -157,6 +157,14 @@ int colony_cmd_export(int argc, char **argv)
     char why[256];
     if (!mask || parse_frames(frames, nf, mask, why, sizeof why)) {
         fprintf(stderr, "colony export: --frames %s: %s\n", frames, mask ? why : "out of memory");
+        free(mask), free(steps);
+        col_h5_reader_close(rd);
+        return 2;
+    }
+    size_t chosen = 0;
+    for (size_t k = 0; k < nf; k++) chosen += mask[k];
+    if (!chosen) {
+        fprintf(stderr, "colony export: --frames %s: no frame chosen\n", frames);
         free(mask), free(steps);
         col_h5_reader_close(rd);
         return 2;

@@ -8,6 +8,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 static void usage(FILE *f)
 {
@@ -112,6 +113,7 @@ typedef struct panel {
     const colr_cmap *cm;   /* the colour map, once a tile has been drawn */
     double lo, hi;
     int categorical;
+    int channel;           /* the runs are channels (L, not R) */
 } panel;
 
 static int panel_open(panel *p, col_err *e)
@@ -144,6 +146,7 @@ static int draw_tile(panel *p, tile *t, col_err *e)
     const int T = p->tile;
     if (t->loaded) {
         const col_frame *fr = &t->fr;
+        p->channel = fr->channel;
         COL_TRY(e, colony_discset_fill(&p->ds, fr, p->field, p->cmap, p->range, 0, e));
         p->categorical = p->ds.categorical, p->cm = p->ds.st.cmap, p->lo = p->ds.st.vmin, p->hi = p->ds.st.vmax;
         colr_view v;
@@ -310,7 +313,8 @@ static int sweep_movie(panel *p, tile *tiles, int nt, const char *out, int by_ti
             if (draw_tile(p, t, e)) goto fail;
         }
         char stamp[64];
-        snprintf(stamp, sizeof stamp, by_time ? "t = %.3g" : "R = %.3g \xcf\x87", target);
+        if (by_time) snprintf(stamp, sizeof stamp, "t = %.3g", target);
+        else snprintf(stamp, sizeof stamp, "%s = %.3g \xcf\x87", p->channel ? "L" : "R", target);
         draw_labels(p, stamp);
         if (colr_mp4_add(m, &p->out, e)) goto fail;
     }
@@ -347,8 +351,23 @@ static int from_sweep(panel *p, const char *dir, const char *seed, char **fixes,
     }
     p->cols = m.head[cc], p->rows = m.head[rc_];
     for (int r = 0; r < m.nrows; r++) use[r] = 1;
-    const int ns = column_values(&m, cs, use, &sv);
-    if (!seed) seed = ns > 0 ? sv[0] : "";
+    column_values(&m, cs, use, &sv);
+    if (!seed) seed = m.nrows > 0 ? m.rows[0][cs] : ""; /* the sweep file's first seed */
+    for (int k = 0; k < nfix; k++) { /* each --fix names a swept key */
+        const char *eq = strchr(fixes[k], '=');
+        int known = 0;
+        for (int q = 0; q < m.ncols; q++) {
+            const char *dot = strchr(m.head[q], '.');
+            if (!dot) continue;
+            const size_t l = (size_t)(eq - fixes[k]);
+            known |= (strlen(m.head[q]) == l && !strncmp(fixes[k], m.head[q], l)) ||
+                     (strlen(dot + 1) == l && !strncmp(fixes[k], dot + 1, l));
+        }
+        if (!known) {
+            fprintf(stderr, "colony panel: --fix %s: not a swept key of %s\n", fixes[k], dir);
+            goto done;
+        }
+    }
     /* every swept key but the two: one value, from --fix or because the sweep has one */
     for (int q = 0; q < m.ncols; q++) {
         if (!strchr(m.head[q], '.') || q == cc || q == rc_) continue;
@@ -402,9 +421,11 @@ static int from_sweep(panel *p, const char *dir, const char *seed, char **fixes,
         if (strcmp(status, "done")) {
             snprintf(t->note, sizeof t->note, "%s", status);
             t->path[0] = 0;
-        } else if (col_h5_read_frame(t->path, frame, &t->fr, &e)) {
+        } else if (access(t->path, F_OK) != 0) {
             snprintf(t->note, sizeof t->note, "missing");
             t->path[0] = 0;
+        } else if (col_h5_read_frame(t->path, frame, &t->fr, &e)) {
+            goto fail; /* a file that is there but unreadable, or no such frame: say so */
         } else {
             t->loaded = 1;
         }

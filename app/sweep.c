@@ -66,6 +66,8 @@ typedef struct parse_ctx {
     col_err *e;
     int failed;
     int scene_line, seeds_line;
+    int indented;          /* the current line starts with a blank: inih's continuation of the key above */
+    char last_key[160];    /* the key of the handler's last call, its section first */
 } parse_ctx;
 
 static int fail_at(parse_ctx *c, int line, const char *fmt, const char *a, const char *b)
@@ -86,7 +88,14 @@ static char *reader(char *str, int num, void *stream)
     char *r = fgets(str, num, c->f);
     if (!r) return r;
     c->line++;
+    const size_t len = strlen(str);
+    if (len + 1 == (size_t)num && str[len - 1] != '\n' && !c->failed) { /* inih's buffer: a line cut in two */
+        char lim[32];
+        snprintf(lim, sizeof lim, "%d", num - 2);
+        fail_at(c, c->line, "line longer than %s characters: continue a list on indented lines below its key%s", lim, "");
+    }
     const char *p = str;
+    c->indented = p[0] == ' ' || p[0] == '\t';
     while (*p == ' ' || *p == '\t') p++;
     if (*p == '[' && !c->failed) { /* a section is checked on its own line (inih reports it with its first key) */
         const char *end = strchr(p, ']');
@@ -110,20 +119,22 @@ static char *trim(char *s)
 }
 
 /* "a, b, c" into malloc'ed values; 0, or -1 naming the problem */
+/* append the comma-separated values of value to the list *out of *n (NULL, 0 for a new one) */
 static int split_list(parse_ctx *c, const char *what, const char *value, char ***out, int *n)
 {
     char *copy = strdup(value);
     if (!copy) return fail_at(c, c->line, "%s%s: out of memory", what, ""), -1;
-    int cap = 1;
+    int cap = 1 + *n;
     for (const char *p = value; *p; p++) cap += *p == ',';
-    char **v = calloc((size_t)cap, sizeof *v);
-    int k = 0, rc = 0;
+    char **v = realloc(*out, (size_t)cap * sizeof *v);
+    int k = *n, rc = 0;
     char *save = NULL;
     if (!v) rc = -1;
-    for (char *tok = copy; v && !rc; tok = NULL) {
-        char *part = strtok_r(tok, ",", &save);
-        if (!part) break;
+    for (char *part = copy; v && !rc && part; part = save) {
+        save = strchr(part, ',');
+        if (save) *save++ = 0;
         part = trim(part);
+        if (!*part && !save && k > 0) break; /* a trailing comma: the list goes on on the next, indented line */
         if (!*part) {
             fail_at(c, c->line, "%s: an empty value in the list '%s' (values are separated by commas)", what, value);
             rc = -1;
@@ -135,20 +146,19 @@ static int split_list(parse_ctx *c, const char *what, const char *value, char **
             }
         if (!rc && !(v[k++] = strdup(part))) rc = -1;
     }
-    if (!rc && k == 0) fail_at(c, c->line, "%s: no value (expected a comma-separated list, e.g. '%s = 1e-3, 1e-2')", what, what), rc = -1;
     free(copy);
-    if (rc) {
-        for (int q = 0; q < k; q++) free(v[q]);
-        free(v);
-        return -1;
-    }
-    *out = v, *n = k;
-    return 0;
+    if (v) *out = v, *n = k; /* the caller frees the list, whole or not */
+    return rc || !v ? -1 : 0;
 }
 
 static int add_key(parse_ctx *c, colony_sweep_key **list, int *n, const char *section, const char *name,
                    const char *value)
 {
+    char id[160];
+    snprintf(id, sizeof id, "%s.%s", section, name);
+    if (c->indented && *n > 0 && !strcmp(c->last_key, id) && strcmp(section, "set")) /* a list goes on */
+        return split_list(c, name, value, &(*list)[*n - 1].values, &(*list)[*n - 1].nvalues) ? 0 : 1;
+    snprintf(c->last_key, sizeof c->last_key, "%s", id);
     const char *dot = strchr(name, '.');
     if (!dot || dot == name || !dot[1] || strchr(dot + 1, '.'))
         return fail_at(c, c->line, "[%s] %s: expected a scene key as section.key (e.g. model.theta1)", section, name);
@@ -183,6 +193,7 @@ static int handler(void *user, const char *section, const char *name, const char
     colony_sweep *sw = c->sw;
     if (!strcmp(section, "sweep")) {
         if (!strcmp(name, "scene")) {
+            snprintf(c->last_key, sizeof c->last_key, "sweep.scene");
             if (c->scene_line) return fail_at(c, c->line, "[sweep] scene: given twice%s%s", "", "");
             c->scene_line = c->line;
             if (!*value) return fail_at(c, c->line, "[sweep] scene: expected a scene file%s%s", "", "");
@@ -194,16 +205,21 @@ static int handler(void *user, const char *section, const char *name, const char
             return 1;
         }
         if (!strcmp(name, "seeds")) {
-            if (c->seeds_line) return fail_at(c, c->line, "[sweep] seeds: given twice%s%s", "", "");
-            c->seeds_line = c->line;
+            const int more = c->indented && !strcmp(c->last_key, "sweep.seeds");
+            if (c->seeds_line && !more) return fail_at(c, c->line, "[sweep] seeds: given twice%s%s", "", "");
+            if (!more) c->seeds_line = c->line;
+            snprintf(c->last_key, sizeof c->last_key, "sweep.seeds");
             if (split_list(c, "[sweep] seeds", value, &sw->seeds, &sw->nseeds)) return 0;
+            unsigned long long v[2];
             for (int q = 0; q < sw->nseeds; q++) {
                 char *end;
                 errno = 0;
-                const unsigned long long s = strtoull(sw->seeds[q], &end, 10);
-                (void)s;
+                v[0] = strtoull(sw->seeds[q], &end, 10);
                 if (*end || errno || sw->seeds[q][0] == '-')
                     return fail_at(c, c->line, "[sweep] seeds: '%s' is not a non-negative integer%s", sw->seeds[q], "");
+                for (int r = 0; r < q; r++)
+                    if ((v[1] = strtoull(sw->seeds[r], NULL, 10)) == v[0])
+                        return fail_at(c, c->line, "[sweep] seeds: '%s' and '%s' are the same seed", sw->seeds[r], sw->seeds[q]);
             }
             return 1;
         }
@@ -445,8 +461,10 @@ static void outcome_of(const char *path, const char *status, colony_job_result *
     if (is_done(status)) r->status = COLONY_JOB_DONE, r->exit = COLONY_EXIT_DONE, r->message[0] = 0;
     else if (!strcmp(status, "wall_time"))
         r->status = COLONY_JOB_INTERRUPTED, r->exit = COLONY_EXIT_WALL_TIME, snprintf(r->message, sizeof r->message, "stopped by wall_time");
-    else if (!strcmp(status, "interrupted"))
-        r->status = COLONY_JOB_INTERRUPTED, r->exit = COLONY_EXIT_SIGNAL + 2, snprintf(r->message, sizeof r->message, "interrupted");
+    else if (!strcmp(status, "interrupted")) /* by a signal the file does not record */
+        r->status = COLONY_JOB_INTERRUPTED, r->exit = -1, snprintf(r->message, sizeof r->message, "interrupted");
+    else if (!strcmp(status, "running")) /* a killed run's file */
+        r->status = COLONY_JOB_INTERRUPTED, r->exit = -1, snprintf(r->message, sizeof r->message, "killed: the next sweep continues it");
     else r->status = COLONY_JOB_FAILED, r->exit = COLONY_EXIT_FAILED, snprintf(r->message, sizeof r->message, "%s", status);
     summary_of(path, r);
 }
@@ -477,14 +495,17 @@ void colony_sweep_probe(colony_sweep *sw, int j, const char *dir)
     }
 }
 
-/* join pieces into the run's file, then remove them; 0, or -1 with e */
+/* Join a base and its continuation, then remove both: into the run's file, or, when the continuation was
+ * killed (a .part: the chain's status is "running"), into NAME.h5.part, the file a killed run leaves, which
+ * the next step continues. 0, or -1 with e (the pieces stay). */
 static int consolidate(const job_paths *p, const char *base, const char *cont, col_err *e)
 {
     const char *parts[2] = {base, cont};
+    const char *out = strcmp(cont, p->contpart) ? p->run : p->part;
     col_h5_join_info info;
-    COL_TRY(e, col_h5_join(parts, 2, p->run, &info, e));
+    COL_TRY(e, col_h5_join(parts, 2, out, &info, e));
     remove(cont);
-    if (strcmp(base, p->run)) remove(base);
+    if (strcmp(base, out)) remove(base);
     return 0;
 }
 
@@ -520,37 +541,54 @@ void colony_sweep_execute(const colony_sweep *sw, int j, const char *dir, int re
     r->job = j;
     col_err e = {0};
     char status[512] = "";
-    /* 1. pieces a killed sweep left: a continuation goes into the run's file first */
+    /* 1. pieces a killed sweep left: a continuation is joined to its base first. A continuation killed
+     * before its first frame cannot be read: it goes, and its base stays. A complete one that cannot be
+     * joined (a full disk) stays too: the run is failed with the reason, and the next sweep tries again. */
     const char *base = exists(p.run) ? p.run : exists(p.prev) ? p.prev : NULL;
     const char *cont = exists(p.cont) ? p.cont : exists(p.contpart) ? p.contpart : NULL;
-    if (base && cont && consolidate(&p, base, cont, &e)) remove(cont); /* unreadable: continue from base */
-    if (!exists(p.run) && exists(p.prev)) rename(p.prev, p.run); /* never continued: it is the run */
-    remove(p.cont), remove(p.contpart);
-    /* 2. a killed run's file becomes the base of its continuation */
-    /* Continued from a frame on the frame_dt schedule, whose neighbour list was built from the frame's own
-     * cells: the continuation is then the uninterrupted run, bit for bit. A killed run's last frame is one;
-     * an interrupted run's last frame is its final state, whose list (like a checkpoint's) the uninterrupted
-     * run did not rebuild there, and a method that sums through the list (rkc, rkc1) would go on differently:
-     * it continues from the frame before. */
+    if (base && cont && consolidate(&p, base, cont, &e)) {
+        if (cont == p.cont) {
+            r->status = COLONY_JOB_FAILED, r->exit = COLONY_EXIT_FAILED;
+            snprintf(r->message, sizeof r->message, "cannot join %.150s into %.100s: %.160s", p.cont, base, e.msg);
+            return;
+        }
+        remove(cont);
+        memset(&e, 0, sizeof e);
+    }
+    if (exists(p.prev) && !exists(p.part)) rename(p.prev, p.part); /* a killed run not continued yet: its file */
+    remove(p.prev), remove(p.cont), remove(p.contpart);
+    /* 2. what to continue from. A frame on the frame_dt schedule, whose neighbour list was built from the
+     * frame's own cells, makes the continuation the uninterrupted run, bit for bit: a killed run's last frame
+     * is one; an interrupted run's last frame is its final state, whose list (like a checkpoint's) the
+     * uninterrupted run did not rebuild there, so that one continues from the frame before (its chain,
+     * joined, then equals the uninterrupted run's file). A file without such frames (restart_points =
+     * checkpoint) continues from its checkpoint. */
     const char *restart = NULL;
     long frame = -1;
     if (exists(p.part)) {
-        if (exists(p.run)) remove(p.run); /* an earlier complete file a failed retry left: the part is newer */
+        if (exists(p.run)) remove(p.run); /* an earlier complete file (a failed run being retried): the part is newer */
         if (rename(p.part, p.prev) == 0) restart = p.prev;
     } else if (exists(p.run) && col_h5_read_status(p.run, status, sizeof status, &e) == 0) {
         if (!strcmp(status, "interrupted") || !strcmp(status, "wall_time")) restart = p.run, frame = -2;
+        else if (!strcmp(status, "running")) restart = p.run, frame = -1; /* killed: only an older sweep leaves one */
         else if (is_done(status) || !retry) { /* nothing to do: its outcome as the file says */
             outcome_of(p.run, status, r);
             return;
         }
     }
+    memset(&e, 0, sizeof e);
     col_run_result res;
     int rc;
+    char note[200] = "";
     if (restart) {
         rc = run_one(sw, j, restart, frame, p.cont, interrupt, &res, &e);
+        if (rc && !exists(p.cont) && !exists(p.contpart)) { /* that frame is no restart point: the latest one */
+            memset(&e, 0, sizeof e);
+            rc = run_one(sw, j, restart, COL_RESTART_LATEST, p.cont, interrupt, &res, &e);
+        }
         if (rc && !exists(p.cont) && !exists(p.contpart)) {
-            /* no restart point to continue from (killed as it was created, or interrupted before its first
-             * scheduled frame): start afresh */
+            /* no restart point at all (killed as it was created): start afresh, and say so */
+            snprintf(note, sizeof note, "no restart point in %.60s (%.80s): started afresh; ", restart, e.msg);
             if (restart == p.prev) remove(p.prev);
             memset(&e, 0, sizeof e);
             restart = NULL;
@@ -566,13 +604,18 @@ void colony_sweep_execute(const colony_sweep *sw, int j, const char *dir, int re
     if (rc) {
         r->status = COLONY_JOB_FAILED;
         r->exit = e.status ? e.status : COLONY_EXIT_FAILED;
-        snprintf(r->message, sizeof r->message, "%.470s", e.msg);
+        snprintf(r->message, sizeof r->message, "%s%.270s", note, e.msg);
         if (exists(p.run)) summary_of(p.run, r);
         return;
     }
     const double wall = r->wall_s;
     outcome_of(p.run, res.stop_reason, r);
     r->wall_s = wall;
+    if (note[0]) {
+        char m[sizeof r->message];
+        snprintf(m, sizeof m, "%s%.270s", note, r->message);
+        snprintf(r->message, sizeof r->message, "%s", m);
+    }
     if (!strcmp(res.stop_reason, "interrupted") && interrupt && *interrupt) r->exit = COLONY_EXIT_SIGNAL + *interrupt;
 }
 
@@ -794,7 +837,8 @@ void colony_sweep_take_manifest(colony_sweep *sw, const char *dir)
             colony_job_result *res = &sw->jobs[j].r;
             res->wall_s = atof(m.rows[r][cw]);
             /* a run that failed before it wrote a file (a dt above the stability bound, say) stays failed */
-            if (res->status == COLONY_JOB_PENDING && !strcmp(m.rows[r][cs], "failed")) {
+            const int ct = colony_manifest_col(&m, "t");
+            if (res->status == COLONY_JOB_PENDING && !strcmp(m.rows[r][cs], "failed") && ct >= 0 && !m.rows[r][ct][0]) {
                 res->status = COLONY_JOB_FAILED, res->exit = atoi(m.rows[r][cx]);
                 snprintf(res->message, sizeof res->message, "%s", m.rows[r][cm]);
             }

@@ -30,6 +30,7 @@ typedef struct colony_job_result {
     int exit;              /* colony run's exit status for the same outcome (README, "Batch runs") */
     double wall_s;         /* this execution's wall time */
     double t, cells, size_chi;
+    int leaving;           /* MPI: the rank that sends this stops asking for runs (it was signalled) */
     char message[480];
 } colony_job_result;
 
@@ -89,7 +90,7 @@ int colony_sweep_under_mpi(void);
 int colony_sweep_has_mpi(void);
 /* Rank 0 hands out the jobs in order, the other ranks run them (rank 0 alone runs them itself when there is
  * no other); the exit status of the sweep. */
-int colony_sweep_mpi(colony_sweep *sw, const char *dir, const int *order, int retry, int threads);
+int colony_sweep_mpi(colony_sweep *sw, const char *dir, int retry, int threads, double every);
 
 /* ---------- the manifest read back (colony panel --sweep, and a rerun's wall times) ---------- */
 typedef struct colony_manifest {

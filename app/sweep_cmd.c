@@ -51,8 +51,8 @@ static void usage(FILE *f)
             "  --retry-failed    run failed runs again from their start\n"
             "  --dry-run         list the runs in the order they would go, with their state and prediction; write\n"
             "                    nothing\n"
-            "  --progress-every S  a whole-sweep progress line at least every S seconds (default 60; also at\n"
-            "                    every start and end of a run)\n"
+            "  --progress-every S  a whole-sweep progress line at least every S seconds (default 60; also\n"
+            "                    whenever a run ends)\n"
             "  -h, --help        this text\n"
             "\n"
             "Under mpirun or srun (a build with MPI), rank 0 hands the runs out one at a time and the other ranks\n"
@@ -101,22 +101,31 @@ static pid_t launch(colony_sweep *sw, int j, const char *dir, int retry, int thr
 {
     int fd[2];
     if (pipe(fd)) return -1;
+    /* SIGINT and SIGTERM wait until the child has its own handler: one that came between the fork and that
+     * would run the sweep's handler in the child, and the run would not stop */
+    sigset_t block, old;
+    sigemptyset(&block), sigaddset(&block, SIGINT), sigaddset(&block, SIGTERM);
+    sigprocmask(SIG_BLOCK, &block, &old);
     const pid_t pid = fork();
     if (pid < 0) {
+        sigprocmask(SIG_SETMASK, &old, NULL);
         close(fd[0]), close(fd[1]);
         return -1;
     }
     if (pid == 0) { /* the run: its own signal flag, stops cleanly on SIGINT / SIGTERM */
         close(fd[0]);
+        child_stop = colony_sweep_stop; /* a stop that came before the fork */
         struct sigaction sa = {0};
         sa.sa_handler = child_on_signal;
         sigaction(SIGINT, &sa, NULL), sigaction(SIGTERM, &sa, NULL);
+        sigprocmask(SIG_SETMASK, &old, NULL);
         omp_set_num_threads(threads);
         colony_job_result r;
         colony_sweep_execute(sw, j, dir, retry, &child_stop, &r);
         const ssize_t w = write(fd[1], &r, sizeof r);
         _exit(w == (ssize_t)sizeof r ? 0 : 1);
     }
+    sigprocmask(SIG_SETMASK, &old, NULL);
     close(fd[1]);
     c->pid = pid, c->fd = fd[0], c->job = j;
     return pid;
@@ -159,8 +168,9 @@ static int local_sweep(colony_sweep *sw, const char *dir, const int *order, int 
             while (kids[slot].pid) slot++;
             colony_sweep_start(sw, j);
             if (launch(sw, j, dir, retry, threads, &kids[slot]) < 0) {
-                sw->jobs[j].r.status = COLONY_JOB_FAILED;
+                sw->jobs[j].r.status = COLONY_JOB_FAILED, sw->jobs[j].r.exit = COLONY_EXIT_FAILED;
                 snprintf(sw->jobs[j].r.message, sizeof sw->jobs[j].r.message, "fork: %s", strerror(errno));
+                changed = 1;
                 continue;
             }
             running++;
@@ -178,6 +188,13 @@ static int local_sweep(colony_sweep *sw, const char *dir, const int *order, int 
             for (int s = 0; s < jobs; s++)
                 if (kids[s].pid == pid) {
                     reap(sw, &kids[s], st);
+                    kids[s].pid = 0;
+                    running--, changed = 1;
+                }
+        } else if (pid < 0 && errno == ECHILD) { /* reaped by someone else: each says what its pipe says */
+            for (int s = 0; s < jobs; s++)
+                if (kids[s].pid) {
+                    reap(sw, &kids[s], 0);
                     kids[s].pid = 0;
                     running--, changed = 1;
                 }
@@ -233,6 +250,10 @@ int colony_cmd_sweep(int argc, char **argv)
                         "mpirun\n");
         return 2;
     }
+    if (mpi && dry) {
+        fprintf(stderr, "colony sweep: --dry-run writes nothing and needs no ranks: run it without mpirun\n");
+        return 2;
+    }
     if (mpi && jobs) {
         fprintf(stderr, "colony sweep: --jobs is for a sweep on one machine; under MPI the ranks are the jobs\n");
         return 2;
@@ -254,7 +275,7 @@ int colony_cmd_sweep(int argc, char **argv)
         return e.status ? e.status : 1;
     }
     if (mpi) {
-        const int rc = colony_sweep_mpi(&sw, dir, NULL, retry, threads);
+        const int rc = colony_sweep_mpi(&sw, dir, retry, threads, every);
         colony_sweep_free(&sw);
         return rc;
     }
@@ -301,8 +322,10 @@ int colony_cmd_sweep(int argc, char **argv)
     fprintf(stderr, "colony sweep: %d runs of %s: %d done, %d to run, %d at once with %d thread%s each\n", sw.njobs, file,
             done, todo, jobs, threads, threads > 1 ? "s" : "");
     colony_sweep_catch_signals();
-    int rc = local_sweep(&sw, dir, order, jobs, threads, retry, every);
-    if (!rc) rc = colony_sweep_exit_status(&sw);
+    signal(SIGCHLD, SIG_DFL); /* an ignored SIGCHLD (inherited) would reap the runs before the sweep can */
+    const int mrc = local_sweep(&sw, dir, order, jobs, threads, retry, every);
+    int rc = colony_sweep_exit_status(&sw);
+    if (mrc && !rc) rc = COLONY_EXIT_FAILED; /* a manifest that could not be written */
     close(lock);
     free(order);
     colony_sweep_free(&sw);

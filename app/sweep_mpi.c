@@ -17,9 +17,9 @@ int colony_sweep_under_mpi(void)
 
 #ifndef COLONY_HAVE_MPI
 int colony_sweep_has_mpi(void) { return 0; }
-int colony_sweep_mpi(colony_sweep *sw, const char *dir, const int *order, int retry, int threads)
+int colony_sweep_mpi(colony_sweep *sw, const char *dir, int retry, int threads, double every)
 {
-    (void)sw, (void)dir, (void)order, (void)retry, (void)threads;
+    (void)sw, (void)dir, (void)retry, (void)threads, (void)every;
     return 2;
 }
 #else
@@ -40,10 +40,11 @@ enum { TAG_ASK = 1, TAG_JOB = 2 };
 
 
 /* rank 0: the jobs to ranks 1..size-1 as they ask, results into the manifest */
-static int coordinate(colony_sweep *sw, const char *dir, const int *order, int retry, int size)
+static int coordinate(colony_sweep *sw, const char *dir, const int *order, int retry, int size, double every)
 {
     col_err e = {0};
     const double t0 = colony_sweep_now();
+    double last = t0;
     int next = 0, active = size - 1, rc = 0;
     while (active > 0) {
         colony_job_result r;
@@ -56,8 +57,17 @@ static int coordinate(colony_sweep *sw, const char *dir, const int *order, int r
         while (MPI_Test(&req, &got, &st), !got) {
             struct timespec ts = {0, 20 * 1000 * 1000};
             nanosleep(&ts, NULL);
+            if (every > 0 && colony_sweep_now() - last >= every) {
+                colony_sweep_progress(sw, colony_sweep_now() - t0, size - 1, 0);
+                last = colony_sweep_now();
+            }
         }
         if (r.job >= 0) colony_sweep_record(sw, &r); /* a result (job -1: a first request) */
+        if (r.leaving) { /* a rank stopped by its own signal: it asks for nothing more */
+            active--;
+            if (colony_sweep_write_manifest(sw, dir, &e)) col_err_print(&e, "colony sweep"), rc = 1;
+            continue;
+        }
         int j = -1;
         while (!colony_sweep_stop && next < sw->njobs && j < 0) {
             const int k = order[next++];
@@ -67,7 +77,7 @@ static int coordinate(colony_sweep *sw, const char *dir, const int *order, int r
         else active--;
         MPI_Send(&j, 1, MPI_INT, st.MPI_SOURCE, TAG_JOB, MPI_COMM_WORLD);
         if (colony_sweep_write_manifest(sw, dir, &e)) col_err_print(&e, "colony sweep"), rc = 1;
-        if (r.job >= 0 && active > 0) colony_sweep_progress(sw, colony_sweep_now() - t0, size - 1, 0);
+        if (r.job >= 0 && active > 0) colony_sweep_progress(sw, colony_sweep_now() - t0, size - 1, 0), last = colony_sweep_now();
     }
     colony_sweep_progress(sw, colony_sweep_now() - t0, size - 1, 1);
     return rc;
@@ -79,16 +89,17 @@ static void work(colony_sweep *sw, const char *dir, int retry)
     colony_job_result r = {.job = -1};
     for (;;) {
         int j;
+        r.leaving = colony_sweep_stop != 0; /* stopped: report, then ask for nothing more */
         MPI_Send(&r, (int)sizeof r, MPI_BYTE, 0, TAG_ASK, MPI_COMM_WORLD);
+        if (r.leaving) break;
         MPI_Recv(&j, 1, MPI_INT, 0, TAG_JOB, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
         if (j < 0) break;
         colony_sweep_execute(sw, j, dir, retry, &colony_sweep_stop, &r);
     }
 }
 
-int colony_sweep_mpi(colony_sweep *sw, const char *dir, const int *order_in, int retry, int threads)
+int colony_sweep_mpi(colony_sweep *sw, const char *dir, int retry, int threads, double every)
 {
-    (void)order_in;
     int provided, rank, size;
     if (MPI_Init_thread(NULL, NULL, MPI_THREAD_FUNNELED, &provided) != MPI_SUCCESS) {
         fprintf(stderr, "colony sweep: MPI_Init_thread failed\n");
@@ -150,7 +161,7 @@ int colony_sweep_mpi(colony_sweep *sw, const char *dir, const int *order_in, int
             colony_sweep_progress(sw, colony_sweep_now() - t0, 1, 0);
         }
     } else if (rank == 0) {
-        rc = coordinate(sw, dir, order, retry, size);
+        rc = coordinate(sw, dir, order, retry, size, every);
     } else {
         work(sw, dir, retry);
     }

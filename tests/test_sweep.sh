@@ -42,6 +42,11 @@ bad nofile "nofile.sweep:2: \[sweep\] scene: cannot open" "[sweep]" "scene = not
 bad seeds "seeds.sweep:3: \[sweep\] seeds: .x. is not a non-negative integer" "[sweep]" "scene = s.ini" "seeds = 1, x"
 bad value "value.sweep:5: run theta2=1_theta1=-1: .*theta1: expected a number > 0" "[sweep]" "scene = s.ini" "[grid]" "model.theta2 = 1" "model.theta1 = 1e-2, -1"
 bad unknown "unknown.sweep:4: run" "[sweep]" "scene = s.ini" "[grid]" "model.bogus = 1, 2"
+bad long "long.sweep:3: line longer than" "[sweep]" "scene = s.ini" "seeds = $(seq -s ', ' 1 80)"
+bad sameseed "sameseed.sweep:3: \[sweep\] seeds: .1. and .01. are the same seed" "[sweep]" "scene = s.ini" "seeds = 1, 01"
+printf '[sweep]\nscene = s.ini\n[grid]\nmodel.theta1 = 1e-2,\n    4e-2, 2e-2\nmodel.theta2 = 1\n' >cont.sweep
+"$colony" sweep cont.sweep -o cont --dry-run >cont.out 2>&1
+check "a list continued on an indented line: 3 runs" "[ \$(grep -c pending cont.out) -eq 3 ]"
 check "... the scene's own message names the key (model.bogus)" "grep -q 'bogus' unknown.err"
 
 # the sweep
@@ -125,6 +130,50 @@ check "SIGINT: exit 130, $nint runs recorded interrupted with exit 130" "[ $st -
 same=0
 for f in full/runs/*.h5; do $py "$here/tests/h5compare.py" "$f" "int/runs/$(basename "$f")" >/dev/null && same=$((same + 1)); done
 check "... the rerun completes them: exit 0, the files equal the uninterrupted sweep's ($same of 8)" "[ $st -eq 0 ] && [ $same -eq 8 ]"
+
+# killed twice: once in its first part and once while being continued; then completed
+cat >one.sweep <<'EOF2'
+[sweep]
+scene = s.ini
+[grid]
+model.theta2 = 1
+[set]
+run.t_end = 10
+EOF2
+"$colony" sweep one.sweep -o onefull 2>/dev/null
+killgroup() { kill -9 -- -"$(ps -o pgid= "$1" | tr -d ' ')"; wait "$1" 2>/dev/null; }
+setsid "$colony" sweep one.sweep -o twice 2>/dev/null &
+pid=$!
+for _ in $(seq 200); do n=$(h5_frames twice/runs/theta2=1.h5.part); [ "${n:-0}" -ge 8 ] && break; sleep 0.05; done
+killgroup $pid
+setsid "$colony" sweep one.sweep -o twice 2>/dev/null &
+pid=$!
+for _ in $(seq 200); do n=$(h5_frames twice/runs/theta2=1.cont.h5.part); [ "${n:-0}" -ge 4 ] && break; sleep 0.05; done
+pieces=$(ls twice/runs | tr '\n' ' ')
+killgroup $pid
+"$colony" sweep one.sweep -o twice 2>/dev/null; st=$?
+check "killed twice (the second time while continued: $pieces): the next sweep completes it, equal to the uninterrupted run" \
+  "[ $st -eq 0 ] && echo '$pieces' | grep -q 'cont.h5.part' && $py $here/tests/h5compare.py onefull/runs/theta2=1.h5 twice/runs/theta2=1.h5"
+
+# restart points in the checkpoint only: a wall_time-limited run still advances from sweep to sweep
+cat >ck.sweep <<'EOF2'
+[sweep]
+scene = s.ini
+[grid]
+model.theta2 = 1
+[set]
+run.t_end = 10
+run.wall_time = 1
+output.restart_points = checkpoint
+EOF2
+ts=""
+for round in $(seq 12); do
+  "$colony" sweep ck.sweep -o ck 2>/dev/null; st=$?
+  ts="$ts $(col ck runs/theta2=1.h5 t)"
+  [ $st -eq 0 ] && break
+done
+check "restart_points = checkpoint, wall_time = 1 s: each sweep continues from the checkpoint (t:$ts), done by sweep $round" \
+  "[ $st -eq 0 ] && [ $round -ge 2 ] && $py -c \"import sys; t=[float(x) for x in '$ts'.split()]; sys.exit(0 if all(b > a for a, b in zip(t, t[1:])) else 1)\""
 
 # one sweep a folder at a time
 rm -rf lock
