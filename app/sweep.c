@@ -718,6 +718,8 @@ void colony_sweep_progress(const colony_sweep *sw, double elapsed, int jobs_at_o
     char eta[64] = "";
     if (!final && per_work > 0 && left > 0)
         snprintf(eta, sizeof eta, ", ETA ~%.0f s", left / (jobs_at_once > 0 ? jobs_at_once : 1));
+    else if (!final && count[COLONY_JOB_RUNNING] > 0)
+        snprintf(eta, sizeof eta, ", ETA unknown (the runs left are past their predictions)");
     fprintf(stderr, "colony sweep: %.0f s: %d of %d done, %d running, %d failed, %d interrupted, %d pending%s\n", elapsed,
             count[COLONY_JOB_DONE], sw->njobs, count[COLONY_JOB_RUNNING], count[COLONY_JOB_FAILED],
             count[COLONY_JOB_INTERRUPTED], count[COLONY_JOB_PENDING], eta);
