@@ -114,12 +114,13 @@ typedef struct panel {
     double lo, hi;
     int categorical;
     int channel;           /* the runs are channels (L, not R) */
+    int stamp_band;        /* a title line is kept for the movie's stamp */
 } panel;
 
 static int panel_open(panel *p, col_err *e)
 {
     p->px = p->tile / 18 > 12 ? p->tile / 18 : 12;
-    p->left = 4 * p->px, p->top = 5 * p->px / 2 + (p->title ? 2 * p->px : 0), p->bottom = 4 * p->px;
+    p->left = 4 * p->px, p->top = 5 * p->px / 2 + (p->title || p->stamp_band ? 2 * p->px : 0), p->bottom = 4 * p->px;
     const int W = p->left + p->nc * p->tile, H = p->top + p->nr * p->tile + p->bottom;
     COL_TRY(e, colr_ctx_create(&p->c, p->tile, p->tile, e));
     COL_TRY(e, colr_image_alloc(&p->im, p->tile, p->tile, e));
@@ -430,6 +431,7 @@ static int from_sweep(panel *p, const char *dir, const char *seed, char **fixes,
             t->loaded = 1;
         }
     }
+    p->stamp_band = movie != NULL;
     if (panel_open(p, &e)) goto fail;
     for (int q = 0; q < nt; q++)
         if (draw_tile(p, &tiles[q], &e)) goto fail;
