@@ -11,7 +11,7 @@
 static void usage(FILE *f)
 {
     fprintf(f,
-            "usage: colony export RUN.h5 --format extxyz|lammps-dump [--frames LIST] -o OUT\n"
+            "usage: colony export RUN.h5 --format extxyz|lammps-dump|xdmf [--frames LIST] -o OUT\n"
             "\n"
             "Write a run's stored frames as text for particle tools, one block a frame, every number exact\n"
             "(%%.17g): positions and radii in a (the plane z = 0), times in t*.\n"
@@ -22,6 +22,10 @@ static void usage(FILE *f)
             "  lammps-dump  a LAMMPS text dump: ITEM: TIMESTEP (the run's step), NUMBER OF ATOMS, BOX BOUNDS\n"
             "               (a channel pp ff pp, else ff ff pp), ATOMS id type x y z radius ... with LAMMPS'\n"
             "               conventions: id = the cell's id + 1, type = 1 active, 2 passive\n"
+            "  xdmf         OUT.xmf for ParaView, VisIt and meshio, and OUT.xmf.h5: views of the run's frames\n"
+            "               (HDF5 virtual datasets, nothing copied) as a time series of point sets with radius,\n"
+            "               type, id, clone and the stored fields; keep it beside the run (colony run writes\n"
+            "               RUN.xmf by default); --frames does not apply\n"
             "\n"
             "  --frames LIST  frames to write: all (default), or indices and ranges, e.g. 0,10:20,-1 (negative\n"
             "                 from the end, ranges inclusive)\n"
@@ -122,7 +126,7 @@ static void dump_frame(FILE *f, const col_frame *fr, long long step)
 
 int colony_cmd_export(int argc, char **argv)
 {
-    static const char *const formats[] = {"extxyz", "lammps-dump", NULL};
+    static const char *const formats[] = {"extxyz", "lammps-dump", "xdmf", NULL};
     const char *run = NULL, *out = NULL, *frames = "all";
     int format = -1;
     colony_opts o;
@@ -139,10 +143,23 @@ int colony_cmd_export(int argc, char **argv)
     if (o.err) return 2;
     if (!run || !out || format < 0) {
         fprintf(stderr, "colony export: %s\n", !run ? "no run file" : !out ? "-o OUT is required" : "--format is required");
-        fprintf(stderr, "usage: colony export RUN.h5 --format extxyz|lammps-dump [--frames LIST] -o OUT\n");
+        fprintf(stderr, "usage: colony export RUN.h5 --format extxyz|lammps-dump|xdmf [--frames LIST] -o OUT\n");
         return 2;
     }
     if (colony_check_io("colony export", out, &run, 1)) return 2;
+    if (format == 2) {
+        col_err xe = {0};
+        if (strcmp(frames, "all")) {
+            fprintf(stderr, "colony export: --frames goes with extxyz and lammps-dump (the XDMF describes every frame)\n");
+            return 2;
+        }
+        if (col_h5_write_xdmf(run, out, &xe)) {
+            col_err_print(&xe, "colony export");
+            return 1;
+        }
+        fprintf(stderr, "colony: %s -> %s and %s.h5 (views of the run's frames)\n", run, out, out);
+        return 0;
+    }
     col_err e = {0};
     col_h5_reader *rd = NULL;
     double *steps = NULL;

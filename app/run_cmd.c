@@ -34,6 +34,9 @@ static void usage_run(FILE *f)
             "                        RUN.h5.part; default output: RUN_restart.h5)\n"
             "  --frame K             with --restart: continue from frame K instead (-1 the last, -2 ...)\n"
             "  --no-output           run without writing a file\n"
+            "  --no-xdmf             no OUT.xmf: by default, when the run ends, OUT.xmf and OUT.xmf.h5 describe\n"
+            "                        its frames for ParaView, VisIt and meshio (views into OUT: nothing copied;\n"
+            "                        colony export --format xdmf makes them for any run)\n"
             "  --movie FILE.mp4      render every stored frame into an MP4 while running\n"
             "  --frames DIR          render every stored frame to DIR/frame_NNNNN.png while running\n"
             "  --color FIELD         field of the in-situ renders (size, overlap, speed, vradial, type, clone)\n"
@@ -121,7 +124,7 @@ int colony_cmd_run(int argc, char **argv)
     const char *scene = NULL, *out = NULL, *restart = NULL, *movie = NULL, *frames = NULL, *field = "size";
     int rw = 1024, rh = 1024, fps = 10;
     char **sets = calloc((size_t)argc + 1, sizeof *sets);
-    int nsets = 0, no_output = 0, threads = 0, check = 0, has_frame = 0, force = 0;
+    int nsets = 0, no_output = 0, threads = 0, check = 0, has_frame = 0, force = 0, no_xdmf = 0;
     colony_terminal term = {.every = 60};
     long restart_frame = COL_RESTART_LATEST;
     if (!sets) return 1;
@@ -145,6 +148,7 @@ int colony_cmd_run(int argc, char **argv)
         else if (colony_opt(&args, "--restart", NULL)) restart = colony_opt_str(&args);
         else if (colony_opt(&args, "--frame", NULL)) has_frame = 1, colony_opt_frame(&args, &restart_frame);
         else if (colony_opt(&args, "--no-output", NULL)) no_output = 1;
+        else if (colony_opt(&args, "--no-xdmf", NULL)) no_xdmf = 1;
         else if (colony_opt(&args, "--quiet", "-q")) term.quiet = 1;
         else if (colony_opt(&args, "--check", NULL)) check = 1;
         else if (colony_opt(&args, "--force", NULL)) force = 1;
@@ -251,6 +255,20 @@ int colony_cmd_run(int argc, char **argv)
         } else if (!term.quiet) {
             fprintf(stderr, "colony: rendered %zu frames%s%s%s%s\n", ins.count, movie ? " -> " : "", movie ? movie : "",
                     frames ? " and PNGs in " : "", frames ? frames : "");
+        }
+    }
+    if (!rc && !no_output && !no_xdmf) { /* the run's file is in place (an earlier one, after a failure) */
+        char xmf[1200];
+        snprintf(xmf, sizeof xmf, "%s", out);
+        char *dot = strrchr(xmf, '.'), *slash = strrchr(xmf, '/');
+        if (dot && (!slash || dot > slash)) *dot = 0;
+        strncat(xmf, ".xmf", sizeof xmf - strlen(xmf) - 1);
+        col_err xe = {0};
+        if (col_h5_write_xdmf(out, xmf, &xe)) {
+            col_err_print(&xe, "colony");
+            if (!rc) rc = -1;
+        } else if (!term.quiet) {
+            fprintf(stderr, "colony: %s and %s.h5 describe its frames for ParaView and meshio\n", xmf, xmf);
         }
     }
     col_scene_free(&sc);

@@ -179,6 +179,13 @@ typedef struct col_h5_join_info {
  * renamed when complete; a failure leaves an earlier OUT as it was. */
 int col_h5_join(const char *const *parts, int nparts, const char *out, col_h5_join_info *info, col_err *e);
 
+/* XDMF of a run for ParaView, VisIt and meshio (sim/h5_xdmf.c): XMF, a temporal collection of point sets,
+ * one a frame (positions as geometry and as an attribute, radius, type, id, clone and the stored fields),
+ * and XMF.h5, HDF5 virtual datasets that are views of each frame's rows of RUN: nothing is copied. The pair
+ * stays valid beside RUN (the views name it relative to their folder when it is the same). Both are
+ * written as .part and renamed when complete. */
+int col_h5_write_xdmf(const char *run, const char *xmf, col_err *e);
+
 /* One stored frame with the run's parameters (what renderers and analyses need). */
 typedef struct col_frame {
     size_t index, nframes;  /* this frame, and how many complete frames the file has */

@@ -8,7 +8,8 @@ if [ "$(id -u)" -ne 0 ]; then SUDO=sudo; fi
 # FFmpeg's libraries (renderer, movies; ffmpeg/ffprobe decode them back in the tests);
 # FreeType and DejaVu Sans (text on figures); clang with its libFuzzer and sanitizer runtimes and OpenMP
 # (scripts/fuzz.sh); OpenMPI (colony sweep under mpirun; optional at build time, the tests use it); ASE and
-# LAMMPS, which read colony export's files back in the tests (LAMMPS also for bench/lammps.sh)
+# LAMMPS, which read colony export's files back in the tests (LAMMPS also for bench/lammps.sh); meshio and
+# ParaView (pvpython), which read the XDMF of a run back in the tests
 PKGS=(
   build-essential cmake pkg-config
   libhdf5-dev hdf5-tools
@@ -20,7 +21,7 @@ PKGS=(
   libfreetype-dev fonts-dejavu-core
   clang libclang-rt-14-dev libomp-dev
   libopenmpi-dev openmpi-bin
-  python3-ase lammps
+  python3-ase lammps python3-meshio python3-paraview
 )
 need=()
 for p in "${PKGS[@]}"; do

@@ -1,0 +1,74 @@
+#!/usr/bin/env bash
+# XDMF for ParaView, VisIt and meshio: colony run writes RUN.xmf and RUN.xmf.h5 beside RUN.h5; every frame
+# read back through the XDMF equals the HDF5 file's rows (meshio's time-series reader; ParaView's own Xdmf3
+# reader under pvpython, headless, when installed), the companion holds views (HDF5 virtual datasets), not
+# copies, and the three files moved together still open.
+#   usage: tests/test_xdmf.sh path/to/colony [WORKDIR]
+source "$(dirname "$0")/lib.sh"
+cd "$tmp"
+py=/usr/bin/python3
+small_colony s.ini "t_end = 3" "[output]" "frame_dt = 0.25" "fields = velocity overlap"
+"$colony" run s.ini -o run.h5 -q 2>/dev/null; st=$?
+check "colony run writes run.xmf and run.xmf.h5 beside run.h5" "[ $st -eq 0 ] && [ -s run.xmf ] && [ -s run.xmf.h5 ]"
+"$colony" run s.ini -o bare.h5 -q --no-xdmf 2>/dev/null
+check "--no-xdmf writes none" "[ -s bare.h5 ] && [ ! -e bare.xmf ] && [ ! -e bare.xmf.h5 ]"
+cat >meshio_check.py <<'EOS'
+import sys, h5py, numpy as np, meshio
+run, xmf = sys.argv[1], sys.argv[2]
+f = h5py.File(run, "r")
+o, t = f["frames/offset"][:], f["frames/time"][:]
+with meshio.xdmf.TimeSeriesReader(xmf) as r:
+    pts, cells = r.read_points_cells()
+    assert r.num_steps == len(t), (r.num_steps, len(t))
+    assert np.array_equal(pts, f["cells/position"][o[0]:o[1]]) and cells[0].type == "vertex"
+    for k in range(r.num_steps):
+        tk, pd, _ = r.read_data(k)
+        s = slice(o[k], o[k + 1])
+        assert tk == t[k]
+        for name in ("position", "radius", "type", "id", "clone", "velocity", "overlap"):
+            assert np.array_equal(pd[name], f["cells/" + name][s]), (k, name)
+print(r.num_steps, "frames,", o[-1], "rows")
+EOS
+out=$($py meshio_check.py run.h5 run.xmf 2>&1); st=$?
+check "meshio's XDMF time-series reader: every frame's time, positions, radii, types, ids, clones, velocities, overlaps ($out)" "[ $st -eq 0 ]"
+views=$($py -c "
+import h5py
+g = h5py.File('run.xmf.h5', 'r')
+ds = []
+g.visititems(lambda n, o: ds.append(o) if isinstance(o, h5py.Dataset) else None)
+print(sum(d.is_virtual for d in ds), len(ds))")
+check "the companion's datasets are views ($views virtual: all but /connectivity)" \
+  "[ \"\$(echo $views | cut -d' ' -f1)\" -eq \$((\$(echo $views | cut -d' ' -f2) - 1)) ]"
+mkdir moved && mv run.h5 run.xmf run.xmf.h5 moved/
+out=$($py meshio_check.py moved/run.h5 moved/run.xmf 2>&1); st=$?
+check "the three files moved to another folder still read ($out)" "[ $st -eq 0 ]"
+if command -v pvpython >/dev/null; then
+  cat >pv_check.py <<'EOS'
+import os, sys, h5py
+from paraview.simple import Xdmf3ReaderS
+from paraview import servermanager as sm
+from vtk.util.numpy_support import vtk_to_numpy
+import numpy as np
+f = h5py.File("moved/run.h5", "r")
+o, t = f["frames/offset"][:], f["frames/time"][:]
+r = Xdmf3ReaderS(FileName=[os.path.abspath("moved/run.xmf")])
+ts = r.TimestepValues
+assert len(ts) == len(t) and np.allclose(ts, t, rtol=0, atol=0), (len(ts), len(t))
+for k in range(len(t)):
+    r.UpdatePipeline(ts[k])
+    d = sm.Fetch(r)
+    s = slice(o[k], o[k + 1])
+    assert d.GetNumberOfPoints() == o[k + 1] - o[k]
+    assert np.array_equal(vtk_to_numpy(d.GetPoints().GetData())[:, :2], f["cells/position"][s])
+    assert np.array_equal(vtk_to_numpy(d.GetPointData().GetArray("radius")), f["cells/radius"][s])
+print(len(t), "frames")
+EOS
+  out=$(timeout 300 pvpython pv_check.py 2>&1 | tail -1)
+  check "ParaView (pvpython, its Xdmf3 reader, headless): every frame's points and radii ($out)" "[ \"\$out\" = '$(h5_frames moved/run.h5 | awk '{print $1 - 1}') frames' ]"
+else
+  echo "skip - ParaView (pvpython) not installed"
+fi
+"$colony" export moved/run.h5 --format xdmf -o again.xmf 2>/dev/null; st=$?
+out=$($py meshio_check.py moved/run.h5 again.xmf 2>&1)
+check "colony export --format xdmf into another folder (absolute view targets): reads back ($out)" "[ $st -eq 0 ] && $py meshio_check.py moved/run.h5 again.xmf >/dev/null 2>&1"
+finish
