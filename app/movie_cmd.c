@@ -154,8 +154,8 @@ int colony_cmd_movie(int argc, char **argv)
         col_err_print(&e, "colony");
         goto done;
     }
-    fprintf(stderr, "colony: %zu frames at %d fps (%dx%d, %s)%s -> %s\n", done_frames, fps, pic.w, pic.h, pic.field,
-            nruns > 1 ? " from a run and its restarts" : "", out);
+    fprintf(stderr, "colony: %zu frames at %d fps (%dx%d, %s)%s -> %s (%s)\n", done_frames, fps, pic.w, pic.h, pic.field,
+            nruns > 1 ? " from a run and its restarts" : "", out, colr_ctx_describe(c));
     rc = 0;
 done:
     col_h5_reader_close(rd);

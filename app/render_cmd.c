@@ -234,8 +234,8 @@ int colony_cmd_render(int argc, char **argv)
         col_err_print(&e, "colony");
         goto done;
     }
-    fprintf(stderr, "colony: frame %zu of %zu (t = %.4g, %zu discs, %s) -> %s (%dx%d)\n", fr.index, fr.nframes, fr.t, fr.n,
-            pic.field, out, pic.w, pic.h);
+    fprintf(stderr, "colony: frame %zu of %zu (t = %.4g, %zu discs, %s) -> %s (%dx%d; %s)\n", fr.index, fr.nframes, fr.t,
+            fr.n, pic.field, out, pic.w, pic.h, colr_ctx_describe(c));
     rc = 0;
 done:
     colr_image_free(&im);

@@ -2,16 +2,17 @@
 #ifndef COLR_INTERNAL_H
 #define COLR_INTERNAL_H
 
-#define GL_GLEXT_PROTOTYPES 1
-#include <GL/gl.h>
-#include <GL/glext.h>
+#include "gl.h"
 
 #include "colony_render.h"
 
 struct colr_ctx {
     int w, h;                 /* largest image it can draw */
-    void *backend;            /* OSMesa context (context.c) */
-    unsigned char *buf;       /* the backend's colour buffer */
+    int kind;                 /* the backend: COLR_GL_OSMESA or COLR_GL_EGL (context.c) */
+    void *backend;            /* OSMesa context, or EGL context */
+    void *display;            /* EGL display */
+    unsigned char *buf;       /* OSMesa's colour buffer */
+    GLuint fbo, rbo;          /* EGL: the framebuffer it draws into (no window, no default framebuffer) */
     char desc[256];
     /* drawing state (discs.c) */
     GLuint prog, prog_pt, vao, quad, inst, icol, cmap_tex;

@@ -4,7 +4,7 @@ set -euo pipefail
 SUDO=""
 if [ "$(id -u)" -ne 0 ]; then SUDO=sudo; fi
 # compiler with OpenMP and build system; HDF5 and its tools; GSL; libinih (scenes);
-# h5py/numpy, with which the tests read the files as users do; OSMesa, libpng and
+# h5py/numpy, with which the tests read the files as users do; EGL (Mesa's surfaceless platform) and OSMesa, libpng and
 # FFmpeg's libraries (renderer, movies; ffmpeg/ffprobe decode them back in the tests);
 # FreeType and DejaVu Sans (text on figures); clang with its libFuzzer and sanitizer runtimes and OpenMP
 # (scripts/fuzz.sh); OpenMPI (colony sweep under mpirun; optional at build time, the tests use it); ASE and
@@ -16,7 +16,7 @@ PKGS=(
   libgsl-dev
   libinih-dev
   python3-h5py python3-numpy python3-matplotlib
-  libosmesa6-dev libpng-dev
+  libosmesa6-dev libegl-dev libegl-mesa0 libgbm-dev libpng-dev
   libavcodec-dev libavformat-dev libavutil-dev libswscale-dev ffmpeg
   libfreetype-dev fonts-dejavu-core
   clang libclang-rt-14-dev libomp-dev
