@@ -68,6 +68,9 @@ void colony_remove_part_on_signal(const char *out);
 /* The value readers: 0 (colony_opt_choice: the word's index; colony_opt_list: the count), or -1 after
  * reporting the problem. */
 const char *colony_opt_str(colony_opts *o); /* any text; NULL after a problem */
+/* an output file whose name ends in ext (".png", ".mp4", any case): the format follows the extension, so any
+ * other is refused rather than written mislabelled */
+const char *colony_opt_file(colony_opts *o, const char *ext);
 int colony_opt_int(colony_opts *o, int *v, int lo, int hi);
 int colony_opt_long(colony_opts *o, long *v, long lo, long hi);
 int colony_opt_num(colony_opts *o, double *v, col_range r);

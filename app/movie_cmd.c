@@ -43,7 +43,7 @@ int colony_cmd_movie(int argc, char **argv)
         if (colony_opt(&o, "--help", "-h")) {
             usage(stdout);
             return 0;
-        } else if (colony_opt(&o, "-o", NULL)) out = colony_opt_str(&o);
+        } else if (colony_opt(&o, "-o", NULL)) out = colony_opt_file(&o, ".mp4");
         else if (colony_opt_picture(&o, &pic)) continue;
         else if (colony_opt(&o, "--fps", NULL)) colony_opt_int(&o, &fps, 1, 240);
         else if (colony_opt(&o, "--crf", NULL)) colony_opt_int(&o, &crf, 0, 51);

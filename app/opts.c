@@ -12,6 +12,7 @@
 #include <stdarg.h>
 #include <stdio.h>
 #include <string.h>
+#include <strings.h>
 #include <errno.h>
 #include <signal.h>
 #include <sys/stat.h>
@@ -306,4 +307,15 @@ int colony_default_threads(int threads)
     }
     if (threads > 0) omp_set_num_threads(threads);
     return omp_get_max_threads();
+}
+
+const char *colony_opt_file(colony_opts *o, const char *ext)
+{
+    const char *v = colony_opt_str(o);
+    if (!v) return NULL;
+    const size_t l = strlen(v), el = strlen(ext);
+    if (l > el && !strcasecmp(v + l - el, ext)) return v;
+    colony_opts_fail(o, "%s %s: expected a file name ending in %s (the format follows the extension; %s is the one "
+                        "this option writes)", o->name, v, ext, ext);
+    return NULL;
 }

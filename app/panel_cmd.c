@@ -544,7 +544,7 @@ int colony_cmd_panel(int argc, char **argv)
             usage(stdout);
             free(runs), free(fixes);
             return 0;
-        } else if (colony_opt(&o, "-o", NULL)) out = colony_opt_str(&o);
+        } else if (colony_opt(&o, "-o", NULL)) out = colony_opt_file(&o, ".png");
         else if (colony_opt(&o, "--cols", NULL) || colony_opt(&o, "--rows", NULL)) {
             const int is_cols = !strcmp(o.name, "--cols");
             const char *v = colony_opt_str(&o);
@@ -567,7 +567,7 @@ int colony_cmd_panel(int argc, char **argv)
             const char *v = colony_opt_str(&o);
             if (v && !strchr(v, '=')) colony_opts_fail(&o, "--fix: expected KEY=VALUE, got '%s'", v);
             else if (v) fixes[nfix++] = (char *)v;
-        } else if (colony_opt(&o, "--movie", NULL)) movie = colony_opt_str(&o);
+        } else if (colony_opt(&o, "--movie", NULL)) movie = colony_opt_file(&o, ".mp4");
         else if (colony_opt(&o, "--by", NULL)) {
             if ((i = colony_opt_choice(&o, bys)) >= 0) by_time = i == 1;
         } else if (colony_opt(&o, "--movie-frames", NULL)) colony_opt_int(&o, &nframes, 1, 100000);

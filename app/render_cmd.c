@@ -171,7 +171,7 @@ int colony_cmd_render(int argc, char **argv)
         if (colony_opt(&o, "--help", "-h")) {
             usage(stdout);
             return 0;
-        } else if (colony_opt(&o, "-o", NULL)) out = colony_opt_str(&o);
+        } else if (colony_opt(&o, "-o", NULL)) out = colony_opt_file(&o, ".png");
         else if (colony_opt(&o, "--frame", NULL)) colony_opt_frame(&o, &frame);
         else if (colony_opt_picture(&o, &pic)) continue;
         else if (colony_opt(&o, "--background", NULL)) black = colony_opt_choice(&o, backgrounds) == 1;

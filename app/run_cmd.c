@@ -140,7 +140,7 @@ int colony_cmd_run(int argc, char **argv)
             const char *v = colony_opt_str(&args);
             if (v) sets[nsets++] = (char *)v; /* an argument: writable */
         } else if (colony_opt(&args, "--threads", NULL)) colony_opt_int(&args, &threads, 1, 4096);
-        else if (colony_opt(&args, "--movie", NULL)) movie = colony_opt_str(&args);
+        else if (colony_opt(&args, "--movie", NULL)) movie = colony_opt_file(&args, ".mp4");
         else if (colony_opt(&args, "--frames", NULL)) frames = colony_opt_str(&args);
         else if (colony_opt(&args, "--color", NULL)) colony_opt_field(&args, &field);
         else if (colony_opt(&args, "--size", NULL)) colony_opt_size(&args, &rw, &rh, 0);

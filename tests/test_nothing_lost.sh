@@ -18,15 +18,21 @@ intact() { cmp -s "$tmp/run.h5" "$tmp/run.copy" && cmp -s "$tmp/s.ini" "$tmp/s.c
   cmp -s "$tmp/old.mp4" "$tmp/mp4.copy" && [ -z "$(ls "$tmp" | grep '\.part$')" ]; }
 
 # -o naming an input (the same path, or a symlink to it)
-ln -sf "$tmp/run.h5" "$tmp/alias.h5"
 "$colony" run "$tmp/s.ini" -o "$tmp/s.ini" -q 2>"$tmp/e"; st=$?
 check "run -o SCENE: exit 2, '$(cat "$tmp/e")'" "[ $st -eq 2 ] && grep -q 'must not be an input' '$tmp/e' && intact"
-"$colony" render "$tmp/run.h5" -o "$tmp/alias.h5" 2>"$tmp/e"; st=$?
-check "render -o RUN (a symlink to it): exit 2, '$(cat "$tmp/e")'" "[ $st -eq 2 ] && intact"
-"$colony" movie "$tmp/run.h5" -o "$tmp/run.h5" 2>"$tmp/e"; st=$?
-check "movie -o RUN: exit 2" "[ $st -eq 2 ] && grep -q 'must not be an input' '$tmp/e' && intact"
-"$colony" panel "$tmp/run.h5" -o "$tmp/run.h5" 2>"$tmp/e"; st=$?
-check "panel -o RUN: exit 2" "[ $st -eq 2 ] && grep -q 'must not be an input' '$tmp/e' && intact"
+ln -sf "$tmp/run.h5" "$tmp/alias.mp4"
+ln -sf "$tmp/run.h5" "$tmp/alias.png"
+"$colony" render "$tmp/run.h5" -o "$tmp/alias.png" 2>"$tmp/e"; st=$?
+check "render -o RUN (a symlink to it named .png): exit 2, '$(cat "$tmp/e")'" "[ $st -eq 2 ] && grep -q 'must not be an input' '$tmp/e' && intact"
+"$colony" movie "$tmp/run.h5" -o "$tmp/alias.mp4" 2>"$tmp/e"; st=$?
+check "movie -o RUN (a symlink named .mp4): exit 2" "[ $st -eq 2 ] && grep -q 'must not be an input' '$tmp/e' && intact"
+"$colony" panel "$tmp/run.h5" -o "$tmp/alias.png" 2>"$tmp/e"; st=$?
+check "panel -o RUN (a symlink named .png): exit 2" "[ $st -eq 2 ] && grep -q 'must not be an input' '$tmp/e' && intact"
+rm -f "$tmp/alias.mp4" "$tmp/alias.png"
+"$colony" render "$tmp/run.h5" -o "$tmp/x.jpg" 2>"$tmp/e"; st=$?
+check "render -o x.jpg: exit 2, nothing written ('$(head -c 100 "$tmp/e")')" "[ $st -eq 2 ] && [ ! -e '$tmp/x.jpg' ] && grep -q 'ending in .png' '$tmp/e'"
+"$colony" movie "$tmp/run.h5" -o "$tmp/x.avi" 2>"$tmp/e"; st=$?
+check "movie -o x.avi: exit 2, nothing written" "[ $st -eq 2 ] && [ ! -e '$tmp/x.avi' ] && grep -q 'ending in .mp4' '$tmp/e'"
 ln "$tmp/run.h5" "$tmp/hard.h5"
 "$colony" run --restart "$tmp/run.h5" -o "$tmp/hard.h5" -q 2>"$tmp/e"; st=$?
 rm -f "$tmp/hard.h5"
