@@ -147,6 +147,7 @@ typedef struct colony_discset {
     colr_discs d;
     colr_style st;          /* map, range, white background, dark outline colour */
     int categorical;        /* the field gives colours (type, clone), not values */
+    size_t below, above;    /* values outside the colour range (clipped to its ends) */
 } colony_discset;
 /* Fill ds for FIELD of fr: the field's range unless range (lo, hi) is given, the map cmap_name or the field's
  * default, an outline of outline_px pixels. -1 with e filled on a bad field or map. */
@@ -158,11 +159,12 @@ void colony_fit_view(const col_frame *fr, int w, int h, colr_view *v);
 void colony_fit_view_inner(const col_frame *fr, int w, int h, colr_view *v);
 /* The same, keeping bands of top and bottom pixels free of discs (for the text, legend and scale bar). */
 void colony_fit_view_bands(const col_frame *fr, int w, int h, int top, int bottom, colr_view *v);
-/* Font size of the overlays for an image of height h; the bands are 2 (top) and 4 (bottom) of these. */
+/* Font size of the overlays for an image of height h; the bands are 2 (top) and 5 (bottom) of these (the legend with its title and ticks fits the bottom one). */
 int colony_band_px(int h);
-/* Time and R/chi (or L/chi), the field's legend and a scale bar in a and chi, drawn on im. */
-int colony_decorate(colr_image *im, const col_frame *fr, const char *field, const colr_cmap *cm, double lo, double hi,
-                    const colr_view *v, col_err *e);
+/* Time and R/chi (or L/chi), the field's legend (its clipped ends marked: colr_legend's extend), a scale bar in
+ * a and chi and a channel's wall, drawn on im. */
+int colony_decorate(colr_image *im, const col_frame *fr, const char *field, const colony_discset *ds, const colr_view *v,
+                    col_err *e);
 /* The front's selected Fourier mode (colony analyze fingers) drawn over it as a sinusoid (the paper's Fig. 4b):
  * mean + A cos(2 pi m x / span - phi) over the width (channel) or about the centroid (free). Returns 1 when
  * the front has no selected mode (nothing drawn), 0 when drawn, -1 on error. */

@@ -52,9 +52,17 @@ static const char *field_title(const char *field, int channel)
     return NULL;
 }
 
-int colony_decorate(colr_image *im, const col_frame *fr, const char *field, const colr_cmap *cm, double lo, double hi,
-                    const colr_view *v, col_err *e)
+int colony_decorate(colr_image *im, const col_frame *fr, const char *field, const colony_discset *ds, const colr_view *v,
+                    col_err *e)
 {
+    const colr_cmap *cm = ds->st.cmap;
+    const double lo = ds->st.vmin, hi = ds->st.vmax;
+    static const unsigned char wall[3] = {60, 60, 60};
+    if (fr->channel && v->y0 < 0 && v->y1 > 0) { /* the wall at y = 0, under the text and the legend */
+        const int wy = (int)lround(v->y1 / (v->y1 - v->y0) * im->h), t = im->h / 300 > 1 ? im->h / 300 : 1;
+        const int x0 = (int)lround(-v->x0 / (v->x1 - v->x0) * im->w), x1 = (int)lround((fr->width - v->x0) / (v->x1 - v->x0) * im->w);
+        colr_fill_rect(im, x0 < 0 ? 0 : x0, wy, x1 > im->w ? im->w : x1, wy + 2 * t, wall);
+    }
     const int px = colony_band_px(im->h);
     colr_font *f;
     COL_TRY(e, colr_font_open(&f, px, e));
@@ -72,7 +80,8 @@ int colony_decorate(colr_image *im, const col_frame *fr, const char *field, cons
     if (title) {
         const int ly = im->h - m - 2 * px - thick - px / 3;
         veil(im, 0, ly - px - m / 2, len + 4 * px + m, im->h);
-        colr_legend(im, f, cm, lo, hi, title, m + 2 * px, ly, len, thick); /* room for the first tick label */
+        colr_legend(im, f, cm, lo, hi, title, m + 2 * px, ly, len, thick, /* room for the first tick label */
+                    (ds->below ? 1u : 0u) | (ds->above ? 2u : 0u));
     } else if (!strcmp(field, "type")) {
         static const unsigned char active[3] = {68, 140, 90}, passive[3] = {190, 190, 190};
         const int ly = im->h - m - px;

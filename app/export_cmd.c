@@ -22,7 +22,7 @@ static void usage(FILE *f)
             "  lammps-dump  a LAMMPS text dump: ITEM: TIMESTEP (the run's step), NUMBER OF ATOMS, BOX BOUNDS\n"
             "               (a channel pp ff pp, else ff ff pp), ATOMS id type x y z radius ... with LAMMPS'\n"
             "               conventions: id = the cell's id + 1, type = 1 active, 2 passive\n"
-            "  xdmf         OUT.xmf for ParaView, VisIt and meshio, and OUT.xmf.h5: views of the run's frames\n"
+            "  xdmf         OUT.xmf for ParaView, VisIt and meshio, and OUT.xmf.hdf5: views of the run's frames\n"
             "               (HDF5 virtual datasets, nothing copied) as a time series of point sets with radius,\n"
             "               type, id, clone and the stored fields; keep it beside the run (colony run writes\n"
             "               RUN.xmf by default); --frames does not apply\n"
@@ -157,7 +157,7 @@ int colony_cmd_export(int argc, char **argv)
             col_err_print(&xe, "colony export");
             return 1;
         }
-        fprintf(stderr, "colony: %s -> %s and %s.h5 (views of the run's frames)\n", run, out, out);
+        fprintf(stderr, "colony: %s -> %s and %s.hdf5 (views of the run's frames)\n", run, out, out);
         return 0;
     }
     col_err e = {0};

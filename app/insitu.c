@@ -62,12 +62,12 @@ int colony_insitu_frame(const col_sim *s, void *ctx, col_err *e)
         ext.pos = fr.channel ? box + 4 : box;
         ext.radius = (double *)rad;
         ext.type = (uint8_t *)typ;
-        colony_fit_view_bands(&ext, r->w, r->h, 2 * bp, 4 * bp, &v);
+        colony_fit_view_bands(&ext, r->w, r->h, 2 * bp, 5 * bp, &v);
     } else {
-        colony_fit_view_bands(&fr, r->w, r->h, 2 * bp, 4 * bp, &v);
+        colony_fit_view_bands(&fr, r->w, r->h, 2 * bp, 5 * bp, &v);
     }
     if (colr_draw_discs(r->ctx, &r->ds.d, &v, &r->ds.st, &r->im, e) ||
-        colony_decorate(&r->im, &fr, r->field, r->ds.st.cmap, r->ds.st.vmin, r->ds.st.vmax, &v, e))
+        colony_decorate(&r->im, &fr, r->field, &r->ds, &v, e))
         goto done;
     if (r->mp4 && colr_mp4_add(r->mp4, &r->im, e)) goto done;
     if (r->frames_dir) {

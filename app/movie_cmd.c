@@ -84,7 +84,7 @@ int colony_cmd_movie(int argc, char **argv)
     pic.w += pic.w & 1, pic.h += pic.h & 1;
     colr_view fixed;
     const int bp = pic.bare ? 0 : colony_band_px(pic.h);
-    colony_fit_view_bands(&last, pic.w, pic.h, 2 * bp, 4 * bp, &fixed);
+    colony_fit_view_bands(&last, pic.w, pic.h, 2 * bp, 5 * bp, &fixed);
     col_frame_free(&last);
 
     char defout[1200];
@@ -129,11 +129,11 @@ int colony_cmd_movie(int argc, char **argv)
             }
             t_file = fr.t;
             colr_view v = fixed;
-            if (follow) colony_fit_view_bands(&fr, pic.w, pic.h, 2 * bp, 4 * bp, &v);
+            if (follow) colony_fit_view_bands(&fr, pic.w, pic.h, 2 * bp, 5 * bp, &v);
             const int bad = colony_discset_fill(&ds, &fr, pic.field, pic.cmap, pic.rangep, pic.outline ? 1.0f : 0.0f, &e) ||
                             colr_draw_discs(c, &ds.d, &v, &ds.st, &im, &e) ||
                             (pic.sinusoid && colony_draw_front_mode(&im, &fr, &v, &e) < 0) ||
-                            (!pic.bare && colony_decorate(&im, &fr, pic.field, ds.st.cmap, ds.st.vmin, ds.st.vmax, &v, &e)) ||
+                            (!pic.bare && colony_decorate(&im, &fr, pic.field, &ds, &v, &e)) ||
                             /* the file is opened once the first frame drew: a bad --color leaves an old movie alone */
                             (!m && colr_mp4_open(&m, out, pic.w, pic.h, fps, crf, preset, &e)) ||
                             colr_mp4_add(m, &im, &e);

@@ -115,6 +115,7 @@ typedef struct panel {
     int categorical;
     int channel;           /* the runs are channels (L, not R) */
     int stamp_band;        /* a title line is kept for the movie's stamp */
+    unsigned extend;       /* a tile had values below (1) or above (2) the colour range */
 } panel;
 
 static int panel_open(panel *p, col_err *e)
@@ -150,6 +151,7 @@ static int draw_tile(panel *p, tile *t, col_err *e)
         p->channel = fr->channel;
         COL_TRY(e, colony_discset_fill(&p->ds, fr, p->field, p->cmap, p->range, 0, e));
         p->categorical = p->ds.categorical, p->cm = p->ds.st.cmap, p->lo = p->ds.st.vmin, p->hi = p->ds.st.vmax;
+        p->extend |= (p->ds.below ? 1u : 0u) | (p->ds.above ? 2u : 0u);
         colr_view v;
         colony_fit_view(fr, T, T, &v);
         COL_TRY(e, colr_draw_discs(p->c, &p->ds.d, &v, &p->ds.st, &p->im, e));
@@ -203,7 +205,7 @@ static void draw_labels(panel *p, const char *stamp)
         for (int i = 0; i < 4; i++)
             if (!strcmp(p->field, titles[i][0])) t = titles[i][1];
         colr_legend(&p->out, p->font, p->cm, p->lo, p->hi, t, p->left + 2 * p->px, p->top + p->nr * p->tile + 3 * p->px / 2,
-                    p->out.w / 3, p->px * 2 / 3);
+                    p->out.w / 3, p->px * 2 / 3, p->extend);
     }
 }
 

@@ -104,6 +104,8 @@ int colony_discset_fill(colony_discset *ds, const col_frame *fr, const char *fie
     const colr_cmap *cm = colr_cmap_find(cmap_name ? cmap_name : defmap);
     if (!cm) return COL_FAIL(e, "--cmap: unknown map '%s' (viridis, magma, cividis, gray, diverging)", cmap_name);
     ds->categorical = cat;
+    ds->below = ds->above = 0;
+    for (size_t i = 0; !cat && i < n; i++) ds->below += val[i] < lo, ds->above += val[i] > hi;
     ds->d = (colr_discs){n, x, y, r, cat ? NULL : val, cat ? ds->rgb : NULL};
     ds->st = (colr_style){cm, lo, hi, {255, 255, 255}, {40, 40, 40}, outline_px, 0};
     return 0;
@@ -201,12 +203,12 @@ int colony_cmd_render(int argc, char **argv)
     }
     colr_view v;
     const int bp = pic.bare ? 0 : colony_band_px(pic.h);
-    colony_fit_view_bands(&fr, pic.w, pic.h, 2 * bp, 4 * bp, &v);
+    colony_fit_view_bands(&fr, pic.w, pic.h, 2 * bp, 5 * bp, &v);
     if (black) memset(ds.st.bg, 0, 3), memset(ds.st.outline_rgb, 0, 3);
     int sin_rc = 0;
     if (colr_ctx_create(&c, pic.w, pic.h, &e) || colr_image_alloc(&im, pic.w, pic.h, &e) || colr_draw_discs(c, &ds.d, &v, &ds.st, &im, &e) ||
         (pic.sinusoid && (sin_rc = colony_draw_front_mode(&im, &fr, &v, &e)) < 0) ||
-        (!pic.bare && colony_decorate(&im, &fr, pic.field, ds.st.cmap, ds.st.vmin, ds.st.vmax, &v, &e))) {
+        (!pic.bare && colony_decorate(&im, &fr, pic.field, &ds, &v, &e))) {
         col_err_print(&e, "colony");
         goto done;
     }
@@ -234,8 +236,12 @@ int colony_cmd_render(int argc, char **argv)
         col_err_print(&e, "colony");
         goto done;
     }
-    fprintf(stderr, "colony: frame %zu of %zu (t = %.4g, %zu discs, %s) -> %s (%dx%d; %s)\n", fr.index, fr.nframes, fr.t,
-            fr.n, pic.field, out, pic.w, pic.h, colr_ctx_describe(c));
+    char clipped[160] = "";
+    if (ds.below || ds.above)
+        snprintf(clipped, sizeof clipped, "; clipped to the range [%g, %g]: %.3g %% of the discs below, %.3g %% above",
+                 ds.st.vmin, ds.st.vmax, 100.0 * ds.below / fr.n, 100.0 * ds.above / fr.n);
+    fprintf(stderr, "colony: frame %zu of %zu (t = %.4g, %zu discs, %s%s) -> %s (%dx%d; %s)\n", fr.index, fr.nframes,
+            fr.t, fr.n, pic.field, clipped, out, pic.w, pic.h, colr_ctx_describe(c));
     rc = 0;
 done:
     colr_image_free(&im);

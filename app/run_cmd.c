@@ -34,7 +34,7 @@ static void usage_run(FILE *f)
             "                        RUN.h5.part; default output: RUN_restart.h5)\n"
             "  --frame K             with --restart: continue from frame K instead (-1 the last, -2 ...)\n"
             "  --no-output           run without writing a file\n"
-            "  --no-xdmf             no OUT.xmf: by default, when the run ends, OUT.xmf and OUT.xmf.h5 describe\n"
+            "  --no-xdmf             no OUT.xmf: by default, when the run ends, OUT.xmf and OUT.xmf.hdf5 describe\n"
             "                        its frames for ParaView, VisIt and meshio (views into OUT: nothing copied;\n"
             "                        colony export --format xdmf makes them for any run)\n"
             "  --movie FILE.mp4      render every stored frame into an MP4 while running\n"
@@ -268,7 +268,7 @@ int colony_cmd_run(int argc, char **argv)
             col_err_print(&xe, "colony");
             if (!rc) rc = -1;
         } else if (!term.quiet) {
-            fprintf(stderr, "colony: %s and %s.h5 describe its frames for ParaView and meshio\n", xmf, xmf);
+            fprintf(stderr, "colony: %s and %s.hdf5 describe its frames for ParaView and meshio\n", xmf, xmf);
         }
     }
     col_scene_free(&sc);

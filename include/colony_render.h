@@ -94,9 +94,11 @@ int colr_text_height(const colr_font *f);
 /* Draw UTF-8 text with its baseline at y, starting at x. */
 void colr_text_draw(colr_image *im, colr_font *f, int x, int y, const char *utf8, const unsigned char rgb[3]);
 void colr_fill_rect(colr_image *im, int x0, int y0, int x1, int y1, const unsigned char rgb[3]);
-/* Horizontal colour legend, top-left corner (x, y), len x thick pixels, ticks at lo, mid, hi, title above. */
+/* Horizontal colour legend, top-left corner (x, y), len x thick pixels, title above, ticks at round values
+ * (multiples of 1, 2, 2.5 or 5 x 10^k; a lower end at 1/sqrt 2 is labelled "1/sqrt 2"); extend bit 1 (2): values
+ * fall below lo (above hi) and are drawn in the end colour: that end gets a triangle. */
 void colr_legend(colr_image *im, colr_font *f, const colr_cmap *m, double lo, double hi, const char *title, int x,
-                 int y, int len, int thick);
+                 int y, int len, int thick, unsigned extend);
 /* A polyline through n points given in world units of view v, width_px pixels wide (round joins). */
 void colr_polyline(colr_image *im, const colr_view *v, const double *x, const double *y, size_t n, double width_px,
                    const unsigned char rgb[3]);

@@ -181,7 +181,7 @@ int col_h5_join(const char *const *parts, int nparts, const char *out, col_h5_jo
 
 /* XDMF of a run for ParaView, VisIt and meshio (sim/h5_xdmf.c): XMF, a temporal collection of point sets,
  * one a frame (positions as geometry and as an attribute, radius, type, id, clone and the stored fields),
- * and XMF.h5, HDF5 virtual datasets that are views of each frame's rows of RUN: nothing is copied. The pair
+ * and XMF.hdf5 (not .h5: globs of runs must not take it), HDF5 virtual datasets that are views of each frame's rows of RUN: nothing is copied. The pair
  * stays valid beside RUN (the views name it relative to their folder when it is the same). Both are
  * written as .part and renamed when complete. */
 int col_h5_write_xdmf(const char *run, const char *xmf, col_err *e);

@@ -8,24 +8,66 @@
 
 static const unsigned char INK[3] = {20, 20, 20};
 
-void colr_legend(colr_image *im, colr_font *f, const colr_cmap *m, double lo, double hi, const char *title, int x, int y,
-                 int len, int thick)
+/* Tick values for [lo, hi]: the multiples of a round step (1, 2, 2.5 or 5 x 10^k) giving 3 to 6 ticks; n of them
+ * into t (at most 8). */
+static int round_ticks(double lo, double hi, double *t)
 {
-    /* a horizontal bar from (x, y) (top-left), len pixels long, with 3 ticks: lo, middle, hi */
+    const double span = hi - lo;
+    if (!(span > 0)) {
+        t[0] = lo;
+        return 1;
+    }
+    static const double mant[] = {1, 2, 2.5, 5};
+    double step = 0;
+    for (double p = pow(10, floor(log10(span)) - 1); step == 0; p *= 10)
+        for (int k = 0; k < 4 && step == 0; k++)
+            if (span / (mant[k] * p) <= 5) step = mant[k] * p;
+    int n = 0;
+    for (double v = ceil(lo / step - 1e-9) * step; v <= hi * (1 + 1e-12) + 1e-12 * step && n < 8; v += step)
+        t[n++] = fabs(v) < 1e-9 * step ? 0 : v;
+    return n;
+}
+
+void colr_legend(colr_image *im, colr_font *f, const colr_cmap *m, double lo, double hi, const char *title, int x, int y,
+                 int len, int thick, unsigned extend)
+{
+    /* a horizontal bar from (x, y) (top-left), len pixels long; a clipped end (extend bit 1: values below lo,
+     * bit 2: above hi) ends in a triangle of its colour, as matplotlib's extend does */
     for (int i = 0; i < len; i++) {
         unsigned char c[3];
         colr_cmap_rgb(m, (i + 0.5) / len, c);
         colr_fill_rect(im, x + i, y, x + i + 1, y + thick, c);
     }
+    for (int end = 0; end < 2; end++) {
+        if (!(extend & (1u << end))) continue;
+        unsigned char c[3];
+        colr_cmap_rgb(m, end ? 1.0 : 0.0, c);
+        const int tl = thick; /* the triangle's length */
+        for (int i = 0; i < tl; i++) {
+            const int half = (int)lround(0.5 * thick * (tl - i) / tl), xi = end ? x + len + i : x - 1 - i;
+            colr_fill_rect(im, xi, y + thick / 2 - half, xi + 1, y + thick / 2 + half + (thick & 1), c);
+        }
+    }
     colr_fill_rect(im, x, y + thick, x + len, y + thick + 1, INK);
     const int th = colr_text_height(f);
-    for (int k = 0; k < 3; k++) {
-        const int tx = x + (int)lround(k * (len - 1) / 2.0);
-        colr_fill_rect(im, tx, y + thick, tx + 1, y + thick + th / 3, INK);
+    double t[8];
+    const int nt = round_ticks(lo, hi, t);
+    int last_right = -1000000;
+    /* the lower end at 1/sqrt 2 (the newborn radius) is labelled so: no round value is near it */
+    const int root2 = fabs(lo - M_SQRT1_2) < 1e-9;
+    for (int k = -1; k < nt; k++) {
+        const double v = k < 0 ? lo : t[k];
+        if (k < 0 && !root2) continue;
+        if (k >= 0 && root2 && (v - lo) / (hi - lo) < 0.12) continue; /* too close to the 1/sqrt 2 label */
+        const int tx = x + (int)lround((v - lo) / (hi - lo) * (len - 1));
         char lab[32];
-        snprintf(lab, sizeof lab, "%.3g", lo + k * (hi - lo) / 2);
+        if (k < 0) snprintf(lab, sizeof lab, "1/\xe2\x88\x9a" "2"); /* 1/sqrt 2 */
+        else snprintf(lab, sizeof lab, "%.4g", v);
         const int w = colr_text_width(f, lab);
+        if (tx - w / 2 < last_right + th / 2) continue; /* labels never overlap */
+        colr_fill_rect(im, tx, y + thick, tx + 1, y + thick + th / 3, INK);
         colr_text_draw(im, f, tx - w / 2, y + thick + th / 3 + th, lab, INK);
+        last_right = tx + w / 2;
     }
     if (title) colr_text_draw(im, f, x, y - th / 3, title, INK);
 }

@@ -1,5 +1,5 @@
 /* XDMF for ParaView, VisIt and meshio: RUN.xmf, a temporal collection of point sets (one a frame), and its
- * companion RUN.xmf.h5, which holds for every frame HDF5 virtual datasets that are views of the frame's rows
+ * companion RUN.xmf.hdf5, which holds for every frame HDF5 virtual datasets that are views of the frame's rows
  * of RUN.h5's /cells (rows per /frames/offset): nothing is copied, and readers that follow plain dataset
  * paths (meshio reads no XDMF HyperSlab) see each frame as whole datasets. Each frame's grid has its
  * positions as Geometry (XY) and as an attribute too (meshio's time-series reader takes the geometry of the
@@ -76,8 +76,8 @@ int col_h5_write_xdmf(const char *run, const char *xmf, col_err *e)
     hid_t f = H5I_INVALID_HID, side = H5I_INVALID_HID;
     FILE *x = NULL;
     char companion[4200], part[4200], xpart[4200], src[PATH_MAX + 8];
-    snprintf(companion, sizeof companion, "%s.h5", xmf);
-    snprintf(part, sizeof part, "%s.h5.part", xmf);
+    snprintf(companion, sizeof companion, "%s.hdf5", xmf); /* not .h5: globs of runs (*.h5) must not take it */
+    snprintf(part, sizeof part, "%s.hdf5.part", xmf);
     snprintf(xpart, sizeof xpart, "%s.part", xmf);
     source_name(run, companion, src, sizeof src);
     xfield fields[] = {{"position", 2, "Float", "8", H5T_NATIVE_DOUBLE}, {"radius", 1, "Float", "8", H5T_NATIVE_DOUBLE},

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# XDMF for ParaView, VisIt and meshio: colony run writes RUN.xmf and RUN.xmf.h5 beside RUN.h5; every frame
+# XDMF for ParaView, VisIt and meshio: colony run writes RUN.xmf and RUN.xmf.hdf5 beside RUN.h5; every frame
 # read back through the XDMF equals the HDF5 file's rows (meshio's time-series reader; ParaView's own Xdmf3
 # reader under pvpython, headless, when installed), the companion holds views (HDF5 virtual datasets), not
 # copies, and the three files moved together still open.
@@ -9,9 +9,9 @@ cd "$tmp"
 py=/usr/bin/python3
 small_colony s.ini "t_end = 3" "[output]" "frame_dt = 0.25" "fields = velocity overlap"
 "$colony" run s.ini -o run.h5 -q 2>/dev/null; st=$?
-check "colony run writes run.xmf and run.xmf.h5 beside run.h5" "[ $st -eq 0 ] && [ -s run.xmf ] && [ -s run.xmf.h5 ]"
+check "colony run writes run.xmf and run.xmf.hdf5 beside run.h5" "[ $st -eq 0 ] && [ -s run.xmf ] && [ -s run.xmf.hdf5 ]"
 "$colony" run s.ini -o bare.h5 -q --no-xdmf 2>/dev/null
-check "--no-xdmf writes none" "[ -s bare.h5 ] && [ ! -e bare.xmf ] && [ ! -e bare.xmf.h5 ]"
+check "--no-xdmf writes none" "[ -s bare.h5 ] && [ ! -e bare.xmf ] && [ ! -e bare.xmf.hdf5 ]"
 cat >meshio_check.py <<'EOS'
 import sys, h5py, numpy as np, meshio
 run, xmf = sys.argv[1], sys.argv[2]
@@ -33,13 +33,13 @@ out=$($py meshio_check.py run.h5 run.xmf 2>&1); st=$?
 check "meshio's XDMF time-series reader: every frame's time, positions, radii, types, ids, clones, velocities, overlaps ($out)" "[ $st -eq 0 ]"
 views=$($py -c "
 import h5py
-g = h5py.File('run.xmf.h5', 'r')
+g = h5py.File('run.xmf.hdf5', 'r')
 ds = []
 g.visititems(lambda n, o: ds.append(o) if isinstance(o, h5py.Dataset) else None)
 print(sum(d.is_virtual for d in ds), len(ds))")
 check "the companion's datasets are views ($views virtual: all but /connectivity)" \
   "[ \"\$(echo $views | cut -d' ' -f1)\" -eq \$((\$(echo $views | cut -d' ' -f2) - 1)) ]"
-mkdir moved && mv run.h5 run.xmf run.xmf.h5 moved/
+mkdir moved && mv run.h5 run.xmf run.xmf.hdf5 moved/
 out=$($py meshio_check.py moved/run.h5 moved/run.xmf 2>&1); st=$?
 check "the three files moved to another folder still read ($out)" "[ $st -eq 0 ]"
 if command -v pvpython >/dev/null; then
