@@ -436,6 +436,12 @@ static void paths_of(const colony_sweep *sw, int j, const char *dir, job_paths *
 
 static int exists(const char *p) { return access(p, F_OK) == 0; }
 
+static const char *base_name_of(const char *p)
+{
+    const char *s = strrchr(p, '/');
+    return s ? s + 1 : p;
+}
+
 static int is_done(const char *status)
 {
     return !strcmp(status, "t_end") || !strcmp(status, "stop_R_chi") || !strcmp(status, "stop_L_chi") ||
@@ -611,6 +617,12 @@ void colony_sweep_execute(const colony_sweep *sw, int j, const char *dir, int re
     const double wall = r->wall_s;
     outcome_of(p.run, res.stop_reason, r);
     r->wall_s = wall;
+    /* NAME.xmf beside it, as colony run writes one (ParaView, meshio); a failure to is said, not fatal */
+    char xmf[4200];
+    snprintf(xmf, sizeof xmf, "%.*s.xmf", (int)(strlen(p.run) - 3), p.run);
+    col_err xe = {0};
+    if (col_h5_write_xdmf(p.run, xmf, &xe) && !note[0])
+        snprintf(note, sizeof note, "no %.40s: %.120s; ", base_name_of(xmf), xe.msg);
     if (note[0]) {
         char m[sizeof r->message];
         snprintf(m, sizeof m, "%s%.270s", note, r->message);

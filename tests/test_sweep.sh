@@ -52,7 +52,8 @@ check "... the scene's own message names the key (model.bogus)" "grep -q 'bogus'
 # the sweep
 "$colony" sweep g.sweep -o ref --jobs 1 2>ref.log; st=$?
 check "a sweep of 2 x 2 values x 2 seeds: exit 0, 8 files" "[ $st -eq 0 ] && [ \$(ls ref/runs/*.h5 | wc -l) -eq 8 ]"
-check "file names from the values: runs/theta2=0.1_theta1=4e-2_seed=2.h5" "[ -f 'ref/runs/theta2=0.1_theta1=4e-2_seed=2.h5' ]"
+check "file names from the values: runs/theta2=0.1_theta1=4e-2_seed=2.h5, with its .xmf (ParaView, meshio)" \
+  "[ -f 'ref/runs/theta2=0.1_theta1=4e-2_seed=2.h5' ] && [ -f 'ref/runs/theta2=0.1_theta1=4e-2_seed=2.xmf' ] && [ -f 'ref/runs/theta2=0.1_theta1=4e-2_seed=2.xmf.hdf5' ]"
 check "manifest columns" "head -1 ref/manifest.csv | grep -qx 'model.theta2,model.theta1,seed,file,status,exit,wall_s,t,cells,size_chi,message'"
 check "every row done, exit 0" "[ \$(grep -c ',done,0,' ref/manifest.csv) -eq 8 ]"
 f='runs/theta2=1_theta1=1e-2_seed=1.h5'
@@ -115,7 +116,7 @@ parts=$(ls kill/runs | grep -c '\.part$')
 same=0
 for f in full/runs/*.h5; do $py "$here/tests/h5compare.py" "$f" "kill/runs/$(basename "$f")" >/dev/null && same=$((same + 1)); done
 check "SIGKILL with $parts runs under way: the rerun exits 0 and its 8 files equal the uninterrupted sweep's ($same of 8)" \
-  "[ $parts -ge 1 ] && [ $st -eq 0 ] && [ $same -eq 8 ] && [ -z \"\$(ls kill/runs | grep -v '\\.h5\$')\" ]"
+  "[ $parts -ge 1 ] && [ $st -eq 0 ] && [ $same -eq 8 ] && [ -z \"\$(ls kill/runs | grep -v -e '\\.h5\$' -e '\\.xmf\$' -e '\\.xmf\\.hdf5\$')\" ]"
 
 # interrupted: SIGINT to the sweep alone; its runs stop cleanly, then the next sweep completes them
 "$colony" sweep long.sweep -o int --jobs 2 2>/dev/null &
