@@ -153,7 +153,7 @@ static int draw_tile(panel *p, tile *t, col_err *e)
         p->categorical = p->ds.categorical, p->cm = p->ds.st.cmap, p->lo = p->ds.st.vmin, p->hi = p->ds.st.vmax;
         p->extend |= (p->ds.below ? 1u : 0u) | (p->ds.above ? 2u : 0u);
         colr_view v;
-        colony_fit_view(fr, T, T, &v);
+        colony_fit_view_bands(fr, T, T, 2 * p->px, 2 * p->px, &v); /* the stamp above, the scale bar below: off the cells */
         COL_TRY(e, colr_draw_discs(p->c, &p->ds.d, &v, &p->ds.st, &p->im, e));
         if (p->sinusoid && colony_draw_front_mode(&p->im, fr, &v, e) < 0) return col_err_push(e, __func__, __LINE__);
         const double chi = 0.5 / sqrt(fr->theta1), sw = colony_scalebar_length(&v);
