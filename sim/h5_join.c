@@ -145,16 +145,18 @@ static int row_range(const part *p, int kind, hsize_t *r0, hsize_t *r1, col_err 
     void *v = NULL;
     size_t n = 0;
     COL_TRY(e, col_h5i_read_all(fo, col, series ? H5T_NATIVE_INT64 : H5T_NATIVE_DOUBLE, 8, &n, NULL, &v, e));
+    /* A killed part can end in rows that were extended but never written (zeros: its last flush was cut
+     * short); the writer keeps the column in order, so the rows end where the order breaks. */
     size_t a = 0, b = n;
     if (series) {
         const int64_t *s = v;
-        while (a < n && s[a] <= p->first_series_step) a++;
+        while (a < n && s[a] <= p->first_series_step && (a == 0 || s[a] > s[a - 1])) a++;
         b = a;
-        while (b < n && s[b] <= p->last_series_step) b++;
+        while (b < n && s[b] <= p->last_series_step && (b == 0 || s[b] > s[b - 1])) b++;
     } else {
         const double *t = v;
         b = 0;
-        while (b < n && t[b] < p->div_before) b++;
+        while (b < n && t[b] < p->div_before && (b == 0 || t[b] >= t[b - 1])) b++;
     }
     free(v);
     *r0 = a, *r1 = b;

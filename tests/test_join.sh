@@ -61,6 +61,21 @@ check "colony join of the three parts succeeds ($(cat "$tmp/join.err"))" "[ $? -
 msg=$($py "$tmp/same.py" "$tmp/joined.h5" "$tmp/whole.h5")
 check "the joined file is the uninterrupted run's, every dataset bit for bit ($msg)" \
   "$py '$tmp/same.py' '$tmp/joined.h5' '$tmp/whole.h5' >/dev/null"
+# a kill inside a flush can leave rows extended but never written (zeros) at the end of /series and
+# /divisions (seen once in CI): the join ends a part's rows where their order breaks
+cp "$tmp/p2.h5" "$tmp/p2z.h5"
+$py -c "
+import h5py
+f = h5py.File('$tmp/p2z.h5', 'r+')
+for g in ('series', 'divisions'):
+    for d in f[g].values():
+        if isinstance(d, h5py.Dataset) and d.maxshape[0] is None:
+            d.resize(d.shape[0] + 3, axis=0)
+"
+"$colony" join "$tmp/p1.h5" "$tmp/p2z.h5" "$tmp/p3.h5" -o "$tmp/joinedz.h5" 2>/dev/null
+msg=$($py "$tmp/same.py" "$tmp/joinedz.h5" "$tmp/whole.h5")
+check "a part ending in 3 unwritten (zero) rows of /series and /divisions joins into the same file ($msg)" \
+  "$py '$tmp/same.py' '$tmp/joinedz.h5' '$tmp/whole.h5' >/dev/null"
 
 k=$((total / 2))
 "$colony" run --restart "$tmp/whole.h5" --frame $k -o "$tmp/branch.h5" -q 2>/dev/null
