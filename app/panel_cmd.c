@@ -340,7 +340,7 @@ static int from_sweep(panel *p, const char *dir, const char *seed, char **fixes,
     int rc = 2, nt = 0;
     int *use = calloc((size_t)m.nrows + 1, sizeof *use);
     tile *tiles = calloc((size_t)m.nrows + 1, sizeof *tiles);
-    char **cv = NULL, **rv = NULL, **sv = NULL;
+    char **cv = NULL, **rv = NULL;
     const int cc = key_column(&m, p->cols, "--cols", dir), rc_ = key_column(&m, p->rows, "--rows", dir);
     const int cs = colony_manifest_col(&m, "seed"), cf = colony_manifest_col(&m, "file"), cst = colony_manifest_col(&m, "status");
     if (!use || !tiles || cc < 0 || rc_ < 0) goto done;
@@ -354,7 +354,6 @@ static int from_sweep(panel *p, const char *dir, const char *seed, char **fixes,
     }
     p->cols = m.head[cc], p->rows = m.head[rc_];
     for (int r = 0; r < m.nrows; r++) use[r] = 1;
-    column_values(&m, cs, use, &sv);
     if (!seed) seed = m.nrows > 0 ? m.rows[0][cs] : ""; /* the sweep file's first seed */
     for (int k = 0; k < nfix; k++) { /* each --fix names a swept key */
         const char *eq = strchr(fixes[k], '=');
@@ -462,7 +461,7 @@ done:
         free(tiles[q].ft), free(tiles[q].fs);
     }
     panel_close(p);
-    free(tiles), free(use), free(cv), free(rv), free(sv);
+    free(tiles), free(use), free(cv), free(rv);
     colony_manifest_free(&m);
     return rc;
 }
