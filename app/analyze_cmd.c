@@ -12,7 +12,7 @@
 static void usage(FILE *f)
 {
     fprintf(f,
-            "usage: colony analyze RUN.h5 WHAT [--json] [--frame K | --at X] [--window T] [--spectrum]\n"
+            "usage: colony analyze RUN.h5 WHAT [--json] [--frame K | --at X] [--window T] [--spectrum] [--boundaries]\n"
             "\n"
             "WHAT:\n"
             "  front     R(t)/chi (free) or L(t)/chi (channel) and its smoothed derivative / u0, with the theory's\n"
@@ -38,7 +38,14 @@ static void usage(FILE *f)
             "  --spectrum  fingers: the mode spectrum of every stored frame, for growth rates of the front's modes:\n"
             "              frame, t, size (L or R over chi), mode, wavelength, wavelength_chi, amplitude, phase\n"
             "              (CSV; height ~ mean + sum amplitude cos(2 pi mode x / span - phase), x the columns'\n"
-            "              centres: a seeded cosine, [init] cells = block, starts at phase pi mode / ncols)\n");
+            "              centres: a seeded cosine, [init] cells = block, starts at phase pi mode / ncols)\n"
+            "  clones    lineages at the front in every frame (clone = the founder's id; [init] cells = disc, row or\n"
+            "            block found a clone per cell): frame, t, size (L or R over chi), clones (among all active\n"
+            "            cells; none dies, so the founders), front_clones (of the outermost active cell of each 1 a\n"
+            "            column or arc), sectors (neighbouring occupied columns of different clones, periodic; 1 when\n"
+            "            there are none): sector coarsening as the front advances (gene surfing)\n"
+            "  --boundaries  clones: where the sectors meet, one row per boundary: frame, t, size, position (a\n"
+            "              along the front: x in the channel, the arc from the angle -pi in a free colony)\n");
 }
 
 /* Print one JSON object; values that are not finite become null (JSON has no NaN). */
@@ -151,6 +158,45 @@ static int analyze_fingers(const char *run, long frame, double chi, int json, co
     return 0;
 }
 
+/* colony analyze RUN clones: the clones at the front in every frame (--boundaries: where their sectors meet). */
+static int analyze_clones(const char *run, double chi, int boundaries, col_err *e)
+{
+    col_h5_reader *rd;
+    if (col_h5_reader_open(&rd, run, e)) {
+        col_err_print(e, "colony");
+        return 1;
+    }
+    printf(boundaries ? "frame,t,size,position\n" : "frame,t,size,clones,front_clones,sectors\n");
+    int rc = 0;
+    size_t first = 0, last = 0;
+    for (size_t k = 0; k < col_h5_reader_nframes(rd) && !rc; k++) {
+        col_frame fr;
+        if (col_h5_reader_frame(rd, (long)k, &fr, e)) {
+            rc = 1;
+            break;
+        }
+        const col_cells cells = col_cells_of_frame(&fr);
+        col_clones c;
+        if (col_clones_analyze(&cells, &c, e)) {
+            rc = 1;
+        } else {
+            const double size = col_cells_size(&cells) / chi;
+            if (boundaries)
+                for (size_t q = 0; q < c.boundaries; q++) printf("%zu,%.10g,%.10g,%.10g\n", k, fr.t, size, c.boundary[q]);
+            else
+                printf("%zu,%.10g,%.10g,%zu,%zu,%zu\n", k, fr.t, size, c.clones, c.front_clones, c.sectors);
+            if (k == 0) first = c.sectors;
+            last = c.sectors;
+            col_clones_free(&c);
+        }
+        col_frame_free(&fr);
+    }
+    if (rc) col_err_print(e, "colony");
+    else fprintf(stderr, "# sectors at the front: %zu in the first frame, %zu in the last\n", first, last);
+    col_h5_reader_close(rd);
+    return rc;
+}
+
 /* colony analyze RUN fingers --spectrum: the front's modes in every frame (one reader for all of them). */
 static int analyze_spectrum(const char *run, double chi, col_err *e)
 {
@@ -188,7 +234,7 @@ static int analyze_spectrum(const char *run, double chi, col_err *e)
 int colony_cmd_analyze(int argc, char **argv)
 {
     const char *args[2] = {NULL, NULL}; /* RUN.h5 WHAT */
-    int json = 0, spectrum = 0;
+    int json = 0, spectrum = 0, boundaries = 0;
     long frame = -1;
     double at = NAN, window = 0.2;
     colony_opts o;
@@ -199,6 +245,7 @@ int colony_cmd_analyze(int argc, char **argv)
             return 0;
         } else if (colony_opt(&o, "--json", NULL)) json = 1;
         else if (colony_opt(&o, "--spectrum", NULL)) spectrum = 1;
+        else if (colony_opt(&o, "--boundaries", NULL)) boundaries = 1;
         else if (colony_opt(&o, "--frame", NULL)) colony_opt_frame(&o, &frame);
         else if (colony_opt(&o, "--at", NULL)) colony_opt_num(&o, &at, COLONY_NONNEG);
         else if (colony_opt(&o, "--window", NULL)) colony_opt_num(&o, &window, COLONY_POSITIVE);
@@ -218,6 +265,14 @@ int colony_cmd_analyze(int argc, char **argv)
     }
     if (spectrum && strcmp(what, "fingers")) {
         fprintf(stderr, "colony analyze: --spectrum applies to fingers only, not %s\n", what);
+        return 2;
+    }
+    if (boundaries && strcmp(what, "clones")) {
+        fprintf(stderr, "colony analyze: --boundaries applies to clones only, not %s\n", what);
+        return 2;
+    }
+    if (json && !strcmp(what, "clones")) {
+        fprintf(stderr, "colony analyze: clones prints CSV (one row per frame), not --json\n");
         return 2;
     }
     col_err e = {0};
@@ -380,8 +435,10 @@ int colony_cmd_analyze(int argc, char **argv)
         } else {
             rc = spectrum ? analyze_spectrum(run, chi, &e) : analyze_fingers(run, frame, chi, json, &e);
         }
+    } else if (!strcmp(what, "clones")) {
+        rc = analyze_clones(run, chi, boundaries, &e);
     } else {
-        fprintf(stderr, "colony analyze: unknown WHAT '%s' (front, growth, profiles, rings, fingers)\n", what);
+        fprintf(stderr, "colony analyze: unknown WHAT '%s' (front, growth, profiles, rings, fingers, clones)\n", what);
         rc = 2;
     }
 done:

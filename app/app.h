@@ -139,6 +139,10 @@ int colony_cmd_panel(int argc, char **argv);
  * Returns 0 for values (with their default range and map), 1 for explicit colours, -1 on error. */
 int colony_field_values(const col_frame *fr, const char *field, float *value, unsigned char *rgb, double *lo,
                         double *hi, const char **cmap, col_err *e);
+/* The colours of the categorical fields: a particle type's (active green, passive grey), and the index into
+ * colr_palette of a clone's (its founder's id mod 10: adjacent founders of a row or a disc differ). */
+void colony_type_rgb(int type, unsigned char rgb[3]);
+int colony_clone_colour(int64_t clone);
 /* A frame's cells as discs with their colours and style, buffers reused from frame to frame. */
 typedef struct colony_discset {
     float *buf;             /* x, y, r, value: 4 n floats */

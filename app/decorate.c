@@ -82,15 +82,52 @@ int colony_decorate(colr_image *im, const col_frame *fr, const char *field, cons
         veil(im, 0, ly - px - m / 2, len + 4 * px + m, im->h);
         colr_legend(im, f, cm, lo, hi, title, m + 2 * px, ly, len, thick, /* room for the first tick label */
                     (ds->below ? 1u : 0u) | (ds->above ? 2u : 0u));
-    } else if (!strcmp(field, "type")) {
-        static const unsigned char active[3] = {68, 140, 90}, passive[3] = {190, 190, 190};
-        const int ly = im->h - m - px;
-        veil(im, 0, ly - px - m, colr_text_width(f, "active   passive") + 4 * px, im->h);
-        colr_fill_rect(im, m, ly - px * 3 / 4, m + px * 3 / 4, ly, active);
-        colr_text_draw(im, f, m + px, ly, "active", ink);
-        const int x2 = m + px + colr_text_width(f, "active  ");
-        colr_fill_rect(im, x2, ly - px * 3 / 4, x2 + px * 3 / 4, ly, passive);
-        colr_text_draw(im, f, x2 + px, ly, "passive", ink);
+    } else if (!strcmp(field, "type") || !strcmp(field, "clone")) {
+        /* categorical: a swatch per colour, laid out as the colour bar (title, swatches, labels below) */
+        unsigned char rgb[3 * 12];
+        char lab[12][24];
+        const char *labels[12];
+        size_t nk = 0;
+        int passive = 0;
+        for (size_t i = 0; i < fr->n; i++) passive |= fr->type[i] != COL_ACTIVE;
+        if (!strcmp(field, "type")) {
+            colony_type_rgb(COL_ACTIVE, rgb), snprintf(lab[nk++], sizeof lab[0], "active");
+            title = "particle type";
+        } else {
+            /* the clones present, if their colours are all distinct (at most 10, none the same mod 10): one swatch
+             * each, labelled with the founder's id; else the ten colours, labelled id mod 10 */
+            int64_t seen[11];
+            size_t ns = 0;
+            int distinct = 1;
+            for (size_t i = 0; i < fr->n && distinct; i++) {
+                if (fr->type[i] != COL_ACTIVE || !fr->clone) continue;
+                size_t q = 0;
+                while (q < ns && seen[q] != fr->clone[i]) q++;
+                if (q < ns) continue;
+                for (size_t r = 0; r < ns; r++) distinct &= colony_clone_colour(seen[r]) != colony_clone_colour(fr->clone[i]);
+                if (ns == 10) distinct = 0;
+                else seen[ns++] = fr->clone[i];
+            }
+            if (distinct) {
+                for (size_t a = 1; a < ns; a++) /* ascending ids */
+                    for (size_t b = a; b > 0 && seen[b - 1] > seen[b]; b--) {
+                        const int64_t tmp = seen[b];
+                        seen[b] = seen[b - 1], seen[b - 1] = tmp;
+                    }
+                for (; nk < ns; nk++) memcpy(rgb + 3 * nk, colr_palette[colony_clone_colour(seen[nk])], 3),
+                                      snprintf(lab[nk], sizeof lab[0], "%lld", (long long)seen[nk]);
+                title = "clone (founder id)";
+            } else {
+                for (; nk < 10; nk++) memcpy(rgb + 3 * nk, colr_palette[nk], 3), snprintf(lab[nk], sizeof lab[0], "%zu", nk);
+                title = "clone (founder id mod 10)";
+            }
+        }
+        if (passive) colony_type_rgb(COL_PASSIVE, rgb + 3 * nk), snprintf(lab[nk++], sizeof lab[0], "passive");
+        for (size_t k = 0; k < nk; k++) labels[k] = lab[k];
+        const int sz = px * 4 / 5, ly = im->h - m - 2 * px - sz - px / 3;
+        const int wdt = colr_legend_swatches(NULL, f, nk, rgb, labels, title, 0, 0, sz); /* the veil goes under it */
+        veil(im, 0, ly - px - m / 2, m + wdt + 2 * m, im->h);
+        colr_legend_swatches(im, f, nk, rgb, labels, title, m, ly, sz);
     }
     /* scale bar, bottom right */
     const double sw = colony_scalebar_length(v);

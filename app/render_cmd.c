@@ -32,6 +32,14 @@ static void usage(FILE *f)
             "  -o FILE          output (default: RUN_frameK.png)\n");
 }
 
+void colony_type_rgb(int type, unsigned char rgb[3])
+{
+    static const unsigned char active[3] = {68, 140, 90}, passive[3] = {190, 190, 190};
+    memcpy(rgb, type == COL_ACTIVE ? active : passive, 3);
+}
+
+int colony_clone_colour(int64_t clone) { return (int)(clone < 0 ? 0 : clone % 10); }
+
 int colony_field_values(const col_frame *fr, const char *field, float *value, unsigned char *rgb, double *lo,
                         double *hi, const char **cmap, col_err *e)
 {
@@ -62,16 +70,12 @@ int colony_field_values(const col_frame *fr, const char *field, float *value, un
             value[i] = (float)(v / u0);
         }
     } else if (!strcmp(field, "type")) {
-        for (size_t i = 0; i < fr->n; i++) {
-            static const unsigned char active[3] = {68, 140, 90}, passive[3] = {190, 190, 190};
-            memcpy(rgb + 3 * i, fr->type[i] ? passive : active, 3);
-        }
+        for (size_t i = 0; i < fr->n; i++) colony_type_rgb(fr->type[i], rgb + 3 * i);
         return 1;
     } else if (!strcmp(field, "clone")) {
         for (size_t i = 0; i < fr->n; i++) {
-            static const unsigned char passive[3] = {200, 200, 200};
-            if (fr->type[i] || !fr->clone) memcpy(rgb + 3 * i, passive, 3);
-            else memcpy(rgb + 3 * i, colr_palette[(uint64_t)fr->clone[i] * 2654435761u % 10], 3);
+            if (fr->type[i] != COL_ACTIVE || !fr->clone) colony_type_rgb(COL_PASSIVE, rgb + 3 * i);
+            else memcpy(rgb + 3 * i, colr_palette[colony_clone_colour(fr->clone[i])], 3);
         }
         return 1;
     } else {

@@ -475,6 +475,11 @@ int col_init_row(col_sim *s, col_err *e);
  * of synchronous divisions), so that no two cells overlap. The seeded front of the dispersion relation's
  * measurement (main text Eq. 12). */
 int col_init_block(col_sim *s, double depth, double amplitude, long mode, col_err *e);
+/* A disc of founders (free colony): active cells on the founders sites of the triangular lattice of spacing 2 a
+ * nearest the origin (by distance, then angle: their ids 0, 1, ... in that order), radii drawn uniformly in
+ * [1/sqrt 2, 1) from the seed, so that no two overlap. Each founds its own clone (the clone label is the
+ * founder's id). */
+int col_init_disc(col_sim *s, long founders, col_err *e);
 
 /* Passive medium (sim/medium.c): a relaxed dense bidisperse packing (radii 1 and 1/sqrt 2). */
 typedef struct col_medium_spec {

@@ -157,6 +157,22 @@ int col_fingers_analyze(const col_cells *c, col_fingers *f, col_err *e);
 int col_fingers_modes(const double *height, size_t ncols, double span, col_fingers *f, col_err *e);
 void col_fingers_free(col_fingers *f);
 
+/* Clones at the front: the lineages (clone = founder's id) that reach it, and the boundaries of their sectors
+ * (gene surfing: the front's sectors coarsen as it advances). */
+typedef struct col_clones {
+    double span;                  /* length of the front: channel width or 2 pi R (a) */
+    size_t ncols;                 /* columns (channel) or arcs (free) of about 1 a, as col_fingers */
+    size_t front_columns;         /* of them, those holding an active cell */
+    size_t clones;                /* distinct clones among all active cells (no cell dies: the founders') */
+    size_t front_clones;          /* distinct clones of the outermost active cells of the columns */
+    size_t boundaries;            /* occupied neighbour columns (periodic) whose outermost cells differ in clone */
+    size_t sectors;               /* boundaries, or 1 when there are none */
+    double *boundary;             /* their positions along the front (a from x = 0, or from the angle -pi) */
+} col_clones;
+/* From the active cells of c (and their clone labels: a frame without them is an error). */
+int col_clones_analyze(const col_cells *c, col_clones *k, col_err *e);
+void col_clones_free(col_clones *k);
+
 #ifdef __cplusplus
 }
 #endif

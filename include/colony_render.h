@@ -99,6 +99,11 @@ void colr_fill_rect(colr_image *im, int x0, int y0, int x1, int y1, const unsign
  * fall below lo (above hi) and are drawn in the end colour: that end gets a triangle. */
 void colr_legend(colr_image *im, colr_font *f, const colr_cmap *m, double lo, double hi, const char *title, int x,
                  int y, int len, int thick, unsigned extend);
+/* Categorical legend: n swatches (rgb, 3 n bytes) of size x size pixels in a row from (x, y) (top-left), each with
+ * its label centred below and the title above, laid out as colr_legend's bar and ticks. Returns the width drawn
+ * (the widest of the row and the title); with im NULL, only measures it. */
+int colr_legend_swatches(colr_image *im, colr_font *f, size_t n, const unsigned char *rgb, const char *const *labels,
+                         const char *title, int x, int y, int size);
 /* A polyline through n points given in world units of view v, width_px pixels wide (round joins). */
 void colr_polyline(colr_image *im, const colr_view *v, const double *x, const double *y, size_t n, double width_px,
                    const unsigned char rgb[3]);

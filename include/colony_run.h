@@ -13,7 +13,7 @@ extern "C" { /* C linkage for C++ programs that embed the library */
 
 /* ---------- scene (sim/scene.c); every key documented in scenes/README.md, generated from its table ---------- */
 
-enum { COL_INIT_DEFAULT = 0, COL_INIT_SINGLE = 1, COL_INIT_ROW = 2, COL_INIT_BLOCK = 3 };
+enum { COL_INIT_DEFAULT = 0, COL_INIT_SINGLE = 1, COL_INIT_ROW = 2, COL_INIT_BLOCK = 3, COL_INIT_DISC = 4 };
 
 typedef struct col_scene {
     char path[1024];        /* file it was read from */
@@ -39,6 +39,7 @@ typedef struct col_scene {
     double init_depth;      /* block: mean height of the front (chi) */
     double init_amplitude;  /* block: amplitude of the seeded sinusoid (a) */
     long init_mode;         /* block: its mode number (wavelength = width / mode) */
+    long init_founders;     /* disc: the number of founder cells */
     /* [run] */
     uint64_t seed;
     int dt_auto;            /* dt = auto */

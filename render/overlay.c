@@ -72,6 +72,24 @@ void colr_legend(colr_image *im, colr_font *f, const colr_cmap *m, double lo, do
     if (title) colr_text_draw(im, f, x, y - th / 3, title, INK);
 }
 
+int colr_legend_swatches(colr_image *im, colr_font *f, size_t n, const unsigned char *rgb, const char *const *labels,
+                         const char *title, int x, int y, int size)
+{
+    /* as colr_legend: title above, the swatches on one row from (x, y), each label centred below its swatch */
+    const int th = colr_text_height(f), gap = size / 2 > 2 ? size / 2 : 2;
+    int cx = x;
+    for (size_t k = 0; k < n; k++) {
+        const int lw = colr_text_width(f, labels[k]), cw = lw > size ? lw : size;
+        const int sx = cx + (cw - size) / 2;
+        if (im) colr_fill_rect(im, sx, y, sx + size, y + size, rgb + 3 * k);
+        if (im) colr_text_draw(im, f, cx + (cw - lw) / 2, y + size + th / 3 + th, labels[k], INK);
+        cx += cw + gap;
+    }
+    if (title && im) colr_text_draw(im, f, x, y - th / 3, title, INK);
+    const int tw = title ? colr_text_width(f, title) : 0;
+    return cx - gap - x > tw ? cx - gap - x : tw;
+}
+
 void colr_scalebar(colr_image *im, colr_font *f, int x, int y, int len_px, int thick, const char *label)
 {
     /* (x, y) is the bar's bottom-left corner; the label sits above it */

@@ -1,5 +1,5 @@
 /* The measurements of `colony analyze` (SPEC sections 4-5): the front and its speed, growth, profiles against
- * the continuum solution, rings, fingers. Everything in the theory's units (chi, u0, d_c, p_c) where the
+ * the continuum solution, rings, fingers, clones. Everything in the theory's units (chi, u0, d_c, p_c) where the
  * theory has one; no printing, no files. */
 #include "colony_analysis.h"
 #include "colony_theory.h"
@@ -353,5 +353,85 @@ int col_fingers_analyze(const col_cells *c, col_fingers *f, col_err *e)
         col_fingers_free(f);
         return col_err_push(e, __func__, __LINE__);
     }
+    return 0;
+}
+
+/* ---------- clones (lineages at the front) ---------- */
+
+void col_clones_free(col_clones *k)
+{
+    free(k->boundary);
+    memset(k, 0, sizeof *k);
+}
+
+static int cmp_i64(const void *pa, const void *pb)
+{
+    const int64_t a = *(const int64_t *)pa, b = *(const int64_t *)pb;
+    return (a > b) - (a < b);
+}
+
+/* distinct values of v[0..n) (sorted in place) */
+static size_t distinct_i64(int64_t *v, size_t n)
+{
+    qsort(v, n, sizeof *v, cmp_i64);
+    size_t d = 0;
+    for (size_t i = 0; i < n; i++) d += i == 0 || v[i] != v[i - 1];
+    return d;
+}
+
+int col_clones_analyze(const col_cells *c, col_clones *k, col_err *e)
+{
+    memset(k, 0, sizeof *k);
+    if (!c->clone) return COL_FAIL(e, "clones: the frame has no clone labels");
+    double cx, cy;
+    const size_t na = col_cells_centroid(c, &cx, &cy);
+    if (na == 0) return COL_FAIL(e, "no active cells: no front");
+    /* the front as in col_fingers_analyze: per column (channel) or arc (free) of about 1 a, the outermost active
+     * cell; here its clone */
+    const double R = active_extent(c, cx, cy), span = k->span = c->channel ? c->width : 2 * M_PI * R;
+    if (!bins_fit(span, c->n))
+        return COL_FAIL(e, "clones: a front %g a long would take %.3g columns for %zu cells: the frame's width or "
+                           "positions are not a colony's", span, span, c->n);
+    const size_t nb = k->ncols = span >= 8 ? (size_t)span : 8;
+    double *h = malloc(nb * sizeof *h);
+    int64_t *lab = malloc((nb + na) * sizeof *lab), *all = lab + nb;
+    if (!h || !lab) {
+        free(h), free(lab);
+        return COL_FAIL(e, "out of memory for %zu front columns and %zu cells", nb, na);
+    }
+    for (size_t b = 0; b < nb; b++) h[b] = NAN;
+    size_t m = 0;
+    for (size_t i = 0; i < c->n; i++) {
+        if (c->type[i] != COL_ACTIVE) continue;
+        double v;
+        const size_t b = front_column(c, i, cx, cy, nb, &v);
+        if (!(h[b] >= v)) h[b] = v, lab[b] = c->clone[i];
+        all[m++] = c->clone[i];
+    }
+    k->clones = distinct_i64(all, m);
+    /* the labels of the occupied columns in order around the front (periodic); a boundary between two
+     * neighbours of different clones, placed at the middle of the gap between their columns */
+    size_t nf = 0;
+    for (size_t b = 0; b < nb; b++)
+        if (!isnan(h[b])) h[nf] = (double)b, lab[nf++] = lab[b]; /* h now holds the occupied columns' indices */
+    k->front_columns = nf;
+    double *pos = malloc((nf + 1) * sizeof *pos);
+    if (!pos) {
+        free(h), free(lab);
+        return COL_FAIL(e, "out of memory for %zu boundaries", nf);
+    }
+    size_t nbd = 0;
+    for (size_t q = 0; q < nf && nf > 1; q++) {
+        const size_t r = (q + 1) % nf;
+        if (lab[q] == lab[r]) continue;
+        double mid = 0.5 * (h[q] + h[r] + (r == 0 ? (double)nb : 0)) + 0.5; /* column centres are b + 1/2 */
+        if (mid >= (double)nb) mid -= (double)nb;
+        pos[nbd++] = mid * span / (double)nb;
+    }
+    k->boundaries = nbd, k->boundary = pos;
+    k->sectors = nbd ? nbd : 1;
+    memcpy(all, lab, nf * sizeof *lab); /* all[] is free again, and at least nf long: nf <= na */
+    k->front_clones = distinct_i64(all, nf);
+    free(h), free(lab);
     return 0;
 }

@@ -1,10 +1,12 @@
-/* Initial conditions of SPEC section 3: a single cell (free) or a row on the wall (channel); and a block with
- * a seeded sinusoidal front (channel), for measuring the dispersion relation. */
+/* Initial conditions of SPEC section 3: a single cell (free) or a row on the wall (channel); a block with a
+ * seeded sinusoidal front (channel), for measuring the dispersion relation; a disc of founders (free), for
+ * lineages. */
 #include "colony.h"
 
 #include "geometry.h"
 
 #include <math.h>
+#include <stdlib.h>
 
 int col_init_single(col_sim *s, col_err *e)
 {
@@ -50,6 +52,44 @@ int col_init_block(col_sim *s, double depth, double amplitude, long mode, col_er
         }
     }
     return 0;
+}
+
+/* a lattice site, ordered by distance from the origin, then by angle: the order of the founders' ids */
+typedef struct site {
+    double r2, angle, x, y;
+} site;
+
+static int site_cmp(const void *pa, const void *pb)
+{
+    const site *a = pa, *b = pb;
+    if (a->r2 != b->r2) return a->r2 < b->r2 ? -1 : 1;
+    return (a->angle > b->angle) - (a->angle < b->angle);
+}
+
+int col_init_disc(col_sim *s, long founders, col_err *e)
+{
+    if (s->geometry != COL_GEOM_FREE) return COL_FAIL(e, "a disc of founders needs the free geometry");
+    if (founders < 1) return COL_FAIL(e, "disc: %ld founders: at least one is needed", founders);
+    /* the triangular lattice of spacing 2 a: sites (2 i + j, sqrt 3 j); a hexagon of 3 k (k + 1) + 1 sites holds
+     * every site within sqrt 3 k a, so k from sqrt(founders) holds the founders nearest the origin */
+    const long k = (long)ceil(sqrt((double)founders)) + 1, side = 2 * k + 1;
+    site *sites = malloc((size_t)(side * side) * sizeof *sites);
+    if (!sites) return COL_FAIL(e, "out of memory for %ld lattice sites", side * side);
+    size_t n = 0;
+    for (long j = -k; j <= k; j++)
+        for (long i = -k; i <= k; i++) {
+            const double x = 2.0 * (double)i + (double)j, y = sqrt(3.0) * (double)j;
+            sites[n++] = (site){x * x + y * y, atan2(y, x), x, y};
+        }
+    qsort(sites, n, sizeof *sites, site_cmp);
+    int rc = 0;
+    for (long f = 0; f < founders && rc == 0; f++) {
+        /* radii uniform in [1/sqrt 2, 1), as in a block: every phase of the cycle, no synchronous burst */
+        const double a = COL_A_DAUGHTER + (1 - COL_A_DAUGHTER) * col_rng_uniform(s->seed, (uint64_t)f, 4);
+        if (col_sim_add(s, sites[f].x, sites[f].y, a, COL_ACTIVE, -1, e) < 0) rc = col_err_push(e, __func__, __LINE__);
+    }
+    free(sites);
+    return rc;
 }
 
 void col_separation(const col_sim *s, size_t i, size_t j, double *dx, double *dy) { col_sep(s, i, j, dx, dy); }

@@ -68,7 +68,7 @@ enum {
     K_THETA1, K_THETA2,
     K_TYPE, K_WIDTH,
     K_BETA, K_THICKNESS, K_RADIUS, K_GAP, K_PACKING, K_FRAC_LARGE,
-    K_CELLS, K_DEPTH, K_AMPLITUDE, K_MODE,
+    K_CELLS, K_DEPTH, K_AMPLITUDE, K_MODE, K_FOUNDERS,
     K_SEED, K_DT, K_ALLOW_UNSTABLE_DT, K_INTEGRATOR, K_RELAX, K_T_END, K_STOP_R_CHI, K_STOP_L_CHI, K_MAX_CELLS,
     K_WALL_TIME,
     K_FRAME_DT, K_SERIES_DT, K_FIELDS, K_PROFILES, K_PROFILE_WIDTH, K_CHECKPOINT_WALL, K_RESTART_POINTS,
@@ -166,9 +166,11 @@ static const struct keydef keys[K_COUNT] = {
                              "numbers."},
 
     /* unset (COL_INIT_DEFAULT) until cross_check() picks it from the geometry */
-    [K_CELLS] = {S_INIT, "cells", .type = T_WORD, .off = AT(init_cells, int), WORDS("single", "row", "block"),
-                 VALUES(COL_INIT_SINGLE, COL_INIT_ROW, COL_INIT_BLOCK), .word_only = (const int[]){BOTH, CHANNEL_ONLY, CHANNEL_ONLY},
-                 .only_why = "it spans the width", .def_doc = "`single` for free, `row` for channel",
+    [K_CELLS] = {S_INIT, "cells", .type = T_WORD, .off = AT(init_cells, int), WORDS("single", "row", "block", "disc"),
+                 VALUES(COL_INIT_SINGLE, COL_INIT_ROW, COL_INIT_BLOCK, COL_INIT_DISC),
+                 .word_only = (const int[]){BOTH, CHANNEL_ONLY, CHANNEL_ONLY, FREE_ONLY},
+                 .only_why = "row and block span a channel's width, disc grows into the open plane",
+                 .def_doc = "`single` for free, `row` for channel",
                  .doc = "`single`: one active cell of radius 1/sqrt(2) at the origin. `row`: touching cells of radius "
                         "1/sqrt(2) on the wall across the width, each lifted off the wall by a random offset below "
                         "0.35 a drawn from the seed (`COL_ROW_JITTER`): a perfectly regular row jams sideways, its "
@@ -180,7 +182,11 @@ static const struct keydef keys[K_COUNT] = {
                         "h(x) = depth + amplitude cos(2 pi mode x / width), for measuring the dispersion relation (main "
                         "text Eq. 12): cells on a triangular lattice of spacing 2 a below h(x), radii drawn uniformly in "
                         "[1/sqrt 2, 1) from the seed (every phase of the cycle, no burst of synchronous divisions), none "
-                        "overlapping; a medium's slab then starts `gap` above h(x) + 1 a, following the sinusoid."},
+                        "overlapping; a medium's slab then starts `gap` above h(x) + 1 a, following the sinusoid. `disc`: "
+                        "`founders` cells on the sites of a triangular lattice of spacing 2 a nearest the origin, radii "
+                        "drawn uniformly in [1/sqrt 2, 1) from the seed, none overlapping. Every initial cell founds "
+                        "its own clone (its id, inherited by all its descendants: `--color clone`, `colony analyze "
+                        "RUN clones`); so does every cell of a `row` and of a `block`."},
     /* 3 chi: the flat front's speed u0 tanh(L/chi) is then within 0.5 % of u0, the theory's travelling front */
     [K_DEPTH] = {S_INIT, "depth", POSITIVE(init_depth), .def = "3", .units = "chi", .only = CHANNEL_ONLY,
                  .only_why = "a block lies on the wall",
@@ -195,6 +201,11 @@ static const struct keydef keys[K_COUNT] = {
                 .only_why = "a block lies on the wall",
                 .doc = "`block` only: the seeded sinusoid's mode number m, wavelength width / m (at least 4 a: shorter "
                        "is the size of the cells themselves)."},
+    /* 10 000: a disc of radius ~100 a, already a colony; the lineage statistics want a few to a few hundred */
+    [K_FOUNDERS] = {S_INIT, "founders", .type = T_COUNT, .off = AT(init_founders, long), .def = "7", .only = FREE_ONLY,
+                    .only_why = "a channel's row already has a founder per cell",
+                    .doc = "`disc` only: the number of founder cells (at most 10000); 7 fill a hexagon, 19 the next "
+                           "shell."},
 
     [K_SEED] = {S_RUN, "seed", .type = T_SEED, .off = AT(seed, uint64_t), .def = "1",
                 .doc = "Keys every random draw (division angles, row lifts, the medium). Same scene and seed: the same "
@@ -961,7 +972,7 @@ static int misplaced(ctx *c, int k, int channel)
 double col_scene_initial_particles(const col_scene *sc)
 {
     const double chi = col_chi(sc->theta1), dense = 1 / (M_PI * 0.7 * 0.7); /* per a^2: no radius is below 0.7 a */
-    double n = 1;
+    double n = sc->init_cells == COL_INIT_DISC ? (double)sc->init_founders : 1;
     if (sc->geometry == COL_GEOM_CHANNEL)
         n = sc->init_cells == COL_INIT_BLOCK ? sc->width * sc->init_depth * chi * dense : sc->width;
     if (sc->has_medium)
@@ -1027,6 +1038,14 @@ static int cross_check(ctx *c)
                 key_fail(c, k, "only valid with [init] cells = block (the seeded front)");
                 return -1;
             }
+    if (sc->init_cells != COL_INIT_DISC && given(c, K_FOUNDERS)) {
+        key_fail(c, K_FOUNDERS, "only valid with [init] cells = disc (the founders of a free colony)");
+        return -1;
+    }
+    if (sc->init_cells == COL_INIT_DISC && sc->init_founders > 10000) {
+        key_fail(c, K_FOUNDERS, "at most 10000 founders (a disc of radius ~100 a is a colony already)");
+        return -1;
+    }
     if (sc->init_cells == COL_INIT_BLOCK) {
         char what[256];
         const double depth = sc->init_depth * col_chi(sc->theta1);
@@ -1202,6 +1221,7 @@ int col_scene_setup(const col_scene *sc, col_sim *s, const col_reporter *report,
     const double chi = col_chi(sc->theta1);
     const int rc = init == COL_INIT_ROW     ? col_init_row(s, e)
                    : init == COL_INIT_BLOCK ? col_init_block(s, sc->init_depth * chi, sc->init_amplitude, sc->init_mode, e)
+                   : init == COL_INIT_DISC  ? col_init_disc(s, sc->init_founders, e)
                                             : col_init_single(s, e);
     if (rc != 0) {
         col_sim_free(s);

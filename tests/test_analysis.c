@@ -231,6 +231,49 @@ static void test_fingers_cells(void)
     col_fingers_free(&f);
 }
 
+/* Clones at the front: a channel of 64 columns, 4 sectors of 16 (clones 0..3), an intruder of clone 7 at the top
+ * of column 40, columns 20..23 empty, and under every top cell one of clone 99 (not at the front). Boundaries lie
+ * midway between occupied neighbour columns' centres b + 1/2, periodic: 16, 32, 40, 41, 48 and 64 = 0, exactly. */
+static void test_clones(void)
+{
+    enum { NB = 64 };
+    double xy[4 * NB], rad[2 * NB];
+    uint8_t type[2 * NB];
+    int64_t clone[2 * NB];
+    size_t n = 0;
+    for (size_t b = 0; b < NB; b++) {
+        if (b >= 20 && b < 24) continue;
+        for (int q = 0; q < 2; q++, n++) {
+            xy[2 * n] = b + 0.5, xy[2 * n + 1] = q ? 5 : 3, rad[n] = 0.7, type[n] = COL_ACTIVE;
+            clone[n] = !q ? 99 : b == 40 ? 7 : (int64_t)(b / 16);
+        }
+    }
+    col_cells c = {.n = n, .stride = 2, .x = xy, .y = xy + 1, .radius = rad, .type = type, .clone = clone, .theta1 = 0.25,
+                   .theta2 = 1, .width = NB, .channel = 1};
+    col_clones k;
+    col_err e = {0};
+    if (col_clones_analyze(&c, &k, &e)) {
+        CHECK(0, "clones: %s", e.msg);
+        return;
+    }
+    static const double want[] = {16, 32, 40, 41, 48, 0};
+    int at = k.boundaries == 6;
+    for (size_t q = 0; at && q < 6; q++) at = k.boundary[q] == want[q];
+    CHECK(k.ncols == NB && k.front_columns == NB - 4 && k.clones == 6 && k.front_clones == 5 && k.sectors == 6 && at,
+          "clones: %zu columns (%zu occupied), 6 clones, 5 at the front, 6 sectors, boundaries at 16, 32, 40, 41, 48, 0 "
+          "exactly (got %zu, %zu, %zu)", k.ncols, k.front_columns, k.clones, k.front_clones, k.boundaries);
+    col_clones_free(&k);
+    for (size_t i = 0; i < n; i++) clone[i] = 3;
+    if (col_clones_analyze(&c, &k, &e)) {
+        CHECK(0, "clones: %s", e.msg);
+        return;
+    }
+    CHECK(k.clones == 1 && k.front_clones == 1 && k.boundaries == 0 && k.sectors == 1, "one clone: 1 sector, no boundary");
+    col_clones_free(&k);
+    c.clone = NULL;
+    CHECK(col_clones_analyze(&c, &k, &e) != 0 && strstr(e.msg, "no clone labels"), "a frame without clones is refused: %s", e.msg);
+}
+
 /* ---------- front, growth, profiles ---------- */
 
 /* Theta1 = 1/4: u0 = 2, chi = 1. t_k = k/64, size 3 + 2 t (a), area 5 + 3 t: every sum in a least-squares slope
@@ -377,6 +420,7 @@ int main(void)
     rmdir(dir);
     test_fingers_modes();
     test_fingers_cells();
+    test_clones();
     test_front_growth();
     test_profiles();
     test_cycle_time();

@@ -279,6 +279,25 @@ static void init_tests(void)
     CHECK(s.n >= 2 * n0, "row divides without jamming: %zu cells at t = 0.45 (all %zu mothers divided)", s.n, n0);
     col_sim_free(&s);
 
+    /* a disc of 19 founders: the hexagon of 2 shells (distances 0, 2, 2 sqrt 3, 4 a), ids in that order, each its own
+     * clone, radii in [1/sqrt 2, 1), none overlapping; a free colony only */
+    col_sim_init(&s, 0.01, 1.0, 1.0, COL_GEOM_FREE, 0, 1, &e);
+    int rcd = col_init_disc(&s, 19, &e);
+    int ordered = rcd == 0 && s.n == 19, apart = 1;
+    double rprev = 0, rmax = 0;
+    for (size_t i = 0; ordered && i < s.n; i++) {
+        const double r = hypot(s.x[i], s.y[i]);
+        ordered &= s.id[i] == (int64_t)i && s.clone[i] == s.id[i] && r >= rprev - 1e-12 && s.a[i] >= COL_A_DAUGHTER && s.a[i] < 1;
+        rprev = r, rmax = fmax(rmax, r);
+        for (size_t j = 0; j < i; j++) apart &= hypot(s.x[i] - s.x[j], s.y[i] - s.y[j]) > s.a[i] + s.a[j];
+    }
+    CHECK(ordered && apart && fabs(rmax - 4) < 1e-12, "disc: 19 founders by distance (ids = clones 0..18), outermost at 4 a "
+          "(got %.6g), radii in [1/sqrt 2, 1), none overlapping", rmax);
+    col_sim_free(&s);
+    col_sim_init(&s, 0.01, 1.0, 1.0, COL_GEOM_CHANNEL, 40, 1, &e);
+    CHECK(col_init_disc(&s, 3, &e) != 0 && strstr(e.msg, "free geometry"), "disc in a channel refused: %s", e.msg);
+    col_sim_free(&s);
+
     /* medium: reproducible from the seed, dense, relaxed, inside its region */
     col_medium_spec m = {.inner = 3, .outer = 15, .packing = 0.85, .frac_large = 0.5, .relax_tol = 0.02, .relax_force = 1e-4, .relax_max_steps = 20000};
     col_sim a, b;
