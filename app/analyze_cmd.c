@@ -14,38 +14,44 @@ static void usage(FILE *f)
     fprintf(f,
             "usage: colony analyze RUN.h5 WHAT [--json] [--frame K | --at X] [--window T] [--spectrum] [--boundaries]\n"
             "\n"
+            "CSV on stdout: a header line names the columns, each with its unit in brackets (t[t*], size[chi] = R/chi\n"
+            "or L/chi, speed[u0], g[nu/a], p[p_c], ...; none for counts and ratios), the names colony theory uses.\n"
+            "\n"
             "WHAT:\n"
             "  front     R(t)/chi (free) or L(t)/chi (channel) and its smoothed derivative / u0, with the theory's\n"
-            "            speed u0 I1/I0(R/chi) or u0 tanh(L/chi) at the same size: t, size, speed, speed_theory\n"
-            "  growth    A(t), dA/dt and g = dA/dt / (w chi) (channel; nu/a): t, A, dAdt, g, g_theory\n"
+            "            speed u0 I1/I0(R/chi) or u0 tanh(L/chi) at the same size:\n"
+            "            t[t*], size[chi], speed[u0], speed_theory[u0]\n"
+            "  growth    A(t), dA/dt and g = dA/dt / (w chi) (channel):\n"
+            "            t[t*], A[a^2], dAdt[a^2/t*], g[nu/a], g_theory[nu/a]\n"
             "  profiles  binned d/d_c, u/u0, p/p_c and sigma/p_c of one frame against the Bessel (free) or\n"
-            "            cosh (channel) solution at the frame's size: r, count, d, u, p, sxx, sxy, syy, d_theory,\n"
-            "            u_theory. Needs [output] profiles.\n"
+            "            cosh (channel) solution at the frame's size: r[chi], count, d[d_c], u[u0], p[p_c],\n"
+            "            sxx[p_c], sxy[p_c], syy[p_c], d_theory[d_c], u_theory[u0]. Needs [output] profiles.\n"
             "  rings     ring spacing of the radial cell-size modulation in the last frame (periodogram peak of\n"
             "            the mean radius in 0.5 a annuli over 0.3 R .. R - 1 a) and the cycle time t_c of front\n"
-            "            cells from the division log (cells born within 1 a of the front): spacing, u0 t_c and\n"
-            "            both over chi (1 - 1/sqrt 2) (free colonies)\n"
+            "            cells from the division log (cells born within 1 a of the front): R[a], chi[a],\n"
+            "            spacing[a], t_c[t*], cycles, u0_tc[a], and both over chi (1 - 1/sqrt 2) (free colonies)\n"
             "  fingers   front height along x (channel: highest active centre in 1 a columns) or front radius\n"
-            "            along the angle (free: 1 a arcs), its Fourier modes: mode, wavelength, amplitude; --json:\n"
-            "            the selected mode (number of fingers; 0 when no mode of wavelength >= 4 a exceeds 3 x the\n"
-            "            median amplitude), its wavelength in a and chi, amplitude, roughness; with a medium, the\n"
-            "            passive particles infiltrated: centre more than 1 a below the front of its column\n"
+            "            along the angle (free: 1 a arcs), its Fourier modes: mode, wavelength[a], amplitude[a];\n"
+            "            --json: the selected mode (number of fingers; 0 when no mode of wavelength >= 4 a exceeds\n"
+            "            3 x the median amplitude), its wavelength in a and chi, amplitude, roughness; with a medium,\n"
+            "            the passive particles infiltrated: centre more than 1 a below the front of its column\n"
+            "  clones    lineages at the front in every frame (clone = the founder's id; [init] cells = disc, row or\n"
+            "            block found a clone per cell): frame, t[t*], size[chi], clones (among all active cells; none\n"
+            "            dies, so the founders), front_clones (of the outermost active cell of each 1 a column or\n"
+            "            arc), sectors (neighbouring occupied columns of different clones, periodic; 1 when there\n"
+            "            are none): sector coarsening as the front advances (gene surfing)\n"
             "\n"
-            "  --json      print the headline numbers as one JSON object instead of the CSV\n"
+            "  --json      print the headline numbers as one JSON object instead of the CSV (a \"units\" member\n"
+            "              names each one's unit)\n"
             "  --frame K   profiles, fingers: frame index (negative from the end; default last)\n"
             "  --at X      profiles: the frame whose R/chi (L/chi) is closest to X\n"
             "  --window T  front/growth: half-width in t* of the local linear fit for derivatives (default 0.2)\n"
             "  --spectrum  fingers: the mode spectrum of every stored frame, for growth rates of the front's modes:\n"
-            "              frame, t, size (L or R over chi), mode, wavelength, wavelength_chi, amplitude, phase\n"
-            "              (CSV; height ~ mean + sum amplitude cos(2 pi mode x / span - phase), x the columns'\n"
-            "              centres: a seeded cosine, [init] cells = block, starts at phase pi mode / ncols)\n"
-            "  clones    lineages at the front in every frame (clone = the founder's id; [init] cells = disc, row or\n"
-            "            block found a clone per cell): frame, t, size (L or R over chi), clones (among all active\n"
-            "            cells; none dies, so the founders), front_clones (of the outermost active cell of each 1 a\n"
-            "            column or arc), sectors (neighbouring occupied columns of different clones, periodic; 1 when\n"
-            "            there are none): sector coarsening as the front advances (gene surfing)\n"
-            "  --boundaries  clones: where the sectors meet, one row per boundary: frame, t, size, position (a\n"
-            "              along the front: x in the channel, the arc from the angle -pi in a free colony)\n");
+            "              frame, t[t*], size[chi], mode, wavelength[a], wavelength[chi], amplitude[a], phase[rad]\n"
+            "              (height ~ mean + sum amplitude cos(2 pi mode x / span - phase), x the columns' centres:\n"
+            "              a seeded cosine, [init] cells = block, starts at phase pi mode / ncols)\n"
+            "  --boundaries  clones: where the sectors meet, one row per boundary: frame, t[t*], size[chi],\n"
+            "              position[a] (along the front: x in the channel, the arc from the angle -pi when free)\n");
 }
 
 /* Print one JSON object; values that are not finite become null (JSON has no NaN). */
@@ -106,10 +112,11 @@ static int analyze_rings(const char *run, double chi, double u0, int json, col_e
     const size_t tn = rg.cycles;
     if (json)
         json_out("{\"what\": \"rings\", \"R\": %.10g, \"chi\": %.10g, \"spacing\": %.10g, \"t_c\": %.10g, \"cycles\": %zu, "
-               "\"u0_tc\": %.10g, \"spacing_over_ref\": %.10g, \"u0_tc_over_ref\": %.10g, \"spacing_over_u0_tc\": %.10g}\n",
+               "\"u0_tc\": %.10g, \"spacing_over_ref\": %.10g, \"u0_tc_over_ref\": %.10g, \"spacing_over_u0_tc\": %.10g, "
+               "\"units\": {\"R\": \"a\", \"chi\": \"a\", \"spacing\": \"a\", \"t_c\": \"t*\", \"u0_tc\": \"a\"}}\n",
                R, chi, spacing, tc, tn, u0 * tc, spacing / ref, u0 * tc / ref, spacing / (u0 * tc));
     else
-        printf("R,chi,spacing,t_c,cycles,u0_tc,spacing_over_ref,u0_tc_over_ref\n%.10g,%.10g,%.10g,%.10g,%zu,%.10g,%.10g,%.10g\n", R, chi,
+        printf("R[a],chi[a],spacing[a],t_c[t*],cycles,u0_tc[a],spacing_over_ref,u0_tc_over_ref\n%.10g,%.10g,%.10g,%.10g,%zu,%.10g,%.10g,%.10g\n", R, chi,
                spacing, tc, tn, u0 * tc, spacing / ref, u0 * tc / ref);
     rc = 0;
 out:
@@ -134,14 +141,16 @@ static int analyze_fingers(const char *run, long frame, double chi, int json, co
         return 1;
     }
     if (!json) {
-        printf("mode,wavelength,amplitude\n");
+        printf("mode,wavelength[a],amplitude[a]\n");
         for (size_t m = 1; m <= f.nmodes; m++) printf("%zu,%.10g,%.10g\n", m, f.wavelength[m - 1], f.amplitude[m - 1]);
     }
     const int best = f.mode;
     if (json)
         json_out("{\"what\": \"fingers\", \"geometry\": \"%s\", \"t\": %.10g, \"front_mean\": %.10g, \"roughness\": %.10g, "
                "\"fingers\": %d, \"wavelength\": %.10g, \"wavelength_chi\": %.10g, \"amplitude\": %.10g, \"median_amplitude\": %.10g, "
-               "\"passive\": %zu, \"infiltrated\": %zu, \"infiltrated_fraction\": %.10g}\n",
+               "\"passive\": %zu, \"infiltrated\": %zu, \"infiltrated_fraction\": %.10g, "
+               "\"units\": {\"t\": \"t*\", \"front_mean\": \"a\", \"roughness\": \"a\", \"wavelength\": \"a\", "
+               "\"wavelength_chi\": \"chi\", \"amplitude\": \"a\", \"median_amplitude\": \"a\"}}\n",
                fr.channel ? "channel" : "free", fr.t, f.mean, f.roughness, best, f.mode_wavelength, f.mode_wavelength / chi,
                f.mode_amplitude, f.median, f.passive, f.infiltrated, f.passive ? (double)f.infiltrated / f.passive : NAN);
     else if (best)
@@ -166,7 +175,7 @@ static int analyze_clones(const char *run, double chi, int boundaries, col_err *
         col_err_print(e, "colony");
         return 1;
     }
-    printf(boundaries ? "frame,t,size,position\n" : "frame,t,size,clones,front_clones,sectors\n");
+    printf(boundaries ? "frame,t[t*],size[chi],position[a]\n" : "frame,t[t*],size[chi],clones,front_clones,sectors\n");
     int rc = 0;
     size_t first = 0, last = 0;
     for (size_t k = 0; k < col_h5_reader_nframes(rd) && !rc; k++) {
@@ -205,7 +214,7 @@ static int analyze_spectrum(const char *run, double chi, col_err *e)
         col_err_print(e, "colony");
         return 1;
     }
-    printf("frame,t,size,mode,wavelength,wavelength_chi,amplitude,phase\n");
+    printf("frame,t[t*],size[chi],mode,wavelength[a],wavelength[chi],amplitude[a],phase[rad]\n");
     int rc = 0;
     for (size_t k = 0; k < col_h5_reader_nframes(rd) && !rc; k++) {
         col_frame fr;
@@ -316,12 +325,14 @@ int colony_cmd_analyze(int argc, char **argv)
                 goto done;
             }
             if (!json) {
-                printf("t,size,speed,speed_theory\n");
+                printf("t[t*],size[chi],speed[u0],speed_theory[u0]\n");
                 for (size_t k = 0; k < n; k++) printf("%.10g,%.10g,%.10g,%.10g\n", t[k], f.size[k], f.speed[k], f.speed_theory[k]);
             }
             if (json)
                 json_out("{\"what\": \"front\", \"geometry\": \"%s\", \"chi\": %.10g, \"u0\": %.10g, \"t_final\": %.10g, "
-                       "\"size_final\": %.10g, \"late_speed\": %.10g, \"late_speed_theory\": %.10g, \"late_from_size\": %.10g}\n",
+                       "\"size_final\": %.10g, \"late_speed\": %.10g, \"late_speed_theory\": %.10g, \"late_from_size\": %.10g, "
+                       "\"units\": {\"chi\": \"a\", \"u0\": \"a/t*\", \"t_final\": \"t*\", \"size_final\": \"chi\", "
+                       "\"late_speed\": \"u0\", \"late_speed_theory\": \"u0\", \"late_from_size\": \"chi\"}}\n",
                        channel ? "channel" : "free", chi, u0, n ? t[n - 1] : 0.0, n ? f.size[n - 1] : 0.0, f.late_speed,
                        f.late_speed_theory, f.late_from_size);
             else
@@ -335,11 +346,12 @@ int colony_cmd_analyze(int argc, char **argv)
                 goto done;
             }
             if (!json) {
-                printf("t,A,dAdt,g,g_theory\n");
+                printf("t[t*],A[a^2],dAdt[a^2/t*],g[nu/a],g_theory[nu/a]\n");
                 for (size_t k = 0; k < n; k++) printf("%.10g,%.10g,%.10g,%.10g,%.10g\n", t[k], A[k], g.dAdt[k], g.g[k], g.g_theory[k]);
             }
             if (json)
-                json_out("{\"what\": \"growth\", \"geometry\": \"%s\", \"A_final\": %.10g, \"g_late\": %.10g, \"g_late_theory\": %.10g}\n",
+                json_out("{\"what\": \"growth\", \"geometry\": \"%s\", \"A_final\": %.10g, \"g_late\": %.10g, \"g_late_theory\": %.10g, "
+                       "\"units\": {\"A_final\": \"a^2\", \"g_late\": \"nu/a\", \"g_late_theory\": \"nu/a\"}}\n",
                        channel ? "channel" : "free", n ? A[n - 1] : 0.0, g.g_late, g.g_late_theory);
             col_growth_free(&g);
         }
@@ -409,14 +421,14 @@ int colony_cmd_analyze(int argc, char **argv)
         }
         if (!bad) {
             if (!json) {
-                printf("r,count,d,u,p,sxx,sxy,syy,d_theory,u_theory\n");
+                printf("r[chi],count,d[d_c],u[u0],p[p_c],sxx[p_c],sxy[p_c],syy[p_c],d_theory[d_c],u_theory[u0]\n");
                 for (size_t k = 0; k < p.n; k++)
                     printf("%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g\n", p.r[k], cnt[(size_t)po[K] + k], p.d[k], p.u[k],
                            p.p[k], p.sxx[k], p.sxy[k], p.syy[k], p.d_theory[k], p.u_theory[k]);
             }
             if (json)
                 json_out("{\"what\": \"profiles\", \"frame\": %ld, \"t\": %.10g, \"size\": %.10g, \"bins\": %d, \"rms_d\": %.10g, "
-                       "\"rms_u\": %.10g}\n", K, fr.t, p.size, p.bins, p.rms_d, p.rms_u);
+                       "\"rms_u\": %.10g, \"units\": {\"t\": \"t*\", \"size\": \"chi\", \"rms_d\": \"d_c\", \"rms_u\": \"u0\"}}\n", K, fr.t, p.size, p.bins, p.rms_d, p.rms_u);
             else
                 fprintf(stderr, "# frame %ld, t = %.4g, size %.3f chi: rms(d/d_c - theory) = %.4f, rms(u/u0 - theory) = %.4f over %d bins\n", K,
                         fr.t, p.size, p.rms_d, p.rms_u, p.bins);

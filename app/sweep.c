@@ -655,7 +655,7 @@ int colony_sweep_write_manifest(const colony_sweep *sw, const char *dir, col_err
     FILE *f = fopen(tmp, "w");
     if (!f) return COL_FAIL(e, "cannot write %s: %s", tmp, strerror(errno));
     for (int q = 0; q < sw->ngrid; q++) fprintf(f, "%s,", sw->grid[q].key);
-    fprintf(f, "seed,file,status,exit,wall_s,t,cells,size_chi,message\n");
+    fprintf(f, "seed,file,status,exit,wall[s],t[t*],cells,size[chi],message\n");
     for (int j = 0; j < sw->njobs; j++) {
         const colony_sweep_job *job = &sw->jobs[j];
         const colony_job_result *r = &job->r;
@@ -841,7 +841,9 @@ void colony_sweep_take_manifest(colony_sweep *sw, const char *dir)
     colony_manifest m;
     col_err e = {0};
     if (colony_manifest_read(&m, dir, &e)) return; /* a first sweep has none */
-    const int cf = colony_manifest_col(&m, "file"), cw = colony_manifest_col(&m, "wall_s");
+    /* wall[s] and t[t*], or an earlier manifest's wall_s and t */
+    const int cw = colony_manifest_col(&m, "wall[s]") >= 0 ? colony_manifest_col(&m, "wall[s]") : colony_manifest_col(&m, "wall_s");
+    const int cf = colony_manifest_col(&m, "file");
     const int cs = colony_manifest_col(&m, "status"), cx = colony_manifest_col(&m, "exit"), cm = colony_manifest_col(&m, "message");
     for (int r = 0; cf >= 0 && cw >= 0 && cs >= 0 && cx >= 0 && cm >= 0 && r < m.nrows; r++)
         for (int j = 0; j < sw->njobs; j++) {
@@ -851,7 +853,7 @@ void colony_sweep_take_manifest(colony_sweep *sw, const char *dir)
             colony_job_result *res = &sw->jobs[j].r;
             res->wall_s = atof(m.rows[r][cw]);
             /* a run that failed before it wrote a file (a dt above the stability bound, say) stays failed */
-            const int ct = colony_manifest_col(&m, "t");
+            const int ct = colony_manifest_col(&m, "t[t*]") >= 0 ? colony_manifest_col(&m, "t[t*]") : colony_manifest_col(&m, "t");
             if (res->status == COLONY_JOB_PENDING && !strcmp(m.rows[r][cs], "failed") && ct >= 0 && !m.rows[r][ct][0]) {
                 res->status = COLONY_JOB_FAILED, res->exit = atoi(m.rows[r][cx]);
                 snprintf(res->message, sizeof res->message, "%s", m.rows[r][cm]);

@@ -25,7 +25,7 @@ static void usage(FILE *f)
             "Run every combination of a sweep file's [grid] lists (times its seeds) from one scene, each into\n"
             "DIR/runs/NAME.h5 (NAME from its values, e.g. theta1=1e-4_theta2=0.1), with DIR/manifest.csv listing\n"
             "them: a column per grid key, seed, file, status (done, failed, running, interrupted, pending), exit\n"
-            "(colony run's status for it), wall_s, t, cells, size_chi (R/chi or L/chi) and message. The manifest\n"
+            "(colony run's status for it), wall[s], t[t*], cells, size[chi] (R/chi or L/chi) and message. The manifest\n"
             "is rewritten whole (a temporary file, then a rename) whenever a run starts or ends.\n"
             "\n"
             "The sweep file (INI):\n"

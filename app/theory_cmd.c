@@ -10,27 +10,37 @@
 static void usage(FILE *f)
 {
     fprintf(f,
-            "usage: colony theory WHAT [--scene FILE] [options]\n"
+            "usage: colony theory WHAT [--scene FILE | --from RUN.h5] [--json] [options]\n"
             "\n"
-            "The continuum theory of SPEC section 5 as CSV on stdout (a header line names the columns).\n"
+            "The continuum theory of SPEC section 5 as CSV on stdout (a header line names the columns, each with its\n"
+            "unit in brackets: t[t*], size[chi], speed[u0], sigma[nu/a]; the same names as colony analyze).\n"
             "Lengths in chi, velocities in u0, times in t*, rates in nu/a (u0/chi = 2/t*).\n"
             "\n"
             "WHAT:\n"
-            "  front          R(t) from dR/dt = u0 I1(R/chi)/I0(R/chi) (GSL rk8pd): t, R, dRdt\n"
-            "  channel        L(t) = chi asinh(exp(u0 t/chi) sinh(L0/chi)): t, L, dLdt; with --medium, the front\n"
-            "                 pushing a passive slab: dL/dt = u0 (1 - q_I) tanh(L/chi), q_I = tanh/(tanh + 1/(beta Lambda))\n"
-            "  profiles       p/p_c, u/u0 and d/d_c (= p/p_c) at size --R (free) or --L (--channel): r, p, u, d\n"
-            "  dispersion     sigma(lambda') of Eq. (12) over [lambda_min, lambda_max]: lambda, sigma; on stderr,\n"
-            "                 sigma_max over the band, its wavelength and the regime (Fig. 4a)\n"
-            "  dispersion-eta Eq. (15): lambda, sigma_eta0, sigma_eta1 for --kappa (eta = 0 uses 1/beta)\n"
+            "  front          R(t) from dR/dt = u0 I1(R/chi)/I0(R/chi) (GSL rk8pd): t[t*], size[chi], speed[u0]\n"
+            "  channel        L(t) = chi asinh(exp(u0 t/chi) sinh(L0/chi)): t[t*], size[chi], speed[u0]; with --medium,\n"
+            "                 the front pushing a passive slab: dL/dt = u0 (1 - q_I) tanh(L/chi),\n"
+            "                 q_I = tanh/(tanh + 1/(beta Lambda))\n"
+            "  profiles       p/p_c, u/u0 and d/d_c (= p/p_c) at size --R (free) or --L (--channel):\n"
+            "                 r[chi], p[p_c], u[u0], d[d_c]\n"
+            "  dispersion     sigma(lambda') of Eq. (12) over [lambda_min, lambda_max]: lambda[chi], sigma[nu/a]; on\n"
+            "                 stderr, sigma_max over the band, its wavelength and the regime (Fig. 4a)\n"
+            "  dispersion-eta Eq. (15): lambda[chi], sigma_eta0[nu/a], sigma_eta1[nu/a] for --kappa (eta = 0 uses 1/beta)\n"
             "  growth         flat-front g = 2 (1 - q_I) tanh(L/chi) along L(t) and exp(2 sigma_max t) (with --medium):\n"
-            "                 t, L, g_flat, enhancement\n"
+            "                 t[t*], size[chi], g[nu/a], enhancement\n"
             "\n"
-            "options (defaults from --scene where it has them):\n"
+            "  --json         the headline numbers as one JSON object (final size and speed, sigma_max and its\n"
+            "                 wavelength, ...; a \"units\" member names each one's unit) instead of the CSV\n"
+            "  --from RUN.h5  front, channel, growth: the run's Theta1, geometry and medium (from its scene), started at\n"
+            "                 its size at --t0 (default its first series sample) and printed on its clock to its last\n"
+            "                 sample (or --t-end), so that the curves overlay colony analyze RUN front without a shift\n"
+            "  --t0 T         with --from: the run's time to start the theory at (its nearest series sample)\n"
+            "\n"
+            "options (defaults from --scene or --from where they have them):\n"
             "  --theta1 X     Theta1 (default 1e-2): sets chi for the defaults given in a\n"
-            "  --beta X       viscosity ratio mu_out/mu (default 0.75)\n"
-            "  --Lambda X     passive-medium width in chi (default 5)\n"
-            "  --kappa X      contrast for eta = 1 (default 1/beta)\n"
+            "  --beta X       viscosity ratio mu_out/mu (default 0.75)     } the passive medium: for dispersion,\n"
+            "  --Lambda X     passive-medium width in chi (default 5)      } dispersion-eta, and with --medium (or\n"
+            "  --kappa X      contrast for eta = 1 (default 1/beta)        } a scene that has one); refused otherwise\n"
             "  --R0 X, --L0 X initial size in chi (default 0.5 a and the row's 1/sqrt2 a, in chi)\n"
             "  --R X, --L X   size for profiles, in chi (default 8)\n"
             "  --channel      profiles in the channel geometry\n"
@@ -41,17 +51,66 @@ static void usage(FILE *f)
             "  --points N     output rows (default 200)\n");
 }
 
+/* The model of a run: Theta1, geometry, width and medium (from its scene), and its size series (chi). */
+typedef struct run_model {
+    double theta1, width, beta, Lambda;
+    int channel, medium;
+    double *t, *size; /* the /series samples, size in chi */
+    size_t n;
+} run_model;
+
+static int read_run_model(const char *run, run_model *m, col_err *e)
+{
+    memset(m, 0, sizeof *m);
+    col_frame fr;
+    COL_TRY(e, col_h5_read_frame(run, 0, &fr, e));
+    m->theta1 = fr.theta1, m->channel = fr.channel, m->width = fr.width;
+    col_frame_free(&fr);
+    char *src = NULL, *ov = NULL;
+    col_scene sc;
+    if (col_h5_read_scene(run, &src, &ov, e) == 0 && col_scene_load_text(&sc, run, src, ov, NULL, 0, e) == 0) {
+        m->medium = sc.has_medium, m->beta = sc.beta, m->Lambda = sc.medium_thickness;
+        col_scene_free(&sc);
+    } else {
+        free(src), free(ov);
+        return col_err_push(e, __func__, __LINE__);
+    }
+    free(src), free(ov);
+    const char *const names[] = {"/series/time", m->channel ? "/series/L" : "/series/R"};
+    static const size_t widths[] = {1, 1};
+    double *v[2] = {NULL, NULL};
+    COL_TRY(e, col_h5_read_table(run, names, widths, 2, 0, v, &m->n, e));
+    m->t = v[0], m->size = v[1];
+    if (m->n == 0) {
+        free(v[0]), free(v[1]);
+        return COL_FAIL(e, "%s: the run has no series samples to start the theory from", run);
+    }
+    const double chi = col_chi(m->theta1);
+    for (size_t k = 0; k < m->n; k++) m->size[k] /= chi;
+    return 0;
+}
+
+/* Print one JSON object; values that are not finite become null (JSON has no NaN). */
+static void json_num(const char *key, double v, int last)
+{
+    if (isfinite(v)) printf("\"%s\": %.10g%s", key, v, last ? "" : ", ");
+    else printf("\"%s\": null%s", key, last ? "" : ", ");
+}
+
 int colony_cmd_theory(int argc, char **argv)
 {
-    const char *what = NULL;
-    double theta1 = 1e-2, beta = 0.75, Lambda = 5, kappa = NAN, R0 = NAN, L0 = NAN, Rs = 8, t_end = 10;
+    const char *what = NULL, *from = NULL;
+    double theta1 = 1e-2, beta = 0.75, Lambda = 5, kappa = NAN, R0 = NAN, L0 = NAN, Rs = 8, t_end = NAN, t0 = NAN;
     double lmin = NAN, lmax = NAN, width = 250;
-    int channel = 0, medium = 0, n = 200;
+    int channel = 0, medium = 0, n = 200, json = 0, scene_medium = -1; /* -1: no scene */
+    const char *medium_opt = NULL; /* the first of --beta, --Lambda, --kappa given */
     col_err e = {0};
     colony_opts o;
     colony_opts_init(&o, "colony theory", argc, argv);
     while (colony_opts_next(&o)) {
         /* the numbers: all positive */
+        const int is_medium = colony_opt(&o, "--beta", NULL) || colony_opt(&o, "--Lambda", NULL) || colony_opt(&o, "--kappa", NULL);
+        if (is_medium && !medium_opt) medium_opt = o.name;
         double *dst = colony_opt(&o, "--theta1", NULL) ? &theta1 : colony_opt(&o, "--beta", NULL) ? &beta
                     : colony_opt(&o, "--Lambda", NULL) ? &Lambda : colony_opt(&o, "--kappa", NULL) ? &kappa
                     : colony_opt(&o, "--R0", NULL) ? &R0 : colony_opt(&o, "--L0", NULL) ? &L0
@@ -60,15 +119,21 @@ int colony_cmd_theory(int argc, char **argv)
                     : colony_opt(&o, "--lambda-max", NULL) ? &lmax : NULL;
         if (dst) {
             colony_opt_num(&o, dst, COLONY_POSITIVE);
+        } else if (colony_opt(&o, "--t0", NULL)) {
+            colony_opt_num(&o, &t0, COLONY_NONNEG);
         } else if (colony_opt(&o, "--help", "-h")) {
             usage(stdout);
             return 0;
+        } else if (colony_opt(&o, "--json", NULL)) {
+            json = 1;
         } else if (colony_opt(&o, "--channel", NULL)) {
             channel = 1;
         } else if (colony_opt(&o, "--medium", NULL)) {
             medium = 1;
         } else if (colony_opt(&o, "--points", NULL)) {
             colony_opt_int(&o, &n, 2, 10000000);
+        } else if (colony_opt(&o, "--from", NULL)) {
+            from = colony_opt_str(&o);
         } else if (colony_opt(&o, "--scene", NULL)) {
             const char *path = colony_opt_str(&o);
             col_scene sc;
@@ -78,9 +143,10 @@ int colony_cmd_theory(int argc, char **argv)
                 return 2;
             }
             theta1 = sc.theta1;
+            scene_medium = sc.has_medium;
             if (sc.has_medium) medium = 1, beta = sc.beta, Lambda = sc.medium_thickness > 0 ? sc.medium_thickness : Lambda;
             if (sc.geometry == COL_GEOM_CHANNEL) width = sc.width, channel = 1;
-            if (sc.t_end > 0) t_end = sc.t_end;
+            if (sc.t_end > 0 && isnan(t_end)) t_end = sc.t_end;
             col_scene_free(&sc);
         } else if (!colony_opt_operand(&o, &what, 1, "WHAT")) {
             colony_opt_unknown(&o);
@@ -91,86 +157,199 @@ int colony_cmd_theory(int argc, char **argv)
         usage(stderr);
         return 2;
     }
+    static const char *const whats[] = {"front", "channel", "profiles", "dispersion", "dispersion-eta", "growth", NULL};
+    int wi = 0;
+    while (whats[wi] && strcmp(whats[wi], what)) wi++;
+    if (!whats[wi]) {
+        fprintf(stderr, "colony theory: unknown WHAT '%s' (front, channel, profiles, dispersion, dispersion-eta, growth)\n", what);
+        return 2;
+    }
+    const int is_front = wi == 0, is_channel = wi == 1, is_disp = wi == 3 || wi == 4, is_growth = wi == 5;
+    /* --from: the run's model, and the theory started at its size and time */
+    run_model rm = {0};
+    size_t k0 = 0;
+    if (from) {
+        if (!is_front && !is_channel && !is_growth) {
+            fprintf(stderr, "colony theory: --from applies to front, channel and growth (a size against time), not %s\n", what);
+            return 2;
+        }
+        if (colony_check_io("colony theory", NULL, &from, 1)) return 2;
+        if (read_run_model(from, &rm, &e)) {
+            col_err_print(&e, "colony");
+            return 1;
+        }
+        if (rm.channel != (is_channel || is_growth)) {
+            fprintf(stderr, "colony theory: %s is a %s run: use colony theory %s --from it\n", from, rm.channel ? "channel" : "free",
+                    rm.channel ? "channel (or growth)" : "front");
+            free(rm.t), free(rm.size);
+            return 2;
+        }
+        theta1 = rm.theta1, width = rm.channel ? rm.width : width, channel = rm.channel;
+        scene_medium = rm.medium;
+        if (rm.medium) medium = 1, beta = rm.beta, Lambda = rm.Lambda;
+        if (!isnan(t0))
+            for (size_t k = 0; k < rm.n; k++)
+                if (fabs(rm.t[k] - t0) < fabs(rm.t[k0] - t0)) k0 = k;
+        t0 = rm.t[k0];
+        if (is_front) R0 = rm.size[k0];
+        else L0 = rm.size[k0];
+        if (isnan(t_end)) t_end = rm.t[rm.n - 1];
+        free(rm.t), free(rm.size);
+    } else if (!isnan(t0)) {
+        fprintf(stderr, "colony theory: --t0 needs --from RUN.h5 (the run whose clock it is)\n");
+        return 2;
+    }
+    /* the medium's options describe a passive medium: they mean nothing for a prediction without one */
+    if (medium_opt && is_front) {
+        fprintf(stderr, "colony theory front: %s describes a passive medium, and the free colony's theory has none (a "
+                        "free colony in a medium has no closed form, SPEC section 5): leave %s out\n", medium_opt, medium_opt);
+        return 2;
+    }
+    if (medium_opt && !is_disp && !medium) {
+        fprintf(stderr, "colony theory: %s describes a passive medium, and this %s prediction has none%s: give --medium "
+                        "(channel, growth)%s, or leave %s out\n", medium_opt, what,
+                scene_medium == 0 ? (from ? " (the run has no [medium])" : " (the scene has no [medium])") : "",
+                scene_medium == 0 ? " with a scene that has one" : "", medium_opt);
+        return 2;
+    }
+    if (scene_medium == 0 && is_disp) {
+        fprintf(stderr, "colony theory %s: the scene has no [medium]: Eq. (12) is the instability of a front pushing "
+                        "one\n", what);
+        return 2;
+    }
+    if (medium && from && scene_medium == 0) {
+        fprintf(stderr, "colony theory: --medium: %s has no [medium] section\n", from);
+        return 2;
+    }
+    if (medium && is_front) {
+        fprintf(stderr, "colony theory front: a free colony in a passive medium has no closed form here (SPEC section 5)%s\n",
+                scene_medium == 1 ? ": the scene has a [medium]" : "");
+        return 2;
+    }
+    if (medium && wi == 2) {
+        fprintf(stderr, "colony theory profiles: the profiles are those without a medium; --medium does not apply\n");
+        return 2;
+    }
+    if (isnan(t_end)) t_end = 10;
+    if (isnan(t0)) t0 = 0;
+    if (!(t_end > t0)) {
+        fprintf(stderr, "colony theory: --t-end %g is not after the start t0 = %g\n", t_end, t0);
+        return 2;
+    }
     const double chi = col_chi(theta1);
     if (isnan(R0)) R0 = 0.5 / chi;               /* the single initial cell: R = (1/2)(1 + 1)/2 a (Methods) */
     if (isnan(L0)) L0 = COL_A_DAUGHTER / chi;     /* the initial row's centres */
     if (isnan(lmin)) lmin = 1 / chi;              /* lambda_min ~ a */
     if (isnan(lmax)) lmax = width / chi;          /* lambda_max ~ w */
     if (isnan(kappa)) kappa = 1 / beta;
-    /* stdout is pure CSV (header, rows); parameters and summaries go to stderr */
-    fprintf(stderr, "# colony theory %s: theta1 = %g (chi = %g a, u0 = %g a/t*), beta = %g, Lambda = %g\n", what, theta1, chi,
-            col_u0(theta1), beta, Lambda);
-    if (!strcmp(what, "front")) {
-        double *t = malloc(n * sizeof *t), *R = malloc(n * sizeof *R);
-        if (!t || !R) return 1;
-        for (int k = 0; k < n; k++) t[k] = t_end * k / (n - 1);
-        if (col_th_front(R0, t, (size_t)n, R, &e)) {
-            col_err_print(&e, "colony");
-            free(t), free(R);
-            return 1;
-        }
-        printf("t,R,dRdt\n");
-        for (int k = 0; k < n; k++) printf("%.10g,%.10g,%.10g\n", t[k], R[k], col_th_front_speed(R[k]));
-        free(t), free(R);
-    } else if (!strcmp(what, "channel") || !strcmp(what, "growth")) {
-        /* L(t): the closed form, or with a passive slab the ODE dL/dt = u0 (1 - q_I) tanh(L/chi) */
-        double *t = malloc(n * sizeof *t), *L = malloc(n * sizeof *L);
-        if (!t || !L) return 1;
-        for (int k = 0; k < n; k++) t[k] = t_end * k / (n - 1), L[k] = col_th_channel_L(L0, t[k]);
-        if (medium && col_th_channel_medium(L0, beta, Lambda, t, (size_t)n, L, &e)) {
-            col_err_print(&e, "colony");
-            free(t), free(L);
-            return 1;
-        }
-        if (!strcmp(what, "channel")) {
-            printf("t,L,dLdt\n");
-            for (int k = 0; k < n; k++)
-                printf("%.10g,%.10g,%.10g\n", t[k], L[k], medium ? col_th_channel_speed_medium(L[k], beta, Lambda) : col_th_channel_speed(L[k]));
+    /* stdout is pure CSV (header, rows) or one JSON object; parameters and summaries go to stderr */
+    fprintf(stderr, "# colony theory %s: theta1 = %g (chi = %g a, u0 = %g a/t*)%s", what, theta1, chi, col_u0(theta1),
+            medium || is_disp ? "" : "\n");
+    if (medium || is_disp) fprintf(stderr, ", beta = %g, Lambda = %g\n", beta, Lambda);
+    if (from) fprintf(stderr, "# from %s: size %.6g chi at t = %.6g t*\n", from, is_front ? R0 : L0, t0);
+    int rc = 0;
+    double *t = malloc(n * sizeof *t), *tau = malloc(n * sizeof *tau), *S = malloc(n * sizeof *S);
+    if (!t || !tau || !S) {
+        free(t), free(tau), free(S);
+        fprintf(stderr, "colony theory: out of memory for %d points\n", n);
+        return 1;
+    }
+    for (int k = 0; k < n; k++) t[k] = t0 + (t_end - t0) * k / (n - 1), tau[k] = t[k] - t0;
+    if (is_front) {
+        if (col_th_front(R0, tau, (size_t)n, S, &e)) rc = 1;
+        else if (json) {
+            printf("{\"what\": \"front\", \"geometry\": \"free\", "), json_num("theta1", theta1, 0), json_num("chi", chi, 0);
+            json_num("u0", col_u0(theta1), 0), json_num("t0", t0, 0), json_num("size0", R0, 0), json_num("t_end", t_end, 0);
+            json_num("size_final", S[n - 1], 0), json_num("speed_final", col_th_front_speed(S[n - 1]), 0);
+            printf("\"units\": {\"theta1\": \"1\", \"chi\": \"a\", \"u0\": \"a/t*\", \"t0\": \"t*\", \"size0\": \"chi\", "
+                   "\"t_end\": \"t*\", \"size_final\": \"chi\", \"speed_final\": \"u0\"}}\n");
         } else {
-            col_th_band b = {0};
-            if (medium && col_th_band_max(beta, Lambda, lmin, lmax, &b, &e)) {
-                col_err_print(&e, "colony");
-                free(t), free(L);
-                return 1;
+            printf("t[t*],size[chi],speed[u0]\n");
+            for (int k = 0; k < n; k++) printf("%.10g,%.10g,%.10g\n", t[k], S[k], col_th_front_speed(S[k]));
+        }
+    } else if (is_channel || is_growth) {
+        /* L(t): the closed form, or with a passive slab the ODE dL/dt = u0 (1 - q_I) tanh(L/chi) */
+        for (int k = 0; k < n; k++) S[k] = col_th_channel_L(L0, tau[k]);
+        col_th_band b = {0};
+        if (medium && col_th_channel_medium(L0, beta, Lambda, tau, (size_t)n, S, &e)) rc = 1;
+        else if (is_growth && medium && col_th_band_max(beta, Lambda, lmin, lmax, &b, &e)) rc = 1;
+        else if (json) {
+            printf("{\"what\": \"%s\", \"geometry\": \"channel\", \"medium\": %s, ", what, medium ? "true" : "false");
+            json_num("theta1", theta1, 0), json_num("chi", chi, 0), json_num("u0", col_u0(theta1), 0);
+            if (medium) json_num("beta", beta, 0), json_num("Lambda", Lambda, 0);
+            json_num("t0", t0, 0), json_num("size0", L0, 0), json_num("t_end", t_end, 0), json_num("size_final", S[n - 1], 0);
+            const double v = medium ? col_th_channel_speed_medium(S[n - 1], beta, Lambda) : col_th_channel_speed(S[n - 1]);
+            json_num("speed_final", v, 0);
+            if (is_growth) {
+                json_num("g_final", col_th_g_flat(S[n - 1], beta, Lambda, medium), 0);
+                json_num("two_sigma_max", medium ? 2 * b.sigma_max : NAN, 0);
+                printf("\"regime\": \"%s\", ", medium ? col_th_regime_name(b.regime) : "no medium");
             }
-            printf("t,L,g_flat,enhancement\n");
+            printf("\"units\": {\"theta1\": \"1\", \"chi\": \"a\", \"u0\": \"a/t*\", %s\"t0\": \"t*\", \"size0\": \"chi\", "
+                   "\"t_end\": \"t*\", \"size_final\": \"chi\", \"speed_final\": \"u0\"%s}}\n",
+                   medium ? "\"beta\": \"1\", \"Lambda\": \"chi\", " : "", is_growth ? ", \"g_final\": \"nu/a\", \"two_sigma_max\": \"nu/a\"" : "");
+        } else if (is_channel) {
+            printf("t[t*],size[chi],speed[u0]\n");
             for (int k = 0; k < n; k++)
-                printf("%.10g,%.10g,%.10g,%.10g\n", t[k], L[k], col_th_g_flat(L[k], beta, Lambda, medium),
-                       medium ? exp(2 * b.sigma_max * t[k]) : 1.0);
-            if (medium)
-                fprintf(stderr, "# Delta g ~ exp(2 sigma_max t) with 2 sigma_max = %.6g nu/a (%s)\n", 2 * b.sigma_max,
-                        col_th_regime_name(b.regime));
-            else
-                fprintf(stderr, "# no medium: a flat front has no unstable mode (enhancement 1); give --medium or a scene with one\n");
+                printf("%.10g,%.10g,%.10g\n", t[k], S[k], medium ? col_th_channel_speed_medium(S[k], beta, Lambda) : col_th_channel_speed(S[k]));
+        } else {
+            printf("t[t*],size[chi],g[nu/a],enhancement\n");
+            for (int k = 0; k < n; k++)
+                printf("%.10g,%.10g,%.10g,%.10g\n", t[k], S[k], col_th_g_flat(S[k], beta, Lambda, medium),
+                       medium ? exp(2 * b.sigma_max * tau[k]) : 1.0);
         }
-        free(t), free(L);
-    } else if (!strcmp(what, "profiles")) {
-        printf("r,p,u,d\n");
-        for (int k = 0; k < n; k++) {
-            const double r = Rs * k / (n - 1);
-            double p, u;
-            if (channel) col_th_profile_channel(r, Rs, &p, &u);
-            else col_th_profile_free(r, Rs, &p, &u);
-            printf("%.10g,%.10g,%.10g,%.10g\n", r, p, u, p); /* linear closure: d/d_c = p/p_c (Eq. (7)) */
+        if (!rc && is_growth && medium)
+            fprintf(stderr, "# Delta g ~ exp(2 sigma_max t) with 2 sigma_max = %.6g nu/a (%s)\n", 2 * b.sigma_max,
+                    col_th_regime_name(b.regime));
+        else if (!rc && is_growth)
+            fprintf(stderr, "# no medium: a flat front has no unstable mode (enhancement 1); give --medium or a scene with one\n");
+    } else if (wi == 2) {
+        if (json) {
+            printf("{\"what\": \"profiles\", \"geometry\": \"%s\", ", channel ? "channel" : "free"), json_num("size", Rs, 0);
+            double pc, uc, pe, ue;
+            if (channel) col_th_profile_channel(0, Rs, &pc, &uc), col_th_profile_channel(Rs, Rs, &pe, &ue);
+            else col_th_profile_free(0, Rs, &pc, &uc), col_th_profile_free(Rs, Rs, &pe, &ue);
+            json_num("p_centre", pc, 0), json_num("u_front", ue, 0);
+            printf("\"units\": {\"size\": \"chi\", \"p_centre\": \"p_c\", \"u_front\": \"u0\"}}\n");
+        } else {
+            printf("r[chi],p[p_c],u[u0],d[d_c]\n");
+            for (int k = 0; k < n; k++) {
+                const double r = Rs * k / (n - 1);
+                double p, u;
+                if (channel) col_th_profile_channel(r, Rs, &p, &u);
+                else col_th_profile_free(r, Rs, &p, &u);
+                printf("%.10g,%.10g,%.10g,%.10g\n", r, p, u, p); /* linear closure: d/d_c = p/p_c (Eq. (7)) */
+            }
         }
-    } else if (!strcmp(what, "dispersion") || !strcmp(what, "dispersion-eta")) {
-        const int eta = !strcmp(what, "dispersion-eta");
-        printf(eta ? "lambda,sigma_eta0,sigma_eta1\n" : "lambda,sigma\n");
-        for (int k = 0; k < n; k++) {
-            const double lam = lmin * pow(lmax / lmin, (double)k / (n - 1));
-            if (eta) printf("%.10g,%.10g,%.10g\n", lam, col_th_sigma_eta(lam, 1 / beta, Lambda, 0), col_th_sigma_eta(lam, kappa, Lambda, 1));
-            else printf("%.10g,%.10g\n", lam, col_th_sigma(lam, beta, Lambda));
-        }
+    } else {
+        const int eta = wi == 4;
         col_th_band b;
         if (col_th_band_max(beta, Lambda, lmin, lmax, &b, &e)) {
-            col_err_print(&e, "colony");
-            return 1;
+            rc = 1;
+        } else if (json) {
+            printf("{\"what\": \"%s\", ", what), json_num("theta1", theta1, 0), json_num("chi", chi, 0);
+            json_num("beta", beta, 0), json_num("Lambda", Lambda, 0);
+            if (eta) json_num("kappa", kappa, 0);
+            json_num("lambda_min", b.lam_min, 0), json_num("lambda_max", b.lam_max, 0);
+            json_num("sigma_max", b.sigma_max, 0), json_num("lambda_star", b.lam_star, 0);
+            json_num("lambda_star_a", b.lam_star * chi, 0);
+            printf("\"regime\": \"%s\", \"units\": {\"theta1\": \"1\", \"chi\": \"a\", \"beta\": \"1\", \"Lambda\": \"chi\", %s"
+                   "\"lambda_min\": \"chi\", \"lambda_max\": \"chi\", \"sigma_max\": \"nu/a\", \"lambda_star\": \"chi\", "
+                   "\"lambda_star_a\": \"a\"}}\n", col_th_regime_name(b.regime), eta ? "\"kappa\": \"1\", " : "");
+        } else {
+            printf(eta ? "lambda[chi],sigma_eta0[nu/a],sigma_eta1[nu/a]\n" : "lambda[chi],sigma[nu/a]\n");
+            for (int k = 0; k < n; k++) {
+                const double lam = lmin * pow(lmax / lmin, (double)k / (n - 1));
+                if (eta) printf("%.10g,%.10g,%.10g\n", lam, col_th_sigma_eta(lam, 1 / beta, Lambda, 0), col_th_sigma_eta(lam, kappa, Lambda, 1));
+                else printf("%.10g,%.10g\n", lam, col_th_sigma(lam, beta, Lambda));
+            }
         }
-        fprintf(stderr, "# band lambda' in (%g, %g): sigma_max = %.6g nu/a at lambda' = %.6g (lambda = %.4g a): %s\n", b.lam_min,
-               b.lam_max, b.sigma_max, b.lam_star, b.lam_star * chi, col_th_regime_name(b.regime));
-    } else {
-        fprintf(stderr, "colony theory: unknown WHAT '%s' (front, channel, profiles, dispersion, dispersion-eta, growth)\n", what);
-        return 2;
+        if (!rc)
+            fprintf(stderr, "# band lambda' in (%g, %g): sigma_max = %.6g nu/a at lambda' = %.6g (lambda = %.4g a): %s%s\n",
+                    b.lam_min, b.lam_max, b.sigma_max, b.lam_star, b.lam_star * chi, col_th_regime_name(b.regime),
+                    eta ? " (Eq. (12))" : "");
     }
-    return 0;
+    if (rc) col_err_print(&e, "colony");
+    free(t), free(tau), free(S);
+    return rc;
 }

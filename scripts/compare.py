@@ -55,7 +55,13 @@ def colony(*args, json_out=False):
         sys.exit("colony %s failed: %s" % (" ".join(args), r.stderr.strip()))
     if json_out:
         return json.loads(r.stdout)
-    return list(csv.DictReader(io.StringIO(r.stdout)))
+    # the columns by name without their unit ("t[t*]" as "t"), where that name is the header's only one
+    rows = list(csv.DictReader(io.StringIO(r.stdout)))
+    if not rows:
+        return rows
+    bare = [k.split("[")[0] for k in rows[0]]
+    keys = [b if bare.count(b) == 1 else k for k, b in zip(rows[0], bare)]
+    return [dict(zip(keys, row.values())) for row in rows]
 
 
 def run_args(path, scene, sets, *extra):
@@ -91,9 +97,9 @@ def fig1bc(out):
         lab = "Θ1=%g, Θ2=%g" % (t1, t2)
         a.plot(t, R, ".", ms=2, label=lab)
         b.plot(t, v, ".", ms=2, label=lab)
-        th = colony("theory", "front", "--theta1", str(t1), "--R0", str(R[0]), "--t-end", str(max(t)), "--points", "300")
-        a.plot(col(th, "t"), col(th, "R"), "k-", lw=0.8)
-        b.plot(col(th, "t"), col(th, "dRdt"), "k-", lw=0.8)
+        th = colony("theory", "front", "--from", h5, "--points", "300")  # from the run's first R, on its clock
+        a.plot(col(th, "t"), col(th, "size"), "k-", lw=0.8)
+        b.plot(col(th, "t"), col(th, "speed"), "k-", lw=0.8)
         rows += [dict(theta1=t1, theta2=t2, t=x, R=y, speed=z) for x, y, z in zip(t, R, v)]
     a.set(xlabel="t / t*", ylabel="R / χ", yscale="log", title="Fig. 1b: R(t), theory (black) from the measured R(0)")
     b.set(xlabel="t / t*", ylabel="(dR/dt) / u0", ylim=(0, 1.3), title="Fig. 1c: front speed")

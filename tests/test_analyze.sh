@@ -28,7 +28,7 @@ check "channel L(t) against chi asinh(exp(u0 (t - t1)/chi) sinh(L1/chi)) from L1
 import sys, subprocess, csv, io, math
 out = subprocess.run(['$colony', 'analyze', '$tmp/ch.h5', 'front'], capture_output=True, text=True).stdout
 rows = list(csv.DictReader(io.StringIO(out)))
-t = [float(r['t']) for r in rows]; L = [float(r['size']) for r in rows]
+t = [float(r['t[t*]']) for r in rows]; L = [float(r['size[chi]']) for r in rows]
 k = next(i for i, x in enumerate(L) if x >= 1)
 worst = 0; ok = True
 for i in range(k, len(t)):
@@ -50,7 +50,7 @@ nf = len(h5py.File('$tmp/ch.h5')['frames/time'])
 frames = sorted({int(r['frame']) for r in rows})
 ok = frames == list(range(nf)) and all(sum(1 for r in rows if int(r['frame']) == k) == 20 for k in frames)
 tail = [r for r in rows if int(r['frame']) == nf - 1]
-ok &= [(r['mode'], r['wavelength'], r['amplitude']) for r in tail] == [(r['mode'], r['wavelength'], r['amplitude']) for r in last]
+ok &= [(r['mode'], r['wavelength[a]'], r['amplitude[a]']) for r in tail] == [(r['mode'], r['wavelength[a]'], r['amplitude[a]']) for r in last]
 sys.exit(0 if ok else 1)
 PY"
 "$colony" analyze "$tmp/ch.h5" fingers --spectrum --json >/dev/null 2>&1
@@ -63,5 +63,69 @@ check "front --spectrum is refused (exit 2)" "[ \$? -eq 2 ]"
 check "unknown analysis is an error" "[ \$? -eq 2 ]"
 "$colony" theory dispersion --theta1 0.0025 --beta 0.1 --Lambda 5 --points 3 2> "$tmp/th.err" > "$tmp/th.csv"
 check "colony theory dispersion: CSV header first, regime on stderr (beta = 0.1: one finger, Fig. 4a)" \
-  "head -1 '$tmp/th.csv' | grep -qx 'lambda,sigma' && grep -q 'one system-size finger' '$tmp/th.err'"
+  "head -1 '$tmp/th.csv' | grep -qx 'lambda\[chi\],sigma\[nu/a\]' && grep -q 'one system-size finger' '$tmp/th.err'"
+# every CSV header names each column with its unit in brackets (none for counts and ratios), the same names in
+# theory and analyze for the same quantity
+"$colony" analyze "$tmp/ch.h5" front > "$tmp/af.csv" 2>/dev/null
+"$colony" theory channel --from "$tmp/ch.h5" --points 5 > "$tmp/tf.csv" 2>/dev/null
+check "analyze front and theory channel share t[t*], size[chi], speed[u0]" \
+  "head -1 '$tmp/af.csv' | grep -qxF 't[t*],size[chi],speed[u0],speed_theory[u0]' && head -1 '$tmp/tf.csv' | grep -qxF 't[t*],size[chi],speed[u0]'"
+check "theory channel --from RUN: starts at the run's first series sample (t, L/chi) and ends at its last, on its clock" "$py - <<PY
+import csv, sys, h5py
+f = h5py.File('$tmp/ch.h5')
+t, L = f['series/time'][:], f['series/L'][:]
+rows = list(csv.DictReader(open('$tmp/tf.csv')))  # chi = 5 a (Theta1 = 1e-2)
+ok = len(rows) == 5 and float(rows[0]['t[t*]']) == t[0] and abs(float(rows[0]['size[chi]']) - L[0] / 5) <= 1e-9 * L[0]
+ok &= abs(float(rows[-1]['t[t*]']) - t[-1]) <= 1e-9 * t[-1]
+sys.exit(0 if ok else 1)
+PY"
+for what in front growth rings fingers clones; do
+  [ $what = rings ] && run=free || run=ch
+  "$colony" analyze "$tmp/$run.h5" $what > "$tmp/h_$what.csv" 2>/dev/null
+done
+"$colony" analyze "$tmp/ch.h5" profiles > "$tmp/h_profiles.csv" 2>/dev/null
+"$colony" analyze "$tmp/ch.h5" fingers --spectrum > "$tmp/h_spectrum.csv" 2>/dev/null
+bad=
+for f in "$tmp"/h_*.csv "$tmp/tf.csv"; do
+  # a unit on every column but the counts and ratios
+  head -1 "$f" | tr ',' '\n' | grep -vxE '[A-Za-z0-9_]+\[[^],]+\]' |
+    grep -qvxE 'frame|mode|count|cycles|clones|front_clones|sectors|spacing_over_ref|u0_tc_over_ref|enhancement' &&
+    bad="$bad $(basename "$f")"
+  [ -s "$f" ] || bad="$bad $(basename "$f")(empty)"
+done
+check "every analyze CSV column is name[unit], but the counts and ratios${bad:+ (not:$bad)}" "[ -z '$bad' ]"
+# theory: --json, and medium options refused where the prediction has no medium
+j=$("$colony" theory dispersion --theta1 0.0025 --beta 0.75 --json 2>/dev/null)
+check "theory dispersion --json: sigma_max > 0 with its wavelength and units (beta = 0.75: fingers, Fig. 4a)" \
+  "$py -c 'import json,sys; j=json.loads(sys.argv[1]); sys.exit(0 if j[\"sigma_max\"]>0 and j[\"units\"][\"sigma_max\"]==\"nu/a\" and j[\"regime\"].startswith(\"fingers\") else 1)' '$j'"
+"$colony" theory front --beta 0.5 >/dev/null 2>&1; r1=$?
+"$colony" theory channel --Lambda 3 >/dev/null 2>&1; r2=$?
+"$colony" theory dispersion --scene "$here/scenes/ci_free.ini" >/dev/null 2>&1; r3=$?
+"$colony" theory front --from "$tmp/ch.h5" >/dev/null 2>&1; r4=$?
+"$colony" theory channel --Lambda 3 --medium --points 3 >/dev/null 2>&1; r5=$?
+check "theory refuses --beta for a free front, --Lambda without --medium, dispersion for a scene without a medium, front --from a channel run (exit 2 each: $r1 $r2 $r3 $r4); --Lambda with --medium runs ($r5)" \
+  "[ $r1 = 2 ] && [ $r2 = 2 ] && [ $r3 = 2 ] && [ $r4 = 2 ] && [ $r5 = 0 ]"
+# clones: the row of w = 40 a holds 28 cells, each its own clone and each alone in its 1 a column (spacing 40/28 a):
+# 28 clones, 28 at the front, 28 sectors at frame 0, exactly; the clones stay 28 (no cell dies); a single-cell
+# colony has 1 clone and 1 sector throughout
+check "clones: the channel's row founds 28 clones, 28 sectors at frame 0; 28 clones in every frame; a free colony 1" "$py - <<PY
+import csv, sys
+ch = list(csv.DictReader(open('$tmp/h_clones.csv')))
+ok = ch[0]['frame'] == '0' and (ch[0]['clones'], ch[0]['front_clones'], ch[0]['sectors']) == ('28', '28', '28')
+ok &= all(r['clones'] == '28' and 1 <= int(r['sectors']) and int(r['front_clones']) <= 28 for r in ch)
+print('# channel sectors over frames:', [r['sectors'] for r in ch])
+sys.exit(0 if ok else 1)
+PY"
+"$colony" analyze "$tmp/free.h5" clones > "$tmp/fc.csv" 2>/dev/null
+check "clones of a one-cell colony: 1 clone, 1 sector in every frame" \
+  "awk -F, 'NR > 1 && (\$4 != 1 || \$5 != 1 || \$6 != 1) {bad = 1} END {exit bad || NR < 3}' '$tmp/fc.csv'"
+"$colony" analyze "$tmp/ch.h5" clones --boundaries > "$tmp/bd.csv" 2>/dev/null
+check "clones --boundaries: as many rows per frame as sectors (> 1), positions in [0, w)" "$py - <<PY
+import csv, sys, collections
+sec = {r['frame']: int(r['sectors']) for r in csv.DictReader(open('$tmp/h_clones.csv'))}
+bd = list(csv.DictReader(open('$tmp/bd.csv')))
+n = collections.Counter(r['frame'] for r in bd)
+ok = all(n.get(k, 0) == (v if v > 1 else 0) for k, v in sec.items()) and all(0 <= float(r['position[a]']) < 40 for r in bd)
+sys.exit(0 if ok else 1)
+PY"
 finish

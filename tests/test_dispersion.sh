@@ -33,13 +33,13 @@ def seeded(path):
     frames = {}
     for r in csv.DictReader(open(path)):
         frames.setdefault(int(r["frame"]), []).append(r)
-    ph0 = float(frames[0][0]["phase"])
+    ph0 = float(frames[0][0]["phase[rad]"])
     t, P, noise = [], [], []
     for f in sorted(frames):
         m = frames[f]
-        t.append(float(m[0]["t"]))
-        P.append(float(m[0]["amplitude"]) * math.cos(float(m[0]["phase"]) - ph0))
-        amps = sorted(float(r["amplitude"]) for r in m[1:])
+        t.append(float(m[0]["t[t*]"]))
+        P.append(float(m[0]["amplitude[a]"]) * math.cos(float(m[0]["phase[rad]"]) - ph0))
+        amps = sorted(float(r["amplitude[a]"]) for r in m[1:])
         noise.append(amps[len(amps) // 2])
     i2 = min(range(len(t)), key=lambda i: abs(t[i] - 2))
     i10 = min(range(len(t)), key=lambda i: abs(t[i] - 10))
@@ -77,10 +77,10 @@ H, W = 1200, 600
 im = np.frombuffer(raw, np.uint8).reshape(H, W, 3)
 x0, y0, x1, y1 = map(float, view.split())
 j = json.load(open(tmp + "/sin.json"))
-m, mean, A = j["fingers"], j["front_mean"], j["amplitude"]
+m, mean, A = j["fingers"], j["front_mean"], j["amplitude[a]"]
 spec = list(csv.DictReader(open(tmp + "/b0.75.1.csv")))
 last = max(int(r["frame"]) for r in spec)
-phi = next(float(r["phase"]) for r in spec if int(r["frame"]) == last and int(r["mode"]) == m)
+phi = next(float(r["phase[rad]"]) for r in spec if int(r["frame"]) == last and int(r["mode"]) == m)
 w = 32.0
 px = (y1 - y0) / H
 worst, cols, hit = 0.0, 0, 0

@@ -54,7 +54,7 @@ check "... the scene's own message names the key (model.bogus)" "grep -q 'bogus'
 check "a sweep of 2 x 2 values x 2 seeds: exit 0, 8 files" "[ $st -eq 0 ] && [ \$(ls ref/runs/*.h5 | wc -l) -eq 8 ]"
 check "file names from the values: runs/theta2=0.1_theta1=4e-2_seed=2.h5, with its .xmf (ParaView, meshio)" \
   "[ -f 'ref/runs/theta2=0.1_theta1=4e-2_seed=2.h5' ] && [ -f 'ref/runs/theta2=0.1_theta1=4e-2_seed=2.xmf' ] && [ -f 'ref/runs/theta2=0.1_theta1=4e-2_seed=2.xmf.hdf5' ]"
-check "manifest columns" "head -1 ref/manifest.csv | grep -qx 'model.theta2,model.theta1,seed,file,status,exit,wall_s,t,cells,size_chi,message'"
+check "manifest columns" "head -1 ref/manifest.csv | grep -qxF 'model.theta2,model.theta1,seed,file,status,exit,wall[s],t[t*],cells,size[chi],message'"
 check "every row done, exit 0" "[ \$(grep -c ',done,0,' ref/manifest.csv) -eq 8 ]"
 f='runs/theta2=1_theta1=1e-2_seed=1.h5'
 check "a row's t and cells are its file's last frame ($(col ref "$f" t), $(col ref "$f" cells) cells)" \
