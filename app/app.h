@@ -19,6 +19,7 @@ col_reporter colony_terminal_reporter(colony_terminal *t);
 int colony_default_threads(int threads);
 
 #include <math.h>
+#include <stdio.h>
 
 /* ---------- options (app/opts.c): one parser for every command ----------
  *
@@ -86,20 +87,41 @@ enum { COLONY_SIZE_W_ALONE = 1, COLONY_SIZE_EVEN = 2 };
 int colony_opt_size(colony_opts *o, int *w, int *h, int flags);
 /* LO:HI, two numbers */
 int colony_opt_pair(colony_opts *o, double pair[2]);
-/* The picture options render and movie share: --color FIELD, --cmap MAP, --range LO:HI, --size W[xH],
- * --outline, --bare. */
+/* The picture options, one table for every command that draws (render, movie, panel, run --movie): the same flag
+ * means the same thing everywhere. A command takes some groups; a flag of another group is refused with what it
+ * is for, not ignored. */
+enum {
+    COLONY_PIC_IMAGE = 1, /* --color, --cmap, --range, --size, --outline, --bare, --background, --sinusoid */
+    COLONY_PIC_MOVIE = 2, /* --fps, --crf, --preset, --follow */
+    COLONY_PIC_FRAME = 4, /* --frame K | --at X: which stored frame */
+};
 typedef struct colony_picture_opts {
+    unsigned groups;        /* the groups this command takes */
+    const char *cmd;        /* "colony panel": named when a flag does not apply */
     const char *field;      /* --color: the colour field ("size") */
     const char *cmap;       /* --cmap: NULL for the field's default map */
     double range[2];
     const double *rangep;   /* --range: points at range, NULL for the field's default range */
-    int w, h;               /* --size: 1024, and 0 for the height from the colony's aspect */
+    int w, h;               /* --size: 1024 (panel: the tile, 360), and 0 for the height from the colony's aspect */
     int outline, bare;      /* --outline: disc outlines; --bare: no legend, scale bar or text */
+    int black;              /* --background black (default white) */
     int sinusoid;           /* --sinusoid: the front's selected mode drawn over it */
+    int fps, crf;           /* --fps (10), --crf (20) */
+    const char *preset;     /* --preset: x264's ("veryfast") */
+    int follow;             /* --follow: the view refitted to every frame, not fixed to the final extent */
+    long frame;             /* --frame: a stored frame (-1, the last) */
+    double at;              /* --at: the frame whose R/chi (L/chi) is closest to this (NaN: not given) */
+    const char *given;      /* the first picture option given, NULL for none */
 } colony_picture_opts;
-colony_picture_opts colony_picture_defaults(void);
-/* If the current argument is a picture option, read it into p and return 1; else 0. */
+colony_picture_opts colony_picture_defaults(const char *cmd, unsigned groups);
+/* If the current argument is a picture option, read it into p (or report that it does not apply) and return 1;
+ * else 0. */
 int colony_opt_picture(colony_opts *o, colony_picture_opts *p);
+/* The help lines of the groups p takes, as every command prints them. */
+void colony_picture_usage(FILE *f, const colony_picture_opts *p);
+/* The frame index --frame or --at picks among the frames of an open run (-1: the last); -2 with e filled when
+ * --at is given and a frame cannot be read. */
+long colony_picture_frame(const colony_picture_opts *p, col_h5_reader *rd, col_err *e);
 /* min..max comma-separated numbers within r (or "0" for none when zero_ok) into v */
 int colony_opt_list(colony_opts *o, double *v, int min, int max, col_range r, int zero_ok);
 #define COLONY_ANY ((col_range){-INFINITY, INFINITY, 1, 1})
@@ -169,6 +191,15 @@ int colony_band_px(int h);
  * a and chi and a channel's wall, drawn on im. */
 int colony_decorate(colr_image *im, const col_frame *fr, const char *field, const colony_discset *ds, const colr_view *v,
                     col_err *e);
+/* A channel's wall (y = 0) as a bar across the width, when the view shows it: dark on a light background bg,
+ * light on a dark one. */
+void colony_draw_wall(colr_image *im, const col_frame *fr, const colr_view *v, const unsigned char bg[3]);
+/* The keys of a categorical field's legend (type, clone): up to 12 colours (rgb, 3 each), labels and the title;
+ * returns their number. Clones: one key per founder present when at most 10 with distinct colours, else the ten
+ * colours as founder id mod 10 (also when fr is NULL); a passive key when fr has passive particles (fr NULL:
+ * when passive is set). */
+size_t colony_legend_keys(const col_frame *fr, int passive, const char *field, unsigned char *rgb, char (*lab)[24],
+                          const char **title);
 /* The front's selected Fourier mode (colony analyze fingers) drawn over it as a sinusoid (the paper's Fig. 4b):
  * mean + A cos(2 pi m x / span - phi) over the width (channel) or about the centroid (free). Returns 1 when
  * the front has no selected mode (nothing drawn), 0 when drawn, -1 on error. */
@@ -183,15 +214,17 @@ typedef struct colony_insitu {
     colr_image im;
     colr_mp4 *mp4;          /* NULL: no movie */
     const char *frames_dir; /* NULL: no PNGs */
-    const char *field, *scene;
+    const char *scene;
+    colony_picture_opts pic;/* the picture and movie options (--color, --size, --fps, ...) */
     int w, h;
     size_t count;
     double final_size;      /* > 0: the stop condition's R or L (a), for a view fixed over the whole movie */
     colony_discset ds;      /* reused from frame to frame */
 } colony_insitu;
-/* final_size > 0 fixes the view to a colony of that size (R free, L channel); 0 follows the colony. */
-int colony_insitu_open(colony_insitu *r, const char *movie, const char *frames_dir, const char *field, int w, int h,
-                       int fps, const char *scene_text, double final_size, col_err *e);
+/* final_size > 0 fixes the view to a colony of that size (R free, L channel) unless pic->follow; 0 follows the
+ * colony. A size given as W alone takes the height from that final extent (square without one). */
+int colony_insitu_open(colony_insitu *r, const char *movie, const char *frames_dir, const colony_picture_opts *pic,
+                       int channel, double width, const char *scene_text, double final_size, col_err *e);
 /* The col_run_opts.on_frame callback: render the state to the movie and/or a PNG. */
 int colony_insitu_frame(const col_sim *s, void *ctx, col_err *e);
 int colony_insitu_close(colony_insitu *r, col_err *e);

@@ -52,17 +52,62 @@ static const char *field_title(const char *field, int channel)
     return NULL;
 }
 
+void colony_draw_wall(colr_image *im, const col_frame *fr, const colr_view *v, const unsigned char bg[3])
+{
+    static const unsigned char dark[3] = {60, 60, 60}, light[3] = {200, 200, 200};
+    const unsigned char *wall = bg[0] + bg[1] + bg[2] < 384 ? light : dark; /* seen on either background */
+    if (!fr->channel || !(v->y0 < 0 && v->y1 > 0)) return; /* the wall at y = 0, when in view */
+    const int wy = (int)lround(v->y1 / (v->y1 - v->y0) * im->h), t = im->h / 300 > 1 ? im->h / 300 : 1;
+    const int x0 = (int)lround(-v->x0 / (v->x1 - v->x0) * im->w), x1 = (int)lround((fr->width - v->x0) / (v->x1 - v->x0) * im->w);
+    colr_fill_rect(im, x0 < 0 ? 0 : x0, wy, x1 > im->w ? im->w : x1, wy + 2 * t, wall);
+}
+
+size_t colony_legend_keys(const col_frame *fr, int passive, const char *field, unsigned char *rgb, char (*lab)[24],
+                          const char **title)
+{
+    size_t nk = 0;
+    for (size_t i = 0; fr && i < fr->n; i++) passive |= fr->type[i] != COL_ACTIVE;
+    if (!strcmp(field, "type")) {
+        colony_type_rgb(COL_ACTIVE, rgb), snprintf(lab[nk++], 24, "active");
+        *title = "particle type";
+    } else {
+        /* the clones present, if their colours are all distinct (at most 10, none the same mod 10): one swatch
+         * each, labelled with the founder's id; else (or without a frame) the ten colours, labelled id mod 10 */
+        int64_t seen[11];
+        size_t ns = 0;
+        int distinct = fr != NULL;
+        for (size_t i = 0; fr && i < fr->n && distinct; i++) {
+            if (fr->type[i] != COL_ACTIVE || !fr->clone) continue;
+            size_t q = 0;
+            while (q < ns && seen[q] != fr->clone[i]) q++;
+            if (q < ns) continue;
+            for (size_t r = 0; r < ns; r++) distinct &= colony_clone_colour(seen[r]) != colony_clone_colour(fr->clone[i]);
+            if (ns == 10) distinct = 0;
+            else seen[ns++] = fr->clone[i];
+        }
+        if (distinct) {
+            for (size_t a = 1; a < ns; a++) /* ascending ids */
+                for (size_t b = a; b > 0 && seen[b - 1] > seen[b]; b--) {
+                    const int64_t tmp = seen[b];
+                    seen[b] = seen[b - 1], seen[b - 1] = tmp;
+                }
+            for (; nk < ns; nk++)
+                memcpy(rgb + 3 * nk, colr_palette[colony_clone_colour(seen[nk])], 3), snprintf(lab[nk], 24, "%lld", (long long)seen[nk]);
+            *title = "clone (founder id)";
+        } else {
+            for (; nk < 10; nk++) memcpy(rgb + 3 * nk, colr_palette[nk], 3), snprintf(lab[nk], 24, "%zu", nk);
+            *title = "clone (founder id mod 10)";
+        }
+    }
+    if (passive) colony_type_rgb(COL_PASSIVE, rgb + 3 * nk), snprintf(lab[nk++], 24, "passive");
+    return nk;
+}
+
 int colony_decorate(colr_image *im, const col_frame *fr, const char *field, const colony_discset *ds, const colr_view *v,
                     col_err *e)
 {
     const colr_cmap *cm = ds->st.cmap;
     const double lo = ds->st.vmin, hi = ds->st.vmax;
-    static const unsigned char wall[3] = {60, 60, 60};
-    if (fr->channel && v->y0 < 0 && v->y1 > 0) { /* the wall at y = 0, under the text and the legend */
-        const int wy = (int)lround(v->y1 / (v->y1 - v->y0) * im->h), t = im->h / 300 > 1 ? im->h / 300 : 1;
-        const int x0 = (int)lround(-v->x0 / (v->x1 - v->x0) * im->w), x1 = (int)lround((fr->width - v->x0) / (v->x1 - v->x0) * im->w);
-        colr_fill_rect(im, x0 < 0 ? 0 : x0, wy, x1 > im->w ? im->w : x1, wy + 2 * t, wall);
-    }
     const int px = colony_band_px(im->h);
     colr_font *f;
     COL_TRY(e, colr_font_open(&f, px, e));
@@ -83,46 +128,10 @@ int colony_decorate(colr_image *im, const col_frame *fr, const char *field, cons
         colr_legend(im, f, cm, lo, hi, title, m + 2 * px, ly, len, thick, /* room for the first tick label */
                     (ds->below ? 1u : 0u) | (ds->above ? 2u : 0u));
     } else if (!strcmp(field, "type") || !strcmp(field, "clone")) {
-        /* categorical: a swatch per colour, laid out as the colour bar (title, swatches, labels below) */
         unsigned char rgb[3 * 12];
         char lab[12][24];
         const char *labels[12];
-        size_t nk = 0;
-        int passive = 0;
-        for (size_t i = 0; i < fr->n; i++) passive |= fr->type[i] != COL_ACTIVE;
-        if (!strcmp(field, "type")) {
-            colony_type_rgb(COL_ACTIVE, rgb), snprintf(lab[nk++], sizeof lab[0], "active");
-            title = "particle type";
-        } else {
-            /* the clones present, if their colours are all distinct (at most 10, none the same mod 10): one swatch
-             * each, labelled with the founder's id; else the ten colours, labelled id mod 10 */
-            int64_t seen[11];
-            size_t ns = 0;
-            int distinct = 1;
-            for (size_t i = 0; i < fr->n && distinct; i++) {
-                if (fr->type[i] != COL_ACTIVE || !fr->clone) continue;
-                size_t q = 0;
-                while (q < ns && seen[q] != fr->clone[i]) q++;
-                if (q < ns) continue;
-                for (size_t r = 0; r < ns; r++) distinct &= colony_clone_colour(seen[r]) != colony_clone_colour(fr->clone[i]);
-                if (ns == 10) distinct = 0;
-                else seen[ns++] = fr->clone[i];
-            }
-            if (distinct) {
-                for (size_t a = 1; a < ns; a++) /* ascending ids */
-                    for (size_t b = a; b > 0 && seen[b - 1] > seen[b]; b--) {
-                        const int64_t tmp = seen[b];
-                        seen[b] = seen[b - 1], seen[b - 1] = tmp;
-                    }
-                for (; nk < ns; nk++) memcpy(rgb + 3 * nk, colr_palette[colony_clone_colour(seen[nk])], 3),
-                                      snprintf(lab[nk], sizeof lab[0], "%lld", (long long)seen[nk]);
-                title = "clone (founder id)";
-            } else {
-                for (; nk < 10; nk++) memcpy(rgb + 3 * nk, colr_palette[nk], 3), snprintf(lab[nk], sizeof lab[0], "%zu", nk);
-                title = "clone (founder id mod 10)";
-            }
-        }
-        if (passive) colony_type_rgb(COL_PASSIVE, rgb + 3 * nk), snprintf(lab[nk++], sizeof lab[0], "passive");
+        const size_t nk = colony_legend_keys(fr, 0, field, rgb, lab, &title);
         for (size_t k = 0; k < nk; k++) labels[k] = lab[k];
         const int sz = px * 4 / 5, ly = im->h - m - 2 * px - sz - px / 3;
         const int wdt = colr_legend_swatches(NULL, f, nk, rgb, labels, title, 0, 0, sz); /* the veil goes under it */
@@ -137,6 +146,7 @@ int colony_decorate(colr_image *im, const col_frame *fr, const char *field, cons
     const int bx = im->w - m - bw, by = im->h - m;
     veil(im, bx - m / 2, by - 2 * px - m, im->w, im->h);
     colr_scalebar(im, f, bx, by, spx, px / 3 > 2 ? px / 3 : 2, line);
+    colony_draw_wall(im, fr, v, ds->st.bg); /* last: over the veils of the bottom band */
     colr_font_free(f);
     return 0;
 }

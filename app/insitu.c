@@ -11,20 +11,23 @@
 #include <string.h>
 #include <sys/stat.h>
 
-int colony_insitu_open(colony_insitu *r, const char *movie, const char *frames_dir, const char *field, int w, int h,
-                       int fps, const char *scene_text, double final_size, col_err *e)
+int colony_insitu_open(colony_insitu *r, const char *movie, const char *frames_dir, const colony_picture_opts *pic,
+                       int channel, double width, const char *scene_text, double final_size, col_err *e)
 {
     memset(r, 0, sizeof *r);
-    r->final_size = final_size;
-    r->field = field;
+    r->pic = *pic;
+    r->final_size = pic->follow ? 0 : final_size;
     r->frames_dir = frames_dir;
     r->scene = scene_text;
-    r->w = w + (w & 1), r->h = h + (h & 1);
+    int h = pic->h;
+    if (!h) /* W alone: the final extent's aspect, as colony render takes the colony's (square without one) */
+        h = channel && final_size > 0 ? (int)lround(pic->w * fmin(2.0, fmax(0.25, 1.04 * final_size / width))) : pic->w;
+    r->w = pic->w + (pic->w & 1), r->h = h + (h & 1);
     if (frames_dir && mkdir(frames_dir, 0777) != 0 && errno != EEXIST)
         return COL_FAIL(e, "%s: cannot create the frames folder: %s", frames_dir, strerror(errno));
     COL_TRY(e, colr_ctx_create(&r->ctx, r->w, r->h, e));
     COL_TRY(e, colr_image_alloc(&r->im, r->w, r->h, e));
-    if (movie) COL_TRY(e, colr_mp4_open(&r->mp4, movie, r->w, r->h, fps, 20, "veryfast", e));
+    if (movie) COL_TRY(e, colr_mp4_open(&r->mp4, movie, r->w, r->h, pic->fps, pic->crf, pic->preset, e));
     return 0;
 }
 
@@ -44,9 +47,11 @@ int colony_insitu_frame(const col_sim *s, void *ctx, col_err *e)
     }
     for (size_t i = 0; i < n; i++) pos[2 * i] = s->x[i], pos[2 * i + 1] = s->y[i], vel[2 * i] = s->vx[i], vel[2 * i + 1] = s->vy[i];
     fr.pos = pos, fr.velocity = vel;
-    if (colony_discset_fill(&r->ds, &fr, r->field, NULL, NULL, 0, e)) goto done;
+    const colony_picture_opts *p = &r->pic;
+    if (colony_discset_fill(&r->ds, &fr, p->field, p->cmap, p->rangep, p->outline ? 1.0f : 0.0f, e)) goto done;
+    if (p->black) memset(r->ds.st.bg, 0, 3), memset(r->ds.st.outline_rgb, 0, 3);
     colr_view v;
-    const int bp = colony_band_px(r->h);
+    const int bp = p->bare ? 0 : colony_band_px(r->h);
     if (r->final_size > 0) {
         /* fixed view: a stand-in frame with the final extent (a disc of radius R about the current centre, or
          * the channel's width up to L) fitted like a real frame, so the scale stays put over the movie */
@@ -67,7 +72,8 @@ int colony_insitu_frame(const col_sim *s, void *ctx, col_err *e)
         colony_fit_view_bands(&fr, r->w, r->h, 2 * bp, 5 * bp, &v);
     }
     if (colr_draw_discs(r->ctx, &r->ds.d, &v, &r->ds.st, &r->im, e) ||
-        colony_decorate(&r->im, &fr, r->field, &r->ds, &v, e))
+        (p->sinusoid && colony_draw_front_mode(&r->im, &fr, &v, e) < 0) ||
+        (!p->bare && colony_decorate(&r->im, &fr, p->field, &r->ds, &v, e)))
         goto done;
     if (r->mp4 && colr_mp4_add(r->mp4, &r->im, e)) goto done;
     if (r->frames_dir) {
@@ -75,7 +81,7 @@ int colony_insitu_frame(const col_sim *s, void *ctx, col_err *e)
         snprintf(path, sizeof path, "%s/frame_%05zu.png", r->frames_dir, r->count);
         snprintf(tbuf, sizeof tbuf, "%.17g", s->t);
         const char *keys[] = {"Software", "colony:scene", "colony:time", "colony:color"};
-        const char *vals[] = {"colony " COL_VERSION, r->scene ? r->scene : "", tbuf, r->field};
+        const char *vals[] = {"colony " COL_VERSION, r->scene ? r->scene : "", tbuf, p->field};
         if (colr_png_write(path, &r->im, keys, vals, 4, e)) goto done;
     }
     r->count++;

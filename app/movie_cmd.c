@@ -10,33 +10,27 @@
 
 static void usage(FILE *f)
 {
+    const colony_picture_opts p = colony_picture_defaults("colony movie", COLONY_PIC_IMAGE | COLONY_PIC_MOVIE);
     fprintf(f,
             "usage: colony movie RUN.h5 [RESTART.h5]... [-o OUT.mp4] [--color FIELD] [--cmap MAP] [--range LO:HI]\n"
-            "                    [--size W[xH]] [--fps N] [--crf Q] [--preset P] [--follow] [--outline] [--sinusoid]\n"
+            "                    [--size W[xH]] [--outline] [--bare] [--background B] [--sinusoid]\n"
+            "                    [--fps N] [--crf Q] [--preset P] [--follow]\n"
             "\n"
             "Encode every frame of a run as an H.264 MP4 (yuv420p, BT.709, faststart). Several files are one run\n"
             "continued (colony run --restart), given in order: their frames follow each other, a frame at or before\n"
-            "the previous file's last time is skipped, and the view is the last file's final extent.\n"
-            "\n"
-            "  --color FIELD   as in colony render: size (default), overlap, speed, vradial, type, clone\n"
-            "  --range LO:HI   colour range for all frames (default: the field's fixed range)\n"
-            "  --size W[xH]    frame size (default 1024 wide, height from the final frame's aspect; even)\n"
-            "  --fps N         frames per second (default 10)\n"
-            "  --crf Q         x264 quality, 0..51, lower is better (default 20)\n"
-            "  --preset P      x264 preset (default veryfast: encodes faster than llvmpipe renders)\n"
-            "  --follow        refit the view to each frame instead of the final extent\n"
-            "  --bare          no legend, scale bar or text\n"
-            "  --sinusoid      each frame's selected front mode drawn over the front (frames without one: none)\n"
-            "  -o FILE         output (default: RUN.mp4, from the first file)\n");
+            "the previous file's last time is skipped, and the view is the last file's final extent. The picture\n"
+            "options are those of colony render, colony panel and colony run --movie.\n"
+            "\n");
+    colony_picture_usage(f, &p);
+    fprintf(f, "  -o FILE          output, an .mp4 (default: RUN.mp4, from the first file)\n");
 }
 
 int colony_cmd_movie(int argc, char **argv)
 {
     enum { MAX_RUNS = 64 };
-    const char *runs[MAX_RUNS] = {0}, *out = NULL, *preset = "veryfast";
+    const char *runs[MAX_RUNS] = {0}, *out = NULL;
     int nruns = 0;
-    int fps = 10, crf = 20, follow = 0;
-    colony_picture_opts pic = colony_picture_defaults();
+    colony_picture_opts pic = colony_picture_defaults("colony movie", COLONY_PIC_IMAGE | COLONY_PIC_MOVIE);
     colony_opts o;
     colony_opts_init(&o, "colony movie", argc, argv);
     while (colony_opts_next(&o)) {
@@ -45,10 +39,6 @@ int colony_cmd_movie(int argc, char **argv)
             return 0;
         } else if (colony_opt(&o, "-o", NULL)) out = colony_opt_file(&o, ".mp4");
         else if (colony_opt_picture(&o, &pic)) continue;
-        else if (colony_opt(&o, "--fps", NULL)) colony_opt_int(&o, &fps, 1, 240);
-        else if (colony_opt(&o, "--crf", NULL)) colony_opt_int(&o, &crf, 0, 51);
-        else if (colony_opt(&o, "--preset", NULL)) preset = colony_opt_str(&o);
-        else if (colony_opt(&o, "--follow", NULL)) follow = 1;
         else if (!colony_opt_operand(&o, runs, MAX_RUNS, "run")) colony_opt_unknown(&o);
     }
     if (o.err) return 2;
@@ -129,13 +119,14 @@ int colony_cmd_movie(int argc, char **argv)
             }
             t_file = fr.t;
             colr_view v = fixed;
-            if (follow) colony_fit_view_bands(&fr, pic.w, pic.h, 2 * bp, 5 * bp, &v);
-            const int bad = colony_discset_fill(&ds, &fr, pic.field, pic.cmap, pic.rangep, pic.outline ? 1.0f : 0.0f, &e) ||
-                            colr_draw_discs(c, &ds.d, &v, &ds.st, &im, &e) ||
+            if (pic.follow) colony_fit_view_bands(&fr, pic.w, pic.h, 2 * bp, 5 * bp, &v);
+            int bad = colony_discset_fill(&ds, &fr, pic.field, pic.cmap, pic.rangep, pic.outline ? 1.0f : 0.0f, &e);
+            if (!bad && pic.black) memset(ds.st.bg, 0, 3), memset(ds.st.outline_rgb, 0, 3);
+            bad = bad || colr_draw_discs(c, &ds.d, &v, &ds.st, &im, &e) ||
                             (pic.sinusoid && colony_draw_front_mode(&im, &fr, &v, &e) < 0) ||
                             (!pic.bare && colony_decorate(&im, &fr, pic.field, &ds, &v, &e)) ||
                             /* the file is opened once the first frame drew: a bad --color leaves an old movie alone */
-                            (!m && colr_mp4_open(&m, out, pic.w, pic.h, fps, crf, preset, &e)) ||
+                            (!m && colr_mp4_open(&m, out, pic.w, pic.h, pic.fps, pic.crf, pic.preset, &e)) ||
                             colr_mp4_add(m, &im, &e);
             col_frame_free(&fr);
             if (bad) {
@@ -154,7 +145,7 @@ int colony_cmd_movie(int argc, char **argv)
         col_err_print(&e, "colony");
         goto done;
     }
-    fprintf(stderr, "colony: %zu frames at %d fps (%dx%d, %s)%s -> %s (%s)\n", done_frames, fps, pic.w, pic.h, pic.field,
+    fprintf(stderr, "colony: %zu frames at %d fps (%dx%d, %s)%s -> %s (%s)\n", done_frames, pic.fps, pic.w, pic.h, pic.field,
             nruns > 1 ? " from a run and its restarts" : "", out, colr_ctx_describe(c));
     rc = 0;
 done:

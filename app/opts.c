@@ -261,9 +261,10 @@ int colony_opt_list(colony_opts *o, double *out, int min, int max, col_range r, 
     return n + 1;
 }
 
-colony_picture_opts colony_picture_defaults(void)
+colony_picture_opts colony_picture_defaults(const char *cmd, unsigned groups)
 {
-    return (colony_picture_opts){.field = "size", .w = 1024};
+    return (colony_picture_opts){.groups = groups, .cmd = cmd, .field = "size", .w = 1024, .fps = 10, .crf = 20,
+                                 .preset = "veryfast", .frame = -1, .at = NAN};
 }
 
 int colony_opt_field(colony_opts *o, const char **field)
@@ -284,17 +285,109 @@ int colony_opt_cmap(colony_opts *o, const char **cmap)
     return 0;
 }
 
+/* the table: each flag, its group, its value and its help line */
+static const struct picture_flag {
+    const char *name, *value;
+    unsigned group;
+    const char *help;
+} picture_flags[] = {
+    {"--color", "FIELD", COLONY_PIC_IMAGE,
+     "size (a over [1/sqrt2, 1], default), overlap (d_i/d_c over [0, 1]), speed (|v|/u0 over [0, 1]),\n"
+     "vradial (radial, free, or y, channel, velocity / u0 over [-1, 1] on the diverging map), type\n"
+     "(active/passive), clone (lineage: the founder's id, 10 colours)"},
+    {"--cmap", "MAP", COLONY_PIC_IMAGE, "viridis (default), magma, cividis, gray, diverging"},
+    {"--range", "LO:HI", COLONY_PIC_IMAGE,
+     "value range of the map instead of the field's default (values outside are drawn in the end\n"
+     "colours; the colour bar marks them with a triangle and the summary gives their fraction)"},
+    {"--size", "W[xH]", COLONY_PIC_IMAGE,
+     "image size in pixels (default 1024 wide, height from the colony's aspect; panel: each square\n"
+     "tile, default 360; movies: even)"},
+    {"--outline", NULL, COLONY_PIC_IMAGE, "a dark outline around each disc"},
+    {"--bare", NULL, COLONY_PIC_IMAGE, "no legend, scale bar or text: the discs alone"},
+    {"--background", "B", COLONY_PIC_IMAGE, "white (default) or black, behind the discs"},
+    {"--sinusoid", NULL, COLONY_PIC_IMAGE,
+     "the front's selected Fourier mode drawn over it (colony analyze RUN fingers), as in Fig. 4b"},
+    {"--fps", "N", COLONY_PIC_MOVIE, "movie frames per second (default 10)"},
+    {"--crf", "Q", COLONY_PIC_MOVIE, "x264 quality, 0..51, lower is better (default 20)"},
+    {"--preset", "P", COLONY_PIC_MOVIE, "x264 preset (default veryfast: encodes faster than llvmpipe renders)"},
+    {"--follow", NULL, COLONY_PIC_MOVIE, "refit the view to each frame instead of fixing it to the final extent"},
+    {"--frame", "K", COLONY_PIC_FRAME, "the stored frame, negative from the end (default -1 or last: the last)"},
+    {"--at", "X", COLONY_PIC_FRAME, "the stored frame whose R/chi (L/chi) is closest to X, instead of --frame"},
+};
+
+static const char *group_use(unsigned g)
+{
+    return g == COLONY_PIC_MOVIE ? "a movie's" : g == COLONY_PIC_FRAME ? "one frame's (colony render, colony panel)" : "a picture's";
+}
+
 int colony_opt_picture(colony_opts *o, colony_picture_opts *p)
 {
-    if (colony_opt(o, "--color", NULL)) colony_opt_field(o, &p->field);
-    else if (colony_opt(o, "--cmap", NULL)) colony_opt_cmap(o, &p->cmap);
-    else if (colony_opt(o, "--range", NULL)) p->rangep = colony_opt_pair(o, p->range) ? NULL : p->range;
-    else if (colony_opt(o, "--size", NULL)) colony_opt_size(o, &p->w, &p->h, COLONY_SIZE_W_ALONE);
-    else if (colony_opt(o, "--outline", NULL)) p->outline = 1;
-    else if (colony_opt(o, "--bare", NULL)) p->bare = 1;
-    else if (colony_opt(o, "--sinusoid", NULL)) p->sinusoid = 1;
-    else return 0;
+    static const char *const backgrounds[] = {"white", "black", NULL};
+    size_t k = 0;
+    const size_t nf = sizeof picture_flags / sizeof *picture_flags;
+    while (k < nf && !colony_opt(o, picture_flags[k].name, NULL)) k++;
+    if (k == nf) return 0;
+    const struct picture_flag *f = &picture_flags[k];
+    if (!p->given) p->given = f->name;
+    if (!(p->groups & f->group)) {
+        colony_opts_fail(o, "%s does not apply to %s: it is %s option", f->name, p->cmd, group_use(f->group));
+        return 1;
+    }
+    const char *n = f->name;
+    if (!strcmp(n, "--color")) colony_opt_field(o, &p->field);
+    else if (!strcmp(n, "--cmap")) colony_opt_cmap(o, &p->cmap);
+    else if (!strcmp(n, "--range")) p->rangep = colony_opt_pair(o, p->range) ? NULL : p->range;
+    else if (!strcmp(n, "--size")) colony_opt_size(o, &p->w, &p->h, COLONY_SIZE_W_ALONE);
+    else if (!strcmp(n, "--outline")) p->outline = 1;
+    else if (!strcmp(n, "--bare")) p->bare = 1;
+    else if (!strcmp(n, "--background")) {
+        const int b = colony_opt_choice(o, backgrounds);
+        if (b >= 0) p->black = b == 1;
+    } else if (!strcmp(n, "--sinusoid")) p->sinusoid = 1;
+    else if (!strcmp(n, "--fps")) colony_opt_int(o, &p->fps, 1, 240);
+    else if (!strcmp(n, "--crf")) colony_opt_int(o, &p->crf, 0, 51);
+    else if (!strcmp(n, "--preset")) {
+        static const char *const presets[] = {"ultrafast", "superfast", "veryfast", "faster", "fast", "medium", "slow",
+                                              "slower", "veryslow", "placebo", NULL};
+        const int q = colony_opt_choice(o, presets);
+        if (q >= 0) p->preset = presets[q];
+    } else if (!strcmp(n, "--follow")) p->follow = 1;
+    else if (!strcmp(n, "--frame")) colony_opt_frame(o, &p->frame);
+    else if (!strcmp(n, "--at")) colony_opt_num(o, &p->at, COLONY_NONNEG);
     return 1;
+}
+
+void colony_picture_usage(FILE *f, const colony_picture_opts *p)
+{
+    for (size_t k = 0; k < sizeof picture_flags / sizeof *picture_flags; k++) {
+        const struct picture_flag *q = &picture_flags[k];
+        if (!(p->groups & q->group)) continue;
+        char head[40];
+        snprintf(head, sizeof head, "%s%s%s", q->name, q->value ? " " : "", q->value ? q->value : "");
+        fprintf(f, "  %-17s", head);
+        for (const char *s = q->help; *s; s++) {
+            fputc(*s, f);
+            if (*s == '\n') fprintf(f, "  %-17s", "");
+        }
+        fputc('\n', f);
+    }
+}
+
+long colony_picture_frame(const colony_picture_opts *p, col_h5_reader *rd, col_err *e)
+{
+    if (isnan(p->at)) return p->frame;
+    const size_t n = col_h5_reader_nframes(rd);
+    long best = -1;
+    double d = INFINITY;
+    for (size_t k = 0; k < n; k++) {
+        col_frame fr;
+        if (col_h5_reader_frame(rd, (long)k, &fr, e)) return col_err_push(e, __func__, __LINE__), -2;
+        const col_cells c = col_cells_of_frame(&fr);
+        const double s = col_cells_size(&c) / col_chi(fr.theta1);
+        if (fabs(s - p->at) < d) d = fabs(s - p->at), best = (long)k;
+        col_frame_free(&fr);
+    }
+    return best;
 }
 
 int colony_default_threads(int threads)

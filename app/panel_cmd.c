@@ -12,6 +12,7 @@
 
 static void usage(FILE *f)
 {
+    colony_picture_opts p = colony_picture_defaults("colony panel", COLONY_PIC_IMAGE | COLONY_PIC_FRAME | COLONY_PIC_MOVIE);
     fprintf(f,
             "usage: colony panel RUN.h5... -o OUT.png [--cols PARAM] [--rows PARAM] [options]\n"
             "       colony panel --sweep DIR --cols KEY --rows KEY [--seed S] [--fix KEY=VALUE]... [-o OUT.png]\n"
@@ -25,18 +26,21 @@ static void usage(FILE *f)
             "colour range (default: the field's), so colours compare across runs; each tile has its own scale bar\n"
             "and its time and size.\n"
             "\n"
-            "  --tile PX        tile size in pixels (default 360)\n"
-            "  --color FIELD    size (default), overlap, speed, vradial, type, clone\n"
-            "  --cmap MAP, --range LO:HI   the colour map and range\n"
-            "  --frame K        the frame of every run (default -1, the last)\n"
             "  --title TEXT     a title line\n"
-            "  --sinusoid       each tile's selected front mode drawn over its front (Fig. 4b)\n"
+            "  --tile PX        the same as --size PX (the default 360)\n"
             "  --sweep DIR      the runs of a sweep (its manifest.csv)\n"
             "  --seed S         with --sweep: the runs of seed S (default: the first seed of the manifest)\n"
             "  --fix KEY=VALUE  with --sweep: a value for a swept key that is neither --cols nor --rows\n"
             "  --movie OUT.mp4  with --sweep: the whole panel animated; every tile shows its run at the same R/chi\n"
-            "                   (or L/chi) as the others, --by size (default), or at the same time, --by time\n"
-            "  --movie-frames N frames of the movie (default 100), --fps N its rate (default 10)\n");
+            "                   (or L/chi) as the others, --by size (default), or at the same time, --by time;\n"
+            "                   each tile's view is its run's final extent unless --follow\n"
+            "  --movie-frames N frames of the movie (default 100)\n"
+            "\n"
+            "The picture options, as in colony render, colony movie and colony run --movie (--bare: the tiles'\n"
+            "discs alone, no legend; the grid's labels stay; --frame, --at: of every run):\n");
+    p.w = 360;
+    colony_picture_usage(f, &p);
+    fprintf(f, "  -o FILE          output, a .png\n");
 }
 
 static double param_of(const col_frame *fr, const char *p)
@@ -97,15 +101,15 @@ typedef struct tile {
     size_t nf;
     double *ft, *fs;
     long shown;
+    colr_view fixed;       /* the movie's view of this tile: its run's final extent (unless --follow) */
+    int has_fixed;
 } tile;
 
 typedef struct panel {
     int nc, nr, tile, px, left, top, bottom;
     char **clab, **rlab;   /* the values as labels */
     const char *cols, *rows, *title;
-    const char *field, *cmap;
-    const double *range;
-    int sinusoid;
+    colony_picture_opts pic; /* the picture options, as every drawing command takes them */
     colr_ctx *c;
     colr_image im, out;
     colr_font *font, *big;
@@ -113,6 +117,7 @@ typedef struct panel {
     const colr_cmap *cm;   /* the colour map, once a tile has been drawn */
     double lo, hi;
     int categorical;
+    int passive;           /* a tile had passive particles: the legend has their key */
     int channel;           /* the runs are channels (L, not R) */
     int stamp_band;        /* a title line is kept for the movie's stamp */
     unsigned extend;       /* a tile had values below (1) or above (2) the colour range */
@@ -149,13 +154,19 @@ static int draw_tile(panel *p, tile *t, col_err *e)
     if (t->loaded) {
         const col_frame *fr = &t->fr;
         p->channel = fr->channel;
-        COL_TRY(e, colony_discset_fill(&p->ds, fr, p->field, p->cmap, p->range, 0, e));
+        const colony_picture_opts *pic = &p->pic;
+        COL_TRY(e, colony_discset_fill(&p->ds, fr, pic->field, pic->cmap, pic->rangep, pic->outline ? 1.0f : 0.0f, e));
+        if (pic->black) memset(p->ds.st.bg, 0, 3), memset(p->ds.st.outline_rgb, 0, 3);
         p->categorical = p->ds.categorical, p->cm = p->ds.st.cmap, p->lo = p->ds.st.vmin, p->hi = p->ds.st.vmax;
         p->extend |= (p->ds.below ? 1u : 0u) | (p->ds.above ? 2u : 0u);
-        colr_view v;
-        colony_fit_view_bands(fr, T, T, 2 * p->px, 2 * p->px, &v); /* the stamp above, the scale bar below: off the cells */
+        colr_view v = t->fixed;
+        const int band = pic->bare ? 0 : 2 * p->px;
+        if (!t->has_fixed) colony_fit_view_bands(fr, T, T, band, band, &v); /* the stamp above, the scale bar below: off the cells */
         COL_TRY(e, colr_draw_discs(p->c, &p->ds.d, &v, &p->ds.st, &p->im, e));
-        if (p->sinusoid && colony_draw_front_mode(&p->im, fr, &v, e) < 0) return col_err_push(e, __func__, __LINE__);
+        if (pic->sinusoid && colony_draw_front_mode(&p->im, fr, &v, e) < 0) return col_err_push(e, __func__, __LINE__);
+        colony_draw_wall(&p->im, fr, &v, p->ds.st.bg);
+        for (size_t i = 0; i < fr->n && !p->passive; i++) p->passive = fr->type[i] != COL_ACTIVE;
+        if (pic->bare) goto place;
         const double chi = 0.5 / sqrt(fr->theta1), sw = colony_scalebar_length(&v);
         char lab[96];
         snprintf(lab, sizeof lab, "%.3g \xcf\x87", sw / chi);
@@ -173,6 +184,7 @@ static int draw_tile(panel *p, tile *t, col_err *e)
         colr_fill_rect(&p->im, 2, 2, T - 2, T - 2, (const unsigned char[3]){245, 245, 245});
         colr_text_draw(&p->im, p->big, (T - colr_text_width(p->big, t->note)) / 2, T / 2 - p->px / 2, t->note, ink);
     }
+place:;
     const int x0 = p->left + t->ci * T, y0 = p->top + (p->nr - 1 - t->ri) * T; /* rows increase upward */
     for (int y = 0; y < T; y++)
         memcpy(p->out.rgb + 3 * ((size_t)(y0 + y) * p->out.w + x0), p->im.rgb + 3 * (size_t)y * T, 3 * (size_t)T);
@@ -198,23 +210,43 @@ static void draw_labels(panel *p, const char *stamp)
         snprintf(lab, sizeof lab, "%s%s%s", p->title ? p->title : "", p->title && stamp ? "   " : "", stamp ? stamp : "");
         colr_text_draw(&p->out, p->big, p->left, p->px * 3 / 2, lab, ink);
     }
-    if (!p->categorical && p->cm) {
+    const char *field = p->pic.field;
+    if (!p->pic.bare && !p->categorical && p->cm) {
         static const char *titles[][2] = {{"size", "cell radius a_i / a"}, {"overlap", "overlap d_i / d_c"},
                                           {"speed", "speed |v| / u0"}, {"vradial", "velocity v_r / u0"}};
-        const char *t = p->field;
+        const char *t = field;
         for (int i = 0; i < 4; i++)
-            if (!strcmp(p->field, titles[i][0])) t = titles[i][1];
+            if (!strcmp(field, titles[i][0])) t = titles[i][1];
         colr_legend(&p->out, p->font, p->cm, p->lo, p->hi, t, p->left + 2 * p->px, p->top + p->nr * p->tile + 3 * p->px / 2,
                     p->out.w / 3, p->px * 2 / 3, p->extend);
+    } else if (!p->pic.bare && p->categorical) { /* type, clone: the keys of every run (clones as founder id mod 10) */
+        unsigned char rgb[3 * 12];
+        char lab[12][24];
+        const char *labels[12], *t;
+        const size_t nk = colony_legend_keys(NULL, p->passive, field, rgb, lab, &t);
+        for (size_t k = 0; k < nk; k++) labels[k] = lab[k];
+        colr_legend_swatches(&p->out, p->font, nk, rgb, labels, t, p->left + 2 * p->px, p->top + p->nr * p->tile + 3 * p->px / 2,
+                             p->px * 2 / 3);
     }
 }
 
 static int write_png(panel *p, const char *out, col_err *e)
 {
     const char *keys[] = {"Software", "colony:color", "colony:cols", "colony:rows"};
-    const char *vals[] = {"colony " COL_VERSION, p->field, p->cols, p->rows};
+    const char *vals[] = {"colony " COL_VERSION, p->pic.field, p->cols, p->rows};
     colony_remove_part_on_signal(out);
     return colr_png_write(out, &p->out, keys, vals, 4, e);
+}
+
+/* the frame of a run that --frame or --at picks */
+static int read_frame(const char *path, const colony_picture_opts *pic, col_frame *fr, col_err *e)
+{
+    col_h5_reader *rd;
+    COL_TRY(e, col_h5_reader_open(&rd, path, e));
+    const long k = colony_picture_frame(pic, rd, e);
+    const int rc = k < -1 || col_h5_reader_frame(rd, k, fr, e);
+    col_h5_reader_close(rd);
+    return rc ? col_err_push(e, __func__, __LINE__) : 0;
 }
 
 /* ---------- from a sweep's folder ---------- */
@@ -284,20 +316,28 @@ static int tile_index(tile *t, col_err *e)
     return 0;
 }
 
-static int sweep_movie(panel *p, tile *tiles, int nt, const char *out, int by_time, int nframes, int fps, col_err *e)
+static int sweep_movie(panel *p, tile *tiles, int nt, const char *out, int by_time, int nframes, col_err *e)
 {
+    const int band = p->pic.bare ? 0 : 2 * p->px;
     double lo = INFINITY, hi = -INFINITY;
     for (int q = 0; q < nt; q++) {
         tile *t = &tiles[q];
         if (!t->path[0]) continue;
         if (tile_index(t, e)) return col_err_push(e, __func__, __LINE__);
         if (t->nf == 0) continue;
+        if (!p->pic.follow) { /* the view of the run's last frame, held over the movie: the colony grows into it */
+            col_frame last;
+            if (col_h5_reader_frame(t->rd, -1, &last, e)) return col_err_push(e, __func__, __LINE__);
+            colony_fit_view_bands(&last, p->tile, p->tile, band, band, &t->fixed);
+            t->has_fixed = 1;
+            col_frame_free(&last);
+        }
         const double *v = by_time ? t->ft : t->fs;
         lo = fmin(lo, v[0]), hi = fmax(hi, v[t->nf - 1]);
     }
     if (!(hi >= lo)) return COL_FAIL(e, "no run of the panel has a frame: nothing to animate");
     colr_mp4 *m = NULL;
-    COL_TRY(e, colr_mp4_open(&m, out, p->out.w, p->out.h, fps, 20, "veryfast", e));
+    COL_TRY(e, colr_mp4_open(&m, out, p->out.w, p->out.h, p->pic.fps, p->pic.crf, p->pic.preset, e));
     for (int k = 0; k < nframes; k++) {
         const double target = nframes > 1 ? lo + (hi - lo) * k / (nframes - 1) : hi;
         for (int q = 0; q < nt; q++) {
@@ -328,8 +368,8 @@ fail:
     return col_err_push(e, __func__, __LINE__);
 }
 
-static int from_sweep(panel *p, const char *dir, const char *seed, char **fixes, int nfix, long frame, const char *out,
-                      const char *movie, int by_time, int nframes, int fps)
+static int from_sweep(panel *p, const char *dir, const char *seed, char **fixes, int nfix, const char *out,
+                      const char *movie, int by_time, int nframes)
 {
     colony_manifest m;
     col_err e = {0};
@@ -426,7 +466,7 @@ static int from_sweep(panel *p, const char *dir, const char *seed, char **fixes,
         } else if (access(t->path, F_OK) != 0) {
             snprintf(t->note, sizeof t->note, "missing");
             t->path[0] = 0;
-        } else if (col_h5_read_frame(t->path, frame, &t->fr, &e)) {
+        } else if (read_frame(t->path, &p->pic, &t->fr, &e)) {
             goto fail; /* a file that is there but unreadable, or no such frame: say so */
         } else {
             t->loaded = 1;
@@ -445,7 +485,7 @@ static int from_sweep(panel *p, const char *dir, const char *seed, char **fixes,
     if (movie) {
         for (int q = 0; q < nt; q++)
             if (tiles[q].loaded) col_frame_free(&tiles[q].fr), tiles[q].loaded = 0;
-        if (sweep_movie(p, tiles, nt, movie, by_time, nframes, fps, &e)) goto fail;
+        if (sweep_movie(p, tiles, nt, movie, by_time, nframes, &e)) goto fail;
         fprintf(stderr, "colony: panel movie of %d runs, %d frames at equal %s -> %s\n", nt, nframes,
                 by_time ? "time" : "scaled size", movie);
     }
@@ -468,7 +508,7 @@ done:
 
 /* ---------- from run files ---------- */
 
-static int from_runs(panel *p, const char *const *runs, int nruns, long frame, const char *out)
+static int from_runs(panel *p, const char *const *runs, int nruns, const char *out)
 {
     col_err e = {0};
     int rc = 1, loaded = 0;
@@ -479,7 +519,7 @@ static int from_runs(panel *p, const char *const *runs, int nruns, long frame, c
     if (!tiles || !cv || !rv || !cd || !rd || !labels) goto done;
     for (; loaded < nruns; loaded++) {
         col_frame *fr = &tiles[loaded].fr;
-        if (col_h5_read_frame(runs[loaded], frame, fr, &e)) {
+        if (read_frame(runs[loaded], &p->pic, fr, &e)) {
             col_err_print(&e, "colony");
             goto done;
         }
@@ -529,10 +569,10 @@ int colony_cmd_panel(int argc, char **argv)
     static const char *const params[] = {"theta1", "theta2", "chi", "beta", "width", NULL};
     static const char *const bys[] = {"size", "time", NULL};
     const char *out = NULL, *sweep = NULL, *seed = NULL, *movie = NULL;
-    int nframes = 100, fps = 10, by_time = 0;
-    long frame = -1;
-    double range[2];
-    panel p = {.tile = 360, .cols = NULL, .rows = NULL, .field = "size"};
+    int nframes = 100, by_time = 0;
+    panel p = {.cols = NULL, .rows = NULL};
+    p.pic = colony_picture_defaults("colony panel", COLONY_PIC_IMAGE | COLONY_PIC_FRAME | COLONY_PIC_MOVIE);
+    p.pic.w = 360;
     const char **runs = calloc((size_t)argc + 1, sizeof *runs);
     char **fixes = calloc((size_t)argc + 1, sizeof *fixes);
     int nruns = 0, nfix = 0;
@@ -555,13 +595,9 @@ int colony_cmd_panel(int argc, char **argv)
                 if (params[i]) *(is_cols ? &p.cols : &p.rows) = params[i];
                 else if (sweep || !strchr(v, '.')) *(is_cols ? &p.cols : &p.rows) = v; /* checked once the mode is known */
             }
-        } else if (colony_opt(&o, "--color", NULL)) colony_opt_field(&o, &p.field);
-        else if (colony_opt(&o, "--cmap", NULL)) colony_opt_cmap(&o, &p.cmap);
-        else if (colony_opt(&o, "--range", NULL)) p.range = colony_opt_pair(&o, range) ? NULL : range;
-        else if (colony_opt(&o, "--title", NULL)) p.title = colony_opt_str(&o);
-        else if (colony_opt(&o, "--tile", NULL)) colony_opt_int(&o, &p.tile, 64, 4096);
-        else if (colony_opt(&o, "--sinusoid", NULL)) p.sinusoid = 1;
-        else if (colony_opt(&o, "--frame", NULL)) colony_opt_frame(&o, &frame);
+        } else if (colony_opt(&o, "--title", NULL)) p.title = colony_opt_str(&o);
+        else if (colony_opt(&o, "--tile", NULL)) colony_opt_int(&o, &p.pic.w, 64, 4096), p.pic.h = 0;
+        else if (colony_opt_picture(&o, &p.pic)) continue;
         else if (colony_opt(&o, "--sweep", NULL)) sweep = colony_opt_str(&o);
         else if (colony_opt(&o, "--seed", NULL)) seed = colony_opt_str(&o);
         else if (colony_opt(&o, "--fix", NULL)) {
@@ -572,11 +608,15 @@ int colony_cmd_panel(int argc, char **argv)
         else if (colony_opt(&o, "--by", NULL)) {
             if ((i = colony_opt_choice(&o, bys)) >= 0) by_time = i == 1;
         } else if (colony_opt(&o, "--movie-frames", NULL)) colony_opt_int(&o, &nframes, 1, 100000);
-        else if (colony_opt(&o, "--fps", NULL)) colony_opt_int(&o, &fps, 1, 240);
         else if (colony_opt_is_operand(&o)) runs[nruns++] = o.arg;
         else colony_opt_unknown(&o);
     }
     int bad = o.err;
+    if (!bad && p.pic.h && p.pic.h != p.pic.w)
+        bad = fprintf(stderr, "colony panel: --size %dx%d: the tiles are square: give --size W (or WxW)\n", p.pic.w, p.pic.h);
+    if (!bad && !movie && (p.pic.fps != 10 || p.pic.crf != 20 || strcmp(p.pic.preset, "veryfast") || p.pic.follow))
+        bad = fprintf(stderr, "colony panel: --fps, --crf, --preset and --follow go with --movie OUT.mp4\n");
+    p.tile = p.pic.w;
     if (!bad && sweep && nruns) bad = fprintf(stderr, "colony panel: give run files or --sweep DIR, not both\n");
     if (!bad && !sweep && (seed || nfix || movie))
         bad = fprintf(stderr, "colony panel: --seed, --fix and --movie go with --sweep DIR\n");
@@ -603,11 +643,11 @@ int colony_cmd_panel(int argc, char **argv)
     }
     p.tile += p.tile & 1;
     int rc;
-    if (sweep) rc = from_sweep(&p, sweep, seed, fixes, nfix, frame, out, movie, by_time, nframes, fps);
+    if (sweep) rc = from_sweep(&p, sweep, seed, fixes, nfix, out, movie, by_time, nframes);
     else {
         if (!p.cols) p.cols = "theta1";
         if (!p.rows) p.rows = "theta2";
-        rc = from_runs(&p, runs, nruns, frame, out);
+        rc = from_runs(&p, runs, nruns, out);
     }
     free(runs), free(fixes);
     return rc;

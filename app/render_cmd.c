@@ -11,25 +11,17 @@
 
 static void usage(FILE *f)
 {
+    const colony_picture_opts p = colony_picture_defaults("colony render", COLONY_PIC_IMAGE | COLONY_PIC_FRAME);
     fprintf(f,
-            "usage: colony render RUN.h5 [-o OUT.png] [--frame K|last] [--color FIELD] [--cmap MAP]\n"
-            "                     [--range LO:HI] [--size W[xH]] [--outline] [--background white|black] [--sinusoid]\n"
+            "usage: colony render RUN.h5 [-o OUT.png] [--frame K | --at X] [--color FIELD] [--cmap MAP]\n"
+            "                     [--range LO:HI] [--size W[xH]] [--outline] [--bare] [--background white|black]\n"
+            "                     [--sinusoid]\n"
             "\n"
-            "Render one frame of a run to an 8-bit RGB PNG (scene, time and field in its text chunks).\n"
-            "\n"
-            "  --frame K        frame index, negative from the end (default last)\n"
-            "  --color FIELD    size (a over [1/sqrt2, 1], default), overlap (d_i/d_c over [0, 1]),\n"
-            "                   speed (|v|/u0 over [0, 1]), vradial (radial, free, or y, channel, velocity /u0\n"
-            "                   over [-1, 1] on the diverging map), type (active/passive), clone (lineage)\n"
-            "  --cmap MAP       viridis (default), magma, cividis, gray, diverging\n"
-            "  --range LO:HI    value range of the map instead of the field's default\n"
-            "  --size W[xH]     image size in pixels (default 1024 wide, height from the colony's aspect)\n"
-            "  --outline        dark outline around each disc\n"
-            "  --background B   white (default) or black\n"
-            "  --bare           no legend, scale bar or text (the discs alone)\n"
-            "  --sinusoid       the front's selected Fourier mode drawn over it (colony analyze RUN fingers),\n"
-            "                   as in the paper's Fig. 4b\n"
-            "  -o FILE          output (default: RUN_frameK.png)\n");
+            "Render one frame of a run to an 8-bit RGB PNG (scene, time and field in its text chunks). The picture\n"
+            "options are those of colony movie, colony panel and colony run --movie.\n"
+            "\n");
+    colony_picture_usage(f, &p);
+    fprintf(f, "  -o FILE          output, a .png (default: RUN_frameK.png)\n");
 }
 
 void colony_type_rgb(int type, unsigned char rgb[3])
@@ -166,11 +158,8 @@ void colony_fit_view_inner(const col_frame *fr, int w, int h, colr_view *v)
 
 int colony_cmd_render(int argc, char **argv)
 {
-    static const char *const backgrounds[] = {"white", "black", NULL};
     const char *run = NULL, *out = NULL;
-    long frame = -1;
-    int black = 0;
-    colony_picture_opts pic = colony_picture_defaults();
+    colony_picture_opts pic = colony_picture_defaults("colony render", COLONY_PIC_IMAGE | COLONY_PIC_FRAME);
     colony_opts o;
     colony_opts_init(&o, "colony render", argc, argv);
     while (colony_opts_next(&o)) {
@@ -178,9 +167,7 @@ int colony_cmd_render(int argc, char **argv)
             usage(stdout);
             return 0;
         } else if (colony_opt(&o, "-o", NULL)) out = colony_opt_file(&o, ".png");
-        else if (colony_opt(&o, "--frame", NULL)) colony_opt_frame(&o, &frame);
         else if (colony_opt_picture(&o, &pic)) continue;
-        else if (colony_opt(&o, "--background", NULL)) black = colony_opt_choice(&o, backgrounds) == 1;
         else if (!colony_opt_operand(&o, &run, 1, "run")) colony_opt_unknown(&o);
     }
     if (o.err) return 2;
@@ -191,7 +178,12 @@ int colony_cmd_render(int argc, char **argv)
     if (colony_check_io("colony render", out, &run, 1)) return 2;
     col_err e = {0};
     col_frame fr;
-    if (col_h5_read_frame(run, frame, &fr, &e)) {
+    col_h5_reader *rd = NULL;
+    long frame = -2;
+    if (col_h5_reader_open(&rd, run, &e) == 0 && (frame = colony_picture_frame(&pic, rd, &e)) >= -1)
+        frame = col_h5_reader_frame(rd, frame, &fr, &e) ? -2 : frame;
+    col_h5_reader_close(rd);
+    if (frame < -1) {
         col_err_print(&e, "colony");
         return 1;
     }
@@ -208,7 +200,7 @@ int colony_cmd_render(int argc, char **argv)
     colr_view v;
     const int bp = pic.bare ? 0 : colony_band_px(pic.h);
     colony_fit_view_bands(&fr, pic.w, pic.h, 2 * bp, 5 * bp, &v);
-    if (black) memset(ds.st.bg, 0, 3), memset(ds.st.outline_rgb, 0, 3);
+    if (pic.black) memset(ds.st.bg, 0, 3), memset(ds.st.outline_rgb, 0, 3);
     int sin_rc = 0;
     if (colr_ctx_create(&c, pic.w, pic.h, &e) || colr_image_alloc(&im, pic.w, pic.h, &e) || colr_draw_discs(c, &ds.d, &v, &ds.st, &im, &e) ||
         (pic.sinusoid && (sin_rc = colony_draw_front_mode(&im, &fr, &v, &e)) < 0) ||

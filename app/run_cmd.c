@@ -39,10 +39,11 @@ static void usage_run(FILE *f)
             "                        colony export --format xdmf makes them for any run)\n"
             "  --movie FILE.mp4      render every stored frame into an MP4 while running\n"
             "  --frames DIR          render every stored frame to DIR/frame_NNNNN.png while running\n"
-            "  --color FIELD         field of the in-situ renders (size, overlap, speed, vradial, type, clone)\n"
-            "  --size WxH            size of the in-situ renders (default 1024x1024); the view is fixed to the\n"
-            "                        extent of stop_R_chi / stop_L_chi when the scene has one, else it follows\n"
-            "  --fps N               frame rate of --movie (default 10)\n"
+            "  --color, --cmap, --range, --size, --outline, --bare, --background, --sinusoid, --fps, --crf,\n"
+            "  --preset, --follow    the in-situ renders' picture and movie options, as in colony render and\n"
+            "                        colony movie (colony movie --help lists them); the view is fixed to the\n"
+            "                        extent of stop_R_chi / stop_L_chi when the scene has one (unless --follow),\n"
+            "                        else it follows the colony; --size W alone takes the height from that extent\n"
             "  -q, --quiet           no progress line, no warnings and no summary (set-up facts and errors stay)\n"
             "  --check               check the scene, build its initial state and print what the run would do\n"
             "                        (scales, integrator and why, time step, stop conditions) and an estimate\n"
@@ -121,8 +122,8 @@ static void on_signal(int sig) { interrupted = sig; }
 
 int colony_cmd_run(int argc, char **argv)
 {
-    const char *scene = NULL, *out = NULL, *restart = NULL, *movie = NULL, *frames = NULL, *field = "size";
-    int rw = 1024, rh = 1024, fps = 10;
+    const char *scene = NULL, *out = NULL, *restart = NULL, *movie = NULL, *frames = NULL;
+    colony_picture_opts pic = colony_picture_defaults("colony run", COLONY_PIC_IMAGE | COLONY_PIC_MOVIE);
     char **sets = calloc((size_t)argc + 1, sizeof *sets);
     int nsets = 0, no_output = 0, threads = 0, check = 0, has_frame = 0, force = 0, no_xdmf = 0;
     colony_terminal term = {.every = 60};
@@ -142,11 +143,9 @@ int colony_cmd_run(int argc, char **argv)
         } else if (colony_opt(&args, "--threads", NULL)) colony_opt_int(&args, &threads, 1, 4096);
         else if (colony_opt(&args, "--movie", NULL)) movie = colony_opt_file(&args, ".mp4");
         else if (colony_opt(&args, "--frames", NULL)) frames = colony_opt_str(&args);
-        else if (colony_opt(&args, "--color", NULL)) colony_opt_field(&args, &field);
-        else if (colony_opt(&args, "--size", NULL)) colony_opt_size(&args, &rw, &rh, 0);
-        else if (colony_opt(&args, "--fps", NULL)) colony_opt_int(&args, &fps, 1, 240);
         else if (colony_opt(&args, "--restart", NULL)) restart = colony_opt_str(&args);
         else if (colony_opt(&args, "--frame", NULL)) has_frame = 1, colony_opt_frame(&args, &restart_frame);
+        else if (colony_opt_picture(&args, &pic)) continue;
         else if (colony_opt(&args, "--no-output", NULL)) no_output = 1;
         else if (colony_opt(&args, "--no-xdmf", NULL)) no_xdmf = 1;
         else if (colony_opt(&args, "--quiet", "-q")) term.quiet = 1;
@@ -166,6 +165,11 @@ int colony_cmd_run(int argc, char **argv)
     }
     if (scene && restart) {
         fprintf(stderr, "colony run: give a scene or --restart RUN.h5, not both (the run carries its scene)\n");
+        free(sets);
+        return 2;
+    }
+    if (pic.given && !movie && !frames) {
+        fprintf(stderr, "colony run: %s sets the in-situ renders: it goes with --movie FILE.mp4 or --frames DIR\n", pic.given);
         free(sets);
         return 2;
     }
@@ -233,7 +237,7 @@ int colony_cmd_run(int argc, char **argv)
     if (movie || frames) {
         const double chi_sc = col_chi(sc.theta1);
         const double final_size = sc.geometry == COL_GEOM_CHANNEL ? sc.stop_L_chi * chi_sc : sc.stop_R_chi * chi_sc;
-        if (colony_insitu_open(&ins, movie, frames, field, rw, rh, fps, sc.text, final_size, &e)) {
+        if (colony_insitu_open(&ins, movie, frames, &pic, sc.geometry == COL_GEOM_CHANNEL, sc.width, sc.text, final_size, &e)) {
             col_err_print(&e, "colony");
             colony_insitu_close(&ins, &e);
             col_scene_free(&sc);

@@ -2,9 +2,10 @@
 """The paper's comparisons of the discrete model with the continuum theory, one command per figure.
 
     /usr/bin/python3 scripts/compare.py FIG [--out DIR] [--jobs J] [--no-run]
-        FIG: fig1bc fig1g fig3b fig3c fig4ab fig4c fig4regimes dispersion infiltration fig4c_full fig4c_modes all
-        (all: the quick ones; dispersion, infiltration, fig4c_full and fig4c_modes run many scenes, J at a time,
-        from minutes to an hour and more; fig4regimes runs three large ones in turn)
+        FIG: fig1bc fig1g fig3b fig3c fig4ab fig4c fig4regimes dispersion infiltration fig4c_full fig4c_modes
+             lineages all
+        (all: the quick ones; dispersion, infiltration, fig4c_full, fig4c_modes and lineages run many scenes, J at a
+        time, from minutes to an hour and more; fig4regimes runs three large ones in turn)
 
 Each runs the scenes it needs (reduced sizes, listed below and in the plot titles), measures with
 `colony analyze`, computes the prediction with `colony theory` (no fitted parameter anywhere) and writes
@@ -439,6 +440,62 @@ def infiltration(out, jobs=2):
     return fig, rows
 
 
+def lineages(out, jobs=2):
+    """Gene surfing at a flat front: the number of clones at the front N against the distance travelled h = L - L0,
+    4 seeds of scenes/lineages_channel.ini (w = 256 a, 181 founders, chi = 5 a, Theta2 = 1, to L = 100 chi), run by
+    `colony sweep scenes/lineages.sweep` (resumable). The exponent of N ~ h^(-zeta) is fitted per seed by least
+    squares in log-log over windows of h, and set against the two known results for sector boundaries at a flat
+    front: random walks (zeta = 1/2, a smooth Edwards-Wilkinson-like front) and KPZ superdiffusion (zeta = 2/3,
+    boundaries wandering as h^(2/3)). A free colony from 37 founders (scenes/lineages_free.ini) beside it."""
+    sweep_dir = os.path.join(out, "lineages")
+    if not NO_RUN:
+        r = subprocess.run([COLONY, "sweep", os.path.join(ROOT, "scenes", "lineages.sweep"), "-o", sweep_dir,
+                            "--jobs", str(jobs), "--threads", "1"], text=True)
+        if r.returncode != 0:
+            sys.exit("colony sweep scenes/lineages.sweep failed (exit %d)" % r.returncode)
+    fig, (a, b) = plt.subplots(1, 2, figsize=(12, 4.8))
+    rows, curves = [], {}
+    for seed in (1, 2, 3, 4):
+        h5 = os.path.join(sweep_dir, "runs", "seed=%d.h5" % seed)
+        if not os.path.exists(h5):
+            continue
+        c = colony("analyze", h5, "clones")
+        L, N, S = col(c, "size"), col(c, "front_clones"), col(c, "sectors")
+        curves[seed] = [(l - L[0], n, s) for l, n, s in zip(L, N, S)][1:]
+        a.loglog([x[0] for x in curves[seed]], [x[1] for x in curves[seed]], ".", ms=3, label="seed %d" % seed)
+        rows += [dict(geometry="channel", seed=seed, h_chi=x[0], front_clones=x[1], sectors=x[2]) for x in curves[seed]]
+    fits = []
+    for lo, hi in ((2, 20), (5, 50), (10, 100)):
+        ks = []
+        for seed, cv in curves.items():
+            pts = [(math.log(h), math.log(n)) for h, n, _ in cv if lo <= h <= hi]
+            ks.append(-slope(pts))
+        m, se = mean_se(ks)
+        fits.append((lo, hi, m, se, len(ks)))
+        print("lineages: zeta over h = %g..%g chi: %.3f +- %.3f (%d seeds; random walks 1/2, KPZ 2/3)" % (lo, hi, m, se, len(ks)))
+    # reference slopes through the seeds' mean at h = 10 chi
+    if curves:
+        n10 = sum(min(cv, key=lambda x: abs(x[0] - 10))[1] for cv in curves.values()) / len(curves)
+        hh = [2, 100]
+        for z, ls, name in ((0.5, "--", "h^(-1/2): random walks"), (2 / 3, ":", "h^(-2/3): KPZ")):
+            a.loglog(hh, [n10 * (h / 10) ** -z for h in hh], "k" + ls, lw=1, label=name)
+    lo, hi, m, se, ns = fits[-1]
+    a.set(xlabel="h = L - L0 (χ)", ylabel="clones at the front",
+          title="Flat front, w = 256 a, χ = 5 a: ζ = %.2f ± %.2f over h = %g..%g χ (%d seeds)" % (m, se, lo, hi, ns))
+    a.legend(fontsize=7)
+    h5 = run(out, "lineages_free", "lineages_free.ini")
+    c = colony("analyze", h5, "clones")
+    b.plot(col(c, "size"), col(c, "front_clones"), "o-", ms=3, label="clones at the front")
+    b.plot(col(c, "size"), col(c, "sectors"), ".-", ms=3, label="sectors")
+    b.set(xlabel="R / χ", ylabel="count", title="Free colony from 37 founders (χ = 5 a)", ylim=(0, None))
+    b.legend(fontsize=7)
+    rows += [dict(geometry="free", seed=1, h_chi=float(r["size"]), front_clones=float(r["front_clones"]),
+                  sectors=float(r["sectors"])) for r in c]
+    rows += [dict(geometry="fit zeta %g..%g chi" % (lo, hi), seed=ns, h_chi=m, front_clones=se, sectors=float("nan"))
+             for lo, hi, m, se, ns in fits]
+    return fig, rows
+
+
 def fig4c_specs():
     """The runs of fig4c_full (and fig4c_modes): [(name, scene, sets...)] and their (chi, w, seed)."""
     seeds = {12: 6, 150: 4}
@@ -570,7 +627,7 @@ def fig4c_full(out, jobs=2):
     return fig, rows
 
 
-FIGS = {"fig4c_full": fig4c_full, "fig4c_modes": fig4c_modes, "infiltration": infiltration, "dispersion": dispersion, "fig4regimes": fig4regimes, "fig4c": fig4c, "fig1bc": fig1bc, "fig1g": lambda o: profiles(o, "free"), "fig3b": lambda o: profiles(o, "channel"),
+FIGS = {"lineages": lineages, "fig4c_full": fig4c_full, "fig4c_modes": fig4c_modes, "infiltration": infiltration, "dispersion": dispersion, "fig4regimes": fig4regimes, "fig4c": fig4c, "fig1bc": fig1bc, "fig1g": lambda o: profiles(o, "free"), "fig3b": lambda o: profiles(o, "channel"),
         "fig3c": fig3c, "fig4ab": fig4ab}
 
 
@@ -591,7 +648,7 @@ def main():
     ap.add_argument("--out", default=os.path.join(ROOT, "out", "compare"),
                     help="the folder for FIG.csv, FIG.png and runs/ (default out/compare)")
     ap.add_argument("--jobs", type=positive_int, default=2,
-                    help="dispersion, infiltration, fig4c_full, fig4c_modes: runs at a time, one thread each (default 2)")
+                    help="dispersion, infiltration, fig4c_full, fig4c_modes, lineages: runs at a time, one thread each (default 2)")
     ap.add_argument("--no-run", action="store_true",
                     help="dispersion, infiltration, fig4c_full, fig4c_modes: start no run; analyse the ones already in "
                          "DIR/runs and leave out the missing ones (the CSV says how many seeds each point has)")
@@ -599,7 +656,7 @@ def main():
     global NO_RUN
     NO_RUN = a.no_run
     os.makedirs(os.path.join(a.out, "runs"), exist_ok=True)
-    sweeps = ("dispersion", "infiltration", "fig4c_full", "fig4c_modes")  # run several scenes at a time
+    sweeps = ("dispersion", "infiltration", "fig4c_full", "fig4c_modes", "lineages")  # run several scenes at a time
     for name in [f for f in FIGS if f not in ("fig4regimes",) + sweeps] if a.fig == "all" else [a.fig]:  # all: the quick ones
         fig, rows = FIGS[name](a.out, a.jobs) if name in sweeps else FIGS[name](a.out)
         fig.tight_layout()

@@ -49,7 +49,26 @@ refuse run "$sc" --fps 2.5 -- "--fps" "'2.5'" "integer"
 refuse run "$sc" --threads 0 -- "--threads" "'0'" "1..4096"
 refuse run "$sc" --threads 2x -- "--threads" "'2x'"
 refuse run "$sc" --size 100xabc -- "--size" "'100xabc'" "WxH"
-refuse run "$sc" --size 100 -- "--size" "'100'"
+refuse run "$sc" --size 100 -- "--size" "goes with --movie"
+# one table of picture options: a flag of another group is refused with what it is for, in every command
+refuse render x.h5 --fps 5 -- "--fps does not apply to colony render" "movie"
+refuse movie x.h5 --frame 3 -- "--frame does not apply to colony movie" "one frame"
+refuse run "$sc" --movie m.mp4 --at 2 -- "--at does not apply to colony run"
+refuse panel x.h5 -o p.png --follow -- "--follow" "--movie"
+refuse panel x.h5 -o p.png --size 300x200 -- "--size 300x200" "square"
+refuse movie x.h5 --preset quick -- "--preset" "'quick'" "veryfast"
+# every drawing command documents the same picture flags (one table prints them)
+missing=
+for c in render movie panel; do
+  h=$("$colony" $c --help)
+  for f in --color --cmap --range --size --outline --bare --background --sinusoid; do
+    grep -qe "^  $f" <<<"$h" || missing="$missing $c:$f"
+  done
+done
+for f in --fps --crf --preset --follow; do "$colony" movie --help | grep -qe "^  $f" || missing="$missing movie:$f"; done
+for f in --fps --crf --preset --follow --frame --at; do "$colony" panel --help | grep -qe "^  $f" || missing="$missing panel:$f"; done
+for f in --frame --at; do "$colony" render --help | grep -qe "^  $f" || missing="$missing render:$f"; done
+check "render, movie and panel --help list the shared picture flags${missing:+ (missing:$missing)}" "[ -z '$missing' ]"
 refuse run "$sc" --threads -- "--threads" "missing value"
 refuse run "$sc" --quiet=yes -- "--quiet" "takes no value"
 refuse run "$sc" other.ini -- "more than one scene"
