@@ -147,6 +147,9 @@ int colony_cmd_sweep(int argc, char **argv);
 int colony_cmd_join(int argc, char **argv);
 /* colony export RUN.h5 --format F -o OUT (app/export_cmd.c) */
 int colony_cmd_export(int argc, char **argv);
+/* RUN.xmf (and RUN.xmf.hdf5) beside RUN.h5: its frames for ParaView, VisIt and meshio; the .xmf's path into xmf
+ * (n bytes). What colony run, colony join and a sweep's runs write when they end. */
+int colony_xdmf_beside(const char *run, char *xmf, size_t n, col_err *e);
 /* colony render RUN.h5 ... */
 int colony_cmd_render(int argc, char **argv);
 /* colony movie RUN.h5 ... */

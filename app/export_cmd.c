@@ -219,3 +219,16 @@ int colony_cmd_export(int argc, char **argv)
     col_h5_reader_close(rd);
     return rc ? 1 : 0;
 }
+
+int colony_xdmf_beside(const char *run, char *xmf, size_t n, col_err *e)
+{
+    /* RUN.h5 -> RUN.xmf: the run's name less its extension (a dot in a folder's name is not one) */
+    snprintf(xmf, n, "%s", run);
+    char *dot = strrchr(xmf, '.'), *slash = strrchr(xmf, '/');
+    if (dot && (!slash || dot > slash)) *dot = 0;
+    const size_t l = strlen(xmf);
+    if (l + 5 > n) return COL_FAIL(e, "%s: the name is too long for its .xmf", run);
+    memcpy(xmf + l, ".xmf", 5);
+    COL_TRY(e, col_h5_write_xdmf(run, xmf, e));
+    return 0;
+}

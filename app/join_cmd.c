@@ -8,7 +8,7 @@
 static void usage_join(FILE *f)
 {
     fprintf(f,
-            "usage: colony join RUN.h5 RESTART.h5... -o OUT.h5\n"
+            "usage: colony join RUN.h5 RESTART.h5... -o OUT.h5 [--no-xdmf]\n"
             "\n"
             "Make one file of a run and its continuations (colony run --restart), given in the order they ran.\n"
             "Each part takes over from its restart point: the earlier part's frames, series and divisions up to\n"
@@ -17,6 +17,8 @@ static void usage_join(FILE *f)
             "\n"
             "  -o, --output FILE     the joined file (required; must not be one of the parts). It is written\n"
             "                        as FILE.part and renamed when complete: a failure leaves FILE as it was\n"
+            "  --no-xdmf             no OUT.xmf: by default OUT.xmf and OUT.xmf.hdf5 describe the joined\n"
+            "                        file's frames for ParaView, VisIt and meshio, as colony run writes them\n"
             "  -h, --help            this text\n"
             "\n"
             "Exit status 0 on success, 1 when the parts cannot be read or are not one chain, 2 on bad usage.\n");
@@ -27,7 +29,7 @@ int colony_cmd_join(int argc, char **argv)
     const char *out = NULL;
     const char **parts = calloc((size_t)argc + 1, sizeof *parts);
     if (!parts) return 1;
-    int np = 0;
+    int np = 0, no_xdmf = 0;
     colony_opts o;
     colony_opts_init(&o, "colony join", argc, argv);
     while (colony_opts_next(&o)) {
@@ -36,6 +38,7 @@ int colony_cmd_join(int argc, char **argv)
             free(parts);
             return 0;
         } else if (colony_opt(&o, "--output", "-o")) out = colony_opt_str(&o);
+        else if (colony_opt(&o, "--no-xdmf", NULL)) no_xdmf = 1;
         else if (colony_opt_is_operand(&o)) parts[np++] = o.arg;
         else colony_opt_unknown(&o);
     }
@@ -55,6 +58,13 @@ int colony_cmd_join(int argc, char **argv)
             fprintf(stderr, "colony join: %d part%s -> %s: %zu frames, t = 0 .. %.6g\n", np, np == 1 ? "" : "s", out,
                     info.frames, info.t_end);
             rc = 0;
+            char xmf[4200];
+            if (!no_xdmf && colony_xdmf_beside(out, xmf, sizeof xmf, &e)) {
+                col_err_print(&e, "colony");
+                rc = 1;
+            } else if (!no_xdmf) {
+                fprintf(stderr, "colony join: %s and %s.hdf5 describe its frames for ParaView and meshio\n", xmf, xmf);
+            }
         }
     }
     free(parts);

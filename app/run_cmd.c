@@ -262,13 +262,9 @@ int colony_cmd_run(int argc, char **argv)
         }
     }
     if (!rc && !no_output && !no_xdmf) { /* the run's file is in place (an earlier one, after a failure) */
-        char xmf[1200];
-        snprintf(xmf, sizeof xmf, "%s", out);
-        char *dot = strrchr(xmf, '.'), *slash = strrchr(xmf, '/');
-        if (dot && (!slash || dot > slash)) *dot = 0;
-        strncat(xmf, ".xmf", sizeof xmf - strlen(xmf) - 1);
+        char xmf[4200];
         col_err xe = {0};
-        if (col_h5_write_xdmf(out, xmf, &xe)) {
+        if (colony_xdmf_beside(out, xmf, sizeof xmf, &xe)) {
             col_err_print(&xe, "colony");
             if (!rc) rc = -1;
         } else if (!term.quiet) {

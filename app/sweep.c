@@ -619,9 +619,8 @@ void colony_sweep_execute(const colony_sweep *sw, int j, const char *dir, int re
     r->wall_s = wall;
     /* NAME.xmf beside it, as colony run writes one (ParaView, meshio); a failure to is said, not fatal */
     char xmf[4200];
-    snprintf(xmf, sizeof xmf, "%.*s.xmf", (int)(strlen(p.run) - 3), p.run);
     col_err xe = {0};
-    if (col_h5_write_xdmf(p.run, xmf, &xe) && !note[0])
+    if (colony_xdmf_beside(p.run, xmf, sizeof xmf, &xe) && !note[0])
         snprintf(note, sizeof note, "no %.40s: %.120s; ", base_name_of(xmf), xe.msg);
     if (note[0]) {
         char m[sizeof r->message];

@@ -57,8 +57,8 @@ check "file names from the values: runs/theta2=0.1_theta1=4e-2_seed=2.h5, with i
 check "manifest columns" "head -1 ref/manifest.csv | grep -qxF 'model.theta2,model.theta1,seed,file,status,exit,wall[s],t[t*],cells,size[chi],message'"
 check "every row done, exit 0" "[ \$(grep -c ',done,0,' ref/manifest.csv) -eq 8 ]"
 f='runs/theta2=1_theta1=1e-2_seed=1.h5'
-check "a row's t and cells are its file's last frame ($(col ref "$f" t), $(col ref "$f" cells) cells)" \
-  "$py -c \"import h5py,sys; h=h5py.File('ref/$f'); o=h['frames/offset'][:]; ty=h['cells/type'][o[-2]:o[-1]]; t=h['frames/time'][-1]; sys.exit(0 if abs(t-$(col ref "$f" t))<1e-5 and (ty==0).sum()==$(col ref "$f" cells) else 1)\""
+check "a row's t and cells are its file's last frame ($(col ref "$f" "t[t*]"), $(col ref "$f" cells) cells)" \
+  "$py -c \"import h5py,sys; h=h5py.File('ref/$f'); o=h['frames/offset'][:]; ty=h['cells/type'][o[-2]:o[-1]]; t=h['frames/time'][-1]; sys.exit(0 if abs(t-$(col ref "$f" "t[t*]"))<1e-5 and (ty==0).sum()==$(col ref "$f" cells) else 1)\""
 check "a run's seed is its row's (the file's seed attribute)" \
   "$py -c \"import h5py,sys; sys.exit(0 if h5py.File('ref/runs/theta2=1_theta1=1e-2_seed=2.h5').attrs['seed']==2 else 1)\""
 check "whole-sweep progress on stderr" "grep -q 'of 8 done' ref.log"
@@ -170,7 +170,7 @@ EOF2
 ts=""
 for round in $(seq 12); do
   "$colony" sweep ck.sweep -o ck 2>/dev/null; st=$?
-  ts="$ts $(col ck runs/theta2=1.h5 t)"
+  ts="$ts $(col ck runs/theta2=1.h5 "t[t*]")"
   [ $st -eq 0 ] && break
 done
 check "restart_points = checkpoint, wall_time = 1 s: each sweep continues from the checkpoint (t:$ts), done by sweep $round" \

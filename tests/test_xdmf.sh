@@ -39,6 +39,13 @@ g.visititems(lambda n, o: ds.append(o) if isinstance(o, h5py.Dataset) else None)
 print(sum(d.is_virtual for d in ds), len(ds))")
 check "the companion's datasets are views ($views virtual: all but /connectivity)" \
   "[ \"\$(echo $views | cut -d' ' -f1)\" -eq \$((\$(echo $views | cut -d' ' -f2) - 1)) ]"
+# colony join writes the joined file's own XDMF, read as exactly (a run continued to t = 5 and joined)
+"$colony" run --restart run.h5 -o cont.h5 -q --set run.t_end=5 2>/dev/null
+"$colony" join run.h5 cont.h5 -o joined.h5 2>/dev/null; st=$?
+out=$($py meshio_check.py joined.h5 joined.xmf 2>&1); st2=$?
+check "colony join writes joined.xmf, read exactly by meshio ($out)" "[ $st -eq 0 ] && [ $st2 -eq 0 ] && [ -s joined.xmf.hdf5 ]"
+"$colony" join run.h5 cont.h5 -o joined2.h5 --no-xdmf 2>/dev/null
+check "colony join --no-xdmf writes none" "[ -s joined2.h5 ] && [ ! -e joined2.xmf ]"
 mkdir moved && mv run.h5 run.xmf run.xmf.hdf5 moved/
 out=$($py meshio_check.py moved/run.h5 moved/run.xmf 2>&1); st=$?
 check "the three files moved to another folder still read ($out)" "[ $st -eq 0 ]"
