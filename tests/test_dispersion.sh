@@ -77,7 +77,7 @@ H, W = 1200, 600
 im = np.frombuffer(raw, np.uint8).reshape(H, W, 3)
 x0, y0, x1, y1 = map(float, view.split())
 j = json.load(open(tmp + "/sin.json"))
-m, mean, A = j["fingers"], j["front_mean"], j["amplitude[a]"]
+m, mean, A = j["fingers"], j["front_mean"], j["amplitude"]
 spec = list(csv.DictReader(open(tmp + "/b0.75.1.csv")))
 last = max(int(r["frame"]) for r in spec)
 phi = next(float(r["phase[rad]"]) for r in spec if int(r["frame"]) == last and int(r["mode"]) == m)
