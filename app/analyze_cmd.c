@@ -243,7 +243,7 @@ static int analyze_spectrum(const char *run, double chi, col_err *e)
 int colony_cmd_analyze(int argc, char **argv)
 {
     const char *args[2] = {NULL, NULL}; /* RUN.h5 WHAT */
-    int json = 0, spectrum = 0, boundaries = 0;
+    int json = 0, spectrum = 0, boundaries = 0, frame_set = 0, window_set = 0;
     long frame = -1;
     double at = NAN, window = 0.2;
     colony_opts o;
@@ -255,9 +255,9 @@ int colony_cmd_analyze(int argc, char **argv)
         } else if (colony_opt(&o, "--json", NULL)) json = 1;
         else if (colony_opt(&o, "--spectrum", NULL)) spectrum = 1;
         else if (colony_opt(&o, "--boundaries", NULL)) boundaries = 1;
-        else if (colony_opt(&o, "--frame", NULL)) colony_opt_frame(&o, &frame);
+        else if (colony_opt(&o, "--frame", NULL)) frame_set = 1, colony_opt_frame(&o, &frame);
         else if (colony_opt(&o, "--at", NULL)) colony_opt_num(&o, &at, COLONY_NONNEG);
-        else if (colony_opt(&o, "--window", NULL)) colony_opt_num(&o, &window, COLONY_POSITIVE);
+        else if (colony_opt(&o, "--window", NULL)) window_set = 1, colony_opt_num(&o, &window, COLONY_POSITIVE);
         else if (!colony_opt_operand(&o, args, 2, "RUN.h5 WHAT")) colony_opt_unknown(&o);
     }
     if (o.err) return 2;
@@ -274,6 +274,17 @@ int colony_cmd_analyze(int argc, char **argv)
     }
     if (spectrum && strcmp(what, "fingers")) {
         fprintf(stderr, "colony analyze: --spectrum applies to fingers only, not %s\n", what);
+        return 2;
+    }
+    /* which WHAT reads --frame and --window */
+    const int frame_given = frame_set, reads_frame = !strcmp(what, "profiles") || (!strcmp(what, "fingers") && !spectrum);
+    if (frame_given && !reads_frame) {
+        fprintf(stderr, "colony analyze: --frame applies to profiles and fingers (without --spectrum), not %s%s\n", what,
+                !strcmp(what, "fingers") ? " --spectrum (every frame)" : "");
+        return 2;
+    }
+    if (window_set && strcmp(what, "front") && strcmp(what, "growth")) {
+        fprintf(stderr, "colony analyze: --window applies to front and growth, not %s\n", what);
         return 2;
     }
     if (boundaries && strcmp(what, "clones")) {

@@ -112,6 +112,8 @@ typedef struct colony_picture_opts {
     long frame;             /* --frame: a stored frame (-1, the last) */
     double at;              /* --at: the frame whose R/chi (L/chi) is closest to this (NaN: not given) */
     const char *given;      /* the first picture option given, NULL for none */
+    unsigned given_groups;  /* the groups of the options given */
+    int frame_given;        /* --frame was given */
 } colony_picture_opts;
 colony_picture_opts colony_picture_defaults(const char *cmd, unsigned groups);
 /* If the current argument is a picture option, read it into p (or report that it does not apply) and return 1;
@@ -147,8 +149,9 @@ int colony_cmd_sweep(int argc, char **argv);
 int colony_cmd_join(int argc, char **argv);
 /* colony export RUN.h5 --format F -o OUT (app/export_cmd.c) */
 int colony_cmd_export(int argc, char **argv);
-/* RUN.xmf (and RUN.xmf.hdf5) beside RUN.h5: its frames for ParaView, VisIt and meshio; the .xmf's path into xmf
- * (n bytes). What colony run, colony join and a sweep's runs write when they end. */
+/* RUN.xmf (and RUN.xmf.hdf5) beside RUN.h5 (.hdf5, .he5; another name: RUN.NAME.xmf, never the run itself): its
+ * frames for ParaView, VisIt and meshio; the .xmf's path into xmf (n bytes). What colony run, colony join and a
+ * sweep's runs write when they end. */
 int colony_xdmf_beside(const char *run, char *xmf, size_t n, col_err *e);
 /* colony render RUN.h5 ... */
 int colony_cmd_render(int argc, char **argv);
@@ -165,7 +168,7 @@ int colony_cmd_panel(int argc, char **argv);
 int colony_field_values(const col_frame *fr, const char *field, float *value, unsigned char *rgb, double *lo,
                         double *hi, const char **cmap, col_err *e);
 /* The colours of the categorical fields: a particle type's (active green, passive grey), and the index into
- * colr_palette of a clone's (its founder's id mod 10: adjacent founders of a row or a disc differ). */
+ * colr_palette of a clone's (its founder's id mod 10: neighbours in a row, or in a disc of up to 19, differ). */
 void colony_type_rgb(int type, unsigned char rgb[3]);
 int colony_clone_colour(int64_t clone);
 /* A frame's cells as discs with their colours and style, buffers reused from frame to frame. */

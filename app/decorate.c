@@ -70,6 +70,8 @@ size_t colony_legend_keys(const col_frame *fr, int passive, const char *field, u
     if (!strcmp(field, "type")) {
         colony_type_rgb(COL_ACTIVE, rgb), snprintf(lab[nk++], 24, "active");
         *title = "particle type";
+    } else if (fr && !fr->clone) {
+        *title = "clone: the run stored no clone labels";
     } else {
         /* the clones present, if their colours are all distinct (at most 10, none the same mod 10): one swatch
          * each, labelled with the founder's id; else (or without a frame) the ten colours, labelled id mod 10 */

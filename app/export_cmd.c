@@ -7,6 +7,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <strings.h>
 
 static void usage(FILE *f)
 {
@@ -222,10 +223,11 @@ int colony_cmd_export(int argc, char **argv)
 
 int colony_xdmf_beside(const char *run, char *xmf, size_t n, col_err *e)
 {
-    /* RUN.h5 -> RUN.xmf: the run's name less its extension (a dot in a folder's name is not one) */
+    /* RUN.h5 (or .hdf5, .he5) -> RUN.xmf; any other name gets .xmf appended, so that the XDMF is never the run */
     snprintf(xmf, n, "%s", run);
     char *dot = strrchr(xmf, '.'), *slash = strrchr(xmf, '/');
-    if (dot && (!slash || dot > slash)) *dot = 0;
+    if (dot && (!slash || dot > slash) && (!strcasecmp(dot, ".h5") || !strcasecmp(dot, ".hdf5") || !strcasecmp(dot, ".he5")))
+        *dot = 0;
     const size_t l = strlen(xmf);
     if (l + 5 > n) return COL_FAIL(e, "%s: the name is too long for its .xmf", run);
     memcpy(xmf + l, ".xmf", 5);

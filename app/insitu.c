@@ -16,6 +16,7 @@ int colony_insitu_open(colony_insitu *r, const char *movie, const char *frames_d
 {
     memset(r, 0, sizeof *r);
     r->pic = *pic;
+    if (pic->rangep) r->pic.rangep = r->pic.range; /* its own copy, not the caller's */
     r->final_size = pic->follow ? 0 : final_size;
     r->frames_dir = frames_dir;
     r->scene = scene_text;

@@ -21,7 +21,8 @@ static void usage_join(FILE *f)
             "                        file's frames for ParaView, VisIt and meshio, as colony run writes them\n"
             "  -h, --help            this text\n"
             "\n"
-            "Exit status 0 on success, 1 when the parts cannot be read or are not one chain, 2 on bad usage.\n");
+            "Exit status 0 on success, 1 when the parts cannot be read or are not one chain (or the XDMF cannot be\n"
+            "written: the joined file stays), 2 on bad usage.\n");
 }
 
 int colony_cmd_join(int argc, char **argv)

@@ -329,6 +329,7 @@ int colony_opt_picture(colony_opts *o, colony_picture_opts *p)
     if (k == nf) return 0;
     const struct picture_flag *f = &picture_flags[k];
     if (!p->given) p->given = f->name;
+    p->given_groups |= f->group;
     if (!(p->groups & f->group)) {
         colony_opts_fail(o, "%s does not apply to %s: it is %s option", f->name, p->cmd, group_use(f->group));
         return 1;
@@ -352,7 +353,9 @@ int colony_opt_picture(colony_opts *o, colony_picture_opts *p)
         const int q = colony_opt_choice(o, presets);
         if (q >= 0) p->preset = presets[q];
     } else if (!strcmp(n, "--follow")) p->follow = 1;
-    else if (!strcmp(n, "--frame")) colony_opt_frame(o, &p->frame);
+    else if ((!strcmp(n, "--frame") && !isnan(p->at)) || (!strcmp(n, "--at") && p->frame_given))
+        colony_opts_fail(o, "--frame and --at both pick the frame: give one");
+    else if (!strcmp(n, "--frame")) p->frame_given = 1, colony_opt_frame(o, &p->frame);
     else if (!strcmp(n, "--at")) colony_opt_num(o, &p->at, COLONY_NONNEG);
     return 1;
 }

@@ -614,8 +614,13 @@ int colony_cmd_panel(int argc, char **argv)
     int bad = o.err;
     if (!bad && p.pic.h && p.pic.h != p.pic.w)
         bad = fprintf(stderr, "colony panel: --size %dx%d: the tiles are square: give --size W (or WxW)\n", p.pic.w, p.pic.h);
-    if (!bad && !movie && (p.pic.fps != 10 || p.pic.crf != 20 || strcmp(p.pic.preset, "veryfast") || p.pic.follow))
+    if (!bad && !movie && (p.pic.given_groups & COLONY_PIC_MOVIE))
         bad = fprintf(stderr, "colony panel: --fps, --crf, --preset and --follow go with --movie OUT.mp4\n");
+    if (!bad && movie && !out && (p.pic.given_groups & COLONY_PIC_FRAME))
+        bad = fprintf(stderr, "colony panel: --frame and --at pick the frame of the PNG (-o): the movie shows every run "
+                              "at each size or time\n");
+    if (!bad && (p.pic.w < 64 || p.pic.w > 4096))
+        bad = fprintf(stderr, "colony panel: --size %d: a tile of 64..4096 pixels\n", p.pic.w);
     p.tile = p.pic.w;
     if (!bad && sweep && nruns) bad = fprintf(stderr, "colony panel: give run files or --sweep DIR, not both\n");
     if (!bad && !sweep && (seed || nfix || movie))

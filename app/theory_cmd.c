@@ -104,6 +104,8 @@ int colony_cmd_theory(int argc, char **argv)
     double lmin = NAN, lmax = NAN, width = 250;
     int channel = 0, medium = 0, n = 200, json = 0, scene_medium = -1; /* -1: no scene */
     const char *medium_opt = NULL; /* the first of --beta, --Lambda, --kappa given */
+    const char *model_opt = NULL;  /* the first of --theta1, --R0, --L0, --channel, --scene given: --from sets them */
+    int kappa_given = 0;
     col_err e = {0};
     colony_opts o;
     colony_opts_init(&o, "colony theory", argc, argv);
@@ -111,6 +113,10 @@ int colony_cmd_theory(int argc, char **argv)
         /* the numbers: all positive */
         const int is_medium = colony_opt(&o, "--beta", NULL) || colony_opt(&o, "--Lambda", NULL) || colony_opt(&o, "--kappa", NULL);
         if (is_medium && !medium_opt) medium_opt = o.name;
+        if (colony_opt(&o, "--kappa", NULL)) kappa_given = 1;
+        if (!model_opt && (colony_opt(&o, "--theta1", NULL) || colony_opt(&o, "--R0", NULL) || colony_opt(&o, "--L0", NULL) ||
+                           colony_opt(&o, "--channel", NULL) || colony_opt(&o, "--scene", NULL)))
+            model_opt = o.name;
         double *dst = colony_opt(&o, "--theta1", NULL) ? &theta1 : colony_opt(&o, "--beta", NULL) ? &beta
                     : colony_opt(&o, "--Lambda", NULL) ? &Lambda : colony_opt(&o, "--kappa", NULL) ? &kappa
                     : colony_opt(&o, "--R0", NULL) ? &R0 : colony_opt(&o, "--L0", NULL) ? &L0
@@ -157,6 +163,7 @@ int colony_cmd_theory(int argc, char **argv)
         usage(stderr);
         return 2;
     }
+    const int t_end_given = !isnan(t_end); /* --t-end (with --from no scene can set it) */
     static const char *const whats[] = {"front", "channel", "profiles", "dispersion", "dispersion-eta", "growth", NULL};
     int wi = 0;
     while (whats[wi] && strcmp(whats[wi], what)) wi++;
@@ -168,6 +175,15 @@ int colony_cmd_theory(int argc, char **argv)
     /* --from: the run's model, and the theory started at its size and time */
     run_model rm = {0};
     size_t k0 = 0;
+    if (kappa_given && wi != 4) {
+        fprintf(stderr, "colony theory %s: --kappa is Eq. (15)'s nutrient contrast: it goes with dispersion-eta only\n", what);
+        return 2;
+    }
+    if (from && model_opt) {
+        fprintf(stderr, "colony theory: %s and --from: the run sets Theta1, its geometry, its initial size and its "
+                        "medium; give one or the other\n", model_opt);
+        return 2;
+    }
     if (from) {
         if (!is_front && !is_channel && !is_growth) {
             fprintf(stderr, "colony theory: --from applies to front, channel and growth (a size against time), not %s\n", what);
@@ -206,10 +222,12 @@ int colony_cmd_theory(int argc, char **argv)
         return 2;
     }
     if (medium_opt && !is_disp && !medium) {
-        fprintf(stderr, "colony theory: %s describes a passive medium, and this %s prediction has none%s: give --medium "
-                        "(channel, growth)%s, or leave %s out\n", medium_opt, what,
-                scene_medium == 0 ? (from ? " (the run has no [medium])" : " (the scene has no [medium])") : "",
-                scene_medium == 0 ? " with a scene that has one" : "", medium_opt);
+        if (scene_medium == 0)
+            fprintf(stderr, "colony theory: %s describes a passive medium, and %s has no [medium]: leave %s out\n", medium_opt,
+                    from ? from : "the scene", medium_opt);
+        else
+            fprintf(stderr, "colony theory: %s describes a passive medium, and this %s prediction has none: give --medium "
+                            "(channel, growth) or leave %s out\n", medium_opt, what, medium_opt);
         return 2;
     }
     if (scene_medium == 0 && is_disp) {
@@ -217,8 +235,8 @@ int colony_cmd_theory(int argc, char **argv)
                         "one\n", what);
         return 2;
     }
-    if (medium && from && scene_medium == 0) {
-        fprintf(stderr, "colony theory: --medium: %s has no [medium] section\n", from);
+    if (medium && scene_medium == 0) {
+        fprintf(stderr, "colony theory: --medium: %s has no [medium] section\n", from ? from : "the scene");
         return 2;
     }
     if (medium && is_front) {
@@ -233,7 +251,11 @@ int colony_cmd_theory(int argc, char **argv)
     if (isnan(t_end)) t_end = 10;
     if (isnan(t0)) t0 = 0;
     if (!(t_end > t0)) {
-        fprintf(stderr, "colony theory: --t-end %g is not after the start t0 = %g\n", t_end, t0);
+        if (from)
+            fprintf(stderr, "colony theory: the start t = %g (--t0) is not before the end t = %g (%s)\n", t0, t_end,
+                    t_end_given ? "--t-end" : "the run's last sample");
+        else
+            fprintf(stderr, "colony theory: --t-end %g is not after the start t0 = %g\n", t_end, t0);
         return 2;
     }
     const double chi = col_chi(theta1);

@@ -77,6 +77,8 @@ const col_integrator *col_scene_integrator(const col_scene *sc, char *why, size_
 double col_scene_beta_min(const col_scene *sc);
 /* The particles (cells and medium) of the scene's initial state, estimated from its geometry. */
 double col_scene_initial_particles(const col_scene *sc);
+/* Of them, the active cells (an upper bound: a row's width, a block's area at the densest, a disc's founders). */
+double col_scene_initial_cells(const col_scene *sc);
 /* The documentation of every scene key, from the table that parses them: markdown (the key section of
  * scenes/README.md, which tests/test_scene_doc.sh compares) or plain text for a terminal. malloc'ed; NULL
  * when out of memory. */

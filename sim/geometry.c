@@ -56,7 +56,7 @@ int col_init_block(col_sim *s, double depth, double amplitude, long mode, col_er
 
 /* a lattice site, ordered by distance from the origin, then by angle: the order of the founders' ids */
 typedef struct site {
-    double r2, angle, x, y;
+    double r2, angle, x, y; /* r2: the squared distance / 4, an exact integer */
 } site;
 
 static int site_cmp(const void *pa, const void *pb)
@@ -78,8 +78,9 @@ int col_init_disc(col_sim *s, long founders, col_err *e)
     size_t n = 0;
     for (long j = -k; j <= k; j++)
         for (long i = -k; i <= k; i++) {
+            /* |(x, y)|^2 = 4 (i^2 + i j + j^2): the exact integer orders equal distances by angle, not round-off */
             const double x = 2.0 * (double)i + (double)j, y = sqrt(3.0) * (double)j;
-            sites[n++] = (site){x * x + y * y, atan2(y, x), x, y};
+            sites[n++] = (site){(double)(i * i + i * j + j * j), atan2(y, x), x, y};
         }
     qsort(sites, n, sizeof *sites, site_cmp);
     int rc = 0;

@@ -969,12 +969,18 @@ static int misplaced(ctx *c, int k, int channel)
 /* The checks that involve several keys, once the file and every override are in: section by section, its
  * required keys that are missing, then its keys (or words) given for the other geometry; then a stop
  * condition. */
+double col_scene_initial_cells(const col_scene *sc)
+{
+    const double chi = col_chi(sc->theta1), dense = 1 / (M_PI * 0.7 * 0.7); /* per a^2: no radius is below 0.7 a */
+    if (sc->geometry == COL_GEOM_CHANNEL)
+        return sc->init_cells == COL_INIT_BLOCK ? sc->width * sc->init_depth * chi * dense : sc->width;
+    return sc->init_cells == COL_INIT_DISC ? (double)sc->init_founders : 1;
+}
+
 double col_scene_initial_particles(const col_scene *sc)
 {
     const double chi = col_chi(sc->theta1), dense = 1 / (M_PI * 0.7 * 0.7); /* per a^2: no radius is below 0.7 a */
-    double n = sc->init_cells == COL_INIT_DISC ? (double)sc->init_founders : 1;
-    if (sc->geometry == COL_GEOM_CHANNEL)
-        n = sc->init_cells == COL_INIT_BLOCK ? sc->width * sc->init_depth * chi * dense : sc->width;
+    double n = col_scene_initial_cells(sc);
     if (sc->has_medium)
         n += sc->geometry == COL_GEOM_CHANNEL ? sc->width * sc->medium_thickness * chi * sc->medium_packing * dense
                                               : M_PI * pow(sc->medium_radius * chi, 2) * sc->medium_packing * dense;
@@ -1045,6 +1051,17 @@ static int cross_check(ctx *c)
     if (sc->init_cells == COL_INIT_DISC && sc->init_founders > 10000) {
         key_fail(c, K_FOUNDERS, "at most 10000 founders (a disc of radius ~100 a is a colony already)");
         return -1;
+    }
+    if (sc->init_cells == COL_INIT_DISC && given(c, K_STOP_R_CHI)) {
+        /* the disc's R (Methods) is about its lattice radius sqrt(2 sqrt 3 N / pi) a: a stop inside it ends at once */
+        const double R0 = sqrt(2 * sqrt(3.0) * (double)sc->init_founders / M_PI), chi = col_chi(sc->theta1);
+        if (!(sc->stop_R_chi * chi > R0)) {
+            char what[256];
+            snprintf(what, sizeof what, "%g chi = %g a is inside the initial disc of %ld founders (radius ~%.3g a): the "
+                     "run would end at once", sc->stop_R_chi, sc->stop_R_chi * chi, sc->init_founders, R0);
+            key_fail(c, K_STOP_R_CHI, what);
+            return -1;
+        }
     }
     if (sc->init_cells == COL_INIT_BLOCK) {
         char what[256];

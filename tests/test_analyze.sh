@@ -119,6 +119,11 @@ PY"
 "$colony" analyze "$tmp/free.h5" clones > "$tmp/fc.csv" 2>/dev/null
 check "clones of a one-cell colony: 1 clone, 1 sector in every frame" \
   "awk -F, 'NR > 1 && (\$4 != 1 || \$5 != 1 || \$6 != 1) {bad = 1} END {exit bad || NR < 3}' '$tmp/fc.csv'"
+"$colony" theory front --from "$tmp/free.h5" --theta1 0.5 >/dev/null 2>&1; r1=$?
+"$colony" analyze "$tmp/ch.h5" clones --frame 2 >/dev/null 2>&1; r2=$?
+"$colony" analyze "$tmp/ch.h5" clones --window 3 >/dev/null 2>&1; r3=$?
+check "refused, not ignored: theory --from with --theta1 ($r1), analyze clones --frame ($r2), --window ($r3)" \
+  "[ $r1 = 2 ] && [ $r2 = 2 ] && [ $r3 = 2 ]"
 "$colony" analyze "$tmp/ch.h5" clones --boundaries > "$tmp/bd.csv" 2>/dev/null
 check "clones --boundaries: as many rows per frame as sectors (> 1), positions in [0, w)" "$py - <<PY
 import csv, sys, collections

@@ -57,6 +57,8 @@ refuse run "$sc" --movie m.mp4 --at 2 -- "--at does not apply to colony run"
 refuse panel x.h5 -o p.png --follow -- "--follow" "--movie"
 refuse panel x.h5 -o p.png --size 300x200 -- "--size 300x200" "square"
 refuse movie x.h5 --preset quick -- "--preset" "'quick'" "veryfast"
+refuse render x.h5 --frame 0 --at 2 -- "--frame and --at both pick the frame"
+refuse theory channel --medium --kappa 3 -- "--kappa" "dispersion-eta"
 # every drawing command documents the same picture flags (one table prints them)
 missing=
 for c in render movie panel; do

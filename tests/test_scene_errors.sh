@@ -252,6 +252,9 @@ expect_fail init_founders_without_disc "$f" "$f:$(line "$f" 'founders = 5'):" "f
 f="$DIR/founders_many.ini"
 { base; printf '[init]\ncells = disc\nfounders = 10001\n'; } >"$f"
 expect_fail init_founders_too_many "$f" "$f:$(line "$f" 'founders = 10001'):" "founders" "at most 10000"
+f="$DIR/disc_stop_inside.ini"
+{ base; printf '[init]\ncells = disc\nfounders = 2000\n'; } >"$f"
+expect_fail init_disc_stop_inside "$f" "stop_R_chi" "inside the initial disc" -- --set run.stop_R_chi=3
 f="$DIR/disc_ok.ini"
 { base; printf '[init]\ncells = disc\nfounders = 19\n[medium]\nbeta = 0.5\nradius = 4\n'; } >"$f"
 expect_ok init_disc_with_medium "$f"

@@ -44,6 +44,9 @@ check "the companion's datasets are views ($views virtual: all but /connectivity
 "$colony" join run.h5 cont.h5 -o joined.h5 2>/dev/null; st=$?
 out=$($py meshio_check.py joined.h5 joined.xmf 2>&1); st2=$?
 check "colony join writes joined.xmf, read exactly by meshio ($out)" "[ $st -eq 0 ] && [ $st2 -eq 0 ] && [ -s joined.xmf.hdf5 ]"
+"$colony" join run.h5 cont.h5 -o joined.xmf 2>/dev/null
+check "a joined file named X.xmf stays HDF5 (its XDMF is X.xmf.xmf)" \
+  "$py -c \"import h5py; h5py.File('joined.xmf', 'r')['frames/time']\" && [ -s joined.xmf.xmf ]"
 "$colony" join run.h5 cont.h5 -o joined2.h5 --no-xdmf 2>/dev/null
 check "colony join --no-xdmf writes none" "[ -s joined2.h5 ] && [ ! -e joined2.xmf ]"
 mkdir moved && mv run.h5 run.xmf run.xmf.hdf5 moved/
