@@ -9,7 +9,8 @@ if [ "$(id -u)" -ne 0 ]; then SUDO=sudo; fi
 # FreeType and DejaVu Sans (text on figures); clang with its libFuzzer and sanitizer runtimes and OpenMP
 # (scripts/fuzz.sh); OpenMPI (colony sweep under mpirun; optional at build time, the tests use it); ASE and
 # LAMMPS, which read colony export's files back in the tests (LAMMPS also for bench/lammps.sh); meshio and
-# ParaView (pvpython), which read the XDMF of a run back in the tests
+# ParaView (pvpython), which read the XDMF of a run back in the tests; Chromium, its driver and Selenium, with which
+# CI opens the report of scripts/paper.sh in a real browser (scripts/check_report.py)
 PKGS=(
   build-essential cmake pkg-config
   libhdf5-dev hdf5-tools
@@ -22,6 +23,7 @@ PKGS=(
   clang libclang-rt-14-dev libomp-dev
   libopenmpi-dev openmpi-bin
   python3-ase lammps python3-meshio python3-paraview
+  chromium chromium-driver python3-selenium
 )
 need=()
 for p in "${PKGS[@]}"; do

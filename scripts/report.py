@@ -1,0 +1,270 @@
+#!/usr/bin/python3
+"""The report of scripts/paper.sh: OUT/index.html, a static page (no server, no network, no script, no external
+font) with every figure, movie and table of OUT, the exact commands and wall times that made them (OUT/commands.tsv),
+the paper's claim beside each result in one sentence and a verdict measured from the runs, and OUT/FIG.csv with
+what each table holds.
+
+    /usr/bin/python3 scripts/report.py OUT [--ci]
+
+Each verdict comes from `colony analyze` against `colony theory`, with no fitted parameter; its tolerance is
+stated beside it. A figure whose runs are not in OUT is listed as not run.
+"""
+import csv
+import html
+import json
+import math
+import os
+import subprocess
+import sys
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+COLONY = os.environ.get("COLONY_BIN", os.path.join(ROOT, "build", "colony"))
+
+
+def colony(*args):
+    r = subprocess.run([COLONY, *args], capture_output=True, text=True)
+    if r.returncode != 0:
+        sys.exit("report.py: colony %s failed: %s" % (" ".join(args), r.stderr.strip()))
+    return json.loads(r.stdout) if "--json" in args else list(csv.DictReader(r.stdout.splitlines()))
+
+
+def chi_of(theta1):
+    return 0.5 / math.sqrt(theta1)
+
+
+def fmt(x, digits=3):
+    if isinstance(x, str):
+        return x
+    if x is None or (isinstance(x, float) and not math.isfinite(x)):
+        return "—"
+    return "%.*g" % (digits, x)
+
+
+# ---------- the figures: what the paper claims, and the measurement that decides it ----------
+
+def fig1a(out):
+    """Late front speed of each run of the sweep against u0 I1/I0(R/chi) at the same sizes."""
+    man = os.path.join(out, "fig1a", "manifest.csv")
+    if not os.path.exists(man):
+        return None
+    rows = []
+    for r in csv.DictReader(open(man)):
+        if r["status"] != "done":
+            rows.append({"Theta1": r["model.theta1"], "Theta2": r["model.theta2"], "status": r["status"]})
+            continue
+        j = colony("analyze", os.path.join(out, "fig1a", r["file"]), "front", "--json")
+        t1 = float(r["model.theta1"])
+        tol = 2 * math.sqrt(t1)  # a/chi: the theory's first-order discreteness correction
+        d = j["late_speed"] - j["late_speed_theory"]
+        rows.append({"Theta1": r["model.theta1"], "Theta2": r["model.theta2"], "status": "done",
+                     "size[chi]": j["size_final"], "late_speed[u0]": j["late_speed"],
+                     "late_speed_theory[u0]": j["late_speed_theory"], "difference[u0]": d, "tolerance[u0]": tol,
+                     "verdict": "agrees" if abs(d) <= tol else "disagrees"})
+    done = [r for r in rows if r["status"] == "done"]
+    bad = [r for r in done if r["verdict"] != "agrees"]
+    worst = max((abs(r["difference[u0]"]) for r in done), default=float("nan"))
+    verdict = ("agrees" if not bad else "disagrees") + ": %d of %d runs within a/chi of the theory's speed (largest " \
+              "difference %s u0)" % (len(done) - len(bad), len(done), fmt(worst))
+    return rows, verdict
+
+
+def fig2(out):
+    """Front roughness of free colonies in a passive annulus, beta = 0.1 against 0.75 at each chi."""
+    rows = []
+    for name in sorted(os.listdir(os.path.join(out, "runs"))) if os.path.isdir(os.path.join(out, "runs")) else []:
+        if not (name.startswith("fig2_") and name.endswith(".h5")):
+            continue
+        _, chi, beta = name[:-3].split("_")
+        h5 = os.path.join(out, "runs", name)
+        j = colony("analyze", h5, "fingers", "--json")
+        f = colony("analyze", h5, "front", "--json")
+        rows.append({"chi[a]": float(chi), "beta": float(beta), "size[chi]": f["size_final"],
+                     "roughness[a]": j["roughness"], "roughness_over_R": j["roughness"] / (f["size_final"] * float(chi)),
+                     "fingers": j["fingers"], "infiltrated_fraction": j["infiltrated_fraction"]})
+    if not rows:
+        return None
+    ok, n = 0, 0
+    for chi in sorted({r["chi[a]"] for r in rows}):
+        by = {r["beta"]: r for r in rows if r["chi[a]"] == chi}
+        if 0.1 in by and 0.75 in by:
+            n += 1
+            ok += by[0.75]["roughness_over_R"] > by[0.1]["roughness_over_R"]
+    verdict = ("agrees" if ok == n else "disagrees") + ": the front is rougher at beta = 0.75 than at 0.1 for %d of %d " \
+              "chi (one seed each: no error bar at CI size)" % (ok, n)
+    return rows, verdict
+
+
+def regime(theta1, beta, width):
+    """Eq. (12)'s prediction over the accessible band a .. w (colony theory dispersion --json)."""
+    chi = chi_of(theta1)
+    return colony("theory", "dispersion", "--theta1", repr(theta1), "--beta", repr(beta), "--Lambda", "5",
+                  "--lambda-min", repr(1 / chi), "--lambda-max", repr(width / chi), "--json")
+
+
+def fig4b(out):
+    """Eq. (12)'s regime at each beta against the measured front: a selected mode, or none."""
+    rows = []
+    for beta in ("0.02", "0.1", "0.75"):
+        h5 = os.path.join(out, "runs", "fig4b_%s.h5" % beta)
+        if not os.path.exists(h5):
+            continue
+        th = regime(0.01, float(beta), 60)
+        j = colony("analyze", h5, "fingers", "--json")
+        stable = th["sigma_max"] <= 0
+        # a mode is "selected" once it stands 3 x above the median of the others: a mode that Eq. (12) lets grow
+        # by less than 3 x over the whole run cannot be expected to, so such a front decides nothing
+        gain = math.exp(th["sigma_max"] * j["t"])
+        if not stable and gain < 3:
+            v = "inconclusive"
+        else:
+            v = "agrees" if (j["fingers"] == 0) == stable else "disagrees"
+        rows.append({"beta": float(beta), "regime_eq12": th["regime"], "sigma_max[nu/a]": th["sigma_max"],
+                     "lambda_star[a]": th["lambda_star_a"], "t[t*]": j["t"], "gain_exp_sigma_t": gain,
+                     "fingers_measured": j["fingers"], "wavelength_measured[a]": j["wavelength"],
+                     "roughness[a]": j["roughness"], "verdict": v})
+    if not rows:
+        return None
+    ok = sum(r["verdict"] == "agrees" for r in rows)
+    inc = sum(r["verdict"] == "inconclusive" for r in rows)
+    word = "disagrees" if ok + inc < len(rows) else "inconclusive" if inc else "agrees"
+    verdict = word + ": %d of %d fronts as Eq. (12) says (fingered where unstable, flat where stable; a selected " \
+              "mode is one above 3 x the median amplitude), %d inconclusive (Eq. (12) lets the fastest mode grow by " \
+              "less than 3 x over the run)" % (ok, len(rows), inc)
+    return rows, verdict
+
+
+def fig4d(out):
+    """The narrow channel against the wide one: Eq. (12)'s band, the front's roughness and its clones."""
+    rows = []
+    for w, name in ((12, "fig4d_12"), (60, "fig4b_0.75")):
+        h5 = os.path.join(out, "runs", name + ".h5")
+        if not os.path.exists(h5):
+            continue
+        th = regime(0.01, 0.75, w)
+        j = colony("analyze", h5, "fingers", "--json")
+        c = colony("analyze", h5, "clones")
+        rows.append({"width[a]": w, "regime_eq12": th["regime"], "sigma_max[nu/a]": th["sigma_max"],
+                     "roughness[a]": j["roughness"], "clones": int(c[-1]["clones"]),
+                     "front_clones": int(c[-1]["front_clones"])})
+    if len(rows) < 2:
+        return None
+    n, wd = rows
+    agrees = n["roughness[a]"] < wd["roughness[a]"]
+    verdict = ("agrees" if agrees else "disagrees") + ": the narrow front is the smoother (roughness %s a against %s " \
+              "a); clones at the front: %d of %d and %d of %d. Eq. (12) calls w = 12 a %s here (sigma_max %s nu/a: " \
+              "chi = 5 a puts its band inside 12 a; the paper's chi = 15 a does not)" % (
+                  fmt(n["roughness[a]"]), fmt(wd["roughness[a]"]), n["front_clones"], n["clones"], wd["front_clones"],
+                  wd["clones"], "stable" if n["sigma_max[nu/a]"] <= 0 else "unstable", fmt(n["sigma_max[nu/a]"]))
+    return rows, verdict
+
+
+FIGURES = [
+    ("fig1a", "Fig. 1a: the phase diagram Theta1 x Theta2", fig1a, ["fig1a.png"], ["fig1a.mp4"],
+     "Colonies grow from one cell; once R exceeds chi the front advances at u0 I1(R/chi)/I0(R/chi), tending to "
+     "u0 = 2 chi/t*, whatever Theta2 (main text Eq. 10)."),
+    ("fig2", "Fig. 2: free colonies into a passive annulus", fig2, ["fig2.png"], [],
+     "A colony pushing a passive medium fingers when the medium is viscous enough: the larger beta, the stronger "
+     "the fingering."),
+    ("fig4b", "Fig. 4b: a channel pushing a passive slab, three beta", fig4b, ["fig4b.png"], ["fig4b_beta0.75.mp4"],
+     "Eq. (12) gives three regimes: a stable front at small beta, one system-size finger, and fingers at a selected "
+     "wavelength at larger beta."),
+    ("fig4d", "Fig. 4d: narrow against wide channel, clone colours", fig4d, ["fig4d.png"], ["fig4d_w12.mp4"],
+     "A channel narrower than the unstable band keeps a flat front, and a few clones take it over; a wide one fingers."),
+]
+
+REDUCTIONS_CI = {
+    "fig1a": "CI size: Theta1 in {3e-3, 1e-2, 1e-1} (paper down to 1e-4), Theta2 in {0.1, 1, 10}, R = 4 chi (paper 8).",
+    "fig2": "CI size: chi = 2.5 and 5 a (paper up to ~20 a), beta = 0.1 and 0.75, Theta2 = 1 (paper 0.1 and 10), "
+            "annulus to 6 chi, R = 4 chi.",
+    "fig4b": "CI size: chi = 5 a (paper 10 a), w = 60 a (paper 250 a), Theta2 = 1 (paper 10), t = 6 (paper 60).",
+    "fig4d": "CI size: beta = 0.75, w = 12 a and 60 a (paper 150 a), chi = 5 a (paper 15 a), t = 6.",
+}
+
+CSS = """body{font-family:sans-serif;max-width:1100px;margin:2em auto;padding:0 1em;color:#222;line-height:1.4}
+h1{font-size:1.6em}h2{font-size:1.25em;margin-top:2.2em;border-bottom:1px solid #ccc}
+figure{margin:1em 0}img,video{max-width:100%;border:1px solid #ddd}
+table{border-collapse:collapse;font-size:.85em;margin:.8em 0}td,th{border:1px solid #ccc;padding:.2em .5em;text-align:right}
+th{background:#f4f4f4}.claim{font-style:italic}.agrees{color:#1a7f37;font-weight:bold}
+.disagrees{color:#b42318;font-weight:bold}.inconclusive{color:#9a6700;font-weight:bold}.notrun{color:#777}pre{background:#f6f6f6;padding:.6em;overflow-x:auto;font-size:.8em}
+.small{font-size:.85em;color:#555}"""
+
+
+def table_html(rows):
+    keys = []
+    for r in rows:
+        keys += [k for k in r if k not in keys]
+    h = ["<table><tr>" + "".join("<th>%s</th>" % html.escape(k) for k in keys) + "</tr>"]
+    for r in rows:
+        cells = []
+        for k in keys:
+            v = r.get(k, "")
+            cls = ' class="%s"' % v if v in ("agrees", "disagrees", "inconclusive") else ""
+            cells.append("<td%s>%s</td>" % (cls, html.escape(fmt(v) if not isinstance(v, str) else v)))
+        h.append("<tr>" + "".join(cells) + "</tr>")
+    return "\n".join(h) + "</table>"
+
+
+def main():
+    args = [a for a in sys.argv[1:] if not a.startswith("--")]
+    if len(args) != 1 or any(a not in ("--ci",) for a in sys.argv[1:] if a.startswith("--")):
+        sys.exit("usage: scripts/report.py OUT [--ci]")
+    out, ci = args[0], "--ci" in sys.argv
+    steps = list(csv.DictReader(open(os.path.join(out, "commands.tsv")), delimiter="\t")) \
+        if os.path.exists(os.path.join(out, "commands.tsv")) else []
+    parts, summary = [], []
+    for fid, title, measure, images, movies, claim in FIGURES:
+        res = measure(out)
+        mine = [s for s in steps if s["figure"] == fid]
+        wall = sum(float(s["wall_s"]) for s in mine)
+        p = ['<h2 id="%s">%s</h2>' % (fid, html.escape(title))]
+        p.append('<p class="claim">The paper: %s</p>' % html.escape(claim))
+        if ci:
+            p.append('<p class="small">Reduction: %s</p>' % html.escape(REDUCTIONS_CI[fid]))
+        if res is None:
+            p.append('<p class="notrun">Not run: its runs are not in this folder.</p>')
+            summary.append((fid, title, "not run", 0.0))
+            parts.append("\n".join(p))
+            continue
+        rows, verdict = res
+        word = verdict.split(":")[0]
+        p.append('<p>Verdict: <span class="%s">%s</span>%s</p>' % (word, word, html.escape(verdict[len(word):])))
+        for im in images:
+            if os.path.exists(os.path.join(out, im)):
+                p.append('<figure><img src="%s" alt="%s"><figcaption class="small">%s</figcaption></figure>' %
+                         (html.escape(im), html.escape(title), html.escape(im)))
+        for mv in movies:
+            if os.path.exists(os.path.join(out, mv)):
+                p.append('<figure><video controls preload="metadata" src="%s"></video><figcaption class="small">%s '
+                         '(H.264 MP4)</figcaption></figure>' % (html.escape(mv), html.escape(mv)))
+        p.append(table_html(rows))
+        with open(os.path.join(out, fid + ".csv"), "w", newline="") as f:
+            keys = []
+            for r in rows:
+                keys += [k for k in r if k not in keys]
+            wr = csv.DictWriter(f, fieldnames=keys)
+            wr.writeheader()
+            wr.writerows(rows)
+        p.append('<p class="small">Table as CSV: <a href="%s.csv">%s.csv</a>. Made in %.1f s by:</p>' % (fid, fid, wall))
+        p.append("<pre>%s</pre>" % html.escape("\n".join("%s   # %s s" % (s["command"], s["wall_s"]) for s in mine)))
+        summary.append((fid, title, word, wall))
+        parts.append("\n".join(p))
+    head = ["<!DOCTYPE html>", '<html lang="en"><head><meta charset="utf-8">',
+            "<title>colony: the paper, measured%s</title>" % (" (CI size)" if ci else ""),
+            "<style>%s</style></head><body>" % CSS,
+            "<h1>colony: the paper's figures, measured against predicted%s</h1>" % (" (CI size)" if ci else ""),
+            '<p class="small">Made by scripts/paper.sh%s with %s. Every verdict is a measurement of the runs against '
+            "colony theory, with no fitted parameter.</p>" % (" --ci" if ci else "", html.escape(
+                subprocess.run([COLONY, "version"], capture_output=True, text=True).stdout.strip() or "colony")),
+            "<table><tr><th>figure</th><th>verdict</th><th>wall time, s</th></tr>"]
+    for fid, title, word, wall in summary:
+        head.append('<tr><td style="text-align:left"><a href="#%s">%s</a></td><td class="%s">%s</td><td>%.1f</td></tr>' %
+                    (fid, html.escape(title), word if word in ("agrees", "disagrees", "inconclusive") else "notrun", word, wall))
+    head.append("</table>")
+    with open(os.path.join(out, "index.html"), "w") as f:
+        f.write("\n".join(head + parts + ["</body></html>\n"]))
+    for fid, title, word, wall in summary:
+        print("report: %-6s %-10s %7.1f s  %s" % (fid, word, wall, title))
+
+
+if __name__ == "__main__":
+    main()
