@@ -28,6 +28,11 @@ static void usage(FILE *f)
             "  dispersion-eta Eq. (15): lambda[chi], sigma_eta0[nu/a], sigma_eta1[nu/a] for --kappa (eta = 0 uses 1/beta)\n"
             "  growth         flat-front g = 2 (1 - q_I) tanh(L/chi) along L(t) and exp(2 sigma_max t) (with --medium):\n"
             "                 t[t*], size[chi], g[nu/a], enhancement\n"
+            "  fields         Fig. 5 (bottom): the fields across a flat interface at y_I = --yI (default 4 chi) of a deep\n"
+            "                 colony with Lambda chi of passive medium (mechanical) or nutrient reservoir (nutrient)\n"
+            "                 beyond it, from the Supplement's S4.2 solution of Eq. (13), contrast --kappa (default\n"
+            "                 1/beta): y[chi], q[q_c] (both models), p_mech[q_c] (eta = 0: p = q), p_nutrient[q_c]\n"
+            "                 (eta = 1, Eq. 14: q - q_I inside, empty outside), n[n0] (= 1 - q/q_c)\n"
             "\n"
             "  --json         the headline numbers as one JSON object (final size and speed, sigma_max and its\n"
             "                 wavelength, ...; a \"units\" member names each one's unit) instead of the CSV\n"
@@ -40,7 +45,9 @@ static void usage(FILE *f)
             "  --theta1 X     Theta1 (default 1e-2): sets chi for the defaults given in a\n"
             "  --beta X       viscosity ratio mu_out/mu (default 0.75)     } the passive medium: for dispersion,\n"
             "  --Lambda X     passive-medium width in chi (default 5)      } dispersion-eta, and with --medium (or\n"
-            "  --kappa X      contrast for eta = 1 (default 1/beta)        } a scene that has one); refused otherwise\n"
+            "  --kappa X      contrast (dispersion-eta's eta = 1, fields;  } a scene that has one); refused otherwise\n"
+            "                 default 1/beta)\n"
+            "  --yI X         fields: the interface's height in chi (default 4)\n"
             "  --R0 X, --L0 X initial size in chi (default 0.5 a and the row's 1/sqrt2 a, in chi)\n"
             "  --R X, --L X   size for profiles, in chi (default 8)\n"
             "  --channel      profiles in the channel geometry\n"
@@ -101,7 +108,7 @@ int colony_cmd_theory(int argc, char **argv)
 {
     const char *what = NULL, *from = NULL;
     double theta1 = 1e-2, beta = 0.75, Lambda = 5, kappa = NAN, R0 = NAN, L0 = NAN, Rs = 8, t_end = NAN, t0 = NAN;
-    double lmin = NAN, lmax = NAN, width = 250;
+    double lmin = NAN, lmax = NAN, width = 250, yI = 4;
     int channel = 0, medium = 0, n = 200, json = 0, scene_medium = -1; /* -1: no scene */
     const char *medium_opt = NULL; /* the first of --beta, --Lambda, --kappa given */
     const char *model_opt = NULL;  /* the first of --theta1, --R0, --L0, --channel, --scene given: --from sets them */
@@ -122,7 +129,7 @@ int colony_cmd_theory(int argc, char **argv)
                     : colony_opt(&o, "--R0", NULL) ? &R0 : colony_opt(&o, "--L0", NULL) ? &L0
                     : colony_opt(&o, "--R", NULL) || colony_opt(&o, "--L", NULL) ? &Rs
                     : colony_opt(&o, "--t-end", NULL) ? &t_end : colony_opt(&o, "--lambda-min", NULL) ? &lmin
-                    : colony_opt(&o, "--lambda-max", NULL) ? &lmax : NULL;
+                    : colony_opt(&o, "--lambda-max", NULL) ? &lmax : colony_opt(&o, "--yI", NULL) ? &yI : NULL;
         if (dst) {
             colony_opt_num(&o, dst, COLONY_POSITIVE);
         } else if (colony_opt(&o, "--t0", NULL)) {
@@ -164,19 +171,20 @@ int colony_cmd_theory(int argc, char **argv)
         return 2;
     }
     const int t_end_given = !isnan(t_end); /* --t-end (with --from no scene can set it) */
-    static const char *const whats[] = {"front", "channel", "profiles", "dispersion", "dispersion-eta", "growth", NULL};
+    static const char *const whats[] = {"front", "channel", "profiles", "dispersion", "dispersion-eta", "growth", "fields", NULL};
     int wi = 0;
     while (whats[wi] && strcmp(whats[wi], what)) wi++;
     if (!whats[wi]) {
-        fprintf(stderr, "colony theory: unknown WHAT '%s' (front, channel, profiles, dispersion, dispersion-eta, growth)\n", what);
+        fprintf(stderr, "colony theory: unknown WHAT '%s' (front, channel, profiles, dispersion, dispersion-eta, growth, fields)\n", what);
         return 2;
     }
-    const int is_front = wi == 0, is_channel = wi == 1, is_disp = wi == 3 || wi == 4, is_growth = wi == 5;
+    /* fields, like the dispersion relations, is the theory of a front against a medium: its options always apply */
+    const int is_front = wi == 0, is_channel = wi == 1, is_disp = wi == 3 || wi == 4 || wi == 6, is_growth = wi == 5;
     /* --from: the run's model, and the theory started at its size and time */
     run_model rm = {0};
     size_t k0 = 0;
-    if (kappa_given && wi != 4) {
-        fprintf(stderr, "colony theory %s: --kappa is Eq. (15)'s nutrient contrast: it goes with dispersion-eta only\n", what);
+    if (kappa_given && wi != 4 && wi != 6) {
+        fprintf(stderr, "colony theory %s: --kappa is Eq. (15)'s contrast: it goes with dispersion-eta and fields only\n", what);
         return 2;
     }
     if (from && model_opt) {
@@ -343,6 +351,26 @@ int colony_cmd_theory(int argc, char **argv)
                 printf("%.10g,%.10g,%.10g,%.10g\n", r, p, u, p); /* linear closure: d/d_c = p/p_c (Eq. (7)) */
             }
         }
+    } else if (wi == 6) {
+        col_th_fields f0;
+        col_th_interface_fields(yI, yI, Lambda, kappa, &f0);
+        const double y0 = yI > 4 ? yI - 4 : 0, y1 = yI + Lambda;
+        if (json) {
+            printf("{\"what\": \"fields\", "), json_num("kappa", kappa, 0), json_num("Lambda", Lambda, 0);
+            json_num("yI", yI, 0), json_num("q_interface", f0.q_interface, 0);
+            printf("\"units\": {\"kappa\": \"1\", \"Lambda\": \"chi\", \"yI\": \"chi\", \"q_interface\": \"q_c\"}}\n");
+        } else {
+            printf("y[chi],q[q_c],p_mech[q_c],p_nutrient[q_c],n[n0]\n");
+            for (int k = 0; k < n; k++) {
+                const double y = y0 + (y1 - y0) * k / (n - 1);
+                col_th_fields f;
+                col_th_interface_fields(y, yI, Lambda, kappa, &f);
+                if (isnan(f.p_nutrient)) printf("%.10g,%.10g,%.10g,,%.10g\n", y, f.q, f.p_mech, f.n);
+                else printf("%.10g,%.10g,%.10g,%.10g,%.10g\n", y, f.q, f.p_mech, f.p_nutrient, f.n);
+            }
+        }
+        fprintf(stderr, "# interface at y_I = %g chi, Lambda = %g chi beyond it, kappa = %g: q_I = %.6g q_c\n", yI, Lambda, kappa,
+                f0.q_interface);
     } else {
         const int eta = wi == 4;
         col_th_band b;

@@ -35,6 +35,17 @@ double col_th_sigma(double lam, double beta, double Lambda);
  * eta = 1 nutrient (kappa = D). */
 double col_th_sigma_eta(double lam, double kappa, double Lambda, int eta);
 
+/* Main text Fig. 5 (bottom), the fields across a flat interface at y_I of a deep colony (y_I >> chi) in a channel
+ * whose passive region (mechanical) or nutrient reservoir extends Lambda chi beyond it, from the Supplement's S4.2
+ * stationary solution of Eq. (13), in units of chi and q_c: the field q_eta, the same for both models; the pressure
+ * p_mech = q_0 = p of the mechanical model (eta = 0, both regions); the effective pressure p_nutrient of the nutrient
+ * model (eta = 1, Eq. 14), q - q_I, vanishing at the interface and NaN outside the colony (the reservoir supports
+ * no stress); the nutrient n / n0 = 1 - q / q_c; and q_I, the field at the interface, 1/(1 + kappa/Lambda). */
+typedef struct col_th_fields {
+    double q, p_mech, p_nutrient, n, q_interface;
+} col_th_fields;
+void col_th_interface_fields(double y, double yI, double Lambda, double kappa, col_th_fields *f);
+
 enum { COL_TH_STABLE = 0, COL_TH_ONE_FINGER = 1, COL_TH_FINGERS = 2 };
 typedef struct col_th_band {
     double lam_min, lam_max;   /* accessible band in chi: a/chi and w/chi */

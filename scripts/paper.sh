@@ -4,7 +4,8 @@
 #
 #   scripts/paper.sh --ci [OUT]   CI size (default out/paper_ci): Fig. 1a (Theta1 x Theta2 sweep), Fig. 2 (chi x
 #                                 beta into a passive annulus), Fig. 4b (a channel into a passive slab at three
-#                                 beta) and Fig. 4d (narrow vs wide channel, clones), a few minutes on two cores.
+#                                 beta), Fig. 4d (narrow vs wide channel, clones) and Fig. 5's bottom panel (the
+#                                 theory's fields across the interface), a minute on two cores.
 #                                 Reductions (printed on each figure and in the report):
 #     Fig. 1a: Theta1 in {3e-3, 1e-2, 1e-1} (paper down to 1e-4), Theta2 in {0.1, 1, 10}, grown to R = 4 chi
 #              (scenes/ci_fig1a.sweep; the paper's whole grid is scenes/fig1a.sweep)
@@ -14,7 +15,7 @@
 #     Fig. 4d: beta = 0.75, w = 12 a and 60 a, otherwise as 4b
 #   scripts/paper.sh [OUT]        the paper's parameters (default out/paper): Fig. 1a's whole grid
 #                                 (scenes/fig1a.sweep, 12 runs, about 2.5 hours on two cores: README "Sweeps")
-#                                 with its panel and panel movie; then the report of what OUT holds.
+#                                 with its panel and panel movie, and Fig. 5; then the report of what OUT holds.
 #
 # Every figure's runs go through colony sweep or colony run into OUT/runs (a rerun redoes nothing a sweep has
 # done); OUT/commands.tsv records each step's figure, wall time and command; scripts/report.py writes the
@@ -37,6 +38,14 @@ step() { # figure, command...: run it, record its wall time
   "$@"
   t1=$(date +%s.%N)
   printf '%s\t%.1f\t%s\n' "$fig" "$(awk "BEGIN{print $t1 - $t0}")" "$*" >> "$log"
+}
+step_to() { # file, figure, command...: as step, with the command's standard output into the file
+  local file=$1 fig=$2; shift 2
+  local t0 t1
+  t0=$(date +%s.%N)
+  "$@" > "$file"
+  t1=$(date +%s.%N)
+  printf '%s\t%.1f\t%s > %s\n' "$fig" "$(awk "BEGIN{print $t1 - $t0}")" "$*" "$file" >> "$log"
 }
 if [ $ci = 1 ]; then
   run() { # name, overrides...
@@ -68,6 +77,15 @@ if [ $ci = 1 ]; then
   step fig4d "$C" panel "$out/runs/fig4d_12.h5" "$out/runs/fig4b_0.75.h5" --cols width --rows beta --color clone \
     --tile 320 -o "$out/fig4d.png" --title "Fig. 4d (CI size): w = 12 a (stable), 60 a; beta = 0.75"
   step fig4d "$C" movie "$out/runs/fig4d_12.h5" --color clone -o "$out/fig4d_w12.mp4" --size 240
+fi
+# Fig. 5 (bottom) is the theory's own at every size: the fields across the interface (Supplement S4.2) at the
+# contrasts of the Supplement's dispersion figure, kappa = 2 (beta = 0.5) and 0.5 (beta = 2)
+echo "paper: Fig. 5"
+for k in 2 0.5; do
+  step_to "$out/fig5_kappa$k.csv" fig5 "$C" theory fields --kappa $k --Lambda 5 --yI 4 --points 361
+done
+if [ $ci = 1 ]; then
+  :
 else
   echo "paper: Fig. 1a (12 runs at the paper's parameters; resumable: run this again to continue)"
   step fig1a "$C" sweep scenes/fig1a.sweep -o "$out/fig1a"

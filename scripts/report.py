@@ -158,6 +158,42 @@ def fig4d(out):
     return rows, verdict
 
 
+def fig5(out):
+    """The theory's fields across the interface (colony theory fields), plotted; checked against the flux condition."""
+    files = [(k, os.path.join(out, "fig5_kappa%s.csv" % k)) for k in ("2", "0.5")]
+    if not all(os.path.exists(f) for _, f in files):
+        return None
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4))
+    rows = []
+    for a, (k, f) in zip(axes, files):
+        r = list(csv.DictReader(open(f)))
+        y = [float(x["y[chi]"]) for x in r]
+        col = lambda name: [float(x[name]) if x[name] else float("nan") for x in r]
+        a.plot(y, col("q[q_c]"), "k-", lw=2.5, alpha=0.35, label="q_η (both models)")
+        a.plot(y, col("p_mech[q_c]"), "C0--", label="p̃_0 = p (mechanical)")
+        a.plot(y, col("p_nutrient[q_c]"), "C3-", label="p̃_1 (nutrient)")
+        a.plot(y, col("n[n0]"), "C2:", label="n / n0")
+        a.axvline(4, c="gray", lw=0.8)
+        a.set(xlabel="y / χ", ylabel="field / q_c", title="κ_η = %s: Ω⁻ (colony) | Ω⁺ (medium or reservoir)" % k)
+        a.legend(fontsize=7)
+        i = max(j for j in range(len(y)) if y[j] <= 4 + 1e-9)  # the last sample in the colony: y_I (on the grid)
+        rows.append({"kappa": float(k), "y[chi]": y[i], "q_interface[q_c]": float(r[i]["q[q_c]"]), "q_interface_theory[q_c]": 1 / (1 + float(k) / 5),
+                     "p_mech_at_interface[q_c]": float(r[i]["p_mech[q_c]"]),
+                     "p_nutrient_at_interface[q_c]": float(r[i]["p_nutrient[q_c]"])})
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "fig5.png"), dpi=100)
+    plt.close(fig)
+    ok = all(abs(r["y[chi]"] - 4) < 1e-9 and abs(r["q_interface[q_c]"] - r["q_interface_theory[q_c]"]) < 1e-9 and abs(r["p_nutrient_at_interface[q_c]"]) < 1e-9
+             and r["p_mech_at_interface[q_c]"] > 0 for r in rows)
+    verdict = ("theory" if ok else "disagrees") + ": the panel is the theory's own (no run); at the interface the " \
+              "mechanical pressure is q_I = 1/(1 + kappa/Lambda) > 0 while the nutrient model's effective pressure " \
+              "vanishes, and both share q_eta (flux continuity checked in tests/test_analyze.sh)"
+    return rows, verdict
+
+
 FIGURES = [
     ("fig1a", "Fig. 1a: the phase diagram Theta1 x Theta2", fig1a, ["fig1a.png"], ["fig1a.mp4"],
      "Colonies grow from one cell; once R exceeds chi the front advances at u0 I1(R/chi)/I0(R/chi), tending to "
@@ -170,6 +206,9 @@ FIGURES = [
      "wavelength at larger beta."),
     ("fig4d", "Fig. 4d: narrow against wide channel, clone colours", fig4d, ["fig4d.png"], ["fig4d_w12.mp4"],
      "A channel narrower than the unstable band keeps a flat front, and a few clones take it over; a wide one fingers."),
+    ("fig5", "Fig. 5 (bottom): the fields across the interface, mechanical and nutrient", fig5, ["fig5.png"], [],
+     "The mechanical pressure p plays the role of the nutrient deficit: both models share one field q_eta, but the "
+     "nutrient model's effective pressure vanishes at the interface while p does not."),
 ]
 
 REDUCTIONS_CI = {
@@ -178,6 +217,7 @@ REDUCTIONS_CI = {
             "annulus to 6 chi, R = 4 chi.",
     "fig4b": "CI size: chi = 5 a (paper 10 a), w = 60 a (paper 250 a), Theta2 = 1 (paper 10), t = 6 (paper 60).",
     "fig4d": "CI size: beta = 0.75, w = 12 a and 60 a (paper 150 a), chi = 5 a (paper 15 a), t = 6.",
+    "fig5": "None: the theory at kappa = 2 and 0.5, Lambda = 5, the interface at 4 chi.",
 }
 
 CSS = """body{font-family:sans-serif;max-width:1100px;margin:2em auto;padding:0 1em;color:#222;line-height:1.4}
@@ -185,7 +225,7 @@ h1{font-size:1.6em}h2{font-size:1.25em;margin-top:2.2em;border-bottom:1px solid 
 figure{margin:1em 0}img,video{max-width:100%;border:1px solid #ddd}
 table{border-collapse:collapse;font-size:.85em;margin:.8em 0}td,th{border:1px solid #ccc;padding:.2em .5em;text-align:right}
 th{background:#f4f4f4}.claim{font-style:italic}.agrees{color:#1a7f37;font-weight:bold}
-.disagrees{color:#b42318;font-weight:bold}.inconclusive{color:#9a6700;font-weight:bold}.notrun{color:#777}pre{background:#f6f6f6;padding:.6em;overflow-x:auto;font-size:.8em}
+.disagrees{color:#b42318;font-weight:bold}.inconclusive{color:#9a6700;font-weight:bold}.theory{color:#1f4e9a;font-weight:bold}.notrun{color:#777}pre{background:#f6f6f6;padding:.6em;overflow-x:auto;font-size:.8em}
 .small{font-size:.85em;color:#555}"""
 
 
@@ -258,7 +298,7 @@ def main():
             "<table><tr><th>figure</th><th>verdict</th><th>wall time, s</th></tr>"]
     for fid, title, word, wall in summary:
         head.append('<tr><td style="text-align:left"><a href="#%s">%s</a></td><td class="%s">%s</td><td>%.1f</td></tr>' %
-                    (fid, html.escape(title), word if word in ("agrees", "disagrees", "inconclusive") else "notrun", word, wall))
+                    (fid, html.escape(title), word if word in ("agrees", "disagrees", "inconclusive", "theory") else "notrun", word, wall))
     head.append("</table>")
     with open(os.path.join(out, "index.html"), "w") as f:
         f.write("\n".join(head + parts + ["</body></html>\n"]))

@@ -95,6 +95,21 @@ double col_th_sigma_eta(double lam, double kappa, double Lambda, int eta)
     return -2 * (kt * C + d2q0 - eta * k * (C + dq0));
 }
 
+void col_th_interface_fields(double y, double yI, double Lambda, double kappa, col_th_fields *f)
+{
+    /* Supplement S4.2's stationary field, chi = 1, q_c = 1: q = 1 + (q_I - 1) e^(y - y_I) in the colony (y <= y_I,
+     * deep: y_I >> chi), q_I (L - y)/Delta in the passive region (Delta = Lambda = L - y_I), and q_I = 1/(1 + kappa /
+     * Delta) from continuity of the flux, kappa q'(y_I+) = q'(y_I-) (main text Eq. 13 and its interface condition) */
+    const double qI = 1 / (1 + kappa / Lambda), L = yI + Lambda;
+    const int inside = y <= yI;
+    f->q = inside ? 1 + (qI - 1) * exp(y - yI) : y <= L ? qI * (L - y) / Lambda : 0;
+    f->p_mech = f->q;                   /* eta = 0: the pressure is the field, in both regions (main text Eq. 14) */
+    f->p_nutrient = inside ? f->q - qI : NAN; /* eta = 1: q - (alpha n0 - phi), phi = alpha n0 - q_I: 0 at y_I; the
+                                                * exterior supports no stress */
+    f->n = 1 - f->q;                    /* q_1 = alpha (n0 - n), q_c = alpha n0: n/n0 = 1 - q/q_c */
+    f->q_interface = qI;
+}
+
 typedef struct {
     double beta, Lambda;
 } band_par;

@@ -105,6 +105,29 @@ check "theory dispersion --json: sigma_max > 0 with its wavelength and units (be
 "$colony" theory channel --Lambda 3 --medium --points 3 >/dev/null 2>&1; r5=$?
 check "theory refuses --beta for a free front, --Lambda without --medium, dispersion for a scene without a medium, front --from a channel run (exit 2 each: $r1 $r2 $r3 $r4); --Lambda with --medium runs ($r5)" \
   "[ $r1 = 2 ] && [ $r2 = 2 ] && [ $r3 = 2 ] && [ $r4 = 2 ] && [ $r5 = 0 ]"
+# theory fields (Fig. 5 bottom): the S4.2 field is continuous at y_I with kappa q'(y_I+) = q'(y_I-) (the flux
+# condition), checked by one-sided differences of step h = 1e-3 chi, whose error is at most h/2 max|q''| = h/2 (1 - q_I)
+# plus the CSV's rounding (10 digits: 5e-11 a value, so 1e-7 a difference quotient, 3e-7 for left - kappa right);
+# p_nutrient vanishes at y_I, n = 1 - q, q(L) = 0; and q_I is the interface pressure of the channel-with-medium law, whose
+# speed tends to u0 (1 - q_I) (colony theory channel --medium at t = 20: L ~ 11 chi, tanh(L/chi) = 1 within 1e-9)
+"$colony" theory fields --kappa 2 --Lambda 5 --yI 4 --points 9001 > "$tmp/fields.csv" 2>/dev/null
+"$colony" theory fields --beta 0.5 --Lambda 5 --json > "$tmp/qi.json" 2>/dev/null
+"$colony" theory channel --medium --beta 0.5 --Lambda 5 --t-end 20 --json > "$tmp/chm.json" 2>/dev/null
+check "theory fields: continuity and kappa-flux continuity at y_I (within h/2 (1 - q_I)), p_nutrient(y_I) = 0, n = 1 - q, q(L) = 0; q_I = 1 - the medium front's speed" "$py - <<PY
+import csv, json, sys
+r = list(csv.DictReader(open('$tmp/fields.csv')))
+y = [float(x['y[chi]']) for x in r]; q = [float(x['q[q_c]']) for x in r]
+h = y[1] - y[0]; i = min(range(len(y)), key=lambda k: abs(y[k] - 4))
+qI = 1 / (1 + 2 / 5.0)
+left = (q[i] - q[i - 1]) / h; right = (q[i + 1] - q[i]) / h
+ok = abs(y[i] - 4) < 1e-9 and abs(q[i] - qI) < 1e-9 and abs(2 * right - left) <= h / 2 * (1 - qI) + 3e-7
+ok &= abs(float(r[i]['p_nutrient[q_c]'])) < 1e-9 and r[i + 1]['p_nutrient[q_c]'] == ''
+ok &= all(abs(float(x['n[n0]']) - (1 - float(x['q[q_c]']))) < 1e-9 for x in r) and abs(q[-1]) < 1e-9
+j, c = json.load(open('$tmp/qi.json')), json.load(open('$tmp/chm.json'))
+ok &= abs(j['q_interface'] - 1 / (1 + 2 / 5.0)) < 1e-9 and abs(c['speed_final'] - (1 - j['q_interface'])) < 1e-8
+print('# left %.6f, kappa right %.6f, q_I %.6f, medium speed %.9f' % (left, 2 * right, j['q_interface'], c['speed_final']))
+sys.exit(0 if ok else 1)
+PY"
 # clones: the row of w = 40 a holds 28 cells, each its own clone and each alone in its 1 a column (spacing 40/28 a):
 # 28 clones, 28 at the front, 28 sectors at frame 0, exactly; the clones stay 28 (no cell dies); a single-cell
 # colony has 1 clone and 1 sector throughout
