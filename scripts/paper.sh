@@ -26,8 +26,8 @@ ci=0
 if [ "${1:-}" = --ci ]; then ci=1; shift; fi
 case "${1:-}" in -h|--help) sed -n '2,22p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;; -*) echo "paper.sh: unknown option $1" >&2; exit 2 ;; esac
 out=${1:-$([ $ci = 1 ] && echo out/paper_ci || echo out/paper)}
-C=$PWD/build/colony
-[ -x "$C" ] || { echo "paper.sh: $C not found: build first (cmake -S . -B build && cmake --build build)" >&2; exit 2; }
+C=build/colony # relative, as the report shows the commands: run them from the repository's root
+[ -x "$C" ] || { echo "paper.sh: $PWD/$C not found: build first (cmake -S . -B build && cmake --build build)" >&2; exit 2; }
 mkdir -p "$out/runs"
 log="$out/commands.tsv"
 [ -f "$log" ] || printf 'figure\twall_s\tcommand\n' > "$log"
@@ -37,7 +37,9 @@ step() { # figure, command...: run it, record its wall time
   t0=$(date +%s.%N)
   "$@"
   t1=$(date +%s.%N)
-  printf '%s\t%.1f\t%s\n' "$fig" "$(awk "BEGIN{print $t1 - $t0}")" "$*" >> "$log"
+  local cmd
+  cmd=$(printf '%q ' "$@") # shell-quoted: the line runs as it is, from the repository's root
+  printf '%s\t%.1f\t%s\n' "$fig" "$(awk "BEGIN{print $t1 - $t0}")" "${cmd% }" >> "$log"
 }
 step_to() { # file, figure, command...: as step, with the command's standard output into the file
   local file=$1 fig=$2; shift 2
@@ -45,12 +47,14 @@ step_to() { # file, figure, command...: as step, with the command's standard out
   t0=$(date +%s.%N)
   "$@" > "$file"
   t1=$(date +%s.%N)
-  printf '%s\t%.1f\t%s > %s\n' "$fig" "$(awk "BEGIN{print $t1 - $t0}")" "$*" "$file" >> "$log"
+  local cmd
+  cmd=$(printf '%q ' "$@")
+  printf '%s\t%.1f\t%s> %q\n' "$fig" "$(awk "BEGIN{print $t1 - $t0}")" "$cmd" "$file" >> "$log"
 }
 if [ $ci = 1 ]; then
-  run() { # name, overrides...
-    local name=$1; shift
-    "$C" run scenes/ci_free.ini -q --force --threads 2 -o "$out/runs/$name.h5" --set output.profiles=none "$@"
+  run() { # figure, name, overrides...: a free colony (the command recorded as it ran)
+    local fig=$1 name=$2; shift 2
+    step "$fig" "$C" run scenes/ci_free.ini -q --force --threads 2 -o "$out/runs/$name.h5" --set output.profiles=none "$@"
   }
   echo "paper: Fig. 1a"
   step fig1a "$C" sweep scenes/ci_fig1a.sweep -o "$out/fig1a" --threads 1 --progress-every 0
@@ -58,22 +62,22 @@ if [ $ci = 1 ]; then
     --title "Fig. 1a (CI size): free colonies at R = 4 chi, colour = cell size"
   echo "paper: Fig. 2"
   for chi in 2.5 5; do t1=$(awk "BEGIN{print 1/(4*$chi*$chi)}"); for beta in 0.1 0.75; do
-    step fig2 run "fig2_${chi}_${beta}" --set model.theta1=$t1 --set model.theta2=1 --set medium.beta=$beta \
+    run fig2 "fig2_${chi}_${beta}" --set model.theta1=$t1 --set model.theta2=1 --set medium.beta=$beta \
       --set medium.radius=6 --set run.stop_R_chi=4 --set output.frame_dt=0
   done; done
   step fig2 "$C" panel "$out"/runs/fig2_*.h5 --cols chi --rows beta --color type --tile 320 -o "$out/fig2.png" \
     --title "Fig. 2 (CI size): into a passive annulus, Theta2 = 1"
   echo "paper: Fig. 4b, 4d"
-  ch() { # name, width, beta
-    "$C" run scenes/ci_channel.ini -q --force --threads 2 -o "$out/runs/$1.h5" --set geometry.width=$2 --set model.theta1=0.01 \
-      --set model.theta2=1 --set medium.beta=$3 --set medium.thickness=5 --set run.t_end=6 --set run.stop_L_chi=1000 \
-      --set output.frame_dt=1 --set output.profiles=none
+  ch() { # figure, name, width, beta: a channel into a passive slab
+    step "$1" "$C" run scenes/ci_channel.ini -q --force --threads 2 -o "$out/runs/$2.h5" --set geometry.width=$3 \
+      --set model.theta1=0.01 --set model.theta2=1 --set medium.beta=$4 --set medium.thickness=5 --set run.t_end=6 \
+      --set run.stop_L_chi=1000 --set output.frame_dt=1 --set output.profiles=none
   }
-  for beta in 0.02 0.1 0.75; do step fig4b ch "fig4b_$beta" 60 "$beta"; done
+  for beta in 0.02 0.1 0.75; do ch fig4b "fig4b_$beta" 60 "$beta"; done
   step fig4b "$C" panel "$out"/runs/fig4b_*.h5 --cols beta --rows theta2 --color type --tile 320 --sinusoid \
     -o "$out/fig4b.png" --title "Fig. 4b (CI size): channel w = 60 a into a passive slab, chi = 5 a, t = 6"
   step fig4b "$C" movie "$out/runs/fig4b_0.75.h5" --color type -o "$out/fig4b_beta0.75.mp4" --size 480
-  step fig4d ch fig4d_12 12 0.75
+  ch fig4d fig4d_12 12 0.75
   step fig4d "$C" panel "$out/runs/fig4d_12.h5" "$out/runs/fig4b_0.75.h5" --cols width --rows beta --color clone \
     --tile 320 -o "$out/fig4d.png" --title "Fig. 4d (CI size): w = 12 a (stable), 60 a; beta = 0.75"
   step fig4d "$C" movie "$out/runs/fig4d_12.h5" --color clone -o "$out/fig4d_w12.mp4" --size 240
