@@ -167,17 +167,17 @@ static int analyze_fingers(const char *run, long frame, double chi, int json, co
     return 0;
 }
 
-/* colony analyze RUN clones: the clones at the front in every frame (--boundaries: where their sectors meet). */
-static int analyze_clones(const char *run, double chi, int boundaries, col_err *e)
+/* Call row(k, frame, its cells, its size / chi, ctx) for every stored frame of run, with one reader; the first
+ * failure is printed and ends the walk (1). */
+typedef int frame_row_fn(size_t k, const col_frame *fr, const col_cells *c, double size, void *ctx, col_err *e);
+static int each_frame(const char *run, double chi, frame_row_fn *row, void *ctx, col_err *e)
 {
     col_h5_reader *rd;
     if (col_h5_reader_open(&rd, run, e)) {
         col_err_print(e, "colony");
         return 1;
     }
-    printf(boundaries ? "frame,t[t*],size[chi],position[a]\n" : "frame,t[t*],size[chi],clones,front_clones,sectors\n");
     int rc = 0;
-    size_t first = 0, last = 0;
     for (size_t k = 0; k < col_h5_reader_nframes(rd) && !rc; k++) {
         col_frame fr;
         if (col_h5_reader_frame(rd, (long)k, &fr, e)) {
@@ -185,59 +185,61 @@ static int analyze_clones(const char *run, double chi, int boundaries, col_err *
             break;
         }
         const col_cells cells = col_cells_of_frame(&fr);
-        col_clones c;
-        if (col_clones_analyze(&cells, &c, e)) {
-            rc = 1;
-        } else {
-            const double size = col_cells_size(&cells) / chi;
-            if (boundaries)
-                for (size_t q = 0; q < c.boundaries; q++) printf("%zu,%.10g,%.10g,%.10g\n", k, fr.t, size, c.boundary[q]);
-            else
-                printf("%zu,%.10g,%.10g,%zu,%zu,%zu\n", k, fr.t, size, c.clones, c.front_clones, c.sectors);
-            if (k == 0) first = c.sectors;
-            last = c.sectors;
-            col_clones_free(&c);
-        }
+        rc = row(k, &fr, &cells, col_cells_size(&cells) / chi, ctx, e) ? 1 : 0;
         col_frame_free(&fr);
     }
     if (rc) col_err_print(e, "colony");
-    else fprintf(stderr, "# sectors at the front: %zu in the first frame, %zu in the last\n", first, last);
     col_h5_reader_close(rd);
     return rc;
 }
 
-/* colony analyze RUN fingers --spectrum: the front's modes in every frame (one reader for all of them). */
+/* colony analyze RUN clones: the clones at the front in every frame (--boundaries: where their sectors meet). */
+typedef struct clones_ctx {
+    int boundaries;
+    size_t first, last; /* sectors in the first and last frame */
+} clones_ctx;
+
+static int clones_row(size_t k, const col_frame *fr, const col_cells *cells, double size, void *ctx, col_err *e)
+{
+    clones_ctx *x = ctx;
+    col_clones c;
+    COL_TRY(e, col_clones_analyze(cells, &c, e));
+    if (x->boundaries)
+        for (size_t q = 0; q < c.boundaries; q++) printf("%zu,%.10g,%.10g,%.10g\n", k, fr->t, size, c.boundary[q]);
+    else
+        printf("%zu,%.10g,%.10g,%zu,%zu,%zu\n", k, fr->t, size, c.clones, c.front_clones, c.sectors);
+    if (k == 0) x->first = c.sectors;
+    x->last = c.sectors;
+    col_clones_free(&c);
+    return 0;
+}
+
+static int analyze_clones(const char *run, double chi, int boundaries, col_err *e)
+{
+    clones_ctx x = {.boundaries = boundaries};
+    printf(boundaries ? "frame,t[t*],size[chi],position[a]\n" : "frame,t[t*],size[chi],clones,front_clones,sectors\n");
+    const int rc = each_frame(run, chi, clones_row, &x, e);
+    if (!rc) fprintf(stderr, "# sectors at the front: %zu in the first frame, %zu in the last\n", x.first, x.last);
+    return rc;
+}
+
+/* colony analyze RUN fingers --spectrum: the front's modes in every frame. */
+static int spectrum_row(size_t k, const col_frame *fr, const col_cells *cells, double size, void *ctx, col_err *e)
+{
+    const double chi = *(const double *)ctx;
+    col_fingers f;
+    COL_TRY(e, col_fingers_analyze(cells, &f, e));
+    for (size_t m = 1; m <= f.nmodes; m++)
+        printf("%zu,%.10g,%.10g,%zu,%.10g,%.10g,%.10g,%.10g\n", k, fr->t, size, m, f.wavelength[m - 1], f.wavelength[m - 1] / chi,
+               f.amplitude[m - 1], f.phase[m - 1]);
+    col_fingers_free(&f);
+    return 0;
+}
+
 static int analyze_spectrum(const char *run, double chi, col_err *e)
 {
-    col_h5_reader *rd;
-    if (col_h5_reader_open(&rd, run, e)) {
-        col_err_print(e, "colony");
-        return 1;
-    }
     printf("frame,t[t*],size[chi],mode,wavelength[a],wavelength[chi],amplitude[a],phase[rad]\n");
-    int rc = 0;
-    for (size_t k = 0; k < col_h5_reader_nframes(rd) && !rc; k++) {
-        col_frame fr;
-        if (col_h5_reader_frame(rd, (long)k, &fr, e)) {
-            rc = 1;
-            break;
-        }
-        const col_cells cells = col_cells_of_frame(&fr);
-        col_fingers f;
-        if (col_fingers_analyze(&cells, &f, e)) {
-            rc = 1;
-        } else {
-            const double size = col_cells_size(&cells) / chi;
-            for (size_t m = 1; m <= f.nmodes; m++)
-                printf("%zu,%.10g,%.10g,%zu,%.10g,%.10g,%.10g,%.10g\n", k, fr.t, size, m, f.wavelength[m - 1],
-                       f.wavelength[m - 1] / chi, f.amplitude[m - 1], f.phase[m - 1]);
-            col_fingers_free(&f);
-        }
-        col_frame_free(&fr);
-    }
-    if (rc) col_err_print(e, "colony");
-    col_h5_reader_close(rd);
-    return rc;
+    return each_frame(run, chi, spectrum_row, &chi, e);
 }
 
 int colony_cmd_analyze(int argc, char **argv)
