@@ -68,6 +68,68 @@ def fig1a(out):
     return rows, verdict
 
 
+def fig1bc(out):
+    """R(t) and dR/dt of the Fig. 1a runs against the theory started at each run's own R = chi (theory front --from)."""
+    man = os.path.join(out, "fig1a", "manifest.csv")
+    if not os.path.exists(man):
+        return None
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, (a, b) = plt.subplots(1, 2, figsize=(11, 4.2))
+    rows = []
+    for r in csv.DictReader(open(man)):
+        if r["status"] != "done":
+            continue
+        h5 = os.path.join(out, "fig1a", r["file"])
+        m = colony("analyze", h5, "front")
+        t = [float(x["t[t*]"]) for x in m]
+        R = [float(x["size[chi]"]) for x in m]
+        v = [float(x["speed[u0]"]) for x in m]
+        k1 = next((k for k in range(len(R)) if R[k] >= 1), None)
+        if k1 is None:
+            continue
+        th = colony("theory", "front", "--from", h5, "--t0", repr(t[k1]), "--points", "200")
+        tt = [float(x["t[t*]"]) for x in th]
+        Rt = [float(x["size[chi]"]) for x in th]
+        vt = [float(x["speed[u0]"]) for x in th]
+        lab = "Θ1=%s, Θ2=%s" % (r["model.theta1"], r["model.theta2"])
+        line, = a.plot(t, R, ".", ms=2, label=lab)
+        a.plot(tt, Rt, "-", c=line.get_color(), lw=0.8)
+        b.plot(R, v, ".", ms=2, c=line.get_color())
+        b.plot(Rt, vt, "-", c="k", lw=0.6)
+        # the theory from R(t1) = chi on: its first-order discreteness error a/chi accumulates at most (a/chi) u0 per t*,
+        # 2 (a/chi) chi per t*, on top of a/chi (R is a maximum over discrete cells): the bound of tests/test_analyze.sh
+        tol_of = lambda dt: (2 * math.sqrt(float(r["model.theta1"]))) * (2 * dt + 1)
+        worst, ok = 0.0, True
+        for k in range(k1, len(t)):
+            j = next((j for j in range(1, len(tt)) if tt[j] >= t[k]), None)
+            if j is None:
+                continue
+            # linear between the theory's 200 samples: off by at most h^2/8 max R'' (~1e-4 chi here), far below the bound
+            Rth = Rt[j - 1] + (Rt[j] - Rt[j - 1]) * (t[k] - tt[j - 1]) / (tt[j] - tt[j - 1])
+            d = abs(R[k] - Rth)
+            worst = max(worst, d)
+            ok &= d <= tol_of(t[k] - t[k1])
+        rows.append({"Theta1": r["model.theta1"], "Theta2": r["model.theta2"], "t1[t*]": t[k1], "t_end[t*]": t[-1],
+                     "max_deviation[chi]": worst, "bound_at_end[chi]": tol_of(t[-1] - t[k1]),
+                     "verdict": "agrees" if ok else "disagrees"})
+    b.plot([], [], "k-", lw=0.6, label="u0 I1/I0(R/χ) (colony theory front --from)")
+    a.set(xlabel="t / t*", ylabel="R / χ", yscale="log", title="Fig. 1b: R(t), theory (lines) from each run's R = χ")
+    b.set(xlabel="R / χ", ylabel="(dR/dt) / u0", ylim=(0, 1.4), title="Fig. 1c: front speed against I1/I0")
+    a.legend(fontsize=6)
+    b.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "fig1bc.png"), dpi=100)
+    plt.close(fig)
+    if not rows:
+        return None
+    bad = [x for x in rows if x["verdict"] != "agrees"]
+    verdict = ("agrees" if not bad else "disagrees") + ": %d of %d runs stay within the bound (a/chi)(2 (t - t1) + 1) " \
+              "chi of the theory started at their own R = chi" % (len(rows) - len(bad), len(rows))
+    return rows, verdict
+
+
 def fig2(out):
     """Front roughness of free colonies in a passive annulus, beta = 0.1 against 0.75 at each chi."""
     rows = []
@@ -198,6 +260,8 @@ FIGURES = [
     ("fig1a", "Fig. 1a: the phase diagram Theta1 x Theta2", fig1a, ["fig1a.png"], ["fig1a.mp4"],
      "Colonies grow from one cell; once R exceeds chi the front advances at u0 I1(R/chi)/I0(R/chi), tending to "
      "u0 = 2 chi/t*, whatever Theta2 (main text Eq. 10)."),
+    ("fig1bc", "Fig. 1b-c: front position and speed against the theory", fig1bc, ["fig1bc.png"], [],
+     "The front follows dR/dt = u0 I1(R/chi)/I0(R/chi): exponential growth while R < chi, then a constant speed u0."),
     ("fig2", "Fig. 2: free colonies into a passive annulus", fig2, ["fig2.png"], [],
      "A colony pushing a passive medium fingers when the medium is viscous enough: the larger beta, the stronger "
      "the fingering."),
@@ -213,6 +277,7 @@ FIGURES = [
 
 REDUCTIONS_CI = {
     "fig1a": "CI size: Theta1 in {3e-3, 1e-2, 1e-1} (paper down to 1e-4), Theta2 in {0.1, 1, 10}, R = 4 chi (paper 8).",
+    "fig1bc": "CI size: the nine runs of Fig. 1a, Theta1 down to 3e-3 (paper 1e-4), R = 4 chi (paper 8).",
     "fig2": "CI size: chi = 2.5 and 5 a (paper up to ~20 a), beta = 0.1 and 0.75, Theta2 = 1 (paper 0.1 and 10), "
             "annulus to 6 chi, R = 4 chi.",
     "fig4b": "CI size: chi = 5 a (paper 10 a), w = 60 a (paper 250 a), Theta2 = 1 (paper 10), t = 6 (paper 60).",
@@ -284,8 +349,12 @@ def main():
             wr = csv.DictWriter(f, fieldnames=keys)
             wr.writeheader()
             wr.writerows(rows)
-        p.append('<p class="small">Table as CSV: <a href="%s.csv">%s.csv</a>. Made in %.1f s by:</p>' % (fid, fid, wall))
-        p.append("<pre>%s</pre>" % html.escape("\n".join("%s   # %s s" % (s["command"], s["wall_s"]) for s in mine)))
+        if mine:
+            p.append('<p class="small">Table as CSV: <a href="%s.csv">%s.csv</a>. Made in %.1f s by:</p>' % (fid, fid, wall))
+            p.append("<pre>%s</pre>" % html.escape("\n".join("%s   # %s s" % (s["command"], s["wall_s"]) for s in mine)))
+        else:
+            p.append('<p class="small">Table as CSV: <a href="%s.csv">%s.csv</a>. No commands of its own: it measures '
+                     'the runs of a figure above (and calls colony analyze and colony theory).</p>' % (fid, fid))
         summary.append((fid, title, word, wall))
         parts.append("\n".join(p))
     head = ["<!DOCTYPE html>", '<html lang="en"><head><meta charset="utf-8">',
