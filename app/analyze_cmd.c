@@ -54,30 +54,6 @@ static void usage(FILE *f)
             "              position[a] (along the front: x in the channel, the arc from the angle -pi when free)\n");
 }
 
-/* Print one JSON object; values that are not finite become null (JSON has no NaN). */
-static void json_out(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
-static void json_out(const char *fmt, ...)
-{
-    char buf[4096], out[4096];
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(buf, sizeof buf, fmt, ap);
-    va_end(ap);
-    size_t o = 0;
-    for (const char *p = buf; *p && o + 8 < sizeof out;) {
-        const char *q = p[0] == ':' && p[1] == ' ' ? p + 2 : NULL;
-        if (q && *q == '-') q++;
-        if (q && (!strncmp(q, "nan", 3) || !strncmp(q, "inf", 3))) {
-            memcpy(out + o, ": null", 6), o += 6;
-            p = q + 3;
-            continue;
-        }
-        out[o++] = *p++;
-    }
-    out[o] = 0;
-    fputs(out, stdout);
-}
-
 static int analyze_rings(const char *run, double chi, double u0, int json, col_err *e)
 {
     col_frame fr;
@@ -111,7 +87,7 @@ static int analyze_rings(const char *run, double chi, double u0, int json, col_e
     const double R = rg.R, spacing = rg.spacing, tc = rg.t_c, ref = chi * (1 - COL_A_DAUGHTER);
     const size_t tn = rg.cycles;
     if (json)
-        json_out("{\"what\": \"rings\", \"R\": %.10g, \"chi\": %.10g, \"spacing\": %.10g, \"t_c\": %.10g, \"cycles\": %zu, "
+        colony_json_printf("{\"what\": \"rings\", \"R\": %.10g, \"chi\": %.10g, \"spacing\": %.10g, \"t_c\": %.10g, \"cycles\": %zu, "
                "\"u0_tc\": %.10g, \"spacing_over_ref\": %.10g, \"u0_tc_over_ref\": %.10g, \"spacing_over_u0_tc\": %.10g, "
                "\"units\": {\"R\": \"a\", \"chi\": \"a\", \"spacing\": \"a\", \"t_c\": \"t*\", \"u0_tc\": \"a\"}}\n",
                R, chi, spacing, tc, tn, u0 * tc, spacing / ref, u0 * tc / ref, spacing / (u0 * tc));
@@ -146,7 +122,7 @@ static int analyze_fingers(const char *run, long frame, double chi, int json, co
     }
     const int best = f.mode;
     if (json)
-        json_out("{\"what\": \"fingers\", \"geometry\": \"%s\", \"t\": %.10g, \"front_mean\": %.10g, \"roughness\": %.10g, "
+        colony_json_printf("{\"what\": \"fingers\", \"geometry\": \"%s\", \"t\": %.10g, \"front_mean\": %.10g, \"roughness\": %.10g, "
                "\"fingers\": %d, \"wavelength\": %.10g, \"wavelength_chi\": %.10g, \"amplitude\": %.10g, \"median_amplitude\": %.10g, "
                "\"passive\": %zu, \"infiltrated\": %zu, \"infiltrated_fraction\": %.10g, "
                "\"units\": {\"t\": \"t*\", \"front_mean\": \"a\", \"roughness\": \"a\", \"wavelength\": \"a\", "
@@ -342,7 +318,7 @@ int colony_cmd_analyze(int argc, char **argv)
                 for (size_t k = 0; k < n; k++) printf("%.10g,%.10g,%.10g,%.10g\n", t[k], f.size[k], f.speed[k], f.speed_theory[k]);
             }
             if (json)
-                json_out("{\"what\": \"front\", \"geometry\": \"%s\", \"chi\": %.10g, \"u0\": %.10g, \"t_final\": %.10g, "
+                colony_json_printf("{\"what\": \"front\", \"geometry\": \"%s\", \"chi\": %.10g, \"u0\": %.10g, \"t_final\": %.10g, "
                        "\"size_final\": %.10g, \"late_speed\": %.10g, \"late_speed_theory\": %.10g, \"late_from_size\": %.10g, "
                        "\"units\": {\"chi\": \"a\", \"u0\": \"a/t*\", \"t_final\": \"t*\", \"size_final\": \"chi\", "
                        "\"late_speed\": \"u0\", \"late_speed_theory\": \"u0\", \"late_from_size\": \"chi\"}}\n",
@@ -363,7 +339,7 @@ int colony_cmd_analyze(int argc, char **argv)
                 for (size_t k = 0; k < n; k++) printf("%.10g,%.10g,%.10g,%.10g,%.10g\n", t[k], A[k], g.dAdt[k], g.g[k], g.g_theory[k]);
             }
             if (json)
-                json_out("{\"what\": \"growth\", \"geometry\": \"%s\", \"A_final\": %.10g, \"g_late\": %.10g, \"g_late_theory\": %.10g, "
+                colony_json_printf("{\"what\": \"growth\", \"geometry\": \"%s\", \"A_final\": %.10g, \"g_late\": %.10g, \"g_late_theory\": %.10g, "
                        "\"units\": {\"A_final\": \"a^2\", \"g_late\": \"nu/a\", \"g_late_theory\": \"nu/a\"}}\n",
                        channel ? "channel" : "free", n ? A[n - 1] : 0.0, g.g_late, g.g_late_theory);
             col_growth_free(&g);
@@ -440,7 +416,7 @@ int colony_cmd_analyze(int argc, char **argv)
                            p.p[k], p.sxx[k], p.sxy[k], p.syy[k], p.d_theory[k], p.u_theory[k]);
             }
             if (json)
-                json_out("{\"what\": \"profiles\", \"frame\": %ld, \"t\": %.10g, \"size\": %.10g, \"bins\": %d, \"rms_d\": %.10g, "
+                colony_json_printf("{\"what\": \"profiles\", \"frame\": %ld, \"t\": %.10g, \"size\": %.10g, \"bins\": %d, \"rms_d\": %.10g, "
                        "\"rms_u\": %.10g, \"units\": {\"t\": \"t*\", \"size\": \"chi\", \"rms_d\": \"d_c\", \"rms_u\": \"u0\"}}\n", K, fr.t, p.size, p.bins, p.rms_d, p.rms_u);
             else
                 fprintf(stderr, "# frame %ld, t = %.4g, size %.3f chi: rms(d/d_c - theory) = %.4f, rms(u/u0 - theory) = %.4f over %d bins\n", K,

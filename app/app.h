@@ -124,6 +124,9 @@ void colony_picture_usage(FILE *f, const colony_picture_opts *p);
 /* The frame index --frame or --at picks among the frames of an open run (-1: the last); -2 with e filled when
  * --at is given and a frame cannot be read. */
 long colony_picture_frame(const colony_picture_opts *p, col_h5_reader *rd, col_err *e);
+/* printf to stdout for JSON: a "key": value whose value prints as nan or inf (either sign) becomes null (JSON has
+ * neither); for the --json outputs of analyze and theory. At most 4 KiB a call. */
+void colony_json_printf(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
 /* min..max comma-separated numbers within r (or "0" for none when zero_ok) into v */
 int colony_opt_list(colony_opts *o, double *v, int min, int max, col_range r, int zero_ok);
 #define COLONY_ANY ((col_range){-INFINITY, INFINITY, 1, 1})

@@ -415,3 +415,26 @@ const char *colony_opt_file(colony_opts *o, const char *ext)
                         "this option writes)", o->name, v, ext, ext);
     return NULL;
 }
+
+/* JSON has no NaN or infinity: a value printed as nan or inf after ": " becomes null */
+void colony_json_printf(const char *fmt, ...)
+{
+    char buf[4096], out[4096];
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(buf, sizeof buf, fmt, ap);
+    va_end(ap);
+    size_t o = 0;
+    for (const char *p = buf; *p && o + 8 < sizeof out;) {
+        const char *q = p[0] == ':' && p[1] == ' ' ? p + 2 : NULL;
+        if (q && *q == '-') q++;
+        if (q && (!strncmp(q, "nan", 3) || !strncmp(q, "inf", 3))) {
+            memcpy(out + o, ": null", 6), o += 6;
+            p = q + 3;
+            continue;
+        }
+        out[o++] = *p++;
+    }
+    out[o] = 0;
+    fputs(out, stdout);
+}

@@ -97,12 +97,8 @@ static int read_run_model(const char *run, run_model *m, col_err *e)
     return 0;
 }
 
-/* Print one JSON object; values that are not finite become null (JSON has no NaN). */
-static void json_num(const char *key, double v, int last)
-{
-    if (isfinite(v)) printf("\"%s\": %.10g%s", key, v, last ? "" : ", ");
-    else printf("\"%s\": null%s", key, last ? "" : ", ");
-}
+/* "key": value, (or the last one without the comma), null when not finite */
+static void json_num(const char *key, double v, int last) { colony_json_printf("\"%s\": %.10g%s", key, v, last ? "" : ", "); }
 
 int colony_cmd_theory(int argc, char **argv)
 {

@@ -79,6 +79,8 @@ double col_scene_beta_min(const col_scene *sc);
 double col_scene_initial_particles(const col_scene *sc);
 /* Of them, the active cells (an upper bound: a row's width, a block's area at the densest, a disc's founders). */
 double col_scene_initial_cells(const col_scene *sc);
+/* cells = disc: the radius (a) of the disc its founders fill, sqrt(2 sqrt 3 N / pi) (one lattice site per 2 sqrt 3 a^2). */
+double col_scene_disc_radius(const col_scene *sc);
 /* The documentation of every scene key, from the table that parses them: markdown (the key section of
  * scenes/README.md, which tests/test_scene_doc.sh compares) or plain text for a terminal. malloc'ed; NULL
  * when out of memory. */

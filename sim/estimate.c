@@ -47,10 +47,10 @@ int col_scene_estimate(const col_scene *sc, col_estimate *est, col_err *e)
     const double chi = col_chi(sc->theta1);
     const int channel = sc->geometry == COL_GEOM_CHANNEL;
     const double medium = sc->has_medium ? col_scene_initial_particles(sc) - col_scene_initial_cells(sc) : 0;
-    /* the initial colony's size: one cell (radius a), a row (height a), a block, or a disc of founders on the
-     * lattice of one site per 2 sqrt 3 a^2 (radius sqrt(2 sqrt 3 N / pi) + a) */
+    /* the initial colony's size: one cell (radius a), a row (height a), a block, or a disc of founders (its radius
+     * plus a cell's) */
     double lam = channel && sc->init_cells == COL_INIT_BLOCK ? sc->init_depth : 1 / chi;
-    if (!channel && sc->init_cells == COL_INIT_DISC) lam = (sqrt(2 * sqrt(3.0) * (double)sc->init_founders / M_PI) + 1) / chi;
+    if (!channel && sc->init_cells == COL_INIT_DISC) lam = (col_scene_disc_radius(sc) + 1) / chi;
     const double stop_lam = channel ? sc->stop_L_chi : sc->stop_R_chi;
     const col_cost_query q = {sc->theta1, sc->theta2, col_scene_beta_min(sc), sc->dt_auto ? 0 : sc->dt};
     const double evals_per_t = in->cost ? in->cost(&q) : NAN;

@@ -977,6 +977,12 @@ double col_scene_initial_cells(const col_scene *sc)
     return sc->init_cells == COL_INIT_DISC ? (double)sc->init_founders : 1;
 }
 
+double col_scene_disc_radius(const col_scene *sc)
+{
+    /* the lattice holds one site per 2 sqrt 3 a^2: N founders fill a disc of that area */
+    return sqrt(2 * sqrt(3.0) * (double)sc->init_founders / M_PI);
+}
+
 double col_scene_initial_particles(const col_scene *sc)
 {
     const double chi = col_chi(sc->theta1), dense = 1 / (M_PI * 0.7 * 0.7); /* per a^2: no radius is below 0.7 a */
@@ -1053,8 +1059,8 @@ static int cross_check(ctx *c)
         return -1;
     }
     if (sc->init_cells == COL_INIT_DISC && given(c, K_STOP_R_CHI)) {
-        /* the disc's R (Methods) is about its lattice radius sqrt(2 sqrt 3 N / pi) a: a stop inside it ends at once */
-        const double R0 = sqrt(2 * sqrt(3.0) * (double)sc->init_founders / M_PI), chi = col_chi(sc->theta1);
+        /* the disc's R (Methods) is about its lattice radius: a stop inside it ends at once */
+        const double R0 = col_scene_disc_radius(sc), chi = col_chi(sc->theta1);
         if (!(sc->stop_R_chi * chi > R0)) {
             char what[256];
             snprintf(what, sizeof what, "%g chi = %g a is inside the initial disc of %ld founders (radius ~%.3g a): the "
