@@ -133,14 +133,11 @@ for f in full/runs/*.h5; do $py "$here/tests/h5compare.py" "$f" "int/runs/$(base
 check "... the rerun completes them: exit 0, the files equal the uninterrupted sweep's ($same of 8)" "[ $st -eq 0 ] && [ $same -eq 8 ]"
 
 # killed twice: once in its first part and once while being continued; then completed
-cat >one.sweep <<'EOF2'
-[sweep]
-scene = s.ini
-[grid]
-model.theta2 = 1
-[set]
-run.t_end = 10
-EOF2
+one_run_sweep() { # FILE [SET LINES...]: a sweep of one run of s.ini at Theta2 = 1 to t = 10
+  local f=$1; shift
+  printf '%s\n' '[sweep]' 'scene = s.ini' '[grid]' 'model.theta2 = 1' '[set]' 'run.t_end = 10' "$@" >"$f"
+}
+one_run_sweep one.sweep
 "$colony" sweep one.sweep -o onefull 2>/dev/null
 killgroup() { kill -9 -- -"$(ps -o pgid= "$1" | tr -d ' ')"; wait "$1" 2>/dev/null; }
 setsid "$colony" sweep one.sweep -o twice 2>/dev/null &
@@ -157,16 +154,7 @@ check "killed twice (the second time while continued: $pieces): the next sweep c
   "[ $st -eq 0 ] && echo '$pieces' | grep -q 'cont.h5.part' && $py $here/tests/h5compare.py onefull/runs/theta2=1.h5 twice/runs/theta2=1.h5"
 
 # restart points in the checkpoint only: a wall_time-limited run still advances from sweep to sweep
-cat >ck.sweep <<'EOF2'
-[sweep]
-scene = s.ini
-[grid]
-model.theta2 = 1
-[set]
-run.t_end = 10
-run.wall_time = 1
-output.restart_points = checkpoint
-EOF2
+one_run_sweep ck.sweep 'run.wall_time = 1' 'output.restart_points = checkpoint'
 ts=""
 for round in $(seq 12); do
   "$colony" sweep ck.sweep -o ck 2>/dev/null; st=$?
