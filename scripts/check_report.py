@@ -6,7 +6,7 @@ exists, and the console has no error. Saves a screenshot of the whole page.
 
     /usr/bin/python3 scripts/check_report.py OUT/index.html [--screenshot PNG]   (default OUT/report_screenshot.png)
 
-Exit 0 when all holds, 1 with the failures listed, 2 when the browser cannot be started.
+Exit 0 when all holds, 1 with the failures listed, 2 on bad usage or when the browser cannot be started.
 """
 import os
 import sys
@@ -19,13 +19,23 @@ from selenium.webdriver.chrome.service import Service
 
 def main():
     args = sys.argv[1:]
+    if any(a in ("-h", "--help") for a in args):
+        print(__doc__.strip())
+        return 0
     shot = None
     if "--screenshot" in args:
         k = args.index("--screenshot")
-        shot = args[k + 1] if k + 1 < len(args) else sys.exit("check_report.py: --screenshot needs a file")
+        if k + 1 >= len(args):
+            print("check_report.py: --screenshot needs a file", file=sys.stderr)
+            return 2
+        shot = args[k + 1]
         del args[k:k + 2]
-    if len(args) != 1 or not os.path.isfile(args[0]):
-        sys.exit("usage: scripts/check_report.py OUT/index.html [--screenshot PNG]")
+    if len(args) != 1 or args[0].startswith("-"):
+        print("usage: scripts/check_report.py OUT/index.html [--screenshot PNG]", file=sys.stderr)
+        return 2
+    if not os.path.isfile(args[0]):
+        print("check_report.py: %s: no such file" % args[0], file=sys.stderr)
+        return 2
     page = os.path.abspath(args[0])
     shot = shot or os.path.join(os.path.dirname(page), "report_screenshot.png")
     opts = webdriver.ChromeOptions()

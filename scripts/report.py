@@ -310,10 +310,17 @@ def table_html(rows):
 
 
 def main():
-    args = [a for a in sys.argv[1:] if not a.startswith("--")]
-    if len(args) != 1 or any(a not in ("--ci",) for a in sys.argv[1:] if a.startswith("--")):
-        sys.exit("usage: scripts/report.py OUT [--ci]")
+    if any(a in ("-h", "--help") for a in sys.argv[1:]):
+        print(__doc__.strip())
+        return
+    args = [a for a in sys.argv[1:] if not a.startswith("-")]
+    if len(args) != 1 or any(a != "--ci" for a in sys.argv[1:] if a.startswith("-")):
+        print("usage: scripts/report.py OUT [--ci]", file=sys.stderr)
+        sys.exit(2)
     out, ci = args[0], "--ci" in sys.argv
+    if not os.path.isdir(out):
+        print("report.py: %s: no such folder (the OUT of scripts/paper.sh)" % out, file=sys.stderr)
+        sys.exit(2)
     steps = list(csv.DictReader(open(os.path.join(out, "commands.tsv")), delimiter="\t")) \
         if os.path.exists(os.path.join(out, "commands.tsv")) else []
     parts, summary = [], []
