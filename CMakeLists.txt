@@ -45,9 +45,11 @@ target_include_directories(colony_err PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_DI
 file(GLOB COLONY_SIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/sim/*.c)
 list(REMOVE_ITEM COLONY_SIM_SOURCES ${CMAKE_SOURCE_DIR}/sim/error.c)
 add_library(colony_sim STATIC ${COLONY_SIM_SOURCES})
-# The force loop's per-cell sums may be vectorised (reassociated): measured 1.9x faster. Each cell's sum
-# is still computed the same way whatever the thread count, so runs stay bit-reproducible for a build.
-# Only this file: elsewhere isfinite() and exact rounding must keep their meaning.
+# The grid path's and the subset's per-cell sums (forces.c) may be vectorised along a row (reassociated):
+# measured 1.9x faster. Each cell's sum is still computed the same way whatever the thread count, so runs stay
+# bit-reproducible for a build. Only this file: elsewhere isfinite() and exact rounding must keep their meaning.
+# The list kernel (sim/pair_kernel.c, most of a run's time) is not reassociated: it vectorises across cells,
+# each lane in the scalar's order, so its scalar, AVX2 and AVX-512 versions give the same bits.
 set_source_files_properties(${CMAKE_SOURCE_DIR}/sim/forces.c PROPERTIES
   COMPILE_OPTIONS "-O3;-fassociative-math;-fno-signed-zeros;-fno-trapping-math")
 target_include_directories(colony_sim PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include/colony>)

@@ -152,6 +152,14 @@ int main(int argc, char **argv)
         col_err_print(&e, "colony");
         return 1;
     }
+    /* COLONY_KERNEL=avx512|avx2|scalar: the force kernel's instruction set (all give the same bits; for
+     * timing them side by side and for checking that they agree) */
+    const char *kernel = getenv("COLONY_KERNEL");
+    if (kernel && *kernel && col_pair_kernel_set(kernel)) {
+        fprintf(stderr, "colony: COLONY_KERNEL=%s: expected avx512, avx2 or scalar, one this CPU has (the widest is %s)\n",
+                kernel, col_pair_kernel());
+        return 2;
+    }
     if (argc > 1 && !strcmp(argv[1], "--version")) return cmd_version(0, NULL);
     return dispatch(&colony, argc - 1, argv + 1);
 }

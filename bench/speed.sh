@@ -13,6 +13,8 @@
 # --base REV: the baseline (default 76e1b89, main before issue 11's cheaper steps). --threads: default 2.
 # COLONY_BIN=PATH: the current build to time (default ./build/colony; a relative PATH is from the repository root;
 # point it at a copy of the build so that a rebuild during the run cannot change it).
+# OpenMP's wait policy is the caller's (unset: libgomp spins a while at each barrier before it sleeps, what a
+# user gets; OMP_WAIT_POLICY=passive sleeps at once, measured 1.2x slower on fig1_free to R = 3 chi).
 # Output files go to a temporary folder and are deleted; the table goes to stdout, the runs' summaries
 # to out/bench/speed_<case>_<variant>.log.
 set -euo pipefail
@@ -66,7 +68,7 @@ for c in "${cases[@]}"; do
     bin=$cur; [ $v = base ] && bin=$basebin
     log=out/bench/speed_${c}_$v.log
     # shellcheck disable=SC2046
-    OMP_WAIT_POLICY=passive "$bin" run $(args_of "$c") --threads "$threads" --force -o "$tmp/$c.$v.h5" 2> "$log" || {
+    "$bin" run $(args_of "$c") --threads "$threads" -o "$tmp/$c.$v.h5" 2> "$log" || {
       echo "speed: $c ($v) failed, see $log" >&2; exit 1; }
     # the run's summary lines: "... steps = S, ..., wall W s, ..." and "per step (...): E force evaluations ...,
     # X of the force evaluations were division-relaxation substeps; R steps redone" (builds before 2026-12-17:

@@ -127,7 +127,16 @@ typedef struct col_nlist {
     int since_sort;        /* builds since the cells were last sorted into grid order */
     int64_t builds;        /* builds so far (statistics) */
     int streak;            /* consecutive steps that began with divisions */
+    /* the rows again, for the AVX-512 force kernel (sim/pair_kernel.c): blocks of COL_ELL_LANES cells, block b
+     * holding its longest row's count of slots, slot m of the block's cells at ell[ell_off[b] + m * LANES + q];
+     * a row's slots past its end hold the cell itself (masked in the kernel). Built only for that kernel. */
+    int *ell, *ell_off;
+    size_t ell_cap, ell_off_cap;
+    int ell_valid;         /* ell describes the current rows */
+    double *xya;           /* kernel scratch: x, y, a and a pad per cell, packed at each evaluation */
+    size_t xya_cap;
 } col_nlist;
+#define COL_ELL_LANES 8
 
 /* Stiffest-mode bookkeeping for dt = auto (sim/stability.c). */
 typedef struct col_dtctl {
@@ -270,6 +279,15 @@ int col_forces_quiet(col_sim *s, col_err *e);
 /* Rates of the m cells idx[0..m) alone from the standing Verlet list (no list update, no health test): a
  * relaxation that moves only these cells, a little. Their rows must still hold every contact. */
 void col_forces_subset(col_sim *s, const int *idx, size_t m);
+/* Each cell's pair sums over its list row (sim/pair_kernel.c): fx, fy = sum_j d_ij H(d_ij) rhat_ij and dsum =
+ * sum_j d_ij H(d_ij), Eqs. (1)-(2), into arrays of n; needs a valid list. Parallel over cells. Fails only
+ * when out of memory (the AVX-512 kernel's packed copy of the positions). */
+int col_pair_sums(col_sim *s, double *fx, double *fy, double *dsum, col_err *e);
+/* The instruction set of that kernel: "avx512", "avx2" or "scalar" (the widest this CPU has, unless set).
+ * All give the same bits: each vector lane is one cell, adding its row in order with the scalar's operations. */
+const char *col_pair_kernel(void);
+/* Use the named kernel from now on: 0, or -1 if the name is unknown or this CPU lacks the instructions. */
+int col_pair_kernel_set(const char *name);
 /* Jacobian of the rates (dx, dy, da per cell, 3n vector) applied to v, into out; needs a valid list. */
 void col_jacobian_apply(const col_sim *s, const double *v, double *out);
 

@@ -135,48 +135,20 @@ static void forces_grid(col_sim *s)
     if (check) s->health_bad = bad, s->health_ready = 1;
 }
 
-/* The list kernel, compiled twice (x86-64 baseline and AVX2, chosen when the program loads). */
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
-#define COL_KERNEL_CLONES __attribute__((target_clones("avx2", "default")))
-#else
-#define COL_KERNEL_CLONES
-#endif
-COL_KERNEL_CLONES
-static void forces_list(col_sim *s)
+/* The list path: the pair sums from the kernel (sim/pair_kernel.c), then the per-cell tail (mobility,
+ * wall, health) over the same cells. */
+static int forces_list(col_sim *s, col_err *e)
 {
-    const col_nlist *l = &s->nl;
-    const int periodic = s->geometry == COL_GEOM_CHANNEL;
-    const double w = periodic ? s->width : 0, hw = 0.5 * w;
-    const double *restrict xs = s->x, *restrict ys = s->y, *restrict as = s->a;
-    double *restrict vxs = s->vx, *restrict vys = s->vy, *restrict ds = s->d;
     const long n = (long)s->n;
     const int check = s->health_pending;
     const rates_ctx rc = rates_ctx_of(s);
     long bad = n;
-
-    /* two passes over the same static blocks (no barrier needed): the pair sums, whose short rows then
-     * overlap in the pipeline, and the per-cell tail (mobility, wall, health), which would otherwise
-     * serialise each row's end */
-#pragma omp parallel if (s->n > s->omp_min)
-    {
-#pragma omp for schedule(static) nowait
-        for (long i = 0; i < n; i++) {
-            const double xk = xs[i], yk = ys[i], ak = as[i];
-            const int *restrict row = l->list + l->off[i];
-            const int cnt = l->off[i + 1] - l->off[i];
-            double fx = 0, fy = 0, dsum = 0;
-            /* branch-free: list entries out of contact contribute exact zeros */
-            for (int m = 0; m < cnt; m++) {
-                const int j = row[m];
-                pair_add(xs[j] - xk, ys[j] - yk, ak + as[j], periodic, w, hw, &fx, &fy, &dsum);
-            }
-            vxs[i] = fx, vys[i] = fy, ds[i] = dsum;
-        }
-#pragma omp for schedule(static) reduction(min : bad)
-        for (long i = 0; i < n; i++)
-            if (cell_rates(s, &rc, i, vxs[i], vys[i], ds[i])) bad = i < bad ? i : bad;
-    }
+    COL_TRY(e, col_pair_sums(s, s->vx, s->vy, s->d, e));
+#pragma omp parallel for schedule(static) reduction(min : bad) if (s->n > s->omp_min)
+    for (long i = 0; i < n; i++)
+        if (cell_rates(s, &rc, i, s->vx[i], s->vy[i], s->d[i])) bad = i < bad ? i : bad;
     if (check) s->health_bad = bad, s->health_ready = 1;
+    return 0;
 }
 
 void col_forces_subset(col_sim *s, const int *idx, size_t m)
@@ -212,7 +184,7 @@ static int forces(col_sim *s, int allow_sort, col_err *e)
         return 0;
     }
     if (col_nlist_update(s, allow_sort, e) < 0) return col_err_push(e, __func__, __LINE__);
-    forces_list(s);
+    COL_TRY(e, forces_list(s, e));
     s->rates_valid = 1;
     return 0;
 }

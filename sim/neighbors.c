@@ -160,22 +160,29 @@ void col_nlist_free(col_nlist *l)
     free(l->x0);
     free(l->y0);
     free(l->a0);
+    free(l->ell);
+    free(l->ell_off);
+    free(l->xya);
     const double skin = l->skin;
     memset(l, 0, sizeof *l);
     l->skin = skin;
 }
 
-/* Largest displacement plus growth of any cell since the build (minimum image across a periodic seam).
- * A max is exact in any order, so the rebuild decision does not depend on the thread count. */
-static double max_drift(const col_sim *s)
+#if defined(__x86_64__) && defined(__GNUC__)
+#define COL_X86_SIMD 1
+#include <immintrin.h>
+#endif
+
+/* The AVX-512 loops below are used when the force kernel is (col_pair_kernel(): the CPU has it and
+ * COLONY_KERNEL does not say otherwise). A max is exact in any order and a row's entries are appended in
+ * the candidates' order, so they give the scalar loops' results exactly. */
+static int use_avx512(void) { return !strcmp(col_pair_kernel(), "avx512"); }
+
+/* |r - r0| + max(a - a0, 0) of cells i0 .. i1, the largest (and m if larger). */
+static double drift_scalar(const col_nlist *l, const col_sim *s, long i0, long i1, int periodic, double w, double hw,
+                           double m)
 {
-    const col_nlist *l = &s->nl;
-    const long n = (long)s->n;
-    const int periodic = s->geometry == COL_GEOM_CHANNEL;
-    const double w = s->width, hw = 0.5 * w;
-    double m = 0;
-#pragma omp parallel for schedule(static) reduction(max : m) if (s->n > s->omp_min)
-    for (long i = 0; i < n; i++) {
+    for (long i = i0; i < i1; i++) {
         double dx = s->x[i] - l->x0[i];
         const double dy = s->y[i] - l->y0[i], da = s->a[i] - l->a0[i];
         if (periodic) dx = col_min_image(dx, w, hw);
@@ -185,45 +192,164 @@ static double max_drift(const col_sim *s)
     return m;
 }
 
-/* Fill the rows from the grid; returns the longest row (rows longer than the stride are cut: caller retries). */
+#ifdef COL_X86_SIMD
+__attribute__((target("avx512f"))) static double drift_avx512(const col_nlist *l, const col_sim *s, long i0, long i1,
+                                                              int periodic, double w, double hw, double m)
+{
+    const __m512d zero = _mm512_setzero_pd(), vw = _mm512_set1_pd(w), vhw = _mm512_set1_pd(hw),
+                  mhw = _mm512_set1_pd(-hw);
+    __m512d mv = _mm512_set1_pd(m);
+    long i = i0;
+    for (; i + 8 <= i1; i += 8) {
+        __m512d dx = _mm512_sub_pd(_mm512_loadu_pd(s->x + i), _mm512_loadu_pd(l->x0 + i));
+        const __m512d dy = _mm512_sub_pd(_mm512_loadu_pd(s->y + i), _mm512_loadu_pd(l->y0 + i));
+        const __m512d da = _mm512_sub_pd(_mm512_loadu_pd(s->a + i), _mm512_loadu_pd(l->a0 + i));
+        if (periodic) {
+            const __mmask8 hi = _mm512_cmp_pd_mask(dx, vhw, _CMP_GT_OQ), lo = _mm512_cmp_pd_mask(dx, mhw, _CMP_LT_OQ);
+            dx = _mm512_mask_sub_pd(dx, hi, dx, vw);
+            dx = _mm512_mask_add_pd(dx, lo, dx, vw);
+        }
+        const __m512d dap = _mm512_maskz_mov_pd(_mm512_cmp_pd_mask(da, zero, _CMP_GT_OQ), da);
+        const __m512d v = _mm512_add_pd(_mm512_sqrt_pd(_mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dy, dy))), dap);
+        mv = _mm512_mask_mov_pd(mv, _mm512_cmp_pd_mask(v, mv, _CMP_GT_OQ), v);
+    }
+    double lanes[8];
+    _mm512_storeu_pd(lanes, mv);
+    for (int q = 0; q < 8; q++) m = lanes[q] > m ? lanes[q] : m;
+    return drift_scalar(l, s, i, i1, periodic, w, hw, m);
+}
+#endif
+
+/* Largest displacement plus growth of any cell since the build (minimum image across a periodic seam).
+ * A max is exact in any order, so the rebuild decision does not depend on the thread count. */
+static double max_drift(const col_sim *s)
+{
+    const col_nlist *l = &s->nl;
+    const long n = (long)s->n, block = 1024, nb = (n + block - 1) / block;
+    const int periodic = s->geometry == COL_GEOM_CHANNEL;
+    const double w = s->width, hw = 0.5 * w;
+    const int wide = use_avx512();
+    double m = 0;
+#pragma omp parallel for schedule(static) reduction(max : m) if (s->n > s->omp_min)
+    for (long b = 0; b < nb; b++) {
+        const long i0 = b * block, i1 = i0 + block < n ? i0 + block : n;
+#ifdef COL_X86_SIMD
+        if (wide) {
+            m = drift_avx512(l, s, i0, i1, periodic, w, hw, m);
+            continue;
+        }
+#endif
+        m = drift_scalar(l, s, i0, i1, periodic, w, hw, m);
+    }
+    (void)wide;
+    return m;
+}
+
+/* The candidates q2 in [lo, hi) of grid-sorted cell k within reach + a_q2 of (xk, yk), appended to row from
+ * slot m in their order; returns the new count (rows longer than stride are cut at the spare slot). */
+typedef struct {
+    const col_grid *g;
+    int periodic, stride;
+    double w, hw;
+} rows_ctx;
+
+static inline int take_scalar(const rows_ctx *c, int k, double xk, double yk, double reach, int lo, int hi, int *row,
+                              int m)
+{
+    const col_grid *g = c->g;
+    /* branch-free append: about half the candidates are taken, so a branch mispredicts often (measured: the
+     * build was ~7 force evaluations on Fig. 4b, 31 % of a late step) */
+    for (int q2 = lo; q2 < hi; q2++) {
+        double dx = g->xs[q2] - xk;
+        const double dy = g->ys[q2] - yk, sr = reach + g->as[q2];
+        if (c->periodic) dx = col_min_image(dx, c->w, c->hw);
+        const int take = (q2 != k) & (dx * dx + dy * dy < sr * sr);
+        row[m < c->stride ? m : c->stride] = g->order[q2]; /* slot stride: the row's spare */
+        m += take;
+    }
+    return m;
+}
+
+#ifdef COL_X86_SIMD
+__attribute__((target("avx512f"))) static int take_avx512(const rows_ctx *c, int k, double xk, double yk, double reach,
+                                                          int lo, int hi, int *row, int m)
+{
+    const col_grid *g = c->g;
+    const __m512d vx = _mm512_set1_pd(xk), vy = _mm512_set1_pd(yk), vr = _mm512_set1_pd(reach);
+    const __m512d vw = _mm512_set1_pd(c->w), vhw = _mm512_set1_pd(c->hw), mhw = _mm512_set1_pd(-c->hw);
+    const __m512i lane = _mm512_set_epi32(15, 14, 13, 12, 11, 10, 9, 8, 7, 6, 5, 4, 3, 2, 1, 0);
+    int q2 = lo;
+    /* 8 candidates at a time while the 8 slots from m stay inside this row's stride + 1 */
+    for (; q2 < hi && m + 8 <= c->stride + 1; q2 += 8) {
+        const int left = hi - q2;
+        const __mmask8 in = left >= 8 ? 0xff : (__mmask8)((1u << left) - 1);
+        __m512d dx = _mm512_sub_pd(_mm512_maskz_loadu_pd(in, g->xs + q2), vx);
+        const __m512d dy = _mm512_sub_pd(_mm512_maskz_loadu_pd(in, g->ys + q2), vy);
+        const __m512d sr = _mm512_add_pd(vr, _mm512_maskz_loadu_pd(in, g->as + q2));
+        if (c->periodic) {
+            const __mmask8 hi2 = _mm512_cmp_pd_mask(dx, vhw, _CMP_GT_OQ), lo2 = _mm512_cmp_pd_mask(dx, mhw, _CMP_LT_OQ);
+            dx = _mm512_mask_sub_pd(dx, hi2, dx, vw);
+            dx = _mm512_mask_add_pd(dx, lo2, dx, vw);
+        }
+        const __m512d r2 = _mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dy, dy));
+        __mmask8 take = _mm512_cmp_pd_mask(r2, _mm512_mul_pd(sr, sr), _CMP_LT_OQ) & in;
+        const __mmask16 self = _mm512_cmpeq_epi32_mask(_mm512_add_epi32(lane, _mm512_set1_epi32(q2)), _mm512_set1_epi32(k));
+        take &= (__mmask8)~self;
+        const __m512i ids = _mm512_maskz_loadu_epi32((__mmask16)in, g->order + q2);
+        /* compress in a register, then one plain store: a compressing store to memory is slow on some CPUs */
+        const __m512i packed = _mm512_maskz_compress_epi32((__mmask16)take, ids);
+        _mm256_storeu_si256((__m256i *)(row + m), _mm512_castsi512_si256(packed));
+        m += __builtin_popcount((unsigned)take);
+    }
+    return take_scalar(c, k, xk, yk, reach, q2, hi, row, m);
+}
+#endif
+
+/* Fill the rows from the grid; returns the longest row (rows longer than the stride are cut: caller retries).
+ * A row lists its candidates grid column by column, in the order cols[] gives (adjacent columns of one grid
+ * row are adjacent in memory: one run of candidates). */
 static int fill_rows(col_sim *s)
 {
     const col_grid *g = &s->grid;
     col_nlist *l = &s->nl;
-    const int periodic = g->periodic_x, stride = l->stride;
-    const double w = g->width, hw = 0.5 * w, skin = l->skin;
+    const rows_ctx rc = {g, g->periodic_x, l->stride, g->width, 0.5 * g->width};
+    const double skin = l->skin;
     const int ncell = g->nx * g->ny;
+    const int wide = use_avx512();
     int longest = 0;
 #pragma omp parallel for schedule(static) reduction(max : longest) if (s->n > s->omp_min)
     for (int c = 0; c < ncell; c++) {
         const int cx = c % g->nx, cy = c / g->nx;
+        int lo[9], hi[9], nr = 0; /* the candidate runs, in order, adjacent ones merged */
+        for (int ny = cy - 1; ny <= cy + 1; ny++) {
+            if (ny < 0 || ny >= g->ny) continue;
+            for (int q = 0; q < g->ncols; q++) {
+                int nx = cx + g->cols[q];
+                if (rc.periodic) nx = nx < 0 ? nx + g->nx : (nx >= g->nx ? nx - g->nx : nx);
+                else if (nx < 0 || nx >= g->nx) continue;
+                const int cn = ny * g->nx + nx, a = g->start[cn], b = g->start[cn + 1];
+                if (nr > 0 && hi[nr - 1] == a) hi[nr - 1] = b;
+                else lo[nr] = a, hi[nr++] = b;
+            }
+        }
         for (int k = g->start[c]; k < g->start[c + 1]; k++) {
             const int i = g->order[k];
             const double xk = g->xs[k], yk = g->ys[k], reach = g->as[k] + skin;
-            int *row = l->nbr + (size_t)i * (stride + 1), m = 0; /* stride slots and a spare */
-            for (int ny = cy - 1; ny <= cy + 1; ny++) {
-                if (ny < 0 || ny >= g->ny) continue;
-                for (int q = 0; q < g->ncols; q++) {
-                    int nx = cx + g->cols[q];
-                    if (periodic) nx = nx < 0 ? nx + g->nx : (nx >= g->nx ? nx - g->nx : nx);
-                    else if (nx < 0 || nx >= g->nx) continue;
-                    const int cn = ny * g->nx + nx;
-                    /* branch-free append: about half the candidates are taken, so a branch mispredicts often
-                     * (measured: the build was ~7 force evaluations on Fig. 4b, 31 % of a late step) */
-                    for (int q2 = g->start[cn]; q2 < g->start[cn + 1]; q2++) {
-                        double dx = g->xs[q2] - xk;
-                        const double dy = g->ys[q2] - yk, sr = reach + g->as[q2];
-                        if (periodic) dx = col_min_image(dx, w, hw);
-                        const int take = (q2 != k) & (dx * dx + dy * dy < sr * sr);
-                        row[m < stride ? m : stride] = g->order[q2]; /* slot stride: the row's spare */
-                        m += take;
-                    }
+            int *row = l->nbr + (size_t)i * (rc.stride + 1), m = 0; /* stride slots and a spare */
+            for (int q = 0; q < nr; q++) {
+#ifdef COL_X86_SIMD
+                if (wide) {
+                    m = take_avx512(&rc, k, xk, yk, reach, lo[q], hi[q], row, m);
+                    continue;
                 }
+#endif
+                m = take_scalar(&rc, k, xk, yk, reach, lo[q], hi[q], row, m);
             }
-            l->cnt[i] = m < stride ? m : stride;
+            l->cnt[i] = m < rc.stride ? m : rc.stride;
             longest = m > longest ? m : longest;
         }
     }
+    (void)wide;
     return longest;
 }
 
@@ -273,6 +399,44 @@ int col_grid_prepare(col_sim *s, int allow_sort, col_err *e)
     return 0;
 }
 
+/* The rows in blocks of COL_ELL_LANES cells, slot by slot (col_nlist.ell): the vector kernel then loads a
+ * slot's indices with one load instead of a gather. */
+static int build_ell(col_nlist *l, size_t n, size_t omp_min, col_err *e)
+{
+    const int L = COL_ELL_LANES;
+    const size_t nb = (n + L - 1) / L;
+    if (nb + 1 > l->ell_off_cap) {
+        int *o = realloc(l->ell_off, (nb + 1 + nb / 4 + 16) * sizeof *o);
+        if (!o) return COL_FAIL(e, "out of memory for the blocked neighbour list of %zu cells", n);
+        l->ell_off = o, l->ell_off_cap = nb + 1 + nb / 4 + 16;
+    }
+    l->ell_off[0] = 0;
+    for (size_t b = 0; b < nb; b++) {
+        int cmax = 0;
+        for (size_t i = b * L; i < (b + 1) * L && i < n; i++) cmax = l->cnt[i] > cmax ? l->cnt[i] : cmax;
+        l->ell_off[b + 1] = l->ell_off[b] + cmax * L;
+    }
+    const size_t total = (size_t)l->ell_off[nb];
+    if (total > l->ell_cap || !l->ell) {
+        const size_t c = total + total / 4 + 16;
+        int *q = realloc(l->ell, c * sizeof *q);
+        if (!q) return COL_FAIL(e, "out of memory for a blocked neighbour list of %zu slots", total);
+        l->ell = q, l->ell_cap = c;
+    }
+    const long nbl = (long)nb;
+#pragma omp parallel for schedule(static) if (n > omp_min)
+    for (long b = 0; b < nbl; b++) {
+        const int cmax = (l->ell_off[b + 1] - l->ell_off[b]) / L;
+        for (int q = 0; q < L; q++) {
+            const size_t i = (size_t)b * L + q;
+            const int cnt = i < n ? l->cnt[i] : 0, self = i < n ? (int)i : 0;
+            for (int m = 0; m < cmax; m++) l->ell[l->ell_off[b] + m * L + q] = m < cnt ? l->list[l->off[i] + m] : self;
+        }
+    }
+    l->ell_valid = 1;
+    return 0;
+}
+
 /* Grid of the current positions, then the rows (widening them until the longest fits). */
 static int build_rows(col_sim *s, int allow_sort, col_err *e)
 {
@@ -304,6 +468,8 @@ static int build_rows(col_sim *s, int allow_sort, col_err *e)
         memcpy(l->list + l->off[i], l->nbr + (size_t)i * (l->stride + 1), (size_t)l->cnt[i] * sizeof *l->list);
     l->n = s->n;
     l->valid = 1;
+    l->ell_valid = 0;
+    if (use_avx512()) COL_TRY(e, build_ell(l, n, s->omp_min, e));
     l->since_sort++;
     l->builds++;
     return 0;

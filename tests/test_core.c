@@ -196,6 +196,47 @@ static void division_tests(void)
 }
 
 /* grow a colony a little, return a checksum of the state bits */
+/* The force kernels (sim/pair_kernel.c) give the same bits: each lane adds its row in order with the
+ * scalar's operations. Every kernel this CPU has against the scalar, on a polydisperse colony whose rows
+ * vary in length (free, and periodic with rows across the seam), and its list built under each. */
+static void kernel_tests(int geom)
+{
+    static const char *names[] = {"avx512", "avx2"};
+    col_sim s;
+    const double w = 41.7;
+    col_sim_init(&s, 0.01, 1.0, 1.0, geom, w, 5, &e);
+    s.omp_min = 0;
+    const size_t n = 2003; /* not a multiple of 8: the vector loops' scalar tails run too */
+    for (size_t k = 0; k < n; k++) {
+        const double a = 0.5 + 0.6 * col_rng_uniform(13, k, 1);
+        col_sim_add(&s, w * col_rng_uniform(13, k, 2) - (geom ? 0 : w / 2), 70 * col_rng_uniform(13, k, 3) - 3, a,
+                    k % 5 == 0, -1, &e);
+    }
+    col_pair_kernel_set("scalar");
+    col_forces(&s, &e);
+    const size_t nb = s.n * sizeof(double);
+    double *vx = malloc(nb), *vy = malloc(nb), *d = malloc(nb);
+    memcpy(vx, s.vx, nb), memcpy(vy, s.vy, nb), memcpy(d, s.d, nb);
+    const size_t entries = (size_t)s.nl.off[s.n];
+    int *list = malloc(entries * sizeof *list);
+    memcpy(list, s.nl.list, entries * sizeof *list);
+    int tried = 0;
+    for (int k = 0; k < 2; k++) {
+        if (col_pair_kernel_set(names[k])) continue;
+        tried++;
+        s.nl.valid = 0; /* the list built under this kernel too (AVX-512 appends with compressed stores) */
+        col_forces(&s, &e);
+        const int same_list = (size_t)s.nl.off[s.n] == entries && !memcmp(list, s.nl.list, entries * sizeof *list);
+        const int same = !memcmp(vx, s.vx, nb) && !memcmp(vy, s.vy, nb) && !memcmp(d, s.d, nb);
+        CHECK(same_list && same, "%s: the %s kernel's list (%zu entries) and rates (%zu cells) equal the scalar's bit for bit",
+              geom ? "periodic" : "free", names[k], entries, s.n);
+    }
+    if (!tried) CHECK(1, "%s: this CPU has no vector kernel: the scalar alone", geom ? "periodic" : "free");
+    if (col_pair_kernel_set("avx512") && col_pair_kernel_set("avx2")) col_pair_kernel_set("scalar");
+    free(vx), free(vy), free(d), free(list);
+    col_sim_free(&s);
+}
+
 static int grow(int threads, int geom, double t_end, col_sim *s)
 {
     omp_set_num_threads(threads);
@@ -218,6 +259,22 @@ static void repro_tests(void)
         for (size_t i = 0; same && i < a.n; i++)
             same = a.x[i] == b.x[i] && a.y[i] == b.y[i] && a.a[i] == b.a[i] && a.id[i] == b.id[i];
         CHECK(same && a.n > 50, "%s: 1 and 2 threads give bit-identical states (%zu cells, %lld steps)", geom ? "channel" : "free", a.n, (long long)a.step);
+        col_sim_free(&a);
+        col_sim_free(&b);
+    }
+    /* and the scalar kernel against the widest this CPU has, over a whole growth with divisions */
+    const char *widest = col_pair_kernel();
+    for (int geom = 0; geom < 2; geom++) {
+        col_sim a, b;
+        col_pair_kernel_set("scalar");
+        int ra = grow(2, geom, 3.0, &a);
+        col_pair_kernel_set(widest);
+        int rb = grow(2, geom, 3.0, &b);
+        int same = ra == 0 && rb == 0 && a.n == b.n && a.step == b.step;
+        for (size_t i = 0; same && i < a.n; i++)
+            same = a.x[i] == b.x[i] && a.y[i] == b.y[i] && a.a[i] == b.a[i] && a.id[i] == b.id[i];
+        CHECK(same && a.n > 50, "%s: the scalar and %s kernels give bit-identical states (%zu cells, %lld steps)",
+              geom ? "channel" : "free", widest, a.n, (long long)a.step);
         col_sim_free(&a);
         col_sim_free(&b);
     }
@@ -336,6 +393,8 @@ int main(void)
     pair_tests();
     neighbour_tests(COL_GEOM_FREE);
     neighbour_tests(COL_GEOM_CHANNEL);
+    kernel_tests(COL_GEOM_FREE);
+    kernel_tests(COL_GEOM_CHANNEL);
     division_tests();
     repro_tests();
     stability_tests();
