@@ -416,11 +416,13 @@ col_rkc_state *col_rkc_state_of(const col_sim *s);
 #define COL_DT_REFRESH 1500
 /* The cost model of run.integrator = auto, in force evaluations through a standing Verlet list of skin 1.0,
  * fitted to the wall times of free colonies grown from one cell to 20000 cells with euler and rkc1 at
- * Theta2/Theta1 = 1e2, 3e2, 1e3, 3e3 (2 threads; README, "Choosing an integrator"): an Euler step on a colony
+ * Theta2/Theta1 = 1e2, 3e2, 1e3 around the crossover (2 threads; README, "Choosing an integrator"; refitted
+ * 2026-12-23 after the list kernel went to AVX-512, which made an Euler grid step twice the list evaluations it
+ * cost before): an Euler step on a colony
  * that divides at every step (rates straight from a fresh grid) costs COL_GRID_EVAL_COST; an RKC step costs
  * COL_RKC_STEP_COST plus its force evaluations (a list rebuild after the step's divisions, the stiffness
  * estimate every COL_RKC_REFRESH steps, the stage arithmetic). */
-#define COL_GRID_EVAL_COST 3.5
+#define COL_GRID_EVAL_COST 7.4
 #define COL_RKC_STEP_COST 18
 /* dt = auto never exceeds this (t*): radii grow at rate <= 1, so a division threshold is overshot by <= dt. */
 #define COL_DT_CAP 0.01

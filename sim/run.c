@@ -242,7 +242,8 @@ done:
         const int64_t steps = s.step - step0;
         char own[512] = "";
         if (steps > 0 && in->summary) in->summary(&s, steps, own, sizeof own);
-        col_report(&o->report, COL_LOG_SUMMARY, "integrator %s (%s)", in->name, why);
+        col_report(&o->report, COL_LOG_SUMMARY, "integrator %s (%s); force kernel %s", in->name, why,
+                   col_pair_kernel());
         if (steps > 0)
             col_report(&o->report, COL_LOG_SUMMARY,
                     "per step (this run's %lld): %.2f force evaluations (frames' included, stiffness estimates' "
