@@ -39,6 +39,7 @@ static void usage(FILE *f)
             "  --from RUN.h5  front, channel, growth: the run's Theta1, geometry and medium (from its scene), started at\n"
             "                 its size at --t0 (default its first series sample) and printed on its clock to its last\n"
             "                 sample (or --t-end), so that the curves overlay colony analyze RUN front without a shift\n"
+            "                 dispersion: a channel run's Theta1, beta, Lambda and its width as the band's top\n"
             "  --t0 T         with --from: the run's time to start the theory at (its nearest series sample)\n"
             "\n"
             "options (defaults from --scene or --from where they have them):\n"
@@ -188,9 +189,28 @@ int colony_cmd_theory(int argc, char **argv)
                         "medium; give one or the other\n", model_opt);
         return 2;
     }
-    if (from) {
+    if (from && wi == 3) { /* dispersion: the run's Theta1, medium and width (the band a .. w) */
+        if (colony_check_io("colony theory", NULL, &from, 1)) return 2;
+        if (read_run_model(from, &rm, &e)) {
+            col_err_print(&e, "colony");
+            return 1;
+        }
+        free(rm.t), free(rm.size);
+        if (!rm.channel) {
+            fprintf(stderr, "colony theory dispersion: %s is a free colony: Eq. (12) is the dispersion relation of a flat "
+                            "front; give --theta1, --beta, --Lambda and the band (--lambda-max) instead\n", from);
+            return 2;
+        }
+        if (!rm.medium) {
+            fprintf(stderr, "colony theory dispersion: %s has no [medium]: Eq. (12) is the instability of a front pushing "
+                            "one\n", from);
+            return 2;
+        }
+        theta1 = rm.theta1, width = rm.width, channel = 1, scene_medium = 1, medium = 1, beta = rm.beta, Lambda = rm.Lambda;
+    } else if (from) {
         if (!is_front && !is_channel && !is_growth) {
-            fprintf(stderr, "colony theory: --from applies to front, channel and growth (a size against time), not %s\n", what);
+            fprintf(stderr, "colony theory: --from applies to front, channel, growth (a size against time) and dispersion "
+                            "(a channel run's Eq. 12), not %s\n", what);
             return 2;
         }
         if (colony_check_io("colony theory", NULL, &from, 1)) return 2;
@@ -272,7 +292,8 @@ int colony_cmd_theory(int argc, char **argv)
     fprintf(stderr, "# colony theory %s: theta1 = %g (chi = %g a, u0 = %g a/t*)%s", what, theta1, chi, col_u0(theta1),
             medium || is_disp ? "" : "\n");
     if (medium || is_disp) fprintf(stderr, ", beta = %g, Lambda = %g\n", beta, Lambda);
-    if (from) fprintf(stderr, "# from %s: size %.6g chi at t = %.6g t*\n", from, is_front ? R0 : L0, t0);
+    if (from && wi == 3) fprintf(stderr, "# from %s: its Theta1, medium and width (%g a)\n", from, width);
+    else if (from) fprintf(stderr, "# from %s: size %.6g chi at t = %.6g t*\n", from, is_front ? R0 : L0, t0);
     int rc = 0;
     double *t = malloc(n * sizeof *t), *tau = malloc(n * sizeof *tau), *S = malloc(n * sizeof *S);
     if (!t || !tau || !S) {

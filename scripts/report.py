@@ -130,47 +130,54 @@ def fig1bc(out):
     return rows, verdict
 
 
+def manifest_runs(out, fig):
+    """The done runs of OUT/FIG's sweep: (manifest row, file) pairs; None when the sweep is not there."""
+    man = os.path.join(out, fig, "manifest.csv")
+    if not os.path.exists(man):
+        return None
+    return [(r, os.path.join(out, fig, r["file"])) for r in csv.DictReader(open(man)) if r["status"] == "done"]
+
+
 def fig2(out):
-    """Front roughness of free colonies in a passive annulus, beta = 0.1 against 0.75 at each chi."""
+    """Front roughness of free colonies in a passive annulus: beta = 0.75 (and 2) against 0.1 at each chi and Theta2."""
+    runs = manifest_runs(out, "fig2")
+    if not runs:
+        return None
     rows = []
-    for name in sorted(os.listdir(os.path.join(out, "runs"))) if os.path.isdir(os.path.join(out, "runs")) else []:
-        if not (name.startswith("fig2_") and name.endswith(".h5")):
-            continue
-        _, chi, beta = name[:-3].split("_")
-        h5 = os.path.join(out, "runs", name)
+    for r, h5 in runs:
         j = colony("analyze", h5, "fingers", "--json")
         f = colony("analyze", h5, "front", "--json")
-        rows.append({"chi[a]": float(chi), "beta": float(beta), "size[chi]": f["size_final"],
-                     "roughness[a]": j["roughness"], "roughness_over_R": j["roughness"] / (f["size_final"] * float(chi)),
-                     "fingers": j["fingers"], "infiltrated_fraction": j["infiltrated_fraction"]})
-    if not rows:
-        return None
+        chi = chi_of(float(r["model.theta1"]))
+        rows.append({"Theta2": float(r.get("model.theta2", 1)), "chi[a]": chi, "beta": float(r["medium.beta"]),
+                     "size[chi]": f["size_final"], "roughness[a]": j["roughness"],
+                     "roughness_over_R": j["roughness"] / (f["size_final"] * chi), "fingers": j["fingers"],
+                     "infiltrated_fraction": j["infiltrated_fraction"]})
+    rows.sort(key=lambda x: (x["Theta2"], x["chi[a]"], x["beta"]))
     ok, n = 0, 0
-    for chi in sorted({r["chi[a]"] for r in rows}):
-        by = {r["beta"]: r for r in rows if r["chi[a]"] == chi}
-        if 0.1 in by and 0.75 in by:
-            n += 1
-            ok += by[0.75]["roughness_over_R"] > by[0.1]["roughness_over_R"]
-    verdict = ("agrees" if ok == n else "disagrees") + ": the front is rougher at beta = 0.75 than at 0.1 for %d of %d " \
-              "chi (one seed each: no error bar at CI size)" % (ok, n)
+    for key in sorted({(x["Theta2"], x["chi[a]"]) for x in rows}):
+        by = {x["beta"]: x for x in rows if (x["Theta2"], x["chi[a]"]) == key}
+        for hi in (0.75, 2.0):
+            if 0.1 in by and hi in by:
+                n += 1
+                ok += by[hi]["roughness_over_R"] > by[0.1]["roughness_over_R"]
+    verdict = ("agrees" if ok == n else "disagrees") + ": the front is rougher (roughness / R) at beta = 0.75 and 2 " \
+              "than at 0.1 in %d of %d comparisons at the same chi and Theta2 (one seed each: no error bar)" % (ok, n)
     return rows, verdict
 
 
-def regime(theta1, beta, width):
-    """Eq. (12)'s prediction over the accessible band a .. w (colony theory dispersion --json)."""
-    chi = chi_of(theta1)
-    return colony("theory", "dispersion", "--theta1", repr(theta1), "--beta", repr(beta), "--Lambda", "5",
-                  "--lambda-min", repr(1 / chi), "--lambda-max", repr(width / chi), "--json")
+def regime(h5):
+    """Eq. (12)'s prediction for a channel run: its Theta1, beta, Lambda, the band a .. w (colony theory dispersion)."""
+    return colony("theory", "dispersion", "--from", h5, "--json")
 
 
 def fig4b(out):
     """Eq. (12)'s regime at each beta against the measured front: a selected mode, or none."""
+    runs = manifest_runs(out, "fig4b")
+    if not runs:
+        return None
     rows = []
-    for beta in ("0.02", "0.1", "0.75"):
-        h5 = os.path.join(out, "runs", "fig4b_%s.h5" % beta)
-        if not os.path.exists(h5):
-            continue
-        th = regime(0.01, float(beta), 60)
+    for r, h5 in sorted(runs, key=lambda x: float(x[0]["medium.beta"])):
+        th = regime(h5)
         j = colony("analyze", h5, "fingers", "--json")
         stable = th["sigma_max"] <= 0
         # a mode is "selected" once it stands 3 x above the median of the others: a mode that Eq. (12) lets grow
@@ -180,12 +187,10 @@ def fig4b(out):
             v = "inconclusive"
         else:
             v = "agrees" if (j["fingers"] == 0) == stable else "disagrees"
-        rows.append({"beta": float(beta), "regime_eq12": th["regime"], "sigma_max[nu/a]": th["sigma_max"],
+        rows.append({"beta": float(r["medium.beta"]), "regime_eq12": th["regime"], "sigma_max[nu/a]": th["sigma_max"],
                      "lambda_star[a]": th["lambda_star_a"], "t[t*]": j["t"], "gain_exp_sigma_t": gain,
                      "fingers_measured": j["fingers"], "wavelength_measured[a]": j["wavelength"],
                      "roughness[a]": j["roughness"], "verdict": v})
-    if not rows:
-        return None
     ok = sum(r["verdict"] == "agrees" for r in rows)
     inc = sum(r["verdict"] == "inconclusive" for r in rows)
     word = "disagrees" if ok + inc < len(rows) else "inconclusive" if inc else "agrees"
@@ -197,26 +202,24 @@ def fig4b(out):
 
 def fig4d(out):
     """The narrow channel against the wide one: Eq. (12)'s band, the front's roughness and its clones."""
+    runs = manifest_runs(out, "fig4d")
+    if not runs or len(runs) < 2:
+        return None
     rows = []
-    for w, name in ((12, "fig4d_12"), (60, "fig4b_0.75")):
-        h5 = os.path.join(out, "runs", name + ".h5")
-        if not os.path.exists(h5):
-            continue
-        th = regime(0.01, 0.75, w)
+    for r, h5 in sorted(runs, key=lambda x: float(x[0]["geometry.width"])):
+        th = regime(h5)
         j = colony("analyze", h5, "fingers", "--json")
         c = colony("analyze", h5, "clones")
-        rows.append({"width[a]": w, "regime_eq12": th["regime"], "sigma_max[nu/a]": th["sigma_max"],
-                     "roughness[a]": j["roughness"], "clones": int(c[-1]["clones"]),
+        rows.append({"width[a]": float(r["geometry.width"]), "chi[a]": th["chi"], "regime_eq12": th["regime"],
+                     "sigma_max[nu/a]": th["sigma_max"], "roughness[a]": j["roughness"], "clones": int(c[-1]["clones"]),
                      "front_clones": int(c[-1]["front_clones"])})
-    if len(rows) < 2:
-        return None
-    n, wd = rows
+    n, wd = rows[0], rows[-1]
     agrees = n["roughness[a]"] < wd["roughness[a]"]
     verdict = ("agrees" if agrees else "disagrees") + ": the narrow front is the smoother (roughness %s a against %s " \
-              "a); clones at the front: %d of %d and %d of %d. Eq. (12) calls w = 12 a %s here (sigma_max %s nu/a: " \
-              "chi = 5 a puts its band inside 12 a; the paper's chi = 15 a does not)" % (
-                  fmt(n["roughness[a]"]), fmt(wd["roughness[a]"]), n["front_clones"], n["clones"], wd["front_clones"],
-                  wd["clones"], "stable" if n["sigma_max[nu/a]"] <= 0 else "unstable", fmt(n["sigma_max[nu/a]"]))
+              "a); clones at the front: %d of %d and %d of %d. Eq. (12) calls w = %s a %s (sigma_max %s nu/a at chi = " \
+              "%s a)" % (fmt(n["roughness[a]"]), fmt(wd["roughness[a]"]), n["front_clones"], n["clones"],
+                         wd["front_clones"], wd["clones"], fmt(n["width[a]"]),
+                         "stable" if n["sigma_max[nu/a]"] <= 0 else "unstable", fmt(n["sigma_max[nu/a]"]), fmt(n["chi[a]"]))
     return rows, verdict
 
 
@@ -262,13 +265,16 @@ FIGURES = [
      "u0 = 2 chi/t*, whatever Theta2 (main text Eq. 10)."),
     ("fig1bc", "Fig. 1b-c: front position and speed against the theory", fig1bc, ["fig1bc.png"], [],
      "The front follows dR/dt = u0 I1(R/chi)/I0(R/chi): exponential growth while R < chi, then a constant speed u0."),
-    ("fig2", "Fig. 2: free colonies into a passive annulus", fig2, ["fig2.png"], [],
+    ("fig2", "Fig. 2: free colonies into a passive annulus", fig2,
+     ["fig2.png", "fig2_theta2_0.1.png", "fig2_theta2_10.png"],
+     ["fig2_theta2_0.1_chi10_beta0.75.mp4", "fig2_theta2_10_chi10_beta0.75.mp4"],
      "A colony pushing a passive medium fingers when the medium is viscous enough: the larger beta, the stronger "
      "the fingering."),
     ("fig4b", "Fig. 4b: a channel pushing a passive slab, three beta", fig4b, ["fig4b.png"], ["fig4b_beta0.75.mp4"],
      "Eq. (12) gives three regimes: a stable front at small beta, one system-size finger, and fingers at a selected "
      "wavelength at larger beta."),
-    ("fig4d", "Fig. 4d: narrow against wide channel, clone colours", fig4d, ["fig4d.png"], ["fig4d_w12.mp4"],
+    ("fig4d", "Fig. 4d: narrow against wide channel, clone colours", fig4d, ["fig4d.png"],
+     ["fig4d_w12.mp4", "fig4d_w150.mp4"],
      "A channel narrower than the unstable band keeps a flat front, and a few clones take it over; a wide one fingers."),
     ("fig5", "Fig. 5 (bottom): the fields across the interface, mechanical and nutrient", fig5, ["fig5.png"], [],
      "The mechanical pressure p plays the role of the nutrient deficit: both models share one field q_eta, but the "

@@ -98,6 +98,15 @@ check "every analyze CSV column is name[unit], but the counts and ratios${bad:+ 
 j=$("$colony" theory dispersion --theta1 0.0025 --beta 0.75 --json 2>/dev/null)
 check "theory dispersion --json: sigma_max > 0 with its wavelength and units (beta = 0.75: fingers, Fig. 4a)" \
   "$py -c 'import json,sys; j=json.loads(sys.argv[1]); sys.exit(0 if j[\"sigma_max\"]>0 and j[\"units\"][\"sigma_max\"]==\"nu/a\" and j[\"regime\"].startswith(\"fingers\") else 1)' '$j'"
+# dispersion --from a channel run with a medium: Eq. (12) at the run's Theta1, beta, Lambda, the band up to its width,
+# the same numbers as with the scene's values given by hand (scenes/ci_medium.ini: 1e-2, 0.1, 2 chi, w = 20 a: 4 chi)
+"$colony" run "$here/scenes/ci_medium.ini" -o "$tmp/med.h5" --set run.t_end=0.1 $common
+jf=$("$colony" theory dispersion --from "$tmp/med.h5" --json 2>/dev/null)
+jh=$("$colony" theory dispersion --theta1 1e-2 --beta 0.1 --Lambda 2 --lambda-max 4 --json 2>/dev/null)
+"$colony" theory dispersion --from "$tmp/free.h5" >/dev/null 2>&1; d1=$?
+"$colony" theory dispersion --from "$tmp/ch.h5" >/dev/null 2>&1; d2=$?
+check "theory dispersion --from RUN: the run's Theta1, beta, Lambda and width give the hand-given prediction; a free run and a run without a medium are refused (exit 2 each: $d1 $d2)" \
+  "[ -n '$jf' ] && [ '$jf' = '$jh' ] && [ $d1 = 2 ] && [ $d2 = 2 ]"
 "$colony" theory front --beta 0.5 >/dev/null 2>&1; r1=$?
 "$colony" theory channel --Lambda 3 >/dev/null 2>&1; r2=$?
 "$colony" theory dispersion --scene "$here/scenes/ci_free.ini" >/dev/null 2>&1; r3=$?
