@@ -63,12 +63,8 @@ echo "paper: Fig. 5"
 for k in 2 0.5; do
   step_to "$out/fig5_kappa$k.csv" fig5 "$C" theory fields --kappa $k --Lambda 5 --yI 4 --points 361
 done
-sweep fig4b
-step fig4b "$C" panel "$out"/fig4b/runs/*.h5 --cols beta --rows theta2 --color type --tile $tile --sinusoid \
-  -o "$out/fig4b.png" --title "$([ $ci = 1 ] && echo "Fig. 4b (CI size): channel w = 60 a into a passive slab, chi = 5 a, t = 6" ||
-    echo "Fig. 4b, t = 60: chi = 10 a, w = 250 a, Lambda = 5, Theta2 = 10; red: the dominant mode")"
-step fig4b "$C" movie "$out/fig4b/runs/beta=0.75.h5" --color type --sinusoid -o "$out/fig4b_beta0.75.mp4" \
-  --size $([ $ci = 1 ] && echo 480 || echo 720)
+# the cheaper figures first (at full size: 4d, 2, 4b, then 1a, the longest), so that an interrupted run has
+# whole figures to show
 sweep fig4d
 if [ $ci = 1 ]; then
   step fig4d "$C" panel "$out"/fig4d/runs/*.h5 --cols width --rows beta --color clone --tile 320 -o "$out/fig4d.png" \
@@ -98,6 +94,12 @@ else
       -o "$out/fig2_theta2_${t2}_chi10_beta0.75.mp4"
   done
 fi
+sweep fig4b
+step fig4b "$C" panel "$out"/fig4b/runs/*.h5 --cols beta --rows theta2 --color type --tile $tile --sinusoid \
+  -o "$out/fig4b.png" --title "$([ $ci = 1 ] && echo "Fig. 4b (CI size): channel w = 60 a into a passive slab, chi = 5 a, t = 6" ||
+    echo "Fig. 4b, t = 60: chi = 10 a, w = 250 a, Lambda = 5, Theta2 = 10; red: the dominant mode")"
+step fig4b "$C" movie "$out/fig4b/runs/beta=0.75.h5" --color type --sinusoid -o "$out/fig4b_beta0.75.mp4" \
+  --size $([ $ci = 1 ] && echo 480 || echo 720)
 sweep fig1a
 if [ $ci = 1 ]; then
   step fig1a "$C" panel --sweep "$out/fig1a" --cols model.theta1 --rows model.theta2 --tile 320 -o "$out/fig1a.png" \
