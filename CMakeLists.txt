@@ -7,8 +7,10 @@ set(CMAKE_C_EXTENSIONS OFF)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
-# -fno-math-errno lets sqrt inline (no errno branch); it changes no result
-add_compile_options(-Wall -Wextra -fno-math-errno)
+# -fno-math-errno lets sqrt inline (no errno branch); it changes no result. -ffp-contract=off: no a*b + c fused
+# into one rounding behind the source's back (GCC's default in ISO C, not clang's), so that the force kernel's
+# scalar and vector versions (sim/pair_kernel.c) give the same bits with either compiler
+add_compile_options(-Wall -Wextra -fno-math-errno -ffp-contract=off)
 add_compile_definitions(_GNU_SOURCE)
 # The libFuzzer harnesses of tests/fuzz (scripts/fuzz.sh configures them: CC=clang, -DCOLONY_FUZZ=ON): then
 # everything is built with AddressSanitizer, UBSan and the coverage the fuzzer follows

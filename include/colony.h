@@ -129,7 +129,8 @@ typedef struct col_nlist {
     int streak;            /* consecutive steps that began with divisions */
     /* the rows again, for the AVX-512 force kernel (sim/pair_kernel.c): blocks of COL_ELL_LANES cells, block b
      * holding its longest row's count of slots, slot m of the block's cells at ell[ell_off[b] + m * LANES + q];
-     * a row's slots past its end hold the cell itself (masked in the kernel). Built only for that kernel. */
+     * a row's slots past its end hold the cell itself (masked in the kernel; a last, partial block is never read:
+     * its cells go to the scalar loop). Built only for that kernel. */
     int *ell, *ell_off;
     size_t ell_cap, ell_off_cap;
     int ell_valid;         /* ell describes the current rows */
@@ -280,8 +281,8 @@ int col_forces_quiet(col_sim *s, col_err *e);
  * relaxation that moves only these cells, a little. Their rows must still hold every contact. */
 void col_forces_subset(col_sim *s, const int *idx, size_t m);
 /* Each cell's pair sums over its list row (sim/pair_kernel.c): fx, fy = sum_j d_ij H(d_ij) rhat_ij and dsum =
- * sum_j d_ij H(d_ij), Eqs. (1)-(2), into arrays of n; needs a valid list. Parallel over cells. Fails only
- * when out of memory (the AVX-512 kernel's packed copy of the positions). */
+ * sum_j d_ij H(d_ij), Eqs. (1)-(2), into arrays of n. Parallel over cells. Fails without a valid list of the
+ * current cells (col_nlist_update first) and when out of memory (the AVX-512 kernel's packed positions). */
 int col_pair_sums(col_sim *s, double *fx, double *fy, double *dsum, col_err *e);
 /* The instruction set of that kernel: "avx512", "avx2" or "scalar" (the widest this CPU has, unless set).
  * All give the same bits: each vector lane is one cell, adding its row in order with the scalar's operations. */

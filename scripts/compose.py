@@ -1,9 +1,10 @@
 #!/usr/bin/python3
 """Images side by side in one figure, each with its label: scripts/paper.sh's Fig. 4d (fronts at four times).
 
-    /usr/bin/python3 scripts/compose.py OUT.png TITLE IMAGE... [--labels L1,L2,...]
+    /usr/bin/python3 scripts/compose.py OUT.png TITLE IMAGE... [--labels "L1;L2;..."]
 
-Each image's label is its file name without the extension unless --labels gives them (as many as images).
+Each image's label is its file name without the extension unless --labels gives them (as many as images,
+separated by semicolons: a label may hold commas).
 Needs Debian's python3-matplotlib.
 """
 import os
@@ -19,11 +20,11 @@ def main():
     if "--labels" in args:
         k = args.index("--labels")
         if k + 1 >= len(args):
-            sys.exit("compose.py: --labels needs a comma-separated list")
-        labels = args[k + 1].split(",")
+            sys.exit("compose.py: --labels needs a list separated by semicolons")
+        labels = args[k + 1].split(";")
         del args[k:k + 2]
     if len(args) < 3:
-        sys.exit("usage: scripts/compose.py OUT.png TITLE IMAGE... [--labels L1,L2,...]")
+        sys.exit("usage: scripts/compose.py OUT.png TITLE IMAGE... [--labels 'L1;L2;...']")
     out, title, images = args[0], args[1], args[2:]
     if labels is not None and len(labels) != len(images):
         sys.exit("compose.py: --labels has %d labels for %d images" % (len(labels), len(images)))

@@ -79,7 +79,7 @@ else
   step fig4d /usr/bin/python3 scripts/compose.py "$out/fig4d.png" \
     "Fig. 4d: chi = 15 a, beta = 0.75, Lambda = 5, Theta2 = 10; clone colours; w = 12 a (stable) and 150 a" \
     "$out"/fig4d/w12_t{10,20,30,40}.png "$out"/fig4d/w150_t{10,20,30,40}.png \
-    --labels "w = 12 a, t = 10,w = 12 a, t = 20,w = 12 a, t = 30,w = 12 a, t = 40,w = 150 a, t = 10,w = 150 a, t = 20,w = 150 a, t = 30,w = 150 a, t = 40"
+    --labels "w = 12 a, t = 10;w = 12 a, t = 20;w = 12 a, t = 30;w = 12 a, t = 40;w = 150 a, t = 10;w = 150 a, t = 20;w = 150 a, t = 30;w = 150 a, t = 40"
   step fig4d "$C" movie "$out/fig4d/runs/width=150.h5" --color clone --size 720 -o "$out/fig4d_w150.mp4"
 fi
 sweep fig2

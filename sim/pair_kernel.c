@@ -220,8 +220,13 @@ int col_pair_sums(col_sim *s, double *fx, double *fy, double *dsum, col_err *e)
     const int periodic = s->geometry == COL_GEOM_CHANNEL;
     int k = kernel_index();
     const long n = (long)s->n;
+    if (!(l->valid && l->n == s->n))
+        return COL_FAIL(e, "step %lld: the pair sums need a neighbour list of the current %zu cells (col_nlist_update)",
+                        (long long)s->step, s->n);
     if (!strcmp(kernels[k].name, "avx512")) {
-        if (!l->ell_valid) k++; /* a list built under another kernel (col_pair_kernel_set since): AVX2's gathers */
+        if (!l->ell_valid) /* a list built under another kernel (col_pair_kernel_set since): the next one this CPU has */
+            do k++;
+            while (!supported(k));
         else if ((size_t)n > l->xya_cap || !l->xya) {
             const size_t cap = (size_t)n + (size_t)n / 4 + 16;
             double *q = realloc(l->xya, 4 * cap * sizeof *q);

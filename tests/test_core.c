@@ -195,7 +195,6 @@ static void division_tests(void)
     col_sim_free(&s);
 }
 
-/* grow a colony a little, return a checksum of the state bits */
 /* The force kernels (sim/pair_kernel.c) give the same bits: each lane adds its row in order with the
  * scalar's operations. Every kernel this CPU has against the scalar, on a polydisperse colony whose rows
  * vary in length (free, and periodic with rows across the seam), and its list built under each. */
@@ -237,6 +236,7 @@ static void kernel_tests(int geom)
     col_sim_free(&s);
 }
 
+/* grow a colony a little (free from one cell, or a channel from a row) on this many threads */
 static int grow(int threads, int geom, double t_end, col_sim *s)
 {
     omp_set_num_threads(threads);
