@@ -4,7 +4,8 @@
 #
 #   scripts/paper.sh [OUT]        the paper's parameters (default out/paper): Fig. 5 (the theory's fields across
 #                                 the interface), Fig. 4b (scenes/fig4b.sweep: 3 runs), Fig. 4d (fig4d.sweep: 2),
-#                                 Fig. 2 (fig2.sweep: 18), Fig. 1a with Figs. 1b-c from its runs (fig1a.sweep:
+#                                 Fig. 2 (fig2.sweep: 18), Fig. 3 (fig3.sweep: 12, the channel over Fig. 1a's
+#                                 grid), Fig. 1a with Figs. 1b-c from its runs (fig1a.sweep:
 #                                 12), each with its panel or images and a movie; then the report. Hours on two
 #                                 cores (README "The paper in one command" gives each figure's wall time).
 #   scripts/paper.sh --ci [OUT]   the same figures at CI size (default out/paper_ci), from scenes/ci_FIG.sweep, a
@@ -23,7 +24,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 ci=0
 if [ "${1:-}" = --ci ]; then ci=1; shift; fi
-case "${1:-}" in -h|--help) sed -n '2,21p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;; -*) echo "paper.sh: unknown option $1" >&2; exit 2 ;; esac
+case "${1:-}" in -h|--help) sed -n '2,22p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;; -*) echo "paper.sh: unknown option $1" >&2; exit 2 ;; esac
 out=${1:-$([ $ci = 1 ] && echo out/paper_ci || echo out/paper)}
 C=build/colony # relative, as the report shows the commands: run them from the repository's root
 [ -x "$C" ] || { echo "paper.sh: $PWD/$C not found: build first (cmake -S . -B build && cmake --build build)" >&2; exit 2; }
@@ -63,7 +64,7 @@ echo "paper: Fig. 5"
 for k in 2 0.5; do
   step_to "$out/fig5_kappa$k.csv" fig5 "$C" theory fields --kappa $k --Lambda 5 --yI 4 --points 361
 done
-# the cheaper figures first (at full size: 4d, 2, 4b, then 1a, the longest), so that an interrupted run has
+# the cheaper figures first (at full size: 4d, 2, 3, 4b, then 1a, the longest), so that an interrupted run has
 # whole figures to show
 sweep fig4d
 if [ $ci = 1 ]; then
@@ -94,6 +95,11 @@ else
       -o "$out/fig2_theta2_${t2}_chi10_beta0.75.mp4"
   done
 fi
+sweep fig3
+# Fig. 3a: a snapshot of the channel colony (Theta1 = 1e-2, Theta2 = 1 at CI size; 1e-3, 1 at the paper's), and its movie
+r3=$([ $ci = 1 ] && echo "theta1=1e-2_theta2=1" || echo "theta1=1e-3_theta2=1")
+step fig3 "$C" render "$out/fig3/runs/$r3.h5" --color size -o "$out/fig3a.png" --size $([ $ci = 1 ] && echo 400 || echo 600)
+step fig3 "$C" movie "$out/fig3/runs/$r3.h5" --color size -o "$out/fig3a.mp4" --size $([ $ci = 1 ] && echo 240 || echo 480)
 sweep fig4b
 step fig4b "$C" panel "$out"/fig4b/runs/*.h5 --cols beta --rows theta2 --color type --tile $tile --sinusoid \
   -o "$out/fig4b.png" --title "$([ $ci = 1 ] && echo "Fig. 4b (CI size): channel w = 60 a into a passive slab, chi = 5 a, t = 6" ||

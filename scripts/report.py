@@ -223,6 +223,87 @@ def fig4d(out):
     return rows, verdict
 
 
+def fig3(out):
+    """The channel: profiles at L = chi and at the last frame against the cosh solution (rms within a/chi, the
+    discreteness bound of tests/test_analyze.sh), and L(t) against the closed form started at each run's L = chi."""
+    runs = manifest_runs(out, "fig3")
+    if not runs:
+        return None
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, (pa, pb, pc) = plt.subplots(1, 3, figsize=(15, 4.2))
+    rows, zs = [], []
+    drawn = set()
+    for r, h5 in sorted(runs, key=lambda x: (float(x[0]["model.theta1"]), float(x[0]["model.theta2"]))):
+        t1, t2 = float(r["model.theta1"]), float(r["model.theta2"])
+        tol = 2 * math.sqrt(t1)  # a/chi
+        lab = "Θ1=%s, Θ2=%s" % (r["model.theta1"], r["model.theta2"])
+        prof = {}
+        for which, args in (("chi", ("--at", "1")), ("last", ())):
+            j = colony("analyze", h5, "profiles", *args, "--json")
+            prof[which] = j
+            m = colony("analyze", h5, "profiles", *args)
+            y = [float(x["r[chi]"]) for x in m]
+            pa.plot(y, [float(x["d[d_c]"]) for x in m], "o", ms=2.5, label="%s, L = %.2g χ" % (lab, j["size"]))
+            pb.plot(y, [float(x["u[u0]"]) for x in m], "o", ms=2.5)
+            key = round(j["size"], 1)
+            if key not in drawn:  # the theory at this size (one line a size: it depends on L/chi alone)
+                drawn.add(key)
+                pa.plot(y, [float(x["d_theory[d_c]"]) for x in m], "k-", lw=0.7)
+                pb.plot(y, [float(x["u_theory[u0]"]) for x in m], "k-", lw=0.7)
+        f = colony("analyze", h5, "front")
+        t = [float(x["t[t*]"]) for x in f]
+        L = [float(x["size[chi]"]) for x in f]
+        k1 = next((k for k in range(len(L)) if L[k] >= 1), None)
+        worst, ok_L = float("nan"), False
+        if k1 is not None and k1 < len(t) - 1:
+            th = colony("theory", "channel", "--from", h5, "--t0", repr(t[k1]), "--points", "400")
+            tt = [float(x["t[t*]"]) for x in th]
+            Lt = [float(x["size[chi]"]) for x in th]
+            worst, ok_L = 0.0, True
+            for k in range(k1, len(t)):
+                j = next((j for j in range(1, len(tt)) if tt[j] >= t[k]), None)
+                if j is None:
+                    continue
+                Lth = Lt[j - 1] + (Lt[j] - Lt[j - 1]) * (t[k] - tt[j - 1]) / (tt[j] - tt[j - 1])
+                d = abs(L[k] - Lth)
+                worst = max(worst, d)
+                ok_L &= d <= tol * (2 * (t[k] - t[k1]) + 1)
+            # Fig. 3c's collapse: L/chi against tau = u0 t/chi + ln sinh(L0/chi) from the run's first sample
+            z = [2 * (x - t[0]) + math.log(math.sinh(L[0])) for x in t]
+            pc.plot(z, L, ".", ms=2, label=lab)
+            zs += z
+        ok_p = all(prof[w]["rms_d"] <= tol and prof[w]["rms_u"] <= tol for w in prof)
+        rows.append({"Theta1": t1, "Theta2": t2, "tolerance_a_over_chi": tol,
+                     "rms_d_at_chi[d_c]": prof["chi"]["rms_d"], "rms_u_at_chi[u0]": prof["chi"]["rms_u"],
+                     "size_last[chi]": prof["last"]["size"], "rms_d_last[d_c]": prof["last"]["rms_d"],
+                     "rms_u_last[u0]": prof["last"]["rms_u"], "L_max_deviation[chi]": worst,
+                     "L_bound_at_end[chi]": tol * (2 * (t[-1] - t[k1]) + 1) if k1 is not None else float("nan"),
+                     "verdict": "agrees" if ok_p and ok_L else "disagrees"})
+    z0, z1 = (min(zs) - 0.5, max(zs) + 0.5) if zs else (-6, 6)
+    zz = [z0 + (z1 - z0) * i / 399 for i in range(400)]
+    pc.plot(zz, [math.asinh(math.exp(q)) for q in zz], "k-", lw=1, label="asinh(e^τ) (closed form)")
+    pa.set(xlabel="y / χ", ylabel="d / d_c", title="Fig. 3b: overlap at L = χ and the last L; theory in black")
+    pb.set(xlabel="y / χ", ylabel="u / u0", title="Fig. 3b: velocity")
+    pc.set(xlabel="τ = u0 t / χ + ln sinh(L0 / χ)", ylabel="L / χ", yscale="log", title="Fig. 3c: L(τ) collapse")
+    pa.legend(fontsize=5)
+    pc.legend(fontsize=5)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "fig3bc.png"), dpi=100)
+    plt.close(fig)
+    # the paper's claim is for Theta2 >= 1; at Theta2 = 0.1 it expects the theory to overestimate the speed
+    main = [x for x in rows if x["Theta2"] >= 1]
+    low = [x for x in rows if x["Theta2"] < 1]
+    bad = [x for x in main if x["verdict"] != "agrees"]
+    verdict = ("agrees" if not bad else "disagrees") + ": %d of %d runs at Theta2 >= 1 have profile rms (d/d_c, " \
+              "u/u0) within a/chi of the cosh solution at L = chi and at their last frame, and L(t) within (a/chi)" \
+              "(2 (t - t1) + 1) chi of the closed form started at their own L = chi; at Theta2 = 0.1, where the paper " \
+              "expects the theory to run ahead, %d of %d do" % (len(main) - len(bad), len(main),
+                                                               sum(x["verdict"] == "agrees" for x in low), len(low))
+    return rows, verdict
+
+
 def fig5(out):
     """The theory's fields across the interface (colony theory fields), plotted; checked against the flux condition."""
     files = [(k, os.path.join(out, "fig5_kappa%s.csv" % k)) for k in ("2", "0.5")]
@@ -270,6 +351,11 @@ FIGURES = [
      ["fig2_theta2_0.1_chi10_beta0.75.mp4", "fig2_theta2_10_chi10_beta0.75.mp4"],
      "A colony pushing a passive medium fingers when the medium is viscous enough: the larger beta, the stronger "
      "the fingering."),
+    ("fig3", "Fig. 3: the channel, profiles and L(t) against the theory", fig3, ["fig3a.png", "fig3bc.png"],
+     ["fig3a.mp4"],
+     "In a channel the profiles collapse onto the cosh solution at L = chi and 8 chi, and L(t) follows the closed "
+     "form chi asinh(exp(u0 t/chi) sinh(L0/chi)) without adjustable parameters, down to Theta2 = 1 (at 0.1 the "
+     "theory slightly overestimates the front speed)."),
     ("fig4b", "Fig. 4b: a channel pushing a passive slab, three beta", fig4b, ["fig4b.png"], ["fig4b_beta0.75.mp4"],
      "Eq. (12) gives three regimes: a stable front at small beta, one system-size finger, and fingers at a selected "
      "wavelength at larger beta."),
@@ -286,6 +372,8 @@ REDUCTIONS_CI = {
     "fig1bc": "CI size: the nine runs of Fig. 1a, Theta1 down to 3e-3 (paper 1e-4), R = 4 chi (paper 8).",
     "fig2": "CI size: chi = 2.5 and 5 a (paper up to ~20 a), beta = 0.1 and 0.75, Theta2 = 1 (paper 0.1 and 10), "
             "annulus to 6 chi, R = 4 chi.",
+    "fig3": "CI size: Theta1 in {3e-3, 1e-2, 1e-1} (paper down to 1e-4), Theta2 in {0.1, 1, 10}, w = 40 a, "
+            "L = 4 chi (paper 8).",
     "fig4b": "CI size: chi = 5 a (paper 10 a), w = 60 a (paper 250 a), Theta2 = 1 (paper 10), t = 6 (paper 60).",
     "fig4d": "CI size: beta = 0.75, w = 12 a and 60 a (paper 150 a), chi = 5 a (paper 15 a), t = 6.",
     "fig5": "None: the theory at kappa = 2 and 0.5, Lambda = 5, the interface at 4 chi.",
