@@ -21,9 +21,12 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 COLONY = os.environ.get("COLONY_BIN", os.path.join(ROOT, "build", "colony"))
 
 
-def colony(*args):
+def colony(*args, may_fail=False):
+    """colony's CSV rows (or its JSON with --json); a failure ends the report, or gives None with may_fail."""
     r = subprocess.run([COLONY, *args], capture_output=True, text=True)
     if r.returncode != 0:
+        if may_fail:
+            return None
         sys.exit("report.py: colony %s failed: %s" % (" ".join(args), r.stderr.strip()))
     return json.loads(r.stdout) if "--json" in args else list(csv.DictReader(r.stdout.splitlines()))
 
@@ -61,10 +64,16 @@ def fig1a(out):
                      "late_speed_theory[u0]": j["late_speed_theory"], "difference[u0]": d, "tolerance[u0]": tol,
                      "verdict": "agrees" if abs(d) <= tol else "disagrees"})
     done = [r for r in rows if r["status"] == "done"]
-    bad = [r for r in done if r["verdict"] != "agrees"]
-    worst = max((abs(r["difference[u0]"]) for r in done), default=float("nan"))
-    verdict = ("agrees" if not bad else "disagrees") + ": %d of %d runs within a/chi of the theory's speed (largest " \
-              "difference %s u0)" % (len(done) - len(bad), len(done), fmt(worst))
+    # the paper's claim is for Theta2 >= 1: at 0.1 it expects the theory to overestimate the speed
+    main = [r for r in done if float(r["Theta2"]) >= 1]
+    low = [r for r in done if float(r["Theta2"]) < 1]
+    bad = [r for r in main if r["verdict"] != "agrees"]
+    worst = max((abs(r["difference[u0]"]) - r["tolerance[u0]"] for r in main), default=float("nan"))
+    verdict = ("agrees" if not bad else "disagrees") + ": %d of %d runs at Theta2 >= 1 within a/chi of the theory's " \
+              "speed (largest excess over a/chi %s u0: one seed each, no error bar); at Theta2 = 0.1, where the paper " \
+              "expects the theory to run ahead, %d of %d within a/chi, the measured speeds %s the theory's" % (
+                  len(main) - len(bad), len(main), fmt(worst), sum(r["verdict"] == "agrees" for r in low), len(low),
+                  "all below" if low and all(r["difference[u0]"] < 0 for r in low) else "not all below")
     return rows, verdict
 
 
@@ -130,12 +139,90 @@ def fig1bc(out):
     return rows, verdict
 
 
+def profiles_within(profs, tol):
+    """Whether every profile's rms (d/d_c and u/u0) is within tol; profiles without bins (null rms: a colony a few
+    cells across) are left out."""
+    return all(j["rms_d"] <= tol and j["rms_u"] <= tol for j in profs if j["rms_d"] is not None and j["rms_u"] is not None)
+
+
 def manifest_runs(out, fig):
     """The done runs of OUT/FIG's sweep: (manifest row, file) pairs; None when the sweep is not there."""
     man = os.path.join(out, fig, "manifest.csv")
     if not os.path.exists(man):
         return None
     return [(r, os.path.join(out, fig, r["file"])) for r in csv.DictReader(open(man)) if r["status"] == "done"]
+
+
+def fig1dg(out):
+    """Figs. 1d-g from the Fig. 1a runs: the ring spacing against u0 t_c (and its prefactor over chi (1 - 1/sqrt 2)),
+    and the profiles at R = chi and at the last frame against the Bessel solution (rms within a/chi)."""
+    runs = manifest_runs(out, "fig1a")
+    if not runs:
+        return None
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, (pd, pu, pe) = plt.subplots(1, 3, figsize=(15, 4.2))
+    rows, drawn = [], set()
+    runs = sorted(runs, key=lambda x: (float(x[0]["model.theta1"]), float(x[0]["model.theta2"])))
+    for r, h5 in runs:
+        t1, t2 = float(r["model.theta1"]), float(r["model.theta2"])
+        tol = 2 * math.sqrt(t1)  # a/chi
+        lab = "Θ1=%s, Θ2=%s" % (r["model.theta1"], r["model.theta2"])
+        # None where the colony is too small for rings (a few cells across: Theta1 = 0.1)
+        ring = colony("analyze", h5, "rings", "--json", may_fail=True) or \
+            {"spacing": float("nan"), "R": float("nan"), "spacing_over_u0_tc": float("nan"), "spacing_over_ref": float("nan")}
+        prof = {}
+        for which, args in (("chi", ("--at", "1")), ("last", ())):
+            j = colony("analyze", h5, "profiles", *args, "--json")
+            prof[which] = j
+            m = colony("analyze", h5, "profiles", *args)
+            x = [float(q["r[chi]"]) for q in m]
+            pd.plot(x, [float(q["d[d_c]"]) for q in m], "o", ms=2.5, label="%s, R = %.2g χ" % (lab, j["size"]))
+            pu.plot(x, [float(q["u[u0]"]) for q in m], "o", ms=2.5)
+            key = round(j["size"], 1)
+            if key not in drawn:
+                drawn.add(key)
+                pd.plot(x, [float(q["d_theory[d_c]"]) for q in m], "k-", lw=0.7)
+                pu.plot(x, [float(q["u_theory[u0]"]) for q in m], "k-", lw=0.7)
+        # the test_rings criterion: the spacing is u0 t_c within 15 % (about 7 spacings measured), whatever Theta1
+        spacings = 0.7 * ring["R"] / ring["spacing"] if ring["spacing"] and math.isfinite(ring["spacing"]) else 0
+        ok_ring = abs(ring["spacing_over_u0_tc"] - 1) <= 0.15 if spacings >= 7 else None
+        ok_p = profiles_within(prof.values(), tol)
+        v = "agrees" if ok_p and ok_ring is not False else "disagrees"
+        rows.append({"Theta1": t1, "Theta2": t2, "ring_spacing[a]": ring["spacing"], "spacings_measured": spacings,
+                     "spacing_over_u0_tc": ring["spacing_over_u0_tc"], "spacing_over_chi_1_m_1_sqrt2": ring["spacing_over_ref"],
+                     "tolerance_a_over_chi": tol, "rms_d_at_chi[d_c]": prof["chi"]["rms_d"],
+                     "rms_u_at_chi[u0]": prof["chi"]["rms_u"], "size_last[chi]": prof["last"]["size"],
+                     "rms_d_last[d_c]": prof["last"]["rms_d"], "rms_u_last[u0]": prof["last"]["rms_u"], "verdict": v})
+    # Fig. 1e: the profiles over time of the stiffest run (the paper's Theta1 = 1e-4, Theta2 = 10)
+    r, h5 = min(runs, key=lambda x: (float(x[0]["model.theta1"]), -float(x[0]["model.theta2"])))
+    for size in (1, 2, 4, 8):
+        j = colony("analyze", h5, "profiles", "--at", str(size), "--json")
+        if abs(j["size"] - size) > 0.25 * size:
+            continue
+        m = colony("analyze", h5, "profiles", "--at", str(size))
+        pe.plot([float(q["r[chi]"]) for q in m], [float(q["d[d_c]"]) for q in m], "-", label="d/d_c, t = %.2g t*" % j["t"])
+        pe.plot([float(q["r[chi]"]) for q in m], [float(q["u[u0]"]) for q in m], "--", label="u/u0, t = %.2g t*" % j["t"])
+    pd.set(xlabel="r / χ", ylabel="d / d_c", title="Fig. 1g: overlap at R = χ and the last R; Bessel in black")
+    pu.set(xlabel="r / χ", ylabel="u / u0", title="Fig. 1g: velocity")
+    pe.set(xlabel="r / χ", ylabel="d / d_c, u / u0", title="Fig. 1e: Θ1=%s, Θ2=%s over time" % (r["model.theta1"], r["model.theta2"]))
+    pd.legend(fontsize=5)
+    pe.legend(fontsize=6)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "fig1dg.png"), dpi=100)
+    plt.close(fig)
+    main = [x for x in rows if x["Theta2"] >= 1]
+    bad = [x for x in main if x["verdict"] != "agrees"]
+    pref = [x["spacing_over_chi_1_m_1_sqrt2"] for x in rows if x["spacings_measured"] >= 7]
+    verdict = ("agrees" if not bad else "disagrees") + ": %d of %d runs at Theta2 >= 1 have profile rms within a/chi " \
+              "of the Bessel solution at R = chi and at their last frame and, where 7 or more rings are measured, a " \
+              "ring spacing of u0 t_c within 15 %%; the spacing over chi (1 - 1/sqrt 2) is %s (the paper prints 1: " \
+              "front cells cycle in about 1 - 1/sqrt 2, so the spacing is ~2 chi (1 - 1/sqrt 2), SPEC); at Theta2 = " \
+              "0.1 %d of %d agree" % (len(main) - len(bad), len(main), ", ".join(fmt(p) for p in pref) or "—",
+                                      sum(x["verdict"] == "agrees" for x in rows if x["Theta2"] < 1),
+                                      sum(1 for x in rows if x["Theta2"] < 1))
+    return rows, verdict
 
 
 def fig2(out):
@@ -274,7 +361,7 @@ def fig3(out):
             z = [2 * (x - t[0]) + math.log(math.sinh(L[0])) for x in t]
             pc.plot(z, L, ".", ms=2, label=lab)
             zs += z
-        ok_p = all(prof[w]["rms_d"] <= tol and prof[w]["rms_u"] <= tol for w in prof)
+        ok_p = profiles_within(prof.values(), tol)
         rows.append({"Theta1": t1, "Theta2": t2, "tolerance_a_over_chi": tol,
                      "rms_d_at_chi[d_c]": prof["chi"]["rms_d"], "rms_u_at_chi[u0]": prof["chi"]["rms_u"],
                      "size_last[chi]": prof["last"]["size"], "rms_d_last[d_c]": prof["last"]["rms_d"],
@@ -343,9 +430,13 @@ def fig5(out):
 FIGURES = [
     ("fig1a", "Fig. 1a: the phase diagram Theta1 x Theta2", fig1a, ["fig1a.png"], ["fig1a.mp4"],
      "Colonies grow from one cell; once R exceeds chi the front advances at u0 I1(R/chi)/I0(R/chi), tending to "
-     "u0 = 2 chi/t*, whatever Theta2 (main text Eq. 10)."),
+     "u0 = 2 chi/t*, whatever Theta2 (main text Eq. 10), down to Theta2 = 1 (at 0.1 the theory slightly "
+     "overestimates the speed)."),
     ("fig1bc", "Fig. 1b-c: front position and speed against the theory", fig1bc, ["fig1bc.png"], [],
      "The front follows dR/dt = u0 I1(R/chi)/I0(R/chi): exponential growth while R < chi, then a constant speed u0."),
+    ("fig1dg", "Fig. 1d-g: rings, and the profiles against the theory", fig1dg, ["fig1dg.png"], [],
+     "Rings of cell size are spaced by u0 t_c ~ chi (1 - 1/sqrt 2); the overlap and velocity profiles collapse onto "
+     "the continuum (Bessel) profiles at R = chi and 8 chi, down to Theta2 = 1."),
     ("fig2", "Fig. 2: free colonies into a passive annulus", fig2,
      ["fig2.png", "fig2_theta2_0.1.png", "fig2_theta2_10.png"],
      ["fig2_theta2_0.1_chi10_beta0.75.mp4", "fig2_theta2_10_chi10_beta0.75.mp4"],
@@ -370,6 +461,8 @@ FIGURES = [
 REDUCTIONS_CI = {
     "fig1a": "CI size: Theta1 in {3e-3, 1e-2, 1e-1} (paper down to 1e-4), Theta2 in {0.1, 1, 10}, R = 4 chi (paper 8).",
     "fig1bc": "CI size: the nine runs of Fig. 1a, Theta1 down to 3e-3 (paper 1e-4), R = 4 chi (paper 8).",
+    "fig1dg": "CI size: the nine runs of Fig. 1a, Theta1 down to 3e-3 (paper 1e-4), R = 4 chi (paper 8); Fig. 1e "
+              "from the Theta1 = 3e-3, Theta2 = 10 run; Fig. 1f (parameter sets at t = 5) not yet made.",
     "fig2": "CI size: chi = 2.5 and 5 a (paper up to ~20 a), beta = 0.1 and 0.75, Theta2 = 1 (paper 0.1 and 10), "
             "annulus to 6 chi, R = 4 chi.",
     "fig3": "CI size: Theta1 in {3e-3, 1e-2, 1e-1} (paper down to 1e-4), Theta2 in {0.1, 1, 10}, w = 40 a, "
