@@ -12,7 +12,7 @@
 static void usage(FILE *f)
 {
     fprintf(f,
-            "usage: colony analyze RUN.h5 WHAT [--json] [--frame K | --at X] [--window T] [--spectrum] [--boundaries]\n"
+            "usage: colony analyze RUN.h5 WHAT [--json] [--frame K | --at X | --time T] [--window T] [--spectrum] [--boundaries]\n"
             "\n"
             "CSV on stdout: a header line names the columns, each with its unit in brackets (t[t*], size[chi] = R/chi\n"
             "or L/chi, speed[u0], g[nu/a], p[p_c], ...; none for counts and ratios), the names colony theory uses.\n"
@@ -45,6 +45,7 @@ static void usage(FILE *f)
             "              names each one's unit)\n"
             "  --frame K   profiles, fingers: frame index (negative from the end; default last)\n"
             "  --at X      profiles: the frame whose R/chi (L/chi) is closest to X\n"
+            "  --time T    profiles: the frame whose time is closest to T t* (Fig. 1f: parameter sets at t = 5)\n"
             "  --window T  front/growth: half-width in t* of the local linear fit for derivatives (default 0.2)\n"
             "  --spectrum  fingers: the mode spectrum of every stored frame, for growth rates of the front's modes:\n"
             "              frame, t[t*], size[chi], mode, wavelength[a], wavelength[chi], amplitude[a], phase[rad]\n"
@@ -223,7 +224,7 @@ int colony_cmd_analyze(int argc, char **argv)
     const char *args[2] = {NULL, NULL}; /* RUN.h5 WHAT */
     int json = 0, spectrum = 0, boundaries = 0, frame_set = 0, window_set = 0;
     long frame = -1;
-    double at = NAN, window = 0.2;
+    double at = NAN, at_time = NAN, window = 0.2;
     colony_opts o;
     colony_opts_init(&o, "colony analyze", argc, argv);
     while (colony_opts_next(&o)) {
@@ -235,6 +236,7 @@ int colony_cmd_analyze(int argc, char **argv)
         else if (colony_opt(&o, "--boundaries", NULL)) boundaries = 1;
         else if (colony_opt(&o, "--frame", NULL)) frame_set = 1, colony_opt_frame(&o, &frame);
         else if (colony_opt(&o, "--at", NULL)) colony_opt_num(&o, &at, COLONY_NONNEG);
+        else if (colony_opt(&o, "--time", NULL)) colony_opt_num(&o, &at_time, COLONY_NONNEG);
         else if (colony_opt(&o, "--window", NULL)) window_set = 1, colony_opt_num(&o, &window, COLONY_POSITIVE);
         else if (!colony_opt_operand(&o, args, 2, "RUN.h5 WHAT")) colony_opt_unknown(&o);
     }
@@ -246,8 +248,12 @@ int colony_cmd_analyze(int argc, char **argv)
     const char *run = args[0], *what = args[1];
     if (colony_check_io("colony analyze", NULL, &run, 1)) return 2;
     /* an option that this WHAT does not read is a mistake, not something to ignore */
-    if (!isnan(at) && strcmp(what, "profiles")) {
-        fprintf(stderr, "colony analyze: --at applies to profiles only (%s: use --frame K)\n", what);
+    if ((!isnan(at) || !isnan(at_time)) && strcmp(what, "profiles")) {
+        fprintf(stderr, "colony analyze: --%s applies to profiles only (%s: use --frame K)\n", isnan(at) ? "time" : "at", what);
+        return 2;
+    }
+    if (!isnan(at) + !isnan(at_time) + frame_set > 1) {
+        fprintf(stderr, "colony analyze: --frame, --at and --time each choose the frame: give one\n");
         return 2;
     }
     if (spectrum && strcmp(what, "fingers")) {
@@ -365,7 +371,7 @@ int colony_cmd_analyze(int argc, char **argv)
         col_frame fr = {0};
         if (bad) {
             col_err_print(&e, "colony");
-        } else if (!isnan(at)) { /* the frame whose size is closest to at chi */
+        } else if (!isnan(at) || !isnan(at_time)) { /* the frame whose size (chi) or time (t*) is closest */
             double best = INFINITY;
             col_h5_reader *rd = NULL;
             if (col_h5_reader_open(&rd, run, &e)) {
@@ -380,8 +386,8 @@ int colony_cmd_analyze(int argc, char **argv)
                     break;
                 }
                 const col_cells c2 = col_cells_of_frame(&f2);
-                const double sz = col_cells_size(&c2) / chi;
-                if (fabs(sz - at) < best) best = fabs(sz - at), K = k;
+                const double off = isnan(at) ? fabs(f2.t - at_time) : fabs(col_cells_size(&c2) / chi - at);
+                if (off < best) best = off, K = k;
                 col_frame_free(&f2);
             }
             col_h5_reader_close(rd);

@@ -162,9 +162,17 @@ def fig1dg(out):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    fig, (pd, pu, pe) = plt.subplots(1, 3, figsize=(15, 4.2))
+    fig, (pd, pu, pe, pf) = plt.subplots(1, 4, figsize=(20, 4.2))
     rows, drawn = [], set()
     runs = sorted(runs, key=lambda x: (float(x[0]["model.theta1"]), float(x[0]["model.theta2"])))
+    # Fig. 1f: every parameter set at one time, t = 5 t* (or the earliest end, if a run ends before), in raw units:
+    # Theta1 sets where the front is, Theta2 how compressed the bulk
+    t_f = min([5.0] + [float(r["t[t*]"]) for r, _ in runs])
+    for r, h5 in runs:
+        m = colony("analyze", h5, "profiles", "--time", repr(t_f))
+        chi, dc = chi_of(float(r["model.theta1"])), 1 / float(r["model.theta2"])
+        pf.plot([float(q["r[chi]"]) * chi for q in m], [float(q["d[d_c]"]) * dc for q in m], "-",
+                label="Θ1=%s, Θ2=%s" % (r["model.theta1"], r["model.theta2"]))
     for r, h5 in runs:
         t1, t2 = float(r["model.theta1"]), float(r["model.theta2"])
         tol = 2 * math.sqrt(t1)  # a/chi
@@ -202,13 +210,16 @@ def fig1dg(out):
         if abs(j["size"] - size) > 0.25 * size:
             continue
         m = colony("analyze", h5, "profiles", "--at", str(size))
-        pe.plot([float(q["r[chi]"]) for q in m], [float(q["d[d_c]"]) for q in m], "-", label="d/d_c, t = %.2g t*" % j["t"])
-        pe.plot([float(q["r[chi]"]) for q in m], [float(q["u[u0]"]) for q in m], "--", label="u/u0, t = %.2g t*" % j["t"])
+        line, = pe.plot([float(q["r[chi]"]) for q in m], [float(q["d[d_c]"]) for q in m], "-",
+                        label="t = %.2g t* (R = %.2g χ): d/d_c solid, u/u0 dashed" % (j["t"], j["size"]))
+        pe.plot([float(q["r[chi]"]) for q in m], [float(q["u[u0]"]) for q in m], "--", c=line.get_color())
     pd.set(xlabel="r / χ", ylabel="d / d_c", title="Fig. 1g: overlap at R = χ and the last R; Bessel in black")
     pu.set(xlabel="r / χ", ylabel="u / u0", title="Fig. 1g: velocity")
     pe.set(xlabel="r / χ", ylabel="d / d_c, u / u0", title="Fig. 1e: Θ1=%s, Θ2=%s over time" % (r["model.theta1"], r["model.theta2"]))
+    pf.set(xlabel="r / a", ylabel="d / a", yscale="log", title="Fig. 1f: the parameter sets at t = %.3g t*" % t_f)
     pd.legend(fontsize=5)
     pe.legend(fontsize=6)
+    pf.legend(fontsize=5)
     fig.tight_layout()
     fig.savefig(os.path.join(out, "fig1dg.png"), dpi=100)
     plt.close(fig)
@@ -462,7 +473,7 @@ REDUCTIONS_CI = {
     "fig1a": "CI size: Theta1 in {3e-3, 1e-2, 1e-1} (paper down to 1e-4), Theta2 in {0.1, 1, 10}, R = 4 chi (paper 8).",
     "fig1bc": "CI size: the nine runs of Fig. 1a, Theta1 down to 3e-3 (paper 1e-4), R = 4 chi (paper 8).",
     "fig1dg": "CI size: the nine runs of Fig. 1a, Theta1 down to 3e-3 (paper 1e-4), R = 4 chi (paper 8); Fig. 1e "
-              "from the Theta1 = 3e-3, Theta2 = 10 run; Fig. 1f (parameter sets at t = 5) not yet made.",
+              "from the Theta1 = 3e-3, Theta2 = 10 run; Fig. 1f at the earliest end time of the nine (paper t = 5).",
     "fig2": "CI size: chi = 2.5 and 5 a (paper up to ~20 a), beta = 0.1 and 0.75, Theta2 = 1 (paper 0.1 and 10), "
             "annulus to 6 chi, R = 4 chi.",
     "fig3": "CI size: Theta1 in {3e-3, 1e-2, 1e-1} (paper down to 1e-4), Theta2 in {0.1, 1, 10}, w = 40 a, "

@@ -55,6 +55,13 @@ sys.exit(0 if ok else 1)
 PY"
 "$colony" analyze "$tmp/ch.h5" fingers --spectrum --json >/dev/null 2>&1
 check "fingers --spectrum --json is refused (exit 2)" "[ \$? -eq 2 ]"
+# --time T: the stored frame nearest in time (Fig. 1f), every frame with profiles a candidate (the JSON prints t to
+# 10 digits); one frame choice only
+j=$("$colony" analyze "$tmp/free.h5" profiles --time 1.3 --json)
+check "profiles --time 1.3 takes the frame nearest t = 1.3 among those with profiles" \
+  "$py -c 'import h5py,json,sys; t=h5py.File(sys.argv[2])[\"frames/time\"][:]; j=json.loads(sys.argv[1]); k=min(range(len(t)-1), key=lambda q: abs(t[q]-1.3)); sys.exit(0 if j[\"frame\"]==k and abs(j[\"t\"]-t[k])<=1e-9*max(1,t[k]) else 1)' '$j' '$tmp/free.h5'"
+"$colony" analyze "$tmp/free.h5" profiles --time 1 --at 1 >/dev/null 2>&1
+check "profiles --time with --at is refused (exit 2)" "[ \$? -eq 2 ]"
 "$colony" analyze "$tmp/ch.h5" fingers --at 1 >/dev/null 2>&1
 check "fingers --at is refused (exit 2: --at picks a profiles frame only)" "[ \$? -eq 2 ]"
 "$colony" analyze "$tmp/ch.h5" front --spectrum >/dev/null 2>&1
