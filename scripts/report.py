@@ -492,6 +492,18 @@ th{background:#f4f4f4}.claim{font-style:italic}.agrees{color:#1a7f37;font-weight
 .small{font-size:.85em;color:#555}"""
 
 
+def disk_mb(out, fid):
+    """What a figure keeps on disk: its sweep's folder OUT/FIG (runs, logs, images) and OUT/FIG*.png|mp4|csv."""
+    total = 0
+    folder = os.path.join(out, fid)
+    if os.path.isdir(folder):
+        for root, _, files in os.walk(folder):
+            total += sum(os.path.getsize(os.path.join(root, f)) for f in files)
+    total += sum(os.path.getsize(os.path.join(out, f)) for f in os.listdir(out)
+                 if f.startswith(fid) and os.path.isfile(os.path.join(out, f)))
+    return total / 1e6
+
+
 def table_html(rows):
     keys = []
     for r in rows:
@@ -569,15 +581,17 @@ def main():
             '<p class="small">Made by scripts/paper.sh%s with %s. Every verdict is a measurement of the runs against '
             "colony theory, with no fitted parameter.</p>" % (" --ci" if ci else "", html.escape(
                 subprocess.run([COLONY, "version"], capture_output=True, text=True).stdout.strip() or "colony")),
-            "<table><tr><th>figure</th><th>verdict</th><th>wall time, s</th></tr>"]
+            "<table><tr><th>figure</th><th>verdict</th><th>wall time, s</th><th>disk, MB</th></tr>"]
     for fid, title, word, wall in summary:
-        head.append('<tr><td style="text-align:left"><a href="#%s">%s</a></td><td class="%s">%s</td><td>%.1f</td></tr>' %
-                    (fid, html.escape(title), word if word in ("agrees", "disagrees", "inconclusive", "theory") else "notrun", word, wall))
+        head.append('<tr><td style="text-align:left"><a href="#%s">%s</a></td><td class="%s">%s</td><td>%.1f</td>'
+                    '<td>%.1f</td></tr>' % (fid, html.escape(title), word if word in ("agrees", "disagrees", "inconclusive",
+                                                                                 "theory") else "notrun", word, wall,
+                                            disk_mb(out, fid)))
     head.append("</table>")
     with open(os.path.join(out, "index.html"), "w") as f:
         f.write("\n".join(head + parts + ["</body></html>\n"]))
     for fid, title, word, wall in summary:
-        print("report: %-6s %-10s %7.1f s  %s" % (fid, word, wall, title))
+        print("report: %-6s %-12s %8.1f s %8.1f MB  %s" % (fid, word, wall, disk_mb(out, fid), title))
 
 
 if __name__ == "__main__":
