@@ -50,30 +50,42 @@ def fig1a(out):
     man = os.path.join(out, "fig1a", "manifest.csv")
     if not os.path.exists(man):
         return None
-    rows = []
+    groups, rows = {}, []
     for r in csv.DictReader(open(man)):
+        key = (r["model.theta1"], r["model.theta2"])
         if r["status"] != "done":
-            rows.append({"Theta1": r["model.theta1"], "Theta2": r["model.theta2"], "status": r["status"]})
+            rows.append({"Theta1": key[0], "Theta2": key[1], "status": r["status"], "seed": r["seed"]})
             continue
         j = colony("analyze", os.path.join(out, "fig1a", r["file"]), "front", "--json")
-        t1 = float(r["model.theta1"])
-        tol = 2 * math.sqrt(t1)  # a/chi: the theory's first-order discreteness correction
-        d = j["late_speed"] - j["late_speed_theory"]
-        rows.append({"Theta1": r["model.theta1"], "Theta2": r["model.theta2"], "status": "done",
-                     "size[chi]": j["size_final"], "late_speed[u0]": j["late_speed"],
-                     "late_speed_theory[u0]": j["late_speed_theory"], "difference[u0]": d, "tolerance[u0]": tol,
-                     "verdict": "agrees" if abs(d) <= tol else "disagrees"})
+        groups.setdefault(key, []).append(j)
+    for key, js in sorted(groups.items(), key=lambda kv: (float(kv[0][0]), float(kv[0][1]))):
+        t1 = float(key[0])
+        v = [j["late_speed"] for j in js]
+        n = len(v)
+        mean = sum(v) / n
+        se = math.sqrt(sum((x - mean) ** 2 for x in v) / (n - 1) / n) if n > 1 else float("nan")
+        theory = sum(j["late_speed_theory"] for j in js) / n  # each run's own final size: the same to ~1e-3
+        # a/chi, the theory's first-order discreteness correction, plus twice the seeds' standard error of the mean
+        tol = 2 * math.sqrt(t1) + (2 * se if n > 1 else 0)
+        d = mean - theory
+        rows.append({"Theta1": key[0], "Theta2": key[1], "status": "done", "seeds": n,
+                     "size[chi]": sum(j["size_final"] for j in js) / n, "late_speed[u0]": mean,
+                     "late_speed_se[u0]": se, "late_speed_theory[u0]": theory, "difference[u0]": d,
+                     "tolerance[u0]": tol, "verdict": "agrees" if abs(d) <= tol else "disagrees"})
     done = [r for r in rows if r["status"] == "done"]
+    seeds = max((r["seeds"] for r in done), default=0)
     # the paper's claim is for Theta2 >= 1: at 0.1 it expects the theory to overestimate the speed
     main = [r for r in done if float(r["Theta2"]) >= 1]
     low = [r for r in done if float(r["Theta2"]) < 1]
     bad = [r for r in main if r["verdict"] != "agrees"]
     worst = max((abs(r["difference[u0]"]) - r["tolerance[u0]"] for r in main), default=float("nan"))
-    verdict = ("agrees" if not bad else "disagrees") + ": %d of %d runs at Theta2 >= 1 within a/chi of the theory's " \
-              "speed (largest excess over a/chi %s u0: one seed each, no error bar); at Theta2 = 0.1, where the paper " \
-              "expects the theory to run ahead, %d of %d within a/chi, the measured speeds %s the theory's" % (
-                  len(main) - len(bad), len(main), fmt(worst), sum(r["verdict"] == "agrees" for r in low), len(low),
-                  "all below" if low and all(r["difference[u0]"] < 0 for r in low) else "not all below")
+    scatter = "the mean of %d seeds, tolerance a/chi + 2 standard errors" % seeds if seeds > 1 else \
+        "one seed each, no error bar"
+    verdict = ("agrees" if not bad else "disagrees") + ": %d of %d parameter sets at Theta2 >= 1 within tolerance of " \
+              "the theory's speed (%s; the largest excess over it %s u0); at Theta2 = 0.1, where the paper expects the " \
+              "theory to run ahead, %d of %d within, the measured speeds %s the theory's" % (
+                  len(main) - len(bad), len(main), scatter, fmt(worst), sum(r["verdict"] == "agrees" for r in low),
+                  len(low), "all below" if low and all(r["difference[u0]"] < 0 for r in low) else "not all below")
     return rows, verdict
 
 
@@ -87,8 +99,10 @@ def fig1bc(out):
     import matplotlib.pyplot as plt
     fig, (a, b) = plt.subplots(1, 2, figsize=(11, 4.2))
     rows = []
-    for r in csv.DictReader(open(man)):
-        if r["status"] != "done":
+    listed = list(csv.DictReader(open(man)))
+    first = min((r["seed"] for r in listed), key=int, default="1")
+    for r in listed:
+        if r["status"] != "done" or r["seed"] != first:  # one seed: the curves of a panel, as the paper's
             continue
         h5 = os.path.join(out, "fig1a", r["file"])
         m = colony("analyze", h5, "front")
@@ -159,6 +173,8 @@ def fig1dg(out):
     runs = manifest_runs(out, "fig1a")
     if not runs:
         return None
+    first = min((r["seed"] for r, _ in runs), key=int)
+    runs = [(r, h5) for r, h5 in runs if r["seed"] == first]  # one seed (the seeds' scatter is Fig. 1a's table)
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -470,7 +486,8 @@ FIGURES = [
 ]
 
 REDUCTIONS_CI = {
-    "fig1a": "CI size: Theta1 in {3e-3, 1e-2, 1e-1} (paper down to 1e-4), Theta2 in {0.1, 1, 10}, R = 4 chi (paper 8).",
+    "fig1a": "CI size: Theta1 in {3e-3, 1e-2, 1e-1} (paper down to 1e-4), Theta2 in {0.1, 1, 10}, R = 4 chi (paper 8), "
+             "3 seeds each (the panel shows seed 1).",
     "fig1bc": "CI size: the nine runs of Fig. 1a, Theta1 down to 3e-3 (paper 1e-4), R = 4 chi (paper 8).",
     "fig1dg": "CI size: the nine runs of Fig. 1a, Theta1 down to 3e-3 (paper 1e-4), R = 4 chi (paper 8); Fig. 1e "
               "from the Theta1 = 3e-3, Theta2 = 10 run; Fig. 1f at the earliest end time of the nine (paper t = 5).",
