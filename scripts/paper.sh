@@ -2,19 +2,23 @@
 # The paper's figures, run through colony and gathered into a report to browse (OUT/index.html: every figure,
 # movie and table with the command and wall time that made it, the paper's claim and a measured verdict).
 #
-#   scripts/paper.sh [OUT]        the paper's parameters (default out/paper): Fig. 5 (the theory's fields across
-#                                 the interface), Fig. 4b (scenes/fig4b.sweep: 3 runs), Fig. 4d (fig4d.sweep: 2),
-#                                 Fig. 2 (fig2.sweep: 18), Fig. 3 (fig3.sweep: 12, the channel over Fig. 1a's
-#                                 grid), Fig. 1a with Figs. 1b-c from its runs (fig1a.sweep:
-#                                 12), each with its panel or images and a movie; then the report. Hours on two
-#                                 cores (README "The paper in one command" gives each figure's wall time).
+#   scripts/paper.sh [OUT]        the paper's parameters (default out/paper), in this order (the longest last):
+#                                 Fig. 5 (the theory's fields across the interface), Fig. 4d (scenes/fig4d.sweep:
+#                                 2 runs), Fig. 2 (fig2.sweep: 18), Fig. 3 (fig3.sweep: 12, the channel over Fig.
+#                                 1a's grid), Fig. 4b (fig4b.sweep: 3), Fig. 1a with Figs. 1b-g from its runs
+#                                 (fig1a.sweep: 12), each with its panel or images and a movie where the paper
+#                                 has a morphology; then the report. Hours on two cores (README "The paper in one
+#                                 command" gives each figure's wall time and disk).
 #   scripts/paper.sh --ci [OUT]   the same figures at CI size (default out/paper_ci), from scenes/ci_FIG.sweep, a
-#                                 minute or two on two cores. Reductions (printed on each figure and in the report):
-#     Fig. 1a: Theta1 in {3e-3, 1e-2, 1e-1} (paper down to 1e-4), Theta2 in {0.1, 1, 10}, grown to R = 4 chi
+#                                 minute on two cores. Reductions (in each figure's title where it has one, and
+#                                 in the report):
+#     Fig. 1a: Theta1 in {3e-3, 1e-2, 1e-1} (paper down to 1e-4), Theta2 in {0.1, 1, 10}, grown to R = 4 chi,
+#              3 seeds each (Figs. 1b-g from seed 1)
 #     Fig. 2:  chi in {2.5, 5} a (paper up to 20), beta in {0.1, 0.75}, Theta2 = 1 (paper 0.1 and 10), passive
 #              annulus to 6 chi, grown to R = 4 chi
+#     Fig. 3:  Theta1 and Theta2 as Fig. 1a, w = 40 a (paper 100), L = 4 chi (paper 8)
 #     Fig. 4b: chi = 5 a (paper 10), w = 60 a (paper 250), Lambda = 5, Theta2 = 1 (paper 10), t = 6
-#     Fig. 4d: beta = 0.75, w = 12 a and 60 a, otherwise as 4b
+#     Fig. 4d: beta = 0.75, w = 12 a and 60 a, otherwise as 4b (chi = 5 a puts Eq. (12)'s band inside 12 a)
 #
 # Every figure's runs go through colony sweep into OUT/FIG (a rerun redoes nothing done, continues what was
 # interrupted; colony sweep runs under mpirun too); OUT/commands.tsv records each step's figure, wall time and
@@ -22,10 +26,17 @@
 # python3 with matplotlib (h5py not needed).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-ci=0
-if [ "${1:-}" = --ci ]; then ci=1; shift; fi
-case "${1:-}" in -h|--help) sed -n '2,22p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;; -*) echo "paper.sh: unknown option $1" >&2; exit 2 ;; esac
-out=${1:-$([ $ci = 1 ] && echo out/paper_ci || echo out/paper)}
+ci=0 out=
+for arg in "$@"; do
+  case $arg in
+    -h|--help) sed -n '2,26p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    --ci) ci=1 ;;
+    -*) echo "paper.sh: unknown option $arg (see --help)" >&2; exit 2 ;;
+    *) [ -z "$out" ] || { echo "paper.sh: one OUT folder, not '$out' and '$arg' (see --help)" >&2; exit 2; }
+       out=$arg ;;
+  esac
+done
+[ -n "$out" ] || out=$([ $ci = 1 ] && echo out/paper_ci || echo out/paper)
 C=build/colony # relative, as the report shows the commands: run them from the repository's root
 [ -x "$C" ] || { echo "paper.sh: $PWD/$C not found: build first (cmake -S . -B build && cmake --build build)" >&2; exit 2; }
 mkdir -p "$out/runs"
@@ -69,7 +80,7 @@ done
 sweep fig4d
 if [ $ci = 1 ]; then
   step fig4d "$C" panel "$out"/fig4d/runs/*.h5 --cols width --rows beta --color clone --tile 320 -o "$out/fig4d.png" \
-    --title "Fig. 4d (CI size): w = 12 a (stable), 60 a; beta = 0.75"
+    --title "Fig. 4d (CI size): w = 12 a and 60 a, beta = 0.75, chi = 5 a"
   step fig4d "$C" movie "$out/fig4d/runs/width=12.h5" --color clone -o "$out/fig4d_w12.mp4" --size 240
 else
   # the fronts at t = 10, 20, 30, 40 side by side, as the paper's Fig. 4d

@@ -124,7 +124,7 @@ def fig1bc(out):
         # the theory from R(t1) = chi on: its first-order discreteness error a/chi accumulates at most (a/chi) u0 per t*,
         # 2 (a/chi) chi per t*, on top of a/chi (R is a maximum over discrete cells): the bound of tests/test_analyze.sh
         tol_of = lambda dt: (2 * math.sqrt(float(r["model.theta1"]))) * (2 * dt + 1)
-        worst, ok = 0.0, True
+        worst, ok, ratio = 0.0, True, 0.0
         for k in range(k1, len(t)):
             j = next((j for j in range(1, len(tt)) if tt[j] >= t[k]), None)
             if j is None:
@@ -133,9 +133,11 @@ def fig1bc(out):
             Rth = Rt[j - 1] + (Rt[j] - Rt[j - 1]) * (t[k] - tt[j - 1]) / (tt[j] - tt[j - 1])
             d = abs(R[k] - Rth)
             worst = max(worst, d)
+            ratio = max(ratio, d / tol_of(t[k] - t[k1]))
             ok &= d <= tol_of(t[k] - t[k1])
         rows.append({"Theta1": r["model.theta1"], "Theta2": r["model.theta2"], "t1[t*]": t[k1], "t_end[t*]": t[-1],
                      "max_deviation[chi]": worst, "bound_at_end[chi]": tol_of(t[-1] - t[k1]),
+                     "max_deviation_over_bound": ratio,
                      "verdict": "agrees" if ok else "disagrees"})
     b.plot([], [], "k-", lw=0.6, label="u0 I1/I0(R/χ) (colony theory front --from)")
     a.set(xlabel="t / t*", ylabel="R / χ", yscale="log", title="Fig. 1b: R(t), theory (lines) from each run's R = χ")
@@ -207,8 +209,9 @@ def fig1dg(out):
             key = round(j["size"], 1)
             if key not in drawn:
                 drawn.add(key)
-                pd.plot(x, [float(q["d_theory[d_c]"]) for q in m], "k-", lw=0.7)
-                pu.plot(x, [float(q["u_theory[u0]"]) for q in m], "k-", lw=0.7)
+                inside = [k for k in range(len(m)) if x[k] <= j["size"]]  # the theory holds inside the colony
+                pd.plot([x[k] for k in inside], [float(m[k]["d_theory[d_c]"]) for k in inside], "k-", lw=0.7)
+                pu.plot([x[k] for k in inside], [float(m[k]["u_theory[u0]"]) for k in inside], "k-", lw=0.7)
         # the test_rings criterion: the spacing is u0 t_c within 15 % (about 7 spacings measured), whatever Theta1
         spacings = 0.7 * ring["R"] / ring["spacing"] if ring["spacing"] and math.isfinite(ring["spacing"]) else 0
         ok_ring = abs(ring["spacing_over_u0_tc"] - 1) <= 0.15 if spacings >= 7 else None
@@ -244,9 +247,10 @@ def fig1dg(out):
     pref = [x["spacing_over_chi_1_m_1_sqrt2"] for x in rows if x["spacings_measured"] >= 7]
     verdict = ("agrees" if not bad else "disagrees") + ": %d of %d runs at Theta2 >= 1 have profile rms within a/chi " \
               "of the Bessel solution at R = chi and at their last frame and, where 7 or more rings are measured, a " \
-              "ring spacing of u0 t_c within 15 %%; the spacing over chi (1 - 1/sqrt 2) is %s (the paper prints 1: " \
-              "front cells cycle in about 1 - 1/sqrt 2, so the spacing is ~2 chi (1 - 1/sqrt 2), SPEC); at Theta2 = " \
-              "0.1 %d of %d agree" % (len(main) - len(bad), len(main), ", ".join(fmt(p) for p in pref) or "—",
+              "ring spacing of u0 t_c within 15 %%; the spacing over chi (1 - 1/sqrt 2) is %s (the paper prints 1; " \
+              "front cells cycle in about 1 - 1/sqrt 2 t*, so the spacing u0 t_c is ~2 chi (1 - 1/sqrt 2)); at " \
+              "Theta2 = 0.1 %d of %d agree" % (len(main) - len(bad), len(main), ", ".join(fmt(p) for p in pref) or
+                                               "not measured (no run shows 7 ring spacings at this size)",
                                       sum(x["verdict"] == "agrees" for x in rows if x["Theta2"] < 1),
                                       sum(1 for x in rows if x["Theta2"] < 1))
     return rows, verdict
@@ -274,8 +278,10 @@ def fig2(out):
             if 0.1 in by and hi in by:
                 n += 1
                 ok += by[hi]["roughness_over_R"] > by[0.1]["roughness_over_R"]
-    verdict = ("agrees" if ok == n else "disagrees") + ": the front is rougher (roughness / R) at beta = 0.75 and 2 " \
-              "than at 0.1 in %d of %d comparisons at the same chi and Theta2 (one seed each: no error bar)" % (ok, n)
+    his = sorted({x["beta"] for x in rows if x["beta"] > 0.1})
+    verdict = ("agrees" if ok == n else "disagrees") + ": the front is rougher (roughness / R) at beta = %s than at " \
+              "0.1 in %d of %d comparisons at the same chi and Theta2 (one seed each: no error bar, so a difference " \
+              "of a few %% decides nothing)" % (" and ".join(fmt(b) for b in his), ok, n)
     return rows, verdict
 
 
@@ -329,11 +335,15 @@ def fig4d(out):
                      "front_clones": int(c[-1]["front_clones"])})
     n, wd = rows[0], rows[-1]
     agrees = n["roughness[a]"] < wd["roughness[a]"]
-    verdict = ("agrees" if agrees else "disagrees") + ": the narrow front is the smoother (roughness %s a against %s " \
+    # the claim is about a channel narrower than Eq. (12)'s unstable band: where the theory calls the narrow one
+    # unstable too (chi = 5 a at CI size), the pair tests nothing
+    word = "inconclusive" if n["sigma_max[nu/a]"] > 0 else "agrees" if agrees else "disagrees"
+    verdict = word + ": the narrow front is the smoother (roughness %s a against %s " \
               "a); clones at the front: %d of %d and %d of %d. Eq. (12) calls w = %s a %s (sigma_max %s nu/a at chi = " \
-              "%s a)" % (fmt(n["roughness[a]"]), fmt(wd["roughness[a]"]), n["front_clones"], n["clones"],
+              "%s a)%s" % (fmt(n["roughness[a]"]), fmt(wd["roughness[a]"]), n["front_clones"], n["clones"],
                          wd["front_clones"], wd["clones"], fmt(n["width[a]"]),
-                         "stable" if n["sigma_max[nu/a]"] <= 0 else "unstable", fmt(n["sigma_max[nu/a]"]), fmt(n["chi[a]"]))
+                         "stable" if n["sigma_max[nu/a]"] <= 0 else "unstable", fmt(n["sigma_max[nu/a]"]), fmt(n["chi[a]"]),
+                         ": the claim needs a narrow channel that Eq. (12) calls stable" if word == "inconclusive" else "")
     return rows, verdict
 
 
@@ -364,18 +374,19 @@ def fig3(out):
             key = round(j["size"], 1)
             if key not in drawn:  # the theory at this size (one line a size: it depends on L/chi alone)
                 drawn.add(key)
-                pa.plot(y, [float(x["d_theory[d_c]"]) for x in m], "k-", lw=0.7)
-                pb.plot(y, [float(x["u_theory[u0]"]) for x in m], "k-", lw=0.7)
+                inside = [k for k in range(len(m)) if y[k] <= j["size"]]  # the theory holds inside the colony
+                pa.plot([y[k] for k in inside], [float(m[k]["d_theory[d_c]"]) for k in inside], "k-", lw=0.7)
+                pb.plot([y[k] for k in inside], [float(m[k]["u_theory[u0]"]) for k in inside], "k-", lw=0.7)
         f = colony("analyze", h5, "front")
         t = [float(x["t[t*]"]) for x in f]
         L = [float(x["size[chi]"]) for x in f]
         k1 = next((k for k in range(len(L)) if L[k] >= 1), None)
-        worst, ok_L = float("nan"), False
+        worst, ok_L, ratio = float("nan"), False, float("nan")
         if k1 is not None and k1 < len(t) - 1:
             th = colony("theory", "channel", "--from", h5, "--t0", repr(t[k1]), "--points", "400")
             tt = [float(x["t[t*]"]) for x in th]
             Lt = [float(x["size[chi]"]) for x in th]
-            worst, ok_L = 0.0, True
+            worst, ok_L, ratio = 0.0, True, 0.0
             for k in range(k1, len(t)):
                 j = next((j for j in range(1, len(tt)) if tt[j] >= t[k]), None)
                 if j is None:
@@ -383,6 +394,7 @@ def fig3(out):
                 Lth = Lt[j - 1] + (Lt[j] - Lt[j - 1]) * (t[k] - tt[j - 1]) / (tt[j] - tt[j - 1])
                 d = abs(L[k] - Lth)
                 worst = max(worst, d)
+                ratio = max(ratio, d / (tol * (2 * (t[k] - t[k1]) + 1)))
                 ok_L &= d <= tol * (2 * (t[k] - t[k1]) + 1)
             # Fig. 3c's collapse: L/chi against tau = u0 t/chi + ln sinh(L0/chi) from the run's first sample
             z = [2 * (x - t[0]) + math.log(math.sinh(L[0])) for x in t]
@@ -394,6 +406,7 @@ def fig3(out):
                      "size_last[chi]": prof["last"]["size"], "rms_d_last[d_c]": prof["last"]["rms_d"],
                      "rms_u_last[u0]": prof["last"]["rms_u"], "L_max_deviation[chi]": worst,
                      "L_bound_at_end[chi]": tol * (2 * (t[-1] - t[k1]) + 1) if k1 is not None else float("nan"),
+                     "L_max_deviation_over_bound": ratio,
                      "verdict": "agrees" if ok_p and ok_L else "disagrees"})
     z0, z1 = (min(zs) - 0.5, max(zs) + 0.5) if zs else (-6, 6)
     zz = [z0 + (z1 - z0) * i / 399 for i in range(400)]
@@ -462,7 +475,8 @@ FIGURES = [
     ("fig1bc", "Fig. 1b-c: front position and speed against the theory", fig1bc, ["fig1bc.png"], [],
      "The front follows dR/dt = u0 I1(R/chi)/I0(R/chi): exponential growth while R < chi, then a constant speed u0."),
     ("fig1dg", "Fig. 1d-g: rings, and the profiles against the theory", fig1dg, ["fig1dg.png"], [],
-     "Rings of cell size are spaced by u0 t_c ~ chi (1 - 1/sqrt 2); the overlap and velocity profiles collapse onto "
+     "Rings of cell size are spaced by u0 t_c (the paper prints chi (1 - 1/sqrt 2); SPEC corrects it to 2 chi "
+     "(1 - 1/sqrt 2)); the overlap and velocity profiles collapse onto "
      "the continuum (Bessel) profiles at R = chi and 8 chi, down to Theta2 = 1."),
     ("fig2", "Fig. 2: free colonies into a passive annulus", fig2,
      ["fig2.png", "fig2_theta2_0.1.png", "fig2_theta2_10.png"],
