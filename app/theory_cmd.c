@@ -291,7 +291,10 @@ int colony_cmd_theory(int argc, char **argv)
     /* stdout is pure CSV (header, rows) or one JSON object; parameters and summaries go to stderr */
     fprintf(stderr, "# colony theory %s: theta1 = %g (chi = %g a, u0 = %g a/t*)%s", what, theta1, chi, col_u0(theta1),
             medium || is_disp ? "" : "\n");
-    if (medium || is_disp) fprintf(stderr, ", beta = %g, Lambda = %g\n", beta, Lambda);
+    if ((wi == 4 || wi == 6) && kappa_given) /* the contrast given: beta does not enter */
+        fprintf(stderr, ", kappa = %g, Lambda = %g\n", kappa, Lambda);
+    else if (medium || is_disp)
+        fprintf(stderr, ", beta = %g, Lambda = %g\n", beta, Lambda);
     if (from && wi == 3) fprintf(stderr, "# from %s: its Theta1, medium and width (%g a)\n", from, width);
     else if (from) fprintf(stderr, "# from %s: size %.6g chi at t = %.6g t*\n", from, is_front ? R0 : L0, t0);
     int rc = 0;
