@@ -89,6 +89,22 @@ def fig1a(out):
     return rows, verdict
 
 
+def deviation_from_theory(t, size, k1, tt, st, bound_of):
+    """The largest |size - theory| from sample k1 on, and the largest ratio of it to bound_of(t - t[k1]); the theory
+    (tt, st) is linear between its samples (off by at most h^2/8 max |size''|, ~1e-4 chi at 200-400 samples, far
+    below any bound here)."""
+    worst, ratio = 0.0, 0.0
+    for k in range(k1, len(t)):
+        j = next((j for j in range(1, len(tt)) if tt[j] >= t[k]), None)
+        if j is None:
+            continue
+        sth = st[j - 1] + (st[j] - st[j - 1]) * (t[k] - tt[j - 1]) / (tt[j] - tt[j - 1])
+        d = abs(size[k] - sth)
+        worst = max(worst, d)
+        ratio = max(ratio, d / bound_of(t[k] - t[k1]))
+    return worst, ratio
+
+
 def fig1bc(out):
     """R(t) and dR/dt of the Fig. 1a runs against the theory started at each run's own R = chi (theory front --from)."""
     man = os.path.join(out, "fig1a", "manifest.csv")
@@ -124,17 +140,8 @@ def fig1bc(out):
         # the theory from R(t1) = chi on: its first-order discreteness error a/chi accumulates at most (a/chi) u0 per t*,
         # 2 (a/chi) chi per t*, on top of a/chi (R is a maximum over discrete cells): the bound of tests/test_analyze.sh
         tol_of = lambda dt: (2 * math.sqrt(float(r["model.theta1"]))) * (2 * dt + 1)
-        worst, ok, ratio = 0.0, True, 0.0
-        for k in range(k1, len(t)):
-            j = next((j for j in range(1, len(tt)) if tt[j] >= t[k]), None)
-            if j is None:
-                continue
-            # linear between the theory's 200 samples: off by at most h^2/8 max R'' (~1e-4 chi here), far below the bound
-            Rth = Rt[j - 1] + (Rt[j] - Rt[j - 1]) * (t[k] - tt[j - 1]) / (tt[j] - tt[j - 1])
-            d = abs(R[k] - Rth)
-            worst = max(worst, d)
-            ratio = max(ratio, d / tol_of(t[k] - t[k1]))
-            ok &= d <= tol_of(t[k] - t[k1])
+        worst, ratio = deviation_from_theory(t, R, k1, tt, Rt, tol_of)
+        ok = ratio <= 1
         rows.append({"Theta1": r["model.theta1"], "Theta2": r["model.theta2"], "t1[t*]": t[k1], "t_end[t*]": t[-1],
                      "max_deviation[chi]": worst, "bound_at_end[chi]": tol_of(t[-1] - t[k1]),
                      "max_deviation_over_bound": ratio,
@@ -169,6 +176,27 @@ def manifest_runs(out, fig):
     return [(r, os.path.join(out, fig, r["file"])) for r in csv.DictReader(open(man)) if r["status"] == "done"]
 
 
+def profiles_plotted(h5, lab, size_name, ax_d, ax_u, drawn):
+    """A run's profiles at size chi and at its last frame (colony analyze profiles --json each), their d/d_c and u/u0
+    drawn on ax_d and ax_u, with the theory's line once a size (it depends on the size in chi alone; drawn only
+    inside the colony, where it holds); drawn holds the sizes already drawn."""
+    prof = {}
+    for which, args in (("chi", ("--at", "1")), ("last", ())):
+        j = colony("analyze", h5, "profiles", *args, "--json")
+        prof[which] = j
+        m = colony("analyze", h5, "profiles", *args)
+        x = [float(q["r[chi]"]) for q in m]
+        ax_d.plot(x, [float(q["d[d_c]"]) for q in m], "o", ms=2.5, label="%s, %s = %.2g χ" % (lab, size_name, j["size"]))
+        ax_u.plot(x, [float(q["u[u0]"]) for q in m], "o", ms=2.5)
+        key = round(j["size"], 1)
+        if key not in drawn:
+            drawn.add(key)
+            inside = [k for k in range(len(m)) if x[k] <= j["size"]]
+            ax_d.plot([x[k] for k in inside], [float(m[k]["d_theory[d_c]"]) for k in inside], "k-", lw=0.7)
+            ax_u.plot([x[k] for k in inside], [float(m[k]["u_theory[u0]"]) for k in inside], "k-", lw=0.7)
+    return prof
+
+
 def fig1dg(out):
     """Figs. 1d-g from the Fig. 1a runs: the ring spacing against u0 t_c (and its prefactor over chi (1 - 1/sqrt 2)),
     and the profiles at R = chi and at the last frame against the Bessel solution (rms within a/chi)."""
@@ -198,20 +226,7 @@ def fig1dg(out):
         # None where the colony is too small for rings (a few cells across: Theta1 = 0.1)
         ring = colony("analyze", h5, "rings", "--json", may_fail=True) or \
             {"spacing": float("nan"), "R": float("nan"), "spacing_over_u0_tc": float("nan"), "spacing_over_ref": float("nan")}
-        prof = {}
-        for which, args in (("chi", ("--at", "1")), ("last", ())):
-            j = colony("analyze", h5, "profiles", *args, "--json")
-            prof[which] = j
-            m = colony("analyze", h5, "profiles", *args)
-            x = [float(q["r[chi]"]) for q in m]
-            pd.plot(x, [float(q["d[d_c]"]) for q in m], "o", ms=2.5, label="%s, R = %.2g χ" % (lab, j["size"]))
-            pu.plot(x, [float(q["u[u0]"]) for q in m], "o", ms=2.5)
-            key = round(j["size"], 1)
-            if key not in drawn:
-                drawn.add(key)
-                inside = [k for k in range(len(m)) if x[k] <= j["size"]]  # the theory holds inside the colony
-                pd.plot([x[k] for k in inside], [float(m[k]["d_theory[d_c]"]) for k in inside], "k-", lw=0.7)
-                pu.plot([x[k] for k in inside], [float(m[k]["u_theory[u0]"]) for k in inside], "k-", lw=0.7)
+        prof = profiles_plotted(h5, lab, "R", pd, pu, drawn)
         # the test_rings criterion: the spacing is u0 t_c within 15 % (about 7 spacings measured), whatever Theta1
         spacings = 0.7 * ring["R"] / ring["spacing"] if ring["spacing"] and math.isfinite(ring["spacing"]) else 0
         ok_ring = abs(ring["spacing_over_u0_tc"] - 1) <= 0.15 if spacings >= 7 else None
@@ -363,20 +378,7 @@ def fig3(out):
         t1, t2 = float(r["model.theta1"]), float(r["model.theta2"])
         tol = 2 * math.sqrt(t1)  # a/chi
         lab = "Θ1=%s, Θ2=%s" % (r["model.theta1"], r["model.theta2"])
-        prof = {}
-        for which, args in (("chi", ("--at", "1")), ("last", ())):
-            j = colony("analyze", h5, "profiles", *args, "--json")
-            prof[which] = j
-            m = colony("analyze", h5, "profiles", *args)
-            y = [float(x["r[chi]"]) for x in m]
-            pa.plot(y, [float(x["d[d_c]"]) for x in m], "o", ms=2.5, label="%s, L = %.2g χ" % (lab, j["size"]))
-            pb.plot(y, [float(x["u[u0]"]) for x in m], "o", ms=2.5)
-            key = round(j["size"], 1)
-            if key not in drawn:  # the theory at this size (one line a size: it depends on L/chi alone)
-                drawn.add(key)
-                inside = [k for k in range(len(m)) if y[k] <= j["size"]]  # the theory holds inside the colony
-                pa.plot([y[k] for k in inside], [float(m[k]["d_theory[d_c]"]) for k in inside], "k-", lw=0.7)
-                pb.plot([y[k] for k in inside], [float(m[k]["u_theory[u0]"]) for k in inside], "k-", lw=0.7)
+        prof = profiles_plotted(h5, lab, "L", pa, pb, drawn)
         f = colony("analyze", h5, "front")
         t = [float(x["t[t*]"]) for x in f]
         L = [float(x["size[chi]"]) for x in f]
@@ -386,16 +388,8 @@ def fig3(out):
             th = colony("theory", "channel", "--from", h5, "--t0", repr(t[k1]), "--points", "400")
             tt = [float(x["t[t*]"]) for x in th]
             Lt = [float(x["size[chi]"]) for x in th]
-            worst, ok_L, ratio = 0.0, True, 0.0
-            for k in range(k1, len(t)):
-                j = next((j for j in range(1, len(tt)) if tt[j] >= t[k]), None)
-                if j is None:
-                    continue
-                Lth = Lt[j - 1] + (Lt[j] - Lt[j - 1]) * (t[k] - tt[j - 1]) / (tt[j] - tt[j - 1])
-                d = abs(L[k] - Lth)
-                worst = max(worst, d)
-                ratio = max(ratio, d / (tol * (2 * (t[k] - t[k1]) + 1)))
-                ok_L &= d <= tol * (2 * (t[k] - t[k1]) + 1)
+            worst, ratio = deviation_from_theory(t, L, k1, tt, Lt, lambda dt: tol * (2 * dt + 1))
+            ok_L = ratio <= 1
             # Fig. 3c's collapse: L/chi against tau = u0 t/chi + ln sinh(L0/chi) from the run's first sample
             z = [2 * (x - t[0]) + math.log(math.sinh(L[0])) for x in t]
             pc.plot(z, L, ".", ms=2, label=lab)
