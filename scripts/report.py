@@ -73,6 +73,8 @@ def fig1a(out):
                      "late_speed_se[u0]": se, "late_speed_theory[u0]": theory, "difference[u0]": d,
                      "tolerance[u0]": tol, "verdict": "agrees" if abs(d) <= tol else "disagrees"})
     done = [r for r in rows if r["status"] == "done"]
+    if not done:
+        return None  # the sweep has begun but no run has ended
     seeds = max((r["seeds"] for r in done), default=0)
     # the paper's claim is for Theta2 >= 1: at 0.1 it expects the theory to overestimate the speed
     main = [r for r in done if float(r["Theta2"]) >= 1]
