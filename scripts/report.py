@@ -110,7 +110,7 @@ def deviation_from_theory(t, size, k1, tt, st, bound_of):
 def fig1bc(out):
     """R(t) and dR/dt of the Fig. 1a runs against the theory started at each run's own R = chi (theory front --from)."""
     man = os.path.join(out, "fig1a", "manifest.csv")
-    if not os.path.exists(man):
+    if not manifest_runs(out, "fig1a"):
         return None
     import matplotlib
     matplotlib.use("Agg")
@@ -519,6 +519,20 @@ th{background:#f4f4f4}.claim{font-style:italic}.agrees{color:#1a7f37;font-weight
 .small{font-size:.85em;color:#555}"""
 
 
+def figure_steps(steps, fid):
+    """A figure's steps from OUT/commands.tsv, once each: paper.sh appends on every invocation, so a rerun lists a
+    panel or a movie again; a command's last run is kept, but a sweep's walls are summed (a rerun continues it)."""
+    kept = {}
+    for st in (x for x in steps if x["figure"] == fid):
+        cmd = st["command"]
+        if cmd in kept and " sweep " in " %s " % cmd:
+            kept[cmd] = dict(st, wall_s=repr(float(kept[cmd]["wall_s"]) + float(st["wall_s"])))
+        else:
+            kept.pop(cmd, None)
+            kept[cmd] = st
+    return list(kept.values())
+
+
 def disk_mb(out, fid):
     """What a figure keeps on disk: its sweep's folder OUT/FIG (runs, logs, images) and OUT/FIG*.png|mp4|csv."""
     total = 0
@@ -563,7 +577,7 @@ def main():
     parts, summary = [], []
     for fid, title, measure, images, movies, claim in FIGURES:
         res = measure(out)
-        mine = [s for s in steps if s["figure"] == fid]
+        mine = figure_steps(steps, fid)
         wall = sum(float(s["wall_s"]) for s in mine)
         p = ['<h2 id="%s">%s</h2>' % (fid, html.escape(title))]
         p.append('<p class="claim">The paper: %s</p>' % html.escape(claim))
