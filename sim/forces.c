@@ -15,21 +15,6 @@
 
 #include <math.h>
 
-/* One list or grid entry's share of a cell's sums (Eqs. 1-2): branch-free, so entries out of contact
- * contribute exact zeros; coincident centres (r = 0) have dx = dy = 0: no direction, no push. */
-static inline void pair_add(double dx, double dy, double sr, int periodic, double w, double hw, double *fx, double *fy,
-                            double *dsum)
-{
-    if (periodic) dx = col_min_image(dx, w, hw);
-    const double r = sqrt(dx * dx + dy * dy);
-    double dij = sr - r;
-    dij = dij > 0 ? dij : 0.0;
-    const double qr = dij / (r > 0 ? r : 1.0);
-    *dsum += dij;
-    *fx += qr * dx;
-    *fy += qr * dy;
-}
-
 /* What both kernels do with a cell's sums: mobility, wall push, growth rate, and the step's health test. */
 typedef struct {
     double th1, th1p, th2, vfloor, keep;
@@ -126,7 +111,7 @@ static void forces_grid(col_sim *s)
             for (int q = 0; q < nk; q++) {
                 /* branch-free: non-contacts contribute exact zeros */
                 for (int l = lk[q]; l < hk[q]; l++)
-                    pair_add(xs[l] - xk, ys[l] - yk, ak + as[l], periodic, w, hw, &fx, &fy, &dsum);
+                    col_pair_add(xs[l] - xk, ys[l] - yk, ak + as[l], periodic, w, hw, &fx, &fy, &dsum);
             }
             const int i = g->order[k];
             if (cell_rates(s, &rc, i, fx, fy, dsum)) bad = i < bad ? i : bad;
@@ -168,7 +153,7 @@ void col_forces_subset(col_sim *s, const int *idx, size_t m)
         double fx = 0, fy = 0, dsum = 0;
         for (int p = l->off[i]; p < l->off[i + 1]; p++) {
             const int j = l->list[p];
-            pair_add(xs[j] - xk, ys[j] - yk, ak + as[j], periodic, w, hw, &fx, &fy, &dsum);
+            col_pair_add(xs[j] - xk, ys[j] - yk, ak + as[j], periodic, w, hw, &fx, &fy, &dsum);
         }
         (void)cell_rates(s, &rc, i, fx, fy, dsum);
     }

@@ -36,18 +36,7 @@ static inline void row_scalar(const pair_ctx *c, long i, double *fxo, double *fy
     double fx = 0, fy = 0, dsum = 0;
     for (int m = c->off[i]; m < c->off[i + 1]; m++) {
         const int j = c->list[m];
-        double dx = c->x[j] - xk;
-        const double dy = c->y[j] - yk;
-        if (c->periodic) dx = col_min_image(dx, c->w, c->hw);
-        const double sr = ak + c->a[j];
-        const double r2 = dx * dx;
-        const double r = sqrt(r2 + dy * dy);
-        double dij = sr - r;
-        dij = dij > 0 ? dij : 0.0;                  /* H(d_ij): entries out of contact add exact zeros */
-        const double qr = dij / (r > 0 ? r : 1.0);  /* coincident centres: no direction, no push */
-        dsum += dij;
-        fx += qr * dx;
-        fy += qr * dy;
+        col_pair_add(c->x[j] - xk, c->y[j] - yk, ak + c->a[j], c->periodic, c->w, c->hw, &fx, &fy, &dsum);
     }
     fxo[i] = fx, fyo[i] = fy, dso[i] = dsum;
 }
