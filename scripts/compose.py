@@ -11,6 +11,11 @@ import os
 import sys
 
 
+def fail(msg):
+    print(msg, file=sys.stderr)
+    sys.exit(2)
+
+
 def main():
     args = sys.argv[1:]
     if not args or args[0] in ("-h", "--help"):
@@ -20,17 +25,17 @@ def main():
     if "--labels" in args:
         k = args.index("--labels")
         if k + 1 >= len(args):
-            sys.exit("compose.py: --labels needs a list separated by semicolons")
+            fail("compose.py: --labels needs a list separated by semicolons")
         labels = args[k + 1].split(";")
         del args[k:k + 2]
     if len(args) < 3:
-        sys.exit("usage: scripts/compose.py OUT.png TITLE IMAGE... [--labels 'L1;L2;...']")
+        fail("usage: scripts/compose.py OUT.png TITLE IMAGE... [--labels 'L1;L2;...']")
     out, title, images = args[0], args[1], args[2:]
     if labels is not None and len(labels) != len(images):
-        sys.exit("compose.py: --labels has %d labels for %d images" % (len(labels), len(images)))
+        fail("compose.py: --labels has %d labels for %d images" % (len(labels), len(images)))
     missing = [f for f in images if not os.path.exists(f)]
     if missing:
-        sys.exit("compose.py: no such image: %s" % ", ".join(missing))
+        fail("compose.py: no such image: %s" % ", ".join(missing))
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
