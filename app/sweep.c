@@ -101,10 +101,10 @@ static char *reader(char *str, int num, void *stream)
         const char *end = strchr(p, ']');
         const size_t l = end ? (size_t)(end - p - 1) : 0;
         if (end && !(l == 5 && !strncmp(p + 1, "sweep", 5)) && !(l == 4 && !strncmp(p + 1, "grid", 4)) &&
-            !(l == 3 && !strncmp(p + 1, "set", 3))) {
+            !(l == 3 && !strncmp(p + 1, "zip", 3)) && !(l == 3 && !strncmp(p + 1, "set", 3))) {
             char name[64];
             snprintf(name, sizeof name, "%.*s", (int)(l < 60 ? l : 60), p + 1);
-            fail_at(c, c->line, "unknown section [%s] (known: [sweep], [grid], [set])%s", name, "");
+            fail_at(c, c->line, "unknown section [%s] (known: [sweep], [grid], [zip], [set])%s", name, "");
         }
     }
     return r;
@@ -120,7 +120,7 @@ static char *trim(char *s)
 
 /* "a, b, c" into malloc'ed values; 0, or -1 naming the problem */
 /* append the comma-separated values of value to the list *out of *n (NULL, 0 for a new one) */
-static int split_list(parse_ctx *c, const char *what, const char *value, char ***out, int *n)
+static int split_list(parse_ctx *c, const char *what, const char *value, char ***out, int *n, int repeats)
 {
     char *copy = strdup(value);
     if (!copy) return fail_at(c, c->line, "%s%s: out of memory", what, ""), -1;
@@ -139,7 +139,7 @@ static int split_list(parse_ctx *c, const char *what, const char *value, char **
             fail_at(c, c->line, "%s: an empty value in the list '%s' (values are separated by commas)", what, value);
             rc = -1;
         }
-        for (int q = 0; q < k && !rc; q++)
+        for (int q = 0; q < k && !rc && !repeats; q++) /* [zip]: a value may repeat, its row differs elsewhere */
             if (!strcmp(v[q], part)) {
                 fail_at(c, c->line, "%s: the value '%s' is given twice", what, part);
                 rc = -1;
@@ -156,8 +156,9 @@ static int add_key(parse_ctx *c, colony_sweep_key **list, int *n, const char *se
 {
     char id[160];
     snprintf(id, sizeof id, "%s.%s", section, name);
+    const int zip = !strcmp(section, "zip");
     if (c->indented && *n > 0 && !strcmp(c->last_key, id) && strcmp(section, "set")) /* a list goes on */
-        return split_list(c, name, value, &(*list)[*n - 1].values, &(*list)[*n - 1].nvalues) ? 0 : 1;
+        return split_list(c, name, value, &(*list)[*n - 1].values, &(*list)[*n - 1].nvalues, zip) ? 0 : 1;
     snprintf(c->last_key, sizeof c->last_key, "%s", id);
     const char *dot = strchr(name, '.');
     if (!dot || dot == name || !dot[1] || strchr(dot + 1, '.'))
@@ -174,6 +175,7 @@ static int add_key(parse_ctx *c, colony_sweep_key **list, int *n, const char *se
     colony_sweep_key *k = &l[*n];
     memset(k, 0, sizeof *k);
     k->line = c->line;
+    k->zip = zip;
     if (!(k->key = strdup(name))) return fail_at(c, c->line, "%s%s: out of memory", name, "");
     (*n)++;
     if (!strcmp(section, "set")) {
@@ -183,7 +185,7 @@ static int add_key(parse_ctx *c, colony_sweep_key **list, int *n, const char *se
         k->values[0] = v, k->nvalues = 1;
         return 1;
     }
-    return split_list(c, name, value, &k->values, &k->nvalues) ? 0 : 1;
+    return split_list(c, name, value, &k->values, &k->nvalues, zip) ? 0 : 1;
 }
 
 static int handler(void *user, const char *section, const char *name, const char *value)
@@ -209,7 +211,7 @@ static int handler(void *user, const char *section, const char *name, const char
             if (c->seeds_line && !more) return fail_at(c, c->line, "[sweep] seeds: given twice%s%s", "", "");
             if (!more) c->seeds_line = c->line;
             snprintf(c->last_key, sizeof c->last_key, "sweep.seeds");
-            if (split_list(c, "[sweep] seeds", value, &sw->seeds, &sw->nseeds)) return 0;
+            if (split_list(c, "[sweep] seeds", value, &sw->seeds, &sw->nseeds, 0)) return 0;
             unsigned long long v[2];
             for (int q = 0; q < sw->nseeds; q++) {
                 char *end;
@@ -226,9 +228,10 @@ static int handler(void *user, const char *section, const char *name, const char
         return fail_at(c, c->line, "[sweep]: unknown key '%s' (known: scene, seeds)%s", name, "");
     }
     if (!strcmp(section, "grid")) return add_key(c, &sw->grid, &sw->ngrid, "grid", name, value);
+    if (!strcmp(section, "zip")) return add_key(c, &sw->grid, &sw->ngrid, "zip", name, value);
     if (!strcmp(section, "set")) return add_key(c, &sw->set, &sw->nset, "set", name, value);
-    if (!*section) return fail_at(c, c->line, "key '%s' is outside any section (sections: [sweep], [grid], [set])%s", name, "");
-    return fail_at(c, c->line, "unknown section [%s] (known: [sweep], [grid], [set])%s", section, "");
+    if (!*section) return fail_at(c, c->line, "key '%s' is outside any section (sections: [sweep], [grid], [zip], [set])%s", name, "");
+    return fail_at(c, c->line, "unknown section [%s] (known: [sweep], [grid], [zip], [set])%s", section, "");
 }
 
 /* a file name's part from a value: letters, digits, '.', '+', '-'; anything else '_' */
@@ -263,10 +266,20 @@ static int line_of(const colony_sweep *sw, const char *msg, int fallback)
     return fallback;
 }
 
+/* the first [zip] key (its list's position is the zip axis' value), -1 without [zip] */
+static int first_zip(const colony_sweep *sw)
+{
+    for (int q = 0; q < sw->ngrid; q++)
+        if (sw->grid[q].zip) return q;
+    return -1;
+}
+
 static int make_jobs(colony_sweep *sw, parse_ctx *c, col_err *e)
 {
     long total = sw->nseeds ? sw->nseeds : 1;
+    const int zip0 = first_zip(sw);
     for (int q = 0; q < sw->ngrid; q++) {
+        if (sw->grid[q].zip && q != zip0) continue; /* [zip]'s keys are one axis: they vary together */
         total *= sw->grid[q].nvalues;
         if (total > 100000) {
             COL_FAIL(e, "%s:%d: the grid has more than 100000 runs", sw->path, sw->grid[q].line);
@@ -285,10 +298,13 @@ static int make_jobs(colony_sweep *sw, parse_ctx *c, col_err *e)
         long rest = j;
         const int seed_i = sw->nseeds ? (int)(rest % sw->nseeds) : 0;
         if (sw->nseeds) rest /= sw->nseeds;
-        for (int q = sw->ngrid - 1; q >= 0; q--) { /* the first key varies slowest */
+        for (int q = sw->ngrid - 1; q >= 0; q--) { /* the first key varies slowest; [zip] is one axis, at its first key's place */
+            if (sw->grid[q].zip && q != zip0) continue;
             job->value[q] = (int)(rest % sw->grid[q].nvalues);
             rest /= sw->grid[q].nvalues;
         }
+        for (int q = 0; q < sw->ngrid; q++)
+            if (sw->grid[q].zip) job->value[q] = job->value[zip0];
         size_t len = 0;
         for (int q = 0; q < sw->nset; q++) {
             if (asprintf(&job->sets[job->nsets++], "%s=%s", sw->set[q].key, sw->set[q].values[0]) < 0)
@@ -351,6 +367,15 @@ int colony_sweep_load(colony_sweep *sw, const char *path, col_err *e)
         e->status = 2;
         return -1;
     }
+    const int zip0 = first_zip(sw);
+    for (int q = zip0 + 1; zip0 >= 0 && q < sw->ngrid; q++)
+        if (sw->grid[q].zip && sw->grid[q].nvalues != sw->grid[zip0].nvalues) {
+            COL_FAIL(e, "%s:%d: [zip] %s has %d values, %s (line %d) %d: the keys of [zip] vary together, so their "
+                        "lists have the same length", path, sw->grid[q].line, sw->grid[q].key, sw->grid[q].nvalues,
+                     sw->grid[zip0].key, sw->grid[zip0].line, sw->grid[zip0].nvalues);
+            e->status = 2;
+            return -1;
+        }
     for (int q = 0; q < sw->ngrid; q++)
         for (int r = 0; r < sw->nset; r++)
             if (!strcmp(sw->grid[q].key, sw->set[r].key)) {

@@ -5,12 +5,13 @@
 #define COLONY_SWEEP_H
 #include "app.h"
 
-/* A list of values of one scene key: [grid] (several) or [set] (one). */
+/* A list of values of one scene key: [grid] or [zip] (several) or [set] (one). */
 typedef struct colony_sweep_key {
     char *key;             /* "model.theta1" */
     char **values;         /* as written in the sweep file */
     int nvalues;
     int line;              /* where it was given */
+    int zip;               /* from [zip]: varies together with the other [zip] keys (lists of one length) */
 } colony_sweep_key;
 
 /* Where a run stands. */
@@ -51,7 +52,7 @@ typedef struct colony_sweep {
     char scene[2048];      /* its [sweep] scene, relative to the sweep file's folder */
     char **seeds;          /* [sweep] seeds, NULL: the scene's own */
     int nseeds;
-    colony_sweep_key *grid, *set;
+    colony_sweep_key *grid, *set; /* grid: the keys of [grid] and [zip] (zip set), in the file's order */
     int ngrid, nset;
     colony_sweep_job *jobs;
     int njobs;

@@ -48,6 +48,13 @@ printf '[sweep]\nscene = s.ini\n[grid]\nmodel.theta1 = 1e-2,\n    4e-2, 2e-2\nmo
 "$colony" sweep cont.sweep -o cont --dry-run >cont.out 2>&1
 check "a list continued on an indented line: 3 runs" "[ \$(grep -c pending cont.out) -eq 3 ]"
 check "... the scene's own message names the key (model.bogus)" "grep -q 'bogus' unknown.err"
+# [zip]: lists that vary together are one axis (2 x 3 runs, not 2 x 3 x 3); a value may repeat there
+printf '[sweep]\nscene = s.ini\n[grid]\nmodel.theta2 = 1, 10\n[zip]\nmodel.theta1 = 1e-2, 4e-2, 2e-2\nrun.t_end = 1, 2, 1\n' >zip.sweep
+"$colony" sweep zip.sweep -o zip --dry-run >zip.out 2>&1
+check "[zip]: 2 x 3 runs, each with its row's values (theta2=10_theta1=4e-2_t_end=2)" \
+  "[ \$(grep -c pending zip.out) -eq 6 ] && grep -q 'runs/theta2=10_theta1=4e-2_t_end=2.h5' zip.out && ! grep -q 'theta1=4e-2_t_end=1' zip.out"
+bad ziplen "ziplen.sweep:5: \[zip\] run.t_end has 2 values, model.theta1 (line 4) 3" "[sweep]" "scene = s.ini" "[zip]" "model.theta1 = 1e-2, 4e-2, 2e-2" "run.t_end = 1, 2"
+bad zipgrid "zipgrid.sweep:6: model.theta1: given twice (first at line 4)" "[sweep]" "scene = s.ini" "[grid]" "model.theta1 = 1e-2, 4e-2" "[zip]" "model.theta1 = 1e-2, 2e-2"
 
 # the sweep
 "$colony" sweep g.sweep -o ref --jobs 1 2>ref.log; st=$?
