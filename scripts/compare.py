@@ -558,6 +558,46 @@ def fig4c_modes(out, jobs=2):
     return fig, rows
 
 
+def delta_g_fit(narrow, wide):
+    """Fig. 4c's exponent: narrow and wide are lists of (t, g) per seed (colony analyze growth), on one clock.
+    Returns the seed means g_narrow, g_wide on the common samples t, and per wide seed that rose its fitted rate of
+    Delta g_s = g_s - (narrow mean), its window and its points (t, ln Delta g).
+
+    Measured: the seed-mean Delta g is one seed's event (at chi = 10 a one finger of four broke through the slab at
+    t ~ 45, g 0.4 -> 2.2, while the other three rose by 0.02-0.15), so each seed is fitted on its own, and the rate
+    is the mean +- standard error over the seeds that rose. A seed's window: its sustained rise up to where it first
+    reaches half its maximum (past that the finger saturates and ln Delta g bends: a logistic's local rate is
+    r (1 - Delta g / max), r / 2 at half the maximum), back to where it last was within 2 x the noise of one seed's
+    difference (the narrow seeds' standard deviation x sqrt(1 + 1/k)), at least 1 t* long."""
+    n = min(len(x[0]) for x in narrow + wide)
+    ts = narrow[0][0][:n]
+    mean = lambda runs: [sum(r[1][i] for r in runs) / len(runs) for i in range(n)]
+    gn, gw = mean(narrow), mean(wide)
+    k_n = len(narrow)
+    sd_n = [math.sqrt(sum((r[1][i] - gn[i]) ** 2 for r in narrow) / (k_n - 1)) if k_n > 1 else 0 for i in range(n)]
+    noise = [x * math.sqrt(1 + 1 / k_n) for x in sd_n]
+    rates, windows, points = [], [], []
+    late = [i for i in range(n) if ts[i] > 1]
+    for run in wide:
+        d = [run[1][i] - gn[i] for i in range(n)]
+        if not late:
+            continue
+        top = max(d[i] for i in late)
+        i1 = next(i for i in late if d[i] >= 0.5 * top)
+        if not (top > 0 and d[i1] > 2 * noise[i1]):
+            continue  # no rise out of the noise
+        i0 = i1
+        while i0 - 1 >= 0 and ts[i0 - 1] > 1 and d[i0 - 1] > 2 * noise[i0 - 1]:
+            i0 -= 1
+        if ts[i1] - ts[i0] < 1:
+            continue
+        pts = [(ts[i], math.log(d[i])) for i in range(i0, i1 + 1)]
+        rates.append(slope(pts))
+        windows.append((ts[i0], ts[i1]))
+        points.append(pts)
+    return dict(t=ts, g_narrow=gn, g_wide=gw, rates=rates, windows=windows, points=points)
+
+
 def fig4c_full(out, jobs=2):
     """Fig. 4c at the paper's parameters: g(t) = dA/dt / (w chi) of a narrow (w = 12 a, stable) and a wide
     (w = 150 a) channel from a row, beta = 0.75, Lambda = 5, Theta2 = 10, at chi = 10, 15, 20 a
@@ -578,40 +618,13 @@ def fig4c_full(out, jobs=2):
     for chi, c in ((10, "C0"), (15, "C1"), (20, "C2")):
         if (chi, 12) not in g or (chi, 150) not in g:
             continue
-        n = min(len(x[0]) for x in g[(chi, 12)] + g[(chi, 150)])
-        ts = g[(chi, 12)][0][0][:n]
-        mean = lambda runs: [sum(r[1][i] for r in runs) / len(runs) for i in range(n)]
-        gn, gw = mean(g[(chi, 12)]), mean(g[(chi, 150)])
+        d = delta_g_fit(g[(chi, 12)], g[(chi, 150)])
+        ts, gn, gw, rates, windows = d["t"], d["g_narrow"], d["g_wide"], d["rates"], d["windows"]
         a.plot(ts, gn, c=c, lw=0.8, ls="--", label="χ = %g a, w = 12 a" % chi)
         a.plot(ts, gw, c=c, lw=1, label="χ = %g a, w = 150 a" % chi)
-        # Per wide seed: Delta g_s = g_s - (narrow mean). Measured: the seed-mean Delta g is one seed's event (at
-        # chi = 10 a one finger of four broke through the slab at t ~ 45, g 0.4 -> 2.2, while the other three rose by
-        # 0.02-0.15), so each seed is fitted on its own, and the rate is the mean +- standard error over the seeds
-        # that rose. A seed's window: its sustained rise up to where it first reaches half its maximum (past that
-        # the finger saturates and ln Delta g bends: a logistic's local rate is r (1 - Delta g / max), r / 2 at half
-        # the maximum), back to where it last was within 2 x the noise of one seed's difference (the narrow seeds'
-        # standard deviation x sqrt(1 + 1/k)), at least 1 t* long.
-        k_n = len(g[(chi, 12)])
-        sd_n = [math.sqrt(sum((r[1][i] - gn[i]) ** 2 for r in g[(chi, 12)]) / (k_n - 1)) if k_n > 1 else 0 for i in range(n)]
-        noise = [x * math.sqrt(1 + 1 / k_n) for x in sd_n]
-        rates, windows = [], []
-        late = [i for i in range(n) if ts[i] > 1]
-        for run in g[(chi, 150)]:
-            d = [run[1][i] - gn[i] for i in range(n)]
-            top = max(d[i] for i in late)
-            i1 = next(i for i in late if d[i] >= 0.5 * top)
-            if not (top > 0 and d[i1] > 2 * noise[i1]):
-                continue  # no rise out of the noise
-            i0 = i1
-            while i0 - 1 >= 0 and ts[i0 - 1] > 1 and d[i0 - 1] > 2 * noise[i0 - 1]:
-                i0 -= 1
-            if ts[i1] - ts[i0] < 1:
-                continue
-            pts = [(ts[i], math.log(d[i])) for i in range(i0, i1 + 1)]
-            rates.append(slope(pts))
-            windows.append((ts[i0], ts[i1]))
+        for rate, (t0, t1), pts in zip(rates, windows, d["points"]):
             b.semilogy([t for t, _ in pts], [math.exp(y) for _, y in pts], ".", c=c, ms=2,
-                       label="χ = %g a, a seed: %.3f over t = %.1f..%.1f" % (chi, rates[-1], ts[i0], ts[i1]))
+                       label="χ = %g a, a seed: %.3f over t = %.1f..%.1f" % (chi, rate, t0, t1))
         fit = mean_se(rates)
         th = subprocess.run([COLONY, "theory", "dispersion", "--theta1", repr(1 / (4 * chi * chi)), "--beta", "0.75", "--Lambda",
                              "5", "--lambda-min", repr(1 / chi), "--lambda-max", repr(150 / chi), "--points", "2"],

@@ -5,10 +5,11 @@
 #   scripts/paper.sh [OUT]        the paper's parameters (default out/paper), in this order (the longest last):
 #                                 Fig. 5 (the theory's fields across the interface), Fig. 4d (scenes/fig4d.sweep:
 #                                 2 runs), Fig. 2 (fig2.sweep: 18), Fig. 3 (fig3.sweep: 12, the channel over Fig.
-#                                 1a's grid), Fig. 4b (fig4b.sweep: 3), Fig. 1a with Figs. 1b-g from its runs
-#                                 (fig1a.sweep: 12), each with its panel or images and a movie where the paper
-#                                 has a morphology; then the report. Hours on two cores (README "The paper in one
-#                                 command" gives each figure's wall time and disk).
+#                                 1a's grid), Fig. 4b (fig4b.sweep: 3), Fig. 4a (fig4a.sweep: 36 seeded fronts,
+#                                 Eq. (12) measured), Fig. 4c (fig4c.sweep: 24), Fig. 1a with Figs. 1b-g from its
+#                                 runs (fig1a.sweep: 12), each with its panel or images and a movie where the
+#                                 paper has a morphology; then the report. Hours on two cores (README "The paper
+#                                 in one command" gives each figure's wall time and disk).
 #   scripts/paper.sh --ci [OUT]   the same figures at CI size (default out/paper_ci), from scenes/ci_FIG.sweep, a
 #                                 minute on two cores. Reductions (in each figure's title where it has one, and
 #                                 in the report):
@@ -18,6 +19,9 @@
 #              annulus to 6 chi, grown to R = 4 chi
 #     Fig. 3:  Theta1 and Theta2 as Fig. 1a, w = 40 a (paper 100), L = 4 chi (paper 8)
 #     Fig. 4b: chi = 5 a (paper 10), w = 60 a (paper 250), Lambda = 5, Theta2 = 1 (paper 10), t = 6
+#     Fig. 4a: chi = 5 a (paper 10), Theta2 = 1 (paper 10), beta = 0.75 (paper also 0.1), lambda = 3, 6.4, 10 chi,
+#              3 seeds, t = 10 (paper 20)
+#     Fig. 4c: chi = 10 a (paper also 15, 20), w = 12 a and 60 a (paper 150), 3 seeds (paper 4), t = 12 (paper 50)
 #     Fig. 4d: beta = 0.75, w = 12 a and 60 a, otherwise as 4b (chi = 5 a puts Eq. (12)'s band inside 12 a)
 #
 # Every figure's runs go through colony sweep into OUT/FIG (a rerun redoes nothing done, continues what was
@@ -29,7 +33,7 @@ cd "$(dirname "$0")/.."
 ci=0 out=
 for arg in "$@"; do
   case $arg in
-    -h|--help) sed -n '2,26p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,30p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     --ci) ci=1 ;;
     -*) echo "paper.sh: unknown option $arg (see --help)" >&2; exit 2 ;;
     *) [ -z "$out" ] || { echo "paper.sh: one OUT folder, not '$out' and '$arg' (see --help)" >&2; exit 2; }
@@ -75,7 +79,7 @@ echo "paper: Fig. 5"
 for k in 2 0.5; do
   step_to "$out/fig5_kappa$k.csv" fig5 "$C" theory fields --kappa $k --Lambda 5 --yI 4 --points 361
 done
-# the cheaper figures first (at full size: 4d, 2, 3, 4b, then 1a, the longest), so that an interrupted run has
+# the cheaper figures first (at full size: 4d, 2, 3, 4b, 4a, 4c, then 1a, the longest), so that an interrupted run has
 # whole figures to show
 sweep fig4d
 if [ $ci = 1 ]; then
@@ -117,6 +121,9 @@ step fig4b "$C" panel "$out"/fig4b/runs/*.h5 --cols beta --rows theta2 --color t
     echo "Fig. 4b, t = 60: chi = 10 a, w = 250 a, Lambda = 5, Theta2 = 10; red: the dominant mode")"
 step fig4b "$C" movie "$out/fig4b/runs/beta=0.75.h5" --color type --sinusoid -o "$out/fig4b_beta0.75.mp4" \
   --size $([ $ci = 1 ] && echo 480 || echo 720)
+# Figs. 4a and 4c: their panels are the report's (scripts/report.py measures the runs and draws them)
+sweep fig4a
+sweep fig4c
 sweep fig1a
 if [ $ci = 1 ]; then
   step fig1a "$C" panel --sweep "$out/fig1a" --cols model.theta1 --rows model.theta2 --tile 320 -o "$out/fig1a.png" \

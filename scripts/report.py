@@ -306,6 +306,189 @@ def regime(h5):
     """Eq. (12)'s prediction for a channel run: its Theta1, beta, Lambda, the band a .. w (colony theory dispersion)."""
     return colony("theory", "dispersion", "--from", h5, "--json")
 
+def compare_module():
+    """scripts/compare.py, whose measurements (seeded_rate, delta_g_fit) the report shares."""
+    sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+    import compare
+    return compare
+
+
+def dispersion_theory(theta1, beta, Lambda, lo, hi, points=300):
+    """Eq. (12) over lambda' in [lo, hi] (colony theory dispersion): (lambda', sigma) lists and the band's headline."""
+    rows = colony("theory", "dispersion", "--theta1", repr(theta1), "--beta", repr(beta), "--Lambda", repr(Lambda),
+                  "--lambda-min", repr(lo), "--lambda-max", repr(hi), "--points", str(points))
+    head = colony("theory", "dispersion", "--theta1", repr(theta1), "--beta", repr(beta), "--Lambda", repr(Lambda),
+                  "--lambda-min", repr(lo), "--lambda-max", repr(hi), "--json")
+    return [float(x["lambda[chi]"]) for x in rows], [float(x["sigma[nu/a]"]) for x in rows], head
+
+
+def fig4a(out):
+    """Eq. (12) for beta = 0.02, 0.1, 0.75 over the accessible band of Fig. 4b, and sigma measured point by point:
+    each run of OUT/fig4a is a channel one wavelength wide with a seeded cosine, its rate the slope of ln P(t)
+    (compare.py's seeded_rate), mean +- standard error over the seeds."""
+    runs = manifest_runs(out, "fig4a")
+    if not runs:
+        return None
+    cmp = compare_module()
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    meas, traces, prm = {}, {}, {}
+    for r, h5 in runs:
+        th = regime(h5)  # the run's Theta1, beta, Lambda and chi
+        w = float(r["geometry.width"])
+        key = (th["beta"], w)
+        prm[key] = th
+        sig, ts, ps, win = cmp.seeded_rate(h5, cmp.DISP_FROM, w)
+        meas.setdefault(key, []).append(sig)
+        traces.setdefault(key, (ts, ps, win))
+    any_th = next(iter(prm.values()))
+    theta1, chi, Lambda = any_th["theta1"], any_th["chi"], any_th["Lambda"]
+    # the band of Fig. 4b: a .. its channel's width (from a run of OUT/fig4b; the paper's 250 a if none)
+    b4 = manifest_runs(out, "fig4b")
+    w4 = regime(b4[0][1])["lambda_max"] * chi if b4 else 250.0
+    rows = []
+    for (beta, w), sigs in sorted(meas.items()):
+        good = [x for x in sigs if math.isfinite(x)]
+        mean, se = cmp.mean_se(good) if good else (float("nan"), float("nan"))
+        th = float(colony("theory", "dispersion", "--theta1", repr(theta1), "--beta", repr(beta), "--Lambda", repr(Lambda),
+                          "--lambda-min", repr(w / chi), "--lambda-max", repr(2 * w / chi), "--points", "2")[0]["sigma[nu/a]"])
+        if len(good) < 2:
+            v = "inconclusive"  # no scatter to judge by
+        else:
+            v = "agrees" if abs(mean - th) <= 2 * se else "disagrees"
+        rows.append({"beta": beta, "chi[a]": chi, "lambda[chi]": w / chi, "lambda[a]": w, "seeds": len(sigs),
+                     "seeds_fitted": len(good), "sigma_measured[nu/a]": mean, "sigma_se[nu/a]": se,
+                     "sigma_eq12[nu/a]": th, "measured_over_eq12": mean / th if th else float("nan"), "verdict": v})
+    fig, (a, b) = plt.subplots(1, 2, figsize=(12, 4.6))
+    lo, hi = 1 / chi, w4 / chi
+    for beta, c in ((0.02, "C2"), (0.1, "C1"), (0.75, "C0")):
+        x, y, head = dispersion_theory(theta1, beta, Lambda, 0.3, 2 * hi)
+        a.plot(x, y, c=c, label="Eq. (12), β = %g" % beta)
+        # the most unstable accessible mode (the paper's star)
+        _, _, acc = dispersion_theory(theta1, beta, Lambda, lo, hi, points=2)
+        a.plot([acc["lambda_star"]], [acc["sigma_max"]], "*", c=c, ms=12, mec="k", mew=0.5)
+        mr = [q for q in rows if q["beta"] == beta and math.isfinite(q["sigma_measured[nu/a]"])]
+        if mr:
+            a.errorbar([q["lambda[chi]"] for q in mr], [q["sigma_measured[nu/a]"] for q in mr],
+                       [q["sigma_se[nu/a]"] if math.isfinite(q["sigma_se[nu/a]"]) else 0 for q in mr], fmt="o", c=c,
+                       ms=4, capsize=2, label="measured, β = %g (seeded fronts, ±1 s.e.)" % beta)
+    a.axvspan(lo, hi, color="0.92", zorder=0, label="accessible: a .. w = %g a" % w4)
+    a.axhline(0, c="gray", lw=0.5)
+    a.set(xscale="log", xlabel="λ' = λ / χ", ylabel="σ / (ν/a)", ylim=(-0.6, 0.3),
+          title="Fig. 4a: Eq. (12), χ = %g a, Λ = %g; stars: most unstable accessible mode" % (chi, Lambda))
+    a.legend(fontsize=6)
+    for (beta, w), (ts, ps, win) in sorted(traces.items()):
+        ln = b.semilogy(ts, [max(p, 1e-3) for p in ps], lw=0.8, ls="-" if beta >= 0.75 else "--",
+                        label="β = %g, λ = %g χ" % (beta, w / chi))
+        if win[1] > win[0]:
+            b.axvspan(win[0], win[1], color=ln[0].get_color(), alpha=0.05)
+    b.set(xlabel="t / t*", ylabel="seeded mode's amplitude P / a", ylim=(0.05, 30),
+          title="the first seed of each: P(t), fitted windows shaded")
+    b.legend(fontsize=5, ncol=2)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "fig4a.png"), dpi=100)
+    plt.close(fig)
+    judged = [q for q in rows if q["verdict"] != "inconclusive"]
+    ok = [q for q in judged if q["verdict"] == "agrees"]
+    ratios = [q["measured_over_eq12"] for q in judged if math.isfinite(q["measured_over_eq12"]) and q["sigma_eq12[nu/a]"] > 0]
+    signs = [q for q in judged if (q["sigma_measured[nu/a]"] > 0) == (q["sigma_eq12[nu/a]"] > 0)]
+    word = "inconclusive" if not judged else "agrees" if len(ok) == len(judged) else "disagrees"
+    verdict = word + ": %d of %d (beta, lambda) points within 2 standard errors of Eq. (12) (the seeds' scatter is the " \
+              "only tolerance: Eq. (12) has no discreteness correction to add), %d of %d with its sign; where Eq. (12) " \
+              "is positive the measured rate is %s of it; %d points with fewer than 2 fitted seeds left out" % (
+                  len(ok), len(judged), len(signs), len(judged),
+                  "%s-%s" % (fmt(min(ratios), 2), fmt(max(ratios), 2)) if ratios else "—", len(rows) - len(judged))
+    return rows, verdict
+
+
+def fig4c(out):
+    """g(t) of the narrow (stable) and wide channels, Delta g's exponent against 2 sigma_max of Eq. (12) over the
+    wide channel's band, and the inset chi sigma (compare.py's delta_g_fit)."""
+    runs = manifest_runs(out, "fig4c")
+    if not runs:
+        return None
+    cmp = compare_module()
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    g, wide_h5 = {}, {}
+    for r, h5 in runs:
+        t1, w = float(r["model.theta1"]), float(r["geometry.width"])
+        m = colony("analyze", h5, "growth", "--window", "0.5")
+        g.setdefault((t1, w), []).append(([float(x["t[t*]"]) for x in m], [float(x["g[nu/a]"]) for x in m],
+                                          [float(x["g_theory[nu/a]"]) for x in m]))
+        wide_h5[(t1, w)] = h5
+    widths = sorted({w for _, w in g})
+    if len(widths) < 2:
+        return None
+    wn, ww = widths[0], widths[-1]
+    fig, (a, b, c) = plt.subplots(1, 3, figsize=(15, 4.4), gridspec_kw={"width_ratios": [1.2, 1.2, 0.8]})
+    rows = []
+    for k, t1 in enumerate(sorted({t for t, _ in g}, reverse=True)):
+        if (t1, wn) not in g or (t1, ww) not in g:
+            continue
+        chi = chi_of(t1)
+        col_ = "C%d" % k
+        d = cmp.delta_g_fit([x[:2] for x in g[(t1, wn)]], [x[:2] for x in g[(t1, ww)]])
+        ts = d["t"]
+        a.plot(ts, d["g_narrow"], c=col_, lw=0.8, ls="--", label="χ = %g a, w = %g a (%d seeds)" % (chi, wn, len(g[(t1, wn)])))
+        a.plot(ts, d["g_wide"], c=col_, lw=1, label="χ = %g a, w = %g a (%d seeds)" % (chi, ww, len(g[(t1, ww)])))
+        a.fill_between(ts, d["g_narrow"], d["g_wide"], color=col_, alpha=0.15)
+        gth = g[(t1, wn)][0][2][:len(ts)]
+        a.plot(ts, gth, c=col_, lw=0.6, ls=":")
+        th = regime(wide_h5[(t1, ww)])
+        smax = th["sigma_max"]
+        for rate, pts in zip(d["rates"], d["points"]):
+            b.semilogy([t / chi for t, _ in pts], [math.exp(y) for _, y in pts], ".", c=col_, ms=2)
+            t0, y0 = pts[0]
+            b.semilogy([t / chi for t, _ in pts], [math.exp(y0 + rate * (t - t0)) for t, _ in pts], "--", c=col_, lw=0.8)
+        fit, err = cmp.mean_se(d["rates"]) if d["rates"] else (float("nan"), float("nan"))
+        # the narrow channel's late g (the second half of the run) against the flat front's 2 (1 - q_I) tanh(L/chi)
+        half = [i for i in range(len(ts)) if ts[i] >= ts[-1] / 2]
+        gl = sum(d["g_narrow"][i] for i in half) / len(half)
+        gtl = sum(gth[i] for i in half) / len(half)
+        nrise = len(d["rates"])
+        if nrise < 2:
+            v = "inconclusive"
+        else:
+            v = "agrees" if abs(fit - 2 * smax) <= 2 * err else "disagrees"
+        rows.append({"chi[a]": chi, "seeds_narrow": len(g[(t1, wn)]), "seeds_wide": len(g[(t1, ww)]), "seeds_rose": nrise,
+                     "windows[t*]": " ".join("%.1f-%.1f" % x for x in d["windows"]) or "—",
+                     "Delta_g_rate[nu/a]": fit, "Delta_g_rate_se[nu/a]": err, "two_sigma_max_eq12[nu/a]": 2 * smax,
+                     "rate_over_2sigma_max": fit / (2 * smax) if smax else float("nan"),
+                     "chi_sigma_measured": chi * fit / 2, "chi_sigma_se": chi * err / 2, "chi_sigma_max_eq12": chi * smax,
+                     "g_narrow_late[nu/a]": gl, "g_flat_theory_late[nu/a]": gtl, "verdict": v})
+    if not rows:
+        return None
+    fitted = [q for q in rows if math.isfinite(q["chi_sigma_measured"])]
+    if fitted:
+        c.errorbar([q["chi[a]"] for q in fitted], [q["chi_sigma_measured"] for q in fitted],
+                   [q["chi_sigma_se"] if math.isfinite(q["chi_sigma_se"]) else 0 for q in fitted], fmt="o", capsize=3,
+                   label="measured (Δg's rate / 2, ±1 s.e.)")
+    c.plot([q["chi[a]"] for q in rows], [q["chi_sigma_max_eq12"] for q in rows], "k-s", ms=4, label="Eq. (12): χ σ_max")
+    a.set(xlabel="t / t*", ylabel="g / (ν/a)", title="Fig. 4c: g(t), seed means; dotted: flat front's g; shaded: Δg")
+    a.legend(fontsize=6)
+    if not any(q["seeds_rose"] for q in rows):
+        b.text(0.5, 0.5, "no wide seed's Δg rose out of\nthe narrow seeds' noise", ha="center", va="center",
+               transform=b.transAxes)
+    b.set(xlabel="t / χ  (t* / a)", ylabel="Δg / (ν/a)", title="Δg per wide seed over its fitted window; dashed: fits")
+    c.set(xlabel="χ / a", ylabel="χ σ", title="inset: χ σ_max")
+    c.legend(fontsize=6)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "fig4c.png"), dpi=100)
+    plt.close(fig)
+    judged = [q for q in rows if q["verdict"] != "inconclusive"]
+    word = "inconclusive" if not judged else "agrees" if all(q["verdict"] == "agrees" for q in judged) else "disagrees"
+    verdict = word + ": %s; a rate is judged where 2 or more wide seeds rose out of the narrow seeds' noise, within 2 " \
+              "standard errors of 2 sigma_max (the seeds' scatter the only tolerance); the narrow channels' late g is " \
+              "%s of the flat front's" % (
+                  "; ".join("chi = %s a: %d of %d seeds rose, rate %s +- %s against 2 sigma_max = %s (%s)" % (
+                      fmt(q["chi[a]"]), q["seeds_rose"], q["seeds_wide"], fmt(q["Delta_g_rate[nu/a]"]),
+                      fmt(q["Delta_g_rate_se[nu/a]"], 2), fmt(q["two_sigma_max_eq12[nu/a]"]), q["verdict"]) for q in rows),
+                  ", ".join("%s" % fmt(q["g_narrow_late[nu/a]"] / q["g_flat_theory_late[nu/a]"], 3) for q in rows))
+    return rows, verdict
+
 
 def fig4b(out):
     """Eq. (12)'s regime at each beta against the measured front: a selected mode, or none."""
@@ -484,9 +667,15 @@ FIGURES = [
      "In a channel the profiles collapse onto the cosh solution at L = chi and 8 chi, and L(t) follows the closed "
      "form chi asinh(exp(u0 t/chi) sinh(L0/chi)) without adjustable parameters, down to Theta2 = 1 (at 0.1 the "
      "theory slightly overestimates the front speed)."),
+    ("fig4a", "Fig. 4a: the dispersion relation, Eq. (12), measured", fig4a, ["fig4a.png"], [],
+     "Eq. (12) has a band of unstable wavelengths with a maximum sigma_max at a wavelength set by chi; which of them "
+     "the discrete model can show is bounded by a and the channel's width w."),
     ("fig4b", "Fig. 4b: a channel pushing a passive slab, three beta", fig4b, ["fig4b.png"], ["fig4b_beta0.75.mp4"],
      "Eq. (12) gives three regimes: a stable front at small beta, one system-size finger, and fingers at a selected "
      "wavelength at larger beta."),
+    ("fig4c", "Fig. 4c: the intensive growth rate g(t), narrow against wide", fig4c, ["fig4c.png"], [],
+     "A narrow channel (w = 12 a) keeps a constant g; a wide one (~150 a) fingers, and Delta g = g_wide - g_narrow "
+     "grows as exp(2 sigma_max t), with chi sigma_max about constant over chi = 10-20 a."),
     ("fig4d", "Fig. 4d: narrow against wide channel, clone colours", fig4d, ["fig4d.png"],
      ["fig4d_w12.mp4", "fig4d_w150.mp4"],
      "A channel narrower than the unstable band keeps a flat front, and a few clones take it over; a wide one fingers."),
@@ -506,6 +695,10 @@ REDUCTIONS_CI = {
     "fig3": "CI size: Theta1 in {3e-3, 1e-2, 1e-1} (paper down to 1e-4), Theta2 in {0.1, 1, 10}, w = 40 a, "
             "L = 4 chi (paper 8).",
     "fig4b": "CI size: chi = 5 a (paper 10 a), w = 60 a (paper 250 a), Theta2 = 1 (paper 10), t = 6 (paper 60).",
+    "fig4a": "CI size: chi = 5 a (paper 10 a), Theta2 = 1 (paper 10), beta = 0.75 only, lambda = 3, 6.4, 10 chi, 3 "
+             "seeds, t = 10 (paper 20); the band of the CI Fig. 4b (w = 60 a).",
+    "fig4c": "CI size: chi = 10 a only (paper 10, 15, 20 a), w = 12 a and 60 a (paper 150 a), 3 seeds (paper 4), "
+             "t = 12 (paper 50).",
     "fig4d": "CI size: beta = 0.75, w = 12 a and 60 a (paper 150 a), chi = 5 a (paper 15 a), t = 6.",
     "fig5": "None: the theory at kappa = 2 and 0.5, Lambda = 5, the interface at 4 chi.",
 }
