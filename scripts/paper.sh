@@ -4,7 +4,7 @@
 #
 #   scripts/paper.sh [OUT]        the paper's parameters (default out/paper), in this order (the longest last):
 #                                 Fig. 5 (the theory's fields across the interface), Fig. 4d (scenes/fig4d.sweep:
-#                                 2 runs), Fig. 2 (fig2.sweep: 18), Fig. 3 (fig3.sweep: 12, the channel over Fig.
+#                                 2 runs), Fig. 2 (fig2.sweep: 18), Fig. 3 (fig3.sweep: 36, the channel over Fig.
 #                                 1a's grid), Fig. 4b (fig4b.sweep: 3), Fig. 4a (fig4a.sweep: 36 seeded fronts,
 #                                 Eq. (12) measured), Fig. 4c (fig4c.sweep: 24), Fig. 1a with Figs. 1b-g from its
 #                                 runs (fig1a.sweep: 12), each with its panel or images and a movie where the
@@ -17,7 +17,7 @@
 #              3 seeds each (Figs. 1b-g from seed 1)
 #     Fig. 2:  chi in {2.5, 5} a (paper up to 20), beta in {0.1, 0.75}, Theta2 = 1 (paper 0.1 and 10), passive
 #              annulus to 6 chi, grown to R = 4 chi
-#     Fig. 3:  Theta1 and Theta2 as Fig. 1a, w = 40 a (paper 100), L = 4 chi (paper 8)
+#     Fig. 3:  Theta1 and Theta2 as Fig. 1a, w = 40 a (paper 100), L = 4 chi (paper 8), 3 seeds each
 #     Fig. 4b: chi = 5 a (paper 10), w = 60 a (paper 250), Lambda = 5, Theta2 = 1 (paper 10), t = 6
 #     Fig. 4a: chi = 5 a (paper 10), Theta2 = 1 (paper 10), beta = 0.75 (paper also 0.1), lambda = 3, 6.4, 10 chi,
 #              3 seeds, t = 10 (paper 20)
@@ -112,7 +112,7 @@ else
 fi
 sweep fig3
 # Fig. 3a: a snapshot of the channel colony (Theta1 = 1e-2, Theta2 = 1 at CI size; 1e-3, 1 at the paper's), and its movie
-r3=$([ $ci = 1 ] && echo "theta1=1e-2_theta2=1" || echo "theta1=1e-3_theta2=1")
+r3=$([ $ci = 1 ] && echo "theta1=1e-2_theta2=1_seed=1" || echo "theta1=1e-3_theta2=1_seed=1")
 step fig3 "$C" render "$out/fig3/runs/$r3.h5" --color size -o "$out/fig3a.png" --size $([ $ci = 1 ] && echo 400 || echo 600)
 step fig3 "$C" movie "$out/fig3/runs/$r3.h5" --color size -o "$out/fig3a.mp4" --size $([ $ci = 1 ] && echo 240 || echo 480)
 sweep fig4b

@@ -170,6 +170,37 @@ def profiles_within(profs, tol):
     return all(j["rms_d"] <= tol and j["rms_u"] <= tol for j in profs if j["rms_d"] is not None and j["rms_u"] is not None)
 
 
+def over_seeds(per_run, keys, metrics):
+    """Rows per parameter set from rows per run: for each metric its mean over the seeds and the standard error of
+    that mean (NaN with one seed), as METRIC and METRIC_se, with "seeds" the number of runs; NaN values (a run
+    where the metric is not measured) are left out of both."""
+    groups = {}
+    for r in per_run:
+        groups.setdefault(tuple(r[k] for k in keys), []).append(r)
+    rows = []
+    for key in sorted(groups):
+        rs = groups[key]
+        row = dict(zip(keys, key))
+        row["seeds"] = len(rs)
+        for m in metrics:
+            v = [r[m] for r in rs if r[m] is not None and math.isfinite(r[m])]
+            n = len(v)
+            mean = sum(v) / n if n else float("nan")
+            row[m] = mean
+            row[m + "_se"] = math.sqrt(sum((x - mean) ** 2 for x in v) / (n - 1) / n) if n > 1 else float("nan")
+        rows.append(row)
+    return rows
+
+
+def within(row, m, bound):
+    """Whether the seeds' mean of metric m is within bound plus twice its standard error (the bound alone with one
+    seed); None where it was not measured."""
+    if not math.isfinite(row[m]):
+        return None
+    se = row[m + "_se"]
+    return row[m] <= bound + (2 * se if math.isfinite(se) else 0)
+
+
 def manifest_runs(out, fig):
     """The done runs of OUT/FIG's sweep: (manifest row, file) pairs; None when the sweep is not there."""
     man = os.path.join(out, fig, "manifest.csv")
@@ -206,7 +237,8 @@ def fig1dg(out):
     if not runs:
         return None
     first = min((r["seed"] for r, _ in runs), key=int)
-    runs = [(r, h5) for r, h5 in runs if r["seed"] == first]  # one seed (the seeds' scatter is Fig. 1a's table)
+    every = sorted(runs, key=lambda x: (float(x[0]["model.theta1"]), float(x[0]["model.theta2"]), int(x[0]["seed"])))
+    runs = [(r, h5) for r, h5 in runs if r["seed"] == first]  # the curves drawn: one seed; the table: every seed
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -221,24 +253,37 @@ def fig1dg(out):
         chi, dc = chi_of(float(r["model.theta1"])), 1 / float(r["model.theta2"])
         pf.plot([float(q["r[chi]"]) * chi for q in m], [float(q["d[d_c]"]) * dc for q in m], "-",
                 label="Θ1=%s, Θ2=%s" % (r["model.theta1"], r["model.theta2"]))
-    for r, h5 in runs:
+    per_run = []
+    num = lambda x: x if x is not None else float("nan")
+    for r, h5 in every:
         t1, t2 = float(r["model.theta1"]), float(r["model.theta2"])
         tol = 2 * math.sqrt(t1)  # a/chi
         lab = "Θ1=%s, Θ2=%s" % (r["model.theta1"], r["model.theta2"])
         # None where the colony is too small for rings (a few cells across: Theta1 = 0.1)
         ring = colony("analyze", h5, "rings", "--json", may_fail=True) or \
             {"spacing": float("nan"), "R": float("nan"), "spacing_over_u0_tc": float("nan"), "spacing_over_ref": float("nan")}
-        prof = profiles_plotted(h5, lab, "R", pd, pu, drawn)
-        # the test_rings criterion: the spacing is u0 t_c within 15 % (about 7 spacings measured), whatever Theta1
+        prof = profiles_plotted(h5, lab, "R", pd, pu, drawn) if r["seed"] == first else {
+            w: colony("analyze", h5, "profiles", *a_, "--json") for w, a_ in (("chi", ("--at", "1")), ("last", ()))}
         spacings = 0.7 * ring["R"] / ring["spacing"] if ring["spacing"] and math.isfinite(ring["spacing"]) else 0
-        ok_ring = abs(ring["spacing_over_u0_tc"] - 1) <= 0.15 if spacings >= 7 else None
-        ok_p = profiles_within(prof.values(), tol)
-        v = "agrees" if ok_p and ok_ring is not False else "disagrees"
-        rows.append({"Theta1": t1, "Theta2": t2, "ring_spacing[a]": ring["spacing"], "spacings_measured": spacings,
-                     "spacing_over_u0_tc": ring["spacing_over_u0_tc"], "spacing_over_chi_1_m_1_sqrt2": ring["spacing_over_ref"],
-                     "tolerance_a_over_chi": tol, "rms_d_at_chi[d_c]": prof["chi"]["rms_d"],
-                     "rms_u_at_chi[u0]": prof["chi"]["rms_u"], "size_last[chi]": prof["last"]["size"],
-                     "rms_d_last[d_c]": prof["last"]["rms_d"], "rms_u_last[u0]": prof["last"]["rms_u"], "verdict": v})
+        per_run.append({"Theta1": t1, "Theta2": t2, "tolerance_a_over_chi": tol, "ring_spacing[a]": num(ring["spacing"]),
+                        "spacings_measured": spacings, "spacing_over_u0_tc": num(ring["spacing_over_u0_tc"]),
+                        "spacing_over_chi_1_m_1_sqrt2": num(ring["spacing_over_ref"]),
+                        "rms_d_at_chi[d_c]": num(prof["chi"]["rms_d"]), "rms_u_at_chi[u0]": num(prof["chi"]["rms_u"]),
+                        "size_last[chi]": prof["last"]["size"], "rms_d_last[d_c]": num(prof["last"]["rms_d"]),
+                        "rms_u_last[u0]": num(prof["last"]["rms_u"])})
+    rms = ["rms_d_at_chi[d_c]", "rms_u_at_chi[u0]", "rms_d_last[d_c]", "rms_u_last[u0]"]
+    rows = over_seeds(per_run, ("Theta1", "Theta2", "tolerance_a_over_chi"),
+                      ["ring_spacing[a]", "spacings_measured", "spacing_over_u0_tc", "spacing_over_chi_1_m_1_sqrt2"] +
+                      rms + ["size_last[chi]"])
+    for x in rows:
+        # the test_rings criterion: the spacing is u0 t_c within 15 % (about 7 spacings measured), whatever Theta1
+        # (+ 2 standard errors of the seeds' mean); the profiles' rms within a/chi (+ 2 standard errors)
+        ok_ring = None
+        if x["spacings_measured"] >= 7 and math.isfinite(x["spacing_over_u0_tc"]):
+            se = x["spacing_over_u0_tc_se"]
+            ok_ring = abs(x["spacing_over_u0_tc"] - 1) <= 0.15 + (2 * se if math.isfinite(se) else 0)
+        ok_p = [within(x, m, x["tolerance_a_over_chi"]) for m in rms]
+        x["verdict"] = "agrees" if all(o is not False for o in ok_p) and ok_ring is not False else "disagrees"
     # Fig. 1e: the profiles over time of the stiffest run (the paper's Theta1 = 1e-4, Theta2 = 10)
     r, h5 = min(runs, key=lambda x: (float(x[0]["model.theta1"]), -float(x[0]["model.theta2"])))
     for size in (1, 2, 4, 8):
@@ -262,11 +307,14 @@ def fig1dg(out):
     main = [x for x in rows if x["Theta2"] >= 1]
     bad = [x for x in main if x["verdict"] != "agrees"]
     pref = [x["spacing_over_chi_1_m_1_sqrt2"] for x in rows if x["spacings_measured"] >= 7]
-    verdict = ("agrees" if not bad else "disagrees") + ": %d of %d runs at Theta2 >= 1 have profile rms within a/chi " \
-              "of the Bessel solution at R = chi and at their last frame and, where 7 or more rings are measured, a " \
-              "ring spacing of u0 t_c within 15 %%; the spacing over chi (1 - 1/sqrt 2) is %s (the paper prints 1; " \
+    seeds = max(x["seeds"] for x in rows)
+    verdict = ("agrees" if not bad else "disagrees") + ": %d of %d parameter sets at Theta2 >= 1 have profile rms " \
+              "within a/chi of the Bessel solution at R = chi and at their last frame and, where 7 or more rings are " \
+              "measured, a ring spacing of u0 t_c within 15 %% (%s); the spacing over chi (1 - 1/sqrt 2) is %s (the paper prints 1; " \
               "front cells cycle in about 1 - 1/sqrt 2 t*, so the spacing u0 t_c is ~2 chi (1 - 1/sqrt 2)); at " \
-              "Theta2 = 0.1 %d of %d agree" % (len(main) - len(bad), len(main), ", ".join(fmt(p) for p in pref) or
+              "Theta2 = 0.1 %d of %d agree" % (len(main) - len(bad), len(main), "the means of %d seeds, each bound + 2 "
+                                               "standard errors" % seeds if seeds > 1 else "one seed each, no error bar",
+                                               ", ".join(fmt(p) for p in pref) or
                                                "not measured (no run shows 7 ring spacings at this size)",
                                       sum(x["verdict"] == "agrees" for x in rows if x["Theta2"] < 1),
                                       sum(1 for x in rows if x["Theta2"] < 1))
@@ -557,13 +605,16 @@ def fig3(out):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     fig, (pa, pb, pc) = plt.subplots(1, 3, figsize=(15, 4.2))
-    rows, zs = [], []
+    per_run, zs = [], []
     drawn = set()
-    for r, h5 in sorted(runs, key=lambda x: (float(x[0]["model.theta1"]), float(x[0]["model.theta2"]))):
+    first = min((r["seed"] for r, _ in runs), key=int)
+    for r, h5 in sorted(runs, key=lambda x: (float(x[0]["model.theta1"]), float(x[0]["model.theta2"]), int(x[0]["seed"]))):
         t1, t2 = float(r["model.theta1"]), float(r["model.theta2"])
         tol = 2 * math.sqrt(t1)  # a/chi
         lab = "Θ1=%s, Θ2=%s" % (r["model.theta1"], r["model.theta2"])
-        prof = profiles_plotted(h5, lab, "L", pa, pb, drawn)
+        seed1 = r["seed"] == first  # the curves of one seed are drawn; every seed is measured
+        prof = profiles_plotted(h5, lab, "L", pa, pb, drawn) if seed1 else {
+            w: colony("analyze", h5, "profiles", *a_, "--json") for w, a_ in (("chi", ("--at", "1")), ("last", ()))}
         f = colony("analyze", h5, "front")
         t = [float(x["t[t*]"]) for x in f]
         L = [float(x["size[chi]"]) for x in f]
@@ -577,16 +628,23 @@ def fig3(out):
             ok_L = ratio <= 1
             # Fig. 3c's collapse: L/chi against tau = u0 t/chi + ln sinh(L0/chi) from the run's first sample
             z = [2 * (x - t[0]) + math.log(math.sinh(L[0])) for x in t]
-            pc.plot(z, L, ".", ms=2, label=lab)
-            zs += z
-        ok_p = profiles_within(prof.values(), tol)
-        rows.append({"Theta1": t1, "Theta2": t2, "tolerance_a_over_chi": tol,
-                     "rms_d_at_chi[d_c]": prof["chi"]["rms_d"], "rms_u_at_chi[u0]": prof["chi"]["rms_u"],
-                     "size_last[chi]": prof["last"]["size"], "rms_d_last[d_c]": prof["last"]["rms_d"],
-                     "rms_u_last[u0]": prof["last"]["rms_u"], "L_max_deviation[chi]": worst,
-                     "L_bound_at_end[chi]": tol * (2 * (t[-1] - t[k1]) + 1) if k1 is not None else float("nan"),
-                     "L_max_deviation_over_bound": ratio,
-                     "verdict": "agrees" if ok_p and ok_L else "disagrees"})
+            if seed1:
+                pc.plot(z, L, ".", ms=2, label=lab)
+                zs += z
+        num = lambda x: x if x is not None else float("nan")
+        per_run.append({"Theta1": t1, "Theta2": t2, "tolerance_a_over_chi": tol,
+                        "rms_d_at_chi[d_c]": num(prof["chi"]["rms_d"]), "rms_u_at_chi[u0]": num(prof["chi"]["rms_u"]),
+                        "size_last[chi]": prof["last"]["size"], "rms_d_last[d_c]": num(prof["last"]["rms_d"]),
+                        "rms_u_last[u0]": num(prof["last"]["rms_u"]), "L_max_deviation[chi]": worst,
+                        "L_bound_at_end[chi]": tol * (2 * (t[-1] - t[k1]) + 1) if k1 is not None else float("nan"),
+                        "L_max_deviation_over_bound": ratio})
+    rms = ["rms_d_at_chi[d_c]", "rms_u_at_chi[u0]", "rms_d_last[d_c]", "rms_u_last[u0]"]
+    rows = over_seeds(per_run, ("Theta1", "Theta2", "tolerance_a_over_chi"),
+                      rms + ["size_last[chi]", "L_max_deviation[chi]", "L_bound_at_end[chi]", "L_max_deviation_over_bound"])
+    for x in rows:
+        # each mean within its bound (a/chi for the profiles, 1 for L(t)'s deviation over its bound) + 2 s.e.
+        ok = [within(x, m, x["tolerance_a_over_chi"]) for m in rms] + [within(x, "L_max_deviation_over_bound", 1)]
+        x["verdict"] = "agrees" if all(o is not False for o in ok) and ok[-1] is not None else "disagrees"
     z0, z1 = (min(zs) - 0.5, max(zs) + 0.5) if zs else (-6, 6)
     zz = [z0 + (z1 - z0) * i / 399 for i in range(400)]
     pc.plot(zz, [math.asinh(math.exp(q)) for q in zz], "k-", lw=1, label="asinh(e^τ) (closed form)")
@@ -602,11 +660,13 @@ def fig3(out):
     main = [x for x in rows if x["Theta2"] >= 1]
     low = [x for x in rows if x["Theta2"] < 1]
     bad = [x for x in main if x["verdict"] != "agrees"]
-    verdict = ("agrees" if not bad else "disagrees") + ": %d of %d runs at Theta2 >= 1 have profile rms (d/d_c, " \
-              "u/u0) within a/chi of the cosh solution at L = chi and at their last frame, and L(t) within (a/chi)" \
-              "(2 (t - t1) + 1) chi of the closed form started at their own L = chi; at Theta2 = 0.1, where the paper " \
-              "expects the theory to run ahead, %d of %d do" % (len(main) - len(bad), len(main),
-                                                               sum(x["verdict"] == "agrees" for x in low), len(low))
+    seeds = max(x["seeds"] for x in rows)
+    verdict = ("agrees" if not bad else "disagrees") + ": %d of %d parameter sets at Theta2 >= 1 have profile rms " \
+              "(d/d_c, u/u0) within a/chi of the cosh solution at L = chi and at their last frame, and L(t) within " \
+              "(a/chi)(2 (t - t1) + 1) chi of the closed form started at their own L = chi (%s); at Theta2 = 0.1, " \
+              "where the paper expects the theory to run ahead, %d of %d do" % (
+                  len(main) - len(bad), len(main), "the means of %d seeds, each bound + 2 standard errors" % seeds
+                  if seeds > 1 else "one seed each, no error bar", sum(x["verdict"] == "agrees" for x in low), len(low))
     return rows, verdict
 
 
@@ -689,11 +749,12 @@ REDUCTIONS_CI = {
              "3 seeds each (the panel shows seed 1).",
     "fig1bc": "CI size: the nine runs of Fig. 1a, Theta1 down to 3e-3 (paper 1e-4), R = 4 chi (paper 8).",
     "fig1dg": "CI size: the nine runs of Fig. 1a, Theta1 down to 3e-3 (paper 1e-4), R = 4 chi (paper 8); Fig. 1e "
-              "from the Theta1 = 3e-3, Theta2 = 10 run; Fig. 1f at the earliest end time of the nine (paper t = 5).",
+              "from the Theta1 = 3e-3, Theta2 = 10 run; Fig. 1f at the earliest end time of the nine (paper t = 5); the "
+              "table over 3 seeds, the curves of seed 1.",
     "fig2": "CI size: chi = 2.5 and 5 a (paper up to ~20 a), beta = 0.1 and 0.75, Theta2 = 1 (paper 0.1 and 10), "
             "annulus to 6 chi, R = 4 chi.",
     "fig3": "CI size: Theta1 in {3e-3, 1e-2, 1e-1} (paper down to 1e-4), Theta2 in {0.1, 1, 10}, w = 40 a, "
-            "L = 4 chi (paper 8).",
+            "L = 4 chi (paper 8), 3 seeds each (the curves show seed 1).",
     "fig4b": "CI size: chi = 5 a (paper 10 a), w = 60 a (paper 250 a), Theta2 = 1 (paper 10), t = 6 (paper 60).",
     "fig4a": "CI size: chi = 5 a (paper 10 a), Theta2 = 1 (paper 10), beta = 0.75 only, lambda = 3, 6.4, 10 chi, 3 "
              "seeds, t = 10 (paper 20); the band of the CI Fig. 4b (w = 60 a).",
