@@ -83,30 +83,30 @@ done
 # whole figures to show
 sweep fig4d
 if [ $ci = 1 ]; then
-  step fig4d "$C" panel "$out"/fig4d/runs/*.h5 --cols width --rows beta --color clone --tile 320 -o "$out/fig4d.png" \
+  step fig4d "$C" panel "$out"/fig4d/runs/*_seed=1.h5 --cols width --rows beta --color clone --tile 320 -o "$out/fig4d.png" \
     --title "Fig. 4d (CI size): w = 12 a and 60 a, beta = 0.75, chi = 5 a"
-  step fig4d "$C" movie "$out/fig4d/runs/width=12.h5" --color clone -o "$out/fig4d_w12.mp4" --size 240
+  step fig4d "$C" movie "$out/fig4d/runs/width=12_seed=1.h5" --color clone -o "$out/fig4d_w12.mp4" --size 240
 else
   # the fronts at t = 10, 20, 30, 40 side by side, as the paper's Fig. 4d
   for w in 12 150; do for k in 10 20 30 40; do
-    step fig4d "$C" render "$out/fig4d/runs/width=$w.h5" --frame "$k" --color clone --size 400x1000 \
+    step fig4d "$C" render "$out/fig4d/runs/width=${w}_seed=1.h5" --frame "$k" --color clone --size 400x1000 \
       -o "$out/fig4d/w${w}_t$k.png"
   done; done
   step fig4d /usr/bin/python3 scripts/compose.py "$out/fig4d.png" \
     "Fig. 4d: chi = 15 a, beta = 0.75, Lambda = 5, Theta2 = 10; clone colours; w = 12 a (stable) and 150 a" \
     "$out"/fig4d/w12_t{10,20,30,40}.png "$out"/fig4d/w150_t{10,20,30,40}.png \
     --labels "w = 12 a, t = 10;w = 12 a, t = 20;w = 12 a, t = 30;w = 12 a, t = 40;w = 150 a, t = 10;w = 150 a, t = 20;w = 150 a, t = 30;w = 150 a, t = 40"
-  step fig4d "$C" movie "$out/fig4d/runs/width=150.h5" --color clone --size 720 -o "$out/fig4d_w150.mp4"
+  step fig4d "$C" movie "$out/fig4d/runs/width=150_seed=1.h5" --color clone --size 720 -o "$out/fig4d_w150.mp4"
 fi
 sweep fig2
 if [ $ci = 1 ]; then
-  step fig2 "$C" panel "$out"/fig2/runs/*.h5 --cols chi --rows beta --color type --tile 320 -o "$out/fig2.png" \
+  step fig2 "$C" panel "$out"/fig2/runs/*_seed=1.h5 --cols chi --rows beta --color type --tile 320 -o "$out/fig2.png" \
     --title "Fig. 2 (CI size): into a passive annulus, Theta2 = 1"
 else
   for t2 in 0.1 10; do
-    step fig2 "$C" panel "$out"/fig2/runs/theta2=${t2}_*.h5 --cols chi --rows beta --color type --tile 400 \
+    step fig2 "$C" panel "$out"/fig2/runs/theta2=${t2}_*_seed=1.h5 --cols chi --rows beta --color type --tile 400 \
       -o "$out/fig2_theta2_$t2.png" --title "Fig. 2: free colonies into a passive annulus, Theta2 = $t2, R = 6 chi"
-    step fig2 "$C" movie "$out/fig2/runs/theta2=${t2}_theta1=0.0025_beta=0.75.h5" --color type --size 720 \
+    step fig2 "$C" movie "$out/fig2/runs/theta2=${t2}_theta1=0.0025_beta=0.75_seed=1.h5" --color type --size 720 \
       -o "$out/fig2_theta2_${t2}_chi10_beta0.75.mp4"
   done
 fi

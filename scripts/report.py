@@ -322,37 +322,54 @@ def fig1dg(out):
 
 
 def fig2(out):
-    """Front roughness of free colonies in a passive annulus: beta = 0.75 (and 2) against 0.1 at each chi and Theta2."""
+    """Front roughness of free colonies in a passive annulus: beta = 0.75 (and 2) against 0.1 at each chi and Theta2,
+    each the seeds' mean with its standard error."""
     runs = manifest_runs(out, "fig2")
     if not runs:
         return None
-    rows = []
+    per_run = []
     for r, h5 in runs:
         j = colony("analyze", h5, "fingers", "--json")
         f = colony("analyze", h5, "front", "--json")
         chi = chi_of(float(r["model.theta1"]))
-        rows.append({"Theta2": float(r.get("model.theta2", 1)), "chi[a]": chi, "beta": float(r["medium.beta"]),
-                     "size[chi]": f["size_final"], "roughness[a]": j["roughness"],
-                     "roughness_over_R": j["roughness"] / (f["size_final"] * chi), "fingers": j["fingers"],
-                     "infiltrated_fraction": j["infiltrated_fraction"]})
-    rows.sort(key=lambda x: (x["Theta2"], x["chi[a]"], x["beta"]))
-    ok, n = 0, 0
+        per_run.append({"Theta2": float(r.get("model.theta2", 1)), "chi[a]": chi, "beta": float(r["medium.beta"]),
+                        "size[chi]": f["size_final"], "roughness[a]": j["roughness"],
+                        "roughness_over_R": j["roughness"] / (f["size_final"] * chi), "fingers": float(j["fingers"]),
+                        "infiltrated_fraction": j["infiltrated_fraction"]})
+    rows = over_seeds(per_run, ("Theta2", "chi[a]", "beta"),
+                      ["size[chi]", "roughness[a]", "roughness_over_R", "fingers", "infiltrated_fraction"])
+    seeds = max(x["seeds"] for x in rows)
+    res = {"rougher": 0, "smoother": 0, "unresolved": 0}
     for key in sorted({(x["Theta2"], x["chi[a]"]) for x in rows}):
         by = {x["beta"]: x for x in rows if (x["Theta2"], x["chi[a]"]) == key}
         for hi in (0.75, 2.0):
             if 0.1 in by and hi in by:
-                n += 1
-                ok += by[hi]["roughness_over_R"] > by[0.1]["roughness_over_R"]
+                d = by[hi]["roughness_over_R"] - by[0.1]["roughness_over_R"]
+                se = math.hypot(by[hi]["roughness_over_R_se"], by[0.1]["roughness_over_R_se"])
+                # resolved when the difference of the means is beyond 2 standard errors (one seed: by its sign alone)
+                if not math.isfinite(se):
+                    res["rougher" if d > 0 else "smoother"] += 1
+                elif abs(d) > 2 * se:
+                    res["rougher" if d > 0 else "smoother"] += 1
+                else:
+                    res["unresolved"] += 1
+                by[hi]["rougher_than_beta0.1"] = "yes" if d > 0 else "no"
+                by[hi]["difference_over_2se"] = abs(d) / (2 * se) if math.isfinite(se) and se > 0 else float("nan")
+    n = sum(res.values())
     his = sorted({x["beta"] for x in rows if x["beta"] > 0.1})
-    verdict = ("agrees" if ok == n else "disagrees") + ": the front is rougher (roughness / R) at beta = %s than at " \
-              "0.1 in %d of %d comparisons at the same chi and Theta2 (one seed each: no error bar, so a difference " \
-              "of a few %% decides nothing)" % (" and ".join(fmt(b) for b in his), ok, n)
+    word = "disagrees" if res["smoother"] else "inconclusive" if res["unresolved"] else "agrees"
+    verdict = word + ": the front is rougher (roughness / R) at beta = %s than at 0.1 in %d of %d comparisons at the " \
+              "same chi and Theta2, smoother in %d, and %d not resolved (%s)" % (
+                  " and ".join(fmt(b) for b in his), res["rougher"], n, res["smoother"], res["unresolved"],
+                  "the means of %d seeds; a difference is resolved beyond 2 standard errors" % seeds if seeds > 1 else
+                  "one seed each: no error bar, so a difference of a few % decides nothing")
     return rows, verdict
 
 
 def regime(h5):
     """Eq. (12)'s prediction for a channel run: its Theta1, beta, Lambda, the band a .. w (colony theory dispersion)."""
     return colony("theory", "dispersion", "--from", h5, "--json")
+
 
 def compare_module():
     """scripts/compare.py, whose measurements (seeded_rate, delta_g_fit) the report shares."""
@@ -569,29 +586,37 @@ def fig4b(out):
 
 
 def fig4d(out):
-    """The narrow channel against the wide one: Eq. (12)'s band, the front's roughness and its clones."""
+    """The narrow channel against the wide one: Eq. (12)'s band, the front's roughness and its clones (the seeds'
+    means and standard errors)."""
     runs = manifest_runs(out, "fig4d")
-    if not runs or len(runs) < 2:
+    if not runs or len({r["geometry.width"] for r, _ in runs}) < 2:
         return None
-    rows = []
-    for r, h5 in sorted(runs, key=lambda x: float(x[0]["geometry.width"])):
+    per_run = []
+    for r, h5 in runs:
         th = regime(h5)
         j = colony("analyze", h5, "fingers", "--json")
         c = colony("analyze", h5, "clones")
-        rows.append({"width[a]": float(r["geometry.width"]), "chi[a]": th["chi"], "regime_eq12": th["regime"],
-                     "sigma_max[nu/a]": th["sigma_max"], "roughness[a]": j["roughness"], "clones": int(c[-1]["clones"]),
-                     "front_clones": int(c[-1]["front_clones"])})
+        per_run.append({"width[a]": float(r["geometry.width"]), "chi[a]": th["chi"], "regime_eq12": th["regime"],
+                        "sigma_max[nu/a]": th["sigma_max"], "roughness[a]": j["roughness"],
+                        "clones": float(c[-1]["clones"]), "front_clones": float(c[-1]["front_clones"])})
+    rows = over_seeds(per_run, ("width[a]", "chi[a]", "regime_eq12", "sigma_max[nu/a]"),
+                      ["roughness[a]", "clones", "front_clones"])
     n, wd = rows[0], rows[-1]
-    agrees = n["roughness[a]"] < wd["roughness[a]"]
+    d = wd["roughness[a]"] - n["roughness[a]"]
+    se = math.hypot(n["roughness[a]_se"], wd["roughness[a]_se"])
+    agrees = d > (2 * se if math.isfinite(se) else 0)
     # the claim is about a channel narrower than Eq. (12)'s unstable band: where the theory calls the narrow one
     # unstable too (chi = 5 a at CI size), the pair tests nothing
     word = "inconclusive" if n["sigma_max[nu/a]"] > 0 else "agrees" if agrees else "disagrees"
-    verdict = word + ": the narrow front is the smoother (roughness %s a against %s " \
-              "a); clones at the front: %d of %d and %d of %d. Eq. (12) calls w = %s a %s (sigma_max %s nu/a at chi = " \
-              "%s a)%s" % (fmt(n["roughness[a]"]), fmt(wd["roughness[a]"]), n["front_clones"], n["clones"],
-                         wd["front_clones"], wd["clones"], fmt(n["width[a]"]),
-                         "stable" if n["sigma_max[nu/a]"] <= 0 else "unstable", fmt(n["sigma_max[nu/a]"]), fmt(n["chi[a]"]),
-                         ": the claim needs a narrow channel that Eq. (12) calls stable" if word == "inconclusive" else "")
+    pm = lambda x, m: fmt(x[m]) + (" +- %s" % fmt(x[m + "_se"], 2) if math.isfinite(x[m + "_se"]) else "")
+    verdict = word + ": the narrow front is the smoother (roughness %s a against %s a, %s); clones at the front: " \
+              "%s of %s and %s of %s. Eq. (12) calls w = %s a %s (sigma_max %s nu/a at chi = %s a)%s" % (
+                  pm(n, "roughness[a]"), pm(wd, "roughness[a]"),
+                  "the means of %d seeds; smoother: by more than 2 standard errors of the difference" % n["seeds"] if n["seeds"] > 1 else
+                  "one seed", pm(n, "front_clones"), pm(n, "clones"), pm(wd, "front_clones"), pm(wd, "clones"),
+                  fmt(n["width[a]"]), "stable" if n["sigma_max[nu/a]"] <= 0 else "unstable", fmt(n["sigma_max[nu/a]"]),
+                  fmt(n["chi[a]"]), ": the claim needs a narrow channel that Eq. (12) calls stable"
+                  if word == "inconclusive" else "")
     return rows, verdict
 
 
