@@ -116,12 +116,13 @@ def fig1bc(out):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     fig, (a, b) = plt.subplots(1, 2, figsize=(11, 4.2))
-    rows = []
+    per_run = []
     listed = list(csv.DictReader(open(man)))
     first = min((r["seed"] for r in listed), key=int, default="1")
-    for r in listed:
-        if r["status"] != "done" or r["seed"] != first:  # one seed: the curves of a panel, as the paper's
+    for r in sorted(listed, key=lambda x: int(x["seed"])):
+        if r["status"] != "done":
             continue
+        seed1 = r["seed"] == first  # the curves of one seed, as the paper's panel; the table over every seed
         h5 = os.path.join(out, "fig1a", r["file"])
         m = colony("analyze", h5, "front")
         t = [float(x["t[t*]"]) for x in m]
@@ -135,19 +136,18 @@ def fig1bc(out):
         Rt = [float(x["size[chi]"]) for x in th]
         vt = [float(x["speed[u0]"]) for x in th]
         lab = "Θ1=%s, Θ2=%s" % (r["model.theta1"], r["model.theta2"])
-        line, = a.plot(t, R, ".", ms=2, label=lab)
-        a.plot(tt, Rt, "-", c=line.get_color(), lw=0.8)
-        b.plot(R, v, ".", ms=2, c=line.get_color())
-        b.plot(Rt, vt, "-", c="k", lw=0.6)
+        if seed1:
+            line, = a.plot(t, R, ".", ms=2, label=lab)
+            a.plot(tt, Rt, "-", c=line.get_color(), lw=0.8)
+            b.plot(R, v, ".", ms=2, c=line.get_color())
+            b.plot(Rt, vt, "-", c="k", lw=0.6)
         # the theory from R(t1) = chi on: its first-order discreteness error a/chi accumulates at most (a/chi) u0 per t*,
         # 2 (a/chi) chi per t*, on top of a/chi (R is a maximum over discrete cells): the bound of tests/test_analyze.sh
         tol_of = lambda dt: (2 * math.sqrt(float(r["model.theta1"]))) * (2 * dt + 1)
         worst, ratio = deviation_from_theory(t, R, k1, tt, Rt, tol_of)
-        ok = ratio <= 1
-        rows.append({"Theta1": r["model.theta1"], "Theta2": r["model.theta2"], "t1[t*]": t[k1], "t_end[t*]": t[-1],
-                     "max_deviation[chi]": worst, "bound_at_end[chi]": tol_of(t[-1] - t[k1]),
-                     "max_deviation_over_bound": ratio,
-                     "verdict": "agrees" if ok else "disagrees"})
+        per_run.append({"Theta1": float(r["model.theta1"]), "Theta2": float(r["model.theta2"]), "t1[t*]": t[k1],
+                        "t_end[t*]": t[-1], "max_deviation[chi]": worst, "bound_at_end[chi]": tol_of(t[-1] - t[k1]),
+                        "max_deviation_over_bound": ratio})
     b.plot([], [], "k-", lw=0.6, label="u0 I1/I0(R/χ) (colony theory front --from)")
     a.set(xlabel="t / t*", ylabel="R / χ", yscale="log", title="Fig. 1b: R(t), theory (lines) from each run's R = χ")
     b.set(xlabel="R / χ", ylabel="(dR/dt) / u0", ylim=(0, 1.4), title="Fig. 1c: front speed against I1/I0")
@@ -156,11 +156,18 @@ def fig1bc(out):
     fig.tight_layout()
     fig.savefig(os.path.join(out, "fig1bc.png"), dpi=100)
     plt.close(fig)
-    if not rows:
+    if not per_run:
         return None
+    rows = over_seeds(per_run, ("Theta1", "Theta2"), ["t1[t*]", "t_end[t*]", "max_deviation[chi]", "bound_at_end[chi]",
+                                                      "max_deviation_over_bound"])
+    for x in rows:
+        x["verdict"] = "agrees" if within(x, "max_deviation_over_bound", 1) else "disagrees"
     bad = [x for x in rows if x["verdict"] != "agrees"]
-    verdict = ("agrees" if not bad else "disagrees") + ": %d of %d runs stay within the bound (a/chi)(2 (t - t1) + 1) " \
-              "chi of the theory started at their own R = chi" % (len(rows) - len(bad), len(rows))
+    seeds = max(x["seeds"] for x in rows)
+    verdict = ("agrees" if not bad else "disagrees") + ": %d of %d parameter sets stay within the bound (a/chi)" \
+              "(2 (t - t1) + 1) chi of the theory started at their own R = chi (%s)" % (
+                  len(rows) - len(bad), len(rows), "the largest deviation over its bound, the mean of %d seeds within 1 "
+                  "+ 2 standard errors" % seeds if seeds > 1 else "one seed each")
     return rows, verdict
 
 
