@@ -376,11 +376,24 @@ int colony_sweep_load(colony_sweep *sw, const char *path, col_err *e)
             e->status = 2;
             return -1;
         }
+    /* two [zip] positions with the same values in every key would be one run twice */
+    for (int i = 0; zip0 >= 0 && i < sw->grid[zip0].nvalues; i++)
+        for (int j = i + 1; j < sw->grid[zip0].nvalues; j++) {
+            int same = 1;
+            for (int q = zip0; q < sw->ngrid && same; q++)
+                if (sw->grid[q].zip && strcmp(sw->grid[q].values[i], sw->grid[q].values[j])) same = 0;
+            if (same) {
+                COL_FAIL(e, "%s:%d: [zip] positions %d and %d have the same values in every key: the same run twice", path,
+                         sw->grid[zip0].line, i + 1, j + 1);
+                e->status = 2;
+                return -1;
+            }
+        }
     for (int q = 0; q < sw->ngrid; q++)
         for (int r = 0; r < sw->nset; r++)
             if (!strcmp(sw->grid[q].key, sw->set[r].key)) {
-                COL_FAIL(e, "%s:%d: [set] %s is also swept in [grid] (line %d)", path, sw->set[r].line, sw->set[r].key,
-                         sw->grid[q].line);
+                COL_FAIL(e, "%s:%d: [set] %s is also swept in [%s] (line %d)", path, sw->set[r].line, sw->set[r].key,
+                         sw->grid[q].zip ? "zip" : "grid", sw->grid[q].line);
                 e->status = 2;
                 return -1;
             }

@@ -568,7 +568,8 @@ def delta_g_fit(narrow, wide):
     is the mean +- standard error over the seeds that rose. A seed's window: its sustained rise up to where it first
     reaches half its maximum (past that the finger saturates and ln Delta g bends: a logistic's local rate is
     r (1 - Delta g / max), r / 2 at half the maximum), back to where it last was within 2 x the noise of one seed's
-    difference (the narrow seeds' standard deviation x sqrt(1 + 1/k)), at least 1 t* long."""
+    difference (the narrow seeds' standard deviation x sqrt(1 + 1/k)), at least 1 t* long. With one narrow seed
+    there is no noise estimate, and no seed is fitted."""
     n = min(len(x[0]) for x in narrow + wide)
     ts = narrow[0][0][:n]
     mean = lambda runs: [sum(r[1][i] for r in runs) / len(runs) for i in range(n)]
@@ -580,9 +581,11 @@ def delta_g_fit(narrow, wide):
     late = [i for i in range(n) if ts[i] > 1]
     for run in wide:
         d = [run[1][i] - gn[i] for i in range(n)]
-        if not late:
-            continue
+        if not late or k_n < 2:
+            continue  # no late samples, or one narrow seed: no noise to rise out of
         top = max(d[i] for i in late)
+        if top <= 0:
+            continue  # below the narrow mean throughout
         i1 = next(i for i in late if d[i] >= 0.5 * top)
         if not (top > 0 and d[i1] > 2 * noise[i1]):
             continue  # no rise out of the noise

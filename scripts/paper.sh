@@ -4,7 +4,7 @@
 #
 #   scripts/paper.sh [OUT]        the paper's parameters (default out/paper), in this order (the longest last):
 #                                 Fig. 5 (the theory's fields across the interface), Fig. 4d (scenes/fig4d.sweep:
-#                                 2 runs), Fig. 2 (fig2.sweep: 18), Fig. 3 (fig3.sweep: 36, the channel over Fig.
+#                                 6 runs), Fig. 2 (fig2.sweep: 54), Fig. 3 (fig3.sweep: 36, the channel over Fig.
 #                                 1a's grid), Fig. 4b (fig4b.sweep: 3), Fig. 4a (fig4a.sweep: 36 seeded fronts,
 #                                 Eq. (12) measured), Fig. 4c (fig4c.sweep: 24), Fig. 1a with Figs. 1b-g from its
 #                                 runs (fig1a.sweep: 12), each with its panel or images and a movie where the

@@ -65,8 +65,8 @@ def fig1a(out):
         mean = sum(v) / n
         se = math.sqrt(sum((x - mean) ** 2 for x in v) / (n - 1) / n) if n > 1 else float("nan")
         theory = sum(j["late_speed_theory"] for j in js) / n  # each run's own final size: the same to ~1e-3
-        # a/chi, the theory's first-order discreteness correction, plus twice the seeds' standard error of the mean
-        tol = 2 * math.sqrt(t1) + (2 * se if n > 1 else 0)
+        # a/chi, the theory's first-order discreteness correction, plus the seeds' 95 % interval of the mean
+        tol = 2 * math.sqrt(t1) + (t95(n - 1) * se if n > 1 else 0)
         d = mean - theory
         rows.append({"Theta1": key[0], "Theta2": key[1], "status": "done", "seeds": n,
                      "size[chi]": sum(j["size_final"] for j in js) / n, "late_speed[u0]": mean,
@@ -81,8 +81,7 @@ def fig1a(out):
     low = [r for r in done if float(r["Theta2"]) < 1]
     bad = [r for r in main if r["verdict"] != "agrees"]
     worst = max((abs(r["difference[u0]"]) - r["tolerance[u0]"] for r in main), default=float("nan"))
-    scatter = "the mean of %d seeds, tolerance a/chi + 2 standard errors" % seeds if seeds > 1 else \
-        "one seed each, no error bar"
+    scatter = seeds_text(done, "tolerance a/chi + t95 standard errors (Student's 95 %, 4.3 with 3 seeds)")
     verdict = ("agrees" if not bad else "disagrees") + ": %d of %d parameter sets at Theta2 >= 1 within tolerance of " \
               "the theory's speed (%s; the largest excess over it %s u0); at Theta2 = 0.1, where the paper expects the " \
               "theory to run ahead, %d of %d within, the measured speeds %s the theory's" % (
@@ -118,7 +117,7 @@ def fig1bc(out):
     fig, (a, b) = plt.subplots(1, 2, figsize=(11, 4.2))
     per_run = []
     listed = list(csv.DictReader(open(man)))
-    first = min((r["seed"] for r in listed), key=int, default="1")
+    first = min((r["seed"] for r in listed if r["status"] == "done"), key=int, default="1")
     for r in sorted(listed, key=lambda x: int(x["seed"])):
         if r["status"] != "done":
             continue
@@ -163,11 +162,9 @@ def fig1bc(out):
     for x in rows:
         x["verdict"] = "agrees" if within(x, "max_deviation_over_bound", 1) else "disagrees"
     bad = [x for x in rows if x["verdict"] != "agrees"]
-    seeds = max(x["seeds"] for x in rows)
     verdict = ("agrees" if not bad else "disagrees") + ": %d of %d parameter sets stay within the bound (a/chi)" \
-              "(2 (t - t1) + 1) chi of the theory started at their own R = chi (%s)" % (
-                  len(rows) - len(bad), len(rows), "the largest deviation over its bound, the mean of %d seeds within 1 "
-                  "+ 2 standard errors" % seeds if seeds > 1 else "one seed each")
+              "(2 (t - t1) + 1) chi of the theory started at their own R = chi (the largest deviation over its bound: %s)" % (
+                  len(rows) - len(bad), len(rows), seeds_text(rows, "within 1 + t95 standard errors"))
     return rows, verdict
 
 
@@ -177,10 +174,30 @@ def profiles_within(profs, tol):
     return all(j["rms_d"] <= tol and j["rms_u"] <= tol for j in profs if j["rms_d"] is not None and j["rms_u"] is not None)
 
 
+# Student's t, the two-sided 95 % quantile for df degrees of freedom: a seeds' mean is within tolerance when it is
+# within t95(n - 1) standard errors (with 2 or 3 seeds the standard error is itself uncertain, so 2 would be far
+# too strict: 12.7 and 4.3)
+T95 = [float("nan"), 12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228, 2.201, 2.179, 2.160,
+       2.145, 2.131, 2.120, 2.110, 2.101, 2.093, 2.086]
+
+
+def t95(df):
+    return T95[df] if df < len(T95) else 2.0
+
+
+def seeds_text(rows, rule):
+    """The verdicts' account of the seeds: "the means of 3 seeds (1-3 where runs are missing), RULE"."""
+    ns = [x["seeds"] for x in rows]
+    if max(ns) <= 1:
+        return "one seed each, no error bar"
+    return "the means of %s seeds, %s" % ("%d" % max(ns) if min(ns) == max(ns) else "%d-%d" % (min(ns), max(ns)), rule)
+
+
 def over_seeds(per_run, keys, metrics):
     """Rows per parameter set from rows per run: for each metric its mean over the seeds and the standard error of
     that mean (NaN with one seed), as METRIC and METRIC_se, with "seeds" the number of runs; NaN values (a run
-    where the metric is not measured) are left out of both."""
+    where the metric is not measured) are left out of both, and METRIC_n counts the values averaged where it is
+    fewer than the runs."""
     groups = {}
     for r in per_run:
         groups.setdefault(tuple(r[k] for k in keys), []).append(r)
@@ -195,17 +212,32 @@ def over_seeds(per_run, keys, metrics):
             mean = sum(v) / n if n else float("nan")
             row[m] = mean
             row[m + "_se"] = math.sqrt(sum((x - mean) ** 2 for x in v) / (n - 1) / n) if n > 1 else float("nan")
+            row["__n_" + m] = n
         rows.append(row)
+    for row in rows:  # the counts that differ from the runs, as columns; the others hidden (keys with "__")
+        for m in metrics:
+            if row["__n_" + m] != row["seeds"] and 0 < row["__n_" + m]:
+                row[m + "_n"] = row["__n_" + m]
     return rows
 
 
 def within(row, m, bound):
-    """Whether the seeds' mean of metric m is within bound plus twice its standard error (the bound alone with one
-    seed); None where it was not measured."""
+    """Whether the seeds' mean of metric m is within bound plus t95(n - 1) standard errors (the bound alone with one
+    value); None where it was not measured."""
     if not math.isfinite(row[m]):
         return None
-    se = row[m + "_se"]
-    return row[m] <= bound + (2 * se if math.isfinite(se) else 0)
+    se, n = row[m + "_se"], row["__n_" + m]
+    return row[m] <= bound + (t95(n - 1) * se if n > 1 and math.isfinite(se) else 0)
+
+
+def difference(a, b, m):
+    """a's mean of m minus b's, and whether it is resolved: beyond t95 standard errors of the difference (df the
+    smaller set's n - 1, the conservative choice); None when either side has fewer than 2 values."""
+    d = a[m] - b[m]
+    na, nb = a["__n_" + m], b["__n_" + m]
+    if na < 2 or nb < 2:
+        return d, None
+    return d, abs(d) > t95(min(na, nb) - 1) * math.hypot(a[m + "_se"], b[m + "_se"])
 
 
 def manifest_runs(out, fig):
@@ -271,7 +303,8 @@ def fig1dg(out):
             {"spacing": float("nan"), "R": float("nan"), "spacing_over_u0_tc": float("nan"), "spacing_over_ref": float("nan")}
         prof = profiles_plotted(h5, lab, "R", pd, pu, drawn) if r["seed"] == first else {
             w: colony("analyze", h5, "profiles", *a_, "--json") for w, a_ in (("chi", ("--at", "1")), ("last", ()))}
-        spacings = 0.7 * ring["R"] / ring["spacing"] if ring["spacing"] and math.isfinite(ring["spacing"]) else 0
+        spacings = 0.7 * ring["R"] / ring["spacing"] if ring["spacing"] and math.isfinite(ring["spacing"]) else \
+            float("nan")  # no rings: left out of the mean, as the spacing itself
         per_run.append({"Theta1": t1, "Theta2": t2, "tolerance_a_over_chi": tol, "ring_spacing[a]": num(ring["spacing"]),
                         "spacings_measured": spacings, "spacing_over_u0_tc": num(ring["spacing_over_u0_tc"]),
                         "spacing_over_chi_1_m_1_sqrt2": num(ring["spacing_over_ref"]),
@@ -284,11 +317,12 @@ def fig1dg(out):
                       rms + ["size_last[chi]"])
     for x in rows:
         # the test_rings criterion: the spacing is u0 t_c within 15 % (about 7 spacings measured), whatever Theta1
-        # (+ 2 standard errors of the seeds' mean); the profiles' rms within a/chi (+ 2 standard errors)
+        # (+ t95 standard errors of the seeds' mean); the profiles' rms within a/chi (+ t95 standard errors)
         ok_ring = None
         if x["spacings_measured"] >= 7 and math.isfinite(x["spacing_over_u0_tc"]):
-            se = x["spacing_over_u0_tc_se"]
-            ok_ring = abs(x["spacing_over_u0_tc"] - 1) <= 0.15 + (2 * se if math.isfinite(se) else 0)
+            dev = dict(x, dev=abs(x["spacing_over_u0_tc"] - 1), dev_se=x["spacing_over_u0_tc_se"],
+                       __n_dev=x["__n_spacing_over_u0_tc"])
+            ok_ring = within(dev, "dev", 0.15)
         ok_p = [within(x, m, x["tolerance_a_over_chi"]) for m in rms]
         x["verdict"] = "agrees" if all(o is not False for o in ok_p) and ok_ring is not False else "disagrees"
     # Fig. 1e: the profiles over time of the stiffest run (the paper's Theta1 = 1e-4, Theta2 = 10)
@@ -314,13 +348,12 @@ def fig1dg(out):
     main = [x for x in rows if x["Theta2"] >= 1]
     bad = [x for x in main if x["verdict"] != "agrees"]
     pref = [x["spacing_over_chi_1_m_1_sqrt2"] for x in rows if x["spacings_measured"] >= 7]
-    seeds = max(x["seeds"] for x in rows)
     verdict = ("agrees" if not bad else "disagrees") + ": %d of %d parameter sets at Theta2 >= 1 have profile rms " \
               "within a/chi of the Bessel solution at R = chi and at their last frame and, where 7 or more rings are " \
               "measured, a ring spacing of u0 t_c within 15 %% (%s); the spacing over chi (1 - 1/sqrt 2) is %s (the paper prints 1; " \
               "front cells cycle in about 1 - 1/sqrt 2 t*, so the spacing u0 t_c is ~2 chi (1 - 1/sqrt 2)); at " \
-              "Theta2 = 0.1 %d of %d agree" % (len(main) - len(bad), len(main), "the means of %d seeds, each bound + 2 "
-                                               "standard errors" % seeds if seeds > 1 else "one seed each, no error bar",
+              "Theta2 = 0.1 %d of %d agree" % (len(main) - len(bad), len(main),
+                                               seeds_text(rows, "each bound + t95 standard errors"),
                                                ", ".join(fmt(p) for p in pref) or
                                                "not measured (no run shows 7 ring spacings at this size)",
                                       sum(x["verdict"] == "agrees" for x in rows if x["Theta2"] < 1),
@@ -351,24 +384,20 @@ def fig2(out):
         by = {x["beta"]: x for x in rows if (x["Theta2"], x["chi[a]"]) == key}
         for hi in (0.75, 2.0):
             if 0.1 in by and hi in by:
-                d = by[hi]["roughness_over_R"] - by[0.1]["roughness_over_R"]
-                se = math.hypot(by[hi]["roughness_over_R_se"], by[0.1]["roughness_over_R_se"])
-                # resolved when the difference of the means is beyond 2 standard errors (one seed: by its sign alone)
-                if not math.isfinite(se):
-                    res["rougher" if d > 0 else "smoother"] += 1
-                elif abs(d) > 2 * se:
-                    res["rougher" if d > 0 else "smoother"] += 1
-                else:
-                    res["unresolved"] += 1
-                by[hi]["rougher_than_beta0.1"] = "yes" if d > 0 else "no"
-                by[hi]["difference_over_2se"] = abs(d) / (2 * se) if math.isfinite(se) and se > 0 else float("nan")
+                # resolved beyond t95 standard errors of the difference; with one seed a set throughout, by its sign
+                # alone (the verdict says so); a set short of seeds in a seeded sweep leaves it unresolved
+                d, ok = difference(by[hi], by[0.1], "roughness_over_R")
+                if ok is None and seeds <= 1:
+                    ok = True
+                res["unresolved" if not ok else "rougher" if d > 0 else "smoother"] += 1
+                by[hi]["rougher_than_beta0.1"] = "no difference resolved" if not ok else "yes" if d > 0 else "no"
     n = sum(res.values())
     his = sorted({x["beta"] for x in rows if x["beta"] > 0.1})
     word = "disagrees" if res["smoother"] else "inconclusive" if res["unresolved"] else "agrees"
     verdict = word + ": the front is rougher (roughness / R) at beta = %s than at 0.1 in %d of %d comparisons at the " \
               "same chi and Theta2, smoother in %d, and %d not resolved (%s)" % (
                   " and ".join(fmt(b) for b in his), res["rougher"], n, res["smoother"], res["unresolved"],
-                  "the means of %d seeds; a difference is resolved beyond 2 standard errors" % seeds if seeds > 1 else
+                  seeds_text(rows, "a difference resolved beyond t95 standard errors") if seeds > 1 else
                   "one seed each: no error bar, so a difference of a few % decides nothing")
     return rows, verdict
 
@@ -418,7 +447,11 @@ def fig4a(out):
     theta1, chi, Lambda = any_th["theta1"], any_th["chi"], any_th["Lambda"]
     # the band of Fig. 4b: a .. its channel's width (from a run of OUT/fig4b; the paper's 250 a if none)
     b4 = manifest_runs(out, "fig4b")
-    w4 = regime(b4[0][1])["lambda_max"] * chi if b4 else 250.0
+    if b4:
+        r4 = regime(b4[0][1])
+        w4 = r4["lambda_max"] * r4["chi"]
+    else:  # Fig. 4b not run: the widest seeded channel
+        w4 = max(w for _, w in meas)
     rows = []
     for (beta, w), sigs in sorted(meas.items()):
         good = [x for x in sigs if math.isfinite(x)]
@@ -428,7 +461,7 @@ def fig4a(out):
         if len(good) < 2:
             v = "inconclusive"  # no scatter to judge by
         else:
-            v = "agrees" if abs(mean - th) <= 2 * se else "disagrees"
+            v = "agrees" if abs(mean - th) <= t95(len(good) - 1) * se else "disagrees"
         rows.append({"beta": beta, "chi[a]": chi, "lambda[chi]": w / chi, "lambda[a]": w, "seeds": len(sigs),
                      "seeds_fitted": len(good), "sigma_measured[nu/a]": mean, "sigma_se[nu/a]": se,
                      "sigma_eq12[nu/a]": th, "measured_over_eq12": mean / th if th else float("nan"), "verdict": v})
@@ -466,9 +499,9 @@ def fig4a(out):
     ratios = [q["measured_over_eq12"] for q in judged if math.isfinite(q["measured_over_eq12"]) and q["sigma_eq12[nu/a]"] > 0]
     signs = [q for q in judged if (q["sigma_measured[nu/a]"] > 0) == (q["sigma_eq12[nu/a]"] > 0)]
     word = "inconclusive" if not judged else "agrees" if len(ok) == len(judged) else "disagrees"
-    verdict = word + ": %d of %d (beta, lambda) points within 2 standard errors of Eq. (12) (the seeds' scatter is the " \
-              "only tolerance: Eq. (12) has no discreteness correction to add), %d of %d with its sign; where Eq. (12) " \
-              "is positive the measured rate is %s of it; %d points with fewer than 2 fitted seeds left out" % (
+    verdict = word + ": %d of %d (beta, lambda) points within the seeds' 95 %% interval of Eq. (12) (t95 standard " \
+              "errors, Student's; the seeds' scatter is the only tolerance: Eq. (12) has no discreteness correction to add), %d of %d with its sign; where Eq. (12) " \
+              "is positive the measured rate is %s of it; %d point(s) with fewer than 2 fitted seeds left out" % (
                   len(ok), len(judged), len(signs), len(judged),
                   "%s-%s" % (fmt(min(ratios), 2), fmt(max(ratios), 2)) if ratios else "—", len(rows) - len(judged))
     return rows, verdict
@@ -524,7 +557,7 @@ def fig4c(out):
         if nrise < 2:
             v = "inconclusive"
         else:
-            v = "agrees" if abs(fit - 2 * smax) <= 2 * err else "disagrees"
+            v = "agrees" if abs(fit - 2 * smax) <= t95(nrise - 1) * err else "disagrees"
         rows.append({"chi[a]": chi, "seeds_narrow": len(g[(t1, wn)]), "seeds_wide": len(g[(t1, ww)]), "seeds_rose": nrise,
                      "windows[t*]": " ".join("%.1f-%.1f" % x for x in d["windows"]) or "—",
                      "Delta_g_rate[nu/a]": fit, "Delta_g_rate_se[nu/a]": err, "two_sigma_max_eq12[nu/a]": 2 * smax,
@@ -552,9 +585,9 @@ def fig4c(out):
     plt.close(fig)
     judged = [q for q in rows if q["verdict"] != "inconclusive"]
     word = "inconclusive" if not judged else "agrees" if all(q["verdict"] == "agrees" for q in judged) else "disagrees"
-    verdict = word + ": %s; a rate is judged where 2 or more wide seeds rose out of the narrow seeds' noise, within 2 " \
-              "standard errors of 2 sigma_max (the seeds' scatter the only tolerance); the narrow channels' late g is " \
-              "%s of the flat front's" % (
+    verdict = word + ": %s; a rate is judged where 2 or more wide seeds rose out of the narrow seeds' noise: it agrees " \
+              "within t95 standard errors (Student's 95 %%) of 2 sigma_max (the seeds' scatter the only tolerance); the " \
+              "narrow channels' late g is %s of the flat front's" % (
                   "; ".join("chi = %s a: %d of %d seeds rose, rate %s +- %s against 2 sigma_max = %s (%s)" % (
                       fmt(q["chi[a]"]), q["seeds_rose"], q["seeds_wide"], fmt(q["Delta_g_rate[nu/a]"]),
                       fmt(q["Delta_g_rate_se[nu/a]"], 2), fmt(q["two_sigma_max_eq12[nu/a]"]), q["verdict"]) for q in rows),
@@ -609,21 +642,27 @@ def fig4d(out):
     rows = over_seeds(per_run, ("width[a]", "chi[a]", "regime_eq12", "sigma_max[nu/a]"),
                       ["roughness[a]", "clones", "front_clones"])
     n, wd = rows[0], rows[-1]
-    d = wd["roughness[a]"] - n["roughness[a]"]
-    se = math.hypot(n["roughness[a]_se"], wd["roughness[a]_se"])
-    agrees = d > (2 * se if math.isfinite(se) else 0)
-    # the claim is about a channel narrower than Eq. (12)'s unstable band: where the theory calls the narrow one
-    # unstable too (chi = 5 a at CI size), the pair tests nothing
-    word = "inconclusive" if n["sigma_max[nu/a]"] > 0 else "agrees" if agrees else "disagrees"
+    d, resolved = difference(wd, n, "roughness[a]")
+    one = max(x["seeds"] for x in rows) <= 1
+    if resolved is None and one:
+        resolved = True  # one seed throughout: by the sign alone (the verdict says so)
+    if n["sigma_max[nu/a]"] > 0:
+        # the claim is about a channel narrower than Eq. (12)'s unstable band: where the theory calls the narrow one
+        # unstable too (chi = 5 a at CI size), the pair tests nothing
+        word = "inconclusive"
+    else:
+        word = "inconclusive" if not resolved else "agrees" if d > 0 else "disagrees"
+    how = "smoother" if resolved and d > 0 else "rougher" if resolved else "not resolved from the wide one"
     pm = lambda x, m: fmt(x[m]) + (" +- %s" % fmt(x[m + "_se"], 2) if math.isfinite(x[m + "_se"]) else "")
-    verdict = word + ": the narrow front is the smoother (roughness %s a against %s a, %s); clones at the front: " \
-              "%s of %s and %s of %s. Eq. (12) calls w = %s a %s (sigma_max %s nu/a at chi = %s a)%s" % (
-                  pm(n, "roughness[a]"), pm(wd, "roughness[a]"),
-                  "the means of %d seeds; smoother: by more than 2 standard errors of the difference" % n["seeds"] if n["seeds"] > 1 else
-                  "one seed", pm(n, "front_clones"), pm(n, "clones"), pm(wd, "front_clones"), pm(wd, "clones"),
+    verdict = word + ": the narrow front is %s (roughness %s a against %s a; %s); clones at the front: %s of %s and " \
+              "%s of %s. Eq. (12) calls w = %s a %s (sigma_max %s nu/a at chi = %s a)%s" % (
+                  how, pm(n, "roughness[a]"), pm(wd, "roughness[a]"),
+                  "one seed, by the sign alone" if one else seeds_text(rows, "a difference resolved beyond t95 standard "
+                                                                          "errors"),
+                  pm(n, "front_clones"), pm(n, "clones"), pm(wd, "front_clones"), pm(wd, "clones"),
                   fmt(n["width[a]"]), "stable" if n["sigma_max[nu/a]"] <= 0 else "unstable", fmt(n["sigma_max[nu/a]"]),
                   fmt(n["chi[a]"]), ": the claim needs a narrow channel that Eq. (12) calls stable"
-                  if word == "inconclusive" else "")
+                  if n["sigma_max[nu/a]"] > 0 else "")
     return rows, verdict
 
 
@@ -674,7 +713,7 @@ def fig3(out):
     rows = over_seeds(per_run, ("Theta1", "Theta2", "tolerance_a_over_chi"),
                       rms + ["size_last[chi]", "L_max_deviation[chi]", "L_bound_at_end[chi]", "L_max_deviation_over_bound"])
     for x in rows:
-        # each mean within its bound (a/chi for the profiles, 1 for L(t)'s deviation over its bound) + 2 s.e.
+        # each mean within its bound (a/chi for the profiles, 1 for L(t)'s deviation over its bound) + t95 s.e.
         ok = [within(x, m, x["tolerance_a_over_chi"]) for m in rms] + [within(x, "L_max_deviation_over_bound", 1)]
         x["verdict"] = "agrees" if all(o is not False for o in ok) and ok[-1] is not None else "disagrees"
     z0, z1 = (min(zs) - 0.5, max(zs) + 0.5) if zs else (-6, 6)
@@ -692,13 +731,12 @@ def fig3(out):
     main = [x for x in rows if x["Theta2"] >= 1]
     low = [x for x in rows if x["Theta2"] < 1]
     bad = [x for x in main if x["verdict"] != "agrees"]
-    seeds = max(x["seeds"] for x in rows)
     verdict = ("agrees" if not bad else "disagrees") + ": %d of %d parameter sets at Theta2 >= 1 have profile rms " \
               "(d/d_c, u/u0) within a/chi of the cosh solution at L = chi and at their last frame, and L(t) within " \
               "(a/chi)(2 (t - t1) + 1) chi of the closed form started at their own L = chi (%s); at Theta2 = 0.1, " \
               "where the paper expects the theory to run ahead, %d of %d do" % (
-                  len(main) - len(bad), len(main), "the means of %d seeds, each bound + 2 standard errors" % seeds
-                  if seeds > 1 else "one seed each, no error bar", sum(x["verdict"] == "agrees" for x in low), len(low))
+                  len(main) - len(bad), len(main), seeds_text(rows, "each bound + t95 standard errors"),
+                  sum(x["verdict"] == "agrees" for x in low), len(low))
     return rows, verdict
 
 
@@ -834,7 +872,7 @@ def disk_mb(out, fid):
 def table_html(rows):
     keys = []
     for r in rows:
-        keys += [k for k in r if k not in keys]
+        keys += [k for k in r if k not in keys and not k.startswith("__")]
     h = ["<table><tr>" + "".join("<th>%s</th>" % html.escape(k) for k in keys) + "</tr>"]
     for r in rows:
         cells = []
@@ -889,8 +927,8 @@ def main():
         with open(os.path.join(out, fid + ".csv"), "w", newline="") as f:
             keys = []
             for r in rows:
-                keys += [k for k in r if k not in keys]
-            wr = csv.DictWriter(f, fieldnames=keys)
+                keys += [k for k in r if k not in keys and not k.startswith("__")]
+            wr = csv.DictWriter(f, fieldnames=keys, extrasaction="ignore")
             wr.writeheader()
             wr.writerows(rows)
         if mine:

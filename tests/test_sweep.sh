@@ -54,6 +54,8 @@ printf '[sweep]\nscene = s.ini\n[grid]\nmodel.theta2 = 1, 10\n[zip]\nmodel.theta
 check "[zip]: 2 x 3 runs, each with its row's values (theta2=10_theta1=4e-2_t_end=2)" \
   "[ \$(grep -c pending zip.out) -eq 6 ] && grep -q 'runs/theta2=10_theta1=4e-2_t_end=2.h5' zip.out && ! grep -q 'theta1=4e-2_t_end=1' zip.out"
 bad ziplen "ziplen.sweep:5: \[zip\] run.t_end has 2 values, model.theta1 (line 4) 3" "[sweep]" "scene = s.ini" "[zip]" "model.theta1 = 1e-2, 4e-2, 2e-2" "run.t_end = 1, 2"
+bad zipsame "zipsame.sweep:4: \[zip\] positions 1 and 3 have the same values in every key" "[sweep]" "scene = s.ini" "[zip]" "model.theta1 = 1e-2, 4e-2, 1e-2" "run.t_end = 1, 2, 1"
+bad zipset "zipset.sweep:7: \[set\] run.t_end is also swept in \[zip\] (line 5)" "[sweep]" "scene = s.ini" "[zip]" "model.theta1 = 1e-2, 4e-2" "run.t_end = 1, 2" "[set]" "run.t_end = 3"
 bad zipgrid "zipgrid.sweep:6: model.theta1: given twice (first at line 4)" "[sweep]" "scene = s.ini" "[grid]" "model.theta1 = 1e-2, 4e-2" "[zip]" "model.theta1 = 1e-2, 2e-2"
 
 # the sweep
