@@ -7,7 +7,7 @@
 #                                 6 runs), Fig. 2 (fig2.sweep: 54), Fig. 3 (fig3.sweep: 36, the channel over Fig.
 #                                 1a's grid), Fig. 4b (fig4b.sweep: 3), Fig. 4a (fig4a.sweep: 36 seeded fronts,
 #                                 Eq. (12) measured), Fig. 4c (fig4c.sweep: 24), Fig. 1a with Figs. 1b-g from its
-#                                 runs (fig1a.sweep: 12), each with its panel or images and a movie where the
+#                                 runs (fig1a.sweep: 36), each with its panel or images and a movie where the
 #                                 paper has a morphology; then the report. Hours on two cores (README "The paper
 #                                 in one command" gives each figure's wall time and disk).
 #   scripts/paper.sh --ci [OUT]   the same figures at CI size (default out/paper_ci), from scenes/ci_FIG.sweep, a
