@@ -83,7 +83,8 @@ def fig1a(out):
     worst = max((abs(r["difference[u0]"]) - r["tolerance[u0]"] for r in main), default=float("nan"))
     scatter = seeds_text(done, "tolerance a/chi + t95 standard errors (Student's 95 %, 4.3 with 3 seeds)")
     verdict = ("agrees" if not bad else "disagrees") + ": %d of %d parameter sets at Theta2 >= 1 within tolerance of " \
-              "the theory's speed (%s; the largest excess over it %s u0); at Theta2 = 0.1, where the paper expects the " \
+              "the theory's speed (%s; the worst set's |difference| - tolerance %s u0, negative when within); at " \
+              "Theta2 = 0.1, where the paper expects the " \
               "theory to run ahead, %d of %d within, the measured speeds %s the theory's" % (
                   len(main) - len(bad), len(main), scatter, fmt(worst), sum(r["verdict"] == "agrees" for r in low),
                   len(low), "all below" if low and all(r["difference[u0]"] < 0 for r in low) else "not all below")
