@@ -115,8 +115,10 @@ def fig1bc(out):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    fig, (a, b) = plt.subplots(1, 2, figsize=(11, 4.2))
-    per_run = []
+    fig, (a, b) = plt.subplots(1, 2, figsize=(12, 4.6))
+    ia = a.inset_axes([0.08, 0.62, 0.3, 0.32])  # the paper's insets: the raw curves, R in a and dR/dt in a/t*
+    ib = b.inset_axes([0.08, 0.62, 0.3, 0.32])
+    per_run, t1s = [], []
     listed = list(csv.DictReader(open(man)))
     first = min((r["seed"] for r in listed if r["status"] == "done"), key=int, default="1")
     for r in sorted(listed, key=lambda x: int(x["seed"])):
@@ -137,10 +139,14 @@ def fig1bc(out):
         vt = [float(x["speed[u0]"]) for x in th]
         lab = "Θ1=%s, Θ2=%s" % (r["model.theta1"], r["model.theta2"])
         if seed1:
+            chi = chi_of(float(r["model.theta1"]))
             line, = a.plot(t, R, ".", ms=2, label=lab)
             a.plot(tt, Rt, "-", c=line.get_color(), lw=0.8)
-            b.plot(R, v, ".", ms=2, c=line.get_color())
-            b.plot(Rt, vt, "-", c="k", lw=0.6)
+            b.plot(t, v, ".", ms=2, c=line.get_color())
+            b.plot(tt, vt, "-", c=line.get_color(), lw=0.8)
+            ia.plot(t, [x * chi for x in R], "-", c=line.get_color(), lw=0.8)
+            ib.plot(t, [x * 2 * chi for x in v], "-", c=line.get_color(), lw=0.8)  # u0 = 2 chi a/t*
+            t1s.append(t[k1])
         # the theory from R(t1) = chi on: its first-order discreteness error a/chi accumulates at most (a/chi) u0 per t*,
         # 2 (a/chi) chi per t*, on top of a/chi (R is a maximum over discrete cells): the bound of tests/test_analyze.sh
         tol_of = lambda dt: (2 * math.sqrt(float(r["model.theta1"]))) * (2 * dt + 1)
@@ -148,11 +154,21 @@ def fig1bc(out):
         per_run.append({"Theta1": float(r["model.theta1"]), "Theta2": float(r["model.theta2"]), "t1[t*]": t[k1],
                         "t_end[t*]": t[-1], "max_deviation[chi]": worst, "bound_at_end[chi]": tol_of(t[-1] - t[k1]),
                         "max_deviation_over_bound": ratio})
-    b.plot([], [], "k-", lw=0.6, label="u0 I1/I0(R/χ) (colony theory front --from)")
-    a.set(xlabel="t / t*", ylabel="R / χ", yscale="log", title="Fig. 1b: R(t), theory (lines) from each run's R = χ")
-    b.set(xlabel="R / χ", ylabel="(dR/dt) / u0", ylim=(0, 1.4), title="Fig. 1c: front speed against I1/I0")
-    a.legend(fontsize=6)
-    b.legend(fontsize=7)
+    if t1s:  # the paper's dashed guide in (b): R ~ e^(t/t*), through R = chi at the runs' mean t1
+        tm = sum(t1s) / len(t1s)
+        t0 = max(0.0, tm - 2.5)
+        a.plot([t0, tm + 1], [math.exp(x - tm) for x in (t0, tm + 1)], "k--", lw=0.8, label="∝ e^(t/t*)")
+    b.axhline(1, c="k", ls="--", lw=0.8, label="dR/dt = u0")
+    b.plot([], [], "-", c="0.4", lw=0.8, label="lines: u0 I1/I0(R/χ) from each run's R = χ (colony theory front --from)")
+    a.set(xlabel="t / t*", ylabel="R / χ", yscale="log", title="Fig. 1b: R(t) / χ, theory (lines) from each run's R = χ")
+    b.set(xlabel="t / t*", ylabel="(dR/dt) / u0", ylim=(0, 1.6), title="Fig. 1c: front speed")
+    ia.set_title("raw: R / a against t / t*", fontsize=7)
+    ia.set_yscale("log")
+    ib.set_title("raw: dR/dt in a/t*", fontsize=7)
+    for ax in (ia, ib):
+        ax.tick_params(labelsize=6)
+    a.legend(fontsize=6, loc="lower right")
+    b.legend(fontsize=7, loc="lower right")
     fig.tight_layout()
     fig.savefig(os.path.join(out, "fig1bc.png"), dpi=100)
     plt.close(fig)
