@@ -13,6 +13,7 @@ static void usage(FILE *f)
 {
     fprintf(f,
             "usage: colony analyze RUN.h5 WHAT [--json] [--frame K | --at X | --time T] [--window T] [--spectrum] [--boundaries]\n"
+            "                             [--sizes]\n"
             "\n"
             "CSV on stdout: a header line names the columns, each with its unit in brackets (t[t*], size[chi] = R/chi\n"
             "or L/chi, speed[u0], g[nu/a], p[p_c], ...; none for counts and ratios), the names colony theory uses.\n"
@@ -52,7 +53,9 @@ static void usage(FILE *f)
             "              (height ~ mean + sum amplitude cos(2 pi mode x / span - phase), x the columns' centres:\n"
             "              a seeded cosine, [init] cells = block, starts at phase pi mode / ncols)\n"
             "  --boundaries  clones: where the sectors meet, one row per boundary: frame, t[t*], size[chi],\n"
-            "              position[a] (along the front: x in the channel, the arc from the angle -pi when free)\n");
+            "              position[a] (along the front: x in the channel, the arc from the angle -pi when free)\n"
+            "  --sizes     rings: the radial profile of cell size in the last frame instead (Fig. 1d): the active\n"
+            "              cells' mean radius in 0.5 a annuli about their centroid: r[a], r[chi], radius[a], count\n");
 }
 
 static int analyze_rings(const char *run, double chi, double u0, int json, col_err *e)
@@ -101,6 +104,33 @@ out:
     free(sv[0]), free(sv[1]);
     col_frame_free(&fr);
     return rc;
+}
+
+/* colony analyze RUN rings --sizes: the radial profile of cell size (Fig. 1d) */
+static int analyze_sizes(const char *run, double chi, col_err *e)
+{
+    col_frame fr;
+    if (col_h5_read_frame(run, -1, &fr, e)) {
+        col_err_print(e, "colony");
+        return 1;
+    }
+    if (fr.channel) {
+        fprintf(stderr, "colony analyze rings: free colonies only\n");
+        col_frame_free(&fr);
+        return 2;
+    }
+    const col_cells cells = col_cells_of_frame(&fr);
+    col_size_profile p;
+    if (col_size_profile_analyze(&cells, 0.5, &p, e)) {
+        fprintf(stderr, "colony analyze rings: %s\n", e->msg);
+        col_frame_free(&fr);
+        return 1;
+    }
+    printf("r[a],r[chi],radius[a],count\n");
+    for (size_t k = 0; k < p.n; k++) printf("%.10g,%.10g,%.10g,%.10g\n", p.r[k], p.r[k] / chi, p.mean[k], p.count[k]);
+    col_size_profile_free(&p);
+    col_frame_free(&fr);
+    return 0;
 }
 
 static int analyze_fingers(const char *run, long frame, double chi, int json, col_err *e)
@@ -222,7 +252,7 @@ static int analyze_spectrum(const char *run, double chi, col_err *e)
 int colony_cmd_analyze(int argc, char **argv)
 {
     const char *args[2] = {NULL, NULL}; /* RUN.h5 WHAT */
-    int json = 0, spectrum = 0, boundaries = 0, frame_set = 0, window_set = 0;
+    int json = 0, spectrum = 0, boundaries = 0, sizes = 0, frame_set = 0, window_set = 0;
     long frame = -1;
     double at = NAN, at_time = NAN, window = 0.2;
     colony_opts o;
@@ -234,6 +264,7 @@ int colony_cmd_analyze(int argc, char **argv)
         } else if (colony_opt(&o, "--json", NULL)) json = 1;
         else if (colony_opt(&o, "--spectrum", NULL)) spectrum = 1;
         else if (colony_opt(&o, "--boundaries", NULL)) boundaries = 1;
+        else if (colony_opt(&o, "--sizes", NULL)) sizes = 1;
         else if (colony_opt(&o, "--frame", NULL)) frame_set = 1, colony_opt_frame(&o, &frame);
         else if (colony_opt(&o, "--at", NULL)) colony_opt_num(&o, &at, COLONY_NONNEG);
         else if (colony_opt(&o, "--time", NULL)) colony_opt_num(&o, &at_time, COLONY_NONNEG);
@@ -254,6 +285,11 @@ int colony_cmd_analyze(int argc, char **argv)
     }
     if (!isnan(at) + !isnan(at_time) + frame_set > 1) {
         fprintf(stderr, "colony analyze: --frame, --at and --time each choose the frame: give one\n");
+        return 2;
+    }
+    if (sizes && (strcmp(what, "rings") || json)) {
+        fprintf(stderr, "colony analyze: --sizes applies to rings only, and prints CSV (not --json)%s%s\n",
+                strcmp(what, "rings") ? ", not " : "", strcmp(what, "rings") ? what : "");
         return 2;
     }
     if (spectrum && strcmp(what, "fingers")) {
@@ -434,7 +470,7 @@ int colony_cmd_analyze(int argc, char **argv)
         free(po);
         for (int q = 0; q < 9; q++) free(bv[q]);
     } else if (!strcmp(what, "rings")) {
-        rc = analyze_rings(run, chi, u0, json, &e);
+        rc = sizes ? analyze_sizes(run, chi, &e) : analyze_rings(run, chi, u0, json, &e);
     } else if (!strcmp(what, "fingers")) {
         if (spectrum && json) {
             fprintf(stderr, "colony analyze: --spectrum prints CSV (one row per frame and mode), not --json\n");

@@ -119,6 +119,17 @@ typedef struct col_rings {
     double t_c;                   /* mean cycle time of front cells (NaN without any) */
     size_t cycles;                /* cycles in that mean */
 } col_rings;
+/* The radial profile of cell size (SPEC section 4, Fig. 1d): the active cells' mean radius in annuli of width h
+ * about their centroid, out to the farthest active centre R. */
+typedef struct col_size_profile {
+    double cx, cy, R, h;          /* centroid, extent and annulus width (a) */
+    size_t n;                     /* annuli */
+    double *r;                    /* n: the annulus' middle radius (a) */
+    double *mean;                 /* n: mean cell radius there (a); NaN in an empty annulus */
+    double *count;                /* n: cells there */
+} col_size_profile;
+int col_size_profile_analyze(const col_cells *c, double h, col_size_profile *p, col_err *e);
+void col_size_profile_free(col_size_profile *p);
 /* The division log as stored (/divisions, two rows per division, one per daughter), as doubles. */
 typedef struct col_division_log {
     size_t n;

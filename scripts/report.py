@@ -298,7 +298,9 @@ def fig1dg(out):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    fig, (pd, pu, pe, pf) = plt.subplots(1, 4, figsize=(20, 4.2))
+    fig, axs = plt.subplots(2, 3, figsize=(17, 8.4))
+    (p1d, pe, pf), (pd, pu, pspare) = axs
+    pspare.axis("off")
     rows, drawn = [], set()
     runs = sorted(runs, key=lambda x: (float(x[0]["model.theta1"]), float(x[0]["model.theta2"])))
     # Fig. 1f: every parameter set at one time, t = 5 t* (or the earliest end, if a run ends before), in raw units:
@@ -342,6 +344,29 @@ def fig1dg(out):
             ok_ring = within(dev, "dev", 0.15)
         ok_p = [within(x, m, x["tolerance_a_over_chi"]) for m in rms]
         x["verdict"] = "agrees" if all(o is not False for o in ok_p) and ok_ring is not False else "disagrees"
+    # Fig. 1d: the radial distribution of cell sizes (colony analyze rings --sizes) of the smallest Theta1's runs at
+    # Theta2 >= 1, with the predicted ring spacing as a band behind the front: SPEC's 2 chi (1 - 1/sqrt 2) = u0 t_c
+    # and the paper's printed chi (1 - 1/sqrt 2)
+    t1min = min(float(r["model.theta1"]) for r, _ in runs)
+    shown = [(r, h5) for r, h5 in runs if float(r["model.theta1"]) == t1min and float(r["model.theta2"]) >= 1]
+    for k, (r, h5) in enumerate(shown):
+        m = colony("analyze", h5, "rings", "--sizes", may_fail=True)
+        if not m:
+            continue
+        x = [float(q["r[chi]"]) for q in m if q["radius[a]"] not in ("nan", "")]
+        y = [float(q["radius[a]"]) + 0.35 * k for q in m if q["radius[a]"] not in ("nan", "")]
+        ring = colony("analyze", h5, "rings", "--json", may_fail=True)
+        sp = " measured spacing %.2g χ" % (ring["spacing"] / ring["chi"]) if ring and ring["spacing"] else ""
+        p1d.plot(x, y, "-", lw=0.8, label="Θ1=%s, Θ2=%s (+%.2g a):%s" % (r["model.theta1"], r["model.theta2"], 0.35 * k,
+                                                                          sp))
+    if shown:
+        Rl = max(float(r["size[chi]"]) for r, _ in shown)
+        band = 2 * (1 - 2 ** -0.5)
+        p1d.axvspan(Rl - 1 - band, Rl - 1, color="C2", alpha=0.15, label="2 χ (1 - 1/√2) (SPEC: u0 t_c)")
+        p1d.axvspan(Rl - 1 - band - band / 2, Rl - 1 - band, color="0.6", alpha=0.2, label="χ (1 - 1/√2) (as printed)")
+    p1d.set(xlabel="r / χ", ylabel="mean cell radius a_i / a (0.5 a annuli)",
+            title="Fig. 1d: radial distribution of cell sizes, Θ1 = %s" % fmt(t1min))
+    p1d.legend(fontsize=6)
     # Fig. 1e: the profiles over time of the stiffest run (the paper's Theta1 = 1e-4, Theta2 = 10)
     r, h5 = min(runs, key=lambda x: (float(x[0]["model.theta1"]), -float(x[0]["model.theta2"])))
     for size in (1, 2, 4, 8):

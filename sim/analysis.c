@@ -155,6 +155,50 @@ static int bins_fit(double count, size_t n)
     return count <= 4.0 * (double)n + 64;
 }
 
+/* sum and cnt[b] (nb annuli of width h from r0): the active cells' radii and their number, by centre distance */
+static void annulus_sums(const col_cells *c, double cx, double cy, double r0, double h, size_t nb, double *sum,
+                         double *cnt)
+{
+    for (size_t i = 0; i < c->n; i++) {
+        if (c->type[i] != COL_ACTIVE) continue;
+        const double ri = hypot(c->x[i * c->stride] - cx, c->y[i * c->stride] - cy);
+        if (ri < r0 || ri >= r0 + nb * h) continue;
+        const size_t b = (size_t)((ri - r0) / h);
+        sum[b] += c->radius[i], cnt[b]++;
+    }
+}
+
+int col_size_profile_analyze(const col_cells *c, double h, col_size_profile *p, col_err *e)
+{
+    *p = (col_size_profile){.h = h};
+    if (!(h > 0)) return COL_FAIL(e, "size profile: annulus width %g: expected > 0", h);
+    col_cells_centroid(c, &p->cx, &p->cy);
+    p->R = active_extent(c, p->cx, p->cy);
+    const double nbf = ceil((p->R + 1e-9) / h);
+    if (!bins_fit(nbf, c->n))
+        return COL_FAIL(e, "size profile: %.3g annuli for %zu cells (R = %g a): the frame's positions are not a colony's",
+                        nbf, c->n, p->R);
+    const size_t nb = (size_t)nbf > 0 ? (size_t)nbf : 1;
+    p->r = calloc(nb, sizeof *p->r), p->mean = calloc(nb, sizeof *p->mean), p->count = calloc(nb, sizeof *p->count);
+    if (!p->r || !p->mean || !p->count) {
+        col_size_profile_free(p);
+        return COL_FAIL(e, "out of memory for %zu annuli", nb);
+    }
+    p->n = nb;
+    annulus_sums(c, p->cx, p->cy, 0, h, nb, p->mean, p->count);
+    for (size_t b = 0; b < nb; b++) {
+        p->r[b] = (b + 0.5) * h;
+        p->mean[b] = p->count[b] > 0 ? p->mean[b] / p->count[b] : NAN;
+    }
+    return 0;
+}
+
+void col_size_profile_free(col_size_profile *p)
+{
+    free(p->r), free(p->mean), free(p->count);
+    p->r = p->mean = p->count = NULL, p->n = 0;
+}
+
 int col_rings_spacing(const col_cells *c, col_rings *r, col_err *e)
 {
     *r = (col_rings){.spacing = NAN, .t_c = NAN};
@@ -171,13 +215,7 @@ int col_rings_spacing(const col_cells *c, col_rings *r, col_err *e)
         free(sum), free(cnt);
         return COL_FAIL(e, "out of memory for %zu annuli", nb);
     }
-    for (size_t i = 0; i < c->n; i++) {
-        if (c->type[i] != COL_ACTIVE) continue;
-        const double ri = hypot(c->x[i * c->stride] - cx, c->y[i * c->stride] - cy);
-        if (ri < r0 || ri >= r0 + nb * h) continue;
-        const size_t b = (size_t)((ri - r0) / h);
-        sum[b] += c->radius[i], cnt[b]++;
-    }
+    annulus_sums(c, cx, cy, r0, h, nb, sum, cnt);
     size_t m = 0;
     for (size_t b = 0; b < nb; b++)
         if (cnt[b] > 0) sum[m++] = sum[b] / cnt[b]; /* empty annuli are rare and only near r0 of tiny colonies */

@@ -62,7 +62,27 @@ res.append(("prefactor the same at both Theta1 (spacing proportional to chi): %.
 for name, ok in res:
     print(("ok - " if ok else "not ok - ") + name)
 PY
+# Fig. 1d's radial profile of cell size (analyze rings --sizes) against the same annuli computed here from the
+# run's last frame (h5py): every annulus' count exactly, its mean radius to 1e-9 a (printed with 10 digits)
+"$colony" analyze "$tmp/r_3e-3.h5" rings --sizes > "$tmp/sizes.csv"
+/usr/bin/python3 - "$tmp" <<'PY' >> "$tmp/verdict.txt"
+import csv, sys
+import h5py, numpy as np
+tmp = sys.argv[1]
+with h5py.File(f"{tmp}/r_3e-3.h5", "r") as f:
+    o = f["frames/offset"][-2:]
+    pos, rad, typ = f["cells/position"][o[0]:o[1]], f["cells/radius"][o[0]:o[1]], f["cells/type"][o[0]:o[1]]
+act = typ == 0
+cx, cy = pos[act, 0].mean(), pos[act, 1].mean()
+r = np.hypot(pos[act, 0] - cx, pos[act, 1] - cy)
+b = np.floor(r / 0.5).astype(int)
+rows = list(csv.DictReader(open(f"{tmp}/sizes.csv")))
+cnt_ok = len(rows) >= b.max() + 1 and all(int(float(x["count"])) == int((b == k).sum()) for k, x in enumerate(rows))
+mean_err = max(abs(float(x["radius[a]"]) - rad[act][b == k].mean()) for k, x in enumerate(rows) if (b == k).any())
+print(("ok - " if cnt_ok else "not ok - ") + "rings --sizes: %d annuli, the counts of the last frame's %d active cells" % (len(rows), act.sum()))
+print(("ok - " if mean_err <= 1e-9 else "not ok - ") + "rings --sizes: mean radius per annulus within %.2g a of h5py's" % mean_err)
+PY
 cat "$tmp/verdict.txt"
 pass=$((pass + $(grep -c '^ok' "$tmp/verdict.txt"))); fail=$((fail + $(grep -c '^not ok' "$tmp/verdict.txt")))
 echo "$pass passed, $fail failed"
-[ "$fail" -eq 0 ] && [ "$pass" -eq 5 ]
+[ "$fail" -eq 0 ] && [ "$pass" -eq 7 ]
