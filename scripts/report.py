@@ -65,13 +65,15 @@ def fig1a(out):
         mean = sum(v) / n
         se = math.sqrt(sum((x - mean) ** 2 for x in v) / (n - 1) / n) if n > 1 else float("nan")
         theory = sum(j["late_speed_theory"] for j in js) / n  # each run's own final size: the same to ~1e-3
-        # a/chi, the theory's first-order discreteness correction, plus the seeds' 95 % interval of the mean
-        tol = 2 * math.sqrt(t1) + (t95(n - 1) * se if n > 1 else 0)
+        # a/chi, the theory's first-order discreteness correction (judge: beyond it by more than the seeds' 95 %
+        # interval of the mean is a disagreement, within that interval inconclusive)
+        tol = 2 * math.sqrt(t1)
         d = mean - theory
         rows.append({"Theta1": key[0], "Theta2": key[1], "status": "done", "seeds": n,
                      "size[chi]": sum(j["size_final"] for j in js) / n, "late_speed[u0]": mean,
                      "late_speed_se[u0]": se, "late_speed_theory[u0]": theory, "difference[u0]": d,
-                     "tolerance[u0]": tol, "verdict": "agrees" if abs(d) <= tol else "disagrees"})
+                     "tolerance[u0]": tol, "interval95[u0]": t95(n - 1) * se if n > 1 else float("nan"),
+                     "verdict": judge(abs(d), se, n, tol)})
     done = [r for r in rows if r["status"] == "done"]
     if not done:
         return None  # the sweep has begun but no run has ended
@@ -79,15 +81,15 @@ def fig1a(out):
     # the paper's claim is for Theta2 >= 1: at 0.1 it expects the theory to overestimate the speed
     main = [r for r in done if float(r["Theta2"]) >= 1]
     low = [r for r in done if float(r["Theta2"]) < 1]
-    bad = [r for r in main if r["verdict"] != "agrees"]
+    ok = [r for r in main if r["verdict"] == "agrees"]
     worst = max((abs(r["difference[u0]"]) - r["tolerance[u0]"] for r in main), default=float("nan"))
-    scatter = seeds_text(done, "tolerance a/chi + t95 standard errors (Student's 95 %, 4.3 with 3 seeds)")
-    verdict = ("agrees" if not bad else "disagrees") + ": %d of %d parameter sets at Theta2 >= 1 within tolerance of " \
-              "the theory's speed (%s; the worst set's |difference| - tolerance %s u0, negative when within); at " \
-              "Theta2 = 0.1, where the paper expects the " \
-              "theory to run ahead, %d of %d within, the measured speeds %s the theory's" % (
-                  len(main) - len(bad), len(main), scatter, fmt(worst), sum(r["verdict"] == "agrees" for r in low),
-                  len(low), "all below" if low and all(r["difference[u0]"] < 0 for r in low) else "not all below")
+    verdict = overall(r["verdict"] for r in main) + ": %d of %d parameter sets at Theta2 >= 1 within a/chi of the " \
+              "theory's speed, %d beyond it by more than the seeds' 95 %% interval (%s; the worst set's |difference| - " \
+              "a/chi %s u0, negative when within); at Theta2 = 0.1, where the paper expects the theory to run ahead, " \
+              "%d of %d within, the measured speeds %s the theory's" % (
+                  len(ok), len(main), sum(r["verdict"] == "disagrees" for r in main), SEEDS_RULE(done), fmt(worst),
+                  sum(r["verdict"] == "agrees" for r in low), len(low),
+                  "all below" if low and all(r["difference[u0]"] < 0 for r in low) else "not all below")
     return rows, verdict
 
 
@@ -177,11 +179,10 @@ def fig1bc(out):
     rows = over_seeds(per_run, ("Theta1", "Theta2"), ["t1[t*]", "t_end[t*]", "max_deviation[chi]", "bound_at_end[chi]",
                                                       "max_deviation_over_bound"])
     for x in rows:
-        x["verdict"] = "agrees" if within(x, "max_deviation_over_bound", 1) else "disagrees"
-    bad = [x for x in rows if x["verdict"] != "agrees"]
-    verdict = ("agrees" if not bad else "disagrees") + ": %d of %d parameter sets stay within the bound (a/chi)" \
-              "(2 (t - t1) + 1) chi of the theory started at their own R = chi (the largest deviation over its bound: %s)" % (
-                  len(rows) - len(bad), len(rows), seeds_text(rows, "within 1 + t95 standard errors"))
+        x["verdict"] = within(x, "max_deviation_over_bound", 1)
+    verdict = overall(x["verdict"] for x in rows) + ": %d of %d parameter sets stay within the bound (a/chi)" \
+              "(2 (t - t1) + 1) chi of the theory started at their own R = chi (the largest deviation over its bound; " \
+              "%s)" % (sum(x["verdict"] == "agrees" for x in rows), len(rows), SEEDS_RULE(rows))
     return rows, verdict
 
 
@@ -208,6 +209,12 @@ def seeds_text(rows, rule):
     if max(ns) <= 1:
         return "one seed each, no error bar"
     return "the means of %s seeds, %s" % ("%d" % max(ns) if min(ns) == max(ns) else "%d-%d" % (min(ns), max(ns)), rule)
+
+
+def SEEDS_RULE(rows):
+    """The verdicts' rule with their seeds: how a mean above its bound is judged."""
+    return seeds_text(rows, "a mean above its bound disagrees only beyond the seeds' 95 % interval (t95 standard "
+                            "errors, Student's: 4.3 with 3 seeds), inconclusive within it")
 
 
 def over_seeds(per_run, keys, metrics):
@@ -238,13 +245,40 @@ def over_seeds(per_run, keys, metrics):
     return rows
 
 
-def within(row, m, bound):
-    """Whether the seeds' mean of metric m is within bound plus t95(n - 1) standard errors (the bound alone with one
-    value); None where it was not measured."""
-    if not math.isfinite(row[m]):
+def judge(x, se, n, bound):
+    """A measured x (a mean of n seeds with standard error se) against a bound it should keep: "agrees" when
+    x <= bound, "disagrees" when x exceeds it by more than the seeds' 95 % interval (t95(n - 1) se; with one value,
+    when it exceeds it at all), "inconclusive" in between; None where x was not measured."""
+    if x is None or not math.isfinite(x):
         return None
-    se, n = row[m + "_se"], row["__n_" + m]
-    return row[m] <= bound + (t95(n - 1) * se if n > 1 and math.isfinite(se) else 0)
+    if x <= bound:
+        return "agrees"
+    if n > 1 and math.isfinite(se) and x <= bound + t95(n - 1) * se:
+        return "inconclusive"
+    return "disagrees"
+
+
+def rate_judge(x, se, n, pred):
+    """A measured rate (mean of n seeds, standard error se) against a prediction with no tolerance of its own:
+    "disagrees" beyond the seeds' 95 % interval (t95(n - 1) se), "agrees" within it when the interval is narrower
+    than |pred| (it can tell the predicted rate from none), else "inconclusive" (fewer than 2 seeds too)."""
+    if n < 2 or not math.isfinite(x) or not math.isfinite(se):
+        return "inconclusive"
+    half = t95(n - 1) * se
+    if abs(x - pred) > half:
+        return "disagrees"
+    return "agrees" if half < abs(pred) else "inconclusive"
+
+
+def overall(words):
+    """One word from several judgments: disagrees if any, else inconclusive if any, else agrees (None: unmeasured)."""
+    words = [w for w in words if w]
+    return "disagrees" if "disagrees" in words else "inconclusive" if "inconclusive" in words else "agrees"
+
+
+def within(row, m, bound):
+    """judge() on the seeds' mean of metric m in an over_seeds row."""
+    return judge(row[m], row[m + "_se"], row["__n_" + m], bound)
 
 
 def difference(a, b, m):
@@ -342,8 +376,7 @@ def fig1dg(out):
             dev = dict(x, dev=abs(x["spacing_over_u0_tc"] - 1), dev_se=x["spacing_over_u0_tc_se"],
                        __n_dev=x["__n_spacing_over_u0_tc"])
             ok_ring = within(dev, "dev", 0.15)
-        ok_p = [within(x, m, x["tolerance_a_over_chi"]) for m in rms]
-        x["verdict"] = "agrees" if all(o is not False for o in ok_p) and ok_ring is not False else "disagrees"
+        x["verdict"] = overall([within(x, m, x["tolerance_a_over_chi"]) for m in rms] + [ok_ring])
     # Fig. 1d: the radial distribution of cell sizes (colony analyze rings --sizes) of the smallest Theta1's runs at
     # Theta2 >= 1, with the predicted ring spacing as a band behind the front: SPEC's 2 chi (1 - 1/sqrt 2) = u0 t_c
     # and the paper's printed chi (1 - 1/sqrt 2)
@@ -388,14 +421,13 @@ def fig1dg(out):
     fig.savefig(os.path.join(out, "fig1dg.png"), dpi=100)
     plt.close(fig)
     main = [x for x in rows if x["Theta2"] >= 1]
-    bad = [x for x in main if x["verdict"] != "agrees"]
+    ok = [x for x in main if x["verdict"] == "agrees"]
     pref = [x["spacing_over_chi_1_m_1_sqrt2"] for x in rows if x["spacings_measured"] >= 7]
-    verdict = ("agrees" if not bad else "disagrees") + ": %d of %d parameter sets at Theta2 >= 1 have profile rms " \
+    verdict = overall(x["verdict"] for x in main) + ": %d of %d parameter sets at Theta2 >= 1 have profile rms " \
               "within a/chi of the Bessel solution at R = chi and at their last frame and, where 7 or more rings are " \
               "measured, a ring spacing of u0 t_c within 15 %% (%s); the spacing over chi (1 - 1/sqrt 2) is %s (the paper prints 1; " \
               "front cells cycle in about 1 - 1/sqrt 2 t*, so the spacing u0 t_c is ~2 chi (1 - 1/sqrt 2)); at " \
-              "Theta2 = 0.1 %d of %d agree" % (len(main) - len(bad), len(main),
-                                               seeds_text(rows, "each bound + t95 standard errors"),
+              "Theta2 = 0.1 %d of %d agree" % (len(ok), len(main), SEEDS_RULE(rows),
                                                ", ".join(fmt(p) for p in pref) or
                                                "not measured (no run shows 7 ring spacings at this size)",
                                       sum(x["verdict"] == "agrees" for x in rows if x["Theta2"] < 1),
@@ -500,10 +532,7 @@ def fig4a(out):
         mean, se = cmp.mean_se(good) if good else (float("nan"), float("nan"))
         th = float(colony("theory", "dispersion", "--theta1", repr(theta1), "--beta", repr(beta), "--Lambda", repr(Lambda),
                           "--lambda-min", repr(w / chi), "--lambda-max", repr(2 * w / chi), "--points", "2")[0]["sigma[nu/a]"])
-        if len(good) < 2:
-            v = "inconclusive"  # no scatter to judge by
-        else:
-            v = "agrees" if abs(mean - th) <= t95(len(good) - 1) * se else "disagrees"
+        v = rate_judge(mean, se, len(good), th)
         rows.append({"beta": beta, "chi[a]": chi, "lambda[chi]": w / chi, "lambda[a]": w, "seeds": len(sigs),
                      "seeds_fitted": len(good), "sigma_measured[nu/a]": mean, "sigma_se[nu/a]": se,
                      "sigma_eq12[nu/a]": th, "measured_over_eq12": mean / th if th else float("nan"), "verdict": v})
@@ -536,16 +565,17 @@ def fig4a(out):
     fig.tight_layout()
     fig.savefig(os.path.join(out, "fig4a.png"), dpi=100)
     plt.close(fig)
-    judged = [q for q in rows if q["verdict"] != "inconclusive"]
-    ok = [q for q in judged if q["verdict"] == "agrees"]
-    ratios = [q["measured_over_eq12"] for q in judged if math.isfinite(q["measured_over_eq12"]) and q["sigma_eq12[nu/a]"] > 0]
-    signs = [q for q in judged if (q["sigma_measured[nu/a]"] > 0) == (q["sigma_eq12[nu/a]"] > 0)]
-    word = "inconclusive" if not judged else "agrees" if len(ok) == len(judged) else "disagrees"
-    verdict = word + ": %d of %d (beta, lambda) points within the seeds' 95 %% interval of Eq. (12) (t95 standard " \
-              "errors, Student's; the seeds' scatter is the only tolerance: Eq. (12) has no discreteness correction to add), %d of %d with its sign; where Eq. (12) " \
-              "is positive the measured rate is %s of it; %d point(s) with fewer than 2 fitted seeds left out" % (
-                  len(ok), len(judged), len(signs), len(judged),
-                  "%s-%s" % (fmt(min(ratios), 2), fmt(max(ratios), 2)) if ratios else "—", len(rows) - len(judged))
+    fitted = [q for q in rows if math.isfinite(q["sigma_measured[nu/a]"])]
+    ratios = [q["measured_over_eq12"] for q in fitted if q["seeds_fitted"] >= 2 and q["sigma_eq12[nu/a]"] > 0]
+    signs = [q for q in fitted if (q["sigma_measured[nu/a]"] > 0) == (q["sigma_eq12[nu/a]"] > 0)]
+    n_ = lambda w: sum(q["verdict"] == w for q in rows)
+    verdict = overall(q["verdict"] for q in rows) + ": of %d (beta, lambda) points %d agree with Eq. (12) (within the " \
+              "seeds' 95 %% interval, t95 standard errors, Student's, and that interval narrower than Eq. (12)'s rate: " \
+              "the seeds' scatter is the only tolerance, Eq. (12) has no discreteness correction to add), %d disagree " \
+              "(beyond it), %d are inconclusive (fewer than 2 seeds fitted, or an interval as wide as the rate itself); " \
+              "%d of %d measured rates have Eq. (12)'s sign; where Eq. (12) is positive the measured rate is %s of it" % (
+                  len(rows), n_("agrees"), n_("disagrees"), n_("inconclusive"), len(signs), len(fitted),
+                  "%s-%s" % (fmt(min(ratios), 2), fmt(max(ratios), 2)) if ratios else "—")
     return rows, verdict
 
 
@@ -596,10 +626,7 @@ def fig4c(out):
         gl = sum(d["g_narrow"][i] for i in half) / len(half)
         gtl = sum(gth[i] for i in half) / len(half)
         nrise = len(d["rates"])
-        if nrise < 2:
-            v = "inconclusive"
-        else:
-            v = "agrees" if abs(fit - 2 * smax) <= t95(nrise - 1) * err else "disagrees"
+        v = rate_judge(fit, err, nrise, 2 * smax)
         rows.append({"chi[a]": chi, "seeds_narrow": len(g[(t1, wn)]), "seeds_wide": len(g[(t1, ww)]), "seeds_rose": nrise,
                      "windows[t*]": " ".join("%.1f-%.1f" % x for x in d["windows"]) or "—",
                      "Delta_g_rate[nu/a]": fit, "Delta_g_rate_se[nu/a]": err, "two_sigma_max_eq12[nu/a]": 2 * smax,
@@ -625,11 +652,11 @@ def fig4c(out):
     fig.tight_layout()
     fig.savefig(os.path.join(out, "fig4c.png"), dpi=100)
     plt.close(fig)
-    judged = [q for q in rows if q["verdict"] != "inconclusive"]
-    word = "inconclusive" if not judged else "agrees" if all(q["verdict"] == "agrees" for q in judged) else "disagrees"
-    verdict = word + ": %s; a rate is judged where 2 or more wide seeds rose out of the narrow seeds' noise: it agrees " \
-              "within t95 standard errors (Student's 95 %%) of 2 sigma_max (the seeds' scatter the only tolerance); the " \
-              "narrow channels' late g is %s of the flat front's" % (
+    verdict = overall(q["verdict"] for q in rows) + ": %s; a rate is judged where 2 or more wide seeds rose out of " \
+              "the narrow seeds' noise: it disagrees beyond the seeds' 95 %% interval of 2 sigma_max (t95 standard " \
+              "errors, Student's; the seeds' scatter the only tolerance), agrees within it where that interval is " \
+              "narrower than 2 sigma_max itself, else is inconclusive; the narrow channels' late g is %s of the flat " \
+              "front's" % (
                   "; ".join("chi = %s a: %d of %d seeds rose, rate %s +- %s against 2 sigma_max = %s (%s)" % (
                       fmt(q["chi[a]"]), q["seeds_rose"], q["seeds_wide"], fmt(q["Delta_g_rate[nu/a]"]),
                       fmt(q["Delta_g_rate_se[nu/a]"], 2), fmt(q["two_sigma_max_eq12[nu/a]"]), q["verdict"]) for q in rows),
@@ -757,7 +784,7 @@ def fig3(out):
     for x in rows:
         # each mean within its bound (a/chi for the profiles, 1 for L(t)'s deviation over its bound) + t95 s.e.
         ok = [within(x, m, x["tolerance_a_over_chi"]) for m in rms] + [within(x, "L_max_deviation_over_bound", 1)]
-        x["verdict"] = "agrees" if all(o is not False for o in ok) and ok[-1] is not None else "disagrees"
+        x["verdict"] = overall(ok) if ok[-1] is not None else "disagrees"  # no L = chi: L(t) not compared
     z0, z1 = (min(zs) - 0.5, max(zs) + 0.5) if zs else (-6, 6)
     zz = [z0 + (z1 - z0) * i / 399 for i in range(400)]
     pc.plot(zz, [math.asinh(math.exp(q)) for q in zz], "k-", lw=1, label="asinh(e^τ) (closed form)")
@@ -772,13 +799,12 @@ def fig3(out):
     # the paper's claim is for Theta2 >= 1; at Theta2 = 0.1 it expects the theory to overestimate the speed
     main = [x for x in rows if x["Theta2"] >= 1]
     low = [x for x in rows if x["Theta2"] < 1]
-    bad = [x for x in main if x["verdict"] != "agrees"]
-    verdict = ("agrees" if not bad else "disagrees") + ": %d of %d parameter sets at Theta2 >= 1 have profile rms " \
+    ok = [x for x in main if x["verdict"] == "agrees"]
+    verdict = overall(x["verdict"] for x in main) + ": %d of %d parameter sets at Theta2 >= 1 have profile rms " \
               "(d/d_c, u/u0) within a/chi of the cosh solution at L = chi and at their last frame, and L(t) within " \
               "(a/chi)(2 (t - t1) + 1) chi of the closed form started at their own L = chi (%s); at Theta2 = 0.1, " \
               "where the paper expects the theory to run ahead, %d of %d do" % (
-                  len(main) - len(bad), len(main), seeds_text(rows, "each bound + t95 standard errors"),
-                  sum(x["verdict"] == "agrees" for x in low), len(low))
+                  len(ok), len(main), SEEDS_RULE(rows), sum(x["verdict"] == "agrees" for x in low), len(low))
     return rows, verdict
 
 
