@@ -14,6 +14,7 @@ import html
 import json
 import math
 import os
+import shlex
 import subprocess
 import sys
 
@@ -911,12 +912,25 @@ th{background:#f4f4f4}.claim{font-style:italic}.agrees{color:#1a7f37;font-weight
 .small{font-size:.85em;color:#555}"""
 
 
+def inputs_exist(cmd):
+    """Whether every run a logged command read (a .../runs/NAME.h5 argument, relative to the repository's root,
+    where paper.sh runs) is still there."""
+    try:
+        toks = shlex.split(cmd.split(">")[0])
+    except ValueError:
+        return True
+    return all(os.path.exists(t if os.path.isabs(t) else os.path.join(ROOT, t))
+               for t in toks if t.endswith(".h5") and "/runs/" in t)
+
+
 def figure_steps(steps, fid):
     """A figure's steps from OUT/commands.tsv, once each: paper.sh appends on every invocation, so a rerun lists a
     panel or a movie again; a command's last run is kept, but a sweep's walls are summed (a rerun continues it)."""
     kept = {}
     for st in (x for x in steps if x["figure"] == fid):
         cmd = st["command"]
+        if not inputs_exist(cmd):
+            continue  # it drew a run that is gone (renamed, as seed 1 when a sweep gained seeds, or removed)
         if cmd in kept and " sweep " in " %s " % cmd:
             kept[cmd] = dict(st, wall_s=repr(float(kept[cmd]["wall_s"]) + float(st["wall_s"])))
         else:
