@@ -51,11 +51,11 @@ def fig1a(out):
     man = os.path.join(out, "fig1a", "manifest.csv")
     if not os.path.exists(man):
         return None
-    groups, rows = {}, []
+    groups, rows, waiting = {}, [], {}
     for r in csv.DictReader(open(man)):
         key = (r["model.theta1"], r["model.theta2"])
         if r["status"] != "done":
-            rows.append({"Theta1": key[0], "Theta2": key[1], "status": r["status"], "seed": r["seed"]})
+            waiting[key] = waiting.get(key, 0) + 1  # counted in its set's row, not a row of its own
             continue
         j = colony("analyze", os.path.join(out, "fig1a", r["file"]), "front", "--json")
         groups.setdefault(key, []).append(j)
@@ -71,10 +71,13 @@ def fig1a(out):
         tol = 2 * math.sqrt(t1)
         d = mean - theory
         rows.append({"Theta1": key[0], "Theta2": key[1], "status": "done", "seeds": n,
+                     "runs_not_done": waiting.pop(key, 0),
                      "size[chi]": sum(j["size_final"] for j in js) / n, "late_speed[u0]": mean,
                      "late_speed_se[u0]": se, "late_speed_theory[u0]": theory, "difference[u0]": d,
                      "tolerance[u0]": tol, "interval95[u0]": t95(n - 1) * se if n > 1 else float("nan"),
                      "verdict": judge(abs(d), se, n, tol)})
+    for key, k in sorted(waiting.items()):  # sets with no run done yet
+        rows.append({"Theta1": key[0], "Theta2": key[1], "status": "not done", "seeds": 0, "runs_not_done": k})
     done = [r for r in rows if r["status"] == "done"]
     if not done:
         return None  # the sweep has begun but no run has ended
