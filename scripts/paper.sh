@@ -8,10 +8,11 @@
 #                                 1a's grid), Fig. 4b (fig4b.sweep: 3), Fig. 4a (fig4a.sweep: 36 seeded fronts,
 #                                 Eq. (12) measured), Fig. 4c (fig4c.sweep: 24), Fig. 1a with Figs. 1b-g from its
 #                                 runs (fig1a.sweep: 36), each with its panel or images and a movie where the
-#                                 paper has a morphology; then the report. Hours on two cores (README "The paper
-#                                 in one command" gives each figure's wall time and disk).
-#   scripts/paper.sh --ci [OUT]   the same figures at CI size (default out/paper_ci), from scenes/ci_FIG.sweep, a
-#                                 minute on two cores. Reductions (in each figure's title where it has one, and
+#                                 paper has a morphology; then the report. Measured 4.5 h on two cores with Fig.
+#                                 1a's first seed, about 8 h with its three (README "The paper in one command"
+#                                 gives each figure's wall time and disk: 12 GB).
+#   scripts/paper.sh --ci [OUT]   the same figures at CI size (default out/paper_ci), from scenes/ci_FIG.sweep, 2-3
+#                                 minutes on two cores. Reductions (in each figure's title where it has one, and
 #                                 in the report):
 #     Fig. 1a: Theta1 in {3e-3, 1e-2, 1e-1} (paper down to 1e-4), Theta2 in {0.1, 1, 10}, grown to R = 4 chi,
 #              3 seeds each (Figs. 1b-g from seed 1)
@@ -33,7 +34,7 @@ cd "$(dirname "$0")/.."
 ci=0 out=
 for arg in "$@"; do
   case $arg in
-    -h|--help) sed -n '2,30p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,31p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     --ci) ci=1 ;;
     -*) echo "paper.sh: unknown option $arg (see --help)" >&2; exit 2 ;;
     *) [ -z "$out" ] || { echo "paper.sh: one OUT folder, not '$out' and '$arg' (see --help)" >&2; exit 2; }
