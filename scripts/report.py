@@ -912,7 +912,7 @@ figure{margin:1em 0}img,video{max-width:100%;border:1px solid #ddd}
 table{border-collapse:collapse;font-size:.85em;margin:.8em 0}td,th{border:1px solid #ccc;padding:.2em .5em;text-align:right}
 th{background:#f4f4f4}.claim{font-style:italic}.agrees{color:#1a7f37;font-weight:bold}
 .disagrees{color:#b42318;font-weight:bold}.inconclusive{color:#9a6700;font-weight:bold}.theory{color:#1f4e9a;font-weight:bold}.notrun{color:#777}pre{background:#f6f6f6;padding:.6em;overflow-x:auto;font-size:.8em}
-.small{font-size:.85em;color:#555}"""
+.small{font-size:.85em;color:#555}.wide{overflow-x:auto;max-width:100%}"""
 
 
 def inputs_exist(cmd):
@@ -935,7 +935,7 @@ def figure_steps(steps, fid):
         if not inputs_exist(cmd):
             continue  # it drew a run that is gone (renamed, as seed 1 when a sweep gained seeds, or removed)
         if cmd in kept and " sweep " in " %s " % cmd:
-            kept[cmd] = dict(st, wall_s=repr(float(kept[cmd]["wall_s"]) + float(st["wall_s"])))
+            kept[cmd] = dict(st, wall_s="%.1f" % (float(kept[cmd]["wall_s"]) + float(st["wall_s"])))
         else:
             kept.pop(cmd, None)
             kept[cmd] = st
@@ -958,7 +958,7 @@ def table_html(rows):
     keys = []
     for r in rows:
         keys += [k for k in r if k not in keys and not k.startswith("__")]
-    h = ["<table><tr>" + "".join("<th>%s</th>" % html.escape(k) for k in keys) + "</tr>"]
+    h = ['<div class="wide"><table><tr>' + "".join("<th>%s</th>" % html.escape(k) for k in keys) + "</tr>"]
     for r in rows:
         cells = []
         for k in keys:
@@ -966,7 +966,7 @@ def table_html(rows):
             cls = ' class="%s"' % v if v in ("agrees", "disagrees", "inconclusive") else ""
             cells.append("<td%s>%s</td>" % (cls, html.escape(fmt(v) if not isinstance(v, str) else v)))
         h.append("<tr>" + "".join(cells) + "</tr>")
-    return "\n".join(h) + "</table>"
+    return "\n".join(h) + "</table></div>"  # a wide table scrolls sideways within the page
 
 
 def main():
