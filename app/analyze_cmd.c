@@ -58,18 +58,27 @@ static void usage(FILE *f)
             "              cells' mean radius in 0.5 a annuli about their centroid: r[a], r[chi], radius[a], count\n");
 }
 
-static int analyze_rings(const char *run, double chi, double u0, int json, col_err *e)
+/* The last frame of a free colony for rings (and --sizes): 0, or the exit status with the message printed
+ * (1 an unreadable run, 2 a channel run). */
+static int read_free_frame(const char *run, col_frame *fr, col_err *e)
 {
-    col_frame fr;
-    if (col_h5_read_frame(run, -1, &fr, e)) {
+    if (col_h5_read_frame(run, -1, fr, e)) {
         col_err_print(e, "colony");
         return 1;
     }
-    if (fr.channel) {
+    if (fr->channel) {
         fprintf(stderr, "colony analyze rings: free colonies only\n");
-        col_frame_free(&fr);
+        col_frame_free(fr);
         return 2;
     }
+    return 0;
+}
+
+static int analyze_rings(const char *run, double chi, double u0, int json, col_err *e)
+{
+    col_frame fr;
+    const int st = read_free_frame(run, &fr, e);
+    if (st) return st;
     const col_cells cells = col_cells_of_frame(&fr);
     col_rings rg;
     double *dv[4] = {NULL}, *sv[2] = {NULL};
@@ -110,15 +119,8 @@ out:
 static int analyze_sizes(const char *run, double chi, col_err *e)
 {
     col_frame fr;
-    if (col_h5_read_frame(run, -1, &fr, e)) {
-        col_err_print(e, "colony");
-        return 1;
-    }
-    if (fr.channel) {
-        fprintf(stderr, "colony analyze rings: free colonies only\n");
-        col_frame_free(&fr);
-        return 2;
-    }
+    const int st = read_free_frame(run, &fr, e);
+    if (st) return st;
     const col_cells cells = col_cells_of_frame(&fr);
     col_size_profile p;
     if (col_size_profile_analyze(&cells, 0.5, &p, e)) {
