@@ -91,7 +91,7 @@ def fig1a(out):
               "theory's speed, %d beyond it by more than the seeds' 95 %% interval (%s; the worst set's |difference| - " \
               "a/chi %s u0, negative when within); at Theta2 = 0.1, where the paper expects the theory to run ahead, " \
               "%d of %d within, the measured speeds %s the theory's" % (
-                  len(ok), len(main), sum(r["verdict"] == "disagrees" for r in main), SEEDS_RULE(done), fmt(worst),
+                  len(ok), len(main), sum(r["verdict"] == "disagrees" for r in main), seeds_rule(done), fmt(worst),
                   sum(r["verdict"] == "agrees" for r in low), len(low),
                   "all below" if low and all(r["difference[u0]"] < 0 for r in low) else "not all below")
     return rows, verdict
@@ -186,7 +186,7 @@ def fig1bc(out):
         x["verdict"] = within(x, "max_deviation_over_bound", 1)
     verdict = overall(x["verdict"] for x in rows) + ": %d of %d parameter sets stay within the bound (a/chi)" \
               "(2 (t - t1) + 1) chi of the theory started at their own R = chi (the largest deviation over its bound; " \
-              "%s)" % (sum(x["verdict"] == "agrees" for x in rows), len(rows), SEEDS_RULE(rows))
+              "%s)" % (sum(x["verdict"] == "agrees" for x in rows), len(rows), seeds_rule(rows))
     return rows, verdict
 
 
@@ -215,7 +215,7 @@ def seeds_text(rows, rule):
     return "the means of %s seeds, %s" % ("%d" % max(ns) if min(ns) == max(ns) else "%d-%d" % (min(ns), max(ns)), rule)
 
 
-def SEEDS_RULE(rows):
+def seeds_rule(rows):
     """The verdicts' rule with their seeds: how a mean above its bound is judged."""
     return seeds_text(rows, "a mean above its bound disagrees only beyond the seeds' 95 % interval (t95 standard "
                             "errors, Student's: 4.3 with 3 seeds), inconclusive within it")
@@ -303,14 +303,16 @@ def manifest_runs(out, fig):
     return [(r, os.path.join(out, fig, r["file"])) for r in csv.DictReader(open(man)) if r["status"] == "done"]
 
 
-def profiles_plotted(h5, lab, size_name, ax_d, ax_u, drawn):
+def profiles_plotted(h5, lab, size_name, ax_d, ax_u, drawn, draw=True):
     """A run's profiles at size chi and at its last frame (colony analyze profiles --json each), their d/d_c and u/u0
     drawn on ax_d and ax_u, with the theory's line once a size (it depends on the size in chi alone; drawn only
-    inside the colony, where it holds); drawn holds the sizes already drawn."""
+    inside the colony, where it holds); drawn holds the sizes already drawn. draw=False: measured, not drawn."""
     prof = {}
     for which, args in (("chi", ("--at", "1")), ("last", ())):
         j = colony("analyze", h5, "profiles", *args, "--json")
         prof[which] = j
+        if not draw:
+            continue
         m = colony("analyze", h5, "profiles", *args)
         x = [float(q["r[chi]"]) for q in m]
         ax_d.plot(x, [float(q["d[d_c]"]) for q in m], "o", ms=2.5, label="%s, %s = %.2g χ" % (lab, size_name, j["size"]))
@@ -358,8 +360,7 @@ def fig1dg(out):
         # None where the colony is too small for rings (a few cells across: Theta1 = 0.1)
         ring = colony("analyze", h5, "rings", "--json", may_fail=True) or \
             {"spacing": float("nan"), "R": float("nan"), "spacing_over_u0_tc": float("nan"), "spacing_over_ref": float("nan")}
-        prof = profiles_plotted(h5, lab, "R", pd, pu, drawn) if r["seed"] == first else {
-            w: colony("analyze", h5, "profiles", *a_, "--json") for w, a_ in (("chi", ("--at", "1")), ("last", ()))}
+        prof = profiles_plotted(h5, lab, "R", pd, pu, drawn, draw=r["seed"] == first)
         spacings = 0.7 * ring["R"] / ring["spacing"] if ring["spacing"] and math.isfinite(ring["spacing"]) else \
             float("nan")  # no rings: left out of the mean, as the spacing itself
         per_run.append({"Theta1": t1, "Theta2": t2, "tolerance_a_over_chi": tol, "ring_spacing[a]": num(ring["spacing"]),
@@ -431,7 +432,7 @@ def fig1dg(out):
               "within a/chi of the Bessel solution at R = chi and at their last frame and, where 7 or more rings are " \
               "measured, a ring spacing of u0 t_c within 15 %% (%s); the spacing over chi (1 - 1/sqrt 2) is %s (the paper prints 1; " \
               "front cells cycle in about 1 - 1/sqrt 2 t*, so the spacing u0 t_c is ~2 chi (1 - 1/sqrt 2)); at " \
-              "Theta2 = 0.1 %d of %d agree" % (len(ok), len(main), SEEDS_RULE(rows),
+              "Theta2 = 0.1 %d of %d agree" % (len(ok), len(main), seeds_rule(rows),
                                                ", ".join(fmt(p) for p in pref) or
                                                "not measured (no run shows 7 ring spacings at this size)",
                                       sum(x["verdict"] == "agrees" for x in rows if x["Theta2"] < 1),
@@ -757,8 +758,7 @@ def fig3(out):
         tol = 2 * math.sqrt(t1)  # a/chi
         lab = "Θ1=%s, Θ2=%s" % (r["model.theta1"], r["model.theta2"])
         seed1 = r["seed"] == first  # the curves of one seed are drawn; every seed is measured
-        prof = profiles_plotted(h5, lab, "L", pa, pb, drawn) if seed1 else {
-            w: colony("analyze", h5, "profiles", *a_, "--json") for w, a_ in (("chi", ("--at", "1")), ("last", ()))}
+        prof = profiles_plotted(h5, lab, "L", pa, pb, drawn, draw=seed1)
         f = colony("analyze", h5, "front")
         t = [float(x["t[t*]"]) for x in f]
         L = [float(x["size[chi]"]) for x in f]
@@ -808,7 +808,7 @@ def fig3(out):
               "(d/d_c, u/u0) within a/chi of the cosh solution at L = chi and at their last frame, and L(t) within " \
               "(a/chi)(2 (t - t1) + 1) chi of the closed form started at their own L = chi (%s); at Theta2 = 0.1, " \
               "where the paper expects the theory to run ahead, %d of %d do" % (
-                  len(ok), len(main), SEEDS_RULE(rows), sum(x["verdict"] == "agrees" for x in low), len(low))
+                  len(ok), len(main), seeds_rule(rows), sum(x["verdict"] == "agrees" for x in low), len(low))
     return rows, verdict
 
 
