@@ -7,7 +7,8 @@
 #                                 6 runs), Fig. 2 (fig2.sweep: 54), Fig. 3 (fig3.sweep: 36, the channel over Fig.
 #                                 1a's grid), Fig. 4b (fig4b.sweep: 3), Fig. 4a (fig4a.sweep: 36 seeded fronts,
 #                                 Eq. (12) measured), Fig. 4c (fig4c.sweep: 24), Fig. 1a with Figs. 1b-g from its
-#                                 runs (fig1a.sweep: 36), each with its panel or images and a movie where the
+#                                 runs (fig1a.sweep: 36; fig1f.sweep: 3, the sets that reach R = 8 chi before
+#                                 Fig. 1f's t = 5, run to t = 5), each with its panel or images and a movie where the
 #                                 paper has a morphology; then the report. Measured 4.5 h on two cores with Fig.
 #                                 1a's first seed, about 8 h with its three (README "The paper in one command"
 #                                 gives each figure's wall time and disk: 12 GB).
@@ -34,7 +35,7 @@ cd "$(dirname "$0")/.."
 ci=0 out=
 for arg in "$@"; do
   case $arg in
-    -h|--help) sed -n '2,31p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,32p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     --ci) ci=1 ;;
     -*) echo "paper.sh: unknown option $arg (see --help)" >&2; exit 2 ;;
     *) [ -z "$out" ] || { echo "paper.sh: one OUT folder, not '$out' and '$arg' (see --help)" >&2; exit 2; }
@@ -68,10 +69,11 @@ step_to() { # file, figure, command...: as step, with the command's standard out
   printf '%s\t%.1f\t%s> %q\n' "$fig" "$(awk "BEGIN{print $t1 - $t0}")" "$cmd" "$file" >> "$log"
 }
 S=$([ $ci = 1 ] && echo ci_ || true) # the sweep files: scenes/ci_FIG.sweep at CI size, scenes/FIG.sweep at the paper's
-sweep() { # figure: its sweep into OUT/FIG (resumable: a rerun redoes nothing done), a run a core
-  local fig=$1
+sweep() { # sweep [figure]: scenes/SWEEP.sweep into OUT/SWEEP (resumable: a rerun redoes nothing done), a run a
+  # core, its wall time counted in figure (default SWEEP: the report's figure of that name)
+  local fig=$1 id=${2:-$1}
   echo "paper: Fig. ${fig#fig} (scenes/$S$fig.sweep)"
-  step "$fig" "$C" sweep "scenes/$S$fig.sweep" -o "$out/$fig" --threads 1 --progress-every 0
+  step "$id" "$C" sweep "scenes/$S$fig.sweep" -o "$out/$fig" --threads 1 --progress-every 0
 }
 tile=$([ $ci = 1 ] && echo 320 || echo 480)
 # Fig. 5 (bottom) is the theory's own at every size: the fields across the interface (Supplement S4.2) at the
@@ -134,6 +136,8 @@ else
     --title "Fig. 1a: free colonies at R = 8 chi, colour = cell size"
   step fig1a "$C" panel --sweep "$out/fig1a" --cols model.theta1 --rows model.theta2 --movie "$out/fig1a.mp4"
 fi
+# Fig. 1f's sets at t = 5 that Fig. 1a's runs stop before (R = 8 chi first): the same scenes run to t = 5, seconds
+sweep fig1f fig1dg
 echo "paper: the report"
 /usr/bin/python3 scripts/report.py "$out" $([ $ci = 1 ] && echo --ci)
 echo "paper: $out/index.html"

@@ -343,14 +343,20 @@ def fig1dg(out):
     pspare.axis("off")
     rows, drawn = [], set()
     runs = sorted(runs, key=lambda x: (float(x[0]["model.theta1"]), float(x[0]["model.theta2"])))
-    # Fig. 1f: every parameter set at one time, t = 5 t* (or the earliest end, if a run ends before), in raw units:
-    # Theta1 sets where the front is, Theta2 how compressed the bulk
-    t_f = min([5.0] + [float(r["t[t*]"]) for r, _ in runs])
+    # Fig. 1f: every parameter set at t = 5 t*, in raw units: Theta1 sets where the front is, Theta2 how compressed
+    # the bulk. A set whose Fig. 1a run stops (R = 8 chi) before t = 5 is taken from fig1f.sweep, the same scene and
+    # seed run to t = 5 (its steps are Fig. 1a's up to there); a set in neither is drawn at its end, and says so.
+    t_f = 5.0
+    later = {(float(r["model.theta1"]), float(r["model.theta2"])): h5
+             for r, h5 in manifest_runs(out, "fig1f") or [] if r["seed"] == first}
     for r, h5 in runs:
+        if float(r["t[t*]"]) < t_f:
+            h5 = later.get((float(r["model.theta1"]), float(r["model.theta2"])), h5)
+        j = colony("analyze", h5, "profiles", "--time", repr(t_f), "--json")
         m = colony("analyze", h5, "profiles", "--time", repr(t_f))
         chi, dc = chi_of(float(r["model.theta1"])), 1 / float(r["model.theta2"])
         pf.plot([float(q["r[chi]"]) * chi for q in m], [float(q["d[d_c]"]) * dc for q in m], "-",
-                label="Θ1=%s, Θ2=%s" % (r["model.theta1"], r["model.theta2"]))
+                label="Θ1=%s, Θ2=%s (t = %.3g)" % (r["model.theta1"], r["model.theta2"], j["t"]))
     per_run = []
     num = lambda x: x if x is not None else float("nan")
     for r, h5 in every:
@@ -418,7 +424,8 @@ def fig1dg(out):
     pd.set(xlabel="r / χ", ylabel="d / d_c", title="Fig. 1g: overlap at R = χ and the last R; Bessel in black")
     pu.set(xlabel="r / χ", ylabel="u / u0", title="Fig. 1g: velocity")
     pe.set(xlabel="r / χ", ylabel="d / d_c, u / u0", title="Fig. 1e: Θ1=%s, Θ2=%s over time" % (r["model.theta1"], r["model.theta2"]))
-    pf.set(xlabel="r / a", ylabel="d / a", yscale="log", title="Fig. 1f: the parameter sets at t = %.3g t*" % t_f)
+    pf.set(xlabel="r / a", ylabel="d / a", yscale="log", title="Fig. 1f: the parameter sets at t = %.3g t* (nearest "
+           "frame)" % t_f)
     pd.legend(fontsize=5)
     pe.legend(fontsize=6)
     pf.legend(fontsize=5)
@@ -891,7 +898,7 @@ REDUCTIONS_CI = {
              "3 seeds each (the panel shows seed 1).",
     "fig1bc": "CI size: the nine runs of Fig. 1a, Theta1 down to 3e-3 (paper 1e-4), R = 4 chi (paper 8).",
     "fig1dg": "CI size: the nine runs of Fig. 1a, Theta1 down to 3e-3 (paper 1e-4), R = 4 chi (paper 8); Fig. 1e "
-              "from the Theta1 = 3e-3, Theta2 = 10 run; Fig. 1f at the earliest end time of the nine (paper t = 5); the "
+              "from the Theta1 = 3e-3, Theta2 = 10 run; Fig. 1f at t = 5 from ci_fig1f.sweep (the nine sets run to t = 5); the "
               "table over 3 seeds, the curves of seed 1.",
     "fig2": "CI size: chi = 2.5 and 5 a (paper up to ~20 a), beta = 0.1 and 0.75, Theta2 = 1 (paper 0.1 and 10), "
             "annulus to 6 chi, R = 4 chi.",
@@ -942,13 +949,16 @@ def figure_steps(steps, fid):
     return list(kept.values())
 
 
+SWEEPS_OF = {"fig1dg": ("fig1f",)}  # a figure's own sweeps under another name (paper.sh: sweep fig1f fig1dg)
+
+
 def disk_mb(out, fid):
-    """What a figure keeps on disk: its sweep's folder OUT/FIG (runs, logs, images) and OUT/FIG*.png|mp4|csv."""
+    """What a figure keeps on disk: its sweeps' folders OUT/FIG (runs, logs, images) and OUT/FIG*.png|mp4|csv."""
     total = 0
-    folder = os.path.join(out, fid)
-    if os.path.isdir(folder):
-        for root, _, files in os.walk(folder):
-            total += sum(os.path.getsize(os.path.join(root, f)) for f in files)
+    for folder in (os.path.join(out, f) for f in (fid,) + SWEEPS_OF.get(fid, ())):
+        if os.path.isdir(folder):
+            for root, _, files in os.walk(folder):
+                total += sum(os.path.getsize(os.path.join(root, f)) for f in files)
     total += sum(os.path.getsize(os.path.join(out, f)) for f in os.listdir(out)
                  if f.startswith(fid) and os.path.isfile(os.path.join(out, f)))
     return total / 1e6
