@@ -5,7 +5,7 @@
 #   scripts/paper.sh [OUT]        the paper's parameters (default out/paper), in this order (the longest last):
 #                                 Fig. 5 (the theory's fields across the interface), Fig. 4d (scenes/fig4d.sweep:
 #                                 6 runs), Fig. 2 (fig2.sweep: 54), Fig. 3 (fig3.sweep: 36, the channel over Fig.
-#                                 1a's grid), Fig. 4b (fig4b.sweep: 3), Fig. 4a (fig4a.sweep: 36 seeded fronts,
+#                                 1a's grid), Fig. 4b (fig4b.sweep: 9), Fig. 4a (fig4a.sweep: 36 seeded fronts,
 #                                 Eq. (12) measured), Fig. 4c (fig4c.sweep: 24), Fig. 1a with Figs. 1b-g from its
 #                                 runs (fig1a.sweep: 36; fig1f.sweep: 3, the sets that reach R = 8 chi before
 #                                 Fig. 1f's t = 5, run to t = 5), each with its panel or images and a movie where the
@@ -119,10 +119,10 @@ r3=$([ $ci = 1 ] && echo "theta1=1e-2_theta2=1_seed=1" || echo "theta1=1e-3_thet
 step fig3 "$C" render "$out/fig3/runs/$r3.h5" --color size -o "$out/fig3a.png" --size $([ $ci = 1 ] && echo 400 || echo 600)
 step fig3 "$C" movie "$out/fig3/runs/$r3.h5" --color size -o "$out/fig3a.mp4" --size $([ $ci = 1 ] && echo 240 || echo 480)
 sweep fig4b
-step fig4b "$C" panel "$out"/fig4b/runs/*.h5 --cols beta --rows theta2 --color type --tile $tile --sinusoid \
+step fig4b "$C" panel "$out"/fig4b/runs/*_seed=1.h5 --cols beta --rows theta2 --color type --tile $tile --sinusoid \
   -o "$out/fig4b.png" --title "$([ $ci = 1 ] && echo "Fig. 4b (CI size): channel w = 60 a into a passive slab, chi = 5 a, t = 6" ||
     echo "Fig. 4b, t = 60: chi = 10 a, w = 250 a, Lambda = 5, Theta2 = 10; red: the dominant mode")"
-step fig4b "$C" movie "$out/fig4b/runs/beta=0.75.h5" --color type --sinusoid -o "$out/fig4b_beta0.75.mp4" \
+step fig4b "$C" movie "$out/fig4b/runs/beta=0.75_seed=1.h5" --color type --sinusoid -o "$out/fig4b_beta0.75.mp4" \
   --size $([ $ci = 1 ] && echo 480 || echo 720)
 # Figs. 4a and 4c: their panels are the report's (scripts/report.py measures the runs and draws them)
 sweep fig4a

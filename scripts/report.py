@@ -70,14 +70,15 @@ def fig1a(out):
         # interval of the mean is a disagreement, within that interval inconclusive)
         tol = 2 * math.sqrt(t1)
         d = mean - theory
-        rows.append({"Theta1": key[0], "Theta2": key[1], "status": "done", "seeds": n,
+        rows.append({"Theta1": t1, "Theta2": float(key[1]), "status": "done", "seeds": n,  # numbers, as other tables
                      "runs_not_done": waiting.pop(key, 0),
                      "size[chi]": sum(j["size_final"] for j in js) / n, "late_speed[u0]": mean,
                      "late_speed_se[u0]": se, "late_speed_theory[u0]": theory, "difference[u0]": d,
                      "tolerance[u0]": tol, "interval95[u0]": t95(n - 1) * se if n > 1 else float("nan"),
                      "verdict": judge(abs(d), se, n, tol)})
     for key, k in sorted(waiting.items()):  # sets with no run done yet
-        rows.append({"Theta1": key[0], "Theta2": key[1], "status": "not done", "seeds": 0, "runs_not_done": k})
+        rows.append({"Theta1": float(key[0]), "Theta2": float(key[1]), "status": "not done", "seeds": 0,
+                     "runs_not_done": k})
     done = [r for r in rows if r["status"] == "done"]
     if not done:
         return None  # the sweep has begun but no run has ended
@@ -677,12 +678,12 @@ def fig4c(out):
 
 
 def fig4b(out):
-    """Eq. (12)'s regime at each beta against the measured front: a selected mode, or none."""
+    """Eq. (12)'s regime at each beta against the measured front of every seed: a selected mode, or none."""
     runs = manifest_runs(out, "fig4b")
     if not runs:
         return None
-    rows = []
-    for r, h5 in sorted(runs, key=lambda x: float(x[0]["medium.beta"])):
+    per_run = []
+    for r, h5 in runs:
         th = regime(h5)
         j = colony("analyze", h5, "fingers", "--json")
         stable = th["sigma_max"] <= 0
@@ -693,16 +694,28 @@ def fig4b(out):
             v = "inconclusive"
         else:
             v = "agrees" if (j["fingers"] == 0) == stable else "disagrees"
-        rows.append({"beta": float(r["medium.beta"]), "regime_eq12": th["regime"], "sigma_max[nu/a]": th["sigma_max"],
-                     "lambda_star[a]": th["lambda_star_a"], "t[t*]": j["t"], "gain_exp_sigma_t": gain,
-                     "fingers_measured": j["fingers"], "wavelength_measured[a]": j["wavelength"],
-                     "roughness[a]": j["roughness"], "verdict": v})
+        per_run.append({"beta": float(r["medium.beta"]), "regime_eq12": th["regime"],
+                        "sigma_max[nu/a]": th["sigma_max"], "lambda_star[a]": th["lambda_star_a"], "t[t*]": j["t"],
+                        "fingers_measured": float(j["fingers"]),
+                        "wavelength_measured[a]": j["wavelength"] if j["fingers"] else float("nan"),
+                        "roughness[a]": j["roughness"], "__verdict": v})
+    rows = over_seeds(per_run, ("beta", "regime_eq12", "sigma_max[nu/a]", "lambda_star[a]"),
+                      ["t[t*]", "fingers_measured", "wavelength_measured[a]", "roughness[a]"])
+    for x in rows:
+        x["gain_exp_sigma_t"] = math.exp(x["sigma_max[nu/a]"] * x["t[t*]"])
+        # each seed's front is a yes or no against Eq. (12): the set agrees when every seed's does, disagrees when
+        # every seed's does not, and is inconclusive when the seeds differ (or Eq. (12) cannot be told, above)
+        vs = [q["__verdict"] for q in per_run if q["beta"] == x["beta"]]
+        x["seeds_as_eq12"] = "%d of %d" % (vs.count("agrees"), len(vs))
+        x["verdict"] = "agrees" if set(vs) == {"agrees"} else "disagrees" if set(vs) == {"disagrees"} \
+            else "inconclusive"
     ok = sum(r["verdict"] == "agrees" for r in rows)
     inc = sum(r["verdict"] == "inconclusive" for r in rows)
-    word = "disagrees" if ok + inc < len(rows) else "inconclusive" if inc else "agrees"
-    verdict = word + ": %d of %d fronts as Eq. (12) says (fingered where unstable, flat where stable; a selected " \
-              "mode is one above 3 x the median amplitude), %d inconclusive (Eq. (12) lets the fastest mode grow by " \
-              "less than 3 x over the run)" % (ok, len(rows), inc)
+    seeds = max(r["seeds"] for r in rows)
+    verdict = overall(r["verdict"] for r in rows) + ": %d of %d beta as Eq. (12) says in every seed (fingered where " \
+              "unstable, flat where stable; a selected mode is one above 3 x the median amplitude), %d inconclusive " \
+              "(the seeds differ, or Eq. (12) lets the fastest mode grow by less than 3 x over the run); %s" % (
+                  ok, len(rows), inc, "%d seeds a beta" % seeds if seeds > 1 else "one seed")
     return rows, verdict
 
 
