@@ -762,14 +762,17 @@ def fig4d(out):
 
 def fig3(out):
     """The channel: profiles at L = chi and at the last frame against the cosh solution (rms within a/chi, the
-    discreteness bound of tests/test_analyze.sh), and L(t) against the closed form started at each run's L = chi."""
+    discreteness bound of tests/test_analyze.sh), and L(t) against the closed form started at each run's L = chi;
+    drawn as the paper's Fig. 3b-c: the profiles, L(tau)/chi and dL/dt/u0 collapsed with the transition's inset."""
     runs = manifest_runs(out, "fig3")
     if not runs:
         return None
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    fig, (pa, pb, pc) = plt.subplots(1, 3, figsize=(15, 4.2))
+    fig, (pa, pb, pc, pv) = plt.subplots(1, 4, figsize=(20, 4.4))
+    # the inset: the exponential-linear transition (L ~ chi) on linear axes, as the paper's
+    pz = pc.inset_axes([0.6, 0.08, 0.37, 0.3])  # lower right, where the collapse leaves room (L > chi there)
     per_run, zs = [], []
     drawn = set()
     first = min((r["seed"] for r, _ in runs), key=int)
@@ -782,6 +785,7 @@ def fig3(out):
         f = colony("analyze", h5, "front")
         t = [float(x["t[t*]"]) for x in f]
         L = [float(x["size[chi]"]) for x in f]
+        v = [float(x["speed[u0]"]) for x in f]
         k1 = next((k for k in range(len(L)) if L[k] >= 1), None)
         worst, ok_L, ratio = float("nan"), False, float("nan")
         if k1 is not None and k1 < len(t) - 1:
@@ -794,6 +798,8 @@ def fig3(out):
             z = [2 * (x - t[0]) + math.log(math.sinh(L[0])) for x in t]
             if seed1:
                 pc.plot(z, L, ".", ms=2, label=lab)
+                pz.plot(z, L, ".", ms=1.5)
+                pv.plot(z, v, ".", ms=2, label=lab)
                 zs += z
         num = lambda x: x if x is not None else float("nan")
         per_run.append({"Theta1": t1, "Theta2": t2, "tolerance_a_over_chi": tol,
@@ -812,11 +818,22 @@ def fig3(out):
     z0, z1 = (min(zs) - 0.5, max(zs) + 0.5) if zs else (-6, 6)
     zz = [z0 + (z1 - z0) * i / 399 for i in range(400)]
     pc.plot(zz, [math.asinh(math.exp(q)) for q in zz], "k-", lw=1, label="asinh(e^τ) (closed form)")
+    zi = [-2 + 5 * i / 199 for i in range(200)]
+    pz.plot(zi, [math.asinh(math.exp(q)) for q in zi], "k-", lw=1)
+    pz.set(xlim=(-2, 3), ylim=(0, 3.2), title="the transition, L ~ χ (linear axes)", ylabel="L / χ")
+    pz.tick_params(labelsize=6)
+    pz.title.set_fontsize(7), pz.xaxis.label.set_fontsize(7), pz.yaxis.label.set_fontsize(7)
+    # dL/dt = u0 tanh(L/chi) (Eq. 11) at L/chi = asinh(e^tau): e^tau / sqrt(1 + e^(2 tau))
+    pv.plot(zz, [1 / math.sqrt(1 + math.exp(-2 * q)) for q in zz], "k-", lw=1, label="tanh(asinh(e^τ)) (Eq. 11)")
+    pv.axhline(1, c="gray", ls="--", lw=0.8)
+    pv.set(xlabel="τ = u0 t / χ + ln sinh(L0 / χ)", ylabel="dL/dt / u0", ylim=(-0.1, 1.5),
+           title="Fig. 3c: front speed collapse")
+    pv.legend(fontsize=5)
     pa.set(xlabel="y / χ", ylabel="d / d_c", title="Fig. 3b: overlap at L = χ and the last L; theory in black")
     pb.set(xlabel="y / χ", ylabel="u / u0", title="Fig. 3b: velocity")
     pc.set(xlabel="τ = u0 t / χ + ln sinh(L0 / χ)", ylabel="L / χ", yscale="log", title="Fig. 3c: L(τ) collapse")
     pa.legend(fontsize=5)
-    pc.legend(fontsize=5)
+    pc.legend(fontsize=5, loc="upper left")
     fig.tight_layout()
     fig.savefig(os.path.join(out, "fig3bc.png"), dpi=100)
     plt.close(fig)
