@@ -14,6 +14,7 @@ import html
 import json
 import math
 import os
+import re
 import shlex
 import subprocess
 import sys
@@ -654,6 +655,12 @@ def fig4c(out):
                    [q["chi_sigma_se"] if math.isfinite(q["chi_sigma_se"]) else 0 for q in fitted], fmt="o", capsize=3,
                    label="measured (Δg's rate / 2, ±1 s.e.)")
     c.plot([q["chi[a]"] for q in rows], [q["chi_sigma_max_eq12"] for q in rows], "k-s", ms=4, label="Eq. (12): χ σ_max")
+    # the times Fig. 4d shows its fronts at (paper.sh's OUT/fig4d/w*_tK.png), shaded as in the paper's Fig. 4c
+    import glob
+    shown = sorted({int(re.search(r"_t(\d+)\.png$", f).group(1)) for f in glob.glob(os.path.join(out, "fig4d", "w*_t*.png"))
+                    if re.search(r"_t(\d+)\.png$", f)})
+    for k, tk in enumerate(shown):
+        a.axvspan(tk - 0.5, tk + 0.5, color="0.5", alpha=0.25, lw=0, label="Fig. 4d's times" if k == 0 else None)
     a.set(xlabel="t / t*", ylabel="g / (ν/a)", title="Fig. 4c: g(t), seed means; dotted: flat front's g; shaded: Δg")
     a.legend(fontsize=6)
     if not any(q["seeds_rose"] for q in rows):
