@@ -16,7 +16,7 @@
 #                                 minutes on two cores. Reductions (in each figure's title where it has one, and
 #                                 in the report):
 #     Fig. 1a: Theta1 in {3e-3, 1e-2, 1e-1} (paper down to 1e-4), Theta2 in {0.1, 1, 10}, grown to R = 4 chi,
-#              3 seeds each (Figs. 1b-g from seed 1)
+#              3 seeds each (Figs. 1b-g from seed 1; Fig. 1f from ci_fig1f.sweep, the nine sets run to t = 5)
 #     Fig. 2:  chi in {2.5, 5} a (paper up to 20), beta in {0.1, 0.75}, Theta2 = 1 (paper 0.1 and 10), passive
 #              annulus to 6 chi, grown to R = 4 chi
 #     Fig. 3:  Theta1 and Theta2 as Fig. 1a, w = 40 a (paper 100), L = 4 chi (paper 8), 3 seeds each

@@ -655,13 +655,14 @@ def fig4c(out):
                    [q["chi_sigma_se"] if math.isfinite(q["chi_sigma_se"]) else 0 for q in fitted], fmt="o", capsize=3,
                    label="measured (Δg's rate / 2, ±1 s.e.)")
     c.plot([q["chi[a]"] for q in rows], [q["chi_sigma_max_eq12"] for q in rows], "k-s", ms=4, label="Eq. (12): χ σ_max")
-    # the times Fig. 4d shows its fronts at (paper.sh's OUT/fig4d/w*_tK.png), shaded as in the paper's Fig. 4c
+    # the times Fig. 4d shows its fronts at, shaded as in the paper's Fig. 4c: paper.sh's OUT/fig4d/w*_tK.png is
+    # frame K, at t = K (fig4c_stable.ini and fig4d.sweep's runs write a frame every 1 t*)
     import glob
     shown = sorted({int(re.search(r"_t(\d+)\.png$", f).group(1)) for f in glob.glob(os.path.join(out, "fig4d", "w*_t*.png"))
                     if re.search(r"_t(\d+)\.png$", f)})
     for k, tk in enumerate(shown):
         a.axvspan(tk - 0.5, tk + 0.5, color="0.5", alpha=0.25, lw=0, label="Fig. 4d's times" if k == 0 else None)
-    a.set(xlabel="t / t*", ylabel="g / (ν/a)", title="Fig. 4c: g(t), seed means; dotted: flat front's g; shaded: Δg")
+    a.set(xlabel="t / t*", ylabel="g / (ν/a)", title="Fig. 4c: g(t), seed means; dotted: flat front's g; filled: Δg")
     a.legend(fontsize=6)
     if not any(q["seeds_rose"] for q in rows):
         b.text(0.5, 0.5, "no wide seed's Δg rose out of\nthe narrow seeds' noise", ha="center", va="center",
@@ -713,7 +714,8 @@ def fig4b(out):
         # each seed's front is a yes or no against Eq. (12): the set agrees when every seed's does, disagrees when
         # every seed's does not, and is inconclusive when the seeds differ (or Eq. (12) cannot be told, above)
         vs = [q["__verdict"] for q in per_run if q["beta"] == x["beta"]]
-        x["seeds_as_eq12"] = "%d of %d" % (vs.count("agrees"), len(vs))
+        x["seeds_as_eq12"] = "%d yes, %d no, %d undecided" % (vs.count("agrees"), vs.count("disagrees"),
+                                                              vs.count("inconclusive"))
         x["verdict"] = "agrees" if set(vs) == {"agrees"} else "disagrees" if set(vs) == {"disagrees"} \
             else "inconclusive"
     ok = sum(r["verdict"] == "agrees" for r in rows)
