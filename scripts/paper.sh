@@ -9,9 +9,9 @@
 #                                 Eq. (12) measured), Fig. 4c (fig4c.sweep: 24), Fig. 1a with Figs. 1b-g from its
 #                                 runs (fig1a.sweep: 36; fig1f.sweep: 3, the sets that reach R = 8 chi before
 #                                 Fig. 1f's t = 5, run to t = 5), each with its panel or images and a movie where the
-#                                 paper has a morphology; then the report. Measured 7.1 h on two cores with Fig.
-#                                 4b's first seed, about 8.4 h with its three (README "The paper in one command"
-#                                 gives each figure's wall time and disk: 12.5 GB).
+#                                 paper has a morphology; then the report. Measured 9.6 h on two cores (Fig. 4b's
+#                                 seeds beside other jobs; README "The paper in one command"
+#                                 gives each figure's wall time and disk: 13.2 GB).
 #   scripts/paper.sh --ci [OUT]   the same figures at CI size (default out/paper_ci), from scenes/ci_FIG.sweep, 2-3
 #                                 minutes on two cores. Reductions (in each figure's title where it has one, and
 #                                 in the report):
