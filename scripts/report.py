@@ -658,8 +658,9 @@ def fig4c(out):
     # the times Fig. 4d shows its fronts at, shaded as in the paper's Fig. 4c: paper.sh's OUT/fig4d/w*_tK.png is
     # frame K, at t = K (fig4c_stable.ini and fig4d.sweep's runs write a frame every 1 t*)
     import glob
-    shown = sorted({int(re.search(r"_t(\d+)\.png$", f).group(1)) for f in glob.glob(os.path.join(out, "fig4d", "w*_t*.png"))
-                    if re.search(r"_t(\d+)\.png$", f)})
+    frame = re.compile(r"_t(\d+)\.png$")
+    shown = sorted({int(m.group(1)) for m in (frame.search(f) for f in glob.glob(os.path.join(out, "fig4d", "w*_t*.png")))
+                    if m})
     for k, tk in enumerate(shown):
         a.axvspan(tk - 0.5, tk + 0.5, color="0.5", alpha=0.25, lw=0, label="Fig. 4d's times" if k == 0 else None)
     a.set(xlabel="t / t*", ylabel="g / (ν/a)", title="Fig. 4c: g(t), seed means; dotted: flat front's g; filled: Δg")
