@@ -14,9 +14,11 @@ typedef struct colony_terminal {
 /* The reporter of the terminal: messages on stderr ("colony: ..."), and unless quiet a live progress line on a
  * terminal or a plain one every t->every seconds in a log. t must outlive the reporter. */
 col_reporter colony_terminal_reporter(colony_terminal *t);
-/* The threads a command uses when --threads is not given: OMP_NUM_THREADS (OpenMP reads it), else
- * SLURM_CPUS_PER_TASK (a Slurm job's allocation), else every core. Sets OpenMP's count; returns it. */
-int colony_default_threads(int threads);
+/* The threads a command uses: threads (--threads) when > 0, else OMP_NUM_THREADS (OpenMP reads it), else
+ * SLURM_CPUS_PER_TASK (a Slurm job's allocation), else every core. Sets OpenMP's count and returns it; *from
+ * names the user's explicit choice ("--threads", "OMP_NUM_THREADS"), NULL when the count is a most (the cores
+ * or the allocation), within which a run chooses by measurement. */
+int colony_default_threads(int threads, const char **from);
 
 #include <math.h>
 #include <stdio.h>

@@ -393,9 +393,11 @@ long colony_picture_frame(const colony_picture_opts *p, col_h5_reader *rd, col_e
     return best;
 }
 
-int colony_default_threads(int threads)
+int colony_default_threads(int threads, const char **from)
 {
-    if (threads <= 0 && !getenv("OMP_NUM_THREADS")) {
+    *from = threads > 0 ? "--threads" : NULL;
+    if (threads <= 0 && getenv("OMP_NUM_THREADS")) *from = "OMP_NUM_THREADS";
+    else if (threads <= 0) {
         const char *slurm = getenv("SLURM_CPUS_PER_TASK");
         char *end;
         const long n = slurm ? strtol(slurm, &end, 10) : 0;

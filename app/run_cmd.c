@@ -28,8 +28,10 @@ static void usage_run(FILE *f)
             "                        frame readable and a restart point\n"
             "  --force               replace an existing OUT (without it, an existing OUT is refused: exit 2)\n"
             "  --set S.K=V           override a scene key, e.g. --set run.seed=7 (repeatable)\n"
-            "  --threads N           OpenMP threads (default: OMP_NUM_THREADS, else SLURM_CPUS_PER_TASK, else\n"
-            "                        all cores); results do not depend on it\n"
+            "  --threads N           exactly N OpenMP threads (also OMP_NUM_THREADS). Without either, the run\n"
+            "                        uses up to all cores (SLURM_CPUS_PER_TASK in a Slurm job) and measures\n"
+            "                        as it goes whether fewer are faster, as on a machine busy with other\n"
+            "                        work; the summary says what it used. Results do not depend on it\n"
             "  --restart RUN.h5      continue a run, finished, interrupted or killed (a killed run is\n"
             "                        RUN.h5.part; default output: RUN_restart.h5)\n"
             "  --frame K             with --restart: continue from frame K instead (-1 the last, -2 ...)\n"
@@ -178,7 +180,8 @@ int colony_cmd_run(int argc, char **argv)
         free(sets);
         return 2;
     }
-    colony_default_threads(threads);
+    const char *threads_from;
+    const int nthreads = colony_default_threads(threads, &threads_from);
     char defout[1100];
     if (!out && !no_output) {
         const char *src = restart ? restart : scene;
@@ -231,7 +234,8 @@ int colony_cmd_run(int argc, char **argv)
     sigaction(SIGINT, &sa, NULL);
     sigaction(SIGTERM, &sa, NULL);
     col_run_opts o = {.out_path = no_output ? NULL : out, .report = colony_terminal_reporter(&term),
-                      .restart = restart, .restart_frame = restart_frame, .interrupt = &interrupted};
+                      .restart = restart, .restart_frame = restart_frame, .interrupt = &interrupted,
+                      .threads = threads_from ? nthreads : 0, .threads_from = threads_from};
     colony_insitu ins;
     int have_ins = 0;
     if (movie || frames) {

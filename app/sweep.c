@@ -7,6 +7,7 @@
 #include <fcntl.h>
 #include <ini.h>
 #include <math.h>
+#include <omp.h>
 #include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -568,7 +569,9 @@ static int run_one(const colony_sweep *sw, int j, const char *restart, long fram
     } else {
         COL_TRY(e, col_scene_load(&sc, sw->scene, sw->jobs[j].sets, sw->jobs[j].nsets, e));
     }
-    col_run_opts o = {.out_path = out, .restart = restart, .restart_frame = frame, .interrupt = interrupt};
+    /* the sweep shares out the cores (--jobs x --threads): each run keeps its count */
+    col_run_opts o = {.out_path = out, .restart = restart, .restart_frame = frame, .interrupt = interrupt,
+                      .threads = omp_get_max_threads(), .threads_from = "colony sweep"};
     const int rc = col_run(&sc, &o, res, e);
     col_scene_free(&sc);
     return rc;

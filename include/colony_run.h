@@ -250,6 +250,11 @@ typedef struct col_run_opts {
     const char *restart;    /* continue from this run's restart point instead of the scene's initial state */
     long restart_frame;     /* which: a frame (< 0 from the end) or COL_RESTART_LATEST */
     const volatile int *interrupt; /* when it becomes non-zero the run stops cleanly (SIGINT, SIGTERM) */
+    /* OpenMP threads. > 0: exactly this many, named in the summary by threads_from ("--threads",
+     * "OMP_NUM_THREADS"; NULL: "the caller"). 0: up to omp_get_max_threads(), the count chosen while the run goes
+     * by measured speed, so that a busy machine never makes the run slower than on one thread (sim/threads.c) */
+    int threads;
+    const char *threads_from;
 } col_run_opts;
 
 typedef struct col_run_result {

@@ -1,6 +1,9 @@
 /* The run driver: scene -> initial state -> steps until a stop condition, with frames, time series,
  * progress and a file that stays readable whatever happens. */
 #include "colony_run.h"
+#include "threads.h"
+
+#include <omp.h>
 
 #include <math.h>
 #include <stdio.h>
@@ -137,6 +140,8 @@ int col_run(const col_scene *sc, const col_run_opts *o, col_run_result *r, col_e
     }
     const double t0 = now();
     const int64_t step0 = s.step, builds0 = s.nl.builds, evals0 = s.force_evals;
+    col_threads threads;
+    col_threads_init(&threads, o->threads > 0 ? o->threads : omp_get_max_threads(), o->threads <= 0, s.omp_min, t0, NULL);
     double last_report = t0, last_f = 0, last_wall = t0, eta = NAN, last_checkpoint = t0;
     double next_frame = sc->frame_dt > 0 ? sc->frame_dt * (floor(s.t / sc->frame_dt + 1e-9) + 1) : INFINITY;
     double next_series = sc->series_dt > 0 ? sc->series_dt * (floor(s.t / sc->series_dt + 1e-9) + 1) : 0;
@@ -158,11 +163,15 @@ int col_run(const col_scene *sc, const col_run_opts *o, col_run_result *r, col_e
             reason = "interrupted";
             break;
         }
+        const int64_t evals_before = s.force_evals, builds_before = s.nl.builds;
         if (col_step(&s, e)) {
             rc = col_err_push(e, __func__, __LINE__);
             break;
         }
         r->particle_steps += (double)s.n;
+        /* a step's work: its force evaluations and list builds, each ~ a pass over the cells */
+        col_threads_after_step(&threads, (double)s.n * (double)(s.force_evals - evals_before + s.nl.builds - builds_before),
+                               s.n, now());
         if (h && s.t >= next_series - 1e-12) {
             if (col_h5_series(h, &s, e)) {
                 rc = col_err_push(e, __func__, __LINE__);
@@ -244,6 +253,12 @@ done:
         if (steps > 0 && in->summary) in->summary(&s, steps, own, sizeof own);
         col_report(&o->report, COL_LOG_SUMMARY, "integrator %s (%s); force kernel %s", in->name, why,
                    col_pair_kernel());
+        char th[400], wp[200];
+        col_threads_describe(&threads, th, sizeof th);
+        col_threads_wait_policy(wp, sizeof wp);
+        col_report(&o->report, COL_LOG_SUMMARY, "threads: %s%s%s%s; OpenMP wait policy: %s", th,
+                   o->threads > 0 ? " (" : "", o->threads > 0 ? (o->threads_from ? o->threads_from : "the caller") : "",
+                   o->threads > 0 ? ")" : "", wp);
         if (steps > 0)
             col_report(&o->report, COL_LOG_SUMMARY,
                     "per step (this run's %lld): %.2f force evaluations (frames' included, stiffness estimates' "

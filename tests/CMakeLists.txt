@@ -20,6 +20,12 @@ target_include_directories(test_schema_doc PRIVATE ${CMAKE_SOURCE_DIR}/sim)
 target_link_libraries(test_schema_doc PRIVATE colony_sim)
 add_test(NAME test_schema_doc COMMAND test_schema_doc ${CMAKE_SOURCE_DIR}/README.md)
 
+# the run loop's thread choice (sim/threads.h, internal) on a simulated clock
+add_executable(test_threads test_threads.c)
+target_include_directories(test_threads PRIVATE ${CMAKE_SOURCE_DIR}/sim)
+target_link_libraries(test_threads PRIVATE colony_sim)
+add_test(NAME test_threads COMMAND test_threads)
+
 # Two threads, and idle threads that sleep instead of spinning: on a busy two-core machine spinning
 # threads steal the core the working one needs (measured: 30x slower runs while other jobs ran).
 get_property(all_tests DIRECTORY PROPERTY TESTS)

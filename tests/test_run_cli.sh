@@ -52,6 +52,23 @@ for sc in free channel; do
   check "$sc: another seed gives another file" "! $cmp '$tmp/${sc}_a.h5' '$tmp/${sc}_d.h5' >/dev/null"
 done
 
+# who chose the threads and the wait policy, in the summary: the user's explicit settings win (ctest sets
+# OMP_NUM_THREADS=2 and OMP_WAIT_POLICY=passive for every test: each case below sets or clears them itself)
+summary() { "$colony" run "$tmp/free.ini" --no-output --set run.t_end=4 "$@" 2>&1 | grep '^colony: threads: '; }
+s=$(env -u OMP_NUM_THREADS -u OMP_WAIT_POLICY -u GOMP_SPINCOUNT -u SLURM_CPUS_PER_TASK "$colony" run "$tmp/free.ini" --no-output --set run.t_end=4 2>&1 | grep '^colony: threads: ')
+check "defaults: the run chooses up to the $(nproc) cores by measured speed, and says libgomp's default wait policy ($s)" \
+  "echo \"\$s\" | grep -q 'threads: up to $(nproc), chosen by measured speed: ' && echo \"\$s\" | grep -q \"OpenMP wait policy: the OpenMP runtime's default\""
+s=$(unset OMP_NUM_THREADS; OMP_WAIT_POLICY=passive summary --threads 1)
+check "--threads 1 wins and is named; OMP_WAIT_POLICY=passive named as the environment's ($s)" \
+  "echo \"\$s\" | grep -q 'threads: 1 thread (--threads); OpenMP wait policy: OMP_WAIT_POLICY=passive (the environment.s)'"
+s=$(unset OMP_WAIT_POLICY; OMP_NUM_THREADS=1 GOMP_SPINCOUNT=1000 summary)
+check "OMP_NUM_THREADS=1 wins and is named, as GOMP_SPINCOUNT ($s)" \
+  "echo \"\$s\" | grep -q 'threads: 1 thread (OMP_NUM_THREADS); OpenMP wait policy: GOMP_SPINCOUNT=1000 (the environment.s)'"
+s=$(OMP_NUM_THREADS=1 summary --threads 2)
+check "--threads 2 wins over OMP_NUM_THREADS=1 ($s)" "echo \"\$s\" | grep -q 'threads: 2 threads (--threads)'"
+s=$(unset OMP_NUM_THREADS; SLURM_CPUS_PER_TASK=1 summary)
+check "SLURM_CPUS_PER_TASK=1 bounds the run's choice: one thread ($s)" "echo \"\$s\" | grep -q 'threads: 1 thread;'"
+
 # explicit dt above the Euler bound (2/(7.3 Theta2/Theta1) = 2.74e-3 here) is refused, naming the bound
 "$colony" run "$tmp/free.ini" -o "$tmp/dt.h5" --set run.dt=0.004 --set run.integrator=euler -q 2> "$tmp/dt.err"
 r=$?
