@@ -5,6 +5,7 @@
 #include "bench.h"
 
 
+#include <malloc.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -147,6 +148,14 @@ static int cmd_help(int argc, char **argv)
 
 int main(int argc, char **argv)
 {
+    /* Keep freed memory instead of returning it to the system at once: zlib's deflate (HDF5's compression of
+     * every chunk a run writes) allocates ~0.3 MB a chunk and frees it, and with glibc's default 128 KiB trim
+     * threshold each free gave the heap back and the next chunk faulted it in again (measured: 159,509 brk calls
+     * in a local sweep of scenes/ci_fig1a.sweep, which ran 1.23x slower than under mpirun, whose runtime keeps
+     * the heap). Fixed thresholds end glibc's adaptive one, so allocations up to 32 MB (the most it allows:
+     * the cell arrays of 4e6 cells) come from the heap too, and up to 64 MB of free heap are kept. */
+    if (!mallopt(M_MMAP_THRESHOLD, 32 << 20) || !mallopt(M_TRIM_THRESHOLD, 64 << 20))
+        fprintf(stderr, "colony: warning: mallopt refused the heap's thresholds: runs that write files may be slower\n");
     col_err e = {0};
     if (col_init(&e)) { /* HDF5 and GSL report errors to us instead of printing or aborting */
         col_err_print(&e, "colony");

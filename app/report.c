@@ -29,8 +29,9 @@ static void term_progress(const col_progress *p, void *user)
         fprintf(stderr, "\r  preparing the medium: %zu particles, step %6d, largest overlap %.3g a (target %.3g)   ",
                 p->particles, p->step, p->overlap, p->target);
     else
-        fprintf(stderr, "\r  t = %8.3f  N = %8zu  %s/chi = %6.3f  %8.0f steps/s  ETA %6.0f s   ", p->t, p->active,
-                p->channel ? "L" : "R", p->size_chi, p->steps_per_s, p->eta);
+        fprintf(stderr, "\r  t = %8.3f  N = %8zu  %s/chi = %6.3f  %8.0f steps/s  ETA %6.0f s%s%s%s   ", p->t, p->active,
+                p->channel ? "L" : "R", p->size_chi, p->steps_per_s, p->eta, p->eta_basis ? " (" : "",
+                p->eta_basis ? p->eta_basis : "", p->eta_basis ? ")" : "");
     fflush(stderr);
 }
 
@@ -46,8 +47,9 @@ static void log_progress(const col_progress *p, void *user)
         fprintf(stderr, "colony: progress: %.0f s: preparing the medium: %zu particles, step %d, largest overlap %.3g a "
                         "(target %.3g)\n", now - t->start, p->particles, p->step, p->overlap, p->target);
     else
-        fprintf(stderr, "colony: progress: %.0f s: t = %.4g, N = %zu, %s/chi = %.4g, %.0f steps/s, ETA %.0f s\n",
-                now - t->start, p->t, p->active, p->channel ? "L" : "R", p->size_chi, p->steps_per_s, p->eta);
+        fprintf(stderr, "colony: progress: %.0f s: t = %.4g, N = %zu, %s/chi = %.4g, %.0f steps/s, ETA %.0f s%s%s%s\n",
+                now - t->start, p->t, p->active, p->channel ? "L" : "R", p->size_chi, p->steps_per_s, p->eta,
+                p->eta_basis ? " (" : "", p->eta_basis ? p->eta_basis : "", p->eta_basis ? ")" : "");
     fflush(stderr);
 }
 

@@ -57,6 +57,7 @@ typedef struct col_progress {
     double size_chi;       /* colony size in chi */
     double steps_per_s;    /* steps per wall second since the start */
     double eta;            /* seconds to the first stop condition, NaN while unknown */
+    const char *eta_basis; /* NULL, or what the ETA rests on while it is uncertain (early in a run) */
     /* medium */
     size_t particles;      /* passive particles being relaxed */
     int step;              /* relaxation steps so far */
@@ -187,6 +188,10 @@ typedef struct col_sim {
                              * read from the table, so that rates evaluated before the first step (a run's
                              * start, a restart's) use the list that the checkpoint restored */
     int64_t force_evals;    /* force evaluations so far (all integrators; statistics for the run summary) */
+    double eval_cells, eval_wall; /* the evaluations of every cell's rates so far (col_forces, with their list
+                             * updates): cells evaluated and wall seconds taken. The run loop's measure of speed
+                             * (sim/threads.c compares thread counts by cells a second): the same work at any
+                             * moment of a run, where whole steps differ in their relaxation substeps and builds */
 
     const struct col_integrator *integrator; /* the method col_step drives (col_sim_set_integrator); NULL: euler */
     void *integrator_state; /* its own state (e.g. col_rkc_state), made by its create hook, NULL if it has none */

@@ -125,6 +125,15 @@ typedef struct col_estimate {
 /* The estimate of sc's run, from the scene alone (no state is built). The front of a free colony ignores a
  * passive annulus (the estimate is then short). */
 int col_scene_estimate(const col_scene *sc, col_estimate *est, col_err *e);
+/* What is left of a run now at time t, size size_chi (R/chi or L/chi) with `cells` active cells, its front
+ * moving at `speed` x the continuum's (the run's own measured ratio; 1 without one): the time integral of the
+ * active cells until the first stop condition (*cell_time, cells x t*; the continuum's growth scaled to the
+ * cells counted now) and the time until then (*t_left). 0 when no condition can be reached (only wall_time,
+ * or a front the theory stops), else 1. */
+int col_estimate_remaining(const col_scene *sc, double t, double size_chi, double cells, double speed,
+                           double *cell_time, double *t_left);
+/* The continuum front's d(size/chi)/dt at size lam chi (chi per t*; Eqs. (10), (11), a slab's Supplement S4). */
+double col_estimate_front_rate(const col_scene *sc, double lam);
 /* Seconds per particle force evaluation through a Verlet list at OpenMP's current thread count, measured
  * on a dense packing of 4000 disks (col_sim_pack_disks) over 40 evaluations (~0.1 s in all). */
 int col_measure_eval_seconds(double *seconds, col_err *e);

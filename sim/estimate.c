@@ -11,7 +11,7 @@
 #include <string.h>
 
 /* dlambda/dt of the front, lambda = R/chi or L/chi in chi per t* (u0 / chi = 2 / t*) */
-static double front_rate(const col_scene *sc, double lam)
+double col_estimate_front_rate(const col_scene *sc, double lam)
 {
     if (sc->geometry == COL_GEOM_CHANNEL)
         return 2 * (sc->has_medium ? col_th_channel_speed_medium(lam, sc->beta, sc->medium_thickness)
@@ -38,6 +38,49 @@ static double scene_dt(const col_scene *sc, const col_integrator *in)
     return col_dt_explicit_auto(bound, COL_DT_SAFETY);
 }
 
+/* The march in u = ln lambda (the early growth is exponential, the late one linear: dt/du = lambda / rate) from
+ * time t and size lam (chi) to the first stop condition: when (*t), at what size (*lam), and the time integral
+ * of the active cells (*cell_time), cells_of(lam) x n_scale, the front at speed x the continuum's. */
+enum { NONE, T_END, SIZE, CELLS };
+static int march(const col_scene *sc, double *t, double *lam, double n_scale, double speed, double *cell_time)
+{
+    const int channel = sc->geometry == COL_GEOM_CHANNEL;
+    const double stop_lam = channel ? sc->stop_L_chi : sc->stop_R_chi;
+    int which = NONE;
+    const double du = 1e-3;
+    *cell_time = 0;
+    const int bounded = sc->t_end > 0 || stop_lam > 0 || sc->max_cells > 0;
+    for (long k = 0; bounded && which == NONE && k < 100000000; k++) {
+        const double n = n_scale * cells_of(sc, *lam);
+        if (sc->t_end > 0 && *t >= sc->t_end) which = T_END;
+        else if (stop_lam > 0 && *lam >= stop_lam) which = SIZE;
+        else if (sc->max_cells > 0 && n >= (double)sc->max_cells) which = CELLS;
+        if (which != NONE) break;
+        const double rate = speed * col_estimate_front_rate(sc, *lam);
+        if (!(rate > 0)) break; /* a slab that stops the front: nothing predictable */
+        double h = du * *lam / rate, next = *lam * exp(du);
+        if (sc->t_end > 0 && *t + h > sc->t_end) { /* land on t_end */
+            h = sc->t_end - *t;
+            next = *lam + h * rate;
+        }
+        *cell_time += h * 0.5 * (n + n_scale * cells_of(sc, next));
+        *t += h;
+        *lam = next;
+    }
+    return which;
+}
+
+int col_estimate_remaining(const col_scene *sc, double t, double size_chi, double cells, double speed,
+                           double *cell_time, double *t_left)
+{
+    const double n_model = cells_of(sc, size_chi);
+    const double scale = cells > 0 && n_model > 0 ? cells / n_model : 1;
+    double tt = t, lam = size_chi > 0 ? size_chi : 1 / col_chi(sc->theta1);
+    const int which = march(sc, &tt, &lam, scale, speed > 0 ? speed : 1, cell_time);
+    *t_left = tt - t;
+    return which != NONE;
+}
+
 int col_scene_estimate(const col_scene *sc, col_estimate *est, col_err *e)
 {
     memset(est, 0, sizeof *est);
@@ -51,33 +94,12 @@ int col_scene_estimate(const col_scene *sc, col_estimate *est, col_err *e)
      * plus a cell's) */
     double lam = channel && sc->init_cells == COL_INIT_BLOCK ? sc->init_depth : 1 / chi;
     if (!channel && sc->init_cells == COL_INIT_DISC) lam = (col_scene_disc_radius(sc) + 1) / chi;
-    const double stop_lam = channel ? sc->stop_L_chi : sc->stop_R_chi;
     const col_cost_query q = {sc->theta1, sc->theta2, col_scene_beta_min(sc), sc->dt_auto ? 0 : sc->dt};
     const double evals_per_t = in->cost ? in->cost(&q) : NAN;
     est->integrator = in->name;
     est->dt = scene_dt(sc, in);
-    /* march in u = ln lambda (the early growth is exponential, the late one linear): dt/du = lambda / rate */
-    enum { NONE, T_END, SIZE, CELLS } which = NONE;
-    const double du = 1e-3;
     double t = 0, cell_time = 0;
-    const int bounded = sc->t_end > 0 || stop_lam > 0 || sc->max_cells > 0;
-    for (long k = 0; bounded && which == NONE && k < 100000000; k++) {
-        const double n = cells_of(sc, lam);
-        if (sc->t_end > 0 && t >= sc->t_end) which = T_END;
-        else if (stop_lam > 0 && lam >= stop_lam) which = SIZE;
-        else if (sc->max_cells > 0 && n >= (double)sc->max_cells) which = CELLS;
-        if (which != NONE) break;
-        const double rate = front_rate(sc, lam);
-        if (!(rate > 0)) break; /* a slab that stops the front: nothing predictable */
-        double h = du * lam / rate, next = lam * exp(du);
-        if (sc->t_end > 0 && t + h > sc->t_end) { /* land on t_end */
-            h = sc->t_end - t;
-            next = lam + h * rate;
-        }
-        cell_time += h * 0.5 * (n + cells_of(sc, next));
-        t += h;
-        lam = next;
-    }
+    const int which = march(sc, &t, &lam, 1, 1, &cell_time);
     static const char *const names[] = {"wall_time", "t_end", "stop_R_chi", "max_cells"};
     est->stop = which == SIZE && channel ? "stop_L_chi" : names[which];
     if (which == NONE) {

@@ -14,6 +14,7 @@
 #include "health.h"
 
 #include <math.h>
+#include <time.h>
 
 /* What both kernels do with a cell's sums: mobility, wall push, growth rate, and the step's health test. */
 typedef struct {
@@ -159,9 +160,15 @@ void col_forces_subset(col_sim *s, const int *idx, size_t m)
     }
 }
 
-static int forces(col_sim *s, int allow_sort, col_err *e)
+static double wall_now(void)
 {
-    s->force_evals++;
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+static int forces_timed(col_sim *s, int allow_sort, col_err *e)
+{
     if (s->grid_when_dividing && s->nl.streak >= 2) {
         COL_TRY(e, col_grid_prepare(s, allow_sort, e));
         s->rates_valid = 1;
@@ -172,6 +179,15 @@ static int forces(col_sim *s, int allow_sort, col_err *e)
     COL_TRY(e, forces_list(s, e));
     s->rates_valid = 1;
     return 0;
+}
+
+static int forces(col_sim *s, int allow_sort, col_err *e)
+{
+    s->force_evals++;
+    const double t0 = wall_now();
+    const int rc = forces_timed(s, allow_sort, e);
+    s->eval_wall += wall_now() - t0, s->eval_cells += (double)s->n;
+    return rc;
 }
 
 int col_forces(col_sim *s, col_err *e) { return forces(s, 1, e); }

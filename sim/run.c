@@ -38,13 +38,85 @@ static double progress_of(const col_scene *sc, const col_sim *s, double wall, co
     return f;
 }
 
-static void report_progress(const col_reporter *rep, const col_sim *s, int final, double sps, double eta)
+static void report_progress(const col_reporter *rep, const col_sim *s, int final, double sps, double eta,
+                            const char *basis)
 {
     const int channel = s->geometry == COL_GEOM_CHANNEL;
     col_report_progress(rep, &(col_progress){.task = "run", .final = final, .t = s->t, .active = col_count_active(s),
                                              .channel = channel,
                                              .size_chi = (channel ? col_length_L(s) : col_radius_R(s)) / col_chi(s->theta1),
-                                             .steps_per_s = sps, .eta = eta});
+                                             .steps_per_s = sps, .eta = eta, .eta_basis = basis});
+}
+
+/* The ETA of the progress lines: the work left over the recent rate, not a cumulative average (a growing
+ * colony's cost per step rises all run long, so an average of the past is ever too short, and the progress
+ * fraction R/R_stop is no measure of the work: most of it comes last). The work left is the particle-time
+ * (particles x t*) until the stop condition: the active cells' from the continuum's growth from here
+ * (col_estimate_remaining), scaled to the cells counted now and to the front's speed against the continuum's
+ * over the recent window, plus the passive particles' for the time left. The rate is the wall time per
+ * particle-time over that window: the last max(ETA_WINDOW_MIN, ETA_WINDOW_SHARE x elapsed) seconds. */
+#define ETA_SAMPLES 64
+#define ETA_WINDOW_MIN 5.0
+#define ETA_WINDOW_SHARE 0.25
+typedef struct eta_sample {
+    double wall, t, size_chi, particle_time, f;
+} eta_sample;
+typedef struct eta_state {
+    eta_sample s[ETA_SAMPLES];
+    int n;
+    double spacing;        /* between samples, s: doubled when the ring is full (every other sample dropped) */
+    double particle_time;  /* the run's so far: sum of n dt */
+    double lam_ratio;      /* the front's speed over the continuum's, over the last window (1 until known) */
+} eta_state;
+
+static void eta_sample_add(eta_state *q, double wall, double t, double size_chi, double f)
+{
+    if (q->n > 0 && wall - q->s[q->n - 1].wall < q->spacing) return;
+    if (q->n == ETA_SAMPLES) {
+        for (int k = 0; k < ETA_SAMPLES / 2; k++) q->s[k] = q->s[2 * k];
+        q->n = ETA_SAMPLES / 2;
+        q->spacing *= 2;
+    }
+    q->s[q->n++] = (eta_sample){wall, t, size_chi, q->particle_time, f};
+}
+
+/* seconds left, and in *basis what they rest on while uncertain (NULL once the window is a quarter of the run) */
+static double eta_of(eta_state *q, const col_scene *sc, const col_sim *s, double wall, double f, const char **basis)
+{
+    const int channel = s->geometry == COL_GEOM_CHANNEL;
+    const double lam = (channel ? col_length_L(s) : col_radius_R(s)) / col_chi(s->theta1);
+    eta_sample_add(q, wall, s->t, lam, f);
+    const double window = fmax(ETA_WINDOW_MIN, ETA_WINDOW_SHARE * wall);
+    int k0 = 0;
+    while (k0 < q->n - 1 && q->s[k0].wall < wall - window) k0++;
+    const eta_sample *a = &q->s[k0];
+    *basis = NULL;
+    if (!(wall > a->wall) || !(q->particle_time > a->particle_time)) return NAN;
+    const double per_pt = (wall - a->wall) / (q->particle_time - a->particle_time);
+    if (s->t > a->t && lam > a->size_chi) {
+        const double theory = col_estimate_front_rate(sc, 0.5 * (lam + a->size_chi));
+        const double r = (lam - a->size_chi) / (s->t - a->t) / theory;
+        if (theory > 0 && r > 0.2 && r < 5) q->lam_ratio = r;
+    }
+    double cell_time, t_left, eta;
+    const size_t active = col_count_active(s);
+    if (col_estimate_remaining(sc, s->t, lam, (double)active, q->lam_ratio, &cell_time, &t_left)) {
+        eta = per_pt * (cell_time + (double)(s->n - active) * t_left);
+        *basis = "the continuum's growth";
+    } else { /* only the wall clock, or a front the theory stops: the progress fraction's recent rate */
+        if (!(f > a->f)) return NAN;
+        eta = (1 - f) * (wall - a->wall) / (f - a->f);
+        *basis = "the recent progress";
+    }
+    if (sc->wall_time > 0 && sc->wall_time - wall < eta) eta = fmax(0, sc->wall_time - wall), *basis = NULL;
+    if (*basis && wall - a->wall < ETA_WINDOW_SHARE * (wall + eta)) {
+        static char why[96];
+        snprintf(why, sizeof why, "rough: %s at the rate of the last %.0f s", *basis, wall - a->wall);
+        *basis = why;
+    } else {
+        *basis = NULL;
+    }
+    return eta;
 }
 
 /* A frame of the current state with its rates. The list is rebuilt for it, so that its reference state is
@@ -142,7 +214,8 @@ int col_run(const col_scene *sc, const col_run_opts *o, col_run_result *r, col_e
     const int64_t step0 = s.step, builds0 = s.nl.builds, evals0 = s.force_evals;
     col_threads threads;
     col_threads_init(&threads, o->threads > 0 ? o->threads : omp_get_max_threads(), o->threads <= 0, s.omp_min, t0, NULL);
-    double last_report = t0, last_f = 0, last_wall = t0, eta = NAN, last_checkpoint = t0;
+    double last_report = t0, last_checkpoint = t0;
+    eta_state etaq = {.spacing = 0.5, .lam_ratio = 1};
     double next_frame = sc->frame_dt > 0 ? sc->frame_dt * (floor(s.t / sc->frame_dt + 1e-9) + 1) : INFINITY;
     double next_series = sc->series_dt > 0 ? sc->series_dt * (floor(s.t / sc->series_dt + 1e-9) + 1) : 0;
     int64_t last_frame_step = s.step, last_series_step = s.step;
@@ -163,15 +236,14 @@ int col_run(const col_scene *sc, const col_run_opts *o, col_run_result *r, col_e
             reason = "interrupted";
             break;
         }
-        const int64_t evals_before = s.force_evals, builds_before = s.nl.builds;
+        const double cells_before = s.eval_cells, wall_before = s.eval_wall;
         if (col_step(&s, e)) {
             rc = col_err_push(e, __func__, __LINE__);
             break;
         }
         r->particle_steps += (double)s.n;
-        /* a step's work: its force evaluations and list builds, each ~ a pass over the cells */
-        col_threads_after_step(&threads, (double)s.n * (double)(s.force_evals - evals_before + s.nl.builds - builds_before),
-                               s.n, now());
+        etaq.particle_time += (double)s.n * s.dt;
+        col_threads_after_step(&threads, s.eval_cells - cells_before, s.eval_wall - wall_before, s.n, now());
         if (h && s.t >= next_series - 1e-12) {
             if (col_h5_series(h, &s, e)) {
                 rc = col_err_push(e, __func__, __LINE__);
@@ -205,13 +277,13 @@ int col_run(const col_scene *sc, const col_run_opts *o, col_run_result *r, col_e
             last_checkpoint = tn;
         }
         if (o->report.progress && tn - last_report > 0.5) {
-            if (tn > last_wall && f > last_f) eta = (1 - f) * (tn - last_wall) / (f - last_f);
-            last_f = f, last_wall = tn;
-            report_progress(&o->report, &s, 0, s.step / (tn - t0), eta);
+            const char *basis;
+            const double eta = eta_of(&etaq, sc, &s, tn - t0, f, &basis);
+            report_progress(&o->report, &s, 0, (s.step - step0) / (tn - t0), eta, basis);
             last_report = tn;
         }
     }
-    if (o->report.progress) report_progress(&o->report, &s, 1, s.step / (now() - t0), 0);
+    if (o->report.progress) report_progress(&o->report, &s, 1, (s.step - step0) / (now() - t0), 0, NULL);
     if (rc == 0) {
         if (h && s.step != last_series_step && col_h5_series(h, &s, e)) rc = col_err_push(e, __func__, __LINE__);
         else if (s.step != last_frame_step && write_frame(h, &s, o, 1, e)) rc = col_err_push(e, __func__, __LINE__);

@@ -60,8 +60,8 @@ static void run_level(col_threads *c, int level, double now)
     }
     if (level != c->run) c->left[c->run] = now;
     c->run = level;
-    c->p_work = 0, c->p_steps = 0, c->p_t0 = now;
-    c->d_work = 0, c->d_t0 = now;
+    c->p_work = 0, c->p_wall = 0, c->p_steps = 0, c->p_t0 = now;
+    c->d_work = 0, c->d_wall = 0, c->d_t0 = now;
     omp_set_num_threads(count_of(c, level));
 }
 
@@ -102,7 +102,7 @@ static void hold_level(col_threads *c, int level, double now)
     run_level(c, level, now);
 }
 
-void col_threads_after_step(col_threads *c, double work, size_t n, double now)
+void col_threads_after_step(col_threads *c, double work, double work_wall, size_t n, double now)
 {
     const double dw = now - c->last;
     c->last = now;
@@ -113,22 +113,22 @@ void col_threads_after_step(col_threads *c, double work, size_t n, double now)
     if (n <= c->min_cells) { /* serial loops: nothing to measure, and the hold waits */
         if (c->trial) hold_level(c, c->cur, now);
         c->until = now + c->hold;
-        c->p_work = 0, c->p_steps = 0, c->p_t0 = now;
+        c->p_work = 0, c->p_wall = 0, c->p_steps = 0, c->p_t0 = now;
         return;
     }
     const double f = exp(-dw / COL_THREADS_TAU);
     c->work_sum[c->run] = f * c->work_sum[c->run] + work;
-    c->wall_sum[c->run] = f * c->wall_sum[c->run] + dw;
-    c->p_work += work, c->p_steps++;
+    c->wall_sum[c->run] = f * c->wall_sum[c->run] + work_wall;
+    c->p_work += work, c->p_wall += work_wall, c->p_steps++;
     const double pw = now - c->p_t0;
     if (!c->trial) {
-        c->d_work += work;
+        c->d_work += work, c->d_wall += work_wall;
         int drop = 0;
         if (now - c->d_t0 >= COL_THREADS_HOLD_MIN) {
-            drop = c->chosen_rate > 0 && c->d_work / (now - c->d_t0) < COL_THREADS_DROP * c->chosen_rate;
+            drop = c->chosen_rate > 0 && c->d_wall > 0 && c->d_work / c->d_wall < COL_THREADS_DROP * c->chosen_rate;
             if (drop) /* the level's past rate is no longer what it does: its latest window is */
-                c->work_sum[c->cur] = c->d_work, c->wall_sum[c->cur] = now - c->d_t0;
-            c->d_work = 0, c->d_t0 = now;
+                c->work_sum[c->cur] = c->d_work, c->wall_sum[c->cur] = c->d_wall;
+            c->d_work = 0, c->d_wall = 0, c->d_t0 = now;
         }
         if (now < c->until && !drop) return;
         if (drop) c->hold = COL_THREADS_HOLD_MIN;
@@ -141,7 +141,7 @@ void col_threads_after_step(col_threads *c, double work, size_t n, double now)
             /* more threads than free cores: the trial would only measure the scheduler; look again soon */
             c->skipped++;
             c->until = now + 2 * COL_THREADS_HOLD_MIN;
-            c->p_work = 0, c->p_steps = 0, c->p_t0 = now;
+            c->p_work = 0, c->p_wall = 0, c->p_steps = 0, c->p_t0 = now;
             return;
         }
         const double len = COL_THREADS_TRIAL * c->hold;
@@ -151,7 +151,7 @@ void col_threads_after_step(col_threads *c, double work, size_t n, double now)
         return;
     }
     const double held = rate_of(c, c->cur);
-    const int slow = pw > COL_THREADS_ABORT * c->p_work / held;
+    const int slow = c->p_wall > COL_THREADS_ABORT * c->p_work / held;
     if (!slow && (now < c->until || c->p_steps < COL_THREADS_WINDOW_STEPS)) return;
     c->trials++;
     const int tried = c->run;

@@ -5,8 +5,8 @@
 #include <stddef.h>
 #include <stdint.h>
 
-/* The counts tried are max, max/2, max/4, ..., 1 (levels 0, 1, ...). Each level keeps the rate (particle force
- * evaluations a second) it ran at over its last COL_THREADS_TAU seconds of running, as two sums that decay with
+/* The counts tried are max, max/2, max/4, ..., 1 (levels 0, 1, ...). Each level keeps the rate (cells of full
+ * force evaluations a second of their wall time: col_sim.eval_cells, eval_wall) it ran at over its last COL_THREADS_TAU seconds of running, as two sums that decay with
  * that time constant while it runs, and with it again for the time it did not run, so that a level's rate is
  * what it did recently. The run holds its level for hold seconds (from COL_THREADS_HOLD_FIRST, after a switch COL_THREADS_HOLD_MIN, doubled after every
  * trial that kept the level, to COL_THREADS_HOLD_MAX), then tries a neighbouring level for COL_THREADS_TRIAL of
@@ -44,8 +44,8 @@ typedef struct col_threads {
     double hold, until;   /* the hold's length, and when the hold or the trial ends */
     double work_sum[COL_THREADS_LEVELS], wall_sum[COL_THREADS_LEVELS], left[COL_THREADS_LEVELS];
     double chosen_rate;   /* the held level's rate when it was chosen */
-    double p_work, p_t0;  /* the current hold or trial: its work and start */
-    double d_work, d_t0;  /* the hold's latest COL_THREADS_HOLD_MIN seconds, to see its rate drop */
+    double p_work, p_wall, p_t0; /* the current hold or trial: its work, the work's wall time, its start */
+    double d_work, d_wall, d_t0; /* the same over the hold's latest COL_THREADS_HOLD_MIN s, to see its rate drop */
     int64_t p_steps;
     double last;          /* wall time of the previous call */
     int64_t trials, switches, skipped;
@@ -59,8 +59,9 @@ typedef struct col_threads {
 /* max >= 1; adaptive: choose between 1 and max by measurement; now: the wall clock (s); others: what runs
  * besides us (NULL: /proc/loadavg's runnable tasks; tests give their own). Sets OpenMP's count. */
 void col_threads_init(col_threads *c, int max, int adaptive, size_t min_cells, double now, int (*others)(int ours));
-/* After a step of work (cells x force evaluations) with n cells, at wall time now: may change OpenMP's count. */
-void col_threads_after_step(col_threads *c, double work, size_t n, double now);
+/* After a step with n cells, at wall time now, in which `work` (cells evaluated) took `work_wall` seconds: may
+ * change OpenMP's count. The rates compared are work / work_wall: the same work whatever the step did else. */
+void col_threads_after_step(col_threads *c, double work, double work_wall, size_t n, double now);
 /* One line for the run summary: the count used, the share of the run at each, the trials and switches. */
 void col_threads_describe(const col_threads *c, char *buf, size_t len);
 /* The OpenMP wait policy in effect as the environment sets it, for the summary. */

@@ -62,7 +62,7 @@ static outcome simulate(machine_fn m, int (*others)(int))
         o.best += d1 < d2 ? d1 : d2;
         o.one += d1;
         t += dt;
-        col_threads_after_step(c, work, 10000, t);
+        col_threads_after_step(c, work, dt, 10000, t);
     }
     o.wall = t;
     const double par = c->wall_at[0] + c->wall_at[1];
@@ -100,7 +100,7 @@ static void controller_tests(void)
     /* fixed: never changes the count */
     col_threads g;
     col_threads_init(&g, 2, 0, 2000, 0, no_others);
-    for (int k = 0; k < 1000; k++) col_threads_after_step(&g, 5e4, 10000, 0.01 * (k + 1));
+    for (int k = 0; k < 1000; k++) col_threads_after_step(&g, 5e4, 0.01, 10000, 0.01 * (k + 1));
     CHECK(omp_get_max_threads() == 2 && g.trials == 0, "a fixed count (--threads 2) stays 2 over 1000 steps");
 }
 
