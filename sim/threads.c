@@ -120,7 +120,6 @@ void col_threads_after_step(col_threads *c, double work, double work_wall, size_
     c->work_sum[c->run] = f * c->work_sum[c->run] + work;
     c->wall_sum[c->run] = f * c->wall_sum[c->run] + work_wall;
     c->p_work += work, c->p_wall += work_wall, c->p_steps++;
-    const double pw = now - c->p_t0;
     if (!c->trial) {
         c->d_work += work, c->d_wall += work_wall;
         int drop = 0;
