@@ -3,6 +3,7 @@
  * so many seconds, which a log keeps readable. */
 #include "app.h"
 
+#include <math.h>
 #include <stdio.h>
 #include <time.h>
 #include <unistd.h>
@@ -21,16 +22,25 @@ static void term_log(col_log_level level, const char *msg, void *user)
     fprintf(stderr, "colony: %s%s\n", level == COL_LOG_WARNING ? "warning: " : "", msg);
 }
 
+/* "12 s", "0.34 s" below 10 s (a second's rounding is most of what is left), "unknown" while not known */
+static const char *eta_text(double eta, char *buf, size_t n)
+{
+    if (!isfinite(eta) || eta < 0) snprintf(buf, n, "unknown");
+    else snprintf(buf, n, eta < 10 ? "%.2g s" : "%.0f s", eta);
+    return buf;
+}
+
 static void term_progress(const col_progress *p, void *user)
 {
     (void)user;
+    char eb[32];
     if (p->final) fprintf(stderr, "\n");
     else if (p->task[0] == 'm')
         fprintf(stderr, "\r  preparing the medium: %zu particles, step %6d, largest overlap %.3g a (target %.3g)   ",
                 p->particles, p->step, p->overlap, p->target);
     else
-        fprintf(stderr, "\r  t = %8.3f  N = %8zu  %s/chi = %6.3f  %8.0f steps/s  ETA %6.0f s%s%s%s   ", p->t, p->active,
-                p->channel ? "L" : "R", p->size_chi, p->steps_per_s, p->eta, p->eta_basis ? " (" : "",
+        fprintf(stderr, "\r  t = %8.3f  N = %8zu  %s/chi = %6.3f  %8.0f steps/s  ETA %8s%s%s%s   ", p->t, p->active,
+                p->channel ? "L" : "R", p->size_chi, p->steps_per_s, eta_text(p->eta, eb, sizeof eb), p->eta_basis ? " (" : "",
                 p->eta_basis ? p->eta_basis : "", p->eta_basis ? ")" : "");
     fflush(stderr);
 }
@@ -39,6 +49,7 @@ static void term_progress(const col_progress *p, void *user)
 static void log_progress(const col_progress *p, void *user)
 {
     colony_terminal *t = user;
+    char eb[32];
     const double now = wall_now();
     if (t->start == 0) t->start = t->last = now;
     if (p->final || now - t->last < t->every) return;
@@ -47,8 +58,9 @@ static void log_progress(const col_progress *p, void *user)
         fprintf(stderr, "colony: progress: %.0f s: preparing the medium: %zu particles, step %d, largest overlap %.3g a "
                         "(target %.3g)\n", now - t->start, p->particles, p->step, p->overlap, p->target);
     else
-        fprintf(stderr, "colony: progress: %.0f s: t = %.4g, N = %zu, %s/chi = %.4g, %.0f steps/s, ETA %.0f s%s%s%s\n",
-                now - t->start, p->t, p->active, p->channel ? "L" : "R", p->size_chi, p->steps_per_s, p->eta,
+        fprintf(stderr, "colony: progress: %.0f s: t = %.4g, N = %zu, %s/chi = %.4g, %.0f steps/s, ETA %s%s%s%s\n",
+                now - t->start, p->t, p->active, p->channel ? "L" : "R", p->size_chi, p->steps_per_s,
+                eta_text(p->eta, eb, sizeof eb),
                 p->eta_basis ? " (" : "", p->eta_basis ? p->eta_basis : "", p->eta_basis ? ")" : "");
     fflush(stderr);
 }

@@ -53,14 +53,26 @@ for c in "${cases[@]}"; do
 t0 = time.monotonic()
 for line in sys.stdin: print("%.3f %s" % (time.monotonic() - t0, line), end="")' > "$log"
   if grep -q '^[0-9.]* FAILED$' "$log"; then echo "bench/eta.sh: $c failed, see $log" >&2; exit 1; fi
-  wall=$(grep -m1 -o 'wall [0-9.]* s' "$log" | grep -o '[0-9.]*')
-  endt=$(grep -m1 ' colony: [a-z_]*: t = .*wall ' "$log" | awk '{print $1}')
-  start=$(awk -v e="$endt" -v w="$wall" 'BEGIN{print e - w}')
-  grep ' colony: progress: ' "$log" | sed -n 's/^\([0-9.]*\) colony: progress: .*ETA \([0-9.]*\) s.*/\1 \2/p' |
-    awk -v w="$wall" -v c="$c" -v chk="$check" -v end="$endt" -v start="$start" '
-      { el = $1 - start; eta = $2; left = end - $1; if (el >= 0.25 * w && left > 0) { e = eta / left - 1; if (e < 0) e = -e; err[++n] = e; if (e > mx) mx = e } ; lines++ }
-      END {
-        asort(err); med = n ? (n % 2 ? err[(n + 1) / 2] : (err[n / 2] + err[n / 2 + 1]) / 2) : 0
-        printf "%-8s %8.1f %6d %13.0f%% %13.0f%% %10.3g %10.2f\n", c, w, lines, 100 * mx, 100 * med, chk, chk / w }'
+  /usr/bin/python3 - "$log" "$c" "$check" <<'PY'
+import re, sys, statistics
+log, case, check = sys.argv[1], sys.argv[2], float(sys.argv[3] or "nan")
+lines = open(log).read().splitlines()
+end = wall = None
+for l in lines:
+    m = re.match(r"([0-9.]+) colony: [A-Za-z_]+: t = .* wall ([0-9.]+) s", l)
+    if m: end, wall = float(m.group(1)), float(m.group(2)); break
+if end is None: sys.exit("bench/eta.sh: %s: no summary line in %s" % (case, log))
+start, errs, n = end - wall, [], 0
+for l in lines:
+    m = re.match(r"([0-9.]+) colony: progress: .*ETA ([0-9.e+-]+) s", l)
+    if not m: continue
+    n += 1
+    at, eta = float(m.group(1)), float(m.group(2))
+    left = end - at
+    if at - start >= 0.25 * wall and left > 0: errs.append(abs(eta / left - 1))
+mx = 100 * max(errs) if errs else float("nan")
+med = 100 * statistics.median(errs) if errs else float("nan")
+print("%-8s %8.1f %6d %13.0f%% %13.0f%% %10.3g %10.2f" % (case, wall, n, mx, med, check, check / wall))
+PY
   rm -f "$tmp/$c.h5" "$tmp/$c.xmf" "$tmp/$c.xmf.hdf5"
 done
