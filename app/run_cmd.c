@@ -68,7 +68,7 @@ static void usage_run(FILE *f)
 
 /* colony run --check: what the scene asks for, as the run would take it, its initial state built, and an
  * estimate of the run (sim/estimate.c) with the wall time from a measured force evaluation. */
-static int print_check(const col_scene *sc, const col_reporter *rep, col_err *e)
+static int print_check(const col_scene *sc, const col_reporter *rep, int adaptive, col_err *e)
 {
     const double chi = col_chi(sc->theta1), beta_min = col_scene_beta_min(sc);
     const double bound = col_dt_bound_dense(sc->theta1, sc->theta2, beta_min);
@@ -82,8 +82,20 @@ static int print_check(const col_scene *sc, const col_reporter *rep, col_err *e)
     const size_t n0 = s.n, active0 = col_count_active(&s);
     col_sim_free(&s);
     col_estimate est;
-    double sec = NAN;
-    if (col_scene_estimate(sc, &est, e) || col_measure_eval_seconds(&sec, e)) return col_err_push(e, __func__, __LINE__);
+    if (col_scene_estimate(sc, &est, e)) return col_err_push(e, __func__, __LINE__);
+    /* the cost of a particle-t* at the scene's parameters, at the count the run would settle on: fixed, or the
+     * faster of all cores and one (what a run choosing by measured speed keeps) */
+    const int most = omp_get_max_threads();
+    double sec = NAN, sec1 = NAN;
+    if (col_measure_step_seconds(sc, &sec, e)) return col_err_push(e, __func__, __LINE__);
+    if (adaptive && most > 1) {
+        omp_set_num_threads(1);
+        const int rc1 = col_measure_step_seconds(sc, &sec1, e);
+        omp_set_num_threads(most);
+        if (rc1) return col_err_push(e, __func__, __LINE__);
+    }
+    const int threads = sec1 < sec ? 1 : most;
+    if (sec1 < sec) sec = sec1;
     printf("scene: %s: valid\n", sc->path);
     printf("model: Theta1 = %g, Theta2 = %g: chi = %.4g a, u0 = %.4g a/t*, d_c = %.4g a\n", sc->theta1, sc->theta2, chi,
            col_u0(sc->theta1), 1 / sc->theta2);
@@ -108,12 +120,14 @@ static int print_check(const col_scene *sc, const col_reporter *rep, col_err *e)
         printf("estimate: no stop condition but wall_time: the run goes on for %g s\n", sc->wall_time);
         return 0;
     }
-    const double wall = est.work * sec;
+    const double wall = est.particle_time * sec;
     printf("estimate: %s at t = %.3g t*, %s/chi = %.3g, ~%.3g cells (%.3g particles), ~%.3g steps of %.3g t*\n",
            est.stop, est.t, sc->geometry == COL_GEOM_CHANNEL ? "L" : "R", est.size_chi, est.cells, est.particles,
            est.steps, est.dt);
-    printf("estimate: ~%.3g particle force evaluations x %.3g ns each (measured now, %d threads) = ~%.3g s of wall time\n",
-           est.work, 1e9 * sec, omp_get_max_threads(), wall);
+    printf("estimate: ~%.3g particle-t* (cells weighted by their contacts) x %.3g us each (whole steps of %s on a "
+           "dense packing at these parameters, measured now at %d thread%s%s) = ~%.3g s of wall time\n",
+           est.particle_time, 1e6 * sec, in ? in->name : "?", threads, threads > 1 ? "s" : "",
+           adaptive && most > 1 ? (threads > 1 ? ", faster than 1" : ", faster than all cores") : "", wall);
     if (sc->wall_time > 0 && wall > sc->wall_time)
         printf("estimate: wall_time = %g s stops the run first\n", sc->wall_time);
     return 0;
@@ -223,7 +237,7 @@ int colony_cmd_run(int argc, char **argv)
     }
     if (check) {
         const col_reporter rep = colony_terminal_reporter(&term);
-        const int crc = print_check(&sc, &rep, &e);
+        const int crc = print_check(&sc, &rep, threads_from == NULL, &e);
         if (crc) col_err_print(&e, "colony");
         col_scene_free(&sc);
         free(sets);

@@ -118,22 +118,31 @@ typedef struct col_estimate {
     double cells;           /* active cells then: col_colony_density x the colony's area */
     double particles;       /* with the passive medium */
     double steps;           /* t / dt */
+    double particle_time;   /* the time integral of the particle count (particles x t*), the cells' weighted by
+                             * their density over the measured packing's (contacts per cell) */
     double work;            /* particle force evaluations: the integrator's cost per t* (col_integrator.cost)
-                             * x the time integral of the particle count, the cells' weighted by their density
-                             * over the measured packing's (contacts per cell); NaN for a method without a cost */
+                             * x particle_time; NaN for a method without a cost */
 } col_estimate;
 /* The estimate of sc's run, from the scene alone (no state is built). The front of a free colony ignores a
  * passive annulus (the estimate is then short). */
 int col_scene_estimate(const col_scene *sc, col_estimate *est, col_err *e);
-/* What is left of a run now at time t, size size_chi (R/chi or L/chi) with `cells` active cells, its front
- * moving at `speed` x the continuum's (the run's own measured ratio; 1 without one): the time integral of the
- * active cells until the first stop condition (*cell_time, cells x t*; the continuum's growth scaled to the
- * cells counted now) and the time until then (*t_left). 0 when no condition can be reached (only wall_time,
+/* What is left of a run now at time t, size size_chi (R/chi or L/chi) with `cells` active cells and `passive`
+ * particles, its front moving at `speed` x the continuum's (the run's own measured ratio; 1 without one): the
+ * time until the first stop condition (*t_left), and the time integral of the particles until then, each
+ * t* weighted by (particles / particles now)^alpha (*particle_time, particles x t*): the work left where the
+ * cost of a particle-t* grows as the particle count to the power alpha (0: constant). The active cells follow
+ * the continuum's growth scaled to the cells counted now. 0 when no condition can be reached (only wall_time,
  * or a front the theory stops), else 1. */
-int col_estimate_remaining(const col_scene *sc, double t, double size_chi, double cells, double speed,
-                           double *cell_time, double *t_left);
+int col_estimate_remaining(const col_scene *sc, double t, double size_chi, double cells, double passive, double speed,
+                           double alpha, double *particle_time, double *t_left);
 /* The continuum front's d(size/chi)/dt at size lam chi (chi per t*; Eqs. (10), (11), a slab's Supplement S4). */
 double col_estimate_front_rate(const col_scene *sc, double lam);
+/* Wall seconds per particle-t* of whole steps of sc's integrator and step at sc's Theta1 (times its stiffest
+ * beta) and Theta2, measured on the dense packing of col_sim_pack_disks (4000 disks) over COL_MEASURE_STEPS
+ * steps (~0.1-0.5 s) at OpenMP's current thread count: what a dense colony's t* costs, stages, relaxation
+ * substeps, list builds and stiffness estimates included (colony run --check: x est.particle_time). */
+#define COL_MEASURE_STEPS 100
+int col_measure_step_seconds(const col_scene *sc, double *seconds, col_err *e);
 /* Seconds per particle force evaluation through a Verlet list at OpenMP's current thread count, measured
  * on a dense packing of 4000 disks (col_sim_pack_disks) over 40 evaluations (~0.1 s in all). */
 int col_measure_eval_seconds(double *seconds, col_err *e);

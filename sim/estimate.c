@@ -40,9 +40,18 @@ static double scene_dt(const col_scene *sc, const col_integrator *in)
 
 /* The march in u = ln lambda (the early growth is exponential, the late one linear: dt/du = lambda / rate) from
  * time t and size lam (chi) to the first stop condition: when (*t), at what size (*lam), and the time integral
- * of the active cells (*cell_time), cells_of(lam) x n_scale, the front at speed x the continuum's. */
+ * *cell_time of w(n) = (n + p) ((n + p) / n_ref)^alpha over the active cells n = cells_of(lam) x n_scale (alpha
+ * = 0, p = 0: the active cells' time integral), the front at speed x the continuum's. */
 enum { NONE, T_END, SIZE, CELLS };
-static int march(const col_scene *sc, double *t, double *lam, double n_scale, double speed, double *cell_time)
+typedef struct march_weight {
+    double n_scale, passive, n_ref, alpha;
+} march_weight;
+static double weight(const march_weight *w, double n)
+{
+    const double all = n + w->passive;
+    return w->alpha != 0 && w->n_ref > 0 ? all * pow(all / w->n_ref, w->alpha) : all;
+}
+static int march(const col_scene *sc, double *t, double *lam, const march_weight *w, double speed, double *cell_time)
 {
     const int channel = sc->geometry == COL_GEOM_CHANNEL;
     const double stop_lam = channel ? sc->stop_L_chi : sc->stop_R_chi;
@@ -51,7 +60,7 @@ static int march(const col_scene *sc, double *t, double *lam, double n_scale, do
     *cell_time = 0;
     const int bounded = sc->t_end > 0 || stop_lam > 0 || sc->max_cells > 0;
     for (long k = 0; bounded && which == NONE && k < 100000000; k++) {
-        const double n = n_scale * cells_of(sc, *lam);
+        const double n = w->n_scale * cells_of(sc, *lam);
         if (sc->t_end > 0 && *t >= sc->t_end) which = T_END;
         else if (stop_lam > 0 && *lam >= stop_lam) which = SIZE;
         else if (sc->max_cells > 0 && n >= (double)sc->max_cells) which = CELLS;
@@ -63,20 +72,20 @@ static int march(const col_scene *sc, double *t, double *lam, double n_scale, do
             h = sc->t_end - *t;
             next = *lam + h * rate;
         }
-        *cell_time += h * 0.5 * (n + n_scale * cells_of(sc, next));
+        *cell_time += h * 0.5 * (weight(w, n) + weight(w, w->n_scale * cells_of(sc, next)));
         *t += h;
         *lam = next;
     }
     return which;
 }
 
-int col_estimate_remaining(const col_scene *sc, double t, double size_chi, double cells, double speed,
-                           double *cell_time, double *t_left)
+int col_estimate_remaining(const col_scene *sc, double t, double size_chi, double cells, double passive, double speed,
+                           double alpha, double *particle_time, double *t_left)
 {
     const double n_model = cells_of(sc, size_chi);
-    const double scale = cells > 0 && n_model > 0 ? cells / n_model : 1;
+    const march_weight w = {cells > 0 && n_model > 0 ? cells / n_model : 1, passive, cells + passive, alpha};
     double tt = t, lam = size_chi > 0 ? size_chi : 1 / col_chi(sc->theta1);
-    const int which = march(sc, &tt, &lam, scale, speed > 0 ? speed : 1, cell_time);
+    const int which = march(sc, &tt, &lam, &w, speed > 0 ? speed : 1, particle_time);
     *t_left = tt - t;
     return which != NONE;
 }
@@ -99,7 +108,8 @@ int col_scene_estimate(const col_scene *sc, col_estimate *est, col_err *e)
     est->integrator = in->name;
     est->dt = scene_dt(sc, in);
     double t = 0, cell_time = 0;
-    const int which = march(sc, &t, &lam, 1, 1, &cell_time);
+    const march_weight w = {1, 0, 0, 0};
+    const int which = march(sc, &t, &lam, &w, 1, &cell_time);
     static const char *const names[] = {"wall_time", "t_end", "stop_R_chi", "max_cells"};
     est->stop = which == SIZE && channel ? "stop_L_chi" : names[which];
     if (which == NONE) {
@@ -114,7 +124,8 @@ int col_scene_estimate(const col_scene *sc, col_estimate *est, col_err *e)
     /* an evaluation costs per particle as many contacts as it has: the density over that of the packing the
      * cost is measured on (col_measure_eval_seconds: 0.95 / (pi 0.73) per a^2) */
     const double contacts = col_colony_density(sc->theta2) / (0.95 / (M_PI * 0.73));
-    est->work = evals_per_t * (cell_time * contacts + medium * t);
+    est->particle_time = cell_time * contacts + medium * t;
+    est->work = evals_per_t * est->particle_time;
     return 0;
 }
 
@@ -148,6 +159,37 @@ int col_measure_eval_seconds(double *seconds, col_err *e)
     const double t0 = omp_get_wtime();
     for (int k = 0; k < reps && !rc; k++) rc = col_forces(&g, e);
     *seconds = (omp_get_wtime() - t0) / ((double)reps * (double)g.n);
+    col_sim_free(&g);
+    return rc ? col_err_push(e, __func__, __LINE__) : 0;
+}
+
+int col_measure_step_seconds(const col_scene *sc, double *seconds, col_err *e)
+{
+    char why[512];
+    const col_integrator *in = col_scene_integrator(sc, why, sizeof why);
+    if (!in) return COL_FAIL(e, "%s: [run] integrator: unknown '%s'", sc->path, sc->integrator);
+    col_sim g;
+    const long n = 4000;
+    int rc = col_sim_pack_disks(&g, n, e);
+    if (!rc) {
+        /* the scene's model on the packing, its stiffest mobility (a passive medium's Theta1 beta) for all */
+        g.theta1 = sc->theta1 * col_scene_beta_min(sc), g.theta2 = sc->theta2;
+        rc = col_sim_set_integrator(&g, in, e);
+    }
+    if (!rc) {
+        col_integrator_prepare(&g);
+        if (sc->dt_auto) col_sim_set_dt_auto(&g, 0);
+        else col_sim_set_dt(&g, sc->dt);
+        for (int k = 0; k < 2 && !rc; k++) rc = col_step(&g, e); /* the list, the first stiffness estimate */
+    }
+    double pt = 0, t0 = omp_get_wtime(), wall = 0;
+    /* COL_MEASURE_STEPS steps at least (a stiffness estimate is due every 100: its share is in), 0.05 s at least */
+    for (int k = 0; !rc && (k < COL_MEASURE_STEPS || wall < 0.05); k++) {
+        pt += (double)g.n * g.dt;
+        rc = col_step(&g, e);
+        wall = omp_get_wtime() - t0;
+    }
+    *seconds = pt > 0 ? wall / pt : NAN;
     col_sim_free(&g);
     return rc ? col_err_push(e, __func__, __LINE__) : 0;
 }
