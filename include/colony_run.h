@@ -128,13 +128,11 @@ typedef struct col_estimate {
 int col_scene_estimate(const col_scene *sc, col_estimate *est, col_err *e);
 /* What is left of a run now at time t, size size_chi (R/chi or L/chi) with `cells` active cells and `passive`
  * particles, its front moving at `speed` x the continuum's (the run's own measured ratio; 1 without one): the
- * time until the first stop condition (*t_left), and the time integral of the particles until then, each
- * t* weighted by (particles / particles now)^alpha (*particle_time, particles x t*): the work left where the
- * cost of a particle-t* grows as the particle count to the power alpha (0: constant). The active cells follow
- * the continuum's growth scaled to the cells counted now. 0 when no condition can be reached (only wall_time,
- * or a front the theory stops), else 1. */
+ * time until the first stop condition (*t_left) and the time integral of the particles until then
+ * (*particle_time, particles x t*), the active cells following the continuum's growth scaled to the cells
+ * counted now. 0 when no condition can be reached (only wall_time, or a front the theory stops), else 1. */
 int col_estimate_remaining(const col_scene *sc, double t, double size_chi, double cells, double passive, double speed,
-                           double alpha, double *particle_time, double *t_left);
+                           double *particle_time, double *t_left);
 /* The continuum front's d(size/chi)/dt at size lam chi (chi per t*; Eqs. (10), (11), a slab's Supplement S4). */
 double col_estimate_front_rate(const col_scene *sc, double lam);
 /* Wall seconds per particle-t* of whole steps of sc's integrator and step at sc's Theta1 (times its stiffest

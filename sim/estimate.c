@@ -40,18 +40,11 @@ static double scene_dt(const col_scene *sc, const col_integrator *in)
 
 /* The march in u = ln lambda (the early growth is exponential, the late one linear: dt/du = lambda / rate) from
  * time t and size lam (chi) to the first stop condition: when (*t), at what size (*lam), and the time integral
- * *cell_time of w(n) = (n + p) ((n + p) / n_ref)^alpha over the active cells n = cells_of(lam) x n_scale (alpha
- * = 0, p = 0: the active cells' time integral), the front at speed x the continuum's. */
+ * *cell_time of the particles, n_scale x cells_of(lam) active cells and `passive` more (0: the active cells'
+ * time integral), the front at speed x the continuum's. */
 enum { NONE, T_END, SIZE, CELLS };
-typedef struct march_weight {
-    double n_scale, passive, n_ref, alpha;
-} march_weight;
-static double weight(const march_weight *w, double n)
-{
-    const double all = n + w->passive;
-    return w->alpha != 0 && w->n_ref > 0 ? all * pow(all / w->n_ref, w->alpha) : all;
-}
-static int march(const col_scene *sc, double *t, double *lam, const march_weight *w, double speed, double *cell_time)
+static int march(const col_scene *sc, double *t, double *lam, double n_scale, double passive, double speed,
+                 double *cell_time)
 {
     const int channel = sc->geometry == COL_GEOM_CHANNEL;
     const double stop_lam = channel ? sc->stop_L_chi : sc->stop_R_chi;
@@ -60,7 +53,7 @@ static int march(const col_scene *sc, double *t, double *lam, const march_weight
     *cell_time = 0;
     const int bounded = sc->t_end > 0 || stop_lam > 0 || sc->max_cells > 0;
     for (long k = 0; bounded && which == NONE && k < 100000000; k++) {
-        const double n = w->n_scale * cells_of(sc, *lam);
+        const double n = n_scale * cells_of(sc, *lam);
         if (sc->t_end > 0 && *t >= sc->t_end) which = T_END;
         else if (stop_lam > 0 && *lam >= stop_lam) which = SIZE;
         else if (sc->max_cells > 0 && n >= (double)sc->max_cells) which = CELLS;
@@ -72,7 +65,7 @@ static int march(const col_scene *sc, double *t, double *lam, const march_weight
             h = sc->t_end - *t;
             next = *lam + h * rate;
         }
-        *cell_time += h * 0.5 * (weight(w, n) + weight(w, w->n_scale * cells_of(sc, next)));
+        *cell_time += h * (0.5 * (n + n_scale * cells_of(sc, next)) + passive);
         *t += h;
         *lam = next;
     }
@@ -80,12 +73,12 @@ static int march(const col_scene *sc, double *t, double *lam, const march_weight
 }
 
 int col_estimate_remaining(const col_scene *sc, double t, double size_chi, double cells, double passive, double speed,
-                           double alpha, double *particle_time, double *t_left)
+                           double *particle_time, double *t_left)
 {
     const double n_model = cells_of(sc, size_chi);
-    const march_weight w = {cells > 0 && n_model > 0 ? cells / n_model : 1, passive, cells + passive, alpha};
     double tt = t, lam = size_chi > 0 ? size_chi : 1 / col_chi(sc->theta1);
-    const int which = march(sc, &tt, &lam, &w, speed > 0 ? speed : 1, particle_time);
+    const int which = march(sc, &tt, &lam, cells > 0 && n_model > 0 ? cells / n_model : 1, passive,
+                            speed > 0 ? speed : 1, particle_time);
     *t_left = tt - t;
     return which != NONE;
 }
@@ -108,8 +101,7 @@ int col_scene_estimate(const col_scene *sc, col_estimate *est, col_err *e)
     est->integrator = in->name;
     est->dt = scene_dt(sc, in);
     double t = 0, cell_time = 0;
-    const march_weight w = {1, 0, 0, 0};
-    const int which = march(sc, &t, &lam, &w, 1, &cell_time);
+    const int which = march(sc, &t, &lam, 1, 0, 1, &cell_time);
     static const char *const names[] = {"wall_time", "t_end", "stop_R_chi", "max_cells"};
     est->stop = which == SIZE && channel ? "stop_L_chi" : names[which];
     if (which == NONE) {

@@ -54,14 +54,15 @@ static void report_progress(const col_reporter *rep, const col_sim *s, int final
  * (particles x t*) until the stop condition: the active cells' from the continuum's growth from here
  * (col_estimate_remaining), scaled to the cells counted now and to the front's speed against the continuum's
  * over the recent window, and the passive particles'. The rate is the wall time per particle-time over that
- * window, the last max(ETA_WINDOW_MIN, ETA_WINDOW_SHARE x elapsed) seconds; that cost rises as a colony grows
- * denser and larger (measured on fig1_free.ini: a 20-28 % short ETA without it), as (particles)^alpha with
- * alpha from the window's two halves (clamped to [0, 1]). */
+ * window, the last max(ETA_WINDOW_MIN, ETA_WINDOW_SHARE x elapsed) seconds. That cost rises as a stiff colony
+ * grows denser and larger, so the ETA of fig1_free.ini runs 10-28 % short from a quarter of the run on
+ * (measured, bench/eta.sh); extrapolating the rise from the run's own rates (a power of the particle count
+ * fitted over two windows or two half-windows) was measured noisier than that bias (up to 67 % and 109 % off). */
 #define ETA_SAMPLES 64
 #define ETA_WINDOW_MIN 5.0
 #define ETA_WINDOW_SHARE 0.25
 typedef struct eta_sample {
-    double wall, t, size_chi, particle_time, f, particles;
+    double wall, t, size_chi, particle_time, f;
 } eta_sample;
 typedef struct eta_state {
     eta_sample s[ETA_SAMPLES];
@@ -71,7 +72,7 @@ typedef struct eta_state {
     double lam_ratio;      /* the front's speed over the continuum's, over the last window (1 until known) */
 } eta_state;
 
-static void eta_sample_add(eta_state *q, double wall, double t, double size_chi, double f, double particles)
+static void eta_sample_add(eta_state *q, double wall, double t, double size_chi, double f)
 {
     if (q->n > 0 && wall - q->s[q->n - 1].wall < q->spacing) return;
     if (q->n == ETA_SAMPLES) {
@@ -79,7 +80,7 @@ static void eta_sample_add(eta_state *q, double wall, double t, double size_chi,
         q->n = ETA_SAMPLES / 2;
         q->spacing *= 2;
     }
-    q->s[q->n++] = (eta_sample){wall, t, size_chi, q->particle_time, f, particles};
+    q->s[q->n++] = (eta_sample){wall, t, size_chi, q->particle_time, f};
 }
 
 /* seconds left, and in *basis what they rest on while uncertain (NULL once the window is a quarter of the run) */
@@ -87,35 +88,23 @@ static double eta_of(eta_state *q, const col_scene *sc, const col_sim *s, double
 {
     const int channel = s->geometry == COL_GEOM_CHANNEL;
     const double lam = (channel ? col_length_L(s) : col_radius_R(s)) / col_chi(s->theta1);
-    eta_sample_add(q, wall, s->t, lam, f, (double)s->n);
+    eta_sample_add(q, wall, s->t, lam, f);
     const double window = fmax(ETA_WINDOW_MIN, ETA_WINDOW_SHARE * wall);
     int k0 = 0;
     while (k0 < q->n - 1 && q->s[k0].wall < wall - window) k0++;
     const eta_sample *a = &q->s[k0];
     *basis = NULL;
     if (!(wall > a->wall) || !(q->particle_time > a->particle_time)) return NAN;
-    double per_pt = (wall - a->wall) / (q->particle_time - a->particle_time);
+    const double per_pt = (wall - a->wall) / (q->particle_time - a->particle_time);
     if (s->t > a->t && lam > a->size_chi) {
         const double theory = col_estimate_front_rate(sc, 0.5 * (lam + a->size_chi));
         const double r = (lam - a->size_chi) / (s->t - a->t) / theory;
         if (theory > 0 && r > 0.2 && r < 5) q->lam_ratio = r;
     }
-    /* the cost's growth: the rates of the window's halves against their mean particle counts */
-    double alpha = 0;
-    int km = k0;
-    while (km < q->n - 1 && q->s[km].wall < 0.5 * (a->wall + wall)) km++;
-    const eta_sample *m = &q->s[km];
-    if (km > k0 && m->wall < wall && m->particle_time > a->particle_time && q->particle_time > m->particle_time) {
-        const double c1 = (m->wall - a->wall) / (m->particle_time - a->particle_time);
-        const double c2 = (wall - m->wall) / (q->particle_time - m->particle_time);
-        const double n1 = 0.5 * (a->particles + m->particles), n2 = 0.5 * (m->particles + (double)s->n);
-        if (n2 > 1.05 * n1 && c1 > 0 && c2 > 0) alpha = fmin(1, fmax(0, log(c2 / c1) / log(n2 / n1)));
-        per_pt = c2; /* the recent half: the rate now */
-    }
     double particle_time, t_left, eta;
     const size_t active = col_count_active(s);
-    if (col_estimate_remaining(sc, s->t, lam, (double)active, (double)(s->n - active), q->lam_ratio, alpha,
-                               &particle_time, &t_left)) {
+    if (col_estimate_remaining(sc, s->t, lam, (double)active, (double)(s->n - active), q->lam_ratio, &particle_time,
+                               &t_left)) {
         eta = per_pt * particle_time;
         *basis = "the continuum's growth";
     } else { /* only the wall clock, or a front the theory stops: the progress fraction's recent rate */
