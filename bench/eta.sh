@@ -5,7 +5,10 @@
 #
 # Each case runs with the defaults and --progress-every S (default 1); every progress line's ETA is compared
 # with the time the run really had left (its wall time at the end minus the line's), and the table gives, from
-# a quarter of the run on, the largest |ETA / left - 1| and the median, then --check's estimate over the wall.
+# a quarter of the run on until a tenth of it is left, the largest |ETA / left - 1| and the median; in the last
+# tenth (where a second's rounding and the last frame's writing are much of what is left) the largest
+# |ETA - left| in seconds; then --check's estimate over the wall. The machine's own speed varies over minutes
+# here (the same run measured 1.6x apart): no ETA can foresee that, so read the errors with it.
 # Cases (default: stiff medium):
 #   stiff    scenes/fig1_free.ini to R = 4 chi (a growing stiff colony, ~20 s)
 #   medium   scenes/fig4_channel_medium.ini to t = 20 (a channel pushing a passive slab, ~1 min)
@@ -40,7 +43,7 @@ args_of() {
     fig4b) echo "scenes/fig4_channel_medium.ini" ;;
   esac
 }
-printf "%-8s %8s %6s %14s %14s %10s %10s\n" case wall_s lines max_err_q1 median_err_q1 check_s check/wall
+printf "%-8s %8s %6s %13s %13s %13s %10s %10s\n" case wall_s lines max_err_q1 median_err_q1 last_tenth_s check_s check/wall
 for c in "${cases[@]}"; do
   log=out/bench/eta_$c.log
   # shellcheck disable=SC2046
@@ -62,17 +65,18 @@ for l in lines:
     m = re.match(r"([0-9.]+) colony: [A-Za-z_]+: t = .* wall ([0-9.]+) s", l)
     if m: end, wall = float(m.group(1)), float(m.group(2)); break
 if end is None: sys.exit("bench/eta.sh: %s: no summary line in %s" % (case, log))
-start, errs, n = end - wall, [], 0
+start, errs, n, late = end - wall, [], 0, 0.0
 for l in lines:
     m = re.match(r"([0-9.]+) colony: progress: .*ETA ([0-9.e+-]+) s", l)
     if not m: continue
     n += 1
     at, eta = float(m.group(1)), float(m.group(2))
     left = end - at
-    if at - start >= 0.25 * wall and left > 0: errs.append(abs(eta / left - 1))
+    if at - start >= 0.25 * wall and left >= 0.1 * wall: errs.append(abs(eta / left - 1))
+    elif left < 0.1 * wall: late = max(late, abs(eta - left))
 mx = 100 * max(errs) if errs else float("nan")
 med = 100 * statistics.median(errs) if errs else float("nan")
-print("%-8s %8.1f %6d %13.0f%% %13.0f%% %10.3g %10.2f" % (case, wall, n, mx, med, check, check / wall))
+print("%-8s %8.1f %6d %12.0f%% %12.0f%% %13.1f %10.3g %10.2f" % (case, wall, n, mx, med, late, check, check / wall))
 PY
   rm -f "$tmp/$c.h5" "$tmp/$c.xmf" "$tmp/$c.xmf.hdf5"
 done
