@@ -5,7 +5,9 @@
 #include "bench.h"
 
 
+#ifdef __GLIBC__
 #include <malloc.h>
+#endif
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -154,8 +156,10 @@ int main(int argc, char **argv)
      * in a local sweep of scenes/ci_fig1a.sweep, which ran 1.23x slower than under mpirun, whose runtime keeps
      * the heap). Fixed thresholds end glibc's adaptive one, so allocations up to 32 MB (the most it allows:
      * the cell arrays of 4e6 cells) come from the heap too, and up to 64 MB of free heap are kept. */
-    if (!mallopt(M_MMAP_THRESHOLD, 32 << 20) || !mallopt(M_TRIM_THRESHOLD, 64 << 20))
+#if defined(__GLIBC__) && defined(M_MMAP_THRESHOLD) && defined(M_TRIM_THRESHOLD)
+    if (!mallopt(M_MMAP_THRESHOLD, sizeof(long) >= 8 ? 32 << 20 : 512 << 10) || !mallopt(M_TRIM_THRESHOLD, 64 << 20))
         fprintf(stderr, "colony: warning: mallopt refused the heap's thresholds: runs that write files may be slower\n");
+#endif
     col_err e = {0};
     if (col_init(&e)) { /* HDF5 and GSL report errors to us instead of printing or aborting */
         col_err_print(&e, "colony");

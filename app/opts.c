@@ -396,7 +396,10 @@ long colony_picture_frame(const colony_picture_opts *p, col_h5_reader *rd, col_e
 int colony_default_threads(int threads, const char **from)
 {
     *from = threads > 0 ? "--threads" : NULL;
-    if (threads <= 0 && getenv("OMP_NUM_THREADS")) *from = "OMP_NUM_THREADS";
+    const char *omp = getenv("OMP_NUM_THREADS");
+    char *end = NULL;
+    const long on = omp ? strtol(omp, &end, 10) : 0;
+    if (threads <= 0 && omp && end != omp && on > 0) *from = "OMP_NUM_THREADS"; /* a count OpenMP takes (a list's first) */
     else if (threads <= 0) {
         const char *slurm = getenv("SLURM_CPUS_PER_TASK");
         char *end;

@@ -39,7 +39,7 @@ static void term_progress(const col_progress *p, void *user)
         fprintf(stderr, "\r  preparing the medium: %zu particles, step %6d, largest overlap %.3g a (target %.3g)   ",
                 p->particles, p->step, p->overlap, p->target);
     else
-        fprintf(stderr, "\r  t = %8.3f  N = %8zu  %s/chi = %6.3f  %8.0f steps/s  ETA %8s%s%s%s   ", p->t, p->active,
+        fprintf(stderr, "\r  t = %8.3f  N = %8zu  %s/chi = %6.3f  %8.0f steps/s  ETA %8s%s%s%s\033[K", p->t, p->active,
                 p->channel ? "L" : "R", p->size_chi, p->steps_per_s, eta_text(p->eta, eb, sizeof eb), p->eta_basis ? " (" : "",
                 p->eta_basis ? p->eta_basis : "", p->eta_basis ? ")" : "");
     fflush(stderr);

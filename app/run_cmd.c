@@ -83,19 +83,6 @@ static int print_check(const col_scene *sc, const col_reporter *rep, int adaptiv
     col_sim_free(&s);
     col_estimate est;
     if (col_scene_estimate(sc, &est, e)) return col_err_push(e, __func__, __LINE__);
-    /* the cost of a particle-t* at the scene's parameters, at the count the run would settle on: fixed, or the
-     * faster of all cores and one (what a run choosing by measured speed keeps) */
-    const int most = omp_get_max_threads();
-    double sec = NAN, sec1 = NAN;
-    if (col_measure_step_seconds(sc, &sec, e)) return col_err_push(e, __func__, __LINE__);
-    if (adaptive && most > 1) {
-        omp_set_num_threads(1);
-        const int rc1 = col_measure_step_seconds(sc, &sec1, e);
-        omp_set_num_threads(most);
-        if (rc1) return col_err_push(e, __func__, __LINE__);
-    }
-    const int threads = sec1 < sec ? 1 : most;
-    if (sec1 < sec) sec = sec1;
     printf("scene: %s: valid\n", sc->path);
     printf("model: Theta1 = %g, Theta2 = %g: chi = %.4g a, u0 = %.4g a/t*, d_c = %.4g a\n", sc->theta1, sc->theta2, chi,
            col_u0(sc->theta1), 1 / sc->theta2);
@@ -120,10 +107,39 @@ static int print_check(const col_scene *sc, const col_reporter *rep, int adaptiv
         printf("estimate: no stop condition but wall_time: the run goes on for %g s\n", sc->wall_time);
         return 0;
     }
-    const double wall = est.particle_time * sec;
     printf("estimate: %s at t = %.3g t*, %s/chi = %.3g, ~%.3g cells (%.3g particles), ~%.3g steps of %.3g t*\n",
            est.stop, est.t, sc->geometry == COL_GEOM_CHANNEL ? "L" : "R", est.size_chi, est.cells, est.particles,
            est.steps, est.dt);
+    /* the cost of a particle-t* at the scene's parameters, at the count the run would settle on: fixed, or the
+     * faster of all cores and one (what a run choosing by measured speed keeps). A fixed dt the dense packing
+     * cannot take (the scene's own state can be looser) leaves the estimate to a bare force evaluation. */
+    const int most = omp_get_max_threads();
+    double sec = NAN, sec1 = NAN;
+    col_err me = {0};
+    const int timed = col_measure_step_seconds(sc, &sec, &me) == 0;
+    if (timed && adaptive && most > 1) {
+        omp_set_num_threads(1);
+        if (col_measure_step_seconds(sc, &sec1, &me)) sec1 = NAN;
+        omp_set_num_threads(most);
+    }
+    const int threads = sec1 < sec ? 1 : most;
+    if (sec1 < sec) sec = sec1;
+    if (!timed) {
+        double per_eval;
+        if (col_measure_eval_seconds(&per_eval, e)) return col_err_push(e, __func__, __LINE__);
+        const double wall = est.work * per_eval;
+        if (!isfinite(wall)) {
+            printf("estimate: no wall time: whole steps at this dt fail on a dense packing (%s), and the cost model has "
+                   "none for it\n", me.msg);
+            return 0;
+        }
+        printf("estimate: ~%.3g particle force evaluations x %.3g ns each (a bare force evaluation measured now at %d "
+               "thread%s: whole steps at this dt fail on a dense packing: %s) = ~%.3g s of wall time\n",
+               est.work, 1e9 * per_eval, most, most > 1 ? "s" : "", me.msg, wall);
+        if (sc->wall_time > 0 && wall > sc->wall_time) printf("estimate: wall_time = %g s stops the run first\n", sc->wall_time);
+        return 0;
+    }
+    const double wall = est.particle_time * sec;
     printf("estimate: ~%.3g particle-t* (cells weighted by their contacts) x %.3g us each (whole steps of %s on a "
            "dense packing at these parameters, measured now at %d thread%s%s) = ~%.3g s of wall time\n",
            est.particle_time, 1e6 * sec, in ? in->name : "?", threads, threads > 1 ? "s" : "",

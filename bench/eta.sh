@@ -47,7 +47,7 @@ printf "%-8s %8s %6s %13s %13s %13s %10s %10s\n" case wall_s lines max_err_q1 me
 for c in "${cases[@]}"; do
   log=out/bench/eta_$c.log
   # shellcheck disable=SC2046
-  check=$("$bin" run $(args_of "$c") --check | sed -n 's/.*= ~\([0-9.e+]*\) s of wall time.*/\1/p')
+  check=$("$bin" run $(args_of "$c") --check | sed -n 's/.*= ~\([0-9.e+-]*\) s of wall time.*/\1/p')
   # every stderr line stamped with the time it arrived (s since the command started): the time left at a
   # progress line is the summary line's stamp minus its own
   # shellcheck disable=SC2046

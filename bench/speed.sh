@@ -125,7 +125,7 @@ if [ ! -x build-base/build/colony ] || [ "$(git -C build-base rev-parse HEAD 2>/
   git worktree remove --force build-base 2>/dev/null || rm -rf build-base
   git worktree add --detach build-base "$base" >/dev/null 2>&1
   cmake -S build-base -B build-base/build -DCMAKE_BUILD_TYPE=Release >/dev/null
-  cmake --build build-base/build -j"$threads" --target colony >/dev/null
+  cmake --build build-base/build -j"$(nproc)" --target colony >/dev/null
 fi
 if [ ! -x build-base/build/colony ]; then echo "bench/speed.sh: the baseline build failed" >&2; exit 1; fi
 

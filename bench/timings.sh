@@ -26,7 +26,7 @@ for sc in "${scenes[@]}"; do
   [ -f "$sc" ] || { echo "bench/timings.sh: $sc: no such scene" >&2; exit 2; }
   name=$(basename "$sc" .ini)
   log=out/bench/timings_$name.log
-  check=$("$bin" run "$sc" --check | sed -n 's/.*= ~\([0-9.e+]*\) s of wall time.*/\1/p')
+  check=$("$bin" run "$sc" --check | sed -n 's/.*= ~\([0-9.e+-]*\) s of wall time.*/\1/p')
   "$bin" run "$sc" -o "$tmp/$name.h5" 2> "$log" || { echo "bench/timings.sh: $sc failed, see $log" >&2; exit 1; }
   wall=$(grep -m1 -o 'wall [0-9.]* s' "$log" | grep -o '[0-9.]*')
   steps=$(grep -m1 -o 'steps = [0-9]*' "$log" | grep -o '[0-9]*')

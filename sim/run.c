@@ -70,6 +70,7 @@ typedef struct eta_state {
     double spacing;        /* between samples, s: doubled when the ring is full (every other sample dropped) */
     double particle_time;  /* the run's so far: sum of n dt */
     double lam_ratio;      /* the front's speed over the continuum's, over the last window (1 until known) */
+    char basis[64];        /* what an uncertain ETA rests on */
 } eta_state;
 
 static void eta_sample_add(eta_state *q, double wall, double t, double size_chi, double f)
@@ -106,17 +107,17 @@ static double eta_of(eta_state *q, const col_scene *sc, const col_sim *s, double
     if (col_estimate_remaining(sc, s->t, lam, (double)active, (double)(s->n - active), q->lam_ratio, &particle_time,
                                &t_left)) {
         eta = per_pt * particle_time;
-        *basis = "the continuum's growth";
+        *basis = "growth theory";
     } else { /* only the wall clock, or a front the theory stops: the progress fraction's recent rate */
         if (!(f > a->f)) return NAN;
         eta = (1 - f) * (wall - a->wall) / (f - a->f);
-        *basis = "the recent progress";
+        *basis = "progress";
     }
     if (sc->wall_time > 0 && sc->wall_time - wall < eta) eta = fmax(0, sc->wall_time - wall), *basis = NULL;
-    if (*basis && wall - a->wall < ETA_WINDOW_SHARE * (wall + eta)) {
-        static char why[96];
-        snprintf(why, sizeof why, "rough: %s at the rate of the last %.0f s", *basis, wall - a->wall);
-        *basis = why;
+    /* rough in the run's first quarter as the ETA itself predicts the run: its rate rests on little so far */
+    if (*basis && wall < ETA_WINDOW_SHARE * (wall + eta)) {
+        snprintf(q->basis, sizeof q->basis, "rough: %s, %.0f s of rate", *basis, wall - a->wall);
+        *basis = q->basis;
     } else {
         *basis = NULL;
     }
@@ -217,6 +218,7 @@ int col_run(const col_scene *sc, const col_run_opts *o, col_run_result *r, col_e
     const double t0 = now();
     const int64_t step0 = s.step, builds0 = s.nl.builds, evals0 = s.force_evals;
     col_threads threads;
+    const int caller_threads = omp_get_max_threads();
     col_threads_init(&threads, o->threads > 0 ? o->threads : omp_get_max_threads(), o->threads <= 0, s.omp_min, t0, NULL);
     double last_report = t0, last_checkpoint = t0;
     eta_state etaq = {.spacing = 0.5, .lam_ratio = 1};
@@ -342,6 +344,7 @@ done:
                     (long long)steps, (double)(s.force_evals - evals0) / steps, (double)(s.nl.builds - builds0) / steps,
                     own);
     }
+    omp_set_num_threads(caller_threads); /* the caller's count again, whatever the run chose or fixed */
     col_sim_free(&s);
     return rc;
 }

@@ -171,7 +171,12 @@ void col_threads_describe(const col_threads *c, char *buf, size_t len)
         return;
     }
     const double par = c->wall_at[0] + c->wall_at[1], all = par + c->wall_serial;
-    const double at_max = par > 0 ? 100 * c->wall_at[1] / par : 100;
+    if (!(par > 0)) {
+        snprintf(buf, len, "up to %d, chosen by measured speed: no parallel part (all steps below %zu cells, serial)",
+                 c->max, c->min_cells);
+        return;
+    }
+    const double at_max = 100 * c->wall_at[1] / par;
     int k = snprintf(buf, len, "up to %d, chosen by measured speed: %d for %.0f %% of the parallel part, fewer for %.0f %%",
                      c->max, c->max, at_max, 100 - at_max);
     if (k > 0 && (size_t)k < len && c->started_busy)

@@ -19,7 +19,9 @@
  * whole run is 1.5x slower (measured). The run starts with the most threads the machine has free cores for
  * (runnable tasks in /proc/loadavg against the online cores), and a trial of more threads waits while the
  * cores are all busy: beside a competing process such a trial costs a stalled step or two (measured up to
- * 0.25 s on a 2 s run) and can only lose. */
+ * 0.25 s on a 2 s run) and can only lose. /proc/loadavg counts the machine's tasks: a niced background job
+ * counts as busy (the run then stays below the cores though more threads would win), and in a container on a
+ * larger host the count can miss a full cgroup (then the trials' measurement decides). */
 #define COL_THREADS_TAU 5.0
 #define COL_THREADS_MARGIN 0.08
 #define COL_THREADS_HOLD_FIRST 0.25

@@ -56,8 +56,14 @@ done
 # OMP_NUM_THREADS=2 and OMP_WAIT_POLICY=passive for every test: each case below sets or clears them itself)
 summary() { "$colony" run "$tmp/free.ini" --no-output --set run.t_end=4 "$@" 2>&1 | grep '^colony: threads: '; }
 s=$(env -u OMP_NUM_THREADS -u OMP_WAIT_POLICY -u GOMP_SPINCOUNT -u SLURM_CPUS_PER_TASK "$colony" run "$tmp/free.ini" --no-output --set run.t_end=4 2>&1 | grep '^colony: threads: ')
-check "defaults: the run chooses up to the $(nproc) cores by measured speed, and says libgomp's default wait policy ($s)" \
-  "echo \"\$s\" | grep -q 'threads: up to $(nproc), chosen by measured speed: ' && echo \"\$s\" | grep -q \"OpenMP wait policy: the OpenMP runtime's default\""
+cores=$(env -u OMP_NUM_THREADS -u OMP_THREAD_LIMIT nproc) # GNU nproc obeys OMP_NUM_THREADS, which ctest sets
+if [ "$cores" -gt 1 ]; then
+  check "defaults: the run chooses up to the $cores cores by measured speed, and says libgomp's default wait policy ($s)" \
+    "echo \"\$s\" | grep -q 'threads: up to $cores, chosen by measured speed: ' && echo \"\$s\" | grep -q \"OpenMP wait policy: the OpenMP runtime's default\""
+else
+  check "defaults on one core: one thread, and libgomp's default wait policy ($s)" \
+    "echo \"\$s\" | grep -q 'threads: 1 thread;' && echo \"\$s\" | grep -q \"OpenMP wait policy: the OpenMP runtime's default\""
+fi
 s=$(unset OMP_NUM_THREADS; OMP_WAIT_POLICY=passive summary --threads 1)
 check "--threads 1 wins and is named; OMP_WAIT_POLICY=passive named as the environment's ($s)" \
   "echo \"\$s\" | grep -q 'threads: 1 thread (--threads); OpenMP wait policy: OMP_WAIT_POLICY=passive (the environment.s)'"

@@ -203,7 +203,7 @@ check "run with stderr a file: a plain progress line a second ($n in 4 s), no ca
   "[ $n -ge 2 ] && [ $n -le 4 ] && ! grep -q \$'\\r' log.txt"
 env -u OMP_NUM_THREADS SLURM_CPUS_PER_TASK=1 "$colony" run s.ini --check >check.txt 2>&1; st=$?
 check "run --check: exit 0, the initial state, an estimate with wall time, at SLURM_CPUS_PER_TASK's 1 thread; nothing written" \
-  "[ $st -eq 0 ] && grep -q '^initial state: 1 particles' check.txt && grep -q '^estimate: t_end at t = 3 ' check.txt && grep -q '1 threads) = ' check.txt && [ ! -e s.h5 ]"
+  "[ $st -eq 0 ] && grep -q '^initial state: 1 particles' check.txt && grep -q '^estimate: t_end at t = 3 ' check.txt && grep -q 'at 1 thread) = ' check.txt && [ ! -e s.h5 ]"
 "$colony" run s.ini --check --set model.theta1=-1 >/dev/null 2>&1
 check "run --check of a bad scene: exit 2" "[ $? -eq 2 ]"
 finish
