@@ -2,10 +2,11 @@
  *
  * Why: OpenMP's threads wait for each other at the end of every parallel loop, about 20 times a step. On an idle
  * machine the second core speeds a run up 1.4-2x; beside one other CPU-bound process, the thread that arrives
- * first waits for one the scheduler has paused, and the run measured 1.5-20x slower than on one thread (libgomp
- * spinning), or 1.1-1.2x with OMP_WAIT_POLICY=passive, which in turn costs an idle machine 1.9x on small
- * colonies (a futex wake per loop: 23 us each measured). No fixed setting is right for both; a measurement is.
- * The count never changes a result: every loop's work is split statically, and no loop sums across threads. */
+ * first waits for one the scheduler has paused, and the run measured 1.5-2x slower than on one thread here
+ * (libgomp spinning; up to 24x in other trials), or 1.0-1.2x with OMP_WAIT_POLICY=passive, which in turn costs an
+ * idle machine 1.9x on small colonies (a futex wake per loop, ~23 us each: measured on default.ini). No fixed
+ * setting is right for both; a measurement is. The count never changes a result: every loop's work is split
+ * statically, and no loop sums across threads. */
 #include "threads.h"
 
 #include <math.h>
