@@ -74,7 +74,7 @@ if(EGL_FOUND)
 endif()
 message(STATUS "GL backends: ${EGL_FOUND}${OSMESA_FOUND} (EGL ${EGL_VERSION}, OSMesa ${OSMESA_VERSION})")
 
-add_executable(colony app/main.c app/report.c app/run_cmd.c app/join_cmd.c app/opts.c app/render_cmd.c app/movie_cmd.c app/decorate.c app/insitu.c app/panel_cmd.c app/sweep.c app/sweep_cmd.c app/sweep_mpi.c app/export_cmd.c app/theory_cmd.c app/analyze_cmd.c bench/throughput.c bench/accuracy.c bench/render.c)
+add_executable(colony app/main.c app/report.c app/run_cmd.c app/join_cmd.c app/opts.c app/render_cmd.c app/picture.c app/movie_cmd.c app/decorate.c app/insitu.c app/panel_cmd.c app/sweep.c app/sweep_cmd.c app/sweep_mpi.c app/export_cmd.c app/theory_cmd.c app/analyze_cmd.c bench/throughput.c bench/accuracy.c bench/render.c)
 target_include_directories(colony PRIVATE ${CMAKE_SOURCE_DIR}/bench)
 target_link_libraries(colony PRIVATE colony_sim colony_render)
 # MPI is optional: with it, colony sweep under mpirun/srun spreads its runs over the ranks (app/sweep_mpi.c)
