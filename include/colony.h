@@ -12,7 +12,7 @@
  *   colr_, COLR_       the renderer: render/ and include/colony_render.h
  *   colony_, COLONY_   the colony program: its commands, option parser and benchmarks (app/, bench/)
  * Static names take no prefix; nor do the types and macros of a module's internal header, shared only by that
- * module's files (sim/h5_internal.h for sim/h5_*.c; its functions take col_h5i_). Header guards: a public
+ * module's files (sim/h5_schema.h for sim/h5_*.c; its functions take col_h5i_). Header guards: a public
  * header's file name in capitals (COLONY_RUN_H); an internal one's with its part's prefix (COL_HEALTH_H in sim/,
  * COLONY_APP_H in app/).
  */
@@ -485,7 +485,7 @@ void col_sim_set_dt(col_sim *s, double dt);
  * to a rattle), the method's step. */
 int col_step(col_sim *s, col_err *e);
 
-/* ---------- geometry and initial conditions (sim/geometry.c) ---------- */
+/* ---------- initial conditions and distances (sim/initial.c; the minimum image in sim/geometry.h) ---------- */
 
 /* Minimum-image separation vector from cell i to cell j (sim/geometry.h has the inline form sim/ uses). */
 void col_separation(const col_sim *s, size_t i, size_t j, double *dx, double *dy);

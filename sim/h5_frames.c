@@ -26,7 +26,7 @@
  *   the flushed metadata on disk still points to, is handed to the next chunk written, so a kill before
  *   the following flush left chunks that fail to inflate (seen in every killed run). HDF5 makes the same
  *   choice for SWMR writers. The price is the abandoned old tails, kept small by small chunks (CHUNK_* in
- *   sim/h5_internal.h);
+ *   sim/h5_schema.h);
  * - after each flush the end of the file moves past a small gap, so that HDF5 cannot reclaim the last
  *   flushed block by shrinking the file either, and the file never shrinks (col_h5i_sync);
  * - the file is written as OUT.part and renamed to OUT when the run ends (whatever ends it but a kill or
@@ -37,7 +37,7 @@
  *   past the recorded end;
  * Reproducibility: object modification times are switched off and nothing host- or time-dependent is
  * stored, so the same scene and seed give identical files. */
-#include "h5_internal.h"
+#include "h5_schema.h"
 
 #include <errno.h>
 #include <math.h>

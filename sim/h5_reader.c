@@ -2,7 +2,7 @@
  * once (a movie reads every frame), the scene text (restart) and whole datasets (analyses). The
  * checkpoint is read beside the code that writes it, in sim/h5_checkpoint.c. Failing HDF5 calls are
  * reported with HDF5's own reason (sim/h5_schema.c). */
-#include "h5_internal.h"
+#include "h5_schema.h"
 
 #include <math.h>
 #include <stdlib.h>

@@ -14,7 +14,7 @@ foreach(t test_scene_errors test_h5_kill test_run_cli test_movie test_analyze te
 endforeach()
 
 # The README's schema tables against the field tables they are generated from (include/colony_fields.h,
-# sim/h5_internal.h); regenerate them with build/tests/test_schema_doc --update README.md
+# sim/h5_schema.h); regenerate them with build/tests/test_schema_doc --update README.md
 add_executable(test_schema_doc test_schema_doc.c)
 target_include_directories(test_schema_doc PRIVATE ${CMAKE_SOURCE_DIR}/sim)
 target_link_libraries(test_schema_doc PRIVATE colony_sim)

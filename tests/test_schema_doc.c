@@ -1,12 +1,12 @@
 /* The README's tables of per-cell datasets and checkpoint attributes are generated from the tables the code
- * uses, COL_CELL_FIELDS (include/colony_fields.h), CKPT_SCALARS (sim/h5_internal.h) and the integrators'
+ * uses, COL_CELL_FIELDS (include/colony_fields.h), CKPT_SCALARS (sim/h5_schema.h) and the integrators'
  * checkpoint tables (col_integrator.checkpoint): this test fails
  * when README.md, between its markers, is not what they generate.
  *   test_schema_doc README.md            check (ctest)
  *   test_schema_doc --update README.md   rewrite the part between the markers
  *   test_schema_doc --print              print the generated part
  * Prints one line per check and "N passed, M failed" at the end. */
-#include "h5_internal.h"
+#include "h5_schema.h"
 
 #include <stdarg.h>
 #include <stdio.h>

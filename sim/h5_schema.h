@@ -1,11 +1,12 @@
 /* HDF5 files of runs, internal to sim/h5_*.c: the schema (every dataset's spec), the
- * writer's state, one error idiom for every HDF5 call, and the attribute and dataset helpers.
+ * writer's state, one error idiom for every HDF5 call, and the attribute and dataset helpers. (It was
+ * h5_internal.h; named after h5_schema.c, which defines what it declares.)
  * sim/h5_schema.c   specs, types, the error idiom, attribute and dataset helpers (writing and reading)
  * sim/h5_frames.c   the file: create, frames, series, divisions, status, close
  * sim/h5_checkpoint.c  the checkpoint: write and read (restart)
  * sim/h5_reader.c   reading runs back: the open-once frame reader, scene, datasets */
-#ifndef COL_H5_INTERNAL_H
-#define COL_H5_INTERNAL_H
+#ifndef COL_H5_SCHEMA_H
+#define COL_H5_SCHEMA_H
 
 #include "colony_run.h"
 
