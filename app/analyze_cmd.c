@@ -329,13 +329,11 @@ int colony_cmd_analyze(int argc, char **argv)
     col_run_model model = {.theta1 = last.theta1, .channel = channel, .width = last.width, .beta = 1, .Lambda = 1};
     col_frame_free(&last);
     {
-        char *src = NULL, *ov = NULL;
         col_scene sc;
-        if (col_h5_read_scene(run, &src, &ov, &e) == 0 && col_scene_load_text(&sc, run, src, ov, NULL, 0, &e) == 0) {
+        if (col_scene_load_run(&sc, run, NULL, NULL, 0, &e) == 0) {
             model.medium = sc.has_medium, model.beta = sc.beta, model.Lambda = sc.medium_thickness;
             col_scene_free(&sc);
         }
-        free(src), free(ov);
     }
     if (model.medium && !channel)
         fprintf(stderr, "# this free colony has a passive medium: the theory columns are left empty (no closed form here)\n");

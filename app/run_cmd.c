@@ -238,11 +238,9 @@ int colony_cmd_run(int argc, char **argv)
     col_err e = {0};
     int lrc;
     if (restart) {
-        char *text = NULL, *ov = NULL, name[1100];
+        char name[1100];
         snprintf(name, sizeof name, "%s[scene_source]", restart);
-        lrc = col_h5_read_scene(restart, &text, &ov, &e) || col_scene_load_text(&sc, name, text, ov, sets, nsets, &e);
-        free(text);
-        free(ov);
+        lrc = col_scene_load_run(&sc, restart, name, sets, nsets, &e);
     } else {
         lrc = col_scene_load(&sc, scene, sets, nsets, &e);
     }

@@ -561,11 +561,7 @@ static int run_one(const colony_sweep *sw, int j, const char *restart, long fram
     if (restart) {
         /* the run's own scene text and overrides, named as its first part named it (the sweep's scene): the
          * joined file's attributes are then those of an uninterrupted run */
-        char *text = NULL, *ov = NULL;
-        const int rc = col_h5_read_scene(restart, &text, &ov, e) ||
-                       col_scene_load_text(&sc, sw->scene, text, ov, NULL, 0, e);
-        free(text), free(ov);
-        if (rc) return col_err_push(e, __func__, __LINE__);
+        COL_TRY(e, col_scene_load_run(&sc, restart, sw->scene, NULL, 0, e));
     } else {
         COL_TRY(e, col_scene_load(&sc, sw->scene, sw->jobs[j].sets, sw->jobs[j].nsets, e));
     }

@@ -74,16 +74,10 @@ static int read_run_model(const char *run, run_model *m, col_err *e)
     COL_TRY(e, col_h5_read_frame(run, 0, &fr, e));
     m->theta1 = fr.theta1, m->channel = fr.channel, m->width = fr.width;
     col_frame_free(&fr);
-    char *src = NULL, *ov = NULL;
     col_scene sc;
-    if (col_h5_read_scene(run, &src, &ov, e) == 0 && col_scene_load_text(&sc, run, src, ov, NULL, 0, e) == 0) {
-        m->medium = sc.has_medium, m->beta = sc.beta, m->Lambda = sc.medium_thickness;
-        col_scene_free(&sc);
-    } else {
-        free(src), free(ov);
-        return col_err_push(e, __func__, __LINE__);
-    }
-    free(src), free(ov);
+    COL_TRY(e, col_scene_load_run(&sc, run, NULL, NULL, 0, e));
+    m->medium = sc.has_medium, m->beta = sc.beta, m->Lambda = sc.medium_thickness;
+    col_scene_free(&sc);
     const char *const names[] = {"/series/time", m->channel ? "/series/L" : "/series/R"};
     static const size_t widths[] = {1, 1};
     double *v[2] = {NULL, NULL};

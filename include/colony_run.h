@@ -173,6 +173,9 @@ size_t col_h5_nframes(const col_h5 *h);
 
 /* The "scene_source" and "scene_overrides" attributes of a run, malloc'ed. */
 int col_h5_read_scene(const char *path, char **source, char **overrides, col_err *e);
+/* The scene a run carries, loaded as col_scene_load_text does (named NAME in messages and in what a run of it
+ * stores; NULL: the run's path), its stored overrides and then sets applied: the run's scene as it ran. */
+int col_scene_load_run(col_scene *sc, const char *run, const char *name, char *const *sets, int nsets, col_err *e);
 /* /run/status of a run into status (n bytes, cut to fit): "running" (being written, or killed), the stop
  * condition ("t_end", "stop_R_chi", ..., "interrupted", "wall_time") or "error: " and the message. */
 int col_h5_read_status(const char *path, char *status, size_t n, col_err *e);

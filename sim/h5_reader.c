@@ -199,6 +199,15 @@ void col_frame_free(col_frame *fr)
     memset(fr, 0, sizeof *fr);
 }
 
+int col_scene_load_run(col_scene *sc, const char *run, const char *name, char *const *sets, int nsets, col_err *e)
+{
+    char *text = NULL, *ov = NULL;
+    const int rc = col_h5_read_scene(run, &text, &ov, e) ||
+                   col_scene_load_text(sc, name ? name : run, text, ov, sets, nsets, e);
+    free(text), free(ov);
+    return rc ? col_err_push(e, __func__, __LINE__) : 0;
+}
+
 int col_h5_read_scene(const char *path, char **source, char **overrides, col_err *e)
 {
     *source = *overrides = NULL;
