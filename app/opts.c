@@ -402,7 +402,6 @@ int colony_default_threads(int threads, const char **from)
     if (threads <= 0 && omp && end != omp && on > 0) *from = "OMP_NUM_THREADS"; /* a count OpenMP takes (a list's first) */
     else if (threads <= 0) {
         const char *slurm = getenv("SLURM_CPUS_PER_TASK");
-        char *end;
         const long n = slurm ? strtol(slurm, &end, 10) : 0;
         if (slurm && *end == 0 && n > 0 && n <= 4096) threads = (int)n;
     }

@@ -22,26 +22,28 @@ static void term_log(col_log_level level, const char *msg, void *user)
     fprintf(stderr, "colony: %s%s\n", level == COL_LOG_WARNING ? "warning: " : "", msg);
 }
 
-/* "12 s", "0.34 s" below 10 s (a second's rounding is most of what is left), "unknown" while not known */
-static const char *eta_text(double eta, char *buf, size_t n)
+/* "12 s", "0.34 s" below 10 s (a second's rounding is most of what is left), "unknown" while not known, then
+ * " (BASIS)" while the ETA is uncertain */
+static const char *eta_text(const col_progress *p, char *buf, size_t n)
 {
-    if (!isfinite(eta) || eta < 0) snprintf(buf, n, "unknown");
-    else snprintf(buf, n, eta < 10 ? "%.2g s" : "%.0f s", eta);
+    int k;
+    if (!isfinite(p->eta) || p->eta < 0) k = snprintf(buf, n, "unknown");
+    else k = snprintf(buf, n, p->eta < 10 ? "%.2g s" : "%.0f s", p->eta);
+    if (p->eta_basis && k > 0 && (size_t)k < n) snprintf(buf + k, n - (size_t)k, " (%s)", p->eta_basis);
     return buf;
 }
 
 static void term_progress(const col_progress *p, void *user)
 {
     (void)user;
-    char eb[32];
+    char eb[128];
     if (p->final) fprintf(stderr, "\n");
     else if (p->task[0] == 'm')
         fprintf(stderr, "\r  preparing the medium: %zu particles, step %6d, largest overlap %.3g a (target %.3g)   ",
                 p->particles, p->step, p->overlap, p->target);
     else
-        fprintf(stderr, "\r  t = %8.3f  N = %8zu  %s/chi = %6.3f  %8.0f steps/s  ETA %8s%s%s%s\033[K", p->t, p->active,
-                p->channel ? "L" : "R", p->size_chi, p->steps_per_s, eta_text(p->eta, eb, sizeof eb), p->eta_basis ? " (" : "",
-                p->eta_basis ? p->eta_basis : "", p->eta_basis ? ")" : "");
+        fprintf(stderr, "\r  t = %8.3f  N = %8zu  %s/chi = %6.3f  %8.0f steps/s  ETA %8s\033[K", p->t, p->active,
+                p->channel ? "L" : "R", p->size_chi, p->steps_per_s, eta_text(p, eb, sizeof eb));
     fflush(stderr);
 }
 
@@ -49,7 +51,7 @@ static void term_progress(const col_progress *p, void *user)
 static void log_progress(const col_progress *p, void *user)
 {
     colony_terminal *t = user;
-    char eb[32];
+    char eb[128];
     const double now = wall_now();
     if (t->start == 0) t->start = t->last = now;
     if (p->final || now - t->last < t->every) return;
@@ -58,10 +60,9 @@ static void log_progress(const col_progress *p, void *user)
         fprintf(stderr, "colony: progress: %.0f s: preparing the medium: %zu particles, step %d, largest overlap %.3g a "
                         "(target %.3g)\n", now - t->start, p->particles, p->step, p->overlap, p->target);
     else
-        fprintf(stderr, "colony: progress: %.0f s: t = %.4g, N = %zu, %s/chi = %.4g, %.0f steps/s, ETA %s%s%s%s\n",
+        fprintf(stderr, "colony: progress: %.0f s: t = %.4g, N = %zu, %s/chi = %.4g, %.0f steps/s, ETA %s\n",
                 now - t->start, p->t, p->active, p->channel ? "L" : "R", p->size_chi, p->steps_per_s,
-                eta_text(p->eta, eb, sizeof eb),
-                p->eta_basis ? " (" : "", p->eta_basis ? p->eta_basis : "", p->eta_basis ? ")" : "");
+                eta_text(p, eb, sizeof eb));
     fflush(stderr);
 }
 

@@ -66,6 +66,13 @@ static void usage_run(FILE *f)
             "  1    the run failed (an instability, a full disk, ...): /run/status says why\n");
 }
 
+/* --check's last line where the scene's wall_time ends the run before its estimate does; 0 */
+static int print_wall_time_first(const col_scene *sc, double wall)
+{
+    if (sc->wall_time > 0 && wall > sc->wall_time) printf("estimate: wall_time = %g s stops the run first\n", sc->wall_time);
+    return 0;
+}
+
 /* colony run --check: what the scene asks for, as the run would take it, its initial state built, and an
  * estimate of the run (sim/estimate.c) with the wall time from a measured force evaluation. */
 static int print_check(const col_scene *sc, const col_reporter *rep, int adaptive, col_err *e)
@@ -136,17 +143,14 @@ static int print_check(const col_scene *sc, const col_reporter *rep, int adaptiv
         printf("estimate: ~%.3g particle force evaluations x %.3g ns each (a bare force evaluation measured now at %d "
                "thread%s: whole steps at this dt fail on a dense packing: %s) = ~%.3g s of wall time\n",
                est.work, 1e9 * per_eval, most, most > 1 ? "s" : "", me.msg, wall);
-        if (sc->wall_time > 0 && wall > sc->wall_time) printf("estimate: wall_time = %g s stops the run first\n", sc->wall_time);
-        return 0;
+        return print_wall_time_first(sc, wall);
     }
     const double wall = est.particle_time * sec;
     printf("estimate: ~%.3g particle-t* (cells weighted by their contacts) x %.3g us each (whole steps of %s on a "
            "dense packing at these parameters, measured now at %d thread%s%s) = ~%.3g s of wall time\n",
            est.particle_time, 1e6 * sec, in ? in->name : "?", threads, threads > 1 ? "s" : "",
            adaptive && most > 1 ? (threads > 1 ? ", faster than 1" : ", faster than all cores") : "", wall);
-    if (sc->wall_time > 0 && wall > sc->wall_time)
-        printf("estimate: wall_time = %g s stops the run first\n", sc->wall_time);
-    return 0;
+    return print_wall_time_first(sc, wall);
 }
 
 static volatile int interrupted; /* the signal that stopped the run, 0 while none */

@@ -28,6 +28,8 @@ while [ $# -gt 0 ]; do
     *) echo "bench/eta.sh: unknown argument '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
+[[ $every =~ ^[0-9]*\.?[0-9]+$ ]] && awk -v e="$every" 'BEGIN{exit !(e > 0)}' ||
+  { echo "bench/eta.sh: --every '$every': expected a positive number of seconds" >&2; exit 2; }
 [ ${#cases[@]} -gt 0 ] || cases=(stiff medium)
 bin=${COLONY_BIN:-./build/colony}
 [ -x "$bin" ] || { echo "bench/eta.sh: $bin: build colony first (README)" >&2; exit 1; }

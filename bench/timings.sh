@@ -15,6 +15,9 @@ bin=${COLONY_BIN:-./build/colony}
 [ -x "$bin" ] || { echo "bench/timings.sh: $bin: build colony first (README)" >&2; exit 1; }
 scenes=("$@")
 [ ${#scenes[@]} -gt 0 ] || scenes=(scenes/*.ini)
+for sc in "${scenes[@]}"; do # every scene checked before out/bench/timings.tsv is rewritten
+  [ -f "$sc" ] || { echo "bench/timings.sh: $sc: no such scene" >&2; exit 2; }
+done
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 mkdir -p out/bench
@@ -23,7 +26,6 @@ mkdir -p out/bench
   printf "%-28s %9s %8s %9s %11s %10s %11s  %s\n" scene wall_s steps cells particles check_s check/wall threads
 } | tee out/bench/timings.tsv
 for sc in "${scenes[@]}"; do
-  [ -f "$sc" ] || { echo "bench/timings.sh: $sc: no such scene" >&2; exit 2; }
   name=$(basename "$sc" .ini)
   log=out/bench/timings_$name.log
   check=$("$bin" run "$sc" --check | sed -n 's/.*= ~\([0-9.e+-]*\) s of wall time.*/\1/p')

@@ -14,7 +14,7 @@
 #include "health.h"
 
 #include <math.h>
-#include <time.h>
+#include <omp.h>
 
 /* What both kernels do with a cell's sums: mobility, wall push, growth rate, and the step's health test. */
 typedef struct {
@@ -160,13 +160,6 @@ void col_forces_subset(col_sim *s, const int *idx, size_t m)
     }
 }
 
-static double wall_now(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
-
 static int forces_timed(col_sim *s, int allow_sort, col_err *e)
 {
     if (s->grid_when_dividing && s->nl.streak >= 2) {
@@ -184,9 +177,9 @@ static int forces_timed(col_sim *s, int allow_sort, col_err *e)
 static int forces(col_sim *s, int allow_sort, col_err *e)
 {
     s->force_evals++;
-    const double t0 = wall_now();
+    const double t0 = omp_get_wtime();
     const int rc = forces_timed(s, allow_sort, e);
-    s->eval_wall += wall_now() - t0, s->eval_cells += (double)s->n;
+    s->eval_wall += omp_get_wtime() - t0, s->eval_cells += (double)s->n;
     return rc;
 }
 

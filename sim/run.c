@@ -84,7 +84,7 @@ static void eta_sample_add(eta_state *q, double wall, double t, double size_chi,
     q->s[q->n++] = (eta_sample){wall, t, size_chi, q->particle_time, f};
 }
 
-/* seconds left, and in *basis what they rest on while uncertain (NULL once the window is a quarter of the run) */
+/* seconds left, and in *basis what they rest on while uncertain (NULL after the run's first quarter) */
 static double eta_of(eta_state *q, const col_scene *sc, const col_sim *s, double wall, double f, const char **basis)
 {
     const int channel = s->geometry == COL_GEOM_CHANNEL;

@@ -52,6 +52,9 @@ static double rate_of(const col_threads *c, int level)
     return c->wall_sum[level] > 0 ? c->work_sum[level] / c->wall_sum[level] : 0;
 }
 
+/* A new hold or trial window from now. */
+static void window_start(col_threads *c, double now) { c->p_work = 0, c->p_wall = 0, c->p_steps = 0, c->p_t0 = now; }
+
 /* Start running a level: its old sums decay for the time it did not run. */
 static void run_level(col_threads *c, int level, double now)
 {
@@ -61,7 +64,7 @@ static void run_level(col_threads *c, int level, double now)
     }
     if (level != c->run) c->left[c->run] = now;
     c->run = level;
-    c->p_work = 0, c->p_wall = 0, c->p_steps = 0, c->p_t0 = now;
+    window_start(c, now);
     c->d_work = 0, c->d_wall = 0, c->d_t0 = now;
     omp_set_num_threads(count_of(c, level));
 }
@@ -114,7 +117,7 @@ void col_threads_after_step(col_threads *c, double work, double work_wall, size_
     if (n <= c->min_cells) { /* serial loops: nothing to measure, and the hold waits */
         if (c->trial) hold_level(c, c->cur, now);
         c->until = now + c->hold;
-        c->p_work = 0, c->p_wall = 0, c->p_steps = 0, c->p_t0 = now;
+        window_start(c, now);
         return;
     }
     const double f = exp(-dw / COL_THREADS_TAU);
@@ -141,7 +144,7 @@ void col_threads_after_step(col_threads *c, double work, double work_wall, size_
             /* more threads than free cores: the trial would only measure the scheduler; look again soon */
             c->skipped++;
             c->until = now + 2 * COL_THREADS_HOLD_MIN;
-            c->p_work = 0, c->p_wall = 0, c->p_steps = 0, c->p_t0 = now;
+            window_start(c, now);
             return;
         }
         const double len = COL_THREADS_TRIAL * c->hold;
