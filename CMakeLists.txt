@@ -12,6 +12,8 @@ endif()
 # scalar and vector versions (sim/pair_kernel.c) give the same bits with either compiler
 add_compile_options(-Wall -Wextra -fno-math-errno -ffp-contract=off)
 add_compile_definitions(_GNU_SOURCE)
+# the internal headers by their room: "sim/run.h", "render/render.h" (include/ holds only the public API)
+include_directories(${CMAKE_SOURCE_DIR})
 # The libFuzzer harnesses of tests/fuzz (scripts/fuzz.sh configures them: CC=clang, -DCOLONY_FUZZ=ON): then
 # everything is built with AddressSanitizer, UBSan and the coverage the fuzzer follows
 option(COLONY_FUZZ "build the libFuzzer harnesses of tests/fuzz (needs clang)" OFF)
@@ -22,6 +24,10 @@ if(COLONY_FUZZ)
 endif()
 # -O3 with -march=native would make results machine-specific; plain -O2 keeps one binary's bits reproducible
 set(CMAKE_C_FLAGS_RELEASE "-O2")
+# the libraries go into the Python module too (a shared object): position-independent, with calls between their
+# own functions bound and inlined as in a program (-fno-semantic-interposition), so that the code is the same
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+add_compile_options(-fno-semantic-interposition)
 
 find_package(OpenMP REQUIRED COMPONENTS C)
 find_package(PkgConfig REQUIRED)
@@ -44,7 +50,7 @@ pkg_check_modules(FT REQUIRED IMPORTED_TARGET freetype2)
 add_library(colony_err STATIC ${CMAKE_SOURCE_DIR}/sim/error.c)
 target_include_directories(colony_err PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include/colony>)
 
-file(GLOB COLONY_SIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/sim/*.c)
+file(GLOB COLONY_SIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/sim/*.c ${CMAKE_SOURCE_DIR}/api/*.c)
 list(REMOVE_ITEM COLONY_SIM_SOURCES ${CMAKE_SOURCE_DIR}/sim/error.c)
 add_library(colony_sim STATIC ${COLONY_SIM_SOURCES})
 # The grid path's and the subset's per-cell sums (forces.c) may be vectorised along a row (reassociated):
@@ -74,9 +80,12 @@ if(EGL_FOUND)
 endif()
 message(STATUS "GL backends: ${EGL_FOUND}${OSMESA_FOUND} (EGL ${EGL_VERSION}, OSMesa ${OSMESA_VERSION})")
 
-add_executable(colony app/main.c app/report.c app/run_cmd.c app/join_cmd.c app/opts.c app/render_cmd.c app/picture.c app/movie_cmd.c app/decorate.c app/insitu.c app/panel_cmd.c app/sweep.c app/sweep_cmd.c app/sweep_mpi.c app/export_cmd.c app/theory_cmd.c app/analyze_cmd.c bench/throughput.c bench/accuracy.c bench/render.c)
+# the pictures of frames (cells into discs, views, legends), the colony command's and the Python module's
+add_library(colony_pictures STATIC app/picture.c app/decorate.c)
+target_link_libraries(colony_pictures PUBLIC colony_sim colony_render)
+add_executable(colony app/main.c app/report.c app/run_cmd.c app/join_cmd.c app/opts.c app/render_cmd.c app/movie_cmd.c app/insitu.c app/panel_cmd.c app/sweep.c app/sweep_cmd.c app/sweep_mpi.c app/export_cmd.c app/theory_cmd.c app/analyze_cmd.c bench/throughput.c bench/accuracy.c bench/render.c)
 target_include_directories(colony PRIVATE ${CMAKE_SOURCE_DIR}/bench)
-target_link_libraries(colony PRIVATE colony_sim colony_render)
+target_link_libraries(colony PRIVATE colony_pictures colony_sim colony_render)
 # MPI is optional: with it, colony sweep under mpirun/srun spreads its runs over the ranks (app/sweep_mpi.c)
 find_package(MPI COMPONENTS C QUIET)
 if(MPI_C_FOUND)
@@ -94,8 +103,8 @@ include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 install(TARGETS colony_sim colony_err EXPORT colonyTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS colony RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# include/ is the public API and nothing else (colony.h, its errors, the continuum theory)
 file(GLOB COLONY_PUBLIC_HEADERS ${CMAKE_SOURCE_DIR}/include/*.h)
-list(REMOVE_ITEM COLONY_PUBLIC_HEADERS ${CMAKE_SOURCE_DIR}/include/colony_render.h) # the renderer is the app's
 install(FILES ${COLONY_PUBLIC_HEADERS} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/colony)
 install(EXPORT colonyTargets NAMESPACE colony:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/colony)
 configure_package_config_file(${CMAKE_SOURCE_DIR}/cmake/colonyConfig.cmake.in ${CMAKE_BINARY_DIR}/colonyConfig.cmake
@@ -103,6 +112,21 @@ configure_package_config_file(${CMAKE_SOURCE_DIR}/cmake/colonyConfig.cmake.in ${
 write_basic_package_version_file(${CMAKE_BINARY_DIR}/colonyConfigVersion.cmake COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_BINARY_DIR}/colonyConfig.cmake ${CMAKE_BINARY_DIR}/colonyConfigVersion.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/colony)
+
+# the Python module (python/): Debian's python3-dev and python3-numpy
+option(COLONY_PYTHON "build the Python module colony (python3-dev, python3-numpy)" ON)
+if(COLONY_PYTHON)
+  if(NOT Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3) # Debian's, which has python3-numpy: not a pyenv or venv python3 in PATH
+  endif()
+  find_package(Python3 COMPONENTS Interpreter Development.Module NumPy)
+  if(Python3_FOUND)
+    add_subdirectory(python)
+    message(STATUS "Python module colony: ${Python3_EXECUTABLE} ${Python3_VERSION}, numpy ${Python3_NumPy_VERSION}")
+  else()
+    message(STATUS "Python module colony not built: no Python 3 with its headers and numpy (python3-dev, python3-numpy)")
+  endif()
+endif()
 
 enable_testing()
 add_subdirectory(tests)

@@ -1,7 +1,7 @@
 /* colony analyze: measure from a run what the theory predicts, in the theory's units (chi, u0, d_c, p_c),
  * with the prediction beside each measurement; CSV on stdout, or the headline numbers as JSON. */
 #include "app.h"
-#include "colony_analysis.h"
+#include "sim/analysis.h"
 
 #include <math.h>
 #include <stdarg.h>

@@ -1,9 +1,9 @@
 /* The colony command (app/): its subcommands, their option parser and what they share. */
 #ifndef COLONY_APP_H
 #define COLONY_APP_H
-#include "colony_analysis.h"
-#include "colony_render.h"
-#include "colony_run.h"
+#include "sim/analysis.h"
+#include "render/render.h"
+#include "sim/run.h"
 
 /* What a command shows on stderr (app/report.c). */
 typedef struct colony_terminal {
@@ -191,6 +191,12 @@ typedef struct colony_discset {
 int colony_discset_fill(colony_discset *ds, const col_frame *fr, const char *field, const char *cmap_name,
                         const double *range, float outline_px, col_err *e);
 void colony_discset_free(colony_discset *ds);
+/* A frame drawn as colony render draws it: the height from the colony's aspect when pic->h is 0 (both sizes made
+ * even, into pic), the discs coloured by pic->field, the view fitted, the legend and scale bar unless bare, the
+ * front's mode with pic->sinusoid (*sinusoid_rc 1: the front has none). *c is created unless given (a context of
+ * pic's size); im is allocated; the caller frees c, im and ds. */
+int colony_picture_draw(const col_frame *fr, colony_picture_opts *pic, colr_ctx **c, colr_image *im, colony_discset *ds,
+                        colr_view *v, int *sinusoid_rc, col_err *e);
 /* World rectangle showing the whole frame in a w x h image (channel: the full periodic width). */
 void colony_fit_view(const col_frame *fr, int w, int h, colr_view *v);
 void colony_fit_view_inner(const col_frame *fr, int w, int h, colr_view *v);
@@ -224,6 +230,7 @@ typedef struct colony_insitu {
     colr_ctx *ctx;
     colr_image im;
     colr_mp4 *mp4;          /* NULL: no movie */
+    const char *movie;      /* NULL: no movie */
     const char *frames_dir; /* NULL: no PNGs */
     const char *scene;
     colony_picture_opts pic;/* the picture and movie options (--color, --size, --fps, ...) */
@@ -232,11 +239,12 @@ typedef struct colony_insitu {
     double final_size;      /* > 0: the stop condition's R or L (a), for a view fixed over the whole movie */
     colony_discset ds;      /* reused from frame to frame */
 } colony_insitu;
-/* final_size > 0 fixes the view to a colony of that size (R free, L channel) unless pic->follow; 0 follows the
- * colony. A size given as W alone takes the height from that final extent (square without one). */
+/* The renders of a simulation (colony_options.on_frame), opened at its first frame: the scene's stop condition
+ * (stop_R_chi, stop_L_chi) fixes the view to a colony of that size unless pic->follow; without one the view
+ * follows the colony. A size given as W alone takes the height from that final extent (square without one). */
 int colony_insitu_open(colony_insitu *r, const char *movie, const char *frames_dir, const colony_picture_opts *pic,
-                       int channel, double width, const char *scene_text, double final_size, col_err *e);
-/* The col_run_opts.on_frame callback: render the state to the movie and/or a PNG. */
-int colony_insitu_frame(const col_sim *s, void *ctx, col_err *e);
+                       col_err *e);
+/* The colony_options.on_frame callback: render the state to the movie and/or a PNG. */
+int colony_insitu_frame(const colony_sim *sim, void *ctx, col_err *e);
 int colony_insitu_close(colony_insitu *r, col_err *e);
 #endif

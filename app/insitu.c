@@ -12,42 +12,57 @@
 #include <sys/stat.h>
 
 int colony_insitu_open(colony_insitu *r, const char *movie, const char *frames_dir, const colony_picture_opts *pic,
-                       int channel, double width, const char *scene_text, double final_size, col_err *e)
+                       col_err *e)
 {
     memset(r, 0, sizeof *r);
     r->pic = *pic;
     if (pic->rangep) r->pic.rangep = r->pic.range; /* its own copy, not the caller's */
-    r->final_size = pic->follow ? 0 : final_size;
+    r->movie = movie;
     r->frames_dir = frames_dir;
-    r->scene = scene_text;
-    int h = pic->h;
-    if (!h) /* W alone: the final extent's aspect, as colony render takes the colony's (square without one) */
-        h = channel && final_size > 0 ? (int)lround(pic->w * fmin(2.0, fmax(0.25, 1.04 * final_size / width))) : pic->w;
-    r->w = pic->w + (pic->w & 1), r->h = h + (h & 1);
     if (frames_dir && mkdir(frames_dir, 0777) != 0 && errno != EEXIST)
         return COL_FAIL(e, "%s: cannot create the frames folder: %s", frames_dir, strerror(errno));
-    COL_TRY(e, colr_ctx_create(&r->ctx, r->w, r->h, e));
-    COL_TRY(e, colr_image_alloc(&r->im, r->w, r->h, e));
-    if (movie) COL_TRY(e, colr_mp4_open(&r->mp4, movie, r->w, r->h, pic->fps, pic->crf, pic->preset, e));
     return 0;
 }
 
-int colony_insitu_frame(const col_sim *s, void *ctx, col_err *e)
+/* At the first frame: the picture's size and view from the simulation's scene (its stop condition fixes the
+ * extent), the GL context, the image and the movie. */
+static int start(colony_insitu *r, const colony_sim *sim, col_err *e)
+{
+    colony_state st;
+    colony_observe(sim, &st);
+    char v[64];
+    COL_TRY(e, colony_get(sim, st.channel ? "run.stop_L_chi" : "run.stop_R_chi", v, sizeof v, e));
+    const double final_size = strtod(v, NULL) * st.chi;
+    const colony_picture_opts *pic = &r->pic;
+    r->final_size = pic->follow ? 0 : final_size;
+    r->scene = colony_scene_text(sim);
+    int h = pic->h;
+    if (!h) /* W alone: the final extent's aspect, as colony render takes the colony's (square without one) */
+        h = st.channel && final_size > 0 ? (int)lround(pic->w * fmin(2.0, fmax(0.25, 1.04 * final_size / st.width))) : pic->w;
+    r->w = pic->w + (pic->w & 1), r->h = h + (h & 1);
+    COL_TRY(e, colr_ctx_create(&r->ctx, r->w, r->h, e));
+    COL_TRY(e, colr_image_alloc(&r->im, r->w, r->h, e));
+    if (r->movie) COL_TRY(e, colr_mp4_open(&r->mp4, r->movie, r->w, r->h, pic->fps, pic->crf, pic->preset, e));
+    return 0;
+}
+
+int colony_insitu_frame(const colony_sim *sim, void *ctx, col_err *e)
 {
     colony_insitu *r = ctx;
-    const size_t n = s->n;
+    if (!r->ctx) COL_TRY(e, start(r, sim, e));
+    colony_state st;
+    colony_observe(sim, &st);
     col_frame fr = {0};
-    fr.t = s->t, fr.n = n, fr.index = r->count;
-    fr.theta1 = s->theta1, fr.theta2 = s->theta2, fr.width = s->width, fr.channel = s->geometry == COL_GEOM_CHANNEL;
-    fr.type = s->type, fr.radius = s->a, fr.clone = s->clone, fr.overlap = s->d;
-    double *pos = malloc((2 * n + 1) * sizeof *pos), *vel = malloc((2 * n + 1) * sizeof *vel);
+    fr.t = st.t, fr.n = st.n, fr.index = r->count;
+    fr.theta1 = st.theta1, fr.theta2 = st.theta2, fr.width = st.width, fr.channel = st.channel;
+    colony_array pos, vel, rad, typ, clone, ovl;
     int rc = -1;
-    if (!pos || !vel) {
-        COL_FAIL(e, "out of memory rendering %zu cells", n);
+    if (colony_cells(sim, "position", &pos, e) || colony_cells(sim, "velocity", &vel, e) ||
+        colony_cells(sim, "radius", &rad, e) || colony_cells(sim, "type", &typ, e) ||
+        colony_cells(sim, "clone", &clone, e) || colony_cells(sim, "overlap", &ovl, e))
         goto done;
-    }
-    for (size_t i = 0; i < n; i++) pos[2 * i] = s->x[i], pos[2 * i + 1] = s->y[i], vel[2 * i] = s->vx[i], vel[2 * i + 1] = s->vy[i];
-    fr.pos = pos, fr.velocity = vel;
+    fr.pos = (double *)pos.data, fr.velocity = (double *)vel.data, fr.radius = (double *)rad.data;
+    fr.type = (uint8_t *)typ.data, fr.clone = (int64_t *)clone.data, fr.overlap = (double *)ovl.data;
     const colony_picture_opts *p = &r->pic;
     if (colony_discset_fill(&r->ds, &fr, p->field, p->cmap, p->rangep, p->outline ? 1.0f : 0.0f, e)) goto done;
     if (p->black) memset(r->ds.st.bg, 0, 3), memset(r->ds.st.outline_rgb, 0, 3);
@@ -57,10 +72,10 @@ int colony_insitu_frame(const col_sim *s, void *ctx, col_err *e)
         /* fixed view: a stand-in frame with the final extent (a disc of radius R about the current centre, or
          * the channel's width up to L) fitted like a real frame, so the scale stays put over the movie */
         double cx, cy;
-        const col_cells cells = col_cells_of_sim(s);
+        const col_cells cells = col_cells_of_frame(&fr);
         col_cells_centroid(&cells, &cx, &cy);
         const double R = r->final_size + 1;
-        double box[8] = {cx - R, cy - R, cx + R, cy + R, 0, 0, s->width, R};
+        double box[8] = {cx - R, cy - R, cx + R, cy + R, 0, 0, fr.width, R};
         const double rad[4] = {1, 1, 1, 1};
         const uint8_t typ[4] = {0, 0, 0, 0};
         col_frame ext = fr;
@@ -80,7 +95,7 @@ int colony_insitu_frame(const col_sim *s, void *ctx, col_err *e)
     if (r->frames_dir) {
         char path[1400], tbuf[64];
         snprintf(path, sizeof path, "%s/frame_%05zu.png", r->frames_dir, r->count);
-        snprintf(tbuf, sizeof tbuf, "%.17g", s->t);
+        snprintf(tbuf, sizeof tbuf, "%.17g", fr.t);
         const char *keys[] = {"Software", "colony:scene", "colony:time", "colony:color"};
         const char *vals[] = {"colony " COL_VERSION, r->scene ? r->scene : "", tbuf, p->field};
         if (colr_png_write(path, &r->im, keys, vals, 4, e)) goto done;
@@ -88,7 +103,6 @@ int colony_insitu_frame(const col_sim *s, void *ctx, col_err *e)
     r->count++;
     rc = 0;
 done:
-    free(pos), free(vel);
     return rc ? col_err_push(e, __func__, __LINE__) : 0;
 }
 

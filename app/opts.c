@@ -261,12 +261,6 @@ int colony_opt_list(colony_opts *o, double *out, int min, int max, col_range r, 
     return n + 1;
 }
 
-colony_picture_opts colony_picture_defaults(const char *cmd, unsigned groups)
-{
-    return (colony_picture_opts){.groups = groups, .cmd = cmd, .field = "size", .w = 1024, .fps = 10, .crf = 20,
-                                 .preset = "veryfast", .frame = -1, .at = NAN};
-}
-
 int colony_opt_field(colony_opts *o, const char **field)
 {
     static const char *const fields[] = {"size", "overlap", "speed", "vradial", "type", "clone", NULL};

@@ -1,8 +1,8 @@
 /* colony render: one stored frame to a PNG. This is where cells become discs: the colour field of each
  * cell is computed here, in the scaled units of the theory, and handed to the renderer as values. */
 #include "app.h"
-#include "colony_render.h"
-#include "colony_run.h"
+#include "render/render.h"
+#include "sim/run.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -55,24 +55,13 @@ int colony_cmd_render(int argc, char **argv)
         col_err_print(&e, "colony");
         return 1;
     }
-    if (!pic.h) pic.h = colony_default_height(&fr, pic.w); /* from the colony's aspect */
-    pic.w += pic.w & 1, pic.h += pic.h & 1; /* even sizes: movies need them, images do not mind */
     int rc = 1;
     colony_discset ds = {0};
     colr_ctx *c = NULL;
     colr_image im = {0};
-    if (colony_discset_fill(&ds, &fr, pic.field, pic.cmap, pic.rangep, pic.outline ? 1.0f : 0.0f, &e)) {
-        col_err_print(&e, "colony");
-        goto done;
-    }
     colr_view v;
-    const int bp = pic.bare ? 0 : colony_band_px(pic.h);
-    colony_fit_view_bands(&fr, pic.w, pic.h, 2 * bp, 5 * bp, &v);
-    if (pic.black) memset(ds.st.bg, 0, 3), memset(ds.st.outline_rgb, 0, 3);
     int sin_rc = 0;
-    if (colr_ctx_create(&c, pic.w, pic.h, &e) || colr_image_alloc(&im, pic.w, pic.h, &e) || colr_draw_discs(c, &ds.d, &v, &ds.st, &im, &e) ||
-        (pic.sinusoid && (sin_rc = colony_draw_front_mode(&im, &fr, &v, &e)) < 0) ||
-        (!pic.bare && colony_decorate(&im, &fr, pic.field, &ds, &v, &e))) {
+    if (colony_picture_draw(&fr, &pic, &c, &im, &ds, &v, &sin_rc, &e)) {
         col_err_print(&e, "colony");
         goto done;
     }

@@ -238,22 +238,22 @@ int colony_cmd_run(int argc, char **argv)
         free(sets);
         return 2;
     }
-    col_scene sc;
     col_err e = {0};
-    int lrc;
-    if (restart) {
-        char name[1100];
-        snprintf(name, sizeof name, "%s[scene_source]", restart);
-        lrc = col_scene_load_run(&sc, restart, name, sets, nsets, &e);
-    } else {
-        lrc = col_scene_load(&sc, scene, sets, nsets, &e);
-    }
-    if (lrc) {
-        col_err_print(&e, "colony");
-        free(sets);
-        return 2;
-    }
-    if (check) {
+    if (check) { /* what the run would cost: the scene alone, nothing is run */
+        col_scene sc;
+        int lrc;
+        if (restart) {
+            char name[1100];
+            snprintf(name, sizeof name, "%s[scene_source]", restart);
+            lrc = col_scene_load_run(&sc, restart, name, sets, nsets, &e);
+        } else {
+            lrc = col_scene_load(&sc, scene, sets, nsets, &e);
+        }
+        if (lrc) {
+            col_err_print(&e, "colony");
+            free(sets);
+            return 2;
+        }
         const col_reporter rep = colony_terminal_reporter(&term);
         const int crc = print_check(&sc, &rep, threads_from == NULL, &e);
         if (crc) col_err_print(&e, "colony");
@@ -265,18 +265,16 @@ int colony_cmd_run(int argc, char **argv)
     sa.sa_handler = on_signal;
     sigaction(SIGINT, &sa, NULL);
     sigaction(SIGTERM, &sa, NULL);
-    col_run_opts o = {.out_path = no_output ? NULL : out, .report = colony_terminal_reporter(&term),
-                      .restart = restart, .restart_frame = restart_frame, .interrupt = &interrupted,
-                      .threads = threads_from ? nthreads : 0, .threads_from = threads_from};
+    /* the run itself through the public API (include/colony.h), as any program runs one */
+    colony_options o = {.sets = (const char *const *)sets, .nsets = nsets, .output = no_output ? NULL : out,
+                        .report = colony_terminal_reporter(&term), .interrupt = &interrupted,
+                        .threads = threads_from ? nthreads : 0, .threads_from = threads_from};
     colony_insitu ins;
     int have_ins = 0;
     if (movie || frames) {
-        const double chi_sc = col_chi(sc.theta1);
-        const double final_size = sc.geometry == COL_GEOM_CHANNEL ? sc.stop_L_chi * chi_sc : sc.stop_R_chi * chi_sc;
-        if (colony_insitu_open(&ins, movie, frames, &pic, sc.geometry == COL_GEOM_CHANNEL, sc.width, sc.text, final_size, &e)) {
+        if (colony_insitu_open(&ins, movie, frames, &pic, &e)) {
             col_err_print(&e, "colony");
             colony_insitu_close(&ins, &e);
-            col_scene_free(&sc);
             free(sets);
             return 1;
         }
@@ -284,8 +282,21 @@ int colony_cmd_run(int argc, char **argv)
         o.on_frame = colony_insitu_frame;
         o.on_frame_ctx = &ins;
     }
-    col_run_result r;
-    int rc = col_run(&sc, &o, &r, &e);
+    colony_sim *sim;
+    int rc = restart ? colony_restart(&sim, restart, restart_frame, &o, &e) : colony_open(&sim, scene, &o, &e);
+    if (rc && e.status == 2) { /* the scene (or the run's) is not one to run */
+        col_err_print(&e, "colony");
+        if (have_ins) colony_insitu_close(&ins, &e);
+        free(sets);
+        return 2;
+    }
+    char stop[64] = "";
+    if (!rc) {
+        rc = colony_run(sim, &e);
+        snprintf(stop, sizeof stop, "%s", colony_stopped(sim) ? colony_stopped(sim) : "");
+        col_err ce = {0};
+        if (colony_close(sim, rc ? NULL : &ce) && !rc) e = ce, rc = -1;
+    }
     if (rc) col_err_print(&e, "colony");
     if (have_ins) {
         col_err e2 = {0};
@@ -307,9 +318,8 @@ int colony_cmd_run(int argc, char **argv)
             fprintf(stderr, "colony: %s and %s.hdf5 describe its frames for ParaView and meshio\n", xmf, xmf);
         }
     }
-    col_scene_free(&sc);
     free(sets);
     if (interrupted) return 128 + interrupted;
     if (rc) return e.status ? e.status : 1;
-    return !strcmp(r.stop_reason, "wall_time") ? COLONY_EXIT_WALL_TIME : 0;
+    return !strcmp(stop, "wall_time") ? COLONY_EXIT_WALL_TIME : 0;
 }

@@ -481,36 +481,38 @@ static const char *base_name_of(const char *p)
     return s ? s + 1 : p;
 }
 
-static int is_done(const char *status)
-{
-    return !strcmp(status, "t_end") || !strcmp(status, "stop_R_chi") || !strcmp(status, "stop_L_chi") ||
-           !strcmp(status, "max_cells");
-}
-
 /* t, active cells and size of a run's last frame into r */
 static void summary_of(const char *path, colony_job_result *r)
 {
-    col_frame fr;
+    colony_file *f;
+    colony_frame *fr;
     col_err e = {0};
-    if (col_h5_read_frame(path, -1, &fr, &e)) return;
-    col_cells c = col_cells_of_frame(&fr);
-    size_t active = 0;
-    for (size_t i = 0; i < fr.n; i++) active += fr.type[i] == COL_ACTIVE;
-    r->t = fr.t, r->cells = (double)active, r->size_chi = col_cells_size(&c) / col_chi(fr.theta1);
-    col_frame_free(&fr);
+    if (colony_file_open(&f, path, &e)) return;
+    if (colony_file_frame(f, -1, &fr, &e) == 0) {
+        colony_state st;
+        colony_frame_observe(fr, &st);
+        r->t = st.t, r->cells = (double)st.active, r->size_chi = st.size_chi;
+        colony_frame_free(fr);
+    }
+    colony_file_close(f);
 }
 
 /* the outcome a finished file records */
 static void outcome_of(const char *path, const char *status, colony_job_result *r)
 {
-    if (is_done(status)) r->status = COLONY_JOB_DONE, r->exit = COLONY_EXIT_DONE, r->message[0] = 0;
-    else if (!strcmp(status, "wall_time"))
+    switch (colony_status_outcome(status)) {
+    case COLONY_RUN_DONE: r->status = COLONY_JOB_DONE, r->exit = COLONY_EXIT_DONE, r->message[0] = 0; break;
+    case COLONY_RUN_WALL_TIME:
         r->status = COLONY_JOB_INTERRUPTED, r->exit = COLONY_EXIT_WALL_TIME, snprintf(r->message, sizeof r->message, "stopped by wall_time");
-    else if (!strcmp(status, "interrupted")) /* by a signal the file does not record */
+        break;
+    case COLONY_RUN_INTERRUPTED: /* by a signal the file does not record */
         r->status = COLONY_JOB_INTERRUPTED, r->exit = -1, snprintf(r->message, sizeof r->message, "interrupted");
-    else if (!strcmp(status, "running")) /* a killed run's file */
+        break;
+    case COLONY_RUN_RUNNING: /* a killed run's file */
         r->status = COLONY_JOB_INTERRUPTED, r->exit = -1, snprintf(r->message, sizeof r->message, "killed: the next sweep continues it");
-    else r->status = COLONY_JOB_FAILED, r->exit = COLONY_EXIT_FAILED, snprintf(r->message, sizeof r->message, "%s", status);
+        break;
+    default: r->status = COLONY_JOB_FAILED, r->exit = COLONY_EXIT_FAILED, snprintf(r->message, sizeof r->message, "%s", status);
+    }
     summary_of(path, r);
 }
 
@@ -555,22 +557,29 @@ static int consolidate(const job_paths *p, const char *base, const char *cont, c
 }
 
 static int run_one(const colony_sweep *sw, int j, const char *restart, long frame, const char *out,
-                   const volatile int *interrupt, col_run_result *res, col_err *e)
+                   const volatile int *interrupt, char *stop, size_t nstop, col_err *e)
 {
-    col_scene sc;
+    /* the sweep shares out the cores (--jobs x --threads): each run keeps its count */
+    colony_options o = {.output = out, .interrupt = interrupt, .threads = omp_get_max_threads(),
+                        .threads_from = "colony sweep"};
+    colony_sim *sim;
     if (restart) {
         /* the run's own scene text and overrides, named as its first part named it (the sweep's scene): the
          * joined file's attributes are then those of an uninterrupted run */
-        COL_TRY(e, col_scene_load_run(&sc, restart, sw->scene, NULL, 0, e));
+        o.scene_name = sw->scene;
+        if (colony_restart(&sim, restart, frame, &o, e)) {
+            e->status = 0; /* not the scene's fault (exit 2): a file that cannot go on is a failed job */
+            return col_err_push(e, __func__, __LINE__);
+        }
     } else {
-        COL_TRY(e, col_scene_load(&sc, sw->scene, sw->jobs[j].sets, sw->jobs[j].nsets, e));
+        o.sets = (const char *const *)sw->jobs[j].sets, o.nsets = sw->jobs[j].nsets;
+        COL_TRY(e, colony_open(&sim, sw->scene, &o, e));
     }
-    /* the sweep shares out the cores (--jobs x --threads): each run keeps its count */
-    col_run_opts o = {.out_path = out, .restart = restart, .restart_frame = frame, .interrupt = interrupt,
-                      .threads = omp_get_max_threads(), .threads_from = "colony sweep"};
-    const int rc = col_run(&sc, &o, res, e);
-    col_scene_free(&sc);
-    return rc;
+    int rc = colony_run(sim, e);
+    snprintf(stop, nstop, "%s", colony_stopped(sim) ? colony_stopped(sim) : "");
+    col_err ce = {0};
+    if (colony_close(sim, rc ? NULL : &ce) && !rc) *e = ce, rc = -1;
+    return rc ? col_err_push(e, __func__, __LINE__) : 0;
 }
 
 
@@ -612,22 +621,23 @@ void colony_sweep_execute(const colony_sweep *sw, int j, const char *dir, int re
         if (exists(p.run)) remove(p.run); /* an earlier complete file (a failed run being retried): the part is newer */
         if (rename(p.part, p.prev) == 0) restart = p.prev;
     } else if (exists(p.run) && col_h5_read_status(p.run, status, sizeof status, &e) == 0) {
-        if (!strcmp(status, "interrupted") || !strcmp(status, "wall_time")) restart = p.run, frame = -2;
-        else if (!strcmp(status, "running")) restart = p.run, frame = -1; /* killed: only an older sweep leaves one */
-        else if (is_done(status) || !retry) { /* nothing to do: its outcome as the file says */
+        const colony_outcome oc = colony_status_outcome(status);
+        if (oc == COLONY_RUN_INTERRUPTED || oc == COLONY_RUN_WALL_TIME) restart = p.run, frame = -2;
+        else if (oc == COLONY_RUN_RUNNING) restart = p.run, frame = -1; /* killed: only an older sweep leaves one */
+        else if (oc == COLONY_RUN_DONE || !retry) { /* nothing to do: its outcome as the file says */
             outcome_of(p.run, status, r);
             return;
         }
     }
     memset(&e, 0, sizeof e);
-    col_run_result res;
+    char stop[64] = "";
     int rc;
     char note[200] = "";
     if (restart) {
-        rc = run_one(sw, j, restart, frame, p.cont, interrupt, &res, &e);
+        rc = run_one(sw, j, restart, frame, p.cont, interrupt, stop, sizeof stop, &e);
         if (rc && !exists(p.cont) && !exists(p.contpart)) { /* that frame is no restart point: the latest one */
             memset(&e, 0, sizeof e);
-            rc = run_one(sw, j, restart, COL_RESTART_LATEST, p.cont, interrupt, &res, &e);
+            rc = run_one(sw, j, restart, COL_RESTART_LATEST, p.cont, interrupt, stop, sizeof stop, &e);
         }
         if (rc && !exists(p.cont) && !exists(p.contpart)) {
             /* no restart point at all (killed as it was created): start afresh, and say so */
@@ -635,13 +645,13 @@ void colony_sweep_execute(const colony_sweep *sw, int j, const char *dir, int re
             if (restart == p.prev) remove(p.prev);
             memset(&e, 0, sizeof e);
             restart = NULL;
-            rc = run_one(sw, j, NULL, 0, p.run, interrupt, &res, &e);
+            rc = run_one(sw, j, NULL, 0, p.run, interrupt, stop, sizeof stop, &e);
         } else if (exists(p.cont)) {
             col_err je = {0};
             if (consolidate(&p, restart, p.cont, &je) && !rc) e = je, rc = -1;
         }
     } else {
-        rc = run_one(sw, j, NULL, 0, p.run, interrupt, &res, &e);
+        rc = run_one(sw, j, NULL, 0, p.run, interrupt, stop, sizeof stop, &e);
     }
     r->wall_s = colony_sweep_now() - t0;
     if (rc) {
@@ -652,7 +662,7 @@ void colony_sweep_execute(const colony_sweep *sw, int j, const char *dir, int re
         return;
     }
     const double wall = r->wall_s;
-    outcome_of(p.run, res.stop_reason, r);
+    outcome_of(p.run, stop, r);
     r->wall_s = wall;
     /* NAME.xmf beside it, as colony run writes one (ParaView, meshio); a failure to is said, not fatal */
     char xmf[4200];
@@ -664,7 +674,7 @@ void colony_sweep_execute(const colony_sweep *sw, int j, const char *dir, int re
         snprintf(m, sizeof m, "%s%.270s", note, r->message);
         snprintf(r->message, sizeof r->message, "%s", m);
     }
-    if (!strcmp(res.stop_reason, "interrupted") && interrupt && *interrupt) r->exit = COLONY_EXIT_SIGNAL + *interrupt;
+    if (!strcmp(stop, "interrupted") && interrupt && *interrupt) r->exit = COLONY_EXIT_SIGNAL + *interrupt;
 }
 
 /* ---------- the manifest ---------- */

@@ -2,7 +2,7 @@
  * encode rate, at a given size. Discs are a dense random packing of radii in [0.7, 1] filling the view,
  * as a colony of N cells would. */
 #include "bench.h"
-#include "colony_render.h"
+#include "render/render.h"
 
 #include <math.h>
 #include <omp.h>

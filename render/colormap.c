@@ -1,5 +1,5 @@
 /* Colour maps: lookup and interpolation over the generated 256-entry tables. */
-#include "colony_render.h"
+#include "render.h"
 
 #include <math.h>
 #include <string.h>

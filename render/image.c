@@ -1,5 +1,5 @@
 /* RGB images in memory. */
-#include "colony_render.h"
+#include "render.h"
 
 #include <stdlib.h>
 #include <string.h>

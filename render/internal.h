@@ -4,7 +4,7 @@
 
 #include "gl.h"
 
-#include "colony_render.h"
+#include "render.h"
 
 struct colr_ctx {
     int w, h;                 /* largest image it can draw */

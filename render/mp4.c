@@ -2,7 +2,7 @@
  * per frame in the codec time base rescaled to the stream's, the encoder drained at the end, stream
  * parameters copied after the encoder is opened, +faststart. FFmpeg 5.1's doc/examples/encode_video.c and
  * muxing.c are the reference for this loop. */
-#include "colony_render.h"
+#include "render.h"
 
 #include <libavcodec/avcodec.h>
 #include <libavformat/avformat.h>

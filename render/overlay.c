@@ -1,6 +1,6 @@
 /* Figure furniture drawn on the read-back image: a colour legend with ticks and a title, a scale bar,
  * and lines of text. Sizes scale with the image height so that panels and movies stay legible. */
-#include "colony_render.h"
+#include "render.h"
 
 #include <math.h>
 #include <stdio.h>

@@ -1,5 +1,5 @@
 /* PNG files through libpng: 8-bit RGB, with the scene, time and colour field in tEXt chunks. */
-#include "colony_render.h"
+#include "render.h"
 
 #include <errno.h>
 #include <png.h>

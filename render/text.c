@@ -1,6 +1,6 @@
 /* Text on images with FreeType and a Debian font (DejaVu Sans, fonts-dejavu-core), alpha-blended into
  * the RGB image after read-back. COLONY_FONT overrides the font file. */
-#include "colony_render.h"
+#include "render.h"
 
 #include <ft2build.h>
 #include FT_FREETYPE_H

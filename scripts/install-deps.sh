@@ -16,7 +16,7 @@ PKGS=(
   libhdf5-dev hdf5-tools
   libgsl-dev
   libinih-dev
-  python3-h5py python3-numpy python3-matplotlib
+  python3-h5py python3-numpy python3-matplotlib python3-dev python3-pytest
   libosmesa6-dev libegl-dev libegl-mesa0 libgbm-dev libpng-dev
   libavcodec-dev libavformat-dev libavutil-dev libswscale-dev ffmpeg
   libfreetype-dev fonts-dejavu-core

@@ -1,7 +1,7 @@
 /* The measurements of `colony analyze` (SPEC sections 4-5): the front and its speed, growth, profiles against
  * the continuum solution, rings, fingers, clones. Everything in the theory's units (chi, u0, d_c, p_c) where the
  * theory has one; no printing, no files. */
-#include "colony_analysis.h"
+#include "analysis.h"
 #include "colony_theory.h"
 
 #include <math.h>

@@ -1,6 +1,6 @@
 /* A view of cells shared by a live simulation and a stored frame, and the measures every caller needs from
  * both: the Methods' colony size and the centroid of the active cells. */
-#include "colony_analysis.h"
+#include "analysis.h"
 
 #include <math.h>
 

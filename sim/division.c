@@ -7,7 +7,7 @@
  * colony bench accuracy) that no integrator could remove. Preserving the area, as the paper's Methods and
  * Supplement state, leaves only the division time late by < dt. The angle is a counter-based draw keyed
  * by (seed, mother id), so it does not depend on thread count or on the order of other divisions. */
-#include "colony.h"
+#include "sim.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -25,7 +25,7 @@ static int divlog_push(col_sim *s, size_t i, col_err *e)
         s->divlog.f = p;                                                                           \
     }
         COL_EACH(time)
-        COL_EACH_LOGGED /* the logged per-cell fields (include/colony_fields.h) */
+        COL_EACH_LOGGED /* the logged per-cell fields (sim/fields.h) */
 #undef COL_EACH
         s->divlog.cap = c;
     }

@@ -8,7 +8,7 @@
  *
  * Each cell gathers over its Verlet-list row (the grid's fixed order) and writes only its own rates, so the
  * OpenMP loop is race-free and bit-identical for any thread count (no Newton's-third-law scatter). */
-#include "colony.h"
+#include "sim.h"
 
 #include "geometry.h"
 #include "health.h"

@@ -2,7 +2,7 @@
 #ifndef COL_GEOMETRY_H
 #define COL_GEOMETRY_H
 
-#include "colony.h"
+#include "sim.h"
 
 #include <math.h>
 

@@ -2,7 +2,7 @@
  * checkpoint_wall seconds), and /restart makes every frame one too (written with the frame, complete with
  * it: a run killed anywhere restarts from its last complete frame). Both are written here and read back
  * here for a restart (colony run --restart) that continues bit for bit where the run stopped.
- *   datasets    every cell field with COL_F_CKPT (COL_CELL_FIELDS, include/colony_fields.h), and the
+ *   datasets    every cell field with COL_F_CKPT (COL_CELL_FIELDS, sim/fields.h), and the
  *               Verlet list's reference state (nlist_position, nlist_radius): a restarted run then builds
  *               its lists, sorts its cells and so sums its forces exactly where the uninterrupted run does
  *   attributes  the scalars of CKPT_SCALARS (sim/h5_schema.h): time, step, ids, the dt state, the

@@ -169,7 +169,6 @@ static void destroy(col_h5 *h)
     free(h->sb_N);
     free(h->sb_ntot);
     free(h->xy);
-    col_profile_free(&h->prof);
     free(h);
 }
 
@@ -347,9 +346,10 @@ int col_h5_create(col_h5 **hp, const char *path, const col_scene *sc, const col_
     return 0;
 }
 
-int col_h5_frame(col_h5 *h, col_sim *s, col_err *e)
+int col_h5_frame(col_h5 *h, const col_sim *s, const col_profile *p, col_err *e)
 {
     if (!h || h->file < 0) return COL_FAIL(e, "HDF5 output is not open");
+    if (h->profiles && !p) return COL_FAIL(e, "the run stores profiles: a frame needs them (col_profile_compute)");
     h->sim = s;
     COL_TRY(e, col_h5i_flush_series(h, e));
 
@@ -363,8 +363,6 @@ int col_h5_frame(col_h5 *h, col_sim *s, col_err *e)
     /* profiles */
     hsize_t nb = 0;
     if (h->profiles) {
-        col_profile *p = &h->prof;
-        COL_TRY(e, col_profile_compute(s, h->prof_width, p, e));
         nb = p->nbins;
         const hsize_t bc = h->nbinrows;
         COL_TRY(e, col_h5i_put_rows(h, D_P_LO, bc, nb, p->lo, e));
@@ -387,7 +385,7 @@ int col_h5_frame(col_h5 *h, col_sim *s, col_err *e)
 
     /* divisions since the last frame */
     COL_TRY(e, write_divlog(h, s, e));
-    col_divlog_clear(s);
+    h->logged = 1, h->logged_id = s->next_id;
 
     const hsize_t f = h->nframes;
     const int64_t step = s->step, nn = (int64_t)n;
@@ -452,6 +450,8 @@ int col_h5_checkpoint(col_h5 *h, const col_sim *s, col_err *e)
     return 0;
 }
 
+double col_h5_profile_width(const col_h5 *h) { return h->prof_width; }
+
 int col_h5_close(col_h5 *h, const char *status, col_err *e)
 {
     if (!h) return 0;
@@ -470,7 +470,9 @@ int col_h5_close(col_h5 *h, const char *status, col_err *e)
     if (h->file >= 0) {
         CLOSE_STEP(col_h5i_flush_series(h, &tmp));
         if (h->sim) {
-            CLOSE_STEP(write_divlog(h, h->sim, &tmp));
+            const col_sim *s = h->sim; /* its divisions since the last frame, unless that frame logged them */
+            if (!(h->logged && h->logged_id == s->next_id)) /* ids are never reused: none born since */
+                CLOSE_STEP(write_divlog(h, s, &tmp));
             if (!col_h5i_checkpoint_current(h, h->sim)) CLOSE_STEP(col_h5i_checkpoint_write(h, h->sim, &tmp));
         }
         if (h->status >= 0) CLOSE_STEP(write_status(h, status, &tmp));

@@ -10,7 +10,7 @@
 
 /* The cell fields a col_frame carries, in the order of its members; the first NREQUIRED every run has. */
 static const int FRAME_FIELDS[] = {COL_CF_x,     COL_CF_a,  COL_CF_type, COL_CF_id,
-                                   COL_CF_clone, COL_CF_vx, COL_CF_d,    COL_CF_gen};
+                                   COL_CF_clone, COL_CF_vx, COL_CF_d,    COL_CF_gen, COL_CF_da};
 enum { NFRAME = sizeof FRAME_FIELDS / sizeof *FRAME_FIELDS, NREQUIRED = 3 };
 
 struct col_h5_reader {
@@ -161,7 +161,7 @@ int col_h5_reader_frame(col_h5_reader *r, long k, col_frame *fr, col_err *e)
     fr->t = r->times[kk];
     fr->n = (size_t)(o1 - o0);
     fr->pos = b[0], fr->radius = b[1], fr->type = b[2], fr->id = b[3], fr->clone = b[4];
-    fr->velocity = b[5], fr->overlap = b[6], fr->generation = b[7];
+    fr->velocity = b[5], fr->overlap = b[6], fr->generation = b[7], fr->growth = b[8];
     if (r->par.scene && !(fr->scene = strdup(r->par.scene))) {
         col_frame_free(fr);
         return COL_FAIL(e, "out of memory");
@@ -195,7 +195,7 @@ int col_h5_read_frame(const char *path, long k, col_frame *fr, col_err *e)
 void col_frame_free(col_frame *fr)
 {
     free(fr->pos), free(fr->radius), free(fr->type), free(fr->id), free(fr->clone), free(fr->velocity);
-    free(fr->overlap), free(fr->generation), free(fr->scene);
+    free(fr->overlap), free(fr->generation), free(fr->growth), free(fr->scene);
     memset(fr, 0, sizeof *fr);
 }
 

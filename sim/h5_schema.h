@@ -8,7 +8,7 @@
 #ifndef COL_H5_SCHEMA_H
 #define COL_H5_SCHEMA_H
 
-#include "colony_run.h"
+#include "run.h"
 
 #include <hdf5.h>
 
@@ -112,7 +112,8 @@ struct col_h5 {
 
     double *xy;             /* n x 2 gather buffer */
     size_t xy_cap;
-    col_profile prof;
+    int logged;             /* a frame has logged the divisions, up to the id logged_id (the sim's next_id then) */
+    int64_t logged_id;
 
     const col_sim *sim;     /* last state seen: close writes its division log and checkpoint */
     struct {                /* the state the checkpoint holds (close skips an identical rewrite) */

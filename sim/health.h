@@ -3,7 +3,7 @@
 #ifndef COL_HEALTH_H
 #define COL_HEALTH_H
 
-#include "colony.h"
+#include "sim.h"
 
 #include <math.h>
 

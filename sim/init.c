@@ -1,7 +1,7 @@
 /* The process-wide settings the library needs, owned here: HDF5 must not print its error stack (every
  * failing call is reported through col_err, with HDF5's own reason), and GSL must not abort the process
  * on an error (every GSL status is checked where it is returned). */
-#include "colony.h"
+#include "sim.h"
 
 #include <gsl/gsl_errno.h>
 #include <hdf5.h>

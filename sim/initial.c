@@ -1,7 +1,7 @@
 /* Initial conditions of SPEC section 3: a single cell (free) or a row on the wall (channel); a block with a
  * seeded sinusoidal front (channel), for measuring the dispersion relation; a disc of founders (free), for
  * lineages. (It was geometry.c, a namesake of geometry.h's minimum image, which it only uses.) */
-#include "colony.h"
+#include "sim.h"
 
 #include "geometry.h"
 

@@ -1,7 +1,7 @@
 /* The step driver shared by all integrators: divisions first (Methods step (i)), then rates, health,
  * the automatic time step, and the integrator's own update. It knows the integrators only through their
  * tables (col_integrator): adding one is a file sim/integrator_NAME.c and an entry in integrators[]. */
-#include "colony.h"
+#include "sim.h"
 
 #include <math.h>
 #include <string.h>

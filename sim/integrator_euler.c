@@ -1,6 +1,6 @@
 /* Explicit Euler, the paper's reference integrator (Methods step (v)): r += dt dr/dt, a += dt da/dt.
  * Rates are current on entry (col_step computed them). */
-#include "colony.h"
+#include "sim.h"
 
 #include <math.h>
 #include <stdio.h>

@@ -18,7 +18,7 @@
  * across a channel's seam between stages (the stages are linear combinations of states); the force loop's
  * minimum image does not need it. Every operation is per cell, so the step is bit-identical for any
  * thread count. */
-#include "colony.h"
+#include "sim.h"
 #include "geometry.h"
 
 #include <limits.h>

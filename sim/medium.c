@@ -4,7 +4,7 @@
  * at the region's edges until the largest total overlap is below the tolerance, or, for a packing
  * above jamming whose overlaps cannot vanish, until every particle is in force balance. The walls exist only
  * during preparation: in the run the outer edge is free. */
-#include "colony.h"
+#include "sim.h"
 
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_rng.h>

@@ -2,7 +2,7 @@
  * so every overlapping pair lies in the same or an adjacent grid cell, whatever the radii. Particles are
  * counting-sorted by cell (stable, so a fixed order within a cell), and their coordinates gathered into
  * contiguous arrays in that order for the force loops. */
-#include "colony.h"
+#include "sim.h"
 
 #include "geometry.h"
 
@@ -141,7 +141,7 @@ int col_sim_sort(col_sim *s, col_err *e)
         memcpy(s->f, t, n * sizeof *t);                                                            \
     }
 #define COL_EACH PERMUTE
-    COL_EACH_SORTED /* the per-cell fields (include/colony_fields.h) */
+    COL_EACH_SORTED /* the per-cell fields (sim/fields.h) */
 #undef COL_EACH
 #undef PERMUTE
     free(tmp);

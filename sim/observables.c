@@ -1,5 +1,5 @@
 /* Measured quantities of SPEC section 4 (the Methods from "Colony size" on). Computed only when asked. */
-#include "colony_analysis.h"
+#include "analysis.h"
 
 #include "geometry.h"
 

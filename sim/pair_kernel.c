@@ -9,7 +9,7 @@
  * run does not depend on the machine's vector width. Along-row vectorisation (what the compiler did
  * before, with -fassociative-math) wasted most lanes on rows of ~6 entries and made the sums depend on
  * the width. The version is chosen once, from the CPU (col_pair_kernel_set() overrides it: tests). */
-#include "colony.h"
+#include "sim.h"
 
 #include "geometry.h"
 

@@ -1,6 +1,6 @@
 /* Reporting: the library formats messages and progress and hands them to the application's callbacks
  * (col_reporter); it never writes to a terminal or a file itself. */
-#include "colony.h"
+#include "sim.h"
 
 #include <stdarg.h>
 

@@ -3,7 +3,7 @@
  * The mixing function is SplitMix64's finaliser (Steele, Lea & Flood 2014), applied to a Weyl sequence
  * over the three words; it passes BigCrush as a counter-based generator. Streams that need no such
  * independence (medium placement) use GSL's generators instead. */
-#include "colony.h"
+#include "sim.h"
 
 static uint64_t mix64(uint64_t z)
 {

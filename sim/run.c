@@ -1,11 +1,12 @@
 /* The run driver: scene -> initial state -> steps until a stop condition, with frames, time series,
  * progress and a file that stays readable whatever happens. */
-#include "colony_run.h"
+#include "run.h"
 #include "threads.h"
 
 #include <omp.h>
 
 #include <math.h>
+#include <stdlib.h>
 #include <stdio.h>
 #include <string.h>
 #include <time.h>
@@ -124,34 +125,80 @@ static double eta_of(eta_state *q, const col_scene *sc, const col_sim *s, double
     return eta;
 }
 
+/* A run in progress: what col_run's loop carries from step to step, so that a program can advance it in parts
+ * (the public API, include/colony.h) and get the same steps, frames and file as one col_run. */
+struct col_runner {
+    const col_scene *sc;
+    col_run_opts o;
+    const col_integrator *in;
+    char why[512];          /* why this integrator (the summary) */
+    col_sim s;
+    col_h5 *h;
+    int restarted;
+    double t0;              /* wall clock at open */
+    int64_t step0, builds0, evals0;
+    col_threads threads;
+    double last_report, last_checkpoint;
+    eta_state etaq;
+    double next_frame, next_series;
+    int64_t last_frame_step, last_series_step;
+    const char *reason;     /* the stop condition reached, "interrupted", or NULL */
+    double particle_steps;
+    col_profile prof;       /* a frame's profiles (scratch) */
+    int failed;             /* a step or a write failed: the run can only be closed */
+    char error[4096];       /* its message, for /run/status */
+};
+
 /* A frame of the current state with its rates. The list is rebuilt for it, so that its reference state is
  * the frame's own cells and the frame, as stored, is a restart point (sim/h5_checkpoint.c): the frames on
  * the frame_dt schedule, which an uninterrupted run writes too. quiet: the others (a restart's restored
  * state, the last state when the run stops), evaluated without touching the list's bookkeeping
  * (col_forces_quiet), so that the run goes on, after a restart, as if they had not been written. */
-static int write_frame(col_h5 *h, col_sim *s, const col_run_opts *o, int quiet, col_err *e)
+static int write_frame(col_runner *r, int quiet, col_err *e)
 {
+    col_sim *s = &r->s;
+    col_h5 *h = r->h;
+    const col_run_opts *o = &r->o;
     if (!quiet) s->nl.valid = 0;
     COL_TRY(e, quiet ? col_forces_quiet(s, e) : col_forces(s, e)); /* rates of this very state */
-    if (h) COL_TRY(e, col_h5_frame(h, s, e));
+    if (h) {
+        const int profiles = r->sc->profiles != 0;
+        if (profiles) COL_TRY(e, col_profile_compute(s, col_h5_profile_width(h), &r->prof, e));
+        COL_TRY(e, col_h5_frame(h, s, profiles ? &r->prof : NULL, e));
+        col_divlog_clear(s); /* logged: the next frame has the divisions from here on */
+    }
     if (o->on_frame) COL_TRY(e, o->on_frame(s, o->on_frame_ctx, e));
     return 0;
 }
 
-int col_run(const col_scene *sc, const col_run_opts *o, col_run_result *r, col_err *e)
+static void runner_free(col_runner *r)
 {
-    memset(r, 0, sizeof *r);
-    char why[512];
-    const col_integrator *in = col_scene_integrator(sc, why, sizeof why);
-    if (!in) return COL_FAIL(e, "%s: [run] integrator: unknown '%s'", sc->path, sc->integrator);
-    col_sim s;
+    col_sim_free(&r->s);
+    col_profile_free(&r->prof);
+    free(r);
+}
+
+int col_runner_open(col_runner **out, const col_scene *sc, const col_run_opts *o, col_err *e)
+{
+    *out = NULL;
+    col_runner *r = calloc(1, sizeof *r);
+    if (!r) return COL_FAIL(e, "out of memory");
+    r->sc = sc, r->o = *o;
+    const col_integrator *in = r->in = col_scene_integrator(sc, r->why, sizeof r->why);
+    if (!in) {
+        free(r);
+        return COL_FAIL(e, "%s: [run] integrator: unknown '%s'", sc->path, sc->integrator);
+    }
+    col_sim *s = &r->s;
     col_restart_point at = {0};
     if (o->restart) {
-        if (col_sim_init(&s, sc->theta1, sc->theta2, sc->has_medium ? sc->beta : 1.0, sc->geometry, sc->width, sc->seed, e))
+        if (col_sim_init(s, sc->theta1, sc->theta2, sc->has_medium ? sc->beta : 1.0, sc->geometry, sc->width, sc->seed, e)) {
+            free(r);
             return col_err_push(e, __func__, __LINE__);
+        }
         /* the method first: the checkpoint holds its state too */
-        if (col_sim_set_integrator(&s, in, e) || col_h5_read_restart(o->restart, o->restart_frame, &s, &at, e)) {
-            col_sim_free(&s);
+        if (col_sim_set_integrator(s, in, e) || col_h5_read_restart(o->restart, o->restart_frame, s, &at, e)) {
+            runner_free(r);
             return col_err_push(e, __func__, __LINE__);
         }
         if (at.frame >= 0)
@@ -160,38 +207,36 @@ int col_run(const col_scene *sc, const col_run_opts *o, col_run_result *r, col_e
         else
             col_report(&o->report, COL_LOG_INFO, "restart from the checkpoint of %s: t = %.6g, step %lld, %zu cells",
                        o->restart, at.t, (long long)at.step, at.n);
-        if (col_rkc_state_of(&s)) col_rkc_state_of(&s)->local_relax = sc->relax_local;
-    } else if (col_scene_setup(sc, &s, &o->report, o->interrupt, e)) {
+        if (col_rkc_state_of(s)) col_rkc_state_of(s)->local_relax = sc->relax_local;
+    } else if (col_scene_setup(sc, s, &o->report, o->interrupt, e)) {
         if (!(o->interrupt && *o->interrupt)) e->status = 2; /* the scene describes no valid initial state */
+        free(r);
         return col_err_push(e, __func__, __LINE__);
     }
-    const int restarted = o->restart != NULL;
+    const int restarted = r->restarted = o->restart != NULL;
     if (!restarted) {
-        if (col_sim_set_integrator(&s, in, e)) {
-            col_sim_free(&s);
+        if (col_sim_set_integrator(s, in, e)) {
+            runner_free(r);
             return col_err_push(e, __func__, __LINE__);
         }
-        if (col_rkc_state_of(&s)) col_rkc_state_of(&s)->local_relax = sc->relax_local;
-        col_integrator_prepare(&s); /* a restart keeps the checkpoint's list, to continue exactly */
+        if (col_rkc_state_of(s)) col_rkc_state_of(s)->local_relax = sc->relax_local;
+        col_integrator_prepare(s); /* a restart keeps the checkpoint's list, to continue exactly */
     }
-    int rc = 0;
-    col_h5 *h = NULL;
-    const double chi = col_chi(s.theta1);
 
     /* the stability bound of the initial state decides whether an explicit dt is allowed; a restart keeps
      * its restart point's, and evaluates nothing here: a list build or sort the uninterrupted run did not
      * do would change its summation order from then on */
-    double lam0 = 0, bound0 = s.dt_bound;
+    double lam0 = 0, bound0 = s->dt_bound;
     if (!restarted) {
-        if (col_forces(&s, e) || col_stiffness(&s, &lam0, e)) {
-            col_sim_free(&s);
+        if (col_forces(s, e) || col_stiffness(s, &lam0, e)) {
+            runner_free(r);
             return col_err_push(e, __func__, __LINE__);
         }
-        s.dt_bound = bound0 = col_dt_bound(&s, lam0);
+        s->dt_bound = bound0 = col_dt_bound(s, lam0);
     }
-    if (sc->dt_auto) col_sim_set_dt_auto(&s, 0);
+    if (sc->dt_auto) col_sim_set_dt_auto(s, 0);
     if (!sc->dt_auto && in->needs_lambda) {
-        col_sim_set_dt(&s, sc->dt); /* stabilised: any dt is stable (the stages follow the stiffness), accuracy is the user's */
+        col_sim_set_dt(s, sc->dt); /* stabilised: any dt is stable (the stages follow the stiffness), accuracy is the user's */
     } else if (!sc->dt_auto) {
         if (sc->dt > bound0 && !sc->allow_unstable_dt) {
             COL_FAIL(e,
@@ -202,137 +247,230 @@ int col_run(const col_scene *sc, const col_run_opts *o, col_run_result *r, col_e
                      "allow_unstable_dt = true for experiments",
                      sc->path, sc->dt, bound0, COL_LAMBDA_DENSE, COL_DT_SAFETY, bound0);
             e->status = 2;
-            col_sim_free(&s);
+            runner_free(r);
             return -1;
         }
-        col_sim_set_dt(&s, sc->dt);
+        col_sim_set_dt(s, sc->dt);
         if (sc->dt > 0.8 * bound0 && sc->dt <= bound0)
             col_report(&o->report, COL_LOG_WARNING, "dt = %g is within 20 %% of the stability bound %.4g; the bound drops as the "
                             "colony compresses and the run may stop rattling (dt = auto adapts)", sc->dt, bound0);
     }
 
-    if (o->out_path && col_h5_create(&h, o->out_path, sc, &s, e)) {
-        col_sim_free(&s);
+    if (o->out_path && col_h5_create(&r->h, o->out_path, sc, s, e)) {
+        runner_free(r);
         return col_err_push(e, __func__, __LINE__);
     }
-    const double t0 = now();
-    const int64_t step0 = s.step, builds0 = s.nl.builds, evals0 = s.force_evals;
-    col_threads threads;
+    const double t0 = r->t0 = now();
+    r->step0 = s->step, r->builds0 = s->nl.builds, r->evals0 = s->force_evals;
     const int caller_threads = omp_get_max_threads();
-    col_threads_init(&threads, o->threads > 0 ? o->threads : omp_get_max_threads(), o->threads <= 0, s.omp_min, t0, NULL);
-    double last_report = t0, last_checkpoint = t0;
-    eta_state etaq = {.spacing = 0.5, .lam_ratio = 1};
-    double next_frame = sc->frame_dt > 0 ? sc->frame_dt * (floor(s.t / sc->frame_dt + 1e-9) + 1) : INFINITY;
-    double next_series = sc->series_dt > 0 ? sc->series_dt * (floor(s.t / sc->series_dt + 1e-9) + 1) : 0;
-    int64_t last_frame_step = s.step, last_series_step = s.step;
-    const char *reason = NULL;
-    const char *which = "";
-    if (write_frame(h, &s, o, restarted, e) || (h && col_h5_series(h, &s, e))) {
+    col_threads_init(&r->threads, o->threads > 0 ? o->threads : omp_get_max_threads(), o->threads <= 0, s->omp_min, t0, NULL);
+    r->last_report = r->last_checkpoint = t0;
+    r->etaq = (eta_state){.spacing = 0.5, .lam_ratio = 1};
+    r->next_frame = sc->frame_dt > 0 ? sc->frame_dt * (floor(s->t / sc->frame_dt + 1e-9) + 1) : INFINITY;
+    r->next_series = sc->series_dt > 0 ? sc->series_dt * (floor(s->t / sc->series_dt + 1e-9) + 1) : 0;
+    r->last_frame_step = r->last_series_step = s->step;
+    int rc = 0;
+    if (write_frame(r, restarted, e) || (r->h && col_h5_series(r->h, s, e))) {
         rc = col_err_push(e, __func__, __LINE__);
-        goto done;
+        r->failed = 1;
+        snprintf(r->error, sizeof r->error, "%s", e->msg);
     }
+    omp_set_num_threads(caller_threads);
+    *out = r;
+    return rc;
+}
+
+int col_runner_advance(col_runner *r, col_until until, double target, col_err *e)
+{
+    if (r->failed) return COL_FAIL(e, "the run stopped by an error and can only be closed: %s", r->error);
+    col_sim *s = &r->s;
+    const col_scene *sc = r->sc;
+    const col_run_opts *o = &r->o;
+    col_h5 *h = r->h;
+    const int caller_threads = omp_get_max_threads();
+    col_threads_resume(&r->threads);
+    const double t0 = r->t0;
+    const int64_t step_start = s->step;
+    int rc = 0;
+    const char *which = "";
+    if (r->reason && strcmp(r->reason, "interrupted")) { /* a stop condition: only further times or steps go on */
+        if (until == COL_UNTIL_STOP) goto out;
+    }
+    r->reason = NULL;
     for (;;) {
         const double wall = now() - t0;
-        const double f = progress_of(sc, &s, wall, &which); /* O(N) only for the conditions the scene has */
-        if (f >= 1) {
-            reason = which;
+        const double f = progress_of(sc, s, wall, &which); /* O(N) only for the conditions the scene has */
+        if (until == COL_UNTIL_STOP && f >= 1) {
+            r->reason = which;
             break;
         }
+        if (until == COL_UNTIL_T && s->t + 1e-6 * s->dt >= target) break;
+        if (until == COL_UNTIL_STEPS && (double)(s->step - step_start) >= target) break;
         if (o->interrupt && *o->interrupt) {
-            reason = "interrupted";
+            r->reason = "interrupted";
             break;
         }
-        const double cells_before = s.eval_cells, wall_before = s.eval_wall;
-        if (col_step(&s, e)) {
+        const double cells_before = s->eval_cells, wall_before = s->eval_wall;
+        if (col_step(s, e)) {
             rc = col_err_push(e, __func__, __LINE__);
             break;
         }
-        r->particle_steps += (double)s.n;
-        etaq.particle_time += (double)s.n * s.dt;
-        col_threads_after_step(&threads, s.eval_cells - cells_before, s.eval_wall - wall_before, s.n, now());
-        if (h && s.t >= next_series - 1e-12) {
-            if (col_h5_series(h, &s, e)) {
+        r->particle_steps += (double)s->n;
+        r->etaq.particle_time += (double)s->n * s->dt;
+        col_threads_after_step(&r->threads, s->eval_cells - cells_before, s->eval_wall - wall_before, s->n, now());
+        if (h && s->t >= r->next_series - 1e-12) {
+            if (col_h5_series(h, s, e)) {
                 rc = col_err_push(e, __func__, __LINE__);
                 break;
             }
-            last_series_step = s.step;
-            next_series += sc->series_dt;
-            if (next_series <= s.t) next_series = s.t + sc->series_dt;
+            r->last_series_step = s->step;
+            r->next_series += sc->series_dt;
+            if (r->next_series <= s->t) r->next_series = s->t + sc->series_dt;
         }
-        if (s.t >= next_frame - 1e-12) {
-            if (write_frame(h, &s, o, 0, e)) {
+        if (s->t >= r->next_frame - 1e-12) {
+            if (write_frame(r, 0, e)) {
                 rc = col_err_push(e, __func__, __LINE__);
                 break;
             }
-            last_frame_step = s.step;
-            while (next_frame <= s.t + 1e-12) { /* a frame_dt below t's rounding: a frame every step */
-                const double nf = next_frame + sc->frame_dt;
-                if (!(nf > next_frame)) {
-                    next_frame = s.t;
+            r->last_frame_step = s->step;
+            while (r->next_frame <= s->t + 1e-12) { /* a frame_dt below t's rounding: a frame every step */
+                const double nf = r->next_frame + sc->frame_dt;
+                if (!(nf > r->next_frame)) {
+                    r->next_frame = s->t;
                     break;
                 }
-                next_frame = nf;
+                r->next_frame = nf;
             }
         }
         const double tn = now();
-        if (h && sc->checkpoint_wall > 0 && tn - last_checkpoint >= sc->checkpoint_wall) {
-            if (col_h5_checkpoint(h, &s, e)) {
+        if (h && sc->checkpoint_wall > 0 && tn - r->last_checkpoint >= sc->checkpoint_wall) {
+            if (col_h5_checkpoint(h, s, e)) {
                 rc = col_err_push(e, __func__, __LINE__);
                 break;
             }
-            last_checkpoint = tn;
+            r->last_checkpoint = tn;
         }
-        if (o->report.progress && tn - last_report > 0.5) {
+        if (o->report.progress && tn - r->last_report > 0.5) {
             const char *basis;
-            const double eta = eta_of(&etaq, sc, &s, tn - t0, f, &basis);
-            report_progress(&o->report, &s, 0, (s.step - step0) / (tn - t0), eta, basis);
-            last_report = tn;
+            const double eta = eta_of(&r->etaq, sc, s, tn - t0, f, &basis);
+            report_progress(&o->report, s, 0, (s->step - r->step0) / (tn - t0), eta, basis);
+            r->last_report = tn;
         }
     }
-    if (o->report.progress) report_progress(&o->report, &s, 1, (s.step - step0) / (now() - t0), 0, NULL);
+    if (o->report.progress) report_progress(&o->report, s, 1, (s->step - r->step0) / (now() - t0), 0, NULL);
+    if (rc) {
+        r->failed = 1;
+        snprintf(r->error, sizeof r->error, "%s", e->msg);
+    }
+out:
+    omp_set_num_threads(caller_threads); /* the caller's count again, whatever the run chose or fixed */
+    return rc;
+}
+
+const char *col_runner_stopped(const col_runner *r) { return r->failed ? "error" : r->reason; }
+col_sim *col_runner_sim(col_runner *r) { return &r->s; }
+const col_sim *col_runner_sim_const(const col_runner *r) { return &r->s; }
+double col_runner_wall(const col_runner *r) { return now() - r->t0; }
+
+int col_runner_frame(col_runner *r, col_err *e)
+{
+    if (!r->h) return COL_FAIL(e, "the simulation has no output file to write a frame to");
+    if (r->s.step == r->last_frame_step) return 0; /* this state is the last frame already */
+    COL_TRY(e, write_frame(r, 1, e));
+    r->last_frame_step = r->s.step;
+    return 0;
+}
+
+int col_runner_checkpoint(col_runner *r, col_err *e)
+{
+    if (!r->h) return COL_FAIL(e, "the simulation has no output file to write a restart point to");
+    COL_TRY(e, col_h5_checkpoint(r->h, &r->s, e));
+    r->last_checkpoint = now();
+    return 0;
+}
+
+int col_runner_save(col_runner *r, const char *path, col_err *e)
+{
+    col_sim *s = &r->s;
+    col_h5 *h;
+    COL_TRY(e, col_h5_create(&h, path, r->sc, s, e));
+    col_profile p = {0};
+    const int profiles = r->sc->profiles != 0;
+    /* a quiet evaluation and a second writer: the run's own list, order and division log stay as they were */
+    int rc = col_forces_quiet(s, e);
+    if (!rc && profiles) rc = col_profile_compute(s, col_h5_profile_width(h), &p, e);
+    if (!rc) rc = col_h5_series(h, s, e);
+    if (!rc) rc = col_h5_frame(h, s, profiles ? &p : NULL, e);
+    if (!rc) rc = col_h5_checkpoint(h, s, e);
+    col_profile_free(&p);
+    char status[512];
+    if (rc) snprintf(status, sizeof status, "error: %.500s", e->msg);
+    else snprintf(status, sizeof status, "%s", r->failed ? "error: the run stopped by an error" : r->reason ? r->reason : "interrupted");
+    col_err ce;
+    if (col_h5_close(h, status, &ce) && rc == 0) *e = ce, rc = -1;
+    return rc ? col_err_push(e, __func__, __LINE__) : 0;
+}
+
+int col_runner_close(col_runner *r, col_run_result *res, col_err *e)
+{
+    col_run_result local;
+    if (!res) res = &local;
+    memset(res, 0, sizeof *res);
+    if (!r) return 0;
+    col_sim *s = &r->s;
+    const col_run_opts *o = &r->o;
+    col_h5 *h = r->h;
+    const double chi = col_chi(s->theta1);
+    int rc = r->failed ? -1 : 0;
+    const int caller_threads = omp_get_max_threads();
+    col_threads_resume(&r->threads);
     if (rc == 0) {
-        if (h && s.step != last_series_step && col_h5_series(h, &s, e)) rc = col_err_push(e, __func__, __LINE__);
-        else if (s.step != last_frame_step && write_frame(h, &s, o, 1, e)) rc = col_err_push(e, __func__, __LINE__);
+        if (h && s->step != r->last_series_step && col_h5_series(h, s, e)) rc = col_err_push(e, __func__, __LINE__);
+        else if (s->step != r->last_frame_step && write_frame(r, 1, e)) rc = col_err_push(e, __func__, __LINE__);
     } else {
         /* keep what we have: the failing state as a last frame when its rates can be evaluated */
         col_err ignored; /* the first error is the one to report */
-        if (h && s.step != last_frame_step) (void)write_frame(h, &s, o, 1, &ignored);
+        if (h && s->step != r->last_frame_step) (void)write_frame(r, 1, &ignored);
+        snprintf(e->msg, sizeof e->msg, "%s", r->error); /* the run's error, again */
     }
-done:
-    r->t = s.t;
-    r->steps = s.step;
-    r->n = s.n;
-    r->wall_seconds = now() - t0;
-    snprintf(r->stop_reason, sizeof r->stop_reason, "%s", rc ? "error" : (reason ? reason : "?"));
+    res->t = s->t;
+    res->steps = s->step;
+    res->n = s->n;
+    res->wall_seconds = now() - r->t0;
+    res->particle_steps = r->particle_steps;
+    /* closed before a stop condition (a program's advance to a time or by steps): "interrupted", the status
+     * of a run that can go on from its restart point */
+    snprintf(res->stop_reason, sizeof res->stop_reason, "%s", rc ? "error" : (r->reason ? r->reason : "interrupted"));
     if (h) {
         col_err ce;
         char status[512];
         if (rc) {
-            size_t len = strnlen(e->msg, sizeof status - 8);
+            const char *msg = r->failed ? r->error : e->msg;
+            size_t len = strnlen(msg, sizeof status - 8);
             memcpy(status, "error: ", 7);
-            memcpy(status + 7, e->msg, len);
+            memcpy(status + 7, msg, len);
             status[7 + len] = 0;
         }
-        else snprintf(status, sizeof status, "%s", r->stop_reason);
-        if (col_h5_checkpoint(h, &s, &ce) != 0 && rc == 0) *e = ce, rc = -1;
+        else snprintf(status, sizeof status, "%s", res->stop_reason);
+        if (col_h5_checkpoint(h, s, &ce) != 0 && rc == 0) *e = ce, rc = -1;
         if (col_h5_close(h, status, &ce) != 0 && rc == 0) *e = ce, rc = -1;
     }
     if (o->report.log) {
-        const double R = s.geometry == COL_GEOM_CHANNEL ? col_length_L(&s) : col_radius_R(&s);
+        const double R = s->geometry == COL_GEOM_CHANNEL ? col_length_L(s) : col_radius_R(s);
         col_report(&o->report, COL_LOG_SUMMARY,
                 "%s: t = %.4g, steps = %lld, N = %zu active (%zu total), %s/chi = %.3f, dt = %.3g, "
                 "wall %.2f s, %.3g particle-steps/s%s%s",
-                rc ? "stopped by an error" : r->stop_reason, s.t, (long long)s.step, col_count_active(&s), s.n,
-                s.geometry == COL_GEOM_CHANNEL ? "L" : "R", R / chi, s.dt, r->wall_seconds,
-                r->wall_seconds > 0 ? r->particle_steps / r->wall_seconds : 0.0, o->out_path ? " -> " : "",
+                rc ? "stopped by an error" : res->stop_reason, s->t, (long long)s->step, col_count_active(s), s->n,
+                s->geometry == COL_GEOM_CHANNEL ? "L" : "R", R / chi, s->dt, res->wall_seconds,
+                res->wall_seconds > 0 ? res->particle_steps / res->wall_seconds : 0.0, o->out_path ? " -> " : "",
                 o->out_path ? o->out_path : "");
-        const int64_t steps = s.step - step0;
+        const int64_t steps = s->step - r->step0;
         char own[512] = "";
-        if (steps > 0 && in->summary) in->summary(&s, steps, own, sizeof own);
-        col_report(&o->report, COL_LOG_SUMMARY, "integrator %s (%s); force kernel %s", in->name, why,
+        if (steps > 0 && r->in->summary) r->in->summary(s, steps, own, sizeof own);
+        col_report(&o->report, COL_LOG_SUMMARY, "integrator %s (%s); force kernel %s", r->in->name, r->why,
                    col_pair_kernel());
         char th[400], wp[200];
-        col_threads_describe(&threads, th, sizeof th);
+        col_threads_describe(&r->threads, th, sizeof th);
         col_threads_wait_policy(wp, sizeof wp);
         col_report(&o->report, COL_LOG_SUMMARY, "threads: %s%s%s%s; OpenMP wait policy: %s", th,
                    o->threads > 0 ? " (" : "", o->threads > 0 ? (o->threads_from ? o->threads_from : "the caller") : "",
@@ -341,10 +479,26 @@ done:
             col_report(&o->report, COL_LOG_SUMMARY,
                     "per step (this run's %lld): %.2f force evaluations (frames' included, stiffness estimates' "
                     "not), %.2f neighbour-list builds%s",
-                    (long long)steps, (double)(s.force_evals - evals0) / steps, (double)(s.nl.builds - builds0) / steps,
-                    own);
+                    (long long)steps, (double)(s->force_evals - r->evals0) / steps,
+                    (double)(s->nl.builds - r->builds0) / steps, own);
     }
-    omp_set_num_threads(caller_threads); /* the caller's count again, whatever the run chose or fixed */
-    col_sim_free(&s);
+    omp_set_num_threads(caller_threads);
+    runner_free(r);
+    return rc;
+}
+
+int col_run(const col_scene *sc, const col_run_opts *o, col_run_result *res, col_err *e)
+{
+    memset(res, 0, sizeof *res);
+    col_runner *r;
+    if (col_runner_open(&r, sc, o, e)) {
+        if (!r) return col_err_push(e, __func__, __LINE__);
+        col_err ignored;
+        col_runner_close(r, res, &ignored); /* the file keeps the error */
+        return col_err_push(e, __func__, __LINE__);
+    }
+    int rc = col_runner_advance(r, COL_UNTIL_STOP, 0, e) ? col_err_push(e, __func__, __LINE__) : 0;
+    col_err ce = {0};
+    if (col_runner_close(r, res, rc ? e : &ce) && rc == 0) *e = ce, rc = -1;
     return rc;
 }

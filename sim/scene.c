@@ -16,7 +16,7 @@
  * override, or "FILE" alone for a key that is missing. */
 #define _POSIX_C_SOURCE 200809L /* strcasecmp, strdup, open_memstream */
 
-#include "colony_run.h"
+#include "run.h"
 
 #include <ctype.h>
 #include <errno.h>
@@ -1107,6 +1107,54 @@ static int cross_check(ctx *c)
 }
 
 /* Every key's default, parsed like a given value (a bad default in the table fails every load). */
+int col_scene_get(const col_scene *sc, const char *name, char *buf, size_t n, col_err *e)
+{
+    char sec[64], key[64];
+    const char *dot = strchr(name, '.');
+    if (!dot || (size_t)(dot - name) >= sizeof sec || strlen(dot + 1) >= sizeof key)
+        return COL_FAIL(e, "'%s': expected section.key (e.g. run.stop_R_chi)", name);
+    snprintf(sec, sizeof sec, "%.*s", (int)(dot - name), name);
+    snprintf(key, sizeof key, "%s", dot + 1);
+    const int s = find_section(sec);
+    char known[1024];
+    if (s < 0) {
+        known_names(-1, known, sizeof known);
+        return COL_FAIL(e, "'%s': no section [%s] (the sections are %s)", name, sec, known);
+    }
+    const int k = find_key(s, key);
+    if (k < 0) {
+        known_names(s, known, sizeof known);
+        return COL_FAIL(e, "'%s': no key %s in [%s] (its keys are %s)", name, key, sec, known);
+    }
+    const struct keydef *kd = &keys[k];
+    const char *at = (const char *)sc + kd->off;
+    switch (kd->type) {
+    case T_NUMBER_AUTO:
+        if (*(const int *)((const char *)sc + kd->aux)) {
+            snprintf(buf, n, "auto");
+            break;
+        }
+        /* fall through */
+    case T_NUMBER: snprintf(buf, n, "%.17g", *(const double *)at); break;
+    case T_COUNT: snprintf(buf, n, "%ld", *(const long *)at); break;
+    case T_SEED: snprintf(buf, n, "%llu", (unsigned long long)*(const uint64_t *)at); break;
+    case T_BOOL: snprintf(buf, n, "%s", *(const int *)at ? "true" : "false"); break;
+    case T_WORD: snprintf(buf, n, "%s", word_of(k, (unsigned)*(const int *)at)); break;
+    case T_FLAGS: {
+        const unsigned v = *(const unsigned *)at;
+        size_t len = 0;
+        buf[0] = 0;
+        for (int i = 0; kd->words[i]; i++)
+            if (v & kd->values[i] && len < n)
+                len += (size_t)snprintf(buf + len, n - len, "%s%s", len ? ", " : "", kd->words[i]);
+        if (!v) snprintf(buf, n, "none");
+        break;
+    }
+    case T_INTEGRATOR: snprintf(buf, n, "%s", at); break;
+    }
+    return 0;
+}
+
 static int scene_defaults(col_scene *sc, col_err *e)
 {
     char why[512];

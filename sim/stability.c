@@ -6,7 +6,7 @@
  * does not blow up: the stiffest mode saturates into a period-2 rattle whose velocity reverses every
  * step, and overlaps are quietly wrong. col_check_health() catches that and non-finite values; the
  * integrator's on_rattle hook answers a rattle (col_step). */
-#include "colony.h"
+#include "sim.h"
 
 #include "health.h"
 

@@ -1,5 +1,5 @@
 /* The simulation state: allocation, growth of the arrays, adding cells. */
-#include "colony.h"
+#include "sim.h"
 
 #include <math.h>
 #include <stdlib.h>

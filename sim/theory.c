@@ -1,7 +1,7 @@
 /* The continuum theory (SPEC section 5): front dynamics, profiles, dispersion relations and growth rates,
  * in units of chi, u0 and t* (u0/chi = 2/t*). Special functions, ODEs and the minimiser come from GSL;
  * its abort-on-error handler is turned off by callers (colony main, tests) and every status is checked. */
-#include "colony.h"
+#include "sim.h"
 #include "colony_theory.h"
 
 #include <gsl/gsl_errno.h>

@@ -69,6 +69,11 @@ static void run_level(col_threads *c, int level, double now)
     omp_set_num_threads(count_of(c, level));
 }
 
+void col_threads_resume(const col_threads *c)
+{
+    omp_set_num_threads(count_of(c, c->run));
+}
+
 void col_threads_init(col_threads *c, int max, int adaptive, size_t min_cells, double now, int (*others)(int ours))
 {
     memset(c, 0, sizeof *c);

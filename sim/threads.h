@@ -62,6 +62,8 @@ typedef struct col_threads {
 /* max >= 1; adaptive: choose between 1 and max by measurement; now: the wall clock (s); others: what runs
  * besides us (NULL: /proc/loadavg's runnable tasks; tests give their own). Sets OpenMP's count. */
 void col_threads_init(col_threads *c, int max, int adaptive, size_t min_cells, double now, int (*others)(int ours));
+/* OpenMP's count set again to the level running (a run advanced in parts gives the caller's back between them). */
+void col_threads_resume(const col_threads *c);
 /* After a step with n cells, at wall time now, in which `work` (cells evaluated) took `work_wall` seconds: may
  * change OpenMP's count. The rates compared are work / work_wall: the same work whatever the step did else. */
 void col_threads_after_step(col_threads *c, double work, double work_wall, size_t n, double now);

@@ -13,7 +13,7 @@ foreach(t test_scene_errors test_h5_kill test_run_cli test_movie test_analyze te
   endif()
 endforeach()
 
-# The README's schema tables against the field tables they are generated from (include/colony_fields.h,
+# The README's schema tables against the field tables they are generated from (sim/fields.h,
 # sim/h5_schema.h); regenerate them with build/tests/test_schema_doc --update README.md
 add_executable(test_schema_doc test_schema_doc.c)
 target_include_directories(test_schema_doc PRIVATE ${CMAKE_SOURCE_DIR}/sim)
@@ -40,3 +40,10 @@ set_tests_properties(test_example PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=2;OMP_
 add_test(NAME test_layers COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_layers.sh $<TARGET_FILE:colony>
          ${CMAKE_CURRENT_BINARY_DIR}/test_layers.tmp ${CMAKE_SOURCE_DIR} $<TARGET_OBJECTS:colony_sim>
          COMMAND_EXPAND_LISTS)
+
+# the Python module (python/tests, pytest) against the colony command it wraps
+if(TARGET _colony)
+  add_test(NAME test_python COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_SOURCE_DIR}/python/tests)
+  set_tests_properties(test_python PROPERTIES ENVIRONMENT
+    "PYTHONPATH=${CMAKE_BINARY_DIR}/python;COLONY=$<TARGET_FILE:colony>;COLONY_SRC=${CMAKE_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1")
+endif()

@@ -2,7 +2,7 @@
  * brute force, division, lone-cell growth, reproducibility of the step across thread counts, and the
  * instability rules (rattling and non-finite values stop the run with step, cell and cause). */
 #include "check.h"
-#include "colony.h"
+#include "sim/sim.h"
 
 #include <math.h>
 #include <omp.h>

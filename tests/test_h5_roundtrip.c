@@ -5,7 +5,7 @@
  * read it back through the library (the frame reader, the checkpoint) and read damaged copies (HDF5's
  * reason in the message).
  * Prints one line per check and "N passed, M failed" at the end; exit status is non-zero on failure. */
-#include "colony_run.h"
+#include "sim/run.h"
 
 #include <hdf5.h>
 #include <math.h>
@@ -422,6 +422,17 @@ static size_t nth_active(const col_sim *s, int k)
     return 0;
 }
 
+/* A frame as the run driver writes one (sim/run.c write_frame): the profiles computed first, the division
+ * log cleared after (the writer only writes). */
+static int frame(col_h5 *h, col_sim *s, const col_scene *sc, col_err *e)
+{
+    static col_profile p;
+    if (sc->profiles && col_profile_compute(s, col_h5_profile_width(h), &p, e)) return -1;
+    if (col_h5_frame(h, s, sc->profiles ? &p : NULL, e)) return -1;
+    col_divlog_clear(s);
+    return 0;
+}
+
 /* Write the case's file; fills X with what was in memory. Returns the final state in *s. */
 static void write_case(const kase *k, const char *path, col_scene *sc, col_sim *s, expect *X)
 {
@@ -439,7 +450,7 @@ static void write_case(const kase *k, const char *path, col_scene *sc, col_sim *
     must(col_h5_series(h, s, &e), "col_h5_series", &e);
     rec_frame(X, s, width);
     rec_divlog(X, s);
-    must(col_h5_frame(h, s, &e), "col_h5_frame", &e);
+    must(frame(h, s, sc, &e), "col_h5_frame", &e);
 
     /* frame 1: moved, one division */
     move(s, 0.05);
@@ -455,7 +466,7 @@ static void write_case(const kase *k, const char *path, col_scene *sc, col_sim *
     must(col_h5_series(h, s, &e), "col_h5_series", &e);
     rec_frame(X, s, width);
     rec_divlog(X, s);
-    must(col_h5_frame(h, s, &e), "col_h5_frame", &e);
+    must(frame(h, s, sc, &e), "col_h5_frame", &e);
     must(col_h5_checkpoint(h, s, &e), "col_h5_checkpoint", &e);
 
     /* frame 2: moved, two divisions */
@@ -470,7 +481,7 @@ static void write_case(const kase *k, const char *path, col_scene *sc, col_sim *
     must(col_h5_series(h, s, &e), "col_h5_series", &e);
     rec_frame(X, s, width);
     rec_divlog(X, s);
-    must(col_h5_frame(h, s, &e), "col_h5_frame", &e);
+    must(frame(h, s, sc, &e), "col_h5_frame", &e);
     check(col_h5_nframes(h) == 3, "[%s] col_h5_nframes = %zu, want 3", k->name, col_h5_nframes(h));
 
     /* after the last frame: one more division and a series sample; close must write both */
@@ -769,22 +780,22 @@ static void test_failed_frame(const char *dir)
         check(access(path, F_OK) != 0 && access(part, F_OK) == 0,
               "[failed] the file is written as OUT.part while open (renamed to OUT by col_h5_close)");
     }
-    must(col_h5_frame(h, &s, &e), "col_h5_frame", &e);
+    must(frame(h, &s, &sc, &e), "col_h5_frame", &e);
     s.a[nth_active(&s, 0)] = 1.05;
     if (col_divide(&s, &e) != 1) DIE("col_divide: %s", e.msg);
-    /* rates not current: the frame writes its cells, then fails in the profiles */
-    int rc = col_h5_frame(h, &s, &e);
+    /* rates not current: the frame's profiles fail, and nothing of it is written */
+    int rc = frame(h, &s, &sc, &e);
     check(rc != 0 && strstr(e.msg, "col_forces") != NULL, "[failed] a frame without current rates fails: %s",
           e.msg);
     check(col_h5_nframes(h) == 1, "[failed] the failed frame is not counted (%zu frames)", col_h5_nframes(h));
     const size_t n1 = s.n;
     must(col_forces(&s, &e), "col_forces", &e);
-    must(col_h5_frame(h, &s, &e), "col_h5_frame after a failure", &e);
+    must(frame(h, &s, &sc, &e), "col_h5_frame after a failure", &e);
     s.a[nth_active(&s, 1)] = 1.05;
     if (col_divide(&s, &e) != 1) DIE("col_divide: %s", e.msg);
     s.x[0] += 0.1;
     move(&s, 0.01); /* invalidates the rates again */
-    rc = col_h5_frame(h, &s, &e);
+    rc = frame(h, &s, &sc, &e);
     check(rc != 0, "[failed] the second failing frame fails too");
     const int crc = col_h5_close(h, k.status, &e);
     check(crc == 0, "[failed] close after a failed frame succeeds%s%s", crc ? ": " : "", crc ? e.msg : "");

@@ -12,7 +12,7 @@
  * 0.05: an error as large as the whole predicted variation across the bulk would mean no plateau. The
  * Theta2 = 10 run checks that the plateau is at 1/Theta2 and not at a constant. */
 #include "check.h"
-#include "colony.h"
+#include "sim/sim.h"
 
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_sf_bessel.h>

@@ -1,6 +1,6 @@
 /* Renderer tests: a disc's pixel area and position, colours through the map, periodic seams, PNG text. */
 #include "check.h"
-#include "colony_render.h"
+#include "render/render.h"
 
 #include <math.h>
 #include <stdlib.h>

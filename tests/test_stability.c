@@ -16,7 +16,7 @@
  * And explicit Euler past its bound on a stiff colony stops with the rattling message, as the core
  * specifies. Small colonies (a few hundred cells) keep this under a minute. */
 #include "check.h"
-#include "colony.h"
+#include "sim/sim.h"
 
 #include <math.h>
 #include <stdlib.h>

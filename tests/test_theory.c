@@ -1,6 +1,6 @@
 /* The continuum theory against its limits, closed forms and hand-checked values (SPEC section 5). */
 #include "check.h"
-#include "colony.h"
+#include "sim/sim.h"
 #include "colony_theory.h"
 
 #include <gsl/gsl_errno.h>

@@ -3,7 +3,7 @@
  * them): each simulated machine below gives every step a wall time from a model of the threads' speed, so the
  * controller's decisions are deterministic and the bounds follow from its constants (sim/threads.h). */
 #include "check.h"
-#include "colony.h"
+#include "sim/sim.h"
 #include "threads.h"
 
 #include <math.h>

@@ -9,8 +9,8 @@
  * Then the frame reader (every frame), the restart reader (latest and frame 0), the scene, series and
  * dataset readers, the analyses of a frame (profiles, rings, fingers) and colony join run on it. Errors are
  * fine; a crash, a sanitizer report, a hang or a leak is a bug. Build and run: scripts/fuzz.sh h5. */
-#include "colony_analysis.h"
-#include "colony_run.h"
+#include "sim/analysis.h"
+#include "sim/run.h"
 
 #include <hdf5.h>
 #include <math.h>

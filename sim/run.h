@@ -1,13 +1,13 @@
 /* colony: scenes, HDF5 output and the run driver (public interface).
  * Data flows one way: scene -> simulation -> frames -> (renderer, in app/) -> files. */
-#ifndef COLONY_RUN_H
-#define COLONY_RUN_H
+#ifndef COL_RUN_H
+#define COL_RUN_H
 
 #ifdef __cplusplus
 extern "C" { /* C linkage for C++ programs that embed the library */
 #endif
 
-#include "colony.h"
+#include "sim.h"
 
 #include <limits.h>
 
@@ -69,6 +69,9 @@ int col_scene_load(col_scene *sc, const char *path, char *const *sets, int nsets
 int col_scene_load_text(col_scene *sc, const char *name, const char *text, const char *overrides, char *const *sets,
                         int nsets, col_err *e);
 void col_scene_free(col_scene *sc);
+/* The value of key NAME ("section.key") as the scene holds it, as text a scene could give ("3", "auto",
+ * "channel", "velocity, overlap", "true"): the file's, an override's or the default. */
+int col_scene_get(const col_scene *sc, const char *name, char *buf, size_t n, col_err *e);
 /* The integrator the scene's run uses: [run] integrator, or for `auto` the one with the lowest predicted cost
  * at the scene's Theta1, Theta2, beta (with a medium) and dt (col_integrator_auto), with why into why (the
  * method was named, or each method's prediction). NULL for an unknown name. */
@@ -155,9 +158,13 @@ typedef struct col_h5 col_h5;
 
 /* Create OUT (truncating), write the root attributes and create every dataset the scene asks for. */
 int col_h5_create(col_h5 **h, const char *path, const col_scene *sc, const col_sim *s, col_err *e);
-/* Append a frame of the current state (rates must be current: call col_forces first), its profiles when
- * asked, the pending division log, and flush to disk. */
-int col_h5_frame(col_h5 *h, col_sim *s, col_err *e);
+/* Append a frame of the current state (rates must be current: call col_forces first), its profiles p
+ * (computed by the caller at col_h5_profile_width; NULL when the scene stores none), the pending division log
+ * (which the caller clears when it is the run's own output: writing changes nothing of s), and flush to disk. */
+int col_h5_frame(col_h5 *h, const col_sim *s, const col_profile *p, col_err *e);
+/* The profiles' bin width (a) of this output: [output] profile_width, or the Methods' default for the state
+ * it was created with. */
+double col_h5_profile_width(const col_h5 *h);
 /* Append one time-series sample of the current state. */
 int col_h5_series(col_h5 *h, const col_sim *s, col_err *e);
 /* Overwrite the checkpoint group with the current state. */
@@ -222,6 +229,7 @@ typedef struct col_frame {
     double *velocity;       /* n x 2, NULL unless the run stored it */
     double *overlap;        /* NULL unless stored */
     int32_t *generation;    /* NULL unless stored */
+    double *growth;         /* da_i/dt, NULL unless stored */
     double theta1, theta2, width;
     double beta;            /* NaN without a medium */
     int channel;
@@ -283,6 +291,37 @@ typedef struct col_run_result {
     size_t n;
     double particle_steps;  /* sum over steps of the cell count */
 } col_run_result;
+
+/* A run in parts (what col_run does in one; the public API's colony_sim, api/simulation.c): opened, advanced as
+ * often as wanted, closed. The same scene and options give the same steps and file however it is cut. */
+typedef struct col_runner col_runner;
+typedef enum { COL_UNTIL_STOP = 0, COL_UNTIL_T = 1, COL_UNTIL_STEPS = 2 } col_until;
+/* The initial state (or the restart point of o->restart), its integrator and dt, the output file with its
+ * first frame. o is copied; sc must outlive the runner. *r is NULL after a failure that left nothing to close;
+ * when the first frame fails to write, *r is set and the run can only be closed (its file records the error). */
+int col_runner_open(col_runner **r, const col_scene *sc, const col_run_opts *o, col_err *e);
+/* Step until the scene's first stop condition (COL_UNTIL_STOP), time value (COL_UNTIL_T, within a millionth
+ * of a step) or value more steps (COL_UNTIL_STEPS), writing frames, series and checkpoints on the scene's
+ * schedule; o->interrupt stops it between steps (col_runner_stopped: "interrupted"; advancing again goes on).
+ * OpenMP's thread count is the caller's again on return. A failed step leaves a run that can only be closed. */
+int col_runner_advance(col_runner *r, col_until until, double value, col_err *e);
+/* The stop condition reached ("t_end", "stop_R_chi", ...), "interrupted", "error", or NULL. */
+const char *col_runner_stopped(const col_runner *r);
+col_sim *col_runner_sim(col_runner *r);
+const col_sim *col_runner_sim_const(const col_runner *r);
+/* Wall seconds since the runner was opened. */
+double col_runner_wall(const col_runner *r);
+/* The current state as a frame of the output (not one of the schedule's: the run goes on as without it). */
+int col_runner_frame(col_runner *r, col_err *e);
+/* The output's checkpoint (its restart point) overwritten with the current state. */
+int col_runner_checkpoint(col_runner *r, col_err *e);
+/* A run file at path of the current state alone (the scene, one frame, its series sample and checkpoint),
+ * status the stop condition or "interrupted"; the run and its own output go on as without it. */
+int col_runner_save(col_runner *r, const char *path, col_err *e);
+/* Write the last state as a frame (unless it is one), the checkpoint and /run/status (the stop condition,
+ * "interrupted" when closed before one, or the error), report the summary, free r (NULL is harmless). res
+ * may be NULL. */
+int col_runner_close(col_runner *r, col_run_result *res, col_err *e);
 
 /* Run the scene to its first stop condition. A failure (instability, I/O) still closes the output with
  * what it had written, plus the final state as a frame. */

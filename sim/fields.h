@@ -20,8 +20,8 @@
  * Everything that walks the cells walks this list: allocation, free and growth (sim/state.c), the
  * grid-order permutation (sim/neighbors.c), col_sim_add, the division log (sim/division.c), frames and
  * checkpoint writing and reading (sim/h5_*.c) and the README's schema table (tests/test_schema_doc.c). */
-#ifndef COLONY_FIELDS_H
-#define COLONY_FIELDS_H
+#ifndef COL_FIELDS_H
+#define COL_FIELDS_H
 
 #ifdef __cplusplus
 extern "C" { /* C linkage for C++ programs that embed the library */
@@ -103,7 +103,7 @@ enum { COL_CELL_FIELDS(COL_CF_ENUM_, COL_CF_ENUM2_) COL_NCELLFIELDS };
 #undef COL_CF_ENUM_
 #undef COL_CF_ENUM2_
 
-/* The col_sim members, as X-macro helpers for the struct (include/colony.h). */
+/* The col_sim members, as X-macro helpers for the struct (sim/sim.h). */
 #define COL_CF_MEMBER_(m, ctype, ...) ctype *m;
 #define COL_CF_MEMBER2_(m, m2, ctype, ...) ctype *m, *m2;
 /* ... and the division log's (the COL_DIVLOG ones) */

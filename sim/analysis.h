@@ -1,15 +1,15 @@
 /* colony: measuring runs (public interface). The analyses of `colony analyze` as a library: they take a view of
  * cells (of a live simulation or of a stored frame) or arrays read from a run, and return their results in
  * structs; they print nothing and write no file. Lengths in a, times in t*, unless a field says chi or u0. */
-#ifndef COLONY_ANALYSIS_H
-#define COLONY_ANALYSIS_H
+#ifndef COL_ANALYSIS_H
+#define COL_ANALYSIS_H
 
 #ifdef __cplusplus
 extern "C" { /* C linkage for C++ programs that embed the library */
 #endif
 
-#include "colony.h"
-#include "colony_run.h"
+#include "sim.h"
+#include "run.h"
 
 /* ---------- a view of cells (sim/cells.c) ---------- */
 

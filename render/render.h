@@ -3,8 +3,8 @@
  * drawn at their true radius with coverage antialiasing in the fragment shader, read back to an 8-bit RGB
  * image on which overlays (text, legend, scale bar) are drawn, then written as PNG or encoded to MP4.
  * Exported names carry the prefix colr_. */
-#ifndef COLONY_RENDER_H
-#define COLONY_RENDER_H
+#ifndef COLR_RENDER_H
+#define COLR_RENDER_H
 
 #ifdef __cplusplus
 extern "C" { /* C linkage for C++ programs that embed the library */
