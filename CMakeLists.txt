@@ -50,7 +50,10 @@ pkg_check_modules(FT REQUIRED IMPORTED_TARGET freetype2)
 add_library(colony_err STATIC ${CMAKE_SOURCE_DIR}/sim/error.c)
 target_include_directories(colony_err PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include/colony>)
 
-file(GLOB COLONY_SIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/sim/*.c ${CMAKE_SOURCE_DIR}/api/*.c)
+# the library's rooms, each on the ones below it: api/ (the public API and the run driver) -> h5/ (the file
+# format) -> scene/ (scenes, their initial state and cost) -> sim/ (the physics); tests/test_layers.sh checks it
+file(GLOB COLONY_SIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/sim/*.c ${CMAKE_SOURCE_DIR}/scene/*.c
+     ${CMAKE_SOURCE_DIR}/h5/*.c ${CMAKE_SOURCE_DIR}/api/*.c)
 list(REMOVE_ITEM COLONY_SIM_SOURCES ${CMAKE_SOURCE_DIR}/sim/error.c)
 add_library(colony_sim STATIC ${COLONY_SIM_SOURCES})
 # The grid path's and the subset's per-cell sums (forces.c) may be vectorised along a row (reassociated):

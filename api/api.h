@@ -18,7 +18,7 @@ typedef struct colony_field_info {
 /* The readable field NAME (a stored one of COL_CELL_FIELDS), or NULL with e filled listing the names. */
 const colony_field_info *colony_field_find(const char *name, col_err *e);
 
-#include "sim/run.h"
+#include "run.h"
 
 /* The simulation's current state as a col_frame (what the renderer draws, app/picture.c): arrays borrowed from
  * the simulation (valid until it steps or closes), the rates current; not to be freed. */

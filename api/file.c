@@ -2,7 +2,7 @@
  * and its frames' fields by name (api/fields.c). */
 #include "api.h"
 #include "sim/analysis.h"
-#include "sim/run.h"
+#include "run.h"
 
 #include <math.h>
 #include <stdlib.h>

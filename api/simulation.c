@@ -1,7 +1,7 @@
 /* The public simulation handle (include/colony.h): a scene and the run driver's runner (sim/run.c), so that a
  * program's run is `colony run`'s, cut into as many advances as it likes. */
 #include "api.h"
-#include "sim/run.h"
+#include "run.h"
 
 #include <math.h>
 #include <stdlib.h>

@@ -3,7 +3,7 @@
 #define COLONY_APP_H
 #include "sim/analysis.h"
 #include "render/render.h"
-#include "sim/run.h"
+#include "api/run.h"
 
 /* What a command shows on stderr (app/report.c). */
 typedef struct colony_terminal {

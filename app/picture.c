@@ -4,7 +4,7 @@
  * while render_cmd.c called decorate.c: a circle; both now call this file. */
 #include "app.h"
 #include "render/render.h"
-#include "sim/run.h"
+#include "api/run.h"
 
 #include <math.h>
 #include <stdio.h>

@@ -2,7 +2,7 @@
  * cell is computed here, in the scaled units of the theory, and handed to the renderer as values. */
 #include "app.h"
 #include "render/render.h"
-#include "sim/run.h"
+#include "api/run.h"
 
 #include <math.h>
 #include <stdio.h>

@@ -3,15 +3,17 @@
 # cells (run.max_cells, a deterministic stop) so that the long ones end in seconds, and the files compared
 # with tests/h5compare.py (every dataset and attribute, bit for bit); then a restart of each run from its
 # middle frame by both, compared the same way. A check that a change of the code changes nothing a user gets.
-# usage: scripts/same_files.sh OLD_COLONY NEW_COLONY [--cells N] [--threads T] [--out DIR]
+# With --sweeps, also every CI sweep (scenes/ci_*.sweep) by colony sweep --jobs 2 --threads 1, run file by run file.
+# usage: scripts/same_files.sh OLD_COLONY NEW_COLONY [--cells N] [--threads T] [--out DIR] [--sweeps]
 set -uo pipefail
 old=$1 new=$2; shift 2
-cells=3000 threads=2 out=${TMPDIR:-/tmp}/same_files
+cells=3000 threads=2 out=${TMPDIR:-/tmp}/same_files sweeps=0
 while [ $# -gt 0 ]; do
   case $1 in
     --cells) cells=$2; shift 2;;
     --threads) threads=$2; shift 2;;
     --out) out=$2; shift 2;;
+    --sweeps) sweeps=1; shift;;
     -h|--help) sed -n 2,6p "$0"; exit 0;;
     *) echo "same_files.sh: unknown option $1" >&2; exit 2;;
   esac
@@ -54,5 +56,26 @@ for sc in "$src"/scenes/*.ini; do
     echo "DIFFER $b restarted from frame $k: $(head -3 "$out/$b.r.cmp" | tr '\n' ' ')"; fail=1
   fi
 done
-echo "$n scenes: $([ $fail = 0 ] && echo 'every file identical' || echo 'some differ')"
+nsw=0 nruns=0
+if [ $sweeps = 1 ]; then
+  for sw in "$src"/scenes/ci_*.sweep; do
+    b=$(basename "$sw" .sweep)
+    nsw=$((nsw + 1))
+    for v in old new; do
+      exe=$old; [ "$v" = new ] && exe=$new
+      rm -rf "$out/w/$b"
+      "$exe" sweep "$sw" -o "$out/w/$b" --jobs 2 --threads 1 > "$out/$v/$b.sweep.log" 2>&1
+      rm -rf "$out/$v/$b"; mv "$out/w/$b" "$out/$v/$b"
+    done
+    bad=0 k=0
+    for f in "$out/old/$b/runs/"*.h5; do
+      k=$((k + 1))
+      /usr/bin/python3 "$src/tests/h5compare.py" "$f" "$out/new/$b/runs/$(basename "$f")" > "$out/$b.cmp" 2>&1 ||
+        { bad=1; echo "DIFFER $b/$(basename "$f"): $(head -2 "$out/$b.cmp" | tr '\n' ' ')"; }
+    done
+    nruns=$((nruns + k))
+    [ $bad = 0 ] && echo "same   $b ($k runs)" || fail=1
+  done
+fi
+echo "$n scenes$([ $sweeps = 1 ] && echo " and $nsw sweeps ($nruns runs)"): $([ $fail = 0 ] && echo 'every file identical' || echo 'some differ')"
 exit $fail

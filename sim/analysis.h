@@ -9,7 +9,7 @@ extern "C" { /* C linkage for C++ programs that embed the library */
 #endif
 
 #include "sim.h"
-#include "run.h"
+#include "frame.h"
 
 /* ---------- a view of cells (sim/cells.c) ---------- */
 

@@ -2,6 +2,9 @@
  * both: the Methods' colony size and the centroid of the active cells. */
 #include "analysis.h"
 
+#include <stdlib.h>
+#include <string.h>
+
 #include <math.h>
 
 col_cells col_cells_of_sim(const col_sim *s)
@@ -58,4 +61,11 @@ size_t col_cells_centroid(const col_cells *c, double *cx, double *cy)
     if (na) sx /= na, sy /= na;
     *cx = sx, *cy = sy;
     return na;
+}
+
+void col_frame_free(col_frame *fr)
+{
+    free(fr->pos), free(fr->radius), free(fr->type), free(fr->id), free(fr->clone), free(fr->velocity);
+    free(fr->overlap), free(fr->generation), free(fr->growth), free(fr->scene);
+    memset(fr, 0, sizeof *fr);
 }

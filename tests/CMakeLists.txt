@@ -14,15 +14,13 @@ foreach(t test_scene_errors test_h5_kill test_run_cli test_movie test_analyze te
 endforeach()
 
 # The README's schema tables against the field tables they are generated from (sim/fields.h,
-# sim/h5_schema.h); regenerate them with build/tests/test_schema_doc --update README.md
+# h5/schema.h); regenerate them with build/tests/test_schema_doc --update README.md
 add_executable(test_schema_doc test_schema_doc.c)
-target_include_directories(test_schema_doc PRIVATE ${CMAKE_SOURCE_DIR}/sim)
 target_link_libraries(test_schema_doc PRIVATE colony_sim)
 add_test(NAME test_schema_doc COMMAND test_schema_doc ${CMAKE_SOURCE_DIR}/README.md)
 
-# the run loop's thread choice (sim/threads.h, internal) on a simulated clock
+# the run loop's thread choice (api/threads.h, internal) on a simulated clock
 add_executable(test_threads test_threads.c)
-target_include_directories(test_threads PRIVATE ${CMAKE_SOURCE_DIR}/sim)
 target_link_libraries(test_threads PRIVATE colony_sim)
 add_test(NAME test_threads COMMAND test_threads)
 

@@ -5,6 +5,7 @@
  * Tolerances: "exact" where every input and intermediate value is a short binary fraction (sums and products
  * then round to themselves); otherwise a first-order round-off bound derived beside each check.
  * Prints one line per check and "N passed, M failed". */
+#include "api/run.h"
 #include "sim/analysis.h"
 #include "colony_theory.h"
 #include "check.h"

@@ -5,7 +5,7 @@
  * read it back through the library (the frame reader, the checkpoint) and read damaged copies (HDF5's
  * reason in the message).
  * Prints one line per check and "N passed, M failed" at the end; exit status is non-zero on failure. */
-#include "sim/run.h"
+#include "api/run.h"
 
 #include <hdf5.h>
 #include <math.h>

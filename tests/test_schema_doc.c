@@ -6,7 +6,7 @@
  *   test_schema_doc --update README.md   rewrite the part between the markers
  *   test_schema_doc --print              print the generated part
  * Prints one line per check and "N passed, M failed" at the end. */
-#include "h5_schema.h"
+#include "h5/schema.h"
 
 #include <stdarg.h>
 #include <stdio.h>

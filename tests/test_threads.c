@@ -4,7 +4,7 @@
  * controller's decisions are deterministic and the bounds follow from its constants (sim/threads.h). */
 #include "check.h"
 #include "sim/sim.h"
-#include "threads.h"
+#include "api/threads.h"
 
 #include <math.h>
 #include <omp.h>

@@ -10,7 +10,7 @@
  * dataset readers, the analyses of a frame (profiles, rings, fingers) and colony join run on it. Errors are
  * fine; a crash, a sanitizer report, a hang or a leak is a bug. Build and run: scripts/fuzz.sh h5. */
 #include "sim/analysis.h"
-#include "sim/run.h"
+#include "api/run.h"
 
 #include <hdf5.h>
 #include <math.h>

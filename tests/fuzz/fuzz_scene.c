@@ -1,7 +1,7 @@
 /* libFuzzer harness: the scene parser (col_scene_load_text) on arbitrary text, with the first line of the
  * input, when it starts with "--set ", taken as overrides. A valid scene is also asked what its run would
  * do: the integrator auto picks and the dense-packing time step bound. Build and run: scripts/fuzz.sh scene. */
-#include "sim/run.h"
+#include "api/run.h"
 
 #include <stdlib.h>
 #include <string.h>

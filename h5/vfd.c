@@ -17,7 +17,7 @@
  * writer, asking col_h5i_ordered_failed, does not put the file in place. The space a superblock's EOA
  * covers is reserved (posix_fallocate) before the superblock is written: the metadata after it cannot meet
  * a full disk, so the file on disk is always one flush's consistent state. */
-#include "h5_schema.h"
+#include "schema.h"
 
 #include <errno.h>
 #include <stddef.h>

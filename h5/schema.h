@@ -8,7 +8,7 @@
 #ifndef COL_H5_SCHEMA_H
 #define COL_H5_SCHEMA_H
 
-#include "run.h"
+#include "h5.h"
 
 #include <hdf5.h>
 

@@ -502,3 +502,12 @@ int col_run(const col_scene *sc, const col_run_opts *o, col_run_result *res, col
     if (col_runner_close(r, res, rc ? e : &ce) && rc == 0) *e = ce, rc = -1;
     return rc;
 }
+
+int col_scene_load_run(col_scene *sc, const char *run, const char *name, char *const *sets, int nsets, col_err *e)
+{
+    char *text = NULL, *ov = NULL;
+    const int rc = col_h5_read_scene(run, &text, &ov, e) ||
+                   col_scene_load_text(sc, name ? name : run, text, ov, sets, nsets, e);
+    free(text), free(ov);
+    return rc ? col_err_push(e, __func__, __LINE__) : 0;
+}

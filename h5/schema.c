@@ -3,7 +3,7 @@
  * HDF5 call is reported with the call, the file and object, and HDF5's own innermost reason), and the
  * attribute and dataset helpers for writing (sim/h5_frames.c, sim/h5_checkpoint.c) and reading
  * (sim/h5_reader.c, sim/h5_checkpoint.c). The layout is described in sim/h5_frames.c and README.md. */
-#include "h5_schema.h"
+#include "schema.h"
 
 #include <stdio.h>
 #include <stdlib.h>

@@ -3,7 +3,7 @@
  * scales its ETA). The colony's size follows the continuum theory (Eqs. (10), (11); a channel into a passive
  * slab: Supplement S4), its cell count a dense packing's density, and the work the integrators' own cost
  * model (col_integrator.cost, force evaluations per t* through a Verlet list). */
-#include "run.h"
+#include "scene/scene.h"
 #include "colony_theory.h"
 
 #include <math.h>

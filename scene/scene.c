@@ -16,7 +16,7 @@
  * override, or "FILE" alone for a key that is missing. */
 #define _POSIX_C_SOURCE 200809L /* strcasecmp, strdup, open_memstream */
 
-#include "run.h"
+#include "scene/scene.h"
 
 #include <ctype.h>
 #include <errno.h>

@@ -10,7 +10,7 @@
  * so a killed run, restarted from its last frame and joined, is the uninterrupted run's file, dataset for
  * dataset (tests/test_join.sh). Datasets are copied with their own types, chunking, filters and attributes,
  * in blocks of rows; the output is written as OUT.part and renamed when complete. */
-#include "h5_schema.h"
+#include "schema.h"
 
 #include <errno.h>
 #include <math.h>

@@ -5,7 +5,7 @@
  * positions as Geometry (XY) and as an attribute too (meshio's time-series reader takes the geometry of the
  * first grid only), a Polyvertex topology, and radius, type, id, clone and the stored fields as point
  * attributes. */
-#include "h5_schema.h"
+#include "schema.h"
 
 #include <errno.h>
 #include <limits.h>

@@ -37,7 +37,7 @@
  *   past the recorded end;
  * Reproducibility: object modification times are switched off and nothing host- or time-dependent is
  * stored, so the same scene and seed give identical files. */
-#include "h5_schema.h"
+#include "schema.h"
 
 #include <errno.h>
 #include <math.h>

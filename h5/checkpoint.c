@@ -13,7 +13,7 @@
  *               its attribute columns). The list's reference state is the frame's own cells: col_run
  *               rebuilds the list for every frame (nlist_valid 0: the grid path, no list)
  * Parameters and seed are the root attributes, and the restart takes them from the run's scene. */
-#include "h5_schema.h"
+#include "schema.h"
 
 #include <math.h>
 #include <stdlib.h>

@@ -2,7 +2,7 @@
  * once (a movie reads every frame), the scene text (restart) and whole datasets (analyses). The
  * checkpoint is read beside the code that writes it, in sim/h5_checkpoint.c. Failing HDF5 calls are
  * reported with HDF5's own reason (sim/h5_schema.c). */
-#include "h5_schema.h"
+#include "schema.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -192,21 +192,7 @@ int col_h5_read_frame(const char *path, long k, col_frame *fr, col_err *e)
     return rc ? col_err_push(e, __func__, __LINE__) : 0;
 }
 
-void col_frame_free(col_frame *fr)
-{
-    free(fr->pos), free(fr->radius), free(fr->type), free(fr->id), free(fr->clone), free(fr->velocity);
-    free(fr->overlap), free(fr->generation), free(fr->growth), free(fr->scene);
-    memset(fr, 0, sizeof *fr);
-}
 
-int col_scene_load_run(col_scene *sc, const char *run, const char *name, char *const *sets, int nsets, col_err *e)
-{
-    char *text = NULL, *ov = NULL;
-    const int rc = col_h5_read_scene(run, &text, &ov, e) ||
-                   col_scene_load_text(sc, name ? name : run, text, ov, sets, nsets, e);
-    free(text), free(ov);
-    return rc ? col_err_push(e, __func__, __LINE__) : 0;
-}
 
 int col_h5_read_scene(const char *path, char **source, char **overrides, col_err *e)
 {
