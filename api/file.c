@@ -1,4 +1,4 @@
-/* Stored runs through the public API (include/colony.h): the run reader (sim/h5_reader.c) behind a handle,
+/* Stored runs through the public API (include/colony.h): the run reader (h5/reader.c) behind a handle,
  * and its frames' fields by name (api/fields.c). */
 #include "api.h"
 #include "sim/analysis.h"

@@ -150,7 +150,7 @@ struct col_runner {
 };
 
 /* A frame of the current state with its rates. The list is rebuilt for it, so that its reference state is
- * the frame's own cells and the frame, as stored, is a restart point (sim/h5_checkpoint.c): the frames on
+ * the frame's own cells and the frame, as stored, is a restart point (h5/checkpoint.c): the frames on
  * the frame_dt schedule, which an uninterrupted run writes too. quiet: the others (a restart's restored
  * state, the last state when the run stops), evaluated without touching the list's bookkeeping
  * (col_forces_quiet), so that the run goes on, after a restart, as if they had not been written. */

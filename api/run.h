@@ -13,7 +13,7 @@ extern "C" { /* C linkage for C++ programs that embed the library */
  * stores; NULL: the run's path), its stored overrides and then sets applied: the run's scene as it ran. */
 int col_scene_load_run(col_scene *sc, const char *run, const char *name, char *const *sets, int nsets, col_err *e);
 
-/* ---------- run driver (sim/run.c) ---------- */
+/* ---------- run driver (api/run.c) ---------- */
 
 typedef struct col_run_opts {
     const char *out_path;   /* HDF5 output, NULL for none */
@@ -26,7 +26,7 @@ typedef struct col_run_opts {
     const volatile int *interrupt; /* when it becomes non-zero the run stops cleanly (SIGINT, SIGTERM) */
     /* OpenMP threads. > 0: exactly this many, named in the summary by threads_from ("--threads",
      * "OMP_NUM_THREADS"; NULL: "the caller"). 0: up to omp_get_max_threads(), the count chosen while the run goes
-     * by measured speed, so that a busy machine never makes the run slower than on one thread (sim/threads.c) */
+     * by measured speed, so that a busy machine never makes the run slower than on one thread (api/threads.c) */
     int threads;
     const char *threads_from;
 } col_run_opts;

@@ -1,4 +1,4 @@
-/* The public simulation handle (include/colony.h): a scene and the run driver's runner (sim/run.c), so that a
+/* The public simulation handle (include/colony.h): a scene and the run driver's runner (api/run.c), so that a
  * program's run is `colony run`'s, cut into as many advances as it likes. */
 #include "api.h"
 #include "run.h"

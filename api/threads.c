@@ -1,4 +1,4 @@
-/* The run loop's thread count, chosen by measurement while the run goes (sim/threads.h).
+/* The run loop's thread count, chosen by measurement while the run goes (api/threads.h).
  *
  * Why: OpenMP's threads wait for each other at the end of every parallel loop, about 20 times a step. On an idle
  * machine the second core speeds a run up 1.4-2x; beside one other CPU-bound process, the thread that arrives

@@ -1,4 +1,4 @@
-/* The run loop's thread count (sim/threads.c): fixed when the user chose it, else measured and chosen as the run
+/* The run loop's thread count (api/threads.c): fixed when the user chose it, else measured and chosen as the run
  * goes, so that a run on a busy machine is no slower than on one thread (within a few per cent: the trials'
  * cost and the scatter, bench/speed.sh --busy). Internal to sim/. */
 #ifndef COL_THREADS_H

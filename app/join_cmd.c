@@ -1,5 +1,5 @@
 /* colony join: one file from a run and its continuations, which colony run --restart writes each into a
- * file of its own. The work is col_h5_join (sim/h5_join.c). */
+ * file of its own. The work is col_h5_join (h5/join.c). */
 #include "app.h"
 
 #include <stdio.h>

@@ -74,7 +74,7 @@ static int print_wall_time_first(const col_scene *sc, double wall)
 }
 
 /* colony run --check: what the scene asks for, as the run would take it, its initial state built, and an
- * estimate of the run (sim/estimate.c) with the wall time from a measured force evaluation. */
+ * estimate of the run (scene/estimate.c) with the wall time from a measured force evaluation. */
 static int print_check(const col_scene *sc, const col_reporter *rep, int adaptive, col_err *e)
 {
     const double chi = col_chi(sc->theta1), beta_min = col_scene_beta_min(sc);

@@ -5,7 +5,7 @@
  *   datasets    every cell field with COL_F_CKPT (COL_CELL_FIELDS, sim/fields.h), and the
  *               Verlet list's reference state (nlist_position, nlist_radius): a restarted run then builds
  *               its lists, sorts its cells and so sums its forces exactly where the uninterrupted run does
- *   attributes  the scalars of CKPT_SCALARS (sim/h5_schema.h): time, step, ids, the dt state, the
+ *   attributes  the scalars of CKPT_SCALARS (h5/schema.h): time, step, ids, the dt state, the
  *               stiffness estimate, the list's counters; every integrator's own (col_integrator.checkpoint:
  *               the RKC margin), and n
  *   /restart    per frame, rows per /frames/offset: the checkpoint's cell fields that /cells lacks

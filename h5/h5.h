@@ -9,7 +9,7 @@ extern "C" { /* C linkage for C++ programs that embed the library */
 #include "scene/scene.h"
 #include "sim/frame.h"
 
-/* ---------- HDF5 output (sim/h5_frames.c, sim/h5_checkpoint.c); schema in README.md ---------- */
+/* ---------- HDF5 output (h5/writer.c, h5/checkpoint.c); schema in README.md ---------- */
 
 typedef struct col_h5 col_h5;
 
@@ -33,7 +33,7 @@ int col_h5_close(col_h5 *h, const char *status, col_err *e);
 /* Number of frames written so far. */
 size_t col_h5_nframes(const col_h5 *h);
 
-/* ---------- reading runs back (sim/h5_reader.c; the checkpoint: sim/h5_checkpoint.c) ---------- */
+/* ---------- reading runs back (h5/reader.c; the checkpoint: h5/checkpoint.c) ---------- */
 
 /* The "scene_source" and "scene_overrides" attributes of a run, malloc'ed. */
 int col_h5_read_scene(const char *path, char **source, char **overrides, col_err *e);
@@ -60,11 +60,11 @@ typedef struct col_h5_join_info {
     double t_end;           /* the time of its last */
 } col_h5_join_info;
 /* One file OUT from a run and its continuations (colony run --restart), given in the order they ran: each
- * part supersedes the one before from its restart point on (sim/h5_join.c). OUT is written as OUT.part and
+ * part supersedes the one before from its restart point on (h5/join.c). OUT is written as OUT.part and
  * renamed when complete; a failure leaves an earlier OUT as it was. */
 int col_h5_join(const char *const *parts, int nparts, const char *out, col_h5_join_info *info, col_err *e);
 
-/* XDMF of a run for ParaView, VisIt and meshio (sim/h5_xdmf.c): XMF, a temporal collection of point sets,
+/* XDMF of a run for ParaView, VisIt and meshio (h5/xdmf.c): XMF, a temporal collection of point sets,
  * one a frame (positions as geometry and as an attribute, radius, type, id, clone and the stored fields),
  * and XMF.hdf5 (not .h5: globs of runs must not take it), HDF5 virtual datasets that are views of each frame's rows of RUN: nothing is copied. The pair
  * stays valid beside RUN (the views name it relative to their folder when it is the same). Both are

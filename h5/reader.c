@@ -1,7 +1,7 @@
 /* Reading runs back: frames through a reader that opens the file and reads its frame index and parameters
  * once (a movie reads every frame), the scene text (restart) and whole datasets (analyses). The
- * checkpoint is read beside the code that writes it, in sim/h5_checkpoint.c. Failing HDF5 calls are
- * reported with HDF5's own reason (sim/h5_schema.c). */
+ * checkpoint is read beside the code that writes it, in h5/checkpoint.c. Failing HDF5 calls are
+ * reported with HDF5's own reason (h5/schema.c). */
 #include "schema.h"
 
 #include <math.h>

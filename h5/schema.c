@@ -1,8 +1,8 @@
 /* The schema of a run's HDF5 file and the helpers every part of it shares: the spec of each dataset (the
  * per-cell ones generated from COL_CELL_FIELDS), the stored and memory types, one error idiom (a failing
  * HDF5 call is reported with the call, the file and object, and HDF5's own innermost reason), and the
- * attribute and dataset helpers for writing (sim/h5_frames.c, sim/h5_checkpoint.c) and reading
- * (sim/h5_reader.c, sim/h5_checkpoint.c). The layout is described in sim/h5_frames.c and README.md. */
+ * attribute and dataset helpers for writing (h5/writer.c, h5/checkpoint.c) and reading
+ * (h5/reader.c, h5/checkpoint.c). The layout is described in h5/writer.c and README.md. */
 #include "schema.h"
 
 #include <stdio.h>

@@ -1,10 +1,10 @@
 /* HDF5 files of runs, internal to sim/h5_*.c: the schema (every dataset's spec), the
  * writer's state, one error idiom for every HDF5 call, and the attribute and dataset helpers. (It was
  * h5_internal.h; named after h5_schema.c, which defines what it declares.)
- * sim/h5_schema.c   specs, types, the error idiom, attribute and dataset helpers (writing and reading)
- * sim/h5_frames.c   the file: create, frames, series, divisions, status, close
- * sim/h5_checkpoint.c  the checkpoint: write and read (restart)
- * sim/h5_reader.c   reading runs back: the open-once frame reader, scene, datasets */
+ * h5/schema.c   specs, types, the error idiom, attribute and dataset helpers (writing and reading)
+ * h5/writer.c   the file: create, frames, series, divisions, status, close
+ * h5/checkpoint.c  the checkpoint: write and read (restart)
+ * h5/reader.c   reading runs back: the open-once frame reader, scene, datasets */
 #ifndef COL_H5_SCHEMA_H
 #define COL_H5_SCHEMA_H
 
@@ -15,7 +15,7 @@
 #define STATUS_LEN 4096          /* bytes of the fixed-length /run/status string: a whole error message */
 #define SERIES_BUF 4096          /* series samples buffered in memory between writes */
 /* Rows per chunk. Every frame rewrites the last, partial chunk of each dataset, and the space it had is not
- * reused (sim/h5_frames.c), so chunks are kept small: 1024 rows cost ~+20% of file size on
+ * reused (h5/writer.c), so chunks are kept small: 1024 rows cost ~+20% of file size on
  * scenes/default.ini against +34% for 4096 and x4 for 65536. */
 #define CHUNK_CELLS 1024
 #define CHUNK_FRAMES 256
@@ -95,7 +95,7 @@ struct col_h5 {
     double prof_width;
     hid_t ds[D_COUNT];      /* H5I_INVALID_HID for datasets the scene does not ask for */
     hid_t ckpt;             /* /checkpoint group (its attributes are overwritten) */
-    int restart_frames;     /* every frame a restart point: /restart (sim/h5_checkpoint.c) */
+    int restart_frames;     /* every frame a restart point: /restart (h5/checkpoint.c) */
     int rst_cols;           /* columns of /restart/scalars: the checkpoint's scalars, one a column */
     hid_t status;           /* /run/status */
 
@@ -189,16 +189,16 @@ int col_h5i_gather_xy(col_h5 *h, const double *x, const double *y, size_t n, col
 /* Rows cur .. cur+n-1 of dataset k (D_CELL + f, D_CKPT + f or D_RST + f) from cell field f of s (pairs interleaved). */
 int col_h5i_put_field(col_h5 *h, int k, const col_sim *s, int f, hsize_t cur, size_t n, col_err *e);
 /* Make fapl use the run writer's file driver, which writes each flush's superblock before its other
- * metadata (sim/h5_vfd.c). */
+ * metadata (h5/vfd.c). */
 int col_h5i_use_ordered_driver(hid_t fapl, col_err *e);
 /* Did a write of that driver to the open file fail (a full disk)? Its file is then left as it was. */
 int col_h5i_ordered_failed(hid_t file);
-/* Make everything written so far durable and move the end of the file past a small gap (sim/h5_frames.c). */
+/* Make everything written so far durable and move the end of the file past a small gap (h5/writer.c). */
 int col_h5i_sync(col_h5 *h, col_err *e);
-/* Write out the buffered series samples (sim/h5_frames.c). */
+/* Write out the buffered series samples (h5/writer.c). */
 int col_h5i_flush_series(col_h5 *h, col_err *e);
 
-/* ---------- the checkpoint (sim/h5_checkpoint.c) ---------- */
+/* ---------- the checkpoint (h5/checkpoint.c) ---------- */
 
 /* The checkpoint's scalars, attributes of /checkpoint: X(name, kind, value, unset, late, description).
  * value  an lvalue in s (the col_sim) or k (what the writer derives: the cell count, the list's validity);

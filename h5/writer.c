@@ -1,6 +1,6 @@
 /* HDF5 output: one file per run, readable with h5py and h5dump, that stays readable if the run is killed.
  * This file writes the file, its frames, series, divisions and status; the checkpoint is written and read
- * in sim/h5_checkpoint.c, and the dataset specs and helpers are in sim/h5_schema.c.
+ * in h5/checkpoint.c, and the dataset specs and helpers are in h5/schema.c.
  *
  * Layout (every dataset carries "units" and "description" attributes; the root carries the parameters,
  * the scene text and the version):
@@ -11,8 +11,8 @@
  *   /profiles/{offset,lo,hi,count[,overlap,velocity,radius,sigma_*,pressure][,centre]}  ragged per-bin rows
  *   /series/{time,step,N,n_total,R|L,area}                    time series
  *   /divisions/{time,id,parent,position,generation}           one row per daughter
- *   /restart/{parent,...,scalars}  every frame's restart point, rows as /cells (sim/h5_checkpoint.c)
- *   /checkpoint/{position,radius,...}  the latest checkpoint (sim/h5_checkpoint.c)
+ *   /restart/{parent,...,scalars}  every frame's restart point, rows as /cells (h5/checkpoint.c)
+ *   /checkpoint/{position,radius,...}  the latest checkpoint (h5/checkpoint.c)
  *   /run/status                 "running" until col_h5_close() records why the run ended
  *
  * Crash safety (a run killed with SIGKILL leaves a file h5py and h5dump read, with every complete frame):
@@ -26,14 +26,14 @@
  *   the flushed metadata on disk still points to, is handed to the next chunk written, so a kill before
  *   the following flush left chunks that fail to inflate (seen in every killed run). HDF5 makes the same
  *   choice for SWMR writers. The price is the abandoned old tails, kept small by small chunks (CHUNK_* in
- *   sim/h5_schema.h);
+ *   h5/schema.h);
  * - after each flush the end of the file moves past a small gap, so that HDF5 cannot reclaim the last
  *   flushed block by shrinking the file either, and the file never shrinks (col_h5i_sync);
  * - the file is written as OUT.part and renamed to OUT when the run ends (whatever ends it but a kill or
  *   a failure to write): an earlier OUT stays as it was until then, and a killed run leaves OUT.part, a
  *   readable file with every complete frame, from which colony run --restart continues;
  * - each flush writes the superblock, which records the end of the allocated space, before the metadata
- *   that points into that space (the file driver of sim/h5_vfd.c), so no kill leaves metadata pointing
+ *   that points into that space (the file driver of h5/vfd.c), so no kill leaves metadata pointing
  *   past the recorded end;
  * Reproducibility: object modification times are switched off and nothing host- or time-dependent is
  * stored, so the same scene and seed give identical files. */

@@ -185,3 +185,39 @@ int col_measure_step_seconds(const col_scene *sc, double *seconds, col_err *e)
     col_sim_free(&g);
     return rc ? col_err_push(e, __func__, __LINE__) : 0;
 }
+
+double col_scene_initial_cells(const col_scene *sc)
+{
+    const double chi = col_chi(sc->theta1), dense = 1 / (M_PI * 0.7 * 0.7); /* per a^2: no radius is below 0.7 a */
+    if (sc->geometry == COL_GEOM_CHANNEL)
+        return sc->init_cells == COL_INIT_BLOCK ? sc->width * sc->init_depth * chi * dense : sc->width;
+    return sc->init_cells == COL_INIT_DISC ? (double)sc->init_founders : 1;
+}
+
+double col_scene_disc_radius(const col_scene *sc)
+{
+    /* the lattice holds one site per 2 sqrt 3 a^2: N founders fill a disc of that area */
+    return sqrt(2 * sqrt(3.0) * (double)sc->init_founders / M_PI);
+}
+
+double col_scene_initial_particles(const col_scene *sc)
+{
+    const double chi = col_chi(sc->theta1), dense = 1 / (M_PI * 0.7 * 0.7); /* per a^2: no radius is below 0.7 a */
+    double n = col_scene_initial_cells(sc);
+    if (sc->has_medium)
+        n += sc->geometry == COL_GEOM_CHANNEL ? sc->width * sc->medium_thickness * chi * sc->medium_packing * dense
+                                              : M_PI * pow(sc->medium_radius * chi, 2) * sc->medium_packing * dense;
+    return n;
+}
+
+double col_scene_beta_min(const col_scene *sc) { return sc->has_medium && sc->beta < 1 ? sc->beta : 1.0; }
+
+const col_integrator *col_scene_integrator(const col_scene *sc, char *why, size_t n)
+{
+    if (strcmp(sc->integrator, "auto") != 0) {
+        snprintf(why, n, "named by the scene");
+        return col_integrator_find(sc->integrator);
+    }
+    const col_cost_query q = {sc->theta1, sc->theta2, col_scene_beta_min(sc), sc->dt_auto ? 0 : sc->dt};
+    return col_integrator_auto(&q, why, n);
+}

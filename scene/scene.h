@@ -10,7 +10,7 @@ extern "C" { /* C linkage for C++ programs that embed the library */
 
 #include <limits.h>
 
-/* ---------- scene (sim/scene.c); every key documented in scenes/README.md, generated from its table ---------- */
+/* ---------- scenes (scene/: keys.c the table, parse.c, setup.c, doc.c); every key documented in scenes/README.md, generated from its table ---------- */
 
 enum { COL_INIT_DEFAULT = 0, COL_INIT_SINGLE = 1, COL_INIT_ROW = 2, COL_INIT_BLOCK = 3, COL_INIT_DISC = 4 };
 
@@ -103,7 +103,7 @@ int col_parse_number(const char *v, const col_range *r, double *out, char *why, 
 int col_scene_setup(const col_scene *sc, col_sim *s, const col_reporter *report, const volatile int *interrupt,
                     col_err *e);
 
-/* ---------- what a run will cost (sim/estimate.c) ---------- */
+/* ---------- what a run will cost (scene/estimate.c) ---------- */
 
 /* Active cells per a^2 of a grown colony: soft cells (a large d_c = 1/Theta2) overlap more and pack more
  * densely. 0.395 + 0.105 d_c fits N / (pi R^2) of the twelve free colonies of scenes/fig1a.sweep at

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The key section of scenes/README.md, between the lines "<!-- keys:begin ..." and "<!-- keys:end -->", is
-# generated from the table of keys in sim/scene.c (through `colony help scene --markdown`).
+# generated from the table of keys in scene/keys.c (through `colony help scene --markdown`).
 #   scripts/scene_keys.sh COLONY           rewrite that section
 #   scripts/scene_keys.sh --check COLONY   only compare: exit 1 with a diff when the README differs
 set -eu

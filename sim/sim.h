@@ -14,7 +14,7 @@
  *                      the API (include/colony_err.h: col_err, COL_FAIL, COL_TRY; col_reporter in colony.h)
  *   colr_, COLR_       the renderer: render/ (render/render.h)
  * Static names take no prefix; nor do the types and macros of a module's internal header, shared only by that
- * module's files (sim/h5_schema.h for sim/h5_*.c; its functions take col_h5i_). Header guards: a public
+ * module's files (h5/schema.h for sim/h5_*.c; its functions take col_h5i_). Header guards: a public
  * header's file name in capitals (COLONY_H); an internal one's with its part's prefix (COL_SIM_H, COL_RUN_H in
  * sim/, COLR_RENDER_H in render/, COLONY_APP_H in app/).
  */
@@ -161,7 +161,7 @@ typedef struct col_sim {
     int64_t force_evals;    /* force evaluations so far (all integrators; statistics for the run summary) */
     double eval_cells, eval_wall; /* the evaluations of every cell's rates so far (col_forces, with their list
                              * updates): cells evaluated and wall seconds taken. The run loop's measure of speed
-                             * (sim/threads.c compares thread counts by cells a second): the same work at any
+                             * (api/threads.c compares thread counts by cells a second): the same work at any
                              * moment of a run, where whole steps differ in their relaxation substeps and builds */
 
     const struct col_integrator *integrator; /* the method col_step drives (col_sim_set_integrator); NULL: euler */

@@ -7,7 +7,7 @@
 # Needs h5dump (Debian hdf5-tools); also reads the file with h5py when a python3 with h5py is found. The
 # run writes OUT.part and renames it when it ends, so the killed file is OUT.part. A kill inside a flush
 # used to leave "addr overflow" on reads (HDF5 1.10 writes the superblock last); the writer's file driver
-# now writes it first (sim/h5_vfd.c), so any unreadable dataset fails here (bench/kill_loop.sh: 1000 kills).
+# now writes it first (h5/vfd.c), so any unreadable dataset fails here (bench/kill_loop.sh: 1000 kills).
 # Prints one line per check and "N passed, M failed" at the end; exit status 1 on any failure.
 set -u
 
@@ -196,7 +196,7 @@ for ((r = 0; r < ROUNDS; r++)); do
     round "kill$r" "$(awk -v r="$r" 'BEGIN { print r * 0.3 }')"
 done
 
-# Inside the window, deterministically: the file driver's fault injection (sim/h5_vfd.c) kills the run in
+# Inside the window, deterministically: the file driver's fault injection (h5/vfd.c) kills the run in
 # the middle of its Nth flush, between the superblock and the metadata it covers (this driver's order), or
 # between the metadata and the superblock (HDF5's own order, COLONY_FAULT_HDF5_ORDER=1). HDF5's order must
 # show the window (readers fail with "addr overflow": the test can see it), this driver's order must not.

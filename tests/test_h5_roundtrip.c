@@ -1,4 +1,4 @@
-/* Round trip of the HDF5 output (sim/h5_frames.c, sim/h5_checkpoint.c): build a small state by hand, write
+/* Round trip of the HDF5 output (h5/writer.c, h5/checkpoint.c): build a small state by hand, write
  * frames, series samples, divisions and a checkpoint, close, reopen with the HDF5 API and compare every
  * dataset with what was in memory (float64 exactly), plus offsets, root attributes, /run/status, the
  * division rows, units on every dataset, no timestamps, and byte-identical files from identical runs; then
@@ -319,7 +319,7 @@ static herr_t visit_cb(hid_t obj, const char *name, const H5O_info_t *info, void
         hid_t sp = H5Dget_space(d);
         hsize_t dims[2], maxd[2];
         H5Sget_simple_extent_dims(sp, dims, maxd);
-        /* the offsets are the frames' commit records: uncompressed, rewritten in place (sim/h5_frames.c) */
+        /* the offsets are the frames' commit records: uncompressed, rewritten in place (h5/writer.c) */
         const int plain = strcmp(name, "frames/offset") == 0 || strcmp(name, "profiles/offset") == 0;
         int ok = H5Pget_layout(dcpl) == H5D_CHUNKED && H5Pget_nfilters(dcpl) == (plain ? 0 : 2) &&
                  maxd[0] == H5S_UNLIMITED;
@@ -422,7 +422,7 @@ static size_t nth_active(const col_sim *s, int k)
     return 0;
 }
 
-/* A frame as the run driver writes one (sim/run.c write_frame): the profiles computed first, the division
+/* A frame as the run driver writes one (api/run.c write_frame): the profiles computed first, the division
  * log cleared after (the writer only writes). */
 static int frame(col_h5 *h, col_sim *s, const col_scene *sc, col_err *e)
 {

@@ -1,12 +1,12 @@
 #!/usr/bin/env bash
-# Scene keys are described once, in the table of sim/scene.c: the key section of scenes/README.md must be
+# Scene keys are described once, in the table of scene/keys.c: the key section of scenes/README.md must be
 # what that table generates (scripts/scene_keys.sh COLONY rewrites it), `colony help scene` must document
 # every key the shipped scenes use, and each documented key must be one the parser accepts.
 # usage: test_scene_doc.sh COLONY TMPDIR
 source "$(dirname "$0")/lib.sh"
 bash "$here/scripts/scene_keys.sh" --check "$colony" > "$tmp/readme.diff" 2>&1
 r=$?
-check "scenes/README.md's key section is what sim/scene.c's table generates (else run scripts/scene_keys.sh)" "[ $r -eq 0 ]"
+check "scenes/README.md's key section is what scene/keys.c's table generates (else run scripts/scene_keys.sh)" "[ $r -eq 0 ]"
 [ $r -eq 0 ] || head -n 40 "$tmp/readme.diff"
 "$colony" help scene > "$tmp/text"
 check "colony help scene exits 0" "[ $? -eq 0 ]"

@@ -1,5 +1,5 @@
 /* The README's tables of per-cell datasets and checkpoint attributes are generated from the tables the code
- * uses, COL_CELL_FIELDS (sim/fields.h), CKPT_SCALARS (sim/h5_schema.h) and the integrators'
+ * uses, COL_CELL_FIELDS (sim/fields.h), CKPT_SCALARS (h5/schema.h) and the integrators'
  * checkpoint tables (col_integrator.checkpoint): this test fails
  * when README.md, between its markers, is not what they generate.
  *   test_schema_doc README.md            check (ctest)

@@ -1,7 +1,7 @@
-/* The run loop's thread choice (sim/threads.c) on a simulated clock, and the thread count changed between steps
+/* The run loop's thread choice (api/threads.c) on a simulated clock, and the thread count changed between steps
  * of a real growth without changing a bit of it. Timings are not tested here (bench/speed.sh --busy measures
  * them): each simulated machine below gives every step a wall time from a model of the threads' speed, so the
- * controller's decisions are deterministic and the bounds follow from its constants (sim/threads.h). */
+ * controller's decisions are deterministic and the bounds follow from its constants (api/threads.h). */
 #include "check.h"
 #include "sim/sim.h"
 #include "api/threads.h"
