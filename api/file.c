@@ -95,19 +95,7 @@ int colony_frame_cells(const colony_frame *frame, const char *name, colony_array
     const colony_field_info *fi = colony_field_find(name, e);
     if (!fi) return col_err_push(e, __func__, __LINE__);
     const col_frame *fr = &frame->fr;
-    const void *d = NULL;
-    switch (fi->field) { /* the col_frame member of each stored field */
-    case COL_CF_x: d = fr->pos; break;
-    case COL_CF_a: d = fr->radius; break;
-    case COL_CF_type: d = fr->type; break;
-    case COL_CF_id: d = fr->id; break;
-    case COL_CF_clone: d = fr->clone; break;
-    case COL_CF_vx: d = fr->velocity; break;
-    case COL_CF_d: d = fr->overlap; break;
-    case COL_CF_gen: d = fr->generation; break;
-    case COL_CF_da: d = fr->growth; break;
-    default: return COL_FAIL(e, "cell field '%s' is not read from frames", name);
-    }
+    const void *d = col_frame_field(fr, fi->field);
     if (!d && fr->n > 0)
         return COL_FAIL(e, "frame %zu has no '%s': the run did not store it ([output] fields)", fr->index, name);
     out->data = d, out->type = fi->type, out->n = fr->n, out->width = (size_t)fi->width, out->units = fi->units;

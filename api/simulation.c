@@ -262,7 +262,7 @@ int colony_frame_of_sim(const colony_sim *sim, col_frame *fr, col_err *e)
         colony_cells(sim, "clone", &clone, e) || colony_cells(sim, "overlap", &ovl, e) ||
         colony_cells(sim, "generation", &gen, e) || colony_cells(sim, "growth", &gro, e))
         return col_err_push(e, __func__, __LINE__);
-    fr->pos = (double *)pos.data, fr->velocity = (double *)vel.data, fr->radius = (double *)rad.data;
+    fr->position = (double *)pos.data, fr->velocity = (double *)vel.data, fr->radius = (double *)rad.data;
     fr->type = (uint8_t *)typ.data, fr->id = (int64_t *)id.data, fr->clone = (int64_t *)clone.data;
     fr->overlap = (double *)ovl.data, fr->generation = (int32_t *)gen.data, fr->growth = (double *)gro.data;
     fr->scene = sim->sc.text;

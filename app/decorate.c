@@ -36,7 +36,7 @@ int colony_default_height(const col_frame *fr, int w)
     double xs = v0.x1 - v0.x0, ys = v0.y1 - v0.y0;
     if (fr->channel) {
         double y1 = 0;
-        for (size_t i = 0; i < fr->n; i++) y1 = fmax(y1, fr->pos[2 * i + 1] + fr->radius[i]);
+        for (size_t i = 0; i < fr->n; i++) y1 = fmax(y1, fr->position[2 * i + 1] + fr->radius[i]);
         xs = fr->width, ys = fmax(y1, 1) * 1.04;
     }
     return (int)lround(w * fmin(2.0, fmax(0.25, ys / xs)));

@@ -18,7 +18,7 @@ static void usage(FILE *f)
             "(%%.17g): positions and radii in a (the plane z = 0), times in t*.\n"
             "  extxyz       extended XYZ (OVITO, ASE, VMD): a Properties= header naming every column (species X,\n"
             "               pos, radius, type 0 active / 1 passive, id, clone, and the run's stored fields:\n"
-            "               velocity, overlap, generation), Time=, and for a channel Lattice= with\n"
+            "               velocity, overlap, generation, growth), Time=, and for a channel Lattice= with\n"
             "               pbc=\"T F F\" (periodic in x)\n"
             "  lammps-dump  a LAMMPS text dump: ITEM: TIMESTEP (the run's step), NUMBER OF ATOMS, BOX BOUNDS\n"
             "               (a channel pp ff pp, else ff ff pp), ATOMS id type x y z radius ... with LAMMPS'\n"
@@ -71,28 +71,80 @@ static int parse_frames(const char *spec, size_t nf, unsigned char *mask, char *
     return rc;
 }
 
+/* The columns after the fixed ones (position, radius, type, id, clone): every other field frames may hold
+ * (COL_CELL_FIELDS), when the run stored it, in the table's order; a pair as three columns (z = 0). */
+enum { K_F64, K_I64, K_I32, K_U8, K_U16 };
+typedef struct extra_field {
+    int f;           /* COL_CF_* */
+    const char *name;
+    int width, kind;
+    unsigned frames; /* 0: frames never hold it */
+} extra_field;
+#define EX1(m, ctype, kind, units, comment, flags, divlog, frames, init, ds, ...) {COL_CF_##m, #ds, 1, K_##kind, frames},
+#define EX2(m, m2, ctype, kind, units, comment, flags, divlog, frames, init, ds, ...) {COL_CF_##m, #ds, 2, K_##kind, frames},
+static const extra_field EXTRA[] = {COL_CELL_FIELDS(EX1, EX2)};
+#undef EX1
+#undef EX2
+enum { NEXTRA = sizeof EXTRA / sizeof *EXTRA };
+
+static int extra(const col_frame *fr, int q)
+{
+    const int f = EXTRA[q].f;
+    return EXTRA[q].frames && f != COL_CF_x && f != COL_CF_a && f != COL_CF_type && f != COL_CF_id &&
+           f != COL_CF_clone && col_frame_field(fr, f);
+}
+
+/* extxyz's ":name:R:3" (LAMMPS: " vx vy vz" for velocity, " name_x name_y name_z" for another pair, " name") */
+static void extra_header(FILE *f, const col_frame *fr, int lammps)
+{
+    for (int q = 0; q < NEXTRA; q++) {
+        if (!extra(fr, q)) continue;
+        const extra_field *x = &EXTRA[q];
+        if (!lammps) fprintf(f, ":%s:%c:%d", x->name, x->kind == K_F64 ? 'R' : 'I', x->width > 1 ? 3 : 1);
+        else if (x->f == COL_CF_vx) fprintf(f, " vx vy vz");
+        else if (x->width > 1) fprintf(f, " %s_x %s_y %s_z", x->name, x->name, x->name);
+        else fprintf(f, " %s", x->name);
+    }
+}
+
+static void extra_values(FILE *f, const col_frame *fr, size_t i)
+{
+    for (int q = 0; q < NEXTRA; q++) {
+        if (!extra(fr, q)) continue;
+        const extra_field *x = &EXTRA[q];
+        const void *d = col_frame_field(fr, x->f);
+        for (int c = 0; c < x->width; c++) {
+            const size_t k = i * (size_t)x->width + (size_t)c;
+            switch (x->kind) {
+            case K_F64: fprintf(f, " %.17g", ((const double *)d)[k]); break;
+            case K_I64: fprintf(f, " %lld", (long long)((const int64_t *)d)[k]); break;
+            case K_I32: fprintf(f, " %d", ((const int32_t *)d)[k]); break;
+            case K_U8: fprintf(f, " %d", ((const uint8_t *)d)[k]); break;
+            default: fprintf(f, " %d", ((const uint16_t *)d)[k]); break;
+            }
+        }
+        if (x->width > 1) fprintf(f, " 0");
+    }
+}
+
 static void extxyz_frame(FILE *f, const col_frame *fr)
 {
     fprintf(f, "%zu\n", fr->n);
     if (fr->channel) {
         double ymax = 1;
-        for (size_t i = 0; i < fr->n; i++) ymax = fmax(ymax, fr->pos[2 * i + 1] + fr->radius[i]);
+        for (size_t i = 0; i < fr->n; i++) ymax = fmax(ymax, fr->position[2 * i + 1] + fr->radius[i]);
         fprintf(f, "Lattice=\"%.17g 0 0 0 %.17g 0 0 0 1\" pbc=\"T F F\" ", fr->width, ymax);
     } else {
         fprintf(f, "pbc=\"F F F\" ");
     }
     fprintf(f, "Properties=species:S:1:pos:R:3:radius:R:1:type:I:1:id:I:1:clone:I:1");
-    if (fr->velocity) fprintf(f, ":velocity:R:3");
-    if (fr->overlap) fprintf(f, ":overlap:R:1");
-    if (fr->generation) fprintf(f, ":generation:I:1");
+    extra_header(f, fr, 0);
     fprintf(f, " Time=%.17g frame=%zu theta1=%.17g theta2=%.17g units=\"length a, time t*\"\n", fr->t, fr->index,
             fr->theta1, fr->theta2);
     for (size_t i = 0; i < fr->n; i++) {
-        fprintf(f, "X %.17g %.17g 0 %.17g %d %lld %lld", fr->pos[2 * i], fr->pos[2 * i + 1], fr->radius[i], fr->type[i],
+        fprintf(f, "X %.17g %.17g 0 %.17g %d %lld %lld", fr->position[2 * i], fr->position[2 * i + 1], fr->radius[i], fr->type[i],
                 (long long)(fr->id ? fr->id[i] : (int64_t)i), (long long)(fr->clone ? fr->clone[i] : -1));
-        if (fr->velocity) fprintf(f, " %.17g %.17g 0", fr->velocity[2 * i], fr->velocity[2 * i + 1]);
-        if (fr->overlap) fprintf(f, " %.17g", fr->overlap[i]);
-        if (fr->generation) fprintf(f, " %d", fr->generation[i]);
+        extra_values(f, fr, i);
         fputc('\n', f);
     }
 }
@@ -102,8 +154,8 @@ static void dump_frame(FILE *f, const col_frame *fr, long long step)
     double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY;
     for (size_t i = 0; i < fr->n; i++) {
         const double r = fr->radius[i];
-        x0 = fmin(x0, fr->pos[2 * i] - r), x1 = fmax(x1, fr->pos[2 * i] + r);
-        y0 = fmin(y0, fr->pos[2 * i + 1] - r), y1 = fmax(y1, fr->pos[2 * i + 1] + r);
+        x0 = fmin(x0, fr->position[2 * i] - r), x1 = fmax(x1, fr->position[2 * i] + r);
+        y0 = fmin(y0, fr->position[2 * i + 1] - r), y1 = fmax(y1, fr->position[2 * i + 1] + r);
     }
     if (fr->n == 0) x0 = y0 = -1, x1 = y1 = 1;
     if (fr->channel) x0 = 0, x1 = fr->width, y0 = fmin(y0, 0);
@@ -111,16 +163,12 @@ static void dump_frame(FILE *f, const col_frame *fr, long long step)
     fprintf(f, "ITEM: BOX BOUNDS %s\n%.17g %.17g\n%.17g %.17g\n-0.5 0.5\n", fr->channel ? "pp ff pp" : "ff ff pp", x0, x1,
             y0, y1);
     fprintf(f, "ITEM: ATOMS id type x y z radius clone");
-    if (fr->velocity) fprintf(f, " vx vy vz");
-    if (fr->overlap) fprintf(f, " overlap");
-    if (fr->generation) fprintf(f, " generation");
+    extra_header(f, fr, 1);
     fputc('\n', f);
     for (size_t i = 0; i < fr->n; i++) {
         fprintf(f, "%lld %d %.17g %.17g 0 %.17g %lld", (long long)(fr->id ? fr->id[i] : (int64_t)i) + 1, fr->type[i] + 1,
-                fr->pos[2 * i], fr->pos[2 * i + 1], fr->radius[i], (long long)(fr->clone ? fr->clone[i] : -1));
-        if (fr->velocity) fprintf(f, " %.17g %.17g 0", fr->velocity[2 * i], fr->velocity[2 * i + 1]);
-        if (fr->overlap) fprintf(f, " %.17g", fr->overlap[i]);
-        if (fr->generation) fprintf(f, " %d", fr->generation[i]);
+                fr->position[2 * i], fr->position[2 * i + 1], fr->radius[i], (long long)(fr->clone ? fr->clone[i] : -1));
+        extra_values(f, fr, i);
         fputc('\n', f);
     }
 }

@@ -61,7 +61,7 @@ int colony_insitu_frame(const colony_sim *sim, void *ctx, col_err *e)
         colony_cells(sim, "radius", &rad, e) || colony_cells(sim, "type", &typ, e) ||
         colony_cells(sim, "clone", &clone, e) || colony_cells(sim, "overlap", &ovl, e))
         goto done;
-    fr.pos = (double *)pos.data, fr.velocity = (double *)vel.data, fr.radius = (double *)rad.data;
+    fr.position = (double *)pos.data, fr.velocity = (double *)vel.data, fr.radius = (double *)rad.data;
     fr.type = (uint8_t *)typ.data, fr.clone = (int64_t *)clone.data, fr.overlap = (double *)ovl.data;
     const colony_picture_opts *p = &r->pic;
     if (colony_discset_fill(&r->ds, &fr, p->field, p->cmap, p->rangep, p->outline ? 1.0f : 0.0f, e)) goto done;
@@ -80,7 +80,7 @@ int colony_insitu_frame(const colony_sim *sim, void *ctx, col_err *e)
         const uint8_t typ[4] = {0, 0, 0, 0};
         col_frame ext = fr;
         ext.n = fr.channel ? 2 : 2;
-        ext.pos = fr.channel ? box + 4 : box;
+        ext.position = fr.channel ? box + 4 : box;
         ext.radius = (double *)rad;
         ext.type = (uint8_t *)typ;
         colony_fit_view_bands(&ext, r->w, r->h, 2 * bp, 5 * bp, &v);

@@ -49,7 +49,7 @@ int colony_field_values(const col_frame *fr, const char *field, float *value, un
             const double vx = fr->velocity[2 * i], vy = fr->velocity[2 * i + 1];
             double v = hypot(vx, vy);
             if (radial) {
-                const double dx = fr->pos[2 * i] - cx, dy = fr->pos[2 * i + 1] - cy, r = hypot(dx, dy);
+                const double dx = fr->position[2 * i] - cx, dy = fr->position[2 * i + 1] - cy, r = hypot(dx, dy);
                 v = fr->channel ? vy : (r > 0 ? (vx * dx + vy * dy) / r : 0);
             }
             value[i] = (float)(v / u0);
@@ -84,7 +84,7 @@ int colony_discset_fill(colony_discset *ds, const col_frame *fr, const char *fie
         ds->rgb = c, ds->cap = n + 1;
     }
     float *x = ds->buf, *y = x + n, *r = y + n, *val = r + n;
-    for (size_t i = 0; i < n; i++) x[i] = (float)fr->pos[2 * i], y[i] = (float)fr->pos[2 * i + 1], r[i] = (float)fr->radius[i];
+    for (size_t i = 0; i < n; i++) x[i] = (float)fr->position[2 * i], y[i] = (float)fr->position[2 * i + 1], r[i] = (float)fr->radius[i];
     double lo, hi;
     const char *defmap;
     const int cat = colony_field_values(fr, field, val, ds->rgb, &lo, &hi, &defmap, e);
@@ -124,7 +124,7 @@ void colony_fit_view_inner(const col_frame *fr, int w, int h, colr_view *v)
 {
     double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY;
     for (size_t i = 0; i < fr->n; i++) {
-        const double x = fr->pos[2 * i], y = fr->pos[2 * i + 1], r = fr->radius[i];
+        const double x = fr->position[2 * i], y = fr->position[2 * i + 1], r = fr->radius[i];
         x0 = fmin(x0, x - r), x1 = fmax(x1, x + r), y0 = fmin(y0, y - r), y1 = fmax(y1, y + r);
     }
     if (!(x1 > x0)) x0 = -1, x1 = 1, y0 = -1, y1 = 1;

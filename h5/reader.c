@@ -8,10 +8,15 @@
 #include <stdlib.h>
 #include <string.h>
 
-/* The cell fields a col_frame carries, in the order of its members; the first NREQUIRED every run has. */
-static const int FRAME_FIELDS[] = {COL_CF_x,     COL_CF_a,  COL_CF_type, COL_CF_id,
-                                   COL_CF_clone, COL_CF_vx, COL_CF_d,    COL_CF_gen, COL_CF_da};
-enum { NFRAME = sizeof FRAME_FIELDS / sizeof *FRAME_FIELDS, NREQUIRED = 3 };
+/* The cell fields a frame may hold: those of COL_CELL_FIELDS with a frames column, in the table's order; every
+ * run has the first NREQUIRED (position, radius, type). */
+#define STORED1(m, ctype, kind, units, comment, flags, divlog, frames, ...) ((frames) ? COL_CF_##m : -1),
+#define STORED2(m, m2, ctype, kind, units, comment, flags, divlog, frames, ...) ((frames) ? COL_CF_##m : -1),
+static const int ALL_FIELDS[] = {COL_CELL_FIELDS(STORED1, STORED2)};
+#undef STORED1
+#undef STORED2
+enum { NFRAME = COL_NCELLFIELDS, NREQUIRED = 3 };
+_Static_assert(COL_CF_x == 0 && COL_CF_a == 1 && COL_CF_type == 2, "position, radius, type lead the field table");
 
 struct col_h5_reader {
     hid_t file;
@@ -19,7 +24,7 @@ struct col_h5_reader {
     size_t nt;              /* complete frames */
     double *times;          /* /frames/time */
     int64_t *off;           /* /frames/offset: nt + 1 entries used */
-    hid_t cells[NFRAME];    /* the /cells datasets of FRAME_FIELDS, H5I_INVALID_HID where the run has none */
+    hid_t cells[NFRAME];    /* the /cells dataset of each field (COL_CF_*), H5I_INVALID_HID where the run has none */
     hsize_t rows;           /* the fewest rows of them: a frame's must lie below */
     col_frame par;          /* the run's parameters (theta1, theta2, width, beta, channel, scene) */
 };
@@ -47,7 +52,8 @@ static int reader_load(col_h5_reader *r, col_err *e)
     if (no < nt + 1) nt = no ? no - 1 : 0; /* a killed run: frames whose offsets were written */
     r->nt = nt;
     for (int q = 0; q < NFRAME; q++) {
-        const char *p = col_h5i_specs[D_CELL + FRAME_FIELDS[q]].path;
+        if (ALL_FIELDS[q] < 0) continue; /* not a frame's */
+        const char *p = col_h5i_specs[D_CELL + q].path;
         if (!col_h5i_exists(fo, p)) {
             if (q < NREQUIRED) return COL_FAIL(e, "%s: no %s: not a colony run", r->path, p);
             continue;
@@ -59,7 +65,7 @@ static int reader_load(col_h5_reader *r, col_err *e)
         const int rank = sp >= 0 ? H5Sget_simple_extent_ndims(sp) : -1;
         if (rank >= 1 && rank <= H5S_MAX_RANK) H5Sget_simple_extent_dims(sp, dims, NULL);
         if (sp >= 0) H5Sclose(sp);
-        const int cols = col_h5i_specs[D_CELL + FRAME_FIELDS[q]].cols;
+        const int cols = col_h5i_specs[D_CELL + q].cols;
         if (rank != (cols > 1 ? 2 : 1) || (cols > 1 && dims[1] != (hsize_t)cols))
             return COL_FAIL(e, "%s:%s has rank %d and %llu values a row, expected rank %d with %d", r->path, p, rank,
                             (unsigned long long)(rank == 2 ? dims[1] : 1), cols > 1 ? 2 : 1, cols);
@@ -112,12 +118,12 @@ size_t col_h5_reader_nframes(const col_h5_reader *r)
     return r ? r->nt : 0;
 }
 
-/* The rows of frame fr->index of every FRAME_FIELDS dataset the run has, into b (malloc'ed). */
+/* The rows of frame fr->index of every cell dataset the run has, into b[COL_CF_*] (malloc'ed). */
 static int read_cells(col_h5_reader *r, hsize_t o0, hsize_t n, void **b, col_err *e)
 {
     for (int q = 0; q < NFRAME; q++) {
         if (r->cells[q] < 0) continue;
-        const dspec *sp = &col_h5i_specs[D_CELL + FRAME_FIELDS[q]];
+        const dspec *sp = &col_h5i_specs[D_CELL + q];
         const hid_t mt = col_h5i_mtype(sp->kind);
         b[q] = malloc((n ? n : 1) * (size_t)sp->cols * H5Tget_size(mt));
         if (!b[q]) return COL_FAIL(e, "out of memory reading %llu cells of %s", (unsigned long long)n, r->path);
@@ -160,8 +166,7 @@ int col_h5_reader_frame(col_h5_reader *r, long k, col_frame *fr, col_err *e)
     fr->nframes = nt;
     fr->t = r->times[kk];
     fr->n = (size_t)(o1 - o0);
-    fr->pos = b[0], fr->radius = b[1], fr->type = b[2], fr->id = b[3], fr->clone = b[4];
-    fr->velocity = b[5], fr->overlap = b[6], fr->generation = b[7], fr->growth = b[8];
+    for (int q = 0; q < NFRAME; q++) col_frame_set(fr, q, b[q]);
     if (r->par.scene && !(fr->scene = strdup(r->par.scene))) {
         col_frame_free(fr);
         return COL_FAIL(e, "out of memory");

@@ -19,7 +19,17 @@ typedef struct xfield {
     int width;             /* 1, or 2 for x, y */
     const char *xtype, *prec;
     hid_t mtype;           /* HDF5 type of the virtual dataset (the source's) */
+    unsigned frames;       /* the field table's frames column: 0 for a field frames never hold */
 } xfield;
+
+/* XDMF's number type and precision, and HDF5's memory type, of each kind of the field table */
+#define XT_F64 "Float", "8", H5T_NATIVE_DOUBLE
+#define XT_I64 "Int", "8", H5T_NATIVE_INT64
+#define XT_I32 "Int", "4", H5T_NATIVE_INT32
+#define XT_U8 "UChar", "1", H5T_NATIVE_UINT8
+#define XT_U16 "UShort", "2", H5T_NATIVE_UINT16
+#define XF1(m, ctype, kind, units, comment, flags, divlog, frames, init, ds, ...) {#ds, 1, XT_##kind, frames},
+#define XF2(m, m2, ctype, kind, units, comment, flags, divlog, frames, init, ds, ...) {#ds, 2, XT_##kind, frames},
 
 static int virtual_rows(hid_t g, const char *name, hid_t type, const char *src_file, const char *src_dset,
                         hsize_t src_rows, hsize_t off, hsize_t n, int width, h5op *op)
@@ -80,11 +90,8 @@ int col_h5_write_xdmf(const char *run, const char *xmf, col_err *e)
     snprintf(part, sizeof part, "%s.hdf5.part", xmf);
     snprintf(xpart, sizeof xpart, "%s.part", xmf);
     source_name(run, companion, src, sizeof src);
-    xfield fields[] = {{"position", 2, "Float", "8", H5T_NATIVE_DOUBLE}, {"radius", 1, "Float", "8", H5T_NATIVE_DOUBLE},
-                       {"type", 1, "UChar", "1", H5T_NATIVE_UINT8},       {"id", 1, "Int", "8", H5T_NATIVE_INT64},
-                       {"clone", 1, "Int", "8", H5T_NATIVE_INT64},       {"velocity", 2, "Float", "8", H5T_NATIVE_DOUBLE},
-                       {"overlap", 1, "Float", "8", H5T_NATIVE_DOUBLE},  {"generation", 1, "Int", "4", H5T_NATIVE_INT32},
-                       {"growth", 1, "Float", "8", H5T_NATIVE_DOUBLE}};
+    /* every field frames may hold (COL_CELL_FIELDS), position and radius first */
+    const xfield fields[] = {COL_CELL_FIELDS(XF1, XF2)};
     enum { NF = sizeof fields / sizeof *fields };
     int present[NF] = {0};
     hsize_t rows = 0, maxn = 0;
@@ -95,7 +102,8 @@ int col_h5_write_xdmf(const char *run, const char *xmf, col_err *e)
     for (int q = 0; q < NF; q++) {
         char p[64];
         snprintf(p, sizeof p, "/cells/%s", fields[q].name);
-        present[q] = col_h5i_exists((h5obj){f, run, "/"}, "/cells") && col_h5i_exists((h5obj){f, run, "/"}, p);
+        present[q] = fields[q].frames && col_h5i_exists((h5obj){f, run, "/"}, "/cells") &&
+                     col_h5i_exists((h5obj){f, run, "/"}, p);
         if (present[q] && q == 0) {
             hid_t d = H5Dopen2(f, p, H5P_DEFAULT), s = d >= 0 ? H5Dget_space(d) : H5I_INVALID_HID;
             hsize_t dims[2] = {0, 0};

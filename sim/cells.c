@@ -2,6 +2,7 @@
  * both: the Methods' colony size and the centroid of the active cells. */
 #include "analysis.h"
 
+#include <stddef.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -22,7 +23,7 @@ col_cells col_cells_of_sim(const col_sim *s)
 col_cells col_cells_of_frame(const col_frame *fr)
 {
     return (col_cells){
-        .n = fr->n, .stride = 2, .x = fr->pos, .y = fr->pos ? fr->pos + 1 : NULL, .radius = fr->radius,
+        .n = fr->n, .stride = 2, .x = fr->position, .y = fr->position ? fr->position + 1 : NULL, .radius = fr->radius,
         .type = fr->type, .vx = fr->velocity, .vy = fr->velocity ? fr->velocity + 1 : NULL,
         .overlap = fr->overlap, .generation = fr->generation, .id = fr->id, .clone = fr->clone, .t = fr->t,
         .theta1 = fr->theta1, .theta2 = fr->theta2, .width = fr->width, .beta = fr->beta, .channel = fr->channel,
@@ -63,9 +64,15 @@ size_t col_cells_centroid(const col_cells *c, double *cx, double *cy)
     return na;
 }
 
+#define OFF1(m, ctype, kind, units, comment, flags, divlog, frames, init, ds, ...) [COL_CF_##m] = offsetof(col_frame, ds),
+#define OFF2(m, m2, ctype, kind, units, comment, flags, divlog, frames, init, ds, ...) [COL_CF_##m] = offsetof(col_frame, ds),
+const size_t col_frame_offset[COL_NCELLFIELDS] = {COL_CELL_FIELDS(OFF1, OFF2)};
+#undef OFF1
+#undef OFF2
+
 void col_frame_free(col_frame *fr)
 {
-    free(fr->pos), free(fr->radius), free(fr->type), free(fr->id), free(fr->clone), free(fr->velocity);
-    free(fr->overlap), free(fr->generation), free(fr->growth), free(fr->scene);
+    for (int f = 0; f < COL_NCELLFIELDS; f++) free(col_frame_field(fr, f));
+    free(fr->scene);
     memset(fr, 0, sizeof *fr);
 }

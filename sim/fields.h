@@ -106,6 +106,9 @@ enum { COL_CELL_FIELDS(COL_CF_ENUM_, COL_CF_ENUM2_) COL_NCELLFIELDS };
 /* The col_sim members, as X-macro helpers for the struct (sim/sim.h). */
 #define COL_CF_MEMBER_(m, ctype, ...) ctype *m;
 #define COL_CF_MEMBER2_(m, m2, ctype, ...) ctype *m, *m2;
+/* ... col_frame's (sim/frame.h): one array per field, named as its dataset (a pair's interleaved, n x 2) */
+#define COL_CF_FRAME_MEMBER_(m, ctype, kind, units, comment, flags, divlog, frames, init, ds, ...) ctype *ds;
+#define COL_CF_FRAME_MEMBER2_(m, m2, ctype, kind, units, comment, flags, divlog, frames, init, ds, ...) ctype *ds;
 /* ... and the division log's (the COL_DIVLOG ones) */
 #define COL_CF_LOGGED_MEMBER_(m, ctype, kind, units, comment, flags, divlog, ...) divlog(ctype *m;)
 #define COL_CF_LOGGED_MEMBER2_(m, m2, ctype, kind, units, comment, flags, divlog, ...) divlog(ctype *m, *m2;)

@@ -47,10 +47,10 @@ static void methods_size(const col_frame *fr, double *R, double *L)
     size_t na = 0;
     for (size_t i = 0; i < fr->n; i++) {
         if (fr->type[i] != COL_ACTIVE) continue;
-        na++, ymax = fmax(ymax, fr->pos[2 * i + 1]);
+        na++, ymax = fmax(ymax, fr->position[2 * i + 1]);
         for (size_t j = 0; j < fr->n; j++)
             if (fr->type[j] == COL_ACTIVE)
-                dx = fmax(dx, fabs(fr->pos[2 * i] - fr->pos[2 * j])), dy = fmax(dy, fabs(fr->pos[2 * i + 1] - fr->pos[2 * j + 1]));
+                dx = fmax(dx, fabs(fr->position[2 * i] - fr->position[2 * j])), dy = fmax(dy, fabs(fr->position[2 * i + 1] - fr->position[2 * j + 1]));
     }
     *R = na ? 0.5 * (fmax(1.0, dx) + fmax(1.0, dy)) / 2 : 0;
     *L = fmax(1.0, ymax);

@@ -858,13 +858,13 @@ static void test_readback(const kase *k, const char *path, const col_scene *sc, 
         ok = col_h5_reader_frame(r, (long)q, &fr, &e) == 0;
         if (!ok) break;
         ok = fr.index == q && fr.nframes == X->nfr && fr.t == w->t && fr.n == w->n && fr.theta1 == sc->theta1 &&
-             fr.channel == k->channel && eq_f64(w->x, fr.pos, w->n, 2, 0) && eq_f64(w->y, fr.pos, w->n, 2, 1) &&
+             fr.channel == k->channel && eq_f64(w->x, fr.position, w->n, 2, 0) && eq_f64(w->y, fr.position, w->n, 2, 1) &&
              eq_f64(w->a, fr.radius, w->n, 1, 0) && !memcmp(w->type, fr.type, w->n) && eq_i64(w->id, fr.id, w->n) &&
              eq_i64(w->clone, fr.clone, w->n) && fr.velocity && eq_f64(w->vx, fr.velocity, w->n, 2, 0) &&
              fr.overlap && eq_f64(w->d, fr.overlap, w->n, 1, 0) && fr.generation &&
              !memcmp(w->gen, fr.generation, w->n * sizeof(int32_t)) && fr.scene && !strcmp(fr.scene, sc->text);
         if (col_h5_read_frame(path, (long)q, &fo, &e) == 0) {
-            same = same && fo.n == fr.n && fo.t == fr.t && !memcmp(fo.pos, fr.pos, 2 * fr.n * sizeof(double)) &&
+            same = same && fo.n == fr.n && fo.t == fr.t && !memcmp(fo.position, fr.position, 2 * fr.n * sizeof(double)) &&
                    !memcmp(fo.radius, fr.radius, fr.n * sizeof(double)) && !strcmp(fo.scene, fr.scene);
             col_frame_free(&fo);
         } else {
