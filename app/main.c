@@ -8,6 +8,7 @@
 #ifdef __GLIBC__
 #include <malloc.h>
 #endif
+#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -148,6 +149,15 @@ static int cmd_help(int argc, char **argv)
     return rc;
 }
 
+/* COLONY_FAULT_KILL_FLUSH=N [COLONY_FAULT_HDF5_ORDER=1]: tests/test_h5_kill.sh kills the run inside the window of
+ * the N-th superblock write of a file (h5/vfd.c calls this at each) */
+static long fault_kill_at;
+static void fault_window(long n, void *ctx)
+{
+    (void)ctx;
+    if (n == fault_kill_at) raise(SIGKILL);
+}
+
 int main(int argc, char **argv)
 {
     /* Keep freed memory instead of returning it to the system at once: zlib's deflate (HDF5's compression of
@@ -164,6 +174,11 @@ int main(int argc, char **argv)
     if (col_init(&e)) { /* HDF5 and GSL report errors to us instead of printing or aborting */
         col_err_print(&e, "colony");
         return 1;
+    }
+    const char *fk = getenv("COLONY_FAULT_KILL_FLUSH"), *fo = getenv("COLONY_FAULT_HDF5_ORDER");
+    if (fk) {
+        fault_kill_at = strtol(fk, NULL, 10);
+        col_h5_set_fault(&(col_h5_fault){.window = fault_window, .hdf5_order = fo && !strcmp(fo, "1")});
     }
     /* COLONY_KERNEL=avx512|avx2|scalar: the force kernel's instruction set (all give the same bits; for
      * timing them side by side and for checking that they agree) */

@@ -30,6 +30,16 @@ int col_h5_checkpoint(col_h5 *h, const col_sim *s, col_err *e);
  * pending division log and, unless it is current, the checkpoint of the last col_sim given to col_h5_frame or
  * col_h5_checkpoint: that col_sim must still be alive (col_run closes before it frees its state). */
 int col_h5_close(col_h5 *h, const char *status, col_err *e);
+/* Fault injection for the tests of killed runs (tests/test_h5_kill.sh through colony's COLONY_FAULT_KILL_FLUSH):
+ * every file this process writes calls window(n, ctx) inside the window of its n-th superblock write (counted
+ * per file), between the superblock and the metadata it covers; with hdf5_order the metadata is written first,
+ * HDF5's own order, to show that order's window. The library itself never kills: the program's window does. */
+typedef struct col_h5_fault {
+    void (*window)(long n, void *ctx);
+    void *ctx;
+    int hdf5_order;
+} col_h5_fault;
+void col_h5_set_fault(const col_h5_fault *f);
 /* Number of frames written so far. */
 size_t col_h5_nframes(const col_h5 *h);
 

@@ -22,12 +22,15 @@
 #include <errno.h>
 #include <stddef.h>
 #include <fcntl.h>
-#include <signal.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/file.h>
 #include <sys/stat.h>
 #include <unistd.h>
+
+static col_h5_fault fault; /* set by the program (colony's main for tests/test_h5_kill.sh), none by default */
+
+void col_h5_set_fault(const col_h5_fault *f) { fault = f ? *f : (col_h5_fault){0}; }
 
 typedef struct held {
     haddr_t addr;
@@ -45,8 +48,7 @@ typedef struct ordered_file {
     size_t nheld, capheld;
     int failed; /* a write failed (a full disk): the file stays as it was, and what follows is only held */
     long supers;      /* superblock writes so far */
-    long fault_kill;  /* fault injection for tests: SIGKILL this process inside superblock write number N */
-    int fault_order;  /* ... and write the metadata before the superblock, as HDF5 does, to show its window */
+    int fault_order;  /* fault injection (col_h5_set_fault): the metadata before the superblock, as HDF5 does */
 } ordered_file;
 
 #define FAIL_ERRNO(msg)                                                                            \
@@ -119,10 +121,7 @@ static H5FD_t *ord_open(const char *name, unsigned flags, hid_t fapl, haddr_t ma
     }
     f->fd = fd;
     f->eof = (haddr_t)st.st_size;
-    /* COLONY_FAULT_KILL_FLUSH=N [COLONY_FAULT_HDF5_ORDER=1]: tests/test_h5_kill.sh kills inside a flush's window */
-    const char *fk = getenv("COLONY_FAULT_KILL_FLUSH"), *fo = getenv("COLONY_FAULT_HDF5_ORDER");
-    f->fault_kill = fk ? strtol(fk, NULL, 10) : 0;
-    f->fault_order = fo && !strcmp(fo, "1");
+    f->fault_order = fault.window && fault.hdf5_order;
     f->dev = st.st_dev;
     f->ino = st.st_ino;
     return &f->pub;
@@ -240,16 +239,17 @@ static herr_t ord_write(H5FD_t *file, H5FD_mem_t type, hid_t dxpl, haddr_t addr,
             }
             f->eof = f->eoa;
         }
-        const int kill_here = ++f->supers == f->fault_kill;
-        if (f->fault_order && (release(f) < 0 || kill_here)) { /* HDF5's order: metadata, [kill], superblock */
-            if (kill_here) raise(SIGKILL);
-            return -1;
+        const long n = ++f->supers;
+        if (f->fault_order) { /* HDF5's order: metadata, [the window], superblock */
+            if (release(f) < 0) return -1;
+            fault.window(n, fault.ctx);
         }
         if (put(f->fd, addr, size, buf) < 0) {
             f->failed = 1;
             FAIL_ERRNO("colony file driver: writing the superblock");
         }
-        if (kill_here) raise(SIGKILL); /* this driver's order: superblock, [kill], metadata */
+        if (f->fault_order) return 0;
+        if (fault.window) fault.window(n, fault.ctx); /* this driver's order: superblock, [the window], metadata */
         return release(f);
     }
     if (f->nheld == f->capheld) {

@@ -64,5 +64,7 @@ pub=$(grep -lE '#include *"(sim|scene|h5|api|render|app)/' "$src"/include/*.h | 
 check "include/ (the public API) includes nothing internal${pub:+: $pub}" "[ -z '$pub' ]"
 out=$(grep -nE '\b(stdout|stderr)\b|(^|[^a-z_])(printf|vprintf|puts|putchar|perror)\s*\(' "$src"/sim/*.c "$src"/scene/*.c \
   "$src"/h5/*.c "$src"/api/*.c | grep -v '^[^:]*/sim/error\.c:')
+sig=$(grep -nE '(^|[^a-z_])(raise|kill|abort)\s*\(' "$src"/sim/*.c "$src"/scene/*.c "$src"/h5/*.c "$src"/api/*.c | tr '\n' ' ')
+check "the library sends no signal and aborts nothing (a program's hook kills, for the tests: col_h5_set_fault)${sig:+: $sig}" "[ -z \"\$sig\" ]"
 check "the library writes nothing to the terminal (it reports through col_reporter)${out:+: $out}" "[ -z \"\$out\" ]"
 finish
