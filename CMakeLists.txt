@@ -86,10 +86,10 @@ message(STATUS "GL backends: ${EGL_FOUND}${OSMESA_FOUND} (EGL ${EGL_VERSION}, OS
 # the pictures of frames (cells into discs, views, legends), the colony command's and the Python module's
 add_library(colony_pictures STATIC app/picture.c app/decorate.c)
 target_link_libraries(colony_pictures PUBLIC colony_sim colony_render)
-add_executable(colony app/main.c app/report.c app/run_cmd.c app/join_cmd.c app/opts.c app/render_cmd.c app/movie_cmd.c app/insitu.c app/panel_cmd.c app/sweep.c app/sweep_cmd.c app/sweep_mpi.c app/export_cmd.c app/theory_cmd.c app/analyze_cmd.c bench/throughput.c bench/accuracy.c bench/render.c)
+add_executable(colony app/main.c app/report.c app/run_cmd.c app/join_cmd.c app/opts.c app/render_cmd.c app/movie_cmd.c app/insitu.c app/panel_cmd.c app/sweep/sweep.c app/sweep/sweep_cmd.c app/sweep/sweep_mpi.c app/export_cmd.c app/theory_cmd.c app/analyze_cmd.c bench/throughput.c bench/accuracy.c bench/render.c)
 target_include_directories(colony PRIVATE ${CMAKE_SOURCE_DIR}/bench)
 target_link_libraries(colony PRIVATE colony_pictures colony_sim colony_render)
-# MPI is optional: with it, colony sweep under mpirun/srun spreads its runs over the ranks (app/sweep_mpi.c)
+# MPI is optional: with it, colony sweep under mpirun/srun spreads its runs over the ranks (app/sweep/sweep_mpi.c)
 find_package(MPI COMPONENTS C QUIET)
 if(MPI_C_FOUND)
   target_compile_definitions(colony PRIVATE COLONY_HAVE_MPI)

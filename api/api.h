@@ -1,5 +1,6 @@
-/* The public API's internal helpers (api/): the per-cell fields a program reads, from the one field list
- * (sim/fields.h COL_CELL_FIELDS), shared by the simulation (api/simulation.c) and stored runs (api/file.c). */
+/* The public API (include/colony.h) behind its handles, over the run driver (api/run.c, its thread choice
+ * api/threads.c): the simulation (api/simulation.c), stored runs (api/file.c) and the per-cell fields a program
+ * reads (api/fields.c, from the one field table COL_CELL_FIELDS). This header is the room's own. */
 #ifndef COLONY_API_H
 #define COLONY_API_H
 

@@ -148,7 +148,7 @@ enum {
 
 /* colony run SCENE ... (app/run_cmd.c) */
 int colony_cmd_run(int argc, char **argv);
-/* colony sweep FILE -o DIR: a grid of runs (app/sweep_cmd.c) */
+/* colony sweep FILE -o DIR: a grid of runs (app/sweep/sweep_cmd.c) */
 int colony_cmd_sweep(int argc, char **argv);
 /* colony join: one file from a run and its continuations (app/join_cmd.c) */
 int colony_cmd_join(int argc, char **argv);
@@ -191,7 +191,7 @@ typedef struct colony_discset {
 int colony_discset_fill(colony_discset *ds, const col_frame *fr, const char *field, const char *cmap_name,
                         const double *range, float outline_px, col_err *e);
 void colony_discset_free(colony_discset *ds);
-/* A frame drawn as colony render draws it: the height from the colony's aspect when pic->h is 0 (both sizes made
+/* A frame drawn as colony render draws it (app/decorate.c): the height from the colony's aspect when pic->h is 0 (both sizes made
  * even, into pic), the discs coloured by pic->field, the view fitted, the legend and scale bar unless bare, the
  * front's mode with pic->sinusoid (*sinusoid_rc 1: the front has none). *c is created unless given (a context of
  * pic's size); im is allocated; the caller frees c, im and ds. */

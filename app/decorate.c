@@ -178,3 +178,21 @@ int colony_draw_front_mode(colr_image *im, const col_frame *fr, const colr_view 
     col_fingers_free(&f);
     return drawn ? 0 : 1;
 }
+
+int colony_picture_draw(const col_frame *fr, colony_picture_opts *pic, colr_ctx **c, colr_image *im, colony_discset *ds,
+                        colr_view *v, int *sinusoid_rc, col_err *e)
+{
+    if (!pic->h) pic->h = colony_default_height(fr, pic->w); /* from the colony's aspect */
+    pic->w += pic->w & 1, pic->h += pic->h & 1; /* even sizes: movies need them, images do not mind */
+    COL_TRY(e, colony_discset_fill(ds, fr, pic->field, pic->cmap, pic->rangep, pic->outline ? 1.0f : 0.0f, e));
+    const int bp = pic->bare ? 0 : colony_band_px(pic->h);
+    colony_fit_view_bands(fr, pic->w, pic->h, 2 * bp, 5 * bp, v);
+    if (pic->black) memset(ds->st.bg, 0, 3), memset(ds->st.outline_rgb, 0, 3);
+    *sinusoid_rc = 0;
+    if (!*c) COL_TRY(e, colr_ctx_create(c, pic->w, pic->h, e));
+    COL_TRY(e, colr_image_alloc(im, pic->w, pic->h, e));
+    COL_TRY(e, colr_draw_discs(*c, &ds->d, v, &ds->st, im, e));
+    if (pic->sinusoid && (*sinusoid_rc = colony_draw_front_mode(im, fr, v, e)) < 0) return col_err_push(e, __func__, __LINE__);
+    if (!pic->bare) COL_TRY(e, colony_decorate(im, fr, pic->field, ds, v, e));
+    return 0;
+}

@@ -2,7 +2,7 @@
  * chi x beta as in Fig. 2), with row and column labels, one shared colour scale and a legend: from run files
  * (their parameters) or from a sweep's folder (any swept key, its manifest's values), as a PNG or, for a sweep,
  * a movie of the whole panel at equal scaled size or equal time. */
-#include "sweep.h"
+#include "sweep/sweep.h"
 
 #include <math.h>
 #include <stdio.h>

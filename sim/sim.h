@@ -1,4 +1,4 @@
-/* colony: simulation core, public interface.
+/* colony: the physics (sim/): the state, neighbours, forces, integrators, division, observables, theory.
  *
  * Dimensionless units throughout: length a (division radius) = 1, growth speed nu = 1, time t* = a/nu = 1.
  * The model is SPEC.md section 2, i.e. the paper's main-text Eqs. (1)-(2) in scaled form (Supplement S1):

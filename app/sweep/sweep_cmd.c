@@ -1,5 +1,5 @@
 /* colony sweep FILE -o DIR: every run of a grid, in parallel on this machine (one process a run, so that a
- * crash or a kill takes one run, never the sweep) or under MPI (app/sweep_mpi.c); rerunning it continues it. */
+ * crash or a kill takes one run, never the sweep) or under MPI (app/sweep/sweep_mpi.c); rerunning it continues it. */
 #include "sweep.h"
 
 #include <errno.h>

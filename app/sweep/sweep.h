@@ -1,9 +1,9 @@
-/* colony sweep: a grid of runs of one scene (app/sweep.c: the sweep file, its runs, their files and the
- * manifest; app/sweep_cmd.c: the command and its local scheduler; app/sweep_mpi.c: the scheduler under MPI).
+/* colony sweep: a grid of runs of one scene (app/sweep/sweep.c: the sweep file, its runs, their files and the
+ * manifest; app/sweep/sweep_cmd.c: the command and its local scheduler; app/sweep/sweep_mpi.c: the scheduler under MPI).
  * Each run is decided by its files alone, so any scheduler, an interrupted sweep and a rerun agree on it. */
 #ifndef COLONY_SWEEP_H
 #define COLONY_SWEEP_H
-#include "app.h"
+#include "app/app.h"
 
 /* A list of values of one scene key: [grid] or [zip] (several) or [set] (one). */
 typedef struct colony_sweep_key {
@@ -85,7 +85,7 @@ extern volatile int colony_sweep_stop;
 void colony_sweep_catch_signals(void);
 int colony_sweep_exit_status(const colony_sweep *sw);
 
-/* The MPI scheduler (app/sweep_mpi.c): 1 when this process was started by mpirun/srun (a launcher's
+/* The MPI scheduler (app/sweep/sweep_mpi.c): 1 when this process was started by mpirun/srun (a launcher's
  * environment), and whether this build has MPI. */
 int colony_sweep_under_mpi(void);
 int colony_sweep_has_mpi(void);

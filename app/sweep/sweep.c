@@ -1,6 +1,6 @@
 /* colony sweep's model: the sweep file (INI, read by libinih like scenes), the grid's runs and their names,
  * each run's state from its files, the execution of one run (fresh, continued or retried) and the manifest.
- * The schedulers (app/sweep_cmd.c locally, app/sweep_mpi.c under MPI) only decide who runs what. */
+ * The schedulers (app/sweep/sweep_cmd.c locally, app/sweep/sweep_mpi.c under MPI) only decide who runs what. */
 #include "sweep.h"
 
 #include <errno.h>
