@@ -40,27 +40,9 @@ const dspec col_h5i_specs[D_COUNT] = {
                     "/profiles dataset; offset[0] = 0. Stored like /frames/offset (no compression, -1 for "
                     "an interrupted entry)",
                     1},
-    [D_P_LO] = {"/profiles/lo", K_F64, 1, CHUNK_BINS, "a",
-                "inner bin edge: distance from /profiles/centre (annuli, free) or y (slabs, channel)"},
-    [D_P_HI] = {"/profiles/hi", K_F64, 1, CHUNK_BINS, "a",
-                "outer bin edge: distance from /profiles/centre (annuli, free) or y (slabs, channel)"},
-    [D_P_COUNT] = {"/profiles/count", K_F64, 1, CHUNK_BINS, "cells", "active cells whose centre lies in the bin"},
-    [D_P_OVL] = {"/profiles/overlap", K_F64, 1, CHUNK_BINS, "a",
-                 "mean total overlap d_i of the bin's active cells; scale by d_c = 1/theta2"},
-    [D_P_VEL] = {"/profiles/velocity", K_F64, 1, CHUNK_BINS, "a/t*",
-                 "mean velocity of the bin's active cells: radial component (free) or y component (channel); "
-                 "scale by u0 = 1/sqrt(theta1)"},
-    [D_P_RAD] = {"/profiles/radius", K_F64, 1, CHUNK_BINS, "a", "mean radius a_i of the bin's active cells"},
-    [D_P_SXX] = {"/profiles/sigma_xx", K_F64, 1, CHUNK_BINS, "K (= 1)",
-                 "virial stress sigma^xx = -(K/(2 A_bin)) sum_{i in bin} sum_j (a_i + a_j - d_ij) d_ij "
-                 "rhat^x rhat^x H(d_ij)"},
-    [D_P_SXY] = {"/profiles/sigma_xy", K_F64, 1, CHUNK_BINS, "K (= 1)",
-                 "virial stress sigma^xy = -(K/(2 A_bin)) sum_{i in bin} sum_j (a_i + a_j - d_ij) d_ij "
-                 "rhat^x rhat^y H(d_ij)"},
-    [D_P_SYY] = {"/profiles/sigma_yy", K_F64, 1, CHUNK_BINS, "K (= 1)",
-                 "virial stress sigma^yy = -(K/(2 A_bin)) sum_{i in bin} sum_j (a_i + a_j - d_ij) d_ij "
-                 "rhat^y rhat^y H(d_ij)"},
-    [D_P_PRES] = {"/profiles/pressure", K_F64, 1, CHUNK_BINS, "K (= 1)", "pressure p = -(sigma^xx + sigma^yy)/2"},
+#define D_P_SPEC_(m, ds, units, desc, bit) [D_P_##m] = {"/profiles/" #ds, K_F64, 1, CHUNK_BINS, units, desc},
+    COL_PROFILE_FIELDS(D_P_SPEC_)
+#undef D_P_SPEC_
     [D_P_CENTRE] = {"/profiles/centre", K_F64, 2, CHUNK_FRAMES, "a",
                     "centre (cx, cy) of the annuli of frame k: the centroid of the active cells"},
 

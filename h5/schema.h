@@ -36,8 +36,9 @@ enum { K_F64, K_I64, K_I32, K_U8, K_U16 };
  * columns ask for exist: col_h5i_in_frames, COL_F_CKPT, col_h5i_in_restart). */
 enum {
     D_FR_TIME, D_FR_STEP, D_FR_N, D_FR_OFFSET,
-    D_P_OFFSET, D_P_LO, D_P_HI, D_P_COUNT, D_P_OVL, D_P_VEL, D_P_RAD, D_P_SXX, D_P_SXY, D_P_SYY,
-    D_P_PRES, D_P_CENTRE,
+#define D_P_ENUM_(m, ...) D_P_##m,
+    D_P_OFFSET, COL_PROFILE_FIELDS(D_P_ENUM_) D_P_CENTRE, /* D_P_lo + f: profile field f (COL_PF_*) */
+#undef D_P_ENUM_
     D_S_TIME, D_S_STEP, D_S_N, D_S_NTOT, D_S_R, D_S_L, D_S_AREA,
     D_V_TIME, D_V_ID, D_V_PARENT, D_V_POS, D_V_GEN,
     D_K_NLPOS, D_K_NLRAD,

@@ -172,6 +172,15 @@ static void destroy(col_h5 *h)
     free(h);
 }
 
+/* profile field f (COL_PF_*) is stored: always with profiles, or when its [output] profiles bit is set */
+static int profile_stored(const col_h5 *h, int f)
+{
+#define BIT_(m, ds, units, desc, bit) bit,
+    static const unsigned bits[] = {COL_PROFILE_FIELDS(BIT_)};
+#undef BIT_
+    return h->profiles && (!bits[f] || (h->profiles & bits[f]));
+}
+
 static int create_all(col_h5 *h, const char *path, const col_scene *sc, col_err *e)
 {
     /* file: default library version bounds, no SWMR (the NONE strategy alone moves the superblock to
@@ -287,12 +296,9 @@ static int create_all(col_h5 *h, const char *path, const col_scene *sc, col_err 
                                    e);
         H5Gclose(g.id);
         if (arc) return col_err_push(e, __func__, __LINE__);
-        for (int k = D_P_OFFSET; k <= D_P_COUNT; k++) COL_TRY(e, col_h5i_make_ds(h, k, e));
-        if (h->profiles & COL_PROF_OVERLAP) COL_TRY(e, col_h5i_make_ds(h, D_P_OVL, e));
-        if (h->profiles & COL_PROF_VELOCITY) COL_TRY(e, col_h5i_make_ds(h, D_P_VEL, e));
-        if (h->profiles & COL_PROF_RADIUS) COL_TRY(e, col_h5i_make_ds(h, D_P_RAD, e));
-        if (h->profiles & COL_PROF_STRESS)
-            for (int k = D_P_SXX; k <= D_P_PRES; k++) COL_TRY(e, col_h5i_make_ds(h, k, e));
+        COL_TRY(e, col_h5i_make_ds(h, D_P_OFFSET, e));
+        for (int f = 0; f < COL_NPROFILEFIELDS; f++)
+            if (profile_stored(h, f)) COL_TRY(e, col_h5i_make_ds(h, D_P_lo + f, e));
         if (!h->channel) COL_TRY(e, col_h5i_make_ds(h, D_P_CENTRE, e));
         COL_TRY(e, col_h5i_put_rows(h, D_P_OFFSET, 0, 1, &zero, e));
     }
@@ -365,18 +371,9 @@ int col_h5_frame(col_h5 *h, const col_sim *s, const col_profile *p, col_err *e)
     if (h->profiles) {
         nb = p->nbins;
         const hsize_t bc = h->nbinrows;
-        COL_TRY(e, col_h5i_put_rows(h, D_P_LO, bc, nb, p->lo, e));
-        COL_TRY(e, col_h5i_put_rows(h, D_P_HI, bc, nb, p->hi, e));
-        COL_TRY(e, col_h5i_put_rows(h, D_P_COUNT, bc, nb, p->count, e));
-        if (h->profiles & COL_PROF_OVERLAP) COL_TRY(e, col_h5i_put_rows(h, D_P_OVL, bc, nb, p->overlap, e));
-        if (h->profiles & COL_PROF_VELOCITY) COL_TRY(e, col_h5i_put_rows(h, D_P_VEL, bc, nb, p->velocity, e));
-        if (h->profiles & COL_PROF_RADIUS) COL_TRY(e, col_h5i_put_rows(h, D_P_RAD, bc, nb, p->radius, e));
-        if (h->profiles & COL_PROF_STRESS) {
-            COL_TRY(e, col_h5i_put_rows(h, D_P_SXX, bc, nb, p->sxx, e));
-            COL_TRY(e, col_h5i_put_rows(h, D_P_SXY, bc, nb, p->sxy, e));
-            COL_TRY(e, col_h5i_put_rows(h, D_P_SYY, bc, nb, p->syy, e));
-            COL_TRY(e, col_h5i_put_rows(h, D_P_PRES, bc, nb, p->pressure, e));
-        }
+        for (int f = 0; f < COL_NPROFILEFIELDS; f++)
+            if (profile_stored(h, f))
+                COL_TRY(e, col_h5i_put_rows(h, D_P_lo + f, bc, nb, *col_profile_field((col_profile *)p, f), e));
         if (!h->channel) {
             const double c[2] = {p->cx, p->cy};
             COL_TRY(e, col_h5i_put_rows(h, D_P_CENTRE, h->nframes, 1, c, e));

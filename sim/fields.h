@@ -132,6 +132,37 @@ struct col_sim;
 /* Give cells [i0, i1) of field f (COL_CF_*, or -1 for every field) the value of the list's init column. */
 void col_sim_init_cells(struct col_sim *s, int f, size_t i0, size_t i1);
 
+/* The binned profile fields (col_profile, sim/observables.c), described once: the col_profile member, the
+ * /profiles dataset it is stored as, its units, its description (the README's schema table), and the [output]
+ * profiles bit that stores it (0: every run with profiles). A new profile field is a row here and its
+ * computation in col_profile_compute; allocation, storage, the schema and its documentation follow. */
+/* clang-format off */
+#define COL_PROFILE_FIELDS(X)                                                                      \
+    X(lo, lo, "a", "inner bin edge: distance from /profiles/centre (annuli, free) or y (slabs, channel)", 0) \
+    X(hi, hi, "a", "outer bin edge: distance from /profiles/centre (annuli, free) or y (slabs, channel)", 0) \
+    X(count, count, "cells", "active cells whose centre lies in the bin", 0)                       \
+    X(overlap, overlap, "a", "mean total overlap d_i of the bin's active cells; scale by d_c = 1/theta2", \
+      COL_PROF_OVERLAP)                                                                            \
+    X(velocity, velocity, "a/t*",                                                                  \
+      "mean velocity of the bin's active cells: radial component (free) or y component (channel); " \
+      "scale by u0 = 1/sqrt(theta1)", COL_PROF_VELOCITY)                                           \
+    X(radius, radius, "a", "mean radius a_i of the bin's active cells", COL_PROF_RADIUS)          \
+    X(sxx, sigma_xx, "K (= 1)",                                                                    \
+      "virial stress sigma^xx = -(K/(2 A_bin)) sum_{i in bin} sum_j (a_i + a_j - d_ij) d_ij "      \
+      "rhat^x rhat^x H(d_ij)", COL_PROF_STRESS)                                                    \
+    X(sxy, sigma_xy, "K (= 1)",                                                                    \
+      "virial stress sigma^xy = -(K/(2 A_bin)) sum_{i in bin} sum_j (a_i + a_j - d_ij) d_ij "      \
+      "rhat^x rhat^y H(d_ij)", COL_PROF_STRESS)                                                    \
+    X(syy, sigma_yy, "K (= 1)",                                                                    \
+      "virial stress sigma^yy = -(K/(2 A_bin)) sum_{i in bin} sum_j (a_i + a_j - d_ij) d_ij "      \
+      "rhat^y rhat^y H(d_ij)", COL_PROF_STRESS)                                                    \
+    X(pressure, pressure, "K (= 1)", "pressure p = -(sigma^xx + sigma^yy)/2", COL_PROF_STRESS)
+/* clang-format on */
+#define COL_PF_ENUM_(m, ...) COL_PF_##m,
+enum { COL_PROFILE_FIELDS(COL_PF_ENUM_) COL_NPROFILEFIELDS };
+#undef COL_PF_ENUM_
+#define COL_PF_MEMBER_(m, ...) double *m;
+
 #ifdef __cplusplus
 }
 #endif

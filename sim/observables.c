@@ -36,10 +36,20 @@ double col_area(const col_sim *s)
 
 double col_profile_default_width(const col_sim *s) { return s->theta1 < 1e-2 ? 5.0 : 1.0; }
 
+double **col_profile_field(col_profile *p, int f)
+{
+    switch (f) {
+#define CASE(m, ...)                                                                               \
+    case COL_PF_##m: return &p->m;
+        COL_PROFILE_FIELDS(CASE)
+#undef CASE
+    default: return NULL;
+    }
+}
+
 void col_profile_free(col_profile *p)
 {
-    double **f[] = {&p->lo, &p->hi, &p->count, &p->overlap, &p->velocity, &p->sxx, &p->sxy, &p->syy, &p->pressure, &p->radius};
-    for (size_t k = 0; k < sizeof f / sizeof *f; k++) free(*f[k]), *f[k] = NULL;
+    for (int f = 0; f < COL_NPROFILEFIELDS; f++) free(*col_profile_field(p, f)), *col_profile_field(p, f) = NULL;
     p->nbins = p->cap = 0;
 }
 
@@ -96,14 +106,13 @@ int col_profile_compute(const col_sim *s, double width, col_profile *p, col_err 
     }
     const size_t nb = na ? (size_t)(rmax / width) + 1 : 0;
     if (nb > p->cap) {
-        double **f[] = {&p->lo, &p->hi, &p->count, &p->overlap, &p->velocity, &p->sxx, &p->sxy, &p->syy, &p->pressure, &p->radius};
-        for (size_t k = 0; k < sizeof f / sizeof *f; k++) {
-            double *q = realloc(*f[k], nb * sizeof *q);
+        for (int f = 0; f < COL_NPROFILEFIELDS; f++) {
+            double **m = col_profile_field(p, f), *q = realloc(*m, nb * sizeof *q);
             if (!q) {
                 free(bin);
                 return COL_FAIL(e, "out of memory for %zu profile bins", nb);
             }
-            *f[k] = q;
+            *m = q;
         }
         p->cap = nb;
     }

@@ -511,13 +511,12 @@ typedef struct col_profile {
     size_t nbins, cap;
     double width;          /* bin width (a) */
     double cx, cy;         /* centre of the annuli (free) */
-    double *lo, *hi;       /* bin edges */
-    double *count;         /* cells whose centre lies in the bin */
-    double *overlap;       /* mean d_i */
-    double *velocity;      /* mean radial (free) or y (channel) velocity */
-    double *sxx, *sxy, *syy, *pressure; /* virial stress, p = -(sxx + syy)/2 */
-    double *radius;        /* mean a_i */
+    /* nbins values each, the fields of COL_PROFILE_FIELDS (sim/fields.h): lo, hi (bin edges), count, overlap,
+     * velocity, radius (means over the bin's active cells), sxx, sxy, syy, pressure (virial stress) */
+    COL_PROFILE_FIELDS(COL_PF_MEMBER_)
 } col_profile;
+/* the member of profile field f (COL_PF_*) */
+double **col_profile_field(col_profile *p, int f);
 /* Bin width of the Methods: 5 if Theta1 < 1e-2, else 1. */
 double col_profile_default_width(const col_sim *s);
 /* Compute profiles of active cells from the current rates (col_forces() must be current). */
