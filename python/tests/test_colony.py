@@ -31,21 +31,25 @@ def colony_run(scene, out, *args):
     subprocess.run([COLONY, "run", scene, "-o", out, "-q", "--no-xdmf", "--force", *args], check=True)
 
 
+def readme_snippet():
+    """The Python block of README.md's "As a library": the issue's snippet, which must run as written."""
+    text = open(os.path.join(SRC, "README.md")).read()
+    i = text.index("**Python** (Debian's python3-numpy; no PyPI):")
+    j = text.index("```python\n", i) + len("```python\n")
+    return text[j:text.index("```", j)]
+
+
 def test_readme_snippet_as_written(tmp_path, monkeypatch):
-    # the issue's and README's snippet, verbatim, from a folder with scenes/ and the quickstart's out/default.h5
+    # README's snippet, verbatim, from a folder with scenes/ and the quickstart's out/default.h5
     os.symlink(SCENES, tmp_path / "scenes")
     (tmp_path / "out").mkdir()
     colony_run(os.path.join(SCENES, "default.ini"), str(tmp_path / "out" / "default.h5"), "--set", "run.stop_R_chi=3")
     monkeypatch.chdir(tmp_path)
-    sim = colony.Simulation("scenes/default.ini", set={"run.stop_R_chi": 3}, threads=1)  # a path or INI text
-    sim.run()                      # to the scene's stop condition; sim.advance(t=...), sim.step(n) too
-    sim.t, sim.n                   # time in t*, number of particles
-    sim.cells.position             # numpy (n, 2); .radius .velocity .overlap .type .id .clone likewise
-    sim.save("out/x.h5")           # the same file `colony run` writes
-    run = colony.open("out/default.h5")
-    len(run.frames); f = run.frames[-1]; f.t, f.position, f.radius   # numpy, no h5py needed
-    colony.theory.front(theta1=1e-3, R0=1, t_end=5)                  # the theory as arrays
-    colony.render(f, color="size")                                   # an RGB numpy array (and PNG bytes)
+    code = readme_snippet()
+    assert "colony.Simulation(" in code and "colony.render(f" in code
+    ns = {}
+    exec(compile(code, "README.md", "exec"), ns)
+    sim, run, f = ns["sim"], ns["run"], ns["f"]
     # and what it said is so
     assert sim.stopped == "stop_R_chi" and sim.size_chi >= 3
     n = sim.n
