@@ -34,6 +34,7 @@ const char *colony_field_name(size_t k)
 
 const colony_field_info *colony_field_find(const char *name, col_err *e)
 {
+    if (!name) name = "(null)";
     char names[512] = "";
     size_t len = 0;
     for (size_t k = 0; stored(k); k++) {

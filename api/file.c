@@ -92,6 +92,7 @@ void colony_frame_observe(const colony_frame *frame, colony_state *st)
 int colony_frame_cells(const colony_frame *frame, const char *name, colony_array *out, col_err *e)
 {
     memset(out, 0, sizeof *out);
+    if (!frame) return COL_FAIL(e, "no frame");
     const colony_field_info *fi = colony_field_find(name, e);
     if (!fi) return col_err_push(e, __func__, __LINE__);
     const col_frame *fr = &frame->fr;
@@ -109,4 +110,4 @@ void colony_frame_free(colony_frame *fr)
     free(fr);
 }
 
-const col_frame *colony_frame_col(const colony_frame *fr) { return &fr->fr; }
+const col_frame *colony_frame_col(const colony_frame *fr) { return fr ? &fr->fr : NULL; }

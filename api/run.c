@@ -145,6 +145,8 @@ struct col_runner {
     const char *reason;     /* the stop condition reached, "interrupted", or NULL */
     double particle_steps;
     col_profile prof;       /* a frame's profiles (scratch) */
+    double paused;          /* wall seconds between advances (the caller's, not the run's) */
+    double pause_start;     /* when the last advance returned, 0 before the first */
     int failed;             /* a step or a write failed: the run can only be closed */
     char error[4096];       /* its message, for /run/status */
 };
@@ -170,6 +172,10 @@ static int write_frame(col_runner *r, int quiet, col_err *e)
     if (o->on_frame) COL_TRY(e, o->on_frame(s, o->on_frame_ctx, e));
     return 0;
 }
+
+/* The run's clock: wall time without the pauses between advances, so that wall_time, the ETA, the thread
+ * choice's holds and the summary count the run's own time (one colony run has no pause). */
+static double run_clock(const col_runner *r) { return now() - r->paused; }
 
 static void runner_free(col_runner *r)
 {
@@ -270,19 +276,21 @@ int col_runner_open(col_runner **out, const col_scene *sc, const col_run_opts *o
     r->next_series = sc->series_dt > 0 ? sc->series_dt * (floor(s->t / sc->series_dt + 1e-9) + 1) : 0;
     r->last_frame_step = r->last_series_step = s->step;
     int rc = 0;
+    *out = r; /* before the first frame: an on_frame callback of the public API reads the run through its handle */
     if (write_frame(r, restarted, e) || (r->h && col_h5_series(r->h, s, e))) {
         rc = col_err_push(e, __func__, __LINE__);
         r->failed = 1;
         snprintf(r->error, sizeof r->error, "%s", e->msg);
     }
     omp_set_num_threads(caller_threads);
-    *out = r;
+    r->pause_start = now();
     return rc;
 }
 
 int col_runner_advance(col_runner *r, col_until until, double target, col_err *e)
 {
     if (r->failed) return COL_FAIL(e, "the run stopped by an error and can only be closed: %s", r->error);
+    if (r->pause_start > 0) r->paused += now() - r->pause_start;
     col_sim *s = &r->s;
     const col_scene *sc = r->sc;
     const col_run_opts *o = &r->o;
@@ -298,7 +306,7 @@ int col_runner_advance(col_runner *r, col_until until, double target, col_err *e
     }
     r->reason = NULL;
     for (;;) {
-        const double wall = now() - t0;
+        const double wall = run_clock(r) - t0;
         const double f = progress_of(sc, s, wall, &which); /* O(N) only for the conditions the scene has */
         if (until == COL_UNTIL_STOP && f >= 1) {
             r->reason = which;
@@ -315,9 +323,10 @@ int col_runner_advance(col_runner *r, col_until until, double target, col_err *e
             rc = col_err_push(e, __func__, __LINE__);
             break;
         }
+        if (!h) col_divlog_clear(s); /* nothing to log it into */
         r->particle_steps += (double)s->n;
         r->etaq.particle_time += (double)s->n * s->dt;
-        col_threads_after_step(&r->threads, s->eval_cells - cells_before, s->eval_wall - wall_before, s->n, now());
+        col_threads_after_step(&r->threads, s->eval_cells - cells_before, s->eval_wall - wall_before, s->n, run_clock(r));
         if (h && s->t >= r->next_series - 1e-12) {
             if (col_h5_series(h, s, e)) {
                 rc = col_err_push(e, __func__, __LINE__);
@@ -342,7 +351,7 @@ int col_runner_advance(col_runner *r, col_until until, double target, col_err *e
                 r->next_frame = nf;
             }
         }
-        const double tn = now();
+        const double tn = run_clock(r);
         if (h && sc->checkpoint_wall > 0 && tn - r->last_checkpoint >= sc->checkpoint_wall) {
             if (col_h5_checkpoint(h, s, e)) {
                 rc = col_err_push(e, __func__, __LINE__);
@@ -357,23 +366,25 @@ int col_runner_advance(col_runner *r, col_until until, double target, col_err *e
             r->last_report = tn;
         }
     }
-    if (o->report.progress) report_progress(&o->report, s, 1, (s->step - r->step0) / (now() - t0), 0, NULL);
+    if (o->report.progress) report_progress(&o->report, s, 1, (s->step - r->step0) / (run_clock(r) - t0), 0, NULL);
     if (rc) {
         r->failed = 1;
         snprintf(r->error, sizeof r->error, "%s", e->msg);
     }
 out:
     omp_set_num_threads(caller_threads); /* the caller's count again, whatever the run chose or fixed */
+    r->pause_start = now();
     return rc;
 }
 
 const char *col_runner_stopped(const col_runner *r) { return r->failed ? "error" : r->reason; }
 col_sim *col_runner_sim(col_runner *r) { return &r->s; }
 const col_sim *col_runner_sim_const(const col_runner *r) { return &r->s; }
-double col_runner_wall(const col_runner *r) { return now() - r->t0; }
+double col_runner_wall(const col_runner *r) { return run_clock(r) - r->t0; }
 
 int col_runner_frame(col_runner *r, col_err *e)
 {
+    if (r->failed) return COL_FAIL(e, "the run stopped by an error and can only be closed: %s", r->error);
     if (!r->h) return COL_FAIL(e, "the simulation has no output file to write a frame to");
     if (r->s.step == r->last_frame_step) return 0; /* this state is the last frame already */
     COL_TRY(e, write_frame(r, 1, e));
@@ -383,9 +394,10 @@ int col_runner_frame(col_runner *r, col_err *e)
 
 int col_runner_checkpoint(col_runner *r, col_err *e)
 {
+    if (r->failed) return COL_FAIL(e, "the run stopped by an error and can only be closed: %s", r->error);
     if (!r->h) return COL_FAIL(e, "the simulation has no output file to write a restart point to");
     COL_TRY(e, col_h5_checkpoint(r->h, &r->s, e));
-    r->last_checkpoint = now();
+    r->last_checkpoint = run_clock(r);
     return 0;
 }
 
@@ -403,11 +415,14 @@ int col_runner_save(col_runner *r, const char *path, col_err *e)
     if (!rc) rc = col_h5_frame(h, s, profiles ? &p : NULL, e);
     if (!rc) rc = col_h5_checkpoint(h, s, e);
     col_profile_free(&p);
+    if (rc) { /* no file rather than a broken one (an earlier file of that name stays) */
+        col_h5_abandon(h);
+        return col_err_push(e, __func__, __LINE__);
+    }
     char status[512];
-    if (rc) snprintf(status, sizeof status, "error: %.500s", e->msg);
-    else snprintf(status, sizeof status, "%s", r->failed ? "error: the run stopped by an error" : r->reason ? r->reason : "interrupted");
+    snprintf(status, sizeof status, "%s", r->failed ? "error: the run stopped by an error" : r->reason ? r->reason : "interrupted");
     col_err ce;
-    if (col_h5_close(h, status, &ce) && rc == 0) *e = ce, rc = -1;
+    if (col_h5_close(h, status, &ce)) *e = ce, rc = -1;
     return rc ? col_err_push(e, __func__, __LINE__) : 0;
 }
 
@@ -436,7 +451,7 @@ int col_runner_close(col_runner *r, col_run_result *res, col_err *e)
     res->t = s->t;
     res->steps = s->step;
     res->n = s->n;
-    res->wall_seconds = now() - r->t0;
+    res->wall_seconds = run_clock(r) - r->t0;
     res->particle_steps = r->particle_steps;
     /* closed before a stop condition (a program's advance to a time or by steps): "interrupted", the status
      * of a run that can go on from its restart point */

@@ -170,6 +170,7 @@ static void members(const col_sim *s, int f, const void **a, const void **b)
 int colony_get(const colony_sim *sim, const char *name, char *value, size_t n, col_err *e)
 {
     if (!sim) return COL_FAIL(e, "the simulation is not open");
+    if (!name || !value || n == 0) return COL_FAIL(e, "colony_get: a name and a buffer are needed");
     COL_TRY(e, col_scene_get(&sim->sc, name, value, n, e));
     return 0;
 }
@@ -227,6 +228,7 @@ int colony_write_restart(colony_sim *sim, col_err *e)
 int colony_save(colony_sim *sim, const char *path, col_err *e)
 {
     if (!sim || !sim->run) return COL_FAIL(e, "the simulation is not open");
+    if (!path || !*path) return COL_FAIL(e, "colony_save: no path");
     if (sim->output && !strcmp(path, sim->output))
         return COL_FAIL(e, "%s is this simulation's output: save to another file", path);
     COL_TRY(e, col_runner_save(sim->run, path, e));

@@ -40,6 +40,8 @@ typedef struct col_h5_fault {
     int hdf5_order;
 } col_h5_fault;
 void col_h5_set_fault(const col_h5_fault *f);
+/* Close without writing anything more and remove the file being written (OUT.part); an earlier OUT stays. */
+void col_h5_abandon(col_h5 *h);
 /* Number of frames written so far. */
 size_t col_h5_nframes(const col_h5 *h);
 

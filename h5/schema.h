@@ -113,8 +113,7 @@ struct col_h5 {
 
     double *xy;             /* n x 2 gather buffer */
     size_t xy_cap;
-    int logged;             /* a frame has logged the divisions, up to the id logged_id (the sim's next_id then) */
-    int64_t logged_id;
+    int64_t logged_id;      /* the division log's rows of ids below it are in the file (write_divlog) */
 
     const col_sim *sim;     /* last state seen: close writes its division log and checkpoint */
     struct {                /* the state the checkpoint holds (close skips an identical rewrite) */

@@ -138,19 +138,24 @@ int col_h5i_flush_series(col_h5 *h, col_err *e)
     return 0;
 }
 
-/* Append the division log's rows (does not clear it). */
+/* Append the division log's rows that this file has not logged yet (does not clear the log, which is the
+ * caller's): the daughters' ids grow with every division, so those of ids from h->logged_id on. A frame that
+ * failed after its divisions went in, written again, or the close after a frame, adds none twice. */
 static int write_divlog(col_h5 *h, const col_sim *s, col_err *e)
 {
-    const size_t n = s->divlog.n;
+    size_t k = 0;
+    while (k < s->divlog.n && s->divlog.id[k] < h->logged_id) k++;
+    const size_t n = s->divlog.n - k;
     if (n == 0) return 0;
     const hsize_t cur = h->ndiv;
-    COL_TRY(e, col_h5i_gather_xy(h, s->divlog.x, s->divlog.y, n, e));
-    COL_TRY(e, col_h5i_put_rows(h, D_V_TIME, cur, n, s->divlog.time, e));
-    COL_TRY(e, col_h5i_put_rows(h, D_V_ID, cur, n, s->divlog.id, e));
-    COL_TRY(e, col_h5i_put_rows(h, D_V_PARENT, cur, n, s->divlog.parent, e));
+    COL_TRY(e, col_h5i_gather_xy(h, s->divlog.x + k, s->divlog.y + k, n, e));
+    COL_TRY(e, col_h5i_put_rows(h, D_V_TIME, cur, n, s->divlog.time + k, e));
+    COL_TRY(e, col_h5i_put_rows(h, D_V_ID, cur, n, s->divlog.id + k, e));
+    COL_TRY(e, col_h5i_put_rows(h, D_V_PARENT, cur, n, s->divlog.parent + k, e));
     COL_TRY(e, col_h5i_put_rows(h, D_V_POS, cur, n, h->xy, e));
-    COL_TRY(e, col_h5i_put_rows(h, D_V_GEN, cur, n, s->divlog.gen, e));
+    COL_TRY(e, col_h5i_put_rows(h, D_V_GEN, cur, n, s->divlog.gen + k, e));
     h->ndiv += n;
+    h->logged_id = s->divlog.id[s->divlog.n - 1] + 1;
     return 0;
 }
 
@@ -382,7 +387,6 @@ int col_h5_frame(col_h5 *h, const col_sim *s, const col_profile *p, col_err *e)
 
     /* divisions since the last frame */
     COL_TRY(e, write_divlog(h, s, e));
-    h->logged = 1, h->logged_id = s->next_id;
 
     const hsize_t f = h->nframes;
     const int64_t step = s->step, nn = (int64_t)n;
@@ -449,6 +453,15 @@ int col_h5_checkpoint(col_h5 *h, const col_sim *s, col_err *e)
 
 double col_h5_profile_width(const col_h5 *h) { return h->prof_width; }
 
+void col_h5_abandon(col_h5 *h)
+{
+    if (!h) return;
+    char part[sizeof h->part];
+    snprintf(part, sizeof part, "%s", h->part);
+    destroy(h);
+    remove(part);
+}
+
 int col_h5_close(col_h5 *h, const char *status, col_err *e)
 {
     if (!h) return 0;
@@ -467,9 +480,7 @@ int col_h5_close(col_h5 *h, const char *status, col_err *e)
     if (h->file >= 0) {
         CLOSE_STEP(col_h5i_flush_series(h, &tmp));
         if (h->sim) {
-            const col_sim *s = h->sim; /* its divisions since the last frame, unless that frame logged them */
-            if (!(h->logged && h->logged_id == s->next_id)) /* ids are never reused: none born since */
-                CLOSE_STEP(write_divlog(h, s, &tmp));
+            CLOSE_STEP(write_divlog(h, h->sim, &tmp)); /* its divisions since the last frame */
             if (!col_h5i_checkpoint_current(h, h->sim)) CLOSE_STEP(col_h5i_checkpoint_write(h, h->sim, &tmp));
         }
         if (h->status >= 0) CLOSE_STEP(write_status(h, status, &tmp));

@@ -16,6 +16,7 @@
 #include "app/app.h"
 #include "render/render.h"
 
+#include <math.h>
 #include <pthread.h>
 #include <signal.h>
 #include <stdlib.h>
@@ -74,12 +75,12 @@ static void on_progress(const col_progress *p, void *user)
                  p->size_chi, p->eta);
 }
 
-/* the messages into warnings and log (a list); 0, or -1 when a warning was turned into an error */
-static int flush_messages(msgbuf *b, PyObject *log)
+/* the messages into warnings (warn) and log (a list, or NULL); 0, or -1 when a warning was turned into an error */
+static int flush_messages(msgbuf *b, PyObject *log, int warn)
 {
     int rc = 0;
     for (int k = 0; k < b->n; k++) {
-        if (rc == 0 && b->level[k] == COL_LOG_WARNING) {
+        if (rc == 0 && warn && b->level[k] == COL_LOG_WARNING) {
             if (PyErr_WarnEx(ColonyWarning, b->text[k], 1) < 0) rc = -1;
         } else if (rc == 0 && log) {
             PyObject *m = PyUnicode_FromString(b->text[k]);
@@ -94,28 +95,38 @@ static int flush_messages(msgbuf *b, PyObject *log)
 
 /* ---------- SIGINT while stepping ---------- */
 
-static volatile int interrupted;
-static void on_sigint(int sig) { interrupted = sig; }
+/* The stop flag of the simulation stepping in the main thread, which SIGINT sets (Python delivers SIGINT to the
+ * main thread only); each simulation has its own flag, which interrupt() sets from any thread. */
+static volatile int *main_stop;
+static void on_sigint(int sig)
+{
+    if (main_stop) *main_stop = sig;
+}
 
 typedef struct sigguard {
     int active;
     struct sigaction old;
 } sigguard;
 
-static void sigint_catch(sigguard *g)
+/* while flag's simulation steps in the main thread, SIGINT stops it (unless the process ignores SIGINT) */
+static void sigint_catch(sigguard *g, volatile int *flag)
 {
-    interrupted = 0;
-    g->active = pthread_equal(pthread_self(), main_thread);
-    if (!g->active) return; /* only the main thread gets Python's SIGINT */
+    *flag = 0;
+    g->active = pthread_equal(pthread_self(), main_thread) && sigaction(SIGINT, NULL, &g->old) == 0 &&
+                g->old.sa_handler != SIG_IGN;
+    if (!g->active) return;
     struct sigaction sa = {0};
     sa.sa_handler = on_sigint;
     sigemptyset(&sa.sa_mask);
-    sigaction(SIGINT, &sa, &g->old);
+    main_stop = flag;
+    sigaction(SIGINT, &sa, NULL);
 }
 
 static void sigint_release(sigguard *g)
 {
-    if (g->active) sigaction(SIGINT, &g->old, NULL);
+    if (!g->active) return;
+    sigaction(SIGINT, &g->old, NULL);
+    main_stop = NULL;
 }
 
 /* ---------- Simulation ---------- */
@@ -125,8 +136,9 @@ typedef struct {
     colony_sim *sim;
     msgbuf msgs;
     PyObject *log;       /* list of str: set-up facts and the closing summary */
-    int busy;            /* stepping in another thread */
+    int busy;            /* in a call that released the GIL (stepping, opening, closing, saving, drawing) */
     int closed;
+    volatile int stop;   /* the run's interrupt flag: SIGINT (main thread) or -1 (interrupt()) */
 } SimObject;
 
 static int sim_ready(SimObject *self)
@@ -136,7 +148,8 @@ static int sim_ready(SimObject *self)
         return 0;
     }
     if (self->busy) {
-        PyErr_SetString(Error, "the simulation is stepping in another thread");
+        PyErr_SetString(Error, "the simulation is busy in another thread (stepping, saving or drawing); "
+                               "sim.interrupt() stops a run");
         return 0;
     }
     return 1;
@@ -147,7 +160,9 @@ static int overrides(PyObject *set, char ***out, int *n)
 {
     *out = NULL, *n = 0;
     if (!set || set == Py_None) return 0;
-    PyObject *items = PyDict_Check(set) ? PyDict_Items(set) : PySequence_List(set);
+    PyObject *items = PyDict_Check(set)      ? PyDict_Items(set)
+                      : PyUnicode_Check(set) ? Py_BuildValue("[O]", set) /* one "section.key=value" */
+                                             : PySequence_List(set);
     if (!items) return -1;
     const Py_ssize_t m = PyList_GET_SIZE(items);
     char **v = calloc((size_t)m + 1, sizeof *v);
@@ -159,7 +174,9 @@ static int overrides(PyObject *set, char ***out, int *n)
     int rc = 0;
     for (Py_ssize_t k = 0; k < m && rc == 0; k++) {
         PyObject *it = PyList_GET_ITEM(items, k), *s = NULL;
-        if (PyTuple_Check(it)) {
+        if (PyTuple_Check(it) && PyTuple_GET_SIZE(it) != 2) {
+            PyErr_SetString(PyExc_TypeError, "set: a (key, value) pair has two items");
+        } else if (PyTuple_Check(it)) {
             PyObject *key = PyTuple_GET_ITEM(it, 0), *val = PyTuple_GET_ITEM(it, 1);
             PyObject *vs = PyBool_Check(val) ? PyUnicode_FromString(val == Py_True ? "true" : "false")
                                              : PyObject_Str(val);
@@ -176,8 +193,13 @@ static int overrides(PyObject *set, char ***out, int *n)
         Py_XDECREF(s);
     }
     Py_DECREF(items);
+    if (rc) {
+        for (Py_ssize_t k = 0; k < m; k++) free(v[k]);
+        free(v);
+        return -1;
+    }
     *out = v, *n = (int)m;
-    return rc;
+    return 0;
 }
 
 static void free_overrides(char **v, int n)
@@ -195,12 +217,12 @@ static int Sim_init(SimObject *self, PyObject *args, PyObject *kw)
     if (!PyArg_ParseTupleAndKeywords(args, kw, "|OOiOOlp", names, &scene, &set, &threads, &output, &restart, &frame,
                                      &progress))
         return -1;
-    if (self->sim) {
+    if (self->sim || self->busy) {
         PyErr_SetString(Error, "the simulation is open already");
         return -1;
     }
-    if (threads < 0) {
-        PyErr_SetString(PyExc_ValueError, "threads: 0 (chosen by measured speed) or a count > 0");
+    if (threads < 0 || threads > 4096) {
+        PyErr_SetString(PyExc_ValueError, "threads: 0 (chosen by measured speed) or a count from 1 to 4096");
         return -1;
     }
     if ((scene == Py_None) == (restart == Py_None)) {
@@ -220,28 +242,35 @@ static int Sim_init(SimObject *self, PyObject *args, PyObject *kw)
         Py_XDECREF(sb), Py_XDECREF(ob), Py_XDECREF(rb);
         return -1;
     }
-    if (!self->log && !(self->log = PyList_New(0))) return -1;
+    if (!self->log && !(self->log = PyList_New(0))) {
+        free_overrides(sets, nsets);
+        Py_XDECREF(sb), Py_XDECREF(ob), Py_XDECREF(rb);
+        return -1;
+    }
     self->msgs.progress = progress;
     colony_options o = {.sets = (const char *const *)sets, .nsets = nsets,
                         .output = ob ? PyBytes_AS_STRING(ob) : NULL, .threads = threads,
                         .threads_from = threads > 0 ? "Simulation(threads=)" : NULL,
                         .report = {.log = on_log, .progress = on_progress, .user = &self->msgs},
-                        .interrupt = &interrupted};
+                        .interrupt = &self->stop};
     col_err e = {0};
     int rc;
     sigguard g;
-    sigint_catch(&g); /* a passive medium's relaxation can take a while */
+    colony_sim *sim = NULL;
+    self->busy = 1;
+    sigint_catch(&g, &self->stop); /* a passive medium's relaxation can take a while */
     Py_BEGIN_ALLOW_THREADS
-    rc = rb ? colony_restart(&self->sim, PyBytes_AS_STRING(rb), frame, &o, &e)
-            : colony_open(&self->sim, PyBytes_AS_STRING(sb), &o, &e);
+    rc = rb ? colony_restart(&sim, PyBytes_AS_STRING(rb), frame, &o, &e)
+            : colony_open(&sim, PyBytes_AS_STRING(sb), &o, &e);
     Py_END_ALLOW_THREADS
     sigint_release(&g);
+    self->sim = sim, self->busy = 0;
     free_overrides(sets, nsets);
     Py_XDECREF(sb), Py_XDECREF(ob), Py_XDECREF(rb);
-    if (flush_messages(&self->msgs, self->log) < 0) rc = -2;
+    if (flush_messages(&self->msgs, self->log, 1) < 0) rc = -2;
     if (rc == -2) return -1;
     if (rc) {
-        if (interrupted) {
+        if (self->stop == SIGINT) {
             PyErr_SetNone(PyExc_KeyboardInterrupt);
             return -1;
         }
@@ -258,7 +287,7 @@ static void Sim_dealloc(SimObject *self)
         colony_close(self->sim, &e);
         self->sim = NULL;
     }
-    flush_messages(&self->msgs, NULL);
+    flush_messages(&self->msgs, NULL, 0);
     free(self->msgs.level), free(self->msgs.text);
     Py_XDECREF(self->log);
     Py_TYPE(self)->tp_free((PyObject *)self);
@@ -273,17 +302,16 @@ static PyObject *stepping(SimObject *self, int what, double t, long n)
     int rc;
     sigguard g;
     self->busy = 1;
-    sigint_catch(&g);
+    sigint_catch(&g, &self->stop);
     Py_BEGIN_ALLOW_THREADS
     rc = what == RUN ? colony_run(self->sim, &e) : what == ADVANCE ? colony_advance(self->sim, t, &e)
                                                                    : colony_step(self->sim, n, &e);
     Py_END_ALLOW_THREADS
     sigint_release(&g);
     self->busy = 0;
-    if (flush_messages(&self->msgs, self->log) < 0) return NULL;
+    if (flush_messages(&self->msgs, self->log, 1) < 0) return NULL;
     if (rc) return raise_err(&e);
-    const char *stop = colony_stopped(self->sim);
-    if (interrupted && stop && !strcmp(stop, "interrupted")) {
+    if (self->stop == SIGINT) { /* Ctrl-C: between steps, or after the last one (then the run is done anyway) */
         PyErr_SetNone(PyExc_KeyboardInterrupt);
         return NULL;
     }
@@ -416,15 +444,16 @@ static PyObject *Sim_write_restart(SimObject *self, PyObject *unused)
 static PyObject *Sim_close(SimObject *self, PyObject *unused)
 {
     (void)unused;
-    if (!self->sim) Py_RETURN_NONE; /* closing twice is harmless */
+    if (!self->sim && !self->busy) Py_RETURN_NONE; /* closing twice is harmless */
     if (!sim_ready(self)) return NULL;
     col_err e = {0};
     int rc;
+    colony_sim *sim = self->sim;
+    self->sim = NULL, self->closed = 1; /* before the GIL goes: no other thread reaches it any more */
     Py_BEGIN_ALLOW_THREADS
-    rc = colony_close(self->sim, &e);
+    rc = colony_close(sim, &e);
     Py_END_ALLOW_THREADS
-    self->sim = NULL, self->closed = 1;
-    if (flush_messages(&self->msgs, self->log) < 0) return NULL;
+    if (flush_messages(&self->msgs, self->log, 1) < 0) return NULL;
     if (rc) return raise_err(&e);
     Py_RETURN_NONE;
 }
@@ -447,8 +476,16 @@ static PyObject *Sim_scene(SimObject *self, void *unused)
 static PyObject *Sim_log(SimObject *self, void *unused)
 {
     (void)unused;
+    if (!self->log && !(self->log = PyList_New(0))) return NULL;
     Py_INCREF(self->log);
     return self->log;
+}
+
+static PyObject *Sim_interrupt(SimObject *self, PyObject *unused)
+{
+    (void)unused;
+    self->stop = -1; /* read by the run between steps, in whichever thread it steps */
+    Py_RETURN_NONE;
 }
 
 static PyObject *Sim_closed(SimObject *self, void *unused)
@@ -468,6 +505,7 @@ static PyMethodDef Sim_methods[] = {
     {"write_frame", (PyCFunction)Sim_write_frame, METH_NOARGS, "write_frame(): the state as a frame of the output"},
     {"write_restart", (PyCFunction)Sim_write_restart, METH_NOARGS, "write_restart(): the output's restart point"},
     {"close", (PyCFunction)Sim_close, METH_NOARGS, "close(): finish the output and free the simulation"},
+    {"interrupt", (PyCFunction)Sim_interrupt, METH_NOARGS, "interrupt(): stop the current run/advance/step between steps"},
     {NULL, NULL, 0, NULL}};
 
 static PyGetSetDef Sim_getset[] = {
@@ -641,6 +679,12 @@ static PyObject *Frame_state(FrameObject *self, PyObject *unused)
     colony_frame_observe(self->fr, &st);
     PyObject *d = state_dict(&st);
     if (!d) return NULL;
+    /* a frame stores no step count, dt or wall time */
+    if (PyDict_DelItemString(d, "steps") < 0 || PyDict_DelItemString(d, "dt") < 0 ||
+        PyDict_DelItemString(d, "wall_seconds") < 0) {
+        Py_DECREF(d);
+        return NULL;
+    }
     const col_frame *cf = colony_frame_col(self->fr);
     PyObject *idx = PyLong_FromSize_t(cf->index);
     if (!idx || PyDict_SetItemString(d, "index", idx) < 0) {
@@ -773,12 +817,25 @@ static PyObject *render(PyObject *m, PyObject *args, PyObject *kw)
     colony_picture_opts pic = colony_picture_defaults("colony.render", COLONY_PIC_IMAGE);
     pic.field = color, pic.cmap = cmap, pic.w = w, pic.h = h, pic.bare = bare, pic.outline = outline, pic.black = black;
     if (range != Py_None) {
-        if (!PyArg_ParseTuple(range, "dd", &pic.range[0], &pic.range[1])) return NULL;
+        PyObject *seq = PySequence_Fast(range, "range: (lo, hi)");
+        if (!seq) return NULL;
+        const int two = PySequence_Fast_GET_SIZE(seq) == 2;
+        if (two) {
+            pic.range[0] = PyFloat_AsDouble(PySequence_Fast_GET_ITEM(seq, 0));
+            pic.range[1] = PyFloat_AsDouble(PySequence_Fast_GET_ITEM(seq, 1));
+        }
+        Py_DECREF(seq);
+        if (PyErr_Occurred()) return NULL;
+        if (!two || !isfinite(pic.range[0]) || !isfinite(pic.range[1]) || !(pic.range[0] < pic.range[1])) {
+            PyErr_SetString(PyExc_ValueError, "range: (lo, hi), two finite numbers with lo < hi");
+            return NULL;
+        }
         pic.rangep = pic.range;
     }
     col_err e = {0};
     col_frame sim_frame;
     const col_frame *fr;
+    SimObject *busy = NULL; /* the simulation drawn: its arrays are borrowed while the GIL is released */
     if (PyObject_TypeCheck(obj, &FrameType)) {
         fr = colony_frame_col(((FrameObject *)obj)->fr);
     } else if (PyObject_TypeCheck(obj, &SimType)) {
@@ -786,6 +843,7 @@ static PyObject *render(PyObject *m, PyObject *args, PyObject *kw)
         if (!sim_ready(so)) return NULL;
         if (colony_frame_of_sim(so->sim, &sim_frame, &e)) return raise_err(&e);
         fr = &sim_frame;
+        busy = so, so->busy = 1;
     } else {
         PyErr_SetString(PyExc_TypeError, "render: a colony.Frame (run.frames[k]) or a colony.Simulation");
         return NULL;
@@ -798,6 +856,7 @@ static PyObject *render(PyObject *m, PyObject *args, PyObject *kw)
     Py_BEGIN_ALLOW_THREADS
     rc = colony_picture_draw(fr, &pic, &c, &im, &ds, &v, &sin_rc, &e);
     Py_END_ALLOW_THREADS
+    if (busy) busy->busy = 0;
     PyObject *out = NULL;
     if (rc) {
         raise_err(&e);
@@ -816,8 +875,8 @@ static PyObject *render(PyObject *m, PyObject *args, PyObject *kw)
                 raise_err(&e);
             } else {
                 FILE *f = fopen(path, "rb");
-                if (f && fseek(f, 0, SEEK_END) == 0) {
-                    const long len = ftell(f);
+                const long len = f && fseek(f, 0, SEEK_END) == 0 ? ftell(f) : -1;
+                if (len >= 0) {
                     rewind(f);
                     out = PyBytes_FromStringAndSize(NULL, len);
                     if (out && fread(PyBytes_AS_STRING(out), 1, (size_t)len, f) != (size_t)len) {

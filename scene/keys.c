@@ -358,7 +358,14 @@ int col_scene_get(const col_scene *sc, const char *name, char *buf, size_t n, co
             break;
         }
         /* fall through */
-    case T_NUMBER: snprintf(buf, n, "%.17g", *(const double *)at); break;
+    case T_NUMBER: { /* the shortest text that reads back as the same double ("2.3", not 2.2999999999999998) */
+        const double x = *(const double *)at;
+        for (int digits = 1; digits <= 17; digits++) {
+            snprintf(buf, n, "%.*g", digits, x);
+            if (strtod(buf, NULL) == x) break;
+        }
+        break;
+    }
     case T_COUNT: snprintf(buf, n, "%ld", *(const long *)at); break;
     case T_SEED: snprintf(buf, n, "%llu", (unsigned long long)*(const uint64_t *)at); break;
     case T_BOOL: snprintf(buf, n, "%s", *(const int *)at ? "true" : "false"); break;

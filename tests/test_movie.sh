@@ -74,4 +74,14 @@ nwhole=$(ffprobe -v error -count_frames -select_streams v:0 -show_entries stream
 nstored=$(/usr/bin/python3 -c "import h5py; print(len(h5py.File('$tmp/chainAB.h5')['frames/time']))")
 check "a run and its restart make one movie: $nchain frames, as the uninterrupted run's $nwhole (its file stores $nstored)" \
   "[ '$nchain' = '$nwhole' ] && [ '$nwhole' = '$nstored' ]"
+# in situ: colony run --movie and --frames render every stored frame while the run goes (through the public
+# API's frame callback), and its file is the one a run without them writes
+"$colony" run "$here/scenes/ci_free.ini" -o "$tmp/insitu.h5" --set output.frame_dt=0.25 --movie "$tmp/insitu.mp4" \
+  --frames "$tmp/insitu_frames" --size 160 -q 2> "$tmp/insitu.err"
+rc=$?
+ni=$(ffprobe -v error -count_frames -select_streams v:0 -show_entries stream=nb_read_frames -of default=nw=1:nk=1 "$tmp/insitu.mp4" 2>/dev/null)
+np=$(ls "$tmp/insitu_frames"/frame_*.png 2>/dev/null | wc -l)
+check "colony run --movie --frames: exit $rc, $ni movie frames and $np PNGs for the run's $nf frames" \
+  "[ $rc -eq 0 ] && [ '$ni' = '$nf' ] && [ '$np' = '$nf' ]"
+check "its file is the run's without renders" "/usr/bin/python3 '$here/tests/h5compare.py' '$tmp/insitu.h5' '$tmp/run.h5'"
 finish

@@ -59,17 +59,23 @@ class Simulation(_colony.Simulation):
     Simulation(scene, set=None, threads=0, output=None, progress=False)
       scene     a scene file's path, or a scene's INI text (any string with a newline); scenes/README.md
                 documents every key
-      set       overrides {"section.key": value} (True/False for booleans) or ["section.key=value", ...]
+      set       overrides {"section.key": value} (True/False for booleans), ["section.key=value", ...] or
+                one "section.key=value"
       threads   OpenMP threads: 0 chooses while the run goes by measured speed; > 0 exactly that many
-      output    the HDF5 run to write while stepping, as ``colony run -o`` writes it (frames on the scene's
-                [output] schedule); None for none (``save`` still writes the current state)
+      output    the HDF5 run to write while stepping, the file ``colony run -o`` writes (frames on the scene's
+                [output] schedule; it is OUTPUT.part until close(), which replaces an earlier OUTPUT; no .xmf
+                beside it: ``colony export OUTPUT --format xdmf``); None for none (``save`` still writes the
+                current state)
       progress  a progress line on stderr while stepping
 
-    Simulation(restart="run.h5", frame=-1) continues a stored run from a frame (default: its latest restart
-    point), bit for bit the uninterrupted run; ``colony.restart`` says the same.
+    Simulation(restart="run.h5", frame=k) continues a stored run from frame k (< 0 from the end; without frame,
+    its latest restart point, the checkpoint or the last frame, as ``colony run --restart``), bit for bit the
+    uninterrupted run; ``colony.restart`` says the same.
 
-    Stepping (run, advance, step) releases the GIL; Ctrl-C stops it between steps and raises
-    KeyboardInterrupt, the simulation usable as it stands. Errors raise colony.Error (colony.SceneError for a
+    Stepping (run, advance, step) releases the GIL. Ctrl-C stops a run stepping in the main thread between steps
+    and raises KeyboardInterrupt, the simulation usable as it stands; ``interrupt()``, from any thread, stops
+    the current run the same way without raising (``stopped == "interrupted"``). While one thread steps, the
+    simulation's other calls in other threads raise colony.Error (busy). Errors raise colony.Error (colony.SceneError for a
     bad scene) with colony's message; the library's warnings are Python warnings (colony.ColonyWarning), its
     set-up facts and the closing summary are in ``log``. Close it (or use ``with``) to finish the output.
     """
@@ -89,7 +95,7 @@ class Simulation(_colony.Simulation):
     @property
     def state(self):
         """The observables as a dict: t, steps, dt, n, active, channel, size (R or L, a), size_chi, area,
-        theta1, theta2, chi, width, beta, wall_seconds."""
+        theta1, theta2, chi, width, beta, wall_seconds (the run's own: not the pauses between calls)."""
         return self._state()
 
     t = property(lambda self: self._state()["t"], doc="time (t*)")
@@ -107,9 +113,10 @@ class Simulation(_colony.Simulation):
                 f"{'L' if s['channel'] else 'R'} = {s['size_chi']:.3f} chi, stopped: {self.stopped}>")
 
 
-def restart(run, frame=-1, **kw):
+def restart(run, frame=None, **kw):
     """A Simulation continuing the stored run ``run`` from frame ``frame`` (< 0 from the end; None: its
-    latest restart point, the checkpoint or the last frame). Keywords as Simulation's."""
+    latest restart point, the checkpoint or the last frame, as ``colony run --restart``). Keywords as
+    Simulation's."""
     if frame is None:
         return Simulation(restart=run, **kw)
     return Simulation(restart=run, frame=frame, **kw)
@@ -137,7 +144,8 @@ class Frame:
     def __getattr__(self, name):
         if name in fields:
             return self._c._cells(name)
-        raise AttributeError(name)
+        raise AttributeError(f"colony.Frame has no {name!r} (its fields are {', '.join(fields)}; also t, index, n, "
+                             "state, cells)")
 
     def __repr__(self):
         return f"<colony.Frame {self.index}: t = {self.t:.4g}, {self.n} particles>"

@@ -15,29 +15,39 @@ Channel.__doc__ = "t (t*), L (chi), L_a = L chi (a), chi (a)"
 
 def chi(theta1):
     """The growth layer's thickness Theta1^(-1/2)/2, in a."""
+    if not np.all(np.asarray(theta1) > 0):
+        raise ValueError(f"theta1 = {theta1}: expected > 0")
     return 0.5 / np.sqrt(theta1)
 
 
 def _times(t_end, n, t):
-    return np.linspace(0.0, float(t_end), int(n)) if t is None else np.asarray(t, dtype=float)
+    if (t_end is None) == (t is None):
+        raise ValueError("give t_end (with n) or the times t, one of the two")
+    if t is not None:
+        return np.asarray(t, dtype=float)
+    if not (float(t_end) >= 0 and int(n) >= 1):
+        raise ValueError(f"t_end = {t_end}, n = {n}: expected t_end >= 0 and n >= 1")
+    return np.linspace(0.0, float(t_end), int(n))
 
 
 def front(theta1, R0, t_end=None, n=201, t=None):
     """The free colony's front, Eq. (10): dR/dt = u0 I1(R/chi)/I0(R/chi), from R0 (chi) at t = 0, at n times
     from 0 to t_end (t*) or at the increasing times t; GSL's rk8pd to a relative 1e-12."""
+    c = chi(theta1)
     tt = _times(t_end, n, t)
     R = _colony.front(float(R0), tt)
-    return Front(tt, R, R * chi(theta1), _colony.front_speed(R), chi(theta1))
+    return Front(tt, R, R * c, _colony.front_speed(R), c)
 
 
 def channel(theta1, L0, t_end=None, n=201, t=None, beta=None, Lambda=None):
     """The channel's front, Eq. (11): L = chi asinh(exp(u0 t/chi) sinh(L0/chi)); with beta and Lambda, pushing
     a passive slab of viscosity ratio beta and thickness Lambda chi (Supplement S4)."""
+    c = chi(theta1)
     tt = _times(t_end, n, t)
     if (beta is None) != (Lambda is None):
         raise ValueError("beta and Lambda go together (a passive slab)")
     L = _colony.channel(float(L0), tt) if beta is None else _colony.channel(float(L0), tt, float(beta), float(Lambda))
-    return Channel(tt, L, L * chi(theta1), chi(theta1))
+    return Channel(tt, L, L * c, c)
 
 
 def profile(r, R, channel=False):

@@ -34,7 +34,7 @@ def colony_run(scene, out, *args):
 def readme_snippet():
     """The Python block of README.md's "As a library": the issue's snippet, which must run as written."""
     text = open(os.path.join(SRC, "README.md")).read()
-    i = text.index("**Python** (Debian's python3-numpy; no PyPI):")
+    i = text.index("**Python** (Debian's python3-numpy; no PyPI)")
     j = text.index("```python\n", i) + len("```python\n")
     return text[j:text.index("```", j)]
 
@@ -217,3 +217,62 @@ def test_render_is_colony_renders(tmp_path):
     sim.save(str(tmp_path / "s.h5"))
     np.testing.assert_array_equal(colony.render(sim, size=200), colony.render(colony.open(str(tmp_path / "s.h5")).frames[-1], size=200))
     sim.close()
+
+
+def test_interrupt_from_another_thread_and_busy():
+    # a run stepping in a worker: the other calls say it is busy; interrupt() stops it between steps, without an
+    # exception, and it goes on afterwards
+    sim = colony.Simulation(os.path.join(SCENES, "default.ini"), set={"run.stop_R_chi": 5}, threads=1)
+    th = threading.Thread(target=sim.run)
+    th.start()
+    time.sleep(0.2)
+    with pytest.raises(colony.Error, match="busy"):
+        sim.close()
+    sim.interrupt()
+    th.join(timeout=10)
+    assert not th.is_alive() and sim.stopped == "interrupted" and sim.size_chi < 5
+    sim.run()
+    assert sim.stopped == "stop_R_chi"
+    sim.close()
+
+
+def test_restart_defaults_to_the_latest_point(tmp_path):
+    # colony.restart(run) and colony run --restart RUN continue from the same point: the checkpoint written
+    # after the last frame
+    scene = os.path.join(SCENES, "ci_free.ini")
+    part = str(tmp_path / "k.h5")
+    sim = colony.Simulation(scene, threads=1, output=part)
+    sim.advance(t=1.1)
+    sim.write_restart()
+    t_ckpt = sim.t
+    sim.close()  # status "interrupted": its last frame is t = 1.1 too, written at close
+    with colony.restart(part, threads=1) as r:
+        assert r.t == t_ckpt
+    first = colony.open(part).frames[1].t
+    with colony.restart(part, frame=1, threads=1) as r:
+        assert r.t == first < t_ckpt
+
+
+def test_inputs_checked():
+    scene = os.path.join(SCENES, "ci_free.ini")
+    with colony.Simulation(scene, set="run.stop_R_chi=2") as sim:   # one override as a string
+        assert sim.get("run.stop_R_chi") == "2"
+    with colony.Simulation(scene, set={"run.stop_R_chi": 2.3}) as sim:
+        assert sim.get("run.stop_R_chi") == "2.3"                  # the shortest text of the double
+    with pytest.raises(TypeError, match="two items"):
+        colony.Simulation(scene, set=[("run.seed",)])
+    with pytest.raises(ValueError, match="threads"):
+        colony.Simulation(scene, threads=100000)
+    with pytest.raises(ValueError, match="t_end"):
+        colony.theory.front(theta1=1e-3, R0=1)
+    with pytest.raises(ValueError, match="theta1"):
+        colony.theory.front(theta1=-1, R0=1, t_end=1)
+    with colony.Simulation(scene) as sim:
+        a = colony.render(sim, size=64, range=[0.7, 1.0])           # a list as well as a tuple
+        assert a.shape[1] == 64
+        with pytest.raises(ValueError, match="lo < hi"):
+            colony.render(sim, size=64, range=(1.0, 0.7))
+        with pytest.raises(ValueError, match="finite"):
+            colony.render(sim, size=64, range=(float("nan"), 1))
+    s = colony._colony.Simulation.__new__(colony._colony.Simulation)
+    assert s.log == [] and s.closed                                 # never opened: no crash
