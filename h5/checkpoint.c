@@ -244,8 +244,8 @@ static int check_state(const source *src, const col_sim *s, col_err *e)
     char where[64];
     if (src->frame >= 0) snprintf(where, sizeof where, "frame %ld's restart point", src->frame);
     else snprintf(where, sizeof where, "the checkpoint");
-    if (!(isfinite(s->t) && s->t >= 0 && s->step >= 0 && isfinite(s->dt) && s->dt > 0 && s->next_id >= 0))
-        return COL_FAIL(e, "%s: %s has t = %g, step %lld, dt = %g, next_id %lld: expected t >= 0, step >= 0, dt > 0",
+    if (!(isfinite(s->t) && s->t >= 0 && s->step >= 0 && isfinite(s->dt) && (s->dt > 0 || (s->step == 0 && s->dt == 0)) && s->next_id >= 0))
+        return COL_FAIL(e, "%s: %s has t = %g, step %lld, dt = %g, next_id %lld: expected t >= 0, step >= 0, dt > 0 (or 0 at step 0: the initial state, whose dt the first step sets)",
                         src->fo.file, where, s->t, (long long)s->step, s->dt, (long long)s->next_id);
     if (s->nl.valid && !(isfinite(s->nl.skin) && s->nl.skin > 0))
         return COL_FAIL(e, "%s: %s has a neighbour list with skin %g", src->fo.file, where, s->nl.skin);

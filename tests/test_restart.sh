@@ -81,10 +81,11 @@ for m in euler rkc1; do
       "$py '$tmp/same.py' '$tmp/$m.r$q.h5' '$tmp/$m.h5' >/dev/null"
     check "[$m] ... and so is every frame of the continuation" "$py '$tmp/frames.py' '$tmp/$m.r$q.h5' '$tmp/$m.h5' ${at:-0} >/dev/null"
   done
-  k=$(( total / 3 ))
-  "$colony" run --restart "$tmp/$m.h5" --frame $k -o "$tmp/$m.f.h5" -q 2>/dev/null
-  check "[$m] a restart from frame $k of the finished run ends where it ended" \
-    "[ $? -eq 0 ] && $py '$tmp/same.py' '$tmp/$m.f.h5' '$tmp/$m.h5' >/dev/null && $py '$tmp/frames.py' '$tmp/$m.f.h5' '$tmp/$m.h5' $k >/dev/null"
+  for k in $(( total / 3 )) 0; do # frame 0 too: the initial state is a restart point
+    "$colony" run --restart "$tmp/$m.h5" --frame $k -o "$tmp/$m.f$k.h5" -q 2>/dev/null
+    check "[$m] a restart from frame $k of the finished run ends where it ended, every frame the run's" \
+      "[ $? -eq 0 ] && $py '$tmp/same.py' '$tmp/$m.f$k.h5' '$tmp/$m.h5' >/dev/null && $py '$tmp/frames.py' '$tmp/$m.f$k.h5' '$tmp/$m.h5' $k >/dev/null"
+  done
 done
 
 "$colony" run --restart "$tmp/euler.h5" --frame 100000 -o "$tmp/bad.h5" -q 2>"$tmp/bad.err"
