@@ -127,6 +127,31 @@ for f in full/runs/*.h5; do $py "$here/tests/h5compare.py" "$f" "kill/runs/$(bas
 check "SIGKILL with $parts runs under way: the rerun exits 0 and its 8 files equal the uninterrupted sweep's ($same of 8)" \
   "[ $parts -ge 1 ] && [ $st -eq 0 ] && [ $same -eq 8 ] && [ -z \"\$(ls kill/runs | grep -v -e '\\.h5\$' -e '\\.xmf\$' -e '\\.xmf\\.hdf5\$')\" ]"
 
+# orphaned: SIGKILL of the sweep's own process only, its runs far from done (t_end = 1e4); they die with it
+# (stopping cleanly on the SIGTERM their parent's death sends them): no run goes on alone, and each file says
+# "interrupted", so the next sweep continues them at once (without the fix they ran on, and the resume was refused)
+sed 's/^run.t_end = 2.5/run.t_end = 1e4/' g.sweep > endless.sweep
+setsid "$colony" sweep endless.sweep -o orphan --jobs 2 2>/dev/null &
+pid=$!
+for _ in $(seq 200); do [ "$(ls orphan/runs 2>/dev/null | grep -c part)" -ge 2 ] && break; sleep 0.05; done
+sleep 0.5
+pg=$(ps -o pgid= $pid | tr -d ' ')
+kill -9 $pid
+wait $pid 2>/dev/null
+left=1
+for _ in $(seq 100); do
+  left=$(pgrep -g "$pg" 2>/dev/null | wc -l)
+  [ "$left" -eq 0 ] && break
+  sleep 0.05
+done
+[ "$left" -eq 0 ] || pkill -9 -g "$pg" 2>/dev/null
+nint=0
+for f in orphan/runs/*.h5; do
+  [ "$($py -c "import h5py, sys; print(h5py.File(sys.argv[1])['run/status'][()].decode())" "$f" 2>/dev/null)" = interrupted ] && nint=$((nint + 1))
+done
+check "SIGKILL of the sweep alone: its runs end within 5 s ($left left), their files 'interrupted' ($nint)" \
+  "[ $left -eq 0 ] && [ $nint -ge 2 ]"
+
 # interrupted: SIGINT to the sweep alone; its runs stop cleanly, then the next sweep completes them
 "$colony" sweep long.sweep -o int --jobs 2 2>/dev/null &
 pid=$!

@@ -12,6 +12,7 @@
 #include <string.h>
 #include <sys/file.h>
 #include <sys/stat.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <time.h>
 #include <unistd.h>
@@ -110,6 +111,7 @@ static pid_t launch(colony_sweep *sw, int j, const char *dir, int retry, int thr
     sigset_t block, old;
     sigemptyset(&block), sigaddset(&block, SIGINT), sigaddset(&block, SIGTERM);
     sigprocmask(SIG_BLOCK, &block, &old);
+    const pid_t parent = getpid();
     const pid_t pid = fork();
     if (pid < 0) {
         sigprocmask(SIG_SETMASK, &old, NULL);
@@ -122,6 +124,11 @@ static pid_t launch(colony_sweep *sw, int j, const char *dir, int retry, int thr
         struct sigaction sa = {0};
         sa.sa_handler = child_on_signal;
         sigaction(SIGINT, &sa, NULL), sigaction(SIGTERM, &sa, NULL);
+        /* the run dies with the sweep: its parent killed (even by SIGKILL), the run gets SIGTERM and stops
+         * cleanly, its file "interrupted", and the next sweep continues it (else it went on alone, and the
+         * resume was refused until it ended); a parent gone before this line is caught by getppid */
+        prctl(PR_SET_PDEATHSIG, SIGTERM);
+        if (getppid() != parent) child_stop = SIGTERM;
         sigprocmask(SIG_SETMASK, &old, NULL);
         omp_set_num_threads(threads);
         colony_job_result r;
