@@ -226,7 +226,7 @@ int colony_opt_size(colony_opts *o, int *w, int *h, int flags)
 
 int colony_opt_pair(colony_opts *o, double pair[2])
 {
-    static const char ex[] = "LO:HI, two numbers";
+    static const char ex[] = "LO:HI, two numbers with LO < HI";
     static const col_range any = {-INFINITY, INFINITY, 1, 1};
     const char *v = value(o, ex);
     if (!v) return -1;
@@ -236,6 +236,7 @@ int colony_opt_pair(colony_opts *o, double pair[2])
     snprintf(lo, sizeof lo, "%.*s", (int)(colon - v), v);
     if (col_parse_number(lo, &any, &pair[0], why, sizeof why) || col_parse_number(colon + 1, &any, &pair[1], why, sizeof why))
         return bad_value(o, ex, v);
+    if (!(pair[0] < pair[1])) return bad_value(o, ex, v); /* an empty or reversed range maps nothing */
     return 0;
 }
 

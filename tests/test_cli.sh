@@ -58,6 +58,9 @@ refuse panel x.h5 -o p.png --follow -- "--follow" "--movie"
 refuse panel x.h5 -o p.png --size 300x200 -- "--size 300x200" "square"
 refuse movie x.h5 --preset quick -- "--preset" "'quick'" "veryfast"
 refuse render x.h5 --frame 0 --at 2 -- "--frame and --at both pick the frame"
+refuse render x.h5 --range 1:1 -- "--range" "LO < HI" "1:1"
+refuse render x.h5 --range 1:0.5 -- "--range" "LO < HI"
+refuse movie x.h5 --range nan:1 -- "--range" "two numbers"
 refuse theory channel --medium --kappa 3 -- "--kappa" "dispersion-eta"
 # every drawing command documents the same picture flags (one table prints them)
 missing=
