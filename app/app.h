@@ -129,6 +129,9 @@ long colony_picture_frame(const colony_picture_opts *p, col_h5_reader *rd, col_e
 /* printf to stdout for JSON: a "key": value whose value prints as nan or inf (either sign) becomes null (JSON has
  * neither); for the --json outputs of analyze and theory. At most 4 KiB a call. */
 void colony_json_printf(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
+/* A --frames LIST ("all", or indices and inclusive ranges, negative from the end: "0,10:20,-1") into mask[nf]
+ * (1 for each frame named); 0, or -1 with why naming the token that is wrong. */
+int colony_parse_frames(const char *spec, size_t nf, unsigned char *mask, char *why, size_t n);
 /* min..max comma-separated numbers within r (or "0" for none when zero_ok) into v */
 int colony_opt_list(colony_opts *o, double *v, int min, int max, col_range r, int zero_ok);
 #define COLONY_ANY ((col_range){-INFINITY, INFINITY, 1, 1})

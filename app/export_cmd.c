@@ -33,43 +33,6 @@ static void usage(FILE *f)
             "  -o OUT         the output file (written as OUT.part, renamed when complete)\n");
 }
 
-/* "all" or "0,10:20,-1" into a mask of nf frames; 0, or -1 naming the problem */
-static int parse_frames(const char *spec, size_t nf, unsigned char *mask, char *why, size_t n)
-{
-    if (!strcmp(spec, "all")) {
-        memset(mask, 1, nf);
-        return 0;
-    }
-    memset(mask, 0, nf);
-    char *copy = strdup(spec), *save = NULL;
-    if (!copy) return snprintf(why, n, "out of memory"), -1;
-    int rc = 0;
-    for (char *tok = strtok_r(copy, ",", &save); tok && !rc; tok = strtok_r(NULL, ",", &save)) {
-        char *end;
-        long a = strtol(tok, &end, 10), b = a;
-        if (end == tok) rc = -1;
-        else if (*end == ':') {
-            char *e2;
-            b = strtol(end + 1, &e2, 10);
-            if (e2 == end + 1 || *e2) rc = -1;
-        } else if (*end) rc = -1;
-        if (rc) {
-            snprintf(why, n, "'%s' is not a frame index or range (e.g. 0,10:20,-1)", tok);
-            break;
-        }
-        if (a < 0) a += (long)nf;
-        if (b < 0) b += (long)nf;
-        if (a < 0 || b < 0 || a >= (long)nf || b >= (long)nf || b < a) {
-            snprintf(why, n, "'%s' is outside the run's frames 0..%zu (or a range that ends before it starts)", tok,
-                     nf ? nf - 1 : 0);
-            rc = -1;
-            break;
-        }
-        for (long k = a; k <= b; k++) mask[k] = 1;
-    }
-    free(copy);
-    return rc;
-}
 
 /* The columns after the fixed ones (position, radius, type, id, clone): every other field frames may hold
  * (COL_CELL_FIELDS), when the run stored it, in the table's order; a pair as three columns (z = 0). */
@@ -221,7 +184,7 @@ int colony_cmd_export(int argc, char **argv)
     const size_t nf = col_h5_reader_nframes(rd);
     unsigned char *mask = calloc(nf + 1, 1);
     char why[256];
-    if (!mask || parse_frames(frames, nf, mask, why, sizeof why)) {
+    if (!mask || colony_parse_frames(frames, nf, mask, why, sizeof why)) {
         fprintf(stderr, "colony export: --frames %s: %s\n", frames, mask ? why : "out of memory");
         free(mask), free(steps);
         col_h5_reader_close(rd);

@@ -437,3 +437,41 @@ void colony_json_printf(const char *fmt, ...)
     out[o] = 0;
     fputs(out, stdout);
 }
+
+/* "all" or "0,10:20,-1" into a mask of nf frames; 0, or -1 naming the problem */
+int colony_parse_frames(const char *spec, size_t nf, unsigned char *mask, char *why, size_t n)
+{
+    if (!strcmp(spec, "all")) {
+        memset(mask, 1, nf);
+        return 0;
+    }
+    memset(mask, 0, nf);
+    char *copy = strdup(spec), *save = NULL;
+    if (!copy) return snprintf(why, n, "out of memory"), -1;
+    int rc = 0;
+    for (char *tok = strtok_r(copy, ",", &save); tok && !rc; tok = strtok_r(NULL, ",", &save)) {
+        char *end;
+        long a = strtol(tok, &end, 10), b = a;
+        if (end == tok) rc = -1;
+        else if (*end == ':') {
+            char *e2;
+            b = strtol(end + 1, &e2, 10);
+            if (e2 == end + 1 || *e2) rc = -1;
+        } else if (*end) rc = -1;
+        if (rc) {
+            snprintf(why, n, "'%s' is not a frame index or range (e.g. 0,10:20,-1)", tok);
+            break;
+        }
+        if (a < 0) a += (long)nf;
+        if (b < 0) b += (long)nf;
+        if (a < 0 || b < 0 || a >= (long)nf || b >= (long)nf || b < a) {
+            snprintf(why, n, "'%s' is outside the run's frames 0..%zu (or a range that ends before it starts)", tok,
+                     nf ? nf - 1 : 0);
+            rc = -1;
+            break;
+        }
+        for (long k = a; k <= b; k++) mask[k] = 1;
+    }
+    free(copy);
+    return rc;
+}

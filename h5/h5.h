@@ -40,6 +40,10 @@ typedef struct col_h5_fault {
     int hdf5_order;
 } col_h5_fault;
 void col_h5_set_fault(const col_h5_fault *f);
+/* Read the file at path from buf (size bytes, an HDF5 file image, which must outlive its use) instead of from
+ * disk, through HDF5's core driver, until called again (NULL: none): for the fuzz harness of the readers, which
+ * mutates run files in memory (tests/fuzz/fuzz_h5.c). */
+void col_h5_set_image(const char *path, const void *buf, size_t size);
 /* Close without writing anything more and remove the file being written (OUT.part); an earlier OUT stays. */
 void col_h5_abandon(col_h5 *h);
 /* Number of frames written so far. */

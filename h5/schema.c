@@ -322,10 +322,56 @@ int col_h5i_put_field(col_h5 *h, int k, const col_sim *s, int f, hsize_t cur, si
 
 /* ---------- reading ---------- */
 
+/* An in-memory file image read in place of the file at image_path (col_h5_set_image; the fuzz harness's) */
+static char image_path[1024];
+static const void *image;
+static size_t image_size;
+
+/* HDF5 reads the image where it is: its "copies" of it are the image itself (a read-only open changes nothing) */
+static void *share_malloc(size_t n, H5FD_file_image_op_t op, void *u)
+{
+    (void)n, (void)op, (void)u;
+    return (void *)image;
+}
+static void *share_memcpy(void *dst, const void *src, size_t n, H5FD_file_image_op_t op, void *u)
+{
+    (void)src, (void)n, (void)op, (void)u;
+    return dst;
+}
+static herr_t share_free(void *p, H5FD_file_image_op_t op, void *u)
+{
+    (void)p, (void)op, (void)u;
+    return 0;
+}
+static void *share_udata_copy(void *u) { return u; }
+static herr_t share_udata_free(void *u)
+{
+    (void)u;
+    return 0;
+}
+
+void col_h5_set_image(const char *path, const void *buf, size_t size)
+{
+    image = path && buf ? buf : NULL;
+    image_size = image ? size : 0;
+    snprintf(image_path, sizeof image_path, "%s", image ? path : "");
+}
+
 int col_h5i_open_read(const char *path, hid_t *f, col_err *e)
 {
     COL_TRY(e, col_init(e)); /* HDF5 prints no error stack: errors are reported through e */
-    *f = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT);
+    if (image && !strcmp(path, image_path)) { /* HDF5's core driver on the image, no backing store */
+        H5FD_file_image_callbacks_t cb = {share_malloc, share_memcpy, NULL, share_free, share_udata_copy,
+                                          share_udata_free, NULL};
+        const hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);
+        *f = fapl >= 0 && H5Pset_fapl_core(fapl, 1 << 16, 0) >= 0 && H5Pset_file_image_callbacks(fapl, &cb) >= 0 &&
+                     H5Pset_file_image(fapl, (void *)image, image_size) >= 0
+                 ? H5Fopen(path, H5F_ACC_RDONLY, fapl)
+                 : H5I_INVALID_HID;
+        if (fapl >= 0) H5Pclose(fapl);
+    } else {
+        *f = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT);
+    }
     if (*f < 0) return col_h5i_fail(e, __func__, __LINE__, "H5Fopen", (h5obj){H5I_INVALID_HID, path, NULL}, NULL);
     return 0;
 }

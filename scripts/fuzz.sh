@@ -2,17 +2,19 @@
 # Fuzz one of colony's readers with libFuzzer (clang), AddressSanitizer and UBSan:
 #   scene   the scene parser (tests/fuzz/fuzz_scene.c), seeded with tests/fuzz/corpus/scene and scenes/*.ini
 #   h5      every reader of run files on mutated copies of a small valid run (tests/fuzz/fuzz_h5.c)
-# usage: scripts/fuzz.sh scene|h5 SECONDS [-- LIBFUZZER_OPTIONS...]
+#   sweep   the sweep-file parser and its plan (tests/fuzz/fuzz_sweep.c), seeded with tests/fuzz/corpus/sweep
+#   frames  the --frames LIST parser (tests/fuzz/fuzz_frames.c), seeded with tests/fuzz/corpus/frames
+# usage: scripts/fuzz.sh scene|h5|sweep|frames SECONDS [-- LIBFUZZER_OPTIONS...]
 # A campaign that should go on past a crash: scripts/fuzz.sh h5 1800 -- -fork=1 -ignore_crashes=1
 # Builds build-fuzz/ (CC=clang, -DCOLONY_FUZZ=ON) when needed; the growing corpus is build-fuzz/corpus/TARGET
 # (the committed seeds are read, never written), a crash's input goes to build-fuzz/crashes/TARGET/. Prints
 # libFuzzer's final statistics and "fuzz TARGET: N executions in S s, C crashes"; exit status 1 on a crash.
 set -euo pipefail
-usage() { sed -n '2,9p' "$0" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,11p' "$0" | sed 's/^# \{0,1\}//'; }
 [ "${1:-}" = -h ] || [ "${1:-}" = --help ] && { usage; exit 0; }
 target=${1:-}
 secs=${2:-}
-case $target in scene | h5) ;; *) usage >&2; exit 2 ;; esac
+case $target in scene | h5 | sweep | frames) ;; *) usage >&2; exit 2 ;; esac
 case $secs in '' | *[!0-9]*) echo "scripts/fuzz.sh: SECONDS must be a positive integer, got '$secs'" >&2; exit 2 ;; esac
 shift 2
 [ "${1:-}" = -- ] && shift
@@ -28,12 +30,12 @@ crashes=$build/crashes/$target
 mkdir -p "$corpus" "$crashes"
 seeds=("$here/tests/fuzz/corpus/$target")
 opts=(-max_total_time="$secs" -timeout=20 -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix="$crashes/")
-if [ "$target" = scene ]; then
-  seeds+=("$here/scenes")
-  opts+=(-dict="$here/tests/fuzz/scene.dict" -max_len=4096)
-else
-  opts+=(-max_len=256)
-fi
+case $target in
+  scene) seeds+=("$here/scenes"); opts+=(-dict="$here/tests/fuzz/scene.dict" -max_len=4096) ;;
+  sweep) opts+=(-dict="$here/tests/fuzz/scene.dict" -max_len=2048) ;;
+  frames) opts+=(-max_len=64) ;;
+  *) opts+=(-max_len=256) ;;
+esac
 before=$(ls "$crashes" | wc -l)
 log=$build/fuzz_$target.log
 set +e

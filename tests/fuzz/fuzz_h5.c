@@ -7,8 +7,9 @@
  *   resize a dataset (shorter or longer); delete a dataset or group;
  *   replace an attribute by one of another type or rank; delete an attribute.
  * Then the frame reader (every frame), the restart reader (latest and frame 0), the scene, series and
- * dataset readers, the analyses of a frame (profiles, rings, fingers) and colony join run on it. Errors are
- * fine; a crash, a sanitizer report, a hang or a leak is a bug. Build and run: scripts/fuzz.sh h5. */
+ * dataset readers, the analyses of a frame (profiles, rings, fingers) and colony join run on it. The copy lives
+ * in memory (HDF5's core driver, read through col_h5_set_image): no file is written but join's output. Errors
+ * are fine; a crash, a sanitizer report, a hang or a leak is a bug. Build and run: scripts/fuzz.sh h5. */
 #include "sim/analysis.h"
 #include "api/run.h"
 
@@ -204,10 +205,8 @@ static void replace_attr(hid_t f, input *in)
     H5Tclose(t), H5Sclose(sp), H5Oclose(o);
 }
 
-static void mutate(const char *path, input *in)
+static void mutate(hid_t f, input *in)
 {
-    hid_t f = H5Fopen(path, H5F_ACC_RDWR, H5P_DEFAULT);
-    if (f < 0) return;
     for (int k = 0; k < 8 && in->n; k++) {
         switch (byte(in) % 7) {
         case 0: replace_dataset(f, in); break;
@@ -227,7 +226,6 @@ static void mutate(const char *path, input *in)
         }
         }
     }
-    H5Fclose(f);
 }
 
 /* Every reader on the file. */
@@ -314,7 +312,9 @@ static void read_all(const char *path)
 int LLVMFuzzerInitialize(int *argc, char ***argv)
 {
     (void)argc, (void)argv;
-    snprintf(dir, sizeof dir, "%s/colony_fuzz_h5.%ld", getenv("TMPDIR") ? getenv("TMPDIR") : "/tmp", (long)getpid());
+    /* memory for the files it still writes (the template, the joined output) when the machine has it */
+    const char *tmp = getenv("TMPDIR") ? getenv("TMPDIR") : access("/dev/shm", W_OK) == 0 ? "/dev/shm" : "/tmp";
+    snprintf(dir, sizeof dir, "%s/colony_fuzz_h5.%ld", tmp, (long)getpid());
     snprintf(tpl, sizeof tpl, "%s/template.h5", dir);
     snprintf(work, sizeof work, "%s/work.h5", dir);
     snprintf(joined, sizeof joined, "%s/joined.h5", dir);
@@ -344,14 +344,66 @@ int LLVMFuzzerInitialize(int *argc, char ***argv)
     return 0;
 }
 
+/* The core driver's buffer, kept when the mutated file closes: the image of a closed file (one taken while it is
+ * open carries the open-for-writing flags, and every reader's H5Fopen refuses it) */
+typedef struct kept {
+    void *buf;
+    size_t size;
+} kept;
+static void *img_malloc(size_t n, H5FD_file_image_op_t op, void *u)
+{
+    (void)op;
+    kept *k = u;
+    k->size = n;
+    return malloc(n);
+}
+static void *img_memcpy(void *dst, const void *src, size_t n, H5FD_file_image_op_t op, void *u)
+{
+    (void)op, (void)u;
+    return memcpy(dst, src, n);
+}
+static void *img_realloc(void *p, size_t n, H5FD_file_image_op_t op, void *u)
+{
+    (void)op;
+    kept *k = u;
+    k->size = n;
+    return realloc(p, n);
+}
+static herr_t img_free(void *p, H5FD_file_image_op_t op, void *u)
+{
+    kept *k = u;
+    if (op == H5FD_FILE_IMAGE_OP_FILE_CLOSE) k->buf = p; /* the closed file's bytes: ours now */
+    else free(p);
+    return 0;
+}
+static void *img_udata_copy(void *u) { return u; }
+static herr_t img_udata_free(void *u)
+{
+    (void)u;
+    return 0;
+}
+
 int LLVMFuzzerTestOneInput(const unsigned char *data, size_t size)
 {
-    FILE *f = fopen(work, "wb");
-    if (!f) return 0;
-    fwrite(tpl_bytes, 1, tpl_size, f);
-    fclose(f);
+    /* the template mutated in memory (HDF5's core driver on its image, no file), then read from that image by
+     * every reader (col_h5_set_image): no disk in the loop but the joined file's */
+    kept k = {0};
+    H5FD_file_image_callbacks_t cb = {img_malloc, img_memcpy, img_realloc, img_free, img_udata_copy, img_udata_free, &k};
+    const hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);
+    if (fapl < 0 || H5Pset_fapl_core(fapl, 1 << 16, 0) < 0 || H5Pset_file_image_callbacks(fapl, &cb) < 0 ||
+        H5Pset_file_image(fapl, tpl_bytes, tpl_size) < 0)
+        abort();
+    const hid_t f = H5Fopen(work, H5F_ACC_RDWR, fapl);
+    H5Pclose(fapl);
+    if (f < 0) abort();
     input in = {data, size};
-    mutate(work, &in);
-    read_all(work);
+    mutate(f, &in);
+    H5Fclose(f);
+    if (k.buf) {
+        col_h5_set_image(work, k.buf, k.size);
+        read_all(work);
+        col_h5_set_image(NULL, NULL, 0);
+    }
+    free(k.buf);
     return 0;
 }
