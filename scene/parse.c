@@ -619,6 +619,40 @@ static int size_check(ctx *c, int channel)
     return 0;
 }
 
+/* A run no machine ends, refused at load: values that pass every key's range but whose run, by its estimate (the
+ * continuum's front, a dense colony's cells, the method's step; scene/estimate.c), takes more steps or cells than
+ * any machine runs, or reaches no stop condition (an absurd Theta1, Theta2 or beta gives an automatic dt near
+ * 1e-300, or a colony that never reaches its size). A wall_time bounds any run: such scenes are let through. */
+#define ENDS_MAX_STEPS 1e12
+#define ENDS_MAX_CELLS 1e10
+static int ends_check(ctx *c)
+{
+    const col_scene *sc = c->sc;
+    if (sc->wall_time > 0) return 0;
+    col_estimate est;
+    col_err ee = {0};
+    if (col_scene_estimate(sc, &est, &ee)) return 0; /* no estimate: the run's own checks decide */
+    char model[200];
+    snprintf(model, sizeof model, "theta1 = %g, theta2 = %g%s", sc->theta1, sc->theta2,
+             sc->has_medium ? ", medium beta = " : "");
+    if (sc->has_medium) snprintf(model + strlen(model), sizeof model - strlen(model), "%g", sc->beta);
+    if (!(est.t < INFINITY)) {
+        ctx_fail(c, 0, "%s: [model] %s: the run reaches none of its stop conditions (by the continuum's front): "
+                       "give [run] t_end or wall_time", sc->path, model);
+        return -1;
+    }
+    if (!(est.steps <= ENDS_MAX_STEPS) || !(est.cells <= ENDS_MAX_CELLS)) {
+        ctx_fail(c, 0, "%s: [model] %s: the run would not end: to %s at t = %.3g t* it takes ~%.3g steps of %.3g t* "
+                       "(%s) and ~%.3g cells, more than any machine runs (%.0e steps, %.0e cells): a smaller "
+                       "Theta2/(Theta1 beta) or a nearer stop condition (colony run --check estimates a scene), or "
+                       "[run] wall_time to run it anyway",
+                 sc->path, model, est.stop, est.t, est.steps, est.dt, est.integrator, est.cells, ENDS_MAX_STEPS,
+                 ENDS_MAX_CELLS);
+        return -1;
+    }
+    return 0;
+}
+
 /* The checks that involve several keys, once the file and every override are in: section by section, its
  * required keys that are missing, then its col_sk_keys (or words) given for the other geometry; then a stop
  * condition. */
@@ -693,7 +727,7 @@ static int cross_check(ctx *c)
                      sc->path, channel ? "stop_L_chi" : "stop_R_chi");
         return -1;
     }
-    return 0;
+    return ends_check(c);
 }
 
 /* Every key's default, parsed like a given value (a bad default in the table fails every load). */

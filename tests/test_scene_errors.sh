@@ -291,6 +291,17 @@ expect_fail malformed_set_no_dot "$f" "--set theta1=1" "section.key=value" -- --
 expect_fail set_geometry_inconsistent "$f" "--set run.stop_L_chi=3" "stop_L_chi" -- --set run.stop_L_chi=3
 expect_fail set_enables_medium_missing_radius "$f" "$f: [medium] radius" "required" -- --set medium.beta=0.1
 
+# ---------- runs no machine ends: refused at load, with the estimate that says so ----------
+
+f="$DIR/absurd.ini"
+base >"$f"
+expect_fail absurd_theta1 "$f" "theta1 = 1e-300" "would not end" "steps" "wall_time" -- --set model.theta1=1e-300
+expect_fail absurd_theta2 "$f" "theta2 = 1e+300" "would not end" -- --set model.theta2=1e300
+expect_fail absurd_soft "$f" "theta2 = 1e-300" "cells" -- --set model.theta2=1e-300
+rc_check() { "$BIN" run "$f" --set model.theta1=1e-300 --set run.wall_time=0.5 --no-output -q 2>/dev/null; echo $?; }
+rc=$(rc_check)
+[[ $rc -eq 75 ]] && report ok "absurd_with_wall_time: accepted and stopped by wall_time (exit 75)" || report fail "absurd_with_wall_time" "exit $rc, expected 75"
+
 # ---------- sizes that pass each key's range but would not fit or not advance (refused up front) ----------
 f="$DIR/valid_channel.ini"
 expect_fail huge_channel "$f" "--set geometry.width=1e12" "width" "1e+12 particles" "bytes" -- --set geometry.width=1e12
