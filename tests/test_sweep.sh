@@ -127,10 +127,10 @@ for f in full/runs/*.h5; do $py "$here/tests/h5compare.py" "$f" "kill/runs/$(bas
 check "SIGKILL with $parts runs under way: the rerun exits 0 and its 8 files equal the uninterrupted sweep's ($same of 8)" \
   "[ $parts -ge 1 ] && [ $st -eq 0 ] && [ $same -eq 8 ] && [ -z \"\$(ls kill/runs | grep -v -e '\\.h5\$' -e '\\.xmf\$' -e '\\.xmf\\.hdf5\$')\" ]"
 
-# orphaned: SIGKILL of the sweep's own process only, its runs far from done (t_end = 1e4); they die with it
+# orphaned: SIGKILL of the sweep's own process only, its runs far from done (t_end = 1e4, wall_time 120 s); they die with it
 # (stopping cleanly on the SIGTERM their parent's death sends them): no run goes on alone, and each file says
 # "interrupted", so the next sweep continues them at once (without the fix they ran on, and the resume was refused)
-sed 's/^run.t_end = 2.5/run.t_end = 1e4/' g.sweep > endless.sweep
+{ sed 's/^run.t_end = 2.5/run.t_end = 1e4/' g.sweep; echo 'run.wall_time = 120'; } > endless.sweep # [set] is last
 setsid "$colony" sweep endless.sweep -o orphan --jobs 2 2>/dev/null &
 pid=$!
 for _ in $(seq 200); do [ "$(ls orphan/runs 2>/dev/null | grep -c part)" -ge 2 ] && break; sleep 0.05; done
