@@ -83,7 +83,38 @@ int col_estimate_remaining(const col_scene *sc, double t, double size_chi, doubl
     return which != NONE;
 }
 
+/* The estimate of the scene last asked for, by every value a run's estimate depends on (the scene with its seed,
+ * path and texts left out: a sweep's runs that differ in their seed alone, and a scene's load then its run, ask
+ * the same): computed once (the front's march is most of a sweep's planning). Thread-local: sweeps plan in
+ * one thread, but the library may be called from several. */
+static _Thread_local col_scene memo_key;
+static _Thread_local col_estimate memo_est;
+static _Thread_local int memo_valid;
+
+static void key_of(const col_scene *sc, col_scene *k)
+{
+    *k = *sc;
+    k->text = k->source = k->overrides = NULL;
+    k->seed = 0;
+    memset(k->path, 0, sizeof k->path);
+}
+
+static int estimate(const col_scene *sc, col_estimate *est, col_err *e);
+
 int col_scene_estimate(const col_scene *sc, col_estimate *est, col_err *e)
+{
+    col_scene k;
+    key_of(sc, &k);
+    if (memo_valid && !memcmp(&k, &memo_key, sizeof k)) {
+        *est = memo_est;
+        return 0;
+    }
+    COL_TRY(e, estimate(sc, est, e));
+    memo_key = k, memo_est = *est, memo_valid = 1;
+    return 0;
+}
+
+static int estimate(const col_scene *sc, col_estimate *est, col_err *e)
 {
     memset(est, 0, sizeof *est);
     char why[512];

@@ -110,6 +110,17 @@ check "... a rerun leaves it failed and runs nothing" "grep -q '1 done, 0 to run
 "$colony" sweep f.sweep -o fail --retry-failed 2>fail3.log
 check "... --retry-failed runs it again" "grep -q '1 done, 1 to run' fail3.log"
 
+# a plan of any size in n log n: 1e5 runs (one list of 1e5 seeds, 10 a line) planned with --dry-run. Measured
+# 1.6 s (2 cores, 2026-12-24); its quadratic checks took 50 s before. The bound, 20 s, sits between the two
+/usr/bin/python3 -c "
+v = [str(i) for i in range(1, 100001)]
+print('[sweep]\nscene = s.ini\n[grid]\nrun.seed = ' + ',\n    '.join(', '.join(v[k:k + 10]) for k in range(0, len(v), 10)))" > big.sweep
+t0=$(date +%s.%N)
+timeout 60 "$colony" sweep big.sweep -o big --dry-run > big.out 2> big.err; st=$?
+t1=$(date +%s.%N)
+secs=$(/usr/bin/python3 -c "print(round($t1 - $t0, 2))")
+check "1e5 runs planned in $secs s (under 20 s; exit $st)" "[ $st -eq 0 ] && /usr/bin/python3 -c 'import sys; sys.exit(0 if $secs < 20 else 1)'"
+
 # killed: SIGKILL of the sweep and its runs (a lost node); the next sweep completes it
 slow() { sed 's/^run.t_end = 2.5/run.t_end = 8/' g.sweep >long.sweep; }
 slow

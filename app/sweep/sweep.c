@@ -119,9 +119,37 @@ static char *trim(char *s)
     return s;
 }
 
+/* The first repeated string of v[0..n), found by sorting (n log n: a sweep's lists and runs may be long): *pi < *pj
+ * the indices of a pair of equal strings, the pair whose later index is least (by_first: whose earlier index is
+ * least); 1 when there is one, 0 when all differ, -1 out of memory. */
+static const char *const *repeat_base;
+static int repeat_cmp(const void *a, const void *b)
+{
+    const int i = *(const int *)a, j = *(const int *)b, c = strcmp(repeat_base[i], repeat_base[j]);
+    return c ? c : (i > j) - (i < j);
+}
+static int first_repeat(const char *const *v, int n, int by_first, int *pi, int *pj)
+{
+    if (n < 2) return 0;
+    int *idx = malloc((size_t)n * sizeof *idx);
+    if (!idx) return -1;
+    for (int k = 0; k < n; k++) idx[k] = k;
+    repeat_base = v;
+    qsort(idx, (size_t)n, sizeof *idx, repeat_cmp);
+    int found = 0;
+    for (int k = 0; k + 1 < n; k++) {
+        if (strcmp(v[idx[k]], v[idx[k + 1]])) continue;
+        const int i = idx[k], j = idx[k + 1]; /* a run of equals: its two least indices, in order */
+        if (!found || (by_first ? i < *pi : j < *pj)) *pi = i, *pj = j, found = 1;
+        while (k + 1 < n && !strcmp(v[idx[k]], v[idx[k + 1]])) k++;
+    }
+    free(idx);
+    return found;
+}
+
 /* "a, b, c" into malloc'ed values; 0, or -1 naming the problem */
 /* append the comma-separated values of value to the list *out of *n (NULL, 0 for a new one) */
-static int split_list(parse_ctx *c, const char *what, const char *value, char ***out, int *n, int repeats)
+static int split_list(parse_ctx *c, const char *what, const char *value, char ***out, int *n)
 {
     char *copy = strdup(value);
     if (!copy) return fail_at(c, c->line, "%s%s: out of memory", what, ""), -1;
@@ -140,11 +168,6 @@ static int split_list(parse_ctx *c, const char *what, const char *value, char **
             fail_at(c, c->line, "%s: an empty value in the list '%s' (values are separated by commas)", what, value);
             rc = -1;
         }
-        for (int q = 0; q < k && !rc && !repeats; q++) /* [zip]: a value may repeat, its row differs elsewhere */
-            if (!strcmp(v[q], part)) {
-                fail_at(c, c->line, "%s: the value '%s' is given twice", what, part);
-                rc = -1;
-            }
         if (!rc && !(v[k++] = strdup(part))) rc = -1;
     }
     free(copy);
@@ -159,7 +182,7 @@ static int add_key(parse_ctx *c, colony_sweep_key **list, int *n, const char *se
     snprintf(id, sizeof id, "%s.%s", section, name);
     const int zip = !strcmp(section, "zip");
     if (c->indented && *n > 0 && !strcmp(c->last_key, id) && strcmp(section, "set")) /* a list goes on */
-        return split_list(c, name, value, &(*list)[*n - 1].values, &(*list)[*n - 1].nvalues, zip) ? 0 : 1;
+        return split_list(c, name, value, &(*list)[*n - 1].values, &(*list)[*n - 1].nvalues) ? 0 : 1;
     snprintf(c->last_key, sizeof c->last_key, "%s", id);
     const char *dot = strchr(name, '.');
     if (!dot || dot == name || !dot[1] || strchr(dot + 1, '.'))
@@ -186,7 +209,7 @@ static int add_key(parse_ctx *c, colony_sweep_key **list, int *n, const char *se
         k->values[0] = v, k->nvalues = 1;
         return 1;
     }
-    return split_list(c, name, value, &k->values, &k->nvalues, zip) ? 0 : 1;
+    return split_list(c, name, value, &k->values, &k->nvalues) ? 0 : 1;
 }
 
 static int handler(void *user, const char *section, const char *name, const char *value)
@@ -212,7 +235,7 @@ static int handler(void *user, const char *section, const char *name, const char
             if (c->seeds_line && !more) return fail_at(c, c->line, "[sweep] seeds: given twice%s%s", "", "");
             if (!more) c->seeds_line = c->line;
             snprintf(c->last_key, sizeof c->last_key, "sweep.seeds");
-            if (split_list(c, "[sweep] seeds", value, &sw->seeds, &sw->nseeds, 0)) return 0;
+            if (split_list(c, "[sweep] seeds", value, &sw->seeds, &sw->nseeds)) return 0;
             unsigned long long v[2];
             for (int q = 0; q < sw->nseeds; q++) {
                 char *end;
@@ -334,13 +357,19 @@ static int make_jobs(colony_sweep *sw, parse_ctx *c, col_err *e)
             e->status = 2;
             return -1;
         }
-        for (int k = 0; k < j; k++)
-            if (!strcmp(sw->jobs[k].name, job->name)) {
-                COL_FAIL(e, "%s:%d: two runs would share the file name %s.h5 (values that differ only in characters "
-                            "other than letters, digits, '.', '+' and '-')", sw->path, sw->grid[0].line, job->name);
-                e->status = 2;
-                return -1;
-            }
+    }
+    const char **names = malloc(((size_t)sw->njobs + 1) * sizeof *names);
+    if (!names) return COL_FAIL(e, "out of memory");
+    for (int j = 0; j < sw->njobs; j++) names[j] = sw->jobs[j].name;
+    int i, k;
+    const int rep = first_repeat(names, sw->njobs, 0, &i, &k);
+    free(names);
+    if (rep < 0) return COL_FAIL(e, "out of memory");
+    if (rep) {
+        COL_FAIL(e, "%s:%d: two runs would share the file name %s.h5 (values that differ only in characters "
+                    "other than letters, digits, '.', '+' and '-')", sw->path, sw->grid[0].line, sw->jobs[k].name);
+        e->status = 2;
+        return -1;
     }
     return 0;
 }
@@ -377,19 +406,43 @@ int colony_sweep_load(colony_sweep *sw, const char *path, col_err *e)
             e->status = 2;
             return -1;
         }
-    /* two [zip] positions with the same values in every key would be one run twice */
-    for (int i = 0; zip0 >= 0 && i < sw->grid[zip0].nvalues; i++)
-        for (int j = i + 1; j < sw->grid[zip0].nvalues; j++) {
-            int same = 1;
-            for (int q = zip0; q < sw->ngrid && same; q++)
-                if (sw->grid[q].zip && strcmp(sw->grid[q].values[i], sw->grid[q].values[j])) same = 0;
-            if (same) {
-                COL_FAIL(e, "%s:%d: [zip] positions %d and %d have the same values in every key: the same run twice", path,
-                         sw->grid[zip0].line, i + 1, j + 1);
-                e->status = 2;
-                return -1;
-            }
+    /* a [grid] list with a value twice, and two [zip] positions with the same values in every key, would be one run
+     * twice (found by sorting: a list may be long) */
+    for (int q = 0; q < sw->ngrid; q++) {
+        int i, j;
+        const int rep = sw->grid[q].zip ? 0 : first_repeat((const char *const *)sw->grid[q].values, sw->grid[q].nvalues, 0, &i, &j);
+        if (rep < 0) return COL_FAIL(e, "out of memory");
+        if (rep) {
+            COL_FAIL(e, "%s:%d: %s: the value '%s' is given twice", path, sw->grid[q].line, sw->grid[q].key,
+                     sw->grid[q].values[j]);
+            e->status = 2;
+            return -1;
         }
+    }
+    if (zip0 >= 0) {
+        const int nv = sw->grid[zip0].nvalues;
+        char **rows = calloc((size_t)nv + 1, sizeof *rows);
+        int rc = rows ? 0 : -1;
+        for (int i = 0; !rc && i < nv; i++) { /* position i's values, each ended by a byte no value holds */
+            size_t len = 1;
+            for (int q = zip0; q < sw->ngrid; q++)
+                if (sw->grid[q].zip) len += strlen(sw->grid[q].values[i]) + 1;
+            if (!(rows[i] = malloc(len))) rc = -1;
+            for (int q = zip0, o = 0; !rc && q < sw->ngrid; q++)
+                if (sw->grid[q].zip) o += sprintf(rows[i] + o, "%s\x1f", sw->grid[q].values[i]);
+        }
+        int i = 0, j = 0;
+        const int rep = rc ? -1 : first_repeat((const char *const *)rows, nv, 1, &i, &j);
+        for (int k = 0; rows && k < nv; k++) free(rows[k]);
+        free(rows);
+        if (rep < 0) return COL_FAIL(e, "out of memory");
+        if (rep) {
+            COL_FAIL(e, "%s:%d: [zip] positions %d and %d have the same values in every key: the same run twice", path,
+                     sw->grid[zip0].line, i + 1, j + 1);
+            e->status = 2;
+            return -1;
+        }
+    }
     for (int q = 0; q < sw->ngrid; q++)
         for (int r = 0; r < sw->nset; r++)
             if (!strcmp(sw->grid[q].key, sw->set[r].key)) {
