@@ -266,6 +266,9 @@ int col_runner_open(col_runner **out, const col_scene *sc, const col_run_opts *o
         runner_free(r);
         return col_err_push(e, __func__, __LINE__);
     }
+    if (r->h && col_h5_replaced_part(r->h))
+        col_report(&o->report, COL_LOG_INFO, "replaced %s.part, a killed run's file without a complete frame "
+                                             "(nothing to continue from)", o->out_path);
     const double t0 = r->t0 = now();
     r->step0 = s->step, r->builds0 = s->nl.builds, r->evals0 = s->force_evals;
     const int caller_threads = omp_get_max_threads();
@@ -521,8 +524,21 @@ int col_run(const col_scene *sc, const col_run_opts *o, col_run_result *res, col
 int col_scene_load_run(col_scene *sc, const char *run, const char *name, char *const *sets, int nsets, col_err *e)
 {
     char *text = NULL, *ov = NULL;
-    const int rc = col_h5_read_scene(run, &text, &ov, e) ||
-                   col_scene_load_text(sc, name ? name : run, text, ov, sets, nsets, e);
+    const int unreadable = col_h5_read_scene(run, &text, &ov, e);
+    const int rc = unreadable || col_scene_load_text(sc, name ? name : run, text, ov, sets, nsets, e);
     free(text), free(ov);
+    const size_t len = strlen(run);
+    if (unreadable && len > 5 && !strcmp(run + len - 5, ".part")) { /* a run killed before its first frame */
+        col_h5_reader *rd = NULL;
+        col_err ie;
+        const size_t frames = col_h5_reader_open(&rd, run, &ie) == 0 ? col_h5_reader_nframes(rd) : 0;
+        col_h5_reader_close(rd);
+        if (frames == 0) {
+            char why[sizeof e->msg];
+            snprintf(why, sizeof why, "%s", e->msg);
+            COL_FAIL(e, "%s: a run killed before its first complete frame left it: nothing to continue from (run the "
+                        "scene afresh to the same -o: it replaces this file) [%.3000s]", run, why);
+        }
+    }
     return rc ? col_err_push(e, __func__, __LINE__) : 0;
 }

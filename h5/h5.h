@@ -44,6 +44,8 @@ void col_h5_set_fault(const col_h5_fault *f);
  * disk, through HDF5's core driver, until called again (NULL: none): for the fuzz harness of the readers, which
  * mutates run files in memory (tests/fuzz/fuzz_h5.c). */
 void col_h5_set_image(const char *path, const void *buf, size_t size);
+/* 1 when col_h5_create replaced a killed run's OUT.part that held no complete frame (nothing to continue). */
+int col_h5_replaced_part(const col_h5 *h);
 /* Close without writing anything more and remove the file being written (OUT.part); an earlier OUT stays. */
 void col_h5_abandon(col_h5 *h);
 /* Number of frames written so far. */

@@ -114,6 +114,7 @@ struct col_h5 {
     double *xy;             /* n x 2 gather buffer */
     size_t xy_cap;
     int64_t logged_id;      /* the division log's rows of ids below it are in the file (write_divlog) */
+    int replaced_part;      /* it replaced a killed run's OUT.part that had no complete frame */
 
     const col_sim *sim;     /* last state seen: close writes its division log and checkpoint */
     struct {                /* the state the checkpoint holds (close skips an identical rewrite) */

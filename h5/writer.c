@@ -45,6 +45,8 @@
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
+#include <fcntl.h>
+#include <sys/file.h>
 
 /* Comma-separated names of the set bits, "none" when empty. */
 static void flag_list(char *out, size_t sz, unsigned flags, const char *const *names, const unsigned *bits,
@@ -186,6 +188,16 @@ static int profile_stored(const col_h5 *h, int f)
     return h->profiles && (!bits[f] || (h->profiles & bits[f]));
 }
 
+/* 1 when a live process holds path's lock (a run writing it: HDF5 locks the files it opens, exclusively to write) */
+static int part_in_use(const char *path)
+{
+    const int fd = open(path, O_RDONLY);
+    if (fd < 0) return 0;
+    const int held = flock(fd, LOCK_EX | LOCK_NB) < 0 && errno == EWOULDBLOCK;
+    close(fd); /* our lock, if we got it, goes with the descriptor */
+    return held;
+}
+
 static int create_all(col_h5 *h, const char *path, const col_scene *sc, col_err *e)
 {
     /* file: default library version bounds, no SWMR (the NONE strategy alone moves the superblock to
@@ -203,14 +215,35 @@ static int create_all(col_h5 *h, const char *path, const col_scene *sc, col_err 
         H5Pclose(fcpl), H5Pclose(fapl);
         return col_err_push(e, __func__, __LINE__);
     }
-    /* OUT.part is new (exclusive creation): another run writing it now, or the file a killed run left, which
-     * only it holds, is never overwritten */
+    /* OUT.part is new (exclusive creation): another run writing it now, or the file a killed run left with frames
+     * to continue, is never overwritten; a killed run's file without a complete frame (killed in its first moments:
+     * nothing to continue from) is replaced, and the run says so */
     if (!op.call && access(h->part, F_OK) == 0) {
-        H5Pclose(fcpl), H5Pclose(fapl);
-        COL_FAIL(e, "%s exists: the file of a run still writing %s, or of one that was killed (continue it with "
-                    "colony run --restart %s, or remove it to start afresh)", h->part, path, h->part);
-        e->status = 2; /* the user's to decide, as a bad option */
-        return -1;
+        const int live = part_in_use(h->part);
+        size_t frames = 0;
+        if (!live) {
+            col_h5_reader *rd = NULL;
+            col_err ie;
+            if (col_h5_reader_open(&rd, h->part, &ie) == 0) frames = col_h5_reader_nframes(rd);
+            col_h5_reader_close(rd);
+        }
+        if (live || frames > 0) {
+            H5Pclose(fcpl), H5Pclose(fapl);
+            if (live)
+                COL_FAIL(e, "%s is being written by a running colony now (it holds the file's lock): wait for it or stop "
+                            "it, or write to another -o", h->part);
+            else
+                COL_FAIL(e, "%s exists: the file of a run of %s that was killed, with %zu complete frames (continue it "
+                            "with colony run --restart %s, or remove it to start afresh)", h->part, path, frames, h->part);
+            e->status = 2; /* the user's to decide, as a bad option */
+            return -1;
+        }
+        if (remove(h->part) != 0) {
+            H5Pclose(fcpl), H5Pclose(fapl);
+            return COL_FAIL(e, "%s: a killed run's file without a complete frame, cannot be replaced: %s", h->part,
+                            strerror(errno));
+        }
+        h->replaced_part = 1;
     }
     RUN(&op, "H5Fcreate", h->file = H5Fcreate(h->part, H5F_ACC_EXCL, fcpl, fapl));
     if (h->file >= 0) h->created = 1;
@@ -452,6 +485,8 @@ int col_h5_checkpoint(col_h5 *h, const col_sim *s, col_err *e)
 }
 
 double col_h5_profile_width(const col_h5 *h) { return h->prof_width; }
+
+int col_h5_replaced_part(const col_h5 *h) { return h->replaced_part; }
 
 void col_h5_abandon(col_h5 *h)
 {

@@ -62,18 +62,30 @@ wait $pid
 st=$?
 check "SIGINT during a movie: exit $st (130 expected), no .part left, the earlier movie intact" "[ $st -eq 130 ] && intact"
 
-# two runs writing the same output; the file a killed run left
+# two runs writing the same output; the file a killed run left; the file of a run killed before its first frame
 "$colony" run "$tmp/s.ini" --set run.t_end=1000 -o "$tmp/two.h5" -q 2>/dev/null &
 pid=$!
-for _ in $(seq 100); do [ -e "$tmp/two.h5.part" ] && break; sleep 0.05; done
+# offsets has frames + 1 entries: wait for two complete frames
+for _ in $(seq 200); do [ "$(h5_frames "$tmp/two.h5.part")" -ge 3 ] 2>/dev/null && break; sleep 0.05; done
 "$colony" run "$tmp/s.ini" -o "$tmp/two.h5" -q 2>"$tmp/e"; st=$?
-check "a second run writing the same output: exit 2 naming the first's file ($(head -c 120 "$tmp/e"))" \
-  "[ $st -eq 2 ] && grep -q 'two.h5.part exists' '$tmp/e' && kill -0 $pid"
+check "a second run writing the same output: exit 2, the first is running ($(head -c 140 "$tmp/e"))" \
+  "[ $st -eq 2 ] && grep -q 'two.h5.part is being written by a running colony' '$tmp/e' && kill -0 $pid"
+"$colony" run "$tmp/s.ini" -o "$tmp/two.h5" --force -q 2>"$tmp/e"; st=$?
+check "... --force does not override a running run's file: exit 2" \
+  "[ $st -eq 2 ] && grep -q 'being written by a running colony' '$tmp/e' && kill -0 $pid"
 kill -9 $pid; wait $pid 2>/dev/null
 "$colony" run "$tmp/s.ini" -o "$tmp/two.h5" -q 2>"$tmp/e"; st=$?
-check "the file a killed run left is not overwritten: exit 2, the message says how to continue it" \
-  "[ $st -eq 2 ] && grep -q 'restart' '$tmp/e' && h5dump -H '$tmp/two.h5.part' >/dev/null 2>&1"
+check "the file a killed run left (with frames) is not overwritten: exit 2, the message says how to continue it" \
+  "[ $st -eq 2 ] && grep -q 'complete frames' '$tmp/e' && grep -q 'restart' '$tmp/e' && h5dump -H '$tmp/two.h5.part' >/dev/null 2>&1"
 rm -f "$tmp/two.h5.part"
+# killed in its first moments: an OUT.part of HDF5's first bytes and nothing readable (here: its first 808 bytes)
+head -c 808 "$tmp/run.h5" > "$tmp/early.h5.part"
+"$colony" run --restart "$tmp/early.h5.part" -o "$tmp/early_r.h5" -q 2>"$tmp/e"; st=$?
+check "a restart of a run killed before its first frame: exit 2, it says there is nothing to continue ($(head -c 100 "$tmp/e"))" \
+  "[ $st -eq 2 ] && grep -q 'before its first complete frame' '$tmp/e'"
+"$colony" run "$tmp/s.ini" -o "$tmp/early.h5" 2>"$tmp/e"; st=$?
+check "... and a fresh run to the same output replaces it without --force, and says so" \
+  "[ $st -eq 0 ] && grep -q 'replaced .*early.h5.part' '$tmp/e' && [ ! -e '$tmp/early.h5.part' ] && h5dump -H '$tmp/early.h5' >/dev/null 2>&1"
 
 # a full disk
 if [ "$(id -u)" -ne 0 ] || ! mkdir -p "$tmp/full" || ! mount -t tmpfs -o size=1m tmpfs "$tmp/full" 2>/dev/null; then
