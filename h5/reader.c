@@ -38,6 +38,22 @@ static int root_attr(const col_h5_reader *r, const char *name, double *v, col_er
     return ex ? col_h5i_read_attr(fo, name, H5T_NATIVE_DOUBLE, v, e) : 0;
 }
 
+/* A table's times (a dataset named .../time): finite and never decreasing, or the file is not a run's as written. */
+static int times_check(const char *path, const char *name, const double *t, size_t n, col_err *e)
+{
+    for (size_t k = 0; k < n; k++)
+        if (!isfinite(t[k]) || (k && t[k] < t[k - 1]))
+            return COL_FAIL(e, "%s:%s[%zu] = %g%s%g: times must be finite and never decrease (a damaged file)", path,
+                            name, k, t[k], k ? " after " : "", k ? t[k - 1] : 0.0);
+    return 0;
+}
+
+static int is_time(const char *name)
+{
+    const size_t l = strlen(name);
+    return l >= 5 && !strcmp(name + l - 5, "/time");
+}
+
 static int reader_load(col_h5_reader *r, col_err *e)
 {
     COL_TRY(e, col_h5i_open_read(r->path, &r->file, e));
@@ -50,6 +66,19 @@ static int reader_load(col_h5_reader *r, col_err *e)
     COL_TRY(e, col_h5i_read_all(fo, "/frames/offset", H5T_NATIVE_INT64, sizeof(int64_t), &no, NULL,
                                 (void **)&r->off, e));
     if (no < nt + 1) nt = no ? no - 1 : 0; /* a killed run: frames whose offsets were written */
+    for (size_t k = 1; k <= nt; k++)
+        if (r->off[k] < 0) { /* an entry a kill interrupted (the fill value): the frames before it are complete */
+            nt = k - 1;
+            break;
+        }
+    /* the index every frame is read by, checked once: times finite and never decreasing, offsets from 0 never
+     * decreasing (their end within the rows is checked below, once the /cells datasets are open) */
+    COL_TRY(e, times_check(r->path, "/frames/time", r->times, nt, e));
+    for (size_t k = 0; k <= nt && no > 0; k++)
+        if (!(k ? r->off[k] >= r->off[k - 1] : r->off[0] == 0))
+            return COL_FAIL(e, "%s: /frames/offset[%zu] = %lld%s%lld: the frame index must start at 0 and never decrease "
+                               "(a damaged file)", r->path, k, (long long)r->off[k], k ? " after " : "",
+                            (long long)(k ? r->off[k - 1] : 0));
     r->nt = nt;
     for (int q = 0; q < NFRAME; q++) {
         if (ALL_FIELDS[q] < 0) continue; /* not a frame's */
@@ -71,6 +100,9 @@ static int reader_load(col_h5_reader *r, col_err *e)
                             (unsigned long long)(rank == 2 ? dims[1] : 1), cols > 1 ? 2 : 1, cols);
         if (q == 0 || dims[0] < r->rows) r->rows = dims[0];
     }
+    if (r->nt > 0 && (hsize_t)r->off[r->nt] > r->rows)
+        return COL_FAIL(e, "%s: /frames/offset[%zu] = %lld: past the %llu rows of the /cells datasets (a damaged file)",
+                        r->path, r->nt, (long long)r->off[r->nt], (unsigned long long)r->rows);
     col_frame *par = &r->par;
     par->theta1 = par->theta2 = par->width = 0;
     par->beta = NAN;
@@ -232,8 +264,10 @@ int col_h5_frames(const char *path, double **times, size_t *n, col_err *e)
     const int rc = !col_h5i_exists(fo, "/frames/time")
                        ? COL_FAIL(e, "%s: no /frames/time: not a colony run", path)
                        : col_h5i_read_all(fo, "/frames/time", H5T_NATIVE_DOUBLE, sizeof(double), n, NULL,
-                                          (void **)times, e);
+                                          (void **)times, e) ||
+                             times_check(path, "/frames/time", *times, *n, e);
     H5Fclose(f);
+    if (rc) free(*times), *times = NULL, *n = 0;
     return rc ? col_err_push(e, __func__, __LINE__) : 0;
 }
 
@@ -260,6 +294,7 @@ int col_h5_read_table(const char *path, const char *const *names, const size_t *
                           n, names[first], *rows);
         else if (!rc && first < 0)
             first = q, *rows = n;
+        if (!rc && out[q] && is_time(names[q])) rc = times_check(path, names[q], out[q], n, e);
     }
     H5Fclose(f);
     if (rc) {

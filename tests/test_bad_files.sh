@@ -29,6 +29,9 @@ bad rank3_positions 'del f["cells/position"]; f["cells/position"] = np.zeros((4,
 bad array_attribute 'del f["checkpoint"].attrs["n"]; f["checkpoint"].attrs["n"] = np.arange(5)'
 bad string_attribute 'del f.attrs["theta1"]; f.attrs["theta1"] = "0.01"'
 bad short_series 'R = f["series/R"]; R.resize((3,))'
+bad nan_frame_time 't = f["frames/time"]; v = t[:]; v[2] = np.nan; t[...] = v'
+bad decreasing_frame_times 't = f["frames/time"]; v = t[:]; v[3] = v[1]; t[...] = v'
+bad nan_series_time 't = f["series/time"]; v = t[:]; v[1] = np.nan; t[...] = v'
 bad division_positions 'del f["divisions/position"]; f["divisions/position"] = np.zeros(len(f["divisions/time"]))'
 bad profile_offsets 'o = f["profiles/offset"]; v = o[:]; v[1] = v[-1] + 5; o[...] = v'
 bad duplicate_ids 'i = f["checkpoint/id"]; v = i[:]; v[1] = v[0]; i[...] = v'
@@ -46,8 +49,8 @@ expect() {
 }
 expect "negative radius, render" 1 'radius -1.*expected' "$colony" render "$tmp/negative_radius.h5" -o "$tmp/x.png"
 expect "NaN position, movie" 1 'position \(nan.*expected a finite' "$colony" movie "$tmp/nan_position.h5" -o "$tmp/x.mp4"
-expect "decreasing offsets, render" 1 'frames/offset.*not the rows of a frame' "$colony" render "$tmp/decreasing_offsets.h5" --frame 2 -o "$tmp/x.png"
-expect "offsets past the cells, render" 1 'not the rows of a frame.*have' "$colony" render "$tmp/offsets_past_end.h5" -o "$tmp/x.png"
+expect "decreasing offsets, render" 1 'frames/offset.*never decrease' "$colony" render "$tmp/decreasing_offsets.h5" --frame 2 -o "$tmp/x.png"
+expect "offsets past the cells, render" 1 'frames/offset.*past the [0-9]* rows' "$colony" render "$tmp/offsets_past_end.h5" -o "$tmp/x.png"
 expect "positions of rank 3, render" 1 'cells/position has rank 3 .*expected rank 2' "$colony" render "$tmp/rank3_positions.h5" -o "$tmp/x.png"
 expect "an array where a number belongs, restart" 1 'attribute n holds 5 values, expected one number' "$colony" run --restart "$tmp/array_attribute.h5" --frame 0 -o "$tmp/x.h5" -q
 expect "a string where a number belongs, render" 1 'attribute theta1 has another type, expected one number' "$colony" render "$tmp/string_attribute.h5" -o "$tmp/x.png"
@@ -63,5 +66,9 @@ check "a single good part joins" "[ -s '$tmp/j.h5' ]"
 rm -f "$tmp/j.h5"
 "$colony" run --restart "$tmp/good.h5" --frame 2 -o "$tmp/b.h5" -q 2>/dev/null
 expect "a part whose positions have rank 3, join" 1 'cells/position.*rank' "$colony" join "$tmp/rank3_positions.h5" "$tmp/b.h5" -o "$tmp/j.h5"
+expect "a NaN frame time, render of another frame" 1 'frames/time\[2\] = nan.*finite' "$colony" render "$tmp/nan_frame_time.h5" --frame 0 -o "$tmp/x.png"
+expect "frame times that decrease, export" 2 'frames/time\[3\].*never decrease' "$colony" export "$tmp/decreasing_frame_times.h5" --format extxyz -o "$tmp/x.xyz"
+expect "a NaN series time, analyze front" 1 'series/time\[1\] = nan' "$colony" analyze "$tmp/nan_series_time.h5" front
+expect "offsets that decrease, render of another frame" 1 'frames/offset\[[0-9]+\].*never decrease' "$colony" render "$tmp/decreasing_offsets.h5" --frame 0 -o "$tmp/x.png"
 check "no output was left by any of them" "[ ! -e '$tmp/x.png' ] && [ ! -e '$tmp/x.mp4' ] && [ ! -e '$tmp/x.h5' ] && [ ! -e '$tmp/j.h5' ] && [ -z \"\$(ls '$tmp' | grep part)\" ]"
 finish
