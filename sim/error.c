@@ -30,5 +30,8 @@ int col_err_push(col_err *e, const char *func, int line)
 
 void col_err_print(const col_err *e, const char *prefix)
 {
-    fprintf(stderr, "%s: error: %s [%s]\n", prefix, e->msg, e->where);
+    /* a failure that set no message is colony's bug: say so, with where it was, rather than print nothing */
+    fprintf(stderr, "%s: error: %s [%s]\n", prefix,
+            e->msg[0] ? e->msg : "failed without saying why (a bug of colony's: please report the command and this line)",
+            e->where);
 }

@@ -110,6 +110,16 @@ else
   "$colony" movie "$tmp/run.h5" -o "$d/old.mp4" --size 512x512 2>"$tmp/e"; st=$?
   check "movie onto a full disk: exit 1 naming old.mp4.part, old MP4 intact, no .part left" \
     "[ $st -eq 1 ] && grep -q 'old.mp4.part' '$tmp/e' && cmp -s '$d/old.mp4' '$tmp/mp4.copy' && [ ! -e '$d/old.mp4.part' ]"
+  # the commands that write HDF5 besides run: join and export's XDMF companion (they crashed at exit: HDF5's exit
+  # handler closed again a file whose close had failed)
+  rm -f "$d/filler" && head -c $(( $(df -k --output=avail "$d" | tail -1) * 1024 - 20000 )) /dev/zero >"$d/filler"
+  "$colony" run "$tmp/s.ini" --set run.t_end=6 --set output.frame_dt=0.05 -o "$tmp/big.h5" -q 2>/dev/null
+  "$colony" join "$tmp/big.h5" -o "$d/j.h5" 2>"$tmp/e"; st=$?
+  check "join onto a full disk: exit 1 (not a crash: $st), no file or .part left ($(head -c 100 "$tmp/e"))" \
+    "[ $st -eq 1 ] && grep -q 'error' '$tmp/e' && [ ! -e '$d/j.h5' ] && [ ! -e '$d/j.h5.part' ]"
+  "$colony" export "$tmp/big.h5" --format xdmf -o "$d/x.xmf" 2>"$tmp/e"; st=$?
+  check "export --format xdmf onto a full disk: exit 1 (not a crash: $st), no file or .part left" \
+    "[ $st -eq 1 ] && grep -q 'error' '$tmp/e' && [ -z \"\$(ls '$d' | grep -e '^x\\.')\" ]"
   umount "$d" && trap - EXIT
 fi
 finish
