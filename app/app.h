@@ -159,7 +159,8 @@ int colony_cmd_join(int argc, char **argv);
 int colony_cmd_export(int argc, char **argv);
 /* RUN.xmf (and RUN.xmf.hdf5) beside RUN.h5 (.hdf5, .he5; another name: RUN.NAME.xmf, never the run itself): its
  * frames for ParaView, VisIt and meshio; the .xmf's path into xmf (n bytes). What colony run, colony join and a
- * sweep's runs write when they end. */
+ * sweep's runs write when they end. 0; 1 (e says why: a warning) when a file of those names is not colony's and
+ * stays; -1 on an error. */
 int colony_xdmf_beside(const char *run, char *xmf, size_t n, col_err *e);
 /* colony render RUN.h5 ... */
 int colony_cmd_render(int argc, char **argv);

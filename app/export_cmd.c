@@ -7,6 +7,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 #include <strings.h>
 
 static void usage(FILE *f)
@@ -242,6 +243,21 @@ int colony_xdmf_beside(const char *run, char *xmf, size_t n, col_err *e)
     const size_t l = strlen(xmf);
     if (l + 5 > n) return COL_FAIL(e, "%s: the name is too long for its .xmf", run);
     memcpy(xmf + l, ".xmf", 5);
+    /* a user's own RUN.xmf or RUN.xmf.hdf5 is not ours to replace: only an XMF colony wrote (its comment says so) */
+    char side[4300];
+    snprintf(side, sizeof side, "%s.hdf5", xmf);
+    FILE *f = fopen(xmf, "r");
+    char head[256] = "";
+    if (f) {
+        const size_t got = fread(head, 1, sizeof head - 1, f);
+        head[got] = 0;
+        fclose(f);
+    }
+    if ((f && !strstr(head, "<!-- colony:")) || (!f && access(side, F_OK) == 0)) {
+        COL_FAIL(e, "%s exists and is not colony's: not replaced, so no XDMF for %s (move it away, or give "
+                    "--no-xdmf)", f ? xmf : side, run);
+        return 1;
+    }
     COL_TRY(e, col_h5_write_xdmf(run, xmf, e));
     return 0;
 }

@@ -60,7 +60,10 @@ int colony_cmd_join(int argc, char **argv)
                     info.frames, info.t_end);
             rc = 0;
             char xmf[4200];
-            if (!no_xdmf && colony_xdmf_beside(out, xmf, sizeof xmf, &e)) {
+            const int xr = no_xdmf ? 0 : colony_xdmf_beside(out, xmf, sizeof xmf, &e);
+            if (xr > 0) {
+                fprintf(stderr, "colony join: warning: %s\n", e.msg);
+            } else if (xr < 0) {
                 col_err_print(&e, "colony");
                 rc = 1;
             } else if (!no_xdmf) {

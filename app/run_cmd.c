@@ -311,7 +311,10 @@ int colony_cmd_run(int argc, char **argv)
     if (!rc && !no_output && !no_xdmf) { /* the run's file is in place (an earlier one, after a failure) */
         char xmf[4200];
         col_err xe = {0};
-        if (colony_xdmf_beside(out, xmf, sizeof xmf, &xe)) {
+        const int xr = colony_xdmf_beside(out, xmf, sizeof xmf, &xe);
+        if (xr > 0) {
+            fprintf(stderr, "colony: warning: %s\n", xe.msg); /* the run is done: only its sidecar is not written */
+        } else if (xr < 0) {
             col_err_print(&xe, "colony");
             if (!rc) rc = -1;
         } else if (!term.quiet) {

@@ -87,6 +87,16 @@ check "a restart of a run killed before its first frame: exit 2, it says there i
 check "... and a fresh run to the same output replaces it without --force, and says so" \
   "[ $st -eq 0 ] && grep -q 'replaced .*early.h5.part' '$tmp/e' && [ ! -e '$tmp/early.h5.part' ] && h5dump -H '$tmp/early.h5' >/dev/null 2>&1"
 
+# the sidecars beside -o: a user's own OUT.xmf is never replaced (a warning; the run is done, exit 0), colony's is
+echo "my notes" > "$tmp/side.xmf"
+"$colony" run "$tmp/s.ini" -o "$tmp/side.h5" -q 2>"$tmp/e"; st=$?
+check "a user's OUT.xmf beside -o stays as it was (exit $st, a warning naming it)" \
+  "[ $st -eq 0 ] && [ \"\$(cat '$tmp/side.xmf')\" = 'my notes' ] && grep -q 'warning: .*side.xmf exists and is not colony' '$tmp/e'"
+rm -f "$tmp/side.xmf"
+"$colony" run "$tmp/s.ini" -o "$tmp/side.h5" -q --force 2>/dev/null
+"$colony" run "$tmp/s.ini" -o "$tmp/side.h5" -q --force 2>"$tmp/e"; st=$?
+check "... and colony's own is rewritten by the next run, silently" "[ $st -eq 0 ] && [ ! -s '$tmp/e' ] && grep -q 'colony:' '$tmp/side.xmf'"
+
 # a full disk
 if [ "$(id -u)" -ne 0 ] || ! mkdir -p "$tmp/full" || ! mount -t tmpfs -o size=1m tmpfs "$tmp/full" 2>/dev/null; then
   echo "skip - a full disk: needs root to mount a small tmpfs"
