@@ -800,6 +800,8 @@ int col_scene_load_text(col_scene *sc, const char *name, const char *text_in, co
                         int nsets, col_err *e)
 {
     memset(sc, 0, sizeof *sc);
+    if (strlen(name) >= sizeof sc->path) /* the name a run stores: cut, it would name another file */
+        return COL_FAIL(e, "%.200s...: the scene's name is longer than %zu characters", name, sizeof sc->path - 1);
     snprintf(sc->path, sizeof sc->path, "%s", name);
     if (scene_defaults(sc, e) != 0) return -1;
     int nold = 0;

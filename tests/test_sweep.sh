@@ -121,6 +121,13 @@ t1=$(date +%s.%N)
 secs=$(/usr/bin/python3 -c "print(round($t1 - $t0, 2))")
 check "1e5 runs planned in $secs s (under 20 s; exit $st)" "[ $st -eq 0 ] && /usr/bin/python3 -c 'import sys; sys.exit(0 if $secs < 20 else 1)'"
 
+# a sweep file's path too long for its buffer is refused (cut to fit, it named another file)
+deep=$(/usr/bin/python3 -c "print('/'.join(c * 200 for c in 'abcdef'))")
+mkdir -p "$deep" && cp s.ini "$deep/s.ini" && printf '[sweep]\nscene = s.ini\n[grid]\nrun.seed = 1, 2\n' > "$deep/x.sweep"
+"$colony" sweep "$deep/x.sweep" -o deep --dry-run > deep.out 2> deep.err; st=$?
+check "a sweep file's path of ${#deep} characters: exit 2, 'longer than' (not cut)" "[ $st -eq 2 ] && grep -q 'longer than' deep.err"
+rm -rf aaaa*
+
 # killed: SIGKILL of the sweep and its runs (a lost node); the next sweep completes it
 slow() { sed 's/^run.t_end = 2.5/run.t_end = 8/' g.sweep >long.sweep; }
 slow

@@ -223,11 +223,11 @@ static int handler(void *user, const char *section, const char *name, const char
             if (c->scene_line) return fail_at(c, c->line, "[sweep] scene: given twice%s%s", "", "");
             c->scene_line = c->line;
             if (!*value) return fail_at(c, c->line, "[sweep] scene: expected a scene file%s%s", "", "");
-            if (value[0] == '/') snprintf(sw->scene, sizeof sw->scene, "%s", value);
-            else {
-                const char *slash = strrchr(sw->path, '/');
-                snprintf(sw->scene, sizeof sw->scene, "%.*s%s", slash ? (int)(slash - sw->path + 1) : 0, sw->path, value);
-            }
+            const char *slash = value[0] == '/' ? NULL : strrchr(sw->path, '/');
+            const int dir = slash ? (int)(slash - sw->path + 1) : 0;
+            /* a path cut to fit would name another file: refused instead */
+            if (snprintf(sw->scene, sizeof sw->scene, "%.*s%s", dir, sw->path, value) >= (int)sizeof sw->scene)
+                return fail_at(c, c->line, "[sweep] scene: the path '%.200s...' is too long%s", value, "");
             return 1;
         }
         if (!strcmp(name, "seeds")) {
@@ -377,6 +377,11 @@ static int make_jobs(colony_sweep *sw, parse_ctx *c, col_err *e)
 int colony_sweep_load(colony_sweep *sw, const char *path, col_err *e)
 {
     memset(sw, 0, sizeof *sw);
+    if (strlen(path) >= sizeof sw->path) { /* cut to fit, it would name another file */
+        COL_FAIL(e, "%.200s...: the sweep file's path is longer than %zu characters", path, sizeof sw->path - 1);
+        e->status = 2;
+        return -1;
+    }
     snprintf(sw->path, sizeof sw->path, "%s", path);
     parse_ctx c = {.sw = sw, .e = e};
     if (!(c.f = fopen(path, "r"))) {
