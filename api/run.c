@@ -177,6 +177,12 @@ static int write_frame(col_runner *r, int quiet, col_err *e)
  * choice's holds and the summary count the run's own time (one colony run has no pause). */
 static double run_clock(const col_runner *r) { return now() - r->paused; }
 
+/* 0, or -1 with e: a run whose step or write failed can only be closed */
+static int usable(const col_runner *r, col_err *e)
+{
+    return r->failed ? COL_FAIL(e, "the run stopped by an error and can only be closed: %s", r->error) : 0;
+}
+
 static void runner_free(col_runner *r)
 {
     col_sim_free(&r->s);
@@ -292,7 +298,7 @@ int col_runner_open(col_runner **out, const col_scene *sc, const col_run_opts *o
 
 int col_runner_advance(col_runner *r, col_until until, double target, col_err *e)
 {
-    if (r->failed) return COL_FAIL(e, "the run stopped by an error and can only be closed: %s", r->error);
+    COL_TRY(e, usable(r, e));
     if (r->pause_start > 0) r->paused += now() - r->pause_start;
     col_sim *s = &r->s;
     const col_scene *sc = r->sc;
@@ -387,7 +393,7 @@ double col_runner_wall(const col_runner *r) { return run_clock(r) - r->t0; }
 
 int col_runner_frame(col_runner *r, col_err *e)
 {
-    if (r->failed) return COL_FAIL(e, "the run stopped by an error and can only be closed: %s", r->error);
+    COL_TRY(e, usable(r, e));
     if (!r->h) return COL_FAIL(e, "the simulation has no output file to write a frame to");
     if (r->s.step == r->last_frame_step) return 0; /* this state is the last frame already */
     COL_TRY(e, write_frame(r, 1, e));
@@ -397,7 +403,7 @@ int col_runner_frame(col_runner *r, col_err *e)
 
 int col_runner_checkpoint(col_runner *r, col_err *e)
 {
-    if (r->failed) return COL_FAIL(e, "the run stopped by an error and can only be closed: %s", r->error);
+    COL_TRY(e, usable(r, e));
     if (!r->h) return COL_FAIL(e, "the simulation has no output file to write a restart point to");
     COL_TRY(e, col_h5_checkpoint(r->h, &r->s, e));
     r->last_checkpoint = run_clock(r);
