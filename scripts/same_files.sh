@@ -6,6 +6,11 @@
 # With --sweeps, also every CI sweep (scenes/ci_*.sweep) by colony sweep --jobs 2 --threads 1, run file by run file.
 # usage: scripts/same_files.sh OLD_COLONY NEW_COLONY [--cells N] [--threads T] [--out DIR] [--sweeps]
 set -uo pipefail
+case ${1:-} in -h | --help) sed -n 2,7p "$0"; exit 0 ;; esac
+if [ $# -lt 2 ] || [ ! -x "$1" ] || [ ! -x "$2" ]; then
+  echo "same_files.sh: give two colony programs, OLD and NEW (see --help)" >&2
+  exit 2
+fi
 old=$1 new=$2; shift 2
 cells=3000 threads=2 out=${TMPDIR:-/tmp}/same_files sweeps=0
 while [ $# -gt 0 ]; do
