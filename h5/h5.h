@@ -42,7 +42,8 @@ typedef struct col_h5_fault {
 void col_h5_set_fault(const col_h5_fault *f);
 /* Read the file at path from buf (size bytes, an HDF5 file image, which must outlive its use) instead of from
  * disk, through HDF5's core driver, until called again (NULL: none): for the fuzz harness of the readers, which
- * mutates run files in memory (tests/fuzz/fuzz_h5.c). */
+ * mutates run files in memory (tests/fuzz/fuzz_h5.c). While the caller holds a core-driver file of that name
+ * open, HDF5 opens that file instead (the same name: one shared file), whatever buf holds. */
 void col_h5_set_image(const char *path, const void *buf, size_t size);
 /* 1 when col_h5_create replaced a killed run's OUT.part that held no complete frame (nothing to continue). */
 int col_h5_replaced_part(const col_h5 *h);

@@ -200,7 +200,8 @@ static int append_rows(hid_t src, hid_t dst, hid_t type, hsize_t w, hsize_t r0, 
     const size_t rowb = H5Tget_size(type) * (size_t)w;
     hsize_t block = (hsize_t)(BLOCK_BYTES / (rowb ? rowb : 1));
     if (block == 0) block = 1;
-    void *buf = malloc(BLOCK_BYTES + rowb);
+    if (block > r1 - r0) block = r1 - r0 ? r1 - r0 : 1; /* a small table gets a small buffer, not 8 MB */
+    void *buf = malloc((size_t)block * rowb + rowb);
     if (!buf) return COL_FAIL(e, "out of memory copying %s", o.path);
     int rc = 0;
     for (hsize_t r = r0; r < r1 && !rc; r += block) {

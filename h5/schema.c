@@ -323,9 +323,10 @@ int col_h5i_put_field(col_h5 *h, int k, const col_sim *s, int f, hsize_t cur, si
 /* ---------- reading ---------- */
 
 /* An in-memory file image read in place of the file at image_path (col_h5_set_image; the fuzz harness's) */
-static char image_path[1024];
+static char *image_path;
 static const void *image;
 static size_t image_size;
+
 
 /* HDF5 reads the image where it is: its "copies" of it are the image itself (a read-only open changes nothing) */
 static void *share_malloc(size_t n, H5FD_file_image_op_t op, void *u)
@@ -352,9 +353,10 @@ static herr_t share_udata_free(void *u)
 
 void col_h5_set_image(const char *path, const void *buf, size_t size)
 {
-    image = path && buf ? buf : NULL;
+    free(image_path);
+    image_path = path && buf ? strdup(path) : NULL;
+    image = image_path ? buf : NULL;
     image_size = image ? size : 0;
-    snprintf(image_path, sizeof image_path, "%s", image ? path : "");
 }
 
 int col_h5i_open_read(const char *path, hid_t *f, col_err *e)

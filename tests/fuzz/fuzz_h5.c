@@ -6,9 +6,11 @@
  *   write hostile values (NaN, inf, -1, 0, huge, random bits) into rows of a dataset;
  *   resize a dataset (shorter or longer); delete a dataset or group;
  *   replace an attribute by one of another type or rank; delete an attribute.
- * Then the frame reader (every frame), the restart reader (latest and frame 0), the scene, series and
- * dataset readers, the analyses of a frame (profiles, rings, fingers) and colony join run on it. The copy lives
- * in memory (HDF5's core driver, read through col_h5_set_image): no file is written but join's output. Errors
+ * Then one reader, picked by the input's first byte (mod 5), runs on it: the frame reader (every frame, one of
+ * them analysed: rings, fingers), the restart reader (latest and frame 0), the scene reader, the series, division
+ * and profile tables with their analyses, or colony join. One reader an input keeps an execution at about one
+ * file open; the copy lives in memory (HDF5's core driver, read through col_h5_set_image while it is still open
+ * here, so every reader's open shares it): no file is written but join's output. Errors
  * are fine; a crash, a sanitizer report, a hang or a leak is a bug. Build and run: scripts/fuzz.sh h5. */
 #include "sim/analysis.h"
 #include "api/run.h"
@@ -22,8 +24,8 @@
 #include <unistd.h>
 
 static char dir[256], tpl[300], work[300], joined[300];
-static unsigned char *tpl_bytes;
-static size_t tpl_size;
+static unsigned char *tpl_bytes, *work_buf; /* the template run's image; the mutated copy's (below) */
+static size_t tpl_size, work_cap, work_size;
 
 /* Objects the mutations aim at. */
 static const char *const datasets[] = {
@@ -228,8 +230,12 @@ static void mutate(hid_t f, input *in)
     }
 }
 
-/* Every reader on the file. */
-static void read_all(const char *path)
+/* The readers, one function each: an input picks one (its first byte), so that an execution opens the file once
+ * or twice rather than fourteen times (an open costs HDF5 a fresh metadata cache, most of an execution's time). */
+static unsigned pick; /* the input's choice among frames */
+
+/* every frame read, one of them (the input's pick) analysed: the analyses of unchanged frames repeat each other */
+static void read_frames(const char *path)
 {
     col_err e = {0};
     col_h5_reader *r = NULL;
@@ -238,6 +244,10 @@ static void read_all(const char *path)
         for (long k = 0; k < (long)nt && k < 6; k++) {
             col_frame fr;
             if (col_h5_reader_frame(r, k, &fr, &e) != 0) continue;
+            if ((size_t)k != pick % nt) {
+                col_frame_free(&fr);
+                continue;
+            }
             col_cells c = col_cells_of_frame(&fr);
             (void)col_cells_size(&c);
             col_fingers fi;
@@ -249,6 +259,11 @@ static void read_all(const char *path)
         }
         col_h5_reader_close(r);
     }
+}
+
+static void read_restarts(const char *path)
+{
+    col_err e = {0};
     static const long which[] = {COL_RESTART_LATEST, 0};
     for (int q = 0; q < 2; q++) {
         col_sim s;
@@ -257,12 +272,22 @@ static void read_all(const char *path)
         if (col_sim_set_integrator(&s, &col_integrator_rkc1, &e) == 0) (void)col_h5_read_restart(path, which[q], &s, &at, &e);
         col_sim_free(&s);
     }
+}
+
+static void read_scene(const char *path)
+{
+    col_err e = {0};
     char *src = NULL, *ov = NULL;
     if (col_h5_read_scene(path, &src, &ov, &e) == 0) {
         col_scene sc;
         if (col_scene_load_text(&sc, "fuzz[scene_source]", src, ov, NULL, 0, &e) == 0) col_scene_free(&sc);
         free(src), free(ov);
     }
+}
+
+static void read_tables(const char *path)
+{
+    col_err e = {0};
     double *t = NULL, *v = NULL;
     size_t n = 0, w = 0;
     if (col_h5_frames(path, &t, &n, &e) == 0) free(t);
@@ -304,9 +329,21 @@ static void read_all(const char *path)
         for (int q = 0; q < 3; q++) free(sv[q]);
     if (dok)
         for (int q = 0; q < 4; q++) free(dv[q]);
+}
+
+static void read_join(const char *path)
+{
+    col_err e = {0};
     const char *parts[1] = {path};
     col_h5_join_info ji;
     if (col_h5_join(parts, 1, joined, &ji, &e) == 0) remove(joined);
+}
+
+static void cleanup(void)
+{
+    remove(joined);
+    rmdir(dir);
+    free(work_buf), free(tpl_bytes);
 }
 
 int LLVMFuzzerInitialize(int *argc, char ***argv)
@@ -333,6 +370,15 @@ int LLVMFuzzerInitialize(int *argc, char ***argv)
         abort();
     }
     col_scene_free(&sc);
+    /* the template without deflate (h5repack, hdf5-tools): zlib's state for every chunk read and written was
+     * most of an execution's time, and the filter is HDF5's code, not colony's; the chunking is kept */
+    char raw[320];
+    snprintf(raw, sizeof raw, "%s/raw.h5", dir);
+    snprintf(cmd, sizeof cmd, "h5repack -f NONE '%s' '%s' && mv '%s' '%s'", tpl, raw, raw, tpl);
+    if (system(cmd) != 0) {
+        fprintf(stderr, "fuzz_h5: h5repack (hdf5-tools) failed on the template\n");
+        abort();
+    }
     FILE *f = fopen(tpl, "rb");
     if (!f) abort();
     fseek(f, 0, SEEK_END);
@@ -341,39 +387,48 @@ int LLVMFuzzerInitialize(int *argc, char ***argv)
     tpl_bytes = malloc(tpl_size);
     if (!tpl_bytes || fread(tpl_bytes, 1, tpl_size, f) != tpl_size) abort();
     fclose(f);
+    remove(tpl); /* in memory now; the folder goes at exit */
+    atexit(cleanup);
     return 0;
 }
 
-/* The core driver's buffer, kept when the mutated file closes: the image of a closed file (one taken while it is
- * open carries the open-for-writing flags, and every reader's H5Fopen refuses it) */
-typedef struct kept {
-    void *buf;
-    size_t size;
-} kept;
+/* The core driver's memory. The property list's "copies" of the template are the template itself (no copy);
+ * the open file lives in one buffer kept from input to input (grown when a mutation grows the file), so an
+ * execution neither maps fresh pages nor copies the template more than once. The buffer survives the close:
+ * readers read the closed file's image (one taken while it is open carries the open-for-writing flags, and
+ * every reader's H5Fopen refuses it). */
 static void *img_malloc(size_t n, H5FD_file_image_op_t op, void *u)
 {
-    (void)op;
-    kept *k = u;
-    k->size = n;
-    return malloc(n);
+    (void)u;
+    if (op != H5FD_FILE_IMAGE_OP_FILE_OPEN) return tpl_bytes; /* the property list's */
+    if (n > work_cap) {
+        unsigned char *p = realloc(work_buf, n);
+        if (!p) return NULL;
+        work_buf = p, work_cap = n;
+    }
+    work_size = n;
+    return work_buf;
 }
 static void *img_memcpy(void *dst, const void *src, size_t n, H5FD_file_image_op_t op, void *u)
 {
-    (void)op, (void)u;
-    return memcpy(dst, src, n);
+    (void)u;
+    if (op == H5FD_FILE_IMAGE_OP_FILE_OPEN && dst != src) memcpy(dst, src, n);
+    return dst;
 }
 static void *img_realloc(void *p, size_t n, H5FD_file_image_op_t op, void *u)
 {
-    (void)op;
-    kept *k = u;
-    k->size = n;
-    return realloc(p, n);
+    (void)op, (void)u, (void)p;
+    if (n > work_cap) {
+        unsigned char *q = realloc(work_buf, n);
+        if (!q) return NULL;
+        work_buf = q, work_cap = n;
+    }
+    work_size = n;
+    return work_buf;
 }
 static herr_t img_free(void *p, H5FD_file_image_op_t op, void *u)
 {
-    kept *k = u;
-    if (op == H5FD_FILE_IMAGE_OP_FILE_CLOSE) k->buf = p; /* the closed file's bytes: ours now */
-    else free(p);
+    (void)p, (void)op, (void)u; /* the template and the work buffer are ours */
     return 0;
 }
 static void *img_udata_copy(void *u) { return u; }
@@ -386,24 +441,29 @@ static herr_t img_udata_free(void *u)
 int LLVMFuzzerTestOneInput(const unsigned char *data, size_t size)
 {
     /* the template mutated in memory (HDF5's core driver on its image, no file), then read from that image by
-     * every reader (col_h5_set_image): no disk in the loop but the joined file's */
-    kept k = {0};
-    H5FD_file_image_callbacks_t cb = {img_malloc, img_memcpy, img_realloc, img_free, img_udata_copy, img_udata_free, &k};
+     * the readers (col_h5_set_image): no disk in the loop but the joined file's */
+    H5FD_file_image_callbacks_t cb = {img_malloc, img_memcpy, img_realloc, img_free, img_udata_copy, img_udata_free, NULL};
     const hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);
     if (fapl < 0 || H5Pset_fapl_core(fapl, 1 << 16, 0) < 0 || H5Pset_file_image_callbacks(fapl, &cb) < 0 ||
         H5Pset_file_image(fapl, tpl_bytes, tpl_size) < 0)
         abort();
+    work_size = 0;
     const hid_t f = H5Fopen(work, H5F_ACC_RDWR, fapl);
     H5Pclose(fapl);
     if (f < 0) abort();
     input in = {data, size};
+    const unsigned mode = byte(&in); /* the reader (mode % 5); the committed seeds come in one copy per reader */
+    pick = mode / 5;
     mutate(f, &in);
+    /* the readers open the mutated file while it is still open here: HDF5 shares the open file (the same name
+     * on the same driver), metadata cache and all, rather than building a new one for each open (most of an
+     * execution's time) */
+    col_h5_set_image(work, tpl_bytes, tpl_size);
+    static void (*const readers[])(const char *) = {read_frames, read_restarts, read_scene, read_tables, read_join};
+    enum { NREADERS = sizeof readers / sizeof *readers };
+    for (unsigned q = 0; q < NREADERS; q++)
+        if (q == mode % NREADERS) readers[q](work);
+    col_h5_set_image(NULL, NULL, 0);
     H5Fclose(f);
-    if (k.buf) {
-        col_h5_set_image(work, k.buf, k.size);
-        read_all(work);
-        col_h5_set_image(NULL, NULL, 0);
-    }
-    free(k.buf);
     return 0;
 }
