@@ -89,7 +89,7 @@ target_link_libraries(colony_pictures PUBLIC colony_sim colony_render)
 # the commands (everything of app/ but main.c): the colony program's, and the fuzz harnesses' of its parsers
 add_library(colony_app STATIC app/report.c app/run_cmd.c app/join_cmd.c app/opts.c app/render_cmd.c app/movie_cmd.c
             app/insitu.c app/panel_cmd.c app/sweep/sweep.c app/sweep/sweep_cmd.c app/sweep/sweep_mpi.c app/export_cmd.c
-            app/theory_cmd.c app/analyze_cmd.c)
+            app/theory_cmd.c app/analyze_cmd.c app/output.c)
 target_link_libraries(colony_app PUBLIC colony_pictures colony_sim colony_render)
 add_executable(colony app/main.c bench/throughput.c bench/accuracy.c bench/render.c)
 target_include_directories(colony PRIVATE ${CMAKE_SOURCE_DIR}/bench)

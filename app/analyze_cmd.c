@@ -279,7 +279,7 @@ int colony_cmd_analyze(int argc, char **argv)
         return 2;
     }
     const char *run = args[0], *what = args[1];
-    if (colony_check_io("colony analyze", NULL, &run, 1)) return 2;
+    if (colony_check_in("colony analyze", &run, 1)) return 2;
     /* an option that this WHAT does not read is a mistake, not something to ignore */
     if ((!isnan(at) || !isnan(at_time)) && strcmp(what, "profiles")) {
         fprintf(stderr, "colony analyze: --%s applies to profiles only (%s: use --frame K)\n", isnan(at) ? "time" : "at", what);

@@ -4,6 +4,7 @@
 #include "sim/analysis.h"
 #include "render/render.h"
 #include "api/run.h"
+#include "sim/outfile.h"
 
 /* What a command shows on stderr (app/report.c). */
 typedef struct colony_terminal {
@@ -61,10 +62,9 @@ int colony_opt_operand(colony_opts *o, const char **slots, int n, const char *wh
 void colony_opt_unknown(colony_opts *o);
 /* Report a problem: "CMD: " and the message. Returns -1. */
 int colony_opts_fail(colony_opts *o, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
-/* Before a command writes: can each of the n inputs be read, and is the output (NULL: none) none of them (the
- * same path, a symlink or a hard link)? If not, "CMD: cannot open INPUT: reason" or "CMD: the output must not
- * be an input (PATH is INPUT)" is reported and 1 returned (the command exits with 2). */
-int colony_check_io(const char *cmd, const char *out, const char *const *inputs, int n);
+/* Before a command reads: can each of the n inputs be read? If not, "CMD: cannot open INPUT: reason" is reported
+ * and 1 returned (the command exits with 2). */
+int colony_check_in(const char *cmd, const char *const *inputs, int n);
 /* SIGINT or SIGTERM from here on removes OUT.part, the output being written, and ends the process as the
  * signal would (the commands that write one file: movie, render, panel, join). */
 void colony_remove_part_on_signal(const char *out);
@@ -149,6 +149,38 @@ enum {
     COLONY_EXIT_SIGNAL = 128,   /* + the signal: interrupted (SIGINT 130, SIGTERM 143) */
 };
 
+/* ---------- outputs (app/output.c): every file a command writes, under sim/outfile.h's rules ---------- */
+
+/* What an output is: the kinds colony recognises as its own (which it may write again without --force) */
+typedef enum colony_kind {
+    COLONY_OUT_DATA,      /* a run, a joined run, an export: replaced only with --force */
+    COLONY_OUT_PNG,       /* a picture: a colony PNG is replaced, another file needs --force */
+    COLONY_OUT_MP4,       /* a movie: likewise */
+    COLONY_OUT_XMF,       /* an XDMF file: likewise */
+    COLONY_OUT_COMPANION  /* an XDMF file's XMF.hdf5: colony's when its XMF is */
+} colony_kind;
+/* Before a command writes path: not one of the n inputs, and not an existing file unless force or colony's own
+ * of that kind. If not, "CMD: why" is reported and 1 returned (the command exits with 2). */
+int colony_check_out(const char *cmd, const char *path, int force, colony_kind kind, const char *const *inputs, int n);
+/* A PNG written as PATH.part and renamed over path when complete. */
+int colony_png_out(const char *path, const colr_image *im, const char *const *keys, const char *const *values, int n,
+                   col_err *e);
+/* A movie written as PATH.part, renamed over path by colony_movie_close. */
+typedef struct colony_movie {
+    colr_mp4 *mp4;
+    col_out out;
+} colony_movie;
+int colony_movie_open(colony_movie *m, const char *path, int w, int h, const colony_picture_opts *pic, col_err *e);
+int colony_movie_add(colony_movie *m, const colr_image *im, col_err *e);
+int colony_movie_close(colony_movie *m, col_err *e);
+void colony_movie_abort(colony_movie *m); /* a movie not finished: removed, an earlier one of that name stays */
+/* RUN.xmf for RUN.h5 (.hdf5, .he5; another name: NAME.xmf, never the run itself), allocated. */
+char *colony_xmf_name(const char *run);
+/* 1 when XMF.hdf5 is colony's: its XMF is. */
+int colony_companion_is_ours(const char *companion);
+/* Before a command writes XMF and XMF.hdf5: colony_check_out of both. */
+int colony_xdmf_check(const char *cmd, const char *xmf, int force, const char *const *inputs, int n);
+
 /* colony run SCENE ... (app/run_cmd.c) */
 int colony_cmd_run(int argc, char **argv);
 /* colony sweep FILE -o DIR: a grid of runs (app/sweep/sweep_cmd.c) */
@@ -157,11 +189,11 @@ int colony_cmd_sweep(int argc, char **argv);
 int colony_cmd_join(int argc, char **argv);
 /* colony export RUN.h5 --format F -o OUT (app/export_cmd.c) */
 int colony_cmd_export(int argc, char **argv);
-/* RUN.xmf (and RUN.xmf.hdf5) beside RUN.h5 (.hdf5, .he5; another name: RUN.NAME.xmf, never the run itself): its
- * frames for ParaView, VisIt and meshio; the .xmf's path into xmf (n bytes). What colony run, colony join and a
- * sweep's runs write when they end. 0; 1 (e says why: a warning) when a file of those names is not colony's and
- * stays; -1 on an error. */
-int colony_xdmf_beside(const char *run, char *xmf, size_t n, col_err *e);
+/* RUN.xmf and RUN.xmf.hdf5 (colony_xmf_name) beside RUN.h5: its frames for ParaView, VisIt and meshio; *xmf the
+ * .xmf's name (allocated, the caller frees it). What colony run, colony join and a sweep's runs write when they
+ * end. 0; 1 (e says why: a warning) when a file of those names is in the way (not colony's, and not force);
+ * -1 on an error. */
+int colony_xdmf_beside(const char *run, int force, char **xmf, col_err *e);
 /* colony render RUN.h5 ... */
 int colony_cmd_render(int argc, char **argv);
 /* colony movie RUN.h5 ... */
@@ -233,8 +265,9 @@ double colony_scalebar_length(const colr_view *v);
 typedef struct colony_insitu {
     colr_ctx *ctx;
     colr_image im;
-    colr_mp4 *mp4;          /* NULL: no movie */
+    colony_movie mv;        /* its .mp4 when started */
     const char *movie;      /* NULL: no movie */
+    int force;              /* --force: a PNG in the way that is not colony's may be replaced */
     const char *frames_dir; /* NULL: no PNGs */
     const char *scene;
     colony_picture_opts pic;/* the picture and movie options (--color, --size, --fps, ...) */
@@ -247,7 +280,7 @@ typedef struct colony_insitu {
  * (stop_R_chi, stop_L_chi) fixes the view to a colony of that size unless pic->follow; without one the view
  * follows the colony. A size given as W alone takes the height from that final extent (square without one). */
 int colony_insitu_open(colony_insitu *r, const char *movie, const char *frames_dir, const colony_picture_opts *pic,
-                       col_err *e);
+                       int force, col_err *e);
 /* The colony_options.on_frame callback: render the state to the movie and/or a PNG. */
 int colony_insitu_frame(const colony_sim *sim, void *ctx, col_err *e);
 int colony_insitu_close(colony_insitu *r, col_err *e);

@@ -13,7 +13,7 @@
 static void usage(FILE *f)
 {
     fprintf(f,
-            "usage: colony export RUN.h5 --format extxyz|lammps-dump|xdmf [--frames LIST] -o OUT\n"
+            "usage: colony export RUN.h5 --format extxyz|lammps-dump|xdmf [--frames LIST] -o OUT [--force]\n"
             "\n"
             "Write a run's stored frames as text for particle tools, one block a frame, every number exact\n"
             "(%%.17g): positions and radii in a (the plane z = 0), times in t*.\n"
@@ -31,7 +31,10 @@ static void usage(FILE *f)
             "\n"
             "  --frames LIST  frames to write: all (default), or indices and ranges, e.g. 0,10:20,-1 (negative\n"
             "                 from the end, ranges inclusive)\n"
-            "  -o OUT         the output file (written as OUT.part, renamed when complete)\n");
+            "  -o OUT         the output file (written as OUT.part, renamed when complete); never the run, nor\n"
+            "                 for xdmf is OUT.hdf5\n"
+            "  --force        replace an existing OUT (without it an existing file is refused, exit 2; an\n"
+            "                 XDMF colony wrote is replaced)\n");
 }
 
 
@@ -141,7 +144,7 @@ int colony_cmd_export(int argc, char **argv)
 {
     static const char *const formats[] = {"extxyz", "lammps-dump", "xdmf", NULL};
     const char *run = NULL, *out = NULL, *frames = "all";
-    int format = -1;
+    int format = -1, force = 0;
     colony_opts o;
     colony_opts_init(&o, "colony export", argc, argv);
     while (colony_opts_next(&o)) {
@@ -151,15 +154,19 @@ int colony_cmd_export(int argc, char **argv)
         } else if (colony_opt(&o, "--output", "-o")) out = colony_opt_str(&o);
         else if (colony_opt(&o, "--format", NULL)) format = colony_opt_choice(&o, formats);
         else if (colony_opt(&o, "--frames", NULL)) frames = colony_opt_str(&o);
+        else if (colony_opt(&o, "--force", NULL)) force = 1;
         else if (!colony_opt_operand(&o, &run, 1, "run")) colony_opt_unknown(&o);
     }
     if (o.err) return 2;
     if (!run || !out || format < 0) {
         fprintf(stderr, "colony export: %s\n", !run ? "no run file" : !out ? "-o OUT is required" : "--format is required");
-        fprintf(stderr, "usage: colony export RUN.h5 --format extxyz|lammps-dump|xdmf [--frames LIST] -o OUT\n");
+        fprintf(stderr, "usage: colony export RUN.h5 --format extxyz|lammps-dump|xdmf [--frames LIST] -o OUT [--force]\n");
         return 2;
     }
-    if (colony_check_io("colony export", out, &run, 1)) return 2;
+    if (colony_check_in("colony export", &run, 1)) return 2;
+    if (format == 2 ? colony_xdmf_check("colony export", out, force, &run, 1)
+                    : colony_check_out("colony export", out, force, COLONY_OUT_DATA, &run, 1))
+        return 2;
     if (format == 2) {
         col_err xe = {0};
         if (strcmp(frames, "all")) {
@@ -199,8 +206,14 @@ int colony_cmd_export(int argc, char **argv)
         col_h5_reader_close(rd);
         return 2;
     }
-    char part[4200];
-    snprintf(part, sizeof part, "%s.part", out);
+    col_out co;
+    if (col_out_begin(&co, out, &e)) {
+        col_err_print(&e, "colony export");
+        free(mask), free(steps);
+        col_h5_reader_close(rd);
+        return 1;
+    }
+    const char *part = co.part;
     colony_remove_part_on_signal(out);
     FILE *f = fopen(part, "w");
     int rc = 0;
@@ -220,9 +233,9 @@ int colony_cmd_export(int argc, char **argv)
         if (ferror(f)) rc = COL_FAIL(&e, "cannot write %s", part);
     }
     if (f && (fclose(f) != 0) && !rc) rc = COL_FAIL(&e, "cannot write %s", part);
-    if (!rc && rename(part, out) != 0) rc = COL_FAIL(&e, "cannot rename %s to %s", part, out);
+    if (rc) col_out_abort(&co);
+    else rc = col_out_commit(&co, &e);
     if (rc) {
-        remove(part);
         col_err_print(&e, "colony export");
     } else {
         fprintf(stderr, "colony: %zu frame%s of %s as %s -> %s\n", written, written == 1 ? "" : "s", run, formats[format],
@@ -231,33 +244,4 @@ int colony_cmd_export(int argc, char **argv)
     free(mask), free(steps);
     col_h5_reader_close(rd);
     return rc ? 1 : 0;
-}
-
-int colony_xdmf_beside(const char *run, char *xmf, size_t n, col_err *e)
-{
-    /* RUN.h5 (or .hdf5, .he5) -> RUN.xmf; any other name gets .xmf appended, so that the XDMF is never the run */
-    snprintf(xmf, n, "%s", run);
-    char *dot = strrchr(xmf, '.'), *slash = strrchr(xmf, '/');
-    if (dot && (!slash || dot > slash) && (!strcasecmp(dot, ".h5") || !strcasecmp(dot, ".hdf5") || !strcasecmp(dot, ".he5")))
-        *dot = 0;
-    const size_t l = strlen(xmf);
-    if (l + 5 > n) return COL_FAIL(e, "%s: the name is too long for its .xmf", run);
-    memcpy(xmf + l, ".xmf", 5);
-    /* a user's own RUN.xmf or RUN.xmf.hdf5 is not ours to replace: only an XMF colony wrote (its comment says so) */
-    char side[4300];
-    snprintf(side, sizeof side, "%s.hdf5", xmf);
-    FILE *f = fopen(xmf, "r");
-    char head[256] = "";
-    if (f) {
-        const size_t got = fread(head, 1, sizeof head - 1, f);
-        head[got] = 0;
-        fclose(f);
-    }
-    if ((f && !strstr(head, "<!-- colony:")) || (!f && access(side, F_OK) == 0)) {
-        COL_FAIL(e, "%s exists and is not colony's: not replaced, so no XDMF for %s (move it away, or give "
-                    "--no-xdmf)", f ? xmf : side, run);
-        return 1;
-    }
-    COL_TRY(e, col_h5_write_xdmf(run, xmf, e));
-    return 0;
 }

@@ -12,9 +12,10 @@
 #include <sys/stat.h>
 
 int colony_insitu_open(colony_insitu *r, const char *movie, const char *frames_dir, const colony_picture_opts *pic,
-                       col_err *e)
+                       int force, col_err *e)
 {
     memset(r, 0, sizeof *r);
+    r->force = force;
     r->pic = *pic;
     if (pic->rangep) r->pic.rangep = r->pic.range; /* its own copy, not the caller's */
     r->movie = movie;
@@ -42,7 +43,7 @@ static int start(colony_insitu *r, const colony_sim *sim, col_err *e)
     r->w = pic->w + (pic->w & 1), r->h = h + (h & 1);
     COL_TRY(e, colr_ctx_create(&r->ctx, r->w, r->h, e));
     COL_TRY(e, colr_image_alloc(&r->im, r->w, r->h, e));
-    if (r->movie) COL_TRY(e, colr_mp4_open(&r->mp4, r->movie, r->w, r->h, pic->fps, pic->crf, pic->preset, e));
+    if (r->movie) COL_TRY(e, colony_movie_open(&r->mv, r->movie, r->w, r->h, pic, e));
     return 0;
 }
 
@@ -91,14 +92,20 @@ int colony_insitu_frame(const colony_sim *sim, void *ctx, col_err *e)
         (p->sinusoid && colony_draw_front_mode(&r->im, &fr, &v, e) < 0) ||
         (!p->bare && colony_decorate(&r->im, &fr, p->field, &r->ds, &v, e)))
         goto done;
-    if (r->mp4 && colr_mp4_add(r->mp4, &r->im, e)) goto done;
+    if (r->mv.mp4 && colony_movie_add(&r->mv, &r->im, e)) goto done;
     if (r->frames_dir) {
-        char path[1400], tbuf[64];
-        snprintf(path, sizeof path, "%s/frame_%05zu.png", r->frames_dir, r->count);
+        char name[48], tbuf[64];
+        snprintf(name, sizeof name, "/frame_%05zu.png", r->count);
+        char *path = col_str_cat(r->frames_dir, name);
         snprintf(tbuf, sizeof tbuf, "%.17g", fr.t);
         const char *keys[] = {"Software", "colony:scene", "colony:time", "colony:color"};
         const char *vals[] = {"colony " COL_VERSION, r->scene ? r->scene : "", tbuf, p->field};
-        if (colr_png_write(path, &r->im, keys, vals, 4, e)) goto done;
+        /* the rules of every output: a file in the way that is not colony's picture stays, unless --force */
+        const col_out_rules rules = {.force = r->force, .ours = col_out_png_is_ours, .what = "the picture"};
+        const int bad = !path ? COL_FAIL(e, "out of memory") : col_out_check(path, &rules, e) ||
+                                                                colony_png_out(path, &r->im, keys, vals, 4, e);
+        free(path);
+        if (bad) goto done;
     }
     r->count++;
     rc = 0;
@@ -108,8 +115,7 @@ done:
 
 int colony_insitu_close(colony_insitu *r, col_err *e)
 {
-    int rc = r->mp4 ? colr_mp4_close(r->mp4, e) : 0;
-    r->mp4 = NULL;
+    int rc = colony_movie_close(&r->mv, e);
     colr_image_free(&r->im);
     colony_discset_free(&r->ds);
     colr_ctx_free(r->ctx);

@@ -12,7 +12,7 @@ static void usage(FILE *f)
 {
     const colony_picture_opts p = colony_picture_defaults("colony movie", COLONY_PIC_IMAGE | COLONY_PIC_MOVIE);
     fprintf(f,
-            "usage: colony movie RUN.h5 [RESTART.h5]... [-o OUT.mp4] [--color FIELD] [--cmap MAP] [--range LO:HI]\n"
+            "usage: colony movie RUN.h5 [RESTART.h5]... [-o OUT.mp4] [--force] [--color FIELD] [--cmap MAP] [--range LO:HI]\n"
             "                    [--size W[xH]] [--outline] [--bare] [--background B] [--sinusoid]\n"
             "                    [--fps N] [--crf Q] [--preset P] [--follow]\n"
             "\n"
@@ -22,14 +22,16 @@ static void usage(FILE *f)
             "options are those of colony render, colony panel and colony run --movie.\n"
             "\n");
     colony_picture_usage(f, &p);
-    fprintf(f, "  -o FILE          output, an .mp4 (default: RUN.mp4, from the first file)\n");
+    fprintf(f, "  -o FILE          output, an .mp4 (default: RUN.mp4, from the first file, without its folder)\n"
+               "  --force          replace an existing file that is not a colony movie (a colony MP4 is\n"
+               "                   replaced; a run never)\n");
 }
 
 int colony_cmd_movie(int argc, char **argv)
 {
     enum { MAX_RUNS = 64 };
     const char *runs[MAX_RUNS] = {0}, *out = NULL;
-    int nruns = 0;
+    int nruns = 0, force = 0;
     colony_picture_opts pic = colony_picture_defaults("colony movie", COLONY_PIC_IMAGE | COLONY_PIC_MOVIE);
     colony_opts o;
     colony_opts_init(&o, "colony movie", argc, argv);
@@ -38,6 +40,7 @@ int colony_cmd_movie(int argc, char **argv)
             usage(stdout);
             return 0;
         } else if (colony_opt(&o, "-o", NULL)) out = colony_opt_file(&o, ".mp4");
+        else if (colony_opt(&o, "--force", NULL)) force = 1;
         else if (colony_opt_picture(&o, &pic)) continue;
         else if (!colony_opt_operand(&o, runs, MAX_RUNS, "run")) colony_opt_unknown(&o);
     }
@@ -47,8 +50,18 @@ int colony_cmd_movie(int argc, char **argv)
         usage(stderr);
         return 2;
     }
-    if (colony_check_io("colony movie", out, runs, nruns)) return 2;
+    if (colony_check_in("colony movie", runs, nruns)) return 2;
     const char *run = runs[0];
+    char *defout = NULL;
+    if (!out) {
+        const char *base = strrchr(run, '/');
+        char *stem = strdup(base ? base + 1 : run), *dot = stem ? strrchr(stem, '.') : NULL;
+        if (dot) *dot = 0;
+        out = defout = stem ? col_str_cat(stem, ".mp4") : NULL;
+        free(stem);
+        if (!out) return fprintf(stderr, "colony movie: out of memory\n"), 1;
+    }
+    if (colony_check_out("colony movie", out, force, COLONY_OUT_MP4, runs, nruns)) return free(defout), 2;
     col_err e = {0};
     col_h5_reader *rd = NULL; /* the file being encoded, opened once for all its frames */
     col_frame last;
@@ -58,12 +71,14 @@ int colony_cmd_movie(int argc, char **argv)
          * without frames fails on reading its last one, as before */
         if (col_h5_reader_open(&rd, runs[q], &e)) {
             col_err_print(&e, "colony");
+            free(defout);
             return 1;
         }
         counts[q] = col_h5_reader_nframes(rd);
         if ((q + 1 == nruns || counts[q] == 0) && col_h5_reader_frame(rd, -1, &last, &e)) {
             col_err_print(&e, "colony");
             col_h5_reader_close(rd);
+            free(defout);
             return 1;
         }
         nframes += counts[q];
@@ -77,19 +92,10 @@ int colony_cmd_movie(int argc, char **argv)
     colony_fit_view_bands(&last, pic.w, pic.h, 2 * bp, 5 * bp, &fixed);
     col_frame_free(&last);
 
-    char defout[1200];
-    if (!out) {
-        const char *base = strrchr(run, '/');
-        snprintf(defout, sizeof defout, "%s", base ? base + 1 : run);
-        char *dot = strrchr(defout, '.');
-        if (dot) *dot = 0;
-        strncat(defout, ".mp4", sizeof defout - strlen(defout) - 1);
-        out = defout;
-    }
     colony_remove_part_on_signal(out);
     int rc = 1;
     colr_ctx *c = NULL;
-    colr_mp4 *m = NULL;
+    colony_movie m = {0};
     colr_image im = {0};
     colony_discset ds = {0};
     if (colr_ctx_create(&c, pic.w, pic.h, &e) || colr_image_alloc(&im, pic.w, pic.h, &e)) {
@@ -126,8 +132,8 @@ int colony_cmd_movie(int argc, char **argv)
                             (pic.sinusoid && colony_draw_front_mode(&im, &fr, &v, &e) < 0) ||
                             (!pic.bare && colony_decorate(&im, &fr, pic.field, &ds, &v, &e)) ||
                             /* the file is opened once the first frame drew: a bad --color leaves an old movie alone */
-                            (!m && colr_mp4_open(&m, out, pic.w, pic.h, pic.fps, pic.crf, pic.preset, &e)) ||
-                            colr_mp4_add(m, &im, &e);
+                            (!m.mp4 && colony_movie_open(&m, out, pic.w, pic.h, &pic, &e)) ||
+                            colony_movie_add(&m, &im, &e);
             col_frame_free(&fr);
             if (bad) {
                 col_err_print(&e, "colony");
@@ -139,9 +145,7 @@ int colony_cmd_movie(int argc, char **argv)
         t_prev = t_file;
     }
     if (isatty(2)) fprintf(stderr, "\n");
-    colr_mp4 *mm = m;
-    m = NULL;
-    if (colr_mp4_close(mm, &e)) {
+    if (colony_movie_close(&m, &e)) {
         col_err_print(&e, "colony");
         goto done;
     }
@@ -150,9 +154,10 @@ int colony_cmd_movie(int argc, char **argv)
     rc = 0;
 done:
     col_h5_reader_close(rd);
-    colr_mp4_abort(m); /* a movie that failed half-way: an earlier one of that name stays */
+    colony_movie_abort(&m); /* a movie that failed half-way: an earlier one of that name stays */
     colr_image_free(&im);
     colr_ctx_free(c);
     colony_discset_free(&ds);
+    free(defout);
     return rc;
 }

@@ -40,35 +40,31 @@ int colony_opts_fail(colony_opts *o, const char *fmt, ...)
     return -1;
 }
 
-int colony_check_io(const char *cmd, const char *out, const char *const *inputs, int n)
+int colony_check_in(const char *cmd, const char *const *inputs, int n)
 {
-    struct stat so, si;
     for (int i = 0; i < n; i++)
         if (inputs[i] && access(inputs[i], R_OK) != 0) {
             fprintf(stderr, "%s: cannot open %s: %s\n", cmd, inputs[i], strerror(errno));
             return 1;
         }
-    if (!out || stat(out, &so) != 0) return 0; /* an output that does not exist yet is no input */
-    for (int i = 0; i < n; i++) {
-        if (inputs[i] && stat(inputs[i], &si) == 0 && si.st_dev == so.st_dev && si.st_ino == so.st_ino) {
-            fprintf(stderr, "%s: the output must not be an input (%s is %s)\n", cmd, out, inputs[i]);
-            return 1;
-        }
-    }
     return 0;
 }
 
-static char part_to_remove[4200];
+static char *part_to_remove; /* allocated before the handler is installed: the handler only unlinks it */
 static void remove_part_and_die(int sig)
 {
-    if (part_to_remove[0]) unlink(part_to_remove); /* async-signal-safe */
+    if (part_to_remove) unlink(part_to_remove); /* async-signal-safe */
     signal(sig, SIG_DFL);
     raise(sig);
 }
 
 void colony_remove_part_on_signal(const char *out)
 {
-    snprintf(part_to_remove, sizeof part_to_remove, "%s.part", out);
+    char *p = col_str_cat(out, ".part");
+    if (!p) return; /* out of memory: a .part may stay, which the next write replaces */
+    char *old = part_to_remove;
+    part_to_remove = p;
+    free(old);
     struct sigaction sa;
     memset(&sa, 0, sizeof sa);
     sa.sa_handler = remove_part_and_die;

@@ -40,7 +40,9 @@ static void usage(FILE *f)
             "discs alone, no legend; the grid's labels stay; --frame, --at: of every run):\n");
     p.w = 360;
     colony_picture_usage(f, &p);
-    fprintf(f, "  -o FILE          output, a .png\n");
+    fprintf(f, "  -o FILE          output, a .png\n"
+               "  --force          replace an existing -o or --movie file that is not colony's picture or movie\n"
+               "                   (colony's are replaced; a run never)\n");
 }
 
 static double param_of(const col_frame *fr, const char *p)
@@ -235,7 +237,7 @@ static int write_png(panel *p, const char *out, col_err *e)
     const char *keys[] = {"Software", "colony:color", "colony:cols", "colony:rows"};
     const char *vals[] = {"colony " COL_VERSION, p->pic.field, p->cols, p->rows};
     colony_remove_part_on_signal(out);
-    return colr_png_write(out, &p->out, keys, vals, 4, e);
+    return colony_png_out(out, &p->out, keys, vals, 4, e);
 }
 
 /* the frame of a run that --frame or --at picks */
@@ -336,8 +338,8 @@ static int sweep_movie(panel *p, tile *tiles, int nt, const char *out, int by_ti
         lo = fmin(lo, v[0]), hi = fmax(hi, v[t->nf - 1]);
     }
     if (!(hi >= lo)) return COL_FAIL(e, "no run of the panel has a frame: nothing to animate");
-    colr_mp4 *m = NULL;
-    COL_TRY(e, colr_mp4_open(&m, out, p->out.w, p->out.h, p->pic.fps, p->pic.crf, p->pic.preset, e));
+    colony_movie m = {0};
+    COL_TRY(e, colony_movie_open(&m, out, p->out.w, p->out.h, &p->pic, e));
     for (int k = 0; k < nframes; k++) {
         const double target = nframes > 1 ? lo + (hi - lo) * k / (nframes - 1) : hi;
         for (int q = 0; q < nt; q++) {
@@ -359,12 +361,12 @@ static int sweep_movie(panel *p, tile *tiles, int nt, const char *out, int by_ti
         if (by_time) snprintf(stamp, sizeof stamp, "t = %.3g", target);
         else snprintf(stamp, sizeof stamp, "%s = %.3g \xcf\x87", p->channel ? "L" : "R", target);
         draw_labels(p, stamp);
-        if (colr_mp4_add(m, &p->out, e)) goto fail;
+        if (colony_movie_add(&m, &p->out, e)) goto fail;
     }
     colony_remove_part_on_signal(out);
-    return colr_mp4_close(m, e);
+    return colony_movie_close(&m, e);
 fail:
-    colr_mp4_abort(m);
+    colony_movie_abort(&m);
     return col_err_push(e, __func__, __LINE__);
 }
 
@@ -569,7 +571,7 @@ int colony_cmd_panel(int argc, char **argv)
     static const char *const params[] = {"theta1", "theta2", "chi", "beta", "width", NULL};
     static const char *const bys[] = {"size", "time", NULL};
     const char *out = NULL, *sweep = NULL, *seed = NULL, *movie = NULL;
-    int nframes = 100, by_time = 0;
+    int nframes = 100, by_time = 0, force = 0;
     panel p = {.cols = NULL, .rows = NULL};
     p.pic = colony_picture_defaults("colony panel", COLONY_PIC_IMAGE | COLONY_PIC_FRAME | COLONY_PIC_MOVIE);
     p.pic.w = 360;
@@ -586,6 +588,7 @@ int colony_cmd_panel(int argc, char **argv)
             free(runs), free(fixes);
             return 0;
         } else if (colony_opt(&o, "-o", NULL)) out = colony_opt_file(&o, ".png");
+        else if (colony_opt(&o, "--force", NULL)) force = 1;
         else if (colony_opt(&o, "--cols", NULL) || colony_opt(&o, "--rows", NULL)) {
             const int is_cols = !strcmp(o.name, "--cols");
             const char *v = colony_opt_str(&o);
@@ -637,11 +640,10 @@ int colony_cmd_panel(int argc, char **argv)
         bad = fprintf(stderr, "colony panel: --sweep needs --cols KEY and --rows KEY (swept keys)\n");
     if (!bad && sweep && !out && !movie) bad = fprintf(stderr, "colony panel: give -o OUT.png, --movie OUT.mp4 or both\n");
     if (!bad && !sweep && (!nruns || !out)) bad = (usage(stderr), 1);
-    const char *inputs[1] = {sweep};
-    if (!bad && !sweep && colony_check_io("colony panel", out, runs, nruns)) bad = 1;
-    if (!bad && sweep && ((out && colony_check_io("colony panel", out, inputs, 0)) ||
-                          (movie && colony_check_io("colony panel", movie, inputs, 0))))
-        bad = 1;
+    const int nin = sweep ? 0 : nruns; /* a sweep's runs are its folder's .h5 files: no .png or .mp4 is one */
+    if (!bad && !sweep && colony_check_in("colony panel", runs, nruns)) bad = 1;
+    if (!bad && out && colony_check_out("colony panel", out, force, COLONY_OUT_PNG, runs, nin)) bad = 1;
+    if (!bad && movie && colony_check_out("colony panel", movie, force, COLONY_OUT_MP4, runs, nin)) bad = 1;
     if (bad) {
         free(runs), free(fixes);
         return 2;

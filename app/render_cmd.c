@@ -13,7 +13,7 @@ static void usage(FILE *f)
 {
     const colony_picture_opts p = colony_picture_defaults("colony render", COLONY_PIC_IMAGE | COLONY_PIC_FRAME);
     fprintf(f,
-            "usage: colony render RUN.h5 [-o OUT.png] [--frame K | --at X] [--color FIELD] [--cmap MAP]\n"
+            "usage: colony render RUN.h5 [-o OUT.png] [--force] [--frame K | --at X] [--color FIELD] [--cmap MAP]\n"
             "                     [--range LO:HI] [--size W[xH]] [--outline] [--bare] [--background white|black]\n"
             "                     [--sinusoid]\n"
             "\n"
@@ -21,12 +21,15 @@ static void usage(FILE *f)
             "options are those of colony movie, colony panel and colony run --movie.\n"
             "\n");
     colony_picture_usage(f, &p);
-    fprintf(f, "  -o FILE          output, a .png (default: RUN_frameK.png)\n");
+    fprintf(f, "  -o FILE          output, a .png (default: RUN_frameK.png, RUN's name without its folder)\n"
+               "  --force          replace an existing file that is not a colony picture (a colony PNG is\n"
+               "                   replaced; the run never)\n");
 }
 
 int colony_cmd_render(int argc, char **argv)
 {
     const char *run = NULL, *out = NULL;
+    int force = 0;
     colony_picture_opts pic = colony_picture_defaults("colony render", COLONY_PIC_IMAGE | COLONY_PIC_FRAME);
     colony_opts o;
     colony_opts_init(&o, "colony render", argc, argv);
@@ -35,6 +38,7 @@ int colony_cmd_render(int argc, char **argv)
             usage(stdout);
             return 0;
         } else if (colony_opt(&o, "-o", NULL)) out = colony_opt_file(&o, ".png");
+        else if (colony_opt(&o, "--force", NULL)) force = 1;
         else if (colony_opt_picture(&o, &pic)) continue;
         else if (!colony_opt_operand(&o, &run, 1, "run")) colony_opt_unknown(&o);
     }
@@ -43,7 +47,7 @@ int colony_cmd_render(int argc, char **argv)
         usage(stderr);
         return 2;
     }
-    if (colony_check_io("colony render", out, &run, 1)) return 2;
+    if (colony_check_in("colony render", &run, 1)) return 2;
     col_err e = {0};
     col_frame fr;
     col_h5_reader *rd = NULL;
@@ -54,6 +58,26 @@ int colony_cmd_render(int argc, char **argv)
     if (frame < -1) {
         col_err_print(&e, "colony");
         return 1;
+    }
+    char *defout = NULL;
+    if (!out) {
+        const char *base = strrchr(run, '/');
+        char *stem = strdup(base ? base + 1 : run), *dot = stem ? strrchr(stem, '.') : NULL;
+        if (dot) *dot = 0;
+        char num[48];
+        snprintf(num, sizeof num, "_frame%zu.png", fr.index);
+        out = defout = stem ? col_str_cat(stem, num) : NULL;
+        free(stem);
+        if (!out) {
+            fprintf(stderr, "colony render: out of memory\n");
+            col_frame_free(&fr);
+            return 1;
+        }
+    }
+    if (colony_check_out("colony render", out, force, COLONY_OUT_PNG, &run, 1)) {
+        free(defout);
+        col_frame_free(&fr);
+        return 2;
     }
     int rc = 1;
     colony_discset ds = {0};
@@ -67,15 +91,7 @@ int colony_cmd_render(int argc, char **argv)
     }
     if (sin_rc == 1)
         fprintf(stderr, "colony: --sinusoid: the front has no selected mode (colony analyze %s fingers): none drawn\n", run);
-    char defout[1200], tbuf[64], fbuf[64];
-    if (!out) {
-        const char *base = strrchr(run, '/');
-        snprintf(defout, sizeof defout, "%s", base ? base + 1 : run);
-        char *dot = strrchr(defout, '.');
-        if (dot) *dot = 0;
-        snprintf(defout + strlen(defout), sizeof defout - strlen(defout), "_frame%zu.png", fr.index);
-        out = defout;
-    }
+    char tbuf[64], fbuf[64];
     snprintf(tbuf, sizeof tbuf, "%.17g", fr.t);
     snprintf(fbuf, sizeof fbuf, "%zu", fr.index);
     char vbuf[160], sbuf[64];
@@ -85,7 +101,7 @@ int colony_cmd_render(int argc, char **argv)
                           "colony:view", "colony:scalebar_a"};
     const char *vals[] = {"colony " COL_VERSION, fr.scene ? fr.scene : "", tbuf, fbuf, pic.field, run, vbuf, sbuf};
     colony_remove_part_on_signal(out);
-    if (colr_png_write(out, &im, keys, vals, 8, &e)) {
+    if (colony_png_out(out, &im, keys, vals, 8, &e)) {
         col_err_print(&e, "colony");
         goto done;
     }
@@ -101,5 +117,6 @@ done:
     colr_ctx_free(c);
     colony_discset_free(&ds);
     col_frame_free(&fr);
+    free(defout);
     return rc;
 }

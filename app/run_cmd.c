@@ -26,7 +26,9 @@ static void usage_run(FILE *f)
             "                        written as FILE.part and renamed when the run ends: an earlier FILE\n"
             "                        stays until then, and a killed run leaves FILE.part, every complete\n"
             "                        frame readable and a restart point\n"
-            "  --force               replace an existing OUT (without it, an existing OUT is refused: exit 2)\n"
+            "  --force               replace an existing OUT (without it, an existing OUT is refused: exit 2), and\n"
+            "                        sidecars, a movie or PNGs in the way that are not colony's (colony's own are\n"
+            "                        replaced); never the scene or the run restarted from\n"
             "  --set S.K=V           override a scene key, e.g. --set run.seed=7 (repeatable)\n"
             "  --threads N           exactly N OpenMP threads (also OMP_NUM_THREADS). Without either, the run\n"
             "                        uses up to all cores (SLURM_CPUS_PER_TASK in a Slurm job) and measures\n"
@@ -216,28 +218,35 @@ int colony_cmd_run(int argc, char **argv)
     }
     const char *threads_from;
     const int nthreads = colony_default_threads(threads, &threads_from);
-    char defout[1100];
+    char *defout = NULL;
     if (!out && !no_output) {
         const char *src = restart ? restart : scene;
         const char *base = strrchr(src, '/');
-        base = base ? base + 1 : src;
-        snprintf(defout, sizeof defout, "%s", base);
-        const size_t bl = strlen(defout);
+        defout = strdup(base ? base + 1 : src);
+        const size_t bl = defout ? strlen(defout) : 0;
         if (restart && bl > 5 && !strcmp(defout + bl - 5, ".part")) defout[bl - 5] = 0; /* a killed run's RUN.h5.part */
-        char *dot = strrchr(defout, '.');
+        char *dot = defout ? strrchr(defout, '.') : NULL;
         if (dot) *dot = 0;
-        strncat(defout, restart ? "_restart.h5" : ".h5", sizeof defout - strlen(defout) - 1);
-        out = defout;
+        char *d = defout ? col_str_cat(defout, restart ? "_restart.h5" : ".h5") : NULL;
+        free(defout);
+        out = defout = d;
+        if (!out) {
+            fprintf(stderr, "colony run: out of memory\n");
+            free(sets);
+            return 1;
+        }
     }
-    if (!no_output && !check && colony_check_io("colony run", out, restart ? &restart : &scene, 1)) {
-        free(sets);
+    /* every output under the one set of rules (sim/outfile.h), checked before anything runs */
+    const char *input = restart ? restart : scene;
+    char *xmf = !no_output && !no_xdmf && out ? colony_xmf_name(out) : NULL;
+    if (colony_check_in("colony run", &input, 1) ||
+        (!check && !no_output && colony_check_out("colony run", out, force, COLONY_OUT_DATA, &input, 1)) ||
+        (!check && xmf && colony_xdmf_check("colony run", xmf, force, &input, 1)) ||
+        (!check && movie && colony_check_out("colony run", movie, force, COLONY_OUT_MP4, &input, 1))) {
+        free(sets), free(defout), free(xmf);
         return 2;
     }
-    if (!no_output && !check && !force && access(out, F_OK) == 0) {
-        fprintf(stderr, "colony run: %s exists: give --force to replace it (when the run ends), or another -o\n", out);
-        free(sets);
-        return 2;
-    }
+    free(xmf);
     col_err e = {0};
     if (check) { /* what the run would cost: the scene alone, nothing is run */
         col_scene sc;
@@ -251,14 +260,14 @@ int colony_cmd_run(int argc, char **argv)
         }
         if (lrc) {
             col_err_print(&e, "colony");
-            free(sets);
+            free(sets), free(defout);
             return 2;
         }
         const col_reporter rep = colony_terminal_reporter(&term);
         const int crc = print_check(&sc, &rep, threads_from == NULL, &e);
         if (crc) col_err_print(&e, "colony");
         col_scene_free(&sc);
-        free(sets);
+        free(sets), free(defout);
         return crc ? (e.status ? e.status : 1) : 0;
     }
     struct sigaction sa = {0};
@@ -272,10 +281,10 @@ int colony_cmd_run(int argc, char **argv)
     colony_insitu ins;
     int have_ins = 0;
     if (movie || frames) {
-        if (colony_insitu_open(&ins, movie, frames, &pic, &e)) {
+        if (colony_insitu_open(&ins, movie, frames, &pic, force, &e)) {
             col_err_print(&e, "colony");
             colony_insitu_close(&ins, &e);
-            free(sets);
+            free(sets), free(defout);
             return 1;
         }
         have_ins = 1;
@@ -287,7 +296,7 @@ int colony_cmd_run(int argc, char **argv)
     if (rc && e.status == 2) { /* the scene (or the run's) is not one to run */
         col_err_print(&e, "colony");
         if (have_ins) colony_insitu_close(&ins, &e);
-        free(sets);
+        free(sets), free(defout);
         return 2;
     }
     char stop[64] = "";
@@ -309,9 +318,9 @@ int colony_cmd_run(int argc, char **argv)
         }
     }
     if (!rc && !no_output && !no_xdmf) { /* the run's file is in place (an earlier one, after a failure) */
-        char xmf[4200];
+        char *xmf = NULL;
         col_err xe = {0};
-        const int xr = colony_xdmf_beside(out, xmf, sizeof xmf, &xe);
+        const int xr = colony_xdmf_beside(out, force, &xmf, &xe);
         if (xr > 0) {
             fprintf(stderr, "colony: warning: %s\n", xe.msg); /* the run is done: only its sidecar is not written */
         } else if (xr < 0) {
@@ -320,8 +329,9 @@ int colony_cmd_run(int argc, char **argv)
         } else if (!term.quiet) {
             fprintf(stderr, "colony: %s and %s.hdf5 describe its frames for ParaView and meshio\n", xmf, xmf);
         }
+        free(xmf);
     }
-    free(sets);
+    free(sets), free(defout);
     if (interrupted) return 128 + interrupted;
     if (rc) return e.status ? e.status : 1;
     return !strcmp(stop, "wall_time") ? COLONY_EXIT_WALL_TIME : 0;

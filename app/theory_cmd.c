@@ -184,7 +184,7 @@ int colony_cmd_theory(int argc, char **argv)
         return 2;
     }
     if (from && wi == 3) { /* dispersion: the run's Theta1, medium and width (the band a .. w) */
-        if (colony_check_io("colony theory", NULL, &from, 1)) return 2;
+        if (colony_check_in("colony theory", &from, 1)) return 2;
         if (read_run_model(from, &rm, &e)) {
             col_err_print(&e, "colony");
             return 1;
@@ -207,7 +207,7 @@ int colony_cmd_theory(int argc, char **argv)
                             "(a channel run's Eq. 12), not %s\n", what);
             return 2;
         }
-        if (colony_check_io("colony theory", NULL, &from, 1)) return 2;
+        if (colony_check_in("colony theory", &from, 1)) return 2;
         if (read_run_model(from, &rm, &e)) {
             col_err_print(&e, "colony");
             return 1;

@@ -11,6 +11,7 @@
  * dataset (tests/test_join.sh). Datasets are copied with their own types, chunking, filters and attributes,
  * in blocks of rows; the output is written as OUT.part and renamed when complete. */
 #include "schema.h"
+#include "sim/outfile.h"
 
 #include <errno.h>
 #include <math.h>
@@ -381,8 +382,12 @@ int col_h5_join(const char *const *paths, int np, const char *out, col_h5_join_i
     if (np < 1) return COL_FAIL(e, "nothing to join");
     part *parts = calloc((size_t)np, sizeof *parts);
     if (!parts) return COL_FAIL(e, "out of memory");
-    char tmp[1100];
-    snprintf(tmp, sizeof tmp, "%s.part", out);
+    col_out co; /* written as OUT.part, renamed when complete (sim/outfile.h) */
+    if (col_out_begin(&co, out, e)) {
+        free(parts);
+        return col_err_push(e, __func__, __LINE__);
+    }
+    const char *tmp = co.part;
     hid_t o = H5I_INVALID_HID;
     int rc = 0;
     for (int q = 0; q < np && !rc; q++) {
@@ -406,8 +411,8 @@ int col_h5_join(const char *const *paths, int np, const char *out, col_h5_join_i
         info->t_end = parts[np - 1].time[parts[np - 1].nt - 1];
     }
     if (o >= 0 && H5Fclose(o) < 0 && !rc) rc = col_h5i_fail(e, __func__, __LINE__, "H5Fclose", (h5obj){H5I_INVALID_HID, tmp, NULL}, NULL);
-    if (!rc && rename(tmp, out) != 0) rc = COL_FAIL(e, "cannot rename %s to %s: %s", tmp, out, strerror(errno));
-    if (rc) remove(tmp); /* an earlier file of that name stays as it was */
+    if (rc) col_out_abort(&co); /* an earlier file of that name stays as it was */
+    else rc = col_out_commit(&co, e);
     for (int q = 0; q < np; q++) {
         if (parts[q].f >= 0) H5Fclose(parts[q].f);
         free(parts[q].off), free(parts[q].poff), free(parts[q].step), free(parts[q].time);

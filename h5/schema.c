@@ -150,7 +150,7 @@ int col_h5i_fail(col_err *e, const char *func, int line, const char *call, h5obj
 
 const char *col_h5i_file_name(const col_h5 *h)
 {
-    return h->part[0] ? h->part : h->path;
+    return h->out.part ? h->out.part : h->out.path;
 }
 
 /* ---------- writing ---------- */

@@ -9,6 +9,7 @@
 #define COL_H5_SCHEMA_H
 
 #include "h5.h"
+#include "sim/outfile.h"
 
 #include <hdf5.h>
 
@@ -88,8 +89,8 @@ static inline hid_t col_h5i_mtype(int kind) { return col_h5i_type(kind, 0); }
 
 struct col_h5 {
     hid_t file;
-    char path[1024];
-    char part[1040];        /* path + ".part": the file while it is written, renamed to path by close */
+    col_out out;            /* out.path; out.part = path + ".part", the file while it is written, renamed to
+                               path by close (sim/outfile.h) */
     int created;            /* part was created by this writer (a failed create removes only its own) */
     int channel;
     unsigned fields, profiles;

@@ -176,6 +176,7 @@ static void destroy(col_h5 *h)
     free(h->sb_N);
     free(h->sb_ntot);
     free(h->xy);
+    col_out_keep(&h->out);
     free(h);
 }
 
@@ -218,34 +219,34 @@ static int create_all(col_h5 *h, const char *path, const col_scene *sc, col_err 
     /* OUT.part is new (exclusive creation): another run writing it now, or the file a killed run left with frames
      * to continue, is never overwritten; a killed run's file without a complete frame (killed in its first moments:
      * nothing to continue from) is replaced, and the run says so */
-    if (!op.call && access(h->part, F_OK) == 0) {
-        const int live = part_in_use(h->part);
+    if (!op.call && access(h->out.part, F_OK) == 0) {
+        const int live = part_in_use(h->out.part);
         size_t frames = 0;
         if (!live) {
             col_h5_reader *rd = NULL;
             col_err ie;
-            if (col_h5_reader_open(&rd, h->part, &ie) == 0) frames = col_h5_reader_nframes(rd);
+            if (col_h5_reader_open(&rd, h->out.part, &ie) == 0) frames = col_h5_reader_nframes(rd);
             col_h5_reader_close(rd);
         }
         if (live || frames > 0) {
             H5Pclose(fcpl), H5Pclose(fapl);
             if (live)
                 COL_FAIL(e, "%s is being written by a running colony now (it holds the file's lock): wait for it or stop "
-                            "it, or write to another -o", h->part);
+                            "it, or write to another -o", h->out.part);
             else
                 COL_FAIL(e, "%s exists: the file of a run of %s that was killed, with %zu complete frames (continue it "
-                            "with colony run --restart %s, or remove it to start afresh)", h->part, path, frames, h->part);
+                            "with colony run --restart %s, or remove it to start afresh)", h->out.part, path, frames, h->out.part);
             e->status = 2; /* the user's to decide, as a bad option */
             return -1;
         }
-        if (remove(h->part) != 0) {
+        if (remove(h->out.part) != 0) {
             H5Pclose(fcpl), H5Pclose(fapl);
-            return COL_FAIL(e, "%s: a killed run's file without a complete frame, cannot be replaced: %s", h->part,
+            return COL_FAIL(e, "%s: a killed run's file without a complete frame, cannot be replaced: %s", h->out.part,
                             strerror(errno));
         }
         h->replaced_part = 1;
     }
-    RUN(&op, "H5Fcreate", h->file = H5Fcreate(h->part, H5F_ACC_EXCL, fcpl, fapl));
+    RUN(&op, "H5Fcreate", h->file = H5Fcreate(h->out.part, H5F_ACC_EXCL, fcpl, fapl));
     if (h->file >= 0) h->created = 1;
     if (fcpl >= 0) H5Pclose(fcpl);
     if (fapl >= 0) H5Pclose(fapl);
@@ -366,12 +367,10 @@ int col_h5_create(col_h5 **hp, const char *path, const col_scene *sc, const col_
     if (!h) return COL_FAIL(e, "out of memory");
     h->file = h->ckpt = h->status = H5I_INVALID_HID;
     for (int k = 0; k < D_COUNT; k++) h->ds[k] = H5I_INVALID_HID;
-    if (strlen(path) >= sizeof h->path) {
+    if (col_out_begin(&h->out, path, e)) {
         free(h);
-        return COL_FAIL(e, "output path too long (%zu bytes): %s", strlen(path), path);
+        return col_err_push(e, __func__, __LINE__);
     }
-    snprintf(h->path, sizeof h->path, "%s", path);
-    snprintf(h->part, sizeof h->part, "%s.part", path);
     h->channel = sc->geometry == COL_GEOM_CHANNEL;
     h->fields = sc->fields;
     h->profiles = sc->profiles;
@@ -379,11 +378,8 @@ int col_h5_create(col_h5 **hp, const char *path, const col_scene *sc, const col_
     h->prof_width = sc->profile_width > 0 ? sc->profile_width : col_profile_default_width(s);
     h->sim = s;
     if (create_all(h, path, sc, e)) {
-        char part[sizeof h->part];
-        snprintf(part, sizeof part, "%s", h->part);
-        const int created = h->created;
+        if (h->created) col_out_abort(&h->out); /* our skeleton without a frame: nothing to keep */
         destroy(h);
-        if (created) remove(part); /* our skeleton without a frame: nothing to keep */
         return col_err_push(e, __func__, __LINE__);
     }
     *hp = h;
@@ -491,10 +487,8 @@ int col_h5_replaced_part(const col_h5 *h) { return h->replaced_part; }
 void col_h5_abandon(col_h5 *h)
 {
     if (!h) return;
-    char part[sizeof h->part];
-    snprintf(part, sizeof part, "%s", h->part);
+    col_out_abort(&h->out);
     destroy(h);
-    remove(part);
 }
 
 int col_h5_close(col_h5 *h, const char *status, col_err *e)
@@ -524,7 +518,7 @@ int col_h5_close(col_h5 *h, const char *status, col_err *e)
     const int lost = h->file >= 0 && col_h5i_ordered_failed(h->file);
     if (lost && rc == 0) {
         rc = -1;
-        if (e) COL_FAIL(e, "%s: a write failed earlier (a full disk?): the file keeps its last complete flush", h->part);
+        if (e) COL_FAIL(e, "%s: a write failed earlier (a full disk?): the file keeps its last complete flush", h->out.part);
     }
     for (int k = 0; k < D_COUNT; k++) col_h5i_close_id(&h->ds[k]);
     col_h5i_close_id(&h->ckpt);
@@ -536,15 +530,15 @@ int col_h5_close(col_h5 *h, const char *status, col_err *e)
     h->file = H5I_INVALID_HID;
     /* complete: into place (an earlier file of that name was left alone until now); else OUT.part keeps
      * every complete frame */
-    if (rc == 0 && rename(h->part, h->path) != 0) {
+    if (rc == 0 && rename(h->out.part, h->out.path) != 0) {
         rc = -1;
-        if (e) COL_FAIL(e, "cannot rename %s to %s: %s (the run is in %s)", h->part, h->path, strerror(errno), h->part);
+        if (e) COL_FAIL(e, "cannot rename %s to %s: %s (the run is in %s)", h->out.part, h->out.path, strerror(errno), h->out.part);
     } else if (rc != 0 && e) {
         col_err_push(e, __func__, __LINE__);
         const size_t l = strlen(e->msg);
         if (l < sizeof e->msg)
-            snprintf(e->msg + l, sizeof e->msg - l, " (the run so far is in %.1040s; %.1024s was left as it was)", h->part,
-                     h->path);
+            snprintf(e->msg + l, sizeof e->msg - l, " (the run so far is in %.1040s; %.1024s was left as it was)",
+                     h->out.part, h->out.path);
     }
     destroy(h);
     return rc;

@@ -6,6 +6,7 @@
  * first grid only), a Polyvertex topology, and radius, type, id, clone and the stored fields as point
  * attributes. */
 #include "schema.h"
+#include "sim/outfile.h"
 
 #include <errno.h>
 #include <limits.h>
@@ -52,18 +53,15 @@ static int virtual_rows(hid_t g, const char *name, hid_t type, const char *src_f
     return op->call ? -1 : 0;
 }
 
-/* The run file's name as the companion's virtual datasets name it: relative to the companion's folder when
- * both are in one folder (the pair can then be moved together), else absolute. */
-static void source_name(const char *run, const char *companion, char *out, size_t n)
+/* The run file's name as the companion's virtual datasets name it (allocated): relative to the companion's
+ * folder when both are in one folder (the pair can then be moved together), else absolute. */
+static char *source_name(const char *run, const char *companion)
 {
     const char *rs = strrchr(run, '/'), *cs = strrchr(companion, '/');
     const size_t rl = rs ? (size_t)(rs - run) : 0, cl = cs ? (size_t)(cs - companion) : 0;
-    if (rl == cl && !strncmp(run, companion, rl)) {
-        snprintf(out, n, "%s", rs ? rs + 1 : run);
-        return;
-    }
-    char buf[PATH_MAX];
-    snprintf(out, n, "%s", realpath(run, buf) ? buf : run);
+    if (rl == cl && !strncmp(run, companion, rl)) return strdup(rs ? rs + 1 : run);
+    char *abs = realpath(run, NULL);
+    return abs ? abs : strdup(run);
 }
 
 static const char *base_name(const char *p)
@@ -85,11 +83,17 @@ int col_h5_write_xdmf(const char *run, const char *xmf, col_err *e)
     int rc = 0;
     hid_t f = H5I_INVALID_HID, side = H5I_INVALID_HID;
     FILE *x = NULL;
-    char companion[4200], part[4200], xpart[4200], src[PATH_MAX + 8];
-    snprintf(companion, sizeof companion, "%s.hdf5", xmf); /* not .h5: globs of runs (*.h5) must not take it */
-    snprintf(part, sizeof part, "%s.hdf5.part", xmf);
-    snprintf(xpart, sizeof xpart, "%s.part", xmf);
-    source_name(run, companion, src, sizeof src);
+    /* both files written as .part and renamed when complete (sim/outfile.h); the companion's name ends in
+     * .hdf5, not .h5: globs of runs (*.h5) must not take it */
+    col_out oc = {0}, ox = {0};
+    char *companion = col_str_cat(xmf, ".hdf5");
+    char *src = companion ? source_name(run, companion) : NULL;
+    if (!src || col_out_begin(&oc, companion, e) || col_out_begin(&ox, xmf, e)) {
+        free(companion), free(src), free(times), free(off);
+        col_out_abort(&oc);
+        return COL_FAIL(e, "out of memory");
+    }
+    const char *part = oc.part, *xpart = ox.part;
     /* every field frames may hold (COL_CELL_FIELDS), position and radius first */
     const xfield fields[] = {COL_CELL_FIELDS(XF1, XF2)};
     enum { NF = sizeof fields / sizeof *fields };
@@ -205,9 +209,9 @@ done:
     if (x) fclose(x);
     if (side >= 0 && H5Fclose(side) < 0 && !rc) rc = col_h5i_fail(e, __func__, __LINE__, "H5Fclose", (h5obj){H5I_INVALID_HID, part, NULL}, NULL);
     if (f >= 0) H5Fclose(f);
-    if (!rc && (rename(part, companion) || rename(xpart, xmf)))
-        rc = COL_FAIL(e, "cannot rename %s to %s: %s", xpart, xmf, strerror(errno));
-    if (rc) remove(part), remove(xpart);
-    free(times), free(off);
+    if (rc) col_out_abort(&oc), col_out_abort(&ox);
+    else if (col_out_commit(&oc, e)) rc = -1, col_out_abort(&ox);
+    else rc = col_out_commit(&ox, e);
+    free(companion), free(src), free(times), free(off);
     return rc ? col_err_push(e, __func__, __LINE__) : 0;
 }

@@ -15,8 +15,8 @@
 #include <string.h>
 
 struct colr_mp4 {
-    char path[1024];
-    char part[1040];  /* the file being written: path + ".part", renamed to path by colr_mp4_close */
+    char *path;       /* the file written (the caller's .part: the rules of output files are not render's) */
+    int opened;       /* path was created: a movie not completed is removed */
     AVFormatContext *oc;
     AVStream *st;
     AVCodecContext *c;
@@ -49,7 +49,7 @@ static int encode(colr_mp4 *m, AVFrame *f, col_err *e)
         av_packet_rescale_ts(m->pkt, m->c->time_base, m->st->time_base);
         m->pkt->stream_index = m->st->index;
         rc = av_interleaved_write_frame(m->oc, m->pkt); /* takes the packet's reference */
-        if (rc < 0) return averr(e, m->part, "av_interleaved_write_frame", rc);
+        if (rc < 0) return averr(e, m->path, "av_interleaved_write_frame", rc);
     }
 }
 
@@ -64,7 +64,8 @@ static void mp4_free(colr_mp4 *m)
         if (!(m->oc->oformat->flags & AVFMT_NOFILE)) avio_closep(&m->oc->pb);
         avformat_free_context(m->oc);
     }
-    if (m->part[0]) remove(m->part); /* not completed: an earlier movie of that name stays */
+    if (m->opened) remove(m->path); /* not completed */
+    free(m->path);
     free(m);
 }
 
@@ -75,11 +76,13 @@ int colr_mp4_open(colr_mp4 **out, const char *path, int w, int h, int fps, int c
     if (fps < 1 || fps > 240) return COL_FAIL(e, "%s: fps %d out of range (1..240)", path, fps);
     colr_mp4 *m = calloc(1, sizeof *m);
     if (!m) return COL_FAIL(e, "out of memory");
-    snprintf(m->path, sizeof m->path, "%s", path);
+    if (!(m->path = strdup(path))) {
+        free(m);
+        return COL_FAIL(e, "out of memory");
+    }
     av_log_set_level(AV_LOG_ERROR);
-    /* the muxer's own name is the .part too: +faststart reopens it to move the index to the front */
-    char part[sizeof m->part];
-    snprintf(part, sizeof part, "%s.part", path);
+    /* the muxer's own name is path too: +faststart reopens it to move the index to the front */
+    const char *part = m->path;
     int rc = avformat_alloc_output_context2(&m->oc, NULL, "mp4", part);
     if (rc < 0 || !m->oc) {
         mp4_free(m);
@@ -144,7 +147,9 @@ int colr_mp4_open(colr_mp4 **out, const char *path, int w, int h, int fps, int c
         mp4_free(m);
         return averr(e, part, "avio_open", rc);
     }
-    snprintf(m->part, sizeof m->part, "%s", part); /* from here on mp4_free removes it */
+    m->opened = 1; /* from here on mp4_free removes it */
+    /* the mark of colony's movies (col_out_mp4_is_ours: a movie colony made may be made again without --force) */
+    av_dict_set(&m->oc->metadata, "comment", "colony: frames of colony runs", 0);
     AVDictionary *opts = NULL;
     av_dict_set(&opts, "movflags", "+faststart", 0);
     rc = avformat_write_header(m->oc, &opts);
@@ -178,12 +183,10 @@ int colr_mp4_close(colr_mp4 *m, col_err *e)
     if (m->header_written) {
         rc = encode(m, NULL, e); /* drain the encoder */
         int r2 = av_write_trailer(m->oc);
-        if (rc == 0 && r2 < 0) rc = averr(e, m->part, "av_write_trailer", r2);
+        if (rc == 0 && r2 < 0) rc = averr(e, m->path, "av_write_trailer", r2);
         r2 = avio_closep(&m->oc->pb); /* the last bytes reach the file here: a full disk shows now */
-        if (rc == 0 && r2 < 0) rc = averr(e, m->part, "writing (avio_closep)", r2);
-        if (rc == 0 && rename(m->part, m->path) != 0)
-            rc = COL_FAIL(e, "cannot rename %s to %s: %s", m->part, m->path, strerror(errno));
-        if (rc == 0) m->part[0] = 0;
+        if (rc == 0 && r2 < 0) rc = averr(e, m->path, "writing (avio_closep)", r2);
+        if (rc == 0) m->opened = 0; /* complete: kept */
     }
     mp4_free(m);
     return rc;

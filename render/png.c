@@ -62,17 +62,13 @@ static int write_png(FILE *f, const char *path, const colr_image *im, const char
 int colr_png_write(const char *path, const colr_image *im, const char *const *keys, const char *const *values,
                    int n, col_err *e)
 {
-    /* written as PATH.part and renamed when complete: a failure (a full disk) leaves an earlier PATH whole */
-    char part[4096];
-    if (snprintf(part, sizeof part, "%s.part", path) >= (int)sizeof part) return COL_FAIL(e, "%s: path too long", path);
-    FILE *f = fopen(part, "wb");
-    if (!f) return COL_FAIL(e, "%s: cannot create: %s", part, strerror(errno));
+    FILE *f = fopen(path, "wb");
+    if (!f) return COL_FAIL(e, "%s: cannot create: %s", path, strerror(errno));
     errno = 0;
-    int rc = write_png(f, part, im, keys, values, n, e);
-    if (fflush(f) != 0 && !rc) rc = COL_FAIL(e, "%s: write failed: %s", part, strerror(errno));
-    if (fclose(f) != 0 && !rc) rc = COL_FAIL(e, "%s: write failed: %s", part, strerror(errno));
-    if (!rc && rename(part, path) != 0) rc = COL_FAIL(e, "cannot rename %s to %s: %s", part, path, strerror(errno));
-    if (rc) remove(part);
+    int rc = write_png(f, path, im, keys, values, n, e);
+    if (fflush(f) != 0 && !rc) rc = COL_FAIL(e, "%s: write failed: %s", path, strerror(errno));
+    if (fclose(f) != 0 && !rc) rc = COL_FAIL(e, "%s: write failed: %s", path, strerror(errno));
+    if (rc) remove(path);
     return rc;
 }
 

@@ -77,7 +77,8 @@ int colr_draw_discs(colr_ctx *c, const colr_discs *d, const colr_view *v, const 
 
 /* ---------- files (render/png.c) ---------- */
 
-/* Write im as an 8-bit RGB PNG with tEXt chunks (key, value pairs; n of them). */
+/* Write im as an 8-bit RGB PNG with tEXt chunks (key, value pairs; n of them) to path, exactly (the caller
+ * names a .part and renames it: sim/outfile.h's rules are the application's). A failure removes path. */
 int colr_png_write(const char *path, const colr_image *im, const char *const *keys, const char *const *values,
                    int n, col_err *e);
 /* Read an 8-bit RGB or RGBA PNG (tests and analysis). */
@@ -117,10 +118,10 @@ typedef struct colr_mp4 colr_mp4;
 int colr_mp4_open(colr_mp4 **m, const char *path, int w, int h, int fps, int crf, const char *preset, col_err *e);
 /* Append one frame (its size must be the movie's). */
 int colr_mp4_add(colr_mp4 *m, const colr_image *im, col_err *e);
-/* Drain the encoder, write the trailer (faststart moves the index to the front), rename the movie from
- * PATH.part (where it is written) to PATH, and free. A failure leaves an earlier PATH as it was. */
+/* Drain the encoder, write the trailer (faststart moves the index to the front) and free. The movie is written
+ * to path as given (the caller's .part); a failure removes it. */
 int colr_mp4_close(colr_mp4 *m, col_err *e);
-/* Free without finishing: PATH.part is removed and an earlier PATH stays (NULL is harmless). */
+/* Free without finishing: the unfinished file is removed (NULL is harmless). */
 void colr_mp4_abort(colr_mp4 *m);
 
 #ifdef __cplusplus

@@ -86,7 +86,7 @@ check "a finished run joined with its restart from frame $k is the run again ($m
 
 "$colony" run "$tmp/run.ini" --set run.seed=4 --set run.t_end=1 -o "$tmp/other.h5" -q 2>/dev/null
 cp "$tmp/joined.h5" "$tmp/keep.h5"
-"$colony" join "$tmp/p1.h5" "$tmp/other.h5" -o "$tmp/joined.h5" 2>"$tmp/bad.err"
+"$colony" join "$tmp/p1.h5" "$tmp/other.h5" -o "$tmp/joined.h5" --force 2>"$tmp/bad.err"
 st=$?
 check "parts of different runs: exit 1 naming why ($(head -c 160 "$tmp/bad.err"))" \
   "[ $st -eq 1 ] && grep -q 'not a continuation' '$tmp/bad.err'"

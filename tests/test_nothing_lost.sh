@@ -19,15 +19,15 @@ intact() { cmp -s "$tmp/run.h5" "$tmp/run.copy" && cmp -s "$tmp/s.ini" "$tmp/s.c
 
 # -o naming an input (the same path, or a symlink to it)
 "$colony" run "$tmp/s.ini" -o "$tmp/s.ini" -q 2>"$tmp/e"; st=$?
-check "run -o SCENE: exit 2, '$(cat "$tmp/e")'" "[ $st -eq 2 ] && grep -q 'must not be an input' '$tmp/e' && intact"
+check "run -o SCENE: exit 2, '$(cat "$tmp/e")'" "[ $st -eq 2 ] && grep -q 'is an input' '$tmp/e' && intact"
 ln -sf "$tmp/run.h5" "$tmp/alias.mp4"
 ln -sf "$tmp/run.h5" "$tmp/alias.png"
 "$colony" render "$tmp/run.h5" -o "$tmp/alias.png" 2>"$tmp/e"; st=$?
-check "render -o RUN (a symlink to it named .png): exit 2, '$(cat "$tmp/e")'" "[ $st -eq 2 ] && grep -q 'must not be an input' '$tmp/e' && intact"
+check "render -o RUN (a symlink to it named .png): exit 2, '$(cat "$tmp/e")'" "[ $st -eq 2 ] && grep -q 'is an input' '$tmp/e' && intact"
 "$colony" movie "$tmp/run.h5" -o "$tmp/alias.mp4" 2>"$tmp/e"; st=$?
-check "movie -o RUN (a symlink named .mp4): exit 2" "[ $st -eq 2 ] && grep -q 'must not be an input' '$tmp/e' && intact"
+check "movie -o RUN (a symlink named .mp4): exit 2" "[ $st -eq 2 ] && grep -q 'is an input' '$tmp/e' && intact"
 "$colony" panel "$tmp/run.h5" -o "$tmp/alias.png" 2>"$tmp/e"; st=$?
-check "panel -o RUN (a symlink named .png): exit 2" "[ $st -eq 2 ] && grep -q 'must not be an input' '$tmp/e' && intact"
+check "panel -o RUN (a symlink named .png): exit 2" "[ $st -eq 2 ] && grep -q 'is an input' '$tmp/e' && intact"
 rm -f "$tmp/alias.mp4" "$tmp/alias.png"
 "$colony" render "$tmp/run.h5" -o "$tmp/x.jpg" 2>"$tmp/e"; st=$?
 check "render -o x.jpg: exit 2, nothing written ('$(head -c 100 "$tmp/e")')" "[ $st -eq 2 ] && [ ! -e '$tmp/x.jpg' ] && grep -q 'ending in .png' '$tmp/e'"
@@ -87,15 +87,64 @@ check "a restart of a run killed before its first frame: exit 2, it says there i
 check "... and a fresh run to the same output replaces it without --force, and says so" \
   "[ $st -eq 0 ] && grep -q 'replaced .*early.h5.part' '$tmp/e' && [ ! -e '$tmp/early.h5.part' ] && h5dump -H '$tmp/early.h5' >/dev/null 2>&1"
 
-# the sidecars beside -o: a user's own OUT.xmf is never replaced (a warning; the run is done, exit 0), colony's is
+# the sidecars beside -o: a user's own OUT.xmf is never replaced (refused before the run, exit 2), colony's is
 echo "my notes" > "$tmp/side.xmf"
 "$colony" run "$tmp/s.ini" -o "$tmp/side.h5" -q 2>"$tmp/e"; st=$?
-check "a user's OUT.xmf beside -o stays as it was (exit $st, a warning naming it)" \
-  "[ $st -eq 0 ] && [ \"\$(cat '$tmp/side.xmf')\" = 'my notes' ] && grep -q 'warning: .*side.xmf exists and is not colony' '$tmp/e'"
+check "a user's OUT.xmf beside -o: refused before anything runs (exit $st: $(cat "$tmp/e")), the file as it was" \
+  "[ $st -eq 2 ] && [ \"\$(cat '$tmp/side.xmf')\" = 'my notes' ] && grep -q 'side.xmf exists and is not colony' '$tmp/e' && [ ! -e '$tmp/side.h5' ]"
+echo "my data" > "$tmp/side.xmf.hdf5"; rm -f "$tmp/side.xmf"
+"$colony" run "$tmp/s.ini" -o "$tmp/side.h5" -q 2>"$tmp/e"; st=$?
+check "a user's OUT.xmf.hdf5 with no XMF: refused likewise (exit $st)" \
+  "[ $st -eq 2 ] && [ \"\$(cat '$tmp/side.xmf.hdf5')\" = 'my data' ] && grep -q 'side.xmf.hdf5 exists' '$tmp/e'"
+rm -f "$tmp/side.xmf.hdf5"
 rm -f "$tmp/side.xmf"
 "$colony" run "$tmp/s.ini" -o "$tmp/side.h5" -q --force 2>/dev/null
 "$colony" run "$tmp/s.ini" -o "$tmp/side.h5" -q --force 2>"$tmp/e"; st=$?
 check "... and colony's own is rewritten by the next run, silently" "[ $st -eq 0 ] && [ ! -s '$tmp/e' ] && grep -q 'colony:' '$tmp/side.xmf'"
+
+# every output under the same rules (sim/outfile.h): a file in the way that is not colony's of that kind is refused
+# without --force, before anything is written; colony's own picture or movie is made again; never an input
+echo "not a picture" > "$tmp/mine.png"; echo "not a movie" > "$tmp/mine.mp4"; echo "my table" > "$tmp/mine.xyz"
+"$colony" render "$tmp/run.h5" -o "$tmp/mine.png" 2>"$tmp/e"; st=$?
+check "render -o over a user's file: exit 2 ($(cat "$tmp/e")), the file as it was" \
+  "[ $st -eq 2 ] && grep -q 'is not colony' '$tmp/e' && [ \"\$(cat '$tmp/mine.png')\" = 'not a picture' ] && intact"
+"$colony" render "$tmp/run.h5" -o "$tmp/mine.png" --force 2>/dev/null; st=$?
+check "... with --force it is replaced by a PNG" "[ $st -eq 0 ] && head -c 4 '$tmp/mine.png' | grep -q PNG"
+"$colony" render "$tmp/run.h5" -o "$tmp/mine.png" --color type 2>/dev/null; st=$?
+check "... and that colony PNG is made again without --force" "[ $st -eq 0 ] && [ -z \"\$(ls '$tmp' | grep '\\.part$')\" ]"
+"$colony" movie "$tmp/run.h5" -o "$tmp/mine.mp4" --size 64x64 2>"$tmp/e"; st=$?
+check "movie -o over a user's file: exit 2, the file as it was" \
+  "[ $st -eq 2 ] && grep -q 'is not colony' '$tmp/e' && [ \"\$(cat '$tmp/mine.mp4')\" = 'not a movie' ]"
+"$colony" movie "$tmp/run.h5" -o "$tmp/old.mp4" --size 64x64 2>"$tmp/e"; st=$?
+check "movie -o over colony's own movie: made again (exit $st)" "[ $st -eq 0 ] && ffprobe -v error '$tmp/old.mp4'"
+cp "$tmp/old.mp4" "$tmp/mp4.copy"
+"$colony" panel "$tmp/run.h5" -o "$tmp/mine.png" --force 2>/dev/null
+echo "not a picture" > "$tmp/mine2.png"
+"$colony" panel "$tmp/run.h5" -o "$tmp/mine2.png" 2>"$tmp/e"; st=$?
+check "panel -o over a user's file: exit 2, the file as it was" "[ $st -eq 2 ] && [ \"\$(cat '$tmp/mine2.png')\" = 'not a picture' ]"
+"$colony" export "$tmp/run.h5" --format extxyz -o "$tmp/mine.xyz" 2>"$tmp/e"; st=$?
+check "export -o over an existing file: exit 2 ($(cat "$tmp/e")), the file as it was" \
+  "[ $st -eq 2 ] && grep -q 'give --force' '$tmp/e' && [ \"\$(cat '$tmp/mine.xyz')\" = 'my table' ]"
+"$colony" export "$tmp/run.h5" --format extxyz -o "$tmp/mine.xyz" --force 2>/dev/null; st=$?
+check "... with --force it is replaced" "[ $st -eq 0 ] && head -1 '$tmp/mine.xyz' | grep -q '^[0-9]'"
+cp "$tmp/run.h5" "$tmp/sib.hdf5"
+"$colony" export "$tmp/sib.hdf5" --format xdmf -o "$tmp/sib" --force 2>"$tmp/e"; st=$?
+check "export --format xdmf -o STEM whose companion STEM.hdf5 is the input: exit 2 even with --force, the input intact" \
+  "[ $st -eq 2 ] && grep -q 'is an input' '$tmp/e' && cmp -s '$tmp/sib.hdf5' '$tmp/run.copy' && [ ! -e '$tmp/sib' ]"
+"$colony" join "$tmp/run.h5" -o "$tmp/mine.xyz" 2>"$tmp/e"; st=$?
+check "join -o over an existing file: exit 2, the file as it was" "[ $st -eq 2 ] && head -1 '$tmp/mine.xyz' | grep -q '^[0-9]'"
+mkdir -p "$tmp/frames_in_way" && echo "mine" > "$tmp/frames_in_way/frame_00000.png"
+"$colony" run "$tmp/s.ini" --no-output --frames "$tmp/frames_in_way" --size 64 -q 2>"$tmp/e"; st=$?
+check "run --frames DIR with a user's frame_00000.png: exit 2 naming it, the file as it was" \
+  "[ $st -eq 2 ] && grep -q 'frame_00000.png exists and is not colony' '$tmp/e' && [ \"\$(cat '$tmp/frames_in_way/frame_00000.png')\" = mine ]"
+# no fixed path buffer: a 1,500-byte path (PATH_MAX is 4096) is written where asked, not cut
+long=$tmp; for k in 1 2 3 4 5 6; do long=$long/$(printf 'd%.0s' $(seq 240)); done
+mkdir -p "$long"
+"$colony" render "$tmp/run.h5" -o "$long/pic.png" 2>"$tmp/e"; st=$?
+"$colony" run "$tmp/s.ini" -o "$long/run.h5" -q 2>>"$tmp/e"; st2=$?
+check "render and run to a ${#long}-byte folder: both written there (exit $st, $st2)" \
+  "[ $st -eq 0 ] && [ $st2 -eq 0 ] && [ -s '$long/pic.png' ] && [ -s '$long/run.h5' ] && [ -s '$long/run.xmf' ]"
+rm -rf "$tmp/dddd"* "$tmp/d"*[d]
 
 # a full disk
 if [ "$(id -u)" -ne 0 ] || ! mkdir -p "$tmp/full" || ! mount -t tmpfs -o size=1m tmpfs "$tmp/full" 2>/dev/null; then

@@ -45,6 +45,8 @@ check "the companion's datasets are views ($views virtual: all but /connectivity
 out=$($py meshio_check.py joined.h5 joined.xmf 2>&1); st2=$?
 check "colony join writes joined.xmf, read exactly by meshio ($out)" "[ $st -eq 0 ] && [ $st2 -eq 0 ] && [ -s joined.xmf.hdf5 ]"
 "$colony" join run.h5 cont.h5 -o joined.xmf 2>/dev/null
+check "join -o X.xmf over colony's own XDMF of that name: refused without --force (it is not data)" "[ \$? -eq 2 ] && grep -q Xdmf joined.xmf"
+"$colony" join run.h5 cont.h5 -o joined.xmf --force 2>/dev/null
 check "a joined file named X.xmf stays HDF5 (its XDMF is X.xmf.xmf)" \
   "$py -c \"import h5py; h5py.File('joined.xmf', 'r')['frames/time']\" && [ -s joined.xmf.xmf ]"
 "$colony" join run.h5 cont.h5 -o joined2.h5 --no-xdmf 2>/dev/null

@@ -723,10 +723,11 @@ void colony_sweep_execute(const colony_sweep *sw, int j, const char *dir, int re
     outcome_of(p.run, stop, r);
     r->wall_s = wall;
     /* NAME.xmf beside it, as colony run writes one (ParaView, meshio); a failure to is said, not fatal */
-    char xmf[4200];
+    char *xmf = NULL;
     col_err xe = {0};
-    if (colony_xdmf_beside(p.run, xmf, sizeof xmf, &xe) && !note[0])
-        snprintf(note, sizeof note, "no %.40s: %.120s; ", base_name_of(xmf), xe.msg);
+    if (colony_xdmf_beside(p.run, 0, &xmf, &xe) && !note[0])
+        snprintf(note, sizeof note, "no %.40s: %.120s; ", xmf ? base_name_of(xmf) : "XDMF", xe.msg);
+    free(xmf);
     if (note[0]) {
         char m[sizeof r->message];
         snprintf(m, sizeof m, "%s%.270s", note, r->message);
@@ -753,11 +754,21 @@ static void csv_field(FILE *f, const char *s)
 
 int colony_sweep_write_manifest(const colony_sweep *sw, const char *dir, col_err *e)
 {
-    char path[4096], tmp[4200];
-    snprintf(path, sizeof path, "%s/manifest.csv", dir);
-    snprintf(tmp, sizeof tmp, "%s/.manifest.csv.tmp", dir);
+    /* the sweep's own file in its folder: replaced at every update, as manifest.csv.part renamed when complete */
+    char *path = col_str_cat(dir, "/manifest.csv");
+    col_out o;
+    if (!path || col_out_begin(&o, path, e)) {
+        free(path);
+        return COL_FAIL(e, "out of memory");
+    }
+    free(path);
+    const char *tmp = o.part;
     FILE *f = fopen(tmp, "w");
-    if (!f) return COL_FAIL(e, "cannot write %s: %s", tmp, strerror(errno));
+    if (!f) {
+        COL_FAIL(e, "cannot write %s: %s", tmp, strerror(errno));
+        col_out_abort(&o);
+        return -1;
+    }
     for (int q = 0; q < sw->ngrid; q++) fprintf(f, "%s,", sw->grid[q].key);
     fprintf(f, "seed,file,status,exit,wall[s],t[t*],cells,size[chi],message\n");
     for (int j = 0; j < sw->njobs; j++) {
@@ -780,11 +791,11 @@ int colony_sweep_write_manifest(const colony_sweep *sw, const char *dir, col_err
     }
     const int werr = ferror(f) | (fflush(f) != 0) | (fsync(fileno(f)) != 0);
     if (fclose(f) != 0 || werr) {
-        remove(tmp);
-        return COL_FAIL(e, "cannot write %s: %s", tmp, strerror(errno));
+        COL_FAIL(e, "cannot write %s: %s", tmp, strerror(errno));
+        col_out_abort(&o);
+        return -1;
     }
-    if (rename(tmp, path) != 0) return COL_FAIL(e, "cannot rename %s to %s: %s", tmp, path, strerror(errno));
-    return 0;
+    return col_out_commit(&o, e);
 }
 
 /* ---------- order and progress ---------- */
