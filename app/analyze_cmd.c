@@ -393,14 +393,11 @@ int colony_cmd_analyze(int argc, char **argv)
         static const char *const bn[] = {"/profiles/lo", "/profiles/hi", "/profiles/count", "/profiles/overlap",
                                          "/profiles/velocity", "/profiles/sigma_xx", "/profiles/sigma_xy",
                                          "/profiles/sigma_yy", "/profiles/pressure"};
-        static const char *const on[] = {"/profiles/offset"};
-        static const size_t bw[] = {1, 1, 1, 1, 1, 1, 1, 1, 1}, ow[] = {1};
+        static const size_t bw[] = {1, 1, 1, 1, 1, 1, 1, 1, 1};
         double *bv[9] = {NULL}, *po = NULL;
         size_t np = 0, nb = 0;
-        char what_off[1100];
-        snprintf(what_off, sizeof what_off, "%s:/profiles/offset", run);
-        int bad = col_h5_read_table(run, bn, bw, 9, 0x1f8u, bv, &nb, &e) || col_h5_read_table(run, on, ow, 1, 0, &po, &np, &e) ||
-                  col_offsets_check(po, np, nb, what_off, &e);
+        int bad = col_h5_read_table(run, bn, bw, 9, 0x1f8u, bv, &nb, &e) ||
+                  col_h5_read_offsets(run, "/profiles/offset", nb, &po, &np, &e);
         double *lo = bv[0], *hi = bv[1], *cnt = bv[2], *ov = bv[3], *ve = bv[4], *sxx = bv[5], *sxy = bv[6], *syy = bv[7],
                *pr = bv[8];
         long K = frame < 0 ? (long)np - 1 + frame : frame;

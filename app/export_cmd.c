@@ -182,9 +182,8 @@ int colony_cmd_export(int argc, char **argv)
     }
     col_err e = {0};
     col_h5_reader *rd = NULL;
-    double *steps = NULL;
-    size_t nsteps = 0, width = 0;
-    if (col_h5_reader_open(&rd, run, &e) || col_h5_read_dataset(run, "/frames/step", &steps, &nsteps, &width, &e)) {
+    double *steps = NULL; /* the steps come from the reader's checked index */
+    if (col_h5_reader_open(&rd, run, &e)) {
         col_err_print(&e, "colony export");
         col_h5_reader_close(rd);
         return 2;
@@ -227,7 +226,10 @@ int colony_cmd_export(int argc, char **argv)
             break;
         }
         if (format == 0) extxyz_frame(f, &fr);
-        else dump_frame(f, &fr, k < nsteps ? (long long)steps[k] : (long long)k);
+        else {
+            const long long st = col_h5_reader_step(rd, k);
+            dump_frame(f, &fr, st >= 0 ? st : (long long)k);
+        }
         col_frame_free(&fr);
         written++;
         if (ferror(f)) rc = COL_FAIL(&e, "cannot write %s", part);

@@ -102,6 +102,13 @@ typedef struct col_h5_reader col_h5_reader;
 int col_h5_reader_open(col_h5_reader **r, const char *path, col_err *e);
 /* Complete frames of the run (0 for r NULL). */
 size_t col_h5_reader_nframes(const col_h5_reader *r);
+/* The frame index, checked at open: nframes times (finite, never decreasing); offsets k = 0..nframes (from 0,
+ * never decreasing, within rows, the rows of every /cells dataset); the step of frame k (whole, never
+ * decreasing; -1 when the file stores none). */
+const double *col_h5_reader_times(const col_h5_reader *r);
+long long col_h5_reader_offset(const col_h5_reader *r, size_t k);
+long long col_h5_reader_step(const col_h5_reader *r, size_t k);
+unsigned long long col_h5_reader_rows(const col_h5_reader *r);
 /* Frame k (k < 0 counts from the end: -1 is the last) into fr, which the caller frees (col_frame_free). */
 int col_h5_reader_frame(col_h5_reader *r, long k, col_frame *fr, col_err *e);
 /* Close the file and free r (NULL is harmless). */
@@ -116,6 +123,8 @@ int col_h5_read_table(const char *path, const char *const *names, const size_t *
 /* n offsets (as doubles) into a table of rows rows: integers from 0, never decreasing, at most rows;
  * what names them in the message. */
 int col_offsets_check(const double *off, size_t n, size_t rows, const char *what, col_err *e);
+/* An offsets dataset (rank 1) into a table of rows rows, read and checked (col_offsets_check): /profiles/offset. */
+int col_h5_read_offsets(const char *path, const char *name, size_t rows, double **off, size_t *n, col_err *e);
 /* The times of all frames, malloc'ed. */
 int col_h5_frames(const char *path, double **times, size_t *n, col_err *e);
 

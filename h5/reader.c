@@ -24,6 +24,7 @@ struct col_h5_reader {
     size_t nt;              /* complete frames */
     double *times;          /* /frames/time */
     int64_t *off;           /* /frames/offset: nt + 1 entries used */
+    double *steps;          /* /frames/step (NULL in a file without one): nt entries used */
     hid_t cells[NFRAME];    /* the /cells dataset of each field (COL_CF_*), H5I_INVALID_HID where the run has none */
     hsize_t rows;           /* the fewest rows of them: a frame's must lie below */
     col_frame par;          /* the run's parameters (theta1, theta2, width, beta, channel, scene) */
@@ -80,6 +81,18 @@ static int reader_load(col_h5_reader *r, col_err *e)
                                "(a damaged file)", r->path, k, (long long)r->off[k], k ? " after " : "",
                             (long long)(k ? r->off[k - 1] : 0));
     r->nt = nt;
+    if (col_h5i_exists(fo, "/frames/step")) { /* each frame's step: whole numbers from 0, never decreasing */
+        size_t ns = 0, w = 0;
+        COL_TRY(e, col_h5i_read_all(fo, "/frames/step", H5T_NATIVE_DOUBLE, sizeof(double), &ns, &w, (void **)&r->steps, e));
+        if (w != 1 || ns < nt)
+            return COL_FAIL(e, "%s: /frames/step has %zu rows of %zu values, expected %zu of 1 (a damaged file)", r->path,
+                            ns, w, nt);
+        for (size_t k = 0; k < nt; k++)
+            if (!(r->steps[k] >= 0 && r->steps[k] <= 9e15 && r->steps[k] == floor(r->steps[k])) ||
+                (k && r->steps[k] < r->steps[k - 1]))
+                return COL_FAIL(e, "%s: /frames/step[%zu] = %g: steps must be whole numbers from 0 that never decrease "
+                                   "(a damaged file)", r->path, k, r->steps[k]);
+    }
     for (int q = 0; q < NFRAME; q++) {
         if (ALL_FIELDS[q] < 0) continue; /* not a frame's */
         const char *p = col_h5i_specs[D_CELL + q].path;
@@ -150,6 +163,14 @@ size_t col_h5_reader_nframes(const col_h5_reader *r)
     return r ? r->nt : 0;
 }
 
+const double *col_h5_reader_times(const col_h5_reader *r) { return r->times; }
+
+long long col_h5_reader_offset(const col_h5_reader *r, size_t k) { return (long long)r->off[k]; }
+
+long long col_h5_reader_step(const col_h5_reader *r, size_t k) { return r->steps ? (long long)r->steps[k] : -1; }
+
+unsigned long long col_h5_reader_rows(const col_h5_reader *r) { return (unsigned long long)r->rows; }
+
 /* The rows of frame fr->index of every cell dataset the run has, into b[COL_CF_*] (malloc'ed). */
 static int read_cells(col_h5_reader *r, hsize_t o0, hsize_t n, void **b, col_err *e)
 {
@@ -214,6 +235,7 @@ void col_h5_reader_close(col_h5_reader *r)
     if (r->file >= 0) H5Fclose(r->file);
     free(r->times);
     free(r->off);
+    free(r->steps);
     free(r->par.scene);
     free(r->path);
     free(r);
@@ -312,6 +334,23 @@ int col_offsets_check(const double *off, size_t n, size_t rows, const char *what
         if (!(off[k] == floor(off[k]) && off[k] >= prev && off[k] <= (double)rows && (k || off[0] == 0)))
             return COL_FAIL(e, "%s[%zu] = %g: offsets must start at 0, not decrease, and stay within the %zu rows they index",
                             what, k, off[k], rows);
+    }
+    return 0;
+}
+
+int col_h5_read_offsets(const char *path, const char *name, size_t rows, double **off, size_t *n, col_err *e)
+{
+    const size_t w1[1] = {1};
+    const char *const names[1] = {name};
+    COL_TRY(e, col_h5_read_table(path, names, w1, 1, 0, off, n, e));
+    const size_t l = strlen(path) + strlen(name) + 2;
+    char *what = malloc(l);
+    if (what) snprintf(what, l, "%s:%s", path, name);
+    const int bad = col_offsets_check(*off, *n, rows, what ? what : name, e);
+    free(what);
+    if (bad) {
+        free(*off), *off = NULL, *n = 0;
+        return col_err_push(e, __func__, __LINE__);
     }
     return 0;
 }

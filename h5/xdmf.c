@@ -72,14 +72,20 @@ static const char *base_name(const char *p)
 
 int col_h5_write_xdmf(const char *run, const char *xmf, col_err *e)
 {
-    double *times = NULL, *off = NULL;
-    size_t nt = 0, noff = 0, w = 0;
-    COL_TRY(e, col_h5_read_dataset(run, "/frames/time", &times, &nt, &w, e));
-    if (col_h5_read_dataset(run, "/frames/offset", &off, &noff, &w, e)) {
-        free(times);
-        return col_err_push(e, __func__, __LINE__);
+    /* the frame index as every reader reads it, checked once (h5/reader.c): complete frames, finite times, offsets
+     * from 0 never decreasing and within the rows */
+    col_h5_reader *rd = NULL;
+    COL_TRY(e, col_h5_reader_open(&rd, run, e));
+    const size_t nt = col_h5_reader_nframes(rd);
+    double *times = malloc((nt ? nt : 1) * sizeof *times), *off = malloc((nt + 1) * sizeof *off);
+    if (!times || !off) {
+        free(times), free(off);
+        col_h5_reader_close(rd);
+        return COL_FAIL(e, "out of memory");
     }
-    if (noff < nt + 1) nt = noff ? noff - 1 : 0; /* complete frames only */
+    for (size_t k = 0; k < nt; k++) times[k] = col_h5_reader_times(rd)[k];
+    for (size_t k = 0; k <= nt; k++) off[k] = (double)col_h5_reader_offset(rd, k);
+    col_h5_reader_close(rd);
     int rc = 0;
     hid_t f = H5I_INVALID_HID, side = H5I_INVALID_HID;
     FILE *x = NULL;
@@ -122,14 +128,8 @@ int col_h5_write_xdmf(const char *run, const char *xmf, col_err *e)
         rc = COL_FAIL(e, "%s: no /cells/position or /cells/radius: not a colony run", run);
         goto done;
     }
-    for (size_t k = 0; k < nt; k++) {
-        if (!(off[k] >= 0 && off[k + 1] >= off[k] && off[k + 1] <= (double)rows)) {
-            rc = COL_FAIL(e, "%s: /frames/offset[%zu..%zu] = %g, %g: not rows of /cells (%llu)", run, k, k + 1, off[k],
-                          off[k + 1], (unsigned long long)rows);
-            goto done;
-        }
+    for (size_t k = 0; k < nt; k++) /* within rows: checked by the reader */
         if ((hsize_t)(off[k + 1] - off[k]) > maxn) maxn = (hsize_t)(off[k + 1] - off[k]);
-    }
     /* the companion: a connectivity 0..maxn-1 (a point a vertex), then a group of views a frame */
     h5op op = {0};
     hid_t fcpl = H5I_INVALID_HID, sp = H5I_INVALID_HID, d = H5I_INVALID_HID;

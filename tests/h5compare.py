@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """Exact comparison of two colony HDF5 files: every group, dataset (shape, dtype, values; NaN equal to
 NaN) and attribute. Exit 0 when identical, 1 at the first difference (printed). h5diff is not enough:
-it reports datasets of different shapes as 'not comparable' yet can exit 0."""
+it reports datasets of different shapes as 'not comparable' yet can exit 0.
+usage: h5compare.py A.h5 B.h5 [--ignore-attr NAME]...  (attributes of that name are not compared)"""
 import sys
 
 import h5py
@@ -17,7 +18,7 @@ def same(a, b):
     return bool(np.array_equal(a, b))
 
 
-def compare(fa, fb):
+def compare(fa, fb, ignore=()):
     names_a, names_b = [], []
     fa.visit(names_a.append)
     fb.visit(names_b.append)
@@ -25,9 +26,9 @@ def compare(fa, fb):
         return "object lists differ: %s" % sorted(set(names_a) ^ set(names_b))
     for name in [""] + names_a:
         oa, ob = (fa[name], fb[name]) if name else (fa, fb)
-        if sorted(oa.attrs) != sorted(ob.attrs):
+        if sorted(set(oa.attrs) - set(ignore)) != sorted(set(ob.attrs) - set(ignore)):
             return "/%s: attribute lists differ" % name
-        for k in oa.attrs:
+        for k in set(oa.attrs) - set(ignore):
             if not same(oa.attrs[k], ob.attrs[k]):
                 return "/%s: attribute %s differs" % (name, k)
         if isinstance(oa, h5py.Dataset) and not same(oa[()], ob[()]):
@@ -36,8 +37,11 @@ def compare(fa, fb):
 
 
 if __name__ == "__main__":
-    with h5py.File(sys.argv[1], "r") as fa, h5py.File(sys.argv[2], "r") as fb:
-        diff = compare(fa, fb)
+    args = sys.argv[1:]
+    ignore = [args[i + 1] for i, a in enumerate(args[:-1]) if a == "--ignore-attr"]
+    files = [a for i, a in enumerate(args) if a != "--ignore-attr" and (i == 0 or args[i - 1] != "--ignore-attr")]
+    with h5py.File(files[0], "r") as fa, h5py.File(files[1], "r") as fb:
+        diff = compare(fa, fb, ignore)
     if diff:
         print(diff)
         sys.exit(1)

@@ -295,8 +295,7 @@ static void read_tables(const char *path)
     /* the tables colony analyze reads, and the ring and profile analyses on them */
     static const char *const sn[] = {"/series/time", "/series/R", "/series/area"}, *const dn[] = {
         "/divisions/time", "/divisions/id", "/divisions/parent", "/divisions/position"};
-    static const char *const bn[] = {"/profiles/lo", "/profiles/hi", "/profiles/count", "/profiles/overlap"},
-                             *const on[] = {"/profiles/offset"};
+    static const char *const bn[] = {"/profiles/lo", "/profiles/hi", "/profiles/count", "/profiles/overlap"};
     static const size_t w1[] = {1, 1, 1, 1}, dw[] = {1, 1, 1, 2};
     double *sv[3], *dv[4], *bv[4], *po[1];
     size_t ns = 0, nd = 0, nb = 0, np = 0;
@@ -307,8 +306,8 @@ static void read_tables(const char *path)
         (void)col_rings_cycle_time(&(col_division_log){nd, dv[0], dv[1], dv[2], dv[3]}, sv[0], sv[1], ns, 5, &rg, &e);
     }
     if (col_h5_read_table(path, bn, w1, 4, 0x8u, bv, &nb, &e) == 0) {
-        if (col_h5_read_table(path, on, w1, 1, 0, po, &np, &e) == 0) {
-            if (col_offsets_check(po[0], np, nb, "/profiles/offset", &e) == 0 && np >= 2) {
+        if (col_h5_read_offsets(path, "/profiles/offset", nb, &po[0], &np, &e) == 0) {
+            if (np >= 2) {
                 col_frame fr;
                 if (col_h5_read_frame(path, 0, &fr, &e) == 0) {
                     const size_t b0 = (size_t)po[0][0];
