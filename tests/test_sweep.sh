@@ -120,6 +120,16 @@ timeout 60 "$colony" sweep big.sweep -o big --dry-run > big.out 2> big.err; st=$
 t1=$(date +%s.%N)
 secs=$(/usr/bin/python3 -c "print(round($t1 - $t0, 2))")
 check "1e5 runs planned in $secs s (under 20 s; exit $st)" "[ $st -eq 0 ] && /usr/bin/python3 -c 'import sys; sys.exit(0 if $secs < 20 else 1)'"
+# ... and the same 1e5 as [sweep] seeds, whose check that no two are one number ("7", "07") was pairwise and ran
+# again at every continuation line (59 s; measured 2.1 s now)
+/usr/bin/python3 -c "
+v = [str(i) for i in range(1, 100001)]
+print('[sweep]\nscene = s.ini\nseeds = ' + ',\n    '.join(', '.join(v[k:k + 10]) for k in range(0, len(v), 10)))" > bigseeds.sweep
+t0=$(date +%s.%N)
+timeout 60 "$colony" sweep bigseeds.sweep -o bigseeds --dry-run > bigseeds.out 2> bigseeds.err; st=$?
+t1=$(date +%s.%N)
+secs=$(/usr/bin/python3 -c "print(round($t1 - $t0, 2))")
+check "1e5 seeds planned in $secs s (under 20 s; exit $st)" "[ $st -eq 0 ] && /usr/bin/python3 -c 'import sys; sys.exit(0 if $secs < 20 else 1)'"
 
 # a sweep file's path too long for its buffer is refused (cut to fit, it named another file)
 deep=$(/usr/bin/python3 -c "print('/'.join(c * 200 for c in 'abcdef'))")

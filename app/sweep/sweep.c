@@ -235,17 +235,16 @@ static int handler(void *user, const char *section, const char *name, const char
             if (c->seeds_line && !more) return fail_at(c, c->line, "[sweep] seeds: given twice%s%s", "", "");
             if (!more) c->seeds_line = c->line;
             snprintf(c->last_key, sizeof c->last_key, "sweep.seeds");
+            const int before = sw->nseeds;
             if (split_list(c, "[sweep] seeds", value, &sw->seeds, &sw->nseeds)) return 0;
-            unsigned long long v[2];
-            for (int q = 0; q < sw->nseeds; q++) {
+            /* each new value a number (a continuation line adds to the list; two that are one number are found
+             * once the file is read, colony_sweep_load) */
+            for (int q = before; q < sw->nseeds; q++) {
                 char *end;
                 errno = 0;
-                v[0] = strtoull(sw->seeds[q], &end, 10);
+                (void)strtoull(sw->seeds[q], &end, 10);
                 if (*end || errno || sw->seeds[q][0] == '-')
                     return fail_at(c, c->line, "[sweep] seeds: '%s' is not a non-negative integer%s", sw->seeds[q], "");
-                for (int r = 0; r < q; r++)
-                    if ((v[1] = strtoull(sw->seeds[r], NULL, 10)) == v[0])
-                        return fail_at(c, c->line, "[sweep] seeds: '%s' and '%s' are the same seed", sw->seeds[r], sw->seeds[q]);
             }
             return 1;
         }
@@ -456,6 +455,26 @@ int colony_sweep_load(colony_sweep *sw, const char *path, col_err *e)
                 e->status = 2;
                 return -1;
             }
+    if (sw->nseeds > 1) { /* two seeds equal as numbers ("7", "07") are one: among their canonical forms, sorted */
+        char (*canon)[24] = malloc((size_t)sw->nseeds * sizeof *canon);
+        const char **cv = malloc((size_t)sw->nseeds * sizeof *cv);
+        int i = 0, j = 0, rep = -1;
+        if (canon && cv) {
+            for (int q = 0; q < sw->nseeds; q++) {
+                snprintf(canon[q], sizeof canon[q], "%llu", strtoull(sw->seeds[q], NULL, 10));
+                cv[q] = canon[q];
+            }
+            rep = first_repeat(cv, sw->nseeds, 0, &i, &j);
+        }
+        free(canon), free(cv);
+        if (rep < 0) return COL_FAIL(e, "out of memory");
+        if (rep) {
+            COL_FAIL(e, "%s:%d: [sweep] seeds: '%s' and '%s' are the same seed", path, c.seeds_line, sw->seeds[i],
+                     sw->seeds[j]);
+            e->status = 2;
+            return -1;
+        }
+    }
     if (sw->nseeds)
         for (int q = 0; q < sw->ngrid + sw->nset; q++) {
             const colony_sweep_key *k = q < sw->ngrid ? &sw->grid[q] : &sw->set[q - sw->ngrid];
