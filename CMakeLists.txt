@@ -16,11 +16,18 @@ add_compile_definitions(_GNU_SOURCE)
 include_directories(${CMAKE_SOURCE_DIR})
 # The libFuzzer harnesses of tests/fuzz (scripts/fuzz.sh configures them: CC=clang, -DCOLONY_FUZZ=ON): then
 # everything is built with AddressSanitizer, UBSan and the coverage the fuzzer follows
+# (COLONY_FUZZ_ASAN=OFF: UBSan alone, for fast campaigns whose crashes are then replayed under AddressSanitizer)
 option(COLONY_FUZZ "build the libFuzzer harnesses of tests/fuzz (needs clang)" OFF)
+option(COLONY_FUZZ_ASAN "with COLONY_FUZZ: AddressSanitizer too" ON)
 if(COLONY_FUZZ)
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+  if(COLONY_FUZZ_ASAN)
+    set(COLONY_SANITIZERS address,undefined)
+  else()
+    set(COLONY_SANITIZERS undefined)
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,${COLONY_SANITIZERS} -fno-sanitize-recover=undefined
                       -fno-omit-frame-pointer -g -Wno-missing-field-initializers)
-  add_link_options(-fsanitize=address,undefined)
+  add_link_options(-fsanitize=${COLONY_SANITIZERS})
 endif()
 # -O3 with -march=native would make results machine-specific; plain -O2 keeps one binary's bits reproducible
 set(CMAKE_C_FLAGS_RELEASE "-O2")
