@@ -8,6 +8,7 @@
 #include <omp.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 static col_err e;
 
@@ -387,8 +388,40 @@ static void init_tests(void)
     col_sim_free(&b2);
 }
 
+/* col_err_print of a failure that set no message: it says so (a bug report), never "error:  []" */
+static void error_tests(void)
+{
+    char path[] = "/tmp/test_core_err.XXXXXX";
+    const int fd = mkstemp(path);
+    fflush(stderr);
+    const int saved = dup(2);
+    if (fd < 0 || saved < 0 || dup2(fd, 2) < 0) {
+        CHECK(0, "errors: cannot redirect stderr");
+        return;
+    }
+    col_err e;
+    memset(&e, 0, sizeof e);
+    col_err_push(&e, "caller", 7);
+    col_err_print(&e, "colony");
+    COL_FAIL(&e, "a message");
+    col_err_print(&e, "colony");
+    fflush(stderr);
+    dup2(saved, 2);
+    close(saved);
+    char buf[1024] = "";
+    const ssize_t got = pread(fd, buf, sizeof buf - 1, 0);
+    buf[got > 0 ? got : 0] = 0;
+    close(fd);
+    unlink(path);
+    CHECK(strstr(buf, "colony: error: failed without saying why") && strstr(buf, "[caller:7"),
+          "errors: a failure without a message is reported as colony's bug, with where it was");
+    CHECK(strstr(buf, "colony: error: a message [error_tests:") != NULL, "errors: a message is printed with its chain");
+    CHECK(!strstr(buf, "error:  ["), "errors: never an empty message");
+}
+
 int main(void)
 {
+    error_tests();
     init_tests();
     pair_tests();
     neighbour_tests(COL_GEOM_FREE);
