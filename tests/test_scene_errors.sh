@@ -298,6 +298,11 @@ base >"$f"
 expect_fail absurd_theta1 "$f" "theta1 = 1e-300" "would not end" "steps" "wall_time" -- --set model.theta1=1e-300
 expect_fail absurd_theta2 "$f" "theta2 = 1e+300" "would not end" -- --set model.theta2=1e300
 expect_fail absurd_soft "$f" "theta2 = 1e-300" "cells" -- --set model.theta2=1e-300
+f="$DIR/absurd_medium.ini"
+cp "$(dirname "$0")/../scenes/ci_medium.ini" "$f"
+expect_fail absurd_beta_small "$f" "medium beta = 1e-300" "would not end" "steps" -- --set medium.beta=1e-300
+expect_fail absurd_beta_large "$f" "medium beta = 1e+300" "reaches none of its stop conditions" -- --set medium.beta=1e300
+f="$DIR/absurd.ini"
 rc_check() { "$BIN" run "$f" --set model.theta1=1e-300 --set run.wall_time=0.5 --no-output -q 2>/dev/null; echo $?; }
 rc=$(rc_check)
 [[ $rc -eq 75 ]] && report ok "absurd_with_wall_time: accepted and stopped by wall_time (exit 75)" || report fail "absurd_with_wall_time" "exit $rc, expected 75"
