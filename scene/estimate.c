@@ -96,7 +96,7 @@ static void key_of(const col_scene *sc, col_scene *k)
     *k = *sc;
     k->text = k->source = k->overrides = NULL;
     k->seed = 0;
-    memset(k->path, 0, sizeof k->path);
+    k->path = NULL;
 }
 
 static int estimate(const col_scene *sc, col_estimate *est, col_err *e);

@@ -775,6 +775,7 @@ static int load_text(col_scene *sc, const char *path, char *text, size_t len, ch
         free(text);
         free(sc->source);
         free(sc->overrides);
+        free(sc->path);
         memset(sc, 0, sizeof *sc); /* nothing left to free; col_scene_free() stays safe */
         return -1;
     }
@@ -786,13 +787,15 @@ static int load_text(col_scene *sc, const char *path, char *text, size_t len, ch
 int col_scene_load(col_scene *sc, const char *path, char *const *sets, int nsets, col_err *e)
 {
     memset(sc, 0, sizeof *sc);
-    if (strlen(path) >= sizeof sc->path) return COL_FAIL(e, "%.200s...: cannot open: path too long", path);
-    snprintf(sc->path, sizeof sc->path, "%s", path);
-    if (scene_defaults(sc, e) != 0) return -1;
+    if (!(sc->path = strdup(path))) return COL_FAIL(e, "out of memory");
     char why[1400];
     char *text = NULL;
     size_t len = 0;
-    if (read_file(path, &text, &len, why, sizeof why) != 0) return COL_FAIL(e, "%s", why);
+    if (scene_defaults(sc, e) != 0) return free(sc->path), sc->path = NULL, -1;
+    if (read_file(path, &text, &len, why, sizeof why) != 0) {
+        free(sc->path), sc->path = NULL;
+        return COL_FAIL(e, "%s", why);
+    }
     return load_text(sc, path, text, len, sets, nsets, e);
 }
 
@@ -800,16 +803,14 @@ int col_scene_load_text(col_scene *sc, const char *name, const char *text_in, co
                         int nsets, col_err *e)
 {
     memset(sc, 0, sizeof *sc);
-    if (strlen(name) >= sizeof sc->path) /* the name a run stores: cut, it would name another file */
-        return COL_FAIL(e, "%.200s...: the scene's name is longer than %zu characters", name, sizeof sc->path - 1);
-    snprintf(sc->path, sizeof sc->path, "%s", name);
-    if (scene_defaults(sc, e) != 0) return -1;
+    if (!(sc->path = strdup(name))) return COL_FAIL(e, "out of memory");
+    if (scene_defaults(sc, e) != 0) return free(sc->path), sc->path = NULL, -1;
     int nold = 0;
     for (const char *p = overrides; p && *p; p++) nold += *p == '\n' || p[1] == 0;
     char **all = calloc((size_t)(nold + nsets) + 1, sizeof *all);
     char *text = strdup(text_in), *ov = overrides ? strdup(overrides) : NULL;
     if (!all || !text || (overrides && !ov)) {
-        free(all), free(text), free(ov);
+        free(all), free(text), free(ov), free(sc->path), sc->path = NULL;
         return COL_FAIL(e, "out of memory");
     }
     int k = 0;
@@ -829,7 +830,8 @@ void col_scene_free(col_scene *sc)
     free(sc->text);
     free(sc->source);
     free(sc->overrides);
-    sc->text = sc->source = sc->overrides = NULL;
+    free(sc->path);
+    sc->text = sc->source = sc->overrides = sc->path = NULL;
 }
 
 /* Where key k of a loaded scene was given ("--set ...", "FILE:LINE" or "FILE"), found by parsing the

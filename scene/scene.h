@@ -15,7 +15,7 @@ extern "C" { /* C linkage for C++ programs that embed the library */
 enum { COL_INIT_DEFAULT = 0, COL_INIT_SINGLE = 1, COL_INIT_ROW = 2, COL_INIT_BLOCK = 3, COL_INIT_DISC = 4 };
 
 typedef struct col_scene {
-    char path[1024];        /* file it was read from */
+    char *path;             /* file it was read from, or the name it was loaded under (allocated) */
     char *text;             /* the file's full text followed by the --set overrides as comments (attribute) */
     char *source;           /* the file's text alone */
     char *overrides;        /* the --set overrides applied, one "section.key=value" per line */

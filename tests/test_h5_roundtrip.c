@@ -355,7 +355,9 @@ typedef struct kase {
 static void fill_scene(col_scene *sc, const kase *k)
 {
     memset(sc, 0, sizeof *sc);
-    snprintf(sc->path, sizeof sc->path, "tests/%s.scene", k->name);
+    static char path[256];
+    snprintf(path, sizeof path, "tests/%s.scene", k->name);
+    sc->path = path; /* the test's scene is not freed (col_scene_free): its texts are literals too */
     sc->text = k->channel ? "[model]\ntheta1 = 0.01\ntheta2 = 1\n[geometry]\ntype = channel\nwidth = 10\n"
                           : "[model]\ntheta1 = 0.01\ntheta2 = 1\n[geometry]\ntype = free\n";
     sc->theta1 = 0.01;
