@@ -1,6 +1,7 @@
 /* The public simulation handle (include/colony.h): a scene and the run driver's runner (api/run.c), so that a
  * program's run is `colony run`'s, cut into as many advances as it likes. */
 #include "api.h"
+#include "sim/outfile.h"
 #include "run.h"
 
 #include <math.h>
@@ -98,10 +99,15 @@ int colony_restart(colony_sim **out, const char *run, long frame, const colony_o
     COL_TRY(e, col_init(e));
     colony_sim *sim = calloc(1, sizeof *sim);
     if (!sim) return COL_FAIL(e, "out of memory");
-    char name[1100]; /* the scene's name in messages and in the continuation's file, as colony run --restart's */
-    snprintf(name, sizeof name, "%s[scene_source]", run);
-    if (o && o->scene_name) snprintf(name, sizeof name, "%s", o->scene_name);
-    if (col_scene_load_run(&sim->sc, run, name, o ? (char *const *)o->sets : NULL, o ? o->nsets : 0, e)) {
+    /* the scene's name in messages and in the continuation's file, as colony run --restart's */
+    char *name = o && o->scene_name ? strdup(o->scene_name) : col_str_cat(run, "[scene_source]");
+    if (!name) {
+        free(sim);
+        return COL_FAIL(e, "out of memory");
+    }
+    const int lrc = col_scene_load_run(&sim->sc, run, name, o ? (char *const *)o->sets : NULL, o ? o->nsets : 0, e);
+    free(name); /* the scene keeps its own copy */
+    if (lrc) {
         free(sim);
         if (!e->status) e->status = 2;
         return col_err_push(e, __func__, __LINE__);

@@ -65,8 +65,8 @@ int colony_opts_fail(colony_opts *o, const char *fmt, ...) __attribute__((format
 /* Before a command reads: can each of the n inputs be read? If not, "CMD: cannot open INPUT: reason" is reported
  * and 1 returned (the command exits with 2). */
 int colony_check_in(const char *cmd, const char *const *inputs, int n);
-/* SIGINT or SIGTERM from here on removes OUT.part, the output being written, and ends the process as the
- * signal would (the commands that write one file: movie, render, panel, join). */
+/* SIGINT or SIGTERM from here on removes OUT.part, an output being written (up to four of them: each call adds
+ * one), and ends the process as the signal would (movie, render, panel, join, export). */
 void colony_remove_part_on_signal(const char *out);
 /* The value readers: 0 (colony_opt_choice: the word's index; colony_opt_list: the count), or -1 after
  * reporting the problem. */
@@ -178,6 +178,8 @@ void colony_movie_abort(colony_movie *m); /* a movie not finished: removed, an e
 char *colony_xmf_name(const char *run);
 /* 1 when XMF.hdf5 is colony's: its XMF is. */
 int colony_companion_is_ours(const char *companion);
+/* Before a run renders into DIR (--frames): every frame_*.png there colony's own (or force), DIR a folder. */
+int colony_check_frames_dir(const char *cmd, const char *dir, int force);
 /* Before a command writes XMF and XMF.hdf5: colony_check_out of both. */
 int colony_xdmf_check(const char *cmd, const char *xmf, int force, const char *const *inputs, int n);
 

@@ -3,6 +3,7 @@
  * z = 0. */
 #include "app.h"
 
+#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -173,6 +174,10 @@ int colony_cmd_export(int argc, char **argv)
             fprintf(stderr, "colony export: --frames goes with extxyz and lammps-dump (the XDMF describes every frame)\n");
             return 2;
         }
+        char *side = col_str_cat(out, ".hdf5");
+        colony_remove_part_on_signal(out);
+        if (side) colony_remove_part_on_signal(side);
+        free(side);
         if (col_h5_write_xdmf(run, out, &xe)) {
             col_err_print(&xe, "colony export");
             return 1;
@@ -186,7 +191,7 @@ int colony_cmd_export(int argc, char **argv)
     if (col_h5_reader_open(&rd, run, &e)) {
         col_err_print(&e, "colony export");
         col_h5_reader_close(rd);
-        return 2;
+        return 1; /* a run that cannot be read: 1, as render and movie */
     }
     const size_t nf = col_h5_reader_nframes(rd);
     unsigned char *mask = calloc(nf + 1, 1);
@@ -217,7 +222,7 @@ int colony_cmd_export(int argc, char **argv)
     FILE *f = fopen(part, "w");
     int rc = 0;
     size_t written = 0;
-    if (!f) rc = COL_FAIL(&e, "cannot write %s", part);
+    if (!f) rc = COL_FAIL(&e, "cannot write %s: %s", part, strerror(errno));
     for (size_t k = 0; !rc && k < nf; k++) {
         if (!mask[k]) continue;
         col_frame fr;

@@ -50,10 +50,13 @@ int colony_check_in(const char *cmd, const char *const *inputs, int n)
     return 0;
 }
 
-static char *part_to_remove; /* allocated before the handler is installed: the handler only unlinks it */
+/* the .parts being written (allocated before the handler is installed: the handler only unlinks them) */
+enum { NPARTS = 4 };
+static char *parts_to_remove[NPARTS];
 static void remove_part_and_die(int sig)
 {
-    if (part_to_remove) unlink(part_to_remove); /* async-signal-safe */
+    for (int k = 0; k < NPARTS; k++)
+        if (parts_to_remove[k]) unlink(parts_to_remove[k]); /* async-signal-safe */
     signal(sig, SIG_DFL);
     raise(sig);
 }
@@ -62,8 +65,10 @@ void colony_remove_part_on_signal(const char *out)
 {
     char *p = col_str_cat(out, ".part");
     if (!p) return; /* out of memory: a .part may stay, which the next write replaces */
-    char *old = part_to_remove;
-    part_to_remove = p;
+    int k = 0;
+    while (k < NPARTS - 1 && parts_to_remove[k] && strcmp(parts_to_remove[k], p)) k++;
+    char *old = parts_to_remove[k];
+    parts_to_remove[k] = p; /* a slot is replaced whole: the handler sees the old pointer or the new */
     free(old);
     struct sigaction sa;
     memset(&sa, 0, sizeof sa);

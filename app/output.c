@@ -4,9 +4,11 @@
 #include "h5/h5.h"
 #include "sim/outfile.h"
 
+#include <dirent.h>
 #include <stdlib.h>
 #include <string.h>
 #include <strings.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 int colony_check_out(const char *cmd, const char *path, int force, colony_kind kind, const char *const *inputs, int n)
@@ -113,14 +115,38 @@ int colony_xdmf_beside(const char *run, int force, char **xmf, col_err *e)
                         sr = {.force = force, .inputs = &run, .ninputs = 1, .ours = colony_companion_is_ours,
                               .what = "the XDMF companion"};
     int rc = 0;
-    if (col_out_check(*xmf, &xr, e) || col_out_check(side, &sr, e)) {
-        char m[sizeof e->msg];
-        snprintf(m, sizeof m, "%s", e->msg);
-        COL_FAIL(e, "%.3000s, so no XDMF for %.1000s (or give --no-xdmf)", m, run);
+    const int xbad = col_out_check(*xmf, &xr, e) != 0, sbad = !xbad && col_out_check(side, &sr, e) != 0;
+    if (xbad || sbad) { /* the callers checked before the run: a file that appeared since, left as it is */
+        COL_FAIL(e, "%.2000s is in the way (not colony's): left as it is, no XDMF for %.1000s", xbad ? *xmf : side, run);
         rc = 1;
     } else if (col_h5_write_xdmf(run, *xmf, e)) {
         rc = col_err_push(e, __func__, __LINE__);
     }
     free(side);
     return rc;
+}
+
+int colony_check_frames_dir(const char *cmd, const char *dir, int force)
+{
+    struct stat st;
+    if (stat(dir, &st) != 0) return 0; /* made when the run starts */
+    if (!S_ISDIR(st.st_mode)) {
+        fprintf(stderr, "%s: --frames %s: not a folder\n", cmd, dir);
+        return 1;
+    }
+    DIR *d = opendir(dir);
+    if (!d) {
+        fprintf(stderr, "%s: --frames %s: cannot read the folder\n", cmd, dir);
+        return 1;
+    }
+    int bad = 0;
+    for (struct dirent *de; !bad && (de = readdir(d));) {
+        const size_t l = strlen(de->d_name);
+        if (strncmp(de->d_name, "frame_", 6) || l < 10 || strcmp(de->d_name + l - 4, ".png")) continue;
+        char *p = col_str_cat(dir, "/"), *q = p ? col_str_cat(p, de->d_name) : NULL;
+        bad = !q || colony_check_out(cmd, q, force, COLONY_OUT_PNG, NULL, 0);
+        free(p), free(q);
+    }
+    closedir(d);
+    return bad;
 }

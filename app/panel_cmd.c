@@ -94,7 +94,7 @@ static int index_of(const double *v, int n, double x)
 /* One tile: a run's frame, or a note in its place. */
 typedef struct tile {
     int ci, ri;
-    char path[4200];       /* the run's file; "" for none */
+    char *path;            /* the run's file (allocated); NULL for none */
     char note[64];         /* drawn instead of the colony when it has no frame: "missing", "failed", ... */
     col_frame fr;
     int loaded;
@@ -324,7 +324,7 @@ static int sweep_movie(panel *p, tile *tiles, int nt, const char *out, int by_ti
     double lo = INFINITY, hi = -INFINITY;
     for (int q = 0; q < nt; q++) {
         tile *t = &tiles[q];
-        if (!t->path[0]) continue;
+        if (!t->path) continue;
         if (tile_index(t, e)) return col_err_push(e, __func__, __LINE__);
         if (t->nf == 0) continue;
         if (!p->pic.follow) { /* the view of the run's last frame, held over the movie: the colony grows into it */
@@ -339,6 +339,7 @@ static int sweep_movie(panel *p, tile *tiles, int nt, const char *out, int by_ti
     }
     if (!(hi >= lo)) return COL_FAIL(e, "no run of the panel has a frame: nothing to animate");
     colony_movie m = {0};
+    colony_remove_part_on_signal(out); /* before the first frame: an interrupted encoding leaves no .part */
     COL_TRY(e, colony_movie_open(&m, out, p->out.w, p->out.h, &p->pic, e));
     for (int k = 0; k < nframes; k++) {
         const double target = nframes > 1 ? lo + (hi - lo) * k / (nframes - 1) : hi;
@@ -363,7 +364,6 @@ static int sweep_movie(panel *p, tile *tiles, int nt, const char *out, int by_ti
         draw_labels(p, stamp);
         if (colony_movie_add(&m, &p->out, e)) goto fail;
     }
-    colony_remove_part_on_signal(out);
     return colony_movie_close(&m, e);
 fail:
     colony_movie_abort(&m);
@@ -461,13 +461,17 @@ static int from_sweep(panel *p, const char *dir, const char *seed, char **fixes,
         for (int j = 0; j < p->nr; j++)
             if (!strcmp(rv[j], m.rows[r][rc_])) t->ri = j;
         const char *status = m.rows[r][cst];
-        snprintf(t->path, sizeof t->path, "%s/%s", dir, m.rows[r][cf]);
-        if (strcmp(status, "done")) {
+        char *slash = col_str_cat(dir, "/");
+        t->path = slash ? col_str_cat(slash, m.rows[r][cf]) : NULL;
+        free(slash);
+        if (!t->path) {
+            snprintf(t->note, sizeof t->note, "out of memory");
+        } else if (strcmp(status, "done")) {
             snprintf(t->note, sizeof t->note, "%s", status);
-            t->path[0] = 0;
+            free(t->path), t->path = NULL;
         } else if (access(t->path, F_OK) != 0) {
             snprintf(t->note, sizeof t->note, "missing");
-            t->path[0] = 0;
+            free(t->path), t->path = NULL;
         } else if (read_frame(t->path, &p->pic, &t->fr, &e)) {
             goto fail; /* a file that is there but unreadable, or no such frame: say so */
         } else {
@@ -500,7 +504,7 @@ done:
     for (int q = 0; q < nt; q++) {
         if (tiles[q].loaded) col_frame_free(&tiles[q].fr);
         col_h5_reader_close(tiles[q].rd);
-        free(tiles[q].ft), free(tiles[q].fs);
+        free(tiles[q].ft), free(tiles[q].fs), free(tiles[q].path);
     }
     panel_close(p);
     free(tiles), free(use), free(cv), free(rv);

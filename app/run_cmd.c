@@ -158,6 +158,16 @@ static int print_check(const col_scene *sc, const col_reporter *rep, int adaptiv
 static volatile int interrupted; /* the signal that stopped the run, 0 while none */
 static void on_signal(int sig) { interrupted = sig; }
 
+/* -o and --movie naming one file (both would be written as its .part) */
+static int outputs_collide(const char *movie, const char *out)
+{
+    char *a = realpath(movie, NULL), *b = realpath(out, NULL);
+    const int same = !strcmp(movie, out) || (a && b && !strcmp(a, b));
+    free(a), free(b);
+    if (same) fprintf(stderr, "colony run: -o and --movie name one file (%s)\n", out);
+    return same;
+}
+
 int colony_cmd_run(int argc, char **argv)
 {
     const char *scene = NULL, *out = NULL, *restart = NULL, *movie = NULL, *frames = NULL;
@@ -242,7 +252,9 @@ int colony_cmd_run(int argc, char **argv)
     if (colony_check_in("colony run", &input, 1) ||
         (!check && !no_output && colony_check_out("colony run", out, force, COLONY_OUT_DATA, &input, 1)) ||
         (!check && xmf && colony_xdmf_check("colony run", xmf, force, &input, 1)) ||
-        (!check && movie && colony_check_out("colony run", movie, force, COLONY_OUT_MP4, &input, 1))) {
+        (!check && movie && colony_check_out("colony run", movie, force, COLONY_OUT_MP4, &input, 1)) ||
+        (!check && frames && colony_check_frames_dir("colony run", frames, force)) ||
+        (!check && movie && out && !no_output && outputs_collide(movie, out))) {
         free(sets), free(defout), free(xmf);
         return 2;
     }
@@ -252,9 +264,9 @@ int colony_cmd_run(int argc, char **argv)
         col_scene sc;
         int lrc;
         if (restart) {
-            char name[1100];
-            snprintf(name, sizeof name, "%s[scene_source]", restart);
-            lrc = col_scene_load_run(&sc, restart, name, sets, nsets, &e);
+            char *name = col_str_cat(restart, "[scene_source]");
+            lrc = name ? col_scene_load_run(&sc, restart, name, sets, nsets, &e) : COL_FAIL(&e, "out of memory");
+            free(name);
         } else {
             lrc = col_scene_load(&sc, scene, sets, nsets, &e);
         }

@@ -144,8 +144,9 @@ int colr_mp4_open(colr_mp4 **out, const char *path, int w, int h, int fps, int c
     sws_setColorspaceDetails(m->sws, sws_getCoefficients(SWS_CS_ITU709), 1, sws_getCoefficients(SWS_CS_ITU709), 0, 0,
                              1 << 16, 1 << 16);
     if ((rc = avio_open(&m->oc->pb, part, AVIO_FLAG_WRITE)) < 0) {
+        const int r = averr(e, part, "avio_open", rc); /* before mp4_free: part is m's */
         mp4_free(m);
-        return averr(e, part, "avio_open", rc);
+        return r;
     }
     m->opened = 1; /* from here on mp4_free removes it */
     /* the mark of colony's movies (col_out_mp4_is_ours: a movie colony made may be made again without --force) */
@@ -155,8 +156,9 @@ int colr_mp4_open(colr_mp4 **out, const char *path, int w, int h, int fps, int c
     rc = avformat_write_header(m->oc, &opts);
     av_dict_free(&opts);
     if (rc < 0) {
+        const int r = averr(e, part, "avformat_write_header", rc);
         mp4_free(m);
-        return averr(e, part, "avformat_write_header", rc);
+        return r;
     }
     m->header_written = 1;
     *out = m;

@@ -33,17 +33,27 @@ int col_out_check(const char *path, const col_out_rules *r, col_err *e)
         e->status = 2;
         return -1;
     }
-    for (int i = 0; r && i < r->ninputs; i++)
-        if (r->inputs[i] && same_file(path, r->inputs[i])) {
+    char *part = col_str_cat(path, ".part"); /* written first: it must not be an input either */
+    if (!part) return COL_FAIL(e, "out of memory");
+    for (int i = 0; r && i < r->ninputs; i++) {
+        const char *in = r->inputs[i];
+        if (in && same_file(path, in)) {
             COL_FAIL(e, "%s %s is an input (%s): it would be replaced by what is read from it; choose another name",
-                     what, path, r->inputs[i]);
+                     what, path, in);
+        } else if (in && same_file(part, in)) {
+            COL_FAIL(e, "%s %s would be written as %s, which is an input: choose another name", what, path, part);
+        }
+        if (in && (same_file(path, in) || same_file(part, in))) {
+            free(part);
             e->status = 2;
             return -1;
         }
+    }
+    free(part);
     struct stat st;
     if (stat(path, &st) != 0) return 0; /* nothing there */
-    if (S_ISDIR(st.st_mode)) {
-        COL_FAIL(e, "%s %s is a folder", what, path);
+    if (!S_ISREG(st.st_mode)) { /* a folder, a device, a pipe: the .part renamed over it would replace it */
+        COL_FAIL(e, "%s %s is %s, not a file colony can replace", what, path, S_ISDIR(st.st_mode) ? "a folder" : "not a regular file");
         e->status = 2;
         return -1;
     }
@@ -113,11 +123,37 @@ int col_out_png_is_ours(const char *path)
     return head_has(path, 4, sig, 4) && head_has(path, 1 << 16, tag, sizeof tag - 1);
 }
 
-/* colony's MP4s carry the comment tag "colony" in the index, which +faststart puts at the front */
+/* colony's MP4s carry the comment tag "colony: frames of" in the index (the moov box, which +faststart puts
+ * after ftyp): the top-level boxes are walked to it, and it alone is searched, whatever the movie's length */
 int col_out_mp4_is_ours(const char *path)
 {
     static const char tag[] = "colony: frames of";
-    return head_has(path, 1 << 20, tag, sizeof tag - 1);
+    FILE *f = fopen(path, "rb");
+    if (!f) return 0;
+    int found = 0;
+    for (int box = 0; box < 64 && !found; box++) {
+        unsigned char h[16];
+        if (fread(h, 1, 8, f) != 8) break;
+        unsigned long long size = (unsigned long long)h[0] << 24 | h[1] << 16 | h[2] << 8 | h[3], head = 8;
+        if (size == 1) { /* a 64-bit size follows */
+            if (fread(h + 8, 1, 8, f) != 8) break;
+            size = 0;
+            for (int k = 8; k < 16; k++) size = size << 8 | h[k];
+            head = 16;
+        }
+        if (size < head) break; /* 0: to the end of the file (not an index box), or damaged */
+        if (!memcmp(h + 4, "moov", 4)) {
+            if (size - head > (64ull << 20)) break; /* no index of a movie colony wrote is this large */
+            char *b = malloc(size - head);
+            if (b && fread(b, 1, size - head, f) == size - head)
+                for (size_t i = 0; !found && i + sizeof tag - 1 <= size - head; i++) found = !memcmp(b + i, tag, sizeof tag - 1);
+            free(b);
+            break;
+        }
+        if (fseek(f, (long)(size - head), SEEK_CUR) != 0) break;
+    }
+    fclose(f);
+    return found;
 }
 
 int col_out_xmf_is_ours(const char *path)

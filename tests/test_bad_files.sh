@@ -70,13 +70,13 @@ rm -f "$tmp/j.h5"
 "$colony" run --restart "$tmp/good.h5" --frame 2 -o "$tmp/b.h5" -q 2>/dev/null
 expect "a part whose positions have rank 3, join" 1 'cells/position.*rank' "$colony" join "$tmp/rank3_positions.h5" "$tmp/b.h5" -o "$tmp/j.h5"
 expect "a NaN frame time, render of another frame" 1 'frames/time\[2\] = nan.*finite' "$colony" render "$tmp/nan_frame_time.h5" --frame 0 -o "$tmp/x.png"
-expect "frame times that decrease, export" 2 'frames/time\[3\].*never decrease' "$colony" export "$tmp/decreasing_frame_times.h5" --format extxyz -o "$tmp/x.xyz"
+expect "frame times that decrease, export" 1 'frames/time\[3\].*never decrease' "$colony" export "$tmp/decreasing_frame_times.h5" --format extxyz -o "$tmp/x.xyz"
 expect "a NaN series time, analyze front" 1 'series/time\[1\] = nan' "$colony" analyze "$tmp/nan_series_time.h5" front
 expect "offsets that decrease, render of another frame" 1 'frames/offset\[[0-9]+\].*never decrease' "$colony" render "$tmp/decreasing_offsets.h5" --frame 0 -o "$tmp/x.png"
 # the index every reader uses, checked once in h5/ (the XDMF export and the LAMMPS dump read it there too)
 expect "a NaN frame time, export as XDMF" 1 'frames/time\[2\] = nan.*finite' "$colony" export "$tmp/nan_frame_time.h5" --format xdmf -o "$tmp/x.xmf"
 expect "offsets past the cells, export as XDMF" 1 'frames/offset.*past' "$colony" export "$tmp/offsets_past_end.h5" --format xdmf -o "$tmp/x.xmf"
-expect "a NaN frame step, LAMMPS dump" 2 'frames/step\[1\] = nan.*whole numbers' "$colony" export "$tmp/nan_frame_step.h5" --format lammps-dump -o "$tmp/x.dump"
+expect "a NaN frame step, LAMMPS dump" 1 'frames/step\[1\] = nan.*whole numbers' "$colony" export "$tmp/nan_frame_step.h5" --format lammps-dump -o "$tmp/x.dump"
 expect "frame steps of rank 2, render" 1 'frames/step has [0-9]+ rows of 2 values' "$colony" render "$tmp/rank2_frame_step.h5" -o "$tmp/x.png"
 expect "profile offsets of rank 2, analyze profiles" 1 'profiles/offset.*values a row' "$colony" analyze "$tmp/short_profile_offsets.h5" profiles
 check "no output was left by any of them" "[ ! -e '$tmp/x.png' ] && [ ! -e '$tmp/x.mp4' ] && [ ! -e '$tmp/x.h5' ] && [ ! -e '$tmp/j.h5' ] && [ ! -e '$tmp/x.xmf' ] && [ ! -e '$tmp/x.dump' ] && [ -z \"\$(ls '$tmp' | grep part)\" ]"

@@ -133,10 +133,24 @@ check "export --format xdmf -o STEM whose companion STEM.hdf5 is the input: exit
   "[ $st -eq 2 ] && grep -q 'is an input' '$tmp/e' && cmp -s '$tmp/sib.hdf5' '$tmp/run.copy' && [ ! -e '$tmp/sib' ]"
 "$colony" join "$tmp/run.h5" -o "$tmp/mine.xyz" 2>"$tmp/e"; st=$?
 check "join -o over an existing file: exit 2, the file as it was" "[ $st -eq 2 ] && head -1 '$tmp/mine.xyz' | grep -q '^[0-9]'"
-mkdir -p "$tmp/frames_in_way" && echo "mine" > "$tmp/frames_in_way/frame_00000.png"
-"$colony" run "$tmp/s.ini" --no-output --frames "$tmp/frames_in_way" --size 64 -q 2>"$tmp/e"; st=$?
-check "run --frames DIR with a user's frame_00000.png: exit 2 naming it, the file as it was" \
-  "[ $st -eq 2 ] && grep -q 'frame_00000.png exists and is not colony' '$tmp/e' && [ \"\$(cat '$tmp/frames_in_way/frame_00000.png')\" = mine ]"
+mkdir -p "$tmp/frames_in_way" && echo "mine" > "$tmp/frames_in_way/frame_00002.png"
+"$colony" run "$tmp/s.ini" -o "$tmp/fr.h5" --frames "$tmp/frames_in_way" --size 64 -q 2>"$tmp/e"; st=$?
+check "run --frames DIR with a user's frame_00002.png: refused before the run (exit 2 naming it), nothing written" \
+  "[ $st -eq 2 ] && grep -q 'frame_00002.png exists and is not colony' '$tmp/e' && [ \"\$(cat '$tmp/frames_in_way/frame_00002.png')\" = mine ] && [ ! -e '$tmp/fr.h5' ] && [ ! -e '$tmp/frames_in_way/frame_00000.png' ]"
+# an output whose .part is an input: the killed run's file joined or continued into OUT
+cp "$tmp/run.h5" "$tmp/k.h5.part"
+"$colony" join "$tmp/k.h5.part" -o "$tmp/k.h5" 2>"$tmp/e"; st=$?
+check "join RUN.h5.part -o RUN.h5 (written as the input): exit 2 ($(cat "$tmp/e")), the input intact" \
+  "[ $st -eq 2 ] && grep -q 'which is an input' '$tmp/e' && cmp -s '$tmp/k.h5.part' '$tmp/run.copy' && [ ! -e '$tmp/k.h5' ]"
+"$colony" run --restart "$tmp/k.h5.part" -o "$tmp/k.h5" -q 2>"$tmp/e"; st=$?
+check "run --restart RUN.h5.part -o RUN.h5: exit 2 before anything runs, the input intact" \
+  "[ $st -eq 2 ] && grep -q 'which is an input' '$tmp/e' && cmp -s '$tmp/k.h5.part' '$tmp/run.copy'"
+rm -f "$tmp/k.h5.part"
+mkfifo "$tmp/fifo" && "$colony" export "$tmp/run.h5" --format extxyz -o "$tmp/fifo" --force 2>"$tmp/e"; st=$?
+check "export -o a FIFO, even with --force: exit 2 ($(cat "$tmp/e")), still a FIFO" "[ $st -eq 2 ] && [ -p '$tmp/fifo' ]"
+rm -f "$tmp/fifo"
+"$colony" movie "$tmp/run.h5" -o "$tmp/nodir/x.mp4" --size 64x64 2>"$tmp/e"; st=$?
+check "movie -o into a missing folder: exit 1 naming the file it could not open" "[ $st -eq 1 ] && grep -q 'nodir/x.mp4.part' '$tmp/e'"
 # no fixed path buffer: a 1,500-byte path (PATH_MAX is 4096) is written where asked, not cut
 long=$tmp; for k in 1 2 3 4 5 6; do long=$long/$(printf 'd%.0s' $(seq 240)); done
 mkdir -p "$long"

@@ -537,17 +537,32 @@ void colony_sweep_free(colony_sweep *sw)
  *   DIR/runs/NAME.cont.h5   the continuation, joined into NAME.h5 as soon as it ends */
 
 typedef struct job_paths {
-    char run[4096], part[4104], prev[4104], cont[4104], contpart[4112];
+    char *run, *part, *prev, *cont, *contpart; /* allocated to their length (paths_of), freed by paths_free */
 } job_paths;
 
-static void paths_of(const colony_sweep *sw, int j, const char *dir, job_paths *p)
+static void paths_free(job_paths *p)
+{
+    free(p->run), free(p->part), free(p->prev), free(p->cont), free(p->contpart);
+    memset(p, 0, sizeof *p);
+}
+
+static char *job_path(const char *dir, const char *name, const char *tail)
+{
+    const size_t l = strlen(dir) + strlen(name) + strlen(tail) + 8;
+    char *s = malloc(l);
+    if (s) snprintf(s, l, "%s/runs/%s%s", dir, name, tail);
+    return s;
+}
+
+/* 0, or -1 out of memory (nothing allocated) */
+static int paths_of(const colony_sweep *sw, int j, const char *dir, job_paths *p)
 {
     const char *n = sw->jobs[j].name;
-    snprintf(p->run, sizeof p->run, "%.3000s/runs/%.512s.h5", dir, n);
-    snprintf(p->part, sizeof p->part, "%s.part", p->run);
-    snprintf(p->prev, sizeof p->prev, "%.3000s/runs/%.512s.prev.h5", dir, n);
-    snprintf(p->cont, sizeof p->cont, "%.3000s/runs/%.512s.cont.h5", dir, n);
-    snprintf(p->contpart, sizeof p->contpart, "%s.part", p->cont);
+    p->run = job_path(dir, n, ".h5"), p->part = job_path(dir, n, ".h5.part"), p->prev = job_path(dir, n, ".prev.h5");
+    p->cont = job_path(dir, n, ".cont.h5"), p->contpart = job_path(dir, n, ".cont.h5.part");
+    if (p->run && p->part && p->prev && p->cont && p->contpart) return 0;
+    paths_free(p);
+    return -1;
 }
 
 static int exists(const char *p) { return access(p, F_OK) == 0; }
@@ -593,10 +608,22 @@ static void outcome_of(const char *path, const char *status, colony_job_result *
     summary_of(path, r);
 }
 
+static void probe(colony_sweep *sw, int j, const job_paths *pp);
+
 void colony_sweep_probe(colony_sweep *sw, int j, const char *dir)
 {
     job_paths p;
-    paths_of(sw, j, dir, &p);
+    if (paths_of(sw, j, dir, &p)) {
+        sw->jobs[j].r.status = COLONY_JOB_PENDING; /* out of memory: looked at again when it runs */
+        return;
+    }
+    probe(sw, j, &p);
+    paths_free(&p);
+}
+
+static void probe(colony_sweep *sw, int j, const job_paths *pp)
+{
+    const job_paths p = *pp;
     colony_job_result *r = &sw->jobs[j].r;
     const double wall = r->wall_s;
     memset(r, 0, sizeof *r);
@@ -660,12 +687,28 @@ static int run_one(const colony_sweep *sw, int j, const char *restart, long fram
 }
 
 
+static void execute(const colony_sweep *sw, int j, int retry, const volatile int *interrupt, colony_job_result *r,
+                    const job_paths *pp);
+
 void colony_sweep_execute(const colony_sweep *sw, int j, const char *dir, int retry, const volatile int *interrupt,
                           colony_job_result *r)
 {
-    const double t0 = colony_sweep_now();
     job_paths p;
-    paths_of(sw, j, dir, &p);
+    if (paths_of(sw, j, dir, &p)) {
+        memset(r, 0, sizeof *r);
+        r->job = j, r->status = COLONY_JOB_FAILED, r->exit = COLONY_EXIT_FAILED;
+        snprintf(r->message, sizeof r->message, "out of memory naming its files");
+        return;
+    }
+    execute(sw, j, retry, interrupt, r, &p);
+    paths_free(&p);
+}
+
+static void execute(const colony_sweep *sw, int j, int retry, const volatile int *interrupt, colony_job_result *r,
+                    const job_paths *pp)
+{
+    const double t0 = colony_sweep_now();
+    const job_paths p = *pp;
     memset(r, 0, sizeof *r);
     r->job = j;
     col_err e = {0};
@@ -744,8 +787,10 @@ void colony_sweep_execute(const colony_sweep *sw, int j, const char *dir, int re
     /* NAME.xmf beside it, as colony run writes one (ParaView, meshio); a failure to is said, not fatal */
     char *xmf = NULL;
     col_err xe = {0};
-    if (colony_xdmf_beside(p.run, 0, &xmf, &xe) && !note[0])
-        snprintf(note, sizeof note, "no %.40s: %.120s; ", xmf ? base_name_of(xmf) : "XDMF", xe.msg);
+    const int xr = colony_xdmf_beside(p.run, 0, &xmf, &xe);
+    if (xr && !note[0]) /* the whole message is long (paths): the manifest says what and which file */
+        snprintf(note, sizeof note, "no %.60s: %s; ", xmf ? base_name_of(xmf) : "XDMF",
+                 xr > 0 ? "a file in the way is not colony's" : "it could not be written");
     free(xmf);
     if (note[0]) {
         char m[sizeof r->message];
@@ -912,10 +957,14 @@ static int csv_split(const char *line, char ***out, int *n)
 int colony_manifest_read(colony_manifest *m, const char *dir, col_err *e)
 {
     memset(m, 0, sizeof *m);
-    char path[4096];
-    snprintf(path, sizeof path, "%s/manifest.csv", dir);
+    char *path = col_str_cat(dir, "/manifest.csv");
+    if (!path) return COL_FAIL(e, "out of memory");
     FILE *f = fopen(path, "r");
-    if (!f) return COL_FAIL(e, "cannot open %s: %s (is %s a sweep's -o folder?)", path, strerror(errno), dir);
+    if (!f) {
+        COL_FAIL(e, "cannot open %s: %s (is %s a sweep's -o folder?)", path, strerror(errno), dir);
+        free(path);
+        return -1;
+    }
     char *line = NULL;
     size_t cap = 0;
     int lineno = 0, rc = 0;
@@ -948,6 +997,7 @@ int colony_manifest_read(colony_manifest *m, const char *dir, col_err *e)
     free(line);
     fclose(f);
     if (!rc && lineno == 0) rc = COL_FAIL(e, "%s: empty", path);
+    free(path);
     if (rc) colony_manifest_free(m);
     return rc;
 }

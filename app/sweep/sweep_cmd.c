@@ -311,9 +311,11 @@ int colony_cmd_sweep(int argc, char **argv)
         colony_sweep_free(&sw);
         return 0;
     }
-    char runs[4200], lockp[4200];
-    snprintf(runs, sizeof runs, "%s/runs", dir);
-    snprintf(lockp, sizeof lockp, "%s/.lock", dir);
+    char *runs = col_str_cat(dir, "/runs"), *lockp = col_str_cat(dir, "/.lock"); /* freed at exit */
+    if (!runs || !lockp) {
+        fprintf(stderr, "colony sweep: out of memory\n");
+        exit(1);
+    }
     if ((mkdir(dir, 0777) && errno != EEXIST) || (mkdir(runs, 0777) && errno != EEXIST)) {
         fprintf(stderr, "colony sweep: cannot create %s: %s\n", runs, strerror(errno));
         free(order);

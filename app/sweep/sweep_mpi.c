@@ -115,9 +115,11 @@ int colony_sweep_mpi(colony_sweep *sw, const char *dir, int retry, int threads, 
     else colony_sweep_order(sw, order);
     int lock = -1;
     if (rank == 0 && !setup) {
-        char runs[4200], lockp[4200];
-        snprintf(runs, sizeof runs, "%s/runs", dir);
-        snprintf(lockp, sizeof lockp, "%s/.lock", dir);
+        char *runs = col_str_cat(dir, "/runs"), *lockp = col_str_cat(dir, "/.lock"); /* freed at exit */
+        if (!runs || !lockp) {
+            fprintf(stderr, "colony sweep: out of memory\n");
+            exit(1);
+        }
         if ((mkdir(dir, 0777) && errno != EEXIST) || (mkdir(runs, 0777) && errno != EEXIST)) {
             fprintf(stderr, "colony sweep: cannot create %s: %s\n", runs, strerror(errno));
             setup = 2;

@@ -232,7 +232,7 @@ static void mutate(hid_t f, input *in)
 
 /* The readers, one function each: an input picks one (its first byte), so that an execution opens the file once
  * or twice rather than fourteen times (an open costs HDF5 a fresh metadata cache, most of an execution's time). */
-static unsigned pick; /* the input's choice among frames */
+static unsigned pick; /* the input's choice among frames: 0 all of them (the committed seeds, first byte 0-4) */
 
 /* every frame read, one of them (the input's pick) analysed: the analyses of unchanged frames repeat each other */
 static void read_frames(const char *path)
@@ -244,7 +244,7 @@ static void read_frames(const char *path)
         for (long k = 0; k < (long)nt && k < 6; k++) {
             col_frame fr;
             if (col_h5_reader_frame(r, k, &fr, &e) != 0) continue;
-            if ((size_t)k != pick % nt) {
+            if (pick && (size_t)k != (pick - 1) % nt) {
                 col_frame_free(&fr);
                 continue;
             }
@@ -338,6 +338,14 @@ static void read_join(const char *path)
     if (col_h5_join(parts, 1, joined, &ji, &e) == 0) remove(joined);
 }
 
+/* the core driver's callbacks (below) */
+static void *img_malloc(size_t n, H5FD_file_image_op_t op, void *u);
+static void *img_memcpy(void *dst, const void *src, size_t n, H5FD_file_image_op_t op, void *u);
+static void *img_realloc(void *p, size_t n, H5FD_file_image_op_t op, void *u);
+static herr_t img_free(void *p, H5FD_file_image_op_t op, void *u);
+static void *img_udata_copy(void *u);
+static herr_t img_udata_free(void *u);
+
 static void cleanup(void)
 {
     remove(joined);
@@ -387,15 +395,37 @@ int LLVMFuzzerInitialize(int *argc, char ***argv)
     if (!tpl_bytes || fread(tpl_bytes, 1, tpl_size, f) != tpl_size) abort();
     fclose(f);
     remove(tpl); /* in memory now; the folder goes at exit */
+    /* the readers must see the mutated file, not the template they are handed: a deleted /frames must show */
+    {
+        H5FD_file_image_callbacks_t cb = {img_malloc, img_memcpy, img_realloc, img_free, img_udata_copy,
+                                          img_udata_free, NULL};
+        const hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);
+        if (fapl < 0 || H5Pset_fapl_core(fapl, 1 << 16, 0) < 0 || H5Pset_file_image_callbacks(fapl, &cb) < 0 ||
+            H5Pset_file_image(fapl, tpl_bytes, tpl_size) < 0)
+            abort();
+        const hid_t f = H5Fopen(work, H5F_ACC_RDWR, fapl);
+        H5Pclose(fapl);
+        if (f < 0 || H5Ldelete(f, "/frames", H5P_DEFAULT) < 0) abort();
+        col_h5_set_image(work, tpl_bytes, tpl_size);
+        double *t = NULL;
+        size_t n = 0;
+        const int seen = col_h5_frames(work, &t, &n, &e) != 0; /* no /frames/time: the mutation is seen */
+        free(t);
+        col_h5_set_image(NULL, NULL, 0);
+        H5Fclose(f);
+        if (!seen) {
+            fprintf(stderr, "fuzz_h5: the readers do not share the mutated file (HDF5 opened the template instead)\n");
+            abort();
+        }
+    }
     atexit(cleanup);
     return 0;
 }
 
 /* The core driver's memory. The property list's "copies" of the template are the template itself (no copy);
  * the open file lives in one buffer kept from input to input (grown when a mutation grows the file), so an
- * execution neither maps fresh pages nor copies the template more than once. The buffer survives the close:
- * readers read the closed file's image (one taken while it is open carries the open-for-writing flags, and
- * every reader's H5Fopen refuses it). */
+ * execution neither maps fresh pages nor copies the template more than once. The readers open the file while
+ * it is still open (HDF5 shares it), so the image they are given is never parsed. */
 static void *img_malloc(size_t n, H5FD_file_image_op_t op, void *u)
 {
     (void)u;
@@ -452,7 +482,7 @@ int LLVMFuzzerTestOneInput(const unsigned char *data, size_t size)
     if (f < 0) abort();
     input in = {data, size};
     const unsigned mode = byte(&in); /* the reader (mode % 5); the committed seeds come in one copy per reader */
-    pick = mode / 5;
+    pick = mode / 5; /* 0 (first byte 0-4): every frame analysed, as the seeds were written for */
     mutate(f, &in);
     /* the readers open the mutated file while it is still open here: HDF5 shares the open file (the same name
      * on the same driver), metadata cache and all, rather than building a new one for each open (most of an
@@ -464,5 +494,11 @@ int LLVMFuzzerTestOneInput(const unsigned char *data, size_t size)
         if (q == mode % NREADERS) readers[q](work);
     col_h5_set_image(NULL, NULL, 0);
     H5Fclose(f);
+    /* every id the readers opened is closed: one left open would keep this mutated file open, and the next
+     * input's open would share it (an HDF5 id is a leak LeakSanitizer cannot see) */
+    if (H5Fget_obj_count(H5F_OBJ_ALL, H5F_OBJ_ALL) != 0) {
+        fprintf(stderr, "fuzz_h5: %zd HDF5 objects left open by a reader\n", H5Fget_obj_count(H5F_OBJ_ALL, H5F_OBJ_ALL));
+        abort();
+    }
     return 0;
 }
