@@ -6,9 +6,10 @@
  *   write hostile values (NaN, inf, -1, 0, huge, random bits) into rows of a dataset;
  *   resize a dataset (shorter or longer); delete a dataset or group;
  *   replace an attribute by one of another type or rank; delete an attribute.
- * Then one reader, picked by the input's first byte (mod 5), runs on it: the frame reader (every frame, one of
- * them analysed: rings, fingers), the restart reader (latest and frame 0), the scene reader, the series, division
- * and profile tables with their analyses, or colony join. One reader an input keeps an execution at about one
+ * Then one reader, picked by the input's first byte (mod 6), runs on it: the frame reader (every frame, one of
+ * them analysed: rings, fingers; all of them for a first byte below 6, the committed seeds), the restart reader
+ * (latest and frame 0), the scene reader, the series, division and profile tables with their analyses, colony
+ * join, or the XDMF export. One reader an input keeps an execution at about one
  * file open; the copy lives in memory (HDF5's core driver, read through col_h5_set_image while it is still open
  * here, so every reader's open shares it): no file is written but join's output. Errors
  * are fine; a crash, a sanitizer report, a hang or a leak is a bug. Build and run: scripts/fuzz.sh h5. */
@@ -23,7 +24,7 @@
 #include <string.h>
 #include <unistd.h>
 
-static char dir[256], tpl[300], work[300], joined[300];
+static char dir[256], tpl[300], work[300], joined[300], xmf[300], xmf_side[310];
 static unsigned char *tpl_bytes, *work_buf; /* the template run's image; the mutated copy's (below) */
 static size_t tpl_size, work_cap, work_size;
 
@@ -232,7 +233,7 @@ static void mutate(hid_t f, input *in)
 
 /* The readers, one function each: an input picks one (its first byte), so that an execution opens the file once
  * or twice rather than fourteen times (an open costs HDF5 a fresh metadata cache, most of an execution's time). */
-static unsigned pick; /* the input's choice among frames: 0 all of them (the committed seeds, first byte 0-4) */
+static unsigned pick; /* the input's choice among frames: 0 all of them (the committed seeds, first byte 0-5) */
 
 /* every frame read, one of them (the input's pick) analysed: the analyses of unchanged frames repeat each other */
 static void read_frames(const char *path)
@@ -338,6 +339,13 @@ static void read_join(const char *path)
     if (col_h5_join(parts, 1, joined, &ji, &e) == 0) remove(joined);
 }
 
+/* the XDMF export (colony export --format xdmf, colony run's sidecars): the frame index, the fields present */
+static void read_xdmf(const char *path)
+{
+    col_err e = {0};
+    if (col_h5_write_xdmf(path, xmf, &e) == 0) remove(xmf), remove(xmf_side);
+}
+
 /* the core driver's callbacks (below) */
 static void *img_malloc(size_t n, H5FD_file_image_op_t op, void *u);
 static void *img_memcpy(void *dst, const void *src, size_t n, H5FD_file_image_op_t op, void *u);
@@ -348,7 +356,7 @@ static herr_t img_udata_free(void *u);
 
 static void cleanup(void)
 {
-    remove(joined);
+    remove(joined), remove(xmf), remove(xmf_side);
     rmdir(dir);
     free(work_buf), free(tpl_bytes);
 }
@@ -362,6 +370,8 @@ int LLVMFuzzerInitialize(int *argc, char ***argv)
     snprintf(tpl, sizeof tpl, "%s/template.h5", dir);
     snprintf(work, sizeof work, "%s/work.h5", dir);
     snprintf(joined, sizeof joined, "%s/joined.h5", dir);
+    snprintf(xmf, sizeof xmf, "%s/x.xmf", dir);
+    snprintf(xmf_side, sizeof xmf_side, "%s.hdf5", xmf);
     char cmd[400];
     snprintf(cmd, sizeof cmd, "mkdir -p '%s'", dir);
     if (system(cmd) != 0) abort();
@@ -481,14 +491,15 @@ int LLVMFuzzerTestOneInput(const unsigned char *data, size_t size)
     H5Pclose(fapl);
     if (f < 0) abort();
     input in = {data, size};
-    const unsigned mode = byte(&in); /* the reader (mode % 5); the committed seeds come in one copy per reader */
-    pick = mode / 5; /* 0 (first byte 0-4): every frame analysed, as the seeds were written for */
+    const unsigned mode = byte(&in); /* the reader (mode % 6); the committed seeds come in one copy per reader */
+    pick = mode / 6; /* 0 (first byte 0-5): every frame analysed, as the seeds were written for */
     mutate(f, &in);
     /* the readers open the mutated file while it is still open here: HDF5 shares the open file (the same name
      * on the same driver), metadata cache and all, rather than building a new one for each open (most of an
      * execution's time) */
     col_h5_set_image(work, tpl_bytes, tpl_size);
-    static void (*const readers[])(const char *) = {read_frames, read_restarts, read_scene, read_tables, read_join};
+    static void (*const readers[])(const char *) = {read_frames, read_restarts, read_scene, read_tables, read_join,
+                                                    read_xdmf};
     enum { NREADERS = sizeof readers / sizeof *readers };
     for (unsigned q = 0; q < NREADERS; q++)
         if (q == mode % NREADERS) readers[q](work);
