@@ -65,9 +65,10 @@ int colony_opts_fail(colony_opts *o, const char *fmt, ...) __attribute__((format
 /* Before a command reads: can each of the n inputs be read? If not, "CMD: cannot open INPUT: reason" is reported
  * and 1 returned (the command exits with 2). */
 int colony_check_in(const char *cmd, const char *const *inputs, int n);
-/* SIGINT or SIGTERM from here on removes OUT.part, an output being written (up to four of them: each call adds
- * one), and ends the process as the signal would (movie, render, panel, join, export). */
-void colony_remove_part_on_signal(const char *out);
+/* SIGINT or SIGTERM from here on removes the .parts this process made and has not finished (col_out_begin's:
+ * another process's are never touched), and ends the process as the signal would (movie, render, panel, join,
+ * export). */
+void colony_remove_parts_on_signal(void);
 /* The value readers: 0 (colony_opt_choice: the word's index; colony_opt_list: the count), or -1 after
  * reporting the problem. */
 const char *colony_opt_str(colony_opts *o); /* any text; NULL after a problem */

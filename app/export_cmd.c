@@ -174,13 +174,10 @@ int colony_cmd_export(int argc, char **argv)
             fprintf(stderr, "colony export: --frames goes with extxyz and lammps-dump (the XDMF describes every frame)\n");
             return 2;
         }
-        char *side = col_str_cat(out, ".hdf5");
-        colony_remove_part_on_signal(out);
-        if (side) colony_remove_part_on_signal(side);
-        free(side);
+        colony_remove_parts_on_signal();
         if (col_h5_write_xdmf(run, out, &xe)) {
             col_err_print(&xe, "colony export");
-            return 1;
+            return xe.status ? xe.status : 1;
         }
         fprintf(stderr, "colony: %s -> %s and %s.hdf5 (views of the run's frames)\n", run, out, out);
         return 0;
@@ -211,14 +208,14 @@ int colony_cmd_export(int argc, char **argv)
         return 2;
     }
     col_out co;
-    if (col_out_begin(&co, out, &e)) {
+    if (col_out_begin(&co, out, NULL, &e)) {
         col_err_print(&e, "colony export");
         free(mask), free(steps);
         col_h5_reader_close(rd);
-        return 1;
+        return e.status ? e.status : 1;
     }
     const char *part = co.part;
-    colony_remove_part_on_signal(out);
+    colony_remove_parts_on_signal();
     FILE *f = fopen(part, "w");
     int rc = 0;
     size_t written = 0;
@@ -250,5 +247,5 @@ int colony_cmd_export(int argc, char **argv)
     }
     free(mask), free(steps);
     col_h5_reader_close(rd);
-    return rc ? 1 : 0;
+    return rc ? (e.status ? e.status : 1) : 0; /* 2: an output in the way (col_out_begin) */
 }

@@ -66,12 +66,12 @@ int colony_cmd_join(int argc, char **argv)
     } else if (!no_xdmf && xdmf_in_way(out, force, parts, np)) {
         /* reported */
     } else {
-        colony_remove_part_on_signal(out);
+        colony_remove_parts_on_signal();
         col_err e = {0};
         col_h5_join_info info;
         if (col_h5_join(parts, np, out, &info, &e)) {
             col_err_print(&e, "colony");
-            rc = 1;
+            rc = e.status ? e.status : 1; /* 2: OUT.part in the way */
         } else {
             fprintf(stderr, "colony join: %d part%s -> %s: %zu frames, t = 0 .. %.6g\n", np, np == 1 ? "" : "s", out,
                     info.frames, info.t_end);

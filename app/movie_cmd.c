@@ -92,7 +92,7 @@ int colony_cmd_movie(int argc, char **argv)
     colony_fit_view_bands(&last, pic.w, pic.h, 2 * bp, 5 * bp, &fixed);
     col_frame_free(&last);
 
-    colony_remove_part_on_signal(out);
+    colony_remove_parts_on_signal();
     int rc = 1;
     colr_ctx *c = NULL;
     colony_movie m = {0};
@@ -159,5 +159,5 @@ done:
     colr_ctx_free(c);
     colony_discset_free(&ds);
     free(defout);
-    return rc;
+    return rc && e.status ? e.status : rc; /* 2: an output in the way (col_out_begin) */
 }

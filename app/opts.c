@@ -50,29 +50,18 @@ int colony_check_in(const char *cmd, const char *const *inputs, int n)
     return 0;
 }
 
-/* the .parts being written (allocated before the handler is installed: the handler only unlinks them) */
-enum { NPARTS = 4 };
-static char *parts_to_remove[NPARTS];
-static void remove_part_and_die(int sig)
+static void remove_parts_and_die(int sig)
 {
-    for (int k = 0; k < NPARTS; k++)
-        if (parts_to_remove[k]) unlink(parts_to_remove[k]); /* async-signal-safe */
+    col_out_remove_claimed(); /* async-signal-safe: unlink of the .parts this process made */
     signal(sig, SIG_DFL);
     raise(sig);
 }
 
-void colony_remove_part_on_signal(const char *out)
+void colony_remove_parts_on_signal(void)
 {
-    char *p = col_str_cat(out, ".part");
-    if (!p) return; /* out of memory: a .part may stay, which the next write replaces */
-    int k = 0;
-    while (k < NPARTS - 1 && parts_to_remove[k] && strcmp(parts_to_remove[k], p)) k++;
-    char *old = parts_to_remove[k];
-    parts_to_remove[k] = p; /* a slot is replaced whole: the handler sees the old pointer or the new */
-    free(old);
     struct sigaction sa;
     memset(&sa, 0, sizeof sa);
-    sa.sa_handler = remove_part_and_die;
+    sa.sa_handler = remove_parts_and_die;
     sigaction(SIGINT, &sa, NULL);
     sigaction(SIGTERM, &sa, NULL);
 }

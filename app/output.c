@@ -19,7 +19,9 @@ int colony_check_out(const char *cmd, const char *path, int force, colony_kind k
     const col_out_rules r = {.force = force, .inputs = inputs, .ninputs = n, .ours = ours[kind], .what = what[kind]};
     col_err e = {0};
     if (col_out_check(path, &r, &e) == 0) return 0;
-    fprintf(stderr, "%s: %s\n", cmd, e.msg);
+    const int unmarked = kind == COLONY_OUT_MP4 && !force && strstr(e.msg, "is not colony's");
+    fprintf(stderr, "%s: %s%s\n", cmd, e.msg,
+            unmarked ? " (colony's movies carry a mark since 2026-12-24: an older one of colony's needs --force once)" : "");
     return 1;
 }
 
@@ -27,7 +29,7 @@ int colony_png_out(const char *path, const colr_image *im, const char *const *ke
                    col_err *e)
 {
     col_out o;
-    COL_TRY(e, col_out_begin(&o, path, e));
+    COL_TRY(e, col_out_begin(&o, path, NULL, e));
     if (colr_png_write(o.part, im, keys, values, n, e)) {
         col_out_abort(&o);
         return col_err_push(e, __func__, __LINE__);
@@ -39,7 +41,7 @@ int colony_png_out(const char *path, const colr_image *im, const char *const *ke
 int colony_movie_open(colony_movie *m, const char *path, int w, int h, const colony_picture_opts *pic, col_err *e)
 {
     memset(m, 0, sizeof *m);
-    COL_TRY(e, col_out_begin(&m->out, path, e));
+    COL_TRY(e, col_out_begin(&m->out, path, NULL, e));
     if (colr_mp4_open(&m->mp4, m->out.part, w, h, pic->fps, pic->crf, pic->preset, e)) {
         col_out_abort(&m->out);
         return col_err_push(e, __func__, __LINE__);
@@ -85,7 +87,8 @@ char *colony_xmf_name(const char *run)
 
 int colony_companion_is_ours(const char *companion)
 {
-    /* XMF.hdf5 is colony's when XMF beside it is */
+    /* colony's mark in it (h5/xdmf.c), or, for companions written before the mark, its XMF beside it colony's */
+    if (col_h5_xdmf_companion_is_ours(companion)) return 1;
     const size_t l = strlen(companion);
     if (l < 6 || strcmp(companion + l - 5, ".hdf5")) return 0;
     char *x = strndup(companion, l - 5);
@@ -117,7 +120,9 @@ int colony_xdmf_beside(const char *run, int force, char **xmf, col_err *e)
     int rc = 0;
     const int xbad = col_out_check(*xmf, &xr, e) != 0, sbad = !xbad && col_out_check(side, &sr, e) != 0;
     if (xbad || sbad) { /* the callers checked before the run: a file that appeared since, left as it is */
-        COL_FAIL(e, "%.2000s is in the way (not colony's): left as it is, no XDMF for %.1000s", xbad ? *xmf : side, run);
+        char m[sizeof e->msg];
+        snprintf(m, sizeof m, "%s", e->msg);
+        COL_FAIL(e, "no XDMF for %.1000s: %.3000s", run, m);
         rc = 1;
     } else if (col_h5_write_xdmf(run, *xmf, e)) {
         rc = col_err_push(e, __func__, __LINE__);

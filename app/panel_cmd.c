@@ -236,7 +236,7 @@ static int write_png(panel *p, const char *out, col_err *e)
 {
     const char *keys[] = {"Software", "colony:color", "colony:cols", "colony:rows"};
     const char *vals[] = {"colony " COL_VERSION, p->pic.field, p->cols, p->rows};
-    colony_remove_part_on_signal(out);
+    colony_remove_parts_on_signal();
     return colony_png_out(out, &p->out, keys, vals, 4, e);
 }
 
@@ -339,7 +339,7 @@ static int sweep_movie(panel *p, tile *tiles, int nt, const char *out, int by_ti
     }
     if (!(hi >= lo)) return COL_FAIL(e, "no run of the panel has a frame: nothing to animate");
     colony_movie m = {0};
-    colony_remove_part_on_signal(out); /* before the first frame: an interrupted encoding leaves no .part */
+    colony_remove_parts_on_signal(); /* before the first frame: an interrupted encoding leaves no .part */
     COL_TRY(e, colony_movie_open(&m, out, p->out.w, p->out.h, &p->pic, e));
     for (int k = 0; k < nframes; k++) {
         const double target = nframes > 1 ? lo + (hi - lo) * k / (nframes - 1) : hi;
@@ -509,7 +509,7 @@ done:
     panel_close(p);
     free(tiles), free(use), free(cv), free(rv);
     colony_manifest_free(&m);
-    return rc;
+    return rc && e.status ? e.status : rc; /* 2: an output in the way (col_out_begin) */
 }
 
 /* ---------- from run files ---------- */
@@ -567,7 +567,7 @@ done:
     for (int i = 0; labels && i < 2 * nruns; i++) free(labels[i]);
     panel_close(p);
     free(tiles), free(cv), free(rv), free(cd), free(rd), free(labels);
-    return rc;
+    return rc && e.status ? e.status : rc; /* 2: an output in the way (col_out_begin) */
 }
 
 int colony_cmd_panel(int argc, char **argv)

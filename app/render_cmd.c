@@ -100,7 +100,7 @@ int colony_cmd_render(int argc, char **argv)
     const char *keys[] = {"Software", "colony:scene", "colony:time", "colony:frame", "colony:color", "colony:run",
                           "colony:view", "colony:scalebar_a"};
     const char *vals[] = {"colony " COL_VERSION, fr.scene ? fr.scene : "", tbuf, fbuf, pic.field, run, vbuf, sbuf};
-    colony_remove_part_on_signal(out);
+    colony_remove_parts_on_signal();
     if (colony_png_out(out, &im, keys, vals, 8, &e)) {
         col_err_print(&e, "colony");
         goto done;
@@ -118,5 +118,5 @@ done:
     colony_discset_free(&ds);
     col_frame_free(&fr);
     free(defout);
-    return rc;
+    return rc && e.status ? e.status : rc; /* 2: an output in the way (col_out_begin) */
 }

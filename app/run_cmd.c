@@ -161,10 +161,8 @@ static void on_signal(int sig) { interrupted = sig; }
 /* -o and --movie naming one file (both would be written as its .part) */
 static int outputs_collide(const char *movie, const char *out)
 {
-    char *a = realpath(movie, NULL), *b = realpath(out, NULL);
-    const int same = !strcmp(movie, out) || (a && b && !strcmp(a, b));
-    free(a), free(b);
-    if (same) fprintf(stderr, "colony run: -o and --movie name one file (%s)\n", out);
+    const int same = col_out_same_target(movie, out);
+    if (same) fprintf(stderr, "colony run: -o %s and --movie %s name one file: give two names\n", out, movie);
     return same;
 }
 

@@ -89,6 +89,8 @@ int col_h5_join(const char *const *parts, int nparts, const char *out, col_h5_jo
  * stays valid beside RUN (the views name it relative to their folder when it is the same). Both are
  * written as .part and renamed when complete. */
 int col_h5_write_xdmf(const char *run, const char *xmf, col_err *e);
+/* 1 when path is an XDMF companion colony wrote (its mark, a root attribute "colony"). */
+int col_h5_xdmf_companion_is_ours(const char *path);
 
 /* Frame k of a run (k < 0 counts from the end: -1 is the last). Opens and closes the file: to read many
  * frames, use a col_h5_reader. */
@@ -125,6 +127,9 @@ int col_h5_read_table(const char *path, const char *const *names, const size_t *
 int col_offsets_check(const double *off, size_t n, size_t rows, const char *what, col_err *e);
 /* An offsets dataset (rank 1) into a table of rows rows, read and checked (col_offsets_check): /profiles/offset. */
 int col_h5_read_offsets(const char *path, const char *name, size_t rows, double **off, size_t *n, col_err *e);
+/* For col_out_begin: 1 (e says why) when an OUT.part holds complete frames, a killed run's work to continue;
+ * 0 when it holds none (killed in its first moments, or not a run: a failed join's or export's). */
+int col_h5_part_keep(const char *part, col_err *e);
 /* The times of all frames, malloc'ed. */
 int col_h5_frames(const char *path, double **times, size_t *n, col_err *e);
 

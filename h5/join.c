@@ -383,7 +383,7 @@ int col_h5_join(const char *const *paths, int np, const char *out, col_h5_join_i
     part *parts = calloc((size_t)np, sizeof *parts);
     if (!parts) return COL_FAIL(e, "out of memory");
     col_out co; /* written as OUT.part, renamed when complete (sim/outfile.h) */
-    if (col_out_begin(&co, out, e)) {
+    if (col_out_begin(&co, out, col_h5_part_keep, e)) {
         free(parts);
         return col_err_push(e, __func__, __LINE__);
     }

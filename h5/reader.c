@@ -338,6 +338,19 @@ int col_offsets_check(const double *off, size_t n, size_t rows, const char *what
     return 0;
 }
 
+int col_h5_part_keep(const char *part, col_err *e)
+{
+    col_h5_reader *rd = NULL;
+    col_err ie;
+    size_t frames = 0;
+    if (col_h5_reader_open(&rd, part, &ie) == 0) frames = col_h5_reader_nframes(rd);
+    col_h5_reader_close(rd);
+    if (!frames) return 0;
+    COL_FAIL(e, "%s exists: the file of a run that was killed, with %zu complete frames (continue it with colony run "
+                "--restart %s, or remove it to start afresh)", part, frames, part);
+    return 1;
+}
+
 int col_h5_read_offsets(const char *path, const char *name, size_t rows, double **off, size_t *n, col_err *e)
 {
     const size_t w1[1] = {1};

@@ -189,17 +189,7 @@ static int profile_stored(const col_h5 *h, int f)
     return h->profiles && (!bits[f] || (h->profiles & bits[f]));
 }
 
-/* 1 when a live process holds path's lock (a run writing it: HDF5 locks the files it opens, exclusively to write) */
-static int part_in_use(const char *path)
-{
-    const int fd = open(path, O_RDONLY);
-    if (fd < 0) return 0;
-    const int held = flock(fd, LOCK_EX | LOCK_NB) < 0 && errno == EWOULDBLOCK;
-    close(fd); /* our lock, if we got it, goes with the descriptor */
-    return held;
-}
-
-static int create_all(col_h5 *h, const char *path, const col_scene *sc, col_err *e)
+static int create_all(col_h5 *h, const col_scene *sc, col_err *e)
 {
     /* file: default library version bounds, no SWMR (the NONE strategy alone moves the superblock to
      * version 2); no timestamps on the root group */
@@ -220,22 +210,12 @@ static int create_all(col_h5 *h, const char *path, const col_scene *sc, col_err 
      * to continue, is never overwritten; a killed run's file without a complete frame (killed in its first moments:
      * nothing to continue from) is replaced, and the run says so */
     if (!op.call && access(h->out.part, F_OK) == 0) {
-        const int live = part_in_use(h->out.part);
-        size_t frames = 0;
-        if (!live) {
-            col_h5_reader *rd = NULL;
-            col_err ie;
-            if (col_h5_reader_open(&rd, h->out.part, &ie) == 0) frames = col_h5_reader_nframes(rd);
-            col_h5_reader_close(rd);
-        }
-        if (live || frames > 0) {
+        const int live = col_out_part_in_use(h->out.part);
+        if (live || col_h5_part_keep(h->out.part, e)) {
             H5Pclose(fcpl), H5Pclose(fapl);
             if (live)
                 COL_FAIL(e, "%s is being written by a running colony now (it holds the file's lock): wait for it or stop "
                             "it, or write to another -o", h->out.part);
-            else
-                COL_FAIL(e, "%s exists: the file of a run of %s that was killed, with %zu complete frames (continue it "
-                            "with colony run --restart %s, or remove it to start afresh)", h->out.part, path, frames, h->out.part);
             e->status = 2; /* the user's to decide, as a bad option */
             return -1;
         }
@@ -367,7 +347,7 @@ int col_h5_create(col_h5 **hp, const char *path, const col_scene *sc, const col_
     if (!h) return COL_FAIL(e, "out of memory");
     h->file = h->ckpt = h->status = H5I_INVALID_HID;
     for (int k = 0; k < D_COUNT; k++) h->ds[k] = H5I_INVALID_HID;
-    if (col_out_begin(&h->out, path, e)) {
+    if (col_out_name(&h->out, path, e)) {
         free(h);
         return col_err_push(e, __func__, __LINE__);
     }
@@ -377,7 +357,7 @@ int col_h5_create(col_h5 **hp, const char *path, const col_scene *sc, const col_
     h->restart_frames = sc->restart_frames;
     h->prof_width = sc->profile_width > 0 ? sc->profile_width : col_profile_default_width(s);
     h->sim = s;
-    if (create_all(h, path, sc, e)) {
+    if (create_all(h, sc, e)) {
         if (h->created) col_out_abort(&h->out); /* our skeleton without a frame: nothing to keep */
         destroy(h);
         return col_err_push(e, __func__, __LINE__);

@@ -94,10 +94,11 @@ int col_h5_write_xdmf(const char *run, const char *xmf, col_err *e)
     col_out oc = {0}, ox = {0};
     char *companion = col_str_cat(xmf, ".hdf5");
     char *src = companion ? source_name(run, companion) : NULL;
-    if (!src || col_out_begin(&oc, companion, e) || col_out_begin(&ox, xmf, e)) {
+    if (!src || col_out_begin(&oc, companion, col_h5_part_keep, e) || col_out_begin(&ox, xmf, NULL, e)) {
+        const int oom = !src;
         free(companion), free(src), free(times), free(off);
         col_out_abort(&oc);
-        return COL_FAIL(e, "out of memory");
+        return oom ? COL_FAIL(e, "out of memory") : col_err_push(e, __func__, __LINE__);
     }
     const char *part = oc.part, *xpart = ox.part;
     /* every field frames may hold (COL_CELL_FIELDS), position and radius first */
@@ -137,6 +138,9 @@ int col_h5_write_xdmf(const char *run, const char *xmf, col_err *e)
     RUN(&op, "H5Pset_obj_track_times", H5Pset_obj_track_times(fcpl, 0));
     RUN(&op, "H5Fcreate", side = H5Fcreate(part, H5F_ACC_TRUNC, fcpl, H5P_DEFAULT));
     if (fcpl >= 0) H5Pclose(fcpl);
+    /* colony's mark (col_h5_xdmf_companion_is_ours): a companion colony wrote may be written again */
+    if (!op.call && col_h5i_attr_str((h5obj){side, part, "/"}, "colony", "XDMF companion: views of a colony run's frames", e))
+        op.call = "H5Acreate2";
     int64_t *conn = malloc((maxn ? maxn : 1) * sizeof *conn);
     if (!conn) {
         rc = COL_FAIL(e, "out of memory for %llu vertices", (unsigned long long)maxn);
@@ -214,4 +218,19 @@ done:
     else rc = col_out_commit(&ox, e);
     free(companion), free(src), free(times), free(off);
     return rc ? col_err_push(e, __func__, __LINE__) : 0;
+}
+
+int col_h5_xdmf_companion_is_ours(const char *path)
+{
+    col_err e = {0};
+    if (col_init(&e)) return 0;
+    const hid_t f = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT);
+    if (f < 0) {
+        H5Eclear2(H5E_DEFAULT);
+        return 0;
+    }
+    const htri_t has = H5Aexists(f, "colony");
+    if (has < 0) H5Eclear2(H5E_DEFAULT);
+    H5Fclose(f);
+    return has > 0;
 }

@@ -88,7 +88,7 @@ sweep fig4d
 if [ $ci = 1 ]; then
   step fig4d "$C" panel "$out"/fig4d/runs/*_seed=1.h5 --cols width --rows beta --color clone --tile 320 -o "$out/fig4d.png" \
     --title "Fig. 4d (CI size): w = 12 a and 60 a, beta = 0.75, chi = 5 a"
-  step fig4d "$C" movie "$out/fig4d/runs/width=12_seed=1.h5" --color clone -o "$out/fig4d_w12.mp4" --size 240
+  step fig4d "$C" movie --force "$out/fig4d/runs/width=12_seed=1.h5" --color clone -o "$out/fig4d_w12.mp4" --size 240
 else
   # the fronts at t = 10, 20, 30, 40 side by side, as the paper's Fig. 4d
   for w in 12 150; do for k in 10 20 30 40; do
@@ -99,7 +99,7 @@ else
     "Fig. 4d: chi = 15 a, beta = 0.75, Lambda = 5, Theta2 = 10; clone colours; w = 12 a (stable) and 150 a" \
     "$out"/fig4d/w12_t{10,20,30,40}.png "$out"/fig4d/w150_t{10,20,30,40}.png \
     --labels "w = 12 a, t = 10;w = 12 a, t = 20;w = 12 a, t = 30;w = 12 a, t = 40;w = 150 a, t = 10;w = 150 a, t = 20;w = 150 a, t = 30;w = 150 a, t = 40"
-  step fig4d "$C" movie "$out/fig4d/runs/width=150_seed=1.h5" --color clone --size 720 -o "$out/fig4d_w150.mp4"
+  step fig4d "$C" movie --force "$out/fig4d/runs/width=150_seed=1.h5" --color clone --size 720 -o "$out/fig4d_w150.mp4"
 fi
 sweep fig2
 if [ $ci = 1 ]; then
@@ -109,7 +109,7 @@ else
   for t2 in 0.1 10; do
     step fig2 "$C" panel "$out"/fig2/runs/theta2=${t2}_*_seed=1.h5 --cols chi --rows beta --color type --tile 400 \
       -o "$out/fig2_theta2_$t2.png" --title "Fig. 2: free colonies into a passive annulus, Theta2 = $t2, R = 6 chi"
-    step fig2 "$C" movie "$out/fig2/runs/theta2=${t2}_theta1=0.0025_beta=0.75_seed=1.h5" --color type --size 720 \
+    step fig2 "$C" movie --force "$out/fig2/runs/theta2=${t2}_theta1=0.0025_beta=0.75_seed=1.h5" --color type --size 720 \
       -o "$out/fig2_theta2_${t2}_chi10_beta0.75.mp4"
   done
 fi
@@ -117,12 +117,12 @@ sweep fig3
 # Fig. 3a: a snapshot of the channel colony (Theta1 = 1e-2, Theta2 = 1 at CI size; 1e-3, 1 at the paper's), and its movie
 r3=$([ $ci = 1 ] && echo "theta1=1e-2_theta2=1_seed=1" || echo "theta1=1e-3_theta2=1_seed=1")
 step fig3 "$C" render "$out/fig3/runs/$r3.h5" --color size -o "$out/fig3a.png" --size $([ $ci = 1 ] && echo 400 || echo 600)
-step fig3 "$C" movie "$out/fig3/runs/$r3.h5" --color size -o "$out/fig3a.mp4" --size $([ $ci = 1 ] && echo 240 || echo 480)
+step fig3 "$C" movie --force "$out/fig3/runs/$r3.h5" --color size -o "$out/fig3a.mp4" --size $([ $ci = 1 ] && echo 240 || echo 480)
 sweep fig4b
 step fig4b "$C" panel "$out"/fig4b/runs/*_seed=1.h5 --cols beta --rows theta2 --color type --tile $tile --sinusoid \
   -o "$out/fig4b.png" --title "$([ $ci = 1 ] && echo "Fig. 4b (CI size): channel w = 60 a into a passive slab, chi = 5 a, t = 6" ||
     echo "Fig. 4b, t = 60: chi = 10 a, w = 250 a, Lambda = 5, Theta2 = 10; red: the dominant mode")"
-step fig4b "$C" movie "$out/fig4b/runs/beta=0.75_seed=1.h5" --color type --sinusoid -o "$out/fig4b_beta0.75.mp4" \
+step fig4b "$C" movie --force "$out/fig4b/runs/beta=0.75_seed=1.h5" --color type --sinusoid -o "$out/fig4b_beta0.75.mp4" \
   --size $([ $ci = 1 ] && echo 480 || echo 720)
 # Figs. 4a and 4c: their panels are the report's (scripts/report.py measures the runs and draws them)
 sweep fig4a
@@ -134,7 +134,7 @@ if [ $ci = 1 ]; then
 else
   step fig1a "$C" panel --sweep "$out/fig1a" --cols model.theta1 --rows model.theta2 -o "$out/fig1a.png" \
     --title "Fig. 1a: free colonies at R = 8 chi, colour = cell size"
-  step fig1a "$C" panel --sweep "$out/fig1a" --cols model.theta1 --rows model.theta2 --movie "$out/fig1a.mp4"
+  step fig1a "$C" panel --force --sweep "$out/fig1a" --cols model.theta1 --rows model.theta2 --movie "$out/fig1a.mp4"
 fi
 # Fig. 1f's sets at t = 5 that Fig. 1a's runs stop before (R = 8 chi first): the same scenes run to t = 5, seconds
 sweep fig1f fig1dg

@@ -10,7 +10,7 @@ cmake --build build -j"$(nproc)"
 cmake --install build --prefix "$HOME/.local" >/dev/null
 mkdir -p out
 ./build/colony run scenes/default.ini -o out/default.h5 --force
-./build/colony render out/default.h5 --color size -o out/default_size.png
-./build/colony movie out/default.h5 --color size -o out/default_size.mp4
+./build/colony render out/default.h5 --color size -o out/default_size.png --force
+./build/colony movie out/default.h5 --color size -o out/default_size.mp4 --force
 echo "installed colony, its C library and the Python module colony into $HOME/.local"
 echo "wrote out/default.h5 (schema: README.md; h5py or h5dump; out/default.xmf opens it in ParaView), out/default_size.png and out/default_size.mp4"

@@ -2,10 +2,13 @@
 #include "outfile.h"
 
 #include <errno.h>
+#include <fcntl.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/file.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 char *col_str_cat(const char *a, const char *b)
 {
@@ -16,6 +19,8 @@ char *col_str_cat(const char *a, const char *b)
     memcpy(s + la, b, lb + 1);
     return s;
 }
+
+static int head_has(const char *path, size_t n, const char *needle, size_t m);
 
 /* 1 when p and q name one file: the same device and inode when p exists, else the same name */
 static int same_file(const char *p, const char *q)
@@ -50,7 +55,17 @@ int col_out_check(const char *path, const col_out_rules *r, col_err *e)
         }
     }
     free(part);
+    const char *slash = strrchr(path, '/'); /* its folder must be there: found now, not after the run */
+    char *dir = slash ? strndup(path, (size_t)(slash - path) + 1) : strdup(".");
     struct stat st;
+    const int no_dir = !dir || stat(dir, &st) != 0 || !S_ISDIR(st.st_mode);
+    if (no_dir) {
+        COL_FAIL(e, "%s %s: no folder %s to write it in", what, path, dir ? dir : "(out of memory)");
+        free(dir);
+        e->status = 2;
+        return -1;
+    }
+    free(dir);
     if (stat(path, &st) != 0) return 0; /* nothing there */
     if (!S_ISREG(st.st_mode)) { /* a folder, a device, a pipe: the .part renamed over it would replace it */
         COL_FAIL(e, "%s %s is %s, not a file colony can replace", what, path, S_ISDIR(st.st_mode) ? "a folder" : "not a regular file");
@@ -65,8 +80,9 @@ int col_out_check(const char *path, const col_out_rules *r, col_err *e)
     return -1;
 }
 
-int col_out_begin(col_out *o, const char *path, col_err *e)
+int col_out_name(col_out *o, const char *path, col_err *e)
 {
+    o->claimed = 0;
     o->path = strdup(path);
     o->part = col_str_cat(path, ".part");
     if (!o->path || !o->part) {
@@ -77,8 +93,93 @@ int col_out_begin(col_out *o, const char *path, col_err *e)
     return 0;
 }
 
+/* the .parts this process made and still owns: a signal handler removes them */
+enum { NCLAIMED = 16 };
+static char *volatile claimed[NCLAIMED];
+
+static void claim(col_out *o)
+{
+    for (int k = 0; k < NCLAIMED; k++)
+        if (!claimed[k]) {
+            claimed[k] = o->part;
+            break;
+        }
+    o->claimed = 1;
+}
+
+static void unclaim(col_out *o)
+{
+    for (int k = 0; k < NCLAIMED; k++)
+        if (claimed[k] == o->part) claimed[k] = NULL;
+    o->claimed = 0;
+}
+
+void col_out_remove_claimed(void)
+{
+    for (int k = 0; k < NCLAIMED; k++) {
+        char *p = claimed[k];
+        if (p) unlink(p);
+    }
+}
+
+int col_out_part_in_use(const char *path)
+{
+    const int fd = open(path, O_RDONLY | O_NOFOLLOW);
+    if (fd < 0) return 0;
+    const int held = flock(fd, LOCK_EX | LOCK_NB) < 0 && errno == EWOULDBLOCK;
+    close(fd); /* our lock, if we got it, goes with the descriptor */
+    return held;
+}
+
+/* the default of col_out_begin's keep: an HDF5 file (a run's or a join's) is not a failed picture's or text's */
+static int keep_hdf5(const char *part, col_err *e)
+{
+    static const char sig[] = "\x89HDF\r\n\x1a\n";
+    if (!head_has(part, 8, sig, 8)) return 0;
+    COL_FAIL(e, "%s exists and is an HDF5 file (a run's or a join's, killed): continue it (colony run --restart %s) "
+                "or remove it, or choose another name", part, part);
+    return 1;
+}
+
+int col_out_begin(col_out *o, const char *path, int (*keep)(const char *part, col_err *e), col_err *e)
+{
+    COL_TRY(e, col_out_name(o, path, e));
+    struct stat st;
+    const char *why = NULL;
+    if (lstat(o->part, &st) == 0) {
+        if (!S_ISREG(st.st_mode)) why = "is not a regular file (a link, a folder, a pipe): not colony's to replace";
+        else if (col_out_part_in_use(o->part)) why = "is being written by a running colony now (it holds the file's lock)";
+        else if ((keep ? keep : keep_hdf5)(o->part, e)) {
+            e->status = 2;
+            col_out_keep(o);
+            return -1;
+        }
+        if (!why && unlink(o->part) != 0) {
+            COL_FAIL(e, "%s: a failed write's file, cannot be replaced: %s", o->part, strerror(errno));
+            col_out_keep(o);
+            return -1;
+        }
+    }
+    if (why) {
+        COL_FAIL(e, "%s %s: wait for it, remove it, or choose another name", o->part, why);
+        e->status = 2;
+        col_out_keep(o);
+        return -1;
+    }
+    const int fd = open(o->part, O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW, 0666);
+    if (fd < 0) {
+        COL_FAIL(e, "cannot create %s: %s", o->part, strerror(errno));
+        col_out_keep(o);
+        return -1;
+    }
+    close(fd);
+    claim(o);
+    return 0;
+}
+
 static void out_free(col_out *o)
 {
+    if (o->claimed) unclaim(o);
     free(o->path), free(o->part);
     o->path = o->part = NULL;
 }
@@ -88,7 +189,7 @@ int col_out_commit(col_out *o, col_err *e)
     int rc = 0;
     if (rename(o->part, o->path) != 0) {
         rc = COL_FAIL(e, "cannot rename %s to %s: %s", o->part, o->path, strerror(errno));
-        remove(o->part);
+        if (o->claimed) remove(o->part);
     }
     out_free(o);
     return rc;
@@ -98,8 +199,21 @@ void col_out_keep(col_out *o) { out_free(o); }
 
 void col_out_abort(col_out *o)
 {
-    if (o->part) remove(o->part);
+    if (o->part && o->claimed) remove(o->part); /* only a .part this process made */
     out_free(o);
+}
+
+int col_out_same_target(const char *a, const char *b)
+{
+    if (!strcmp(a, b)) return 1;
+    /* the folders after symlinks (they exist: col_out_check made sure), and the names */
+    const char *sa = strrchr(a, '/'), *sb = strrchr(b, '/');
+    if (strcmp(sa ? sa + 1 : a, sb ? sb + 1 : b)) return 0;
+    char *da = sa ? strndup(a, (size_t)(sa - a) + 1) : strdup("."), *db = sb ? strndup(b, (size_t)(sb - b) + 1) : strdup(".");
+    char *ra = da ? realpath(da, NULL) : NULL, *rb = db ? realpath(db, NULL) : NULL;
+    const int same = ra && rb && !strcmp(ra, rb);
+    free(da), free(db), free(ra), free(rb);
+    return same;
 }
 
 /* 1 when the first n bytes of path hold the bytes needle[0..m) */

@@ -27,16 +27,30 @@ int col_out_check(const char *path, const col_out_rules *r, col_err *e);
 typedef struct col_out {
     char *path; /* the file asked for */
     char *part; /* path + ".part": what is written; col_out_commit renames it to path */
+    int claimed; /* part was made by col_out_begin: this process's, removed on failure or a signal */
 } col_out;
 
-/* Name the .part of path (allocated); writes nothing (the caller creates o->part its own way). */
-int col_out_begin(col_out *o, const char *path, col_err *e);
+/* Name the .part of path and make it, empty, this process's own (exclusively, not through a symlink), for the
+ * caller to write (truncating it). A .part already there is refused (status 2) when a running process holds
+ * its lock, when it is not a regular file, or when keep(part, e) says it holds something to keep (e says
+ * what); else it is a failed write's, removed first. keep NULL: an HDF5 file is kept (a run's or a join's),
+ * anything else replaced. While claimed, col_out_remove_claimed (a signal handler's) removes it. */
+int col_out_begin(col_out *o, const char *path, int (*keep)(const char *part, col_err *e), col_err *e);
+/* Name the .part of path only (the run writer claims its .part itself, by the same rules). */
+int col_out_name(col_out *o, const char *path, col_err *e);
 /* Rename the complete .part over path and free o. On failure the .part is removed. */
 int col_out_commit(col_out *o, col_err *e);
-/* Remove the .part (a failed write) and free o; a no-op on an o never begun. */
+/* Remove the .part (a failed write) when this process made it, and free o; a no-op on an o never begun. */
 void col_out_abort(col_out *o);
 /* Free o, leaving the .part where it is (a failed run's frames, kept for a restart). */
 void col_out_keep(col_out *o);
+/* Unlink every .part this process has claimed and not yet committed or aborted: async-signal-safe, for a
+ * SIGINT or SIGTERM handler. */
+void col_out_remove_claimed(void);
+/* 1 when a live process holds path's lock (a colony writing it: HDF5 locks the files it writes). */
+int col_out_part_in_use(const char *path);
+/* 1 when a and b name one file once written: the same folder (after symlinks) and name. */
+int col_out_same_target(const char *a, const char *b);
 
 /* a + b, allocated (NULL when out of memory): a path and its suffix, without a fixed buffer. */
 char *col_str_cat(const char *a, const char *b);

@@ -150,7 +150,39 @@ mkfifo "$tmp/fifo" && "$colony" export "$tmp/run.h5" --format extxyz -o "$tmp/fi
 check "export -o a FIFO, even with --force: exit 2 ($(cat "$tmp/e")), still a FIFO" "[ $st -eq 2 ] && [ -p '$tmp/fifo' ]"
 rm -f "$tmp/fifo"
 "$colony" movie "$tmp/run.h5" -o "$tmp/nodir/x.mp4" --size 64x64 2>"$tmp/e"; st=$?
-check "movie -o into a missing folder: exit 1 naming the file it could not open" "[ $st -eq 1 ] && grep -q 'nodir/x.mp4.part' '$tmp/e'"
+check "movie -o into a missing folder: exit 2 before anything is drawn, naming the folder" "[ $st -eq 2 ] && grep -q 'no folder .*nodir' '$tmp/e'"
+# a .part that is not this command's: another run's being written, a killed run's with frames, a symlink
+small_colony "$tmp/slow.ini" "t_end = 6" "[output]" "frame_dt = 0.05"
+"$colony" run "$tmp/slow.ini" -o "$tmp/live.h5" -q 2>/dev/null &
+lpid=$!
+for _ in $(seq 200); do [ -e "$tmp/live.h5.part" ] && break; sleep 0.02; done
+"$colony" join "$tmp/run.h5" -o "$tmp/live.h5" 2>"$tmp/e"; st=$?
+"$colony" export "$tmp/run.h5" --format extxyz -o "$tmp/live.h5" 2>"$tmp/e2"; st2=$?
+wait $lpid; lst=$?
+check "join and export -o OUT while a run writes OUT.part: exit 2 ($(head -c 150 "$tmp/e")), and the run ends well (exit $lst)" \
+  "[ $st -eq 2 ] && [ $st2 -eq 2 ] && grep -q 'being written by a running colony' '$tmp/e' && [ $lst -eq 0 ] && h5dump -H '$tmp/live.h5' >/dev/null 2>&1"
+cp "$tmp/run.h5" "$tmp/killed.h5.part"
+"$colony" join "$tmp/run.h5" -o "$tmp/killed.h5" 2>"$tmp/e"; st=$?
+check "join -o OUT over a killed run's OUT.part with frames: exit 2 ($(head -c 120 "$tmp/e")...), the .part intact" \
+  "[ $st -eq 2 ] && grep -q 'complete frames' '$tmp/e' && cmp -s '$tmp/killed.h5.part' '$tmp/run.copy'"
+rm -f "$tmp/killed.h5.part"
+echo "precious" > "$tmp/precious.txt" && ln -s "$tmp/precious.txt" "$tmp/q.png.part"
+"$colony" render "$tmp/run.h5" -o "$tmp/q.png" 2>"$tmp/e"; st=$?
+check "render -o OUT with OUT.part a symlink: exit 2, what it points to intact" \
+  "[ $st -eq 2 ] && grep -q 'not a regular file' '$tmp/e' && [ \"\$(cat '$tmp/precious.txt')\" = precious ] && [ ! -e '$tmp/q.png' ]"
+rm -f "$tmp/q.png.part"
+echo "a failed write" > "$tmp/stale.png.part"
+"$colony" render "$tmp/run.h5" -o "$tmp/stale.png" 2>/dev/null; st=$?
+check "... a failed picture's leftover OUT.part is replaced (exit $st)" "[ $st -eq 0 ] && [ ! -e '$tmp/stale.png.part' ] && head -c 4 '$tmp/stale.png' | grep -q PNG"
+"$colony" run "$tmp/s.ini" -o "$tmp/same.mp4" --movie "$tmp/./same.mp4" -q 2>"$tmp/e"; st=$?
+check "run -o X.mp4 --movie ./X.mp4: exit 2 before the run" "[ $st -eq 2 ] && grep -q 'name one file' '$tmp/e' && [ ! -e '$tmp/same.mp4' ]"
+"$colony" run "$tmp/s.ini" -o "$tmp/mv.h5" --movie "$tmp/nodir/m.mp4" -q 2>"$tmp/e"; st=$?
+check "run --movie into a missing folder: exit 2 before the run ($(cat "$tmp/e")), no -o file" \
+  "[ $st -eq 2 ] && grep -q 'no folder' '$tmp/e' && [ ! -e '$tmp/mv.h5' ]"
+"$colony" run "$tmp/s.ini" -o "$tmp/again.h5" -q 2>/dev/null && rm -f "$tmp/again.h5" "$tmp/again.xmf"
+"$colony" run "$tmp/s.ini" -o "$tmp/again.h5" -q 2>"$tmp/e"; st=$?
+check "a run again after removing OUT.h5 and OUT.xmf (colony's OUT.xmf.hdf5 left, its mark inside): exit $st" "[ $st -eq 0 ]"
+
 # no fixed path buffer: a 1,500-byte path (PATH_MAX is 4096) is written where asked, not cut
 long=$tmp; for k in 1 2 3 4 5 6; do long=$long/$(printf 'd%.0s' $(seq 240)); done
 mkdir -p "$long"

@@ -821,7 +821,7 @@ int colony_sweep_write_manifest(const colony_sweep *sw, const char *dir, col_err
     /* the sweep's own file in its folder: replaced at every update, as manifest.csv.part renamed when complete */
     char *path = col_str_cat(dir, "/manifest.csv");
     col_out o;
-    if (!path || col_out_begin(&o, path, e)) {
+    if (!path || col_out_begin(&o, path, NULL, e)) {
         free(path);
         return COL_FAIL(e, "out of memory");
     }

@@ -311,18 +311,15 @@ int colony_cmd_sweep(int argc, char **argv)
         colony_sweep_free(&sw);
         return 0;
     }
-    char *runs = col_str_cat(dir, "/runs"), *lockp = col_str_cat(dir, "/.lock"); /* freed at exit */
-    if (!runs || !lockp) {
-        fprintf(stderr, "colony sweep: out of memory\n");
-        exit(1);
-    }
-    if ((mkdir(dir, 0777) && errno != EEXIST) || (mkdir(runs, 0777) && errno != EEXIST)) {
-        fprintf(stderr, "colony sweep: cannot create %s: %s\n", runs, strerror(errno));
-        free(order);
+    char *runs = col_str_cat(dir, "/runs"), *lockp = col_str_cat(dir, "/.lock");
+    if (!runs || !lockp || (mkdir(dir, 0777) && errno != EEXIST) || (mkdir(runs, 0777) && errno != EEXIST)) {
+        fprintf(stderr, "colony sweep: cannot create %s: %s\n", runs ? runs : dir, runs ? strerror(errno) : "out of memory");
+        free(order), free(runs), free(lockp);
         colony_sweep_free(&sw);
         return 2;
     }
     const int lock = open(lockp, O_CREAT | O_RDWR, 0666);
+    free(runs), free(lockp);
     if (lock < 0 || flock(lock, LOCK_EX | LOCK_NB)) {
         fprintf(stderr, "colony sweep: %s: %s\n", dir,
                 lock < 0 ? strerror(errno) : "another colony sweep is running in this folder");
