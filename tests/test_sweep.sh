@@ -112,24 +112,22 @@ check "... --retry-failed runs it again" "grep -q '1 done, 1 to run' fail3.log"
 
 # a plan of any size in n log n: 1e5 runs (one list of 1e5 seeds, 10 a line) planned with --dry-run. Measured
 # 1.6 s (2 cores, 2026-12-24); its quadratic checks took 50 s before. The bound, 20 s, sits between the two
-/usr/bin/python3 -c "
+# plan_1e5 NAME HEADER: a sweep of 1e5 values (10 a line) after HEADER, planned with --dry-run, in under 20 s
+plan_1e5() {
+  /usr/bin/python3 -c "
 v = [str(i) for i in range(1, 100001)]
-print('[sweep]\nscene = s.ini\n[grid]\nrun.seed = ' + ',\n    '.join(', '.join(v[k:k + 10]) for k in range(0, len(v), 10)))" > big.sweep
-t0=$(date +%s.%N)
-timeout 60 "$colony" sweep big.sweep -o big --dry-run > big.out 2> big.err; st=$?
-t1=$(date +%s.%N)
-secs=$(/usr/bin/python3 -c "print(round($t1 - $t0, 2))")
-check "1e5 runs planned in $secs s (under 20 s; exit $st)" "[ $st -eq 0 ] && /usr/bin/python3 -c 'import sys; sys.exit(0 if $secs < 20 else 1)'"
+print('[sweep]\nscene = s.ini\n$2' + ',\n    '.join(', '.join(v[k:k + 10]) for k in range(0, len(v), 10)))" > "$1.sweep"
+  local t0 t1 secs st
+  t0=$(date +%s.%N)
+  timeout 60 "$colony" sweep "$1.sweep" -o "$1" --dry-run > "$1.out" 2> "$1.err"; st=$?
+  t1=$(date +%s.%N)
+  secs=$(/usr/bin/python3 -c "print(round($t1 - $t0, 2))")
+  check "1e5 $1 planned in $secs s (under 20 s; exit $st)" "[ $st -eq 0 ] && /usr/bin/python3 -c 'import sys; sys.exit(0 if $secs < 20 else 1)'"
+}
+plan_1e5 plan_runs '[grid]\nrun.seed = '
 # ... and the same 1e5 as [sweep] seeds, whose check that no two are one number ("7", "07") was pairwise and ran
 # again at every continuation line (59 s; measured 2.1 s now)
-/usr/bin/python3 -c "
-v = [str(i) for i in range(1, 100001)]
-print('[sweep]\nscene = s.ini\nseeds = ' + ',\n    '.join(', '.join(v[k:k + 10]) for k in range(0, len(v), 10)))" > bigseeds.sweep
-t0=$(date +%s.%N)
-timeout 60 "$colony" sweep bigseeds.sweep -o bigseeds --dry-run > bigseeds.out 2> bigseeds.err; st=$?
-t1=$(date +%s.%N)
-secs=$(/usr/bin/python3 -c "print(round($t1 - $t0, 2))")
-check "1e5 seeds planned in $secs s (under 20 s; exit $st)" "[ $st -eq 0 ] && /usr/bin/python3 -c 'import sys; sys.exit(0 if $secs < 20 else 1)'"
+plan_1e5 plan_seeds 'seeds = '
 
 # a sweep file's path too long for its buffer is refused (cut to fit, it named another file)
 deep=$(/usr/bin/python3 -c "print('/'.join(c * 200 for c in 'abcdef'))")

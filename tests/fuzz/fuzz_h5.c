@@ -346,13 +346,7 @@ static void read_xdmf(const char *path)
     if (col_h5_write_xdmf(path, xmf, &e) == 0) remove(xmf), remove(xmf_side);
 }
 
-/* the core driver's callbacks (below) */
-static void *img_malloc(size_t n, H5FD_file_image_op_t op, void *u);
-static void *img_memcpy(void *dst, const void *src, size_t n, H5FD_file_image_op_t op, void *u);
-static void *img_realloc(void *p, size_t n, H5FD_file_image_op_t op, void *u);
-static herr_t img_free(void *p, H5FD_file_image_op_t op, void *u);
-static void *img_udata_copy(void *u);
-static herr_t img_udata_free(void *u);
+static hid_t open_work(void); /* the template, opened in memory for writing (below) */
 
 static void cleanup(void)
 {
@@ -407,15 +401,8 @@ int LLVMFuzzerInitialize(int *argc, char ***argv)
     remove(tpl); /* in memory now; the folder goes at exit */
     /* the readers must see the mutated file, not the template they are handed: a deleted /frames must show */
     {
-        H5FD_file_image_callbacks_t cb = {img_malloc, img_memcpy, img_realloc, img_free, img_udata_copy,
-                                          img_udata_free, NULL};
-        const hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);
-        if (fapl < 0 || H5Pset_fapl_core(fapl, 1 << 16, 0) < 0 || H5Pset_file_image_callbacks(fapl, &cb) < 0 ||
-            H5Pset_file_image(fapl, tpl_bytes, tpl_size) < 0)
-            abort();
-        const hid_t f = H5Fopen(work, H5F_ACC_RDWR, fapl);
-        H5Pclose(fapl);
-        if (f < 0 || H5Ldelete(f, "/frames", H5P_DEFAULT) < 0) abort();
+        const hid_t f = open_work();
+        if (H5Ldelete(f, "/frames", H5P_DEFAULT) < 0) abort();
         col_h5_set_image(work, tpl_bytes, tpl_size);
         double *t = NULL;
         size_t n = 0;
@@ -436,10 +423,8 @@ int LLVMFuzzerInitialize(int *argc, char ***argv)
  * the open file lives in one buffer kept from input to input (grown when a mutation grows the file), so an
  * execution neither maps fresh pages nor copies the template more than once. The readers open the file while
  * it is still open (HDF5 shares it), so the image they are given is never parsed. */
-static void *img_malloc(size_t n, H5FD_file_image_op_t op, void *u)
+static void *grow(size_t n)
 {
-    (void)u;
-    if (op != H5FD_FILE_IMAGE_OP_FILE_OPEN) return tpl_bytes; /* the property list's */
     if (n > work_cap) {
         unsigned char *p = realloc(work_buf, n);
         if (!p) return NULL;
@@ -447,6 +432,11 @@ static void *img_malloc(size_t n, H5FD_file_image_op_t op, void *u)
     }
     work_size = n;
     return work_buf;
+}
+static void *img_malloc(size_t n, H5FD_file_image_op_t op, void *u)
+{
+    (void)u;
+    return op != H5FD_FILE_IMAGE_OP_FILE_OPEN ? tpl_bytes /* the property list's */ : grow(n);
 }
 static void *img_memcpy(void *dst, const void *src, size_t n, H5FD_file_image_op_t op, void *u)
 {
@@ -457,13 +447,7 @@ static void *img_memcpy(void *dst, const void *src, size_t n, H5FD_file_image_op
 static void *img_realloc(void *p, size_t n, H5FD_file_image_op_t op, void *u)
 {
     (void)op, (void)u, (void)p;
-    if (n > work_cap) {
-        unsigned char *q = realloc(work_buf, n);
-        if (!q) return NULL;
-        work_buf = q, work_cap = n;
-    }
-    work_size = n;
-    return work_buf;
+    return grow(n);
 }
 static herr_t img_free(void *p, H5FD_file_image_op_t op, void *u)
 {
@@ -477,10 +461,8 @@ static herr_t img_udata_free(void *u)
     return 0;
 }
 
-int LLVMFuzzerTestOneInput(const unsigned char *data, size_t size)
+static hid_t open_work(void)
 {
-    /* the template mutated in memory (HDF5's core driver on its image, no file), then read from that image by
-     * the readers (col_h5_set_image): no disk in the loop but the joined file's */
     H5FD_file_image_callbacks_t cb = {img_malloc, img_memcpy, img_realloc, img_free, img_udata_copy, img_udata_free, NULL};
     const hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);
     if (fapl < 0 || H5Pset_fapl_core(fapl, 1 << 16, 0) < 0 || H5Pset_file_image_callbacks(fapl, &cb) < 0 ||
@@ -490,6 +472,14 @@ int LLVMFuzzerTestOneInput(const unsigned char *data, size_t size)
     const hid_t f = H5Fopen(work, H5F_ACC_RDWR, fapl);
     H5Pclose(fapl);
     if (f < 0) abort();
+    return f;
+}
+
+int LLVMFuzzerTestOneInput(const unsigned char *data, size_t size)
+{
+    /* the template mutated in memory (HDF5's core driver on its image, no file), then read from that image by
+     * the readers (col_h5_set_image): no disk in the loop but the joined file's */
+    const hid_t f = open_work();
     input in = {data, size};
     const unsigned mode = byte(&in); /* the reader (mode % 6); the committed seeds come in one copy per reader */
     pick = mode / 6; /* 0 (first byte 0-5): every frame analysed, as the seeds were written for */
