@@ -59,7 +59,13 @@ static int march(const col_scene *sc, double *t, double *lam, double n_scale, do
         else if (sc->max_cells > 0 && n >= (double)sc->max_cells) which = CELLS;
         if (which != NONE) break;
         const double rate = speed * col_estimate_front_rate(sc, *lam);
-        if (!(rate > 0)) break; /* a slab that stops the front: nothing predictable */
+        if (!(rate > 0)) { /* a slab that stops the front: only t_end is reached, at this size */
+            if (!(sc->t_end > 0)) break;
+            *cell_time += (sc->t_end - *t) * (n + passive);
+            *t = sc->t_end;
+            which = T_END;
+            break;
+        }
         double h = du * *lam / rate, next = *lam * exp(du);
         if (sc->t_end > 0 && *t + h > sc->t_end) { /* land on t_end */
             h = sc->t_end - *t;

@@ -301,7 +301,16 @@ expect_fail absurd_soft "$f" "theta2 = 1e-300" "cells" -- --set model.theta2=1e-
 f="$DIR/absurd_medium.ini"
 cp "$(dirname "$0")/../scenes/ci_medium.ini" "$f"
 expect_fail absurd_beta_small "$f" "medium beta = 1e-300" "would not end" "steps" -- --set medium.beta=1e-300
-expect_fail absurd_beta_large "$f" "medium beta = 1e+300" "reaches none of its stop conditions" -- --set medium.beta=1e300
+# a rigid medium stops the front: a stop at a length is never reached (refused), a t_end still is (accepted:
+# the run ends at t_end with the colony where the medium holds it)
+sed 's/^t_end = .*/stop_L_chi = 4/' "$f" >"$DIR/absurd_stall.ini"
+expect_fail absurd_beta_large "$DIR/absurd_stall.ini" "medium beta = 1e+300" "reaches none of its stop conditions" \
+    -- --set medium.beta=1e300
+if out=$("$BIN" run "$f" --check --set medium.beta=1e300 2>&1) && grep -q "^estimate: t_end at t = 3 t\*" <<<"$out"; then
+    report ok "absurd_beta_large_t_end: a stalled front with t_end = 3 is accepted, estimated to end at t_end"
+else
+    report fail "absurd_beta_large_t_end" "$(head -c 400 <<<"$out")"
+fi
 f="$DIR/absurd.ini"
 rc_check() { "$BIN" run "$f" --set model.theta1=1e-300 --set run.wall_time=0.5 --no-output -q 2>/dev/null; echo $?; }
 rc=$(rc_check)
