@@ -261,7 +261,7 @@ static int join_dataset(hid_t out, const part *parts, int np, const char *group,
     if (lo.id < 0) return col_h5i_fail(e, __func__, __LINE__, "H5Dopen2", lo, NULL);
     hid_t type = H5Dget_type(lo.id), dcpl = H5Dget_create_plist(lo.id), sp = H5Dget_space(lo.id), d = H5I_INVALID_HID;
     hsize_t dims[2] = {0, 1}, maxd[2] = {H5S_UNLIMITED, 1};
-    const int rank = sp >= 0 ? H5Sget_simple_extent_dims(sp, dims, NULL) : -1;
+    const int rank = col_h5i_space_dims(sp, dims, 2);
     int rc = 0;
     if (type < 0 || dcpl < 0 || rank < 1 || rank > 2) {
         rc = COL_FAIL(e, "%s:%s: not a dataset of rows (rank %d)", last->path, path, rank);

@@ -378,6 +378,15 @@ int col_h5i_open_read(const char *path, hid_t *f, col_err *e)
     return 0;
 }
 
+int col_h5i_space_dims(hid_t sp, hsize_t *dims, int max)
+{
+    const int rank = sp >= 0 ? H5Sget_simple_extent_ndims(sp) : -1;
+    hsize_t all[H5S_MAX_RANK];
+    if (rank < 0 || rank > H5S_MAX_RANK || (rank > 0 && H5Sget_simple_extent_dims(sp, all, NULL) != rank)) return -1;
+    for (int k = 0; k < rank && k < max; k++) dims[k] = all[k];
+    return rank;
+}
+
 int col_h5i_attr_exists(h5obj o, const char *name, int *exists, col_err *e)
 {
     const htri_t r = H5Aexists(o.id, name);
@@ -491,7 +500,7 @@ static int open_ds(h5obj o, const char *name, char *pbuf, size_t pn, h5obj *d, h
     int rank = 0;
     dims[0] = 0, dims[1] = 1;
     RUN(&op, "H5Dget_space", sp = H5Dget_space(d->id));
-    RUN(&op, "H5Sget_simple_extent_dims", rank = H5Sget_simple_extent_dims(sp, dims, NULL));
+    RUN(&op, "H5Sget_simple_extent_dims", rank = col_h5i_space_dims(sp, dims, 2));
     if (sp >= 0) H5Sclose(sp);
     if (op.call) {
         H5Dclose(d->id);

@@ -245,6 +245,10 @@ int col_h5i_checkpoint_current(const col_h5 *h, const col_sim *s);
 int col_h5i_open_read(const char *path, hid_t *f, col_err *e);
 /* Does the link name (a path relative to o) exist? 0 also when a group on the way does not. */
 int col_h5i_exists(h5obj o, const char *name);
+/* The rank of dataspace sp (-1 on failure) and, when it is at most max, its dims in dims[0 .. rank). A file's
+ * dataset may have any rank up to H5S_MAX_RANK: H5Sget_simple_extent_dims alone writes that many dims, past a
+ * caller's array of two (found by fuzz_h5: a rank-3 /frames/offset overwrote the dataset's id beside it). */
+int col_h5i_space_dims(hid_t sp, hsize_t *dims, int max);
 /* Does o have the attribute name? A damaged file fails with HDF5's reason rather than reading as "absent". */
 int col_h5i_attr_exists(h5obj o, const char *name, int *exists, col_err *e);
 /* Read the scalar attribute name of o as mtype into buf. */

@@ -118,7 +118,7 @@ int col_h5_write_xdmf(const char *run, const char *xmf, col_err *e)
         if (present[q] && q == 0) {
             hid_t d = H5Dopen2(f, p, H5P_DEFAULT), s = d >= 0 ? H5Dget_space(d) : H5I_INVALID_HID;
             hsize_t dims[2] = {0, 0};
-            if (s < 0 || H5Sget_simple_extent_dims(s, dims, NULL) < 0) rc = col_h5i_fail(e, __func__, __LINE__, "H5Dget_space", (h5obj){f, run, p}, NULL);
+            if (s < 0 || col_h5i_space_dims(s, dims, 2) < 0) rc = col_h5i_fail(e, __func__, __LINE__, "H5Dget_space", (h5obj){f, run, p}, NULL);
             if (s >= 0) H5Sclose(s);
             if (d >= 0) H5Dclose(d);
             rows = dims[0];

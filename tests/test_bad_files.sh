@@ -41,6 +41,9 @@ bad restart_columns 'f["restart/scalars"].attrs["columns"] = "t,step"'
 bad nan_frame_step 's = f["frames/step"]; v = s[:].astype(float); del f["frames/step"]; v[1] = np.nan; f["frames/step"] = v'
 bad rank2_frame_step 'n = len(f["frames/step"]); del f["frames/step"]; f["frames/step"] = np.zeros((n, 2))'
 bad short_profile_offsets 'del f["profiles/offset"]; f["profiles/offset"] = np.zeros((2, 2))'
+# ranks above 2 (HDF5 fills up to 32 dims: a reader's dims[2] overflowed into its dataset id, found by fuzz_h5)
+bad rank5_frame_offset 'n = len(f["frames/offset"]); del f["frames/offset"]; f["frames/offset"] = np.zeros((n, 1, 1, 1, 1))'
+bad rank4_cells_type 'n = len(f["cells/type"]); del f["cells/type"]; f["cells/type"] = np.zeros((n, 1, 1, 1), dtype=np.uint8)'
 
 # expect NAME STATUS PATTERN COMMAND...: the command exits with STATUS and its stderr matches PATTERN
 expect() {
@@ -79,5 +82,9 @@ expect "offsets past the cells, export as XDMF" 1 'frames/offset.*past' "$colony
 expect "a NaN frame step, LAMMPS dump" 1 'frames/step\[1\] = nan.*whole numbers' "$colony" export "$tmp/nan_frame_step.h5" --format lammps-dump -o "$tmp/x.dump"
 expect "frame steps of rank 2, render" 1 'frames/step has [0-9]+ rows of 2 values' "$colony" render "$tmp/rank2_frame_step.h5" -o "$tmp/x.png"
 expect "profile offsets of rank 2, analyze profiles" 1 'profiles/offset.*values a row' "$colony" analyze "$tmp/short_profile_offsets.h5" profiles
+expect "frame offsets of rank 5, render" 1 'frames/offset has rank 5, expected 1 or 2' "$colony" render "$tmp/rank5_frame_offset.h5" -o "$tmp/x.png"
+expect "frame offsets of rank 5, join" 1 'frames/offset.*rank 5' "$colony" join "$tmp/rank5_frame_offset.h5" "$tmp/b.h5" -o "$tmp/j.h5"
+expect "frame offsets of rank 5, export as XDMF" 1 'frames/offset has rank 5' "$colony" export "$tmp/rank5_frame_offset.h5" --format xdmf -o "$tmp/x.xmf"
+expect "cell types of rank 4, join" 1 'cells/type.*rank 4' "$colony" join "$tmp/rank4_cells_type.h5" "$tmp/b.h5" -o "$tmp/j.h5"
 check "no output was left by any of them" "[ ! -e '$tmp/x.png' ] && [ ! -e '$tmp/x.mp4' ] && [ ! -e '$tmp/x.h5' ] && [ ! -e '$tmp/j.h5' ] && [ ! -e '$tmp/x.xmf' ] && [ ! -e '$tmp/x.dump' ] && [ -z \"\$(ls '$tmp' | grep part)\" ]"
 finish
