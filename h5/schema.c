@@ -372,6 +372,7 @@ int col_h5i_open_read(const char *path, hid_t *f, col_err *e)
                  : H5I_INVALID_HID;
         if (fapl >= 0) H5Pclose(fapl);
     } else {
+        if (col_h5i_complete_flush(path, e) < 0) return col_err_push(e, __func__, __LINE__);
         *f = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT);
     }
     if (*f < 0) return col_h5i_fail(e, __func__, __LINE__, "H5Fopen", (h5obj){H5I_INVALID_HID, path, NULL}, NULL);

@@ -1,5 +1,6 @@
 /* The file driver of the run writer: POSIX I/O like HDF5's sec2 driver, but the superblock reaches the disk
- * before the metadata of the same flush. The file is a plain HDF5 file (no driver information block): every
+ * before the metadata of the same flush, and a flush's metadata is journalled first, so that a kill inside it
+ * leaves a file the next reader completes. The file is a plain HDF5 file (no driver information block): every
  * reader opens it with the default driver.
  *
  * Why: HDF5 1.10 flushes the superblock, which records the end of the allocated space (EOA), after all
@@ -9,7 +10,13 @@
  * write back until the superblock is written, then writes the superblock first (after extending the file
  * to its EOA, so that no reader sees a "truncated file") and the held metadata after it. A kill before the
  * superblock leaves the previous flush's consistent state (with raw data written beyond its EOA, which
- * nothing references); a kill after it, the new EOA over the old metadata being replaced. Held writes are
+ * nothing references). A kill while the metadata is written in place leaves some of it new and some old (an
+ * object header pointing at a B-tree node not yet written: "wrong B-tree signature", measured: 1 in 200
+ * kills, bench/kill_restart.sh). So the superblock and the held metadata are first written as one journal
+ * past the end of the file (records addr, size, bytes, then a trailer with a checksum), then in place, and
+ * the file is cut back to its end: a kill before the journal is whole leaves the previous state (the
+ * trailer, written last, does not check), a kill after it a journal that col_h5i_complete_flush, called by
+ * every colony reader, replays (the same bytes again: any number of times). Held writes are
  * also written out at the driver's flush and close, and reads see them (HDF5 reads back what it evicted).
  * Raw data goes to disk at once, as with sec2.
  * A failed write (a full disk) is reported once; from then on the file on disk is left as it was and every
@@ -21,6 +28,7 @@
 
 #include <errno.h>
 #include <stddef.h>
+#include <stdint.h>
 #include <fcntl.h>
 #include <stdlib.h>
 #include <string.h>
@@ -97,6 +105,185 @@ static herr_t release(ordered_file *f)
     return 0;
 }
 
+/* ---------- the flush's journal, past the end of the file ---------- */
+
+#define JOURNAL_MAGIC "colJRNL1"
+enum { JOURNAL_TRAILER = 40 }; /* magic, then J (the journal's start: the file's end), records, bytes, checksum */
+
+static uint64_t fnv1a(uint64_t h, const void *p, size_t n)
+{
+    const unsigned char *b = p;
+    for (size_t i = 0; i < n; i++) h = (h ^ b[i]) * 0x100000001b3ULL;
+    return h;
+}
+
+static unsigned char *journal_record(unsigned char *p, haddr_t addr, size_t size, const void *data)
+{
+    const uint64_t a = addr, z = size;
+    memcpy(p, &a, 8), memcpy(p + 8, &z, 8), memcpy(p + 16, data, size);
+    return p + 16 + size;
+}
+
+static void journal_trailer(unsigned char *t, uint64_t j, uint64_t nrec, uint64_t len, const unsigned char *rec)
+{
+    memcpy(t, JOURNAL_MAGIC, 8), memcpy(t + 8, &j, 8), memcpy(t + 16, &nrec, 8), memcpy(t + 24, &len, 8);
+    const uint64_t h = fnv1a(fnv1a(0xcbf29ce484222325ULL, rec, (size_t)len), t, 32);
+    memcpy(t + 32, &h, 8);
+}
+
+/* Write every held write as one journal at *j, the end of the file: after the allocated space and everything
+ * written; its space, and the space of the held writes past the end, reserved first (a full disk fails here,
+ * before the file is touched). */
+static int journal_write(ordered_file *f, haddr_t *j)
+{
+    haddr_t end = f->eoa > f->eof ? f->eoa : f->eof;
+    size_t len = 0;
+    for (size_t i = 0; i < f->nheld; i++) {
+        len += 16 + f->held[i].size;
+        if (f->held[i].addr + f->held[i].size > end) end = f->held[i].addr + f->held[i].size;
+    }
+    unsigned char *b = malloc(len + JOURNAL_TRAILER);
+    if (!b) {
+        errno = ENOMEM;
+        return -1;
+    }
+    unsigned char *p = b;
+    for (size_t i = 0; i < f->nheld; i++) p = journal_record(p, f->held[i].addr, f->held[i].size, f->held[i].data);
+    journal_trailer(p, end, f->nheld, len, b);
+    /* the held writes' own ranges too: below the end there may be holes (raw data written past a gap) */
+    int r = posix_fallocate(f->fd, (off_t)f->eof, (off_t)(end + len + JOURNAL_TRAILER - f->eof));
+    for (size_t i = 0; r == 0 && i < f->nheld; i++)
+        if (f->held[i].size && f->held[i].addr < f->eof) r = posix_fallocate(f->fd, (off_t)f->held[i].addr, (off_t)f->held[i].size);
+    if (r != 0) errno = r;
+    else r = put(f->fd, end, len + JOURNAL_TRAILER, b);
+    free(b);
+    if (r != 0) return -1;
+    *j = end;
+    return 0;
+}
+
+/* 1 when the file at path ends in a journal's magic (a read-only look, no lock: a file without one, any
+ * finished file, is left alone, so that readers of one file at once do not meet each other's lock) */
+static int ends_in_journal(const char *path)
+{
+    const int fd = open(path, O_RDONLY | O_NOFOLLOW | O_CLOEXEC);
+    if (fd < 0) return 0;
+    struct stat st;
+    char m[8];
+    const int yes = fstat(fd, &st) == 0 && S_ISREG(st.st_mode) && st.st_size >= JOURNAL_TRAILER &&
+                    pread(fd, m, 8, st.st_size - JOURNAL_TRAILER) == 8 && !memcmp(m, JOURNAL_MAGIC, 8);
+    close(fd);
+    return yes;
+}
+
+int col_h5i_complete_flush(const char *path, col_err *e)
+{
+    if (!ends_in_journal(path)) return 0;
+    const int fd = open(path, O_RDWR | O_NOFOLLOW | O_CLOEXEC);
+    if (fd < 0) return 0; /* not writable here: read as it is */
+    struct stat st;
+    unsigned char t[JOURNAL_TRAILER];
+    /* a writer holds the file's lock (and a reader its shared one): its journal is its own */
+    if (flock(fd, LOCK_EX | LOCK_NB) < 0 || fstat(fd, &st) < 0 || !S_ISREG(st.st_mode) ||
+        st.st_size < JOURNAL_TRAILER || pread(fd, t, JOURNAL_TRAILER, st.st_size - JOURNAL_TRAILER) != JOURNAL_TRAILER ||
+        memcmp(t, JOURNAL_MAGIC, 8)) {
+        close(fd);
+        return 0;
+    }
+    uint64_t j, nrec, len, h;
+    memcpy(&j, t + 8, 8), memcpy(&nrec, t + 16, 8), memcpy(&len, t + 24, 8), memcpy(&h, t + 32, 8);
+    unsigned char *b = NULL, chk[JOURNAL_TRAILER];
+    if (len > (uint64_t)st.st_size || j != (uint64_t)st.st_size - JOURNAL_TRAILER - len || !(b = malloc(len ? len : 1)) ||
+        pread(fd, b, len, (off_t)j) != (ssize_t)len) {
+        free(b);
+        close(fd);
+        return 0; /* not a journal this driver wrote */
+    }
+    journal_trailer(chk, j, nrec, len, b);
+    if (memcmp(chk + 32, &h, 8)) { /* a journal the kill cut: the file is still the previous flush's */
+        free(b);
+        close(fd);
+        return 0;
+    }
+    int bad = 0; /* the records checked whole, then replayed */
+    size_t at = 0;
+    for (uint64_t k = 0; k < nrec && !bad; k++) {
+        uint64_t a, z;
+        if (len - at < 16) bad = 1;
+        else {
+            memcpy(&a, b + at, 8), memcpy(&z, b + at + 8, 8);
+            bad = z > len - at - 16 || a > j || z > j - a;
+            if (!bad) at += 16 + (size_t)z;
+        }
+    }
+    if (bad || at != len) {
+        free(b);
+        close(fd);
+        return COL_FAIL(e, "%s: the journal of a flush a kill interrupted does not describe the file (%llu records): "
+                           "the file is as the kill left it", path, (unsigned long long)nrec);
+    }
+    int rc = 0;
+    at = 0;
+    for (uint64_t k = 0; k < nrec && rc == 0; k++) {
+        uint64_t a, z;
+        memcpy(&a, b + at, 8), memcpy(&z, b + at + 8, 8);
+        if (put(fd, a, (size_t)z, b + at + 16) < 0) rc = -1;
+        at += 16 + (size_t)z;
+    }
+    free(b);
+    if (rc == 0 && ftruncate(fd, (off_t)j) < 0) rc = -1;
+    const int err = errno;
+    close(fd);
+    if (rc) return COL_FAIL(e, "%s: completing the flush a kill interrupted: %s", path, strerror(err));
+    return 1;
+}
+
+/* Keep a metadata write until the next commit (the superblock first: in place it goes first). */
+static herr_t hold(ordered_file *f, haddr_t addr, size_t size, const void *buf)
+{
+    if (f->nheld == f->capheld) {
+        const size_t c = f->capheld ? 2 * f->capheld : 64;
+        held *n = realloc(f->held, c * sizeof *n);
+        if (!n) FAIL_ERRNO("colony file driver: out of memory");
+        f->held = n, f->capheld = c;
+    }
+    held h = {addr, size, malloc(size ? size : 1)};
+    if (!h.data) FAIL_ERRNO("colony file driver: out of memory");
+    memcpy(h.data, buf, size);
+    if (addr == 0 && f->nheld) {
+        memmove(f->held + 1, f->held, f->nheld * sizeof *f->held);
+        f->held[0] = h;
+    } else {
+        f->held[f->nheld] = h;
+    }
+    f->nheld++;
+    return 0;
+}
+
+/* The held writes to the file: journalled past its end, then in place, then the journal cut off. window: the
+ * superblock write this is (fault injection: killed with half of it in place), 0 for a flush or close. */
+static herr_t commit(ordered_file *f, long window)
+{
+    if (f->failed || !f->nheld) return 0;
+    haddr_t j;
+    if (journal_write(f, &j) < 0) {
+        f->failed = 1;
+        FAIL_ERRNO("colony file driver: writing the flush's journal");
+    }
+    if (window && fault.window) {
+        for (size_t i = 0; i < f->nheld / 2; i++)
+            if (put(f->fd, f->held[i].addr, f->held[i].size, f->held[i].data) < 0) break;
+        fault.window(window, fault.ctx);
+    }
+    if (release(f) < 0) return -1; /* the journal stays: the next reader completes the flush */
+    if (ftruncate(f->fd, (off_t)j) < 0) {
+        f->failed = 1;
+        FAIL_ERRNO("colony file driver: removing the flush's journal");
+    }
+    f->eof = j;
+    return 0;
+}
+
 static H5FD_t *ord_open(const char *name, unsigned flags, hid_t fapl, haddr_t maxaddr)
 {
     (void)fapl, (void)maxaddr;
@@ -130,7 +317,7 @@ static H5FD_t *ord_open(const char *name, unsigned flags, hid_t fapl, haddr_t ma
 static herr_t ord_close(H5FD_t *file)
 {
     ordered_file *f = (ordered_file *)file;
-    herr_t rc = release(f);
+    herr_t rc = commit(f, 0);
     for (size_t i = 0; i < f->nheld; i++) free(f->held[i].data); /* not writable: the error is reported */
     free(f->held);
     if (close(f->fd) < 0 && rc == 0) {
@@ -240,43 +427,32 @@ static herr_t ord_write(H5FD_t *file, H5FD_mem_t type, hid_t dxpl, haddr_t addr,
             f->eof = f->eoa;
         }
         const long n = ++f->supers;
-        if (f->fault_order) { /* HDF5's order: metadata, [the window], superblock */
+        if (f->fault_order) { /* HDF5's order, no journal: metadata, [the window], superblock */
             if (release(f) < 0) return -1;
             fault.window(n, fault.ctx);
+            if (put(f->fd, addr, size, buf) < 0) {
+                f->failed = 1;
+                FAIL_ERRNO("colony file driver: writing the superblock");
+            }
+            return 0;
         }
-        if (put(f->fd, addr, size, buf) < 0) {
-            f->failed = 1;
-            FAIL_ERRNO("colony file driver: writing the superblock");
-        }
-        if (f->fault_order) return 0;
-        if (fault.window) fault.window(n, fault.ctx); /* this driver's order: superblock, [the window], metadata */
-        return release(f);
+        if (hold(f, addr, size, buf) < 0) return -1;
+        return commit(f, n); /* the fault window: the superblock and half the metadata in place, the rest not */
     }
-    if (f->nheld == f->capheld) {
-        const size_t c = f->capheld ? 2 * f->capheld : 64;
-        held *n = realloc(f->held, c * sizeof *n);
-        if (!n) FAIL_ERRNO("colony file driver: out of memory");
-        f->held = n, f->capheld = c;
-    }
-    held *h = &f->held[f->nheld];
-    if (!(h->data = malloc(size ? size : 1))) FAIL_ERRNO("colony file driver: out of memory");
-    memcpy(h->data, buf, size);
-    h->addr = addr, h->size = size;
-    f->nheld++;
-    return 0;
+    return hold(f, addr, size, buf);
 }
 
 static herr_t ord_flush(H5FD_t *file, hid_t dxpl, hbool_t closing)
 {
     (void)dxpl, (void)closing;
-    return release((ordered_file *)file);
+    return commit((ordered_file *)file, 0);
 }
 
 static herr_t ord_truncate(H5FD_t *file, hid_t dxpl, hbool_t closing)
 {
     (void)dxpl, (void)closing;
     ordered_file *f = (ordered_file *)file;
-    if (release(f) < 0) return -1;
+    if (commit(f, 0) < 0) return -1;
     if (f->failed) return 0; /* the file stays as it was when the write failed */
     if (f->eoa != f->eof) {
         if (ftruncate(f->fd, (off_t)f->eoa) < 0) FAIL_ERRNO("colony file driver: setting the file size");

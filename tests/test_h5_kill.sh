@@ -7,7 +7,8 @@
 # Needs h5dump (Debian hdf5-tools); also reads the file with h5py when a python3 with h5py is found. The
 # run writes OUT.part and renames it when it ends, so the killed file is OUT.part. A kill inside a flush
 # used to leave "addr overflow" on reads (HDF5 1.10 writes the superblock last); the writer's file driver
-# now writes it first (h5/vfd.c), so any unreadable dataset fails here (bench/kill_loop.sh: 1000 kills).
+# now writes it first and journals each flush (h5/vfd.c), so any unreadable dataset fails here once colony
+# has read the file (bench/kill_loop.sh: 1000 kills; bench/kill_restart.sh: 200 with restarts).
 # Prints one line per check and "N passed, M failed" at the end; exit status 1 on any failure.
 set -u
 
@@ -140,7 +141,9 @@ round() { # round TAG DELAY
     check "[$tag] the run died of SIGKILL (exit status $status = 128 + 9)" $([ "$status" -eq 137 ]; echo $?)
     check "[$tag] the killed run left its file as OUT.part, and no OUT" $([ -f "$out" ] && [ ! -e "$final" ]; echo $?)
 
-    # From here on the file is read as a user would, with the usual locking.
+    # From here on the file is read as a user would, with the usual locking, after colony has read it once
+    # (a kill inside a flush leaves its journal, which colony's first read completes: the window case below)
+    "$COLONY" analyze "$out" front >/dev/null 2>&1
     h5dump -H "$out" >"$dir/$tag.header" 2>"$dir/$tag.h5dump_header.err"
     check "[$tag] h5dump -H reads the killed file" $?
     h5dump --enable-error-stack "$out" >/dev/null 2>"$dir/$tag.h5dump_all.err"
@@ -197,25 +200,40 @@ for ((r = 0; r < ROUNDS; r++)); do
 done
 
 # Inside the window, deterministically: the file driver's fault injection (h5/vfd.c) kills the run in
-# the middle of its Nth flush, between the superblock and the metadata it covers (this driver's order), or
-# between the metadata and the superblock (HDF5's own order, COLONY_FAULT_HDF5_ORDER=1). HDF5's order must
-# show the window (readers fail with "addr overflow": the test can see it), this driver's order must not.
+# the middle of its Nth flush, with the superblock and half the flush's metadata written in place and the rest
+# not (this driver's order: the whole flush is journalled past the end of the file first), or between the
+# metadata and the superblock (HDF5's own order, COLONY_FAULT_HDF5_ORDER=1, no journal). In this driver's
+# order the file ends in the journal, which colony's next read of the file (here a restart or an analysis)
+# replays and cuts off: then h5dump reads every dataset (before it, a file half old and half new may not
+# read: "wrong B-tree signature", 1 in 200 random kills of bench/kill_restart.sh). HDF5's order must show the
+# window (readers fail with "addr overflow": the test can see it).
+journal_at_end() { [ "$(tail -c 40 "$1" | head -c 8)" = colJRNL1 ]; }
 for N in 3 5 8 13 21 34; do
     for order in 0 1; do
         f="$dir/window$N.$order.h5"
         (COLONY_FAULT_KILL_FLUSH=$N COLONY_FAULT_HDF5_ORDER=$order "$COLONY" run "$dir/kill.ini" -o "$f" --quiet) 2>/dev/null
         st=$?
-        h5dump --enable-error-stack "$f.part" >/dev/null 2>"$dir/window.err"
-        rc=$?
-        over=$(grep -c 'addr overflow' "$dir/window.err")
         if [ "$order" -eq 0 ]; then
-            check "[window] killed inside flush $N between the superblock and its metadata (exit $st): h5dump reads every dataset" \
-                $([ "$st" -eq 137 ] && [ "$rc" -eq 0 ]; echo $?)
-            [ "$N" -lt 8 ] && continue # the first flushes make the skeleton and frame 0: no restart point yet
-            "$COLONY" run --restart "$f.part" -o "$dir/window$N.restart.h5" --set run.t_end=0.5 --quiet 2>"$dir/window.rerr"
-            rs=$?
+            h5dump --enable-error-stack "$f.part" >/dev/null 2>&1
+            before=$?
+            journal_at_end "$f.part"
+            jr=$?
+            if [ "$N" -lt 8 ]; then # the first flushes make the skeleton and frame 0: no restart point yet
+                "$COLONY" analyze "$f.part" front >/dev/null 2>"$dir/window.rerr"
+            else
+                "$COLONY" run --restart "$f.part" -o "$dir/window$N.restart.h5" --set run.t_end=0.5 --quiet 2>"$dir/window.rerr"
+                rs=$?
+            fi
+            h5dump --enable-error-stack "$f.part" >/dev/null 2>"$dir/window.err"
+            rc=$?
+            check "[window] killed inside flush $N, half its metadata in place (exit $st), the journal at the end ($jr): colony's next read completes it, h5dump reads every dataset (before: exit $before)" \
+                $([ "$st" -eq 137 ] && [ "$jr" -eq 0 ] && ! journal_at_end "$f.part" && [ "$rc" -eq 0 ]; echo $?)
+            [ "$N" -lt 8 ] && continue
             check "[window] ... and it restarts $(head -c 300 "$dir/window.rerr")" "$rs"
         else
+            h5dump --enable-error-stack "$f.part" >/dev/null 2>"$dir/window.err"
+            rc=$?
+            over=$(grep -c 'addr overflow' "$dir/window.err")
             check "[window] killed inside flush $N in HDF5's order, metadata before the superblock: the window shows ($over addr overflows)" \
                 $([ "$st" -eq 137 ] && [ "$rc" -ne 0 ] && [ "$over" -gt 0 ]; echo $?)
         fi
