@@ -48,7 +48,7 @@ t0=$(date +%s.%N)
 "$colony" run "$dir/k.ini" -o "$dir/ref.h5" --force --no-xdmf -q || { echo "bench/kill_restart.sh: the reference run failed" >&2; exit 1; }
 dur=$(awk -v a="$t0" -v b="$(date +%s.%N)" 'BEGIN { printf "%.3f", b - a }')
 echo "reference: $dir/ref.h5 in $dur s; $kills kills, a quarter in the first 0.2 s"
-resumed=0 fresh=0 fresh_empty=0 ended=0 hand=0 early=0
+resumed=0 fresh=0 fresh_empty=0 ended=0 hand=0 early=0 journals=0
 start=$SECONDS
 for ((k = 1; k <= kills; k++)); do
   rm -f "$dir"/run.h5* "$dir"/cont.h5* "$dir"/joined.h5*
@@ -69,6 +69,8 @@ for ((k = 1; k <= kills; k++)); do
     how=ended
     cmp_ref "$dir/run.h5" && ok=1
   elif [ -e "$dir/run.h5.part" ]; then
+    # killed inside a flush: the file ends in the flush's journal, which the restart's read replays (h5/vfd.c)
+    [ "$(tail -c 40 "$dir/run.h5.part" | head -c 8)" = colJRNL1 ] && ((journals++))
     if "$colony" run --restart "$dir/run.h5.part" -o "$dir/cont.h5" --no-xdmf -q >"$dir/restart.out" 2>&1; then
       how=resumed
       "$colony" join "$dir/run.h5.part" "$dir/cont.h5" -o "$dir/joined.h5" --no-xdmf >>"$dir/restart.out" 2>&1 &&
@@ -98,6 +100,7 @@ echo "  resumed bit-identical (restart + join = the uninterrupted run): $resumed
 echo "  a .part without a complete frame, replaced by a fresh run without --force (bit-identical): $fresh"
 echo "  nothing written yet, a fresh run (bit-identical): $fresh_empty"
 echo "  the run had ended (bit-identical): $ended"
+echo "  (killed inside a flush, the .part ending in its journal, which colony's next read replayed: $journals)"
 if [ "$hand" -gt 0 ]; then echo "  needed anything by hand: $hand (kept in $dir/bad-N)"; else echo "  needed anything by hand: 0"; fi
 echo "  ($((SECONDS - start)) s; files in $dir)"
 [ "$hand" -eq 0 ]

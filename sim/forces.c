@@ -195,7 +195,7 @@ int col_forces_quiet(col_sim *s, col_err *e)
 }
 int col_forces_in_order(col_sim *s, col_err *e) { return forces(s, 0, e); }
 
-void col_jacobian_apply(const col_sim *s, const double *v, double *out)
+void col_jacobian_apply(const col_sim *s, const double *v, double *out, int tangential)
 {
     const col_nlist *l = &s->nl;
     const int periodic = s->geometry == COL_GEOM_CHANNEL, channel = periodic;
@@ -225,7 +225,7 @@ void col_jacobian_apply(const col_sim *s, const double *v, double *out)
                 const double daj = s->type[j] == COL_PASSIVE || fixed_a ? 0 : v[3 * j + 2];
                 const double en = nx * ex + ny * ey;
                 const double dd = dai + daj - en;           /* delta d_ij */
-                const double q = dij / r;                   /* d delta rhat = (d/r)(e - n (n.e)) */
+                const double q = tangential ? dij / r : 0;  /* d delta rhat = (d/r)(e - n (n.e)) */
                 gx += dd * nx + q * (ex - nx * en);
                 gy += dd * ny + q * (ey - ny * en);
                 gd += dd;

@@ -115,7 +115,7 @@ typedef struct col_nlist {
 typedef struct col_dtctl {
     int automatic;          /* 1: dt follows the current state's stability bound */
     double safety;          /* dt = safety * bound */
-    double lambda;          /* latest estimate of the stiffest |eigenvalue| of the Jacobian */
+    double lambda;          /* latest estimate of |lambda_min|, the Jacobian's most negative eigenvalue */
     int64_t last_step;      /* step of the latest estimate */
     size_t last_n;          /* cell count at the latest estimate */
     int64_t cuts;           /* explicit Euler: times a rattle cut dt = auto to this state's bound (this run) */
@@ -265,8 +265,10 @@ int col_pair_sums(col_sim *s, double *fx, double *fy, double *dsum, col_err *e);
 const char *col_pair_kernel(void);
 /* Use the named kernel from now on: 0, or -1 if the name is unknown or this CPU lacks the instructions. */
 int col_pair_kernel_set(const char *name);
-/* Jacobian of the rates (dx, dy, da per cell, 3n vector) applied to v, into out; needs a valid list. */
-void col_jacobian_apply(const col_sim *s, const double *v, double *out);
+/* Jacobian of the rates (dx, dy, da per cell, 3n vector) applied to v, into out; needs a valid list.
+ * tangential = 0 leaves out the pairs' tangential (geometric) terms (d_ij / r_ij)(I - n n): the normal part
+ * alone, whose eigenvalues bound the whole Jacobian's most negative one (col_stiffness). */
+void col_jacobian_apply(const col_sim *s, const double *v, double *out, int tangential);
 
 /* ---------- stability (sim/stability.c) ---------- */
 
@@ -274,7 +276,9 @@ void col_jacobian_apply(const col_sim *s, const double *v, double *out);
 #define COL_DT_SAFETY 0.5      /* dt = auto takes this fraction of the stability bound */
 #define COL_RATTLE_STEPS 8     /* consecutive velocity reversals that count as rattling */
 
-/* Power-iteration estimate of the stiffest |eigenvalue| of the Jacobian at the current state. */
+/* Power-iteration estimate of |lambda_min| at the current state, the Jacobian's most negative eigenvalue (the
+ * one Euler's bound 2/|lambda_min| and RKC's stages ask about), from the Jacobian's normal part, which bounds it
+ * from the safe side and has no positive transient to find instead (sim/stability.c). */
 int col_stiffness(col_sim *s, double *lambda, col_err *e);
 /* Check the current rates: returns 0 if healthy; -1 for a non-finite rate or a radius <= 0 (e names the
  * step, the cell and the cause); 1 if cell *rattler rattles (COL_RATTLE_STEPS growing reversals), which

@@ -13,6 +13,7 @@
 #include <math.h>
 #include <stdarg.h>
 #include <stdlib.h>
+#include <string.h>
 
 /* Ordered sum over fixed blocks: the same bits for any thread count. */
 static double dot_fixed(const double *a, const double *b, size_t n)
@@ -31,6 +32,17 @@ static double dot_fixed(const double *a, const double *b, size_t n)
 #define COL_POWER_ITERS 60
 #endif
 
+/* The most negative eigenvalue is what Euler's bound 2/|lambda_min| (and RKC's stage count) asks about. The
+ * power iteration finds the largest in modulus, which is it unless a large positive eigenvalue exists: two
+ * daughters born nearly on top of each other make one, through their pair's tangential (geometric) term
+ * (d_ij / r_ij)(I - n n), which grows as 1/r_ij (integrator_rkc.c); that transient relaxes in a pair time but
+ * set the bound until the next estimate (measured: a 5x smaller substep for 100 steps in Fig. 1a's densest
+ * colony). So the iteration runs on the normal part J_n of the Jacobian, the tangential terms left out. Those
+ * terms are positive semidefinite in the mobility-weighted product in which the contact part is symmetric
+ * (a compressed contact's geometric stiffness pushes a sideways displacement further), so they only raise
+ * eigenvalues (Weyl): lambda_min(J) >= lambda_min(J_n), and |lambda_min(J_n)| bounds the question from the
+ * safe side, tightly where contacts are shallow (d_ij / r_ij ~ 0.05). J_n has no large positive eigenvalue:
+ * its dominant one is its most negative. */
 int col_stiffness(col_sim *s, double *lambda, col_err *e)
 {
     const size_t m = 3 * s->n;
@@ -47,9 +59,9 @@ int col_stiffness(col_sim *s, double *lambda, col_err *e)
     double nv = sqrt(dot_fixed(v, v, m)), est = 0;
     for (int it = 0; it < COL_POWER_ITERS && nv > 0; it++) {
         for (size_t k = 0; k < m; k++) v[k] /= nv;
-        col_jacobian_apply(s, v, w);
+        col_jacobian_apply(s, v, w, 0);
         const double nw = sqrt(dot_fixed(w, w, m));
-        est = nw; /* |J v| / |v| with |v| = 1: converges to |lambda_max| from below */
+        est = nw; /* |J_n v| / |v| with |v| = 1: converges to |lambda_min(J_n)| from below */
         double *t = v;
         v = w, w = t;
         nv = nw;

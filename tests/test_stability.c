@@ -18,6 +18,8 @@
 #include "check.h"
 #include "sim/sim.h"
 
+#include <gsl/gsl_eigen.h>
+#include <gsl/gsl_matrix.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -432,8 +434,56 @@ static void burst_local(double theta1, double theta2, int sparse)
     col_sim_free(&g), col_sim_free(&l);
 }
 
+/* The stiffness estimate answers Euler's question, the most negative eigenvalue, when two daughters born nearly
+ * on top of each other (centres 1e-3 a apart) make a large positive one: against the whole spectrum of the
+ * same state's Jacobian (GSL, nonsymmetric: 3 n columns of col_jacobian_apply). Bounds: from below
+ * COL_DT_SAFETY |lambda_min| (dt = auto at safety x 2/estimate is then still inside Euler's bound 2/|lambda_min|),
+ * from above 1.2 |lambda_min| (a dt at most 20 % shorter than needed); the state must have lambda_max >
+ * 3 |lambda_min|, so that the dominant eigenvalue alone (the estimate before, 2026-12-24) fails the test. */
+static void stiffness_positive_transient(void)
+{
+    col_sim s;
+    col_sim_init(&s, 1e-2, 1, 1.0, COL_GEOM_FREE, 0, 11, &e);
+    col_init_single(&s, &e);
+    col_sim_set_dt_auto(&s, 0);
+    outcome o;
+    grow(&s, 40, 50, &o);
+    const size_t i = s.n / 2;
+    col_sim_add(&s, s.x[i] + 1e-3, s.y[i], s.a[i], COL_ACTIVE, s.clone[i], &e);
+    s.rates_valid = 0;
+    double lam = 0;
+    const int rc = col_stiffness(&s, &lam, &e);
+    const size_t m = 3 * s.n;
+    gsl_matrix *J = gsl_matrix_alloc(m, m);
+    gsl_vector_complex *ev = gsl_vector_complex_alloc(m);
+    gsl_eigen_nonsymm_workspace *w = gsl_eigen_nonsymm_alloc(m);
+    double *u = calloc(m, sizeof *u), *ju = calloc(m, sizeof *ju);
+    for (size_t c = 0; c < m; c++) {
+        u[c] = 1;
+        col_jacobian_apply(&s, u, ju, 1);
+        u[c] = 0;
+        for (size_t r = 0; r < m; r++) gsl_matrix_set(J, r, c, ju[r]);
+    }
+    double lmin = 0, lmax = 0;
+    const int erc = gsl_eigen_nonsymm(J, ev, w);
+    for (size_t k = 0; k < m && !erc; k++) {
+        const double re = GSL_REAL(gsl_vector_complex_get(ev, k));
+        lmin = fmin(lmin, re), lmax = fmax(lmax, re);
+    }
+    CHECK(o.ok && rc == 0 && erc == 0 && lmax > 3 * -lmin && lam >= COL_DT_SAFETY * -lmin && lam <= 1.2 * -lmin,
+          "%zu cells, two of them 1e-3 a apart: lambda_max = %.4g, lambda_min = %.4g (GSL, every eigenvalue); the "
+          "estimate %.4g = %.3f |lambda_min| (wanted %.1f .. 1.2)",
+          s.n, lmax, lmin, lam, lam / -lmin, COL_DT_SAFETY);
+    free(u), free(ju);
+    gsl_eigen_nonsymm_free(w);
+    gsl_vector_complex_free(ev);
+    gsl_matrix_free(J);
+    col_sim_free(&s);
+}
+
 int main(void)
 {
+    stiffness_positive_transient();
     stability_functions();
     stiff_free(&col_integrator_rkc, 2, 1e-4, 10, 400);  /* Theta2/Theta1 = 1e5 */
     stiff_free(&col_integrator_rkc, 2, 1e-5, 10, 400);  /* 1e6 */
