@@ -70,7 +70,7 @@ for ((k = 1; k <= kills; k++)); do
     cmp_ref "$dir/run.h5" && ok=1
   elif [ -e "$dir/run.h5.part" ]; then
     # killed inside a flush: the file ends in the flush's journal, which the restart's read replays (h5/vfd.c)
-    [ "$(tail -c 40 "$dir/run.h5.part" | head -c 8)" = colJRNL1 ] && ((journals++))
+    [ "$(tail -c 40 "$dir/run.h5.part" | head -c 8 | tr -d '\000')" = colJRNL1 ] && ((journals++))
     if "$colony" run --restart "$dir/run.h5.part" -o "$dir/cont.h5" --no-xdmf -q >"$dir/restart.out" 2>&1; then
       how=resumed
       "$colony" join "$dir/run.h5.part" "$dir/cont.h5" -o "$dir/joined.h5" --no-xdmf >>"$dir/restart.out" 2>&1 &&

@@ -207,7 +207,7 @@ done
 # replays and cuts off: then h5dump reads every dataset (before it, a file half old and half new may not
 # read: "wrong B-tree signature", 1 in 200 random kills of bench/kill_restart.sh). HDF5's order must show the
 # window (readers fail with "addr overflow": the test can see it).
-journal_at_end() { [ "$(tail -c 40 "$1" | head -c 8)" = colJRNL1 ]; }
+journal_at_end() { [ "$(tail -c 40 "$1" | head -c 8 | tr -d '\000')" = colJRNL1 ]; }
 for N in 3 5 8 13 21 34; do
     for order in 0 1; do
         f="$dir/window$N.$order.h5"
