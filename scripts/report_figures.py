@@ -414,6 +414,16 @@ def fig4a(out):
     return rows, verdict
 
 
+def rate_text(q):
+    """Fig. 4c's measured rate as the verdict says it: with its standard error, or why there is none (no fit: no wide
+    seed's Delta g rose out of the narrow seeds' noise; one seed: a rate but no scatter to judge it by)."""
+    if q["seeds_rose"] == 0 or not math.isfinite(q["Delta_g_rate[nu/a]"]):
+        return "no rate (no wide seed's Delta g rose out of the narrow seeds' noise, so nothing to fit)"
+    if q["seeds_rose"] < 2 or not math.isfinite(q["Delta_g_rate_se[nu/a]"]):
+        return "rate %s from one seed (no standard error: a single seed has no scatter)" % fmt(q["Delta_g_rate[nu/a]"])
+    return "rate %s +- %s" % (fmt(q["Delta_g_rate[nu/a]"]), fmt(q["Delta_g_rate_se[nu/a]"], 2))
+
+
 def fig4c(out):
     """g(t) of the narrow (stable) and wide channels, Delta g's exponent against 2 sigma_max of Eq. (12) over the
     wide channel's band, and the inset chi sigma (compare.py's delta_g_fit)."""
@@ -470,6 +480,8 @@ def fig4c(out):
                      "g_narrow_late[nu/a]": gl, "g_flat_theory_late[nu/a]": gtl, "verdict": v})
     if not rows:
         return None
+    for q in rows:  # the table says why a rate or its error is missing, not only "—"
+        q["rate"] = rate_text(q)
     fitted = [q for q in rows if math.isfinite(q["chi_sigma_measured"])]
     if fitted:
         c.errorbar([q["chi[a]"] for q in fitted], [q["chi_sigma_measured"] for q in fitted],
@@ -500,11 +512,47 @@ def fig4c(out):
               "errors, Student's; the seeds' scatter the only tolerance), agrees within it where that interval is " \
               "narrower than 2 sigma_max itself, else is inconclusive; the narrow channels' late g is %s of the flat " \
               "front's" % (
-                  "; ".join("chi = %s a: %d of %d seeds rose, rate %s +- %s against 2 sigma_max = %s (%s)" % (
-                      fmt(q["chi[a]"]), q["seeds_rose"], q["seeds_wide"], fmt(q["Delta_g_rate[nu/a]"]),
-                      fmt(q["Delta_g_rate_se[nu/a]"], 2), fmt(q["two_sigma_max_eq12[nu/a]"]), q["verdict"]) for q in rows),
+                  "; ".join("chi = %s a: %d of %d seeds rose, %s against 2 sigma_max = %s (%s)" % (
+                      fmt(q["chi[a]"]), q["seeds_rose"], q["seeds_wide"], rate_text(q), fmt(q["two_sigma_max_eq12[nu/a]"]),
+                      q["verdict"]) for q in rows),
                   ", ".join("%s" % fmt(q["g_narrow_late[nu/a]"] / q["g_flat_theory_late[nu/a]"], 3) for q in rows))
     return rows, verdict
+
+
+def whitened_fingers(h5, j, th):
+    """The number of fingers of a front Eq. (12) calls stable, judged against what its noise alone gives. Every mode
+    of a stable front decays at its own rate sigma(lambda) < 0, so noise of one strength leaves it a stationary
+    amplitude ~ |sigma|^(-1/2) (an Ornstein-Uhlenbeck mode): the slowest-decaying mode stands above the median of
+    the raw spectrum with no finger at all (the raw rule called beta = 0.02's flat front fingered). Each mode's
+    amplitude is multiplied by |sigma(lambda)|^(1/2) (Eq. (12) at its wavelength, `colony theory dispersion
+    --from`), which makes noise alone white again, and the raw rule (above 3 x the median, wavelength >= 4 a) is
+    applied to that. 0, or the number of fingers of the selected mode."""
+    modes = colony("analyze", h5, "fingers")
+    disp = colony("theory", "dispersion", "--from", h5)
+    chi = th["chi"]
+    lam = [float(d["lambda[chi]"]) for d in disp]
+    sig = [float(d["sigma[nu/a]"]) for d in disp]
+    if len(lam) < 2:
+        return j["fingers"]
+
+    def sigma_at(x):  # Eq. (12) between its samples; outside the band: the edge's value
+        if x <= lam[0]:
+            return sig[0]
+        for k in range(1, len(lam)):
+            if x <= lam[k]:
+                f = (x - lam[k - 1]) / (lam[k] - lam[k - 1])
+                return sig[k - 1] + f * (sig[k] - sig[k - 1])
+        return sig[-1]
+    w = []
+    for m in modes:
+        wl, amp = float(m["wavelength[a]"]), float(m["amplitude[a]"])
+        w.append((int(m["mode"]), wl, amp * math.sqrt(abs(sigma_at(wl / chi)))))
+    if not w:
+        return 0
+    med = sorted(x[2] for x in w)[len(w) // 2]
+    cand = [x for x in w if x[1] >= 4]
+    best = max(cand, key=lambda x: x[2]) if cand else None
+    return best[0] if best and best[2] > 3 * med else 0
 
 
 def fig4b(out):
@@ -517,17 +565,18 @@ def fig4b(out):
         th = regime(h5)
         j = colony("analyze", h5, "fingers", "--json")
         stable = th["sigma_max"] <= 0
+        fingers = j["fingers"] if not stable else whitened_fingers(h5, j, th)
         # a mode is "selected" once it stands 3 x above the median of the others: a mode that Eq. (12) lets grow
         # by less than 3 x over the whole run cannot be expected to, so such a front decides nothing
         gain = math.exp(th["sigma_max"] * j["t"])
         if not stable and gain < 3:
             v = "inconclusive"
         else:
-            v = "agrees" if (j["fingers"] == 0) == stable else "disagrees"
+            v = "agrees" if (fingers == 0) == stable else "disagrees"
         per_run.append({"beta": float(r["medium.beta"]), "regime_eq12": th["regime"],
                         "sigma_max[nu/a]": th["sigma_max"], "lambda_star[a]": th["lambda_star_a"], "t[t*]": j["t"],
-                        "fingers_measured": float(j["fingers"]),
-                        "wavelength_measured[a]": j["wavelength"] if j["fingers"] else float("nan"),
+                        "fingers_measured": float(fingers), "fingers_raw_3x_median": float(j["fingers"]),
+                        "wavelength_measured[a]": j["wavelength"] if fingers else float("nan"),
                         "roughness[a]": j["roughness"], "__verdict": v})
     rows = over_seeds(per_run, ("beta", "regime_eq12", "sigma_max[nu/a]", "lambda_star[a]"),
                       ["t[t*]", "fingers_measured", "wavelength_measured[a]", "roughness[a]"])
@@ -544,7 +593,9 @@ def fig4b(out):
     inc = sum(r["verdict"] == "inconclusive" for r in rows)
     seeds = max(r["seeds"] for r in rows)
     verdict = overall(r["verdict"] for r in rows) + ": %d of %d beta as Eq. (12) says in every seed (fingered where " \
-              "unstable, flat where stable; a selected mode is one above 3 x the median amplitude), %d inconclusive " \
+              "unstable, flat where stable; a selected mode is one above 3 x the median amplitude, where Eq. (12) is stable of " \
+              "the spectrum whitened by its decay: each mode's amplitude times |sigma(lambda)|^(1/2), as noise alone " \
+              "leaves a stable mode ~ |sigma|^(-1/2)), %d inconclusive " \
               "(the seeds differ, or Eq. (12) lets the fastest mode grow by less than 3 x over the run); %s" % (
                   ok, len(rows), inc, "%d seeds a beta" % seeds if seeds > 1 else "one seed")
     return rows, verdict
