@@ -5,6 +5,8 @@
  * (h5/reader.c, h5/checkpoint.c). The layout is described in h5/writer.c and README.md. */
 #include "schema.h"
 
+#include "journal.h"
+
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>

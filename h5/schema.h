@@ -195,12 +195,6 @@ int col_h5i_put_field(col_h5 *h, int k, const col_sim *s, int f, hsize_t cur, si
 int col_h5i_use_ordered_driver(hid_t fapl, col_err *e);
 /* Did a write of that driver to the open file fail (a full disk)? Its file is then left as it was. */
 int col_h5i_ordered_failed(hid_t file);
-/* Complete the flush a kill interrupted in a file the run writer (h5/vfd.c) wrote: when the file ends in a
- * whole journal (its metadata was being written in place), write it again and cut the journal off. Nothing
- * when no other process holds the file (a running writer's journal is its own), when it is not writable here,
- * or when it ends in no journal or a cut one (then it is the previous flush's state already). 1 when it
- * completed a flush, 0 when there was nothing to do, -1 (e filled) when the writes failed. */
-int col_h5i_complete_flush(const char *path, col_err *e);
 /* Make everything written so far durable and move the end of the file past a small gap (h5/writer.c). */
 int col_h5i_sync(col_h5 *h, col_err *e);
 /* Write out the buffered series samples (h5/writer.c). */

@@ -24,6 +24,7 @@
  * writer, asking col_h5i_ordered_failed, does not put the file in place. The space a superblock's EOA
  * covers is reserved (posix_fallocate) before the superblock is written: the metadata after it cannot meet
  * a full disk, so the file on disk is always one flush's consistent state. */
+#include "journal.h"
 #include "schema.h"
 
 #include <errno.h>
@@ -107,30 +108,6 @@ static herr_t release(ordered_file *f)
 
 /* ---------- the flush's journal, past the end of the file ---------- */
 
-#define JOURNAL_MAGIC "colJRNL1"
-enum { JOURNAL_TRAILER = 40 }; /* magic, then J (the journal's start: the file's end), records, bytes, checksum */
-
-static uint64_t fnv1a(uint64_t h, const void *p, size_t n)
-{
-    const unsigned char *b = p;
-    for (size_t i = 0; i < n; i++) h = (h ^ b[i]) * 0x100000001b3ULL;
-    return h;
-}
-
-static unsigned char *journal_record(unsigned char *p, haddr_t addr, size_t size, const void *data)
-{
-    const uint64_t a = addr, z = size;
-    memcpy(p, &a, 8), memcpy(p + 8, &z, 8), memcpy(p + 16, data, size);
-    return p + 16 + size;
-}
-
-static void journal_trailer(unsigned char *t, uint64_t j, uint64_t nrec, uint64_t len, const unsigned char *rec)
-{
-    memcpy(t, JOURNAL_MAGIC, 8), memcpy(t + 8, &j, 8), memcpy(t + 16, &nrec, 8), memcpy(t + 24, &len, 8);
-    const uint64_t h = fnv1a(fnv1a(0xcbf29ce484222325ULL, rec, (size_t)len), t, 32);
-    memcpy(t + 32, &h, 8);
-}
-
 /* Write every held write as one journal at *j, the end of the file: after the allocated space and everything
  * written; its space, and the space of the held writes past the end, reserved first (a full disk fails here,
  * before the file is touched). */
@@ -142,100 +119,24 @@ static int journal_write(ordered_file *f, haddr_t *j)
         len += 16 + f->held[i].size;
         if (f->held[i].addr + f->held[i].size > end) end = f->held[i].addr + f->held[i].size;
     }
-    unsigned char *b = malloc(len + JOURNAL_TRAILER);
+    unsigned char *b = malloc(len + COL_H5J_TRAILER);
     if (!b) {
         errno = ENOMEM;
         return -1;
     }
     unsigned char *p = b;
-    for (size_t i = 0; i < f->nheld; i++) p = journal_record(p, f->held[i].addr, f->held[i].size, f->held[i].data);
-    journal_trailer(p, end, f->nheld, len, b);
+    for (size_t i = 0; i < f->nheld; i++) p = col_h5j_record(p, f->held[i].addr, f->held[i].size, f->held[i].data);
+    col_h5j_trailer(p, end, f->nheld, len, b);
     /* the held writes' own ranges too: below the end there may be holes (raw data written past a gap) */
-    int r = posix_fallocate(f->fd, (off_t)f->eof, (off_t)(end + len + JOURNAL_TRAILER - f->eof));
+    int r = posix_fallocate(f->fd, (off_t)f->eof, (off_t)(end + len + COL_H5J_TRAILER - f->eof));
     for (size_t i = 0; r == 0 && i < f->nheld; i++)
         if (f->held[i].size && f->held[i].addr < f->eof) r = posix_fallocate(f->fd, (off_t)f->held[i].addr, (off_t)f->held[i].size);
     if (r != 0) errno = r;
-    else r = put(f->fd, end, len + JOURNAL_TRAILER, b);
+    else r = put(f->fd, end, len + COL_H5J_TRAILER, b);
     free(b);
     if (r != 0) return -1;
     *j = end;
     return 0;
-}
-
-/* 1 when the file at path ends in a journal's magic (a read-only look, no lock: a file without one, any
- * finished file, is left alone, so that readers of one file at once do not meet each other's lock) */
-static int ends_in_journal(const char *path)
-{
-    const int fd = open(path, O_RDONLY | O_NOFOLLOW | O_CLOEXEC);
-    if (fd < 0) return 0;
-    struct stat st;
-    char m[8];
-    const int yes = fstat(fd, &st) == 0 && S_ISREG(st.st_mode) && st.st_size >= JOURNAL_TRAILER &&
-                    pread(fd, m, 8, st.st_size - JOURNAL_TRAILER) == 8 && !memcmp(m, JOURNAL_MAGIC, 8);
-    close(fd);
-    return yes;
-}
-
-int col_h5i_complete_flush(const char *path, col_err *e)
-{
-    if (!ends_in_journal(path)) return 0;
-    const int fd = open(path, O_RDWR | O_NOFOLLOW | O_CLOEXEC);
-    if (fd < 0) return 0; /* not writable here: read as it is */
-    struct stat st;
-    unsigned char t[JOURNAL_TRAILER];
-    /* a writer holds the file's lock (and a reader its shared one): its journal is its own */
-    if (flock(fd, LOCK_EX | LOCK_NB) < 0 || fstat(fd, &st) < 0 || !S_ISREG(st.st_mode) ||
-        st.st_size < JOURNAL_TRAILER || pread(fd, t, JOURNAL_TRAILER, st.st_size - JOURNAL_TRAILER) != JOURNAL_TRAILER ||
-        memcmp(t, JOURNAL_MAGIC, 8)) {
-        close(fd);
-        return 0;
-    }
-    uint64_t j, nrec, len, h;
-    memcpy(&j, t + 8, 8), memcpy(&nrec, t + 16, 8), memcpy(&len, t + 24, 8), memcpy(&h, t + 32, 8);
-    unsigned char *b = NULL, chk[JOURNAL_TRAILER];
-    if (len > (uint64_t)st.st_size || j != (uint64_t)st.st_size - JOURNAL_TRAILER - len || !(b = malloc(len ? len : 1)) ||
-        pread(fd, b, len, (off_t)j) != (ssize_t)len) {
-        free(b);
-        close(fd);
-        return 0; /* not a journal this driver wrote */
-    }
-    journal_trailer(chk, j, nrec, len, b);
-    if (memcmp(chk + 32, &h, 8)) { /* a journal the kill cut: the file is still the previous flush's */
-        free(b);
-        close(fd);
-        return 0;
-    }
-    int bad = 0; /* the records checked whole, then replayed */
-    size_t at = 0;
-    for (uint64_t k = 0; k < nrec && !bad; k++) {
-        uint64_t a, z;
-        if (len - at < 16) bad = 1;
-        else {
-            memcpy(&a, b + at, 8), memcpy(&z, b + at + 8, 8);
-            bad = z > len - at - 16 || a > j || z > j - a;
-            if (!bad) at += 16 + (size_t)z;
-        }
-    }
-    if (bad || at != len) {
-        free(b);
-        close(fd);
-        return COL_FAIL(e, "%s: the journal of a flush a kill interrupted does not describe the file (%llu records): "
-                           "the file is as the kill left it", path, (unsigned long long)nrec);
-    }
-    int rc = 0;
-    at = 0;
-    for (uint64_t k = 0; k < nrec && rc == 0; k++) {
-        uint64_t a, z;
-        memcpy(&a, b + at, 8), memcpy(&z, b + at + 8, 8);
-        if (put(fd, a, (size_t)z, b + at + 16) < 0) rc = -1;
-        at += 16 + (size_t)z;
-    }
-    free(b);
-    if (rc == 0 && ftruncate(fd, (off_t)j) < 0) rc = -1;
-    const int err = errno;
-    close(fd);
-    if (rc) return COL_FAIL(e, "%s: completing the flush a kill interrupted: %s", path, strerror(err));
-    return 1;
 }
 
 /* Keep a metadata write until the next commit (the superblock first: in place it goes first). */
