@@ -226,6 +226,7 @@ int col_runner_open(col_runner **out, const col_scene *sc, const col_run_opts *o
         return col_err_push(e, __func__, __LINE__);
     }
     const int restarted = r->restarted = o->restart != NULL;
+    s->sleep_tol = sc->sleep;
     if (!restarted) {
         if (col_sim_set_integrator(s, in, e)) {
             runner_free(r);
@@ -505,6 +506,9 @@ int col_runner_close(col_runner *r, col_run_result *res, col_err *e)
                     "not), %.2f neighbour-list builds%s",
                     (long long)steps, (double)(s->force_evals - r->evals0) / steps,
                     (double)(s->nl.builds - r->builds0) / steps, own);
+        char sl[200];
+        col_sleep_summary(s, sl, sizeof sl);
+        if (sl[0]) col_report(&o->report, COL_LOG_SUMMARY, "%s", sl);
     }
     omp_set_num_threads(caller_threads);
     runner_free(r);

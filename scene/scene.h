@@ -46,6 +46,7 @@ typedef struct col_scene {
     int allow_unstable_dt;  /* accept an explicit dt above the stability bound (experiments) */
     char integrator[32];
     int relax_local;        /* [run] relax = local: RKC methods relax only around divisions (col_rkc_state) */
+    double sleep;           /* [run] sleep: the tolerance below which calm cells sleep (sim/sleep.c); 0: none */
     double t_end;           /* stop conditions; <= 0 means unused */
     double stop_R_chi, stop_L_chi;
     long max_cells;

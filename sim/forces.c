@@ -89,6 +89,7 @@ static void forces_grid(col_sim *s)
     const int check = s->health_pending;
     const rates_ctx rc = rates_ctx_of(s);
     long bad = (long)s->n;
+    const uint8_t *calm = s->sleep_skip ? s->calm : NULL; /* asleep cells (sim/sleep.c): no sum of their own */
 
 #pragma omp parallel for schedule(static) reduction(min : bad) if (s->n > s->omp_min)
     for (int c = 0; c < ncell; c++) {
@@ -97,6 +98,11 @@ static void forces_grid(col_sim *s)
         for (int ny = cy - 1; ny <= cy + 1; ny++)
             if (ny >= 0 && ny < g->ny) nr += row_ranges(g, cx, ny, lo + nr, hi + nr);
         for (int k = g->start[c]; k < g->start[c + 1]; k++) {
+            if (calm && calm[g->order[k]] == COL_ASLEEP) {
+                const int i = g->order[k];
+                s->vx[i] = s->vy[i] = s->da[i] = 0;
+                continue;
+            }
             const double xk = xs[k], yk = ys[k], ak = as[k];
             double fx = 0, fy = 0, dsum = 0;
             /* the same ranges with the cell itself cut out of the one that holds it */
@@ -130,9 +136,15 @@ static int forces_list(col_sim *s, col_err *e)
     const rates_ctx rc = rates_ctx_of(s);
     long bad = n;
     COL_TRY(e, col_pair_sums(s, s->vx, s->vy, s->d, e));
+    const uint8_t *calm = s->sleep_skip ? s->calm : NULL; /* asleep cells' rows are empty (sim/sleep.c) */
 #pragma omp parallel for schedule(static) reduction(min : bad) if (s->n > s->omp_min)
-    for (long i = 0; i < n; i++)
+    for (long i = 0; i < n; i++) {
+        if (calm && calm[i] == COL_ASLEEP) {
+            s->vx[i] = s->vy[i] = s->da[i] = 0;
+            continue;
+        }
         if (cell_rates(s, &rc, i, s->vx[i], s->vy[i], s->d[i])) bad = i < bad ? i : bad;
+    }
     if (check) s->health_bad = bad, s->health_ready = 1;
     return 0;
 }
@@ -150,6 +162,10 @@ void col_forces_subset(col_sim *s, const int *idx, size_t m)
 #pragma omp parallel for schedule(static) if (m > s->omp_min)
     for (long q = 0; q < nm; q++) {
         const int i = idx[q];
+        if (s->sleep_skip && s->calm[i] == COL_ASLEEP) { /* frozen: its row may be empty (sim/sleep.c) */
+            s->vx[i] = s->vy[i] = s->da[i] = 0;
+            continue;
+        }
         const double xk = xs[i], yk = ys[i], ak = as[i];
         double fx = 0, fy = 0, dsum = 0;
         for (int p = l->off[i]; p < l->off[i + 1]; p++) {
@@ -162,7 +178,8 @@ void col_forces_subset(col_sim *s, const int *idx, size_t m)
 
 static int forces_timed(col_sim *s, int allow_sort, col_err *e)
 {
-    if (s->grid_when_dividing && s->nl.streak >= 2) {
+    /* a sleep check evaluates every cell: from the grid (the list has no rows for asleep cells) */
+    if ((s->grid_when_dividing && s->nl.streak >= 2) || (s->sleep_tol > 0 && !s->sleep_skip)) {
         COL_TRY(e, col_grid_prepare(s, allow_sort, e));
         s->rates_valid = 1;
         forces_grid(s);

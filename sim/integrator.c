@@ -138,6 +138,7 @@ int col_step(col_sim *s, col_err *e)
     s->nl.streak = divided ? s->nl.streak + 1 : 0;
     s->grid_when_dividing = in->grid_when_dividing;
     s->health_pending = 1; /* the force kernel tests the step's first rates on the fly */
+    s->sleep_skip = col_sleep_skips(s);
     COL_TRY(e, col_forces(s, e));
     s->health_pending = 0;
     long rattler;
@@ -147,6 +148,7 @@ int col_step(col_sim *s, col_err *e)
         return COL_FAIL(e, "step %lld: cell id %lld is rattling and integrator %s has no on_rattle hook",
                         (long long)s->step, (long long)s->id[rattler], in->name);
     if (health > 0) COL_TRY(e, in->on_rattle(s, rattler, e)); /* recover, or stop with the method's reason */
+    col_sleep_update(s);
     COL_TRY(e, update_dt(s, in, e));
     COL_TRY(e, in->step(s, e));
     s->t += s->dt;

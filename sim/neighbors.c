@@ -316,6 +316,10 @@ static int fill_rows(col_sim *s)
     const double skin = l->skin;
     const int ncell = g->nx * g->ny;
     const int wide = use_avx512();
+    /* between sleep checks only awake cells gather (sim/sleep.c): an asleep cell's row stays empty, so that the
+     * build, the kernel and the stiffness estimate cost what the awake cells cost */
+    const uint8_t *calm = s->sleep_skip ? s->calm : NULL;
+    l->partial = calm != NULL;
     int longest = 0;
 #pragma omp parallel for schedule(static) reduction(max : longest) if (s->n > s->omp_min)
     for (int c = 0; c < ncell; c++) {
@@ -334,6 +338,10 @@ static int fill_rows(col_sim *s)
         }
         for (int k = g->start[c]; k < g->start[c + 1]; k++) {
             const int i = g->order[k];
+            if (calm && calm[i] == COL_ASLEEP) {
+                l->cnt[i] = 0;
+                continue;
+            }
             const double xk = g->xs[k], yk = g->ys[k], reach = g->as[k] + skin;
             int *row = l->nbr + (size_t)i * (rc.stride + 1), m = 0; /* stride slots and a spare */
             for (int q = 0; q < nr; q++) {
@@ -539,6 +547,18 @@ static void grid_foreach_contact(const col_grid *g, const col_sim *s, void (*f)(
 void col_foreach_contact(const col_sim *s, void (*f)(size_t, size_t, void *), void *ctx)
 {
     const col_nlist *l = &s->nl;
+    if (l->valid && l->n == s->n && l->partial) { /* asleep cells' rows are empty: every contact from a grid now */
+        col_grid g = {0};
+        col_err ge = {0};
+        col_sim v = *s;
+        v.nl.skin = 0;
+        if (col_grid_build(&g, &v, &ge) == 0) {
+            grid_foreach_contact(&g, s, f, ctx);
+            col_grid_free(&g);
+            return;
+        }
+        col_grid_free(&g); /* no memory for a grid: the rows there are */
+    }
     if (!(l->valid && l->n == s->n)) { /* rates came straight from the grid (see forces.c) */
         grid_foreach_contact(&s->grid, s, f, ctx);
         return;

@@ -96,6 +96,7 @@ typedef struct col_nlist {
     size_t list_cap;
     double *x0, *y0, *a0;  /* positions and radii at the build */
     int valid;             /* 0: rebuild at the next update */
+    int partial;           /* 1: asleep cells' rows were left empty (sim/sleep.c: only awake cells gather) */
     int since_sort;        /* builds since the cells were last sorted into grid order */
     int64_t builds;        /* builds so far (statistics) */
     int streak;            /* consecutive steps that began with divisions */
@@ -163,6 +164,12 @@ typedef struct col_sim {
                              * updates): cells evaluated and wall seconds taken. The run loop's measure of speed
                              * (api/threads.c compares thread counts by cells a second): the same work at any
                              * moment of a run, where whole steps differ in their relaxation substeps and builds */
+
+    /* sleep ([run] sleep, sim/sleep.c): cells that stay calm are frozen and skipped by the force loops */
+    double sleep_tol;       /* speed tolerance in u0 and growth tolerance in full growth; 0: no cell sleeps */
+    int sleep_skip;         /* 1 while col_forces skips asleep cells (their rates 0): between checks */
+    double sleep_cell_steps, sleep_asleep_steps; /* cells x steps, and of them asleep (the summary's fraction) */
+    int64_t sleep_wakes;    /* cells a check woke (this run) */
 
     const struct col_integrator *integrator; /* the method col_step drives (col_sim_set_integrator); NULL: euler */
     void *integrator_state; /* its own state (e.g. col_rkc_state), made by its create hook, NULL if it has none */
@@ -269,6 +276,21 @@ int col_pair_kernel_set(const char *name);
  * tangential = 0 leaves out the pairs' tangential (geometric) terms (d_ij / r_ij)(I - n n): the normal part
  * alone, whose eigenvalues bound the whole Jacobian's most negative one (col_stiffness). */
 void col_jacobian_apply(const col_sim *s, const double *v, double *out, int tangential);
+
+/* ---------- sleep (sim/sleep.c) ---------- */
+#define COL_ASLEEP 255      /* calm[i] of an asleep cell */
+#define COL_SLEEP_CALM 16   /* steps in a row below the tolerance before a cell falls asleep */
+#define COL_SLEEP_CHECK 16  /* every this many steps every cell's rates are computed, and asleep cells whose
+                             * speed or growth passed twice the tolerance wake */
+#define COL_SLEEP_WAKE 2.0  /* the wake threshold, in tolerances (hysteresis) */
+/* Whether this step's first evaluation skips asleep cells (0 on check steps and without sleep). */
+int col_sleep_skips(const col_sim *s);
+/* After the step's first evaluation: count calm steps, put calm cells to sleep and (on a check step) wake the
+ * asleep ones whose rates passed COL_SLEEP_WAKE x the tolerance; asleep cells' rates are set to 0. Then the
+ * step's later evaluations (RKC's stages, relaxations) skip asleep cells. */
+void col_sleep_update(col_sim *s);
+/* The summary's words for what sleep did: "" without sleep. */
+void col_sleep_summary(const col_sim *s, char *buf, size_t size);
 
 /* ---------- stability (sim/stability.c) ---------- */
 

@@ -1,0 +1,71 @@
+#!/usr/bin/env bash
+# [run] sleep (sim/sleep.c): calm cells freeze and the force loops skip them. What must hold whatever the
+# tolerance: a run with sleep is reproducible (one thread and two give the same file, bit for bit) and restarts
+# exactly (a restart from a middle frame, joined, is the uninterrupted run: the calm counters are checkpointed);
+# cells do fall asleep in a deep channel's bulk and the summary says how many; sleep = 0 writes no sleep line.
+# And the front: sleep = 0.01 leaves out growth below 1 % of full growth, which slows the front by a fraction of
+# about 0.01 (sim/sleep.c), so the time to reach L = 20 chi, three seeds each way, may differ by at most
+# 0.01 of it plus the seed scatter's 95 % interval of a difference of means (2.78 x its standard error: Student's
+# t at 4 degrees of freedom); a sleep that froze the front or let it run away fails it.
+#   usage: tests/test_sleep.sh path/to/colony [WORKDIR]
+source "$(dirname "$0")/lib.sh"
+py=/usr/bin/python3
+cat >"$tmp/c.ini" <<'EOT'
+; test_sleep.sh: a channel w = 40 a, chi = 5 a, whose bulk jams behind the front
+[model]
+theta1 = 1e-2
+theta2 = 1
+[geometry]
+type = channel
+width = 40
+[run]
+seed = 1
+t_end = 8
+[output]
+frame_dt = 1
+series_dt = 0.1
+fields = velocity growth
+EOT
+"$colony" run "$tmp/c.ini" --set run.sleep=3e-2 -o "$tmp/one.h5" --threads 1 >"$tmp/one.out" 2>&1
+st1=$?
+"$colony" run "$tmp/c.ini" --set run.sleep=3e-2 -o "$tmp/two.h5" --threads 2 -q 2>/dev/null
+st2=$?
+frac=$(sed -n 's/.*sleep 0.03: \([0-9.]*\) % of cell-steps asleep.*/\1/p' "$tmp/one.out")
+check "sleep = 0.03: the run ends (exit $st1, $st2) and the summary counts asleep cell-steps: ${frac:-none} %" \
+  "[ $st1 -eq 0 ] && [ $st2 -eq 0 ] && [ -n '$frac' ] && awk 'BEGIN { exit !($frac > 10) }'"
+check "... one thread and two give the same file, bit for bit" \
+  "$py '$here/tests/h5compare.py' '$tmp/one.h5' '$tmp/two.h5' --ignore-attr scene_path >'$tmp/cmp1' 2>&1"
+"$colony" run --restart "$tmp/one.h5" --frame 4 -o "$tmp/cont.h5" -q 2>"$tmp/r.err" &&
+  "$colony" join "$tmp/one.h5" "$tmp/cont.h5" -o "$tmp/joined.h5" --no-xdmf >/dev/null 2>&1
+check "... a restart from frame 4, joined, is the uninterrupted run ($(head -c 200 "$tmp/r.err"))" \
+  "$py '$here/tests/h5compare.py' '$tmp/joined.h5' '$tmp/one.h5' --ignore-attr scene_path >'$tmp/cmp2' 2>&1"
+"$colony" run "$tmp/c.ini" -o "$tmp/exact.h5" >"$tmp/exact.out" 2>&1
+check "sleep = 0 (the default): no sleep line in the summary" "! grep -q 'asleep' '$tmp/exact.out'"
+
+# the front, three seeds each way
+for s in 1 2 3; do
+  for sl in 0 0.01; do
+    "$colony" run "$tmp/c.ini" --set run.seed=$s --set run.t_end=1e9 --set run.stop_L_chi=20 --set output.fields=none \
+      --set output.frame_dt=0 --set run.sleep=$sl -o "$tmp/f_${sl}_$s.h5" -q 2>/dev/null
+  done
+done
+out=$($py - "$tmp" <<'PY'
+import sys, h5py, math
+tmp = sys.argv[1]
+def t_end(p):
+    with h5py.File(p, "r") as f:
+        return float(f["frames/time"][-1])
+a = [t_end("%s/f_0_%d.h5" % (tmp, s)) for s in (1, 2, 3)]
+b = [t_end("%s/f_0.01_%d.h5" % (tmp, s)) for s in (1, 2, 3)]
+m = lambda x: sum(x) / len(x)
+v = lambda x: sum((y - m(x)) ** 2 for y in x) / (len(x) - 1)
+se = math.sqrt(v(a) / 3 + v(b) / 3)
+d = m(b) - m(a)
+bound = 0.01 * m(a) + 2.78 * se
+print("%.4f %.4f %.4f %.4f %d" % (m(a), m(b), d, bound, abs(d) <= bound))
+PY
+)
+read -r ta tb d bound ok <<<"$out"
+check "the front: L = 20 chi at t = ${tb:-?} with sleep = 0.01 against ${ta:-?} exact (3 seeds each): difference ${d:-?}, bound ${bound:-?} (0.01 of it + 2.78 s.e.)" \
+  "[ '${ok:-0}' = 1 ]"
+finish
