@@ -94,11 +94,11 @@ extern "C" { /* C linkage for C++ programs that embed the library */
       "",                                                                                      \
       "checkpoint: consecutive growing velocity reversals (rattling test; under rkc a rattle " \
       "raises the stage margin, so an exact restart needs them)")                             \
-    X(calm, uint8_t, U8, "1", "sleep: steps in a row below the sleep tolerance, COL_ASLEEP once asleep", \
+    X(calm, uint8_t, U8, "1", "sleep: steps in a row below the tolerance; COL_ASLEEP + check level once asleep", \
       COL_F_SORT | COL_F_CKPT | COL_F_LATE, COL_NOLOG, 0, 0, sleep_calm,                       \
       "",                                                                                      \
       "checkpoint: [run] sleep: steps in a row the cell's speed and growth stayed below the "  \
-      "tolerance, 255 once asleep (frozen until a check wakes it)")
+      "tolerance; 128 + L once asleep, checked every 16 x 2^L steps")
 /* clang-format on */
 
 /* COL_CF_<m>: the index of each field in the list (a pair by its first member), COL_NCELLFIELDS of them. */

@@ -89,7 +89,7 @@ static void forces_grid(col_sim *s)
     const int check = s->health_pending;
     const rates_ctx rc = rates_ctx_of(s);
     long bad = (long)s->n;
-    const uint8_t *calm = s->sleep_skip ? s->calm : NULL; /* asleep cells (sim/sleep.c): no sum of their own */
+    const int sleep = s->sleep_mode != 0; /* asleep cells not due (sim/sleep.c): no sum of their own */
 
 #pragma omp parallel for schedule(static) reduction(min : bad) if (s->n > s->omp_min)
     for (int c = 0; c < ncell; c++) {
@@ -98,7 +98,7 @@ static void forces_grid(col_sim *s)
         for (int ny = cy - 1; ny <= cy + 1; ny++)
             if (ny >= 0 && ny < g->ny) nr += row_ranges(g, cx, ny, lo + nr, hi + nr);
         for (int k = g->start[c]; k < g->start[c + 1]; k++) {
-            if (calm && calm[g->order[k]] == COL_ASLEEP) {
+            if (sleep && col_sleep_frozen(s, (size_t)g->order[k])) {
                 const int i = g->order[k];
                 s->vx[i] = s->vy[i] = s->da[i] = 0;
                 continue;
@@ -136,10 +136,10 @@ static int forces_list(col_sim *s, col_err *e)
     const rates_ctx rc = rates_ctx_of(s);
     long bad = n;
     COL_TRY(e, col_pair_sums(s, s->vx, s->vy, s->d, e));
-    const uint8_t *calm = s->sleep_skip ? s->calm : NULL; /* asleep cells' rows are empty (sim/sleep.c) */
+    const int sleep = s->sleep_mode != 0; /* asleep cells' rows are empty (sim/sleep.c) */
 #pragma omp parallel for schedule(static) reduction(min : bad) if (s->n > s->omp_min)
     for (long i = 0; i < n; i++) {
-        if (calm && calm[i] == COL_ASLEEP) {
+        if (sleep && col_sleep_frozen(s, (size_t)i)) {
             s->vx[i] = s->vy[i] = s->da[i] = 0;
             continue;
         }
@@ -162,7 +162,7 @@ void col_forces_subset(col_sim *s, const int *idx, size_t m)
 #pragma omp parallel for schedule(static) if (m > s->omp_min)
     for (long q = 0; q < nm; q++) {
         const int i = idx[q];
-        if (s->sleep_skip && s->calm[i] == COL_ASLEEP) { /* frozen: its row may be empty (sim/sleep.c) */
+        if (col_sleep_frozen(s, (size_t)i)) { /* frozen: its row may be empty (sim/sleep.c) */
             s->vx[i] = s->vy[i] = s->da[i] = 0;
             continue;
         }
@@ -179,7 +179,7 @@ void col_forces_subset(col_sim *s, const int *idx, size_t m)
 static int forces_timed(col_sim *s, int allow_sort, col_err *e)
 {
     /* a sleep check evaluates every cell: from the grid (the list has no rows for asleep cells) */
-    if ((s->grid_when_dividing && s->nl.streak >= 2) || (s->sleep_tol > 0 && !s->sleep_skip)) {
+    if ((s->grid_when_dividing && s->nl.streak >= 2) || col_sleep_check_step(s)) {
         COL_TRY(e, col_grid_prepare(s, allow_sort, e));
         s->rates_valid = 1;
         forces_grid(s);

@@ -318,8 +318,8 @@ static int fill_rows(col_sim *s)
     const int wide = use_avx512();
     /* between sleep checks only awake cells gather (sim/sleep.c): an asleep cell's row stays empty, so that the
      * build, the kernel and the stiffness estimate cost what the awake cells cost */
-    const uint8_t *calm = s->sleep_skip ? s->calm : NULL;
-    l->partial = calm != NULL;
+    const int sleep = s->sleep_mode != 0;
+    l->partial = sleep;
     int longest = 0;
 #pragma omp parallel for schedule(static) reduction(max : longest) if (s->n > s->omp_min)
     for (int c = 0; c < ncell; c++) {
@@ -338,7 +338,7 @@ static int fill_rows(col_sim *s)
         }
         for (int k = g->start[c]; k < g->start[c + 1]; k++) {
             const int i = g->order[k];
-            if (calm && calm[i] == COL_ASLEEP) {
+            if (sleep && col_sleep_frozen(s, (size_t)i)) {
                 l->cnt[i] = 0;
                 continue;
             }

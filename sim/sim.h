@@ -167,7 +167,8 @@ typedef struct col_sim {
 
     /* sleep ([run] sleep, sim/sleep.c): cells that stay calm are frozen and skipped by the force loops */
     double sleep_tol;       /* speed tolerance in u0 and growth tolerance in full growth; 0: no cell sleeps */
-    int sleep_skip;         /* 1 while col_forces skips asleep cells (their rates 0): between checks */
+    int sleep_mode;         /* col_forces and the list skip asleep cells (rates 0, rows empty): 1 those not due
+                             * for their check this step (the step's first evaluation), 2 all (after it); 0 none */
     double sleep_cell_steps, sleep_asleep_steps; /* cells x steps, and of them asleep (the summary's fraction) */
     int64_t sleep_wakes;    /* cells a check woke (this run) */
 
@@ -278,13 +279,26 @@ int col_pair_kernel_set(const char *name);
 void col_jacobian_apply(const col_sim *s, const double *v, double *out, int tangential);
 
 /* ---------- sleep (sim/sleep.c) ---------- */
-#define COL_ASLEEP 255      /* calm[i] of an asleep cell */
+#define COL_ASLEEP 128      /* calm[i] >= COL_ASLEEP: asleep, at check level calm[i] - COL_ASLEEP */
 #define COL_SLEEP_CALM 16   /* steps in a row below the tolerance before a cell falls asleep */
-#define COL_SLEEP_CHECK 16  /* every this many steps every cell's rates are computed, and asleep cells whose
-                             * speed or growth passed twice the tolerance wake */
+#define COL_SLEEP_CHECK 16  /* an asleep cell at level L is checked (its rates computed) every COL_SLEEP_CHECK << L
+                             * steps: it wakes if its speed or growth passed COL_SLEEP_WAKE tolerances, else
+                             * goes up a level (a cell asleep for long is checked seldom) */
+#define COL_SLEEP_LEVELS 5  /* levels 0 .. 4: checks every 16 .. 256 steps */
 #define COL_SLEEP_WAKE 2.0  /* the wake threshold, in tolerances (hysteresis) */
-/* Whether this step's first evaluation skips asleep cells (0 on check steps and without sleep). */
-int col_sleep_skips(const col_sim *s);
+/* 1 when cell i's rates are not computed in this evaluation: asleep, and not due for its check. */
+static inline int col_sleep_frozen(const struct col_sim *s, size_t i)
+{
+    const unsigned c = s->calm[i];
+    if (c < COL_ASLEEP || !s->sleep_mode) return 0;
+    return s->sleep_mode == 2 || s->step % ((int64_t)COL_SLEEP_CHECK << (c - COL_ASLEEP)) != 0;
+}
+/* Whether a check falls on this step (some asleep cells may be due): its first evaluation then computes every
+ * awake and due cell from the grid (the list has no rows for asleep cells). */
+static inline int col_sleep_check_step(const struct col_sim *s)
+{
+    return s->sleep_mode == 1 && s->step % COL_SLEEP_CHECK == 0;
+}
 /* After the step's first evaluation: count calm steps, put calm cells to sleep and (on a check step) wake the
  * asleep ones whose rates passed COL_SLEEP_WAKE x the tolerance; asleep cells' rates are set to 0. Then the
  * step's later evaluations (RKC's stages, relaxations) skip asleep cells. */

@@ -6,9 +6,11 @@
  * below TOL u0 and whose growth rate stays below TOL (full growth = 1 a nu) for COL_SLEEP_CALM steps in a row
  * falls asleep: frozen (its rates 0), and skipped by the force loops, so a step costs what its awake cells and
  * their contacts cost (sleeping bodies, as in rigid-body engines). An awake cell still feels an asleep
- * neighbour: the neighbour is in the grid, only its own sum is not taken. Every COL_SLEEP_CHECK steps every
- * cell's rates are computed, and an asleep cell whose speed or growth passed COL_SLEEP_WAKE x TOL wakes (a
- * front that pushes into the bulk, a division beside it).
+ * neighbour: the neighbour is in the grid, only its own sum is not taken. An asleep cell is checked (its
+ * rates computed) every COL_SLEEP_CHECK steps at first, and half as often after each check that finds it calm,
+ * down to every COL_SLEEP_CHECK << (COL_SLEEP_LEVELS - 1) steps; a check that finds its speed or growth above
+ * COL_SLEEP_WAKE x TOL wakes it (a front that pushes into the bulk, a division beside it). The cells that
+ * just fell asleep, next to the awake ones, are the ones checked often.
  *
  * The approximation: an asleep cell neither grows nor moves, where it would at below TOL; the bulk's growth
  * left out, ~TOL chi per unit of front (the tail of the exponential), slows the front by a fraction ~TOL (README
@@ -19,12 +21,9 @@
 #include <math.h>
 #include <stdio.h>
 
-int col_sleep_skips(const col_sim *s) { return s->sleep_tol > 0 && s->step % COL_SLEEP_CHECK != 0; }
-
 void col_sleep_update(col_sim *s)
 {
     if (!(s->sleep_tol > 0)) return;
-    const int check = s->step % COL_SLEEP_CHECK == 0;
     const double tv = s->sleep_tol / sqrt(s->theta1), tg = s->sleep_tol; /* u0 = 1/sqrt(Theta1) a/t* */
     const double tv2 = tv * tv, wv2 = COL_SLEEP_WAKE * COL_SLEEP_WAKE * tv2, wg = COL_SLEEP_WAKE * tg;
     uint8_t *calm = s->calm;
@@ -33,15 +32,19 @@ void col_sleep_update(col_sim *s)
     long asleep = 0, woke = 0;
 #pragma omp parallel for schedule(static) reduction(+ : asleep, woke) if (s->n > s->omp_min)
     for (long i = 0; i < n; i++) {
-        const double v2 = vx[i] * vx[i] + vy[i] * vy[i], g = fabs(da[i]);
-        if (calm[i] == COL_ASLEEP) {
-            if (check && (v2 > wv2 || g > wg)) {
-                calm[i] = 0, woke++; /* its row in the list is empty: the next evaluation rebuilds the list */
-                continue;
+        if (calm[i] >= COL_ASLEEP) {
+            if (!col_sleep_frozen(s, (size_t)i)) { /* due: its rates were computed for the check */
+                const double v2 = vx[i] * vx[i] + vy[i] * vy[i], g = fabs(da[i]);
+                if (v2 > wv2 || g > wg) {
+                    calm[i] = 0, woke++; /* its row in the list is empty: the list is rebuilt below */
+                    continue;
+                }
+                if (calm[i] < COL_ASLEEP + COL_SLEEP_LEVELS - 1) calm[i]++; /* checked less often from now on */
             }
             vx[i] = vy[i] = da[i] = 0, asleep++;
             continue;
         }
+        const double v2 = vx[i] * vx[i] + vy[i] * vy[i], g = fabs(da[i]);
         if (v2 < tv2 && g < tg) {
             if (++calm[i] >= COL_SLEEP_CALM) calm[i] = COL_ASLEEP, vx[i] = vy[i] = da[i] = 0, asleep++;
         } else {
@@ -51,7 +54,7 @@ void col_sleep_update(col_sim *s)
     s->sleep_wakes += woke;
     if (woke) s->nl.valid = 0;
     s->sleep_cell_steps += (double)n, s->sleep_asleep_steps += (double)asleep;
-    s->sleep_skip = 1; /* the step's later evaluations: asleep cells stay frozen */
+    s->sleep_mode = 2; /* the step's later evaluations (RKC's stages, relaxations): asleep cells stay frozen */
 }
 
 void col_sleep_summary(const col_sim *s, char *buf, size_t size)
