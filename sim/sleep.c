@@ -40,8 +40,9 @@ void col_sleep_update(col_sim *s)
                     continue;
                 }
                 if (calm[i] < COL_ASLEEP + COL_SLEEP_LEVELS - 1) calm[i]++; /* checked less often from now on */
-            }
-            vx[i] = vy[i] = da[i] = 0, asleep++;
+                vx[i] = vy[i] = da[i] = 0;
+            } /* else frozen: the force loop left its rates 0 */
+            asleep++;
             continue;
         }
         const double v2 = vx[i] * vx[i] + vy[i] * vy[i], g = fabs(da[i]);
