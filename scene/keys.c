@@ -177,7 +177,8 @@ const struct keydef col_sk_keys[K_COUNT] = {
                         "whose growth rate stays below sleep x its full rate for 16 steps in a row is frozen and "
                         "skipped by the force loops, until a check (every 16 steps, every cell's rates) finds its "
                         "speed or growth above twice that. The jammed bulk behind the front then costs nothing; the "
-                        "growth it leaves out slows the front by a fraction of about sleep. 0: no cell sleeps (exact)."},
+                        "growth it leaves out slows the front by a fraction of about sleep. 0: no cell sleeps (exact). With "
+                        "integrator = euler only, so far."},
     [K_T_END] = {S_RUN, "t_end", POSITIVE(t_end), .units = "t*",
                  .doc = "Stop at the end of the first step with t >= t_end (whole steps only, so the overshoot is below "
                         "dt and a restart continues the run exactly)."},

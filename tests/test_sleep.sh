@@ -68,4 +68,8 @@ PY
 read -r ta tb d bound ok <<<"$out"
 check "the front: L = 20 chi at t = ${tb:-?} with sleep = 0.01 against ${ta:-?} exact (3 seeds each): difference ${d:-?}, bound ${bound:-?} (0.01 of it + 2.78 s.e.)" \
   "[ '${ok:-0}' = 1 ]"
+"$colony" run "$here/scenes/ci_medium.ini" --set run.sleep=0.01 --check >/dev/null 2>"$tmp/rkc.err"
+st=$?
+check "sleep under rkc1 (ci_medium.ini, auto's choice) is refused at load: exit $st, '$(head -c 120 "$tmp/rkc.err")'" \
+  "[ $st -eq 2 ] && grep -q 'euler only' '$tmp/rkc.err'"
 finish
