@@ -11,6 +11,13 @@ void col_euler_advance(col_sim *s, double dt)
     const size_t n = s->n;
     double *restrict x = s->x, *restrict y = s->y, *restrict a = s->a;
     const double *restrict vx = s->vx, *restrict vy = s->vy, *restrict da = s->da;
+    if (s->sleep_mode) { /* asleep cells (rates 0) are not read: most of a jammed colony's bytes (sim/sleep.c) */
+        const uint8_t *restrict calm = s->calm;
+#pragma omp parallel for schedule(static) if (s->n > s->omp_min)
+        for (size_t i = 0; i < n; i++)
+            if (calm[i] < COL_ASLEEP) x[i] += dt * vx[i], y[i] += dt * vy[i], a[i] += dt * da[i];
+        return;
+    }
 #pragma omp parallel for schedule(static) if (s->n > s->omp_min)
     for (size_t i = 0; i < n; i++) x[i] += dt * vx[i], y[i] += dt * vy[i], a[i] += dt * da[i];
 }
