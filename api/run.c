@@ -227,6 +227,7 @@ int col_runner_open(col_runner **out, const col_scene *sc, const col_run_opts *o
     }
     const int restarted = r->restarted = o->restart != NULL;
     s->sleep_tol = sc->sleep;
+    s->sleep_mode = s->sleep_tol > 0 ? 2 : 0; /* evaluations before the first step (a restart's frame): asleep frozen */
     if (!restarted) {
         if (col_sim_set_integrator(s, in, e)) {
             runner_free(r);

@@ -52,8 +52,8 @@ void col_h5j_trailer(unsigned char *t, uint64_t j, uint64_t nrec, uint64_t len, 
  * finished file, is left alone, so that readers of one file at once do not meet each other's lock) */
 static int ends_in_journal(const char *path)
 {
-    const int fd = open(path, O_RDONLY | O_NOFOLLOW | O_CLOEXEC);
-    if (fd < 0) return 0;
+    const int fd = open(path, O_RDONLY | O_CLOEXEC);
+    if (fd < 0) return 0; /* (a link is followed, as H5Fopen follows it; fstat then checks it is a file) */
     struct stat st;
     char m[8];
     const int yes = fstat(fd, &st) == 0 && S_ISREG(st.st_mode) && st.st_size >= COL_H5J_TRAILER &&
@@ -65,7 +65,7 @@ static int ends_in_journal(const char *path)
 int col_h5i_complete_flush(const char *path, col_err *e)
 {
     if (!ends_in_journal(path)) return 0;
-    const int fd = open(path, O_RDWR | O_NOFOLLOW | O_CLOEXEC);
+    const int fd = open(path, O_RDWR | O_CLOEXEC);
     if (fd < 0) return 0; /* not writable here: read as it is */
     struct stat st;
     unsigned char t[COL_H5J_TRAILER];

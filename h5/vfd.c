@@ -58,6 +58,7 @@ typedef struct ordered_file {
     int failed; /* a write failed (a full disk): the file stays as it was, and what follows is only held */
     long supers;      /* superblock writes so far */
     int fault_order;  /* fault injection (col_h5_set_fault): the metadata before the superblock, as HDF5 does */
+    int own_lock;     /* the writer's flock, taken at open and kept to the close (HDF5's unlock leaves it) */
 } ordered_file;
 
 #define FAIL_ERRNO(msg)                                                                            \
@@ -207,7 +208,18 @@ static H5FD_t *ord_open(const char *name, unsigned flags, hid_t fapl, haddr_t ma
                  name);
         return NULL;
     }
+    /* the writer's own lock, whatever HDF5_USE_FILE_LOCKING says: a reader replays a journal only of a file no one
+     * holds (h5/journal.c), so a live writer's journal must never look abandoned */
+    if ((flags & H5F_ACC_RDWR) && flock(fd, LOCK_EX | LOCK_NB) < 0 && errno != ENOSYS) {
+        const int err = errno;
+        free(f);
+        close(fd);
+        H5Epush2(H5E_DEFAULT, __FILE__, __func__, __LINE__, H5E_ERR_CLS, H5E_VFL, H5E_CANTLOCKFILE,
+                 "cannot lock %s (another process writes it?): %s", name, strerror(err));
+        return NULL;
+    }
     f->fd = fd;
+    f->own_lock = (flags & H5F_ACC_RDWR) != 0;
     f->eof = (haddr_t)st.st_size;
     f->fault_order = fault.window && fault.hdf5_order;
     f->dev = st.st_dev;
@@ -377,6 +389,7 @@ static herr_t ord_lock(H5FD_t *file, hbool_t rw)
 static herr_t ord_unlock(H5FD_t *file)
 {
     ordered_file *f = (ordered_file *)file;
+    if (f->own_lock) return 0; /* a writer's file stays locked until it is closed */
     if (flock(f->fd, LOCK_UN) < 0 && errno != ENOSYS) FAIL_ERRNO("colony file driver: unlock");
     return 0;
 }

@@ -15,6 +15,7 @@
 
 #include <math.h>
 #include <omp.h>
+#include <stdlib.h>
 
 /* What both kernels do with a cell's sums: mobility, wall push, growth rate, and the step's health test. */
 typedef struct {
@@ -135,15 +136,24 @@ static int forces_list(col_sim *s, col_err *e)
     const int check = s->health_pending;
     const rates_ctx rc = rates_ctx_of(s);
     long bad = n;
-    COL_TRY(e, col_pair_sums(s, s->vx, s->vy, s->d, e));
     const int sleep = s->sleep_mode != 0; /* asleep cells' rows are empty (sim/sleep.c) */
+    double *dsum = s->d;
+    if (sleep) { /* the sums elsewhere: an asleep cell keeps its overlap d_i (frames, profiles), not its row's 0 */
+        if (s->sleep_d_cap < s->n) {
+            double *b = realloc(s->sleep_d, s->cap * sizeof *b);
+            if (!b) return COL_FAIL(e, "out of memory for the overlaps of %zu cells", s->n);
+            s->sleep_d = b, s->sleep_d_cap = s->cap;
+        }
+        dsum = s->sleep_d;
+    }
+    COL_TRY(e, col_pair_sums(s, s->vx, s->vy, dsum, e));
 #pragma omp parallel for schedule(static) reduction(min : bad) if (s->n > s->omp_min)
     for (long i = 0; i < n; i++) {
         if (sleep && col_sleep_frozen(s, (size_t)i)) {
             s->vx[i] = s->vy[i] = s->da[i] = 0;
             continue;
         }
-        if (cell_rates(s, &rc, i, s->vx[i], s->vy[i], s->d[i])) bad = i < bad ? i : bad;
+        if (cell_rates(s, &rc, i, s->vx[i], s->vy[i], dsum[i])) bad = i < bad ? i : bad;
     }
     if (check) s->health_bad = bad, s->health_ready = 1;
     return 0;
@@ -224,6 +234,10 @@ void col_jacobian_apply(const col_sim *s, const double *v, double *out, int tang
 
 #pragma omp parallel for schedule(static) if (s->n > s->omp_min)
     for (long i = 0; i < n; i++) {
+        if (s->sleep_tol > 0 && s->calm[i] >= COL_ASLEEP) { /* frozen: no mode of its own (whatever its row holds) */
+            out[3 * i] = out[3 * i + 1] = out[3 * i + 2] = 0;
+            continue;
+        }
         const int pi = s->type[i] == COL_PASSIVE || fixed_a;
         const double xk = xs[i], yk = ys[i], ak = as[i];
         const double dxi = v[3 * i], dyi = v[3 * i + 1], dai = pi ? 0 : v[3 * i + 2];

@@ -171,6 +171,8 @@ typedef struct col_sim {
                              * for their check this step (the step's first evaluation), 2 all (after it); 0 none */
     double sleep_cell_steps, sleep_asleep_steps; /* cells x steps, and of them asleep (the summary's fraction) */
     int64_t sleep_wakes;    /* cells a check woke (this run) */
+    double *sleep_d;        /* the list kernel's overlap sums while cells sleep (an asleep cell keeps its d_i) */
+    size_t sleep_d_cap;
 
     const struct col_integrator *integrator; /* the method col_step drives (col_sim_set_integrator); NULL: euler */
     void *integrator_state; /* its own state (e.g. col_rkc_state), made by its create hook, NULL if it has none */

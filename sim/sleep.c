@@ -37,6 +37,7 @@ void col_sleep_update(col_sim *s)
                 const double v2 = vx[i] * vx[i] + vy[i] * vy[i], g = fabs(da[i]);
                 if (v2 > wv2 || g > wg) {
                     calm[i] = 0, woke++; /* its row in the list is empty: the list is rebuilt below */
+                    s->flips[i] = 0, s->pvx[i] = s->pvy[i] = 0; /* the rattling test starts afresh */
                     continue;
                 }
                 if (calm[i] < COL_ASLEEP + COL_SLEEP_LEVELS - 1) calm[i]++; /* checked less often from now on */
@@ -47,7 +48,10 @@ void col_sleep_update(col_sim *s)
         }
         const double v2 = vx[i] * vx[i] + vy[i] * vy[i], g = fabs(da[i]);
         if (v2 < tv2 && g < tg) {
-            if (++calm[i] >= COL_SLEEP_CALM) calm[i] = COL_ASLEEP, vx[i] = vy[i] = da[i] = 0, asleep++;
+            if (++calm[i] >= COL_SLEEP_CALM) {
+                calm[i] = COL_ASLEEP, vx[i] = vy[i] = da[i] = 0, asleep++;
+                s->flips[i] = 0, s->pvx[i] = s->pvy[i] = 0; /* no stale reversal count at its wake */
+            }
         } else {
             calm[i] = 0;
         }

@@ -39,6 +39,7 @@ void col_sim_free(col_sim *s)
 #undef COL_EACH
     col_grid_free(&s->grid);
     col_nlist_free(&s->nl);
+    free(s->sleep_d);
     if (s->integrator && s->integrator->free) s->integrator->free(s->integrator_state);
     memset(s, 0, sizeof *s);
 }

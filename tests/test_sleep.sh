@@ -24,7 +24,7 @@ t_end = 8
 [output]
 frame_dt = 1
 series_dt = 0.1
-fields = velocity growth
+fields = velocity growth overlap
 EOT
 "$colony" run "$tmp/c.ini" --set run.sleep=3e-2 -o "$tmp/one.h5" --threads 1 >"$tmp/one.out" 2>&1
 st1=$?
@@ -41,6 +41,24 @@ check "... a restart from frame 4, joined, is the uninterrupted run ($(head -c 2
   "$py '$here/tests/h5compare.py' '$tmp/joined.h5' '$tmp/one.h5' --ignore-attr scene_path >'$tmp/cmp2' 2>&1"
 "$colony" run "$tmp/c.ini" -o "$tmp/exact.h5" >"$tmp/exact.out" 2>&1
 check "sleep = 0 (the default): no sleep line in the summary" "! grep -q 'asleep' '$tmp/exact.out'"
+# an asleep cell keeps the overlap it had (its row in the list is empty: the kernel's sum of it is 0): the bulk's
+# mean overlap at t = 8 is the exact run's within 10 % (the bulk is jammed at d ~ d_c = 1/Theta2 either way; the
+# growth left out, below 3 % of full, moves it by less), and no more cells read 0 than in the exact run
+ov=$($py - "$tmp/one.h5" "$tmp/exact.h5" <<'PY'
+import sys, h5py, numpy as np
+def bulk(p):
+    with h5py.File(p, "r") as f:
+        o = f["frames/offset"][:]; k = len(f["frames/time"]) - 1
+        d = f["cells/overlap"][o[k]:o[k + 1]]; y = f["cells/position"][o[k]:o[k + 1], 1]
+        b = y < 0.5 * y.max()
+        return d[b].mean(), int((d[b] == 0).sum())
+(a, za), (b, zb) = bulk(sys.argv[1]), bulk(sys.argv[2])
+print("%.4f %.4f %d %d %d" % (a, b, za, zb, abs(a / b - 1) <= 0.1 and za <= zb))
+PY
+)
+read -r om oe zs ze ook <<<"$ov"
+check "... asleep cells keep their overlap: the bulk's mean ${om:-?} against ${oe:-?} exact, ${zs:-?} cells at 0 against ${ze:-?}" \
+  "[ '${ook:-0}' = 1 ]"
 
 # the front, three seeds each way
 for s in 1 2 3; do
