@@ -10,7 +10,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-static int put_all(int fd, uint64_t addr, size_t size, const void *buf)
+int col_h5j_put(int fd, uint64_t addr, size_t size, const void *buf)
 {
     const unsigned char *p = buf;
     while (size > 0) {
@@ -113,7 +113,7 @@ int col_h5i_complete_flush(const char *path, col_err *e)
     for (uint64_t k = 0; k < nrec && rc == 0; k++) {
         uint64_t a, z;
         memcpy(&a, b + at, 8), memcpy(&z, b + at + 8, 8);
-        if (put_all(fd, a, (size_t)z, b + at + 16) < 0) rc = -1;
+        if (col_h5j_put(fd, a, (size_t)z, b + at + 16) < 0) rc = -1;
         at += 16 + (size_t)z;
     }
     free(b);

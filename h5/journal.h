@@ -16,6 +16,9 @@
 #define COL_H5J_MAGIC "colJRNL1"
 enum { COL_H5J_TRAILER = 40 };
 
+/* pwrite all size bytes of buf at addr, through short writes and EINTR: 0, or -1 with errno (ENOSPC for a write
+ * of nothing). The driver's writes and the replay's, one loop. */
+int col_h5j_put(int fd, uint64_t addr, size_t size, const void *buf);
 /* Write one record (addr, size, data) at p; returns the byte after it. */
 unsigned char *col_h5j_record(unsigned char *p, haddr_t addr, size_t size, const void *data);
 /* The trailer at t for records rec[0 .. len) at file offset j, nrec of them (its checksum included). */

@@ -68,21 +68,6 @@ typedef struct ordered_file {
         return -1;                                                                                 \
     } while (0)
 
-static int put(int fd, haddr_t addr, size_t size, const void *buf)
-{
-    const unsigned char *p = buf;
-    while (size > 0) {
-        const ssize_t w = pwrite(fd, p, size, (off_t)addr);
-        if (w < 0 && errno == EINTR) continue;
-        if (w <= 0) {
-            if (w == 0) errno = ENOSPC;
-            return -1;
-        }
-        p += w, addr += (haddr_t)w, size -= (size_t)w;
-    }
-    return 0;
-}
-
 /* Write the held metadata out, in the order HDF5 wrote it. After a failed write (a full disk) the ones not
  * yet written stay held, the failed one first. */
 static herr_t release(ordered_file *f)
@@ -91,7 +76,7 @@ static herr_t release(ordered_file *f)
     size_t i = 0;
     for (; i < f->nheld; i++) {
         held *h = &f->held[i];
-        if (put(f->fd, h->addr, h->size, h->data) < 0) break;
+        if (col_h5j_put(f->fd, h->addr, h->size, h->data) < 0) break;
         if (h->addr + h->size > f->eof) f->eof = h->addr + h->size;
         free(h->data);
     }
@@ -133,7 +118,7 @@ static int journal_write(ordered_file *f, haddr_t *j)
     for (size_t i = 0; r == 0 && i < f->nheld; i++)
         if (f->held[i].size && f->held[i].addr < f->eof) r = posix_fallocate(f->fd, (off_t)f->held[i].addr, (off_t)f->held[i].size);
     if (r != 0) errno = r;
-    else r = put(f->fd, end, len + COL_H5J_TRAILER, b);
+    else r = col_h5j_put(f->fd, end, len + COL_H5J_TRAILER, b);
     free(b);
     if (r != 0) return -1;
     *j = end;
@@ -174,7 +159,7 @@ static herr_t commit(ordered_file *f, long window)
     }
     if (window && fault.window) {
         for (size_t i = 0; i < f->nheld / 2; i++)
-            if (put(f->fd, f->held[i].addr, f->held[i].size, f->held[i].data) < 0) break;
+            if (col_h5j_put(f->fd, f->held[i].addr, f->held[i].size, f->held[i].data) < 0) break;
         fault.window(window, fault.ctx);
     }
     if (release(f) < 0) return -1; /* the journal stays: the next reader completes the flush */
@@ -321,7 +306,7 @@ static herr_t ord_write(H5FD_t *file, H5FD_mem_t type, hid_t dxpl, haddr_t addr,
     (void)dxpl;
     ordered_file *f = (ordered_file *)file;
     if (!f->failed && type == H5FD_MEM_DRAW) { /* raw data: at once (nothing on disk references it yet) */
-        if (put(f->fd, addr, size, buf) < 0) {
+        if (col_h5j_put(f->fd, addr, size, buf) < 0) {
             f->failed = 1;
             FAIL_ERRNO("colony file driver: writing data");
         }
@@ -343,7 +328,7 @@ static herr_t ord_write(H5FD_t *file, H5FD_mem_t type, hid_t dxpl, haddr_t addr,
         if (f->fault_order) { /* HDF5's order, no journal: metadata, [the window], superblock */
             if (release(f) < 0) return -1;
             fault.window(n, fault.ctx);
-            if (put(f->fd, addr, size, buf) < 0) {
+            if (col_h5j_put(f->fd, addr, size, buf) < 0) {
                 f->failed = 1;
                 FAIL_ERRNO("colony file driver: writing the superblock");
             }
