@@ -23,6 +23,10 @@ while [ $# -gt 0 ]; do
     *) echo "bench/sleep.sh: unknown argument '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
+case $seeds in '' | *[!0-9]* | 0) echo "bench/sleep.sh: --seeds must be a positive integer, got '$seeds'" >&2; exit 2 ;; esac
+for v in "$length" "$width" ${tols//,/ }; do
+  [[ $v =~ ^[0-9]*\.?[0-9]+([eE][-+]?[0-9]+)?$ ]] || { echo "bench/sleep.sh: expected a number, got '$v'" >&2; exit 2; }
+done
 colony=${COLONY_BIN:-build/colony}
 [ -x "$colony" ] || { echo "bench/sleep.sh: $colony is not an executable (build first)" >&2; exit 2; }
 dir=out/bench/sleep
