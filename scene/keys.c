@@ -175,10 +175,10 @@ const struct keydef col_sk_keys[K_COUNT] = {
     [K_SLEEP] = {S_RUN, "sleep", NUMBER(sleep, 0, 0.1, 1, 1), .def = "0", .units = "u0 and full growth",
                  .doc = "Sleeping cells (experimental; README \"Sleep\"): a cell whose speed stays below sleep x u0 and "
                         "whose growth rate stays below sleep x its full rate for 16 steps in a row is frozen and "
-                        "skipped by the force loops, until a check (every 16 steps, every cell's rates) finds its "
-                        "speed or growth above twice that. The jammed bulk behind the front then costs nothing; the "
-                        "growth it leaves out slows the front by a fraction of about sleep. 0: no cell sleeps (exact). With "
-                        "integrator = euler only, so far."},
+                        "skipped by the force loops, until a check (every 16 to 256 steps, its own rates) finds its "
+                        "speed or growth above twice that, or a neighbour touching it moves faster than 8 x sleep x u0. "
+                        "The jammed bulk behind the front then costs little; the growth it leaves out slows the front "
+                        "by a fraction of about sleep. 0: no cell sleeps (exact). Any integrator."},
     [K_T_END] = {S_RUN, "t_end", POSITIVE(t_end), .units = "t*",
                  .doc = "Stop at the end of the first step with t >= t_end (whole steps only, so the overshoot is below "
                         "dt and a restart continues the run exactly)."},

@@ -727,18 +727,6 @@ static int cross_check(ctx *c)
                      sc->path, channel ? "stop_L_chi" : "stop_R_chi");
         return -1;
     }
-    if (sc->sleep > 0) { /* sim/sleep.c is checked against Euler only: under rkc1 a channel into a medium froze */
-        char why[512];
-        const col_integrator *in = col_scene_integrator(sc, why, sizeof why);
-        if (in && strcmp(in->name, "euler")) {
-            char what[700];
-            snprintf(what, sizeof what, "sleep works with integrator = euler only so far (this scene's integrator is %s%s): "
-                     "under rkc1 a channel pushing a medium stopped growing; set [run] integrator = euler or sleep = 0",
-                     in->name, strcmp(sc->integrator, "auto") ? "" : ", auto's choice");
-            key_fail(c, K_SLEEP, what);
-            return -1;
-        }
-    }
     return ends_check(c);
 }
 

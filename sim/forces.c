@@ -191,10 +191,11 @@ static int forces_timed(col_sim *s, int allow_sort, col_err *e)
     /* a sleep check evaluates every cell: from the grid (the list has no rows for asleep cells) */
     if ((s->grid_when_dividing && s->nl.streak >= 2) || col_sleep_check_step(s)) {
         COL_TRY(e, col_grid_prepare(s, allow_sort, e));
-        s->rates_valid = 1;
+        s->rates_valid = 1, s->rates_from_grid = 1;
         forces_grid(s);
         return 0;
     }
+    s->rates_from_grid = 0;
     if (col_nlist_update(s, allow_sort, e) < 0) return col_err_push(e, __func__, __LINE__);
     COL_TRY(e, forces_list(s, e));
     s->rates_valid = 1;

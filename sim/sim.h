@@ -170,7 +170,8 @@ typedef struct col_sim {
     int sleep_mode;         /* col_forces and the list skip asleep cells (rates 0, rows empty): 1 those not due
                              * for their check this step (the step's first evaluation), 2 all (after it); 0 none */
     double sleep_cell_steps, sleep_asleep_steps; /* cells x steps, and of them asleep (the summary's fraction) */
-    int64_t sleep_wakes;    /* cells a check woke (this run) */
+    int64_t sleep_wakes;    /* cells woken (this run): by their own check or by a moving neighbour */
+    int rates_from_grid;    /* 1: the step's first rates came from the grid (s->grid is fresh), 0: from the list */
     double *sleep_d;        /* the list kernel's overlap sums while cells sleep (an asleep cell keeps its d_i) */
     size_t sleep_d_cap;
 
@@ -288,6 +289,11 @@ void col_jacobian_apply(const col_sim *s, const double *v, double *out, int tang
                              * goes up a level (a cell asleep for long is checked seldom) */
 #define COL_SLEEP_LEVELS 5  /* levels 0 .. 4: checks every 16 .. 256 steps */
 #define COL_SLEEP_WAKE 2.0  /* the wake threshold, in tolerances (hysteresis) */
+#define COL_SLEEP_PUSH 8.0  /* an awake cell faster than this many speed tolerances wakes the asleep cells it
+                             * touches (measured on Fig. 4b's channel at beta = 0.1 to t = 10: at 2 the bulk's
+                             * scattered speeds woke 1.8x as many cells, 1.2 % of cell-steps asleep against
+                             * 1.7 %, the front the same within 0.2 a) */
+#define COL_SLEEP_WOKEN 64  /* calm[i] while a neighbour's wake is being passed on (col_sleep_update only) */
 /* 1 when cell i's rates are not computed in this evaluation: asleep, and not due for its check. */
 static inline int col_sleep_frozen(const struct col_sim *s, size_t i)
 {

@@ -9,17 +9,101 @@
  * neighbour: the neighbour is in the grid, only its own sum is not taken. An asleep cell is checked (its
  * rates computed) every COL_SLEEP_CHECK steps at first, and half as often after each check that finds it calm,
  * down to every COL_SLEEP_CHECK << (COL_SLEEP_LEVELS - 1) steps; a check that finds its speed or growth above
- * COL_SLEEP_WAKE x TOL wakes it (a front that pushes into the bulk, a division beside it). The cells that
- * just fell asleep, next to the awake ones, are the ones checked often.
+ * COL_SLEEP_WAKE x TOL wakes it; so does an awake neighbour touching it that moves faster than COL_SLEEP_PUSH x
+ * TOL u0 (a front that pushes into the bulk, a division beside it), at once. The cells that just fell asleep,
+ * next to the awake ones, are the ones checked often.
  *
  * The approximation: an asleep cell neither grows nor moves, where it would at below TOL; the bulk's growth
  * left out, ~TOL chi per unit of front (the tail of the exponential), slows the front by a fraction ~TOL (README
  * "Sleep": measured against sleep = 0, with the seeds' scatter). The decisions are per cell, from the cell's
  * own rates: the same for any thread count; the counters are checkpointed (an exact restart). */
 #include "sim.h"
+#include "geometry.h"
 
 #include <math.h>
 #include <stdio.h>
+
+/* Whether awake cell i moves faster than the wake threshold (asleep cells' rates are 0 here). Its growth is
+ * left to the neighbours' own checks: in a jammed bulk the growth rates scatter by several tolerances from cell
+ * to cell (a 1 % spread of overlaps is a 10 % spread of growth at Theta2 = 10), and waking on them kept the
+ * bulk of Fig. 4b's channel awake. */
+static inline int moving(const col_sim *s, long i, double wv2)
+{
+    return s->vx[i] * s->vx[i] + s->vy[i] * s->vy[i] > wv2;
+}
+
+/* Mark the asleep cells that touch cell i (k: its place in the grid) as woken, from the step's fresh grid. */
+static void mark_touched_grid(const col_sim *s, long i)
+{
+    const col_grid *g = &s->grid;
+    const double w = g->width, hw = 0.5 * w;
+    const int c = g->cell[i], cx = c % g->nx, cy = c / g->nx;
+    const double xi = s->x[i], yi = s->y[i], ai = s->a[i];
+    for (int ny = cy - 1; ny <= cy + 1; ny++) {
+        if (ny < 0 || ny >= g->ny) continue;
+        for (int q = 0; q < g->ncols; q++) {
+            int nx = cx + g->cols[q];
+            if (g->periodic_x) nx = (nx + g->nx) % g->nx;
+            else if (nx < 0 || nx >= g->nx) continue;
+            const int cn = ny * g->nx + nx;
+            for (int l = g->start[cn]; l < g->start[cn + 1]; l++) {
+                const int j = g->order[l];
+                if (s->calm[j] < COL_ASLEEP) continue;
+                double dx = g->xs[l] - xi;
+                const double dy = g->ys[l] - yi;
+                if (g->periodic_x) dx = col_min_image(dx, w, hw);
+                const double sr = ai + g->as[l];
+                if (dx * dx + dy * dy < sr * sr) {
+#pragma omp atomic write
+                    s->calm[j] = COL_SLEEP_WOKEN;
+                }
+            }
+        }
+    }
+}
+
+/* The same from cell i's row of the neighbour list (updated by this step's first evaluation). */
+static void mark_touched_list(const col_sim *s, long i)
+{
+    const col_nlist *l = &s->nl;
+    for (int m = l->off[i]; m < l->off[i + 1]; m++) {
+        const int j = l->list[m];
+        if (s->calm[j] < COL_ASLEEP) continue;
+        double dx, dy;
+        col_sep(s, (size_t)i, (size_t)j, &dx, &dy);
+        const double sr = s->a[i] + s->a[j];
+        if (dx * dx + dy * dy < sr * sr) {
+#pragma omp atomic write
+            s->calm[j] = COL_SLEEP_WOKEN;
+        }
+    }
+}
+
+/* A moving cell (faster than COL_SLEEP_PUSH tolerances) wakes the asleep cells it touches: the front pushing
+ * into the bulk, a division's daughters shoving their neighbours, at once rather than at the neighbours' next
+ * checks, which come seldom under integrators whose steps are long (rkc1's are 15 x Euler's on Fig. 4b's
+ * channel: without these wakes its front stalled, L = 124.0 a at t = 10 against 133.5 a exact). Decided from the rates of this evaluation alone (a woken cell's are 0:
+ * nothing cascades within a step), so the same cells wake for any thread count and either neighbour source
+ * (both test contact, a_i + a_j). Returns the cells woken. */
+static long wake_touched(col_sim *s, double wv2)
+{
+    const long n = (long)s->n;
+    const int list = !s->rates_from_grid && s->nl.valid && s->nl.n == s->n;
+#pragma omp parallel for schedule(static) if (s->n > s->omp_min)
+    for (long i = 0; i < n; i++) {
+        if (s->calm[i] >= COL_SLEEP_WOKEN || !moving(s, i, wv2)) continue;
+        if (list) mark_touched_list(s, i);
+        else mark_touched_grid(s, i);
+    }
+    long woke = 0;
+#pragma omp parallel for schedule(static) reduction(+ : woke) if (s->n > s->omp_min)
+    for (long i = 0; i < n; i++)
+        if (s->calm[i] == COL_SLEEP_WOKEN) {
+            s->calm[i] = 0, woke++;
+            s->flips[i] = 0, s->pvx[i] = s->pvy[i] = 0; /* the rattling test starts afresh */
+        }
+    return woke;
+}
 
 void col_sleep_update(col_sim *s)
 {
@@ -55,6 +139,10 @@ void col_sleep_update(col_sim *s)
         } else {
             calm[i] = 0;
         }
+    }
+    if (asleep > 0) {
+        const long passed = wake_touched(s, COL_SLEEP_PUSH * COL_SLEEP_PUSH * tv2);
+        woke += passed, asleep -= passed;
     }
     s->sleep_wakes += woke;
     if (woke) s->nl.valid = 0;

@@ -6,7 +6,7 @@
 # And the front: sleep = 0.01 leaves out growth below 1 % of full growth, which slows the front by a fraction of
 # about 0.01 (sim/sleep.c), so the time to reach L = 20 chi, three seeds each way, may differ by at most
 # 0.01 of it plus the seed scatter's 95 % interval of a difference of means (2.78 x its standard error: Student's
-# t at 4 degrees of freedom); a sleep that froze the front or let it run away fails it.
+# t at 4 degrees of freedom); a sleep that froze the front or let it run away fails it. The same under rkc1.
 #   usage: tests/test_sleep.sh path/to/colony [WORKDIR]
 source "$(dirname "$0")/lib.sh"
 py=/usr/bin/python3
@@ -86,8 +86,33 @@ PY
 read -r ta tb d bound ok <<<"$out"
 check "the front: L = 20 chi at t = ${tb:-?} with sleep = 0.01 against ${ta:-?} exact (3 seeds each): difference ${d:-?}, bound ${bound:-?} (0.01 of it + 2.78 s.e.)" \
   "[ '${ok:-0}' = 1 ]"
-"$colony" run "$here/scenes/ci_medium.ini" --set run.sleep=0.01 --check >/dev/null 2>"$tmp/rkc.err"
-st=$?
-check "sleep under rkc1 (ci_medium.ini, auto's choice) is refused at load: exit $st, '$(head -c 120 "$tmp/rkc.err")'" \
-  "[ $st -eq 2 ] && grep -q 'euler only' '$tmp/rkc.err'"
+# under rkc1 (ci_medium.ini: a channel pushing a medium, auto's choice), whose steps are ~15 x Euler's: three
+# seeds each way to t = 6, the front L at the end with sleep = 0.03 within 0.03 of the exact one plus the seeds'
+# 95 % interval (as above). Without the wakes a moving cell passes to the asleep cells it touches, the front
+# stalled here (L = 7.3-8.4 chi against 9.8 exact: measured with them switched off)
+for s in 1 2 3; do
+  for sl in 0 0.03; do
+    "$colony" run "$here/scenes/ci_medium.ini" --set run.seed=$s --set run.t_end=6 --set run.sleep=$sl \
+      --set output.frame_dt=0 --set output.fields=none --set output.profiles=none -o "$tmp/m_${sl}_$s.h5" -q 2>/dev/null
+  done
+done
+out=$($py - "$tmp" <<'PY'
+import sys, h5py, math
+tmp = sys.argv[1]
+def front(p):
+    with h5py.File(p, "r") as f:
+        return float(f["series/L"][-1])
+a = [front("%s/m_0_%d.h5" % (tmp, s)) for s in (1, 2, 3)]
+b = [front("%s/m_0.03_%d.h5" % (tmp, s)) for s in (1, 2, 3)]
+m = lambda x: sum(x) / len(x)
+v = lambda x: sum((y - m(x)) ** 2 for y in x) / (len(x) - 1)
+se = math.sqrt(v(a) / 3 + v(b) / 3)
+d = m(b) - m(a)
+bound = 0.03 * m(a) + 2.78 * se
+print("%.3f %.3f %.3f %.3f %d" % (m(a), m(b), d, bound, abs(d) <= bound))
+PY
+)
+read -r la lb d bound ok <<<"$out"
+check "rkc1 (ci_medium.ini): L at t = 6 is ${lb:-?} a with sleep = 0.03 against ${la:-?} exact (3 seeds each): difference ${d:-?}, bound ${bound:-?} (0.03 of it + 2.78 s.e.)" \
+  "[ '${ok:-0}' = 1 ]"
 finish
