@@ -147,8 +147,12 @@ static int forces_list(col_sim *s, col_err *e)
         dsum = s->sleep_d;
     }
     COL_TRY(e, col_pair_sums(s, s->vx, s->vy, dsum, e));
-#pragma omp parallel for schedule(static) reduction(min : bad) if (s->n > s->omp_min)
-    for (long i = 0; i < n; i++) {
+    size_t nlive = 0;
+    const int *live = col_sleep_live(s, &nlive); /* the others are frozen: empty rows, their sums 0 */
+    const long m = live ? (long)nlive : n;
+#pragma omp parallel for schedule(static) reduction(min : bad) if ((size_t)m > s->omp_min)
+    for (long q = 0; q < m; q++) {
+        const long i = live ? live[q] : q;
         if (sleep && col_sleep_frozen(s, (size_t)i)) {
             s->vx[i] = s->vy[i] = s->da[i] = 0;
             continue;
@@ -188,8 +192,8 @@ void col_forces_subset(col_sim *s, const int *idx, size_t m)
 
 static int forces_timed(col_sim *s, int allow_sort, col_err *e)
 {
-    /* a sleep check evaluates every cell: from the grid (the list has no rows for asleep cells) */
-    if ((s->grid_when_dividing && s->nl.streak >= 2) || col_sleep_check_step(s)) {
+    /* while cells may sleep, always the list: its build then costs what the awake cells cost (neighbors.c) */
+    if (!(s->sleep_tol > 0) && s->grid_when_dividing && s->nl.streak >= 2) {
         COL_TRY(e, col_grid_prepare(s, allow_sort, e));
         s->rates_valid = 1, s->rates_from_grid = 1;
         forces_grid(s);

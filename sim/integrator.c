@@ -138,7 +138,7 @@ int col_step(col_sim *s, col_err *e)
     s->nl.streak = divided ? s->nl.streak + 1 : 0;
     s->grid_when_dividing = in->grid_when_dividing;
     s->health_pending = 1; /* the force kernel tests the step's first rates on the fly */
-    s->sleep_mode = s->sleep_tol > 0;
+    col_sleep_begin_step(s);
     COL_TRY(e, col_forces(s, e));
     s->health_pending = 0;
     long rattler;

@@ -11,6 +11,18 @@ void col_euler_advance(col_sim *s, double dt)
     const size_t n = s->n;
     double *restrict x = s->x, *restrict y = s->y, *restrict a = s->a;
     const double *restrict vx = s->vx, *restrict vy = s->vy, *restrict da = s->da;
+    size_t m = 0;
+    const int *live = col_sleep_live(s, &m);
+    if (live) { /* only the cells that can be awake (sim/neighbors.c, "resting cells") */
+        const long nm = (long)m;
+        const uint8_t *restrict calm = s->calm;
+#pragma omp parallel for schedule(static) if (m > s->omp_min)
+        for (long q = 0; q < nm; q++) {
+            const int i = live[q];
+            if (calm[i] < COL_ASLEEP) x[i] += dt * vx[i], y[i] += dt * vy[i], a[i] += dt * da[i];
+        }
+        return;
+    }
     if (s->sleep_mode) { /* asleep cells (rates 0) are not read: most of a jammed colony's bytes (sim/sleep.c) */
         const uint8_t *restrict calm = s->calm;
 #pragma omp parallel for schedule(static) if (s->n > s->omp_min)
@@ -26,7 +38,10 @@ static int euler_step(col_sim *s, col_err *e)
 {
     (void)e;
     col_euler_advance(s, s->dt);
-    col_sim_wrap(s);
+    size_t m = 0;
+    const int *live = col_sleep_live(s, &m);
+    if (live) col_sim_wrap_some(s, live, m); /* asleep cells did not move */
+    else col_sim_wrap(s);
     s->rates_valid = 0;
     return 0;
 }

@@ -29,22 +29,32 @@ static int grow(void **p, size_t count, size_t size, col_err *e)
     return 0;
 }
 
-int col_grid_build(col_grid *g, const col_sim *s, col_err *e)
+/* Room for the grid's cells (its nx, ny) and for cap binned cells; g->cell is indexed by a cell's own index,
+ * so cap is the whole colony's count. */
+static int grid_reserve(col_grid *g, size_t cap, col_err *e)
 {
-    const size_t n = s->n;
-    double amax = 0, xmin = INFINITY, xmax = -INFINITY, ymin = INFINITY, ymax = -INFINITY;
-    for (size_t i = 0; i < n; i++) {
-        const double x = s->x[i], y = s->y[i], a = s->a[i];
-        if (!isfinite(x) || !isfinite(y) || !isfinite(a))
-            return COL_FAIL(e, "step %lld: cell id %lld has a non-finite position or radius (%g, %g, %g)",
-                            (long long)s->step, (long long)s->id[i], x, y, a);
-        if (a > amax) amax = a;
-        if (x < xmin) xmin = x;
-        if (x > xmax) xmax = x;
-        if (y < ymin) ymin = y;
-        if (y > ymax) ymax = y;
+    const size_t ncell = (size_t)g->nx * g->ny;
+    if (ncell + 1 > g->ncell_cap) {
+        COL_TRY(e, grow((void **)&g->start, ncell + 1, sizeof *g->start, e));
+        g->ncell_cap = ncell + 1;
     }
-    if (n == 0) xmin = xmax = ymin = ymax = 0;
+    if (cap > g->n_cap || !g->order) {
+        size_t c = cap > 16 ? cap + cap / 4 : 16;
+        COL_TRY(e, grow((void **)&g->order, c, sizeof *g->order, e));
+        COL_TRY(e, grow((void **)&g->cell, c, sizeof *g->cell, e));
+        COL_TRY(e, grow((void **)&g->xs, c, sizeof *g->xs, e));
+        COL_TRY(e, grow((void **)&g->ys, c, sizeof *g->ys, e));
+        COL_TRY(e, grow((void **)&g->as, c, sizeof *g->as, e));
+        g->n_cap = c;
+    }
+    return 0;
+}
+
+/* The grid's cells for the extent xmin .. xmax, ymin .. ymax and largest radius amax, sized for m binned
+ * cells (m + 1 of them at least), and its arrays for cap cells. */
+static int grid_geometry(col_grid *g, const col_sim *s, double xmin, double xmax, double ymin, double ymax, double amax,
+                         size_t m, size_t cap, col_err *e)
+{
     double cs = 2 * amax + s->nl.skin; /* list pairs reach a_i + a_j + skin */
     if (!(cs > 0)) cs = 1;
     g->periodic_x = s->geometry == COL_GEOM_CHANNEL;
@@ -58,7 +68,7 @@ int col_grid_build(col_grid *g, const col_sim *s, col_err *e)
          * search correct, only less selective */
         const double fy = floor((ymax - ymin) / cs) + 1,
                      fx = g->periodic_x ? fmax(1, floor(s->width / cs)) : floor((xmax - xmin) / cs) + 1;
-        if (fx * fy > 4.0 * n + 64) {
+        if (fx * fy > 4.0 * m + 64) {
             cs *= 1.5;
             continue;
         }
@@ -79,23 +89,19 @@ int col_grid_build(col_grid *g, const col_sim *s, col_err *e)
     } else {
         g->ncols = 3, g->cols[0] = -1, g->cols[1] = 0, g->cols[2] = 1;
     }
+    return grid_reserve(g, cap, e);
+}
+
+/* Bin cells idx[0 .. m) (all s->n when idx is NULL) into g's cells: a stable counting sort, so a cell's
+ * members are in the order given, and their coordinates gathered in that order. g->cell is indexed by the
+ * cell's own index (valid for the binned ones). */
+static void grid_bin(col_grid *g, const col_sim *s, const int *idx, size_t m)
+{
     const size_t ncell = (size_t)g->nx * g->ny;
-    if (ncell + 1 > g->ncell_cap) {
-        COL_TRY(e, grow((void **)&g->start, ncell + 1, sizeof *g->start, e));
-        g->ncell_cap = ncell + 1;
-    }
-    if (n > g->n_cap || !g->order) {
-        size_t c = n > 16 ? n + n / 4 : 16;
-        COL_TRY(e, grow((void **)&g->order, c, sizeof *g->order, e));
-        COL_TRY(e, grow((void **)&g->cell, c, sizeof *g->cell, e));
-        COL_TRY(e, grow((void **)&g->xs, c, sizeof *g->xs, e));
-        COL_TRY(e, grow((void **)&g->ys, c, sizeof *g->ys, e));
-        COL_TRY(e, grow((void **)&g->as, c, sizeof *g->as, e));
-        g->n_cap = c;
-    }
     memset(g->start, 0, (ncell + 1) * sizeof *g->start);
     const double icx = 1 / g->csx, icy = 1 / g->cs;
-    for (size_t i = 0; i < n; i++) {
+    for (size_t q = 0; q < m; q++) {
+        const size_t i = idx ? (size_t)idx[q] : q;
         int cx = (int)((s->x[i] - g->x0) * icx);
         int cy = (int)((s->y[i] - g->y0) * icy);
         if (cx < 0) cx = 0;
@@ -108,19 +114,41 @@ int col_grid_build(col_grid *g, const col_sim *s, col_err *e)
     }
     for (size_t c = 0; c < ncell; c++) g->start[c + 1] += g->start[c];
     /* stable scatter: fill positions from a running cursor per cell (reuse start shifted by one) */
-    for (size_t i = 0; i < n; i++) {
+    for (size_t q = 0; q < m; q++) {
+        const size_t i = idx ? (size_t)idx[q] : q;
         const int k = g->start[g->cell[i]]++;
         g->order[k] = (int)i;
     }
     for (size_t c = ncell; c > 0; c--) g->start[c] = g->start[c - 1];
     g->start[0] = 0;
-#pragma omp parallel for schedule(static) if (n > s->omp_min)
-    for (size_t k = 0; k < n; k++) {
+    const long mm = (long)m;
+#pragma omp parallel for schedule(static) if (m > s->omp_min)
+    for (long k = 0; k < mm; k++) {
         const int i = g->order[k];
         g->xs[k] = s->x[i];
         g->ys[k] = s->y[i];
         g->as[k] = s->a[i];
     }
+}
+
+int col_grid_build(col_grid *g, const col_sim *s, col_err *e)
+{
+    const size_t n = s->n;
+    double amax = 0, xmin = INFINITY, xmax = -INFINITY, ymin = INFINITY, ymax = -INFINITY;
+    for (size_t i = 0; i < n; i++) {
+        const double x = s->x[i], y = s->y[i], a = s->a[i];
+        if (!isfinite(x) || !isfinite(y) || !isfinite(a))
+            return COL_FAIL(e, "step %lld: cell id %lld has a non-finite position or radius (%g, %g, %g)",
+                            (long long)s->step, (long long)s->id[i], x, y, a);
+        if (a > amax) amax = a;
+        if (x < xmin) xmin = x;
+        if (x > xmax) xmax = x;
+        if (y < ymin) ymin = y;
+        if (y > ymax) ymax = y;
+    }
+    if (n == 0) xmin = xmax = ymin = ymax = 0;
+    COL_TRY(e, grid_geometry(g, s, xmin, xmax, ymin, ymax, amax, n, n, e));
+    grid_bin(g, s, NULL, n);
     return 0;
 }
 
@@ -148,6 +176,7 @@ int col_sim_sort(col_sim *s, col_err *e)
     const int ncell = g->nx * g->ny;
     for (int c = 0; c < ncell; c++)
         for (int k = g->start[c]; k < g->start[c + 1]; k++) g->order[k] = k, g->cell[k] = c;
+    s->nl.live_n = 0; /* the cells' indices changed */
     return 0;
 }
 
@@ -163,6 +192,7 @@ void col_nlist_free(col_nlist *l)
     free(l->ell);
     free(l->ell_off);
     free(l->xya);
+    free(l->live);
     const double skin = l->skin;
     memset(l, 0, sizeof *l);
     l->skin = skin;
@@ -445,20 +475,268 @@ static int build_ell(col_nlist *l, size_t n, size_t omp_min, col_err *e)
     return 0;
 }
 
+/* ---------- resting cells: the list's build while cells sleep (sim/sleep.c) ----------
+ * Binning every cell and scanning every grid cell at each build cost what the whole colony costs, where an
+ * asleep cell neither moves nor needs a row of its own (only its awake neighbours read it). So while cells
+ * sleep, the asleep ones are binned once into s->rest, every COL_REST_EVERY steps, and each build bins only
+ * the others (awake, or asleep since rest's build) into s->grid, in rest's geometry (its cells the same, rows
+ * added above it if the colony grew there); a row gathers its candidates from both grids. A rest member that
+ * wakes leaves rest (rest_in cleared: sim/sleep.c) for s->grid. The rows are sorted by cell index: their order,
+ * and so the force sums' rounding, is then a function of the state alone, not of when rest was built (a
+ * restart rebuilds it elsewhere). */
+#define COL_REST_EVERY 64  /* steps between rest's builds (the cells fallen asleep since are binned each build) */
+#define COL_REST_PAD 4     /* grid cells of room around the colony's extent at rest's build (it grows into it) */
+#define COL_SORT_EVERY_SLEEP (8 * COL_SORT_EVERY) /* a sort reorders the cells, so rest is rebuilt after it */
+
+static int reserve_rest(col_sim *s, col_err *e)
+{
+    if (s->n <= s->rest_cap && s->n <= s->dyn_cap && s->rest_in && s->dyn) return 0;
+    const size_t c = s->n + s->n / 4 + 16;
+    uint8_t *in = realloc(s->rest_in, c * sizeof *in);
+    if (in) s->rest_in = in, s->rest_cap = c;
+    int *d = realloc(s->dyn, c * sizeof *d);
+    if (d) s->dyn = d, s->dyn_cap = c;
+    if (!in || !d) return COL_FAIL(e, "out of memory for the resting cells' grid of %zu cells", s->n);
+    return 0;
+}
+
+/* Every cell's extent and largest radius (non-finite values are the state's error). */
+static int extent(const col_sim *s, const int *idx, size_t m, double box[4], double *amax, col_err *e)
+{
+    double am = 0, xmin = INFINITY, xmax = -INFINITY, ymin = INFINITY, ymax = -INFINITY;
+    for (size_t q = 0; q < m; q++) {
+        const size_t i = idx ? (size_t)idx[q] : q;
+        const double x = s->x[i], y = s->y[i], a = s->a[i];
+        if (!isfinite(x) || !isfinite(y) || !isfinite(a))
+            return COL_FAIL(e, "step %lld: cell id %lld has a non-finite position or radius (%g, %g, %g)",
+                            (long long)s->step, (long long)s->id[i], x, y, a);
+        am = a > am ? a : am;
+        xmin = x < xmin ? x : xmin, xmax = x > xmax ? x : xmax;
+        ymin = y < ymin ? y : ymin, ymax = y > ymax ? y : ymax;
+    }
+    if (m == 0) xmin = xmax = ymin = ymax = 0;
+    box[0] = xmin, box[1] = xmax, box[2] = ymin, box[3] = ymax, *amax = am;
+    return 0;
+}
+
+/* Bin the asleep cells into rest, its geometry the whole colony's extent with COL_REST_PAD grid cells of room
+ * (and radii 5 % above today's largest: growing cells do not outgrow it at once). */
+static int rest_build(col_sim *s, col_err *e)
+{
+    COL_TRY(e, reserve_rest(s, e));
+    double b[4], amax;
+    COL_TRY(e, extent(s, NULL, s->n, b, &amax, e));
+    const double pad = COL_REST_PAD * (2 * 1.05 * amax + s->nl.skin);
+    const int periodic = s->geometry == COL_GEOM_CHANNEL;
+    col_grid *r = &s->rest;
+    COL_TRY(e, grid_geometry(r, s, periodic ? b[0] : b[0] - pad, periodic ? b[1] : b[1] + pad, b[2] - pad, b[3] + pad,
+                             1.05 * amax, s->n, s->n, e));
+    size_t m = 0;
+    for (size_t i = 0; i < s->n; i++) {
+        const int in = s->calm[i] >= COL_ASLEEP;
+        s->rest_in[i] = (uint8_t)in;
+        if (in) s->dyn[m++] = (int)i;
+    }
+    grid_bin(r, s, s->dyn, m);
+    s->rest_n = s->n, s->rest_valid = 1, s->rest_step = s->step;
+    return 0;
+}
+
+/* s->grid for the cells not in rest, in rest's geometry (rest rebuilt when due, or when these cells left its
+ * room); the cells sorted first when the schedule says so. */
+static int grid_split(col_sim *s, int allow_sort, col_err *e)
+{
+    col_nlist *l = &s->nl;
+    if (allow_sort && (l->since_sort >= COL_SORT_EVERY_SLEEP || l->builds == 0)) {
+        COL_TRY(e, col_grid_build(&s->grid, s, e));
+        COL_TRY(e, col_sim_sort(s, e));
+        l->since_sort = 0;
+        s->rest_valid = 0;
+    }
+    if (!s->rest_valid || s->step - s->rest_step >= COL_REST_EVERY || s->step < s->rest_step)
+        COL_TRY(e, rest_build(s, e));
+    COL_TRY(e, reserve_rest(s, e));
+    const col_grid *r = &s->rest;
+    col_grid *g = &s->grid;
+    for (int tries = 0;; tries++) {
+        size_t m = 0;
+        for (size_t i = 0; i < s->n; i++)
+            if (!(i < s->rest_n && s->rest_in[i])) s->dyn[m++] = (int)i;
+        double b[4], amax;
+        COL_TRY(e, extent(s, s->dyn, m, b, &amax, e));
+        const int fits = 2 * amax + s->nl.skin <= r->cs && b[2] >= r->y0 &&
+                         (r->periodic_x || (b[0] >= r->x0 && b[1] < r->x0 + r->nx * r->csx));
+        if (!fits && tries == 0) {
+            COL_TRY(e, rest_build(s, e));
+            continue;
+        }
+        *g = (col_grid){.x0 = r->x0, .y0 = r->y0, .cs = r->cs, .csx = r->csx, .nx = r->nx, .ny = r->ny,
+                        .periodic_x = r->periodic_x, .width = r->width, .ncell_cap = g->ncell_cap, .n_cap = g->n_cap,
+                        .start = g->start, .order = g->order, .cell = g->cell, .xs = g->xs, .ys = g->ys, .as = g->as,
+                        .ncols = r->ncols, .cols = {r->cols[0], r->cols[1], r->cols[2]}};
+        const double rows = floor((b[3] - r->y0) / r->cs) + 1; /* the colony grew above rest's room */
+        if (m && rows > g->ny && rows < 4.0 * s->n + 64) g->ny = (int)rows;
+        COL_TRY(e, grid_reserve(g, s->n, e));
+        grid_bin(g, s, s->dyn, m);
+        return 0;
+    }
+}
+
+/* Keep the entries [from, m) of a row that are rest members (the others woke since and are in s->grid). */
+static int keep_members(const col_sim *s, int *row, int from, int m, int stride)
+{
+    if (m > stride) return m; /* overflowed: the build retries wider */
+    int w = from;
+    for (int q = from; q < m; q++)
+        if (s->rest_in[row[q]]) row[w++] = row[q];
+    return w;
+}
+
+static void sort_row(int *row, int m)
+{
+    for (int q = 1; q < m; q++) {
+        const int v = row[q];
+        int p = q - 1;
+        while (p >= 0 && row[p] > v) row[p + 1] = row[p], p--;
+        row[p + 1] = v;
+    }
+}
+
+/* The row of one cell at (xk, yk), radius ak, in grid cell (cx, cy); kg and kr its places in s->grid and in
+ * rest (-1 where it is not). */
+static int fill_one(const col_sim *s, const rows_ctx *cg, const rows_ctx *cr, int cx, int cy, int kg, int kr, double xk,
+                    double yk, double ak, int *row, int wide)
+{
+    const col_grid *g = cg->g, *r = cr->g;
+    const double reach = ak + s->nl.skin;
+    int m = 0;
+    for (int ny = cy - 1; ny <= cy + 1; ny++) {
+        if (ny < 0 || ny >= g->ny) continue;
+        /* the row's candidate runs in each grid, adjacent grid cells merged (one run where they touch) */
+        int glo[3], ghi[3], rlo[3], rhi[3], ng = 0, nr = 0;
+        for (int q = 0; q < g->ncols; q++) {
+            int nx = cx + g->cols[q];
+            if (cg->periodic) nx = nx < 0 ? nx + g->nx : (nx >= g->nx ? nx - g->nx : nx);
+            else if (nx < 0 || nx >= g->nx) continue;
+            const int cn = ny * g->nx + nx;
+            const int a = g->start[cn], b = g->start[cn + 1];
+            if (ng > 0 && ghi[ng - 1] == a) ghi[ng - 1] = b;
+            else glo[ng] = a, ghi[ng++] = b;
+            if (ny < r->ny) {
+                const int ra = r->start[cn], rb = r->start[cn + 1];
+                if (nr > 0 && rhi[nr - 1] == ra) rhi[nr - 1] = rb;
+                else rlo[nr] = ra, rhi[nr++] = rb;
+            }
+        }
+        for (int q = 0; q < ng; q++) {
+            if (glo[q] == ghi[q]) continue;
+#ifdef COL_X86_SIMD
+            if (wide) m = take_avx512(cg, kg, xk, yk, reach, glo[q], ghi[q], row, m);
+            else
+#endif
+                m = take_scalar(cg, kg, xk, yk, reach, glo[q], ghi[q], row, m);
+        }
+        for (int q = 0; q < nr; q++) {
+            if (rlo[q] == rhi[q]) continue;
+            const int m0 = m;
+#ifdef COL_X86_SIMD
+            if (wide) m = take_avx512(cr, kr, xk, yk, reach, rlo[q], rhi[q], row, m);
+            else
+#endif
+                m = take_scalar(cr, kr, xk, yk, reach, rlo[q], rhi[q], row, m);
+            m = keep_members(s, row, m0, m, cg->stride);
+        }
+    }
+    (void)wide;
+    if (m <= cg->stride) sort_row(row, m);
+    return m;
+}
+
+/* fill_rows while cells sleep: rows for the cells of s->grid that are not frozen, and on a check step for
+ * rest's members that are due, each from both grids; every other row empty. Returns the longest row. */
+static int fill_rows_split(col_sim *s)
+{
+    const col_grid *g = &s->grid, *r = &s->rest;
+    col_nlist *l = &s->nl;
+    const rows_ctx cg = {g, g->periodic_x, l->stride, g->width, 0.5 * g->width};
+    const rows_ctx cr = {r, r->periodic_x, l->stride, r->width, 0.5 * r->width};
+    const int wide = use_avx512();
+    l->partial = 1;
+    memset(l->cnt, 0, s->n * sizeof *l->cnt);
+    int longest = 0;
+    const int ncell = g->nx * g->ny;
+#pragma omp parallel for schedule(static) reduction(max : longest) if (s->n > s->omp_min)
+    for (int c = 0; c < ncell; c++) {
+        const int cx = c % g->nx, cy = c / g->nx;
+        for (int k = g->start[c]; k < g->start[c + 1]; k++) {
+            const int i = g->order[k];
+            if (col_sleep_frozen(s, (size_t)i)) continue;
+            int *row = l->nbr + (size_t)i * (cg.stride + 1);
+            const int m = fill_one(s, &cg, &cr, cx, cy, k, -1, g->xs[k], g->ys[k], g->as[k], row, wide);
+            l->cnt[i] = m < cg.stride ? m : cg.stride;
+            longest = m > longest ? m : longest;
+        }
+    }
+    if (col_sleep_check_step(s)) { /* rest's members due for their check */
+        const int nrc = r->nx * r->ny;
+#pragma omp parallel for schedule(static) reduction(max : longest) if (s->n > s->omp_min)
+        for (int c = 0; c < nrc; c++) {
+            const int cx = c % r->nx, cy = c / r->nx;
+            for (int k = r->start[c]; k < r->start[c + 1]; k++) {
+                const int i = r->order[k];
+                if (!s->rest_in[i] || col_sleep_frozen(s, (size_t)i)) continue;
+                int *row = l->nbr + (size_t)i * (cg.stride + 1);
+                const int m = fill_one(s, &cg, &cr, cx, cy, -1, k, r->xs[k], r->ys[k], r->as[k], row, wide);
+                l->cnt[i] = m < cg.stride ? m : cg.stride;
+                longest = m > longest ? m : longest;
+            }
+        }
+    }
+    return longest;
+}
+
+/* The cells given rows by fill_rows_split, in index order (s->dyn is; rest's due members merged in). */
+static int make_live(col_sim *s, col_err *e)
+{
+    col_nlist *l = &s->nl;
+    if (l->live_cap < s->n || !l->live) {
+        const size_t c = s->n + s->n / 4 + 16;
+        int *v = realloc(l->live, c * sizeof *v);
+        if (!v) return COL_FAIL(e, "out of memory for the awake cells' list of %zu cells", s->n);
+        l->live = v, l->live_cap = c;
+    }
+    size_t m = 0;
+    const int check = col_sleep_check_step(s);
+    if (check) { /* due members of rest: every cell in index order (a check step comes every COL_SLEEP_CHECK) */
+        for (size_t i = 0; i < s->n; i++)
+            if (!col_sleep_frozen(s, i)) l->live[m++] = (int)i;
+    } else {
+        const size_t nd = s->grid.start[s->grid.nx * s->grid.ny]; /* the cells binned in s->grid */
+        for (size_t q = 0; q < nd; q++) {
+            const int i = s->dyn[q];
+            if (!col_sleep_frozen(s, (size_t)i)) l->live[m++] = i;
+        }
+    }
+    l->nlive = m, l->live_n = s->n;
+    return 0;
+}
+
 /* Grid of the current positions, then the rows (widening them until the longest fits). */
 static int build_rows(col_sim *s, int allow_sort, col_err *e)
 {
     col_nlist *l = &s->nl;
-    COL_TRY(e, grid_sorted(s, allow_sort, e));
+    const int split = s->sleep_tol > 0; /* cells may sleep: the resting cells' build */
+    COL_TRY(e, split ? grid_split(s, allow_sort, e) : grid_sorted(s, allow_sort, e));
     COL_TRY(e, reserve_list(l, s->n, e));
     for (;;) {
-        const int longest = fill_rows(s);
+        const int longest = split ? fill_rows_split(s) : fill_rows(s);
         if (longest <= l->stride) break;
         const int stride = longest + longest / 2;
         int *nbr = realloc(l->nbr, l->cap * (size_t)(stride + 1) * sizeof *nbr);
         if (!nbr) return COL_FAIL(e, "out of memory for a neighbour list of %d per cell", stride);
         l->nbr = nbr, l->stride = stride;
     }
+    if (split) COL_TRY(e, make_live(s, e));
     /* pack the rows: the force loops then stream one short array instead of mostly empty slots */
     const size_t n = s->n;
     l->off[0] = 0;
@@ -486,7 +764,9 @@ static int build_rows(col_sim *s, int allow_sort, col_err *e)
 int col_nlist_update(col_sim *s, int allow_sort, col_err *e)
 {
     col_nlist *l = &s->nl;
-    if (l->valid && l->n == s->n && max_drift(s) <= 0.5 * l->skin) return 0;
+    /* a sleep check computes asleep cells whose rows are empty: rebuilt with theirs */
+    const int check = s->sleep_tol > 0 && l->partial && col_sleep_check_step(s);
+    if (l->valid && l->n == s->n && !check && max_drift(s) <= 0.5 * l->skin) return 0;
     if (!(l->skin > 0)) l->skin = COL_SKIN;
     COL_TRY(e, build_rows(s, allow_sort, e));
     const size_t n = s->n;

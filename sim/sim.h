@@ -107,6 +107,12 @@ typedef struct col_nlist {
     int *ell, *ell_off;
     size_t ell_cap, ell_off_cap;
     int ell_valid;         /* ell describes the current rows */
+    /* while cells sleep (sim/neighbors.c, "resting cells"): the cells the last build gave rows (awake, or due
+     * for their check), in index order, and those woken since (sim/sleep.c appends them): every other cell is
+     * asleep and frozen, so the per-cell loops of a step need visit only these. Valid while live_n == s->n
+     * (a division or a sort voids it; the next build makes it again). */
+    int *live;
+    size_t nlive, live_cap, live_n;
     double *xya;           /* kernel scratch: x, y, a and a pad per cell, packed at each evaluation */
     size_t xya_cap;
 } col_nlist;
@@ -147,7 +153,16 @@ typedef struct col_sim {
     col_dtctl dtctl;
 
     size_t omp_min;         /* cell count from which loops go parallel (COL_OMP_MIN) */
-    col_grid grid;          /* cell list of the latest neighbour-list build */
+    col_grid grid;          /* cell list of the latest neighbour-list build (while cells sleep: only the cells
+                             * not in rest) */
+    col_grid rest;          /* while cells sleep: the cells asleep at its build, binned once for many list
+                             * builds in s->grid's geometry (sim/neighbors.c, "resting cells") */
+    uint8_t *rest_in;       /* 1: cell i (i < rest_n) is in rest; cleared when it wakes (sim/sleep.c) */
+    size_t rest_n, rest_cap; /* cells when rest was built; rest_in's room */
+    int rest_valid;         /* 0: rebuild rest at the next list build (a sort reorders the cells) */
+    int64_t rest_step;      /* the step of rest's build */
+    int *dyn;               /* scratch: the cells binned in s->grid while cells sleep */
+    size_t dyn_cap;
     col_nlist nl;           /* Verlet neighbour list used by the force loops */
     int rates_valid;        /* vx, vy, da, d are the rates of the current state */
     int mechanics_only;     /* 1: radii fixed, no divisions (benchmarks of the mechanics alone) */
@@ -169,6 +184,8 @@ typedef struct col_sim {
     double sleep_tol;       /* speed tolerance in u0 and growth tolerance in full growth; 0: no cell sleeps */
     int sleep_mode;         /* col_forces and the list skip asleep cells (rates 0, rows empty): 1 those not due
                              * for their check this step (the step's first evaluation), 2 all (after it); 0 none */
+    int sleep_due_levels;   /* with sleep_mode 1: asleep cells at check levels below this are due this step
+                             * (level L every COL_SLEEP_CHECK << L steps; col_sleep_begin_step sets it) */
     double sleep_cell_steps, sleep_asleep_steps; /* cells x steps, and of them asleep (the summary's fraction) */
     int64_t sleep_wakes;    /* cells woken (this run): by their own check or by a moving neighbour */
     int rates_from_grid;    /* 1: the step's first rates came from the grid (s->grid is fresh), 0: from the list */
@@ -199,6 +216,8 @@ long col_sim_add(col_sim *s, double x, double y, double a, int type, int64_t clo
 int col_sim_reserve(col_sim *s, size_t cap, col_err *e);
 /* Wrap x into [0, width) in the channel. */
 void col_sim_wrap(col_sim *s);
+/* The same for cells idx[0 .. m) only (the others did not move). */
+void col_sim_wrap_some(col_sim *s, const int *idx, size_t m);
 /* Euler stability bound estimated for a dense packing (no state needed), 2 / (COL_LAMBDA_DENSE Theta2/Theta1_min). */
 double col_dt_bound_nominal(const col_sim *s);
 /* The Euler stability bound of s with its stiffest mode estimated at |lambda_max| = lambda: 2 / lambda, or the
@@ -299,13 +318,29 @@ static inline int col_sleep_frozen(const struct col_sim *s, size_t i)
 {
     const unsigned c = s->calm[i];
     if (c < COL_ASLEEP || !s->sleep_mode) return 0;
-    return s->sleep_mode == 2 || s->step % ((int64_t)COL_SLEEP_CHECK << (c - COL_ASLEEP)) != 0;
+    return s->sleep_mode == 2 || (int)(c - COL_ASLEEP) >= s->sleep_due_levels;
 }
 /* Whether a check falls on this step (some asleep cells may be due): its first evaluation then computes every
  * awake and due cell from the grid (the list has no rows for asleep cells). */
 static inline int col_sleep_check_step(const struct col_sim *s)
 {
-    return s->sleep_mode == 1 && s->step % COL_SLEEP_CHECK == 0;
+    return s->sleep_mode == 1 && s->sleep_due_levels > 0;
+}
+/* The cells a step's per-cell loops must visit while cells sleep (see col_nlist.live): NULL when every cell. */
+static inline const int *col_sleep_live(const struct col_sim *s, size_t *m)
+{
+    if (!(s->sleep_tol > 0) || !s->sleep_mode || s->nl.live_n != s->n || !s->nl.live) return NULL;
+    *m = s->nl.nlive;
+    return s->nl.live;
+}
+/* The start of a step's first evaluation: sleep_mode 1 (asleep cells due for their check are computed) and the
+ * levels due at this step (a step divisible by COL_SLEEP_CHECK << L is divisible by every shorter period). */
+static inline void col_sleep_begin_step(struct col_sim *s)
+{
+    s->sleep_mode = s->sleep_tol > 0;
+    int due = 0;
+    while (due < COL_SLEEP_LEVELS && s->step % ((int64_t)COL_SLEEP_CHECK << due) == 0) due++;
+    s->sleep_due_levels = due;
 }
 /* After the step's first evaluation: count calm steps, put calm cells to sleep and (on a check step) wake the
  * asleep ones whose rates passed COL_SLEEP_WAKE x the tolerance; asleep cells' rates are set to 0. Then the

@@ -82,25 +82,47 @@ static void mark_touched_list(const col_sim *s, long i)
 /* A moving cell (faster than COL_SLEEP_PUSH tolerances) wakes the asleep cells it touches: the front pushing
  * into the bulk, a division's daughters shoving their neighbours, at once rather than at the neighbours' next
  * checks, which come seldom under integrators whose steps are long (rkc1's are 15 x Euler's on Fig. 4b's
- * channel: without these wakes its front stalled, L = 124.0 a at t = 10 against 133.5 a exact). Decided from the rates of this evaluation alone (a woken cell's are 0:
- * nothing cascades within a step), so the same cells wake for any thread count and either neighbour source
- * (both test contact, a_i + a_j). Returns the cells woken. */
-static long wake_touched(col_sim *s, double wv2)
+ * channel: without these wakes its front stalled, L = 124.0 a at t = 10 against 133.5 a exact). Decided from
+ * the rates of this evaluation alone (a woken cell's are 0: nothing cascades within a step), so the same cells
+ * wake for any thread count and either neighbour source (both test contact, a_i + a_j). The cells visited are
+ * idx[0 .. m) (all when idx is NULL); the woken ones are appended to the live list when there is one. Returns
+ * the cells woken. */
+static long wake_touched(col_sim *s, const int *idx, long m, double wv2)
 {
-    const long n = (long)s->n;
     const int list = !s->rates_from_grid && s->nl.valid && s->nl.n == s->n;
-#pragma omp parallel for schedule(static) if (s->n > s->omp_min)
-    for (long i = 0; i < n; i++) {
+#pragma omp parallel for schedule(static) if ((size_t)m > s->omp_min)
+    for (long q = 0; q < m; q++) {
+        const long i = idx ? idx[q] : q;
         if (s->calm[i] >= COL_SLEEP_WOKEN || !moving(s, i, wv2)) continue;
         if (list) mark_touched_list(s, i);
         else mark_touched_grid(s, i);
     }
     long woke = 0;
+    col_nlist *l = &s->nl;
+    if (list && idx) { /* the marked cells are in the moving cells' rows: collected there, in a fixed order */
+        for (long q = 0; q < m; q++) {
+            const long i = idx[q];
+            if (s->calm[i] >= COL_SLEEP_WOKEN || !moving(s, i, wv2)) continue;
+            for (int p = l->off[i]; p < l->off[i + 1]; p++) {
+                const int j = l->list[p];
+                if (s->calm[j] != COL_SLEEP_WOKEN) continue;
+                s->calm[j] = 0, woke++;
+                s->flips[j] = 0, s->pvx[j] = s->pvy[j] = 0; /* the rattling test starts afresh */
+                if ((size_t)j < s->rest_n) s->rest_in[j] = 0;
+                if (l->nlive < l->live_cap) l->live[l->nlive++] = j;
+                else l->live_n = 0; /* no room: the loops visit every cell until the next build */
+            }
+        }
+        return woke;
+    }
+    const long n = (long)s->n;
+    l->live_n = 0; /* woken cells not listed: every cell until the next build */
 #pragma omp parallel for schedule(static) reduction(+ : woke) if (s->n > s->omp_min)
     for (long i = 0; i < n; i++)
         if (s->calm[i] == COL_SLEEP_WOKEN) {
             s->calm[i] = 0, woke++;
-            s->flips[i] = 0, s->pvx[i] = s->pvy[i] = 0; /* the rattling test starts afresh */
+            s->flips[i] = 0, s->pvx[i] = s->pvy[i] = 0;
+            if ((size_t)i < s->rest_n) s->rest_in[i] = 0;
         }
     return woke;
 }
@@ -113,14 +135,20 @@ void col_sleep_update(col_sim *s)
     uint8_t *calm = s->calm;
     double *vx = s->vx, *vy = s->vy, *da = s->da;
     const long n = (long)s->n;
-    long asleep = 0, woke = 0;
-#pragma omp parallel for schedule(static) reduction(+ : asleep, woke) if (s->n > s->omp_min)
-    for (long i = 0; i < n; i++) {
+    /* the cells that can be awake or due (the others asleep and frozen: counted, not visited) */
+    size_t nl = 0;
+    const int *live = col_sleep_live(s, &nl);
+    const long m = live ? (long)nl : n;
+    long asleep = live ? n - m : 0, woke = 0;
+#pragma omp parallel for schedule(static) reduction(+ : asleep, woke) if ((size_t)m > s->omp_min)
+    for (long q = 0; q < m; q++) {
+        const long i = live ? live[q] : q;
         if (calm[i] >= COL_ASLEEP) {
             if (!col_sleep_frozen(s, (size_t)i)) { /* due: its rates were computed for the check */
                 const double v2 = vx[i] * vx[i] + vy[i] * vy[i], g = fabs(da[i]);
                 if (v2 > wv2 || g > wg) {
                     calm[i] = 0, woke++; /* its row in the list is empty: the list is rebuilt below */
+                    if ((size_t)i < s->rest_n) s->rest_in[i] = 0; /* it will move: binned with the awake cells */
                     s->flips[i] = 0, s->pvx[i] = s->pvy[i] = 0; /* the rattling test starts afresh */
                     continue;
                 }
@@ -141,7 +169,7 @@ void col_sleep_update(col_sim *s)
         }
     }
     if (asleep > 0) {
-        const long passed = wake_touched(s, COL_SLEEP_PUSH * COL_SLEEP_PUSH * tv2);
+        const long passed = wake_touched(s, live, m, COL_SLEEP_PUSH * COL_SLEEP_PUSH * tv2);
         woke += passed, asleep -= passed;
     }
     s->sleep_wakes += woke;

@@ -38,6 +38,9 @@ void col_sim_free(col_sim *s)
     COL_EACH_LOGGED
 #undef COL_EACH
     col_grid_free(&s->grid);
+    col_grid_free(&s->rest);
+    free(s->rest_in);
+    free(s->dyn);
     col_nlist_free(&s->nl);
     free(s->sleep_d);
     if (s->integrator && s->integrator->free) s->integrator->free(s->integrator_state);
@@ -101,6 +104,21 @@ void col_sim_wrap(col_sim *s)
         if (x < 0 || x >= w) {
             x -= w * floor(x / w);
             if (x >= w) x -= w; /* floor round-off for x just below 0 */
+            s->x[i] = x;
+        }
+    }
+}
+
+void col_sim_wrap_some(col_sim *s, const int *idx, size_t m)
+{
+    if (s->geometry != COL_GEOM_CHANNEL) return;
+    const double w = s->width;
+    for (size_t q = 0; q < m; q++) {
+        const int i = idx[q];
+        double x = s->x[i];
+        if (x < 0 || x >= w) {
+            x -= w * floor(x / w);
+            if (x >= w) x -= w;
             s->x[i] = x;
         }
     }

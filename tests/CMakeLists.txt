@@ -1,5 +1,5 @@
 # Every test prints one line per check and closes with "N passed, M failed".
-foreach(t test_core test_physics test_h5_roundtrip test_render test_theory test_stability test_analysis)
+foreach(t test_core test_physics test_h5_roundtrip test_render test_theory test_stability test_analysis test_rest)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${t}.c)
     add_executable(${t} ${t}.c)
     target_link_libraries(${t} PRIVATE colony_sim colony_render)
