@@ -138,6 +138,13 @@ else
 fi
 # Fig. 1f's sets at t = 5 that Fig. 1a's runs stop before (R = 8 chi first): the same scenes run to t = 5, seconds
 sweep fig1f fig1dg
+# the continuum limit: its own command at full size (scripts/continuum.sh: hours), the plot at CI size here
+if [ $ci = 1 ]; then
+  for k in sigma fronts_free fronts_channel; do
+    echo "paper: the continuum limit (scenes/ci_continuum_$k.sweep)"
+    step continuum "$C" sweep "scenes/ci_continuum_$k.sweep" -o "$out/continuum/${k#fronts_}" --threads 1 --progress-every 0
+  done
+fi
 echo "paper: the report"
 /usr/bin/python3 scripts/report.py "$out" $([ $ci = 1 ] && echo --ci)
 echo "paper: $out/index.html"

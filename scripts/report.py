@@ -44,6 +44,9 @@ REDUCTIONS_CI = {
              "t = 12 (paper 50).",
     "fig4d": "CI size: beta = 0.75, w = 12 a and 60 a (paper 150 a), chi = 5 a (paper 15 a), t = 6.",
     "fig5": "None: the theory at kappa = 2 and 0.5, Lambda = 5, the interface at 4 chi.",
+    "continuum": "CI size: chi = 2.5, 3.75, 5 a (paper 10, 20, 40 a), lambda = 4.5 and 10 chi, Theta2 = 1 (paper also "
+                 "10), 2 seeds (paper 4), t = 8 (paper 15); fronts at Theta1 = 1e-1, 1e-2, 3e-3 (paper down to 1e-5), "
+                 "2 seeds: so coarse a colony decides nothing of the continuum limit, the plot is drawn.",
 }
 
 

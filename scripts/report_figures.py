@@ -767,6 +767,178 @@ def fig5(out):
     return rows, verdict
 
 
+def wls_line(xs, ys, ses=None):
+    """The weighted least-squares line y = c0 + c1 x (weights 1/se^2; unit weights where an se is missing or 0):
+    (c0, se of c0, c1, se of c1, chi^2 per degree of freedom or NaN with two points). The standard errors are the
+    fit's own, scaled by sqrt(chi^2/dof) where that exceeds 1 (the points scatter more than their error bars);
+    with ses None, ordinary least squares whose errors are the residuals' (NaN with two points)."""
+    ols = ses is None
+    w = [1.0] * len(xs) if ols else [1 / (e * e) if e and math.isfinite(e) and e > 0 else 1.0 for e in ses]
+    S, Sx, Sy = sum(w), sum(a * b for a, b in zip(w, xs)), sum(a * b for a, b in zip(w, ys))
+    Sxx = sum(a * b * b for a, b in zip(w, xs))
+    Sxy = sum(a * b * c for a, b, c in zip(w, xs, ys))
+    D = S * Sxx - Sx * Sx
+    if len(xs) < 2 or D <= 0:
+        return float("nan"), float("nan"), float("nan"), float("nan"), float("nan")
+    c1 = (S * Sxy - Sx * Sy) / D
+    c0 = (Sy - c1 * Sx) / S
+    e0, e1 = math.sqrt(Sxx / D), math.sqrt(S / D)
+    dof = len(xs) - 2
+    chi2 = sum(a * (y - c0 - c1 * x) ** 2 for a, x, y in zip(w, xs, ys)) / dof if dof > 0 else float("nan")
+    if ols or (math.isfinite(chi2) and chi2 > 1):
+        e0, e1 = e0 * math.sqrt(chi2), e1 * math.sqrt(chi2)
+    return c0, e0, c1, e1, chi2
+
+
+def continuum_verdict(r0, e0, dof_seeds):
+    """What an extrapolated ratio r0 +- e0 (to a/chi = 0) says of Eq. (12): its 95 % interval (t95 at the seeds'
+    degrees of freedom) holds 1 and is narrower than 0.5 (it can tell 1 from 0.5 or 1.5): converges to the theory;
+    excludes 1: converges elsewhere, to r0; else cannot tell."""
+    if not (math.isfinite(r0) and math.isfinite(e0)):
+        return "inconclusive", "cannot tell (no extrapolation)"
+    half = t95(max(dof_seeds, 1)) * e0
+    if abs(r0 - 1) > half:
+        return "disagrees", "converges elsewhere: to %s +- %s of Eq. (12)" % (fmt(r0), fmt(e0, 2))
+    if half < 0.25:
+        return "agrees", "converges to Eq. (12): %s +- %s" % (fmt(r0), fmt(e0, 2))
+    return "inconclusive", "cannot tell: %s +- %s holds 1 but also values 25 %% away" % (fmt(r0), fmt(e0, 2))
+
+
+def front_deviation(h5, kind, theta1):
+    """The largest |size - theory| in chi of one run's front (R(t) of a free colony against u0 I1/I0(R/chi), L(t) of
+    a channel against the closed form), the theory started at the run's own size = chi (as Figs. 1b-c and 3c), and
+    its ratio to the first-order discreteness bound (a/chi)(2 (t - t1) + 1) chi."""
+    m = colony("analyze", h5, "front")
+    t = [float(x["t[t*]"]) for x in m]
+    R = [float(x["size[chi]"]) for x in m]
+    k1 = next((k for k in range(len(R)) if R[k] >= 1), None)
+    if k1 is None or k1 >= len(t) - 1:
+        return float("nan"), float("nan")
+    th = colony("theory", "front" if kind == "free" else "channel", "--from", h5, "--t0", repr(t[k1]), "--points", "400")
+    tt = [float(x["t[t*]"]) for x in th]
+    st = [float(x["size[chi]"]) for x in th]
+    tol = 2 * math.sqrt(theta1)  # a/chi
+    return deviation_from_theory(t, R, k1, tt, st, lambda dt: tol * (2 * dt + 1))
+
+
+def continuum(out):
+    """Eq. (12) and the fronts in the continuum limit (scripts/continuum.sh): the seeded-mode rate over Eq. (12)'s
+    against a/chi at fixed lambda/chi, extrapolated to a/chi = 0 (a line: the first-order discreteness correction),
+    and the fronts' largest deviation from the theory against a/chi."""
+    sig = manifest_runs(out, os.path.join("continuum", "sigma"))
+    fronts = {k: manifest_runs(out, os.path.join("continuum", k)) for k in ("free", "channel")}
+    if not sig and not any(fronts.values()):
+        return None
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    rows, verdicts = [], []
+    fig, (a, b) = plt.subplots(1, 2, figsize=(13, 4.8))
+    # (a) the seeded modes
+    per = {}
+    for r, h5 in sig or []:
+        t1, t2, w = float(r["model.theta1"]), float(r["model.theta2"]), float(r["geometry.width"])
+        chi = chi_of(t1)
+        lam = round(w / chi, 3)
+        sg = compare.seeded_rate(h5, compare.DISP_FROM, w)[0]
+        th = compare.theory_sigma(t1, 0.75, lam)
+        per.setdefault((t2, lam, chi), []).append(sg / th if th and math.isfinite(sg) else float("nan"))
+    lines = {}
+    for (t2, lam, chi), rs in sorted(per.items()):
+        good = [x for x in rs if math.isfinite(x)]
+        mean, se = compare.mean_se(good) if good else (float("nan"), float("nan"))
+        lines.setdefault((t2, lam), []).append((1 / chi, mean, se, len(good), len(rs)))  # a/chi, a = 1
+    for k, (t2, lam) in enumerate(sorted(lines)):
+        pts = sorted(lines[(t2, lam)])  # (a/chi, ratio, se, fitted, seeds)
+        pts = [p for p in pts if math.isfinite(p[1])]
+        if not pts:
+            continue
+        c = "C%d" % (k % 10)
+        ls = "-" if t2 == 1 else "--"
+        xs, ys, es = [p[0] for p in pts], [p[1] for p in pts], [p[2] for p in pts]
+        a.errorbar(xs, ys, [e if math.isfinite(e) else 0 for e in es], fmt="o" if t2 == 1 else "s", c=c, ms=4,
+                   capsize=2, label="Θ2 = %g, λ = %g χ" % (t2, lam))
+        r0, e0, c1, e1, chi2 = wls_line(xs, ys, es)
+        if math.isfinite(r0):
+            a.plot([0, max(xs)], [r0, r0 + c1 * max(xs)], ls, c=c, lw=0.8)
+            a.errorbar([0], [r0], [e0], fmt="*", c=c, ms=9, capsize=3)
+        word, text = continuum_verdict(r0, e0, min(p[3] for p in pts) - 1)
+        verdicts.append(word)
+        for p in pts:
+            rows.append({"part": "Eq. (12)", "Theta2": t2, "lambda[chi]": lam, "a/chi": p[0], "chi[a]": 1 / p[0],
+                         "seeds": p[4], "seeds_fitted": p[3], "sigma_over_eq12": p[1], "sigma_over_eq12_se": p[2],
+                         "extrapolated_to_a/chi=0": r0, "extrapolated_se": e0, "slope_in_a/chi": c1,
+                         "chi2_per_dof": chi2, "verdict": word, "says": text})
+    a.axhline(1, c="k", lw=0.8)
+    a.set(xlabel="a / χ", ylabel="σ measured / σ of Eq. (12)", xlim=(-0.005, None),
+          title="Eq. (12) in the continuum limit: seeded modes, β = 0.75, Λ = 5\n(lines: weighted fits in a/χ; stars: a/χ → 0, ±1 s.e.)")
+    a.legend(fontsize=6, ncol=2)
+    # (b) the fronts
+    for kind, mk in (("free", "o"), ("channel", "s")):
+        runs = fronts.get(kind) or []
+        per = {}
+        for r, h5 in runs:
+            t1, t2 = float(r["model.theta1"]), float(r["model.theta2"])
+            dev, ratio = front_deviation(h5, kind, t1)
+            per.setdefault((t2, t1), []).append((dev, ratio))
+        for t2 in sorted({k[0] for k in per}):
+            pts = []
+            for t1 in sorted({k[1] for k in per if k[0] == t2}, reverse=True):
+                ds = [d for d, _ in per[(t2, t1)] if math.isfinite(d)]
+                qs = [q for _, q in per[(t2, t1)] if math.isfinite(q)]
+                if not ds:
+                    continue
+                dm, dse = compare.mean_se(ds)
+                qm, qse = compare.mean_se(qs) if qs else (float("nan"), float("nan"))
+                pts.append((2 * math.sqrt(t1), dm, dse, qm, qse, len(ds)))
+            if not pts:
+                continue
+            xs = [p[0] for p in pts]
+            b.errorbar(xs, [p[1] for p in pts], [p[2] if math.isfinite(p[2]) else 0 for p in pts], fmt=mk + ("-" if t2 == 1 else "--"),
+                       ms=4, capsize=2, label="%s, Θ2 = %g" % ("R(t), free" if kind == "free" else "L(t), channel", t2))
+            # the power of a/chi the deviation falls with: a line in log-log (unit weights: the scatter decides)
+            lx = [math.log(p[0]) for p in pts if p[1] > 0]
+            ly = [math.log(p[1]) for p in pts if p[1] > 0]
+            q0, qe0, pw, pwe, _ = wls_line(lx, ly) if len(lx) >= 2 else (float("nan"),) * 5
+            # converges when the deviation falls with a/chi (power > 0 beyond its 95 % interval) and the most
+            # continuum-like set keeps its first-order bound (deviation over bound <= 1, as Figs. 1b-c)
+            last = pts[-1]
+            if len(lx) >= 3 and math.isfinite(pwe):
+                half = t95(len(lx) - 2) * pwe
+                word = "agrees" if pw - half > 0 and last[3] <= 1 else "disagrees" if pw + half < 0 else "inconclusive"
+            else:
+                word = "inconclusive"
+            verdicts.append(word)
+            for p in pts:
+                rows.append({"part": "R(t)" if kind == "free" else "L(t)", "Theta2": t2, "Theta1": (p[0] / 2) ** 2,
+                             "a/chi": p[0], "seeds": p[5], "max_deviation[chi]": p[1], "max_deviation_se": p[2],
+                             "deviation_over_bound": p[3], "deviation_over_bound_se": p[4],
+                             "power_of_a/chi": pw, "power_se": pwe, "verdict": word})
+    xs = [x["a/chi"] for x in rows if "max_deviation[chi]" in x]
+    if xs:
+        x0, x1 = min(xs), max(xs)
+        b.plot([x0, x1], [x0, x1], "k:", lw=0.8, label="∝ a/χ (first order)")
+    b.set(xscale="log", yscale="log", xlabel="a / χ", ylabel="largest |size − theory| / χ",
+          title="the fronts: R(t) and L(t) against the theory from size = χ\n(means over the seeds, ±1 s.e.)")
+    b.legend(fontsize=6)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "continuum.png"), dpi=100)
+    plt.close(fig)
+    if not rows:
+        return None
+    eq = [x for x in rows if x["part"] == "Eq. (12)"]
+    says = sorted({"Theta2 = %g, lambda = %g chi: %s" % (x["Theta2"], x["lambda[chi]"], x["says"]) for x in eq})
+    fr = [x for x in rows if x["part"] != "Eq. (12)"]
+    frs = sorted({"%s at Theta2 = %g: deviation ~ (a/chi)^%s +- %s (%s)" % (x["part"], x["Theta2"], fmt(x["power_of_a/chi"], 2),
+                                                                       fmt(x["power_se"], 2), x["verdict"]) for x in fr})
+    verdict = overall(verdicts) + ": Eq. (12)'s rate, the seeded modes' ratio to it extrapolated linearly in a/chi " \
+              "to 0 (a 95 %% interval holding 1 and narrower than 0.5 converges, one excluding 1 converges " \
+              "elsewhere): %s. The fronts (largest deviation from the theory started at size = chi, in chi): %s " \
+              "(converges: the deviation falls with a/chi beyond its 95 %% interval and the smallest a/chi keeps " \
+              "its first-order bound)" % ("; ".join(says) or "not run", "; ".join(frs) or "not run")
+    return rows, verdict
+
+
 FIGURES = [
     ("fig1a", "Fig. 1a: the phase diagram Theta1 x Theta2", fig1a, ["fig1a.png"], ["fig1a.mp4"],
      "Colonies grow from one cell; once R exceeds chi the front advances at u0 I1(R/chi)/I0(R/chi), tending to "
@@ -800,6 +972,10 @@ FIGURES = [
     ("fig4d", "Fig. 4d: narrow against wide channel, clone colours", fig4d, ["fig4d.png"],
      ["fig4d_w12.mp4", "fig4d_w150.mp4"],
      "A channel narrower than the unstable band keeps a flat front, and a few clones take it over; a wide one fingers."),
+    ("continuum", "The continuum limit: Eq. (12) and the fronts as a/chi -> 0", continuum, ["continuum.png"], [],
+     "The continuum theory is the limit a/chi -> 0 of the discrete model: the seeded modes grow at Eq. (12)'s rate and "
+     "R(t), L(t) follow the theory, with deviations of first order in a/chi (not a claim of the paper's figures, "
+     "which compare at a/chi = 0.01-0.2; measured by scripts/continuum.sh)."),
     ("fig5", "Fig. 5 (bottom): the fields across the interface, mechanical and nutrient", fig5, ["fig5.png"], [],
      "The mechanical pressure p plays the role of the nutrient deficit: both models share one field q_eta, but the "
      "nutrient model's effective pressure vanishes at the interface while p does not."),

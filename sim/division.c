@@ -41,7 +41,29 @@ long col_divide(col_sim *s, col_err *e)
 {
     const size_t n0 = s->n;
     long count = 0;
-    for (size_t i = 0; i < n0; i++) {
+    /* while cells sleep only the live cells can have grown (sim/neighbors.c): those past a = 1, in index
+     * order as the full loop takes them (the daughters' ids follow that order) */
+    size_t nlive = 0, ndue = 0;
+    const int *live = col_sleep_live(s, &nlive);
+    int *due = NULL;
+    if (live) {
+        for (size_t q = 0; q < nlive; q++) ndue += s->type[live[q]] == COL_ACTIVE && s->a[live[q]] > 1.0;
+        if (ndue && !(due = malloc(ndue * sizeof *due))) live = NULL; /* no memory: the full loop */
+        else {
+            size_t m = 0;
+            for (size_t q = 0; q < nlive; q++)
+                if (s->type[live[q]] == COL_ACTIVE && s->a[live[q]] > 1.0) due[m++] = live[q];
+            for (size_t q = 1; q < m; q++) { /* a few cells: insertion */
+                const int v = due[q];
+                size_t p = q;
+                while (p > 0 && due[p - 1] > v) due[p] = due[p - 1], p--;
+                due[p] = v;
+            }
+        }
+    }
+    const size_t steps = live ? ndue : n0;
+    for (size_t q = 0; q < steps; q++) {
+        const size_t i = live ? (size_t)due[q] : q;
         if (s->type[i] != COL_ACTIVE || !(s->a[i] > 1.0)) continue;
         const double th = 2 * M_PI * col_rng_uniform(s->seed, (uint64_t)s->id[i], 1);
         const double ad = s->a[i] * M_SQRT1_2; /* = COL_A_DAUGHTER for a mother at a = 1 */
@@ -50,7 +72,10 @@ long col_divide(col_sim *s, col_err *e)
         const int64_t mother = s->id[i], clone = s->clone[i];
         const int32_t gen = s->gen[i] + 1;
         long j = col_sim_add(s, x - ex, y - ey, ad, COL_ACTIVE, clone, e);
-        if (j < 0) return col_err_push(e, __func__, __LINE__);
+        if (j < 0) {
+            free(due);
+            return col_err_push(e, __func__, __LINE__);
+        }
         /* the first daughter takes the mother's slot: a new cell like the second (every field of
          * COL_CELL_FIELDS as col_sim_add made it: the list's init column, birth now), with the other centre
          * and the first fresh id */
@@ -64,12 +89,17 @@ long col_divide(col_sim *s, col_err *e)
             const size_t c = k ? (size_t)j : i;
             s->parent[c] = mother;
             s->gen[c] = gen;
-            if (divlog_push(s, c, e)) return col_err_push(e, __func__, __LINE__);
+            if (divlog_push(s, c, e)) {
+                free(due);
+                return col_err_push(e, __func__, __LINE__);
+            }
         }
+        const int moved[2] = {(int)i, (int)j};
+        col_sim_wrap_some(s, moved, 2); /* the only cells that moved */
         count++;
     }
+    free(due);
     if (count) {
-        col_sim_wrap(s);
         s->rates_valid = 0;
         s->nl.valid = 0;
     }

@@ -190,8 +190,69 @@ void col_forces_subset(col_sim *s, const int *idx, size_t m)
     }
 }
 
+/* While cells sleep and a list would be rebuilt at every step anyway (a dividing colony under a method that
+ * evaluates once a step): the live cells' rates straight from the resting cells' grids, each row's
+ * candidates in index order (the list path's order), no list packed. Returns 1 if a row did not fit (the
+ * caller takes the list path). */
+static int forces_split(col_sim *s, int allow_sort, col_err *e)
+{
+    COL_TRY(e, col_split_prepare(s, allow_sort, e));
+    if (s->touch_cap < s->n || !s->touch) {
+        const size_t c = s->n + s->n / 4 + 16;
+        uint8_t *t = realloc(s->touch, c);
+        if (!t) return COL_FAIL(e, "out of memory for the contact flags of %zu cells", s->n);
+        s->touch = t, s->touch_cap = c;
+    }
+    size_t m = 0;
+    const int *live = col_sleep_live(s, &m);
+    if (!live) return 1;
+    const int periodic = s->geometry == COL_GEOM_CHANNEL;
+    const double w = periodic ? s->width : 0, hw = 0.5 * w;
+    const double *xs = s->x, *ys = s->y, *as = s->a;
+    const uint8_t *calm = s->calm;
+    const int check = s->health_pending;
+    const rates_ctx rc = rates_ctx_of(s);
+    long bad = (long)s->n;
+    int over = 0;
+    const long nm = (long)m;
+#pragma omp parallel for schedule(static) reduction(min : bad) reduction(| : over) if (m > s->omp_min)
+    for (long q = 0; q < nm; q++) {
+        const int i = live[q];
+        if (col_sleep_frozen(s, (size_t)i)) continue; /* its rates are 0 already (sim/sleep.c) */
+        int row[COL_SPLIT_ROW];
+        const int len = col_split_candidates(s, (size_t)i, row, COL_SPLIT_ROW);
+        if (len > COL_SPLIT_ROW) {
+            over = 1;
+            continue;
+        }
+        const double xk = xs[i], yk = ys[i], ak = as[i];
+        double fx = 0, fy = 0, dsum = 0;
+        int touch = 0;
+        for (int p = 0; p < len; p++) {
+            const int j = row[p];
+            const double dx = xs[j] - xk, dy = ys[j] - yk, sr = ak + as[j];
+            col_pair_add(dx, dy, sr, periodic, w, hw, &fx, &fy, &dsum);
+            if (calm[j] >= COL_SLEEP_CALM - 1) { /* asleep, or falling asleep at this step's update */
+                const double ex = periodic ? col_min_image(dx, w, hw) : dx;
+                touch |= ex * ex + dy * dy < sr * sr;
+            }
+        }
+        s->touch[i] = (uint8_t)touch;
+        if (cell_rates(s, &rc, i, fx, fy, dsum)) bad = i < bad ? i : bad;
+    }
+    if (over) return 1;
+    if (check) s->health_bad = bad, s->health_ready = 1;
+    s->rates_valid = 1, s->rates_from_grid = 2;
+    return 0;
+}
+
 static int forces_timed(col_sim *s, int allow_sort, col_err *e)
 {
+    /* the direct path whenever the list would be rebuilt (any path gives the same sums: sorted rows) */
+    if (s->sleep_tol > 0 && s->grid_when_dividing && s->sleep_mode == 1 && !(s->nl.valid && s->nl.n == s->n)) {
+        const int rc = forces_split(s, allow_sort, e);
+        if (rc <= 0) return rc; /* else a row too long for the direct path: the list's */
+    }
     /* while cells may sleep, always the list: its build then costs what the awake cells cost (neighbors.c) */
     if (!(s->sleep_tol > 0) && s->grid_when_dividing && s->nl.streak >= 2) {
         COL_TRY(e, col_grid_prepare(s, allow_sort, e));

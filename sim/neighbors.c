@@ -486,7 +486,8 @@ static int build_ell(col_nlist *l, size_t n, size_t omp_min, col_err *e)
  * restart rebuilds it elsewhere). */
 #define COL_REST_EVERY 64  /* steps between rest's builds (the cells fallen asleep since are binned each build) */
 #define COL_REST_PAD 4     /* grid cells of room around the colony's extent at rest's build (it grows into it) */
-#define COL_SORT_EVERY_SLEEP (8 * COL_SORT_EVERY) /* a sort reorders the cells, so rest is rebuilt after it */
+#define COL_SORT_EVERY_SLEEP (4 * COL_SORT_EVERY) /* a sort reorders the cells (rest is rebuilt after it) and keeps
+                                                    * the rows near their index order (their sort is then cheap) */
 
 static int reserve_rest(col_sim *s, col_err *e)
 {
@@ -542,13 +543,28 @@ static int rest_build(col_sim *s, col_err *e)
     return 0;
 }
 
+/* g takes r's geometry (its own arrays kept). */
+static void copy_geometry(col_grid *g, const col_grid *r)
+{
+    g->x0 = r->x0, g->y0 = r->y0, g->cs = r->cs, g->csx = r->csx, g->nx = r->nx, g->ny = r->ny;
+    g->periodic_x = r->periodic_x, g->width = r->width, g->ncols = r->ncols;
+    g->cols[0] = r->cols[0], g->cols[1] = r->cols[1], g->cols[2] = r->cols[2];
+}
+
 /* s->grid for the cells not in rest, in rest's geometry (rest rebuilt when due, or when these cells left its
  * room); the cells sorted first when the schedule says so. */
 static int grid_split(col_sim *s, int allow_sort, col_err *e)
 {
     col_nlist *l = &s->nl;
+    const col_grid *r = &s->rest;
+    col_grid *g = &s->grid;
     if (allow_sort && (l->since_sort >= COL_SORT_EVERY_SLEEP || l->builds == 0)) {
-        COL_TRY(e, col_grid_build(&s->grid, s, e));
+        /* every cell into rest's geometry and sorted by it: a row's candidates, gathered bin by bin, then come
+         * nearly in index order (its sort has little to do) */
+        COL_TRY(e, rest_build(s, e));
+        copy_geometry(g, r);
+        COL_TRY(e, grid_reserve(g, s->n, e));
+        grid_bin(g, s, NULL, s->n);
         COL_TRY(e, col_sim_sort(s, e));
         l->since_sort = 0;
         s->rest_valid = 0;
@@ -556,8 +572,6 @@ static int grid_split(col_sim *s, int allow_sort, col_err *e)
     if (!s->rest_valid || s->step - s->rest_step >= COL_REST_EVERY || s->step < s->rest_step)
         COL_TRY(e, rest_build(s, e));
     COL_TRY(e, reserve_rest(s, e));
-    const col_grid *r = &s->rest;
-    col_grid *g = &s->grid;
     for (int tries = 0;; tries++) {
         size_t m = 0;
         for (size_t i = 0; i < s->n; i++)
@@ -570,10 +584,7 @@ static int grid_split(col_sim *s, int allow_sort, col_err *e)
             COL_TRY(e, rest_build(s, e));
             continue;
         }
-        *g = (col_grid){.x0 = r->x0, .y0 = r->y0, .cs = r->cs, .csx = r->csx, .nx = r->nx, .ny = r->ny,
-                        .periodic_x = r->periodic_x, .width = r->width, .ncell_cap = g->ncell_cap, .n_cap = g->n_cap,
-                        .start = g->start, .order = g->order, .cell = g->cell, .xs = g->xs, .ys = g->ys, .as = g->as,
-                        .ncols = r->ncols, .cols = {r->cols[0], r->cols[1], r->cols[2]}};
+        copy_geometry(g, r);
         const double rows = floor((b[3] - r->y0) / r->cs) + 1; /* the colony grew above rest's room */
         if (m && rows > g->ny && rows < 4.0 * s->n + 64) g->ny = (int)rows;
         COL_TRY(e, grid_reserve(g, s->n, e));
@@ -590,6 +601,19 @@ static int keep_members(const col_sim *s, int *row, int from, int m, int stride)
     for (int q = from; q < m; q++)
         if (s->rest_in[row[q]]) row[w++] = row[q];
     return w;
+}
+
+/* Merge row[0 .. a) and row[a .. a + b), each ascending (one grid's candidates of a grid row, bin by bin in
+ * index order when the cells are sorted), into one ascending run. */
+static void merge_runs(int *row, int a, int b)
+{
+    int tmp[COL_SPLIT_ROW];
+    if (a + b > COL_SPLIT_ROW) return; /* the final sort does it */
+    int i = 0, j = a, k = 0;
+    while (i < a && j < a + b) tmp[k++] = row[i] <= row[j] ? row[i++] : row[j++];
+    while (i < a) tmp[k++] = row[i++];
+    while (j < a + b) tmp[k++] = row[j++];
+    memcpy(row, tmp, (size_t)k * sizeof *row);
 }
 
 static void sort_row(int *row, int m)
@@ -628,6 +652,7 @@ static int fill_one(const col_sim *s, const rows_ctx *cg, const rows_ctx *cr, in
                 else rlo[nr] = ra, rhi[nr++] = rb;
             }
         }
+        const int m0 = m;
         for (int q = 0; q < ng; q++) {
             if (glo[q] == ghi[q]) continue;
 #ifdef COL_X86_SIMD
@@ -636,16 +661,18 @@ static int fill_one(const col_sim *s, const rows_ctx *cg, const rows_ctx *cr, in
 #endif
                 m = take_scalar(cg, kg, xk, yk, reach, glo[q], ghi[q], row, m);
         }
+        const int m1 = m;
         for (int q = 0; q < nr; q++) {
             if (rlo[q] == rhi[q]) continue;
-            const int m0 = m;
+            const int mq = m;
 #ifdef COL_X86_SIMD
             if (wide) m = take_avx512(cr, kr, xk, yk, reach, rlo[q], rhi[q], row, m);
             else
 #endif
                 m = take_scalar(cr, kr, xk, yk, reach, rlo[q], rhi[q], row, m);
-            m = keep_members(s, row, m0, m, cg->stride);
+            m = keep_members(s, row, mq, m, cg->stride);
         }
+        if (m > m1 && m1 > m0 && m <= cg->stride) merge_runs(row + m0, m1 - m0, m - m1);
     }
     (void)wide;
     if (m <= cg->stride) sort_row(row, m);
@@ -719,6 +746,33 @@ static int make_live(col_sim *s, col_err *e)
     }
     l->nlive = m, l->live_n = s->n;
     return 0;
+}
+
+int col_split_prepare(col_sim *s, int allow_sort, col_err *e)
+{
+    col_nlist *l = &s->nl;
+    if (!(l->skin > 0)) l->skin = COL_SKIN;
+    COL_TRY(e, grid_split(s, allow_sort, e));
+    COL_TRY(e, make_live(s, e));
+    l->valid = 0;
+    l->since_sort++;
+    l->builds++;
+    return 0;
+}
+
+int col_split_candidates(const col_sim *s, size_t i, int *row, int cap)
+{
+    const col_grid *g = &s->grid, *r = &s->rest;
+    const rows_ctx cg = {g, g->periodic_x, cap, g->width, 0.5 * g->width};
+    const rows_ctx cr = {r, r->periodic_x, cap, r->width, 0.5 * r->width};
+    const int member = i < s->rest_n && s->rest_in[i];
+    const int c = member ? r->cell[i] : g->cell[i];
+    const int m = fill_one(s, &cg, &cr, c % g->nx, c / g->nx, -1, -1, s->x[i], s->y[i], s->a[i], row, use_avx512());
+    if (m > cap) return m;
+    int w = 0; /* the cell itself (no place was given to leave it out) */
+    for (int q = 0; q < m; q++)
+        if ((size_t)row[q] != i) row[w++] = row[q];
+    return w;
 }
 
 /* Grid of the current positions, then the rows (widening them until the longest fits). */

@@ -188,7 +188,11 @@ typedef struct col_sim {
                              * (level L every COL_SLEEP_CHECK << L steps; col_sleep_begin_step sets it) */
     double sleep_cell_steps, sleep_asleep_steps; /* cells x steps, and of them asleep (the summary's fraction) */
     int64_t sleep_wakes;    /* cells woken (this run): by their own check or by a moving neighbour */
-    int rates_from_grid;    /* 1: the step's first rates came from the grid (s->grid is fresh), 0: from the list */
+    int rates_from_grid;    /* 1: the step's first rates came from the grid (s->grid is fresh), 0: from the list,
+                             * 2: from the resting cells' grids (col_split_prepare; s->touch says who touches an
+                             * asleep cell) */
+    uint8_t *touch;         /* with rates_from_grid 2: 1 where a live cell touches an asleep one */
+    size_t touch_cap;
     double *sleep_d;        /* the list kernel's overlap sums while cells sleep (an asleep cell keeps its d_i) */
     size_t sleep_d_cap;
 
@@ -257,6 +261,13 @@ void col_nlist_free(col_nlist *l);
 /* Rebuild the list a checkpoint describes: built at positions xy0 (x, y interleaved) and radii a0, with
  * its build counters; the cells are already in their checkpointed order. */
 int col_nlist_restore(col_sim *s, const double *xy0, const double *a0, int since_sort, int64_t builds, col_err *e);
+/* While cells sleep, rates straight from the resting cells' grids without a list (sim/neighbors.c): bin the
+ * cells not in rest (rest rebuilt when due) and make the live list; voids the list and counts as a build. */
+int col_split_prepare(col_sim *s, int allow_sort, col_err *e);
+/* After col_split_prepare: the cells within a_i + a_j + skin of cell i at the current positions, i left out,
+ * sorted by index, into row (room for cap); returns their count (more than cap: the row did not fit). */
+int col_split_candidates(const col_sim *s, size_t i, int *row, int cap);
+#define COL_SPLIT_ROW 512 /* room for a row taken straight from the grids (dense packings hold ~20) */
 /* Call f(i, j, ctx) for every ordered pair i != j with centre distance < a_i + a_j; needs the rates of the
  * current state (col_forces() leaves a valid list or a current grid). */
 void col_foreach_contact(const col_sim *s, void (*f)(size_t, size_t, void *), void *ctx);

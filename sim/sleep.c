@@ -89,6 +89,30 @@ static void mark_touched_list(const col_sim *s, long i)
  * the cells woken. */
 static long wake_touched(col_sim *s, const int *idx, long m, double wv2)
 {
+    col_nlist *l = &s->nl;
+    long woke = 0;
+    if (s->rates_from_grid == 2 && idx) { /* rates from the resting cells' grids: the cells that touch one */
+        for (long q = 0; q < m; q++) {
+            const long i = idx[q];
+            if (s->calm[i] >= COL_ASLEEP || !s->touch[i] || !moving(s, i, wv2)) continue;
+            int row[COL_SPLIT_ROW];
+            const int len = col_split_candidates(s, (size_t)i, row, COL_SPLIT_ROW);
+            for (int p = 0; p < len && p < COL_SPLIT_ROW; p++) {
+                const int j = row[p];
+                if (s->calm[j] < COL_ASLEEP) continue;
+                double dx, dy;
+                col_sep(s, (size_t)i, (size_t)j, &dx, &dy);
+                const double sr = s->a[i] + s->a[j];
+                if (dx * dx + dy * dy >= sr * sr) continue;
+                s->calm[j] = 0, woke++;
+                s->flips[j] = 0, s->pvx[j] = s->pvy[j] = 0; /* the rattling test starts afresh */
+                if ((size_t)j < s->rest_n) s->rest_in[j] = 0;
+                if (l->nlive < l->live_cap) l->live[l->nlive++] = j;
+                else l->live_n = 0; /* no room: the loops visit every cell until the next build */
+            }
+        }
+        return woke;
+    }
     const int list = !s->rates_from_grid && s->nl.valid && s->nl.n == s->n;
 #pragma omp parallel for schedule(static) if ((size_t)m > s->omp_min)
     for (long q = 0; q < m; q++) {
@@ -97,8 +121,6 @@ static long wake_touched(col_sim *s, const int *idx, long m, double wv2)
         if (list) mark_touched_list(s, i);
         else mark_touched_grid(s, i);
     }
-    long woke = 0;
-    col_nlist *l = &s->nl;
     if (list && idx) { /* the marked cells are in the moving cells' rows: collected there, in a fixed order */
         for (long q = 0; q < m; q++) {
             const long i = idx[q];

@@ -41,6 +41,7 @@ void col_sim_free(col_sim *s)
     col_grid_free(&s->rest);
     free(s->rest_in);
     free(s->dyn);
+    free(s->touch);
     col_nlist_free(&s->nl);
     free(s->sleep_d);
     if (s->integrator && s->integrator->free) s->integrator->free(s->integrator_state);

@@ -88,6 +88,27 @@ int main(void)
           "the rates equal the full grid's up to the order of summation: largest difference %.3g, bound %.3g "
           "(4 x %d^2 x eps x max |rate| %.3g)",
           worst, bound, longest, vmax);
+
+    /* the direct path (a dividing colony under Euler: no list, the rows straight from both grids): the awake
+     * cells' rates as the list's, up to the same rounding bound (the same order; the list kernel's arithmetic
+     * may differ) */
+    uint8_t *awake = malloc(n);
+    for (size_t i = 0; i < n; i++) awake[i] = s.calm[i] < COL_ASLEEP;
+    col_sleep_begin_step(&s);
+    s.grid_when_dividing = 1, s.nl.valid = 0; /* a list to rebuild: the direct path instead */
+    ok = ok && col_forces_in_order(&s, &e) == 0;
+    double worst2 = 0;
+    long compared = 0;
+    for (size_t i = 0; i < n; i++) {
+        if (!awake[i]) continue;
+        compared++;
+        worst2 = fmax(worst2, fmax(fabs(s.vx[i] - va[3 * i]), fmax(fabs(s.vy[i] - va[3 * i + 1]), fabs(s.da[i] - va[3 * i + 2]))));
+    }
+    CHECK(ok && s.rates_from_grid == 2 && compared > 0 && worst2 <= bound,
+          "the direct path (rates from both grids, no list; taken: %s) gives the list's rates for the %ld awake cells: "
+          "largest difference %.3g, bound %.3g",
+          s.rates_from_grid == 2 ? "yes" : "no", compared, worst2, bound);
+    free(awake);
     free(va), free(vb);
     col_sim_free(&s);
     return check_done();

@@ -1,0 +1,214 @@
+#!/usr/bin/python3
+"""[run] sleep's speed against its error on the shipped figure scenes, side by side with the exact run (sleep = 0),
+seed by seed (issue 31's table; README "Sleep").
+
+    /usr/bin/python3 bench/sleep_table.py [--scenes A.ini,B.ini,...] [--seeds N] [--tols T1,T2] [--set KEY=VALUE]...
+                                          [--out DIR] [--colony PATH]
+
+For each scene (default: every figure scene in scenes/ but the slow fig4_channel_medium.ini and fig1_free.ini: give
+them with --scenes) and seed 1 .. N (default 3), the exact run and one run per tolerance (default 0.01) go in turn
+with the defaults a user gets (threads and all; --set overrides every run, e.g. run.t_end=20 for a shorter one).
+Each row of the table is one (scene, tolerance) against the exact runs of that scene:
+
+  cpu ratio        the median over the seeds of CPU seconds (user + system) of the run over the exact run's
+  asleep           the fraction of cell-steps asleep (the run's summary)
+  front            the final size (L/chi or R/chi) where the run ends at a time, the end time where it ends at a
+                   size: the mean over the seeds, its difference from exact's, and exact's seed scatter (sd)
+  speed            the front's mean speed (u0) over the last third of the run (colony analyze front)
+  roughness        the front's roughness in a (colony analyze fingers --json), last frame
+  profiles         the rms over bins of the difference of the seeds' mean d/d_c and u/u0 profiles at the last
+                   frame (colony analyze profiles), against the rms of exact's per-bin seed sd
+  verdict          "within scatter" where every measured difference is at most exact's seed sd (what changing the
+                   seed moves it by), else "beyond scatter" naming what exceeds it
+
+Files: DIR (default out/bench/sleep_table)/SCENE/sSEED_sleepTOL.h5, the table as DIR/table.csv and on stdout.
+"""
+import csv
+import json
+import math
+import os
+import re
+import resource
+import subprocess
+import sys
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+DEFAULT_SCENES = ["default.ini", "fig1_free_mild.ini", "fig2_medium.ini", "fig3_channel.ini", "fig4c_stable.ini",
+                  "dispersion.ini", "lineages_free.ini", "lineages_channel.ini"]
+
+
+def fail(msg):
+    print("sleep_table.py: " + msg, file=sys.stderr)
+    sys.exit(2)
+
+
+def args_of(argv):
+    opt = {"scenes": DEFAULT_SCENES, "seeds": 3, "tols": ["0.01"], "set": [], "out": os.path.join(ROOT, "out", "bench", "sleep_table"),
+           "colony": os.path.join(ROOT, "build", "colony")}
+    k = 0
+    while k < len(argv):
+        a = argv[k]
+        if a in ("-h", "--help"):
+            print(__doc__.strip())
+            sys.exit(0)
+        if a not in ("--scenes", "--seeds", "--tols", "--set", "--out", "--colony"):
+            fail("unknown argument '%s' (see --help)" % a)
+        if k + 1 >= len(argv):
+            fail("%s needs a value" % a)
+        v = argv[k + 1]
+        if a == "--scenes":
+            opt["scenes"] = [x for x in v.split(",") if x]
+        elif a == "--seeds":
+            if not v.isdigit() or int(v) < 2:
+                fail("--seeds must be an integer >= 2 (the scatter needs two), got '%s'" % v)
+            opt["seeds"] = int(v)
+        elif a == "--tols":
+            opt["tols"] = [x for x in v.split(",") if x]
+            for x in opt["tols"]:
+                try:
+                    if not 0 < float(x) <= 0.1:
+                        raise ValueError
+                except ValueError:
+                    fail("--tols: expected numbers in (0, 0.1], got '%s'" % x)
+        elif a == "--set":
+            if "=" not in v:
+                fail("--set: expected KEY=VALUE, got '%s'" % v)
+            opt["set"].append(v)
+        else:
+            opt[a[2:]] = v
+        k += 2
+    if not os.access(opt["colony"], os.X_OK):
+        fail("%s is not an executable (build first)" % opt["colony"])
+    for sc in opt["scenes"]:
+        if not os.path.exists(scene_path(sc)):
+            fail("no scene %s" % sc)
+    return opt
+
+
+def scene_path(sc):
+    return sc if os.path.exists(sc) else os.path.join(ROOT, "scenes", sc)
+
+
+def colony(opt, *a):
+    r = subprocess.run([opt["colony"]] + list(a), capture_output=True, text=True)
+    if r.returncode:
+        return None
+    return json.loads(r.stdout) if "--json" in a else list(csv.DictReader(r.stdout.splitlines()))
+
+
+def run_one(opt, sc, seed, tol, path):
+    cmd = [opt["colony"], "run", scene_path(sc), "--set", "run.seed=%d" % seed, "--set", "run.sleep=%s" % tol]
+    for s in opt["set"]:
+        cmd += ["--set", s]
+    cmd += ["-o", path, "--force"]
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
+    r = subprocess.run(cmd, capture_output=True, text=True)
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    if r.returncode:
+        fail("%s failed (exit %d): %s" % (" ".join(cmd), r.returncode, r.stderr.strip()[-400:]))
+    cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
+    m = re.search(r"([0-9.]+) % of cell-steps asleep", r.stderr)
+    stop = re.search(r"colony: (\w+): t = ([0-9.e+-]+),", r.stderr)
+    return {"cpu": cpu, "asleep": float(m.group(1)) if m else 0.0, "stop": stop.group(1) if stop else "?"}
+
+
+def measure(opt, path):
+    """The front's end size and time, its speed over the last third, roughness and the last frame's profiles."""
+    f = colony(opt, "analyze", path, "front") or []
+    t = [float(x["t[t*]"]) for x in f]
+    size = [float(x["size[chi]"]) for x in f]
+    v = [float(x["speed[u0]"]) for x in f]
+    last = [x for x, tt in zip(v, t) if t and tt >= t[0] + 2 * (t[-1] - t[0]) / 3]
+    out = {"t_end": t[-1] if t else float("nan"), "size_end": size[-1] if size else float("nan"),
+           "speed": sum(last) / len(last) if last else float("nan")}
+    j = colony(opt, "analyze", path, "fingers", "--json")
+    out["roughness"] = float(j["roughness"]) if j and "roughness" in j else float("nan")
+    p = colony(opt, "analyze", path, "profiles")
+    out["profile"] = [(float(x["d[d_c]"]), float(x["u[u0]"])) for x in p] if p else []
+    return out
+
+
+def mean_sd(xs):
+    xs = [x for x in xs if math.isfinite(x)]
+    if not xs:
+        return float("nan"), float("nan")
+    m = sum(xs) / len(xs)
+    return m, math.sqrt(sum((x - m) ** 2 for x in xs) / (len(xs) - 1)) if len(xs) > 1 else float("nan")
+
+
+def profile_rms(exact, other):
+    """rms over bins of mean(other) - mean(exact) of d and u, and rms of exact's per-bin seed sd (bins all runs have)."""
+    nb = min(len(p) for p in exact + other) if exact and other and all(exact + other) else 0
+    if nb == 0:
+        return float("nan"), float("nan")
+    diff2 = sd2 = 0.0
+    for b in range(nb):
+        for c in (0, 1):
+            me, se = mean_sd([p[b][c] for p in exact])
+            mo, _ = mean_sd([p[b][c] for p in other])
+            diff2 += (mo - me) ** 2
+            sd2 += se ** 2 if math.isfinite(se) else 0.0
+    return math.sqrt(diff2 / (2 * nb)), math.sqrt(sd2 / (2 * nb))
+
+
+def g(x, d=4):
+    return "%.*g" % (d, x) if isinstance(x, float) and math.isfinite(x) else "—"
+
+
+def main():
+    opt = args_of(sys.argv[1:])
+    rows = []
+    for sc in opt["scenes"]:
+        name = os.path.splitext(os.path.basename(sc))[0]
+        d = os.path.join(opt["out"], name)
+        os.makedirs(d, exist_ok=True)
+        res = {}
+        for seed in range(1, opt["seeds"] + 1):
+            for tol in ["0"] + opt["tols"]:
+                path = os.path.join(d, "s%d_sleep%s.h5" % (seed, tol))
+                r = run_one(opt, sc, seed, tol, path)
+                r.update(measure(opt, path))
+                res[(tol, seed)] = r
+                print("sleep_table: %s seed %d sleep %s: %.1f s CPU, %.1f %% asleep, %s" % (
+                    name, seed, tol, r["cpu"], r["asleep"], r["stop"]), file=sys.stderr)
+        seeds = range(1, opt["seeds"] + 1)
+        ex = [res[("0", s)] for s in seeds]
+        by_time = ex[0]["stop"] == "t_end"  # ends at a time: compare the size reached; else the time taken
+        fkey = "size_end" if by_time else "t_end"
+        for tol in opt["tols"]:
+            sl = [res[(tol, s)] for s in seeds]
+            ratios = sorted(b["cpu"] / a["cpu"] for a, b in zip(ex, sl))
+            row = {"scene": name, "sleep": tol, "seeds": opt["seeds"], "cpu_exact[s]": mean_sd([x["cpu"] for x in ex])[0],
+                   "cpu_ratio": ratios[len(ratios) // 2], "asleep[%]": mean_sd([x["asleep"] for x in sl])[0],
+                   "front": "size at the end [chi]" if by_time else "time to the stop [t*]"}
+            beyond = []
+            for key, label in ((fkey, "front"), ("speed", "speed[u0]"), ("roughness", "roughness[a]")):
+                me, se = mean_sd([x[key] for x in ex])
+                mo, _ = mean_sd([x[key] for x in sl])
+                row[label + "_exact"], row[label + "_sleep"], row[label + "_diff"], row[label + "_seed_sd"] = me, mo, mo - me, se
+                if math.isfinite(mo - me) and math.isfinite(se) and abs(mo - me) > se:
+                    beyond.append(label)
+            pr, psd = profile_rms([x["profile"] for x in ex], [x["profile"] for x in sl])
+            row["profiles_rms_diff"], row["profiles_rms_seed_sd"] = pr, psd
+            if math.isfinite(pr) and math.isfinite(psd) and pr > psd:
+                beyond.append("profiles")
+            row["verdict"] = "within scatter" if not beyond else "beyond scatter: " + ", ".join(beyond)
+            rows.append(row)
+    keys = list(rows[0].keys()) if rows else []
+    with open(os.path.join(opt["out"], "table.csv"), "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=keys)
+        w.writeheader()
+        w.writerows(rows)
+    print("| scene | sleep | CPU exact, s | CPU ratio | asleep | front (exact, diff, seed sd) | speed u0 (diff, sd) | "
+          "roughness a (diff, sd) | profiles rms (diff, sd) | verdict |")
+    print("|---|---|---|---|---|---|---|---|---|---|")
+    for r in rows:
+        print("| %s | %s | %s | %s | %s %% | %s: %s, %s, %s | %s, %s, %s | %s, %s, %s | %s, %s | %s |" % (
+            r["scene"], r["sleep"], g(r["cpu_exact[s]"], 3), g(r["cpu_ratio"], 3), g(r["asleep[%]"], 3), r["front"],
+            g(r["front_exact"]), g(r["front_diff"], 2), g(r["front_seed_sd"], 2), g(r["speed[u0]_exact"]),
+            g(r["speed[u0]_diff"], 2), g(r["speed[u0]_seed_sd"], 2), g(r["roughness[a]_exact"]), g(r["roughness[a]_diff"], 2),
+            g(r["roughness[a]_seed_sd"], 2), g(r["profiles_rms_diff"], 2), g(r["profiles_rms_seed_sd"], 2), r["verdict"]))
+
+
+if __name__ == "__main__":
+    main()
