@@ -105,6 +105,14 @@ static int print_check(const col_scene *sc, const col_reporter *rep, int adaptiv
     printf("dt: %s; explicit Euler's bound for a dense packing 2/(%.1f Theta2/(Theta1 beta_min)) = %.4g t*\n",
            sc->dt_auto ? "auto" : "fixed", COL_LAMBDA_DENSE, bound);
     if (!sc->dt_auto) printf("    fixed dt = %g t*\n", sc->dt);
+    if (sc->sleep > 0)
+        printf("sleep: %g: a cell whose speed stays below %.3g a/t* (%g u0) and whose growth rate stays below %g of full "
+               "growth for 16 steps freezes, skipped by the force loops until a check (every 16-256 steps) finds it "
+               "above twice that or a neighbour touching it moves faster than %g u0; the bulk's growth below the "
+               "tolerance is left out (the front slows by a fraction of about %g; README \"Sleep\"); the summary "
+               "gives the fraction of cell-steps asleep\n",
+               sc->sleep, sc->sleep * col_u0(sc->theta1), sc->sleep, sc->sleep, 8 * sc->sleep, sc->sleep);
+    else printf("sleep: off (exact: every cell integrated at every step; [run] sleep = TOL freezes the calm bulk)\n");
     printf("stops at the first of:");
     if (sc->t_end > 0) printf(" t = %g t*;", sc->t_end);
     if (sc->stop_R_chi > 0) printf(" R = %g chi;", sc->stop_R_chi);

@@ -23,6 +23,19 @@
 #include <math.h>
 #include <stdio.h>
 
+/* Wake cell j: awake from now, its rattling test afresh, out of the resting grid (it will move); appended to
+ * the live list when append is set (else the caller's loop visits it anyway). */
+static void wake_cell(col_sim *s, int j, int append)
+{
+    col_nlist *l = &s->nl;
+    s->calm[j] = 0;
+    s->flips[j] = 0, s->pvx[j] = s->pvy[j] = 0;
+    if ((size_t)j < s->rest_n) s->rest_in[j] = 0;
+    if (!append) return;
+    if (l->nlive < l->live_cap) l->live[l->nlive++] = j;
+    else l->live_n = 0; /* no room: the loops visit every cell until the next build */
+}
+
 /* Whether awake cell i moves faster than the wake threshold (asleep cells' rates are 0 here). Its growth is
  * left to the neighbours' own checks: in a jammed bulk the growth rates scatter by several tolerances from cell
  * to cell (a 1 % spread of overlaps is a 10 % spread of growth at Theta2 = 10), and waking on them kept the
@@ -32,37 +45,8 @@ static inline int moving(const col_sim *s, long i, double wv2)
     return s->vx[i] * s->vx[i] + s->vy[i] * s->vy[i] > wv2;
 }
 
-/* Mark the asleep cells that touch cell i (k: its place in the grid) as woken, from the step's fresh grid. */
-static void mark_touched_grid(const col_sim *s, long i)
-{
-    const col_grid *g = &s->grid;
-    const double w = g->width, hw = 0.5 * w;
-    const int c = g->cell[i], cx = c % g->nx, cy = c / g->nx;
-    const double xi = s->x[i], yi = s->y[i], ai = s->a[i];
-    for (int ny = cy - 1; ny <= cy + 1; ny++) {
-        if (ny < 0 || ny >= g->ny) continue;
-        for (int q = 0; q < g->ncols; q++) {
-            int nx = cx + g->cols[q];
-            if (g->periodic_x) nx = (nx + g->nx) % g->nx;
-            else if (nx < 0 || nx >= g->nx) continue;
-            const int cn = ny * g->nx + nx;
-            for (int l = g->start[cn]; l < g->start[cn + 1]; l++) {
-                const int j = g->order[l];
-                if (s->calm[j] < COL_ASLEEP) continue;
-                double dx = g->xs[l] - xi;
-                const double dy = g->ys[l] - yi;
-                if (g->periodic_x) dx = col_min_image(dx, w, hw);
-                const double sr = ai + g->as[l];
-                if (dx * dx + dy * dy < sr * sr) {
-#pragma omp atomic write
-                    s->calm[j] = COL_SLEEP_WOKEN;
-                }
-            }
-        }
-    }
-}
-
-/* The same from cell i's row of the neighbour list (updated by this step's first evaluation). */
+/* Mark the asleep cells that touch cell i as woken, from its row of the neighbour list (updated by this step's
+ * first evaluation). */
 static void mark_touched_list(const col_sim *s, long i)
 {
     const col_nlist *l = &s->nl;
@@ -104,35 +88,27 @@ static long wake_touched(col_sim *s, const int *idx, long m, double wv2)
                 col_sep(s, (size_t)i, (size_t)j, &dx, &dy);
                 const double sr = s->a[i] + s->a[j];
                 if (dx * dx + dy * dy >= sr * sr) continue;
-                s->calm[j] = 0, woke++;
-                s->flips[j] = 0, s->pvx[j] = s->pvy[j] = 0; /* the rattling test starts afresh */
-                if ((size_t)j < s->rest_n) s->rest_in[j] = 0;
-                if (l->nlive < l->live_cap) l->live[l->nlive++] = j;
-                else l->live_n = 0; /* no room: the loops visit every cell until the next build */
+                wake_cell(s, j, 1), woke++;
             }
         }
         return woke;
     }
-    const int list = !s->rates_from_grid && s->nl.valid && s->nl.n == s->n;
+    /* else the list of this evaluation (while cells sleep the rates come from one of the two; without either,
+     * no neighbour wakes: the cells' own checks still come) */
+    if (s->rates_from_grid || !(s->nl.valid && s->nl.n == s->n)) return 0;
 #pragma omp parallel for schedule(static) if ((size_t)m > s->omp_min)
     for (long q = 0; q < m; q++) {
         const long i = idx ? idx[q] : q;
         if (s->calm[i] >= COL_SLEEP_WOKEN || !moving(s, i, wv2)) continue;
-        if (list) mark_touched_list(s, i);
-        else mark_touched_grid(s, i);
+        mark_touched_list(s, i);
     }
-    if (list && idx) { /* the marked cells are in the moving cells' rows: collected there, in a fixed order */
+    if (idx) { /* the marked cells are in the moving cells' rows: collected there, in a fixed order */
         for (long q = 0; q < m; q++) {
             const long i = idx[q];
             if (s->calm[i] >= COL_SLEEP_WOKEN || !moving(s, i, wv2)) continue;
             for (int p = l->off[i]; p < l->off[i + 1]; p++) {
                 const int j = l->list[p];
-                if (s->calm[j] != COL_SLEEP_WOKEN) continue;
-                s->calm[j] = 0, woke++;
-                s->flips[j] = 0, s->pvx[j] = s->pvy[j] = 0; /* the rattling test starts afresh */
-                if ((size_t)j < s->rest_n) s->rest_in[j] = 0;
-                if (l->nlive < l->live_cap) l->live[l->nlive++] = j;
-                else l->live_n = 0; /* no room: the loops visit every cell until the next build */
+                if (s->calm[j] == COL_SLEEP_WOKEN) wake_cell(s, j, 1), woke++;
             }
         }
         return woke;
@@ -141,11 +117,7 @@ static long wake_touched(col_sim *s, const int *idx, long m, double wv2)
     l->live_n = 0; /* woken cells not listed: every cell until the next build */
 #pragma omp parallel for schedule(static) reduction(+ : woke) if (s->n > s->omp_min)
     for (long i = 0; i < n; i++)
-        if (s->calm[i] == COL_SLEEP_WOKEN) {
-            s->calm[i] = 0, woke++;
-            s->flips[i] = 0, s->pvx[i] = s->pvy[i] = 0;
-            if ((size_t)i < s->rest_n) s->rest_in[i] = 0;
-        }
+        if (s->calm[i] == COL_SLEEP_WOKEN) wake_cell(s, (int)i, 0), woke++;
     return woke;
 }
 
@@ -168,10 +140,8 @@ void col_sleep_update(col_sim *s)
         if (calm[i] >= COL_ASLEEP) {
             if (!col_sleep_frozen(s, (size_t)i)) { /* due: its rates were computed for the check */
                 const double v2 = vx[i] * vx[i] + vy[i] * vy[i], g = fabs(da[i]);
-                if (v2 > wv2 || g > wg) {
-                    calm[i] = 0, woke++; /* its row in the list is empty: the list is rebuilt below */
-                    if ((size_t)i < s->rest_n) s->rest_in[i] = 0; /* it will move: binned with the awake cells */
-                    s->flips[i] = 0, s->pvx[i] = s->pvy[i] = 0; /* the rattling test starts afresh */
+                if (v2 > wv2 || g > wg) { /* its row in the list is empty: the list is rebuilt below */
+                    wake_cell(s, (int)i, 0), woke++; /* live already */
                     continue;
                 }
                 if (calm[i] < COL_ASLEEP + COL_SLEEP_LEVELS - 1) calm[i]++; /* checked less often from now on */
@@ -206,7 +176,8 @@ void col_sleep_summary(const col_sim *s, char *buf, size_t size)
         if (size) buf[0] = 0;
         return;
     }
-    snprintf(buf, size, "sleep %g: %.1f %% of cell-steps asleep (skipped by the force loops), %lld wake%s", s->sleep_tol,
+    snprintf(buf, size, "sleep %g: %.1f %% of cell-steps asleep (their force sums and list rows not computed: that "
+             "share of the exact run's pair work saved), %lld wake%s", s->sleep_tol,
              s->sleep_cell_steps > 0 ? 100 * s->sleep_asleep_steps / s->sleep_cell_steps : 0.0,
              (long long)s->sleep_wakes, s->sleep_wakes == 1 ? "" : "s");
 }

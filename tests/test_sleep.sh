@@ -60,6 +60,27 @@ read -r om oe zs ze ook <<<"$ov"
 check "... asleep cells keep their overlap: the bulk's mean ${om:-?} against ${oe:-?} exact, ${zs:-?} cells at 0 against ${ze:-?}" \
   "[ '${ook:-0}' = 1 ]"
 
+# Two sets of three runs against each other: PREFIX_0_SEED.h5 (exact) and PREFIX_TOL_SEED.h5, by DATASET's last
+# value; prints the means, their difference and the bound TOL x the exact mean + 2.78 standard errors of the
+# difference (Student's t at 4 degrees of freedom), and 1 when the difference is within it
+compare_sets() { # prefix tol dataset
+  $py - "$1" "$2" "$3" <<'PY'
+import sys, h5py, math
+prefix, tol, ds = sys.argv[1], sys.argv[2], sys.argv[3]
+def last(p):
+    with h5py.File(p, "r") as f:
+        return float(f[ds][-1])
+a = [last("%s_0_%d.h5" % (prefix, s)) for s in (1, 2, 3)]
+b = [last("%s_%s_%d.h5" % (prefix, tol, s)) for s in (1, 2, 3)]
+m = lambda x: sum(x) / len(x)
+v = lambda x: sum((y - m(x)) ** 2 for y in x) / (len(x) - 1)
+se = math.sqrt(v(a) / 3 + v(b) / 3)
+d = m(b) - m(a)
+bound = float(tol) * m(a) + 2.78 * se
+print("%.4f %.4f %.4f %.4f %d" % (m(a), m(b), d, bound, abs(d) <= bound))
+PY
+}
+
 # the front, three seeds each way
 for s in 1 2 3; do
   for sl in 0 0.01; do
@@ -67,23 +88,7 @@ for s in 1 2 3; do
       --set output.frame_dt=0 --set run.sleep=$sl -o "$tmp/f_${sl}_$s.h5" -q 2>/dev/null
   done
 done
-out=$($py - "$tmp" <<'PY'
-import sys, h5py, math
-tmp = sys.argv[1]
-def t_end(p):
-    with h5py.File(p, "r") as f:
-        return float(f["frames/time"][-1])
-a = [t_end("%s/f_0_%d.h5" % (tmp, s)) for s in (1, 2, 3)]
-b = [t_end("%s/f_0.01_%d.h5" % (tmp, s)) for s in (1, 2, 3)]
-m = lambda x: sum(x) / len(x)
-v = lambda x: sum((y - m(x)) ** 2 for y in x) / (len(x) - 1)
-se = math.sqrt(v(a) / 3 + v(b) / 3)
-d = m(b) - m(a)
-bound = 0.01 * m(a) + 2.78 * se
-print("%.4f %.4f %.4f %.4f %d" % (m(a), m(b), d, bound, abs(d) <= bound))
-PY
-)
-read -r ta tb d bound ok <<<"$out"
+read -r ta tb d bound ok <<<"$(compare_sets "$tmp/f" 0.01 frames/time)"
 check "the front: L = 20 chi at t = ${tb:-?} with sleep = 0.01 against ${ta:-?} exact (3 seeds each): difference ${d:-?}, bound ${bound:-?} (0.01 of it + 2.78 s.e.)" \
   "[ '${ok:-0}' = 1 ]"
 # under rkc1 (ci_medium.ini: a channel pushing a medium, auto's choice), whose steps are ~15 x Euler's: three
@@ -96,23 +101,7 @@ for s in 1 2 3; do
       --set output.frame_dt=0 --set output.fields=none --set output.profiles=none -o "$tmp/m_${sl}_$s.h5" -q 2>/dev/null
   done
 done
-out=$($py - "$tmp" <<'PY'
-import sys, h5py, math
-tmp = sys.argv[1]
-def front(p):
-    with h5py.File(p, "r") as f:
-        return float(f["series/L"][-1])
-a = [front("%s/m_0_%d.h5" % (tmp, s)) for s in (1, 2, 3)]
-b = [front("%s/m_0.03_%d.h5" % (tmp, s)) for s in (1, 2, 3)]
-m = lambda x: sum(x) / len(x)
-v = lambda x: sum((y - m(x)) ** 2 for y in x) / (len(x) - 1)
-se = math.sqrt(v(a) / 3 + v(b) / 3)
-d = m(b) - m(a)
-bound = 0.03 * m(a) + 2.78 * se
-print("%.3f %.3f %.3f %.3f %d" % (m(a), m(b), d, bound, abs(d) <= bound))
-PY
-)
-read -r la lb d bound ok <<<"$out"
+read -r la lb d bound ok <<<"$(compare_sets "$tmp/m" 0.03 series/L)"
 check "rkc1 (ci_medium.ini): L at t = 6 is ${lb:-?} a with sleep = 0.03 against ${la:-?} exact (3 seeds each): difference ${d:-?}, bound ${bound:-?} (0.03 of it + 2.78 s.e.)" \
   "[ '${ok:-0}' = 1 ]"
 finish
