@@ -3,7 +3,7 @@
 seed by seed (issue 31's table; README "Sleep").
 
     /usr/bin/python3 bench/sleep_table.py [--scenes A.ini,B.ini,...] [--seeds N] [--tols T1,T2] [--set KEY=VALUE]...
-                                          [--out DIR] [--colony PATH]
+                                          [--out DIR] [--colony PATH] [--reuse]
 
 For each scene (default: every figure scene in scenes/ but the slow fig4_channel_medium.ini and fig1_free.ini: give
 them with --scenes) and seed 1 .. N (default 3), the exact run and one run per tolerance (default 0.01) go in turn
@@ -18,10 +18,14 @@ Each row of the table is one (scene, tolerance) against the exact runs of that s
   roughness        the front's roughness in a (colony analyze fingers --json), last frame
   profiles         the rms over bins of the difference of the seeds' mean d/d_c and u/u0 profiles at the last
                    frame (colony analyze profiles), against the rms of exact's per-bin seed sd
-  verdict          "within scatter" where every measured difference is at most exact's seed sd (what changing the
-                   seed moves it by), else "beyond scatter" naming what exceeds it
+  verdict          "within scatter" where no difference is resolved: each within the seeds' 95 % interval of a
+                   difference of two means, t95 (Student's, 2 N - 2 degrees of freedom: 2.78 with 3 seeds) times
+                   sqrt(sd_exact^2/N + sd_sleep^2/N); else "beyond scatter" naming what is resolved, with its
+                   relative size (what a user would weigh against the speed)
 
-Files: DIR (default out/bench/sleep_table)/SCENE/sSEED_sleepTOL.h5, the table as DIR/table.csv and on stdout.
+Files: DIR (default out/bench/sleep_table)/SCENE/sSEED_sleepTOL.h5 and .json (the run's CPU seconds, asleep
+fraction and stop), the table as DIR/table.csv and on stdout. --reuse takes the runs whose .h5 and .json are
+there (the table again, a rule changed) instead of running them.
 """
 import csv
 import json
@@ -45,6 +49,8 @@ def fail(msg):
 def args_of(argv):
     opt = {"scenes": DEFAULT_SCENES, "seeds": 3, "tols": ["0.01"], "set": [], "out": os.path.join(ROOT, "out", "bench", "sleep_table"),
            "colony": os.path.join(ROOT, "build", "colony")}
+    opt["reuse"] = "--reuse" in argv
+    argv = [a for a in argv if a != "--reuse"]
     k = 0
     while k < len(argv):
         a = argv[k]
@@ -96,7 +102,13 @@ def colony(opt, *a):
     return json.loads(r.stdout) if "--json" in a else list(csv.DictReader(r.stdout.splitlines()))
 
 
+T95 = {1: 12.706, 2: 4.303, 3: 3.182, 4: 2.776, 5: 2.571, 6: 2.447, 7: 2.365, 8: 2.306, 9: 2.262, 10: 2.228}
+
+
 def run_one(opt, sc, seed, tol, path):
+    cache = os.path.splitext(path)[0] + ".json"
+    if opt["reuse"] and os.path.exists(path) and os.path.exists(cache):
+        return json.load(open(cache))
     cmd = [opt["colony"], "run", scene_path(sc), "--set", "run.seed=%d" % seed, "--set", "run.sleep=%s" % tol]
     for s in opt["set"]:
         cmd += ["--set", s]
@@ -109,7 +121,9 @@ def run_one(opt, sc, seed, tol, path):
     cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
     m = re.search(r"([0-9.]+) % of cell-steps asleep", r.stderr)
     stop = re.search(r"colony: (\w+): t = ([0-9.e+-]+),", r.stderr)
-    return {"cpu": cpu, "asleep": float(m.group(1)) if m else 0.0, "stop": stop.group(1) if stop else "?"}
+    res = {"cpu": cpu, "asleep": float(m.group(1)) if m else 0.0, "stop": stop.group(1) if stop else "?"}
+    json.dump(res, open(cache, "w"))
+    return res
 
 
 def measure(opt, path):
@@ -182,15 +196,21 @@ def main():
                    "cpu_ratio": ratios[len(ratios) // 2], "asleep[%]": mean_sd([x["asleep"] for x in sl])[0],
                    "front": "size at the end [chi]" if by_time else "time to the stop [t*]"}
             beyond = []
+            nseed = opt["seeds"]
+            t95 = T95.get(2 * nseed - 2, 2.0)
             for key, label in ((fkey, "front"), ("speed", "speed[u0]"), ("roughness", "roughness[a]")):
                 me, se = mean_sd([x[key] for x in ex])
-                mo, _ = mean_sd([x[key] for x in sl])
+                mo, so = mean_sd([x[key] for x in sl])
+                half = t95 * math.sqrt((se * se + so * so) / nseed) if math.isfinite(se) and math.isfinite(so) else float("nan")
                 row[label + "_exact"], row[label + "_sleep"], row[label + "_diff"], row[label + "_seed_sd"] = me, mo, mo - me, se
-                if math.isfinite(mo - me) and math.isfinite(se) and abs(mo - me) > se:
-                    beyond.append(label)
+                row[label + "_95"] = half
+                if math.isfinite(mo - me) and math.isfinite(half) and abs(mo - me) > half:
+                    beyond.append("%s %+.2g %%" % (label.split("[")[0], 100 * (mo - me) / me if me else float("nan")))
             pr, psd = profile_rms([x["profile"] for x in ex], [x["profile"] for x in sl])
             row["profiles_rms_diff"], row["profiles_rms_seed_sd"] = pr, psd
-            if math.isfinite(pr) and math.isfinite(psd) and pr > psd:
+            # the profiles: the rms of the mean difference against the rms of a difference of two means of seeds
+            # drawn alike, sqrt(2/N) x exact's per-bin sd, times t95
+            if math.isfinite(pr) and math.isfinite(psd) and pr > t95 * math.sqrt(2 / nseed) * psd:
                 beyond.append("profiles")
             row["verdict"] = "within scatter" if not beyond else "beyond scatter: " + ", ".join(beyond)
             rows.append(row)
@@ -199,15 +219,16 @@ def main():
         w = csv.DictWriter(f, fieldnames=keys)
         w.writeheader()
         w.writerows(rows)
-    print("| scene | sleep | CPU exact, s | CPU ratio | asleep | front (exact, diff, seed sd) | speed u0 (diff, sd) | "
-          "roughness a (diff, sd) | profiles rms (diff, sd) | verdict |")
+    print("| scene | sleep | CPU exact, s | CPU ratio | asleep | front: exact, diff (95 %) | speed u0: exact, diff (95 %) | "
+          "roughness a: exact, diff (95 %) | profiles rms: diff, seed sd | verdict |")
     print("|---|---|---|---|---|---|---|---|---|---|")
     for r in rows:
-        print("| %s | %s | %s | %s | %s %% | %s: %s, %s, %s | %s, %s, %s | %s, %s, %s | %s, %s | %s |" % (
-            r["scene"], r["sleep"], g(r["cpu_exact[s]"], 3), g(r["cpu_ratio"], 3), g(r["asleep[%]"], 3), r["front"],
-            g(r["front_exact"]), g(r["front_diff"], 2), g(r["front_seed_sd"], 2), g(r["speed[u0]_exact"]),
-            g(r["speed[u0]_diff"], 2), g(r["speed[u0]_seed_sd"], 2), g(r["roughness[a]_exact"]), g(r["roughness[a]_diff"], 2),
-            g(r["roughness[a]_seed_sd"], 2), g(r["profiles_rms_diff"], 2), g(r["profiles_rms_seed_sd"], 2), r["verdict"]))
+        print("| %s | %s | %s | %s | %s %% | %s %s, %s (%s) | %s, %s (%s) | %s, %s (%s) | %s, %s | %s |" % (
+            r["scene"], r["sleep"], g(r["cpu_exact[s]"], 3), g(r["cpu_ratio"], 3), g(r["asleep[%]"], 3),
+            "t" if r["front"].startswith("time") else "size", g(r["front_exact"]), g(r["front_diff"], 2), g(r["front_95"], 2),
+            g(r["speed[u0]_exact"]), g(r["speed[u0]_diff"], 2), g(r["speed[u0]_95"], 2), g(r["roughness[a]_exact"]),
+            g(r["roughness[a]_diff"], 2), g(r["roughness[a]_95"], 2), g(r["profiles_rms_diff"], 2),
+            g(r["profiles_rms_seed_sd"], 2), r["verdict"]))
 
 
 if __name__ == "__main__":
