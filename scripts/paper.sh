@@ -140,6 +140,7 @@ fi
 sweep fig1f fig1dg
 # the continuum limit: its own command at full size (scripts/continuum.sh: hours), the plot at CI size here
 if [ $ci = 1 ]; then
+  mkdir -p "$out/continuum"
   for k in sigma fronts_free fronts_channel; do
     echo "paper: the continuum limit (scenes/ci_continuum_$k.sweep)"
     step continuum "$C" sweep "scenes/ci_continuum_$k.sweep" -o "$out/continuum/${k#fronts_}" --threads 1 --progress-every 0

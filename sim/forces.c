@@ -219,7 +219,7 @@ static int forces_split(col_sim *s, int allow_sort, col_err *e)
     for (long q = 0; q < nm; q++) {
         const int i = live[q];
         if (col_sleep_frozen(s, (size_t)i)) continue; /* its rates are 0 already (sim/sleep.c) */
-        int row[COL_SPLIT_ROW];
+        int row[COL_SPLIT_ROW + 1]; /* and the build's spare slot */
         const int len = col_split_candidates(s, (size_t)i, row, COL_SPLIT_ROW);
         if (len > COL_SPLIT_ROW) {
             over = 1;

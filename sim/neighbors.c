@@ -176,7 +176,9 @@ int col_sim_sort(col_sim *s, col_err *e)
     const int ncell = g->nx * g->ny;
     for (int c = 0; c < ncell; c++)
         for (int k = g->start[c]; k < g->start[c + 1]; k++) g->order[k] = k, g->cell[k] = c;
-    s->nl.live_n = 0; /* the cells' indices changed */
+    s->nl.live_n = 0;         /* the cells' indices changed: the live list */
+    if (s->rates_from_grid == 2) s->rates_from_grid = 0; /* and s->touch (a sort between the rates and the sleep
+                                                           * update: the list's wakes then) */
     return 0;
 }
 
@@ -765,9 +767,13 @@ int col_split_candidates(const col_sim *s, size_t i, int *row, int cap)
     const col_grid *g = &s->grid, *r = &s->rest;
     const rows_ctx cg = {g, g->periodic_x, cap, g->width, 0.5 * g->width};
     const rows_ctx cr = {r, r->periodic_x, cap, r->width, 0.5 * r->width};
-    const int member = i < s->rest_n && s->rest_in[i];
-    const int c = member ? r->cell[i] : g->cell[i];
-    const int m = fill_one(s, &cg, &cr, c % g->nx, c / g->nx, -1, -1, s->x[i], s->y[i], s->a[i], row, use_avx512());
+    /* the cell's bin from its position (grid_bin's rule in the grids' one geometry): g->cell is stale for a rest
+     * member woken at this step's update, binned in neither grid since */
+    const double icx = 1 / g->csx, icy = 1 / g->cs; /* grid_bin's arithmetic, to the bit */
+    int cx = (int)((s->x[i] - g->x0) * icx), cy = (int)((s->y[i] - g->y0) * icy);
+    cx = cx < 0 ? 0 : cx >= g->nx ? g->nx - 1 : cx;
+    cy = cy < 0 ? 0 : cy >= g->ny ? g->ny - 1 : cy;
+    const int m = fill_one(s, &cg, &cr, cx, cy, -1, -1, s->x[i], s->y[i], s->a[i], row, use_avx512());
     if (m > cap) return m;
     int w = 0; /* the cell itself (no place was given to leave it out) */
     for (int q = 0; q < m; q++)
@@ -894,6 +900,15 @@ void col_foreach_contact(const col_sim *s, void (*f)(size_t, size_t, void *), vo
         col_grid_free(&g); /* no memory for a grid: the rows there are */
     }
     if (!(l->valid && l->n == s->n)) { /* rates came straight from the grid (see forces.c) */
+        if (s->sleep_tol > 0) { /* s->grid holds only the cells outside the resting grid: a full grid now */
+            col_grid g = {0};
+            col_err ge = {0};
+            col_sim v = *s;
+            v.nl.skin = 0;
+            if (col_grid_build(&g, &v, &ge) == 0) grid_foreach_contact(&g, s, f, ctx);
+            col_grid_free(&g);
+            return;
+        }
         grid_foreach_contact(&s->grid, s, f, ctx);
         return;
     }

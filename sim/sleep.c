@@ -52,7 +52,10 @@ static void mark_touched_list(const col_sim *s, long i)
     const col_nlist *l = &s->nl;
     for (int m = l->off[i]; m < l->off[i + 1]; m++) {
         const int j = l->list[m];
-        if (s->calm[j] < COL_ASLEEP) continue;
+        uint8_t cj;
+#pragma omp atomic read
+        cj = s->calm[j];
+        if (cj < COL_ASLEEP) continue; /* (other threads mark asleep cells only: either value decides alike) */
         double dx, dy;
         col_sep(s, (size_t)i, (size_t)j, &dx, &dy);
         const double sr = s->a[i] + s->a[j];
@@ -79,7 +82,7 @@ static long wake_touched(col_sim *s, const int *idx, long m, double wv2)
         for (long q = 0; q < m; q++) {
             const long i = idx[q];
             if (s->calm[i] >= COL_ASLEEP || !s->touch[i] || !moving(s, i, wv2)) continue;
-            int row[COL_SPLIT_ROW];
+            int row[COL_SPLIT_ROW + 1]; /* and the build's spare slot */
             const int len = col_split_candidates(s, (size_t)i, row, COL_SPLIT_ROW);
             for (int p = 0; p < len && p < COL_SPLIT_ROW; p++) {
                 const int j = row[p];
@@ -99,7 +102,10 @@ static long wake_touched(col_sim *s, const int *idx, long m, double wv2)
 #pragma omp parallel for schedule(static) if ((size_t)m > s->omp_min)
     for (long q = 0; q < m; q++) {
         const long i = idx ? idx[q] : q;
-        if (s->calm[i] >= COL_SLEEP_WOKEN || !moving(s, i, wv2)) continue;
+        uint8_t ci;
+#pragma omp atomic read
+        ci = s->calm[i];
+        if (ci >= COL_SLEEP_WOKEN || !moving(s, i, wv2)) continue;
         mark_touched_list(s, i);
     }
     if (idx) { /* the marked cells are in the moving cells' rows: collected there, in a fixed order */
