@@ -131,24 +131,32 @@ static void grid_bin(col_grid *g, const col_sim *s, const int *idx, size_t m)
     }
 }
 
-int col_grid_build(col_grid *g, const col_sim *s, col_err *e)
+/* The extent and largest radius of cells idx[0 .. m) (all when idx is NULL); a non-finite value is the state's
+ * error. */
+static int extent(const col_sim *s, const int *idx, size_t m, double box[4], double *amax, col_err *e)
 {
-    const size_t n = s->n;
-    double amax = 0, xmin = INFINITY, xmax = -INFINITY, ymin = INFINITY, ymax = -INFINITY;
-    for (size_t i = 0; i < n; i++) {
+    double am = 0, xmin = INFINITY, xmax = -INFINITY, ymin = INFINITY, ymax = -INFINITY;
+    for (size_t q = 0; q < m; q++) {
+        const size_t i = idx ? (size_t)idx[q] : q;
         const double x = s->x[i], y = s->y[i], a = s->a[i];
         if (!isfinite(x) || !isfinite(y) || !isfinite(a))
             return COL_FAIL(e, "step %lld: cell id %lld has a non-finite position or radius (%g, %g, %g)",
                             (long long)s->step, (long long)s->id[i], x, y, a);
-        if (a > amax) amax = a;
-        if (x < xmin) xmin = x;
-        if (x > xmax) xmax = x;
-        if (y < ymin) ymin = y;
-        if (y > ymax) ymax = y;
+        am = a > am ? a : am;
+        xmin = x < xmin ? x : xmin, xmax = x > xmax ? x : xmax;
+        ymin = y < ymin ? y : ymin, ymax = y > ymax ? y : ymax;
     }
-    if (n == 0) xmin = xmax = ymin = ymax = 0;
-    COL_TRY(e, grid_geometry(g, s, xmin, xmax, ymin, ymax, amax, n, n, e));
-    grid_bin(g, s, NULL, n);
+    if (m == 0) xmin = xmax = ymin = ymax = 0;
+    box[0] = xmin, box[1] = xmax, box[2] = ymin, box[3] = ymax, *amax = am;
+    return 0;
+}
+
+int col_grid_build(col_grid *g, const col_sim *s, col_err *e)
+{
+    double b[4], amax;
+    COL_TRY(e, extent(s, NULL, s->n, b, &amax, e));
+    COL_TRY(e, grid_geometry(g, s, b[0], b[1], b[2], b[3], amax, s->n, s->n, e));
+    grid_bin(g, s, NULL, s->n);
     return 0;
 }
 
@@ -503,25 +511,6 @@ static int reserve_rest(col_sim *s, col_err *e)
     return 0;
 }
 
-/* Every cell's extent and largest radius (non-finite values are the state's error). */
-static int extent(const col_sim *s, const int *idx, size_t m, double box[4], double *amax, col_err *e)
-{
-    double am = 0, xmin = INFINITY, xmax = -INFINITY, ymin = INFINITY, ymax = -INFINITY;
-    for (size_t q = 0; q < m; q++) {
-        const size_t i = idx ? (size_t)idx[q] : q;
-        const double x = s->x[i], y = s->y[i], a = s->a[i];
-        if (!isfinite(x) || !isfinite(y) || !isfinite(a))
-            return COL_FAIL(e, "step %lld: cell id %lld has a non-finite position or radius (%g, %g, %g)",
-                            (long long)s->step, (long long)s->id[i], x, y, a);
-        am = a > am ? a : am;
-        xmin = x < xmin ? x : xmin, xmax = x > xmax ? x : xmax;
-        ymin = y < ymin ? y : ymin, ymax = y > ymax ? y : ymax;
-    }
-    if (m == 0) xmin = xmax = ymin = ymax = 0;
-    box[0] = xmin, box[1] = xmax, box[2] = ymin, box[3] = ymax, *amax = am;
-    return 0;
-}
-
 /* Bin the asleep cells into rest, its geometry the whole colony's extent with COL_REST_PAD grid cells of room
  * (and radii 5 % above today's largest: growing cells do not outgrow it at once). */
 static int rest_build(col_sim *s, col_err *e)
@@ -681,6 +670,30 @@ static int fill_one(const col_sim *s, const rows_ctx *cg, const rows_ctx *cr, in
     return m;
 }
 
+/* The rows of the computed cells binned in one of the grids (rest: its members, which a check makes due);
+ * returns the longest. */
+static int rows_from(col_sim *s, const rows_ctx *cg, const rows_ctx *cr, int rest, int wide)
+{
+    const col_grid *src = rest ? cr->g : cg->g;
+    col_nlist *l = &s->nl;
+    int longest = 0;
+    const int ncell = src->nx * src->ny;
+#pragma omp parallel for schedule(static) reduction(max : longest) if (s->n > s->omp_min)
+    for (int c = 0; c < ncell; c++) {
+        const int cx = c % src->nx, cy = c / src->nx;
+        for (int k = src->start[c]; k < src->start[c + 1]; k++) {
+            const int i = src->order[k];
+            if ((rest && !s->rest_in[i]) || col_sleep_frozen(s, (size_t)i)) continue;
+            int *row = l->nbr + (size_t)i * (cg->stride + 1);
+            const int m = fill_one(s, cg, cr, cx, cy, rest ? -1 : k, rest ? k : -1, src->xs[k], src->ys[k], src->as[k],
+                                   row, wide);
+            l->cnt[i] = m < cg->stride ? m : cg->stride;
+            longest = m > longest ? m : longest;
+        }
+    }
+    return longest;
+}
+
 /* fill_rows while cells sleep: rows for the cells of s->grid that are not frozen, and on a check step for
  * rest's members that are due, each from both grids; every other row empty. Returns the longest row. */
 static int fill_rows_split(col_sim *s)
@@ -692,34 +705,10 @@ static int fill_rows_split(col_sim *s)
     const int wide = use_avx512();
     l->partial = 1;
     memset(l->cnt, 0, s->n * sizeof *l->cnt);
-    int longest = 0;
-    const int ncell = g->nx * g->ny;
-#pragma omp parallel for schedule(static) reduction(max : longest) if (s->n > s->omp_min)
-    for (int c = 0; c < ncell; c++) {
-        const int cx = c % g->nx, cy = c / g->nx;
-        for (int k = g->start[c]; k < g->start[c + 1]; k++) {
-            const int i = g->order[k];
-            if (col_sleep_frozen(s, (size_t)i)) continue;
-            int *row = l->nbr + (size_t)i * (cg.stride + 1);
-            const int m = fill_one(s, &cg, &cr, cx, cy, k, -1, g->xs[k], g->ys[k], g->as[k], row, wide);
-            l->cnt[i] = m < cg.stride ? m : cg.stride;
-            longest = m > longest ? m : longest;
-        }
-    }
+    int longest = rows_from(s, &cg, &cr, 0, wide);
     if (col_sleep_check_step(s)) { /* rest's members due for their check */
-        const int nrc = r->nx * r->ny;
-#pragma omp parallel for schedule(static) reduction(max : longest) if (s->n > s->omp_min)
-        for (int c = 0; c < nrc; c++) {
-            const int cx = c % r->nx, cy = c / r->nx;
-            for (int k = r->start[c]; k < r->start[c + 1]; k++) {
-                const int i = r->order[k];
-                if (!s->rest_in[i] || col_sleep_frozen(s, (size_t)i)) continue;
-                int *row = l->nbr + (size_t)i * (cg.stride + 1);
-                const int m = fill_one(s, &cg, &cr, cx, cy, -1, k, r->xs[k], r->ys[k], r->as[k], row, wide);
-                l->cnt[i] = m < cg.stride ? m : cg.stride;
-                longest = m > longest ? m : longest;
-            }
-        }
+        const int m = rows_from(s, &cg, &cr, 1, wide);
+        longest = m > longest ? m : longest;
     }
     return longest;
 }

@@ -96,33 +96,26 @@ long col_sim_add(col_sim *s, double x, double y, double a, int type, int64_t clo
     return (long)i;
 }
 
+/* x brought into [0, w) (channel). */
+static inline double wrapped(double x, double w)
+{
+    if (x < 0 || x >= w) {
+        x -= w * floor(x / w);
+        if (x >= w) x -= w; /* floor round-off for x just below 0 */
+    }
+    return x;
+}
+
 void col_sim_wrap(col_sim *s)
 {
     if (s->geometry != COL_GEOM_CHANNEL) return;
-    const double w = s->width;
-    for (size_t i = 0; i < s->n; i++) {
-        double x = s->x[i];
-        if (x < 0 || x >= w) {
-            x -= w * floor(x / w);
-            if (x >= w) x -= w; /* floor round-off for x just below 0 */
-            s->x[i] = x;
-        }
-    }
+    for (size_t i = 0; i < s->n; i++) s->x[i] = wrapped(s->x[i], s->width);
 }
 
 void col_sim_wrap_some(col_sim *s, const int *idx, size_t m)
 {
     if (s->geometry != COL_GEOM_CHANNEL) return;
-    const double w = s->width;
-    for (size_t q = 0; q < m; q++) {
-        const int i = idx[q];
-        double x = s->x[i];
-        if (x < 0 || x >= w) {
-            x -= w * floor(x / w);
-            if (x >= w) x -= w;
-            s->x[i] = x;
-        }
-    }
+    for (size_t q = 0; q < m; q++) s->x[idx[q]] = wrapped(s->x[idx[q]], s->width);
 }
 
 double col_dt_bound_nominal(const col_sim *s)
