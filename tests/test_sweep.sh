@@ -43,6 +43,9 @@ bad seeds "seeds.sweep:3: \[sweep\] seeds: .x. is not a non-negative integer" "[
 bad value "value.sweep:5: run theta2=1_theta1=-1: .*theta1: expected a number > 0" "[sweep]" "scene = s.ini" "[grid]" "model.theta2 = 1" "model.theta1 = 1e-2, -1"
 bad unknown "unknown.sweep:4: run" "[sweep]" "scene = s.ini" "[grid]" "model.bogus = 1, 2"
 bad long "long.sweep:3: line longer than" "[sweep]" "scene = s.ini" "seeds = $(seq -s ', ' 1 80)"
+# four values of 150 characters: the name passes its 512-byte buffer (the fuzzer's find: no write past it)
+v150=$(printf 'x%.0s' $(seq 150))
+bad longname "longname.sweep:4: the run name .* is longer than 200 characters" "[sweep]" "scene = s.ini" "[grid]" "run.t_end = 1$v150" "run.dt = 1$v150" "model.theta1 = 1$v150" "model.theta2 = 1$v150"
 bad sameseed "sameseed.sweep:3: \[sweep\] seeds: .1. and .01. are the same seed" "[sweep]" "scene = s.ini" "seeds = 1, 01"
 printf '[sweep]\nscene = s.ini\n[grid]\nmodel.theta1 = 1e-2,\n    4e-2, 2e-2\nmodel.theta2 = 1\n' >cont.sweep
 "$colony" sweep cont.sweep -o cont --dry-run >cont.out 2>&1

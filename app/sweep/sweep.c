@@ -297,6 +297,17 @@ static int first_zip(const colony_sweep *sw)
     return -1;
 }
 
+/* Appends a, b, c, d to the run name at len and returns the new length, never past the buffer's end (a name
+ * that fills it is refused later as longer than 200 characters). */
+static size_t name_append(char *name, size_t size, size_t len, const char *a, const char *b, const char *c,
+                          const char *d)
+{
+    if (len >= size - 1) return size - 1;
+    const int n = snprintf(name + len, size - len, "%s%s%s%s", a, b, c, d);
+    if (n < 0) return len;
+    return len + (size_t)n < size - 1 ? len + (size_t)n : size - 1;
+}
+
 static int make_jobs(colony_sweep *sw, parse_ctx *c, col_err *e)
 {
     long total = sw->nseeds ? sw->nseeds : 1;
@@ -339,14 +350,12 @@ static int make_jobs(colony_sweep *sw, parse_ctx *c, col_err *e)
             char lab[128], val[256];
             key_label(sw, q, lab, sizeof lab);
             name_part(val, sizeof val, v);
-            len += (size_t)snprintf(job->name + len, len < sizeof job->name ? sizeof job->name - len : 0, "%s%s=%s",
-                                    q ? "_" : "", lab, val);
+            len = name_append(job->name, sizeof job->name, len, q ? "_" : "", lab, "=", val);
         }
         if (sw->nseeds) {
             snprintf(job->seed, sizeof job->seed, "%s", sw->seeds[seed_i]);
             if (asprintf(&job->sets[job->nsets++], "run.seed=%s", job->seed) < 0) return COL_FAIL(e, "out of memory");
-            snprintf(job->name + len, len < sizeof job->name ? sizeof job->name - len : 0, "%sseed=%s",
-                     sw->ngrid ? "_" : "", job->seed);
+            name_append(job->name, sizeof job->name, len, sw->ngrid ? "_" : "", "seed", "=", job->seed);
         } else if (!sw->ngrid) {
             snprintf(job->name, sizeof job->name, "run");
         }
