@@ -293,7 +293,7 @@ static int key_column(const colony_manifest *m, const char *key, const char *wha
         char known[1024] = "";
         size_t l = 0;
         for (int q = 0; q < m->ncols; q++)
-            if (strchr(m->head[q], '.')) l += (size_t)snprintf(known + l, l < sizeof known ? sizeof known - l : 0, "%s%s", l ? ", " : "", m->head[q]);
+            if (strchr(m->head[q], '.') && l < sizeof known) l += (size_t)snprintf(known + l, sizeof known - l, "%s%s", l ? ", " : "", m->head[q]);
         fprintf(stderr, "colony panel: %s %s: not a swept key of %s (swept: %s)\n", what, key, dir, known);
         return -1;
     }
