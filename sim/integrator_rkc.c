@@ -247,7 +247,11 @@ static int relax_local(col_sim *s, col_rkc_state *st, col_err *e)
         const size_t hi = m;
         for (size_t q = (size_t)lo; q < hi; q++)
             for (int p = l->off[active[q]]; p < l->off[active[q] + 1]; p++)
-                if (!mark[l->list[p]]) mark[l->list[p]] = 1, active[m++] = l->list[p];
+                if (!mark[l->list[p]]) { /* an asleep neighbour stays where it is (sim/sleep.c) */
+                    const int j = l->list[p];
+                    mark[j] = 1;
+                    if (!(s->sleep_tol > 0) || s->calm[j] < COL_ASLEEP) active[m++] = j;
+                }
         lo = (int)hi;
     }
     const long nm = (long)m;
@@ -288,17 +292,39 @@ static double stages(col_sim *s, col_rkc_state *st, double h, int ns, col_err *e
     const size_t n = s->n;
     rkc_coef c;
     coefficients(st->order, ns, &c);
+    /* While cells sleep, the cells that can be awake (the live list, taken once for the step: a build inside
+     * the stages only shrinks it) and of those the awake ones: an asleep cell's rates are 0 and it stays where
+     * it is, exactly (the stages' combination of equal values need not return the value to the bit) */
+    size_t nlive = 0;
+    const int *live = col_sleep_live(s, &nlive);
+    if (live && nlive > st->idx_cap) {
+        const size_t cap = nlive + nlive / 4 + 16;
+        int *v = realloc(st->idx, cap * sizeof *v);
+        if (!v) {
+            COL_FAIL(e, "out of memory for the RKC stages' list of %zu awake cells", nlive);
+            return -1;
+        }
+        st->idx = v, st->idx_cap = cap;
+    }
+    int *restrict idx = st->idx;
+    long m = (long)n;
+    if (live) {
+        m = 0;
+        for (size_t q = 0; q < nlive; q++)
+            if (s->calm[live[q]] < COL_ASLEEP) idx[m++] = live[q];
+    }
+    st->nidx = live ? m : -1;
     /* Y0 (state at the step start), F0 (its rates), Y_{j-2}; Y_{j-1} lives in the state itself */
     double *restrict x0 = st->work, *restrict y0 = x0 + n, *restrict a0 = y0 + n;
     double *restrict fx0 = a0 + n, *restrict fy0 = fx0 + n, *restrict fa0 = fy0 + n;
     double *restrict x2 = fa0 + n, *restrict y2 = x2 + n, *restrict a2 = y2 + n;
     double *restrict x = s->x, *restrict y = s->y, *restrict a = s->a;
-    const long nl = (long)n;
     {
         const double m1 = c.mut[1] * h;
         const double *restrict vx = s->vx, *restrict vy = s->vy, *restrict da = s->da;
-#pragma omp parallel for schedule(static) if (s->n > s->omp_min)
-        for (long i = 0; i < nl; i++) {
+#pragma omp parallel for schedule(static) if ((size_t)m > s->omp_min)
+        for (long q = 0; q < m; q++) {
+            const long i = live ? idx[q] : q;
             x0[i] = x2[i] = x[i], y0[i] = y2[i] = y[i], a0[i] = a2[i] = a[i];
             fx0[i] = vx[i], fy0[i] = vy[i], fa0[i] = da[i];
             x[i] += m1 * vx[i], y[i] += m1 * vy[i], a[i] += m1 * da[i]; /* Y1 */
@@ -314,8 +340,9 @@ static double stages(col_sim *s, col_rkc_state *st, double h, int ns, col_err *e
         const double mu = c.mu[j], nu = c.nu[j], k0 = 1 - mu - nu, mh = c.mut[j] * h, gh = c.gt[j] * h;
         const double *restrict vx = s->vx, *restrict vy = s->vy, *restrict da = s->da;
         const int last = j == ns;
-#pragma omp parallel for schedule(static) reduction(max : move2) if (s->n > s->omp_min)
-        for (long i = 0; i < nl; i++) {
+#pragma omp parallel for schedule(static) reduction(max : move2) if ((size_t)m > s->omp_min)
+        for (long q = 0; q < m; q++) {
+            const long i = live ? idx[q] : q;
             const double xn = k0 * x0[i] + mu * x[i] + nu * x2[i] + mh * vx[i] + gh * fx0[i];
             const double yn = k0 * y0[i] + mu * y[i] + nu * y2[i] + mh * vy[i] + gh * fy0[i];
             const double an = k0 * a0[i] + mu * a[i] + nu * a2[i] + mh * da[i] + gh * fa0[i];
@@ -334,9 +361,16 @@ static double stages(col_sim *s, col_rkc_state *st, double h, int ns, col_err *e
 static void restore(col_sim *s, const col_rkc_state *st)
 {
     const size_t n = s->n;
-    memcpy(s->x, st->work, n * sizeof *s->x);
-    memcpy(s->y, st->work + n, n * sizeof *s->y);
-    memcpy(s->a, st->work + 2 * n, n * sizeof *s->a);
+    if (st->nidx >= 0) { /* the stages moved these alone */
+        for (long q = 0; q < st->nidx; q++) {
+            const int i = st->idx[q];
+            s->x[i] = st->work[i], s->y[i] = st->work[n + i], s->a[i] = st->work[2 * n + i];
+        }
+    } else {
+        memcpy(s->x, st->work, n * sizeof *s->x);
+        memcpy(s->y, st->work + n, n * sizeof *s->y);
+        memcpy(s->a, st->work + 2 * n, n * sizeof *s->a);
+    }
     s->rates_valid = 0;
 }
 
@@ -406,7 +440,7 @@ static int rkc1_create(col_sim *s, col_err *e) { return rkc_create(s, 1, e); }
 static void rkc_free(void *state)
 {
     col_rkc_state *st = state;
-    if (st) free(st->work), free(st->mark), free(st->active);
+    if (st) free(st->work), free(st->mark), free(st->active), free(st->idx);
     free(st);
 }
 

@@ -258,6 +258,36 @@ __attribute__((target("avx512f"))) static double drift_avx512(const col_nlist *l
     for (int q = 0; q < 8; q++) m = lanes[q] > m ? lanes[q] : m;
     return drift_scalar(l, s, i, i1, periodic, w, hw, m);
 }
+
+/* The same over the cells live[q0 .. q1) (gathered). */
+__attribute__((target("avx512f"))) static double drift_live_avx512(const col_nlist *l, const col_sim *s, const int *live,
+                                                                   long q0, long q1, int periodic, double w, double hw,
+                                                                   double m)
+{
+    const __m512d zero = _mm512_setzero_pd(), vw = _mm512_set1_pd(w), vhw = _mm512_set1_pd(hw),
+                  mhw = _mm512_set1_pd(-hw);
+    __m512d mv = _mm512_set1_pd(m);
+    long q = q0;
+    for (; q + 8 <= q1; q += 8) {
+        const __m256i vi = _mm256_loadu_si256((const __m256i *)(live + q));
+        __m512d dx = _mm512_sub_pd(_mm512_i32gather_pd(vi, s->x, 8), _mm512_i32gather_pd(vi, l->x0, 8));
+        const __m512d dy = _mm512_sub_pd(_mm512_i32gather_pd(vi, s->y, 8), _mm512_i32gather_pd(vi, l->y0, 8));
+        const __m512d da = _mm512_sub_pd(_mm512_i32gather_pd(vi, s->a, 8), _mm512_i32gather_pd(vi, l->a0, 8));
+        if (periodic) {
+            const __mmask8 hi = _mm512_cmp_pd_mask(dx, vhw, _CMP_GT_OQ), lo = _mm512_cmp_pd_mask(dx, mhw, _CMP_LT_OQ);
+            dx = _mm512_mask_sub_pd(dx, hi, dx, vw);
+            dx = _mm512_mask_add_pd(dx, lo, dx, vw);
+        }
+        const __m512d dap = _mm512_maskz_mov_pd(_mm512_cmp_pd_mask(da, zero, _CMP_GT_OQ), da);
+        const __m512d v = _mm512_add_pd(_mm512_sqrt_pd(_mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dy, dy))), dap);
+        mv = _mm512_mask_mov_pd(mv, _mm512_cmp_pd_mask(v, mv, _CMP_GT_OQ), v);
+    }
+    double lanes[8];
+    _mm512_storeu_pd(lanes, mv);
+    for (int k = 0; k < 8; k++) m = lanes[k] > m ? lanes[k] : m;
+    for (; q < q1; q++) m = drift_scalar(l, s, live[q], live[q] + 1, periodic, w, hw, m);
+    return m;
+}
 #endif
 
 /* Largest displacement plus growth of any cell since the build (minimum image across a periodic seam).
@@ -270,6 +300,23 @@ static double max_drift(const col_sim *s)
     const double w = s->width, hw = 0.5 * w;
     const int wide = use_avx512();
     double m = 0;
+    size_t nlive = 0;
+    const int *live = col_sleep_live(s, &nlive);
+    if (live) { /* the others are asleep: not moved since the build (sim/sleep.c) */
+        const long nm = (long)nlive, nbl = (nm + block - 1) / block;
+#pragma omp parallel for schedule(static) reduction(max : m) if (nlive > s->omp_min)
+        for (long b = 0; b < nbl; b++) {
+            const long q0 = b * block, q1 = q0 + block < nm ? q0 + block : nm;
+#ifdef COL_X86_SIMD
+            if (wide) {
+                m = drift_live_avx512(l, s, live, q0, q1, periodic, w, hw, m);
+                continue;
+            }
+#endif
+            for (long q = q0; q < q1; q++) m = drift_scalar(l, s, live[q], live[q] + 1, periodic, w, hw, m);
+        }
+        return m;
+    }
 #pragma omp parallel for schedule(static) reduction(max : m) if (s->n > s->omp_min)
     for (long b = 0; b < nb; b++) {
         const long i0 = b * block, i1 = i0 + block < n ? i0 + block : n;
@@ -804,6 +851,7 @@ static int build_rows(col_sim *s, int allow_sort, col_err *e)
     l->n = s->n;
     l->valid = 1;
     l->ell_valid = 0;
+    l->xya_full = 0;
     if (use_avx512()) COL_TRY(e, build_ell(l, n, s->omp_min, e));
     l->since_sort++;
     l->builds++;

@@ -230,9 +230,21 @@ int col_pair_sums(col_sim *s, double *fx, double *fy, double *dsum, col_err *e)
     /* blocks of cells a call, a multiple of the 8 lanes: the blocked rows start at multiples of 8 */
     const long block = 256, nb = (n + block - 1) / block;
     double *xya = l->xya;
+    /* while cells sleep, the cells outside the live list are asleep and have not moved since the build's
+     * packing: only the live ones are packed again (the same values either way) */
+    size_t nlive = 0;
+    const int *live = packed && l->xya_full ? col_sleep_live(s, &nlive) : NULL;
+    const long nm = (long)nlive;
+    if (packed && !live) l->xya_full = 1;
 #pragma omp parallel if (s->n > s->omp_min)
     {
-        if (packed) {
+        if (live) {
+#pragma omp for schedule(static)
+            for (long q = 0; q < nm; q++) {
+                const long i = live[q];
+                xya[4 * i] = s->x[i], xya[4 * i + 1] = s->y[i], xya[4 * i + 2] = s->a[i];
+            }
+        } else if (packed) {
 #pragma omp for schedule(static)
             for (long i = 0; i < n; i++)
                 xya[4 * i] = s->x[i], xya[4 * i + 1] = s->y[i], xya[4 * i + 2] = s->a[i], xya[4 * i + 3] = 0;

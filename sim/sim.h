@@ -115,6 +115,8 @@ typedef struct col_nlist {
     size_t nlive, live_cap, live_n;
     double *xya;           /* kernel scratch: x, y, a and a pad per cell, packed at each evaluation */
     size_t xya_cap;
+    int xya_full;          /* xya holds every cell since this build: while cells sleep only the live ones are
+                            * packed again (an asleep cell does not move: sim/sleep.c) */
 } col_nlist;
 #define COL_ELL_LANES 8
 
@@ -467,6 +469,9 @@ typedef struct col_rkc_state {
     int64_t relax_cells;   /* cells moved by local relaxations so far (statistics) */
     int *mark, *active;    /* local relaxation scratch, n each */
     size_t mark_cap;
+    int *idx;              /* while cells sleep: the awake cells the latest stages moved (restore's too) */
+    long nidx;             /* their count, -1 when the stages moved every cell */
+    size_t idx_cap;
 } col_rkc_state;
 /* The RKC state of s, or NULL when s is not driven by rkc or rkc1. */
 col_rkc_state *col_rkc_state_of(const col_sim *s);
