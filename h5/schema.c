@@ -10,6 +10,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 /* ---------- the datasets ---------- */
 
@@ -374,6 +375,9 @@ int col_h5i_open_read(const char *path, hid_t *f, col_err *e)
                  : H5I_INVALID_HID;
         if (fapl >= 0) H5Pclose(fapl);
     } else {
+        struct stat st;
+        if (!stat(path, &st) && S_ISDIR(st.st_mode))
+            return COL_FAIL(e, "%s is a folder, not a run's .h5 file (a sweep's runs are in DIR/runs/*.h5)", path);
         if (col_h5i_complete_flush(path, e) < 0) return col_err_push(e, __func__, __LINE__);
         *f = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT);
     }

@@ -63,6 +63,8 @@ expect "a string where a number belongs, render" 1 'attribute theta1 has another
 expect "a short series, analyze front" 1 'series/R has 3 rows.*must agree' "$colony" analyze "$tmp/short_series.h5" front
 expect "division positions of one column, analyze rings" 1 'divisions/position has 1 values a row, expected 2' "$colony" analyze "$tmp/division_positions.h5" rings
 expect "profile offsets past the bins, analyze profiles" 1 'profiles/offset\[1\].*offsets must' "$colony" analyze "$tmp/profile_offsets.h5" profiles
+mkdir -p "$tmp/afolder"
+expect "a folder for a run, analyze front" 1 'afolder/? is a folder, not a run' "$colony" analyze "$tmp/afolder/" front
 expect "duplicate ids, restart" 1 'cell id [0-9]+ twice' "$colony" run --restart "$tmp/duplicate_ids.h5" -o "$tmp/x.h5" -q
 expect "dt < 0, restart" 1 'dt = -1.*expected' "$colony" run --restart "$tmp/checkpoint_dt.h5" -o "$tmp/x.h5" -q
 expect "no active cell, restart" 1 'no active cell' "$colony" run --restart "$tmp/no_active.h5" -o "$tmp/x.h5" -q

@@ -48,6 +48,13 @@ v150=$(printf 'x%.0s' $(seq 150))
 bad longname "longname.sweep:4: the run name .* is longer than 200 characters" "[sweep]" "scene = s.ini" "[grid]" "run.t_end = 1$v150" "run.dt = 1$v150" "model.theta1 = 1$v150" "model.theta2 = 1$v150"
 bad sameseed "sameseed.sweep:3: \[sweep\] seeds: .1. and .01. are the same seed" "[sweep]" "scene = s.ini" "seeds = 1, 01"
 printf '[sweep]\nscene = s.ini\n[grid]\nmodel.theta1 = 1e-2,\n    4e-2, 2e-2\nmodel.theta2 = 1\n' >cont.sweep
+# -o A/B/C: the folder and its missing parents are made (mkdir -p); a file in the way is named
+printf '[sweep]\nscene = s.ini\n[set]\nrun.t_end = 0.2\n' >deepo.sweep
+"$colony" sweep deepo.sweep -o new1/new2/out >/dev/null 2>&1; st=$?
+check "-o new1/new2/out: exit $st, the folder and its parents made, the run in it" "[ $st -eq 0 ] && [ -s new1/new2/out/runs/run.h5 ]"
+: >afile
+"$colony" sweep deepo.sweep -o afile/out 2>afile.err; st=$?
+check "-o afile/out under a file: exit $st, '$(cat afile.err)'" "[ $st -eq 2 ] && grep -q 'cannot create afile/out: Not a directory' afile.err"
 "$colony" sweep cont.sweep -o cont --dry-run >cont.out 2>&1
 check "a list continued on an indented line: 3 runs" "[ \$(grep -c pending cont.out) -eq 3 ]"
 check "... the scene's own message names the key (model.bogus)" "grep -q 'bogus' unknown.err"

@@ -12,6 +12,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <time.h>
 #include <unistd.h>
 
@@ -299,6 +300,31 @@ static int first_zip(const colony_sweep *sw)
 
 /* Appends a, b, c, d to the run name at len and returns the new length, never past the buffer's end (a name
  * that fills it is refused later as longer than 200 characters). */
+int colony_sweep_mkdirs(const char *dir)
+{
+    char *runs = col_str_cat(dir, "/runs");
+    if (!runs) {
+        fprintf(stderr, "colony sweep: out of memory\n");
+        return -1;
+    }
+    /* each parent in turn (runs is dir + "/runs": cutting it at each '/' walks dir's parents, then dir, then runs) */
+    for (char *p = runs + 1;; p++) {
+        const int end = *p == '\0';
+        if (*p != '/' && !end) continue;
+        const char keep = *p;
+        *p = '\0';
+        if (mkdir(runs, 0777) && errno != EEXIST) {
+            fprintf(stderr, "colony sweep: cannot create %s: %s\n", runs, strerror(errno));
+            free(runs);
+            return -1;
+        }
+        *p = keep;
+        if (end) break;
+    }
+    free(runs);
+    return 0;
+}
+
 static size_t name_append(char *name, size_t size, size_t len, const char *a, const char *b, const char *c,
                           const char *d)
 {

@@ -62,6 +62,9 @@ typedef struct colony_sweep {
  * it: an error names file:line and the key. e->status is 2 for a bad sweep or scene. */
 int colony_sweep_load(colony_sweep *sw, const char *path, col_err *e);
 void colony_sweep_free(colony_sweep *sw);
+/* Makes dir, its missing parents (as mkdir -p) and dir/runs; 0, or -1 with a message on stderr naming the
+ * folder that could not be made and why. */
+int colony_sweep_mkdirs(const char *dir);
 /* The state of job j from its files in dir (DIR/runs/NAME.h5 and its pieces), into sw->jobs[j].r. */
 void colony_sweep_probe(colony_sweep *sw, int j, const char *dir);
 /* Run job j to its end, or continue it: from its killed file, or an interrupted one; retry: a failed run

@@ -50,7 +50,7 @@ static void usage(FILE *f)
             "and reruns failed runs only with --retry-failed. Runs go longest predicted first (colony run\n"
             "--check's estimate).\n"
             "\n"
-            "  -o DIR            the sweep's folder (created)\n"
+            "  -o DIR            the sweep's folder (created, with its parents)\n"
             "  --jobs N          runs at once on this machine (default: the cores / --threads)\n"
             "  --threads T       OpenMP threads a run (default: OMP_NUM_THREADS, else SLURM_CPUS_PER_TASK, else 1)\n"
             "  --retry-failed    run failed runs again from their start\n"
@@ -312,8 +312,8 @@ int colony_cmd_sweep(int argc, char **argv)
         return 0;
     }
     char *runs = col_str_cat(dir, "/runs"), *lockp = col_str_cat(dir, "/.lock");
-    if (!runs || !lockp || (mkdir(dir, 0777) && errno != EEXIST) || (mkdir(runs, 0777) && errno != EEXIST)) {
-        fprintf(stderr, "colony sweep: cannot create %s: %s\n", runs ? runs : dir, runs ? strerror(errno) : "out of memory");
+    if (!runs || !lockp || colony_sweep_mkdirs(dir)) {
+        if (!runs || !lockp) fprintf(stderr, "colony sweep: out of memory\n");
         free(order), free(runs), free(lockp);
         colony_sweep_free(&sw);
         return 2;

@@ -116,8 +116,8 @@ int colony_sweep_mpi(colony_sweep *sw, const char *dir, int retry, int threads, 
     int lock = -1;
     if (rank == 0 && !setup) {
         char *runs = col_str_cat(dir, "/runs"), *lockp = col_str_cat(dir, "/.lock");
-        if (!runs || !lockp || (mkdir(dir, 0777) && errno != EEXIST) || (mkdir(runs, 0777) && errno != EEXIST)) {
-            fprintf(stderr, "colony sweep: cannot create %s: %s\n", runs ? runs : dir, runs ? strerror(errno) : "out of memory");
+        if (!runs || !lockp || colony_sweep_mkdirs(dir)) {
+            if (!runs || !lockp) fprintf(stderr, "colony sweep: out of memory\n");
             setup = 2;
         } else if ((lock = open(lockp, O_CREAT | O_RDWR, 0666)) < 0 || flock(lock, LOCK_EX | LOCK_NB)) {
             fprintf(stderr, "colony sweep: %s: another colony sweep is running in this folder\n", dir);
