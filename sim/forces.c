@@ -215,7 +215,7 @@ static int forces_split(col_sim *s, int allow_sort, col_err *e)
     long bad = (long)s->n;
     int over = 0;
     const long nm = (long)m;
-#pragma omp parallel for schedule(static) reduction(min : bad) reduction(| : over) if (m > s->omp_min)
+#pragma omp parallel for schedule(static) reduction(min : bad) reduction(| : over) if (m > s->omp_min / COL_OMP_ROWS_DIV)
     for (long q = 0; q < nm; q++) {
         const int i = live[q];
         if (col_sleep_frozen(s, (size_t)i)) continue; /* its rates are 0 already (sim/sleep.c) */

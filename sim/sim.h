@@ -279,6 +279,11 @@ void col_foreach_contact(const col_sim *s, void (*f)(size_t, size_t, void *), vo
 /* Below this many cells (default of col_sim.omp_min) the loops run on one thread: a parallel region
  * costs more than it saves. The result is the same either way. */
 #define COL_OMP_MIN 2000
+/* Loops that gather a cell's neighbours from the grids first (the direct path's rates, the wakes passed on:
+ * ~20 candidates a cell, a microsecond) go parallel from omp_min / COL_OMP_ROWS_DIV cells: while cells sleep
+ * they visit the awake few, often below omp_min (the L = 150 chi channel ran them on one thread: 2.1x the
+ * cells on the first thread as on the second). */
+#define COL_OMP_ROWS_DIV 16
 /* Limits that keep sizes from wrapping: cells (the neighbour list indexes them with int), the memory a cell
  * takes in all (state, lists, grid, an integrator's stages: an upper estimate), and profile bins a frame. */
 #define COL_MAX_PARTICLES ((size_t)1 << 30)

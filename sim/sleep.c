@@ -99,7 +99,7 @@ static long wake_touched(col_sim *s, const int *idx, long m, double wv2)
     /* else the list of this evaluation (while cells sleep the rates come from one of the two; without either,
      * no neighbour wakes: the cells' own checks still come) */
     if (s->rates_from_grid || !(s->nl.valid && s->nl.n == s->n)) return 0;
-#pragma omp parallel for schedule(static) if ((size_t)m > s->omp_min)
+#pragma omp parallel for schedule(static) if ((size_t)m > s->omp_min / COL_OMP_ROWS_DIV)
     for (long q = 0; q < m; q++) {
         const long i = idx ? idx[q] : q;
         uint8_t ci;
