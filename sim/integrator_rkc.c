@@ -297,23 +297,35 @@ static double stages(col_sim *s, col_rkc_state *st, double h, int ns, col_err *e
      * it is, exactly (the stages' combination of equal values need not return the value to the bit) */
     size_t nlive = 0;
     const int *live = col_sleep_live(s, &nlive);
-    if (live && nlive > st->idx_cap) {
-        const size_t cap = nlive + nlive / 4 + 16;
+    const int sleeping = s->sleep_tol > 0 && s->sleep_mode; /* with or without a live list (none after a restart) */
+    if (sleeping && (n > st->idx_cap || !st->idx || !st->seen)) {
+        const size_t cap = n + n / 4 + 16;
         int *v = realloc(st->idx, cap * sizeof *v);
-        if (!v) {
-            COL_FAIL(e, "out of memory for the RKC stages' list of %zu awake cells", nlive);
+        if (v) st->idx = v;
+        uint8_t *b = v ? realloc(st->seen, cap) : NULL;
+        if (b) memset(b + (st->seen ? st->idx_cap : 0), 0, cap - (st->seen ? st->idx_cap : 0)), st->seen = b;
+        if (!v || !b) {
+            COL_FAIL(e, "out of memory for the RKC stages' list of %zu cells", n);
             return -1;
         }
-        st->idx = v, st->idx_cap = cap;
+        st->idx_cap = cap;
     }
     int *restrict idx = st->idx;
     long m = (long)n;
-    if (live) {
+    if (sleeping) {
         m = 0;
-        for (size_t q = 0; q < nlive; q++)
-            if (s->calm[live[q]] < COL_ASLEEP) idx[m++] = live[q];
+        if (live) { /* once each: a cell woken after falling asleep since the build is listed twice */
+            for (size_t q = 0; q < nlive; q++) {
+                const int i = live[q];
+                if (s->calm[i] < COL_ASLEEP && !st->seen[i]) st->seen[i] = 1, idx[m++] = i;
+            }
+            for (long q = 0; q < m; q++) st->seen[idx[q]] = 0;
+        } else {
+            for (size_t i = 0; i < n; i++)
+                if (s->calm[i] < COL_ASLEEP) idx[m++] = (int)i;
+        }
     }
-    st->nidx = live ? m : -1;
+    st->nidx = sleeping ? m : -1;
     /* Y0 (state at the step start), F0 (its rates), Y_{j-2}; Y_{j-1} lives in the state itself */
     double *restrict x0 = st->work, *restrict y0 = x0 + n, *restrict a0 = y0 + n;
     double *restrict fx0 = a0 + n, *restrict fy0 = fx0 + n, *restrict fa0 = fy0 + n;
@@ -324,7 +336,7 @@ static double stages(col_sim *s, col_rkc_state *st, double h, int ns, col_err *e
         const double *restrict vx = s->vx, *restrict vy = s->vy, *restrict da = s->da;
 #pragma omp parallel for schedule(static) if ((size_t)m > s->omp_min)
         for (long q = 0; q < m; q++) {
-            const long i = live ? idx[q] : q;
+            const long i = sleeping ? idx[q] : q;
             x0[i] = x2[i] = x[i], y0[i] = y2[i] = y[i], a0[i] = a2[i] = a[i];
             fx0[i] = vx[i], fy0[i] = vy[i], fa0[i] = da[i];
             x[i] += m1 * vx[i], y[i] += m1 * vy[i], a[i] += m1 * da[i]; /* Y1 */
@@ -342,7 +354,7 @@ static double stages(col_sim *s, col_rkc_state *st, double h, int ns, col_err *e
         const int last = j == ns;
 #pragma omp parallel for schedule(static) reduction(max : move2) if ((size_t)m > s->omp_min)
         for (long q = 0; q < m; q++) {
-            const long i = live ? idx[q] : q;
+            const long i = sleeping ? idx[q] : q;
             const double xn = k0 * x0[i] + mu * x[i] + nu * x2[i] + mh * vx[i] + gh * fx0[i];
             const double yn = k0 * y0[i] + mu * y[i] + nu * y2[i] + mh * vy[i] + gh * fy0[i];
             const double an = k0 * a0[i] + mu * a[i] + nu * a2[i] + mh * da[i] + gh * fa0[i];
@@ -440,7 +452,7 @@ static int rkc1_create(col_sim *s, col_err *e) { return rkc_create(s, 1, e); }
 static void rkc_free(void *state)
 {
     col_rkc_state *st = state;
-    if (st) free(st->work), free(st->mark), free(st->active), free(st->idx);
+    if (st) free(st->work), free(st->mark), free(st->active), free(st->idx), free(st->seen);
     free(st);
 }
 

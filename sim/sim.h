@@ -475,6 +475,7 @@ typedef struct col_rkc_state {
     int *mark, *active;    /* local relaxation scratch, n each */
     size_t mark_cap;
     int *idx;              /* while cells sleep: the awake cells the latest stages moved (restore's too) */
+    uint8_t *seen;         /* idx's scratch: 1 while a cell is in it (idx_cap bytes, 0 between uses) */
     long nidx;             /* their count, -1 when the stages moved every cell */
     size_t idx_cap;
 } col_rkc_state;

@@ -55,6 +55,8 @@ check "-o new1/new2/out: exit $st, the folder and its parents made, the run in i
 : >afile
 "$colony" sweep deepo.sweep -o afile/out 2>afile.err; st=$?
 check "-o afile/out under a file: exit $st, '$(cat afile.err)'" "[ $st -eq 2 ] && grep -q 'cannot create afile/out: Not a directory' afile.err"
+"$colony" sweep deepo.sweep -o "" 2>empty.err; st=$?
+check "-o '' (empty): exit $st, '$(cat empty.err)', no /runs made" "[ $st -eq 2 ] && grep -q 'needs a folder' empty.err"
 "$colony" sweep cont.sweep -o cont --dry-run >cont.out 2>&1
 check "a list continued on an indented line: 3 runs" "[ \$(grep -c pending cont.out) -eq 3 ]"
 check "... the scene's own message names the key (model.bogus)" "grep -q 'bogus' unknown.err"

@@ -298,10 +298,12 @@ static int first_zip(const colony_sweep *sw)
     return -1;
 }
 
-/* Appends a, b, c, d to the run name at len and returns the new length, never past the buffer's end (a name
- * that fills it is refused later as longer than 200 characters). */
 int colony_sweep_mkdirs(const char *dir)
 {
+    if (!*dir) { /* "" + "/runs" would be a folder at the root */
+        fprintf(stderr, "colony sweep: -o needs a folder's name (got an empty one)\n");
+        return -1;
+    }
     char *runs = col_str_cat(dir, "/runs");
     if (!runs) {
         fprintf(stderr, "colony sweep: out of memory\n");
@@ -325,6 +327,8 @@ int colony_sweep_mkdirs(const char *dir)
     return 0;
 }
 
+/* Appends a, b, c, d to the run name at len and returns the new length, never past the buffer's end (a name
+ * that fills it is refused later as longer than 200 characters). */
 static size_t name_append(char *name, size_t size, size_t len, const char *a, const char *b, const char *c,
                           const char *d)
 {

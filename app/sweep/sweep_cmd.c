@@ -311,15 +311,15 @@ int colony_cmd_sweep(int argc, char **argv)
         colony_sweep_free(&sw);
         return 0;
     }
-    char *runs = col_str_cat(dir, "/runs"), *lockp = col_str_cat(dir, "/.lock");
-    if (!runs || !lockp || colony_sweep_mkdirs(dir)) {
-        if (!runs || !lockp) fprintf(stderr, "colony sweep: out of memory\n");
-        free(order), free(runs), free(lockp);
+    char *lockp = col_str_cat(dir, "/.lock");
+    if (!lockp || colony_sweep_mkdirs(dir)) {
+        if (!lockp) fprintf(stderr, "colony sweep: out of memory\n");
+        free(order), free(lockp);
         colony_sweep_free(&sw);
         return 2;
     }
     const int lock = open(lockp, O_CREAT | O_RDWR, 0666);
-    free(runs), free(lockp);
+    free(lockp);
     if (lock < 0 || flock(lock, LOCK_EX | LOCK_NB)) {
         fprintf(stderr, "colony sweep: %s: %s\n", dir,
                 lock < 0 ? strerror(errno) : "another colony sweep is running in this folder");

@@ -115,9 +115,9 @@ int colony_sweep_mpi(colony_sweep *sw, const char *dir, int retry, int threads, 
     else colony_sweep_order(sw, order);
     int lock = -1;
     if (rank == 0 && !setup) {
-        char *runs = col_str_cat(dir, "/runs"), *lockp = col_str_cat(dir, "/.lock");
-        if (!runs || !lockp || colony_sweep_mkdirs(dir)) {
-            if (!runs || !lockp) fprintf(stderr, "colony sweep: out of memory\n");
+        char *lockp = col_str_cat(dir, "/.lock");
+        if (!lockp || colony_sweep_mkdirs(dir)) {
+            if (!lockp) fprintf(stderr, "colony sweep: out of memory\n");
             setup = 2;
         } else if ((lock = open(lockp, O_CREAT | O_RDWR, 0666)) < 0 || flock(lock, LOCK_EX | LOCK_NB)) {
             fprintf(stderr, "colony sweep: %s: another colony sweep is running in this folder\n", dir);
@@ -137,7 +137,7 @@ int colony_sweep_mpi(colony_sweep *sw, const char *dir, int retry, int threads, 
                             "with %d thread%s each\n", sw->njobs, sw->path, done, todo, size > 1 ? size - 1 : 1,
                     size > 2 ? "s" : "", threads, threads > 1 ? "s" : "");
         }
-        free(runs), free(lockp);
+        free(lockp);
     }
     MPI_Bcast(&setup, 1, MPI_INT, 0, MPI_COMM_WORLD);
     if (setup) {
