@@ -208,6 +208,9 @@ int col_runner_open(col_runner **out, const col_scene *sc, const col_run_opts *o
             free(r);
             return col_err_push(e, __func__, __LINE__);
         }
+        /* sleep before the restored list is built: with cells that may sleep the list is the resting cells'
+         * build (rows in index order), as the uninterrupted run's was */
+        s->sleep_tol = sc->sleep;
         /* the method first: the checkpoint holds its state too */
         if (col_sim_set_integrator(s, in, e) || col_h5_read_restart(o->restart, o->restart_frame, s, &at, e)) {
             runner_free(r);

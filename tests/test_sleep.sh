@@ -35,10 +35,19 @@ check "sleep = 0.03: the run ends (exit $st1, $st2) and the summary counts aslee
   "[ $st1 -eq 0 ] && [ $st2 -eq 0 ] && [ -n '$frac' ] && awk 'BEGIN { exit !($frac > 10) }'"
 check "... one thread and two give the same file, bit for bit" \
   "$py '$here/tests/h5compare.py' '$tmp/one.h5' '$tmp/two.h5' --ignore-attr scene_path >'$tmp/cmp1' 2>&1"
-"$colony" run --restart "$tmp/one.h5" --frame 4 -o "$tmp/cont.h5" -q 2>"$tmp/r.err" &&
-  "$colony" join "$tmp/one.h5" "$tmp/cont.h5" -o "$tmp/joined.h5" --no-xdmf >/dev/null 2>&1
-check "... a restart from frame 4, joined, is the uninterrupted run ($(head -c 200 "$tmp/r.err"))" \
-  "$py '$here/tests/h5compare.py' '$tmp/joined.h5' '$tmp/one.h5' --ignore-attr scene_path >'$tmp/cmp2' 2>&1"
+# a restart from each middle frame, joined, is the uninterrupted run (Euler, then rkc1: before the restored list
+# was built with sleep on, frame 2 differed under Euler and frames 3-5 under rkc1)
+"$colony" run "$tmp/c.ini" --set run.sleep=3e-2 --set run.integrator=rkc1 -o "$tmp/one_rkc1.h5" --threads 1 -q 2>/dev/null
+for m in one one_rkc1; do
+  same=0 tried=""
+  for k in 1 2 3 4 5 6; do
+    "$colony" run --restart "$tmp/$m.h5" --frame $k -o "$tmp/cont.h5" --force -q --no-xdmf 2>"$tmp/r.err" &&
+      "$colony" join "$tmp/$m.h5" "$tmp/cont.h5" -o "$tmp/joined.h5" --force --no-xdmf >/dev/null 2>&1 &&
+      $py "$here/tests/h5compare.py" "$tmp/joined.h5" "$tmp/$m.h5" --ignore-attr scene_path >"$tmp/cmp2" 2>&1 &&
+      same=$((same + 1)) || tried="$tried $k"
+  done
+  check "... $m: a restart from each of frames 1-6, joined, is the uninterrupted run ($same of 6; differ:${tried:- none})" "[ $same -eq 6 ]"
+done
 "$colony" run "$tmp/c.ini" -o "$tmp/exact.h5" >"$tmp/exact.out" 2>&1
 check "sleep = 0 (the default): no sleep line in the summary" "! grep -q 'asleep' '$tmp/exact.out'"
 # an asleep cell keeps the overlap it had (its row in the list is empty: the kernel's sum of it is 0): the bulk's
