@@ -298,28 +298,22 @@ static double stages(col_sim *s, col_rkc_state *st, double h, int ns, col_err *e
     size_t nlive = 0;
     const int *live = col_sleep_live(s, &nlive);
     const int sleeping = s->sleep_tol > 0 && s->sleep_mode; /* with or without a live list (none after a restart) */
-    if (sleeping && (n > st->idx_cap || !st->idx || !st->seen)) {
+    if (sleeping && (n > st->idx_cap || !st->idx)) {
         const size_t cap = n + n / 4 + 16;
         int *v = realloc(st->idx, cap * sizeof *v);
-        if (v) st->idx = v;
-        uint8_t *b = v ? realloc(st->seen, cap) : NULL;
-        if (b) memset(b + (st->seen ? st->idx_cap : 0), 0, cap - (st->seen ? st->idx_cap : 0)), st->seen = b;
-        if (!v || !b) {
+        if (!v) {
             COL_FAIL(e, "out of memory for the RKC stages' list of %zu cells", n);
             return -1;
         }
-        st->idx_cap = cap;
+        st->idx = v, st->idx_cap = cap;
     }
     int *restrict idx = st->idx;
     long m = (long)n;
     if (sleeping) {
         m = 0;
-        if (live) { /* once each: a cell woken after falling asleep since the build is listed twice */
-            for (size_t q = 0; q < nlive; q++) {
-                const int i = live[q];
-                if (s->calm[i] < COL_ASLEEP && !st->seen[i]) st->seen[i] = 1, idx[m++] = i;
-            }
-            for (long q = 0; q < m; q++) st->seen[idx[q]] = 0;
+        if (live) { /* (each cell once: sim/sleep.c appends a woken cell only if it is not listed) */
+            for (size_t q = 0; q < nlive; q++)
+                if (s->calm[live[q]] < COL_ASLEEP) idx[m++] = live[q];
         } else {
             for (size_t i = 0; i < n; i++)
                 if (s->calm[i] < COL_ASLEEP) idx[m++] = (int)i;
@@ -452,7 +446,7 @@ static int rkc1_create(col_sim *s, col_err *e) { return rkc_create(s, 1, e); }
 static void rkc_free(void *state)
 {
     col_rkc_state *st = state;
-    if (st) free(st->work), free(st->mark), free(st->active), free(st->idx), free(st->seen);
+    if (st) free(st->work), free(st->mark), free(st->active), free(st->idx);
     free(st);
 }
 

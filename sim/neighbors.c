@@ -203,6 +203,7 @@ void col_nlist_free(col_nlist *l)
     free(l->ell_off);
     free(l->xya);
     free(l->live);
+    free(l->listed);
     const double skin = l->skin;
     memset(l, 0, sizeof *l);
     l->skin = skin;
@@ -233,30 +234,39 @@ static double drift_scalar(const col_nlist *l, const col_sim *s, long i0, long i
 }
 
 #ifdef COL_X86_SIMD
-__attribute__((target("avx512f"))) static double drift_avx512(const col_nlist *l, const col_sim *s, long i0, long i1,
-                                                              int periodic, double w, double hw, double m)
+/* Eight cells' |r - r0| + max(a - a0, 0) folded into the running lane maxima mv. */
+__attribute__((target("avx512f"))) static inline __m512d drift_lanes(__m512d dx, __m512d dy, __m512d da, int periodic,
+                                                                     double w, double hw, __m512d mv)
 {
-    const __m512d zero = _mm512_setzero_pd(), vw = _mm512_set1_pd(w), vhw = _mm512_set1_pd(hw),
-                  mhw = _mm512_set1_pd(-hw);
-    __m512d mv = _mm512_set1_pd(m);
-    long i = i0;
-    for (; i + 8 <= i1; i += 8) {
-        __m512d dx = _mm512_sub_pd(_mm512_loadu_pd(s->x + i), _mm512_loadu_pd(l->x0 + i));
-        const __m512d dy = _mm512_sub_pd(_mm512_loadu_pd(s->y + i), _mm512_loadu_pd(l->y0 + i));
-        const __m512d da = _mm512_sub_pd(_mm512_loadu_pd(s->a + i), _mm512_loadu_pd(l->a0 + i));
-        if (periodic) {
-            const __mmask8 hi = _mm512_cmp_pd_mask(dx, vhw, _CMP_GT_OQ), lo = _mm512_cmp_pd_mask(dx, mhw, _CMP_LT_OQ);
-            dx = _mm512_mask_sub_pd(dx, hi, dx, vw);
-            dx = _mm512_mask_add_pd(dx, lo, dx, vw);
-        }
-        const __m512d dap = _mm512_maskz_mov_pd(_mm512_cmp_pd_mask(da, zero, _CMP_GT_OQ), da);
-        const __m512d v = _mm512_add_pd(_mm512_sqrt_pd(_mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dy, dy))), dap);
-        mv = _mm512_mask_mov_pd(mv, _mm512_cmp_pd_mask(v, mv, _CMP_GT_OQ), v);
+    if (periodic) {
+        const __mmask8 hi = _mm512_cmp_pd_mask(dx, _mm512_set1_pd(hw), _CMP_GT_OQ),
+                       lo = _mm512_cmp_pd_mask(dx, _mm512_set1_pd(-hw), _CMP_LT_OQ);
+        dx = _mm512_mask_sub_pd(dx, hi, dx, _mm512_set1_pd(w));
+        dx = _mm512_mask_add_pd(dx, lo, dx, _mm512_set1_pd(w));
     }
+    const __m512d dap = _mm512_maskz_mov_pd(_mm512_cmp_pd_mask(da, _mm512_setzero_pd(), _CMP_GT_OQ), da);
+    const __m512d v = _mm512_add_pd(_mm512_sqrt_pd(_mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dy, dy))), dap);
+    return _mm512_mask_mov_pd(mv, _mm512_cmp_pd_mask(v, mv, _CMP_GT_OQ), v);
+}
+
+__attribute__((target("avx512f"))) static double lanes_max(__m512d mv, double m)
+{
     double lanes[8];
     _mm512_storeu_pd(lanes, mv);
     for (int q = 0; q < 8; q++) m = lanes[q] > m ? lanes[q] : m;
-    return drift_scalar(l, s, i, i1, periodic, w, hw, m);
+    return m;
+}
+
+__attribute__((target("avx512f"))) static double drift_avx512(const col_nlist *l, const col_sim *s, long i0, long i1,
+                                                              int periodic, double w, double hw, double m)
+{
+    __m512d mv = _mm512_set1_pd(m);
+    long i = i0;
+    for (; i + 8 <= i1; i += 8)
+        mv = drift_lanes(_mm512_sub_pd(_mm512_loadu_pd(s->x + i), _mm512_loadu_pd(l->x0 + i)),
+                         _mm512_sub_pd(_mm512_loadu_pd(s->y + i), _mm512_loadu_pd(l->y0 + i)),
+                         _mm512_sub_pd(_mm512_loadu_pd(s->a + i), _mm512_loadu_pd(l->a0 + i)), periodic, w, hw, mv);
+    return drift_scalar(l, s, i, i1, periodic, w, hw, lanes_max(mv, m));
 }
 
 /* The same over the cells live[q0 .. q1) (gathered). */
@@ -264,27 +274,16 @@ __attribute__((target("avx512f"))) static double drift_live_avx512(const col_nli
                                                                    long q0, long q1, int periodic, double w, double hw,
                                                                    double m)
 {
-    const __m512d zero = _mm512_setzero_pd(), vw = _mm512_set1_pd(w), vhw = _mm512_set1_pd(hw),
-                  mhw = _mm512_set1_pd(-hw);
     __m512d mv = _mm512_set1_pd(m);
     long q = q0;
     for (; q + 8 <= q1; q += 8) {
         const __m256i vi = _mm256_loadu_si256((const __m256i *)(live + q));
-        __m512d dx = _mm512_sub_pd(_mm512_i32gather_pd(vi, s->x, 8), _mm512_i32gather_pd(vi, l->x0, 8));
-        const __m512d dy = _mm512_sub_pd(_mm512_i32gather_pd(vi, s->y, 8), _mm512_i32gather_pd(vi, l->y0, 8));
-        const __m512d da = _mm512_sub_pd(_mm512_i32gather_pd(vi, s->a, 8), _mm512_i32gather_pd(vi, l->a0, 8));
-        if (periodic) {
-            const __mmask8 hi = _mm512_cmp_pd_mask(dx, vhw, _CMP_GT_OQ), lo = _mm512_cmp_pd_mask(dx, mhw, _CMP_LT_OQ);
-            dx = _mm512_mask_sub_pd(dx, hi, dx, vw);
-            dx = _mm512_mask_add_pd(dx, lo, dx, vw);
-        }
-        const __m512d dap = _mm512_maskz_mov_pd(_mm512_cmp_pd_mask(da, zero, _CMP_GT_OQ), da);
-        const __m512d v = _mm512_add_pd(_mm512_sqrt_pd(_mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dy, dy))), dap);
-        mv = _mm512_mask_mov_pd(mv, _mm512_cmp_pd_mask(v, mv, _CMP_GT_OQ), v);
+        mv = drift_lanes(_mm512_sub_pd(_mm512_i32gather_pd(vi, s->x, 8), _mm512_i32gather_pd(vi, l->x0, 8)),
+                         _mm512_sub_pd(_mm512_i32gather_pd(vi, s->y, 8), _mm512_i32gather_pd(vi, l->y0, 8)),
+                         _mm512_sub_pd(_mm512_i32gather_pd(vi, s->a, 8), _mm512_i32gather_pd(vi, l->a0, 8)), periodic,
+                         w, hw, mv);
     }
-    double lanes[8];
-    _mm512_storeu_pd(lanes, mv);
-    for (int k = 0; k < 8; k++) m = lanes[k] > m ? lanes[k] : m;
+    m = lanes_max(mv, m);
     for (; q < q1; q++) m = drift_scalar(l, s, live[q], live[q] + 1, periodic, w, hw, m);
     return m;
 }
@@ -764,22 +763,26 @@ static int fill_rows_split(col_sim *s)
 static int make_live(col_sim *s, col_err *e)
 {
     col_nlist *l = &s->nl;
-    if (l->live_cap < s->n || !l->live) {
+    if (l->live_cap < s->n || !l->live || !l->listed) {
         const size_t c = s->n + s->n / 4 + 16;
         int *v = realloc(l->live, c * sizeof *v);
-        if (!v) return COL_FAIL(e, "out of memory for the awake cells' list of %zu cells", s->n);
-        l->live = v, l->live_cap = c;
+        if (v) l->live = v;
+        uint8_t *b = v ? realloc(l->listed, c) : NULL;
+        if (b) l->listed = b;
+        if (!v || !b) return COL_FAIL(e, "out of memory for the awake cells' list of %zu cells", s->n);
+        l->live_cap = c;
     }
+    memset(l->listed, 0, s->n); /* (the indices may have changed since the last list: a sort) */
     size_t m = 0;
     const int check = col_sleep_check_step(s);
     if (check) { /* due members of rest: every cell in index order (a check step comes every COL_SLEEP_CHECK) */
         for (size_t i = 0; i < s->n; i++)
-            if (!col_sleep_frozen(s, i)) l->live[m++] = (int)i;
+            if (!col_sleep_frozen(s, i)) l->live[m++] = (int)i, l->listed[i] = 1;
     } else {
         const size_t nd = s->grid.start[s->grid.nx * s->grid.ny]; /* the cells binned in s->grid */
         for (size_t q = 0; q < nd; q++) {
             const int i = s->dyn[q];
-            if (!col_sleep_frozen(s, (size_t)i)) l->live[m++] = i;
+            if (!col_sleep_frozen(s, (size_t)i)) l->live[m++] = i, l->listed[i] = 1;
         }
     }
     l->nlive = m, l->live_n = s->n;

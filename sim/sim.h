@@ -112,6 +112,7 @@ typedef struct col_nlist {
      * asleep and frozen, so the per-cell loops of a step need visit only these. Valid while live_n == s->n
      * (a division or a sort voids it; the next build makes it again). */
     int *live;
+    uint8_t *listed;       /* 1 for the cells in live (live_cap bytes): a woken cell is appended once */
     size_t nlive, live_cap, live_n;
     double *xya;           /* kernel scratch: x, y, a and a pad per cell, packed at each evaluation */
     size_t xya_cap;
@@ -475,7 +476,6 @@ typedef struct col_rkc_state {
     int *mark, *active;    /* local relaxation scratch, n each */
     size_t mark_cap;
     int *idx;              /* while cells sleep: the awake cells the latest stages moved (restore's too) */
-    uint8_t *seen;         /* idx's scratch: 1 while a cell is in it (idx_cap bytes, 0 between uses) */
     long nidx;             /* their count, -1 when the stages moved every cell */
     size_t idx_cap;
 } col_rkc_state;

@@ -31,8 +31,8 @@ static void wake_cell(col_sim *s, int j, int append)
     s->calm[j] = 0;
     s->flips[j] = 0, s->pvx[j] = s->pvy[j] = 0;
     if ((size_t)j < s->rest_n) s->rest_in[j] = 0;
-    if (!append) return;
-    if (l->nlive < l->live_cap) l->live[l->nlive++] = j;
+    if (!append || (l->listed && l->listed[j])) return; /* listed already: it fell asleep since the build, or was due */
+    if (l->nlive < l->live_cap) l->live[l->nlive++] = j, l->listed[j] = 1;
     else l->live_n = 0; /* no room: the loops visit every cell until the next build */
 }
 
