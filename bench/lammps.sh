@@ -10,7 +10,7 @@
 # thread, two MPI ranks against two threads. For each (N, cores) the two programs run one after the other,
 # and the ratio is of those two runs; with --repeats R each pair is repeated R times and the median ratio
 # printed too. Throughput = N * steps / time of the timed steps (LAMMPS: its "Loop time").
-# Needs the Debian package lammps (binary lmp, with mpirun); scripts/install-deps.sh installs it.
+# Needs the Debian package lammps (binary lmp, with mpirun); scripts/install-deps.sh test installs it.
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 cells="1e4 1e5 1e6" steps=1000 repeats=1 colony="$here/build/colony"
@@ -26,7 +26,7 @@ while [ $# -gt 0 ]; do
         *) echo "bench/lammps.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
     esac
 done
-command -v lmp >/dev/null || { echo "bench/lammps.sh: lmp not found: apt-get install lammps (or scripts/install-deps.sh)" >&2; exit 2; }
+command -v lmp >/dev/null || { echo "bench/lammps.sh: lmp not found: apt-get install lammps (or bash scripts/install-deps.sh test)" >&2; exit 2; }
 [ -x "$colony" ] || { echo "bench/lammps.sh: $colony not found: build first (cmake --build build)" >&2; exit 2; }
 [ -f "$input" ] || { echo "bench/lammps.sh: $input not found (--input)" >&2; exit 2; }
 work=$(mktemp -d)

@@ -12,9 +12,14 @@ import os
 import sys
 import time
 
-from selenium import webdriver
-from selenium.common.exceptions import WebDriverException
-from selenium.webdriver.chrome.service import Service
+try:
+    from selenium import webdriver
+    from selenium.common.exceptions import WebDriverException
+    from selenium.webdriver.chrome.service import Service
+except ImportError:
+    print("check_report.py: needs Debian's python3-selenium, chromium and chromium-driver: "
+          "bash scripts/install-deps.sh all", file=sys.stderr)
+    sys.exit(2)
 
 
 def main():

@@ -24,7 +24,7 @@ fast=0
 [ "${1:-}" = -- ] && shift
 here=$(cd "$(dirname "$0")/.." && pwd)
 asan_build=${COLONY_FUZZ_BUILD:-$here/build-fuzz}
-command -v clang >/dev/null || { echo "scripts/fuzz.sh: needs clang and libclang-rt-14-dev (bash scripts/install-deps.sh)" >&2; exit 2; }
+command -v clang >/dev/null || { echo "scripts/fuzz.sh: needs clang and libclang-rt-14-dev (bash scripts/install-deps.sh all)" >&2; exit 2; }
 configure() { # $1 the folder, $2 ON/OFF: AddressSanitizer
   if [ ! -f "$1/CMakeCache.txt" ]; then
     CC=clang cmake -S "$here" -B "$1" -DCOLONY_FUZZ=ON -DCOLONY_FUZZ_ASAN="$2" -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null

@@ -45,6 +45,9 @@ done
 [ -n "$out" ] || out=$([ $ci = 1 ] && echo out/paper_ci || echo out/paper)
 C=build/colony # relative, as the report shows the commands: run them from the repository's root
 [ -x "$C" ] || { echo "paper.sh: $PWD/$C not found: build first (cmake -S . -B build && cmake --build build)" >&2; exit 2; }
+# the report draws with matplotlib: say so now, not after hours of runs
+/usr/bin/python3 -c 'import matplotlib' 2>/dev/null ||
+  { echo "paper.sh: the report needs Debian's python3-matplotlib: bash scripts/install-deps.sh test" >&2; exit 2; }
 mkdir -p "$out/runs"
 log="$out/commands.tsv"
 [ -f "$log" ] || printf 'figure\twall_s\tcommand\n' > "$log"

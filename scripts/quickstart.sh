@@ -2,7 +2,7 @@
 # Install, build, and run the default scene: README's first command.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bash scripts/install-deps.sh
+bash scripts/install-deps.sh default # build and run only; scripts/test.sh adds the tests' readers
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build build -j"$(nproc)"
 # the library, its headers, the colony command and the Python module into ~/.local (on PATH and in Python's
