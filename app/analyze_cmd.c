@@ -63,8 +63,7 @@ static void usage(FILE *f)
 static int read_free_frame(const char *run, col_frame *fr, col_err *e)
 {
     if (col_h5_read_frame(run, -1, fr, e)) {
-        col_err_print(e, "colony");
-        return 1;
+        return colony_fail(e, "colony");
     }
     if (fr->channel) {
         fprintf(stderr, "colony analyze rings: free colonies only\n");
@@ -139,8 +138,7 @@ static int analyze_fingers(const char *run, long frame, double chi, int json, co
 {
     col_frame fr;
     if (col_h5_read_frame(run, frame, &fr, e)) {
-        col_err_print(e, "colony");
-        return 1;
+        return colony_fail(e, "colony");
     }
     const col_cells cells = col_cells_of_frame(&fr);
     col_fingers f;
@@ -183,8 +181,7 @@ static int each_frame(const char *run, double chi, frame_row_fn *row, void *ctx,
 {
     col_h5_reader *rd;
     if (col_h5_reader_open(&rd, run, e)) {
-        col_err_print(e, "colony");
-        return 1;
+        return colony_fail(e, "colony");
     }
     int rc = 0;
     for (size_t k = 0; k < col_h5_reader_nframes(rd) && !rc; k++) {
@@ -320,8 +317,7 @@ int colony_cmd_analyze(int argc, char **argv)
     col_err e = {0};
     col_frame last;
     if (col_h5_read_frame(run, -1, &last, &e)) {
-        col_err_print(&e, "colony");
-        return 1;
+        return colony_fail(&e, "colony");
     }
     const double chi = col_chi(last.theta1), u0 = col_u0(last.theta1);
     const int channel = last.channel;
@@ -427,7 +423,7 @@ int colony_cmd_analyze(int argc, char **argv)
         }
         if (!bad && (K < 0 || K + 1 >= (long)np)) {
             fprintf(stderr, "colony analyze: frame %ld has no profiles (%zu frames)\n", K, np ? np - 1 : 0);
-            bad = 1;
+            bad = 1, e.status = 2;
         }
         if (!bad && col_h5_read_frame(run, K, &fr, &e)) {
             col_err_print(&e, "colony");
@@ -483,5 +479,5 @@ int colony_cmd_analyze(int argc, char **argv)
     }
 done:
     free(tsa[0]), free(tsa[1]), free(tsa[2]);
-    return rc;
+    return rc == 1 && e.status ? e.status : rc; /* 2: the run is not one to analyze so (the library's e.status) */
 }

@@ -15,6 +15,9 @@ typedef struct colony_terminal {
 /* The reporter of the terminal: messages on stderr ("colony: ..."), and unless quiet a live progress line on a
  * terminal or a plain one every t->every seconds in a log. t must outlive the reporter. */
 col_reporter colony_terminal_reporter(colony_terminal *t);
+/* Print e ("PREFIX: error: ...") and return the command's exit status for it: e->status when set (2, bad input),
+ * else 1 (a failure while running). */
+int colony_fail(const col_err *e, const char *prefix);
 /* The threads a command uses: threads (--threads) when > 0, else OMP_NUM_THREADS (OpenMP reads it), else
  * SLURM_CPUS_PER_TASK (a Slurm job's allocation), else every core. Sets OpenMP's count and returns it; *from
  * names the user's explicit choice ("--threads", "OMP_NUM_THREADS"), NULL when the count is a most (the cores

@@ -186,9 +186,8 @@ int colony_cmd_export(int argc, char **argv)
     col_h5_reader *rd = NULL;
     double *steps = NULL; /* the steps come from the reader's checked index */
     if (col_h5_reader_open(&rd, run, &e)) {
-        col_err_print(&e, "colony export");
         col_h5_reader_close(rd);
-        return 1; /* a run that cannot be read: 1, as render and movie */
+        return colony_fail(&e, "colony export"); /* 2: not a run (e.status), as render and movie */
     }
     const size_t nf = col_h5_reader_nframes(rd);
     unsigned char *mask = calloc(nf + 1, 1);

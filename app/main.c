@@ -56,7 +56,10 @@ static const colony_command benchmarks[] = {
 static const colony_group colony = {
     "colony", "command", "colony COMMAND [options]",
     "Simulator of 2D proliferating cell colonies with growth inhibited by mechanical stress.\n\ncommands:\n",
-    "Every command takes --help. Scene keys: colony help scene, or scenes/README.md.\n", commands,
+    "Every command takes --help. Scene keys: colony help scene, or scenes/README.md.\n"
+    "--debug (anywhere, or COLONY_DEBUG=1): error messages with colony's call chain (function:line).\n"
+    "Exit status, every command: 0 done, 1 a failure while running (an instability, a full disk, ...), 2 bad input\n"
+    "or options (a scene's key, a file that is not a run, a frame it does not have, ...).\n", commands,
     sizeof commands / sizeof *commands};
 static const colony_group bench = {
     "colony bench", "benchmark", "colony bench NAME [options]", "benchmarks:\n",
@@ -172,8 +175,7 @@ int main(int argc, char **argv)
 #endif
     col_err e = {0};
     if (col_init(&e)) { /* HDF5 and GSL report errors to us instead of printing or aborting */
-        col_err_print(&e, "colony");
-        return 1;
+        return colony_fail(&e, "colony");
     }
     const char *fk = getenv("COLONY_FAULT_KILL_FLUSH"), *fo = getenv("COLONY_FAULT_HDF5_ORDER");
     if (fk) {
@@ -188,6 +190,15 @@ int main(int argc, char **argv)
                 kernel, col_pair_kernel());
         return 2;
     }
+    /* --debug anywhere (taken out before the command sees its options), or COLONY_DEBUG=1, which a sweep's runs
+     * inherit: the call chain after each error message */
+    int k = 1;
+    for (int i = 1; i < argc; i++)
+        if (strcmp(argv[i], "--debug")) argv[k++] = argv[i];
+        else setenv("COLONY_DEBUG", "1", 1);
+    argc = k, argv[argc] = NULL;
+    const char *dbg = getenv("COLONY_DEBUG");
+    col_err_debug(dbg && *dbg && strcmp(dbg, "0"));
     if (argc > 1 && !strcmp(argv[1], "--version")) return cmd_version(0, NULL);
     return dispatch(&colony, argc - 1, argv + 1);
 }

@@ -70,16 +70,14 @@ int colony_cmd_movie(int argc, char **argv)
         /* only the last file's last frame is read here (the view); the others need their frame count, and a file
          * without frames fails on reading its last one, as before */
         if (col_h5_reader_open(&rd, runs[q], &e)) {
-            col_err_print(&e, "colony");
             free(defout);
-            return 1;
+            return colony_fail(&e, "colony");
         }
         counts[q] = col_h5_reader_nframes(rd);
         if ((q + 1 == nruns || counts[q] == 0) && col_h5_reader_frame(rd, -1, &last, &e)) {
-            col_err_print(&e, "colony");
             col_h5_reader_close(rd);
             free(defout);
-            return 1;
+            return colony_fail(&e, "colony");
         }
         nframes += counts[q];
         col_h5_reader_close(rd);

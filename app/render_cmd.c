@@ -56,8 +56,7 @@ int colony_cmd_render(int argc, char **argv)
         frame = col_h5_reader_frame(rd, frame, &fr, &e) ? -2 : frame;
     col_h5_reader_close(rd);
     if (frame < -1) {
-        col_err_print(&e, "colony");
-        return 1;
+        return colony_fail(&e, "colony");
     }
     char *defout = NULL;
     if (!out) {

@@ -72,3 +72,9 @@ col_reporter colony_terminal_reporter(colony_terminal *t)
     if (!t->quiet) progress = isatty(2) ? term_progress : t->every > 0 ? log_progress : NULL;
     return (col_reporter){.log = term_log, .progress = progress, .user = t};
 }
+
+int colony_fail(const col_err *e, const char *prefix)
+{
+    col_err_print(e, prefix);
+    return e->status ? e->status : 1;
+}

@@ -186,8 +186,7 @@ int colony_cmd_theory(int argc, char **argv)
     if (from && wi == 3) { /* dispersion: the run's Theta1, medium and width (the band a .. w) */
         if (colony_check_in("colony theory", &from, 1)) return 2;
         if (read_run_model(from, &rm, &e)) {
-            col_err_print(&e, "colony");
-            return 1;
+            return colony_fail(&e, "colony");
         }
         free(rm.t), free(rm.size);
         if (!rm.channel) {
@@ -209,8 +208,7 @@ int colony_cmd_theory(int argc, char **argv)
         }
         if (colony_check_in("colony theory", &from, 1)) return 2;
         if (read_run_model(from, &rm, &e)) {
-            col_err_print(&e, "colony");
-            return 1;
+            return colony_fail(&e, "colony");
         }
         if (rm.channel != (is_channel || is_growth)) {
             fprintf(stderr, "colony theory: %s is a %s run: use colony theory %s --from it\n", from, rm.channel ? "channel" : "free",

@@ -467,7 +467,7 @@ static int read_restart(source *src, long frame, col_sim *s, col_restart_point *
     return 0;
 }
 
-int col_h5_read_restart(const char *path, long frame, col_sim *s, col_restart_point *at, col_err *e)
+static int col_h5_read_restart_read(const char *path, long frame, col_sim *s, col_restart_point *at, col_err *e)
 {
     hid_t f;
     COL_TRY(e, col_h5i_open_read(path, &f, e));
@@ -477,4 +477,13 @@ int col_h5_read_restart(const char *path, long frame, col_sim *s, col_restart_po
     if (src.g.id >= 0) H5Gclose(src.g.id);
     H5Fclose(f);
     return rc;
+}
+
+/* The readers' entry points: a file that cannot be read as a run is the user's input, exit status 2 (unless the
+ * cause set another) */
+int col_h5_read_restart(const char *path, long frame, col_sim *s, col_restart_point *at, col_err *e)
+{
+    if (!col_h5_read_restart_read(path, frame, s, at, e)) return 0;
+    if (e && !e->status) e->status = 2;
+    return -1;
 }

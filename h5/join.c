@@ -264,7 +264,7 @@ static int join_dataset(hid_t out, const part *parts, int np, const char *group,
     const int rank = col_h5i_space_dims(sp, dims, 2);
     int rc = 0;
     if (type < 0 || dcpl < 0 || rank < 1 || rank > 2) {
-        rc = COL_FAIL(e, "%s:%s: not a dataset of rows (rank %d)", last->path, path, rank);
+        rc = COL_FAIL_INPUT(e, "%s:%s: not a dataset of rows (rank %d)", last->path, path, rank);
     } else {
         const hsize_t w = rank == 2 ? dims[1] : 1;
         hsize_t zero[2] = {0, w};
@@ -277,7 +277,7 @@ static int join_dataset(hid_t out, const part *parts, int np, const char *group,
         if (!rc) rc = copy_attrs(lo.id, d, o, e);
         const int kind = row_kind(group, name);
         for (int q = 0; q < np && !rc && (kind == ROWS_BINS || kind == ROWS_BIN_OFFSET); q++)
-            if (!parts[q].poff) rc = COL_FAIL(e, "%s has /profiles datasets but no /profiles/offset", parts[q].path);
+            if (!parts[q].poff) rc = COL_FAIL_INPUT(e, "%s has /profiles datasets but no /profiles/offset", parts[q].path);
         if (!rc && (kind == ROWS_CELL_OFFSET || kind == ROWS_BIN_OFFSET)) {
             rc = write_offsets(d, parts, np, kind == ROWS_BIN_OFFSET, o, e);
         } else {
@@ -286,7 +286,7 @@ static int join_dataset(hid_t out, const part *parts, int np, const char *group,
                 const h5obj so = {H5Dopen2(parts[q].f, path, H5P_DEFAULT), parts[q].path, path};
                 if (so.id < 0) {
                     H5Eclear2(H5E_DEFAULT);
-                    rc = COL_FAIL(e, "%s has no %s, which %s has: the parts store different data ([output] "
+                    rc = COL_FAIL_INPUT(e, "%s has no %s, which %s has: the parts store different data ([output] "
                                      "changed between them?)", parts[q].path, path, last->path);
                     break;
                 }
@@ -295,7 +295,7 @@ static int join_dataset(hid_t out, const part *parts, int np, const char *group,
                 const int srank = ss >= 0 ? H5Sget_simple_extent_ndims(ss) : -1;
                 if (srank >= 1 && srank <= 2) H5Sget_simple_extent_dims(ss, sd, NULL);
                 if (srank != rank || (rank == 2 && sd[1] != w) || st < 0 || H5Tget_class(st) != H5Tget_class(type))
-                    rc = COL_FAIL(e, "%s:%s has rank %d, %llu values a row, or another type, where %s has rank %d and %llu",
+                    rc = COL_FAIL_INPUT(e, "%s:%s has rank %d, %llu values a row, or another type, where %s has rank %d and %llu",
                                   parts[q].path, path, srank, (unsigned long long)(srank == 2 ? sd[1] : 1), last->path, rank,
                                   (unsigned long long)w);
                 if (ss >= 0) H5Sclose(ss);
@@ -396,6 +396,7 @@ int col_h5_join(const char *const *paths, int np, const char *out, col_h5_join_i
         rc = col_h5i_open_read(paths[q], &parts[q].f, e) || load_part(&parts[q], e);
     }
     for (int q = 0; q + 1 < np && !rc; q++) rc = link_parts(&parts[q], &parts[q + 1], e);
+    if (rc && !e->status) e->status = 2; /* parts that cannot be read, or are not one run's: the user's input */
     if (!rc) {
         hid_t fcpl = H5Pcreate(H5P_FILE_CREATE);
         H5Pset_obj_track_times(fcpl, 0);

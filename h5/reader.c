@@ -138,7 +138,7 @@ static int reader_load(col_h5_reader *r, col_err *e)
     return 0;
 }
 
-int col_h5_reader_open(col_h5_reader **rp, const char *path, col_err *e)
+static int col_h5_reader_open_read(col_h5_reader **rp, const char *path, col_err *e)
 {
     *rp = NULL;
     col_h5_reader *r = calloc(1, sizeof *r);
@@ -185,14 +185,14 @@ static int read_cells(col_h5_reader *r, hsize_t o0, hsize_t n, void **b, col_err
     return 0;
 }
 
-int col_h5_reader_frame(col_h5_reader *r, long k, col_frame *fr, col_err *e)
+static int col_h5_reader_frame_read(col_h5_reader *r, long k, col_frame *fr, col_err *e)
 {
     memset(fr, 0, sizeof *fr);
     const size_t nt = r->nt;
-    if (nt == 0) return COL_FAIL(e, "%s: no complete frame", r->path);
+    if (nt == 0) return COL_FAIL_INPUT(e, "%s: no complete frame", r->path);
     const long kk = k < 0 ? (long)nt + k : k;
     if (kk < 0 || kk >= (long)nt)
-        return COL_FAIL(e, "%s: frame %ld does not exist (the run has %zu frames: 0..%zu, or -1 for the last)",
+        return COL_FAIL_INPUT(e, "%s: frame %ld does not exist (the run has %zu frames: 0..%zu, or -1 for the last)",
                         r->path, k, nt, nt - 1);
     const int64_t o0 = r->off[kk], o1 = r->off[kk + 1];
     if (o0 < 0 || o1 < o0 || (hsize_t)o1 > r->rows)
@@ -253,7 +253,7 @@ int col_h5_read_frame(const char *path, long k, col_frame *fr, col_err *e)
 
 
 
-int col_h5_read_scene(const char *path, char **source, char **overrides, col_err *e)
+static int col_h5_read_scene_read(const char *path, char **source, char **overrides, col_err *e)
 {
     *source = *overrides = NULL;
     hid_t f;
@@ -277,7 +277,7 @@ int col_h5_read_scene(const char *path, char **source, char **overrides, col_err
     return 0;
 }
 
-int col_h5_frames(const char *path, double **times, size_t *n, col_err *e)
+static int col_h5_frames_read(const char *path, double **times, size_t *n, col_err *e)
 {
     *times = NULL, *n = 0;
     hid_t f;
@@ -293,7 +293,7 @@ int col_h5_frames(const char *path, double **times, size_t *n, col_err *e)
     return rc ? col_err_push(e, __func__, __LINE__) : 0;
 }
 
-int col_h5_read_table(const char *path, const char *const *names, const size_t *widths, int k, unsigned optional,
+static int col_h5_read_table_read(const char *path, const char *const *names, const size_t *widths, int k, unsigned optional,
                       double **out, size_t *rows, col_err *e)
 {
     for (int q = 0; q < k; q++) out[q] = NULL;
@@ -304,7 +304,7 @@ int col_h5_read_table(const char *path, const char *const *names, const size_t *
     int rc = 0, first = -1;
     for (int q = 0; q < k && !rc; q++) {
         if (!col_h5i_exists(fo, names[q])) {
-            if (!(optional >> q & 1)) rc = COL_FAIL(e, "%s: no dataset %s (was it asked for in [output]?)", path, names[q]);
+            if (!(optional >> q & 1)) rc = COL_FAIL_INPUT(e, "%s: no dataset %s (was it asked for in [output]?)", path, names[q]);
             continue;
         }
         size_t n = 0, w = 0;
@@ -351,7 +351,7 @@ int col_h5_part_keep(const char *part, col_err *e)
     return 1;
 }
 
-int col_h5_read_offsets(const char *path, const char *name, size_t rows, double **off, size_t *n, col_err *e)
+static int col_h5_read_offsets_read(const char *path, const char *name, size_t rows, double **off, size_t *n, col_err *e)
 {
     const size_t w1[1] = {1};
     const char *const names[1] = {name};
@@ -368,20 +368,20 @@ int col_h5_read_offsets(const char *path, const char *name, size_t rows, double 
     return 0;
 }
 
-int col_h5_read_dataset(const char *path, const char *name, double **data, size_t *n, size_t *width, col_err *e)
+static int col_h5_read_dataset_read(const char *path, const char *name, double **data, size_t *n, size_t *width, col_err *e)
 {
     *data = NULL, *n = 0, *width = 1;
     hid_t f;
     COL_TRY(e, col_h5i_open_read(path, &f, e));
     const h5obj fo = {f, path, "/"};
     const int rc = !col_h5i_exists(fo, name)
-                       ? COL_FAIL(e, "%s: no dataset %s (was it asked for in [output]?)", path, name)
+                       ? COL_FAIL_INPUT(e, "%s: no dataset %s (was it asked for in [output]?)", path, name)
                        : col_h5i_read_all(fo, name, H5T_NATIVE_DOUBLE, sizeof(double), n, width, (void **)data, e);
     H5Fclose(f);
     return rc ? col_err_push(e, __func__, __LINE__) : 0;
 }
 
-int col_h5_read_status(const char *path, char *status, size_t n, col_err *e)
+static int col_h5_read_status_read(const char *path, char *status, size_t n, col_err *e)
 {
     if (n) *status = 0;
     hid_t f;
@@ -413,4 +413,63 @@ int col_h5_read_status(const char *path, char *status, size_t n, col_err *e)
     else snprintf(status, n, "%s", buf);
     free(buf);
     return rc ? col_err_push(e, __func__, __LINE__) : 0;
+}
+
+/* The readers' entry points: a file that cannot be read as a run is the user's input, exit status 2 (unless the
+ * cause set another) */
+int col_h5_reader_open(col_h5_reader **rp, const char *path, col_err *e)
+{
+    if (!col_h5_reader_open_read(rp, path, e)) return 0;
+    if (e && !e->status) e->status = 2;
+    return -1;
+}
+
+int col_h5_reader_frame(col_h5_reader *r, long k, col_frame *fr, col_err *e)
+{
+    if (!col_h5_reader_frame_read(r, k, fr, e)) return 0;
+    if (e && !e->status) e->status = 2;
+    return -1;
+}
+
+int col_h5_read_scene(const char *path, char **source, char **overrides, col_err *e)
+{
+    if (!col_h5_read_scene_read(path, source, overrides, e)) return 0;
+    if (e && !e->status) e->status = 2;
+    return -1;
+}
+
+int col_h5_frames(const char *path, double **times, size_t *n, col_err *e)
+{
+    if (!col_h5_frames_read(path, times, n, e)) return 0;
+    if (e && !e->status) e->status = 2;
+    return -1;
+}
+
+int col_h5_read_table(const char *path, const char *const *names, const size_t *widths, int k, unsigned optional,
+                      double **out, size_t *rows, col_err *e)
+{
+    if (!col_h5_read_table_read(path, names, widths, k, optional, out, rows, e)) return 0;
+    if (e && !e->status) e->status = 2;
+    return -1;
+}
+
+int col_h5_read_offsets(const char *path, const char *name, size_t rows, double **off, size_t *n, col_err *e)
+{
+    if (!col_h5_read_offsets_read(path, name, rows, off, n, e)) return 0;
+    if (e && !e->status) e->status = 2;
+    return -1;
+}
+
+int col_h5_read_dataset(const char *path, const char *name, double **data, size_t *n, size_t *width, col_err *e)
+{
+    if (!col_h5_read_dataset_read(path, name, data, n, width, e)) return 0;
+    if (e && !e->status) e->status = 2;
+    return -1;
+}
+
+int col_h5_read_status(const char *path, char *status, size_t n, col_err *e)
+{
+    if (!col_h5_read_status_read(path, status, n, e)) return 0;
+    if (e && !e->status) e->status = 2;
+    return -1;
 }

@@ -7,6 +7,7 @@
 
 #include "journal.h"
 
+#include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -375,13 +376,25 @@ int col_h5i_open_read(const char *path, hid_t *f, col_err *e)
                  : H5I_INVALID_HID;
         if (fapl >= 0) H5Pclose(fapl);
     } else {
+        /* a file that is not there, a folder or not HDF5 at all is the user's input: exit status 2 */
         struct stat st;
-        if (!stat(path, &st) && S_ISDIR(st.st_mode))
-            return COL_FAIL(e, "%s is a folder, not a run's .h5 file (a sweep's runs are in DIR/runs/*.h5)", path);
+        if (stat(path, &st)) return COL_FAIL_INPUT(e, "cannot open %s: %s", path, strerror(errno));
+        if (S_ISDIR(st.st_mode))
+            return COL_FAIL_INPUT(e, "%s is a folder, not a run's .h5 file (a sweep's runs are in DIR/runs/*.h5)", path);
         if (col_h5i_complete_flush(path, e) < 0) return col_err_push(e, __func__, __LINE__);
         *f = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT);
+#if H5_VERSION_GE(1, 12, 0)
+        if (*f < 0 && H5Fis_accessible(path, H5P_DEFAULT) == 0)
+#else
+        if (*f < 0 && H5Fis_hdf5(path) == 0)
+#endif
+            return COL_FAIL_INPUT(e, "%s is not an HDF5 file (colony's runs are the .h5 files colony run writes)", path);
     }
-    if (*f < 0) return col_h5i_fail(e, __func__, __LINE__, "H5Fopen", (h5obj){H5I_INVALID_HID, path, NULL}, NULL);
+    if (*f < 0) {
+        col_h5i_fail(e, __func__, __LINE__, "H5Fopen", (h5obj){H5I_INVALID_HID, path, NULL}, NULL);
+        e->status = 2; /* HDF5, but not one it can open: a damaged input */
+        return -1;
+    }
     return 0;
 }
 

@@ -209,7 +209,7 @@ int col_rings_spacing(const col_cells *c, col_rings *r, col_err *e)
         return COL_FAIL(e, "rings: %.3g annuli for %zu cells (R = %g a): the frame's positions are not a colony's",
                         (r1 - r0) / h, c->n, R);
     const size_t nb = r1 > r0 + 8 * h ? (size_t)((r1 - r0) / h) : 0;
-    if (nb == 0) return COL_FAIL(e, "colony too small (R = %.3g a)", R);
+    if (nb == 0) return COL_FAIL_INPUT(e, "colony too small (R = %.3g a)", R);
     double *sum = calloc(nb + 1, sizeof *sum), *cnt = calloc(nb + 1, sizeof *cnt);
     if (!sum || !cnt) {
         free(sum), free(cnt);

@@ -17,6 +17,18 @@ int col_err_set(col_err *e, const char *func, int line, const char *fmt, ...)
     return -1;
 }
 
+int col_err_set_input(col_err *e, const char *func, int line, const char *fmt, ...)
+{
+    if (!e) return -1;
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(e->msg, sizeof e->msg, fmt, ap);
+    va_end(ap);
+    snprintf(e->where, sizeof e->where, "%s:%d", func, line);
+    e->status = 2;
+    return -1;
+}
+
 int col_err_push(col_err *e, const char *func, int line)
 {
     if (!e) return -1;
@@ -28,10 +40,16 @@ int col_err_push(col_err *e, const char *func, int line)
     return -1;
 }
 
+static int print_chain; /* col_err_debug: the developer's call chain after every message */
+
+void col_err_debug(int on) { print_chain = on; }
+
 void col_err_print(const col_err *e, const char *prefix)
 {
     /* a failure that set no message is colony's bug: say so, with where it was, rather than print nothing */
-    fprintf(stderr, "%s: error: %s [%s]\n", prefix,
-            e->msg[0] ? e->msg : "failed without saying why (a bug of colony's: please report the command and this line)",
-            e->where);
+    if (!e->msg[0])
+        fprintf(stderr, "%s: error: failed without saying why (a bug of colony's: please report the command and this "
+                        "line) [%s]\n", prefix, e->where);
+    else if (print_chain) fprintf(stderr, "%s: error: %s [%s]\n", prefix, e->msg, e->where);
+    else fprintf(stderr, "%s: error: %s\n", prefix, e->msg);
 }

@@ -7,7 +7,7 @@ foreach(t test_core test_physics test_h5_roundtrip test_render test_theory test_
   endif()
 endforeach()
 
-foreach(t test_scene_errors test_h5_kill test_run_cli test_movie test_analyze test_rings test_scene_doc test_cli test_auto test_dispersion test_restart test_join test_nothing_lost test_bad_files test_sweep test_sweep_mpi test_export test_xdmf test_gl_backends test_sleep)
+foreach(t test_scene_errors test_h5_kill test_run_cli test_movie test_analyze test_rings test_scene_doc test_cli test_auto test_dispersion test_restart test_join test_nothing_lost test_bad_files test_sweep test_sweep_mpi test_export test_xdmf test_gl_backends test_sleep test_exit_codes)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${t}.sh)
     add_test(NAME ${t} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${t}.sh $<TARGET_FILE:colony> ${CMAKE_CURRENT_BINARY_DIR}/${t}.tmp)
   endif()

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Hostile run files, one of each class: every reader (render, movie, analyze, run --restart, join) refuses
-# them with exit 1 and a message naming the file, the dataset or attribute and what was expected; none
+# them with exit 2 (bad input, as every command) and a message naming the file, the dataset or attribute and what was expected; none
 # crashes (a crash exits with 128 + the signal). The files are a small valid run changed with h5py.
 #   usage: tests/test_bad_files.sh path/to/colony [WORKDIR]
 source "$(dirname "$0")/lib.sh"
@@ -53,40 +53,40 @@ expect() {
   local st=$?
   check "$name: exit $st, '$(head -c 240 "$tmp/err" | tr '\n' ' ')'" "[ $st -eq $want ] && grep -q -E '$pat' '$tmp/err'"
 }
-expect "negative radius, render" 1 'radius -1.*expected' "$colony" render "$tmp/negative_radius.h5" -o "$tmp/x.png"
-expect "NaN position, movie" 1 'position \(nan.*expected a finite' "$colony" movie "$tmp/nan_position.h5" -o "$tmp/x.mp4"
-expect "decreasing offsets, render" 1 'frames/offset.*never decrease' "$colony" render "$tmp/decreasing_offsets.h5" --frame 2 -o "$tmp/x.png"
-expect "offsets past the cells, render" 1 'frames/offset.*past the [0-9]* rows' "$colony" render "$tmp/offsets_past_end.h5" -o "$tmp/x.png"
-expect "positions of rank 3, render" 1 'cells/position has rank 3 .*expected rank 2' "$colony" render "$tmp/rank3_positions.h5" -o "$tmp/x.png"
-expect "an array where a number belongs, restart" 1 'attribute n holds 5 values, expected one number' "$colony" run --restart "$tmp/array_attribute.h5" --frame 0 -o "$tmp/x.h5" -q
-expect "a string where a number belongs, render" 1 'attribute theta1 has another type, expected one number' "$colony" render "$tmp/string_attribute.h5" -o "$tmp/x.png"
-expect "a short series, analyze front" 1 'series/R has 3 rows.*must agree' "$colony" analyze "$tmp/short_series.h5" front
-expect "division positions of one column, analyze rings" 1 'divisions/position has 1 values a row, expected 2' "$colony" analyze "$tmp/division_positions.h5" rings
-expect "profile offsets past the bins, analyze profiles" 1 'profiles/offset\[1\].*offsets must' "$colony" analyze "$tmp/profile_offsets.h5" profiles
+expect "negative radius, render" 2 'radius -1.*expected' "$colony" render "$tmp/negative_radius.h5" -o "$tmp/x.png"
+expect "NaN position, movie" 2 'position \(nan.*expected a finite' "$colony" movie "$tmp/nan_position.h5" -o "$tmp/x.mp4"
+expect "decreasing offsets, render" 2 'frames/offset.*never decrease' "$colony" render "$tmp/decreasing_offsets.h5" --frame 2 -o "$tmp/x.png"
+expect "offsets past the cells, render" 2 'frames/offset.*past the [0-9]* rows' "$colony" render "$tmp/offsets_past_end.h5" -o "$tmp/x.png"
+expect "positions of rank 3, render" 2 'cells/position has rank 3 .*expected rank 2' "$colony" render "$tmp/rank3_positions.h5" -o "$tmp/x.png"
+expect "an array where a number belongs, restart" 2 'attribute n holds 5 values, expected one number' "$colony" run --restart "$tmp/array_attribute.h5" --frame 0 -o "$tmp/x.h5" -q
+expect "a string where a number belongs, render" 2 'attribute theta1 has another type, expected one number' "$colony" render "$tmp/string_attribute.h5" -o "$tmp/x.png"
+expect "a short series, analyze front" 2 'series/R has 3 rows.*must agree' "$colony" analyze "$tmp/short_series.h5" front
+expect "division positions of one column, analyze rings" 2 'divisions/position has 1 values a row, expected 2' "$colony" analyze "$tmp/division_positions.h5" rings
+expect "profile offsets past the bins, analyze profiles" 2 'profiles/offset\[1\].*offsets must' "$colony" analyze "$tmp/profile_offsets.h5" profiles
 mkdir -p "$tmp/afolder"
-expect "a folder for a run, analyze front" 1 'afolder/? is a folder, not a run' "$colony" analyze "$tmp/afolder/" front
-expect "duplicate ids, restart" 1 'cell id [0-9]+ twice' "$colony" run --restart "$tmp/duplicate_ids.h5" -o "$tmp/x.h5" -q
-expect "dt < 0, restart" 1 'dt = -1.*expected' "$colony" run --restart "$tmp/checkpoint_dt.h5" -o "$tmp/x.h5" -q
-expect "no active cell, restart" 1 'no active cell' "$colony" run --restart "$tmp/no_active.h5" -o "$tmp/x.h5" -q
-expect "restart columns that lack a scalar, restart --frame 0" 1 "restart/scalars.*(no column|values a row)" "$colony" run --restart "$tmp/restart_columns.h5" --frame 0 -o "$tmp/x.h5" -q
+expect "a folder for a run, analyze front" 2 'afolder/? is a folder, not a run' "$colony" analyze "$tmp/afolder/" front
+expect "duplicate ids, restart" 2 'cell id [0-9]+ twice' "$colony" run --restart "$tmp/duplicate_ids.h5" -o "$tmp/x.h5" -q
+expect "dt < 0, restart" 2 'dt = -1.*expected' "$colony" run --restart "$tmp/checkpoint_dt.h5" -o "$tmp/x.h5" -q
+expect "no active cell, restart" 2 'no active cell' "$colony" run --restart "$tmp/no_active.h5" -o "$tmp/x.h5" -q
+expect "restart columns that lack a scalar, restart --frame 0" 2 "restart/scalars.*(no column|values a row)" "$colony" run --restart "$tmp/restart_columns.h5" --frame 0 -o "$tmp/x.h5" -q
 "$colony" join "$tmp/good.h5" -o "$tmp/j.h5" 2>/dev/null
 check "a single good part joins" "[ -s '$tmp/j.h5' ]"
 rm -f "$tmp/j.h5"
 "$colony" run --restart "$tmp/good.h5" --frame 2 -o "$tmp/b.h5" -q 2>/dev/null
-expect "a part whose positions have rank 3, join" 1 'cells/position.*rank' "$colony" join "$tmp/rank3_positions.h5" "$tmp/b.h5" -o "$tmp/j.h5"
-expect "a NaN frame time, render of another frame" 1 'frames/time\[2\] = nan.*finite' "$colony" render "$tmp/nan_frame_time.h5" --frame 0 -o "$tmp/x.png"
-expect "frame times that decrease, export" 1 'frames/time\[3\].*never decrease' "$colony" export "$tmp/decreasing_frame_times.h5" --format extxyz -o "$tmp/x.xyz"
-expect "a NaN series time, analyze front" 1 'series/time\[1\] = nan' "$colony" analyze "$tmp/nan_series_time.h5" front
-expect "offsets that decrease, render of another frame" 1 'frames/offset\[[0-9]+\].*never decrease' "$colony" render "$tmp/decreasing_offsets.h5" --frame 0 -o "$tmp/x.png"
+expect "a part whose positions have rank 3, join" 2 'cells/position.*rank' "$colony" join "$tmp/rank3_positions.h5" "$tmp/b.h5" -o "$tmp/j.h5"
+expect "a NaN frame time, render of another frame" 2 'frames/time\[2\] = nan.*finite' "$colony" render "$tmp/nan_frame_time.h5" --frame 0 -o "$tmp/x.png"
+expect "frame times that decrease, export" 2 'frames/time\[3\].*never decrease' "$colony" export "$tmp/decreasing_frame_times.h5" --format extxyz -o "$tmp/x.xyz"
+expect "a NaN series time, analyze front" 2 'series/time\[1\] = nan' "$colony" analyze "$tmp/nan_series_time.h5" front
+expect "offsets that decrease, render of another frame" 2 'frames/offset\[[0-9]+\].*never decrease' "$colony" render "$tmp/decreasing_offsets.h5" --frame 0 -o "$tmp/x.png"
 # the index every reader uses, checked once in h5/ (the XDMF export and the LAMMPS dump read it there too)
-expect "a NaN frame time, export as XDMF" 1 'frames/time\[2\] = nan.*finite' "$colony" export "$tmp/nan_frame_time.h5" --format xdmf -o "$tmp/x.xmf"
-expect "offsets past the cells, export as XDMF" 1 'frames/offset.*past' "$colony" export "$tmp/offsets_past_end.h5" --format xdmf -o "$tmp/x.xmf"
-expect "a NaN frame step, LAMMPS dump" 1 'frames/step\[1\] = nan.*whole numbers' "$colony" export "$tmp/nan_frame_step.h5" --format lammps-dump -o "$tmp/x.dump"
-expect "frame steps of rank 2, render" 1 'frames/step has [0-9]+ rows of 2 values' "$colony" render "$tmp/rank2_frame_step.h5" -o "$tmp/x.png"
-expect "profile offsets of rank 2, analyze profiles" 1 'profiles/offset.*values a row' "$colony" analyze "$tmp/short_profile_offsets.h5" profiles
-expect "frame offsets of rank 5, render" 1 'frames/offset has rank 5, expected 1 or 2' "$colony" render "$tmp/rank5_frame_offset.h5" -o "$tmp/x.png"
-expect "frame offsets of rank 5, join" 1 'frames/offset.*rank 5' "$colony" join "$tmp/rank5_frame_offset.h5" "$tmp/b.h5" -o "$tmp/j.h5"
-expect "frame offsets of rank 5, export as XDMF" 1 'frames/offset has rank 5' "$colony" export "$tmp/rank5_frame_offset.h5" --format xdmf -o "$tmp/x.xmf"
-expect "cell types of rank 4, join" 1 'cells/type.*rank 4' "$colony" join "$tmp/rank4_cells_type.h5" "$tmp/b.h5" -o "$tmp/j.h5"
+expect "a NaN frame time, export as XDMF" 2 'frames/time\[2\] = nan.*finite' "$colony" export "$tmp/nan_frame_time.h5" --format xdmf -o "$tmp/x.xmf"
+expect "offsets past the cells, export as XDMF" 2 'frames/offset.*past' "$colony" export "$tmp/offsets_past_end.h5" --format xdmf -o "$tmp/x.xmf"
+expect "a NaN frame step, LAMMPS dump" 2 'frames/step\[1\] = nan.*whole numbers' "$colony" export "$tmp/nan_frame_step.h5" --format lammps-dump -o "$tmp/x.dump"
+expect "frame steps of rank 2, render" 2 'frames/step has [0-9]+ rows of 2 values' "$colony" render "$tmp/rank2_frame_step.h5" -o "$tmp/x.png"
+expect "profile offsets of rank 2, analyze profiles" 2 'profiles/offset.*values a row' "$colony" analyze "$tmp/short_profile_offsets.h5" profiles
+expect "frame offsets of rank 5, render" 2 'frames/offset has rank 5, expected 1 or 2' "$colony" render "$tmp/rank5_frame_offset.h5" -o "$tmp/x.png"
+expect "frame offsets of rank 5, join" 2 'frames/offset.*rank 5' "$colony" join "$tmp/rank5_frame_offset.h5" "$tmp/b.h5" -o "$tmp/j.h5"
+expect "frame offsets of rank 5, export as XDMF" 2 'frames/offset has rank 5' "$colony" export "$tmp/rank5_frame_offset.h5" --format xdmf -o "$tmp/x.xmf"
+expect "cell types of rank 4, join" 2 'cells/type.*rank 4' "$colony" join "$tmp/rank4_cells_type.h5" "$tmp/b.h5" -o "$tmp/j.h5"
 check "no output was left by any of them" "[ ! -e '$tmp/x.png' ] && [ ! -e '$tmp/x.mp4' ] && [ ! -e '$tmp/x.h5' ] && [ ! -e '$tmp/j.h5' ] && [ ! -e '$tmp/x.xmf' ] && [ ! -e '$tmp/x.dump' ] && [ -z \"\$(ls '$tmp' | grep part)\" ]"
 finish

@@ -88,12 +88,12 @@ check "a finished run joined with its restart from frame $k is the run again ($m
 cp "$tmp/joined.h5" "$tmp/keep.h5"
 "$colony" join "$tmp/p1.h5" "$tmp/other.h5" -o "$tmp/joined.h5" --force 2>"$tmp/bad.err"
 st=$?
-check "parts of different runs: exit 1 naming why ($(head -c 160 "$tmp/bad.err"))" \
-  "[ $st -eq 1 ] && grep -q 'not a continuation' '$tmp/bad.err'"
+check "parts of different runs: exit 2 (bad input) naming why ($(head -c 160 "$tmp/bad.err"))" \
+  "[ $st -eq 2 ] && grep -q 'not a continuation' '$tmp/bad.err'"
 check "... and the earlier output is left as it was, no .part behind" \
   "cmp -s '$tmp/joined.h5' '$tmp/keep.h5' && [ ! -e '$tmp/joined.h5.part' ]"
 "$colony" join "$tmp/p2.h5" "$tmp/p1.h5" -o "$tmp/rev.h5" 2>/dev/null
-check "parts out of order: exit 1, no output" "[ $? -eq 1 ] && [ ! -e '$tmp/rev.h5' ]"
+check "parts out of order: exit 2 (bad input), no output" "[ $? -eq 2 ] && [ ! -e '$tmp/rev.h5' ]"
 "$colony" join "$tmp/p1.h5" "$tmp/p2.h5" -o "$tmp/p2.h5" 2>/dev/null
 check "-o naming a part: exit 2, the part intact" "[ $? -eq 2 ] && h5dump -H '$tmp/p2.h5' >/dev/null 2>&1"
 ln -sf "$tmp/p1.h5" "$tmp/link.h5"

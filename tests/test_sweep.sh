@@ -88,7 +88,7 @@ check "whole-sweep progress on stderr" "grep -q 'of 8 done' ref.log"
 md5sum ref/runs/*.h5 >sums
 "$colony" sweep g.sweep -o ref 2>rerun.log; st=$?
 check "a rerun: exit 0, nothing run, files untouched ($(head -1 rerun.log | cut -c1-80))" \
-  "[ $st -eq 0 ] && grep -q '8 done, 0 to run' rerun.log && md5sum -c --quiet sums"
+  "[ $st -eq 0 ] && grep -q '8 done, 0 to start' rerun.log && md5sum -c --quiet sums"
 # --dry-run writes nothing
 "$colony" sweep g.sweep -o dry --dry-run >dry.out 2>&1
 check "--dry-run lists 8 runs, longest predicted first, and writes nothing" \
@@ -101,7 +101,7 @@ rm 'grow/runs/theta2=0.1_theta1=1e-2_seed=1.h5'
 md5sum grow/runs/*.h5 >sums3
 "$colony" sweep g3.sweep -o grow 2>grow.log; st=$?
 check "a new value: its 4 runs and the missing one run, nothing else ($(head -1 grow.log | cut -c1-90))" \
-  "[ $st -eq 0 ] && grep -q '12 runs of g3.sweep: 7 done, 5 to run' grow.log && md5sum -c --quiet sums3 && [ \$(ls grow/runs/*.h5 | wc -l) -eq 12 ]"
+  "[ $st -eq 0 ] && grep -q '12 runs of g3.sweep: 7 done, 5 to start' grow.log && md5sum -c --quiet sums3 && [ \$(ls grow/runs/*.h5 | wc -l) -eq 12 ]"
 check "... the redone run is the same as before" "$py $here/tests/h5compare.py 'ref/runs/theta2=0.1_theta1=1e-2_seed=1.h5' 'grow/runs/theta2=0.1_theta1=1e-2_seed=1.h5'"
 
 # a failed run: recorded; not rerun without --retry-failed
@@ -118,9 +118,9 @@ EOF
 check "a failing run: sweep exit 1, row failed with colony run's exit 2 and the reason" \
   "[ $st -eq 1 ] && [ '$(col fail runs/dt=0.5.h5 status)' = failed ] && [ '$(col fail runs/dt=0.5.h5 exit)' = 2 ] && grep -q 'stability bound' fail/manifest.csv && [ '$(col fail runs/dt=1e-3.h5 status)' = done ]"
 "$colony" sweep f.sweep -o fail 2>fail2.log
-check "... a rerun leaves it failed and runs nothing" "grep -q '1 done, 0 to run' fail2.log && [ '$(col fail runs/dt=0.5.h5 status)' = failed ]"
+check "... a rerun leaves it failed and runs nothing" "grep -q '1 done, 1 failed left as they are (--retry-failed runs them again), 0 to start' fail2.log && [ '$(col fail runs/dt=0.5.h5 status)' = failed ]"
 "$colony" sweep f.sweep -o fail --retry-failed 2>fail3.log
-check "... --retry-failed runs it again" "grep -q '1 done, 1 to run' fail3.log"
+check "... --retry-failed runs it again" "grep -q '1 done, retrying 1 failed, 0 to start' fail3.log"
 
 # a plan of any size in n log n: 1e5 runs (one list of 1e5 seeds, 10 a line) planned with --dry-run. Measured
 # 1.6 s (2 cores, 2026-12-24); its quadratic checks took 50 s before. The bound, 20 s, sits between the two
@@ -199,10 +199,13 @@ kill -INT $pid
 wait $pid; st=$?
 nint=$(grep -c ',interrupted,130,' int/manifest.csv)
 check "SIGINT: exit 130, $nint runs recorded interrupted with exit 130" "[ $st -eq 130 ] && [ $nint -ge 1 ]"
-"$colony" sweep long.sweep -o int 2>/dev/null; st=$?
+ndone=$(grep -c ',done,' int/manifest.csv)
+"$colony" sweep long.sweep -o int 2>int.log; st=$?
 same=0
 for f in full/runs/*.h5; do $py "$here/tests/h5compare.py" "$f" "int/runs/$(basename "$f")" >/dev/null && same=$((same + 1)); done
 check "... the rerun completes them: exit 0, the files equal the uninterrupted sweep's ($same of 8)" "[ $st -eq 0 ] && [ $same -eq 8 ]"
+check "... and says which it continues: '$(head -1 int.log)'" \
+  "head -1 int.log | grep -q ': $ndone done, continuing $nint (interrupted: each from its last frame), $((8 - ndone - nint)) to start'"
 
 # killed twice: once in its first part and once while being continued; then completed
 one_run_sweep() { # FILE [SET LINES...]: a sweep of one run of s.ini at Theta2 = 1 to t = 10

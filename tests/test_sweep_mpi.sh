@@ -33,7 +33,7 @@ check "mpirun -np 3: exit 0, 6 files byte for byte the local sweep's ($same of 6
 check "... rank 0 handed them to 2 ranks, and the manifest has 6 done rows" \
   "grep -q 'on 2 MPI ranks' mpi.log && [ \$(grep -c ',done,0,' mpi/manifest.csv) -eq 6 ]"
 mpi m.sweep -o mpi --threads 1 2>again.log; st=$?
-check "a second MPI sweep redoes nothing" "[ $st -eq 0 ] && grep -q '6 done, 0 to run' again.log"
+check "a second MPI sweep redoes nothing" "[ $st -eq 0 ] && grep -q '6 done, 0 to start' again.log"
 
 # stopped under MPI, completed by the next MPI sweep
 sed 's/^run.t_end = 6/run.t_end = 9/' m.sweep >l.sweep

@@ -35,6 +35,25 @@ int colony_sweep_needs_run(const colony_sweep *sw, int j, int retry)
     return s == COLONY_JOB_PENDING || s == COLONY_JOB_INTERRUPTED || (s == COLONY_JOB_FAILED && retry);
 }
 
+void colony_sweep_plan_text(const colony_sweep *sw, int retry, char *buf, size_t n)
+{
+    int done = 0, cont = 0, fresh = 0, retried = 0, failed = 0;
+    for (int j = 0; j < sw->njobs; j++) {
+        const colony_job_status st = sw->jobs[j].r.status;
+        const int run = colony_sweep_needs_run(sw, j, retry);
+        done += st == COLONY_JOB_DONE, cont += run && st == COLONY_JOB_INTERRUPTED, fresh += run && st == COLONY_JOB_PENDING;
+        retried += run && st == COLONY_JOB_FAILED, failed += !run && st == COLONY_JOB_FAILED;
+    }
+    size_t k = 0;
+#define PUT(...) (k += (size_t)snprintf(buf + (k < n ? k : n), k < n ? n - k : 0, __VA_ARGS__))
+    PUT("%d done", done);
+    if (cont) PUT(", continuing %d (interrupted: each from its last frame)", cont);
+    if (retried) PUT(", retrying %d failed", retried);
+    if (failed) PUT(", %d failed left as they are (--retry-failed runs them again)", failed);
+    PUT(", %d to start", fresh);
+#undef PUT
+}
+
 volatile int colony_sweep_stop;
 static void on_signal(int sig)
 {

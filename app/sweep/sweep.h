@@ -84,6 +84,9 @@ void colony_sweep_progress(const colony_sweep *sw, double elapsed, int jobs_at_o
  * SIGTERM are caught; the sweep's exit status from its runs' states (README, "Sweeps"). */
 double colony_sweep_now(void);
 int colony_sweep_needs_run(const colony_sweep *sw, int j, int retry);
+/* What a start of the sweep does, for its first line: "3 done, continuing 2 (interrupted: ...), 4 to start" (the
+ * runs done stay, the interrupted go on from their last frame, failed ones are retried with retry) into buf. */
+void colony_sweep_plan_text(const colony_sweep *sw, int retry, char *buf, size_t n);
 extern volatile int colony_sweep_stop;
 void colony_sweep_catch_signals(void);
 int colony_sweep_exit_status(const colony_sweep *sw);

@@ -327,10 +327,10 @@ int colony_cmd_sweep(int argc, char **argv)
         colony_sweep_free(&sw);
         return 2;
     }
-    int todo = 0, done = 0;
-    for (int j = 0; j < sw.njobs; j++) todo += colony_sweep_needs_run(&sw, j, retry), done += sw.jobs[j].r.status == COLONY_JOB_DONE;
-    fprintf(stderr, "colony sweep: %d runs of %s: %d done, %d to run, %d at once with %d thread%s each\n", sw.njobs, file,
-            done, todo, jobs, threads, threads > 1 ? "s" : "");
+    char what[256];
+    colony_sweep_plan_text(&sw, retry, what, sizeof what);
+    fprintf(stderr, "colony sweep: %d runs of %s: %s, %d at once with %d thread%s each\n", sw.njobs, file, what, jobs,
+            threads, threads > 1 ? "s" : "");
     colony_sweep_catch_signals();
     signal(SIGCHLD, SIG_DFL); /* an ignored SIGCHLD (inherited) would reap the runs before the sweep can */
     const int mrc = local_sweep(&sw, dir, order, jobs, threads, retry, every);

@@ -128,13 +128,11 @@ int colony_sweep_mpi(colony_sweep *sw, const char *dir, int retry, int threads, 
             double sec = 0;
             col_err e = {0};
             if (col_measure_eval_seconds(&sec, &e)) sec = 0;
-            int todo = 0, done = 0;
-            for (int j = 0; j < sw->njobs; j++) {
-                sw->jobs[j].predicted_s = sw->jobs[j].work * sec;
-                todo += colony_sweep_needs_run(sw, j, retry), done += sw->jobs[j].r.status == COLONY_JOB_DONE;
-            }
-            fprintf(stderr, "colony sweep: %d runs of %s: %d done, %d to run on %d MPI rank%s (rank 0 hands them out) "
-                            "with %d thread%s each\n", sw->njobs, sw->path, done, todo, size > 1 ? size - 1 : 1,
+            for (int j = 0; j < sw->njobs; j++) sw->jobs[j].predicted_s = sw->jobs[j].work * sec;
+            char what[256];
+            colony_sweep_plan_text(sw, retry, what, sizeof what);
+            fprintf(stderr, "colony sweep: %d runs of %s: %s, on %d MPI rank%s (rank 0 hands them out) "
+                            "with %d thread%s each\n", sw->njobs, sw->path, what, size > 1 ? size - 1 : 1,
                     size > 2 ? "s" : "", threads, threads > 1 ? "s" : "");
         }
         free(lockp);
