@@ -134,6 +134,25 @@ static int analyze_sizes(const char *run, double chi, col_err *e)
     return 0;
 }
 
+void colony_slab_warning(const char *run)
+{
+    col_err e = {0};
+    col_frame fr;
+    if (col_h5_read_frame(run, -1, &fr, &e)) return; /* the command's own reading says what is wrong */
+    const col_cells cells = col_cells_of_frame(&fr);
+    col_fingers f;
+    if (fr.channel && col_fingers_analyze(&cells, &f, &e) == 0) {
+        const double q = f.passive ? (double)f.infiltrated / f.passive : 0;
+        if (q > COLONY_SLAB_PASSED)
+            fprintf(stderr, "colony: warning: %s: at its last frame (t = %.4g) the front has passed its slab: %.0f %% of the passive "
+                            "particles are behind it (colony analyze %s fingers --json: infiltrated_fraction), so the "
+                            "theory's slab ahead of a flat front no longer describes the run\n",
+                    run, fr.t, 100 * q, run);
+        col_fingers_free(&f);
+    }
+    col_frame_free(&fr);
+}
+
 static int analyze_fingers(const char *run, long frame, double chi, int json, col_err *e)
 {
     col_frame fr;
@@ -333,6 +352,7 @@ int colony_cmd_analyze(int argc, char **argv)
     }
     if (model.medium && !channel)
         fprintf(stderr, "# this free colony has a passive medium: the theory columns are left empty (no closed form here)\n");
+    if (model.medium && channel && (!strcmp(what, "front") || !strcmp(what, "growth"))) colony_slab_warning(run);
     int rc = 1;
     double *tsa[3] = {NULL}, *t = NULL, *S = NULL, *A = NULL;
     size_t n = 0;
@@ -357,11 +377,14 @@ int colony_cmd_analyze(int argc, char **argv)
             }
             if (json)
                 colony_json_printf("{\"what\": \"front\", \"geometry\": \"%s\", \"chi\": %.10g, \"u0\": %.10g, \"t_final\": %.10g, "
-                       "\"size_final\": %.10g, \"late_speed\": %.10g, \"late_speed_theory\": %.10g, \"late_from_size\": %.10g, "
+                       "\"size_final\": %.10g, \"speed_final\": %.10g, \"speed_theory_final\": %.10g, \"late_speed\": %.10g, "
+                       "\"late_speed_theory\": %.10g, \"late_from_size\": %.10g, "
                        "\"units\": {\"chi\": \"a\", \"u0\": \"a/t*\", \"t_final\": \"t*\", \"size_final\": \"chi\", "
+                       "\"speed_final\": \"u0\", \"speed_theory_final\": \"u0\", "
                        "\"late_speed\": \"u0\", \"late_speed_theory\": \"u0\", \"late_from_size\": \"chi\"}}\n",
-                       channel ? "channel" : "free", chi, u0, n ? t[n - 1] : 0.0, n ? f.size[n - 1] : 0.0, f.late_speed,
-                       f.late_speed_theory, f.late_from_size);
+                       channel ? "channel" : "free", chi, u0, n ? t[n - 1] : 0.0, n ? f.size[n - 1] : 0.0,
+                       n ? f.speed[n - 1] : NAN, n ? f.speed_theory[n - 1] : NAN, f.late_speed, f.late_speed_theory,
+                       f.late_from_size);
             else
                 fprintf(stderr, "# late speed (size >= %.3g chi): %.4f u0, theory %.4f u0\n", f.late_from_size, f.late_speed,
                         f.late_speed_theory);
@@ -372,14 +395,20 @@ int colony_cmd_analyze(int argc, char **argv)
                 col_err_print(&e, "colony");
                 goto done;
             }
-            if (!json) {
+            if (!json && channel) {
                 printf("t[t*],A[a^2],dAdt[a^2/t*],g[nu/a],g_theory[nu/a]\n");
                 for (size_t k = 0; k < n; k++) printf("%.10g,%.10g,%.10g,%.10g,%.10g\n", t[k], A[k], g.dAdt[k], g.g[k], g.g_theory[k]);
+            } else if (!json) { /* g = dA/dt / (w chi) is a channel's: a free colony has no width */
+                printf("t[t*],A[a^2],dAdt[a^2/t*]\n");
+                for (size_t k = 0; k < n; k++) printf("%.10g,%.10g,%.10g\n", t[k], A[k], g.dAdt[k]);
             }
             if (json)
-                colony_json_printf("{\"what\": \"growth\", \"geometry\": \"%s\", \"A_final\": %.10g, \"g_late\": %.10g, \"g_late_theory\": %.10g, "
-                       "\"units\": {\"A_final\": \"a^2\", \"g_late\": \"nu/a\", \"g_late_theory\": \"nu/a\"}}\n",
-                       channel ? "channel" : "free", n ? A[n - 1] : 0.0, g.g_late, g.g_late_theory);
+                colony_json_printf("{\"what\": \"growth\", \"geometry\": \"%s\", \"A_final\": %.10g, \"g_final\": %.10g, "
+                       "\"g_theory_final\": %.10g, \"g_late\": %.10g, \"g_late_theory\": %.10g, "
+                       "\"units\": {\"A_final\": \"a^2\", \"g_final\": \"nu/a\", \"g_theory_final\": \"nu/a\", "
+                       "\"g_late\": \"nu/a\", \"g_late_theory\": \"nu/a\"}}\n",
+                       channel ? "channel" : "free", n ? A[n - 1] : 0.0, n && channel ? g.g[n - 1] : NAN,
+                       n && channel ? g.g_theory[n - 1] : NAN, g.g_late, g.g_late_theory);
             col_growth_free(&g);
         }
         rc = 0;

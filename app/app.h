@@ -18,6 +18,11 @@ col_reporter colony_terminal_reporter(colony_terminal *t);
 /* Print e ("PREFIX: error: ...") and return the command's exit status for it: e->status when set (2, bad input),
  * else 1 (a failure while running). */
 int colony_fail(const col_err *e, const char *prefix);
+/* A channel run with a passive slab whose front has passed it (more than COLONY_SLAB_PASSED of the passive particles
+ * behind the front in its last frame, colony analyze fingers' infiltrated fraction): a warning on stderr that the
+ * theory's slab ahead of a flat front (Eq. (11) with q_I, Eq. (12)) no longer describes it. Silent otherwise. */
+void colony_slab_warning(const char *run);
+#define COLONY_SLAB_PASSED 0.5 /* most of the slab behind the front: it no longer holds the front back as one layer */
 /* The threads a command uses: threads (--threads) when > 0, else OMP_NUM_THREADS (OpenMP reads it), else
  * SLURM_CPUS_PER_TASK (a Slurm job's allocation), else every core. Sets OpenMP's count and returns it; *from
  * names the user's explicit choice ("--threads", "OMP_NUM_THREADS"), NULL when the count is a most (the cores

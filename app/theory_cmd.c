@@ -36,11 +36,15 @@ static void usage(FILE *f)
             "\n"
             "  --json         the headline numbers as one JSON object (final size and speed, sigma_max and its\n"
             "                 wavelength, ...; a \"units\" member names each one's unit) instead of the CSV\n"
-            "  --from RUN.h5  front, channel, growth: the run's Theta1, geometry and medium (from its scene), started at\n"
-            "                 its size at --t0 (default its first series sample) and printed on its clock to its last\n"
-            "                 sample (or --t-end), so that the curves overlay colony analyze RUN front without a shift\n"
+            "  --from RUN.h5  front, channel, growth: the run's Theta1, geometry and medium (from its scene); the theory\n"
+            "                 takes the run's size and time at one of its series samples (by default the first at\n"
+            "                 1 chi or more, where the continuum applies: below it the colony is a few cells that grow\n"
+            "                 freely) and runs from there, backward and forward, over the run's whole span on its\n"
+            "                 clock (to --t-end if given): it overlays colony analyze RUN front without a shift.\n"
+            "                 A channel whose front has passed its slab is warned about (the slab no longer ahead).\n"
             "                 dispersion: a channel run's Theta1, beta, Lambda and its width as the band's top\n"
-            "  --t0 T         with --from: the run's time to start the theory at (its nearest series sample)\n"
+            "  --from-size X  with --from: match at the run's first sample of size >= X chi instead\n"
+            "  --t0 T         with --from: match at the run's sample nearest time T instead\n"
             "\n"
             "options (defaults from --scene or --from where they have them):\n"
             "  --theta1 X     Theta1 (default 1e-2): sets chi for the defaults given in a\n"
@@ -99,7 +103,7 @@ int colony_cmd_theory(int argc, char **argv)
 {
     const char *what = NULL, *from = NULL;
     double theta1 = 1e-2, beta = 0.75, Lambda = 5, kappa = NAN, R0 = NAN, L0 = NAN, Rs = 8, t_end = NAN, t0 = NAN;
-    double lmin = NAN, lmax = NAN, width = 250, yI = 4;
+    double lmin = NAN, lmax = NAN, width = 250, yI = 4, from_size = NAN, t_start = NAN;
     int channel = 0, medium = 0, n = 200, json = 0, scene_medium = -1; /* -1: no scene */
     const char *medium_opt = NULL; /* the first of --beta, --Lambda, --kappa given */
     const char *model_opt = NULL;  /* the first of --theta1, --R0, --L0, --channel, --scene given: --from sets them */
@@ -125,6 +129,8 @@ int colony_cmd_theory(int argc, char **argv)
             colony_opt_num(&o, dst, COLONY_POSITIVE);
         } else if (colony_opt(&o, "--t0", NULL)) {
             colony_opt_num(&o, &t0, COLONY_NONNEG);
+        } else if (colony_opt(&o, "--from-size", NULL)) {
+            colony_opt_num(&o, &from_size, COLONY_POSITIVE);
         } else if (colony_opt(&o, "--help", "-h")) {
             usage(stdout);
             return 0;
@@ -219,16 +225,30 @@ int colony_cmd_theory(int argc, char **argv)
         theta1 = rm.theta1, width = rm.channel ? rm.width : width, channel = rm.channel;
         scene_medium = rm.medium;
         if (rm.medium) medium = 1, beta = rm.beta, Lambda = rm.Lambda;
-        if (!isnan(t0))
+        if (!isnan(t0) && !isnan(from_size)) {
+            fprintf(stderr, "colony theory: --t0 and --from-size both name the point to match the run at: give one\n");
+            free(rm.t), free(rm.size);
+            return 2;
+        }
+        if (!isnan(t0)) {
             for (size_t k = 0; k < rm.n; k++)
                 if (fabs(rm.t[k] - t0) < fabs(rm.t[k0] - t0)) k0 = k;
-        t0 = rm.t[k0];
+        } else { /* the first sample at the size asked (default 1 chi), or the last when the run never got there */
+            const double want = isnan(from_size) ? 1 : from_size;
+            while (k0 + 1 < rm.n && rm.size[k0] < want) k0++;
+            if (rm.size[k0] < want)
+                fprintf(stderr, "# %s never reaches %g chi (its largest size is %.4g chi): matched at its last sample\n", from,
+                        want, rm.size[k0]);
+        }
+        t0 = rm.t[k0], t_start = rm.t[0];
         if (is_front) R0 = rm.size[k0];
         else L0 = rm.size[k0];
         if (isnan(t_end)) t_end = rm.t[rm.n - 1];
+        if (rm.medium && (is_channel || is_growth)) colony_slab_warning(from);
         free(rm.t), free(rm.size);
-    } else if (!isnan(t0)) {
-        fprintf(stderr, "colony theory: --t0 needs --from RUN.h5 (the run whose clock it is)\n");
+    } else if (!isnan(t0) || !isnan(from_size)) {
+        fprintf(stderr, "colony theory: %s needs --from RUN.h5 (the run whose size and clock it matches)\n",
+                !isnan(t0) ? "--t0" : "--from-size");
         return 2;
     }
     /* the medium's options describe a passive medium: they mean nothing for a prediction without one */
@@ -266,10 +286,11 @@ int colony_cmd_theory(int argc, char **argv)
     }
     if (isnan(t_end)) t_end = 10;
     if (isnan(t0)) t0 = 0;
-    if (!(t_end > t0)) {
+    if (isnan(t_start)) t_start = t0;
+    if (!(t_end > t_start)) {
         if (from)
-            fprintf(stderr, "colony theory: the start t = %g (--t0) is not before the end t = %g (%s)\n", t0, t_end,
-                    t_end_given ? "--t-end" : "the run's last sample");
+            fprintf(stderr, "colony theory: the run's first sample t = %g is not before the end t = %g (%s)\n", t_start,
+                    t_end, t_end_given ? "--t-end" : "the run's last sample");
         else
             fprintf(stderr, "colony theory: --t-end %g is not after the start t0 = %g\n", t_end, t0);
         return 2;
@@ -288,7 +309,9 @@ int colony_cmd_theory(int argc, char **argv)
     else if (medium || is_disp)
         fprintf(stderr, ", beta = %g, Lambda = %g\n", beta, Lambda);
     if (from && wi == 3) fprintf(stderr, "# from %s: its Theta1, medium and width (%g a)\n", from, width);
-    else if (from) fprintf(stderr, "# from %s: size %.6g chi at t = %.6g t*\n", from, is_front ? R0 : L0, t0);
+    else if (from)
+        fprintf(stderr, "# from %s: matched at its size %.6g chi at t = %.6g t*, drawn over t = %.6g .. %.6g\n", from,
+                is_front ? R0 : L0, t0, t_start, t_end);
     int rc = 0;
     double *t = malloc(n * sizeof *t), *tau = malloc(n * sizeof *tau), *S = malloc(n * sizeof *S);
     if (!t || !tau || !S) {
@@ -296,15 +319,15 @@ int colony_cmd_theory(int argc, char **argv)
         fprintf(stderr, "colony theory: out of memory for %d points\n", n);
         return 1;
     }
-    for (int k = 0; k < n; k++) t[k] = t0 + (t_end - t0) * k / (n - 1), tau[k] = t[k] - t0;
+    for (int k = 0; k < n; k++) t[k] = t_start + (t_end - t_start) * k / (n - 1), tau[k] = t[k] - t0;
     if (is_front) {
         if (col_th_front(R0, tau, (size_t)n, S, &e)) rc = 1;
         else if (json) {
             printf("{\"what\": \"front\", \"geometry\": \"free\", "), json_num("theta1", theta1, 0), json_num("chi", chi, 0);
-            json_num("u0", col_u0(theta1), 0), json_num("t0", t0, 0), json_num("size0", R0, 0), json_num("t_end", t_end, 0);
+            json_num("u0", col_u0(theta1), 0), json_num("t0", t0, 0), json_num("size0", R0, 0), json_num("t_final", t_end, 0);
             json_num("size_final", S[n - 1], 0), json_num("speed_final", col_th_front_speed(S[n - 1]), 0);
             printf("\"units\": {\"theta1\": \"1\", \"chi\": \"a\", \"u0\": \"a/t*\", \"t0\": \"t*\", \"size0\": \"chi\", "
-                   "\"t_end\": \"t*\", \"size_final\": \"chi\", \"speed_final\": \"u0\"}}\n");
+                   "\"t_final\": \"t*\", \"size_final\": \"chi\", \"speed_final\": \"u0\"}}\n");
         } else {
             printf("t[t*],size[chi],speed[u0]\n");
             for (int k = 0; k < n; k++) printf("%.10g,%.10g,%.10g\n", t[k], S[k], col_th_front_speed(S[k]));
@@ -319,7 +342,7 @@ int colony_cmd_theory(int argc, char **argv)
             printf("{\"what\": \"%s\", \"geometry\": \"channel\", \"medium\": %s, ", what, medium ? "true" : "false");
             json_num("theta1", theta1, 0), json_num("chi", chi, 0), json_num("u0", col_u0(theta1), 0);
             if (medium) json_num("beta", beta, 0), json_num("Lambda", Lambda, 0);
-            json_num("t0", t0, 0), json_num("size0", L0, 0), json_num("t_end", t_end, 0), json_num("size_final", S[n - 1], 0);
+            json_num("t0", t0, 0), json_num("size0", L0, 0), json_num("t_final", t_end, 0), json_num("size_final", S[n - 1], 0);
             const double v = medium ? col_th_channel_speed_medium(S[n - 1], beta, Lambda) : col_th_channel_speed(S[n - 1]);
             json_num("speed_final", v, 0);
             if (is_growth) {
@@ -328,7 +351,7 @@ int colony_cmd_theory(int argc, char **argv)
                 printf("\"regime\": \"%s\", ", medium ? col_th_regime_name(b.regime) : "no medium");
             }
             printf("\"units\": {\"theta1\": \"1\", \"chi\": \"a\", \"u0\": \"a/t*\", %s\"t0\": \"t*\", \"size0\": \"chi\", "
-                   "\"t_end\": \"t*\", \"size_final\": \"chi\", \"speed_final\": \"u0\"%s}}\n",
+                   "\"t_final\": \"t*\", \"size_final\": \"chi\", \"speed_final\": \"u0\"%s}}\n",
                    medium ? "\"beta\": \"1\", \"Lambda\": \"chi\", " : "", is_growth ? ", \"g_final\": \"nu/a\", \"two_sigma_max\": \"nu/a\"" : "");
         } else if (is_channel) {
             printf("t[t*],size[chi],speed[u0]\n");

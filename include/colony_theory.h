@@ -14,7 +14,8 @@ extern "C" { /* C linkage for C++ programs that embed the library */
 
 /* Free colony: dR/dt / u0 = I1(R/chi) / I0(R/chi) (Eq. (10)). */
 double col_th_front_speed(double R);
-/* Integrate Eq. (10) from R0 with GSL (rk8pd, relative tolerance 1e-12): R at the n times t[k]. */
+/* Integrate Eq. (10) from R(0) = R0 with GSL (rk8pd, relative tolerance 1e-12): R at the n increasing times t[k],
+ * which may start before 0 (integrated backward from R0 there). */
 int col_th_front(double R0, const double *t, size_t n, double *R, col_err *e);
 /* Channel: L(t) = chi asinh(exp(u0 t / chi) sinh(L0 / chi)) (Eq. (11), Supplement S2.5), dL/dt / u0 = tanh(L/chi). */
 double col_th_channel_L(double L0, double t);
@@ -23,7 +24,7 @@ double col_th_channel_speed(double L);
  * pressure at the interface is q_I = tanh(L)/(tanh(L) + kappa/Lambda), kappa = 1/beta (flux continuity), and
  * dL/dt / u0 = (1 - q_I) tanh(L/chi), tending to 1/(1 + beta Lambda). */
 double col_th_channel_speed_medium(double L, double beta, double Lambda);
-/* L at the n times t[k] for that law, from L0 (GSL rk8pd). */
+/* L at the n increasing times t[k] for that law, from L(0) = L0 (GSL rk8pd; backward where t[k] < 0). */
 int col_th_channel_medium(double L0, double beta, double Lambda, const double *t, size_t n, double *L, col_err *e);
 /* Profiles at colony size R or L: p/p_c = 1 - I0(r)/I0(R), u/u0 = I1(r)/I0(R) (free, S2.4: I1 in u, SPEC);
  * p/p_c = 1 - cosh(y)/cosh(L), u/u0 = sinh(y)/cosh(L) (channel). */

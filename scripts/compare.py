@@ -98,11 +98,11 @@ def fig1bc(out):
         lab = "Θ1=%g, Θ2=%g" % (t1, t2)
         a.plot(t, R, ".", ms=2, label=lab)
         b.plot(t, v, ".", ms=2, label=lab)
-        th = colony("theory", "front", "--from", h5, "--points", "300")  # from the run's first R, on its clock
+        th = colony("theory", "front", "--from", h5, "--points", "300")  # matched at the run's first R >= chi, on its clock
         a.plot(col(th, "t"), col(th, "size"), "k-", lw=0.8)
         b.plot(col(th, "t"), col(th, "speed"), "k-", lw=0.8)
         rows += [dict(theta1=t1, theta2=t2, t=x, R=y, speed=z) for x, y, z in zip(t, R, v)]
-    a.set(xlabel="t / t*", ylabel="R / χ", yscale="log", title="Fig. 1b: R(t), theory (black) from the measured R(0)")
+    a.set(xlabel="t / t*", ylabel="R / χ", yscale="log", title="Fig. 1b: R(t), theory (black) matched at R = χ")
     b.set(xlabel="t / t*", ylabel="(dR/dt) / u0", ylim=(0, 1.3), title="Fig. 1c: front speed")
     b.axhline(1, ls="--", c="gray")
     a.legend(fontsize=7)

@@ -24,28 +24,41 @@ static int front_rhs(double t, const double y[], double f[], void *p)
     return GSL_SUCCESS;
 }
 
+/* y(t[k]) for dy/dt = sys from y(0) = y0, at increasing times t[k] of either sign: forward from 0 over t >= 0, backward
+ * from 0 over t < 0 (a second driver, its first step negative), so that a run's curve can be matched at any of its
+ * points and drawn over its whole span. */
+static int ode_both_ways(gsl_odeiv2_system *sys, double y0, const double *t, size_t n, double *out, const char *what,
+                         col_err *e)
+{
+    for (size_t k = 1; k < n; k++)
+        if (!(t[k] >= t[k - 1])) return COL_FAIL(e, "%s: times must increase (t[%zu] = %g after %g)", what, k, t[k], t[k - 1]);
+    size_t k0 = 0;
+    while (k0 < n && t[k0] < 0) k0++;
+    for (int dir = 1; dir >= -1; dir -= 2) {
+        if (dir > 0 ? k0 == n : k0 == 0) continue;
+        gsl_odeiv2_driver *d = gsl_odeiv2_driver_alloc_y_new(sys, gsl_odeiv2_step_rk8pd, dir * 1e-6, 1e-12, 1e-12);
+        if (!d) return COL_FAIL(e, "%s: gsl_odeiv2_driver_alloc failed", what);
+        double tt = 0, y[1] = {y0};
+        for (size_t q = 0; q < (dir > 0 ? n - k0 : k0); q++) {
+            const size_t k = dir > 0 ? k0 + q : k0 - 1 - q;
+            const int st = t[k] != tt ? gsl_odeiv2_driver_apply(d, &tt, t[k], y) : GSL_SUCCESS;
+            if (st != GSL_SUCCESS) {
+                gsl_odeiv2_driver_free(d);
+                return COL_FAIL(e, "%s: GSL ODE failed at t = %g: %s", what, tt, gsl_strerror(st));
+            }
+            out[k] = y[0];
+        }
+        gsl_odeiv2_driver_free(d);
+    }
+    return 0;
+}
+
 int col_th_front(double R0, const double *t, size_t n, double *R, col_err *e)
 {
     COL_TRY(e, col_init(e)); /* GSL reports, not aborts */
     if (!(R0 > 0)) return COL_FAIL(e, "front: R0 must be > 0 (got %g)", R0);
     gsl_odeiv2_system sys = {front_rhs, NULL, 1, NULL};
-    gsl_odeiv2_driver *d = gsl_odeiv2_driver_alloc_y_new(&sys, gsl_odeiv2_step_rk8pd, 1e-6, 1e-12, 1e-12);
-    if (!d) return COL_FAIL(e, "front: gsl_odeiv2_driver_alloc failed");
-    double tt = 0, y[1] = {R0};
-    for (size_t k = 0; k < n; k++) {
-        if (t[k] < tt) {
-            gsl_odeiv2_driver_free(d);
-            return COL_FAIL(e, "front: times must increase from 0 (t[%zu] = %g)", k, t[k]);
-        }
-        const int s = t[k] > tt ? gsl_odeiv2_driver_apply(d, &tt, t[k], y) : GSL_SUCCESS;
-        if (s != GSL_SUCCESS) {
-            gsl_odeiv2_driver_free(d);
-            return COL_FAIL(e, "front: GSL ODE failed at t = %g: %s", tt, gsl_strerror(s));
-        }
-        R[k] = y[0];
-    }
-    gsl_odeiv2_driver_free(d);
-    return 0;
+    return ode_both_ways(&sys, R0, t, n, R, "front", e);
 }
 
 /* L(t) = chi asinh(exp(u0 t/chi) sinh(L0/chi)), u0/chi = 2/t*; written with logs to stay finite */
@@ -193,19 +206,7 @@ int col_th_channel_medium(double L0, double beta, double Lambda, const double *t
     if (!(L0 > 0) || !(beta > 0) || !(Lambda > 0)) return COL_FAIL(e, "channel with medium: need L0, beta, Lambda > 0");
     med_par par = {beta, Lambda};
     gsl_odeiv2_system sys = {medium_rhs, NULL, 1, &par};
-    gsl_odeiv2_driver *d = gsl_odeiv2_driver_alloc_y_new(&sys, gsl_odeiv2_step_rk8pd, 1e-6, 1e-12, 1e-12);
-    if (!d) return COL_FAIL(e, "gsl_odeiv2_driver_alloc failed");
-    double tt = 0, y[1] = {L0};
-    for (size_t k = 0; k < n; k++) {
-        const int s = t[k] > tt ? gsl_odeiv2_driver_apply(d, &tt, t[k], y) : GSL_SUCCESS;
-        if (s != GSL_SUCCESS) {
-            gsl_odeiv2_driver_free(d);
-            return COL_FAIL(e, "channel with medium: GSL ODE failed at t = %g: %s", tt, gsl_strerror(s));
-        }
-        L[k] = y[0];
-    }
-    gsl_odeiv2_driver_free(d);
-    return 0;
+    return ode_both_ways(&sys, L0, t, n, L, "channel with medium", e);
 }
 
 double col_th_g_flat(double L, double beta, double Lambda, int medium)

@@ -77,15 +77,55 @@ check "colony theory dispersion: CSV header first, regime on stderr (beta = 0.1:
 "$colony" theory channel --from "$tmp/ch.h5" --points 5 > "$tmp/tf.csv" 2>/dev/null
 check "analyze front and theory channel share t[t*], size[chi], speed[u0]" \
   "head -1 '$tmp/af.csv' | grep -qxF 't[t*],size[chi],speed[u0],speed_theory[u0]' && head -1 '$tmp/tf.csv' | grep -qxF 't[t*],size[chi],speed[u0]'"
-check "theory channel --from RUN: starts at the run's first series sample (t, L/chi) and ends at its last, on its clock" "$py - <<PY
-import csv, sys, h5py
+check "theory channel --from RUN: matched at the run's first sample of L >= 1 chi, drawn over its whole span on its clock" "$py - <<PY
+import csv, json, subprocess, sys, h5py
 f = h5py.File('$tmp/ch.h5')
-t, L = f['series/time'][:], f['series/L'][:]
-rows = list(csv.DictReader(open('$tmp/tf.csv')))  # chi = 5 a (Theta1 = 1e-2)
-ok = len(rows) == 5 and float(rows[0]['t[t*]']) == t[0] and abs(float(rows[0]['size[chi]']) - L[0] / 5) <= 1e-9 * L[0]
-ok &= abs(float(rows[-1]['t[t*]']) - t[-1]) <= 1e-9 * t[-1]
+t, L = f['series/time'][:], f['series/L'][:] / 5  # chi = 5 a (Theta1 = 1e-2)
+k1 = next(k for k in range(len(L)) if L[k] >= 1)
+rows = list(csv.DictReader(open('$tmp/tf.csv')))
+j = json.loads(subprocess.run(['$colony', 'theory', 'channel', '--from', '$tmp/ch.h5', '--json'], capture_output=True, text=True).stdout)
+ok = len(rows) == 5 and float(rows[0]['t[t*]']) == t[0] and abs(float(rows[-1]['t[t*]']) - t[-1]) <= 1e-9 * t[-1]
+ok &= abs(j['t0'] - t[k1]) <= 1e-9 * t[k1] and abs(j['size0'] - L[k1]) <= 1e-9 * L[k1] and abs(j['t_final'] - t[-1]) <= 1e-9 * t[-1]  # %.10g
 sys.exit(0 if ok else 1)
 PY"
+"$colony" theory front --from "$tmp/free.h5" --from-size 2 --json > "$tmp/fs.json" 2>/dev/null
+"$colony" theory front --from "$tmp/free.h5" --from-size 2 --points 400 > "$tmp/fs.csv" 2>/dev/null
+check "theory front --from RUN --from-size 2: matched at the first sample of R >= 2 chi; the backward part, run forward from its first R to the match, returns the matched R within 1e-7 (rk8pd at 1e-12 each way, %.10g printing)" "$py - <<PY
+import csv, json, subprocess, sys, h5py
+f = h5py.File('$tmp/free.h5')
+t, R = f['series/time'][:], f['series/R'][:] / 5
+k2 = next(k for k in range(len(R)) if R[k] >= 2)
+j = json.load(open('$tmp/fs.json'))
+rows = list(csv.DictReader(open('$tmp/fs.csv')))
+ok = abs(j['t0'] - t[k2]) <= 1e-9 * t[k2] and abs(j['size0'] - R[k2]) <= 1e-9 * R[k2] and float(rows[0]['t[t*]']) == t[0]
+r_start = float(rows[0]['size[chi]'])  # Eq. (10) integrated backward from (t0, size0) to the run's first sample
+back = json.loads(subprocess.run(['$colony', 'theory', 'front', '--R0', repr(r_start), '--t-end', repr(j['t0'] - t[0]), '--json'],
+                                 capture_output=True, text=True).stdout)
+ok &= abs(back['size_final'] - j['size0']) <= 1e-7 * j['size0']  # rk8pd at 1e-12 each way
+sys.exit(0 if ok else 1)
+PY"
+# a channel whose front has passed its slab: the theory's slab ahead of a flat front no longer holds, and theory and
+# analyze say so (the last frame's passive particles moved behind the front with h5py, the rule's own input)
+"$colony" run "$here/scenes/ci_medium.ini" -o "$tmp/slab.h5" -q 2>/dev/null
+"$colony" theory channel --from "$tmp/slab.h5" --points 3 2>"$tmp/slab0.err" >/dev/null
+cp "$tmp/slab.h5" "$tmp/passed.h5"
+$py - "$tmp/passed.h5" <<'PY'
+import sys, h5py
+f = h5py.File(sys.argv[1], "r+")
+o = f["frames/offset"][:]
+a, b = int(o[-2]), int(o[-1])
+typ = f["cells/type"][a:b]
+pos = f["cells/position"][a:b]
+pos[typ == 1, 1] = 1.0  # every passive particle 1 a above the wall: behind the front
+f["cells/position"][a:b] = pos
+PY
+"$colony" theory channel --from "$tmp/passed.h5" --points 3 2>"$tmp/slab1.err" >/dev/null; st1=$?
+"$colony" analyze "$tmp/passed.h5" front 2>"$tmp/slab2.err" >/dev/null; st2=$?
+check "a slab still ahead: no warning; passed (all passive particles behind the front): theory channel and analyze front warn (exit $st1, $st2)" \
+  "! grep -q 'passed its slab' '$tmp/slab0.err' && [ $st1 -eq 0 ] && [ $st2 -eq 0 ] && grep -q 'front has passed its slab: 100 %' '$tmp/slab1.err' && grep -q 'front has passed its slab' '$tmp/slab2.err'"
+"$colony" analyze "$tmp/free.h5" growth > "$tmp/fg.csv" 2>/dev/null
+check "analyze growth of a free colony: t, A, dA/dt only (g is a channel's), no NaN anywhere" \
+  "head -1 '$tmp/fg.csv' | grep -qxF 't[t*],A[a^2],dAdt[a^2/t*]' && ! grep -qi nan '$tmp/fg.csv'"
 for what in front growth rings fingers clones; do
   [ $what = rings ] && run=free || run=ch
   "$colony" analyze "$tmp/$run.h5" $what > "$tmp/h_$what.csv" 2>/dev/null
