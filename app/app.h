@@ -272,6 +272,8 @@ int colony_draw_front_mode(colr_image *im, const col_frame *fr, const colr_view 
 int colony_default_height(const col_frame *fr, int w);
 /* The scale bar's length in a for a view: 1, 2 or 5 x 10^k, at most a fifth of the width. */
 double colony_scalebar_length(const colr_view *v);
+/* The same, round in chi instead (1, 2 or 5 times a power of ten chi; in a): for panels, whose tiles differ in chi. */
+double colony_scalebar_length_chi(const colr_view *v, double chi);
 /* In-situ rendering state of colony run (app/insitu.c). */
 typedef struct colony_insitu {
     colr_ctx *ctx;
@@ -285,6 +287,8 @@ typedef struct colony_insitu {
     int w, h;
     size_t count;
     double final_size;      /* > 0: the stop condition's R or L (a), for a view fixed over the whole movie */
+    double box[4];          /* with final_size: the view's extent so far (x0, y0, x1, y1; a), which only grows */
+    int have_box;
     colony_discset ds;      /* reused from frame to frame */
 } colony_insitu;
 /* The renders of a simulation (colony_options.on_frame), opened at its first frame: the scene's stop condition

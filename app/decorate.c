@@ -28,6 +28,7 @@ static double nice_below(double x)
 }
 
 double colony_scalebar_length(const colr_view *v) { return nice_below(0.2 * (v->x1 - v->x0)); }
+double colony_scalebar_length_chi(const colr_view *v, double chi) { return chi * nice_below(0.2 * (v->x1 - v->x0) / chi); }
 
 int colony_default_height(const col_frame *fr, int w)
 {
@@ -126,9 +127,18 @@ int colony_decorate(colr_image *im, const col_frame *fr, const char *field, cons
     const int len = im->w / 4, thick = px * 2 / 3;
     if (title) {
         const int ly = im->h - m - 2 * px - thick - px / 3;
-        veil(im, 0, ly - px - m / 2, len + 4 * px + m, im->h);
+        /* passive particles are drawn grey, outside the colour map: a swatch of their own right of the bar */
+        int passive = 0;
+        for (size_t i = 0; i < fr->n && !passive; i++) passive = fr->type[i] != COL_ACTIVE;
+        unsigned char grey[3];
+        colony_type_rgb(COL_PASSIVE, grey);
+        const char *plab[1] = {"passive"};
+        const int sx = m + 2 * px + len + 2 * px;
+        const int pw = passive ? colr_legend_swatches(NULL, f, 1, grey, plab, NULL, 0, 0, thick) + px : 0;
+        veil(im, 0, ly - px - m / 2, (passive ? sx + pw : len + 4 * px) + m, im->h);
         colr_legend(im, f, cm, lo, hi, title, m + 2 * px, ly, len, thick, /* room for the first tick label */
                     (ds->below ? 1u : 0u) | (ds->above ? 2u : 0u));
+        if (passive) colr_legend_swatches(im, f, 1, grey, plab, NULL, sx, ly, thick);
     } else if (!strcmp(field, "type") || !strcmp(field, "clone")) {
         unsigned char rgb[3 * 12];
         char lab[12][24];

@@ -1,7 +1,8 @@
 /* In-situ rendering for colony run: each stored frame (and the initial and final states) is drawn while
  * the run goes, to an MP4 and/or numbered PNGs, without storing every frame in HDF5 (frames can be
  * rendered even with --no-output). The view is fixed to the extent the stop condition implies (stop_R_chi or
- * stop_L_chi) when the scene has one, so the scale stays put; otherwise it follows the colony. */
+ * stop_L_chi) and every particle drawn, when the scene has one, so the scale stays put; otherwise it follows the
+ * colony. */
 #include "app.h"
 
 #include <math.h>
@@ -70,18 +71,31 @@ int colony_insitu_frame(const colony_sim *sim, void *ctx, col_err *e)
     colr_view v;
     const int bp = p->bare ? 0 : colony_band_px(r->h);
     if (r->final_size > 0) {
-        /* fixed view: a stand-in frame with the final extent (a disc of radius R about the current centre, or
-         * the channel's width up to L) fitted like a real frame, so the scale stays put over the movie */
-        double cx, cy;
-        const col_cells cells = col_cells_of_frame(&fr);
-        col_cells_centroid(&cells, &cx, &cy);
-        const double R = r->final_size + 1;
-        double box[8] = {cx - R, cy - R, cx + R, cy + R, 0, 0, fr.width, R};
-        const double rad[4] = {1, 1, 1, 1};
-        const uint8_t typ[4] = {0, 0, 0, 0};
+        /* fixed view: the final extent (a disc of radius R about the first frame's centre, or the channel's width up
+         * to L) together with every particle drawn so far, a passive medium beyond R too, fitted like a real frame
+         * (colony movie fits the last frame, whole): the scale stays put while the colony grows into it, and grows
+         * only if a particle would leave it */
+        if (!r->have_box) {
+            double cx, cy;
+            const col_cells cells = col_cells_of_frame(&fr);
+            col_cells_centroid(&cells, &cx, &cy);
+            const double R = r->final_size + 1;
+            if (fr.channel) r->box[0] = 0, r->box[1] = 0, r->box[2] = fr.width, r->box[3] = R;
+            else r->box[0] = cx - R, r->box[1] = cy - R, r->box[2] = cx + R, r->box[3] = cy + R;
+            r->have_box = 1;
+        }
+        for (size_t i = 0; i < fr.n; i++) {
+            const double x = fr.position[2 * i], y = fr.position[2 * i + 1], a = fr.radius[i];
+            if (!fr.channel) r->box[0] = fmin(r->box[0], x - a), r->box[2] = fmax(r->box[2], x + a);
+            r->box[1] = fmin(r->box[1], y - a), r->box[3] = fmax(r->box[3], y + a);
+        }
+        /* the box's corners as two unit discs just inside it: the fit adds their radius back */
+        double corners[4] = {r->box[0] + 1, r->box[1] + 1, r->box[2] - 1, r->box[3] - 1};
+        const double rad[2] = {1, 1};
+        const uint8_t typ[2] = {0, 0};
         col_frame ext = fr;
-        ext.n = fr.channel ? 2 : 2;
-        ext.position = fr.channel ? box + 4 : box;
+        ext.n = 2;
+        ext.position = corners;
         ext.radius = (double *)rad;
         ext.type = (uint8_t *)typ;
         colony_fit_view_bands(&ext, r->w, r->h, 2 * bp, 5 * bp, &v);
@@ -94,16 +108,17 @@ int colony_insitu_frame(const colony_sim *sim, void *ctx, col_err *e)
         goto done;
     if (r->mv.mp4 && colony_movie_add(&r->mv, &r->im, e)) goto done;
     if (r->frames_dir) {
-        char name[48], tbuf[64];
+        char name[48], tbuf[64], vbuf[160];
         snprintf(name, sizeof name, "/frame_%05zu.png", r->count);
         char *path = col_str_cat(r->frames_dir, name);
         snprintf(tbuf, sizeof tbuf, "%.17g", fr.t);
-        const char *keys[] = {"Software", "colony:scene", "colony:time", "colony:color"};
-        const char *vals[] = {"colony " COL_VERSION, r->scene ? r->scene : "", tbuf, p->field};
+        snprintf(vbuf, sizeof vbuf, "%.17g %.17g %.17g %.17g", v.x0, v.y0, v.x1, v.y1); /* as colony render's */
+        const char *keys[] = {"Software", "colony:scene", "colony:time", "colony:color", "colony:view"};
+        const char *vals[] = {"colony " COL_VERSION, r->scene ? r->scene : "", tbuf, p->field, vbuf};
         /* the rules of every output: a file in the way that is not colony's picture stays, unless --force */
         const col_out_rules rules = {.force = r->force, .ours = col_out_png_is_ours, .what = "the picture"};
         const int bad = !path ? COL_FAIL(e, "out of memory") : col_out_check(path, &rules, e) ||
-                                                                colony_png_out(path, &r->im, keys, vals, 4, e);
+                                                                colony_png_out(path, &r->im, keys, vals, 5, e);
         free(path);
         if (bad) goto done;
     }

@@ -120,6 +120,7 @@ typedef struct panel {
     double lo, hi;
     int categorical;
     int passive;           /* a tile had passive particles: the legend has their key */
+    char bars[1024];       /* each tile's scale bar in chi, for the PNG's colony:scalebars_chi */
     int channel;           /* the runs are channels (L, not R) */
     int stamp_band;        /* a title line is kept for the movie's stamp */
     unsigned extend;       /* a tile had values below (1) or above (2) the colour range */
@@ -169,9 +170,12 @@ static int draw_tile(panel *p, tile *t, col_err *e)
         colony_draw_wall(&p->im, fr, &v, p->ds.st.bg);
         for (size_t i = 0; i < fr->n && !p->passive; i++) p->passive = fr->type[i] != COL_ACTIVE;
         if (pic->bare) goto place;
-        const double chi = 0.5 / sqrt(fr->theta1), sw = colony_scalebar_length(&v);
+        /* round in chi, the unit the tiles share (their a differs in chi) */
+        const double chi = 0.5 / sqrt(fr->theta1), sw = colony_scalebar_length_chi(&v, chi);
         char lab[96];
         snprintf(lab, sizeof lab, "%.3g \xcf\x87", sw / chi);
+        const size_t nb = strlen(p->bars);
+        if (nb + 24 < sizeof p->bars) snprintf(p->bars + nb, sizeof p->bars - nb, "%s%.6g", nb ? " " : "", sw / chi);
         const int spx = (int)lround(sw * T / (v.x1 - v.x0)), tw = colr_text_width(p->font, lab);
         colr_scalebar(&p->im, p->font, T - (spx > tw ? spx : tw) - p->px / 2, T - p->px / 2, spx, p->px / 4 > 2 ? p->px / 4 : 2,
                       lab);
@@ -219,8 +223,14 @@ static void draw_labels(panel *p, const char *stamp)
         const char *t = field;
         for (int i = 0; i < 4; i++)
             if (!strcmp(field, titles[i][0])) t = titles[i][1];
-        colr_legend(&p->out, p->font, p->cm, p->lo, p->hi, t, p->left + 2 * p->px, p->top + p->nr * p->tile + 3 * p->px / 2,
-                    p->out.w / 3, p->px * 2 / 3, p->extend);
+        const int lx = p->left + 2 * p->px, ly = p->top + p->nr * p->tile + 3 * p->px / 2;
+        colr_legend(&p->out, p->font, p->cm, p->lo, p->hi, t, lx, ly, p->out.w / 3, p->px * 2 / 3, p->extend);
+        if (p->passive) { /* drawn grey, outside the colour map: their own swatch right of the bar */
+            unsigned char grey[3];
+            colony_type_rgb(COL_PASSIVE, grey);
+            const char *plab[1] = {"passive"};
+            colr_legend_swatches(&p->out, p->font, 1, grey, plab, NULL, lx + p->out.w / 3 + 3 * p->px, ly, p->px * 2 / 3);
+        }
     } else if (!p->pic.bare && p->categorical) { /* type, clone: the keys of every run (clones as founder id mod 10) */
         unsigned char rgb[3 * 12];
         char lab[12][24];
@@ -234,10 +244,10 @@ static void draw_labels(panel *p, const char *stamp)
 
 static int write_png(panel *p, const char *out, col_err *e)
 {
-    const char *keys[] = {"Software", "colony:color", "colony:cols", "colony:rows"};
-    const char *vals[] = {"colony " COL_VERSION, p->pic.field, p->cols, p->rows};
+    const char *keys[] = {"Software", "colony:color", "colony:cols", "colony:rows", "colony:scalebars_chi"};
+    const char *vals[] = {"colony " COL_VERSION, p->pic.field, p->cols, p->rows, p->bars};
     colony_remove_parts_on_signal();
-    return colony_png_out(out, &p->out, keys, vals, 4, e);
+    return colony_png_out(out, &p->out, keys, vals, 5, e);
 }
 
 /* the frame of a run that --frame or --at picks */

@@ -76,7 +76,8 @@ int colr_legend_swatches(colr_image *im, colr_font *f, size_t n, const unsigned 
                          const char *title, int x, int y, int size)
 {
     /* as colr_legend: title above, the swatches on one row from (x, y), each label centred below its swatch */
-    const int th = colr_text_height(f), gap = size / 2 > 2 ? size / 2 : 2;
+    /* between two labels at least two thirds of a line's height: "active passive", not "activepassive" */
+    const int th = colr_text_height(f), gap = size / 2 > th * 2 / 3 ? size / 2 : th * 2 / 3 > 2 ? th * 2 / 3 : 2;
     int cx = x;
     for (size_t k = 0; k < n; k++) {
         const int lw = colr_text_width(f, labels[k]), cw = lw > size ? lw : size;

@@ -84,4 +84,55 @@ np=$(ls "$tmp/insitu_frames"/frame_*.png 2>/dev/null | wc -l)
 check "colony run --movie --frames: exit $rc, $ni movie frames and $np PNGs for the run's $nf frames" \
   "[ $rc -eq 0 ] && [ '$ni' = '$nf' ] && [ '$np' = '$nf' ]"
 check "its file is the run's without renders" "/usr/bin/python3 '$here/tests/h5compare.py' '$tmp/insitu.h5' '$tmp/run.h5'"
+# run --movie frames what colony movie frames: a colony in a passive annulus wider than its stop size (Fig. 2, small:
+# chi = 5 a, the medium out to 4 chi, stop at R = 2.5 chi) is drawn whole, every particle of the last frame inside
+# the last PNG's view (colony:view), as colony render's view of that frame holds it too
+small_colony "$tmp/ring.ini" "stop_R_chi = 2.5" "[medium]" "beta = 0.1" "radius = 4" "[output]" "frame_dt = 0.5"
+"$colony" run "$tmp/ring.ini" -o "$tmp/ring.h5" --frames "$tmp/ring_frames" --size 200 -q 2>/dev/null
+last=$(ls "$tmp/ring_frames"/frame_*.png 2>/dev/null | tail -1)
+check "run --frames of a colony in a medium wider than its stop size: the last picture's view holds every particle of the last frame" "/usr/bin/python3 - '$tmp/ring.h5' '$last' <<'PY'
+import sys, struct, zlib, h5py
+def text(png):  # the tEXt chunks of a PNG
+    b, k, out = open(png, 'rb').read(), 8, {}
+    while k < len(b):
+        n, t = struct.unpack('>I4s', b[k:k + 8])
+        if t == b'tEXt':
+            key, val = b[k + 8:k + 8 + n].split(b'\\0', 1)
+            out[key.decode()] = val.decode()
+        k += 12 + n
+    return out
+x0, y0, x1, y1 = map(float, text(sys.argv[2])['colony:view'].split())
+f = h5py.File(sys.argv[1])
+o = f['frames/offset'][:]
+p, r = f['cells/position'][o[-2]:o[-1]], f['cells/radius'][o[-2]:o[-1]]
+inside = (p[:, 0] - r >= x0) & (p[:, 0] + r <= x1) & (p[:, 1] - r >= y0) & (p[:, 1] + r <= y1)
+print('# view', x0, y0, x1, y1, 'particles outside', int((~inside).sum()), 'of', len(r))
+sys.exit(0 if inside.all() and (f['cells/type'][o[-2]:o[-1]] == 1).any() else 1)
+PY"
+# every particle type drawn has a legend entry: with --color size the passive particles (grey, outside the colour
+# map) get a grey swatch in the legend band below the colony; a run without any has no such grey there
+"$colony" render "$tmp/ring.h5" -o "$tmp/ring_size.png" --size 400 2>/dev/null
+"$colony" render "$tmp/run.h5" -o "$tmp/plain_size.png" --size 400 2>/dev/null
+greys() { # the legend band's (bottom 12 %, left half) pixels of the passive grey (190 or the renderer's NaN 191)
+  ffmpeg -v error -i "$1" -f rawvideo -pix_fmt rgb24 - | /usr/bin/python3 -c "
+import sys, numpy as np
+b = np.frombuffer(sys.stdin.buffer.read(), np.uint8).reshape(400, -1, 3).astype(int)
+band = b[int(400 * 0.88):, : b.shape[1] // 2]
+g = ((abs(band[..., 0] - 190) <= 1) & (band[..., 0] == band[..., 1]) & (band[..., 1] == band[..., 2])).astype(int)
+c = g.cumsum(0).cumsum(1)  # 4 x 4 blocks all grey: a swatch, not a text edge's antialiasing
+w = c[4:, 4:] - c[:-4, 4:] - c[4:, :-4] + c[:-4, :-4]
+print(int((w == 16).sum()))"
+}
+ng=$(greys "$tmp/ring_size.png"); n0=$(greys "$tmp/plain_size.png")
+check "render --color size of a run with passive particles: a grey legend swatch ($ng grey 4x4 blocks; $n0 without passive particles)" \
+  "[ '$ng' -ge 1 ] && [ '$n0' -eq 0 ]"
+# panels: each tile's scale bar is round in chi (1, 2 or 5 times a power of ten), the unit the tiles share
+"$colony" run "$tmp/ring.ini" -o "$tmp/ring2.h5" --set model.theta1=0.003 --set run.stop_R_chi=2 -q 2>/dev/null
+"$colony" panel "$tmp/ring.h5" "$tmp/ring2.h5" -o "$tmp/panel.png" 2>/dev/null
+bars=$(grep -ao 'colony:scalebars_chi.[0-9. e+-]*' "$tmp/panel.png" | cut -c22-)
+check "panel scale bars round in chi: '$bars'" "/usr/bin/python3 -c '
+import math, sys
+v = [float(x) for x in sys.argv[1].split()]
+ok = len(v) == 2 and all(round(x / 10 ** math.floor(math.log10(x)), 9) in (1, 2, 5) for x in v)
+sys.exit(0 if ok else 1)' '$bars'"
 finish
