@@ -277,6 +277,15 @@ int col_runner_open(col_runner **out, const col_scene *sc, const col_run_opts *o
         runner_free(r);
         return col_err_push(e, __func__, __LINE__);
     }
+    if (r->h && o->restart) { /* the continued run's wall time and parts: this file's /run adds to them */
+        double wall;
+        int64_t parts;
+        if (col_h5_read_history(o->restart, &wall, &parts, e)) {
+            runner_free(r);
+            return col_err_push(e, __func__, __LINE__);
+        }
+        col_h5_set_history(r->h, wall, parts);
+    }
     if (r->h && col_h5_replaced_part(r->h))
         col_report(&o->report, COL_LOG_INFO, "replaced %s.part, a killed run's file without a complete frame "
                                              "(nothing to continue from)", o->out_path);

@@ -138,6 +138,8 @@ long colony_picture_frame(const colony_picture_opts *p, col_h5_reader *rd, col_e
 /* printf to stdout for JSON: a "key": value whose value prints as nan or inf (either sign) becomes null (JSON has
  * neither); for the --json outputs of analyze and theory. At most 4 KiB a call. */
 void colony_json_printf(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
+/* v as a JSON string on stdout (quoted, escaped), or null for NULL */
+void colony_json_str(const char *v);
 /* A --frames LIST ("all", or indices and inclusive ranges, negative from the end: "0,10:20,-1") into mask[nf]
  * (1 for each frame named); 0, or -1 with why naming the token that is wrong. */
 int colony_parse_frames(const char *spec, size_t nf, unsigned char *mask, char *why, size_t n);

@@ -428,6 +428,21 @@ void colony_json_printf(const char *fmt, ...)
     fputs(out, stdout);
 }
 
+void colony_json_str(const char *v)
+{
+    if (!v) {
+        fputs("null", stdout);
+        return;
+    }
+    putchar('"');
+    for (const unsigned char *p = (const unsigned char *)v; *p; p++) {
+        if (*p == '"' || *p == '\\') printf("\\%c", *p);
+        else if (*p < 0x20) printf("\\u%04x", *p);
+        else putchar(*p);
+    }
+    putchar('"');
+}
+
 /* "all" or "0,10:20,-1" into a mask of nf frames; 0, or -1 naming the problem */
 int colony_parse_frames(const char *spec, size_t nf, unsigned char *mask, char *why, size_t n)
 {

@@ -14,7 +14,7 @@ static void usage_run(FILE *f)
 {
     fprintf(f,
             "usage: colony run SCENE [-o OUT.h5] [--force] [--set section.key=value]... [--threads N] [--quiet]\n"
-            "       colony run --restart RUN.h5 [--frame K] [-o OUT.h5] [--set section.key=value]...\n"
+            "       colony run --restart RUN.h5 [--frame K] [-o OUT.h5 | --append] [--set section.key=value]...\n"
             "\n"
             "Simulate SCENE (an INI file, keys in scenes/README.md) until its first stop condition.\n"
             "With --restart, continue RUN.h5 with its own scene (overrides apply on top, e.g. --set\n"
@@ -37,6 +37,12 @@ static void usage_run(FILE *f)
             "  --restart RUN.h5      continue a run, finished, interrupted or killed (a killed run is\n"
             "                        RUN.h5.part; default output: RUN_restart.h5)\n"
             "  --frame K             with --restart: continue from frame K instead (-1 the last, -2 ...)\n"
+            "  --append              with --restart: extend RUN.h5 itself (as a GSD file is appended to): the\n"
+            "                        continuation goes to RUN.h5.append.h5, then RUN.h5 and it are joined into\n"
+            "                        RUN.h5.part, renamed over RUN.h5 (colony join's file, bit for bit the\n"
+            "                        uninterrupted run's): a kill at any point leaves RUN.h5 as it was\n"
+            "  --json                a summary of the run on stdout as one JSON object (file, status, exit,\n"
+            "                        t, steps, cells, size, wall time; a \"units\" member names each unit)\n"
             "  --no-output           run without writing a file\n"
             "  --no-xdmf             no OUT.xmf: by default, when the run ends, OUT.xmf and OUT.xmf.hdf5 describe\n"
             "                        its frames for ParaView, VisIt and meshio (views into OUT: nothing copied;\n"
@@ -179,7 +185,7 @@ int colony_cmd_run(int argc, char **argv)
     const char *scene = NULL, *out = NULL, *restart = NULL, *movie = NULL, *frames = NULL;
     colony_picture_opts pic = colony_picture_defaults("colony run", COLONY_PIC_IMAGE | COLONY_PIC_MOVIE);
     char **sets = calloc((size_t)argc + 1, sizeof *sets);
-    int nsets = 0, no_output = 0, threads = 0, check = 0, has_frame = 0, force = 0, no_xdmf = 0;
+    int nsets = 0, no_output = 0, threads = 0, check = 0, has_frame = 0, force = 0, no_xdmf = 0, append = 0, json = 0;
     colony_terminal term = {.every = 60};
     long restart_frame = COL_RESTART_LATEST;
     if (!sets) return 1;
@@ -201,6 +207,8 @@ int colony_cmd_run(int argc, char **argv)
         else if (colony_opt(&args, "--frame", NULL)) has_frame = 1, colony_opt_frame(&args, &restart_frame);
         else if (colony_opt_picture(&args, &pic)) continue;
         else if (colony_opt(&args, "--no-output", NULL)) no_output = 1;
+        else if (colony_opt(&args, "--append", NULL)) append = 1;
+        else if (colony_opt(&args, "--json", NULL)) json = 1;
         else if (colony_opt(&args, "--no-xdmf", NULL)) no_xdmf = 1;
         else if (colony_opt(&args, "--quiet", "-q")) term.quiet = 1;
         else if (colony_opt(&args, "--check", NULL)) check = 1;
@@ -231,6 +239,47 @@ int colony_cmd_run(int argc, char **argv)
         fprintf(stderr, "colony run: --frame K goes with --restart RUN.h5 (the frame to continue from)\n");
         free(sets);
         return 2;
+    }
+    /* --append: the continuation into a file of its own beside RUN.h5, joined into RUN.h5 when it ends */
+    char *append_to = NULL;
+    if (append) {
+        const size_t rl = restart ? strlen(restart) : 0;
+        const char *why = !restart ? "goes with --restart RUN.h5 (the run to extend)"
+                        : out ? "writes into RUN.h5 itself: give it or -o OUT.h5, not both"
+                        : no_output ? "writes into RUN.h5: --no-output writes nothing"
+                        : check ? "runs nothing with --check"
+                        : rl > 5 && !strcmp(restart + rl - 5, ".part")
+                            ? "extends a complete RUN.h5; RUN.h5.part is a killed run's (every complete frame readable): "
+                              "rename it to RUN.h5 first, or continue it into a new file with --restart alone"
+                            : NULL;
+        if (why) {
+            fprintf(stderr, "colony run: --append %s\n", why);
+            free(sets);
+            return 2;
+        }
+        append_to = col_str_cat(restart, ".append.h5");
+        char *cpart = append_to ? col_str_cat(append_to, ".part") : NULL;
+        if (!append_to || !cpart) {
+            free(append_to), free(cpart), free(sets);
+            fprintf(stderr, "colony run: out of memory\n");
+            return 1;
+        }
+        struct stat st;
+        if (!stat(append_to, &st) || !stat(cpart, &st)) { /* a killed --append's: RUN.h5 is as it was before it */
+            fprintf(stderr, "colony run: removing %s, the continuation a killed --append left; %s is as it was and is "
+                            "continued again\n", !stat(cpart, &st) ? cpart : append_to, restart);
+            remove(append_to), remove(cpart);
+        }
+        free(cpart);
+        out = append_to, force = 1, no_xdmf = 1; /* its sidecars: RUN.h5's, after the join */
+        if (!has_frame) { /* an interrupted run goes on from the frame before its last, as colony sweep does */
+            char status[512] = "";
+            col_err se = {0};
+            if (!col_h5_read_status(restart, status, sizeof status, &se)) {
+                const colony_outcome oc = colony_status_outcome(status);
+                if (oc == COLONY_RUN_INTERRUPTED || oc == COLONY_RUN_WALL_TIME) restart_frame = -2;
+            }
+        }
     }
     const char *threads_from;
     const int nthreads = colony_default_threads(threads, &threads_from);
@@ -318,13 +367,36 @@ int colony_cmd_run(int argc, char **argv)
         return 2;
     }
     char stop[64] = "";
+    colony_state fin = {0};
+    const int opened = !rc;
     if (!rc) {
         rc = colony_run(sim, &e);
         snprintf(stop, sizeof stop, "%s", colony_stopped(sim) ? colony_stopped(sim) : "");
+        colony_observe(sim, &fin);
         col_err ce = {0};
         if (colony_close(sim, rc ? NULL : &ce) && !rc) e = ce, rc = -1;
     }
     if (rc) col_err_print(&e, "colony");
+    if (append_to && opened) { /* the continuation, whole or up to an interruption: joined into RUN.h5 */
+        struct stat st;
+        col_err je = {0};
+        col_h5_join_info info;
+        const char *parts[2] = {restart, append_to};
+        if (stat(append_to, &st)) {
+            if (!rc) fprintf(stderr, "colony run: --append: %s was not written; %s is as it was\n", append_to, restart);
+            if (!rc) rc = -1;
+        } else if (col_h5_join(parts, 2, restart, &info, &je)) {
+            col_err_print(&je, "colony");
+            fprintf(stderr, "colony run: --append: %s is as it was; the continuation stays in %s (colony join %s %s -o "
+                            "OUT.h5 makes one file of them)\n", restart, append_to, restart, append_to);
+            if (!rc) rc = -1;
+        } else {
+            remove(append_to);
+            if (!term.quiet)
+                fprintf(stderr, "colony: appended to %s: %zu frames, t = 0 .. %.6g\n", restart, info.frames, info.t_end);
+            out = restart, no_xdmf = 0, force = 1; /* its sidecars describe the extended file */
+        }
+    }
     if (have_ins) {
         col_err e2 = {0};
         if (colony_insitu_close(&ins, &e2)) {
@@ -349,8 +421,24 @@ int colony_cmd_run(int argc, char **argv)
         }
         free(xmf);
     }
-    free(sets), free(defout);
-    if (interrupted) return 128 + interrupted;
-    if (rc) return e.status ? e.status : 1;
-    return !strcmp(stop, "wall_time") ? COLONY_EXIT_WALL_TIME : 0;
+    const int status = interrupted ? 128 + interrupted : rc ? (e.status ? e.status : 1)
+                     : !strcmp(stop, "wall_time") ? COLONY_EXIT_WALL_TIME : 0;
+    if (json) { /* stdout: the run's outcome, machine-readable */
+        colony_json_printf("{\"file\": ");
+        colony_json_str(no_output ? NULL : out);
+        colony_json_printf(", \"status\": ");
+        colony_json_str(rc ? (e.msg[0] ? e.msg : "error") : stop[0] ? stop : "done");
+        colony_json_printf(", \"exit\": %d, \"restarted_from\": ", status);
+        colony_json_str(restart);
+        colony_json_printf(", \"appended\": %s, \"geometry\": \"%s\", \"theta1\": %.10g, \"theta2\": %.10g, \"chi\": %.10g, "
+                           "\"t_final\": %.10g, \"steps\": %lld, \"dt\": %.10g, \"cells\": %zu, \"particles\": %zu, "
+                           "\"size_final\": %.10g, \"wall_s\": %.6g, \"threads_max\": %d, "
+                           "\"units\": {\"theta1\": \"1\", \"theta2\": \"1\", \"chi\": \"a\", \"t_final\": \"t*\", "
+                           "\"dt\": \"t*\", \"size_final\": \"chi\", \"wall_s\": \"s\"}}\n",
+                           append_to ? "true" : "false", fin.channel ? "channel" : "free", fin.theta1, fin.theta2, fin.chi,
+                           fin.t, (long long)fin.steps, fin.dt, fin.active, fin.n, fin.size_chi, fin.wall_seconds,
+                           nthreads);
+    }
+    free(sets), free(defout), free(append_to);
+    return status;
 }

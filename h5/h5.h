@@ -45,6 +45,11 @@ void col_h5_set_fault(const col_h5_fault *f);
  * mutates run files in memory (tests/fuzz/fuzz_h5.c). While the caller holds a core-driver file of that name
  * open, HDF5 opens that file instead (the same name: one shared file), whatever buf holds. */
 void col_h5_set_image(const char *path, const void *buf, size_t size);
+/* The run this output continues (a restart): its wall time (s) and number of parts so far, which /run's wall_s
+ * and parts then add to (0, 0 for a new run). */
+void col_h5_set_history(col_h5 *h, double wall_s, int64_t parts);
+/* The wall time (s) and parts recorded in a run's /run (0 and 1 for files written before colony kept them). */
+int col_h5_read_history(const char *path, double *wall_s, int64_t *parts, col_err *e);
 /* 1 when col_h5_create replaced a killed run's OUT.part that held no complete frame (nothing to continue). */
 int col_h5_replaced_part(const col_h5 *h);
 /* Close without writing anything more and remove the file being written (OUT.part); an earlier OUT stays. */

@@ -473,3 +473,29 @@ int col_h5_read_status(const char *path, char *status, size_t n, col_err *e)
     if (e && !e->status) e->status = 2;
     return -1;
 }
+
+int col_h5_read_history(const char *path, double *wall_s, int64_t *parts, col_err *e)
+{
+    *wall_s = 0, *parts = 1; /* a file from before colony kept them: one part, its wall time unknown (0) */
+    hid_t f;
+    COL_TRY(e, col_h5i_open_read(path, &f, e));
+    int rc = 0;
+    const hid_t g = H5Gopen2(f, "/run", H5P_DEFAULT);
+    if (g >= 0) {
+        const h5obj o = {g, path, "/run"};
+        int has = 0;
+        if (!rc) rc = col_h5i_attr_exists(o, "wall_s", &has, e);
+        if (!rc && has) rc = col_h5i_read_attr(o, "wall_s", H5T_NATIVE_DOUBLE, wall_s, e);
+        if (!rc) rc = col_h5i_attr_exists(o, "parts", &has, e);
+        if (!rc && has) rc = col_h5i_read_attr(o, "parts", H5T_NATIVE_INT64, parts, e);
+        H5Gclose(g);
+    } else {
+        H5Eclear2(H5E_DEFAULT);
+    }
+    H5Fclose(f);
+    if (!rc && (!(*wall_s >= 0) || !isfinite(*wall_s) || *parts < 1))
+        rc = COL_FAIL_INPUT(e, "%s:/run: wall_s = %g and parts = %lld: expected a time >= 0 and a count >= 1", path, *wall_s,
+                            (long long)*parts);
+    if (rc && e && !e->status) e->status = 2;
+    return rc ? col_err_push(e, __func__, __LINE__) : 0;
+}

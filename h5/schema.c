@@ -363,6 +363,22 @@ void col_h5_set_image(const char *path, const void *buf, size_t size)
     image_size = image ? size : 0;
 }
 
+/* HDF5's format signature at offset 0 or after a user block (512, 1024, 2048, ... bytes): a file that has it but
+ * will not open is a damaged HDF5 file (HDF5 says why: truncated, ...), one without it is not HDF5 at all */
+static int has_hdf5_signature(const char *path)
+{
+    static const unsigned char sig[8] = {0x89, 'H', 'D', 'F', '\r', '\n', 0x1a, '\n'};
+    FILE *fp = fopen(path, "rb");
+    if (!fp) return 1; /* unreadable: HDF5's message says why */
+    unsigned char b[8];
+    int found = 0;
+    for (long off = 0; !found && off <= (1L << 30); off = off ? 2 * off : 512)
+        if (fseek(fp, off, SEEK_SET) || fread(b, 1, 8, fp) != 8) break;
+        else found = !memcmp(b, sig, 8);
+    fclose(fp);
+    return found;
+}
+
 int col_h5i_open_read(const char *path, hid_t *f, col_err *e)
 {
     COL_TRY(e, col_init(e)); /* HDF5 prints no error stack: errors are reported through e */
@@ -383,11 +399,7 @@ int col_h5i_open_read(const char *path, hid_t *f, col_err *e)
             return COL_FAIL_INPUT(e, "%s is a folder, not a run's .h5 file (a sweep's runs are in DIR/runs/*.h5)", path);
         if (col_h5i_complete_flush(path, e) < 0) return col_err_push(e, __func__, __LINE__);
         *f = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT);
-#if H5_VERSION_GE(1, 12, 0)
-        if (*f < 0 && H5Fis_accessible(path, H5P_DEFAULT) == 0)
-#else
-        if (*f < 0 && H5Fis_hdf5(path) == 0)
-#endif
+        if (*f < 0 && !has_hdf5_signature(path))
             return COL_FAIL_INPUT(e, "%s is not an HDF5 file (colony's runs are the .h5 files colony run writes)", path);
     }
     if (*f < 0) {

@@ -100,6 +100,12 @@ struct col_h5 {
     int restart_frames;     /* every frame a restart point: /restart (h5/checkpoint.c) */
     int rst_cols;           /* columns of /restart/scalars: the checkpoint's scalars, one a column */
     hid_t status;           /* /run/status */
+    hid_t run;              /* /run: its provenance attributes (write_provenance) */
+    double wall_prior;      /* the wall time (s) and parts of the run this one continues (col_h5_set_history) */
+    int64_t parts_prior;
+    double t_open;          /* CLOCK_MONOTONIC at create: this part's wall time runs from here */
+    char started[32];       /* UTC at create, ISO 8601 */
+    int prov_done;          /* host, machine, started written */
 
     hsize_t nframes;        /* complete frames */
     hsize_t ncellrows;      /* rows of /cells of the complete frames */

@@ -45,6 +45,8 @@
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
+#include <time.h>
+#include <sys/utsname.h>
 #include <fcntl.h>
 #include <sys/file.h>
 
@@ -110,6 +112,67 @@ static int make_status(col_h5 *h, col_err *e)
     return 0;
 }
 
+/* ---------- provenance: where and how long (attributes of /run, rewritten at every frame and at close) ---------- */
+
+static double mono_now(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+
+/* "model name" of /proc/cpuinfo (x86), or "" */
+static void cpu_model(char *out, size_t n)
+{
+    out[0] = 0;
+    FILE *f = fopen("/proc/cpuinfo", "r");
+    char line[512];
+    while (f && fgets(line, sizeof line, f)) {
+        const char *c = strchr(line, ':');
+        if (strncmp(line, "model name", 10) || !c) continue;
+        for (c++; *c == ' ' || *c == '\t'; c++) {}
+        snprintf(out, n, "%s", c);
+        out[strcspn(out, "\n")] = 0;
+        break;
+    }
+    if (f) fclose(f);
+}
+
+/* /run's attributes: wall_s (the run's wall time so far, over every part a restart continued), parts, and this
+ * part's host, machine (OS, architecture, CPU, cores) and start: a run killed keeps them as of its last frame.
+ * They describe the run, not its physics: tests/h5compare.py leaves them out of its comparison. */
+static int write_provenance(col_h5 *h, col_err *e)
+{
+    if (h->run < 0) return 0;
+    const h5obj o = col_h5i_obj(h, h->run, "/run");
+    /* SOURCE_DATE_EPOCH set (reproducible-builds.org): files byte for byte the same from run to run, the start
+     * that time, no wall time, host or machine */
+    const char *sde = getenv("SOURCE_DATE_EPOCH");
+    const int fixed = sde && *sde;
+    COL_TRY(e, col_h5i_attr_f64(o, "wall_s", fixed ? 0 : h->wall_prior + (mono_now() - h->t_open), e));
+    COL_TRY(e, col_h5i_attr_i64(o, "parts", h->parts_prior + 1, e));
+    if (h->prov_done) return 0; /* the rest is written once, with the first frame */
+    h->prov_done = 1;
+    struct utsname u;
+    char host[256] = "", machine[1024] = "", cpu[256];
+    const int un = !fixed && uname(&u) == 0;
+    if (un) snprintf(host, sizeof host, "%s", u.nodename);
+    cpu_model(cpu, sizeof cpu);
+    if (!fixed)
+        snprintf(machine, sizeof machine, "%s %s %s; %s%s%ld cores", un ? u.sysname : "", un ? u.release : "",
+                 un ? u.machine : "", cpu, cpu[0] ? "; " : "", sysconf(_SC_NPROCESSORS_ONLN));
+    COL_TRY(e, col_h5i_attr_str(o, "host", host, e));
+    COL_TRY(e, col_h5i_attr_str(o, "machine", machine, e));
+    COL_TRY(e, col_h5i_attr_str(o, "started", h->started, e));
+    COL_TRY(e, col_h5i_attr_str(o, "colony_version", COL_VERSION, e));
+    return 0;
+}
+
+void col_h5_set_history(col_h5 *h, double wall_s, int64_t parts)
+{
+    if (h) h->wall_prior = wall_s > 0 ? wall_s : 0, h->parts_prior = parts > 0 ? parts : 0;
+}
+
 /* ---------- writers ---------- */
 
 /* Make everything written so far durable, then move the end of the file past a small gap: the block that
@@ -167,6 +230,7 @@ static void destroy(col_h5 *h)
     for (int k = 0; k < D_COUNT; k++) col_h5i_close_id(&h->ds[k]);
     col_h5i_close_id(&h->ckpt);
     col_h5i_close_id(&h->status);
+    col_h5i_close_id(&h->run);
     if (h->file >= 0) H5Fclose(h->file);
     h->file = H5I_INVALID_HID;
     free(h->sb_time);
@@ -281,7 +345,7 @@ static int create_all(col_h5 *h, const col_scene *sc, col_err *e)
     int grc = 0;
     static const char *const groups[] = {"/frames", "/cells", "/series", "/divisions", "/run"};
     for (size_t i = 0; i < sizeof groups / sizeof *groups && !grc; i++)
-        grc = col_h5i_make_group(h, groups[i], gcpl, NULL, e);
+        grc = col_h5i_make_group(h, groups[i], gcpl, strcmp(groups[i], "/run") ? NULL : &h->run, e);
     if (!grc && h->restart_frames) grc = col_h5i_make_group(h, "/restart", gcpl, NULL, e);
     if (!grc && h->profiles) grc = col_h5i_make_group(h, "/profiles", gcpl, NULL, e);
     if (!grc) grc = col_h5i_make_group(h, "/checkpoint", gcpl, &h->ckpt, e);
@@ -345,7 +409,12 @@ int col_h5_create(col_h5 **hp, const char *path, const col_scene *sc, const col_
     COL_TRY(e, col_init(e)); /* HDF5 prints no error stack: errors are reported through e */
     col_h5 *h = calloc(1, sizeof *h);
     if (!h) return COL_FAIL(e, "out of memory");
-    h->file = h->ckpt = h->status = H5I_INVALID_HID;
+    h->file = h->ckpt = h->status = h->run = H5I_INVALID_HID;
+    h->t_open = mono_now();
+    const char *sde = getenv("SOURCE_DATE_EPOCH");
+    const time_t now = sde && *sde ? (time_t)strtoll(sde, NULL, 10) : time(NULL);
+    struct tm tmv;
+    if (gmtime_r(&now, &tmv)) strftime(h->started, sizeof h->started, "%Y-%m-%dT%H:%M:%SZ", &tmv);
     for (int k = 0; k < D_COUNT; k++) h->ds[k] = H5I_INVALID_HID;
     if (col_out_name(&h->out, path, e)) {
         free(h);
@@ -402,6 +471,7 @@ int col_h5_frame(col_h5 *h, const col_sim *s, const col_profile *p, col_err *e)
     COL_TRY(e, col_h5i_put_rows(h, D_FR_TIME, f, 1, &s->t, e));
     COL_TRY(e, col_h5i_put_rows(h, D_FR_STEP, f, 1, &step, e));
     COL_TRY(e, col_h5i_put_rows(h, D_FR_N, f, 1, &nn, e));
+    COL_TRY(e, write_provenance(h, e));
 
     /* Commit in two flushes. A flush writes its metadata in address order, not in the order of the calls,
      * so a kill inside one can leave some datasets extended and others not. The first makes the frame's
@@ -492,6 +562,7 @@ int col_h5_close(col_h5 *h, const char *status, col_err *e)
             CLOSE_STEP(write_divlog(h, h->sim, &tmp)); /* its divisions since the last frame */
             if (!col_h5i_checkpoint_current(h, h->sim)) CLOSE_STEP(col_h5i_checkpoint_write(h, h->sim, &tmp));
         }
+        CLOSE_STEP(write_provenance(h, &tmp));
         if (h->status >= 0) CLOSE_STEP(write_status(h, status, &tmp));
     }
 #undef CLOSE_STEP
@@ -503,6 +574,7 @@ int col_h5_close(col_h5 *h, const char *status, col_err *e)
     for (int k = 0; k < D_COUNT; k++) col_h5i_close_id(&h->ds[k]);
     col_h5i_close_id(&h->ckpt);
     col_h5i_close_id(&h->status);
+    col_h5i_close_id(&h->run);
     if (h->file >= 0 && H5Fclose(h->file) < 0 && rc == 0) {
         rc = -1;
         col_h5i_fail(e, __func__, __LINE__, "H5Fclose", col_h5i_obj(h, H5I_INVALID_HID, NULL), NULL);

@@ -2,7 +2,8 @@
 """Exact comparison of two colony HDF5 files: every group, dataset (shape, dtype, values; NaN equal to
 NaN) and attribute. Exit 0 when identical, 1 at the first difference (printed). h5diff is not enough:
 it reports datasets of different shapes as 'not comparable' yet can exit 0.
-usage: h5compare.py A.h5 B.h5 [--ignore-attr NAME]...  (attributes of that name are not compared)"""
+usage: h5compare.py A.h5 B.h5 [--ignore-attr NAME]...  (attributes of that name are not compared; nor ever /run's
+provenance: wall_s, parts, host, machine, started, colony_version)"""
 import sys
 
 import h5py
@@ -18,7 +19,12 @@ def same(a, b):
     return bool(np.array_equal(a, b))
 
 
+# /run's provenance: where, when and how long a run took (h5/writer.c, write_provenance), not what it computed
+PROVENANCE = ("wall_s", "parts", "host", "machine", "started", "colony_version")
+
+
 def compare(fa, fb, ignore=()):
+    ignore = tuple(ignore) + PROVENANCE
     names_a, names_b = [], []
     fa.visit(names_a.append)
     fb.visit(names_b.append)

@@ -963,6 +963,9 @@ int main(void)
 {
     char dir[] = "/tmp/test_h5_roundtrip.XXXXXX";
     if (!mkdtemp(dir)) DIE("mkdtemp failed");
+    /* the reproducible-builds convention: /run's provenance fixed (no wall time, host or clock), so that identical
+     * runs give identical bytes (h5/writer.c, write_provenance; tests/test_join.sh checks the provenance itself) */
+    setenv("SOURCE_DATE_EPOCH", "0", 1);
     char longstatus[400];
     memset(longstatus, 0, sizeof longstatus);
     snprintf(longstatus, sizeof longstatus, "error: ");

@@ -102,4 +102,33 @@ check "... also through a symlink to it" "[ $? -eq 2 ]"
 "$colony" join "$tmp/p1.h5" 2>/dev/null
 check "no -o: exit 2" "[ $? -eq 2 ]"
 check "colony join --help exits 0" "'$colony' join --help | grep -q 'RESTART.h5'"
+# colony run --restart RUN.h5 --append: RUN.h5 extended in place, as one uninterrupted run's file (its datasets; its
+# scene attributes record the overrides); a kill during the continuation leaves RUN.h5 byte for byte as it was, and the
+# next --append completes it; --json says what happened; /run keeps the wall time, the parts, the host and machine
+"$colony" run "$tmp/run.ini" -o "$tmp/ap.h5" --set run.t_end=3 -q 2>/dev/null
+cp "$tmp/ap.h5" "$tmp/ap.copy"
+"$colony" run --restart "$tmp/ap.h5" --append --set run.t_end=8 -q 2>/dev/null &
+pid=$!
+for _ in $(seq 400); do n=$(h5_frames "$tmp/ap.h5.append.h5.part"); [ "${n:-0}" -gt 3 ] && break; sleep 0.02; done
+kill -9 $pid 2>/dev/null; wait $pid 2>/dev/null
+check "a kill during --append (continuation at ${n:-0} frames): RUN.h5 byte for byte as it was" "cmp -s '$tmp/ap.h5' '$tmp/ap.copy'"
+"$colony" run --restart "$tmp/ap.h5" --append --set run.t_end=8 --json > "$tmp/ap.json" 2>"$tmp/ap.err"; st=$?
+msg=$($py "$tmp/same.py" "$tmp/ap.h5" "$tmp/whole.h5")
+check "the next --append (exit $st) completes it: the uninterrupted run's datasets ($msg), no file left beside it" \
+  "[ $st -eq 0 ] && $py '$tmp/same.py' '$tmp/ap.h5' '$tmp/whole.h5' >/dev/null && grep -q 'removing .*ap.h5.append.h5' '$tmp/ap.err' && [ -z \"\$(ls '$tmp' | grep '^ap.h5.append')\" ]"
+check "--json: the file, status t_end, exit 0, appended, t_final within a step past 8 ($(head -c 160 "$tmp/ap.json"))" "$py - <<PY
+import json, sys
+j = json.load(open('$tmp/ap.json'))
+sys.exit(0 if j['file'].endswith('ap.h5') and j['status'] == 't_end' and j['exit'] == 0 and j['appended'] and 0 <= j['t_final'] - 8 <= j['dt'] and j['units']['wall_s'] == 's' else 1)
+PY"
+check "/run keeps wall_s > 0, parts = 2 (the part before the kill and the last), host and machine" "$py - <<PY
+import sys, h5py
+a = h5py.File('$tmp/ap.h5')['run'].attrs
+sys.exit(0 if a['wall_s'] > 0 and a['parts'] == 2 and a['host'] and 'cores' in a['machine'] and a['started'].endswith('Z') else 1)
+PY"
+"$colony" run --restart "$tmp/ap.h5" --append -o "$tmp/x.h5" 2>"$tmp/e"; st=$?
+cp "$tmp/ap.h5" "$tmp/ap2.h5.part"
+"$colony" run --restart "$tmp/ap2.h5.part" --append 2>>"$tmp/e"; st2=$?
+check "--append with -o, and of a killed run's .part: exit 2 ($st, $st2), saying why" \
+  "[ $st -eq 2 ] && [ $st2 -eq 2 ] && grep -q 'not both' '$tmp/e' && grep -q 'rename it' '$tmp/e'"
 finish
