@@ -14,17 +14,23 @@
 static void usage(FILE *f)
 {
     fprintf(f,
-            "usage: colony export RUN.h5 --format extxyz|lammps-dump|xdmf [--frames LIST] -o OUT [--force]\n"
+            "usage: colony export RUN.h5 --format extxyz|lammps-dump|lammps-data|xdmf [--frames LIST] -o OUT [--force]\n"
             "\n"
             "Write a run's stored frames as text for particle tools, one block a frame, every number exact\n"
             "(%%.17g): positions and radii in a (the plane z = 0), times in t*.\n"
-            "  extxyz       extended XYZ (OVITO, ASE, VMD): a Properties= header naming every column (species X,\n"
-            "               pos, radius, type 0 active / 1 passive, id, clone, and the run's stored fields:\n"
-            "               velocity, overlap, generation, growth), Time=, and for a channel Lattice= with\n"
-            "               pbc=\"T F F\" (periodic in x)\n"
+            "  extxyz       extended XYZ (OVITO, ASE, VMD): a Properties= header naming every column (species C\n"
+            "               for active cells and Ar for passive particles, pos, radius, type 0 active / 1 passive,\n"
+            "               id, clone, and the run's stored fields: velocity, overlap, generation, growth; with\n"
+            "               the velocity also masses = 1 and momenta = the velocity, so that ASE's\n"
+            "               atoms.get_velocities() is it), Time=, and for a channel Lattice= with pbc=\"T F F\"\n"
             "  lammps-dump  a LAMMPS text dump: ITEM: TIMESTEP (the run's step), NUMBER OF ATOMS, BOX BOUNDS\n"
             "               (a channel pp ff pp, else ff ff pp), ATOMS id type x y z radius ... with LAMMPS'\n"
-            "               conventions: id = the cell's id + 1, type = 1 active, 2 passive\n"
+            "               conventions: id = the cell's id + 1, type = 1 active, 2 passive. read_dump takes the\n"
+            "               TIMESTEP, which this command prints for each frame it writes; it reads no radius\n"
+            "  lammps-data  one frame (--frames K; default the last) as a LAMMPS data file that read_data loads\n"
+            "               with: units lj, dimension 2, atom_style sphere, boundary p f p (a channel: x periodic\n"
+            "               over its width, the box's x its width) or f f p (free); Atoms id type diameter density\n"
+            "               x y z (diameter 2 a_i, density 1), Velocities id vx vy vz wx wy wz when stored\n"
             "  xdmf         OUT.xmf for ParaView, VisIt and meshio, and OUT.xmf.hdf5: views of the run's frames\n"
             "               (HDF5 virtual datasets, nothing copied) as a time series of point sets with radius,\n"
             "               type, id, clone and the stored fields; keep it beside the run (colony run writes\n"
@@ -105,13 +111,17 @@ static void extxyz_frame(FILE *f, const col_frame *fr)
     } else {
         fprintf(f, "pbc=\"F F F\" ");
     }
-    fprintf(f, "Properties=species:S:1:pos:R:3:radius:R:1:type:I:1:id:I:1:clone:I:1");
+    /* species: a chemical symbol each (ASE takes no other), C for the cells, Ar (inert) for the passive medium */
+    fprintf(f, "Properties=species:S:1:pos:R:3:radius:R:1:type:I:1:id:I:1:clone:I:1%s",
+            fr->velocity ? ":masses:R:1:momenta:R:3" : "");
     extra_header(f, fr, 0);
     fprintf(f, " Time=%.17g frame=%zu theta1=%.17g theta2=%.17g units=\"length a, time t*\"\n", fr->t, fr->index,
             fr->theta1, fr->theta2);
     for (size_t i = 0; i < fr->n; i++) {
-        fprintf(f, "X %.17g %.17g 0 %.17g %d %lld %lld", fr->position[2 * i], fr->position[2 * i + 1], fr->radius[i], fr->type[i],
-                (long long)(fr->id ? fr->id[i] : (int64_t)i), (long long)(fr->clone ? fr->clone[i] : -1));
+        fprintf(f, "%s %.17g %.17g 0 %.17g %d %lld %lld", fr->type[i] == COL_ACTIVE ? "C" : "Ar", fr->position[2 * i],
+                fr->position[2 * i + 1], fr->radius[i], fr->type[i], (long long)(fr->id ? fr->id[i] : (int64_t)i),
+                (long long)(fr->clone ? fr->clone[i] : -1));
+        if (fr->velocity) fprintf(f, " 1 %.17g %.17g 0", fr->velocity[2 * i], fr->velocity[2 * i + 1]);
         extra_values(f, fr, i);
         fputc('\n', f);
     }
@@ -141,9 +151,41 @@ static void dump_frame(FILE *f, const col_frame *fr, long long step)
     }
 }
 
+/* One frame as a LAMMPS data file (atom_style sphere, 2-D): read_data takes it under dimension 2 with the
+ * boundary the header names */
+static void data_frame(FILE *f, const col_frame *fr, long long step, const char *run)
+{
+    double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY;
+    for (size_t i = 0; i < fr->n; i++) {
+        const double r = fr->radius[i];
+        x0 = fmin(x0, fr->position[2 * i] - r), x1 = fmax(x1, fr->position[2 * i] + r);
+        y0 = fmin(y0, fr->position[2 * i + 1] - r), y1 = fmax(y1, fr->position[2 * i + 1] + r);
+    }
+    if (fr->n == 0) x0 = y0 = -1, x1 = y1 = 1;
+    /* a margin: LAMMPS wants every atom strictly inside a non-periodic box */
+    const double m = 1e-6 * fmax(1, fmax(x1 - x0, y1 - y0));
+    x0 -= m, x1 += m, y0 -= m, y1 += m;
+    if (fr->channel) x0 = 0, x1 = fr->width, y0 = fmin(y0, 0);
+    fprintf(f, "LAMMPS data file from colony: %s frame %zu, t = %.17g t*, step %lld (units lj: lengths a, times t*; "
+               "read with dimension 2, atom_style sphere, boundary %s)\n\n", run, fr->index, fr->t, step,
+            fr->channel ? "p f p" : "f f p");
+    fprintf(f, "%zu atoms\n2 atom types\n\n%.17g %.17g xlo xhi\n%.17g %.17g ylo yhi\n-0.5 0.5 zlo zhi\n\n", fr->n, x0, x1, y0,
+            y1);
+    fprintf(f, "Atoms # sphere\n\n");
+    for (size_t i = 0; i < fr->n; i++)
+        fprintf(f, "%lld %d %.17g 1 %.17g %.17g 0\n", (long long)(fr->id ? fr->id[i] : (int64_t)i) + 1, fr->type[i] + 1,
+                2 * fr->radius[i], fr->position[2 * i], fr->position[2 * i + 1]);
+    if (fr->velocity) {
+        fprintf(f, "\nVelocities\n\n");
+        for (size_t i = 0; i < fr->n; i++)
+            fprintf(f, "%lld %.17g %.17g 0 0 0 0\n", (long long)(fr->id ? fr->id[i] : (int64_t)i) + 1, fr->velocity[2 * i],
+                    fr->velocity[2 * i + 1]);
+    }
+}
+
 int colony_cmd_export(int argc, char **argv)
 {
-    static const char *const formats[] = {"extxyz", "lammps-dump", "xdmf", NULL};
+    static const char *const formats[] = {"extxyz", "lammps-dump", "xdmf", "lammps-data", NULL};
     const char *run = NULL, *out = NULL, *frames = "all";
     int format = -1, force = 0;
     colony_opts o;
@@ -161,7 +203,7 @@ int colony_cmd_export(int argc, char **argv)
     if (o.err) return 2;
     if (!run || !out || format < 0) {
         fprintf(stderr, "colony export: %s\n", !run ? "no run file" : !out ? "-o OUT is required" : "--format is required");
-        fprintf(stderr, "usage: colony export RUN.h5 --format extxyz|lammps-dump|xdmf [--frames LIST] -o OUT [--force]\n");
+        fprintf(stderr, "usage: colony export RUN.h5 --format extxyz|lammps-dump|lammps-data|xdmf [--frames LIST] -o OUT [--force]\n");
         return 2;
     }
     if (colony_check_in("colony export", &run, 1)) return 2;
@@ -171,7 +213,7 @@ int colony_cmd_export(int argc, char **argv)
     if (format == 2) {
         col_err xe = {0};
         if (strcmp(frames, "all")) {
-            fprintf(stderr, "colony export: --frames goes with extxyz and lammps-dump (the XDMF describes every frame)\n");
+            fprintf(stderr, "colony export: --frames goes with extxyz, lammps-dump and lammps-data (the XDMF describes every frame)\n");
             return 2;
         }
         colony_remove_parts_on_signal();
@@ -192,6 +234,7 @@ int colony_cmd_export(int argc, char **argv)
     const size_t nf = col_h5_reader_nframes(rd);
     unsigned char *mask = calloc(nf + 1, 1);
     char why[256];
+    if (format == 3 && !strcmp(frames, "all")) frames = "-1"; /* a data file is one configuration: the last */
     if (!mask || colony_parse_frames(frames, nf, mask, why, sizeof why)) {
         fprintf(stderr, "colony export: --frames %s: %s\n", frames, mask ? why : "out of memory");
         free(mask), free(steps);
@@ -200,8 +243,9 @@ int colony_cmd_export(int argc, char **argv)
     }
     size_t chosen = 0;
     for (size_t k = 0; k < nf; k++) chosen += mask[k];
-    if (!chosen) {
-        fprintf(stderr, "colony export: --frames %s: no frame chosen\n", frames);
+    if (!chosen || (format == 3 && chosen > 1)) {
+        fprintf(stderr, "colony export: --frames %s: %s\n", frames,
+                chosen ? "a LAMMPS data file holds one frame: choose one (--frames K; default the last)" : "no frame chosen");
         free(mask), free(steps);
         col_h5_reader_close(rd);
         return 2;
@@ -226,11 +270,13 @@ int colony_cmd_export(int argc, char **argv)
             rc = -1;
             break;
         }
+        const long long st = col_h5_reader_step(rd, k), step = st >= 0 ? st : (long long)k;
         if (format == 0) extxyz_frame(f, &fr);
-        else {
-            const long long st = col_h5_reader_step(rd, k);
-            dump_frame(f, &fr, st >= 0 ? st : (long long)k);
-        }
+        else if (format == 3) data_frame(f, &fr, step, run);
+        else dump_frame(f, &fr, step);
+        if (format == 1 && chosen <= 8) /* read_dump names a frame by its TIMESTEP, the run's step */
+            fprintf(stderr, "colony: frame %zu (t = %.6g): TIMESTEP %lld (LAMMPS: read_dump %s %lld x y ...)\n", k, fr.t, step,
+                    out, step);
         col_frame_free(&fr);
         written++;
         if (ferror(f)) rc = COL_FAIL(&e, "cannot write %s", part);

@@ -77,6 +77,20 @@ print(len(t), "frames")
 EOS
   out=$(timeout 300 pvpython pv_check.py 2>&1 | tail -1)
   check "ParaView (pvpython, its Xdmf3 reader, headless): every frame's points and radii ($out)" "[ \"\$out\" = '$(h5_frames moved/run.h5 | awk '{print $1 - 1}') frames' ]"
+  # the README's picture in ParaView, headless: xvfb-run -a pvpython scripts/paraview_screenshot.py RUN.xmf OUT.png
+  if command -v xvfb-run >/dev/null; then
+    timeout 300 xvfb-run -a pvpython "$here/scripts/paraview_screenshot.py" moved/run.xmf pv.png --size 400 400 >pv.out 2>&1; st=$?
+    px=$(ffmpeg -v error -i pv.png -f rawvideo -pix_fmt rgb24 - 2>/dev/null | $py -c "
+import sys, numpy as np
+b = np.frombuffer(sys.stdin.buffer.read(), np.uint8).reshape(-1, 3).astype(int)
+print(int((b.max(1) - b.min(1) > 40).sum()))")  # coloured pixels: the discs, not the white background
+    check "xvfb-run -a pvpython scripts/paraview_screenshot.py RUN.xmf OUT.png: exit $st, a picture of the discs ($px coloured pixels of 160000)" \
+      "[ $st -eq 0 ] && [ '${px:-0}' -gt 2000 ]"
+  else
+    echo "skip - xvfb-run not installed (scripts/install-deps.sh test installs xvfb): no ParaView screenshot"
+  fi
+  env -u DISPLAY pvpython "$here/scripts/paraview_screenshot.py" moved/run.xmf nodisp.png >/dev/null 2>pv.err; st=$?
+  check "... without a display it says to use xvfb-run (exit $st) instead of crashing" "[ $st -eq 2 ] && grep -q 'xvfb-run -a pvpython' pv.err"
 else
   echo "skip - ParaView (pvpython) not installed"
 fi
