@@ -151,7 +151,7 @@ int colony_opt_list(colony_opts *o, double *v, int min, int max, col_range r, in
 
 /* ---------- commands ---------- */
 
-/* Exit statuses of colony run (and of a sweep's runs, recorded in its manifest); README, "Batch runs". */
+/* Exit statuses of colony run (and of a sweep's runs, recorded in its manifest); docs/running.md, "Batch runs". */
 enum {
     COLONY_EXIT_DONE = 0,       /* a stop condition of the scene */
     COLONY_EXIT_FAILED = 1,     /* a runtime error: /run/status says which */

@@ -115,7 +115,7 @@ static int print_check(const col_scene *sc, const col_reporter *rep, int adaptiv
         printf("sleep: %g: a cell whose speed stays below %.3g a/t* (%g u0) and whose growth rate stays below %g of full "
                "growth for 16 steps freezes, skipped by the force loops until a check (every 16-256 steps) finds it "
                "above twice that or a neighbour touching it moves faster than %g u0; the bulk's growth below the "
-               "tolerance is left out (the front slows by a fraction of about %g; README \"Sleep\"); the summary "
+               "tolerance is left out (the front slows by a fraction of about %g; docs/measurements.md \"Sleep\"); the summary "
                "gives the fraction of cell-steps asleep\n",
                sc->sleep, sc->sleep * col_u0(sc->theta1), sc->sleep, sc->sleep, 8 * sc->sleep, sc->sleep);
     else printf("sleep: off (exact: every cell integrated at every step; [run] sleep = TOL freezes the calm bulk)\n");

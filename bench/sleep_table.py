@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """[run] sleep's speed against its error on the shipped figure scenes, side by side with the exact run (sleep = 0),
-seed by seed (issue 31's table; README "Sleep").
+seed by seed (issue 31's table; docs/measurements.md "Sleep").
 
     /usr/bin/python3 bench/sleep_table.py [--scenes A.ini,B.ini,...] [--seeds N] [--tols T1,T2] [--set KEY=VALUE]...
                                           [--out DIR] [--colony PATH] [--reuse]

@@ -1,4 +1,4 @@
-/* colony: the file format (h5/): a run's HDF5 file written and read back, joined, described in XDMF; schema in README.md. */
+/* colony: the file format (h5/): a run's HDF5 file written and read back, joined, described in XDMF; schema in docs/file-format.md. */
 #ifndef COL_H5_H
 #define COL_H5_H
 
@@ -9,7 +9,7 @@ extern "C" { /* C linkage for C++ programs that embed the library */
 #include "scene/scene.h"
 #include "sim/frame.h"
 
-/* ---------- HDF5 output (h5/writer.c, h5/checkpoint.c); schema in README.md ---------- */
+/* ---------- HDF5 output (h5/writer.c, h5/checkpoint.c); schema in docs/file-format.md ---------- */
 
 typedef struct col_h5 col_h5;
 

@@ -2,7 +2,7 @@
  * per-cell ones generated from COL_CELL_FIELDS), the stored and memory types, one error idiom (a failing
  * HDF5 call is reported with the call, the file and object, and HDF5's own innermost reason), and the
  * attribute and dataset helpers for writing (h5/writer.c, h5/checkpoint.c) and reading
- * (h5/reader.c, h5/checkpoint.c). The layout is described in h5/writer.c and README.md. */
+ * (h5/reader.c, h5/checkpoint.c). The layout is described in h5/writer.c and docs/file-format.md. */
 #include "schema.h"
 
 #include "journal.h"

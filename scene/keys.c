@@ -144,7 +144,7 @@ const struct keydef col_sk_keys[K_COUNT] = {
                      "the initial state is refused unless `allow_unstable_dt` is true. With `rkc` and `rkc1`: dt is set "
                      "by accuracy alone (any dt is stable: the stage count follows the stiffness); `auto` takes 5e-4 "
                      "(`rkc`) or 2e-3 (`rkc1`), the steps measured to stay at Euler's error on Theta2/Theta1 = 1e5 "
-                     "colonies, see \"Choosing an integrator\" in the README."},
+                     "colonies, see \"Choosing an integrator\" in docs/integrators.md."},
     [K_ALLOW_UNSTABLE_DT] = {S_RUN, "allow_unstable_dt", .type = T_BOOL, .off = AT(allow_unstable_dt, int),
                              .def = "false",
                              .doc = "Accept an explicit `dt` above the stability bound (for experiments on the "
@@ -163,7 +163,7 @@ const struct keydef col_sk_keys[K_COUNT] = {
                              "cases (Theta2/(Theta1 beta) above ~5e2), the fastest there: each step of dt takes s ~ sqrt(dt "
                              "|lambda_max| / 1.68) force evaluations. `rkc`: the second-order variant, s ~ sqrt(dt "
                              "|lambda_max| / 0.65). With both, the division transients at a step's start are resolved "
-                             "by Euler substeps first. See the README, \"Choosing an integrator\"."},
+                             "by Euler substeps first. See docs/integrators.md, \"Choosing an integrator\"."},
     [K_RELAX] = {S_RUN, "relax", .type = T_WORD, .off = AT(relax_local, int), WORDS("global", "local"), VALUES(0, 1),
                  .def = "global",
                  .doc = "How `rkc` and `rkc1` resolve the transient after divisions (Euler has none to resolve). "
@@ -171,9 +171,9 @@ const struct keydef col_sk_keys[K_COUNT] = {
                         "(experimental): the same substeps on the daughters and the neighbours they reach in that many "
                         "contacts only, in no time, then the slow motion of those substeps taken back out; cheaper where "
                         "most of the colony is far from any division (a deep channel), measured against `global` in the "
-                        "README (\"Choosing an integrator\")."},
+                        "docs/integrators.md (\"Choosing an integrator\")."},
     [K_SLEEP] = {S_RUN, "sleep", NUMBER(sleep, 0, 0.1, 1, 1), .def = "0", .units = "u0 and full growth",
-                 .doc = "Sleeping cells (experimental; README \"Sleep\"): a cell whose speed stays below sleep x u0 and "
+                 .doc = "Sleeping cells (experimental; docs/measurements.md \"Sleep\"): a cell whose speed stays below sleep x u0 and "
                         "whose growth rate stays below sleep x its full rate for 16 steps in a row is frozen and "
                         "skipped by the force loops, until a check (every 16 to 256 steps, its own rates) finds its "
                         "speed or growth above twice that, or a neighbour touching it moves faster than 8 x sleep x u0. "

@@ -13,7 +13,7 @@
 #   OUT/continuum/channel   scenes/continuum_fronts_channel.sweep: channels to L = 8 chi, the same grid (32 runs)
 #
 # Each sweep is resumable (a rerun redoes nothing done, continues what was interrupted) and runs under mpirun too
-# (README "Sweeps"); --jobs N runs N at once (default 2, one thread each). OUT/commands.tsv records each step's
+# (docs/sweeps.md "Sweeps"); --jobs N runs N at once (default 2, one thread each). OUT/commands.tsv records each step's
 # wall time. `scripts/paper.sh --ci` runs the same at CI size (scenes/ci_continuum_*.sweep) for the CI report.
 set -euo pipefail
 cd "$(dirname "$0")/.."

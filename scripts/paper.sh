@@ -10,7 +10,7 @@
 #                                 runs (fig1a.sweep: 36; fig1f.sweep: 3, the sets that reach R = 8 chi before
 #                                 Fig. 1f's t = 5, run to t = 5), each with its panel or images and a movie where the
 #                                 paper has a morphology; then the report. Measured 9.6 h on two cores (Fig. 4b's
-#                                 seeds beside other jobs; README "The paper in one command"
+#                                 seeds beside other jobs; docs/paper.md "The paper in one command"
 #                                 gives each figure's wall time and disk: 13.2 GB).
 #   scripts/paper.sh --ci [OUT]   the same figures at CI size (default out/paper_ci), from scenes/ci_FIG.sweep, 2-3
 #                                 minutes on two cores. Reductions (in each figure's title where it has one, and

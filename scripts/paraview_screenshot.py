@@ -7,7 +7,8 @@ radius) coloured by a field, saved as a PNG.
 Debian's ParaView is built for X: its pvpython and pvbatch crash rendering without a display (SIGSEGV in XSync,
 SIGABRT), so run it under xvfb-run (Debian's xvfb: `bash scripts/install-deps.sh test` installs both), which gives
 it a virtual one. FIELD is a point array of the XDMF (radius, the default, type, clone, overlap, ...); K a frame
-index, -1 (the default) the last. Exit 0 with the PNG written, 2 on bad usage."""
+index, -1 (the default) the last. Exit 0 with the PNG written, 2 on bad usage. On a loaded machine ParaView's first
+connection to the fresh Xvfb is now and then refused ("bad X server connection", SIGABRT): run it again."""
 import os
 import sys
 

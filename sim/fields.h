@@ -19,7 +19,7 @@
  * The order is the order of the datasets in the file (the /cells ones as [output] fields lists them).
  * Everything that walks the cells walks this list: allocation, free and growth (sim/state.c), the
  * grid-order permutation (sim/neighbors.c), col_sim_add, the division log (sim/division.c), frames and
- * checkpoint writing and reading (sim/h5_*.c) and the README's schema table (tests/test_schema_doc.c). */
+ * checkpoint writing and reading (sim/h5_*.c) and docs/file-format.md's schema table (tests/test_schema_doc.c). */
 #ifndef COL_FIELDS_H
 #define COL_FIELDS_H
 
@@ -138,7 +138,7 @@ struct col_sim;
 void col_sim_init_cells(struct col_sim *s, int f, size_t i0, size_t i1);
 
 /* The binned profile fields (col_profile, sim/observables.c), described once: the col_profile member, the
- * /profiles dataset it is stored as, its units, its description (the README's schema table), and the [output]
+ * /profiles dataset it is stored as, its units, its description (docs/file-format.md's schema table), and the [output]
  * profiles bit that stores it (0: every run with profiles). A new profile field is a row here and its
  * computation in col_profile_compute; allocation, storage, the schema and its documentation follow. */
 /* clang-format off */

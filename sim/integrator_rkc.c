@@ -196,7 +196,7 @@ static double daughters_tangential(const col_sim *s)
  * a cell ejected only where z is huge, which is
  * where centres nearly coincide (d_ij / r_ij large). Measured on Fig. 4b's medium: 8.8 -> 1.1 substeps per
  * step at 4; in a stiff free colony (Theta1 = 1e-4) h x the bound stays above 4 and the relaxation runs its
- * whole length as before (README, "Choosing an integrator"). Checked at substeps 1-4 and every 4th after. */
+ * whole length as before (docs/integrators.md, "Choosing an integrator"). Checked at substeps 1-4 and every 4th after. */
 static int relax(col_sim *s, col_rkc_state *st, double budget, int adaptive, double *spent, col_err *e)
 {
     double dte;

@@ -498,7 +498,7 @@ col_rkc_state *col_rkc_state_of(const col_sim *s);
 #define COL_DT_REFRESH 1500
 /* The cost model of run.integrator = auto, in force evaluations through a standing Verlet list of skin 1.0,
  * fitted to the wall times of free colonies grown from one cell to 20000 cells with euler and rkc1 at
- * Theta2/Theta1 = 1e2, 3e2, 1e3 around the crossover (2 threads; README, "Choosing an integrator"; refitted
+ * Theta2/Theta1 = 1e2, 3e2, 1e3 around the crossover (2 threads; docs/integrators.md, "Choosing an integrator"; refitted
  * 2026-12-23 after the list kernel went to AVX-512, which made an Euler grid step twice the list evaluations it
  * cost before): an Euler step on a colony
  * that divides at every step (rates straight from a fresh grid) costs COL_GRID_EVAL_COST; an RKC step costs
@@ -508,7 +508,7 @@ col_rkc_state *col_rkc_state_of(const col_sim *s);
 #define COL_RKC_STEP_COST 18
 /* dt = auto never exceeds this (t*): radii grow at rate <= 1, so a division threshold is overshot by <= dt. */
 #define COL_DT_CAP 0.01
-#define COL_RKC_DT_AUTO 5e-4   /* dt = auto with rkc (t*): see README, "Choosing an integrator" */
+#define COL_RKC_DT_AUTO 5e-4   /* dt = auto with rkc (t*): see docs/integrators.md, "Choosing an integrator" */
 #define COL_RKC1_DT_AUTO 2e-3  /* dt = auto with rkc1 (t*): the same */
 #define COL_RKC_RELAX 10       /* pair relaxation times resolved by Euler after divisions (integrator_rkc.c) */
 #define COL_RKC_RELAX_TANGENTIAL 4 /* the division relaxation stops early once h x the row sums of mob d_ij / r_ij
@@ -516,7 +516,7 @@ col_rkc_state *col_rkc_state_of(const col_sim *s);
 #define COL_RKC_RELAX_SAFETY 0.8 /* the relaxation's Euler substeps, as a fraction of Euler's bound: the pair modes
                                   * it resolves are slower than the stiffest, which it damps (factor 1 - 2 x 0.8 per
                                   * substep); 0.5 before: 13.5 against 8.6 substeps per step, bench accuracy --case
-                                  * medium: README "Choosing an integrator" */
+                                  * medium: docs/integrators.md "Choosing an integrator" */
 #define COL_RKC_VCALM 5        /* a step moving a cell further than this many u0 dt (+ 1/sqrt 2 a) is redone
                                 * after another COL_RKC_RELAX pair times of Euler relaxation */
 /* Real stability boundary beta(s) of an s-stage RKC step of the given order (1 or 2): stable for

@@ -7,17 +7,17 @@ foreach(t test_core test_physics test_h5_roundtrip test_render test_theory test_
   endif()
 endforeach()
 
-foreach(t test_scene_errors test_h5_kill test_run_cli test_movie test_analyze test_rings test_scene_doc test_cli test_auto test_dispersion test_restart test_join test_nothing_lost test_bad_files test_sweep test_sweep_mpi test_export test_xdmf test_gl_backends test_sleep test_exit_codes)
+foreach(t test_scene_errors test_h5_kill test_run_cli test_movie test_analyze test_rings test_scene_doc test_cli test_auto test_dispersion test_restart test_join test_nothing_lost test_bad_files test_sweep test_sweep_mpi test_export test_xdmf test_gl_backends test_sleep test_exit_codes test_readme)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${t}.sh)
     add_test(NAME ${t} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${t}.sh $<TARGET_FILE:colony> ${CMAKE_CURRENT_BINARY_DIR}/${t}.tmp)
   endif()
 endforeach()
 
-# The README's schema tables against the field tables they are generated from (sim/fields.h,
-# h5/schema.h); regenerate them with build/tests/test_schema_doc --update README.md
+# docs/file-format.md's schema tables against the field tables they are generated from (sim/fields.h,
+# h5/schema.h); regenerate them with build/tests/test_schema_doc --update docs/file-format.md
 add_executable(test_schema_doc test_schema_doc.c)
 target_link_libraries(test_schema_doc PRIVATE colony_sim)
-add_test(NAME test_schema_doc COMMAND test_schema_doc ${CMAKE_SOURCE_DIR}/README.md)
+add_test(NAME test_schema_doc COMMAND test_schema_doc ${CMAKE_SOURCE_DIR}/docs/file-format.md)
 
 # the run loop's thread choice (api/threads.h, internal) on a simulated clock
 add_executable(test_threads test_threads.c)

@@ -105,4 +105,7 @@ refuse bench render --reps 0 -- "--reps" "1..1000"
 "$colony" theory front --theta1=1e-3 --points 3 > "$tmp/a.csv" 2>/dev/null
 "$colony" theory front --theta1 1e-3 --points=3 > "$tmp/b.csv" 2>/dev/null
 check "--name=value is --name value" "[ -s '$tmp/a.csv' ] && cmp -s '$tmp/a.csv' '$tmp/b.csv'"
+# docs/commands.md is every command's --help as the program prints it
+bash "$here/scripts/commands_doc.sh" --check "$colony" > "$tmp/cmddoc.diff" 2>&1; st=$?
+check "docs/commands.md is what scripts/commands_doc.sh makes from --help (else run it: $(head -c 120 "$tmp/cmddoc.diff" | tr '\n' ' '))" "[ $st -eq 0 ]"
 finish

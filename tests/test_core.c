@@ -404,7 +404,11 @@ static void error_tests(void)
     col_err_push(&e, "caller", 7);
     col_err_print(&e, "colony");
     COL_FAIL(&e, "a message");
-    col_err_print(&e, "colony");
+    col_err_print(&e, "colony"); /* for users: the message alone */
+    col_err_debug(1);
+    COL_FAIL(&e, "a second message");
+    col_err_print(&e, "colony"); /* --debug: with the chain */
+    col_err_debug(0);
     fflush(stderr);
     dup2(saved, 2);
     close(saved);
@@ -415,7 +419,8 @@ static void error_tests(void)
     unlink(path);
     CHECK(strstr(buf, "colony: error: failed without saying why") && strstr(buf, "[caller:7"),
           "errors: a failure without a message is reported as colony's bug, with where it was");
-    CHECK(strstr(buf, "colony: error: a message [error_tests:") != NULL, "errors: a message is printed with its chain");
+    CHECK(strstr(buf, "colony: error: a message\n") != NULL, "errors: a message is printed alone (no call chain without --debug)");
+    CHECK(strstr(buf, "colony: error: a second message [error_tests:") != NULL, "errors: with col_err_debug(1) (--debug), its chain too");
     CHECK(!strstr(buf, "error:  ["), "errors: never an empty message");
 }
 

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # colony sweep under MPI: `mpirun --oversubscribe -np 3` (rank 0 hands out the runs, ranks 1 and 2 run them)
-# makes the same files, byte for byte, as a local sweep with --jobs 1; a sweep stopped under MPI (SIGTERM to
+# makes the same files (every dataset and attribute but /run's provenance: tests/h5compare.py) as a local sweep with --jobs 1; a sweep stopped under MPI (SIGTERM to
 # mpirun, as a batch system's time limit sends it) records its runs as interrupted, and the next MPI sweep
 # completes them into the files of the uninterrupted sweep (every dataset and attribute).
 #   usage: tests/test_sweep_mpi.sh path/to/colony [WORKDIR]
@@ -28,8 +28,8 @@ EOS
 "$colony" sweep m.sweep -o local --jobs 1 --threads 1 2>/dev/null
 mpi m.sweep -o mpi --threads 1 2>mpi.log; st=$?
 same=0
-for f in local/runs/*.h5; do cmp -s "$f" "mpi/runs/$(basename "$f")" && same=$((same + 1)); done
-check "mpirun -np 3: exit 0, 6 files byte for byte the local sweep's ($same of 6)" "[ $st -eq 0 ] && [ $same -eq 6 ]"
+for f in local/runs/*.h5; do /usr/bin/python3 "$here/tests/h5compare.py" "$f" "mpi/runs/$(basename "$f")" >/dev/null && same=$((same + 1)); done
+check "mpirun -np 3: exit 0, 6 files the local sweep's, every dataset and attribute (h5compare; /run's provenance aside) ($same of 6)" "[ $st -eq 0 ] && [ $same -eq 6 ]"
 check "... rank 0 handed them to 2 ranks, and the manifest has 6 done rows" \
   "grep -q 'on 2 MPI ranks' mpi.log && [ \$(grep -c ',done,0,' mpi/manifest.csv) -eq 6 ]"
 mpi m.sweep -o mpi --threads 1 2>again.log; st=$?

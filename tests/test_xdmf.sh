@@ -79,7 +79,12 @@ EOS
   check "ParaView (pvpython, its Xdmf3 reader, headless): every frame's points and radii ($out)" "[ \"\$out\" = '$(h5_frames moved/run.h5 | awk '{print $1 - 1}') frames' ]"
   # the README's picture in ParaView, headless: xvfb-run -a pvpython scripts/paraview_screenshot.py RUN.xmf OUT.png
   if command -v xvfb-run >/dev/null; then
-    timeout 300 xvfb-run -a pvpython "$here/scripts/paraview_screenshot.py" moved/run.xmf pv.png --size 400 400 >pv.out 2>&1; st=$?
+    # once more after a failure: on a loaded machine ParaView's first connection to a fresh Xvfb is now and then
+    # refused ("bad X server connection"; seen 4 times in ~20 runs here, never twice in a row)
+    for try in 1 2; do
+      timeout 300 xvfb-run -a -n $((200 + $$ % 500)) -e xvfb.err pvpython "$here/scripts/paraview_screenshot.py" moved/run.xmf pv.png --size 400 400 >pv.out 2>&1; st=$?
+      [ $st -eq 0 ] && break
+    done
     px=$(ffmpeg -v error -i pv.png -f rawvideo -pix_fmt rgb24 - 2>/dev/null | $py -c "
 import sys, numpy as np
 b = np.frombuffer(sys.stdin.buffer.read(), np.uint8).reshape(-1, 3).astype(int)

@@ -28,7 +28,7 @@ const char *colony_job_status_name(colony_job_status s);
 typedef struct colony_job_result {
     int job;
     colony_job_status status;
-    int exit;              /* colony run's exit status for the same outcome (README, "Batch runs") */
+    int exit;              /* colony run's exit status for the same outcome (docs/running.md, "Batch runs") */
     double wall_s;         /* this execution's wall time */
     double t, cells, size_chi;
     int leaving;           /* MPI: the rank that sends this stops asking for runs (it was signalled) */
@@ -81,7 +81,7 @@ void colony_sweep_progress(const colony_sweep *sw, double elapsed, int jobs_at_o
 
 /* What the schedulers share: a monotonic clock (seconds); whether job j has something to do (pending,
  * interrupted, or failed and retry); the signal that stops the sweep (0 while none), set once SIGINT and
- * SIGTERM are caught; the sweep's exit status from its runs' states (README, "Sweeps"). */
+ * SIGTERM are caught; the sweep's exit status from its runs' states (docs/sweeps.md, "Sweeps"). */
 double colony_sweep_now(void);
 int colony_sweep_needs_run(const colony_sweep *sw, int j, int retry);
 /* What a start of the sweep does, for its first line: "3 done, continuing 2 (interrupted: ...), 4 to start" (the

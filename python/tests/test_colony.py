@@ -1,4 +1,4 @@
-"""The Python module colony against the command it wraps: the README's snippet as written, runs bit for bit
+"""The Python module colony against the command it wraps: docs/library.md's snippet as written, runs bit for bit
 `colony run`'s files (h5compare, every dataset and attribute), cut into parts or interrupted, errors, the GIL,
 the theory and the renders. Run by ctest (test_python) with COLONY (the colony command) and COLONY_SRC set."""
 import os
@@ -32,15 +32,15 @@ def colony_run(scene, out, *args):
 
 
 def readme_snippet():
-    """The Python block of README.md's "As a library": the issue's snippet, which must run as written."""
-    text = open(os.path.join(SRC, "README.md")).read()
+    """The Python block of docs/library.md's "As a library": the issue's snippet, which must run as written."""
+    text = open(os.path.join(SRC, "docs", "library.md")).read()
     i = text.index("**Python** (Debian's python3-numpy; no PyPI)")
     j = text.index("```python\n", i) + len("```python\n")
     return text[j:text.index("```", j)]
 
 
 def test_readme_snippet_as_written(tmp_path, monkeypatch):
-    # README's snippet, verbatim, from a folder with scenes/ and the quickstart's out/default.h5
+    # docs/library.md's snippet, verbatim, from a folder with scenes/ and the quickstart's out/default.h5
     os.symlink(SCENES, tmp_path / "scenes")
     (tmp_path / "out").mkdir()
     colony_run(os.path.join(SCENES, "default.ini"), str(tmp_path / "out" / "default.h5"), "--set", "run.stop_R_chi=3")
@@ -48,7 +48,7 @@ def test_readme_snippet_as_written(tmp_path, monkeypatch):
     code = readme_snippet()
     assert "colony.Simulation(" in code and "colony.render(f" in code
     ns = {}
-    exec(compile(code, "README.md", "exec"), ns)
+    exec(compile(code, "docs/library.md", "exec"), ns)
     sim, run, f = ns["sim"], ns["run"], ns["f"]
     # and what it said is so
     assert sim.stopped == "stop_R_chi" and sim.size_chi >= 3
