@@ -371,9 +371,18 @@ int colony_cmd_analyze(int argc, char **argv)
                 col_err_print(&e, "colony");
                 goto done;
             }
+            /* the rows with a slope: at the ends the smoothing window holds too few samples for one */
+            size_t kl = n, skipped = 0;
+            for (size_t k = 0; k < n; k++)
+                if (isfinite(f.speed[k])) kl = k;
             if (!json) {
                 printf("t[t*],size[chi],speed[u0],speed_theory[u0]\n");
-                for (size_t k = 0; k < n; k++) printf("%.10g,%.10g,%.10g,%.10g\n", t[k], f.size[k], f.speed[k], f.speed_theory[k]);
+                for (size_t k = 0; k < n; k++)
+                    if (isfinite(f.speed[k])) printf("%.10g,%.10g,%.10g,%.10g\n", t[k], f.size[k], f.speed[k], f.speed_theory[k]);
+                    else skipped++;
+                if (skipped)
+                    fprintf(stderr, "# %zu samples without a speed left out (the smoothing window holds too few samples at the "
+                                    "ends; --window)\n", skipped);
             }
             if (json)
                 colony_json_printf("{\"what\": \"front\", \"geometry\": \"%s\", \"chi\": %.10g, \"u0\": %.10g, \"t_final\": %.10g, "
@@ -383,7 +392,7 @@ int colony_cmd_analyze(int argc, char **argv)
                        "\"speed_final\": \"u0\", \"speed_theory_final\": \"u0\", "
                        "\"late_speed\": \"u0\", \"late_speed_theory\": \"u0\", \"late_from_size\": \"chi\"}}\n",
                        channel ? "channel" : "free", chi, u0, n ? t[n - 1] : 0.0, n ? f.size[n - 1] : 0.0,
-                       n ? f.speed[n - 1] : NAN, n ? f.speed_theory[n - 1] : NAN, f.late_speed, f.late_speed_theory,
+                       kl < n ? f.speed[kl] : NAN, kl < n ? f.speed_theory[kl] : NAN, f.late_speed, f.late_speed_theory,
                        f.late_from_size);
             else
                 fprintf(stderr, "# late speed (size >= %.3g chi): %.4f u0, theory %.4f u0\n", f.late_from_size, f.late_speed,
@@ -395,20 +404,30 @@ int colony_cmd_analyze(int argc, char **argv)
                 col_err_print(&e, "colony");
                 goto done;
             }
+            size_t kl = n, skipped = 0; /* as front: the samples with a slope */
+            for (size_t k = 0; k < n; k++)
+                if (isfinite(g.dAdt[k])) kl = k;
             if (!json && channel) {
                 printf("t[t*],A[a^2],dAdt[a^2/t*],g[nu/a],g_theory[nu/a]\n");
-                for (size_t k = 0; k < n; k++) printf("%.10g,%.10g,%.10g,%.10g,%.10g\n", t[k], A[k], g.dAdt[k], g.g[k], g.g_theory[k]);
+                for (size_t k = 0; k < n; k++)
+                    if (isfinite(g.dAdt[k])) printf("%.10g,%.10g,%.10g,%.10g,%.10g\n", t[k], A[k], g.dAdt[k], g.g[k], g.g_theory[k]);
+                    else skipped++;
             } else if (!json) { /* g = dA/dt / (w chi) is a channel's: a free colony has no width */
                 printf("t[t*],A[a^2],dAdt[a^2/t*]\n");
-                for (size_t k = 0; k < n; k++) printf("%.10g,%.10g,%.10g\n", t[k], A[k], g.dAdt[k]);
+                for (size_t k = 0; k < n; k++)
+                    if (isfinite(g.dAdt[k])) printf("%.10g,%.10g,%.10g\n", t[k], A[k], g.dAdt[k]);
+                    else skipped++;
             }
+            if (skipped)
+                fprintf(stderr, "# %zu samples without dA/dt left out (the smoothing window holds too few samples at the "
+                                "ends; --window)\n", skipped);
             if (json)
                 colony_json_printf("{\"what\": \"growth\", \"geometry\": \"%s\", \"A_final\": %.10g, \"g_final\": %.10g, "
                        "\"g_theory_final\": %.10g, \"g_late\": %.10g, \"g_late_theory\": %.10g, "
                        "\"units\": {\"A_final\": \"a^2\", \"g_final\": \"nu/a\", \"g_theory_final\": \"nu/a\", "
                        "\"g_late\": \"nu/a\", \"g_late_theory\": \"nu/a\"}}\n",
-                       channel ? "channel" : "free", n ? A[n - 1] : 0.0, n && channel ? g.g[n - 1] : NAN,
-                       n && channel ? g.g_theory[n - 1] : NAN, g.g_late, g.g_late_theory);
+                       channel ? "channel" : "free", n ? A[n - 1] : 0.0, kl < n && channel ? g.g[kl] : NAN,
+                       kl < n && channel ? g.g_theory[kl] : NAN, g.g_late, g.g_late_theory);
             col_growth_free(&g);
         }
         rc = 0;

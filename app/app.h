@@ -132,9 +132,9 @@ colony_picture_opts colony_picture_defaults(const char *cmd, unsigned groups);
 int colony_opt_picture(colony_opts *o, colony_picture_opts *p);
 /* The help lines of the groups p takes, as every command prints them. */
 void colony_picture_usage(FILE *f, const colony_picture_opts *p);
-/* The frame index --frame or --at picks among the frames of an open run (-1: the last); -2 with e filled when
- * --at is given and a frame cannot be read. */
-long colony_picture_frame(const colony_picture_opts *p, col_h5_reader *rd, col_err *e);
+/* The frame index --frame or --at picks among the frames of an open run into *frame (negative from the end, -1 the
+ * last); -1 with e filled when --at is given and a frame cannot be read, else 0. */
+int colony_picture_frame(const colony_picture_opts *p, col_h5_reader *rd, long *frame, col_err *e);
 /* printf to stdout for JSON: a "key": value whose value prints as nan or inf (either sign) becomes null (JSON has
  * neither); for the --json outputs of analyze and theory. At most 4 KiB a call. */
 void colony_json_printf(const char *fmt, ...) __attribute__((format(printf, 1, 2)));

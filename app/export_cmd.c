@@ -186,7 +186,7 @@ static void data_frame(FILE *f, const col_frame *fr, long long step, const char 
 int colony_cmd_export(int argc, char **argv)
 {
     static const char *const formats[] = {"extxyz", "lammps-dump", "xdmf", "lammps-data", NULL};
-    const char *run = NULL, *out = NULL, *frames = "all";
+    const char *run = NULL, *out = NULL, *frames = NULL;
     int format = -1, force = 0;
     colony_opts o;
     colony_opts_init(&o, "colony export", argc, argv);
@@ -212,7 +212,7 @@ int colony_cmd_export(int argc, char **argv)
         return 2;
     if (format == 2) {
         col_err xe = {0};
-        if (strcmp(frames, "all")) {
+        if (frames && strcmp(frames, "all")) {
             fprintf(stderr, "colony export: --frames goes with extxyz, lammps-dump and lammps-data (the XDMF describes every frame)\n");
             return 2;
         }
@@ -234,7 +234,7 @@ int colony_cmd_export(int argc, char **argv)
     const size_t nf = col_h5_reader_nframes(rd);
     unsigned char *mask = calloc(nf + 1, 1);
     char why[256];
-    if (format == 3 && !strcmp(frames, "all")) frames = "-1"; /* a data file is one configuration: the last */
+    if (!frames) frames = format == 3 ? "-1" : "all"; /* a data file is one configuration: by default the last */
     if (!mask || colony_parse_frames(frames, nf, mask, why, sizeof why)) {
         fprintf(stderr, "colony export: --frames %s: %s\n", frames, mask ? why : "out of memory");
         free(mask), free(steps);

@@ -6,6 +6,7 @@
 
 
 #ifdef __GLIBC__
+#include <errno.h>
 #include <malloc.h>
 #endif
 #include <signal.h>
@@ -200,5 +201,11 @@ int main(int argc, char **argv)
     const char *dbg = getenv("COLONY_DEBUG");
     col_err_debug(dbg && *dbg && strcmp(dbg, "0"));
     if (argc > 1 && !strcmp(argv[1], "--version")) return cmd_version(0, NULL);
-    return dispatch(&colony, argc - 1, argv + 1);
+    const int rc = dispatch(&colony, argc - 1, argv + 1);
+    /* what went to stdout (CSV, JSON) reached its file whole, or the command failed: a full disk is not a success */
+    if (fflush(stdout) != 0 || ferror(stdout)) {
+        fprintf(stderr, "colony: error: cannot write the output on stdout: %s\n", strerror(errno));
+        return rc ? rc : 1;
+    }
+    return rc;
 }

@@ -361,21 +361,23 @@ void colony_picture_usage(FILE *f, const colony_picture_opts *p)
     }
 }
 
-long colony_picture_frame(const colony_picture_opts *p, col_h5_reader *rd, col_err *e)
+int colony_picture_frame(const colony_picture_opts *p, col_h5_reader *rd, long *frame, col_err *e)
 {
-    if (isnan(p->at)) return p->frame;
+    *frame = p->frame;
+    if (isnan(p->at)) return 0;
     const size_t n = col_h5_reader_nframes(rd);
     long best = -1;
     double d = INFINITY;
     for (size_t k = 0; k < n; k++) {
         col_frame fr;
-        if (col_h5_reader_frame(rd, (long)k, &fr, e)) return col_err_push(e, __func__, __LINE__), -2;
+        if (col_h5_reader_frame(rd, (long)k, &fr, e)) return col_err_push(e, __func__, __LINE__);
         const col_cells c = col_cells_of_frame(&fr);
         const double s = col_cells_size(&c) / col_chi(fr.theta1);
         if (fabs(s - p->at) < d) d = fabs(s - p->at), best = (long)k;
         col_frame_free(&fr);
     }
-    return best;
+    *frame = best;
+    return 0;
 }
 
 int colony_default_threads(int threads, const char **from)

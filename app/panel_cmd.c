@@ -255,8 +255,8 @@ static int read_frame(const char *path, const colony_picture_opts *pic, col_fram
 {
     col_h5_reader *rd;
     COL_TRY(e, col_h5_reader_open(&rd, path, e));
-    const long k = colony_picture_frame(pic, rd, e);
-    const int rc = k < -1 || col_h5_reader_frame(rd, k, fr, e);
+    long k = -1;
+    const int rc = colony_picture_frame(pic, rd, &k, e) || col_h5_reader_frame(rd, k, fr, e);
     col_h5_reader_close(rd);
     return rc ? col_err_push(e, __func__, __LINE__) : 0;
 }

@@ -51,13 +51,11 @@ int colony_cmd_render(int argc, char **argv)
     col_err e = {0};
     col_frame fr;
     col_h5_reader *rd = NULL;
-    long frame = -2;
-    if (col_h5_reader_open(&rd, run, &e) == 0 && (frame = colony_picture_frame(&pic, rd, &e)) >= -1)
-        frame = col_h5_reader_frame(rd, frame, &fr, &e) ? -2 : frame;
+    long frame = -1;
+    const int bad = col_h5_reader_open(&rd, run, &e) || colony_picture_frame(&pic, rd, &frame, &e) ||
+                    col_h5_reader_frame(rd, frame, &fr, &e);
     col_h5_reader_close(rd);
-    if (frame < -1) {
-        return colony_fail(&e, "colony");
-    }
+    if (bad) return colony_fail(&e, "colony");
     char *defout = NULL;
     if (!out) {
         const char *base = strrchr(run, '/');

@@ -2,6 +2,7 @@
  * rendering its frames while it runs. */
 #include "app.h"
 
+#include <errno.h>
 #include <omp.h>
 #include <signal.h>
 #include <stdio.h>
@@ -39,8 +40,9 @@ static void usage_run(FILE *f)
             "  --frame K             with --restart: continue from frame K instead (-1 the last, -2 ...)\n"
             "  --append              with --restart: extend RUN.h5 itself (as a GSD file is appended to): the\n"
             "                        continuation goes to RUN.h5.append.h5, then RUN.h5 and it are joined into\n"
-            "                        RUN.h5.part, renamed over RUN.h5 (colony join's file, bit for bit the\n"
-            "                        uninterrupted run's): a kill at any point leaves RUN.h5 as it was\n"
+            "                        RUN.h5.part, renamed over RUN.h5 (colony join's file: every dataset bit\n"
+            "                        for bit the uninterrupted run's). A kill or a failure leaves RUN.h5 as\n"
+            "                        it was; the next --append joins what a killed one left first\n"
             "  --json                a summary of the run on stdout as one JSON object (file, status, exit,\n"
             "                        t, steps, cells, size, wall time; a \"units\" member names each unit)\n"
             "  --no-output           run without writing a file\n"
@@ -180,12 +182,65 @@ static int outputs_collide(const char *movie, const char *out)
     return same;
 }
 
+/* --append: join RUN (base) and its continuation cont into RUN's place (colony join's file, written as RUN.part
+ * and renamed over RUN, its mode kept), then remove cont. Prints what it did; on failure RUN is as it was. */
+static int append_join(const char *base, const char *cont, col_err *e)
+{
+    struct stat st0;
+    const int had = stat(base, &st0) == 0;
+    const char *parts[2] = {base, cont};
+    col_h5_join_info info;
+    if (col_h5_join(parts, 2, base, &info, e)) {
+        col_err_print(e, "colony");
+        fprintf(stderr, "colony run: --append: %s is as it was; the continuation %s does not join it%s\n", base, cont,
+                e->status == 2 ? " (remove it to continue RUN.h5 afresh)" : "");
+        return -1;
+    }
+    if (had) chmod(base, st0.st_mode & 07777);
+    remove(cont);
+    fprintf(stderr, "colony: appended to %s: %zu frames, t = 0 .. %.6g\n", base, info.frames, info.t_end);
+    return 0;
+}
+
+/* --append, before the run: what a killed --append left beside RUN goes in first (a continuation whole, or killed
+ * with its complete frames, joined as colony sweep does), unless another colony is writing it. 0, or the exit
+ * status. */
+static int append_prepare(const char *base, const char *cont)
+{
+    char *cpart = col_str_cat(cont, ".part");
+    if (!cpart) return fprintf(stderr, "colony run: out of memory\n"), 1;
+    struct stat st;
+    int rc = 0;
+    if (!stat(cpart, &st) && col_out_part_in_use(cpart)) {
+        fprintf(stderr, "colony run: --append: another colony is extending %s (it is writing %s): wait for it\n", base, cpart);
+        rc = 2;
+    }
+    for (int k = 0; k < 2 && !rc; k++) {
+        const char *left = k ? cpart : cont;
+        if (stat(left, &st)) continue;
+        fprintf(stderr, "colony run: --append: joining %s, the continuation a killed --append left, into %s first\n", left,
+                base);
+        col_err je = {0};
+        if (append_join(base, left, &je)) {
+            if (k) { /* killed before its first frame: nothing in it to keep */
+                remove(left);
+                fprintf(stderr, "colony run: --append: removed it (no complete frame); %s is as it was\n", base);
+            } else {
+                rc = je.status ? je.status : 1;
+            }
+        }
+    }
+    free(cpart);
+    return rc;
+}
+
 int colony_cmd_run(int argc, char **argv)
 {
     const char *scene = NULL, *out = NULL, *restart = NULL, *movie = NULL, *frames = NULL;
     colony_picture_opts pic = colony_picture_defaults("colony run", COLONY_PIC_IMAGE | COLONY_PIC_MOVIE);
     char **sets = calloc((size_t)argc + 1, sizeof *sets);
     int nsets = 0, no_output = 0, threads = 0, check = 0, has_frame = 0, force = 0, no_xdmf = 0, append = 0, json = 0;
+    int append_xmf = 0, frame_fallback = 0;
     colony_terminal term = {.every = 60};
     long restart_frame = COL_RESTART_LATEST;
     if (!sets) return 1;
@@ -241,7 +296,8 @@ int colony_cmd_run(int argc, char **argv)
         return 2;
     }
     /* --append: the continuation into a file of its own beside RUN.h5, joined into RUN.h5 when it ends */
-    char *append_to = NULL;
+    char *append_to = NULL, *append_base = NULL;
+    int appended = 0;
     if (append) {
         const size_t rl = restart ? strlen(restart) : 0;
         const char *why = !restart ? "goes with --restart RUN.h5 (the run to extend)"
@@ -257,27 +313,27 @@ int colony_cmd_run(int argc, char **argv)
             free(sets);
             return 2;
         }
-        append_to = col_str_cat(restart, ".append.h5");
-        char *cpart = append_to ? col_str_cat(append_to, ".part") : NULL;
-        if (!append_to || !cpart) {
-            free(append_to), free(cpart), free(sets);
-            fprintf(stderr, "colony run: out of memory\n");
-            return 1;
+        /* the file itself, through symlinks: the extended run replaces the target, not the link */
+        append_base = realpath(restart, NULL);
+        if (!append_base) {
+            fprintf(stderr, "colony run: cannot open %s: %s\n", restart, strerror(errno));
+            free(sets);
+            return 2;
         }
-        struct stat st;
-        if (!stat(append_to, &st) || !stat(cpart, &st)) { /* a killed --append's: RUN.h5 is as it was before it */
-            fprintf(stderr, "colony run: removing %s, the continuation a killed --append left; %s is as it was and is "
-                            "continued again\n", !stat(cpart, &st) ? cpart : append_to, restart);
-            remove(append_to), remove(cpart);
+        append_to = col_str_cat(append_base, ".append.h5");
+        const int prc = append_to ? append_prepare(append_base, append_to) : (fprintf(stderr, "colony run: out of memory\n"), 1);
+        if (prc) {
+            free(append_to), free(append_base), free(sets);
+            return prc;
         }
-        free(cpart);
-        out = append_to, force = 1, no_xdmf = 1; /* its sidecars: RUN.h5's, after the join */
+        restart = append_base, out = append_to;
+        append_xmf = !no_xdmf, no_xdmf = 1; /* the continuation has none: RUN.h5's are made after the join */
         if (!has_frame) { /* an interrupted run goes on from the frame before its last, as colony sweep does */
             char status[512] = "";
             col_err se = {0};
             if (!col_h5_read_status(restart, status, sizeof status, &se)) {
                 const colony_outcome oc = colony_status_outcome(status);
-                if (oc == COLONY_RUN_INTERRUPTED || oc == COLONY_RUN_WALL_TIME) restart_frame = -2;
+                if (oc == COLONY_RUN_INTERRUPTED || oc == COLONY_RUN_WALL_TIME) restart_frame = -2, frame_fallback = 1;
             }
         }
     }
@@ -303,7 +359,7 @@ int colony_cmd_run(int argc, char **argv)
     }
     /* every output under the one set of rules (sim/outfile.h), checked before anything runs */
     const char *input = restart ? restart : scene;
-    char *xmf = !no_output && !no_xdmf && out ? colony_xmf_name(out) : NULL;
+    char *xmf = !no_output && !no_xdmf && out ? colony_xmf_name(out) : append_xmf ? colony_xmf_name(restart) : NULL;
     if (colony_check_in("colony run", &input, 1) ||
         (!check && !no_output && colony_check_out("colony run", out, force, COLONY_OUT_DATA, &input, 1)) ||
         (!check && xmf && colony_xdmf_check("colony run", xmf, force, &input, 1)) ||
@@ -360,6 +416,10 @@ int colony_cmd_run(int argc, char **argv)
     }
     colony_sim *sim;
     int rc = restart ? colony_restart(&sim, restart, restart_frame, &o, &e) : colony_open(&sim, scene, &o, &e);
+    if (rc && frame_fallback && e.status == 2) { /* no restart point there (restart_points = checkpoint): the latest */
+        memset(&e, 0, sizeof e);
+        rc = colony_restart(&sim, restart, COL_RESTART_LATEST, &o, &e);
+    }
     if (rc && e.status == 2) { /* the scene (or the run's) is not one to run */
         col_err_print(&e, "colony");
         if (have_ins) colony_insitu_close(&ins, &e);
@@ -377,24 +437,24 @@ int colony_cmd_run(int argc, char **argv)
         if (colony_close(sim, rc ? NULL : &ce) && !rc) e = ce, rc = -1;
     }
     if (rc) col_err_print(&e, "colony");
-    if (append_to && opened) { /* the continuation, whole or up to an interruption: joined into RUN.h5 */
-        struct stat st;
-        col_err je = {0};
-        col_h5_join_info info;
-        const char *parts[2] = {restart, append_to};
-        if (stat(append_to, &st)) {
-            if (!rc) fprintf(stderr, "colony run: --append: %s was not written; %s is as it was\n", append_to, restart);
-            if (!rc) rc = -1;
-        } else if (col_h5_join(parts, 2, restart, &info, &je)) {
-            col_err_print(&je, "colony");
-            fprintf(stderr, "colony run: --append: %s is as it was; the continuation stays in %s (colony join %s %s -o "
-                            "OUT.h5 makes one file of them)\n", restart, append_to, restart, append_to);
-            if (!rc) rc = -1;
+    if (append_to && opened) {
+        if (rc) { /* a failed continuation is not joined: RUN.h5 keeps its good end */
+            char *failed = col_str_cat(append_base, ".append.failed.h5");
+            struct stat st;
+            if (failed && !stat(append_to, &st) && rename(append_to, failed) == 0)
+                fprintf(stderr, "colony run: --append: the continuation failed, %s is as it was; the failed continuation "
+                                "is %s\n", restart, failed);
+            else fprintf(stderr, "colony run: --append: the continuation failed, %s is as it was\n", restart);
+            free(failed);
         } else {
-            remove(append_to);
-            if (!term.quiet)
-                fprintf(stderr, "colony: appended to %s: %zu frames, t = 0 .. %.6g\n", restart, info.frames, info.t_end);
-            out = restart, no_xdmf = 0, force = 1; /* its sidecars describe the extended file */
+            col_err je = {0};
+            const int jr = append_join(append_base, append_to, &je);
+            if (jr) {
+                rc = -1, e = je;
+            } else {
+                appended = 1;
+                out = restart, no_xdmf = !append_xmf; /* its sidecars describe the extended file */
+            }
         }
     }
     if (have_ins) {
@@ -435,10 +495,10 @@ int colony_cmd_run(int argc, char **argv)
                            "\"size_final\": %.10g, \"wall_s\": %.6g, \"threads_max\": %d, "
                            "\"units\": {\"theta1\": \"1\", \"theta2\": \"1\", \"chi\": \"a\", \"t_final\": \"t*\", "
                            "\"dt\": \"t*\", \"size_final\": \"chi\", \"wall_s\": \"s\"}}\n",
-                           append_to ? "true" : "false", fin.channel ? "channel" : "free", fin.theta1, fin.theta2, fin.chi,
+                           appended ? "true" : "false", fin.channel ? "channel" : "free", fin.theta1, fin.theta2, fin.chi,
                            fin.t, (long long)fin.steps, fin.dt, fin.active, fin.n, fin.size_chi, fin.wall_seconds,
                            nthreads);
     }
-    free(sets), free(defout), free(append_to);
+    free(sets), free(defout), free(append_to), free(append_base);
     return status;
 }

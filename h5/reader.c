@@ -142,13 +142,13 @@ static int col_h5_reader_open_read(col_h5_reader **rp, const char *path, col_err
 {
     *rp = NULL;
     col_h5_reader *r = calloc(1, sizeof *r);
-    if (!r) return COL_FAIL(e, "out of memory");
+    if (!r) return (COL_FAIL(e, "out of memory"), e->status = 1, -1); /* a failure while running, not the file's */
     r->file = H5I_INVALID_HID;
     for (int q = 0; q < NFRAME; q++) r->cells[q] = H5I_INVALID_HID;
     r->path = strdup(path);
     if (!r->path) {
         free(r);
-        return COL_FAIL(e, "out of memory");
+        return (COL_FAIL(e, "out of memory"), e->status = 1, -1); /* a failure while running, not the file's */
     }
     if (reader_load(r, e)) {
         col_h5_reader_close(r);
@@ -179,7 +179,7 @@ static int read_cells(col_h5_reader *r, hsize_t o0, hsize_t n, void **b, col_err
         const dspec *sp = &col_h5i_specs[D_CELL + q];
         const hid_t mt = col_h5i_mtype(sp->kind);
         b[q] = malloc((n ? n : 1) * (size_t)sp->cols * H5Tget_size(mt));
-        if (!b[q]) return COL_FAIL(e, "out of memory reading %llu cells of %s", (unsigned long long)n, r->path);
+        if (!b[q]) return (COL_FAIL(e, "out of memory reading %llu cells of %s", (unsigned long long)n, r->path), e->status = 1, -1); /* a failure while running, not the file's */
         COL_TRY(e, col_h5i_read_rows((h5obj){r->cells[q], r->path, sp->path}, mt, o0, n, (hsize_t)sp->cols, b[q], e));
     }
     return 0;
@@ -222,7 +222,7 @@ static int col_h5_reader_frame_read(col_h5_reader *r, long k, col_frame *fr, col
     for (int q = 0; q < NFRAME; q++) col_frame_set(fr, q, b[q]);
     if (r->par.scene && !(fr->scene = strdup(r->par.scene))) {
         col_frame_free(fr);
-        return COL_FAIL(e, "out of memory");
+        return (COL_FAIL(e, "out of memory"), e->status = 1, -1); /* a failure while running, not the file's */
     }
     return 0;
 }
@@ -392,7 +392,7 @@ static int col_h5_read_status_read(const char *path, char *status, size_t n, col
     hid_t d = H5I_INVALID_HID, ft = H5I_INVALID_HID, t = H5I_INVALID_HID;
     if (!buf) {
         H5Fclose(f);
-        return COL_FAIL(e, "%s: out of memory", __func__);
+        return (COL_FAIL(e, "%s: out of memory", __func__), e->status = 1, -1); /* a failure while running, not the file's */
     }
     RUN(&op, "H5Dopen2", d = H5Dopen2(f, "/run/status", H5P_DEFAULT));
     RUN(&op, "H5Dget_type", ft = H5Dget_type(d));

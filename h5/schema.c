@@ -6,6 +6,7 @@
 #include "schema.h"
 
 #include "journal.h"
+#include "sim/outfile.h"
 
 #include <errno.h>
 #include <stdio.h>
@@ -402,6 +403,9 @@ int col_h5i_open_read(const char *path, hid_t *f, col_err *e)
         if (*f < 0 && !has_hdf5_signature(path))
             return COL_FAIL_INPUT(e, "%s is not an HDF5 file (colony's runs are the .h5 files colony run writes)", path);
     }
+    if (*f < 0 && !image && col_out_part_in_use(path))
+        return COL_FAIL_INPUT(e, "%s is being written by a running colony (HDF5 locks the files it writes): wait until "
+                                 "the run ends, or read it now with HDF5_USE_FILE_LOCKING=FALSE", path);
     if (*f < 0) {
         col_h5i_fail(e, __func__, __LINE__, "H5Fopen", (h5obj){H5I_INVALID_HID, path, NULL}, NULL);
         e->status = 2; /* HDF5, but not one it can open: a damaged input */

@@ -35,8 +35,9 @@
  * - each flush writes the superblock, which records the end of the allocated space, before the metadata
  *   that points into that space (the file driver of h5/vfd.c), so no kill leaves metadata pointing
  *   past the recorded end;
- * Reproducibility: object modification times are switched off and nothing host- or time-dependent is
- * stored, so the same scene and seed give identical files. */
+ * Reproducibility: object modification times are switched off, and the only host- or time-dependent values are
+ * /run's provenance attributes (write_provenance: wall time, host, machine, start), which tests/h5compare.py leaves
+ * out; with SOURCE_DATE_EPOCH set they are fixed too, so the same scene and seed give identical bytes. */
 #include "schema.h"
 
 #include <errno.h>

@@ -7,7 +7,7 @@
 #            pvpython, with xvfb for its headless screenshot), ffmpeg/ffprobe (decoding the movies back), pytest, matplotlib
 #   all      what the rest adds: clang with libFuzzer and the sanitizers (scripts/fuzz.sh), Chromium, its driver and
 #            Selenium (scripts/check_report.py, CI's browser check of the report)
-# What each costs on a minimal Debian 12 is measured in README.md ("Install").
+# What each costs on a minimal Debian 12 is measured in README.md ("Start").
 set -euo pipefail
 
 GROUPS_ALL=(default test all)
@@ -44,7 +44,7 @@ GROUP, each including the ones before it:
   all       test + the fuzzers (clang) and CI's browser check of the report (Chromium, Selenium)
 
 Packages already installed are skipped; the rest go through apt-get (with sudo when not root).
-What each group costs on disk: README.md, "Install".
+What each group costs on disk: README.md, "Start".
 EOF
 }
 

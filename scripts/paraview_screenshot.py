@@ -25,14 +25,23 @@ def main(argv):
             print("paraview_screenshot.py: %s needs a value (see --help)" % a, file=sys.stderr)
             return 2
         if a == "--frame":
-            frame, i = int(argv[i + 1]), i + 2
+            try:
+                frame, i = int(argv[i + 1]), i + 2
+            except ValueError:
+                print("paraview_screenshot.py: --frame %s: expected an integer (negative from the end)" % argv[i + 1],
+                      file=sys.stderr)
+                return 2
         elif a == "--color":
             field, i = argv[i + 1], i + 2
         elif a == "--size":
             if i + 2 >= len(argv):
                 print("paraview_screenshot.py: --size needs W and H", file=sys.stderr)
                 return 2
-            size, i = (int(argv[i + 1]), int(argv[i + 2])), i + 3
+            try:
+                size, i = (int(argv[i + 1]), int(argv[i + 2])), i + 3
+            except ValueError:
+                print("paraview_screenshot.py: --size %s %s: expected two integers" % (argv[i + 1], argv[i + 2]), file=sys.stderr)
+                return 2
         elif a.startswith("-"):
             print("paraview_screenshot.py: unknown option %s (see --help)" % a, file=sys.stderr)
             return 2
@@ -85,6 +94,8 @@ def main(argv):
     pv.ColorBy(d, ("POINTS", field))
     d.RescaleTransferFunctionToDataRange(True, False)
     d.SetScalarBarVisibility(view, True)
+    bar = pv.GetScalarBar(pv.GetColorTransferFunction(field), view)  # dark on the white background
+    bar.TitleColor, bar.LabelColor, bar.Title, bar.ComponentTitle = [0, 0, 0], [0, 0, 0], field, ""
     view.InteractionMode = "2D"
     pv.ResetCamera(view)
     pv.SaveScreenshot(png, view, ImageResolution=list(size))

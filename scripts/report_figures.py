@@ -900,12 +900,15 @@ def continuum(out):
             lx = [math.log(p[0]) for p in pts if p[1] > 0]
             ly = [math.log(p[1]) for p in pts if p[1] > 0]
             q0, qe0, pw, pwe, _ = wls_line(lx, ly) if len(lx) >= 2 else (float("nan"),) * 5
-            # converges when the deviation falls with a/chi (power > 0 beyond its 95 % interval) and the most
-            # continuum-like set keeps its first-order bound (deviation over bound <= 1, as Figs. 1b-c)
+            # the limit itself: the deviation as a line in a/chi (weights 1/se^2; its first-order discreteness
+            # part), extrapolated to a/chi = 0. Converges to the theory when that limit's 95 % interval (t95 at the
+            # seeds' degrees of freedom) holds 0 and the most continuum-like set keeps its first-order bound; converges
+            # elsewhere when it excludes 0 (a deviation that stays as a/chi -> 0); cannot tell otherwise.
+            d0, de0, _, _, _ = wls_line(xs, [p[1] for p in pts], [p[2] for p in pts]) if len(xs) >= 3 else (float("nan"),) * 5
             last = pts[-1]
-            if len(lx) >= 3 and math.isfinite(pwe):
-                half = t95(len(lx) - 2) * pwe
-                word = "agrees" if pw - half > 0 and last[3] <= 1 else "disagrees" if pw + half < 0 else "inconclusive"
+            if math.isfinite(d0) and math.isfinite(de0):
+                half = t95(max(min(p[5] for p in pts) - 1, 1)) * de0
+                word = "disagrees" if abs(d0) > half else "agrees" if last[3] <= 1 else "inconclusive"
             else:
                 word = "inconclusive"
             verdicts.append(word)
@@ -913,7 +916,8 @@ def continuum(out):
                 rows.append({"part": "R(t)" if kind == "free" else "L(t)", "Theta2": t2, "Theta1": (p[0] / 2) ** 2,
                              "a/chi": p[0], "seeds": p[5], "max_deviation[chi]": p[1], "max_deviation_se": p[2],
                              "deviation_over_bound": p[3], "deviation_over_bound_se": p[4],
-                             "power_of_a/chi": pw, "power_se": pwe, "verdict": word})
+                             "power_of_a/chi": pw, "power_se": pwe, "deviation_at_a/chi=0": d0,
+                             "deviation_at_a/chi=0_se": de0, "verdict": word})
     xs = [x["a/chi"] for x in rows if "max_deviation[chi]" in x]
     if xs:
         x0, x1 = min(xs), max(xs)
@@ -929,13 +933,16 @@ def continuum(out):
     eq = [x for x in rows if x["part"] == "Eq. (12)"]
     says = sorted({"Theta2 = %g, lambda = %g chi: %s" % (x["Theta2"], x["lambda[chi]"], x["says"]) for x in eq})
     fr = [x for x in rows if x["part"] != "Eq. (12)"]
-    frs = sorted({"%s at Theta2 = %g: deviation ~ (a/chi)^%s +- %s (%s)" % (x["part"], x["Theta2"], fmt(x["power_of_a/chi"], 2),
-                                                                       fmt(x["power_se"], 2), x["verdict"]) for x in fr})
+    frs = sorted({"%s at Theta2 = %g: deviation ~ (a/chi)^%s +- %s, extrapolated to a/chi = 0: %s +- %s chi (%s)"
+                  % (x["part"], x["Theta2"], fmt(x["power_of_a/chi"], 2), fmt(x["power_se"], 2),
+                     fmt(x["deviation_at_a/chi=0"]), fmt(x["deviation_at_a/chi=0_se"], 2),
+                     "converges elsewhere" if x["verdict"] == "disagrees" else "converges" if x["verdict"] == "agrees"
+                     else "cannot tell") for x in fr})
     verdict = overall(verdicts) + ": Eq. (12)'s rate, the seeded modes' ratio to it extrapolated linearly in a/chi " \
               "to 0 (a 95 %% interval holding 1 and narrower than 0.5 converges, one excluding 1 converges " \
               "elsewhere): %s. The fronts (largest deviation from the theory started at size = chi, in chi): %s " \
-              "(converges: the deviation falls with a/chi beyond its 95 %% interval and the smallest a/chi keeps " \
-              "its first-order bound)" % ("; ".join(says) or "not run", "; ".join(frs) or "not run")
+              "(the largest deviation extrapolated linearly in a/chi to 0: converges when its 95 %% interval holds 0 and " \
+              "the smallest a/chi keeps its first-order bound, converges elsewhere when it excludes 0)" % ("; ".join(says) or "not run", "; ".join(frs) or "not run")
     return rows, verdict
 
 

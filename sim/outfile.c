@@ -184,10 +184,28 @@ static void out_free(col_out *o)
     o->path = o->part = NULL;
 }
 
+/* the data on disk before the rename that publishes it, and the rename itself after: a power loss then leaves the
+ * old file or the new one whole, never a renamed file whose blocks were not written yet */
+static void sync_file(const char *path)
+{
+    const int fd = open(path, O_RDONLY);
+    if (fd >= 0) fsync(fd), close(fd);
+}
+
+static void sync_folder_of(const char *path)
+{
+    const char *sl = strrchr(path, '/');
+    char *dir = sl ? strndup(path, (size_t)(sl - path) + 1) : strdup(".");
+    if (dir) sync_file(dir);
+    free(dir);
+}
+
 int col_out_commit(col_out *o, col_err *e)
 {
     int rc = 0;
-    if (rename(o->part, o->path) != 0) {
+    sync_file(o->part);
+    if (rename(o->part, o->path) == 0) sync_folder_of(o->path);
+    else {
         rc = COL_FAIL(e, "cannot rename %s to %s: %s", o->part, o->path, strerror(errno));
         if (o->claimed) remove(o->part);
     }

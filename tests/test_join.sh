@@ -104,7 +104,7 @@ check "no -o: exit 2" "[ $? -eq 2 ]"
 check "colony join --help exits 0" "'$colony' join --help | grep -q 'RESTART.h5'"
 # colony run --restart RUN.h5 --append: RUN.h5 extended in place, as one uninterrupted run's file (its datasets; its
 # scene attributes record the overrides); a kill during the continuation leaves RUN.h5 byte for byte as it was, and the
-# next --append completes it; --json says what happened; /run keeps the wall time, the parts, the host and machine
+# next --append joins the killed continuation's frames first and completes it; --json says what happened; /run keeps the wall time, the parts, the host and machine
 "$colony" run "$tmp/run.ini" -o "$tmp/ap.h5" --set run.t_end=3 -q 2>/dev/null
 cp "$tmp/ap.h5" "$tmp/ap.copy"
 "$colony" run --restart "$tmp/ap.h5" --append --set run.t_end=8 -q 2>/dev/null &
@@ -115,20 +115,31 @@ check "a kill during --append (continuation at ${n:-0} frames): RUN.h5 byte for 
 "$colony" run --restart "$tmp/ap.h5" --append --set run.t_end=8 --json > "$tmp/ap.json" 2>"$tmp/ap.err"; st=$?
 msg=$($py "$tmp/same.py" "$tmp/ap.h5" "$tmp/whole.h5")
 check "the next --append (exit $st) completes it: the uninterrupted run's datasets ($msg), no file left beside it" \
-  "[ $st -eq 0 ] && $py '$tmp/same.py' '$tmp/ap.h5' '$tmp/whole.h5' >/dev/null && grep -q 'removing .*ap.h5.append.h5' '$tmp/ap.err' && [ -z \"\$(ls '$tmp' | grep '^ap.h5.append')\" ]"
+  "[ $st -eq 0 ] && $py '$tmp/same.py' '$tmp/ap.h5' '$tmp/whole.h5' >/dev/null && grep -q 'joining .*ap.h5.append.h5.part, the continuation a killed --append left' '$tmp/ap.err' && [ -z \"\$(ls '$tmp' | grep '^ap.h5.append')\" ]"
 check "--json: the file, status t_end, exit 0, appended, t_final within a step past 8 ($(head -c 160 "$tmp/ap.json"))" "$py - <<PY
 import json, sys
 j = json.load(open('$tmp/ap.json'))
 sys.exit(0 if j['file'].endswith('ap.h5') and j['status'] == 't_end' and j['exit'] == 0 and j['appended'] and 0 <= j['t_final'] - 8 <= j['dt'] and j['units']['wall_s'] == 's' else 1)
 PY"
-check "/run keeps wall_s > 0, parts = 2 (the part before the kill and the last), host and machine" "$py - <<PY
+check "/run keeps wall_s > 0, parts = 3 (RUN.h5, the killed continuation joined first, the last), host and machine" "$py - <<PY
 import sys, h5py
 a = h5py.File('$tmp/ap.h5')['run'].attrs
-sys.exit(0 if a['wall_s'] > 0 and a['parts'] == 2 and a['host'] and 'cores' in a['machine'] and a['started'].endswith('Z') else 1)
+sys.exit(0 if a['wall_s'] > 0 and a['parts'] == 3 and a['host'] and 'cores' in a['machine'] and a['started'].endswith('Z') else 1)
 PY"
 "$colony" run --restart "$tmp/ap.h5" --append -o "$tmp/x.h5" 2>"$tmp/e"; st=$?
 cp "$tmp/ap.h5" "$tmp/ap2.h5.part"
 "$colony" run --restart "$tmp/ap2.h5.part" --append 2>>"$tmp/e"; st2=$?
 check "--append with -o, and of a killed run's .part: exit 2 ($st, $st2), saying why" \
   "[ $st -eq 2 ] && [ $st2 -eq 2 ] && grep -q 'not both' '$tmp/e' && grep -q 'rename it' '$tmp/e'"
+# a continuation that fails is not joined: RUN.h5 keeps its good end, the failed one is kept beside it
+cp "$tmp/ap.h5" "$tmp/apf.h5"
+cp "$tmp/apf.h5" "$tmp/apf.copy"
+"$colony" run --restart "$tmp/apf.h5" --append --set run.t_end=40 --set run.stop_R_chi=1000 --set run.integrator=euler \
+  --set run.dt=0.9 --set run.allow_unstable_dt=true -q 2>"$tmp/apf.err"; st=$?
+check "a failing continuation (exit $st): RUN.h5 byte for byte as it was, the failed one kept as RUN.h5.append.failed.h5" \
+  "[ $st -eq 1 ] && cmp -s '$tmp/apf.h5' '$tmp/apf.copy' && [ -s '$tmp/apf.h5.append.failed.h5' ] && grep -q 'is as it was' '$tmp/apf.err'"
+echo "not colony's" > "$tmp/notes.mp4"
+"$colony" run --restart "$tmp/apf.h5" --append --set run.t_end=9 --movie "$tmp/notes.mp4" -q 2>"$tmp/e"; st=$?
+check "--append keeps the rules of every output: a movie in the way that is not colony's is refused (exit $st)" \
+  "[ $st -eq 2 ] && grep -q \"not colony's\" '$tmp/notes.mp4' && cmp -s '$tmp/apf.h5' '$tmp/apf.copy'"
 finish

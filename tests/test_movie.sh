@@ -129,7 +129,16 @@ check "render --color size of a run with passive particles: a grey legend swatch
 # panels: each tile's scale bar is round in chi (1, 2 or 5 times a power of ten), the unit the tiles share
 "$colony" run "$tmp/ring.ini" -o "$tmp/ring2.h5" --set model.theta1=0.003 --set run.stop_R_chi=2 -q 2>/dev/null
 "$colony" panel "$tmp/ring.h5" "$tmp/ring2.h5" -o "$tmp/panel.png" 2>/dev/null
-bars=$(grep -ao 'colony:scalebars_chi.[0-9. e+-]*' "$tmp/panel.png" | cut -c22-)
+bars=$(/usr/bin/python3 - "$tmp/panel.png" <<'PY'
+import struct, sys
+b, k = open(sys.argv[1], "rb").read(), 8
+while k < len(b):  # the tEXt chunk colony:scalebars_chi, by its length (not a pattern over the bytes)
+    n, t = struct.unpack(">I4s", b[k:k + 8])
+    if t == b"tEXt" and b[k + 8:k + 8 + n].startswith(b"colony:scalebars_chi\0"):
+        print(b[k + 8:k + 8 + n].split(b"\0", 1)[1].decode())
+    k += 12 + n
+PY
+)
 check "panel scale bars round in chi: '$bars'" "/usr/bin/python3 -c '
 import math, sys
 v = [float(x) for x in sys.argv[1].split()]

@@ -205,7 +205,7 @@ same=0
 for f in full/runs/*.h5; do $py "$here/tests/h5compare.py" "$f" "int/runs/$(basename "$f")" >/dev/null && same=$((same + 1)); done
 check "... the rerun completes them: exit 0, the files equal the uninterrupted sweep's ($same of 8)" "[ $st -eq 0 ] && [ $same -eq 8 ]"
 check "... and says which it continues: '$(head -1 int.log)'" \
-  "head -1 int.log | grep -q ': $ndone done, continuing $nint (interrupted: each from its last frame), $((8 - ndone - nint)) to start'"
+  "head -1 int.log | grep -q ': $ndone done, continuing $nint (interrupted: each from its latest restart point), $((8 - ndone - nint)) to start'"
 
 # killed twice: once in its first part and once while being continued; then completed
 one_run_sweep() { # FILE [SET LINES...]: a sweep of one run of s.ini at Theta2 = 1 to t = 10

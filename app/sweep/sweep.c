@@ -47,7 +47,7 @@ void colony_sweep_plan_text(const colony_sweep *sw, int retry, char *buf, size_t
     size_t k = 0;
 #define PUT(...) (k += (size_t)snprintf(buf + (k < n ? k : n), k < n ? n - k : 0, __VA_ARGS__))
     PUT("%d done", done);
-    if (cont) PUT(", continuing %d (interrupted: each from its last frame)", cont);
+    if (cont) PUT(", continuing %d (interrupted: each from its latest restart point)", cont);
     if (retried) PUT(", retrying %d failed", retried);
     if (failed) PUT(", %d failed left as they are (--retry-failed runs them again)", failed);
     PUT(", %d to start", fresh);
