@@ -349,6 +349,7 @@ int colony_cmd_analyze(int argc, char **argv)
             model.medium = sc.has_medium, model.beta = sc.beta, model.Lambda = sc.medium_thickness;
             col_scene_free(&sc);
         }
+        memset(&e, 0, sizeof e); /* a scene that does not load leaves no medium, not a status for what follows */
     }
     if (model.medium && !channel)
         fprintf(stderr, "# this free colony has a passive medium: the theory columns are left empty (no closed form here)\n");
