@@ -13,4 +13,5 @@ mkdir -p out
 ./build/colony render out/default.h5 --color size -o out/default_size.png --force
 ./build/colony movie out/default.h5 --color size -o out/default_size.mp4 --force
 echo "installed colony, its C library and the Python module colony into $HOME/.local"
+case ":$PATH:" in *":$HOME/.local/bin:"*) ;; *) echo "colony is $HOME/.local/bin/colony (or build/colony here): put it on your PATH with: export PATH=\"\$HOME/.local/bin:\$PATH\"" ;; esac
 echo "wrote out/default.h5 (schema: docs/file-format.md; h5py or h5dump; out/default.xmf opens it in ParaView), out/default_size.png and out/default_size.mp4"

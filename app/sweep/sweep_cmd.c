@@ -169,7 +169,7 @@ static int local_sweep(colony_sweep *sw, const char *dir, const int *order, int 
     col_err e = {0};
     const double t0 = colony_sweep_now();
     double last = t0;
-    int next = 0, running = 0, forwarded = 0, rc = 0;
+    int next = 0, running = 0, forwarded = 0, rc = 0, report = 0;
     for (;;) {
         int changed = 0;
         while (!colony_sweep_stop && running < jobs && next < sw->njobs) {
@@ -186,6 +186,10 @@ static int local_sweep(colony_sweep *sw, const char *dir, const int *order, int 
             }
             running++;
             if (colony_sweep_write_manifest(sw, dir, &e)) col_err_print(&e, "colony sweep"), rc = 1;
+        }
+        if (report && running > 0) { /* a run ended: say so once its slot is filled again ("2 running", not 1) */
+            colony_sweep_progress(sw, colony_sweep_now() - t0, jobs, 0);
+            last = colony_sweep_now(), report = 0;
         }
         if (colony_sweep_stop && !forwarded) { /* a kill -INT of this process alone: tell the runs */
             for (int s = 0; s < jobs; s++)
@@ -217,7 +221,8 @@ static int local_sweep(colony_sweep *sw, const char *dir, const int *order, int 
         if (changed) {
             if (colony_sweep_write_manifest(sw, dir, &e)) col_err_print(&e, "colony sweep"), rc = 1;
         }
-        if ((changed && (running > 0 || next < sw->njobs)) || (every > 0 && now - last >= every)) {
+        if (changed && (running > 0 || next < sw->njobs)) report = 1;
+        else if (every > 0 && now - last >= every) {
             colony_sweep_progress(sw, now - t0, jobs, 0);
             last = now;
         }
