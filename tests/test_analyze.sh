@@ -126,6 +126,16 @@ check "a slab still ahead: no warning; passed (all passive particles behind the 
 "$colony" analyze "$tmp/free.h5" growth > "$tmp/fg.csv" 2>/dev/null
 check "analyze growth of a free colony: t, A, dA/dt only (g is a channel's), no NaN anywhere" \
   "head -1 '$tmp/fg.csv' | grep -qxF 't[t*],A[a^2],dAdt[a^2/t*]' && ! grep -qi nan '$tmp/fg.csv'"
+# one name per quantity: theory --json and analyze front --json share t_final, size_final and speed_final
+ja=$("$colony" analyze "$tmp/ch.h5" front --json 2>/dev/null); jt=$("$colony" theory channel --from "$tmp/ch.h5" --json 2>/dev/null)
+cat > "$tmp/names.py" <<'PY'
+import json, sys
+a, t = json.loads(sys.argv[1]), json.loads(sys.argv[2])
+keys = ("t_final", "size_final", "speed_final")
+sys.exit(0 if all(k in a and k in t and a["units"][k] == t["units"][k] for k in keys) and abs(a["t_final"] - t["t_final"]) < 1e-9 else 1)
+PY
+$py "$tmp/names.py" "$ja" "$jt"
+check "analyze front --json and theory --json name the final time, size and speed alike (t_final, size_final, speed_final)" "[ $? -eq 0 ]"
 for what in front growth rings fingers clones; do
   [ $what = rings ] && run=free || run=ch
   "$colony" analyze "$tmp/$run.h5" $what > "$tmp/h_$what.csv" 2>/dev/null

@@ -108,4 +108,12 @@ check "--name=value is --name value" "[ -s '$tmp/a.csv' ] && cmp -s '$tmp/a.csv'
 # docs/commands.md is every command's --help as the program prints it
 bash "$here/scripts/commands_doc.sh" --check "$colony" > "$tmp/cmddoc.diff" 2>&1; st=$?
 check "docs/commands.md is what scripts/commands_doc.sh makes from --help (else run it: $(head -c 120 "$tmp/cmddoc.diff" | tr '\n' ' '))" "[ $st -eq 0 ]"
+# scripts/install-deps.sh: each group includes the ones before it; --list prints one package a line; a bad group or
+# option is refused with exit 2 (nothing installed: --list only)
+d=$(bash "$here/scripts/install-deps.sh" --list default); t=$(bash "$here/scripts/install-deps.sh" --list test)
+a=$(bash "$here/scripts/install-deps.sh" --list all)
+bash "$here/scripts/install-deps.sh" --list nonesuch >/dev/null 2>&1; st=$?
+bash "$here/scripts/install-deps.sh" --bogus >/dev/null 2>&1; st2=$?
+check "install-deps.sh --list: default ($(echo "$d" | wc -l)) in test ($(echo "$t" | wc -l)) in all ($(echo "$a" | wc -l)), a bad group or option exit 2 ($st, $st2)" \
+  "[ -n \"\$(echo '$d' | grep -x libhdf5-dev)\" ] && [ -n \"\$(echo '$t' | grep -x python3-paraview)\" ] && [ -z \"\$(echo '$d' | grep -x python3-paraview)\" ] && [ -z \"\$(comm -23 <(echo '$d' | sort) <(echo '$t' | sort))\" ] && [ -z \"\$(comm -23 <(echo '$t' | sort) <(echo '$a' | sort))\" ] && [ $st -eq 2 ] && [ $st2 -eq 2 ]"
 finish
