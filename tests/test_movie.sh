@@ -144,4 +144,20 @@ import math, sys
 v = [float(x) for x in sys.argv[1].split()]
 ok = len(v) == 2 and all(round(x / 10 ** math.floor(math.log10(x)), 9) in (1, 2, 5) for x in v)
 sys.exit(0 if ok else 1)' '$bars'"
+# legend labels apart: under --color type the gap between "active" and "passive" (the widest run of columns without
+# ink in the label row) is at least 3/4 of a swatch (the rule gives max(swatch/2, 2/3 of a line); the old one
+# swatch/2, with letters 1-3 px apart)
+"$colony" render "$tmp/ring.h5" --color type --size 400 -o "$tmp/legend.png" 2>/dev/null
+gap=$(ffmpeg -v error -i "$tmp/legend.png" -f rawvideo -pix_fmt rgb24 - | /usr/bin/python3 -c "
+import sys, numpy as np
+b = np.frombuffer(sys.stdin.buffer.read(), np.uint8).reshape(400, -1, 3).astype(int)
+band = b[320:, : b.shape[1] // 2]
+g = (abs(band[..., 0] - 68) <= 2) & (abs(band[..., 1] - 140) <= 2) & (abs(band[..., 2] - 90) <= 2)  # the active swatch
+ys, xs = np.nonzero(g)
+ink = (band[ys.max() + 2:, :].max(2) < 120).any(0)
+cols = np.nonzero(ink)[0]
+print(xs.max() - xs.min() + 1, int(np.diff(cols).max() - 1) if len(cols) > 1 else 0)")
+read -r sw gp <<< "$gap"
+check "legend labels apart: 'active' and 'passive' $gp px apart for a swatch of $sw px (at least 3/4 of it)" \
+  "[ -n '$gp' ] && [ \$((4 * ${gp:-0})) -ge \$((3 * ${sw:-99})) ]"
 finish
