@@ -28,7 +28,7 @@ check "docs/README.md is what scripts/docs_index.sh makes" "[ $? -eq 0 ]"
 mkdir -p "$tmp/clone/build" "$tmp/clone/out"
 ln -s "$here/scenes" "$tmp/clone/scenes"
 ln -s "$here/scripts" "$tmp/clone/scripts"
-ln -s "$colony" "$tmp/clone/build/colony"
+ln -s "$(realpath "$colony")" "$tmp/clone/build/colony"
 /usr/bin/python3 - "$here/README.md" > "$tmp/tour.txt" <<'PY'
 import re, sys
 text = open(sys.argv[1]).read()
@@ -37,7 +37,7 @@ for block in re.findall(r"<!-- tour -->\n(.*?)<!-- /tour -->", text, re.S):
     print(cmd.replace("\\\n", " ").replace("\n", "\0"), end="\0")
 PY
 # the Python module as the quickstart installs it (~/.local): here, this build's
-export PYTHONPATH="$(dirname "$colony")/python${PYTHONPATH:+:$PYTHONPATH}"
+export PYTHONPATH="$(dirname "$(realpath "$colony")")/python${PYTHONPATH:+:$PYTHONPATH}"
 n=0
 cd "$tmp/clone"
 while IFS= read -r -d '' cmd; do
