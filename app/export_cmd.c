@@ -127,16 +127,26 @@ static void extxyz_frame(FILE *f, const col_frame *fr)
     }
 }
 
-static void dump_frame(FILE *f, const col_frame *fr, long long step)
+/* A LAMMPS box about a frame's discs, widened by margin (a fraction of its extent, at least of 1 a): a channel's x
+ * is its periodic width and its y starts at the wall */
+static void lammps_box(const col_frame *fr, double margin, double *x0, double *x1, double *y0, double *y1)
 {
-    double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY;
+    *x0 = *y0 = INFINITY, *x1 = *y1 = -INFINITY;
     for (size_t i = 0; i < fr->n; i++) {
         const double r = fr->radius[i];
-        x0 = fmin(x0, fr->position[2 * i] - r), x1 = fmax(x1, fr->position[2 * i] + r);
-        y0 = fmin(y0, fr->position[2 * i + 1] - r), y1 = fmax(y1, fr->position[2 * i + 1] + r);
+        *x0 = fmin(*x0, fr->position[2 * i] - r), *x1 = fmax(*x1, fr->position[2 * i] + r);
+        *y0 = fmin(*y0, fr->position[2 * i + 1] - r), *y1 = fmax(*y1, fr->position[2 * i + 1] + r);
     }
-    if (fr->n == 0) x0 = y0 = -1, x1 = y1 = 1;
-    if (fr->channel) x0 = 0, x1 = fr->width, y0 = fmin(y0, 0);
+    if (fr->n == 0) *x0 = *y0 = -1, *x1 = *y1 = 1;
+    const double m = margin * fmax(1, fmax(*x1 - *x0, *y1 - *y0));
+    *x0 -= m, *x1 += m, *y0 -= m, *y1 += m;
+    if (fr->channel) *x0 = 0, *x1 = fr->width, *y0 = fmin(*y0, 0);
+}
+
+static void dump_frame(FILE *f, const col_frame *fr, long long step)
+{
+    double x0, x1, y0, y1;
+    lammps_box(fr, 0, &x0, &x1, &y0, &y1);
     fprintf(f, "ITEM: TIMESTEP\n%lld\nITEM: NUMBER OF ATOMS\n%zu\n", step, fr->n);
     fprintf(f, "ITEM: BOX BOUNDS %s\n%.17g %.17g\n%.17g %.17g\n-0.5 0.5\n", fr->channel ? "pp ff pp" : "ff ff pp", x0, x1,
             y0, y1);
@@ -155,17 +165,8 @@ static void dump_frame(FILE *f, const col_frame *fr, long long step)
  * boundary the header names */
 static void data_frame(FILE *f, const col_frame *fr, long long step, const char *run)
 {
-    double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY;
-    for (size_t i = 0; i < fr->n; i++) {
-        const double r = fr->radius[i];
-        x0 = fmin(x0, fr->position[2 * i] - r), x1 = fmax(x1, fr->position[2 * i] + r);
-        y0 = fmin(y0, fr->position[2 * i + 1] - r), y1 = fmax(y1, fr->position[2 * i + 1] + r);
-    }
-    if (fr->n == 0) x0 = y0 = -1, x1 = y1 = 1;
-    /* a margin: LAMMPS wants every atom strictly inside a non-periodic box */
-    const double m = 1e-6 * fmax(1, fmax(x1 - x0, y1 - y0));
-    x0 -= m, x1 += m, y0 -= m, y1 += m;
-    if (fr->channel) x0 = 0, x1 = fr->width, y0 = fmin(y0, 0);
+    double x0, x1, y0, y1;
+    lammps_box(fr, 1e-6, &x0, &x1, &y0, &y1); /* a margin: LAMMPS wants every atom strictly inside a non-periodic box */
     fprintf(f, "LAMMPS data file from colony: %s frame %zu, t = %.17g t*, step %lld (units lj: lengths a, times t*; "
                "read with dimension 2, atom_style sphere, boundary %s)\n\n", run, fr->index, fr->t, step,
             fr->channel ? "p f p" : "f f p");

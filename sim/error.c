@@ -5,27 +5,31 @@
 #include <stdarg.h>
 #include <string.h>
 
-int col_err_set(col_err *e, const char *func, int line, const char *fmt, ...)
+/* the message and the chain's start, with the status the command should exit with */
+static int set_v(col_err *e, const char *func, int line, int status, const char *fmt, va_list ap)
 {
     if (!e) return -1;
+    vsnprintf(e->msg, sizeof e->msg, fmt, ap);
+    snprintf(e->where, sizeof e->where, "%s:%d", func, line);
+    e->status = status;
+    return -1;
+}
+
+int col_err_set(col_err *e, const char *func, int line, const char *fmt, ...)
+{
     va_list ap;
     va_start(ap, fmt);
-    vsnprintf(e->msg, sizeof e->msg, fmt, ap);
+    set_v(e, func, line, 0, fmt, ap);
     va_end(ap);
-    snprintf(e->where, sizeof e->where, "%s:%d", func, line);
-    e->status = 0;
     return -1;
 }
 
 int col_err_set_input(col_err *e, const char *func, int line, const char *fmt, ...)
 {
-    if (!e) return -1;
     va_list ap;
     va_start(ap, fmt);
-    vsnprintf(e->msg, sizeof e->msg, fmt, ap);
+    set_v(e, func, line, 2, fmt, ap);
     va_end(ap);
-    snprintf(e->where, sizeof e->where, "%s:%d", func, line);
-    e->status = 2;
     return -1;
 }
 
