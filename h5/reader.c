@@ -133,6 +133,9 @@ static int reader_load(col_h5_reader *r, col_err *e)
         par->channel = !strcmp(geom, "channel");
         free(geom);
     }
+    if (par->channel && !(par->width > 0 && par->width < 1e9))
+        return COL_FAIL(e, "%s: a channel of width %g: expected a width in (0, 1e9) a (a damaged file)", r->path,
+                        par->width);
     COL_TRY(e, col_h5i_attr_exists(fo, "scene", &ex, e));
     if (ex) COL_TRY(e, col_h5i_read_str_attr(fo, "scene", &par->scene, e));
     return 0;

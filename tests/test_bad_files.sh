@@ -43,6 +43,8 @@ bad rank2_frame_step 'n = len(f["frames/step"]); del f["frames/step"]; f["frames
 bad short_profile_offsets 'del f["profiles/offset"]; f["profiles/offset"] = np.zeros((2, 2))'
 # ranks above 2 (HDF5 fills up to 32 dims: a reader's dims[2] overflowed into its dataset id, found by fuzz_h5)
 bad rank5_frame_offset 'n = len(f["frames/offset"]); del f["frames/offset"]; f["frames/offset"] = np.zeros((n, 1, 1, 1, 1))'
+# a channel of width 0 (fuzz_h5: the fingers' front columns divided by it and cast a NaN to a column index)
+bad zero_width 'f.attrs["geometry"] = np.bytes_(b"channel"); f.attrs["width"] = 0.0'
 bad rank4_cells_type 'n = len(f["cells/type"]); del f["cells/type"]; f["cells/type"] = np.zeros((n, 1, 1, 1), dtype=np.uint8)'
 
 # expect NAME STATUS PATTERN COMMAND...: the command exits with STATUS and its stderr matches PATTERN
@@ -74,6 +76,7 @@ check "a single good part joins" "[ -s '$tmp/j.h5' ]"
 rm -f "$tmp/j.h5"
 "$colony" run --restart "$tmp/good.h5" --frame 2 -o "$tmp/b.h5" -q 2>/dev/null
 expect "a part whose positions have rank 3, join" 2 'cells/position.*rank' "$colony" join "$tmp/rank3_positions.h5" "$tmp/b.h5" -o "$tmp/j.h5"
+expect "a channel of width 0, analyze fingers" 2 'channel of width 0: expected a width in' "$colony" analyze "$tmp/zero_width.h5" fingers
 expect "a NaN frame time, render of another frame" 2 'frames/time\[2\] = nan.*finite' "$colony" render "$tmp/nan_frame_time.h5" --frame 0 -o "$tmp/x.png"
 expect "frame times that decrease, export" 2 'frames/time\[3\].*never decrease' "$colony" export "$tmp/decreasing_frame_times.h5" --format extxyz -o "$tmp/x.xyz"
 expect "a NaN series time, analyze front" 2 'series/time\[1\] = nan' "$colony" analyze "$tmp/nan_series_time.h5" front
