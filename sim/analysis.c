@@ -363,7 +363,7 @@ int col_fingers_analyze(const col_cells *c, col_fingers *f, col_err *e)
     const double R = active_extent(c, cx, cy);
     /* the front: per column (channel) or arc (free) of about 1 a, the outermost active centre */
     const double span = f->span = c->channel ? c->width : 2 * M_PI * R;
-    if (!(span > 0) || !bins_fit(span, c->n))
+    if ((c->channel && !(span > 0)) || !bins_fit(span, c->n))
         return COL_FAIL(e, "fingers: a front %g a long would take %.3g columns for %zu cells: the frame's width or "
                            "positions are not a colony's", span, span, c->n);
     const size_t nb = f->ncols = span >= 8 ? (size_t)span : 8;
@@ -428,7 +428,7 @@ int col_clones_analyze(const col_cells *c, col_clones *k, col_err *e)
     /* the front as in col_fingers_analyze: per column (channel) or arc (free) of about 1 a, the outermost active
      * cell; here its clone */
     const double R = active_extent(c, cx, cy), span = k->span = c->channel ? c->width : 2 * M_PI * R;
-    if (!(span > 0) || !bins_fit(span, c->n))
+    if ((c->channel && !(span > 0)) || !bins_fit(span, c->n))
         return COL_FAIL(e, "clones: a front %g a long would take %.3g columns for %zu cells: the frame's width or "
                            "positions are not a colony's", span, span, c->n);
     const size_t nb = k->ncols = span >= 8 ? (size_t)span : 8;
