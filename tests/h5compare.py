@@ -3,7 +3,8 @@
 NaN) and attribute. Exit 0 when identical, 1 at the first difference (printed). h5diff is not enough:
 it reports datasets of different shapes as 'not comparable' yet can exit 0.
 usage: h5compare.py A.h5 B.h5 [--ignore-attr NAME]...  (attributes of that name are not compared; nor ever /run's
-provenance: wall_s, parts, host, machine, started, colony_version)"""
+provenance: wall_s, parts, host, machine, started, colony_version, and the last part's sleep_asleep_fraction and
+sleep_wakes, which a restart counts afresh)"""
 import sys
 
 import h5py
@@ -20,7 +21,8 @@ def same(a, b):
 
 
 # /run's provenance: where, when and how long a run took (h5/writer.c, write_provenance), not what it computed
-PROVENANCE = ("wall_s", "parts", "host", "machine", "started", "colony_version")
+# and what sleep did in the last part (counted afresh by a restart, as its wall time is)
+PROVENANCE = ("wall_s", "parts", "host", "machine", "started", "colony_version", "sleep_asleep_fraction", "sleep_wakes")
 
 
 def compare(fa, fb, ignore=()):

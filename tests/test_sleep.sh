@@ -33,6 +33,11 @@ st2=$?
 frac=$(sed -n 's/.*sleep 0.03: \([0-9.]*\) % of cell-steps asleep.*/\1/p' "$tmp/one.out")
 check "sleep = 0.03: the run ends (exit $st1, $st2) and the summary counts asleep cell-steps: ${frac:-none} %" \
   "[ $st1 -eq 0 ] && [ $st2 -eq 0 ] && [ -n '$frac' ] && awk 'BEGIN { exit !($frac > 10) }'"
+# the file keeps the summary's numbers (/run, where a sweep's runs, which print no summary, have them)
+ffrac=$($py -c "import h5py; r = h5py.File('$tmp/one.h5', 'r')['run'].attrs; print('%.1f %d' % (100 * r['sleep_asleep_fraction'], r['sleep_wakes']))" 2>/dev/null)
+swakes=$(sed -n 's/.*asleep.*, \([0-9]*\) wakes\{0,1\}$/\1/p' "$tmp/one.out")
+check "... /run's sleep_asleep_fraction and sleep_wakes are the summary's: ${ffrac:-none} against $frac ${swakes:-?}" \
+  "[ '$ffrac' = '$frac $swakes' ]"
 check "... one thread and two give the same file, bit for bit" \
   "$py '$here/tests/h5compare.py' '$tmp/one.h5' '$tmp/two.h5' --ignore-attr scene_path >'$tmp/cmp1' 2>&1"
 # a restart from each middle frame, joined, is the uninterrupted run (Euler, then rkc1: before the restored list
@@ -50,6 +55,8 @@ for m in one one_rkc1; do
 done
 "$colony" run "$tmp/c.ini" -o "$tmp/exact.h5" >"$tmp/exact.out" 2>&1
 check "sleep = 0 (the default): no sleep line in the summary" "! grep -q 'asleep' '$tmp/exact.out'"
+check "... and no sleep attributes in /run" \
+  "$py -c \"import h5py, sys; sys.exit('sleep_wakes' in h5py.File('$tmp/exact.h5', 'r')['run'].attrs)\""
 # an asleep cell keeps the overlap it had (its row in the list is empty: the kernel's sum of it is 0): the bulk's
 # mean overlap at t = 8 is the exact run's within 10 % (the bulk is jammed at d ~ d_c = 1/Theta2 either way; the
 # growth left out, below 3 % of full, moves it by less), and no more cells read 0 than in the exact run
