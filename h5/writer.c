@@ -154,8 +154,7 @@ static int write_provenance(col_h5 *h, col_err *e)
     COL_TRY(e, col_h5i_attr_i64(o, "parts", h->parts_prior + 1, e));
     const col_sim *s = h->sim;
     if (s && s->sleep_tol > 0) { /* what sleep did in this part (the summary's line, kept where a sweep's run has it) */
-        const double frac = s->sleep_cell_steps > 0 ? s->sleep_asleep_steps / s->sleep_cell_steps : 0;
-        COL_TRY(e, col_h5i_attr_f64(o, "sleep_asleep_fraction", frac, e));
+        COL_TRY(e, col_h5i_attr_f64(o, "sleep_asleep_fraction", col_sleep_asleep_fraction(s), e));
         COL_TRY(e, col_h5i_attr_i64(o, "sleep_wakes", s->sleep_wakes, e));
     }
     if (h->prov_done) return 0; /* the rest is written once, with the first frame */

@@ -355,6 +355,18 @@ static size_t front_column(const col_cells *c, size_t i, double cx, double cy, s
     return b >= nb ? nb - 1 : b;
 }
 
+/* The front's length (channel: its width; free: the circumference at the active extent R) and its columns of about
+ * 1 a (at least 8), or -1 with e when that many columns cannot be a colony's (a hostile width or positions) */
+static int front_span(const col_cells *c, double R, const char *what, double *span, size_t *ncols, col_err *e)
+{
+    *span = c->channel ? c->width : 2 * M_PI * R;
+    if ((c->channel && !(*span > 0)) || !bins_fit(*span, c->n))
+        return COL_FAIL(e, "%s: a front %g a long would take %.3g columns for %zu cells: the frame's width or "
+                           "positions are not a colony's", what, *span, *span, c->n);
+    *ncols = *span >= 8 ? (size_t)*span : 8;
+    return 0;
+}
+
 int col_fingers_analyze(const col_cells *c, col_fingers *f, col_err *e)
 {
     memset(f, 0, sizeof *f);
@@ -362,11 +374,8 @@ int col_fingers_analyze(const col_cells *c, col_fingers *f, col_err *e)
     if (col_cells_centroid(c, &cx, &cy) == 0) return COL_FAIL(e, "no active cells: no front");
     const double R = active_extent(c, cx, cy);
     /* the front: per column (channel) or arc (free) of about 1 a, the outermost active centre */
-    const double span = f->span = c->channel ? c->width : 2 * M_PI * R;
-    if ((c->channel && !(span > 0)) || !bins_fit(span, c->n))
-        return COL_FAIL(e, "fingers: a front %g a long would take %.3g columns for %zu cells: the frame's width or "
-                           "positions are not a colony's", span, span, c->n);
-    const size_t nb = f->ncols = span >= 8 ? (size_t)span : 8;
+    COL_TRY(e, front_span(c, R, "fingers", &f->span, &f->ncols, e));
+    const size_t nb = f->ncols;
     double *h = f->height = malloc(nb * sizeof *h);
     if (!h) return COL_FAIL(e, "out of memory for %zu front columns", nb);
     for (size_t b = 0; b < nb; b++) h[b] = NAN;
@@ -427,11 +436,10 @@ int col_clones_analyze(const col_cells *c, col_clones *k, col_err *e)
     if (na == 0) return COL_FAIL(e, "no active cells: no front");
     /* the front as in col_fingers_analyze: per column (channel) or arc (free) of about 1 a, the outermost active
      * cell; here its clone */
-    const double R = active_extent(c, cx, cy), span = k->span = c->channel ? c->width : 2 * M_PI * R;
-    if ((c->channel && !(span > 0)) || !bins_fit(span, c->n))
-        return COL_FAIL(e, "clones: a front %g a long would take %.3g columns for %zu cells: the frame's width or "
-                           "positions are not a colony's", span, span, c->n);
-    const size_t nb = k->ncols = span >= 8 ? (size_t)span : 8;
+    const double R = active_extent(c, cx, cy);
+    COL_TRY(e, front_span(c, R, "clones", &k->span, &k->ncols, e));
+    const double span = k->span;
+    const size_t nb = k->ncols;
     double *h = malloc(nb * sizeof *h);
     int64_t *lab = malloc((nb + na) * sizeof *lab), *all = lab + nb;
     if (!h || !lab) {

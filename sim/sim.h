@@ -365,6 +365,8 @@ static inline void col_sleep_begin_step(struct col_sim *s)
  * asleep ones whose rates passed COL_SLEEP_WAKE x the tolerance; asleep cells' rates are set to 0. Then the
  * step's later evaluations (RKC's stages, relaxations) skip asleep cells. */
 void col_sleep_update(col_sim *s);
+/* The share of this run's cell-steps spent asleep (0 before any step): the pair work sleep saved. */
+double col_sleep_asleep_fraction(const col_sim *s);
 /* The summary's words for what sleep did: "" without sleep. */
 void col_sleep_summary(const col_sim *s, char *buf, size_t size);
 

@@ -176,6 +176,11 @@ void col_sleep_update(col_sim *s)
     s->sleep_mode = 2; /* the step's later evaluations (RKC's stages, relaxations): asleep cells stay frozen */
 }
 
+double col_sleep_asleep_fraction(const col_sim *s)
+{
+    return s->sleep_cell_steps > 0 ? s->sleep_asleep_steps / s->sleep_cell_steps : 0;
+}
+
 void col_sleep_summary(const col_sim *s, char *buf, size_t size)
 {
     if (!(s->sleep_tol > 0)) {
@@ -184,6 +189,6 @@ void col_sleep_summary(const col_sim *s, char *buf, size_t size)
     }
     snprintf(buf, size, "sleep %g: %.1f %% of cell-steps asleep (their force sums and list rows not computed: that "
              "share of the exact run's pair work saved), %lld wake%s", s->sleep_tol,
-             s->sleep_cell_steps > 0 ? 100 * s->sleep_asleep_steps / s->sleep_cell_steps : 0.0,
+             100 * col_sleep_asleep_fraction(s),
              (long long)s->sleep_wakes, s->sleep_wakes == 1 ? "" : "s");
 }
