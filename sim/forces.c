@@ -288,59 +288,135 @@ int col_forces_quiet(col_sim *s, col_err *e)
 }
 int col_forces_in_order(col_sim *s, col_err *e) { return forces(s, 0, e); }
 
-void col_jacobian_apply(const col_sim *s, const double *v, double *out, int tangential)
+/* The Jacobian is built once per state and applied many times (the power iteration's 60 products): the
+ * contacts' geometry (n_ij, d_ij / r_ij) and each row's force sums are computed here, so that a product is a
+ * pass over the contacts alone, not the Verlet list with a square root per entry (each product cost ~9 force
+ * evaluations that way, 13 % of Fig. 4b's step: perf, 2026-12-25). The products' operations and their order
+ * are those of the direct loop, so the estimate is the same to the bit. */
+int col_jacobian_init(col_jacobian *J, const col_sim *s, int tangential, col_err *e)
 {
+    *J = (col_jacobian){0};
     const col_nlist *l = &s->nl;
-    const int periodic = s->geometry == COL_GEOM_CHANNEL, channel = periodic;
+    const int periodic = s->geometry == COL_GEOM_CHANNEL;
     const double w = s->width, hw = 0.5 * w;
-    const double th2 = s->theta2, th1 = s->theta1, th1p = s->beta * s->theta1;
     const double *xs = s->x, *ys = s->y, *as = s->a;
     const long n = (long)s->n;
-    const int fixed_a = s->mechanics_only;
-
+    J->n = s->n;
+    J->off = malloc((s->n + 1) * sizeof *J->off);
+    J->row = malloc((s->n ? s->n : 1) * sizeof *J->row);
+    if (!J->off || !J->row) goto oom;
+    J->off[0] = 0;
+    /* pass 1: each row's contact count (a frozen cell has no row: it has no mode of its own) */
 #pragma omp parallel for schedule(static) if (s->n > s->omp_min)
     for (long i = 0; i < n; i++) {
-        if (s->sleep_tol > 0 && s->calm[i] >= COL_ASLEEP) { /* frozen: no mode of its own (whatever its row holds) */
+        int c = 0;
+        if (!(s->sleep_tol > 0 && s->calm[i] >= COL_ASLEEP)) {
+            const double xk = xs[i], yk = ys[i], ak = as[i];
+            for (int m = l->off[i]; m < l->off[i + 1]; m++) {
+                const int j = l->list[m];
+                double dx = xs[j] - xk;
+                const double dy = ys[j] - yk;
+                if (periodic) dx = col_min_image(dx, w, hw);
+                const double sr = ak + as[j], r2 = dx * dx + dy * dy;
+                c += r2 < sr * sr && r2 > 0;
+            }
+        }
+        J->off[i + 1] = c;
+    }
+    for (long i = 0; i < n; i++) J->off[i + 1] += J->off[i];
+    const size_t nc = (size_t)J->off[n];
+    J->c = malloc((nc ? nc : 1) * sizeof *J->c);
+    if (!J->c) goto oom;
+    /* pass 2: the contacts, in the list's order, and the rows' sums */
+#pragma omp parallel for schedule(static) if (s->n > s->omp_min)
+    for (long i = 0; i < n; i++) {
+        col_jacobian_row *rw = &J->row[i];
+        const int pi = s->type[i] == COL_PASSIVE || s->mechanics_only;
+        const double xk = xs[i], yk = ys[i], ak = as[i];
+        double fx = 0, fy = 0;
+        int c = J->off[i];
+        if (c < J->off[i + 1])
+            for (int m = l->off[i]; m < l->off[i + 1]; m++) {
+                const int j = l->list[m];
+                double dx = xs[j] - xk;
+                const double dy = ys[j] - yk;
+                if (periodic) dx = col_min_image(dx, w, hw);
+                const double sr = ak + as[j], r2 = dx * dx + dy * dy;
+                if (r2 < sr * sr && r2 > 0) {
+                    const double r = sqrt(r2), dij = sr - r;
+                    const double nx = dx / r, ny = dy / r;
+                    J->c[c++] = (col_jacobian_contact){nx, ny, tangential ? dij / r : 0, j,
+                                                       s->type[j] == COL_PASSIVE || s->mechanics_only};
+                    fx += dij * nx;
+                    fy += dij * ny;
+                }
+            }
+        rw->fx = fx, rw->fy = fy;
+        rw->mob = s->theta2 / ((s->type[i] == COL_PASSIVE ? s->beta * s->theta1 : s->theta1) * ak);
+        rw->fixed_a = pi;
+        rw->frozen = s->sleep_tol > 0 && s->calm[i] >= COL_ASLEEP;
+        rw->wall = periodic && yk < ak;
+    }
+    return 0;
+oom:
+    col_jacobian_free(J);
+    return COL_FAIL(e, "out of memory for the Jacobian of %zu cells", s->n);
+}
+
+void col_jacobian_free(col_jacobian *J)
+{
+    free(J->off), free(J->row), free(J->c);
+    *J = (col_jacobian){0};
+}
+
+void col_jacobian_mul(const col_jacobian *J, const col_sim *s, const double *v, double *out)
+{
+    const double th2 = s->theta2, *as = s->a, *ys = s->y;
+    const long n = (long)J->n;
+#pragma omp parallel for schedule(static) if (J->n > s->omp_min)
+    for (long i = 0; i < n; i++) {
+        const col_jacobian_row *rw = &J->row[i];
+        if (rw->frozen) {
             out[3 * i] = out[3 * i + 1] = out[3 * i + 2] = 0;
             continue;
         }
-        const int pi = s->type[i] == COL_PASSIVE || fixed_a;
-        const double xk = xs[i], yk = ys[i], ak = as[i];
+        const int pi = rw->fixed_a;
+        const double ak = as[i];
         const double dxi = v[3 * i], dyi = v[3 * i + 1], dai = pi ? 0 : v[3 * i + 2];
-        double fx = 0, fy = 0, gx = 0, gy = 0, gd = 0;
-        for (int m = l->off[i]; m < l->off[i + 1]; m++) {
-            const int j = l->list[m];
-            double dx = xs[j] - xk;
-            const double dy = ys[j] - yk;
-            if (periodic) dx = col_min_image(dx, w, hw);
-            const double sr = ak + as[j];
-            const double r2 = dx * dx + dy * dy;
-            if (r2 < sr * sr && r2 > 0) {
-                const double r = sqrt(r2), dij = sr - r;
-                const double nx = dx / r, ny = dy / r;
-                const double ex = v[3 * j] - dxi, ey = v[3 * j + 1] - dyi;
-                const double daj = s->type[j] == COL_PASSIVE || fixed_a ? 0 : v[3 * j + 2];
-                const double en = nx * ex + ny * ey;
-                const double dd = dai + daj - en;           /* delta d_ij */
-                const double q = tangential ? dij / r : 0;  /* d delta rhat = (d/r)(e - n (n.e)) */
-                gx += dd * nx + q * (ex - nx * en);
-                gy += dd * ny + q * (ey - ny * en);
-                gd += dd;
-                fx += dij * nx;
-                fy += dij * ny;
-            }
+        double gx = 0, gy = 0, gd = 0;
+        for (int m = J->off[i]; m < J->off[i + 1]; m++) {
+            const col_jacobian_contact *c = &J->c[m];
+            const int j = c->j;
+            const double nx = c->nx, ny = c->ny;
+            const double ex = v[3 * j] - dxi, ey = v[3 * j + 1] - dyi;
+            const double daj = c->fixed_a ? 0 : v[3 * j + 2];
+            const double en = nx * ex + ny * ey;
+            const double dd = dai + daj - en; /* delta d_ij */
+            const double q = c->q;            /* d delta rhat = (d/r)(e - n (n.e)) */
+            gx += dd * nx + q * (ex - nx * en);
+            gy += dd * ny + q * (ey - ny * en);
+            gd += dd;
         }
-        const double mob = th2 / ((s->type[i] == COL_PASSIVE ? th1p : th1) * ak);
-        const double dmob = -mob * dai / ak;                /* delta of Theta2/(Theta1_i a_i) */
-        double oy = -mob * gy - dmob * fy;
-        if (channel && yk < ak) {
-            const double dw = ak - yk;
+        const double mob = rw->mob;
+        const double dmob = -mob * dai / ak; /* delta of Theta2/(Theta1_i a_i) */
+        double oy = -mob * gy - dmob * rw->fy;
+        if (rw->wall) {
+            const double dw = ak - ys[i];
             const double ddw = dai - dyi;
             gd += ddw;
             oy += mob * ddw + dmob * dw;
         }
-        out[3 * i] = -mob * gx - dmob * fx;
+        out[3 * i] = -mob * gx - dmob * rw->fx;
         out[3 * i + 1] = oy;
         out[3 * i + 2] = pi ? 0 : -th2 * gd;
     }
+}
+
+int col_jacobian_apply(const col_sim *s, const double *v, double *out, int tangential, col_err *e)
+{
+    col_jacobian J;
+    COL_TRY(e, col_jacobian_init(&J, s, tangential, e));
+    col_jacobian_mul(&J, s, v, out);
+    col_jacobian_free(&J);
+    return 0;
 }

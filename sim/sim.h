@@ -317,7 +317,30 @@ int col_pair_kernel_set(const char *name);
 /* Jacobian of the rates (dx, dy, da per cell, 3n vector) applied to v, into out; needs a valid list.
  * tangential = 0 leaves out the pairs' tangential (geometric) terms (d_ij / r_ij)(I - n n): the normal part
  * alone, whose eigenvalues bound the whole Jacobian's most negative one (col_stiffness). */
-void col_jacobian_apply(const col_sim *s, const double *v, double *out, int tangential);
+int col_jacobian_apply(const col_sim *s, const double *v, double *out, int tangential, col_err *e);
+/* The same Jacobian built once for many products (col_stiffness): each contact's geometry and each row's sums. */
+typedef struct {
+    double nx, ny; /* the contact's unit vector r_ij / r_ij, from i to j */
+    double q;      /* d_ij / r_ij (the tangential term's weight), or 0 for the normal part alone */
+    int j;         /* the neighbour */
+    int fixed_a;   /* the neighbour's radius does not vary (passive, or mechanics only) */
+} col_jacobian_contact;
+typedef struct {
+    double fx, fy; /* sum_j d_ij n_ij over the row's contacts (the force before the mobility) */
+    double mob;    /* Theta2 / (Theta1_i a_i) */
+    uint8_t fixed_a, frozen, wall; /* radius fixed; asleep (no mode, its product 0); touching the channel wall */
+} col_jacobian_row;
+typedef struct {
+    size_t n;                /* cells, as when built */
+    int *off;                /* n + 1: row i's contacts are c[off[i] .. off[i + 1]) */
+    col_jacobian_row *row;   /* n */
+    col_jacobian_contact *c; /* off[n] */
+} col_jacobian;
+/* Build J for the current state (a valid list; tangential as in col_jacobian_apply); 0 or an error (memory). */
+int col_jacobian_init(col_jacobian *J, const col_sim *s, int tangential, col_err *e);
+/* out = J v (3n each), the same bits as col_jacobian_apply on the state J was built from. */
+void col_jacobian_mul(const col_jacobian *J, const col_sim *s, const double *v, double *out);
+void col_jacobian_free(col_jacobian *J);
 
 /* ---------- sleep (sim/sleep.c) ---------- */
 #define COL_ASLEEP 128      /* calm[i] >= COL_ASLEEP: asleep, at check level calm[i] - COL_ASLEEP */

@@ -56,16 +56,22 @@ int col_stiffness(col_sim *s, double *lambda, col_err *e)
         return COL_FAIL(e, "out of memory for the stiffness estimate (%zu cells)", s->n);
     }
     for (size_t k = 0; k < m; k++) v[k] = col_rng_uniform(s->seed, (uint64_t)k, 0x57AB1E) - 0.5;
+    col_jacobian J;
+    if (col_jacobian_init(&J, s, 0, e)) {
+        free(v), free(w);
+        return col_err_push(e, __func__, __LINE__);
+    }
     double nv = sqrt(dot_fixed(v, v, m)), est = 0;
     for (int it = 0; it < COL_POWER_ITERS && nv > 0; it++) {
         for (size_t k = 0; k < m; k++) v[k] /= nv;
-        col_jacobian_apply(s, v, w, 0);
+        col_jacobian_mul(&J, s, v, w);
         const double nw = sqrt(dot_fixed(w, w, m));
         est = nw; /* |J_n v| / |v| with |v| = 1: converges to |lambda_min(J_n)| from below */
         double *t = v;
         v = w, w = t;
         nv = nw;
     }
+    col_jacobian_free(&J);
     free(v), free(w);
     *lambda = est;
     return 0;

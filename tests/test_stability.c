@@ -460,7 +460,7 @@ static void stiffness_positive_transient(void)
     double *u = calloc(m, sizeof *u), *ju = calloc(m, sizeof *ju);
     for (size_t c = 0; c < m; c++) {
         u[c] = 1;
-        col_jacobian_apply(&s, u, ju, 1);
+        if (col_jacobian_apply(&s, u, ju, 1, &e)) break;
         u[c] = 0;
         for (size_t r = 0; r < m; r++) gsl_matrix_set(J, r, c, ju[r]);
     }
