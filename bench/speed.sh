@@ -11,6 +11,8 @@
 #   fig4b          scenes/fig4_channel_medium.ini (Fig. 4b, beta = 0.75) to its t_end = 60
 #   fig1_free_R4   the same colony to R = 4 chi (a quick look, ~1 min)
 #   fig4b_t20      Fig. 4b to t = 20 (a quick look)
+#   fig4b_b01      Fig. 4b at beta = 0.1 (one system-size finger) to t = 60, ~1.1e5 particles
+#   fig4b_b002     Fig. 4b at beta = 0.02 (a flat front, the stiffest medium) to t = 60
 #   default        scenes/default.ini (the README's first run, ~2 s)
 # --base REV: the baseline (default 76e1b89, main before issue 11's cheaper steps); a baseline older than the
 # scene keys a case uses runs the scene of its own tree. --threads: default 2; "default" passes no --threads
@@ -41,7 +43,7 @@ while [ $# -gt 0 ]; do
       case $1 in --base) base=$2 ;; --threads) threads=$2 ;; --repeats) repeats=$2 ;; esac
       shift 2 ;;
     --busy) busy=1; shift ;;
-    fig1_free|fig4b|fig1_free_R4|fig4b_t20|default) cases+=("$1"); shift ;;
+    fig1_free|fig4b|fig1_free_R4|fig4b_t20|fig4b_b01|fig4b_b002|default) cases+=("$1"); shift ;;
     *) echo "bench/speed.sh: unknown argument '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -65,6 +67,8 @@ args_of() { # CASE [TREE]: the scene of TREE (default: this one)
     fig4b) echo "$t/scenes/fig4_channel_medium.ini" ;;
     fig1_free_R4) echo "$t/scenes/fig1_free.ini --set run.stop_R_chi=4" ;;
     fig4b_t20) echo "$t/scenes/fig4_channel_medium.ini --set run.t_end=20" ;;
+    fig4b_b01) echo "$t/scenes/fig4_channel_medium.ini --set medium.beta=0.1" ;;
+    fig4b_b002) echo "$t/scenes/fig4_channel_medium.ini --set medium.beta=0.02" ;;
     default) echo "$t/scenes/default.ini" ;;
   esac
 }

@@ -190,6 +190,35 @@ void col_forces_subset(col_sim *s, const int *idx, size_t m)
     }
 }
 
+int col_forces_rows(col_sim *s, const int *idx, size_t m, col_err *e)
+{
+    if (s->rows_cap < s->n) {
+        const size_t c = s->n + s->n / 4 + 16;
+        double *b = realloc(s->rows_sum, 3 * c * sizeof *b);
+        if (b) s->rows_sum = b;
+        int *g = b ? realloc(s->rows_groups, c * sizeof *g) : NULL;
+        if (g) s->rows_groups = g;
+        if (!b || !g) return COL_FAIL(e, "out of memory for the pair sums of %zu cells", s->n);
+        s->rows_cap = c;
+    }
+    double *fx = s->rows_sum, *fy = fx + s->rows_cap, *ds = fy + s->rows_cap;
+    col_pair_sums_subset(s, idx, m, s->rows_groups, fx, fy, ds);
+    rates_ctx rc = rates_ctx_of(s);
+    rc.check = 0;
+    const long nm = (long)m;
+    s->force_evals++;
+#pragma omp parallel for schedule(static) if (m > s->omp_min)
+    for (long q = 0; q < nm; q++) {
+        const int i = idx[q];
+        if (col_sleep_frozen(s, (size_t)i)) {
+            s->vx[i] = s->vy[i] = s->da[i] = 0;
+            continue;
+        }
+        (void)cell_rates(s, &rc, i, fx[i], fy[i], ds[i]);
+    }
+    return 0;
+}
+
 /* While cells sleep and a list would be rebuilt at every step anyway (a dividing colony under a method that
  * evaluates once a step): the live cells' rates straight from the resting cells' grids, each row's
  * candidates in index order (the list path's order), no list packed. Returns 1 if a row did not fit (the

@@ -189,6 +189,62 @@ static double daughters_tangential(const col_sim *s)
     return worst;
 }
 
+/* The relaxation's multirate ratio R: the cells take one Euler substep of R x dte where the passive particles
+ * take R of dte (0 or 1: one rate). The substep dte is set by the stiffest mode, the passive particles' under a
+ * medium (mobility 1/beta the cells'); the cells' own bound is the dense packing's at beta = 1, or the state's
+ * estimate on the cells' mobility (beta |lambda|) where that is stiffer, the same rule as relax_bound's. */
+static int relax_ratio(const col_sim *s, double bound)
+{
+    if (!(s->beta < 1) || !(bound > 0)) return 1;
+    const double lam = s->beta * s->dtctl.lambda, dense = col_dt_bound_dense(s->theta1, s->theta2, 1.0);
+    const double cells = lam > 0 && 2 / lam < dense ? 2 / lam : dense;
+    const double r = floor(cells / bound * (1 + 1e-9)); /* 1/beta exactly where both follow the estimate */
+    return r < 2 ? 1 : r > 1e6 ? 1000000 : (int)r;
+}
+
+/* The awake passive particles into st->active (their count), or -1 out of memory. */
+static long fast_list(col_sim *s, col_rkc_state *st)
+{
+    const size_t n = s->n;
+    if (st->mark_cap < n) {
+        int *mk = realloc(st->mark, n * sizeof *mk), *ac = mk ? realloc(st->active, n * sizeof *ac) : NULL;
+        if (mk) st->mark = mk;
+        if (!mk || !ac) return -1;
+        st->active = ac, st->mark_cap = n;
+    }
+    long m = 0;
+    for (size_t i = 0; i < n; i++)
+        if (s->type[i] == COL_PASSIVE && !col_sleep_frozen(s, i)) st->active[m++] = (int)i;
+    return m;
+}
+
+/* One multirate block of the relaxation: the passive particles take b Euler substeps of dte, their own rates
+ * recomputed (their rows only, the cells where they were) before each but the first, then every awake cell
+ * (not passive) moves and grows by b dte with the block's first rates. The passive particles answer in the
+ * small substeps their stiffness needs; the cells, whose modes are 1/beta slower, need one. (The cells move
+ * last so that the passive rows see them where the last full evaluation packed them: col_pair_sums_subset.) */
+static int relax_block(col_sim *s, const int *fast, long nfast, int b, double dte, int64_t *fast_evals, col_err *e)
+{
+    const long n = (long)s->n;
+    const double h = b * dte;
+    for (int r = 0; r < b; r++) {
+        if (r) {
+            COL_TRY(e, col_forces_rows(s, fast, (size_t)nfast, e));
+            s->force_evals--, (*fast_evals)++;
+        }
+#pragma omp parallel for schedule(static) if ((size_t)nfast > s->omp_min)
+        for (long q = 0; q < nfast; q++) {
+            const int i = fast[q];
+            s->x[i] += dte * s->vx[i], s->y[i] += dte * s->vy[i];
+        }
+    }
+#pragma omp parallel for schedule(static) if (s->n > s->omp_min)
+    for (long i = 0; i < n; i++)
+        if (s->type[i] != COL_PASSIVE && !col_sleep_frozen(s, (size_t)i))
+            s->x[i] += h * s->vx[i], s->y[i] += h * s->vy[i], s->a[i] += h * s->da[i];
+    return 0;
+}
+
 /* The division relaxation: Euler substeps over COL_RKC_RELAX pair times (within budget), or, when adaptive,
  * until the stages can take what is left of the transient: h x daughters_tangential <= COL_RKC_RELAX_TANGENTIAL,
  * h the rest of the step. The stages' polynomial on a positive mode z = h lambda+ grows as cosh(sqrt(2 z))
@@ -196,18 +252,33 @@ static double daughters_tangential(const col_sim *s)
  * a cell ejected only where z is huge, which is
  * where centres nearly coincide (d_ij / r_ij large). Measured on Fig. 4b's medium: 8.8 -> 1.1 substeps per
  * step at 4; in a stiff free colony (Theta1 = 1e-4) h x the bound stays above 4 and the relaxation runs its
- * whole length as before (docs/integrators.md, "Choosing an integrator"). Checked at substeps 1-4 and every 4th after. */
+ * whole length as before (docs/integrators.md, "Choosing an integrator"). Checked at substeps 1-4 and every 4th
+ * after. Under a medium (beta < 1) the substeps are multirate (relax_ratio, relax_block): a full evaluation
+ * every R substeps and the passive particles' rows between, where one rate spent a whole evaluation on each
+ * substep for the sake of a few percent of the particles (16 of Fig. 4b's 36 evaluations a step). */
 static int relax(col_sim *s, col_rkc_state *st, double budget, int adaptive, double *spent, col_err *e)
 {
     double dte;
-    const int k = relax_plan(s->theta1, s->theta2, s->beta < 1 ? s->beta : 1, relax_bound(s), budget, &dte);
+    const double bound = relax_bound(s);
+    const int k = relax_plan(s->theta1, s->theta2, s->beta < 1 ? s->beta : 1, bound, budget, &dte);
+    const int R = k > 1 && st->multirate ? relax_ratio(s, bound) : 1;
+    long nfast = 0;
+    if (R > 1 && (nfast = fast_list(s, st)) < 0)
+        return COL_FAIL(e, "out of memory for the relaxation's list of %zu particles", s->n);
     int q = 0;
     if (k == 0) COL_TRY(e, col_forces(s, e));
     while (q < k) { /* the first substep takes the step's rates */
-        col_euler_advance(s, dte);
-        q++;
+        const int q0 = q;
+        if (R > 1 && nfast > 0) { /* blocks of 1, 1, 2, 4, ... R: the checks at substeps 1, 2, 4, 8, ... */
+            const int grow = q < 2 ? 1 : q < R ? q : R, b = k - q < grow ? k - q : grow;
+            COL_TRY(e, relax_block(s, st->active, nfast, b, dte, &st->relax_fast, e));
+            q += b;
+        } else {
+            col_euler_advance(s, dte);
+            q++;
+        }
         COL_TRY(e, col_forces(s, e));
-        if (adaptive && q < k && (q <= 4 || q % 4 == 0) &&
+        if (adaptive && q < k && (q - q0 > 1 || q <= 4 || q % 4 == 0) &&
             (st->order == 2 ? 3 : 1) * (s->dt - *spent - q * dte) * daughters_tangential(s) <= COL_RKC_RELAX_TANGENTIAL)
             break;
     }
@@ -426,6 +497,12 @@ static int rkc_step(col_sim *s, col_err *e)
     return 0;
 }
 
+void col_rkc_relax_mode(col_rkc_state *st, int mode)
+{
+    st->local_relax = mode == 1;
+    st->multirate = mode != 2;
+}
+
 col_rkc_state *col_rkc_state_of(const col_sim *s)
 {
     return s->integrator == &col_integrator_rkc || s->integrator == &col_integrator_rkc1 ? s->integrator_state : NULL;
@@ -437,6 +514,7 @@ static int rkc_create(col_sim *s, int order, col_err *e)
     if (!st) return COL_FAIL(e, "out of memory for the RKC state");
     st->order = order;
     st->margin = COL_RKC_MARGIN;
+    st->multirate = 1;
     s->integrator_state = st;
     return 0;
 }
@@ -502,10 +580,14 @@ static double rkc1_cost(const col_cost_query *q) { return rkc_cost(q, 1, COL_RKC
 static void rkc_summary(const col_sim *s, int64_t steps, char *buf, size_t size)
 {
     const col_rkc_state *st = s->integrator_state;
+    char fast[160] = "";
+    if (st->relax_fast > 0) /* multirate: the passive particles' substeps between, their rows only */
+        snprintf(fast, sizeof fast, " (and %.2f more substeps of the passive particles alone, their rows only)",
+                 (double)st->relax_fast / steps);
     snprintf(buf, size,
-             "; %.2f of the force evaluations were division-relaxation substeps; %lld steps redone; stage margin %.3g x |lambda_max| (raised "
+             "; %.2f of the force evaluations were division-relaxation substeps%s; %lld steps redone; stage margin %.3g x |lambda_max| (raised "
              "%lld times on rattling; %lld reversal episodes below %g d_c and %g a let be)",
-             (double)st->relax_total / steps, (long long)st->rejected, st->margin, (long long)st->raises,
+             (double)(st->relax_total - st->relax_fast) / steps, fast, (long long)st->rejected, st->margin, (long long)st->raises,
              (long long)st->tolerated, COL_RKC_RATTLE_AMP, COL_RKC_RATTLE_MAX);
 }
 

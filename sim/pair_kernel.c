@@ -257,3 +257,52 @@ int col_pair_sums(col_sim *s, double *fx, double *fy, double *dsum, col_err *e)
     }
     return 0;
 }
+
+void col_pair_sums_subset(const col_sim *s, const int *idx, size_t m, int *groups, double *fx, double *fy, double *dsum)
+{
+    const col_nlist *l = &s->nl;
+    const int periodic = s->geometry == COL_GEOM_CHANNEL;
+    const pair_ctx c = {l->off, l->list, l->ell, l->ell_off, s->x, s->y, s->a, l->xya, periodic ? s->width : 0,
+                        periodic ? 0.5 * s->width : 0, periodic};
+    const long n = (long)s->n;
+#ifdef COL_X86_SIMD
+    /* AVX-512 from the packed copy, 8 cells a group, where the whole copy is current but for idx's own cells
+     * (moved alone since the last col_pair_sums: the multirate relaxation's passive substeps) */
+    if (!strcmp(kernels[kernel_index()].name, "avx512") && l->ell_valid && l->xya && l->xya_cap >= s->n &&
+        l->xya_full) {
+        double *xya = l->xya;
+        const long nm = (long)m;
+#pragma omp parallel for schedule(static) if (m > s->omp_min)
+        for (long q = 0; q < nm; q++) {
+            const long i = idx[q];
+            xya[4 * i] = s->x[i], xya[4 * i + 1] = s->y[i], xya[4 * i + 2] = s->a[i];
+        }
+        long ng = 0;
+        for (size_t q = 0; q < m; q++)
+            if (ng == 0 || groups[ng - 1] != idx[q] / 8) groups[ng++] = idx[q] / 8;
+#pragma omp parallel for schedule(static) if ((size_t)ng * 8 > s->omp_min)
+        for (long g = 0; g < ng; g++) {
+            const long i0 = 8L * groups[g], i1 = i0 + 8 < n ? i0 + 8 : n;
+            rows_avx512(&c, i0, i1, fx, fy, dsum);
+        }
+        return;
+    }
+    /* AVX2 gathers from the positions themselves (no packed copy to refresh), 4 cells a group: the groups that
+     * hold a cell of idx, each once */
+    if (strcmp(kernels[kernel_index()].name, "scalar") && __builtin_cpu_supports("avx2")) {
+        long ng = 0;
+        for (size_t q = 0; q < m; q++)
+            if (ng == 0 || groups[ng - 1] != idx[q] / 4) groups[ng++] = idx[q] / 4;
+#pragma omp parallel for schedule(static) if ((size_t)ng * 4 > s->omp_min)
+        for (long g = 0; g < ng; g++) {
+            const long i0 = 4L * groups[g], i1 = i0 + 4 < n ? i0 + 4 : n;
+            rows_avx2(&c, i0, i1, fx, fy, dsum);
+        }
+        return;
+    }
+#endif
+    (void)groups, (void)n;
+    const long nm = (long)m;
+#pragma omp parallel for schedule(static) if (m > s->omp_min)
+    for (long q = 0; q < nm; q++) row_scalar(&c, idx[q], fx, fy, dsum);
+}

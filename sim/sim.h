@@ -198,6 +198,9 @@ typedef struct col_sim {
     size_t touch_cap;
     double *sleep_d;        /* the list kernel's overlap sums while cells sleep (an asleep cell keeps its d_i) */
     size_t sleep_d_cap;
+    double *rows_sum;       /* col_forces_rows' pair sums, 3 x rows_cap (fx, fy, dsum) */
+    int *rows_groups;       /* and its kernel's groups, rows_cap */
+    size_t rows_cap;
 
     const struct col_integrator *integrator; /* the method col_step drives (col_sim_set_integrator); NULL: euler */
     void *integrator_state; /* its own state (e.g. col_rkc_state), made by its create hook, NULL if it has none */
@@ -305,10 +308,18 @@ int col_forces_quiet(col_sim *s, col_err *e);
 /* Rates of the m cells idx[0..m) alone from the standing Verlet list (no list update, no health test): a
  * relaxation that moves only these cells, a little. Their rows must still hold every contact. */
 void col_forces_subset(col_sim *s, const int *idx, size_t m);
+/* The same as col_forces_subset for idx ascending, through the vector kernel (col_pair_sums_subset): the
+ * passive particles' rows between the multirate relaxation's full evaluations (integrator_rkc.c). Fails only
+ * out of memory. */
+int col_forces_rows(col_sim *s, const int *idx, size_t m, col_err *e);
 /* Each cell's pair sums over its list row (sim/pair_kernel.c): fx, fy = sum_j d_ij H(d_ij) rhat_ij and dsum =
  * sum_j d_ij H(d_ij), Eqs. (1)-(2), into arrays of n. Parallel over cells. Fails without a valid list of the
  * current cells (col_nlist_update first) and when out of memory (the AVX-512 kernel's packed positions). */
 int col_pair_sums(col_sim *s, double *fx, double *fy, double *dsum, col_err *e);
+/* The same sums for the cells of idx only (m of them, ascending), at their indices of fx, fy, dsum (n each;
+ * the other cells of the 8- or 4-cell groups they fall in are written too). groups: scratch of m ints. Every
+ * cell not in idx must be where the latest col_pair_sums saw it (the AVX-512 kernel reads its packed copy). */
+void col_pair_sums_subset(const col_sim *s, const int *idx, size_t m, int *groups, double *fx, double *fy, double *dsum);
 /* The instruction set of that kernel: "avx512", "avx2" or "scalar" (the widest this CPU has, unless set).
  * All give the same bits: each vector lane is one cell, adding its row in order with the scalar's operations. */
 const char *col_pair_kernel(void);
@@ -498,12 +509,17 @@ typedef struct col_rkc_state {
                             * reach (k + 1), positions only, in no time (the stages then take the whole dt); 0:
                             * every cell, over COL_RKC_RELAX pair times of the step (the default) */
     int64_t relax_cells;   /* cells moved by local relaxations so far (statistics) */
+    int multirate;         /* 1 (the default): under a medium the relaxation's cells take one substep where
+                            * the passive particles take R (integrator_rkc.c, relax_ratio); 0: one rate */
+    int64_t relax_fast;    /* passive-only evaluations of the multirate relaxation so far (not in force_evals) */
     int *mark, *active;    /* local relaxation scratch, n each */
     size_t mark_cap;
     int *idx;              /* while cells sleep: the awake cells the latest stages moved (restore's too) */
     long nidx;             /* their count, -1 when the stages moved every cell */
     size_t idx_cap;
 } col_rkc_state;
+/* The division relaxation's mode: 0 global (multirate under a medium), 1 local, 2 global at one rate. */
+void col_rkc_relax_mode(col_rkc_state *st, int mode);
 /* The RKC state of s, or NULL when s is not driven by rkc or rkc1. */
 col_rkc_state *col_rkc_state_of(const col_sim *s);
 

@@ -44,6 +44,7 @@ void col_sim_free(col_sim *s)
     free(s->touch);
     col_nlist_free(&s->nl);
     free(s->sleep_d);
+    free(s->rows_sum), free(s->rows_groups);
     if (s->integrator && s->integrator->free) s->integrator->free(s->integrator_state);
     memset(s, 0, sizeof *s);
 }

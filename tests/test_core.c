@@ -196,6 +196,40 @@ static void division_tests(void)
     col_sim_free(&s);
 }
 
+/* col_forces_rows (the kernels on the groups holding idx, from the packed copy where AVX-512) after idx alone
+ * moved, as in the multirate relaxation's substeps, against a full evaluation of that state: the same rates to
+ * the bit. idx: every fifth cell, ascending; each moved by up to 0.005 a (inside the list's skin: the same
+ * list). The state is put back after. */
+static void rows_subset(col_sim *s, int geom, const char *kernel)
+{
+    col_forces(s, &e); /* packs every position (AVX-512) */
+    const size_t nb = s->n * sizeof(double);
+    double *x0 = malloc(nb), *y0 = malloc(nb), *v = malloc(3 * nb);
+    int *idx = malloc(s->n * sizeof *idx);
+    memcpy(x0, s->x, nb), memcpy(y0, s->y, nb);
+    size_t m = 0;
+    for (size_t i = 0; i < s->n; i += 5) idx[m++] = (int)i;
+    for (size_t q = 0; q < m; q++)
+        s->x[idx[q]] += 0.01 * (col_rng_uniform(17, q, 1) - 0.5), s->y[idx[q]] += 0.01 * (col_rng_uniform(17, q, 2) - 0.5);
+    const int rc = col_forces_rows(s, idx, m, &e);
+    for (size_t q = 0; q < m; q++) {
+        const int i = idx[q];
+        v[3 * q] = s->vx[i], v[3 * q + 1] = s->vy[i], v[3 * q + 2] = s->da[i];
+    }
+    const int64_t builds = s->nl.builds;
+    const int rf = col_forces_in_order(s, &e);
+    int same = rc == 0 && rf == 0 && s->nl.builds == builds;
+    for (size_t q = 0; same && q < m; q++) {
+        const int i = idx[q];
+        same = v[3 * q] == s->vx[i] && v[3 * q + 1] == s->vy[i] && v[3 * q + 2] == s->da[i];
+    }
+    CHECK(same, "%s, %s kernel: the rows of %zu of %zu cells moved alone (col_forces_rows) equal a full evaluation's "
+          "bit for bit", geom ? "periodic" : "free", kernel, m, s->n);
+    memcpy(s->x, x0, nb), memcpy(s->y, y0, nb);
+    col_forces(s, &e);
+    free(idx), free(v), free(x0), free(y0);
+}
+
 /* The force kernels (sim/pair_kernel.c) give the same bits: each lane adds its row in order with the
  * scalar's operations. Every kernel this CPU has against the scalar, on a polydisperse colony whose rows
  * vary in length (free, and periodic with rows across the seam), and its list built under each. */
@@ -230,7 +264,10 @@ static void kernel_tests(int geom)
         const int same = !memcmp(vx, s.vx, nb) && !memcmp(vy, s.vy, nb) && !memcmp(d, s.d, nb);
         CHECK(same_list && same, "%s: the %s kernel's list (%zu entries) and rates (%zu cells) equal the scalar's bit for bit",
               geom ? "periodic" : "free", names[k], entries, s.n);
+        rows_subset(&s, geom, names[k]);
     }
+    col_pair_kernel_set("scalar");
+    rows_subset(&s, geom, "scalar");
     if (!tried) CHECK(1, "%s: this CPU has no vector kernel: the scalar alone", geom ? "periodic" : "free");
     if (col_pair_kernel_set("avx512") && col_pair_kernel_set("avx2")) col_pair_kernel_set("scalar");
     free(vx), free(vy), free(d), free(list);

@@ -434,6 +434,68 @@ static void burst_local(double theta1, double theta2, int sparse)
     col_sim_free(&g), col_sim_free(&l);
 }
 
+/* The multirate relaxation under a medium (the default, col_rkc_relax_mode 0) against the one-rate one (2)
+ * from the same state: a channel pushing a passive slab, grown at one rate until both are the same state, then
+ * the next step that divides taken each way. Both resolve the daughters' transient over the same time with
+ * Euler, the multirate one with the cells on R substeps of the passive particles' at once, so the states
+ * differ by the error of Euler's larger cell substep over that transient, well under the slow motion of the
+ * step: the bound checked is u0 dt, as for the local relaxation (an unstable cell substep throws cells that
+ * far, up to 160 a measured, and a run with it fails the health checks after). The multirate step must also
+ * take fewer full evaluations (blocks of 1, 1, 2, 4, ... R substeps: 3 for 4 substeps, 5 for 16 at R = 10).
+ * Then the multirate run goes on to t = 2 and must stay finite and relaxed: Theta2 d < 4 for every cell older
+ * than the relaxation, 4 being what a daughter's unresolved overlap (~0.4 a) gives at Theta2 = 10 (one rate
+ * reaches 2.4 here: cells wedged between the wall and the slab). */
+static void relax_multirate(double beta)
+{
+    col_sim g, m;
+    col_sim *both[2] = {&g, &m};
+    int ok = 1;
+    for (int v = 0; v < 2; v++) {
+        col_sim *s = both[v];
+        col_sim_init(s, 1e-2, 10, beta, COL_GEOM_CHANNEL, 20, 5, &e);
+        col_init_row(s, &e);
+        col_medium_spec ms = {.inner = 4, .outer = 14, .packing = 0.85, .frac_large = 0.5, .relax_tol = 0.02,
+                              .relax_force = 1e-4, .relax_max_steps = 20000};
+        int steps;
+        double maxov;
+        if (col_medium_build(s, &ms, &steps, &maxov, &e)) ok = 0;
+        col_sim_set_dt_auto(s, 0);
+        use(s, &col_integrator_rkc1);
+        col_rkc_relax_mode(col_rkc_state_of(s), 2);
+        while (ok && s->t < 1)
+            if (col_step(s, &e)) ok = 0;
+    }
+    col_rkc_relax_mode(col_rkc_state_of(&m), 0);
+    long long evals[2] = {0, 0};
+    int tries = 0;
+    do { /* the same step each way until one divides and relaxes for 4 substeps or more (before, the same) */
+        for (int v = 0; v < 2 && ok; v++) {
+            const long long before = (long long)both[v]->force_evals;
+            if (col_step(both[v], &e)) ok = 0;
+            evals[v] = (long long)both[v]->force_evals - before;
+        }
+    } while (ok && col_rkc_state_of(&g)->relax_steps < 4 && ++tries < 1000); /* 4: two blocks fewer */
+    const int k = col_rkc_state_of(&g)->relax_steps;
+    double dmax = ok && g.n == m.n ? 0 : INFINITY; /* the same divisions: the same order */
+    for (size_t i = 0; ok && g.n == m.n && i < g.n; i++)
+        dmax = g.id[i] == m.id[i] ? fmax(dmax, hypot(g.x[i] - m.x[i], g.y[i] - m.y[i])) : INFINITY;
+    const double bound = g.dt / sqrt(g.theta1);
+    CHECK(ok && k > 1 && dmax < bound && evals[1] < evals[0],
+          "beta = %g medium, rkc1, a dividing step with the multirate relaxation against one rate from the same state: "
+          "%d substeps, %lld against %lld force evaluations, largest position difference %.3g a < u0 dt = %.3g a%s%s",
+          beta, k, evals[1], evals[0], dmax, bound, ok ? "" : ": ", ok ? "" : e.msg);
+    outcome o;
+    memset(&o, 0, sizeof o);
+    o.ok = ok;
+    while (o.ok && m.t < 2)
+        if (col_step(&m, &e)) o.ok = 0, snprintf(o.why, sizeof o.why, "%.500s", e.msg);
+    if (o.ok) finish(&m, &o);
+    CHECK(o.ok && o.finite && o.max_td < 4,
+          "beta = %g medium, rkc1, multirate relaxation to t = %.2f: %zu particles, finite, relaxed max Theta2 d = %.3f < 4%s%s",
+          beta, o.t, o.n, o.max_td, o.ok ? "" : ": ", o.why);
+    col_sim_free(&g), col_sim_free(&m);
+}
+
 /* The stiffness estimate answers Euler's question, the most negative eigenvalue, when two daughters born nearly
  * on top of each other (centres 1e-3 a apart) make a large positive one: against the whole spectrum of the
  * same state's Jacobian (GSL, nonsymmetric: 3 n columns of col_jacobian_apply). Bounds: from below
@@ -503,5 +565,7 @@ int main(void)
     burst(&col_integrator_rkc1, 1e-4, 10);
     burst_local(1e-4, 10, 0);
     burst_local(1e-4, 10, 1);
+    relax_multirate(0.1);
+    relax_multirate(0.02);
     return check_done();
 }
