@@ -25,9 +25,7 @@ colony = sys.argv[sys.argv.index("--colony") + 1] if "--colony" in sys.argv else
 rows = list(csv.DictReader(open(manifest)))
 fixed = {"seed", "file", "status", "exit", "wall[s]", "t[t*]", "cells", "size[chi]", "message"}
 keys = [k for k in (rows[0] if rows else {}) if k not in fixed]
-first = {k: rows[0][k] for k in keys} if rows else {}
-for k in keys:  # the reference of each key: its first value in the manifest's order
-    first[k] = next(r[k] for r in rows)
+first = {k: rows[0][k] for k in keys} if rows else {}  # each key's reference: its value in the sweep's first run
 groups = {}
 for r in rows:
     if r["status"] != "done":
@@ -55,6 +53,8 @@ for g in sorted(groups):
 
 def welch(a, b):
     v1, v2 = st.variance(a) / len(a), st.variance(b) / len(b)
+    if v1 + v2 == 0:
+        return st.mean(b) - st.mean(a), 0.0
     dof = (v1 + v2) ** 2 / (v1 ** 2 / (len(a) - 1) + v2 ** 2 / (len(b) - 1))
     return st.mean(b) - st.mean(a), ss.t.ppf(0.975, dof) * (v1 + v2) ** 0.5
 

@@ -192,6 +192,9 @@ void col_forces_subset(col_sim *s, const int *idx, size_t m)
 
 int col_forces_rows(col_sim *s, const int *idx, size_t m, col_err *e)
 {
+    if (!(s->nl.valid && s->nl.n == s->n))
+        return COL_FAIL(e, "step %lld: the rows of %zu cells need a neighbour list of the current %zu cells",
+                        (long long)s->step, m, s->n);
     if (s->rows_cap < s->n) {
         const size_t c = s->n + s->n / 4 + 16;
         double *b = realloc(s->rows_sum, 3 * c * sizeof *b);

@@ -218,18 +218,21 @@ static long fast_list(col_sim *s, col_rkc_state *st)
     return m;
 }
 
-/* One multirate block of the relaxation: the passive particles take b Euler substeps of dte, their own rates
- * recomputed (their rows only, the cells where they were) before each but the first, then every awake cell
- * (not passive) moves and grows by b dte with the block's first rates. The passive particles answer in the
- * small substeps their stiffness needs; the cells, whose modes are 1/beta slower, need one. (The cells move
- * last so that the passive rows see them where the last full evaluation packed them: col_pair_sums_subset.) */
+/* One multirate block of the relaxation: the passive particles take up to b Euler substeps of dte, their own
+ * rates recomputed (their rows only, the cells where they were) before each but the first, then every awake
+ * cell (not passive) moves and grows by the block's time with the block's first rates. The passive particles
+ * answer in the small substeps their stiffness needs; the cells, whose modes are 1/beta slower, need one. (The
+ * cells move last so that the passive rows see them where the last full evaluation packed them:
+ * col_pair_sums_subset.) The block ends early where a passive particle has drifted past the list's half skin
+ * (col_nlist_fits): the full evaluation after it rebuilds the list. Returns the substeps taken, or -1. */
 static int relax_block(col_sim *s, const int *fast, long nfast, int b, double dte, int64_t *fast_evals, col_err *e)
 {
     const long n = (long)s->n;
-    const double h = b * dte;
-    for (int r = 0; r < b; r++) {
+    int r = 0;
+    while (r < b) {
         if (r) {
-            COL_TRY(e, col_forces_rows(s, fast, (size_t)nfast, e));
+            if (!col_nlist_fits(s, fast, (size_t)nfast)) break;
+            if (col_forces_rows(s, fast, (size_t)nfast, e)) return col_err_push(e, __func__, __LINE__), -1;
             s->force_evals--, (*fast_evals)++;
         }
 #pragma omp parallel for schedule(static) if ((size_t)nfast > s->omp_min)
@@ -237,12 +240,14 @@ static int relax_block(col_sim *s, const int *fast, long nfast, int b, double dt
             const int i = fast[q];
             s->x[i] += dte * s->vx[i], s->y[i] += dte * s->vy[i];
         }
+        r++;
     }
+    const double h = r * dte;
 #pragma omp parallel for schedule(static) if (s->n > s->omp_min)
     for (long i = 0; i < n; i++)
         if (s->type[i] != COL_PASSIVE && !col_sleep_frozen(s, (size_t)i))
             s->x[i] += h * s->vx[i], s->y[i] += h * s->vy[i], s->a[i] += h * s->da[i];
-    return 0;
+    return r;
 }
 
 /* The division relaxation: Euler substeps over COL_RKC_RELAX pair times (within budget), or, when adaptive,
@@ -271,13 +276,17 @@ static int relax(col_sim *s, col_rkc_state *st, double budget, int adaptive, dou
         const int q0 = q;
         if (R > 1 && nfast > 0) { /* blocks of 1, 1, 2, 4, ... R: the checks at substeps 1, 2, 4, 8, ... */
             const int grow = q < 2 ? 1 : q < R ? q : R, b = k - q < grow ? k - q : grow;
-            COL_TRY(e, relax_block(s, st->active, nfast, b, dte, &st->relax_fast, e));
-            q += b;
+            const int taken = relax_block(s, st->active, nfast, b, dte, &st->relax_fast, e);
+            if (taken < 0) return col_err_push(e, __func__, __LINE__);
+            q += taken;
         } else {
             col_euler_advance(s, dte);
             q++;
         }
         COL_TRY(e, col_forces(s, e));
+        /* a rebuild in that evaluation may have sorted the cells: the passive particles' indices again */
+        if (R > 1 && nfast > 0 && q < k && (nfast = fast_list(s, st)) < 0)
+            return COL_FAIL(e, "out of memory for the relaxation's list of %zu particles", s->n);
         if (adaptive && q < k && (q - q0 > 1 || q <= 4 || q % 4 == 0) &&
             (st->order == 2 ? 3 : 1) * (s->dt - *spent - q * dte) * daughters_tangential(s) <= COL_RKC_RELAX_TANGENTIAL)
             break;

@@ -861,6 +861,17 @@ static int build_rows(col_sim *s, int allow_sort, col_err *e)
     return 0;
 }
 
+int col_nlist_fits(const col_sim *s, const int *idx, size_t m)
+{
+    const col_nlist *l = &s->nl;
+    if (!(l->valid && l->n == s->n)) return 0;
+    const int periodic = s->geometry == COL_GEOM_CHANNEL;
+    const double w = s->width, hw = 0.5 * w;
+    double d = 0;
+    for (size_t q = 0; q < m; q++) d = drift_scalar(l, s, idx[q], idx[q] + 1, periodic, w, hw, d);
+    return d <= 0.5 * l->skin;
+}
+
 int col_nlist_update(col_sim *s, int allow_sort, col_err *e)
 {
     col_nlist *l = &s->nl;

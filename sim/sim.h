@@ -259,6 +259,9 @@ int col_sim_sort(col_sim *s, col_err *e);
  * allow_sort is set, list) only when needed. allow_sort = 0 keeps the cells' order (an integrator that holds
  * per-cell scratch within a step). Returns 1 if it rebuilt, 0 if the list was still valid, -1 on error. */
 int col_nlist_update(col_sim *s, int allow_sort, col_err *e);
+/* 1 if the list is current and the cells of idx (m) have drifted at most half the skin since its build (the
+ * rebuild rule's test, for these cells alone; the others' drift is the caller's to know), else 0. */
+int col_nlist_fits(const col_sim *s, const int *idx, size_t m);
 /* Build the grid of the current positions for rates taken straight from it, without a list: voids the list
  * and counts as a list build for the sort schedule (sorting when due and allow_sort is set), so the cells'
  * order follows the same rule on either path. */

@@ -476,11 +476,17 @@ static void relax_multirate(double beta)
         }
     } while (ok && col_rkc_state_of(&g)->relax_steps < 4 && ++tries < 1000); /* 4: two blocks fewer */
     const int k = col_rkc_state_of(&g)->relax_steps;
-    double dmax = ok && g.n == m.n ? 0 : INFINITY; /* the same divisions: the same order */
-    for (size_t i = 0; ok && g.n == m.n && i < g.n; i++)
-        dmax = g.id[i] == m.id[i] ? fmax(dmax, hypot(g.x[i] - m.x[i], g.y[i] - m.y[i])) : INFINITY;
+    double dmax = ok && g.n == m.n ? 0 : INFINITY; /* cell by cell, matched by id (a sort may differ) */
+    int64_t *at = ok && g.n == m.n ? calloc(2 * g.n + 2, sizeof *at) : NULL;
+    for (size_t i = 0; at && i < m.n; i++)
+        if (m.id[i] >= 0 && (size_t)m.id[i] < 2 * g.n + 2) at[m.id[i]] = (int64_t)i + 1;
+    for (size_t i = 0; at && i < g.n; i++) {
+        const int64_t j = g.id[i] >= 0 && (size_t)g.id[i] < 2 * g.n + 2 ? at[g.id[i]] - 1 : -1;
+        dmax = j < 0 ? INFINITY : fmax(dmax, hypot(g.x[i] - m.x[j], g.y[i] - m.y[j]));
+    }
+    free(at);
     const double bound = g.dt / sqrt(g.theta1);
-    CHECK(ok && k > 1 && dmax < bound && evals[1] < evals[0],
+    CHECK(ok && k >= 4 && dmax < bound && evals[1] < evals[0],
           "beta = %g medium, rkc1, a dividing step with the multirate relaxation against one rate from the same state: "
           "%d substeps, %lld against %lld force evaluations, largest position difference %.3g a < u0 dt = %.3g a%s%s",
           beta, k, evals[1], evals[0], dmax, bound, ok ? "" : ": ", ok ? "" : e.msg);
