@@ -163,33 +163,6 @@ static int forces_list(col_sim *s, col_err *e)
     return 0;
 }
 
-void col_forces_subset(col_sim *s, const int *idx, size_t m)
-{
-    const col_nlist *l = &s->nl;
-    const int periodic = s->geometry == COL_GEOM_CHANNEL;
-    const double w = periodic ? s->width : 0, hw = 0.5 * w;
-    const double *xs = s->x, *ys = s->y, *as = s->a;
-    rates_ctx rc = rates_ctx_of(s);
-    rc.check = 0;
-    const long nm = (long)m;
-    s->force_evals++;
-#pragma omp parallel for schedule(static) if (m > s->omp_min)
-    for (long q = 0; q < nm; q++) {
-        const int i = idx[q];
-        if (col_sleep_frozen(s, (size_t)i)) { /* frozen: its row may be empty (sim/sleep.c) */
-            s->vx[i] = s->vy[i] = s->da[i] = 0;
-            continue;
-        }
-        const double xk = xs[i], yk = ys[i], ak = as[i];
-        double fx = 0, fy = 0, dsum = 0;
-        for (int p = l->off[i]; p < l->off[i + 1]; p++) {
-            const int j = l->list[p];
-            col_pair_add(xs[j] - xk, ys[j] - yk, ak + as[j], periodic, w, hw, &fx, &fy, &dsum);
-        }
-        (void)cell_rates(s, &rc, i, fx, fy, dsum);
-    }
-}
-
 int col_forces_rows(col_sim *s, const int *idx, size_t m, col_err *e)
 {
     if (!(s->nl.valid && s->nl.n == s->n))

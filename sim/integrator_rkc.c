@@ -306,6 +306,12 @@ static int relax(col_sim *s, col_rkc_state *st, double budget, int adaptive, dou
  * contacts' shells. The relaxation lasts ~10 pair times (1e-5 t* on the stiff panel), during which the
  * cells far from a division move by u0 x 1e-5 t*: freezing them costs nothing measurable, and the force
  * evaluations cost |A|/N of a global one. */
+static int int_cmp(const void *a, const void *b)
+{
+    const int x = *(const int *)a, y = *(const int *)b;
+    return (x > y) - (x < y);
+}
+
 static int relax_local(col_sim *s, col_rkc_state *st, col_err *e)
 {
     const size_t n = s->n;
@@ -334,9 +340,10 @@ static int relax_local(col_sim *s, col_rkc_state *st, col_err *e)
                 }
         lo = (int)hi;
     }
+    qsort(active, m, sizeof *active, int_cmp); /* ascending, for col_forces_rows */
     const long nm = (long)m;
     for (int q = 0; q < k; q++) {
-        if (q) col_forces_subset(s, active, m);
+        if (q) COL_TRY(e, col_forces_rows(s, active, m, e));
 #pragma omp parallel for schedule(static) if (m > s->omp_min)
         for (long r = 0; r < nm; r++) {
             const int i = active[r];
@@ -349,7 +356,7 @@ static int relax_local(col_sim *s, col_rkc_state *st, col_err *e)
      * and stays). Measured: without this the front of bench accuracy --case medium ran 6.5 % ahead
      * (k dte / dt = 13 %); subtracting a transient's velocity too moved a burst's cells by 2.5 a. */
     if (k > 0) {
-        col_forces_subset(s, active, m);
+        COL_TRY(e, col_forces_rows(s, active, m, e));
         const double back = k * dte, u0sq = 1 / s->theta1;
 #pragma omp parallel for schedule(static) if (m > s->omp_min)
         for (long r = 0; r < nm; r++) {

@@ -258,6 +258,23 @@ int col_pair_sums(col_sim *s, double *fx, double *fy, double *dsum, col_err *e)
     return 0;
 }
 
+#ifdef COL_X86_SIMD
+/* fn on the groups of w consecutive cells that hold a cell of idx (ascending), each group once */
+static void groups_run(const col_sim *s, const pair_ctx *c, rows_fn fn, long w, const int *idx, size_t m, int *groups,
+                       double *fx, double *fy, double *dsum)
+{
+    const long n = (long)s->n;
+    long ng = 0;
+    for (size_t q = 0; q < m; q++)
+        if (ng == 0 || groups[ng - 1] != idx[q] / w) groups[ng++] = (int)(idx[q] / w);
+#pragma omp parallel for schedule(static) if ((size_t)(ng * w) > s->omp_min)
+    for (long g = 0; g < ng; g++) {
+        const long i0 = w * groups[g], i1 = i0 + w < n ? i0 + w : n;
+        fn(c, i0, i1, fx, fy, dsum);
+    }
+}
+#endif
+
 void col_pair_sums_subset(const col_sim *s, const int *idx, size_t m, int *groups, double *fx, double *fy, double *dsum)
 {
     const col_nlist *l = &s->nl;
@@ -277,27 +294,12 @@ void col_pair_sums_subset(const col_sim *s, const int *idx, size_t m, int *group
             const long i = idx[q];
             xya[4 * i] = s->x[i], xya[4 * i + 1] = s->y[i], xya[4 * i + 2] = s->a[i];
         }
-        long ng = 0;
-        for (size_t q = 0; q < m; q++)
-            if (ng == 0 || groups[ng - 1] != idx[q] / 8) groups[ng++] = idx[q] / 8;
-#pragma omp parallel for schedule(static) if ((size_t)ng * 8 > s->omp_min)
-        for (long g = 0; g < ng; g++) {
-            const long i0 = 8L * groups[g], i1 = i0 + 8 < n ? i0 + 8 : n;
-            rows_avx512(&c, i0, i1, fx, fy, dsum);
-        }
+        groups_run(s, &c, rows_avx512, 8, idx, m, groups, fx, fy, dsum);
         return;
     }
-    /* AVX2 gathers from the positions themselves (no packed copy to refresh), 4 cells a group: the groups that
-     * hold a cell of idx, each once */
+    /* AVX2 gathers from the positions themselves (no packed copy to refresh), 4 cells a group */
     if (strcmp(kernels[kernel_index()].name, "scalar") && __builtin_cpu_supports("avx2")) {
-        long ng = 0;
-        for (size_t q = 0; q < m; q++)
-            if (ng == 0 || groups[ng - 1] != idx[q] / 4) groups[ng++] = idx[q] / 4;
-#pragma omp parallel for schedule(static) if ((size_t)ng * 4 > s->omp_min)
-        for (long g = 0; g < ng; g++) {
-            const long i0 = 4L * groups[g], i1 = i0 + 4 < n ? i0 + 4 : n;
-            rows_avx2(&c, i0, i1, fx, fy, dsum);
-        }
+        groups_run(s, &c, rows_avx2, 4, idx, m, groups, fx, fy, dsum);
         return;
     }
 #endif

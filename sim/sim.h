@@ -308,12 +308,10 @@ int col_forces_in_order(col_sim *s, col_err *e);
  * order as they are: a restart's restored state is evaluated (for its first frame) without changing what
  * the uninterrupted run does next. The same pairs as col_forces, summed in grid order. */
 int col_forces_quiet(col_sim *s, col_err *e);
-/* Rates of the m cells idx[0..m) alone from the standing Verlet list (no list update, no health test): a
- * relaxation that moves only these cells, a little. Their rows must still hold every contact. */
-void col_forces_subset(col_sim *s, const int *idx, size_t m);
-/* The same as col_forces_subset for idx ascending, through the vector kernel (col_pair_sums_subset): the
- * passive particles' rows between the multirate relaxation's full evaluations (integrator_rkc.c). Fails only
- * out of memory. */
+/* Rates of the m cells idx[0..m) (ascending) alone from the standing Verlet list (no list update, no health
+ * test), the same bits as a full evaluation's (col_pair_sums_subset): a relaxation that moves only these cells,
+ * a little (integrator_rkc.c: the multirate relaxation's passive particles, the local relaxation). Their rows
+ * must still hold every contact. Fails on a stale list or out of memory. */
 int col_forces_rows(col_sim *s, const int *idx, size_t m, col_err *e);
 /* Each cell's pair sums over its list row (sim/pair_kernel.c): fx, fy = sum_j d_ij H(d_ij) rhat_ij and dsum =
  * sum_j d_ij H(d_ij), Eqs. (1)-(2), into arrays of n. Parallel over cells. Fails without a valid list of the
