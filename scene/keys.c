@@ -164,13 +164,15 @@ const struct keydef col_sk_keys[K_COUNT] = {
                              "|lambda_max| / 1.68) force evaluations. `rkc`: the second-order variant, s ~ sqrt(dt "
                              "|lambda_max| / 0.65). With both, the division transients at a step's start are resolved "
                              "by Euler substeps first. See docs/integrators.md, \"Choosing an integrator\"."},
-    [K_RELAX] = {S_RUN, "relax", .type = T_WORD, .off = AT(relax_local, int), WORDS("global", "local", "one-rate"), VALUES(0, 1, 2),
+    [K_RELAX] = {S_RUN, "relax", .type = T_WORD, .off = AT(relax_local, int), WORDS("global", "local", "multirate"), VALUES(0, 1, 2),
                  .def = "global",
                  .doc = "How `rkc` and `rkc1` resolve the transient after divisions (Euler has none to resolve). "
-                        "`global`: Euler substeps on every particle, spending that time of the step; under a medium "
-                        "(beta < 1) multirate: the passive particles take the substeps their stiffness needs (their "
-                        "own rows evaluated), the cells one for every ~1/beta of them. `one-rate`: every particle on "
-                        "every substep (the code before 2026-12-25, for comparison). `local` "
+                        "`global`: Euler substeps on every particle, spending that time of the step. `multirate` "
+                        "(experimental): under a medium (beta < 1) the passive particles take the substeps their "
+                        "stiffness needs (their own rows evaluated), the cells one for every 1, 1, 2, 4, ... up to "
+                        "1/beta of them; fewer full evaluations (Fig. 4b at beta = 0.1: 1.16x faster), but at beta "
+                        "= 0.02 its one full-size run raised RKC's stage margin 4 times on rattling and ran 0.76x "
+                        "as fast (docs/measurements.md). `local` "
                         "(experimental): the same substeps on the daughters and the neighbours they reach in that many "
                         "contacts only, in no time, then the slow motion of those substeps taken back out; cheaper where "
                         "most of the colony is far from any division (a deep channel), measured against `global` in the "

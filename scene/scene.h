@@ -45,8 +45,8 @@ typedef struct col_scene {
     double dt;              /* explicit dt (when !dt_auto) */
     int allow_unstable_dt;  /* accept an explicit dt above the stability bound (experiments) */
     char integrator[32];
-    int relax_local;        /* [run] relax: 0 global (multirate under a medium), 1 local (RKC methods relax only
-                             * around divisions), 2 one-rate (col_rkc_relax_mode) */
+    int relax_local;        /* [run] relax: 0 global, 1 local (RKC methods relax only around divisions), 2
+                             * multirate under a medium (col_rkc_relax_mode) */
     double sleep;           /* [run] sleep: the tolerance below which calm cells sleep (sim/sleep.c); 0: none */
     double t_end;           /* stop conditions; <= 0 means unused */
     double stop_R_chi, stop_L_chi;

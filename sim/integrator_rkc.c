@@ -516,7 +516,7 @@ static int rkc_step(col_sim *s, col_err *e)
 void col_rkc_relax_mode(col_rkc_state *st, int mode)
 {
     st->local_relax = mode == 1;
-    st->multirate = mode != 2;
+    st->multirate = mode == 2;
 }
 
 col_rkc_state *col_rkc_state_of(const col_sim *s)
@@ -530,7 +530,6 @@ static int rkc_create(col_sim *s, int order, col_err *e)
     if (!st) return COL_FAIL(e, "out of memory for the RKC state");
     st->order = order;
     st->margin = COL_RKC_MARGIN;
-    st->multirate = 1;
     s->integrator_state = st;
     return 0;
 }

@@ -510,8 +510,9 @@ typedef struct col_rkc_state {
                             * reach (k + 1), positions only, in no time (the stages then take the whole dt); 0:
                             * every cell, over COL_RKC_RELAX pair times of the step (the default) */
     int64_t relax_cells;   /* cells moved by local relaxations so far (statistics) */
-    int multirate;         /* 1 (the default): under a medium the relaxation's cells take one substep where
-                            * the passive particles take R (integrator_rkc.c, relax_ratio); 0: one rate */
+    int multirate;         /* 1 ([run] relax = multirate): under a medium the relaxation's cells take one substep
+                            * where the passive particles take R (integrator_rkc.c, relax_ratio); 0 (the default):
+                            * one rate */
     int64_t relax_fast;    /* passive-only evaluations of the multirate relaxation so far (not in force_evals) */
     int *mark, *active;    /* local relaxation scratch, n each */
     size_t mark_cap;
@@ -519,7 +520,7 @@ typedef struct col_rkc_state {
     long nidx;             /* their count, -1 when the stages moved every cell */
     size_t idx_cap;
 } col_rkc_state;
-/* The division relaxation's mode: 0 global (multirate under a medium), 1 local, 2 global at one rate. */
+/* The division relaxation's mode: 0 global, 1 local, 2 global and multirate under a medium. */
 void col_rkc_relax_mode(col_rkc_state *st, int mode);
 /* The RKC state of s, or NULL when s is not driven by rkc or rkc1. */
 col_rkc_state *col_rkc_state_of(const col_sim *s);

@@ -434,7 +434,7 @@ static void burst_local(double theta1, double theta2, int sparse)
     col_sim_free(&g), col_sim_free(&l);
 }
 
-/* The multirate relaxation under a medium (the default, col_rkc_relax_mode 0) against the one-rate one (2)
+/* The multirate relaxation under a medium (col_rkc_relax_mode 2) against the one-rate one (0, the default)
  * from the same state: a channel pushing a passive slab, grown at one rate until both are the same state, then
  * the next step that divides taken each way. Both resolve the daughters' transient over the same time with
  * Euler, the multirate one with the cells on R substeps of the passive particles' at once, so the states
@@ -461,11 +461,11 @@ static void relax_multirate(double beta)
         if (col_medium_build(s, &ms, &steps, &maxov, &e)) ok = 0;
         col_sim_set_dt_auto(s, 0);
         use(s, &col_integrator_rkc1);
-        col_rkc_relax_mode(col_rkc_state_of(s), 2);
+        col_rkc_relax_mode(col_rkc_state_of(s), 0);
         while (ok && s->t < 1)
             if (col_step(s, &e)) ok = 0;
     }
-    col_rkc_relax_mode(col_rkc_state_of(&m), 0);
+    col_rkc_relax_mode(col_rkc_state_of(&m), 2);
     long long evals[2] = {0, 0};
     int tries = 0;
     do { /* the same step each way until one divides and relaxes for 4 substeps or more (before, the same) */
