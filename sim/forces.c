@@ -298,6 +298,17 @@ int col_forces_in_order(col_sim *s, col_err *e) { return forces(s, 0, e); }
  * pass over the contacts alone, not the Verlet list with a square root per entry (each product cost ~9 force
  * evaluations that way, 13 % of Fig. 4b's step: perf, 2026-12-25). The products' operations and their order
  * are those of the direct loop, so the estimate is the same to the bit. */
+/* Neighbour j of a cell at (xk, yk) of radius ak: its separation (minimum image), r^2 and a_k + a_j, and
+ * whether the two touch (both of col_jacobian_init's passes ask it, in the list's order) */
+static inline int jac_contact(const col_sim *s, int j, double xk, double yk, double ak, int periodic, double w,
+                              double hw, double *dx, double *dy, double *r2, double *sr)
+{
+    *dx = s->x[j] - xk, *dy = s->y[j] - yk;
+    if (periodic) *dx = col_min_image(*dx, w, hw);
+    *sr = ak + s->a[j], *r2 = *dx * *dx + *dy * *dy;
+    return *r2 < *sr * *sr && *r2 > 0;
+}
+
 int col_jacobian_init(col_jacobian *J, const col_sim *s, int tangential, col_err *e)
 {
     *J = (col_jacobian){0};
@@ -318,12 +329,8 @@ int col_jacobian_init(col_jacobian *J, const col_sim *s, int tangential, col_err
         if (!(s->sleep_tol > 0 && s->calm[i] >= COL_ASLEEP)) {
             const double xk = xs[i], yk = ys[i], ak = as[i];
             for (int m = l->off[i]; m < l->off[i + 1]; m++) {
-                const int j = l->list[m];
-                double dx = xs[j] - xk;
-                const double dy = ys[j] - yk;
-                if (periodic) dx = col_min_image(dx, w, hw);
-                const double sr = ak + as[j], r2 = dx * dx + dy * dy;
-                c += r2 < sr * sr && r2 > 0;
+                double dx, dy, r2, sr;
+                c += jac_contact(s, l->list[m], xk, yk, ak, periodic, w, hw, &dx, &dy, &r2, &sr);
             }
         }
         J->off[i + 1] = c;
@@ -343,11 +350,8 @@ int col_jacobian_init(col_jacobian *J, const col_sim *s, int tangential, col_err
         if (c < J->off[i + 1])
             for (int m = l->off[i]; m < l->off[i + 1]; m++) {
                 const int j = l->list[m];
-                double dx = xs[j] - xk;
-                const double dy = ys[j] - yk;
-                if (periodic) dx = col_min_image(dx, w, hw);
-                const double sr = ak + as[j], r2 = dx * dx + dy * dy;
-                if (r2 < sr * sr && r2 > 0) {
+                double dx, dy, r2, sr;
+                if (jac_contact(s, j, xk, yk, ak, periodic, w, hw, &dx, &dy, &r2, &sr)) {
                     const double r = sqrt(r2), dij = sr - r;
                     const double nx = dx / r, ny = dy / r;
                     J->c[c++] = (col_jacobian_contact){nx, ny, tangential ? dij / r : 0, j,

@@ -373,6 +373,24 @@ static void burst(const col_integrator *in, double theta1, double theta2)
     col_sim_free(&s);
 }
 
+/* The largest distance between the positions of the same cell (matched by id: a state may be kept in another
+ * order) in g and l; INFINITY when their cells differ. */
+static double max_shift_by_id(const col_sim *g, const col_sim *l)
+{
+    if (g->n != l->n) return INFINITY;
+    int64_t *at = calloc(2 * g->n + 2, sizeof *at);
+    if (!at) return INFINITY;
+    for (size_t i = 0; i < l->n; i++)
+        if (l->id[i] >= 0 && (size_t)l->id[i] < 2 * g->n + 2) at[l->id[i]] = (int64_t)i + 1;
+    double dmax = 0;
+    for (size_t i = 0; i < g->n; i++) {
+        const int64_t j = g->id[i] >= 0 && (size_t)g->id[i] < 2 * g->n + 2 ? at[g->id[i]] - 1 : -1;
+        dmax = j < 0 ? INFINITY : fmax(dmax, hypot(g->x[i] - l->x[j], g->y[i] - l->y[j]));
+    }
+    free(at);
+    return dmax;
+}
+
 /* Local relaxation (col_rkc_state.local_relax) against the global one from the same state, each relaxation
  * then the stages. Both resolve the daughters' transient with the same Euler substeps; they differ in where
  * the k substeps' time goes: the global relaxation spends k dte of the step on them, the local one spends
@@ -401,15 +419,7 @@ static void burst_local(double theta1, double theta2, int sparse)
     for (int k = 0; k < (sparse ? 1 : 2) && ok; k++)
         for (int v = 0; v < 2 && ok; v++)
             if (col_step(both[v], &e)) ok = 0;
-    double dmax = 0; /* cell by cell, matched by id (the state may be kept in another order) */
-    int64_t *at = ok && g.n == l.n ? calloc(2 * g.n + 2, sizeof *at) : NULL;
-    for (size_t i = 0; at && i < l.n; i++)
-        if (l.id[i] >= 0 && (size_t)l.id[i] < 2 * g.n + 2) at[l.id[i]] = (int64_t)i + 1;
-    for (size_t i = 0; at && i < g.n; i++) {
-        const int64_t j = g.id[i] >= 0 && (size_t)g.id[i] < 2 * g.n + 2 ? at[g.id[i]] - 1 : -1;
-        dmax = j < 0 ? INFINITY : fmax(dmax, hypot(g.x[i] - l.x[j], g.y[i] - l.y[j]));
-    }
-    free(at);
+    const double dmax = ok ? max_shift_by_id(&g, &l) : INFINITY;
     const double bound = g.dt / sqrt(theta1);
     const size_t want = sparse ? n0 + 3 : 2 * n0;
     const long long moved = (long long)col_rkc_state_of(&l)->relax_cells;
@@ -476,15 +486,7 @@ static void relax_multirate(double beta)
         }
     } while (ok && col_rkc_state_of(&g)->relax_steps < 4 && ++tries < 1000); /* 4: two blocks fewer */
     const int k = col_rkc_state_of(&g)->relax_steps;
-    double dmax = ok && g.n == m.n ? 0 : INFINITY; /* cell by cell, matched by id (a sort may differ) */
-    int64_t *at = ok && g.n == m.n ? calloc(2 * g.n + 2, sizeof *at) : NULL;
-    for (size_t i = 0; at && i < m.n; i++)
-        if (m.id[i] >= 0 && (size_t)m.id[i] < 2 * g.n + 2) at[m.id[i]] = (int64_t)i + 1;
-    for (size_t i = 0; at && i < g.n; i++) {
-        const int64_t j = g.id[i] >= 0 && (size_t)g.id[i] < 2 * g.n + 2 ? at[g.id[i]] - 1 : -1;
-        dmax = j < 0 ? INFINITY : fmax(dmax, hypot(g.x[i] - m.x[j], g.y[i] - m.y[j]));
-    }
-    free(at);
+    const double dmax = ok ? max_shift_by_id(&g, &m) : INFINITY;
     const double bound = g.dt / sqrt(g.theta1);
     CHECK(ok && k >= 4 && dmax < bound && evals[1] < evals[0],
           "beta = %g medium, rkc1, a dividing step with the multirate relaxation against one rate from the same state: "
