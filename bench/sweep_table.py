@@ -19,7 +19,8 @@ if len(sys.argv) < 2:
 out = sys.argv[1]
 manifest = os.path.join(out, "manifest.csv")
 if not os.path.isfile(manifest):
-    sys.exit("sweep_table.py: %s has no manifest.csv: not a sweep's folder" % out)
+    print("sweep_table.py: %s has no manifest.csv: not a sweep's folder" % out, file=sys.stderr)
+    sys.exit(2)
 colony = sys.argv[sys.argv.index("--colony") + 1] if "--colony" in sys.argv else \
     os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "build", "colony")
 rows = list(csv.DictReader(open(manifest)))
@@ -40,7 +41,8 @@ for r in rows:
         L = h["series/L"][-1] / h.attrs["chi"]
     groups.setdefault(tuple(r[k] for k in keys), []).append((float(np.mean(d)), j["front_mean"], L))
 if not groups:
-    sys.exit("sweep_table.py: no finished run in " + out)
+    print("sweep_table.py: no finished run in " + out, file=sys.stderr)
+    sys.exit(2)
 names = ("overlap", "front, a", "L, chi")
 print("| " + " | ".join(keys) + " | seeds | " + " | ".join("%s (sd)" % q for q in names) + " |")
 print("|" + "---|" * (len(keys) + 1 + len(names)))
